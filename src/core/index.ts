@@ -1,0 +1,17 @@
+/**
+ * The public face of the numeric core: everything the worker, the CLI and the UI may use.
+ * Pure TypeScript, no DOM, no worker API, no Node: it runs anywhere.
+ */
+export * from './pointMass.ts';
+export * from './scenario.ts';
+export * from './controls.ts';
+export * from './objective.ts';
+export * from './problem.ts';
+export * from './simulate.ts';
+export * from './sensitivity.ts';
+export * from './adjoint.ts';
+export * from './finiteDifference.ts';
+export * from './leastSquares.ts';
+export * from './optimizers/optimizer.ts';
+export * from './optimizers/gradientDescent.ts';
+export * from './optimizers/minimize.ts';

@@ -1,0 +1,143 @@
+/**
+ * The objective phi(x, u): a weighted sum of keyframe terms and an effort term. Lower is better.
+ *
+ *   phi = sum_k w_k ( |p_{s_k} - p̂_k|^2 + [v̂_k given] |v_{s_k} - v̂_k|^2 )  +  lambda sum_i |a_i|^2
+ *
+ * The lecture's objective is one keyframe with w = 1 at step 9: phi = (x_9 - x̂)^2 + (y_9 - ŷ)^2
+ * (no factor 1/2: its gradient at the start is 2 (x_9 - x̂) dx_9/du = (-126, 129.6)).
+ *
+ * The same objective is a sum of squares, phi = |r|^2, with residuals
+ *   r = [ sqrt(w_k) (p - p̂_k), sqrt(w_k) (v - v̂_k) (when given), ..., sqrt(lambda) a_0, ..., sqrt(lambda) a_{N-1} ],
+ * which Gauss-Newton uses. Keyframes are stored flat and grouped by step (CSR-style) so the solvers find
+ * the terms of step i in O(1).
+ */
+import { NX } from './pointMass.ts';
+import type { ControlLayout } from './controls.ts';
+import type { Keyframe } from './scenario.ts';
+
+export class Objective {
+  /** Number of keyframes K. */
+  readonly count: number;
+  /** Keyframe k's timestep. */
+  readonly stepOf: Int32Array;
+  /** Keyframe k's target state [x̂, ŷ, v̂x, v̂y] at [4k..4k+3] (velocity entries unused when not given). */
+  readonly target: Float64Array;
+  /** 1 when keyframe k has a target velocity. */
+  readonly hasVelocity: Uint8Array;
+  /** Keyframe k's weight w_k and its square root. */
+  readonly weight: Float64Array;
+  readonly sqrtWeight: Float64Array;
+  /** Keyframes of step i are byStep[stepStart[i] .. stepStart[i+1]-1]. */
+  readonly stepStart: Int32Array;
+  readonly byStep: Int32Array;
+  /** Effort weight lambda (0 without forces). */
+  readonly effort: number;
+  /** Number of state residuals (2 or 4 per keyframe). */
+  readonly stateResiduals: number;
+  /** Total residual count m (state residuals + 2N effort residuals when lambda > 0 and forces are free). */
+  readonly residualCount: number;
+  /** Where keyframe k's residuals start in r. */
+  readonly residualOffset: Int32Array;
+
+  constructor(keyframes: readonly Keyframe[], effort: number, layout: ControlLayout) {
+    const n = layout.steps;
+    const count = keyframes.length;
+    this.count = count;
+    this.stepOf = new Int32Array(count);
+    this.target = new Float64Array(NX * count);
+    this.hasVelocity = new Uint8Array(count);
+    this.weight = new Float64Array(count);
+    this.sqrtWeight = new Float64Array(count);
+    this.residualOffset = new Int32Array(count);
+    let offset = 0;
+    keyframes.forEach((kf, k) => {
+      this.stepOf[k] = kf.step;
+      this.target[NX * k] = kf.position[0];
+      this.target[NX * k + 1] = kf.position[1];
+      if (kf.velocity !== null) {
+        this.hasVelocity[k] = 1;
+        this.target[NX * k + 2] = kf.velocity[0];
+        this.target[NX * k + 3] = kf.velocity[1];
+      }
+      this.weight[k] = kf.weight;
+      this.sqrtWeight[k] = Math.sqrt(kf.weight);
+      this.residualOffset[k] = offset;
+      offset += kf.velocity !== null ? 4 : 2;
+    });
+    this.stateResiduals = offset;
+    this.effort = layout.hasForces ? effort : 0;
+    this.residualCount = offset + (this.effort > 0 ? 2 * n : 0);
+    // Group keyframes by step (counting sort).
+    this.stepStart = new Int32Array(n + 2);
+    for (let k = 0; k < count; k++) this.stepStart[this.stepOf[k]! + 1]!++;
+    for (let i = 0; i <= n; i++) this.stepStart[i + 1]! += this.stepStart[i]!;
+    this.byStep = new Int32Array(count);
+    const fill = this.stepStart.slice(0, n + 1);
+    for (let k = 0; k < count; k++) this.byStep[fill[this.stepOf[k]!]!++] = k;
+  }
+
+  /** Number of state components keyframe k constrains (2: position, 4: position and velocity). */
+  components(k: number): number {
+    return this.hasVelocity[k] === 1 ? 4 : 2;
+  }
+
+  /** Keyframe k's weighted squared error at trajectory x (the term it adds to phi). */
+  keyframeTerm(k: number, x: Float64Array): number {
+    const o = NX * this.stepOf[k]!;
+    let sum = 0;
+    const c = this.components(k);
+    for (let r = 0; r < c; r++) {
+      const e = x[o + r]! - this.target[NX * k + r]!;
+      sum += e * e;
+    }
+    return this.weight[k]! * sum;
+  }
+
+  /** Distance |p - p̂| of keyframe k's position from its target, in m. */
+  positionError(k: number, x: Float64Array): number {
+    const o = NX * this.stepOf[k]!;
+    return Math.hypot(x[o]! - this.target[NX * k]!, x[o + 1]! - this.target[NX * k + 1]!);
+  }
+
+  /** phi at trajectory x with forces read from u[forceOffset..] (when free). */
+  value(x: Float64Array, u: Float64Array, layout: ControlLayout): number {
+    let phi = 0;
+    for (let k = 0; k < this.count; k++) phi += this.keyframeTerm(k, x);
+    if (this.effort > 0) {
+      let e = 0;
+      const f0 = layout.forceOffset;
+      for (let j = 0; j < 2 * layout.steps; j++) {
+        const a = u[f0 + j]!;
+        e += a * a;
+      }
+      phi += this.effort * e;
+    }
+    return phi;
+  }
+
+  /** out[o..o+3] += dphi/dx_i (the explicit state gradient at step i): sum over its keyframes of 2 w (x - x̂). */
+  addStateGradient(out: Float64Array, o: number, x: Float64Array, i: number): void {
+    for (let q = this.stepStart[i]!; q < this.stepStart[i + 1]!; q++) {
+      const k = this.byStep[q]!;
+      const w2 = 2 * this.weight[k]!;
+      const c = this.components(k);
+      for (let r = 0; r < c; r++) out[o + r]! += w2 * (x[NX * i + r]! - this.target[NX * k + r]!);
+    }
+  }
+
+  /** out[0..m-1] = r(x, u), the residual vector (phi = |r|^2). */
+  residuals(out: Float64Array, x: Float64Array, u: Float64Array, layout: ControlLayout): Float64Array {
+    for (let k = 0; k < this.count; k++) {
+      const o = NX * this.stepOf[k]!;
+      const sw = this.sqrtWeight[k]!;
+      const ro = this.residualOffset[k]!;
+      for (let r = 0; r < this.components(k); r++) out[ro + r] = sw * (x[o + r]! - this.target[NX * k + r]!);
+    }
+    if (this.effort > 0) {
+      const se = Math.sqrt(this.effort);
+      const f0 = layout.forceOffset;
+      for (let j = 0; j < 2 * layout.steps; j++) out[this.stateResiduals + j] = se * u[f0 + j]!;
+    }
+    return out;
+  }
+}

@@ -1,0 +1,58 @@
+/**
+ * The script-like optimization loop: build the optimizer a scenario names, iterate until it stops,
+ * and return a typed result. Used by the CLI and the tests; the worker drives `step()` itself.
+ */
+import type { Problem } from '../problem.ts';
+import type { OptimizerSettings } from '../scenario.ts';
+import { GradientDescent } from './gradientDescent.ts';
+import type { Optimizer, StopCriteria, StopReason } from './optimizer.ts';
+
+export interface OptimizeResult {
+  /** Final controls (after divergence: the last finite iterate). */
+  controls: Float64Array;
+  objective: number;
+  gradient: Float64Array;
+  gradientNorm: number;
+  /** Updates made. */
+  iterations: number;
+  stop: StopReason;
+  detail: string;
+}
+
+/** Builds the optimizer named by the settings, starting at u0. */
+export function createOptimizer(
+  problem: Problem,
+  u0: Float64Array,
+  settings: OptimizerSettings,
+  criteria: Partial<StopCriteria> = {},
+): Optimizer {
+  const stop = { maxIterations: settings.maxIterations, ...criteria };
+  switch (settings.method) {
+    case 'gd':
+      return new GradientDescent(problem, u0, { stepSize: settings.stepSize }, stop);
+    default:
+      throw new Error(`optimizer ${settings.method} is not available yet`);
+  }
+}
+
+/**
+ * Runs `optimizer` to its stop. `onIteration` sees iteration 0 (the initial guess) and every
+ * iteration after it, with the optimizer's live buffers (copy what you keep).
+ */
+export function runToStop(optimizer: Optimizer, onIteration?: (o: Optimizer) => void): OptimizeResult {
+  onIteration?.(optimizer);
+  while (optimizer.stopReason === null) {
+    const before = optimizer.iteration;
+    optimizer.step();
+    if (optimizer.iteration !== before) onIteration?.(optimizer);
+  }
+  return {
+    controls: Float64Array.from(optimizer.u),
+    objective: optimizer.objective,
+    gradient: Float64Array.from(optimizer.gradient),
+    gradientNorm: optimizer.gradientNorm,
+    iterations: optimizer.iteration,
+    stop: optimizer.stopReason as StopReason,
+    detail: optimizer.stopDetail,
+  };
+}

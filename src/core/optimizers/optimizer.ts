@@ -1,0 +1,155 @@
+/**
+ * The optimizer contract shared by every method. An optimizer owns the current iterate u, its
+ * objective and gradient, and advances one update per `step()` so the worker can stream each
+ * iteration; `minimize` (minimize.ts) is the script-like loop for the CLI and tests.
+ *
+ * Iteration 0 is the initial guess, evaluated in the constructor. Each step computes u_{k+1} from
+ * u_k, evaluates phi and dphi/du there, then checks, in this order:
+ *   diverged   phi, the gradient or u is not finite -> the previous (last finite) iterate is restored;
+ *              phi > divergenceFactor * max(phi_0, tiny) -> stop, keeping this last finite iterate;
+ *   converged  phi <= objectiveTolerance (the goal is met), or
+ *              |grad| <= gradientTolerance * max(1, |grad_0|) (a stationary point: the goal, or the best
+ *              compromise when it cannot be met);
+ *   iteration-limit  k+1 >= maxIterations.
+ * All buffers are allocated in the constructor; `step()` allocates nothing.
+ */
+import type { Problem } from '../problem.ts';
+
+export type StopReason = 'converged' | 'iteration-limit' | 'diverged';
+
+export interface StopCriteria {
+  /** Most updates in one run. */
+  maxIterations: number;
+  /** phi at or below this (in the objective's units, m^2 for positions) counts as the goal reached. */
+  objectiveTolerance: number;
+  /** Relative gradient-norm tolerance (relative to max(1, |grad_0|)). */
+  gradientTolerance: number;
+  /** phi growing past this factor times its start value counts as divergence. */
+  divergenceFactor: number;
+}
+
+export const DEFAULT_STOP: StopCriteria = {
+  maxIterations: 1000,
+  objectiveTolerance: 1e-18,
+  gradientTolerance: 1e-10,
+  divergenceFactor: 1e6,
+};
+
+/** Euclidean norm of v[0..n-1]. */
+export function norm2(v: Float64Array, n: number = v.length): number {
+  let s = 0;
+  for (let i = 0; i < n; i++) s += v[i]! * v[i]!;
+  return Math.sqrt(s);
+}
+
+function allFinite(v: Float64Array): boolean {
+  for (let i = 0; i < v.length; i++) if (!Number.isFinite(v[i]!)) return false;
+  return true;
+}
+
+export abstract class Optimizer {
+  /** Short id, as in the scenario's optimizer.method. */
+  abstract readonly method: string;
+  readonly problem: Problem;
+  readonly criteria: StopCriteria;
+  /** Current iterate u_k (after a divergence stop: the last finite one). */
+  readonly u: Float64Array;
+  /** dphi/du at u. */
+  readonly gradient: Float64Array;
+  objective: number;
+  gradientNorm: number;
+  /** Number of updates made so far (0 = the initial guess). */
+  iteration = 0;
+  /** Objective and gradient norm of the initial guess. */
+  readonly initialObjective: number;
+  readonly initialGradientNorm: number;
+  /** Why the run ended, or null while it can go on. */
+  stopReason: StopReason | null = null;
+  /** A sentence on why it stopped, for people. */
+  stopDetail = '';
+  /** Gradient evaluations so far (line searches and finite differences make several per iteration). */
+  evaluations = 0;
+  private readonly previousU: Float64Array;
+  private readonly previousGradient: Float64Array;
+
+  constructor(problem: Problem, u0: Float64Array, criteria: Partial<StopCriteria> = {}) {
+    this.problem = problem;
+    this.criteria = { ...DEFAULT_STOP, ...criteria };
+    const nu = problem.nu;
+    if (u0.length !== nu) throw new RangeError(`initial controls have length ${u0.length}, the problem has ${nu} controls`);
+    this.u = Float64Array.from(u0);
+    this.gradient = new Float64Array(nu);
+    this.previousU = new Float64Array(nu);
+    this.previousGradient = new Float64Array(nu);
+    this.objective = this.evaluate();
+    this.gradientNorm = norm2(this.gradient);
+    this.initialObjective = this.objective;
+    this.initialGradientNorm = this.gradientNorm;
+    if (!Number.isFinite(this.objective) || !allFinite(this.gradient)) {
+      this.stopReason = 'diverged';
+      this.stopDetail = 'the initial guess gives a non-finite objective or gradient';
+    } else this.checkConverged();
+  }
+
+  /** phi and its gradient at this.u, into this.objective's return and this.gradient. */
+  protected evaluate(): number {
+    this.evaluations++;
+    return this.problem.valueAndGradient(this.u, this.gradient);
+  }
+
+  /** Moves this.u to the next iterate and sets this.gradient to the gradient there; returns phi there. */
+  protected abstract update(): number;
+
+  /** One iteration. Returns the stop reason when this run has ended (now or before), else null. */
+  step(): StopReason | null {
+    if (this.stopReason !== null) return this.stopReason;
+    this.previousU.set(this.u);
+    this.previousGradient.set(this.gradient);
+    const previousObjective = this.objective;
+    const phi = this.update();
+    this.iteration++;
+    if (!Number.isFinite(phi) || !allFinite(this.u) || !allFinite(this.gradient)) {
+      this.u.set(this.previousU);
+      this.gradient.set(this.previousGradient);
+      this.objective = previousObjective;
+      this.problem.value(this.u); // leave the last finite trajectory in the problem's buffer
+      this.iteration--;
+      this.stopReason = 'diverged';
+      this.stopDetail = `diverged at iteration ${this.iteration + 1}: the objective became non-finite; kept iteration ${this.iteration}`;
+      return this.stopReason;
+    }
+    this.objective = phi;
+    this.gradientNorm = norm2(this.gradient);
+    if (phi > this.criteria.divergenceFactor * Math.max(this.initialObjective, 1e-300)) {
+      this.stopReason = 'diverged';
+      this.stopDetail = `diverged at iteration ${this.iteration}: the objective grew from ${fmt(this.initialObjective)} to ${fmt(phi)}`;
+      return this.stopReason;
+    }
+    if (this.checkConverged()) return this.stopReason;
+    if (this.iteration >= this.criteria.maxIterations) {
+      this.stopReason = 'iteration-limit';
+      this.stopDetail = `reached the limit of ${this.criteria.maxIterations} iterations`;
+      return this.stopReason;
+    }
+    return null;
+  }
+
+  private checkConverged(): boolean {
+    const c = this.criteria;
+    if (this.objective <= c.objectiveTolerance) {
+      this.stopReason = 'converged';
+      this.stopDetail = `converged at iteration ${this.iteration}: the goal is met (objective ${fmt(this.objective)})`;
+      return true;
+    }
+    if (this.gradientNorm <= c.gradientTolerance * Math.max(1, this.initialGradientNorm)) {
+      this.stopReason = 'converged';
+      this.stopDetail = `converged at iteration ${this.iteration}: the gradient vanished (objective ${fmt(this.objective)})`;
+      return true;
+    }
+    return false;
+  }
+}
+
+function fmt(v: number): string {
+  return Number.isFinite(v) ? v.toPrecision(6) : String(v);
+}

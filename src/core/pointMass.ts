@@ -1,0 +1,214 @@
+/**
+ * The 2D point-mass model: a projectile under gravity, with optional quadratic air drag in a
+ * constant wind and a per-step "god force" (an acceleration the controls may set).
+ *
+ * State  x = [x, y, xdot, ydot]        (m, m, m/s, m/s), NX = 4, flat stride 4.
+ * Input  a = [ax, ay]                  (m/s^2) added to the acceleration during one step, NA = 2.
+ *
+ * One explicit-Euler step, exactly as the lecture writes it (position advances with the OLD velocity):
+ *   r      = v - w                      velocity relative to the wind
+ *   acc    = [0, -g] - c |r| r + a      gravity, quadratic drag, god force
+ *   p'     = p + dt v
+ *   v'     = v + dt acc
+ * With c = 0 and a = 0 this is the lecture's x_{i+1} = x_i + [xdot dt, ydot dt, 0, -9.8 dt].
+ *
+ * Every function stands beside its derivative: `step`, `stepJacobianX`, `stepJacobianU`, and the two
+ * fused products the solvers use in their hot loops, `stepTangent` (J_x dx + J_u da, forward mode) and
+ * `stepAdjoint` (J_x^T l and J_u^T l, reverse mode). All are allocation-free and alias-safe: they read
+ * their inputs into locals before writing, so an output may be the same array region as an input.
+ *
+ * The drag Jacobian: d(-c|r|r)/dr = -c (|r| I + r r^T / |r|). Its limit at r = 0 is the zero matrix
+ * (each entry is bounded by 2c|r|), so at zero relative velocity we use 0, which is exact.
+ */
+
+/** State size: x, y, xdot, ydot. */
+export const NX = 4;
+/** Per-step input size: the god force's two acceleration components. */
+export const NA = 2;
+
+/** Physical parameters of the point-mass model. */
+export interface PointMassParams {
+  /** Timestep in s (> 0). */
+  readonly dt: number;
+  /** Gravitational acceleration in m/s^2, pointing down (-y) when positive. */
+  readonly gravity: number;
+  /** Quadratic drag coefficient c in 1/m (acceleration = -c |v - w| (v - w)); 0 turns drag off. */
+  readonly drag: number;
+  /** Constant wind velocity [wx, wy] in m/s. */
+  readonly wind: readonly [number, number];
+}
+
+/**
+ * The model as the solvers see it. Implementations keep the parameters in fields so the hot loops call
+ * monomorphic methods on one object.
+ */
+export class PointMass2D {
+  readonly nx = NX;
+  readonly na = NA;
+  readonly dt: number;
+  readonly gravity: number;
+  readonly drag: number;
+  readonly windX: number;
+  readonly windY: number;
+
+  constructor(params: PointMassParams) {
+    this.dt = params.dt;
+    this.gravity = params.gravity;
+    this.drag = params.drag;
+    this.windX = params.wind[0];
+    this.windY = params.wind[1];
+  }
+
+  /** out[o..o+3] = S(x[xo..xo+3], a[ao..ao+1]). Alias-safe. Returns out. */
+  step(out: Float64Array, o: number, x: Float64Array, xo: number, a: Float64Array, ao: number): Float64Array {
+    const px = x[xo]!,
+      py = x[xo + 1]!,
+      vx = x[xo + 2]!,
+      vy = x[xo + 3]!;
+    const ax = a[ao]!,
+      ay = a[ao + 1]!;
+    const dt = this.dt;
+    let accX = ax;
+    let accY = ay - this.gravity;
+    const c = this.drag;
+    if (c !== 0) {
+      const rx = vx - this.windX,
+        ry = vy - this.windY;
+      const s = Math.sqrt(rx * rx + ry * ry);
+      accX -= c * s * rx;
+      accY -= c * s * ry;
+    }
+    out[o] = px + dt * vx;
+    out[o + 1] = py + dt * vy;
+    out[o + 2] = vx + dt * accX;
+    out[o + 3] = vy + dt * accY;
+    return out;
+  }
+
+  /**
+   * out (4x4, row-major, out[r*4 + c] = dS_r/dx_c) = dS/dx at state x. Returns out.
+   *   [[1, 0, dt, 0], [0, 1, 0, dt], [0, 0, 1 + dt Dxx, dt Dxy], [0, 0, dt Dyx, 1 + dt Dyy]]
+   * with D = -c (|r| I + r r^T / |r|) the drag Jacobian (0 when c = 0 or r = 0).
+   */
+  stepJacobianX(out: Float64Array, x: Float64Array, xo: number): Float64Array {
+    const dt = this.dt;
+    const d = this.dragJacobian(x[xo + 2]!, x[xo + 3]!);
+    out.fill(0, 0, 16);
+    out[0] = 1;
+    out[2] = dt;
+    out[5] = 1;
+    out[7] = dt;
+    out[10] = 1 + dt * d.xx;
+    out[11] = dt * d.xy;
+    out[14] = dt * d.xy;
+    out[15] = 1 + dt * d.yy;
+    return out;
+  }
+
+  /** out (4x2, row-major, out[r*2 + c] = dS_r/da_c) = dS/da: the force enters the velocity only. */
+  stepJacobianU(out: Float64Array): Float64Array {
+    out.fill(0, 0, 8);
+    out[4] = this.dt;
+    out[7] = this.dt;
+    return out;
+  }
+
+  /**
+   * Forward tangent: out = (dS/dx) dx + (dS/da) da at state x. `da` may be null (the input does not
+   * depend on this control). Alias-safe (out may be dx). Returns out.
+   */
+  stepTangent(
+    out: Float64Array,
+    o: number,
+    x: Float64Array,
+    xo: number,
+    dx: Float64Array,
+    dxo: number,
+    da: Float64Array | null,
+    dao: number,
+  ): Float64Array {
+    const dt = this.dt;
+    const dpx = dx[dxo]!,
+      dpy = dx[dxo + 1]!,
+      dvx = dx[dxo + 2]!,
+      dvy = dx[dxo + 3]!;
+    let dAccX = 0,
+      dAccY = 0;
+    if (da !== null) {
+      dAccX = da[dao]!;
+      dAccY = da[dao + 1]!;
+    }
+    const c = this.drag;
+    if (c !== 0) {
+      const rx = x[xo + 2]! - this.windX,
+        ry = x[xo + 3]! - this.windY;
+      const s = Math.sqrt(rx * rx + ry * ry);
+      if (s > 0) {
+        // D dv with D = -c (s I + r r^T / s)
+        const rDotDv = (rx * dvx + ry * dvy) / s;
+        dAccX -= c * (s * dvx + rx * rDotDv);
+        dAccY -= c * (s * dvy + ry * rDotDv);
+      }
+    }
+    out[o] = dpx + dt * dvx;
+    out[o + 1] = dpy + dt * dvy;
+    out[o + 2] = dvx + dt * dAccX;
+    out[o + 3] = dvy + dt * dAccY;
+    return out;
+  }
+
+  /**
+   * Reverse (adjoint) product at state x: outL = (dS/dx)^T l and outA = (dS/da)^T l, for the adjoint
+   * l of the next state. `outA` may be null when the inputs are not controls. Alias-safe (outL may be l).
+   */
+  stepAdjoint(
+    outL: Float64Array,
+    lo: number,
+    outA: Float64Array | null,
+    ao: number,
+    x: Float64Array,
+    xo: number,
+    l: Float64Array,
+    lio: number,
+  ): void {
+    const dt = this.dt;
+    const lpx = l[lio]!,
+      lpy = l[lio + 1]!,
+      lvx = l[lio + 2]!,
+      lvy = l[lio + 3]!;
+    let gvx = lvx + dt * lpx;
+    let gvy = lvy + dt * lpy;
+    const c = this.drag;
+    if (c !== 0) {
+      const rx = x[xo + 2]! - this.windX,
+        ry = x[xo + 3]! - this.windY;
+      const s = Math.sqrt(rx * rx + ry * ry);
+      if (s > 0) {
+        // D is symmetric, so D^T (dt lv) = D (dt lv).
+        const qx = dt * lvx,
+          qy = dt * lvy;
+        const rDotQ = (rx * qx + ry * qy) / s;
+        gvx -= c * (s * qx + rx * rDotQ);
+        gvy -= c * (s * qy + ry * rDotQ);
+      }
+    }
+    outL[lo] = lpx;
+    outL[lo + 1] = lpy;
+    outL[lo + 2] = gvx;
+    outL[lo + 3] = gvy;
+    if (outA !== null) {
+      outA[ao] = dt * lvx;
+      outA[ao + 1] = dt * lvy;
+    }
+  }
+
+  /** Entries of the (symmetric) drag Jacobian D = -c (|r| I + r r^T/|r|) at velocity v. */
+  private dragJacobian(vx: number, vy: number): { xx: number; xy: number; yy: number } {
+    const c = this.drag;
+    const rx = vx - this.windX,
+      ry = vy - this.windY;
+    const s = Math.sqrt(rx * rx + ry * ry);
+    if (c === 0 || s === 0) return { xx: 0, xy: 0, yy: 0 };
+    return { xx: -c * (s + (rx * rx) / s), xy: -c * ((rx * ry) / s), yy: -c * (s + (ry * ry) / s) };
+  }
+}

@@ -1,0 +1,173 @@
+/**
+ * A Problem is a validated scenario compiled for the solvers: the model, the control layout, the
+ * objective, and every buffer the hot loops need, allocated once here (planck.js style scratch
+ * memory, reused by every call). Solver functions (simulate, forwardGradient, adjointGradient,
+ * finiteDifferenceGradient, residualJvp/Vjp) take the Problem and write into its buffers or into an
+ * `out` argument; none allocates.
+ *
+ * A Problem is not safe to use from two callers at once (it owns one trajectory buffer).
+ */
+import { adjointGradient } from './adjoint.ts';
+import { ControlLayout } from './controls.ts';
+import { finiteDifferenceGradient } from './finiteDifference.ts';
+import { residualJvp, residualVjp } from './leastSquares.ts';
+import { Objective } from './objective.ts';
+import { NA, NX, PointMass2D } from './pointMass.ts';
+import type { GradientMethod, Scenario } from './scenario.ts';
+import { validateScenario } from './scenario.ts';
+import { forwardGradient } from './sensitivity.ts';
+import { simulate } from './simulate.ts';
+
+/** A gradient method that computes something (auto resolved). */
+export type ConcreteGradientMethod = Exclude<GradientMethod, 'auto'>;
+
+/**
+ * Largest N * nu for forward sensitivities and finite differences: both cost one pass per control,
+ * so with per-step forces they grow as N^2. 2e7 tangent steps take about a tenth of a second here.
+ */
+export const MAX_FORWARD_COST = 2e7;
+
+/** The objective terms: keyframes plus the effort term when it is on. */
+export function objectiveTermCount(s: Scenario): number {
+  return s.keyframes.length + (s.controls !== 'initial-velocity' && s.effort > 0 ? 1 : 0);
+}
+
+/** Number of controls of a scenario. */
+export function controlCount(s: Scenario): number {
+  return new ControlLayout(s.controls, s.steps).nu;
+}
+
+/**
+ * The method 'auto' picks: the adjoint when the controls outnumber the objective terms (its one
+ * backward sweep then beats one forward column per control), otherwise forward sensitivities.
+ */
+export function resolveGradientMethod(s: Scenario): ConcreteGradientMethod {
+  if (s.gradient !== 'auto') return s.gradient;
+  return controlCount(s) > objectiveTermCount(s) ? 'adjoint' : 'forward';
+}
+
+/** Validation beyond single fields: combinations that make a scenario too costly. */
+export function validateProblem(s: Scenario): { field: string; message: string }[] {
+  const errors = validateScenario(s);
+  if (errors.length > 0) return errors;
+  const method = resolveGradientMethod(s);
+  const cost = s.steps * controlCount(s);
+  if ((method === 'forward' || method === 'fd') && cost > MAX_FORWARD_COST) {
+    errors.push({
+      field: 'gradient',
+      message: `${method === 'fd' ? 'finite differences' : 'forward sensitivities'} cost one pass per control: N × controls = ${cost.toExponential(1)} exceeds ${MAX_FORWARD_COST.toExponential(0)}; choose adjoint or auto`,
+    });
+  }
+  return errors;
+}
+
+export class Problem {
+  readonly scenario: Scenario;
+  readonly model: PointMass2D;
+  readonly layout: ControlLayout;
+  readonly objective: Objective;
+  /** N, the number of timesteps. */
+  readonly steps: number;
+  /** Length of the control vector u. */
+  readonly nu: number;
+  /** Length of the residual vector r (phi = |r|^2). */
+  readonly residualCount: number;
+  /** The gradient method used by `valueAndGradient`. */
+  readonly gradientMethod: ConcreteGradientMethod;
+  readonly startPosition: Float64Array;
+  readonly startVelocity: Float64Array;
+
+  /** Trajectory of the last simulation: x_i = x[4i .. 4i+3], i = 0..N. */
+  readonly x: Float64Array;
+  // Scratch memory, owned here and reused by the solver functions (never read between calls).
+  /** Zero per-step input, used when there are no god forces. */
+  readonly zeroInput = new Float64Array(NA);
+  /** Adjoint state l (4). */
+  readonly adjointState = new Float64Array(NX);
+  /** Explicit state gradient dphi/dx_i (4). */
+  readonly stateGradient = new Float64Array(NX);
+  /** Two rolling layers of forward sensitivities (nu * 4 each). */
+  readonly tangentA: Float64Array;
+  readonly tangentB: Float64Array;
+  /** Two rolling tangent states for J v. */
+  readonly jvpA = new Float64Array(NX);
+  readonly jvpB = new Float64Array(NX);
+  /** Copy of u for finite differences. */
+  readonly fdControls: Float64Array;
+
+  constructor(scenario: Scenario, gradientMethod?: ConcreteGradientMethod) {
+    const errors = validateProblem(gradientMethod ? { ...scenario, gradient: gradientMethod } : scenario);
+    if (errors.length > 0) throw new ScenarioError(errors);
+    this.scenario = scenario;
+    this.model = new PointMass2D(scenario);
+    this.layout = new ControlLayout(scenario.controls, scenario.steps);
+    this.objective = new Objective(scenario.keyframes, scenario.effort, this.layout);
+    this.steps = scenario.steps;
+    this.nu = this.layout.nu;
+    this.residualCount = this.objective.residualCount;
+    this.gradientMethod = gradientMethod ?? resolveGradientMethod(scenario);
+    this.startPosition = Float64Array.from(scenario.start.position);
+    this.startVelocity = Float64Array.from(scenario.start.velocity);
+    this.x = new Float64Array(NX * (this.steps + 1));
+    const forwardLayers = this.gradientMethod === 'forward' ? this.nu * NX : 0;
+    this.tangentA = new Float64Array(forwardLayers);
+    this.tangentB = new Float64Array(forwardLayers);
+    this.fdControls = new Float64Array(this.nu);
+  }
+
+  /** The initial guess u_0: the scenario's start velocity (when free), zero forces. */
+  initialControls(): Float64Array {
+    return this.layout.initialControls(this.scenario.start.velocity);
+  }
+
+  /** phi(u); leaves the trajectory of u in `x`. */
+  value(u: Float64Array): number {
+    simulate(this, u);
+    return this.objective.value(this.x, u, this.layout);
+  }
+
+  /** Writes dphi/du into grad by this problem's gradient method (or `method`) and returns phi(u). */
+  valueAndGradient(u: Float64Array, grad: Float64Array, method: ConcreteGradientMethod = this.gradientMethod): number {
+    switch (method) {
+      case 'forward':
+        if (this.tangentA.length === 0) throw new Error('this Problem was not built for forward sensitivities');
+        return forwardGradient(this, u, grad);
+      case 'adjoint':
+        return adjointGradient(this, u, grad);
+      case 'fd':
+        return finiteDifferenceGradient(this, u, grad);
+    }
+  }
+
+  /** r(u) into out (length residualCount); leaves the trajectory of u in `x`. */
+  residuals(u: Float64Array, out: Float64Array): Float64Array {
+    simulate(this, u);
+    return this.objective.residuals(out, this.x, u, this.layout);
+  }
+
+  /** out = J v at the trajectory in `x` (simulate u first). */
+  residualJvp(v: Float64Array, out: Float64Array): Float64Array {
+    return residualJvp(this, v, out);
+  }
+
+  /** out = J^T w at the trajectory in `x` (simulate u first). */
+  residualVjp(w: Float64Array, out: Float64Array): Float64Array {
+    return residualVjp(this, w, out);
+  }
+
+  /** Each keyframe's position error |p - p̂| in m at the trajectory in `x`. */
+  keyframeErrors(out: Float64Array = new Float64Array(this.objective.count)): Float64Array {
+    for (let k = 0; k < this.objective.count; k++) out[k] = this.objective.positionError(k, this.x);
+    return out;
+  }
+}
+
+/** Thrown when a Problem is built from an invalid scenario; carries every field error. */
+export class ScenarioError extends Error {
+  readonly errors: { field: string; message: string }[];
+  constructor(errors: { field: string; message: string }[]) {
+    super(errors.map((e) => `${e.field}: ${e.message}`).join('; '));
+    this.name = 'ScenarioError';
+    this.errors = errors;
+  }
+}

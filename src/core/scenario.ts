@@ -1,0 +1,322 @@
+/**
+ * Scenarios: the one description of a problem that the core, the worker, the CLI and the app share,
+ * and that the app exports and the CLI reads (`--scenario file.json`). The JSON format is documented in
+ * README.md ("Scenario format"). `validateScenario` checks every value and names the field, what is
+ * wrong and what is allowed; nothing downstream has to re-check.
+ */
+
+/** Which components of the control vector u are free. */
+export type ControlMode = 'initial-velocity' | 'forces' | 'both';
+export const CONTROL_MODES: readonly ControlMode[] = ['initial-velocity', 'forces', 'both'];
+
+/** How the gradient is computed: forward sensitivities, the adjoint, central finite differences, or chosen. */
+export type GradientMethod = 'auto' | 'forward' | 'adjoint' | 'fd';
+export const GRADIENT_METHODS: readonly GradientMethod[] = ['auto', 'forward', 'adjoint', 'fd'];
+
+/** Optimizers of the core (src/core/optimizers). */
+export type OptimizerMethod = 'gd' | 'gd-line-search' | 'momentum' | 'adam' | 'gauss-newton';
+export const OPTIMIZER_METHODS: readonly OptimizerMethod[] = [
+  'gd',
+  'gd-line-search',
+  'momentum',
+  'adam',
+  'gauss-newton',
+];
+
+/** A goal at one timestep: be at `position` (and, if given, move with `velocity`) at step `step`. */
+export interface Keyframe {
+  /** Timestep index k, 0..steps. */
+  step: number;
+  /** Target position [x, y] in m. */
+  position: [number, number];
+  /** Optional target velocity [vx, vy] in m/s; null when only the position matters. */
+  velocity: [number, number] | null;
+  /** Weight w > 0 of this keyframe's squared error in the objective. */
+  weight: number;
+  /** App state: a pinned keyframe holds while another is dragged. No effect on the maths. */
+  pinned?: boolean;
+}
+
+export interface OptimizerSettings {
+  method: OptimizerMethod;
+  /** Step size (learning rate) of gd, momentum and adam; initial trial step of gd-line-search. */
+  stepSize: number;
+  /** Momentum coefficient beta in [0, 1) (momentum only). */
+  momentum: number;
+  /** Iteration limit of one run. */
+  maxIterations: number;
+}
+
+export interface Scenario {
+  /** Display name. */
+  name: string;
+  /** Number of timesteps N: the trajectory has states x_0..x_N. */
+  steps: number;
+  /** Timestep in s. */
+  dt: number;
+  /** Gravitational acceleration in m/s^2 (positive pulls towards -y). */
+  gravity: number;
+  /** Quadratic drag coefficient c in 1/m. */
+  drag: number;
+  /** Constant wind [wx, wy] in m/s (only felt through drag). */
+  wind: [number, number];
+  /** Start position [x, y] in m and initial velocity [vx, vy] in m/s (the initial guess when it is a control). */
+  start: { position: [number, number]; velocity: [number, number] };
+  /** Which controls are free. */
+  controls: ControlMode;
+  /** Effort weight lambda >= 0 on sum_i |a_i|^2 (god forces only). */
+  effort: number;
+  /** The animator's goals. */
+  keyframes: Keyframe[];
+  optimizer: OptimizerSettings;
+  gradient: GradientMethod;
+}
+
+/** Limits, each with its reason. */
+export const LIMITS = {
+  /** Largest N: per-step forces at N = 100,000 still run interactively with the adjoint. */
+  maxSteps: 100_000,
+  /** Largest |dt| in s: beyond this a "timestep" is no longer a discretization of anything. */
+  maxDt: 1000,
+  /** Largest |gravity| in m/s^2 (Jupiter is 24.8; 1000 leaves room for play). */
+  maxGravity: 1000,
+  /** Largest drag coefficient in 1/m. */
+  maxDrag: 100,
+  /** Largest |coordinate| of positions, velocities and wind. */
+  maxCoordinate: 1e9,
+  /** Most keyframes. */
+  maxKeyframes: 64,
+  /** Largest keyframe weight and effort weight. */
+  maxWeight: 1e9,
+  /** Largest step size. */
+  maxStepSize: 1e6,
+  /** Largest iteration limit. */
+  maxIterations: 10_000_000,
+} as const;
+
+/** The lecture's worked example: dt = 1, g = 9.8, u = (1, 40), target (16, 0) at step 9, GD step 0.01. */
+export function lectureScenario(): Scenario {
+  return {
+    name: 'Lecture example',
+    steps: 9,
+    dt: 1,
+    gravity: 9.8,
+    drag: 0,
+    wind: [0, 0],
+    start: { position: [0, 0], velocity: [1, 40] },
+    controls: 'initial-velocity',
+    effort: 0,
+    keyframes: [{ step: 9, position: [16, 0], velocity: null, weight: 1 }],
+    optimizer: { method: 'gd', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
+    gradient: 'forward',
+  };
+}
+
+export interface Preset {
+  id: string;
+  label: string;
+  scenario: () => Scenario;
+}
+
+/** Presets offered by the app's menu and the CLI's `--preset`; the lecture comes first. */
+export const PRESETS: readonly Preset[] = [
+  { id: 'lecture', label: 'Lecture example', scenario: lectureScenario },
+  {
+    id: 'unstable',
+    label: 'Lecture, step 0.02 (above the stability limit 1/81)',
+    scenario: () => ({ ...lectureScenario(), name: 'Unstable step', optimizer: { ...lectureScenario().optimizer, stepSize: 0.02 } }),
+  },
+  {
+    id: 'drag',
+    label: 'Air drag and head wind',
+    scenario: () => ({
+      ...lectureScenario(),
+      name: 'Air drag and head wind',
+      steps: 40,
+      dt: 0.25,
+      drag: 0.02,
+      wind: [-5, 0],
+      start: { position: [0, 0], velocity: [10, 25] },
+      keyframes: [{ step: 40, position: [40, 0], velocity: null, weight: 1 }],
+      optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
+      gradient: 'auto',
+    }),
+  },
+  {
+    id: 'god-forces',
+    label: 'God forces through three keyframes',
+    scenario: () => ({
+      ...lectureScenario(),
+      name: 'God forces through three keyframes',
+      steps: 60,
+      dt: 0.1,
+      start: { position: [0, 0], velocity: [5, 10] },
+      controls: 'both',
+      effort: 0.01,
+      keyframes: [
+        { step: 20, position: [8, 12], velocity: null, weight: 1 },
+        { step: 40, position: [20, 4], velocity: null, weight: 1 },
+        { step: 60, position: [30, 10], velocity: [0, 0], weight: 1 },
+      ],
+      optimizer: { method: 'gauss-newton', stepSize: 0.01, momentum: 0.9, maxIterations: 200 },
+      gradient: 'auto',
+    }),
+  },
+  {
+    id: 'compromise',
+    label: 'Two keyframes that disagree (compromise)',
+    scenario: () => ({
+      ...lectureScenario(),
+      name: 'Two keyframes that disagree',
+      keyframes: [
+        { step: 9, position: [16, 0], velocity: null, weight: 1 },
+        { step: 9, position: [20, 10], velocity: null, weight: 1 },
+      ],
+      optimizer: { method: 'gd', stepSize: 0.005, momentum: 0.9, maxIterations: 1000 },
+    }),
+  },
+];
+
+export function presetById(id: string): Preset | undefined {
+  return PRESETS.find((p) => p.id === id);
+}
+
+/** Deep copy (scenarios are plain JSON data). */
+export function cloneScenario(s: Scenario): Scenario {
+  return JSON.parse(JSON.stringify(s)) as Scenario;
+}
+
+/** One problem with a value: `field` is a path such as `steps` or `keyframes[1].position`. */
+export interface ValidationError {
+  field: string;
+  message: string;
+}
+
+export type ParseResult = { ok: true; scenario: Scenario } | { ok: false; errors: ValidationError[] };
+
+const isRecord = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null && !Array.isArray(v);
+
+/**
+ * Reads a scenario from untrusted JSON data (a file, the URL, the UI's fields), filling missing
+ * fields from the lecture example, and validates every value. Unknown fields are errors so a typo
+ * is not silently ignored.
+ */
+export function parseScenario(data: unknown): ParseResult {
+  const errors: ValidationError[] = [];
+  if (!isRecord(data)) return { ok: false, errors: [{ field: 'scenario', message: 'must be a JSON object' }] };
+  const base = lectureScenario();
+  const known = new Set([...Object.keys(base), 'version', '$schema']);
+  for (const key of Object.keys(data)) {
+    if (!known.has(key)) errors.push({ field: key, message: `is not a scenario field (known: ${[...Object.keys(base)].join(', ')})` });
+  }
+  const merged: Record<string, unknown> = { ...base, ...data };
+  if (isRecord(data.start)) merged.start = { ...base.start, ...data.start };
+  if (isRecord(data.optimizer)) merged.optimizer = { ...base.optimizer, ...data.optimizer };
+  if (Array.isArray(data.keyframes)) {
+    merged.keyframes = data.keyframes.map((k: unknown) => (isRecord(k) ? { velocity: null, weight: 1, ...k } : k));
+  }
+  delete merged.version;
+  delete merged.$schema;
+  errors.push(...validateScenario(merged));
+  return errors.length === 0 ? { ok: true, scenario: merged as unknown as Scenario } : { ok: false, errors };
+}
+
+const describe = (v: unknown): string => {
+  if (typeof v === 'number') return Number.isNaN(v) ? 'NaN' : String(v);
+  if (typeof v === 'string') return JSON.stringify(v);
+  if (v === null) return 'null';
+  if (v === undefined) return 'missing';
+  return Array.isArray(v) ? 'a list' : typeof v;
+};
+
+/** Validates a (possibly malformed) scenario value; returns every problem found, or [] when it is usable. */
+export function validateScenario(s: unknown): ValidationError[] {
+  const errors: ValidationError[] = [];
+  const err = (field: string, message: string): void => void errors.push({ field, message });
+  if (!isRecord(s)) return [{ field: 'scenario', message: 'must be an object' }];
+
+  const num = (field: string, v: unknown, min: number, max: number, opts: { integer?: boolean; minExclusive?: boolean } = {}): v is number => {
+    if (typeof v !== 'number' || !Number.isFinite(v)) {
+      err(field, `must be a finite number, got ${describe(v)}`);
+      return false;
+    }
+    if (opts.integer === true && !Number.isInteger(v)) {
+      err(field, `must be a whole number, got ${v}`);
+      return false;
+    }
+    const low = opts.minExclusive === true ? v <= min : v < min;
+    if (low || v > max) {
+      err(field, `must be ${opts.minExclusive === true ? 'greater than' : 'at least'} ${min} and at most ${max}, got ${v}`);
+      return false;
+    }
+    return true;
+  };
+  const vec2 = (field: string, v: unknown, maxAbs: number): boolean => {
+    if (!Array.isArray(v) || v.length !== 2) {
+      err(field, `must be a pair [x, y] of numbers, got ${describe(v)}`);
+      return false;
+    }
+    const a = num(`${field}[0]`, v[0], -maxAbs, maxAbs);
+    const b = num(`${field}[1]`, v[1], -maxAbs, maxAbs);
+    return a && b;
+  };
+  const oneOf = <T extends string>(field: string, v: unknown, allowed: readonly T[]): boolean => {
+    if (typeof v !== 'string' || !(allowed as readonly string[]).includes(v)) {
+      err(field, `must be one of ${allowed.join(', ')}, got ${describe(v)}`);
+      return false;
+    }
+    return true;
+  };
+
+  if (typeof s.name !== 'string') err('name', `must be text, got ${describe(s.name)}`);
+  const stepsOk = num('steps', s.steps, 1, LIMITS.maxSteps, { integer: true });
+  num('dt', s.dt, 0, LIMITS.maxDt, { minExclusive: true });
+  num('gravity', s.gravity, -LIMITS.maxGravity, LIMITS.maxGravity);
+  num('drag', s.drag, 0, LIMITS.maxDrag);
+  vec2('wind', s.wind, LIMITS.maxCoordinate);
+  if (!isRecord(s.start)) err('start', `must be an object {position, velocity}, got ${describe(s.start)}`);
+  else {
+    vec2('start.position', s.start.position, LIMITS.maxCoordinate);
+    vec2('start.velocity', s.start.velocity, LIMITS.maxCoordinate);
+  }
+  oneOf('controls', s.controls, CONTROL_MODES);
+  num('effort', s.effort, 0, LIMITS.maxWeight);
+  oneOf('gradient', s.gradient, GRADIENT_METHODS);
+
+  if (!Array.isArray(s.keyframes)) err('keyframes', `must be a list of keyframes, got ${describe(s.keyframes)}`);
+  else if (s.keyframes.length < 1 || s.keyframes.length > LIMITS.maxKeyframes) {
+    err('keyframes', `must hold 1 to ${LIMITS.maxKeyframes} keyframes, got ${s.keyframes.length}`);
+  } else {
+    const n = stepsOk ? (s.steps as number) : LIMITS.maxSteps;
+    s.keyframes.forEach((k: unknown, i: number) => {
+      const f = `keyframes[${i}]`;
+      if (!isRecord(k)) return err(f, `must be an object {step, position, velocity, weight}, got ${describe(k)}`);
+      for (const key of Object.keys(k)) {
+        if (!['step', 'position', 'velocity', 'weight', 'pinned'].includes(key)) err(`${f}.${key}`, 'is not a keyframe field (known: step, position, velocity, weight, pinned)');
+      }
+      if (typeof k.step !== 'number' || !Number.isInteger(k.step) || k.step < 0 || k.step > n) {
+        err(`${f}.step`, `must be a whole timestep from 0 to ${stepsOk ? `N = ${n}` : 'the number of steps'}, got ${describe(k.step)}`);
+      }
+      vec2(`${f}.position`, k.position, LIMITS.maxCoordinate);
+      if (k.velocity !== null && k.velocity !== undefined) vec2(`${f}.velocity`, k.velocity, LIMITS.maxCoordinate);
+      num(`${f}.weight`, k.weight, 0, LIMITS.maxWeight, { minExclusive: true });
+      if (k.pinned !== undefined && typeof k.pinned !== 'boolean') err(`${f}.pinned`, `must be true or false, got ${describe(k.pinned)}`);
+    });
+  }
+
+  if (!isRecord(s.optimizer)) err('optimizer', `must be an object {method, stepSize, momentum, maxIterations}, got ${describe(s.optimizer)}`);
+  else {
+    oneOf('optimizer.method', s.optimizer.method, OPTIMIZER_METHODS);
+    num('optimizer.stepSize', s.optimizer.stepSize, 0, LIMITS.maxStepSize, { minExclusive: true });
+    if (typeof s.optimizer.momentum === 'number' && s.optimizer.momentum >= 1) {
+      err('optimizer.momentum', `must be at least 0 and below 1, got ${s.optimizer.momentum}`);
+    } else num('optimizer.momentum', s.optimizer.momentum, 0, 1);
+    num('optimizer.maxIterations', s.optimizer.maxIterations, 1, LIMITS.maxIterations, { integer: true });
+  }
+  return errors;
+}
+
+/** The errors for one field path (and its sub-paths), for showing beside that field in the app. */
+export function errorsFor(errors: readonly ValidationError[], field: string): ValidationError[] {
+  return errors.filter((e) => e.field === field || e.field.startsWith(`${field}.`) || e.field.startsWith(`${field}[`));
+}

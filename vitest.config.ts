@@ -1,0 +1,10 @@
+// Vitest configuration: unit and property tests in Node. Browser tests live in tests/e2e (Playwright).
+import { defineConfig } from 'vitest/config';
+
+export default defineConfig({
+  test: {
+    include: ['tests/unit/**/*.test.ts'],
+    environment: 'node',
+    testTimeout: 30000,
+  },
+});
