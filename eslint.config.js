@@ -26,7 +26,14 @@ export default tseslint.config(
     rules: {
       'no-restricted-imports': [
         'error',
-        { patterns: [{ group: ['**/worker/**', '**/ui/**', '**/cli/**', 'plotly.js*'], message: 'src/core imports nothing of ours outside src/core.' }] },
+        {
+          patterns: [
+            {
+              group: ['**/worker/**', '**/ui/**', '**/cli/**', 'plotly.js*'],
+              message: 'src/core imports nothing of ours outside src/core.',
+            },
+          ],
+        },
       ],
     },
   },
@@ -35,7 +42,14 @@ export default tseslint.config(
     rules: {
       'no-restricted-imports': [
         'error',
-        { patterns: [{ group: ['**/ui/**', 'plotly.js*'], message: 'worker and cli import only src/core (and the protocol).' }] },
+        {
+          patterns: [
+            {
+              group: ['**/ui/**', 'plotly.js*'],
+              message: 'worker and cli import only src/core (and the protocol).',
+            },
+          ],
+        },
       ],
     },
   },
@@ -46,8 +60,15 @@ export default tseslint.config(
         'error',
         {
           patterns: [
-            { group: ['**/worker/*', '!**/worker/protocol*'], message: 'The UI talks to the worker only through protocol types.' },
-            { group: ['**/worker/protocol*'], allowTypeImports: true, message: 'Import the protocol as types only.' },
+            {
+              group: ['**/worker/*', '!**/worker/protocol*'],
+              message: 'The UI talks to the worker only through protocol types.',
+            },
+            {
+              group: ['**/worker/protocol*'],
+              allowTypeImports: true,
+              message: 'Import the protocol as types only.',
+            },
             { group: ['**/cli/**'], message: 'The UI does not import the CLI.' },
           ],
         },

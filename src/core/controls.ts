@@ -39,7 +39,12 @@ export class ControlLayout {
   }
 
   /** out[0..3] = x_0(u): the start position, and the velocity from u or from `velocity` when fixed. */
-  initialState(out: Float64Array, position: ArrayLike<number>, velocity: ArrayLike<number>, u: Float64Array): Float64Array {
+  initialState(
+    out: Float64Array,
+    position: ArrayLike<number>,
+    velocity: ArrayLike<number>,
+    u: Float64Array,
+  ): Float64Array {
     out[0] = position[0]!;
     out[1] = position[1]!;
     if (this.velocityOffset >= 0) {

@@ -10,7 +10,12 @@ import { simulate } from './simulate.ts';
 export const DEFAULT_FD_STEP = 6e-6;
 
 /** Writes the central-difference gradient into grad and returns phi(u) (the trajectory is left at u). */
-export function finiteDifferenceGradient(p: Problem, u: Float64Array, grad: Float64Array, relStep = DEFAULT_FD_STEP): number {
+export function finiteDifferenceGradient(
+  p: Problem,
+  u: Float64Array,
+  grad: Float64Array,
+  relStep = DEFAULT_FD_STEP,
+): number {
   const w = p.fdControls;
   w.set(u.subarray(0, p.nu));
   const { objective, layout } = p;

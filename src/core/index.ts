@@ -15,3 +15,4 @@ export * from './leastSquares.ts';
 export * from './optimizers/optimizer.ts';
 export * from './optimizers/gradientDescent.ts';
 export * from './optimizers/minimize.ts';
+export * from './stability.ts';

@@ -127,10 +127,15 @@ export class Problem {
   }
 
   /** Writes dphi/du into grad by this problem's gradient method (or `method`) and returns phi(u). */
-  valueAndGradient(u: Float64Array, grad: Float64Array, method: ConcreteGradientMethod = this.gradientMethod): number {
+  valueAndGradient(
+    u: Float64Array,
+    grad: Float64Array,
+    method: ConcreteGradientMethod = this.gradientMethod,
+  ): number {
     switch (method) {
       case 'forward':
-        if (this.tangentA.length === 0) throw new Error('this Problem was not built for forward sensitivities');
+        if (this.tangentA.length === 0)
+          throw new Error('this Problem was not built for forward sensitivities');
         return forwardGradient(this, u, grad);
       case 'adjoint':
         return adjointGradient(this, u, grad);

@@ -124,7 +124,11 @@ export const PRESETS: readonly Preset[] = [
   {
     id: 'unstable',
     label: 'Lecture, step 0.02 (above the stability limit 1/81)',
-    scenario: () => ({ ...lectureScenario(), name: 'Unstable step', optimizer: { ...lectureScenario().optimizer, stepSize: 0.02 } }),
+    scenario: () => ({
+      ...lectureScenario(),
+      name: 'Unstable step',
+      optimizer: { ...lectureScenario().optimizer, stepSize: 0.02 },
+    }),
   },
   {
     id: 'drag',
@@ -194,7 +198,8 @@ export interface ValidationError {
 
 export type ParseResult = { ok: true; scenario: Scenario } | { ok: false; errors: ValidationError[] };
 
-const isRecord = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null && !Array.isArray(v);
+const isRecord = (v: unknown): v is Record<string, unknown> =>
+  typeof v === 'object' && v !== null && !Array.isArray(v);
 
 /**
  * Reads a scenario from untrusted JSON data (a file, the URL, the UI's fields), filling missing
@@ -203,17 +208,24 @@ const isRecord = (v: unknown): v is Record<string, unknown> => typeof v === 'obj
  */
 export function parseScenario(data: unknown): ParseResult {
   const errors: ValidationError[] = [];
-  if (!isRecord(data)) return { ok: false, errors: [{ field: 'scenario', message: 'must be a JSON object' }] };
+  if (!isRecord(data))
+    return { ok: false, errors: [{ field: 'scenario', message: 'must be a JSON object' }] };
   const base = lectureScenario();
   const known = new Set([...Object.keys(base), 'version', '$schema']);
   for (const key of Object.keys(data)) {
-    if (!known.has(key)) errors.push({ field: key, message: `is not a scenario field (known: ${[...Object.keys(base)].join(', ')})` });
+    if (!known.has(key))
+      errors.push({
+        field: key,
+        message: `is not a scenario field (known: ${[...Object.keys(base)].join(', ')})`,
+      });
   }
   const merged: Record<string, unknown> = { ...base, ...data };
   if (isRecord(data.start)) merged.start = { ...base.start, ...data.start };
   if (isRecord(data.optimizer)) merged.optimizer = { ...base.optimizer, ...data.optimizer };
   if (Array.isArray(data.keyframes)) {
-    merged.keyframes = data.keyframes.map((k: unknown) => (isRecord(k) ? { velocity: null, weight: 1, ...k } : k));
+    merged.keyframes = data.keyframes.map((k: unknown) =>
+      isRecord(k) ? { velocity: null, weight: 1, ...k } : k,
+    );
   }
   delete merged.version;
   delete merged.$schema;
@@ -235,7 +247,13 @@ export function validateScenario(s: unknown): ValidationError[] {
   const err = (field: string, message: string): void => void errors.push({ field, message });
   if (!isRecord(s)) return [{ field: 'scenario', message: 'must be an object' }];
 
-  const num = (field: string, v: unknown, min: number, max: number, opts: { integer?: boolean; minExclusive?: boolean } = {}): v is number => {
+  const num = (
+    field: string,
+    v: unknown,
+    min: number,
+    max: number,
+    opts: { integer?: boolean; minExclusive?: boolean } = {},
+  ): v is number => {
     if (typeof v !== 'number' || !Number.isFinite(v)) {
       err(field, `must be a finite number, got ${describe(v)}`);
       return false;
@@ -246,7 +264,10 @@ export function validateScenario(s: unknown): ValidationError[] {
     }
     const low = opts.minExclusive === true ? v <= min : v < min;
     if (low || v > max) {
-      err(field, `must be ${opts.minExclusive === true ? 'greater than' : 'at least'} ${min} and at most ${max}, got ${v}`);
+      err(
+        field,
+        `must be ${opts.minExclusive === true ? 'greater than' : 'at least'} ${min} and at most ${max}, got ${v}`,
+      );
       return false;
     }
     return true;
@@ -283,28 +304,40 @@ export function validateScenario(s: unknown): ValidationError[] {
   num('effort', s.effort, 0, LIMITS.maxWeight);
   oneOf('gradient', s.gradient, GRADIENT_METHODS);
 
-  if (!Array.isArray(s.keyframes)) err('keyframes', `must be a list of keyframes, got ${describe(s.keyframes)}`);
+  if (!Array.isArray(s.keyframes))
+    err('keyframes', `must be a list of keyframes, got ${describe(s.keyframes)}`);
   else if (s.keyframes.length < 1 || s.keyframes.length > LIMITS.maxKeyframes) {
     err('keyframes', `must hold 1 to ${LIMITS.maxKeyframes} keyframes, got ${s.keyframes.length}`);
   } else {
     const n = stepsOk ? (s.steps as number) : LIMITS.maxSteps;
     s.keyframes.forEach((k: unknown, i: number) => {
       const f = `keyframes[${i}]`;
-      if (!isRecord(k)) return err(f, `must be an object {step, position, velocity, weight}, got ${describe(k)}`);
+      if (!isRecord(k))
+        return err(f, `must be an object {step, position, velocity, weight}, got ${describe(k)}`);
       for (const key of Object.keys(k)) {
-        if (!['step', 'position', 'velocity', 'weight', 'pinned'].includes(key)) err(`${f}.${key}`, 'is not a keyframe field (known: step, position, velocity, weight, pinned)');
+        if (!['step', 'position', 'velocity', 'weight', 'pinned'].includes(key))
+          err(`${f}.${key}`, 'is not a keyframe field (known: step, position, velocity, weight, pinned)');
       }
       if (typeof k.step !== 'number' || !Number.isInteger(k.step) || k.step < 0 || k.step > n) {
-        err(`${f}.step`, `must be a whole timestep from 0 to ${stepsOk ? `N = ${n}` : 'the number of steps'}, got ${describe(k.step)}`);
+        err(
+          `${f}.step`,
+          `must be a whole timestep from 0 to ${stepsOk ? `N = ${n}` : 'the number of steps'}, got ${describe(k.step)}`,
+        );
       }
       vec2(`${f}.position`, k.position, LIMITS.maxCoordinate);
-      if (k.velocity !== null && k.velocity !== undefined) vec2(`${f}.velocity`, k.velocity, LIMITS.maxCoordinate);
+      if (k.velocity !== null && k.velocity !== undefined)
+        vec2(`${f}.velocity`, k.velocity, LIMITS.maxCoordinate);
       num(`${f}.weight`, k.weight, 0, LIMITS.maxWeight, { minExclusive: true });
-      if (k.pinned !== undefined && typeof k.pinned !== 'boolean') err(`${f}.pinned`, `must be true or false, got ${describe(k.pinned)}`);
+      if (k.pinned !== undefined && typeof k.pinned !== 'boolean')
+        err(`${f}.pinned`, `must be true or false, got ${describe(k.pinned)}`);
     });
   }
 
-  if (!isRecord(s.optimizer)) err('optimizer', `must be an object {method, stepSize, momentum, maxIterations}, got ${describe(s.optimizer)}`);
+  if (!isRecord(s.optimizer))
+    err(
+      'optimizer',
+      `must be an object {method, stepSize, momentum, maxIterations}, got ${describe(s.optimizer)}`,
+    );
   else {
     oneOf('optimizer.method', s.optimizer.method, OPTIMIZER_METHODS);
     num('optimizer.stepSize', s.optimizer.stepSize, 0, LIMITS.maxStepSize, { minExclusive: true });
@@ -318,5 +351,7 @@ export function validateScenario(s: unknown): ValidationError[] {
 
 /** The errors for one field path (and its sub-paths), for showing beside that field in the app. */
 export function errorsFor(errors: readonly ValidationError[], field: string): ValidationError[] {
-  return errors.filter((e) => e.field === field || e.field.startsWith(`${field}.`) || e.field.startsWith(`${field}[`));
+  return errors.filter(
+    (e) => e.field === field || e.field.startsWith(`${field}.`) || e.field.startsWith(`${field}[`),
+  );
 }

@@ -31,7 +31,8 @@ export function forwardSensitivities(
   ncols = p.nu,
   out: Float64Array = new Float64Array((p.steps + 1) * ncols * NX),
 ): Float64Array {
-  if (col0 < 0 || ncols < 0 || col0 + ncols > p.nu) throw new RangeError(`columns ${col0}..${col0 + ncols - 1} are outside 0..${p.nu - 1}`);
+  if (col0 < 0 || ncols < 0 || col0 + ncols > p.nu)
+    throw new RangeError(`columns ${col0}..${col0 + ncols - 1} are outside 0..${p.nu - 1}`);
   if (out.length < (p.steps + 1) * ncols * NX) throw new RangeError('forwardSensitivities: out is too short');
   const { model, layout, x, steps } = p;
   simulate(p, u);
@@ -90,7 +91,14 @@ export function forwardGradient(p: Problem, u: Float64Array, grad: Float64Array)
 }
 
 /** grad[j] += (dphi/dx_i) . S_i[:, j] for the active columns, when step i has keyframes. */
-function accumulate(p: Problem, i: number, s: Float64Array, active: number, grad: Float64Array, g: Float64Array): void {
+function accumulate(
+  p: Problem,
+  i: number,
+  s: Float64Array,
+  active: number,
+  grad: Float64Array,
+  g: Float64Array,
+): void {
   const obj = p.objective;
   if (obj.stepStart[i] === obj.stepStart[i + 1]) return;
   g.fill(0);
@@ -106,7 +114,12 @@ function accumulate(p: Problem, i: number, s: Float64Array, active: number, grad
 }
 
 /** The gradient from full stored sensitivities (as the lecture's table shows it), for checking and display. */
-export function gradientFromSensitivities(p: Problem, u: Float64Array, sens: Float64Array, grad: Float64Array): Float64Array {
+export function gradientFromSensitivities(
+  p: Problem,
+  u: Float64Array,
+  sens: Float64Array,
+  grad: Float64Array,
+): Float64Array {
   const { objective, x, steps, nu, layout } = p;
   grad.fill(0, 0, nu);
   const g = new Float64Array(NX);
@@ -120,7 +133,8 @@ export function gradientFromSensitivities(p: Problem, u: Float64Array, sens: Flo
     }
   }
   if (objective.effort > 0) {
-    for (let j = 0; j < NA * steps; j++) grad[layout.forceOffset + j]! += 2 * objective.effort * u[layout.forceOffset + j]!;
+    for (let j = 0; j < NA * steps; j++)
+      grad[layout.forceOffset + j]! += 2 * objective.effort * u[layout.forceOffset + j]!;
   }
   return grad;
 }

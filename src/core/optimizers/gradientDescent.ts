@@ -17,7 +17,12 @@ export class GradientDescent extends Optimizer {
   readonly method = 'gd';
   readonly stepSize: number;
 
-  constructor(problem: Problem, u0: Float64Array, options: GradientDescentOptions, criteria: Partial<StopCriteria> = {}) {
+  constructor(
+    problem: Problem,
+    u0: Float64Array,
+    options: GradientDescentOptions,
+    criteria: Partial<StopCriteria> = {},
+  ) {
     super(problem, u0, criteria);
     this.stepSize = options.stepSize;
   }

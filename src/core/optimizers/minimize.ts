@@ -52,7 +52,7 @@ export function runToStop(optimizer: Optimizer, onIteration?: (o: Optimizer) => 
     gradient: Float64Array.from(optimizer.gradient),
     gradientNorm: optimizer.gradientNorm,
     iterations: optimizer.iteration,
-    stop: optimizer.stopReason as StopReason,
+    stop: optimizer.stopReason,
     detail: optimizer.stopDetail,
   };
 }

@@ -76,7 +76,8 @@ export abstract class Optimizer {
     this.problem = problem;
     this.criteria = { ...DEFAULT_STOP, ...criteria };
     const nu = problem.nu;
-    if (u0.length !== nu) throw new RangeError(`initial controls have length ${u0.length}, the problem has ${nu} controls`);
+    if (u0.length !== nu)
+      throw new RangeError(`initial controls have length ${u0.length}, the problem has ${nu} controls`);
     this.u = Float64Array.from(u0);
     this.gradient = new Float64Array(nu);
     this.previousU = new Float64Array(nu);

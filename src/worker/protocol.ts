@@ -1,0 +1,126 @@
+/**
+ * The one protocol between the UI (main thread) and the solver worker: typed messages both ways,
+ * tagged unions handled by exhaustive switches. The UI imports this file as types only.
+ *
+ * Flow:
+ *  - The UI sends `configure` with a fresh `runId` whenever the scenario changes (a drag move, a
+ *    field edit, a preset). The worker drops whatever it was doing and starts a new run, warm-started
+ *    from `warmStart` when given. Frames carry their runId; the UI ignores frames of older runs. The
+ *    latest request wins: nothing queues.
+ *  - Frames are flow-controlled by credit: the worker sends a frame only when the UI has acknowledged
+ *    the previous one (`ack`, sent after the UI drew it in requestAnimationFrame), and at most one per
+ *    display interval however many iterations ran in between. So a slow UI never builds a queue.
+ *  - Buffers in frames (Float64Array) are fresh copies and are transferred, not cloned.
+ */
+import type { ConcreteGradientMethod } from '../core/problem.ts';
+import type { Scenario, ValidationError } from '../core/scenario.ts';
+import type { StopReason } from '../core/optimizers/optimizer.ts';
+
+/** Which block of the sensitivity table the UI shows: controls col0..col0+ncols-1 at steps step0..step1-1. */
+export interface SensitivityWindow {
+  col0: number;
+  ncols: number;
+  step0: number;
+  /** Exclusive end; clipped to N + 1. */
+  step1: number;
+}
+
+/** Iterations per second, or 'max' for as fast as the worker goes. */
+export type Speed = number | 'max';
+
+export type ToWorker =
+  | {
+      type: 'configure';
+      runId: number;
+      scenario: Scenario;
+      /** Controls to start from (warm start after a drag), or null for the scenario's initial guess. */
+      warmStart: Float64Array | null;
+      /** Whether the run iterates on its own (play) or waits for `step`. */
+      playing: boolean;
+      speed: Speed;
+      /** Sensitivity block to include in frames, or null when the table is hidden. */
+      sensitivities: SensitivityWindow | null;
+    }
+  | { type: 'play' }
+  | { type: 'pause' }
+  /** Exactly one iteration of the current run (pauses first). */
+  | { type: 'step' }
+  | { type: 'speed'; speed: Speed }
+  | { type: 'sensitivities'; window: SensitivityWindow | null }
+  /** The UI drew frame `frameId`; the worker may send the next. */
+  | { type: 'ack'; frameId: number };
+
+/** One keyframe's state at the current iterate. */
+export interface KeyframeReport {
+  /** Position error |p - p̂| in m. */
+  positionError: number;
+  /** The keyframe's weighted term in the objective. */
+  term: number;
+}
+
+/** A cross-check of the gradient: the largest relative difference between the chosen method and another. */
+export interface GradientCheck {
+  method: ConcreteGradientMethod;
+  maxRelativeDifference: number;
+}
+
+export interface Frame {
+  type: 'frame';
+  runId: number;
+  frameId: number;
+  /** Iteration of the current iterate within this run (0 = the run's starting guess). */
+  iteration: number;
+  /** Controls u at this iterate (length nu). */
+  controls: Float64Array;
+  /** Trajectory x_0..x_N, flat [x, y, xdot, ydot] per step. */
+  trajectory: Float64Array;
+  objective: number;
+  gradient: Float64Array;
+  gradientNorm: number;
+  /** Objective and gradient norm of every iteration since the previous frame, in order (for the convergence chart). */
+  historyIterations: Float64Array;
+  historyObjective: Float64Array;
+  historyGradientNorm: Float64Array;
+  /** Why the run stopped, or null while it goes on. */
+  stop: StopReason | null;
+  stopDetail: string;
+  playing: boolean;
+  keyframes: KeyframeReport[];
+  gradientMethod: ConcreteGradientMethod;
+  /** Mean wall time of one value + gradient evaluation in ms. */
+  evaluationMs: number;
+  /** Cross-checks against the other methods (when affordable), or empty. */
+  gradientChecks: GradientCheck[];
+  /** Fixed-step GD stability limit 2 / lambda_max at this iterate, or null when not computed. */
+  stabilityLimit: number | null;
+  /** Worker iterations per second over the last second. */
+  iterationsPerSecond: number;
+  /** The requested sensitivity block: [((i - step0) * ncols + jj) * 4 + r] = dx_i[r]/du_{col0+jj}; or null. */
+  sensitivities: { window: SensitivityWindow; values: Float64Array } | null;
+}
+
+export type FromWorker =
+  | Frame
+  /** The scenario of `runId` was rejected; the worker keeps running the last good one. */
+  | { type: 'invalid'; runId: number; errors: ValidationError[] }
+  /** An unexpected failure inside the worker (a bug): reported, never silent. */
+  | { type: 'error'; runId: number; message: string };
+
+/** The part of a MessagePort / worker scope the handler needs, so it runs in Node over a MessageChannel. */
+export interface PortLike {
+  postMessage(message: FromWorker, transfer?: Transferable[]): void;
+}
+
+/** Buffers of a frame, for the transfer list. */
+export function frameTransferables(f: Frame): ArrayBuffer[] {
+  const list = [
+    f.controls,
+    f.trajectory,
+    f.gradient,
+    f.historyIterations,
+    f.historyObjective,
+    f.historyGradientNorm,
+  ];
+  if (f.sensitivities) list.push(f.sensitivities.values);
+  return list.map((a) => a.buffer as ArrayBuffer);
+}
