@@ -16,3 +16,4 @@ export * from './optimizers/optimizer.ts';
 export * from './optimizers/gradientDescent.ts';
 export * from './optimizers/minimize.ts';
 export * from './stability.ts';
+export * from './table.ts';

@@ -86,9 +86,9 @@ export class Problem {
   readonly adjointState = new Float64Array(NX);
   /** Explicit state gradient dphi/dx_i (4). */
   readonly stateGradient = new Float64Array(NX);
-  /** Two rolling layers of forward sensitivities (nu * 4 each). */
-  readonly tangentA: Float64Array;
-  readonly tangentB: Float64Array;
+  /** Two rolling layers of forward sensitivities (nu * 4 each), allocated on first forward use. */
+  tangentA: Float64Array = new Float64Array(0);
+  tangentB: Float64Array = new Float64Array(0);
   /** Two rolling tangent states for J v. */
   readonly jvpA = new Float64Array(NX);
   readonly jvpB = new Float64Array(NX);
@@ -109,9 +109,6 @@ export class Problem {
     this.startPosition = Float64Array.from(scenario.start.position);
     this.startVelocity = Float64Array.from(scenario.start.velocity);
     this.x = new Float64Array(NX * (this.steps + 1));
-    const forwardLayers = this.gradientMethod === 'forward' ? this.nu * NX : 0;
-    this.tangentA = new Float64Array(forwardLayers);
-    this.tangentB = new Float64Array(forwardLayers);
     this.fdControls = new Float64Array(this.nu);
   }
 
