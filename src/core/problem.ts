@@ -131,8 +131,11 @@ export class Problem {
   ): number {
     switch (method) {
       case 'forward':
-        if (this.tangentA.length === 0)
-          throw new Error('this Problem was not built for forward sensitivities');
+        if (this.tangentA.length !== this.nu * NX) {
+          // Once per Problem: forward mode keeps two rolling layers of nu columns.
+          this.tangentA = new Float64Array(this.nu * NX);
+          this.tangentB = new Float64Array(this.nu * NX);
+        }
         return forwardGradient(this, u, grad);
       case 'adjoint':
         return adjointGradient(this, u, grad);
