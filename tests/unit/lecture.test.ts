@@ -80,16 +80,18 @@ const SENSITIVITY_ROWS: Record<string, number[]> = {
 };
 
 /**
- * Asserts `actual` reproduces the printed `text`: it rounds to the printed digits (within half a unit
- * of the last printed decimal) or agrees to 1e-9 relative, whichever is looser for that cell.
+ * Asserts `actual` reproduces the printed `text`. The slides' spreadsheet shows at most 11 characters
+ * (sign excluded): a shorter cell is the exact value, checked to 1e-9 relative; a cell of 11 or more
+ * characters may be rounded, so it must agree to 1e-9 relative or to half a unit of its last digit
+ * (at most 5e-9 absolute there).
  */
 function expectPrinted(actual: number, text: string, where: string): void {
   const printed = Number(text);
+  const relative = Math.max(1e-9 * Math.abs(printed), 1e-12);
   const decimals = text.includes('.') ? text.length - text.indexOf('.') - 1 : 0;
-  const halfLastDigit = 0.5 * 10 ** -decimals * (1 + 1e-9);
-  const tolerance = Math.max(1e-9 * Math.abs(printed), halfLastDigit);
+  const rounded = text.replace('-', '').length >= 11 ? 0.5 * 10 ** -decimals * (1 + 1e-9) : 0;
   expect(Math.abs(actual - printed), `${where}: computed ${actual}, printed ${text}`).toBeLessThanOrEqual(
-    tolerance,
+    Math.max(relative, rounded),
   );
 }
 

@@ -1,0 +1,160 @@
+// The point-mass model's kernels against the lecture's matrices and against central finite
+// differences, including drag at zero relative velocity, plus the kernels' aliasing contract.
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import { ControlLayout, PointMass2D } from '../../src/core/index.ts';
+
+const lecture = new PointMass2D({ dt: 1, gravity: 9.8, drag: 0, wind: [0, 0] });
+
+/** Central-difference Jacobian (4 x m, row-major) of f at z. */
+function fdJacobian(f: (z: Float64Array) => Float64Array, z: Float64Array, h = 1e-6): Float64Array {
+  const m = z.length;
+  const out = new Float64Array(4 * m);
+  for (let c = 0; c < m; c++) {
+    const zp = Float64Array.from(z);
+    const zm = Float64Array.from(z);
+    zp[c]! += h;
+    zm[c]! -= h;
+    const fp = f(zp);
+    const fm = f(zm);
+    for (let r = 0; r < 4; r++) out[r * m + c] = (fp[r]! - fm[r]!) / (2 * h);
+  }
+  return out;
+}
+
+const finite = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
+
+describe('the lecture matrices', () => {
+  test('dx_i/dx_{i-1} = [[1,0,dt,0],[0,1,0,dt],[0,0,1,0],[0,0,0,1]] (dt = 1)', () => {
+    const j = lecture.stepJacobianX(new Float64Array(16), new Float64Array([3, 4, 5, 6]), 0);
+    expect(Array.from(j)).toEqual([1, 0, 1, 0, 0, 1, 0, 1, 0, 0, 1, 0, 0, 0, 0, 1]);
+  });
+
+  test('dx_0/du = [[0,0],[0,0],[1,0],[0,1]] for initial-velocity controls', () => {
+    const layout = new ControlLayout('initial-velocity', 9);
+    const col = new Float64Array(8);
+    layout.initialStateColumn(col, 0, 0);
+    layout.initialStateColumn(col, 4, 1);
+    expect(Array.from(col)).toEqual([0, 0, 1, 0, 0, 0, 0, 1]);
+  });
+
+  test("one step is the lecture's x + [xdot dt, ydot dt, 0, -9.8 dt]", () => {
+    const out = lecture.step(
+      new Float64Array(4),
+      0,
+      new Float64Array([0, 0, 1, 40]),
+      0,
+      new Float64Array(2),
+      0,
+    );
+    expect(Array.from(out)).toEqual([1, 40, 1, 40 - 9.8]);
+  });
+
+  test('dS/da puts dt on the velocity rows', () => {
+    const m = new PointMass2D({ dt: 0.5, gravity: 9.8, drag: 0.3, wind: [1, 2] });
+    expect(Array.from(m.stepJacobianU(new Float64Array(8)))).toEqual([0, 0, 0, 0, 0.5, 0, 0, 0.5]);
+  });
+});
+
+describe('analytic Jacobians equal central finite differences', () => {
+  const params = fc.record({
+    dt: finite(0.01, 1),
+    gravity: finite(-20, 20),
+    drag: finite(0, 2),
+    wind: fc.tuple(finite(-10, 10), finite(-10, 10)),
+  });
+  const state = fc.tuple(finite(-50, 50), finite(-50, 50), finite(-20, 20), finite(-20, 20));
+  const input = fc.tuple(finite(-5, 5), finite(-5, 5));
+
+  test('dS/dx and dS/da with drag and wind', () => {
+    fc.assert(
+      fc.property(params, state, input, (p, xs, as) => {
+        const m = new PointMass2D(p);
+        const x = Float64Array.from(xs);
+        const a = Float64Array.from(as);
+        const jx = m.stepJacobianX(new Float64Array(16), x, 0);
+        const fdx = fdJacobian((z) => m.step(new Float64Array(4), 0, z, 0, a, 0), x);
+        const ja = m.stepJacobianU(new Float64Array(8));
+        const fda = fdJacobian((z) => m.step(new Float64Array(4), 0, x, 0, z, 0), a);
+        // Central differences err by O(h^2) where smooth and by c h dt at r = 0 (|r| r has a kink in its second derivative).
+        for (let i = 0; i < 16; i++)
+          expect(Math.abs(jx[i]! - fdx[i]!)).toBeLessThanOrEqual(2e-6 * (1 + Math.abs(fdx[i]!)));
+        for (let i = 0; i < 8; i++)
+          expect(Math.abs(ja[i]! - fda[i]!)).toBeLessThanOrEqual(1e-7 * (1 + Math.abs(fda[i]!)));
+      }),
+      { numRuns: 200, seed: 20261214 },
+    );
+  });
+
+  test('at zero velocity relative to the wind the drag Jacobian is zero, as its limit is', () => {
+    const m = new PointMass2D({ dt: 0.1, gravity: 9.8, drag: 0.7, wind: [3, -2] });
+    const x = new Float64Array([1, 2, 3, -2]);
+    const jx = m.stepJacobianX(new Float64Array(16), x, 0);
+    const fdx = fdJacobian((z) => m.step(new Float64Array(4), 0, z, 0, new Float64Array(2), 0), x, 1e-7);
+    for (let i = 0; i < 16; i++) expect(jx[i]).toBeCloseTo(fdx[i]!, 6);
+    expect(jx[10]).toBe(1);
+    expect(jx[15]).toBe(1);
+    expect(jx[11]).toBe(0);
+  });
+
+  test('stepTangent = J_x dx + J_a da and stepAdjoint = (J_x^T l, J_a^T l)', () => {
+    fc.assert(
+      fc.property(params, state, state, input, state, (p, xs, dxs, das, ls) => {
+        const m = new PointMass2D(p);
+        const x = Float64Array.from(xs);
+        const jx = m.stepJacobianX(new Float64Array(16), x, 0);
+        const ja = m.stepJacobianU(new Float64Array(8));
+        const dx = Float64Array.from(dxs);
+        const da = Float64Array.from(das);
+        const t = m.stepTangent(new Float64Array(4), 0, x, 0, dx, 0, da, 0);
+        const l = Float64Array.from(ls);
+        const outL = new Float64Array(4);
+        const outA = new Float64Array(2);
+        m.stepAdjoint(outL, 0, outA, 0, x, 0, l, 0);
+        for (let r = 0; r < 4; r++) {
+          let want = 0;
+          for (let c = 0; c < 4; c++) want += jx[r * 4 + c]! * dx[c]!;
+          for (let c = 0; c < 2; c++) want += ja[r * 2 + c]! * da[c]!;
+          expect(t[r]).toBeCloseTo(want, 9);
+          let wantL = 0;
+          for (let c = 0; c < 4; c++) wantL += jx[c * 4 + r]! * l[c]!;
+          expect(outL[r]).toBeCloseTo(wantL, 9);
+        }
+        for (let c = 0; c < 2; c++) {
+          let wantA = 0;
+          for (let r = 0; r < 4; r++) wantA += ja[r * 2 + c]! * l[r]!;
+          expect(outA[c]).toBeCloseTo(wantA, 9);
+        }
+      }),
+      { numRuns: 200, seed: 7 },
+    );
+  });
+});
+
+describe('kernels are alias-safe, use offsets and return out', () => {
+  const m = new PointMass2D({ dt: 0.2, gravity: 9.8, drag: 0.1, wind: [1, 0] });
+
+  test('step in place equals step into a fresh array, at an offset', () => {
+    const buf = new Float64Array([9, 9, 1, 2, 3, 4, 9]);
+    const a = new Float64Array([0, 0.5, -0.5]);
+    const want = m.step(new Float64Array(4), 0, buf, 2, a, 1);
+    const ret = m.step(buf, 2, buf, 2, a, 1);
+    expect(ret).toBe(buf);
+    expect(Array.from(buf.subarray(2, 6))).toEqual(Array.from(want));
+    expect(buf[0]).toBe(9);
+    expect(buf[6]).toBe(9);
+  });
+
+  test('stepTangent with out = dx and stepAdjoint with outL = l', () => {
+    const x = new Float64Array([0, 0, 3, 4]);
+    const dx = new Float64Array([1, -1, 0.5, 2]);
+    const want = m.stepTangent(new Float64Array(4), 0, x, 0, dx, 0, null, 0);
+    m.stepTangent(dx, 0, x, 0, dx, 0, null, 0);
+    expect(Array.from(dx)).toEqual(Array.from(want));
+    const l = new Float64Array([1, 2, 3, 4]);
+    const wantL = new Float64Array(4);
+    m.stepAdjoint(wantL, 0, null, 0, x, 0, l, 0);
+    m.stepAdjoint(l, 0, null, 0, x, 0, l, 0);
+    expect(Array.from(l)).toEqual(Array.from(wantL));
+  });
+});
