@@ -1,0 +1,262 @@
+/**
+ * Command-line parsing for the CLI: turns argv into a command and typed flag values, and applies the
+ * scenario flags (--steps, --target, --keyframe, ...) on top of a scenario. Pure functions: every
+ * problem is thrown as a `UsageError` carrying the one line the CLI prints, so run.ts can turn it into
+ * exit code 2 without a stack trace. Ranges are not checked here: the core's validateScenario does
+ * that, and run.ts names the flag that set the field it complains about.
+ */
+import type { Keyframe, Scenario } from '../core/index.ts';
+
+/** A bad command line or input file: `message` is the whole line printed after "error: ". */
+export class UsageError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = 'UsageError';
+  }
+}
+
+export const COMMANDS = ['table', 'solve', 'scenario', 'export', 'help'] as const;
+export type Command = (typeof COMMANDS)[number];
+
+/** Kinds of flag values, parsed strictly (no NaN, no Infinity, no trailing garbage). */
+type FlagKind = 'number' | 'pair' | 'text' | 'keyframe' | 'switch';
+
+/** Every flag, with its kind, its value's placeholder for the usage text, and what it does. */
+export const FLAGS = {
+  preset: { kind: 'text', arg: 'ID', help: 'start from a preset (default lecture)' },
+  scenario: { kind: 'text', arg: 'FILE', help: 'start from a scenario JSON file (flags override it)' },
+  iterations: { kind: 'number', arg: 'N', help: 'updates to run: prints N+1 iterations, 0..N' },
+  format: { kind: 'text', arg: 'F', help: 'table: csv|md (csv); solve: text|json (text)' },
+  steps: { kind: 'number', arg: 'N', help: 'number of timesteps N' },
+  dt: { kind: 'number', arg: 'S', help: 'timestep in s' },
+  gravity: { kind: 'number', arg: 'G', help: 'gravity in m/s^2 (positive pulls towards -y)' },
+  drag: { kind: 'number', arg: 'C', help: 'quadratic drag coefficient c in 1/m' },
+  wind: { kind: 'pair', arg: 'WX,WY', help: 'constant wind in m/s' },
+  start: { kind: 'pair', arg: 'X,Y', help: 'start position in m' },
+  initial: { kind: 'pair', arg: 'VX,VY', help: 'initial velocity in m/s (the initial guess)' },
+  target: { kind: 'pair', arg: 'X,Y', help: "first keyframe's target position in m" },
+  'target-step': { kind: 'number', arg: 'K', help: "first keyframe's timestep" },
+  keyframe: {
+    kind: 'keyframe',
+    arg: 'K:X,Y[:VX,VY][:W]',
+    help: 'a keyframe (repeatable; replaces the list)',
+  },
+  controls: { kind: 'text', arg: 'M', help: 'initial-velocity|forces|both' },
+  effort: { kind: 'number', arg: 'L', help: 'effort weight lambda on sum |a_i|^2' },
+  optimizer: { kind: 'text', arg: 'M', help: 'gd|gd-line-search|momentum|adam|gauss-newton' },
+  'step-size': { kind: 'number', arg: 'ETA', help: 'optimizer step size' },
+  momentum: { kind: 'number', arg: 'B', help: 'momentum coefficient in [0, 1)' },
+  'max-iterations': {
+    kind: 'number',
+    arg: 'N',
+    help: "the scenario's iteration limit (solve's default run length)",
+  },
+  gradient: { kind: 'text', arg: 'M', help: 'forward|adjoint|fd|auto' },
+  help: { kind: 'switch', arg: '', help: 'print this help' },
+} as const satisfies Record<string, { kind: FlagKind; arg: string; help: string }>;
+
+export type FlagName = keyof typeof FLAGS;
+
+/** A parsed --keyframe value (velocity and weight optional). */
+export interface KeyframeFlag {
+  step: number;
+  position: [number, number];
+  velocity: [number, number] | null;
+  weight: number;
+}
+
+export interface ParsedArgs {
+  command: Command | null;
+  /** Last value of each single-valued flag, as given (parsed by kind). */
+  numbers: Partial<Record<FlagName, number>>;
+  pairs: Partial<Record<FlagName, [number, number]>>;
+  texts: Partial<Record<FlagName, string>>;
+  keyframes: KeyframeFlag[];
+  help: boolean;
+  /** Flags given, in order (for naming the flag behind a field error). */
+  given: Set<FlagName>;
+}
+
+/** Decimal numbers only: "9", "-9.8", ".5", "1e-3". Rejects "", "0x10", "NaN", "Infinity", "1,2". */
+const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
+
+/** Parses one number strictly; `what` names it in the error. */
+export function parseNumber(text: string, what: string): number {
+  const t = text.trim();
+  if (!NUMBER.test(t)) throw new UsageError(`${what} must be a number, got ${JSON.stringify(text)}`);
+  const v = Number(t);
+  if (!Number.isFinite(v))
+    throw new UsageError(`${what} must be a finite number, got ${JSON.stringify(text)}`);
+  return v;
+}
+
+/** Parses "x,y" into a pair. */
+export function parsePair(text: string, what: string, shape = 'X,Y'): [number, number] {
+  const parts = text.split(',');
+  if (parts.length !== 2)
+    throw new UsageError(`${what} must be two numbers ${shape}, got ${JSON.stringify(text)}`);
+  return [
+    parseNumber(parts[0]!, `${what} (first number)`),
+    parseNumber(parts[1]!, `${what} (second number)`),
+  ];
+}
+
+/**
+ * Parses "k:x,y[:vx,vy][:weight]": a part with a comma after the position is the target velocity, a
+ * plain number is the weight (so "9:16,0:2" has weight 2, "9:16,0:0,0" a target velocity of zero).
+ */
+export function parseKeyframe(text: string): KeyframeFlag {
+  const shape = 'K:X,Y[:VX,VY][:WEIGHT]';
+  const bad = (): UsageError =>
+    new UsageError(`--keyframe must look like ${shape}, got ${JSON.stringify(text)}`);
+  const parts = text.split(':');
+  if (parts.length < 2 || parts.length > 4) throw bad();
+  const step = parseNumber(parts[0]!, '--keyframe step');
+  const position = parsePair(parts[1]!, '--keyframe position');
+  let velocity: [number, number] | null = null;
+  let weight = 1;
+  const rest = parts.slice(2);
+  if (rest.length === 2) {
+    if (!rest[0]!.includes(',') || rest[1]!.includes(',')) throw bad();
+    velocity = parsePair(rest[0]!, '--keyframe velocity', 'VX,VY');
+    weight = parseNumber(rest[1]!, '--keyframe weight');
+  } else if (rest.length === 1) {
+    if (rest[0]!.includes(',')) velocity = parsePair(rest[0]!, '--keyframe velocity', 'VX,VY');
+    else weight = parseNumber(rest[0]!, '--keyframe weight');
+  }
+  return { step, position, velocity, weight };
+}
+
+const isFlagName = (name: string): name is FlagName => Object.hasOwn(FLAGS, name);
+
+/** Splits argv into the command and its flags (`--name value` or `--name=value`; `-h` is --help). */
+export function parseArgs(argv: readonly string[]): ParsedArgs {
+  const out: ParsedArgs = {
+    command: null,
+    numbers: {},
+    pairs: {},
+    texts: {},
+    keyframes: [],
+    help: false,
+    given: new Set(),
+  };
+  for (let i = 0; i < argv.length; i++) {
+    const arg = argv[i]!;
+    if (arg === '-h' || arg === '--help') {
+      out.help = true;
+      continue;
+    }
+    if (!arg.startsWith('--')) {
+      if (out.command !== null)
+        throw new UsageError(`unexpected argument ${JSON.stringify(arg)} (the command is ${out.command})`);
+      if (!(COMMANDS as readonly string[]).includes(arg))
+        throw new UsageError(`unknown command ${JSON.stringify(arg)} (commands: ${COMMANDS.join(', ')})`);
+      out.command = arg as Command;
+      continue;
+    }
+    const eq = arg.indexOf('=');
+    const name = eq >= 0 ? arg.slice(2, eq) : arg.slice(2);
+    if (!isFlagName(name)) throw new UsageError(`unknown flag --${name} (see --help)`);
+    const spec = FLAGS[name];
+    if (spec.kind === 'switch') {
+      if (eq >= 0) throw new UsageError(`--${name} takes no value`);
+      out.help = true;
+      continue;
+    }
+    let value: string;
+    if (eq >= 0) value = arg.slice(eq + 1);
+    else {
+      const next = argv[i + 1];
+      if (next === undefined) throw new UsageError(`--${name} needs a value (${spec.arg})`);
+      value = next;
+      i++;
+    }
+    out.given.add(name);
+    const what = `--${name}`;
+    switch (spec.kind) {
+      case 'number':
+        out.numbers[name] = parseNumber(value, what);
+        break;
+      case 'pair':
+        out.pairs[name] = parsePair(value, what, spec.arg);
+        break;
+      case 'text':
+        out.texts[name] = value;
+        break;
+      case 'keyframe':
+        out.keyframes.push(parseKeyframe(value));
+        break;
+    }
+  }
+  return out;
+}
+
+/** Which flag sets a scenario field (for naming the flag when the core rejects the field). */
+const FIELD_FLAGS: [string, FlagName][] = [
+  ['steps', 'steps'],
+  ['dt', 'dt'],
+  ['gravity', 'gravity'],
+  ['drag', 'drag'],
+  ['wind', 'wind'],
+  ['start.position', 'start'],
+  ['start.velocity', 'initial'],
+  ['controls', 'controls'],
+  ['effort', 'effort'],
+  ['gradient', 'gradient'],
+  ['optimizer.method', 'optimizer'],
+  ['optimizer.stepSize', 'step-size'],
+  ['optimizer.momentum', 'momentum'],
+  ['optimizer.maxIterations', 'max-iterations'],
+  ['keyframes[0].position', 'target'],
+  ['keyframes[0].step', 'target-step'],
+  ['keyframes', 'keyframe'],
+];
+
+/** The flag given on this command line that set `field`, if any. */
+export function flagForField(field: string, given: ReadonlySet<FlagName>): FlagName | null {
+  for (const [prefix, flag] of FIELD_FLAGS) {
+    const matches = field === prefix || field.startsWith(`${prefix}[`) || field.startsWith(`${prefix}.`);
+    if (matches && given.has(flag)) return flag;
+  }
+  return null;
+}
+
+/**
+ * Applies the scenario flags to a copy of `base` (which is not modified). --keyframe replaces the
+ * keyframe list; then --target and --target-step modify the first keyframe. Values are not
+ * range-checked here (validateScenario does it).
+ */
+export function applyFlags(base: Scenario, a: ParsedArgs): Scenario {
+  const s = JSON.parse(JSON.stringify(base)) as Scenario;
+  const n = a.numbers;
+  const p = a.pairs;
+  const t = a.texts;
+  if (n.steps !== undefined) s.steps = n.steps;
+  if (n.dt !== undefined) s.dt = n.dt;
+  if (n.gravity !== undefined) s.gravity = n.gravity;
+  if (n.drag !== undefined) s.drag = n.drag;
+  if (p.wind !== undefined) s.wind = p.wind;
+  if (p.start !== undefined) s.start.position = p.start;
+  if (p.initial !== undefined) s.start.velocity = p.initial;
+  if (t.controls !== undefined) s.controls = t.controls as Scenario['controls'];
+  if (n.effort !== undefined) s.effort = n.effort;
+  if (t.gradient !== undefined) s.gradient = t.gradient as Scenario['gradient'];
+  if (t.optimizer !== undefined) s.optimizer.method = t.optimizer as Scenario['optimizer']['method'];
+  if (n['step-size'] !== undefined) s.optimizer.stepSize = n['step-size'];
+  if (n.momentum !== undefined) s.optimizer.momentum = n.momentum;
+  if (n['max-iterations'] !== undefined) s.optimizer.maxIterations = n['max-iterations'];
+  if (a.keyframes.length > 0) {
+    s.keyframes = a.keyframes.map((k): Keyframe => ({
+      step: k.step,
+      position: [...k.position],
+      velocity: k.velocity === null ? null : [...k.velocity],
+      weight: k.weight,
+    }));
+  }
+  const first = s.keyframes[0];
+  if (first !== undefined) {
+    if (p.target !== undefined) first.position = p.target;
+    if (n['target-step'] !== undefined) first.step = n['target-step'];
+  }
+  return s;
+}

@@ -1,0 +1,381 @@
+/**
+ * The CLI as a pure function: `run(argv, io)` parses the command line, builds the scenario (preset or
+ * file, then flags), runs the core and writes the result to io.stdout; it returns the exit code.
+ * No process, no globals, so the tests call it in-process; main.ts wires it to the real streams.
+ *
+ *   table     the lecture's table (forward sensitivities per timestep), one block per iteration, csv|md
+ *   solve     the optimization run, text or one JSON object {scenario, iterations, stop}
+ *   scenario  the resulting scenario as JSON (the file format of --scenario and of the app's export)
+ *
+ * Exit codes: 0 done, 2 bad input (one line on stderr: "error: ..."), 1 a failure inside the core
+ * (also one line). stdout carries only the requested output.
+ */
+import type { Optimizer, Scenario, StopReason, TableBlock } from '../core/index.ts';
+import {
+  LIMITS,
+  NX,
+  PRESETS,
+  Problem,
+  createOptimizer,
+  formatTableCsv,
+  formatTableMarkdown,
+  lectureScenario,
+  parseScenario,
+  presetById,
+  simulate,
+  tableBlock,
+  validateProblem,
+} from '../core/index.ts';
+import type { FlagName, ParsedArgs } from './args.ts';
+import { FLAGS, UsageError, applyFlags, flagForField, parseArgs } from './args.ts';
+
+export interface CliIo {
+  stdout: (text: string) => void;
+  stderr: (text: string) => void;
+  /** Reads a UTF-8 text file; throws (with a Node-style `code`, e.g. ENOENT) when it cannot. */
+  readFile: (path: string) => string;
+}
+
+/** Default number of updates of `table`: the lecture's table shows iterations 0..6. */
+export const DEFAULT_TABLE_ITERATIONS = 6;
+
+/**
+ * Most numbers in one table: the table holds (N+1) x 4 x (controls + 1) cells, and the core computes
+ * every sensitivity column, so per-step forces over many steps would need gigabytes.
+ */
+export const MAX_TABLE_CELLS = 5e6;
+
+/** One record of `solve --format json`. */
+export interface IterationRecord {
+  iteration: number;
+  controls: number[];
+  objective: number;
+  gradient: number[];
+  /** States [x, y, xdot, ydot] for timesteps 0..N. */
+  trajectory: [number, number, number, number][];
+}
+
+export interface SolveOutput {
+  scenario: Scenario;
+  iterations: IterationRecord[];
+  stop: { reason: StopReason; detail: string; iterations: number };
+}
+
+export function usage(): string {
+  const flagLines = (Object.keys(FLAGS) as FlagName[]).map((name) => {
+    const spec = FLAGS[name];
+    const left = `  --${name}${spec.arg === '' ? '' : ` ${spec.arg}`}`;
+    return `${left.padEnd(34)}${spec.help}`;
+  });
+  return [
+    'Spacetime control CLI: gradient-based control of a 2D point mass (the lecture example and beyond).',
+    '',
+    'Usage: npm run -s cli -- <command> [flags]',
+    '',
+    'Commands:',
+    '  table      the lecture table per iteration: states and sensitivities by timestep (--format csv|md)',
+    '  solve      run the optimizer; --format text (default) or json: {scenario, iterations, stop}',
+    '  scenario   print the scenario as JSON (the --scenario file format); "export" is the same',
+    '  help       print this help',
+    '',
+    'Flags:',
+    ...flagLines,
+    '',
+    `Presets: ${PRESETS.map((p) => p.id).join(', ')}`,
+    'Examples:',
+    '  npm run -s cli -- table --preset lecture --iterations 6 --format csv',
+    '  npm run -s cli -- solve --preset lecture --iterations 6 --format json',
+    '  npm run -s cli -- solve --controls both --effort 0.01 --keyframe 5:8,20 --keyframe 9:16,0:0,0:2',
+    '',
+  ].join('\n');
+}
+
+/** Turns a field error of the core into the CLI's line, naming the flag that set the field. */
+function fieldError(
+  errors: readonly { field: string; message: string }[],
+  given: ReadonlySet<FlagName>,
+  source: string,
+): UsageError {
+  const e = errors[0]!;
+  const flag = flagForField(e.field, given);
+  const more = errors.length > 1 ? ` (and ${errors.length - 1} more)` : '';
+  const where = flag !== null ? `--${flag} (${e.field})` : source === '' ? e.field : `${source}: ${e.field}`;
+  return new UsageError(`${where} ${e.message}${more}`);
+}
+
+function readScenarioFile(path: string, io: CliIo): Scenario {
+  let text: string;
+  try {
+    text = io.readFile(path);
+  } catch (err) {
+    const code = (err as { code?: unknown }).code;
+    const why =
+      code === 'ENOENT'
+        ? 'no such file'
+        : code === 'EISDIR'
+          ? 'it is a directory'
+          : code === 'EACCES'
+            ? 'permission denied'
+            : oneLine(err);
+    throw new UsageError(`--scenario: cannot read ${JSON.stringify(path)}: ${why}`);
+  }
+  let data: unknown;
+  try {
+    data = JSON.parse(text);
+  } catch (err) {
+    throw new UsageError(`--scenario: ${JSON.stringify(path)} is not valid JSON: ${oneLine(err)}`);
+  }
+  const parsed = parseScenario(data);
+  if (!parsed.ok) throw fieldError(parsed.errors, new Set(), `--scenario ${path}`);
+  return parsed.scenario;
+}
+
+/** The scenario of a command line: preset or file, then the flags, validated (as a problem). */
+export function scenarioFromArgs(a: ParsedArgs, io: CliIo): Scenario {
+  if (a.texts.preset !== undefined && a.texts.scenario !== undefined)
+    throw new UsageError('give --preset or --scenario, not both');
+  let base: Scenario;
+  if (a.texts.scenario !== undefined) base = readScenarioFile(a.texts.scenario, io);
+  else if (a.texts.preset !== undefined) {
+    const preset = presetById(a.texts.preset);
+    if (preset === undefined)
+      throw new UsageError(
+        `--preset: unknown preset ${JSON.stringify(a.texts.preset)} (presets: ${PRESETS.map((p) => p.id).join(', ')})`,
+      );
+    base = preset.scenario();
+  } else base = lectureScenario();
+  const s = applyFlags(base, a);
+  // Round-trip through the file parser so flags get exactly the file's checks, then the cost checks.
+  const parsed = parseScenario(s);
+  if (!parsed.ok) throw fieldError(parsed.errors, a.given, '');
+  const costErrors = validateProblem(parsed.scenario);
+  if (costErrors.length > 0) throw fieldError(costErrors, a.given, '');
+  return parsed.scenario;
+}
+
+/**
+ * The problem of a scenario, ready for its gradient method. Works around the core allocating the
+ * forward-sensitivity layers lazily: when they are still empty, they are allocated here (nu * 4 each).
+ */
+export function buildProblem(s: Scenario): Problem {
+  const p = new Problem(s);
+  if (p.gradientMethod === 'forward' && p.tangentA.length < p.nu * NX) {
+    p.tangentA = new Float64Array(p.nu * NX);
+    p.tangentB = new Float64Array(p.nu * NX);
+  }
+  return p;
+}
+
+function iterationCount(a: ParsedArgs, fallback: number): number {
+  const n = a.numbers.iterations ?? fallback;
+  if (!Number.isInteger(n) || n < 0 || n > LIMITS.maxIterations)
+    throw new UsageError(`--iterations must be a whole number from 0 to ${LIMITS.maxIterations}, got ${n}`);
+  return n;
+}
+
+function format(a: ParsedArgs, allowed: readonly string[], command: string): string {
+  const f = a.texts.format ?? allowed[0]!;
+  if (!allowed.includes(f))
+    throw new UsageError(
+      `--format for ${command} must be one of ${allowed.join(', ')}, got ${JSON.stringify(f)}`,
+    );
+  return f;
+}
+
+/**
+ * Runs up to `updates` optimizer updates from the scenario's initial guess and calls `record` with
+ * iteration 0 and every iteration after it (the optimizer's live buffers: copy what you keep).
+ */
+function optimize(
+  problem: Problem,
+  s: Scenario,
+  updates: number,
+  record: (o: Optimizer) => void,
+): { reason: StopReason; detail: string; iterations: number } {
+  const optimizer = createOptimizer(problem, problem.initialControls(), {
+    ...s.optimizer,
+    maxIterations: Math.max(1, updates),
+  });
+  record(optimizer);
+  while (optimizer.stopReason === null && optimizer.iteration < updates) {
+    const before = optimizer.iteration;
+    optimizer.step();
+    if (optimizer.iteration !== before) record(optimizer);
+  }
+  if (optimizer.stopReason === null)
+    return {
+      reason: 'iteration-limit',
+      detail: `made the ${updates} updates asked for`,
+      iterations: updates,
+    };
+  return { reason: optimizer.stopReason, detail: optimizer.stopDetail, iterations: optimizer.iteration };
+}
+
+function tableCommand(a: ParsedArgs, io: CliIo): void {
+  const fmt = format(a, ['csv', 'md'], 'table');
+  const s = scenarioFromArgs(a, io);
+  const updates = iterationCount(a, DEFAULT_TABLE_ITERATIONS);
+  const problem = buildProblem(s);
+  const cells = (s.steps + 1) * NX * (problem.nu + 1);
+  if (cells > MAX_TABLE_CELLS)
+    throw new UsageError(
+      `table: (steps + 1) x 4 x (controls + 1) = ${cells.toExponential(2)} cells exceeds ${MAX_TABLE_CELLS.toExponential(0)}; use fewer --steps or --controls initial-velocity`,
+    );
+  const iterates: { iteration: number; u: Float64Array }[] = [];
+  optimize(problem, s, updates, (o) => iterates.push({ iteration: o.iteration, u: Float64Array.from(o.u) }));
+  // A separate problem for the table, so the optimizer's buffers are never disturbed.
+  const tableProblem = new Problem(s);
+  const blocks: TableBlock[] = iterates.map((it) => tableBlock(tableProblem, it.u, it.iteration));
+  io.stdout(fmt === 'csv' ? formatTableCsv(blocks) : formatTableMarkdown(blocks));
+}
+
+/** Runs `solve` and returns its output object (used by the json and text formats and by tests). */
+export function solveScenario(s: Scenario, updates: number): SolveOutput {
+  const problem = buildProblem(s);
+  const kept: { iteration: number; u: Float64Array; objective: number; gradient: Float64Array }[] = [];
+  const stop = optimize(problem, s, updates, (o) =>
+    kept.push({
+      iteration: o.iteration,
+      u: Float64Array.from(o.u),
+      objective: o.objective,
+      gradient: Float64Array.from(o.gradient),
+    }),
+  );
+  // Trajectories are re-simulated from each iterate's controls on a problem of their own, so they
+  // are exactly the states of the recorded controls whatever the optimizer evaluated last.
+  const sim = new Problem(s);
+  const iterations = kept.map((k): IterationRecord => {
+    const x = simulate(sim, k.u);
+    const trajectory: IterationRecord['trajectory'] = [];
+    for (let i = 0; i <= s.steps; i++)
+      trajectory.push([x[NX * i]!, x[NX * i + 1]!, x[NX * i + 2]!, x[NX * i + 3]!]);
+    return {
+      iteration: k.iteration,
+      controls: Array.from(k.u),
+      objective: k.objective,
+      gradient: Array.from(k.gradient),
+      trajectory,
+    };
+  });
+  return { scenario: canonicalScenario(s), iterations, stop };
+}
+
+/** Most iteration rows in solve's text output. */
+const TEXT_ROWS = 20;
+
+const g6 = (v: number): string => (Number.isFinite(v) ? v.toPrecision(8) : String(v));
+
+function solveText(out: SolveOutput): string {
+  const s = out.scenario;
+  const lines = [
+    `${s.name}: ${s.steps} steps of ${s.dt} s, controls ${s.controls}, optimizer ${s.optimizer.method} (step ${s.optimizer.stepSize}), gradient ${s.gradient}`,
+    `${'iteration'.padStart(9)}  ${'objective'.padStart(16)}  ${'|gradient|'.padStart(16)}  controls`,
+  ];
+  // Long runs: the first and last TEXT_ROWS / 2 iterations (json has them all).
+  const rows = out.iterations;
+  const half = TEXT_ROWS / 2;
+  for (const [index, r] of rows.entries()) {
+    if (rows.length > TEXT_ROWS && index >= half && index < rows.length - half) {
+      if (index === half)
+        lines.push(
+          `${'...'.padStart(9)}  (${rows.length - TEXT_ROWS} iterations not shown; --format json has all)`,
+        );
+      continue;
+    }
+    const gnorm = Math.hypot(...r.gradient);
+    const shown = r.controls.slice(0, 4).map(g6).join(', ') + (r.controls.length > 4 ? ', ...' : '');
+    lines.push(
+      `${String(r.iteration).padStart(9)}  ${g6(r.objective).padStart(16)}  ${g6(gnorm).padStart(16)}  (${shown})`,
+    );
+  }
+  const last = out.iterations[out.iterations.length - 1];
+  if (last !== undefined) {
+    const endOf = (k: number): string => {
+      const st = last.trajectory[k];
+      return st === undefined ? '?' : `(${g6(st[0])}, ${g6(st[1])})`;
+    };
+    for (const [i, k] of s.keyframes.entries())
+      lines.push(
+        `keyframe ${i} at step ${k.step}: target (${k.position.join(', ')}), reached ${endOf(k.step)}`,
+      );
+  }
+  lines.push(`stop: ${out.stop.reason} after ${out.stop.iterations} iterations: ${out.stop.detail}`);
+  return lines.join('\n') + '\n';
+}
+
+function solveCommand(a: ParsedArgs, io: CliIo): void {
+  const fmt = format(a, ['text', 'json'], 'solve');
+  const s = scenarioFromArgs(a, io);
+  const updates = iterationCount(a, s.optimizer.maxIterations);
+  const out = solveScenario(s, updates);
+  io.stdout(fmt === 'json' ? JSON.stringify(out) + '\n' : solveText(out));
+}
+
+/** The scenario with its keyframes' fields in the documented order (step, position, velocity, weight). */
+export function canonicalScenario(s: Scenario): Scenario {
+  return {
+    ...s,
+    keyframes: s.keyframes.map((k) => ({
+      step: k.step,
+      position: k.position,
+      velocity: k.velocity,
+      weight: k.weight,
+      ...(k.pinned !== undefined ? { pinned: k.pinned } : {}),
+    })),
+  };
+}
+
+/** Indented JSON with short number lists ([x, y]) kept on one line, as in the README. */
+export function prettyJson(value: unknown): string {
+  return JSON.stringify(value, null, 2).replace(
+    /\[\s*(-?[\d.eE+-]+(?:,\s*-?[\d.eE+-]+)*)\s*\]/g,
+    (_m, body: string) =>
+      `[${body
+        .split(',')
+        .map((t) => t.trim())
+        .join(', ')}]`,
+  );
+}
+
+function scenarioCommand(a: ParsedArgs, io: CliIo): void {
+  format(a, ['json'], 'scenario');
+  io.stdout(prettyJson(canonicalScenario(scenarioFromArgs(a, io))) + '\n');
+}
+
+/** The first line of an error's message, for the one-line report. */
+function oneLine(err: unknown): string {
+  const text = err instanceof Error ? err.message : String(err);
+  return text.split('\n')[0]!.trim();
+}
+
+/** Runs the CLI; returns the exit code (0 ok, 1 core failure, 2 bad input). */
+export function run(argv: readonly string[], io: CliIo): number {
+  try {
+    const a = parseArgs(argv);
+    if (a.help || a.command === 'help') {
+      io.stdout(usage());
+      return 0;
+    }
+    switch (a.command) {
+      case null:
+        throw new UsageError('no command given (commands: table, solve, scenario; see --help)');
+      case 'table':
+        tableCommand(a, io);
+        return 0;
+      case 'solve':
+        solveCommand(a, io);
+        return 0;
+      case 'scenario':
+      case 'export':
+        scenarioCommand(a, io);
+        return 0;
+    }
+  } catch (err) {
+    if (err instanceof UsageError) {
+      io.stderr(`error: ${oneLine(err)}\n`);
+      return 2;
+    }
+    io.stderr(`error: ${oneLine(err)}\n`);
+    return 1;
+  }
+}
