@@ -7,6 +7,7 @@
  */
 import { NX } from './pointMass.ts';
 import type { Problem } from './problem.ts';
+import { adjointGradient } from './adjoint.ts';
 import { forwardSensitivities, gradientFromSensitivities } from './sensitivity.ts';
 
 export const STATE_ROW_NAMES = ['xpos', 'ypos', 'xvel', 'yvel'] as const;
@@ -25,8 +26,9 @@ export interface TableBlock {
 
 /**
  * The table block of iterate u, with the sensitivities of controls col0..col0+ncols-1 (all by
- * default; with per-step forces pick a few). The gradient is the full gradient, computed from the
- * forward sensitivities exactly as the lecture does (dphi/du = sum_i dphi/dx_i dx_i/du).
+ * default; with per-step forces pick a few). With all columns the gradient is computed from the
+ * forward sensitivities exactly as the lecture does (dphi/du = sum_i dphi/dx_i dx_i/du); for a window
+ * it comes from the adjoint (equal to 1e-10, see tests/unit/gradients.test.ts).
  */
 export function tableBlock(
   p: Problem,
@@ -36,8 +38,10 @@ export function tableBlock(
   ncols = p.nu,
 ): TableBlock {
   const n = p.steps;
-  const all = forwardSensitivities(p, u, 0, p.nu);
-  const grad = gradientFromSensitivities(p, u, all, new Float64Array(p.nu));
+  const sens = forwardSensitivities(p, u, col0, ncols);
+  const grad = new Float64Array(p.nu);
+  if (col0 === 0 && ncols === p.nu) gradientFromSensitivities(p, u, sens, grad);
+  else adjointGradient(p, u, grad); // a window of columns cannot give the whole gradient; the adjoint can, in O(N)
   const objective = p.objective.value(p.x, u, p.layout);
   const rows: TableBlock['rows'] = [];
   for (let r = 0; r < NX; r++) {
@@ -47,12 +51,11 @@ export function tableBlock(
   }
   const gradientRow: number[] = [];
   for (let jj = 0; jj < ncols; jj++) {
-    const j = col0 + jj;
     gradientRow.push(rows.length);
     for (let r = 0; r < NX; r++) {
       const values: number[] = [];
-      for (let i = 0; i <= n; i++) values.push(all[NX * (i * p.nu + j) + r]!);
-      rows.push({ label: `d${STATE_ROW_NAMES[r]!}/dc${j + 1}`, values });
+      for (let i = 0; i <= n; i++) values.push(sens[NX * (i * ncols + jj) + r]!);
+      rows.push({ label: `d${STATE_ROW_NAMES[r]!}/dc${col0 + jj + 1}`, values });
     }
   }
   return { iteration, rows, gradient: Array.from(grad.subarray(col0, col0 + ncols)), objective, gradientRow };
