@@ -153,19 +153,6 @@ export function scenarioFromArgs(a: ParsedArgs, io: CliIo): Scenario {
   return parsed.scenario;
 }
 
-/**
- * The problem of a scenario, ready for its gradient method. Works around the core allocating the
- * forward-sensitivity layers lazily: when they are still empty, they are allocated here (nu * 4 each).
- */
-export function buildProblem(s: Scenario): Problem {
-  const p = new Problem(s);
-  if (p.gradientMethod === 'forward' && p.tangentA.length < p.nu * NX) {
-    p.tangentA = new Float64Array(p.nu * NX);
-    p.tangentB = new Float64Array(p.nu * NX);
-  }
-  return p;
-}
-
 function iterationCount(a: ParsedArgs, fallback: number): number {
   const n = a.numbers.iterations ?? fallback;
   if (!Number.isInteger(n) || n < 0 || n > LIMITS.maxIterations)
@@ -215,7 +202,7 @@ function tableCommand(a: ParsedArgs, io: CliIo): void {
   const fmt = format(a, ['csv', 'md'], 'table');
   const s = scenarioFromArgs(a, io);
   const updates = iterationCount(a, DEFAULT_TABLE_ITERATIONS);
-  const problem = buildProblem(s);
+  const problem = new Problem(s);
   const cells = (s.steps + 1) * NX * (problem.nu + 1);
   if (cells > MAX_TABLE_CELLS)
     throw new UsageError(
@@ -231,7 +218,7 @@ function tableCommand(a: ParsedArgs, io: CliIo): void {
 
 /** Runs `solve` and returns its output object (used by the json and text formats and by tests). */
 export function solveScenario(s: Scenario, updates: number): SolveOutput {
-  const problem = buildProblem(s);
+  const problem = new Problem(s);
   const kept: { iteration: number; u: Float64Array; objective: number; gradient: Float64Array }[] = [];
   const stop = optimize(problem, s, updates, (o) =>
     kept.push({
