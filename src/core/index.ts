@@ -17,3 +17,7 @@ export * from './optimizers/gradientDescent.ts';
 export * from './optimizers/minimize.ts';
 export * from './stability.ts';
 export * from './table.ts';
+export * from './optimizers/lineSearch.ts';
+export * from './optimizers/momentum.ts';
+export * from './optimizers/adam.ts';
+export * from './optimizers/gaussNewton.ts';

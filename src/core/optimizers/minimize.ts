@@ -4,7 +4,11 @@
  */
 import type { Problem } from '../problem.ts';
 import type { OptimizerSettings } from '../scenario.ts';
+import { Adam } from './adam.ts';
+import { GaussNewton } from './gaussNewton.ts';
 import { GradientDescent } from './gradientDescent.ts';
+import { LineSearchDescent } from './lineSearch.ts';
+import { Momentum } from './momentum.ts';
 import type { Optimizer, StopCriteria, StopReason } from './optimizer.ts';
 
 export interface OptimizeResult {
@@ -19,7 +23,15 @@ export interface OptimizeResult {
   detail: string;
 }
 
-/** Builds the optimizer named by the settings, starting at u0. */
+/**
+ * Builds the optimizer named by the settings, starting at u0. What the settings mean per method:
+ *   gd              stepSize = fixed step eta (stable below 2 / lambda_max, see stability.ts)
+ *   gd-line-search  stepSize = first trial step; later trials start at twice the last accepted step
+ *   momentum        stepSize = eta, momentum = beta (Nesterov form, momentum.ts)
+ *   adam            stepSize = learning rate (controls' units per iteration), beta1 0.9, beta2 0.999
+ *   gauss-newton    neither: it solves for its step (Levenberg-Marquardt damping starts at 0)
+ * maxIterations is the iteration limit of every method (one iteration = one accepted update).
+ */
 export function createOptimizer(
   problem: Problem,
   u0: Float64Array,
@@ -30,8 +42,19 @@ export function createOptimizer(
   switch (settings.method) {
     case 'gd':
       return new GradientDescent(problem, u0, { stepSize: settings.stepSize }, stop);
-    default:
-      throw new Error(`optimizer ${settings.method} is not available yet`);
+    case 'gd-line-search':
+      return new LineSearchDescent(problem, u0, { initialStep: settings.stepSize }, stop);
+    case 'momentum':
+      return new Momentum(
+        problem,
+        u0,
+        { stepSize: settings.stepSize, momentum: settings.momentum, variant: 'nesterov' },
+        stop,
+      );
+    case 'adam':
+      return new Adam(problem, u0, { learningRate: settings.stepSize }, stop);
+    case 'gauss-newton':
+      return new GaussNewton(problem, u0, {}, stop);
   }
 }
 
