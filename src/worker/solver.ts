@@ -1,0 +1,709 @@
+/**
+ * The solver behind the Web Worker: it owns the optimization loop of the current run and streams
+ * frames to the UI (protocol.ts). It takes a port-like object instead of touching `self`, so the same
+ * code runs in the browser worker (solver.worker.ts) and in Node tests over a MessageChannel.
+ *
+ * Loop. The optimizer advances in time slices of about `sliceMs` of work; between slices the solver
+ * yields (scheduler.ts: a MessageChannel self-post, no 4 ms clamp) so `configure`, `pause` and `ack`
+ * get in. At speed 'max' a slice runs as many iterations as fit; at a numeric speed r (iterations per
+ * second) iteration k of the pacing clock is due at t_start + k / r and the worker sleeps in between.
+ *
+ * Frames. Flow control by credit: at most one frame is outstanding (the next goes only after the UI's
+ * `ack` of the previous frameId), and after a run's first frame at most one per `frameIntervalMs`
+ * however many iterations ran. A frame holds the newest state plus the history of every iteration
+ * since the previous frame of the run, so the convergence chart misses none. Anything the UI has not
+ * seen yet (an iteration, the stop, a step, play/pause, a new table window) marks the run dirty and
+ * is sent as soon as credit allows. Buffers are fresh copies, transferred.
+ *
+ * Runs. `configure` with a new runId replaces the run at once (latest wins: the old run is dropped
+ * between two slices, nothing queues). An invalid scenario is answered with `invalid` and the last
+ * good run keeps going untouched.
+ *
+ * The hot loop (`iterate`) allocates nothing: the optimizer's step is allocation-free and the history
+ * goes into growable Float64Arrays reused between frames. Copies are made only when a frame is sent.
+ */
+import {
+  MAX_FORWARD_COST,
+  NX,
+  Problem,
+  ScenarioError,
+  StabilityEstimator,
+  createOptimizer,
+  forwardSensitivities,
+  simulate,
+  validateProblem,
+} from '../core/index.ts';
+import type { ConcreteGradientMethod, Optimizer, Scenario, ValidationError } from '../core/index.ts';
+import type {
+  Frame,
+  FromWorker,
+  GradientCheck,
+  KeyframeReport,
+  PortLike,
+  SensitivityWindow,
+  Speed,
+  ToWorker,
+} from './protocol.ts';
+import { frameTransferables } from './protocol.ts';
+import type { Cancel, ScheduleFn } from './scheduler.ts';
+import { createDefaultScheduler } from './scheduler.ts';
+
+/** Tuning of the solver loop, each with its unit and why it has that value. */
+export const SOLVER_SETTINGS = {
+  /** Work per slice in ms: half a 60 Hz display frame, so a message waits at most about this long. */
+  sliceMs: 8,
+  /** Least time between two frames of a run in ms: one 60 Hz display frame (16.7 ms), a little less
+   * so a frame acknowledged in the next requestAnimationFrame is never held back a whole frame. */
+  frameIntervalMs: 16,
+  /** Least time between two gradient cross-checks in ms (they cost two extra gradients). */
+  gradientCheckIntervalMs: 250,
+  /** A cross-check by forward sensitivities or finite differences is skipped above this N * nu
+   * (they cost one pass per control; 1e6 tangent steps take a few ms). */
+  gradientCheckMaxCost: MAX_FORWARD_COST / 20,
+  /** Least time between two stability-limit estimates in ms. */
+  stabilityIntervalMs: 500,
+  /** Power iterations of one stability estimate (the lecture's example converges in 1; 20 is plenty
+   * for a leading eigenvalue that stands apart). */
+  stabilityIterations: 20,
+  /** Skip the stability estimate (null) above this many model steps, N * (2 * iterations + 1):
+   * each power iteration is a J v and a J^T w pass of N steps; 2e6 steps take tens of ms. */
+  stabilityMaxSteps: 2e6,
+  /** A stability estimate at a run's start is skipped (the last value kept) when the previous one
+   * took longer than this many ms, so fast drags on long horizons stay fluid; the periodic one runs. */
+  stabilityFastMs: 2,
+  /** Wall time in ms spent timing value + gradient at a new problem shape (for evaluationMs). */
+  calibrationMs: 1,
+  /** Most evaluations of that calibration. */
+  calibrationMaxEvaluations: 256,
+  /** Most iterations in one slice, so a frozen (fake) clock cannot hang the loop. */
+  maxIterationsPerSlice: 1 << 20,
+  /** Most history entries kept between two frames (3 doubles each); beyond, every other entry is
+   * dropped (only reached when the UI does not acknowledge, e.g. a hidden tab). */
+  maxHistory: 1 << 20,
+  /** Window of iterationsPerSecond in ms. */
+  rateWindowMs: 1000,
+};
+
+export type SolverSettings = typeof SOLVER_SETTINGS;
+
+export interface SolverOptions {
+  /** Clock in ms (default performance.now); tests pass a fake one. */
+  now?: () => number;
+  /** How to yield and wait (default: MessageChannel self-post, setTimeout for delays). */
+  schedule?: ScheduleFn;
+  /** Overrides of SOLVER_SETTINGS. */
+  settings?: Partial<SolverSettings>;
+}
+
+export interface Solver {
+  /** Handles one message from the UI. Never throws: failures are posted as `error`. */
+  handle(msg: ToWorker): void;
+  /** Stops all work and releases timers; later messages are ignored. */
+  dispose(): void;
+}
+
+/** Growable history of (iteration, objective, gradient norm), emptied into each frame. */
+class History {
+  iterations: Float64Array = new Float64Array(64);
+  objective: Float64Array = new Float64Array(64);
+  gradientNorm: Float64Array = new Float64Array(64);
+  count = 0;
+  constructor(private readonly limit: number) {}
+
+  push(iteration: number, objective: number, gradientNorm: number): void {
+    if (this.count === this.iterations.length) this.makeRoom();
+    const n = this.count++;
+    this.iterations[n] = iteration;
+    this.objective[n] = finite(objective);
+    this.gradientNorm[n] = finite(gradientNorm);
+  }
+
+  /** Doubles the buffers (amortized O(1), rare), or past the limit keeps every other entry. */
+  private makeRoom(): void {
+    const n = this.count;
+    if (n < this.limit) {
+      const grow = (a: Float64Array): Float64Array => {
+        const b = new Float64Array(Math.min(2 * a.length, this.limit));
+        b.set(a);
+        return b;
+      };
+      this.iterations = grow(this.iterations);
+      this.objective = grow(this.objective);
+      this.gradientNorm = grow(this.gradientNorm);
+      return;
+    }
+    let w = 0;
+    for (let r = 0; r < n; r += 2, w++) {
+      this.iterations[w] = this.iterations[r]!;
+      this.objective[w] = this.objective[r]!;
+      this.gradientNorm[w] = this.gradientNorm[r]!;
+    }
+    this.count = w;
+  }
+
+  /** Fresh copies of the entries since the last take, and empties the history. */
+  take(): { iterations: Float64Array; objective: Float64Array; gradientNorm: Float64Array } {
+    const n = this.count;
+    this.count = 0;
+    return {
+      iterations: this.iterations.slice(0, n),
+      objective: this.objective.slice(0, n),
+      gradientNorm: this.gradientNorm.slice(0, n),
+    };
+  }
+}
+
+/**
+ * Iterations per second over the last window: a ring of (time, cumulative iterations) samples, at
+ * least `minGapMs` apart so the ring of 256 always spans more than the window.
+ */
+class RateMeter {
+  private readonly times = new Float64Array(256);
+  private readonly counts = new Float64Array(256);
+  private size = 0;
+  private head = 0; // index of the newest sample
+  constructor(
+    private readonly windowMs: number,
+    private readonly minGapMs = 5,
+  ) {}
+
+  record(timeMs: number, cumulative: number): void {
+    if (this.size > 0 && timeMs - this.times[this.head]! < this.minGapMs) return;
+    this.head = (this.head + 1) % 256;
+    this.times[this.head] = timeMs;
+    this.counts[this.head] = cumulative;
+    if (this.size < 256) this.size++;
+  }
+
+  /** Iterations in (t - window, t] per second. */
+  rate(timeMs: number, cumulative: number): number {
+    if (this.size === 0) return 0;
+    const start = timeMs - this.windowMs;
+    // Newest sample at or before the window start; else the oldest sample and a shorter window.
+    let idx = -1;
+    for (let s = 0; s < this.size; s++) {
+      const i = (this.head - s + 256) % 256;
+      if (this.times[i]! <= start) {
+        idx = i;
+        break;
+      }
+    }
+    if (idx >= 0) return ((cumulative - this.counts[idx]!) * 1000) / this.windowMs;
+    const oldest = (this.head - this.size + 1 + 256) % 256;
+    const span = timeMs - this.times[oldest]!;
+    return span > 0 ? ((cumulative - this.counts[oldest]!) * 1000) / span : 0;
+  }
+}
+
+interface Run {
+  runId: number;
+  scenario: Scenario;
+  problem: Problem;
+  optimizer: Optimizer;
+  stability: StabilityEstimator;
+  /** Scratch gradient (nu) for cross-checks and calibration. */
+  scratchGradient: Float64Array;
+  /** Scratch for forwardSensitivities, grown on demand. */
+  sensitivityScratch: Float64Array;
+  /** Bumped by every change the UI has not seen; a frame is due while version !== sentVersion. */
+  version: number;
+  sentVersion: number;
+  framesSent: number;
+  /** The iteration last pushed to the history (so a no-op step is not recorded twice). */
+  recordedIteration: number;
+}
+
+const GRADIENT_METHODS: readonly ConcreteGradientMethod[] = ['forward', 'adjoint', 'fd'];
+
+/** v if finite, else clipped to ±MAX_VALUE (NaN -> 0): the guard that keeps non-finite numbers off the wire. */
+function finite(v: number): number {
+  if (Number.isFinite(v)) return v;
+  if (Number.isNaN(v)) return 0;
+  return v > 0 ? Number.MAX_VALUE : -Number.MAX_VALUE;
+}
+
+/** Applies `finite` to every entry of a (copied) buffer; returns it. */
+function finiteArray(a: Float64Array): Float64Array {
+  for (let i = 0; i < a.length; i++) if (!Number.isFinite(a[i]!)) a[i] = finite(a[i]!);
+  return a;
+}
+
+function allFinite(a: Float64Array): boolean {
+  for (let i = 0; i < a.length; i++) if (!Number.isFinite(a[i]!)) return false;
+  return true;
+}
+
+/** An integer in [lo, hi] from an untrusted number (NaN -> lo). */
+function clampInt(v: number, lo: number, hi: number): number {
+  const n = Math.floor(v);
+  if (!(n >= lo)) return lo;
+  return n > hi ? hi : n;
+}
+
+/** The sensitivity window clipped to valid controls (0..nu-1) and steps (0..N). */
+export function clipWindow(w: SensitivityWindow, nu: number, steps: number): SensitivityWindow {
+  const col0 = clampInt(w.col0, 0, Math.max(0, nu - 1));
+  const ncols = clampInt(w.ncols, 0, nu - col0);
+  const step0 = clampInt(w.step0, 0, steps);
+  const step1 = clampInt(w.step1, step0, steps + 1);
+  return { col0, ncols, step0, step1 };
+}
+
+/** Whether a speed is usable: 'max' or a finite positive number of iterations per second. */
+function validSpeed(s: Speed): boolean {
+  return s === 'max' || (typeof s === 'number' && Number.isFinite(s) && s > 0);
+}
+
+/**
+ * Forward sensitivities need two tangent layers of nu * 4 doubles in the Problem. The core's
+ * Problem currently allocates them nowhere ("on first use" was promised, but valueAndGradient throws
+ * while they are empty), so the worker allocates them here, outside any hot loop. Harmless once the
+ * core does it itself.
+ */
+function ensureForwardBuffers(p: Problem): void {
+  const n = p.nu * NX;
+  if (p.tangentA.length < n) p.tangentA = new Float64Array(n);
+  if (p.tangentB.length < n) p.tangentB = new Float64Array(n);
+}
+
+/** Problems with the same cost per evaluation (so evaluation timings and checks carry over). */
+function shapeKey(p: Problem): string {
+  return `${p.steps}|${p.scenario.controls}|${p.gradientMethod}|${p.scenario.drag > 0 ? 'drag' : 'nodrag'}`;
+}
+
+function messageOf(e: unknown): string {
+  if (e instanceof Error) return e.message || e.name;
+  return String(e);
+}
+
+export function createSolver(port: PortLike, options: SolverOptions = {}): Solver {
+  const settings: SolverSettings = { ...SOLVER_SETTINGS, ...options.settings };
+  const now = options.now ?? (() => performance.now());
+  const defaultScheduler = options.schedule ? null : createDefaultScheduler();
+  const schedule: ScheduleFn = options.schedule ?? defaultScheduler!.schedule;
+
+  // ---- State of the solver (one current run at most). ----
+  let run: Run | null = null;
+  /** runId of the latest configure (valid or not), for error messages. */
+  let lastRunId = 0;
+  let playing = false;
+  let speed: Speed = 'max';
+  /** The sensitivity block the UI shows, or null when the table is hidden. */
+  let tableWindow: SensitivityWindow | null = null;
+  /** frameId awaiting its ack, or null when the UI has credit for one frame. */
+  let outstanding: number | null = null;
+  let nextFrameId = 1;
+  let lastFrameTime = -Infinity;
+  /** Pacing clock of a numeric speed: when the next iteration is due, in ms. */
+  let nextIterationTime = 0;
+  let totalIterations = 0;
+  let disposed = false;
+  const history = new History(settings.maxHistory);
+  const meter = new RateMeter(settings.rateWindowMs);
+
+  // Mean cost of one value + gradient, accumulated per problem shape.
+  let evalShape = '';
+  let evalTimeMs = 0;
+  let evalCount = 0;
+  // Gradient cross-checks and stability limit: the last results, kept across runs of one shape.
+  let checkShape = '';
+  let checks: GradientCheck[] = [];
+  let lastCheckTime = -Infinity;
+  let stabilityShape = '';
+  let stabilityLimit: number | null = null;
+  let lastStabilityTime = -Infinity;
+  let lastStabilityMs = 0;
+
+  // The one pending wake-up of the loop.
+  let scheduledAt = Infinity;
+  let cancelScheduled: Cancel | null = null;
+
+  const post = (msg: FromWorker, transfer?: ArrayBuffer[]): void => {
+    if (transfer) port.postMessage(msg, transfer);
+    else port.postMessage(msg);
+  };
+
+  const fail = (e: unknown): void => {
+    // Stop iterating and drop the pending frame so a bug cannot repeat in a tight loop; the next
+    // configure starts afresh.
+    playing = false;
+    if (run) run.sentVersion = run.version;
+    try {
+      post({ type: 'error', runId: lastRunId, message: messageOf(e) });
+    } catch {
+      // The port itself failed; nothing left to tell.
+    }
+  };
+
+  const iterationDelayMs = (): number => (typeof speed === 'number' ? 1000 / speed : 0);
+
+  // ---- The hot loop: one iteration, allocation-free. ----
+  const iterate = (r: Run): void => {
+    const o = r.optimizer;
+    o.step();
+    if (o.iteration !== r.recordedIteration) {
+      r.recordedIteration = o.iteration;
+      history.push(o.iteration, o.objective, o.gradientNorm);
+      totalIterations++;
+    }
+  };
+
+  /** One slice of work on the current run (when playing). */
+  const work = (): void => {
+    const r = run;
+    if (!r || !playing || r.optimizer.stopReason !== null) return;
+    const o = r.optimizer;
+    const t0 = now();
+    const deadline = t0 + settings.sliceMs;
+    const evals0 = o.evaluations;
+    let steps = 0;
+    if (speed === 'max') {
+      // Read the clock every `batch` iterations, about every 2 µs of work.
+      const meanMs = evalCount > 0 ? evalTimeMs / evalCount : 0;
+      const batch = meanMs > 0 ? Math.max(1, Math.min(64, Math.round(0.002 / meanMs))) : 1;
+      while (steps < settings.maxIterationsPerSlice) {
+        iterate(r);
+        steps++;
+        if (o.stopReason !== null) break;
+        if (steps % batch === 0 && now() >= deadline) break;
+      }
+    } else {
+      const dt = iterationDelayMs();
+      // After a stall (a long slice elsewhere, a suspended tab) forget the debt beyond one slice
+      // instead of bursting to catch up.
+      if (nextIterationTime < t0 - settings.sliceMs - dt) nextIterationTime = t0 - dt;
+      let t = t0;
+      while (t >= nextIterationTime && steps < settings.maxIterationsPerSlice) {
+        iterate(r);
+        steps++;
+        nextIterationTime += dt;
+        if (o.stopReason !== null) break;
+        t = now();
+        if (t >= deadline) break;
+      }
+    }
+    if (steps === 0) return;
+    const t1 = now();
+    evalTimeMs += t1 - t0;
+    evalCount += o.evaluations - evals0;
+    meter.record(t1, totalIterations);
+    r.version++;
+  };
+
+  // ---- Frame extras, computed only when a frame is sent. ----
+
+  /** max_j |g_chosen - g_other| / max(max_j |g_chosen|, 1e-300) for the other methods, when affordable. */
+  const computeChecks = (r: Run): GradientCheck[] => {
+    const p = r.problem;
+    const g = r.optimizer.gradient;
+    const u = r.optimizer.u;
+    const out: GradientCheck[] = [];
+    let scale = 0;
+    for (let j = 0; j < g.length; j++) scale = Math.max(scale, Math.abs(g[j]!));
+    scale = Math.max(scale, 1e-300);
+    for (const method of GRADIENT_METHODS) {
+      if (method === p.gradientMethod) continue;
+      if (method !== 'adjoint' && p.steps * p.nu > settings.gradientCheckMaxCost) continue;
+      if (method === 'forward') ensureForwardBuffers(p);
+      const other = r.scratchGradient;
+      p.valueAndGradient(u, other, method);
+      let diff = 0;
+      for (let j = 0; j < g.length; j++) diff = Math.max(diff, Math.abs(g[j]! - other[j]!));
+      const rel = diff / scale;
+      if (Number.isFinite(rel)) out.push({ method, maxRelativeDifference: rel });
+    }
+    return out;
+  };
+
+  const updateChecks = (r: Run, t: number): void => {
+    const key = shapeKey(r.problem);
+    const first = r.framesSent === 0 && key !== checkShape;
+    if (!first && t - lastCheckTime < settings.gradientCheckIntervalMs) return;
+    checks = computeChecks(r);
+    checkShape = key;
+    lastCheckTime = t;
+  };
+
+  const updateStability = (r: Run, t: number): void => {
+    const key = shapeKey(r.problem);
+    if (key !== stabilityShape) {
+      stabilityShape = key;
+      stabilityLimit = null;
+      lastStabilityMs = 0;
+    }
+    const iterations = settings.stabilityIterations;
+    if (r.problem.steps * (2 * iterations + 1) > settings.stabilityMaxSteps) {
+      stabilityLimit = null;
+      return;
+    }
+    const atStart = r.framesSent === 0 && lastStabilityMs <= settings.stabilityFastMs;
+    if (!atStart && t - lastStabilityTime < settings.stabilityIntervalMs) return;
+    const t0 = now();
+    const limit = r.stability.limit(r.optimizer.u, iterations);
+    const t1 = now();
+    lastStabilityMs = t1 - t0;
+    lastStabilityTime = t1;
+    stabilityLimit = Number.isFinite(limit) && limit > 0 ? limit : null;
+  };
+
+  const sensitivityBlock = (r: Run): Frame['sensitivities'] => {
+    if (tableWindow === null) return null;
+    const p = r.problem;
+    const w = clipWindow(tableWindow, p.nu, p.steps);
+    if (w.ncols === 0 || w.step1 === w.step0) return { window: w, values: new Float64Array(0) };
+    const need = (p.steps + 1) * w.ncols * NX;
+    if (r.sensitivityScratch.length < need) r.sensitivityScratch = new Float64Array(need);
+    forwardSensitivities(p, r.optimizer.u, w.col0, w.ncols, r.sensitivityScratch);
+    // Stored [(i * ncols + jj) * 4 + r]; the window's rows i = step0..step1-1 are contiguous.
+    const values = r.sensitivityScratch.slice(w.step0 * w.ncols * NX, w.step1 * w.ncols * NX);
+    return { window: w, values: finiteArray(values) };
+  };
+
+  /** Sends the current run's state when something is unseen and credit allows. */
+  const trySendFrame = (): void => {
+    const r = run;
+    if (!r || outstanding !== null || r.version === r.sentVersion) return;
+    const t = now();
+    if (r.framesSent > 0 && t - lastFrameTime < settings.frameIntervalMs) return;
+    const o = r.optimizer;
+    const p = r.problem;
+    updateChecks(r, t);
+    updateStability(r, t);
+    const sensitivities = sensitivityBlock(r);
+    // Last: the trajectory of the iterate itself (optimizers and the extras may leave another in x).
+    simulate(p, o.u);
+    const keyframes: KeyframeReport[] = [];
+    for (let k = 0; k < p.objective.count; k++) {
+      keyframes.push({
+        positionError: finite(p.objective.positionError(k, p.x)),
+        term: finite(p.objective.keyframeTerm(k, p.x)),
+      });
+    }
+    const h = history.take();
+    const frame: Frame = {
+      type: 'frame',
+      runId: r.runId,
+      frameId: nextFrameId++,
+      iteration: o.iteration,
+      controls: finiteArray(o.u.slice()),
+      trajectory: finiteArray(p.x.slice()),
+      objective: finite(o.objective),
+      gradient: finiteArray(o.gradient.slice()),
+      gradientNorm: finite(o.gradientNorm),
+      historyIterations: h.iterations,
+      historyObjective: h.objective,
+      historyGradientNorm: h.gradientNorm,
+      stop: o.stopReason,
+      stopDetail: o.stopDetail,
+      playing,
+      keyframes,
+      gradientMethod: p.gradientMethod,
+      evaluationMs: evalCount > 0 ? finite(evalTimeMs / evalCount) : 0,
+      gradientChecks: checks,
+      stabilityLimit,
+      iterationsPerSecond: finite(meter.rate(t, totalIterations)),
+      sensitivities,
+    };
+    // Take the credit before posting, so a port that answers synchronously cannot double-send.
+    outstanding = frame.frameId;
+    lastFrameTime = t;
+    r.sentVersion = r.version;
+    r.framesSent++;
+    post(frame, frameTransferables(frame));
+  };
+
+  // ---- Scheduling: one pending wake-up, moved earlier when needed. ----
+  const pump = (): void => {
+    scheduledAt = Infinity;
+    cancelScheduled = null;
+    if (disposed) return;
+    try {
+      work();
+      trySendFrame();
+    } catch (e) {
+      fail(e);
+    }
+    reschedule();
+  };
+
+  const reschedule = (): void => {
+    if (disposed) return;
+    const r = run;
+    if (!r) return;
+    const t = now();
+    let delay = Infinity;
+    if (playing && r.optimizer.stopReason === null)
+      delay = speed === 'max' ? 0 : Math.max(0, nextIterationTime - t);
+    if (r.version !== r.sentVersion && outstanding === null)
+      delay = Math.min(
+        delay,
+        r.framesSent === 0 ? 0 : Math.max(0, lastFrameTime + settings.frameIntervalMs - t),
+      );
+    if (delay === Infinity) return;
+    const at = t + delay;
+    if (cancelScheduled !== null && scheduledAt <= at) return;
+    if (cancelScheduled !== null) cancelScheduled();
+    scheduledAt = at;
+    cancelScheduled = schedule(pump, delay);
+  };
+
+  // ---- Messages. ----
+
+  const configure = (msg: Extract<ToWorker, { type: 'configure' }>): void => {
+    lastRunId = msg.runId;
+    const errors: ValidationError[] = validateProblem(msg.scenario);
+    if (!validSpeed(msg.speed))
+      errors.push({ field: 'speed', message: `must be 'max' or a positive number of iterations per second` });
+    if (errors.length > 0) {
+      post({ type: 'invalid', runId: msg.runId, errors });
+      return;
+    }
+    let problem: Problem;
+    try {
+      problem = new Problem(msg.scenario);
+    } catch (e) {
+      if (e instanceof ScenarioError) {
+        post({ type: 'invalid', runId: msg.runId, errors: e.errors });
+        return;
+      }
+      throw e;
+    }
+    if (problem.gradientMethod === 'forward') ensureForwardBuffers(problem);
+    const warm = msg.warmStart;
+    const u0 =
+      warm instanceof Float64Array && warm.length === problem.nu && allFinite(warm)
+        ? warm
+        : problem.initialControls();
+    let optimizer: Optimizer;
+    const t0 = now();
+    try {
+      optimizer = createOptimizer(problem, u0, msg.scenario.optimizer);
+    } catch (e) {
+      // Validation passed, so what remains is the optimizer itself (e.g. a method not built yet).
+      post({
+        type: 'invalid',
+        runId: msg.runId,
+        errors: [{ field: 'optimizer.method', message: messageOf(e) }],
+      });
+      return;
+    }
+    const t1 = now();
+    const r: Run = {
+      runId: msg.runId,
+      scenario: msg.scenario,
+      problem,
+      optimizer,
+      stability: new StabilityEstimator(problem),
+      scratchGradient: new Float64Array(problem.nu),
+      sensitivityScratch: new Float64Array(0),
+      version: 1,
+      sentVersion: 0,
+      framesSent: 0,
+      recordedIteration: optimizer.iteration,
+    };
+    calibrate(r, t1 - t0, optimizer.evaluations);
+    run = r;
+    playing = msg.playing;
+    speed = msg.speed;
+    tableWindow = msg.sensitivities;
+    history.count = 0;
+    history.push(optimizer.iteration, optimizer.objective, optimizer.gradientNorm);
+    nextIterationTime = now() + iterationDelayMs();
+    meter.record(now(), totalIterations);
+    trySendFrame();
+  };
+
+  /** Times value + gradient when the problem shape is new (the optimizer's constructor made `evals`). */
+  const calibrate = (r: Run, constructorMs: number, evals: number): void => {
+    const key = shapeKey(r.problem);
+    if (key === evalShape) return;
+    evalShape = key;
+    evalTimeMs = Math.max(0, constructorMs);
+    evalCount = Math.max(1, evals);
+    const u = r.optimizer.u;
+    const g = r.scratchGradient;
+    const t0 = now();
+    let n = 0;
+    let elapsed = evalTimeMs;
+    while (elapsed < settings.calibrationMs && n < settings.calibrationMaxEvaluations) {
+      r.problem.valueAndGradient(u, g);
+      n++;
+      elapsed = evalTimeMs + (now() - t0);
+    }
+    if (n > 0) {
+      evalTimeMs = now() - t0;
+      evalCount = n;
+    }
+  };
+
+  const handle = (msg: ToWorker): void => {
+    if (disposed) return;
+    try {
+      switch (msg.type) {
+        case 'configure':
+          configure(msg);
+          break;
+        case 'play':
+          if (!playing) {
+            playing = true;
+            nextIterationTime = now() + iterationDelayMs();
+            if (run) run.version++;
+          }
+          break;
+        case 'pause':
+          if (playing) {
+            playing = false;
+            if (run) run.version++;
+          }
+          break;
+        case 'step':
+          playing = false;
+          if (run) {
+            if (run.optimizer.stopReason === null) iterate(run);
+            run.version++;
+          }
+          break;
+        case 'speed':
+          if (!validSpeed(msg.speed)) {
+            post({
+              type: 'invalid',
+              runId: lastRunId,
+              errors: [
+                { field: 'speed', message: `must be 'max' or a positive number of iterations per second` },
+              ],
+            });
+            break;
+          }
+          speed = msg.speed;
+          nextIterationTime = now() + iterationDelayMs();
+          break;
+        case 'sensitivities':
+          tableWindow = msg.window;
+          if (run) run.version++;
+          break;
+        case 'ack':
+          if (msg.frameId === outstanding) outstanding = null;
+          break;
+        default: {
+          const unknown: never = msg;
+          throw new Error(`unknown message ${JSON.stringify(unknown)}`);
+        }
+      }
+      trySendFrame();
+    } catch (e) {
+      fail(e);
+    }
+    reschedule();
+  };
+
+  return {
+    handle,
+    dispose(): void {
+      disposed = true;
+      if (cancelScheduled) cancelScheduled();
+      cancelScheduled = null;
+      run = null;
+      defaultScheduler?.dispose();
+    },
+  };
+}

@@ -1,0 +1,15 @@
+/**
+ * Entry point of the solver Web Worker: wires the worker scope as the port of the solver
+ * (solver.ts) and its messages to the handler. All logic lives in solver.ts so it can be tested in
+ * Node over a MessageChannel; this file only touches `self`.
+ *
+ * The UI starts it with `new Worker(new URL('../worker/solver.worker.ts', import.meta.url), { type: 'module' })`.
+ */
+/// <reference lib="webworker" />
+import type { ToWorker } from './protocol.ts';
+import { createSolver } from './solver.ts';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+const solver = createSolver(self);
+self.onmessage = (event: MessageEvent<ToWorker>): void => solver.handle(event.data);
