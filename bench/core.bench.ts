@@ -1,0 +1,363 @@
+/**
+ * Benchmark of the numeric core (`npm run bench`). Prints figures, asserts nothing.
+ *
+ * 1. Issue 2: the lecture example, gradient-descent iterations per second (simulate + forward
+ *    sensitivities + gradient + update) through the project's optimizer step (GradientDescent with
+ *    stop criteria that never fire), beside a plain hand-written loop over Float64Arrays doing the
+ *    same arithmetic. Goal: the project at least half the plain loop's rate.
+ * 2. Issue 4: nanoseconds per timestep of one value+gradient for N = 10 .. 1e5, by forward
+ *    sensitivities, the adjoint and central finite differences, without and with drag, beside a plain
+ *    hand-written adjoint loop; also the adjoint with per-step forces ('both' controls). Goals: the
+ *    adjoint within 1.5x of the plain loop from N = 1000 up, and linear (t(1e5) <= 12 t(1e4)).
+ *
+ * Every figure is the median of several timed samples after a warm-up; a sample repeats the call
+ * until it lasts SAMPLE_MS. The whole run takes about 20-30 s.
+ */
+import type { ConcreteGradientMethod, Scenario } from '../src/core/index.ts';
+import { GradientDescent, Problem, lectureScenario } from '../src/core/index.ts';
+
+/** Length of one timed sample in ms: long enough that timer resolution and GC noise average out. */
+const SAMPLE_MS = 30;
+/** Timed samples per figure (the median is printed). */
+const SAMPLES = 7;
+
+/** Results are folded into this so the JIT cannot drop the work. */
+let sink = 0;
+
+const median = (xs: number[]): number => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.floor(s.length / 2)]!;
+};
+
+/**
+ * Median time in ns of one call of `fn` (which makes `callsPerRun` calls per invocation). Warms up,
+ * then calibrates the repeat count so one sample lasts about SAMPLE_MS.
+ */
+function timePerCall(fn: () => void, samples = SAMPLES, sampleMs = SAMPLE_MS): number {
+  let reps = 1;
+  for (;;) {
+    const t0 = performance.now();
+    for (let r = 0; r < reps; r++) fn();
+    const ms = performance.now() - t0;
+    if (ms >= sampleMs / 2) {
+      reps = Math.max(1, Math.round((reps * sampleMs) / ms));
+      break;
+    }
+    reps *= 2;
+  }
+  const perCall: number[] = [];
+  for (let s = 0; s < samples; s++) {
+    const t0 = performance.now();
+    for (let r = 0; r < reps; r++) fn();
+    perCall.push(((performance.now() - t0) * 1e6) / reps);
+  }
+  return median(perCall);
+}
+
+const fmt = (v: number, digits = 3): string =>
+  v >= 100 ? v.toFixed(0) : v >= 10 ? v.toFixed(1) : v.toPrecision(digits);
+
+// ---------------------------------------------------------------------------------------------------
+// 1. Gradient-descent iterations per second on the lecture example
+// ---------------------------------------------------------------------------------------------------
+
+/**
+ * The lecture's GD, written out by hand over Float64Arrays: simulate N Euler steps into x, propagate
+ * the two sensitivity columns (rolling, as the core does), take the gradient 2 (p_N - p̂) . dp_N/du
+ * and update u <- u - eta grad. Same arithmetic as the core's forwardGradient + GradientDescent.
+ */
+function makePlainLectureGd(s: Scenario): (iterations: number) => void {
+  const n = s.steps;
+  const dt = s.dt;
+  const g = s.gravity;
+  const tx = s.keyframes[0]!.position[0];
+  const ty = s.keyframes[0]!.position[1];
+  const eta = s.optimizer.stepSize;
+  const x = new Float64Array(4 * (n + 1));
+  const sens = new Float64Array(8); // two columns [dpx, dpy, dvx, dvy]
+  const grad = new Float64Array(2);
+  const u = Float64Array.from(s.start.velocity);
+  return (iterations: number) => {
+    for (let it = 0; it < iterations; it++) {
+      x[0] = s.start.position[0];
+      x[1] = s.start.position[1];
+      x[2] = u[0]!;
+      x[3] = u[1]!;
+      for (let i = 0; i < n; i++) {
+        const o = 4 * i;
+        x[o + 4] = x[o]! + dt * x[o + 2]!;
+        x[o + 5] = x[o + 1]! + dt * x[o + 3]!;
+        x[o + 6] = x[o + 2]!;
+        x[o + 7] = x[o + 3]! - dt * g;
+      }
+      sens.fill(0);
+      sens[2] = 1;
+      sens[7] = 1;
+      for (let i = 0; i < n; i++) {
+        for (let j = 0; j < 2; j++) {
+          const o = 4 * j;
+          sens[o] = sens[o]! + dt * sens[o + 2]!;
+          sens[o + 1] = sens[o + 1]! + dt * sens[o + 3]!;
+        }
+      }
+      const ex = x[4 * n]! - tx;
+      const ey = x[4 * n + 1]! - ty;
+      const phi = ex * ex + ey * ey;
+      grad[0] = 2 * ex * sens[0]! + 2 * ey * sens[1]!;
+      grad[1] = 2 * ex * sens[4]! + 2 * ey * sens[5]!;
+      u[0] = u[0]! - eta * grad[0];
+      u[1] = u[1]! - eta * grad[1];
+      sink += phi;
+    }
+  };
+}
+
+function benchLectureGd(): void {
+  const s = lectureScenario();
+  const problem = new Problem(s);
+  // Stop criteria that never fire: the run is as long as the benchmark wants. GD converges to the
+  // exact target here, but the objective stays a tiny positive number (checked below), so it goes on.
+  const optimizer = new GradientDescent(
+    problem,
+    problem.initialControls(),
+    { stepSize: s.optimizer.stepSize },
+    { maxIterations: 1e12, objectiveTolerance: 0, gradientTolerance: 0 },
+  );
+  const BATCH = 1000;
+  const project = (): void => {
+    for (let k = 0; k < BATCH; k++) optimizer.step();
+    sink += optimizer.objective;
+  };
+  const plainLoop = makePlainLectureGd(s);
+  const plain = (): void => plainLoop(BATCH);
+  project();
+  plain();
+  const samples = 9;
+  const projectNs = timePerCall(project, samples, 100) / BATCH;
+  const plainNs = timePerCall(plain, samples, 100) / BATCH;
+  const projectRate = 1e9 / projectNs;
+  const plainRate = 1e9 / plainNs;
+  console.log('1. Lecture example: gradient-descent iterations per second');
+  console.log('   (simulate 9 steps + forward sensitivities + gradient + update; median of 9 samples)');
+  console.log(
+    `   project (GradientDescent.step)  ${fmt(projectRate / 1e6)} M it/s  (${fmt(projectNs)} ns/it)`,
+  );
+  console.log(`   plain Float64Array loop         ${fmt(plainRate / 1e6)} M it/s  (${fmt(plainNs)} ns/it)`);
+  console.log(`   ratio project / plain           ${(projectRate / plainRate).toFixed(2)}  (goal >= 0.5)`);
+  if (optimizer.stopReason !== null)
+    console.log(`   WARNING: the optimizer stopped (${optimizer.stopDetail}); the figure is not valid`);
+  console.log(
+    `   after ${optimizer.iteration.toExponential(2)} iterations the objective is ${optimizer.objective.toExponential(2)}`,
+  );
+  console.log('');
+}
+
+// ---------------------------------------------------------------------------------------------------
+// 2. ns per timestep of one value + gradient
+// ---------------------------------------------------------------------------------------------------
+
+/** The benchmark scenario: T = 10 s in N steps (dt = 10/N), keyframe at step N. */
+function scalingScenario(n: number, withDrag: boolean, controls: Scenario['controls']): Scenario {
+  return {
+    ...lectureScenario(),
+    name: `bench N=${n}`,
+    steps: n,
+    dt: 10 / n,
+    drag: withDrag ? 0.01 : 0,
+    wind: withDrag ? [2, 0] : [0, 0],
+    start: { position: [0, 0], velocity: [10, 40] },
+    controls,
+    effort: controls === 'initial-velocity' ? 0 : 1e-3,
+    keyframes: [{ step: n, position: [100, 0], velocity: null, weight: 1 }],
+    gradient: 'adjoint',
+  };
+}
+
+/**
+ * The adjoint written out by hand over Float64Arrays for the benchmark's objective (one position
+ * keyframe at step N, effort lambda on the forces when `forces`): simulate into x, then sweep back
+ *   l_N = (2 (p_N - p̂), 0),  l_i = (dS/dx_i)^T l_{i+1},  dphi/da_i = dt l_{v,i+1} + 2 lambda a_i,
+ * and dphi/dv_0 = l_{v,0}. Same arithmetic as the core's simulate + adjointGradient + objective.
+ */
+function makePlainAdjoint(s: Scenario): { run: () => number; grad: Float64Array } {
+  const n = s.steps;
+  const dt = s.dt;
+  const g = s.gravity;
+  const c = s.drag;
+  const wx = s.wind[0];
+  const wy = s.wind[1];
+  const forces = s.controls !== 'initial-velocity';
+  const lambda = forces ? s.effort : 0;
+  const tx = s.keyframes[0]!.position[0];
+  const ty = s.keyframes[0]!.position[1];
+  const x = new Float64Array(4 * (n + 1));
+  const nu = 2 + (forces ? 2 * n : 0);
+  const u = new Float64Array(nu);
+  u[0] = s.start.velocity[0];
+  u[1] = s.start.velocity[1];
+  const grad = new Float64Array(nu);
+  const run = (): number => {
+    x[0] = s.start.position[0];
+    x[1] = s.start.position[1];
+    x[2] = u[0]!;
+    x[3] = u[1]!;
+    for (let i = 0; i < n; i++) {
+      const o = 4 * i;
+      const vx = x[o + 2]!;
+      const vy = x[o + 3]!;
+      let ax = forces ? u[2 + 2 * i]! : 0;
+      let ay = (forces ? u[3 + 2 * i]! : 0) - g;
+      if (c !== 0) {
+        const rx = vx - wx;
+        const ry = vy - wy;
+        const sp = Math.sqrt(rx * rx + ry * ry);
+        ax -= c * sp * rx;
+        ay -= c * sp * ry;
+      }
+      x[o + 4] = x[o]! + dt * vx;
+      x[o + 5] = x[o + 1]! + dt * vy;
+      x[o + 6] = vx + dt * ax;
+      x[o + 7] = vy + dt * ay;
+    }
+    const ex = x[4 * n]! - tx;
+    const ey = x[4 * n + 1]! - ty;
+    const lpx = 2 * ex;
+    const lpy = 2 * ey;
+    let lvx = 0;
+    let lvy = 0;
+    for (let i = n - 1; i >= 0; i--) {
+      let gvx = lvx + dt * lpx;
+      let gvy = lvy + dt * lpy;
+      if (c !== 0) {
+        const rx = x[4 * i + 2]! - wx;
+        const ry = x[4 * i + 3]! - wy;
+        const sp = Math.sqrt(rx * rx + ry * ry);
+        if (sp > 0) {
+          const qx = dt * lvx;
+          const qy = dt * lvy;
+          const rq = (rx * qx + ry * qy) / sp;
+          gvx -= c * (sp * qx + rx * rq);
+          gvy -= c * (sp * qy + ry * rq);
+        }
+      }
+      if (forces) {
+        grad[2 + 2 * i] = dt * lvx;
+        grad[3 + 2 * i] = dt * lvy;
+      }
+      lvx = gvx;
+      lvy = gvy;
+    }
+    grad[0] = lvx;
+    grad[1] = lvy;
+    let phi = ex * ex + ey * ey;
+    if (forces) {
+      let e = 0;
+      for (let j = 2; j < nu; j++) {
+        const a = u[j]!;
+        e += a * a;
+        grad[j] = grad[j]! + 2 * lambda * a;
+      }
+      phi += lambda * e;
+    }
+    return phi;
+  };
+  return { run, grad };
+}
+
+interface Row {
+  label: string;
+  /** ns per timestep by N. */
+  ns: number[];
+  /** Ratio to the plain loop by N (adjoint rows only). */
+  ratio?: number[];
+}
+
+const SIZES = [10, 100, 1000, 1e4, 1e5];
+
+/** One value+gradient call of the project's Problem; also returns phi and the first two gradient entries. */
+function projectCall(
+  s: Scenario,
+  method: ConcreteGradientMethod,
+): { call: () => void; value: number; gradient: number[] } {
+  const p = new Problem(s);
+  const u = p.initialControls();
+  const grad = new Float64Array(p.nu);
+  const call = (): void => {
+    sink += p.valueAndGradient(u, grad, method) + grad[0]!;
+  };
+  const value = p.valueAndGradient(u, grad, method);
+  return { call, value, gradient: [grad[0]!, grad[1]!] };
+}
+
+function benchScaling(): void {
+  const rows: Row[] = [];
+  let worstExact = 0;
+  let worstFd = 0;
+  const variants: { drag: boolean; controls: Scenario['controls']; methods: ConcreteGradientMethod[] }[] = [
+    { drag: false, controls: 'initial-velocity', methods: ['forward', 'adjoint', 'fd'] },
+    { drag: true, controls: 'initial-velocity', methods: ['forward', 'adjoint', 'fd'] },
+    { drag: false, controls: 'both', methods: ['adjoint'] },
+    { drag: true, controls: 'both', methods: ['adjoint'] },
+  ];
+  for (const v of variants) {
+    const tag = `${v.controls === 'both' ? 'forces (both)' : 'initial-velocity'}, ${v.drag ? 'drag' : 'no drag'}`;
+    const plainRow: Row = { label: `plain adjoint loop, ${tag}`, ns: [] };
+    const methodRows: Row[] = v.methods.map((m) => ({
+      label: `${m}, ${tag}`,
+      ns: [],
+      ...(m === 'adjoint' ? { ratio: [] } : {}),
+    }));
+    for (const n of SIZES) {
+      const s = scalingScenario(n, v.drag, v.controls);
+      const plain = makePlainAdjoint(s);
+      const plainValue = plain.run();
+      const plainGradient = [plain.grad[0]!, plain.grad[1]!];
+      plainRow.ns.push(timePerCall(() => void (sink += plain.run())) / n);
+      v.methods.forEach((m, k) => {
+        const project = projectCall(s, m);
+        // Sanity: the project and the plain loop compute the same phi and gradient (fd to its accuracy).
+        const rel = (a: number, b: number): number => Math.abs(a - b) / Math.max(1, Math.abs(b));
+        const diff = Math.max(
+          rel(project.value, plainValue),
+          ...project.gradient.map((g, j) => rel(g, plainGradient[j]!)),
+        );
+        if (m === 'fd') worstFd = Math.max(worstFd, diff);
+        else worstExact = Math.max(worstExact, diff);
+        const ns = timePerCall(project.call) / n;
+        const row = methodRows[k]!;
+        row.ns.push(ns);
+        row.ratio?.push(ns / plainRow.ns[plainRow.ns.length - 1]!);
+      });
+    }
+    rows.push(...methodRows, plainRow);
+  }
+
+  const labelWidth = Math.max(...rows.map((r) => r.label.length)) + 2;
+  const col = 9;
+  console.log(
+    '2. ns per timestep of one value + gradient (T = 10 s, dt = 10/N, keyframe at step N; median of 7)',
+  );
+  console.log(
+    `   ${'method'.padEnd(labelWidth)}${SIZES.map((n) => `N=${n >= 1e4 ? n.toExponential(0).replace('+', '') : n}`.padStart(col)).join('')}${'1e5/1e4'.padStart(col)}`,
+  );
+  for (const r of rows) {
+    const linear = (r.ns[4]! * 1e5) / (r.ns[3]! * 1e4);
+    console.log(
+      `   ${r.label.padEnd(labelWidth)}${r.ns.map((v) => fmt(v).padStart(col)).join('')}${linear.toFixed(1).padStart(col)}`,
+    );
+    if (r.ratio !== undefined)
+      console.log(
+        `   ${'  ratio adjoint / plain'.padEnd(labelWidth)}${r.ratio.map((v) => `${v.toFixed(2)}x`.padStart(col)).join('')}`,
+      );
+  }
+  console.log('   (1e5/1e4: time of one evaluation at N = 1e5 over N = 1e4; linear is 10, goal <= 12.');
+  console.log('    Adjoint goal: ratio <= 1.5x from N = 1000 up.)');
+  console.log(
+    `   Agreement with the plain loop (largest relative difference of phi and dphi/dv0): forward/adjoint ${worstExact.toExponential(1)}, fd ${worstFd.toExponential(1)}`,
+  );
+}
+
+const t0 = performance.now();
+benchLectureGd();
+benchScaling();
+console.log(`\n(total ${((performance.now() - t0) / 1000).toFixed(1)} s; sink ${sink === 0 ? 0 : 1})`);
