@@ -10,7 +10,7 @@
  * Cost O(N) for any number of controls, memory: the stored trajectory plus one 4-vector. This is the
  * forward recursion transposed (the lecture's chain rule summed from the other end).
  */
-import { NA, NX } from './pointMass.ts';
+import { NA } from './pointMass.ts';
 import type { Problem } from './problem.ts';
 import { simulate } from './simulate.ts';
 
@@ -24,10 +24,16 @@ export function adjointGradient(p: Problem, u: Float64Array, grad: Float64Array)
   objective.addStateGradient(l, 0, x, steps);
   const f0 = layout.forceOffset;
   const forceGrad = layout.hasForces ? grad : null;
-  for (let i = steps - 1; i >= 0; i--) {
-    model.stepAdjoint(l, 0, forceGrad, f0 + NA * i, x, NX * i, l, 0);
-    objective.addStateGradient(l, 0, x, i);
+  // Sweep backwards from keyframe step to keyframe step; between them l only goes through the model.
+  let to = steps;
+  for (let q = objective.keyframeSteps.length - 1; q >= 0; q--) {
+    const s = objective.keyframeSteps[q]!;
+    if (s >= to) continue;
+    model.adjointSweep(l, 0, forceGrad, f0, x, s, to);
+    objective.addStateGradient(l, 0, x, s);
+    to = s;
   }
+  if (to > 0) model.adjointSweep(l, 0, forceGrad, f0, x, 0, to);
   if (layout.velocityOffset >= 0) {
     grad[layout.velocityOffset]! += l[2]!;
     grad[layout.velocityOffset + 1]! += l[3]!;

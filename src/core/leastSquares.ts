@@ -49,10 +49,15 @@ export function residualVjp(p: Problem, w: Float64Array, out: Float64Array): Flo
   seedAdjoint(p, w, steps);
   const f0 = layout.forceOffset;
   const forceOut = layout.hasForces ? out : null;
-  for (let i = steps - 1; i >= 0; i--) {
-    model.stepAdjoint(l, 0, forceOut, f0 + NA * i, x, NX * i, l, 0);
-    seedAdjoint(p, w, i);
+  let to = steps;
+  for (let q = objective.keyframeSteps.length - 1; q >= 0; q--) {
+    const s = objective.keyframeSteps[q]!;
+    if (s >= to) continue;
+    model.adjointSweep(l, 0, forceOut, f0, x, s, to);
+    seedAdjoint(p, w, s);
+    to = s;
   }
+  if (to > 0) model.adjointSweep(l, 0, forceOut, f0, x, 0, to);
   if (layout.velocityOffset >= 0) {
     out[layout.velocityOffset]! += l[2]!;
     out[layout.velocityOffset + 1]! += l[3]!;

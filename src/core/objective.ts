@@ -30,6 +30,8 @@ export class Objective {
   /** Keyframes of step i are byStep[stepStart[i] .. stepStart[i+1]-1]. */
   readonly stepStart: Int32Array;
   readonly byStep: Int32Array;
+  /** The distinct steps that have keyframes, ascending (the adjoint sweeps between them). */
+  readonly keyframeSteps: Int32Array;
   /** Effort weight lambda (0 without forces). */
   readonly effort: number;
   /** Number of state residuals (2 or 4 per keyframe). */
@@ -72,6 +74,9 @@ export class Objective {
     for (let k = 0; k < count; k++) this.stepStart[this.stepOf[k]! + 1]!++;
     for (let i = 0; i <= n; i++) this.stepStart[i + 1]! += this.stepStart[i]!;
     this.byStep = new Int32Array(count);
+    const distinct: number[] = [];
+    for (let i = 0; i <= n; i++) if (this.stepStart[i + 1]! > this.stepStart[i]!) distinct.push(i);
+    this.keyframeSteps = Int32Array.from(distinct);
     const fill = this.stepStart.slice(0, n + 1);
     for (let k = 0; k < count; k++) this.byStep[fill[this.stepOf[k]!]!++] = k;
   }

@@ -13,8 +13,10 @@
  * With c = 0 and a = 0 this is the lecture's x_{i+1} = x_i + [xdot dt, ydot dt, 0, -9.8 dt].
  *
  * Every function stands beside its derivative: `step`, `stepJacobianX`, `stepJacobianU`, and the two
- * fused products the solvers use in their hot loops, `stepTangent` (J_x dx + J_u da, forward mode) and
- * `stepAdjoint` (J_x^T l and J_u^T l, reverse mode). All are allocation-free and alias-safe: they read
+ * fused products, `stepTangent` (J_x dx + J_u da, forward mode) and `stepAdjoint` (J_x^T l and J_u^T l,
+ * reverse mode). `simulateSweep` and `adjointSweep` run `step` and `stepAdjoint` over a stretch of
+ * steps with the state in locals, for the solvers' hot loops (tests hold them equal to the per-step
+ * kernels). All are allocation-free and alias-safe: they read
  * their inputs into locals before writing, so an output may be the same array region as an input.
  *
  * The drag Jacobian: d(-c|r|r)/dr = -c (|r| I + r r^T / |r|). Its limit at r = 0 is the zero matrix
@@ -200,6 +202,106 @@ export class PointMass2D {
       outA[ao] = dt * lvx;
       outA[ao + 1] = dt * lvy;
     }
+  }
+
+  /**
+   * Simulates steps from..to-1 in place: x_{i+1} = S(x_i, a_i) with a_i = inputs[io + stride * i ..].
+   * The same arithmetic as `step`, in one loop with the state in locals (the per-step call is what a
+   * hand-written loop saves; this is that loop). stride 0 with a zero input means no god forces.
+   */
+  simulateSweep(
+    x: Float64Array,
+    from: number,
+    to: number,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+  ): void {
+    const dt = this.dt,
+      g = this.gravity,
+      c = this.drag,
+      wx = this.windX,
+      wy = this.windY;
+    let o = NX * from;
+    let px = x[o]!,
+      py = x[o + 1]!,
+      vx = x[o + 2]!,
+      vy = x[o + 3]!;
+    let a = io + stride * from;
+    for (let i = from; i < to; i++) {
+      let accX = inputs[a]!;
+      let accY = inputs[a + 1]! - g;
+      if (c !== 0) {
+        const rx = vx - wx,
+          ry = vy - wy;
+        const sp = Math.sqrt(rx * rx + ry * ry);
+        accX -= c * sp * rx;
+        accY -= c * sp * ry;
+      }
+      px += dt * vx;
+      py += dt * vy;
+      vx += dt * accX;
+      vy += dt * accY;
+      o += NX;
+      a += stride;
+      x[o] = px;
+      x[o + 1] = py;
+      x[o + 2] = vx;
+      x[o + 3] = vy;
+    }
+  }
+
+  /**
+   * Backward sweep over steps to-1 down to from: l <- (dS/dx_i)^T l, and, when outA is given,
+   * outA[ao + 2i ..] = (dS/da_i)^T l_{i+1}. On entry l[lo..] holds the adjoint of x_to, on exit that of
+   * x_from (before step `from`'s own objective terms are added). The same maths as `stepAdjoint`,
+   * with the adjoint in locals.
+   */
+  adjointSweep(
+    l: Float64Array,
+    lo: number,
+    outA: Float64Array | null,
+    ao: number,
+    x: Float64Array,
+    from: number,
+    to: number,
+  ): void {
+    const dt = this.dt,
+      c = this.drag,
+      wx = this.windX,
+      wy = this.windY;
+    const lpx = l[lo]!,
+      lpy = l[lo + 1]!;
+    let lvx = l[lo + 2]!,
+      lvy = l[lo + 3]!;
+    // Position adjoints are constant along the sweep: (dS/dx)^T leaves them unchanged.
+    const dpx = dt * lpx,
+      dpy = dt * lpy;
+    for (let i = to - 1; i >= from; i--) {
+      if (outA !== null) {
+        outA[ao + NA * i] = dt * lvx;
+        outA[ao + NA * i + 1] = dt * lvy;
+      }
+      let gvx = lvx + dpx;
+      let gvy = lvy + dpy;
+      if (c !== 0) {
+        const o = NX * i;
+        const rx = x[o + 2]! - wx,
+          ry = x[o + 3]! - wy;
+        const sp = Math.sqrt(rx * rx + ry * ry);
+        if (sp > 0) {
+          const qx = dt * lvx,
+            qy = dt * lvy;
+          const rDotQ = (rx * qx + ry * qy) / sp;
+          gvx -= c * (sp * qx + rx * rDotQ);
+          gvy -= c * (sp * qy + ry * rDotQ);
+        }
+      }
+      lvx = gvx;
+      lvy = gvy;
+    }
+    l[lo + 2] = lvx;
+    l[lo + 3] = lvy;
   }
 
   /** Entries of the (symmetric) drag Jacobian D = -c (|r| I + r r^T/|r|) at velocity v. */

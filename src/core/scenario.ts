@@ -141,7 +141,7 @@ export const PRESETS: readonly Preset[] = [
       drag: 0.02,
       wind: [-5, 0],
       start: { position: [0, 0], velocity: [10, 25] },
-      keyframes: [{ step: 40, position: [40, 0], velocity: null, weight: 1 }],
+      keyframes: [{ step: 20, position: [40, 0], velocity: null, weight: 1 }],
       optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
       gradient: 'auto',
     }),

@@ -2,19 +2,14 @@
  * Simulation: x_0 = X0(u), x_{i+1} = S(x_i, a_i(u)) for i = 0..N-1, written into the problem's
  * preallocated trajectory buffer (flat, x_i at [4i .. 4i+3]). Allocation-free.
  */
-import { NA, NX } from './pointMass.ts';
+import { NA } from './pointMass.ts';
 import type { Problem } from './problem.ts';
 
 /** Runs the simulation for controls u; returns p.x, the trajectory. */
 export function simulate(p: Problem, u: Float64Array): Float64Array {
   const { model, layout, x, steps } = p;
   layout.initialState(x, p.startPosition, p.startVelocity, u);
-  if (layout.hasForces) {
-    const f0 = layout.forceOffset;
-    for (let i = 0; i < steps; i++) model.step(x, NX * (i + 1), x, NX * i, u, f0 + NA * i);
-  } else {
-    const zero = p.zeroInput;
-    for (let i = 0; i < steps; i++) model.step(x, NX * (i + 1), x, NX * i, zero, 0);
-  }
+  if (layout.hasForces) model.simulateSweep(x, 0, steps, u, layout.forceOffset, NA);
+  else model.simulateSweep(x, 0, steps, p.zeroInput, 0, 0);
   return x;
 }

@@ -158,3 +158,33 @@ describe('kernels are alias-safe, use offsets and return out', () => {
     expect(Array.from(l)).toEqual(Array.from(wantL));
   });
 });
+
+describe('sweep kernels equal the per-step kernels', () => {
+  test.each([0, 0.3])(
+    'drag %f: simulateSweep = repeated step, adjointSweep = repeated stepAdjoint',
+    (drag) => {
+      const m = new PointMass2D({ dt: 0.05, gravity: 9.8, drag, wind: [2, -1] });
+      const n = 25;
+      const inputs = Float64Array.from({ length: 2 * n + 3 }, (_, i) => Math.sin(i));
+      const a = new Float64Array(4 * (n + 1));
+      a.set([1, 2, 3, 4]);
+      const b = Float64Array.from(a);
+      m.simulateSweep(a, 0, n, inputs, 3, 2);
+      for (let i = 0; i < n; i++) m.step(b, 4 * (i + 1), b, 4 * i, inputs, 3 + 2 * i);
+      expect(Array.from(a)).toEqual(Array.from(b));
+      // Partial sweeps compose.
+      const c = Float64Array.from(a);
+      m.simulateSweep(c, 10, n, inputs, 3, 2);
+      expect(Array.from(c)).toEqual(Array.from(a));
+
+      const l1 = new Float64Array([0.5, -1, 2, 3]);
+      const l2 = Float64Array.from(l1);
+      const ga = new Float64Array(2 * n);
+      const gb = new Float64Array(2 * n);
+      m.adjointSweep(l1, 0, ga, 0, a, 3, n);
+      for (let i = n - 1; i >= 3; i--) m.stepAdjoint(l2, 0, gb, 2 * i, a, 4 * i, l2, 0);
+      for (let r = 0; r < 4; r++) expect(l1[r]).toBeCloseTo(l2[r]!, 12);
+      for (let j = 0; j < 2 * n; j++) expect(ga[j]).toBeCloseTo(gb[j]!, 12);
+    },
+  );
+});

@@ -52,8 +52,15 @@ function expectMonotone(objectives: number[]): void {
 
 const allFinite = (v: Float64Array): boolean => v.every((x) => Number.isFinite(x));
 
-/** The drag preset: drag 0.02, wind (-5, 0), dt 0.25, 40 steps, target (40, 0) at step 40, start (10, 25). */
-const dragScenario = (): Scenario => presetById('drag')!.scenario();
+/**
+ * The drag preset's physics (drag 0.02, wind (-5, 0), dt 0.25, 40 steps, start (10, 25)) with the target
+ * (40, 0) at step 40, which explicit Euler cannot reach: the optimum is a compromise. (The preset
+ * itself puts the keyframe at step 20, where it is reachable.)
+ */
+const dragScenario = (): Scenario => {
+  const s = presetById('drag')!.scenario();
+  return { ...s, keyframes: [{ step: 40, position: [40, 0], velocity: null, weight: 1 }] };
+};
 /** The god-forces preset: 'both' controls, effort 0.01, keyframes at steps 20, 40 and 60 (with velocity). */
 const forcesScenario = (): Scenario => presetById('god-forces')!.scenario();
 
