@@ -108,3 +108,34 @@ describe('stability limit', () => {
     expect(new StabilityEstimator(p).largestEigenvalue(u, 60)).toBeCloseTo(lambdaMax, 6);
   });
 });
+
+describe('compromise', () => {
+  test('two keyframes that disagree converge to their midpoint and say it is a compromise', () => {
+    const s: Scenario = {
+      ...lectureScenario(),
+      keyframes: [
+        { step: 9, position: [16, 0], velocity: null, weight: 1 },
+        { step: 9, position: [20, 10], velocity: null, weight: 1 },
+      ],
+    };
+    const p = new Problem(s);
+    const gd = new GradientDescent(p, p.initialControls(), { stepSize: 0.005 });
+    const result = runToStop(gd);
+    expect(result.stop).toBe('converged');
+    expect(gd.isCompromise()).toBe(true);
+    expect(result.detail).toMatch(/compromise/);
+    // The optimum puts x_9 at the midpoint (18, 5): each keyframe misses by sqrt(4 + 25).
+    expect(p.x[NX * 9]).toBeCloseTo(18, 6);
+    expect(p.x[NX * 9 + 1]).toBeCloseTo(5, 6);
+    const errors = p.keyframeErrors();
+    expect(errors[0]).toBeCloseTo(Math.sqrt(29), 6);
+    expect(errors[1]).toBeCloseTo(Math.sqrt(29), 6);
+    expect(result.objective).toBeCloseTo(58, 6);
+  });
+
+  test('the lecture is not a compromise', () => {
+    const gd = lectureGd(0.01);
+    runToStop(gd);
+    expect(gd.isCompromise()).toBe(false);
+  });
+});

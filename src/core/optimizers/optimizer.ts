@@ -135,6 +135,15 @@ export abstract class Optimizer {
     return null;
   }
 
+  /**
+   * True when the run converged but the objective stays clearly above zero: a stationary point where
+   * the keyframes (and the effort term) pull against each other, so no control meets every goal.
+   * "Clearly" is 1e-9 of the starting objective (floored at 1e-12): round-off near an exact hit is far below it.
+   */
+  isCompromise(): boolean {
+    return this.stopReason === 'converged' && this.objective > 1e-9 * Math.max(this.initialObjective, 1e-3);
+  }
+
   private checkConverged(): boolean {
     const c = this.criteria;
     if (this.objective <= c.objectiveTolerance) {
@@ -144,7 +153,9 @@ export abstract class Optimizer {
     }
     if (this.gradientNorm <= c.gradientTolerance * Math.max(1, this.initialGradientNorm)) {
       this.stopReason = 'converged';
-      this.stopDetail = `converged at iteration ${this.iteration}: the gradient vanished (objective ${fmt(this.objective)})`;
+      this.stopDetail = this.isCompromise()
+        ? `converged at iteration ${this.iteration} to a compromise: the gradient vanished with objective ${fmt(this.objective)} > 0, so the goals cannot all be met at once`
+        : `converged at iteration ${this.iteration}: the gradient vanished (objective ${fmt(this.objective)})`;
       return true;
     }
     return false;
