@@ -128,6 +128,19 @@ function benchLectureGd(): void {
     for (let k = 0; k < BATCH; k++) optimizer.step();
     sink += optimizer.objective;
   };
+  // The same run with the adjoint gradient (the 'auto' choice for 2 controls and 1 keyframe), for comparison.
+  const adjointProblem = new Problem({ ...s, gradient: 'adjoint' });
+  const adjointOptimizer = new GradientDescent(
+    adjointProblem,
+    adjointProblem.initialControls(),
+    { stepSize: s.optimizer.stepSize },
+    { maxIterations: 1e12, objectiveTolerance: 0, gradientTolerance: 0 },
+  );
+  const projectAdjoint = (): void => {
+    for (let k = 0; k < BATCH; k++) adjointOptimizer.step();
+    sink += adjointOptimizer.objective;
+  };
+  projectAdjoint();
   const plainLoop = makePlainLectureGd(s);
   const plain = (): void => plainLoop(BATCH);
   project();
@@ -135,6 +148,7 @@ function benchLectureGd(): void {
   const samples = 9;
   const projectNs = timePerCall(project, samples, 100) / BATCH;
   const plainNs = timePerCall(plain, samples, 100) / BATCH;
+  const adjointNs = timePerCall(projectAdjoint, samples, 100) / BATCH;
   const projectRate = 1e9 / projectNs;
   const plainRate = 1e9 / plainNs;
   console.log('1. Lecture example: gradient-descent iterations per second');
@@ -144,8 +158,13 @@ function benchLectureGd(): void {
   );
   console.log(`   plain Float64Array loop         ${fmt(plainRate / 1e6)} M it/s  (${fmt(plainNs)} ns/it)`);
   console.log(`   ratio project / plain           ${(projectRate / plainRate).toFixed(2)}  (goal >= 0.5)`);
-  if (optimizer.stopReason !== null)
-    console.log(`   WARNING: the optimizer stopped (${optimizer.stopDetail}); the figure is not valid`);
+  console.log(
+    `   for comparison, project with the adjoint gradient: ${fmt(1e3 / adjointNs)} M it/s, ratio ${(plainNs / adjointNs).toFixed(2)}`,
+  );
+  if (optimizer.stopReason !== null || adjointOptimizer.stopReason !== null)
+    console.log(
+      `   WARNING: an optimizer stopped (${optimizer.stopDetail}${adjointOptimizer.stopDetail}); the figure is not valid`,
+    );
   console.log(
     `   after ${optimizer.iteration.toExponential(2)} iterations the objective is ${optimizer.objective.toExponential(2)}`,
   );

@@ -40,8 +40,8 @@ export interface CliIo {
 export const DEFAULT_TABLE_ITERATIONS = 6;
 
 /**
- * Most numbers in one table: the table holds (N+1) x 4 x (controls + 1) cells, and the core computes
- * every sensitivity column, so per-step forces over many steps would need gigabytes.
+ * Most numbers in one table: it holds (N+1) x 4 x (controls + 1) cells, so per-step forces over many
+ * steps would print gigabytes; beyond this the CLI refuses and says why.
  */
 export const MAX_TABLE_CELLS = 5e6;
 
