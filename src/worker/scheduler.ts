@@ -6,6 +6,10 @@
  * task with no clamp. Delays above zero (a paced run waiting for its next iteration, a frame waiting
  * for the display interval) use setTimeout, whose clamp does not matter there.
  *
+ * In Node (tests, benches) setImmediate is used instead, as React's scheduler does: Node drains up to
+ * 1000 messages of one port in a single callback, so a self-posting channel there starves timers and
+ * other ports (an `ack` arrived 8 s late in a test), while setImmediate yields to them every time.
+ *
  * This is the only module of the worker that touches timers, so tests replace it by a fake clock.
  */
 
@@ -28,11 +32,18 @@ interface ChannelLike {
 }
 
 /**
- * The default scheduler: MessageChannel self-post for zero delays, setTimeout otherwise (and for
- * everything where MessageChannel does not exist).
+ * The default scheduler: for zero delays setImmediate where it exists (Node), else a MessageChannel
+ * self-post (browsers, workers); setTimeout for positive delays and as the last fallback.
  */
 export function createDefaultScheduler(): Scheduler {
-  const Channel = (globalThis as { MessageChannel?: new () => ChannelLike }).MessageChannel;
+  const g = globalThis as {
+    MessageChannel?: new () => ChannelLike;
+    setImmediate?: (callback: () => void) => unknown;
+    clearImmediate?: (handle: unknown) => void;
+  };
+  const immediate = g.setImmediate;
+  const clearImmediate = g.clearImmediate;
+  const Channel = immediate ? undefined : g.MessageChannel;
   // Callbacks waiting for the self-post, oldest first; each message runs the oldest live one. A
   // cancelled entry stays in the queue as a tombstone so every message still pairs with one entry.
   // The solver keeps at most one callback pending, so the queue stays tiny.
@@ -50,6 +61,10 @@ export function createDefaultScheduler(): Scheduler {
 
   const schedule: ScheduleFn = (callback, delayMs) => {
     if (disposed) return () => {};
+    if (delayMs <= 0 && immediate && clearImmediate) {
+      const handle = immediate(callback);
+      return () => clearImmediate(handle);
+    }
     if (delayMs > 0 || channel === null) {
       const id = setTimeout(callback, Math.max(0, delayMs));
       return () => clearTimeout(id);

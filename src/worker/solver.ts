@@ -254,18 +254,6 @@ function validSpeed(s: Speed): boolean {
   return s === 'max' || (typeof s === 'number' && Number.isFinite(s) && s > 0);
 }
 
-/**
- * Forward sensitivities need two tangent layers of nu * 4 doubles in the Problem. The core's
- * Problem currently allocates them nowhere ("on first use" was promised, but valueAndGradient throws
- * while they are empty), so the worker allocates them here, outside any hot loop. Harmless once the
- * core does it itself.
- */
-function ensureForwardBuffers(p: Problem): void {
-  const n = p.nu * NX;
-  if (p.tangentA.length < n) p.tangentA = new Float64Array(n);
-  if (p.tangentB.length < n) p.tangentB = new Float64Array(n);
-}
-
 /** Problems with the same cost per evaluation (so evaluation timings and checks carry over). */
 function shapeKey(p: Problem): string {
   return `${p.steps}|${p.scenario.controls}|${p.gradientMethod}|${p.scenario.drag > 0 ? 'drag' : 'nodrag'}`;
@@ -404,7 +392,6 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     for (const method of GRADIENT_METHODS) {
       if (method === p.gradientMethod) continue;
       if (method !== 'adjoint' && p.steps * p.nu > settings.gradientCheckMaxCost) continue;
-      if (method === 'forward') ensureForwardBuffers(p);
       const other = r.scratchGradient;
       p.valueAndGradient(u, other, method);
       let diff = 0;
@@ -568,7 +555,6 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       }
       throw e;
     }
-    if (problem.gradientMethod === 'forward') ensureForwardBuffers(problem);
     const warm = msg.warmStart;
     const u0 =
       warm instanceof Float64Array && warm.length === problem.nu && allFinite(warm)
