@@ -342,7 +342,11 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     if (!r || !playing || r.optimizer.stopReason !== null) return;
     const o = r.optimizer;
     const t0 = now();
-    const deadline = t0 + settings.sliceMs;
+    // End the slice early when the display interval runs out while the UI has credit, so the frame
+    // leaves at once instead of up to a slice late (which would miss the UI's next animation frame).
+    let deadline = t0 + settings.sliceMs;
+    if (outstanding === null && r.framesSent > 0)
+      deadline = Math.min(deadline, Math.max(t0, lastFrameTime + settings.frameIntervalMs));
     const evals0 = o.evaluations;
     let steps = 0;
     if (speed === 'max') {
