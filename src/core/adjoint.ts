@@ -19,8 +19,8 @@ export function adjointGradient(p: Problem, u: Float64Array, grad: Float64Array)
   const { model, layout, objective, x, steps, nu } = p;
   simulate(p, u);
   const l = p.adjointState;
-  l.fill(0);
-  grad.fill(0, 0, nu);
+  for (let r = 0; r < l.length; r++) l[r] = 0;
+  for (let j = 0; j < nu; j++) grad[j] = 0;
   objective.addStateGradient(l, 0, x, steps);
   const f0 = layout.forceOffset;
   const forceGrad = layout.hasForces ? grad : null;

@@ -10,7 +10,7 @@
  *   dx_0/du   = [[0,0],[0,0],[1,0],[0,1]] on the velocity block (the lecture's matrix), 0 elsewhere;
  *   da_i/du_j = 1 exactly when u_j is a component of a_i.
  */
-import { NA, NX } from './pointMass.ts';
+import { NA } from './pointMass.ts';
 import type { ControlMode } from './scenario.ts';
 
 export class ControlLayout {
@@ -71,10 +71,11 @@ export class ControlLayout {
    * out[0..3] = column j of dx_0/du: e_{vx} or e_{vy} for the velocity controls, zero for forces.
    */
   initialStateColumn(out: Float64Array, o: number, j: number): Float64Array {
-    out.fill(0, o, o + NX);
-    if (this.velocityOffset >= 0 && j >= this.velocityOffset && j < this.velocityOffset + 2) {
-      out[o + 2 + (j - this.velocityOffset)] = 1;
-    }
+    const v = this.velocityOffset >= 0 ? j - this.velocityOffset : -1;
+    out[o] = 0;
+    out[o + 1] = 0;
+    out[o + 2] = v === 0 ? 1 : 0;
+    out[o + 3] = v === 1 ? 1 : 0;
     return out;
   }
 

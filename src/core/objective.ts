@@ -130,6 +130,28 @@ export class Objective {
     }
   }
 
+  /**
+   * grad[j] += (dphi/dx_i) . s[4j .. 4j+3] for j < ncols: the explicit state gradient of step i's
+   * keyframes, 2 w (x_i - x̂), dotted with each sensitivity column. Allocation-free.
+   */
+  dotStateGradient(grad: Float64Array, s: Float64Array, ncols: number, x: Float64Array, i: number): void {
+    for (let q = this.stepStart[i]!; q < this.stepStart[i + 1]!; q++) {
+      const k = this.byStep[q]!;
+      const w2 = 2 * this.weight[k]!;
+      const t = NX * k;
+      const o = NX * i;
+      const g0 = w2 * (x[o]! - this.target[t]!);
+      const g1 = w2 * (x[o + 1]! - this.target[t + 1]!);
+      const hasV = this.hasVelocity[k] === 1;
+      const g2 = hasV ? w2 * (x[o + 2]! - this.target[t + 2]!) : 0;
+      const g3 = hasV ? w2 * (x[o + 3]! - this.target[t + 3]!) : 0;
+      for (let j = 0; j < ncols; j++) {
+        const c = NX * j;
+        grad[j]! += g0 * s[c]! + g1 * s[c + 1]! + g2 * s[c + 2]! + g3 * s[c + 3]!;
+      }
+    }
+  }
+
   /** out[0..m-1] = r(x, u), the residual vector (phi = |r|^2). */
   residuals(out: Float64Array, x: Float64Array, u: Float64Array, layout: ControlLayout): Float64Array {
     for (let k = 0; k < this.count; k++) {

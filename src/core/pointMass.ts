@@ -14,10 +14,10 @@
  *
  * Every function stands beside its derivative: `step`, `stepJacobianX`, `stepJacobianU`, and the two
  * fused products, `stepTangent` (J_x dx + J_u da, forward mode) and `stepAdjoint` (J_x^T l and J_u^T l,
- * reverse mode). `simulateSweep` and `adjointSweep` run `step` and `stepAdjoint` over a stretch of
- * steps with the state in locals, for the solvers' hot loops (tests hold them equal to the per-step
- * kernels). All are allocation-free and alias-safe: they read
- * their inputs into locals before writing, so an output may be the same array region as an input.
+ * reverse mode). `simulateSweep`, `tangentSweep` and `adjointSweep` run `step`, `stepTangent` and
+ * `stepAdjoint` over a stretch of steps with the state in locals, for the solvers' hot loops (tests
+ * hold them equal to the per-step kernels). All are allocation-free and alias-safe: they read their
+ * inputs into locals before writing, so an output may be the same array region as an input.
  *
  * The drag Jacobian: d(-c|r|r)/dr = -c (|r| I + r r^T / |r|). Its limit at r = 0 is the zero matrix
  * (each entry is bounded by 2c|r|), so at zero relative velocity we use 0, which is exact.
@@ -302,6 +302,45 @@ export class PointMass2D {
     }
     l[lo + 2] = lvx;
     l[lo + 3] = lvy;
+  }
+
+  /**
+   * Forward sweep of one sensitivity column over steps from..to-1 with no input change:
+   * dx <- (dS/dx_i) dx, in place at dx[o..o+3]. The same maths as `stepTangent` with da = null, with
+   * the column in locals. Columns are independent, so the solver sweeps them one after another.
+   */
+  tangentSweep(dx: Float64Array, o: number, x: Float64Array, from: number, to: number): void {
+    const dt = this.dt,
+      c = this.drag,
+      wx = this.windX,
+      wy = this.windY;
+    let dpx = dx[o]!,
+      dpy = dx[o + 1]!,
+      dvx = dx[o + 2]!,
+      dvy = dx[o + 3]!;
+    for (let i = from; i < to; i++) {
+      let dAccX = 0,
+        dAccY = 0;
+      if (c !== 0) {
+        const q = NX * i;
+        const rx = x[q + 2]! - wx,
+          ry = x[q + 3]! - wy;
+        const sp = Math.sqrt(rx * rx + ry * ry);
+        if (sp > 0) {
+          const rDotDv = (rx * dvx + ry * dvy) / sp;
+          dAccX = -c * (sp * dvx + rx * rDotDv);
+          dAccY = -c * (sp * dvy + ry * rDotDv);
+        }
+      }
+      dpx += dt * dvx;
+      dpy += dt * dvy;
+      dvx += dt * dAccX;
+      dvy += dt * dAccY;
+    }
+    dx[o] = dpx;
+    dx[o + 1] = dpy;
+    dx[o + 2] = dvx;
+    dx[o + 3] = dvy;
   }
 
   /** Entries of the (symmetric) drag Jacobian D = -c (|r| I + r r^T/|r|) at velocity v. */

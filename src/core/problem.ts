@@ -86,9 +86,8 @@ export class Problem {
   readonly adjointState = new Float64Array(NX);
   /** Explicit state gradient dphi/dx_i (4). */
   readonly stateGradient = new Float64Array(NX);
-  /** Two rolling layers of forward sensitivities (nu * 4 each), allocated on first forward use. */
-  tangentA: Float64Array = new Float64Array(0);
-  tangentB: Float64Array = new Float64Array(0);
+  /** One layer of forward sensitivities (nu columns of 4), allocated on first forward use. */
+  private forwardColumns: Float64Array = new Float64Array(0);
   /** Two rolling tangent states for J v. */
   readonly jvpA = new Float64Array(NX);
   readonly jvpB = new Float64Array(NX);
@@ -112,6 +111,12 @@ export class Problem {
     this.fdControls = new Float64Array(this.nu);
   }
 
+  /** The forward-mode layer of nu sensitivity columns, allocated once on first use. */
+  forwardLayer(): Float64Array {
+    if (this.forwardColumns.length !== this.nu * NX) this.forwardColumns = new Float64Array(this.nu * NX);
+    return this.forwardColumns;
+  }
+
   /** The initial guess u_0: the scenario's start velocity (when free), zero forces. */
   initialControls(): Float64Array {
     return this.layout.initialControls(this.scenario.start.velocity);
@@ -131,11 +136,6 @@ export class Problem {
   ): number {
     switch (method) {
       case 'forward':
-        if (this.tangentA.length !== this.nu * NX) {
-          // Once per Problem: forward mode keeps two rolling layers of nu columns.
-          this.tangentA = new Float64Array(this.nu * NX);
-          this.tangentB = new Float64Array(this.nu * NX);
-        }
         return forwardGradient(this, u, grad);
       case 'adjoint':
         return adjointGradient(this, u, grad);

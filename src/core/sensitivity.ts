@@ -6,7 +6,8 @@
  *   dphi/du     = sum_i (dphi/dx_i) dx_i/du + (explicit dphi/du, the effort term)
  *
  * `forwardSensitivities` keeps dx_i/du_j for every timestep i (the app's table shows them);
- * `forwardGradient` keeps only two rolling layers, so its memory is 2 * nu * 4 doubles whatever N.
+ * `forwardGradient` keeps one layer of columns, carried in place, so its memory is nu * 4 doubles
+ * whatever N.
  * Cost: one tangent step per control per timestep, O(N * nu) -- cheap for the lecture's two controls,
  * quadratic in N with per-step forces (where the adjoint wins, see adjoint.ts).
  *
@@ -52,65 +53,49 @@ export function forwardSensitivities(
 
 /**
  * The gradient by forward sensitivities: writes dphi/du into `grad` and returns phi(u).
- * Allocation-free (uses the problem's scratch layers). Column j of a force at step m is zero up to
- * step m, so only the columns already "switched on" are propagated.
+ * Allocation-free. Columns are independent, so each is carried in place (one layer of nu columns)
+ * from keyframe step to keyframe step by `tangentSweep`, and dotted with dphi/dx at each keyframe step.
+ * The column of a force at step m is zero up to step m and (dS/da) e = dt e on the velocity at m + 1.
  */
 export function forwardGradient(p: Problem, u: Float64Array, grad: Float64Array): number {
   const { model, layout, objective, x, steps, nu } = p;
   simulate(p, u);
-  let cur = p.tangentA;
-  let next = p.tangentB;
-  cur.fill(0);
-  next.fill(0);
-  grad.fill(0, 0, nu);
-  for (let j = 0; j < nu; j++) layout.initialStateColumn(cur, NX * j, j);
-  const g = p.stateGradient;
-  const velocityEnd = layout.velocityOffset >= 0 ? 2 : 0;
+  const s = p.forwardLayer();
+  for (let j = 0; j < nu; j++) grad[j] = 0;
+  const velocityEnd = layout.velocityOffset >= 0 ? layout.velocityOffset + 2 : 0;
+  for (let j = 0; j < velocityEnd; j++) layout.initialStateColumn(s, NX * j, j);
   const f0 = layout.forceOffset;
-  let active = layout.hasForces ? velocityEnd : nu; // columns that can be nonzero at step 0
-  accumulate(p, 0, cur, active, grad, g);
-  for (let i = 0; i < steps; i++) {
-    const xo = NX * i;
-    // Columns of forces at steps < i stay as they are propagated; the two of step i switch on now.
-    const nowActive = layout.hasForces ? f0 + NA * (i + 1) : nu;
-    for (let j = 0; j < nowActive; j++) {
-      const isNew = j >= active;
-      model.stepTangent(next, NX * j, x, xo, cur, NX * j, isNew ? UNIT : null, isNew ? j - active : 0);
+  const dt = model.dt;
+  // `at` is the step the active columns have reached; force columns of steps < `at` are active.
+  let at = 0;
+  const kSteps = objective.keyframeSteps;
+  for (let q = 0; q < kSteps.length; q++) {
+    const k = kSteps[q]!;
+    for (let j = 0; j < velocityEnd; j++) model.tangentSweep(s, NX * j, x, at, k);
+    if (layout.hasForces) {
+      for (let m = 0; m < k; m++) {
+        for (let c = 0; c < NA; c++) {
+          const o = NX * (f0 + NA * m + c);
+          if (m >= at) {
+            // Switches on at step m + 1: dx_{m+1}/da_m = (dS/da) e_c.
+            s[o] = 0;
+            s[o + 1] = 0;
+            s[o + 2] = c === 0 ? dt : 0;
+            s[o + 3] = c === 1 ? dt : 0;
+            model.tangentSweep(s, o, x, m + 1, k);
+          } else model.tangentSweep(s, o, x, at, k);
+        }
+      }
     }
-    active = nowActive;
-    const t = cur;
-    cur = next;
-    next = t;
-    accumulate(p, i + 1, cur, active, grad, g);
+    at = k;
+    const active = layout.hasForces ? f0 + NA * k : nu;
+    objective.dotStateGradient(grad, s, active, x, k);
   }
   if (objective.effort > 0) {
     const twoLambda = 2 * objective.effort;
     for (let j = 0; j < NA * steps; j++) grad[f0 + j]! += twoLambda * u[f0 + j]!;
   }
   return objective.value(x, u, layout);
-}
-
-/** grad[j] += (dphi/dx_i) . S_i[:, j] for the active columns, when step i has keyframes. */
-function accumulate(
-  p: Problem,
-  i: number,
-  s: Float64Array,
-  active: number,
-  grad: Float64Array,
-  g: Float64Array,
-): void {
-  const obj = p.objective;
-  if (obj.stepStart[i] === obj.stepStart[i + 1]) return;
-  g.fill(0);
-  obj.addStateGradient(g, 0, p.x, i);
-  const g0 = g[0]!,
-    g1 = g[1]!,
-    g2 = g[2]!,
-    g3 = g[3]!;
-  for (let j = 0; j < active; j++) {
-    const o = NX * j;
-    grad[j]! += g0 * s[o]! + g1 * s[o + 1]! + g2 * s[o + 2]! + g3 * s[o + 3]!;
-  }
 }
 
 /** The gradient from full stored sensitivities (as the lecture's table shows it), for checking and display. */

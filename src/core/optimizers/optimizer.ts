@@ -104,8 +104,12 @@ export abstract class Optimizer {
   /** One iteration. Returns the stop reason when this run has ended (now or before), else null. */
   step(): StopReason | null {
     if (this.stopReason !== null) return this.stopReason;
-    this.previousU.set(this.u);
-    this.previousGradient.set(this.gradient);
+    // Index loops: TypedArray.set costs more than the copy itself for a handful of controls.
+    const { u, gradient, previousU, previousGradient } = this;
+    for (let j = 0; j < u.length; j++) {
+      previousU[j] = u[j]!;
+      previousGradient[j] = gradient[j]!;
+    }
     const previousObjective = this.objective;
     const phi = this.update();
     this.iteration++;
