@@ -161,7 +161,7 @@ describe('kernels are alias-safe, use offsets and return out', () => {
 
 describe('sweep kernels equal the per-step kernels', () => {
   test.each([0, 0.3])(
-    'drag %f: simulateSweep = repeated step, adjointSweep = repeated stepAdjoint',
+    'drag %f: simulateSweep = repeated step, tangentSweep = repeated stepTangent, adjointSweep = repeated stepAdjoint',
     (drag) => {
       const m = new PointMass2D({ dt: 0.05, gravity: 9.8, drag, wind: [2, -1] });
       const n = 25;
@@ -176,6 +176,12 @@ describe('sweep kernels equal the per-step kernels', () => {
       const c = Float64Array.from(a);
       m.simulateSweep(c, 10, n, inputs, 3, 2);
       expect(Array.from(c)).toEqual(Array.from(a));
+
+      const t1 = new Float64Array([9, 0.5, -1, 2, 3]);
+      const t2 = Float64Array.from(t1);
+      m.tangentSweep(t1, 1, a, 4, n);
+      for (let i = 4; i < n; i++) m.stepTangent(t2, 1, a, 4 * i, t2, 1, null, 0);
+      for (let r = 0; r < 5; r++) expect(t1[r]).toBeCloseTo(t2[r]!, 12);
 
       const l1 = new Float64Array([0.5, -1, 2, 3]);
       const l2 = Float64Array.from(l1);
