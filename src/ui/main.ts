@@ -1,3 +1,16 @@
-// Entry point of the browser app (placeholder until the app lands).
-const app = document.getElementById('app');
-if (app) app.textContent = 'Spacetime Control';
+/**
+ * Entry point of the browser app: loads the styles, starts the controller (which starts the solver
+ * worker and the views) and exposes the test and benchmark hook `window.__stc`.
+ */
+import './style.css';
+import { App } from './app.ts';
+import type { DebugHook } from './app.ts';
+
+declare global {
+  interface Window {
+    __stc?: DebugHook & { app: App };
+  }
+}
+
+const app = new App();
+window.__stc = { ...app.debugHook(), app };

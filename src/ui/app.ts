@@ -1,0 +1,625 @@
+/**
+ * The controller: turns what the user does (drag, keys, fields, buttons, links) into changes of the
+ * store and messages to the solver worker, and turns the worker's frames into drawn frames. Physics
+ * never runs here: the worker owns the optimization loop; this file decides *what* it should solve.
+ *
+ * Timing, in one place:
+ *  - Input changes the store at once and asks for a render; a new run (`configure`) is sent at the
+ *    start of the next animation frame, so a burst of pointer moves costs one configure per frame.
+ *  - Worker frames are kept (latest wins) and drawn in requestAnimationFrame; each is acknowledged
+ *    after it was drawn, which is the worker's credit to send the next. The UI never waits on it.
+ */
+import {
+  PRESETS,
+  Problem,
+  cloneScenario,
+  controlCount,
+  formatTableCsv,
+  lectureScenario,
+  presetById,
+  tableBlock,
+} from '../core/index.ts';
+import type { Scenario } from '../core/index.ts';
+import type { Frame, FromWorker, SensitivityWindow } from '../worker/protocol.ts';
+import { RenderClock } from './clock.ts';
+import type { FieldId } from './fields.ts';
+import { FIELDS, changedFields, checkFields, fieldTextOf } from './fields.ts';
+import { Metrics } from './metrics.ts';
+import { SPEEDS, TABLE_CONTROL_COLUMNS, TABLE_STEP_COLUMNS, URL_UPDATE_MS } from './settings.ts';
+import { SolverClient } from './solverClient.ts';
+import { AppStore } from './store.ts';
+import { hashOf, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
+import { ConvergenceChart } from './views/convergenceChart.ts';
+import { MainChart } from './views/mainChart.ts';
+import { ParameterPanel } from './views/parameterPanel.ts';
+import { Readout } from './views/readout.ts';
+import { SensitivityTable } from './views/sensitivityTable.ts';
+import { TargetHandles } from './views/targetHandles.ts';
+import { Transport } from './views/transport.ts';
+
+/** The elements the app needs from index.html. */
+function byId<T extends HTMLElement = HTMLElement>(id: string): T {
+  const el = document.getElementById(id);
+  if (!el) throw new Error(`index.html has no element #${id}`);
+  return el as T;
+}
+
+/** The test and benchmark hook (window.__stc). */
+export interface DebugHook {
+  state(): {
+    runId: number;
+    iteration: number | null;
+    objective: number | null;
+    controls: number[];
+    gradient: number[];
+    targets: { step: number; x: number; y: number }[];
+    arc: number[][];
+    playing: boolean;
+    speed: number | 'max';
+    stop: string | null;
+    stopDetail: string;
+    scenario: Scenario;
+  };
+  metrics: Metrics;
+}
+
+export class App {
+  readonly store = new AppStore();
+  readonly metrics = new Metrics();
+  private readonly solver: SolverClient;
+  private readonly clock: RenderClock;
+  private readonly mainChart: MainChart;
+  private readonly convergence: ConvergenceChart;
+  private readonly table: SensitivityTable;
+  private readonly readout: Readout;
+  private readonly panel: ParameterPanel;
+  private readonly transport: Transport;
+  private readonly handles: TargetHandles;
+  private readonly notice: HTMLElement;
+  /** Frames received since the last render, oldest first. */
+  private inbox: Frame[] = [];
+  /** A run to start at the next animation frame: warm (from the current controls) or cold. */
+  private pendingRun: { warm: boolean } | null = null;
+  private urlDirty = false;
+  private lastUrlWrite = -Infinity;
+  private lastHash = '';
+
+  constructor() {
+    const store = this.store;
+    this.notice = byId('notice');
+    this.clock = new RenderClock((now) => this.render(now));
+    this.solver = new SolverClient({
+      onMessage: (m) => this.onWorkerMessage(m),
+      onFailure: (message) => {
+        store.workerProblem = `The solver stopped working: ${message}. Reload the page to restart it.`;
+        store.dirty.readout = true;
+        this.clock.request();
+      },
+    });
+
+    const gd = byId('main-chart');
+    this.mainChart = new MainChart(gd, store);
+    this.handles = new TargetHandles(byId('handles'), gd, store, {
+      dragStart: (k) => this.dragStart(k),
+      dragMove: (k, x, y, t) => this.moveTarget(k, x, y, t),
+      dragEnd: () => this.dragEnd(),
+      nudge: (k, x, y) => this.moveTarget(k, x, y, performance.now()),
+      select: (k) => this.selectKeyframe(k),
+    });
+    this.convergence = new ConvergenceChart(byId('convergence-chart'));
+    this.table = new SensitivityTable(
+      byId<HTMLTableElement>('sensitivity-table'),
+      byId('table-caption'),
+      byId('table-pager'),
+      store,
+      {
+        hoverStep: (i) => {
+          if (store.highlightStep === i) return;
+          store.highlightStep = i;
+          store.dirty.chart = store.dirty.table = true;
+          this.clock.request();
+        },
+        page: (step0, col0) => {
+          store.tableStep0 = step0;
+          store.tableCol0 = col0;
+          store.dirty.table = true;
+          this.sendSensitivityWindow();
+          this.clock.request();
+        },
+      },
+      TABLE_STEP_COLUMNS,
+      TABLE_CONTROL_COLUMNS,
+    );
+    this.readout = new Readout(
+      {
+        iteration: byId('readout-iteration'),
+        objective: byId('readout-objective'),
+        controls: byId('readout-controls'),
+        gradient: byId('readout-gradient'),
+        gradientNorm: byId('readout-gradient-norm'),
+        stop: byId('readout-stop'),
+        solver: byId('readout-solver'),
+        banner: byId('banner'),
+      },
+      store,
+    );
+    this.panel = new ParameterPanel(
+      byId('fields'),
+      byId<HTMLSelectElement>('preset'),
+      byId('other-errors'),
+      byId('target-legend'),
+      store,
+      { fieldInput: (id, text) => this.fieldInput(id, text), preset: (id) => this.choosePreset(id) },
+    );
+    this.transport = new Transport(
+      {
+        play: byId<HTMLButtonElement>('play'),
+        step: byId<HTMLButtonElement>('step'),
+        reset: byId<HTMLButtonElement>('reset'),
+        speed: byId<HTMLInputElement>('speed'),
+        speedLabel: byId('speed-label'),
+      },
+      store,
+      {
+        togglePlay: () => this.togglePlay(),
+        step: () => this.step(),
+        reset: () => this.reset(),
+        speed: (i) => this.setSpeed(i),
+      },
+    );
+
+    byId('export-csv').addEventListener('click', () => this.exportCsv());
+    byId('export-scenario').addEventListener('click', () =>
+      download(
+        `${slug(store.scenario.name)}.scenario.json`,
+        scenarioJson(store.scenario),
+        'application/json',
+      ),
+    );
+    const importInput = byId<HTMLInputElement>('import-file');
+    byId('import-scenario').addEventListener('click', () => importInput.click());
+    importInput.addEventListener('change', () => void this.importFile(importInput));
+    byId('copy-link').addEventListener('click', () => void this.copyLink());
+    document.addEventListener('keydown', (e) => this.onShortcut(e));
+    window.addEventListener('hashchange', () => {
+      if (location.hash !== this.lastHash) this.loadHash();
+    });
+    new IntersectionObserver((entries) => {
+      const visible = entries.some((e) => e.isIntersecting);
+      if (visible === store.tableVisible) return;
+      store.tableVisible = visible;
+      store.dirty.table = true;
+      this.sendSensitivityWindow();
+      this.clock.request();
+    }).observe(byId('sensitivity-table'));
+    new ResizeObserver(() => this.handles.position()).observe(gd);
+
+    this.loadHash();
+    this.restart(false);
+    this.clock.request();
+  }
+
+  /** The hook for tests and the benchmark. */
+  debugHook(): DebugHook {
+    const store = this.store;
+    return {
+      state: () => {
+        const f = store.frame;
+        const arc: number[][] = [];
+        if (f)
+          for (let i = 0; i < f.trajectory.length; i += 4) arc.push([f.trajectory[i]!, f.trajectory[i + 1]!]);
+        return {
+          runId: store.runId,
+          iteration: f ? f.iteration : null,
+          objective: f ? f.objective : null,
+          controls: f ? Array.from(f.controls) : [],
+          gradient: f ? Array.from(f.gradient) : [],
+          targets: store.scenario.keyframes.map((k) => ({
+            step: k.step,
+            x: k.position[0],
+            y: k.position[1],
+          })),
+          arc,
+          playing: store.playing,
+          speed: store.speed,
+          stop: f ? f.stop : null,
+          stopDetail: f ? f.stopDetail : '',
+          scenario: cloneScenario(store.scenario),
+        };
+      },
+      metrics: this.metrics,
+    };
+  }
+
+  // ----- Runs -------------------------------------------------------------------------------------
+
+  /** Asks for a new run at the next animation frame (warm: from the current controls). */
+  private restart(warm: boolean): void {
+    this.pendingRun = { warm: this.pendingRun ? this.pendingRun.warm && warm : warm };
+    this.urlDirty = true;
+    this.clock.request();
+  }
+
+  private workerSpeed(): number | 'max' {
+    return this.store.draggingKeyframe !== null ? 'max' : this.store.speed;
+  }
+
+  private windowForWorker(): SensitivityWindow | null {
+    const s = this.store;
+    return s.sensitivityWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
+  }
+
+  private flushRun(): void {
+    const pending = this.pendingRun;
+    if (!pending) return;
+    this.pendingRun = null;
+    const s = this.store;
+    s.runId++;
+    const current = s.frame?.controls;
+    const warmStart =
+      pending.warm && current && current.length === controlCount(s.scenario)
+        ? Float64Array.from(current)
+        : null;
+    if (!warmStart) s.coldRunId = s.runId;
+    this.solver.send(
+      {
+        type: 'configure',
+        runId: s.runId,
+        scenario: cloneScenario(s.scenario),
+        warmStart,
+        playing: s.playing,
+        speed: this.workerSpeed(),
+        sensitivities: this.windowForWorker(),
+      },
+      warmStart ? [warmStart.buffer] : [],
+    );
+  }
+
+  private sendSensitivityWindow(): void {
+    this.solver.send({ type: 'sensitivities', window: this.windowForWorker() });
+  }
+
+  private onWorkerMessage(m: FromWorker): void {
+    const s = this.store;
+    switch (m.type) {
+      case 'frame':
+        this.metrics.framesReceived++;
+        if (m.runId < s.runId) {
+          // A stale run's frame: not drawn, but acknowledged so the worker is never left waiting.
+          this.solver.send({ type: 'ack', frameId: m.frameId });
+          return;
+        }
+        this.inbox.push(m);
+        this.clock.request();
+        return;
+      case 'invalid':
+        if (m.runId !== s.runId) return;
+        s.workerProblem = `The solver rejected these settings: ${m.errors.map((e) => `${e.field} ${e.message}`).join('; ')}`;
+        s.dirty.readout = true;
+        this.clock.request();
+        return;
+      case 'error':
+        s.workerProblem = `Solver error: ${m.message}`;
+        s.dirty.readout = true;
+        this.clock.request();
+        return;
+      default: {
+        const never: never = m;
+        throw new Error(`unknown message from the worker: ${JSON.stringify(never)}`);
+      }
+    }
+  }
+
+  // ----- Render -----------------------------------------------------------------------------------
+
+  private render(now: number): void {
+    const t0 = performance.now();
+    const s = this.store;
+    this.flushRun();
+    if (this.mainChart.busy) {
+      // Plotly is still drawing the previous frame: keep what arrived for the next animation frame.
+      this.clock.request();
+      return;
+    }
+    const frames = this.inbox;
+    this.inbox = [];
+    for (const f of frames) if (f.runId === s.runId) s.acceptFrame(f);
+
+    const d = s.dirty;
+    if (d.chart) void this.mainChart.draw().then(() => this.handles.position());
+    if (d.convergence) this.convergence.draw(s.history);
+    if (d.table && s.tableVisible) this.table.draw();
+    if (d.readout || d.transport) this.readout.draw();
+    if (d.fields) this.panel.draw();
+    if (d.transport) this.transport.draw();
+    d.chart = d.convergence = d.readout = d.fields = d.transport = false;
+    if (s.tableVisible) d.table = false;
+
+    for (const f of frames) this.solver.send({ type: 'ack', frameId: f.frameId });
+    if (frames.length > 0) {
+      const f = s.frame;
+      this.metrics.drawn(
+        now,
+        performance.now() - t0,
+        performance.now(),
+        f?.runId ?? -1,
+        f?.trajectory ?? null,
+        f?.iterationsPerSecond ?? 0,
+      );
+    }
+    this.writeUrl(now);
+  }
+
+  private writeUrl(now: number): void {
+    if (!this.urlDirty || now - this.lastUrlWrite < URL_UPDATE_MS) {
+      if (this.urlDirty) this.clock.request();
+      return;
+    }
+    this.urlDirty = false;
+    this.lastUrlWrite = now;
+    const hash = hashOf(this.store.scenario);
+    const atStart = this.store.presetId === 'lecture' && location.hash === '';
+    if (hash !== location.hash && !atStart) {
+      this.lastHash = hash;
+      history.replaceState(null, '', hash);
+    }
+  }
+
+  // ----- Transport --------------------------------------------------------------------------------
+
+  private togglePlay(): void {
+    const s = this.store;
+    s.playing = !s.playing;
+    this.solver.send({ type: s.playing ? 'play' : 'pause' });
+    s.dirty.transport = s.dirty.readout = true;
+    this.clock.request();
+  }
+
+  private step(): void {
+    const s = this.store;
+    this.flushRun();
+    s.playing = false;
+    this.solver.send({ type: 'step' });
+    s.dirty.transport = s.dirty.readout = true;
+    this.clock.request();
+  }
+
+  private reset(): void {
+    this.mainChart.refit();
+    this.restart(false);
+  }
+
+  private setSpeed(index: number): void {
+    const s = this.store;
+    s.speedIndex = Math.max(0, Math.min(SPEEDS.length - 1, index));
+    if (s.draggingKeyframe === null) this.solver.send({ type: 'speed', speed: s.speed });
+    s.dirty.transport = true;
+    this.clock.request();
+  }
+
+  // ----- Target -----------------------------------------------------------------------------------
+
+  private selectKeyframe(k: number): void {
+    const s = this.store;
+    if (s.selectedKeyframe === k) return;
+    s.selectedKeyframe = k;
+    for (const f of FIELDS) {
+      if (!f.id.startsWith('target-')) continue;
+      s.fieldTexts[f.id] = fieldTextOf(f, s.scenario, k);
+      delete s.fieldErrors[f.id];
+    }
+    s.dirty.fields = s.dirty.chart = true;
+    this.clock.request();
+  }
+
+  private dragStart(k: number): void {
+    const s = this.store;
+    this.selectKeyframe(k);
+    s.draggingKeyframe = k;
+    // Follow the pointer at full speed: at a teaching pace each move would restart a run that never got going.
+    if (s.playing) this.solver.send({ type: 'speed', speed: 'max' });
+    s.dirty.readout = true;
+    this.clock.request();
+  }
+
+  private dragEnd(): void {
+    const s = this.store;
+    s.draggingKeyframe = null;
+    this.solver.send({ type: 'speed', speed: s.speed });
+    this.urlDirty = true;
+    s.dirty.readout = s.dirty.chart = true;
+    this.clock.request();
+  }
+
+  private moveTarget(k: number, x: number, y: number, time: number): void {
+    const s = this.store;
+    const key = s.scenario.keyframes[k];
+    if (!key || !Number.isFinite(x) || !Number.isFinite(y)) return;
+    if (key.position[0] === x && key.position[1] === y) return;
+    if (s.selectedKeyframe !== k) this.selectKeyframe(k);
+    s.fieldTexts['target-x'] = String(x);
+    s.fieldTexts['target-y'] = String(y);
+    this.metrics.move(time, x, y, key.step, s.runId + (this.pendingRun ? 1 : 0));
+    this.applyFields();
+  }
+
+  // ----- Fields and presets -----------------------------------------------------------------------
+
+  private fieldInput(id: FieldId, text: string): void {
+    this.store.fieldTexts[id] = text;
+    this.applyFields();
+  }
+
+  /** Validates every field; runs the result when it is good and differs from what runs now. */
+  private applyFields(): void {
+    const s = this.store;
+    const check = checkFields(s.scenario, s.selectedKeyframe, s.fieldTexts);
+    s.fieldErrors = check.fieldErrors;
+    s.otherErrors = check.otherErrors;
+    s.dirty.fields = true;
+    if (check.scenario && JSON.stringify(check.scenario) !== JSON.stringify(s.scenario)) {
+      const changed = changedFields(s.scenario, check.scenario, s.selectedKeyframe);
+      const warm = changed.every((id) => FIELDS.find((f) => f.id === id)?.warmStart === true);
+      s.scenario = check.scenario;
+      s.presetId = '';
+      s.dirty.chart = s.dirty.readout = s.dirty.table = true;
+      if (!warm) this.mainChart.refit();
+      this.restart(warm);
+    }
+    this.clock.request();
+  }
+
+  private choosePreset(id: string): void {
+    const p = presetById(id);
+    if (!p) {
+      this.store.dirty.fields = true;
+      this.clock.request();
+      return;
+    }
+    this.useScenario(p.scenario(), p.id);
+  }
+
+  private useScenario(scenario: Scenario, presetId: string): void {
+    this.store.setScenario(scenario, presetId);
+    this.store.tableStep0 = this.store.tableCol0 = 0;
+    this.mainChart.refit();
+    this.restart(false);
+  }
+
+  /** Reads the scenario from the URL hash, if it holds one. */
+  private loadHash(): void {
+    const r = scenarioFromHash(location.hash);
+    if (!r) return;
+    this.lastHash = location.hash;
+    if (!r.ok) {
+      this.showNotice(`The link’s scenario could not be used (${r.message}); showing the lecture example.`);
+      this.useScenario(lectureScenario(), 'lecture');
+      return;
+    }
+    const same = PRESETS.find((p) => JSON.stringify(p.scenario()) === JSON.stringify(r.scenario));
+    this.useScenario(r.scenario, same?.id ?? '');
+    this.showNotice('');
+  }
+
+  private showNotice(text: string): void {
+    this.notice.textContent = text;
+    this.notice.hidden = text === '';
+  }
+
+  private async importFile(input: HTMLInputElement): Promise<void> {
+    const file = input.files?.[0];
+    input.value = '';
+    if (!file) return;
+    const r = scenarioFromJson(await file.text());
+    if (!r.ok) {
+      this.showNotice(`${file.name} could not be used: ${r.message}`);
+      return;
+    }
+    this.showNotice(`Loaded ${file.name}.`);
+    this.useScenario(r.scenario, '');
+  }
+
+  private async copyLink(): Promise<void> {
+    const hash = hashOf(this.store.scenario);
+    this.lastHash = hash;
+    history.replaceState(null, '', hash);
+    try {
+      await navigator.clipboard.writeText(location.href);
+      this.showNotice('Link copied: it opens this scenario.');
+    } catch {
+      this.showNotice(`Copy this link: ${location.href}`);
+    }
+  }
+
+  // ----- Export -----------------------------------------------------------------------------------
+
+  /** The table of the current iterate as CSV, in the CLI's `table --format csv` format. */
+  csvOfCurrentIterate(): string | null {
+    const s = this.store;
+    const f = s.frame;
+    if (!f) return null;
+    const problem = new Problem(s.scenario);
+    const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, problem.nu);
+    // All controls when they are few (the lecture's table); the table's page of them with god forces.
+    const block =
+      problem.nu <= 16
+        ? tableBlock(problem, f.controls, f.iteration)
+        : tableBlock(problem, f.controls, f.iteration, win.col0, win.ncols);
+    return formatTableCsv([block]);
+  }
+
+  private exportCsv(): void {
+    const csv = this.csvOfCurrentIterate();
+    if (csv === null) return;
+    download(`sensitivity-table-iteration-${this.store.frame?.iteration ?? 0}.csv`, csv, 'text/csv');
+  }
+
+  // ----- Keyboard ---------------------------------------------------------------------------------
+
+  private onShortcut(e: KeyboardEvent): void {
+    if (e.defaultPrevented || e.ctrlKey || e.metaKey || e.altKey) return;
+    const t = e.target as HTMLElement | null;
+    if (
+      t &&
+      (t.closest('input, select, textarea, [contenteditable="true"]') ||
+        t.classList.contains('target-handle'))
+    )
+      return;
+    const onButton = t?.closest('button, summary, a') != null;
+    switch (e.key) {
+      case ' ':
+        if (onButton) return; // Space presses the focused button
+        e.preventDefault();
+        this.togglePlay();
+        return;
+      case 'p':
+      case 'P':
+        this.togglePlay();
+        return;
+      case 's':
+      case 'S':
+      case 'ArrowRight':
+        e.preventDefault();
+        this.step();
+        return;
+      case 'r':
+      case 'R':
+        this.reset();
+        return;
+      case ']':
+      case '+':
+      case '=':
+        this.setSpeed(this.store.speedIndex + 1);
+        return;
+      case '[':
+      case '-':
+        this.setSpeed(this.store.speedIndex - 1);
+        return;
+      case 't':
+      case 'T':
+        e.preventDefault();
+        this.handles.focus();
+        return;
+    }
+  }
+}
+
+function slug(name: string): string {
+  return (
+    name
+      .toLowerCase()
+      .replace(/[^a-z0-9]+/g, '-')
+      .replace(/^-|-$/g, '') || 'scenario'
+  );
+}
+
+function download(name: string, text: string, type: string): void {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}

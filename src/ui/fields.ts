@@ -1,0 +1,219 @@
+/**
+ * The parameter fields of the app: which scenario value each edits, what is allowed (said beside the
+ * field when the text is wrong), and how the text of all fields becomes a candidate scenario. Pure
+ * functions of the scenario and the texts, no DOM, so they are easy to reason about and to test.
+ *
+ * Validation is the core's (`validateProblem`): the UI only turns text into numbers and maps the core's
+ * field paths back to its fields with `errorsFor`.
+ */
+import { LIMITS, cloneScenario, errorsFor, validateProblem } from '../core/index.ts';
+import type { Scenario, ValidationError } from '../core/index.ts';
+
+export type FieldId =
+  'steps' | 'target-step' | 'dt' | 'gravity' | 'step-size' | 'vx' | 'vy' | 'target-x' | 'target-y';
+
+export interface FieldSpec {
+  id: FieldId;
+  label: string;
+  /** Unit shown after the field, or '' when it has none. */
+  unit: string;
+  /** Short help (tooltip and screen readers). */
+  help: string;
+  /** What is allowed, said when the text is not a number at all. */
+  allowed: string;
+  /** Whether a change restarts from the current controls (target moves) or from the initial guess. */
+  warmStart: boolean;
+  /** The core's field path of this value, for `errorsFor`, given the selected keyframe. */
+  path(keyframe: number): string;
+  read(s: Scenario, keyframe: number): number;
+  write(s: Scenario, keyframe: number, v: number): void;
+}
+
+const kf = (s: Scenario, k: number) => s.keyframes[Math.min(k, s.keyframes.length - 1)]!;
+const coord = `a number from −${LIMITS.maxCoordinate.toExponential(0)} to ${LIMITS.maxCoordinate.toExponential(0)}`;
+
+export const FIELDS: readonly FieldSpec[] = [
+  {
+    id: 'steps',
+    label: 'Steps N',
+    unit: '',
+    help: 'Number of timesteps: the trajectory has states x₀ … x_N',
+    allowed: `a whole number from 1 to ${LIMITS.maxSteps}`,
+    warmStart: false,
+    path: () => 'steps',
+    read: (s) => s.steps,
+    write: (s, _k, v) => void (s.steps = v),
+  },
+  {
+    id: 'target-step',
+    label: 'Target step k',
+    unit: '',
+    help: 'The timestep at which the arc must reach the target',
+    allowed: 'a whole timestep from 0 to N',
+    warmStart: false,
+    path: (k) => `keyframes[${k}].step`,
+    read: (s, k) => kf(s, k).step,
+    write: (s, k, v) => void (kf(s, k).step = v),
+  },
+  {
+    id: 'dt',
+    label: 'Timestep dt',
+    unit: 's',
+    help: 'Length of one explicit Euler step',
+    allowed: `a number greater than 0 and at most ${LIMITS.maxDt}`,
+    warmStart: false,
+    path: () => 'dt',
+    read: (s) => s.dt,
+    write: (s, _k, v) => void (s.dt = v),
+  },
+  {
+    id: 'gravity',
+    label: 'Gravity g',
+    unit: 'm/s²',
+    help: 'Gravitational acceleration, pulling towards −y (9.8 on Earth)',
+    allowed: `a number from −${LIMITS.maxGravity} to ${LIMITS.maxGravity}`,
+    warmStart: false,
+    path: () => 'gravity',
+    read: (s) => s.gravity,
+    write: (s, _k, v) => void (s.gravity = v),
+  },
+  {
+    id: 'step-size',
+    label: 'GD step size',
+    unit: '',
+    help: 'Gradient-descent step: u ← u − step · dφ/du (the lecture uses 0.01)',
+    allowed: `a number greater than 0 and at most ${LIMITS.maxStepSize.toExponential(0)}`,
+    warmStart: false,
+    path: () => 'optimizer.stepSize',
+    read: (s) => s.optimizer.stepSize,
+    write: (s, _k, v) => void (s.optimizer.stepSize = v),
+  },
+  {
+    id: 'vx',
+    label: 'Initial guess vx',
+    unit: 'm/s',
+    help: 'Initial x velocity the optimization starts from (control c1)',
+    allowed: coord,
+    warmStart: false,
+    path: () => 'start.velocity[0]',
+    read: (s) => s.start.velocity[0],
+    write: (s, _k, v) => void (s.start.velocity[0] = v),
+  },
+  {
+    id: 'vy',
+    label: 'Initial guess vy',
+    unit: 'm/s',
+    help: 'Initial y velocity the optimization starts from (control c2)',
+    allowed: coord,
+    warmStart: false,
+    path: () => 'start.velocity[1]',
+    read: (s) => s.start.velocity[1],
+    write: (s, _k, v) => void (s.start.velocity[1] = v),
+  },
+  {
+    id: 'target-x',
+    label: 'Target x',
+    unit: 'm',
+    help: 'Where the arc must be at step k (drag the target or use the arrow keys)',
+    allowed: coord,
+    warmStart: true,
+    path: (k) => `keyframes[${k}].position[0]`,
+    read: (s, k) => kf(s, k).position[0],
+    write: (s, k, v) => void (kf(s, k).position[0] = v),
+  },
+  {
+    id: 'target-y',
+    label: 'Target y',
+    unit: 'm',
+    help: 'Where the arc must be at step k (drag the target or use the arrow keys)',
+    allowed: coord,
+    warmStart: true,
+    path: (k) => `keyframes[${k}].position[1]`,
+    read: (s, k) => kf(s, k).position[1],
+    write: (s, k, v) => void (kf(s, k).position[1] = v),
+  },
+];
+
+export type FieldTexts = Record<FieldId, string>;
+
+/** The text a field shows for a scenario value (the shortest that reads back as the same number). */
+export function fieldTextOf(spec: FieldSpec, s: Scenario, keyframe: number): string {
+  return String(spec.read(s, keyframe));
+}
+
+export function fieldTextsOf(s: Scenario, keyframe: number): FieldTexts {
+  const out = {} as FieldTexts;
+  for (const f of FIELDS) out[f.id] = fieldTextOf(f, s, keyframe);
+  return out;
+}
+
+/** Reads a field's text as a number; null when it is not one (empty, letters, a comma decimal). */
+export function parseFieldText(text: string): number | null {
+  const t = text.trim().replace(/^−/, '-');
+  if (t === '' || !/^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(t)) return null;
+  const v = Number(t);
+  return Number.isFinite(v) ? v : null;
+}
+
+export interface FieldCheck {
+  /** Message per field with a problem (what is wrong and what is allowed). */
+  fieldErrors: Partial<Record<FieldId, string>>;
+  /** Problems that belong to no field (for example a too costly gradient method). */
+  otherErrors: string[];
+  /**
+   * The scenario to run: the last good one with every field applied that has no problem of its own,
+   * or null when even that is not valid (a combination of fields is wrong).
+   */
+  scenario: Scenario | null;
+}
+
+const sentence = (m: string): string => `${m.charAt(0).toUpperCase()}${m.slice(1)}.`;
+
+/**
+ * Checks all field texts against the last good scenario. The fields are checked together (k must not
+ * exceed N), so an error can appear on a field the user did not touch; the message says why.
+ */
+export function checkFields(base: Scenario, keyframe: number, texts: FieldTexts): FieldCheck {
+  const fieldErrors: Partial<Record<FieldId, string>> = {};
+  const candidate = cloneScenario(base);
+  for (const f of FIELDS) {
+    const v = parseFieldText(texts[f.id]);
+    if (v === null) {
+      fieldErrors[f.id] =
+        texts[f.id].trim() === ''
+          ? `Enter a value: ${f.allowed}.`
+          : `“${texts[f.id].trim()}” is not a number; enter ${f.allowed}.`;
+      continue;
+    }
+    f.write(candidate, keyframe, v);
+  }
+  const errors: ValidationError[] = validateProblem(candidate);
+  const claimed = new Set<ValidationError>();
+  for (const f of FIELDS) {
+    const mine = errorsFor(errors, f.path(keyframe));
+    mine.forEach((e) => claimed.add(e));
+    if (mine.length > 0 && fieldErrors[f.id] === undefined) {
+      fieldErrors[f.id] = mine.map((e) => sentence(e.message)).join(' ');
+    }
+  }
+  const otherErrors = errors.filter((e) => !claimed.has(e)).map((e) => `${e.field}: ${e.message}`);
+
+  let scenario: Scenario | null = null;
+  if (Object.keys(fieldErrors).length === 0 && otherErrors.length === 0) scenario = candidate;
+  else {
+    // Apply only the fields that are fine on their own; keep the last good value of the others.
+    const partial = cloneScenario(base);
+    for (const f of FIELDS) {
+      if (fieldErrors[f.id] !== undefined) continue;
+      const v = parseFieldText(texts[f.id]);
+      if (v !== null) f.write(partial, keyframe, v);
+    }
+    if (validateProblem(partial).length === 0) scenario = partial;
+  }
+  return { fieldErrors, otherErrors, scenario };
+}
+
+/** Which fields differ between two scenarios (to decide between a warm and a cold restart). */
+export function changedFields(a: Scenario, b: Scenario, keyframe: number): FieldId[] {
+  return FIELDS.filter((f) => !Object.is(f.read(a, keyframe), f.read(b, keyframe))).map((f) => f.id);
+}

@@ -1,0 +1,78 @@
+/**
+ * Measurements of the running app for the e2e tests and the UI benchmark (bench/ui.bench.ts), exposed
+ * as `window.__stc`: per drawn frame its time and the main-thread work it took, and per drag move the
+ * latency to the first drawn frame whose arc meets the moved target. Cheap enough to stay on always.
+ */
+import { ON_TARGET_TOLERANCE } from './settings.ts';
+
+const MAX_RECORDS = 20_000;
+
+interface Move {
+  time: number;
+  x: number;
+  y: number;
+  step: number;
+  /** Runs up to this id started before the move; only a later run can answer it. */
+  runIdBefore: number;
+  done: boolean;
+}
+
+export class Metrics {
+  /** rAF timestamps of drawn frames (ms, performance.now clock). */
+  frameTimes: number[] = [];
+  /** Main-thread work per drawn frame (ms): applying frames, Plotly calls, DOM updates. */
+  frameWork: number[] = [];
+  /** Worker frames received, and drawn. */
+  framesReceived = 0;
+  framesDrawn = 0;
+  /** Latency (ms) from a drag move to the first drawn frame on that move's target. */
+  dragLatencies: number[] = [];
+  movesRecorded = 0;
+  /** Worker iterations per second, as the worker reported in each drawn frame. */
+  workerRates: number[] = [];
+  private lastMove: Move | null = null;
+
+  reset(): void {
+    this.frameTimes = [];
+    this.frameWork = [];
+    this.framesReceived = 0;
+    this.framesDrawn = 0;
+    this.dragLatencies = [];
+    this.movesRecorded = 0;
+    this.workerRates = [];
+    this.lastMove = null;
+  }
+
+  move(time: number, x: number, y: number, step: number, runIdBefore: number): void {
+    this.movesRecorded++;
+    this.lastMove = { time, x, y, step, runIdBefore, done: false };
+  }
+
+  /** Records a drawn frame; `trajectory` and `runId` are the frame's, `now` is performance.now(). */
+  drawn(
+    rafTime: number,
+    work: number,
+    now: number,
+    runId: number,
+    trajectory: Float64Array | null,
+    rate: number,
+  ): void {
+    this.framesDrawn++;
+    if (this.frameTimes.length >= MAX_RECORDS) {
+      this.frameTimes.shift();
+      this.frameWork.shift();
+    }
+    this.frameTimes.push(rafTime);
+    this.frameWork.push(work);
+    if (rate > 0 && this.workerRates.length < MAX_RECORDS) this.workerRates.push(rate);
+    const m = this.lastMove;
+    if (!m || m.done || !trajectory || runId <= m.runIdBefore) return;
+    const px = trajectory[4 * m.step];
+    const py = trajectory[4 * m.step + 1];
+    if (px === undefined || py === undefined) return;
+    if (Math.hypot(px - m.x, py - m.y) <= ON_TARGET_TOLERANCE) {
+      m.done = true;
+      if (this.dragLatencies.length < MAX_RECORDS) this.dragLatencies.push(now - m.time);
+    }
+  }
+}

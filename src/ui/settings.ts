@@ -1,0 +1,48 @@
+/**
+ * Tuning constants of the app's behaviour (not of the physics, which lives in the scenario), each with
+ * its unit and why it has that value. Visual theme (colours, fonts) is in theme.ts.
+ */
+import type { Speed } from '../worker/protocol.ts';
+
+/** Speeds offered by the slider, in iterations per second; 'max' is as fast as the worker goes. */
+export const SPEEDS: readonly Speed[] = [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 'max'];
+
+/** Index into SPEEDS at start: 2 it/s, slow enough to follow each step in class, fast enough to see motion. */
+export const DEFAULT_SPEED_INDEX = 1;
+
+/** Ghost arcs kept behind the current one: the lecture's "Trajectories" figure shows about this many. */
+export const GHOST_COUNT = 6;
+
+/** Most points drawn per arc; longer trajectories are thinned (SVG markers cost ~70 µs each per redraw). */
+export const MAX_ARC_POINTS = 2000;
+
+/** Markers are drawn on the arc (one per timestep) only up to this many timesteps; beyond, lines only. */
+export const MAX_ARC_MARKERS = 200;
+
+/** Most iterations kept in the convergence chart of one run; beyond, every other point is dropped. */
+export const MAX_HISTORY_POINTS = 20_000;
+
+/** Timestep columns shown at once in the sensitivity table (it pages beyond this). */
+export const TABLE_STEP_COLUMNS = 21;
+
+/** Controls (c1, c2, ...) shown at once in the sensitivity table. */
+export const TABLE_CONTROL_COLUMNS = 2;
+
+/** Keyboard nudge of the target as a fraction of the visible x range; Shift multiplies it by 10. */
+export const NUDGE_FRACTION = 0.005;
+export const NUDGE_SHIFT_FACTOR = 10;
+
+/** Padding around the content when the main chart picks its view, as a fraction of the content size. */
+export const VIEW_PADDING = 0.12;
+
+/** The view shrinks only when the content fills less than this fraction of it (hysteresis: no jitter). */
+export const VIEW_SHRINK_BELOW = 0.35;
+
+/** Smallest view extent in m, so a degenerate (all points equal) scene still has a scale. */
+export const MIN_VIEW_EXTENT = 1;
+
+/** Least time between URL hash updates in ms while dragging (history.replaceState is not free). */
+export const URL_UPDATE_MS = 300;
+
+/** Distance from the target in m under which the arc counts as "on target" (bench latency, e2e tests). */
+export const ON_TARGET_TOLERANCE = 1e-3;

@@ -1,0 +1,197 @@
+/**
+ * The app's state, in one place: the scenario the worker runs (the last good one), what the user typed,
+ * the latest finite iterate the worker streamed, the recent arcs, the convergence history, and the view
+ * state (playing, speed, dragging, highlighted timestep). Views only read it; the controller (app.ts)
+ * changes it and tells the views what changed through `dirty` flags, which the render loop clears
+ * after drawing. No physics is computed here: every number about the arc comes from the worker.
+ */
+import { cloneScenario, lectureScenario } from '../core/index.ts';
+import type { Scenario } from '../core/index.ts';
+import type { Frame, SensitivityWindow, Speed } from '../worker/protocol.ts';
+import type { FieldId, FieldTexts } from './fields.ts';
+import { fieldTextsOf } from './fields.ts';
+import { DEFAULT_SPEED_INDEX, GHOST_COUNT, MAX_HISTORY_POINTS, SPEEDS } from './settings.ts';
+
+/** The latest frame the UI accepted: a worker frame whose trajectory is finite. */
+export type IterateFrame = Frame;
+
+/** Objective and gradient norm per iteration of the current run, thinned when it grows long. */
+export class History {
+  iterations: number[] = [];
+  objective: number[] = [];
+  gradientNorm: number[] = [];
+  /**
+   * Changes whenever points are removed (clear, thinning), so a view that appended the first n points
+   * knows whether it can append the rest or must redraw.
+   */
+  generation = 0;
+  /** Keep every `stride`-th iteration (doubles each time the buffer fills). */
+  private stride = 1;
+
+  clear(): void {
+    this.iterations = [];
+    this.objective = [];
+    this.gradientNorm = [];
+    this.stride = 1;
+    this.generation++;
+  }
+
+  append(its: Float64Array, obj: Float64Array, gn: Float64Array): void {
+    let last = this.iterations.length > 0 ? this.iterations[this.iterations.length - 1]! : -1;
+    for (let i = 0; i < its.length; i++) {
+      const it = its[i]!;
+      if (it <= last || it % this.stride !== 0) continue;
+      this.iterations.push(it);
+      this.objective.push(obj[i]!);
+      this.gradientNorm.push(gn[i]!);
+      last = it;
+    }
+    if (this.iterations.length > MAX_HISTORY_POINTS) {
+      this.stride *= 2;
+      const keep = (_: number, i: number): boolean => this.iterations[i]! % this.stride === 0;
+      this.objective = this.objective.filter(keep);
+      this.gradientNorm = this.gradientNorm.filter(keep);
+      this.iterations = this.iterations.filter((it) => it % this.stride === 0);
+      this.generation++;
+    }
+  }
+}
+
+export interface Dirty {
+  /** The main chart (arc, ghosts, target, highlight). */
+  chart: boolean;
+  convergence: boolean;
+  table: boolean;
+  readout: boolean;
+  /** The parameter fields' texts (not while the user is typing in them). */
+  fields: boolean;
+  /** The transport bar (play state, speed). */
+  transport: boolean;
+}
+
+export class AppStore {
+  /** The scenario the worker runs: always valid (the last good settings). */
+  scenario: Scenario = lectureScenario();
+  /** Id of the preset the scenario came from, or '' once edited by hand or loaded from a link. */
+  presetId = 'lecture';
+  /** What each field shows; may hold bad text the user is still fixing (it is never overwritten). */
+  fieldTexts: FieldTexts = fieldTextsOf(this.scenario, 0);
+  fieldErrors: Partial<Record<FieldId, string>> = {};
+  otherErrors: string[] = [];
+  /** The keyframe the target fields edit (the last one grabbed). */
+  selectedKeyframe = 0;
+
+  playing = true;
+  speedIndex = DEFAULT_SPEED_INDEX;
+  /** A pointer is dragging keyframe `draggingKeyframe` (the worker then runs at full speed). */
+  draggingKeyframe: number | null = null;
+
+  /** Id of the newest run asked of the worker; frames of older runs are ignored. */
+  runId = 0;
+  /** The latest accepted frame of the current run (null until the first arrives). */
+  frame: IterateFrame | null = null;
+  /** The trajectories of the last few drawn iterates, newest last (for the ghost arcs). */
+  ghosts: Float64Array[] = [];
+  history = new History();
+  /** Run of the history (a new run starts a new history). */
+  historyRunId = -1;
+  /** Timestep the table's pointer is over, highlighted on the arc, or null. */
+  highlightStep: number | null = null;
+  /** Whether the sensitivity table is on screen (sensitivities are only requested then). */
+  tableVisible = false;
+  /** First timestep column and first control column the table shows. */
+  tableStep0 = 0;
+  tableCol0 = 0;
+  /** A run started cold (from the initial guess): its first frame drops the arcs of earlier runs. */
+  coldRunId = -1;
+  /** Set by a worker 'error' or 'invalid' message: shown, never silent. */
+  workerProblem = '';
+
+  dirty: Dirty = {
+    chart: true,
+    convergence: true,
+    table: true,
+    readout: true,
+    fields: true,
+    transport: true,
+  };
+
+  get speed(): Speed {
+    return SPEEDS[this.speedIndex] ?? 'max';
+  }
+
+  /** Marks every view for redrawing. */
+  touchAll(): void {
+    for (const k of Object.keys(this.dirty) as (keyof Dirty)[]) this.dirty[k] = true;
+  }
+
+  /** Replaces the scenario (already validated) and the fields that show it. */
+  setScenario(s: Scenario, presetId: string): void {
+    this.scenario = cloneScenario(s);
+    this.presetId = presetId;
+    this.selectedKeyframe = Math.min(this.selectedKeyframe, s.keyframes.length - 1);
+    this.fieldTexts = fieldTextsOf(this.scenario, this.selectedKeyframe);
+    this.fieldErrors = {};
+    this.otherErrors = [];
+    this.touchAll();
+  }
+
+  /** Forgets the iterates of earlier runs (a cold restart: reset, preset, new settings). */
+  clearIterates(): void {
+    this.frame = null;
+    this.ghosts = [];
+    this.history.clear();
+    this.historyRunId = -1;
+    this.touchAll();
+  }
+
+  /**
+   * Takes in a worker frame of the current run. A frame whose trajectory holds a non-finite number is
+   * kept for its numbers but its arc is not (the last finite arc stays on screen).
+   */
+  acceptFrame(f: Frame): void {
+    if (f.runId !== this.historyRunId) {
+      this.history.clear();
+      this.historyRunId = f.runId;
+    }
+    this.history.append(f.historyIterations, f.historyObjective, f.historyGradientNorm);
+    if (f.runId === this.coldRunId) {
+      this.coldRunId = -1;
+      this.frame = null;
+      this.ghosts = [];
+    }
+    const previous = this.frame;
+    if (!allFinite(f.trajectory) && previous) {
+      f = { ...f, trajectory: previous.trajectory, controls: previous.controls };
+    }
+    if (previous && previous.trajectory !== f.trajectory && previous.iteration !== f.iteration) {
+      this.ghosts.push(previous.trajectory);
+      if (this.ghosts.length > GHOST_COUNT) this.ghosts.shift();
+    }
+    this.frame = f;
+    this.dirty.chart = this.dirty.convergence = this.dirty.table = this.dirty.readout = true;
+  }
+
+  /** The block of the sensitivity table on screen (timestep and control columns), shown or not. */
+  tableWindow(stepColumns: number, controlColumns: number, nu: number): SensitivityWindow {
+    const n1 = this.scenario.steps + 1;
+    const step0 = Math.max(0, Math.min(this.tableStep0, n1 - 1));
+    const col0 = Math.max(0, Math.min(this.tableCol0, nu - 1));
+    return {
+      col0,
+      ncols: Math.max(0, Math.min(controlColumns, nu - col0)),
+      step0,
+      step1: Math.min(n1, step0 + stepColumns),
+    };
+  }
+
+  /** The sensitivity block to ask the worker for: the table's, or null when it is not on screen. */
+  sensitivityWindow(stepColumns: number, controlColumns: number, nu: number): SensitivityWindow | null {
+    return this.tableVisible ? this.tableWindow(stepColumns, controlColumns, nu) : null;
+  }
+}
+
+export function allFinite(v: ArrayLike<number>): boolean {
+  for (let i = 0; i < v.length; i++) if (!Number.isFinite(v[i]!)) return false;
+  return true;
+}

@@ -1,0 +1,27 @@
+/**
+ * Visual theme: colours and fonts of the charts, chosen to read on a projector (strong contrast, thick
+ * lines) and for colour-blind viewers (blue / orange / green / dark grey are distinguishable). Behaviour
+ * constants are in settings.ts; physics constants are in the scenario.
+ */
+export const COLORS = {
+  arc: '#1c5bbf',
+  ghost: '#1c5bbf',
+  start: '#343a40',
+  target: '#d9480f',
+  velocity: '#2b8a3e',
+  highlight: '#f59f00',
+  objective: '#1c5bbf',
+  gradientNorm: '#d9480f',
+  grid: '#e3e6ea',
+  axis: '#495057',
+  text: '#212529',
+  paper: '#ffffff',
+} as const;
+
+export const FONT = {
+  family: 'system-ui, -apple-system, "Segoe UI", Roboto, "Helvetica Neue", Arial, sans-serif',
+  size: 14,
+} as const;
+
+/** Opacity of the newest ghost arc; older ones fade linearly towards 0. */
+export const GHOST_OPACITY = 0.45;

@@ -1,0 +1,102 @@
+/**
+ * The convergence chart: objective φ and gradient norm |∇φ| per iteration of the current run, on a log
+ * scale (non-positive and non-finite values are skipped: a log axis cannot show them). New iterations
+ * are appended with extendTraces; the chart is redrawn only when a new run starts or the history thins.
+ */
+import Plotly from 'plotly.js-dist-min';
+import type { Config, Data, Layout } from 'plotly.js-dist-min';
+import type { History } from '../store.ts';
+import { COLORS, FONT } from '../theme.ts';
+
+/** The points of one series a log axis can show, from index `from` on. */
+function positive(its: number[], values: number[], from: number): { x: number[]; y: number[] } {
+  const x: number[] = [];
+  const y: number[] = [];
+  for (let i = from; i < values.length; i++) {
+    const v = values[i]!;
+    if (v > 0 && Number.isFinite(v)) {
+      x.push(its[i]!);
+      y.push(v);
+    }
+  }
+  return { x, y };
+}
+
+export class ConvergenceChart {
+  readonly el: HTMLElement;
+  private drawnGeneration = -1;
+  private drawnCount = 0;
+  private drawing: Promise<unknown> | null = null;
+  private readonly config: Partial<Config> = {
+    responsive: true,
+    displaylogo: false,
+    modeBarButtonsToRemove: ['select2d', 'lasso2d'],
+    toImageButtonOptions: { filename: 'spacetime-control-convergence', scale: 2 },
+  };
+
+  constructor(el: HTMLElement) {
+    this.el = el;
+  }
+
+  get busy(): boolean {
+    return this.drawing !== null;
+  }
+
+  draw(h: History): void {
+    if (this.drawing) return;
+    const n = h.iterations.length;
+    let p: Promise<unknown>;
+    if (h.generation === this.drawnGeneration && n >= this.drawnCount) {
+      if (n === this.drawnCount) return;
+      const o = positive(h.iterations, h.objective, this.drawnCount);
+      const g = positive(h.iterations, h.gradientNorm, this.drawnCount);
+      p = Plotly.extendTraces(this.el, { x: [o.x, g.x], y: [o.y, g.y] }, [0, 1]);
+    } else {
+      p = Plotly.react(this.el, this.data(h), this.layout(), this.config);
+    }
+    this.drawnGeneration = h.generation;
+    this.drawnCount = n;
+    this.drawing = p.finally(() => (this.drawing = null));
+  }
+
+  private data(h: History): Data[] {
+    const o = positive(h.iterations, h.objective, 0);
+    const g = positive(h.iterations, h.gradientNorm, 0);
+    return [
+      {
+        type: 'scatter',
+        mode: 'lines',
+        name: 'objective φ',
+        x: o.x,
+        y: o.y,
+        line: { color: COLORS.objective, width: 3 },
+        hovertemplate: 'iteration %{x}<br>φ = %{y:.6g}<extra></extra>',
+      },
+      {
+        type: 'scatter',
+        mode: 'lines',
+        name: 'gradient norm |∇φ|',
+        x: g.x,
+        y: g.y,
+        line: { color: COLORS.gradientNorm, width: 2, dash: 'dash' },
+        hovertemplate: 'iteration %{x}<br>|∇φ| = %{y:.6g}<extra></extra>',
+      },
+    ];
+  }
+
+  private layout(): Partial<Layout> {
+    return {
+      uirevision: 'convergence',
+      dragmode: 'zoom',
+      autosize: true,
+      margin: { l: 64, r: 16, t: 8, b: 44 },
+      paper_bgcolor: COLORS.paper,
+      plot_bgcolor: COLORS.paper,
+      font: { family: FONT.family, size: FONT.size - 1, color: COLORS.text },
+      showlegend: true,
+      legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom' },
+      xaxis: { title: { text: 'iteration of this run' }, gridcolor: COLORS.grid, rangemode: 'tozero' },
+      yaxis: { type: 'log', title: { text: 'log scale' }, gridcolor: COLORS.grid, exponentformat: 'power' },
+    };
+  }
+}

@@ -1,0 +1,224 @@
+/**
+ * The live sensitivity table of the current iterate in the lecture's layout: timesteps as columns; rows
+ * xpos, ypos, xvel, yvel, then for each control c_j the rows dxpos/dc_j, dypos/dc_j, dxvel/dc_j,
+ * dyvel/dc_j; beside them the gradient component dφ/dc_j (on control j's first row) and the objective
+ * (on the first row). State rows come from the frame's trajectory, sensitivity rows from the block the
+ * worker sends while the table is on screen. Long trajectories and many controls page.
+ *
+ * The table's cells are built once per shape and then only their text changes, so a pointer resting
+ * on a column keeps its hover while the numbers stream.
+ */
+import { STATE_ROW_NAMES, controlCount } from '../../core/index.ts';
+import type { AppStore } from '../store.ts';
+import { formatNumber } from '../format.ts';
+
+export interface TableEvents {
+  hoverStep(step: number | null): void;
+  page(step0: number, col0: number): void;
+}
+
+export class SensitivityTable {
+  private readonly table: HTMLTableElement;
+  private readonly caption: HTMLElement;
+  private readonly pager: HTMLElement;
+  private readonly store: AppStore;
+  private shape = '';
+  private cells: HTMLTableCellElement[][] = [];
+  private gradientCells: HTMLTableCellElement[] = [];
+  private objectiveCell: HTMLTableCellElement | null = null;
+  private headerCells: HTMLTableCellElement[] = [];
+  private stepColumns: number;
+  private controlColumns: number;
+
+  constructor(
+    table: HTMLTableElement,
+    caption: HTMLElement,
+    pager: HTMLElement,
+    store: AppStore,
+    events: TableEvents,
+    stepColumns: number,
+    controlColumns: number,
+  ) {
+    this.table = table;
+    this.caption = caption;
+    this.pager = pager;
+    this.store = store;
+    this.stepColumns = stepColumns;
+    this.controlColumns = controlColumns;
+    table.addEventListener('pointerover', (e) => {
+      const cell = (e.target as HTMLElement).closest<HTMLElement>('[data-step]');
+      events.hoverStep(cell ? Number(cell.dataset.step) : null);
+    });
+    table.addEventListener('pointerleave', () => events.hoverStep(null));
+    table.addEventListener('focusin', (e) => {
+      const cell = (e.target as HTMLElement).closest<HTMLElement>('[data-step]');
+      if (cell) events.hoverStep(Number(cell.dataset.step));
+    });
+    pager.addEventListener('click', (e) => {
+      const b = (e.target as HTMLElement).closest<HTMLButtonElement>('button[data-page]');
+      if (!b) return;
+      const s = this.store;
+      const nu = controlCount(s.scenario);
+      const n1 = s.scenario.steps + 1;
+      let step0 = s.tableStep0;
+      let col0 = s.tableCol0;
+      switch (b.dataset.page) {
+        case 'steps-prev':
+          step0 = Math.max(0, step0 - this.stepColumns);
+          break;
+        case 'steps-next':
+          step0 = Math.min(Math.max(0, n1 - this.stepColumns), step0 + this.stepColumns);
+          break;
+        case 'controls-prev':
+          col0 = Math.max(0, col0 - this.controlColumns);
+          break;
+        case 'controls-next':
+          col0 = Math.min(Math.max(0, nu - this.controlColumns), col0 + this.controlColumns);
+          break;
+      }
+      events.page(step0, col0);
+    });
+  }
+
+  draw(): void {
+    const s = this.store;
+    const f = s.frame;
+    const nu = controlCount(s.scenario);
+    const win = s.tableWindow(this.stepColumns, this.controlColumns, nu);
+    const shape = `${win.step0}:${win.step1}:${win.col0}:${win.ncols}:${s.scenario.steps}:${nu}`;
+    if (shape !== this.shape) this.build(win.step0, win.step1, win.col0, win.ncols, nu);
+    this.shape = shape;
+
+    const targetSteps = new Set(s.scenario.keyframes.map((k) => k.step));
+    this.headerCells.forEach((th, c) => {
+      const i = win.step0 + c;
+      th.classList.toggle('highlight', s.highlightStep === i);
+      th.classList.toggle('target-step', targetSteps.has(i));
+    });
+    for (const row of this.cells) {
+      row.forEach((td, c) => td.classList.toggle('highlight', s.highlightStep === win.step0 + c));
+    }
+    if (!f) {
+      this.caption.textContent = 'Waiting for the first iterate…';
+      return;
+    }
+    this.caption.textContent = `Iteration ${f.iteration}: states and their sensitivities to the controls at each timestep`;
+    const traj = f.trajectory;
+    const ncolsBlock = f.sensitivities?.window.ncols ?? 0;
+    const sw = f.sensitivities?.window;
+    const sameWindow = sw && sw.col0 === win.col0 && sw.step0 === win.step0 && sw.ncols === win.ncols;
+    for (let c = 0; c < win.step1 - win.step0; c++) {
+      const i = win.step0 + c;
+      for (let r = 0; r < 4; r++) this.cells[r]![c]!.textContent = formatNumber(traj[4 * i + r] ?? NaN, 6);
+      for (let jj = 0; jj < win.ncols; jj++) {
+        for (let r = 0; r < 4; r++) {
+          const cell = this.cells[4 + 4 * jj + r]![c]!;
+          if (sameWindow && f.sensitivities) {
+            const v = f.sensitivities.values[(c * ncolsBlock + jj) * 4 + r];
+            cell.textContent = v === undefined ? '' : formatNumber(v, 6);
+          } else cell.textContent = '…';
+        }
+      }
+    }
+    this.gradientCells.forEach((td, jj) => {
+      td.textContent = formatNumber(f.gradient[win.col0 + jj] ?? NaN, 8);
+    });
+    if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, 8);
+  }
+
+  private build(step0: number, step1: number, col0: number, ncols: number, nu: number): void {
+    const t = this.table;
+    t.replaceChildren();
+    const thead = t.createTHead();
+    const hr = thead.insertRow();
+    const corner = document.createElement('th');
+    corner.scope = 'col';
+    corner.textContent = 'step →';
+    hr.appendChild(corner);
+    this.headerCells = [];
+    for (let i = step0; i < step1; i++) {
+      const th = document.createElement('th');
+      th.scope = 'col';
+      th.textContent = String(i);
+      th.dataset.step = String(i);
+      th.tabIndex = 0;
+      th.title = `Timestep ${i}: hover to highlight it on the arc`;
+      hr.appendChild(th);
+      this.headerCells.push(th);
+    }
+    for (const label of ['dφ/dc', 'φ']) {
+      const th = document.createElement('th');
+      th.scope = 'col';
+      th.className = 'edge';
+      th.textContent = label === 'dφ/dc' ? 'gradient' : 'objective';
+      hr.appendChild(th);
+    }
+    const tbody = t.createTBody();
+    this.cells = [];
+    this.gradientCells = [];
+    this.objectiveCell = null;
+    const labels: { label: string; title: string; block: number }[] = STATE_ROW_NAMES.map((n) => ({
+      label: n,
+      title: `${n} at each timestep`,
+      block: -1,
+    }));
+    for (let jj = 0; jj < ncols; jj++) {
+      const j = col0 + jj;
+      for (const n of STATE_ROW_NAMES)
+        labels.push({
+          label: `d${n}/dc${j + 1}`,
+          title: `How ${n} changes with control c${j + 1}`,
+          block: jj,
+        });
+    }
+    labels.forEach((row, r) => {
+      const tr = tbody.insertRow();
+      if (row.block >= 0 && r % 4 === 0) tr.className = 'block-start';
+      const th = document.createElement('th');
+      th.scope = 'row';
+      th.textContent = row.label;
+      th.title = row.title;
+      tr.appendChild(th);
+      const cells: HTMLTableCellElement[] = [];
+      for (let i = step0; i < step1; i++) {
+        const td = tr.insertCell();
+        td.dataset.step = String(i);
+        cells.push(td);
+      }
+      this.cells.push(cells);
+      const g = tr.insertCell();
+      g.className = 'edge';
+      const o = tr.insertCell();
+      o.className = 'edge';
+      if (row.block >= 0 && r % 4 === 0) {
+        g.title = `dφ/dc${col0 + row.block + 1}`;
+        g.dataset.testid = `gradient-c${col0 + row.block + 1}`;
+        this.gradientCells.push(g);
+      }
+      if (r === 0) {
+        o.dataset.testid = 'table-objective';
+        this.objectiveCell = o;
+      }
+    });
+
+    const n1 = step1 - step0;
+    const pages: string[] = [];
+    const total = this.store.scenario.steps + 1;
+    if (total > n1 || step0 > 0) {
+      pages.push(
+        `<button type="button" data-page="steps-prev" ${step0 === 0 ? 'disabled' : ''}>◀ steps</button>`,
+        `<span>steps ${step0}–${step1 - 1} of 0–${total - 1}</span>`,
+        `<button type="button" data-page="steps-next" ${step1 >= total ? 'disabled' : ''}>steps ▶</button>`,
+      );
+    }
+    if (nu > ncols) {
+      pages.push(
+        `<button type="button" data-page="controls-prev" ${col0 === 0 ? 'disabled' : ''}>◀ controls</button>`,
+        `<span>controls c${col0 + 1}–c${col0 + ncols} of ${nu}</span>`,
+        `<button type="button" data-page="controls-next" ${col0 + ncols >= nu ? 'disabled' : ''}>controls ▶</button>`,
+      );
+    }
+    this.pager.innerHTML = pages.join(' ');
+    this.pager.hidden = pages.length === 0;
+  }
+}
