@@ -23,7 +23,7 @@
  * first step lands on the target (phi ~ 1e-29) and the run converges in one iteration.
  */
 import type { Problem } from '../problem.ts';
-import type { StopCriteria, StopReason } from './optimizer.ts';
+import type { StopCriteria } from './optimizer.ts';
 import { Optimizer } from './optimizer.ts';
 
 export interface GaussNewtonOptions {
@@ -103,22 +103,14 @@ export class GaussNewton extends Optimizer {
     this.maxCg = Math.max(1, Math.min(nu, Math.floor(o.maxCgIterations)));
   }
 
-  /**
-   * Finds an accepted (Levenberg-Marquardt) step from the current iterate; the base class then takes
-   * it via `update()` and applies the stop tests. Without one the run stops here as stalled.
-   */
-  override step(): StopReason | null {
-    if (this.stopReason !== null) return this.stopReason;
-    if (!this.search()) {
-      this.problem.value(this.u); // leave the current iterate's trajectory in the problem
-      this.stopReason = 'converged';
-      this.stopDetail =
-        `converged at iteration ${this.iteration}: Gauss-Newton stalled (${this.lastRejections} damped ` +
-        `steps, up to mu = ${this.damping.toPrecision(3)}, none lowered the objective ` +
-        `${this.objective.toPrecision(6)}; a stationary point up to round-off)`;
-      return this.stopReason;
-    }
-    return super.step();
+  /** Searches from the current iterate; null when `trial` holds an accepted point, else why it stalled. */
+  protected override prepareStep(): string | null {
+    if (this.search()) return null;
+    return (
+      `Gauss-Newton stalled (${this.lastRejections} damped ` +
+      `steps, up to mu = ${this.damping.toPrecision(3)}, none lowered the objective ` +
+      `${this.objective.toPrecision(6)}; a stationary point up to round-off)`
+    );
   }
 
   /** Solve, try, and re-damp until phi falls; true when `trial` holds the accepted point. */

@@ -17,7 +17,7 @@
  * with a stopDetail saying the line search stalled, and keeps the current iterate.
  */
 import type { Problem } from '../problem.ts';
-import type { StopCriteria, StopReason } from './optimizer.ts';
+import type { StopCriteria } from './optimizer.ts';
 import { Optimizer } from './optimizer.ts';
 
 export interface LineSearchOptions {
@@ -82,22 +82,14 @@ export class LineSearchDescent extends Optimizer {
     this.trial = new Float64Array(problem.nu);
   }
 
-  /**
-   * Runs the line search from the current iterate; when it finds an acceptable step the base class
-   * takes it (via `update()`) and applies the stop tests, otherwise the run stops here as stalled.
-   */
-  override step(): StopReason | null {
-    if (this.stopReason !== null) return this.stopReason;
-    if (!this.search()) {
-      this.problem.value(this.u); // leave the current iterate's trajectory in the problem
-      this.stopReason = 'converged';
-      this.stopDetail =
-        `converged at iteration ${this.iteration}: the line search stalled (no step down to ` +
-        `${this.lastStep.toPrecision(3)} lowered the objective ${this.objective.toPrecision(6)}; ` +
-        `a stationary point up to round-off)`;
-      return this.stopReason;
-    }
-    return super.step();
+  /** Searches from the current iterate; null when `trial` holds an accepted point, else why it stalled. */
+  protected override prepareStep(): string | null {
+    if (this.search()) return null;
+    return (
+      `the line search stalled (no step down to ` +
+      `${this.lastStep.toPrecision(3)} lowered the objective ${this.objective.toPrecision(6)}; ` +
+      `a stationary point up to round-off)`
+    );
   }
 
   /** Backtracking from the trial step; true when `trial` holds an accepted point. Allocation-free. */

@@ -101,9 +101,25 @@ export abstract class Optimizer {
   /** Moves this.u to the next iterate and sets this.gradient to the gradient there; returns phi there. */
   protected abstract update(): number;
 
+  /**
+   * Hook for methods that search before they move (line search, Gauss-Newton): find the next step
+   * from the current iterate and return null, or return why none lowers the objective. A stall ends
+   * the run as converged (a stationary point up to round-off), keeping the current iterate.
+   */
+  protected prepareStep(): string | null {
+    return null;
+  }
+
   /** One iteration. Returns the stop reason when this run has ended (now or before), else null. */
   step(): StopReason | null {
     if (this.stopReason !== null) return this.stopReason;
+    const stall = this.prepareStep();
+    if (stall !== null) {
+      this.problem.value(this.u); // leave the current iterate's trajectory in the problem
+      this.stopReason = 'converged';
+      this.stopDetail = `converged at iteration ${this.iteration}: ${stall}`;
+      return this.stopReason;
+    }
     // Index loops: TypedArray.set costs more than the copy itself for a handful of controls.
     const { u, gradient, previousU, previousGradient } = this;
     for (let j = 0; j < u.length; j++) {
