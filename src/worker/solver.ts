@@ -13,7 +13,9 @@
  * however many iterations ran. A frame holds the newest state plus the history of every iteration
  * since the previous frame of the run, so the convergence chart misses none. Anything the UI has not
  * seen yet (an iteration, the stop, a step, play/pause, a new table window) marks the run dirty and
- * is sent as soon as credit allows. Buffers are fresh copies, transferred.
+ * is sent as soon as credit allows. Buffers are fresh copies, transferred. The UI must ack every
+ * frame it receives, also frames of older runs it does not draw: credit is not reset by a new run
+ * (that would let frames pile up during a drag), so an unacknowledged frame holds all later ones.
  *
  * Runs. `configure` with a new runId replaces the run at once (latest wins: the old run is dropped
  * between two slices, nothing queues). An invalid scenario is answered with `invalid` and the last
@@ -33,7 +35,7 @@ import {
   simulate,
   validateProblem,
 } from '../core/index.ts';
-import type { ConcreteGradientMethod, Optimizer, Scenario, ValidationError } from '../core/index.ts';
+import type { ConcreteGradientMethod, Optimizer, ValidationError } from '../core/index.ts';
 import type {
   Frame,
   FromWorker,
@@ -197,7 +199,6 @@ class RateMeter {
 
 interface Run {
   runId: number;
-  scenario: Scenario;
   problem: Problem;
   optimizer: Optimizer;
   stability: StabilityEstimator;
@@ -580,7 +581,6 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     const t1 = now();
     const r: Run = {
       runId: msg.runId,
-      scenario: msg.scenario,
       problem,
       optimizer,
       stability: new StabilityEstimator(problem),

@@ -299,6 +299,26 @@ describe('the lecture example', () => {
   });
 });
 
+test('without acks the history is bounded: thinned, increasing, ending at the current iterate', () => {
+  const time = new FakeTime(0.01);
+  const ui = new FakeUi(time);
+  ui.autoAck = false;
+  const solver = createSolver(ui, { now: time.now, schedule: time.schedule, settings: { maxHistory: 64 } });
+  ui.solver = solver;
+  solvers.push(solver);
+  solver.handle(configure(1, lectureWithStep(0.00001, 100_000)));
+  time.advance(2000);
+  ui.ack(ui.last().frameId);
+  const f = ui.last();
+  expect(f.stop).toBe('converged');
+  const h = Array.from(f.historyIterations);
+  expect(h.length).toBeGreaterThan(16);
+  expect(h.length).toBeLessThanOrEqual(64);
+  for (let i = 1; i < h.length; i++) expect(h[i]!).toBeGreaterThan(h[i - 1]!);
+  expect(h[h.length - 1]).toBe(f.iteration);
+  expect(f.iteration).toBeGreaterThan(1000);
+});
+
 // ---------- Pacing, pause ----------
 
 describe('pacing', () => {
