@@ -75,8 +75,8 @@ export const SOLVER_SETTINGS = {
   stabilityFastMs: 2,
   /** Wall time in ms spent timing value + gradient at a new problem shape (for evaluationMs). */
   calibrationMs: 1,
-  /** Most evaluations of that calibration. */
-  calibrationMaxEvaluations: 256,
+  /** Most evaluations of that calibration (the lecture's takes about 0.2 µs, so 1 ms is ~5000). */
+  calibrationMaxEvaluations: 20_000,
   /** Most iterations in one slice, so a frozen (fake) clock cannot hang the loop. */
   maxIterationsPerSlice: 1 << 20,
   /** Most history entries kept between two frames (3 doubles each); beyond, every other entry is
@@ -377,8 +377,12 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     }
     if (steps === 0) return;
     const t1 = now();
-    evalTimeMs += t1 - t0;
-    evalCount += o.evaluations - evals0;
+    // Only slices long enough to time: browsers coarsen performance.now() to 0.1 ms outside
+    // cross-origin isolation, so a paced slice of one short iteration would read as 0 or 100 µs.
+    if (t1 - t0 >= settings.calibrationMs) {
+      evalTimeMs += t1 - t0;
+      evalCount += o.evaluations - evals0;
+    }
     meter.record(t1, totalIterations);
     r.version++;
   };
@@ -603,27 +607,30 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     trySendFrame();
   };
 
-  /** Times value + gradient when the problem shape is new (the optimizer's constructor made `evals`). */
+  /**
+   * Times value + gradient when the problem shape is new. The optimizer's constructor made `evals`
+   * evaluations in `constructorMs`; when that was too short to read on a coarse clock, time a loop of
+   * evaluations for about `calibrationMs` instead (cost bounded by that, once per shape).
+   */
   const calibrate = (r: Run, constructorMs: number, evals: number): void => {
     const key = shapeKey(r.problem);
     if (key === evalShape) return;
     evalShape = key;
     evalTimeMs = Math.max(0, constructorMs);
     evalCount = Math.max(1, evals);
+    if (evalTimeMs >= settings.calibrationMs) return;
     const u = r.optimizer.u;
     const g = r.scratchGradient;
     const t0 = now();
+    let t = t0;
     let n = 0;
-    let elapsed = evalTimeMs;
-    while (elapsed < settings.calibrationMs && n < settings.calibrationMaxEvaluations) {
+    while (t - t0 < settings.calibrationMs && n < settings.calibrationMaxEvaluations) {
       r.problem.valueAndGradient(u, g);
       n++;
-      elapsed = evalTimeMs + (now() - t0);
+      t = now();
     }
-    if (n > 0) {
-      evalTimeMs = now() - t0;
-      evalCount = n;
-    }
+    evalTimeMs = t - t0;
+    evalCount = n;
   };
 
   const handle = (msg: ToWorker): void => {
