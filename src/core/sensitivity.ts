@@ -22,8 +22,9 @@ import { simulate } from './simulate.ts';
 const UNIT = new Float64Array([1, 0, 1]);
 
 /**
- * Sensitivities of every state to controls col0 .. col0+ncols-1 at every timestep (and simulates u).
- * Returns `out`, of length (N+1) * ncols * 4.
+ * Sensitivities of the states x_0..x_last to controls col0 .. col0+ncols-1 (and simulates u), where
+ * `last` defaults to N (a table that shows steps 0..k needs only last = k). Returns `out`, of length at
+ * least (last+1) * ncols * 4; entries beyond step `last` are left as they were.
  */
 export function forwardSensitivities(
   p: Problem,
@@ -31,14 +32,16 @@ export function forwardSensitivities(
   col0 = 0,
   ncols = p.nu,
   out: Float64Array = new Float64Array((p.steps + 1) * ncols * NX),
+  last = p.steps,
 ): Float64Array {
   if (col0 < 0 || ncols < 0 || col0 + ncols > p.nu)
     throw new RangeError(`columns ${col0}..${col0 + ncols - 1} are outside 0..${p.nu - 1}`);
-  if (out.length < (p.steps + 1) * ncols * NX) throw new RangeError('forwardSensitivities: out is too short');
-  const { model, layout, x, steps } = p;
+  if (!(last >= 0 && last <= p.steps)) throw new RangeError(`last step ${last} is outside 0..${p.steps}`);
+  if (out.length < (last + 1) * ncols * NX) throw new RangeError('forwardSensitivities: out is too short');
+  const { model, layout, x } = p;
   simulate(p, u);
   for (let jj = 0; jj < ncols; jj++) layout.initialStateColumn(out, NX * jj, col0 + jj);
-  for (let i = 0; i < steps; i++) {
+  for (let i = 0; i < last; i++) {
     const xo = NX * i;
     for (let jj = 0; jj < ncols; jj++) {
       const j = col0 + jj;

@@ -447,9 +447,10 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     const p = r.problem;
     const w = clipWindow(tableWindow, p.nu, p.steps);
     if (w.ncols === 0 || w.step1 === w.step0) return { window: w, values: new Float64Array(0) };
-    const need = (p.steps + 1) * w.ncols * NX;
+    // Only steps up to the window's last row are propagated.
+    const need = w.step1 * w.ncols * NX;
     if (r.sensitivityScratch.length < need) r.sensitivityScratch = new Float64Array(need);
-    forwardSensitivities(p, r.optimizer.u, w.col0, w.ncols, r.sensitivityScratch);
+    forwardSensitivities(p, r.optimizer.u, w.col0, w.ncols, r.sensitivityScratch, w.step1 - 1);
     // Stored [(i * ncols + jj) * 4 + r]; the window's rows i = step0..step1-1 are contiguous.
     const values = r.sensitivityScratch.slice(w.step0 * w.ncols * NX, w.step1 * w.ncols * NX);
     return { window: w, values: finiteArray(values) };

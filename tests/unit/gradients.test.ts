@@ -209,3 +209,13 @@ describe('gradient method choice', () => {
     ).toThrow(/gradient: forward sensitivities cost one pass per control/);
   });
 });
+
+test('sensitivities up to a last step equal the first rows of the full ones', () => {
+  const s: Scenario = { ...lectureScenario(), steps: 30, dt: 0.1, drag: 0.1, controls: 'both' };
+  const p = new Problem(s);
+  const u = someControls(p, 2);
+  const all = forwardSensitivities(p, u, 3, 4);
+  const part = forwardSensitivities(p, u, 3, 4, new Float64Array(11 * 4 * NX), 10);
+  expect(Array.from(part)).toEqual(Array.from(all.subarray(0, 11 * 4 * NX)));
+  expect(() => forwardSensitivities(p, u, 0, 2, undefined, 31)).toThrow(RangeError);
+});
