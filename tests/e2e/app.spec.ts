@@ -1,0 +1,273 @@
+// Browser tests of the app (issue 3) in Debian's Chromium against the built page: the lecture's numbers
+// on screen, dragging and nudging the target with the arc re-converging, the transport buttons, field
+// validation, divergence, the CSV export and the URL state. No timing assertions: waits poll for states.
+import { expect, test } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { Problem, formatTableCsv, lectureScenario, tableBlock } from '../../src/core/index.ts';
+import type { Scenario } from '../../src/core/index.ts';
+import {
+  chartNumbers,
+  fullSpeed,
+  iteration,
+  openApp,
+  pauseAndSettle,
+  targetAndArc,
+  targetCenter,
+  trace,
+  waitOnTarget,
+} from './helpers.ts';
+
+test('loads without console errors and shows the lecture’s first iterations', async ({ page }) => {
+  const errors = await openApp(page);
+  // Polled every animation frame: at the teaching pace iteration 1 is on screen for half a second.
+  const first = await page.waitForFunction(
+    () => {
+      const text = (id: string): string =>
+        document.querySelector(`[data-testid="${id}"]`)?.textContent?.trim() ?? '';
+      return text('readout-iteration') === '1'
+        ? { objective: text('readout-objective'), controls: text('readout-controls') }
+        : null;
+    },
+    undefined,
+    { polling: 'raf', timeout: 10_000 },
+  );
+  expect(await first.jsonValue()).toEqual({ objective: '38.762896', controls: '(2.26, 38.704)' });
+  // The arc, the start and the target are drawn; the target is labelled with its step.
+  const arc = await trace(page, 'arc');
+  expect(arc.x).toHaveLength(10);
+  expect((await trace(page, 'start')).x).toEqual([0]);
+  const target = await trace(page, 'target');
+  expect([target.x[0], target.y[0]]).toEqual([16, 0]);
+  expect(errors).toEqual([]);
+});
+
+test('dragging the target re-converges the arc while the mouse is down, and it stays after release', async ({
+  page,
+}) => {
+  const errors = await openApp(page);
+  const c = await targetCenter(page);
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.down();
+  // A drag in many small moves, as a hand would do it: 90 px right and 70 px up.
+  for (let i = 1; i <= 15; i++) await page.mouse.move(c.x + 6 * i, c.y - (14 / 3) * i);
+  await waitOnTarget(page);
+  const during = await targetAndArc(page);
+  expect(during.target[0]).toBeGreaterThan(18);
+  expect(during.target[1]).toBeGreaterThan(5);
+  expect(Math.hypot(during.arc[0] - during.target[0], during.arc[1] - during.target[1])).toBeLessThanOrEqual(
+    1e-3,
+  );
+  // The fields follow the target.
+  await expect(page.getByTestId('field-target-x')).toHaveValue(String(during.target[0]));
+  await page.mouse.up();
+  await page.waitForTimeout(1000);
+  const after = await targetAndArc(page);
+  expect(after.target).toEqual(during.target);
+  expect(Math.hypot(after.arc[0] - after.target[0], after.arc[1] - after.target[1])).toBeLessThanOrEqual(
+    1e-3,
+  );
+  expect(errors).toEqual([]);
+});
+
+test('arrow keys nudge the focused target and the arc follows', async ({ page }) => {
+  await openApp(page);
+  await fullSpeed(page);
+  await page.getByTestId('target-handle').focus();
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('Shift+ArrowUp');
+  const moved = await targetAndArc(page);
+  expect(moved.target[0]).toBeGreaterThan(16);
+  expect(moved.target[1]).toBeGreaterThan(0);
+  // Shift moves ten times further than a plain press.
+  expect(moved.target[1]).toBeCloseTo(5 * (moved.target[0] - 16), 9);
+  await waitOnTarget(page);
+  // The T shortcut focuses the target from anywhere on the page.
+  await page.locator('h1').click();
+  await page.keyboard.press('t');
+  await expect(page.getByTestId('target-handle')).toBeFocused();
+  await page.keyboard.press('ArrowLeft');
+  await expect.poll(async () => (await targetAndArc(page)).target[0]).toBeLessThan(moved.target[0]);
+  await waitOnTarget(page);
+});
+
+test('pause stops the iteration count; step advances exactly one iteration', async ({ page }) => {
+  await openApp(page);
+  const paused = await pauseAndSettle(page);
+  await page.waitForTimeout(1500);
+  expect(await iteration(page)).toBe(paused);
+  await expect(page.getByTestId('readout-stop')).toHaveText('Paused');
+
+  await page.getByTestId('step').click();
+  await expect(page.getByTestId('readout-iteration')).toHaveText(String(paused + 1));
+  await page.waitForTimeout(1200);
+  expect(await iteration(page)).toBe(paused + 1);
+
+  await page.locator('h1').click();
+  await page.keyboard.press('s');
+  await expect(page.getByTestId('readout-iteration')).toHaveText(String(paused + 2));
+  await page.waitForTimeout(1200);
+  expect(await iteration(page)).toBe(paused + 2);
+
+  // Play resumes.
+  await page.getByTestId('play').click();
+  await expect.poll(() => iteration(page)).toBeGreaterThan(paused + 2);
+});
+
+test('reset returns to the initial guess', async ({ page }) => {
+  await openApp(page);
+  await expect.poll(() => iteration(page)).toBeGreaterThanOrEqual(3);
+  await pauseAndSettle(page);
+  await page.getByTestId('reset').click();
+  await expect(page.getByTestId('readout-iteration')).toHaveText('0');
+  await expect(page.getByTestId('readout-controls')).toHaveText('(1, 40)');
+  await expect(page.getByTestId('readout-objective')).toHaveText('100.84');
+  const arc = await trace(page, 'arc');
+  expect(arc.x[9]).toBeCloseTo(9, 12);
+  expect(arc.y[9]).toBeCloseTo(7.2, 12);
+  // R resets too, also while playing.
+  await page.getByTestId('play').click();
+  await expect.poll(() => iteration(page)).toBeGreaterThanOrEqual(2);
+  await page.locator('h1').click();
+  await page.keyboard.press('r');
+  await expect.poll(() => iteration(page)).toBeLessThanOrEqual(1);
+});
+
+const BAD_VALUES: { field: string; text: string; message: RegExp }[] = [
+  { field: 'steps', text: '0', message: /at least 1 and at most 100000/ },
+  { field: 'target-step', text: '12', message: /whole timestep from 0 to N = 9/ },
+  { field: 'dt', text: '-1', message: /greater than 0/ },
+  { field: 'gravity', text: 'strong', message: /not a number; enter a number from −1000 to 1000/ },
+  { field: 'step-size', text: '0', message: /greater than 0/ },
+  { field: 'vx', text: '', message: /Enter a value/ },
+  { field: 'vy', text: '1,5', message: /not a number/ },
+  { field: 'target-x', text: '1e12', message: /at most 1000000000/ },
+  { field: 'target-y', text: 'abc', message: /not a number/ },
+];
+
+test('a bad value in each field shows what is allowed, keeps the text, and the app keeps iterating', async ({
+  page,
+}) => {
+  const errors = await openApp(page);
+  for (const { field, text, message } of BAD_VALUES) {
+    await page.getByTestId('reset').click();
+    const input = page.getByTestId(`field-${field}`);
+    const good = await input.inputValue();
+    await input.fill(text);
+    const error = page.getByTestId(`error-${field}`);
+    await expect(error).toBeVisible();
+    await expect(error).toHaveText(message);
+    await expect(input).toHaveAttribute('aria-invalid', 'true');
+    // Still iterating, with the last good settings: the lecture's arc still heads for (16, 0).
+    const before = await iteration(page);
+    await expect.poll(() => iteration(page)).toBeGreaterThan(before);
+    const target = await trace(page, 'target');
+    expect([target.x[0], target.y[0]]).toEqual([16, 0]);
+    expect((await trace(page, 'arc')).x).toHaveLength(10);
+    await expect(input).toHaveValue(text);
+    await input.fill(good);
+    await expect(error).toBeHidden();
+  }
+  expect(errors).toEqual([]);
+});
+
+test('step size 0.02 diverges plainly: the message names the iteration, the chart holds only finite numbers', async ({
+  page,
+}) => {
+  const errors = await openApp(page);
+  await fullSpeed(page);
+  await page.getByTestId('field-step-size').fill('0.02');
+  await expect(page.getByTestId('readout-stop')).toContainText(/diverged at iteration \d+/, {
+    timeout: 20_000,
+  });
+  await expect(page.getByTestId('banner')).toBeVisible();
+  await expect(page.getByTestId('banner')).toContainText(/diverged at iteration \d+/);
+  await expect(page.getByTestId('banner')).toContainText('stability limit');
+  const main = await chartNumbers(page, 'main-chart');
+  expect(main.values.length).toBeGreaterThan(20);
+  expect(main.values.every(Number.isFinite)).toBe(true);
+  const conv = await chartNumbers(page, 'convergence-chart');
+  expect(conv.nulls).toBe(0);
+  expect(conv.values.every(Number.isFinite)).toBe(true);
+  // The last finite arc stays on screen.
+  const arc = await trace(page, 'arc');
+  expect(arc.x).toHaveLength(10);
+  // Lowering the step size again recovers.
+  await page.getByTestId('field-step-size').fill('0.01');
+  await expect(page.getByTestId('banner')).toBeHidden();
+  expect(errors).toEqual([]);
+});
+
+test('hovering a table column highlights that timestep on the arc', async ({ page }) => {
+  await openApp(page);
+  await pauseAndSettle(page);
+  const table = page.getByTestId('sensitivity-table');
+  await table.scrollIntoViewIfNeeded();
+  await expect(table.locator('tbody tr').first().locator('td').first()).toHaveText('0');
+  await table.locator('thead th[data-step="5"]').hover();
+  const arc = await trace(page, 'arc');
+  await expect.poll(async () => (await trace(page, 'highlight')).x).toEqual([arc.x[5]]);
+  expect((await trace(page, 'highlight')).y).toEqual([arc.y[5]]);
+  // The table's rows are the lecture's: states, then each d(state)/d(control).
+  const labels = await table.locator('tbody th').allTextContents();
+  expect(labels).toEqual([
+    'xpos',
+    'ypos',
+    'xvel',
+    'yvel',
+    'dxpos/dc1',
+    'dypos/dc1',
+    'dxvel/dc1',
+    'dyvel/dc1',
+    'dxpos/dc2',
+    'dypos/dc2',
+    'dxvel/dc2',
+    'dyvel/dc2',
+  ]);
+  await expect(table.getByTestId('gradient-c1')).not.toHaveText('');
+});
+
+test('Export CSV gives the CLI’s table format for the current iterate', async ({ page }) => {
+  await openApp(page);
+  await pauseAndSettle(page);
+  await page.getByTestId('sensitivity-table').scrollIntoViewIfNeeded();
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByTestId('export-csv').click(),
+  ]);
+  const csv = readFileSync(await download.path(), 'utf8');
+  const state = await page.evaluate(() => {
+    const s = (
+      window as unknown as {
+        __stc: { state(): { controls: number[]; iteration: number; scenario: Scenario } };
+      }
+    ).__stc.state();
+    return { controls: s.controls, iteration: s.iteration, scenario: s.scenario };
+  });
+  expect(state.scenario).toEqual(lectureScenario());
+  const expected = formatTableCsv([
+    tableBlock(new Problem(state.scenario), Float64Array.from(state.controls), state.iteration),
+  ]);
+  expect(csv).toBe(expected);
+  expect(csv.split('\n')[0]).toBe('iteration,row,0,1,2,3,4,5,6,7,8,9,gradient,objective');
+});
+
+test('the scenario lives in the URL: a link reproduces a dragged target; presets load', async ({ page }) => {
+  await openApp(page);
+  await page.getByTestId('field-target-x').fill('20');
+  await page.getByTestId('field-gravity').fill('5');
+  await expect.poll(() => page.evaluate(() => decodeURIComponent(location.hash))).toContain('"gravity":5,');
+  const url = page.url();
+  const page2 = await page.context().newPage();
+  await openApp(page2, url);
+  await expect(page2.getByTestId('field-target-x')).toHaveValue('20');
+  await expect(page2.getByTestId('field-gravity')).toHaveValue('5');
+  const target = await trace(page2, 'target');
+  expect([target.x[0], target.y[0]]).toEqual([20, 0]);
+
+  await page2.getByTestId('preset').selectOption('unstable');
+  await expect(page2.getByTestId('field-step-size')).toHaveValue('0.02');
+  await page2.getByTestId('preset').selectOption('lecture');
+  await expect(page2.getByTestId('field-step-size')).toHaveValue('0.01');
+  await expect(page2.getByTestId('field-target-x')).toHaveValue('16');
+});

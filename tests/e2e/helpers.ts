@@ -1,0 +1,123 @@
+// Shared helpers of the browser tests: open the app with a console-error trap, read the main chart's
+// traces back from the graph div (what Plotly was given), and drive the speed slider and the target.
+import { expect } from '@playwright/test';
+import type { Page } from '@playwright/test';
+
+export interface Trace {
+  name: string;
+  x: (number | null)[];
+  y: (number | null)[];
+}
+
+/** Opens the app and returns the list that collects console errors and page errors. */
+export async function openApp(page: Page, path = '/'): Promise<string[]> {
+  const errors: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(m.text());
+  });
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(path);
+  await expect(page.getByTestId('readout-iteration')).not.toHaveText('–');
+  return errors;
+}
+
+/** The traces of a chart as Plotly holds them (the graph div's `data`). */
+export async function traces(page: Page, testId = 'main-chart'): Promise<Trace[]> {
+  return page.evaluate((id) => {
+    const gd = document.querySelector(`[data-testid="${id}"]`) as HTMLElement & {
+      data?: { name?: string; x?: ArrayLike<unknown>; y?: ArrayLike<unknown> }[];
+    };
+    return (gd.data ?? []).map((t) => ({
+      name: t.name ?? '',
+      x: Array.from(t.x ?? [], (v) => (v === null ? null : Number(v))),
+      y: Array.from(t.y ?? [], (v) => (v === null ? null : Number(v))),
+    }));
+  }, testId);
+}
+
+export async function trace(page: Page, name: string): Promise<Trace> {
+  const t = (await traces(page)).find((tr) => tr.name === name);
+  if (!t) throw new Error(`no trace named ${name}`);
+  return t;
+}
+
+/** The target's position and the arc's point at the target's step k, from the chart's data. */
+export async function targetAndArc(page: Page): Promise<{ target: [number, number]; arc: [number, number] }> {
+  return page.evaluate(() => {
+    const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+      data: { name?: string; x: number[]; y: number[] }[];
+    };
+    const state = (
+      window as unknown as { __stc: { state(): { targets: { step: number }[] } } }
+    ).__stc.state();
+    const k = state.targets[0]!.step;
+    const arc = gd.data.find((t) => t.name === 'arc')!;
+    const target = gd.data.find((t) => t.name === 'target')!;
+    return { target: [target.x[0]!, target.y[0]!], arc: [arc.x[k]!, arc.y[k]!] };
+  });
+}
+
+/** Waits until the arc's point at step k is within `tol` m of the target (as drawn). */
+export async function waitOnTarget(page: Page, tol = 1e-3, timeout = 15_000): Promise<void> {
+  await page.waitForFunction(
+    (t) => {
+      const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+        data?: { name?: string; x: number[]; y: number[] }[];
+      };
+      const stc = (window as unknown as { __stc: { state(): { targets: { step: number }[] } } }).__stc;
+      const k = stc.state().targets[0]!.step;
+      const arc = gd.data?.find((d) => d.name === 'arc');
+      const target = gd.data?.find((d) => d.name === 'target');
+      if (!arc || !target || arc.x.length <= k) return false;
+      return Math.hypot(arc.x[k]! - target.x[0]!, arc.y[k]! - target.y[0]!) <= t;
+    },
+    tol,
+    { timeout, polling: 'raf' },
+  );
+}
+
+/** Sets the speed slider to its fastest setting ('max'). */
+export async function fullSpeed(page: Page): Promise<void> {
+  const slider = page.getByTestId('speed');
+  await slider.fill((await slider.getAttribute('max')) ?? '10');
+  await expect(page.getByTestId('speed-label')).toHaveText('max');
+}
+
+export async function iteration(page: Page): Promise<number> {
+  return Number(await page.getByTestId('readout-iteration').textContent());
+}
+
+/** Pauses and waits until the iteration count has settled (a frame may be in flight). */
+export async function pauseAndSettle(page: Page): Promise<number> {
+  const play = page.getByTestId('play');
+  if ((await play.getAttribute('aria-pressed')) === 'true') await play.click();
+  await expect(play).toHaveAttribute('aria-pressed', 'false');
+  let last = await iteration(page);
+  for (;;) {
+    await page.waitForTimeout(400);
+    const now = await iteration(page);
+    if (now === last) return now;
+    last = now;
+  }
+}
+
+/** Centre of the target handle in page pixels. */
+export async function targetCenter(page: Page): Promise<{ x: number; y: number }> {
+  const box = await page.getByTestId('target-handle').boundingBox();
+  if (!box) throw new Error('the target handle is not visible');
+  return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+}
+
+/** Every number in every trace of a chart (nulls are gaps, reported separately). */
+export async function chartNumbers(page: Page, testId: string): Promise<{ values: number[]; nulls: number }> {
+  const ts = await traces(page, testId);
+  let nulls = 0;
+  const values: number[] = [];
+  for (const t of ts) {
+    for (const v of [...t.x, ...t.y]) {
+      if (v === null) nulls++;
+      else values.push(v);
+    }
+  }
+  return { values, nulls };
+}
