@@ -286,7 +286,7 @@ function solveText(out: SolveOutput): string {
         `keyframe ${i} at step ${k.step}: target (${k.position.join(', ')}), reached ${endOf(k.step)}`,
       );
   }
-  lines.push(`stop: ${out.stop.reason} after ${out.stop.iterations} iterations: ${out.stop.detail}`);
+  lines.push(`stop (${out.stop.reason}, ${out.stop.iterations} iterations): ${out.stop.detail}`);
   return lines.join('\n') + '\n';
 }
 

@@ -175,7 +175,7 @@ describe('solve --format json', () => {
     const t = cli('solve --iterations 6');
     expect(t.code).toBe(0);
     expect(t.stdout).toMatch(/^ +1 +38\.762896 /m);
-    expect(t.stdout).toMatch(/stop: iteration-limit after 6 iterations/);
+    expect(t.stdout).toMatch(/stop \(iteration-limit, 6 iterations\): reached the limit of 6 iterations/);
   });
 });
 
