@@ -56,7 +56,8 @@ export class Objective {
       this.stepOf[k] = kf.step;
       this.target[NX * k] = kf.position[0];
       this.target[NX * k + 1] = kf.position[1];
-      if (kf.velocity !== null) {
+      // A keyframe without a velocity (null, or absent in hand-built data) constrains the position only.
+      if (kf.velocity != null) {
         this.hasVelocity[k] = 1;
         this.target[NX * k + 2] = kf.velocity[0];
         this.target[NX * k + 3] = kf.velocity[1];
@@ -64,7 +65,7 @@ export class Objective {
       this.weight[k] = kf.weight;
       this.sqrtWeight[k] = Math.sqrt(kf.weight);
       this.residualOffset[k] = offset;
-      offset += kf.velocity !== null ? 4 : 2;
+      offset += kf.velocity != null ? 4 : 2;
     });
     this.stateResiduals = offset;
     this.effort = layout.hasForces ? effort : 0;

@@ -55,7 +55,7 @@ export function validateProblem(s: Scenario): { field: string; message: string }
   if ((method === 'forward' || method === 'fd') && cost > MAX_FORWARD_COST) {
     errors.push({
       field: 'gradient',
-      message: `${method === 'fd' ? 'finite differences' : 'forward sensitivities'} cost one pass per control: N × controls = ${cost.toExponential(1)} exceeds ${MAX_FORWARD_COST.toExponential(0)}; choose adjoint or auto`,
+      message: `is '${method}' (${method === 'fd' ? 'finite differences' : 'forward sensitivities'}), which costs one pass per control: N × controls = ${cost.toExponential(1)} exceeds ${MAX_FORWARD_COST.toExponential(0)}; choose adjoint or auto`,
     });
   }
   return errors;

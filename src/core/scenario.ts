@@ -341,9 +341,11 @@ export function validateScenario(s: unknown): ValidationError[] {
   else {
     oneOf('optimizer.method', s.optimizer.method, OPTIMIZER_METHODS);
     num('optimizer.stepSize', s.optimizer.stepSize, 0, LIMITS.maxStepSize, { minExclusive: true });
-    if (typeof s.optimizer.momentum === 'number' && s.optimizer.momentum >= 1) {
-      err('optimizer.momentum', `must be at least 0 and below 1, got ${s.optimizer.momentum}`);
-    } else num('optimizer.momentum', s.optimizer.momentum, 0, 1);
+    const beta = s.optimizer.momentum;
+    if (typeof beta !== 'number' || !Number.isFinite(beta)) {
+      err('optimizer.momentum', `must be a finite number, got ${describe(beta)}`);
+    } else if (beta < 0 || beta >= 1)
+      err('optimizer.momentum', `must be at least 0 and below 1, got ${beta}`);
     num('optimizer.maxIterations', s.optimizer.maxIterations, 1, LIMITS.maxIterations, { integer: true });
   }
   return errors;

@@ -350,7 +350,7 @@ describe('bad input: exit 2, one line naming the problem', () => {
     [
       'forward too costly',
       'solve --controls forces --steps 100000 --gradient forward',
-      /--gradient \(gradient\) forward sensitivities cost one pass per control/,
+      /--gradient \(gradient\) is 'forward' \(forward sensitivities\), which costs one pass per control/,
     ],
   ];
   test.each(cases)('%s', (_name, args, message) => {

@@ -7,6 +7,7 @@ import {
   NX,
   Problem,
   StabilityEstimator,
+  createOptimizer,
   lectureScenario,
   runToStop,
 } from '../../src/core/index.ts';
@@ -137,5 +138,54 @@ describe('compromise', () => {
     const gd = lectureGd(0.01);
     runToStop(gd);
     expect(gd.isCompromise()).toBe(false);
+  });
+});
+
+describe('compromise and divergence wording across optimizers', () => {
+  const compromise = (): Scenario => ({
+    ...lectureScenario(),
+    keyframes: [
+      { step: 9, position: [16, 0], velocity: null, weight: 1 },
+      { step: 9, position: [20, 10], velocity: null, weight: 1 },
+    ],
+  });
+
+  test('a stalled line search at a compromise says so', () => {
+    const p = new Problem(compromise());
+    const r = runToStop(
+      createOptimizer(p, p.initialControls(), { ...compromise().optimizer, method: 'gd-line-search' }),
+    );
+    expect(r.stop).toBe('converged');
+    expect(r.detail).toMatch(/to a compromise \(the keyframes cannot all be met at once/);
+    expect(r.objective).toBeCloseTo(58, 6);
+  });
+
+  test('when the effort term dominates, the message names it', () => {
+    const s: Scenario = {
+      ...lectureScenario(),
+      controls: 'forces',
+      effort: 10,
+      gradient: 'adjoint',
+      optimizer: { ...lectureScenario().optimizer, method: 'gauss-newton' },
+    };
+    const p = new Problem(s);
+    const r = runToStop(createOptimizer(p, p.initialControls(), s.optimizer));
+    expect(r.stop).toBe('converged');
+    expect(r.detail).toMatch(/the effort term .* outweighs the keyframe misses/);
+  });
+
+  test('Adam started next to the optimum does not read its first step as divergence', () => {
+    const p = new Problem(lectureScenario());
+    const near = Float64Array.from([16 / 9 + 1e-7, 39.2 - 1e-7]);
+    const r = runToStop(
+      createOptimizer(p, near, {
+        ...lectureScenario().optimizer,
+        method: 'adam',
+        stepSize: 0.1,
+        maxIterations: 5000,
+      }),
+    );
+    expect(r.stop).toBe('converged');
+    expect(r.objective).toBeLessThan(1e-6);
   });
 });

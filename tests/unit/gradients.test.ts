@@ -206,7 +206,7 @@ describe('gradient method choice', () => {
   test('forward sensitivities refuse a problem too large for them, naming the field', () => {
     expect(
       () => new Problem({ ...lectureScenario(), steps: 100_000, controls: 'forces', gradient: 'forward' }),
-    ).toThrow(/gradient: forward sensitivities cost one pass per control/);
+    ).toThrow(/gradient: is 'forward' \(forward sensitivities\), which costs one pass per control/);
   });
 });
 

@@ -9,6 +9,7 @@ import {
   parseScenario,
   validateProblem,
 } from '../../src/core/index.ts';
+import type { Keyframe } from '../../src/core/index.ts';
 
 const base = lectureScenario() as unknown as Record<string, unknown>;
 const errorsOf = (patch: Record<string, unknown>) => validateProblem({ ...base, ...patch } as never);
@@ -81,7 +82,7 @@ describe('scenario validation', () => {
 
   test('forward sensitivities with too many controls are refused at the gradient field', () => {
     expect(messageFor({ steps: 100000, controls: 'both', gradient: 'fd' }, 'gradient')).toMatch(
-      /finite differences cost one pass per control.*choose adjoint or auto/,
+      /is 'fd' \(finite differences\), which costs one pass per control.*choose adjoint or auto/,
     );
     expect(errorsOf({ steps: 100000, controls: 'both', gradient: 'adjoint' })).toEqual([]);
   });
@@ -134,4 +135,21 @@ describe('parseScenario (files, URLs)', () => {
     const r = parseScenario(JSON.parse(JSON.stringify(lectureScenario())));
     expect(r).toEqual({ ok: true, scenario: lectureScenario() });
   });
+});
+
+test('momentum out of range says the range it allows', () => {
+  const o = lectureScenario().optimizer;
+  for (const beta of [-0.5, 1, 2]) {
+    const e = validateProblem({ ...lectureScenario(), optimizer: { ...o, momentum: beta } });
+    expect(e).toEqual([
+      { field: 'optimizer.momentum', message: `must be at least 0 and below 1, got ${beta}` },
+    ]);
+  }
+});
+
+test('a keyframe without a velocity field constrains the position only', () => {
+  const kf = { step: 9, position: [16, 0], weight: 1 } as unknown as Keyframe;
+  const s = { ...lectureScenario(), keyframes: [kf] };
+  expect(validateProblem(s)).toEqual([]);
+  expect(new Problem(s).value(new Float64Array([1, 40]))).toBeCloseTo(100.84, 10);
 });

@@ -6,7 +6,9 @@
  * Iteration 0 is the initial guess, evaluated in the constructor. Each step computes u_{k+1} from
  * u_k, evaluates phi and dphi/du there, then checks, in this order:
  *   diverged   phi, the gradient or u is not finite -> the previous (last finite) iterate is restored;
- *              phi > divergenceFactor * max(phi_0, tiny) -> stop, keeping this last finite iterate;
+ *              phi > divergenceFactor * max(phi_0, 1) -> stop, keeping this last finite iterate (the
+ *              floor of 1, i.e. 1 m^2 for positions, keeps a start near the optimum from reading a
+ *              harmless first step, such as Adam's, as an explosion);
  *   converged  phi <= objectiveTolerance (the goal is met), or
  *              |grad| <= gradientTolerance * max(1, |grad_0|) (a stationary point: the goal, or the best
  *              compromise when it cannot be met);
@@ -117,7 +119,7 @@ export abstract class Optimizer {
     if (stall !== null) {
       this.problem.value(this.u); // leave the current iterate's trajectory in the problem
       this.stopReason = 'converged';
-      this.stopDetail = `converged at iteration ${this.iteration}: ${stall}`;
+      this.stopDetail = `converged at iteration ${this.iteration}${this.compromiseClause()}: ${stall}`;
       return this.stopReason;
     }
     // Index loops: TypedArray.set costs more than the copy itself for a handful of controls.
@@ -141,7 +143,7 @@ export abstract class Optimizer {
     }
     this.objective = phi;
     this.gradientNorm = norm2(this.gradient);
-    if (phi > this.criteria.divergenceFactor * Math.max(this.initialObjective, 1e-300)) {
+    if (phi > this.criteria.divergenceFactor * Math.max(this.initialObjective, 1)) {
       this.stopReason = 'diverged';
       this.stopDetail = `diverged at iteration ${this.iteration}: the objective grew from ${fmt(this.initialObjective)} to ${fmt(phi)}`;
       return this.stopReason;
@@ -164,6 +166,21 @@ export abstract class Optimizer {
     return this.stopReason === 'converged' && this.objective > 1e-9 * Math.max(this.initialObjective, 1e-3);
   }
 
+  /**
+   * " to a compromise (...)" naming what keeps phi above zero: the keyframes pulling against each
+   * other, or the effort weight lambda against the keyframes; "" when it is no compromise.
+   */
+  private compromiseClause(): string {
+    if (!this.isCompromise()) return '';
+    const p = this.problem;
+    let keyframes = 0;
+    for (let k = 0; k < p.objective.count; k++) keyframes += p.objective.keyframeTerm(k, p.x);
+    const effort = this.objective - keyframes;
+    return effort > keyframes
+      ? ` to a compromise (the effort term ${fmt(effort)} outweighs the keyframe misses ${fmt(keyframes)}: lower the effort weight to hit them closer)`
+      : ` to a compromise (the keyframes cannot all be met at once; their misses add ${fmt(keyframes)} to the objective)`;
+  }
+
   private checkConverged(): boolean {
     const c = this.criteria;
     if (this.objective <= c.objectiveTolerance) {
@@ -174,7 +191,7 @@ export abstract class Optimizer {
     if (this.gradientNorm <= c.gradientTolerance * Math.max(1, this.initialGradientNorm)) {
       this.stopReason = 'converged';
       this.stopDetail = this.isCompromise()
-        ? `converged at iteration ${this.iteration} to a compromise: the gradient vanished with objective ${fmt(this.objective)} > 0, so the goals cannot all be met at once`
+        ? `converged at iteration ${this.iteration}${this.compromiseClause()}: the gradient vanished with objective ${fmt(this.objective)}`
         : `converged at iteration ${this.iteration}: the gradient vanished (objective ${fmt(this.objective)})`;
       return true;
     }
