@@ -25,7 +25,14 @@ import { RenderClock } from './clock.ts';
 import type { FieldId } from './fields.ts';
 import { FIELDS, changedFields, checkFields, fieldTextOf } from './fields.ts';
 import { Metrics } from './metrics.ts';
-import { SPEEDS, TABLE_CONTROL_COLUMNS, TABLE_STEP_COLUMNS, URL_UPDATE_MS } from './settings.ts';
+import {
+  CONVERGENCE_INTERVAL_MS,
+  RUN_PROGRESS_WAIT_MS,
+  SPEEDS,
+  TABLE_CONTROL_COLUMNS,
+  TABLE_STEP_COLUMNS,
+  URL_UPDATE_MS,
+} from './settings.ts';
 import { SolverClient } from './solverClient.ts';
 import { AppStore } from './store.ts';
 import { hashOf, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
@@ -83,6 +90,9 @@ export class App {
   private urlDirty = false;
   private lastUrlWrite = -Infinity;
   private lastHash = '';
+  private lastConvergenceDraw = -Infinity;
+  /** When the last `configure` went out (performance.now clock). */
+  private lastRunSent = -Infinity;
 
   constructor() {
     const store = this.store;
@@ -249,12 +259,23 @@ export class App {
     return s.sensitivityWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
   }
 
-  private flushRun(): void {
+  private flushRun(now = performance.now()): void {
     const pending = this.pendingRun;
     if (!pending) return;
-    this.pendingRun = null;
     const s = this.store;
+    // A warm restart (the target moved) waits until the current run has drawn an iterate past its
+    // start, for at most RUN_PROGRESS_WAIT_MS: the worker's first frame of a run is its starting guess,
+    // so replacing runs every display frame would warm-start each from the last one's start, forever.
+    const waiting =
+      pending.warm && s.playing && !s.runShowedProgress && now - this.lastRunSent < RUN_PROGRESS_WAIT_MS;
+    if (waiting) {
+      this.clock.request();
+      return;
+    }
+    this.pendingRun = null;
+    this.lastRunSent = now;
     s.runId++;
+    s.runShowedProgress = false;
     const current = s.frame?.controls;
     const warmStart =
       pending.warm && current && current.length === controlCount(s.scenario)
@@ -315,7 +336,7 @@ export class App {
   private render(now: number): void {
     const t0 = performance.now();
     const s = this.store;
-    this.flushRun();
+    this.flushRun(now);
     if (this.mainChart.busy) {
       // Plotly is still drawing the previous frame: keep what arrived for the next animation frame.
       this.clock.request();
@@ -324,18 +345,27 @@ export class App {
     const frames = this.inbox;
     this.inbox = [];
     for (const f of frames) if (f.runId === s.runId) s.acceptFrame(f);
+    // Acknowledged now, though drawn below: the drawing runs in this same task, so nothing can come
+    // in between, and the worker prepares its next frame while Plotly draws this one (acknowledging
+    // after the draw made every other display frame miss its iterate).
+    for (const f of frames) this.solver.send({ type: 'ack', frameId: f.frameId });
 
     const d = s.dirty;
     if (d.chart) void this.mainChart.draw().then(() => this.handles.position());
-    if (d.convergence) this.convergence.draw(s.history);
+    // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough.
+    const convergenceDue = now - this.lastConvergenceDraw >= CONVERGENCE_INTERVAL_MS;
+    if (d.convergence && convergenceDue && !this.convergence.busy) {
+      this.convergence.draw(s.history);
+      this.lastConvergenceDraw = now;
+      d.convergence = false;
+    } else if (d.convergence) this.clock.request();
     if (d.table && s.tableVisible) this.table.draw();
     if (d.readout || d.transport) this.readout.draw();
     if (d.fields) this.panel.draw();
     if (d.transport) this.transport.draw();
-    d.chart = d.convergence = d.readout = d.fields = d.transport = false;
+    d.chart = d.readout = d.fields = d.transport = false;
     if (s.tableVisible) d.table = false;
 
-    for (const f of frames) this.solver.send({ type: 'ack', frameId: f.frameId });
     if (frames.length > 0) {
       const f = s.frame;
       this.metrics.drawn(

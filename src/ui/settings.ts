@@ -41,6 +41,16 @@ export const VIEW_SHRINK_BELOW = 0.35;
 /** Smallest view extent in m, so a degenerate (all points equal) scene still has a scale. */
 export const MIN_VIEW_EXTENT = 1;
 
+/**
+ * Longest wait in ms before a moved target replaces a run that has not yet shown progress: three
+ * display frames. The worker's first frame of a run is its starting guess, so a run needs about two
+ * frames to show where it went.
+ */
+export const RUN_PROGRESS_WAIT_MS = 50;
+
+/** Least time between two redraws of the convergence chart in ms (a Plotly call costs ~7 ms here). */
+export const CONVERGENCE_INTERVAL_MS = 200;
+
 /** Least time between URL hash updates in ms while dragging (history.replaceState is not free). */
 export const URL_UPDATE_MS = 300;
 

@@ -88,6 +88,8 @@ export class AppStore {
 
   /** Id of the newest run asked of the worker; frames of older runs are ignored. */
   runId = 0;
+  /** Whether the current run has shown an iterate past its start (or its stop). */
+  runShowedProgress = false;
   /** The latest accepted frame of the current run (null until the first arrives). */
   frame: IterateFrame | null = null;
   /** The trajectories of the last few drawn iterates, newest last (for the ghost arcs). */
@@ -169,6 +171,7 @@ export class AppStore {
       if (this.ghosts.length > GHOST_COUNT) this.ghosts.shift();
     }
     this.frame = f;
+    if (f.runId === this.runId && (f.iteration > 0 || f.stop !== null)) this.runShowedProgress = true;
     this.dirty.chart = this.dirty.convergence = this.dirty.table = this.dirty.readout = true;
   }
 

@@ -14,6 +14,7 @@ import {
   targetAndArc,
   targetCenter,
   trace,
+  traces,
   waitOnTarget,
 } from './helpers.ts';
 
@@ -206,8 +207,13 @@ test('hovering a table column highlights that timestep on the arc', async ({ pag
   await expect(table.locator('tbody tr').first().locator('td').first()).toHaveText('0');
   await table.locator('thead th[data-step="5"]').hover();
   const arc = await trace(page, 'arc');
-  await expect.poll(async () => (await trace(page, 'highlight')).x).toEqual([arc.x[5]]);
+  await expect
+    .poll(async () => (await traces(page)).find((t) => t.name === 'highlight')?.x ?? null)
+    .toEqual([arc.x[5]]);
   expect((await trace(page, 'highlight')).y).toEqual([arc.y[5]]);
+  // Leaving the table removes the highlight.
+  await page.locator('h1').hover();
+  await expect.poll(async () => (await traces(page)).some((t) => t.name === 'highlight')).toBe(false);
   // The table's rows are the lecture's: states, then each d(state)/d(control).
   const labels = await table.locator('tbody th').allTextContents();
   expect(labels).toEqual([

@@ -1,8 +1,14 @@
 /**
  * The main chart: the current arc (a marker per timestep), fading ghost arcs of the last iterations, the
- * start point, the target of every keyframe (labelled with its timestep k), a dashed residual from the
+ * start point, the target of every keyframe (labelled with its timestep k), a dotted residual from the
  * arc's point at step k to its target, the initial velocity as an arrow, and the timestep highlighted
  * from the table. It draws what the store holds; it computes no physics.
+ *
+ * Cost. Every Plotly.react that changes data costs about 7 ms here plus about 0.4 ms per trace, and a
+ * changing annotation about 5 ms more (measured in headless Chromium on this machine), so the figure
+ * is kept small: the ghosts share GHOST_TRACES traces (two arcs each, split by a gap), the velocity
+ * arrow is a trace with an arrow marker rather than an annotation, and the highlight trace exists only
+ * while a timestep is highlighted.
  *
  * Axes keep equal scale (`scaleanchor`) so arcs look like arcs. The view (axis ranges) is chosen here
  * with hysteresis: it grows when the content leaves it, shrinks only when the content becomes small in
@@ -30,15 +36,8 @@ interface View {
   y1: number;
 }
 
-/** Trace indices, fixed so Plotly.react only diffs data. */
-export const TRACE = {
-  ghost0: 0,
-  residual: GHOST_COUNT,
-  arc: GHOST_COUNT + 1,
-  start: GHOST_COUNT + 2,
-  target: GHOST_COUNT + 3,
-  highlight: GHOST_COUNT + 4,
-} as const;
+/** Traces the ghost arcs share (each holds GHOST_COUNT / GHOST_TRACES arcs, oldest first). */
+const GHOST_TRACES = 3;
 
 const finiteOr = (v: number, fallback: number): number => (Number.isFinite(v) ? v : fallback);
 
@@ -143,20 +142,33 @@ export class MainChart {
     const s = store.scenario;
     const frame = store.frame;
     const data: Data[] = [];
+    const v = this.chooseView();
 
-    // Ghosts, oldest first, fading out.
+    // Ghosts, oldest first, fading out; consecutive ghosts share a trace (and its opacity).
     const ghosts = store.ghosts;
-    for (let g = 0; g < GHOST_COUNT; g++) {
-      const traj = ghosts[ghosts.length - GHOST_COUNT + g];
-      const pts = traj ? arcPoints(traj, MAX_ARC_POINTS) : { x: [], y: [] };
+    const perTrace = Math.ceil(GHOST_COUNT / GHOST_TRACES);
+    for (let g = 0; g < GHOST_TRACES; g++) {
+      const gx: (number | null)[] = [];
+      const gy: (number | null)[] = [];
+      for (let j = 0; j < perTrace; j++) {
+        const traj = ghosts[ghosts.length - GHOST_COUNT + g * perTrace + j];
+        if (!traj) continue;
+        const p = arcPoints(traj, MAX_ARC_POINTS);
+        if (gx.length > 0) {
+          gx.push(null);
+          gy.push(null);
+        }
+        gx.push(...p.x);
+        gy.push(...p.y);
+      }
       data.push({
         type: 'scatter',
         mode: 'lines',
-        name: `ghost ${GHOST_COUNT - g}`,
-        x: pts.x,
-        y: pts.y,
+        name: `ghosts ${g + 1}`,
+        x: gx,
+        y: gy,
         line: { color: COLORS.ghost, width: 2 },
-        opacity: (GHOST_OPACITY * (g + 1)) / GHOST_COUNT,
+        opacity: (GHOST_OPACITY * (g + 1)) / GHOST_TRACES,
         hoverinfo: 'skip',
         showlegend: false,
       });
@@ -201,6 +213,8 @@ export class MainChart {
       showlegend: false,
     });
 
+    data.push(this.velocityTrace());
+
     data.push({
       type: 'scatter',
       mode: 'text+markers',
@@ -235,34 +249,33 @@ export class MainChart {
     });
 
     const hs = store.highlightStep;
-    const hx: number[] = [];
-    const hy: number[] = [];
     if (traj && hs !== null && hs >= 0 && 4 * hs + 1 < traj.length) {
-      hx.push(traj[4 * hs]!);
-      hy.push(traj[4 * hs + 1]!);
+      data.push({
+        type: 'scatter',
+        mode: 'text+markers',
+        name: 'highlight',
+        x: [traj[4 * hs]!],
+        y: [traj[4 * hs + 1]!],
+        text: [`step ${hs}`],
+        textposition: 'bottom right',
+        textfont: { color: '#8a5a00', size: FONT.size },
+        marker: { symbol: 'circle-open', size: 22, color: COLORS.highlight, line: { width: 4 } },
+        hoverinfo: 'skip',
+        showlegend: false,
+      });
     }
-    data.push({
-      type: 'scatter',
-      mode: 'text+markers',
-      name: 'highlight',
-      x: hx,
-      y: hy,
-      text: hs !== null ? [`step ${hs}`] : [],
-      textposition: 'bottom right',
-      textfont: { color: '#8a5a00', size: FONT.size },
-      marker: { symbol: 'circle-open', size: 22, color: COLORS.highlight, line: { width: 4 } },
-      hoverinfo: 'skip',
-      showlegend: false,
-    });
 
-    const v = this.chooseView();
     return { data, layout: this.layout(v) };
   }
 
-  private layout(v: View): Partial<Layout> {
+  /**
+   * The initial velocity v0 as an arrow from the start point: from the controls when it is free, else
+   * the scenario's fixed start velocity. Drawn at a fixed fraction of the view (its direction is what
+   * matters; its value is in the hover text and the readout).
+   */
+  private velocityTrace(): Data {
     const s = this.store.scenario;
     const frame = this.store.frame;
-    // Initial velocity: from the controls when it is free, else the scenario's fixed start velocity.
     let vx = s.start.velocity[0];
     let vy = s.start.velocity[1];
     if (frame && s.controls !== 'forces' && frame.controls.length >= 2) {
@@ -270,45 +283,26 @@ export class MainChart {
       vy = finiteOr(frame.controls[1]!, vy);
     }
     const speed = Math.hypot(vx, vy);
-    // Drawn as a fixed fraction of the view (its direction is what matters; its size is in the label).
+    const v = this.view ?? this.contentBox();
     const len = 0.16 * Math.hypot(v.x1 - v.x0, v.y1 - v.y0);
     const sx = s.start.position[0];
     const sy = s.start.position[1];
     const hx = speed > 0 ? sx + (vx / speed) * len : sx;
     const hy = speed > 0 ? sy + (vy / speed) * len : sy;
-    const annotations: Layout['annotations'] =
-      speed > 0
-        ? [
-            {
-              x: hx,
-              y: hy,
-              ax: sx,
-              ay: sy,
-              xref: 'x',
-              yref: 'y',
-              axref: 'x',
-              ayref: 'y',
-              showarrow: true,
-              arrowhead: 2,
-              arrowsize: 1.2,
-              arrowwidth: 3,
-              arrowcolor: COLORS.velocity,
-              text: '',
-            },
-            {
-              x: hx,
-              y: hy,
-              xref: 'x',
-              yref: 'y',
-              showarrow: false,
-              // Beside the arrow, on the side away from where the arc goes.
-              xanchor: vx >= 0 ? 'right' : 'left',
-              yanchor: 'bottom',
-              text: `v₀ = (${formatNumber(vx, 4)}, ${formatNumber(vy, 4)}) m/s`,
-              font: { color: COLORS.velocity, size: FONT.size },
-            },
-          ]
-        : [];
+    return {
+      type: 'scatter',
+      mode: 'lines+markers',
+      name: 'velocity',
+      x: speed > 0 ? [sx, hx] : [],
+      y: speed > 0 ? [sy, hy] : [],
+      line: { color: COLORS.velocity, width: 4 },
+      marker: { symbol: ['circle', 'arrow'], size: [1, 18], color: COLORS.velocity, angleref: 'previous' },
+      hovertemplate: `initial velocity v₀ = (${formatNumber(vx, 6)}, ${formatNumber(vy, 6)}) m/s<extra></extra>`,
+      showlegend: false,
+    };
+  }
+
+  private layout(v: View): Partial<Layout> {
     return {
       uirevision: 'main',
       dragmode: false,
@@ -339,7 +333,6 @@ export class MainChart {
         zerolinewidth: 2,
         constrain: 'range',
       },
-      annotations,
     };
   }
 }
