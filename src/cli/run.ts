@@ -16,7 +16,9 @@ import {
   NX,
   PRESETS,
   Problem,
+  controlCount,
   createOptimizer,
+  norm2,
   formatTableCsv,
   formatTableMarkdown,
   lectureScenario,
@@ -44,6 +46,8 @@ export const DEFAULT_TABLE_ITERATIONS = 6;
  * steps would print gigabytes; beyond this the CLI refuses and says why.
  */
 export const MAX_TABLE_CELLS = 5e6;
+/** Most numbers in solve's JSON output (about 100 MB of text). */
+export const MAX_JSON_NUMBERS = 5e6;
 
 /** One record of `solve --format json`. */
 export interface IterationRecord {
@@ -58,6 +62,27 @@ export interface IterationRecord {
 export interface SolveOutput {
   scenario: Scenario;
   iterations: IterationRecord[];
+  stop: { reason: StopReason; detail: string; iterations: number };
+}
+
+/** One row of solve's text output: what it prints, not the whole iterate. */
+interface SummaryRow {
+  iteration: number;
+  objective: number;
+  gradientNorm: number;
+  /** The first few controls, and how many there are. */
+  controlsHead: number[];
+  controlCount: number;
+}
+
+/** What solve's text output needs: the first and last rows and the final keyframe positions. */
+interface SolveSummary {
+  scenario: Scenario;
+  first: SummaryRow[];
+  last: SummaryRow[];
+  total: number;
+  /** Position [x, y] at each keyframe's step for the final controls. */
+  reached: [number, number][];
   stop: { reason: StopReason; detail: string; iterations: number };
 }
 
@@ -250,41 +275,59 @@ export function solveScenario(s: Scenario, updates: number): SolveOutput {
 /** Most iteration rows in solve's text output. */
 const TEXT_ROWS = 20;
 
+/**
+ * Runs `solve` keeping only what the text output shows (memory O(controls), whatever the number of
+ * iterations): the first and last TEXT_ROWS / 2 rows and the final keyframe positions.
+ */
+export function solveSummary(s: Scenario, updates: number): SolveSummary {
+  const problem = new Problem(s);
+  const half = TEXT_ROWS / 2;
+  const first: SummaryRow[] = [];
+  const last: SummaryRow[] = [];
+  let total = 0;
+  let finalU = problem.initialControls();
+  const stop = optimize(problem, s, updates, (o) => {
+    const row: SummaryRow = {
+      iteration: o.iteration,
+      objective: o.objective,
+      gradientNorm: norm2(o.gradient),
+      controlsHead: Array.from(o.u.subarray(0, 4)),
+      controlCount: o.u.length,
+    };
+    total++;
+    if (first.length < half) first.push(row);
+    else {
+      last.push(row);
+      if (last.length > half) last.shift();
+    }
+    finalU = o.u;
+  });
+  const x = simulate(new Problem(s), finalU);
+  const reached = s.keyframes.map((k): [number, number] => [x[NX * k.step]!, x[NX * k.step + 1]!]);
+  return { scenario: canonicalScenario(s), first, last, total, reached, stop };
+}
+
 const g6 = (v: number): string => (Number.isFinite(v) ? v.toPrecision(8) : String(v));
 
-function solveText(out: SolveOutput): string {
+function solveText(out: SolveSummary): string {
   const s = out.scenario;
   const lines = [
     `${s.name}: ${s.steps} steps of ${s.dt} s, controls ${s.controls}, optimizer ${s.optimizer.method} (step ${s.optimizer.stepSize}), gradient ${s.gradient}`,
     `${'iteration'.padStart(9)}  ${'objective'.padStart(16)}  ${'|gradient|'.padStart(16)}  controls`,
   ];
-  // Long runs: the first and last TEXT_ROWS / 2 iterations (json has them all).
-  const rows = out.iterations;
-  const half = TEXT_ROWS / 2;
-  for (const [index, r] of rows.entries()) {
-    if (rows.length > TEXT_ROWS && index >= half && index < rows.length - half) {
-      if (index === half)
-        lines.push(
-          `${'...'.padStart(9)}  (${rows.length - TEXT_ROWS} iterations not shown; --format json has all)`,
-        );
-      continue;
-    }
-    const gnorm = Math.hypot(...r.gradient);
-    const shown = r.controls.slice(0, 4).map(g6).join(', ') + (r.controls.length > 4 ? ', ...' : '');
+  const row = (r: SummaryRow): string => {
+    const shown = r.controlsHead.map(g6).join(', ') + (r.controlCount > 4 ? ', ...' : '');
+    return `${String(r.iteration).padStart(9)}  ${g6(r.objective).padStart(16)}  ${g6(r.gradientNorm).padStart(16)}  (${shown})`;
+  };
+  for (const r of out.first) lines.push(row(r));
+  const hidden = out.total - out.first.length - out.last.length;
+  if (hidden > 0) lines.push(`${'...'.padStart(9)}  (${hidden} iterations not shown; --format json has all)`);
+  for (const r of out.last) lines.push(row(r));
+  for (const [i, k] of s.keyframes.entries()) {
+    const p = out.reached[i]!;
     lines.push(
-      `${String(r.iteration).padStart(9)}  ${g6(r.objective).padStart(16)}  ${g6(gnorm).padStart(16)}  (${shown})`,
+      `keyframe ${i} at step ${k.step}: target (${k.position.join(', ')}), reached (${g6(p[0])}, ${g6(p[1])})`,
     );
-  }
-  const last = out.iterations[out.iterations.length - 1];
-  if (last !== undefined) {
-    const endOf = (k: number): string => {
-      const st = last.trajectory[k];
-      return st === undefined ? '?' : `(${g6(st[0])}, ${g6(st[1])})`;
-    };
-    for (const [i, k] of s.keyframes.entries())
-      lines.push(
-        `keyframe ${i} at step ${k.step}: target (${k.position.join(', ')}), reached ${endOf(k.step)}`,
-      );
   }
   lines.push(`stop (${out.stop.reason}, ${out.stop.iterations} iterations): ${out.stop.detail}`);
   return lines.join('\n') + '\n';
@@ -294,8 +337,15 @@ function solveCommand(a: ParsedArgs, io: CliIo): void {
   const fmt = format(a, ['text', 'json'], 'solve');
   const s = scenarioFromArgs(a, io);
   const updates = iterationCount(a, s.optimizer.maxIterations);
-  const out = solveScenario(s, updates);
-  io.stdout(fmt === 'json' ? JSON.stringify(out) + '\n' : solveText(out));
+  if (fmt === 'json') {
+    // Every record holds the whole trajectory and the controls: refuse output no one can read.
+    const numbers = (updates + 1) * (NX * (s.steps + 1) + 2 * controlCount(s));
+    if (numbers > MAX_JSON_NUMBERS)
+      throw new UsageError(
+        `solve --format json: (iterations + 1) x (4 (steps + 1) + 2 controls) = ${numbers.toExponential(2)} numbers exceeds ${MAX_JSON_NUMBERS.toExponential(0)}; use fewer --iterations or --steps, or --format text`,
+      );
+    io.stdout(JSON.stringify(solveScenario(s, updates)) + '\n');
+  } else io.stdout(solveText(solveSummary(s, updates)));
 }
 
 /** The scenario with its keyframes' fields in the documented order (step, position, velocity, weight). */

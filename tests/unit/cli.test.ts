@@ -401,3 +401,30 @@ describe('the real CLI process', () => {
     expect(bad.stderr).toBe('error: --steps (steps) must be at least 1 and at most 100000, got 0\n');
   });
 });
+
+describe('large problems', () => {
+  test('solve in text at the largest N with per-step forces runs and prints its summary', () => {
+    const r = cli(
+      'solve --controls forces --steps 100000 --dt 0.0001 --gradient adjoint --optimizer gauss-newton --iterations 2 --keyframe 100000:16,0',
+    );
+    expect(r.code).toBe(0);
+    expect(r.stdout).toMatch(/keyframe 0 at step 100000: target \(16, 0\), reached \(16\.0000/);
+  });
+
+  test('solve in json refuses output too large to read, with one line naming the limit', () => {
+    const r = cli('solve --controls forces --steps 100000 --gradient adjoint --iterations 100 --format json');
+    expect(r.code).toBe(2);
+    expect(r.stdout).toBe('');
+    expect(r.stderr).toMatch(
+      /^error: solve --format json: .* numbers exceeds 5e\+6; use fewer --iterations or --steps, or --format text\n$/,
+    );
+  });
+
+  test('text output of a long run keeps the first and last ten rows', () => {
+    const r = cli('solve --preset lecture --iterations 40');
+    expect(r.code).toBe(0);
+    expect(r.stdout).toMatch(/\(21 iterations not shown; --format json has all\)/);
+    expect(r.stdout).toMatch(/\n {8}1 {9}38\.762896 /);
+    expect(r.stdout).toMatch(/\n {7}40 /);
+  });
+});
