@@ -99,13 +99,14 @@ describe.each([
         const fwd = gradient(scenario, u, 'forward');
         const adj = gradient(scenario, u, 'adjoint');
         const fd = gradient(scenario, u, 'fd');
-        // Relative to the gradient's size, floored at 1e-3 of the objective scale so an exactly
-        // zero gradient (a keyframe at step 0) is not divided by round-off.
+        // Forward against adjoint: purely relative to the gradient's size.
+        expect(relDiff(fwd, adj)).toBeLessThanOrEqual(1e-10);
+        // Against finite differences: their round-off is about eps * phi / h, so near a stationary
+        // point (tiny gradient, phi > 0) the comparison is relative to that floor too.
         const phi = new Problem(scenario, 'adjoint').value(u);
-        const floor = 1e-3 * Math.max(1, phi);
-        expect(relDiff(fwd, adj, floor)).toBeLessThanOrEqual(1e-10);
-        expect(relDiff(fwd, fd, floor)).toBeLessThanOrEqual(1e-6);
-        expect(relDiff(adj, fd, floor)).toBeLessThanOrEqual(1e-6);
+        const fdFloor = 1e-3 * Math.max(1, phi);
+        expect(relDiff(fwd, fd, fdFloor)).toBeLessThanOrEqual(1e-6);
+        expect(relDiff(adj, fd, fdFloor)).toBeLessThanOrEqual(1e-6);
       }),
       { numRuns: 60, seed: withDrag ? 11 : 12 },
     );
