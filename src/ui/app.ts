@@ -145,6 +145,7 @@ export class App {
         iteration: byId('readout-iteration'),
         objective: byId('readout-objective'),
         controls: byId('readout-controls'),
+        controlsLabel: byId('readout-controls-label'),
         gradient: byId('readout-gradient'),
         gradientNorm: byId('readout-gradient-norm'),
         stop: byId('readout-stop'),

@@ -277,3 +277,29 @@ test('the scenario lives in the URL: a link reproduces a dragged target; presets
   await expect(page2.getByTestId('field-step-size')).toHaveValue('0.01');
   await expect(page2.getByTestId('field-target-x')).toHaveValue('16');
 });
+
+test.describe('on a touch screen', () => {
+  test.use({ hasTouch: true, isMobile: true, viewport: { width: 390, height: 844 } });
+
+  test('a finger drags the target and the arc follows while the finger is down', async ({ page }) => {
+    const errors = await openApp(page);
+    const c = await targetCenter(page);
+    // Playwright has no touch drag; Chromium's DevTools protocol sends real touch events.
+    const cdp = await page.context().newCDPSession(page);
+    const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) =>
+      cdp.send('Input.dispatchTouchEvent', {
+        type,
+        touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }],
+      });
+    await touch('touchStart', c.x, c.y);
+    for (let i = 1; i <= 10; i++) await touch('touchMove', c.x + 3 * i, c.y - 4 * i);
+    await waitOnTarget(page);
+    const during = await targetAndArc(page);
+    expect(during.target[0]).toBeGreaterThan(16);
+    expect(during.target[1]).toBeGreaterThan(0);
+    await touch('touchEnd', c.x + 30, c.y - 40);
+    await page.waitForTimeout(500);
+    expect((await targetAndArc(page)).target).toEqual(during.target);
+    expect(errors).toEqual([]);
+  });
+});

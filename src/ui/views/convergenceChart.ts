@@ -30,7 +30,7 @@ export class ConvergenceChart {
   private readonly config: Partial<Config> = {
     responsive: true,
     displaylogo: false,
-    modeBarButtonsToRemove: ['select2d', 'lasso2d'],
+    modeBarButtonsToRemove: ['select2d', 'lasso2d', 'sendChartToCloud'],
     toImageButtonOptions: { filename: 'spacetime-control-convergence', scale: 2 },
   };
 

@@ -28,6 +28,7 @@ import {
 } from '../settings.ts';
 import { COLORS, FONT, GHOST_OPACITY } from '../theme.ts';
 import { formatNumber } from '../format.ts';
+import { plotGeometry } from '../plotlyAxes.ts';
 
 interface View {
   x0: number;
@@ -70,7 +71,7 @@ export class MainChart {
     responsive: true,
     displaylogo: false,
     scrollZoom: false,
-    modeBarButtonsToRemove: ['select2d', 'lasso2d'],
+    modeBarButtonsToRemove: ['select2d', 'lasso2d', 'sendChartToCloud'],
     toImageButtonOptions: { filename: 'spacetime-control-arc', scale: 2 },
   };
 
@@ -126,7 +127,11 @@ export class MainChart {
     const v = this.view;
     if (v) {
       const inside = c.x0 >= v.x0 && c.x1 <= v.x1 && c.y0 >= v.y0 && c.y1 <= v.y1;
-      const big = Math.max(w / (v.x1 - v.x0), h / (v.y1 - v.y0)) >= VIEW_SHRINK_BELOW;
+      // Judge the size against what is shown: Plotly widens one range to keep the scales equal.
+      const g = plotGeometry(this.el);
+      const shownW = g ? Math.abs(g.x1 - g.x0) : v.x1 - v.x0;
+      const shownH = g ? Math.abs(g.y1 - g.y0) : v.y1 - v.y0;
+      const big = Math.max(w / shownW, h / shownH) >= VIEW_SHRINK_BELOW;
       if (inside && big) return v;
     }
     const cx = (c.x0 + c.x1) / 2;

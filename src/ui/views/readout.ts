@@ -11,6 +11,8 @@ export interface ReadoutElements {
   iteration: HTMLElement;
   objective: HTMLElement;
   controls: HTMLElement;
+  /** The controls' label: "u = v₀" in the lecture's case, "u" with god forces. */
+  controlsLabel: HTMLElement;
   gradient: HTMLElement;
   gradientNorm: HTMLElement;
   stop: HTMLElement;
@@ -51,6 +53,8 @@ export class Readout {
       set(el.banner, store.workerProblem);
       return;
     }
+    const controlsLabel = store.scenario.controls === 'initial-velocity' ? 'Controls u = v₀' : 'Controls u';
+    set(el.controlsLabel, controlsLabel);
     set(el.iteration, String(f.iteration));
     set(el.objective, formatNumber(f.objective, 8));
     set(el.controls, formatVector(f.controls, 8));
@@ -58,7 +62,7 @@ export class Readout {
     set(el.gradientNorm, formatNumber(f.gradientNorm, 6));
 
     let status: string;
-    if (f.stop) status = `${STOP_LABEL[f.stop]}: ${f.stopDetail}`;
+    if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
     else if (store.draggingKeyframe !== null) status = 'Following the target (solving at full speed)';
     else status = store.playing ? 'Running' : 'Paused';
     set(el.stop, status);
