@@ -19,8 +19,8 @@ export const MAX_ARC_POINTS = 2000;
 /** Markers are drawn on the arc (one per timestep) only up to this many timesteps; beyond, lines only. */
 export const MAX_ARC_MARKERS = 200;
 
-/** Most iterations kept in the convergence chart of one run; beyond, every other point is dropped. */
-export const MAX_HISTORY_POINTS = 20_000;
+/** Most iterations kept in the convergence chart (SVG lines: ~7 ms per redraw at 1000 points); beyond, every other point is dropped. */
+export const MAX_HISTORY_POINTS = 5000;
 
 /** Timestep columns shown at once in the sensitivity table (it pages beyond this). */
 export const TABLE_STEP_COLUMNS = 21;

@@ -15,8 +15,13 @@ import { DEFAULT_SPEED_INDEX, GHOST_COUNT, MAX_HISTORY_POINTS, SPEEDS } from './
 /** The latest frame the UI accepted: a worker frame whose trajectory is finite. */
 export type IterateFrame = Frame;
 
-/** Objective and gradient norm per iteration of the current run, thinned when it grows long. */
+/**
+ * Objective and gradient norm per iteration since the last cold start (reset, preset, new settings),
+ * thinned when it grows long. Warm runs (the target moved) continue the count, so the chart shows the
+ * objective jump when the target moves and then fall again.
+ */
 export class History {
+  /** Iteration since the last cold start: the run's own iteration plus `offset`. */
   iterations: number[] = [];
   objective: number[] = [];
   gradientNorm: number[] = [];
@@ -25,13 +30,22 @@ export class History {
    * knows whether it can append the rest or must redraw.
    */
   generation = 0;
+  /** Added to the current run's iterations. */
+  private offset = 0;
   /** Keep every `stride`-th iteration (doubles each time the buffer fills). */
   private stride = 1;
+
+  /** Continues the count with a new warm run: its iteration 0 comes right after the last one shown. */
+  continueWithNewRun(): void {
+    const last = this.iterations.length > 0 ? this.iterations[this.iterations.length - 1]! : -1;
+    this.offset = last + 1;
+  }
 
   clear(): void {
     this.iterations = [];
     this.objective = [];
     this.gradientNorm = [];
+    this.offset = 0;
     this.stride = 1;
     this.generation++;
   }
@@ -39,7 +53,7 @@ export class History {
   append(its: Float64Array, obj: Float64Array, gn: Float64Array): void {
     let last = this.iterations.length > 0 ? this.iterations[this.iterations.length - 1]! : -1;
     for (let i = 0; i < its.length; i++) {
-      const it = its[i]!;
+      const it = its[i]! + this.offset;
       if (it <= last || it % this.stride !== 0) continue;
       this.iterations.push(it);
       this.objective.push(obj[i]!);
@@ -95,7 +109,7 @@ export class AppStore {
   /** The trajectories of the last few drawn iterates, newest last (for the ghost arcs). */
   ghosts: Float64Array[] = [];
   history = new History();
-  /** Run of the history (a new run starts a new history). */
+  /** Run whose iterations the history is recording. */
   historyRunId = -1;
   /** Timestep the table's pointer is over, highlighted on the arc, or null. */
   highlightStep: number | null = null;
@@ -152,16 +166,18 @@ export class AppStore {
    * kept for its numbers but its arc is not (the last finite arc stays on screen).
    */
   acceptFrame(f: Frame): void {
-    if (f.runId !== this.historyRunId) {
-      this.history.clear();
-      this.historyRunId = f.runId;
-    }
-    this.history.append(f.historyIterations, f.historyObjective, f.historyGradientNorm);
-    if (f.runId === this.coldRunId) {
+    const cold = f.runId === this.coldRunId;
+    if (cold) {
       this.coldRunId = -1;
       this.frame = null;
       this.ghosts = [];
     }
+    if (f.runId !== this.historyRunId) {
+      if (cold || this.historyRunId === -1) this.history.clear();
+      else this.history.continueWithNewRun();
+      this.historyRunId = f.runId;
+    }
+    this.history.append(f.historyIterations, f.historyObjective, f.historyGradientNorm);
     const previous = this.frame;
     if (!allFinite(f.trajectory) && previous) {
       f = { ...f, trajectory: previous.trajectory, controls: previous.controls };

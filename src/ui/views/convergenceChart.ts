@@ -1,7 +1,8 @@
 /**
- * The convergence chart: objective φ and gradient norm |∇φ| per iteration of the current run, on a log
- * scale (non-positive and non-finite values are skipped: a log axis cannot show them). New iterations
- * are appended with extendTraces; the chart is redrawn only when a new run starts or the history thins.
+ * The convergence chart: objective φ and gradient norm |∇φ| per iteration since the last reset, on a
+ * log scale (non-positive and non-finite values are skipped: a log axis cannot show them). Moving the
+ * target continues the count, so each move shows as a jump followed by the fall of the new run. New
+ * iterations are appended with extendTraces; the chart is redrawn only when the history restarts or thins.
  */
 import Plotly from 'plotly.js-dist-min';
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
@@ -95,7 +96,11 @@ export class ConvergenceChart {
       font: { family: FONT.family, size: FONT.size - 1, color: COLORS.text },
       showlegend: true,
       legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom' },
-      xaxis: { title: { text: 'iteration of this run' }, gridcolor: COLORS.grid, rangemode: 'tozero' },
+      xaxis: {
+        title: { text: 'iteration (since the last reset; a jump = the target moved)' },
+        gridcolor: COLORS.grid,
+        rangemode: 'tozero',
+      },
       yaxis: { type: 'log', title: { text: 'log scale' }, gridcolor: COLORS.grid, exponentformat: 'power' },
     };
   }
