@@ -212,6 +212,12 @@ interface Run {
   framesSent: number;
   /** The iteration last pushed to the history (so a no-op step is not recorded twice). */
   recordedIteration: number;
+  /**
+   * A warm-started run playing at full speed sends its first frame only after some work: its
+   * iteration 0 is the previous run's iterate, which the UI already shows. Without this, a drag that
+   * replaces the run every display frame would show nothing but unimproved starting guesses.
+   */
+  holdFirstFrame: boolean;
 }
 
 const GRADIENT_METHODS: readonly ConcreteGradientMethod[] = ['forward', 'adjoint', 'fd'];
@@ -463,6 +469,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     const t = now();
     if (r.framesSent > 0 && t - lastFrameTime < settings.frameIntervalMs) return;
     const o = r.optimizer;
+    if (r.framesSent === 0 && r.holdFirstFrame && playing && o.iteration === 0 && o.stopReason === null)
+      return;
     const p = r.problem;
     updateChecks(r, t);
     updateStability(r, t);
@@ -566,10 +574,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       throw e;
     }
     const warm = msg.warmStart;
-    const u0 =
-      warm instanceof Float64Array && warm.length === problem.nu && allFinite(warm)
-        ? warm
-        : problem.initialControls();
+    const warmUsable = warm instanceof Float64Array && warm.length === problem.nu && allFinite(warm);
+    const u0 = warmUsable ? warm : problem.initialControls();
     let optimizer: Optimizer;
     const t0 = now();
     try {
@@ -595,6 +601,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       sentVersion: 0,
       framesSent: 0,
       recordedIteration: optimizer.iteration,
+      holdFirstFrame: warmUsable && msg.playing && msg.speed === 'max',
     };
     calibrate(r, t1 - t0, optimizer.evaluations);
     run = r;

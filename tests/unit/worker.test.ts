@@ -433,7 +433,12 @@ describe('runs', () => {
     time.advance(1000);
     const f = ui.last(2);
     expect(f.stop).toBe('converged');
-    expect(ui.frames(2)[0]!.controls[0]).toBe(done.controls[0]);
+    // Warm-started at full speed, the first frame already shows progress past the warm start,
+    // whose objective heads the history.
+    const first = ui.frames(2)[0]!;
+    expect(first.iteration).toBeGreaterThan(0);
+    expect(first.historyIterations[0]).toBe(0);
+    expect(first.historyObjective[0]).toBeCloseTo(new Problem(moved).value(done.controls), 9);
     expect(f.trajectory[4 * 9]).toBeCloseTo(20, 6);
     expect(f.trajectory[4 * 9 + 1]).toBeCloseTo(5, 6);
     expect(f.keyframes[0]!.positionError).toBeLessThan(1e-6);
