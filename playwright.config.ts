@@ -13,7 +13,10 @@ export const CHROMIUM_ARGS = [
   '--disable-sync',
 ];
 
-const PORT = 4173;
+// PW_PORT and PW_DIST let two checkouts or developers run the browser tests side by side
+// (build with `vite build --outDir $PW_DIST`); CI uses the defaults.
+const PORT = Number(process.env.PW_PORT ?? 4173);
+const DIST = process.env.PW_DIST ?? 'dist';
 
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -29,7 +32,7 @@ export default defineConfig({
   webServer: {
     // --bypass-lock: Vite 8 holds a per-project lock, so a second preview of the same project (a
     // developer's, or the UI benchmark's) would otherwise stop the test server from starting.
-    command: `node node_modules/vite/bin/vite.js preview --host 127.0.0.1 --port ${PORT} --strictPort --bypass-lock`,
+    command: `node node_modules/vite/bin/vite.js preview --host 127.0.0.1 --port ${PORT} --strictPort --bypass-lock --outDir ${DIST}`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: false,
     timeout: 60_000,
