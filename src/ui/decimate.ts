@@ -1,0 +1,129 @@
+/**
+ * Decimation of a trajectory for drawing: at N = 100,000 steps an arc has 100,001 points, far more
+ * than a chart can redraw every display frame (SVG lines cost ~5 µs a point here) or a screen can show
+ * (a plot is ~1000 px wide). Pure functions, no DOM, so Node tests import them.
+ *
+ * Method: the steps are cut into consecutive buckets; in each bucket the points with the smallest and
+ * largest x and y are kept (in step order, duplicates once), so the drawn polyline reaches every
+ * extreme of the true one (min/max decimation, the usual way of drawing long signals without losing
+ * peaks). Steps in `keepSteps` (keyframes, a highlighted step) and both endpoints are always kept, so
+ * what the user aims at is drawn exactly where it is.
+ */
+
+/** Points of a trajectory to draw, in step order. */
+export interface DecimatedArc {
+  x: number[];
+  y: number[];
+  /** The timestep of each point (for hover text and for finding a keyframe's point). */
+  step: number[];
+}
+
+/** Each bucket keeps at most this many points (min and max of x and of y). */
+const PER_BUCKET = 4;
+
+/**
+ * The points of trajectory `traj` (flat [x, y, vx, vy] per step) to draw: all of them when there are at
+ * most `maxPoints`, else at most `maxPoints` chosen by min/max per bucket, plus `keepSteps` and the two
+ * endpoints (so the count is at most maxPoints + keepSteps.length + 2). Steps outside 0..N are ignored.
+ */
+export function decimateTrajectory(
+  traj: ArrayLike<number>,
+  maxPoints: number,
+  keepSteps: readonly number[] = [],
+): DecimatedArc {
+  const n1 = Math.floor(traj.length / 4);
+  const out: DecimatedArc = { x: [], y: [], step: [] };
+  if (n1 === 0) return out;
+  const push = (i: number): void => {
+    out.x.push(traj[4 * i]!);
+    out.y.push(traj[4 * i + 1]!);
+    out.step.push(i);
+  };
+  if (n1 <= Math.max(2, maxPoints)) {
+    for (let i = 0; i < n1; i++) push(i);
+    return out;
+  }
+  // Steps that must be drawn, sorted and deduplicated, endpoints included.
+  const must = [0, n1 - 1, ...keepSteps.filter((k) => Number.isInteger(k) && k >= 0 && k < n1)].sort(
+    (a, b) => a - b,
+  );
+  let m = 0;
+  const buckets = Math.max(1, Math.floor(maxPoints / PER_BUCKET));
+  const size = n1 / buckets;
+  let last = -1;
+  const chosen: number[] = [];
+  for (let b = 0; b < buckets; b++) {
+    const i0 = Math.floor(b * size);
+    const i1 = b === buckets - 1 ? n1 : Math.floor((b + 1) * size);
+    if (i1 <= i0) continue;
+    let ixMin = i0;
+    let ixMax = i0;
+    let iyMin = i0;
+    let iyMax = i0;
+    for (let i = i0 + 1; i < i1; i++) {
+      const x = traj[4 * i]!;
+      const y = traj[4 * i + 1]!;
+      // NaN never wins a comparison, so a non-finite point is kept only when the whole bucket is.
+      if (x < traj[4 * ixMin]!) ixMin = i;
+      if (x > traj[4 * ixMax]!) ixMax = i;
+      if (y < traj[4 * iyMin + 1]!) iyMin = i;
+      if (y > traj[4 * iyMax + 1]!) iyMax = i;
+    }
+    chosen.length = 0;
+    chosen.push(ixMin, ixMax, iyMin, iyMax);
+    chosen.sort((a, c) => a - c);
+    // Merge with the must-keep steps of this bucket, in step order.
+    for (const i of chosen) {
+      while (m < must.length && must[m]! <= i) {
+        if (must[m]! > last) push((last = must[m]!));
+        m++;
+      }
+      if (i > last) push((last = i));
+    }
+    while (m < must.length && must[m]! < i1) {
+      if (must[m]! > last) push((last = must[m]!));
+      m++;
+    }
+  }
+  return out;
+}
+
+/**
+ * A series (the convergence history) thinned to at most about `maxPoints` by min/max of y per bucket of
+ * consecutive points, keeping the first and last point; x is kept with its y. Returns the input when
+ * it is short enough.
+ */
+export function decimateSeries(
+  x: readonly number[],
+  y: readonly number[],
+  maxPoints: number,
+): { x: number[]; y: number[] } {
+  const n = Math.min(x.length, y.length);
+  if (n <= Math.max(2, maxPoints)) return { x: x.slice(0, n), y: y.slice(0, n) };
+  const buckets = Math.max(1, Math.floor((maxPoints - 2) / 2));
+  const size = (n - 2) / buckets;
+  const ox: number[] = [x[0]!];
+  const oy: number[] = [y[0]!];
+  for (let b = 0; b < buckets; b++) {
+    const i0 = 1 + Math.floor(b * size);
+    const i1 = b === buckets - 1 ? n - 1 : 1 + Math.floor((b + 1) * size);
+    if (i1 <= i0) continue;
+    let iMin = i0;
+    let iMax = i0;
+    for (let i = i0 + 1; i < i1; i++) {
+      if (y[i]! < y[iMin]!) iMin = i;
+      if (y[i]! > y[iMax]!) iMax = i;
+    }
+    const a = Math.min(iMin, iMax);
+    const c = Math.max(iMin, iMax);
+    ox.push(x[a]!);
+    oy.push(y[a]!);
+    if (c !== a) {
+      ox.push(x[c]!);
+      oy.push(y[c]!);
+    }
+  }
+  ox.push(x[n - 1]!);
+  oy.push(y[n - 1]!);
+  return { x: ox, y: oy };
+}
