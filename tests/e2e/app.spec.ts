@@ -77,6 +77,13 @@ test('arrow keys nudge the focused target and the arc follows', async ({ page })
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('Shift+ArrowUp');
+  // The chart shows the move from the next animation frame on.
+  await expect
+    .poll(async () => {
+      const t = (await targetAndArc(page)).target;
+      return t[0] > 16 && t[1] > 0;
+    })
+    .toBe(true);
   const moved = await targetAndArc(page);
   expect(moved.target[0]).toBeGreaterThan(16);
   expect(moved.target[1]).toBeGreaterThan(0);
