@@ -6,32 +6,32 @@
  * Both use the trajectory currently in p.x: call simulate(p, u) (or any gradient) for u first.
  * The Gauss-Newton matrix is 2 J^T J, the Hessian of phi up to the second-order terms of the model.
  */
-import { NA, NX } from './pointMass.ts';
+import { NA } from './pointMass.ts';
 import type { Problem } from './problem.ts';
 
 /** out[0..m-1] = J v at the current trajectory. Allocation-free. */
 export function residualJvp(p: Problem, v: Float64Array, out: Float64Array): Float64Array {
   const { model, layout, objective, x, steps } = p;
-  let dx = p.jvpA;
-  let dn = p.jvpB;
+  const dx = p.jvpA;
   dx[0] = 0;
   dx[1] = 0;
   dx[2] = layout.velocityOffset >= 0 ? v[layout.velocityOffset]! : 0;
   dx[3] = layout.velocityOffset >= 0 ? v[layout.velocityOffset + 1]! : 0;
+  const forces = layout.hasForces ? v : null;
   const f0 = layout.forceOffset;
-  for (let i = 0; ; i++) {
-    for (let q = objective.stepStart[i]!; q < objective.stepStart[i + 1]!; q++) {
-      const k = objective.byStep[q]!;
+  // Sweep the tangent from keyframe step to keyframe step, reading its residuals at each.
+  let at = 0;
+  for (let q = 0; q < objective.keyframeSteps.length; q++) {
+    const s = objective.keyframeSteps[q]!;
+    model.tangentSweep(dx, 0, x, at, s, forces, f0);
+    at = s;
+    for (let k0 = objective.stepStart[s]!; k0 < objective.stepStart[s + 1]!; k0++) {
+      const k = objective.byStep[k0]!;
       const sw = objective.sqrtWeight[k]!;
       const ro = objective.residualOffset[k]!;
       const c = objective.components(k);
       for (let r = 0; r < c; r++) out[ro + r] = sw * dx[r]!;
     }
-    if (i === steps) break;
-    model.stepTangent(dn, 0, x, NX * i, dx, 0, layout.hasForces ? v : null, f0 + NA * i);
-    const t = dx;
-    dx = dn;
-    dn = t;
   }
   if (objective.effort > 0) {
     const se = Math.sqrt(objective.effort);

@@ -305,11 +305,20 @@ export class PointMass2D {
   }
 
   /**
-   * Forward sweep of one sensitivity column over steps from..to-1 with no input change:
-   * dx <- (dS/dx_i) dx, in place at dx[o..o+3]. The same maths as `stepTangent` with da = null, with
-   * the column in locals. Columns are independent, so the solver sweeps them one after another.
+   * Forward sweep of one tangent over steps from..to-1: dx <- (dS/dx_i) dx + (dS/da_i) da_i, in place
+   * at dx[o..o+3], with da_i = da[dao + 2i ..] (per-step input directions, stride 2) or none when da
+   * is null. The same maths as `stepTangent`, with the tangent in locals. Sensitivity columns are
+   * independent, so the solvers sweep them one after another.
    */
-  tangentSweep(dx: Float64Array, o: number, x: Float64Array, from: number, to: number): void {
+  tangentSweep(
+    dx: Float64Array,
+    o: number,
+    x: Float64Array,
+    from: number,
+    to: number,
+    da: Float64Array | null = null,
+    dao = 0,
+  ): void {
     const dt = this.dt,
       c = this.drag,
       wx = this.windX,
@@ -321,6 +330,10 @@ export class PointMass2D {
     for (let i = from; i < to; i++) {
       let dAccX = 0,
         dAccY = 0;
+      if (da !== null) {
+        dAccX = da[dao + NA * i]!;
+        dAccY = da[dao + NA * i + 1]!;
+      }
       if (c !== 0) {
         const q = NX * i;
         const rx = x[q + 2]! - wx,
@@ -328,8 +341,8 @@ export class PointMass2D {
         const sp = Math.sqrt(rx * rx + ry * ry);
         if (sp > 0) {
           const rDotDv = (rx * dvx + ry * dvy) / sp;
-          dAccX = -c * (sp * dvx + rx * rDotDv);
-          dAccY = -c * (sp * dvy + ry * rDotDv);
+          dAccX -= c * (sp * dvx + rx * rDotDv);
+          dAccY -= c * (sp * dvy + ry * rDotDv);
         }
       }
       dpx += dt * dvx;

@@ -88,9 +88,8 @@ export class Problem {
   readonly stateGradient = new Float64Array(NX);
   /** One layer of forward sensitivities (nu columns of 4), allocated on first forward use. */
   private forwardColumns: Float64Array = new Float64Array(0);
-  /** Two rolling tangent states for J v. */
+  /** The tangent state of J v. */
   readonly jvpA = new Float64Array(NX);
-  readonly jvpB = new Float64Array(NX);
   /** Copy of u for finite differences. */
   readonly fdControls: Float64Array;
 
