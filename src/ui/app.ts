@@ -41,6 +41,7 @@ import { MainChart } from './views/mainChart.ts';
 import { ParameterPanel } from './views/parameterPanel.ts';
 import { Readout } from './views/readout.ts';
 import { SensitivityTable } from './views/sensitivityTable.ts';
+import { StabilityGauge } from './views/stabilityGauge.ts';
 import { TargetHandles } from './views/targetHandles.ts';
 import { Transport } from './views/transport.ts';
 
@@ -80,6 +81,7 @@ export class App {
   private readonly table: SensitivityTable;
   private readonly readout: Readout;
   private readonly panel: ParameterPanel;
+  private readonly gauge: StabilityGauge;
   private readonly transport: Transport;
   private readonly handles: TargetHandles;
   private readonly notice: HTMLElement;
@@ -162,6 +164,9 @@ export class App {
       store,
       { fieldInput: (id, text) => this.fieldInput(id, text), preset: (id) => this.choosePreset(id) },
     );
+    // The gradient info and the stability gauge sit in the panel, beside the fields they explain.
+    this.readout.showGradientIn(this.panel.gradientInfo, this.panel.gradientCheck);
+    this.gauge = new StabilityGauge(this.panel.gaugeSlot, store);
     this.transport = new Transport(
       {
         play: byId<HTMLButtonElement>('play'),
@@ -363,6 +368,7 @@ export class App {
     if (d.table && s.tableVisible) this.table.draw();
     if (d.readout || d.transport) this.readout.draw();
     if (d.fields) this.panel.draw();
+    if (d.readout || d.fields) this.gauge.draw();
     if (d.transport) this.transport.draw();
     d.chart = d.readout = d.fields = d.transport = false;
     if (s.tableVisible) d.table = false;

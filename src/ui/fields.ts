@@ -10,7 +10,24 @@ import { LIMITS, cloneScenario, errorsFor, validateProblem } from '../core/index
 import type { Scenario, ValidationError } from '../core/index.ts';
 
 export type FieldId =
-  'steps' | 'target-step' | 'dt' | 'gravity' | 'step-size' | 'vx' | 'vy' | 'target-x' | 'target-y';
+  | 'steps'
+  | 'target-step'
+  | 'dt'
+  | 'gravity'
+  | 'step-size'
+  | 'vx'
+  | 'vy'
+  | 'target-x'
+  | 'target-y'
+  | 'drag'
+  | 'wind-x'
+  | 'wind-y'
+  | 'momentum'
+  | 'max-iterations'
+  | ChoiceFieldId;
+
+/** Fields that pick one of a few named values (a select, not a number). */
+export type ChoiceFieldId = 'optimizer' | 'gradient';
 
 export interface FieldSpec {
   id: FieldId;
@@ -132,6 +149,106 @@ export const FIELDS: readonly FieldSpec[] = [
     read: (s, k) => kf(s, k).position[1],
     write: (s, k, v) => void (kf(s, k).position[1] = v),
   },
+  // Physics beyond the lecture: quadratic air drag −c |v − w| (v − w) and a constant wind w.
+  {
+    id: 'drag',
+    label: 'Air drag c',
+    unit: '1/m',
+    help: 'Quadratic drag coefficient: acceleration −c |v − w| (v − w); 0 is the lecture (no air)',
+    allowed: `a number from 0 to ${LIMITS.maxDrag}`,
+    warmStart: false,
+    path: () => 'drag',
+    read: (s) => s.drag,
+    write: (s, _k, v) => void (s.drag = v),
+  },
+  {
+    id: 'wind-x',
+    label: 'Wind wx',
+    unit: 'm/s',
+    help: 'Constant wind, x component (felt only through drag)',
+    allowed: coord,
+    warmStart: false,
+    path: () => 'wind[0]',
+    read: (s) => s.wind[0],
+    write: (s, _k, v) => void (s.wind[0] = v),
+  },
+  {
+    id: 'wind-y',
+    label: 'Wind wy',
+    unit: 'm/s',
+    help: 'Constant wind, y component (felt only through drag)',
+    allowed: coord,
+    warmStart: false,
+    path: () => 'wind[1]',
+    read: (s) => s.wind[1],
+    write: (s, _k, v) => void (s.wind[1] = v),
+  },
+  // Optimizer settings beyond the step size.
+  {
+    id: 'momentum',
+    label: 'Momentum β',
+    unit: '',
+    help: 'Nesterov momentum: the share of the last step carried into the next (0 = plain GD)',
+    allowed: 'a number at least 0 and below 1',
+    warmStart: false,
+    path: () => 'optimizer.momentum',
+    read: (s) => s.optimizer.momentum,
+    write: (s, _k, v) => void (s.optimizer.momentum = v),
+  },
+  {
+    id: 'max-iterations',
+    label: 'Max iterations',
+    unit: '',
+    help: 'The run stops after this many iterations (iteration limit)',
+    allowed: `a whole number from 1 to ${LIMITS.maxIterations}`,
+    warmStart: false,
+    path: () => 'optimizer.maxIterations',
+    read: (s) => s.optimizer.maxIterations,
+    write: (s, _k, v) => void (s.optimizer.maxIterations = v),
+  },
+];
+
+export interface ChoiceSpec {
+  id: ChoiceFieldId;
+  label: string;
+  help: string;
+  options: readonly { value: string; label: string }[];
+  path(): string;
+  read(s: Scenario): string;
+  write(s: Scenario, v: string): void;
+}
+
+/** The select fields: which optimizer and which gradient method (applied like the number fields). */
+export const CHOICE_FIELDS: readonly ChoiceSpec[] = [
+  {
+    id: 'optimizer',
+    label: 'Optimizer',
+    help: 'How the controls are updated from the gradient',
+    options: [
+      { value: 'gd', label: 'Fixed-step GD (lecture)' },
+      { value: 'gd-line-search', label: 'GD + line search' },
+      { value: 'momentum', label: 'Momentum (Nesterov)' },
+      { value: 'adam', label: 'Adam' },
+      { value: 'gauss-newton', label: 'Gauss–Newton / LM' },
+    ],
+    path: () => 'optimizer.method',
+    read: (s) => s.optimizer.method,
+    write: (s, v) => void (s.optimizer.method = v as Scenario['optimizer']['method']),
+  },
+  {
+    id: 'gradient',
+    label: 'Gradient',
+    help: 'How dφ/du is computed; auto picks the adjoint when the controls outnumber the objective terms',
+    options: [
+      { value: 'auto', label: 'auto' },
+      { value: 'forward', label: 'forward sensitivities' },
+      { value: 'adjoint', label: 'adjoint' },
+      { value: 'fd', label: 'finite differences' },
+    ],
+    path: () => 'gradient',
+    read: (s) => s.gradient,
+    write: (s, v) => void (s.gradient = v as Scenario['gradient']),
+  },
 ];
 
 export type FieldTexts = Record<FieldId, string>;
@@ -144,6 +261,7 @@ export function fieldTextOf(spec: FieldSpec, s: Scenario, keyframe: number): str
 export function fieldTextsOf(s: Scenario, keyframe: number): FieldTexts {
   const out = {} as FieldTexts;
   for (const f of FIELDS) out[f.id] = fieldTextOf(f, s, keyframe);
+  for (const c of CHOICE_FIELDS) out[c.id] = c.read(s);
   return out;
 }
 
@@ -187,6 +305,10 @@ export function checkFields(base: Scenario, keyframe: number, texts: FieldTexts)
     }
     f.write(candidate, keyframe, v);
   }
+  for (const c of CHOICE_FIELDS) {
+    if (c.options.some((o) => o.value === texts[c.id])) c.write(candidate, texts[c.id]);
+    else fieldErrors[c.id] = `Choose one of ${c.options.map((o) => o.value).join(', ')}.`;
+  }
   const errors: ValidationError[] = validateProblem(candidate);
   const claimed = new Set<ValidationError>();
   for (const f of FIELDS) {
@@ -194,6 +316,13 @@ export function checkFields(base: Scenario, keyframe: number, texts: FieldTexts)
     mine.forEach((e) => claimed.add(e));
     if (mine.length > 0 && fieldErrors[f.id] === undefined) {
       fieldErrors[f.id] = mine.map((e) => sentence(e.message)).join(' ');
+    }
+  }
+  for (const c of CHOICE_FIELDS) {
+    const mine = errorsFor(errors, c.path());
+    mine.forEach((e) => claimed.add(e));
+    if (mine.length > 0 && fieldErrors[c.id] === undefined) {
+      fieldErrors[c.id] = mine.map((e) => sentence(e.message)).join(' ');
     }
   }
   const otherErrors = errors.filter((e) => !claimed.has(e)).map((e) => `${e.field}: ${e.message}`);
@@ -208,6 +337,7 @@ export function checkFields(base: Scenario, keyframe: number, texts: FieldTexts)
       const v = parseFieldText(texts[f.id]);
       if (v !== null) f.write(partial, keyframe, v);
     }
+    for (const c of CHOICE_FIELDS) if (fieldErrors[c.id] === undefined) c.write(partial, texts[c.id]);
     if (validateProblem(partial).length === 0) scenario = partial;
   }
   return { fieldErrors, otherErrors, scenario };
@@ -215,5 +345,7 @@ export function checkFields(base: Scenario, keyframe: number, texts: FieldTexts)
 
 /** Which fields differ between two scenarios (to decide between a warm and a cold restart). */
 export function changedFields(a: Scenario, b: Scenario, keyframe: number): FieldId[] {
-  return FIELDS.filter((f) => !Object.is(f.read(a, keyframe), f.read(b, keyframe))).map((f) => f.id);
+  const numbers = FIELDS.filter((f) => !Object.is(f.read(a, keyframe), f.read(b, keyframe))).map((f) => f.id);
+  const choices = CHOICE_FIELDS.filter((c) => c.read(a) !== c.read(b)).map((c) => c.id);
+  return [...numbers, ...choices];
 }

@@ -19,6 +19,42 @@ export interface ReadoutElements {
   solver: HTMLElement;
   /** The plain banner over the chart for divergence and other stops that need attention. */
   banner: HTMLElement;
+  /** Beside the gradient selector: the method that computed the gradient and its cost per evaluation. */
+  gradientInfo?: HTMLElement;
+  /** The live gradient check against the other methods. */
+  gradientCheck?: HTMLElement;
+}
+
+/** How the optimizers are named in the status line. */
+const OPTIMIZER_NAMES = {
+  gd: 'fixed-step GD',
+  'gd-line-search': 'GD + line search',
+  momentum: 'Nesterov momentum',
+  adam: 'Adam',
+  'gauss-newton': 'Gauss–Newton / LM',
+} as const;
+
+/** How the gradient methods are named on screen. */
+export const METHOD_NAMES = {
+  forward: 'forward sensitivities',
+  adjoint: 'adjoint',
+  fd: 'finite differences',
+} as const;
+
+/** A duration in ms as people read it: ns, µs, ms or s with 3 significant digits. */
+export function formatDuration(ms: number): string {
+  if (!(ms > 0) || !Number.isFinite(ms)) return '–';
+  if (ms < 1e-3) return `${formatNumber(ms * 1e6, 3)} ns`;
+  if (ms < 1) return `${formatNumber(ms * 1e3, 3)} µs`;
+  if (ms < 1000) return `${formatNumber(ms, 3)} ms`;
+  return `${formatNumber(ms / 1000, 3)} s`;
+}
+
+/** A relative difference in short exponent form ("3e-16", "2.1e-10"). */
+function formatRelative(v: number): string {
+  if (v === 0) return '0';
+  const [m = '', e = ''] = v.toExponential(1).split('e');
+  return `${m.replace(/\.0$/, '')}e${e.replace('+', '')}`;
 }
 
 const STOP_LABEL = {
@@ -34,6 +70,12 @@ export class Readout {
   constructor(el: ReadoutElements, store: AppStore) {
     this.el = el;
     this.store = store;
+  }
+
+  /** Where the gradient info and check go (slots the parameter panel made beside the gradient selector). */
+  showGradientIn(info: HTMLElement, check: HTMLElement): void {
+    this.el.gradientInfo = info;
+    this.el.gradientCheck = check;
   }
 
   draw(): void {
@@ -68,10 +110,8 @@ export class Readout {
     set(el.stop, status);
     el.stop.dataset.stop = f.stop ?? (store.playing ? 'running' : 'paused');
 
-    const parts = [
-      `gradient: ${f.gradientMethod}`,
-      `${formatNumber(f.evaluationMs * 1000, 3)} µs per evaluation`,
-    ];
+    this.drawGradient();
+    const parts: string[] = [OPTIMIZER_NAMES[store.scenario.optimizer.method]];
     if (f.iterationsPerSecond > 0) parts.push(`${formatNumber(f.iterationsPerSecond, 3)} it/s`);
     const step = store.scenario.optimizer.stepSize;
     if (f.stabilityLimit !== null && store.scenario.optimizer.method === 'gd') {
@@ -91,5 +131,35 @@ export class Readout {
     }
     set(el.banner, banner);
     el.banner.hidden = banner === '';
+  }
+
+  /** Which method computed the gradient ("auto → adjoint"), its cost, and the live check. */
+  private drawGradient(): void {
+    const { el, store } = this;
+    const f = store.frame;
+    if (!f || !el.gradientInfo || !el.gradientCheck) return;
+    const chosen = store.scenario.gradient;
+    const used = METHOD_NAMES[f.gradientMethod];
+    const method = chosen === 'auto' ? `auto → ${used}` : used;
+    const cost = f.evaluationMs > 0 ? `${formatDuration(f.evaluationMs)} per value + gradient` : 'timing…';
+    const info = `Gradient by ${method} · ${cost}`;
+    if (el.gradientInfo.textContent !== info) el.gradientInfo.textContent = info;
+    el.gradientInfo.dataset.method = f.gradientMethod;
+    el.gradientInfo.dataset.evaluationMs = String(f.evaluationMs);
+    const checks = f.gradientChecks;
+    const text =
+      checks.length === 0
+        ? 'check: the other methods cost too much at this size'
+        : `check: ${checks.map((c) => `${METHOD_NAMES[c.method]} ${formatRelative(c.maxRelativeDifference)}`).join(', ')}`;
+    if (el.gradientCheck.textContent !== text) el.gradientCheck.textContent = text;
+    el.gradientCheck.title =
+      'Largest relative difference max_j |g_j − g′_j| / max_j |g_j| between this gradient and the other methods’ at the same iterate';
+    for (const m of ['forward', 'adjoint', 'fd'] as const) {
+      const c = checks.find((x) => x.method === m);
+      if (c) el.gradientCheck.dataset[m] = String(c.maxRelativeDifference);
+      else delete el.gradientCheck.dataset[m];
+    }
+    const worst = Math.max(0, ...checks.map((c) => c.maxRelativeDifference));
+    el.gradientCheck.classList.toggle('bad', worst > 1e-4);
   }
 }
