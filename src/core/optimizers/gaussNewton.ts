@@ -29,6 +29,13 @@ import { Optimizer } from './optimizer.ts';
 export interface GaussNewtonOptions {
   /** Most CG iterations per solve (also capped at nu). Default 100. */
   maxCgIterations?: number;
+  /**
+   * Most model steps one solve may spend (each CG iteration costs a J v and a J^T w pass, 2N steps);
+   * caps the CG iterations at large N (never below 5). Truncated CG from 0 still gives a descent
+   * direction (an inexact Gauss-Newton step), and it keeps one iteration near a tenth of a second at
+   * N = 100,000 so the worker stays responsive. Default 4e6.
+   */
+  maxCgSteps?: number;
   /** CG stops when |(J^T J + mu I) du + J^T r| <= cgTolerance |J^T r|. Default 1e-12. */
   cgTolerance?: number;
   /** mu when damping first turns on, relative to the curvature scale rho. Default 1e-3. */
@@ -45,6 +52,7 @@ export interface GaussNewtonOptions {
 
 export const GAUSS_NEWTON_DEFAULTS: Required<GaussNewtonOptions> = {
   maxCgIterations: 100,
+  maxCgSteps: 4e6,
   cgTolerance: 1e-12,
   initialDamping: 1e-3,
   dampingIncrease: 4,
@@ -100,7 +108,8 @@ export class GaussNewton extends Optimizer {
     this.product = new Float64Array(nu);
     this.jp = new Float64Array(problem.residualCount);
     this.trial = new Float64Array(nu);
-    this.maxCg = Math.max(1, Math.min(nu, Math.floor(o.maxCgIterations)));
+    const byWork = Math.max(5, Math.floor(o.maxCgSteps / (2 * Math.max(1, problem.steps))));
+    this.maxCg = Math.max(1, Math.min(nu, Math.floor(o.maxCgIterations), byWork));
   }
 
   /** Searches from the current iterate; null when `trial` holds an accepted point, else why it stalled. */
