@@ -156,7 +156,7 @@ export const PRESETS: readonly Preset[] = [
       dt: 0.1,
       start: { position: [0, 0], velocity: [5, 10] },
       controls: 'both',
-      effort: 0.01,
+      effort: 0.0005,
       keyframes: [
         { step: 20, position: [8, 12], velocity: null, weight: 1 },
         { step: 40, position: [20, 4], velocity: null, weight: 1 },

@@ -182,10 +182,10 @@ describe('sweep kernels equal the per-step kernels', () => {
       m.tangentSweep(t1, 1, a, 4, n);
       for (let i = 4; i < n; i++) m.stepTangent(t2, 1, a, 4 * i, t2, 1, null, 0);
       for (let r = 0; r < 5; r++) expect(t1[r]).toBeCloseTo(t2[r]!, 12);
-    // With a per-step input direction (stride 2, offset 3), as J v uses it.
-    m.tangentSweep(t1, 1, a, 2, n, inputs, 3);
-    for (let i = 2; i < n; i++) m.stepTangent(t2, 1, a, 4 * i, t2, 1, inputs, 3 + 2 * i);
-    for (let r = 0; r < 5; r++) expect(t1[r]).toBeCloseTo(t2[r]!, 12);
+      // With a per-step input direction (stride 2, offset 3), as J v uses it.
+      m.tangentSweep(t1, 1, a, 2, n, inputs, 3);
+      for (let i = 2; i < n; i++) m.stepTangent(t2, 1, a, 4 * i, t2, 1, inputs, 3 + 2 * i);
+      for (let r = 0; r < 5; r++) expect(t1[r]).toBeCloseTo(t2[r]!, 12);
 
       const l1 = new Float64Array([0.5, -1, 2, 3]);
       const l2 = Float64Array.from(l1);

@@ -61,8 +61,11 @@ const dragScenario = (): Scenario => {
   const s = presetById('drag')!.scenario();
   return { ...s, keyframes: [{ step: 40, position: [40, 0], velocity: null, weight: 1 }] };
 };
-/** The god-forces preset: 'both' controls, effort 0.01, keyframes at steps 20, 40 and 60 (with velocity). */
-const forcesScenario = (): Scenario => presetById('god-forces')!.scenario();
+/**
+ * The god-forces preset's layout ('both' controls, keyframes at steps 20, 40 and 60, the last with a
+ * velocity) with effort 0.01, where the effort term dominates the optimum (the numbers below).
+ */
+const forcesScenario = (): Scenario => ({ ...presetById('god-forces')!.scenario(), effort: 0.01 });
 
 describe('fixed-step gradient descent against the stability limit 1/81', () => {
   test('the stability estimator gives 2 / lambda_max = 2 / 162 = 1/81 on the lecture', () => {
