@@ -19,12 +19,21 @@ import {
   presetById,
   tableBlock,
 } from '../core/index.ts';
-import type { Scenario } from '../core/index.ts';
+import type { ControlMode, Scenario } from '../core/index.ts';
+import { LIMITS } from '../core/index.ts';
 import type { Frame, FromWorker, SensitivityWindow } from '../worker/protocol.ts';
 import { RenderClock } from './clock.ts';
 import type { FieldId } from './fields.ts';
 import { FIELDS, changedFields, checkFields, fieldTextOf } from './fields.ts';
 import { Metrics } from './metrics.ts';
+import type { KeyframeKey } from './objectiveEditing.ts';
+import {
+  checkObjectives,
+  refreshObjectiveTexts,
+  withKeyframe,
+  withPin,
+  withoutKeyframe,
+} from './objectiveEditing.ts';
 import {
   CONVERGENCE_INTERVAL_MS,
   RUN_PROGRESS_WAIT_MS,
@@ -37,6 +46,7 @@ import { SolverClient } from './solverClient.ts';
 import { AppStore } from './store.ts';
 import { hashOf, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
 import { ConvergenceChart } from './views/convergenceChart.ts';
+import { KeyframePanel } from './views/keyframePanel.ts';
 import { MainChart } from './views/mainChart.ts';
 import { ParameterPanel } from './views/parameterPanel.ts';
 import { Readout } from './views/readout.ts';
@@ -60,7 +70,9 @@ export interface DebugHook {
     objective: number | null;
     controls: number[];
     gradient: number[];
-    targets: { step: number; x: number; y: number }[];
+    targets: { step: number; x: number; y: number; pinned: boolean }[];
+    /** Each keyframe's position error |p - p̂| in m at the current iterate (the worker's report). */
+    residuals: number[];
     arc: number[][];
     playing: boolean;
     speed: number | 'max';
@@ -84,6 +96,9 @@ export class App {
   private readonly gauge: StabilityGauge;
   private readonly transport: Transport;
   private readonly handles: TargetHandles;
+  private readonly keyframePanel: KeyframePanel;
+  /** The scenario the keyframe panel's texts were last brought up to date with. */
+  private seenScenario: Scenario | null = null;
   private readonly notice: HTMLElement;
   /** Frames received since the last render, oldest first. */
   private inbox: Frame[] = [];
@@ -117,7 +132,23 @@ export class App {
       dragEnd: () => this.dragEnd(),
       nudge: (k, x, y) => this.moveTarget(k, x, y, performance.now()),
       select: (k) => this.selectKeyframe(k),
+      arcPress: (step, x, y) => this.arcPress(step, x, y),
+      remove: (k) => this.removeKeyframe(k),
+      togglePin: (k) => this.togglePin(k),
     });
+    this.keyframePanel = new KeyframePanel(
+      { root: byId('keyframe-panel'), compromise: byId('compromise') },
+      store,
+      {
+        controls: (mode) => this.setControls(mode),
+        effortInput: (text) => this.effortInput(text),
+        keyframeInput: (i, key, text) => this.keyframeInput(i, key, text),
+        velocityToggle: (i, on) => this.velocityToggle(i, on),
+        togglePin: (i) => this.togglePin(i),
+        remove: (i) => this.removeKeyframe(i),
+        add: () => this.addKeyframe(),
+      },
+    );
     this.convergence = new ConvergenceChart(byId('convergence-chart'));
     this.table = new SensitivityTable(
       byId<HTMLTableElement>('sensitivity-table'),
@@ -234,7 +265,9 @@ export class App {
             step: k.step,
             x: k.position[0],
             y: k.position[1],
+            pinned: k.pinned === true,
           })),
+          residuals: f ? f.keyframes.map((r) => r.positionError) : [],
           arc,
           playing: store.playing,
           speed: store.speed,
@@ -368,6 +401,9 @@ export class App {
     if (d.table && s.tableVisible) this.table.draw();
     if (d.readout || d.transport) this.readout.draw();
     if (d.fields) this.panel.draw();
+    this.syncObjectiveTexts();
+    if (d.keyframes || frames.length > 0) this.keyframePanel.draw();
+    d.keyframes = false;
     if (d.readout || d.fields) this.gauge.draw();
     if (d.transport) this.transport.draw();
     d.chart = d.readout = d.fields = d.transport = false;
@@ -471,13 +507,146 @@ export class App {
   private moveTarget(k: number, x: number, y: number, time: number): void {
     const s = this.store;
     const key = s.scenario.keyframes[k];
-    if (!key || !Number.isFinite(x) || !Number.isFinite(y)) return;
+    if (!key || key.pinned === true || !Number.isFinite(x) || !Number.isFinite(y)) return;
     if (key.position[0] === x && key.position[1] === y) return;
     if (s.selectedKeyframe !== k) this.selectKeyframe(k);
     s.fieldTexts['target-x'] = String(x);
     s.fieldTexts['target-y'] = String(y);
     this.metrics.move(time, x, y, key.step, s.runId + (this.pendingRun ? 1 : 0));
     this.applyFields();
+  }
+
+  // ----- Controls and keyframes (the keyframe panel, presses on the arc) --------------------------
+
+  /** Brings the keyframe panel's texts up to date with a scenario changed elsewhere (drag, fields, preset). */
+  private syncObjectiveTexts(): void {
+    const s = this.store;
+    if (s.scenario === this.seenScenario) return;
+    this.seenScenario = s.scenario;
+    refreshObjectiveTexts(s.objectiveTexts, s.objectiveErrors, s.scenario);
+    if (s.objectiveErrors.controls === undefined) s.controlsText = s.scenario.controls;
+    s.dirty.keyframes = true;
+  }
+
+  /**
+   * Runs a scenario made by the keyframe panel or a press on the arc: the target fields follow it.
+   * Cold (warmStart null) when the controls mode changed, since the same u means other things then.
+   */
+  private useObjectives(next: Scenario, cold: boolean): void {
+    const s = this.store;
+    s.scenario = next;
+    s.presetId = '';
+    s.selectedKeyframe = Math.min(s.selectedKeyframe, next.keyframes.length - 1);
+    for (const f of FIELDS) {
+      if (!f.id.startsWith('target-') || s.fieldErrors[f.id] !== undefined) continue;
+      s.fieldTexts[f.id] = fieldTextOf(f, next, s.selectedKeyframe);
+    }
+    s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.fields = s.dirty.keyframes = true;
+    if (cold) this.mainChart.refit();
+    this.restart(!cold);
+  }
+
+  /** Validates the keyframe panel; runs the result when it is good and differs from what runs now. */
+  private applyObjectives(): void {
+    const s = this.store;
+    const check = checkObjectives(s.scenario, s.controlsText, s.objectiveTexts);
+    s.objectiveErrors = check.errors;
+    s.dirty.keyframes = true;
+    if (check.scenario && JSON.stringify(check.scenario) !== JSON.stringify(s.scenario))
+      this.useObjectives(check.scenario, check.scenario.controls !== s.scenario.controls);
+    this.clock.request();
+  }
+
+  private setControls(mode: ControlMode): void {
+    this.store.controlsText = mode;
+    this.applyObjectives();
+  }
+
+  private effortInput(text: string): void {
+    this.store.objectiveTexts.effort = text;
+    this.applyObjectives();
+  }
+
+  private keyframeInput(i: number, key: KeyframeKey, text: string): void {
+    const row = this.store.objectiveTexts.keyframes[i];
+    if (!row) return;
+    row[key] = text;
+    this.applyObjectives();
+  }
+
+  private velocityToggle(i: number, on: boolean): void {
+    const row = this.store.objectiveTexts.keyframes[i];
+    if (!row) return;
+    row.velocityOn = on;
+    this.applyObjectives();
+  }
+
+  /** Pins or unpins keyframe i: no effect on the maths, so the run goes on (only the URL and the look change). */
+  private togglePin(i: number): void {
+    const s = this.store;
+    const k = s.scenario.keyframes[i];
+    if (!k || s.draggingKeyframe === i) return;
+    s.scenario = withPin(s.scenario, i, k.pinned !== true);
+    s.presetId = '';
+    this.urlDirty = true;
+    s.dirty.chart = s.dirty.keyframes = s.dirty.fields = true;
+    this.clock.request();
+  }
+
+  /** Removes keyframe i (never the last one). */
+  private removeKeyframe(i: number): void {
+    const s = this.store;
+    if (s.scenario.keyframes.length <= 1 || !s.scenario.keyframes[i] || s.draggingKeyframe !== null) return;
+    if (s.selectedKeyframe > i) s.selectedKeyframe--;
+    this.useObjectives(withoutKeyframe(s.scenario, i), false);
+    this.handles.position();
+  }
+
+  /**
+   * A press on the arc at timestep `step`: the unpinned keyframe already at that step, or a new one
+   * there with its target under the pointer; null when a pinned one holds that step or there are
+   * already as many keyframes as allowed.
+   */
+  private arcPress(step: number, x: number, y: number): number | null {
+    const s = this.store;
+    const ks = s.scenario.keyframes;
+    const here = ks.findIndex((k) => k.step === step);
+    if (here >= 0) return ks[here]!.pinned === true ? null : here;
+    if (ks.length >= LIMITS.maxKeyframes) {
+      this.showNotice(`At most ${LIMITS.maxKeyframes} keyframes: remove one to add another.`);
+      return null;
+    }
+    this.useObjectives(withKeyframe(s.scenario, step, x, y), false);
+    return ks.length;
+  }
+
+  /** "Add keyframe": at the free timestep nearest the middle, where the arc is now. */
+  private addKeyframe(): void {
+    const s = this.store;
+    const sc = s.scenario;
+    if (sc.keyframes.length >= LIMITS.maxKeyframes) return;
+    const n = sc.steps;
+    const used = new Set(sc.keyframes.map((k) => k.step));
+    const mid = Math.round(n / 2);
+    let step = mid;
+    for (let d = 0; d <= n; d++) {
+      if (mid - d >= 0 && !used.has(mid - d)) {
+        step = mid - d;
+        break;
+      }
+      if (mid + d <= n && !used.has(mid + d)) {
+        step = mid + d;
+        break;
+      }
+    }
+    const traj = s.frame?.trajectory;
+    let x = sc.start.position[0];
+    let y = sc.start.position[1];
+    if (traj && traj.length === 4 * (n + 1) && Number.isFinite(traj[4 * step]! + traj[4 * step + 1]!)) {
+      x = Number(traj[4 * step]!.toPrecision(6));
+      y = Number(traj[4 * step + 1]!.toPrecision(6));
+    }
+    this.useObjectives(withKeyframe(sc, step, x, y), false);
   }
 
   // ----- Fields and presets -----------------------------------------------------------------------

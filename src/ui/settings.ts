@@ -56,3 +56,13 @@ export const URL_UPDATE_MS = 300;
 
 /** Distance from the target in m under which the arc counts as "on target" (bench latency, e2e tests). */
 export const ON_TARGET_TOLERANCE = 1e-3;
+
+/** Most god-force arrows drawn along the arc; beyond, every stride-th step's (40 stay readable and cheap). */
+export const MAX_FORCE_ARROWS = 40;
+
+/** Length of the longest god-force arrow as a fraction of the view's diagonal (the others in proportion). */
+export const FORCE_ARROW_FRACTION = 0.08;
+
+/** How near in px a press must be to a point of the arc to grab it (a fingertip is about 20 px). */
+export const ARC_HIT_RADIUS_PX = 14;
+export const ARC_HIT_RADIUS_TOUCH_PX = 24;

@@ -6,10 +6,12 @@
  * after drawing. No physics is computed here: every number about the arc comes from the worker.
  */
 import { cloneScenario, lectureScenario } from '../core/index.ts';
-import type { Scenario } from '../core/index.ts';
+import type { ControlMode, Scenario } from '../core/index.ts';
 import type { Frame, SensitivityWindow, Speed } from '../worker/protocol.ts';
 import type { FieldId, FieldTexts } from './fields.ts';
 import { fieldTextsOf } from './fields.ts';
+import type { ObjectiveTexts } from './objectiveEditing.ts';
+import { objectiveTextsOf } from './objectiveEditing.ts';
 import { DEFAULT_SPEED_INDEX, GHOST_COUNT, MAX_HISTORY_POINTS, SPEEDS } from './settings.ts';
 
 /** The latest frame the UI accepted: a worker frame whose trajectory is finite. */
@@ -81,6 +83,8 @@ export interface Dirty {
   fields: boolean;
   /** The transport bar (play state, speed). */
   transport: boolean;
+  /** The controls and keyframes panel (its texts; residuals follow every frame). */
+  keyframes: boolean;
 }
 
 export class AppStore {
@@ -94,6 +98,11 @@ export class AppStore {
   otherErrors: string[] = [];
   /** The keyframe the target fields edit (the last one grabbed). */
   selectedKeyframe = 0;
+  /** The controls mode chosen in the keyframe panel (may be one the scenario could not take). */
+  controlsText: ControlMode = this.scenario.controls;
+  /** The keyframe panel's texts (effort, one row per keyframe; objectiveEditing.ts) and their messages by field id. */
+  objectiveTexts: ObjectiveTexts = objectiveTextsOf(this.scenario);
+  objectiveErrors: Record<string, string> = {};
 
   playing = true;
   speedIndex = DEFAULT_SPEED_INDEX;
@@ -130,6 +139,7 @@ export class AppStore {
     readout: true,
     fields: true,
     transport: true,
+    keyframes: true,
   };
 
   get speed(): Speed {
@@ -149,6 +159,9 @@ export class AppStore {
     this.fieldTexts = fieldTextsOf(this.scenario, this.selectedKeyframe);
     this.fieldErrors = {};
     this.otherErrors = [];
+    this.controlsText = this.scenario.controls;
+    this.objectiveTexts = objectiveTextsOf(this.scenario);
+    this.objectiveErrors = {};
     this.touchAll();
   }
 

@@ -10,6 +10,10 @@ export const COLORS = {
   target: '#d9480f',
   velocity: '#2b8a3e',
   highlight: '#f59f00',
+  /** God-force arrows along the arc. */
+  force: '#862e9c',
+  /** Pinned keyframe targets. */
+  pinned: '#343a40',
   objective: '#1c5bbf',
   gradientNorm: '#d9480f',
   grid: '#e3e6ea',

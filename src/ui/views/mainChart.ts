@@ -1,8 +1,10 @@
 /**
  * The main chart: the current arc (a marker per timestep), fading ghost arcs of the last iterations, the
  * start point, the target of every keyframe (labelled with its timestep k), a dotted residual from the
- * arc's point at step k to its target, the initial velocity as an arrow, and the timestep highlighted
- * from the table. It draws what the store holds; it computes no physics.
+ * arc's point at step k to its target (pinned targets drawn as squares), the initial velocity as an
+ * arrow, the god forces a_i as arrows along the arc (trace `forces`: at most MAX_FORCE_ARROWS of them,
+ * every stride-th step when N is large, all in one trace of line segments split by null gaps), and the
+ * timestep highlighted from the table. It draws what the store holds; it computes no physics.
  *
  * Cost. Every Plotly.react that changes data costs about 7 ms here plus about 0.4 ms per trace, and a
  * changing annotation about 5 ms more (measured in headless Chromium on this machine), so the figure
@@ -19,9 +21,11 @@ import Plotly from 'plotly.js-dist-min';
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { AppStore } from '../store.ts';
 import {
+  FORCE_ARROW_FRACTION,
   GHOST_COUNT,
   MAX_ARC_MARKERS,
   MAX_ARC_POINTS,
+  MAX_FORCE_ARROWS,
   MIN_VIEW_EXTENT,
   VIEW_PADDING,
   VIEW_SHRINK_BELOW,
@@ -218,6 +222,7 @@ export class MainChart {
       showlegend: false,
     });
 
+    data.push(this.forcesTrace());
     data.push(this.velocityTrace());
 
     data.push({
@@ -240,16 +245,19 @@ export class MainChart {
       name: 'target',
       x: s.keyframes.map((k) => k.position[0]),
       y: s.keyframes.map((k) => k.position[1]),
-      text: s.keyframes.map((k) => `k = ${k.step}`),
+      text: s.keyframes.map((k) => `k = ${k.step}${k.pinned === true ? ' · pinned' : ''}`),
       textposition: 'top right',
       textfont: { color: COLORS.target, size: FONT.size + 2 },
       marker: {
-        symbol: 'circle-x-open',
+        symbol: s.keyframes.map((k) => (k.pinned === true ? 'square-x-open' : 'circle-x-open')),
         size: 20,
-        color: COLORS.target,
-        line: { width: 3, color: COLORS.target },
+        color: s.keyframes.map((k) => (k.pinned === true ? COLORS.pinned : COLORS.target)),
+        line: {
+          width: 3,
+          color: s.keyframes.map((k) => (k.pinned === true ? COLORS.pinned : COLORS.target)),
+        },
       },
-      hovertemplate: 'target at step %{text}<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>',
+      hovertemplate: 'target at %{text}<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>',
       showlegend: false,
     });
 
@@ -271,6 +279,75 @@ export class MainChart {
     }
 
     return { data, layout: this.layout(v) };
+  }
+
+  /**
+   * The god forces a_i (acceleration in m/s², acting from x_i to x_{i+1}) as arrows from x_i: a shaft
+   * and a two-stroke head per arrow, all in one line trace with null gaps (cheap however many). The
+   * longest shown arrow is FORCE_ARROW_FRACTION of the view's diagonal, the others in proportion, so
+   * their directions and relative sizes read; the values are in the hover text. At most
+   * MAX_FORCE_ARROWS arrows: every stride-th step when N is large. Empty when the forces are no controls.
+   */
+  private forcesTrace(): Data {
+    const s = this.store.scenario;
+    const frame = this.store.frame;
+    const x: (number | null)[] = [];
+    const y: (number | null)[] = [];
+    const text: string[] = [];
+    const n = s.steps;
+    const offset = s.controls === 'forces' ? 0 : 2;
+    const u = frame?.controls;
+    const traj = frame?.trajectory;
+    if (
+      s.controls !== 'initial-velocity' &&
+      u &&
+      traj &&
+      u.length === offset + 2 * n &&
+      traj.length === 4 * (n + 1)
+    ) {
+      const stride = Math.max(1, Math.ceil(n / MAX_FORCE_ARROWS));
+      let maxA = 0;
+      for (let i = 0; i < n; i += stride) {
+        const a = Math.hypot(u[offset + 2 * i]!, u[offset + 2 * i + 1]!);
+        if (Number.isFinite(a) && a > maxA) maxA = a;
+      }
+      const v = this.view ?? this.contentBox();
+      const longest = FORCE_ARROW_FRACTION * Math.hypot(v.x1 - v.x0, v.y1 - v.y0);
+      const scale = maxA > 0 ? longest / maxA : 0;
+      // Head strokes: 28% of the shaft, at ±25° from it (cos, sin).
+      const hc = Math.cos((25 * Math.PI) / 180);
+      const hs = Math.sin((25 * Math.PI) / 180);
+      for (let i = 0; i < n && scale > 0; i += stride) {
+        const ax = u[offset + 2 * i]!;
+        const ay = u[offset + 2 * i + 1]!;
+        const x0 = traj[4 * i]!;
+        const y0 = traj[4 * i + 1]!;
+        const dx = ax * scale;
+        const dy = ay * scale;
+        const len = Math.hypot(dx, dy);
+        // Arrows under a hundredth of the longest are dots at best: skipped (and non-finite ones).
+        if (!(len > longest * 0.01) || !Number.isFinite(x0 + y0 + dx + dy)) continue;
+        const tx = x0 + dx;
+        const ty = y0 + dy;
+        const bx = (-dx / len) * 0.28 * len;
+        const by = (-dy / len) * 0.28 * len;
+        const label = `a_${i} = (${formatNumber(ax, 4)}, ${formatNumber(ay, 4)}) m/s²`;
+        x.push(x0, tx, null, tx + bx * hc - by * hs, tx, tx + bx * hc + by * hs, null);
+        y.push(y0, ty, null, ty + bx * hs + by * hc, ty, ty - bx * hs + by * hc, null);
+        text.push(label, label, '', label, label, label, '');
+      }
+    }
+    return {
+      type: 'scatter',
+      mode: 'lines',
+      name: 'forces',
+      x,
+      y,
+      text,
+      line: { color: COLORS.force, width: 2.5 },
+      hovertemplate: '%{text}<extra></extra>',
+      showlegend: false,
+    };
   }
 
   /**

@@ -3,13 +3,25 @@
  * Plotly draws its target marker. Pointer events with pointer capture give positions during the drag
  * (Plotly's editable shapes do not, see ../shared/TOOLCHAIN.md); the arrow keys nudge the focused target
  * (Shift for ten times further). Being real buttons, the targets are reachable with Tab, show a focus
- * ring and have a spoken label. This module turns input into events in data coordinates (m); the
- * controller decides what they do.
+ * ring and have a spoken label. On the focused target Delete (or Backspace) removes its keyframe and P
+ * pins or unpins it; a pinned target holds: it is neither dragged nor nudged.
+ *
+ * Pressing on any point of the arc (not on a target) grabs the arc there: the controller makes a
+ * keyframe at that point's timestep (or hands back the unpinned one already there), its button is
+ * created under the pointer and takes the pointer capture, and the drag goes on as a target drag. On
+ * touch screens a press on the arc cancels the page's scrolling (a non-passive touchstart), elsewhere
+ * on the chart the page scrolls as usual. This module turns input into events in data coordinates (m);
+ * the controller decides what they do.
  */
 import type { AppStore } from '../store.ts';
 import { dataToPixel, pixelToData, plotGeometry } from '../plotlyAxes.ts';
 import type { PlotGeometry } from '../plotlyAxes.ts';
-import { NUDGE_FRACTION, NUDGE_SHIFT_FACTOR } from '../settings.ts';
+import {
+  ARC_HIT_RADIUS_PX,
+  ARC_HIT_RADIUS_TOUCH_PX,
+  NUDGE_FRACTION,
+  NUDGE_SHIFT_FACTOR,
+} from '../settings.ts';
 import { formatNumber } from '../format.ts';
 
 export interface TargetHandleEvents {
@@ -19,6 +31,15 @@ export interface TargetHandleEvents {
   dragEnd(keyframe: number): void;
   nudge(keyframe: number, x: number, y: number): void;
   select(keyframe: number): void;
+  /**
+   * A press on the arc at timestep `step`, at (x, y) in m: returns the keyframe to drag from there (a
+   * new one, or the unpinned one already at that step), or null when none may be dragged.
+   */
+  arcPress(step: number, x: number, y: number): number | null;
+  /** Delete / Backspace on a focused target. */
+  remove(keyframe: number): void;
+  /** P on a focused target. */
+  togglePin(keyframe: number): void;
 }
 
 /** The 1-2-5 number nearest above v (for tidy nudge steps and drag rounding). */
@@ -48,6 +69,21 @@ export class TargetHandles {
     this.gd = gd;
     this.store = store;
     this.events = events;
+    // Capture phase: seen before Plotly's own handlers on the plot's layers.
+    gd.addEventListener('pointerdown', (e) => this.onArcPointerDown(e), { capture: true });
+    gd.addEventListener(
+      'touchstart',
+      (e) => {
+        const t = e.touches[0];
+        if (
+          e.touches.length === 1 &&
+          t &&
+          this.arcStepAt(t.clientX, t.clientY, ARC_HIT_RADIUS_TOUCH_PX) !== null
+        )
+          e.preventDefault();
+      },
+      { passive: false, capture: true },
+    );
   }
 
   /** Focuses the selected keyframe's target (keyboard shortcut T). */
@@ -62,9 +98,13 @@ export class TargetHandles {
     const g = plotGeometry(this.gd);
     s.keyframes.forEach((k, i) => {
       const h = this.handles[i]!;
-      const label = `Target of step ${k.step} at x ${formatNumber(k.position[0], 6)} m, y ${formatNumber(k.position[1], 6)} m. Drag it, or use the arrow keys (Shift moves further).`;
+      const pinned = k.pinned === true;
+      const label = pinned
+        ? `Pinned target of step ${k.step} at x ${formatNumber(k.position[0], 6)} m, y ${formatNumber(k.position[1], 6)} m. It holds; P unpins it, Delete removes it.`
+        : `Target of step ${k.step} at x ${formatNumber(k.position[0], 6)} m, y ${formatNumber(k.position[1], 6)} m. Drag it, or use the arrow keys (Shift moves further); P pins it, Delete removes it.`;
       if (h.getAttribute('aria-label') !== label) h.setAttribute('aria-label', label);
       h.classList.toggle('selected', i === this.store.selectedKeyframe);
+      h.classList.toggle('pinned', pinned);
       if (!g) {
         h.hidden = true;
         return;
@@ -118,10 +158,63 @@ export class TargetHandles {
     e.preventDefault();
     const h = this.handles[i]!;
     h.focus({ preventScroll: true });
-    h.setPointerCapture(e.pointerId);
-    this.dragPointer = e.pointerId;
+    if (this.store.scenario.keyframes[i]?.pinned === true) return; // it holds
+    this.beginDrag(h, e.pointerId, i);
+  }
+
+  private beginDrag(h: HTMLButtonElement, pointerId: number, i: number): void {
+    h.setPointerCapture(pointerId);
+    this.dragPointer = pointerId;
     h.classList.add('dragging');
     this.events.dragStart(i);
+  }
+
+  /**
+   * The timestep of the arc point nearest to a page position, if one is within `radius` px (the drawn
+   * arc is the store's current iterate; every step is tested, not only the drawn markers).
+   */
+  private arcStepAt(clientX: number, clientY: number, radius: number): number | null {
+    const traj = this.store.frame?.trajectory;
+    const g = this.geometry();
+    if (!traj || !g) return null;
+    const r = this.gd.getBoundingClientRect();
+    const px = clientX - r.left;
+    const py = clientY - r.top;
+    if (px < g.left || px > g.left + g.width || py < g.top || py > g.top + g.height) return null;
+    // Pixels per metre on each axis (equal scale, but computed each way to be safe).
+    const sx = g.width / (g.x1 - g.x0);
+    const sy = g.height / (g.y1 - g.y0);
+    let best = -1;
+    let bestD2 = radius * radius;
+    for (let i = 0, n1 = traj.length / 4; i < n1; i++) {
+      const dx = g.left + (traj[4 * i]! - g.x0) * sx - px;
+      const dy = g.top + (g.y1 - traj[4 * i + 1]!) * sy - py;
+      const d2 = dx * dx + dy * dy;
+      if (d2 <= bestD2) {
+        bestD2 = d2;
+        best = i;
+      }
+    }
+    return best >= 0 ? best : null;
+  }
+
+  private onArcPointerDown(e: PointerEvent): void {
+    if ((e.pointerType === 'mouse' && e.button !== 0) || this.dragPointer !== null) return;
+    const touch = e.pointerType === 'touch' || e.pointerType === 'pen';
+    const step = this.arcStepAt(e.clientX, e.clientY, touch ? ARC_HIT_RADIUS_TOUCH_PX : ARC_HIT_RADIUS_PX);
+    if (step === null) return;
+    const p = this.dataAt(e);
+    if (!p) return;
+    e.preventDefault();
+    e.stopPropagation();
+    const i = this.events.arcPress(step, p.x, p.y);
+    if (i === null) return;
+    this.position(); // creates the new keyframe's button, under the pointer
+    const h = this.handles[i];
+    if (!h) return;
+    h.hidden = false;
+    h.focus({ preventScroll: true });
+    this.beginDrag(h, e.pointerId, i);
   }
 
   private onPointerMove(e: PointerEvent, i: number): void {
@@ -146,10 +239,26 @@ export class TargetHandles {
       ArrowUp: [0, 1],
       ArrowDown: [0, -1],
     };
+    if (e.key === 'Delete' || e.key === 'Backspace') {
+      e.preventDefault();
+      e.stopPropagation();
+      this.events.remove(i);
+      // The button of a removed last keyframe is gone: keep the keyboard on the targets.
+      const left = this.handles[Math.min(i, this.handles.length - 1)];
+      if (left && document.activeElement !== left) left.focus({ preventScroll: true });
+      return;
+    }
+    if ((e.key === 'p' || e.key === 'P') && !e.ctrlKey && !e.metaKey && !e.altKey) {
+      e.preventDefault();
+      e.stopPropagation();
+      this.events.togglePin(i);
+      return;
+    }
     const d = dirs[e.key];
     if (!d) return;
     e.preventDefault();
     e.stopPropagation();
+    if (this.store.scenario.keyframes[i]?.pinned === true) return; // it holds
     const g = this.geometry();
     const extent = g ? g.x1 - g.x0 : 40;
     const base = niceStep(extent * NUDGE_FRACTION);

@@ -1,0 +1,335 @@
+/**
+ * The "Controls and keyframes" panel: the controls mode (initial velocity, per-step god forces, both),
+ * the effort weight lambda (marked "no effect" and disabled without force controls), and one row per
+ * keyframe: its step, target x and y, an optional target velocity (a toggle and vx, vy), its weight,
+ * its miss at the current iterate (from the worker's frame), pin and remove. Every value is a text
+ * input whose text stays even when it is wrong, with its message under the row; the controller
+ * validates (objectiveEditing.ts) and answers through the store. A field being edited is never
+ * overwritten from the store.
+ *
+ * Also the compromise notice over the chart: when the run converged to a compromise it says so and
+ * lists each keyframe's residual distance.
+ */
+import type { ControlMode } from '../../core/index.ts';
+import { formatNumber } from '../format.ts';
+import type { KeyframeKey } from '../objectiveEditing.ts';
+import {
+  KEYFRAME_FIELD_INFO,
+  isCompromise,
+  isEffortCompromise,
+  keyframeFieldId,
+} from '../objectiveEditing.ts';
+import type { AppStore } from '../store.ts';
+
+export interface KeyframePanelEvents {
+  controls(mode: ControlMode): void;
+  effortInput(text: string): void;
+  keyframeInput(i: number, key: KeyframeKey, text: string): void;
+  velocityToggle(i: number, on: boolean): void;
+  togglePin(i: number): void;
+  remove(i: number): void;
+  add(): void;
+}
+
+export interface KeyframePanelElements {
+  /** The panel's body (filled here). */
+  root: HTMLElement;
+  /** The compromise notice over the chart. */
+  compromise: HTMLElement;
+}
+
+const CONTROL_OPTIONS: readonly { value: ControlMode; label: string }[] = [
+  { value: 'initial-velocity', label: 'Initial velocity v₀ (the lecture)' },
+  { value: 'forces', label: 'Per-step forces aᵢ (god forces)' },
+  { value: 'both', label: 'Both: v₀ and per-step forces' },
+];
+
+interface Row {
+  el: HTMLElement;
+  title: HTMLElement;
+  inputs: Record<KeyframeKey, HTMLInputElement>;
+  velocityCells: HTMLElement[];
+  velocity: HTMLInputElement;
+  residual: HTMLElement;
+  pin: HTMLButtonElement;
+  remove: HTMLButtonElement;
+  errors: HTMLElement;
+  errorEls: Record<KeyframeKey, HTMLElement>;
+}
+
+function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  className = '',
+  text = '',
+): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (text) e.textContent = text;
+  return e;
+}
+
+const setText = (e: HTMLElement, text: string): void => {
+  if (e.textContent !== text) e.textContent = text;
+};
+
+export class KeyframePanel {
+  private readonly store: AppStore;
+  private readonly events: KeyframePanelEvents;
+  private readonly compromise: HTMLElement;
+  private readonly controls: HTMLSelectElement;
+  private readonly controlsError: HTMLElement;
+  private readonly effort: HTMLInputElement;
+  private readonly effortNote: HTMLElement;
+  private readonly effortError: HTMLElement;
+  private readonly list: HTMLElement;
+  private readonly addButton: HTMLButtonElement;
+  private rows: Row[] = [];
+
+  constructor(elements: KeyframePanelElements, store: AppStore, events: KeyframePanelEvents) {
+    this.store = store;
+    this.events = events;
+    this.compromise = elements.compromise;
+    const root = elements.root;
+
+    const top = el('div', 'objective-fields');
+    // Controls mode.
+    const cWrap = el('div', 'field');
+    const cLabel = el('label', '', 'Controls u');
+    cLabel.htmlFor = 'field-controls';
+    cLabel.title = 'Which controls the optimizer may change';
+    this.controls = el('select');
+    this.controls.id = 'field-controls';
+    this.controls.dataset.testid = 'field-controls';
+    this.controls.setAttribute('aria-describedby', 'error-controls');
+    for (const o of CONTROL_OPTIONS) this.controls.add(new Option(o.label, o.value));
+    this.controls.addEventListener('change', () => events.controls(this.controls.value as ControlMode));
+    this.controlsError = this.errorEl('controls');
+    cWrap.append(cLabel, this.controls, el('span', 'unit'), this.controlsError);
+    // Effort weight.
+    const eWrap = el('div', 'field');
+    const eLabel = el('label', '', 'Effort weight λ');
+    eLabel.htmlFor = 'field-effort';
+    eLabel.title = 'Weight of the effort term λ · Σ|aᵢ|² (acts only on per-step forces)';
+    this.effort = this.textInput('field-effort', 'error-effort');
+    this.effort.title = eLabel.title;
+    this.effort.addEventListener('input', () => events.effortInput(this.effort.value));
+    this.effortNote = el('p', 'field-note', 'No effect: there are no force controls.');
+    this.effortNote.dataset.testid = 'effort-note';
+    this.effortError = this.errorEl('effort');
+    eWrap.append(eLabel, this.effort, el('span', 'unit'), this.effortNote, this.effortError);
+    top.append(cWrap, eWrap);
+
+    const hint = el(
+      'p',
+      'hint',
+      'Press on any point of the arc and drag to add a keyframe at that timestep. On a focused target: arrows move it, P pins it, Delete removes it.',
+    );
+    this.list = el('div', 'kf-list');
+    this.list.dataset.testid = 'keyframe-list';
+    this.addButton = el('button', 'kf-add', '+ Add keyframe');
+    this.addButton.type = 'button';
+    this.addButton.dataset.testid = 'kf-add';
+    this.addButton.title = 'A keyframe half-way along the arc, where the arc is now';
+    this.addButton.addEventListener('click', () => events.add());
+    root.append(top, hint, this.list, this.addButton);
+  }
+
+  private textInput(id: string, describedBy: string): HTMLInputElement {
+    const input = el('input');
+    input.id = id;
+    input.type = 'text';
+    input.inputMode = 'decimal';
+    input.autocomplete = 'off';
+    input.spellcheck = false;
+    input.dataset.testid = id;
+    input.setAttribute('aria-describedby', describedBy);
+    return input;
+  }
+
+  private errorEl(id: string): HTMLElement {
+    const e = el('p', 'field-error');
+    e.id = `error-${id}`;
+    e.dataset.testid = `error-${id}`;
+    e.setAttribute('aria-live', 'polite');
+    e.hidden = true;
+    return e;
+  }
+
+  private makeRow(i: number): Row {
+    const row = el('div', 'kf-row');
+    row.dataset.keyframe = String(i);
+    const title = el('span', 'kf-title');
+    const inputs = {} as Record<KeyframeKey, HTMLInputElement>;
+    const cells: Record<KeyframeKey, HTMLElement> = {} as Record<KeyframeKey, HTMLElement>;
+    const errors = el('div', 'kf-errors');
+    const errorEls = {} as Record<KeyframeKey, HTMLElement>;
+    for (const key of ['step', 'x', 'y', 'weight', 'vx', 'vy'] as const) {
+      const id = keyframeFieldId(i, key);
+      const info = KEYFRAME_FIELD_INFO[key];
+      const cell = el('label', `kf-cell kf-${key}`);
+      cell.htmlFor = id;
+      const name = el('span', 'kf-label', info.unit ? `${info.label} (${info.unit})` : info.label);
+      const input = this.textInput(id, `error-${id}`);
+      input.addEventListener('input', () => this.events.keyframeInput(i, key, input.value));
+      cell.append(name, input);
+      inputs[key] = input;
+      cells[key] = cell;
+      const err = this.errorEl(id);
+      errorEls[key] = err;
+      errors.append(err);
+    }
+    const vCell = el('label', 'kf-cell kf-vtoggle');
+    const velocity = el('input');
+    velocity.type = 'checkbox';
+    velocity.dataset.testid = `kf-${i}-velocity`;
+    velocity.addEventListener('change', () => this.events.velocityToggle(i, velocity.checked));
+    vCell.append(velocity, el('span', 'kf-label', 'target velocity'));
+    const residual = el('span', 'kf-residual');
+    residual.dataset.testid = `kf-${i}-residual`;
+    residual.title = 'Distance from the arc’s point at step k to this target, at the current iterate';
+    const pin = el('button', 'kf-pin');
+    pin.type = 'button';
+    pin.dataset.testid = `kf-${i}-pin`;
+    pin.addEventListener('click', () => this.events.togglePin(i));
+    const remove = el('button', 'kf-remove', 'Remove');
+    remove.type = 'button';
+    remove.dataset.testid = `kf-${i}-remove`;
+    remove.addEventListener('click', () => this.events.remove(i));
+    const actions = el('span', 'kf-actions');
+    actions.append(pin, remove);
+    row.append(
+      title,
+      cells.step,
+      cells.x,
+      cells.y,
+      cells.weight,
+      residual,
+      actions,
+      vCell,
+      cells.vx,
+      cells.vy,
+      errors,
+    );
+    return {
+      el: row,
+      title,
+      inputs,
+      velocityCells: [cells.vx, cells.vy],
+      velocity,
+      residual,
+      pin,
+      remove,
+      errors,
+      errorEls,
+    };
+  }
+
+  draw(): void {
+    const s = this.store;
+    const sc = s.scenario;
+    const errors = s.objectiveErrors;
+    if (this.controls.value !== s.controlsText) this.controls.value = s.controlsText;
+    this.showError(this.controlsError, this.controls, errors.controls);
+    if (this.effort.value !== s.objectiveTexts.effort && document.activeElement !== this.effort)
+      this.effort.value = s.objectiveTexts.effort;
+    const noForces = s.controlsText === 'initial-velocity';
+    this.effort.disabled = noForces;
+    this.effortNote.hidden = !noForces;
+    this.showError(this.effortError, this.effort, errors.effort);
+
+    const texts = s.objectiveTexts.keyframes;
+    while (this.rows.length < texts.length) {
+      const r = this.makeRow(this.rows.length);
+      this.list.append(r.el);
+      this.rows.push(r);
+    }
+    while (this.rows.length > texts.length) this.rows.pop()!.el.remove();
+    const reports = s.frame?.keyframes ?? [];
+    const one = texts.length <= 1;
+    texts.forEach((t, i) => {
+      const r = this.rows[i]!;
+      const k = sc.keyframes[i];
+      const pinned = k?.pinned === true;
+      r.el.classList.toggle('pinned', pinned);
+      r.el.classList.toggle('selected', i === s.selectedKeyframe && texts.length > 1);
+      setText(r.title, `#${i + 1}`);
+      for (const key of ['step', 'x', 'y', 'vx', 'vy', 'weight'] as const) {
+        const input = r.inputs[key];
+        const text = t[key];
+        if (input.value !== text && document.activeElement !== input) input.value = text;
+        this.showError(
+          r.errorEls[key],
+          input,
+          errors[keyframeFieldId(i, key)],
+          KEYFRAME_FIELD_INFO[key].label,
+        );
+      }
+      r.velocity.checked = t.velocityOn;
+      for (const c of r.velocityCells) c.hidden = !t.velocityOn;
+      r.errors.hidden = r.errors.querySelector('.field-error:not([hidden])') === null;
+      const rep = reports.length === sc.keyframes.length ? reports[i] : undefined;
+      setText(r.residual, rep ? `miss ${formatNumber(rep.positionError, 4)} m` : 'miss –');
+      r.residual.dataset.value = rep ? String(rep.positionError) : '';
+      setText(r.pin, pinned ? 'Pinned' : 'Pin');
+      r.pin.setAttribute('aria-pressed', pinned ? 'true' : 'false');
+      r.pin.title = pinned
+        ? 'Pinned: it holds while others are dragged. Press to unpin.'
+        : 'Pin: hold this target';
+      r.remove.disabled = one;
+      r.remove.title = one ? 'The last keyframe cannot be removed' : `Remove keyframe #${i + 1}`;
+    });
+    this.addButton.disabled = texts.length >= 64;
+    this.drawCompromise();
+  }
+
+  private showError(e: HTMLElement, input: HTMLElement, msg: string | undefined, prefix = ''): void {
+    const text = msg === undefined ? '' : prefix ? `${prefix}: ${msg}` : msg;
+    setText(e, text);
+    e.hidden = text === '';
+    input.setAttribute('aria-invalid', text === '' ? 'false' : 'true');
+  }
+
+  /**
+   * The notice over the chart when the optimum is a compromise, with every keyframe's miss (each in
+   * its own element, data-testid `compromise-residual-i`, its value in data-value).
+   */
+  private drawCompromise(): void {
+    const s = this.store;
+    const f = s.frame;
+    const on =
+      f !== null &&
+      f.runId === s.runId &&
+      isCompromise(f.stop, f.stopDetail) &&
+      f.keyframes.length === s.scenario.keyframes.length;
+    if (!on || !f) {
+      if (!this.compromise.hidden) this.compromise.hidden = true;
+      return;
+    }
+    const why = isEffortCompromise(f.stopDetail)
+      ? 'the effort weight λ costs more than the keyframe misses it would remove; lower it to hit the targets closer.'
+      : 'the keyframes cannot all be met at once with these controls, so the optimizer stopped where their misses balance.';
+    const key = `${why}|${f.keyframes.map((r) => r.positionError).join(',')}|${s.scenario.keyframes.map((k) => k.step).join(',')}`;
+    if (this.compromise.dataset.key !== key) {
+      this.compromise.dataset.key = key;
+      const parts: (Node | string)[] = [
+        el('strong', '', 'The optimum is a compromise:'),
+        ` ${why} Residual distances: `,
+      ];
+      f.keyframes.forEach((r, i) => {
+        const k = s.scenario.keyframes[i]!;
+        const item = el(
+          'span',
+          'residual-item',
+          `#${i + 1} (k = ${k.step}) ${formatNumber(r.positionError, 4)} m`,
+        );
+        item.dataset.testid = `compromise-residual-${i}`;
+        item.dataset.value = String(r.positionError);
+        if (i > 0) parts.push(' · ');
+        parts.push(item);
+      });
+      parts.push('.');
+      this.compromise.replaceChildren(...parts);
+    }
+    this.compromise.hidden = false;
+  }
+}
