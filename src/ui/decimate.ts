@@ -127,3 +127,61 @@ export function decimateSeries(
   oy.push(y[n - 1]!);
   return { x: ox, y: oy };
 }
+
+/** Bounding box of a trajectory's finite points (x0 > x1 when it has none). */
+export interface Bounds {
+  x0: number;
+  x1: number;
+  y0: number;
+  y1: number;
+}
+
+export function trajectoryBounds(traj: ArrayLike<number>): Bounds {
+  let x0 = Infinity;
+  let x1 = -Infinity;
+  let y0 = Infinity;
+  let y1 = -Infinity;
+  for (let i = 0; i + 1 < traj.length; i += 4) {
+    const x = traj[i]!;
+    const y = traj[i + 1]!;
+    if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+    if (x < x0) x0 = x;
+    if (x > x1) x1 = x;
+    if (y < y0) y0 = y;
+    if (y > y1) y1 = y;
+  }
+  return { x0, x1, y0, y1 };
+}
+
+// ---- Memoized forms: a frame's trajectory is drawn every display frame as the arc and then as up to
+// six ghosts, so each (trajectory, budget) is decimated once, not once per redraw. Keyed by the array
+// itself (frames carry fresh arrays), so entries go with their trajectories. ----
+
+const decimated = new WeakMap<ArrayLike<number>, Map<string, DecimatedArc>>();
+const bounded = new WeakMap<ArrayLike<number>, Bounds>();
+
+/** decimateTrajectory, remembered per trajectory array, budget and kept steps. Treat the result as read-only. */
+export function decimateTrajectoryCached(
+  traj: Float64Array,
+  maxPoints: number,
+  keepSteps: readonly number[] = [],
+): DecimatedArc {
+  let byKey = decimated.get(traj);
+  if (!byKey) decimated.set(traj, (byKey = new Map<string, DecimatedArc>()));
+  const key = `${maxPoints}|${keepSteps.join(',')}`;
+  let d = byKey.get(key);
+  if (!d) {
+    d = decimateTrajectory(traj, maxPoints, keepSteps);
+    // A few keys per trajectory at most (the arc's, the ghosts'); a highlight sweep must not grow it.
+    if (byKey.size > 8) byKey.clear();
+    byKey.set(key, d);
+  }
+  return d;
+}
+
+/** trajectoryBounds, remembered per trajectory array. */
+export function trajectoryBoundsCached(traj: Float64Array): Bounds {
+  let b = bounded.get(traj);
+  if (!b) bounded.set(traj, (b = trajectoryBounds(traj)));
+  return b;
+}

@@ -2,7 +2,13 @@
 // number of points that keeps the endpoints, every keyframe step and the extremes of x and y; a short
 // arc is drawn whole; the convergence history is thinned the same way.
 import { describe, expect, it } from 'vitest';
-import { decimateSeries, decimateTrajectory } from '../../src/ui/decimate.ts';
+import {
+  decimateSeries,
+  decimateTrajectory,
+  decimateTrajectoryCached,
+  trajectoryBounds,
+  trajectoryBoundsCached,
+} from '../../src/ui/decimate.ts';
 
 /** A ballistic-looking trajectory of n1 points with a wiggle, flat [x, y, vx, vy]. */
 function trajectory(n1: number): Float64Array {
@@ -101,5 +107,30 @@ describe('decimateSeries', () => {
     expect(Math.min(...d.y)).toBe(1e-9);
     expect(Math.max(...d.y)).toBe(Math.max(...y));
     for (let j = 1; j < d.x.length; j++) expect(d.x[j]!).toBeGreaterThan(d.x[j - 1]!);
+  });
+});
+
+describe('trajectoryBounds and the cached forms', () => {
+  it('bounds the finite points and remembers results per array', () => {
+    const t = trajectory(1000);
+    t[4 * 10] = NaN;
+    t[4 * 20 + 1] = Infinity;
+    let x0 = Infinity;
+    let y1 = -Infinity;
+    for (let i = 0; i < 1000; i++) {
+      if (i === 10 || i === 20) continue;
+      x0 = Math.min(x0, t[4 * i]!);
+      y1 = Math.max(y1, t[4 * i + 1]!);
+    }
+    const b = trajectoryBounds(t);
+    expect(b.x0).toBe(x0);
+    expect(b.y1).toBe(y1);
+    expect(trajectoryBoundsCached(t)).toEqual(b);
+    expect(trajectoryBoundsCached(t)).toBe(trajectoryBoundsCached(t));
+    const d = decimateTrajectoryCached(t, 100, [500]);
+    expect(decimateTrajectoryCached(t, 100, [500])).toBe(d);
+    expect(decimateTrajectoryCached(t, 100, [501])).not.toBe(d);
+    expect(d).toEqual(decimateTrajectory(t, 100, [500]));
+    expect(trajectoryBounds(new Float64Array(0)).x0).toBe(Infinity);
   });
 });

@@ -2,12 +2,21 @@
  * The convergence chart: objective φ and gradient norm |∇φ| per iteration since the last reset, on a
  * log scale (non-positive and non-finite values are skipped: a log axis cannot show them). Moving the
  * target continues the count, so each move shows as a jump followed by the fall of the new run. New
- * iterations are appended with extendTraces; the chart is redrawn only when the history restarts or thins.
+ * iterations are appended with extendTraces; the chart is redrawn only when the history restarts or thins,
+ * and a redraw decimates (src/ui/decimate.ts), so a long history never costs more than a few thousand points.
  */
 import Plotly from 'plotly.js-dist-min';
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { History } from '../store.ts';
 import { COLORS, FONT } from '../theme.ts';
+import { decimateSeries } from '../decimate.ts';
+
+/**
+ * Most points per series in a full redraw (Plotly.react of SVG lines costs ~5 µs a point here); points
+ * appended afterwards come on top until the history next thins (at MAX_HISTORY_POINTS), so the chart
+ * stays bounded.
+ */
+const MAX_REDRAW_POINTS = 1500;
 
 /** The points of one series a log axis can show, from index `from` on. */
 function positive(its: number[], values: number[], from: number): { x: number[]; y: number[] } {
@@ -61,8 +70,11 @@ export class ConvergenceChart {
   }
 
   private data(h: History): Data[] {
-    const o = positive(h.iterations, h.objective, 0);
-    const g = positive(h.iterations, h.gradientNorm, 0);
+    // A full redraw thins long histories by min/max per bucket (spikes and the final value stay).
+    const po = positive(h.iterations, h.objective, 0);
+    const pg = positive(h.iterations, h.gradientNorm, 0);
+    const o = decimateSeries(po.x, po.y, MAX_REDRAW_POINTS);
+    const g = decimateSeries(pg.x, pg.y, MAX_REDRAW_POINTS);
     return [
       {
         type: 'scatter',

@@ -33,6 +33,7 @@ import {
 import { COLORS, FONT, GHOST_OPACITY } from '../theme.ts';
 import { formatNumber } from '../format.ts';
 import { plotGeometry } from '../plotlyAxes.ts';
+import { decimateTrajectoryCached, trajectoryBoundsCached } from '../decimate.ts';
 
 interface View {
   x0: number;
@@ -46,25 +47,20 @@ const GHOST_TRACES = 3;
 
 const finiteOr = (v: number, fallback: number): number => (Number.isFinite(v) ? v : fallback);
 
-/** Every `stride`-th step of a trajectory (and always the last), as x and y arrays. */
-function arcPoints(traj: Float64Array, maxPoints: number): { x: number[]; y: number[]; step: number[] } {
-  const n1 = traj.length / 4;
-  const stride = Math.max(1, Math.ceil(n1 / maxPoints));
-  const x: number[] = [];
-  const y: number[] = [];
-  const step: number[] = [];
-  for (let i = 0; i < n1; i += stride) {
-    x.push(traj[4 * i]!);
-    y.push(traj[4 * i + 1]!);
-    step.push(i);
-  }
-  if ((n1 - 1) % stride !== 0) {
-    x.push(traj[4 * (n1 - 1)]!);
-    y.push(traj[4 * (n1 - 1) + 1]!);
-    step.push(n1 - 1);
-  }
-  return { x, y, step };
+// ---- Decimation (src/ui/decimate.ts): at N = 100,000 the arc has 100,001 points; at most about
+// maxPoints are drawn, chosen by min/max per bucket, always with the endpoints and `keepSteps`. ----
+
+/** The points of a trajectory to draw, with each point's step (all of them when there are few). */
+function arcPoints(
+  traj: Float64Array,
+  maxPoints: number,
+  keepSteps: readonly number[] = [],
+): { x: number[]; y: number[]; step: number[] } {
+  return decimateTrajectoryCached(traj, maxPoints, keepSteps);
 }
+
+/** Points per ghost arc: ghosts are faint context, and six of them at full detail would triple the cost. */
+const GHOST_POINTS = Math.ceil(MAX_ARC_POINTS / 4);
 
 export class MainChart {
   readonly el: HTMLElement;
@@ -113,12 +109,10 @@ export class MainChart {
     }
     const traj = this.store.frame?.trajectory;
     if (traj) {
-      for (let i = 0; i < traj.length; i += 4) {
-        if (Number.isFinite(traj[i]!) && Number.isFinite(traj[i + 1]!)) {
-          xs.push(traj[i]!);
-          ys.push(traj[i + 1]!);
-        }
-      }
+      // The arc's finite bounding box, computed once per trajectory (100,001 points at N = 100,000).
+      const b = trajectoryBoundsCached(traj);
+      if (b.x0 <= b.x1) xs.push(b.x0, b.x1);
+      if (b.y0 <= b.y1) ys.push(b.y0, b.y1);
     }
     return { x0: Math.min(...xs), x1: Math.max(...xs), y0: Math.min(...ys), y1: Math.max(...ys) };
   }
@@ -162,7 +156,7 @@ export class MainChart {
       for (let j = 0; j < perTrace; j++) {
         const traj = ghosts[ghosts.length - GHOST_COUNT + g * perTrace + j];
         if (!traj) continue;
-        const p = arcPoints(traj, MAX_ARC_POINTS);
+        const p = arcPoints(traj, GHOST_POINTS);
         if (gx.length > 0) {
           gx.push(null);
           gy.push(null);
@@ -207,7 +201,9 @@ export class MainChart {
     });
 
     // The current arc, a marker per timestep.
-    const pts = traj ? arcPoints(traj, MAX_ARC_POINTS) : { x: [], y: [], step: [] };
+    const keepSteps = s.keyframes.map((k) => k.step);
+    if (store.highlightStep !== null) keepSteps.push(store.highlightStep);
+    const pts = traj ? arcPoints(traj, MAX_ARC_POINTS, keepSteps) : { x: [], y: [], step: [] };
     const markers = pts.x.length <= MAX_ARC_MARKERS + 1;
     data.push({
       type: 'scatter',

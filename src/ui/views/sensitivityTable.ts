@@ -9,6 +9,7 @@
  * on a column keeps its hover while the numbers stream.
  */
 import { STATE_ROW_NAMES, controlCount } from '../../core/index.ts';
+import type { ControlMode } from '../../core/index.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
 
@@ -75,8 +76,32 @@ export class SensitivityTable {
         case 'controls-next':
           col0 = Math.min(Math.max(0, nu - this.controlColumns), col0 + this.controlColumns);
           break;
+        case 'forces-here': {
+          // The force acting from the first shown step: a_{step0} = u[offset + 2 step0 ..].
+          const offset = s.scenario.controls === 'forces' ? 0 : 2;
+          col0 = Math.min(
+            Math.max(0, nu - this.controlColumns),
+            offset + 2 * Math.min(step0, s.scenario.steps - 1),
+          );
+          break;
+        }
       }
       events.page(step0, col0);
+    });
+    // Jumps: type a timestep or a control number (applied on change, so typing is not interrupted).
+    pager.addEventListener('change', (e) => {
+      const input = (e.target as HTMLElement).closest<HTMLInputElement>('input[data-jump]');
+      if (!input) return;
+      const v = Math.round(Number(input.value));
+      if (!Number.isFinite(v)) return;
+      const s = this.store;
+      const nu = controlCount(s.scenario);
+      const n1 = s.scenario.steps + 1;
+      if (input.dataset.jump === 'step') {
+        events.page(Math.max(0, Math.min(Math.max(0, n1 - this.stepColumns), v)), s.tableCol0);
+      } else {
+        events.page(s.tableStep0, Math.max(0, Math.min(Math.max(0, nu - this.controlColumns), v - 1)));
+      }
     });
   }
 
@@ -164,10 +189,11 @@ export class SensitivityTable {
     }));
     for (let jj = 0; jj < ncols; jj++) {
       const j = col0 + jj;
+      const name = controlName(this.store.scenario.controls, j);
       for (const n of STATE_ROW_NAMES)
         labels.push({
           label: `d${n}/dc${j + 1}`,
-          title: `How ${n} changes with control c${j + 1}`,
+          title: `How ${n} changes with control c${j + 1} = ${name}`,
           block: jj,
         });
     }
@@ -206,19 +232,41 @@ export class SensitivityTable {
     const total = this.store.scenario.steps + 1;
     if (total > n1 || step0 > 0) {
       pages.push(
+        `<span class="pager-group" data-testid="pager-steps">`,
         `<button type="button" data-page="steps-prev" ${step0 === 0 ? 'disabled' : ''}>◀ steps</button>`,
         `<span>steps ${step0}–${step1 - 1} of 0–${total - 1}</span>`,
         `<button type="button" data-page="steps-next" ${step1 >= total ? 'disabled' : ''}>steps ▶</button>`,
+        `<label>from step <input type="number" data-jump="step" data-testid="table-step0" min="0" max="${total - 1}" value="${step0}"></label>`,
+        `</span>`,
       );
     }
     if (nu > ncols) {
+      const s = this.store.scenario;
+      const names = `${controlName(s.controls, col0)}${ncols > 1 ? `, ${controlName(s.controls, col0 + ncols - 1)}` : ''}`;
       pages.push(
+        `<span class="pager-group" data-testid="pager-controls">`,
         `<button type="button" data-page="controls-prev" ${col0 === 0 ? 'disabled' : ''}>◀ controls</button>`,
-        `<span>controls c${col0 + 1}–c${col0 + ncols} of ${nu}</span>`,
+        `<span>controls c${col0 + 1}–c${col0 + ncols} (${names}) of ${nu}</span>`,
         `<button type="button" data-page="controls-next" ${col0 + ncols >= nu ? 'disabled' : ''}>controls ▶</button>`,
+        `<label>from c <input type="number" data-jump="control" data-testid="table-col0" min="1" max="${nu}" value="${col0 + 1}"></label>`,
+        s.controls !== 'initial-velocity'
+          ? `<button type="button" data-page="forces-here" title="Show the sensitivities to the force acting from the first shown step">force at step ${Math.min(step0, s.steps - 1)}</button>`
+          : '',
+        `</span>`,
       );
     }
-    this.pager.innerHTML = pages.join(' ');
+    this.pager.innerHTML = pages.join('');
     this.pager.hidden = pages.length === 0;
   }
+}
+
+/**
+ * What control c_{j+1} is (layout of u in src/core/controls.ts): v0x / v0y for the initial velocity,
+ * a_i,x / a_i,y for the god force acting from step i to i + 1.
+ */
+export function controlName(mode: ControlMode, j: number): string {
+  const offset = mode === 'initial-velocity' ? -1 : mode === 'forces' ? 0 : 2;
+  if (mode !== 'forces' && j < 2) return j === 0 ? 'v0x' : 'v0y';
+  const i = Math.floor((j - offset) / 2);
+  return `a${i}${(j - offset) % 2 === 0 ? 'x' : 'y'}`;
 }
