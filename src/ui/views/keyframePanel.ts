@@ -39,9 +39,9 @@ export interface KeyframePanelElements {
 }
 
 const CONTROL_OPTIONS: readonly { value: ControlMode; label: string }[] = [
-  { value: 'initial-velocity', label: 'Initial velocity v₀ (the lecture)' },
-  { value: 'forces', label: 'Per-step forces aᵢ (god forces)' },
-  { value: 'both', label: 'Both: v₀ and per-step forces' },
+  { value: 'initial-velocity', label: 'Initial velocity v₀' },
+  { value: 'forces', label: 'Per-step forces aᵢ' },
+  { value: 'both', label: 'Both v₀ and aᵢ' },
 ];
 
 interface Row {
@@ -96,10 +96,12 @@ export class KeyframePanel {
     const cWrap = el('div', 'field');
     const cLabel = el('label', '', 'Controls u');
     cLabel.htmlFor = 'field-controls';
-    cLabel.title = 'Which controls the optimizer may change';
+    cLabel.title =
+      'Which controls the optimizer may change: the initial velocity (the lecture), an acceleration aᵢ at every step (god forces), or both';
     this.controls = el('select');
     this.controls.id = 'field-controls';
     this.controls.dataset.testid = 'field-controls';
+    this.controls.title = cLabel.title;
     this.controls.setAttribute('aria-describedby', 'error-controls');
     for (const o of CONTROL_OPTIONS) this.controls.add(new Option(o.label, o.value));
     this.controls.addEventListener('change', () => events.controls(this.controls.value as ControlMode));
