@@ -342,3 +342,32 @@ test('new keyframes, pins and velocity targets round-trip through the link', asy
   await expect(page2.getByTestId('kf-1-step')).toHaveValue('5');
   expect(errors2).toEqual([]);
 });
+
+test.describe('on a touch screen', () => {
+  test.use({ hasTouch: true, isMobile: true, viewport: { width: 390, height: 844 } });
+
+  test('a finger pressed on the arc adds a keyframe and drags it; the page does not scroll', async ({
+    page,
+  }) => {
+    const errors = await openApp(page, linkOf(freeScenario()));
+    await waitKeyframeMet(page, 0);
+    const p4 = (await arcPointAt(page, 4))!;
+    const c = await pixelOf(page, p4.x, p4.y);
+    const scrollBefore = await page.evaluate(() => window.scrollY);
+    // Playwright has no touch drag; Chromium's DevTools protocol sends real touch events.
+    const cdp = await page.context().newCDPSession(page);
+    const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) =>
+      cdp.send('Input.dispatchTouchEvent', {
+        type,
+        touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }],
+      });
+    await touch('touchStart', c.x, c.y);
+    for (let i = 1; i <= 10; i++) await touch('touchMove', c.x - 2 * i, c.y - 4 * i);
+    await expect.poll(async () => (await state(page)).targets.length).toBe(2);
+    expect((await state(page)).targets[1]!.step).toBe(4);
+    await waitKeyframeMet(page, 1);
+    expect(await page.evaluate(() => window.scrollY)).toBe(scrollBefore);
+    await touch('touchEnd', c.x - 20, c.y - 40);
+    expect(errors).toEqual([]);
+  });
+});

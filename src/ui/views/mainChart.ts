@@ -243,7 +243,10 @@ export class MainChart {
       y: s.keyframes.map((k) => k.position[1]),
       text: s.keyframes.map((k) => `k = ${k.step}${k.pinned === true ? ' · pinned' : ''}`),
       textposition: 'top right',
-      textfont: { color: COLORS.target, size: FONT.size + 2 },
+      textfont: {
+        color: s.keyframes.map((k) => (k.pinned === true ? COLORS.pinned : COLORS.target)),
+        size: FONT.size + 2,
+      },
       marker: {
         symbol: s.keyframes.map((k) => (k.pinned === true ? 'square-x-open' : 'circle-x-open')),
         size: 20,
