@@ -71,6 +71,13 @@ export class TargetHandles {
     this.events = events;
     // Capture phase: seen before Plotly's own handlers on the plot's layers.
     gd.addEventListener('pointerdown', (e) => this.onArcPointerDown(e), { capture: true });
+    // A grab cursor over the arc says it can be pressed and dragged (class on the overlay's parent).
+    gd.addEventListener('pointermove', (e) => {
+      if (e.pointerType !== 'mouse' || this.dragPointer !== null) return;
+      const on = this.arcStepAt(e.clientX, e.clientY, ARC_HIT_RADIUS_PX) !== null;
+      overlay.parentElement?.classList.toggle('arc-hover', on);
+    });
+    gd.addEventListener('pointerleave', () => overlay.parentElement?.classList.remove('arc-hover'));
     gd.addEventListener(
       'touchstart',
       (e) => {
