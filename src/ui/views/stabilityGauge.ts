@@ -94,10 +94,11 @@ export class StabilityGauge {
       this.svg.replaceChildren();
       this.svg.toggleAttribute('hidden', true);
       this.scale.hidden = true;
+      this.scale.replaceChildren();
       this.text.textContent =
         limit === null
-          ? 'Stability limit: for fixed-step GD only'
-          : `GD stability limit ${formatLimit(limit)}`;
+          ? 'The stability limit is for fixed-step GD only'
+          : `Limit ${formatLimit(limit)}: for fixed-step GD only`;
       this.note.textContent = notApplicable(method, limit, s.optimizer.momentum);
       return;
     }
