@@ -225,7 +225,7 @@ export const CHOICE_FIELDS: readonly ChoiceSpec[] = [
     label: 'Optimizer',
     help: 'How the controls are updated from the gradient',
     options: [
-      { value: 'gd', label: 'Fixed-step GD (lecture)' },
+      { value: 'gd', label: 'Fixed-step GD' },
       { value: 'gd-line-search', label: 'GD + line search' },
       { value: 'momentum', label: 'Momentum (Nesterov)' },
       { value: 'adam', label: 'Adam' },
