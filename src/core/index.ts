@@ -21,3 +21,4 @@ export * from './optimizers/lineSearch.ts';
 export * from './optimizers/momentum.ts';
 export * from './optimizers/adam.ts';
 export * from './optimizers/gaussNewton.ts';
+export * from './checks.ts';

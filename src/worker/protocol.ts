@@ -61,7 +61,10 @@ export interface KeyframeReport {
 /** A cross-check of the gradient: the largest relative difference between the chosen method and another. */
 export interface GradientCheck {
   method: ConcreteGradientMethod;
+  /** Full check: max_j |g_j - other_j| / max_j |g_j|. Directional: |g.d - dphi[d]| / (|g| |d|). */
   maxRelativeDifference: number;
+  /** True when the other method was too costly in full and was compared along one direction d. */
+  directional: boolean;
 }
 
 export interface Frame {
@@ -93,6 +96,12 @@ export interface Frame {
   gradientChecks: GradientCheck[];
   /** Fixed-step GD stability limit 2 / lambda_max at this iterate, or null when not computed. */
   stabilityLimit: number | null;
+  /**
+   * Timestep stability of the simulation itself: the largest c |v - w| dt along this trajectory
+   * (0 without drag; above 1/2 explicit Euler overshoots, above 1 it blows up). Finite on the wire:
+   * a blown-up simulation is sent as Number.MAX_VALUE.
+   */
+  dragStepNumber: number;
   /** Worker iterations per second over the last second. */
   iterationsPerSecond: number;
   /** The requested sensitivity block: [((i - step0) * ncols + jj) * 4 + r] = dx_i[r]/du_{col0+jj}; or null. */

@@ -25,12 +25,14 @@
  * goes into growable Float64Arrays reused between frames. Copies are made only when a frame is sent.
  */
 import {
+  DirectionalCheck,
   MAX_FORWARD_COST,
   NX,
   Problem,
   ScenarioError,
   StabilityEstimator,
   createOptimizer,
+  dragStepNumber,
   forwardSensitivities,
   simulate,
   validateProblem,
@@ -68,8 +70,11 @@ export const SOLVER_SETTINGS = {
    * for a leading eigenvalue that stands apart). */
   stabilityIterations: 20,
   /** Skip the stability estimate (null) above this many model steps, N * (2 * iterations + 1):
-   * each power iteration is a J v and a J^T w pass of N steps; 2e6 steps take tens of ms. */
-  stabilityMaxSteps: 2e6,
+   * each power iteration is a J v and a J^T w pass of N steps (N = 100,000: about 0.1 s in all). */
+  stabilityMaxSteps: 1e7,
+  /** The periodic estimate waits at least this many times its own last cost, so it takes at most
+   * 1/20 of the worker's time at large N. */
+  stabilityCostFactor: 20,
   /** A stability estimate at a run's start is skipped (the last value kept) when the previous one
    * took longer than this many ms, so fast drags on long horizons stay fluid; the periodic one runs. */
   stabilityFastMs: 2,
@@ -202,6 +207,8 @@ interface Run {
   problem: Problem;
   optimizer: Optimizer;
   stability: StabilityEstimator;
+  /** Checks along one direction, for methods too costly to run in full. */
+  directional: DirectionalCheck;
   /** Scratch gradient (nu) for cross-checks and calibration. */
   scratchGradient: Float64Array;
   /** Scratch for forwardSensitivities, grown on demand. */
@@ -406,13 +413,18 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     scale = Math.max(scale, 1e-300);
     for (const method of GRADIENT_METHODS) {
       if (method === p.gradientMethod) continue;
-      if (method !== 'adjoint' && p.steps * p.nu > settings.gradientCheckMaxCost) continue;
+      if (method !== 'adjoint' && p.steps * p.nu > settings.gradientCheckMaxCost) {
+        // Too costly in full (one pass per control): compare along one direction instead, O(N).
+        const rel = r.directional.relativeDifference(u, g, method);
+        if (Number.isFinite(rel)) out.push({ method, maxRelativeDifference: rel, directional: true });
+        continue;
+      }
       const other = r.scratchGradient;
       p.valueAndGradient(u, other, method);
       let diff = 0;
       for (let j = 0; j < g.length; j++) diff = Math.max(diff, Math.abs(g[j]! - other[j]!));
       const rel = diff / scale;
-      if (Number.isFinite(rel)) out.push({ method, maxRelativeDifference: rel });
+      if (Number.isFinite(rel)) out.push({ method, maxRelativeDifference: rel, directional: false });
     }
     return out;
   };
@@ -439,7 +451,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       return;
     }
     const atStart = r.framesSent === 0 && lastStabilityMs <= settings.stabilityFastMs;
-    if (!atStart && t - lastStabilityTime < settings.stabilityIntervalMs) return;
+    const interval = Math.max(settings.stabilityIntervalMs, settings.stabilityCostFactor * lastStabilityMs);
+    if (!atStart && t - lastStabilityTime < interval) return;
     const t0 = now();
     const limit = r.stability.limit(r.optimizer.u, iterations);
     const t1 = now();
@@ -506,6 +519,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       evaluationMs: evalCount > 0 ? finite(evalTimeMs / evalCount) : 0,
       gradientChecks: checks,
       stabilityLimit,
+      dragStepNumber: finite(dragStepNumber(p)),
       iterationsPerSecond: finite(meter.rate(t, totalIterations)),
       sensitivities,
     };
@@ -595,6 +609,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       problem,
       optimizer,
       stability: new StabilityEstimator(problem),
+      directional: new DirectionalCheck(problem),
       scratchGradient: new Float64Array(problem.nu),
       sensitivityScratch: new Float64Array(0),
       version: 1,

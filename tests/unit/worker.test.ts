@@ -605,7 +605,7 @@ describe('frame extras', () => {
     expect(f.keyframes).toHaveLength(2);
   });
 
-  test('cross-checks by forward/FD are skipped when N * nu is too large', () => {
+  test('when N * nu is too large, forward/FD are checked along one direction instead', () => {
     const { ui, solver } = setup();
     const s = lectureScenario();
     s.steps = 1000; // nu = 2000, N * nu = 2e6 > MAX_FORWARD_COST / 20
@@ -616,7 +616,13 @@ describe('frame extras', () => {
     solver.handle(configure(1, s, { playing: false }));
     const f = ui.last();
     expect(f.gradientMethod).toBe('adjoint');
-    expect(f.gradientChecks).toEqual([]);
+    expect(f.gradientChecks.map((c) => [c.method, c.directional])).toEqual([
+      ['forward', true],
+      ['fd', true],
+    ]);
+    expect(f.gradientChecks[0]!.maxRelativeDifference).toBeLessThan(1e-12);
+    expect(f.gradientChecks[1]!.maxRelativeDifference).toBeLessThan(1e-7);
+    expect(f.dragStepNumber).toBe(0);
     expect(f.trajectory.length).toBe(4 * 1001);
   });
 });

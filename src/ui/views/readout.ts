@@ -123,7 +123,15 @@ export class Readout {
     set(el.solver, parts.join(' · '));
 
     let banner = store.workerProblem;
-    if (!banner && f.stop === 'diverged') {
+    if (!banner && f.dragStepNumber > 1) {
+      // The simulation itself is unstable: no step size of the optimizer can fix that.
+      const shown =
+        f.dragStepNumber >= Number.MAX_VALUE ? 'overflows' : `reaches ${formatNumber(f.dragStepNumber, 3)}`;
+      banner =
+        `The simulation itself is unstable: c·|v − w|·dt ${shown} along the arc, and explicit Euler with ` +
+        `drag needs it below 1 (below ½ to avoid overshooting). Lower the timestep dt or the drag c.`;
+      if (f.stop === 'diverged') banner = `The optimization ${f.stopDetail}. ${banner}`;
+    } else if (!banner && f.stop === 'diverged') {
       banner = `The optimization ${f.stopDetail}.`;
       if (f.stabilityLimit !== null && step > f.stabilityLimit)
         banner += ` The step size ${formatNumber(step, 4)} is above this problem’s stability limit ${formatNumber(f.stabilityLimit, 4)}: lower it, or press Reset.`;
@@ -150,10 +158,11 @@ export class Readout {
     const text =
       checks.length === 0
         ? 'check: the other methods cost too much at this size'
-        : `check: ${checks.map((c) => `${METHOD_NAMES[c.method]} ${formatRelative(c.maxRelativeDifference)}`).join(', ')}`;
+        : `check: ${checks.map((c) => `${METHOD_NAMES[c.method]} ${formatRelative(c.maxRelativeDifference)}${c.directional ? ' (along one direction)' : ''}`).join(', ')}`;
     if (el.gradientCheck.textContent !== text) el.gradientCheck.textContent = text;
     el.gradientCheck.title =
-      'Largest relative difference max_j |g_j − g′_j| / max_j |g_j| between this gradient and the other methods’ at the same iterate';
+      'Largest relative difference max_j |g_j − g′_j| / max_j |g_j| between this gradient and the other methods’ at the same iterate; ' +
+      'for a method too costly in full, |g·d − φ′(u)[d]| / (|g| |d|) along one fixed direction d';
     for (const m of ['forward', 'adjoint', 'fd'] as const) {
       const c = checks.find((x) => x.method === m);
       if (c) el.gradientCheck.dataset[m] = String(c.maxRelativeDifference);

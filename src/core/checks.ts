@@ -1,0 +1,98 @@
+/**
+ * Checks that stay affordable at any size, for the app's live displays.
+ *
+ * Directional gradient check. A full check of the gradient g by forward sensitivities or finite
+ * differences costs one pass per control, too much with per-step forces at large N. Along one
+ * direction d both cost O(N):
+ *   forward:  dphi(u)[d] = 2 r . (J d)                      (one tangent pass, phi = |r|^2)
+ *   fd:       dphi(u)[d] ≈ (phi(u + h d) - phi(u - h d)) / 2h  (two simulations)
+ * and the check reports |g . d - dphi[d]| / (|g| |d|), the error relative to the largest value g . d
+ * can take (Cauchy-Schwarz), so a direction nearly orthogonal to g does not inflate it. The direction
+ * is fixed pseudo-random (+-1 entries), so results repeat.
+ *
+ * Timestep stability of the simulation. Explicit Euler with quadratic drag multiplies the velocity
+ * relative to the wind by about 1 - 2 c |r| dt per step (the drag Jacobian's eigenvalue -2c|r| along r).
+ * With c |r| dt > 1/2 that factor is negative (the velocity overshoots zero each step) and with
+ * c |r| dt > 1 its size exceeds 1 and the simulation blows up. `dragStepNumber` is the largest
+ * c |v_i - w| dt along a trajectory.
+ */
+import { NX } from './pointMass.ts';
+import type { Problem } from './problem.ts';
+import { simulate } from './simulate.ts';
+import { DEFAULT_FD_STEP } from './finiteDifference.ts';
+
+/**
+ * The largest c |v_i - w| dt over states x_0..x_{N-1} of the trajectory in p.x: 0 without drag,
+ * Infinity once the trajectory holds a non-finite velocity.
+ */
+export function dragStepNumber(p: Problem): number {
+  const m = p.model;
+  if (m.drag === 0) return 0;
+  let worst = 0;
+  for (let i = 0; i < p.steps; i++) {
+    const rx = p.x[NX * i + 2]! - m.windX;
+    const ry = p.x[NX * i + 3]! - m.windY;
+    const v = m.drag * Math.sqrt(rx * rx + ry * ry) * m.dt;
+    if (!Number.isFinite(v)) return Infinity; // the simulation already blew up
+    if (v > worst) worst = v;
+  }
+  return worst;
+}
+
+export class DirectionalCheck {
+  private readonly problem: Problem;
+  private readonly direction: Float64Array;
+  private readonly trial: Float64Array;
+  private readonly residual: Float64Array;
+  private readonly jd: Float64Array;
+
+  constructor(problem: Problem) {
+    this.problem = problem;
+    const nu = problem.nu;
+    this.direction = new Float64Array(nu);
+    // A fixed +-1 pattern (a simple LCG's sign bits): every control takes part.
+    let seed = 12345;
+    for (let j = 0; j < nu; j++) {
+      seed = (seed * 1103515245 + 12345) & 0x7fffffff;
+      this.direction[j] = seed & 0x4000 ? 1 : -1;
+    }
+    this.trial = new Float64Array(nu);
+    this.residual = new Float64Array(problem.residualCount);
+    this.jd = new Float64Array(problem.residualCount);
+  }
+
+  /**
+   * |g . d - dphi(u)[d]| / (|g| |d|) with dphi[d] by `method`. Leaves u's trajectory in the problem.
+   * Allocation-free.
+   */
+  relativeDifference(u: Float64Array, g: Float64Array, method: 'forward' | 'fd'): number {
+    const p = this.problem;
+    const d = this.direction;
+    let gd = 0;
+    let gg = 0;
+    for (let j = 0; j < d.length; j++) {
+      gd += g[j]! * d[j]!;
+      gg += g[j]! * g[j]!;
+    }
+    const scale = Math.sqrt(gg) * Math.sqrt(d.length);
+    let other: number;
+    if (method === 'forward') {
+      p.residuals(u, this.residual);
+      p.residualJvp(d, this.jd);
+      other = 0;
+      for (let r = 0; r < this.jd.length; r++) other += 2 * this.residual[r]! * this.jd[r]!;
+    } else {
+      let umax = 0;
+      for (let j = 0; j < u.length; j++) umax = Math.max(umax, Math.abs(u[j]!));
+      const h = DEFAULT_FD_STEP * Math.max(1, umax);
+      const t = this.trial;
+      for (let j = 0; j < u.length; j++) t[j] = u[j]! + h * d[j]!;
+      const plus = p.value(t);
+      for (let j = 0; j < u.length; j++) t[j] = u[j]! - h * d[j]!;
+      const minus = p.value(t);
+      other = (plus - minus) / (2 * h);
+      simulate(p, u);
+    }
+    return Math.abs(gd - other) / Math.max(scale, 1e-300);
+  }
+}
