@@ -62,10 +62,10 @@ export class DirectionalCheck {
   }
 
   /**
-   * |g . d - dphi(u)[d]| / (|g| |d|) with dphi[d] by `method`. Leaves u's trajectory in the problem.
-   * Allocation-free.
+   * |g . d - dphi(u)[d]| / (max(|g|, floor) |d|) with dphi[d] by `method`. Leaves u's trajectory in
+   * the problem. Allocation-free.
    */
-  relativeDifference(u: Float64Array, g: Float64Array, method: 'forward' | 'fd'): number {
+  relativeDifference(u: Float64Array, g: Float64Array, method: 'forward' | 'fd', floor = 0): number {
     const p = this.problem;
     const d = this.direction;
     let gd = 0;
@@ -74,7 +74,8 @@ export class DirectionalCheck {
       gd += g[j]! * d[j]!;
       gg += g[j]! * g[j]!;
     }
-    const scale = Math.sqrt(gg) * Math.sqrt(d.length);
+    // |g| is floored (near a stationary point round-off would otherwise be divided by ~0).
+    const scale = Math.max(Math.sqrt(gg), floor) * Math.sqrt(d.length);
     let other: number;
     if (method === 'forward') {
       p.residuals(u, this.residual);

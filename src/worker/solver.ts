@@ -408,14 +408,17 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     const g = r.optimizer.gradient;
     const u = r.optimizer.u;
     const out: GradientCheck[] = [];
-    let scale = 0;
+    // Near a stationary point |g| -> 0 while the methods' round-off stays at the size of phi's terms
+    // (finite differences: about eps phi / h). The floor 1e-6 max(1, phi) keeps the check from
+    // dividing round-off by zero there; away from it the check is relative to the gradient itself.
+    const floor = 1e-6 * Math.max(1, Math.abs(r.optimizer.objective));
+    let scale = floor;
     for (let j = 0; j < g.length; j++) scale = Math.max(scale, Math.abs(g[j]!));
-    scale = Math.max(scale, 1e-300);
     for (const method of GRADIENT_METHODS) {
       if (method === p.gradientMethod) continue;
       if (method !== 'adjoint' && p.steps * p.nu > settings.gradientCheckMaxCost) {
         // Too costly in full (one pass per control): compare along one direction instead, O(N).
-        const rel = r.directional.relativeDifference(u, g, method);
+        const rel = r.directional.relativeDifference(u, g, method, floor);
         if (Number.isFinite(rel)) out.push({ method, maxRelativeDifference: rel, directional: true });
         continue;
       }

@@ -1,4 +1,4 @@
-// The screenshot of the app after a drag (kept as docs/screenshot.png for the README), checked to be
+// The screenshot of the app after a drag (saved in test-results/), checked to be
 // a real picture: many distinct colours and a good share of non-background pixels in the chart.
 import { expect, test } from '@playwright/test';
 import { fullSpeed, openApp, targetCenter, waitOnTarget } from './helpers.ts';
@@ -16,7 +16,8 @@ test('screenshot after a drag is not blank', async ({ page }) => {
   await page.getByTestId('speed').fill('1');
   await page.getByTestId('reset').click();
   await page.waitForTimeout(3600);
-  const png = await page.screenshot({ path: 'docs/screenshot.png' });
+  // Into test-results/ (CI must not rewrite tracked files); docs/screenshot.png is made by scripts/screenshots.ts.
+  const png = await page.screenshot({ path: 'test-results/screenshot-after-drag.png' });
   const chart = await page.getByTestId('main-chart').screenshot();
   expect(png.length).toBeGreaterThan(20_000);
   const stats = await page.evaluate(async (b64) => {

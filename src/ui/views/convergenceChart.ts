@@ -36,6 +36,8 @@ export class ConvergenceChart {
   readonly el: HTMLElement;
   private drawnGeneration = -1;
   private drawnCount = 0;
+  /** Whether the x axis shows one tick per iteration (short runs). */
+  private unitTicks = true;
   private drawing: Promise<unknown> | null = null;
   private readonly config: Partial<Config> = {
     responsive: true,
@@ -56,12 +58,17 @@ export class ConvergenceChart {
     if (this.drawing) return;
     const n = h.iterations.length;
     let p: Promise<unknown>;
-    if (h.generation === this.drawnGeneration && n >= this.drawnCount) {
+    // Unit ticks while the run is short; Plotly's automatic ticks would be fractional there.
+    const unitTicks = n === 0 || h.iterations[n - 1]! - h.iterations[0]! < 8;
+    const ticksChanged = unitTicks !== this.unitTicks;
+    this.unitTicks = unitTicks;
+    if (h.generation === this.drawnGeneration && n >= this.drawnCount && !ticksChanged) {
       if (n === this.drawnCount) return;
       const o = positive(h.iterations, h.objective, this.drawnCount);
       const g = positive(h.iterations, h.gradientNorm, this.drawnCount);
       p = Plotly.extendTraces(this.el, { x: [o.x, g.x], y: [o.y, g.y] }, [0, 1]);
     } else {
+      // A new history, or the tick mode changes (once per run): the full redraw.
       p = Plotly.react(this.el, this.data(h), this.layout(), this.config);
     }
     this.drawnGeneration = h.generation;
@@ -112,6 +119,8 @@ export class ConvergenceChart {
         title: { text: 'iteration (since the last reset; a jump = the target moved)' },
         gridcolor: COLORS.grid,
         rangemode: 'tozero',
+        // Iterations are whole numbers: a short run gets one tick per iteration (no 0.2, 0.4 ticks).
+        ...(this.unitTicks ? { dtick: 1, tick0: 0 } : {}),
       },
       yaxis: { type: 'log', title: { text: 'log scale' }, gridcolor: COLORS.grid, exponentformat: 'power' },
     };
