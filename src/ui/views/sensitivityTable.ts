@@ -22,6 +22,8 @@ export class SensitivityTable {
   private readonly table: HTMLTableElement;
   private readonly caption: HTMLElement;
   private readonly pager: HTMLElement;
+  /** The pager markup last written, so an unchanged pager is not rebuilt under the user. */
+  private pagerHtml = '';
   private readonly store: AppStore;
   private shape = '';
   private cells: HTMLTableCellElement[][] = [];
@@ -88,7 +90,12 @@ export class SensitivityTable {
       }
       events.page(step0, col0);
     });
-    // Jumps: type a timestep or a control number (applied on change, so typing is not interrupted).
+    // Jumps: type a timestep or a control number (applied on change or Enter, so typing is not
+    // interrupted).
+    pager.addEventListener('keydown', (e) => {
+      if (e.key === 'Enter' && e.target instanceof HTMLInputElement && e.target.dataset.jump)
+        e.target.dispatchEvent(new Event('change', { bubbles: true }));
+    });
     pager.addEventListener('change', (e) => {
       const input = (e.target as HTMLElement).closest<HTMLInputElement>('input[data-jump]');
       if (!input) return;
@@ -255,7 +262,26 @@ export class SensitivityTable {
         `</span>`,
       );
     }
-    this.pager.innerHTML = pages.join('');
+    // Rebuild the pager only when its markup changes, and keep what the user is typing in a jump
+    // box across a rebuild (a frame can arrive between a keystroke and Enter).
+    const html = pages.join('');
+    if (html !== this.pagerHtml) {
+      const typing = document.activeElement;
+      const jump =
+        typing instanceof HTMLInputElement && this.pager.contains(typing)
+          ? (typing.dataset.jump ?? null)
+          : null;
+      const typed = jump !== null ? (typing as HTMLInputElement).value : '';
+      this.pager.innerHTML = html;
+      this.pagerHtml = html;
+      if (jump !== null) {
+        const again = this.pager.querySelector<HTMLInputElement>(`input[data-jump="${jump}"]`);
+        if (again) {
+          again.value = typed;
+          again.focus();
+        }
+      }
+    }
     this.pager.hidden = pages.length === 0;
   }
 }
