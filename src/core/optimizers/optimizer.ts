@@ -131,7 +131,10 @@ export abstract class Optimizer {
     const previousObjective = this.objective;
     const phi = this.update();
     this.iteration++;
-    if (!Number.isFinite(phi) || !allFinite(this.u) || !allFinite(this.gradient)) {
+    // One pass for both: the norm is finite exactly when every gradient entry is (a sum of squares
+    // overflowing to Infinity also counts as non-finite, which it is for any practical purpose).
+    const gradientNorm = norm2(gradient);
+    if (!Number.isFinite(phi) || !Number.isFinite(gradientNorm) || !allFinite(u)) {
       this.u.set(this.previousU);
       this.gradient.set(this.previousGradient);
       this.objective = previousObjective;
@@ -142,7 +145,7 @@ export abstract class Optimizer {
       return this.stopReason;
     }
     this.objective = phi;
-    this.gradientNorm = norm2(this.gradient);
+    this.gradientNorm = gradientNorm;
     if (phi > this.criteria.divergenceFactor * Math.max(this.initialObjective, 1)) {
       this.stopReason = 'diverged';
       this.stopDetail = `diverged at iteration ${this.iteration}: the objective grew from ${fmt(this.initialObjective)} to ${fmt(phi)}`;
