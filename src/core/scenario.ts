@@ -295,8 +295,14 @@ export function validateScenario(s: unknown): ValidationError[] {
   num('gravity', s.gravity, -LIMITS.maxGravity, LIMITS.maxGravity);
   num('drag', s.drag, 0, LIMITS.maxDrag);
   vec2('wind', s.wind, LIMITS.maxCoordinate);
+  const unknownKeys = (field: string, v: Record<string, unknown>, known: readonly string[]): void => {
+    for (const key of Object.keys(v))
+      if (!known.includes(key))
+        err(`${field}.${key}`, `is not a field of ${field} (known: ${known.join(', ')})`);
+  };
   if (!isRecord(s.start)) err('start', `must be an object {position, velocity}, got ${describe(s.start)}`);
   else {
+    unknownKeys('start', s.start, ['position', 'velocity']);
     vec2('start.position', s.start.position, LIMITS.maxCoordinate);
     vec2('start.velocity', s.start.velocity, LIMITS.maxCoordinate);
   }
@@ -339,6 +345,7 @@ export function validateScenario(s: unknown): ValidationError[] {
       `must be an object {method, stepSize, momentum, maxIterations}, got ${describe(s.optimizer)}`,
     );
   else {
+    unknownKeys('optimizer', s.optimizer, ['method', 'stepSize', 'momentum', 'maxIterations']);
     oneOf('optimizer.method', s.optimizer.method, OPTIMIZER_METHODS);
     num('optimizer.stepSize', s.optimizer.stepSize, 0, LIMITS.maxStepSize, { minExclusive: true });
     const beta = s.optimizer.momentum;

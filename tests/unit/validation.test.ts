@@ -153,3 +153,13 @@ test('a keyframe without a velocity field constrains the position only', () => {
   expect(validateProblem(s)).toEqual([]);
   expect(new Problem(s).value(new Float64Array([1, 40]))).toBeCloseTo(100.84, 10);
 });
+
+test('unknown fields inside start and optimizer are refused too (a link cannot smuggle data in)', () => {
+  const r = parseScenario({
+    start: { position: [0, 0], evil: 1 },
+    optimizer: { method: 'gd', junk: [1, 2] },
+  });
+  expect(r.ok).toBe(false);
+  if (!r.ok)
+    expect(r.errors.map((e) => e.field)).toEqual(expect.arrayContaining(['start.evil', 'optimizer.junk']));
+});
