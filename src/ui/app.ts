@@ -28,7 +28,9 @@ import { FIELDS, changedFields, checkFields, fieldTextOf } from './fields.ts';
 import { Metrics } from './metrics.ts';
 import type { KeyframeKey } from './objectiveEditing.ts';
 import {
+  appendKeyframeTexts,
   checkObjectives,
+  removeKeyframeTexts,
   refreshObjectiveTexts,
   withKeyframe,
   withPin,
@@ -104,6 +106,8 @@ export class App {
   private inbox: Frame[] = [];
   /** A run to start at the next animation frame: warm (from the current controls) or cold. */
   private pendingRun: { warm: boolean } | null = null;
+  /** Set while one panel re-checks the other (see crossCheck). */
+  private crossChecking = false;
   private urlDirty = false;
   private lastUrlWrite = -Infinity;
   private lastHash = '';
@@ -316,8 +320,12 @@ export class App {
     s.runId++;
     s.runShowedProgress = false;
     const current = s.frame?.controls;
+    // Warm only from an iterate of the current problem: while a cold run (a reset, a new N or
+    // controls mode) has shown nothing yet, s.frame is still the previous problem's, and its
+    // controls would undo the reset or mean something else; the new run stays cold then.
+    const coldPending = s.coldRunId !== -1;
     const warmStart =
-      pending.warm && current && current.length === controlCount(s.scenario)
+      pending.warm && !coldPending && current && current.length === controlCount(s.scenario)
         ? Float64Array.from(current)
         : null;
     if (!warmStart) s.coldRunId = s.runId;
@@ -534,16 +542,37 @@ export class App {
    */
   private useObjectives(next: Scenario, cold: boolean): void {
     const s = this.store;
+    const previous = s.scenario;
+    const previousSelected = s.selectedKeyframe;
     s.scenario = next;
     s.presetId = '';
     s.selectedKeyframe = Math.min(s.selectedKeyframe, next.keyframes.length - 1);
+    // The target fields mirror the selected keyframe. They follow it unless they hold a message,
+    // except when the panel changed that very value: the newer edit wins, and the message goes.
     for (const f of FIELDS) {
-      if (!f.id.startsWith('target-') || s.fieldErrors[f.id] !== undefined) continue;
-      s.fieldTexts[f.id] = fieldTextOf(f, next, s.selectedKeyframe);
+      if (!f.id.startsWith('target-')) continue;
+      const now = fieldTextOf(f, next, s.selectedKeyframe);
+      const changed = now !== fieldTextOf(f, previous, previousSelected);
+      if (s.fieldErrors[f.id] !== undefined && !changed) continue;
+      s.fieldTexts[f.id] = now;
     }
     s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.fields = s.dirty.keyframes = true;
     if (cold) this.mainChart.refit();
     this.restart(!cold);
+    // The settings fields may hold text that was invalid only against the old scenario (steps 5
+    // with a keyframe at 9): check them again, so their messages clear and the text applies.
+    this.crossCheck(() => this.applyFields());
+  }
+
+  /** Runs the other panel's check once (the two re-check each other; the guard stops ping-pong). */
+  private crossCheck(check: () => void): void {
+    if (this.crossChecking) return;
+    this.crossChecking = true;
+    try {
+      check();
+    } finally {
+      this.crossChecking = false;
+    }
   }
 
   /** Validates the keyframe panel; runs the result when it is good and differs from what runs now. */
@@ -598,6 +627,7 @@ export class App {
     const s = this.store;
     if (s.scenario.keyframes.length <= 1 || !s.scenario.keyframes[i] || s.draggingKeyframe !== null) return;
     if (s.selectedKeyframe > i) s.selectedKeyframe--;
+    removeKeyframeTexts(s.objectiveTexts, s.objectiveErrors, i); // the other rows keep what is typed
     this.useObjectives(withoutKeyframe(s.scenario, i), false);
     this.handles.position();
   }
@@ -616,7 +646,7 @@ export class App {
       this.showNotice(`At most ${LIMITS.maxKeyframes} keyframes: remove one to add another.`);
       return null;
     }
-    this.useObjectives(withKeyframe(s.scenario, step, x, y), false);
+    this.useAddedKeyframe(withKeyframe(s.scenario, step, x, y));
     return ks.length;
   }
 
@@ -646,7 +676,13 @@ export class App {
       x = Number(traj[4 * step]!.toPrecision(6));
       y = Number(traj[4 * step + 1]!.toPrecision(6));
     }
-    this.useObjectives(withKeyframe(sc, step, x, y), false);
+    this.useAddedKeyframe(withKeyframe(sc, step, x, y));
+  }
+
+  /** Runs a scenario with one keyframe appended; the rows already there keep what is typed in them. */
+  private useAddedKeyframe(next: Scenario): void {
+    appendKeyframeTexts(this.store.objectiveTexts, next.keyframes[next.keyframes.length - 1]!);
+    this.useObjectives(next, false);
   }
 
   // ----- Fields and presets -----------------------------------------------------------------------
@@ -671,6 +707,12 @@ export class App {
       s.dirty.chart = s.dirty.readout = s.dirty.table = true;
       if (!warm) this.mainChart.refit();
       this.restart(warm);
+      // And the keyframe panel may hold text that was invalid only against the old scenario. Its
+      // texts first follow the new scenario (a drag moved a target), then it is checked.
+      this.crossCheck(() => {
+        this.syncObjectiveTexts();
+        this.applyObjectives();
+      });
     }
     this.clock.request();
   }

@@ -154,6 +154,30 @@ export function refreshObjectiveTexts(
   });
 }
 
+/** Appends the row texts of a keyframe just added at the end, keeping every other row as typed. */
+export function appendKeyframeTexts(texts: ObjectiveTexts, k: Keyframe): void {
+  texts.keyframes.push(rowTextsOf(k));
+}
+
+/**
+ * Removes row i of the texts and its messages, and renumbers the messages of the rows after it, so
+ * what is typed in the other rows (and their messages) stays.
+ */
+export function removeKeyframeTexts(texts: ObjectiveTexts, errors: Record<string, string>, i: number): void {
+  texts.keyframes.splice(i, 1);
+  const moved: Record<string, string> = {};
+  for (const id of Object.keys(errors)) {
+    const m = /^kf-(\d+)-(.+)$/.exec(id);
+    if (!m) continue;
+    const row = Number(m[1]);
+    const message = errors[id]!;
+    delete errors[id];
+    if (row > i) moved[`kf-${row - 1}-${m[2]}`] = message;
+    else if (row < i) moved[id] = message;
+  }
+  Object.assign(errors, moved);
+}
+
 export interface ObjectiveCheck {
   /** Message per field id with a problem. */
   errors: Record<string, string>;

@@ -207,8 +207,12 @@ export class AppStore {
   /** The block of the sensitivity table on screen (timestep and control columns), shown or not. */
   tableWindow(stepColumns: number, controlColumns: number, nu: number): SensitivityWindow {
     const n1 = this.scenario.steps + 1;
-    const step0 = Math.max(0, Math.min(this.tableStep0, n1 - 1));
-    const col0 = Math.max(0, Math.min(this.tableCol0, nu - 1));
+    // Clamp so a full page fits (N or the controls may have shrunk since the page was chosen), and
+    // keep the clamped start so the pager moves on from what is shown.
+    const step0 = Math.max(0, Math.min(this.tableStep0, n1 - stepColumns));
+    const col0 = Math.max(0, Math.min(this.tableCol0, nu - controlColumns));
+    this.tableStep0 = step0;
+    this.tableCol0 = col0;
     return {
       col0,
       ncols: Math.max(0, Math.min(controlColumns, nu - col0)),

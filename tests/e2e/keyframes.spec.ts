@@ -371,3 +371,34 @@ test.describe('on a touch screen', () => {
     expect(errors).toEqual([]);
   });
 });
+
+test.describe('the settings and the keyframe panel check each other', () => {
+  test('steps 5 against a keyframe at step 9: moving the keyframe to step 3 applies the 5 and clears the message', async ({
+    page,
+  }) => {
+    await openApp(page);
+    await page.getByTestId('field-steps').fill('5');
+    await expect(page.getByTestId('error-target-step')).toContainText('from 0 to N = 5, got 9');
+    await page.getByTestId('kf-0-step').fill('3');
+    // The typed 5 is applied now that it is valid: the arc has 6 states.
+    await expect.poll(async () => (await trace(page, 'arc')).x.length, { timeout: 15_000 }).toBe(6);
+    await expect(page.getByTestId('error-target-step')).toBeHidden();
+    await expect(page.getByTestId('field-steps')).toHaveValue('5');
+    await expect(page.getByTestId('field-target-step')).toHaveValue('3');
+  });
+
+  test('adding or removing a keyframe keeps what is typed in the other rows', async ({ page }) => {
+    await openApp(page);
+    await page.getByTestId('kf-0-weight').fill('abc');
+    await expect(page.getByTestId('error-kf-0-weight')).toContainText('not a number');
+    await page.getByTestId('kf-add').click();
+    await expect(page.getByTestId('kf-1-step')).toBeVisible();
+    await expect(page.getByTestId('kf-0-weight')).toHaveValue('abc');
+    await expect(page.getByTestId('error-kf-0-weight')).toContainText('not a number');
+    // Remove the new one (row 1): row 0 keeps its text and message.
+    await page.getByTestId('kf-1-remove').click();
+    await expect(page.getByTestId('kf-1-step')).toHaveCount(0);
+    await expect(page.getByTestId('kf-0-weight')).toHaveValue('abc');
+    await expect(page.getByTestId('error-kf-0-weight')).toContainText('not a number');
+  });
+});

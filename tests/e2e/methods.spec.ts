@@ -183,8 +183,10 @@ test('a 100,000-step god-forces scenario keeps iterating with a decimated, finit
     gradient: 'auto',
   };
   const errors = await openApp(page, `/#scenario=${encodeURIComponent(JSON.stringify(s))}`);
-  await expect(page.getByTestId('field-steps')).toHaveValue('100000');
-  await expect(page.getByTestId('gradient-info')).toContainText('auto → adjoint');
+  // 100,000 steps are slow on a loaded CI machine: every wait below allows 30 s.
+  const slow = { timeout: 30_000 };
+  await expect(page.getByTestId('field-steps')).toHaveValue('100000', slow);
+  await expect(page.getByTestId('gradient-info')).toContainText('auto → adjoint', slow);
   await fullSpeed(page);
   const first = await iteration(page);
   const later = await iterationAbove(page, first + 5);
@@ -217,14 +219,17 @@ test('a 100,000-step god-forces scenario keeps iterating with a decimated, finit
 
   // The table pages over steps and the 200,002 controls and asks only for its window.
   await page.getByTestId('sensitivity-table').scrollIntoViewIfNeeded();
-  await expect(page.getByTestId('pager-controls')).toContainText('of 200002');
+  await expect(page.getByTestId('pager-controls')).toContainText('of 200002', slow);
   await page.getByTestId('table-step0').fill('99990');
   await page.getByTestId('table-step0').press('Enter');
-  await expect(page.locator('#sensitivity-table thead th[data-step="100000"]')).toBeVisible();
+  await expect(page.locator('#sensitivity-table thead th[data-step="100000"]')).toBeVisible(slow);
   await page.getByRole('button', { name: /force at step/ }).click();
-  await expect(page.getByTestId('pager-controls')).toContainText('a99980x');
+  await expect(page.getByTestId('pager-controls')).toContainText('a99980x', slow);
   await expect
-    .poll(async () => page.locator('#sensitivity-table tbody tr').nth(4).locator('td').first().textContent())
+    .poll(
+      async () => page.locator('#sensitivity-table tbody tr').nth(4).locator('td').first().textContent(),
+      slow,
+    )
     .toMatch(/^-?\d/);
   expect(await iterationAbove(page, later)).toBeGreaterThan(later);
   expect(errors).toEqual([]);

@@ -57,6 +57,10 @@ export class SensitivityTable {
       const cell = (e.target as HTMLElement).closest<HTMLElement>('[data-step]');
       if (cell) events.hoverStep(Number(cell.dataset.step));
     });
+    table.addEventListener('focusout', (e) => {
+      // Focus leaving the table clears the highlight, as the pointer leaving it does.
+      if (!(e.relatedTarget instanceof Node && table.contains(e.relatedTarget))) events.hoverStep(null);
+    });
     pager.addEventListener('click', (e) => {
       const b = (e.target as HTMLElement).closest<HTMLButtonElement>('button[data-page]');
       if (!b) return;

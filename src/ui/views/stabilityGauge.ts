@@ -76,7 +76,10 @@ export class StabilityGauge {
   draw(): void {
     const s = this.store.scenario;
     const key = problemKey(s);
-    const reported = this.store.frame?.stabilityLimit ?? null;
+    // Only the current run's frames describe this scenario: right after a change the last frame is
+    // still the previous problem's, and its limit must not be filed under the new one.
+    const frame = this.store.frame;
+    const reported = frame !== null && frame.runId === this.store.runId ? frame.stabilityLimit : null;
     if (reported !== null && Number.isFinite(reported) && reported > 0) this.known = { key, limit: reported };
     const limit = this.known && this.known.key === key ? this.known.limit : null;
     const step = s.optimizer.stepSize;
