@@ -398,7 +398,15 @@ export class App {
     for (const f of frames) this.solver.send({ type: 'ack', frameId: f.frameId });
 
     const d = s.dirty;
-    if (d.chart) void this.mainChart.draw().then(() => this.handles.position());
+    if (d.chart)
+      this.mainChart
+        .draw()
+        .then(() => this.handles.position())
+        // A failed draw is a bug: say so on the page (and in the console) instead of failing silently.
+        .catch((e: unknown) => {
+          console.error(e);
+          this.showNotice(`The chart could not be drawn: ${e instanceof Error ? e.message : String(e)}`);
+        });
     // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough.
     const convergenceDue = now - this.lastConvergenceDraw >= CONVERGENCE_INTERVAL_MS;
     if (d.convergence && convergenceDue && !this.convergence.busy) {
