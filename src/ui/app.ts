@@ -188,9 +188,15 @@ export class App {
         stop: byId('readout-stop'),
         solver: byId('readout-solver'),
         banner: byId('banner'),
+        bannerFix: byId<HTMLButtonElement>('banner-fix'),
       },
       store,
     );
+    // The divergence banner's remedy: the suggested step, as if typed into the step-size field.
+    byId<HTMLButtonElement>('banner-fix').addEventListener('click', (e) => {
+      const step = (e.currentTarget as HTMLButtonElement).dataset.step;
+      if (step !== undefined) this.fieldInput('step-size', step);
+    });
     this.panel = new ParameterPanel(
       byId('fields'),
       byId<HTMLSelectElement>('preset'),
@@ -324,8 +330,10 @@ export class App {
     // controls mode) has shown nothing yet, s.frame is still the previous problem's, and its
     // controls would undo the reset or mean something else; the new run stays cold then.
     const coldPending = s.coldRunId !== -1;
+    // Nor from a diverged run: its controls are the blown-up ones, and every edit would start there.
+    const diverged = s.frame?.stop === 'diverged';
     const warmStart =
-      pending.warm && !coldPending && current && current.length === controlCount(s.scenario)
+      pending.warm && !coldPending && !diverged && current && current.length === controlCount(s.scenario)
         ? Float64Array.from(current)
         : null;
     if (!warmStart) s.coldRunId = s.runId;

@@ -310,3 +310,22 @@ test.describe('on a touch screen', () => {
     expect(errors).toEqual([]);
   });
 });
+
+test('after a divergence the banner offers half the stability limit, and one click converges from the initial guess', async ({
+  page,
+}) => {
+  await openApp(page);
+  await fullSpeed(page);
+  await page.getByTestId('field-step-size').fill('0.02');
+  await expect(page.getByTestId('readout-stop')).toContainText('diverged', { timeout: 15_000 });
+  const fix = page.getByTestId('banner-fix');
+  // Half of the lecture's limit 1/81 = 0.0123, to two digits.
+  await expect(fix).toHaveText('Use step 0.0062 (half the limit) and start again');
+  await fix.click();
+  await expect(page.getByTestId('field-step-size')).toHaveValue('0.0062');
+  await expect(page.getByTestId('readout-stop')).toContainText('converged', { timeout: 15_000 });
+  await expect(fix).toBeHidden();
+  const arc = await trace(page, 'arc');
+  expect(arc.x[9]).toBeCloseTo(16, 6);
+  expect(arc.y[9]).toBeCloseTo(0, 6);
+});

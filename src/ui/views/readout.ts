@@ -19,6 +19,8 @@ export interface ReadoutElements {
   solver: HTMLElement;
   /** The plain banner over the chart for divergence and other stops that need attention. */
   banner: HTMLElement;
+  /** Beside the banner: the one-click remedy of a fixed step above the stability limit (its step in data-step). */
+  bannerFix?: HTMLButtonElement;
   /** Beside the gradient selector: the method that computed the gradient and its cost per evaluation. */
   gradientInfo?: HTMLElement;
   /** The live gradient check against the other methods. */
@@ -133,12 +135,29 @@ export class Readout {
       if (f.stop === 'diverged') banner = `The optimization ${f.stopDetail}. ${banner}`;
     } else if (!banner && f.stop === 'diverged') {
       banner = `The optimization ${f.stopDetail}.`;
-      if (f.stabilityLimit !== null && step > f.stabilityLimit)
+      if (store.scenario.optimizer.method === 'gd' && f.stabilityLimit !== null && step > f.stabilityLimit)
         banner += ` The step size ${formatNumber(step, 4)} is above this problem’s stability limit ${formatNumber(f.stabilityLimit, 4)}: lower it, or press Reset.`;
       else banner += ' The last finite arc is shown. Lower the step size, or press Reset.';
     }
     set(el.banner, banner);
     el.banner.hidden = banner === '';
+    // Fixed-step GD above its limit: offer half the limit (the middle of the smooth zone).
+    if (el.bannerFix) {
+      const fix =
+        !store.workerProblem &&
+        f.stop === 'diverged' &&
+        f.dragStepNumber <= 1 &&
+        store.scenario.optimizer.method === 'gd' &&
+        f.stabilityLimit !== null &&
+        step > f.stabilityLimit
+          ? Number((f.stabilityLimit / 2).toPrecision(2))
+          : null;
+      el.bannerFix.hidden = fix === null;
+      if (fix !== null) {
+        set(el.bannerFix, `Use step ${fix} (half the limit) and start again`);
+        el.bannerFix.dataset.step = String(fix);
+      }
+    }
   }
 
   /** Which method computed the gradient ("auto → adjoint"), its cost, and the live check. */
