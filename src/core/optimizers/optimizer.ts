@@ -90,7 +90,8 @@ export abstract class Optimizer {
     this.initialGradientNorm = this.gradientNorm;
     if (!Number.isFinite(this.objective) || !allFinite(this.gradient)) {
       this.stopReason = 'diverged';
-      this.stopDetail = 'diverged at iteration 0: the initial guess gives a non-finite objective or gradient (the simulation itself overflows)';
+      this.stopDetail =
+        'diverged at iteration 0: the initial guess gives a non-finite objective or gradient (the simulation itself overflows)';
     } else this.checkConverged();
   }
 
