@@ -189,3 +189,17 @@ describe('compromise and divergence wording across optimizers', () => {
     expect(r.objective).toBeLessThan(1e-6);
   });
 });
+
+test('a keyframe at step 0 away from the start is explained as such', () => {
+  const s: Scenario = {
+    ...lectureScenario(),
+    keyframes: [{ step: 0, position: [16, 0], velocity: null, weight: 1 }],
+  };
+  const p = new Problem(s);
+  const r = runToStop(new GradientDescent(p, p.initialControls(), { stepSize: 0.01 }));
+  expect(r.stop).toBe('converged');
+  expect(r.iterations).toBe(0);
+  expect(r.detail).toMatch(
+    /keyframe 1 is at step 0 and asks to move the start position, which no control changes/,
+  );
+});

@@ -155,7 +155,7 @@ export abstract class Optimizer {
     if (this.checkConverged()) return this.stopReason;
     if (this.iteration >= this.criteria.maxIterations) {
       this.stopReason = 'iteration-limit';
-      this.stopDetail = `reached the limit of ${this.criteria.maxIterations} iterations`;
+      this.stopDetail = `reached the limit of ${this.criteria.maxIterations} iteration${this.criteria.maxIterations === 1 ? '' : 's'}`;
       return this.stopReason;
     }
     return null;
@@ -180,6 +180,11 @@ export abstract class Optimizer {
     let keyframes = 0;
     for (let k = 0; k < p.objective.count; k++) keyframes += p.objective.keyframeTerm(k, p.x);
     const effort = this.objective - keyframes;
+    // A keyframe at step 0 asks to move the start position, which no control changes.
+    for (let k = 0; k < p.objective.count; k++) {
+      if (p.objective.stepOf[k] === 0 && p.objective.positionError(k, p.x) > 1e-9)
+        return ` to a compromise (keyframe ${k + 1} is at step 0 and asks to move the start position, which no control changes: move it to a later step or move the start)`;
+    }
     return effort > keyframes
       ? ` to a compromise (the effort term ${fmt(effort)} outweighs the keyframe misses ${fmt(keyframes)}: lower the effort weight to hit them closer)`
       : ` to a compromise (the keyframes cannot all be met at once; their misses add ${fmt(keyframes)} to the objective)`;

@@ -116,7 +116,8 @@ export class ConvergenceChart {
       showlegend: true,
       legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom' },
       xaxis: {
-        title: { text: 'iteration (since the last reset; a jump = the target moved)' },
+        // Short enough for a phone; the card's subtitle says the rest.
+        title: { text: 'iteration since reset (a jump: the target moved)' },
         gridcolor: COLORS.grid,
         rangemode: 'tozero',
         // Iterations are whole numbers: a short run gets one tick per iteration (no 0.2, 0.4 ticks).
