@@ -466,6 +466,14 @@ export class App {
 
   private togglePlay(): void {
     const s = this.store;
+    if (s.runEnded()) {
+      // Play after a stop runs again: on from the current iterate (a fresh iteration budget), or
+      // from the initial guess after a divergence.
+      this.restart(s.frame?.stop !== 'diverged');
+      s.dirty.transport = s.dirty.readout = true;
+      this.clock.request();
+      return;
+    }
     s.playing = !s.playing;
     this.solver.send({ type: s.playing ? 'play' : 'pause' });
     s.dirty.transport = s.dirty.readout = true;

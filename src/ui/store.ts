@@ -202,6 +202,13 @@ export class AppStore {
     this.frame = f;
     if (f.runId === this.runId && (f.iteration > 0 || f.stop !== null)) this.runShowedProgress = true;
     this.dirty.chart = this.dirty.convergence = this.dirty.table = this.dirty.readout = true;
+    this.dirty.transport = true; // Play/Pause depends on whether the run has stopped
+  }
+
+  /** Whether the app is playing but the current run has stopped (converged, diverged, at its limit). */
+  runEnded(): boolean {
+    const f = this.frame;
+    return this.playing && f !== null && f.runId === this.runId && f.stop !== null;
   }
 
   /** The block of the sensitivity table on screen (timestep and control columns), shown or not. */

@@ -329,3 +329,21 @@ test('after a divergence the banner offers half the stability limit, and one cli
   expect(arc.x[9]).toBeCloseTo(16, 6);
   expect(arc.y[9]).toBeCloseTo(0, 6);
 });
+
+test('a stopped run offers Play, and Play runs on from where it stopped', async ({ page }) => {
+  await openApp(page);
+  await fullSpeed(page);
+  await page.getByTestId('field-max-iterations').fill('3');
+  await expect(page.getByTestId('readout-stop')).toContainText('limit of 3 iterations', { timeout: 15_000 });
+  const play = page.getByTestId('play');
+  await expect(play).toHaveAttribute('aria-pressed', 'false');
+  await expect(play).toContainText('Play');
+  const before = Number(await page.getByTestId('readout-objective').textContent());
+  expect(before).toBeCloseTo(5.7277357563, 6); // the lecture's iteration 3
+  await play.click();
+  // Three more iterations from there: the lecture's iteration 6 (0.3844 per step).
+  await expect
+    .poll(async () => Number(await page.getByTestId('readout-objective').textContent()), { timeout: 15_000 })
+    .toBeCloseTo(5.7277357563 * 0.3844 ** 3, 5);
+  await expect(play).toContainText('Play');
+});

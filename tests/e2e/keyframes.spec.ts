@@ -162,7 +162,12 @@ test('a pinned keyframe holds while another is dragged, looks different, and can
   await page.getByTestId('target-handle').focus();
   await page.keyboard.press('p');
   await expect(page.getByTestId('kf-0-pin')).toHaveAttribute('aria-pressed', 'false');
-  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'true'); // P did not pause
+  // P did not pause (the button itself may read Play once the run has converged).
+  expect(
+    await page.evaluate(
+      () => (window as unknown as { __stc: { state(): { playing: boolean } } }).__stc.state().playing,
+    ),
+  ).toBe(true);
   await page.keyboard.press('ArrowRight');
   await expect.poll(async () => (await trace(page, 'target')).x[0]).toBeGreaterThan(pinnedAt[0]!);
   expect(errors).toEqual([]);

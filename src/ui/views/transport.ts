@@ -44,12 +44,18 @@ export class Transport {
 
   draw(): void {
     const { el, store } = this;
-    const label = store.playing ? 'Pause' : 'Play';
-    if (el.play.dataset.state !== label) {
-      el.play.dataset.state = label;
+    // Playing but the run has stopped (converged, diverged, limit): nothing runs, so offer Play,
+    // which runs again (see App.togglePlay).
+    const ended = store.runEnded();
+    const running = store.playing && !ended;
+    const label = running ? 'Pause' : 'Play';
+    const state = `${label}|${ended}`;
+    if (el.play.dataset.state !== state) {
+      el.play.dataset.state = state;
       el.play.querySelector('.label')!.textContent = label;
-      el.play.querySelector('.icon')!.textContent = store.playing ? '❚❚' : '▶';
-      el.play.setAttribute('aria-pressed', String(store.playing));
+      el.play.querySelector('.icon')!.textContent = running ? '❚❚' : '▶';
+      el.play.setAttribute('aria-pressed', String(running));
+      el.play.title = ended ? 'The run has stopped (see Status): Play runs it again' : '';
     }
     if (el.speed.value !== String(store.speedIndex)) el.speed.value = String(store.speedIndex);
     const text = speedText(store.speedIndex);
