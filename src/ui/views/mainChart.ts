@@ -71,7 +71,8 @@ export class MainChart {
     responsive: true,
     displaylogo: false,
     scrollZoom: false,
-    modeBarButtonsToRemove: ['select2d', 'lasso2d', 'sendChartToCloud'],
+    // 'Reset axes' would return to the first frame's view (often cutting off today's arc); Autoscale fits it.
+    modeBarButtonsToRemove: ['select2d', 'lasso2d', 'sendChartToCloud', 'resetScale2d'],
     toImageButtonOptions: { filename: 'spacetime-control-arc', scale: 2 },
   };
 
