@@ -3,12 +3,11 @@
 // Prints worker iterations per second, frames drawn per second and main-thread long tasks. Figures
 // only: nothing is asserted. Run with `npm run bench:ui` (after the lecture drag benchmark).
 import { chromium } from '@playwright/test';
-import { spawn } from 'node:child_process';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
+import { startPreview } from '../scripts/preview.ts';
 import { lectureScenario } from '../src/core/index.ts';
 import type { Scenario } from '../src/core/index.ts';
 
-const PORT = 4192;
 const STEPS = 100_000;
 const MEASURE_MS = 6000;
 
@@ -32,22 +31,8 @@ interface Probe {
   __stc: { metrics: { reset(): void; framesDrawn: number } };
 }
 
-const server = spawn(
-  'node',
-  [
-    'node_modules/vite/bin/vite.js',
-    'preview',
-    '--host',
-    '127.0.0.1',
-    '--port',
-    String(PORT),
-    '--strictPort',
-    '--bypass-lock',
-  ],
-  { stdio: 'ignore' },
-);
+const server = await startPreview();
 try {
-  await new Promise((r) => setTimeout(r, 1500));
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
   await page.addInitScript(() => {
@@ -57,7 +42,7 @@ try {
       for (const e of list.getEntries()) w.__longTasks.push(e.duration);
     }).observe({ type: 'longtask', buffered: true });
   });
-  await page.goto(`http://127.0.0.1:${PORT}/#scenario=${encodeURIComponent(JSON.stringify(scenario))}`);
+  await page.goto(`${server.url}#scenario=${encodeURIComponent(JSON.stringify(scenario))}`);
   await page.waitForTimeout(3000);
   const slider = page.getByTestId('speed');
   await slider.fill((await slider.getAttribute('max')) ?? '10');
@@ -89,5 +74,5 @@ try {
   );
   await browser.close();
 } finally {
-  server.kill();
+  server.stop();
 }

@@ -3,40 +3,13 @@
 // iterations per second, frames per second, drag-to-converged latency and the longest main-thread task.
 // Figures only: nothing here asserts a time. Goals (issue 3): median frame time <= 16.7 ms, no task > 50 ms.
 import { chromium } from '@playwright/test';
-import { spawn } from 'node:child_process';
-import { createServer } from 'node:net';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
+import { startPreview } from '../scripts/preview.ts';
 
 const DRAG_MS = 3000;
 /** The drag alternates moving and holding still (pointer down), so "converged after a move" is defined. */
 const SEGMENT_MOVE_MS = 300;
 const SEGMENT_HOLD_MS = 200;
-
-async function freePort(): Promise<number> {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.once('error', reject);
-    s.listen(0, '127.0.0.1', () => {
-      const addr = s.address();
-      const port = typeof addr === 'object' && addr ? addr.port : 0;
-      s.close(() => resolve(port));
-    });
-  });
-}
-
-async function waitForServer(url: string, timeoutMs: number): Promise<void> {
-  const end = Date.now() + timeoutMs;
-  for (;;) {
-    try {
-      const r = await fetch(url);
-      if (r.ok) return;
-    } catch {
-      // not up yet
-    }
-    if (Date.now() > end) throw new Error(`vite preview did not answer at ${url}`);
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
 
 function quantile(sorted: number[], q: number): number {
   if (sorted.length === 0) return NaN;
@@ -47,26 +20,10 @@ function quantile(sorted: number[], q: number): number {
 const fmt = (v: number, digits = 1): string => (Number.isFinite(v) ? v.toFixed(digits) : 'n/a');
 
 async function main(): Promise<void> {
-  const port = await freePort();
-  const url = `http://127.0.0.1:${port}/`;
-  // --bypass-lock: another checkout's preview (or a test run) may hold Vite's per-project lock.
-  const server = spawn(
-    process.execPath,
-    [
-      'node_modules/vite/bin/vite.js',
-      'preview',
-      '--host',
-      '127.0.0.1',
-      '--port',
-      String(port),
-      '--strictPort',
-      '--bypass-lock',
-    ],
-    { stdio: ['ignore', 'ignore', 'inherit'] },
-  );
+  const server = await startPreview();
+  const url = server.url;
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
   try {
-    await waitForServer(url, 30_000);
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     // As text, not a function: tsx's keepNames would wrap named inner functions in a helper the page lacks.
     await page.addInitScript({
@@ -189,7 +146,7 @@ async function main(): Promise<void> {
     );
   } finally {
     await browser.close();
-    server.kill();
+    server.stop();
   }
 }
 
