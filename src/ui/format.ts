@@ -6,7 +6,8 @@
 /** v with up to `digits` significant digits, trailing zeros removed; non-finite values spelled out. */
 export function formatNumber(v: number, digits = 8): string {
   if (Number.isNaN(v)) return 'NaN';
-  if (!Number.isFinite(v)) return v > 0 ? '∞' : '−∞';
+  // ±Number.MAX_VALUE is the worker's overflow sentinel (protocol.ts), like ±Infinity.
+  if (!(Math.abs(v) < Number.MAX_VALUE)) return v > 0 ? 'overflow' : '−overflow';
   if (v === 0) return '0';
   const a = Math.abs(v);
   if (a >= 1e9 || a < 1e-6) {

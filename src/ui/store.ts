@@ -235,6 +235,7 @@ export class AppStore {
 }
 
 export function allFinite(v: ArrayLike<number>): boolean {
-  for (let i = 0; i < v.length; i++) if (!Number.isFinite(v[i]!)) return false;
+  // |v| = Number.MAX_VALUE is the worker's overflow sentinel (protocol.ts): not a value to draw.
+  for (let i = 0; i < v.length; i++) if (!(Math.abs(v[i]!) < Number.MAX_VALUE)) return false;
   return true;
 }

@@ -11,6 +11,8 @@
  *    the previous one (`ack`, sent after the UI drew it in requestAnimationFrame), and at most one per
  *    display interval however many iterations ran in between. So a slow UI never builds a queue.
  *  - Buffers in frames (Float64Array) are fresh copies and are transferred, not cloned.
+ *  - No number on the wire is non-finite: a value that overflowed (or is NaN) is sent as the overflow
+ *    sentinel ±Number.MAX_VALUE, which the UI shows as "overflow" and never plots.
  */
 import type { ConcreteGradientMethod } from '../core/problem.ts';
 import type { Scenario, ValidationError } from '../core/scenario.ts';

@@ -229,11 +229,13 @@ interface Run {
 
 const GRADIENT_METHODS: readonly ConcreteGradientMethod[] = ['forward', 'adjoint', 'fd'];
 
-/** v if finite, else clipped to ±MAX_VALUE (NaN -> 0): the guard that keeps non-finite numbers off the wire. */
+/**
+ * v if finite, else the overflow sentinel ±Number.MAX_VALUE (NaN -> +MAX_VALUE): the guard that keeps
+ * non-finite numbers off the wire. The UI reads |v| = MAX_VALUE as "overflowed" (never as a value).
+ */
 function finite(v: number): number {
   if (Number.isFinite(v)) return v;
-  if (Number.isNaN(v)) return 0;
-  return v > 0 ? Number.MAX_VALUE : -Number.MAX_VALUE;
+  return v < 0 ? -Number.MAX_VALUE : Number.MAX_VALUE;
 }
 
 /** Applies `finite` to every entry of a (copied) buffer; returns it. */

@@ -234,3 +234,23 @@ test('a 100,000-step god-forces scenario keeps iterating with a decimated, finit
   expect(await iterationAbove(page, later)).toBeGreaterThan(later);
   expect(errors).toEqual([]);
 });
+
+test('a simulation that overflows shows "overflow", explains why, and plots nothing non-finite', async ({
+  page,
+}) => {
+  const s: Scenario = { ...lectureScenario(), steps: 200, drag: 100, wind: [1e9, -1e9] };
+  const errors = await openApp(page, `/#scenario=${encodeURIComponent(JSON.stringify(s))}`);
+  await expect(page.getByTestId('banner')).toContainText('The simulation itself is unstable', {
+    timeout: 15_000,
+  });
+  await expect(page.getByTestId('banner')).toContainText('Lower the timestep dt or the drag c');
+  await expect(page.getByTestId('readout-objective')).toHaveText('overflow');
+  const numbers = await page.evaluate(() => {
+    const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+      data: { x?: (number | null)[]; y?: (number | null)[] }[];
+    };
+    return gd.data.flatMap((t) => [...(t.x ?? []), ...(t.y ?? [])]).filter((v): v is number => v !== null);
+  });
+  expect(numbers.every((v) => Number.isFinite(v) && Math.abs(v) < 1e300)).toBe(true);
+  expect(errors).toEqual([]);
+});

@@ -24,7 +24,8 @@ function positive(its: number[], values: number[], from: number): { x: number[];
   const y: number[] = [];
   for (let i = from; i < values.length; i++) {
     const v = values[i]!;
-    if (v > 0 && Number.isFinite(v)) {
+    // Positive, and below the worker's overflow sentinel Number.MAX_VALUE (protocol.ts).
+    if (v > 0 && v < Number.MAX_VALUE) {
       x.push(its[i]!);
       y.push(v);
     }

@@ -55,9 +55,22 @@ function arcPoints(
   traj: Float64Array,
   maxPoints: number,
   keepSteps: readonly number[] = [],
-): { x: number[]; y: number[]; step: number[] } {
-  return decimateTrajectoryCached(traj, maxPoints, keepSteps);
+): { x: (number | null)[]; y: (number | null)[]; step: number[] } {
+  const p = decimateTrajectoryCached(traj, maxPoints, keepSteps);
+  if (p.x.every(drawable) && p.y.every(drawable)) return p;
+  // A simulation that blew up (up to the worker's sentinel ±Number.MAX_VALUE, protocol.ts): such points
+  // become gaps (null), never coordinates (fresh arrays: the cached ones stay as they are).
+  return { x: p.x.map(orGap), y: p.y.map(orGap), step: p.step };
 }
+
+/**
+ * A coordinate worth drawing, in m: at most 1e12, a thousand times the largest coordinate a scenario
+ * may hold (LIMITS.maxCoordinate). Beyond it a point is the blow-up of an unstable simulation (up to
+ * the worker's overflow sentinel), and SVG cannot even parse the pixel positions it would give.
+ */
+const MAX_DRAWN_COORDINATE = 1e12;
+const drawable = (v: number): boolean => Math.abs(v) <= MAX_DRAWN_COORDINATE;
+const orGap = (v: number): number | null => (drawable(v) ? v : null);
 
 /** Points per ghost arc: ghosts are faint context, and six of them at full detail would triple the cost. */
 const GHOST_POINTS = Math.ceil(MAX_ARC_POINTS / 4);
@@ -185,7 +198,7 @@ export class MainChart {
     if (traj) {
       const n1 = traj.length / 4;
       for (const k of s.keyframes) {
-        if (k.step >= n1) continue;
+        if (k.step >= n1 || !drawable(traj[4 * k.step]!) || !drawable(traj[4 * k.step + 1]!)) continue;
         rx.push(traj[4 * k.step]!, k.position[0], null);
         ry.push(traj[4 * k.step + 1]!, k.position[1], null);
       }
@@ -326,7 +339,8 @@ export class MainChart {
         const dy = ay * scale;
         const len = Math.hypot(dx, dy);
         // Arrows under a hundredth of the longest are dots at best: skipped (and non-finite ones).
-        if (!(len > longest * 0.01) || !Number.isFinite(x0 + y0 + dx + dy)) continue;
+        if (!(len > longest * 0.01) || !Number.isFinite(x0 + y0 + dx + dy) || !drawable(x0) || !drawable(y0))
+          continue;
         const tx = x0 + dx;
         const ty = y0 + dy;
         const bx = (-dx / len) * 0.28 * len;
@@ -364,19 +378,26 @@ export class MainChart {
       vx = finiteOr(frame.controls[0]!, vx);
       vy = finiteOr(frame.controls[1]!, vy);
     }
-    const speed = Math.hypot(vx, vy);
+    // The direction only: scaled by the larger component first, so huge (overflowed) controls give a
+    // finite direction instead of Infinity / Infinity.
+    const big = Math.max(Math.abs(vx), Math.abs(vy));
+    const ux = big > 0 && Number.isFinite(big) ? vx / big : 0;
+    const uy = big > 0 && Number.isFinite(big) ? vy / big : 0;
+    const norm = Math.hypot(ux, uy);
+    const speed = norm > 0 ? norm : 0;
     const v = this.view ?? this.contentBox();
     const len = 0.16 * Math.hypot(v.x1 - v.x0, v.y1 - v.y0);
     const sx = s.start.position[0];
     const sy = s.start.position[1];
-    const hx = speed > 0 ? sx + (vx / speed) * len : sx;
-    const hy = speed > 0 ? sy + (vy / speed) * len : sy;
+    const drawable = speed > 0 && Number.isFinite(len);
+    const hx = drawable ? sx + (ux / speed) * len : sx;
+    const hy = drawable ? sy + (uy / speed) * len : sy;
     return {
       type: 'scatter',
       mode: 'lines+markers',
       name: 'velocity',
-      x: speed > 0 ? [sx, hx] : [],
-      y: speed > 0 ? [sy, hy] : [],
+      x: drawable ? [sx, hx] : [],
+      y: drawable ? [sy, hy] : [],
       line: { color: COLORS.velocity, width: 4 },
       marker: { symbol: ['circle', 'arrow'], size: [1, 18], color: COLORS.velocity, angleref: 'previous' },
       hovertemplate: `initial velocity v₀ = (${formatNumber(vx, 6)}, ${formatNumber(vy, 6)}) m/s<extra></extra>`,
