@@ -696,7 +696,10 @@ export class App {
     const traj = s.frame?.trajectory;
     let x = sc.start.position[0];
     let y = sc.start.position[1];
-    if (traj && traj.length === 4 * (n + 1) && Number.isFinite(traj[4 * step]! + traj[4 * step + 1]!)) {
+    // The arc's point there, when it is a coordinate a scenario may hold (after a divergence it may
+    // be astronomically far: then the start position, which always is).
+    const inRange = (v: number): boolean => Math.abs(v) <= LIMITS.maxCoordinate;
+    if (traj && traj.length === 4 * (n + 1) && inRange(traj[4 * step]!) && inRange(traj[4 * step + 1]!)) {
       x = Number(traj[4 * step]!.toPrecision(6));
       y = Number(traj[4 * step + 1]!.toPrecision(6));
     }
