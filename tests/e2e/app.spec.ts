@@ -7,6 +7,7 @@ import { Problem, formatTableCsv, lectureScenario, tableBlock } from '../../src/
 import type { Scenario } from '../../src/core/index.ts';
 import {
   chartNumbers,
+  expectBadValueKept,
   fullSpeed,
   iteration,
   openApp,
@@ -159,22 +160,15 @@ test('a bad value in each field shows what is allowed, keeps the text, and the a
   const errors = await openApp(page);
   for (const { field, text, message } of BAD_VALUES) {
     await page.getByTestId('reset').click();
-    const input = page.getByTestId(`field-${field}`);
-    const good = await input.inputValue();
-    await input.fill(text);
-    const error = page.getByTestId(`error-${field}`);
-    await expect(error).toBeVisible();
-    await expect(error).toHaveText(message);
-    await expect(input).toHaveAttribute('aria-invalid', 'true');
-    // Still iterating, with the last good settings: the lecture's arc still heads for (16, 0).
-    const before = await iteration(page);
-    await expect.poll(() => iteration(page)).toBeGreaterThan(before);
-    const target = await trace(page, 'target');
-    expect([target.x[0], target.y[0]]).toEqual([16, 0]);
-    expect((await trace(page, 'arc')).x).toHaveLength(10);
-    await expect(input).toHaveValue(text);
-    await input.fill(good);
-    await expect(error).toBeHidden();
+    // Still iterating with the last good settings: the lecture's arc (10 states) heads for (16, 0).
+    await expectBadValueKept(
+      page,
+      page.getByTestId(`field-${field}`),
+      page.getByTestId(`error-${field}`),
+      text,
+      message,
+      async () => expect((await trace(page, 'arc')).x).toHaveLength(10),
+    );
   }
   expect(errors).toEqual([]);
 });

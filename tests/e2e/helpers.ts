@@ -1,7 +1,7 @@
 // Shared helpers of the browser tests: open the app with a console-error trap, read the main chart's
 // traces back from the graph div (what Plotly was given), and drive the speed slider and the target.
 import { expect } from '@playwright/test';
-import type { Page } from '@playwright/test';
+import type { Locator, Page } from '@playwright/test';
 
 export interface Trace {
   name: string;
@@ -120,4 +120,33 @@ export async function chartNumbers(page: Page, testId: string): Promise<{ values
     }
   }
   return { values, nulls };
+}
+
+/**
+ * Types `text` (a bad value) into `input` and checks the contract for bad input: the message `message`
+ * beside it, the field marked invalid, the app still iterating with the last good settings (the
+ * lecture's target (16, 0) still drawn), the typed text kept; then types the good value back and
+ * checks the message goes. `extra` adds checks of the last good settings.
+ */
+export async function expectBadValueKept(
+  page: Page,
+  input: Locator,
+  error: Locator,
+  text: string,
+  message: RegExp,
+  extra: () => Promise<void> = async () => {},
+): Promise<void> {
+  const good = await input.inputValue();
+  await input.fill(text);
+  await expect(error).toBeVisible();
+  await expect(error).toHaveText(message);
+  await expect(input).toHaveAttribute('aria-invalid', 'true');
+  const before = await iteration(page);
+  await expect.poll(() => iteration(page)).toBeGreaterThan(before);
+  const target = await trace(page, 'target');
+  expect([target.x[0], target.y[0]]).toEqual([16, 0]);
+  await extra();
+  await expect(input).toHaveValue(text);
+  await input.fill(good);
+  await expect(error).toBeHidden();
 }

@@ -7,7 +7,7 @@ import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { lectureScenario, presetById } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
-import { fullSpeed, iteration, openApp, trace } from './helpers.ts';
+import { expectBadValueKept, fullSpeed, iteration, openApp, trace } from './helpers.ts';
 
 interface AppState {
   targets: { step: number; x: number; y: number; pinned: boolean }[];
@@ -292,22 +292,15 @@ test('a bad keyframe value shows its message at the field, keeps the text, and t
   const errors = await openApp(page);
   for (const { field, text, message } of BAD_KEYFRAME_VALUES) {
     if (field === 'effort') await page.getByTestId('field-controls').selectOption('both');
-    const input = page.getByTestId(field === 'effort' ? 'field-effort' : field);
-    const good = await input.inputValue();
-    await input.fill(text);
-    const error = page.getByTestId(`error-${field}`);
-    await expect(error).toBeVisible();
-    await expect(error).toHaveText(message);
-    await expect(input).toHaveAttribute('aria-invalid', 'true');
     // Still iterating with the last good settings: the target is still (16, 0) at step 9.
-    const before = await iteration(page);
-    await expect.poll(() => iteration(page)).toBeGreaterThan(before);
-    const target = await trace(page, 'target');
-    expect([target.x[0], target.y[0]]).toEqual([16, 0]);
-    expect((await state(page)).targets[0]!.step).toBe(9);
-    await expect(input).toHaveValue(text);
-    await input.fill(good);
-    await expect(error).toBeHidden();
+    await expectBadValueKept(
+      page,
+      page.getByTestId(field === 'effort' ? 'field-effort' : field),
+      page.getByTestId(`error-${field}`),
+      text,
+      message,
+      async () => expect((await state(page)).targets[0]!.step).toBe(9),
+    );
   }
   // A velocity target: the toggle shows vx, vy; a bad vx is named, a good one runs.
   await page.getByTestId('kf-0-velocity').check();
