@@ -118,7 +118,7 @@ export class ConvergenceChart {
       legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom' },
       xaxis: {
         // Short enough for a phone; the card's subtitle says the rest.
-        title: { text: 'iteration since reset (a jump: the target moved)' },
+        title: { text: 'iteration since reset' },
         gridcolor: COLORS.grid,
         rangemode: 'tozero',
         // Iterations are whole numbers: a short run gets one tick per iteration (no 0.2, 0.4 ticks).
