@@ -85,14 +85,10 @@ export class ControlLayout {
     return Math.floor((j - this.forceOffset) / NA);
   }
 
-  /** A short name for control j in tables: c1, c2, ... (the lecture's names), with what it is. */
-  describe(j: number): { name: string; meaning: string } {
-    const name = `c${j + 1}`;
-    if (this.velocityOffset >= 0 && j < this.velocityOffset + 2 && j >= this.velocityOffset) {
-      return { name, meaning: j === this.velocityOffset ? 'initial x velocity' : 'initial y velocity' };
-    }
-    const m = this.forceStepOf(j);
-    const comp = (j - this.forceOffset) % NA === 0 ? 'x' : 'y';
-    return { name, meaning: `force ${comp} at step ${m}` };
+  /** Control j's name in the app's table and pager: v0x, v0y, or a{i}x / a{i}y (the force of step i). */
+  shortName(j: number): string {
+    if (this.velocityOffset >= 0 && j >= this.velocityOffset && j < this.velocityOffset + 2)
+      return j === this.velocityOffset ? 'v0x' : 'v0y';
+    return `a${this.forceStepOf(j)}${(j - this.forceOffset) % NA === 0 ? 'x' : 'y'}`;
   }
 }

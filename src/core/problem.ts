@@ -84,8 +84,6 @@ export class Problem {
   readonly zeroInput = new Float64Array(NA);
   /** Adjoint state l (4). */
   readonly adjointState = new Float64Array(NX);
-  /** Explicit state gradient dphi/dx_i (4). */
-  readonly stateGradient = new Float64Array(NX);
   /** One layer of forward sensitivities (nu columns of 4), allocated on first forward use. */
   private forwardColumns: Float64Array = new Float64Array(0);
   /** The tangent state of J v. */

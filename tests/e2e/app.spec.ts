@@ -17,6 +17,7 @@ import {
   trace,
   traces,
   waitOnTarget,
+  touchDriver,
 } from './helpers.ts';
 
 test('loads without console errors and shows the lecture’s first iterations', async ({ page }) => {
@@ -285,13 +286,7 @@ test.describe('on a touch screen', () => {
   test('a finger drags the target and the arc follows while the finger is down', async ({ page }) => {
     const errors = await openApp(page);
     const c = await targetCenter(page);
-    // Playwright has no touch drag; Chromium's DevTools protocol sends real touch events.
-    const cdp = await page.context().newCDPSession(page);
-    const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) =>
-      cdp.send('Input.dispatchTouchEvent', {
-        type,
-        touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }],
-      });
+    const touch = await touchDriver(page);
     await touch('touchStart', c.x, c.y);
     for (let i = 1; i <= 10; i++) await touch('touchMove', c.x + 3 * i, c.y - 4 * i);
     await waitOnTarget(page);

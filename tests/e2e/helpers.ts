@@ -150,3 +150,15 @@ export async function expectBadValueKept(
   await input.fill(good);
   await expect(error).toBeHidden();
 }
+
+/**
+ * Real touch events through Chromium's DevTools protocol (Playwright has no touch drag):
+ * touch('touchStart' | 'touchMove' | 'touchEnd', x, y) in page pixels, one finger.
+ */
+export async function touchDriver(
+  page: Page,
+): Promise<(type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) => Promise<unknown>> {
+  const cdp = await page.context().newCDPSession(page);
+  return (type, x, y) =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }] });
+}

@@ -7,7 +7,7 @@ import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { lectureScenario, presetById } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
-import { expectBadValueKept, fullSpeed, iteration, openApp, trace } from './helpers.ts';
+import { expectBadValueKept, fullSpeed, iteration, openApp, touchDriver, trace } from './helpers.ts';
 
 interface AppState {
   targets: { step: number; x: number; y: number; pinned: boolean }[];
@@ -352,13 +352,7 @@ test.describe('on a touch screen', () => {
     const p4 = (await arcPointAt(page, 4))!;
     const c = await pixelOf(page, p4.x, p4.y);
     const scrollBefore = await page.evaluate(() => window.scrollY);
-    // Playwright has no touch drag; Chromium's DevTools protocol sends real touch events.
-    const cdp = await page.context().newCDPSession(page);
-    const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) =>
-      cdp.send('Input.dispatchTouchEvent', {
-        type,
-        touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }],
-      });
+    const touch = await touchDriver(page);
     await touch('touchStart', c.x, c.y);
     for (let i = 1; i <= 10; i++) await touch('touchMove', c.x - 2 * i, c.y - 4 * i);
     await expect.poll(async () => (await state(page)).targets.length).toBe(2);

@@ -198,3 +198,19 @@ describe('sweep kernels equal the per-step kernels', () => {
     },
   );
 });
+
+test('control names follow the layout of u in every mode', () => {
+  expect([0, 1, 2, 3].map((j) => new ControlLayout('both', 5).shortName(j))).toEqual([
+    'v0x',
+    'v0y',
+    'a0x',
+    'a0y',
+  ]);
+  expect([0, 1, 10, 11].map((j) => new ControlLayout('forces', 6).shortName(j))).toEqual([
+    'a0x',
+    'a0y',
+    'a5x',
+    'a5y',
+  ]);
+  expect([0, 1].map((j) => new ControlLayout('initial-velocity', 9).shortName(j))).toEqual(['v0x', 'v0y']);
+});

@@ -8,8 +8,7 @@
  * The table's cells are built once per shape and then only their text changes, so a pointer resting
  * on a column keeps its hover while the numbers stream.
  */
-import { STATE_ROW_NAMES, controlCount } from '../../core/index.ts';
-import type { ControlMode } from '../../core/index.ts';
+import { ControlLayout, STATE_ROW_NAMES, controlCount } from '../../core/index.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
 
@@ -198,9 +197,10 @@ export class SensitivityTable {
       title: `${n} at each timestep`,
       block: -1,
     }));
+    const layout = new ControlLayout(this.store.scenario.controls, this.store.scenario.steps);
     for (let jj = 0; jj < ncols; jj++) {
       const j = col0 + jj;
-      const name = controlName(this.store.scenario.controls, j);
+      const name = layout.shortName(j);
       for (const n of STATE_ROW_NAMES)
         labels.push({
           label: `d${n}/dc${j + 1}`,
@@ -253,7 +253,8 @@ export class SensitivityTable {
     }
     if (nu > ncols) {
       const s = this.store.scenario;
-      const names = `${controlName(s.controls, col0)}${ncols > 1 ? `, ${controlName(s.controls, col0 + ncols - 1)}` : ''}`;
+      const layout = new ControlLayout(s.controls, s.steps);
+      const names = `${layout.shortName(col0)}${ncols > 1 ? `, ${layout.shortName(col0 + ncols - 1)}` : ''}`;
       pages.push(
         `<span class="pager-group" data-testid="pager-controls">`,
         `<button type="button" data-page="controls-prev" ${col0 === 0 ? 'disabled' : ''}>◀ controls</button>`,
@@ -288,15 +289,4 @@ export class SensitivityTable {
     }
     this.pager.hidden = pages.length === 0;
   }
-}
-
-/**
- * What control c_{j+1} is (layout of u in src/core/controls.ts): v0x / v0y for the initial velocity,
- * a_i,x / a_i,y for the god force acting from step i to i + 1.
- */
-export function controlName(mode: ControlMode, j: number): string {
-  const offset = mode === 'initial-velocity' ? -1 : mode === 'forces' ? 0 : 2;
-  if (mode !== 'forces' && j < 2) return j === 0 ? 'v0x' : 'v0y';
-  const i = Math.floor((j - offset) / 2);
-  return `a${i}${(j - offset) % 2 === 0 ? 'x' : 'y'}`;
 }
