@@ -1,0 +1,133 @@
+/**
+ * Contour lines (isolines) of a grid of values by marching squares, joined into polylines so a chart
+ * can draw them as plain line traces (the app's Plotly bundle has no `contour` trace).
+ *
+ * The grid holds values[j nx + i] at the point (i, j). In each cell the sign of (value - level) at
+ * the four corners says which edges the line crosses; the crossing on the edge from value v0 to v1 is
+ * at the fraction t = (level - v0) / (v1 - v0) (linear interpolation). A saddle cell (opposite corners
+ * above) is split by the cell's mean value, the usual disambiguation. Each crossing lies on one edge
+ * shared by at most two cells, so segments chain into polylines through their shared edges: open
+ * lines end on the grid's border, closed ones return to their start. Cells with a non-finite corner
+ * are skipped (a gap in the line, never a wrong line).
+ */
+
+/** Polylines in grid coordinates: polyline p is xy[2 starts[p] .. 2 starts[p+1] - 1] as (x, y) pairs. */
+export interface Isolines {
+  xy: number[];
+  /** Start of each polyline in points, plus the total at the end (length polylines + 1). */
+  starts: number[];
+}
+
+/** The isolines of `values` (nx x ny grid) at `level`, in grid coordinates (i, j). */
+export function isolines(values: ArrayLike<number>, nx: number, ny: number, level: number): Isolines {
+  // Edge ids: the horizontal edge from (i, j) to (i+1, j) is 2 (j nx + i), the vertical edge from
+  // (i, j) to (i, j+1) is 2 (j nx + i) + 1.
+  const pointOf = new Map<number, [number, number]>();
+  const links = new Map<number, number[]>();
+  const v = (i: number, j: number): number => values[j * nx + i]!;
+  const crossing = (edge: number): void => {
+    if (pointOf.has(edge)) return;
+    const cell = edge >> 1;
+    const i = cell % nx;
+    const j = (cell - i) / nx;
+    const v0 = v(i, j);
+    const v1 = (edge & 1) === 0 ? v(i + 1, j) : v(i, j + 1);
+    const t = v1 === v0 ? 0.5 : (level - v0) / (v1 - v0);
+    pointOf.set(edge, (edge & 1) === 0 ? [i + t, j] : [i, j + t]);
+  };
+  const link = (e1: number, e2: number): void => {
+    crossing(e1);
+    crossing(e2);
+    const l1 = links.get(e1);
+    if (l1) l1.push(e2);
+    else links.set(e1, [e2]);
+    const l2 = links.get(e2);
+    if (l2) l2.push(e1);
+    else links.set(e2, [e1]);
+  };
+  for (let j = 0; j + 1 < ny; j++) {
+    for (let i = 0; i + 1 < nx; i++) {
+      const a = v(i, j); // corner 0: (i, j)
+      const b = v(i + 1, j); // corner 1: (i+1, j)
+      const c = v(i + 1, j + 1); // corner 2: (i+1, j+1)
+      const d = v(i, j + 1); // corner 3: (i, j+1)
+      if (!Number.isFinite(a) || !Number.isFinite(b) || !Number.isFinite(c) || !Number.isFinite(d)) continue;
+      const code = (a > level ? 1 : 0) | (b > level ? 2 : 0) | (c > level ? 4 : 0) | (d > level ? 8 : 0);
+      if (code === 0 || code === 15) continue;
+      const bottom = 2 * (j * nx + i);
+      const top = 2 * ((j + 1) * nx + i);
+      const left = 2 * (j * nx + i) + 1;
+      const right = 2 * (j * nx + i + 1) + 1;
+      switch (code) {
+        case 1:
+        case 14:
+          link(bottom, left);
+          break;
+        case 2:
+        case 13:
+          link(bottom, right);
+          break;
+        case 3:
+        case 12:
+          link(left, right);
+          break;
+        case 4:
+        case 11:
+          link(top, right);
+          break;
+        case 6:
+        case 9:
+          link(bottom, top);
+          break;
+        case 7:
+        case 8:
+          link(left, top);
+          break;
+        case 5:
+        case 10: {
+          // Saddle: corners 0 and 2 on one side, 1 and 3 on the other; the mean decides which pair joins.
+          const centreAbove = (a + b + c + d) / 4 > level;
+          const zeroAbove = code === 5;
+          if (centreAbove === zeroAbove) {
+            // The above-level corners 0 and 2 are connected through the centre.
+            link(bottom, right);
+            link(top, left);
+          } else {
+            link(bottom, left);
+            link(top, right);
+          }
+          break;
+        }
+      }
+    }
+  }
+  // Chain: open lines from their ends first (an edge with one link), then the closed loops.
+  const xy: number[] = [];
+  const starts: number[] = [];
+  const visited = new Set<number>();
+  const walk = (start: number): void => {
+    starts.push(xy.length / 2);
+    let prev = -1;
+    let at = start;
+    for (;;) {
+      visited.add(at);
+      const p = pointOf.get(at)!;
+      xy.push(p[0], p[1]);
+      const next = (links.get(at) ?? []).find((e) => e !== prev && !visited.has(e));
+      if (next === undefined) {
+        // A closed loop: repeat its first point so it is drawn closed.
+        if ((links.get(at) ?? []).includes(start) && at !== start && xy.length / 2 - starts.at(-1)! > 2) {
+          const q = pointOf.get(start)!;
+          xy.push(q[0], q[1]);
+        }
+        return;
+      }
+      prev = at;
+      at = next;
+    }
+  };
+  for (const [edge, l] of links) if (l.length === 1 && !visited.has(edge)) walk(edge);
+  for (const edge of links.keys()) if (!visited.has(edge)) walk(edge);
+  starts.push(xy.length / 2);
+  return { xy, starts };
+}
