@@ -50,7 +50,21 @@ export type ToWorker =
   | { type: 'speed'; speed: Speed }
   | { type: 'sensitivities'; window: SensitivityWindow | null }
   /** The UI drew frame `frameId`; the worker may send the next. */
-  | { type: 'ack'; frameId: number };
+  | { type: 'ack'; frameId: number }
+  /**
+   * Recompute iterate `iteration` of run `runId` from the controls the worker kept (the history
+   * scrubber): answered by `recalled`. Latest wins: a newer request replaces one not yet answered.
+   */
+  | {
+      type: 'recall';
+      runId: number;
+      iteration: number;
+      requestId: number;
+      /** Sensitivity block to include, or null when the table is hidden. */
+      sensitivities: SensitivityWindow | null;
+    }
+  /** Whether the loss landscape is on screen (it is computed only then). */
+  | { type: 'landscape'; on: boolean };
 
 /** One keyframe's state at the current iterate. */
 export interface KeyframeReport {
@@ -108,10 +122,78 @@ export interface Frame {
   iterationsPerSecond: number;
   /** The requested sensitivity block: [((i - step0) * ncols + jj) * 4 + r] = dx_i[r]/du_{col0+jj}; or null. */
   sensitivities: { window: SensitivityWindow; values: Float64Array } | null;
+  /** Oldest iteration of this run the worker can still `recall` (it keeps the last ones' controls). */
+  recallFrom: number;
+}
+
+/** An earlier iterate of a run, recomputed from its kept controls (the answer to `recall`). */
+export interface Recalled {
+  type: 'recalled';
+  runId: number;
+  requestId: number;
+  iteration: number;
+  /** The iterate's numbers, as in a Frame; null when the iteration is no longer kept. */
+  iterate: {
+    controls: Float64Array;
+    trajectory: Float64Array;
+    objective: number;
+    gradient: Float64Array;
+    gradientNorm: number;
+    keyframes: KeyframeReport[];
+    sensitivities: Frame['sensitivities'];
+  } | null;
+  /** Oldest iteration still kept. */
+  recallFrom: number;
+}
+
+/**
+ * The loss landscape around a run's iterates (src/core/landscape.ts): phi over the plane
+ * u(a, b) = origin + a d1 + b d2 sampled on a grid, its contour lines of log10 phi, the run's iterates
+ * in (a, b), and the Hessian's eigen-directions at the current iterate. 'plane': the two controls
+ * themselves (a = u1, b = u2); 'slice': through the current iterate along two orthonormal directions
+ * (more than two controls); 'off': `note` says why.
+ */
+export interface LandscapeFrame {
+  type: 'landscape';
+  runId: number;
+  mode: 'plane' | 'slice' | 'off';
+  /** Why it is off, or which directions span the slice ('last two steps', ...). */
+  note: string;
+  /** Iteration of the iterate the slice and the Hessian are at. */
+  iteration: number;
+  /** Names of the a and b axes: the controls' short names (plane) or 'd1', 'd2' (slice). */
+  axes: [string, string];
+  /** The grid: side x side points over [a0, a1] x [b0, b1]. */
+  a0: number;
+  a1: number;
+  b0: number;
+  b1: number;
+  side: number;
+  /** log10 phi at grid point (i, j): [j side + i] (finite: floored at -300). */
+  logPhi: Float64Array;
+  /** Contour levels of log10 phi. */
+  levels: Float64Array;
+  /** Contour polylines in (a, b): polyline p is the points lineStarts[p] .. lineStarts[p+1]-1 of lineXY. */
+  lineXY: Float64Array;
+  lineStarts: Int32Array;
+  /** Level index (into `levels`) of each polyline. */
+  lineLevel: Int32Array;
+  /** The run's kept iterates in (a, b), oldest first; the first is iteration pathFrom. */
+  path: Float64Array;
+  pathFrom: number;
+  /** The plane's Hessian 2 J^T J at the current iterate: eigenvalues lambda1 >= lambda2, (c, s) the unit eigenvector of lambda1 in (a, b). */
+  hessian: { lambda1: number; lambda2: number; c: number; s: number } | null;
+  /** Fixed-step GD stability limit 2 / lambda_max (exact in 'plane' mode; the run's estimate in 'slice'). */
+  stabilityLimit: number | null;
+  /** Model steps the grid cost (side² N, at most LANDSCAPE_MAX_STEPS) and its wall time in ms. */
+  gridSteps: number;
+  computeMs: number;
 }
 
 export type FromWorker =
   | Frame
+  | Recalled
+  | LandscapeFrame
   /** The scenario of `runId` was rejected; the worker keeps running the last good one. */
   | { type: 'invalid'; runId: number; errors: ValidationError[] }
   /** An unexpected failure inside the worker (a bug): reported, never silent. */
@@ -133,5 +215,21 @@ export function frameTransferables(f: Frame): ArrayBuffer[] {
     f.historyGradientNorm,
   ];
   if (f.sensitivities) list.push(f.sensitivities.values);
+  return list.map((a) => a.buffer as ArrayBuffer);
+}
+
+/** Buffers of a landscape frame, for the transfer list. */
+export function landscapeTransferables(f: LandscapeFrame): ArrayBuffer[] {
+  return [f.logPhi, f.levels, f.lineXY, f.lineStarts, f.lineLevel, f.path].map(
+    (a) => a.buffer as ArrayBuffer,
+  );
+}
+
+/** Buffers of a recalled iterate, for the transfer list. */
+export function recalledTransferables(r: Recalled): ArrayBuffer[] {
+  const it = r.iterate;
+  if (!it) return [];
+  const list: ArrayBufferView[] = [it.controls, it.trajectory, it.gradient];
+  if (it.sensitivities) list.push(it.sensitivities.values);
   return list.map((a) => a.buffer as ArrayBuffer);
 }

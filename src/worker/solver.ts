@@ -21,6 +21,11 @@
  * between two slices, nothing queues). An invalid scenario is answered with `invalid` and the last
  * good run keeps going untouched.
  *
+ * History and landscape. The controls of the run's last iterates are kept in a preallocated ring
+ * (iterateRing.ts), so `recall` recomputes any of them on request (latest wins: answered at the next
+ * wake-up, a newer request replacing an unanswered one) and the loss landscape (landscapeJob.ts,
+ * computed in slices after the frame, only while the UI shows it) draws the run's path.
+ *
  * The hot loop (`iterate`) allocates nothing: the optimizer's step is allocation-free and the history
  * goes into growable Float64Arrays reused between frames. Copies are made only when a frame is sent.
  */
@@ -44,11 +49,14 @@ import type {
   GradientCheck,
   KeyframeReport,
   PortLike,
+  Recalled,
   SensitivityWindow,
   Speed,
   ToWorker,
 } from './protocol.ts';
-import { frameTransferables } from './protocol.ts';
+import { frameTransferables, landscapeTransferables, recalledTransferables } from './protocol.ts';
+import { IterateRing } from './iterateRing.ts';
+import { LANDSCAPE_SETTINGS, LandscapeJob } from './landscapeJob.ts';
 import type { Cancel, ScheduleFn } from './scheduler.ts';
 import { createDefaultScheduler } from './scheduler.ts';
 
@@ -89,6 +97,10 @@ export const SOLVER_SETTINGS = {
   maxHistory: 1 << 20,
   /** Window of iterationsPerSecond in ms. */
   rateWindowMs: 1000,
+  /** Iterates whose controls are kept for `recall` and the landscape's path (the scrubber's reach). */
+  recallIterations: 2048,
+  /** At most this many doubles (32 MB) for them: with 200,002 controls that is the last 20 iterates. */
+  recallMaxDoubles: 1 << 22,
 };
 
 export type SolverSettings = typeof SOLVER_SETTINGS;
@@ -304,6 +316,10 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   let disposed = false;
   const history = new History(settings.maxHistory);
   const meter = new RateMeter(settings.rateWindowMs);
+  const ring = new IterateRing(settings.recallIterations, settings.recallMaxDoubles);
+  const landscape = new LandscapeJob(ring, now, LANDSCAPE_SETTINGS);
+  /** The newest unanswered `recall` (latest wins). */
+  let pendingRecall: Extract<ToWorker, { type: 'recall' }> | null = null;
 
   // Mean cost of one value + gradient, accumulated per problem shape.
   let evalShape = '';
@@ -348,6 +364,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     if (o.iteration !== r.recordedIteration) {
       r.recordedIteration = o.iteration;
       history.push(o.iteration, o.objective, o.gradientNorm);
+      ring.push(o.iteration, o.u);
       totalIterations++;
     }
   };
@@ -466,15 +483,19 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     stabilityLimit = Number.isFinite(limit) && limit > 0 ? limit : null;
   };
 
-  const sensitivityBlock = (r: Run): Frame['sensitivities'] => {
-    if (tableWindow === null) return null;
+  const sensitivityBlock = (
+    r: Run,
+    u: Float64Array = r.optimizer.u,
+    window: SensitivityWindow | null = tableWindow,
+  ): Frame['sensitivities'] => {
+    if (window === null) return null;
     const p = r.problem;
-    const w = clipWindow(tableWindow, p.nu, p.steps);
+    const w = clipWindow(window, p.nu, p.steps);
     if (w.ncols === 0 || w.step1 === w.step0) return { window: w, values: new Float64Array(0) };
     // Only steps up to the window's last row are propagated.
     const need = w.step1 * w.ncols * NX;
     if (r.sensitivityScratch.length < need) r.sensitivityScratch = new Float64Array(need);
-    forwardSensitivities(p, r.optimizer.u, w.col0, w.ncols, r.sensitivityScratch, w.step1 - 1);
+    forwardSensitivities(p, u, w.col0, w.ncols, r.sensitivityScratch, w.step1 - 1);
     // Stored [(i * ncols + jj) * 4 + r]; the window's rows i = step0..step1-1 are contiguous.
     const values = r.sensitivityScratch.slice(w.step0 * w.ncols * NX, w.step1 * w.ncols * NX);
     return { window: w, values: finiteArray(values) };
@@ -527,6 +548,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       dragStepNumber: finite(dragStepNumber(p)),
       iterationsPerSecond: finite(meter.rate(t, totalIterations)),
       sensitivities,
+      recallFrom: ring.oldest,
     };
     // Take the credit before posting, so a port that answers synchronously cannot double-send.
     outstanding = frame.frameId;
@@ -536,14 +558,66 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     post(frame, frameTransferables(frame));
   };
 
+  /** Answers the newest `recall`: the kept iterate recomputed (objective, gradient, arc, table block). */
+  const answerRecall = (): void => {
+    const q = pendingRecall;
+    pendingRecall = null;
+    if (!q) return;
+    const r = run;
+    const current = r !== null && r.runId === q.runId;
+    const reply: Recalled = {
+      type: 'recalled',
+      runId: q.runId,
+      requestId: q.requestId,
+      iteration: q.iteration,
+      iterate: null,
+      recallFrom: current ? ring.oldest : 0,
+    };
+    if (r && current && ring.has(q.iteration)) {
+      const p = r.problem;
+      const u = ring.view(q.iteration).slice();
+      const gradient = new Float64Array(p.nu);
+      const objective = p.valueAndGradient(u, gradient);
+      let gg = 0;
+      for (let j = 0; j < gradient.length; j++) gg += gradient[j]! * gradient[j]!;
+      const sensitivities = sensitivityBlock(r, u, q.sensitivities);
+      simulate(p, u); // last: the arc of the recalled iterate
+      const keyframes: KeyframeReport[] = [];
+      for (let k = 0; k < p.objective.count; k++) {
+        keyframes.push({
+          positionError: finite(p.objective.positionError(k, p.x)),
+          term: finite(p.objective.keyframeTerm(k, p.x)),
+        });
+      }
+      reply.iterate = {
+        controls: finiteArray(u),
+        trajectory: finiteArray(p.x.slice()),
+        objective: finite(objective),
+        gradient: finiteArray(gradient),
+        gradientNorm: finite(Math.sqrt(gg)),
+        keyframes,
+        sensitivities,
+      };
+    }
+    post(reply, recalledTransferables(reply));
+  };
+
+  /** A slice of the landscape's work after the frame; posts its message when one is ready. */
+  const pumpLandscape = (): void => {
+    const msg = landscape.pump(run, stabilityLimit);
+    if (msg) post(msg, landscapeTransferables(msg));
+  };
+
   // ---- Scheduling: one pending wake-up, moved earlier when needed. ----
   const pump = (): void => {
     scheduledAt = Infinity;
     cancelScheduled = null;
     if (disposed) return;
     try {
+      answerRecall();
       work();
       trySendFrame();
+      pumpLandscape();
     } catch (e) {
       fail(e);
     }
@@ -563,6 +637,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
         delay,
         r.framesSent === 0 ? 0 : Math.max(0, lastFrameTime + settings.frameIntervalMs - t),
       );
+    if (pendingRecall !== null) delay = 0;
+    delay = Math.min(delay, landscape.wakeDelay(r, t));
     if (delay === Infinity) return;
     const at = t + delay;
     if (cancelScheduled !== null && scheduledAt <= at) return;
@@ -630,6 +706,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     tableWindow = msg.sensitivities;
     history.count = 0;
     history.push(optimizer.iteration, optimizer.objective, optimizer.gradientNorm);
+    ring.reset(problem.nu);
+    ring.push(optimizer.iteration, optimizer.u);
     nextIterationTime = now() + iterationDelayMs();
     meter.record(now(), totalIterations);
     trySendFrame();
@@ -708,6 +786,12 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
           break;
         case 'ack':
           if (msg.frameId === outstanding) outstanding = null;
+          break;
+        case 'recall':
+          pendingRecall = msg;
+          break;
+        case 'landscape':
+          landscape.on = msg.on;
           break;
         default: {
           const unknown: never = msg;

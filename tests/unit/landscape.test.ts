@@ -64,7 +64,8 @@ describe('landscape grid', () => {
     landscapeRows(p, controlPlane(), grid, whole, new Float64Array(2), 0, 11);
     const sliced = new Float64Array(121);
     let steps = 0;
-    for (let r = 0; r < 11; r += 4) steps += landscapeRows(p, controlPlane(), grid, sliced, new Float64Array(2), r, Math.min(11, r + 4));
+    for (let r = 0; r < 11; r += 4)
+      steps += landscapeRows(p, controlPlane(), grid, sliced, new Float64Array(2), r, Math.min(11, r + 4));
     expect(Array.from(sliced)).toEqual(Array.from(whole));
     expect(steps).toBe(121 * 9);
   });
@@ -89,7 +90,15 @@ describe('the Hessian in the plane', () => {
   test('the lecture: H = 2 J^T J = 162 I (J = 9 I), lambda_max = 162, limit 2/162 = 1/81', () => {
     const p = new Problem(lectureScenario());
     const u = Float64Array.of(1, 40);
-    const h = planeHessian(p, u, Float64Array.of(1, 0), Float64Array.of(0, 1), new Float64Array(1 * 2), new Float64Array(2), new Float64Array(3));
+    const h = planeHessian(
+      p,
+      u,
+      Float64Array.of(1, 0),
+      Float64Array.of(0, 1),
+      new Float64Array(1 * 2),
+      new Float64Array(2),
+      new Float64Array(3),
+    );
     expect(Array.from(h)).toEqual([162, 0, 162]);
     const e = symmetricEigen2(h[0]!, h[1]!, h[2]!, new Float64Array(4));
     expect(e[0]).toBe(162);
@@ -145,7 +154,9 @@ describe('slice mode (more than two controls)', () => {
     const d1 = new Float64Array(3);
     const d2 = new Float64Array(3);
     const s = Float64Array.of(1, 1, 0);
-    expect(sliceDirections(s, Float64Array.of(2, 2, 0), Float64Array.of(0, 0, 1), d1, d2)).toBe('last step and gradient');
+    expect(sliceDirections(s, Float64Array.of(2, 2, 0), Float64Array.of(0, 0, 1), d1, d2)).toBe(
+      'last step and gradient',
+    );
     expect(Array.from(d2)).toEqual([0, 0, 1]);
     expect(sliceDirections(null, null, Float64Array.of(0, 3, 4), d1, d2)).toBe('gradient and a control axis');
     expect(Array.from(d1)).toEqual([0, 0.6, 0.8]);
@@ -175,7 +186,9 @@ describe('slice mode (more than two controls)', () => {
     const w = new Float64Array(nu);
     for (let j = 0; j < 5; j++)
       for (let i = 0; i < 5; i++)
-        expect(out[j * 5 + i]).toBe(direct.value(pointOnPlane(w, plane, gridCoordinate(-1, 1, 5, i), gridCoordinate(-1, 1, 5, j))));
+        expect(out[j * 5 + i]).toBe(
+          direct.value(pointOnPlane(w, plane, gridCoordinate(-1, 1, 5, i), gridCoordinate(-1, 1, 5, j))),
+        );
     // Along -gradient phi first falls (the slice's d1 axis is the descent direction).
     const c = new Float64Array(2);
     planeCoordinates(u, 0, plane, c, 0);
