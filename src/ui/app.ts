@@ -38,6 +38,7 @@ import {
 } from './objectiveEditing.ts';
 import {
   CONVERGENCE_INTERVAL_MS,
+  LANDSCAPE_DRAW_INTERVAL_MS,
   RUN_PROGRESS_WAIT_MS,
   SPEEDS,
   TABLE_CONTROL_COLUMNS,
@@ -48,6 +49,8 @@ import { SolverClient } from './solverClient.ts';
 import { AppStore } from './store.ts';
 import { hashOf, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
 import { ConvergenceChart } from './views/convergenceChart.ts';
+import { HistoryScrubber } from './views/historyScrubber.ts';
+import { LandscapeChart } from './views/landscapeChart.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
 import { MainChart } from './views/mainChart.ts';
 import { ParameterPanel } from './views/parameterPanel.ts';
@@ -99,6 +102,11 @@ export class App {
   private readonly transport: Transport;
   private readonly handles: TargetHandles;
   private readonly keyframePanel: KeyframePanel;
+  private readonly landscape: LandscapeChart;
+  private readonly scrubber: HistoryScrubber;
+  private lastLandscapeDraw = -Infinity;
+  /** Id of the newest history `recall` request. */
+  private recallRequests = 0;
   /** The scenario the keyframe panel's texts were last brought up to date with. */
   private seenScenario: Scenario | null = null;
   private readonly notice: HTMLElement;
@@ -225,6 +233,21 @@ export class App {
       },
     );
 
+    this.landscape = new LandscapeChart(byId('landscape-slot'), store);
+    this.scrubber = new HistoryScrubber(byId('history-slot'), store, {
+      scrub: (n) => this.scrubTo(n),
+      live: () => this.leaveHistory(true),
+    });
+    // The landscape costs the worker grid simulations: ask for it only while it is on screen.
+    new IntersectionObserver((entries) => {
+      const visible = entries.some((e) => e.isIntersecting);
+      if (visible === store.landscapeVisible) return;
+      store.landscapeVisible = visible;
+      this.solver.send({ type: 'landscape', on: visible });
+      store.dirty.landscape = true;
+      this.clock.request();
+    }).observe(this.landscape.el);
+
     byId('export-csv').addEventListener('click', () => this.exportCsv());
     byId('export-scenario').addEventListener('click', () =>
       download(
@@ -323,6 +346,13 @@ export class App {
     }
     this.pendingRun = null;
     this.lastRunSent = now;
+    // A new run has its own history: the scrubber returns to live (and to playing, if it paused it).
+    if (s.recall) {
+      if (s.recall.resumePlaying) s.playing = true;
+      s.recall = null;
+      s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = s.dirty.history = true;
+      s.dirty.transport = true;
+    }
     s.runId++;
     s.runShowedProgress = false;
     const current = s.frame?.controls;
@@ -353,6 +383,60 @@ export class App {
 
   private sendSensitivityWindow(): void {
     this.solver.send({ type: 'sensitivities', window: this.windowForWorker() });
+    // A recalled iterate's table block is recomputed for the new page too.
+    if (this.store.recall) this.scrubTo(this.store.recall.iteration);
+  }
+
+  // ----- History (the scrubber) ---------------------------------------------------------------------
+
+  /** Shows iteration n of the current run (recomputed by the worker); the live end returns to live. */
+  private scrubTo(iteration: number): void {
+    const s = this.store;
+    const live = s.frame;
+    if (!live || live.runId !== s.runId || !Number.isFinite(iteration)) return;
+    const n = Math.max(
+      Math.min(live.recallFrom, live.iteration),
+      Math.min(live.iteration, Math.round(iteration)),
+    );
+    if (n >= live.iteration) {
+      this.leaveHistory(true);
+      return;
+    }
+    if (!s.recall) {
+      // Looking back pauses the run (as scrubbing a video does), so the iterate stays kept and the page still.
+      const resumePlaying = s.playing;
+      if (s.playing) {
+        s.playing = false;
+        this.solver.send({ type: 'pause' });
+      }
+      s.recall = { runId: s.runId, iteration: n, requestId: 0, frame: null, resumePlaying };
+    }
+    s.recall.iteration = n;
+    s.recall.requestId = ++this.recallRequests;
+    this.solver.send({
+      type: 'recall',
+      runId: s.runId,
+      iteration: n,
+      requestId: s.recall.requestId,
+      sensitivities: this.windowForWorker(),
+    });
+    s.dirty.history = s.dirty.readout = s.dirty.transport = s.dirty.landscape = true;
+    this.clock.request();
+  }
+
+  /** Back to the live run; `resume` plays again when scrubbing had paused it. */
+  private leaveHistory(resume: boolean): void {
+    const s = this.store;
+    const r = s.recall;
+    if (!r) return;
+    s.recall = null;
+    if (resume && r.resumePlaying && !s.playing) {
+      s.playing = true;
+      this.solver.send({ type: 'play' });
+    }
+    s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = true;
+    s.dirty.history = s.dirty.landscape = s.dirty.transport = true;
+    this.clock.request();
   }
 
   private onWorkerMessage(m: FromWorker): void {
@@ -372,6 +456,17 @@ export class App {
         if (m.runId !== s.runId) return;
         s.workerProblem = `The solver rejected these settings: ${m.errors.map((e) => `${e.field} ${e.message}`).join('; ')}`;
         s.dirty.readout = true;
+        this.clock.request();
+        return;
+      case 'recalled':
+        s.acceptRecalled(m);
+        this.clock.request();
+        return;
+      case 'landscape':
+        // The newest run's landscape (an older run's stays until the new one's arrives).
+        if (m.runId > s.runId || (s.landscape && m.runId < s.landscape.runId)) return;
+        s.landscape = m;
+        s.dirty.landscape = true;
         this.clock.request();
         return;
       case 'error':
@@ -430,6 +525,22 @@ export class App {
     d.keyframes = false;
     if (d.readout || d.fields) this.gauge.draw();
     if (d.transport) this.transport.draw();
+    if (d.history || d.readout) this.scrubber.draw();
+    d.history = false;
+    // The landscape: a few times a second at most (its Plotly call redraws ~15 traces).
+    if (d.landscape || d.fields) {
+      if (now - this.lastLandscapeDraw >= LANDSCAPE_DRAW_INTERVAL_MS && !this.landscape.busy) {
+        this.landscape.draw()?.catch((e: unknown) => {
+          console.error(e);
+          this.showNotice(`The landscape could not be drawn: ${e instanceof Error ? e.message : String(e)}`);
+        });
+        this.lastLandscapeDraw = now;
+        d.landscape = false;
+      } else {
+        d.landscape = true;
+        this.clock.request();
+      }
+    }
     d.chart = d.readout = d.fields = d.transport = false;
     if (s.tableVisible) d.table = false;
 
@@ -466,6 +577,8 @@ export class App {
 
   private togglePlay(): void {
     const s = this.store;
+    // Play while looking back: back to the live run, which then plays.
+    if (s.recall) this.leaveHistory(false);
     if (s.runEnded()) {
       // Play after a stop runs again: on from the current iterate (a fresh iteration budget), or
       // from the initial guess after a divergence.
@@ -482,6 +595,7 @@ export class App {
 
   private step(): void {
     const s = this.store;
+    if (s.recall) this.leaveHistory(false);
     this.flushRun();
     s.playing = false;
     this.solver.send({ type: 'step' });
@@ -811,7 +925,7 @@ export class App {
   /** The table of the current iterate as CSV, in the CLI's `table --format csv` format. */
   csvOfCurrentIterate(): string | null {
     const s = this.store;
-    const f = s.frame;
+    const f = s.shownFrame;
     if (!f) return null;
     const problem = new Problem(s.scenario);
     const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, problem.nu);
@@ -826,7 +940,7 @@ export class App {
   private exportCsv(): void {
     const csv = this.csvOfCurrentIterate();
     if (csv === null) return;
-    download(`sensitivity-table-iteration-${this.store.frame?.iteration ?? 0}.csv`, csv, 'text/csv');
+    download(`sensitivity-table-iteration-${this.store.shownFrame?.iteration ?? 0}.csv`, csv, 'text/csv');
   }
 
   // ----- Keyboard ---------------------------------------------------------------------------------
@@ -842,6 +956,12 @@ export class App {
       return;
     const onButton = t?.closest('button, summary, a') != null;
     switch (e.key) {
+      case 'Escape':
+        if (this.store.recall) {
+          e.preventDefault();
+          this.leaveHistory(true);
+        }
+        return;
       case ' ':
         if (onButton) return; // Space presses the focused button
         e.preventDefault();

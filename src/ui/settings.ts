@@ -66,3 +66,9 @@ export const FORCE_ARROW_FRACTION = 0.08;
 /** How near in px a press must be to a point of the arc to grab it (a fingertip is about 20 px). */
 export const ARC_HIT_RADIUS_PX = 14;
 export const ARC_HIT_RADIUS_TOUCH_PX = 24;
+
+/** Least time between two redraws of the loss landscape in ms (a Plotly call of its ~15 traces costs ~10 ms). */
+export const LANDSCAPE_DRAW_INTERVAL_MS = 100;
+
+/** Most path points drawn with a marker each on the landscape (SVG markers are what cost); beyond, a line. */
+export const LANDSCAPE_PATH_MARKERS = 300;

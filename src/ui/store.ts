@@ -7,7 +7,7 @@
  */
 import { cloneScenario, lectureScenario } from '../core/index.ts';
 import type { ControlMode, Scenario } from '../core/index.ts';
-import type { Frame, SensitivityWindow, Speed } from '../worker/protocol.ts';
+import type { Frame, LandscapeFrame, Recalled, SensitivityWindow, Speed } from '../worker/protocol.ts';
 import type { FieldId, FieldTexts } from './fields.ts';
 import { fieldTextsOf } from './fields.ts';
 import type { ObjectiveTexts } from './objectiveEditing.ts';
@@ -85,6 +85,23 @@ export interface Dirty {
   transport: boolean;
   /** The controls and keyframes panel (its texts; residuals follow every frame). */
   keyframes: boolean;
+  /** The loss landscape chart and caption. */
+  landscape: boolean;
+  /** The history scrubber (its range follows every frame). */
+  history: boolean;
+}
+
+/** The history scrubber's state: an earlier iterate of the current run is being looked at. */
+export interface RecallState {
+  runId: number;
+  /** The iteration asked for (the slider's value). */
+  iteration: number;
+  /** Id of the newest request; older answers are dropped (latest wins). */
+  requestId: number;
+  /** The recalled iterate as a frame (the live frame's run data, this iterate's numbers), once answered. */
+  frame: Frame | null;
+  /** Whether the app was playing when scrubbing began (leaving resumes it). */
+  resumePlaying: boolean;
 }
 
 export class AppStore {
@@ -131,6 +148,12 @@ export class AppStore {
   coldRunId = -1;
   /** Set by a worker 'error' or 'invalid' message: shown, never silent. */
   workerProblem = '';
+  /** The newest loss landscape the worker sent (a run's; null until the first). */
+  landscape: LandscapeFrame | null = null;
+  /** Whether the landscape chart is on screen (the worker computes it only then). */
+  landscapeVisible = false;
+  /** The history scrubber's iterate, or null while the views follow the live run. */
+  recall: RecallState | null = null;
 
   dirty: Dirty = {
     chart: true,
@@ -140,6 +163,8 @@ export class AppStore {
     fields: true,
     transport: true,
     keyframes: true,
+    landscape: true,
+    history: true,
   };
 
   get speed(): Speed {
@@ -203,6 +228,55 @@ export class AppStore {
     if (f.runId === this.runId && (f.iteration > 0 || f.stop !== null)) this.runShowedProgress = true;
     this.dirty.chart = this.dirty.convergence = this.dirty.table = this.dirty.readout = true;
     this.dirty.transport = true; // Play/Pause depends on whether the run has stopped
+    this.dirty.history = true; // the scrubber's range ends at the live iteration
+  }
+
+  /**
+   * The frame the views show: while the history scrubber holds an answered iterate, that one; else the
+   * live frame. Readout, chart and table read this, so they follow the scrubber without knowing of it.
+   */
+  get shownFrame(): IterateFrame | null {
+    return this.recall?.frame ?? this.frame;
+  }
+
+  /** The ghost arcs to draw: none while an earlier iterate is shown (they belong to the live run). */
+  get shownGhosts(): Float64Array[] {
+    return this.recall ? [] : this.ghosts;
+  }
+
+  /** What the views show while scrubbing ("iteration n, not the live run"), or '' when live. */
+  historyNote(): string {
+    const r = this.recall;
+    if (!r) return '';
+    const live = this.frame ? ` (live: ${this.frame.iteration})` : '';
+    return `History: iteration ${r.iteration}, not the live run${live}`;
+  }
+
+  /** Takes in the worker's answer to the newest recall; older answers and other runs' are dropped. */
+  acceptRecalled(m: Recalled): void {
+    const r = this.recall;
+    const live = this.frame;
+    if (!r || !live || m.requestId !== r.requestId || m.runId !== r.runId || !m.iterate) return;
+    const it = m.iterate;
+    r.frame = {
+      ...live,
+      iteration: m.iteration,
+      controls: it.controls,
+      trajectory: allFinite(it.trajectory) ? it.trajectory : live.trajectory,
+      objective: it.objective,
+      gradient: it.gradient,
+      gradientNorm: it.gradientNorm,
+      keyframes: it.keyframes,
+      sensitivities: it.sensitivities,
+      historyIterations: new Float64Array(0),
+      historyObjective: new Float64Array(0),
+      historyGradientNorm: new Float64Array(0),
+      stop: null,
+      stopDetail: '',
+      recallFrom: m.recallFrom,
+    };
+    this.dirty.chart = this.dirty.table = this.dirty.readout = this.dirty.keyframes = true;
+    this.dirty.history = this.dirty.landscape = true;
   }
 
   /** Whether the app is playing but the current run has stopped (converged, diverged, at its limit). */

@@ -29,3 +29,13 @@ export const FONT = {
 
 /** Opacity of the newest ghost arc; older ones fade linearly towards 0. */
 export const GHOST_OPACITY = 0.45;
+
+/** The loss landscape: contour lines from low phi (dark) to high (light), the path, the Hessian's axes. */
+export const LANDSCAPE_COLORS = {
+  contourLow: [8, 48, 107],
+  contourHigh: [140, 190, 225],
+  path: '#d9480f',
+  current: '#212529',
+  hessian: '#2b8a3e',
+  recalled: '#f59f00',
+} as const;

@@ -246,7 +246,7 @@ export class KeyframePanel {
       this.rows.push(r);
     }
     while (this.rows.length > texts.length) this.rows.pop()!.el.remove();
-    const reports = s.frame?.keyframes ?? [];
+    const reports = s.shownFrame?.keyframes ?? [];
     const one = texts.length <= 1;
     texts.forEach((t, i) => {
       const r = this.rows[i]!;

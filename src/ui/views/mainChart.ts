@@ -121,7 +121,7 @@ export class MainChart {
       xs.push(k.position[0]);
       ys.push(k.position[1]);
     }
-    const traj = this.store.frame?.trajectory;
+    const traj = this.store.shownFrame?.trajectory;
     if (traj) {
       // The arc's finite bounding box, computed once per trajectory (100,001 points at N = 100,000).
       const b = trajectoryBoundsCached(traj);
@@ -157,12 +157,12 @@ export class MainChart {
   private figure(): { data: Data[]; layout: Partial<Layout> } {
     const { store } = this;
     const s = store.scenario;
-    const frame = store.frame;
+    const frame = store.shownFrame;
     const data: Data[] = [];
     const v = this.chooseView();
 
     // Ghosts, oldest first, fading out; consecutive ghosts share a trace (and its opacity).
-    const ghosts = store.ghosts;
+    const ghosts = store.shownGhosts;
     const perTrace = Math.ceil(GHOST_COUNT / GHOST_TRACES);
     for (let g = 0; g < GHOST_TRACES; g++) {
       const gx: (number | null)[] = [];
@@ -303,7 +303,7 @@ export class MainChart {
    */
   private forcesTrace(): Data {
     const s = this.store.scenario;
-    const frame = this.store.frame;
+    const frame = this.store.shownFrame;
     const x: (number | null)[] = [];
     const y: (number | null)[] = [];
     const text: string[] = [];
@@ -371,7 +371,7 @@ export class MainChart {
    */
   private velocityTrace(): Data {
     const s = this.store.scenario;
-    const frame = this.store.frame;
+    const frame = this.store.shownFrame;
     let vx = s.start.velocity[0];
     let vy = s.start.velocity[1];
     if (frame && s.controls !== 'forces' && frame.controls.length >= 2) {

@@ -82,7 +82,7 @@ export class Readout {
 
   draw(): void {
     const { el, store } = this;
-    const f = store.frame;
+    const f = store.shownFrame;
     const set = (e: HTMLElement, text: string): void => {
       if (e.textContent !== text) e.textContent = text;
     };
@@ -109,8 +109,9 @@ export class Readout {
     if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
     else if (store.draggingKeyframe !== null) status = 'Following the target (solving at full speed)';
     else status = store.playing ? 'Running' : 'Paused';
+    if (store.recall) status = store.historyNote();
     set(el.stop, status);
-    el.stop.dataset.stop = f.stop ?? (store.playing ? 'running' : 'paused');
+    el.stop.dataset.stop = store.recall ? 'history' : (f.stop ?? (store.playing ? 'running' : 'paused'));
 
     this.drawGradient();
     const parts: string[] = [OPTIMIZER_NAMES[store.scenario.optimizer.method]];
@@ -163,7 +164,7 @@ export class Readout {
   /** Which method computed the gradient ("auto → adjoint"), its cost, and the live check. */
   private drawGradient(): void {
     const { el, store } = this;
-    const f = store.frame;
+    const f = store.shownFrame;
     if (!f || !el.gradientInfo || !el.gradientCheck) return;
     const chosen = store.scenario.gradient;
     const used = METHOD_NAMES[f.gradientMethod];

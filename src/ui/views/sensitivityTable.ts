@@ -117,7 +117,7 @@ export class SensitivityTable {
 
   draw(): void {
     const s = this.store;
-    const f = s.frame;
+    const f = s.shownFrame;
     const nu = controlCount(s.scenario);
     const win = s.tableWindow(this.stepColumns, this.controlColumns, nu);
     const shape = `${win.step0}:${win.step1}:${win.col0}:${win.ncols}:${s.scenario.steps}:${nu}`;

@@ -181,7 +181,7 @@ export class TargetHandles {
    * arc is the store's current iterate; every step is tested, not only the drawn markers).
    */
   private arcStepAt(clientX: number, clientY: number, radius: number): number | null {
-    const traj = this.store.frame?.trajectory;
+    const traj = this.store.shownFrame?.trajectory;
     const g = this.geometry();
     if (!traj || !g) return null;
     const r = this.gd.getBoundingClientRect();
