@@ -241,14 +241,21 @@ export function planeCoordinates(
 
 /**
  * Contour levels of log10 phi for values spanning [lo, hi] (log10): every half decade (phi x 3.16)
- * from at most 6 decades below the top, every decade when that gives more than 14 levels.
+ * from at most 6 decades below the top; every decade when that gives more than 14 levels; and finer
+ * (0.2, 0.1, 0.05, ... decades) when phi varies too little for 6 half-decade levels (a small box).
  */
 export function logLevels(lo: number, hi: number): number[] {
   if (!Number.isFinite(hi)) return [];
   const bottom = Math.max(Number.isFinite(lo) ? lo : hi - 6, hi - 6);
+  const range = hi - bottom;
+  if (!(range > 0)) return [];
   let spacing = 0.5;
-  if ((hi - bottom) / spacing > 14) spacing = 1;
+  if (range / spacing > 14) spacing = 1;
+  // 0.5, 0.2, 0.1, 0.05, 0.02, ... until at least 6 levels fit.
+  for (let k = 0; range / spacing < 6 && k < 30; k++) spacing = k % 3 === 0 ? spacing * 0.4 : spacing * 0.5;
   const levels: number[] = [];
-  for (let l = Math.ceil(bottom / spacing) * spacing; l < hi; l += spacing) levels.push(l);
+  const first = Math.ceil(bottom / spacing);
+  // Integer multiples of the spacing, so levels print cleanly (no accumulated round-off).
+  for (let m = first; m * spacing < hi; m++) levels.push(Number((m * spacing).toPrecision(12)));
   return levels;
 }

@@ -272,11 +272,21 @@ export class LandscapeJob {
     }
     const [h11, h12, h22] = [this.h3[0]!, this.h3[1]!, this.h3[2]!];
     const det = h11 * h22 - h12 * h12;
-    if (det > 1e-12 * (h11 * h11 + h22 * h22) && det > 0) {
-      const na = ca - (h22 * ga - h12 * gb) / det;
-      const nb = cb - (-h12 * ga + h11 * gb) / det;
-      if (Math.hypot(na - ca, nb - cb) <= 10 * Math.max(pathExtent, minExtent)) include(na, nb);
-    }
+    // A bottom far beyond the path (a nearly flat direction) is clipped to `reach` from the iterate,
+    // towards it, so the box shows the way down without shrinking the path to a dot.
+    const reach = 10 * Math.max(pathExtent, minExtent);
+    const near = (a: number, b: number): void => {
+      const d = Math.hypot(a - ca, b - cb);
+      if (!Number.isFinite(d)) return;
+      const f = d > reach ? reach / d : 1;
+      include(ca + f * (a - ca), cb + f * (b - cb));
+    };
+    if (det > 1e-12 * (h11 * h11 + h22 * h22) && det > 0)
+      near(ca - (h22 * ga - h12 * gb) / det, cb - (-h12 * ga + h11 * gb) / det);
+    // And the bottom along each axis alone (a 1-D Newton step), which exists even where the plane's
+    // H is singular: a slice along the gradient and a control axis that phi barely feels, say.
+    if (h11 > 0) near(ca - ga / h11, cb);
+    if (h22 > 0) near(ca, cb - gb / h22);
     include(ca, cb);
     const extent = Math.max(1.3 * Math.max(a1 - a0, b1 - b0), minExtent);
     let grid: LandscapeGrid = {

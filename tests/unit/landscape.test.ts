@@ -240,5 +240,8 @@ describe('contour lines', () => {
     expect(logLevels(-1, 2.2)).toEqual([-1, -0.5, 0, 0.5, 1, 1.5, 2]);
     expect(logLevels(-300, 2)).toEqual([-4, -3.5, -3, -2.5, -2, -1.5, -1, -0.5, 0, 0.5, 1, 1.5]);
     expect(logLevels(0, NaN)).toEqual([]);
+    // A narrow range gets finer levels: at least 6.
+    expect(logLevels(4.27, 4.31)).toEqual([4.27, 4.275, 4.28, 4.285, 4.29, 4.295, 4.3, 4.305]);
+    expect(logLevels(1, 2)).toEqual([1, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7, 1.8, 1.9]);
   });
 });

@@ -67,11 +67,6 @@ export class LandscapeChart {
     this.el = document.createElement('div');
     this.el.className = 'chart chart-landscape';
     this.el.dataset.testid = 'landscape';
-    this.el.setAttribute('role', 'img');
-    this.el.setAttribute(
-      'aria-label',
-      'Contour plot of the objective over the controls with the optimizer’s path',
-    );
     this.caption = document.createElement('p');
     this.caption.className = 'caption landscape-caption';
     this.caption.dataset.testid = 'landscape-caption';
