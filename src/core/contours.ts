@@ -21,29 +21,41 @@ export interface Isolines {
 /** The isolines of `values` (nx x ny grid) at `level`, in grid coordinates (i, j). */
 export function isolines(values: ArrayLike<number>, nx: number, ny: number, level: number): Isolines {
   // Edge ids: the horizontal edge from (i, j) to (i+1, j) is 2 (j nx + i), the vertical edge from
-  // (i, j) to (i, j+1) is 2 (j nx + i) + 1.
-  const pointOf = new Map<number, [number, number]>();
-  const links = new Map<number, number[]>();
+  // (i, j) to (i, j+1) is 2 (j nx + i) + 1. Per edge: its crossing point and up to two linked edges
+  // (flat typed arrays, no maps: a 61 x 61 grid has 7,442 edges).
+  const edges = 2 * nx * ny;
+  const px = new Float64Array(edges);
+  const py = new Float64Array(edges);
+  const link0 = new Int32Array(edges).fill(-1);
+  const link1 = new Int32Array(edges).fill(-1);
+  const used: number[] = [];
   const v = (i: number, j: number): number => values[j * nx + i]!;
   const crossing = (edge: number): void => {
-    if (pointOf.has(edge)) return;
+    if (link0[edge] !== -1) return; // already placed (it has a link)
     const cell = edge >> 1;
     const i = cell % nx;
     const j = (cell - i) / nx;
     const v0 = v(i, j);
     const v1 = (edge & 1) === 0 ? v(i + 1, j) : v(i, j + 1);
     const t = v1 === v0 ? 0.5 : (level - v0) / (v1 - v0);
-    pointOf.set(edge, (edge & 1) === 0 ? [i + t, j] : [i, j + t]);
+    if ((edge & 1) === 0) {
+      px[edge] = i + t;
+      py[edge] = j;
+    } else {
+      px[edge] = i;
+      py[edge] = j + t;
+    }
+    used.push(edge);
+  };
+  const attach = (from: number, to: number): void => {
+    if (link0[from] === -1) link0[from] = to;
+    else link1[from] = to;
   };
   const link = (e1: number, e2: number): void => {
     crossing(e1);
     crossing(e2);
-    const l1 = links.get(e1);
-    if (l1) l1.push(e2);
-    else links.set(e1, [e2]);
-    const l2 = links.get(e2);
-    if (l2) l2.push(e1);
-    else links.set(e2, [e1]);
+    attach(e1, e2);
+    attach(e2, e1);
   };
   for (let j = 0; j + 1 < ny; j++) {
     for (let i = 0; i + 1 < nx; i++) {
@@ -104,30 +116,27 @@ export function isolines(values: ArrayLike<number>, nx: number, ny: number, leve
   // Chain: open lines from their ends first (an edge with one link), then the closed loops.
   const xy: number[] = [];
   const starts: number[] = [];
-  const visited = new Set<number>();
+  const visited = new Uint8Array(edges);
   const walk = (start: number): void => {
     starts.push(xy.length / 2);
-    let prev = -1;
     let at = start;
     for (;;) {
-      visited.add(at);
-      const p = pointOf.get(at)!;
-      xy.push(p[0], p[1]);
-      const next = (links.get(at) ?? []).find((e) => e !== prev && !visited.has(e));
-      if (next === undefined) {
-        // A closed loop: repeat its first point so it is drawn closed.
-        if ((links.get(at) ?? []).includes(start) && at !== start && xy.length / 2 - starts.at(-1)! > 2) {
-          const q = pointOf.get(start)!;
-          xy.push(q[0], q[1]);
-        }
+      visited[at] = 1;
+      xy.push(px[at]!, py[at]!);
+      const a = link0[at]!;
+      const b = link1[at]!;
+      const next = a !== -1 && visited[a] === 0 ? a : b !== -1 && visited[b] === 0 ? b : -1;
+      if (next === -1) {
+        // A closed loop (its last edge links back to the start): repeat the first point.
+        if (at !== start && (a === start || b === start) && xy.length / 2 - starts[starts.length - 1]! > 2)
+          xy.push(px[start]!, py[start]!);
         return;
       }
-      prev = at;
       at = next;
     }
   };
-  for (const [edge, l] of links) if (l.length === 1 && !visited.has(edge)) walk(edge);
-  for (const edge of links.keys()) if (!visited.has(edge)) walk(edge);
+  for (const edge of used) if (link1[edge] === -1 && visited[edge] === 0) walk(edge);
+  for (const edge of used) if (visited[edge] === 0) walk(edge);
   starts.push(xy.length / 2);
   return { xy, starts };
 }

@@ -73,10 +73,32 @@ export function pointOnPlane(out: Float64Array, plane: LandscapePlane, a: number
 }
 
 /**
- * phi at the grid rows row0..row1-1: out[j side + i] = phi(u(a_i, b_j)). `scratch` (length nu) holds
- * u(a, b). Leaves the last point's trajectory in p.x. Returns the model steps spent (rows side N).
- * Allocation-free, so the worker can spread a grid over several slices of work.
+ * phi at the grid points k0..k1-1 in row order (point k = j side + i is (a_i, b_j)):
+ * out[k] = phi(u(a_i, b_j)). `scratch` (length nu) holds u(a, b). Leaves the last point's trajectory in
+ * p.x. Returns the model steps spent ((k1 - k0) N). Allocation-free, so the worker can spread a grid
+ * over slices of work point by point (one point at N = 100,000 is one simulation, about a millisecond).
  */
+export function landscapePoints(
+  p: Problem,
+  plane: LandscapePlane,
+  grid: LandscapeGrid,
+  out: Float64Array,
+  scratch: Float64Array,
+  k0: number,
+  k1: number,
+): number {
+  const { side } = grid;
+  for (let k = k0; k < k1; k++) {
+    const i = k % side;
+    const j = (k - i) / side;
+    const a = gridCoordinate(grid.a0, grid.a1, side, i);
+    const b = gridCoordinate(grid.b0, grid.b1, side, j);
+    out[k] = p.value(pointOnPlane(scratch, plane, a, b));
+  }
+  return (k1 - k0) * p.steps;
+}
+
+/** phi at the grid rows row0..row1-1 (landscapePoints over whole rows). Returns the model steps spent. */
 export function landscapeRows(
   p: Problem,
   plane: LandscapePlane,
@@ -86,15 +108,7 @@ export function landscapeRows(
   row0: number,
   row1: number,
 ): number {
-  const { side } = grid;
-  for (let j = row0; j < row1; j++) {
-    const b = gridCoordinate(grid.b0, grid.b1, side, j);
-    for (let i = 0; i < side; i++) {
-      const a = gridCoordinate(grid.a0, grid.a1, side, i);
-      out[j * side + i] = p.value(pointOnPlane(scratch, plane, a, b));
-    }
-  }
-  return (row1 - row0) * side * p.steps;
+  return landscapePoints(p, plane, grid, out, scratch, row0 * grid.side, row1 * grid.side);
 }
 
 /**

@@ -21,7 +21,7 @@ import {
   controlPlane,
   gridCoordinate,
   isolines,
-  landscapeRows,
+  landscapePoints,
   landscapeSide,
   logLevels,
   planeCoordinates,
@@ -92,7 +92,8 @@ interface Computing {
   iteration: number;
   hessian: LandscapeFrame['hessian'];
   phi: Float64Array;
-  row: number;
+  /** Next grid point to compute (row order). */
+  next: number;
   steps: number;
   ms: number;
 }
@@ -314,7 +315,7 @@ export class LandscapeJob {
       iteration,
       hessian,
       phi: new Float64Array(side * side),
-      row: 0,
+      next: 0,
       steps: 0,
       ms: 0,
     };
@@ -330,18 +331,24 @@ export class LandscapeJob {
     return ok ? { lambda1: e[0]!, lambda2: e[1]!, c: e[2]!, s: e[3]! } : null;
   }
 
-  /** Rows of the grid for about sliceMs; true when the grid is complete (then it becomes the result). */
+  /**
+   * Grid points for about sliceMs (a chunk between clock reads of about 2,000 model steps: the whole
+   * lecture grid at once, one simulation at a time at N = 100,000); true when the grid is complete
+   * (then it becomes the result).
+   */
   private work(t0: number): boolean {
     const c = this.computing!;
     const p = c.run.problem;
-    const side = c.grid.side;
-    while (c.row < side) {
-      c.steps += landscapeRows(p, c.plane, c.grid, c.phi, this.scratchU, c.row, c.row + 1);
-      c.row++;
+    const total = c.grid.side * c.grid.side;
+    const chunk = Math.max(1, Math.floor(2000 / p.steps));
+    while (c.next < total) {
+      const end = Math.min(total, c.next + chunk);
+      c.steps += landscapePoints(p, c.plane, c.grid, c.phi, this.scratchU, c.next, end);
+      c.next = end;
       if (this.now() - t0 >= this.settings.sliceMs) break;
     }
     c.ms += this.now() - t0;
-    if (c.row < side) return false;
+    if (c.next < total) return false;
     this.finish(c);
     return true;
   }
