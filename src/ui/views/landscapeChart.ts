@@ -182,19 +182,21 @@ export class LandscapeChart {
         hoverinfo: 'skip',
         showlegend: false,
       });
-      data.push({
-        type: 'scatter',
-        mode: 'text',
-        name: 'hessian labels',
-        // Beside each axis, inside its half-length (an end point may sit at the plot's edge).
-        x: [ca + 0.6 * r1 * c, ca - 0.6 * r2 * s],
-        y: [cb + 0.6 * r1 * s, cb + 0.6 * r2 * c],
-        text: [`λ₁ = ${formatNumber(lambda1, 4)}`, `λ₂ = ${formatNumber(lambda2, 4)}`],
-        textposition: ['top center', 'middle right'],
-        textfont: { color: LANDSCAPE_COLORS.hessian, size: FONT.size },
-        hoverinfo: 'skip',
-        showlegend: false,
-      });
+      // Labels only where both axes are long enough to carry them apart (the caption has the values).
+      if (Math.min(r1, r2) >= 0.08 * span)
+        data.push({
+          type: 'scatter',
+          mode: 'text',
+          name: 'hessian labels',
+          // Beside each axis, inside its half-length (an end point may sit at the plot's edge).
+          x: [ca + 0.6 * r1 * c, ca - 0.6 * r2 * s],
+          y: [cb + 0.6 * r1 * s, cb + 0.6 * r2 * c],
+          text: [`λ₁ = ${formatNumber(lambda1, 4)}`, `λ₂ = ${formatNumber(lambda2, 4)}`],
+          textposition: ['top center', 'middle right'],
+          textfont: { color: LANDSCAPE_COLORS.hessian, size: FONT.size },
+          hoverinfo: 'skip',
+          showlegend: false,
+        });
     }
     // The current iterate, and the one the history scrubber shows.
     if (count > 0) {
