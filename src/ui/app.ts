@@ -264,14 +264,19 @@ export class App {
     window.addEventListener('hashchange', () => {
       if (location.hash !== this.lastHash) this.loadHash();
     });
-    new IntersectionObserver((entries) => {
-      const visible = entries.some((e) => e.isIntersecting);
-      if (visible === store.tableVisible) return;
-      store.tableVisible = visible;
-      store.dirty.table = true;
-      this.sendSensitivityWindow();
-      this.clock.request();
-    }).observe(byId('sensitivity-table'));
+    // "On screen" includes the 300 px below the fold: the block is ready when the table scrolls in, and
+    // a table at the page's end that its own first draw pushes just below the fold still counts.
+    new IntersectionObserver(
+      (entries) => {
+        const visible = entries.some((e) => e.isIntersecting);
+        if (visible === store.tableVisible) return;
+        store.tableVisible = visible;
+        store.dirty.table = true;
+        this.sendSensitivityWindow();
+        this.clock.request();
+      },
+      { rootMargin: '0px 0px 300px 0px' },
+    ).observe(byId('sensitivity-table'));
     new ResizeObserver(() => this.handles.position()).observe(gd);
 
     this.loadHash();

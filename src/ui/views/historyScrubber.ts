@@ -80,13 +80,15 @@ export class HistoryScrubber {
     if (this.input.value !== String(value)) this.input.value = String(value);
     this.input.disabled = !live || max === min;
     this.input.setAttribute('aria-valuetext', `iteration ${value}${recall ? '' : ' (live)'}`);
-    const kept = live && min > 0 ? ` · iterations ${min}–${max} kept` : '';
     const text = recall
       ? `Showing iteration ${recall.iteration}, not the live run (live: iteration ${max})`
       : live
-        ? `Live · iteration ${max}${kept}`
+        ? `Live · iteration ${max}`
         : 'Live';
     if (this.status.textContent !== text) this.status.textContent = text;
+    // How far back it reaches goes in the tooltip, not the text (whose length must not shift the page).
+    const reach = `Iterations ${min}–${max} of this run can be shown${min > 0 ? ' (older ones are not kept)' : ''}`;
+    if (this.input.title !== reach) this.input.title = reach;
     this.liveButton.disabled = recall === null;
     this.root.classList.toggle('recalling', recall !== null);
     this.root.closest('.stage')?.classList.toggle('history-mode', recall !== null);
