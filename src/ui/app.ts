@@ -534,7 +534,9 @@ export class App {
     d.history = false;
     // The landscape: a few times a second at most (its Plotly call redraws ~15 traces).
     if (d.landscape || d.fields) {
-      if (now - this.lastLandscapeDraw >= LANDSCAPE_DRAW_INTERVAL_MS && !this.landscape.busy) {
+      // While a target is dragged the main chart comes first: the landscape redraws less often then.
+      const interval = LANDSCAPE_DRAW_INTERVAL_MS * (s.draggingKeyframe !== null ? 2.5 : 1);
+      if (now - this.lastLandscapeDraw >= interval && !this.landscape.busy) {
         this.landscape.draw()?.catch((e: unknown) => {
           console.error(e);
           this.showNotice(`The landscape could not be drawn: ${e instanceof Error ? e.message : String(e)}`);
