@@ -253,6 +253,44 @@ describe('landscape message', () => {
     expect(Math.abs(b - 361.8 / 9)).toBeLessThanOrEqual(h);
   });
 
+  test('N = 100,000: a coarser 14 x 14 grid within 2e7 steps, computed in slices while iterations stream on', () => {
+    // A clock that advances 0.5 ms per read, so work takes time and slices end.
+    const time = new FakeTime();
+    const tick = time.now;
+    time.now = (): number => {
+      time.t += 0.5;
+      return tick();
+    };
+    const messages: FromWorker[] = [];
+    let solver: Solver | null = null;
+    solver = createSolver(
+      {
+        postMessage(m) {
+          messages.push(m);
+          if (m.type === 'frame') time.schedule(() => solver?.handle({ type: 'ack', frameId: m.frameId }), 1);
+        },
+      },
+      { now: time.now, schedule: time.schedule },
+    );
+    solvers.push(solver);
+    const s = lectureScenario();
+    s.steps = 100_000;
+    s.dt = 1e-4;
+    s.keyframes = [{ step: 100_000, position: [16, 0], velocity: null, weight: 1 }];
+    solver.handle({ type: 'landscape', on: true });
+    solver.handle(configure(1, s, true));
+    for (let k = 0; k < 400 && landscapes(messages).length === 0; k++) time.advance(20);
+    const l = landscapes(messages)[0]!;
+    expect(l.side).toBe(14);
+    expect(l.gridSteps).toBe(14 * 14 * 100_000);
+    expect(l.gridSteps).toBeLessThanOrEqual(LANDSCAPE_MAX_STEPS);
+    // Frames with new iterations went out while the grid was being computed (it never blocked them).
+    const before = messages.slice(0, messages.indexOf(l)).filter((m) => m.type === 'frame');
+    expect(before.length).toBeGreaterThan(3);
+    const last = before.at(-1)!;
+    expect(last.type === 'frame' && last.iteration).toBeGreaterThan(0);
+  });
+
   test('more than two controls: a slice through the current iterate, labelled, with the path projected', () => {
     const { time, messages, solver } = setup();
     solver.handle({ type: 'landscape', on: true });
