@@ -32,7 +32,17 @@ function longScenario(controls: Scenario['controls']): Scenario {
   return s;
 }
 
-function run(label: string, scenario: Scenario): void {
+interface Figures {
+  side: number;
+  steps: number;
+  totalMs: number;
+  longestMs: number;
+  contourMs: number;
+  lines: number;
+}
+
+/** One grid computed as the worker does (in chunks), timed. */
+function once(scenario: Scenario): Figures {
   const p = new Problem(scenario);
   const side = landscapeSide(p.steps);
   const u = p.initialControls();
@@ -68,18 +78,29 @@ function run(label: string, scenario: Scenario): void {
   for (const level of logLevels(Math.min(...logs), Math.max(...logs)))
     lines += isolines(logs, side, side, level).starts.length - 1;
   const contourMs = performance.now() - c0;
+  return { side, steps, totalMs: total, longestMs: longest, contourMs, lines };
+}
+
+const median = (xs: number[]): number => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)]!;
+
+/** Median (and least) figures of REPEATS grids (the first, with the JIT's warm-up, is left out); on a
+ * shared machine the least is the closer to the code's own cost. */
+const REPEATS = 5;
+function run(label: string, scenario: Scenario): void {
+  once(scenario);
+  const f: Figures[] = [];
+  for (let r = 0; r < REPEATS; r++) f.push(once(scenario));
+  const m = (k: keyof Figures): number => median(f.map((x) => x[k]));
+  const lo = (k: keyof Figures): number => Math.min(...f.map((x) => x[k]));
   console.log(
-    `${label.padEnd(44)} grid ${side} x ${side}  ${steps.toExponential(2)} steps (goal <= ${LANDSCAPE_MAX_STEPS.toExponential(0)})  ` +
-      `${total.toFixed(1)} ms in all, longest chunk ${longest.toFixed(2)} ms, contours ${contourMs.toFixed(2)} ms (${lines} lines)`,
+    `${label.padEnd(48)} grid ${m('side')} x ${m('side')}  ${m('steps').toExponential(2)} steps (goal <= ${LANDSCAPE_MAX_STEPS.toExponential(0)})  ` +
+      `${m('totalMs').toFixed(1)} ms in all, longest chunk ${m('longestMs').toFixed(2)} ms (min ${lo('longestMs').toFixed(2)}), contours ${m('contourMs').toFixed(2)} ms (min ${lo('contourMs').toFixed(2)}) (${m('lines')} lines)`,
   );
 }
 
-console.log('Loss landscape (src/core/landscape.ts), computed in chunks of about 2,000 model steps:');
-run('lecture, N = 9, 2 controls', lectureScenario());
-run('lecture throw, N = 100,000, 2 controls', longScenario('initial-velocity'));
-run('per-step forces, N = 100,000, 200,002 controls', longScenario('both'));
-// Once more, warm (the first pass includes the JIT's warm-up).
-console.log('again, warm:');
+console.log(
+  `Loss landscape (src/core/landscape.ts), medians of ${REPEATS} grids, each computed in chunks of about 2,000 model steps:`,
+);
 run('lecture, N = 9, 2 controls', lectureScenario());
 run('lecture throw, N = 100,000, 2 controls', longScenario('initial-velocity'));
 run('per-step forces, N = 100,000, 200,002 controls', longScenario('both'));
