@@ -18,16 +18,36 @@ export interface Isolines {
   starts: number[];
 }
 
+/**
+ * Per-edge scratch, allocated once at module scope and reused by every call (grown when a grid is
+ * larger). Between calls link0/link1 are all -1 and visited all 0: each call restores the entries it
+ * used, so a call costs the grid scan plus its own crossings, not a fill of every edge.
+ */
+const scratch = {
+  px: new Float64Array(0),
+  py: new Float64Array(0),
+  link0: new Int32Array(0),
+  link1: new Int32Array(0),
+  visited: new Uint8Array(0),
+};
+
+function scratchFor(edges: number): typeof scratch {
+  if (scratch.px.length < edges) {
+    scratch.px = new Float64Array(edges);
+    scratch.py = new Float64Array(edges);
+    scratch.link0 = new Int32Array(edges).fill(-1);
+    scratch.link1 = new Int32Array(edges).fill(-1);
+    scratch.visited = new Uint8Array(edges);
+  }
+  return scratch;
+}
+
 /** The isolines of `values` (nx x ny grid) at `level`, in grid coordinates (i, j). */
 export function isolines(values: ArrayLike<number>, nx: number, ny: number, level: number): Isolines {
   // Edge ids: the horizontal edge from (i, j) to (i+1, j) is 2 (j nx + i), the vertical edge from
   // (i, j) to (i, j+1) is 2 (j nx + i) + 1. Per edge: its crossing point and up to two linked edges
   // (flat typed arrays, no maps: a 61 x 61 grid has 7,442 edges).
-  const edges = 2 * nx * ny;
-  const px = new Float64Array(edges);
-  const py = new Float64Array(edges);
-  const link0 = new Int32Array(edges).fill(-1);
-  const link1 = new Int32Array(edges).fill(-1);
+  const { px, py, link0, link1, visited } = scratchFor(2 * nx * ny);
   const used: number[] = [];
   const v = (i: number, j: number): number => values[j * nx + i]!;
   const crossing = (edge: number): void => {
@@ -116,7 +136,6 @@ export function isolines(values: ArrayLike<number>, nx: number, ny: number, leve
   // Chain: open lines from their ends first (an edge with one link), then the closed loops.
   const xy: number[] = [];
   const starts: number[] = [];
-  const visited = new Uint8Array(edges);
   const walk = (start: number): void => {
     starts.push(xy.length / 2);
     let at = start;
@@ -138,5 +157,10 @@ export function isolines(values: ArrayLike<number>, nx: number, ny: number, leve
   for (const edge of used) if (link1[edge] === -1 && visited[edge] === 0) walk(edge);
   for (const edge of used) if (visited[edge] === 0) walk(edge);
   starts.push(xy.length / 2);
+  for (const edge of used) {
+    link0[edge] = -1;
+    link1[edge] = -1;
+    visited[edge] = 0;
+  }
   return { xy, starts };
 }

@@ -229,6 +229,17 @@ describe('contour lines', () => {
     expect(ys).toEqual([0, 1, 2, 3]);
   });
 
+  test('the reused scratch leaves no trace: the same lines again after other grids and levels', () => {
+    const n = 21;
+    const values = new Float64Array(n * n);
+    for (let j = 0; j < n; j++)
+      for (let i = 0; i < n; i++) values[j * n + i] = (i - 10) ** 2 + (j - 9.5) ** 2;
+    const first = isolines(values, n, n, 30);
+    isolines(Float64Array.of(0, 1, 2, 0, 1, 2), 3, 2, 0.5);
+    isolines(values, n, n, 50);
+    expect(isolines(values, n, n, 30)).toEqual(first);
+  });
+
   test('cells with a non-finite corner are skipped; no level, no line', () => {
     const values = Float64Array.of(0, 1, 0, NaN, 1, 0, 0, 1, 0);
     const lines = isolines(values, 3, 3, 0.5);
