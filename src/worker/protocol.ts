@@ -17,6 +17,7 @@
 import type { ConcreteGradientMethod } from '../core/problem.ts';
 import type { Scenario, ValidationError } from '../core/scenario.ts';
 import type { StopReason } from '../core/optimizers/optimizer.ts';
+import type { LessonNumbers } from '../core/lesson.ts';
 
 /** Which block of the sensitivity table the UI shows: controls col0..col0+ncols-1 at steps step0..step1-1. */
 export interface SensitivityWindow {
@@ -25,6 +26,34 @@ export interface SensitivityWindow {
   step0: number;
   /** Exclusive end; clipped to N + 1. */
   step1: number;
+}
+
+/** What the lesson panel asks of every frame (src/core/lesson.ts computes it). */
+export interface LessonRequest {
+  /** Timestep whose update and matrices the panel shows (under the pointer), or null for the first keyframe's step. */
+  focusStep: number | null;
+  /** Whether frames carry the predicted arc of the last step (the main chart's dashed `predicted` trace). */
+  predicted: boolean;
+}
+
+/** The first-order prediction x_i(u_{k-1}) + (dx_i/du) (u_k - u_{k-1}) of the current iterate's arc. */
+export interface PredictedArc {
+  /** The iteration k - 1 it was made at; the frame's iteration k is the re-simulated arc it predicts. */
+  fromIteration: number;
+  /** Flat [x, y, xdot, ydot] per step, N + 1 states. */
+  trajectory: Float64Array;
+  /** max_i |predicted p_i - re-simulated p_i| in m. */
+  maxGap: number;
+  /** True when the model is linear in u (no drag): the prediction is then exact up to round-off. */
+  linearModel: boolean;
+}
+
+/** The arc of one early iteration of the run, for the slide's "Trajectories" figure. */
+export interface IterationArc {
+  iteration: number;
+  /** Positions [x, y] of steps 0, stride, 2 stride, ..., and always N (thinned when N is large). */
+  positions: Float64Array;
+  stride: number;
 }
 
 /** Iterations per second, or 'max' for as fast as the worker goes. */
@@ -49,6 +78,8 @@ export type ToWorker =
   | { type: 'step' }
   | { type: 'speed'; speed: Speed }
   | { type: 'sensitivities'; window: SensitivityWindow | null }
+  /** What the lesson panel needs in frames (kept across runs), or null when it needs nothing. */
+  | { type: 'lesson'; request: LessonRequest | null }
   /** The UI drew frame `frameId`; the worker may send the next. */
   | { type: 'ack'; frameId: number };
 
@@ -108,6 +139,15 @@ export interface Frame {
   iterationsPerSecond: number;
   /** The requested sensitivity block: [((i - step0) * ncols + jj) * 4 + r] = dx_i[r]/du_{col0+jj}; or null. */
   sensitivities: { window: SensitivityWindow; values: Float64Array } | null;
+  /**
+   * The lesson panel's numbers at this iterate (src/core/lesson.ts): null when no lesson is requested,
+   * absent when not recomputed for this frame (large N at full speed: the previous ones still hold).
+   */
+  lesson?: LessonNumbers | null;
+  /** The prediction of this iterate's arc from the previous iterate (null at iteration 0 or when off; absent as for `lesson`). */
+  predicted?: PredictedArc | null;
+  /** Arcs of the run's first iterations not sent before (the Trajectories figure); absent or empty when none is new. */
+  iterationArcs?: IterationArc[];
 }
 
 export type FromWorker =
@@ -133,5 +173,7 @@ export function frameTransferables(f: Frame): ArrayBuffer[] {
     f.historyGradientNorm,
   ];
   if (f.sensitivities) list.push(f.sensitivities.values);
+  if (f.predicted) list.push(f.predicted.trajectory);
+  for (const a of f.iterationArcs ?? []) list.push(a.positions);
   return list.map((a) => a.buffer as ArrayBuffer);
 }

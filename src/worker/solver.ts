@@ -50,6 +50,8 @@ import type {
 } from './protocol.ts';
 import { frameTransferables } from './protocol.ts';
 import type { Cancel, ScheduleFn } from './scheduler.ts';
+import { IterationArcs } from './iterationArcs.ts';
+import { LessonFrames } from './lessonFrame.ts';
 import { createDefaultScheduler } from './scheduler.ts';
 
 /** Tuning of the solver loop, each with its unit and why it has that value. */
@@ -89,6 +91,10 @@ export const SOLVER_SETTINGS = {
   maxHistory: 1 << 20,
   /** Window of iterationsPerSecond in ms. */
   rateWindowMs: 1000,
+  /** Iterations 0..figureIterations-1 of a run are kept for the "Trajectories" figure (the slide shows ~6). */
+  figureIterations: 12,
+  /** Most positions per arc of that figure (a line of 2000 points is smooth at any N). */
+  figurePoints: 2000,
 };
 
 export type SolverSettings = typeof SOLVER_SETTINGS;
@@ -211,6 +217,8 @@ interface Run {
   directional: DirectionalCheck;
   /** Scratch gradient (nu) for cross-checks and calibration. */
   scratchGradient: Float64Array;
+  /** The arcs of this run's first iterations (the Trajectories figure). */
+  arcs: IterationArcs;
   /** Scratch for forwardSensitivities, grown on demand. */
   sensitivityScratch: Float64Array;
   /** Bumped by every change the UI has not seen; a frame is due while version !== sentVersion. */
@@ -294,6 +302,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   let speed: Speed = 'max';
   /** The sensitivity block the UI shows, or null when the table is hidden. */
   let tableWindow: SensitivityWindow | null = null;
+  /** The lesson panel's request and its per-frame numbers (lessonFrame.ts). */
+  const lesson = new LessonFrames();
   /** frameId awaiting its ack, or null when the UI has credit for one frame. */
   let outstanding: number | null = null;
   let nextFrameId = 1;
@@ -349,6 +359,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       r.recordedIteration = o.iteration;
       history.push(o.iteration, o.objective, o.gradientNorm);
       totalIterations++;
+      if (r.arcs.wants(o.iteration)) r.arcs.record(o.iteration, o.u);
     }
   };
 
@@ -493,6 +504,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     updateChecks(r, t);
     updateStability(r, t);
     const sensitivities = sensitivityBlock(r);
+    const lessonExtras = lesson.extras(p, o, stabilityLimit, playing, t);
     // Last: the trajectory of the iterate itself (optimizers and the extras may leave another in x).
     simulate(p, o.u);
     const keyframes: KeyframeReport[] = [];
@@ -527,6 +539,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       dragStepNumber: finite(dragStepNumber(p)),
       iterationsPerSecond: finite(meter.rate(t, totalIterations)),
       sensitivities,
+      ...lessonExtras,
+      iterationArcs: r.arcs.take(),
     };
     // Take the credit before posting, so a port that answers synchronously cannot double-send.
     outstanding = frame.frameId;
@@ -616,6 +630,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       stability: new StabilityEstimator(problem),
       directional: new DirectionalCheck(problem),
       scratchGradient: new Float64Array(problem.nu),
+      arcs: new IterationArcs(problem, settings.figureIterations, settings.figurePoints),
       sensitivityScratch: new Float64Array(0),
       version: 1,
       sentVersion: 0,
@@ -624,6 +639,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       holdFirstFrame: warmUsable && msg.playing && msg.speed === 'max',
     };
     calibrate(r, t1 - t0, optimizer.evaluations);
+    r.arcs.record(optimizer.iteration, optimizer.u);
+    lesson.invalidate();
     run = r;
     playing = msg.playing;
     speed = msg.speed;
@@ -704,6 +721,11 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
           break;
         case 'sensitivities':
           tableWindow = msg.window;
+          if (run) run.version++;
+          break;
+        case 'lesson':
+          lesson.request = msg.request;
+          lesson.invalidate();
           if (run) run.version++;
           break;
         case 'ack':

@@ -71,7 +71,9 @@ export abstract class Optimizer {
   stopDetail = '';
   /** Gradient evaluations so far (line searches and finite differences make several per iteration). */
   evaluations = 0;
-  private readonly previousU: Float64Array;
+  /** u_{k-1}, the iterate before the last update (meaningful once iteration > 0; equal to u after a
+   * non-finite step was undone). The app predicts the arc of the step u_{k-1} -> u_k from it. */
+  readonly previousU: Float64Array;
   private readonly previousGradient: Float64Array;
 
   constructor(problem: Problem, u0: Float64Array, criteria: Partial<StopCriteria> = {}) {
