@@ -110,6 +110,8 @@ export interface LessonNumbers {
   gravity: number;
   drag: number;
   wind: number[];
+  /** x_0, the start state (position fixed, velocity from u or fixed). */
+  initialState: number[];
   /** x_{i-1} and x_i. */
   previousState: number[];
   state: number[];
@@ -275,6 +277,7 @@ export function lessonNumbers(p: Problem, u: Float64Array, input: LessonInput): 
     gravity: model.gravity,
     drag: model.drag,
     wind: [model.windX, model.windY],
+    initialState: Array.from(x.subarray(0, NX)),
     previousState: Array.from(x.subarray(o, o + NX)),
     state: Array.from(x.subarray(NX * i, NX * i + NX)),
     gravityAcceleration: [0, -model.gravity],

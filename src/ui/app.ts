@@ -49,6 +49,7 @@ import { AppStore } from './store.ts';
 import { hashOf, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
 import { ConvergenceChart } from './views/convergenceChart.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
+import { LessonPanel } from './views/lessonPanel.ts';
 import { MainChart } from './views/mainChart.ts';
 import { ParameterPanel } from './views/parameterPanel.ts';
 import { Readout } from './views/readout.ts';
@@ -99,6 +100,9 @@ export class App {
   private readonly transport: Transport;
   private readonly handles: TargetHandles;
   private readonly keyframePanel: KeyframePanel;
+  private readonly lessonPanel: LessonPanel;
+  /** The lesson request last sent to the worker (JSON), so only changes are sent. */
+  private lessonRequestSent = '';
   /** The scenario the keyframe panel's texts were last brought up to date with. */
   private seenScenario: Scenario | null = null;
   private readonly notice: HTMLElement;
@@ -224,6 +228,15 @@ export class App {
         speed: (i) => this.setSpeed(i),
       },
     );
+
+    this.lessonPanel = new LessonPanel(byId('lesson-slot'), store, {
+      requestChanged: () => this.sendLessonRequest(),
+      redrawChart: () => {
+        store.dirty.chart = true;
+        this.clock.request();
+      },
+    });
+    this.sendLessonRequest();
 
     byId('export-csv').addEventListener('click', () => this.exportCsv());
     byId('export-scenario').addEventListener('click', () =>
@@ -351,6 +364,15 @@ export class App {
     );
   }
 
+  /** Tells the worker what the lesson panel needs (the focus step, the prediction), when it changed. */
+  private sendLessonRequest(): void {
+    const request = this.lessonPanel.request();
+    const json = JSON.stringify(request);
+    if (json === this.lessonRequestSent) return;
+    this.lessonRequestSent = json;
+    this.solver.send({ type: 'lesson', request });
+  }
+
   private sendSensitivityWindow(): void {
     this.solver.send({ type: 'sensitivities', window: this.windowForWorker() });
   }
@@ -430,6 +452,9 @@ export class App {
     d.keyframes = false;
     if (d.readout || d.fields) this.gauge.draw();
     if (d.transport) this.transport.draw();
+    this.sendLessonRequest(); // the table highlight or the selected keyframe may have moved the focus step
+    if (d.lesson) this.lessonPanel.draw();
+    d.lesson = false;
     d.chart = d.readout = d.fields = d.transport = false;
     if (s.tableVisible) d.table = false;
 

@@ -6,8 +6,8 @@
  * after drawing. No physics is computed here: every number about the arc comes from the worker.
  */
 import { cloneScenario, lectureScenario } from '../core/index.ts';
-import type { ControlMode, Scenario } from '../core/index.ts';
-import type { Frame, SensitivityWindow, Speed } from '../worker/protocol.ts';
+import type { ControlMode, LessonNumbers, Scenario } from '../core/index.ts';
+import type { Frame, IterationArc, PredictedArc, SensitivityWindow, Speed } from '../worker/protocol.ts';
 import type { FieldId, FieldTexts } from './fields.ts';
 import { fieldTextsOf } from './fields.ts';
 import type { ObjectiveTexts } from './objectiveEditing.ts';
@@ -85,6 +85,8 @@ export interface Dirty {
   transport: boolean;
   /** The controls and keyframes panel (its texts; residuals follow every frame). */
   keyframes: boolean;
+  /** The lesson panel (the lecture's steps with the current numbers). */
+  lesson: boolean;
 }
 
 export class AppStore {
@@ -140,7 +142,24 @@ export class AppStore {
     fields: true,
     transport: true,
     keyframes: true,
+    lesson: true,
   };
+
+  // ---- The lesson (src/ui/views/lessonPanel.ts, lessonTraces.ts) ----
+  /** The lesson step shown, 1..5 (the lecture's order). */
+  lessonStep = 1;
+  /** The worker's lesson numbers for the latest iterate that carried them (null: none yet). */
+  lesson: LessonNumbers | null = null;
+  /** The prediction of the current arc from the previous iterate (null at iteration 0 or when off). */
+  predicted: PredictedArc | null = null;
+  /** Whether the main chart draws the predicted arc (and the worker computes it). */
+  showPredicted = true;
+  /** Whether the main chart draws the slide's "Trajectories" figure (iterations 0, 1, ... in colours). */
+  showTrajectories = false;
+  /** The current run's first iterations' arcs, in iteration order (the worker bounds their number). */
+  iterationArcs: IterationArc[] = [];
+  /** Run the iteration arcs belong to. */
+  arcsRunId = -1;
 
   get speed(): Speed {
     return SPEEDS[this.speedIndex] ?? 'max';
@@ -200,9 +219,22 @@ export class AppStore {
       if (this.ghosts.length > GHOST_COUNT) this.ghosts.shift();
     }
     this.frame = f;
+    this.acceptLesson(f);
     if (f.runId === this.runId && (f.iteration > 0 || f.stop !== null)) this.runShowedProgress = true;
     this.dirty.chart = this.dirty.convergence = this.dirty.table = this.dirty.readout = true;
     this.dirty.transport = true; // Play/Pause depends on whether the run has stopped
+  }
+
+  /** The lesson's parts of a frame: absent fields keep the last ones (the worker skipped them). */
+  private acceptLesson(f: Frame): void {
+    if (f.lesson !== undefined) this.lesson = f.lesson;
+    if (f.predicted !== undefined) this.predicted = f.predicted;
+    if (f.runId !== this.arcsRunId) {
+      this.iterationArcs = [];
+      this.arcsRunId = f.runId;
+    }
+    for (const a of f.iterationArcs ?? []) this.iterationArcs.push(a);
+    this.dirty.lesson = true;
   }
 
   /** Whether the app is playing but the current run has stopped (converged, diverged, at its limit). */

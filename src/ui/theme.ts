@@ -29,3 +29,28 @@ export const FONT = {
 
 /** Opacity of the newest ghost arc; older ones fade linearly towards 0. */
 export const GHOST_OPACITY = 0.45;
+
+/**
+ * The lesson's marks on the main chart: the predicted arc (dashed, orange against the blue arc), the
+ * highlight behind the controls' arrows, and one colour per iteration of the "Trajectories" figure
+ * (Okabe-Ito's colour-blind-safe set first, then darker extras, all readable on white).
+ */
+export const LESSON_COLORS = {
+  predicted: '#e8590c',
+  controlsHalo: '#ffd43b',
+  timestep: '#495057',
+  iterations: [
+    '#0072b2',
+    '#e69f00',
+    '#009e73',
+    '#d55e00',
+    '#cc79a7',
+    '#56b4e9',
+    '#000000',
+    '#8c564b',
+    '#7f3c8d',
+    '#11a579',
+    '#3969ac',
+    '#b8860b',
+  ],
+} as const;

@@ -53,8 +53,8 @@ export class IterationArcs {
       this.buffer[w++] = finite(x[NX * i + 1]!);
     }
     if (n % this.stride !== 0) {
-      this.buffer[w++] = finite(x[NX * n]!);
-      this.buffer[w++] = finite(x[NX * n + 1]!);
+      this.buffer[w] = finite(x[NX * n]!);
+      this.buffer[w + 1] = finite(x[NX * n + 1]!);
     }
     this.iterations[this.count++] = iteration;
   }

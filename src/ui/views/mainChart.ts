@@ -34,6 +34,7 @@ import { COLORS, FONT, GHOST_OPACITY } from '../theme.ts';
 import { formatNumber } from '../format.ts';
 import { plotGeometry } from '../plotlyAxes.ts';
 import { decimateTrajectoryCached, trajectoryBoundsCached } from '../decimate.ts';
+import { addLessonTraces, lessonLayout } from './lessonTraces.ts';
 
 interface View {
   x0: number;
@@ -291,7 +292,9 @@ export class MainChart {
       });
     }
 
-    return { data, layout: this.layout(v) };
+    // The lesson's traces (lessonTraces.ts): numbered timesteps, the predicted arc, the Trajectories figure.
+    addLessonTraces(data, store, keepSteps);
+    return { data, layout: lessonLayout(this.layout(v), store) };
   }
 
   /**

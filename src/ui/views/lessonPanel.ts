@@ -1,0 +1,767 @@
+/**
+ * The lesson panel: the lecture's method in its order, five steps (discretize, controls, objective,
+ * sensitivities, update), each written as formulas with the current iterate's numbers plugged in,
+ * updated live as the target moves or the iteration advances. It shows the worker's `lesson` numbers
+ * (src/core/lesson.ts) as MathML; it computes no physics (only the display's own arithmetic, such as
+ * x_9 − x̂ for a printed difference).
+ *
+ * Navigation: Previous / Next buttons, a row of step buttons, and keys N / B or PageDown / PageUp (a
+ * presenter's clicker sends those), which act wherever the focus is except inside a text field.
+ * Options under the steps turn the chart's predicted arc and the "Trajectories" figure on and off.
+ */
+import type { LessonKeyframe, LessonNumbers } from '../../core/index.ts';
+import type { LessonRequest } from '../../worker/protocol.ts';
+import type { AppStore } from '../store.ts';
+import {
+  column,
+  deriv,
+  inline,
+  math,
+  matrix,
+  mi,
+  mn,
+  mnp,
+  mo,
+  mrow,
+  msub,
+  msup,
+  mtext,
+  num,
+  squared,
+  sub,
+} from '../mathml.ts';
+
+export interface LessonEvents {
+  /** Something the worker must know changed (the focus step, the prediction on or off). */
+  requestChanged(): void;
+  /** The chart must be redrawn (the step's marks, the figure or the prediction toggled). */
+  redrawChart(): void;
+}
+
+/** The steps' titles, in the lecture's order. */
+export const LESSON_STEPS = [
+  'Discretize',
+  'Controls (“god forces”)',
+  'Objective',
+  'Sensitivities',
+  'Update',
+] as const;
+
+/** Most keyframe terms written out one by one (the rest are summed in one line). */
+const MAX_TERMS = 6;
+
+/** How the optimizers are called in the update step. */
+const METHOD_TEXT: Record<string, string> = {
+  gd: 'fixed-step gradient descent',
+  'gd-line-search': 'gradient descent with a backtracking line search',
+  momentum: 'Nesterov momentum',
+  adam: 'Adam',
+  'gauss-newton': 'Gauss–Newton / Levenberg–Marquardt',
+};
+
+/** The state components' symbols, in the state's order. */
+const STATE = ['x', 'y', 'ẋ', 'ẏ'] as const;
+
+/** Whether a key press comes from inside a text field (where N, B and PageUp/Down keep their meaning). */
+export function inTextField(target: EventTarget | null): boolean {
+  const el = target as HTMLElement | null;
+  if (!el || typeof el.closest !== 'function') return false;
+  if (el.closest('textarea, select, [contenteditable=""], [contenteditable="true"]')) return true;
+  const input = el.closest('input');
+  if (!input) return false;
+  return !['range', 'checkbox', 'radio', 'button', 'submit', 'reset', 'color', 'file'].includes(input.type);
+}
+
+export class LessonPanel {
+  readonly root: HTMLElement;
+  private readonly store: AppStore;
+  private readonly events: LessonEvents;
+  private readonly steps: HTMLElement[] = [];
+  private readonly stepButtons: HTMLButtonElement[] = [];
+  private readonly prev: HTMLButtonElement;
+  private readonly next: HTMLButtonElement;
+  private readonly where: HTMLElement;
+  private readonly predictedToggle: HTMLInputElement;
+  private readonly trajectoriesToggle: HTMLInputElement;
+  private readonly predictedNote: HTMLElement;
+  private readonly trajectoriesNote: HTMLElement;
+  /** Markup last written per step (a frame that changes nothing rewrites nothing). */
+  private readonly written: string[] = [];
+
+  constructor(slot: HTMLElement, store: AppStore, events: LessonEvents) {
+    this.store = store;
+    this.events = events;
+    const root = document.createElement('section');
+    root.className = 'card lesson';
+    root.dataset.testid = 'lesson';
+    root.setAttribute('aria-labelledby', 'lesson-title');
+    root.innerHTML = `
+      <div class="lesson-head">
+        <h2 id="lesson-title">The method, step by step <small>the lecture’s steps with this iterate’s numbers</small></h2>
+        <div class="lesson-nav" role="group" aria-label="Lesson steps">
+          <button type="button" class="lesson-prev" data-testid="lesson-prev" aria-keyshortcuts="B PageUp">◀ Previous</button>
+          <ol class="lesson-tabs"></ol>
+          <button type="button" class="lesson-next" data-testid="lesson-next" aria-keyshortcuts="N PageDown">Next ▶</button>
+        </div>
+      </div>
+      <p class="lesson-where" data-testid="lesson-where"></p>
+      <div class="lesson-body"></div>
+      <div class="lesson-options">
+        <label><input type="checkbox" data-testid="toggle-predicted" /> predicted arc (dashed)</label>
+        <span class="lesson-note" data-testid="predicted-note"></span>
+        <label><input type="checkbox" data-testid="toggle-trajectories" /> “Trajectories” figure</label>
+        <span class="lesson-note" data-testid="trajectories-note"></span>
+      </div>`;
+    slot.appendChild(root);
+    this.root = root;
+    const q = <T extends Element>(sel: string): T => root.querySelector<T>(sel)!;
+    this.prev = q('.lesson-prev');
+    this.next = q('.lesson-next');
+    this.where = q('.lesson-where');
+    this.predictedToggle = q('[data-testid="toggle-predicted"]');
+    this.trajectoriesToggle = q('[data-testid="toggle-trajectories"]');
+    this.predictedNote = q('[data-testid="predicted-note"]');
+    this.trajectoriesNote = q('[data-testid="trajectories-note"]');
+    const tabs = q<HTMLOListElement>('.lesson-tabs');
+    const body = q('.lesson-body');
+    LESSON_STEPS.forEach((title, k) => {
+      const li = document.createElement('li');
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.className = 'lesson-tab';
+      b.dataset.testid = `lesson-tab-${k + 1}`;
+      b.textContent = `${k + 1}. ${title}`;
+      b.addEventListener('click', () => this.go(k + 1));
+      li.appendChild(b);
+      tabs.appendChild(li);
+      this.stepButtons.push(b);
+      const sec = document.createElement('section');
+      sec.className = 'lesson-step';
+      sec.dataset.testid = `lesson-step-${k + 1}`;
+      sec.setAttribute('aria-label', `Step ${k + 1}: ${title}`);
+      sec.hidden = true;
+      body.appendChild(sec);
+      this.steps.push(sec);
+      this.written.push('');
+    });
+    this.prev.addEventListener('click', () => this.go(this.store.lessonStep - 1));
+    this.next.addEventListener('click', () => this.go(this.store.lessonStep + 1));
+    this.predictedToggle.checked = store.showPredicted;
+    this.trajectoriesToggle.checked = store.showTrajectories;
+    this.predictedToggle.addEventListener('change', () => {
+      store.showPredicted = this.predictedToggle.checked;
+      store.dirty.lesson = true;
+      this.events.requestChanged();
+      this.events.redrawChart();
+    });
+    this.trajectoriesToggle.addEventListener('change', () => {
+      store.showTrajectories = this.trajectoriesToggle.checked;
+      store.dirty.lesson = true;
+      this.events.redrawChart();
+    });
+    // Capture phase: the keys work wherever the focus is (a focused target handle included), except
+    // while typing in a text field.
+    window.addEventListener('keydown', (e) => this.onKey(e), true);
+  }
+
+  /** What the worker should compute for the panel. */
+  request(): LessonRequest {
+    const s = this.store;
+    const selected = s.scenario.keyframes[s.selectedKeyframe] ?? s.scenario.keyframes[0];
+    return { focusStep: s.highlightStep ?? selected?.step ?? null, predicted: s.showPredicted };
+  }
+
+  /** Shows lesson step k (clamped to 1..5). */
+  go(k: number): void {
+    const s = this.store;
+    const step = Math.max(1, Math.min(LESSON_STEPS.length, k));
+    if (step === s.lessonStep) return;
+    s.lessonStep = step;
+    s.dirty.lesson = true;
+    this.events.redrawChart();
+  }
+
+  private onKey(e: KeyboardEvent): void {
+    if (e.defaultPrevented || e.ctrlKey || e.metaKey || e.altKey || inTextField(e.target)) return;
+    let delta = 0;
+    if (e.key === 'n' || e.key === 'N' || e.key === 'PageDown') delta = 1;
+    else if (e.key === 'b' || e.key === 'B' || e.key === 'PageUp') delta = -1;
+    if (delta === 0) return;
+    e.preventDefault();
+    e.stopPropagation();
+    this.go(this.store.lessonStep + delta);
+  }
+
+  draw(): void {
+    const s = this.store;
+    const active = s.lessonStep;
+    this.prev.disabled = active <= 1;
+    this.next.disabled = active >= LESSON_STEPS.length;
+    this.stepButtons.forEach((b, k) => {
+      if (k + 1 === active) b.setAttribute('aria-current', 'step');
+      else b.removeAttribute('aria-current');
+    });
+    this.steps.forEach((sec, k) => (sec.hidden = k + 1 !== active));
+    const l = s.lesson;
+    this.where.textContent = l
+      ? `Iteration ${l.iteration} of this run · timestep i = ${l.step} (point at a column of the sensitivity table to choose i)`
+      : 'Waiting for the solver…';
+    if (l) {
+      const html = this.stepMarkup(active, l);
+      if (html !== this.written[active - 1]) {
+        this.steps[active - 1]!.innerHTML = html;
+        this.written[active - 1] = html;
+      }
+    }
+    this.drawNotes();
+  }
+
+  private drawNotes(): void {
+    const s = this.store;
+    const p = s.predicted;
+    const f = s.frame;
+    let note: string;
+    if (!s.showPredicted) note = 'off';
+    else if (!p || !f || p.fromIteration !== f.iteration - 1)
+      note = 'shown once the optimizer has taken a step (from iteration 1 on)';
+    else if (p.linearModel)
+      note = `iteration ${p.fromIteration} → ${f.iteration}: it lies on the re-simulated arc (largest gap ${num(p.maxGap, 2)} m): the model is linear in u, so the first-order prediction is exact`;
+    else
+      note = `iteration ${p.fromIteration} → ${f.iteration}: up to ${num(p.maxGap, 3)} m from the re-simulated arc: with drag the model is nonlinear in u and the sensitivities only linearize it`;
+    this.predictedNote.textContent = note;
+    const n = s.iterationArcs.length;
+    this.trajectoriesNote.textContent = !s.showTrajectories
+      ? 'off'
+      : n === 0
+        ? 'waiting for the run’s first iterate'
+        : `iterations 0–${s.iterationArcs[n - 1]!.iteration} of this run, each in its colour (the first 12 are kept; Reset starts a new run)`;
+  }
+
+  private stepMarkup(k: number, l: LessonNumbers): string {
+    switch (k) {
+      case 1:
+        return this.discretize(l);
+      case 2:
+        return this.controls(l);
+      case 3:
+        return this.objective(l);
+      case 4:
+        return this.sensitivities(l);
+      default:
+        return this.update(l);
+    }
+  }
+
+  // ---- 1. Discretize ----
+
+  private discretize(l: LessonNumbers): string {
+    const i = l.step;
+    const hasDrag = l.drag !== 0;
+    const hasForce = l.inputJacobian !== null;
+    const aParts = [mrow(mo('('), mn(0), mo(','), mo('−'), mi('g'), mo(')'))];
+    if (hasDrag)
+      aParts.push(
+        mrow(
+          mo('−'),
+          mi('c'),
+          mo('|'),
+          mi('v'),
+          mo('−'),
+          mi('w'),
+          mo('|'),
+          mo('('),
+          mi('v'),
+          mo('−'),
+          mi('w'),
+          mo(')'),
+        ),
+      );
+    if (hasForce) aParts.push(mrow(mo('+'), sub('a', 'i')));
+    const rule = math(
+      mrow(
+        sub('x', 'i+1'),
+        mo('='),
+        mi('S'),
+        mrow(mo('('), sub('x', 'i'), mo(')')),
+        mo(':'),
+        column([mrow(sub('x', 'i+1')), mrow(sub('y', 'i+1')), mrow(sub('ẋ', 'i+1')), mrow(sub('ẏ', 'i+1'))]),
+        mo('='),
+        column([
+          mrow(sub('x', 'i'), mo('+'), mi('Δt'), sub('ẋ', 'i')),
+          mrow(sub('y', 'i'), mo('+'), mi('Δt'), sub('ẏ', 'i')),
+          mrow(sub('ẋ', 'i'), mo('+'), mi('Δt'), sub('a', 'x')),
+          mrow(sub('ẏ', 'i'), mo('+'), mi('Δt'), sub('a', 'y')),
+        ]),
+      ),
+    );
+    const accel = math(mrow(mi('a'), mo('='), ...aParts));
+    const params = [`Δt = ${num(l.dt)} s`, `g = ${num(l.gravity)} m/s²`];
+    if (hasDrag)
+      params.push(`c = ${num(l.drag)} /m`, `wind w = (${num(l.wind[0]!)}, ${num(l.wind[1]!)}) m/s`);
+    // The worked step x_{i-1} -> x_i with this iterate's numbers.
+    const a = l.previousState;
+    const b = l.state;
+    const acc = [0, 1].map(
+      (c) => l.gravityAcceleration[c]! + l.dragAcceleration[c]! + l.forceAcceleration[c]!,
+    );
+    const line = (c: number): string => {
+      const v = c < 2 ? a[c + 2]! : acc[c - 2]!;
+      const rate = c < 2 ? sub(STATE[c + 2]!, i - 1) : sub('a', c === 2 ? 'x' : 'y');
+      return math(
+        mrow(
+          sub(STATE[c]!, i),
+          mo('='),
+          sub(STATE[c]!, i - 1),
+          mo('+'),
+          mi('Δt'),
+          rate,
+          mo('='),
+          mn(a[c]!),
+          mo('+'),
+          mn(l.dt),
+          mo('·'),
+          mnp(v),
+          mo('='),
+          mn(b[c]!),
+        ),
+      );
+    };
+    let accText = '';
+    if (hasDrag || hasForce) {
+      const parts = [
+        mrow(mo('('), mn(l.gravityAcceleration[0]!), mo(','), mn(l.gravityAcceleration[1]!), mo(')')),
+      ];
+      if (hasDrag)
+        parts.push(
+          mo('+'),
+          mrow(mo('('), mn(l.dragAcceleration[0]!, 5), mo(','), mn(l.dragAcceleration[1]!, 5), mo(')')),
+        );
+      if (hasForce)
+        parts.push(
+          mo('+'),
+          mrow(mo('('), mn(l.forceAcceleration[0]!, 5), mo(','), mn(l.forceAcceleration[1]!, 5), mo(')')),
+        );
+      accText = math(
+        mrow(
+          msub(mi('a'), mn(i - 1)),
+          mo('='),
+          ...parts,
+          mo('='),
+          mrow(mo('('), mn(acc[0]!, 6), mo(','), mn(acc[1]!, 6), mo(')')),
+        ),
+      );
+      accText = `<p>The acceleration during that step (m/s²)${hasDrag ? `: gravity, drag at |v − w| = ${num(l.relativeSpeed, 5)} m/s` : ': gravity'}${hasForce ? ' and the god force' : ''}:</p>${accText}`;
+    }
+    return `
+      <h3>1. Discretize: the simulation is a function applied step by step</h3>
+      <p>Time runs in N = ${l.steps} steps of ${params.join(', ')}. One step of the model (explicit Euler: the position moves with the <em>old</em> velocity):</p>
+      ${rule}${accel}
+      <p>Step i = ${i} of this iterate, with its numbers:</p>
+      <div class="lesson-lines">${[0, 1, 2, 3].map(line).join('')}</div>
+      ${accText}
+      <p class="lesson-aside">The dots of the arc are numbered i = 0 … ${l.steps}${l.steps + 1 > 24 ? ' (every few steps when N is large)' : ''}.</p>`;
+  }
+
+  // ---- 2. Controls ----
+
+  private controls(l: LessonNumbers): string {
+    const names = uNames(l);
+    const velocity = l.columnNames[0] === 'v0x';
+    const forces = l.inputJacobian !== null;
+    const parts: string[] = ['<h3>2. Controls: what the optimizer may change</h3>'];
+    if (velocity) {
+      parts.push(
+        `<p>In the lecture’s example u is the initial velocity${forces ? ', and here also a god force per step' : ''}. The <strong>green arrow</strong> on the chart is v₀ (highlighted now).</p>`,
+        math(
+          mrow(
+            mi('u'),
+            mo('='),
+            mrow(mo('('), names[0]!, mo(','), names[1]!, mo(')')),
+            mo('='),
+            sub('v', 0),
+            mo('='),
+            mrow(mo('('), mn(l.controls[0]!), mo(','), mn(l.controls[1]!), mo(')')),
+            mtext(' m/s'),
+          ),
+        ),
+        math(
+          mrow(
+            sub('x', 0),
+            mo('='),
+            mrow(
+              mo('['),
+              sub('x', 's'),
+              mo(','),
+              sub('y', 's'),
+              mo(','),
+              names[0]!,
+              mo(','),
+              names[1]!,
+              mo(']'),
+            ),
+            mo('='),
+            mrow(mo('['), l.initialState.map((v) => mn(v)).join(mo(',')), mo(']')),
+          ),
+        ),
+      );
+    }
+    if (forces) {
+      const i = l.step;
+      parts.push(
+        `<p>${velocity ? 'Besides' : 'Here'} u holds a <strong>god force</strong> a<sub>i</sub> (an acceleration in m/s²) for every step i = 0 … ${l.steps - 1}: it alters the simulation as it runs, x<sub>i+1</sub> = S<sub>i</sub>(x<sub>i</sub>, a<sub>i</sub>). The <strong>purple arrows</strong> are these forces (highlighted now). In all, u has ${l.controlCount} numbers.</p>`,
+        math(
+          mrow(
+            sub('x', 'i+1'),
+            mo('='),
+            mi('S'),
+            mrow(mo('('), sub('x', 'i'), mo(')')),
+            mo('+'),
+            column([
+              mn(0),
+              mn(0),
+              mrow(mi('Δt'), msub(mi('a'), mi('i,x'))),
+              mrow(mi('Δt'), msub(mi('a'), mi('i,y'))),
+            ]),
+            mo(','),
+            mspaceText(),
+            msub(mi('a'), mn(i - 1)),
+            mo('='),
+            mrow(mo('('), mn(l.forceAcceleration[0]!, 6), mo(','), mn(l.forceAcceleration[1]!, 6), mo(')')),
+          ),
+        ),
+      );
+    }
+    parts.push(
+      `<p class="lesson-aside">The states follow from u by simulation, x = x(u): the method stacks all of spacetime, x = [x₀, …, x<sub>N</sub>], and changes u so the whole arc meets the goal.</p>`,
+    );
+    return parts.join('');
+  }
+
+  // ---- 3. Objective ----
+
+  private objective(l: LessonNumbers): string {
+    const kfs = l.keyframes;
+    const shown = kfs.slice(0, MAX_TERMS);
+    const lines = shown.map((k, n) => keyframeTermLine(k, n, kfs.length));
+    const restSum = kfs.slice(MAX_TERMS).reduce((a, k) => a + k.term, 0);
+    const general = math(
+      mrow(
+        mi('φ'),
+        mo('='),
+        mo('∑'),
+        sub('w', 'k'),
+        mrow(
+          mo('('),
+          msup(
+            mrow(mo('|'), msub(mi('p'), msub(mi('s'), mi('k'))), mo('−'), msub(mi('p̂'), mi('k')), mo('|')),
+            mn(2),
+          ),
+          kfs.some((k) => k.hasVelocity)
+            ? mrow(
+                mo('+'),
+                msup(
+                  mrow(
+                    mo('|'),
+                    msub(mi('v'), msub(mi('s'), mi('k'))),
+                    mo('−'),
+                    msub(mi('v̂'), mi('k')),
+                    mo('|'),
+                  ),
+                  mn(2),
+                ),
+              )
+            : '',
+          mo(')'),
+        ),
+        l.effortWeight > 0
+          ? mrow(mo('+'), mi('λ'), mo('∑'), msup(mrow(mo('|'), sub('a', 'i'), mo('|')), mn(2)))
+          : '',
+      ),
+    );
+    const parts = ['<h3>3. Objective: one number that says how far from the goal</h3>'];
+    if (kfs.length === 1 && l.effortWeight === 0) {
+      parts.push(
+        `<p>The goal: be at the target (x̂, ŷ) at step k = ${kfs[0]!.step}. Lower is better; 0 means the ball is there.</p>`,
+        lines[0]!,
+      );
+    } else {
+      parts.push(
+        `<p>Each keyframe k adds its weighted squared miss at its step s<sub>k</sub>${l.effortWeight > 0 ? '; the effort term keeps the god forces small' : ''}:</p>`,
+        general,
+        `<div class="lesson-lines">${lines.join('')}</div>`,
+      );
+      if (kfs.length > MAX_TERMS)
+        parts.push(`<p>… and ${kfs.length - MAX_TERMS} more keyframes, adding ${num(restSum)}.</p>`);
+      const terms = kfs.map((k) => mn(k.term));
+      if (l.effortWeight > 0) {
+        parts.push(
+          math(
+            mrow(
+              mi('λ'),
+              mo('∑'),
+              msup(mrow(mo('|'), sub('a', 'i'), mo('|')), mn(2)),
+              mo('='),
+              mn(l.effortWeight),
+              mo('·'),
+              mn(l.effortSum),
+              mo('='),
+              mn(l.effortTerm),
+            ),
+          ),
+        );
+        terms.push(mn(l.effortTerm));
+      }
+      const shownTerms = terms.length > MAX_TERMS + 1 ? [...terms.slice(0, MAX_TERMS), mo('…')] : terms;
+      parts.push(
+        math(
+          mrow(
+            mi('φ'),
+            mo('='),
+            shownTerms.join(mo('+')),
+            mo('='),
+            `<mn data-testid="lesson-objective">${num(l.objective)}</mn>`,
+          ),
+        ),
+      );
+    }
+    return parts.join('');
+  }
+
+  // ---- 4. Sensitivities ----
+
+  private sensitivities(l: LessonNumbers): string {
+    const i = l.step;
+    const n = l.columns.length;
+    const names = uNames(l);
+    const uVec = mrow(mo('('), names.join(mo(',')), mo(')'));
+    const dx = (s: number | string): string => deriv(sub('x', s), mi('u'));
+    const parts = [
+      '<h3>4. Sensitivities: how each state moves when u moves</h3>',
+      `<p>Shown for u = ${inline(uVec)}${l.controlCount > n ? ` (2 of the ${l.controlCount} controls: ${l.columnNames.join(', ')})` : ''} and timestep i = ${i}. The start:</p>`,
+      math(mrow(dx(0), mo('='), matrix(l.initialSensitivity, 4, n, 'lesson-dx0du'))),
+      `<p>One step’s Jacobian at x<sub>${i - 1}</sub>${l.drag !== 0 ? ', its velocity block I + Δt D holding the drag derivative D = −c(|r| I + r rᵀ/|r|)' : ''}:</p>`,
+      math(
+        mrow(deriv(sub('x', i), sub('x', i - 1)), mo('='), matrix(l.stateJacobian, 4, 4, 'lesson-jacobian')),
+      ),
+    ];
+    if (l.drag !== 0)
+      parts.push(
+        `<p class="lesson-aside">with r = v<sub>${i - 1}</sub> − w = (${num(l.relativeVelocity[0]!, 5)}, ${num(l.relativeVelocity[1]!, 5)}) m/s, |r| = ${num(l.relativeSpeed, 5)} m/s, c = ${num(l.drag)} /m.</p>`,
+      );
+    const hasExplicit = l.explicitSensitivity.some((v) => v !== 0);
+    parts.push(
+      '<p>The recursion runs alongside the simulation (forward sensitivities, one column per control):</p>',
+      math(
+        mrow(
+          dx('i'),
+          mo('='),
+          deriv(sub('x', 'i'), sub('x', 'i−1')),
+          dx('i−1'),
+          mo('+'),
+          mfracPartial(sub('x', 'i'), mi('u')),
+        ),
+      ),
+      math(
+        mrow(
+          dx(i),
+          mo('='),
+          matrix(l.stateJacobian, 4, 4),
+          matrix(l.previousSensitivity, 4, n),
+          hasExplicit ? mrow(mo('+'), matrix(l.explicitSensitivity, 4, n)) : '',
+          mo('='),
+          matrix(l.sensitivity, 4, n, 'lesson-dxdu'),
+        ),
+      ),
+    );
+    if (!hasExplicit)
+      parts.push(
+        `<p class="lesson-aside">∂x<sub>${i}</sub>/∂u = 0 here: ${l.inputJacobian ? 'these controls act at other steps' : 'u acts only through x₀'}.</p>`,
+      );
+    parts.push('<p>The chain rule, worked to numbers:</p>');
+    for (let jj = 0; jj < n; jj++) parts.push(chainRule(l, jj, names[jj]!));
+    return parts.join('');
+  }
+
+  // ---- 5. Update ----
+
+  private update(l: LessonNumbers): string {
+    const names = uNames(l);
+    const n = l.columns.length;
+    const vec = (v: number[]): string => mrow(mo('('), v.map((x) => mn(x)).join(mo(',')), mo(')'));
+    const parts = ['<h3>5. Update: move u against the gradient</h3>'];
+    const partial =
+      l.controlCount > n
+        ? ` (shown for ${l.columnNames.join(', ')}, 2 of the ${l.controlCount} controls)`
+        : '';
+    if (l.method === 'gd' && l.nextControls) {
+      parts.push(
+        `<p>Fixed-step gradient descent with α = ${num(l.stepSize)}${partial}:</p>`,
+        math(mrow(mi('u'), mo('←'), mi('u'), mo('−'), mi('α'), mo('∇'), mi('φ'))),
+        math(
+          mrow(
+            vec(l.controls),
+            mo('−'),
+            mn(l.stepSize),
+            mo('·'),
+            vec(l.gradient),
+            mo('='),
+            `<mrow data-testid="lesson-next-u">${vec(l.nextControls)}</mrow>`,
+          ),
+        ),
+        `<p>That is u at iteration ${l.iteration + 1}.</p>`,
+      );
+    } else {
+      parts.push(
+        `<p>The lecture moves u by u ← u − α∇φ. This run uses <strong>${METHOD_TEXT[l.method] ?? l.method}</strong>, which chooses its own step from the same gradient${partial}.</p>`,
+        math(mrow(mo('∇'), mi('φ'), mo('='), vec(l.gradient))),
+      );
+      if (l.previousControls)
+        parts.push(
+          `<p>Its last step, iteration ${l.iteration - 1} → ${l.iteration}:</p>`,
+          math(mrow(vec(l.previousControls), mo('→'), vec(l.controls))),
+        );
+    }
+    void names;
+    // Why the fixed step oscillates: the error factor 1 - alpha lambda_max.
+    if (l.lambdaMax !== null && l.stabilityLimit !== null && l.stabilityFactor !== null) {
+      const inv = 1 / l.stabilityLimit;
+      const fraction =
+        Math.abs(inv - Math.round(inv)) < 1e-6 * inv && inv >= 2 ? ` = 1/${Math.round(inv)}` : '';
+      const f = l.stabilityFactor;
+      const verdict =
+        f <= -1
+          ? `below −1: every step overshoots further than the last, so fixed-step descent <strong>diverges</strong>; α must stay under 2/λ<sub>max</sub>.`
+          : f < 0
+            ? `negative, so every step <strong>overshoots</strong> the answer and the gradient changes sign each iteration: the iterates oscillate. Since |${num(f, 4)}| &lt; 1 they still converge, the error shrinking by that factor per step.`
+            : `between 0 and 1: each step lands short of the answer, without overshooting, and the error shrinks by ${num(f, 4)} per step.`;
+      parts.push(
+        `<h4>Why α = ${num(l.stepSize)} ${f < 0 && f > -1 ? 'oscillates' : f <= -1 ? 'diverges' : 'converges smoothly'}</h4>`,
+        `<p>Near the answer φ is a bowl with curvature (Hessian) 2JᵀJ, and one fixed step multiplies the error by 1 − α λ for each eigenvalue λ. Its largest here is λ<sub>max</sub> = ${num(l.lambdaMax, 6)}, so the step is stable only below</p>`,
+        math(
+          mrow(
+            mi('α'),
+            mo('<'),
+            mfracText('2', msub(mi('λ'), mi('max'))),
+            mo('='),
+            `<mn data-testid="lesson-limit">${num(l.stabilityLimit, 6)}</mn>`,
+            fraction ? mtext(fraction) : '',
+          ),
+        ),
+        math(
+          mrow(
+            mn(1),
+            mo('−'),
+            mi('α'),
+            msub(mi('λ'), mi('max')),
+            mo('='),
+            mn(1),
+            mo('−'),
+            mn(l.stepSize),
+            mo('·'),
+            mn(l.lambdaMax, 6),
+            mo('='),
+            mn(f, 6),
+          ),
+        ),
+        `<p>That factor is ${verdict}${l.method === 'gd' ? '' : ' (This limit is about fixed-step GD; the method of this run adapts its step.)'}</p>`,
+      );
+    } else
+      parts.push(
+        '<p class="lesson-aside">The stability limit 2/λ<sub>max</sub> is not estimated for a problem of this size.</p>',
+      );
+    parts.push(
+      '<p class="lesson-aside">On the chart, the dashed arc is what the sensitivities predicted for the step just taken, x<sub>i</sub> + (dx<sub>i</sub>/du) Δu, beside the re-simulated arc (see the note below).</p>',
+    );
+    return parts.join('');
+  }
+}
+
+// ---- Formula pieces ----
+
+/** The names of the shown controls: u₁, u₂ (the lecture's), or u_j with the control's name. */
+function uNames(l: LessonNumbers): string[] {
+  return l.columns.map((j) => msub(mi('u'), mn(j + 1)));
+}
+
+/** ∂a/∂b */
+function mfracPartial(a: string, b: string): string {
+  return `<mfrac><mrow><mo>∂</mo>${a}</mrow><mrow><mo>∂</mo>${b}</mrow></mfrac>`;
+}
+
+function mfracText(a: string, b: string): string {
+  return `<mfrac><mn>${a}</mn>${b}</mfrac>`;
+}
+
+function mspaceText(): string {
+  return '<mspace width="0.6em"></mspace>';
+}
+
+/** One keyframe's term: w((x_s − x̂)² + (y_s − ŷ)² [+ velocity]) = numbers = term. */
+function keyframeTermLine(k: LessonKeyframe, index: number, count: number): string {
+  const s = k.step;
+  const comps = k.hasVelocity ? 4 : 2;
+  const hats = ['x̂', 'ŷ', 'ẋ̂', 'ẏ̂'];
+  const symbolic: string[] = [];
+  const numeric: string[] = [];
+  for (let r = 0; r < comps; r++) {
+    const target = count > 1 ? msub(mi(hats[r]!), mn(index + 1)) : mi(hats[r]!);
+    symbolic.push(squared(mrow(sub(STATE[r]!, s), mo('−'), target)));
+    numeric.push(squared(mrow(mn(k.state[r]!), mo('−'), mnp(k.target[r]!))));
+  }
+  const w = k.weight !== 1;
+  const wrap = (terms: string[], weight: string): string =>
+    w ? mrow(weight, mo('·'), mo('('), terms.join(mo('+')), mo(')')) : terms.join(mo('+'));
+  const lhs = count > 1 ? msub(mi('φ'), mn(index + 1)) : mi('φ');
+  const result = count === 1 ? `<mn data-testid="lesson-objective">${num(k.term)}</mn>` : mn(k.term);
+  return math(
+    mrow(lhs, mo('='), wrap(symbolic, mi('w')), mo('='), wrap(numeric, mn(k.weight)), mo('='), result),
+  );
+}
+
+/**
+ * dφ/du_j = Σ_k 2 w_k (x_s − x̂) dx_s/du_j (+ 2λ u_j), written symbolically and with numbers, terms
+ * whose sensitivity is exactly 0 left out (the lecture: 2 (x_9 − x̂) dx_9/du_1 = 2 · 4.34 · 9 = 78.12).
+ */
+function chainRule(l: LessonNumbers, jj: number, name: string): string {
+  const n = l.columns.length;
+  const symbolic: string[] = [];
+  const numeric: string[] = [];
+  let omitted = 0;
+  const many = l.keyframes.length > 1;
+  l.keyframes.forEach((k, idx) => {
+    const comps = k.hasVelocity ? 4 : 2;
+    const hats = ['x̂', 'ŷ', 'ẋ̂', 'ẏ̂'];
+    for (let r = 0; r < comps; r++) {
+      const sens = k.sensitivity[r * n + jj]!;
+      if (sens === 0) continue;
+      if (symbolic.length >= MAX_TERMS) {
+        omitted++;
+        continue;
+      }
+      const target = many ? msub(mi(hats[r]!), mn(idx + 1)) : mi(hats[r]!);
+      const w = k.weight !== 1 ? [mn(k.weight)] : [];
+      symbolic.push(
+        mrow(
+          mn(2),
+          ...(k.weight !== 1 ? [msub(mi('w'), mn(idx + 1))] : []),
+          mrow(mo('('), sub(STATE[r]!, k.step), mo('−'), target, mo(')')),
+          deriv(sub(STATE[r]!, k.step), name),
+        ),
+      );
+      const e = k.state[r]! - k.target[r]!;
+      numeric.push(mrow(mn(2), ...w.flatMap((v) => [mo('·'), v]), mo('·'), mnp(e), mo('·'), mnp(sens)));
+    }
+  });
+  if (l.effortGradient[jj] !== 0) {
+    symbolic.push(mrow(mn(2), mi('λ'), name));
+    numeric.push(mrow(mn(2), mo('·'), mn(l.effortWeight), mo('·'), mnp(l.controls[jj]!)));
+  }
+  const tail = omitted > 0 ? mrow(mo('+'), mo('…')) : '';
+  const lhs = deriv(mi('φ'), name);
+  const result = `<mn data-testid="lesson-chain-${jj + 1}">${num(l.gradient[jj]!)}</mn>`;
+  if (symbolic.length === 0)
+    return math(mrow(lhs, mo('='), result, mtext(' (no keyframe after this control’s step)')));
+  return math(
+    mrow(lhs, mo('='), symbolic.join(mo('+')), tail, mo('='), numeric.join(mo('+')), tail, mo('='), result),
+  );
+}

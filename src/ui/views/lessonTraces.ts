@@ -1,0 +1,178 @@
+/**
+ * The lesson's traces on the main chart, each built by its own function from the store (the main
+ * chart only appends them): the timestep numbers on the arc (`timesteps`, lesson step 1), a halo
+ * behind the initial-velocity and force arrows (`controls-halo`, lesson step 2), the predicted arc
+ * x_i + (dx_i/du) Δu of the last step (`predicted`, dashed), and the slide's "Trajectories" figure
+ * (`iteration 0`, `iteration 1`, ..., each in its own colour, numbered in the legend). No physics:
+ * every number comes from the worker's frames.
+ */
+import type { Data, Layout } from 'plotly.js-dist-min';
+import type { AppStore } from '../store.ts';
+import { decimateTrajectoryCached } from '../decimate.ts';
+import { MAX_ARC_POINTS } from '../settings.ts';
+import { FONT, LESSON_COLORS } from '../theme.ts';
+
+/** Most timestep numbers written along the arc; beyond, every stride-th step's (and N). */
+export const MAX_TIMESTEP_LABELS = 24;
+
+/** A coordinate worth drawing (blow-ups beyond 1e12 m are gaps, as in mainChart.ts). */
+const drawable = (v: number): boolean => Math.abs(v) <= 1e12;
+
+/** Every stride-th step of 0..N (and N itself), at most about MAX_TIMESTEP_LABELS of them. */
+export function labelledSteps(n: number, max = MAX_TIMESTEP_LABELS): number[] {
+  const raw = Math.ceil((n + 1) / max);
+  // A round stride (1, 2, 5, 10, 20, 50, ...) so the numbers read as a scale.
+  let stride = 1;
+  for (let m = 1; stride < raw; m *= 10) stride = [m, 2 * m, 5 * m].find((c) => c >= raw) ?? 10 * m;
+  const steps: number[] = [];
+  for (let i = 0; i <= n; i += stride) steps.push(i);
+  if (steps[steps.length - 1] !== n) steps.push(n);
+  return steps;
+}
+
+/** The arc's dots numbered i = 0..N (thinned when N is large). Emphasised on lesson step 1. */
+export function timestepTrace(store: AppStore): Data {
+  const traj = store.frame?.trajectory;
+  const x: number[] = [];
+  const y: number[] = [];
+  const text: string[] = [];
+  if (traj) {
+    const n = traj.length / 4 - 1;
+    for (const i of labelledSteps(n)) {
+      const px = traj[4 * i]!;
+      const py = traj[4 * i + 1]!;
+      if (!drawable(px) || !drawable(py)) continue;
+      x.push(px);
+      y.push(py);
+      text.push(String(i));
+    }
+  }
+  const emphasis = store.lessonStep === 1;
+  return {
+    type: 'scatter',
+    mode: 'text',
+    name: 'timesteps',
+    x,
+    y,
+    text,
+    textposition: 'top left',
+    textfont: { color: LESSON_COLORS.timestep, size: emphasis ? FONT.size + 4 : FONT.size - 1 },
+    hoverinfo: 'skip',
+    showlegend: false,
+  };
+}
+
+/**
+ * Halos behind the traces that show u (lesson step 2): the initial-velocity arrow and the god-force
+ * arrows, copied from the traces the main chart built (same coordinates, a wide pale line beneath).
+ */
+export function controlHaloTraces(data: readonly Data[], store: AppStore): Data[] {
+  if (store.lessonStep !== 2) return [];
+  const out: Data[] = [];
+  for (const name of ['velocity', 'forces']) {
+    const t = data.find((d) => (d as { name?: string }).name === name) as
+      { x?: (number | null)[]; y?: (number | null)[] } | undefined;
+    if (!t?.x || t.x.length === 0) continue;
+    out.push({
+      type: 'scatter',
+      mode: 'lines',
+      name: 'controls-halo',
+      x: t.x,
+      y: t.y,
+      line: { color: LESSON_COLORS.controlsHalo, width: 14 },
+      opacity: 0.75,
+      hoverinfo: 'skip',
+      showlegend: false,
+    });
+  }
+  return out;
+}
+
+/**
+ * The first-order prediction of the current arc from the previous iterate, dashed, with open markers
+ * so it shows even where it lies exactly on the arc (the lecture: the model is linear in u). Null when
+ * off, at a run's start, or when the prediction is of an older iterate than the one drawn.
+ */
+export function predictedTrace(store: AppStore, keepSteps: readonly number[]): Data | null {
+  const f = store.frame;
+  const p = store.predicted;
+  if (!store.showPredicted || !f || !p || p.fromIteration !== f.iteration - 1) return null;
+  if (p.trajectory.length !== f.trajectory.length) return null;
+  const pts = decimateTrajectoryCached(p.trajectory, MAX_ARC_POINTS, keepSteps);
+  const few = pts.x.length <= 201;
+  return {
+    type: 'scatter',
+    mode: few ? 'lines+markers' : 'lines',
+    name: 'predicted',
+    x: pts.x.map((v) => (drawable(v) ? v : null)),
+    y: pts.y.map((v) => (drawable(v) ? v : null)),
+    customdata: pts.step,
+    line: { color: LESSON_COLORS.predicted, width: 3, dash: 'dash' },
+    marker: { symbol: 'circle-open', size: 13, color: LESSON_COLORS.predicted, line: { width: 2 } },
+    hovertemplate: 'predicted step %{customdata}<br>x = %{x:.6g} m<br>y = %{y:.6g} m<extra></extra>',
+    showlegend: false,
+  };
+}
+
+/** The "Trajectories" figure: one trace per recorded iteration of this run, its number in the legend. */
+export function iterationTraces(store: AppStore): Data[] {
+  if (!store.showTrajectories) return [];
+  const palette = LESSON_COLORS.iterations;
+  return store.iterationArcs.map((a, k) => {
+    const x: (number | null)[] = [];
+    const y: (number | null)[] = [];
+    for (let i = 0; i + 1 < a.positions.length; i += 2) {
+      const px = a.positions[i]!;
+      const py = a.positions[i + 1]!;
+      const ok = drawable(px) && drawable(py);
+      x.push(ok ? px : null);
+      y.push(ok ? py : null);
+    }
+    const color = palette[k % palette.length]!;
+    return {
+      type: 'scatter',
+      mode: x.length <= 201 ? 'lines+markers' : 'lines',
+      name: `iteration ${a.iteration}`,
+      legendgroup: 'trajectories',
+      x,
+      y,
+      line: { color, width: 3.5 },
+      marker: { color, size: 7 },
+      hovertemplate: `iteration ${a.iteration}<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>`,
+      showlegend: true,
+    };
+  });
+}
+
+/**
+ * Adds the lesson's traces to the main chart's figure: the halos just beneath the arrows they mark,
+ * then on top the iterations, the prediction and the timestep numbers. Only adds; moves nothing else.
+ */
+export function addLessonTraces(data: Data[], store: AppStore, keepSteps: readonly number[]): void {
+  const halos = controlHaloTraces(data, store);
+  const first = data.findIndex((d) => ['forces', 'velocity'].includes((d as { name?: string }).name ?? ''));
+  data.splice(first >= 0 ? first : data.length, 0, ...halos);
+  data.push(...iterationTraces(store));
+  const predicted = predictedTrace(store, keepSteps);
+  if (predicted) data.push(predicted);
+  data.push(timestepTrace(store));
+}
+
+/** The legend of the "Trajectories" figure (only while it is on), beside the plot, readable from afar. */
+export function lessonLayout(layout: Partial<Layout>, store: AppStore): Partial<Layout> {
+  if (!store.showTrajectories || store.iterationArcs.length === 0) return layout;
+  return {
+    ...layout,
+    showlegend: true,
+    legend: {
+      title: { text: 'Iteration' },
+      font: { size: FONT.size + 2 },
+      x: 1.01,
+      xanchor: 'left',
+      y: 1,
+      bgcolor: 'rgba(255,255,255,0.85)',
+      bordercolor: '#dde1e6',
+      borderwidth: 1,
+    },
+  };
+}
