@@ -77,10 +77,13 @@ export function column(entries: string[]): string {
   return `<mtable class="bracketed">${entries.map((e) => `<mtr><mtd>${e}</mtd></mtr>`).join('')}</mtable>`;
 }
 
-/** A display formula, with an accessible label when given. */
+/**
+ * A display formula, in a box that scrolls sideways when the formula is wider than the panel (long
+ * numbers on a phone) instead of widening the page.
+ */
 export function math(content: string, label = ''): string {
   const aria = label ? ` aria-label="${esc(label)}"` : '';
-  return `<math display="block"${aria}>${content}</math>`;
+  return `<div class="math-scroll"><math display="block"${aria}>${content}</math></div>`;
 }
 
 /** An inline formula. */

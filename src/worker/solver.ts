@@ -540,7 +540,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       iterationsPerSecond: finite(meter.rate(t, totalIterations)),
       sensitivities,
       ...lessonExtras,
-      iterationArcs: r.arcs.take(),
+      // Only for a UI that shows a lesson (recorded always, so none is missed when it starts asking).
+      ...(lesson.request !== null ? { iterationArcs: r.arcs.take() } : {}),
     };
     // Take the credit before posting, so a port that answers synchronously cannot double-send.
     outstanding = frame.frameId;
