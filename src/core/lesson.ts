@@ -180,7 +180,7 @@ export function lessonStep(p: Problem, focusStep: number | null): number {
 }
 
 /**
- * The lesson panel's numbers at controls u. Costs one simulation and one tangent pass per shown
+ * The lesson panel's numbers at controls u. Costs one simulation and one tangent sweep per shown
  * control (two) up to the last step needed. Leaves the trajectory of u in p.x. Allocates its result
  * (called once per frame, not per iteration).
  */
@@ -194,27 +194,30 @@ export function lessonNumbers(p: Problem, u: Float64Array, input: LessonInput): 
   const ncols = Math.min(2, p.nu - col0);
   const columns = Array.from({ length: ncols }, (_, jj) => col0 + jj);
 
-  // Sensitivity blocks at the steps shown: 0, i-1, i and every keyframe step (one pass per column).
+  // Sensitivity blocks at the steps shown: 0, i-1, i and every keyframe step, ascending. Each column is
+  // swept from one shown step to the next (tangentSweep keeps it in registers); a force column switches
+  // on at its own step m with (dS/da) e_c.
   const need = new Set<number>([0, i - 1, i]);
   for (let k = 0; k < objective.count; k++) need.add(objective.stepOf[k]!);
-  let last = 0;
-  for (const s of need) last = Math.max(last, s);
+  const shownSteps = Array.from(need).sort((a, b) => a - b);
   const blocks = new Map<number, number[]>();
-  for (const s of need) blocks.set(s, new Array<number>(NX * ncols).fill(0));
+  for (const s of shownSteps) blocks.set(s, new Array<number>(NX * ncols).fill(0));
   const col = new Float64Array(NX);
   for (let jj = 0; jj < ncols; jj++) {
     const j = col0 + jj;
     layout.initialStateColumn(col, 0, j);
-    const forceStep = layout.forceStepOf(j);
-    const component = forceStep >= 0 ? (j - f0) % NA : 0;
-    const record = (s: number): void => {
-      const b = blocks.get(s);
-      if (b) for (let r = 0; r < NX; r++) b[r * ncols + jj] = col[r]!;
-    };
-    record(0);
-    for (let s = 0; s < last; s++) {
-      model.stepTangent(col, 0, x, NX * s, col, 0, forceStep === s ? UNIT : null, component);
-      record(s + 1);
+    const m = layout.forceStepOf(j);
+    const component = m >= 0 ? (j - f0) % NA : 0;
+    let at = 0;
+    for (const s of shownSteps) {
+      if (m >= at && m < s) {
+        model.tangentSweep(col, 0, x, at, m);
+        model.stepTangent(col, 0, x, NX * m, col, 0, UNIT, component);
+        model.tangentSweep(col, 0, x, m + 1, s);
+      } else model.tangentSweep(col, 0, x, at, s);
+      at = s;
+      const b = blocks.get(s)!;
+      for (let r = 0; r < NX; r++) b[r * ncols + jj] = col[r]!;
     }
   }
 

@@ -3,20 +3,24 @@
  * and the predicted arc of the last step (one tangent pass, on buffers allocated once per run). The
  * solver calls `extras` when it sends a frame; nothing here runs per iteration.
  *
- * Cost. Both take a few O(N) passes (a simulation, a tangent pass, two sensitivity columns). For
- * N up to `freeSteps` they are computed for every frame; beyond, while the run plays, at most every
- * `intervalMs` (the frame then leaves the fields out and the UI keeps the last ones), so at N = 10⁵
- * they take a small share of the worker's time.
+ * Cost. Both take a few O(N) passes (a simulation, a tangent pass, two sensitivity sweeps): about ten
+ * microseconds on the lecture, a few tenths of a second at N = 10⁵ on a loaded machine. While the run
+ * plays they are recomputed only after `costFactor` times their own last cost has passed, so they take
+ * at most about 1/costFactor of the worker's time (the frame then leaves the fields out and the UI
+ * keeps the last ones, which name their iteration); and the predicted arc goes with playing frames
+ * only while it costs under `predictionBudgetMs` (a dashed arc fresh one frame in fifty would blink).
+ * Paused or stepping, every frame carries fresh numbers and the prediction.
  */
 import { ArcPrediction, lessonNumbers, maxPositionGap, simulate } from '../core/index.ts';
 import type { LessonNumbers, Optimizer, Problem } from '../core/index.ts';
 import type { Frame, LessonRequest, PredictedArc } from './protocol.ts';
 
 export const LESSON_SETTINGS = {
-  /** Up to this many timesteps the lesson's numbers go with every frame (a few O(N) passes: < 0.2 ms). */
-  freeSteps: 20_000,
-  /** Beyond, while playing, at most one lesson per this many ms (the panel is read, not watched). */
-  intervalMs: 250,
+  /** While playing, the lesson waits at least this many times its own last cost between two computations. */
+  costFactor: 20,
+  /** While playing, the predicted arc is sent only while it costs at most this many ms (a third of
+   * the lecture's 16 ms display frame is far above its microseconds; N = 10⁵ is far above this). */
+  predictionBudgetMs: 1,
 };
 
 /** The lesson's fields of a frame: both absent when not recomputed this time. */
@@ -25,11 +29,21 @@ export type LessonExtras = Pick<Frame, 'lesson' | 'predicted'>;
 export class LessonFrames {
   /** What the UI asked for (kept across runs), or null: nothing is computed. */
   request: LessonRequest | null = null;
+  private readonly now: () => number;
   private lastTime = -Infinity;
+  /** Wall time in ms of the last lesson numbers and of the last prediction (0: not measured yet). */
+  private lessonCostMs = 0;
+  private predictionCostMs = 0;
   private prediction: ArcPrediction | null = null;
   private predictionProblem: Problem | null = null;
+  /** The problem shape the costs were measured on (steps and controls). */
+  private costShape = '';
 
-  /** Forces the next frame to carry fresh numbers (a new request, a step, a new run). */
+  constructor(now: () => number) {
+    this.now = now;
+  }
+
+  /** Forces the next frame to carry fresh numbers (a new request, a new run). */
   invalidate(): void {
     this.lastTime = -Infinity;
   }
@@ -47,15 +61,17 @@ export class LessonFrames {
   ): LessonExtras {
     const req = this.request;
     if (req === null) return { lesson: null, predicted: null };
-    if (
-      playing &&
-      problem.steps > LESSON_SETTINGS.freeSteps &&
-      t - this.lastTime < LESSON_SETTINGS.intervalMs
-    )
-      return {};
+    const shape = `${problem.steps}|${problem.nu}|${problem.model.drag !== 0}`;
+    if (shape !== this.costShape) {
+      this.costShape = shape;
+      this.lessonCostMs = 0;
+      this.predictionCostMs = 0;
+    }
+    if (playing && t - this.lastTime < LESSON_SETTINGS.costFactor * this.lessonCostMs) return {};
     this.lastTime = t;
     const settings = problem.scenario.optimizer;
     const hasPrevious = o.iteration > 0;
+    const t0 = this.now();
     const lesson = sanitize(
       lessonNumbers(problem, o.u, {
         iteration: o.iteration,
@@ -67,8 +83,11 @@ export class LessonFrames {
         stabilityLimit,
       }),
     );
+    const t1 = this.now();
+    this.lessonCostMs = t1 - t0;
     let predicted: PredictedArc | null = null;
-    if (req.predicted && hasPrevious) {
+    const affordable = !playing || this.predictionCostMs <= LESSON_SETTINGS.predictionBudgetMs;
+    if (req.predicted && hasPrevious && affordable) {
       if (this.predictionProblem !== problem) {
         this.prediction = new ArcPrediction(problem);
         this.predictionProblem = problem;
@@ -83,6 +102,7 @@ export class LessonFrames {
         maxGap: finite(maxGap),
         linearModel: problem.model.drag === 0,
       };
+      this.predictionCostMs = this.now() - t1;
     }
     return { lesson, predicted };
   }

@@ -303,7 +303,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   /** The sensitivity block the UI shows, or null when the table is hidden. */
   let tableWindow: SensitivityWindow | null = null;
   /** The lesson panel's request and its per-frame numbers (lessonFrame.ts). */
-  const lesson = new LessonFrames();
+  const lesson = new LessonFrames(now);
   /** frameId awaiting its ack, or null when the UI has credit for one frame. */
   let outstanding: number | null = null;
   let nextFrameId = 1;

@@ -222,8 +222,10 @@ export class LessonPanel {
     const f = s.frame;
     let note: string;
     if (!s.showPredicted) note = 'off';
-    else if (!p || !f || p.fromIteration !== f.iteration - 1)
+    else if (!f || f.iteration === 0)
       note = 'shown once the optimizer has taken a step (from iteration 1 on)';
+    else if (!p || p.fromIteration !== f.iteration - 1)
+      note = 'pause or step to see it: at this problem size it is left out while the run plays';
     else if (p.linearModel)
       note = `iteration ${p.fromIteration} → ${f.iteration}: it lies on the re-simulated arc (largest gap ${num(p.maxGap, 2)} m): the model is linear in u, so the first-order prediction is exact`;
     else
