@@ -254,6 +254,8 @@ export class App {
     window.addEventListener('hashchange', () => {
       if (location.hash !== this.lastHash) this.loadHash();
     });
+    // Watches the table's card, not the table: the table is empty (0 px high) until it is first on
+    // screen, so at the page's end it could touch the viewport, fill, and push itself out of view.
     new IntersectionObserver((entries) => {
       const visible = entries.some((e) => e.isIntersecting);
       if (visible === store.tableVisible) return;
@@ -261,7 +263,7 @@ export class App {
       store.dirty.table = true;
       this.sendSensitivityWindow();
       this.clock.request();
-    }).observe(byId('sensitivity-table'));
+    }).observe(byId('sensitivity-table').closest('.table-card') ?? byId('sensitivity-table'));
     new ResizeObserver(() => this.handles.position()).observe(gd);
 
     this.loadHash();

@@ -43,7 +43,11 @@ export class LessonFrames {
     this.now = now;
   }
 
-  /** Forces the next frame to carry fresh numbers (a new request, a new run). */
+  /**
+   * Forces the next frame to carry fresh numbers (a new request). A new run does not: during a drag
+   * every move starts one, and at large N the lesson would then cost more than the run itself; a new
+   * problem shape resets the measured costs instead, so its first frame is fresh.
+   */
   invalidate(): void {
     this.lastTime = -Infinity;
   }

@@ -641,7 +641,6 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     };
     calibrate(r, t1 - t0, optimizer.evaluations);
     r.arcs.record(optimizer.iteration, optimizer.u);
-    lesson.invalidate();
     run = r;
     playing = msg.playing;
     speed = msg.speed;

@@ -587,7 +587,6 @@ export class LessonPanel {
   // ---- 5. Update ----
 
   private update(l: LessonNumbers): string {
-    const names = uNames(l);
     const n = l.columns.length;
     const vec = (v: number[]): string => mrow(mo('('), v.map((x) => mn(x)).join(mo(',')), mo(')'));
     const parts = ['<h3>5. Update: move u against the gradient</h3>'];
@@ -623,7 +622,6 @@ export class LessonPanel {
           math(mrow(vec(l.previousControls), mo('→'), vec(l.controls))),
         );
     }
-    void names;
     // Why the fixed step oscillates: the error factor 1 - alpha lambda_max.
     if (l.lambdaMax !== null && l.stabilityLimit !== null && l.stabilityFactor !== null) {
       const inv = 1 / l.stabilityLimit;
