@@ -229,13 +229,18 @@ export class App {
       },
     );
 
-    this.lessonPanel = new LessonPanel(byId('lesson-slot'), store, {
-      requestChanged: () => this.sendLessonRequest(),
-      redrawChart: () => {
-        store.dirty.chart = true;
-        this.clock.request();
+    this.lessonPanel = new LessonPanel(
+      byId('lesson-slot'),
+      store,
+      {
+        requestChanged: () => this.sendLessonRequest(),
+        redrawChart: () => {
+          store.dirty.chart = true;
+          this.clock.request();
+        },
       },
-    });
+      gd,
+    );
     this.sendLessonRequest();
 
     byId('export-csv').addEventListener('click', () => this.exportCsv());

@@ -272,3 +272,45 @@ test('the arc’s timesteps are numbered', async ({ page }) => {
     )
     .toEqual(['0', '1', '2', '3', '4', '5', '6', '7', '8', '9']);
 });
+
+test('pointing at the arc or at a table column shows that timestep’s matrices', async ({ page }) => {
+  await openApp(page);
+  await lectureIteration(page, 1);
+  await showStep(page, 4);
+  await expect(page.getByTestId('lesson-where')).toContainText('timestep i = 9');
+  // The arc's point at step 4, in page pixels (from the drawn axes).
+  await page.evaluate(() => window.scrollTo(0, 0));
+  const arc = await trace(page, 'arc');
+  const px = await page.evaluate(
+    ([dx, dy]) => {
+      const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+        _fullLayout: { xaxis: { range: number[]; _offset: number; _length: number }; yaxis: typeof xa };
+      };
+      const xa = gd._fullLayout.xaxis;
+      const ya = gd._fullLayout.yaxis;
+      const r = gd.getBoundingClientRect();
+      return {
+        x: r.left + xa._offset + ((dx! - xa.range[0]!) / (xa.range[1]! - xa.range[0]!)) * xa._length,
+        y: r.top + ya._offset + ((ya.range[1]! - dy!) / (ya.range[1]! - ya.range[0]!)) * ya._length,
+      };
+    },
+    [arc.x[4]!, arc.y[4]!],
+  );
+  await page.mouse.move(px.x, px.y);
+  await expect(page.getByTestId('lesson-where')).toContainText('timestep i = 4');
+  // dx_4/du = [[4, 0], [0, 4], [1, 0], [0, 1]]: the lecture's sensitivities at step 4.
+  expect(await matrixOf(page, 'lesson-dxdu')).toEqual([
+    [4, 0],
+    [0, 4],
+    [1, 0],
+    [0, 1],
+  ]);
+  await page.mouse.move(5, 5);
+  await expect(page.getByTestId('lesson-where')).toContainText('timestep i = 9');
+  // A column of the sensitivity table.
+  const table = page.getByTestId('sensitivity-table');
+  await table.evaluate((el) => el.scrollIntoView({ block: 'center' }));
+  await table.locator('thead th[data-step="6"]').hover();
+  await expect(page.getByTestId('lesson-where')).toContainText('timestep i = 6');
+  await expect.poll(async () => (await matrixOf(page, 'lesson-dxdu'))[0]).toEqual([6, 0]);
+});

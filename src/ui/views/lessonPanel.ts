@@ -62,6 +62,14 @@ const METHOD_TEXT: Record<string, string> = {
 /** The state components' symbols, in the state's order. */
 const STATE = ['x', 'y', 'ẋ', 'ẏ'] as const;
 
+/** The part of Plotly's graph div the panel uses: its event hook (present once a plot was drawn). */
+type GraphDiv = HTMLElement & {
+  on?: (
+    event: string,
+    cb: (e: { points?: { data?: { name?: string }; customdata?: unknown }[] }) => void,
+  ) => void;
+};
+
 /** Whether a key press comes from inside a text field (where N, B and PageUp/Down keep their meaning). */
 export function inTextField(target: EventTarget | null): boolean {
   const el = target as HTMLElement | null;
@@ -87,10 +95,16 @@ export class LessonPanel {
   private readonly trajectoriesNote: HTMLElement;
   /** Markup last written per step (a frame that changes nothing rewrites nothing). */
   private readonly written: string[] = [];
+  /** The main chart's graph div (its hover events choose the timestep), and whether they are hooked. */
+  private readonly chart: GraphDiv | null;
+  private chartHooked = false;
+  /** The arc's timestep under the pointer on the main chart, or null. */
+  private hoverStep: number | null = null;
 
-  constructor(slot: HTMLElement, store: AppStore, events: LessonEvents) {
+  constructor(slot: HTMLElement, store: AppStore, events: LessonEvents, chart: HTMLElement | null = null) {
     this.store = store;
     this.events = events;
+    this.chart = chart;
     const root = document.createElement('section');
     root.className = 'card lesson';
     root.dataset.testid = 'lesson';
@@ -168,7 +182,32 @@ export class LessonPanel {
   request(): LessonRequest {
     const s = this.store;
     const selected = s.scenario.keyframes[s.selectedKeyframe] ?? s.scenario.keyframes[0];
-    return { focusStep: s.highlightStep ?? selected?.step ?? null, predicted: s.showPredicted };
+    return {
+      focusStep: this.hoverStep ?? s.highlightStep ?? selected?.step ?? null,
+      predicted: s.showPredicted,
+    };
+  }
+
+  /**
+   * Hooks Plotly's hover events of the main chart once it has drawn (Plotly adds `on` to the graph
+   * div then): the arc's point under the pointer becomes the lesson's timestep i.
+   */
+  private hookChart(): void {
+    const gd = this.chart;
+    if (this.chartHooked || !gd || typeof gd.on !== 'function') return;
+    this.chartHooked = true;
+    gd.on('plotly_hover', (e) => {
+      const pt = e.points?.find((p) => p.data?.name === 'arc' || p.data?.name === 'predicted');
+      const step = typeof pt?.customdata === 'number' ? pt.customdata : null;
+      if (step === null || step === this.hoverStep) return;
+      this.hoverStep = step;
+      this.events.requestChanged();
+    });
+    gd.on('plotly_unhover', () => {
+      if (this.hoverStep === null) return;
+      this.hoverStep = null;
+      this.events.requestChanged();
+    });
   }
 
   /** Shows lesson step k (clamped to 1..5). */
@@ -193,6 +232,7 @@ export class LessonPanel {
   }
 
   draw(): void {
+    this.hookChart();
     const s = this.store;
     const active = s.lessonStep;
     this.prev.disabled = active <= 1;
@@ -204,7 +244,7 @@ export class LessonPanel {
     this.steps.forEach((sec, k) => (sec.hidden = k + 1 !== active));
     const l = s.lesson;
     this.where.textContent = l
-      ? `Iteration ${l.iteration} of this run · timestep i = ${l.step} (point at a column of the sensitivity table to choose i)`
+      ? `Iteration ${l.iteration} of this run · timestep i = ${l.step} (point at the arc or a column of the sensitivity table to choose i)`
       : 'Waiting for the solver…';
     if (l) {
       const html = this.stepMarkup(active, l);
