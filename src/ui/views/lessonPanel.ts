@@ -665,8 +665,12 @@ export class LessonPanel {
     // Why the fixed step oscillates: the error factor 1 - alpha lambda_max.
     if (l.lambdaMax !== null && l.stabilityLimit !== null && l.stabilityFactor !== null) {
       const inv = 1 / l.stabilityLimit;
+      // 1/81 for the lecture: the limit as a fraction when 1/limit is a whole number.
+      const whole = Math.round(inv);
       const fraction =
-        Math.abs(inv - Math.round(inv)) < 1e-6 * inv && inv >= 2 ? ` = 1/${Math.round(inv)}` : '';
+        Math.abs(inv - whole) < 1e-6 * inv && inv >= 2
+          ? mrow(mo('='), `<mfrac>${mn(1)}${mn(whole)}</mfrac>`)
+          : '';
       const f = l.stabilityFactor;
       const verdict =
         f <= -1
@@ -684,7 +688,7 @@ export class LessonPanel {
             mfracText('2', msub(mi('λ'), mi('max'))),
             mo('='),
             `<mn data-testid="lesson-limit">${num(l.stabilityLimit, 6)}</mn>`,
-            fraction ? mtext(fraction) : '',
+            fraction,
           ),
         ),
         math(

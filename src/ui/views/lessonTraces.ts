@@ -12,6 +12,9 @@ import { decimateTrajectoryCached } from '../decimate.ts';
 import { MAX_ARC_POINTS } from '../settings.ts';
 import { FONT, LESSON_COLORS } from '../theme.ts';
 
+/** Below this chart width in px the figure's legend goes above the plot instead of beside it. */
+const NARROW_CHART_PX = 640;
+
 /** Most timestep numbers written along the arc; beyond, every stride-th step's (and N). */
 export const MAX_TIMESTEP_LABELS = 24;
 
@@ -159,17 +162,20 @@ export function addLessonTraces(data: Data[], store: AppStore, keepSteps: readon
 }
 
 /** The legend of the "Trajectories" figure (only while it is on), beside the plot, readable from afar. */
-export function lessonLayout(layout: Partial<Layout>, store: AppStore): Partial<Layout> {
+export function lessonLayout(layout: Partial<Layout>, store: AppStore, widthPx = Infinity): Partial<Layout> {
   if (!store.showTrajectories || store.iterationArcs.length === 0) return layout;
+  // Beside the plot, or above it on a narrow (phone) chart where a side legend would take half the width.
+  const place: Partial<Layout['legend']> =
+    widthPx < NARROW_CHART_PX
+      ? { orientation: 'h', x: 0, xanchor: 'left', y: 1.02, yanchor: 'bottom' }
+      : { x: 1.01, xanchor: 'left', y: 1 };
   return {
     ...layout,
     showlegend: true,
     legend: {
       title: { text: 'Iteration' },
       font: { size: FONT.size + 2 },
-      x: 1.01,
-      xanchor: 'left',
-      y: 1,
+      ...place,
       bgcolor: 'rgba(255,255,255,0.85)',
       bordercolor: '#dde1e6',
       borderwidth: 1,

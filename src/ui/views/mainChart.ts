@@ -294,7 +294,7 @@ export class MainChart {
 
     // The lesson's traces (lessonTraces.ts): numbered timesteps, the predicted arc, the Trajectories figure.
     addLessonTraces(data, store, keepSteps);
-    return { data, layout: lessonLayout(this.layout(v), store) };
+    return { data, layout: lessonLayout(this.layout(v), store, this.el.clientWidth) };
   }
 
   /**
