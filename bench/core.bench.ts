@@ -10,11 +10,22 @@
  *    hand-written adjoint loop; also the adjoint with per-step forces ('both' controls). Goals: the
  *    adjoint within 1.5x of the plain loop from N = 1000 up, and linear (t(1e5) <= 12 t(1e4)).
  *
+ * 3. Issue 7: what the lesson panel adds to a frame, in ns per timestep: the predicted arc (one
+ *    simulation + one tangent pass, ArcPrediction.predict) and the lesson's numbers (lessonNumbers: a
+ *    simulation + two sensitivity sweeps), beside one adjoint value + gradient, with drag and per-step
+ *    forces. The worker recomputes them while playing only after 20 times their cost (lessonFrame.ts).
+ *
  * Every figure is the median of several timed samples after a warm-up; a sample repeats the call
  * until it lasts SAMPLE_MS. The whole run takes about 20-30 s.
  */
 import type { ConcreteGradientMethod, Scenario } from '../src/core/index.ts';
-import { GradientDescent, Problem, lectureScenario } from '../src/core/index.ts';
+import {
+  ArcPrediction,
+  GradientDescent,
+  Problem,
+  lectureScenario,
+  lessonNumbers,
+} from '../src/core/index.ts';
 
 /** Length of one timed sample in ms: long enough that timer resolution and GC noise average out. */
 const SAMPLE_MS = 30;
@@ -376,7 +387,41 @@ function benchScaling(): void {
   );
 }
 
+// ---------------------------------------------------------------------------------------------------
+// 3. The lesson's per-frame extras
+// ---------------------------------------------------------------------------------------------------
+
+function benchLesson(): void {
+  console.log('3. Lesson panel extras per frame, ns per timestep (drag on, initial velocity + forces)');
+  console.log('   N        predicted arc   lesson numbers   adjoint value+gradient');
+  for (const n of [10, 1000, 1e5]) {
+    const p = new Problem(scalingScenario(n, true, 'both'));
+    const u = p.initialControls();
+    const next = u.map((v, j) => v + 0.01 * Math.sin(j));
+    const g = new Float64Array(p.nu);
+    const prediction = new ArcPrediction(p);
+    const input = {
+      iteration: 1,
+      focusStep: null,
+      gradient: g,
+      method: 'gd',
+      stepSize: 0.01,
+      previousControls: u,
+      stabilityLimit: 0.01,
+    };
+    const samples = n >= 1e5 ? 3 : SAMPLES;
+    const predictNs = timePerCall(() => (sink += prediction.predict(u, next)[4 * n]!), samples);
+    const lessonNs = timePerCall(() => (sink += lessonNumbers(p, u, input).objective), samples);
+    const gradientNs = timePerCall(() => (sink += p.valueAndGradient(u, g)), samples);
+    console.log(
+      `   ${String(n).padEnd(8)} ${fmt(predictNs / n).padStart(8)} ns      ${fmt(lessonNs / n).padStart(8)} ns       ${fmt(gradientNs / n).padStart(8)} ns`,
+    );
+  }
+  console.log('');
+}
+
 const t0 = performance.now();
 benchLectureGd();
 benchScaling();
+benchLesson();
 console.log(`\n(total ${((performance.now() - t0) / 1000).toFixed(1)} s; sink ${sink === 0 ? 0 : 1})`);

@@ -62,9 +62,19 @@ test('at the lecture’s iteration 1 the lesson shows the slides’ numbers, wor
   // 2. Controls: u is the initial velocity of iteration 1.
   await showStep(page, 2);
   await expect(page.getByTestId('lesson-step-2')).toContainText('=(2.26,38.704)');
+  // ... and the initial-velocity arrow is highlighted on the chart (a halo on its very coordinates).
+  await expect
+    .poll(async () => {
+      const ts = await traces(page);
+      const halo = ts.find((t) => t.name === 'controls-halo');
+      const arrow = ts.find((t) => t.name === 'velocity');
+      return halo !== undefined && JSON.stringify(halo.x) === JSON.stringify(arrow?.x);
+    })
+    .toBe(true);
 
   // 3. Objective: (20.34 − 16)² + (−4.464 − 0)² = 38.762896.
   await showStep(page, 3);
+  await expect.poll(async () => (await traces(page)).some((t) => t.name === 'controls-halo')).toBe(false);
   const s3 = page.getByTestId('lesson-step-3');
   await expect(s3).toContainText('(20.34−16)2+(−4.464−0)2=38.762896');
   await expect(page.getByTestId('lesson-objective')).toHaveText('38.762896');
