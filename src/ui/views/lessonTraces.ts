@@ -12,6 +12,14 @@ import { decimateTrajectoryCached } from '../decimate.ts';
 import { MAX_ARC_POINTS } from '../settings.ts';
 import { FONT, LESSON_COLORS } from '../theme.ts';
 
+/**
+ * Markers cost about 70 µs each per SVG redraw (TOOLCHAIN.md), and the arc already draws up to 200:
+ * the predicted arc gets open markers only up to PREDICTED_MARKERS points, each iteration of the
+ * Trajectories figure up to FIGURE_MARKERS (12 arcs of 10 dots on the lecture, like the slide).
+ */
+const PREDICTED_MARKERS = 60;
+const FIGURE_MARKERS = 25;
+
 /** Below this chart width in px the figure's legend goes above the plot instead of beside it. */
 const NARROW_CHART_PX = 640;
 
@@ -102,7 +110,7 @@ export function predictedTrace(store: AppStore, keepSteps: readonly number[]): D
   if (!store.showPredicted || !f || !p || p.fromIteration !== f.iteration - 1) return null;
   if (p.trajectory.length !== f.trajectory.length) return null;
   const pts = decimateTrajectoryCached(p.trajectory, MAX_ARC_POINTS, keepSteps);
-  const few = pts.x.length <= 201;
+  const few = pts.x.length <= PREDICTED_MARKERS;
   return {
     type: 'scatter',
     mode: few ? 'lines+markers' : 'lines',
@@ -134,7 +142,7 @@ export function iterationTraces(store: AppStore): Data[] {
     const color = palette[k % palette.length]!;
     return {
       type: 'scatter',
-      mode: x.length <= 201 ? 'lines+markers' : 'lines',
+      mode: x.length <= FIGURE_MARKERS ? 'lines+markers' : 'lines',
       name: `iteration ${a.iteration}`,
       legendgroup: 'trajectories',
       x,
