@@ -24,3 +24,4 @@ export * from './optimizers/gaussNewton.ts';
 export * from './checks.ts';
 export * from './landscape.ts';
 export * from './contours.ts';
+export * from './lesson.ts';

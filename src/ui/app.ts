@@ -52,6 +52,7 @@ import { ConvergenceChart } from './views/convergenceChart.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
 import { LandscapeChart } from './views/landscapeChart.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
+import { LessonPanel } from './views/lessonPanel.ts';
 import { MainChart } from './views/mainChart.ts';
 import { ParameterPanel } from './views/parameterPanel.ts';
 import { Readout } from './views/readout.ts';
@@ -107,6 +108,9 @@ export class App {
   private lastLandscapeDraw = -Infinity;
   /** Id of the newest history `recall` request. */
   private recallRequests = 0;
+  private readonly lessonPanel: LessonPanel;
+  /** The lesson request last sent to the worker (JSON), so only changes are sent. */
+  private lessonRequestSent = '';
   /** The scenario the keyframe panel's texts were last brought up to date with. */
   private seenScenario: Scenario | null = null;
   private readonly notice: HTMLElement;
@@ -247,6 +251,19 @@ export class App {
       store.dirty.landscape = true;
       this.clock.request();
     }).observe(this.landscape.el);
+    this.lessonPanel = new LessonPanel(
+      byId('lesson-slot'),
+      store,
+      {
+        requestChanged: () => this.sendLessonRequest(),
+        redrawChart: () => {
+          store.dirty.chart = true;
+          this.clock.request();
+        },
+      },
+      gd,
+    );
+    this.sendLessonRequest();
 
     byId('export-csv').addEventListener('click', () => this.exportCsv());
     byId('export-scenario').addEventListener('click', () =>
@@ -264,19 +281,16 @@ export class App {
     window.addEventListener('hashchange', () => {
       if (location.hash !== this.lastHash) this.loadHash();
     });
-    // "On screen" includes the 300 px below the fold: the block is ready when the table scrolls in, and
-    // a table at the page's end that its own first draw pushes just below the fold still counts.
-    new IntersectionObserver(
-      (entries) => {
-        const visible = entries.some((e) => e.isIntersecting);
-        if (visible === store.tableVisible) return;
-        store.tableVisible = visible;
-        store.dirty.table = true;
-        this.sendSensitivityWindow();
-        this.clock.request();
-      },
-      { rootMargin: '0px 0px 300px 0px' },
-    ).observe(byId('sensitivity-table'));
+    // Watches the table's card, not the table: the table is empty (0 px high) until it is first on
+    // screen, so at the page's end it could touch the viewport, fill, and push itself out of view.
+    new IntersectionObserver((entries) => {
+      const visible = entries.some((e) => e.isIntersecting);
+      if (visible === store.tableVisible) return;
+      store.tableVisible = visible;
+      store.dirty.table = true;
+      this.sendSensitivityWindow();
+      this.clock.request();
+    }).observe(byId('sensitivity-table').closest('.table-card') ?? byId('sensitivity-table'));
     new ResizeObserver(() => this.handles.position()).observe(gd);
 
     this.loadHash();
@@ -384,6 +398,15 @@ export class App {
       },
       warmStart ? [warmStart.buffer] : [],
     );
+  }
+
+  /** Tells the worker what the lesson panel needs (the focus step, the prediction), when it changed. */
+  private sendLessonRequest(): void {
+    const request = this.lessonPanel.request();
+    const json = JSON.stringify(request);
+    if (json === this.lessonRequestSent) return;
+    this.lessonRequestSent = json;
+    this.solver.send({ type: 'lesson', request });
   }
 
   private sendSensitivityWindow(): void {
@@ -548,6 +571,9 @@ export class App {
         this.clock.request();
       }
     }
+    this.sendLessonRequest(); // the table highlight or the selected keyframe may have moved the focus step
+    if (d.lesson) this.lessonPanel.draw();
+    d.lesson = false;
     d.chart = d.readout = d.fields = d.transport = false;
     if (s.tableVisible) d.table = false;
 

@@ -1,0 +1,134 @@
+/**
+ * The lesson panel's part of a frame: the lecture's numbers at the current iterate (core/lesson.ts)
+ * and the predicted arc of the last step (one tangent pass, on buffers allocated once per run). The
+ * solver calls `extras` when it sends a frame; nothing here runs per iteration.
+ *
+ * Cost. Both take a few O(N) passes (a simulation, a tangent pass, two sensitivity sweeps): about ten
+ * microseconds on the lecture, a few tenths of a second at N = 10⁵ on a loaded machine. While the run
+ * plays they are recomputed only after `costFactor` times their own last cost has passed, so they take
+ * at most about 1/costFactor of the worker's time (the frame then leaves the fields out and the UI
+ * keeps the last ones, which name their iteration); and the predicted arc goes with playing frames
+ * only while it costs under `predictionBudgetMs` (a dashed arc fresh one frame in fifty would blink).
+ * Paused or stepping, every frame carries fresh numbers and the prediction.
+ */
+import { ArcPrediction, lessonNumbers, maxPositionGap, simulate } from '../core/index.ts';
+import type { LessonNumbers, Optimizer, Problem } from '../core/index.ts';
+import type { Frame, LessonRequest, PredictedArc } from './protocol.ts';
+
+export const LESSON_SETTINGS = {
+  /** While playing, the lesson waits at least this many times its own last cost between two computations. */
+  costFactor: 20,
+  /** While playing, the predicted arc is sent only while it costs at most this many ms (a third of
+   * the lecture's 16 ms display frame is far above its microseconds; N = 10⁵ is far above this). */
+  predictionBudgetMs: 1,
+};
+
+/** The lesson's fields of a frame: both absent when not recomputed this time. */
+export type LessonExtras = Pick<Frame, 'lesson' | 'predicted'>;
+
+export class LessonFrames {
+  /** What the UI asked for (kept across runs), or null: nothing is computed. */
+  request: LessonRequest | null = null;
+  private readonly now: () => number;
+  private lastTime = -Infinity;
+  /** Wall time in ms of the last lesson numbers and of the last prediction (0: not measured yet). */
+  private lessonCostMs = 0;
+  private predictionCostMs = 0;
+  private prediction: ArcPrediction | null = null;
+  private predictionProblem: Problem | null = null;
+  /** The problem shape the costs were measured on (steps and controls). */
+  private costShape = '';
+
+  constructor(now: () => number) {
+    this.now = now;
+  }
+
+  /**
+   * Forces the next frame to carry fresh numbers (a new request). A new run does not: during a drag
+   * every move starts one, and at large N the lesson would then cost more than the run itself; a new
+   * problem shape resets the measured costs instead, so its first frame is fresh.
+   */
+  invalidate(): void {
+    this.lastTime = -Infinity;
+  }
+
+  /**
+   * The lesson numbers and predicted arc at the optimizer's iterate, or {} when not due. Leaves the
+   * trajectory of some controls in the problem: the caller simulates the iterate afterwards.
+   */
+  extras(
+    problem: Problem,
+    o: Optimizer,
+    stabilityLimit: number | null,
+    playing: boolean,
+    t: number,
+  ): LessonExtras {
+    const req = this.request;
+    if (req === null) return { lesson: null, predicted: null };
+    const shape = `${problem.steps}|${problem.nu}|${problem.model.drag !== 0}`;
+    if (shape !== this.costShape) {
+      this.costShape = shape;
+      this.lessonCostMs = 0;
+      this.predictionCostMs = 0;
+    }
+    if (playing && t - this.lastTime < LESSON_SETTINGS.costFactor * this.lessonCostMs) return {};
+    this.lastTime = t;
+    const settings = problem.scenario.optimizer;
+    const hasPrevious = o.iteration > 0;
+    const t0 = this.now();
+    const lesson = sanitize(
+      lessonNumbers(problem, o.u, {
+        iteration: o.iteration,
+        focusStep: req.focusStep,
+        gradient: o.gradient,
+        method: settings.method,
+        stepSize: settings.stepSize,
+        previousControls: hasPrevious ? o.previousU : null,
+        stabilityLimit,
+      }),
+    );
+    const t1 = this.now();
+    this.lessonCostMs = t1 - t0;
+    let predicted: PredictedArc | null = null;
+    const affordable = !playing || this.predictionCostMs <= LESSON_SETTINGS.predictionBudgetMs;
+    if (req.predicted && hasPrevious && affordable) {
+      if (this.predictionProblem !== problem) {
+        this.prediction = new ArcPrediction(problem);
+        this.predictionProblem = problem;
+      }
+      const trajectory = this.prediction!.predict(o.previousU, o.u).slice();
+      const actual = simulate(problem, o.u);
+      const maxGap = maxPositionGap(trajectory, actual);
+      for (let i = 0; i < trajectory.length; i++) trajectory[i] = finite(trajectory[i]!);
+      predicted = {
+        fromIteration: o.iteration - 1,
+        trajectory,
+        maxGap: finite(maxGap),
+        linearModel: problem.model.drag === 0,
+      };
+      this.predictionCostMs = this.now() - t1;
+    }
+    return { lesson, predicted };
+  }
+}
+
+/** Non-finite numbers never go on the wire (protocol.ts): the overflow sentinel ±Number.MAX_VALUE instead. */
+function finite(v: number): number {
+  if (Number.isFinite(v)) return v;
+  return v < 0 ? -Number.MAX_VALUE : Number.MAX_VALUE;
+}
+
+/** The lesson numbers with every non-finite number replaced by the sentinel (a blown-up iterate). */
+function sanitize(l: LessonNumbers): LessonNumbers {
+  const walk = (v: unknown): unknown => {
+    if (typeof v === 'number') return finite(v);
+    if (Array.isArray(v)) return v.map(walk);
+    if (v !== null && typeof v === 'object') {
+      const out: Record<string, unknown> = {};
+      for (const [k, x] of Object.entries(v)) out[k] = walk(x);
+      return out;
+    }
+    return v;
+  };
+  return walk(l) as LessonNumbers;
+}
