@@ -176,6 +176,8 @@ test('the landscape updates after the target moves: the bowl re-centres on the n
     );
   expect(target.x).toBeGreaterThan(16);
   expect(target.y).toBeGreaterThan(0);
+  // Focusing the target scrolled the chart into view; the landscape is computed only while on screen.
+  await page.locator('.card.landscape').scrollIntoViewIfNeeded();
   // The new optimum: 9 u1 = x̂, 9 u2 - 352.8 = ŷ.
   const star: [number, number] = [target.x / 9, (target.y + 352.8) / 9];
   await expect
