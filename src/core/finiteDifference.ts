@@ -5,7 +5,7 @@
  * Cost: 2 nu simulations. Uses the problem's scratch copy of u, so `u` itself is never modified.
  */
 import type { Problem } from './problem.ts';
-import { simulate } from './simulate.ts';
+import { checkLength, simulate } from './simulate.ts';
 
 export const DEFAULT_FD_STEP = 6e-6;
 
@@ -16,8 +16,10 @@ export function finiteDifferenceGradient(
   grad: Float64Array,
   relStep = DEFAULT_FD_STEP,
 ): number {
+  checkLength('the control vector u', u, p.nu);
+  checkLength('the gradient buffer', grad, p.nu);
   const w = p.fdControls;
-  w.set(u.subarray(0, p.nu));
+  w.set(u);
   const { objective, layout } = p;
   for (let j = 0; j < p.nu; j++) {
     const uj = w[j]!;

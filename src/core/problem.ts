@@ -16,7 +16,7 @@ import { NA, NX, PointMass2D } from './pointMass.ts';
 import type { GradientMethod, Scenario } from './scenario.ts';
 import { validateScenario } from './scenario.ts';
 import { forwardGradient } from './sensitivity.ts';
-import { simulate } from './simulate.ts';
+import { checkLength, simulate } from './simulate.ts';
 
 /** A gradient method that computes something (auto resolved). */
 export type ConcreteGradientMethod = Exclude<GradientMethod, 'auto'>;
@@ -131,6 +131,7 @@ export class Problem {
     grad: Float64Array,
     method: ConcreteGradientMethod = this.gradientMethod,
   ): number {
+    checkLength('the gradient buffer', grad, this.nu);
     switch (method) {
       case 'forward':
         return forwardGradient(this, u, grad);

@@ -92,6 +92,18 @@ export const LIMITS = {
   maxStepSize: 1e6,
   /** Largest iteration limit. */
   maxIterations: 10_000_000,
+  /**
+   * Longest text field (`name`) in characters: a lesson's title fits in a tenth of it, and every
+   * scenario travels in the URL, the file and the CLI's output, which must never carry megabytes.
+   */
+  maxTextLength: 200,
+  /** Largest scenario file (or link) in bytes: a real scenario is a few kB, 64 keyframes about 10 kB. */
+  maxScenarioBytes: 1_000_000,
+  /**
+   * Most problems one validation lists; beyond, one more entry counts the rest (`omitted`). A hostile
+   * file with 10^6 unknown fields then costs ten messages, not 10^6 (which once crashed the tab).
+   */
+  maxListedErrors: 10,
 } as const;
 
 /** The lecture's worked example: dt = 1, g = 9.8, u = (1, 40), target (16, 0) at step 9, GD step 0.01. */
@@ -194,6 +206,53 @@ export function cloneScenario(s: Scenario): Scenario {
 export interface ValidationError {
   field: string;
   message: string;
+  /** Only on the last entry of a truncated list: how many more problems were found but not listed. */
+  omitted?: number;
+}
+
+/** Longest field path or quoted value inside a message, in characters (so each message stays short). */
+const MAX_QUOTED = 60;
+
+/** A text cut to `max` characters for a message, saying how long it really was. */
+export function clipText(text: string, max = MAX_QUOTED): string {
+  if (text.length <= max) return text;
+  return `${text.slice(0, max)}… (${text.length.toLocaleString('en-US')} characters)`;
+}
+
+/**
+ * A list of problems as one line for a notice: the first `max` (each message clipped to about 300
+ * characters) and how many more, e.g. "steps must be … ; dt must be … (and 999,998 more)".
+ */
+export function formatErrors(errors: readonly ValidationError[], max = 3): string {
+  const listed = errors.filter((e) => e.omitted === undefined);
+  const omitted = errors.reduce((n, e) => n + (e.omitted ?? 0), 0);
+  const shown = listed.slice(0, max).map((e) => clipText(`${e.field} ${e.message}`, 300));
+  const more = listed.length - shown.length + omitted;
+  return more > 0 ? `${shown.join('; ')} (and ${more.toLocaleString('en-US')} more)` : shown.join('; ');
+}
+
+/** Collects problems, listing at most LIMITS.maxListedErrors and counting the rest. */
+class ErrorList {
+  readonly listed: ValidationError[] = [];
+  private omitted = 0;
+  add(field: string, message: string): void {
+    if (this.listed.length < LIMITS.maxListedErrors) this.listed.push({ field: clipText(field), message });
+    else this.omitted++;
+  }
+  addAll(errors: readonly ValidationError[]): void {
+    for (const e of errors) {
+      if (e.omitted !== undefined) this.omitted += e.omitted;
+      else this.add(e.field, e.message);
+    }
+  }
+  get count(): number {
+    return this.listed.length + this.omitted;
+  }
+  result(): ValidationError[] {
+    if (this.omitted === 0) return this.listed;
+    const n = this.omitted.toLocaleString('en-US');
+    return [...this.listed, { field: 'scenario', message: `has ${n} more problems (not listed)`, omitted: this.omitted }];
+  }
 }
 
 export type ParseResult = { ok: true; scenario: Scenario } | { ok: false; errors: ValidationError[] };
@@ -207,35 +266,44 @@ const isRecord = (v: unknown): v is Record<string, unknown> =>
  * is not silently ignored.
  */
 export function parseScenario(data: unknown): ParseResult {
-  const errors: ValidationError[] = [];
+  const errors = new ErrorList();
   if (!isRecord(data))
     return { ok: false, errors: [{ field: 'scenario', message: 'must be a JSON object' }] };
   const base = lectureScenario();
   const known = new Set([...Object.keys(base), 'version', '$schema']);
+  // Only the first unknown field lists the known ones: repeated, the list made 10^4 errors 1.3 MB.
+  let listedKnown = false;
   for (const key of Object.keys(data)) {
-    if (!known.has(key))
-      errors.push({
-        field: key,
-        message: `is not a scenario field (known: ${[...Object.keys(base)].join(', ')})`,
-      });
+    if (known.has(key)) continue;
+    errors.add(
+      key,
+      listedKnown
+        ? 'is not a scenario field'
+        : `is not a scenario field (known: ${[...Object.keys(base)].join(', ')})`,
+    );
+    listedKnown = true;
   }
+  if (errors.count > 0) return { ok: false, errors: errors.result() };
   const merged: Record<string, unknown> = { ...base, ...data };
   if (isRecord(data.start)) merged.start = { ...base.start, ...data.start };
   if (isRecord(data.optimizer)) merged.optimizer = { ...base.optimizer, ...data.optimizer };
-  if (Array.isArray(data.keyframes)) {
+  // (A list longer than allowed is refused by validateScenario as it is: no need to copy 10^6 entries.)
+  if (Array.isArray(data.keyframes) && data.keyframes.length <= LIMITS.maxKeyframes) {
     merged.keyframes = data.keyframes.map((k: unknown) =>
       isRecord(k) ? { velocity: null, weight: 1, ...k } : k,
     );
   }
   delete merged.version;
   delete merged.$schema;
-  errors.push(...validateScenario(merged));
-  return errors.length === 0 ? { ok: true, scenario: merged as unknown as Scenario } : { ok: false, errors };
+  errors.addAll(validateScenario(merged));
+  return errors.count === 0
+    ? { ok: true, scenario: merged as unknown as Scenario }
+    : { ok: false, errors: errors.result() };
 }
 
 const describe = (v: unknown): string => {
   if (typeof v === 'number') return Number.isNaN(v) ? 'NaN' : String(v);
-  if (typeof v === 'string') return JSON.stringify(v);
+  if (typeof v === 'string') return clipText(JSON.stringify(v));
   if (v === null) return 'null';
   if (v === undefined) return 'missing';
   return Array.isArray(v) ? 'a list' : typeof v;
@@ -243,8 +311,8 @@ const describe = (v: unknown): string => {
 
 /** Validates a (possibly malformed) scenario value; returns every problem found, or [] when it is usable. */
 export function validateScenario(s: unknown): ValidationError[] {
-  const errors: ValidationError[] = [];
-  const err = (field: string, message: string): void => void errors.push({ field, message });
+  const errors = new ErrorList();
+  const err = (field: string, message: string): void => errors.add(field, message);
   if (!isRecord(s)) return [{ field: 'scenario', message: 'must be an object' }];
 
   const num = (
@@ -290,6 +358,8 @@ export function validateScenario(s: unknown): ValidationError[] {
   };
 
   if (typeof s.name !== 'string') err('name', `must be text, got ${describe(s.name)}`);
+  else if (s.name.length > LIMITS.maxTextLength)
+    err('name', `must be at most ${LIMITS.maxTextLength} characters, got ${s.name.length.toLocaleString('en-US')}`);
   const stepsOk = num('steps', s.steps, 1, LIMITS.maxSteps, { integer: true });
   num('dt', s.dt, 0, LIMITS.maxDt, { minExclusive: true });
   num('gravity', s.gravity, -LIMITS.maxGravity, LIMITS.maxGravity);
@@ -355,7 +425,7 @@ export function validateScenario(s: unknown): ValidationError[] {
       err('optimizer.momentum', `must be at least 0 and below 1, got ${beta}`);
     num('optimizer.maxIterations', s.optimizer.maxIterations, 1, LIMITS.maxIterations, { integer: true });
   }
-  return errors;
+  return errors.result();
 }
 
 /** The errors for one field path (and its sub-paths), for showing beside that field in the app. */

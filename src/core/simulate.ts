@@ -5,8 +5,19 @@
 import { NA } from './pointMass.ts';
 import type { Problem } from './problem.ts';
 
-/** Runs the simulation for controls u; returns p.x, the trajectory. */
+/**
+ * Throws a RangeError naming `what` unless `v` holds exactly `n` numbers. Every core entry point
+ * checks its control and gradient vectors: a u of another problem (e.g. the previous run's controls
+ * paired with a new scenario) would otherwise read past its end and quietly give NaN.
+ */
+export function checkLength(what: string, v: ArrayLike<number>, n: number): void {
+  if (v.length !== n)
+    throw new RangeError(`${what} has ${v.length} entries, but this problem has nu = ${n} controls`);
+}
+
+/** Runs the simulation for controls u (length nu); returns p.x, the trajectory. */
 export function simulate(p: Problem, u: Float64Array): Float64Array {
+  checkLength('the control vector u', u, p.nu);
   const { model, layout, x, steps } = p;
   layout.initialState(x, p.startPosition, p.startVelocity, u);
   if (layout.hasForces) model.simulateSweep(x, 0, steps, u, layout.forceOffset, NA);

@@ -75,7 +75,10 @@ test('the gradient selector shows the method used, its cost, and a check below 1
   await expect(info).toHaveAttribute('data-method', picked);
   await expect(info).toContainText(`auto → ${picked === 'adjoint' ? 'adjoint' : 'forward sensitivities'}`);
   expect(await relative('fd')).toBeLessThan(1e-6);
-  expect(Number(await info.getAttribute('data-evaluation-ms'))).toBeGreaterThanOrEqual(0);
+  // The mean time of one value + gradient: measured (positive), and microseconds for two controls.
+  const evaluationMs = Number(await info.getAttribute('data-evaluation-ms'));
+  expect(evaluationMs).toBeGreaterThan(0);
+  expect(evaluationMs).toBeLessThan(10);
   await expect(page.getByTestId('field-gradient')).toHaveValue('auto');
   expect(errors).toEqual([]);
 });
@@ -136,7 +139,6 @@ test('a bad drag value shows its message and the app keeps iterating with the la
   await expect(message).toContainText('“lots” is not a number');
   // The last good scenario keeps running: at full speed from a fresh restart the count moves on.
   await page.getByTestId('reset').click();
-  const before = await iteration(page);
   await page.getByTestId('field-wind-x').fill('3');
   await expect(page.getByTestId('error-wind-x')).toBeHidden();
   await iterationAbove(page, 0).catch(async (e: unknown) => {
@@ -147,7 +149,6 @@ test('a bad drag value shows its message and the app keeps iterating with the la
   );
   expect(state.scenario.drag).toBe(0);
   expect(state.scenario.wind).toEqual([3, 0]);
-  expect(before).toBeGreaterThanOrEqual(0);
   // A good drag value clears the message and runs.
   await drag.fill('0.001');
   await expect(message).toBeHidden();

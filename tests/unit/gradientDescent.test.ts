@@ -67,18 +67,20 @@ describe('above the stability limit', () => {
     // The objective grows by (1 - 0.02 * 162)^2 = 5.0176 per step: past 1e6 x after 9 steps.
     expect(result.iterations).toBe(9);
     expect(result.detail).toMatch(/diverged at iteration 9/);
+    expect(result.objective).toBeCloseTo(100.84, 10); // the best iterate: the initial guess (1, 40)
     expect(Number.isFinite(result.objective)).toBe(true);
     for (const v of result.controls) expect(Number.isFinite(v)).toBe(true);
     for (const v of gd.problem.x) expect(Number.isFinite(v)).toBe(true);
   });
 
-  test('when the objective overflows, the last finite iterate is restored', () => {
+  test('when the objective overflows, the best iterate of the run is restored', () => {
     const gd = lectureGd(0.02, { divergenceFactor: Infinity, maxIterations: 100000 });
     const result = runToStop(gd);
     expect(result.stop).toBe('diverged');
-    expect(result.detail).toMatch(/non-finite/);
-    expect(Number.isFinite(result.objective)).toBe(true);
-    expect(result.objective).toBeGreaterThan(1e200);
+    expect(result.detail).toMatch(/non-finite; kept the best iterate, iteration 0 /);
+    // phi grows by 5.0176 per step from phi_0 = 100.84 (u = (1, 40)): the initial guess is the best.
+    expect(result.objective).toBeCloseTo(100.84, 10);
+    expect(Array.from(result.controls)).toEqual([1, 40]);
     for (const v of result.controls) expect(Number.isFinite(v)).toBe(true);
     // The problem's trajectory is that of the kept iterate.
     expect(gd.problem.value(gd.u)).toBe(result.objective);

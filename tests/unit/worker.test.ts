@@ -207,7 +207,6 @@ describe('the lecture example', () => {
     expect(Object.keys(checks).sort()).toEqual(['adjoint', 'fd']);
     expect(checks.adjoint).toBeLessThan(1e-12);
     expect(checks.fd).toBeLessThan(1e-6);
-    expect(f0.evaluationMs).toBeGreaterThanOrEqual(0);
 
     time.advance(100);
     expect(ui.frames()).toHaveLength(1); // paused: nothing new, nothing sent
@@ -455,11 +454,13 @@ describe('runs', () => {
       expect(ui.messages.every(allNumbersFinite)).toBe(true);
       const objectives = ui.frames().flatMap((f) => Array.from(f.historyObjective));
       expect(objectives.length).toBe(last.iteration + 1);
-      expect(objectives[objectives.length - 1]).toBeGreaterThan(objectives[0]!);
+      // It grew, and the frame holds the best iterate of the run (the initial guess here), not the blown-up one.
+      expect(last.objective).toBe(Math.min(...objectives));
+      expect(last.objective).toBe(objectives[0]);
     }
   });
 
-  test('every optimizer of the core runs, or is refused at optimizer.method (never an error)', () => {
+  test('every optimizer of the core runs in the worker: the same first iterate as the core, bit for bit', () => {
     for (const method of ['gd-line-search', 'momentum', 'adam', 'gauss-newton'] as const) {
       const { time, ui, solver } = setup({ tickMs: 0.001 });
       const s = lectureScenario();
@@ -467,12 +468,7 @@ describe('runs', () => {
       solver.handle(configure(1, s, { playing: false }));
       solver.handle({ type: 'step' });
       time.advance(100);
-      expect(ui.messages.filter((m) => m.type === 'error')).toEqual([]);
-      const invalid = ui.messages.find((m) => m.type === 'invalid');
-      if (invalid?.type === 'invalid') {
-        expect(invalid.errors[0]!.field).toBe('optimizer.method');
-        continue;
-      }
+      expect(ui.messages.filter((m) => m.type === 'error' || m.type === 'invalid')).toEqual([]);
       // The worker drives the very optimizer the core builds: the same first iterate, bit for bit.
       const f = ui.last();
       expect(f.iteration).toBe(1);

@@ -12,7 +12,7 @@ import { Momentum } from './momentum.ts';
 import type { Optimizer, StopCriteria, StopReason } from './optimizer.ts';
 
 export interface OptimizeResult {
-  /** Final controls (after divergence: the last finite iterate). */
+  /** Final controls (after divergence: the best iterate of the run). */
   controls: Float64Array;
   objective: number;
   gradient: Float64Array;

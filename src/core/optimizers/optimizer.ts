@@ -5,10 +5,11 @@
  *
  * Iteration 0 is the initial guess, evaluated in the constructor. Each step computes u_{k+1} from
  * u_k, evaluates phi and dphi/du there, then checks, in this order:
- *   diverged   phi, the gradient or u is not finite -> the previous (last finite) iterate is restored;
- *              phi > divergenceFactor * max(phi_0, 1) -> stop, keeping this last finite iterate (the
+ *   diverged   phi, the gradient or u is not finite, or phi > divergenceFactor * max(phi_0, 1) (the
  *              floor of 1, i.e. 1 m^2 for positions, keeps a start near the optimum from reading a
- *              harmless first step, such as Adam's, as an explosion);
+ *              harmless first step, such as Adam's, as an explosion) -> stop, restoring the best
+ *              iterate seen (lowest phi), not the blown-up one: a diverging run oscillates with
+ *              growing amplitude, so the last finite iterate is usually the worst finite one;
  *   converged  phi <= objectiveTolerance (the goal is met), or
  *              |grad| <= gradientTolerance * max(1, |grad_0|) (a stationary point: the goal, or the best
  *              compromise when it cannot be met);
@@ -54,7 +55,7 @@ export abstract class Optimizer {
   abstract readonly method: string;
   readonly problem: Problem;
   readonly criteria: StopCriteria;
-  /** Current iterate u_k (after a divergence stop: the last finite one). */
+  /** Current iterate u_k (after a divergence stop: the best one of the run). */
   readonly u: Float64Array;
   /** dphi/du at u. */
   readonly gradient: Float64Array;
@@ -73,6 +74,16 @@ export abstract class Optimizer {
   evaluations = 0;
   private readonly previousU: Float64Array;
   private readonly previousGradient: Float64Array;
+  /**
+   * The best iterate seen before the current one (lowest phi), kept lazily: it is copied only when
+   * an update makes phi worse (the previous iterate may then be the best), so a descending run pays
+   * nothing. The best of the whole run is then the better of this and the current iterate.
+   */
+  private readonly bestU: Float64Array;
+  private readonly bestGradient: Float64Array;
+  private bestObjective = Infinity;
+  /** Iteration of bestU (-1 until one is kept). */
+  private bestIteration = -1;
 
   constructor(problem: Problem, u0: Float64Array, criteria: Partial<StopCriteria> = {}) {
     this.problem = problem;
@@ -84,6 +95,8 @@ export abstract class Optimizer {
     this.gradient = new Float64Array(nu);
     this.previousU = new Float64Array(nu);
     this.previousGradient = new Float64Array(nu);
+    this.bestU = new Float64Array(nu);
+    this.bestGradient = new Float64Array(nu);
     this.objective = this.evaluate();
     this.gradientNorm = norm2(this.gradient);
     this.initialObjective = this.objective;
@@ -135,21 +148,30 @@ export abstract class Optimizer {
     // One pass for both: the norm is finite exactly when every gradient entry is (a sum of squares
     // overflowing to Infinity also counts as non-finite, which it is for any practical purpose).
     const gradientNorm = norm2(gradient);
-    if (!Number.isFinite(phi) || !Number.isFinite(gradientNorm) || !allFinite(u)) {
-      this.u.set(this.previousU);
-      this.gradient.set(this.previousGradient);
-      this.objective = previousObjective;
-      this.problem.value(this.u); // leave the last finite trajectory in the problem's buffer
-      this.iteration--;
+    const finite = Number.isFinite(phi) && Number.isFinite(gradientNorm) && allFinite(u);
+    // Worse than before (or not finite): the previous iterate may be the best so far; keep it.
+    if (!(finite && phi < previousObjective) && previousObjective < this.bestObjective) {
+      for (let j = 0; j < u.length; j++) {
+        this.bestU[j] = previousU[j]!;
+        this.bestGradient[j] = previousGradient[j]!;
+      }
+      this.bestObjective = previousObjective;
+      this.bestIteration = this.iteration - 1;
+    }
+    if (!finite) {
+      this.iteration--; // the non-finite update does not count
+      this.objective = Infinity; // u is the non-finite update: the kept iterate always wins
+      this.restoreBest();
       this.stopReason = 'diverged';
-      this.stopDetail = `diverged at iteration ${this.iteration + 1}: the objective became non-finite; kept iteration ${this.iteration}`;
+      this.stopDetail = `diverged at iteration ${this.iteration + 1}: the objective became non-finite; kept the best iterate, iteration ${this.bestIteration} (objective ${fmt(this.objective)})`;
       return this.stopReason;
     }
     this.objective = phi;
     this.gradientNorm = gradientNorm;
     if (phi > this.criteria.divergenceFactor * Math.max(this.initialObjective, 1)) {
+      this.restoreBest();
       this.stopReason = 'diverged';
-      this.stopDetail = `diverged at iteration ${this.iteration}: the objective grew from ${fmt(this.initialObjective)} to ${fmt(phi)}`;
+      this.stopDetail = `diverged at iteration ${this.iteration}: the objective grew from ${fmt(this.initialObjective)} to ${fmt(phi)}; kept the best iterate, iteration ${this.bestIteration} (objective ${fmt(this.objective)})`;
       return this.stopReason;
     }
     if (this.checkConverged()) return this.stopReason;
@@ -159,6 +181,22 @@ export abstract class Optimizer {
       return this.stopReason;
     }
     return null;
+  }
+
+  /**
+   * Restores the kept best iterate (u, gradient, phi) when it beats the current one, and leaves the
+   * chosen iterate's trajectory in the problem's buffer.
+   */
+  private restoreBest(): void {
+    if (!(this.bestObjective < this.objective) && Number.isFinite(this.objective)) {
+      this.bestIteration = this.iteration;
+      return;
+    }
+    this.u.set(this.bestU);
+    this.gradient.set(this.bestGradient);
+    this.objective = this.bestObjective;
+    this.gradientNorm = norm2(this.gradient);
+    this.problem.value(this.u);
   }
 
   /**

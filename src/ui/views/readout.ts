@@ -137,7 +137,7 @@ export class Readout {
       banner = `The optimization ${f.stopDetail}.`;
       if (store.scenario.optimizer.method === 'gd' && f.stabilityLimit !== null && step > f.stabilityLimit)
         banner += ` The step size ${formatNumber(step, 4)} is above this problem’s stability limit ${formatNumber(f.stabilityLimit, 4)}: lower it, or press Reset.`;
-      else banner += ' The last finite arc is shown. Lower the step size, or press Reset.';
+      else banner += ' The best arc of the run is shown. Lower the step size, or press Reset.';
     }
     set(el.banner, banner);
     el.banner.hidden = banner === '';
