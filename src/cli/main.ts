@@ -2,7 +2,7 @@
  * Entry point of the CLI (`npm run -s cli -- <command> [flags]`): wires run() (run.ts) to the
  * process's streams and file system and sets the exit code. All logic lives in run.ts.
  */
-import { readFileSync } from 'node:fs';
+import { readFileSync, statSync } from 'node:fs';
 import { run } from './run.ts';
 
 // A reader that closes the pipe early (`| head`) is not an error of ours: stop quietly.
@@ -15,4 +15,5 @@ process.exitCode = run(process.argv.slice(2), {
   stdout: (text) => void process.stdout.write(text),
   stderr: (text) => void process.stderr.write(text),
   readFile: (path) => readFileSync(path, 'utf8'),
+  fileSize: (path) => statSync(path).size,
 });

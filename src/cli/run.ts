@@ -10,13 +10,15 @@
  * Exit codes: 0 done, 2 bad input (one line on stderr: "error: ..."), 1 a failure inside the core
  * (also one line). stdout carries only the requested output.
  */
-import type { Optimizer, Scenario, StopReason, TableBlock } from '../core/index.ts';
+import type { Optimizer, Scenario, StopReason, TableBlock, ValidationError } from '../core/index.ts';
 import {
   LIMITS,
   NX,
   PRESETS,
   Problem,
+  clipText,
   controlCount,
+  formatBytes,
   createOptimizer,
   norm2,
   formatTableCsv,
@@ -36,6 +38,8 @@ export interface CliIo {
   stderr: (text: string) => void;
   /** Reads a UTF-8 text file; throws (with a Node-style `code`, e.g. ENOENT) when it cannot. */
   readFile: (path: string) => string;
+  /** The file's size in bytes, asked before reading it (so a huge file is refused unread). */
+  fileSize?: (path: string) => number;
 }
 
 /** Default number of updates of `table`: the lecture's table shows iterations 0..6. */
@@ -117,20 +121,31 @@ export function usage(): string {
 
 /** Turns a field error of the core into the CLI's line, naming the flag that set the field. */
 function fieldError(
-  errors: readonly { field: string; message: string }[],
+  errors: readonly ValidationError[],
   given: ReadonlySet<FlagName>,
   source: string,
 ): UsageError {
   const e = errors[0]!;
   const flag = flagForField(e.field, given);
-  const more = errors.length > 1 ? ` (and ${errors.length - 1} more)` : '';
+  // A long list is truncated by the core: its last entry counts the problems it did not list.
+  const total = errors.reduce((n, x) => n + (x.omitted ?? 1), 0);
+  const more = total > 1 ? ` (and ${(total - 1).toLocaleString('en-US')} more)` : '';
   const where = flag !== null ? `--${flag} (${e.field})` : source === '' ? e.field : `${source}: ${e.field}`;
   return new UsageError(`${where} ${e.message}${more}`);
+}
+
+function tooLarge(path: string, bytes: number): UsageError {
+  return new UsageError(
+    `--scenario: ${JSON.stringify(path)} is ${formatBytes(bytes)}; a scenario file may be at most ${formatBytes(LIMITS.maxScenarioBytes)} (a real one is a few kB)`,
+  );
 }
 
 function readScenarioFile(path: string, io: CliIo): Scenario {
   let text: string;
   try {
+    // The app's limits: a file over LIMITS.maxScenarioBytes is refused before it is read or parsed.
+    const size = io.fileSize?.(path);
+    if (size !== undefined && size > LIMITS.maxScenarioBytes) throw tooLarge(path, size);
     text = io.readFile(path);
   } catch (err) {
     const code = (err as { code?: unknown }).code;
@@ -142,13 +157,18 @@ function readScenarioFile(path: string, io: CliIo): Scenario {
           : code === 'EACCES'
             ? 'permission denied'
             : oneLine(err);
+    if (err instanceof UsageError) throw err;
     throw new UsageError(`--scenario: cannot read ${JSON.stringify(path)}: ${why}`);
   }
+  // (Without fileSize, or when the file grew: its length in UTF-16 units is at most its size in bytes.)
+  if (text.length > LIMITS.maxScenarioBytes) throw tooLarge(path, text.length);
   let data: unknown;
   try {
     data = JSON.parse(text);
   } catch (err) {
-    throw new UsageError(`--scenario: ${JSON.stringify(path)} is not valid JSON: ${oneLine(err)}`);
+    throw new UsageError(
+      `--scenario: ${JSON.stringify(path)} is not valid JSON: ${clipText(oneLine(err), 200)}`,
+    );
   }
   const parsed = parseScenario(data);
   if (!parsed.ok) throw fieldError(parsed.errors, new Set(), `--scenario ${path}`);
@@ -376,7 +396,8 @@ export function prettyJson(value: unknown): string {
 
 function scenarioCommand(a: ParsedArgs, io: CliIo): void {
   format(a, ['json'], 'scenario');
-  io.stdout(prettyJson(canonicalScenario(scenarioFromArgs(a, io))) + '\n');
+  // The file format's version first, as in the README and the app's export (urlState.scenarioJson).
+  io.stdout(prettyJson({ version: 1, ...canonicalScenario(scenarioFromArgs(a, io)) }) + '\n');
 }
 
 /** The first line of an error's message, for the one-line report. */

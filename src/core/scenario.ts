@@ -219,6 +219,12 @@ export function clipText(text: string, max = MAX_QUOTED): string {
   return `${text.slice(0, max)}… (${text.length.toLocaleString('en-US')} characters)`;
 }
 
+/** "1 MB", "11.2 MB", "812 kB": a size in bytes for a message (decimal units, as file managers show). */
+export function formatBytes(bytes: number): string {
+  if (bytes >= 1e6) return `${Number((bytes / 1e6).toPrecision(3))} MB`;
+  return `${Number((bytes / 1e3).toPrecision(3))} kB`;
+}
+
 /**
  * A list of problems as one line for a notice: the first `max` (each message clipped to about 300
  * characters) and how many more, e.g. "steps must be … ; dt must be … (and 999,998 more)".
@@ -251,7 +257,10 @@ class ErrorList {
   result(): ValidationError[] {
     if (this.omitted === 0) return this.listed;
     const n = this.omitted.toLocaleString('en-US');
-    return [...this.listed, { field: 'scenario', message: `has ${n} more problems (not listed)`, omitted: this.omitted }];
+    return [
+      ...this.listed,
+      { field: 'scenario', message: `has ${n} more problems (not listed)`, omitted: this.omitted },
+    ];
   }
 }
 
@@ -359,7 +368,10 @@ export function validateScenario(s: unknown): ValidationError[] {
 
   if (typeof s.name !== 'string') err('name', `must be text, got ${describe(s.name)}`);
   else if (s.name.length > LIMITS.maxTextLength)
-    err('name', `must be at most ${LIMITS.maxTextLength} characters, got ${s.name.length.toLocaleString('en-US')}`);
+    err(
+      'name',
+      `must be at most ${LIMITS.maxTextLength} characters, got ${s.name.length.toLocaleString('en-US')}`,
+    );
   const stepsOk = num('steps', s.steps, 1, LIMITS.maxSteps, { integer: true });
   num('dt', s.dt, 0, LIMITS.maxDt, { minExclusive: true });
   num('gravity', s.gravity, -LIMITS.maxGravity, LIMITS.maxGravity);

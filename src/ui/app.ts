@@ -12,6 +12,7 @@
 import {
   PRESETS,
   Problem,
+  clipText,
   cloneScenario,
   controlCount,
   formatTableCsv,
@@ -46,7 +47,7 @@ import {
 } from './settings.ts';
 import { SolverClient } from './solverClient.ts';
 import { AppStore } from './store.ts';
-import { hashOf, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
+import { hashOf, importRefusal, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
 import { ConvergenceChart } from './views/convergenceChart.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
 import { MainChart } from './views/mainChart.ts';
@@ -785,12 +786,18 @@ export class App {
     const file = input.files?.[0];
     input.value = '';
     if (!file) return;
-    const r = scenarioFromJson(await file.text());
-    if (!r.ok) {
-      this.showNotice(`${file.name} could not be used: ${r.message}`);
+    // Refused before reading when too large (or empty): the size is known without reading.
+    const refusal = importRefusal(file.name, file.size);
+    if (refusal !== null) {
+      this.showNotice(refusal);
       return;
     }
-    this.showNotice(`Loaded ${file.name}.`);
+    const r = scenarioFromJson(await file.text());
+    if (!r.ok) {
+      this.showNotice(`${clipText(file.name)} could not be used: ${r.message}`);
+      return;
+    }
+    this.showNotice(`Loaded ${clipText(file.name)}.`);
     this.useScenario(r.scenario, '');
   }
 

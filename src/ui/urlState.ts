@@ -3,7 +3,14 @@
  * files (export / import as JSON, the same format the CLI reads with --scenario). Reading goes through
  * the core's parseScenario / validateProblem like every other untrusted input.
  */
-import { parseScenario, validateProblem } from '../core/index.ts';
+import {
+  LIMITS,
+  clipText,
+  formatBytes,
+  formatErrors,
+  parseScenario,
+  validateProblem,
+} from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 
 const KEY = 'scenario=';
@@ -19,6 +26,12 @@ export function hashOf(s: Scenario): string {
 export function scenarioFromHash(hash: string): LoadResult | null {
   const h = hash.startsWith('#') ? hash.slice(1) : hash;
   if (!h.startsWith(KEY)) return null;
+  // Percent-encoding at most triples a scenario's size: a longer link holds more than a file may.
+  if (h.length > 3 * LIMITS.maxScenarioBytes)
+    return {
+      ok: false,
+      message: `the link’s scenario is ${formatBytes(h.length)} long; at most ${formatBytes(LIMITS.maxScenarioBytes)} is allowed`,
+    };
   let text: string;
   try {
     text = decodeURIComponent(h.slice(KEY.length));
@@ -34,15 +47,25 @@ export function scenarioFromJson(text: string): LoadResult {
   try {
     data = JSON.parse(text);
   } catch (e) {
-    return { ok: false, message: `not JSON (${e instanceof Error ? e.message : String(e)})` };
+    // V8 quotes the text around the error: clipped, so binary garbage cannot fill the notice.
+    return { ok: false, message: `not JSON (${clipText(e instanceof Error ? e.message : String(e), 200)})` };
   }
+  // At most three problems, each clipped, and how many more (a hostile file may hold 10^6).
   const parsed = parseScenario(data);
-  if (!parsed.ok)
-    return { ok: false, message: parsed.errors.map((e) => `${e.field} ${e.message}`).join('; ') };
+  if (!parsed.ok) return { ok: false, message: formatErrors(parsed.errors) };
   const errors = validateProblem(parsed.scenario);
-  if (errors.length > 0)
-    return { ok: false, message: errors.map((e) => `${e.field} ${e.message}`).join('; ') };
+  if (errors.length > 0) return { ok: false, message: formatErrors(errors) };
   return { ok: true, scenario: parsed.scenario };
+}
+
+/**
+ * Why a file of `bytes` is refused before it is read, or null when it may be read: over
+ * LIMITS.maxScenarioBytes (a real scenario is a few kB; a 50 MB one blocked the page for seconds).
+ */
+export function importRefusal(name: string, bytes: number): string | null {
+  if (bytes === 0) return `${clipText(name)} is empty: a scenario file holds one JSON object.`;
+  if (bytes <= LIMITS.maxScenarioBytes) return null;
+  return `${clipText(name)} is ${formatBytes(bytes)}: a scenario file may be at most ${formatBytes(LIMITS.maxScenarioBytes)} (a real one is a few kB).`;
 }
 
 /** The scenario as a file, pretty-printed (what "Export scenario" downloads). */

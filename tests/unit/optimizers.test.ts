@@ -87,7 +87,9 @@ describe('fixed-step gradient descent against the stability limit 1/81', () => {
     const { result } = solve(lectureScenario(), { method: 'gd', stepSize: 0.0124, maxIterations: 5000 });
     expect(result.stop).toBe('diverged');
     // |1 - 0.0124 * 162| = 1.0088 > 1: phi grows every step from phi_0 = 100.84, so the best is the start.
-    expect(result.detail).toMatch(/grew from 100\.840 to [0-9.e+]+; kept the best iterate, iteration 0 \(objective 100\.840\)/);
+    expect(result.detail).toMatch(
+      /grew from 100\.840 to [0-9.e+]+; kept the best iterate, iteration 0 \(objective 100\.840\)/,
+    );
     expect(result.objective).toBe(100.83999999999963);
     expect(Array.from(result.controls)).toEqual([1, 40]);
     expect(allFinite(result.controls)).toBe(true);
