@@ -14,6 +14,7 @@ import {
   Problem,
   clipText,
   cloneScenario,
+  formatErrors,
   controlCount,
   formatTableCsv,
   lectureScenario,
@@ -22,7 +23,7 @@ import {
 } from '../core/index.ts';
 import type { ControlMode, Scenario } from '../core/index.ts';
 import { LIMITS } from '../core/index.ts';
-import type { Frame, FromWorker, SensitivityWindow } from '../worker/protocol.ts';
+import type { Frame, FromWorker, SensitivityWindow, ToWorker } from '../worker/protocol.ts';
 import { RenderClock } from './clock.ts';
 import type { FieldId } from './fields.ts';
 import { FIELDS, changedFields, checkFields, fieldTextOf } from './fields.ts';
@@ -44,6 +45,12 @@ import {
   TABLE_CONTROL_COLUMNS,
   TABLE_STEP_COLUMNS,
   URL_UPDATE_MS,
+  WORKER_BLOCKED_GAP_MS,
+  WORKER_CHECK_MS,
+  WORKER_MAX_RESTARTS,
+  WORKER_RECOVERED_NOTICE_MS,
+  WORKER_RESTART_WINDOW_MS,
+  WORKER_STALL_MS,
 } from './settings.ts';
 import { SolverClient } from './solverClient.ts';
 import { AppStore } from './store.ts';
@@ -57,6 +64,8 @@ import { SensitivityTable } from './views/sensitivityTable.ts';
 import { StabilityGauge } from './views/stabilityGauge.ts';
 import { TargetHandles } from './views/targetHandles.ts';
 import { Transport } from './views/transport.ts';
+import { WorkerStatusLine } from './views/workerStatus.ts';
+import { RestartGuard, Watchdog } from './watchdog.ts';
 
 /** The elements the app needs from index.html. */
 function byId<T extends HTMLElement = HTMLElement>(id: string): T {
@@ -79,11 +88,21 @@ export interface DebugHook {
     arc: number[][];
     playing: boolean;
     speed: number | 'max';
+    /** Whether the worker was iterating on its own when it sent the drawn frame (null before one). */
+    workerPlaying: boolean | null;
     stop: string | null;
     stopDetail: string;
     scenario: Scenario;
+    /** Solver workers started so far (1 + automatic and user restarts). */
+    workersStarted: number;
+    /** The worker status line's text, or '' when all is well. */
+    workerStatus: string;
+    /** The failure banner's text ('' when hidden). */
+    workerProblem: string;
   };
   metrics: Metrics;
+  /** Fault injection for the browser tests: kill the worker as a crash would, or send it any message. */
+  faults: { terminateWorker(): void; sendRaw(message: unknown): void };
 }
 
 export class App {
@@ -115,6 +134,12 @@ export class App {
   private lastConvergenceDraw = -Infinity;
   /** When the last `configure` went out (performance.now clock). */
   private lastRunSent = -Infinity;
+  /** Notices a dead or stalled worker (watchdog.ts); the guard stops a restart loop. */
+  private readonly watchdog = new Watchdog(WORKER_STALL_MS, WORKER_BLOCKED_GAP_MS);
+  private readonly restartGuard = new RestartGuard(WORKER_RESTART_WINDOW_MS, WORKER_MAX_RESTARTS);
+  private readonly workerStatus: WorkerStatusLine;
+  /** The scenarios of the last two runs that drew a frame, newest first (offered after a failure). */
+  private goodScenarios: Scenario[] = [];
 
   constructor() {
     const store = this.store;
@@ -122,12 +147,17 @@ export class App {
     this.clock = new RenderClock((now) => this.render(now));
     this.solver = new SolverClient({
       onMessage: (m) => this.onWorkerMessage(m),
-      onFailure: (message) => {
-        store.workerProblem = `The solver stopped working: ${message}. Reload the page to restart it.`;
+      onFailure: (message) => this.workerFailed(`crashed (${clipText(message, 120)})`),
+      onUnreadable: () => {
+        // One lost message: the run goes on (the next frame clears this; the watchdog covers a stall).
+        store.workerProblem = 'A message from the solver could not be read.';
+        store.workerProblemRunId = store.runId - 1;
         store.dirty.readout = true;
         this.clock.request();
       },
     });
+    this.workerStatus = new WorkerStatusLine(byId('worker-status'), store, () => this.openGoodScenario());
+    setInterval(() => this.checkWorker(), WORKER_CHECK_MS);
 
     const gd = byId('main-chart');
     this.mainChart = new MainChart(gd, store);
@@ -282,13 +312,85 @@ export class App {
           arc,
           playing: store.playing,
           speed: store.speed,
+          workerPlaying: f ? f.playing : null,
           stop: f ? f.stop : null,
           stopDetail: f ? f.stopDetail : '',
           scenario: cloneScenario(store.scenario),
+          workersStarted: this.solver.started,
+          workerStatus: store.workerStatus?.text ?? '',
+          workerProblem: store.workerProblem,
         };
       },
       metrics: this.metrics,
+      faults: {
+        terminateWorker: () => this.solver.terminate(),
+        sendRaw: (message) => this.solver.send(message as ToWorker),
+      },
     };
+  }
+
+  // ----- The worker's health ----------------------------------------------------------------------
+
+  /** Every WORKER_CHECK_MS: a stalled worker is replaced; an old "restarted" line goes. */
+  private checkWorker(): void {
+    const now = performance.now();
+    const st = this.store.workerStatus;
+    if (st?.until != null && now > st.until) {
+      this.store.workerStatus = null;
+      this.clock.request();
+    }
+    if (this.solver.running && this.watchdog.stalled(now))
+      this.workerFailed(`stopped answering for ${WORKER_STALL_MS / 1000} s`);
+  }
+
+  /**
+   * The worker crashed, stalled or reported an internal error: start a fresh one and resume the
+   * current scenario from the last drawn controls, unless it already failed on this very scenario
+   * moments after an automatic restart (then stop, say so, and offer the last good scenario).
+   */
+  private workerFailed(what: string): void {
+    const s = this.store;
+    const now = performance.now();
+    this.watchdog.reset(now);
+    if (!this.restartGuard.mayRestart(now, JSON.stringify(s.scenario))) {
+      this.solver.stop();
+      const good = this.goodScenarios.find((g) => JSON.stringify(g) !== JSON.stringify(s.scenario));
+      s.workerStatus = {
+        kind: 'stopped',
+        text: `The solver ${what} again within ${WORKER_RESTART_WINDOW_MS / 1000} s on this scenario, so it was not restarted. Change a setting or press Reset to try again.`,
+        offer: good ? `Open the last good scenario (${clipText(good.name, 40)})` : 'Open the lecture example',
+        until: null,
+      };
+      s.touchAll();
+      this.clock.request();
+      return;
+    }
+    this.solver.restart();
+    s.workerStatus = {
+      kind: 'restarted',
+      text: `The solver ${what}; a fresh one was started and resumes from the last drawn iterate.`,
+      offer: null,
+      until: null,
+    };
+    this.restart(true);
+  }
+
+  /** The "stopped" line's button: the last scenario that ran well, else the lecture example. */
+  private openGoodScenario(): void {
+    const s = this.store;
+    const good = this.goodScenarios.find((g) => JSON.stringify(g) !== JSON.stringify(s.scenario));
+    const same = good && PRESETS.find((p) => JSON.stringify(p.scenario()) === JSON.stringify(good));
+    if (good) this.useScenario(good, same?.id ?? '');
+    else this.useScenario(lectureScenario(), 'lecture');
+  }
+
+  /** Before a user's action needs the worker: one that was stopped after failures starts afresh. */
+  private ensureWorker(): void {
+    if (this.solver.running) return;
+    this.solver.restart();
+    this.watchdog.reset(performance.now());
+    this.store.workerStatus = null;
+    this.store.dirty.readout = true;
   }
 
   // ----- Runs -------------------------------------------------------------------------------------
@@ -324,6 +426,7 @@ export class App {
     }
     this.pendingRun = null;
     this.lastRunSent = now;
+    this.ensureWorker();
     s.runId++;
     s.runShowedProgress = false;
     const current = s.frame?.controls;
@@ -350,6 +453,7 @@ export class App {
       },
       warmStart ? [warmStart.buffer] : [],
     );
+    this.watchdog.requested(now);
   }
 
   private sendSensitivityWindow(): void {
@@ -361,28 +465,40 @@ export class App {
     switch (m.type) {
       case 'frame':
         this.metrics.framesReceived++;
+        this.watchdog.frame(performance.now(), m.runId === s.runId, m.playing && m.stop === null);
         if (m.runId < s.runId) {
           // A stale run's frame: not drawn, but acknowledged so the worker is never left waiting.
           this.solver.send({ type: 'ack', frameId: m.frameId });
+          this.watchdog.acked(performance.now());
           return;
         }
         this.inbox.push(m);
         this.clock.request();
         return;
       case 'invalid':
+        this.watchdog.message(performance.now());
         if (m.runId !== s.runId) return;
-        s.workerProblem = `The solver rejected these settings: ${m.errors.map((e) => `${e.field} ${e.message}`).join('; ')}`;
+        s.workerProblem = `The solver rejected these settings: ${formatErrors(m.errors)}`;
+        s.workerProblemRunId = m.runId;
         s.dirty.readout = true;
         this.clock.request();
         return;
       case 'error':
-        s.workerProblem = `Solver error: ${m.message}`;
+        // The worker caught a failure of its own and stopped the run: shown until a good frame of a
+        // later run, and the run is started again (warm) unless it keeps failing on this scenario.
+        this.watchdog.message(performance.now());
+        s.workerProblem = `Solver error: ${clipText(String(m.message), 200)}`;
+        s.workerProblemRunId = s.runId;
         s.dirty.readout = true;
-        this.clock.request();
+        this.workerFailed(`reported an error (${clipText(String(m.message), 120)})`);
         return;
       default: {
+        // Not a message of the protocol (a bug on the worker's side): shown until the next good frame.
         const never: never = m;
-        throw new Error(`unknown message from the worker: ${JSON.stringify(never)}`);
+        s.workerProblem = `Solver error: unknown message ${clipText(JSON.stringify(never) ?? String(never), 120)}`;
+        s.workerProblemRunId = s.runId - 1;
+        s.dirty.readout = true;
+        this.clock.request();
       }
     }
   }
@@ -404,7 +520,11 @@ export class App {
     // Acknowledged now, though drawn below: the drawing runs in this same task, so nothing can come
     // in between, and the worker prepares its next frame while Plotly draws this one (acknowledging
     // after the draw made every other display frame miss its iterate).
-    for (const f of frames) this.solver.send({ type: 'ack', frameId: f.frameId });
+    for (const f of frames) {
+      this.solver.send({ type: 'ack', frameId: f.frameId });
+      this.watchdog.acked(now);
+    }
+    if (frames.some((f) => f.runId === s.runId)) this.frameDrawn(now);
 
     const d = s.dirty;
     if (d.chart)
@@ -431,6 +551,7 @@ export class App {
     d.keyframes = false;
     if (d.readout || d.fields) this.gauge.draw();
     if (d.transport) this.transport.draw();
+    this.workerStatus.draw();
     d.chart = d.readout = d.fields = d.transport = false;
     if (s.tableVisible) d.table = false;
 
@@ -446,6 +567,16 @@ export class App {
       );
     }
     this.writeUrl(now);
+  }
+
+  /** A good frame of the current run: its scenario ran well, and a "restarted" line may now time out. */
+  private frameDrawn(now: number): void {
+    const s = this.store;
+    if (this.goodScenarios[0] !== s.scenario) {
+      this.goodScenarios = [s.scenario, ...this.goodScenarios.filter((g) => g !== s.scenario)].slice(0, 2);
+    }
+    if (s.workerStatus?.kind === 'restarted' && s.workerStatus.until === null)
+      s.workerStatus.until = now + WORKER_RECOVERED_NOTICE_MS;
   }
 
   private writeUrl(now: number): void {
@@ -467,7 +598,7 @@ export class App {
 
   private togglePlay(): void {
     const s = this.store;
-    if (s.runEnded()) {
+    if (s.runEnded() || !this.solver.running) {
       // Play after a stop runs again: on from the current iterate (a fresh iteration budget), or
       // from the initial guess after a divergence.
       this.restart(s.frame?.stop !== 'diverged');
@@ -477,15 +608,19 @@ export class App {
     }
     s.playing = !s.playing;
     this.solver.send({ type: s.playing ? 'play' : 'pause' });
+    // Play always brings a frame (the worker's run changes state); pause may not (already paused there).
+    if (s.playing) this.watchdog.requested(performance.now());
     s.dirty.transport = s.dirty.readout = true;
     this.clock.request();
   }
 
   private step(): void {
     const s = this.store;
+    if (!this.solver.running) this.restart(true);
     this.flushRun();
     s.playing = false;
     this.solver.send({ type: 'step' });
+    this.watchdog.requested(performance.now());
     s.dirty.transport = s.dirty.readout = true;
     this.clock.request();
   }
@@ -819,7 +954,9 @@ export class App {
   csvOfCurrentIterate(): string | null {
     const s = this.store;
     const f = s.frame;
-    if (!f) return null;
+    // Only an iterate of the run of the current scenario: right after a change (a cold restart, a
+    // drag) the frame is still the previous run's, whose controls belong to another problem.
+    if (!f || f.runId !== s.runId) return null;
     const problem = new Problem(s.scenario);
     const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, problem.nu);
     // All controls when they are few (the lecture's table); the table's page of them with god forces.
@@ -832,7 +969,10 @@ export class App {
 
   private exportCsv(): void {
     const csv = this.csvOfCurrentIterate();
-    if (csv === null) return;
+    if (csv === null) {
+      this.showNotice('The table is being computed for the new settings: export again in a moment.');
+      return;
+    }
     download(`sensitivity-table-iteration-${this.store.frame?.iteration ?? 0}.csv`, csv, 'text/csv');
   }
 

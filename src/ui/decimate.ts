@@ -128,7 +128,14 @@ export function decimateSeries(
   return { x: ox, y: oy };
 }
 
-/** Bounding box of a trajectory's finite points (x0 > x1 when it has none). */
+/**
+ * Largest |coordinate| in m that counts towards a bounding box: a thousand times the largest a scenario
+ * may hold (LIMITS.maxCoordinate). Beyond it a point is the blow-up of an unstable simulation, up to the
+ * worker's overflow sentinel ±Number.MAX_VALUE (finite, but a view around it has width Infinity).
+ */
+export const MAX_BOUNDED_COORDINATE = 1e12;
+
+/** Bounding box of a trajectory's drawable points, |x|, |y| <= MAX_BOUNDED_COORDINATE (x0 > x1 when it has none). */
 export interface Bounds {
   x0: number;
   x1: number;
@@ -144,7 +151,7 @@ export function trajectoryBounds(traj: ArrayLike<number>): Bounds {
   for (let i = 0; i + 1 < traj.length; i += 4) {
     const x = traj[i]!;
     const y = traj[i + 1]!;
-    if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+    if (!(Math.abs(x) <= MAX_BOUNDED_COORDINATE && Math.abs(y) <= MAX_BOUNDED_COORDINATE)) continue;
     if (x < x0) x0 = x;
     if (x > x1) x1 = x;
     if (y < y0) y0 = y;

@@ -66,3 +66,28 @@ export const FORCE_ARROW_FRACTION = 0.08;
 /** How near in px a press must be to a point of the arc to grab it (a fingertip is about 20 px). */
 export const ARC_HIT_RADIUS_PX = 14;
 export const ARC_HIT_RADIUS_TOUCH_PX = 24;
+
+// ---- The solver worker's health (watchdog.ts, app.ts). ----
+
+/**
+ * Owed silence in ms after which the worker counts as stalled (dead, closed, or stuck in a loop): a
+ * frame is due every display frame while a run goes on, and one iteration at N = 100,000 with the
+ * adjoint takes ~10 ms, so 3 s is far beyond any healthy pause even on a loaded machine.
+ */
+export const WORKER_STALL_MS = 3000;
+
+/** How often the watchdog looks, in ms. */
+export const WORKER_CHECK_MS = 500;
+
+/** Two watchdog checks further apart than this (ms) mean the main thread itself was blocked. */
+export const WORKER_BLOCKED_GAP_MS = 1500;
+
+/**
+ * A worker that fails again within this many ms of an automatic restart on the same scenario is not
+ * restarted again (no restart loop); at most WORKER_MAX_RESTARTS automatic restarts in this window.
+ */
+export const WORKER_RESTART_WINDOW_MS = 10_000;
+export const WORKER_MAX_RESTARTS = 3;
+
+/** How long the "solver restarted" line stays after the fresh worker's first good frame, in ms. */
+export const WORKER_RECOVERED_NOTICE_MS = 10_000;

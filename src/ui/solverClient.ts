@@ -1,33 +1,68 @@
 /**
  * The main thread's end of the solver worker: starts the module worker, sends typed messages and hands
  * the worker's messages to the controller. The UI knows the worker only through the protocol's types.
+ *
+ * A worker can die (a crash, `self.close()`, terminate) or stall; the controller notices (watchdog.ts)
+ * and calls `restart()`, which terminates this worker and starts a fresh one. Messages and errors of
+ * a replaced worker are dropped (each worker's handlers check they still belong to the current one).
  */
 import type { FromWorker, ToWorker } from '../worker/protocol.ts';
 
 export interface SolverHandlers {
   onMessage(message: FromWorker): void;
-  /** The worker could not start or threw outside its own error handling. */
+  /** The worker threw outside its own error handling, or could not start. */
   onFailure(message: string): void;
+  /** A message from the worker could not be read (structured clone failed). */
+  onUnreadable(): void;
 }
 
 export class SolverClient {
-  private readonly worker: Worker;
+  private worker: Worker | null = null;
+  /** Workers started so far (1 after the constructor; each restart adds one). */
+  started = 0;
 
-  constructor(handlers: SolverHandlers) {
-    this.worker = new Worker(new URL('../worker/solver.worker.ts', import.meta.url), { type: 'module' });
-    this.worker.onmessage = (e: MessageEvent<FromWorker>) => handlers.onMessage(e.data);
-    this.worker.onerror = (e: ErrorEvent) => {
-      e.preventDefault();
-      handlers.onFailure(e.message || 'the solver worker failed to start');
+  constructor(private readonly handlers: SolverHandlers) {
+    this.restart();
+  }
+
+  /** Terminates the current worker (if any) and starts a fresh one; it knows nothing until `configure`. */
+  restart(): void {
+    this.worker?.terminate();
+    const worker = new Worker(new URL('../worker/solver.worker.ts', import.meta.url), { type: 'module' });
+    this.worker = worker;
+    this.started++;
+    worker.onmessage = (e: MessageEvent<FromWorker>) => {
+      if (this.worker === worker) this.handlers.onMessage(e.data);
     };
-    this.worker.onmessageerror = () => handlers.onFailure('a message from the solver could not be read');
+    worker.onerror = (e: ErrorEvent) => {
+      e.preventDefault();
+      if (this.worker === worker) this.handlers.onFailure(e.message || 'the solver worker failed to start');
+    };
+    worker.onmessageerror = () => {
+      if (this.worker === worker) this.handlers.onUnreadable();
+    };
+  }
+
+  /** Whether a worker is running (false after `stop`). */
+  get running(): boolean {
+    return this.worker !== null;
   }
 
   send(message: ToWorker, transfer: Transferable[] = []): void {
-    this.worker.postMessage(message, transfer);
+    this.worker?.postMessage(message, transfer);
   }
 
+  /** Ends the worker for good (until `restart`): used when it is not restarted after repeated failures. */
+  stop(): void {
+    this.worker?.terminate();
+    this.worker = null;
+  }
+
+  /**
+   * Kills the worker without telling anyone, as a crash would (`__stc.app.solver.terminate()` from
+   * the console, and the browser tests): the watchdog must notice.
+   */
   terminate(): void {
-    this.worker.terminate();
+    this.worker?.terminate();
   }
 }

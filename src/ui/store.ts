@@ -73,6 +73,17 @@ export class History {
   }
 }
 
+/** What the worker status line says (views/workerStatus.ts). */
+export interface WorkerStatus {
+  /** 'restarted': a fresh worker resumes; 'stopped': not restarted after failing again. */
+  kind: 'restarted' | 'stopped';
+  text: string;
+  /** For 'stopped': the button's label offering the last good scenario, or null. */
+  offer: string | null;
+  /** For 'restarted': when (performance.now, ms) the line may go, set at the first good frame. */
+  until: number | null;
+}
+
 export interface Dirty {
   /** The main chart (arc, ghosts, target, highlight). */
   chart: boolean;
@@ -129,8 +140,12 @@ export class AppStore {
   tableCol0 = 0;
   /** A run started cold (from the initial guess): its first frame drops the arcs of earlier runs. */
   coldRunId = -1;
-  /** Set by a worker 'error' or 'invalid' message: shown, never silent. */
+  /** Set by a worker 'error' or 'invalid' message: shown, never silent; cleared by the next good frame. */
   workerProblem = '';
+  /** The newest run the workerProblem is about: a frame of a later run clears it. */
+  workerProblemRunId = -1;
+  /** The solver worker's health line (watchdog.ts): a restart, or why it was not restarted; null when well. */
+  workerStatus: WorkerStatus | null = null;
 
   dirty: Dirty = {
     chart: true,
@@ -191,6 +206,10 @@ export class AppStore {
       this.historyRunId = f.runId;
     }
     this.history.append(f.historyIterations, f.historyObjective, f.historyGradientNorm);
+    if (this.workerProblem !== '' && f.runId > this.workerProblemRunId) {
+      this.workerProblem = ''; // a good frame after the failure: the banner goes
+      this.dirty.readout = true;
+    }
     const previous = this.frame;
     if (!allFinite(f.trajectory) && previous) {
       f = { ...f, trajectory: previous.trajectory, controls: previous.controls };

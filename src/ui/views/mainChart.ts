@@ -121,7 +121,9 @@ export class MainChart {
       xs.push(k.position[0]);
       ys.push(k.position[1]);
     }
-    const traj = this.store.frame?.trajectory;
+    // While a cold run (a new scenario, a reset) has drawn nothing yet, the frame is the previous
+    // problem's: its arc must not size the new scenario's view.
+    const traj = this.store.coldRunId === -1 ? this.store.frame?.trajectory : undefined;
     if (traj) {
       // The arc's finite bounding box, computed once per trajectory (100,001 points at N = 100,000).
       const b = trajectoryBoundsCached(traj);
@@ -133,6 +135,9 @@ export class MainChart {
 
   private chooseView(): View {
     const c = this.contentBox();
+    // A view is only ever made of finite numbers (bounds skip blow-up points); one that is not is
+    // dropped rather than kept by the hysteresis below.
+    if (this.view && !Object.values(this.view).every(Number.isFinite)) this.view = null;
     if (this.view && this.store.draggingKeyframe !== null) return this.view;
     const w = Math.max(c.x1 - c.x0, MIN_VIEW_EXTENT);
     const h = Math.max(c.y1 - c.y0, MIN_VIEW_EXTENT);
