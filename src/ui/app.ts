@@ -903,7 +903,7 @@ export class App {
     if (!r) return;
     this.lastHash = location.hash;
     if (!r.ok) {
-      this.showNotice(`The link’s scenario could not be used (${r.message}); showing the lecture example.`);
+      this.showNotice(`The link’s scenario could not be used: ${r.message}. Showing the lecture example.`);
       this.useScenario(lectureScenario(), 'lecture');
       return;
     }

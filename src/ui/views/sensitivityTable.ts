@@ -22,6 +22,7 @@ export class SensitivityTable {
   private readonly caption: HTMLElement;
   private readonly pager: HTMLElement;
   /** The pager markup last written, so an unchanged pager is not rebuilt under the user. */
+  /** The pager's content as last built (JSON of its PagerNodes), to rebuild only on change. */
   private pagerHtml = '';
   private readonly store: AppStore;
   private shape = '';
@@ -239,46 +240,67 @@ export class SensitivityTable {
     });
 
     const n1 = step1 - step0;
-    const pages: string[] = [];
+    // The pager as data first (built with DOM calls below, never innerHTML, so no text is markup).
+    const pages: { testid: string; nodes: PagerNode[] }[] = [];
     const total = this.store.scenario.steps + 1;
     if (total > n1 || step0 > 0) {
-      pages.push(
-        `<span class="pager-group" data-testid="pager-steps">`,
-        `<button type="button" data-page="steps-prev" ${step0 === 0 ? 'disabled' : ''}>◀ steps</button>`,
-        `<span>steps ${step0}–${step1 - 1} of 0–${total - 1}</span>`,
-        `<button type="button" data-page="steps-next" ${step1 >= total ? 'disabled' : ''}>steps ▶</button>`,
-        `<label>from step <input type="number" data-jump="step" data-testid="table-step0" min="0" max="${total - 1}" value="${step0}"></label>`,
-        `</span>`,
-      );
+      pages.push({
+        testid: 'pager-steps',
+        nodes: [
+          { kind: 'button', page: 'steps-prev', text: '◀ steps', disabled: step0 === 0 },
+          { kind: 'text', text: `steps ${step0}–${step1 - 1} of 0–${total - 1}` },
+          { kind: 'button', page: 'steps-next', text: 'steps ▶', disabled: step1 >= total },
+          {
+            kind: 'jump',
+            label: 'from step ',
+            jump: 'step',
+            testid: 'table-step0',
+            min: 0,
+            max: total - 1,
+            value: step0,
+          },
+        ],
+      });
     }
     if (nu > ncols) {
       const s = this.store.scenario;
       const layout = new ControlLayout(s.controls, s.steps);
       const names = `${layout.shortName(col0)}${ncols > 1 ? `, ${layout.shortName(col0 + ncols - 1)}` : ''}`;
-      pages.push(
-        `<span class="pager-group" data-testid="pager-controls">`,
-        `<button type="button" data-page="controls-prev" ${col0 === 0 ? 'disabled' : ''}>◀ controls</button>`,
-        `<span>controls c${col0 + 1}–c${col0 + ncols} (${names}) of ${nu}</span>`,
-        `<button type="button" data-page="controls-next" ${col0 + ncols >= nu ? 'disabled' : ''}>controls ▶</button>`,
-        `<label>from c <input type="number" data-jump="control" data-testid="table-col0" min="1" max="${nu}" value="${col0 + 1}"></label>`,
-        s.controls !== 'initial-velocity'
-          ? `<button type="button" data-page="forces-here" title="Show the sensitivities to the force acting from the first shown step">force at step ${Math.min(step0, s.steps - 1)}</button>`
-          : '',
-        `</span>`,
-      );
+      const group: PagerNode[] = [
+        { kind: 'button', page: 'controls-prev', text: '◀ controls', disabled: col0 === 0 },
+        { kind: 'text', text: `controls c${col0 + 1}–c${col0 + ncols} (${names}) of ${nu}` },
+        { kind: 'button', page: 'controls-next', text: 'controls ▶', disabled: col0 + ncols >= nu },
+        {
+          kind: 'jump',
+          label: 'from c ',
+          jump: 'control',
+          testid: 'table-col0',
+          min: 1,
+          max: nu,
+          value: col0 + 1,
+        },
+      ];
+      if (s.controls !== 'initial-velocity')
+        group.push({
+          kind: 'button',
+          page: 'forces-here',
+          text: `force at step ${Math.min(step0, s.steps - 1)}`,
+          title: 'Show the sensitivities to the force acting from the first shown step',
+        });
+      pages.push({ testid: 'pager-controls', nodes: group });
     }
-    // Rebuild the pager only when its markup changes, and keep what the user is typing in a jump
+    // Rebuild the pager only when its content changes, and keep what the user is typing in a jump
     // box across a rebuild (a frame can arrive between a keystroke and Enter).
-    const html = pages.join('');
-    if (html !== this.pagerHtml) {
+    const key = JSON.stringify(pages);
+    if (key !== this.pagerHtml) {
       const typing = document.activeElement;
       const jump =
         typing instanceof HTMLInputElement && this.pager.contains(typing)
           ? (typing.dataset.jump ?? null)
           : null;
       const typed = jump !== null ? (typing as HTMLInputElement).value : '';
-      this.pager.innerHTML = html;
-      this.pagerHtml = html;
+      this.pager.replaceChildren(...pages.map((p) => pagerGroup(p.nodes, p.testid)));
+      this.pagerHtml = key;
       if (jump !== null) {
         const again = this.pager.querySelector<HTMLInputElement>(`input[data-jump="${jump}"]`);
         if (again) {
@@ -289,4 +311,44 @@ export class SensitivityTable {
     }
     this.pager.hidden = pages.length === 0;
   }
+}
+
+/** One item of the table's pager: a page button, a text, or a "jump to" number box. */
+type PagerNode =
+  | { kind: 'button'; page: string; text: string; disabled?: boolean; title?: string }
+  | { kind: 'text'; text: string }
+  | { kind: 'jump'; label: string; jump: string; testid: string; min: number; max: number; value: number };
+
+/** A pager group built with DOM calls (the click and change handlers find items by data-page/data-jump). */
+function pagerGroup(nodes: readonly PagerNode[], testid: string): HTMLSpanElement {
+  const group = document.createElement('span');
+  group.className = 'pager-group';
+  group.dataset.testid = testid;
+  for (const n of nodes) {
+    if (n.kind === 'button') {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.dataset.page = n.page;
+      b.textContent = n.text;
+      b.disabled = n.disabled === true;
+      if (n.title !== undefined) b.title = n.title;
+      group.append(b);
+    } else if (n.kind === 'text') {
+      const t = document.createElement('span');
+      t.textContent = n.text;
+      group.append(t);
+    } else {
+      const label = document.createElement('label');
+      const input = document.createElement('input');
+      input.type = 'number';
+      input.dataset.jump = n.jump;
+      input.dataset.testid = n.testid;
+      input.min = String(n.min);
+      input.max = String(n.max);
+      input.value = String(n.value);
+      label.append(n.label, input);
+      group.append(label);
+    }
+  }
+  return group;
 }
