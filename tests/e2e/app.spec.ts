@@ -18,6 +18,8 @@ import {
   traces,
   waitOnTarget,
   touchDriver,
+  dragEnded,
+  workerPlaying,
 } from './helpers.ts';
 
 test('loads without console errors and shows the lecture’s first iterations', async ({ page }) => {
@@ -63,7 +65,8 @@ test('dragging the target re-converges the arc while the mouse is down, and it s
   // The fields follow the target.
   await expect(page.getByTestId('field-target-x')).toHaveValue(String(during.target[0]));
   await page.mouse.up();
-  await page.waitForTimeout(1000);
+  await dragEnded(page);
+  await waitOnTarget(page);
   const after = await targetAndArc(page);
   expect(after.target).toEqual(during.target);
   expect(Math.hypot(after.arc[0] - after.target[0], after.arc[1] - after.target[1])).toBeLessThanOrEqual(
@@ -103,20 +106,19 @@ test('arrow keys nudge the focused target and the arc follows', async ({ page })
 
 test('pause stops the iteration count; step advances exactly one iteration', async ({ page }) => {
   await openApp(page);
+  // Settled: the worker's own frame says it stopped iterating, so nothing can follow until asked.
   const paused = await pauseAndSettle(page);
-  await page.waitForTimeout(1500);
-  expect(await iteration(page)).toBe(paused);
   await expect(page.getByTestId('readout-stop')).toHaveText('Paused');
 
+  // Each step then gives exactly one iteration: had the worker gone on, the count would pass it.
   await page.getByTestId('step').click();
   await expect(page.getByTestId('readout-iteration')).toHaveText(String(paused + 1));
-  await page.waitForTimeout(1200);
-  expect(await iteration(page)).toBe(paused + 1);
+  await expect.poll(() => workerPlaying(page)).toBe(false);
 
   await page.locator('h1').click();
   await page.keyboard.press('s');
   await expect(page.getByTestId('readout-iteration')).toHaveText(String(paused + 2));
-  await page.waitForTimeout(1200);
+  await expect.poll(() => workerPlaying(page)).toBe(false);
   expect(await iteration(page)).toBe(paused + 2);
 
   // Play resumes.
@@ -294,7 +296,7 @@ test.describe('on a touch screen', () => {
     expect(during.target[0]).toBeGreaterThan(16);
     expect(during.target[1]).toBeGreaterThan(0);
     await touch('touchEnd', c.x + 30, c.y - 40);
-    await page.waitForTimeout(500);
+    await dragEnded(page);
     expect((await targetAndArc(page)).target).toEqual(during.target);
     expect(errors).toEqual([]);
   });

@@ -87,18 +87,41 @@ export async function iteration(page: Page): Promise<number> {
   return Number(await page.getByTestId('readout-iteration').textContent());
 }
 
-/** Pauses and waits until the iteration count has settled (a frame may be in flight). */
-export async function pauseAndSettle(page: Page): Promise<number> {
+/**
+ * Pauses and waits until the worker has answered: a drawn frame built after the pause says the worker
+ * stopped iterating (`playing` false), so no later iterate can arrive. Returns the iteration then.
+ */
+export async function pauseAndSettle(page: Page, timeout = 15_000): Promise<number> {
   const play = page.getByTestId('play');
   if ((await play.getAttribute('aria-pressed')) === 'true') await play.click();
   await expect(play).toHaveAttribute('aria-pressed', 'false');
-  let last = await iteration(page);
-  for (;;) {
-    await page.waitForTimeout(400);
-    const now = await iteration(page);
-    if (now === last) return now;
-    last = now;
-  }
+  await expect.poll(() => workerPlaying(page), { timeout }).toBe(false);
+  const it = (await appState(page)).iteration ?? 0;
+  await expect(page.getByTestId('readout-iteration')).toHaveText(String(it));
+  return it;
+}
+
+/** The drawn frame's `playing` flag: whether the worker was iterating on its own when it built it. */
+export async function workerPlaying(page: Page): Promise<boolean | null> {
+  return (await appState(page)).workerPlaying;
+}
+
+async function appState(page: Page): Promise<{ iteration: number | null; workerPlaying: boolean | null }> {
+  return page.evaluate(() => {
+    const s = (
+      window as unknown as {
+        __stc: { state(): { iteration: number | null; workerPlaying: boolean | null } };
+      }
+    ).__stc.state();
+    return { iteration: s.iteration, workerPlaying: s.workerPlaying };
+  });
+}
+
+/** Waits until a drag's end was taken in and drawn: the status no longer says it follows the target. */
+export async function dragEnded(page: Page): Promise<void> {
+  await expect(page.getByTestId('readout-stop')).not.toContainText('Following the target', {
+    timeout: 10_000,
+  });
 }
 
 /** Centre of the target handle in page pixels. */

@@ -16,6 +16,7 @@ interface AppState {
   scenario: Scenario;
   controls: number[];
   runId: number;
+  iteration: number | null;
 }
 
 const state = (page: Page): Promise<AppState> =>
@@ -188,7 +189,10 @@ test('keyframes are removed with their button or Delete, but never the last one'
   // The last one stays.
   await expect(page.getByTestId('kf-0-remove')).toBeDisabled();
   await page.keyboard.press('Delete');
-  await page.waitForTimeout(300);
+  // The key is handled synchronously; one drawn frame later the chart shows the outcome too.
+  await page.evaluate(
+    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+  );
   expect((await state(page)).targets).toHaveLength(1);
   expect((await trace(page, 'target')).x).toEqual([8]);
   // And the arc goes on converging to the one that is left.
@@ -221,10 +225,10 @@ test('two keyframes that disagree: the app says the optimum is a compromise and 
   const arc9 = (await arcPointAt(page, 9))!;
   expect(arc9.x).toBeCloseTo(18, 3);
   expect(arc9.y).toBeCloseTo(5, 3);
-  // It stopped: the iteration count holds.
-  const it = await iteration(page);
-  await page.waitForTimeout(800);
-  expect(await iteration(page)).toBe(it);
+  // It stopped: the status says so and Play offers to run again (the worker iterates no further).
+  await expect(page.getByTestId('readout-stop')).toContainText('Stopped: converged');
+  await expect(page.getByTestId('play')).toContainText('Play');
+  expect(await iteration(page)).toBe(s.iteration);
   // Moving one target onto the other ends the compromise.
   await page.getByTestId('kf-1-x').fill('16');
   await page.getByTestId('kf-1-y').fill('0');
@@ -242,6 +246,9 @@ test('per-step forces are drawn as finite arrows along the arc, at most 40 howev
   await expect(page.getByTestId('effort-note')).toBeVisible();
 
   await fullSpeed(page);
+  // A step below this problem's stability limit (about 2/570 with nine forces): a diverging run would
+  // keep its best iterate, the zero forces of the initial guess, and show no arrows.
+  await page.getByTestId('field-step-size').fill('0.001');
   await page.getByTestId('field-controls').selectOption('forces');
   await expect(page.getByTestId('field-effort')).toBeEnabled();
   await expect(page.getByTestId('effort-note')).toBeHidden();

@@ -1,7 +1,7 @@
 // The screenshot of the app after a drag (saved in test-results/), checked to be
 // a real picture: many distinct colours and a good share of non-background pixels in the chart.
 import { expect, test } from '@playwright/test';
-import { fullSpeed, openApp, targetCenter, waitOnTarget } from './helpers.ts';
+import { fullSpeed, iteration, openApp, targetCenter, waitOnTarget } from './helpers.ts';
 
 test('screenshot after a drag is not blank', async ({ page }) => {
   const errors = await openApp(page);
@@ -15,7 +15,8 @@ test('screenshot after a drag is not blank', async ({ page }) => {
   // Back to the teaching pace so the screenshot shows the ghosts of the last iterations.
   await page.getByTestId('speed').fill('1');
   await page.getByTestId('reset').click();
-  await page.waitForTimeout(3600);
+  // Enough iterations at that pace for six ghost arcs behind the current one.
+  await expect.poll(() => iteration(page), { timeout: 20_000 }).toBeGreaterThanOrEqual(7);
   // Into test-results/ (CI must not rewrite tracked files); docs/screenshot.png is made by scripts/screenshots.ts.
   const png = await page.screenshot({ path: 'test-results/screenshot-after-drag.png' });
   const chart = await page.getByTestId('main-chart').screenshot();
