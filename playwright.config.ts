@@ -1,6 +1,9 @@
-// Playwright configuration: browser tests in Debian's Chromium (Playwright's own browser download
-// does not work on this machine), against the built app served by `vite preview`.
+// Playwright configuration: browser tests in the Chromium that scripts/find-browser.ts finds
+// ($CHROMIUM_PATH, Playwright's cache, Debian's /usr/bin/chromium, chromium-browser, google-chrome;
+// `npm test` runs that script first, which installs Debian's when it can), against the built app
+// served by `vite preview`.
 import { defineConfig } from '@playwright/test';
+import { findBrowser } from './scripts/find-browser.ts';
 
 export const CHROMIUM_ARGS = [
   '--headless',
@@ -26,7 +29,7 @@ export default defineConfig({
   reporter: [['list']],
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
-    launchOptions: { executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS },
+    launchOptions: { executablePath: findBrowser()?.path ?? '/usr/bin/chromium', args: CHROMIUM_ARGS },
     viewport: { width: 1400, height: 900 },
   },
   webServer: {
