@@ -32,6 +32,9 @@ export async function startPreview(timeoutMs = 30_000): Promise<{ url: string; s
       String(port),
       '--strictPort',
       '--bypass-lock',
+      // PW_DIST: a checkout's own build folder (as for the browser tests), dist/ by default.
+      '--outDir',
+      process.env.PW_DIST ?? 'dist',
     ],
     { stdio: ['ignore', 'ignore', 'inherit'] },
   );

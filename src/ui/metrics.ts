@@ -5,7 +5,17 @@
  */
 import { ON_TARGET_TOLERANCE } from './settings.ts';
 
-const MAX_RECORDS = 20_000;
+/**
+ * Most records kept per series, the oldest dropped first: about a minute of frames at 60 per second,
+ * far more than a benchmark's 3-second drag reads, and bounded over a 90-minute class (issue 10 §5).
+ */
+export const MAX_RECORDS = 4096;
+
+/** Appends v to a series, dropping the oldest record when it is full. */
+function record(series: number[], v: number): void {
+  if (series.length >= MAX_RECORDS) series.shift();
+  series.push(v);
+}
 
 interface Move {
   time: number;
@@ -58,13 +68,9 @@ export class Metrics {
     rate: number,
   ): void {
     this.framesDrawn++;
-    if (this.frameTimes.length >= MAX_RECORDS) {
-      this.frameTimes.shift();
-      this.frameWork.shift();
-    }
-    this.frameTimes.push(rafTime);
-    this.frameWork.push(work);
-    if (rate > 0 && this.workerRates.length < MAX_RECORDS) this.workerRates.push(rate);
+    record(this.frameTimes, rafTime);
+    record(this.frameWork, work);
+    if (rate > 0) record(this.workerRates, rate);
     const m = this.lastMove;
     if (!m || m.done || !trajectory || runId <= m.runIdBefore) return;
     const px = trajectory[4 * m.step];
@@ -72,7 +78,7 @@ export class Metrics {
     if (px === undefined || py === undefined) return;
     if (Math.hypot(px - m.x, py - m.y) <= ON_TARGET_TOLERANCE) {
       m.done = true;
-      if (this.dragLatencies.length < MAX_RECORDS) this.dragLatencies.push(now - m.time);
+      record(this.dragLatencies, now - m.time);
     }
   }
 }
