@@ -13,12 +13,14 @@
 import type { Optimizer, Scenario, StopReason, TableBlock, ValidationError } from '../core/index.ts';
 import {
   LIMITS,
+  MAX_JSON_DEPTH,
   NX,
   PRESETS,
   Problem,
   clipText,
   controlCount,
   formatBytes,
+  jsonTooDeep,
   createOptimizer,
   norm2,
   formatTableCsv,
@@ -162,6 +164,10 @@ function readScenarioFile(path: string, io: CliIo): Scenario {
   }
   // (Without fileSize, or when the file grew: its length in UTF-16 units is at most its size in bytes.)
   if (text.length > LIMITS.maxScenarioBytes) throw tooLarge(path, text.length);
+  if (jsonTooDeep(text))
+    throw new UsageError(
+      `--scenario: ${JSON.stringify(path)} nests lists or objects deeper than ${MAX_JSON_DEPTH} levels; a scenario needs 3`,
+    );
   let data: unknown;
   try {
     data = JSON.parse(text);

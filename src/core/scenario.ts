@@ -219,6 +219,30 @@ export function clipText(text: string, max = MAX_QUOTED): string {
   return `${text.slice(0, max)}… (${text.length.toLocaleString('en-US')} characters)`;
 }
 
+/** Deepest nesting of lists and objects a scenario file may have (a scenario needs 3: keyframes[i].position). */
+export const MAX_JSON_DEPTH = 16;
+
+/**
+ * Whether JSON text nests lists/objects deeper than `maxDepth`, by one scan of its brackets outside
+ * strings (about 3 ms per MB). Checked before JSON.parse, which takes ~250 ms on 1 MB of '[[[…]]]'.
+ */
+export function jsonTooDeep(text: string, maxDepth = MAX_JSON_DEPTH): boolean {
+  let depth = 0;
+  let inString = false;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (inString) {
+      if (c === 0x5c)
+        i++; // a backslash escapes the next character
+      else if (c === 0x22) inString = false;
+    } else if (c === 0x22) inString = true;
+    else if (c === 0x5b || c === 0x7b) {
+      if (++depth > maxDepth) return true;
+    } else if (c === 0x5d || c === 0x7d) depth--;
+  }
+  return false;
+}
+
 /** "1 MB", "11.2 MB", "812 kB": a size in bytes for a message (decimal units, as file managers show). */
 export function formatBytes(bytes: number): string {
   if (bytes >= 1e6) return `${Number((bytes / 1e6).toPrecision(3))} MB`;

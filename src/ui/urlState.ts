@@ -5,9 +5,11 @@
  */
 import {
   LIMITS,
+  MAX_JSON_DEPTH,
   clipText,
   formatBytes,
   formatErrors,
+  jsonTooDeep,
   parseScenario,
   validateProblem,
 } from '../core/index.ts';
@@ -43,6 +45,11 @@ export function scenarioFromHash(hash: string): LoadResult | null {
 
 /** Reads a scenario from JSON text (a file or a link), checking every value. */
 export function scenarioFromJson(text: string): LoadResult {
+  if (jsonTooDeep(text))
+    return {
+      ok: false,
+      message: `it nests lists or objects deeper than ${MAX_JSON_DEPTH} levels; a scenario needs 3`,
+    };
   let data: unknown;
   try {
     data = JSON.parse(text);

@@ -80,6 +80,17 @@ describe('each hostile file gives one short message, in the app and the CLI', ()
     });
   }
 
+  test('deep nesting is refused before JSON.parse, in the app and the CLI', () => {
+    expect(appMessage('[[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]')).toBe(
+      'it nests lists or objects deeper than 16 levels; a scenario needs 3',
+    );
+    expect(cliOn('{"a":'.repeat(17) + '1' + '}'.repeat(17)).stderr).toBe(
+      'error: --scenario: "hostile.json" nests lists or objects deeper than 16 levels; a scenario needs 3\n',
+    );
+    // Brackets inside strings (even after an escaped quote) do not count.
+    expect(scenarioFromJson(JSON.stringify({ name: '"[' + '['.repeat(100) })).ok).toBe(true);
+  });
+
   test('the messages say what is wrong', () => {
     expect(appMessage(HOSTILE['invalid JSON']!())).toMatch(/^not JSON \(/);
     expect(appMessage(HOSTILE.binary!())).toMatch(/^not JSON \(/);
