@@ -358,7 +358,11 @@ export class App {
       s.workerStatus = {
         kind: 'stopped',
         text: `The solver ${what} again within ${WORKER_RESTART_WINDOW_MS / 1000} s on this scenario, so it was not restarted. Change a setting or press Reset to try again.`,
-        offer: good ? `Open the last good scenario (${clipText(good.name, 40)})` : 'Open the lecture example',
+        offer: good
+          ? `Open the last good scenario (${clipText(good.name, 40)})`
+          : JSON.stringify(s.scenario) === JSON.stringify(lectureScenario())
+            ? 'Try the lecture example again'
+            : 'Open the lecture example',
         until: null,
       };
       s.touchAll();

@@ -188,7 +188,8 @@ test.describe('a dead or stalled worker', () => {
     await expect(status).toContainText('again within 10 s on this scenario, so it was not restarted');
     await expect(status).toHaveAttribute('data-kind', 'stopped');
     const offer = page.getByTestId('worker-status-offer');
-    await expect(offer).toHaveText('Open the lecture example');
+    await expect(offer).toHaveText('Try the lecture example again');
+    await expect(page.getByTestId('readout-stop')).toHaveText('Solver stopped (see the message at the top)');
     expect((await state(page)).workersStarted).toBe(2);
     // The offer starts a fresh worker that runs; so does any change the user makes later.
     await offer.click();

@@ -106,7 +106,8 @@ export class Readout {
     set(el.gradientNorm, formatNumber(f.gradientNorm, 6));
 
     let status: string;
-    if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
+    if (store.workerStatus?.kind === 'stopped') status = 'Solver stopped (see the message at the top)';
+    else if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
     else if (store.draggingKeyframe !== null) status = 'Following the target (solving at full speed)';
     else status = store.playing ? 'Running' : 'Paused';
     set(el.stop, status);
