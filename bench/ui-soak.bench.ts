@@ -59,16 +59,17 @@ async function main(): Promise<void> {
       return h.usedSize / 1e6;
     };
 
-    const handle = await page.getByTestId('target-handle').boundingBox();
-    if (!handle) throw new Error('no target handle on the page');
-    const cx = handle.x + handle.width / 2;
-    const cy = handle.y + handle.height / 2;
     const before = await historySizes(page);
     const samples: { minutes: number; mb: number }[] = [];
     const start = Date.now();
     let moves = 0;
     for (let s = 0; s < SAMPLES; s++) {
       const until = start + ((s + 1) * SOAK_MS) / SAMPLES;
+      // Grab the target where it is now (the last segment left it elsewhere).
+      const handle = await page.getByTestId('target-handle').boundingBox();
+      if (!handle) throw new Error('no target handle on the page');
+      const cx = handle.x + handle.width / 2;
+      const cy = handle.y + handle.height / 2;
       await page.mouse.move(cx, cy);
       await page.mouse.down();
       while (Date.now() < until) {
@@ -76,6 +77,8 @@ async function main(): Promise<void> {
         const a = (2 * Math.PI * (Date.now() - start)) / 4000;
         await page.mouse.move(cx + 100 * Math.sin(a), cy - 50 * Math.sin(2 * a));
         moves++;
+        // And back through the grab point, so the next segment starts on the target.
+        if (Date.now() >= until) await page.mouse.move(cx, cy);
       }
       await page.mouse.up();
       samples.push({ minutes: (Date.now() - start) / 60_000, mb: await heapMB() });
