@@ -26,7 +26,12 @@ export const FLAGS = {
   preset: { kind: 'text', arg: 'ID', help: 'start from a preset (default lecture)' },
   scenario: { kind: 'text', arg: 'FILE', help: 'start from a scenario JSON file (flags override it)' },
   iterations: { kind: 'number', arg: 'N', help: 'updates to run: prints N+1 iterations, 0..N' },
-  format: { kind: 'text', arg: 'F', help: 'table: csv|md (csv); solve: text|json (text)' },
+  format: { kind: 'text', arg: 'F', help: 'table: csv|md|latex (csv); solve: text|json (text)' },
+  digits: {
+    kind: 'number',
+    arg: 'D',
+    help: 'table: significant digits 1..17 (default: md/latex 8, csv the shortest within 1e-12)',
+  },
   steps: { kind: 'number', arg: 'N', help: 'number of timesteps N' },
   dt: { kind: 'number', arg: 'S', help: 'timestep in s' },
   gravity: { kind: 'number', arg: 'G', help: 'gravity in m/s^2 (positive pulls towards -y)' },

@@ -19,7 +19,11 @@ import {
   controlCount,
   createOptimizer,
   norm2,
+  MAX_DIGITS,
+  cellFormat,
+  formatSignificant,
   formatTableCsv,
+  formatTableLatex,
   formatTableMarkdown,
   lectureScenario,
   parseScenario,
@@ -98,7 +102,7 @@ export function usage(): string {
     'Usage: npm run -s cli -- <command> [flags]',
     '',
     'Commands:',
-    '  table      the lecture table per iteration: states and sensitivities by timestep (--format csv|md)',
+    '  table      the lecture table per iteration: states and sensitivities by timestep (--format csv|md|latex)',
     '  solve      run the optimizer; --format text (default) or json: {scenario, iterations, stop}',
     '  scenario   print the scenario as JSON (the --scenario file format); "export" is the same',
     '  help       print this help',
@@ -125,7 +129,17 @@ function fieldError(
   const flag = flagForField(e.field, given);
   const more = errors.length > 1 ? ` (and ${errors.length - 1} more)` : '';
   const where = flag !== null ? `--${flag} (${e.field})` : source === '' ? e.field : `${source}: ${e.field}`;
-  return new UsageError(`${where} ${e.message}${more}`);
+  return new UsageError(`${where} ${e.message}${more}${keyframeHint(e.field, given)}`);
+}
+
+/**
+ * What to do when --steps left a keyframe of the preset or file beyond the new N (the lecture's
+ * keyframe is at step 9, so `--steps 5` alone cannot work): move it or give new keyframes.
+ */
+function keyframeHint(field: string, given: ReadonlySet<FlagName>): string {
+  if (!/^keyframes\[\d+\]\.step$/.test(field) || !given.has('steps')) return '';
+  if (given.has('keyframe') || given.has('target-step')) return '';
+  return '; --steps does not move keyframes: add --target-step K (K at most the new N) for the first one, or give them with --keyframe K:X,Y';
 }
 
 function readScenarioFile(path: string, io: CliIo): Scenario {
@@ -223,8 +237,18 @@ function optimize(
   return { reason: optimizer.stopReason, detail: optimizer.stopDetail, iterations: optimizer.iteration };
 }
 
+/** --digits: significant digits of table cells, or null for the format's default rule. */
+function digitsOf(a: ParsedArgs): number | null {
+  const d = a.numbers.digits;
+  if (d === undefined) return null;
+  if (!Number.isInteger(d) || d < 1 || d > MAX_DIGITS)
+    throw new UsageError(`--digits must be a whole number from 1 to ${MAX_DIGITS}, got ${d}`);
+  return d;
+}
+
 function tableCommand(a: ParsedArgs, io: CliIo): void {
-  const fmt = format(a, ['csv', 'md'], 'table');
+  const fmt = format(a, ['csv', 'md', 'latex'], 'table');
+  const num = cellFormat(fmt === 'csv' ? 'csv' : fmt === 'md' ? 'md' : 'latex', digitsOf(a));
   const s = scenarioFromArgs(a, io);
   const updates = iterationCount(a, DEFAULT_TABLE_ITERATIONS);
   const problem = new Problem(s);
@@ -238,7 +262,13 @@ function tableCommand(a: ParsedArgs, io: CliIo): void {
   // A separate problem for the table, so the optimizer's buffers are never disturbed.
   const tableProblem = new Problem(s);
   const blocks: TableBlock[] = iterates.map((it) => tableBlock(tableProblem, it.u, it.iteration));
-  io.stdout(fmt === 'csv' ? formatTableCsv(blocks) : formatTableMarkdown(blocks));
+  io.stdout(
+    fmt === 'csv'
+      ? formatTableCsv(blocks, num)
+      : fmt === 'md'
+        ? formatTableMarkdown(blocks, num)
+        : formatTableLatex(blocks, num),
+  );
 }
 
 /** Runs `solve` and returns its output object (used by the json and text formats and by tests). */
@@ -307,7 +337,8 @@ export function solveSummary(s: Scenario, updates: number): SolveSummary {
   return { scenario: canonicalScenario(s), first, last, total, reached, stop };
 }
 
-const g6 = (v: number): string => (Number.isFinite(v) ? v.toPrecision(8) : String(v));
+/** solve's text columns: 8 significant digits (the handouts' rule, numberFormat.ts). */
+const g8 = (v: number): string => formatSignificant(v, 8);
 
 function solveText(out: SolveSummary): string {
   const s = out.scenario;
@@ -316,8 +347,8 @@ function solveText(out: SolveSummary): string {
     `${'iteration'.padStart(9)}  ${'objective'.padStart(16)}  ${'|gradient|'.padStart(16)}  controls`,
   ];
   const row = (r: SummaryRow): string => {
-    const shown = r.controlsHead.map(g6).join(', ') + (r.controlCount > 4 ? ', ...' : '');
-    return `${String(r.iteration).padStart(9)}  ${g6(r.objective).padStart(16)}  ${g6(r.gradientNorm).padStart(16)}  (${shown})`;
+    const shown = r.controlsHead.map(g8).join(', ') + (r.controlCount > 4 ? ', ...' : '');
+    return `${String(r.iteration).padStart(9)}  ${g8(r.objective).padStart(16)}  ${g8(r.gradientNorm).padStart(16)}  (${shown})`;
   };
   for (const r of out.first) lines.push(row(r));
   const hidden = out.total - out.first.length - out.last.length;
@@ -326,7 +357,7 @@ function solveText(out: SolveSummary): string {
   for (const [i, k] of s.keyframes.entries()) {
     const p = out.reached[i]!;
     lines.push(
-      `keyframe ${i} at step ${k.step}: target (${k.position.join(', ')}), reached (${g6(p[0])}, ${g6(p[1])})`,
+      `keyframe ${i} at step ${k.step}: target (${k.position.join(', ')}), reached (${g8(p[0])}, ${g8(p[1])})`,
     );
   }
   lines.push(`stop (${out.stop.reason}, ${out.stop.iterations} iterations): ${out.stop.detail}`);

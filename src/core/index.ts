@@ -22,3 +22,4 @@ export * from './optimizers/momentum.ts';
 export * from './optimizers/adam.ts';
 export * from './optimizers/gaussNewton.ts';
 export * from './checks.ts';
+export * from './numberFormat.ts';

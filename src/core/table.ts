@@ -2,13 +2,16 @@
  * The lecture's table, as data and as text: for one iterate, per timestep i = 0..N (columns), the rows
  *   xpos, ypos, xvel, yvel, dxpos/dc1, dypos/dc1, dxvel/dc1, dyvel/dc1, dxpos/dc2, ...
  * and beside them the gradient component dphi/dc_j (on the first row of control j's block) and the
- * objective (on the first row). The CLI's `table --format csv|md` and the app's CSV export both use
- * `formatTableCsv` / `formatTableMarkdown`, so the two files are identical.
+ * objective (on the first row). The CLI's `table --format csv|md|latex` and the app's Export CSV, Copy
+ * Markdown and Copy LaTeX all use `formatTableCsv` / `formatTableMarkdown` / `formatTableLatex` with
+ * the number rules of numberFormat.ts, so they agree cell for cell at the same digits.
  */
 import { NX } from './pointMass.ts';
 import type { Problem } from './problem.ts';
 import { adjointGradient } from './adjoint.ts';
 import { forwardSensitivities, gradientFromSensitivities } from './sensitivity.ts';
+import type { NumberFormat } from './numberFormat.ts';
+import { cellFormat } from './numberFormat.ts';
 
 export const STATE_ROW_NAMES = ['xpos', 'ypos', 'xvel', 'yvel'] as const;
 
@@ -22,6 +25,8 @@ export interface TableBlock {
   objective: number;
   /** Index of the row that carries gradient component j (its control's first sensitivity row). */
   gradientRow: number[];
+  /** Timestep of the first value column (0 for a whole table; a page of the app's table starts later). */
+  step0?: number;
 }
 
 /**
@@ -61,22 +66,20 @@ export function tableBlock(
   return { iteration, rows, gradient: Array.from(grad.subarray(col0, col0 + ncols)), objective, gradientRow };
 }
 
-/** Shortest text that reads back as the same double. */
-const num = (v: number): string => String(v);
+/** The timestep labels of a block's value columns. */
+function stepLabels(b: TableBlock | undefined): string[] {
+  const n = b?.rows[0]?.values.length ?? 0;
+  const step0 = b?.step0 ?? 0;
+  return Array.from({ length: n }, (_, i) => String(step0 + i));
+}
 
 /**
  * CSV: a header `iteration,row,0,1,...,N,gradient,objective`, then per block one line per row; the
  * gradient cell is filled on each control's first sensitivity row, the objective on the block's first row.
+ * Numbers: the shortest decimal within 1e-12 relative (numberFormat.ts), or `num` when given.
  */
-export function formatTableCsv(blocks: readonly TableBlock[]): string {
-  const n = blocks[0]?.rows[0]?.values.length ?? 0;
-  const header = [
-    'iteration',
-    'row',
-    ...Array.from({ length: n }, (_, i) => String(i)),
-    'gradient',
-    'objective',
-  ];
+export function formatTableCsv(blocks: readonly TableBlock[], num: NumberFormat = cellFormat('csv')): string {
+  const header = ['iteration', 'row', ...stepLabels(blocks[0]), 'gradient', 'objective'];
   const lines = [header.join(',')];
   for (const b of blocks) {
     b.rows.forEach((row, r) => {
@@ -95,17 +98,22 @@ export function formatTableCsv(blocks: readonly TableBlock[]): string {
   return lines.join('\n') + '\n';
 }
 
-/** Markdown: one table per block, headed by the iteration, its objective and gradient. */
-export function formatTableMarkdown(blocks: readonly TableBlock[]): string {
+/** The line that heads a block: "Iteration 1: objective 38.762896, gradient (78.12, -80.352)". */
+function blockTitle(b: TableBlock, num: NumberFormat): string {
+  return `Iteration ${b.iteration}: objective ${num(b.objective)}, gradient (${b.gradient.map(num).join(', ')})`;
+}
+
+/** Markdown: one table per block, headed by the iteration, its objective and gradient (8 significant digits). */
+export function formatTableMarkdown(
+  blocks: readonly TableBlock[],
+  num: NumberFormat = cellFormat('md'),
+): string {
   const out: string[] = [];
   for (const b of blocks) {
-    const n = b.rows[0]?.values.length ?? 0;
-    out.push(
-      `### Iteration ${b.iteration}: objective ${num(b.objective)}, gradient (${b.gradient.map(num).join(', ')})`,
-      '',
-    );
-    out.push(`| row | ${Array.from({ length: n }, (_, i) => String(i)).join(' | ')} | gradient |`);
-    out.push(`|---|${Array.from({ length: n }, () => '---:').join('|')}|---:|`);
+    const steps = stepLabels(b);
+    out.push(`### ${blockTitle(b, num)}`, '');
+    out.push(`| row | ${steps.join(' | ')} | gradient |`);
+    out.push(`|---|${steps.map(() => '---:').join('|')}|---:|`);
     b.rows.forEach((row, r) => {
       const g = b.gradientRow.indexOf(r);
       out.push(
@@ -113,6 +121,38 @@ export function formatTableMarkdown(blocks: readonly TableBlock[]): string {
       );
     });
     out.push('');
+  }
+  return out.join('\n');
+}
+
+/** A number in LaTeX: math mode, so the minus sign is a minus and "1.5e+12" becomes 1.5 × 10^{12}. */
+function latexNumber(text: string): string {
+  const [m = '', e] = text.split('e');
+  if (e === undefined) return `$${m}$`;
+  return `$${m} \\times 10^{${Number(e)}}$`;
+}
+
+/**
+ * LaTeX: one `tabular` per block (the same rows, columns and digits as the Markdown), preceded by a
+ * comment line with the block's title; row labels in \texttt, numbers in math mode.
+ */
+export function formatTableLatex(blocks: readonly TableBlock[], num: NumberFormat = cellFormat('latex')): string {
+  const out: string[] = [];
+  for (const b of blocks) {
+    const steps = stepLabels(b);
+    out.push(`% ${blockTitle(b, num)}`);
+    out.push(`\\begin{tabular}{l|${'r'.repeat(steps.length)}|r}`);
+    out.push(`row & ${steps.join(' & ')} & gradient \\\\`);
+    out.push('\\hline');
+    b.rows.forEach((row, r) => {
+      const g = b.gradientRow.indexOf(r);
+      if (r === NX) out.push('\\hline');
+      const cells = row.values.map((v) => latexNumber(num(v)));
+      out.push(
+        `\\texttt{${row.label}} & ${cells.join(' & ')} & ${g >= 0 ? latexNumber(num(b.gradient[g]!)) : ''} \\\\`,
+      );
+    });
+    out.push('\\end{tabular}', '');
   }
   return out.join('\n');
 }
