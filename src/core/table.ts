@@ -136,7 +136,10 @@ function latexNumber(text: string): string {
  * LaTeX: one `tabular` per block (the same rows, columns and digits as the Markdown), preceded by a
  * comment line with the block's title; row labels in \texttt, numbers in math mode.
  */
-export function formatTableLatex(blocks: readonly TableBlock[], num: NumberFormat = cellFormat('latex')): string {
+export function formatTableLatex(
+  blocks: readonly TableBlock[],
+  num: NumberFormat = cellFormat('latex'),
+): string {
   const out: string[] = [];
   for (const b of blocks) {
     const steps = stepLabels(b);

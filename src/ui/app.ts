@@ -80,6 +80,8 @@ export interface DebugHook {
     speed: number | 'max';
     stop: string | null;
     stopDetail: string;
+    /** The typed compromise reason of the current frame (Frame.compromise). */
+    compromise: string | null;
     scenario: Scenario;
   };
   metrics: Metrics;
@@ -283,6 +285,7 @@ export class App {
           speed: store.speed,
           stop: f ? f.stop : null,
           stopDetail: f ? f.stopDetail : '',
+          compromise: f ? f.compromise : null,
           scenario: cloneScenario(store.scenario),
         };
       },

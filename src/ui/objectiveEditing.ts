@@ -283,13 +283,3 @@ export function withPin(s: Scenario, i: number, pinned: boolean): Scenario {
   else delete k.pinned;
   return out;
 }
-
-/** Whether a stop detail says the run converged to a compromise (the core's wording). */
-export function isCompromise(stop: string | null, stopDetail: string): boolean {
-  return stop === 'converged' && stopDetail.includes('to a compromise');
-}
-
-/** Whether the compromise comes from the effort weight rather than keyframes that disagree. */
-export function isEffortCompromise(stopDetail: string): boolean {
-  return stopDetail.includes('effort term');
-}

@@ -16,7 +16,7 @@
  */
 import type { ConcreteGradientMethod } from '../core/problem.ts';
 import type { Scenario, ValidationError } from '../core/scenario.ts';
-import type { StopReason } from '../core/optimizers/optimizer.ts';
+import type { Compromise, StopReason } from '../core/optimizers/optimizer.ts';
 
 /** Which block of the sensitivity table the UI shows: controls col0..col0+ncols-1 at steps step0..step1-1. */
 export interface SensitivityWindow {
@@ -89,6 +89,8 @@ export interface Frame {
   /** Why the run stopped, or null while it goes on. */
   stop: StopReason | null;
   stopDetail: string;
+  /** A converged run that stays above zero: what keeps it there (the core's Optimizer.compromise), else null. */
+  compromise: Compromise;
   playing: boolean;
   keyframes: KeyframeReport[];
   gradientMethod: ConcreteGradientMethod;

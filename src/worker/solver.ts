@@ -518,6 +518,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       historyGradientNorm: h.gradientNorm,
       stop: o.stopReason,
       stopDetail: o.stopDetail,
+      compromise: o.stopReason === 'converged' ? o.compromise : null,
       playing,
       keyframes,
       gradientMethod: p.gradientMethod,

@@ -346,7 +346,7 @@ describe('bad input: exit 2, one line naming the problem', () => {
     ['step size 0', 'solve --step-size 0', /--step-size \(optimizer\.stepSize\) must be greater than 0/],
     ['negative drag', 'solve --drag -1', /--drag \(drag\) must be at least 0/],
     ['iterations -1', 'solve --iterations -1', /--iterations must be a whole number from 0/],
-    ['format', 'table --format json', /--format for table must be one of csv, md, got "json"/],
+    ['format', 'table --format json', /--format for table must be one of csv, md, latex, got "json"/],
     [
       'forward too costly',
       'solve --controls forces --steps 100000 --gradient forward',
@@ -408,7 +408,7 @@ describe('large problems', () => {
       'solve --controls forces --steps 100000 --dt 0.0001 --gradient adjoint --optimizer gauss-newton --iterations 2 --keyframe 100000:16,0',
     );
     expect(r.code).toBe(0);
-    expect(r.stdout).toMatch(/keyframe 0 at step 100000: target \(16, 0\), reached \(16\.0000/);
+    expect(r.stdout).toMatch(/keyframe 0 at step 100000: target \(16, 0\), reached \(16, /);
   });
 
   test('solve in json refuses output too large to read, with one line naming the limit', () => {

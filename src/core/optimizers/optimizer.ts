@@ -19,6 +19,13 @@ import type { Problem } from '../problem.ts';
 
 export type StopReason = 'converged' | 'iteration-limit' | 'diverged';
 
+/**
+ * Why a converged run stays above zero, as data (the UI explains each in its own words):
+ * 'keyframes' they pull against each other; 'effort' the effort term outweighs the misses; 'start' a
+ * keyframe at step 0 asks to move the fixed start; null when the run is no compromise.
+ */
+export type Compromise = 'keyframes' | 'effort' | 'start' | null;
+
 export interface StopCriteria {
   /** Most updates in one run. */
   maxIterations: number;
@@ -69,6 +76,8 @@ export abstract class Optimizer {
   stopReason: StopReason | null = null;
   /** A sentence on why it stopped, for people. */
   stopDetail = '';
+  /** What the stop detail's compromise clause names, or null (set with stopDetail). */
+  compromise: Compromise = null;
   /** Gradient evaluations so far (line searches and finite differences make several per iteration). */
   evaluations = 0;
   private readonly previousU: Float64Array;
@@ -175,6 +184,7 @@ export abstract class Optimizer {
    * other, or the effort weight lambda against the keyframes; "" when it is no compromise.
    */
   private compromiseClause(): string {
+    this.compromise = null;
     if (!this.isCompromise()) return '';
     const p = this.problem;
     let keyframes = 0;
@@ -182,9 +192,12 @@ export abstract class Optimizer {
     const effort = this.objective - keyframes;
     // A keyframe at step 0 asks to move the start position, which no control changes.
     for (let k = 0; k < p.objective.count; k++) {
-      if (p.objective.stepOf[k] === 0 && p.objective.positionError(k, p.x) > 1e-9)
+      if (p.objective.stepOf[k] === 0 && p.objective.positionError(k, p.x) > 1e-9) {
+        this.compromise = 'start';
         return ` to a compromise (keyframe ${k + 1} is at step 0 and asks to move the start position, which no control changes: move it to a later step or move the start)`;
+      }
     }
+    this.compromise = effort > keyframes ? 'effort' : 'keyframes';
     return effort > keyframes
       ? ` to a compromise (the effort term ${fmt(effort)} outweighs the keyframe misses ${fmt(keyframes)}: lower the effort weight to hit them closer)`
       : ` to a compromise (the keyframes cannot all be met at once; their misses add ${fmt(keyframes)} to the objective)`;

@@ -10,16 +10,21 @@
  * Also the compromise notice over the chart: when the run converged to a compromise it says so and
  * lists each keyframe's residual distance.
  */
-import type { ControlMode } from '../../core/index.ts';
+import type { Compromise, ControlMode } from '../../core/index.ts';
 import { formatNumber } from '../format.ts';
 import type { KeyframeKey } from '../objectiveEditing.ts';
-import {
-  KEYFRAME_FIELD_INFO,
-  isCompromise,
-  isEffortCompromise,
-  keyframeFieldId,
-} from '../objectiveEditing.ts';
+import { KEYFRAME_FIELD_INFO, keyframeFieldId } from '../objectiveEditing.ts';
 import type { AppStore } from '../store.ts';
+
+/** The compromise notice's explanation, by the core's typed reason (Frame.compromise). */
+const COMPROMISE_WHY: Record<Exclude<Compromise, null>, string> = {
+  effort:
+    'the effort weight λ costs more than the keyframe misses it would remove; lower it to hit the targets closer.',
+  keyframes:
+    'the keyframes cannot all be met at once with these controls, so the optimizer stopped where their misses balance.',
+  start:
+    'a keyframe at step 0 asks to move the start position, which no control changes; move that keyframe to a later step, or move the start.',
+};
 
 export interface KeyframePanelEvents {
   controls(mode: ControlMode): void;
@@ -298,18 +303,13 @@ export class KeyframePanel {
   private drawCompromise(): void {
     const s = this.store;
     const f = s.frame;
-    const on =
-      f !== null &&
-      f.runId === s.runId &&
-      isCompromise(f.stop, f.stopDetail) &&
-      f.keyframes.length === s.scenario.keyframes.length;
-    if (!on || !f) {
+    const reason = f !== null && f.runId === s.runId ? f.compromise : null;
+    if (!f || reason === null || f.keyframes.length !== s.scenario.keyframes.length) {
       if (!this.compromise.hidden) this.compromise.hidden = true;
       return;
     }
-    const why = isEffortCompromise(f.stopDetail)
-      ? 'the effort weight λ costs more than the keyframe misses it would remove; lower it to hit the targets closer.'
-      : 'the keyframes cannot all be met at once with these controls, so the optimizer stopped where their misses balance.';
+    const why = COMPROMISE_WHY[reason];
+    this.compromise.dataset.reason = reason;
     const key = `${why}|${f.keyframes.map((r) => r.positionError).join(',')}|${s.scenario.keyframes.map((k) => k.step).join(',')}`;
     if (this.compromise.dataset.key !== key) {
       this.compromise.dataset.key = key;
