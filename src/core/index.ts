@@ -23,3 +23,4 @@ export * from './optimizers/adam.ts';
 export * from './optimizers/gaussNewton.ts';
 export * from './checks.ts';
 export * from './numberFormat.ts';
+export * from './stepSize.ts';

@@ -15,16 +15,21 @@ import {
   cloneScenario,
   controlCount,
   formatTableCsv,
+  formatTableLatex,
+  formatTableMarkdown,
   lectureScenario,
   presetById,
+  proposeStepSize,
   tableBlock,
 } from '../core/index.ts';
-import type { ControlMode, Scenario } from '../core/index.ts';
+import type { ControlMode, OptimizerMethod, Scenario } from '../core/index.ts';
 import { LIMITS } from '../core/index.ts';
 import type { Frame, FromWorker, SensitivityWindow } from '../worker/protocol.ts';
 import { RenderClock } from './clock.ts';
 import type { FieldId } from './fields.ts';
 import { FIELDS, changedFields, checkFields, fieldTextOf } from './fields.ts';
+import { download, slug } from './files.ts';
+import { Keyboard, renderShortcutList } from './keymap.ts';
 import { Metrics } from './metrics.ts';
 import type { KeyframeKey } from './objectiveEditing.ts';
 import {
@@ -42,12 +47,18 @@ import {
   SPEEDS,
   TABLE_CONTROL_COLUMNS,
   TABLE_STEP_COLUMNS,
+  UNDO_LIMIT,
+  UNDO_MERGE_MS,
   URL_UPDATE_MS,
 } from './settings.ts';
 import { SolverClient } from './solverClient.ts';
 import { AppStore } from './store.ts';
 import { hashOf, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
-import { ConvergenceChart } from './views/convergenceChart.ts';
+import { shownBlock } from './tableCopy.ts';
+import { UndoHistory } from './undo.ts';
+import { CONVERGENCE_SUBTITLE, ConvergenceChart } from './views/convergenceChart.ts';
+import { CopyDialog } from './views/copyDialog.ts';
+import { addFigureButtons, figureName } from './views/figureButtons.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
 import { MainChart } from './views/mainChart.ts';
 import { ParameterPanel } from './views/parameterPanel.ts';
@@ -87,6 +98,15 @@ export interface DebugHook {
   metrics: Metrics;
 }
 
+/** What undo and redo restore: the scenario, where it came from, and the keyframe being edited. */
+interface Snapshot {
+  scenario: Scenario;
+  presetId: string;
+  selectedKeyframe: number;
+}
+
+const OPTIMIZER_METHODS: readonly string[] = ['gd', 'gd-line-search', 'momentum', 'adam', 'gauss-newton'];
+
 export class App {
   readonly store = new AppStore();
   readonly metrics = new Metrics();
@@ -116,6 +136,18 @@ export class App {
   private lastConvergenceDraw = -Infinity;
   /** When the last `configure` went out (performance.now clock). */
   private lastRunSent = -Infinity;
+  /** Undo / redo of drags, keyframe edits, field edits, presets (one user action = one step). */
+  private readonly undoHistory = new UndoHistory<Snapshot>(UNDO_LIMIT, UNDO_MERGE_MS);
+  /** The state when the current drag began (recorded as one undo step when it ends). */
+  private dragBefore: Snapshot | null = null;
+  /** What "Reset all" returns to: the preset, link or file the current scenario came from. */
+  private base: Snapshot = { scenario: lectureScenario(), presetId: 'lecture', selectedKeyframe: 0 };
+  private readonly undoButton: HTMLButtonElement;
+  private readonly redoButton: HTMLButtonElement;
+  private readonly copyDialog = new CopyDialog(document);
+  /** Under the step-size field: where a proposed step size came from (optimizer switch). */
+  private readonly stepNote: HTMLElement;
+  private readonly scopeButton: HTMLButtonElement;
 
   constructor() {
     const store = this.store;
@@ -136,23 +168,24 @@ export class App {
       dragStart: (k) => this.dragStart(k),
       dragMove: (k, x, y, t) => this.moveTarget(k, x, y, t),
       dragEnd: () => this.dragEnd(),
-      nudge: (k, x, y) => this.moveTarget(k, x, y, performance.now()),
+      nudge: (k, x, y) => this.edit(`nudge-${k}`, () => this.moveTarget(k, x, y, performance.now())),
       select: (k) => this.selectKeyframe(k),
-      arcPress: (step, x, y) => this.arcPress(step, x, y),
-      remove: (k) => this.removeKeyframe(k),
-      togglePin: (k) => this.togglePin(k),
+      arcPress: (step, x, y) => this.edited('', () => this.arcPress(step, x, y)),
+      remove: (k) => this.edit('', () => this.removeKeyframe(k)),
+      togglePin: (k) => this.edit('', () => this.togglePin(k)),
     });
     this.keyframePanel = new KeyframePanel(
       { root: byId('keyframe-panel'), compromise: byId('compromise') },
       store,
       {
-        controls: (mode) => this.setControls(mode),
-        effortInput: (text) => this.effortInput(text),
-        keyframeInput: (i, key, text) => this.keyframeInput(i, key, text),
-        velocityToggle: (i, on) => this.velocityToggle(i, on),
-        togglePin: (i) => this.togglePin(i),
-        remove: (i) => this.removeKeyframe(i),
-        add: () => this.addKeyframe(),
+        controls: (mode) => this.edit('', () => this.setControls(mode)),
+        effortInput: (text) => this.edit('effort', () => this.effortInput(text)),
+        keyframeInput: (i, key, text) =>
+          this.edit(`keyframe-${i}-${key}`, () => this.keyframeInput(i, key, text)),
+        velocityToggle: (i, on) => this.edit('', () => this.velocityToggle(i, on)),
+        togglePin: (i) => this.edit('', () => this.togglePin(i)),
+        remove: (i) => this.edit('', () => this.removeKeyframe(i)),
+        add: () => this.edit('', () => this.addKeyframe()),
       },
     );
     this.convergence = new ConvergenceChart(byId('convergence-chart'));
@@ -197,7 +230,7 @@ export class App {
     // The divergence banner's remedy: the suggested step, as if typed into the step-size field.
     byId<HTMLButtonElement>('banner-fix').addEventListener('click', (e) => {
       const step = (e.currentTarget as HTMLButtonElement).dataset.step;
-      if (step !== undefined) this.fieldInput('step-size', step);
+      if (step !== undefined) this.edit('', () => this.fieldInput('step-size', step));
     });
     this.panel = new ParameterPanel(
       byId('fields'),
@@ -205,11 +238,20 @@ export class App {
       byId('other-errors'),
       byId('target-legend'),
       store,
-      { fieldInput: (id, text) => this.fieldInput(id, text), preset: (id) => this.choosePreset(id) },
+      {
+        fieldInput: (id, text) => this.edit(`field-${id}`, () => this.fieldInput(id, text)),
+        preset: (id) => this.edit('', () => this.choosePreset(id)),
+      },
     );
     // The gradient info and the stability gauge sit in the panel, beside the fields they explain.
     this.readout.showGradientIn(this.panel.gradientInfo, this.panel.gradientCheck);
     this.gauge = new StabilityGauge(this.panel.gaugeSlot, store);
+    this.stepNote = document.createElement('p');
+    this.stepNote.className = 'step-note';
+    this.stepNote.dataset.testid = 'step-note';
+    this.stepNote.setAttribute('aria-live', 'polite');
+    this.stepNote.hidden = true;
+    this.panel.gaugeSlot.before(this.stepNote);
     this.transport = new Transport(
       {
         play: byId<HTMLButtonElement>('play'),
@@ -228,6 +270,31 @@ export class App {
     );
 
     byId('export-csv').addEventListener('click', () => this.exportCsv());
+    byId('copy-markdown').addEventListener('click', () => void this.copyTable('md'));
+    byId('copy-latex').addEventListener('click', () => void this.copyTable('latex'));
+    const report = (message: string): void => this.showNotice(message);
+    addFigureButtons(
+      byId('main-chart-actions'),
+      gd,
+      'the trajectory chart',
+      () => figureName(store, 'trajectory'),
+      report,
+    );
+    addFigureButtons(
+      byId('convergence-actions'),
+      byId('convergence-chart'),
+      'the convergence chart',
+      () => figureName(store, 'convergence'),
+      report,
+    );
+    this.scopeButton = byId<HTMLButtonElement>('convergence-scope');
+    this.scopeButton.addEventListener('click', () => this.toggleConvergenceScope());
+    this.undoButton = byId<HTMLButtonElement>('undo');
+    this.redoButton = byId<HTMLButtonElement>('redo');
+    this.undoButton.addEventListener('click', () => this.undo());
+    this.redoButton.addEventListener('click', () => this.redo());
+    byId('reset-all').addEventListener('click', () => this.resetAll());
+    renderShortcutList(byId('shortcut-list'));
     byId('export-scenario').addEventListener('click', () =>
       download(
         `${slug(store.scenario.name)}.scenario.json`,
@@ -239,7 +306,16 @@ export class App {
     byId('import-scenario').addEventListener('click', () => importInput.click());
     importInput.addEventListener('change', () => void this.importFile(importInput));
     byId('copy-link').addEventListener('click', () => void this.copyLink());
-    document.addEventListener('keydown', (e) => this.onShortcut(e));
+    new Keyboard(document, {
+      togglePlay: () => this.togglePlay(),
+      step: () => this.step(),
+      reset: () => this.reset(),
+      slower: () => this.setSpeed(this.store.speedIndex - 1),
+      faster: () => this.setSpeed(this.store.speedIndex + 1),
+      focusTarget: () => this.handles.focus(),
+      undo: () => this.undo(),
+      redo: () => this.redo(),
+    });
     window.addEventListener('hashchange', () => {
       if (location.hash !== this.lastHash) this.loadHash();
     });
@@ -298,6 +374,11 @@ export class App {
   /** Asks for a new run at the next animation frame (warm: from the current controls). */
   private restart(warm: boolean): void {
     this.pendingRun = { warm: this.pendingRun ? this.pendingRun.warm && warm : warm };
+    // Paused, a new run waits at its start for Step or Play (and the status says so).
+    if (!this.store.playing) {
+      this.store.awaitingStep = true;
+      this.store.dirty.readout = true;
+    }
     this.urlDirty = true;
     this.clock.request();
   }
@@ -421,13 +502,17 @@ export class App {
     // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough.
     const convergenceDue = now - this.lastConvergenceDraw >= CONVERGENCE_INTERVAL_MS;
     if (d.convergence && convergenceDue && !this.convergence.busy) {
-      this.convergence.draw(s.history);
+      this.convergence.draw(s.history, s.convergenceScope);
       this.lastConvergenceDraw = now;
       d.convergence = false;
     } else if (d.convergence) this.clock.request();
     if (d.table && s.tableVisible) this.table.draw();
     if (d.readout || d.transport) this.readout.draw();
-    if (d.fields) this.panel.draw();
+    if (d.fields) {
+      this.panel.draw();
+      if (this.stepNote.textContent !== s.stepNote) this.stepNote.textContent = s.stepNote;
+      this.stepNote.hidden = s.stepNote === '';
+    }
     this.syncObjectiveTexts();
     if (d.keyframes || frames.length > 0) this.keyframePanel.draw();
     d.keyframes = false;
@@ -478,6 +563,7 @@ export class App {
       return;
     }
     s.playing = !s.playing;
+    s.awaitingStep = false;
     this.solver.send({ type: s.playing ? 'play' : 'pause' });
     s.dirty.transport = s.dirty.readout = true;
     this.clock.request();
@@ -487,6 +573,7 @@ export class App {
     const s = this.store;
     this.flushRun();
     s.playing = false;
+    s.awaitingStep = false;
     this.solver.send({ type: 'step' });
     s.dirty.transport = s.dirty.readout = true;
     this.clock.request();
@@ -522,6 +609,7 @@ export class App {
 
   private dragStart(k: number): void {
     const s = this.store;
+    this.dragBefore = this.snapshot();
     this.selectKeyframe(k);
     s.draggingKeyframe = k;
     // Follow the pointer at full speed: at a teaching pace each move would restart a run that never got going.
@@ -533,6 +621,9 @@ export class App {
   private dragEnd(): void {
     const s = this.store;
     s.draggingKeyframe = null;
+    // One drag, one undo step: the state before it began.
+    if (this.dragBefore) this.remember(this.dragBefore, '');
+    this.dragBefore = null;
     this.solver.send({ type: 'speed', speed: s.speed });
     this.urlDirty = true;
     s.dirty.readout = s.dirty.chart = true;
@@ -718,8 +809,38 @@ export class App {
   // ----- Fields and presets -----------------------------------------------------------------------
 
   private fieldInput(id: FieldId, text: string): void {
-    this.store.fieldTexts[id] = text;
+    const s = this.store;
+    if (id === 'optimizer' && text !== s.scenario.optimizer.method && OPTIMIZER_METHODS.includes(text))
+      this.proposeStep(text as OptimizerMethod);
+    else if (id === 'step-size') s.stepNote = '';
+    s.fieldTexts[id] = text;
     this.applyFields();
+  }
+
+  /**
+   * A new optimizer gets a step size that suits it (core stepSize.ts: from the stability limit at the
+   * current iterate, β for momentum, a length in the controls' units for Adam), written into the
+   * step-size field as if typed, with a note saying where it comes from.
+   */
+  private proposeStep(method: OptimizerMethod): void {
+    const s = this.store;
+    const f = s.frame !== null && s.frame.runId === s.runId ? s.frame : null;
+    const proposal = f
+      ? proposeStepSize(method, {
+          limit: f.stabilityLimit,
+          momentum: s.scenario.optimizer.momentum,
+          gradient: f.gradient,
+        })
+      : null;
+    if (proposal) {
+      s.fieldTexts['step-size'] = String(proposal.stepSize);
+      s.stepNote = proposal.note;
+    } else
+      s.stepNote =
+        method === 'gauss-newton'
+          ? ''
+          : 'The step size is kept: the stability limit is not computed for a problem of this size.';
+    s.dirty.fields = true;
   }
 
   /** Validates every field; runs the result when it is good and differs from what runs now. */
@@ -758,6 +879,9 @@ export class App {
   }
 
   private useScenario(scenario: Scenario, presetId: string): void {
+    // A preset, a link or a file: what "Reset all" returns to from now on.
+    this.base = { scenario: cloneScenario(scenario), presetId, selectedKeyframe: 0 };
+    this.store.stepNote = '';
     this.store.setScenario(scenario, presetId);
     this.store.tableStep0 = this.store.tableCol0 = 0;
     this.mainChart.refit();
@@ -794,7 +918,7 @@ export class App {
       return;
     }
     this.showNotice(`Loaded ${file.name}.`);
-    this.useScenario(r.scenario, '');
+    this.edit('', () => this.useScenario(r.scenario, ''));
   }
 
   private async copyLink(): Promise<void> {
@@ -815,7 +939,9 @@ export class App {
   csvOfCurrentIterate(): string | null {
     const s = this.store;
     const f = s.frame;
-    if (!f) return null;
+    // Only an iterate of the scenario that runs now (a cold restart keeps the previous one until
+    // its first frame, and its controls would not fit this problem).
+    if (!f || f.runId !== s.runId || f.controls.length !== controlCount(s.scenario)) return null;
     const problem = new Problem(s.scenario);
     const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, problem.nu);
     // All controls when they are few (the lecture's table); the table's page of them with god forces.
@@ -832,72 +958,108 @@ export class App {
     download(`sensitivity-table-iteration-${this.store.frame?.iteration ?? 0}.csv`, csv, 'text/csv');
   }
 
-  // ----- Keyboard ---------------------------------------------------------------------------------
-
-  private onShortcut(e: KeyboardEvent): void {
-    if (e.defaultPrevented || e.ctrlKey || e.metaKey || e.altKey) return;
-    const t = e.target as HTMLElement | null;
-    if (
-      t &&
-      (t.closest('input, select, textarea, [contenteditable="true"]') ||
-        t.classList.contains('target-handle'))
-    )
+  /** Copies the table's block as shown (its page of steps and controls) as Markdown or LaTeX. */
+  private async copyTable(kind: 'md' | 'latex'): Promise<void> {
+    const s = this.store;
+    const f = s.frame;
+    const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
+    const block = f && f.runId === s.runId ? shownBlock(f, win) : null;
+    if (!f || !block) {
+      this.showNotice('The table is still filling in: copy it again in a moment.');
       return;
-    const onButton = t?.closest('button, summary, a') != null;
-    switch (e.key) {
-      case ' ':
-        if (onButton) return; // Space presses the focused button
-        e.preventDefault();
-        this.togglePlay();
-        return;
-      case 'p':
-      case 'P':
-        this.togglePlay();
-        return;
-      case 's':
-      case 'S':
-      case 'ArrowRight':
-        e.preventDefault();
-        this.step();
-        return;
-      case 'r':
-      case 'R':
-        this.reset();
-        return;
-      case ']':
-      case '+':
-      case '=':
-        this.setSpeed(this.store.speedIndex + 1);
-        return;
-      case '[':
-      case '-':
-        this.setSpeed(this.store.speedIndex - 1);
-        return;
-      case 't':
-      case 'T':
-        e.preventDefault();
-        this.handles.focus();
-        return;
     }
+    const name = kind === 'md' ? 'Markdown' : 'LaTeX';
+    const text = kind === 'md' ? formatTableMarkdown([block]) : formatTableLatex([block]);
+    const how = await this.copyDialog.copy(text, `the table (iteration ${f.iteration}) as ${name}`);
+    if (how === 'clipboard') this.showNotice(`Copied the table (iteration ${f.iteration}) as ${name}.`);
   }
-}
 
-function slug(name: string): string {
-  return (
-    name
-      .toLowerCase()
-      .replace(/[^a-z0-9]+/g, '-')
-      .replace(/^-|-$/g, '') || 'scenario'
-  );
-}
+  // ----- Undo, redo, reset all ------------------------------------------------------------------
 
-function download(name: string, text: string, type: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  document.body.appendChild(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
+  private snapshot(): Snapshot {
+    const s = this.store;
+    return {
+      scenario: cloneScenario(s.scenario),
+      presetId: s.presetId,
+      selectedKeyframe: s.selectedKeyframe,
+    };
+  }
+
+  /** Runs a user action and records it as one undo step when it changed the scenario. */
+  private edit(source: string, action: () => void): void {
+    const before = this.snapshot();
+    action();
+    this.remember(before, source);
+  }
+
+  /** `edit` for an action with a result (a press on the arc hands back the keyframe to drag). */
+  private edited<T>(source: string, action: () => T): T {
+    const before = this.snapshot();
+    const result = action();
+    this.remember(before, source);
+    return result;
+  }
+
+  /** Records `before` as an undo step if the scenario has changed since (not during a drag: at its end). */
+  private remember(before: Snapshot, source: string): void {
+    if (this.store.draggingKeyframe !== null) return;
+    if (JSON.stringify(before.scenario) === JSON.stringify(this.store.scenario)) return;
+    this.undoHistory.record(before, source, performance.now());
+    this.drawUndoButtons();
+  }
+
+  private undo(): void {
+    if (this.store.draggingKeyframe !== null) return;
+    const previous = this.undoHistory.undo(this.snapshot());
+    if (previous) this.restore(previous);
+    this.drawUndoButtons();
+  }
+
+  private redo(): void {
+    if (this.store.draggingKeyframe !== null) return;
+    const next = this.undoHistory.redo(this.snapshot());
+    if (next) this.restore(next);
+    this.drawUndoButtons();
+  }
+
+  /** "Reset all": back to the preset (or link, or file) the scenario came from, as one undo step. */
+  private resetAll(): void {
+    if (this.store.draggingKeyframe !== null) return;
+    const base = this.base;
+    this.edit('', () => this.useScenario(base.scenario, base.presetId));
+  }
+
+  /** Shows a snapshot: warm when only targets or settings moved, cold when N or the controls changed. */
+  private restore(snap: Snapshot): void {
+    const s = this.store;
+    const previous = s.scenario;
+    s.selectedKeyframe = Math.min(snap.selectedKeyframe, snap.scenario.keyframes.length - 1);
+    s.stepNote = '';
+    s.setScenario(snap.scenario, snap.presetId);
+    const cold = previous.steps !== snap.scenario.steps || previous.controls !== snap.scenario.controls;
+    if (cold) {
+      s.tableStep0 = s.tableCol0 = 0;
+      this.mainChart.refit();
+    }
+    this.handles.position();
+    this.restart(!cold);
+  }
+
+  private drawUndoButtons(): void {
+    const h = this.undoHistory;
+    this.undoButton.disabled = !h.canUndo;
+    this.redoButton.disabled = !h.canRedo;
+    this.undoButton.dataset.depth = String(h.depth);
+  }
+
+  private toggleConvergenceScope(): void {
+    const s = this.store;
+    s.convergenceScope = s.convergenceScope === 'run' ? 'all' : 'run';
+    const all = s.convergenceScope === 'all';
+    this.scopeButton.setAttribute('aria-pressed', String(all));
+    byId('convergence-subtitle').textContent = CONVERGENCE_SUBTITLE[s.convergenceScope];
+    s.dirty.convergence = true;
+    this.lastConvergenceDraw = -Infinity;
+    this.clock.request();
+  }
 }

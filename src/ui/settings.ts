@@ -21,6 +21,11 @@ export const MAX_ARC_MARKERS = 200;
 
 /** Most iterations kept in the convergence chart (SVG lines: ~7 ms per redraw at 1000 points); beyond, every other point is dropped. */
 export const MAX_HISTORY_POINTS = 5000;
+/**
+ * Most run starts the "since the page was opened" convergence view remembers (a drag starts a run per
+ * pointer move, ~25 a second); past it every other mark is dropped, so memory stays bounded.
+ */
+export const MAX_RUN_MARKS = 400;
 
 /** Timestep columns shown at once in the sensitivity table (it pages beyond this). */
 export const TABLE_STEP_COLUMNS = 21;
@@ -66,3 +71,8 @@ export const FORCE_ARROW_FRACTION = 0.08;
 /** How near in px a press must be to a point of the arc to grab it (a fingertip is about 20 px). */
 export const ARC_HIT_RADIUS_PX = 14;
 export const ARC_HIT_RADIUS_TOUCH_PX = 24;
+
+/** Most undo steps kept (each a scenario: a few kB at most). */
+export const UNDO_LIMIT = 100;
+/** Edits of one field closer together than this merge into one undo step (typing a number). */
+export const UNDO_MERGE_MS = 1000;

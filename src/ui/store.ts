@@ -12,66 +12,11 @@ import type { FieldId, FieldTexts } from './fields.ts';
 import { fieldTextsOf } from './fields.ts';
 import type { ObjectiveTexts } from './objectiveEditing.ts';
 import { objectiveTextsOf } from './objectiveEditing.ts';
-import { DEFAULT_SPEED_INDEX, GHOST_COUNT, MAX_HISTORY_POINTS, SPEEDS } from './settings.ts';
+import { ConvergenceHistory } from './convergenceHistory.ts';
+import { DEFAULT_SPEED_INDEX, GHOST_COUNT, MAX_HISTORY_POINTS, MAX_RUN_MARKS, SPEEDS } from './settings.ts';
 
 /** The latest frame the UI accepted: a worker frame whose trajectory is finite. */
 export type IterateFrame = Frame;
-
-/**
- * Objective and gradient norm per iteration since the last cold start (reset, preset, new settings),
- * thinned when it grows long. Warm runs (the target moved) continue the count, so the chart shows the
- * objective jump when the target moves and then fall again.
- */
-export class History {
-  /** Iteration since the last cold start: the run's own iteration plus `offset`. */
-  iterations: number[] = [];
-  objective: number[] = [];
-  gradientNorm: number[] = [];
-  /**
-   * Changes whenever points are removed (clear, thinning), so a view that appended the first n points
-   * knows whether it can append the rest or must redraw.
-   */
-  generation = 0;
-  /** Added to the current run's iterations. */
-  private offset = 0;
-  /** Keep every `stride`-th iteration (doubles each time the buffer fills). */
-  private stride = 1;
-
-  /** Continues the count with a new warm run: its iteration 0 comes right after the last one shown. */
-  continueWithNewRun(): void {
-    const last = this.iterations.length > 0 ? this.iterations[this.iterations.length - 1]! : -1;
-    this.offset = last + 1;
-  }
-
-  clear(): void {
-    this.iterations = [];
-    this.objective = [];
-    this.gradientNorm = [];
-    this.offset = 0;
-    this.stride = 1;
-    this.generation++;
-  }
-
-  append(its: Float64Array, obj: Float64Array, gn: Float64Array): void {
-    let last = this.iterations.length > 0 ? this.iterations[this.iterations.length - 1]! : -1;
-    for (let i = 0; i < its.length; i++) {
-      const it = its[i]! + this.offset;
-      if (it <= last || it % this.stride !== 0) continue;
-      this.iterations.push(it);
-      this.objective.push(obj[i]!);
-      this.gradientNorm.push(gn[i]!);
-      last = it;
-    }
-    if (this.iterations.length > MAX_HISTORY_POINTS) {
-      this.stride *= 2;
-      const keep = (_: number, i: number): boolean => this.iterations[i]! % this.stride === 0;
-      this.objective = this.objective.filter(keep);
-      this.gradientNorm = this.gradientNorm.filter(keep);
-      this.iterations = this.iterations.filter((it) => it % this.stride === 0);
-      this.generation++;
-    }
-  }
-}
 
 export interface Dirty {
   /** The main chart (arc, ghosts, target, highlight). */
@@ -117,9 +62,17 @@ export class AppStore {
   frame: IterateFrame | null = null;
   /** The trajectories of the last few drawn iterates, newest last (for the ghost arcs). */
   ghosts: Float64Array[] = [];
-  history = new History();
-  /** Run whose iterations the history is recording. */
-  historyRunId = -1;
+  /** The convergence chart's data: the current run, and everything since the page was opened. */
+  history = new ConvergenceHistory(MAX_HISTORY_POINTS, MAX_RUN_MARKS);
+  /** What the convergence chart shows: the current run (default) or everything since the page opened. */
+  convergenceScope: 'run' | 'all' = 'run';
+  /**
+   * Set when a run was started while paused (a drag, an edit, a reset): the arc waits for Step or
+   * Play, and the status says so. Cleared by Step and Play.
+   */
+  awaitingStep = false;
+  /** Under the step-size field: where a proposed step size came from, or ''. */
+  stepNote = '';
   /** Timestep the table's pointer is over, highlighted on the arc, or null. */
   highlightStep: number | null = null;
   /** Whether the sensitivity table is on screen (sensitivities are only requested then). */
@@ -165,15 +118,6 @@ export class AppStore {
     this.touchAll();
   }
 
-  /** Forgets the iterates of earlier runs (a cold restart: reset, preset, new settings). */
-  clearIterates(): void {
-    this.frame = null;
-    this.ghosts = [];
-    this.history.clear();
-    this.historyRunId = -1;
-    this.touchAll();
-  }
-
   /**
    * Takes in a worker frame of the current run. A frame whose trajectory holds a non-finite number is
    * kept for its numbers but its arc is not (the last finite arc stays on screen).
@@ -185,12 +129,7 @@ export class AppStore {
       this.frame = null;
       this.ghosts = [];
     }
-    if (f.runId !== this.historyRunId) {
-      if (cold || this.historyRunId === -1) this.history.clear();
-      else this.history.continueWithNewRun();
-      this.historyRunId = f.runId;
-    }
-    this.history.append(f.historyIterations, f.historyObjective, f.historyGradientNorm);
+    this.history.append(f.runId, f.historyIterations, f.historyObjective, f.historyGradientNorm);
     const previous = this.frame;
     if (!allFinite(f.trajectory) && previous) {
       f = { ...f, trajectory: previous.trajectory, controls: previous.controls };

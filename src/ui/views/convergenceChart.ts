@@ -1,13 +1,15 @@
 /**
- * The convergence chart: objective φ and gradient norm |∇φ| per iteration since the last reset, on a
- * log scale (non-positive and non-finite values are skipped: a log axis cannot show them). Moving the
- * target continues the count, so each move shows as a jump followed by the fall of the new run. New
- * iterations are appended with extendTraces; the chart is redrawn only when the history restarts or thins,
- * and a redraw decimates (src/ui/decimate.ts), so a long history never costs more than a few thousand points.
+ * The convergence chart: objective φ and gradient norm |∇φ| per iteration on a log scale (non-positive
+ * and non-finite values are skipped: a log axis cannot show them). By default it shows the current run
+ * (since the last drag or edit) from its iteration 0, so its last point is the readout's iteration; the
+ * "since the page was opened" scope shows every run one after another, with dotted lines where runs
+ * began (src/ui/convergenceHistory.ts). New iterations are appended with extendTraces; the chart is
+ * redrawn only when the series restarts or thins (or a run starts, in that scope), and a redraw
+ * decimates (src/ui/decimate.ts), so a long history never costs more than a few thousand points.
  */
 import Plotly from 'plotly.js-dist-min';
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
-import type { History } from '../store.ts';
+import type { ConvergenceHistory, Series } from '../convergenceHistory.ts';
 import { COLORS, FONT } from '../theme.ts';
 import { decimateSeries } from '../decimate.ts';
 
@@ -17,6 +19,22 @@ import { decimateSeries } from '../decimate.ts';
  * stays bounded.
  */
 const MAX_REDRAW_POINTS = 1500;
+/** Most run-start lines drawn in the "since the page was opened" scope (evenly picked beyond). */
+const MAX_MARKS_DRAWN = 120;
+
+export type ConvergenceScope = 'run' | 'all';
+
+/** The card's subtitle for each scope. */
+export const CONVERGENCE_SUBTITLE: Record<ConvergenceScope, string> = {
+  run: 'objective and gradient norm per iteration of this run (since the last drag or edit)',
+  all: 'every run since the page was opened, one after another (dotted: a run began)',
+};
+
+/** The x axis title of each scope. */
+export const CONVERGENCE_AXIS_TITLE: Record<ConvergenceScope, string> = {
+  run: 'iteration of this run',
+  all: 'iteration since the page was opened',
+};
 
 /** The points of one series a log axis can show, from index `from` on. */
 function positive(its: number[], values: number[], from: number): { x: number[]; y: number[] } {
@@ -37,6 +55,9 @@ export class ConvergenceChart {
   readonly el: HTMLElement;
   private drawnGeneration = -1;
   private drawnCount = 0;
+  private drawnScope: ConvergenceScope | null = null;
+  /** Run starts drawn (scope 'all'), so a new run redraws its mark. */
+  private drawnMarks = -1;
   /** Whether the x axis shows one tick per iteration (short runs). */
   private unitTicks = true;
   private drawing: Promise<unknown> | null = null;
@@ -55,29 +76,40 @@ export class ConvergenceChart {
     return this.drawing !== null;
   }
 
-  draw(h: History): void {
+  draw(history: ConvergenceHistory, scope: ConvergenceScope): void {
     if (this.drawing) return;
-    const n = h.iterations.length;
+    const h = scope === 'run' ? history.run : history.all;
+    const n = h.length;
     let p: Promise<unknown>;
     // Unit ticks while the run is short; Plotly's automatic ticks would be fractional there.
     const unitTicks = n === 0 || h.iterations[n - 1]! - h.iterations[0]! < 8;
     const ticksChanged = unitTicks !== this.unitTicks;
     this.unitTicks = unitTicks;
-    if (h.generation === this.drawnGeneration && n >= this.drawnCount && !ticksChanged) {
+    const marks = scope === 'all' ? history.runStarts.length + history.marksGeneration * 1e9 : 0;
+    const same =
+      scope === this.drawnScope &&
+      h.generation === this.drawnGeneration &&
+      n >= this.drawnCount &&
+      !ticksChanged &&
+      marks === this.drawnMarks;
+    if (same) {
       if (n === this.drawnCount) return;
       const o = positive(h.iterations, h.objective, this.drawnCount);
       const g = positive(h.iterations, h.gradientNorm, this.drawnCount);
       p = Plotly.extendTraces(this.el, { x: [o.x, g.x], y: [o.y, g.y] }, [0, 1]);
     } else {
-      // A new history, or the tick mode changes (once per run): the full redraw.
-      p = Plotly.react(this.el, this.data(h), this.layout(), this.config);
+      // A new series, scope or run mark, or the tick mode changes: the full redraw.
+      p = Plotly.react(this.el, this.data(h), this.layout(scope, history), this.config);
     }
+    this.el.dataset.scope = scope;
+    this.drawnScope = scope;
     this.drawnGeneration = h.generation;
     this.drawnCount = n;
+    this.drawnMarks = marks;
     this.drawing = p.finally(() => (this.drawing = null));
   }
 
-  private data(h: History): Data[] {
+  private data(h: Series): Data[] {
     // A full redraw thins long histories by min/max per bucket (spikes and the final value stay).
     const po = positive(h.iterations, h.objective, 0);
     const pg = positive(h.iterations, h.gradientNorm, 0);
@@ -105,9 +137,28 @@ export class ConvergenceChart {
     ];
   }
 
-  private layout(): Partial<Layout> {
+  /** Dotted vertical lines where runs began (scope 'all'), at most MAX_MARKS_DRAWN, newest kept. */
+  private runMarks(history: ConvergenceHistory): Partial<Layout>['shapes'] {
+    const starts = history.runStarts;
+    const every = Math.ceil(starts.length / MAX_MARKS_DRAWN);
+    const shown = starts.filter((_, i) => (starts.length - 1 - i) % every === 0 && starts[i]! > 0);
+    return shown.map((x) => ({
+      type: 'line',
+      xref: 'x',
+      yref: 'paper',
+      x0: x,
+      x1: x,
+      y0: 0,
+      y1: 1,
+      line: { color: COLORS.axis, width: 1, dash: 'dot' },
+      opacity: 0.5,
+    }));
+  }
+
+  private layout(scope: ConvergenceScope, history: ConvergenceHistory): Partial<Layout> {
     return {
-      uirevision: 'convergence',
+      // A new scope autoscales again; a zoom survives appends and new runs.
+      uirevision: scope,
       dragmode: 'zoom',
       autosize: true,
       margin: { l: 64, r: 16, t: 8, b: 44 },
@@ -116,9 +167,10 @@ export class ConvergenceChart {
       font: { family: FONT.family, size: FONT.size - 1, color: COLORS.text },
       showlegend: true,
       legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom' },
+      shapes: scope === 'all' ? this.runMarks(history) : [],
       xaxis: {
         // Short enough for a phone; the card's subtitle says the rest.
-        title: { text: 'iteration since reset' },
+        title: { text: CONVERGENCE_AXIS_TITLE[scope] },
         gridcolor: COLORS.grid,
         rangemode: 'tozero',
         // Iterations are whole numbers: a short run gets one tick per iteration (no 0.2, 0.4 ticks).

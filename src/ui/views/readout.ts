@@ -4,6 +4,7 @@
  * iterations per second, stability limit of the step size). Plain text in fixed elements, so screen
  * readers and tests read the same thing people see.
  */
+import { divergenceAdvice, proposeStepSize } from '../../core/stepSize.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber, formatVector } from '../format.ts';
 
@@ -107,6 +108,9 @@ export class Readout {
 
     let status: string;
     if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
+    // Never claim work that is not happening: paused, a drag moves the target and the arc waits.
+    else if (!store.playing && (store.draggingKeyframe !== null || store.awaitingStep))
+      status = 'Paused: press Step or Play';
     else if (store.draggingKeyframe !== null) status = 'Following the target (solving at full speed)';
     else status = store.playing ? 'Running' : 'Paused';
     set(el.stop, status);
@@ -116,6 +120,12 @@ export class Readout {
     const parts: string[] = [OPTIMIZER_NAMES[store.scenario.optimizer.method]];
     if (f.iterationsPerSecond > 0) parts.push(`${formatNumber(f.iterationsPerSecond, 3)} it/s`);
     const step = store.scenario.optimizer.stepSize;
+    const method = store.scenario.optimizer.method;
+    const context = {
+      limit: f.stabilityLimit,
+      momentum: store.scenario.optimizer.momentum,
+      gradient: f.gradient,
+    };
     if (f.stabilityLimit !== null && store.scenario.optimizer.method === 'gd') {
       const above = step > f.stabilityLimit;
       parts.push(
@@ -134,28 +144,27 @@ export class Readout {
         `drag needs it below 1 (below ½ to avoid overshooting). Lower the timestep dt or the drag c.`;
       if (f.stop === 'diverged') banner = `The optimization ${f.stopDetail}. ${banner}`;
     } else if (!banner && f.stop === 'diverged') {
-      banner = `The optimization ${f.stopDetail}.`;
-      if (store.scenario.optimizer.method === 'gd' && f.stabilityLimit !== null && step > f.stabilityLimit)
-        banner += ` The step size ${formatNumber(step, 4)} is above this problem’s stability limit ${formatNumber(f.stabilityLimit, 4)}: lower it, or press Reset.`;
-      else banner += ' The last finite arc is shown. Lower the step size, or press Reset.';
+      // The divergence in the method's own terms (stepSize.ts): its own limit, or Adam's step length.
+      const advice = divergenceAdvice(method, step, context);
+      banner = `The optimization ${f.stopDetail}. ${advice || 'The last finite arc is shown. Lower the step size, or press Reset.'}`;
     }
     set(el.banner, banner);
     el.banner.hidden = banner === '';
-    // Fixed-step GD above its limit: offer half the limit (the middle of the smooth zone).
+    // A method's own proposal (half its stability limit; Adam: a length in the controls' units) as a
+    // one-click restart, when the run diverged with a larger step.
     if (el.bannerFix) {
-      const fix =
-        !store.workerProblem &&
-        f.stop === 'diverged' &&
-        f.dragStepNumber <= 1 &&
-        store.scenario.optimizer.method === 'gd' &&
-        f.stabilityLimit !== null &&
-        step > f.stabilityLimit
-          ? Number((f.stabilityLimit / 2).toPrecision(2))
+      const proposal =
+        !store.workerProblem && f.stop === 'diverged' && f.dragStepNumber <= 1
+          ? proposeStepSize(method, context)
           : null;
+      const fix = proposal !== null && proposal.stepSize < step ? proposal.stepSize : null;
       el.bannerFix.hidden = fix === null;
       if (fix !== null) {
-        set(el.bannerFix, `Use step ${fix} (half the limit) and start again`);
+        const why = method === 'adam' ? 'a tenth of the distance to the optimum' : 'half the limit';
+        set(el.bannerFix, `Use step ${fix} (${why}) and start again`);
         el.bannerFix.dataset.step = String(fix);
+        el.bannerFix.title = proposal!.note;
+        el.bannerFix.setAttribute('aria-label', `Use step ${fix} and start again: ${proposal!.note}`);
       }
     }
   }

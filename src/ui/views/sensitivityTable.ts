@@ -5,10 +5,13 @@
  * (on the first row). State rows come from the frame's trajectory, sensitivity rows from the block the
  * worker sends while the table is on screen. Long trajectories and many controls page.
  *
+ * Numbers have the handouts' 8 significant digits (TABLE_DIGITS), so a cell reads exactly as in
+ * `cli table --format md` and in Copy Markdown / LaTeX.
+ *
  * The table's cells are built once per shape and then only their text changes, so a pointer resting
  * on a column keeps its hover while the numbers stream.
  */
-import { ControlLayout, STATE_ROW_NAMES, controlCount } from '../../core/index.ts';
+import { ControlLayout, STATE_ROW_NAMES, TABLE_DIGITS, controlCount } from '../../core/index.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
 
@@ -144,21 +147,22 @@ export class SensitivityTable {
     const sameWindow = sw && sw.col0 === win.col0 && sw.step0 === win.step0 && sw.ncols === win.ncols;
     for (let c = 0; c < win.step1 - win.step0; c++) {
       const i = win.step0 + c;
-      for (let r = 0; r < 4; r++) this.cells[r]![c]!.textContent = formatNumber(traj[4 * i + r] ?? NaN, 6);
+      for (let r = 0; r < 4; r++)
+        this.cells[r]![c]!.textContent = formatNumber(traj[4 * i + r] ?? NaN, TABLE_DIGITS);
       for (let jj = 0; jj < win.ncols; jj++) {
         for (let r = 0; r < 4; r++) {
           const cell = this.cells[4 + 4 * jj + r]![c]!;
           if (sameWindow && f.sensitivities) {
             const v = f.sensitivities.values[(c * ncolsBlock + jj) * 4 + r];
-            cell.textContent = v === undefined ? '' : formatNumber(v, 6);
+            cell.textContent = v === undefined ? '' : formatNumber(v, TABLE_DIGITS);
           } else cell.textContent = '…';
         }
       }
     }
     this.gradientCells.forEach((td, jj) => {
-      td.textContent = formatNumber(f.gradient[win.col0 + jj] ?? NaN, 8);
+      td.textContent = formatNumber(f.gradient[win.col0 + jj] ?? NaN, TABLE_DIGITS);
     });
-    if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, 8);
+    if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, TABLE_DIGITS);
   }
 
   private build(step0: number, step1: number, col0: number, ncols: number, nu: number): void {

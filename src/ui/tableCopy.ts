@@ -1,0 +1,46 @@
+/**
+ * The sensitivity table's block as shown, as the core's TableBlock, from the worker's frame alone (no
+ * physics on the main thread): the state rows from the frame's trajectory, the sensitivity rows from
+ * the block the worker sent for the table's window, the gradient components of the window's controls
+ * and the objective. The core's formatters then write it as Markdown or LaTeX with the same digits
+ * as `cli table --format md|latex` and the table on screen (numberFormat.ts).
+ */
+import { STATE_ROW_NAMES } from '../core/index.ts';
+import type { TableBlock } from '../core/index.ts';
+import type { Frame, SensitivityWindow } from '../worker/protocol.ts';
+
+/** Entries of the state per timestep on the wire (x, y, xdot, ydot; protocol.ts). */
+const STATE_SIZE = STATE_ROW_NAMES.length;
+
+/**
+ * The block of the shown window, or null when the frame does not hold that window's sensitivities
+ * yet (the table shows "…" then, and a copy would not be what is shown).
+ */
+export function shownBlock(f: Frame, win: SensitivityWindow): TableBlock | null {
+  const sw = f.sensitivities?.window;
+  if (win.ncols > 0) {
+    if (!f.sensitivities || !sw || sw.col0 !== win.col0 || sw.ncols !== win.ncols || sw.step0 !== win.step0)
+      return null;
+    if (sw.step1 < win.step1) return null;
+  }
+  const steps = win.step1 - win.step0;
+  const rows: TableBlock['rows'] = [];
+  for (let r = 0; r < STATE_SIZE; r++) {
+    const values: number[] = [];
+    for (let c = 0; c < steps; c++) values.push(f.trajectory[STATE_SIZE * (win.step0 + c) + r]!);
+    rows.push({ label: STATE_ROW_NAMES[r]!, values });
+  }
+  const gradientRow: number[] = [];
+  const gradient: number[] = [];
+  for (let jj = 0; jj < win.ncols; jj++) {
+    gradientRow.push(rows.length);
+    gradient.push(f.gradient[win.col0 + jj]!);
+    for (let r = 0; r < STATE_SIZE; r++) {
+      const values: number[] = [];
+      for (let c = 0; c < steps; c++)
+        values.push(f.sensitivities!.values[(c * sw!.ncols + jj) * STATE_SIZE + r]!);
+      rows.push({ label: `d${STATE_ROW_NAMES[r]!}/dc${win.col0 + jj + 1}`, values });
+    }
+  }
+  return { iteration: f.iteration, rows, gradient, objective: f.objective, gradientRow, step0: win.step0 };
+}
