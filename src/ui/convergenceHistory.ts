@@ -69,6 +69,8 @@ export class ConvergenceHistory {
   /** Run whose iterations are being recorded, and where it began in the cumulative count. */
   private runId = -1;
   private runOffset = 0;
+  /** The last cumulative iteration taken in (kept or thinned away: the next run continues after it). */
+  private lastCumulative = -1;
 
   constructor(
     maxPoints: number,
@@ -87,7 +89,7 @@ export class ConvergenceHistory {
   append(runId: number, its: ArrayLike<number>, obj: ArrayLike<number>, gn: ArrayLike<number>): void {
     if (runId !== this.runId) {
       this.runId = runId;
-      this.runOffset = this.all.last + 1;
+      this.runOffset = this.lastCumulative + 1;
       this.run.clear();
       this.runStarts.push(this.runOffset);
       if (this.runStarts.length > this.maxMarks) {
@@ -97,7 +99,9 @@ export class ConvergenceHistory {
     }
     for (let i = 0; i < its.length; i++) {
       this.run.push(its[i]!, obj[i]!, gn[i]!);
-      this.all.push(its[i]! + this.runOffset, obj[i]!, gn[i]!);
+      const it = its[i]! + this.runOffset;
+      this.all.push(it, obj[i]!, gn[i]!);
+      if (it > this.lastCumulative) this.lastCumulative = it;
     }
   }
 }
