@@ -10,7 +10,7 @@
  *
  * Focus rule: the shortcuts act whatever has focus (a focused button does not take Space: it plays),
  * except inside a text field (input, select, textarea, contenteditable), where keys type and Ctrl+Z
- * is the field's own undo. Views that give a key its own meaning (the focused target's arrows, P and
+ * is the field's own undo, and inside an open dialog; a checkbox keeps Space (its only key). Views that give a key its own meaning (the focused target's arrows, P and
  * Delete) stop the event before it reaches the document.
  */
 
@@ -96,7 +96,13 @@ export class Keyboard {
 
   /** The action a key event would run here, or null (a text field, a view took it, no binding). */
   private claims(e: KeyboardEvent): KeyAction | null {
-    if (e.defaultPrevented || isTextEntry(e.target instanceof Element ? e.target : null)) return null;
+    const target = e.target instanceof Element ? e.target : null;
+    if (e.defaultPrevented || isTextEntry(target)) return null;
+    // A modal dialog (the copy box) keeps the keyboard; a checkbox or radio button keeps Space, its
+    // only key (a button has Enter too, so Space plays there).
+    if (target?.closest('dialog[open]')) return null;
+    if (e.key === ' ' && target instanceof HTMLInputElement && ['checkbox', 'radio'].includes(target.type))
+      return null;
     const b = bindingFor(e);
     if (!b) return null;
     const action = b.action as KeyAction;

@@ -3,6 +3,7 @@
 // agreeing cell for cell with the CLI, copying it as Markdown / LaTeX, saving figures, undo / redo and
 // Reset all, and the typed compromise reason. Every wait is a condition with a bound (no sleeps).
 import { readFileSync } from 'node:fs';
+import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { run } from '../../src/cli/run.ts';
@@ -155,7 +156,7 @@ test.describe('convergence chart (item 2)', () => {
 
     const toggle = page.getByTestId('convergence-scope');
     await expect(toggle).toHaveAttribute('title', /since the page was opened/);
-    await expect(toggle).toHaveAttribute('aria-label', /since the page was opened/);
+    await expect(toggle).toHaveAttribute('aria-label', /^All runs since the page was opened/);
     await toggle.click();
     await expect(toggle).toHaveAttribute('aria-pressed', 'true');
     await expect
@@ -320,7 +321,7 @@ test.describe('the table agrees with the CLI (items 7 and 8)', () => {
     await page.getByTestId('copy-markdown').click();
     await expect(page.getByTestId('copy-markdown')).toHaveAttribute(
       'aria-label',
-      'Copy the table as Markdown',
+      'Copy Markdown: the table as shown',
     );
     await expect
       .poll(() => page.evaluate(() => navigator.clipboard.readText()), { timeout: 10_000 })
@@ -382,7 +383,7 @@ test.describe('saving figures (item 9)', () => {
     ] as const) {
       const png = page.getByTestId(`${chart}-save-png`);
       await expect(png).toBeVisible();
-      await expect(png).toHaveAttribute('title', /PNG image at 2× its size/);
+      await expect(png).toHaveAttribute('title', /^Save PNG: .* at 2× its size on screen/);
       await expect(png).toHaveAttribute('aria-label', /PNG/);
       const size = await page
         .getByTestId(chart)
@@ -494,4 +495,43 @@ test('a keyframe at step 0 is explained as moving the start (the typed compromis
   );
   const arc = await trace(page, 'arc');
   expect(arc.x[9]).toBeCloseTo(16, 6);
+});
+
+test('the new controls pass axe-core: figure, scope, copy, undo buttons, the step note and the copy box', async ({
+  page,
+}) => {
+  await page.addInitScript(() => {
+    Object.defineProperty(navigator, 'clipboard', {
+      value: { writeText: () => Promise.reject(new Error('denied')) },
+    });
+  });
+  await openApp(page);
+  await page.getByTestId('convergence-scope').click();
+  await page.getByTestId('field-optimizer').selectOption('momentum');
+  await expect(page.getByTestId('step-note')).toBeVisible();
+  const scan = async (): Promise<void> => {
+    const result = await new AxeBuilder({ page })
+      .include('#main-chart-actions')
+      .include('#convergence-actions')
+      .include('.edit-actions')
+      .include('.table-actions')
+      .include('[data-testid="step-note"]')
+      .include('[data-testid="shortcuts"]')
+      .analyze();
+    expect(
+      result.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`),
+    ).toEqual([]);
+  };
+  await scan();
+  await page.getByTestId('sensitivity-table').scrollIntoViewIfNeeded();
+  await expect(page.getByTestId('table-objective')).not.toHaveText('');
+  await page.getByTestId('copy-markdown').click();
+  await expect(page.getByTestId('copy-dialog')).toBeVisible();
+  const dialog = await new AxeBuilder({ page }).include('[data-testid="copy-dialog"]').analyze();
+  expect(dialog.violations.map((v) => v.id)).toEqual([]);
+  // The open dialog keeps the keyboard: Space does not toggle play behind it.
+  const playing = await page.getByTestId('play').getAttribute('aria-pressed');
+  await page.keyboard.press('Space');
+  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', playing ?? 'true');
+  await scan();
 });

@@ -36,10 +36,11 @@ export function addFigureButtons(
     b.className = 'figure-button';
     b.textContent = `Save ${format.toUpperCase()}`;
     b.dataset.testid = `${id}-save-${format}`;
+    // The accessible name starts with the visible text (WCAG 2.5.3, label in name).
     const help =
       format === 'png'
-        ? `Save ${what} as a PNG image at ${FIGURE_SCALE}× its size on screen (for slides)`
-        : `Save ${what} as an SVG vector image`;
+        ? `Save PNG: ${what} as an image at ${FIGURE_SCALE}× its size on screen (for slides)`
+        : `Save SVG: ${what} as a vector image`;
     b.title = help;
     b.setAttribute('aria-label', help);
     b.addEventListener('click', () => {

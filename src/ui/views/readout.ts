@@ -161,10 +161,11 @@ export class Readout {
       el.bannerFix.hidden = fix === null;
       if (fix !== null) {
         const why = method === 'adam' ? 'a tenth of the distance to the optimum' : 'half the limit';
-        set(el.bannerFix, `Use step ${fix} (${why}) and start again`);
+        const text = `Use step ${fix} (${why}) and start again`;
+        set(el.bannerFix, text);
         el.bannerFix.dataset.step = String(fix);
         el.bannerFix.title = proposal!.note;
-        el.bannerFix.setAttribute('aria-label', `Use step ${fix} and start again: ${proposal!.note}`);
+        el.bannerFix.setAttribute('aria-label', `${text}. ${proposal!.note}`);
       }
     }
   }
