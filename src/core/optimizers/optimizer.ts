@@ -15,6 +15,7 @@
  *   iteration-limit  k+1 >= maxIterations.
  * All buffers are allocated in the constructor; `step()` allocates nothing.
  */
+import { formatSignificant } from '../numberFormat.ts';
 import type { Problem } from '../problem.ts';
 
 export type StopReason = 'converged' | 'iteration-limit' | 'diverged';
@@ -221,6 +222,7 @@ export abstract class Optimizer {
   }
 }
 
+/** Numbers in stop details: 6 significant digits, trailing zeros trimmed (numberFormat.ts). */
 function fmt(v: number): string {
-  return Number.isFinite(v) ? v.toPrecision(6) : String(v);
+  return formatSignificant(v, 6);
 }
