@@ -55,7 +55,8 @@ import { SolverClient } from './solverClient.ts';
 import { AppStore } from './store.ts';
 import { hashOf, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
 import { shownBlock } from './tableCopy.ts';
-import { UndoHistory } from './undo.ts';
+import { ScenarioEdits } from './scenarioEdits.ts';
+import type { Snapshot } from './scenarioEdits.ts';
 import { CONVERGENCE_SUBTITLE, ConvergenceChart } from './views/convergenceChart.ts';
 import { CopyDialog } from './views/copyDialog.ts';
 import { addFigureButtons, figureName } from './views/figureButtons.ts';
@@ -98,13 +99,6 @@ export interface DebugHook {
   metrics: Metrics;
 }
 
-/** What undo and redo restore: the scenario, where it came from, and the keyframe being edited. */
-interface Snapshot {
-  scenario: Scenario;
-  presetId: string;
-  selectedKeyframe: number;
-}
-
 const OPTIMIZER_METHODS: readonly string[] = ['gd', 'gd-line-search', 'momentum', 'adam', 'gauss-newton'];
 
 export class App {
@@ -137,20 +131,29 @@ export class App {
   /** When the last `configure` went out (performance.now clock). */
   private lastRunSent = -Infinity;
   /** Undo / redo of drags, keyframe edits, field edits, presets (one user action = one step). */
-  private readonly undoHistory = new UndoHistory<Snapshot>(UNDO_LIMIT, UNDO_MERGE_MS);
-  /** The state when the current drag began (recorded as one undo step when it ends). */
-  private dragBefore: Snapshot | null = null;
+  private readonly edits: ScenarioEdits;
   /** What "Reset all" returns to: the preset, link or file the current scenario came from. */
   private base: Snapshot = { scenario: lectureScenario(), presetId: 'lecture', selectedKeyframe: 0 };
-  private readonly undoButton: HTMLButtonElement;
-  private readonly redoButton: HTMLButtonElement;
   private readonly copyDialog = new CopyDialog(document);
+  /**
+   * The latest stability limit and gradient the worker reported, with the physics they belong to (the
+   * scenario without its optimizer): a method switched right after another, before the new run's
+   * first frame, still gets a proposal.
+   */
+  private stepContext: { physics: string; limit: number; gradient: Float64Array } | null = null;
   /** Under the step-size field: where a proposed step size came from (optimizer switch). */
   private readonly stepNote: HTMLElement;
   private readonly scopeButton: HTMLButtonElement;
 
   constructor() {
     const store = this.store;
+    this.edits = new ScenarioEdits(
+      store,
+      { undo: byId<HTMLButtonElement>('undo'), redo: byId<HTMLButtonElement>('redo') },
+      (snapshot) => this.restore(snapshot),
+      UNDO_LIMIT,
+      UNDO_MERGE_MS,
+    );
     this.notice = byId('notice');
     this.clock = new RenderClock((now) => this.render(now));
     this.solver = new SolverClient({
@@ -168,24 +171,24 @@ export class App {
       dragStart: (k) => this.dragStart(k),
       dragMove: (k, x, y, t) => this.moveTarget(k, x, y, t),
       dragEnd: () => this.dragEnd(),
-      nudge: (k, x, y) => this.edit(`nudge-${k}`, () => this.moveTarget(k, x, y, performance.now())),
+      nudge: (k, x, y) => this.edits.edit(`nudge-${k}`, () => this.moveTarget(k, x, y, performance.now())),
       select: (k) => this.selectKeyframe(k),
-      arcPress: (step, x, y) => this.edited('', () => this.arcPress(step, x, y)),
-      remove: (k) => this.edit('', () => this.removeKeyframe(k)),
-      togglePin: (k) => this.edit('', () => this.togglePin(k)),
+      arcPress: (step, x, y) => this.edits.edit('', () => this.arcPress(step, x, y)),
+      remove: (k) => this.edits.edit('', () => this.removeKeyframe(k)),
+      togglePin: (k) => this.edits.edit('', () => this.togglePin(k)),
     });
     this.keyframePanel = new KeyframePanel(
       { root: byId('keyframe-panel'), compromise: byId('compromise') },
       store,
       {
-        controls: (mode) => this.edit('', () => this.setControls(mode)),
-        effortInput: (text) => this.edit('effort', () => this.effortInput(text)),
+        controls: (mode) => this.edits.edit('', () => this.setControls(mode)),
+        effortInput: (text) => this.edits.edit('effort', () => this.effortInput(text)),
         keyframeInput: (i, key, text) =>
-          this.edit(`keyframe-${i}-${key}`, () => this.keyframeInput(i, key, text)),
-        velocityToggle: (i, on) => this.edit('', () => this.velocityToggle(i, on)),
-        togglePin: (i) => this.edit('', () => this.togglePin(i)),
-        remove: (i) => this.edit('', () => this.removeKeyframe(i)),
-        add: () => this.edit('', () => this.addKeyframe()),
+          this.edits.edit(`keyframe-${i}-${key}`, () => this.keyframeInput(i, key, text)),
+        velocityToggle: (i, on) => this.edits.edit('', () => this.velocityToggle(i, on)),
+        togglePin: (i) => this.edits.edit('', () => this.togglePin(i)),
+        remove: (i) => this.edits.edit('', () => this.removeKeyframe(i)),
+        add: () => this.edits.edit('', () => this.addKeyframe()),
       },
     );
     this.convergence = new ConvergenceChart(byId('convergence-chart'));
@@ -230,7 +233,7 @@ export class App {
     // The divergence banner's remedy: the suggested step, as if typed into the step-size field.
     byId<HTMLButtonElement>('banner-fix').addEventListener('click', (e) => {
       const step = (e.currentTarget as HTMLButtonElement).dataset.step;
-      if (step !== undefined) this.edit('', () => this.fieldInput('step-size', step));
+      if (step !== undefined) this.edits.edit('', () => this.fieldInput('step-size', step));
     });
     this.panel = new ParameterPanel(
       byId('fields'),
@@ -239,8 +242,8 @@ export class App {
       byId('target-legend'),
       store,
       {
-        fieldInput: (id, text) => this.edit(`field-${id}`, () => this.fieldInput(id, text)),
-        preset: (id) => this.edit('', () => this.choosePreset(id)),
+        fieldInput: (id, text) => this.edits.edit(`field-${id}`, () => this.fieldInput(id, text)),
+        preset: (id) => this.edits.edit('', () => this.choosePreset(id)),
       },
     );
     // The gradient info and the stability gauge sit in the panel, beside the fields they explain.
@@ -289,10 +292,6 @@ export class App {
     );
     this.scopeButton = byId<HTMLButtonElement>('convergence-scope');
     this.scopeButton.addEventListener('click', () => this.toggleConvergenceScope());
-    this.undoButton = byId<HTMLButtonElement>('undo');
-    this.redoButton = byId<HTMLButtonElement>('redo');
-    this.undoButton.addEventListener('click', () => this.undo());
-    this.redoButton.addEventListener('click', () => this.redo());
     byId('reset-all').addEventListener('click', () => this.resetAll());
     renderShortcutList(byId('shortcut-list'));
     byId('export-scenario').addEventListener('click', () =>
@@ -313,8 +312,8 @@ export class App {
       slower: () => this.setSpeed(this.store.speedIndex - 1),
       faster: () => this.setSpeed(this.store.speedIndex + 1),
       focusTarget: () => this.handles.focus(),
-      undo: () => this.undo(),
-      redo: () => this.redo(),
+      undo: () => this.edits.undo(),
+      redo: () => this.edits.redo(),
     });
     window.addEventListener('hashchange', () => {
       if (location.hash !== this.lastHash) this.loadHash();
@@ -484,6 +483,13 @@ export class App {
     const frames = this.inbox;
     this.inbox = [];
     for (const f of frames) if (f.runId === s.runId) s.acceptFrame(f);
+    const latest = frames.length > 0 ? s.frame : null;
+    if (latest && latest.runId === s.runId && latest.stabilityLimit !== null)
+      this.stepContext = {
+        physics: physicsKey(s.scenario),
+        limit: latest.stabilityLimit,
+        gradient: latest.gradient,
+      };
     // Acknowledged now, though drawn below: the drawing runs in this same task, so nothing can come
     // in between, and the worker prepares its next frame while Plotly draws this one (acknowledging
     // after the draw made every other display frame miss its iterate).
@@ -609,7 +615,7 @@ export class App {
 
   private dragStart(k: number): void {
     const s = this.store;
-    this.dragBefore = this.snapshot();
+    this.edits.beginDrag();
     this.selectKeyframe(k);
     s.draggingKeyframe = k;
     // Follow the pointer at full speed: at a teaching pace each move would restart a run that never got going.
@@ -621,9 +627,7 @@ export class App {
   private dragEnd(): void {
     const s = this.store;
     s.draggingKeyframe = null;
-    // One drag, one undo step: the state before it began.
-    if (this.dragBefore) this.remember(this.dragBefore, '');
-    this.dragBefore = null;
+    this.edits.endDrag(); // one drag, one undo step
     this.solver.send({ type: 'speed', speed: s.speed });
     this.urlDirty = true;
     s.dirty.readout = s.dirty.chart = true;
@@ -824,14 +828,15 @@ export class App {
    */
   private proposeStep(method: OptimizerMethod): void {
     const s = this.store;
-    const f = s.frame !== null && s.frame.runId === s.runId ? s.frame : null;
-    const proposal = f
-      ? proposeStepSize(method, {
-          limit: f.stabilityLimit,
-          momentum: s.scenario.optimizer.momentum,
-          gradient: f.gradient,
-        })
-      : null;
+    const c = this.stepContext;
+    const proposal =
+      c && c.physics === physicsKey(s.scenario)
+        ? proposeStepSize(method, {
+            limit: c.limit,
+            momentum: s.scenario.optimizer.momentum,
+            gradient: c.gradient,
+          })
+        : null;
     if (proposal) {
       s.fieldTexts['step-size'] = String(proposal.stepSize);
       s.stepNote = proposal.note;
@@ -839,7 +844,7 @@ export class App {
       s.stepNote =
         method === 'gauss-newton'
           ? ''
-          : 'The step size is kept: the stability limit is not computed for a problem of this size.';
+          : 'The step size is kept: this problem’s stability limit is not known yet (it is not computed for very large problems).';
     s.dirty.fields = true;
   }
 
@@ -918,7 +923,7 @@ export class App {
       return;
     }
     this.showNotice(`Loaded ${file.name}.`);
-    this.edit('', () => this.useScenario(r.scenario, ''));
+    this.edits.edit('', () => this.useScenario(r.scenario, ''));
   }
 
   private async copyLink(): Promise<void> {
@@ -976,57 +981,11 @@ export class App {
 
   // ----- Undo, redo, reset all ------------------------------------------------------------------
 
-  private snapshot(): Snapshot {
-    const s = this.store;
-    return {
-      scenario: cloneScenario(s.scenario),
-      presetId: s.presetId,
-      selectedKeyframe: s.selectedKeyframe,
-    };
-  }
-
-  /** Runs a user action and records it as one undo step when it changed the scenario. */
-  private edit(source: string, action: () => void): void {
-    const before = this.snapshot();
-    action();
-    this.remember(before, source);
-  }
-
-  /** `edit` for an action with a result (a press on the arc hands back the keyframe to drag). */
-  private edited<T>(source: string, action: () => T): T {
-    const before = this.snapshot();
-    const result = action();
-    this.remember(before, source);
-    return result;
-  }
-
-  /** Records `before` as an undo step if the scenario has changed since (not during a drag: at its end). */
-  private remember(before: Snapshot, source: string): void {
-    if (this.store.draggingKeyframe !== null) return;
-    if (JSON.stringify(before.scenario) === JSON.stringify(this.store.scenario)) return;
-    this.undoHistory.record(before, source, performance.now());
-    this.drawUndoButtons();
-  }
-
-  private undo(): void {
-    if (this.store.draggingKeyframe !== null) return;
-    const previous = this.undoHistory.undo(this.snapshot());
-    if (previous) this.restore(previous);
-    this.drawUndoButtons();
-  }
-
-  private redo(): void {
-    if (this.store.draggingKeyframe !== null) return;
-    const next = this.undoHistory.redo(this.snapshot());
-    if (next) this.restore(next);
-    this.drawUndoButtons();
-  }
-
   /** "Reset all": back to the preset (or link, or file) the scenario came from, as one undo step. */
   private resetAll(): void {
     if (this.store.draggingKeyframe !== null) return;
     const base = this.base;
-    this.edit('', () => this.useScenario(base.scenario, base.presetId));
+    this.edits.edit('', () => this.useScenario(base.scenario, base.presetId));
   }
 
   /** Shows a snapshot: warm when only targets or settings moved, cold when N or the controls changed. */
@@ -1045,13 +1004,6 @@ export class App {
     this.restart(!cold);
   }
 
-  private drawUndoButtons(): void {
-    const h = this.undoHistory;
-    this.undoButton.disabled = !h.canUndo;
-    this.redoButton.disabled = !h.canRedo;
-    this.undoButton.dataset.depth = String(h.depth);
-  }
-
   private toggleConvergenceScope(): void {
     const s = this.store;
     s.convergenceScope = s.convergenceScope === 'run' ? 'all' : 'run';
@@ -1062,4 +1014,9 @@ export class App {
     this.lastConvergenceDraw = -Infinity;
     this.clock.request();
   }
+}
+
+/** The scenario without its optimizer: what the stability limit of a problem depends on. */
+function physicsKey(s: Scenario): string {
+  return JSON.stringify({ ...s, optimizer: null });
 }
