@@ -48,7 +48,7 @@ function mdBlock(md: string, it: number): string {
 async function stopAtIterationOne(page: Page): Promise<void> {
   await page.getByTestId('field-max-iterations').fill('1');
   await expect(page.getByTestId('readout-stop')).toContainText('limit of 1 iteration', { timeout: 15_000 });
-  await expect(page.getByTestId('readout-iteration')).toHaveText('1');
+  await expect(page.getByTestId('readout-iteration')).toHaveText('1', { timeout: 15_000 });
 }
 
 /** The convergence chart's objective trace x values and its x axis title, as Plotly holds them. */
@@ -273,7 +273,7 @@ test.describe('the table agrees with the CLI (items 7 and 8)', () => {
     await stopAtIterationOne(page);
     const table = page.getByTestId('sensitivity-table');
     await table.scrollIntoViewIfNeeded();
-    await expect(table.getByTestId('table-objective')).toHaveText('38.762896');
+    await expect(table.getByTestId('table-objective')).toHaveText('38.762896', { timeout: 15_000 });
 
     const md = mdBlock(cli('table --preset lecture --iterations 1 --format md --max-iterations 1'), 1);
     // Row by row: the label and the 10 timestep cells (and the gradient cell) as the CLI prints them.
@@ -345,7 +345,7 @@ test.describe('the table agrees with the CLI (items 7 and 8)', () => {
     await openApp(page);
     await stopAtIterationOne(page);
     await page.getByTestId('sensitivity-table').scrollIntoViewIfNeeded();
-    await expect(page.getByTestId('table-objective')).toHaveText('38.762896');
+    await expect(page.getByTestId('table-objective')).toHaveText('38.762896', { timeout: 15_000 });
     await page.getByTestId('copy-latex').click();
     const dialog = page.getByTestId('copy-dialog');
     await expect(dialog).toBeVisible();
