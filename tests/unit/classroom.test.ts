@@ -15,7 +15,15 @@ import {
   runToStop,
 } from '../../src/core/index.ts';
 import type { OptimizerMethod } from '../../src/core/index.ts';
+import {
+  formatTableLatex,
+  formatTableMarkdown,
+  forwardSensitivities,
+  tableBlock,
+} from '../../src/core/index.ts';
+import type { Frame } from '../../src/worker/protocol.ts';
 import { ConvergenceHistory } from '../../src/ui/convergenceHistory.ts';
+import { shownBlock } from '../../src/ui/tableCopy.ts';
 import { KEYMAP, bindingFor } from '../../src/ui/keymap.ts';
 import { UndoHistory } from '../../src/ui/undo.ts';
 
@@ -185,5 +193,61 @@ describe('step sizes per optimizer', () => {
     expect(divergenceAdvice('gd', 0.02, context)).toContain('above this problem’s stability limit 0.0123');
     expect(divergenceAdvice('gd', 0.01, context)).toBe('');
     expect(divergenceAdvice('adam', 5, context)).toContain('η = 5 per iteration');
+  });
+});
+
+describe('the table block as shown (Copy Markdown / LaTeX)', () => {
+  // A frame as the worker builds it for the lecture's iteration 1, with a sensitivity window.
+  const u = new Float64Array([2.26, 38.704]);
+  const frameFor = (step0: number, step1: number, col0: number, ncols: number): Frame => {
+    const p = new Problem(lectureScenario());
+    const gradient = new Float64Array(2);
+    const objective = p.valueAndGradient(u, gradient);
+    const trajectory = p.x.slice();
+    const sens = forwardSensitivities(p, u, col0, ncols);
+    const values = new Float64Array((step1 - step0) * ncols * 4);
+    for (let c = 0; c < step1 - step0; c++)
+      for (let jj = 0; jj < ncols; jj++)
+        for (let r = 0; r < 4; r++)
+          values[(c * ncols + jj) * 4 + r] = sens[4 * ((step0 + c) * ncols + jj) + r]!;
+    return {
+      iteration: 1,
+      trajectory,
+      gradient,
+      objective,
+      sensitivities: { window: { step0, step1, col0, ncols }, values },
+    } as unknown as Frame;
+  };
+
+  test('the whole lecture table: exactly the CLI’s block', () => {
+    const f = frameFor(0, 10, 0, 2);
+    const block = shownBlock(f, { step0: 0, step1: 10, col0: 0, ncols: 2 })!;
+    const cli = tableBlock(new Problem(lectureScenario()), u, 1);
+    expect(formatTableMarkdown([block])).toBe(formatTableMarkdown([cli]));
+    expect(formatTableLatex([block])).toBe(formatTableLatex([cli]));
+    expect(formatTableMarkdown([block])).toContain(
+      '### Iteration 1: objective 38.762896, gradient (78.12, -80.352)',
+    );
+  });
+
+  test('a page: its steps and controls, headed by their timesteps; a stale window gives null', () => {
+    const f = frameFor(3, 7, 1, 1);
+    const block = shownBlock(f, { step0: 3, step1: 7, col0: 1, ncols: 1 })!;
+    expect(block.step0).toBe(3);
+    expect(block.rows.map((r) => r.label)).toEqual([
+      'xpos',
+      'ypos',
+      'xvel',
+      'yvel',
+      'dxpos/dc2',
+      'dypos/dc2',
+      'dxvel/dc2',
+      'dyvel/dc2',
+    ]);
+    expect(block.rows[5]!.values).toEqual([3, 4, 5, 6]); // dypos/dc2 = i
+    expect(block.gradient).toEqual([f.gradient[1]]);
+    expect(formatTableMarkdown([block])).toContain('| row | 3 | 4 | 5 | 6 | gradient |');
+    expect(shownBlock(f, { step0: 0, step1: 4, col0: 1, ncols: 1 })).toBeNull();
+    expect(shownBlock(f, { step0: 3, step1: 7, col0: 0, ncols: 1 })).toBeNull();
   });
 });
