@@ -43,6 +43,7 @@ import {
 } from './objectiveEditing.ts';
 import {
   CONVERGENCE_INTERVAL_MS,
+  CSV_ALL_CONTROLS,
   RUN_PROGRESS_WAIT_MS,
   SPEEDS,
   TABLE_CONTROL_COLUMNS,
@@ -951,7 +952,7 @@ export class App {
     const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, problem.nu);
     // All controls when they are few (the lecture's table); the table's page of them with god forces.
     const block =
-      problem.nu <= 16
+      problem.nu <= CSV_ALL_CONTROLS
         ? tableBlock(problem, f.controls, f.iteration)
         : tableBlock(problem, f.controls, f.iteration, win.col0, win.ncols);
     return formatTableCsv([block]);

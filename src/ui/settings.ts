@@ -76,3 +76,6 @@ export const ARC_HIT_RADIUS_TOUCH_PX = 24;
 export const UNDO_LIMIT = 100;
 /** Edits of one field closer together than this merge into one undo step (typing a number). */
 export const UNDO_MERGE_MS = 1000;
+
+/** Export CSV holds every control's sensitivities up to this many controls (else the table's page of them). */
+export const CSV_ALL_CONTROLS = 16;
