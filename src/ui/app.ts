@@ -174,7 +174,13 @@ export class App {
       dragEnd: () => this.dragEnd(),
       nudge: (k, x, y) => this.edits.edit(`nudge-${k}`, () => this.moveTarget(k, x, y, performance.now())),
       select: (k) => this.selectKeyframe(k),
-      arcPress: (step, x, y) => this.edits.edit('', () => this.arcPress(step, x, y)),
+      // A press on the arc adds a keyframe and drags it: one undo step with the drag.
+      arcPress: (step, x, y) => {
+        this.edits.beginGesture();
+        const k = this.arcPress(step, x, y);
+        if (k === null) this.edits.cancelGesture();
+        return k;
+      },
       remove: (k) => this.edits.edit('', () => this.removeKeyframe(k)),
       togglePin: (k) => this.edits.edit('', () => this.togglePin(k)),
     });

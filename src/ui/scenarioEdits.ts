@@ -20,6 +20,8 @@ export class ScenarioEdits {
   private readonly history: UndoHistory<Snapshot>;
   /** The state when the current drag began (recorded as one step when it ends). */
   private dragBefore: Snapshot | null = null;
+  /** The state before a press that may start a drag (a press on the arc adds a keyframe first). */
+  private gestureBefore: Snapshot | null = null;
 
   constructor(
     private readonly store: AppStore,
@@ -54,9 +56,23 @@ export class ScenarioEdits {
     return result;
   }
 
+  /**
+   * A press that may start a drag and changes the scenario first (a press on the arc adds a keyframe
+   * under the pointer): the change and the drag that follows are one step. `cancelGesture` when no
+   * drag follows.
+   */
+  beginGesture(): void {
+    this.gestureBefore = this.snapshot();
+  }
+
+  cancelGesture(): void {
+    this.gestureBefore = null;
+  }
+
   /** A drag begins: its moves are not recorded one by one. */
   beginDrag(): void {
-    this.dragBefore = this.snapshot();
+    this.dragBefore = this.gestureBefore ?? this.snapshot();
+    this.gestureBefore = null;
   }
 
   /** The drag ended: the whole drag is one step (the state before it began). */

@@ -403,6 +403,28 @@ test.describe('saving figures (item 9)', () => {
   });
 });
 
+/** Page pixel of the arc's point at timestep `step` (from the drawn axes' range and plot area). */
+async function arcPixel(page: Page, step: number): Promise<{ x: number; y: number }> {
+  return page.evaluate((k) => {
+    interface Axis {
+      range: number[];
+      _offset: number;
+      _length: number;
+    }
+    const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+      data: { name?: string; x: number[]; y: number[] }[];
+      _fullLayout: { xaxis: Axis; yaxis: Axis };
+    };
+    const arc = gd.data.find((t) => t.name === 'arc')!;
+    const { xaxis: xa, yaxis: ya } = gd._fullLayout;
+    const r = gd.getBoundingClientRect();
+    return {
+      x: r.left + xa._offset + ((arc.x[k]! - xa.range[0]!) / (xa.range[1]! - xa.range[0]!)) * xa._length,
+      y: r.top + ya._offset + ((ya.range[1]! - arc.y[k]!) / (ya.range[1]! - ya.range[0]!)) * ya._length,
+    };
+  }, step);
+}
+
 test.describe('undo, redo and Reset all (item 10)', () => {
   test('one drag is one undo step; Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y and the buttons', async ({ page }) => {
     await openApp(page);
@@ -439,6 +461,23 @@ test.describe('undo, redo and Reset all (item 10)', () => {
     await expect.poll(async () => (await state(page)).targets[0]!.x).toBe(16);
     await redo.click();
     await expect.poll(async () => (await state(page)).targets[0]).toEqual(moved);
+  });
+
+  test('a press on the arc that adds a keyframe and drags it is one undo step', async ({ page }) => {
+    await openApp(page);
+    await fullSpeed(page);
+    await expect(page.getByTestId('readout-stop')).toContainText('converged', { timeout: 15_000 });
+    const p = await arcPixel(page, 5);
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 8; i++) await page.mouse.move(p.x + 4 * i, p.y + 3 * i);
+    await page.mouse.up();
+    await expect.poll(async () => (await state(page)).targets.map((t) => t.step)).toEqual([9, 5]);
+    await expect(page.getByTestId('undo')).toHaveAttribute('data-depth', '1');
+    await page.getByTestId('undo').click();
+    await expect
+      .poll(async () => (await state(page)).targets)
+      .toEqual([{ step: 9, x: 16, y: 0, pinned: false }]);
   });
 
   test('field and keyframe edits undo one at a time; Reset all returns to the preset', async ({ page }) => {
