@@ -3,7 +3,9 @@
  * (stability.ts; lambda_max is the largest eigenvalue of the Gauss-Newton Hessian 2 JᵀJ):
  *
  *   gd              u <- u - eta g                 stable for eta < L; proposed L / 2 (smooth, no overshoot)
- *   gd-line-search  trial step eta, halved until Armijo holds; proposed L (one halving at most on a bowl)
+ *   gd-line-search  first trial step eta, then twice the last accepted step, halved until Armijo holds;
+ *                   proposed L / 2 (a trial at L itself is accepted on a bowl yet barely damps the
+ *                   overshoot, factor 1 - L lambda_max = -1: 400 iterations on the lecture against 5)
  *   momentum        Nesterov, v <- beta v + g, u <- u - eta (g + beta v): on a bowl with eigenvalue lambda
  *                   the iteration matrix [[1 - h(1+beta), -h beta²/lambda], [lambda, beta]] (h = eta lambda)
  *                   has both roots inside the unit circle iff h < 2(1+beta)/(1+2beta) (Jury's test:
@@ -53,8 +55,8 @@ export function proposeStepSize(method: OptimizerMethod, c: StepContext): StepPr
       };
     case 'gd-line-search':
       return {
-        stepSize: round2(L),
-        note: `Proposed first trial step: the stability limit 2/λmax = ${show(L)}; the line search halves it when the objective would not drop.`,
+        stepSize: round2(L / 2),
+        note: `Proposed first trial step: half the stability limit 2/λmax = ${show(L)}; the line search then tries twice its last step and halves it until the objective drops.`,
       };
     case 'momentum': {
       const limit = momentumStabilityLimit(L, c.momentum);

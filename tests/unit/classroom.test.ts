@@ -180,7 +180,7 @@ describe('step sizes per optimizer', () => {
     const adam = proposeStepSize('adam', context)!;
     expect(adam.stepSize).toBe(0.08); // max|g| / λmax / 10 = 129.6 / 162 / 10
     expect(proposeStepSize('gd', context)!.stepSize).toBe(0.0062);
-    expect(proposeStepSize('gd-line-search', context)!.stepSize).toBe(0.012);
+    expect(proposeStepSize('gd-line-search', context)!.stepSize).toBe(0.0062);
     expect(proposeStepSize('gauss-newton', context)).toBeNull();
     expect(proposeStepSize('momentum', { ...context, limit: null })).toBeNull();
     for (const method of ['gd', 'gd-line-search', 'momentum', 'adam'] as const)
