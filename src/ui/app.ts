@@ -325,6 +325,8 @@ export class App {
     window.addEventListener('hashchange', () => {
       if (location.hash !== this.lastHash) this.loadHash();
     });
+    // The table's whole card is watched, not the table: an empty table has no height, and the pager
+    // that appears above it on its first draw could push it straight back out of view.
     new IntersectionObserver((entries) => {
       const visible = entries.some((e) => e.isIntersecting);
       if (visible === store.tableVisible) return;
@@ -332,7 +334,7 @@ export class App {
       store.dirty.table = true;
       this.sendSensitivityWindow();
       this.clock.request();
-    }).observe(byId('sensitivity-table'));
+    }).observe(byId('sensitivity-table').closest('section') ?? byId('sensitivity-table'));
     new ResizeObserver(() => this.handles.position()).observe(gd);
 
     this.loadHash();
