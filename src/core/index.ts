@@ -24,3 +24,4 @@ export * from './optimizers/gaussNewton.ts';
 export * from './checks.ts';
 export * from './numberFormat.ts';
 export * from './stepSize.ts';
+export * from './lesson.ts';
