@@ -107,7 +107,8 @@ export class Readout {
     set(el.gradientNorm, formatNumber(f.gradientNorm, 6));
 
     let status: string;
-    if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
+    if (store.workerStatus?.kind === 'stopped') status = 'Solver stopped (see the message at the top)';
+    else if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
     // Never claim work that is not happening: paused, a drag moves the target and the arc waits.
     else if (!store.playing && (store.draggingKeyframe !== null || store.awaitingStep))
       status = 'Paused: press Step or Play';
@@ -146,7 +147,7 @@ export class Readout {
     } else if (!banner && f.stop === 'diverged') {
       // The divergence in the method's own terms (stepSize.ts): its own limit, or Adam's step length.
       const advice = divergenceAdvice(method, step, context);
-      banner = `The optimization ${f.stopDetail}. ${advice || 'The last finite arc is shown. Lower the step size, or press Reset.'}`;
+      banner = `The optimization ${f.stopDetail}. ${advice || 'The best arc of the run is shown. Lower the step size, or press Reset.'}`;
     }
     set(el.banner, banner);
     el.banner.hidden = banner === '';
