@@ -24,4 +24,6 @@ export * from './optimizers/gaussNewton.ts';
 export * from './checks.ts';
 export * from './landscape.ts';
 export * from './contours.ts';
+export * from './numberFormat.ts';
+export * from './stepSize.ts';
 export * from './lesson.ts';

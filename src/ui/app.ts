@@ -17,16 +17,21 @@ import {
   formatErrors,
   controlCount,
   formatTableCsv,
+  formatTableLatex,
+  formatTableMarkdown,
   lectureScenario,
   presetById,
+  proposeStepSize,
   tableBlock,
 } from '../core/index.ts';
-import type { ControlMode, Scenario } from '../core/index.ts';
+import type { ControlMode, OptimizerMethod, Scenario } from '../core/index.ts';
 import { LIMITS } from '../core/index.ts';
 import type { Frame, FromWorker, SensitivityWindow, ToWorker } from '../worker/protocol.ts';
 import { RenderClock } from './clock.ts';
 import type { FieldId } from './fields.ts';
 import { FIELDS, changedFields, checkFields, fieldTextOf } from './fields.ts';
+import { download, slug } from './files.ts';
+import { Keyboard, renderShortcutList } from './keymap.ts';
 import { Metrics } from './metrics.ts';
 import type { KeyframeKey } from './objectiveEditing.ts';
 import {
@@ -41,10 +46,13 @@ import {
 import {
   CONVERGENCE_INTERVAL_MS,
   LANDSCAPE_DRAW_INTERVAL_MS,
+  CSV_ALL_CONTROLS,
   RUN_PROGRESS_WAIT_MS,
   SPEEDS,
   TABLE_CONTROL_COLUMNS,
   TABLE_STEP_COLUMNS,
+  UNDO_LIMIT,
+  UNDO_MERGE_MS,
   URL_UPDATE_MS,
   WORKER_BLOCKED_GAP_MS,
   WORKER_CHECK_MS,
@@ -56,9 +64,14 @@ import {
 import { SolverClient } from './solverClient.ts';
 import { AppStore } from './store.ts';
 import { hashOf, importRefusal, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
-import { ConvergenceChart } from './views/convergenceChart.ts';
+import { shownBlock } from './tableCopy.ts';
+import { ScenarioEdits } from './scenarioEdits.ts';
+import type { Snapshot } from './scenarioEdits.ts';
+import { CONVERGENCE_SUBTITLE, ConvergenceChart } from './views/convergenceChart.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
 import { LandscapeChart } from './views/landscapeChart.ts';
+import { CopyDialog } from './views/copyDialog.ts';
+import { addFigureButtons, figureName } from './views/figureButtons.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
 import { LessonPanel } from './views/lessonPanel.ts';
 import { MainChart } from './views/mainChart.ts';
@@ -96,6 +109,8 @@ export interface DebugHook {
     workerPlaying: boolean | null;
     stop: string | null;
     stopDetail: string;
+    /** The typed compromise reason of the current frame (Frame.compromise). */
+    compromise: string | null;
     scenario: Scenario;
     /** Solver workers started so far (1 + automatic and user restarts). */
     workersStarted: number;
@@ -108,6 +123,8 @@ export interface DebugHook {
   /** Fault injection for the browser tests: kill the worker as a crash would, or send it any message. */
   faults: { terminateWorker(): void; sendRaw(message: unknown): void };
 }
+
+const OPTIMIZER_METHODS: readonly string[] = ['gd', 'gd-line-search', 'momentum', 'adam', 'gauss-newton'];
 
 export class App {
   readonly store = new AppStore();
@@ -146,6 +163,20 @@ export class App {
   private lastConvergenceDraw = -Infinity;
   /** When the last `configure` went out (performance.now clock). */
   private lastRunSent = -Infinity;
+  /** Undo / redo of drags, keyframe edits, field edits, presets (one user action = one step). */
+  private readonly edits: ScenarioEdits;
+  /** What "Reset all" returns to: the preset, link or file the current scenario came from. */
+  private base: Snapshot = { scenario: lectureScenario(), presetId: 'lecture', selectedKeyframe: 0 };
+  private readonly copyDialog = new CopyDialog(document);
+  /**
+   * The latest stability limit and gradient the worker reported, with the physics they belong to (the
+   * scenario without its optimizer): a method switched right after another, before the new run's
+   * first frame, still gets a proposal.
+   */
+  private stepContext: { physics: string; limit: number; gradient: Float64Array } | null = null;
+  /** Under the step-size field: where a proposed step size came from (optimizer switch). */
+  private readonly stepNote: HTMLElement;
+  private readonly scopeButton: HTMLButtonElement;
   /** Notices a dead or stalled worker (watchdog.ts); the guard stops a restart loop. */
   private readonly watchdog = new Watchdog(WORKER_STALL_MS, WORKER_BLOCKED_GAP_MS);
   private readonly restartGuard = new RestartGuard(WORKER_RESTART_WINDOW_MS, WORKER_MAX_RESTARTS);
@@ -155,6 +186,13 @@ export class App {
 
   constructor() {
     const store = this.store;
+    this.edits = new ScenarioEdits(
+      store,
+      { undo: byId<HTMLButtonElement>('undo'), redo: byId<HTMLButtonElement>('redo') },
+      (snapshot) => this.restore(snapshot),
+      UNDO_LIMIT,
+      UNDO_MERGE_MS,
+    );
     this.notice = byId('notice');
     this.clock = new RenderClock((now) => this.render(now));
     this.solver = new SolverClient({
@@ -177,23 +215,30 @@ export class App {
       dragStart: (k) => this.dragStart(k),
       dragMove: (k, x, y, t) => this.moveTarget(k, x, y, t),
       dragEnd: () => this.dragEnd(),
-      nudge: (k, x, y) => this.moveTarget(k, x, y, performance.now()),
+      nudge: (k, x, y) => this.edits.edit(`nudge-${k}`, () => this.moveTarget(k, x, y, performance.now())),
       select: (k) => this.selectKeyframe(k),
-      arcPress: (step, x, y) => this.arcPress(step, x, y),
-      remove: (k) => this.removeKeyframe(k),
-      togglePin: (k) => this.togglePin(k),
+      // A press on the arc adds a keyframe and drags it: one undo step with the drag.
+      arcPress: (step, x, y) => {
+        this.edits.beginGesture();
+        const k = this.arcPress(step, x, y);
+        if (k === null) this.edits.cancelGesture();
+        return k;
+      },
+      remove: (k) => this.edits.edit('', () => this.removeKeyframe(k)),
+      togglePin: (k) => this.edits.edit('', () => this.togglePin(k)),
     });
     this.keyframePanel = new KeyframePanel(
       { root: byId('keyframe-panel'), compromise: byId('compromise') },
       store,
       {
-        controls: (mode) => this.setControls(mode),
-        effortInput: (text) => this.effortInput(text),
-        keyframeInput: (i, key, text) => this.keyframeInput(i, key, text),
-        velocityToggle: (i, on) => this.velocityToggle(i, on),
-        togglePin: (i) => this.togglePin(i),
-        remove: (i) => this.removeKeyframe(i),
-        add: () => this.addKeyframe(),
+        controls: (mode) => this.edits.edit('', () => this.setControls(mode)),
+        effortInput: (text) => this.edits.edit('effort', () => this.effortInput(text)),
+        keyframeInput: (i, key, text) =>
+          this.edits.edit(`keyframe-${i}-${key}`, () => this.keyframeInput(i, key, text)),
+        velocityToggle: (i, on) => this.edits.edit('', () => this.velocityToggle(i, on)),
+        togglePin: (i) => this.edits.edit('', () => this.togglePin(i)),
+        remove: (i) => this.edits.edit('', () => this.removeKeyframe(i)),
+        add: () => this.edits.edit('', () => this.addKeyframe()),
       },
     );
     this.convergence = new ConvergenceChart(byId('convergence-chart'));
@@ -238,7 +283,7 @@ export class App {
     // The divergence banner's remedy: the suggested step, as if typed into the step-size field.
     byId<HTMLButtonElement>('banner-fix').addEventListener('click', (e) => {
       const step = (e.currentTarget as HTMLButtonElement).dataset.step;
-      if (step !== undefined) this.fieldInput('step-size', step);
+      if (step !== undefined) this.edits.edit('', () => this.fieldInput('step-size', step));
     });
     this.panel = new ParameterPanel(
       byId('fields'),
@@ -246,11 +291,20 @@ export class App {
       byId('other-errors'),
       byId('target-legend'),
       store,
-      { fieldInput: (id, text) => this.fieldInput(id, text), preset: (id) => this.choosePreset(id) },
+      {
+        fieldInput: (id, text) => this.edits.edit(`field-${id}`, () => this.fieldInput(id, text)),
+        preset: (id) => this.edits.edit('', () => this.choosePreset(id)),
+      },
     );
     // The gradient info and the stability gauge sit in the panel, beside the fields they explain.
     this.readout.showGradientIn(this.panel.gradientInfo, this.panel.gradientCheck);
     this.gauge = new StabilityGauge(this.panel.gaugeSlot, store);
+    this.stepNote = document.createElement('p');
+    this.stepNote.className = 'step-note';
+    this.stepNote.dataset.testid = 'step-note';
+    this.stepNote.setAttribute('aria-live', 'polite');
+    this.stepNote.hidden = true;
+    this.panel.gaugeSlot.before(this.stepNote);
     this.transport = new Transport(
       {
         play: byId<HTMLButtonElement>('play'),
@@ -297,6 +351,27 @@ export class App {
     this.sendLessonRequest();
 
     byId('export-csv').addEventListener('click', () => this.exportCsv());
+    byId('copy-markdown').addEventListener('click', () => void this.copyTable('md'));
+    byId('copy-latex').addEventListener('click', () => void this.copyTable('latex'));
+    const report = (message: string): void => this.showNotice(message);
+    addFigureButtons(
+      byId('main-chart-actions'),
+      gd,
+      'the trajectory chart',
+      () => figureName(store, 'trajectory'),
+      report,
+    );
+    addFigureButtons(
+      byId('convergence-actions'),
+      byId('convergence-chart'),
+      'the convergence chart',
+      () => figureName(store, 'convergence'),
+      report,
+    );
+    this.scopeButton = byId<HTMLButtonElement>('convergence-scope');
+    this.scopeButton.addEventListener('click', () => this.toggleConvergenceScope());
+    byId('reset-all').addEventListener('click', () => this.resetAll());
+    renderShortcutList(byId('shortcut-list'));
     byId('export-scenario').addEventListener('click', () =>
       download(
         `${slug(store.scenario.name)}.scenario.json`,
@@ -308,7 +383,19 @@ export class App {
     byId('import-scenario').addEventListener('click', () => importInput.click());
     importInput.addEventListener('change', () => void this.importFile(importInput));
     byId('copy-link').addEventListener('click', () => void this.copyLink());
-    document.addEventListener('keydown', (e) => this.onShortcut(e));
+    new Keyboard(document, {
+      togglePlay: () => this.togglePlay(),
+      step: () => this.step(),
+      reset: () => this.reset(),
+      slower: () => this.setSpeed(this.store.speedIndex - 1),
+      faster: () => this.setSpeed(this.store.speedIndex + 1),
+      focusTarget: () => this.handles.focus(),
+      undo: () => this.edits.undo(),
+      redo: () => this.edits.redo(),
+      leaveHistory: () => {
+        if (this.store.recall) this.leaveHistory(true);
+      },
+    });
     window.addEventListener('hashchange', () => {
       if (location.hash !== this.lastHash) this.loadHash();
     });
@@ -357,6 +444,7 @@ export class App {
           workerPlaying: f ? f.playing : null,
           stop: f ? f.stop : null,
           stopDetail: f ? f.stopDetail : '',
+          compromise: f ? f.compromise : null,
           scenario: cloneScenario(store.scenario),
           workersStarted: this.solver.started,
           workerStatus: store.workerStatus?.text ?? '',
@@ -448,6 +536,11 @@ export class App {
   /** Asks for a new run at the next animation frame (warm: from the current controls). */
   private restart(warm: boolean): void {
     this.pendingRun = { warm: this.pendingRun ? this.pendingRun.warm && warm : warm };
+    // Paused, a new run waits at its start for Step or Play (and the status says so).
+    if (!this.store.playing) {
+      this.store.awaitingStep = true;
+      this.store.dirty.readout = true;
+    }
     this.urlDirty = true;
     this.clock.request();
   }
@@ -648,6 +741,13 @@ export class App {
     const frames = this.inbox;
     this.inbox = [];
     for (const f of frames) if (f.runId === s.runId) s.acceptFrame(f);
+    const latest = frames.length > 0 ? s.frame : null;
+    if (latest && latest.runId === s.runId && latest.stabilityLimit !== null)
+      this.stepContext = {
+        physics: physicsKey(s.scenario),
+        limit: latest.stabilityLimit,
+        gradient: latest.gradient,
+      };
     // Acknowledged now, though drawn below: the drawing runs in this same task, so nothing can come
     // in between, and the worker prepares its next frame while Plotly draws this one (acknowledging
     // after the draw made every other display frame miss its iterate).
@@ -670,13 +770,17 @@ export class App {
     // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough.
     const convergenceDue = now - this.lastConvergenceDraw >= CONVERGENCE_INTERVAL_MS;
     if (d.convergence && convergenceDue && !this.convergence.busy) {
-      this.convergence.draw(s.history);
+      this.convergence.draw(s.history, s.convergenceScope);
       this.lastConvergenceDraw = now;
       d.convergence = false;
     } else if (d.convergence) this.clock.request();
     if (d.table && s.tableVisible) this.table.draw();
     if (d.readout || d.transport) this.readout.draw();
-    if (d.fields) this.panel.draw();
+    if (d.fields) {
+      this.panel.draw();
+      if (this.stepNote.textContent !== s.stepNote) this.stepNote.textContent = s.stepNote;
+      this.stepNote.hidden = s.stepNote === '';
+    }
     this.syncObjectiveTexts();
     if (d.keyframes || frames.length > 0) this.keyframePanel.draw();
     d.keyframes = false;
@@ -761,6 +865,7 @@ export class App {
       return;
     }
     s.playing = !s.playing;
+    s.awaitingStep = false;
     this.solver.send({ type: s.playing ? 'play' : 'pause' });
     // Play always brings a frame (the worker's run changes state); pause may not (already paused there).
     if (s.playing) this.watchdog.requested(performance.now());
@@ -774,6 +879,7 @@ export class App {
     if (!this.solver.running) this.restart(true);
     this.flushRun();
     s.playing = false;
+    s.awaitingStep = false;
     this.solver.send({ type: 'step' });
     this.watchdog.requested(performance.now());
     s.dirty.transport = s.dirty.readout = true;
@@ -810,6 +916,7 @@ export class App {
 
   private dragStart(k: number): void {
     const s = this.store;
+    this.edits.beginDrag();
     this.selectKeyframe(k);
     s.draggingKeyframe = k;
     // Follow the pointer at full speed: at a teaching pace each move would restart a run that never got going.
@@ -821,6 +928,7 @@ export class App {
   private dragEnd(): void {
     const s = this.store;
     s.draggingKeyframe = null;
+    this.edits.endDrag(); // one drag, one undo step
     this.solver.send({ type: 'speed', speed: s.speed });
     this.urlDirty = true;
     s.dirty.readout = s.dirty.chart = true;
@@ -1006,8 +1114,39 @@ export class App {
   // ----- Fields and presets -----------------------------------------------------------------------
 
   private fieldInput(id: FieldId, text: string): void {
-    this.store.fieldTexts[id] = text;
+    const s = this.store;
+    if (id === 'optimizer' && text !== s.scenario.optimizer.method && OPTIMIZER_METHODS.includes(text))
+      this.proposeStep(text as OptimizerMethod);
+    else if (id === 'step-size') s.stepNote = '';
+    s.fieldTexts[id] = text;
     this.applyFields();
+  }
+
+  /**
+   * A new optimizer gets a step size that suits it (core stepSize.ts: from the stability limit at the
+   * current iterate, β for momentum, a length in the controls' units for Adam), written into the
+   * step-size field as if typed, with a note saying where it comes from.
+   */
+  private proposeStep(method: OptimizerMethod): void {
+    const s = this.store;
+    const c = this.stepContext;
+    const proposal =
+      c && c.physics === physicsKey(s.scenario)
+        ? proposeStepSize(method, {
+            limit: c.limit,
+            momentum: s.scenario.optimizer.momentum,
+            gradient: c.gradient,
+          })
+        : null;
+    if (proposal) {
+      s.fieldTexts['step-size'] = String(proposal.stepSize);
+      s.stepNote = proposal.note;
+    } else
+      s.stepNote =
+        method === 'gauss-newton'
+          ? ''
+          : 'The step size is kept: this problem’s stability limit is not known yet (it is not computed for very large problems).';
+    s.dirty.fields = true;
   }
 
   /** Validates every field; runs the result when it is good and differs from what runs now. */
@@ -1046,6 +1185,9 @@ export class App {
   }
 
   private useScenario(scenario: Scenario, presetId: string): void {
+    // A preset, a link or a file: what "Reset all" returns to from now on.
+    this.base = { scenario: cloneScenario(scenario), presetId, selectedKeyframe: 0 };
+    this.store.stepNote = '';
     this.store.setScenario(scenario, presetId);
     this.store.tableStep0 = this.store.tableCol0 = 0;
     this.mainChart.refit();
@@ -1088,7 +1230,7 @@ export class App {
       return;
     }
     this.showNotice(`Loaded ${clipText(file.name)}.`);
-    this.useScenario(r.scenario, '');
+    this.edits.edit('', () => this.useScenario(r.scenario, ''));
   }
 
   private async copyLink(): Promise<void> {
@@ -1116,7 +1258,7 @@ export class App {
     const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, problem.nu);
     // All controls when they are few (the lecture's table); the table's page of them with god forces.
     const block =
-      problem.nu <= 16
+      problem.nu <= CSV_ALL_CONTROLS
         ? tableBlock(problem, f.controls, f.iteration)
         : tableBlock(problem, f.controls, f.iteration, win.col0, win.ncols);
     return formatTableCsv([block]);
@@ -1131,78 +1273,60 @@ export class App {
     download(`sensitivity-table-iteration-${this.store.shownFrame?.iteration ?? 0}.csv`, csv, 'text/csv');
   }
 
-  // ----- Keyboard ---------------------------------------------------------------------------------
-
-  private onShortcut(e: KeyboardEvent): void {
-    if (e.defaultPrevented || e.ctrlKey || e.metaKey || e.altKey) return;
-    const t = e.target as HTMLElement | null;
-    if (
-      t &&
-      (t.closest('input, select, textarea, [contenteditable="true"]') ||
-        t.classList.contains('target-handle'))
-    )
+  /** Copies the table's block as shown (its page of steps and controls) as Markdown or LaTeX. */
+  private async copyTable(kind: 'md' | 'latex'): Promise<void> {
+    const s = this.store;
+    const f = s.frame;
+    const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
+    const block = f && f.runId === s.runId ? shownBlock(f, win) : null;
+    if (!f || !block) {
+      this.showNotice('The table is still filling in: copy it again in a moment.');
       return;
-    const onButton = t?.closest('button, summary, a') != null;
-    switch (e.key) {
-      case 'Escape':
-        if (this.store.recall) {
-          e.preventDefault();
-          this.leaveHistory(true);
-        }
-        return;
-      case ' ':
-        if (onButton) return; // Space presses the focused button
-        e.preventDefault();
-        this.togglePlay();
-        return;
-      case 'p':
-      case 'P':
-        this.togglePlay();
-        return;
-      case 's':
-      case 'S':
-      case 'ArrowRight':
-        e.preventDefault();
-        this.step();
-        return;
-      case 'r':
-      case 'R':
-        this.reset();
-        return;
-      case ']':
-      case '+':
-      case '=':
-        this.setSpeed(this.store.speedIndex + 1);
-        return;
-      case '[':
-      case '-':
-        this.setSpeed(this.store.speedIndex - 1);
-        return;
-      case 't':
-      case 'T':
-        e.preventDefault();
-        this.handles.focus();
-        return;
     }
+    const name = kind === 'md' ? 'Markdown' : 'LaTeX';
+    const text = kind === 'md' ? formatTableMarkdown([block]) : formatTableLatex([block]);
+    const how = await this.copyDialog.copy(text, `the table (iteration ${f.iteration}) as ${name}`);
+    if (how === 'clipboard') this.showNotice(`Copied the table (iteration ${f.iteration}) as ${name}.`);
+  }
+
+  // ----- Undo, redo, reset all ------------------------------------------------------------------
+
+  /** "Reset all": back to the preset (or link, or file) the scenario came from, as one undo step. */
+  private resetAll(): void {
+    if (this.store.draggingKeyframe !== null) return;
+    const base = this.base;
+    this.edits.edit('', () => this.useScenario(base.scenario, base.presetId));
+  }
+
+  /** Shows a snapshot: warm when only targets or settings moved, cold when N or the controls changed. */
+  private restore(snap: Snapshot): void {
+    const s = this.store;
+    const previous = s.scenario;
+    s.selectedKeyframe = Math.min(snap.selectedKeyframe, snap.scenario.keyframes.length - 1);
+    s.stepNote = '';
+    s.setScenario(snap.scenario, snap.presetId);
+    const cold = previous.steps !== snap.scenario.steps || previous.controls !== snap.scenario.controls;
+    if (cold) {
+      s.tableStep0 = s.tableCol0 = 0;
+      this.mainChart.refit();
+    }
+    this.handles.position();
+    this.restart(!cold);
+  }
+
+  private toggleConvergenceScope(): void {
+    const s = this.store;
+    s.convergenceScope = s.convergenceScope === 'run' ? 'all' : 'run';
+    const all = s.convergenceScope === 'all';
+    this.scopeButton.setAttribute('aria-pressed', String(all));
+    byId('convergence-subtitle').textContent = CONVERGENCE_SUBTITLE[s.convergenceScope];
+    s.dirty.convergence = true;
+    this.lastConvergenceDraw = -Infinity;
+    this.clock.request();
   }
 }
 
-function slug(name: string): string {
-  return (
-    name
-      .toLowerCase()
-      .replace(/[^a-z0-9]+/g, '-')
-      .replace(/^-|-$/g, '') || 'scenario'
-  );
-}
-
-function download(name: string, text: string, type: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  document.body.appendChild(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
+/** The scenario without its optimizer: what the stability limit of a problem depends on. */
+function physicsKey(s: Scenario): string {
+  return JSON.stringify({ ...s, optimizer: null });
 }

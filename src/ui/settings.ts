@@ -21,6 +21,11 @@ export const MAX_ARC_MARKERS = 200;
 
 /** Most iterations kept in the convergence chart (SVG lines: ~7 ms per redraw at 1000 points); beyond, every other point is dropped. */
 export const MAX_HISTORY_POINTS = 5000;
+/**
+ * Most run starts the "since the page was opened" convergence view remembers (a drag starts a run per
+ * pointer move, ~25 a second); past it every other mark is dropped, so memory stays bounded.
+ */
+export const MAX_RUN_MARKS = 400;
 
 /** Timestep columns shown at once in the sensitivity table (it pages beyond this). */
 export const TABLE_STEP_COLUMNS = 21;
@@ -97,3 +102,11 @@ export const WORKER_MAX_RESTARTS = 3;
 
 /** How long the "solver restarted" line stays after the fresh worker's first good frame, in ms. */
 export const WORKER_RECOVERED_NOTICE_MS = 10_000;
+
+/** Most undo steps kept (each a scenario: a few kB at most). */
+export const UNDO_LIMIT = 100;
+/** Edits of one field closer together than this merge into one undo step (typing a number). */
+export const UNDO_MERGE_MS = 1000;
+
+/** Export CSV holds every control's sensitivities up to this many controls (else the table's page of them). */
+export const CSV_ALL_CONTROLS = 16;
