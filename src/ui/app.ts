@@ -40,13 +40,15 @@ import {
   CONVERGENCE_INTERVAL_MS,
   RUN_PROGRESS_WAIT_MS,
   SPEEDS,
+  PRESENT_TABLE_STEP_COLUMNS,
   TABLE_CONTROL_COLUMNS,
   TABLE_STEP_COLUMNS,
   URL_UPDATE_MS,
 } from './settings.ts';
+import { Presentation } from './presentation.ts';
 import { SolverClient } from './solverClient.ts';
 import { AppStore } from './store.ts';
-import { hashOf, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
+import { hashOf, launchOptions, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
 import { ConvergenceChart } from './views/convergenceChart.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
 import { MainChart } from './views/mainChart.ts';
@@ -99,6 +101,7 @@ export class App {
   private readonly transport: Transport;
   private readonly handles: TargetHandles;
   private readonly keyframePanel: KeyframePanel;
+  private readonly presentation: Presentation;
   /** The scenario the keyframe panel's texts were last brought up to date with. */
   private seenScenario: Scenario | null = null;
   private readonly notice: HTMLElement;
@@ -225,6 +228,31 @@ export class App {
       },
     );
 
+    this.presentation = new Presentation(
+      {
+        toggle: byId<HTMLButtonElement>('present-toggle'),
+        settingsButton: byId<HTMLButtonElement>('settings-open'),
+        drawer: byId('settings-drawer'),
+        drawerBody: byId('settings-drawer-body'),
+        drawerClose: byId<HTMLButtonElement>('settings-close'),
+        drawerCards: Array.from(
+          document.querySelectorAll<HTMLElement>('.params, .keyframes, .convergence, .shortcuts'),
+        ),
+        landscapeToggle: byId<HTMLButtonElement>('landscape-toggle'),
+        landscapeSlot: byId('landscape-slot'),
+      },
+      store,
+      { changed: (on) => this.presentationChanged(on) },
+    );
+    const proportions = byId<HTMLButtonElement>('true-proportions');
+    proportions.addEventListener('click', () => {
+      store.trueProportions = !store.trueProportions;
+      proportions.setAttribute('aria-pressed', String(store.trueProportions));
+      this.mainChart.refit();
+      store.dirty.chart = true;
+      this.clock.request();
+    });
+
     byId('export-csv').addEventListener('click', () => this.exportCsv());
     byId('export-scenario').addEventListener('click', () =>
       download(
@@ -251,8 +279,25 @@ export class App {
     }).observe(byId('sensitivity-table'));
     new ResizeObserver(() => this.handles.position()).observe(gd);
 
+    // The link's launch options: `play=0` opens paused at iteration 0, `present=1` in presentation mode.
+    const launch = launchOptions(location.search, location.hash);
+    if (launch.play === false) store.playing = false;
+    if (launch.present) this.presentation.set(true, false);
     this.loadHash();
     this.restart(false);
+    this.clock.request();
+  }
+
+  /** Presentation mode came or went: the table's page width, the chart's sizes and view change. */
+  private presentationChanged(on: boolean): void {
+    const s = this.store;
+    s.tableStepColumns = on ? PRESENT_TABLE_STEP_COLUMNS : TABLE_STEP_COLUMNS;
+    this.table.setStepColumns(s.tableStepColumns);
+    this.mainChart.refit();
+    s.touchAll();
+    this.sendSensitivityWindow();
+    // Plotly resizes its charts on window resize (responsive: true); the layout changed without one.
+    requestAnimationFrame(() => window.dispatchEvent(new Event('resize')));
     this.clock.request();
   }
 
@@ -305,7 +350,7 @@ export class App {
 
   private windowForWorker(): SensitivityWindow | null {
     const s = this.store;
-    return s.sensitivityWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
+    return s.sensitivityWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
   }
 
   private flushRun(now = performance.now()): void {
@@ -814,7 +859,7 @@ export class App {
     const f = s.frame;
     if (!f) return null;
     const problem = new Problem(s.scenario);
-    const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, problem.nu);
+    const win = s.tableWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, problem.nu);
     // All controls when they are few (the lecture's table); the table's page of them with god forces.
     const block =
       problem.nu <= 16

@@ -25,6 +25,15 @@ export const MAX_HISTORY_POINTS = 5000;
 /** Timestep columns shown at once in the sensitivity table (it pages beyond this). */
 export const TABLE_STEP_COLUMNS = 21;
 
+/**
+ * Timestep columns in presentation mode: ten (x_0 … x_9, the lecture's whole table) at 18 px type fit
+ * 1024 px beside the row names, the gradient and the objective.
+ */
+export const PRESENT_TABLE_STEP_COLUMNS = 10;
+
+/** Significant digits of the table's cells in presentation mode (the lecture's slides print 20.34, −4.464). */
+export const PRESENT_TABLE_DIGITS = 4;
+
 /** Controls (c1, c2, ...) shown at once in the sensitivity table. */
 export const TABLE_CONTROL_COLUMNS = 2;
 
@@ -40,6 +49,12 @@ export const VIEW_SHRINK_BELOW = 0.35;
 
 /** Smallest view extent in m, so a degenerate (all points equal) scene still has a scale. */
 export const MIN_VIEW_EXTENT = 1;
+
+/**
+ * Smallest extent of one axis as a fraction of the other's when the scales are free: a throw along
+ * the ground keeps a y range of at least a tenth of its length, so its tiny bumps are not magnified.
+ */
+export const VIEW_MIN_ASPECT = 0.1;
 
 /**
  * Longest wait in ms before a moved target replaces a run that has not yet shown progress: three

@@ -12,7 +12,13 @@ import type { FieldId, FieldTexts } from './fields.ts';
 import { fieldTextsOf } from './fields.ts';
 import type { ObjectiveTexts } from './objectiveEditing.ts';
 import { objectiveTextsOf } from './objectiveEditing.ts';
-import { DEFAULT_SPEED_INDEX, GHOST_COUNT, MAX_HISTORY_POINTS, SPEEDS } from './settings.ts';
+import {
+  DEFAULT_SPEED_INDEX,
+  GHOST_COUNT,
+  MAX_HISTORY_POINTS,
+  SPEEDS,
+  TABLE_STEP_COLUMNS,
+} from './settings.ts';
 
 /** The latest frame the UI accepted: a worker frame whose trajectory is finite. */
 export type IterateFrame = Frame;
@@ -131,6 +137,12 @@ export class AppStore {
   coldRunId = -1;
   /** Set by a worker 'error' or 'invalid' message: shown, never silent. */
   workerProblem = '';
+  /** Presentation mode (projector layout, large type; src/ui/presentation.ts). */
+  presenting = false;
+  /** Timestep columns the sensitivity table shows at once (fewer in presentation mode). */
+  tableStepColumns = TABLE_STEP_COLUMNS;
+  /** The main chart uses equal scales on both axes ("true proportions") instead of fitting each axis. */
+  trueProportions = false;
 
   dirty: Dirty = {
     chart: true,

@@ -29,3 +29,45 @@ export const FONT = {
 
 /** Opacity of the newest ghost arc; older ones fade linearly towards 0. */
 export const GHOST_OPACITY = 0.45;
+
+/** Sizes of the main chart's type, lines and markers, in px: at a desk, and on a projector. */
+export interface ChartStyle {
+  /** Tick labels and axis titles. */
+  font: number;
+  /** Target and start labels. */
+  labelFont: number;
+  margin: { l: number; r: number; t: number; b: number };
+  arcWidth: number;
+  arcMarker: number;
+  ghostWidth: number;
+  /** Opacity of the oldest and of the newest ghost arc (linear in between). */
+  ghostOpacity: readonly [number, number];
+}
+
+const DESK_STYLE: ChartStyle = {
+  font: FONT.size,
+  labelFont: FONT.size + 2,
+  margin: { l: 56, r: 16, t: 16, b: 48 },
+  arcWidth: 3,
+  arcMarker: 8,
+  ghostWidth: 2,
+  ghostOpacity: [GHOST_OPACITY / 3, GHOST_OPACITY],
+};
+
+/**
+ * Presentation mode: read from the back row of a lecture room at 1280×720 (ticks ≥ 16 px, arc ≥ 3 px,
+ * ghosts never below 0.35 opacity, which a projector's washed-out contrast still shows).
+ */
+const PROJECTOR_STYLE: ChartStyle = {
+  font: 18,
+  labelFont: 20,
+  margin: { l: 68, r: 16, t: 12, b: 58 },
+  arcWidth: 4,
+  arcMarker: 10,
+  ghostWidth: 3,
+  ghostOpacity: [0.35, 0.6],
+};
+
+export function chartStyle(presenting: boolean): ChartStyle {
+  return presenting ? PROJECTOR_STYLE : DESK_STYLE;
+}

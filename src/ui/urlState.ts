@@ -20,8 +20,11 @@ export function scenarioFromHash(hash: string): LoadResult | null {
   const h = hash.startsWith('#') ? hash.slice(1) : hash;
   if (!h.startsWith(KEY)) return null;
   let text: string;
+  // Launch parameters may follow (`&present=1`, see launchOptions): the encoded JSON holds no bare '&'.
+  const body = h.slice(KEY.length);
+  const amp = body.indexOf('&');
   try {
-    text = decodeURIComponent(h.slice(KEY.length));
+    text = decodeURIComponent(amp >= 0 ? body.slice(0, amp) : body);
   } catch {
     return { ok: false, message: 'the link’s scenario is not valid URL text' };
   }
@@ -48,4 +51,41 @@ export function scenarioFromJson(text: string): LoadResult {
 /** The scenario as a file, pretty-printed (what "Export scenario" downloads). */
 export function scenarioJson(s: Scenario): string {
   return `${JSON.stringify({ version: 1, ...s }, null, 2)}\n`;
+}
+
+/**
+ * How the page opens, from its link: `present=1` (presentation mode) and `play=0` (paused at
+ * iteration 0, so a lecture starts from the first row of its table). Both are query parameters
+ * (`?present=1&play=0#scenario=…`), which leaves saved `#scenario=` links as they were; the same
+ * keys after the scenario in the hash (`#scenario=…&present=1`) are read too, since the scenario's
+ * JSON is percent-encoded and cannot hold a bare `&`.
+ */
+export interface LaunchOptions {
+  present: boolean;
+  /** false: start paused; null: the default (playing). */
+  play: boolean | null;
+}
+
+const TRUE = new Set(['1', 'true', 'yes', 'on']);
+const FALSE = new Set(['0', 'false', 'no', 'off']);
+
+export function launchOptions(search: string, hash: string): LaunchOptions {
+  const q = new URLSearchParams(search.startsWith('?') ? search.slice(1) : search);
+  const h = new URLSearchParams(hash.startsWith('#') ? hash.slice(1) : hash);
+  const flag = (key: string): boolean | null => {
+    const v = (q.get(key) ?? h.get(key))?.toLowerCase();
+    if (v === undefined) return null;
+    if (TRUE.has(v)) return true;
+    if (FALSE.has(v)) return false;
+    return null;
+  };
+  return { present: flag('present') === true, play: flag('play') };
+}
+
+/** `href` with query parameter `key` set to `value` (or removed when null); the hash is kept. */
+export function withLaunchParam(href: string, key: string, value: string | null): string {
+  const url = new URL(href);
+  if (value === null) url.searchParams.delete(key);
+  else url.searchParams.set(key, value);
+  return url.href;
 }

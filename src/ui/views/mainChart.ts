@@ -12,10 +12,10 @@
  * arrow is a trace with an arrow marker rather than an annotation, and the highlight trace exists only
  * while a timestep is highlighted.
  *
- * Axes keep equal scale (`scaleanchor`) so arcs look like arcs. The view (axis ranges) is chosen here
- * with hysteresis: it grows when the content leaves it, shrinks only when the content becomes small in
- * it, and is frozen while a target is dragged, so the point under the pointer stays under the pointer.
- * Non-finite numbers never reach Plotly (the store keeps the last finite arc; `finiteOr` guards the rest).
+ * The view (axis ranges) comes from src/ui/view.ts: it fits the arc, the ghosts and every target (each
+ * axis on its own scale unless "true proportions" asks for equal scales via `scaleanchor`), with
+ * hysteresis, frozen while a target is dragged but never leaving a target outside. Non-finite numbers
+ * never reach Plotly (the store keeps the last finite arc; `finiteOr` guards the rest).
  */
 import Plotly from 'plotly.js-dist-min';
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
@@ -27,20 +27,17 @@ import {
   MAX_ARC_POINTS,
   MAX_FORCE_ARROWS,
   MIN_VIEW_EXTENT,
+  VIEW_MIN_ASPECT,
   VIEW_PADDING,
   VIEW_SHRINK_BELOW,
 } from '../settings.ts';
-import { COLORS, FONT, GHOST_OPACITY } from '../theme.ts';
+import { COLORS, FONT, chartStyle } from '../theme.ts';
+import type { ChartStyle } from '../theme.ts';
 import { formatNumber } from '../format.ts';
 import { plotGeometry } from '../plotlyAxes.ts';
-import { decimateTrajectoryCached, trajectoryBoundsCached } from '../decimate.ts';
-
-interface View {
-  x0: number;
-  x1: number;
-  y0: number;
-  y1: number;
-}
+import { decimateTrajectoryCached } from '../decimate.ts';
+import type { Box as View } from '../view.ts';
+import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
 
 /** Traces the ghost arcs share (each holds GHOST_COUNT / GHOST_TRACES arcs, oldest first). */
 const GHOST_TRACES = 3;
@@ -63,13 +60,8 @@ function arcPoints(
   return { x: p.x.map(orGap), y: p.y.map(orGap), step: p.step };
 }
 
-/**
- * A coordinate worth drawing, in m: at most 1e12, a thousand times the largest coordinate a scenario
- * may hold (LIMITS.maxCoordinate). Beyond it a point is the blow-up of an unstable simulation (up to
- * the worker's overflow sentinel), and SVG cannot even parse the pixel positions it would give.
- */
-const MAX_DRAWN_COORDINATE = 1e12;
-const drawable = (v: number): boolean => Math.abs(v) <= MAX_DRAWN_COORDINATE;
+// `drawable` (view.ts): at most 1e12 m; beyond, a point is the blow-up of an unstable simulation (up
+// to the worker's overflow sentinel), and SVG cannot even parse the pixel positions it would give.
 const orGap = (v: number): number | null => (drawable(v) ? v : null);
 
 /** Points per ghost arc: ghosts are faint context, and six of them at full detail would triple the cost. */
@@ -113,44 +105,41 @@ export class MainChart {
     this.view = null;
   }
 
+  /** The targets' box (drawable ones). */
+  private targetBox(): View {
+    const b = emptyBox();
+    for (const k of this.store.scenario.keyframes) addPoint(b, k.position[0], k.position[1]);
+    return b;
+  }
+
+  /** Everything the view must show: the start, the targets, the current arc and the ghost arcs. */
   private contentBox(): View {
     const s = this.store.scenario;
-    const xs: number[] = [s.start.position[0]];
-    const ys: number[] = [s.start.position[1]];
-    for (const k of s.keyframes) {
-      xs.push(k.position[0]);
-      ys.push(k.position[1]);
-    }
+    const b = addPoint(this.targetBox(), s.start.position[0], s.start.position[1]);
     const traj = this.store.frame?.trajectory;
-    if (traj) {
-      // The arc's finite bounding box, computed once per trajectory (100,001 points at N = 100,000).
-      const b = trajectoryBoundsCached(traj);
-      if (b.x0 <= b.x1) xs.push(b.x0, b.x1);
-      if (b.y0 <= b.y1) ys.push(b.y0, b.y1);
-    }
-    return { x0: Math.min(...xs), x1: Math.max(...xs), y0: Math.min(...ys), y1: Math.max(...ys) };
+    if (traj) addBox(b, trajectoryBox(traj));
+    for (const g of this.store.ghosts) addBox(b, trajectoryBox(g));
+    return b;
   }
 
   private chooseView(): View {
-    const c = this.contentBox();
-    if (this.view && this.store.draggingKeyframe !== null) return this.view;
-    const w = Math.max(c.x1 - c.x0, MIN_VIEW_EXTENT);
-    const h = Math.max(c.y1 - c.y0, MIN_VIEW_EXTENT);
-    const v = this.view;
-    if (v) {
-      const inside = c.x0 >= v.x0 && c.x1 <= v.x1 && c.y0 >= v.y0 && c.y1 <= v.y1;
-      // Judge the size against what is shown: Plotly widens one range to keep the scales equal.
-      const g = plotGeometry(this.el);
-      const shownW = g ? Math.abs(g.x1 - g.x0) : v.x1 - v.x0;
-      const shownH = g ? Math.abs(g.y1 - g.y0) : v.y1 - v.y0;
-      const big = Math.max(w / shownW, h / shownH) >= VIEW_SHRINK_BELOW;
-      if (inside && big) return v;
-    }
-    const cx = (c.x0 + c.x1) / 2;
-    const cy = (c.y0 + c.y1) / 2;
-    const hw = (w * (1 + 2 * VIEW_PADDING)) / 2;
-    const hh = (h * (1 + 2 * VIEW_PADDING)) / 2;
-    this.view = { x0: cx - hw, x1: cx + hw, y0: cy - hh, y1: cy + hh };
+    const g = plotGeometry(this.el);
+    this.view = nextView(
+      {
+        previous: this.view,
+        content: this.contentBox(),
+        targets: this.targetBox(),
+        dragging: this.store.draggingKeyframe !== null,
+        shown: g ? { x0: g.x0, x1: g.x1, y0: g.y0, y1: g.y1 } : null,
+      },
+      {
+        padding: VIEW_PADDING,
+        minExtent: MIN_VIEW_EXTENT,
+        minAspect: VIEW_MIN_ASPECT,
+        shrinkBelow: VIEW_SHRINK_BELOW,
+        equal: this.store.trueProportions,
+      },
+    );
     return this.view;
   }
 
@@ -160,6 +149,7 @@ export class MainChart {
     const frame = store.frame;
     const data: Data[] = [];
     const v = this.chooseView();
+    const st = chartStyle(store.presenting);
 
     // Ghosts, oldest first, fading out; consecutive ghosts share a trace (and its opacity).
     const ghosts = store.ghosts;
@@ -184,8 +174,8 @@ export class MainChart {
         name: `ghosts ${g + 1}`,
         x: gx,
         y: gy,
-        line: { color: COLORS.ghost, width: 2 },
-        opacity: (GHOST_OPACITY * (g + 1)) / GHOST_TRACES,
+        line: { color: COLORS.ghost, width: st.ghostWidth },
+        opacity: st.ghostOpacity[0] + ((st.ghostOpacity[1] - st.ghostOpacity[0]) * g) / (GHOST_TRACES - 1),
         hoverinfo: 'skip',
         showlegend: false,
       });
@@ -226,8 +216,8 @@ export class MainChart {
       x: pts.x,
       y: pts.y,
       customdata: pts.step,
-      line: { color: COLORS.arc, width: 3 },
-      marker: { color: COLORS.arc, size: 8 },
+      line: { color: COLORS.arc, width: st.arcWidth },
+      marker: { color: COLORS.arc, size: st.arcMarker },
       hovertemplate: 'step %{customdata}<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>',
       showlegend: false,
     });
@@ -243,23 +233,24 @@ export class MainChart {
       y: [s.start.position[1]],
       text: ['start'],
       textposition: 'bottom center',
-      textfont: { color: COLORS.start, size: FONT.size },
+      textfont: { color: COLORS.start, size: st.font },
       marker: { symbol: 'square', size: 12, color: COLORS.start },
       hovertemplate: 'start (step 0)<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>',
       showlegend: false,
     });
 
+    const labels = targetLabels(s.keyframes);
     data.push({
       type: 'scatter',
       mode: 'text+markers',
       name: 'target',
       x: s.keyframes.map((k) => k.position[0]),
       y: s.keyframes.map((k) => k.position[1]),
-      text: s.keyframes.map((k) => `k = ${k.step}${k.pinned === true ? ' · pinned' : ''}`),
-      textposition: 'top right',
+      text: labels.text,
+      textposition: labels.position,
       textfont: {
         color: s.keyframes.map((k) => (k.pinned === true ? COLORS.pinned : COLORS.target)),
-        size: FONT.size + 2,
+        size: st.labelFont,
       },
       marker: {
         symbol: s.keyframes.map((k) => (k.pinned === true ? 'square-x-open' : 'circle-x-open')),
@@ -291,7 +282,7 @@ export class MainChart {
       });
     }
 
-    return { data, layout: this.layout(v) };
+    return { data, layout: this.layout(v, st) };
   }
 
   /**
@@ -405,17 +396,17 @@ export class MainChart {
     };
   }
 
-  private layout(v: View): Partial<Layout> {
+  private layout(v: View, st: ChartStyle): Partial<Layout> {
     return {
       uirevision: 'main',
       dragmode: false,
       hovermode: 'closest',
       showlegend: false,
       autosize: true,
-      margin: { l: 56, r: 16, t: 16, b: 48 },
+      margin: st.margin,
       paper_bgcolor: COLORS.paper,
       plot_bgcolor: COLORS.paper,
-      font: { family: FONT.family, size: FONT.size, color: COLORS.text },
+      font: { family: FONT.family, size: st.font, color: COLORS.text },
       xaxis: {
         title: { text: 'x (m)' },
         range: [v.x0, v.x1],
@@ -429,8 +420,8 @@ export class MainChart {
         title: { text: 'y (m)' },
         range: [v.y0, v.y1],
         autorange: false,
-        scaleanchor: 'x',
-        scaleratio: 1,
+        // Equal scales only for "true proportions"; by default each axis fits the content (view.ts).
+        ...(this.store.trueProportions ? { scaleanchor: 'x' as const, scaleratio: 1 } : {}),
         gridcolor: COLORS.grid,
         zerolinecolor: '#adb5bd',
         zerolinewidth: 2,

@@ -11,6 +11,7 @@
 import { ControlLayout, STATE_ROW_NAMES, controlCount } from '../../core/index.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
+import { PRESENT_TABLE_DIGITS } from '../settings.ts';
 
 export interface TableEvents {
   hoverStep(step: number | null): void;
@@ -115,6 +116,12 @@ export class SensitivityTable {
     });
   }
 
+  /** Shows `n` timestep columns per page from the next draw on (presentation mode shows fewer). */
+  setStepColumns(n: number): void {
+    this.stepColumns = n;
+    this.shape = '';
+  }
+
   draw(): void {
     const s = this.store;
     const f = s.frame;
@@ -142,23 +149,26 @@ export class SensitivityTable {
     const ncolsBlock = f.sensitivities?.window.ncols ?? 0;
     const sw = f.sensitivities?.window;
     const sameWindow = sw && sw.col0 === win.col0 && sw.step0 === win.step0 && sw.ncols === win.ncols;
+    // Significant digits of the cells: fewer on a projector, so a whole block fits 1024 px at 18 px type.
+    const digits = s.presenting ? PRESENT_TABLE_DIGITS : 6;
     for (let c = 0; c < win.step1 - win.step0; c++) {
       const i = win.step0 + c;
-      for (let r = 0; r < 4; r++) this.cells[r]![c]!.textContent = formatNumber(traj[4 * i + r] ?? NaN, 6);
+      for (let r = 0; r < 4; r++)
+        this.cells[r]![c]!.textContent = formatNumber(traj[4 * i + r] ?? NaN, digits);
       for (let jj = 0; jj < win.ncols; jj++) {
         for (let r = 0; r < 4; r++) {
           const cell = this.cells[4 + 4 * jj + r]![c]!;
           if (sameWindow && f.sensitivities) {
             const v = f.sensitivities.values[(c * ncolsBlock + jj) * 4 + r];
-            cell.textContent = v === undefined ? '' : formatNumber(v, 6);
+            cell.textContent = v === undefined ? '' : formatNumber(v, digits);
           } else cell.textContent = '…';
         }
       }
     }
     this.gradientCells.forEach((td, jj) => {
-      td.textContent = formatNumber(f.gradient[win.col0 + jj] ?? NaN, 8);
+      td.textContent = formatNumber(f.gradient[win.col0 + jj] ?? NaN, digits + 2);
     });
-    if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, 8);
+    if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, digits + 2);
   }
 
   private build(step0: number, step1: number, col0: number, ncols: number, nu: number): void {
@@ -185,7 +195,10 @@ export class SensitivityTable {
       const th = document.createElement('th');
       th.scope = 'col';
       th.className = 'edge';
-      th.textContent = label === 'dφ/dc' ? 'gradient' : 'objective';
+      // On a projector the short names (the readout spells them out): the block must fit 1024 px.
+      if (this.store.presenting) th.textContent = label;
+      else th.textContent = label === 'dφ/dc' ? 'gradient' : 'objective';
+      th.title = label === 'dφ/dc' ? 'gradient dφ/dc_j' : 'objective φ';
       hr.appendChild(th);
     }
     const tbody = t.createTBody();

@@ -55,7 +55,11 @@ export class Transport {
       el.play.querySelector('.label')!.textContent = label;
       el.play.querySelector('.icon')!.textContent = running ? '❚❚' : '▶';
       el.play.setAttribute('aria-pressed', String(running));
-      el.play.title = ended ? 'The run has stopped (see Status): Play runs it again' : '';
+      const tip = ended
+        ? 'Play: the run has stopped (see Status), Play runs it again (Space or P)'
+        : 'Play or pause the optimization (Space or P)';
+      el.play.title = tip;
+      el.play.setAttribute('aria-label', tip);
     }
     if (el.speed.value !== String(store.speedIndex)) el.speed.value = String(store.speedIndex);
     const text = speedText(store.speedIndex);
