@@ -110,12 +110,13 @@ export class ConvergenceChart {
       uirevision: 'convergence',
       dragmode: 'zoom',
       autosize: true,
-      margin: { l: 64, r: 16, t: 8, b: 44 },
+      // The legend sits under the plot (container coordinates), away from the mode bar in the top right.
+      margin: { l: 64, r: 16, t: 8, b: 72 },
       paper_bgcolor: COLORS.paper,
       plot_bgcolor: COLORS.paper,
       font: { family: FONT.family, size: FONT.size - 1, color: COLORS.text },
       showlegend: true,
-      legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom' },
+      legend: { orientation: 'h', x: 0, xanchor: 'left', y: 0, yanchor: 'bottom', yref: 'container' },
       xaxis: {
         // Short enough for a phone; the card's subtitle says the rest.
         title: { text: 'iteration since reset' },

@@ -131,7 +131,8 @@ export class KeyframePanel {
     this.addButton = el('button', 'kf-add', '+ Add keyframe');
     this.addButton.type = 'button';
     this.addButton.dataset.testid = 'kf-add';
-    this.addButton.title = 'A keyframe half-way along the arc, where the arc is now';
+    this.addButton.title = 'Add keyframe: half-way along the arc, where the arc is now';
+    this.addButton.setAttribute('aria-label', this.addButton.title);
     this.addButton.addEventListener('click', () => events.add());
     root.append(top, hint, this.list, this.addButton);
   }
@@ -275,10 +276,12 @@ export class KeyframePanel {
       setText(r.pin, pinned ? 'Pinned' : 'Pin');
       r.pin.setAttribute('aria-pressed', pinned ? 'true' : 'false');
       r.pin.title = pinned
-        ? 'Pinned: it holds while others are dragged. Press to unpin.'
-        : 'Pin: hold this target';
+        ? `Pinned: keyframe #${i + 1} holds while others are dragged. Press to unpin.`
+        : `Pin keyframe #${i + 1}: hold this target`;
+      r.pin.setAttribute('aria-label', r.pin.title);
       r.remove.disabled = one;
-      r.remove.title = one ? 'The last keyframe cannot be removed' : `Remove keyframe #${i + 1}`;
+      r.remove.title = one ? 'Remove: the last keyframe cannot be removed' : `Remove keyframe #${i + 1}`;
+      r.remove.setAttribute('aria-label', r.remove.title);
     });
     this.addButton.disabled = texts.length >= 64;
     this.drawCompromise();

@@ -114,7 +114,8 @@ export class Readout {
 
     this.drawGradient();
     const parts: string[] = [OPTIMIZER_NAMES[store.scenario.optimizer.method]];
-    if (f.iterationsPerSecond > 0) parts.push(`${formatNumber(f.iterationsPerSecond, 3)} it/s`);
+    // "measured": the worker's actual rate, beside the header's "Speed set" (the pace asked for).
+    if (f.iterationsPerSecond > 0) parts.push(`measured ${formatNumber(f.iterationsPerSecond, 3)} it/s`);
     const step = store.scenario.optimizer.stepSize;
     if (f.stabilityLimit !== null && store.scenario.optimizer.method === 'gd') {
       const above = step > f.stabilityLimit;
@@ -154,7 +155,10 @@ export class Readout {
           : null;
       el.bannerFix.hidden = fix === null;
       if (fix !== null) {
-        set(el.bannerFix, `Use step ${fix} (half the limit) and start again`);
+        const text = `Use step ${fix} (half the limit) and start again`;
+        set(el.bannerFix, text);
+        el.bannerFix.title = text;
+        el.bannerFix.setAttribute('aria-label', text);
         el.bannerFix.dataset.step = String(fix);
       }
     }

@@ -257,9 +257,9 @@ export class SensitivityTable {
     if (total > n1 || step0 > 0) {
       pages.push(
         `<span class="pager-group" data-testid="pager-steps">`,
-        `<button type="button" data-page="steps-prev" ${step0 === 0 ? 'disabled' : ''}>◀ steps</button>`,
+        `<button type="button" data-page="steps-prev" title="Previous steps (the page before)" aria-label="Previous steps (the page before)" ${step0 === 0 ? 'disabled' : ''}>◀ steps</button>`,
         `<span>steps ${step0}–${step1 - 1} of 0–${total - 1}</span>`,
-        `<button type="button" data-page="steps-next" ${step1 >= total ? 'disabled' : ''}>steps ▶</button>`,
+        `<button type="button" data-page="steps-next" title="Next steps (the page after)" aria-label="Next steps (the page after)" ${step1 >= total ? 'disabled' : ''}>steps ▶</button>`,
         `<label>from step <input type="number" data-jump="step" data-testid="table-step0" min="0" max="${total - 1}" value="${step0}"></label>`,
         `</span>`,
       );
@@ -270,12 +270,12 @@ export class SensitivityTable {
       const names = `${layout.shortName(col0)}${ncols > 1 ? `, ${layout.shortName(col0 + ncols - 1)}` : ''}`;
       pages.push(
         `<span class="pager-group" data-testid="pager-controls">`,
-        `<button type="button" data-page="controls-prev" ${col0 === 0 ? 'disabled' : ''}>◀ controls</button>`,
+        `<button type="button" data-page="controls-prev" title="Previous controls" aria-label="Previous controls" ${col0 === 0 ? 'disabled' : ''}>◀ controls</button>`,
         `<span>controls c${col0 + 1}–c${col0 + ncols} (${names}) of ${nu}</span>`,
-        `<button type="button" data-page="controls-next" ${col0 + ncols >= nu ? 'disabled' : ''}>controls ▶</button>`,
+        `<button type="button" data-page="controls-next" title="Next controls" aria-label="Next controls" ${col0 + ncols >= nu ? 'disabled' : ''}>controls ▶</button>`,
         `<label>from c <input type="number" data-jump="control" data-testid="table-col0" min="1" max="${nu}" value="${col0 + 1}"></label>`,
         s.controls !== 'initial-velocity'
-          ? `<button type="button" data-page="forces-here" title="Show the sensitivities to the force acting from the first shown step">force at step ${Math.min(step0, s.steps - 1)}</button>`
+          ? `<button type="button" data-page="forces-here" title="Force at step ${Math.min(step0, s.steps - 1)}: show the sensitivities to the force acting from the first shown step" aria-label="Force at step ${Math.min(step0, s.steps - 1)}: show the sensitivities to the force acting from the first shown step">force at step ${Math.min(step0, s.steps - 1)}</button>`
           : '',
         `</span>`,
       );

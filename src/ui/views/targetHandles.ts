@@ -109,7 +109,10 @@ export class TargetHandles {
       const label = pinned
         ? `Pinned target of step ${k.step} at x ${formatNumber(k.position[0], 6)} m, y ${formatNumber(k.position[1], 6)} m. It holds; P unpins it, Delete removes it.`
         : `Target of step ${k.step} at x ${formatNumber(k.position[0], 6)} m, y ${formatNumber(k.position[1], 6)} m. Drag it, or use the arrow keys (Shift moves further); P pins it, Delete removes it.`;
-      if (h.getAttribute('aria-label') !== label) h.setAttribute('aria-label', label);
+      if (h.getAttribute('aria-label') !== label) {
+        h.setAttribute('aria-label', label);
+        h.title = `${pinned ? 'Pinned target' : 'Target'} of step ${k.step}: ${pinned ? 'P unpins it' : 'drag it, or arrow keys'}`;
+      }
       h.classList.toggle('selected', i === this.store.selectedKeyframe);
       h.classList.toggle('pinned', pinned);
       if (!g) {
