@@ -135,9 +135,10 @@ export class Presentation {
     t.setAttribute('aria-pressed', String(on));
     const label = t.querySelector('.label');
     if (label) label.textContent = on ? 'Exit presentation' : 'Present';
+    // The accessible name starts with the visible label (WCAG 2.5.3, "label in name").
     const tip = on
-      ? 'Exit presentation mode (F): back to the full page with every panel'
-      : 'Presentation mode (F): chart, numbers and table on one screen in large type, fullscreen where allowed';
+      ? 'Exit presentation (F): back to the full page with every panel'
+      : 'Present (F): chart, numbers and table on one screen in large type, fullscreen where allowed';
     t.title = tip;
     t.setAttribute('aria-label', tip);
     this.el.settingsButton.hidden = !on;

@@ -7,7 +7,8 @@ export const COLORS = {
   arc: '#1c5bbf',
   ghost: '#1c5bbf',
   start: '#343a40',
-  target: '#d9480f',
+  /** Also the target labels' text: 5.2:1 on white (#d9480f was 4.3:1). */
+  target: '#c2410c',
   velocity: '#2b8a3e',
   highlight: '#f59f00',
   /** God-force arrows along the arc. */
@@ -15,7 +16,7 @@ export const COLORS = {
   /** Pinned keyframe targets. */
   pinned: '#343a40',
   objective: '#1c5bbf',
-  gradientNorm: '#d9480f',
+  gradientNorm: '#c2410c',
   grid: '#e3e6ea',
   axis: '#495057',
   text: '#212529',
