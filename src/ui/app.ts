@@ -40,6 +40,7 @@ import {
   CONVERGENCE_INTERVAL_MS,
   RUN_PROGRESS_WAIT_MS,
   SPEEDS,
+  PRESENT_TABLE_MIN_STEP_COLUMNS,
   PRESENT_TABLE_STEP_COLUMNS,
   TABLE_CONTROL_COLUMNS,
   TABLE_STEP_COLUMNS,
@@ -102,6 +103,8 @@ export class App {
   private readonly handles: TargetHandles;
   private readonly keyframePanel: KeyframePanel;
   private readonly presentation: Presentation;
+  /** The problem shape and window width the table's presentation page width was fitted for. */
+  private tableFitKey = '';
   /** The scenario the keyframe panel's texts were last brought up to date with. */
   private seenScenario: Scenario | null = null;
   private readonly notice: HTMLElement;
@@ -288,11 +291,44 @@ export class App {
     this.clock.request();
   }
 
+  /**
+   * Presentation mode shows the table block without scrolling: when its numbers are too wide for the
+   * screen (drag's −0.06282 against the lecture's 9), one timestep column fewer per page, down to
+   * PRESENT_TABLE_MIN_STEP_COLUMNS. It only shrinks while the problem's shape and the window stay the
+   * same (no back and forth as numbers change width); a new shape or size starts again from the most.
+   */
+  private fitTableToScreen(): void {
+    const s = this.store;
+    const key = `${s.scenario.steps}|${s.scenario.controls}|${window.innerWidth}`;
+    if (key !== this.tableFitKey) {
+      this.tableFitKey = key;
+      if (s.tableStepColumns !== PRESENT_TABLE_STEP_COLUMNS)
+        this.setTableStepColumns(PRESENT_TABLE_STEP_COLUMNS);
+      return;
+    }
+    const scroller = this.table.scroller;
+    if (
+      scroller.scrollWidth > scroller.clientWidth + 1 &&
+      s.tableStepColumns > PRESENT_TABLE_MIN_STEP_COLUMNS
+    )
+      this.setTableStepColumns(s.tableStepColumns - 1);
+  }
+
+  private setTableStepColumns(n: number): void {
+    const s = this.store;
+    s.tableStepColumns = n;
+    this.table.setStepColumns(n);
+    s.dirty.table = true;
+    this.sendSensitivityWindow();
+    this.clock.request();
+  }
+
   /** Presentation mode came or went: the table's page width, the chart's sizes and view change. */
   private presentationChanged(on: boolean): void {
     const s = this.store;
     s.tableStepColumns = on ? PRESENT_TABLE_STEP_COLUMNS : TABLE_STEP_COLUMNS;
     this.table.setStepColumns(s.tableStepColumns);
+    this.tableFitKey = '';
     this.mainChart.refit();
     s.touchAll();
     this.sendSensitivityWindow();
@@ -467,7 +503,10 @@ export class App {
       this.lastConvergenceDraw = now;
       d.convergence = false;
     } else if (d.convergence) this.clock.request();
-    if (d.table && s.tableVisible) this.table.draw();
+    if (d.table && s.tableVisible) {
+      this.table.draw();
+      if (s.presenting) this.fitTableToScreen();
+    }
     if (d.readout || d.transport) this.readout.draw();
     if (d.fields) this.panel.draw();
     this.syncObjectiveTexts();

@@ -31,6 +31,9 @@ export const TABLE_STEP_COLUMNS = 21;
  */
 export const PRESENT_TABLE_STEP_COLUMNS = 10;
 
+/** Fewest timestep columns presentation mode narrows the table to when its numbers are wide. */
+export const PRESENT_TABLE_MIN_STEP_COLUMNS = 4;
+
 /** Significant digits of the table's cells in presentation mode (the lecture's slides print 20.34, −4.464). */
 export const PRESENT_TABLE_DIGITS = 4;
 

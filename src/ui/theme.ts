@@ -48,7 +48,8 @@ export interface ChartStyle {
 const DESK_STYLE: ChartStyle = {
   font: FONT.size,
   labelFont: FONT.size + 2,
-  margin: { l: 56, r: 16, t: 16, b: 48 },
+  // Room above and right of the plot for target labels (drawn unclipped, cliponaxis: false).
+  margin: { l: 56, r: 40, t: 24, b: 48 },
   arcWidth: 3,
   arcMarker: 8,
   ghostWidth: 2,
@@ -62,7 +63,7 @@ const DESK_STYLE: ChartStyle = {
 const PROJECTOR_STYLE: ChartStyle = {
   font: 18,
   labelFont: 20,
-  margin: { l: 68, r: 16, t: 12, b: 58 },
+  margin: { l: 68, r: 44, t: 28, b: 58 },
   arcWidth: 4,
   arcMarker: 10,
   ghostWidth: 3,

@@ -96,7 +96,7 @@ async function expectOneScreen(page: Page, width: number, height: number): Promi
   expect(clipped.readout).toBe(0);
   const area = await plotArea(page);
   expect(area.width).toBeGreaterThan(300);
-  expect(area.height).toBeGreaterThan(150);
+  expect(area.height).toBeGreaterThan(120);
 }
 
 for (const [width, height] of [
@@ -135,6 +135,16 @@ for (const [width, height] of [
       expect(lesson).not.toBeNull();
       expect(lesson!.y + lesson!.height).toBeLessThanOrEqual(height);
       expect(lesson!.height).toBeGreaterThan(0);
+
+      // Every preset (long arcs page the table; god forces show long vectors and a compromise notice).
+      for (const preset of ['unstable', 'drag', 'god-forces', 'compromise']) {
+        await page.getByTestId('settings-open').click();
+        await page.getByTestId('preset').selectOption(preset);
+        await page.keyboard.press('Escape');
+        await expect(page.getByTestId('settings-drawer')).toBeHidden();
+        await expect(page.getByTestId('table-objective')).not.toHaveText('');
+        await expect(async () => expectOneScreen(page, width, height)).toPass({ timeout: 10_000 });
+      }
       expect(errors).toEqual([]);
     });
   });

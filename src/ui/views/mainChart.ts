@@ -244,6 +244,8 @@ export class MainChart {
       type: 'scatter',
       mode: 'text+markers',
       name: 'target',
+      // Labels may reach past the plot area into the margin rather than be cut at its edge.
+      cliponaxis: false,
       x: s.keyframes.map((k) => k.position[0]),
       y: s.keyframes.map((k) => k.position[1]),
       text: labels.text,

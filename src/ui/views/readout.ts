@@ -101,15 +101,26 @@ export class Readout {
     set(el.controlsLabel, controlsLabel);
     set(el.iteration, String(f.iteration));
     set(el.objective, formatNumber(f.objective, 8));
-    set(el.controls, formatVector(f.controls, 8));
-    set(el.gradient, formatVector(f.gradient, 8));
+    // On a projector a long vector shows its first two entries (the table pages through the rest) and,
+    // if still long, in smaller type (data-long), so the readout keeps to its box beside the chart.
+    const vector = (v: Float64Array): string =>
+      store.presenting && v.length > 2
+        ? formatVector(v, 4, 2).replace(` (${v.length} values)`, ` of ${v.length}`)
+        : formatVector(v, 8);
+    set(el.controls, vector(f.controls));
+    set(el.gradient, vector(f.gradient));
+    for (const e of [el.controls, el.gradient])
+      e.toggleAttribute('data-long', (e.textContent ?? '').length > 24);
     set(el.gradientNorm, formatNumber(f.gradientNorm, 6));
 
     let status: string;
-    if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
+    // Presentation mode: the short label on the wall; the full reason in the tooltip (and on the full page).
+    if (f.stop && store.presenting) status = STOP_LABEL[f.stop];
+    else if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
     else if (store.draggingKeyframe !== null) status = 'Following the target (solving at full speed)';
     else status = store.playing ? 'Running' : 'Paused';
     set(el.stop, status);
+    el.stop.title = f.stop && f.stopDetail ? `Stopped: ${f.stopDetail}` : '';
     el.stop.dataset.stop = f.stop ?? (store.playing ? 'running' : 'paused');
 
     this.drawGradient();

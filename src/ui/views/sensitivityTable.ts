@@ -116,6 +116,11 @@ export class SensitivityTable {
     });
   }
 
+  /** The table's horizontal scroller (presentation mode checks that the block fits it). */
+  get scroller(): HTMLElement {
+    return this.table.parentElement ?? this.table;
+  }
+
   /** Shows `n` timestep columns per page from the next draw on (presentation mode shows fewer). */
   setStepColumns(n: number): void {
     this.stepColumns = n;
