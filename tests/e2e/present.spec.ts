@@ -79,8 +79,8 @@ async function expectOneScreen(page: Page, width: number, height: number): Promi
   // Nothing cut off: the table's scroller shows the whole table, the readout's values are not clipped,
   // and the chart's plot area is a real one.
   const clipped = await page.evaluate(() => {
-    const scroller = document.querySelector('.table-scroll') as HTMLElement;
-    const dds = Array.from(document.querySelectorAll('.readout dd')) as HTMLElement[];
+    const scroller = document.querySelector<HTMLElement>('.table-scroll')!;
+    const dds = Array.from(document.querySelectorAll<HTMLElement>('.readout dd'));
     const card = document.querySelector('section.readout')!.getBoundingClientRect();
     return {
       table: scroller.scrollWidth - scroller.clientWidth,
