@@ -243,6 +243,7 @@ export class App {
         ),
         landscapeToggle: byId<HTMLButtonElement>('landscape-toggle'),
         landscapeSlot: byId('landscape-slot'),
+        chart: gd,
       },
       store,
       { changed: (on) => this.presentationChanged(on) },
@@ -306,12 +307,15 @@ export class App {
         this.setTableStepColumns(PRESENT_TABLE_STEP_COLUMNS);
       return;
     }
+    // Narrowed and redrawn at once (a few synchronous layouts), not one column per worker frame.
     const scroller = this.table.scroller;
-    if (
+    while (
       scroller.scrollWidth > scroller.clientWidth + 1 &&
       s.tableStepColumns > PRESENT_TABLE_MIN_STEP_COLUMNS
-    )
+    ) {
       this.setTableStepColumns(s.tableStepColumns - 1);
+      this.table.draw();
+    }
   }
 
   private setTableStepColumns(n: number): void {

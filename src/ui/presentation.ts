@@ -28,6 +28,8 @@ export interface PresentationElements {
   /** Shows the loss landscape's slot in the chart's place; offered while that slot has content. */
   landscapeToggle: HTMLButtonElement;
   landscapeSlot: HTMLElement;
+  /** The main chart's element: in this layout its size follows the page's grid, not the window. */
+  chart: HTMLElement;
 }
 
 export interface PresentationEvents {
@@ -64,6 +66,17 @@ export class Presentation {
     el.landscapeToggle.addEventListener('click', () => this.showLandscape(!this.landscapeShown));
     // The landscape's view fills its slot at start-up or later: offer the tab once it has something.
     new MutationObserver(() => this.drawToggle()).observe(el.landscapeSlot, { childList: true });
+    // Plotly resizes a responsive chart on window resize only. Here the chart's box also changes when
+    // the readout, the table's pager or the lesson panel change height: pass that on (once per frame).
+    let pending = false;
+    new ResizeObserver(() => {
+      if (!this.store.presenting || pending) return;
+      pending = true;
+      requestAnimationFrame(() => {
+        pending = false;
+        window.dispatchEvent(new Event('resize'));
+      });
+    }).observe(el.chart);
     this.drawToggle();
   }
 

@@ -266,6 +266,39 @@ test.describe('presentation controls', () => {
     await expect(drawer).toBeHidden();
   });
 
+  test('the loss landscape, once its view fills the slot, is behind a tab in the chart’s place', async ({
+    page,
+  }) => {
+    await openApp(page, '/?present=1');
+    const tab = page.getByTestId('landscape-toggle');
+    await expect(tab).toBeHidden(); // nothing to show yet
+    await page.evaluate(() => {
+      const d = document.createElement('section');
+      d.className = 'card';
+      d.dataset.testid = 'landscape';
+      d.textContent = 'landscape';
+      document.getElementById('landscape-slot')!.appendChild(d);
+    });
+    await expect(tab).toBeVisible();
+    await expect(page.getByTestId('landscape')).toBeHidden();
+    await tab.click();
+    await expect(tab).toHaveAttribute('aria-pressed', 'true');
+    await expect(page.getByTestId('landscape')).toBeVisible();
+    // It takes the chart's place: its box covers the chart's.
+    const land = (await page.locator('#landscape-slot').boundingBox())!;
+    const chart = (await page.getByTestId('main-chart').boundingBox())!;
+    expect(land.x).toBeLessThanOrEqual(chart.x + 1);
+    expect(land.x + land.width).toBeGreaterThanOrEqual(chart.x + chart.width - 1);
+    expect(land.y + land.height).toBeLessThanOrEqual(720);
+    await tab.click();
+    await expect(tab).toHaveAttribute('aria-pressed', 'false');
+    await expect(page.getByTestId('landscape')).toBeHidden();
+    // Leaving presentation mode hides the tab and shows the landscape in its place on the page.
+    await page.getByTestId('present-toggle').click();
+    await expect(tab).toBeHidden();
+    await expect(page.getByTestId('landscape')).toBeVisible();
+  });
+
   test('a browser that refuses fullscreen leaves the mode working', async ({ page }) => {
     await page.addInitScript(() => {
       Element.prototype.requestFullscreen = () => Promise.reject(new Error('denied by policy'));

@@ -280,7 +280,7 @@ export class SensitivityTable {
         `<button type="button" data-page="controls-next" title="Next controls" aria-label="Next controls" ${col0 + ncols >= nu ? 'disabled' : ''}>controls ▶</button>`,
         `<label>from c <input type="number" data-jump="control" data-testid="table-col0" min="1" max="${nu}" value="${col0 + 1}"></label>`,
         s.controls !== 'initial-velocity'
-          ? `<button type="button" data-page="forces-here" title="Force at step ${Math.min(step0, s.steps - 1)}: show the sensitivities to the force acting from the first shown step" aria-label="Force at step ${Math.min(step0, s.steps - 1)}: show the sensitivities to the force acting from the first shown step">force at step ${Math.min(step0, s.steps - 1)}</button>`
+          ? `<button type="button" data-page="forces-here" title="force at step ${Math.min(step0, s.steps - 1)}: show the sensitivities to the force acting from the first shown step" aria-label="force at step ${Math.min(step0, s.steps - 1)}: show the sensitivities to the force acting from the first shown step">force at step ${Math.min(step0, s.steps - 1)}</button>`
           : '',
         `</span>`,
       );
