@@ -18,6 +18,10 @@ export const COLORS = {
   objective: '#1c5bbf',
   gradientNorm: '#c2410c',
   grid: '#e3e6ea',
+  /** The x = 0 and y = 0 lines of the main chart. */
+  zeroline: '#adb5bd',
+  /** Text of the highlighted timestep's label (the highlight's amber as text: 5.9:1 on white). */
+  highlightText: '#8a5a00',
   axis: '#495057',
   text: '#212529',
   paper: '#ffffff',
