@@ -52,6 +52,7 @@ import { AppStore } from './store.ts';
 import { hashOf, launchOptions, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
 import { ConvergenceChart } from './views/convergenceChart.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
+import { LessonPanel } from './views/lessonPanel.ts';
 import { MainChart } from './views/mainChart.ts';
 import { ParameterPanel } from './views/parameterPanel.ts';
 import { Readout } from './views/readout.ts';
@@ -105,6 +106,9 @@ export class App {
   private readonly presentation: Presentation;
   /** The problem shape and window width the table's presentation page width was fitted for. */
   private tableFitKey = '';
+  private readonly lessonPanel: LessonPanel;
+  /** The lesson request last sent to the worker (JSON), so only changes are sent. */
+  private lessonRequestSent = '';
   /** The scenario the keyframe panel's texts were last brought up to date with. */
   private seenScenario: Scenario | null = null;
   private readonly notice: HTMLElement;
@@ -257,6 +261,20 @@ export class App {
       this.clock.request();
     });
 
+    this.lessonPanel = new LessonPanel(
+      byId('lesson-slot'),
+      store,
+      {
+        requestChanged: () => this.sendLessonRequest(),
+        redrawChart: () => {
+          store.dirty.chart = true;
+          this.clock.request();
+        },
+      },
+      gd,
+    );
+    this.sendLessonRequest();
+
     byId('export-csv').addEventListener('click', () => this.exportCsv());
     byId('export-scenario').addEventListener('click', () =>
       download(
@@ -273,6 +291,8 @@ export class App {
     window.addEventListener('hashchange', () => {
       if (location.hash !== this.lastHash) this.loadHash();
     });
+    // Watches the table's card, not the table: the table is empty (0 px high) until it is first on
+    // screen, so at the page's end it could touch the viewport, fill, and push itself out of view.
     new IntersectionObserver((entries) => {
       const visible = entries.some((e) => e.isIntersecting);
       if (visible === store.tableVisible) return;
@@ -280,7 +300,7 @@ export class App {
       store.dirty.table = true;
       this.sendSensitivityWindow();
       this.clock.request();
-    }).observe(byId('sensitivity-table'));
+    }).observe(byId('sensitivity-table').closest('.table-card') ?? byId('sensitivity-table'));
     new ResizeObserver(() => this.handles.position()).observe(gd);
 
     // The link's launch options: `play=0` opens paused at iteration 0, `present=1` in presentation mode.
@@ -436,6 +456,15 @@ export class App {
     );
   }
 
+  /** Tells the worker what the lesson panel needs (the focus step, the prediction), when it changed. */
+  private sendLessonRequest(): void {
+    const request = this.lessonPanel.request();
+    const json = JSON.stringify(request);
+    if (json === this.lessonRequestSent) return;
+    this.lessonRequestSent = json;
+    this.solver.send({ type: 'lesson', request });
+  }
+
   private sendSensitivityWindow(): void {
     this.solver.send({ type: 'sensitivities', window: this.windowForWorker() });
   }
@@ -518,6 +547,9 @@ export class App {
     d.keyframes = false;
     if (d.readout || d.fields) this.gauge.draw();
     if (d.transport) this.transport.draw();
+    this.sendLessonRequest(); // the table highlight or the selected keyframe may have moved the focus step
+    if (d.lesson) this.lessonPanel.draw();
+    d.lesson = false;
     d.chart = d.readout = d.fields = d.transport = false;
     if (s.tableVisible) d.table = false;
 

@@ -77,3 +77,28 @@ const PROJECTOR_STYLE: ChartStyle = {
 export function chartStyle(presenting: boolean): ChartStyle {
   return presenting ? PROJECTOR_STYLE : DESK_STYLE;
 }
+
+/**
+ * The lesson's marks on the main chart: the predicted arc (dashed, orange against the blue arc), the
+ * highlight behind the controls' arrows, and one colour per iteration of the "Trajectories" figure
+ * (Okabe-Ito's colour-blind-safe set first, then darker extras, all readable on white).
+ */
+export const LESSON_COLORS = {
+  predicted: '#e8590c',
+  controlsHalo: '#ffd43b',
+  timestep: '#495057',
+  iterations: [
+    '#0072b2',
+    '#e69f00',
+    '#009e73',
+    '#d55e00',
+    '#cc79a7',
+    '#56b4e9',
+    '#000000',
+    '#8c564b',
+    '#7f3c8d',
+    '#11a579',
+    '#3969ac',
+    '#b8860b',
+  ],
+} as const;

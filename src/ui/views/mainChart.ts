@@ -38,6 +38,7 @@ import { plotGeometry } from '../plotlyAxes.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View } from '../view.ts';
 import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
+import { addLessonTraces, lessonLayout } from './lessonTraces.ts';
 
 /** Traces the ghost arcs share (each holds GHOST_COUNT / GHOST_TRACES arcs, oldest first). */
 const GHOST_TRACES = 3;
@@ -284,7 +285,9 @@ export class MainChart {
       });
     }
 
-    return { data, layout: this.layout(v, st) };
+    // The lesson's traces (lessonTraces.ts): numbered timesteps, the predicted arc, the Trajectories figure.
+    addLessonTraces(data, store, keepSteps);
+    return { data, layout: lessonLayout(this.layout(v, st), store, this.el.clientWidth) };
   }
 
   /**
