@@ -123,12 +123,12 @@ for (const [width, height] of [
       await page.evaluate(() => {
         const d = document.createElement('section');
         d.className = 'card';
-        d.dataset.testid = 'lesson';
+        d.dataset.testid = 'lesson-dummy';
         d.style.height = '300px';
         d.textContent = 'lesson';
         document.getElementById('lesson-slot')!.appendChild(d);
       });
-      await expect(page.getByTestId('lesson')).toBeAttached();
+      await expect(page.getByTestId('lesson-dummy')).toBeAttached();
       await expect(async () => expectOneScreen(page, width, height)).toPass({ timeout: 10_000 });
       // ... and the lesson is on screen, beside the chart (scrolling inside its own box).
       const lesson = await page.locator('#lesson-slot').boundingBox();

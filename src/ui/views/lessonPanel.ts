@@ -113,9 +113,9 @@ export class LessonPanel {
       <div class="lesson-head">
         <h2 id="lesson-title">The method, step by step <small>the lecture’s steps with this iterate’s numbers</small></h2>
         <div class="lesson-nav" role="group" aria-label="Lesson steps">
-          <button type="button" class="lesson-prev" data-testid="lesson-prev" aria-keyshortcuts="B PageUp">◀ Previous</button>
+          <button type="button" class="lesson-prev" data-testid="lesson-prev" aria-keyshortcuts="B PageUp" title="Previous lesson step (B or PageUp)" aria-label="Previous lesson step (B or PageUp)">◀ Previous</button>
           <ol class="lesson-tabs"></ol>
-          <button type="button" class="lesson-next" data-testid="lesson-next" aria-keyshortcuts="N PageDown">Next ▶</button>
+          <button type="button" class="lesson-next" data-testid="lesson-next" aria-keyshortcuts="N PageDown" title="Next lesson step (N or PageDown)" aria-label="Next lesson step (N or PageDown)">Next ▶</button>
         </div>
       </div>
       <p class="lesson-where" data-testid="lesson-where"></p>
@@ -145,6 +145,8 @@ export class LessonPanel {
       b.className = 'lesson-tab';
       b.dataset.testid = `lesson-tab-${k + 1}`;
       b.textContent = `${k + 1}. ${title}`;
+      b.title = `${k + 1}. ${title}: show this step of the lesson`;
+      b.setAttribute('aria-label', b.title);
       b.addEventListener('click', () => this.go(k + 1));
       li.appendChild(b);
       tabs.appendChild(li);
