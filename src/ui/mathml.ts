@@ -79,11 +79,12 @@ export function column(entries: string[]): string {
 
 /**
  * A display formula, in a box that scrolls sideways when the formula is wider than the panel (long
- * numbers on a phone) instead of widening the page.
+ * numbers on a phone, the narrow lesson column of presentation mode) instead of widening the page.
+ * The box is focusable so the keyboard can scroll it too (axe: scrollable-region-focusable).
  */
 export function math(content: string, label = ''): string {
   const aria = label ? ` aria-label="${esc(label)}"` : '';
-  return `<div class="math-scroll"><math display="block"${aria}>${content}</math></div>`;
+  return `<div class="math-scroll" tabindex="0"><math display="block"${aria}>${content}</math></div>`;
 }
 
 /** An inline formula. */
