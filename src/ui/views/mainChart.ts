@@ -117,6 +117,9 @@ export class MainChart {
   private contentBox(): View {
     const s = this.store.scenario;
     const b = addPoint(this.targetBox(), s.start.position[0], s.start.position[1]);
+    // While a cold run (a new scenario, a reset) has drawn nothing yet, the frame and the ghosts are
+    // the previous problem's: their arcs must not size the new scenario's view.
+    if (this.store.coldRunId !== -1) return b;
     const traj = this.store.frame?.trajectory;
     if (traj) addBox(b, trajectoryBox(traj));
     for (const g of this.store.ghosts) addBox(b, trajectoryBox(g));
