@@ -21,6 +21,9 @@ export class WorkerStatusLine {
     this.offer.type = 'button';
     this.offer.dataset.testid = 'worker-status-offer';
     this.offer.hidden = true;
+    // A tooltip like every button's (replaced by the offer's own words when one is shown).
+    this.offer.title = 'Load the last good scenario and start the solver again';
+    this.offer.setAttribute('aria-label', this.offer.title);
     this.offer.addEventListener('click', onOffer);
     root.replaceChildren(this.text, this.offer);
     root.hidden = true;
@@ -36,5 +39,9 @@ export class WorkerStatusLine {
     this.text.textContent = st?.text ?? '';
     this.offer.hidden = !st?.offer;
     this.offer.textContent = st?.offer ?? '';
+    if (st?.offer) {
+      this.offer.title = st.offer;
+      this.offer.setAttribute('aria-label', st.offer);
+    }
   }
 }
