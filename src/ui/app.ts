@@ -49,6 +49,8 @@ import {
   CSV_ALL_CONTROLS,
   RUN_PROGRESS_WAIT_MS,
   SPEEDS,
+  PRESENT_TABLE_MIN_STEP_COLUMNS,
+  PRESENT_TABLE_STEP_COLUMNS,
   TABLE_CONTROL_COLUMNS,
   TABLE_STEP_COLUMNS,
   UNDO_LIMIT,
@@ -61,9 +63,17 @@ import {
   WORKER_RESTART_WINDOW_MS,
   WORKER_STALL_MS,
 } from './settings.ts';
+import { Presentation } from './presentation.ts';
 import { SolverClient } from './solverClient.ts';
 import { AppStore } from './store.ts';
-import { hashOf, importRefusal, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
+import {
+  hashOf,
+  importRefusal,
+  launchOptions,
+  scenarioFromHash,
+  scenarioFromJson,
+  scenarioJson,
+} from './urlState.ts';
 import { shownBlock } from './tableCopy.ts';
 import { ScenarioEdits } from './scenarioEdits.ts';
 import type { Snapshot } from './scenarioEdits.ts';
@@ -145,6 +155,9 @@ export class App {
   private lastLandscapeDraw = -Infinity;
   /** Id of the newest history `recall` request. */
   private recallRequests = 0;
+  private readonly presentation: Presentation;
+  /** The problem shape and window width the table's presentation page width was fitted for. */
+  private tableFitKey = '';
   private readonly lessonPanel: LessonPanel;
   /** The lesson request last sent to the worker (JSON), so only changes are sent. */
   private lessonRequestSent = '';
@@ -336,6 +349,32 @@ export class App {
       store.dirty.landscape = true;
       this.clock.request();
     }).observe(this.landscape.el);
+    this.presentation = new Presentation(
+      {
+        toggle: byId<HTMLButtonElement>('present-toggle'),
+        settingsButton: byId<HTMLButtonElement>('settings-open'),
+        drawer: byId('settings-drawer'),
+        drawerBody: byId('settings-drawer-body'),
+        drawerClose: byId<HTMLButtonElement>('settings-close'),
+        drawerCards: Array.from(
+          document.querySelectorAll<HTMLElement>('.params, .keyframes, .convergence, .shortcuts'),
+        ),
+        landscapeToggle: byId<HTMLButtonElement>('landscape-toggle'),
+        landscapeSlot: byId('landscape-slot'),
+        chart: gd,
+      },
+      store,
+      { changed: (on) => this.presentationChanged(on) },
+    );
+    const proportions = byId<HTMLButtonElement>('true-proportions');
+    proportions.addEventListener('click', () => {
+      store.trueProportions = !store.trueProportions;
+      proportions.setAttribute('aria-pressed', String(store.trueProportions));
+      this.mainChart.refit();
+      store.dirty.chart = true;
+      this.clock.request();
+    });
+
     this.lessonPanel = new LessonPanel(
       byId('lesson-slot'),
       store,
@@ -411,8 +450,61 @@ export class App {
     }).observe(byId('sensitivity-table').closest('.table-card') ?? byId('sensitivity-table'));
     new ResizeObserver(() => this.handles.position()).observe(gd);
 
+    // The link's launch options: `play=0` opens paused at iteration 0, `present=1` in presentation mode.
+    const launch = launchOptions(location.search, location.hash);
+    if (launch.play === false) store.playing = false;
+    if (launch.present) this.presentation.set(true, false);
     this.loadHash();
     this.restart(false);
+    this.clock.request();
+  }
+
+  /**
+   * Presentation mode shows the table block without scrolling: when its numbers are too wide for the
+   * screen (drag's −0.06282 against the lecture's 9), one timestep column fewer per page, down to
+   * PRESENT_TABLE_MIN_STEP_COLUMNS. It only shrinks while the problem's shape and the window stay the
+   * same (no back and forth as numbers change width); a new shape or size starts again from the most.
+   */
+  private fitTableToScreen(): void {
+    const s = this.store;
+    const key = `${s.scenario.steps}|${s.scenario.controls}|${window.innerWidth}`;
+    if (key !== this.tableFitKey) {
+      this.tableFitKey = key;
+      if (s.tableStepColumns !== PRESENT_TABLE_STEP_COLUMNS)
+        this.setTableStepColumns(PRESENT_TABLE_STEP_COLUMNS);
+      return;
+    }
+    // Narrowed and redrawn at once (a few synchronous layouts), not one column per worker frame.
+    const scroller = this.table.scroller;
+    while (
+      scroller.scrollWidth > scroller.clientWidth + 1 &&
+      s.tableStepColumns > PRESENT_TABLE_MIN_STEP_COLUMNS
+    ) {
+      this.setTableStepColumns(s.tableStepColumns - 1);
+      this.table.draw();
+    }
+  }
+
+  private setTableStepColumns(n: number): void {
+    const s = this.store;
+    s.tableStepColumns = n;
+    this.table.setStepColumns(n);
+    s.dirty.table = true;
+    this.sendSensitivityWindow();
+    this.clock.request();
+  }
+
+  /** Presentation mode came or went: the table's page width, the chart's sizes and view change. */
+  private presentationChanged(on: boolean): void {
+    const s = this.store;
+    s.tableStepColumns = on ? PRESENT_TABLE_STEP_COLUMNS : TABLE_STEP_COLUMNS;
+    this.table.setStepColumns(s.tableStepColumns);
+    this.tableFitKey = '';
+    this.mainChart.refit();
+    s.touchAll();
+    this.sendSensitivityWindow();
+    // Plotly resizes its charts on window resize (responsive: true); the layout changed without one.
+    requestAnimationFrame(() => window.dispatchEvent(new Event('resize')));
     this.clock.request();
   }
 
@@ -551,7 +643,7 @@ export class App {
 
   private windowForWorker(): SensitivityWindow | null {
     const s = this.store;
-    return s.sensitivityWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
+    return s.sensitivityWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
   }
 
   private flushRun(now = performance.now()): void {
@@ -774,7 +866,10 @@ export class App {
       this.lastConvergenceDraw = now;
       d.convergence = false;
     } else if (d.convergence) this.clock.request();
-    if (d.table && s.tableVisible) this.table.draw();
+    if (d.table && s.tableVisible) {
+      this.table.draw();
+      if (s.presenting) this.fitTableToScreen();
+    }
     if (d.readout || d.transport) this.readout.draw();
     if (d.fields) {
       this.panel.draw();
@@ -1255,7 +1350,7 @@ export class App {
     // drag) the frame is still the previous run's, whose controls belong to another problem.
     if (!f || f.runId !== s.runId) return null;
     const problem = new Problem(s.scenario);
-    const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, problem.nu);
+    const win = s.tableWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, problem.nu);
     // All controls when they are few (the lecture's table); the table's page of them with god forces.
     const block =
       problem.nu <= CSV_ALL_CONTROLS

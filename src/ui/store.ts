@@ -21,7 +21,14 @@ import { fieldTextsOf } from './fields.ts';
 import type { ObjectiveTexts } from './objectiveEditing.ts';
 import { objectiveTextsOf } from './objectiveEditing.ts';
 import { ConvergenceHistory } from './convergenceHistory.ts';
-import { DEFAULT_SPEED_INDEX, GHOST_COUNT, MAX_HISTORY_POINTS, MAX_RUN_MARKS, SPEEDS } from './settings.ts';
+import {
+  DEFAULT_SPEED_INDEX,
+  GHOST_COUNT,
+  MAX_HISTORY_POINTS,
+  MAX_RUN_MARKS,
+  SPEEDS,
+  TABLE_STEP_COLUMNS,
+} from './settings.ts';
 
 /** The latest frame the UI accepted: a worker frame whose trajectory is finite. */
 export type IterateFrame = Frame;
@@ -128,6 +135,12 @@ export class AppStore {
   landscapeVisible = false;
   /** The history scrubber's iterate, or null while the views follow the live run. */
   recall: RecallState | null = null;
+  /** Presentation mode (projector layout, large type; src/ui/presentation.ts). */
+  presenting = false;
+  /** Timestep columns the sensitivity table shows at once (fewer in presentation mode). */
+  tableStepColumns = TABLE_STEP_COLUMNS;
+  /** The main chart uses equal scales on both axes ("true proportions") instead of fitting each axis. */
+  trueProportions = false;
   /** The newest run the workerProblem is about: a frame of a later run clears it. */
   workerProblemRunId = -1;
   /** The solver worker's health line (watchdog.ts): a restart, or why it was not restarted; null when well. */

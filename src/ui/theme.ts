@@ -7,7 +7,8 @@ export const COLORS = {
   arc: '#1c5bbf',
   ghost: '#1c5bbf',
   start: '#343a40',
-  target: '#d9480f',
+  /** Also the target labels' text: 5.2:1 on white (#d9480f was 4.3:1). */
+  target: '#c2410c',
   velocity: '#2b8a3e',
   highlight: '#f59f00',
   /** God-force arrows along the arc. */
@@ -15,8 +16,12 @@ export const COLORS = {
   /** Pinned keyframe targets. */
   pinned: '#343a40',
   objective: '#1c5bbf',
-  gradientNorm: '#d9480f',
+  gradientNorm: '#c2410c',
   grid: '#e3e6ea',
+  /** The x = 0 and y = 0 lines of the main chart. */
+  zeroline: '#adb5bd',
+  /** Text of the highlighted timestep's label (the highlight's amber as text: 5.9:1 on white). */
+  highlightText: '#8a5a00',
   axis: '#495057',
   text: '#212529',
   paper: '#ffffff',
@@ -39,6 +44,48 @@ export const LANDSCAPE_COLORS = {
   hessian: '#2b8a3e',
   recalled: '#f59f00',
 } as const;
+/** Sizes of the main chart's type, lines and markers, in px: at a desk, and on a projector. */
+export interface ChartStyle {
+  /** Tick labels and axis titles. */
+  font: number;
+  /** Target and start labels. */
+  labelFont: number;
+  margin: { l: number; r: number; t: number; b: number };
+  arcWidth: number;
+  arcMarker: number;
+  ghostWidth: number;
+  /** Opacity of the oldest and of the newest ghost arc (linear in between). */
+  ghostOpacity: readonly [number, number];
+}
+
+const DESK_STYLE: ChartStyle = {
+  font: FONT.size,
+  labelFont: FONT.size + 2,
+  // Room above and right of the plot for target labels (drawn unclipped, cliponaxis: false).
+  margin: { l: 56, r: 40, t: 24, b: 48 },
+  arcWidth: 3,
+  arcMarker: 8,
+  ghostWidth: 2,
+  ghostOpacity: [GHOST_OPACITY / 3, GHOST_OPACITY],
+};
+
+/**
+ * Presentation mode: read from the back row of a lecture room at 1280×720 (ticks ≥ 16 px, arc ≥ 3 px,
+ * ghosts never below 0.35 opacity, which a projector's washed-out contrast still shows).
+ */
+const PROJECTOR_STYLE: ChartStyle = {
+  font: 18,
+  labelFont: 20,
+  margin: { l: 68, r: 44, t: 28, b: 58 },
+  arcWidth: 4,
+  arcMarker: 10,
+  ghostWidth: 3,
+  ghostOpacity: [0.35, 0.6],
+};
+
+export function chartStyle(presenting: boolean): ChartStyle {
+  return presenting ? PROJECTOR_STYLE : DESK_STYLE;
+}
 
 /**
  * The lesson's marks on the main chart: the predicted arc (dashed, orange against the blue arc), the

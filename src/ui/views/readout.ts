@@ -102,12 +102,22 @@ export class Readout {
     set(el.controlsLabel, controlsLabel);
     set(el.iteration, String(f.iteration));
     set(el.objective, formatNumber(f.objective, 8));
-    set(el.controls, formatVector(f.controls, 8));
-    set(el.gradient, formatVector(f.gradient, 8));
+    // On a projector a long vector shows its first two entries (the table pages through the rest) and,
+    // if still long, in smaller type (data-long), so the readout keeps to its box beside the chart.
+    const vector = (v: Float64Array): string =>
+      store.presenting && v.length > 2
+        ? formatVector(v, 4, 2).replace(` (${v.length} values)`, ` of ${v.length}`)
+        : formatVector(v, 8);
+    set(el.controls, vector(f.controls));
+    set(el.gradient, vector(f.gradient));
+    for (const e of [el.controls, el.gradient])
+      e.toggleAttribute('data-long', (e.textContent ?? '').length > 24);
     set(el.gradientNorm, formatNumber(f.gradientNorm, 6));
 
     let status: string;
     if (store.workerStatus?.kind === 'stopped') status = 'Solver stopped (see the message at the top)';
+    // Presentation mode: the short label on the wall; the full reason in the tooltip (and on the full page).
+    else if (f.stop && store.presenting) status = STOP_LABEL[f.stop];
     else if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
     // Never claim work that is not happening: paused, a drag moves the target and the arc waits.
     else if (!store.playing && (store.draggingKeyframe !== null || store.awaitingStep))
@@ -116,11 +126,13 @@ export class Readout {
     else status = store.playing ? 'Running' : 'Paused';
     if (store.recall) status = store.historyNote();
     set(el.stop, status);
+    el.stop.title = f.stop && f.stopDetail ? `Stopped: ${f.stopDetail}` : '';
     el.stop.dataset.stop = store.recall ? 'history' : (f.stop ?? (store.playing ? 'running' : 'paused'));
 
     this.drawGradient();
     const parts: string[] = [OPTIMIZER_NAMES[store.scenario.optimizer.method]];
-    if (f.iterationsPerSecond > 0) parts.push(`${formatNumber(f.iterationsPerSecond, 3)} it/s`);
+    // "measured": the worker's actual rate, beside the header's "Speed set" (the pace asked for).
+    if (f.iterationsPerSecond > 0) parts.push(`measured ${formatNumber(f.iterationsPerSecond, 3)} it/s`);
     const step = store.scenario.optimizer.stepSize;
     const method = store.scenario.optimizer.method;
     const context = {
@@ -165,6 +177,8 @@ export class Readout {
         const why = method === 'adam' ? 'a tenth of the distance to the optimum' : 'half the limit';
         const text = `Use step ${fix} (${why}) and start again`;
         set(el.bannerFix, text);
+        el.bannerFix.title = text;
+        el.bannerFix.setAttribute('aria-label', text);
         el.bannerFix.dataset.step = String(fix);
         el.bannerFix.title = proposal!.note;
         el.bannerFix.setAttribute('aria-label', `${text}. ${proposal!.note}`);

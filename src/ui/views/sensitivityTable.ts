@@ -14,6 +14,7 @@
 import { ControlLayout, STATE_ROW_NAMES, TABLE_DIGITS, controlCount } from '../../core/index.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
+import { PRESENT_TABLE_DIGITS } from '../settings.ts';
 
 export interface TableEvents {
   hoverStep(step: number | null): void;
@@ -119,6 +120,17 @@ export class SensitivityTable {
     });
   }
 
+  /** The table's horizontal scroller (presentation mode checks that the block fits it). */
+  get scroller(): HTMLElement {
+    return this.table.parentElement ?? this.table;
+  }
+
+  /** Shows `n` timestep columns per page from the next draw on (presentation mode shows fewer). */
+  setStepColumns(n: number): void {
+    this.stepColumns = n;
+    this.shape = '';
+  }
+
   draw(): void {
     const s = this.store;
     const f = s.shownFrame;
@@ -146,24 +158,27 @@ export class SensitivityTable {
     const ncolsBlock = f.sensitivities?.window.ncols ?? 0;
     const sw = f.sensitivities?.window;
     const sameWindow = sw && sw.col0 === win.col0 && sw.step0 === win.step0 && sw.ncols === win.ncols;
+    // Significant digits of the cells: fewer on a projector, so a whole block fits 1024 px at 18 px type.
+    const digits = s.presenting ? PRESENT_TABLE_DIGITS : TABLE_DIGITS;
+    const objectiveDigits = s.presenting ? PRESENT_TABLE_DIGITS + 2 : TABLE_DIGITS;
     for (let c = 0; c < win.step1 - win.step0; c++) {
       const i = win.step0 + c;
       for (let r = 0; r < 4; r++)
-        this.cells[r]![c]!.textContent = formatNumber(traj[4 * i + r] ?? NaN, TABLE_DIGITS);
+        this.cells[r]![c]!.textContent = formatNumber(traj[4 * i + r] ?? NaN, digits);
       for (let jj = 0; jj < win.ncols; jj++) {
         for (let r = 0; r < 4; r++) {
           const cell = this.cells[4 + 4 * jj + r]![c]!;
           if (sameWindow && f.sensitivities) {
             const v = f.sensitivities.values[(c * ncolsBlock + jj) * 4 + r];
-            cell.textContent = v === undefined ? '' : formatNumber(v, TABLE_DIGITS);
+            cell.textContent = v === undefined ? '' : formatNumber(v, digits);
           } else cell.textContent = '…';
         }
       }
     }
     this.gradientCells.forEach((td, jj) => {
-      td.textContent = formatNumber(f.gradient[win.col0 + jj] ?? NaN, TABLE_DIGITS);
+      td.textContent = formatNumber(f.gradient[win.col0 + jj] ?? NaN, objectiveDigits);
     });
-    if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, TABLE_DIGITS);
+    if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, objectiveDigits);
   }
 
   private build(step0: number, step1: number, col0: number, ncols: number, nu: number): void {
@@ -190,7 +205,10 @@ export class SensitivityTable {
       const th = document.createElement('th');
       th.scope = 'col';
       th.className = 'edge';
-      th.textContent = label === 'dφ/dc' ? 'gradient' : 'objective';
+      // On a projector the short names (the readout spells them out): the block must fit 1024 px.
+      if (this.store.presenting) th.textContent = label;
+      else th.textContent = label === 'dφ/dc' ? 'gradient' : 'objective';
+      th.title = label === 'dφ/dc' ? 'gradient dφ/dc_j' : 'objective φ';
       hr.appendChild(th);
     }
     const tbody = t.createTBody();
@@ -251,9 +269,21 @@ export class SensitivityTable {
       pages.push({
         testid: 'pager-steps',
         nodes: [
-          { kind: 'button', page: 'steps-prev', text: '◀ steps', disabled: step0 === 0 },
+          {
+            kind: 'button',
+            page: 'steps-prev',
+            text: '◀ steps',
+            disabled: step0 === 0,
+            title: 'Previous steps (the page before)',
+          },
           { kind: 'text', text: `steps ${step0}–${step1 - 1} of 0–${total - 1}` },
-          { kind: 'button', page: 'steps-next', text: 'steps ▶', disabled: step1 >= total },
+          {
+            kind: 'button',
+            page: 'steps-next',
+            text: 'steps ▶',
+            disabled: step1 >= total,
+            title: 'Next steps (the page after)',
+          },
           {
             kind: 'jump',
             label: 'from step ',
@@ -271,9 +301,21 @@ export class SensitivityTable {
       const layout = new ControlLayout(s.controls, s.steps);
       const names = `${layout.shortName(col0)}${ncols > 1 ? `, ${layout.shortName(col0 + ncols - 1)}` : ''}`;
       const group: PagerNode[] = [
-        { kind: 'button', page: 'controls-prev', text: '◀ controls', disabled: col0 === 0 },
+        {
+          kind: 'button',
+          page: 'controls-prev',
+          text: '◀ controls',
+          disabled: col0 === 0,
+          title: 'Previous controls',
+        },
         { kind: 'text', text: `controls c${col0 + 1}–c${col0 + ncols} (${names}) of ${nu}` },
-        { kind: 'button', page: 'controls-next', text: 'controls ▶', disabled: col0 + ncols >= nu },
+        {
+          kind: 'button',
+          page: 'controls-next',
+          text: 'controls ▶',
+          disabled: col0 + ncols >= nu,
+          title: 'Next controls',
+        },
         {
           kind: 'jump',
           label: 'from c ',
@@ -289,7 +331,7 @@ export class SensitivityTable {
           kind: 'button',
           page: 'forces-here',
           text: `force at step ${Math.min(step0, s.steps - 1)}`,
-          title: 'Show the sensitivities to the force acting from the first shown step',
+          title: `force at step ${Math.min(step0, s.steps - 1)}: show the sensitivities to the force acting from the first shown step`,
         });
       pages.push({ testid: 'pager-controls', nodes: group });
     }
@@ -335,7 +377,10 @@ function pagerGroup(nodes: readonly PagerNode[], testid: string): HTMLSpanElemen
       b.dataset.page = n.page;
       b.textContent = n.text;
       b.disabled = n.disabled === true;
-      if (n.title !== undefined) b.title = n.title;
+      if (n.title !== undefined) {
+        b.title = n.title;
+        b.setAttribute('aria-label', n.title);
+      }
       group.append(b);
     } else if (n.kind === 'text') {
       const t = document.createElement('span');
