@@ -15,8 +15,9 @@ async function freePort(): Promise<number> {
   });
 }
 
-/** Starts `vite preview` of dist/ and resolves once it serves; `stop()` ends it. */
+/** Starts `vite preview` of the build folder (PW_DIST, default dist/) and resolves once it serves; `stop()` ends it. */
 export async function startPreview(timeoutMs = 30_000): Promise<{ url: string; stop(): void }> {
+  const outDir = process.env.PW_DIST ?? 'dist';
   const port = await freePort();
   const url = `http://127.0.0.1:${port}/`;
   // node on vite.js directly (an npx wrapper would outlive a kill); --bypass-lock: another preview
@@ -32,6 +33,8 @@ export async function startPreview(timeoutMs = 30_000): Promise<{ url: string; s
       String(port),
       '--strictPort',
       '--bypass-lock',
+      '--outDir',
+      outDir,
     ],
     { stdio: ['ignore', 'ignore', 'inherit'] },
   );

@@ -47,6 +47,8 @@ import {
 import { SolverClient } from './solverClient.ts';
 import { AppStore } from './store.ts';
 import { hashOf, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
+import { loadPlotly } from './plotly.ts';
+import { ChartLoading } from './views/chartLoading.ts';
 import { ConvergenceChart } from './views/convergenceChart.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
 import { MainChart } from './views/mainChart.ts';
@@ -99,6 +101,7 @@ export class App {
   private readonly transport: Transport;
   private readonly handles: TargetHandles;
   private readonly keyframePanel: KeyframePanel;
+  private readonly chartLoading: ChartLoading;
   /** The scenario the keyframe panel's texts were last brought up to date with. */
   private seenScenario: Scenario | null = null;
   private readonly notice: HTMLElement;
@@ -133,6 +136,7 @@ export class App {
     this.handles = new TargetHandles(byId('handles'), gd, store, {
       dragStart: (k) => this.dragStart(k),
       dragMove: (k, x, y, t) => this.moveTarget(k, x, y, t),
+      dragPending: () => this.clock.request(),
       dragEnd: () => this.dragEnd(),
       nudge: (k, x, y) => this.moveTarget(k, x, y, performance.now()),
       select: (k) => this.selectKeyframe(k),
@@ -154,6 +158,9 @@ export class App {
       },
     );
     this.convergence = new ConvergenceChart(byId('convergence-chart'));
+    // Plotly arrives in its own chunk (src/ui/plotly.ts): the page and the solver start without it.
+    this.chartLoading = new ChartLoading([gd, this.convergence.el], () => this.loadCharts());
+    this.loadCharts();
     this.table = new SensitivityTable(
       byId<HTMLTableElement>('sensitivity-table'),
       byId('table-caption'),
@@ -254,6 +261,22 @@ export class App {
     this.loadHash();
     this.restart(false);
     this.clock.request();
+  }
+
+  /** Loads the chart library; once it is there every chart draws (a failure is said in the chart areas). */
+  private loadCharts(): void {
+    loadPlotly().then(
+      () => {
+        this.chartLoading.done();
+        this.metrics.chartsLoaded = performance.now();
+        this.store.dirty.chart = this.store.dirty.convergence = true;
+        this.clock.request();
+      },
+      (e: unknown) => {
+        console.error(e);
+        this.chartLoading.failed(e instanceof Error ? e.message : String(e));
+      },
+    );
   }
 
   /** The hook for tests and the benchmark. */
@@ -360,6 +383,7 @@ export class App {
     switch (m.type) {
       case 'frame':
         this.metrics.framesReceived++;
+        this.metrics.firstWorkerFrame ??= performance.now();
         if (m.runId < s.runId) {
           // A stale run's frame: not drawn, but acknowledged so the worker is never left waiting.
           this.solver.send({ type: 'ack', frameId: m.frameId });
@@ -391,6 +415,7 @@ export class App {
   private render(now: number): void {
     const t0 = performance.now();
     const s = this.store;
+    this.handles.flushDrag();
     this.flushRun(now);
     if (this.mainChart.busy) {
       // Plotly is still drawing the previous frame: keep what arrived for the next animation frame.
@@ -406,21 +431,27 @@ export class App {
     for (const f of frames) this.solver.send({ type: 'ack', frameId: f.frameId });
 
     const d = s.dirty;
-    if (d.chart)
-      this.mainChart
-        .draw()
-        .then(() => this.handles.position())
+    // Null while the chart library loads: the chart stays marked dirty and draws once it is there.
+    const chartDraw = d.chart || this.mainChart.owesDraw ? this.mainChart.draw(now) : undefined;
+    if (chartDraw)
+      chartDraw
+        .then(() => {
+          this.metrics.firstChartDrawn ??= performance.now();
+          this.handles.position();
+        })
         // A failed draw is a bug: say so on the page (and in the console) instead of failing silently.
         .catch((e: unknown) => {
           console.error(e);
           this.showNotice(`The chart could not be drawn: ${e instanceof Error ? e.message : String(e)}`);
         });
+    if (this.mainChart.owesDraw) this.clock.request();
     // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough.
     const convergenceDue = now - this.lastConvergenceDraw >= CONVERGENCE_INTERVAL_MS;
     if (d.convergence && convergenceDue && !this.convergence.busy) {
-      this.convergence.draw(s.history);
-      this.lastConvergenceDraw = now;
-      d.convergence = false;
+      if (this.convergence.draw(s.history)) {
+        this.lastConvergenceDraw = now;
+        d.convergence = false;
+      }
     } else if (d.convergence) this.clock.request();
     if (d.table && s.tableVisible) this.table.draw();
     if (d.readout || d.transport) this.readout.draw();
@@ -430,7 +461,8 @@ export class App {
     d.keyframes = false;
     if (d.readout || d.fields) this.gauge.draw();
     if (d.transport) this.transport.draw();
-    d.chart = d.readout = d.fields = d.transport = false;
+    if (chartDraw !== null) d.chart = false;
+    d.readout = d.fields = d.transport = false;
     if (s.tableVisible) d.table = false;
 
     if (frames.length > 0) {

@@ -31,6 +31,11 @@ export class Metrics {
   /** Worker iterations per second, as the worker reported in each drawn frame. */
   workerRates: number[] = [];
   private lastMove: Move | null = null;
+  /** Milestones of the page load, in ms since navigation (performance.now), or null until reached:
+   * the chart library loaded, the main chart first drawn, the worker's first frame received. */
+  chartsLoaded: number | null = null;
+  firstChartDrawn: number | null = null;
+  firstWorkerFrame: number | null = null;
 
   reset(): void {
     this.frameTimes = [];

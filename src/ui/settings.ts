@@ -13,6 +13,12 @@ export const DEFAULT_SPEED_INDEX = 1;
 /** Ghost arcs kept behind the current one: the lecture's "Trajectories" figure shows about this many. */
 export const GHOST_COUNT = 6;
 
+/**
+ * Least time in ms between two rebuilds of the ghost arcs while iterates stream in: they are faint
+ * context, so six frames a second is plenty, and most display frames then redraw only the live arc.
+ */
+export const GHOST_REDRAW_MS = 150;
+
 /** Most points drawn per arc; longer trajectories are thinned (SVG markers cost ~70 µs each per redraw). */
 export const MAX_ARC_POINTS = 2000;
 

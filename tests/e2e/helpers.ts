@@ -18,6 +18,14 @@ export async function openApp(page: Page, path = '/'): Promise<string[]> {
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(path);
   await expect(page.getByTestId('readout-iteration')).not.toHaveText('–');
+  // The charts come in their own chunk after the page: wait until the main chart holds its traces.
+  await page.waitForFunction(
+    () =>
+      ((document.querySelector('[data-testid="main-chart"]') as { data?: unknown[] } | null)?.data ?? [])
+        .length > 0,
+    undefined,
+    { timeout: 30_000 },
+  );
   return errors;
 }
 

@@ -5,8 +5,8 @@
  * iterations are appended with extendTraces; the chart is redrawn only when the history restarts or thins,
  * and a redraw decimates (src/ui/decimate.ts), so a long history never costs more than a few thousand points.
  */
-import Plotly from 'plotly.js-dist-min';
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
+import { plotlyNow } from '../plotly.ts';
 import type { History } from '../store.ts';
 import { COLORS, FONT } from '../theme.ts';
 import { decimateSeries } from '../decimate.ts';
@@ -55,8 +55,11 @@ export class ConvergenceChart {
     return this.drawing !== null;
   }
 
-  draw(h: History): void {
-    if (this.drawing) return;
+  /** Draws the history; false when the chart library has not loaded yet (nothing drawn). */
+  draw(h: History): boolean {
+    const Plotly = plotlyNow();
+    if (!Plotly) return false;
+    if (this.drawing) return true;
     const n = h.iterations.length;
     let p: Promise<unknown>;
     // Unit ticks while the run is short; Plotly's automatic ticks would be fractional there.
@@ -64,7 +67,7 @@ export class ConvergenceChart {
     const ticksChanged = unitTicks !== this.unitTicks;
     this.unitTicks = unitTicks;
     if (h.generation === this.drawnGeneration && n >= this.drawnCount && !ticksChanged) {
-      if (n === this.drawnCount) return;
+      if (n === this.drawnCount) return true;
       const o = positive(h.iterations, h.objective, this.drawnCount);
       const g = positive(h.iterations, h.gradientNorm, this.drawnCount);
       p = Plotly.extendTraces(this.el, { x: [o.x, g.x], y: [o.y, g.y] }, [0, 1]);
@@ -75,6 +78,7 @@ export class ConvergenceChart {
     this.drawnGeneration = h.generation;
     this.drawnCount = n;
     this.drawing = p.finally(() => (this.drawing = null));
+    return true;
   }
 
   private data(h: History): Data[] {

@@ -10,19 +10,29 @@
  * changing annotation about 5 ms more (measured in headless Chromium on this machine), so the figure
  * is kept small: the ghosts share GHOST_TRACES traces (two arcs each, split by a gap), the velocity
  * arrow is a trace with an arrow marker rather than an annotation, and the highlight trace exists only
- * while a timestep is highlighted.
+ * while a timestep is highlighted. Each draw makes the cheapest call that gets there (figureDiff.ts):
+ * none when nothing changed, `restyle` of the changed traces when the layout (frozen during a drag)
+ * did not change, `react` otherwise; and the ghosts, faint context, are rebuilt at most every
+ * GHOST_REDRAW_MS while iterates stream in, so most frames restyle only the arc and what hangs on it.
+ *
+ * Trace registry. `figure()` returns the traces in a fixed order of names (ghosts 1-3, residual, arc,
+ * forces, velocity, start, target, then optional ones such as highlight); a new trace is one more
+ * named entry there, and the update path handles it like the others.
  *
  * Axes keep equal scale (`scaleanchor`) so arcs look like arcs. The view (axis ranges) is chosen here
  * with hysteresis: it grows when the content leaves it, shrinks only when the content becomes small in
  * it, and is frozen while a target is dragged, so the point under the pointer stays under the pointer.
  * Non-finite numbers never reach Plotly (the store keeps the last finite arc; `finiteOr` guards the rest).
  */
-import Plotly from 'plotly.js-dist-min';
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { AppStore } from '../store.ts';
+import { plotlyNow } from '../plotly.ts';
+import { planFigureUpdate } from '../figureDiff.ts';
+import type { TraceLike } from '../figureDiff.ts';
 import {
   FORCE_ARROW_FRACTION,
   GHOST_COUNT,
+  GHOST_REDRAW_MS,
   MAX_ARC_MARKERS,
   MAX_ARC_POINTS,
   MAX_FORCE_ARROWS,
@@ -80,6 +90,15 @@ export class MainChart {
   private readonly store: AppStore;
   private view: View | null = null;
   private drawing: Promise<unknown> | null = null;
+  /** The traces and the layout (as JSON) on screen, for the next draw's plan. */
+  private drawnData: Data[] | null = null;
+  private drawnLayout = '';
+  /** The ghost traces last built, the ghost arc they end with, and when (performance.now ms). */
+  private ghostTraces: Data[] = [];
+  private ghostNewest: Float64Array | null | undefined = undefined;
+  private ghostTime = -Infinity;
+  /** A ghost update was put off: the next draw (GHOST_REDRAW_MS on) must make it. */
+  private ghostsDeferred = false;
   private readonly config: Partial<Config> = {
     responsive: true,
     displaylogo: false,
@@ -99,11 +118,41 @@ export class MainChart {
     return this.drawing !== null;
   }
 
-  draw(): Promise<unknown> {
-    const { data, layout } = this.figure();
-    const p = Plotly.react(this.el, data, layout, this.config).finally(() => {
-      if (this.drawing === p) this.drawing = null;
-    });
+  /** Whether a later draw is owed (ghosts put off): the render loop then asks for another frame. */
+  get owesDraw(): boolean {
+    return this.ghostsDeferred;
+  }
+
+  /**
+   * Brings the chart up to date with the store by the cheapest Plotly call; null when the chart
+   * library has not loaded yet (nothing drawn: the caller keeps the chart marked dirty).
+   */
+  draw(now = performance.now()): Promise<unknown> | null {
+    const Plotly = plotlyNow();
+    if (!Plotly) return null;
+    const { data, layout } = this.figure(now);
+    const layoutJson = JSON.stringify(layout);
+    const plan = planFigureUpdate(
+      this.drawnData as TraceLike[] | null,
+      data as TraceLike[],
+      layoutJson !== this.drawnLayout,
+    );
+    if (plan.kind === 'none') return Promise.resolve();
+    const call =
+      plan.kind === 'react'
+        ? Plotly.react(this.el, data, layout, this.config)
+        : Plotly.restyle(this.el, plan.update as Parameters<typeof Plotly.restyle>[1], plan.indices);
+    this.drawnData = data;
+    this.drawnLayout = layoutJson;
+    const p = call
+      .catch((e: unknown) => {
+        // Unknown what is on screen now: the next draw starts afresh.
+        this.drawnData = null;
+        throw e;
+      })
+      .finally(() => {
+        if (this.drawing === p) this.drawing = null;
+      });
     this.drawing = p;
     return p;
   }
@@ -154,42 +203,12 @@ export class MainChart {
     return this.view;
   }
 
-  private figure(): { data: Data[]; layout: Partial<Layout> } {
+  private figure(now: number): { data: Data[]; layout: Partial<Layout> } {
     const { store } = this;
     const s = store.scenario;
     const frame = store.frame;
-    const data: Data[] = [];
+    const data: Data[] = [...this.ghostData(now)];
     const v = this.chooseView();
-
-    // Ghosts, oldest first, fading out; consecutive ghosts share a trace (and its opacity).
-    const ghosts = store.ghosts;
-    const perTrace = Math.ceil(GHOST_COUNT / GHOST_TRACES);
-    for (let g = 0; g < GHOST_TRACES; g++) {
-      const gx: (number | null)[] = [];
-      const gy: (number | null)[] = [];
-      for (let j = 0; j < perTrace; j++) {
-        const traj = ghosts[ghosts.length - GHOST_COUNT + g * perTrace + j];
-        if (!traj) continue;
-        const p = arcPoints(traj, GHOST_POINTS);
-        if (gx.length > 0) {
-          gx.push(null);
-          gy.push(null);
-        }
-        gx.push(...p.x);
-        gy.push(...p.y);
-      }
-      data.push({
-        type: 'scatter',
-        mode: 'lines',
-        name: `ghosts ${g + 1}`,
-        x: gx,
-        y: gy,
-        line: { color: COLORS.ghost, width: 2 },
-        opacity: (GHOST_OPACITY * (g + 1)) / GHOST_TRACES,
-        hoverinfo: 'skip',
-        showlegend: false,
-      });
-    }
 
     // Residuals: from the arc's point at step k to keyframe k's target.
     const rx: (number | null)[] = [];
@@ -292,6 +311,58 @@ export class MainChart {
     }
 
     return { data, layout: this.layout(v) };
+  }
+
+  /**
+   * The ghost traces, oldest first, fading out; consecutive ghosts share a trace (and its opacity).
+   * While iterates stream in they are rebuilt at most every GHOST_REDRAW_MS (the same objects are
+   * handed back in between, so the update plan skips them); emptied ghosts (a cold run) go at once.
+   */
+  private ghostData(now: number): Data[] {
+    const ghosts = this.store.ghosts;
+    const newest = ghosts[ghosts.length - 1] ?? null;
+    if (newest === this.ghostNewest) {
+      this.ghostsDeferred = false;
+      return this.ghostTraces;
+    }
+    if (newest !== null && now - this.ghostTime < GHOST_REDRAW_MS) {
+      this.ghostsDeferred = true;
+      return this.ghostTraces;
+    }
+    this.ghostsDeferred = false;
+    this.ghostNewest = newest;
+    this.ghostTime = now;
+    const traces: Data[] = [];
+    const perTrace = Math.ceil(GHOST_COUNT / GHOST_TRACES);
+    for (let g = 0; g < GHOST_TRACES; g++) {
+      const gx: (number | null)[] = [];
+      const gy: (number | null)[] = [];
+      for (let j = 0; j < perTrace; j++) {
+        const traj = ghosts[ghosts.length - GHOST_COUNT + g * perTrace + j];
+        if (!traj) continue;
+        const p = arcPoints(traj, GHOST_POINTS);
+        if (gx.length > 0) {
+          gx.push(null);
+          gy.push(null);
+        }
+        gx.push(...p.x);
+        gy.push(...p.y);
+      }
+      traces.push({
+        type: 'scatter',
+        mode: 'lines',
+        name: `ghosts ${g + 1}`,
+        x: gx,
+        y: gy,
+        line: { color: COLORS.ghost, width: 2 },
+        opacity: (GHOST_OPACITY * (g + 1)) / GHOST_TRACES,
+        hoverinfo: 'skip',
+        showlegend: false,
+      });
+    }
+
+    this.ghostTraces = traces;
+    return traces;
   }
 
   /**
@@ -409,7 +480,8 @@ export class MainChart {
     return {
       uirevision: 'main',
       dragmode: false,
-      hovermode: 'closest',
+      // No hover while a target is dragged: Plotly's hover search on every pointer move costs frames.
+      hovermode: this.store.draggingKeyframe !== null ? false : 'closest',
       showlegend: false,
       autosize: true,
       margin: { l: 56, r: 16, t: 16, b: 48 },

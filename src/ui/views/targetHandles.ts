@@ -28,6 +28,11 @@ export interface TargetHandleEvents {
   dragStart(keyframe: number): void;
   /** `time` is the event's timestamp (performance.now() clock), for latency measurements. */
   dragMove(keyframe: number, x: number, y: number, time: number): void;
+  /**
+   * A pointer move is waiting: the controller asks for an animation frame and calls `flushDrag()`
+   * at its start (per-move work stays O(1) however fast the pointer reports).
+   */
+  dragPending(): void;
   dragEnd(keyframe: number): void;
   nudge(keyframe: number, x: number, y: number): void;
   select(keyframe: number): void;
@@ -63,6 +68,8 @@ export class TargetHandles {
   private readonly events: TargetHandleEvents;
   private handles: HTMLButtonElement[] = [];
   private dragPointer: number | null = null;
+  /** The newest pointer position of the drag not yet handed on (client px, event time), or null. */
+  private pendingMove: { keyframe: number; clientX: number; clientY: number; time: number } | null = null;
 
   constructor(overlay: HTMLElement, gd: HTMLElement, store: AppStore, events: TargetHandleEvents) {
     this.overlay = overlay;
@@ -150,7 +157,7 @@ export class TargetHandles {
     return plotGeometry(this.gd);
   }
 
-  private dataAt(e: PointerEvent): { x: number; y: number } | null {
+  private dataAt(e: { clientX: number; clientY: number }): { x: number; y: number } | null {
     const g = this.geometry();
     if (!g) return null;
     const r = this.gd.getBoundingClientRect();
@@ -224,14 +231,29 @@ export class TargetHandles {
     this.beginDrag(h, e.pointerId, i);
   }
 
+  /**
+   * A drag move only notes where the pointer is (a storm of 1,000 moves a second then costs nothing);
+   * the move is handed on once per animation frame by flushDrag, with the newest position.
+   */
   private onPointerMove(e: PointerEvent, i: number): void {
     if (this.dragPointer !== e.pointerId) return;
-    const p = this.dataAt(e);
-    if (p) this.events.dragMove(i, p.x, p.y, e.timeStamp);
+    const first = this.pendingMove === null;
+    this.pendingMove = { keyframe: i, clientX: e.clientX, clientY: e.clientY, time: e.timeStamp };
+    if (first) this.events.dragPending();
+  }
+
+  /** Hands on the newest pending drag move (called at the start of an animation frame, and on release). */
+  flushDrag(): void {
+    const m = this.pendingMove;
+    if (m === null) return;
+    this.pendingMove = null;
+    const p = this.dataAt(m);
+    if (p) this.events.dragMove(m.keyframe, p.x, p.y, m.time);
   }
 
   private onPointerEnd(e: PointerEvent, i: number): void {
     if (this.dragPointer !== e.pointerId) return;
+    this.flushDrag();
     this.dragPointer = null;
     const h = this.handles[i]!;
     h.classList.remove('dragging');
