@@ -10,7 +10,6 @@
  * (`missingTraceTypes`); a chart that adds a new type adds it there (a browser test holds the list to
  * what the charts really draw).
  */
-/// <reference path="./plotly-basic.d.ts" />
 import type PlotlyModule from 'plotly.js-dist-min';
 
 export type PlotlyApi = typeof PlotlyModule;

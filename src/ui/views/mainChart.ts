@@ -28,7 +28,6 @@ import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { AppStore } from '../store.ts';
 import { plotlyNow } from '../plotly.ts';
 import { planFigureUpdate } from '../figureDiff.ts';
-import type { TraceLike } from '../figureDiff.ts';
 import {
   FORCE_ARROW_FRACTION,
   GHOST_COUNT,
@@ -132,16 +131,12 @@ export class MainChart {
     if (!Plotly) return null;
     const { data, layout } = this.figure(now);
     const layoutJson = JSON.stringify(layout);
-    const plan = planFigureUpdate(
-      this.drawnData as TraceLike[] | null,
-      data as TraceLike[],
-      layoutJson !== this.drawnLayout,
-    );
+    const plan = planFigureUpdate(this.drawnData, data, layoutJson !== this.drawnLayout);
     if (plan.kind === 'none') return Promise.resolve();
     const call =
       plan.kind === 'react'
         ? Plotly.react(this.el, data, layout, this.config)
-        : Plotly.restyle(this.el, plan.update as Parameters<typeof Plotly.restyle>[1], plan.indices);
+        : Plotly.restyle(this.el, plan.update, plan.indices);
     this.drawnData = data;
     this.drawnLayout = layoutJson;
     const p = call
