@@ -480,6 +480,9 @@ export class App {
   }
 
   private writeUrl(now: number): void {
+    // Not while a target is dragged: history.replaceState costs 10-15 ms here, a dropped frame each
+    // time; the drag's end writes the URL (dragEnd marks it dirty).
+    if (this.store.draggingKeyframe !== null) return;
     if (!this.urlDirty || now - this.lastUrlWrite < URL_UPDATE_MS) {
       if (this.urlDirty) this.clock.request();
       return;

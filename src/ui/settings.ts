@@ -19,6 +19,12 @@ export const GHOST_COUNT = 6;
  */
 export const GHOST_REDRAW_MS = 150;
 
+/**
+ * Longest time in ms the main chart's SVG is moved in place (src/ui/plotlyInPlace.ts) before a real
+ * Plotly call brings its hover data up to date, when no target is dragged (during a drag: none).
+ */
+export const SYNC_INTERVAL_MS = 250;
+
 /** Most points drawn per arc; longer trajectories are thinned (SVG markers cost ~70 µs each per redraw). */
 export const MAX_ARC_POINTS = 2000;
 

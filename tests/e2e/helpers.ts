@@ -18,19 +18,26 @@ export async function openApp(page: Page, path = '/'): Promise<string[]> {
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(path);
   await expect(page.getByTestId('readout-iteration')).not.toHaveText('–');
-  // The charts come in their own chunk after the page: wait until the main chart holds its traces.
+  return errors;
+}
+
+/**
+ * Waits until a chart holds its traces: the chart library comes in its own chunk after the page
+ * (src/ui/plotly.ts), so the solver may be iterating before the first chart is drawn.
+ */
+export async function chartDrawn(page: Page, testId = 'main-chart'): Promise<void> {
   await page.waitForFunction(
-    () =>
-      ((document.querySelector('[data-testid="main-chart"]') as { data?: unknown[] } | null)?.data ?? [])
-        .length > 0,
-    undefined,
+    (id) =>
+      ((document.querySelector(`[data-testid="${id}"]`) as { data?: unknown[] } | null)?.data ?? []).length >
+      0,
+    testId,
     { timeout: 30_000 },
   );
-  return errors;
 }
 
 /** The traces of a chart as Plotly holds them (the graph div's `data`). */
 export async function traces(page: Page, testId = 'main-chart'): Promise<Trace[]> {
+  await chartDrawn(page, testId);
   return page.evaluate((id) => {
     const gd = document.querySelector(`[data-testid="${id}"]`) as HTMLElement & {
       data?: { name?: string; x?: ArrayLike<unknown>; y?: ArrayLike<unknown> }[];
@@ -51,6 +58,7 @@ export async function trace(page: Page, name: string): Promise<Trace> {
 
 /** The target's position and the arc's point at the target's step k, from the chart's data. */
 export async function targetAndArc(page: Page): Promise<{ target: [number, number]; arc: [number, number] }> {
+  await chartDrawn(page);
   return page.evaluate(() => {
     const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
       data: { name?: string; x: number[]; y: number[] }[];
@@ -111,6 +119,7 @@ export async function pauseAndSettle(page: Page): Promise<number> {
 
 /** Centre of the target handle in page pixels. */
 export async function targetCenter(page: Page): Promise<{ x: number; y: number }> {
+  await expect(page.getByTestId('target-handle')).toBeVisible({ timeout: 30_000 });
   const box = await page.getByTestId('target-handle').boundingBox();
   if (!box) throw new Error('the target handle is not visible');
   return { x: box.x + box.width / 2, y: box.y + box.height / 2 };

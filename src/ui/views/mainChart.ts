@@ -9,11 +9,12 @@
  * Cost. Every Plotly.react that changes data costs about 7 ms here plus about 0.4 ms per trace, and a
  * changing annotation about 5 ms more (measured in headless Chromium on this machine), so the figure
  * is kept small: the ghosts share GHOST_TRACES traces (two arcs each, split by a gap), the velocity
- * arrow is a trace with an arrow marker rather than an annotation, and the highlight trace exists only
- * while a timestep is highlighted. Each draw makes the cheapest call that gets there (figureDiff.ts):
- * none when nothing changed, `restyle` of the changed traces when the layout (frozen during a drag)
- * did not change, `react` otherwise; and the ghosts, faint context, are rebuilt at most every
- * GHOST_REDRAW_MS while iterates stream in, so most frames restyle only the arc and what hangs on it.
+ * arrow is a line trace (shaft and head) rather than an annotation, and the highlight trace exists only
+ * while a timestep is highlighted. Even so a Plotly data update is 15-25 ms, so each draw takes the
+ * cheapest way there (see `draw`): none when nothing changed; while the layout stands, the changed
+ * traces' SVG moved in place (plotlyInPlace.ts, well under a millisecond) with a real Plotly call at
+ * most every SYNC_INTERVAL_MS; else `restyle` of the changed traces (figureDiff.ts) or `react`. The
+ * ghosts, faint context, are rebuilt at most every GHOST_REDRAW_MS while iterates stream in.
  *
  * Trace registry. `figure()` returns the traces in a fixed order of names (ghosts 1-3, residual, arc,
  * forces, velocity, start, target, then optional ones such as highlight); a new trace is one more
@@ -28,6 +29,7 @@ import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { AppStore } from '../store.ts';
 import { plotlyNow } from '../plotly.ts';
 import { planFigureUpdate } from '../figureDiff.ts';
+import { moveTracesInPlace } from '../plotlyInPlace.ts';
 import {
   FORCE_ARROW_FRACTION,
   GHOST_COUNT,
@@ -36,6 +38,7 @@ import {
   MAX_ARC_POINTS,
   MAX_FORCE_ARROWS,
   MIN_VIEW_EXTENT,
+  SYNC_INTERVAL_MS,
   VIEW_PADDING,
   VIEW_SHRINK_BELOW,
 } from '../settings.ts';
@@ -81,6 +84,29 @@ const MAX_DRAWN_COORDINATE = 1e12;
 const drawable = (v: number): boolean => Math.abs(v) <= MAX_DRAWN_COORDINATE;
 const orGap = (v: number): number | null => (drawable(v) ? v : null);
 
+/**
+ * The two ends of an arrow head's strokes at the tip (tx, ty) of a shaft from (x0, y0): each stroke
+ * `fraction` of the shaft long, at ±25° from it (in data units; the axes have equal scale).
+ */
+function arrowHead(
+  x0: number,
+  y0: number,
+  tx: number,
+  ty: number,
+  fraction: number,
+): { x0: number; y0: number; x1: number; y1: number } {
+  const c = Math.cos((25 * Math.PI) / 180);
+  const s = Math.sin((25 * Math.PI) / 180);
+  const bx = (x0 - tx) * fraction;
+  const by = (y0 - ty) * fraction;
+  return {
+    x0: tx + bx * c - by * s,
+    y0: ty + bx * s + by * c,
+    x1: tx + bx * c + by * s,
+    y1: ty - bx * s + by * c,
+  };
+}
+
 /** Points per ghost arc: ghosts are faint context, and six of them at full detail would triple the cost. */
 const GHOST_POINTS = Math.ceil(MAX_ARC_POINTS / 4);
 
@@ -92,6 +118,16 @@ export class MainChart {
   /** The traces and the layout (as JSON) on screen, for the next draw's plan. */
   private drawnData: Data[] | null = null;
   private drawnLayout = '';
+  /** The traces of the last real Plotly call (the structure of its SVG), and when it was made. */
+  private plotlyData: Data[] | null = null;
+  private lastPlotlyDraw = -Infinity;
+  /** Traces were moved in place since the last Plotly call (plotlyInPlace.ts). */
+  private movedInPlace = false;
+  /** Plotly's `datarevision`, bumped when the arrays changed behind its back. */
+  private dataRevision = 0;
+  /** Counts of the two ways of drawing, for the benchmark (window.__stc.app). */
+  plotlyCalls = 0;
+  inPlaceMoves = 0;
   /** The ghost traces last built, the ghost arc they end with, and when (performance.now ms). */
   private ghostTraces: Data[] = [];
   private ghostNewest: Float64Array | null | undefined = undefined;
@@ -117,32 +153,63 @@ export class MainChart {
     return this.drawing !== null;
   }
 
-  /** Whether a later draw is owed (ghosts put off): the render loop then asks for another frame. */
+  /** Whether a later draw is owed (ghosts put off, or Plotly behind the SVG moved in place). */
   get owesDraw(): boolean {
-    return this.ghostsDeferred;
+    return this.ghostsDeferred || this.movedInPlace;
   }
 
   /**
-   * Brings the chart up to date with the store by the cheapest Plotly call; null when the chart
-   * library has not loaded yet (nothing drawn: the caller keeps the chart marked dirty).
+   * Brings the chart up to date with the store the cheapest way: nothing when nothing changed; moving
+   * the changed traces' SVG in place (plotlyInPlace.ts) while the layout stands, for at most
+   * SYNC_INTERVAL_MS before a real Plotly call (none during a drag: hover is off then); else
+   * `restyle` of the changed traces, or `react`. Null when the chart library has not loaded yet
+   * (nothing drawn: the caller keeps the chart marked dirty).
    */
   draw(now = performance.now()): Promise<unknown> | null {
     const Plotly = plotlyNow();
     if (!Plotly) return null;
     const { data, layout } = this.figure(now);
-    const layoutJson = JSON.stringify(layout);
-    const plan = planFigureUpdate(this.drawnData, data, layoutJson !== this.drawnLayout);
-    if (plan.kind === 'none') return Promise.resolve();
+    let layoutJson = JSON.stringify(layout);
+    let plan = planFigureUpdate(this.drawnData, data, layoutJson !== this.drawnLayout);
+    const dragging = this.store.draggingKeyframe !== null;
+    const syncDue = this.movedInPlace && !dragging && now - this.lastPlotlyDraw >= SYNC_INTERVAL_MS;
+    if (!syncDue) {
+      if (plan.kind === 'none') return Promise.resolve();
+      const g = plan.kind === 'restyle' ? plotGeometry(this.el) : null;
+      if (
+        plan.kind === 'restyle' &&
+        g &&
+        this.plotlyData &&
+        (dragging || now - this.lastPlotlyDraw < SYNC_INTERVAL_MS) &&
+        moveTracesInPlace(this.el, plan.indices, Object.keys(plan.update), data, this.plotlyData, g)
+      ) {
+        this.drawnData = data;
+        this.movedInPlace = true;
+        this.inPlaceMoves++;
+        return Promise.resolve();
+      }
+    }
+    if (this.movedInPlace) {
+      // The SVG and the graph div's data are ahead of Plotly's own state: a react with a new
+      // datarevision makes it take every array afresh.
+      layout.datarevision = ++this.dataRevision;
+      layoutJson = JSON.stringify(layout);
+      plan = { kind: 'react' };
+    }
     const call =
-      plan.kind === 'react'
+      plan.kind === 'react' || plan.kind === 'none'
         ? Plotly.react(this.el, data, layout, this.config)
         : Plotly.restyle(this.el, plan.update, plan.indices);
     this.drawnData = data;
+    this.plotlyData = data;
     this.drawnLayout = layoutJson;
+    this.movedInPlace = false;
+    this.lastPlotlyDraw = now;
+    this.plotlyCalls++;
     const p = call
       .catch((e: unknown) => {
         // Unknown what is on screen now: the next draw starts afresh.
-        this.drawnData = null;
+        this.drawnData = this.plotlyData = null;
         throw e;
       })
       .finally(() => {
@@ -456,16 +523,18 @@ export class MainChart {
     const sx = s.start.position[0];
     const sy = s.start.position[1];
     const drawable = speed > 0 && Number.isFinite(len);
+    // A shaft and a two-stroke head (line segments, like the force arrows): a marker arrow's shape
+    // would depend on the direction, and lines can be moved in place while the arc streams.
     const hx = drawable ? sx + (ux / speed) * len : sx;
     const hy = drawable ? sy + (uy / speed) * len : sy;
+    const head = arrowHead(sx, sy, hx, hy, 0.22);
     return {
       type: 'scatter',
-      mode: 'lines+markers',
+      mode: 'lines',
       name: 'velocity',
-      x: drawable ? [sx, hx] : [],
-      y: drawable ? [sy, hy] : [],
+      x: drawable ? [sx, hx, null, head.x0, hx, head.x1] : [],
+      y: drawable ? [sy, hy, null, head.y0, hy, head.y1] : [],
       line: { color: COLORS.velocity, width: 4 },
-      marker: { symbol: ['circle', 'arrow'], size: [1, 18], color: COLORS.velocity, angleref: 'previous' },
       hovertemplate: `initial velocity v₀ = (${formatNumber(vx, 6)}, ${formatNumber(vy, 6)}) m/s<extra></extra>`,
       showlegend: false,
     };
@@ -474,6 +543,7 @@ export class MainChart {
   private layout(v: View): Partial<Layout> {
     return {
       uirevision: 'main',
+      datarevision: this.dataRevision,
       dragmode: false,
       // No hover while a target is dragged: Plotly's hover search on every pointer move costs frames.
       hovermode: this.store.draggingKeyframe !== null ? false : 'closest',
