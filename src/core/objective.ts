@@ -82,6 +82,33 @@ export class Objective {
     for (let k = 0; k < count; k++) this.byStep[fill[this.stepOf[k]!]!++] = k;
   }
 
+  /**
+   * Moves the targets in place to those of `keyframes`, which must match the keyframes this objective
+   * was built from in count, steps, weights and which have a velocity (see `sameShapeAs`); nothing
+   * else changes, and nothing is allocated (a drag moves a target every display frame).
+   */
+  retarget(keyframes: readonly Keyframe[]): void {
+    keyframes.forEach((kf, k) => {
+      this.target[NX * k] = kf.position[0];
+      this.target[NX * k + 1] = kf.position[1];
+      if (kf.velocity != null) {
+        this.target[NX * k + 2] = kf.velocity[0];
+        this.target[NX * k + 3] = kf.velocity[1];
+      }
+    });
+  }
+
+  /** Whether `keyframes` differ from this objective's at most in their target positions and velocities. */
+  sameShapeAs(keyframes: readonly Keyframe[]): boolean {
+    if (keyframes.length !== this.count) return false;
+    for (let k = 0; k < this.count; k++) {
+      const kf = keyframes[k]!;
+      if (kf.step !== this.stepOf[k] || kf.weight !== this.weight[k]) return false;
+      if ((kf.velocity != null ? 1 : 0) !== this.hasVelocity[k]) return false;
+    }
+    return true;
+  }
+
   /** Number of state components keyframe k constrains (2: position, 4: position and velocity). */
   components(k: number): number {
     return this.hasVelocity[k] === 1 ? 4 : 2;

@@ -61,8 +61,23 @@ export function validateProblem(s: Scenario): { field: string; message: string }
   return errors;
 }
 
+/** A scenario with its keyframes' targets blanked: equal for two scenarios that differ only there. */
+function withoutTargets(s: Scenario): string {
+  return JSON.stringify({
+    ...s,
+    name: '',
+    keyframes: s.keyframes.map((k) => ({
+      ...k,
+      position: null,
+      velocity: k.velocity == null ? null : 0,
+      pinned: null,
+    })),
+  });
+}
+
 export class Problem {
-  readonly scenario: Scenario;
+  /** The scenario compiled here (replaced by `retarget`, which moves only targets). */
+  scenario: Scenario;
   readonly model: PointMass2D;
   readonly layout: ControlLayout;
   readonly objective: Objective;
@@ -106,6 +121,21 @@ export class Problem {
     this.startVelocity = Float64Array.from(scenario.start.velocity);
     this.x = new Float64Array(NX * (this.steps + 1));
     this.fdControls = new Float64Array(this.nu);
+  }
+
+  /**
+   * Takes `next` in place when it differs from the current scenario only in its keyframes' target
+   * positions and velocities (and name or pins, which the maths does not see): the objective's targets
+   * move, every buffer stays, and true is returned. Otherwise nothing changes and false is returned
+   * (build a new Problem). A drag moves one target per display frame; at N = 100,000 a new Problem
+   * would allocate a few MB each time. `next` must be valid (validateProblem).
+   */
+  retarget(next: Scenario): boolean {
+    if (!this.objective.sameShapeAs(next.keyframes)) return false;
+    if (withoutTargets(next) !== withoutTargets(this.scenario)) return false;
+    this.objective.retarget(next.keyframes);
+    this.scenario = next;
+    return true;
   }
 
   /** The forward-mode layer of nu sensitivity columns, allocated once on first use. */

@@ -355,23 +355,22 @@ export class App {
     const coldPending = s.coldRunId !== -1;
     // Nor from a diverged run: its controls are the blown-up ones, and every edit would start there.
     const diverged = s.frame?.stop === 'diverged';
+    // 'previous': the worker starts from the iterate it has (newer than the one drawn here), and no
+    // copy of the controls (200,002 of them at N = 100,000) crosses over per drag move.
     const warmStart =
       pending.warm && !coldPending && !diverged && current && current.length === controlCount(s.scenario)
-        ? Float64Array.from(current)
+        ? 'previous'
         : null;
     if (!warmStart) s.coldRunId = s.runId;
-    this.solver.send(
-      {
-        type: 'configure',
-        runId: s.runId,
-        scenario: cloneScenario(s.scenario),
-        warmStart,
-        playing: s.playing,
-        speed: this.workerSpeed(),
-        sensitivities: this.windowForWorker(),
-      },
-      warmStart ? [warmStart.buffer] : [],
-    );
+    this.solver.send({
+      type: 'configure',
+      runId: s.runId,
+      scenario: cloneScenario(s.scenario),
+      warmStart,
+      playing: s.playing,
+      speed: this.workerSpeed(),
+      sensitivities: this.windowForWorker(),
+    });
   }
 
   private sendSensitivityWindow(): void {

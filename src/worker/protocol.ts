@@ -35,8 +35,12 @@ export type ToWorker =
       type: 'configure';
       runId: number;
       scenario: Scenario;
-      /** Controls to start from (warm start after a drag), or null for the scenario's initial guess. */
-      warmStart: Float64Array | null;
+      /**
+       * Controls to start from (warm start after a drag), or null for the scenario's initial guess, or
+       * 'previous': from the iterate of the run the worker has now (when it has as many controls and
+       * did not diverge; else the initial guess), which saves sending 200,002 controls per drag move.
+       */
+      warmStart: Float64Array | 'previous' | null;
       /** Whether the run iterates on its own (play) or waits for `step`. */
       playing: boolean;
       speed: Speed;

@@ -582,47 +582,76 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       post({ type: 'invalid', runId: msg.runId, errors });
       return;
     }
-    let problem: Problem;
-    try {
-      problem = new Problem(msg.scenario);
-    } catch (e) {
-      if (e instanceof ScenarioError) {
-        post({ type: 'invalid', runId: msg.runId, errors: e.errors });
+    const previous = run;
+    const warm = msg.warmStart;
+    // The iterate of the run in progress, for a 'previous' warm start (read before it is restarted).
+    const previousUsable =
+      warm === 'previous' &&
+      previous !== null &&
+      previous.optimizer.stopReason !== 'diverged' &&
+      allFinite(previous.optimizer.u);
+    let r: Run;
+    let warmUsable: boolean;
+    const t0 = now();
+    if (previous !== null && previous.problem.retarget(msg.scenario)) {
+      // Only targets moved (a drag): the same Problem, optimizer and scratch, restarted in place, so
+      // a drag move allocates nothing proportional to N (200,002 controls at N = 100,000).
+      const u0 =
+        warm instanceof Float64Array && warm.length === previous.problem.nu && allFinite(warm) ? warm : null;
+      warmUsable = u0 !== null || previousUsable;
+      previous.optimizer.restart(u0 ?? (previousUsable ? null : previous.problem.initialControls()));
+      r = { ...previous, runId: msg.runId };
+    } else {
+      let problem: Problem;
+      try {
+        problem = new Problem(msg.scenario);
+      } catch (e) {
+        if (e instanceof ScenarioError) {
+          post({ type: 'invalid', runId: msg.runId, errors: e.errors });
+          return;
+        }
+        throw e;
+      }
+      const fromPrevious =
+        previousUsable && previous.optimizer.u.length === problem.nu ? previous.optimizer.u : null;
+      const sent =
+        warm instanceof Float64Array && warm.length === problem.nu && allFinite(warm) ? warm : null;
+      warmUsable = (sent ?? fromPrevious) !== null;
+      const u0 = sent ?? fromPrevious ?? problem.initialControls();
+      let optimizer: Optimizer;
+      try {
+        optimizer = createOptimizer(problem, u0, msg.scenario.optimizer);
+      } catch (e) {
+        // Validation passed, so what remains is the optimizer itself (e.g. a method not built yet).
+        post({
+          type: 'invalid',
+          runId: msg.runId,
+          errors: [{ field: 'optimizer.method', message: messageOf(e) }],
+        });
         return;
       }
-      throw e;
-    }
-    const warm = msg.warmStart;
-    const warmUsable = warm instanceof Float64Array && warm.length === problem.nu && allFinite(warm);
-    const u0 = warmUsable ? warm : problem.initialControls();
-    let optimizer: Optimizer;
-    const t0 = now();
-    try {
-      optimizer = createOptimizer(problem, u0, msg.scenario.optimizer);
-    } catch (e) {
-      // Validation passed, so what remains is the optimizer itself (e.g. a method not built yet).
-      post({
-        type: 'invalid',
+      r = {
         runId: msg.runId,
-        errors: [{ field: 'optimizer.method', message: messageOf(e) }],
-      });
-      return;
+        problem,
+        optimizer,
+        stability: new StabilityEstimator(problem),
+        directional: new DirectionalCheck(problem),
+        scratchGradient: new Float64Array(problem.nu),
+        sensitivityScratch: new Float64Array(0),
+        version: 1,
+        sentVersion: 0,
+        framesSent: 0,
+        recordedIteration: 0,
+        holdFirstFrame: false,
+      };
     }
+    const optimizer = r.optimizer;
     const t1 = now();
-    const r: Run = {
-      runId: msg.runId,
-      problem,
-      optimizer,
-      stability: new StabilityEstimator(problem),
-      directional: new DirectionalCheck(problem),
-      scratchGradient: new Float64Array(problem.nu),
-      sensitivityScratch: new Float64Array(0),
-      version: 1,
-      sentVersion: 0,
-      framesSent: 0,
-      recordedIteration: optimizer.iteration,
-      holdFirstFrame: warmUsable && msg.playing && msg.speed === 'max',
-    };
+    r.version = 1;
+    r.sentVersion = 0;
+    r.framesSent = 0;
+    r.recordedIteration = optimizer.iteration;
+    r.holdFirstFrame = warmUsable && msg.playing && msg.speed === 'max';
     calibrate(r, t1 - t0, optimizer.evaluations);
     run = r;
     playing = msg.playing;

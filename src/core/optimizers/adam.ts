@@ -62,6 +62,12 @@ export class Adam extends Optimizer {
     this.secondMoment = new Float64Array(problem.nu);
   }
 
+  protected override resetMethodState(): void {
+    this.firstMoment.fill(0);
+    this.secondMoment.fill(0);
+    this.beta1Power = this.beta2Power = 1;
+  }
+
   protected update(): number {
     const { u, gradient, firstMoment: m, secondMoment: v, beta1, beta2, epsilon } = this;
     this.beta1Power *= beta1;

@@ -112,6 +112,13 @@ export class GaussNewton extends Optimizer {
     this.maxCg = Math.max(1, Math.min(nu, Math.floor(o.maxCgIterations), byWork));
   }
 
+  protected override resetMethodState(): void {
+    this.damping = 0;
+    this.curvatureScale = 0;
+    this.lastCgIterations = 0;
+    this.lastRejections = 0;
+  }
+
   /** Searches from the current iterate; null when `trial` holds an accepted point, else why it stalled. */
   protected override prepareStep(): string | null {
     if (this.search()) return null;

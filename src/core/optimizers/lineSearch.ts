@@ -82,6 +82,11 @@ export class LineSearchDescent extends Optimizer {
     this.trial = new Float64Array(problem.nu);
   }
 
+  protected override resetMethodState(): void {
+    this.lastStep = 0;
+    this.lastHalvings = 0;
+  }
+
   /** Searches from the current iterate; null when `trial` holds an accepted point, else why it stalled. */
   protected override prepareStep(): string | null {
     if (this.search()) return null;

@@ -53,6 +53,10 @@ export class Momentum extends Optimizer {
     this.velocity = new Float64Array(problem.nu);
   }
 
+  protected override resetMethodState(): void {
+    this.velocity.fill(0);
+  }
+
   protected update(): number {
     const { u, gradient, velocity, stepSize: eta, momentum: beta } = this;
     const nesterov = this.variant === 'nesterov';

@@ -63,8 +63,8 @@ export abstract class Optimizer {
   /** Number of updates made so far (0 = the initial guess). */
   iteration = 0;
   /** Objective and gradient norm of the initial guess. */
-  readonly initialObjective: number;
-  readonly initialGradientNorm: number;
+  initialObjective: number;
+  initialGradientNorm: number;
   /** Why the run ended, or null while it can go on. */
   stopReason: StopReason | null = null;
   /** A sentence on why it stopped, for people. */
@@ -84,6 +84,12 @@ export abstract class Optimizer {
     this.gradient = new Float64Array(nu);
     this.previousU = new Float64Array(nu);
     this.previousGradient = new Float64Array(nu);
+    this.objective = this.initialObjective = this.initialGradientNorm = this.gradientNorm = 0;
+    this.start();
+  }
+
+  /** Iteration 0: evaluates the initial guess in u and checks it. */
+  private start(): void {
     this.objective = this.evaluate();
     this.gradientNorm = norm2(this.gradient);
     this.initialObjective = this.objective;
@@ -94,6 +100,30 @@ export abstract class Optimizer {
         'diverged at iteration 0: the initial guess gives a non-finite objective or gradient (the simulation itself overflows)';
     } else this.checkConverged();
   }
+
+  /**
+   * Starts a new run from u0 (or from the current iterate when u0 is null) on the same problem, whose
+   * objective may have changed in place (Problem.retarget): the same as a new optimizer of the same
+   * settings, without allocating (a drag restarts the run every display frame). `evaluations` goes on
+   * counting.
+   */
+  restart(u0: Float64Array | null): void {
+    if (u0 !== null) {
+      if (u0.length !== this.u.length)
+        throw new RangeError(
+          `initial controls have length ${u0.length}, the problem has ${this.u.length} controls`,
+        );
+      this.u.set(u0);
+    }
+    this.iteration = 0;
+    this.stopReason = null;
+    this.stopDetail = '';
+    this.resetMethodState();
+    this.start();
+  }
+
+  /** Forgets what the method carries from one iteration to the next (momentum, moments, step sizes). */
+  protected resetMethodState(): void {}
 
   /** phi and its gradient at this.u, into this.objective's return and this.gradient. */
   protected evaluate(): number {
