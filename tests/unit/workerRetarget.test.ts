@@ -32,7 +32,7 @@ function harness(): { send(m: ToWorker): void; frames(): Frame[] } {
 const configure = (
   runId: number,
   scenario: Scenario,
-  warmStart: ToWorker & { type: 'configure' }['warmStart'],
+  warmStart: Extract<ToWorker, { type: 'configure' }>['warmStart'],
 ): ToWorker => ({
   type: 'configure',
   runId,
