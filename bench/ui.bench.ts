@@ -1,149 +1,180 @@
-// UI benchmark (`npm run bench:ui`, after `vite build`): drives the built app in Debian's Chromium
-// through a scripted 3-second drag of the target at full solver speed and prints frame times, worker
-// iterations per second, frames per second, drag-to-converged latency and the longest main-thread task.
-// Figures only: nothing here asserts a time. Goals (issue 3): median frame time <= 16.7 ms, no task > 50 ms.
+// UI benchmark (`npm run bench:ui`, after `vite build`; PW_DIST names another build folder): drives the
+// built app in Debian's Chromium and prints
+//   1. the bundle: all JS gzip kB, the page's own script, the Plotly chunk, the worker;
+//   2. the load: navigation -> first chart drawn and -> first worker frame, at 1x and 4x CPU throttle
+//      (CDP Emulation.setCPUThrottlingRate), median of 5 loads each;
+//   3. a 3 s drag of the lecture's target at 120 pointer moves/s (a mouse's rate) at full speed:
+//      main-thread work per drawn frame, frames drawn per second while the arc moves, long tasks;
+//   4. jumps of the target (one move, then hold): move -> arc on target latency, in ms and display frames;
+//   5. the drag storm: 250 and 1,000 pointer moves/s for 3 s each: frames drawn per second, long tasks.
+// Figures only: nothing here asserts a time (goals in the README and issues 9 and 10).
+import { gzipSync } from 'node:zlib';
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { chromium } from '@playwright/test';
+import type { Browser, Page } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { startPreview } from '../scripts/preview.ts';
+import {
+  PROBES,
+  endWindow,
+  fmt,
+  grabTarget,
+  longTaskText,
+  median,
+  pointerStorm,
+  quantile,
+  startWindow,
+} from './benchUtil.ts';
 
-const DRAG_MS = 3000;
-/** The drag alternates moving and holding still (pointer down), so "converged after a move" is defined. */
-const SEGMENT_MOVE_MS = 300;
-const SEGMENT_HOLD_MS = 200;
+const DIST = process.env.PW_DIST ?? 'dist';
+const LOADS = 5;
 
-function quantile(sorted: number[], q: number): number {
-  if (sorted.length === 0) return NaN;
-  const i = Math.min(sorted.length - 1, Math.max(0, Math.round(q * (sorted.length - 1))));
-  return sorted[i]!;
+function bundleFigures(): void {
+  const dir = join(DIST, 'assets');
+  const js = readdirSync(dir).filter((f) => f.endsWith('.js'));
+  const gz = (f: string): number => gzipSync(readFileSync(join(dir, f))).length / 1000;
+  const sizes = js.map((f) => ({ f, kb: gz(f) }));
+  const total = sizes.reduce((s, x) => s + x.kb, 0);
+  const page = sizes.filter((x) => x.f.startsWith('index-')).reduce((s, x) => s + x.kb, 0);
+  const plotly = sizes.filter((x) => x.f.startsWith('plotly')).reduce((s, x) => s + x.kb, 0);
+  const worker = sizes.filter((x) => x.f.includes('worker')).reduce((s, x) => s + x.kb, 0);
+  console.log(`Bundle (${DIST}/assets, gzip):`);
+  console.log(
+    `  all JS ${fmt(total, 0)} kB (goal <= 520)   page's own script ${fmt(page, 1)} kB (goal <= 60)   Plotly chunk ${fmt(plotly, 0)} kB   worker ${fmt(worker, 1)} kB`,
+  );
 }
 
-const fmt = (v: number, digits = 1): string => (Number.isFinite(v) ? v.toFixed(digits) : 'n/a');
+async function openFast(page: Page, url: string): Promise<void> {
+  await page.addInitScript({ content: PROBES });
+  await page.goto(url);
+  await page.waitForFunction(
+    () =>
+      (window as unknown as { __stc?: { metrics: { firstChartDrawn: number | null } } }).__stc?.metrics
+        .firstChartDrawn != null,
+    undefined,
+    { timeout: 60_000 },
+  );
+}
+
+async function loadFigures(browser: Browser, url: string): Promise<void> {
+  console.log(`Load (median of ${LOADS}; ms since navigation):`);
+  for (const rate of [1, 4]) {
+    const chart: number[] = [];
+    const frame: number[] = [];
+    const dcl: number[] = [];
+    for (let i = 0; i < LOADS; i++) {
+      const context = await browser.newContext({ viewport: { width: 1400, height: 900 } });
+      const page = await context.newPage();
+      const cdp = await context.newCDPSession(page);
+      await cdp.send('Emulation.setCPUThrottlingRate', { rate });
+      await page.goto(url);
+      const r = await page.waitForFunction(
+        () => {
+          const m = (
+            window as unknown as {
+              __stc?: { metrics: { firstChartDrawn: number | null; firstWorkerFrame: number | null } };
+            }
+          ).__stc?.metrics;
+          if (!m || m.firstChartDrawn == null || m.firstWorkerFrame == null) return null;
+          const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming;
+          return { chart: m.firstChartDrawn, frame: m.firstWorkerFrame, dcl: nav.domContentLoadedEventEnd };
+        },
+        undefined,
+        { timeout: 120_000 },
+      );
+      const v = (await r.jsonValue())!;
+      chart.push(v.chart);
+      frame.push(v.frame);
+      dcl.push(v.dcl);
+      await context.close();
+    }
+    console.log(
+      `  ${rate}x CPU: first chart drawn ${fmt(median(chart), 0)} ms   first worker frame ${fmt(median(frame), 0)} ms   DOMContentLoaded ${fmt(median(dcl), 0)} ms   (chart: ${chart.map((c) => c.toFixed(0)).join(', ')})`,
+    );
+  }
+}
+
+async function fullSpeed(page: Page): Promise<void> {
+  const slider = page.getByTestId('speed');
+  await slider.fill((await slider.getAttribute('max')) ?? '10');
+  await page.getByText('max', { exact: true }).first().waitFor({ timeout: 10_000 });
+}
+
+async function dragFigures(page: Page): Promise<void> {
+  const c = await grabTarget(page);
+  const t0 = await startWindow(page);
+  const moves = await pointerStorm(page, c, 120, 3000, 110);
+  const w = await endWindow(page, t0);
+  await page.mouse.up();
+  console.log(
+    `Drag: ${fmt(w.elapsedMs / 1000, 2)} s of the lecture's target at 120 pointer moves/s (${moves} moves), full speed`,
+  );
+  console.log(
+    `  main-thread work per drawn frame  median ${fmt(median(w.frameWork))} ms   p95 ${fmt(quantile(w.frameWork, 0.95))} ms   max ${fmt(Math.max(...w.frameWork))} ms   (goal: median <= 8)`,
+  );
+  console.log(
+    `  frames drawn per second           ${fmt(w.drawnFps)}   (display ${fmt(w.displayFps)}; goal >= 55 while the arc moves)`,
+  );
+  console.log(`  worker iterations per second      median ${fmt(median(w.workerRates), 0)}`);
+  console.log(`  main-thread tasks                 ${longTaskText(w.longTasks)}   (goal: none over 50 ms)`);
+}
+
+async function jumpFigures(page: Page): Promise<void> {
+  const c = await grabTarget(page);
+  const t0 = await startWindow(page);
+  const JUMPS = 12;
+  for (let i = 1; i <= JUMPS; i++) {
+    const a = (2 * Math.PI * i) / JUMPS;
+    await page.mouse.move(c.x + 100 * Math.sin(a), c.y - 60 * Math.sin(2 * a), { steps: 1 });
+    // Hold still until the arc is on the target (or 1 s): a condition, never a fixed sleep.
+    await page
+      .waitForFunction(
+        (n) =>
+          (window as unknown as { __stc: { metrics: { dragLatencies: number[] } } }).__stc.metrics
+            .dragLatencies.length >= n,
+        i,
+        {
+          timeout: 1000,
+          polling: 'raf',
+        },
+      )
+      .catch(() => undefined);
+  }
+  const w = await endWindow(page, t0);
+  await page.mouse.up();
+  const frameMs = median(w.rafIntervals);
+  const lat = w.dragLatencies;
+  console.log(
+    `Target jumps: ${JUMPS} moves, hold until on target: latency median ${fmt(median(lat))} ms = ${fmt(median(lat) / frameMs, 2)} display frames, max ${fmt(Math.max(...lat))} ms (${lat.length} of ${w.movesRecorded} reached within 1e-3 m; goal: within 2 frames)`,
+  );
+}
+
+async function stormFigures(page: Page): Promise<void> {
+  for (const rate of [250, 1000]) {
+    const c = await grabTarget(page);
+    const t0 = await startWindow(page);
+    const moves = await pointerStorm(page, c, rate, 3000, 110);
+    const w = await endWindow(page, t0);
+    await page.mouse.up();
+    console.log(
+      `Drag storm ${rate} moves/s (${moves} in ${fmt(w.elapsedMs / 1000, 2)} s): frames drawn per second ${fmt(w.drawnFps)} (display ${fmt(w.displayFps)}; goal >= ${rate === 1000 ? 30 : 55})   work per drawn frame median ${fmt(median(w.frameWork))} ms   tasks ${longTaskText(w.longTasks)}`,
+    );
+  }
+}
 
 async function main(): Promise<void> {
+  bundleFigures();
   const server = await startPreview();
-  const url = server.url;
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
   try {
+    if (process.env.BENCH_SKIP_LOAD !== '1') await loadFigures(browser, server.url);
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-    // As text, not a function: tsx's keepNames would wrap named inner functions in a helper the page lacks.
-    await page.addInitScript({
-      content: `
-        window.__longTasks = [];
-        new PerformanceObserver((list) => {
-          for (const e of list.getEntries()) window.__longTasks.push({ start: e.startTime, duration: e.duration });
-        }).observe({ type: 'longtask', buffered: true });
-        // A display-frame meter independent of the app: the time of every animation frame, so a frame
-        // made late shows up as a long interval whether or not the app drew anything in it.
-        window.__rafTimes = [];
-        requestAnimationFrame(function tick(t) {
-          window.__rafTimes.push(t);
-          requestAnimationFrame(tick);
-        });
-      `,
-    });
-    await page.goto(url);
-    await page.waitForFunction(() => (window as unknown as { __stc?: unknown }).__stc !== undefined);
-    const slider = page.getByTestId('speed');
-    await slider.fill((await slider.getAttribute('max')) ?? '10');
-    await page.waitForTimeout(1000);
-
-    const handle = await page.getByTestId('target-handle').boundingBox();
-    if (!handle) throw new Error('no target handle on the page');
-    const cx = handle.x + handle.width / 2;
-    const cy = handle.y + handle.height / 2;
-    await page.mouse.move(cx, cy);
-    await page.mouse.down();
-    const t0 = await page.evaluate(() => {
-      const w = window as unknown as { __stc: { metrics: { reset(): void } } };
-      w.__stc.metrics.reset();
-      return performance.now();
-    });
-    const start = Date.now();
-    let moves = 0;
-    let segments = 0;
-    for (;;) {
-      const t = Date.now() - start;
-      if (t >= DRAG_MS) break;
-      const seg = SEGMENT_MOVE_MS + SEGMENT_HOLD_MS;
-      if (t % seg < SEGMENT_MOVE_MS) {
-        // A Lissajous path around the lecture's target, up to 120 px away: the arc must change shape.
-        const a = (2 * Math.PI * t) / DRAG_MS;
-        await page.mouse.move(cx + 120 * Math.sin(a), cy - 60 * Math.sin(2 * a) - 40 * (1 - Math.cos(a)));
-        moves++;
-      } else {
-        segments++;
-        await page.waitForTimeout(seg - (t % seg));
-      }
-    }
-    await page.waitForTimeout(300);
-    await page.mouse.up();
-    const r = await page.evaluate((since) => {
-      const w = window as unknown as {
-        __stc: {
-          metrics: {
-            frameTimes: number[];
-            frameWork: number[];
-            framesReceived: number;
-            framesDrawn: number;
-            dragLatencies: number[];
-            movesRecorded: number;
-            workerRates: number[];
-          };
-        };
-        __longTasks: { start: number; duration: number }[];
-        __rafTimes: number[];
-      };
-      const m = w.__stc.metrics;
-      return {
-        elapsed: performance.now() - since,
-        frameTimes: m.frameTimes.slice(),
-        frameWork: m.frameWork.slice(),
-        framesReceived: m.framesReceived,
-        framesDrawn: m.framesDrawn,
-        latencies: m.dragLatencies.slice(),
-        movesRecorded: m.movesRecorded,
-        rates: m.workerRates.slice(),
-        longTasks: w.__longTasks.filter((l) => l.start >= since),
-        rafTimes: w.__rafTimes.filter((t) => t >= since),
-      };
-    }, t0);
-
-    const intervals: number[] = [];
-    for (let i = 1; i < r.rafTimes.length; i++) intervals.push(r.rafTimes[i]! - r.rafTimes[i - 1]!);
-    intervals.sort((a, b) => a - b);
-    const drawnIntervals: number[] = [];
-    for (let i = 1; i < r.frameTimes.length; i++)
-      drawnIntervals.push(r.frameTimes[i]! - r.frameTimes[i - 1]!);
-    drawnIntervals.sort((a, b) => a - b);
-    const work = [...r.frameWork].sort((a, b) => a - b);
-    const lat = [...r.latencies].sort((a, b) => a - b);
-    const rates = [...r.rates].sort((a, b) => a - b);
-    const seconds = r.elapsed / 1000;
-    const longest = r.longTasks.reduce((mx, l) => Math.max(mx, l.duration), 0);
-
-    console.log(
-      `UI benchmark: ${fmt(seconds, 2)} s drag of the lecture's target at full speed (${moves} pointer moves, ${segments} holds)`,
-    );
-    console.log(
-      `  frame time (display frames)         median ${fmt(quantile(intervals, 0.5))} ms   p95 ${fmt(quantile(intervals, 0.95))} ms   (goal: median <= 16.7 ms)`,
-    );
-    console.log(
-      `  time between two drawn iterates     median ${fmt(quantile(drawnIntervals, 0.5))} ms   p95 ${fmt(quantile(drawnIntervals, 0.95))} ms   (long while holding still: nothing new to draw)`,
-    );
-    console.log(
-      `  main-thread work per drawn frame    median ${fmt(quantile(work, 0.5))} ms   p95 ${fmt(quantile(work, 0.95))} ms   max ${fmt(work[work.length - 1] ?? NaN)} ms`,
-    );
-    console.log(`  frames drawn per second             ${fmt(r.framesDrawn / seconds)}`);
-    console.log(`  frames sent by the worker per s     ${fmt(r.framesReceived / seconds)}`);
-    console.log(
-      `  worker iterations per second        median ${fmt(quantile(rates, 0.5), 0)}   (as the worker reports it)`,
-    );
-    console.log(
-      `  drag-to-converged latency           median ${fmt(quantile(lat, 0.5))} ms   p95 ${fmt(quantile(lat, 0.95))} ms   (${lat.length} of ${r.movesRecorded} moves reached the arc within 1e-3 m before the next move)`,
-    );
-    console.log(
-      `  longest main-thread task            ${r.longTasks.length === 0 ? 'none over 50 ms' : `${fmt(longest)} ms (${r.longTasks.length} tasks over 50 ms)`}   (goal: none over 50 ms)`,
-    );
+    await openFast(page, server.url);
+    await fullSpeed(page);
+    await dragFigures(page);
+    await jumpFigures(page);
+    await stormFigures(page);
   } finally {
     await browser.close();
     server.stop();

@@ -14,7 +14,8 @@
  * bumped so Plotly.react sees the arrays changed).
  *
  * It refuses (returns false, having changed nothing) whenever the drawn structure does not match:
- * a trace whose point count or gap pattern changed since Plotly drew it, an attribute other than
+ * a trace with markers or labels whose point count or gap pattern changed since Plotly drew it, a
+ * lines-only trace that had no line when Plotly drew it, an attribute other than
  * positions and hover texts changed, a marker whose shape depends on position (angleref), or any
  * element not found as expected. Plotly's DOM for a scatter trace (checked with plotly.js 4.1):
  * `.scatterlayer > g.trace` (its d3 datum's `[0].trace.index` is the trace index) holding
@@ -33,8 +34,9 @@ export interface AxisMap {
   height: number;
 }
 
-/** Attributes a move in place can take: positions, and texts seen only on hover. */
-const MOVABLE = new Set(['x', 'y', 'customdata', 'hovertemplate', 'hovertext']);
+/** Attributes a move in place can take: positions, and texts seen only on hover (`text` is one
+ * unless the mode draws it as labels). */
+const MOVABLE = new Set(['x', 'y', 'customdata', 'hovertemplate', 'hovertext', 'text']);
 
 type Coords = readonly (number | null)[];
 
@@ -110,9 +112,14 @@ export function moveTracesInPlace(
     const by = asCoords(b.y);
     const px = asCoords(p.x);
     const py = asCoords(p.y);
-    if (!bx || !by || !px || !py) return false;
-    if (!sameShape(bx, px) || !sameShape(by, py) || !sameShape(bx, by)) return false;
+    if (!bx || !by || !px || !py || bx.length !== by.length) return false;
     const mode = typeof b.mode === 'string' ? b.mode : 'lines+markers';
+    // Markers and labels are one element per point: their count and gaps must be as Plotly drew them.
+    // A line is one path `d` of any length, so a lines-only trace may change its point count (a
+    // decimated arc at N = 100,000, force arrows coming and going).
+    const perPoint = mode.includes('markers') || mode.includes('text');
+    if (mode.includes('text') && changed.includes('text')) return false; // new label text
+    if (perPoint && (!sameShape(bx, px) || !sameShape(by, py) || !sameShape(bx, by))) return false;
     const marker = b.marker as { angleref?: unknown } | undefined;
     if (marker?.angleref !== undefined && marker.angleref !== 'up') return false;
     const lines = g.querySelectorAll(':scope > g.lines > path.js-line');
@@ -122,6 +129,8 @@ export function moveTracesInPlace(
     for (let j = 0; j < bx.length; j++) if (isPoint(bx[j]) && isPoint(by[j])) count++;
     const wantLines = mode.includes('lines') && count >= 2;
     if (wantLines && lines.length === 0) return false;
+    if (mode.includes('lines') && !wantLines && lines.length > 0)
+      writes.push(() => lines.forEach((l) => l.setAttribute('d', 'M0,0')));
     if (mode.includes('markers') && points.length !== count) return false;
     if (mode.includes('text') && texts.length !== count) return false;
     if (wantLines) {

@@ -137,26 +137,29 @@ export class SensitivityTable {
       this.caption.textContent = 'Waiting for the first iterate…';
       return;
     }
-    this.caption.textContent = `Iteration ${f.iteration}: states and their sensitivities to the controls at each timestep`;
+    setText(
+      this.caption,
+      `Iteration ${f.iteration}: states and their sensitivities to the controls at each timestep`,
+    );
     const traj = f.trajectory;
     const ncolsBlock = f.sensitivities?.window.ncols ?? 0;
     const sw = f.sensitivities?.window;
     const sameWindow = sw && sw.col0 === win.col0 && sw.step0 === win.step0 && sw.ncols === win.ncols;
     for (let c = 0; c < win.step1 - win.step0; c++) {
       const i = win.step0 + c;
-      for (let r = 0; r < 4; r++) this.cells[r]![c]!.textContent = formatNumber(traj[4 * i + r] ?? NaN, 6);
+      for (let r = 0; r < 4; r++) setText(this.cells[r]![c]!, formatNumber(traj[4 * i + r] ?? NaN, 6));
       for (let jj = 0; jj < win.ncols; jj++) {
         for (let r = 0; r < 4; r++) {
           const cell = this.cells[4 + 4 * jj + r]![c]!;
           if (sameWindow && f.sensitivities) {
             const v = f.sensitivities.values[(c * ncolsBlock + jj) * 4 + r];
-            cell.textContent = v === undefined ? '' : formatNumber(v, 6);
-          } else cell.textContent = '…';
+            setText(cell, v === undefined ? '' : formatNumber(v, 6));
+          } else setText(cell, '…');
         }
       }
     }
     this.gradientCells.forEach((td, jj) => {
-      td.textContent = formatNumber(f.gradient[win.col0 + jj] ?? NaN, 8);
+      setText(td, formatNumber(f.gradient[win.col0 + jj] ?? NaN, 8));
     });
     if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, 8);
   }
@@ -289,4 +292,9 @@ export class SensitivityTable {
     }
     this.pager.hidden = pages.length === 0;
   }
+}
+
+/** Writes a cell's text only when it changed: an unchanged write still invalidates the page's layout. */
+function setText(el: HTMLElement, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
 }
