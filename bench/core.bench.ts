@@ -11,15 +11,16 @@
  *    adjoint within 1.5x of the plain loop from N = 1000 up, and linear (t(1e5) <= 12 t(1e4)).
  *
  * Every figure is the median of several timed samples after a warm-up; a sample repeats the call
- * until it lasts SAMPLE_MS. The whole run takes about 20-30 s.
+ * until it lasts SAMPLE_MS. Every ratio is measured interleaved (issue 9 §5): samples of the two sides
+ * alternate (A B, B A, A B, ...), each pair gives one ratio, and the median of those ratios is printed
+ * with their spread (lowest and highest pair), so a load that comes and goes on a shared machine hits
+ * both sides of a pair alike instead of one figure only. The whole run takes about 30-40 s.
  */
 import type { ConcreteGradientMethod, Scenario } from '../src/core/index.ts';
 import { GradientDescent, Problem, lectureScenario } from '../src/core/index.ts';
 
 /** Length of one timed sample in ms: long enough that timer resolution and GC noise average out. */
 const SAMPLE_MS = 30;
-/** Timed samples per figure (the median is printed). */
-const SAMPLES = 7;
 
 /** Results are folded into this so the JIT cannot drop the work. */
 let sink = 0;
@@ -29,30 +30,71 @@ const median = (xs: number[]): number => {
   return s[Math.floor(s.length / 2)]!;
 };
 
-/**
- * Median time in ns of one call of `fn` (which makes `callsPerRun` calls per invocation). Warms up,
- * then calibrates the repeat count so one sample lasts about SAMPLE_MS.
- */
-function timePerCall(fn: () => void, samples = SAMPLES, sampleMs = SAMPLE_MS): number {
+/** Calls of `fn` that make one sample last about `sampleMs` (after a warm-up). */
+function calibrate(fn: () => void, sampleMs: number): number {
   let reps = 1;
   for (;;) {
     const t0 = performance.now();
     for (let r = 0; r < reps; r++) fn();
     const ms = performance.now() - t0;
-    if (ms >= sampleMs / 2) {
-      reps = Math.max(1, Math.round((reps * sampleMs) / ms));
-      break;
-    }
+    if (ms >= sampleMs / 2) return Math.max(1, Math.round((reps * sampleMs) / ms));
     reps *= 2;
   }
-  const perCall: number[] = [];
-  for (let s = 0; s < samples; s++) {
-    const t0 = performance.now();
-    for (let r = 0; r < reps; r++) fn();
-    perCall.push(((performance.now() - t0) * 1e6) / reps);
-  }
-  return median(perCall);
 }
+
+/** ns per call of `fn` over one sample of `reps` calls. */
+function sample(fn: () => void, reps: number): number {
+  const t0 = performance.now();
+  for (let r = 0; r < reps; r++) fn();
+  return ((performance.now() - t0) * 1e6) / reps;
+}
+
+/** A ratio measured in interleaved pairs: its median and spread, and each side's median ns per call. */
+interface PairedRatio {
+  /** Median over pairs of time(b) / time(a). */
+  ratio: number;
+  lo: number;
+  hi: number;
+  nsA: number;
+  nsB: number;
+}
+
+/**
+ * time(b) / time(a) per call, from `pairs` interleaved pairs of samples (the order alternates within
+ * pairs so neither side always goes first).
+ */
+function pairedRatio(a: () => void, b: () => void, pairs = 9, sampleMs = SAMPLE_MS): PairedRatio {
+  const repsA = calibrate(a, sampleMs);
+  const repsB = calibrate(b, sampleMs);
+  const ratios: number[] = [];
+  const nsA: number[] = [];
+  const nsB: number[] = [];
+  for (let k = 0; k < pairs; k++) {
+    let ta: number;
+    let tb: number;
+    if (k % 2 === 0) {
+      ta = sample(a, repsA);
+      tb = sample(b, repsB);
+    } else {
+      tb = sample(b, repsB);
+      ta = sample(a, repsA);
+    }
+    nsA.push(ta);
+    nsB.push(tb);
+    ratios.push(tb / ta);
+  }
+  return {
+    ratio: median(ratios),
+    lo: Math.min(...ratios),
+    hi: Math.max(...ratios),
+    nsA: median(nsA),
+    nsB: median(nsB),
+  };
+}
+
+/** "0.78 (0.71-0.83 over 9 pairs)". */
+const ratioText = (r: { ratio: number; lo: number; hi: number }, pairs = 9): string =>
+  `${r.ratio.toFixed(2)} (${r.lo.toFixed(2)}-${r.hi.toFixed(2)} over ${pairs} pairs)`;
 
 const fmt = (v: number, digits = 3): string =>
   v >= 100 ? v.toFixed(0) : v >= 10 ? v.toFixed(1) : v.toPrecision(digits);
@@ -145,21 +187,20 @@ function benchLectureGd(): void {
   const plain = (): void => plainLoop(BATCH);
   project();
   plain();
-  const samples = 9;
-  const projectNs = timePerCall(project, samples, 100) / BATCH;
-  const plainNs = timePerCall(plain, samples, 100) / BATCH;
-  const adjointNs = timePerCall(projectAdjoint, samples, 100) / BATCH;
-  const projectRate = 1e9 / projectNs;
-  const plainRate = 1e9 / plainNs;
+  // Rates: project / plain = time(plain) / time(project), per interleaved pair.
+  const vsPlain = pairedRatio(project, plain, 9, 100);
+  const adjointVsPlain = pairedRatio(projectAdjoint, plain, 9, 100);
+  const projectNs = vsPlain.nsA / BATCH;
+  const plainNs = vsPlain.nsB / BATCH;
   console.log('1. Lecture example: gradient-descent iterations per second');
-  console.log('   (simulate 9 steps + forward sensitivities + gradient + update; median of 9 samples)');
   console.log(
-    `   project (GradientDescent.step)  ${fmt(projectRate / 1e6)} M it/s  (${fmt(projectNs)} ns/it)`,
+    '   (simulate 9 steps + forward sensitivities + gradient + update; 9 interleaved pairs of samples)',
   );
-  console.log(`   plain Float64Array loop         ${fmt(plainRate / 1e6)} M it/s  (${fmt(plainNs)} ns/it)`);
-  console.log(`   ratio project / plain           ${(projectRate / plainRate).toFixed(2)}  (goal >= 0.5)`);
+  console.log(`   project (GradientDescent.step)  ${fmt(1e3 / projectNs)} M it/s  (${fmt(projectNs)} ns/it)`);
+  console.log(`   plain Float64Array loop         ${fmt(1e3 / plainNs)} M it/s  (${fmt(plainNs)} ns/it)`);
+  console.log(`   ratio project / plain           ${ratioText(vsPlain)}  (goal >= 0.7)`);
   console.log(
-    `   for comparison, project with the adjoint gradient: ${fmt(1e3 / adjointNs)} M it/s, ratio ${(plainNs / adjointNs).toFixed(2)}`,
+    `   for comparison, project with the adjoint gradient: ${fmt(1e3 / (adjointVsPlain.nsA / BATCH))} M it/s, ratio ${ratioText(adjointVsPlain)}`,
   );
   if (optimizer.stopReason !== null || adjointOptimizer.stopReason !== null)
     console.log(
@@ -287,8 +328,12 @@ interface Row {
   label: string;
   /** ns per timestep by N. */
   ns: number[];
-  /** Ratio to the plain loop by N (adjoint rows only). */
-  ratio?: number[];
+  /** Time over the plain loop's by N, from interleaved pairs (adjoint rows only). */
+  ratio?: PairedRatio[];
+  /** One evaluation by N, for the linearity ratio t(1e5) / t(1e4). */
+  calls: (() => void)[];
+  /** t(1e5) / t(1e4) from interleaved pairs. */
+  linear?: PairedRatio;
 }
 
 const SIZES = [10, 100, 1000, 1e4, 1e5];
@@ -320,10 +365,11 @@ function benchScaling(): void {
   ];
   for (const v of variants) {
     const tag = `${v.controls === 'both' ? 'forces (both)' : 'initial-velocity'}, ${v.drag ? 'drag' : 'no drag'}`;
-    const plainRow: Row = { label: `plain adjoint loop, ${tag}`, ns: [] };
+    const plainRow: Row = { label: `plain adjoint loop, ${tag}`, ns: [], calls: [] };
     const methodRows: Row[] = v.methods.map((m) => ({
       label: `${m}, ${tag}`,
       ns: [],
+      calls: [],
       ...(m === 'adjoint' ? { ratio: [] } : {}),
     }));
     for (const n of SIZES) {
@@ -331,7 +377,9 @@ function benchScaling(): void {
       const plain = makePlainAdjoint(s);
       const plainValue = plain.run();
       const plainGradient = [plain.grad[0]!, plain.grad[1]!];
-      plainRow.ns.push(timePerCall(() => void (sink += plain.run())) / n);
+      const plainCall = (): void => void (sink += plain.run());
+      plainRow.calls.push(plainCall);
+      const plainNs: number[] = [];
       v.methods.forEach((m, k) => {
         const project = projectCall(s, m);
         // Sanity: the project and the plain loop compute the same phi and gradient (fd to its accuracy).
@@ -342,34 +390,45 @@ function benchScaling(): void {
         );
         if (m === 'fd') worstFd = Math.max(worstFd, diff);
         else worstExact = Math.max(worstExact, diff);
-        const ns = timePerCall(project.call) / n;
+        // Interleaved with the plain loop: ratio = time(project) / time(plain) per pair.
+        const r = pairedRatio(plainCall, project.call, 7);
+        plainNs.push(r.nsA);
         const row = methodRows[k]!;
-        row.ns.push(ns);
-        row.ratio?.push(ns / plainRow.ns[plainRow.ns.length - 1]!);
+        row.ns.push(r.nsB / n);
+        row.calls.push(project.call);
+        row.ratio?.push(r);
       });
+      plainRow.ns.push(median(plainNs) / n);
     }
+    for (const r of [...methodRows, plainRow]) r.linear = pairedRatio(r.calls[3]!, r.calls[4]!, 5);
     rows.push(...methodRows, plainRow);
   }
 
   const labelWidth = Math.max(...rows.map((r) => r.label.length)) + 2;
   const col = 9;
   console.log(
-    '2. ns per timestep of one value + gradient (T = 10 s, dt = 10/N, keyframe at step N; median of 7)',
+    '2. ns per timestep of one value + gradient (T = 10 s, dt = 10/N, keyframe at step N; each method in 7 pairs interleaved with the plain loop)',
   );
   console.log(
     `   ${'method'.padEnd(labelWidth)}${SIZES.map((n) => `N=${n >= 1e4 ? n.toExponential(0).replace('+', '') : n}`.padStart(col)).join('')}${'1e5/1e4'.padStart(col)}`,
   );
   for (const r of rows) {
-    const linear = (r.ns[4]! * 1e5) / (r.ns[3]! * 1e4);
+    const lin = r.linear!;
     console.log(
-      `   ${r.label.padEnd(labelWidth)}${r.ns.map((v) => fmt(v).padStart(col)).join('')}${linear.toFixed(1).padStart(col)}`,
+      `   ${r.label.padEnd(labelWidth)}${r.ns.map((v) => fmt(v).padStart(col)).join('')}${lin.ratio.toFixed(1).padStart(col)}  (${lin.lo.toFixed(1)}-${lin.hi.toFixed(1)})`,
     );
-    if (r.ratio !== undefined)
+    if (r.ratio !== undefined) {
       console.log(
-        `   ${'  ratio adjoint / plain'.padEnd(labelWidth)}${r.ratio.map((v) => `${v.toFixed(2)}x`.padStart(col)).join('')}`,
+        `   ${'  ratio adjoint / plain'.padEnd(labelWidth)}${r.ratio.map((v) => `${v.ratio.toFixed(2)}x`.padStart(col)).join('')}`,
       );
+      console.log(
+        `   ${'    spread over 7 pairs'.padEnd(labelWidth)}${r.ratio.map((v) => `${v.lo.toFixed(2)}-${v.hi.toFixed(2)}`.padStart(col)).join('')}`,
+      );
+    }
   }
-  console.log('   (1e5/1e4: time of one evaluation at N = 1e5 over N = 1e4; linear is 10, goal <= 12.');
+  console.log(
+    '   (1e5/1e4: time of one evaluation at N = 1e5 over N = 1e4, 5 interleaved pairs, with the spread; linear is 10, goal <= 12.',
+  );
   console.log('    Adjoint goal: ratio <= 1.5x from N = 1000 up.)');
   console.log(
     `   Agreement with the plain loop (largest relative difference of phi and dphi/dv0): forward/adjoint ${worstExact.toExponential(1)}, fd ${worstFd.toExponential(1)}`,

@@ -162,10 +162,19 @@ export abstract class Optimizer {
     const previousObjective = this.objective;
     const phi = this.update();
     this.iteration++;
-    // One pass for both: the norm is finite exactly when every gradient entry is (a sum of squares
-    // overflowing to Infinity also counts as non-finite, which it is for any practical purpose).
-    const gradientNorm = norm2(gradient);
-    if (!Number.isFinite(phi) || !Number.isFinite(gradientNorm) || !allFinite(u)) {
+    // One pass for all three checks: the norm is finite exactly when every gradient entry is (a sum
+    // of squares overflowing to Infinity also counts as non-finite, which it is for any practical
+    // purpose), and sum(u_j - u_j) is 0 exactly when every u_j is finite (Inf - Inf and NaN give NaN).
+    let squares = 0;
+    let uCheck = 0;
+    for (let j = 0; j < u.length; j++) {
+      const gj = gradient[j]!;
+      const uj = u[j]!;
+      squares += gj * gj;
+      uCheck += uj - uj;
+    }
+    const gradientNorm = Math.sqrt(squares);
+    if (!Number.isFinite(phi) || !Number.isFinite(gradientNorm) || uCheck !== 0) {
       this.u.set(this.previousU);
       this.gradient.set(this.previousGradient);
       this.objective = previousObjective;
