@@ -422,7 +422,7 @@ function benchScaling(): void {
         `   ${'  ratio adjoint / plain'.padEnd(labelWidth)}${r.ratio.map((v) => `${v.ratio.toFixed(2)}x`.padStart(col)).join('')}`,
       );
       console.log(
-        `   ${'    spread over 7 pairs'.padEnd(labelWidth)}${r.ratio.map((v) => `${v.lo.toFixed(2)}-${v.hi.toFixed(2)}`.padStart(col)).join('')}`,
+        `   ${'    spread over 7 pairs'.padEnd(labelWidth)}${r.ratio.map((v) => ` ${v.lo.toFixed(1)}-${v.hi.toFixed(1)}`.padStart(col)).join('')}`,
       );
     }
   }
