@@ -59,6 +59,11 @@ export const SOLVER_SETTINGS = {
   /** Least time between two frames of a run in ms: one 60 Hz display frame (16.7 ms), a little less
    * so a frame acknowledged in the next requestAnimationFrame is never held back a whole frame. */
   frameIntervalMs: 16,
+  /** Frames wait at least this many times what the last one cost to build (copies of u, x and the
+   * gradient, the simulation of the iterate; the checks pace themselves), so building frames takes at most about a
+   * third of the worker's time: at N = 100,000 with per-step forces a frame costs ~15 ms here, and
+   * frames every 16 ms left ~10% of the time for iterating (3.7 it/s against the core's 38). */
+  frameCostFactor: 3,
   /** Least time between two gradient cross-checks in ms (they cost two extra gradients). */
   gradientCheckIntervalMs: 250,
   /** A cross-check by forward sensitivities or finite differences is skipped above this N * nu
@@ -339,6 +344,11 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     }
   };
 
+  /** What the last frame took to build, in ms (see frameCostFactor). */
+  let lastFrameBuildMs = 0;
+  const frameIntervalMs = (): number =>
+    Math.max(settings.frameIntervalMs, settings.frameCostFactor * lastFrameBuildMs);
+
   const iterationDelayMs = (): number => (typeof speed === 'number' ? 1000 / speed : 0);
 
   // ---- The hot loop: one iteration, allocation-free. ----
@@ -362,7 +372,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     // leaves at once instead of up to a slice late (which would miss the UI's next animation frame).
     let deadline = t0 + settings.sliceMs;
     if (outstanding === null && r.framesSent > 0)
-      deadline = Math.min(deadline, Math.max(t0, lastFrameTime + settings.frameIntervalMs));
+      deadline = Math.min(deadline, Math.max(t0, lastFrameTime + frameIntervalMs()));
     const evals0 = o.evaluations;
     let steps = 0;
     if (speed === 'max') {
@@ -485,13 +495,15 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     const r = run;
     if (!r || outstanding !== null || r.version === r.sentVersion) return;
     const t = now();
-    if (r.framesSent > 0 && t - lastFrameTime < settings.frameIntervalMs) return;
+    if (r.framesSent > 0 && t - lastFrameTime < frameIntervalMs()) return;
     const o = r.optimizer;
     if (r.framesSent === 0 && r.holdFirstFrame && playing && o.iteration === 0 && o.stopReason === null)
       return;
     const p = r.problem;
     updateChecks(r, t);
     updateStability(r, t);
+    // The checks and the stability estimate pace themselves; the rest is the cost of every frame.
+    const buildStart = now();
     const sensitivities = sensitivityBlock(r);
     // Last: the trajectory of the iterate itself (optimizers and the extras may leave another in x).
     simulate(p, o.u);
@@ -534,6 +546,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     r.sentVersion = r.version;
     r.framesSent++;
     post(frame, frameTransferables(frame));
+    lastFrameBuildMs = now() - buildStart;
   };
 
   // ---- Scheduling: one pending wake-up, moved earlier when needed. ----
@@ -559,10 +572,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     if (playing && r.optimizer.stopReason === null)
       delay = speed === 'max' ? 0 : Math.max(0, nextIterationTime - t);
     if (r.version !== r.sentVersion && outstanding === null)
-      delay = Math.min(
-        delay,
-        r.framesSent === 0 ? 0 : Math.max(0, lastFrameTime + settings.frameIntervalMs - t),
-      );
+      delay = Math.min(delay, r.framesSent === 0 ? 0 : Math.max(0, lastFrameTime + frameIntervalMs() - t));
     if (delay === Infinity) return;
     const at = t + delay;
     if (cancelScheduled !== null && scheduledAt <= at) return;
