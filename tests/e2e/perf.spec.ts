@@ -198,3 +198,20 @@ test('a storm of pointer moves in one task is handed on once, with the newest po
   expect(Math.abs(field - (16 + 60 * mPerPx))).toBeLessThan(3 * mPerPx);
   expect(errors).toEqual([]);
 });
+
+test('the grab cursor over the arc is judged once per frame and follows the mouse on and off the arc', async ({
+  page,
+}) => {
+  const errors = await openApp(page);
+  await page.getByTestId('play').click(); // pause: the arc holds still under the mouse
+  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
+  await chartDrawn(page);
+  const wrap = page.locator('.chart-wrap');
+  const p = await markerCenter(page, 'arc', 4);
+  await page.mouse.move(p.x, p.y);
+  await expect(wrap).toHaveClass(/arc-hover/);
+  // 60 px left of the arc's point is open plot area (the arc rises almost straight up at x = 0..20 m).
+  await page.mouse.move(p.x - 60, p.y);
+  await expect(wrap).not.toHaveClass(/arc-hover/);
+  expect(errors).toEqual([]);
+});

@@ -29,8 +29,9 @@ export interface TargetHandleEvents {
   /** `time` is the event's timestamp (performance.now() clock), for latency measurements. */
   dragMove(keyframe: number, x: number, y: number, time: number): void;
   /**
-   * A pointer move is waiting: the controller asks for an animation frame and calls `flushDrag()`
-   * at its start (per-move work stays O(1) however fast the pointer reports).
+   * A pointer move (a drag, or the mouse over the chart) is waiting: the controller asks for an
+   * animation frame and calls `flushDrag()` at its start (per-move work stays O(1) however fast the
+   * pointer reports).
    */
   dragPending(): void;
   dragEnd(keyframe: number): void;
@@ -70,6 +71,8 @@ export class TargetHandles {
   private dragPointer: number | null = null;
   /** The newest pointer position of the drag not yet handed on (client px, event time), or null. */
   private pendingMove: { keyframe: number; clientX: number; clientY: number; time: number } | null = null;
+  /** The newest mouse position over the chart not yet judged for the arc's grab cursor, or null. */
+  private pendingHover: { clientX: number; clientY: number } | null = null;
 
   constructor(overlay: HTMLElement, gd: HTMLElement, store: AppStore, events: TargetHandleEvents) {
     this.overlay = overlay;
@@ -79,10 +82,13 @@ export class TargetHandles {
     // Capture phase: seen before Plotly's own handlers on the plot's layers.
     gd.addEventListener('pointerdown', (e) => this.onArcPointerDown(e), { capture: true });
     // A grab cursor over the arc says it can be pressed and dragged (class on the overlay's parent).
+    // Judged once per animation frame (flushDrag): the test reads the layout and scans every step
+    // (100,001 of them at N = 100,000), too much for every move of a fast mouse.
     gd.addEventListener('pointermove', (e) => {
       if (e.pointerType !== 'mouse' || this.dragPointer !== null) return;
-      const on = this.arcStepAt(e.clientX, e.clientY, ARC_HIT_RADIUS_PX) !== null;
-      overlay.parentElement?.classList.toggle('arc-hover', on);
+      const first = this.pendingHover === null;
+      this.pendingHover = { clientX: e.clientX, clientY: e.clientY };
+      if (first) this.events.dragPending();
     });
     gd.addEventListener('pointerleave', () => overlay.parentElement?.classList.remove('arc-hover'));
     gd.addEventListener(
@@ -242,8 +248,16 @@ export class TargetHandles {
     if (first) this.events.dragPending();
   }
 
-  /** Hands on the newest pending drag move (called at the start of an animation frame, and on release). */
+  /** Hands on the newest pending drag move and judges the newest hover position (called at the start
+   * of an animation frame; the drag move also on release). */
   flushDrag(): void {
+    const hover = this.pendingHover;
+    if (hover !== null) {
+      this.pendingHover = null;
+      const on =
+        this.dragPointer === null && this.arcStepAt(hover.clientX, hover.clientY, ARC_HIT_RADIUS_PX) !== null;
+      this.overlay.parentElement?.classList.toggle('arc-hover', on);
+    }
     const m = this.pendingMove;
     if (m === null) return;
     this.pendingMove = null;
