@@ -17,7 +17,6 @@ async function freePort(): Promise<number> {
 
 /** Starts `vite preview` of the build folder (PW_DIST, default dist/) and resolves once it serves; `stop()` ends it. */
 export async function startPreview(timeoutMs = 30_000): Promise<{ url: string; stop(): void }> {
-  const outDir = process.env.PW_DIST ?? 'dist';
   const port = await freePort();
   const url = `http://127.0.0.1:${port}/`;
   // node on vite.js directly (an npx wrapper would outlive a kill); --bypass-lock: another preview
@@ -33,8 +32,9 @@ export async function startPreview(timeoutMs = 30_000): Promise<{ url: string; s
       String(port),
       '--strictPort',
       '--bypass-lock',
+      // PW_DIST: a checkout's own build folder (as for the browser tests), dist/ by default.
       '--outDir',
-      outDir,
+      process.env.PW_DIST ?? 'dist',
     ],
     { stdio: ['ignore', 'ignore', 'inherit'] },
   );

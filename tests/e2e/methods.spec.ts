@@ -6,7 +6,7 @@ import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { lectureScenario, resolveGradientMethod } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
-import { fullSpeed, iteration, openApp, pauseAndSettle, trace } from './helpers.ts';
+import { chartDrawn, fullSpeed, iteration, openApp, pauseAndSettle, trace } from './helpers.ts';
 
 /** The arc's drawn point at timestep `step` (the arc trace carries each point's step as customdata). */
 async function arcPointAt(page: Page, step: number): Promise<[number, number] | null> {
@@ -75,7 +75,10 @@ test('the gradient selector shows the method used, its cost, and a check below 1
   await expect(info).toHaveAttribute('data-method', picked);
   await expect(info).toContainText(`auto → ${picked === 'adjoint' ? 'adjoint' : 'forward sensitivities'}`);
   expect(await relative('fd')).toBeLessThan(1e-6);
-  expect(Number(await info.getAttribute('data-evaluation-ms'))).toBeGreaterThanOrEqual(0);
+  // The mean time of one value + gradient: measured (positive), and microseconds for two controls.
+  const evaluationMs = Number(await info.getAttribute('data-evaluation-ms'));
+  expect(evaluationMs).toBeGreaterThan(0);
+  expect(evaluationMs).toBeLessThan(10);
   await expect(page.getByTestId('field-gradient')).toHaveValue('auto');
   expect(errors).toEqual([]);
 });
@@ -136,7 +139,6 @@ test('a bad drag value shows its message and the app keeps iterating with the la
   await expect(message).toContainText('“lots” is not a number');
   // The last good scenario keeps running: at full speed from a fresh restart the count moves on.
   await page.getByTestId('reset').click();
-  const before = await iteration(page);
   await page.getByTestId('field-wind-x').fill('3');
   await expect(page.getByTestId('error-wind-x')).toBeHidden();
   await iterationAbove(page, 0).catch(async (e: unknown) => {
@@ -147,7 +149,6 @@ test('a bad drag value shows its message and the app keeps iterating with the la
   );
   expect(state.scenario.drag).toBe(0);
   expect(state.scenario.wind).toEqual([3, 0]);
-  expect(before).toBeGreaterThanOrEqual(0);
   // A good drag value clears the message and runs.
   await drag.fill('0.001');
   await expect(message).toBeHidden();
@@ -245,6 +246,7 @@ test('a simulation that overflows shows "overflow", explains why, and plots noth
   });
   await expect(page.getByTestId('banner')).toContainText('Lower the timestep dt or the drag c');
   await expect(page.getByTestId('readout-objective')).toHaveText('overflow');
+  await chartDrawn(page); // the chart library comes after the page
   const numbers = await page.evaluate(() => {
     const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
       data: { x?: (number | null)[]; y?: (number | null)[] }[];

@@ -106,7 +106,8 @@ export class Readout {
     set(el.gradientNorm, formatNumber(f.gradientNorm, 6));
 
     let status: string;
-    if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
+    if (store.workerStatus?.kind === 'stopped') status = 'Solver stopped (see the message at the top)';
+    else if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
     else if (store.draggingKeyframe !== null) status = 'Following the target (solving at full speed)';
     else status = store.playing ? 'Running' : 'Paused';
     set(el.stop, status);
@@ -137,7 +138,7 @@ export class Readout {
       banner = `The optimization ${f.stopDetail}.`;
       if (store.scenario.optimizer.method === 'gd' && f.stabilityLimit !== null && step > f.stabilityLimit)
         banner += ` The step size ${formatNumber(step, 4)} is above this problem’s stability limit ${formatNumber(f.stabilityLimit, 4)}: lower it, or press Reset.`;
-      else banner += ' The last finite arc is shown. Lower the step size, or press Reset.';
+      else banner += ' The best arc of the run is shown. Lower the step size, or press Reset.';
     }
     set(el.banner, banner);
     el.banner.hidden = banner === '';
