@@ -40,6 +40,7 @@ import {
 } from './objectiveEditing.ts';
 import {
   CONVERGENCE_INTERVAL_MS,
+  LANDSCAPE_DRAW_INTERVAL_MS,
   RUN_PROGRESS_WAIT_MS,
   SPEEDS,
   TABLE_CONTROL_COLUMNS,
@@ -58,6 +59,8 @@ import { hashOf, importRefusal, scenarioFromHash, scenarioFromJson, scenarioJson
 import { loadPlotly } from './plotly.ts';
 import { ChartLoading } from './views/chartLoading.ts';
 import { ConvergenceChart } from './views/convergenceChart.ts';
+import { HistoryScrubber } from './views/historyScrubber.ts';
+import { LandscapeChart } from './views/landscapeChart.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
 import { LessonPanel } from './views/lessonPanel.ts';
 import { MainChart } from './views/mainChart.ts';
@@ -123,6 +126,11 @@ export class App {
   private readonly handles: TargetHandles;
   private readonly keyframePanel: KeyframePanel;
   private readonly chartLoading: ChartLoading;
+  private readonly landscape: LandscapeChart;
+  private readonly scrubber: HistoryScrubber;
+  private lastLandscapeDraw = -Infinity;
+  /** Id of the newest history `recall` request. */
+  private recallRequests = 0;
   private readonly lessonPanel: LessonPanel;
   /** The lesson request last sent to the worker (JSON), so only changes are sent. */
   private lessonRequestSent = '';
@@ -269,6 +277,20 @@ export class App {
       },
     );
 
+    this.landscape = new LandscapeChart(byId('landscape-slot'), store);
+    this.scrubber = new HistoryScrubber(byId('history-slot'), store, {
+      scrub: (n) => this.scrubTo(n),
+      live: () => this.leaveHistory(true),
+    });
+    // The landscape costs the worker grid simulations: ask for it only while it is on screen.
+    new IntersectionObserver((entries) => {
+      const visible = entries.some((e) => e.isIntersecting);
+      if (visible === store.landscapeVisible) return;
+      store.landscapeVisible = visible;
+      this.solver.send({ type: 'landscape', on: visible });
+      store.dirty.landscape = true;
+      this.clock.request();
+    }).observe(this.landscape.el);
     this.lessonPanel = new LessonPanel(
       byId('lesson-slot'),
       store,
@@ -417,6 +439,7 @@ export class App {
     this.solver.restart();
     this.lessonRequestSent = ''; // a fresh worker has not been told what the lesson needs
     this.workerHasRun = false;
+    this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
     s.workerStatus = {
       kind: 'restarted',
       text: `The solver ${what}; a fresh one was started and resumes from the last drawn iterate.`,
@@ -441,6 +464,7 @@ export class App {
     this.solver.restart();
     this.lessonRequestSent = ''; // a fresh worker has not been told what the lesson needs
     this.workerHasRun = false;
+    this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
     this.watchdog.reset(performance.now());
     this.store.workerStatus = null;
     this.store.dirty.readout = true;
@@ -479,6 +503,13 @@ export class App {
     }
     this.pendingRun = null;
     this.lastRunSent = now;
+    // A new run has its own history: the scrubber returns to live (and to playing, if it paused it).
+    if (s.recall) {
+      if (s.recall.resumePlaying) s.playing = true;
+      s.recall = null;
+      s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = s.dirty.history = true;
+      s.dirty.transport = true;
+    }
     this.ensureWorker();
     s.runId++;
     s.runShowedProgress = false;
@@ -523,6 +554,60 @@ export class App {
 
   private sendSensitivityWindow(): void {
     this.solver.send({ type: 'sensitivities', window: this.windowForWorker() });
+    // A recalled iterate's table block is recomputed for the new page too.
+    if (this.store.recall) this.scrubTo(this.store.recall.iteration);
+  }
+
+  // ----- History (the scrubber) ---------------------------------------------------------------------
+
+  /** Shows iteration n of the current run (recomputed by the worker); the live end returns to live. */
+  private scrubTo(iteration: number): void {
+    const s = this.store;
+    const live = s.frame;
+    if (!live || live.runId !== s.runId || !Number.isFinite(iteration)) return;
+    const n = Math.max(
+      Math.min(live.recallFrom, live.iteration),
+      Math.min(live.iteration, Math.round(iteration)),
+    );
+    if (n >= live.iteration) {
+      this.leaveHistory(true);
+      return;
+    }
+    if (!s.recall) {
+      // Looking back pauses the run (as scrubbing a video does), so the iterate stays kept and the page still.
+      const resumePlaying = s.playing;
+      if (s.playing) {
+        s.playing = false;
+        this.solver.send({ type: 'pause' });
+      }
+      s.recall = { runId: s.runId, iteration: n, requestId: 0, frame: null, resumePlaying };
+    }
+    s.recall.iteration = n;
+    s.recall.requestId = ++this.recallRequests;
+    this.solver.send({
+      type: 'recall',
+      runId: s.runId,
+      iteration: n,
+      requestId: s.recall.requestId,
+      sensitivities: this.windowForWorker(),
+    });
+    s.dirty.history = s.dirty.readout = s.dirty.transport = s.dirty.landscape = true;
+    this.clock.request();
+  }
+
+  /** Back to the live run; `resume` plays again when scrubbing had paused it. */
+  private leaveHistory(resume: boolean): void {
+    const s = this.store;
+    const r = s.recall;
+    if (!r) return;
+    s.recall = null;
+    if (resume && r.resumePlaying && !s.playing) {
+      s.playing = true;
+      this.solver.send({ type: 'play' });
+    }
+    s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = true;
+    s.dirty.history = s.dirty.landscape = s.dirty.transport = true;
+    this.clock.request();
   }
 
   private onWorkerMessage(m: FromWorker): void {
@@ -547,6 +632,17 @@ export class App {
         s.workerProblem = `The solver rejected these settings: ${formatErrors(m.errors)}`;
         s.workerProblemRunId = m.runId;
         s.dirty.readout = true;
+        this.clock.request();
+        return;
+      case 'recalled':
+        s.acceptRecalled(m);
+        this.clock.request();
+        return;
+      case 'landscape':
+        // The newest run's landscape (an older run's stays until the new one's arrives).
+        if (m.runId > s.runId || (s.landscape && m.runId < s.landscape.runId)) return;
+        s.landscape = m;
+        s.dirty.landscape = true;
         this.clock.request();
         return;
       case 'error':
@@ -624,6 +720,24 @@ export class App {
     d.keyframes = false;
     if (d.readout || d.fields) this.gauge.draw();
     if (d.transport) this.transport.draw();
+    if (d.history || d.readout) this.scrubber.draw();
+    d.history = false;
+    // The landscape: a few times a second at most (its Plotly call redraws ~15 traces).
+    if (d.landscape || d.fields) {
+      // While a target is dragged the main chart comes first: the landscape redraws less often then.
+      const interval = LANDSCAPE_DRAW_INTERVAL_MS * (s.draggingKeyframe !== null ? 2.5 : 1);
+      if (now - this.lastLandscapeDraw >= interval && !this.landscape.busy) {
+        this.landscape.draw()?.catch((e: unknown) => {
+          console.error(e);
+          this.showNotice(`The landscape could not be drawn: ${e instanceof Error ? e.message : String(e)}`);
+        });
+        this.lastLandscapeDraw = now;
+        d.landscape = false;
+      } else {
+        d.landscape = true;
+        this.clock.request();
+      }
+    }
     this.sendLessonRequest(); // the table highlight or the selected keyframe may have moved the focus step
     if (d.lesson) this.lessonPanel.draw();
     d.lesson = false;
@@ -678,6 +792,8 @@ export class App {
 
   private togglePlay(): void {
     const s = this.store;
+    // Play while looking back: back to the live run, which then plays.
+    if (s.recall) this.leaveHistory(false);
     if (s.runEnded() || !this.solver.running) {
       // Play after a stop runs again: on from the current iterate (a fresh iteration budget), or
       // from the initial guess after a divergence.
@@ -696,6 +812,7 @@ export class App {
 
   private step(): void {
     const s = this.store;
+    if (s.recall) this.leaveHistory(false);
     if (!this.solver.running) this.restart(true);
     this.flushRun();
     s.playing = false;
@@ -1033,7 +1150,7 @@ export class App {
   /** The table of the current iterate as CSV, in the CLI's `table --format csv` format. */
   csvOfCurrentIterate(): string | null {
     const s = this.store;
-    const f = s.frame;
+    const f = s.shownFrame;
     // Only an iterate of the run of the current scenario: right after a change (a cold restart, a
     // drag) the frame is still the previous run's, whose controls belong to another problem.
     if (!f || f.runId !== s.runId) return null;
@@ -1053,7 +1170,7 @@ export class App {
       this.showNotice('The table is being computed for the new settings: export again in a moment.');
       return;
     }
-    download(`sensitivity-table-iteration-${this.store.frame?.iteration ?? 0}.csv`, csv, 'text/csv');
+    download(`sensitivity-table-iteration-${this.store.shownFrame?.iteration ?? 0}.csv`, csv, 'text/csv');
   }
 
   // ----- Keyboard ---------------------------------------------------------------------------------
@@ -1069,6 +1186,12 @@ export class App {
       return;
     const onButton = t?.closest('button, summary, a') != null;
     switch (e.key) {
+      case 'Escape':
+        if (this.store.recall) {
+          e.preventDefault();
+          this.leaveHistory(true);
+        }
+        return;
       case ' ':
         if (onButton) return; // Space presses the focused button
         e.preventDefault();

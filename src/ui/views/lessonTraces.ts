@@ -43,7 +43,7 @@ export function labelledSteps(n: number, max = MAX_TIMESTEP_LABELS): number[] {
 
 /** The arc's dots numbered i = 0..N (thinned when N is large). Emphasised on lesson step 1. */
 export function timestepTrace(store: AppStore): Data {
-  const traj = store.frame?.trajectory;
+  const traj = store.shownFrame?.trajectory;
   const x: number[] = [];
   const y: number[] = [];
   const text: string[] = [];
@@ -105,7 +105,7 @@ export function controlHaloTraces(data: readonly Data[], store: AppStore): Data[
  * off, at a run's start, or when the prediction is of an older iterate than the one drawn.
  */
 export function predictedTrace(store: AppStore, keepSteps: readonly number[]): Data | null {
-  const f = store.frame;
+  const f = store.shownFrame;
   const p = store.predicted;
   if (!store.showPredicted || !f || !p || p.fromIteration !== f.iteration - 1) return null;
   if (p.trajectory.length !== f.trajectory.length) return null;

@@ -235,7 +235,7 @@ export class MainChart {
     }
     // While a cold run (a new scenario, a reset) has drawn nothing yet, the frame is the previous
     // problem's: its arc must not size the new scenario's view.
-    const traj = this.store.coldRunId === -1 ? this.store.frame?.trajectory : undefined;
+    const traj = this.store.coldRunId === -1 ? this.store.shownFrame?.trajectory : undefined;
     if (traj) {
       // The arc's finite bounding box, computed once per trajectory (100,001 points at N = 100,000).
       const b = trajectoryBoundsCached(traj);
@@ -274,7 +274,7 @@ export class MainChart {
   private figure(now: number): { data: Data[]; layout: Partial<Layout> } {
     const { store } = this;
     const s = store.scenario;
-    const frame = store.frame;
+    const frame = store.shownFrame;
     const data: Data[] = [...this.ghostData(now)];
     const v = this.chooseView();
 
@@ -389,7 +389,7 @@ export class MainChart {
    * handed back in between, so the update plan skips them); emptied ghosts (a cold run) go at once.
    */
   private ghostData(now: number): Data[] {
-    const ghosts = this.store.ghosts;
+    const ghosts = this.store.shownGhosts;
     const newest = ghosts[ghosts.length - 1] ?? null;
     if (newest === this.ghostNewest) {
       this.ghostsDeferred = false;
@@ -444,7 +444,7 @@ export class MainChart {
    */
   private forcesTrace(): Data {
     const s = this.store.scenario;
-    const frame = this.store.frame;
+    const frame = this.store.shownFrame;
     const x: (number | null)[] = [];
     const y: (number | null)[] = [];
     const text: string[] = [];
@@ -512,7 +512,7 @@ export class MainChart {
    */
   private velocityTrace(): Data {
     const s = this.store.scenario;
-    const frame = this.store.frame;
+    const frame = this.store.shownFrame;
     let vx = s.start.velocity[0];
     let vy = s.start.velocity[1];
     if (frame && s.controls !== 'forces' && frame.controls.length >= 2) {
