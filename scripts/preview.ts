@@ -15,7 +15,7 @@ async function freePort(): Promise<number> {
   });
 }
 
-/** Starts `vite preview` of dist/ and resolves once it serves; `stop()` ends it. */
+/** Starts `vite preview` of the build folder (PW_DIST, default dist/) and resolves once it serves; `stop()` ends it. */
 export async function startPreview(timeoutMs = 30_000): Promise<{ url: string; stop(): void }> {
   const port = await freePort();
   const url = `http://127.0.0.1:${port}/`;

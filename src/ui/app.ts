@@ -78,6 +78,8 @@ import { shownBlock } from './tableCopy.ts';
 import { ScenarioEdits } from './scenarioEdits.ts';
 import type { Snapshot } from './scenarioEdits.ts';
 import { CONVERGENCE_SUBTITLE, ConvergenceChart } from './views/convergenceChart.ts';
+import { loadPlotly } from './plotly.ts';
+import { ChartLoading } from './views/chartLoading.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
 import { LandscapeChart } from './views/landscapeChart.ts';
 import { CopyDialog } from './views/copyDialog.ts';
@@ -150,6 +152,7 @@ export class App {
   private readonly transport: Transport;
   private readonly handles: TargetHandles;
   private readonly keyframePanel: KeyframePanel;
+  private readonly chartLoading: ChartLoading;
   private readonly landscape: LandscapeChart;
   private readonly scrubber: HistoryScrubber;
   private lastLandscapeDraw = -Infinity;
@@ -174,6 +177,8 @@ export class App {
   private lastUrlWrite = -Infinity;
   private lastHash = '';
   private lastConvergenceDraw = -Infinity;
+  /** Whether the worker running now was sent a run (else it is fresh and has no iterate of its own). */
+  private workerHasRun = false;
   /** When the last `configure` went out (performance.now clock). */
   private lastRunSent = -Infinity;
   /** Undo / redo of drags, keyframe edits, field edits, presets (one user action = one step). */
@@ -227,6 +232,7 @@ export class App {
     this.handles = new TargetHandles(byId('handles'), gd, store, {
       dragStart: (k) => this.dragStart(k),
       dragMove: (k, x, y, t) => this.moveTarget(k, x, y, t),
+      dragPending: () => this.clock.request(),
       dragEnd: () => this.dragEnd(),
       nudge: (k, x, y) => this.edits.edit(`nudge-${k}`, () => this.moveTarget(k, x, y, performance.now())),
       select: (k) => this.selectKeyframe(k),
@@ -255,6 +261,9 @@ export class App {
       },
     );
     this.convergence = new ConvergenceChart(byId('convergence-chart'));
+    // Plotly arrives in its own chunk (src/ui/plotly.ts): the page and the solver start without it.
+    this.chartLoading = new ChartLoading([gd, this.convergence.el], () => this.loadCharts());
+    this.loadCharts();
     this.table = new SensitivityTable(
       byId<HTMLTableElement>('sensitivity-table'),
       byId('table-caption'),
@@ -508,6 +517,22 @@ export class App {
     this.clock.request();
   }
 
+  /** Loads the chart library; once it is there every chart draws (a failure is said in the chart areas). */
+  private loadCharts(): void {
+    loadPlotly().then(
+      () => {
+        this.chartLoading.done();
+        this.metrics.chartsLoaded = performance.now();
+        this.store.dirty.chart = this.store.dirty.convergence = this.store.dirty.landscape = true;
+        this.clock.request();
+      },
+      (e: unknown) => {
+        console.error(e);
+        this.chartLoading.failed(e instanceof Error ? e.message : String(e));
+      },
+    );
+  }
+
   /** The hook for tests and the benchmark. */
   debugHook(): DebugHook {
     const store = this.store;
@@ -593,6 +618,7 @@ export class App {
     }
     this.solver.restart();
     this.lessonRequestSent = ''; // a fresh worker has not been told what the lesson needs
+    this.workerHasRun = false;
     this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
     s.workerStatus = {
       kind: 'restarted',
@@ -617,6 +643,7 @@ export class App {
     if (this.solver.running) return;
     this.solver.restart();
     this.lessonRequestSent = ''; // a fresh worker has not been told what the lesson needs
+    this.workerHasRun = false;
     this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
     this.watchdog.reset(performance.now());
     this.store.workerStatus = null;
@@ -678,10 +705,12 @@ export class App {
     const coldPending = s.coldRunId !== -1;
     // Nor from a diverged run: its controls are the blown-up ones, and every edit would start there.
     const diverged = s.frame?.stop === 'diverged';
-    const warmStart =
-      pending.warm && !coldPending && !diverged && current && current.length === controlCount(s.scenario)
-        ? Float64Array.from(current)
-        : null;
+    // 'previous': the worker starts from the iterate it has (newer than the one drawn here), and no
+    // copy of the controls (200,002 of them at N = 100,000) crosses over per drag move.
+    // A fresh worker (after a failure) has no iterate of its own: it gets the drawn controls.
+    const warm =
+      pending.warm && !coldPending && !diverged && current && current.length === controlCount(s.scenario);
+    const warmStart = !warm ? null : this.workerHasRun ? ('previous' as const) : Float64Array.from(current);
     if (!warmStart) s.coldRunId = s.runId;
     this.solver.send(
       {
@@ -693,8 +722,9 @@ export class App {
         speed: this.workerSpeed(),
         sensitivities: this.windowForWorker(),
       },
-      warmStart ? [warmStart.buffer] : [],
+      warmStart instanceof Float64Array ? [warmStart.buffer] : [],
     );
+    this.workerHasRun = true;
     this.watchdog.requested(now);
   }
 
@@ -770,6 +800,7 @@ export class App {
     switch (m.type) {
       case 'frame':
         this.metrics.framesReceived++;
+        this.metrics.firstWorkerFrame ??= performance.now();
         this.watchdog.frame(performance.now(), m.runId === s.runId, m.playing && m.stop === null);
         if (m.runId < s.runId) {
           // A stale run's frame: not drawn, but acknowledged so the worker is never left waiting.
@@ -824,6 +855,7 @@ export class App {
   private render(now: number): void {
     const t0 = performance.now();
     const s = this.store;
+    this.handles.flushDrag();
     this.flushRun(now);
     if (this.mainChart.busy) {
       // Plotly is still drawing the previous frame: keep what arrived for the next animation frame.
@@ -850,21 +882,27 @@ export class App {
     if (frames.some((f) => f.runId === s.runId)) this.frameDrawn(now);
 
     const d = s.dirty;
-    if (d.chart)
-      this.mainChart
-        .draw()
-        .then(() => this.handles.position())
+    // Null while the chart library loads: the chart stays marked dirty and draws once it is there.
+    const chartDraw = d.chart || this.mainChart.owesDraw ? this.mainChart.draw(now) : undefined;
+    if (chartDraw)
+      chartDraw
+        .then(() => {
+          this.metrics.firstChartDrawn ??= performance.now();
+          this.handles.position();
+        })
         // A failed draw is a bug: say so on the page (and in the console) instead of failing silently.
         .catch((e: unknown) => {
           console.error(e);
           this.showNotice(`The chart could not be drawn: ${e instanceof Error ? e.message : String(e)}`);
         });
+    if (this.mainChart.owesDraw) this.clock.request();
     // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough.
     const convergenceDue = now - this.lastConvergenceDraw >= CONVERGENCE_INTERVAL_MS;
     if (d.convergence && convergenceDue && !this.convergence.busy) {
-      this.convergence.draw(s.history, s.convergenceScope);
-      this.lastConvergenceDraw = now;
-      d.convergence = false;
+      if (this.convergence.draw(s.history, s.convergenceScope)) {
+        this.lastConvergenceDraw = now;
+        d.convergence = false;
+      }
     } else if (d.convergence) this.clock.request();
     if (d.table && s.tableVisible) {
       this.table.draw();
@@ -903,7 +941,8 @@ export class App {
     if (d.lesson) this.lessonPanel.draw();
     d.lesson = false;
     this.workerStatus.draw();
-    d.chart = d.readout = d.fields = d.transport = false;
+    if (chartDraw !== null) d.chart = false;
+    d.readout = d.fields = d.transport = false;
     if (s.tableVisible) d.table = false;
 
     if (frames.length > 0) {
@@ -931,6 +970,9 @@ export class App {
   }
 
   private writeUrl(now: number): void {
+    // Not while a target is dragged: history.replaceState costs 10-15 ms here, a dropped frame each
+    // time; the drag's end writes the URL (dragEnd marks it dirty).
+    if (this.store.draggingKeyframe !== null) return;
     if (!this.urlDirty || now - this.lastUrlWrite < URL_UPDATE_MS) {
       if (this.urlDirty) this.clock.request();
       return;

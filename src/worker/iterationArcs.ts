@@ -37,6 +37,12 @@ export class IterationArcs {
     this.iterations = new Int32Array(maxArcs);
   }
 
+  /** Forgets every arc: a new run on the same problem (a target moved; the buffer is kept). */
+  reset(): void {
+    this.count = 0;
+    this.sent = 0;
+  }
+
   /** Whether iteration `iteration` would still be recorded. */
   wants(iteration: number): boolean {
     return this.count < this.maxArcs && iteration < this.maxArcs;

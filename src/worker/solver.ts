@@ -69,6 +69,11 @@ export const SOLVER_SETTINGS = {
   /** Least time between two frames of a run in ms: one 60 Hz display frame (16.7 ms), a little less
    * so a frame acknowledged in the next requestAnimationFrame is never held back a whole frame. */
   frameIntervalMs: 16,
+  /** Frames wait at least this many times what the last one cost to build (copies of u, x and the
+   * gradient, the simulation of the iterate; the checks pace themselves), so building frames takes at most about a
+   * third of the worker's time: at N = 100,000 with per-step forces a frame costs ~15 ms here, and
+   * frames every 16 ms left ~10% of the time for iterating (3.7 it/s against the core's 38). */
+  frameCostFactor: 3,
   /** Least time between two gradient cross-checks in ms (they cost two extra gradients). */
   gradientCheckIntervalMs: 250,
   /** A cross-check by forward sensitivities or finite differences is skipped above this N * nu
@@ -365,6 +370,14 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     }
   };
 
+  /** What the last frame took to build, in ms (see frameCostFactor). */
+  let lastFrameBuildMs = 0;
+  // Only while the run iterates: paused or stopped, no iteration waits behind a frame.
+  const frameIntervalMs = (): number =>
+    playing && run !== null && run.optimizer.stopReason === null
+      ? Math.max(settings.frameIntervalMs, settings.frameCostFactor * lastFrameBuildMs)
+      : settings.frameIntervalMs;
+
   const iterationDelayMs = (): number => (typeof speed === 'number' ? 1000 / speed : 0);
 
   // ---- The hot loop: one iteration, allocation-free. ----
@@ -390,7 +403,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     // leaves at once instead of up to a slice late (which would miss the UI's next animation frame).
     let deadline = t0 + settings.sliceMs;
     if (outstanding === null && r.framesSent > 0)
-      deadline = Math.min(deadline, Math.max(t0, lastFrameTime + settings.frameIntervalMs));
+      deadline = Math.min(deadline, Math.max(t0, lastFrameTime + frameIntervalMs()));
     const evals0 = o.evaluations;
     let steps = 0;
     if (speed === 'max') {
@@ -517,13 +530,15 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     const r = run;
     if (!r || outstanding !== null || r.version === r.sentVersion) return;
     const t = now();
-    if (r.framesSent > 0 && t - lastFrameTime < settings.frameIntervalMs) return;
+    if (r.framesSent > 0 && t - lastFrameTime < frameIntervalMs()) return;
     const o = r.optimizer;
     if (r.framesSent === 0 && r.holdFirstFrame && playing && o.iteration === 0 && o.stopReason === null)
       return;
     const p = r.problem;
     updateChecks(r, t);
     updateStability(r, t);
+    // The checks and the stability estimate pace themselves; the rest is the cost of every frame.
+    const buildStart = now();
     const sensitivities = sensitivityBlock(r);
     const lessonExtras = lesson.extras(p, o, stabilityLimit, playing, t);
     // Last: the trajectory of the iterate itself (optimizers and the extras may leave another in x).
@@ -572,6 +587,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     r.sentVersion = r.version;
     r.framesSent++;
     post(frame, frameTransferables(frame));
+    lastFrameBuildMs = now() - buildStart;
   };
 
   /** Answers the newest `recall`: the kept iterate recomputed (objective, gradient, arc, table block). */
@@ -649,10 +665,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     if (playing && r.optimizer.stopReason === null)
       delay = speed === 'max' ? 0 : Math.max(0, nextIterationTime - t);
     if (r.version !== r.sentVersion && outstanding === null)
-      delay = Math.min(
-        delay,
-        r.framesSent === 0 ? 0 : Math.max(0, lastFrameTime + settings.frameIntervalMs - t),
-      );
+      delay = Math.min(delay, r.framesSent === 0 ? 0 : Math.max(0, lastFrameTime + frameIntervalMs() - t));
     if (pendingRecall !== null) delay = 0;
     delay = Math.min(delay, landscape.wakeDelay(r, t));
     if (delay === Infinity) return;
@@ -674,48 +687,78 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       post({ type: 'invalid', runId: msg.runId, errors });
       return;
     }
-    let problem: Problem;
-    try {
-      problem = new Problem(msg.scenario);
-    } catch (e) {
-      if (e instanceof ScenarioError) {
-        post({ type: 'invalid', runId: msg.runId, errors: e.errors });
+    const previous = run;
+    const warm = msg.warmStart;
+    // The iterate of the run in progress, for a 'previous' warm start (read before it is restarted).
+    const previousUsable =
+      warm === 'previous' &&
+      previous !== null &&
+      previous.optimizer.stopReason !== 'diverged' &&
+      allFinite(previous.optimizer.u);
+    let r: Run;
+    let warmUsable: boolean;
+    const t0 = now();
+    if (previous !== null && previous.problem.retarget(msg.scenario)) {
+      // Only targets moved (a drag): the same Problem, optimizer and scratch, restarted in place, so
+      // a drag move allocates nothing proportional to N (200,002 controls at N = 100,000).
+      const u0 =
+        warm instanceof Float64Array && warm.length === previous.problem.nu && allFinite(warm) ? warm : null;
+      warmUsable = u0 !== null || previousUsable;
+      previous.optimizer.restart(u0 ?? (previousUsable ? null : previous.problem.initialControls()));
+      r = { ...previous, runId: msg.runId };
+      r.arcs.reset();
+    } else {
+      let problem: Problem;
+      try {
+        problem = new Problem(msg.scenario);
+      } catch (e) {
+        if (e instanceof ScenarioError) {
+          post({ type: 'invalid', runId: msg.runId, errors: e.errors });
+          return;
+        }
+        throw e;
+      }
+      const fromPrevious =
+        previousUsable && previous.optimizer.u.length === problem.nu ? previous.optimizer.u : null;
+      const sent =
+        warm instanceof Float64Array && warm.length === problem.nu && allFinite(warm) ? warm : null;
+      warmUsable = (sent ?? fromPrevious) !== null;
+      const u0 = sent ?? fromPrevious ?? problem.initialControls();
+      let optimizer: Optimizer;
+      try {
+        optimizer = createOptimizer(problem, u0, msg.scenario.optimizer);
+      } catch (e) {
+        // Validation passed, so what remains is the optimizer itself (e.g. a method not built yet).
+        post({
+          type: 'invalid',
+          runId: msg.runId,
+          errors: [{ field: 'optimizer.method', message: messageOf(e) }],
+        });
         return;
       }
-      throw e;
-    }
-    const warm = msg.warmStart;
-    const warmUsable = warm instanceof Float64Array && warm.length === problem.nu && allFinite(warm);
-    const u0 = warmUsable ? warm : problem.initialControls();
-    let optimizer: Optimizer;
-    const t0 = now();
-    try {
-      optimizer = createOptimizer(problem, u0, msg.scenario.optimizer);
-    } catch (e) {
-      // Validation passed, so what remains is the optimizer itself (e.g. a method not built yet).
-      post({
-        type: 'invalid',
+      r = {
         runId: msg.runId,
-        errors: [{ field: 'optimizer.method', message: messageOf(e) }],
-      });
-      return;
+        problem,
+        optimizer,
+        stability: new StabilityEstimator(problem),
+        directional: new DirectionalCheck(problem),
+        scratchGradient: new Float64Array(problem.nu),
+        arcs: new IterationArcs(problem, settings.figureIterations, settings.figurePoints),
+        sensitivityScratch: new Float64Array(0),
+        version: 1,
+        sentVersion: 0,
+        framesSent: 0,
+        recordedIteration: 0,
+        holdFirstFrame: false,
+      };
     }
+    const optimizer = r.optimizer;
     const t1 = now();
-    const r: Run = {
-      runId: msg.runId,
-      problem,
-      optimizer,
-      stability: new StabilityEstimator(problem),
-      directional: new DirectionalCheck(problem),
-      scratchGradient: new Float64Array(problem.nu),
-      arcs: new IterationArcs(problem, settings.figureIterations, settings.figurePoints),
-      sensitivityScratch: new Float64Array(0),
-      version: 1,
-      sentVersion: 0,
-      framesSent: 0,
-      recordedIteration: optimizer.iteration,
-      holdFirstFrame: warmUsable && msg.playing && msg.speed === 'max',
-    };
+    r.version = 1;
+    r.sentVersion = 0;
+    r.framesSent = 0;
+    r.recordedIteration = optimizer.iteration;
+    r.holdFirstFrame = warmUsable && msg.playing && msg.speed === 'max';
     calibrate(r, t1 - t0, optimizer.evaluations);
     r.arcs.record(optimizer.iteration, optimizer.u);
     run = r;
@@ -724,7 +767,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     tableWindow = msg.sensitivities;
     history.count = 0;
     history.push(optimizer.iteration, optimizer.objective, optimizer.gradientNorm);
-    ring.reset(problem.nu);
+    ring.reset(r.problem.nu);
     ring.push(optimizer.iteration, optimizer.u);
     nextIterationTime = now() + iterationDelayMs();
     meter.record(now(), totalIterations);

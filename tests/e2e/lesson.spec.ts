@@ -274,10 +274,11 @@ test('the arc’s timesteps are numbered', async ({ page }) => {
   await expect
     .poll(async () =>
       page.evaluate(() => {
+        // No data until the lazily loaded chart library has drawn the chart.
         const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
-          data: { name?: string; text?: string[] }[];
+          data?: { name?: string; text?: string[] }[];
         };
-        return gd.data.find((d) => d.name === 'timesteps')?.text ?? [];
+        return gd.data?.find((d) => d.name === 'timesteps')?.text ?? [];
       }),
     )
     .toEqual(['0', '1', '2', '3', '4', '5', '6', '7', '8', '9']);

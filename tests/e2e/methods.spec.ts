@@ -6,7 +6,7 @@ import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { lectureScenario, resolveGradientMethod } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
-import { fullSpeed, iteration, openApp, pauseAndSettle, trace } from './helpers.ts';
+import { chartDrawn, fullSpeed, iteration, openApp, pauseAndSettle, trace } from './helpers.ts';
 
 /** The arc's drawn point at timestep `step` (the arc trace carries each point's step as customdata). */
 async function arcPointAt(page: Page, step: number): Promise<[number, number] | null> {
@@ -246,6 +246,7 @@ test('a simulation that overflows shows "overflow", explains why, and plots noth
   });
   await expect(page.getByTestId('banner')).toContainText('Lower the timestep dt or the drag c');
   await expect(page.getByTestId('readout-objective')).toHaveText('overflow');
+  await chartDrawn(page); // the chart library comes after the page
   const numbers = await page.evaluate(() => {
     const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
       data: { x?: (number | null)[]; y?: (number | null)[] }[];

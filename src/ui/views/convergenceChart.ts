@@ -7,9 +7,9 @@
  * redrawn only when the series restarts or thins (or a run starts, in that scope), and a redraw
  * decimates (src/ui/decimate.ts), so a long history never costs more than a few thousand points.
  */
-import Plotly from 'plotly.js-dist-min';
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { ConvergenceHistory, Series } from '../convergenceHistory.ts';
+import { plotlyNow } from '../plotly.ts';
 import { COLORS, FONT } from '../theme.ts';
 import { decimateSeries } from '../decimate.ts';
 
@@ -76,8 +76,11 @@ export class ConvergenceChart {
     return this.drawing !== null;
   }
 
-  draw(history: ConvergenceHistory, scope: ConvergenceScope): void {
-    if (this.drawing) return;
+  /** Draws the history; false when the chart library has not loaded yet (nothing drawn). */
+  draw(history: ConvergenceHistory, scope: ConvergenceScope): boolean {
+    const Plotly = plotlyNow();
+    if (!Plotly) return false;
+    if (this.drawing) return true;
     const h = scope === 'run' ? history.run : history.all;
     const n = h.length;
     let p: Promise<unknown>;
@@ -93,7 +96,7 @@ export class ConvergenceChart {
       !ticksChanged &&
       marks === this.drawnMarks;
     if (same) {
-      if (n === this.drawnCount) return;
+      if (n === this.drawnCount) return true;
       const o = positive(h.iterations, h.objective, this.drawnCount);
       const g = positive(h.iterations, h.gradientNorm, this.drawnCount);
       p = Plotly.extendTraces(this.el, { x: [o.x, g.x], y: [o.y, g.y] }, [0, 1]);
@@ -107,6 +110,7 @@ export class ConvergenceChart {
     this.drawnCount = n;
     this.drawnMarks = marks;
     this.drawing = p.finally(() => (this.drawing = null));
+    return true;
   }
 
   private data(h: Series): Data[] {

@@ -5,7 +5,7 @@
  *
  *   addFigureButtons(actionsRow, chartDiv, 'landscape', () => figureName(store, 'landscape'));
  */
-import Plotly from 'plotly.js-dist-min';
+import { plotlyNow } from '../plotly.ts';
 import { slug } from '../files.ts';
 import type { AppStore } from '../store.ts';
 
@@ -46,6 +46,11 @@ export function addFigureButtons(
     b.addEventListener('click', () => {
       const width = Math.max(1, Math.round(chart.clientWidth));
       const height = Math.max(1, Math.round(chart.clientHeight));
+      const Plotly = plotlyNow();
+      if (!Plotly) {
+        onError('The chart library is still loading: save the figure again in a moment.');
+        return;
+      }
       Plotly.downloadImage(chart, { format, width, height, scale: FIGURE_SCALE, filename: name() }).catch(
         (e: unknown) =>
           onError(`The figure could not be saved: ${e instanceof Error ? e.message : String(e)}`),

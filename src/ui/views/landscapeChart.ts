@@ -8,7 +8,7 @@
  * (src/worker/landscapeJob.ts); this file only turns it into Plotly `scatter` traces (the only trace
  * type it uses, so it works with Plotly's basic partial bundle).
  */
-import Plotly from 'plotly.js-dist-min';
+import { plotlyNow } from '../plotly.ts';
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { LandscapeFrame } from '../../worker/protocol.ts';
 import type { AppStore } from '../store.ts';
@@ -96,6 +96,9 @@ export class LandscapeChart {
       l.mode === 'plane'
         ? 'φ over the two controls, contours on a log scale'
         : 'a 2-D slice of φ through the current iterate, contours on a log scale';
+    // Drawn once the chart library has loaded (app.ts marks the landscape dirty then).
+    const Plotly = plotlyNow();
+    if (!Plotly) return null;
     const { data, layout } = this.figure(l);
     const p = Plotly.react(this.el, data, layout, this.config).finally(() => {
       if (this.drawing === p) this.drawing = null;

@@ -9,25 +9,37 @@
  * Cost. Every Plotly.react that changes data costs about 7 ms here plus about 0.4 ms per trace, and a
  * changing annotation about 5 ms more (measured in headless Chromium on this machine), so the figure
  * is kept small: the ghosts share GHOST_TRACES traces (two arcs each, split by a gap), the velocity
- * arrow is a trace with an arrow marker rather than an annotation, and the highlight trace exists only
- * while a timestep is highlighted.
+ * arrow is a line trace (shaft and head) rather than an annotation, and the highlight trace exists only
+ * while a timestep is highlighted. Even so a Plotly data update is 15-25 ms, so each draw takes the
+ * cheapest way there (see `draw`): none when nothing changed; while the layout stands, the changed
+ * traces' SVG moved in place (plotlyInPlace.ts, well under a millisecond) with a real Plotly call at
+ * most every SYNC_INTERVAL_MS; else `restyle` of the changed traces (figureDiff.ts) or `react`. The
+ * ghosts, faint context, are rebuilt at most every GHOST_REDRAW_MS while iterates stream in.
+ *
+ * Trace registry. `figure()` returns the traces in a fixed order of names (ghosts 1-3, residual, arc,
+ * forces, velocity, start, target, then optional ones such as highlight); a new trace is one more
+ * named entry there, and the update path handles it like the others.
  *
  * The view (axis ranges) comes from src/ui/view.ts: it fits the arc, the ghosts and every target (each
  * axis on its own scale unless "true proportions" asks for equal scales via `scaleanchor`), with
  * hysteresis, frozen while a target is dragged but never leaving a target outside. Non-finite numbers
  * never reach Plotly (the store keeps the last finite arc; `finiteOr` guards the rest).
  */
-import Plotly from 'plotly.js-dist-min';
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { AppStore } from '../store.ts';
+import { plotlyNow } from '../plotly.ts';
+import { planFigureUpdate } from '../figureDiff.ts';
+import { moveTracesInPlace } from '../plotlyInPlace.ts';
 import {
   FORCE_ARROW_FRACTION,
   GHOST_COUNT,
+  GHOST_REDRAW_MS,
   MAX_ARC_MARKERS,
   MAX_ARC_POINTS,
   MAX_FORCE_ARROWS,
   MIN_VIEW_EXTENT,
   VIEW_MIN_ASPECT,
+  SYNC_INTERVAL_MS,
   VIEW_PADDING,
   VIEW_SHRINK_BELOW,
 } from '../settings.ts';
@@ -65,6 +77,29 @@ function arcPoints(
 // to the worker's overflow sentinel), and SVG cannot even parse the pixel positions it would give.
 const orGap = (v: number): number | null => (drawable(v) ? v : null);
 
+/**
+ * The two ends of an arrow head's strokes at the tip (tx, ty) of a shaft from (x0, y0): each stroke
+ * `fraction` of the shaft long, at ±25° from it (in data units; the axes have equal scale).
+ */
+function arrowHead(
+  x0: number,
+  y0: number,
+  tx: number,
+  ty: number,
+  fraction: number,
+): { x0: number; y0: number; x1: number; y1: number } {
+  const c = Math.cos((25 * Math.PI) / 180);
+  const s = Math.sin((25 * Math.PI) / 180);
+  const bx = (x0 - tx) * fraction;
+  const by = (y0 - ty) * fraction;
+  return {
+    x0: tx + bx * c - by * s,
+    y0: ty + bx * s + by * c,
+    x1: tx + bx * c + by * s,
+    y1: ty - bx * s + by * c,
+  };
+}
+
 /** Points per ghost arc: ghosts are faint context, and six of them at full detail would triple the cost. */
 const GHOST_POINTS = Math.ceil(MAX_ARC_POINTS / 4);
 
@@ -73,6 +108,25 @@ export class MainChart {
   private readonly store: AppStore;
   private view: View | null = null;
   private drawing: Promise<unknown> | null = null;
+  /** The traces and the layout (as JSON) on screen, for the next draw's plan. */
+  private drawnData: Data[] | null = null;
+  private drawnLayout = '';
+  /** The traces of the last real Plotly call (the structure of its SVG), and when it was made. */
+  private plotlyData: Data[] | null = null;
+  private lastPlotlyDraw = -Infinity;
+  /** Traces were moved in place since the last Plotly call (plotlyInPlace.ts). */
+  private movedInPlace = false;
+  /** Plotly's `datarevision`, bumped when the arrays changed behind its back. */
+  private dataRevision = 0;
+  /** Counts of the two ways of drawing, for the benchmark (window.__stc.app). */
+  plotlyCalls = 0;
+  inPlaceMoves = 0;
+  /** The ghost traces last built, the ghost arc they end with, and when (performance.now ms). */
+  private ghostTraces: Data[] = [];
+  private ghostNewest: Float64Array | null | undefined = undefined;
+  private ghostTime = -Infinity;
+  /** A ghost update was put off: the next draw (GHOST_REDRAW_MS on) must make it. */
+  private ghostsDeferred = false;
   private readonly config: Partial<Config> = {
     responsive: true,
     displaylogo: false,
@@ -92,11 +146,68 @@ export class MainChart {
     return this.drawing !== null;
   }
 
-  draw(): Promise<unknown> {
-    const { data, layout } = this.figure();
-    const p = Plotly.react(this.el, data, layout, this.config).finally(() => {
-      if (this.drawing === p) this.drawing = null;
-    });
+  /** Whether a later draw is owed (ghosts put off, or Plotly behind the SVG moved in place). */
+  get owesDraw(): boolean {
+    return this.ghostsDeferred || this.movedInPlace;
+  }
+
+  /**
+   * Brings the chart up to date with the store the cheapest way: nothing when nothing changed; moving
+   * the changed traces' SVG in place (plotlyInPlace.ts) while the layout stands, for at most
+   * SYNC_INTERVAL_MS before a real Plotly call (none during a drag: hover is off then); else
+   * `restyle` of the changed traces, or `react`. Null when the chart library has not loaded yet
+   * (nothing drawn: the caller keeps the chart marked dirty).
+   */
+  draw(now = performance.now()): Promise<unknown> | null {
+    const Plotly = plotlyNow();
+    if (!Plotly) return null;
+    const { data, layout } = this.figure(now);
+    let layoutJson = JSON.stringify(layout);
+    let plan = planFigureUpdate(this.drawnData, data, layoutJson !== this.drawnLayout);
+    const dragging = this.store.draggingKeyframe !== null;
+    const syncDue = this.movedInPlace && !dragging && now - this.lastPlotlyDraw >= SYNC_INTERVAL_MS;
+    if (!syncDue) {
+      if (plan.kind === 'none') return Promise.resolve();
+      const g = plan.kind === 'restyle' ? plotGeometry(this.el) : null;
+      if (
+        plan.kind === 'restyle' &&
+        g &&
+        this.plotlyData &&
+        (dragging || now - this.lastPlotlyDraw < SYNC_INTERVAL_MS) &&
+        moveTracesInPlace(this.el, plan.indices, Object.keys(plan.update), data, this.plotlyData, g)
+      ) {
+        this.drawnData = data;
+        this.movedInPlace = true;
+        this.inPlaceMoves++;
+        return Promise.resolve();
+      }
+    }
+    if (this.movedInPlace) {
+      // The SVG and the graph div's data are ahead of Plotly's own state: a react with a new
+      // datarevision makes it take every array afresh.
+      layout.datarevision = ++this.dataRevision;
+      layoutJson = JSON.stringify(layout);
+      plan = { kind: 'react' };
+    }
+    const call =
+      plan.kind === 'react' || plan.kind === 'none'
+        ? Plotly.react(this.el, data, layout, this.config)
+        : Plotly.restyle(this.el, plan.update, plan.indices);
+    this.drawnData = data;
+    this.plotlyData = data;
+    this.drawnLayout = layoutJson;
+    this.movedInPlace = false;
+    this.lastPlotlyDraw = now;
+    this.plotlyCalls++;
+    const p = call
+      .catch((e: unknown) => {
+        // Unknown what is on screen now: the next draw starts afresh.
+        this.drawnData = this.plotlyData = null;
+        throw e;
+      })
+      .finally(() => {
+        if (this.drawing === p) this.drawing = null;
+      });
     this.drawing = p;
     return p;
   }
@@ -104,6 +215,7 @@ export class MainChart {
   /** Forget the view so the next draw fits the content afresh (a new scenario, a reset). */
   refit(): void {
     this.view = null;
+    this.ghostNewest = undefined; // the ghosts' line width and opacity follow presentation mode
   }
 
   /** The targets' box (drawable ones). */
@@ -122,7 +234,7 @@ export class MainChart {
     if (this.store.coldRunId !== -1) return b;
     const traj = this.store.shownFrame?.trajectory;
     if (traj) addBox(b, trajectoryBox(traj));
-    for (const g of this.store.ghosts) addBox(b, trajectoryBox(g));
+    for (const g of this.store.shownGhosts) addBox(b, trajectoryBox(g));
     return b;
   }
 
@@ -147,43 +259,13 @@ export class MainChart {
     return this.view;
   }
 
-  private figure(): { data: Data[]; layout: Partial<Layout> } {
+  private figure(now: number): { data: Data[]; layout: Partial<Layout> } {
     const { store } = this;
     const s = store.scenario;
     const frame = store.shownFrame;
-    const data: Data[] = [];
+    const data: Data[] = [...this.ghostData(now)];
     const v = this.chooseView();
     const st = chartStyle(store.presenting);
-
-    // Ghosts, oldest first, fading out; consecutive ghosts share a trace (and its opacity).
-    const ghosts = store.shownGhosts;
-    const perTrace = Math.ceil(GHOST_COUNT / GHOST_TRACES);
-    for (let g = 0; g < GHOST_TRACES; g++) {
-      const gx: (number | null)[] = [];
-      const gy: (number | null)[] = [];
-      for (let j = 0; j < perTrace; j++) {
-        const traj = ghosts[ghosts.length - GHOST_COUNT + g * perTrace + j];
-        if (!traj) continue;
-        const p = arcPoints(traj, GHOST_POINTS);
-        if (gx.length > 0) {
-          gx.push(null);
-          gy.push(null);
-        }
-        gx.push(...p.x);
-        gy.push(...p.y);
-      }
-      data.push({
-        type: 'scatter',
-        mode: 'lines',
-        name: `ghosts ${g + 1}`,
-        x: gx,
-        y: gy,
-        line: { color: COLORS.ghost, width: st.ghostWidth },
-        opacity: st.ghostOpacity[0] + ((st.ghostOpacity[1] - st.ghostOpacity[0]) * g) / (GHOST_TRACES - 1),
-        hoverinfo: 'skip',
-        showlegend: false,
-      });
-    }
 
     // Residuals: from the arc's point at step k to keyframe k's target.
     const rx: (number | null)[] = [];
@@ -294,6 +376,59 @@ export class MainChart {
   }
 
   /**
+   * The ghost traces, oldest first, fading out; consecutive ghosts share a trace (and its opacity).
+   * While iterates stream in they are rebuilt at most every GHOST_REDRAW_MS (the same objects are
+   * handed back in between, so the update plan skips them); emptied ghosts (a cold run) go at once.
+   */
+  private ghostData(now: number): Data[] {
+    const st = chartStyle(this.store.presenting);
+    const ghosts = this.store.shownGhosts;
+    const newest = ghosts[ghosts.length - 1] ?? null;
+    if (newest === this.ghostNewest) {
+      this.ghostsDeferred = false;
+      return this.ghostTraces;
+    }
+    if (newest !== null && now - this.ghostTime < GHOST_REDRAW_MS) {
+      this.ghostsDeferred = true;
+      return this.ghostTraces;
+    }
+    this.ghostsDeferred = false;
+    this.ghostNewest = newest;
+    this.ghostTime = now;
+    const traces: Data[] = [];
+    const perTrace = Math.ceil(GHOST_COUNT / GHOST_TRACES);
+    for (let g = 0; g < GHOST_TRACES; g++) {
+      const gx: (number | null)[] = [];
+      const gy: (number | null)[] = [];
+      for (let j = 0; j < perTrace; j++) {
+        const traj = ghosts[ghosts.length - GHOST_COUNT + g * perTrace + j];
+        if (!traj) continue;
+        const p = arcPoints(traj, GHOST_POINTS);
+        if (gx.length > 0) {
+          gx.push(null);
+          gy.push(null);
+        }
+        gx.push(...p.x);
+        gy.push(...p.y);
+      }
+      traces.push({
+        type: 'scatter',
+        mode: 'lines',
+        name: `ghosts ${g + 1}`,
+        x: gx,
+        y: gy,
+        line: { color: COLORS.ghost, width: st.ghostWidth },
+        opacity: st.ghostOpacity[0] + ((st.ghostOpacity[1] - st.ghostOpacity[0]) * g) / (GHOST_TRACES - 1),
+        hoverinfo: 'skip',
+        showlegend: false,
+      });
+    }
+
+    this.ghostTraces = traces;
+    return traces;
+  }
+
+  /**
    * The god forces a_i (acceleration in m/s², acting from x_i to x_{i+1}) as arrows from x_i: a shaft
    * and a two-stroke head per arrow, all in one line trace with null gaps (cheap however many). The
    * longest shown arrow is FORCE_ARROW_FRACTION of the view's diagonal, the others in proportion, so
@@ -389,16 +524,18 @@ export class MainChart {
     const sx = s.start.position[0];
     const sy = s.start.position[1];
     const drawable = speed > 0 && Number.isFinite(len);
+    // A shaft and a two-stroke head (line segments, like the force arrows): a marker arrow's shape
+    // would depend on the direction, and lines can be moved in place while the arc streams.
     const hx = drawable ? sx + (ux / speed) * len : sx;
     const hy = drawable ? sy + (uy / speed) * len : sy;
+    const head = arrowHead(sx, sy, hx, hy, 0.22);
     return {
       type: 'scatter',
-      mode: 'lines+markers',
+      mode: 'lines',
       name: 'velocity',
-      x: drawable ? [sx, hx] : [],
-      y: drawable ? [sy, hy] : [],
+      x: drawable ? [sx, hx, null, head.x0, hx, head.x1] : [],
+      y: drawable ? [sy, hy, null, head.y0, hy, head.y1] : [],
       line: { color: COLORS.velocity, width: 4 },
-      marker: { symbol: ['circle', 'arrow'], size: [1, 18], color: COLORS.velocity, angleref: 'previous' },
       hovertemplate: `initial velocity v₀ = (${formatNumber(vx, 6)}, ${formatNumber(vy, 6)}) m/s<extra></extra>`,
       showlegend: false,
     };
@@ -407,8 +544,10 @@ export class MainChart {
   private layout(v: View, st: ChartStyle): Partial<Layout> {
     return {
       uirevision: 'main',
+      datarevision: this.dataRevision,
       dragmode: false,
-      hovermode: 'closest',
+      // No hover while a target is dragged: Plotly's hover search on every pointer move costs frames.
+      hovermode: this.store.draggingKeyframe !== null ? false : 'closest',
       showlegend: false,
       autosize: true,
       margin: st.margin,
