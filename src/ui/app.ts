@@ -369,6 +369,7 @@ export class App {
           document.querySelectorAll<HTMLElement>('.params, .keyframes, .convergence, .shortcuts'),
         ),
         landscapeToggle: byId<HTMLButtonElement>('landscape-toggle'),
+        lessonToggle: byId<HTMLButtonElement>('lesson-toggle'),
         landscapeSlot: byId('landscape-slot'),
         chart: gd,
       },

@@ -27,6 +27,8 @@ export interface PresentationElements {
   drawerCards: HTMLElement[];
   /** Shows the loss landscape's slot in the chart's place; offered while that slot has content. */
   landscapeToggle: HTMLButtonElement;
+  /** Shows the lesson panel in the table's place (the table is one press away). */
+  lessonToggle: HTMLButtonElement;
   landscapeSlot: HTMLElement;
   /** The main chart's element: in this layout its size follows the page's grid, not the window. */
   chart: HTMLElement;
@@ -64,6 +66,7 @@ export class Presentation {
     el.drawerClose.addEventListener('click', () => this.closeDrawer());
     document.addEventListener('keydown', (e) => this.onKey(e));
     el.landscapeToggle.addEventListener('click', () => this.showLandscape(!this.landscapeShown));
+    el.lessonToggle.addEventListener('click', () => this.showLesson(!this.lessonShown));
     // The landscape's view fills its slot at start-up or later: offer the tab once it has something.
     new MutationObserver(() => this.drawToggle()).observe(el.landscapeSlot, { childList: true });
     // Plotly resizes a responsive chart on window resize only. Here the chart's box also changes when
@@ -121,6 +124,22 @@ export class Presentation {
     window.dispatchEvent(new Event('resize'));
   }
 
+  get lessonShown(): boolean {
+    return document.documentElement.dataset.presentTable === 'lesson';
+  }
+
+  /**
+   * In presentation mode, the lesson panel in the table's place: on a 720 px projector the chart, the
+   * readout and one of the two (the table block or the lesson's live maths) fit at projector size.
+   */
+  showLesson(on: boolean): void {
+    const root = document.documentElement;
+    if (on && this.store.presenting) root.dataset.presentTable = 'lesson';
+    else delete root.dataset.presentTable;
+    this.el.lessonToggle.setAttribute('aria-pressed', String(this.lessonShown));
+    window.dispatchEvent(new Event('resize'));
+  }
+
   openDrawer(): void {
     if (!this.store.presenting || this.drawerOpen) return;
     const active = document.activeElement;
@@ -156,6 +175,8 @@ export class Presentation {
     t.setAttribute('aria-label', tip);
     this.el.settingsButton.hidden = !on;
     this.el.landscapeToggle.hidden = !on || this.el.landscapeSlot.childElementCount === 0;
+    this.el.lessonToggle.hidden = !on;
+    if (!on && this.lessonShown) this.showLesson(false);
   }
 
   private moveCardsToDrawer(): void {

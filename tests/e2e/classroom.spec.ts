@@ -87,7 +87,7 @@ test.describe('dragging while paused (item 1)', () => {
     await expect(page.getByTestId('readout-stop')).toHaveText('Paused: press Step or Play');
     await expect
       .poll(async () => (await targetAndArc(page)).target[0], { timeout: 10_000 })
-      .toBeGreaterThan(20);
+      .toBeGreaterThan(17); // from 16 (the fitted view's scale decides how far 96 px moves it)
     const during = await targetAndArc(page);
     expect(during.arc[0]).toBeCloseTo(20.34, 9); // the arc has not moved
     expect(during.arc[1]).toBeCloseTo(-4.464, 9);
@@ -487,7 +487,7 @@ test.describe('undo, redo and Reset all (item 10)', () => {
     await stepField.fill('');
     await stepField.pressSequentially('0.005');
     await expect.poll(async () => (await state(page)).scenario.optimizer.stepSize).toBe(0.005);
-    await page.getByRole('button', { name: '+ Add keyframe' }).click();
+    await page.getByTestId('kf-add').click();
     await expect.poll(async () => (await state(page)).targets.length).toBe(2);
 
     await page.locator('h1').click();

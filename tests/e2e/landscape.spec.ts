@@ -224,7 +224,7 @@ test('scrubbing to iteration 3 shows its objective 5.7277358, arc and table bloc
   // The table's block is iteration 3's (the caption names it; x_9 = 9 u1 in its xpos row).
   await page.getByTestId('sensitivity-table').scrollIntoViewIfNeeded();
   await expect(page.locator('#table-caption')).toContainText('Iteration 3');
-  await expect(page.getByTestId('sensitivity-table')).toContainText((9 * u1).toPrecision(6));
+  await expect(page.getByTestId('sensitivity-table')).toContainText(String(Number((9 * u1).toPrecision(8)))); // the table's 8 digits
   // Scrubbing paused the run; Live returns to it (and it plays on).
   await page.getByTestId('history-live').click();
   await expect(page.getByTestId('history-status')).toContainText('Live');

@@ -154,6 +154,15 @@ test('a storm of pointer moves in one task is handed on once, with the newest po
     return w.__stc.metrics.movesRecorded;
   });
   expect(before).toBe(0);
+  // The chart's scale while the drag holds the view still (after the release it may refit to the arc).
+  const mPerPx = await page.evaluate(() => {
+    const fl = (
+      document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+        _fullLayout: { xaxis: { range: [number, number]; _length: number } };
+      }
+    )._fullLayout.xaxis;
+    return (fl.range[1] - fl.range[0]) / fl._length;
+  });
   // 2,000 moves in one task, ending 60 px right of the start.
   await page.evaluate(
     ({ x, y }) => {
@@ -184,16 +193,7 @@ test('a storm of pointer moves in one task is handed on once, with the newest po
     .toBe(1);
   const field = Number(await page.getByTestId('field-target-x').inputValue());
   await page.mouse.up();
-  // The one move handed on is the last: 60 px right of the lecture's x = 16 m, at the chart's scale.
-  const mPerPx = await page.evaluate(() => {
-    const fl = (
-      document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
-        _fullLayout: { xaxis: { range: [number, number]; _length: number } };
-      }
-    )._fullLayout.xaxis;
-    return (fl.range[1] - fl.range[0]) / fl._length;
-  });
-  // Within 3 px (the handle's centre and the rounding to a tenth of a pixel's metres); the first
+  // The one move handed on is the last: 60 px right of the lecture's x = 16 m. Within 3 px (the handle's centre and the rounding to a tenth of a pixel's metres); the first
   // move of the storm would be 0.03 px from the start.
   expect(Math.abs(field - (16 + 60 * mPerPx))).toBeLessThan(3 * mPerPx);
   expect(errors).toEqual([]);

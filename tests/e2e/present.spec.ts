@@ -266,19 +266,10 @@ test.describe('presentation controls', () => {
     await expect(drawer).toBeHidden();
   });
 
-  test('the loss landscape, once its view fills the slot, is behind a tab in the chart’s place', async ({
-    page,
-  }) => {
+  test('the loss landscape is behind a tab in the chart’s place', async ({ page }) => {
     await openApp(page, '/?present=1');
     const tab = page.getByTestId('landscape-toggle');
-    await expect(tab).toBeHidden(); // nothing to show yet
-    await page.evaluate(() => {
-      const d = document.createElement('section');
-      d.className = 'card';
-      d.dataset.testid = 'landscape';
-      d.textContent = 'landscape';
-      document.getElementById('landscape-slot')!.appendChild(d);
-    });
+    // The landscape's card fills its slot at start-up: the tab is offered, the card waits behind it.
     await expect(tab).toBeVisible();
     await expect(page.getByTestId('landscape')).toBeHidden();
     await tab.click();
@@ -515,4 +506,36 @@ test.describe('on a phone', () => {
       expect(fonts).toEqual([]);
     });
   }
+});
+
+test.describe('the lesson on the projector', () => {
+  test.use({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
+
+  test('the Lesson button shows the live maths in the table’s place, inside the screen, and back', async ({
+    page,
+  }) => {
+    await openApp(page, '/?present=1&play=0');
+    const tab = page.getByTestId('lesson-toggle');
+    await expect(tab).toBeVisible();
+    await expect(page.getByTestId('sensitivity-table')).toBeVisible();
+    await tab.click();
+    await expect(tab).toHaveAttribute('aria-pressed', 'true');
+    await expect(page.getByTestId('sensitivity-table')).toBeHidden();
+    const lesson = page.getByTestId('lesson');
+    await expect(lesson).toBeVisible();
+    // In the viewport, below the chart, at projector size.
+    await expect
+      .poll(async () => {
+        const b = (await page.locator('#lesson-slot').boundingBox())!;
+        return b.y >= 0 && b.y + b.height <= 720 && b.height > 150;
+      })
+      .toBe(true);
+    await tab.click();
+    await expect(tab).toHaveAttribute('aria-pressed', 'false');
+    await expect(page.getByTestId('sensitivity-table')).toBeVisible();
+    // Leaving presentation mode hides the button and restores the page.
+    await page.getByTestId('present-toggle').click();
+    await expect(tab).toBeHidden();
+    await expect(lesson).toBeAttached();
+  });
 });

@@ -51,6 +51,8 @@ export class HistoryScrubber {
     this.liveButton.dataset.testid = 'history-live';
     this.liveButton.textContent = 'Live';
     this.liveButton.setAttribute('aria-keyshortcuts', 'Escape');
+    this.liveButton.title = 'Live: back to the running optimization (Escape)';
+    this.liveButton.setAttribute('aria-label', this.liveButton.title);
     this.root.append(label, this.input, this.status, this.liveButton);
     slot.append(this.root);
 

@@ -79,7 +79,9 @@ const orGap = (v: number): number | null => (drawable(v) ? v : null);
 
 /**
  * The two ends of an arrow head's strokes at the tip (tx, ty) of a shaft from (x0, y0): each stroke
- * `fraction` of the shaft long, at ±25° from it (in data units; the axes have equal scale).
+ * `fraction` of the shaft long, at ±25° from it on screen. The axes need not share a scale (the fitted
+ * view stretches them differently), so the angle is taken in pixels: mx and my are the metres per
+ * pixel of the x and y axes.
  */
 function arrowHead(
   x0: number,
@@ -87,16 +89,19 @@ function arrowHead(
   tx: number,
   ty: number,
   fraction: number,
+  mx = 1,
+  my = 1,
 ): { x0: number; y0: number; x1: number; y1: number } {
   const c = Math.cos((25 * Math.PI) / 180);
   const s = Math.sin((25 * Math.PI) / 180);
-  const bx = (x0 - tx) * fraction;
-  const by = (y0 - ty) * fraction;
+  // The shaft backwards from the tip, in pixels.
+  const bx = ((x0 - tx) * fraction) / mx;
+  const by = ((y0 - ty) * fraction) / my;
   return {
-    x0: tx + bx * c - by * s,
-    y0: ty + bx * s + by * c,
-    x1: tx + bx * c + by * s,
-    y1: ty - bx * s + by * c,
+    x0: tx + (bx * c - by * s) * mx,
+    y0: ty + (bx * s + by * c) * my,
+    x1: tx + (bx * c + by * s) * mx,
+    y1: ty + (-bx * s + by * c) * my,
   };
 }
 
@@ -517,18 +522,26 @@ export class MainChart {
     const big = Math.max(Math.abs(vx), Math.abs(vy));
     const ux = big > 0 && Number.isFinite(big) ? vx / big : 0;
     const uy = big > 0 && Number.isFinite(big) ? vy / big : 0;
-    const norm = Math.hypot(ux, uy);
-    const speed = norm > 0 ? norm : 0;
     const v = this.view ?? this.contentBox();
-    const len = 0.16 * Math.hypot(v.x1 - v.x0, v.y1 - v.y0);
+    // Metres per pixel on each axis (the plot area is about the element less its margins): the arrow
+    // is a fixed fraction of the plot's diagonal on screen, pointing where v0 points on screen.
+    const st = chartStyle(this.store.presenting);
+    const widthPx = Math.max(50, this.el.clientWidth - st.margin.l - st.margin.r);
+    const heightPx = Math.max(50, this.el.clientHeight - st.margin.t - st.margin.b);
+    const mx = (v.x1 - v.x0) / widthPx || 1;
+    const my = (v.y1 - v.y0) / heightPx || 1;
+    const px = ux / mx;
+    const py = uy / my;
+    const speed = Math.hypot(px, py);
+    const len = 0.16 * Math.hypot(widthPx, heightPx);
     const sx = s.start.position[0];
     const sy = s.start.position[1];
-    const drawable = speed > 0 && Number.isFinite(len);
+    const drawable = speed > 0 && Number.isFinite(len) && Number.isFinite(mx) && Number.isFinite(my);
     // A shaft and a two-stroke head (line segments, like the force arrows): a marker arrow's shape
     // would depend on the direction, and lines can be moved in place while the arc streams.
-    const hx = drawable ? sx + (ux / speed) * len : sx;
-    const hy = drawable ? sy + (uy / speed) * len : sy;
-    const head = arrowHead(sx, sy, hx, hy, 0.22);
+    const hx = drawable ? sx + (px / speed) * len * mx : sx;
+    const hy = drawable ? sy + (py / speed) * len * my : sy;
+    const head = arrowHead(sx, sy, hx, hy, 0.22, mx, my);
     return {
       type: 'scatter',
       mode: 'lines',
