@@ -267,6 +267,8 @@ export class AppStore {
       gradientNorm: it.gradientNorm,
       keyframes: it.keyframes,
       sensitivities: it.sensitivities,
+      lesson: it.lesson,
+      predicted: null,
       historyIterations: new Float64Array(0),
       historyObjective: new Float64Array(0),
       historyGradientNorm: new Float64Array(0),
@@ -275,7 +277,12 @@ export class AppStore {
       recallFrom: m.recallFrom,
     };
     this.dirty.chart = this.dirty.table = this.dirty.readout = this.dirty.keyframes = true;
-    this.dirty.history = this.dirty.landscape = true;
+    this.dirty.history = this.dirty.landscape = this.dirty.lesson = true;
+  }
+
+  /** The lesson's numbers to show: the scrubbed iterate's while scrubbing (once answered), else the live ones. */
+  get shownLesson(): LessonNumbers | null {
+    return this.recall?.frame?.lesson ?? this.lesson;
   }
 
   /** The lesson's parts of a frame: absent fields keep the last ones (the worker skipped them). */

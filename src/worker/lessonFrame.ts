@@ -119,7 +119,7 @@ function finite(v: number): number {
 }
 
 /** The lesson numbers with every non-finite number replaced by the sentinel (a blown-up iterate). */
-function sanitize(l: LessonNumbers): LessonNumbers {
+export function sanitize(l: LessonNumbers): LessonNumbers {
   const walk = (v: unknown): unknown => {
     if (typeof v === 'number') return finite(v);
     if (Array.isArray(v)) return v.map(walk);

@@ -187,6 +187,8 @@ export interface Recalled {
     gradientNorm: number;
     keyframes: KeyframeReport[];
     sensitivities: Frame['sensitivities'];
+    /** The lesson panel's numbers at this iterate, when the UI shows a lesson (else null). */
+    lesson: LessonNumbers | null;
   } | null;
   /** Oldest iteration still kept. */
   recallFrom: number;

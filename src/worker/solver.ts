@@ -39,6 +39,7 @@ import {
   createOptimizer,
   dragStepNumber,
   forwardSensitivities,
+  lessonNumbers,
   simulate,
   validateProblem,
 } from '../core/index.ts';
@@ -59,7 +60,7 @@ import { IterateRing } from './iterateRing.ts';
 import { LANDSCAPE_SETTINGS, LandscapeJob } from './landscapeJob.ts';
 import type { Cancel, ScheduleFn } from './scheduler.ts';
 import { IterationArcs } from './iterationArcs.ts';
-import { LessonFrames } from './lessonFrame.ts';
+import { LessonFrames, sanitize } from './lessonFrame.ts';
 import { createDefaultScheduler } from './scheduler.ts';
 
 /** Tuning of the solver loop, each with its unit and why it has that value. */
@@ -613,6 +614,25 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       let gg = 0;
       for (let j = 0; j < gradient.length; j++) gg += gradient[j]! * gradient[j]!;
       const sensitivities = sensitivityBlock(r, u, q.sensitivities);
+      // The lesson's numbers at this iterate too, so the panel follows the scrubber (its update step
+      // compares with the iterate before, when that one is still kept).
+      const req = lesson.request;
+      const settings = p.scenario.optimizer;
+      const lessonAt =
+        req === null
+          ? null
+          : sanitize(
+              lessonNumbers(p, u, {
+                iteration: q.iteration,
+                focusStep: req.focusStep,
+                gradient,
+                method: settings.method,
+                stepSize: settings.stepSize,
+                previousControls:
+                  q.iteration > 0 && ring.has(q.iteration - 1) ? ring.view(q.iteration - 1).slice() : null,
+                stabilityLimit,
+              }),
+            );
       simulate(p, u); // last: the arc of the recalled iterate
       const keyframes: KeyframeReport[] = [];
       for (let k = 0; k < p.objective.count; k++) {
@@ -629,6 +649,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
         gradientNorm: finite(Math.sqrt(gg)),
         keyframes,
         sensitivities,
+        lesson: lessonAt,
       };
     }
     post(reply, recalledTransferables(reply));

@@ -211,6 +211,8 @@ test('scrubbing to iteration 3 shows its objective 5.7277358, arc and table bloc
   );
   await expect(page.getByTestId('history-status')).toContainText('Showing iteration 3, not the live run');
   await expect(page.getByTestId('readout-stop')).toContainText('not the live run');
+  // The lesson follows the scrubber: its numbers are iteration 3's.
+  await expect(page.getByTestId('lesson-where')).toContainText('Iteration 3 of this run');
   // The arc drawn is iteration 3's: x_9 = 9 u1, y_9 = 9 u2 - 352.8.
   await expect
     .poll(

@@ -244,7 +244,7 @@ export class LessonPanel {
       else b.removeAttribute('aria-current');
     });
     this.steps.forEach((sec, k) => (sec.hidden = k + 1 !== active));
-    const l = s.lesson;
+    const l = s.shownLesson;
     this.where.textContent = l
       ? `Iteration ${l.iteration} of this run · timestep i = ${l.step} (point at the arc or a column of the sensitivity table to choose i)`
       : 'Waiting for the solver…';
