@@ -18,6 +18,8 @@ export async function openApp(page: Page, path = '/'): Promise<string[]> {
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(path);
   await expect(page.getByTestId('readout-iteration')).not.toHaveText('–');
+  // The chart library comes in its own chunk after the page: a test reads the charts only once drawn.
+  await chartDrawn(page);
   return errors;
 }
 

@@ -104,10 +104,14 @@ test("the landscape: path = the run's iterates, contours about u*, the Hessian a
   await expect.poll(() => iteration(page), { timeout: 15_000 }).toBeGreaterThanOrEqual(3);
   await page.keyboard.press('s'); // pause and one more step
   await expect
-    .poll(async () => (await pathError(page)).error, {
-      timeout: 10_000,
-      message: 'path vertices = lecture iterates',
-    })
+    .poll(
+      async () => {
+        // Iterates 0..4 at least (the landscape message may still lag one step behind the readout).
+        const { error, vertices } = await pathError(page);
+        return vertices >= 5 ? error : Infinity;
+      },
+      { timeout: 10_000, message: 'path vertices = lecture iterates 0..4 or more' },
+    )
     .toBeLessThan(1e-9);
   const { vertices } = await pathError(page);
   expect(vertices).toBeGreaterThanOrEqual(5);

@@ -6,7 +6,7 @@
 // tooltip, and a phone gets 44 px tap targets and 16 px input text.
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { fullSpeed, iteration, openApp, targetCenter, trace } from './helpers.ts';
+import { chartDrawn, fullSpeed, iteration, openApp, targetCenter, trace } from './helpers.ts';
 
 /** The app's state through the test hook (window.__stc). */
 interface StcState {
@@ -26,6 +26,7 @@ async function plotArea(page: Page): Promise<{
   x: [number, number];
   y: [number, number];
 }> {
+  await chartDrawn(page); // the chart library comes in its own chunk, after the page
   return page.evaluate(() => {
     const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
       _fullLayout: {
