@@ -222,9 +222,13 @@ test('two keyframes that disagree: the app says the optimum is a compromise and 
   expect(s.stop).toBe('converged');
   expect(s.residuals.map((r) => Number(r.toFixed(3)))).toEqual([5.385, 5.385]);
   // The chart agrees: the arc's step-9 point is half-way between the two targets.
-  const arc9 = (await arcPointAt(page, 9))!;
-  expect(arc9.x).toBeCloseTo(18, 3);
-  expect(arc9.y).toBeCloseTo(5, 3);
+  // (Polled: between the chart library's calls the arc is moved in place, so its data may lag a frame.)
+  await expect
+    .poll(async () => {
+      const arc9 = (await arcPointAt(page, 9))!;
+      return Math.hypot(arc9.x - 18, arc9.y - 5);
+    })
+    .toBeLessThan(1e-3);
   // It stopped: the status says so and Play offers to run again (the worker iterates no further).
   await expect(page.getByTestId('readout-stop')).toContainText('Stopped: converged');
   await expect(page.getByTestId('play')).toContainText('Play');
