@@ -129,3 +129,25 @@ describe('retarget', () => {
     }
   });
 });
+
+describe('a compromise ends with its cause', () => {
+  test('after a restart that makes the keyframes agree, the stop is no compromise', async () => {
+    const { presetById, runToStop } = await import('../../src/core/index.ts');
+    const s0 = presetById('compromise')!.scenario();
+    s0.optimizer = { ...s0.optimizer, method: 'gauss-newton' };
+    const p = new Problem(s0);
+    const o = createOptimizer(p, p.initialControls(), s0.optimizer);
+    runToStop(o);
+    expect(o.stopReason).toBe('converged');
+    expect(o.compromise).toBe('keyframes');
+    // Move keyframe 2 onto keyframe 1: both can be met, and the stop must say so.
+    const s1 = cloneScenario(s0);
+    s1.keyframes[1]!.position = [...s1.keyframes[0]!.position];
+    expect(p.retarget(s1)).toBe(true);
+    o.restart(null);
+    runToStop(o);
+    expect(o.stopReason).toBe('converged');
+    expect(o.objective).toBeLessThan(1e-9);
+    expect(o.compromise).toBeNull();
+  });
+});

@@ -142,6 +142,7 @@ export abstract class Optimizer {
     this.iteration = 0;
     this.stopReason = null;
     this.stopDetail = '';
+    this.compromise = null;
     this.bestObjective = Infinity;
     this.bestIteration = -1;
     this.resetMethodState();
@@ -277,6 +278,7 @@ export abstract class Optimizer {
 
   private checkConverged(): boolean {
     const c = this.criteria;
+    this.compromise = null; // set again below by compromiseClause when this stop is one
     if (this.objective <= c.objectiveTolerance) {
       this.stopReason = 'converged';
       this.stopDetail = `converged at iteration ${this.iteration}: the goal is met (objective ${fmt(this.objective)})`;
