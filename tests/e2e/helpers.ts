@@ -144,10 +144,22 @@ export async function dragEnded(page: Page): Promise<void> {
 
 /** Centre of the target handle in page pixels. */
 export async function targetCenter(page: Page): Promise<{ x: number; y: number }> {
-  await expect(page.getByTestId('target-handle')).toBeVisible({ timeout: 30_000 });
-  const box = await page.getByTestId('target-handle').boundingBox();
-  if (!box) throw new Error('the target handle is not visible');
-  return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  const handle = page.getByTestId('target-handle');
+  await expect(handle).toBeVisible({ timeout: 30_000 });
+  // The view refits while the arc still moves (each axis fits the arc): wait until the handle stays
+  // put over two animation frames, so a press lands on it (bounded: at most 200 frame pairs).
+  let last: { x: number; y: number } | null = null;
+  for (let tries = 0; tries < 200; tries++) {
+    const box = await handle.boundingBox();
+    if (!box) throw new Error('the target handle is not visible');
+    const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+    if (last && Math.abs(c.x - last.x) < 0.5 && Math.abs(c.y - last.y) < 0.5) return c;
+    last = c;
+    await page.evaluate(
+      () => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))),
+    );
+  }
+  return last!;
 }
 
 /** Every number in every trace of a chart (nulls are gaps, reported separately). */

@@ -138,6 +138,9 @@ test('while a target is dragged the arc is moved in place: drawn on the target, 
 
 test('a storm of pointer moves in one task is handed on once, with the newest position', async ({ page }) => {
   const errors = await openApp(page);
+  // Converged first, so the fitted view (and the handle) no longer move before the press.
+  await fullSpeed(page);
+  await expect(page.getByTestId('readout-stop')).toContainText(/onverged/, { timeout: 20_000 });
   const c = await targetCenter(page);
   await page.evaluate(() =>
     document.addEventListener(

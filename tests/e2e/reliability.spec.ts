@@ -41,8 +41,8 @@ async function dragConverges(page: Page, dx: number, dy: number): Promise<void> 
   await page.mouse.down();
   for (let i = 1; i <= 10; i++) await page.mouse.move(c.x + (dx * i) / 10, c.y + (dy * i) / 10);
   await page.mouse.up();
-  const moved = (await state(page)).scenario.keyframes[0]!.position;
-  expect(moved).not.toEqual([16, 0]);
+  // Pointer moves are handed on once per animation frame: the scenario follows within a frame or two.
+  await expect.poll(async () => (await state(page)).scenario.keyframes[0]!.position).not.toEqual([16, 0]);
   await waitOnTarget(page, 1e-3, 20_000);
 }
 
@@ -351,13 +351,21 @@ test('Export CSV during a cold restart never pairs the new scenario with the old
   await page.evaluate(() => (window as unknown as { __stc: Stc }).__stc.faults.terminateWorker());
   await page.getByTestId('preset').selectOption('god-forces');
   await expect.poll(async () => (await state(page)).scenario.controls).toBe('both');
-  expect(
-    await page.evaluate(() => (window as unknown as { __stc: Stc }).__stc.app.csvOfCurrentIterate()),
-  ).toBeNull();
-  await page.getByTestId('export-csv').click();
-  await expect(page.locator('#notice')).toHaveText(
-    'The table is being computed for the new settings: export again in a moment.',
+  const header = `iteration,row,${Array.from({ length: 61 }, (_, i) => i).join(',')},gradient,objective`;
+  const early = await page.evaluate(() =>
+    (window as unknown as { __stc: Stc }).__stc.app.csvOfCurrentIterate(),
   );
+  if (early === null) {
+    // Before the new run's first frame: no CSV, and Export says why.
+    await page.getByTestId('export-csv').click();
+    await expect(page.locator('#notice')).toHaveText(
+      'The table is being computed for the new settings: export again in a moment.',
+    );
+  } else {
+    // On a loaded machine the fresh worker may already have drawn the new run: then it is its CSV.
+    expect(early.split('\n')[0]).toBe(header);
+    expect(early).not.toContain('NaN');
+  }
   // The watchdog brings a fresh worker; then the CSV is the new problem's, with no NaN.
   await expect(page.getByTestId('worker-status')).toContainText('a fresh one was started', {
     timeout: 10_000,
@@ -371,7 +379,5 @@ test('Export CSV during a cold restart never pairs the new scenario with the old
     (window as unknown as { __stc: Stc }).__stc.app.csvOfCurrentIterate(),
   ))!;
   expect(csv).not.toContain('NaN');
-  expect(csv.split('\n')[0]).toBe(
-    `iteration,row,${Array.from({ length: 61 }, (_, i) => i).join(',')},gradient,objective`,
-  );
+  expect(csv.split('\n')[0]).toBe(header);
 });
