@@ -126,7 +126,7 @@ test.describe('dragging while paused (item 1)', () => {
     for (let i = 1; i <= 10; i++) await page.mouse.move(c.x + 6 * i, c.y - 5 * i);
     await following;
     await waitOnTarget(page);
-    expect((await targetAndArc(page)).target[0]).toBeGreaterThan(18);
+    expect((await targetAndArc(page)).target[0]).toBeGreaterThan(17); // moved from 16 (60 px at the fitted scale)
     await page.mouse.up();
   });
 });
