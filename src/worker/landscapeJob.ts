@@ -61,36 +61,33 @@ export interface LandscapeRun {
   optimizer: Optimizer;
 }
 
-/** A finished grid: its plane, box and contour lines (kept for path updates and the next box). */
-interface GridResult {
-  runId: number;
+/** What a grid is of: its kind, plane, box, the iterate it was centred on and the Hessian there. */
+interface GridSetup {
   mode: 'plane' | 'slice';
   note: string;
   axes: [string, string];
   plane: LandscapePlane;
   grid: LandscapeGrid;
   iteration: number;
+  hessian: LandscapeFrame['hessian'];
+}
+
+/** A finished grid: its plane, box and contour lines (kept for path updates and the next box). */
+interface GridResult extends GridSetup {
+  runId: number;
   logPhi: Float64Array;
   levels: Float64Array;
   lineXY: Float64Array;
   lineStarts: Int32Array;
   lineLevel: Int32Array;
-  hessian: LandscapeFrame['hessian'];
   gridSteps: number;
   computeMs: number;
   nu: number;
 }
 
 /** A grid being computed over several slices. */
-interface Computing {
+interface Computing extends GridSetup {
   run: LandscapeRun;
-  mode: 'plane' | 'slice';
-  note: string;
-  axes: [string, string];
-  plane: LandscapePlane;
-  grid: LandscapeGrid;
-  iteration: number;
-  hessian: LandscapeFrame['hessian'];
   phi: Float64Array;
   /** Next grid point to compute (row order). */
   next: number;
