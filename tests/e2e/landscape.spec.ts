@@ -182,17 +182,25 @@ test('the landscape updates after the target moves: the bowl re-centres on the n
   expect(target.y).toBeGreaterThan(0);
   // Focusing the target scrolled the chart into view; the landscape is computed only while on screen.
   await page.locator('.card.landscape').scrollIntoViewIfNeeded();
-  // The new optimum: 9 u1 = x̂, 9 u2 - 352.8 = ŷ.
-  const star: [number, number] = [target.x / 9, (target.y + 352.8) / 9];
+  // The new optimum: 9 u1 = x̂, 9 u2 - 352.8 = ŷ. Read each time (the key presses may still be landing,
+  // one per animation frame), as is the grid's spacing (the new grid's box may differ).
   await expect
     .poll(
       async () => {
+        const t = await page.evaluate(
+          () =>
+            (
+              window as unknown as { __stc: { state(): { targets: { x: number; y: number }[] } } }
+            ).__stc.state().targets[0]!,
+        );
+        const star: [number, number] = [t.x / 9, (t.y + 352.8) / 9];
         const c = await bowlCentre(page);
-        return c ? Math.max(Math.abs(c[0] - star[0]), Math.abs(c[1] - star[1])) : Infinity;
+        const miss = c ? Math.max(Math.abs(c[0] - star[0]), Math.abs(c[1] - star[1])) : Infinity;
+        return miss / (await gridSpacing(page));
       },
-      { timeout: 10_000, message: 'the contours centre on the moved target’s optimum' },
+      { timeout: 10_000, message: 'the contours centre on the moved target’s optimum (in grid spacings)' },
     )
-    .toBeLessThan(await gridSpacing(page));
+    .toBeLessThan(1);
   // And the path is the new run's, ending at the current iterate.
   const path = (await landscapeTraces(page)).find((t) => t.name === 'path')!;
   expect(path.customdata[0]).toBe(0);
