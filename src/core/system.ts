@@ -1,0 +1,257 @@
+/**
+ * The System seam: everything a physical system declares so that the rest of the app (optimizers,
+ * gradient methods and checks, the stability estimate, the table, the worker, the charts, the CLI and
+ * the scenario format) works on it without knowing which system it is. This is the lecture's step 1
+ * in code: a discretized system x_{i+1} = S(x_i, a_i), here with its derivatives as products.
+ *
+ * A system is a module under src/core/systems/ exporting one `System` value, listed in the registry
+ * (src/core/systems/index.ts). Nothing else may need to change to add one (a test registers a made-up
+ * system with nx = 6 to prove it).
+ *
+ * Three layers:
+ *   ParamSpec  one row of the system's parameter table (name, unit, default, range, plain words). The
+ *              scenario validation and its messages, the app's fields and help texts, the CLI's
+ *              `--param name=value` flags and a section of docs/model.md are generated from the table,
+ *              so a range exists in exactly one place (src/core/params.ts reads it).
+ *   System     the description: id, title, parameter table, control modes, and `compile`.
+ *   Model      one compiled parameter set: the sizes (nx, na), the body layout, and the kernels.
+ *
+ * Kernels (on Model) follow the point mass's conventions (src/core/systems/pointMass.ts):
+ * - flat Float64Arrays with stride nx for states (x_i = x[nx i .. nx i + nx - 1]) and stride na for
+ *   per-step inputs (a_i = a[ao + na i ..]);
+ * - allocation-free and alias-safe (read inputs into locals or scratch owned by the model before
+ *   writing, so an output may be the same region as an input);
+ * - every function beside its derivative, and derivatives as products only: a tangent (Jacobian-vector)
+ *   and an adjoint (vector-Jacobian) kernel. No dense Jacobians: a rope has hundreds of states.
+ * - sweeps run a stretch of steps (between two keyframes) in one call, so the hot loops keep their
+ *   state in locals and one polymorphic call per stretch costs nothing measurable. The per-step kernels
+ *   are the tests' oracles for the sweeps.
+ */
+import type { ControlMode } from './scenario.ts';
+
+/** A system's registry key, as written in scenario files (`"system": "bounce"`). */
+export type SystemId = string;
+
+/** Fields shared by every parameter row. */
+interface ParamBase {
+  /** Key in `Scenario.params`, in JSON files and links, and in the CLI's `--param name=value`. */
+  readonly name: string;
+  /** Short label for the app's field, e.g. 'Gravity g'. */
+  readonly label: string;
+  /** SI unit as shown, e.g. 'm/s²', '1/m'; '' when dimensionless. */
+  readonly unit: string;
+  /** One or two plain sentences: the field's help text and the docs' description. */
+  readonly describe: string;
+  /** Older CLI flags kept as aliases of `--param name=…`, e.g. ['gravity'] for `--gravity`. */
+  readonly cliAliases?: readonly string[];
+}
+
+/** A scalar parameter in [min, max] (exclusive at min when minExclusive). */
+export interface NumberParam extends ParamBase {
+  readonly kind: 'number';
+  readonly default: number;
+  readonly min: number;
+  readonly max: number;
+  readonly minExclusive?: boolean;
+  /** Whole numbers only (e.g. a particle count). */
+  readonly integer?: boolean;
+}
+
+/** A 2-vector parameter, each component in [min, max] (e.g. wind [wx, wy] in m/s). */
+export interface PairParam extends ParamBase {
+  readonly kind: 'pair';
+  readonly default: readonly [number, number];
+  readonly min: number;
+  readonly max: number;
+}
+
+/** One of a few named choices (e.g. the contact handling 'toi' | 'naive'). */
+export interface ChoiceParam extends ParamBase {
+  readonly kind: 'choice';
+  readonly default: string;
+  readonly choices: readonly { readonly value: string; readonly label: string; readonly describe: string }[];
+}
+
+export type ParamSpec = NumberParam | PairParam | ChoiceParam;
+
+/** A parameter's value: number, pair or choice, matching its spec's kind. */
+export type ParamValue = number | readonly [number, number] | string;
+
+/** A system's parameter values by name (validated: every name of the table present, each in range). */
+export type ParamValues = Readonly<Record<string, ParamValue>>;
+
+/**
+ * Where one body's position and velocity sit in the state vector (indices into x_i). Keyframes address
+ * a body by its index in `Model.bodies`; the chart draws bodies from this, never from a literal 4.
+ */
+export interface BodyLayout {
+  readonly name: string;
+  readonly x: number;
+  readonly y: number;
+  readonly vx: number;
+  readonly vy: number;
+}
+
+/** A contact found along a trajectory (a bounce), for drawing, the readout and the discontinuity lab. */
+export interface Contact {
+  /** The step i whose update x_i -> x_{i+1} contains the contact. */
+  readonly step: number;
+  /** Fraction of that step at the impact, in [0, 1] (1 for the naive mode, which reflects at the end). */
+  readonly fraction: number;
+  /** Which body (index into Model.bodies). */
+  readonly body: number;
+  /** Which surface: 'floor', 'left wall', 'right wall', 'ledge', ... */
+  readonly surface: string;
+  /** Where, in m. */
+  readonly x: number;
+  readonly y: number;
+}
+
+/** What `compile` needs besides the parameter values. */
+export interface ModelSetup {
+  /** Timestep in s (> 0). */
+  readonly dt: number;
+  readonly params: ParamValues;
+  /** The scenario's control mode: a system may size its per-step input by it (a rope's hand vs forces). */
+  readonly controls: ControlMode;
+}
+
+/**
+ * One compiled system: sizes, layout, and kernels. Parameters live in fields so the hot loops read
+ * them from one object. `na` may be 0 only if the system offers no per-step control mode.
+ */
+export interface Model {
+  /** State size: x_i has nx components. */
+  readonly nx: number;
+  /** Per-step input size: a_i has na components (the god force, or a rope's hand position). */
+  readonly na: number;
+  /** Timestep in s. */
+  readonly dt: number;
+  /** The bodies keyframes and the chart address (at least one). */
+  readonly bodies: readonly BodyLayout[];
+  /** The body a new keyframe addresses by default (0 for one body; a rope's tip). */
+  readonly defaultBody: number;
+  /**
+   * The components of x_0 that the 'initial-velocity' (and 'both') control mode frees, in the order they
+   * take in u. x_0 component velocityIndices[j] is u_j. The point mass: [2, 3].
+   */
+  readonly velocityIndices: Int32Array;
+
+  /**
+   * out[o .. o+nx-1] = the initial state x_0 from the scenario's start (position [x, y] in m of the first
+   * body or the rope's anchor, velocity [vx, vy] in m/s), before controls overwrite velocityIndices.
+   */
+  initialState(
+    out: Float64Array,
+    o: number,
+    position: readonly [number, number],
+    velocity: readonly [number, number],
+  ): Float64Array;
+
+  /** out[o..] = S(x[xo..], a[ao..]). Alias-safe. Returns out. */
+  step(out: Float64Array, o: number, x: Float64Array, xo: number, a: Float64Array, ao: number): Float64Array;
+  /**
+   * Tangent: out[o..] = (dS/dx) dx[dxo..] + (dS/da) da[dao..] at state x[xo..] with input a[ao..]
+   * (`da` null: the input does not move). Alias-safe (out may be dx). Returns out.
+   */
+  stepTangent(
+    out: Float64Array,
+    o: number,
+    x: Float64Array,
+    xo: number,
+    a: Float64Array,
+    ao: number,
+    dx: Float64Array,
+    dxo: number,
+    da: Float64Array | null,
+    dao: number,
+  ): Float64Array;
+  /**
+   * Adjoint: outL[lo..] = (dS/dx)^T l[lio..] and, when outA is given, outA[oa..] = (dS/da)^T l[lio..],
+   * at state x[xo..] with input a[ao..]. Alias-safe (outL may be l).
+   */
+  stepAdjoint(
+    outL: Float64Array,
+    lo: number,
+    outA: Float64Array | null,
+    oa: number,
+    x: Float64Array,
+    xo: number,
+    a: Float64Array,
+    ao: number,
+    l: Float64Array,
+    lio: number,
+  ): void;
+
+  /**
+   * Simulates steps from..to-1 in place in x (stride nx): x_{i+1} = S(x_i, a_i), a_i = inputs[io + stride i ..].
+   * stride 0 with a zero input means no per-step control.
+   */
+  simulateSweep(
+    x: Float64Array,
+    from: number,
+    to: number,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+  ): void;
+  /**
+   * One tangent carried over steps from..to-1 along the stored trajectory x (inputs as in
+   * simulateSweep): dx[o..] <- (dS/dx_i) dx + (dS/da_i) da_i with da_i = da[dao + na i ..], or no input
+   * direction when da is null.
+   */
+  tangentSweep(
+    dx: Float64Array,
+    o: number,
+    x: Float64Array,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+    from: number,
+    to: number,
+    da: Float64Array | null,
+    dao: number,
+  ): void;
+  /**
+   * Backwards over steps to-1 .. from: l[lo..] <- (dS/dx_i)^T l and, when outA is given,
+   * outA[oa + na i ..] = (dS/da_i)^T l_{i+1}. On entry l holds the adjoint of x_to, on exit that of
+   * x_from (before step from's own objective terms are added).
+   */
+  adjointSweep(
+    l: Float64Array,
+    lo: number,
+    outA: Float64Array | null,
+    oa: number,
+    x: Float64Array,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+    from: number,
+    to: number,
+  ): void;
+
+  /** Contacts along the trajectory x over steps 0..steps-1 (systems with contacts only). */
+  contacts?(x: Float64Array, inputs: Float64Array, io: number, stride: number, steps: number): Contact[];
+  /**
+   * A dimensionless number that exceeds 1 when the time discretization itself is unstable along the
+   * trajectory (the point mass: max c |v - w| dt; a stiff rope: dt ω_max / 2), with what it measures.
+   */
+  stabilityNumber?(x: Float64Array, steps: number): number;
+  /** Plain words for the stability number, e.g. 'c·|v−w|·dt'. */
+  readonly stabilityLabel?: string;
+}
+
+/** A physical system: the description the registry holds. */
+export interface System {
+  readonly id: SystemId;
+  /** Human title, e.g. 'Point mass', 'Bouncing ball'. */
+  readonly title: string;
+  /** One plain sentence for the system menu and the docs. */
+  readonly describe: string;
+  /** The parameter table (not including N and dt, which every system has). */
+  readonly params: readonly ParamSpec[];
+  /** The control modes this system offers (the first is its default). */
+  readonly controlModes: readonly ControlMode[];
+  /** Compiles validated parameter values; throws only on values validation lets through by mistake. */
+  compile(setup: ModelSetup): Model;
+}
