@@ -27,3 +27,4 @@ export * from './contours.ts';
 export * from './numberFormat.ts';
 export * from './stepSize.ts';
 export * from './lesson.ts';
+export * from './system.ts';

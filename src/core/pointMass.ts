@@ -23,6 +23,8 @@
  * (each entry is bounded by 2c|r|), so at zero relative velocity we use 0, which is exact.
  */
 
+import type { BodyLayout } from './system.ts';
+
 /** State size: x, y, xdot, ydot. */
 export const NX = 4;
 /** Per-step input size: the god force's two acceleration components. */
@@ -47,6 +49,8 @@ export interface PointMassParams {
 export class PointMass2D {
   readonly nx = NX;
   readonly na = NA;
+  /** One body, the ball: position at 0-1, velocity at 2-3 (see system.ts BodyLayout). */
+  readonly bodies: readonly BodyLayout[] = [{ name: 'ball', x: 0, y: 1, vx: 2, vy: 3 }];
   readonly dt: number;
   readonly gravity: number;
   readonly drag: number;

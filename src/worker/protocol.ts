@@ -18,6 +18,16 @@ import type { ConcreteGradientMethod } from '../core/problem.ts';
 import type { Scenario, ValidationError } from '../core/scenario.ts';
 import type { Compromise, StopReason } from '../core/optimizers/optimizer.ts';
 import type { LessonNumbers } from '../core/lesson.ts';
+import type { BodyLayout, Contact } from '../core/system.ts';
+
+/**
+ * How to read a trajectory: x_i = trajectory[nx i .. nx i + nx - 1], and where each body's position and
+ * velocity sit in a state. The UI draws from this, never from a literal 4 (src/core/system.ts).
+ */
+export interface StateLayout {
+  nx: number;
+  bodies: BodyLayout[];
+}
 
 /** Which block of the sensitivity table the UI shows: controls col0..col0+ncols-1 at steps step0..step1-1. */
 export interface SensitivityWindow {
@@ -126,8 +136,12 @@ export interface Frame {
   iteration: number;
   /** Controls u at this iterate (length nu). */
   controls: Float64Array;
-  /** Trajectory x_0..x_N, flat [x, y, xdot, ydot] per step. */
+  /** Trajectory x_0..x_N, flat with stride layout.nx (the point mass: [x, y, xdot, ydot] per step). */
   trajectory: Float64Array;
+  /** The state's size and body layout, for reading `trajectory`. */
+  layout: StateLayout;
+  /** Contacts (bounces) along this trajectory, in step order; empty for systems without contacts. */
+  contacts: Contact[];
   objective: number;
   gradient: Float64Array;
   gradientNorm: number;
@@ -182,6 +196,8 @@ export interface Recalled {
   iterate: {
     controls: Float64Array;
     trajectory: Float64Array;
+    layout: StateLayout;
+    contacts: Contact[];
     objective: number;
     gradient: Float64Array;
     gradientNorm: number;

@@ -53,6 +53,7 @@ import type {
   Recalled,
   SensitivityWindow,
   Speed,
+  StateLayout,
   ToWorker,
 } from './protocol.ts';
 import { frameTransferables, landscapeTransferables, recalledTransferables } from './protocol.ts';
@@ -254,6 +255,11 @@ interface Run {
 }
 
 const GRADIENT_METHODS: readonly ConcreteGradientMethod[] = ['forward', 'adjoint', 'fd'];
+
+/** The frame's reading guide for the trajectory: state size and bodies, from the compiled model. */
+function stateLayout(p: Problem): StateLayout {
+  return { nx: p.model.nx, bodies: p.model.bodies.map((b) => ({ ...b })) };
+}
 
 /**
  * v if finite, else the overflow sentinel ±Number.MAX_VALUE (NaN -> +MAX_VALUE): the guard that keeps
@@ -559,6 +565,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       iteration: o.iteration,
       controls: finiteArray(o.u.slice()),
       trajectory: finiteArray(p.x.slice()),
+      layout: stateLayout(p),
+      contacts: [],
       objective: finite(o.objective),
       gradient: finiteArray(o.gradient.slice()),
       gradientNorm: finite(o.gradientNorm),
@@ -644,6 +652,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       reply.iterate = {
         controls: finiteArray(u),
         trajectory: finiteArray(p.x.slice()),
+        layout: stateLayout(p),
+        contacts: [],
         objective: finite(objective),
         gradient: finiteArray(gradient),
         gradientNorm: finite(Math.sqrt(gg)),
