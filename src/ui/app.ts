@@ -33,6 +33,8 @@ import { FIELDS, changedFields, checkFields, fieldTextOf } from './fields.ts';
 import { download, slug } from './files.ts';
 import { Keyboard, renderShortcutList } from './keymap.ts';
 import { Metrics } from './metrics.ts';
+import { bodyPosition, bodyX, bodyY, isWholeArc, stateCount } from './stateLayout.ts';
+import type { KeyframeLike } from './stateLayout.ts';
 import type { KeyframeKey } from './objectiveEditing.ts';
 import {
   appendKeyframeTexts,
@@ -541,8 +543,10 @@ export class App {
       state: () => {
         const f = store.frame;
         const arc: number[][] = [];
+        // Body 0's positions (the ball), read through the frame's layout.
         if (f)
-          for (let i = 0; i < f.trajectory.length; i += 4) arc.push([f.trajectory[i]!, f.trajectory[i + 1]!]);
+          for (let i = 0, n1 = stateCount(f.trajectory, f.layout); i < n1; i++)
+            arc.push([bodyX(f.trajectory, f.layout, 0, i), bodyY(f.trajectory, f.layout, 0, i)]);
         return {
           runId: store.runId,
           iteration: f ? f.iteration : null,
@@ -954,6 +958,7 @@ export class App {
         performance.now(),
         f?.runId ?? -1,
         f?.trajectory ?? null,
+        f?.layout ?? null,
         f?.iterationsPerSecond ?? 0,
       );
     }
@@ -1081,7 +1086,7 @@ export class App {
     if (s.selectedKeyframe !== k) this.selectKeyframe(k);
     s.fieldTexts['target-x'] = String(x);
     s.fieldTexts['target-y'] = String(y);
-    this.metrics.move(time, x, y, key.step, s.runId + (this.pendingRun ? 1 : 0));
+    this.metrics.move(time, x, y, key.step, s.runId + (this.pendingRun ? 1 : 0), (key as KeyframeLike).body);
     this.applyFields();
   }
 
@@ -1230,15 +1235,17 @@ export class App {
         break;
       }
     }
-    const traj = s.frame?.trajectory;
+    const f = s.frame;
     let x = sc.start.position[0];
     let y = sc.start.position[1];
-    // The arc's point there, when it is a coordinate a scenario may hold (after a divergence it may
-    // be astronomically far: then the start position, which always is).
+    // The arc's point there (body 0's), when it is a coordinate a scenario may hold (after a
+    // divergence it may be astronomically far: then the start position, which always is).
     const inRange = (v: number): boolean => Math.abs(v) <= LIMITS.maxCoordinate;
-    if (traj && traj.length === 4 * (n + 1) && inRange(traj[4 * step]!) && inRange(traj[4 * step + 1]!)) {
-      x = Number(traj[4 * step]!.toPrecision(6));
-      y = Number(traj[4 * step + 1]!.toPrecision(6));
+    const p =
+      f && isWholeArc(f.trajectory, f.layout, n) ? bodyPosition(f.trajectory, f.layout, 0, step) : null;
+    if (p && inRange(p[0]) && inRange(p[1])) {
+      x = Number(p[0].toPrecision(6));
+      y = Number(p[1].toPrecision(6));
     }
     this.useAddedKeyframe(withKeyframe(sc, step, x, y));
   }

@@ -8,7 +8,12 @@
  * extreme of the true one (min/max decimation, the usual way of drawing long signals without losing
  * peaks). Steps in `keepSteps` (keyframes, a highlighted step) and both endpoints are always kept, so
  * what the user aims at is drawn exactly where it is.
+ *
+ * A trajectory is read through its layout (stateLayout.ts): one body's positions are decimated; a
+ * bounding box covers every body.
  */
+import type { StateLayout } from '../worker/protocol.ts';
+import { bodyX, bodyY, stateCount } from './stateLayout.ts';
 
 /** Points of a trajectory to draw, in step order. */
 export interface DecimatedArc {
@@ -22,21 +27,26 @@ export interface DecimatedArc {
 const PER_BUCKET = 4;
 
 /**
- * The points of trajectory `traj` (flat [x, y, vx, vy] per step) to draw: all of them when there are at
- * most `maxPoints`, else at most `maxPoints` chosen by min/max per bucket, plus `keepSteps` and the two
- * endpoints (so the count is at most maxPoints + keepSteps.length + 2). Steps outside 0..N are ignored.
+ * The points of body `body` of trajectory `traj` (flat, stride layout.nx) to draw: all of them when
+ * there are at most `maxPoints`, else at most `maxPoints` chosen by min/max per bucket, plus `keepSteps`
+ * and the two endpoints (so the count is at most maxPoints + keepSteps.length + 2). Steps outside 0..N
+ * are ignored.
  */
 export function decimateTrajectory(
   traj: ArrayLike<number>,
+  layout: StateLayout,
+  body: number,
   maxPoints: number,
   keepSteps: readonly number[] = [],
 ): DecimatedArc {
-  const n1 = Math.floor(traj.length / 4);
+  const n1 = stateCount(traj, layout);
   const out: DecimatedArc = { x: [], y: [], step: [] };
   if (n1 === 0) return out;
+  const xAt = (i: number): number => bodyX(traj, layout, body, i);
+  const yAt = (i: number): number => bodyY(traj, layout, body, i);
   const push = (i: number): void => {
-    out.x.push(traj[4 * i]!);
-    out.y.push(traj[4 * i + 1]!);
+    out.x.push(xAt(i));
+    out.y.push(yAt(i));
     out.step.push(i);
   };
   if (n1 <= Math.max(2, maxPoints)) {
@@ -61,13 +71,13 @@ export function decimateTrajectory(
     let iyMin = i0;
     let iyMax = i0;
     for (let i = i0 + 1; i < i1; i++) {
-      const x = traj[4 * i]!;
-      const y = traj[4 * i + 1]!;
+      const x = xAt(i);
+      const y = yAt(i);
       // NaN never wins a comparison, so a non-finite point is kept only when the whole bucket is.
-      if (x < traj[4 * ixMin]!) ixMin = i;
-      if (x > traj[4 * ixMax]!) ixMax = i;
-      if (y < traj[4 * iyMin + 1]!) iyMin = i;
-      if (y > traj[4 * iyMax + 1]!) iyMax = i;
+      if (x < xAt(ixMin)) ixMin = i;
+      if (x > xAt(ixMax)) ixMax = i;
+      if (y < yAt(iyMin)) iyMin = i;
+      if (y > yAt(iyMax)) iyMax = i;
     }
     chosen.length = 0;
     chosen.push(ixMin, ixMax, iyMin, iyMax);
@@ -135,7 +145,7 @@ export function decimateSeries(
  */
 export const MAX_BOUNDED_COORDINATE = 1e12;
 
-/** Bounding box of a trajectory's drawable points, |x|, |y| <= MAX_BOUNDED_COORDINATE (x0 > x1 when it has none). */
+/** Bounding box of drawable points, |x|, |y| <= MAX_BOUNDED_COORDINATE (x0 > x1 when it has none). */
 export interface Bounds {
   x0: number;
   x1: number;
@@ -143,19 +153,23 @@ export interface Bounds {
   y1: number;
 }
 
-export function trajectoryBounds(traj: ArrayLike<number>): Bounds {
+/** The bounding box of every body's drawable positions along trajectory `traj`. */
+export function trajectoryBounds(traj: ArrayLike<number>, layout: StateLayout): Bounds {
   let x0 = Infinity;
   let x1 = -Infinity;
   let y0 = Infinity;
   let y1 = -Infinity;
-  for (let i = 0; i + 1 < traj.length; i += 4) {
-    const x = traj[i]!;
-    const y = traj[i + 1]!;
-    if (!(Math.abs(x) <= MAX_BOUNDED_COORDINATE && Math.abs(y) <= MAX_BOUNDED_COORDINATE)) continue;
-    if (x < x0) x0 = x;
-    if (x > x1) x1 = x;
-    if (y < y0) y0 = y;
-    if (y > y1) y1 = y;
+  const n1 = stateCount(traj, layout);
+  for (let b = 0; b < layout.bodies.length; b++) {
+    for (let i = 0; i < n1; i++) {
+      const x = bodyX(traj, layout, b, i);
+      const y = bodyY(traj, layout, b, i);
+      if (!(Math.abs(x) <= MAX_BOUNDED_COORDINATE && Math.abs(y) <= MAX_BOUNDED_COORDINATE)) continue;
+      if (x < x0) x0 = x;
+      if (x > x1) x1 = x;
+      if (y < y0) y0 = y;
+      if (y > y1) y1 = y;
+    }
   }
   return { x0, x1, y0, y1 };
 }
@@ -170,15 +184,18 @@ const bounded = new WeakMap<ArrayLike<number>, Bounds>();
 /** decimateTrajectory, remembered per trajectory array, budget and kept steps. Treat the result as read-only. */
 export function decimateTrajectoryCached(
   traj: Float64Array,
+  layout: StateLayout,
+  body: number,
   maxPoints: number,
   keepSteps: readonly number[] = [],
 ): DecimatedArc {
   let byKey = decimated.get(traj);
   if (!byKey) decimated.set(traj, (byKey = new Map<string, DecimatedArc>()));
-  const key = `${maxPoints}|${keepSteps.join(',')}`;
+  // The layout is the trajectory's own (it came in the same frame): the body and budget key the rest.
+  const key = `${body}|${maxPoints}|${keepSteps.join(',')}`;
   let d = byKey.get(key);
   if (!d) {
-    d = decimateTrajectory(traj, maxPoints, keepSteps);
+    d = decimateTrajectory(traj, layout, body, maxPoints, keepSteps);
     // A few keys per trajectory at most (the arc's, the ghosts'); a highlight sweep must not grow it.
     if (byKey.size > 8) byKey.clear();
     byKey.set(key, d);
@@ -187,8 +204,8 @@ export function decimateTrajectoryCached(
 }
 
 /** trajectoryBounds, remembered per trajectory array. */
-export function trajectoryBoundsCached(traj: Float64Array): Bounds {
+export function trajectoryBoundsCached(traj: Float64Array, layout: StateLayout): Bounds {
   let b = bounded.get(traj);
-  if (!b) bounded.set(traj, (b = trajectoryBounds(traj)));
+  if (!b) bounded.set(traj, (b = trajectoryBounds(traj, layout)));
   return b;
 }

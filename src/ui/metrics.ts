@@ -4,6 +4,8 @@
  * latency to the first drawn frame whose arc meets the moved target. Cheap enough to stay on always.
  */
 import { ON_TARGET_TOLERANCE } from './settings.ts';
+import type { StateLayout } from '../worker/protocol.ts';
+import { bodyIndex, bodyPosition } from './stateLayout.ts';
 
 /**
  * Most records kept per series, the oldest dropped first: about a minute of frames at 60 per second,
@@ -22,6 +24,8 @@ interface Move {
   x: number;
   y: number;
   step: number;
+  /** The body the moved keyframe addresses (index into the layout's bodies). */
+  body: number;
   /** Runs up to this id started before the move; only a later run can answer it. */
   runIdBefore: number;
   done: boolean;
@@ -58,18 +62,19 @@ export class Metrics {
     this.lastMove = null;
   }
 
-  move(time: number, x: number, y: number, step: number, runIdBefore: number): void {
+  move(time: number, x: number, y: number, step: number, runIdBefore: number, body = 0): void {
     this.movesRecorded++;
-    this.lastMove = { time, x, y, step, runIdBefore, done: false };
+    this.lastMove = { time, x, y, step, body, runIdBefore, done: false };
   }
 
-  /** Records a drawn frame; `trajectory` and `runId` are the frame's, `now` is performance.now(). */
+  /** Records a drawn frame; `trajectory`, its `layout` and `runId` are the frame's, `now` is performance.now(). */
   drawn(
     rafTime: number,
     work: number,
     now: number,
     runId: number,
     trajectory: Float64Array | null,
+    layout: StateLayout | null,
     rate: number,
   ): void {
     this.framesDrawn++;
@@ -78,9 +83,9 @@ export class Metrics {
     if (rate > 0) record(this.workerRates, rate);
     const m = this.lastMove;
     if (!m || m.done || !trajectory || runId <= m.runIdBefore) return;
-    const px = trajectory[4 * m.step];
-    const py = trajectory[4 * m.step + 1];
-    if (px === undefined || py === undefined) return;
+    const p = layout ? bodyPosition(trajectory, layout, bodyIndex(layout, m.body), m.step) : null;
+    if (!p) return;
+    const [px, py] = p;
     if (Math.hypot(px - m.x, py - m.y) <= ON_TARGET_TOLERANCE) {
       m.done = true;
       record(this.dragLatencies, now - m.time);

@@ -216,7 +216,13 @@ export class AppStore {
     }
     const previous = this.frame;
     if (!allFinite(f.trajectory) && previous) {
-      f = { ...f, trajectory: previous.trajectory, controls: previous.controls };
+      f = {
+        ...f,
+        trajectory: previous.trajectory,
+        layout: previous.layout,
+        contacts: previous.contacts,
+        controls: previous.controls,
+      };
     }
     if (previous && previous.trajectory !== f.trajectory && previous.iteration !== f.iteration) {
       this.ghosts.push(previous.trajectory);
@@ -261,7 +267,10 @@ export class AppStore {
       ...live,
       iteration: m.iteration,
       controls: it.controls,
+      // The recalled arc with its own layout (the live one's when the recalled arc blew up).
       trajectory: allFinite(it.trajectory) ? it.trajectory : live.trajectory,
+      layout: allFinite(it.trajectory) ? it.layout : live.layout,
+      contacts: allFinite(it.trajectory) ? it.contacts : live.contacts,
       objective: it.objective,
       gradient: it.gradient,
       gradientNorm: it.gradientNorm,

@@ -5,12 +5,9 @@
  * and the objective. The core's formatters then write it as Markdown or LaTeX with the same digits
  * as `cli table --format md|latex` and the table on screen (numberFormat.ts).
  */
-import { STATE_ROW_NAMES } from '../core/index.ts';
 import type { TableBlock } from '../core/index.ts';
 import type { Frame, SensitivityWindow } from '../worker/protocol.ts';
-
-/** Entries of the state per timestep on the wire (x, y, xdot, ydot; protocol.ts). */
-const STATE_SIZE = STATE_ROW_NAMES.length;
+import { stateNames } from './stateLayout.ts';
 
 /**
  * The block of the shown window, or null when the frame does not hold that window's sensitivities
@@ -24,22 +21,24 @@ export function shownBlock(f: Frame, win: SensitivityWindow): TableBlock | null 
     if (sw.step1 < win.step1) return null;
   }
   const steps = win.step1 - win.step0;
+  // Entries of the state per timestep on the wire: the frame's layout.nx (protocol.ts).
+  const nx = f.layout.nx;
+  const names = stateNames(f.layout);
   const rows: TableBlock['rows'] = [];
-  for (let r = 0; r < STATE_SIZE; r++) {
+  for (let r = 0; r < nx; r++) {
     const values: number[] = [];
-    for (let c = 0; c < steps; c++) values.push(f.trajectory[STATE_SIZE * (win.step0 + c) + r]!);
-    rows.push({ label: STATE_ROW_NAMES[r]!, values });
+    for (let c = 0; c < steps; c++) values.push(f.trajectory[nx * (win.step0 + c) + r]!);
+    rows.push({ label: names[r]!, values });
   }
   const gradientRow: number[] = [];
   const gradient: number[] = [];
   for (let jj = 0; jj < win.ncols; jj++) {
     gradientRow.push(rows.length);
     gradient.push(f.gradient[win.col0 + jj]!);
-    for (let r = 0; r < STATE_SIZE; r++) {
+    for (let r = 0; r < nx; r++) {
       const values: number[] = [];
-      for (let c = 0; c < steps; c++)
-        values.push(f.sensitivities!.values[(c * sw!.ncols + jj) * STATE_SIZE + r]!);
-      rows.push({ label: `d${STATE_ROW_NAMES[r]!}/dc${win.col0 + jj + 1}`, values });
+      for (let c = 0; c < steps; c++) values.push(f.sensitivities!.values[(c * sw!.ncols + jj) * nx + r]!);
+      rows.push({ label: `d${names[r]!}/dc${win.col0 + jj + 1}`, values });
     }
   }
   return { iteration: f.iteration, rows, gradient, objective: f.objective, gradientRow, step0: win.step0 };

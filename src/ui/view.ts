@@ -13,6 +13,8 @@
  *    overflow sentinel, or NaN) is ignored, and a view that would not be finite falls back to the
  *    targets and the start, which are always valid coordinates.
  */
+import type { StateLayout } from '../worker/protocol.ts';
+import { bodyX, bodyY, stateCount } from './stateLayout.ts';
 
 /** An axis-aligned box in data units (m): x0 ≤ x1 and y0 ≤ y1 once it holds a point. */
 export interface Box {
@@ -59,15 +61,17 @@ export function addBox(b: Box, other: Box): Box {
 const trajectoryBoxes = new WeakMap<ArrayLike<number>, Box>();
 
 /**
- * Bounding box of a trajectory's drawable points (x_i at 4i, y_i at 4i+1), remembered per array: a
- * frame's trajectory is looked at every display frame, as the arc and then as a ghost, and at
- * N = 100,000 it has 100,001 points. Treat the result as read-only.
+ * Bounding box of a trajectory's drawable points (every body's positions, read through the layout),
+ * remembered per array: a frame's trajectory is looked at every display frame, as the arc and then as
+ * a ghost, and at N = 100,000 it has 100,001 points. Treat the result as read-only.
  */
-export function trajectoryBox(traj: Float64Array): Box {
+export function trajectoryBox(traj: Float64Array, layout: StateLayout): Box {
   let b = trajectoryBoxes.get(traj);
   if (!b) {
     b = emptyBox();
-    for (let i = 0; i + 1 < traj.length; i += 4) addPoint(b, traj[i]!, traj[i + 1]!);
+    const n1 = stateCount(traj, layout);
+    for (let body = 0; body < layout.bodies.length; body++)
+      for (let i = 0; i < n1; i++) addPoint(b, bodyX(traj, layout, body, i), bodyY(traj, layout, body, i));
     trajectoryBoxes.set(traj, b);
   }
   return b;

@@ -50,7 +50,7 @@ export interface LessonRequest {
 export interface PredictedArc {
   /** The iteration k - 1 it was made at; the frame's iteration k is the re-simulated arc it predicts. */
   fromIteration: number;
-  /** Flat [x, y, xdot, ydot] per step, N + 1 states. */
+  /** N + 1 states, flat with the frame's stride layout.nx (the point mass: [x, y, xdot, ydot]). */
   trajectory: Float64Array;
   /** max_i |predicted p_i - re-simulated p_i| in m. */
   maxGap: number;
@@ -171,7 +171,7 @@ export interface Frame {
   dragStepNumber: number;
   /** Worker iterations per second over the last second. */
   iterationsPerSecond: number;
-  /** The requested sensitivity block: [((i - step0) * ncols + jj) * 4 + r] = dx_i[r]/du_{col0+jj}; or null. */
+  /** The requested sensitivity block: [((i - step0) * ncols + jj) * nx + r] = dx_i[r]/du_{col0+jj}; or null. */
   sensitivities: { window: SensitivityWindow; values: Float64Array } | null;
   /**
    * The lesson panel's numbers at this iterate (src/core/lesson.ts): null when no lesson is requested,

@@ -9,6 +9,7 @@ import {
   trajectoryBounds,
   trajectoryBoundsCached,
 } from '../../src/ui/decimate.ts';
+import { POINT_MASS_LAYOUT as PM } from '../../src/ui/stateLayout.ts';
 
 /** A ballistic-looking trajectory of n1 points with a wiggle, flat [x, y, vx, vy]. */
 function trajectory(n1: number): Float64Array {
@@ -26,7 +27,7 @@ function trajectory(n1: number): Float64Array {
 describe('decimateTrajectory', () => {
   it('keeps every point of a short arc, in order', () => {
     const t = trajectory(10);
-    const d = decimateTrajectory(t, 2000, [9]);
+    const d = decimateTrajectory(t, PM, 0, 2000, [9]);
     expect(d.step).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8, 9]);
     expect(d.x[3]).toBe(t[12]);
     expect(d.y[3]).toBe(t[13]);
@@ -36,7 +37,7 @@ describe('decimateTrajectory', () => {
     const n1 = 100_001;
     const t = trajectory(n1);
     const keep = [12_345, 50_000, 77_777, 99_999, 100_000];
-    const d = decimateTrajectory(t, 2000, keep);
+    const d = decimateTrajectory(t, PM, 0, 2000, keep);
     expect(d.x.length).toBeLessThanOrEqual(2000 + keep.length + 2);
     expect(d.x.length).toBeGreaterThan(1000);
     expect(d.x.length).toBe(d.y.length);
@@ -64,7 +65,7 @@ describe('decimateTrajectory', () => {
     // A one-step spike that stride sampling would miss.
     t[4 * 31_337 + 1] = 500;
     t[4 * 4_242] = -300;
-    const d = decimateTrajectory(t, 1000);
+    const d = decimateTrajectory(t, PM, 0, 1000);
     let xmin = Infinity;
     let xmax = -Infinity;
     let ymin = Infinity;
@@ -85,11 +86,11 @@ describe('decimateTrajectory', () => {
   });
 
   it('ignores keep steps outside the trajectory and handles the empty case', () => {
-    const d = decimateTrajectory(trajectory(5000), 100, [-1, 5000, 2.5, 10]);
+    const d = decimateTrajectory(trajectory(5000), PM, 0, 100, [-1, 5000, 2.5, 10]);
     expect(d.step).toContain(10);
     expect(d.step).not.toContain(5000);
     expect(d.x.length).toBeLessThanOrEqual(103);
-    expect(decimateTrajectory(new Float64Array(0), 100)).toEqual({ x: [], y: [], step: [] });
+    expect(decimateTrajectory(new Float64Array(0), PM, 0, 100)).toEqual({ x: [], y: [], step: [] });
   });
 });
 
@@ -122,15 +123,15 @@ describe('trajectoryBounds and the cached forms', () => {
       x0 = Math.min(x0, t[4 * i]!);
       y1 = Math.max(y1, t[4 * i + 1]!);
     }
-    const b = trajectoryBounds(t);
+    const b = trajectoryBounds(t, PM);
     expect(b.x0).toBe(x0);
     expect(b.y1).toBe(y1);
-    expect(trajectoryBoundsCached(t)).toEqual(b);
-    expect(trajectoryBoundsCached(t)).toBe(trajectoryBoundsCached(t));
-    const d = decimateTrajectoryCached(t, 100, [500]);
-    expect(decimateTrajectoryCached(t, 100, [500])).toBe(d);
-    expect(decimateTrajectoryCached(t, 100, [501])).not.toBe(d);
-    expect(d).toEqual(decimateTrajectory(t, 100, [500]));
-    expect(trajectoryBounds(new Float64Array(0)).x0).toBe(Infinity);
+    expect(trajectoryBoundsCached(t, PM)).toEqual(b);
+    expect(trajectoryBoundsCached(t, PM)).toBe(trajectoryBoundsCached(t, PM));
+    const d = decimateTrajectoryCached(t, PM, 0, 100, [500]);
+    expect(decimateTrajectoryCached(t, PM, 0, 100, [500])).toBe(d);
+    expect(decimateTrajectoryCached(t, PM, 0, 100, [501])).not.toBe(d);
+    expect(d).toEqual(decimateTrajectory(t, PM, 0, 100, [500]));
+    expect(trajectoryBounds(new Float64Array(0), PM).x0).toBe(Infinity);
   });
 });

@@ -14,6 +14,7 @@ import {
 } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
 import { trajectoryBounds } from '../../src/ui/decimate.ts';
+import { POINT_MASS_LAYOUT as PM } from '../../src/ui/stateLayout.ts';
 import { RestartGuard, Watchdog } from '../../src/ui/watchdog.ts';
 
 describe('Watchdog', () => {
@@ -107,8 +108,8 @@ describe('view bounds', () => {
   test('skip the overflow sentinel and blow-up points, keep the finite rest', () => {
     const M = Number.MAX_VALUE;
     const traj = new Float64Array([0, 0, 1, 40, 5, 3, 0, 0, M, -M, 0, 0, 2e12, 1, 0, 0, -1, 7, 0, 0]);
-    expect(trajectoryBounds(traj)).toEqual({ x0: -1, x1: 5, y0: 0, y1: 7 });
-    const all = trajectoryBounds(new Float64Array([M, M, 0, 0, -M, NaN, 0, 0]));
+    expect(trajectoryBounds(traj, PM)).toEqual({ x0: -1, x1: 5, y0: 0, y1: 7 });
+    const all = trajectoryBounds(new Float64Array([M, M, 0, 0, -M, NaN, 0, 0]), PM);
     expect(all.x0 > all.x1).toBe(true); // none: the caller ignores the arc
   });
 });

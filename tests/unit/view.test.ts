@@ -15,6 +15,7 @@ import {
   targetLabels,
   trajectoryBox,
 } from '../../src/ui/view.ts';
+import { POINT_MASS_LAYOUT as PM } from '../../src/ui/stateLayout.ts';
 import { launchOptions, scenarioFromHash, withLaunchParam, hashOf } from '../../src/ui/urlState.ts';
 
 const FREE: ViewOptions = { padding: 0.12, minExtent: 1, minAspect: 0.1, shrinkBelow: 0.35, equal: false };
@@ -33,7 +34,7 @@ describe('fitView', () => {
   it('fits the lecture arc and target with 12% padding on each axis (the arc fills the plot)', () => {
     const traj = lectureArc();
     // y_i = 40 i − 9.8 i(i−1)/2: top y_5 = 102, y_9 = 7.2; x_i = i.
-    const b = trajectoryBox(traj);
+    const b = trajectoryBox(traj, PM);
     expect(b.x0).toBe(0);
     expect(b.x1).toBe(9);
     expect(b.y0).toBe(0);
@@ -105,7 +106,7 @@ describe('nextView', () => {
       traj[4 * i] = x;
       traj[4 * i + 1] = ys[i]!;
     });
-    const b = trajectoryBox(traj);
+    const b = trajectoryBox(traj, PM);
     // 1e9 m is drawable (≤ 1e12) but its y, −1e13, is not: that point is left out whole.
     expect(b).toEqual({ x0: 0, x1: 40, y0: -60, y1: 8 });
     const t = box(20, 20, 5, 5);

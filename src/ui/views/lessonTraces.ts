@@ -9,6 +9,7 @@
 import type { Data, Layout } from 'plotly.js-dist-min';
 import type { AppStore } from '../store.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
+import { bodyX, bodyY, stateCount } from '../stateLayout.ts';
 import { MAX_ARC_POINTS } from '../settings.ts';
 import { FONT, LESSON_COLORS } from '../theme.ts';
 
@@ -43,15 +44,17 @@ export function labelledSteps(n: number, max = MAX_TIMESTEP_LABELS): number[] {
 
 /** The arc's dots numbered i = 0..N (thinned when N is large). Emphasised on lesson step 1. */
 export function timestepTrace(store: AppStore): Data {
-  const traj = store.shownFrame?.trajectory;
+  const frame = store.shownFrame;
   const x: number[] = [];
   const y: number[] = [];
   const text: string[] = [];
-  if (traj) {
-    const n = traj.length / 4 - 1;
+  if (frame) {
+    const { trajectory: traj, layout } = frame;
+    const n = stateCount(traj, layout) - 1;
+    // The lesson follows body 0 (the lecture's ball).
     for (const i of labelledSteps(n)) {
-      const px = traj[4 * i]!;
-      const py = traj[4 * i + 1]!;
+      const px = bodyX(traj, layout, 0, i);
+      const py = bodyY(traj, layout, 0, i);
       if (!drawable(px) || !drawable(py)) continue;
       x.push(px);
       y.push(py);
@@ -109,7 +112,8 @@ export function predictedTrace(store: AppStore, keepSteps: readonly number[]): D
   const p = store.predicted;
   if (!store.showPredicted || !f || !p || p.fromIteration !== f.iteration - 1) return null;
   if (p.trajectory.length !== f.trajectory.length) return null;
-  const pts = decimateTrajectoryCached(p.trajectory, MAX_ARC_POINTS, keepSteps);
+  // The prediction has the shown frame's layout (the same run's states, x_i + (dx_i/du) Δu).
+  const pts = decimateTrajectoryCached(p.trajectory, f.layout, 0, MAX_ARC_POINTS, keepSteps);
   const few = pts.x.length <= PREDICTED_MARKERS;
   return {
     type: 'scatter',

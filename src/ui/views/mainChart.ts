@@ -51,6 +51,16 @@ import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View } from '../view.ts';
 import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
 import { addLessonTraces, lessonLayout } from './lessonTraces.ts';
+import type { StateLayout } from '../../worker/protocol.ts';
+import {
+  arcBodies,
+  bodyX,
+  keyframeBody,
+  bodyY,
+  controlPlaces,
+  isWholeArc,
+  stateCount,
+} from '../stateLayout.ts';
 
 /** Traces the ghost arcs share (each holds GHOST_COUNT / GHOST_TRACES arcs, oldest first). */
 const GHOST_TRACES = 3;
@@ -60,17 +70,44 @@ const finiteOr = (v: number, fallback: number): number => (Number.isFinite(v) ? 
 // ---- Decimation (src/ui/decimate.ts): at N = 100,000 the arc has 100,001 points; at most about
 // maxPoints are drawn, chosen by min/max per bucket, always with the endpoints and `keepSteps`. ----
 
-/** The points of a trajectory to draw, with each point's step (all of them when there are few). */
+/**
+ * The points of a trajectory to draw for the given bodies (their arcs one after another, a gap
+ * between two), with each point's step (all of them when there are few).
+ */
 function arcPoints(
   traj: Float64Array,
+  layout: StateLayout,
+  bodies: readonly number[],
   maxPoints: number,
   keepSteps: readonly number[] = [],
-): { x: (number | null)[]; y: (number | null)[]; step: number[] } {
-  const p = decimateTrajectoryCached(traj, maxPoints, keepSteps);
-  if (p.x.every(drawable) && p.y.every(drawable)) return p;
-  // A simulation that blew up (up to the worker's sentinel ±Number.MAX_VALUE, protocol.ts): such points
-  // become gaps (null), never coordinates (fresh arrays: the cached ones stay as they are).
-  return { x: p.x.map(orGap), y: p.y.map(orGap), step: p.step };
+): { x: (number | null)[]; y: (number | null)[]; step: (number | null)[] } {
+  if (bodies.length === 1) {
+    const p = decimateTrajectoryCached(traj, layout, bodies[0]!, maxPoints, keepSteps);
+    if (p.x.every(drawable) && p.y.every(drawable)) return p;
+    // A simulation that blew up (up to the worker's sentinel ±Number.MAX_VALUE, protocol.ts): such points
+    // become gaps (null), never coordinates (fresh arrays: the cached ones stay as they are).
+    return { x: p.x.map(orGap), y: p.y.map(orGap), step: p.step };
+  }
+  const out: { x: (number | null)[]; y: (number | null)[]; step: (number | null)[] } = {
+    x: [],
+    y: [],
+    step: [],
+  };
+  const each = Math.max(2, Math.ceil(maxPoints / bodies.length));
+  for (const b of bodies) {
+    const p = decimateTrajectoryCached(traj, layout, b, each, keepSteps);
+    if (out.x.length > 0) {
+      out.x.push(null);
+      out.y.push(null);
+      out.step.push(null);
+    }
+    for (let i = 0; i < p.x.length; i++) {
+      out.x.push(orGap(p.x[i]!));
+      out.y.push(orGap(p.y[i]!));
+      out.step.push(p.step[i]!);
+    }
+  }
+  return out;
 }
 
 // `drawable` (view.ts): at most 1e12 m; beyond, a point is the blow-up of an unstable simulation (up
@@ -237,9 +274,12 @@ export class MainChart {
     // While a cold run (a new scenario, a reset) has drawn nothing yet, the frame and the ghosts are
     // the previous problem's: their arcs must not size the new scenario's view.
     if (this.store.coldRunId !== -1) return b;
-    const traj = this.store.shownFrame?.trajectory;
-    if (traj) addBox(b, trajectoryBox(traj));
-    for (const g of this.store.shownGhosts) addBox(b, trajectoryBox(g));
+    const frame = this.store.shownFrame;
+    if (frame) {
+      addBox(b, trajectoryBox(frame.trajectory, frame.layout));
+      // The ghosts are earlier iterates of the same run, so of the same layout.
+      for (const g of this.store.shownGhosts) addBox(b, trajectoryBox(g, frame.layout));
+    }
     return b;
   }
 
@@ -276,12 +316,17 @@ export class MainChart {
     const rx: (number | null)[] = [];
     const ry: (number | null)[] = [];
     const traj = frame?.trajectory ?? null;
-    if (traj) {
-      const n1 = traj.length / 4;
+    const layout = frame?.layout ?? null;
+    if (traj && layout) {
+      const n1 = stateCount(traj, layout);
       for (const k of s.keyframes) {
-        if (k.step >= n1 || !drawable(traj[4 * k.step]!) || !drawable(traj[4 * k.step + 1]!)) continue;
-        rx.push(traj[4 * k.step]!, k.position[0], null);
-        ry.push(traj[4 * k.step + 1]!, k.position[1], null);
+        if (k.step >= n1) continue;
+        const body = keyframeBody(layout, k);
+        const px = bodyX(traj, layout, body, k.step);
+        const py = bodyY(traj, layout, body, k.step);
+        if (!drawable(px) || !drawable(py)) continue;
+        rx.push(px, k.position[0], null);
+        ry.push(py, k.position[1], null);
       }
     }
     data.push({
@@ -298,7 +343,11 @@ export class MainChart {
     // The current arc, a marker per timestep.
     const keepSteps = s.keyframes.map((k) => k.step);
     if (store.highlightStep !== null) keepSteps.push(store.highlightStep);
-    const pts = traj ? arcPoints(traj, MAX_ARC_POINTS, keepSteps) : { x: [], y: [], step: [] };
+    const bodies = layout ? arcBodies(layout, s.keyframes) : [0];
+    const pts =
+      traj && layout
+        ? arcPoints(traj, layout, bodies, MAX_ARC_POINTS, keepSteps)
+        : { x: [], y: [], step: [] };
     const markers = pts.x.length <= MAX_ARC_MARKERS + 1;
     data.push({
       type: 'scatter',
@@ -359,14 +408,14 @@ export class MainChart {
     });
 
     const hs = store.highlightStep;
-    if (traj && hs !== null && hs >= 0 && 4 * hs + 1 < traj.length) {
+    if (traj && layout && hs !== null && hs >= 0 && hs < stateCount(traj, layout)) {
       data.push({
         type: 'scatter',
         mode: 'text+markers',
         name: 'highlight',
-        x: [traj[4 * hs]!],
-        y: [traj[4 * hs + 1]!],
-        text: [`step ${hs}`],
+        x: bodies.map((b) => bodyX(traj, layout, b, hs)),
+        y: bodies.map((b) => bodyY(traj, layout, b, hs)),
+        text: bodies.map(() => `step ${hs}`),
         textposition: 'bottom right',
         textfont: { color: COLORS.highlightText, size: FONT.size },
         marker: { symbol: 'circle-open', size: 22, color: COLORS.highlight, line: { width: 4 } },
@@ -388,6 +437,9 @@ export class MainChart {
   private ghostData(now: number): Data[] {
     const st = chartStyle(this.store.presenting);
     const ghosts = this.store.shownGhosts;
+    // Ghosts are earlier iterates of the shown run: read with its layout, for the bodies the arc shows.
+    const layout = this.store.shownFrame?.layout ?? null;
+    const bodies = layout ? arcBodies(layout, this.store.scenario.keyframes) : [0];
     const newest = ghosts[ghosts.length - 1] ?? null;
     if (newest === this.ghostNewest) {
       this.ghostsDeferred = false;
@@ -407,8 +459,8 @@ export class MainChart {
       const gy: (number | null)[] = [];
       for (let j = 0; j < perTrace; j++) {
         const traj = ghosts[ghosts.length - GHOST_COUNT + g * perTrace + j];
-        if (!traj) continue;
-        const p = arcPoints(traj, GHOST_POINTS);
+        if (!traj || !layout) continue;
+        const p = arcPoints(traj, layout, bodies, GHOST_POINTS);
         if (gx.length > 0) {
           gx.push(null);
           gy.push(null);
@@ -447,20 +499,26 @@ export class MainChart {
     const y: (number | null)[] = [];
     const text: string[] = [];
     const n = s.steps;
-    const offset = s.controls === 'forces' ? 0 : 2;
+    // a_i = u[offset + na i ..]; drawn as an arrow only when it is a 2-D force (na = 2) on body 0.
+    const places = controlPlaces(s.controls, n);
+    const offset = places.forceOffset;
+    const na = places.forceStride;
     const u = frame?.controls;
     const traj = frame?.trajectory;
+    const layout = frame?.layout;
     if (
-      s.controls !== 'initial-velocity' &&
+      offset >= 0 &&
+      na === 2 &&
       u &&
       traj &&
-      u.length === offset + 2 * n &&
-      traj.length === 4 * (n + 1)
+      layout &&
+      u.length === places.nu &&
+      isWholeArc(traj, layout, n)
     ) {
       const stride = Math.max(1, Math.ceil(n / MAX_FORCE_ARROWS));
       let maxA = 0;
       for (let i = 0; i < n; i += stride) {
-        const a = Math.hypot(u[offset + 2 * i]!, u[offset + 2 * i + 1]!);
+        const a = Math.hypot(u[offset + na * i]!, u[offset + na * i + 1]!);
         if (Number.isFinite(a) && a > maxA) maxA = a;
       }
       const v = this.view ?? this.contentBox();
@@ -470,10 +528,10 @@ export class MainChart {
       const hc = Math.cos((25 * Math.PI) / 180);
       const hs = Math.sin((25 * Math.PI) / 180);
       for (let i = 0; i < n && scale > 0; i += stride) {
-        const ax = u[offset + 2 * i]!;
-        const ay = u[offset + 2 * i + 1]!;
-        const x0 = traj[4 * i]!;
-        const y0 = traj[4 * i + 1]!;
+        const ax = u[offset + na * i]!;
+        const ay = u[offset + na * i + 1]!;
+        const x0 = bodyX(traj, layout, 0, i);
+        const y0 = bodyY(traj, layout, 0, i);
         const dx = ax * scale;
         const dy = ay * scale;
         const len = Math.hypot(dx, dy);
@@ -513,9 +571,10 @@ export class MainChart {
     const frame = this.store.shownFrame;
     let vx = s.start.velocity[0];
     let vy = s.start.velocity[1];
-    if (frame && s.controls !== 'forces' && frame.controls.length >= 2) {
-      vx = finiteOr(frame.controls[0]!, vx);
-      vy = finiteOr(frame.controls[1]!, vy);
+    const vo = controlPlaces(s.controls, s.steps).velocityOffset;
+    if (frame && vo >= 0 && frame.controls.length >= vo + 2) {
+      vx = finiteOr(frame.controls[vo]!, vx);
+      vy = finiteOr(frame.controls[vo + 1]!, vy);
     }
     // The direction only: scaled by the larger component first, so huge (overflowed) controls give a
     // finite direction instead of Infinity / Infinity.

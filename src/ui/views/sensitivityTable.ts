@@ -11,7 +11,9 @@
  * The table's cells are built once per shape and then only their text changes, so a pointer resting
  * on a column keeps its hover while the numbers stream.
  */
-import { ControlLayout, STATE_ROW_NAMES, TABLE_DIGITS, controlCount } from '../../core/index.ts';
+import { ControlLayout, TABLE_DIGITS, controlCount } from '../../core/index.ts';
+import type { StateLayout } from '../../worker/protocol.ts';
+import { POINT_MASS_LAYOUT, controlPlaces, stateNames } from '../stateLayout.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
 import { PRESENT_TABLE_DIGITS } from '../settings.ts';
@@ -87,11 +89,12 @@ export class SensitivityTable {
           col0 = Math.min(Math.max(0, nu - this.controlColumns), col0 + this.controlColumns);
           break;
         case 'forces-here': {
-          // The force acting from the first shown step: a_{step0} = u[offset + 2 step0 ..].
-          const offset = s.scenario.controls === 'forces' ? 0 : 2;
+          // The force acting from the first shown step: a_{step0} = u[offset + na step0 ..].
+          const places = controlPlaces(s.scenario.controls, s.scenario.steps);
+          if (places.forceOffset < 0) break;
           col0 = Math.min(
             Math.max(0, nu - this.controlColumns),
-            offset + 2 * Math.min(step0, s.scenario.steps - 1),
+            places.forceOffset + places.forceStride * Math.min(step0, s.scenario.steps - 1),
           );
           break;
         }
@@ -136,8 +139,12 @@ export class SensitivityTable {
     const f = s.shownFrame;
     const nu = controlCount(s.scenario);
     const win = s.tableWindow(this.stepColumns, this.controlColumns, nu);
-    const shape = `${win.step0}:${win.step1}:${win.col0}:${win.ncols}:${s.scenario.steps}:${nu}`;
-    if (shape !== this.shape) this.build(win.step0, win.step1, win.col0, win.ncols, nu);
+    // Rows follow the shown frame's state layout (before the first frame: the lecture's point mass).
+    const layout = f?.layout ?? POINT_MASS_LAYOUT;
+    const nx = layout.nx;
+    const rowNames = stateNames(layout);
+    const shape = `${win.step0}:${win.step1}:${win.col0}:${win.ncols}:${s.scenario.steps}:${nu}:${rowNames.join(',')}`;
+    if (shape !== this.shape) this.build(win.step0, win.step1, win.col0, win.ncols, nu, layout);
     this.shape = shape;
 
     const targetSteps = new Set(s.scenario.keyframes.map((k) => k.step));
@@ -166,12 +173,12 @@ export class SensitivityTable {
     const objectiveDigits = s.presenting ? PRESENT_TABLE_DIGITS + 2 : TABLE_DIGITS;
     for (let c = 0; c < win.step1 - win.step0; c++) {
       const i = win.step0 + c;
-      for (let r = 0; r < 4; r++) setText(this.cells[r]![c]!, formatNumber(traj[4 * i + r] ?? NaN, digits));
+      for (let r = 0; r < nx; r++) setText(this.cells[r]![c]!, formatNumber(traj[nx * i + r] ?? NaN, digits));
       for (let jj = 0; jj < win.ncols; jj++) {
-        for (let r = 0; r < 4; r++) {
-          const cell = this.cells[4 + 4 * jj + r]![c]!;
+        for (let r = 0; r < nx; r++) {
+          const cell = this.cells[nx + nx * jj + r]![c]!;
           if (sameWindow && f.sensitivities) {
-            const v = f.sensitivities.values[(c * ncolsBlock + jj) * 4 + r];
+            const v = f.sensitivities.values[(c * ncolsBlock + jj) * nx + r];
             setText(cell, v === undefined ? '' : formatNumber(v, digits));
           } else setText(cell, '…');
         }
@@ -183,7 +190,16 @@ export class SensitivityTable {
     if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, objectiveDigits);
   }
 
-  private build(step0: number, step1: number, col0: number, ncols: number, nu: number): void {
+  private build(
+    step0: number,
+    step1: number,
+    col0: number,
+    ncols: number,
+    nu: number,
+    state: StateLayout,
+  ): void {
+    const rowNames = stateNames(state);
+    const nx = state.nx;
     const t = this.table;
     t.replaceChildren();
     const thead = t.createTHead();
@@ -217,7 +233,7 @@ export class SensitivityTable {
     this.cells = [];
     this.gradientCells = [];
     this.objectiveCell = null;
-    const labels: { label: string; title: string; block: number }[] = STATE_ROW_NAMES.map((n) => ({
+    const labels: { label: string; title: string; block: number }[] = rowNames.map((n) => ({
       label: n,
       title: `${n} at each timestep`,
       block: -1,
@@ -226,7 +242,7 @@ export class SensitivityTable {
     for (let jj = 0; jj < ncols; jj++) {
       const j = col0 + jj;
       const name = layout.shortName(j);
-      for (const n of STATE_ROW_NAMES)
+      for (const n of rowNames)
         labels.push({
           label: `d${n}/dc${j + 1}`,
           title: `How ${n} changes with control c${j + 1} = ${name}`,
@@ -235,7 +251,7 @@ export class SensitivityTable {
     }
     labels.forEach((row, r) => {
       const tr = tbody.insertRow();
-      if (row.block >= 0 && r % 4 === 0) tr.className = 'block-start';
+      if (row.block >= 0 && r % nx === 0) tr.className = 'block-start';
       const th = document.createElement('th');
       th.scope = 'row';
       th.textContent = row.label;
@@ -252,7 +268,7 @@ export class SensitivityTable {
       g.className = 'edge';
       const o = tr.insertCell();
       o.className = 'edge';
-      if (row.block >= 0 && r % 4 === 0) {
+      if (row.block >= 0 && r % nx === 0) {
         g.title = `dφ/dc${col0 + row.block + 1}`;
         g.dataset.testid = `gradient-c${col0 + row.block + 1}`;
         this.gradientCells.push(g);

@@ -23,6 +23,7 @@ import {
   NUDGE_SHIFT_FACTOR,
 } from '../settings.ts';
 import { formatNumber } from '../format.ts';
+import { arcBodies, bodyX, bodyY, stateCount } from '../stateLayout.ts';
 
 export interface TargetHandleEvents {
   dragStart(keyframe: number): void;
@@ -197,9 +198,10 @@ export class TargetHandles {
    * arc is the store's current iterate; every step is tested, not only the drawn markers).
    */
   private arcStepAt(clientX: number, clientY: number, radius: number): number | null {
-    const traj = this.store.shownFrame?.trajectory;
+    const frame = this.store.shownFrame;
     const g = this.geometry();
-    if (!traj || !g) return null;
+    if (!frame || !g) return null;
+    const { trajectory: traj, layout } = frame;
     const r = this.gd.getBoundingClientRect();
     const px = clientX - r.left;
     const py = clientY - r.top;
@@ -209,13 +211,16 @@ export class TargetHandles {
     const sy = g.height / (g.y1 - g.y0);
     let best = -1;
     let bestD2 = radius * radius;
-    for (let i = 0, n1 = traj.length / 4; i < n1; i++) {
-      const dx = g.left + (traj[4 * i]! - g.x0) * sx - px;
-      const dy = g.top + (g.y1 - traj[4 * i + 1]!) * sy - py;
-      const d2 = dx * dx + dy * dy;
-      if (d2 <= bestD2) {
-        bestD2 = d2;
-        best = i;
+    // Every drawn body's arc (the bodies the keyframes address): the nearest point's step wins.
+    for (const b of arcBodies(layout, this.store.scenario.keyframes)) {
+      for (let i = 0, n1 = stateCount(traj, layout); i < n1; i++) {
+        const dx = g.left + (bodyX(traj, layout, b, i) - g.x0) * sx - px;
+        const dy = g.top + (g.y1 - bodyY(traj, layout, b, i)) * sy - py;
+        const d2 = dx * dx + dy * dy;
+        if (d2 <= bestD2) {
+          bestD2 = d2;
+          best = i;
+        }
       }
     }
     return best >= 0 ? best : null;

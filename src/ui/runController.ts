@@ -1,0 +1,477 @@
+/**
+ * The run lifecycle: everything between the store and the solver worker. It owns the worker client
+ * and decides when a run starts (`configure`, at most one per animation frame, warm or cold), keeps
+ * the worker's frames until the render loop takes them (latest wins, each acknowledged as the
+ * worker's credit), plays, pauses and steps, recalls earlier iterates for the history scrubber, and
+ * watches the worker's health (a dead or stalled worker is replaced; a restart loop is stopped).
+ * Physics never runs here: the worker owns the optimization loop.
+ */
+import { PRESETS, clipText, cloneScenario, controlCount, formatErrors, lectureScenario } from '../core/index.ts';
+import type { Scenario } from '../core/index.ts';
+import type { Frame, FromWorker, LessonRequest, SensitivityWindow } from '../worker/protocol.ts';
+import type { Metrics } from './metrics.ts';
+import {
+  RUN_PROGRESS_WAIT_MS,
+  SPEEDS,
+  TABLE_CONTROL_COLUMNS,
+  WORKER_BLOCKED_GAP_MS,
+  WORKER_CHECK_MS,
+  WORKER_MAX_RESTARTS,
+  WORKER_RECOVERED_NOTICE_MS,
+  WORKER_RESTART_WINDOW_MS,
+  WORKER_STALL_MS,
+} from './settings.ts';
+import { SolverClient } from './solverClient.ts';
+import type { AppStore } from './store.ts';
+import { RestartGuard, Watchdog } from './watchdog.ts';
+
+/** What the run controller needs from the rest of the app. */
+export interface RunHost {
+  /** Asks for a render at the next animation frame. */
+  request(): void;
+  /** What the lesson panel needs in frames now (sent to the worker when it changes). */
+  lessonRequest(): LessonRequest | null;
+  /** A new run was asked for: the link should follow the scenario. */
+  runRequested(): void;
+  /** Opens a scenario as a preset or a link would (the "last good scenario" offer after failures). */
+  openScenario(scenario: Scenario, presetId: string): void;
+}
+
+/** The latest stability limit and gradient the worker reported, with the physics they belong to. */
+export interface StepContext {
+  physics: string;
+  limit: number;
+  gradient: Float64Array;
+}
+
+/** The scenario without its optimizer: what the stability limit of a problem depends on. */
+export function physicsKey(s: Scenario): string {
+  return JSON.stringify({ ...s, optimizer: null });
+}
+
+export class RunController {
+  readonly solver: SolverClient;
+  /**
+   * The latest stability limit and gradient the worker reported, with the physics they belong to (the
+   * scenario without its optimizer): a method switched right after another, before the new run's
+   * first frame, still gets a proposal.
+   */
+  stepContext: StepContext | null = null;
+  /** Frames received since the last render, oldest first. */
+  private inbox: Frame[] = [];
+  /** A run to start at the next animation frame: warm (from the current controls) or cold. */
+  private pendingRun: { warm: boolean } | null = null;
+  /** Whether the worker running now was sent a run (else it is fresh and has no iterate of its own). */
+  private workerHasRun = false;
+  /** When the last `configure` went out (performance.now clock). */
+  private lastRunSent = -Infinity;
+  /** The lesson request last sent to the worker (JSON), so only changes are sent. */
+  private lessonRequestSent = '';
+  /** Id of the newest history `recall` request. */
+  private recallRequests = 0;
+  /** Notices a dead or stalled worker (watchdog.ts); the guard stops a restart loop. */
+  private readonly watchdog = new Watchdog(WORKER_STALL_MS, WORKER_BLOCKED_GAP_MS);
+  private readonly restartGuard = new RestartGuard(WORKER_RESTART_WINDOW_MS, WORKER_MAX_RESTARTS);
+  /** The scenarios of the last two runs that drew a frame, newest first (offered after a failure). */
+  private goodScenarios: Scenario[] = [];
+
+  constructor(
+    private readonly store: AppStore,
+    private readonly metrics: Metrics,
+    private readonly host: RunHost,
+  ) {
+    this.solver = new SolverClient({
+      onMessage: (m) => this.onWorkerMessage(m),
+      onFailure: (message) => this.workerFailed(`crashed (${clipText(message, 120)})`),
+      onUnreadable: () => {
+        // One lost message: the run goes on (the next frame clears this; the watchdog covers a stall).
+        store.workerProblem = 'A message from the solver could not be read.';
+        store.workerProblemRunId = store.runId - 1;
+        store.dirty.readout = true;
+        this.host.request();
+      },
+    });
+    setInterval(() => this.checkWorker(), WORKER_CHECK_MS);
+  }
+
+  /** The id the next run will have if one is pending now (a drag move's latency is measured from it). */
+  get runIdBeforeMove(): number {
+    return this.store.runId + (this.pendingRun ? 1 : 0);
+  }
+
+  // ----- The worker's health ----------------------------------------------------------------------
+
+  /** Every WORKER_CHECK_MS: a stalled worker is replaced; an old "restarted" line goes. */
+  private checkWorker(): void {
+    const now = performance.now();
+    const st = this.store.workerStatus;
+    if (st?.until != null && now > st.until) {
+      this.store.workerStatus = null;
+      this.host.request();
+    }
+    if (this.solver.running && this.watchdog.stalled(now))
+      this.workerFailed(`stopped answering for ${WORKER_STALL_MS / 1000} s`);
+  }
+
+  /**
+   * The worker crashed, stalled or reported an internal error: start a fresh one and resume the
+   * current scenario from the last drawn controls, unless it already failed on this very scenario
+   * moments after an automatic restart (then stop, say so, and offer the last good scenario).
+   */
+  private workerFailed(what: string): void {
+    const s = this.store;
+    const now = performance.now();
+    this.watchdog.reset(now);
+    if (!this.restartGuard.mayRestart(now, JSON.stringify(s.scenario))) {
+      this.solver.stop();
+      const good = this.goodScenarios.find((g) => JSON.stringify(g) !== JSON.stringify(s.scenario));
+      s.workerStatus = {
+        kind: 'stopped',
+        text: `The solver ${what} again within ${WORKER_RESTART_WINDOW_MS / 1000} s on this scenario, so it was not restarted. Change a setting or press Reset to try again.`,
+        offer: good
+          ? `Open the last good scenario (${clipText(good.name, 40)})`
+          : JSON.stringify(s.scenario) === JSON.stringify(lectureScenario())
+            ? 'Try the lecture example again'
+            : 'Open the lecture example',
+        until: null,
+      };
+      s.touchAll();
+      this.host.request();
+      return;
+    }
+    this.freshWorker();
+    s.workerStatus = {
+      kind: 'restarted',
+      text: `The solver ${what}; a fresh one was started and resumes from the last drawn iterate.`,
+      offer: null,
+      until: null,
+    };
+    this.restart(true);
+  }
+
+  /** Starts a fresh worker and tells it what the old one was told besides runs. */
+  private freshWorker(): void {
+    this.solver.restart();
+    this.lessonRequestSent = ''; // a fresh worker has not been told what the lesson needs
+    this.workerHasRun = false;
+    this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
+  }
+
+  /** The "stopped" line's button: the last scenario that ran well, else the lecture example. */
+  openGoodScenario(): void {
+    const s = this.store;
+    const good = this.goodScenarios.find((g) => JSON.stringify(g) !== JSON.stringify(s.scenario));
+    const same = good && PRESETS.find((p) => JSON.stringify(p.scenario()) === JSON.stringify(good));
+    if (good) this.host.openScenario(good, same?.id ?? '');
+    else this.host.openScenario(lectureScenario(), 'lecture');
+  }
+
+  /** Before a user's action needs the worker: one that was stopped after failures starts afresh. */
+  private ensureWorker(): void {
+    if (this.solver.running) return;
+    this.freshWorker();
+    this.watchdog.reset(performance.now());
+    this.store.workerStatus = null;
+    this.store.dirty.readout = true;
+  }
+
+  // ----- Runs -------------------------------------------------------------------------------------
+
+  /** Asks for a new run at the next animation frame (warm: from the current controls). */
+  restart(warm: boolean): void {
+    this.pendingRun = { warm: this.pendingRun ? this.pendingRun.warm && warm : warm };
+    // Paused, a new run waits at its start for Step or Play (and the status says so).
+    if (!this.store.playing) {
+      this.store.awaitingStep = true;
+      this.store.dirty.readout = true;
+    }
+    this.host.runRequested();
+    this.host.request();
+  }
+
+  private workerSpeed(): number | 'max' {
+    return this.store.draggingKeyframe !== null ? 'max' : this.store.speed;
+  }
+
+  private windowForWorker(): SensitivityWindow | null {
+    const s = this.store;
+    return s.sensitivityWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
+  }
+
+  /** Sends the pending run, if any (called at the start of each animation frame, and before a Step). */
+  flushRun(now = performance.now()): void {
+    const pending = this.pendingRun;
+    if (!pending) return;
+    const s = this.store;
+    // A warm restart (the target moved) waits until the current run has drawn an iterate past its
+    // start, for at most RUN_PROGRESS_WAIT_MS: the worker's first frame of a run is its starting guess,
+    // so replacing runs every display frame would warm-start each from the last one's start, forever.
+    const waiting =
+      pending.warm && s.playing && !s.runShowedProgress && now - this.lastRunSent < RUN_PROGRESS_WAIT_MS;
+    if (waiting) {
+      this.host.request();
+      return;
+    }
+    this.pendingRun = null;
+    this.lastRunSent = now;
+    // A new run has its own history: the scrubber returns to live (and to playing, if it paused it).
+    if (s.recall) {
+      if (s.recall.resumePlaying) s.playing = true;
+      s.recall = null;
+      s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = s.dirty.history = true;
+      s.dirty.transport = true;
+    }
+    this.ensureWorker();
+    s.runId++;
+    s.runShowedProgress = false;
+    const current = s.frame?.controls;
+    // Warm only from an iterate of the current problem: while a cold run (a reset, a new N or
+    // controls mode) has shown nothing yet, s.frame is still the previous problem's, and its
+    // controls would undo the reset or mean something else; the new run stays cold then.
+    const coldPending = s.coldRunId !== -1;
+    // Nor from a diverged run: its controls are the blown-up ones, and every edit would start there.
+    const diverged = s.frame?.stop === 'diverged';
+    // 'previous': the worker starts from the iterate it has (newer than the one drawn here), and no
+    // copy of the controls (200,002 of them at N = 100,000) crosses over per drag move.
+    // A fresh worker (after a failure) has no iterate of its own: it gets the drawn controls.
+    const warm =
+      pending.warm && !coldPending && !diverged && current && current.length === controlCount(s.scenario);
+    const warmStart = !warm ? null : this.workerHasRun ? ('previous' as const) : Float64Array.from(current);
+    if (!warmStart) s.coldRunId = s.runId;
+    this.solver.send(
+      {
+        type: 'configure',
+        runId: s.runId,
+        scenario: cloneScenario(s.scenario),
+        warmStart,
+        playing: s.playing,
+        speed: this.workerSpeed(),
+        sensitivities: this.windowForWorker(),
+      },
+      warmStart instanceof Float64Array ? [warmStart.buffer] : [],
+    );
+    this.workerHasRun = true;
+    this.watchdog.requested(now);
+  }
+
+  /** Tells the worker what the lesson panel needs (the focus step, the prediction), when it changed. */
+  sendLessonRequest(): void {
+    const request = this.host.lessonRequest();
+    const json = JSON.stringify(request);
+    if (json === this.lessonRequestSent) return;
+    this.lessonRequestSent = json;
+    this.solver.send({ type: 'lesson', request });
+  }
+
+  /** Tells the worker which block of the table is on screen (or none). */
+  sendSensitivityWindow(): void {
+    this.solver.send({ type: 'sensitivities', window: this.windowForWorker() });
+    // A recalled iterate's table block is recomputed for the new page too.
+    if (this.store.recall) this.scrubTo(this.store.recall.iteration);
+  }
+
+  /** Whether the loss landscape is on screen: the worker computes it only then. */
+  setLandscapeVisible(visible: boolean): void {
+    this.solver.send({ type: 'landscape', on: visible });
+  }
+
+  /** A target drag began or ended: the worker follows the pointer at full speed, then returns to the set pace. */
+  followDrag(dragging: boolean): void {
+    const s = this.store;
+    if (dragging) {
+      // At a teaching pace each move would restart a run that never got going.
+      if (s.playing) this.solver.send({ type: 'speed', speed: 'max' });
+    } else this.solver.send({ type: 'speed', speed: s.speed });
+  }
+
+  /**
+   * The frames that arrived since the last render, taken into the store (only the current run's),
+   * acknowledged (the worker's credit for the next) and returned. Called once per animation frame
+   * when the chart is free to draw.
+   */
+  takeFrames(now: number): Frame[] {
+    const s = this.store;
+    const frames = this.inbox;
+    this.inbox = [];
+    for (const f of frames) if (f.runId === s.runId) s.acceptFrame(f);
+    const latest = frames.length > 0 ? s.frame : null;
+    if (latest && latest.runId === s.runId && latest.stabilityLimit !== null)
+      this.stepContext = {
+        physics: physicsKey(s.scenario),
+        limit: latest.stabilityLimit,
+        gradient: latest.gradient,
+      };
+    // Acknowledged now, though drawn below: the drawing runs in this same task, so nothing can come
+    // in between, and the worker prepares its next frame while Plotly draws this one (acknowledging
+    // after the draw made every other display frame miss its iterate).
+    for (const f of frames) {
+      this.solver.send({ type: 'ack', frameId: f.frameId });
+      this.watchdog.acked(now);
+    }
+    if (frames.some((f) => f.runId === s.runId)) this.frameDrawn(now);
+    return frames;
+  }
+
+  /** A good frame of the current run: its scenario ran well, and a "restarted" line may now time out. */
+  private frameDrawn(now: number): void {
+    const s = this.store;
+    if (this.goodScenarios[0] !== s.scenario) {
+      this.goodScenarios = [s.scenario, ...this.goodScenarios.filter((g) => g !== s.scenario)].slice(0, 2);
+    }
+    if (s.workerStatus?.kind === 'restarted' && s.workerStatus.until === null)
+      s.workerStatus.until = now + WORKER_RECOVERED_NOTICE_MS;
+  }
+
+  // ----- Transport --------------------------------------------------------------------------------
+
+  togglePlay(): void {
+    const s = this.store;
+    // Play while looking back: back to the live run, which then plays.
+    if (s.recall) this.leaveHistory(false);
+    if (s.runEnded() || !this.solver.running) {
+      // Play after a stop runs again: on from the current iterate (a fresh iteration budget), or
+      // from the initial guess after a divergence.
+      this.restart(s.frame?.stop !== 'diverged');
+      s.dirty.transport = s.dirty.readout = true;
+      this.host.request();
+      return;
+    }
+    s.playing = !s.playing;
+    s.awaitingStep = false;
+    this.solver.send({ type: s.playing ? 'play' : 'pause' });
+    // Play always brings a frame (the worker's run changes state); pause may not (already paused there).
+    if (s.playing) this.watchdog.requested(performance.now());
+    s.dirty.transport = s.dirty.readout = true;
+    this.host.request();
+  }
+
+  step(): void {
+    const s = this.store;
+    if (s.recall) this.leaveHistory(false);
+    if (!this.solver.running) this.restart(true);
+    this.flushRun();
+    s.playing = false;
+    s.awaitingStep = false;
+    this.solver.send({ type: 'step' });
+    this.watchdog.requested(performance.now());
+    s.dirty.transport = s.dirty.readout = true;
+    this.host.request();
+  }
+
+  setSpeed(index: number): void {
+    const s = this.store;
+    s.speedIndex = Math.max(0, Math.min(SPEEDS.length - 1, index));
+    if (s.draggingKeyframe === null) this.solver.send({ type: 'speed', speed: s.speed });
+    s.dirty.transport = true;
+    this.host.request();
+  }
+
+  // ----- History (the scrubber) ---------------------------------------------------------------------
+
+  /** Shows iteration n of the current run (recomputed by the worker); the live end returns to live. */
+  scrubTo(iteration: number): void {
+    const s = this.store;
+    const live = s.frame;
+    if (!live || live.runId !== s.runId || !Number.isFinite(iteration)) return;
+    const n = Math.max(
+      Math.min(live.recallFrom, live.iteration),
+      Math.min(live.iteration, Math.round(iteration)),
+    );
+    if (n >= live.iteration) {
+      this.leaveHistory(true);
+      return;
+    }
+    if (!s.recall) {
+      // Looking back pauses the run (as scrubbing a video does), so the iterate stays kept and the page still.
+      const resumePlaying = s.playing;
+      if (s.playing) {
+        s.playing = false;
+        this.solver.send({ type: 'pause' });
+      }
+      s.recall = { runId: s.runId, iteration: n, requestId: 0, frame: null, resumePlaying };
+    }
+    s.recall.iteration = n;
+    s.recall.requestId = ++this.recallRequests;
+    this.solver.send({
+      type: 'recall',
+      runId: s.runId,
+      iteration: n,
+      requestId: s.recall.requestId,
+      sensitivities: this.windowForWorker(),
+    });
+    s.dirty.history = s.dirty.readout = s.dirty.transport = s.dirty.landscape = true;
+    this.host.request();
+  }
+
+  /** Back to the live run; `resume` plays again when scrubbing had paused it. */
+  leaveHistory(resume: boolean): void {
+    const s = this.store;
+    const r = s.recall;
+    if (!r) return;
+    s.recall = null;
+    if (resume && r.resumePlaying && !s.playing) {
+      s.playing = true;
+      this.solver.send({ type: 'play' });
+    }
+    s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = true;
+    s.dirty.history = s.dirty.landscape = s.dirty.transport = true;
+    this.host.request();
+  }
+
+  // ----- The worker's messages --------------------------------------------------------------------
+
+  private onWorkerMessage(m: FromWorker): void {
+    const s = this.store;
+    switch (m.type) {
+      case 'frame':
+        this.metrics.framesReceived++;
+        this.metrics.firstWorkerFrame ??= performance.now();
+        this.watchdog.frame(performance.now(), m.runId === s.runId, m.playing && m.stop === null);
+        if (m.runId < s.runId) {
+          // A stale run's frame: not drawn, but acknowledged so the worker is never left waiting.
+          this.solver.send({ type: 'ack', frameId: m.frameId });
+          this.watchdog.acked(performance.now());
+          return;
+        }
+        this.inbox.push(m);
+        this.host.request();
+        return;
+      case 'invalid':
+        this.watchdog.message(performance.now());
+        if (m.runId !== s.runId) return;
+        s.workerProblem = `The solver rejected these settings: ${formatErrors(m.errors)}`;
+        s.workerProblemRunId = m.runId;
+        s.dirty.readout = true;
+        this.host.request();
+        return;
+      case 'recalled':
+        s.acceptRecalled(m);
+        this.host.request();
+        return;
+      case 'landscape':
+        // The newest run's landscape (an older run's stays until the new one's arrives).
+        if (m.runId > s.runId || (s.landscape && m.runId < s.landscape.runId)) return;
+        s.landscape = m;
+        s.dirty.landscape = true;
+        this.host.request();
+        return;
+      case 'error':
+        // The worker caught a failure of its own and stopped the run: shown until a good frame of a
+        // later run, and the run is started again (warm) unless it keeps failing on this scenario.
+        this.watchdog.message(performance.now());
+        s.workerProblem = `Solver error: ${clipText(String(m.message), 200)}`;
+        s.workerProblemRunId = s.runId;
+        s.dirty.readout = true;
+        this.workerFailed(`reported an error (${clipText(String(m.message), 120)})`);
+        return;
+      default: {
+        // Not a message of the protocol (a bug on the worker's side): shown until the next good frame.
+        const never: never = m;
+        s.workerProblem = `Solver error: unknown message ${clipText(JSON.stringify(never) ?? String(never), 120)}`;
+        s.workerProblemRunId = s.runId - 1;
+        s.dirty.readout = true;
+        this.host.request();
+      }
+    }
+  }
+}
