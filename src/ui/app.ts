@@ -1,84 +1,42 @@
 /**
- * The controller: turns what the user does (drag, keys, fields, buttons, links) into changes of the
- * store and messages to the solver worker, and turns the worker's frames into drawn frames. Physics
- * never runs here: the worker owns the optimization loop; this file decides *what* it should solve.
+ * The composition of the app: builds the store, the run controller, the scenario editor, the file
+ * actions and the views from index.html, wires the views' events to them, and runs the render loop.
+ * Each part's purpose is in its own file:
+ *  - runController.ts: the run lifecycle (configure, run ids, frames and acks, play / pause / step,
+ *    the history scrubber's recalls, the worker's health and restarts);
+ *  - scenarioEditor.ts: every edit of the scenario (drags, keyframes, fields, presets, undo);
+ *  - fileActions.ts: the URL, Copy link, scenario files, the table's exports;
+ *  - keyboardActions.ts: the keyboard map's handlers.
+ * Physics never runs on this thread: the worker owns the optimization loop.
  *
  * Timing, in one place:
  *  - Input changes the store at once and asks for a render; a new run (`configure`) is sent at the
  *    start of the next animation frame, so a burst of pointer moves costs one configure per frame.
  *  - Worker frames are kept (latest wins) and drawn in requestAnimationFrame; each is acknowledged
- *    after it was drawn, which is the worker's credit to send the next. The UI never waits on it.
+ *    when the render takes it, which is the worker's credit to send the next. The UI never waits on it.
  */
-import {
-  PRESETS,
-  Problem,
-  clipText,
-  cloneScenario,
-  formatErrors,
-  controlCount,
-  formatTableCsv,
-  formatTableLatex,
-  formatTableMarkdown,
-  lectureScenario,
-  presetById,
-  proposeStepSize,
-  tableBlock,
-} from '../core/index.ts';
-import type { ControlMode, OptimizerMethod, Scenario } from '../core/index.ts';
-import { LIMITS } from '../core/index.ts';
-import type { Frame, FromWorker, SensitivityWindow, ToWorker } from '../worker/protocol.ts';
+import { cloneScenario } from '../core/index.ts';
+import type { Scenario } from '../core/index.ts';
+import type { ToWorker } from '../worker/protocol.ts';
 import { RenderClock } from './clock.ts';
-import type { FieldId } from './fields.ts';
-import { FIELDS, changedFields, checkFields, fieldTextOf } from './fields.ts';
-import { download, slug } from './files.ts';
-import { Keyboard, renderShortcutList } from './keymap.ts';
+import { FileActions } from './fileActions.ts';
+import { wireKeyboard } from './keyboardActions.ts';
 import { Metrics } from './metrics.ts';
-import { bodyPosition, bodyX, bodyY, isWholeArc, stateCount } from './stateLayout.ts';
-import type { KeyframeLike } from './stateLayout.ts';
-import type { KeyframeKey } from './objectiveEditing.ts';
-import {
-  appendKeyframeTexts,
-  checkObjectives,
-  removeKeyframeTexts,
-  refreshObjectiveTexts,
-  withKeyframe,
-  withPin,
-  withoutKeyframe,
-} from './objectiveEditing.ts';
+import { RunController } from './runController.ts';
+import { ScenarioEditor } from './scenarioEditor.ts';
+import type { SolverClient } from './solverClient.ts';
 import {
   CONVERGENCE_INTERVAL_MS,
   LANDSCAPE_DRAW_INTERVAL_MS,
-  CSV_ALL_CONTROLS,
-  RUN_PROGRESS_WAIT_MS,
-  SPEEDS,
   PRESENT_TABLE_MIN_STEP_COLUMNS,
   PRESENT_TABLE_STEP_COLUMNS,
   TABLE_CONTROL_COLUMNS,
   TABLE_STEP_COLUMNS,
-  UNDO_LIMIT,
-  UNDO_MERGE_MS,
-  URL_UPDATE_MS,
-  WORKER_BLOCKED_GAP_MS,
-  WORKER_CHECK_MS,
-  WORKER_MAX_RESTARTS,
-  WORKER_RECOVERED_NOTICE_MS,
-  WORKER_RESTART_WINDOW_MS,
-  WORKER_STALL_MS,
 } from './settings.ts';
 import { Presentation } from './presentation.ts';
-import { SolverClient } from './solverClient.ts';
+import { bodyX, bodyY, stateCount } from './stateLayout.ts';
 import { AppStore } from './store.ts';
-import {
-  hashOf,
-  importRefusal,
-  launchOptions,
-  scenarioFromHash,
-  scenarioFromJson,
-  scenarioJson,
-} from './urlState.ts';
-import { shownBlock } from './tableCopy.ts';
-import { ScenarioEdits } from './scenarioEdits.ts';
-import type { Snapshot } from './scenarioEdits.ts';
+import { launchOptions } from './urlState.ts';
 import { CONVERGENCE_SUBTITLE, ConvergenceChart } from './views/convergenceChart.ts';
 import { loadPlotly } from './plotly.ts';
 import { ChartLoading } from './views/chartLoading.ts';
@@ -96,7 +54,6 @@ import { StabilityGauge } from './views/stabilityGauge.ts';
 import { TargetHandles } from './views/targetHandles.ts';
 import { Transport } from './views/transport.ts';
 import { WorkerStatusLine } from './views/workerStatus.ts';
-import { RestartGuard, Watchdog } from './watchdog.ts';
 
 /** The elements the app needs from index.html. */
 function byId<T extends HTMLElement = HTMLElement>(id: string): T {
@@ -138,12 +95,12 @@ export interface DebugHook {
   faults: { terminateWorker(): void; sendRaw(message: unknown): void };
 }
 
-const OPTIMIZER_METHODS: readonly string[] = ['gd', 'gd-line-search', 'momentum', 'adam', 'gauss-newton'];
-
 export class App {
   readonly store = new AppStore();
   readonly metrics = new Metrics();
-  private readonly solver: SolverClient;
+  private readonly runs: RunController;
+  private readonly editor: ScenarioEditor;
+  private readonly files: FileActions;
   private readonly clock: RenderClock;
   private readonly mainChart: MainChart;
   private readonly convergence: ConvergenceChart;
@@ -158,108 +115,99 @@ export class App {
   private readonly landscape: LandscapeChart;
   private readonly scrubber: HistoryScrubber;
   private lastLandscapeDraw = -Infinity;
-  /** Id of the newest history `recall` request. */
-  private recallRequests = 0;
   private readonly presentation: Presentation;
   /** The problem shape and window width the table's presentation page width was fitted for. */
   private tableFitKey = '';
   private readonly lessonPanel: LessonPanel;
-  /** The lesson request last sent to the worker (JSON), so only changes are sent. */
-  private lessonRequestSent = '';
-  /** The scenario the keyframe panel's texts were last brought up to date with. */
-  private seenScenario: Scenario | null = null;
   private readonly notice: HTMLElement;
-  /** Frames received since the last render, oldest first. */
-  private inbox: Frame[] = [];
-  /** A run to start at the next animation frame: warm (from the current controls) or cold. */
-  private pendingRun: { warm: boolean } | null = null;
-  /** Set while one panel re-checks the other (see crossCheck). */
-  private crossChecking = false;
-  private urlDirty = false;
-  private lastUrlWrite = -Infinity;
-  private lastHash = '';
   private lastConvergenceDraw = -Infinity;
-  /** Whether the worker running now was sent a run (else it is fresh and has no iterate of its own). */
-  private workerHasRun = false;
-  /** When the last `configure` went out (performance.now clock). */
-  private lastRunSent = -Infinity;
-  /** Undo / redo of drags, keyframe edits, field edits, presets (one user action = one step). */
-  private readonly edits: ScenarioEdits;
-  /** What "Reset all" returns to: the preset, link or file the current scenario came from. */
-  private base: Snapshot = { scenario: lectureScenario(), presetId: 'lecture', selectedKeyframe: 0 };
   private readonly copyDialog = new CopyDialog(document);
-  /**
-   * The latest stability limit and gradient the worker reported, with the physics they belong to (the
-   * scenario without its optimizer): a method switched right after another, before the new run's
-   * first frame, still gets a proposal.
-   */
-  private stepContext: { physics: string; limit: number; gradient: Float64Array } | null = null;
   /** Under the step-size field: where a proposed step size came from (optimizer switch). */
   private readonly stepNote: HTMLElement;
   private readonly scopeButton: HTMLButtonElement;
-  /** Notices a dead or stalled worker (watchdog.ts); the guard stops a restart loop. */
-  private readonly watchdog = new Watchdog(WORKER_STALL_MS, WORKER_BLOCKED_GAP_MS);
-  private readonly restartGuard = new RestartGuard(WORKER_RESTART_WINDOW_MS, WORKER_MAX_RESTARTS);
   private readonly workerStatus: WorkerStatusLine;
-  /** The scenarios of the last two runs that drew a frame, newest first (offered after a failure). */
-  private goodScenarios: Scenario[] = [];
 
   constructor() {
     const store = this.store;
-    this.edits = new ScenarioEdits(
-      store,
-      { undo: byId<HTMLButtonElement>('undo'), redo: byId<HTMLButtonElement>('redo') },
-      (snapshot) => this.restore(snapshot),
-      UNDO_LIMIT,
-      UNDO_MERGE_MS,
-    );
     this.notice = byId('notice');
     this.clock = new RenderClock((now) => this.render(now));
-    this.solver = new SolverClient({
-      onMessage: (m) => this.onWorkerMessage(m),
-      onFailure: (message) => this.workerFailed(`crashed (${clipText(message, 120)})`),
-      onUnreadable: () => {
-        // One lost message: the run goes on (the next frame clears this; the watchdog covers a stall).
-        store.workerProblem = 'A message from the solver could not be read.';
-        store.workerProblemRunId = store.runId - 1;
-        store.dirty.readout = true;
-        this.clock.request();
-      },
+    const request = (): void => this.clock.request();
+    const openScenario = (scenario: Scenario, presetId: string): void =>
+      this.editor.useScenario(scenario, presetId);
+    this.runs = new RunController(store, this.metrics, {
+      request,
+      lessonRequest: () => this.lessonPanel.request(),
+      runRequested: () => this.files.markUrlDirty(),
+      openScenario,
     });
-    this.workerStatus = new WorkerStatusLine(byId('worker-status'), store, () => this.openGoodScenario());
-    setInterval(() => this.checkWorker(), WORKER_CHECK_MS);
+    this.editor = new ScenarioEditor(
+      store,
+      this.runs,
+      this.metrics,
+      {
+        request,
+        notice: (text) => this.showNotice(text),
+        scenarioChanged: () => this.files.markUrlDirty(),
+        refitChart: () => this.mainChart.refit(),
+        positionHandles: () => this.handles.position(),
+      },
+      { undo: byId<HTMLButtonElement>('undo'), redo: byId<HTMLButtonElement>('redo') },
+    );
+    this.files = new FileActions(
+      store,
+      this.copyDialog,
+      {
+        request,
+        notice: (text) => this.showNotice(text),
+        openScenario,
+        undoable: (action) => this.editor.edits.edit('', action),
+      },
+      {
+        exportCsv: byId('export-csv'),
+        copyMarkdown: byId('copy-markdown'),
+        copyLatex: byId('copy-latex'),
+        exportScenario: byId('export-scenario'),
+        importScenario: byId('import-scenario'),
+        importFile: byId<HTMLInputElement>('import-file'),
+        copyLink: byId('copy-link'),
+      },
+    );
+    const runs = this.runs;
+    const editor = this.editor;
+    const edits = editor.edits;
+    this.workerStatus = new WorkerStatusLine(byId('worker-status'), store, () => runs.openGoodScenario());
 
     const gd = byId('main-chart');
     this.mainChart = new MainChart(gd, store);
     this.handles = new TargetHandles(byId('handles'), gd, store, {
-      dragStart: (k) => this.dragStart(k),
-      dragMove: (k, x, y, t) => this.moveTarget(k, x, y, t),
-      dragPending: () => this.clock.request(),
-      dragEnd: () => this.dragEnd(),
-      nudge: (k, x, y) => this.edits.edit(`nudge-${k}`, () => this.moveTarget(k, x, y, performance.now())),
-      select: (k) => this.selectKeyframe(k),
+      dragStart: (k) => editor.dragStart(k),
+      dragMove: (k, x, y, t) => editor.moveTarget(k, x, y, t),
+      dragPending: request,
+      dragEnd: () => editor.dragEnd(),
+      nudge: (k, x, y) => edits.edit(`nudge-${k}`, () => editor.moveTarget(k, x, y, performance.now())),
+      select: (k) => editor.selectKeyframe(k),
       // A press on the arc adds a keyframe and drags it: one undo step with the drag.
       arcPress: (step, x, y) => {
-        this.edits.beginGesture();
-        const k = this.arcPress(step, x, y);
-        if (k === null) this.edits.cancelGesture();
+        edits.beginGesture();
+        const k = editor.arcPress(step, x, y);
+        if (k === null) edits.cancelGesture();
         return k;
       },
-      remove: (k) => this.edits.edit('', () => this.removeKeyframe(k)),
-      togglePin: (k) => this.edits.edit('', () => this.togglePin(k)),
+      remove: (k) => edits.edit('', () => editor.removeKeyframe(k)),
+      togglePin: (k) => edits.edit('', () => editor.togglePin(k)),
     });
     this.keyframePanel = new KeyframePanel(
       { root: byId('keyframe-panel'), compromise: byId('compromise') },
       store,
       {
-        controls: (mode) => this.edits.edit('', () => this.setControls(mode)),
-        effortInput: (text) => this.edits.edit('effort', () => this.effortInput(text)),
+        controls: (mode) => edits.edit('', () => editor.setControls(mode)),
+        effortInput: (text) => edits.edit('effort', () => editor.effortInput(text)),
         keyframeInput: (i, key, text) =>
-          this.edits.edit(`keyframe-${i}-${key}`, () => this.keyframeInput(i, key, text)),
-        velocityToggle: (i, on) => this.edits.edit('', () => this.velocityToggle(i, on)),
-        togglePin: (i) => this.edits.edit('', () => this.togglePin(i)),
-        remove: (i) => this.edits.edit('', () => this.removeKeyframe(i)),
-        add: () => this.edits.edit('', () => this.addKeyframe()),
+          edits.edit(`keyframe-${i}-${key}`, () => editor.keyframeInput(i, key, text)),
+        velocityToggle: (i, on) => edits.edit('', () => editor.velocityToggle(i, on)),
+        togglePin: (i) => edits.edit('', () => editor.togglePin(i)),
+        remove: (i) => edits.edit('', () => editor.removeKeyframe(i)),
+        add: () => edits.edit('', () => editor.addKeyframe()),
       },
     );
     this.convergence = new ConvergenceChart(byId('convergence-chart'));
@@ -282,7 +230,7 @@ export class App {
           store.tableStep0 = step0;
           store.tableCol0 = col0;
           store.dirty.table = true;
-          this.sendSensitivityWindow();
+          runs.sendSensitivityWindow();
           this.clock.request();
         },
       },
@@ -307,7 +255,7 @@ export class App {
     // The divergence banner's remedy: the suggested step, as if typed into the step-size field.
     byId<HTMLButtonElement>('banner-fix').addEventListener('click', (e) => {
       const step = (e.currentTarget as HTMLButtonElement).dataset.step;
-      if (step !== undefined) this.edits.edit('', () => this.fieldInput('step-size', step));
+      if (step !== undefined) edits.edit('', () => editor.fieldInput('step-size', step));
     });
     this.panel = new ParameterPanel(
       byId('fields'),
@@ -316,8 +264,8 @@ export class App {
       byId('target-legend'),
       store,
       {
-        fieldInput: (id, text) => this.edits.edit(`field-${id}`, () => this.fieldInput(id, text)),
-        preset: (id) => this.edits.edit('', () => this.choosePreset(id)),
+        fieldInput: (id, text) => edits.edit(`field-${id}`, () => editor.fieldInput(id, text)),
+        preset: (id) => edits.edit('', () => editor.choosePreset(id)),
       },
     );
     // The gradient info and the stability gauge sit in the panel, beside the fields they explain.
@@ -339,24 +287,24 @@ export class App {
       },
       store,
       {
-        togglePlay: () => this.togglePlay(),
-        step: () => this.step(),
+        togglePlay: () => runs.togglePlay(),
+        step: () => runs.step(),
         reset: () => this.reset(),
-        speed: (i) => this.setSpeed(i),
+        speed: (i) => runs.setSpeed(i),
       },
     );
 
     this.landscape = new LandscapeChart(byId('landscape-slot'), store);
     this.scrubber = new HistoryScrubber(byId('history-slot'), store, {
-      scrub: (n) => this.scrubTo(n),
-      live: () => this.leaveHistory(true),
+      scrub: (n) => runs.scrubTo(n),
+      live: () => runs.leaveHistory(true),
     });
     // The landscape costs the worker grid simulations: ask for it only while it is on screen.
     new IntersectionObserver((entries) => {
       const visible = entries.some((e) => e.isIntersecting);
       if (visible === store.landscapeVisible) return;
       store.landscapeVisible = visible;
-      this.solver.send({ type: 'landscape', on: visible });
+      runs.setLandscapeVisible(visible);
       store.dirty.landscape = true;
       this.clock.request();
     }).observe(this.landscape.el);
@@ -391,7 +339,7 @@ export class App {
       byId('lesson-slot'),
       store,
       {
-        requestChanged: () => this.sendLessonRequest(),
+        requestChanged: () => runs.sendLessonRequest(),
         redrawChart: () => {
           store.dirty.chart = true;
           this.clock.request();
@@ -399,11 +347,8 @@ export class App {
       },
       gd,
     );
-    this.sendLessonRequest();
+    runs.sendLessonRequest();
 
-    byId('export-csv').addEventListener('click', () => this.exportCsv());
-    byId('copy-markdown').addEventListener('click', () => void this.copyTable('md'));
-    byId('copy-latex').addEventListener('click', () => void this.copyTable('latex'));
     const report = (message: string): void => this.showNotice(message);
     addFigureButtons(
       byId('main-chart-actions'),
@@ -421,34 +366,10 @@ export class App {
     );
     this.scopeButton = byId<HTMLButtonElement>('convergence-scope');
     this.scopeButton.addEventListener('click', () => this.toggleConvergenceScope());
-    byId('reset-all').addEventListener('click', () => this.resetAll());
-    renderShortcutList(byId('shortcut-list'));
-    byId('export-scenario').addEventListener('click', () =>
-      download(
-        `${slug(store.scenario.name)}.scenario.json`,
-        scenarioJson(store.scenario),
-        'application/json',
-      ),
-    );
-    const importInput = byId<HTMLInputElement>('import-file');
-    byId('import-scenario').addEventListener('click', () => importInput.click());
-    importInput.addEventListener('change', () => void this.importFile(importInput));
-    byId('copy-link').addEventListener('click', () => void this.copyLink());
-    new Keyboard(document, {
-      togglePlay: () => this.togglePlay(),
-      step: () => this.step(),
+    byId('reset-all').addEventListener('click', () => editor.resetAll());
+    wireKeyboard(document, byId('shortcut-list'), store, runs, editor, {
       reset: () => this.reset(),
-      slower: () => this.setSpeed(this.store.speedIndex - 1),
-      faster: () => this.setSpeed(this.store.speedIndex + 1),
       focusTarget: () => this.handles.focus(),
-      undo: () => this.edits.undo(),
-      redo: () => this.edits.redo(),
-      leaveHistory: () => {
-        if (this.store.recall) this.leaveHistory(true);
-      },
-    });
-    window.addEventListener('hashchange', () => {
-      if (location.hash !== this.lastHash) this.loadHash();
     });
     // Watches the table's card, not the table: the table is empty (0 px high) until it is first on
     // screen, so at the page's end it could touch the viewport, fill, and push itself out of view.
@@ -457,7 +378,7 @@ export class App {
       if (visible === store.tableVisible) return;
       store.tableVisible = visible;
       store.dirty.table = true;
-      this.sendSensitivityWindow();
+      runs.sendSensitivityWindow();
       this.clock.request();
     }).observe(byId('sensitivity-table').closest('.table-card') ?? byId('sensitivity-table'));
     new ResizeObserver(() => this.handles.position()).observe(gd);
@@ -466,8 +387,8 @@ export class App {
     const launch = launchOptions(location.search, location.hash);
     if (launch.play === false) store.playing = false;
     if (launch.present) this.presentation.set(true, false);
-    this.loadHash();
-    this.restart(false);
+    this.files.loadHash();
+    runs.restart(false);
     this.clock.request();
   }
 
@@ -502,7 +423,7 @@ export class App {
     s.tableStepColumns = n;
     this.table.setStepColumns(n);
     s.dirty.table = true;
-    this.sendSensitivityWindow();
+    this.runs.sendSensitivityWindow();
     this.clock.request();
   }
 
@@ -514,7 +435,7 @@ export class App {
     this.tableFitKey = '';
     this.mainChart.refit();
     s.touchAll();
-    this.sendSensitivityWindow();
+    this.runs.sendSensitivityWindow();
     // Plotly resizes its charts on window resize (responsive: true); the layout changed without one.
     requestAnimationFrame(() => window.dispatchEvent(new Event('resize')));
     this.clock.request();
@@ -568,291 +489,27 @@ export class App {
           stopDetail: f ? f.stopDetail : '',
           compromise: f ? f.compromise : null,
           scenario: cloneScenario(store.scenario),
-          workersStarted: this.solver.started,
+          workersStarted: this.runs.solver.started,
           workerStatus: store.workerStatus?.text ?? '',
           workerProblem: store.workerProblem,
         };
       },
       metrics: this.metrics,
       faults: {
-        terminateWorker: () => this.solver.terminate(),
-        sendRaw: (message) => this.solver.send(message as ToWorker),
+        terminateWorker: () => this.runs.solver.terminate(),
+        sendRaw: (message) => this.runs.solver.send(message as ToWorker),
       },
     };
   }
 
-  // ----- The worker's health ----------------------------------------------------------------------
-
-  /** Every WORKER_CHECK_MS: a stalled worker is replaced; an old "restarted" line goes. */
-  private checkWorker(): void {
-    const now = performance.now();
-    const st = this.store.workerStatus;
-    if (st?.until != null && now > st.until) {
-      this.store.workerStatus = null;
-      this.clock.request();
-    }
-    if (this.solver.running && this.watchdog.stalled(now))
-      this.workerFailed(`stopped answering for ${WORKER_STALL_MS / 1000} s`);
+  /** The solver worker's client (runController.ts); the browser tests kill its worker through it. */
+  get solver(): SolverClient {
+    return this.runs.solver;
   }
 
-  /**
-   * The worker crashed, stalled or reported an internal error: start a fresh one and resume the
-   * current scenario from the last drawn controls, unless it already failed on this very scenario
-   * moments after an automatic restart (then stop, say so, and offer the last good scenario).
-   */
-  private workerFailed(what: string): void {
-    const s = this.store;
-    const now = performance.now();
-    this.watchdog.reset(now);
-    if (!this.restartGuard.mayRestart(now, JSON.stringify(s.scenario))) {
-      this.solver.stop();
-      const good = this.goodScenarios.find((g) => JSON.stringify(g) !== JSON.stringify(s.scenario));
-      s.workerStatus = {
-        kind: 'stopped',
-        text: `The solver ${what} again within ${WORKER_RESTART_WINDOW_MS / 1000} s on this scenario, so it was not restarted. Change a setting or press Reset to try again.`,
-        offer: good
-          ? `Open the last good scenario (${clipText(good.name, 40)})`
-          : JSON.stringify(s.scenario) === JSON.stringify(lectureScenario())
-            ? 'Try the lecture example again'
-            : 'Open the lecture example',
-        until: null,
-      };
-      s.touchAll();
-      this.clock.request();
-      return;
-    }
-    this.solver.restart();
-    this.lessonRequestSent = ''; // a fresh worker has not been told what the lesson needs
-    this.workerHasRun = false;
-    this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
-    s.workerStatus = {
-      kind: 'restarted',
-      text: `The solver ${what}; a fresh one was started and resumes from the last drawn iterate.`,
-      offer: null,
-      until: null,
-    };
-    this.restart(true);
-  }
-
-  /** The "stopped" line's button: the last scenario that ran well, else the lecture example. */
-  private openGoodScenario(): void {
-    const s = this.store;
-    const good = this.goodScenarios.find((g) => JSON.stringify(g) !== JSON.stringify(s.scenario));
-    const same = good && PRESETS.find((p) => JSON.stringify(p.scenario()) === JSON.stringify(good));
-    if (good) this.useScenario(good, same?.id ?? '');
-    else this.useScenario(lectureScenario(), 'lecture');
-  }
-
-  /** Before a user's action needs the worker: one that was stopped after failures starts afresh. */
-  private ensureWorker(): void {
-    if (this.solver.running) return;
-    this.solver.restart();
-    this.lessonRequestSent = ''; // a fresh worker has not been told what the lesson needs
-    this.workerHasRun = false;
-    this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
-    this.watchdog.reset(performance.now());
-    this.store.workerStatus = null;
-    this.store.dirty.readout = true;
-  }
-
-  // ----- Runs -------------------------------------------------------------------------------------
-
-  /** Asks for a new run at the next animation frame (warm: from the current controls). */
-  private restart(warm: boolean): void {
-    this.pendingRun = { warm: this.pendingRun ? this.pendingRun.warm && warm : warm };
-    // Paused, a new run waits at its start for Step or Play (and the status says so).
-    if (!this.store.playing) {
-      this.store.awaitingStep = true;
-      this.store.dirty.readout = true;
-    }
-    this.urlDirty = true;
-    this.clock.request();
-  }
-
-  private workerSpeed(): number | 'max' {
-    return this.store.draggingKeyframe !== null ? 'max' : this.store.speed;
-  }
-
-  private windowForWorker(): SensitivityWindow | null {
-    const s = this.store;
-    return s.sensitivityWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
-  }
-
-  private flushRun(now = performance.now()): void {
-    const pending = this.pendingRun;
-    if (!pending) return;
-    const s = this.store;
-    // A warm restart (the target moved) waits until the current run has drawn an iterate past its
-    // start, for at most RUN_PROGRESS_WAIT_MS: the worker's first frame of a run is its starting guess,
-    // so replacing runs every display frame would warm-start each from the last one's start, forever.
-    const waiting =
-      pending.warm && s.playing && !s.runShowedProgress && now - this.lastRunSent < RUN_PROGRESS_WAIT_MS;
-    if (waiting) {
-      this.clock.request();
-      return;
-    }
-    this.pendingRun = null;
-    this.lastRunSent = now;
-    // A new run has its own history: the scrubber returns to live (and to playing, if it paused it).
-    if (s.recall) {
-      if (s.recall.resumePlaying) s.playing = true;
-      s.recall = null;
-      s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = s.dirty.history = true;
-      s.dirty.transport = true;
-    }
-    this.ensureWorker();
-    s.runId++;
-    s.runShowedProgress = false;
-    const current = s.frame?.controls;
-    // Warm only from an iterate of the current problem: while a cold run (a reset, a new N or
-    // controls mode) has shown nothing yet, s.frame is still the previous problem's, and its
-    // controls would undo the reset or mean something else; the new run stays cold then.
-    const coldPending = s.coldRunId !== -1;
-    // Nor from a diverged run: its controls are the blown-up ones, and every edit would start there.
-    const diverged = s.frame?.stop === 'diverged';
-    // 'previous': the worker starts from the iterate it has (newer than the one drawn here), and no
-    // copy of the controls (200,002 of them at N = 100,000) crosses over per drag move.
-    // A fresh worker (after a failure) has no iterate of its own: it gets the drawn controls.
-    const warm =
-      pending.warm && !coldPending && !diverged && current && current.length === controlCount(s.scenario);
-    const warmStart = !warm ? null : this.workerHasRun ? ('previous' as const) : Float64Array.from(current);
-    if (!warmStart) s.coldRunId = s.runId;
-    this.solver.send(
-      {
-        type: 'configure',
-        runId: s.runId,
-        scenario: cloneScenario(s.scenario),
-        warmStart,
-        playing: s.playing,
-        speed: this.workerSpeed(),
-        sensitivities: this.windowForWorker(),
-      },
-      warmStart instanceof Float64Array ? [warmStart.buffer] : [],
-    );
-    this.workerHasRun = true;
-    this.watchdog.requested(now);
-  }
-
-  /** Tells the worker what the lesson panel needs (the focus step, the prediction), when it changed. */
-  private sendLessonRequest(): void {
-    const request = this.lessonPanel.request();
-    const json = JSON.stringify(request);
-    if (json === this.lessonRequestSent) return;
-    this.lessonRequestSent = json;
-    this.solver.send({ type: 'lesson', request });
-  }
-
-  private sendSensitivityWindow(): void {
-    this.solver.send({ type: 'sensitivities', window: this.windowForWorker() });
-    // A recalled iterate's table block is recomputed for the new page too.
-    if (this.store.recall) this.scrubTo(this.store.recall.iteration);
-  }
-
-  // ----- History (the scrubber) ---------------------------------------------------------------------
-
-  /** Shows iteration n of the current run (recomputed by the worker); the live end returns to live. */
-  private scrubTo(iteration: number): void {
-    const s = this.store;
-    const live = s.frame;
-    if (!live || live.runId !== s.runId || !Number.isFinite(iteration)) return;
-    const n = Math.max(
-      Math.min(live.recallFrom, live.iteration),
-      Math.min(live.iteration, Math.round(iteration)),
-    );
-    if (n >= live.iteration) {
-      this.leaveHistory(true);
-      return;
-    }
-    if (!s.recall) {
-      // Looking back pauses the run (as scrubbing a video does), so the iterate stays kept and the page still.
-      const resumePlaying = s.playing;
-      if (s.playing) {
-        s.playing = false;
-        this.solver.send({ type: 'pause' });
-      }
-      s.recall = { runId: s.runId, iteration: n, requestId: 0, frame: null, resumePlaying };
-    }
-    s.recall.iteration = n;
-    s.recall.requestId = ++this.recallRequests;
-    this.solver.send({
-      type: 'recall',
-      runId: s.runId,
-      iteration: n,
-      requestId: s.recall.requestId,
-      sensitivities: this.windowForWorker(),
-    });
-    s.dirty.history = s.dirty.readout = s.dirty.transport = s.dirty.landscape = true;
-    this.clock.request();
-  }
-
-  /** Back to the live run; `resume` plays again when scrubbing had paused it. */
-  private leaveHistory(resume: boolean): void {
-    const s = this.store;
-    const r = s.recall;
-    if (!r) return;
-    s.recall = null;
-    if (resume && r.resumePlaying && !s.playing) {
-      s.playing = true;
-      this.solver.send({ type: 'play' });
-    }
-    s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = true;
-    s.dirty.history = s.dirty.landscape = s.dirty.transport = true;
-    this.clock.request();
-  }
-
-  private onWorkerMessage(m: FromWorker): void {
-    const s = this.store;
-    switch (m.type) {
-      case 'frame':
-        this.metrics.framesReceived++;
-        this.metrics.firstWorkerFrame ??= performance.now();
-        this.watchdog.frame(performance.now(), m.runId === s.runId, m.playing && m.stop === null);
-        if (m.runId < s.runId) {
-          // A stale run's frame: not drawn, but acknowledged so the worker is never left waiting.
-          this.solver.send({ type: 'ack', frameId: m.frameId });
-          this.watchdog.acked(performance.now());
-          return;
-        }
-        this.inbox.push(m);
-        this.clock.request();
-        return;
-      case 'invalid':
-        this.watchdog.message(performance.now());
-        if (m.runId !== s.runId) return;
-        s.workerProblem = `The solver rejected these settings: ${formatErrors(m.errors)}`;
-        s.workerProblemRunId = m.runId;
-        s.dirty.readout = true;
-        this.clock.request();
-        return;
-      case 'recalled':
-        s.acceptRecalled(m);
-        this.clock.request();
-        return;
-      case 'landscape':
-        // The newest run's landscape (an older run's stays until the new one's arrives).
-        if (m.runId > s.runId || (s.landscape && m.runId < s.landscape.runId)) return;
-        s.landscape = m;
-        s.dirty.landscape = true;
-        this.clock.request();
-        return;
-      case 'error':
-        // The worker caught a failure of its own and stopped the run: shown until a good frame of a
-        // later run, and the run is started again (warm) unless it keeps failing on this scenario.
-        this.watchdog.message(performance.now());
-        s.workerProblem = `Solver error: ${clipText(String(m.message), 200)}`;
-        s.workerProblemRunId = s.runId;
-        s.dirty.readout = true;
-        this.workerFailed(`reported an error (${clipText(String(m.message), 120)})`);
-        return;
-      default: {
-        // Not a message of the protocol (a bug on the worker's side): shown until the next good frame.
-        const never: never = m;
-        s.workerProblem = `Solver error: unknown message ${clipText(JSON.stringify(never) ?? String(never), 120)}`;
-        s.workerProblemRunId = s.runId - 1;
-        s.dirty.readout = true;
-        this.clock.request();
-      }
-    }
+  /** The table of the current iterate as CSV (fileActions.ts), for the browser tests. */
+  csvOfCurrentIterate(): string | null {
+    return this.files.csvOfCurrentIterate();
   }
 
   // ----- Render -----------------------------------------------------------------------------------
@@ -861,30 +518,14 @@ export class App {
     const t0 = performance.now();
     const s = this.store;
     this.handles.flushDrag();
-    this.flushRun(now);
+    this.runs.flushRun(now);
     if (this.mainChart.busy) {
       // Plotly is still drawing the previous frame: keep what arrived for the next animation frame.
       this.clock.request();
       return;
     }
-    const frames = this.inbox;
-    this.inbox = [];
-    for (const f of frames) if (f.runId === s.runId) s.acceptFrame(f);
-    const latest = frames.length > 0 ? s.frame : null;
-    if (latest && latest.runId === s.runId && latest.stabilityLimit !== null)
-      this.stepContext = {
-        physics: physicsKey(s.scenario),
-        limit: latest.stabilityLimit,
-        gradient: latest.gradient,
-      };
-    // Acknowledged now, though drawn below: the drawing runs in this same task, so nothing can come
-    // in between, and the worker prepares its next frame while Plotly draws this one (acknowledging
-    // after the draw made every other display frame miss its iterate).
-    for (const f of frames) {
-      this.solver.send({ type: 'ack', frameId: f.frameId });
-      this.watchdog.acked(now);
-    }
-    if (frames.some((f) => f.runId === s.runId)) this.frameDrawn(now);
+    // Taken into the store and acknowledged now, though drawn below (runController.ts says why).
+    const frames = this.runs.takeFrames(now);
 
     const d = s.dirty;
     // Null while the chart library loads: the chart stays marked dirty and draws once it is there.
@@ -919,7 +560,7 @@ export class App {
       if (this.stepNote.textContent !== s.stepNote) this.stepNote.textContent = s.stepNote;
       this.stepNote.hidden = s.stepNote === '';
     }
-    this.syncObjectiveTexts();
+    this.editor.syncObjectiveTexts();
     if (d.keyframes || frames.length > 0) this.keyframePanel.draw();
     d.keyframes = false;
     if (d.readout || d.fields) this.gauge.draw();
@@ -942,7 +583,7 @@ export class App {
         this.clock.request();
       }
     }
-    this.sendLessonRequest(); // the table highlight or the selected keyframe may have moved the focus step
+    this.runs.sendLessonRequest(); // the table highlight or the selected keyframe may have moved the focus step
     if (d.lesson) this.lessonPanel.draw();
     d.lesson = false;
     this.workerStatus.draw();
@@ -962,501 +603,17 @@ export class App {
         f?.iterationsPerSecond ?? 0,
       );
     }
-    this.writeUrl(now);
-  }
-
-  /** A good frame of the current run: its scenario ran well, and a "restarted" line may now time out. */
-  private frameDrawn(now: number): void {
-    const s = this.store;
-    if (this.goodScenarios[0] !== s.scenario) {
-      this.goodScenarios = [s.scenario, ...this.goodScenarios.filter((g) => g !== s.scenario)].slice(0, 2);
-    }
-    if (s.workerStatus?.kind === 'restarted' && s.workerStatus.until === null)
-      s.workerStatus.until = now + WORKER_RECOVERED_NOTICE_MS;
-  }
-
-  private writeUrl(now: number): void {
-    // Not while a target is dragged: history.replaceState costs 10-15 ms here, a dropped frame each
-    // time; the drag's end writes the URL (dragEnd marks it dirty).
-    if (this.store.draggingKeyframe !== null) return;
-    if (!this.urlDirty || now - this.lastUrlWrite < URL_UPDATE_MS) {
-      if (this.urlDirty) this.clock.request();
-      return;
-    }
-    this.urlDirty = false;
-    this.lastUrlWrite = now;
-    const hash = hashOf(this.store.scenario);
-    const atStart = this.store.presetId === 'lecture' && location.hash === '';
-    if (hash !== location.hash && !atStart) {
-      this.lastHash = hash;
-      history.replaceState(null, '', hash);
-    }
-  }
-
-  // ----- Transport --------------------------------------------------------------------------------
-
-  private togglePlay(): void {
-    const s = this.store;
-    // Play while looking back: back to the live run, which then plays.
-    if (s.recall) this.leaveHistory(false);
-    if (s.runEnded() || !this.solver.running) {
-      // Play after a stop runs again: on from the current iterate (a fresh iteration budget), or
-      // from the initial guess after a divergence.
-      this.restart(s.frame?.stop !== 'diverged');
-      s.dirty.transport = s.dirty.readout = true;
-      this.clock.request();
-      return;
-    }
-    s.playing = !s.playing;
-    s.awaitingStep = false;
-    this.solver.send({ type: s.playing ? 'play' : 'pause' });
-    // Play always brings a frame (the worker's run changes state); pause may not (already paused there).
-    if (s.playing) this.watchdog.requested(performance.now());
-    s.dirty.transport = s.dirty.readout = true;
-    this.clock.request();
-  }
-
-  private step(): void {
-    const s = this.store;
-    if (s.recall) this.leaveHistory(false);
-    if (!this.solver.running) this.restart(true);
-    this.flushRun();
-    s.playing = false;
-    s.awaitingStep = false;
-    this.solver.send({ type: 'step' });
-    this.watchdog.requested(performance.now());
-    s.dirty.transport = s.dirty.readout = true;
-    this.clock.request();
+    this.files.writeUrl(now);
   }
 
   private reset(): void {
     this.mainChart.refit();
-    this.restart(false);
-  }
-
-  private setSpeed(index: number): void {
-    const s = this.store;
-    s.speedIndex = Math.max(0, Math.min(SPEEDS.length - 1, index));
-    if (s.draggingKeyframe === null) this.solver.send({ type: 'speed', speed: s.speed });
-    s.dirty.transport = true;
-    this.clock.request();
-  }
-
-  // ----- Target -----------------------------------------------------------------------------------
-
-  private selectKeyframe(k: number): void {
-    const s = this.store;
-    if (s.selectedKeyframe === k) return;
-    s.selectedKeyframe = k;
-    for (const f of FIELDS) {
-      if (!f.id.startsWith('target-')) continue;
-      s.fieldTexts[f.id] = fieldTextOf(f, s.scenario, k);
-      delete s.fieldErrors[f.id];
-    }
-    s.dirty.fields = s.dirty.chart = true;
-    this.clock.request();
-  }
-
-  private dragStart(k: number): void {
-    const s = this.store;
-    this.edits.beginDrag();
-    this.selectKeyframe(k);
-    s.draggingKeyframe = k;
-    // Follow the pointer at full speed: at a teaching pace each move would restart a run that never got going.
-    if (s.playing) this.solver.send({ type: 'speed', speed: 'max' });
-    s.dirty.readout = true;
-    this.clock.request();
-  }
-
-  private dragEnd(): void {
-    const s = this.store;
-    s.draggingKeyframe = null;
-    this.edits.endDrag(); // one drag, one undo step
-    this.solver.send({ type: 'speed', speed: s.speed });
-    this.urlDirty = true;
-    s.dirty.readout = s.dirty.chart = true;
-    this.clock.request();
-  }
-
-  private moveTarget(k: number, x: number, y: number, time: number): void {
-    const s = this.store;
-    const key = s.scenario.keyframes[k];
-    if (!key || key.pinned === true || !Number.isFinite(x) || !Number.isFinite(y)) return;
-    if (key.position[0] === x && key.position[1] === y) return;
-    if (s.selectedKeyframe !== k) this.selectKeyframe(k);
-    s.fieldTexts['target-x'] = String(x);
-    s.fieldTexts['target-y'] = String(y);
-    this.metrics.move(time, x, y, key.step, s.runId + (this.pendingRun ? 1 : 0), (key as KeyframeLike).body);
-    this.applyFields();
-  }
-
-  // ----- Controls and keyframes (the keyframe panel, presses on the arc) --------------------------
-
-  /** Brings the keyframe panel's texts up to date with a scenario changed elsewhere (drag, fields, preset). */
-  private syncObjectiveTexts(): void {
-    const s = this.store;
-    if (s.scenario === this.seenScenario) return;
-    this.seenScenario = s.scenario;
-    refreshObjectiveTexts(s.objectiveTexts, s.objectiveErrors, s.scenario);
-    if (s.objectiveErrors.controls === undefined) s.controlsText = s.scenario.controls;
-    s.dirty.keyframes = true;
-  }
-
-  /**
-   * Runs a scenario made by the keyframe panel or a press on the arc: the target fields follow it.
-   * Cold (warmStart null) when the controls mode changed, since the same u means other things then.
-   */
-  private useObjectives(next: Scenario, cold: boolean): void {
-    const s = this.store;
-    const previous = s.scenario;
-    const previousSelected = s.selectedKeyframe;
-    s.scenario = next;
-    s.presetId = '';
-    s.selectedKeyframe = Math.min(s.selectedKeyframe, next.keyframes.length - 1);
-    // The target fields mirror the selected keyframe. They follow it unless they hold a message,
-    // except when the panel changed that very value: the newer edit wins, and the message goes.
-    for (const f of FIELDS) {
-      if (!f.id.startsWith('target-')) continue;
-      const now = fieldTextOf(f, next, s.selectedKeyframe);
-      const changed = now !== fieldTextOf(f, previous, previousSelected);
-      if (s.fieldErrors[f.id] !== undefined && !changed) continue;
-      s.fieldTexts[f.id] = now;
-    }
-    s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.fields = s.dirty.keyframes = true;
-    if (cold) this.mainChart.refit();
-    this.restart(!cold);
-    // The settings fields may hold text that was invalid only against the old scenario (steps 5
-    // with a keyframe at 9): check them again, so their messages clear and the text applies.
-    this.crossCheck(() => this.applyFields());
-  }
-
-  /** Runs the other panel's check once (the two re-check each other; the guard stops ping-pong). */
-  private crossCheck(check: () => void): void {
-    if (this.crossChecking) return;
-    this.crossChecking = true;
-    try {
-      check();
-    } finally {
-      this.crossChecking = false;
-    }
-  }
-
-  /** Validates the keyframe panel; runs the result when it is good and differs from what runs now. */
-  private applyObjectives(): void {
-    const s = this.store;
-    const check = checkObjectives(s.scenario, s.controlsText, s.objectiveTexts);
-    s.objectiveErrors = check.errors;
-    s.dirty.keyframes = true;
-    if (check.scenario && JSON.stringify(check.scenario) !== JSON.stringify(s.scenario))
-      this.useObjectives(check.scenario, check.scenario.controls !== s.scenario.controls);
-    this.clock.request();
-  }
-
-  private setControls(mode: ControlMode): void {
-    this.store.controlsText = mode;
-    this.applyObjectives();
-  }
-
-  private effortInput(text: string): void {
-    this.store.objectiveTexts.effort = text;
-    this.applyObjectives();
-  }
-
-  private keyframeInput(i: number, key: KeyframeKey, text: string): void {
-    const row = this.store.objectiveTexts.keyframes[i];
-    if (!row) return;
-    row[key] = text;
-    this.applyObjectives();
-  }
-
-  private velocityToggle(i: number, on: boolean): void {
-    const row = this.store.objectiveTexts.keyframes[i];
-    if (!row) return;
-    row.velocityOn = on;
-    this.applyObjectives();
-  }
-
-  /** Pins or unpins keyframe i: no effect on the maths, so the run goes on (only the URL and the look change). */
-  private togglePin(i: number): void {
-    const s = this.store;
-    const k = s.scenario.keyframes[i];
-    if (!k || s.draggingKeyframe === i) return;
-    s.scenario = withPin(s.scenario, i, k.pinned !== true);
-    s.presetId = '';
-    this.urlDirty = true;
-    s.dirty.chart = s.dirty.keyframes = s.dirty.fields = true;
-    this.clock.request();
-  }
-
-  /** Removes keyframe i (never the last one). */
-  private removeKeyframe(i: number): void {
-    const s = this.store;
-    if (s.scenario.keyframes.length <= 1 || !s.scenario.keyframes[i] || s.draggingKeyframe !== null) return;
-    if (s.selectedKeyframe > i) s.selectedKeyframe--;
-    removeKeyframeTexts(s.objectiveTexts, s.objectiveErrors, i); // the other rows keep what is typed
-    this.useObjectives(withoutKeyframe(s.scenario, i), false);
-    this.handles.position();
-  }
-
-  /**
-   * A press on the arc at timestep `step`: the unpinned keyframe already at that step, or a new one
-   * there with its target under the pointer; null when a pinned one holds that step or there are
-   * already as many keyframes as allowed.
-   */
-  private arcPress(step: number, x: number, y: number): number | null {
-    const s = this.store;
-    const ks = s.scenario.keyframes;
-    const here = ks.findIndex((k) => k.step === step);
-    if (here >= 0) return ks[here]!.pinned === true ? null : here;
-    if (ks.length >= LIMITS.maxKeyframes) {
-      this.showNotice(`At most ${LIMITS.maxKeyframes} keyframes: remove one to add another.`);
-      return null;
-    }
-    this.useAddedKeyframe(withKeyframe(s.scenario, step, x, y));
-    return ks.length;
-  }
-
-  /** "Add keyframe": at the free timestep nearest the middle, where the arc is now. */
-  private addKeyframe(): void {
-    const s = this.store;
-    const sc = s.scenario;
-    if (sc.keyframes.length >= LIMITS.maxKeyframes) return;
-    const n = sc.steps;
-    const used = new Set(sc.keyframes.map((k) => k.step));
-    const mid = Math.round(n / 2);
-    let step = mid;
-    for (let d = 0; d <= n; d++) {
-      if (mid - d >= 0 && !used.has(mid - d)) {
-        step = mid - d;
-        break;
-      }
-      if (mid + d <= n && !used.has(mid + d)) {
-        step = mid + d;
-        break;
-      }
-    }
-    const f = s.frame;
-    let x = sc.start.position[0];
-    let y = sc.start.position[1];
-    // The arc's point there (body 0's), when it is a coordinate a scenario may hold (after a
-    // divergence it may be astronomically far: then the start position, which always is).
-    const inRange = (v: number): boolean => Math.abs(v) <= LIMITS.maxCoordinate;
-    const p =
-      f && isWholeArc(f.trajectory, f.layout, n) ? bodyPosition(f.trajectory, f.layout, 0, step) : null;
-    if (p && inRange(p[0]) && inRange(p[1])) {
-      x = Number(p[0].toPrecision(6));
-      y = Number(p[1].toPrecision(6));
-    }
-    this.useAddedKeyframe(withKeyframe(sc, step, x, y));
-  }
-
-  /** Runs a scenario with one keyframe appended; the rows already there keep what is typed in them. */
-  private useAddedKeyframe(next: Scenario): void {
-    appendKeyframeTexts(this.store.objectiveTexts, next.keyframes[next.keyframes.length - 1]!);
-    this.useObjectives(next, false);
-  }
-
-  // ----- Fields and presets -----------------------------------------------------------------------
-
-  private fieldInput(id: FieldId, text: string): void {
-    const s = this.store;
-    if (id === 'optimizer' && text !== s.scenario.optimizer.method && OPTIMIZER_METHODS.includes(text))
-      this.proposeStep(text as OptimizerMethod);
-    else if (id === 'step-size') s.stepNote = '';
-    s.fieldTexts[id] = text;
-    this.applyFields();
-  }
-
-  /**
-   * A new optimizer gets a step size that suits it (core stepSize.ts: from the stability limit at the
-   * current iterate, β for momentum, a length in the controls' units for Adam), written into the
-   * step-size field as if typed, with a note saying where it comes from.
-   */
-  private proposeStep(method: OptimizerMethod): void {
-    const s = this.store;
-    const c = this.stepContext;
-    const proposal =
-      c && c.physics === physicsKey(s.scenario)
-        ? proposeStepSize(method, {
-            limit: c.limit,
-            momentum: s.scenario.optimizer.momentum,
-            gradient: c.gradient,
-          })
-        : null;
-    if (proposal) {
-      s.fieldTexts['step-size'] = String(proposal.stepSize);
-      s.stepNote = proposal.note;
-    } else
-      s.stepNote =
-        method === 'gauss-newton'
-          ? ''
-          : 'The step size is kept: this problem’s stability limit is not known yet (it is not computed for very large problems).';
-    s.dirty.fields = true;
-  }
-
-  /** Validates every field; runs the result when it is good and differs from what runs now. */
-  private applyFields(): void {
-    const s = this.store;
-    const check = checkFields(s.scenario, s.selectedKeyframe, s.fieldTexts);
-    s.fieldErrors = check.fieldErrors;
-    s.otherErrors = check.otherErrors;
-    s.dirty.fields = true;
-    if (check.scenario && JSON.stringify(check.scenario) !== JSON.stringify(s.scenario)) {
-      const changed = changedFields(s.scenario, check.scenario, s.selectedKeyframe);
-      const warm = changed.every((id) => FIELDS.find((f) => f.id === id)?.warmStart === true);
-      s.scenario = check.scenario;
-      s.presetId = '';
-      s.dirty.chart = s.dirty.readout = s.dirty.table = true;
-      if (!warm) this.mainChart.refit();
-      this.restart(warm);
-      // And the keyframe panel may hold text that was invalid only against the old scenario. Its
-      // texts first follow the new scenario (a drag moved a target), then it is checked.
-      this.crossCheck(() => {
-        this.syncObjectiveTexts();
-        this.applyObjectives();
-      });
-    }
-    this.clock.request();
-  }
-
-  private choosePreset(id: string): void {
-    const p = presetById(id);
-    if (!p) {
-      this.store.dirty.fields = true;
-      this.clock.request();
-      return;
-    }
-    this.useScenario(p.scenario(), p.id);
-  }
-
-  private useScenario(scenario: Scenario, presetId: string): void {
-    // A preset, a link or a file: what "Reset all" returns to from now on.
-    this.base = { scenario: cloneScenario(scenario), presetId, selectedKeyframe: 0 };
-    this.store.stepNote = '';
-    this.store.setScenario(scenario, presetId);
-    this.store.tableStep0 = this.store.tableCol0 = 0;
-    this.mainChart.refit();
-    this.restart(false);
-  }
-
-  /** Reads the scenario from the URL hash, if it holds one. */
-  private loadHash(): void {
-    const r = scenarioFromHash(location.hash);
-    if (!r) return;
-    this.lastHash = location.hash;
-    if (!r.ok) {
-      this.showNotice(`The link’s scenario could not be used: ${r.message}. Showing the lecture example.`);
-      this.useScenario(lectureScenario(), 'lecture');
-      return;
-    }
-    const same = PRESETS.find((p) => JSON.stringify(p.scenario()) === JSON.stringify(r.scenario));
-    this.useScenario(r.scenario, same?.id ?? '');
-    this.showNotice('');
+    this.runs.restart(false);
   }
 
   private showNotice(text: string): void {
     this.notice.textContent = text;
     this.notice.hidden = text === '';
-  }
-
-  private async importFile(input: HTMLInputElement): Promise<void> {
-    const file = input.files?.[0];
-    input.value = '';
-    if (!file) return;
-    // Refused before reading when too large (or empty): the size is known without reading.
-    const refusal = importRefusal(file.name, file.size);
-    if (refusal !== null) {
-      this.showNotice(refusal);
-      return;
-    }
-    const r = scenarioFromJson(await file.text());
-    if (!r.ok) {
-      this.showNotice(`${clipText(file.name)} could not be used: ${r.message}`);
-      return;
-    }
-    this.showNotice(`Loaded ${clipText(file.name)}.`);
-    this.edits.edit('', () => this.useScenario(r.scenario, ''));
-  }
-
-  private async copyLink(): Promise<void> {
-    const hash = hashOf(this.store.scenario);
-    this.lastHash = hash;
-    history.replaceState(null, '', hash);
-    try {
-      await navigator.clipboard.writeText(location.href);
-      this.showNotice('Link copied: it opens this scenario.');
-    } catch {
-      this.showNotice(`Copy this link: ${location.href}`);
-    }
-  }
-
-  // ----- Export -----------------------------------------------------------------------------------
-
-  /** The table of the current iterate as CSV, in the CLI's `table --format csv` format. */
-  csvOfCurrentIterate(): string | null {
-    const s = this.store;
-    const f = s.shownFrame;
-    // Only an iterate of the run of the current scenario: right after a change (a cold restart, a
-    // drag) the frame is still the previous run's, whose controls belong to another problem.
-    if (!f || f.runId !== s.runId) return null;
-    const problem = new Problem(s.scenario);
-    const win = s.tableWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, problem.nu);
-    // All controls when they are few (the lecture's table); the table's page of them with god forces.
-    const block =
-      problem.nu <= CSV_ALL_CONTROLS
-        ? tableBlock(problem, f.controls, f.iteration)
-        : tableBlock(problem, f.controls, f.iteration, win.col0, win.ncols);
-    return formatTableCsv([block]);
-  }
-
-  private exportCsv(): void {
-    const csv = this.csvOfCurrentIterate();
-    if (csv === null) {
-      this.showNotice('The table is being computed for the new settings: export again in a moment.');
-      return;
-    }
-    download(`sensitivity-table-iteration-${this.store.shownFrame?.iteration ?? 0}.csv`, csv, 'text/csv');
-  }
-
-  /** Copies the table's block as shown (its page of steps and controls) as Markdown or LaTeX. */
-  private async copyTable(kind: 'md' | 'latex'): Promise<void> {
-    const s = this.store;
-    const f = s.frame;
-    const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
-    const block = f && f.runId === s.runId ? shownBlock(f, win) : null;
-    if (!f || !block) {
-      this.showNotice('The table is still filling in: copy it again in a moment.');
-      return;
-    }
-    const name = kind === 'md' ? 'Markdown' : 'LaTeX';
-    const text = kind === 'md' ? formatTableMarkdown([block]) : formatTableLatex([block]);
-    const how = await this.copyDialog.copy(text, `the table (iteration ${f.iteration}) as ${name}`);
-    if (how === 'clipboard') this.showNotice(`Copied the table (iteration ${f.iteration}) as ${name}.`);
-  }
-
-  // ----- Undo, redo, reset all ------------------------------------------------------------------
-
-  /** "Reset all": back to the preset (or link, or file) the scenario came from, as one undo step. */
-  private resetAll(): void {
-    if (this.store.draggingKeyframe !== null) return;
-    const base = this.base;
-    this.edits.edit('', () => this.useScenario(base.scenario, base.presetId));
-  }
-
-  /** Shows a snapshot: warm when only targets or settings moved, cold when N or the controls changed. */
-  private restore(snap: Snapshot): void {
-    const s = this.store;
-    const previous = s.scenario;
-    s.selectedKeyframe = Math.min(snap.selectedKeyframe, snap.scenario.keyframes.length - 1);
-    s.stepNote = '';
-    s.setScenario(snap.scenario, snap.presetId);
-    const cold = previous.steps !== snap.scenario.steps || previous.controls !== snap.scenario.controls;
-    if (cold) {
-      s.tableStep0 = s.tableCol0 = 0;
-      this.mainChart.refit();
-    }
-    this.handles.position();
-    this.restart(!cold);
   }
 
   private toggleConvergenceScope(): void {
@@ -1469,9 +626,4 @@ export class App {
     this.lastConvergenceDraw = -Infinity;
     this.clock.request();
   }
-}
-
-/** The scenario without its optimizer: what the stability limit of a problem depends on. */
-function physicsKey(s: Scenario): string {
-  return JSON.stringify({ ...s, optimizer: null });
 }

@@ -6,7 +6,14 @@
  * watches the worker's health (a dead or stalled worker is replaced; a restart loop is stopped).
  * Physics never runs here: the worker owns the optimization loop.
  */
-import { PRESETS, clipText, cloneScenario, controlCount, formatErrors, lectureScenario } from '../core/index.ts';
+import {
+  PRESETS,
+  clipText,
+  cloneScenario,
+  controlCount,
+  formatErrors,
+  lectureScenario,
+} from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import type { Frame, FromWorker, LessonRequest, SensitivityWindow } from '../worker/protocol.ts';
 import type { Metrics } from './metrics.ts';

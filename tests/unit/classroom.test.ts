@@ -213,6 +213,7 @@ describe('the table block as shown (Copy Markdown / LaTeX)', () => {
     return {
       iteration: 1,
       trajectory,
+      layout: { nx: p.model.nx, bodies: p.model.bodies.map((b) => ({ ...b })) },
       gradient,
       objective,
       sensitivities: { window: { step0, step1, col0, ncols }, values },

@@ -1,0 +1,196 @@
+/**
+ * File and link actions: the scenario in the URL (written at most every URL_UPDATE_MS and never
+ * during a drag, read back on load and on hashchange), Copy link, Export / Import scenario (with the
+ * size refusals of urlState.ts), and the table's exports: Export CSV in the CLI's format and Copy
+ * Markdown / LaTeX of the block shown. Every refusal is said in the notice line; the app keeps the
+ * scenario it was running.
+ */
+import {
+  PRESETS,
+  Problem,
+  clipText,
+  controlCount,
+  formatTableCsv,
+  formatTableLatex,
+  formatTableMarkdown,
+  lectureScenario,
+  tableBlock,
+} from '../core/index.ts';
+import type { Scenario } from '../core/index.ts';
+import { download, slug } from './files.ts';
+import { CSV_ALL_CONTROLS, TABLE_CONTROL_COLUMNS, TABLE_STEP_COLUMNS, URL_UPDATE_MS } from './settings.ts';
+import type { AppStore } from './store.ts';
+import { shownBlock } from './tableCopy.ts';
+import { hashOf, importRefusal, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
+import type { CopyDialog } from './views/copyDialog.ts';
+
+/** What the file actions need from the rest of the app. */
+export interface FileHost {
+  /** Asks for a render at the next animation frame. */
+  request(): void;
+  /** Says something in the notice line ('' hides it). */
+  notice(text: string): void;
+  /** Opens a scenario (a link's, a file's) as a preset would. */
+  openScenario(scenario: Scenario, presetId: string): void;
+  /** Runs an action as one undo step (an import can be undone). */
+  undoable(action: () => void): void;
+}
+
+/** The page's buttons and file input the actions are wired to. */
+export interface FileElements {
+  exportCsv: HTMLElement;
+  copyMarkdown: HTMLElement;
+  copyLatex: HTMLElement;
+  exportScenario: HTMLElement;
+  importScenario: HTMLElement;
+  importFile: HTMLInputElement;
+  copyLink: HTMLElement;
+}
+
+export class FileActions {
+  private urlDirty = false;
+  private lastUrlWrite = -Infinity;
+  private lastHash = '';
+
+  constructor(
+    private readonly store: AppStore,
+    private readonly copyDialog: CopyDialog,
+    private readonly host: FileHost,
+    el: FileElements,
+  ) {
+    el.exportCsv.addEventListener('click', () => this.exportCsv());
+    el.copyMarkdown.addEventListener('click', () => void this.copyTable('md'));
+    el.copyLatex.addEventListener('click', () => void this.copyTable('latex'));
+    el.exportScenario.addEventListener('click', () =>
+      download(
+        `${slug(store.scenario.name)}.scenario.json`,
+        scenarioJson(store.scenario),
+        'application/json',
+      ),
+    );
+    el.importScenario.addEventListener('click', () => el.importFile.click());
+    el.importFile.addEventListener('change', () => void this.importFile(el.importFile));
+    el.copyLink.addEventListener('click', () => void this.copyLink());
+    window.addEventListener('hashchange', () => {
+      if (location.hash !== this.lastHash) this.loadHash();
+    });
+  }
+
+  // ----- The link ---------------------------------------------------------------------------------
+
+  /** The scenario changed: the URL follows at the next write. */
+  markUrlDirty(): void {
+    this.urlDirty = true;
+  }
+
+  /** Writes the scenario into the URL when it changed, at most every URL_UPDATE_MS (called per render). */
+  writeUrl(now: number): void {
+    // Not while a target is dragged: history.replaceState costs 10-15 ms here, a dropped frame each
+    // time; the drag's end writes the URL (dragEnd marks it dirty).
+    if (this.store.draggingKeyframe !== null) return;
+    if (!this.urlDirty || now - this.lastUrlWrite < URL_UPDATE_MS) {
+      if (this.urlDirty) this.host.request();
+      return;
+    }
+    this.urlDirty = false;
+    this.lastUrlWrite = now;
+    const hash = hashOf(this.store.scenario);
+    const atStart = this.store.presetId === 'lecture' && location.hash === '';
+    if (hash !== location.hash && !atStart) {
+      this.lastHash = hash;
+      history.replaceState(null, '', hash);
+    }
+  }
+
+  /** Reads the scenario from the URL hash, if it holds one. */
+  loadHash(): void {
+    const r = scenarioFromHash(location.hash);
+    if (!r) return;
+    this.lastHash = location.hash;
+    if (!r.ok) {
+      this.host.notice(`The link’s scenario could not be used: ${r.message}. Showing the lecture example.`);
+      this.host.openScenario(lectureScenario(), 'lecture');
+      return;
+    }
+    const same = PRESETS.find((p) => JSON.stringify(p.scenario()) === JSON.stringify(r.scenario));
+    this.host.openScenario(r.scenario, same?.id ?? '');
+    this.host.notice('');
+  }
+
+  private async copyLink(): Promise<void> {
+    const hash = hashOf(this.store.scenario);
+    this.lastHash = hash;
+    history.replaceState(null, '', hash);
+    try {
+      await navigator.clipboard.writeText(location.href);
+      this.host.notice('Link copied: it opens this scenario.');
+    } catch {
+      this.host.notice(`Copy this link: ${location.href}`);
+    }
+  }
+
+  // ----- Scenario files ---------------------------------------------------------------------------
+
+  private async importFile(input: HTMLInputElement): Promise<void> {
+    const file = input.files?.[0];
+    input.value = '';
+    if (!file) return;
+    // Refused before reading when too large (or empty): the size is known without reading.
+    const refusal = importRefusal(file.name, file.size);
+    if (refusal !== null) {
+      this.host.notice(refusal);
+      return;
+    }
+    const r = scenarioFromJson(await file.text());
+    if (!r.ok) {
+      this.host.notice(`${clipText(file.name)} could not be used: ${r.message}`);
+      return;
+    }
+    this.host.notice(`Loaded ${clipText(file.name)}.`);
+    this.host.undoable(() => this.host.openScenario(r.scenario, ''));
+  }
+
+  // ----- The table's exports ----------------------------------------------------------------------
+
+  /** The table of the current iterate as CSV, in the CLI's `table --format csv` format. */
+  csvOfCurrentIterate(): string | null {
+    const s = this.store;
+    const f = s.shownFrame;
+    // Only an iterate of the run of the current scenario: right after a change (a cold restart, a
+    // drag) the frame is still the previous run's, whose controls belong to another problem.
+    if (!f || f.runId !== s.runId) return null;
+    const problem = new Problem(s.scenario);
+    const win = s.tableWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, problem.nu);
+    // All controls when they are few (the lecture's table); the table's page of them with god forces.
+    const block =
+      problem.nu <= CSV_ALL_CONTROLS
+        ? tableBlock(problem, f.controls, f.iteration)
+        : tableBlock(problem, f.controls, f.iteration, win.col0, win.ncols);
+    return formatTableCsv([block]);
+  }
+
+  private exportCsv(): void {
+    const csv = this.csvOfCurrentIterate();
+    if (csv === null) {
+      this.host.notice('The table is being computed for the new settings: export again in a moment.');
+      return;
+    }
+    download(`sensitivity-table-iteration-${this.store.shownFrame?.iteration ?? 0}.csv`, csv, 'text/csv');
+  }
+
+  /** Copies the table's block as shown (its page of steps and controls) as Markdown or LaTeX. */
+  private async copyTable(kind: 'md' | 'latex'): Promise<void> {
+    const s = this.store;
+    const f = s.frame;
+    const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
+    const block = f && f.runId === s.runId ? shownBlock(f, win) : null;
+    if (!f || !block) {
+      this.host.notice('The table is still filling in: copy it again in a moment.');
+      return;
+    }
+    const name = kind === 'md' ? 'Markdown' : 'LaTeX';
+    const text = kind === 'md' ? formatTableMarkdown([block]) : formatTableLatex([block]);
+    const how = await this.copyDialog.copy(text, `the table (iteration ${f.iteration}) as ${name}`);
+    if (how === 'clipboard') this.host.notice(`Copied the table (iteration ${f.iteration}) as ${name}.`);
+  }
+}
