@@ -1,13 +1,12 @@
 /**
- * The parameter fields of the app: which scenario value each edits, what is allowed (said beside the
- * field when the text is wrong), and how the text of all fields becomes a candidate scenario. Pure
- * functions of the scenario and the texts, no DOM, so they are easy to reason about and to test.
- *
- * Validation is the core's (`validateProblem`): the UI only turns text into numbers and maps the core's
- * field paths back to its fields with `errorsFor`.
+ * The settings fields of the app: which scenario value each edits (its path in the core's terms), its
+ * label, unit and help, and whether a change warm-starts. Their texts are checked by the one field
+ * pipeline (form.ts), which the keyframe panel uses too: parsing, the core's validation, the messages
+ * and what is allowed all come from there and from the core. Pure functions, no DOM.
  */
-import { LIMITS, cloneScenario, errorsFor, validateProblem } from '../core/index.ts';
-import type { Scenario, ValidationError } from '../core/index.ts';
+import type { Scenario } from '../core/index.ts';
+import { checkForm, parseFieldText, readPath } from './form.ts';
+import type { FormEntry } from './form.ts';
 
 export type FieldId =
   | 'steps'
@@ -36,18 +35,15 @@ export interface FieldSpec {
   unit: string;
   /** Short help (tooltip and screen readers). */
   help: string;
-  /** What is allowed, said when the text is not a number at all. */
-  allowed: string;
   /** Whether a change restarts from the current controls (target moves) or from the initial guess. */
   warmStart: boolean;
-  /** The core's field path of this value, for `errorsFor`, given the selected keyframe. */
+  /**
+   * The scenario value this field edits, as the core's field path given the selected keyframe: reading,
+   * writing and claiming the core's messages all go through it (form.ts). What is allowed is the
+   * core's to say (form.ts asks its validation), never restated here.
+   */
   path(keyframe: number): string;
-  read(s: Scenario, keyframe: number): number;
-  write(s: Scenario, keyframe: number, v: number): void;
 }
-
-const kf = (s: Scenario, k: number) => s.keyframes[Math.min(k, s.keyframes.length - 1)]!;
-const coord = `a number from −${LIMITS.maxCoordinate.toExponential(0)} to ${LIMITS.maxCoordinate.toExponential(0)}`;
 
 export const FIELDS: readonly FieldSpec[] = [
   {
@@ -55,99 +51,72 @@ export const FIELDS: readonly FieldSpec[] = [
     label: 'Steps N',
     unit: '',
     help: 'Number of timesteps: the trajectory has states x₀ … x_N',
-    allowed: `a whole number from 1 to ${LIMITS.maxSteps}`,
     warmStart: false,
     path: () => 'steps',
-    read: (s) => s.steps,
-    write: (s, _k, v) => void (s.steps = v),
   },
   {
     id: 'target-step',
     label: 'Target step k',
     unit: '',
     help: 'The timestep at which the arc must reach the target',
-    allowed: 'a whole timestep from 0 to N',
     warmStart: false,
     path: (k) => `keyframes[${k}].step`,
-    read: (s, k) => kf(s, k).step,
-    write: (s, k, v) => void (kf(s, k).step = v),
   },
   {
     id: 'dt',
     label: 'Timestep dt',
     unit: 's',
     help: 'Length of one explicit Euler step',
-    allowed: `a number greater than 0 and at most ${LIMITS.maxDt}`,
     warmStart: false,
     path: () => 'dt',
-    read: (s) => s.dt,
-    write: (s, _k, v) => void (s.dt = v),
   },
   {
     id: 'gravity',
     label: 'Gravity g',
     unit: 'm/s²',
     help: 'Gravitational acceleration, pulling towards −y (9.8 on Earth)',
-    allowed: `a number from −${LIMITS.maxGravity} to ${LIMITS.maxGravity}`,
     warmStart: false,
     path: () => 'gravity',
-    read: (s) => s.gravity,
-    write: (s, _k, v) => void (s.gravity = v),
   },
   {
     id: 'step-size',
     label: 'GD step size',
     unit: '',
     help: 'Gradient-descent step: u ← u − step · dφ/du (the lecture uses 0.01)',
-    allowed: `a number greater than 0 and at most ${LIMITS.maxStepSize.toExponential(0)}`,
     warmStart: false,
     path: () => 'optimizer.stepSize',
-    read: (s) => s.optimizer.stepSize,
-    write: (s, _k, v) => void (s.optimizer.stepSize = v),
   },
   {
     id: 'vx',
     label: 'Initial guess vx',
     unit: 'm/s',
     help: 'Initial x velocity the optimization starts from (control c1)',
-    allowed: coord,
     warmStart: false,
     path: () => 'start.velocity[0]',
-    read: (s) => s.start.velocity[0],
-    write: (s, _k, v) => void (s.start.velocity[0] = v),
   },
   {
     id: 'vy',
     label: 'Initial guess vy',
     unit: 'm/s',
     help: 'Initial y velocity the optimization starts from (control c2)',
-    allowed: coord,
     warmStart: false,
     path: () => 'start.velocity[1]',
-    read: (s) => s.start.velocity[1],
-    write: (s, _k, v) => void (s.start.velocity[1] = v),
   },
   {
     id: 'target-x',
     label: 'Target x',
     unit: 'm',
     help: 'Where the arc must be at step k (drag the target or use the arrow keys)',
-    allowed: coord,
     warmStart: true,
     path: (k) => `keyframes[${k}].position[0]`,
-    read: (s, k) => kf(s, k).position[0],
-    write: (s, k, v) => void (kf(s, k).position[0] = v),
   },
   {
     id: 'target-y',
     label: 'Target y',
     unit: 'm',
     help: 'Where the arc must be at step k (drag the target or use the arrow keys)',
-    allowed: coord,
     warmStart: true,
     path: (k) => `keyframes[${k}].position[1]`,
-    read: (s, k) => kf(s, k).position[1],
-    write: (s, k, v) => void (kf(s, k).position[1] = v),
   },
   // Physics beyond the lecture: quadratic air drag −c |v − w| (v − w) and a constant wind w.
   {
@@ -155,33 +124,24 @@ export const FIELDS: readonly FieldSpec[] = [
     label: 'Air drag c',
     unit: '1/m',
     help: 'Quadratic drag coefficient: acceleration −c |v − w| (v − w); 0 is the lecture (no air)',
-    allowed: `a number from 0 to ${LIMITS.maxDrag}`,
     warmStart: false,
     path: () => 'drag',
-    read: (s) => s.drag,
-    write: (s, _k, v) => void (s.drag = v),
   },
   {
     id: 'wind-x',
     label: 'Wind wx',
     unit: 'm/s',
     help: 'Constant wind, x component (felt only through drag)',
-    allowed: coord,
     warmStart: false,
     path: () => 'wind[0]',
-    read: (s) => s.wind[0],
-    write: (s, _k, v) => void (s.wind[0] = v),
   },
   {
     id: 'wind-y',
     label: 'Wind wy',
     unit: 'm/s',
     help: 'Constant wind, y component (felt only through drag)',
-    allowed: coord,
     warmStart: false,
     path: () => 'wind[1]',
-    read: (s) => s.wind[1],
-    write: (s, _k, v) => void (s.wind[1] = v),
   },
   // Optimizer settings beyond the step size.
   {
@@ -189,22 +149,16 @@ export const FIELDS: readonly FieldSpec[] = [
     label: 'Momentum β',
     unit: '',
     help: 'Nesterov momentum: the share of the last step carried into the next (0 = plain GD)',
-    allowed: 'a number at least 0 and below 1',
     warmStart: false,
     path: () => 'optimizer.momentum',
-    read: (s) => s.optimizer.momentum,
-    write: (s, _k, v) => void (s.optimizer.momentum = v),
   },
   {
     id: 'max-iterations',
     label: 'Max iterations',
     unit: '',
     help: 'The run stops after this many iterations (iteration limit)',
-    allowed: `a whole number from 1 to ${LIMITS.maxIterations}`,
     warmStart: false,
     path: () => 'optimizer.maxIterations',
-    read: (s) => s.optimizer.maxIterations,
-    write: (s, _k, v) => void (s.optimizer.maxIterations = v),
   },
 ];
 
@@ -213,9 +167,8 @@ export interface ChoiceSpec {
   label: string;
   help: string;
   options: readonly { value: string; label: string }[];
+  /** The scenario value this select edits (the core's field path). */
   path(): string;
-  read(s: Scenario): string;
-  write(s: Scenario, v: string): void;
 }
 
 /** The select fields: which optimizer and which gradient method (applied like the number fields). */
@@ -232,8 +185,6 @@ export const CHOICE_FIELDS: readonly ChoiceSpec[] = [
       { value: 'gauss-newton', label: 'Gauss–Newton / LM' },
     ],
     path: () => 'optimizer.method',
-    read: (s) => s.optimizer.method,
-    write: (s, v) => void (s.optimizer.method = v as Scenario['optimizer']['method']),
   },
   {
     id: 'gradient',
@@ -246,32 +197,32 @@ export const CHOICE_FIELDS: readonly ChoiceSpec[] = [
       { value: 'fd', label: 'finite differences' },
     ],
     path: () => 'gradient',
-    read: (s) => s.gradient,
-    write: (s, v) => void (s.gradient = v as Scenario['gradient']),
   },
 ];
 
 export type FieldTexts = Record<FieldId, string>;
 
+/** The selected keyframe, clamped to the keyframes the scenario has. */
+const selected = (s: Scenario, keyframe: number): number => Math.min(keyframe, s.keyframes.length - 1);
+
+/** The number a field shows for a scenario. */
+function fieldValue(spec: FieldSpec, s: Scenario, keyframe: number): number {
+  return readPath(s, spec.path(selected(s, keyframe))) as number;
+}
+
 /** The text a field shows for a scenario value (the shortest that reads back as the same number). */
 export function fieldTextOf(spec: FieldSpec, s: Scenario, keyframe: number): string {
-  return String(spec.read(s, keyframe));
+  return String(fieldValue(spec, s, keyframe));
 }
 
 export function fieldTextsOf(s: Scenario, keyframe: number): FieldTexts {
   const out = {} as FieldTexts;
   for (const f of FIELDS) out[f.id] = fieldTextOf(f, s, keyframe);
-  for (const c of CHOICE_FIELDS) out[c.id] = c.read(s);
+  for (const c of CHOICE_FIELDS) out[c.id] = String(readPath(s, c.path()));
   return out;
 }
 
-/** Reads a field's text as a number; null when it is not one (empty, letters, a comma decimal). */
-export function parseFieldText(text: string): number | null {
-  const t = text.trim().replace(/^−/, '-');
-  if (t === '' || !/^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(t)) return null;
-  const v = Number(t);
-  return Number.isFinite(v) ? v : null;
-}
+export { parseFieldText };
 
 export interface FieldCheck {
   /** Message per field with a problem (what is wrong and what is allowed). */
@@ -285,67 +236,37 @@ export interface FieldCheck {
   scenario: Scenario | null;
 }
 
-const sentence = (m: string): string => `${m.charAt(0).toUpperCase()}${m.slice(1)}.`;
+/** The settings fields as entries of the one pipeline (form.ts). */
+function fieldEntries(base: Scenario, keyframe: number, texts: FieldTexts): FormEntry[] {
+  const k = selected(base, keyframe);
+  return [
+    ...FIELDS.map((f): FormEntry => ({ id: f.id, kind: 'number', path: f.path(k), text: texts[f.id] })),
+    ...CHOICE_FIELDS.map((c): FormEntry => ({
+      id: c.id,
+      kind: 'choice',
+      path: c.path(),
+      text: texts[c.id],
+      options: c.options.map((o) => o.value),
+    })),
+  ];
+}
 
 /**
  * Checks all field texts against the last good scenario. The fields are checked together (k must not
  * exceed N), so an error can appear on a field the user did not touch; the message says why.
  */
 export function checkFields(base: Scenario, keyframe: number, texts: FieldTexts): FieldCheck {
-  const fieldErrors: Partial<Record<FieldId, string>> = {};
-  const candidate = cloneScenario(base);
-  for (const f of FIELDS) {
-    const v = parseFieldText(texts[f.id]);
-    if (v === null) {
-      fieldErrors[f.id] =
-        texts[f.id].trim() === ''
-          ? `Enter a value: ${f.allowed}.`
-          : `“${texts[f.id].trim()}” is not a number; enter ${f.allowed}.`;
-      continue;
-    }
-    f.write(candidate, keyframe, v);
-  }
-  for (const c of CHOICE_FIELDS) {
-    if (c.options.some((o) => o.value === texts[c.id])) c.write(candidate, texts[c.id]);
-    else fieldErrors[c.id] = `Choose one of ${c.options.map((o) => o.value).join(', ')}.`;
-  }
-  const errors: ValidationError[] = validateProblem(candidate);
-  const claimed = new Set<ValidationError>();
-  for (const f of FIELDS) {
-    const mine = errorsFor(errors, f.path(keyframe));
-    mine.forEach((e) => claimed.add(e));
-    if (mine.length > 0 && fieldErrors[f.id] === undefined) {
-      fieldErrors[f.id] = mine.map((e) => sentence(e.message)).join(' ');
-    }
-  }
-  for (const c of CHOICE_FIELDS) {
-    const mine = errorsFor(errors, c.path());
-    mine.forEach((e) => claimed.add(e));
-    if (mine.length > 0 && fieldErrors[c.id] === undefined) {
-      fieldErrors[c.id] = mine.map((e) => sentence(e.message)).join(' ');
-    }
-  }
-  const otherErrors = errors.filter((e) => !claimed.has(e)).map((e) => `${e.field}: ${e.message}`);
-
-  let scenario: Scenario | null = null;
-  if (Object.keys(fieldErrors).length === 0 && otherErrors.length === 0) scenario = candidate;
-  else {
-    // Apply only the fields that are fine on their own; keep the last good value of the others.
-    const partial = cloneScenario(base);
-    for (const f of FIELDS) {
-      if (fieldErrors[f.id] !== undefined) continue;
-      const v = parseFieldText(texts[f.id]);
-      if (v !== null) f.write(partial, keyframe, v);
-    }
-    for (const c of CHOICE_FIELDS) if (fieldErrors[c.id] === undefined) c.write(partial, texts[c.id]);
-    if (validateProblem(partial).length === 0) scenario = partial;
-  }
-  return { fieldErrors, otherErrors, scenario };
+  const check = checkForm(base, fieldEntries(base, keyframe, texts));
+  return { fieldErrors: check.errors, otherErrors: check.rest, scenario: check.scenario };
 }
 
 /** Which fields differ between two scenarios (to decide between a warm and a cold restart). */
 export function changedFields(a: Scenario, b: Scenario, keyframe: number): FieldId[] {
-  const numbers = FIELDS.filter((f) => !Object.is(f.read(a, keyframe), f.read(b, keyframe))).map((f) => f.id);
-  const choices = CHOICE_FIELDS.filter((c) => c.read(a) !== c.read(b)).map((c) => c.id);
+  const numbers = FIELDS.filter(
+    (f) => !Object.is(fieldValue(f, a, keyframe), fieldValue(f, b, keyframe)),
+  ).map((f) => f.id);
+  const choices = CHOICE_FIELDS.filter((c) => readPath(a, c.path()) !== readPath(b, c.path())).map(
+    (c) => c.id,
+  );
   return [...numbers, ...choices];
 }

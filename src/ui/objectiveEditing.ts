@@ -2,17 +2,19 @@
  * The controls and keyframes of a scenario as the app edits them: the controls mode, the effort weight
  * lambda and one row of texts per keyframe (step, target x and y, optional target velocity, weight).
  * Like fields.ts: pure functions of the scenario and the texts, no DOM. What the user types stays in
- * the texts even when it is wrong; `checkObjectives` turns the texts into a candidate scenario with the
- * core's validation (`validateProblem`, `errorsFor`) and names each problem at its field, and applies
- * only the values that are fine on their own, so the last good settings keep running.
+ * the texts even when it is wrong; `checkObjectives` hands them to the one field pipeline (form.ts),
+ * which the settings fields use too: the core's validation names each problem at its field, what is
+ * allowed comes from the core, and only the values that are fine on their own are applied, so the
+ * last good settings keep running.
  *
  * Field ids (also the inputs' data-testid; each message's data-testid is `error-<id>`):
  *   `controls`, `effort`, and per keyframe i: `kf-i-step`, `kf-i-x`, `kf-i-y`, `kf-i-vx`, `kf-i-vy`,
  *   `kf-i-weight`.
  */
-import { LIMITS, cloneScenario, errorsFor, validateProblem } from '../core/index.ts';
-import type { ControlMode, Keyframe, Scenario, ValidationError } from '../core/index.ts';
-import { parseFieldText } from './fields.ts';
+import { cloneScenario } from '../core/index.ts';
+import type { ControlMode, Keyframe, Scenario } from '../core/index.ts';
+import { checkForm, parseFieldText, readPath } from './form.ts';
+import type { FormEntry } from './form.ts';
 
 /** The editable numbers of one keyframe. */
 export type KeyframeKey = 'step' | 'x' | 'y' | 'vx' | 'vy' | 'weight';
@@ -34,26 +36,15 @@ export interface ObjectiveTexts {
   keyframes: KeyframeRowTexts[];
 }
 
-/** Label, unit and what is allowed, per keyframe value. */
-export const KEYFRAME_FIELD_INFO: Record<KeyframeKey, { label: string; unit: string; allowed: string }> = {
-  step: { label: 'step k', unit: '', allowed: 'a whole timestep from 0 to N' },
-  x: { label: 'x', unit: 'm', allowed: coordAllowed() },
-  y: { label: 'y', unit: 'm', allowed: coordAllowed() },
-  vx: { label: 'vx', unit: 'm/s', allowed: coordAllowed() },
-  vy: { label: 'vy', unit: 'm/s', allowed: coordAllowed() },
-  weight: {
-    label: 'weight',
-    unit: '',
-    allowed: `a number greater than 0 and at most ${LIMITS.maxWeight.toExponential(0)}`,
-  },
+/** Label and unit per keyframe value (what is allowed is the core's to say: form.ts asks it). */
+export const KEYFRAME_FIELD_INFO: Record<KeyframeKey, { label: string; unit: string }> = {
+  step: { label: 'step k', unit: '' },
+  x: { label: 'x', unit: 'm' },
+  y: { label: 'y', unit: 'm' },
+  vx: { label: 'vx', unit: 'm/s' },
+  vy: { label: 'vy', unit: 'm/s' },
+  weight: { label: 'weight', unit: '' },
 };
-
-export const EFFORT_ALLOWED = `a number from 0 to ${LIMITS.maxWeight.toExponential(0)}`;
-
-function coordAllowed(): string {
-  const m = LIMITS.maxCoordinate.toExponential(0);
-  return `a number from −${m} to ${m}`;
-}
 
 export const keyframeFieldId = (i: number, key: KeyframeKey): string => `kf-${i}-${key}`;
 
@@ -77,42 +68,8 @@ function keyframePath(i: number, key: KeyframeKey): string {
 
 /** The scenario's value of a keyframe field (vx, vy: the target velocity, or 0 when it has none). */
 export function keyframeValue(k: Keyframe, key: KeyframeKey): number {
-  switch (key) {
-    case 'step':
-      return k.step;
-    case 'x':
-      return k.position[0];
-    case 'y':
-      return k.position[1];
-    case 'vx':
-      return k.velocity ? k.velocity[0] : 0;
-    case 'vy':
-      return k.velocity ? k.velocity[1] : 0;
-    case 'weight':
-      return k.weight;
-  }
-}
-
-function writeKeyframeValue(k: Keyframe, key: KeyframeKey, v: number): void {
-  switch (key) {
-    case 'step':
-      k.step = v;
-      return;
-    case 'x':
-      k.position[0] = v;
-      return;
-    case 'y':
-      k.position[1] = v;
-      return;
-    case 'vx':
-    case 'vy':
-      if (!k.velocity) return; // only written when the velocity target is on
-      k.velocity[key === 'vx' ? 0 : 1] = v;
-      return;
-    case 'weight':
-      k.weight = v;
-      return;
-  }
+  if ((key === 'vx' || key === 'vy') && !k.velocity) return 0;
+  return readPath({ keyframes: [k] }, keyframePath(0, key)) as number;
 }
 
 export function rowTextsOf(k: Keyframe): KeyframeRowTexts {
@@ -185,37 +142,21 @@ export interface ObjectiveCheck {
   scenario: Scenario | null;
 }
 
-const sentence = (m: string): string => `${m.charAt(0).toUpperCase()}${m.slice(1)}.`;
-
-function notANumber(text: string, allowed: string): string {
-  return text.trim() === ''
-    ? `Enter a value: ${allowed}.`
-    : `“${text.trim()}” is not a number; enter ${allowed}.`;
-}
-
-/** Writes every value of the texts that parses (skipping `skip` ids) into a copy of `base`. */
-function applyTexts(
-  base: Scenario,
-  controls: ControlMode,
-  texts: ObjectiveTexts,
-  skip: Record<string, string>,
-): Scenario {
-  const s = cloneScenario(base);
-  s.controls = controls;
-  const effort = parseFieldText(texts.effort);
-  if (effort !== null && skip.effort === undefined) s.effort = effort;
+/** The panel's texts as entries of the one pipeline (a target velocity's texts only while it is on). */
+function objectiveEntries(texts: ObjectiveTexts): FormEntry[] {
+  const entries: FormEntry[] = [{ id: 'effort', kind: 'number', path: 'effort', text: texts.effort }];
   texts.keyframes.forEach((row, i) => {
-    const k = s.keyframes[i];
-    if (!k) return;
-    if (row.velocityOn && !k.velocity) k.velocity = [0, 0];
-    if (!row.velocityOn) k.velocity = null;
     for (const key of KEYFRAME_KEYS) {
-      if (skip[keyframeFieldId(i, key)] !== undefined) continue;
-      const v = parseFieldText(row[key]);
-      if (v !== null) writeKeyframeValue(k, key, v);
+      if (!row.velocityOn && (key === 'vx' || key === 'vy')) continue;
+      entries.push({
+        id: keyframeFieldId(i, key),
+        kind: 'number',
+        path: keyframePath(i, key),
+        text: row[key],
+      });
     }
   });
-  return s;
+  return entries;
 }
 
 /**
@@ -228,36 +169,20 @@ export function checkObjectives(
   controls: ControlMode,
   texts: ObjectiveTexts,
 ): ObjectiveCheck {
-  const errors: Record<string, string> = {};
-  if (parseFieldText(texts.effort) === null) errors.effort = notANumber(texts.effort, EFFORT_ALLOWED);
-  texts.keyframes.forEach((row, i) => {
-    for (const key of KEYFRAME_KEYS) {
-      if (!row.velocityOn && (key === 'vx' || key === 'vy')) continue;
-      if (parseFieldText(row[key]) === null)
-        errors[keyframeFieldId(i, key)] = notANumber(row[key], KEYFRAME_FIELD_INFO[key].allowed);
-    }
+  const check = checkForm(base, objectiveEntries(texts), {
+    restTo: 'controls',
+    // The controls mode (only while it is fine) and each keyframe's velocity switch, before the values.
+    prepare: (s, errors) => {
+      s.controls = errors.controls === undefined ? controls : base.controls;
+      texts.keyframes.forEach((row, i) => {
+        const k = s.keyframes[i];
+        if (!k) return;
+        if (row.velocityOn && !k.velocity) k.velocity = [0, 0];
+        if (!row.velocityOn) k.velocity = null;
+      });
+    },
   });
-  const candidate = applyTexts(base, controls, texts, {});
-  const problems: ValidationError[] = validateProblem(candidate);
-  const claimed = new Set<ValidationError>();
-  const claim = (id: string, path: string): void => {
-    const mine = errorsFor(problems, path);
-    mine.forEach((e) => claimed.add(e));
-    if (mine.length > 0 && errors[id] === undefined)
-      errors[id] = mine.map((e) => sentence(e.message)).join(' ');
-  };
-  claim('effort', 'effort');
-  texts.keyframes.forEach((_, i) => {
-    for (const key of KEYFRAME_KEYS) claim(keyframeFieldId(i, key), keyframePath(i, key));
-  });
-  const rest = problems.filter((e) => !claimed.has(e));
-  if (rest.length > 0 && errors.controls === undefined)
-    errors.controls = rest.map((e) => `${e.field}: ${e.message}.`).join(' ');
-
-  if (Object.keys(errors).length === 0) return { errors, scenario: candidate };
-  // Keep the last good value of every field with a problem; the controls mode only when it is fine.
-  const partial = applyTexts(base, errors.controls === undefined ? controls : base.controls, texts, errors);
-  return { errors, scenario: validateProblem(partial).length === 0 ? partial : null };
+  return { errors: check.errors, scenario: check.scenario };
 }
 
 /** A keyframe at `step` with its target at (x, y), appended to a copy of the scenario. */
