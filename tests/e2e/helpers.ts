@@ -143,9 +143,47 @@ export async function dragEnded(page: Page): Promise<void> {
 }
 
 /** Centre of the target handle in page pixels. */
+/**
+ * Waits (at most `timeout` ms) until the main chart's view can no longer refit by itself: the run has
+ * stopped or the worker is not iterating, and Plotly's own data already holds the shown frame's arc (the
+ * chart moves the arc in place between Plotly calls, and only a Plotly call refits the axes, at most
+ * every 250 ms). On a loaded machine a handle can otherwise look still over two animation frames and
+ * then jump with the next refit, so a press lands beside it. A run that keeps iterating (a slow speed
+ * setting) never settles: after `timeout` the caller goes on with the stable-handle check alone.
+ */
+export async function viewSettled(page: Page, timeout = 8_000): Promise<boolean> {
+  return page
+    .waitForFunction(
+      () => {
+        const stc = (
+          window as unknown as {
+            __stc: { state(): { stop: unknown; workerPlaying: boolean | null; arc: number[][] } };
+          }
+        ).__stc;
+        const s = stc.state();
+        if (s.stop === null && s.workerPlaying !== false) return false;
+        const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+          data?: { name?: string; x: number[]; y: number[] }[];
+        };
+        const arc = gd.data?.find((d) => d.name === 'arc');
+        const last = s.arc[s.arc.length - 1];
+        if (!arc || arc.x.length === 0 || !last) return false;
+        const n = arc.x.length - 1;
+        return Math.abs(arc.x[n]! - last[0]!) < 1e-9 && Math.abs(arc.y[n]! - last[1]!) < 1e-9;
+      },
+      undefined,
+      { timeout, polling: 'raf' },
+    )
+    .then(
+      () => true,
+      () => false,
+    );
+}
+
 export async function targetCenter(page: Page): Promise<{ x: number; y: number }> {
   const handle = page.getByTestId('target-handle');
   await expect(handle).toBeVisible({ timeout: 30_000 });
+  await viewSettled(page);
   // The view refits while the arc still moves (each axis fits the arc): wait until the handle stays
   // put over two animation frames, so a press lands on it (bounded: at most 200 frame pairs).
   let last: { x: number; y: number } | null = null;
