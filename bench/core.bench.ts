@@ -28,6 +28,8 @@ import {
   Problem,
   lectureScenario,
   lessonNumbers,
+  numberParam,
+  pairParam,
 } from '../src/core/index.ts';
 
 /** Length of one timed sample in ms: long enough that timer resolution and GC noise average out. */
@@ -133,7 +135,7 @@ const fmt = (v: number, digits = 3): string =>
 function makePlainLectureGd(s: Scenario): (iterations: number) => void {
   const n = s.steps;
   const dt = s.dt;
-  const g = s.gravity;
+  const g = numberParam(s.params, 'gravity');
   const tx = s.keyframes[0]!.position[0];
   const ty = s.keyframes[0]!.position[1];
   const eta = s.optimizer.stepSize;
@@ -245,8 +247,7 @@ function scalingScenario(n: number, withDrag: boolean, controls: Scenario['contr
     name: `bench N=${n}`,
     steps: n,
     dt: 10 / n,
-    drag: withDrag ? 0.01 : 0,
-    wind: withDrag ? [2, 0] : [0, 0],
+    params: { gravity: 9.8, drag: withDrag ? 0.01 : 0, wind: withDrag ? [2, 0] : [0, 0] },
     start: { position: [0, 0], velocity: [10, 40] },
     controls,
     effort: controls === 'initial-velocity' ? 0 : 1e-3,
@@ -264,10 +265,9 @@ function scalingScenario(n: number, withDrag: boolean, controls: Scenario['contr
 function makePlainAdjoint(s: Scenario): { run: () => number; grad: Float64Array } {
   const n = s.steps;
   const dt = s.dt;
-  const g = s.gravity;
-  const c = s.drag;
-  const wx = s.wind[0];
-  const wy = s.wind[1];
+  const g = numberParam(s.params, 'gravity');
+  const c = numberParam(s.params, 'drag');
+  const [wx, wy] = pairParam(s.params, 'wind');
   const forces = s.controls !== 'initial-velocity';
   const lambda = forces ? s.effort : 0;
   const tx = s.keyframes[0]!.position[0];

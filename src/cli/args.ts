@@ -4,8 +4,19 @@
  * problem is thrown as a `UsageError` carrying the one line the CLI prints, so run.ts can turn it into
  * exit code 2 without a stack trace. Ranges are not checked here: the core's validateScenario does
  * that, and run.ts names the flag that set the field it complains about.
+ *
+ * Systems: `--system ID` picks the system (its parameters start at their defaults when it changes),
+ * `--param NAME=VALUE` sets one of its parameters (repeatable; a pair as X,Y), and the point mass's
+ * older flags --gravity, --drag and --wind stay as aliases (the parameter table's cliAliases).
  */
 import type { Keyframe, Scenario } from '../core/index.ts';
+import {
+  DECIMAL_PATTERN,
+  defaultParams,
+  parseDecimal,
+  parseParamAssignment,
+  systemById,
+} from '../core/index.ts';
 
 /** A bad command line or input file: `message` is the whole line printed after "error: ". */
 export class UsageError extends Error {
@@ -19,7 +30,7 @@ export const COMMANDS = ['table', 'solve', 'scenario', 'export', 'help'] as cons
 export type Command = (typeof COMMANDS)[number];
 
 /** Kinds of flag values, parsed strictly (no NaN, no Infinity, no trailing garbage). */
-type FlagKind = 'number' | 'pair' | 'text' | 'keyframe' | 'switch';
+type FlagKind = 'number' | 'pair' | 'text' | 'keyframe' | 'param' | 'switch';
 
 /** Every flag, with its kind, its value's placeholder for the usage text, and what it does. */
 export const FLAGS = {
@@ -32,11 +43,25 @@ export const FLAGS = {
     arg: 'D',
     help: 'table: significant digits 1..17 (default: md/latex 8, csv the shortest within 1e-12)',
   },
+  system: { kind: 'text', arg: 'ID', help: 'the system simulated (default point-mass; see Systems below)' },
+  param: {
+    kind: 'param',
+    arg: 'NAME=VALUE',
+    help: "set one of the system's parameters, e.g. gravity=1.62 or wind=-3,0 (repeatable)",
+  },
   steps: { kind: 'number', arg: 'N', help: 'number of timesteps N' },
   dt: { kind: 'number', arg: 'S', help: 'timestep in s' },
-  gravity: { kind: 'number', arg: 'G', help: 'gravity in m/s^2 (positive pulls towards -y)' },
-  drag: { kind: 'number', arg: 'C', help: 'quadratic drag coefficient c in 1/m' },
-  wind: { kind: 'pair', arg: 'WX,WY', help: 'constant wind in m/s' },
+  gravity: {
+    kind: 'number',
+    arg: 'G',
+    help: 'the same as --param gravity=G (m/s^2, positive pulls towards -y)',
+  },
+  drag: {
+    kind: 'number',
+    arg: 'C',
+    help: 'the same as --param drag=C (quadratic drag coefficient c in 1/m)',
+  },
+  wind: { kind: 'pair', arg: 'WX,WY', help: 'the same as --param wind=WX,WY (constant wind in m/s)' },
   start: { kind: 'pair', arg: 'X,Y', help: 'start position in m' },
   initial: { kind: 'pair', arg: 'VX,VY', help: 'initial velocity in m/s (the initial guess)' },
   target: { kind: 'pair', arg: 'X,Y', help: "first keyframe's target position in m" },
@@ -77,21 +102,22 @@ export interface ParsedArgs {
   pairs: Partial<Record<FlagName, [number, number]>>;
   texts: Partial<Record<FlagName, string>>;
   keyframes: KeyframeFlag[];
+  /** The --param assignments NAME=VALUE, in order (read against the system in applyFlags). */
+  params: string[];
   help: boolean;
   /** Flags given, in order (for naming the flag behind a field error). */
   given: Set<FlagName>;
 }
 
-/** Decimal numbers only: "9", "-9.8", ".5", "1e-3". Rejects "", "0x10", "NaN", "Infinity", "1,2". */
-const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
-
-/** Parses one number strictly; `what` names it in the error. */
+/** Parses one number strictly (the core's parseDecimal: no hex, NaN, Infinity); `what` names it in the error. */
 export function parseNumber(text: string, what: string): number {
-  const t = text.trim();
-  if (!NUMBER.test(t)) throw new UsageError(`${what} must be a number, got ${JSON.stringify(text)}`);
-  const v = Number(t);
-  if (!Number.isFinite(v))
-    throw new UsageError(`${what} must be a finite number, got ${JSON.stringify(text)}`);
+  const v = parseDecimal(text);
+  if (v === null) {
+    const finiteLooking = DECIMAL_PATTERN.test(text.trim()); // e.g. 1e999: a number, but not finite
+    throw new UsageError(
+      `${what} must be a ${finiteLooking ? 'finite number' : 'number'}, got ${JSON.stringify(text)}`,
+    );
+  }
   return v;
 }
 
@@ -142,6 +168,7 @@ export function parseArgs(argv: readonly string[]): ParsedArgs {
     pairs: {},
     texts: {},
     keyframes: [],
+    params: [],
     help: false,
     given: new Set(),
   };
@@ -191,6 +218,9 @@ export function parseArgs(argv: readonly string[]): ParsedArgs {
       case 'keyframe':
         out.keyframes.push(parseKeyframe(value));
         break;
+      case 'param':
+        out.params.push(value);
+        break;
     }
   }
   return out;
@@ -198,11 +228,14 @@ export function parseArgs(argv: readonly string[]): ParsedArgs {
 
 /** Which flag sets a scenario field (for naming the flag when the core rejects the field). */
 const FIELD_FLAGS: [string, FlagName][] = [
+  ['system', 'system'],
   ['steps', 'steps'],
   ['dt', 'dt'],
-  ['gravity', 'gravity'],
-  ['drag', 'drag'],
-  ['wind', 'wind'],
+  ['params.gravity', 'gravity'],
+  ['params.drag', 'drag'],
+  ['params.wind', 'wind'],
+  ['params', 'param'],
+  ['params', 'system'],
   ['start.position', 'start'],
   ['start.velocity', 'initial'],
   ['controls', 'controls'],
@@ -236,11 +269,9 @@ export function applyFlags(base: Scenario, a: ParsedArgs): Scenario {
   const n = a.numbers;
   const p = a.pairs;
   const t = a.texts;
+  applySystemFlags(s, a);
   if (n.steps !== undefined) s.steps = n.steps;
   if (n.dt !== undefined) s.dt = n.dt;
-  if (n.gravity !== undefined) s.gravity = n.gravity;
-  if (n.drag !== undefined) s.drag = n.drag;
-  if (p.wind !== undefined) s.wind = p.wind;
   if (p.start !== undefined) s.start.position = p.start;
   if (p.initial !== undefined) s.start.velocity = p.initial;
   if (t.controls !== undefined) s.controls = t.controls as Scenario['controls'];
@@ -264,4 +295,42 @@ export function applyFlags(base: Scenario, a: ParsedArgs): Scenario {
     if (n['target-step'] !== undefined) first.step = n['target-step'];
   }
   return s;
+}
+
+/**
+ * --system, then the alias flags (--gravity, --drag, --wind: a parameter whose table row lists the
+ * flag in cliAliases), then each --param in order. A changed system starts from its own defaults.
+ * An unknown system is left for validation to name (with the list of known ones).
+ */
+function applySystemFlags(s: Scenario, a: ParsedArgs): void {
+  const id = a.texts.system;
+  if (id !== undefined && id !== s.system) {
+    s.system = id;
+    const chosen = systemById(id);
+    if (chosen !== undefined) {
+      s.params = defaultParams(chosen);
+      if (!chosen.controlModes.includes(s.controls)) s.controls = chosen.controlModes[0]!;
+    }
+  }
+  const system = systemById(s.system);
+  if (system === undefined) return;
+  const aliases: [FlagName, number | [number, number] | undefined][] = [
+    ['gravity', a.numbers.gravity],
+    ['drag', a.numbers.drag],
+    ['wind', a.pairs.wind],
+  ];
+  for (const [flag, value] of aliases) {
+    if (value === undefined) continue;
+    const spec = system.params.find((q) => q.cliAliases?.includes(flag) === true);
+    if (spec === undefined)
+      throw new UsageError(
+        `--${flag}: the system ${system.id} has no such parameter (its parameters: ${system.params.map((q) => q.name).join(', ') || 'none'}; set them with --param NAME=VALUE)`,
+      );
+    s.params[spec.name] = value;
+  }
+  for (const text of a.params) {
+    const r = parseParamAssignment(system, text);
+    if (!r.ok) throw new UsageError(`--param ${r.message}`);
+    s.params[r.name] = r.value;
+  }
 }

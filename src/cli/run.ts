@@ -14,8 +14,10 @@ import type { Optimizer, Scenario, StopReason, TableBlock, ValidationError } fro
 import {
   LIMITS,
   MAX_JSON_DEPTH,
-  NX,
   PRESETS,
+  SYSTEMS,
+  allowedText,
+  compileModel,
   Problem,
   clipText,
   controlCount,
@@ -52,7 +54,7 @@ export interface CliIo {
 export const DEFAULT_TABLE_ITERATIONS = 6;
 
 /**
- * Most numbers in one table: it holds (N+1) x 4 x (controls + 1) cells, so per-step forces over many
+ * Most numbers in one table: it holds (N+1) x nx x (controls + 1) cells (nx = 4 for the point mass), so per-step forces over many
  * steps would print gigabytes; beyond this the CLI refuses and says why.
  */
 export const MAX_TABLE_CELLS = 5e6;
@@ -65,8 +67,8 @@ export interface IterationRecord {
   controls: number[];
   objective: number;
   gradient: number[];
-  /** States [x, y, xdot, ydot] for timesteps 0..N. */
-  trajectory: [number, number, number, number][];
+  /** States x_0..x_N, each its nx components (the point mass: [x, y, xdot, ydot]). */
+  trajectory: number[][];
 }
 
 export interface SolveOutput {
@@ -117,6 +119,16 @@ export function usage(): string {
     ...flagLines,
     '',
     `Presets: ${PRESETS.map((p) => p.id).join(', ')}`,
+    '',
+    'Systems (--system ID) and their parameters (--param NAME=VALUE):',
+    ...SYSTEMS.flatMap((sys) => [
+      `  ${sys.id}: ${sys.describe}`,
+      ...sys.params.map(
+        (q) =>
+          `    ${q.name.padEnd(12)}${q.unit === '' ? '' : `${q.unit}, `}${allowedText(q).replace(/`/g, '')}, default ${JSON.stringify(q.default)}: ${q.describe}${q.cliAliases?.length ? ` (also --${q.cliAliases.join(', --')})` : ''}`,
+      ),
+    ]),
+    '',
     'Examples:',
     '  npm run -s cli -- table --preset lecture --iterations 6 --format csv',
     '  npm run -s cli -- solve --preset lecture --iterations 6 --format json',
@@ -278,10 +290,11 @@ function tableCommand(a: ParsedArgs, io: CliIo): void {
   const s = scenarioFromArgs(a, io);
   const updates = iterationCount(a, DEFAULT_TABLE_ITERATIONS);
   const problem = new Problem(s);
-  const cells = (s.steps + 1) * NX * (problem.nu + 1);
+  const nx = problem.model.nx;
+  const cells = (s.steps + 1) * nx * (problem.nu + 1);
   if (cells > MAX_TABLE_CELLS)
     throw new UsageError(
-      `table: (steps + 1) x 4 x (controls + 1) = ${cells.toExponential(2)} cells exceeds ${MAX_TABLE_CELLS.toExponential(0)}; use fewer --steps or --controls initial-velocity`,
+      `table: (steps + 1) x ${nx} x (controls + 1) = ${cells.toExponential(2)} cells exceeds ${MAX_TABLE_CELLS.toExponential(0)}; use fewer --steps or --controls initial-velocity`,
     );
   const iterates: { iteration: number; u: Float64Array }[] = [];
   optimize(problem, s, updates, (o) => iterates.push({ iteration: o.iteration, u: Float64Array.from(o.u) }));
@@ -314,9 +327,9 @@ export function solveScenario(s: Scenario, updates: number): SolveOutput {
   const sim = new Problem(s);
   const iterations = kept.map((k): IterationRecord => {
     const x = simulate(sim, k.u);
+    const nx = sim.model.nx;
     const trajectory: IterationRecord['trajectory'] = [];
-    for (let i = 0; i <= s.steps; i++)
-      trajectory.push([x[NX * i]!, x[NX * i + 1]!, x[NX * i + 2]!, x[NX * i + 3]!]);
+    for (let i = 0; i <= s.steps; i++) trajectory.push(Array.from(x.subarray(nx * i, nx * i + nx)));
     return {
       iteration: k.iteration,
       controls: Array.from(k.u),
@@ -358,8 +371,14 @@ export function solveSummary(s: Scenario, updates: number): SolveSummary {
     }
     finalU = o.u;
   });
-  const x = simulate(new Problem(s), finalU);
-  const reached = s.keyframes.map((k): [number, number] => [x[NX * k.step]!, x[NX * k.step + 1]!]);
+  const x = simulate(problem, finalU);
+  // Each keyframe's body's position at its step (the objective knows which state components those are).
+  const { objective } = problem;
+  const nx = problem.model.nx;
+  const reached = s.keyframes.map((k, q): [number, number] => [
+    x[nx * k.step + objective.stateIndex[4 * q]!]!,
+    x[nx * k.step + objective.stateIndex[4 * q + 1]!]!,
+  ]);
   return { scenario: canonicalScenario(s), first, last, total, reached, stop };
 }
 
@@ -396,10 +415,11 @@ function solveCommand(a: ParsedArgs, io: CliIo): void {
   const updates = iterationCount(a, s.optimizer.maxIterations);
   if (fmt === 'json') {
     // Every record holds the whole trajectory and the controls: refuse output no one can read.
-    const numbers = (updates + 1) * (NX * (s.steps + 1) + 2 * controlCount(s));
+    const nx = compileModel(s).nx;
+    const numbers = (updates + 1) * (nx * (s.steps + 1) + 2 * controlCount(s));
     if (numbers > MAX_JSON_NUMBERS)
       throw new UsageError(
-        `solve --format json: (iterations + 1) x (4 (steps + 1) + 2 controls) = ${numbers.toExponential(2)} numbers exceeds ${MAX_JSON_NUMBERS.toExponential(0)}; use fewer --iterations or --steps, or --format text`,
+        `solve --format json: (iterations + 1) x (${nx} (steps + 1) + 2 controls) = ${numbers.toExponential(2)} numbers exceeds ${MAX_JSON_NUMBERS.toExponential(0)}; use fewer --iterations or --steps, or --format text`,
       );
     io.stdout(JSON.stringify(solveScenario(s, updates)) + '\n');
   } else io.stdout(solveText(solveSummary(s, updates)));
@@ -414,6 +434,7 @@ export function canonicalScenario(s: Scenario): Scenario {
       position: k.position,
       velocity: k.velocity,
       weight: k.weight,
+      ...(k.body !== undefined ? { body: k.body } : {}),
       ...(k.pinned !== undefined ? { pinned: k.pinned } : {}),
     })),
   };
@@ -434,7 +455,7 @@ export function prettyJson(value: unknown): string {
 function scenarioCommand(a: ParsedArgs, io: CliIo): void {
   format(a, ['json'], 'scenario');
   // The file format's version first, as in the README and the app's export (urlState.scenarioJson).
-  io.stdout(prettyJson({ version: 1, ...canonicalScenario(scenarioFromArgs(a, io)) }) + '\n');
+  io.stdout(prettyJson({ version: 2, ...canonicalScenario(scenarioFromArgs(a, io)) }) + '\n');
 }
 
 /** The first line of an error's message, for the one-line report. */

@@ -7,40 +7,64 @@
  *   dphi/da_i = (dS/da_i)^T l_{i+1}
  *   dphi/du = (dX0/du)^T l_0 + sum_i (da_i/du)^T dphi/da_i + (explicit, the effort 2 lambda a)
  *
- * Cost O(N) for any number of controls, memory: the stored trajectory plus one 4-vector. This is the
+ * Cost O(N) for any number of controls, memory: the stored trajectory plus one nx-vector. This is the
  * forward recursion transposed (the lecture's chain rule summed from the other end).
+ *
+ * `backwardSweep` is that sweep with the seed left open, shared by the gradient (seeded with
+ * dphi/dx_i = 2 w (x_i - x̂)) and by J^T w for Gauss-Newton (seeded with (dr/dx_i)^T w, leastSquares.ts):
+ * grad phi = 2 J^T r, so the two are one computation.
  */
-import { NA } from './pointMass.ts';
 import type { Problem } from './problem.ts';
 import { simulate } from './simulate.ts';
 
-/** Writes dphi/du into grad and returns phi(u). Allocation-free. */
-export function adjointGradient(p: Problem, u: Float64Array, grad: Float64Array): number {
-  const { model, layout, objective, x, steps, nu } = p;
-  simulate(p, u);
+/**
+ * The backward sweep at the trajectory in p.x, from x_N down to x_0: seeds the adjoint l with the
+ * keyframe terms of each keyframe step (dphi/dx_i when `residualWeights` is null, else
+ * (dr/dx_i)^T residualWeights), carries it through the model between them, and writes
+ * (dS/da_i)^T l_{i+1} into forceOut[forceOffset + na i ..] when forceOut is given. Returns the adjoint
+ * state p.adjointState holding l_0. Allocation-free.
+ */
+export function backwardSweep(
+  p: Problem,
+  residualWeights: Float64Array | null,
+  forceOut: Float64Array | null,
+): Float64Array {
+  const { model, layout, objective, x, steps } = p;
   const l = p.adjointState;
   for (let r = 0; r < l.length; r++) l[r] = 0;
-  for (let j = 0; j < nu; j++) grad[j] = 0;
-  objective.addStateGradient(l, 0, x, steps);
+  seed(p, residualWeights, steps);
   const f0 = layout.forceOffset;
-  const forceGrad = layout.hasForces ? grad : null;
+  const { inputs, inputOffset, inputStride } = p;
   // Sweep backwards from keyframe step to keyframe step; between them l only goes through the model.
   let to = steps;
   for (let q = objective.keyframeSteps.length - 1; q >= 0; q--) {
     const s = objective.keyframeSteps[q]!;
     if (s >= to) continue;
-    model.adjointSweep(l, 0, forceGrad, f0, x, s, to);
-    objective.addStateGradient(l, 0, x, s);
+    model.adjointSweep(l, 0, forceOut, f0, x, inputs, inputOffset, inputStride, s, to);
+    seed(p, residualWeights, s);
     to = s;
   }
-  if (to > 0) model.adjointSweep(l, 0, forceGrad, f0, x, 0, to);
-  if (layout.velocityOffset >= 0) {
-    grad[layout.velocityOffset]! += l[2]!;
-    grad[layout.velocityOffset + 1]! += l[3]!;
-  }
+  if (to > 0) model.adjointSweep(l, 0, forceOut, f0, x, inputs, inputOffset, inputStride, 0, to);
+  return l;
+}
+
+/** l += the keyframe terms of step i: dphi/dx_i, or (dr/dx_i)^T w (a function, not a closure: no allocation). */
+function seed(p: Problem, residualWeights: Float64Array | null, i: number): void {
+  if (residualWeights === null) p.objective.addStateGradient(p.adjointState, 0, p.x, i);
+  else p.objective.addResidualAdjoint(p.adjointState, 0, residualWeights, i);
+}
+
+/** Writes dphi/du into grad and returns phi(u). Allocation-free. */
+export function adjointGradient(p: Problem, u: Float64Array, grad: Float64Array): number {
+  const { layout, objective, x, steps, nu } = p;
+  simulate(p, u);
+  for (let j = 0; j < nu; j++) grad[j] = 0;
+  const l = backwardSweep(p, null, layout.hasForces ? grad : null);
+  layout.addInitialStateAdjoint(grad, l, 0);
   if (objective.effort > 0) {
+    const f0 = layout.forceOffset;
     const twoLambda = 2 * objective.effort;
-    for (let j = 0; j < NA * steps; j++) grad[f0 + j]! += twoLambda * u[f0 + j]!;
+    for (let j = 0; j < layout.na * steps; j++) grad[f0 + j]! += twoLambda * u[f0 + j]!;
   }
   return objective.value(x, u, layout);
 }

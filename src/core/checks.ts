@@ -10,33 +10,20 @@
  * can take (Cauchy-Schwarz), so a direction nearly orthogonal to g does not inflate it. The direction
  * is fixed pseudo-random (+-1 entries), so results repeat.
  *
- * Timestep stability of the simulation. Explicit Euler with quadratic drag multiplies the velocity
- * relative to the wind by about 1 - 2 c |r| dt per step (the drag Jacobian's eigenvalue -2c|r| along r).
- * With c |r| dt > 1/2 that factor is negative (the velocity overshoots zero each step) and with
- * c |r| dt > 1 its size exceeds 1 and the simulation blows up. `dragStepNumber` is the largest
- * c |v_i - w| dt along a trajectory.
+ * Timestep stability of the simulation: the model's own stability number (Model.stabilityNumber), a
+ * dimensionless number that exceeds 1 when the time discretization itself is unstable along the
+ * trajectory (the point mass: the largest c |v_i - w| dt, src/core/systems/pointMass.ts).
  */
-import { NX } from './pointMass.ts';
 import type { Problem } from './problem.ts';
 import { simulate } from './simulate.ts';
 import { DEFAULT_FD_STEP } from './finiteDifference.ts';
 
 /**
- * The largest c |v_i - w| dt over states x_0..x_{N-1} of the trajectory in p.x: 0 without drag,
- * Infinity once the trajectory holds a non-finite velocity.
+ * The model's stability number along the trajectory in p.x (0 for a model that has none, Infinity once
+ * the trajectory holds a non-finite state it reads).
  */
-export function dragStepNumber(p: Problem): number {
-  const m = p.model;
-  if (m.drag === 0) return 0;
-  let worst = 0;
-  for (let i = 0; i < p.steps; i++) {
-    const rx = p.x[NX * i + 2]! - m.windX;
-    const ry = p.x[NX * i + 3]! - m.windY;
-    const v = m.drag * Math.sqrt(rx * rx + ry * ry) * m.dt;
-    if (!Number.isFinite(v)) return Infinity; // the simulation already blew up
-    if (v > worst) worst = v;
-  }
-  return worst;
+export function stabilityNumber(p: Problem): number {
+  return p.stabilityNumber();
 }
 
 export class DirectionalCheck {

@@ -2,7 +2,9 @@
  * The public face of the numeric core: everything the worker, the CLI and the UI may use.
  * Pure TypeScript, no DOM, no worker API, no Node: it runs anywhere.
  */
-export * from './pointMass.ts';
+export * from './systems/pointMass.ts';
+export * from './systems/index.ts';
+export * from './params.ts';
 export * from './scenario.ts';
 export * from './controls.ts';
 export * from './objective.ts';

@@ -17,27 +17,45 @@
  * dx_{i-1}/du, dx_i/du for two controls (the initial velocity, or the force a_{i-1} when the forces are
  * the controls), plus each keyframe's term of phi and its share of the gradient (the chain rule
  * dphi/du_j = sum_k 2 w_k (x_{s_k} - x̂_k) . dx_{s_k}/du_j), worked to numbers.
+ *
+ * The prediction works for any system (through the Model's kernels); the lesson numbers are the
+ * lecture's, for the point mass only (its gravity, drag and dense 4 x 4 Jacobians): `hasLesson` says
+ * whether a problem has them.
  */
-import { NA, NX } from './pointMass.ts';
 import type { Problem } from './problem.ts';
 import { simulate } from './simulate.ts';
+import type { BodyLayout } from './system.ts';
+import { NA, NX, PointMass2D } from './systems/pointMass.ts';
 
 /** [1, 0, 1]: e_x at offset 0 and e_y at offset 1, the input direction of one force control. */
 const UNIT = new Float64Array([1, 0, 1]);
+
+/** Whether the lesson panel's numbers exist for this problem (the lecture's model, the point mass). */
+export function hasLesson(p: Problem): boolean {
+  return p.model instanceof PointMass2D;
+}
+
+/**
+ * Whether the model is linear in the controls, so the first-order prediction is exact: the point mass
+ * without drag. (False when unknown: other systems do not say.)
+ */
+export function isLinearModel(p: Problem): boolean {
+  return p.model instanceof PointMass2D && p.model.drag === 0;
+}
 
 /**
  * x(u) + (dx/du)(u) (uNext - u) for every timestep, on buffers allocated once per problem.
  */
 export class ArcPrediction {
   private readonly problem: Problem;
-  /** The predicted trajectory, flat [x, y, xdot, ydot] per step (stride 4), N + 1 states. */
+  /** The predicted trajectory, flat with the model's stride nx (the point mass: [x, y, xdot, ydot]), N + 1 states. */
   readonly trajectory: Float64Array;
   /** The step Δu = uNext - u (length nu). */
   private readonly step: Float64Array;
 
   constructor(problem: Problem) {
     this.problem = problem;
-    this.trajectory = new Float64Array(NX * (problem.steps + 1));
+    this.trajectory = new Float64Array(problem.model.nx * (problem.steps + 1));
     this.step = new Float64Array(problem.nu);
   }
 
@@ -53,27 +71,43 @@ export class ArcPrediction {
     for (let j = 0; j < du.length; j++) du[j] = uNext[j]! - u[j]!;
     const x = simulate(p, u);
     const t = this.trajectory;
+    const { inputs, inputOffset, inputStride } = p;
+    const nx = model.nx;
     // δx_0 = (dX0/du) Δu: the start position is fixed; the velocity moves with the velocity controls.
-    const vo = layout.velocityOffset;
-    t[0] = 0;
-    t[1] = 0;
-    t[2] = vo >= 0 ? du[vo]! : 0;
-    t[3] = vo >= 0 ? du[vo + 1]! : 0;
+    layout.initialStateTangent(t, 0, du);
     // δx_{i+1} = (dS/dx_i) δx_i + (dS/da_i) Δa_i, written one state further each step.
     const forces = layout.hasForces ? du : null;
     const f0 = layout.forceOffset;
     for (let i = 0; i < steps; i++)
-      model.stepTangent(t, NX * (i + 1), x, NX * i, t, NX * i, forces, f0 + NA * i);
+      model.stepTangent(
+        t,
+        nx * (i + 1),
+        x,
+        nx * i,
+        inputs,
+        inputOffset + inputStride * i,
+        t,
+        nx * i,
+        forces,
+        f0 + model.na * i,
+      );
     for (let k = 0; k < t.length; k++) t[k]! += x[k]!;
     return t;
   }
 }
 
-/** The largest distance in m between the positions of two trajectories (stride 4, same length). */
-export function maxPositionGap(a: Float64Array, b: Float64Array): number {
+/** The largest distance in m between one body's positions on two trajectories (stride nx, same length). */
+export function maxPositionGap(
+  a: Float64Array,
+  b: Float64Array,
+  nx: number,
+  body: Pick<BodyLayout, 'x' | 'y'>,
+): number {
   let worst = 0;
-  for (let o = 0; o + 1 < a.length && o + 1 < b.length; o += NX) {
-    const d = Math.hypot(a[o]! - b[o]!, a[o + 1]! - b[o + 1]!);
+  const ix = body.x,
+    iy = body.y;
+  for (let o = 0; o + nx <= a.length && o + nx <= b.length; o += nx) {
+    const d = Math.hypot(a[o + ix]! - b[o + ix]!, a[o + iy]! - b[o + iy]!);
     if (!(d <= worst)) worst = d; // NaN counts as the worst
   }
   return worst;
@@ -185,7 +219,11 @@ export function lessonStep(p: Problem, focusStep: number | null): number {
  * (called once per frame, not per iteration).
  */
 export function lessonNumbers(p: Problem, u: Float64Array, input: LessonInput): LessonNumbers {
-  const { model, layout, objective, steps } = p;
+  const { layout, objective, steps } = p;
+  const model = p.model;
+  if (!(model instanceof PointMass2D))
+    throw new TypeError(`the lesson numbers are the point mass's; this problem's system is ${p.system.id}`);
+  const inputs = p.inputs;
   const i = lessonStep(p, input.focusStep);
   const x = simulate(p, u);
   const f0 = layout.forceOffset;
@@ -211,10 +249,21 @@ export function lessonNumbers(p: Problem, u: Float64Array, input: LessonInput): 
     let at = 0;
     for (const s of shownSteps) {
       if (m >= at && m < s) {
-        model.tangentSweep(col, 0, x, at, m);
-        model.stepTangent(col, 0, x, NX * m, col, 0, UNIT, component);
-        model.tangentSweep(col, 0, x, m + 1, s);
-      } else model.tangentSweep(col, 0, x, at, s);
+        model.tangentSweep(col, 0, x, inputs, p.inputOffset, p.inputStride, at, m, null, 0);
+        model.stepTangent(
+          col,
+          0,
+          x,
+          NX * m,
+          inputs,
+          p.inputOffset + p.inputStride * m,
+          col,
+          0,
+          UNIT,
+          component,
+        );
+        model.tangentSweep(col, 0, x, inputs, p.inputOffset, p.inputStride, m + 1, s, null, 0);
+      } else model.tangentSweep(col, 0, x, inputs, p.inputOffset, p.inputStride, at, s, null, 0);
       at = s;
       const b = blocks.get(s)!;
       for (let r = 0; r < NX; r++) b[r * ncols + jj] = col[r]!;

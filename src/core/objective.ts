@@ -10,18 +10,35 @@
  *   r = [ sqrt(w_k) (p - p̂_k), sqrt(w_k) (v - v̂_k) (when given), ..., sqrt(lambda) a_0, ..., sqrt(lambda) a_{N-1} ],
  * which Gauss-Newton uses. Keyframes are stored flat and grouped by step (CSR-style) so the solvers find
  * the terms of step i in O(1).
+ *
+ * A keyframe addresses one body of the model (`body`, default the model's defaultBody): p and v are
+ * the state components bodies[b].x, .y and .vx, .vy, read through `stateIndex` (4 per keyframe), so
+ * the objective works for any state layout (the point mass: indices 0, 1, 2, 3).
  */
-import { NX } from './pointMass.ts';
 import type { ControlLayout } from './controls.ts';
 import type { Keyframe } from './scenario.ts';
+import type { BodyLayout } from './system.ts';
+
+/** What the objective needs of a model: the state size and where each body's position and velocity sit. */
+export interface ObjectiveShape {
+  readonly nx: number;
+  readonly bodies: readonly BodyLayout[];
+  readonly defaultBody: number;
+}
 
 export class Objective {
   /** Number of keyframes K. */
   readonly count: number;
   /** Keyframe k's timestep. */
   readonly stepOf: Int32Array;
-  /** Keyframe k's target state [x̂, ŷ, v̂x, v̂y] at [4k..4k+3] (velocity entries unused when not given). */
+  /** State size nx of the model (the trajectory's stride). */
+  readonly nx: number;
+  /** Keyframe k's target [x̂, ŷ, v̂x, v̂y] at [4k..4k+3] (velocity entries unused when not given). */
   readonly target: Float64Array;
+  /** The state components keyframe k's target entries compare with: x_i[stateIndex[4k + r]] ~ target[4k + r]. */
+  readonly stateIndex: Int32Array;
+  /** Keyframe k's body (index into the model's bodies). */
+  readonly bodyOf: Int32Array;
   /** 1 when keyframe k has a target velocity. */
   readonly hasVelocity: Uint8Array;
   /** Keyframe k's weight w_k and its square root. */
@@ -36,17 +53,20 @@ export class Objective {
   readonly effort: number;
   /** Number of state residuals (2 or 4 per keyframe). */
   readonly stateResiduals: number;
-  /** Total residual count m (state residuals + 2N effort residuals when lambda > 0 and forces are free). */
+  /** Total residual count m (state residuals + na N effort residuals when lambda > 0 and forces are free). */
   readonly residualCount: number;
   /** Where keyframe k's residuals start in r. */
   readonly residualOffset: Int32Array;
 
-  constructor(keyframes: readonly Keyframe[], effort: number, layout: ControlLayout) {
+  constructor(keyframes: readonly Keyframe[], effort: number, layout: ControlLayout, shape: ObjectiveShape) {
     const n = layout.steps;
     const count = keyframes.length;
     this.count = count;
+    this.nx = shape.nx;
     this.stepOf = new Int32Array(count);
-    this.target = new Float64Array(NX * count);
+    this.target = new Float64Array(4 * count);
+    this.stateIndex = new Int32Array(4 * count);
+    this.bodyOf = new Int32Array(count);
     this.hasVelocity = new Uint8Array(count);
     this.weight = new Float64Array(count);
     this.sqrtWeight = new Float64Array(count);
@@ -54,13 +74,22 @@ export class Objective {
     let offset = 0;
     keyframes.forEach((kf, k) => {
       this.stepOf[k] = kf.step;
-      this.target[NX * k] = kf.position[0];
-      this.target[NX * k + 1] = kf.position[1];
+      const b = kf.body ?? shape.defaultBody;
+      const body = shape.bodies[b];
+      if (body === undefined)
+        throw new RangeError(`keyframe ${k} addresses body ${b}, but the model has ${shape.bodies.length}`);
+      this.bodyOf[k] = b;
+      this.stateIndex[4 * k] = body.x;
+      this.stateIndex[4 * k + 1] = body.y;
+      this.stateIndex[4 * k + 2] = body.vx;
+      this.stateIndex[4 * k + 3] = body.vy;
+      this.target[4 * k] = kf.position[0];
+      this.target[4 * k + 1] = kf.position[1];
       // A keyframe without a velocity (null, or absent in hand-built data) constrains the position only.
       if (kf.velocity != null) {
         this.hasVelocity[k] = 1;
-        this.target[NX * k + 2] = kf.velocity[0];
-        this.target[NX * k + 3] = kf.velocity[1];
+        this.target[4 * k + 2] = kf.velocity[0];
+        this.target[4 * k + 3] = kf.velocity[1];
       }
       this.weight[k] = kf.weight;
       this.sqrtWeight[k] = Math.sqrt(kf.weight);
@@ -69,7 +98,7 @@ export class Objective {
     });
     this.stateResiduals = offset;
     this.effort = layout.hasForces ? effort : 0;
-    this.residualCount = offset + (this.effort > 0 ? 2 * n : 0);
+    this.residualCount = offset + (this.effort > 0 ? layout.na * n : 0);
     // Group keyframes by step (counting sort).
     this.stepStart = new Int32Array(n + 2);
     for (let k = 0; k < count; k++) this.stepStart[this.stepOf[k]! + 1]!++;
@@ -89,11 +118,11 @@ export class Objective {
    */
   retarget(keyframes: readonly Keyframe[]): void {
     keyframes.forEach((kf, k) => {
-      this.target[NX * k] = kf.position[0];
-      this.target[NX * k + 1] = kf.position[1];
+      this.target[4 * k] = kf.position[0];
+      this.target[4 * k + 1] = kf.position[1];
       if (kf.velocity != null) {
-        this.target[NX * k + 2] = kf.velocity[0];
-        this.target[NX * k + 3] = kf.velocity[1];
+        this.target[4 * k + 2] = kf.velocity[0];
+        this.target[4 * k + 3] = kf.velocity[1];
       }
     });
   }
@@ -104,6 +133,7 @@ export class Objective {
     for (let k = 0; k < this.count; k++) {
       const kf = keyframes[k]!;
       if (kf.step !== this.stepOf[k] || kf.weight !== this.weight[k]) return false;
+      if (kf.body !== undefined && kf.body !== this.bodyOf[k]) return false;
       if ((kf.velocity != null ? 1 : 0) !== this.hasVelocity[k]) return false;
     }
     return true;
@@ -116,11 +146,11 @@ export class Objective {
 
   /** Keyframe k's weighted squared error at trajectory x (the term it adds to phi). */
   keyframeTerm(k: number, x: Float64Array): number {
-    const o = NX * this.stepOf[k]!;
+    const o = this.nx * this.stepOf[k]!;
     let sum = 0;
     const c = this.components(k);
     for (let r = 0; r < c; r++) {
-      const e = x[o + r]! - this.target[NX * k + r]!;
+      const e = x[o + this.stateIndex[4 * k + r]!]! - this.target[4 * k + r]!;
       sum += e * e;
     }
     return this.weight[k]! * sum;
@@ -128,8 +158,10 @@ export class Objective {
 
   /** Distance |p - p̂| of keyframe k's position from its target, in m. */
   positionError(k: number, x: Float64Array): number {
-    const o = NX * this.stepOf[k]!;
-    return Math.hypot(x[o]! - this.target[NX * k]!, x[o + 1]! - this.target[NX * k + 1]!);
+    const o = this.nx * this.stepOf[k]!;
+    const ix = this.stateIndex[4 * k]!,
+      iy = this.stateIndex[4 * k + 1]!;
+    return Math.hypot(x[o + ix]! - this.target[4 * k]!, x[o + iy]! - this.target[4 * k + 1]!);
   }
 
   /** phi at trajectory x with forces read from u[forceOffset..] (when free). */
@@ -139,7 +171,7 @@ export class Objective {
     if (this.effort > 0) {
       let e = 0;
       const f0 = layout.forceOffset;
-      for (let j = 0; j < 2 * layout.steps; j++) {
+      for (let j = 0; j < layout.na * layout.steps; j++) {
         const a = u[f0 + j]!;
         e += a * a;
       }
@@ -148,34 +180,65 @@ export class Objective {
     return phi;
   }
 
-  /** out[o..o+3] += dphi/dx_i (the explicit state gradient at step i): sum over its keyframes of 2 w (x - x̂). */
+  /** out[o..o+nx-1] += dphi/dx_i (the explicit state gradient at step i): sum over its keyframes of 2 w (x - x̂). */
   addStateGradient(out: Float64Array, o: number, x: Float64Array, i: number): void {
+    const xi = this.nx * i;
     for (let q = this.stepStart[i]!; q < this.stepStart[i + 1]!; q++) {
       const k = this.byStep[q]!;
       const w2 = 2 * this.weight[k]!;
       const c = this.components(k);
-      for (let r = 0; r < c; r++) out[o + r]! += w2 * (x[NX * i + r]! - this.target[NX * k + r]!);
+      for (let r = 0; r < c; r++) {
+        const at = this.stateIndex[4 * k + r]!;
+        out[o + at]! += w2 * (x[xi + at]! - this.target[4 * k + r]!);
+      }
+    }
+  }
+
+  /** out[o..o+nx-1] += (dr/dx_i)^T w: the residuals of step i's keyframes, weighted by w, seed an adjoint. */
+  addResidualAdjoint(out: Float64Array, o: number, w: Float64Array, i: number): void {
+    for (let q = this.stepStart[i]!; q < this.stepStart[i + 1]!; q++) {
+      const k = this.byStep[q]!;
+      const sw = this.sqrtWeight[k]!;
+      const ro = this.residualOffset[k]!;
+      const c = this.components(k);
+      for (let r = 0; r < c; r++) out[o + this.stateIndex[4 * k + r]!]! += sw * w[ro + r]!;
+    }
+  }
+
+  /** out[ro..] = (dr/dx_i) dx for step i's keyframes' residuals (the tangent dx of x_i at dx[o..]). */
+  residualTangent(out: Float64Array, dx: Float64Array, o: number, i: number): void {
+    for (let q = this.stepStart[i]!; q < this.stepStart[i + 1]!; q++) {
+      const k = this.byStep[q]!;
+      const sw = this.sqrtWeight[k]!;
+      const ro = this.residualOffset[k]!;
+      const c = this.components(k);
+      for (let r = 0; r < c; r++) out[ro + r] = sw * dx[o + this.stateIndex[4 * k + r]!]!;
     }
   }
 
   /**
-   * grad[j] += (dphi/dx_i) . s[4j .. 4j+3] for j < ncols: the explicit state gradient of step i's
-   * keyframes, 2 w (x_i - x̂), dotted with each sensitivity column. Allocation-free.
+   * grad[j] += (dphi/dx_i) . s[nx j .. nx j + nx - 1] for j < ncols: the explicit state gradient of
+   * step i's keyframes, 2 w (x_i - x̂), dotted with each sensitivity column. Allocation-free.
    */
   dotStateGradient(grad: Float64Array, s: Float64Array, ncols: number, x: Float64Array, i: number): void {
+    const nx = this.nx;
     for (let q = this.stepStart[i]!; q < this.stepStart[i + 1]!; q++) {
       const k = this.byStep[q]!;
       const w2 = 2 * this.weight[k]!;
-      const t = NX * k;
-      const o = NX * i;
-      const g0 = w2 * (x[o]! - this.target[t]!);
-      const g1 = w2 * (x[o + 1]! - this.target[t + 1]!);
+      const t = 4 * k;
+      const o = nx * i;
+      const i0 = this.stateIndex[t]!,
+        i1 = this.stateIndex[t + 1]!,
+        i2 = this.stateIndex[t + 2]!,
+        i3 = this.stateIndex[t + 3]!;
+      const g0 = w2 * (x[o + i0]! - this.target[t]!);
+      const g1 = w2 * (x[o + i1]! - this.target[t + 1]!);
       const hasV = this.hasVelocity[k] === 1;
-      const g2 = hasV ? w2 * (x[o + 2]! - this.target[t + 2]!) : 0;
-      const g3 = hasV ? w2 * (x[o + 3]! - this.target[t + 3]!) : 0;
+      const g2 = hasV ? w2 * (x[o + i2]! - this.target[t + 2]!) : 0;
+      const g3 = hasV ? w2 * (x[o + i3]! - this.target[t + 3]!) : 0;
       for (let j = 0; j < ncols; j++) {
-        const c = NX * j;
-        grad[j]! += g0 * s[c]! + g1 * s[c + 1]! + g2 * s[c + 2]! + g3 * s[c + 3]!;
+        const c = nx * j;
+        grad[j]! += g0 * s[c + i0]! + g1 * s[c + i1]! + g2 * s[c + i2]! + g3 * s[c + i3]!;
       }
     }
   }
@@ -183,15 +246,16 @@ export class Objective {
   /** out[0..m-1] = r(x, u), the residual vector (phi = |r|^2). */
   residuals(out: Float64Array, x: Float64Array, u: Float64Array, layout: ControlLayout): Float64Array {
     for (let k = 0; k < this.count; k++) {
-      const o = NX * this.stepOf[k]!;
+      const o = this.nx * this.stepOf[k]!;
       const sw = this.sqrtWeight[k]!;
       const ro = this.residualOffset[k]!;
-      for (let r = 0; r < this.components(k); r++) out[ro + r] = sw * (x[o + r]! - this.target[NX * k + r]!);
+      for (let r = 0; r < this.components(k); r++)
+        out[ro + r] = sw * (x[o + this.stateIndex[4 * k + r]!]! - this.target[4 * k + r]!);
     }
     if (this.effort > 0) {
       const se = Math.sqrt(this.effort);
       const f0 = layout.forceOffset;
-      for (let j = 0; j < 2 * layout.steps; j++) out[this.stateResiduals + j] = se * u[f0 + j]!;
+      for (let j = 0; j < layout.na * layout.steps; j++) out[this.stateResiduals + j] = se * u[f0 + j]!;
     }
     return out;
   }

@@ -1,7 +1,8 @@
 /**
- * A Problem is a validated scenario compiled for the solvers: the model, the control layout, the
- * objective, and every buffer the hot loops need, allocated once here (planck.js style scratch
- * memory, reused by every call). Solver functions (simulate, forwardGradient, adjointGradient,
+ * A Problem is a validated scenario compiled for the solvers: its system and compiled model
+ * (src/core/system.ts), the control layout, the objective, and every buffer the hot loops need,
+ * allocated once here with the model's stride nx (planck.js style scratch memory, reused by every
+ * call). Solver functions (simulate, forwardGradient, adjointGradient,
  * finiteDifferenceGradient, residualJvp/Vjp) take the Problem and write into its buffers or into an
  * `out` argument; none allocates.
  *
@@ -12,11 +13,11 @@ import { ControlLayout } from './controls.ts';
 import { finiteDifferenceGradient } from './finiteDifference.ts';
 import { residualJvp, residualVjp } from './leastSquares.ts';
 import { Objective } from './objective.ts';
-import { NA, NX, PointMass2D } from './pointMass.ts';
 import type { GradientMethod, Scenario } from './scenario.ts';
-import { validateScenario } from './scenario.ts';
+import { scenarioParams, scenarioSystem, validateScenario } from './scenario.ts';
 import { forwardGradient } from './sensitivity.ts';
 import { checkLength, simulate } from './simulate.ts';
+import type { Model, System } from './system.ts';
 
 /** A gradient method that computes something (auto resolved). */
 export type ConcreteGradientMethod = Exclude<GradientMethod, 'auto'>;
@@ -32,9 +33,19 @@ export function objectiveTermCount(s: Scenario): number {
   return s.keyframes.length + (s.controls !== 'initial-velocity' && s.effort > 0 ? 1 : 0);
 }
 
+/** The scenario's model, compiled from its system and parameters (the scenario must be valid). */
+export function compileModel(s: Scenario): Model {
+  return scenarioSystem(s).compile({ dt: s.dt, params: scenarioParams(s), controls: s.controls });
+}
+
+/** The control layout of a (valid) scenario: which controls u holds and where. */
+export function controlLayoutOf(s: Scenario, model: Model = compileModel(s)): ControlLayout {
+  return new ControlLayout(s.controls, s.steps, model);
+}
+
 /** Number of controls of a scenario. */
 export function controlCount(s: Scenario): number {
-  return new ControlLayout(s.controls, s.steps).nu;
+  return controlLayoutOf(s).nu;
 }
 
 /**
@@ -78,7 +89,10 @@ function withoutTargets(s: Scenario): string {
 export class Problem {
   /** The scenario compiled here (replaced by `retarget`, which moves only targets). */
   scenario: Scenario;
-  readonly model: PointMass2D;
+  /** The scenario's system (the registry's entry). */
+  readonly system: System;
+  /** Its compiled model: sizes, body layout, kernels. */
+  readonly model: Model;
   readonly layout: ControlLayout;
   readonly objective: Objective;
   /** N, the number of timesteps. */
@@ -89,20 +103,31 @@ export class Problem {
   readonly residualCount: number;
   /** The gradient method used by `valueAndGradient`. */
   readonly gradientMethod: ConcreteGradientMethod;
-  readonly startPosition: Float64Array;
-  readonly startVelocity: Float64Array;
+  /** The start state x_0 before controls (the model's initialState of the scenario's start). */
+  readonly startState: Float64Array;
 
-  /** Trajectory of the last simulation: x_i = x[4i .. 4i+3], i = 0..N. */
+  /** Trajectory of the last simulation: x_i = x[nx i .. nx i + nx - 1], i = 0..N. */
   readonly x: Float64Array;
+  /**
+   * The per-step inputs of the last simulation, as the kernels read them: a_i = inputs[inputOffset +
+   * inputStride i ..]. With inputs these are the simulated controls u themselves (a reference, not a
+   * copy: products at the stored trajectory must not be asked after u was changed); without, a zero
+   * input with stride 0.
+   */
+  inputs: Float64Array;
+  readonly inputOffset: number;
+  readonly inputStride: number;
   // Scratch memory, owned here and reused by the solver functions (never read between calls).
   /** Zero per-step input, used when there are no god forces. */
-  readonly zeroInput = new Float64Array(NA);
-  /** Adjoint state l (4). */
-  readonly adjointState = new Float64Array(NX);
-  /** One layer of forward sensitivities (nu columns of 4), allocated on first forward use. */
+  readonly zeroInput: Float64Array;
+  /** e_c for input component c is unitInput[na - 1 - c .. 2 na - 2 - c] (one array for every c). */
+  readonly unitInput: Float64Array;
+  /** Adjoint state l (nx). */
+  readonly adjointState: Float64Array;
+  /** One layer of forward sensitivities (nu columns of nx), allocated on first forward use. */
   private forwardColumns: Float64Array = new Float64Array(0);
-  /** The tangent state of J v. */
-  readonly jvpA = new Float64Array(NX);
+  /** The tangent state of J v (nx). */
+  readonly tangentState: Float64Array;
   /** Copy of u for finite differences. */
   readonly fdControls: Float64Array;
 
@@ -110,16 +135,35 @@ export class Problem {
     const errors = validateProblem(gradientMethod ? { ...scenario, gradient: gradientMethod } : scenario);
     if (errors.length > 0) throw new ScenarioError(errors);
     this.scenario = scenario;
-    this.model = new PointMass2D(scenario);
-    this.layout = new ControlLayout(scenario.controls, scenario.steps);
-    this.objective = new Objective(scenario.keyframes, scenario.effort, this.layout);
+    this.system = scenarioSystem(scenario);
+    const model = this.system.compile({
+      dt: scenario.dt,
+      params: scenarioParams(scenario),
+      controls: scenario.controls,
+    });
+    this.model = model;
+    const nx = model.nx;
+    this.layout = new ControlLayout(scenario.controls, scenario.steps, model);
+    this.objective = new Objective(scenario.keyframes, scenario.effort, this.layout, model);
     this.steps = scenario.steps;
     this.nu = this.layout.nu;
     this.residualCount = this.objective.residualCount;
     this.gradientMethod = gradientMethod ?? resolveGradientMethod(scenario);
-    this.startPosition = Float64Array.from(scenario.start.position);
-    this.startVelocity = Float64Array.from(scenario.start.velocity);
-    this.x = new Float64Array(NX * (this.steps + 1));
+    this.startState = model.initialState(
+      new Float64Array(nx),
+      0,
+      scenario.start.position,
+      scenario.start.velocity,
+    );
+    this.x = new Float64Array(nx * (this.steps + 1));
+    this.zeroInput = new Float64Array(Math.max(1, model.na));
+    this.unitInput = new Float64Array(Math.max(1, 2 * model.na - 1));
+    if (model.na > 0) this.unitInput[model.na - 1] = 1;
+    this.inputs = this.zeroInput;
+    this.inputOffset = this.layout.hasForces ? this.layout.forceOffset : 0;
+    this.inputStride = this.layout.hasForces ? model.na : 0;
+    this.adjointState = new Float64Array(nx);
+    this.tangentState = new Float64Array(nx);
     this.fdControls = new Float64Array(this.nu);
   }
 
@@ -140,13 +184,14 @@ export class Problem {
 
   /** The forward-mode layer of nu sensitivity columns, allocated once on first use. */
   forwardLayer(): Float64Array {
-    if (this.forwardColumns.length !== this.nu * NX) this.forwardColumns = new Float64Array(this.nu * NX);
+    const size = this.nu * this.model.nx;
+    if (this.forwardColumns.length !== size) this.forwardColumns = new Float64Array(size);
     return this.forwardColumns;
   }
 
   /** The initial guess u_0: the scenario's start velocity (when free), zero forces. */
   initialControls(): Float64Array {
-    return this.layout.initialControls(this.scenario.start.velocity);
+    return this.layout.initialControls(this.startState);
   }
 
   /** phi(u); leaves the trajectory of u in `x`. */
@@ -186,6 +231,11 @@ export class Problem {
   /** out = J^T w at the trajectory in `x` (simulate u first). */
   residualVjp(w: Float64Array, out: Float64Array): Float64Array {
     return residualVjp(this, w, out);
+  }
+
+  /** The stability number of the trajectory in `x` (Model.stabilityNumber), 0 for a model without one. */
+  stabilityNumber(): number {
+    return this.model.stabilityNumber?.(this.x, this.steps) ?? 0;
   }
 
   /** Each keyframe's position error |p - p̂| in m at the trajectory in `x`. */

@@ -3,7 +3,15 @@
  * and that the app exports and the CLI reads (`--scenario file.json`). The JSON format is documented in
  * README.md ("Scenario format"). `validateScenario` checks every value and names the field, what is
  * wrong and what is allowed; nothing downstream has to re-check.
+ *
+ * Format version 2 names the system (`"system": "point-mass"`, src/core/systems/index.ts) and holds
+ * its parameters in `params`, checked against the system's table (src/core/params.ts). Version 1
+ * (no `system`; the point mass's gravity, drag and wind at the top level) is still read: parseScenario
+ * migrates it, so every file and link saved before version 2 still opens.
  */
+import type { ParamValue, System, SystemId } from './system.ts';
+import { DEFAULT_SYSTEM_ID, systemById, systemIds } from './systems/index.ts';
+import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
 /** Which components of the control vector u are free. */
 export type ControlMode = 'initial-velocity' | 'forces' | 'both';
@@ -33,6 +41,8 @@ export interface Keyframe {
   velocity: [number, number] | null;
   /** Weight w > 0 of this keyframe's squared error in the objective. */
   weight: number;
+  /** Which body of the system (index into the model's bodies); absent: the model's defaultBody. */
+  body?: number;
   /** App state: a pinned keyframe holds while another is dragged. No effect on the maths. */
   pinned?: boolean;
 }
@@ -47,19 +57,23 @@ export interface OptimizerSettings {
   maxIterations: number;
 }
 
+/** A scenario's parameter values by name (plain JSON data; the system's table says which and their ranges). */
+export type ScenarioParams = Record<string, number | [number, number] | string>;
+
 export interface Scenario {
   /** Display name. */
   name: string;
+  /** The system simulated (the registry's id, e.g. 'point-mass'). */
+  system: SystemId;
   /** Number of timesteps N: the trajectory has states x_0..x_N. */
   steps: number;
   /** Timestep in s. */
   dt: number;
-  /** Gravitational acceleration in m/s^2 (positive pulls towards -y). */
-  gravity: number;
-  /** Quadratic drag coefficient c in 1/m. */
-  drag: number;
-  /** Constant wind [wx, wy] in m/s (only felt through drag). */
-  wind: [number, number];
+  /**
+   * The system's parameters, one per row of its table (the point mass: gravity in m/s², drag c in 1/m,
+   * wind [wx, wy] in m/s).
+   */
+  params: ScenarioParams;
   /** Start position [x, y] in m and initial velocity [vx, vy] in m/s (the initial guess when it is a control). */
   start: { position: [number, number]; velocity: [number, number] };
   /** Which controls are free. */
@@ -78,11 +92,7 @@ export const LIMITS = {
   maxSteps: 100_000,
   /** Largest |dt| in s: beyond this a "timestep" is no longer a discretization of anything. */
   maxDt: 1000,
-  /** Largest |gravity| in m/s^2 (Jupiter is 24.8; 1000 leaves room for play). */
-  maxGravity: 1000,
-  /** Largest drag coefficient in 1/m. */
-  maxDrag: 100,
-  /** Largest |coordinate| of positions, velocities and wind. */
+  /** Largest |coordinate| of positions and velocities (a system's parameters have their own table). */
   maxCoordinate: 1e9,
   /** Most keyframes. */
   maxKeyframes: 64,
@@ -110,11 +120,10 @@ export const LIMITS = {
 export function lectureScenario(): Scenario {
   return {
     name: 'Lecture example',
+    system: 'point-mass',
     steps: 9,
     dt: 1,
-    gravity: 9.8,
-    drag: 0,
-    wind: [0, 0],
+    params: { gravity: 9.8, drag: 0, wind: [0, 0] },
     start: { position: [0, 0], velocity: [1, 40] },
     controls: 'initial-velocity',
     effort: 0,
@@ -150,8 +159,7 @@ export const PRESETS: readonly Preset[] = [
       name: 'Air drag and head wind',
       steps: 40,
       dt: 0.25,
-      drag: 0.02,
-      wind: [-5, 0],
+      params: { gravity: 9.8, drag: 0.02, wind: [-5, 0] },
       start: { position: [0, 0], velocity: [10, 25] },
       keyframes: [{ step: 20, position: [40, 0], velocity: null, weight: 1 }],
       optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
@@ -210,13 +218,16 @@ export interface ValidationError {
   omitted?: number;
 }
 
-/** Longest field path or quoted value inside a message, in characters (so each message stays short). */
-const MAX_QUOTED = 60;
+/** The scenario's system from the registry; throws a RangeError for an unknown id (validation reports it first). */
+export function scenarioSystem(s: Pick<Scenario, 'system'>): System {
+  const system = systemById(s.system);
+  if (system === undefined) throw new RangeError(`unknown system ${JSON.stringify(s.system)}`);
+  return system;
+}
 
-/** A text cut to `max` characters for a message, saying how long it really was. */
-export function clipText(text: string, max = MAX_QUOTED): string {
-  if (text.length <= max) return text;
-  return `${text.slice(0, max)}… (${text.length.toLocaleString('en-US')} characters)`;
+/** The scenario's parameter values as the system's compile reads them. */
+export function scenarioParams(s: Pick<Scenario, 'params'>): Readonly<Record<string, ParamValue>> {
+  return s.params;
 }
 
 /** Deepest nesting of lists and objects a scenario file may have (a scenario needs 3: keyframes[i].position). */
@@ -293,54 +304,102 @@ export type ParseResult = { ok: true; scenario: Scenario } | { ok: false; errors
 const isRecord = (v: unknown): v is Record<string, unknown> =>
   typeof v === 'object' && v !== null && !Array.isArray(v);
 
+/** The fields of a version-2 scenario, in the order files and the CLI write them. */
+const V2_FIELDS = Object.keys(lectureScenario());
+/** Version 1 had no system and held the point mass's parameters at the top level. */
+const V1_PARAMS = ['gravity', 'drag', 'wind'];
+const V1_FIELDS = V2_FIELDS.filter((f) => f !== 'system' && f !== 'params').concat(V1_PARAMS);
+
+/**
+ * Version 1 to version 2: the point mass, with the top-level gravity, drag and wind (each absent one
+ * keeps the default) moved into params. Other fields stay as they are.
+ */
+export function migrateV1(data: Record<string, unknown>): Record<string, unknown> {
+  const out: Record<string, unknown> = {};
+  const params: Record<string, unknown> = {};
+  for (const [key, value] of Object.entries(data)) {
+    if (key === 'version') continue;
+    if (V1_PARAMS.includes(key)) params[key] = value;
+    else out[key] = value;
+  }
+  return { ...out, system: DEFAULT_SYSTEM_ID, params };
+}
+
 /**
  * Reads a scenario from untrusted JSON data (a file, the URL, the UI's fields), filling missing
- * fields from the lecture example, and validates every value. Unknown fields are errors so a typo
- * is not silently ignored.
+ * fields from the lecture example (and missing parameters from the system's defaults), and validates
+ * every value. Unknown fields are errors so a typo is not silently ignored. Version 1 data (no
+ * `version`, or 1, and no `system` or `params`) is migrated first (migrateV1).
  */
 export function parseScenario(data: unknown): ParseResult {
   const errors = new ErrorList();
   if (!isRecord(data))
     return { ok: false, errors: [{ field: 'scenario', message: 'must be a JSON object' }] };
-  const base = lectureScenario();
-  const known = new Set([...Object.keys(base), 'version', '$schema']);
+  const version = data.version;
+  if (version !== undefined && version !== 1 && version !== 2)
+    return {
+      ok: false,
+      errors: [
+        { field: 'version', message: `must be 1 or 2 (the scenario format), got ${describeValue(version)}` },
+      ],
+    };
+  const v2 = version === 2 || (version === undefined && ('system' in data || 'params' in data));
+  const known = new Set([...(v2 ? V2_FIELDS : V1_FIELDS), 'version', '$schema']);
   // Only the first unknown field lists the known ones: repeated, the list made 10^4 errors 1.3 MB.
   let listedKnown = false;
   for (const key of Object.keys(data)) {
     if (known.has(key)) continue;
+    if (v2 && V1_PARAMS.includes(key)) {
+      errors.add(key, `is a parameter in version 2: write it as params.${key}`);
+      continue;
+    }
+    if (!v2 && (key === 'system' || key === 'params')) {
+      errors.add(key, 'needs "version": 2 (version 1 has no systems)');
+      continue;
+    }
     errors.add(
       key,
       listedKnown
         ? 'is not a scenario field'
-        : `is not a scenario field (known: ${[...Object.keys(base)].join(', ')})`,
+        : `is not a scenario field (known: ${[...(v2 ? V2_FIELDS : V1_FIELDS)].join(', ')})`,
     );
     listedKnown = true;
   }
   if (errors.count > 0) return { ok: false, errors: errors.result() };
-  const merged: Record<string, unknown> = { ...base, ...data };
-  if (isRecord(data.start)) merged.start = { ...base.start, ...data.start };
-  if (isRecord(data.optimizer)) merged.optimizer = { ...base.optimizer, ...data.optimizer };
+  const input = v2 ? data : migrateV1(data);
+  const systemId = input.system ?? DEFAULT_SYSTEM_ID;
+  const system = typeof systemId === 'string' ? systemById(systemId) : undefined;
+  if (system === undefined)
+    return {
+      ok: false,
+      errors: [
+        {
+          field: 'system',
+          message: `must be one of the known systems ${systemIds().join(', ')}, got ${describeValue(systemId)}`,
+        },
+      ],
+    };
+  const lecture = lectureScenario();
+  const base: Record<string, unknown> = { ...lecture, system: system.id, params: defaultParams(system) };
+  if (!system.controlModes.includes(lecture.controls)) base.controls = system.controlModes[0];
+  const merged: Record<string, unknown> = { ...base, ...input };
+  if (isRecord(input.params)) merged.params = { ...(base.params as object), ...input.params };
+  if (isRecord(input.start)) merged.start = { ...lecture.start, ...input.start };
+  if (isRecord(input.optimizer)) merged.optimizer = { ...lecture.optimizer, ...input.optimizer };
   // (A list longer than allowed is refused by validateScenario as it is: no need to copy 10^6 entries.)
-  if (Array.isArray(data.keyframes) && data.keyframes.length <= LIMITS.maxKeyframes) {
-    merged.keyframes = data.keyframes.map((k: unknown) =>
+  if (Array.isArray(input.keyframes) && input.keyframes.length <= LIMITS.maxKeyframes) {
+    merged.keyframes = input.keyframes.map((k: unknown) =>
       isRecord(k) ? { velocity: null, weight: 1, ...k } : k,
     );
   }
-  delete merged.version;
-  delete merged.$schema;
-  errors.addAll(validateScenario(merged));
+  // Fields in the documented order (a v1 file's migrated params would otherwise come last).
+  const ordered: Record<string, unknown> = {};
+  for (const key of V2_FIELDS) if (key in merged) ordered[key] = merged[key];
+  errors.addAll(validateScenario(ordered));
   return errors.count === 0
-    ? { ok: true, scenario: merged as unknown as Scenario }
+    ? { ok: true, scenario: ordered as unknown as Scenario }
     : { ok: false, errors: errors.result() };
 }
-
-const describe = (v: unknown): string => {
-  if (typeof v === 'number') return Number.isNaN(v) ? 'NaN' : String(v);
-  if (typeof v === 'string') return clipText(JSON.stringify(v));
-  if (v === null) return 'null';
-  if (v === undefined) return 'missing';
-  return Array.isArray(v) ? 'a list' : typeof v;
-};
 
 /** Validates a (possibly malformed) scenario value; returns every problem found, or [] when it is usable. */
 export function validateScenario(s: unknown): ValidationError[] {
@@ -354,34 +413,10 @@ export function validateScenario(s: unknown): ValidationError[] {
     min: number,
     max: number,
     opts: { integer?: boolean; minExclusive?: boolean } = {},
-  ): v is number => {
-    if (typeof v !== 'number' || !Number.isFinite(v)) {
-      err(field, `must be a finite number, got ${describe(v)}`);
-      return false;
-    }
-    if (opts.integer === true && !Number.isInteger(v)) {
-      err(field, `must be a whole number, got ${v}`);
-      return false;
-    }
-    const low = opts.minExclusive === true ? v <= min : v < min;
-    if (low || v > max) {
-      err(
-        field,
-        `must be ${opts.minExclusive === true ? 'greater than' : 'at least'} ${min} and at most ${max}, got ${v}`,
-      );
-      return false;
-    }
-    return true;
-  };
-  const vec2 = (field: string, v: unknown, maxAbs: number): boolean => {
-    if (!Array.isArray(v) || v.length !== 2) {
-      err(field, `must be a pair [x, y] of numbers, got ${describe(v)}`);
-      return false;
-    }
-    const a = num(`${field}[0]`, v[0], -maxAbs, maxAbs);
-    const b = num(`${field}[1]`, v[1], -maxAbs, maxAbs);
-    return a && b;
-  };
+  ): v is number => checkNumber(field, v, min, max, err, opts);
+  const vec2 = (field: string, v: unknown, maxAbs: number): boolean =>
+    checkPair(field, v, -maxAbs, maxAbs, err);
+  const describe = describeValue;
   const oneOf = <T extends string>(field: string, v: unknown, allowed: readonly T[]): boolean => {
     if (typeof v !== 'string' || !(allowed as readonly string[]).includes(v)) {
       err(field, `must be one of ${allowed.join(', ')}, got ${describe(v)}`);
@@ -396,11 +431,14 @@ export function validateScenario(s: unknown): ValidationError[] {
       'name',
       `must be at most ${LIMITS.maxTextLength} characters, got ${s.name.length.toLocaleString('en-US')}`,
     );
+  const system = typeof s.system === 'string' ? systemById(s.system) : undefined;
+  if (system === undefined)
+    err('system', `must be one of the known systems ${systemIds().join(', ')}, got ${describe(s.system)}`);
   const stepsOk = num('steps', s.steps, 1, LIMITS.maxSteps, { integer: true });
-  num('dt', s.dt, 0, LIMITS.maxDt, { minExclusive: true });
-  num('gravity', s.gravity, -LIMITS.maxGravity, LIMITS.maxGravity);
-  num('drag', s.drag, 0, LIMITS.maxDrag);
-  vec2('wind', s.wind, LIMITS.maxCoordinate);
+  const dtOk = num('dt', s.dt, 0, LIMITS.maxDt, { minExclusive: true });
+  const paramsBefore = errors.count;
+  if (system !== undefined) validateParams(system, s.params, err);
+  const paramsOk = system !== undefined && errors.count === paramsBefore;
   const unknownKeys = (field: string, v: Record<string, unknown>, known: readonly string[]): void => {
     for (const key of Object.keys(v))
       if (!known.includes(key))
@@ -412,7 +450,24 @@ export function validateScenario(s: unknown): ValidationError[] {
     vec2('start.position', s.start.position, LIMITS.maxCoordinate);
     vec2('start.velocity', s.start.velocity, LIMITS.maxCoordinate);
   }
-  oneOf('controls', s.controls, CONTROL_MODES);
+  const controlsOk = oneOf('controls', s.controls, system?.controlModes ?? CONTROL_MODES);
+  // The body count can depend on the parameters (a rope's particles): known once they are valid.
+  let bodyCount: number | null = null;
+  if (system !== undefined && paramsOk && dtOk && controlsOk) {
+    try {
+      const model = system.compile({
+        dt: s.dt as number,
+        params: s.params as Record<string, ParamValue>,
+        controls: s.controls as ControlMode,
+      });
+      bodyCount = model.bodies.length;
+    } catch (e) {
+      err(
+        'params',
+        `could not be compiled for ${system.id}: ${clipText(e instanceof Error ? e.message : String(e), 200)}`,
+      );
+    }
+  }
   num('effort', s.effort, 0, LIMITS.maxWeight);
   oneOf('gradient', s.gradient, GRADIENT_METHODS);
 
@@ -427,8 +482,11 @@ export function validateScenario(s: unknown): ValidationError[] {
       if (!isRecord(k))
         return err(f, `must be an object {step, position, velocity, weight}, got ${describe(k)}`);
       for (const key of Object.keys(k)) {
-        if (!['step', 'position', 'velocity', 'weight', 'pinned'].includes(key))
-          err(`${f}.${key}`, 'is not a keyframe field (known: step, position, velocity, weight, pinned)');
+        if (!['step', 'position', 'velocity', 'weight', 'pinned', 'body'].includes(key))
+          err(
+            `${f}.${key}`,
+            'is not a keyframe field (known: step, position, velocity, weight, pinned, body)',
+          );
       }
       if (typeof k.step !== 'number' || !Number.isInteger(k.step) || k.step < 0 || k.step > n) {
         err(
@@ -442,6 +500,17 @@ export function validateScenario(s: unknown): ValidationError[] {
       num(`${f}.weight`, k.weight, 0, LIMITS.maxWeight, { minExclusive: true });
       if (k.pinned !== undefined && typeof k.pinned !== 'boolean')
         err(`${f}.pinned`, `must be true or false, got ${describe(k.pinned)}`);
+      if (k.body !== undefined) {
+        const bodies = bodyCount ?? 1e9;
+        const system = typeof s.system === 'string' ? s.system : 'the system';
+        if (typeof k.body !== 'number' || !Number.isInteger(k.body) || k.body < 0 || k.body >= bodies)
+          err(
+            `${f}.body`,
+            bodyCount === null
+              ? `must be a whole body index from 0, got ${describe(k.body)}`
+              : `must be a whole body index from 0 to ${bodyCount - 1} (${system} has ${bodyCount} ${bodyCount === 1 ? 'body' : 'bodies'}), got ${describe(k.body)}`,
+          );
+      }
     });
   }
 

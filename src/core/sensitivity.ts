@@ -6,20 +6,20 @@
  *   dphi/du     = sum_i (dphi/dx_i) dx_i/du + (explicit dphi/du, the effort term)
  *
  * `forwardSensitivities` keeps dx_i/du_j for every timestep i (the app's table shows them);
- * `forwardGradient` keeps one layer of columns, carried in place, so its memory is nu * 4 doubles
+ * `forwardGradient` keeps one layer of columns, carried in place, so its memory is nu * nx doubles
  * whatever N.
  * Cost: one tangent step per control per timestep, O(N * nu) -- cheap for the lecture's two controls,
  * quadratic in N with per-step forces (where the adjoint wins, see adjoint.ts).
  *
- * Storage of the full sensitivities: out[(i * ncols + jj) * 4 + r] = d x_i[r] / d u[col0 + jj], i.e.
- * for each timestep a block of columns, each column a contiguous 4-vector.
+ * Storage of the full sensitivities: out[(i * ncols + jj) * nx + r] = d x_i[r] / d u[col0 + jj], i.e.
+ * for each timestep a block of columns, each column a contiguous nx-vector.
+ *
+ * A force column (u_j = component c of a_m) is zero up to step m and starts at step m + 1 with
+ * (dS/da_m) e_c, one stepTangent with a zero state tangent and the input direction e_c
+ * (p.unitInput at offset na - 1 - c).
  */
-import { NA, NX } from './pointMass.ts';
 import type { Problem } from './problem.ts';
 import { simulate } from './simulate.ts';
-
-/** [1, 0, 1]: the unit input e_x at offset 0 and e_y at offset 1 (da_i/du_j for a force control). */
-const UNIT = new Float64Array([1, 0, 1]);
 
 /**
  * Sensitivities of the states x_0..x_last to controls col0 .. col0+ncols-1 (and simulates u), where
@@ -31,24 +31,39 @@ export function forwardSensitivities(
   u: Float64Array,
   col0 = 0,
   ncols = p.nu,
-  out: Float64Array = new Float64Array((p.steps + 1) * ncols * NX),
+  out: Float64Array = new Float64Array((p.steps + 1) * ncols * p.model.nx),
   last = p.steps,
 ): Float64Array {
+  const nx = p.model.nx;
   if (col0 < 0 || ncols < 0 || col0 + ncols > p.nu)
     throw new RangeError(`columns ${col0}..${col0 + ncols - 1} are outside 0..${p.nu - 1}`);
   if (!(last >= 0 && last <= p.steps)) throw new RangeError(`last step ${last} is outside 0..${p.steps}`);
-  if (out.length < (last + 1) * ncols * NX) throw new RangeError('forwardSensitivities: out is too short');
+  if (out.length < (last + 1) * ncols * nx) throw new RangeError('forwardSensitivities: out is too short');
   const { model, layout, x } = p;
   simulate(p, u);
-  for (let jj = 0; jj < ncols; jj++) layout.initialStateColumn(out, NX * jj, col0 + jj);
+  const { inputs, inputOffset, inputStride } = p;
+  const na = model.na;
+  for (let jj = 0; jj < ncols; jj++) layout.initialStateColumn(out, nx * jj, col0 + jj);
   for (let i = 0; i < last; i++) {
-    const xo = NX * i;
+    const xo = nx * i;
+    const ao = inputOffset + inputStride * i;
     for (let jj = 0; jj < ncols; jj++) {
       const j = col0 + jj;
       const forceStep = layout.forceStepOf(j);
-      const da = forceStep === i ? UNIT : null;
-      const daOffset = (j - layout.forceOffset) % NA; // 0 for x, 1 for y
-      model.stepTangent(out, NX * ((i + 1) * ncols + jj), x, xo, out, NX * (i * ncols + jj), da, daOffset);
+      const da = forceStep === i ? p.unitInput : null;
+      const daOffset = forceStep === i ? na - 1 - layout.forceComponentOf(j) : 0;
+      model.stepTangent(
+        out,
+        nx * ((i + 1) * ncols + jj),
+        x,
+        xo,
+        inputs,
+        ao,
+        out,
+        nx * (i * ncols + jj),
+        da,
+        daOffset,
+      );
     }
   }
   return out;
@@ -63,40 +78,52 @@ export function forwardSensitivities(
 export function forwardGradient(p: Problem, u: Float64Array, grad: Float64Array): number {
   const { model, layout, objective, x, steps, nu } = p;
   simulate(p, u);
+  const { inputs, inputOffset, inputStride } = p;
+  const nx = model.nx,
+    na = model.na;
   const s = p.forwardLayer();
   for (let j = 0; j < nu; j++) grad[j] = 0;
-  const velocityEnd = layout.velocityOffset >= 0 ? layout.velocityOffset + 2 : 0;
-  for (let j = 0; j < velocityEnd; j++) layout.initialStateColumn(s, NX * j, j);
+  const velocityEnd = layout.velocityOffset + layout.velocityCount;
+  for (let j = 0; j < velocityEnd; j++) layout.initialStateColumn(s, nx * j, j);
   const f0 = layout.forceOffset;
-  const dt = model.dt;
   // `at` is the step the active columns have reached; force columns of steps < `at` are active.
   let at = 0;
   const kSteps = objective.keyframeSteps;
   for (let q = 0; q < kSteps.length; q++) {
     const k = kSteps[q]!;
-    for (let j = 0; j < velocityEnd; j++) model.tangentSweep(s, NX * j, x, at, k);
+    for (let j = 0; j < velocityEnd; j++)
+      model.tangentSweep(s, nx * j, x, inputs, inputOffset, inputStride, at, k, null, 0);
     if (layout.hasForces) {
       for (let m = 0; m < k; m++) {
-        for (let c = 0; c < NA; c++) {
-          const o = NX * (f0 + NA * m + c);
+        for (let c = 0; c < na; c++) {
+          const o = nx * (f0 + na * m + c);
           if (m >= at) {
-            // Switches on at step m + 1: dx_{m+1}/da_m = (dS/da) e_c.
-            s[o] = 0;
-            s[o + 1] = 0;
-            s[o + 2] = c === 0 ? dt : 0;
-            s[o + 3] = c === 1 ? dt : 0;
-            model.tangentSweep(s, o, x, m + 1, k);
-          } else model.tangentSweep(s, o, x, at, k);
+            // Switches on at step m + 1: dx_{m+1}/da_m = (dS/da_m) e_c.
+            for (let r = 0; r < nx; r++) s[o + r] = 0;
+            model.stepTangent(
+              s,
+              o,
+              x,
+              nx * m,
+              inputs,
+              inputOffset + inputStride * m,
+              s,
+              o,
+              p.unitInput,
+              na - 1 - c,
+            );
+            model.tangentSweep(s, o, x, inputs, inputOffset, inputStride, m + 1, k, null, 0);
+          } else model.tangentSweep(s, o, x, inputs, inputOffset, inputStride, at, k, null, 0);
         }
       }
     }
     at = k;
-    const active = layout.hasForces ? f0 + NA * k : nu;
+    const active = layout.hasForces ? f0 + na * k : nu;
     objective.dotStateGradient(grad, s, active, x, k);
   }
   if (objective.effort > 0) {
     const twoLambda = 2 * objective.effort;
-    for (let j = 0; j < NA * steps; j++) grad[f0 + j]! += twoLambda * u[f0 + j]!;
+    for (let j = 0; j < na * steps; j++) grad[f0 + j]! += twoLambda * u[f0 + j]!;
   }
   return objective.value(x, u, layout);
 }
@@ -109,19 +136,22 @@ export function gradientFromSensitivities(
   grad: Float64Array,
 ): Float64Array {
   const { objective, x, steps, nu, layout } = p;
+  const nx = p.model.nx;
   grad.fill(0, 0, nu);
-  const g = new Float64Array(NX);
+  const g = new Float64Array(nx);
   for (let i = 0; i <= steps; i++) {
     if (objective.stepStart[i] === objective.stepStart[i + 1]) continue;
     g.fill(0);
     objective.addStateGradient(g, 0, x, i);
     for (let j = 0; j < nu; j++) {
-      const o = NX * (i * nu + j);
-      grad[j]! += g[0]! * sens[o]! + g[1]! * sens[o + 1]! + g[2]! * sens[o + 2]! + g[3]! * sens[o + 3]!;
+      const o = nx * (i * nu + j);
+      let dot = 0;
+      for (let r = 0; r < nx; r++) dot += g[r]! * sens[o + r]!;
+      grad[j]! += dot;
     }
   }
   if (objective.effort > 0) {
-    for (let j = 0; j < NA * steps; j++)
+    for (let j = 0; j < layout.na * steps; j++)
       grad[layout.forceOffset + j]! += 2 * objective.effort * u[layout.forceOffset + j]!;
   }
   return grad;

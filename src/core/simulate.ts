@@ -1,8 +1,7 @@
 /**
  * Simulation: x_0 = X0(u), x_{i+1} = S(x_i, a_i(u)) for i = 0..N-1, written into the problem's
- * preallocated trajectory buffer (flat, x_i at [4i .. 4i+3]). Allocation-free.
+ * preallocated trajectory buffer (flat, stride nx: x_i at [nx i .. nx i + nx - 1]). Allocation-free.
  */
-import { NA } from './pointMass.ts';
 import type { Problem } from './problem.ts';
 
 /**
@@ -19,8 +18,9 @@ export function checkLength(what: string, v: ArrayLike<number>, n: number): void
 export function simulate(p: Problem, u: Float64Array): Float64Array {
   checkLength('the control vector u', u, p.nu);
   const { model, layout, x, steps } = p;
-  layout.initialState(x, p.startPosition, p.startVelocity, u);
-  if (layout.hasForces) model.simulateSweep(x, 0, steps, u, layout.forceOffset, NA);
-  else model.simulateSweep(x, 0, steps, p.zeroInput, 0, 0);
+  layout.initialState(x, p.startState, u);
+  // The inputs the kernels read: u itself with per-step controls, else the zero input (stride 0).
+  p.inputs = layout.hasForces ? u : p.zeroInput;
+  model.simulateSweep(x, 0, steps, p.inputs, p.inputOffset, p.inputStride);
   return x;
 }

@@ -6,14 +6,28 @@
  * Markdown and Copy LaTeX all use `formatTableCsv` / `formatTableMarkdown` / `formatTableLatex` with
  * the number rules of numberFormat.ts, so they agree cell for cell at the same digits.
  */
-import { NX } from './pointMass.ts';
 import type { Problem } from './problem.ts';
+import type { BodyLayout } from './system.ts';
 import { adjointGradient } from './adjoint.ts';
 import { forwardSensitivities, gradientFromSensitivities } from './sensitivity.ts';
 import type { NumberFormat } from './numberFormat.ts';
 import { cellFormat } from './numberFormat.ts';
 
 export const STATE_ROW_NAMES = ['xpos', 'ypos', 'xvel', 'yvel'] as const;
+
+/**
+ * The table's names of the nx state components: each body's position and velocity as the lecture
+ * names them (xpos, ypos, xvel, yvel; prefixed with the body's name when there are several), any
+ * other component `x[r]`. The point mass's rows are the lecture's.
+ */
+export function stateRowNames(nx: number, bodies: readonly BodyLayout[]): string[] {
+  const names = Array.from({ length: nx }, (_, r) => `x[${r}]`);
+  for (const b of bodies) {
+    const prefix = bodies.length > 1 ? `${b.name}.` : '';
+    [b.x, b.y, b.vx, b.vy].forEach((at, q) => (names[at] = `${prefix}${STATE_ROW_NAMES[q]!}`));
+  }
+  return names;
+}
 
 /** One iteration's block of the table. */
 export interface TableBlock {
@@ -48,19 +62,21 @@ export function tableBlock(
   if (col0 === 0 && ncols === p.nu) gradientFromSensitivities(p, u, sens, grad);
   else adjointGradient(p, u, grad); // a window of columns cannot give the whole gradient; the adjoint can, in O(N)
   const objective = p.objective.value(p.x, u, p.layout);
+  const nx = p.model.nx;
+  const names = stateRowNames(nx, p.model.bodies);
   const rows: TableBlock['rows'] = [];
-  for (let r = 0; r < NX; r++) {
+  for (let r = 0; r < nx; r++) {
     const values: number[] = [];
-    for (let i = 0; i <= n; i++) values.push(p.x[NX * i + r]!);
-    rows.push({ label: STATE_ROW_NAMES[r]!, values });
+    for (let i = 0; i <= n; i++) values.push(p.x[nx * i + r]!);
+    rows.push({ label: names[r]!, values });
   }
   const gradientRow: number[] = [];
   for (let jj = 0; jj < ncols; jj++) {
     gradientRow.push(rows.length);
-    for (let r = 0; r < NX; r++) {
+    for (let r = 0; r < nx; r++) {
       const values: number[] = [];
-      for (let i = 0; i <= n; i++) values.push(sens[NX * (i * ncols + jj) + r]!);
-      rows.push({ label: `d${STATE_ROW_NAMES[r]!}/dc${col0 + jj + 1}`, values });
+      for (let i = 0; i <= n; i++) values.push(sens[nx * (i * ncols + jj) + r]!);
+      rows.push({ label: `d${names[r]!}/dc${col0 + jj + 1}`, values });
     }
   }
   return { iteration, rows, gradient: Array.from(grad.subarray(col0, col0 + ncols)), objective, gradientRow };
@@ -149,7 +165,7 @@ export function formatTableLatex(
     out.push('\\hline');
     b.rows.forEach((row, r) => {
       const g = b.gradientRow.indexOf(r);
-      if (r === NX) out.push('\\hline');
+      if (r === b.gradientRow[0]) out.push('\\hline'); // between the states and the first control's block
       const cells = row.values.map((v) => latexNumber(num(v)));
       out.push(
         `\\texttt{${row.label}} & ${cells.join(' & ')} & ${g >= 0 ? latexNumber(num(b.gradient[g]!)) : ''} \\\\`,

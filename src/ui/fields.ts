@@ -6,7 +6,23 @@
  * Validation is the core's (`validateProblem`): the UI only turns text into numbers and maps the core's
  * field paths back to its fields with `errorsFor`.
  */
-import { LIMITS, cloneScenario, errorsFor, validateProblem } from '../core/index.ts';
+import {
+  LIMITS,
+  POINT_MASS_PARAMS,
+  cloneScenario,
+  errorsFor,
+  numberParam,
+  pairParam,
+  validateProblem,
+} from '../core/index.ts';
+
+/** The point mass's range of parameter `name`, from its table (src/core/systems/pointMass.ts). */
+function pointMassRange(name: string): { min: number; max: number } {
+  const spec = POINT_MASS_PARAMS.find((p) => p.name === name);
+  if (spec === undefined || spec.kind === 'choice')
+    throw new Error(`no numeric point-mass parameter ${name}`);
+  return spec;
+}
 import type { Scenario, ValidationError } from '../core/index.ts';
 
 export type FieldId =
@@ -88,11 +104,11 @@ export const FIELDS: readonly FieldSpec[] = [
     label: 'Gravity g',
     unit: 'm/s²',
     help: 'Gravitational acceleration, pulling towards −y (9.8 on Earth)',
-    allowed: `a number from −${LIMITS.maxGravity} to ${LIMITS.maxGravity}`,
+    allowed: `a number from −${pointMassRange('gravity').max} to ${pointMassRange('gravity').max}`,
     warmStart: false,
-    path: () => 'gravity',
-    read: (s) => s.gravity,
-    write: (s, _k, v) => void (s.gravity = v),
+    path: () => 'params.gravity',
+    read: (s) => numberParam(s.params, 'gravity'),
+    write: (s, _k, v) => void (s.params.gravity = v),
   },
   {
     id: 'step-size',
@@ -155,11 +171,11 @@ export const FIELDS: readonly FieldSpec[] = [
     label: 'Air drag c',
     unit: '1/m',
     help: 'Quadratic drag coefficient: acceleration −c |v − w| (v − w); 0 is the lecture (no air)',
-    allowed: `a number from 0 to ${LIMITS.maxDrag}`,
+    allowed: `a number from 0 to ${pointMassRange('drag').max}`,
     warmStart: false,
-    path: () => 'drag',
-    read: (s) => s.drag,
-    write: (s, _k, v) => void (s.drag = v),
+    path: () => 'params.drag',
+    read: (s) => numberParam(s.params, 'drag'),
+    write: (s, _k, v) => void (s.params.drag = v),
   },
   {
     id: 'wind-x',
@@ -168,9 +184,9 @@ export const FIELDS: readonly FieldSpec[] = [
     help: 'Constant wind, x component (felt only through drag)',
     allowed: coord,
     warmStart: false,
-    path: () => 'wind[0]',
-    read: (s) => s.wind[0],
-    write: (s, _k, v) => void (s.wind[0] = v),
+    path: () => 'params.wind[0]',
+    read: (s) => pairParam(s.params, 'wind')[0],
+    write: (s, _k, v) => void (pairParam(s.params, 'wind')[0] = v),
   },
   {
     id: 'wind-y',
@@ -179,9 +195,9 @@ export const FIELDS: readonly FieldSpec[] = [
     help: 'Constant wind, y component (felt only through drag)',
     allowed: coord,
     warmStart: false,
-    path: () => 'wind[1]',
-    read: (s) => s.wind[1],
-    write: (s, _k, v) => void (s.wind[1] = v),
+    path: () => 'params.wind[1]',
+    read: (s) => pairParam(s.params, 'wind')[1],
+    write: (s, _k, v) => void (pairParam(s.params, 'wind')[1] = v),
   },
   // Optimizer settings beyond the step size.
   {

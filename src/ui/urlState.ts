@@ -80,7 +80,7 @@ export function importRefusal(name: string, bytes: number): string | null {
 
 /** The scenario as a file, pretty-printed (what "Export scenario" downloads). */
 export function scenarioJson(s: Scenario): string {
-  return `${JSON.stringify({ version: 1, ...s }, null, 2)}\n`;
+  return `${JSON.stringify({ version: 2, ...s }, null, 2)}\n`;
 }
 
 /**

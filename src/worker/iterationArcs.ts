@@ -8,7 +8,7 @@
  * handful), each thinned to at most `maxPoints` positions (steps 0, stride, 2 stride, ..., and N). The
  * buffer is allocated once per run; recording allocates nothing.
  */
-import { NX, simulate } from '../core/index.ts';
+import { simulate } from '../core/index.ts';
 import type { Problem } from '../core/index.ts';
 import type { IterationArc } from './protocol.ts';
 
@@ -53,14 +53,20 @@ export class IterationArcs {
     if (!this.wants(iteration)) return;
     const x = simulate(this.problem, u);
     const n = this.problem.steps;
+    // The arc of the model's default body (the ball; a rope's tip), at the model's stride.
+    const model = this.problem.model;
+    const nx = model.nx;
+    const body = model.bodies[model.defaultBody]!;
+    const ix = body.x,
+      iy = body.y;
     let w = 2 * this.points * this.count;
     for (let i = 0; i <= n; i += this.stride) {
-      this.buffer[w++] = finite(x[NX * i]!);
-      this.buffer[w++] = finite(x[NX * i + 1]!);
+      this.buffer[w++] = finite(x[nx * i + ix]!);
+      this.buffer[w++] = finite(x[nx * i + iy]!);
     }
     if (n % this.stride !== 0) {
-      this.buffer[w] = finite(x[NX * n]!);
-      this.buffer[w + 1] = finite(x[NX * n + 1]!);
+      this.buffer[w] = finite(x[nx * n + ix]!);
+      this.buffer[w + 1] = finite(x[nx * n + iy]!);
     }
     this.iterations[this.count++] = iteration;
   }

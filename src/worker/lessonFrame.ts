@@ -11,7 +11,14 @@
  * only while it costs under `predictionBudgetMs` (a dashed arc fresh one frame in fifty would blink).
  * Paused or stepping, every frame carries fresh numbers and the prediction.
  */
-import { ArcPrediction, lessonNumbers, maxPositionGap, simulate } from '../core/index.ts';
+import {
+  ArcPrediction,
+  hasLesson,
+  isLinearModel,
+  lessonNumbers,
+  maxPositionGap,
+  simulate,
+} from '../core/index.ts';
 import type { LessonNumbers, Optimizer, Problem } from '../core/index.ts';
 import type { Frame, LessonRequest, PredictedArc } from './protocol.ts';
 
@@ -65,7 +72,7 @@ export class LessonFrames {
   ): LessonExtras {
     const req = this.request;
     if (req === null) return { lesson: null, predicted: null };
-    const shape = `${problem.steps}|${problem.nu}|${problem.model.drag !== 0}`;
+    const shape = `${problem.steps}|${problem.nu}|${problem.system.id}|${isLinearModel(problem)}`;
     if (shape !== this.costShape) {
       this.costShape = shape;
       this.lessonCostMs = 0;
@@ -76,17 +83,20 @@ export class LessonFrames {
     const settings = problem.scenario.optimizer;
     const hasPrevious = o.iteration > 0;
     const t0 = this.now();
-    const lesson = sanitize(
-      lessonNumbers(problem, o.u, {
-        iteration: o.iteration,
-        focusStep: req.focusStep,
-        gradient: o.gradient,
-        method: settings.method,
-        stepSize: settings.stepSize,
-        previousControls: hasPrevious ? o.previousU : null,
-        stabilityLimit,
-      }),
-    );
+    // The lesson's numbers are the lecture's (the point mass); another system has the prediction only.
+    const lesson = hasLesson(problem)
+      ? sanitize(
+          lessonNumbers(problem, o.u, {
+            iteration: o.iteration,
+            focusStep: req.focusStep,
+            gradient: o.gradient,
+            method: settings.method,
+            stepSize: settings.stepSize,
+            previousControls: hasPrevious ? o.previousU : null,
+            stabilityLimit,
+          }),
+        )
+      : null;
     const t1 = this.now();
     this.lessonCostMs = t1 - t0;
     let predicted: PredictedArc | null = null;
@@ -98,13 +108,14 @@ export class LessonFrames {
       }
       const trajectory = this.prediction!.predict(o.previousU, o.u).slice();
       const actual = simulate(problem, o.u);
-      const maxGap = maxPositionGap(trajectory, actual);
+      const model = problem.model;
+      const maxGap = maxPositionGap(trajectory, actual, model.nx, model.bodies[model.defaultBody]!);
       for (let i = 0; i < trajectory.length; i++) trajectory[i] = finite(trajectory[i]!);
       predicted = {
         fromIteration: o.iteration - 1,
         trajectory,
         maxGap: finite(maxGap),
-        linearModel: problem.model.drag === 0,
+        linearModel: isLinearModel(problem),
       };
       this.predictionCostMs = this.now() - t1;
     }

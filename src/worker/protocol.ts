@@ -164,11 +164,14 @@ export interface Frame {
   /** Fixed-step GD stability limit 2 / lambda_max at this iterate, or null when not computed. */
   stabilityLimit: number | null;
   /**
-   * Timestep stability of the simulation itself: the largest c |v - w| dt along this trajectory
-   * (0 without drag; above 1/2 explicit Euler overshoots, above 1 it blows up). Finite on the wire:
+   * Timestep stability of the simulation itself: the model's stability number along this trajectory
+   * (Model.stabilityNumber; the point mass: the largest c |v - w| dt, 0 without drag; above 1/2
+   * explicit Euler overshoots, above 1 it blows up), 0 for a model without one. Finite on the wire:
    * a blown-up simulation is sent as Number.MAX_VALUE.
    */
-  dragStepNumber: number;
+  stabilityNumber: number;
+  /** What the stability number measures, in plain symbols (Model.stabilityLabel: 'c·|v − w|·dt'), or ''. */
+  stabilityLabel: string;
   /** Worker iterations per second over the last second. */
   iterationsPerSecond: number;
   /** The requested sensitivity block: [((i - step0) * ncols + jj) * 4 + r] = dx_i[r]/du_{col0+jj}; or null. */

@@ -32,18 +32,18 @@
 import {
   DirectionalCheck,
   MAX_FORWARD_COST,
-  NX,
   Problem,
   ScenarioError,
   StabilityEstimator,
   createOptimizer,
-  dragStepNumber,
+  stabilityNumber,
   forwardSensitivities,
   lessonNumbers,
+  hasLesson,
   simulate,
   validateProblem,
 } from '../core/index.ts';
-import type { ConcreteGradientMethod, Optimizer, ValidationError } from '../core/index.ts';
+import type { ConcreteGradientMethod, Contact, Optimizer, ValidationError } from '../core/index.ts';
 import type {
   Frame,
   FromWorker,
@@ -261,6 +261,12 @@ function stateLayout(p: Problem): StateLayout {
   return { nx: p.model.nx, bodies: p.model.bodies.map((b) => ({ ...b })) };
 }
 
+/** The contacts along the trajectory in p.x (simulated last), from the model; none for a model without contacts. */
+function contactsOf(p: Problem): Contact[] {
+  const found = p.model.contacts?.(p.x, p.inputs, p.inputOffset, p.inputStride, p.steps) ?? [];
+  return found.map((c) => ({ ...c, x: finite(c.x), y: finite(c.y) }));
+}
+
 /**
  * v if finite, else the overflow sentinel ±Number.MAX_VALUE (NaN -> +MAX_VALUE): the guard that keeps
  * non-finite numbers off the wire. The UI reads |v| = MAX_VALUE as "overflowed" (never as a value).
@@ -304,7 +310,7 @@ function validSpeed(s: Speed): boolean {
 
 /** Problems with the same cost per evaluation (so evaluation timings and checks carry over). */
 function shapeKey(p: Problem): string {
-  return `${p.steps}|${p.scenario.controls}|${p.gradientMethod}|${p.scenario.drag > 0 ? 'drag' : 'nodrag'}`;
+  return `${p.steps}|${p.scenario.controls}|${p.gradientMethod}|${p.system.id}|${JSON.stringify(p.scenario.params)}`;
 }
 
 function messageOf(e: unknown): string {
@@ -524,11 +530,12 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     const w = clipWindow(window, p.nu, p.steps);
     if (w.ncols === 0 || w.step1 === w.step0) return { window: w, values: new Float64Array(0) };
     // Only steps up to the window's last row are propagated.
-    const need = w.step1 * w.ncols * NX;
+    const nx = p.model.nx;
+    const need = w.step1 * w.ncols * nx;
     if (r.sensitivityScratch.length < need) r.sensitivityScratch = new Float64Array(need);
     forwardSensitivities(p, u, w.col0, w.ncols, r.sensitivityScratch, w.step1 - 1);
-    // Stored [(i * ncols + jj) * 4 + r]; the window's rows i = step0..step1-1 are contiguous.
-    const values = r.sensitivityScratch.slice(w.step0 * w.ncols * NX, w.step1 * w.ncols * NX);
+    // Stored [(i * ncols + jj) * nx + r]; the window's rows i = step0..step1-1 are contiguous.
+    const values = r.sensitivityScratch.slice(w.step0 * w.ncols * nx, w.step1 * w.ncols * nx);
     return { window: w, values: finiteArray(values) };
   };
 
@@ -566,7 +573,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       controls: finiteArray(o.u.slice()),
       trajectory: finiteArray(p.x.slice()),
       layout: stateLayout(p),
-      contacts: [],
+      contacts: contactsOf(p),
       objective: finite(o.objective),
       gradient: finiteArray(o.gradient.slice()),
       gradientNorm: finite(o.gradientNorm),
@@ -582,7 +589,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       evaluationMs: evalCount > 0 ? finite(evalTimeMs / evalCount) : 0,
       gradientChecks: checks,
       stabilityLimit,
-      dragStepNumber: finite(dragStepNumber(p)),
+      stabilityNumber: finite(stabilityNumber(p)),
+      stabilityLabel: p.model.stabilityLabel ?? '',
       iterationsPerSecond: finite(meter.rate(t, totalIterations)),
       sensitivities,
       recallFrom: ring.oldest,
@@ -627,7 +635,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       const req = lesson.request;
       const settings = p.scenario.optimizer;
       const lessonAt =
-        req === null
+        req === null || !hasLesson(p)
           ? null
           : sanitize(
               lessonNumbers(p, u, {
@@ -653,7 +661,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
         controls: finiteArray(u),
         trajectory: finiteArray(p.x.slice()),
         layout: stateLayout(p),
-        contacts: [],
+        contacts: contactsOf(p),
         objective: finite(objective),
         gradient: finiteArray(gradient),
         gradientNorm: finite(Math.sqrt(gg)),

@@ -510,7 +510,7 @@ test.describe('undo, redo and Reset all (item 10)', () => {
     await expect(page.getByTestId('preset')).toHaveValue('lecture');
     await page.getByTestId('undo').click();
     await expect.poll(async () => (await state(page)).scenario.steps).toBe(12);
-    expect((await state(page)).scenario.gravity).toBe(5);
+    expect((await state(page)).scenario.params.gravity).toBe(5);
   });
 });
 

@@ -147,8 +147,8 @@ test('a bad drag value shows its message and the app keeps iterating with the la
   const state = await page.evaluate(() =>
     (window as unknown as { __stc: { state(): { scenario: Scenario } } }).__stc.state(),
   );
-  expect(state.scenario.drag).toBe(0);
-  expect(state.scenario.wind).toEqual([3, 0]);
+  expect(state.scenario.params.drag).toBe(0);
+  expect(state.scenario.params.wind).toEqual([3, 0]);
   // A good drag value clears the message and runs.
   await drag.fill('0.001');
   await expect(message).toBeHidden();
@@ -156,7 +156,8 @@ test('a bad drag value shows its message and the app keeps iterating with the la
     .poll(async () =>
       page.evaluate(
         () =>
-          (window as unknown as { __stc: { state(): { scenario: Scenario } } }).__stc.state().scenario.drag,
+          (window as unknown as { __stc: { state(): { scenario: Scenario } } }).__stc.state().scenario.params
+            .drag,
       ),
     )
     .toBe(0.001);
@@ -239,7 +240,11 @@ test('a 100,000-step god-forces scenario keeps iterating with a decimated, finit
 test('a simulation that overflows shows "overflow", explains why, and plots nothing non-finite', async ({
   page,
 }) => {
-  const s: Scenario = { ...lectureScenario(), steps: 200, drag: 100, wind: [1e9, -1e9] };
+  const s: Scenario = {
+    ...lectureScenario(),
+    steps: 200,
+    params: { gravity: 9.8, drag: 100, wind: [1e9, -1e9] },
+  };
   const errors = await openApp(page, `/#scenario=${encodeURIComponent(JSON.stringify(s))}`);
   await expect(page.getByTestId('banner')).toContainText('The simulation itself is unstable', {
     timeout: 15_000,

@@ -10,7 +10,7 @@ import { chartDrawn, fullSpeed, iteration, openApp, targetCenter, trace } from '
 
 /** The app's state through the test hook (window.__stc). */
 interface StcState {
-  scenario: { gravity: number; drag: number };
+  scenario: { params: { gravity: number; drag: number } };
   targets: { step: number; x: number; y: number }[];
 }
 function stcState(page: Page): Promise<StcState> {
@@ -231,7 +231,7 @@ test.describe('presentation controls', () => {
     await expect(page.locator('section.params')).toBeVisible();
     // The settings card is back in its place, and still works.
     await page.getByTestId('field-gravity').fill('9.8');
-    await expect.poll(async () => await stcState(page).then((st) => st.scenario.gravity)).toBe(9.8);
+    await expect.poll(async () => await stcState(page).then((st) => st.scenario.params.gravity)).toBe(9.8);
     // F typed into a field is a character, not a shortcut.
     await page.getByTestId('field-gravity').press('f');
     await expect(toggle).toHaveAttribute('aria-pressed', 'false');
@@ -378,7 +378,7 @@ test.describe('the main chart’s view', () => {
     await page.getByTestId('preset').selectOption('drag');
     await page.getByTestId('field-dt').fill('1');
     await page.getByTestId('field-drag').fill('0.5');
-    await expect.poll(async () => stcState(page).then((st) => st.scenario.drag)).toBe(0.5);
+    await expect.poll(async () => stcState(page).then((st) => st.scenario.params.drag)).toBe(0.5);
     await expect(page.getByTestId('banner')).toBeVisible();
     await expect
       .poll(async () => {

@@ -197,7 +197,7 @@ test.describe('a dead or stalled worker', () => {
     await expect.poll(async () => (await state(page)).workersStarted).toBe(3);
     await dragConverges(page, 40, -40);
     await page.getByTestId('field-gravity').fill('9.81');
-    await expect.poll(async () => (await state(page)).scenario.gravity).toBe(9.81);
+    await expect.poll(async () => (await state(page)).scenario.params.gravity).toBe(9.81);
     await waitOnTarget(page, 1e-3, 20_000);
   });
 });
@@ -205,7 +205,7 @@ test.describe('a dead or stalled worker', () => {
 test('an overflowing link, then the Lecture preset: the view is finite and a drag converges', async ({
   page,
 }) => {
-  const overflow = { ...lectureScenario(), dt: 1000, gravity: 1000, drag: 100 };
+  const overflow = { ...lectureScenario(), dt: 1000, params: { gravity: 1000, drag: 100, wind: [0, 0] } };
   const errors = await openApp(page, `/#scenario=${encodeURIComponent(JSON.stringify(overflow))}`);
   await expect(page.getByTestId('banner')).toContainText('overflow');
   const ranges = (): Promise<number[]> =>

@@ -5,7 +5,7 @@ import {
   DirectionalCheck,
   NX,
   Problem,
-  dragStepNumber,
+  stabilityNumber,
   lectureScenario,
   simulate,
 } from '../../src/core/index.ts';
@@ -15,8 +15,7 @@ const forces: Scenario = {
   ...lectureScenario(),
   steps: 2000,
   dt: 0.005,
-  drag: 0.05,
-  wind: [-3, 1],
+  params: { gravity: 9.8, drag: 0.05, wind: [-3, 1] },
   controls: 'both',
   effort: 0.01,
   gradient: 'adjoint',
@@ -67,30 +66,39 @@ describe('drag step number c |v - w| dt', () => {
   test('is zero without drag and matches the largest relative speed with it', () => {
     const p = new Problem(lectureScenario());
     simulate(p, p.initialControls());
-    expect(dragStepNumber(p)).toBe(0);
-    const q = new Problem({ ...lectureScenario(), drag: 0.001 });
+    expect(stabilityNumber(p)).toBe(0);
+    const q = new Problem({ ...lectureScenario(), params: { gravity: 9.8, drag: 0.001, wind: [0, 0] } });
     simulate(q, q.initialControls());
     // The fastest state before the last step is the start, |v_0| = |(1, 40)|.
-    expect(dragStepNumber(q)).toBeCloseTo(0.001 * Math.hypot(1, 40) * 1, 12);
+    expect(stabilityNumber(q)).toBeCloseTo(0.001 * Math.hypot(1, 40) * 1, 12);
   });
 
   test('above 1 the explicit Euler simulation blows up, below 1/2 it settles', () => {
-    const unstable = new Problem({ ...lectureScenario(), steps: 30, drag: 0.05 });
+    const unstable = new Problem({
+      ...lectureScenario(),
+      steps: 30,
+      params: { gravity: 9.8, drag: 0.05, wind: [0, 0] },
+    });
     simulate(unstable, unstable.initialControls());
-    expect(dragStepNumber(unstable)).toBe(Infinity);
+    expect(stabilityNumber(unstable)).toBe(Infinity);
     const early = new Problem({
       ...lectureScenario(),
       steps: 1,
-      drag: 0.05,
+      params: { gravity: 9.8, drag: 0.05, wind: [0, 0] },
       keyframes: [{ step: 1, position: [16, 0], velocity: null, weight: 1 }],
     });
     simulate(early, early.initialControls());
-    expect(dragStepNumber(early)).toBeCloseTo(0.05 * Math.hypot(1, 40), 12); // 2.0: above 1 from the start
+    expect(stabilityNumber(early)).toBeCloseTo(0.05 * Math.hypot(1, 40), 12); // 2.0: above 1 from the start
     const last = unstable.x[NX * 30 + 3]!;
     expect(!Number.isFinite(last) || Math.abs(last) > 1e6).toBe(true);
-    const stable = new Problem({ ...lectureScenario(), steps: 30, dt: 0.2, drag: 0.05 });
+    const stable = new Problem({
+      ...lectureScenario(),
+      steps: 30,
+      dt: 0.2,
+      params: { gravity: 9.8, drag: 0.05, wind: [0, 0] },
+    });
     simulate(stable, stable.initialControls());
-    expect(dragStepNumber(stable)).toBeLessThan(0.5);
+    expect(stabilityNumber(stable)).toBeLessThan(0.5);
     // Terminal velocity sqrt(g / c) = 14 m/s bounds the fall speed.
     expect(Math.abs(stable.x[NX * 30 + 3]!)).toBeLessThan(Math.sqrt(9.8 / 0.05) + 1e-9);
   });

@@ -148,9 +148,9 @@ describe('solve --format json', () => {
     relClose(r1!.gradient[1]!, -80.352);
     expect(r1!.trajectory.length).toBe(10);
     const last = r1!.trajectory[9]!;
-    relClose(last[0], 20.34);
-    relClose(last[1], -4.464);
-    relClose(out.iterations[5]!.trajectory[9]![0], 16.641292982);
+    relClose(last[0]!, 20.34);
+    relClose(last[1]!, -4.464);
+    relClose(out.iterations[5]!.trajectory[9]![0]!, 16.641292982);
   });
 
   test('the first trajectory is the lecture simulation', () => {
@@ -194,15 +194,15 @@ describe('overrides', () => {
     const r = solveJson(
       '--iterations 1 --steps 20 --target-step 12 --dt 0.5 --gravity 3.7 --initial 2,10 --step-size 0.001',
     );
-    expect(r.scenario).toMatchObject({ steps: 20, dt: 0.5, gravity: 3.7 });
+    expect(r.scenario).toMatchObject({ steps: 20, dt: 0.5, params: { gravity: 3.7 } });
     expect(r.scenario.start.velocity).toEqual([2, 10]);
     expect(r.scenario.keyframes[0]!.step).toBe(12);
     expect(r.scenario.optimizer.stepSize).toBe(0.001);
     expect(r.iterations[0]!.trajectory.length).toBe(21);
     // x_12 = 12 * 0.5 * 2 = 12; y_12 = 0.5 * (12*10 - 3.7 * 0.5 * (0+1+...+11)) = 60 - 0.925 * 66
     const s12 = r.iterations[0]!.trajectory[12]!;
-    relClose(s12[0], 12);
-    relClose(s12[1], 60 - 0.925 * 66);
+    relClose(s12[0]!, 12);
+    relClose(s12[1]!, 60 - 0.925 * 66);
     // One GD update with step 0.001: u1 = u0 - 0.001 * gradient0.
     const g0 = r.iterations[0]!.gradient;
     relClose(r.iterations[1]!.controls[0]!, 2 - 0.001 * g0[0]!);
@@ -217,8 +217,7 @@ describe('overrides', () => {
     expect(s).toMatchObject({
       controls: 'both',
       effort: 0.5,
-      drag: 0.01,
-      wind: [2, -1],
+      params: { drag: 0.01, wind: [2, -1] },
       gradient: 'adjoint',
     });
     expect(s.optimizer).toMatchObject({ method: 'momentum', momentum: 0.5, maxIterations: 77 });
@@ -243,9 +242,9 @@ describe('overrides', () => {
     const t = r.iterations[0]!.trajectory;
     const sq = (a: number, b: number) => a * a + b * b;
     const expected =
-      sq(t[3]![0] - 1, t[3]![1] - 2) +
-      2.5 * (sq(t[9]![0] - 16, t[9]![1]) + sq(t[9]![2], t[9]![3] + 5)) +
-      3 * sq(t[5]![0] - 4, t[5]![1] - 4);
+      sq(t[3]![0]! - 1, t[3]![1]! - 2) +
+      2.5 * (sq(t[9]![0]! - 16, t[9]![1]!) + sq(t[9]![2]!, t[9]![3]! + 5)) +
+      3 * sq(t[5]![0]! - 4, t[5]![1]! - 4);
     relClose(r.iterations[0]!.objective, expected);
   });
 
@@ -263,7 +262,7 @@ describe('overrides', () => {
   test('--scenario reads a file, and flags override it', () => {
     const file = JSON.stringify({ steps: 12, keyframes: [{ step: 12, position: [10, 3] }], gravity: 1.62 });
     const r = solveJson('--iterations 0 --scenario moon.json --gravity 3.7', { 'moon.json': file });
-    expect(r.scenario).toMatchObject({ steps: 12, gravity: 3.7, dt: 1 });
+    expect(r.scenario).toMatchObject({ steps: 12, params: { gravity: 3.7 }, dt: 1 });
     expect(r.scenario.keyframes).toEqual([{ step: 12, position: [10, 3], velocity: null, weight: 1 }]);
   });
 
@@ -344,7 +343,7 @@ describe('bad input: exit 2, one line naming the problem', () => {
     ],
     ['momentum 1', 'solve --momentum 1', /--momentum \(optimizer\.momentum\) must be at least 0 and below 1/],
     ['step size 0', 'solve --step-size 0', /--step-size \(optimizer\.stepSize\) must be greater than 0/],
-    ['negative drag', 'solve --drag -1', /--drag \(drag\) must be at least 0/],
+    ['negative drag', 'solve --drag -1', /--drag \(params\.drag\) must be at least 0/],
     ['iterations -1', 'solve --iterations -1', /--iterations must be a whole number from 0/],
     ['format', 'table --format json', /--format for table must be one of csv, md, latex, got "json"/],
     [

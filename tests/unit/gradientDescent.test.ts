@@ -94,7 +94,12 @@ describe('stability limit', () => {
   });
 
   test('matches the exact largest eigenvalue of 2 J^T J with drag', () => {
-    const s: Scenario = { ...lectureScenario(), dt: 0.25, steps: 36, drag: 0.05, wind: [-3, 1] };
+    const s: Scenario = {
+      ...lectureScenario(),
+      dt: 0.25,
+      steps: 36,
+      params: { gravity: 9.8, drag: 0.05, wind: [-3, 1] },
+    };
     const p = new Problem(s);
     const u = p.initialControls();
     p.value(u);

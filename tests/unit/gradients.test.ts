@@ -50,9 +50,7 @@ const scenarioArb = (
           ...lectureScenario(),
           steps,
           dt: r.dt,
-          gravity: r.gravity,
-          drag: r.drag,
-          wind: r.wind,
+          params: { gravity: r.gravity, drag: r.drag, wind: r.wind },
           start: { position: r.position, velocity: r.velocity },
           controls: r.controls,
           effort: r.effort,
@@ -147,7 +145,13 @@ describe('forward sensitivities', () => {
   });
 
   test('a column window equals the same columns of the full sensitivities', () => {
-    const s: Scenario = { ...lectureScenario(), steps: 12, controls: 'both', drag: 0.05, dt: 0.2 };
+    const s: Scenario = {
+      ...lectureScenario(),
+      steps: 12,
+      controls: 'both',
+      params: { gravity: 9.8, drag: 0.05, wind: [0, 0] },
+      dt: 0.2,
+    };
     const p = new Problem(s);
     const u = someControls(p, 5);
     const all = forwardSensitivities(p, u);
@@ -212,7 +216,13 @@ describe('gradient method choice', () => {
 });
 
 test('sensitivities up to a last step equal the first rows of the full ones', () => {
-  const s: Scenario = { ...lectureScenario(), steps: 30, dt: 0.1, drag: 0.1, controls: 'both' };
+  const s: Scenario = {
+    ...lectureScenario(),
+    steps: 30,
+    dt: 0.1,
+    params: { gravity: 9.8, drag: 0.1, wind: [0, 0] },
+    controls: 'both',
+  };
   const p = new Problem(s);
   const u = someControls(p, 2);
   const all = forwardSensitivities(p, u, 3, 4);

@@ -146,7 +146,7 @@ describe("the lecture's table", () => {
   });
 
   test('a wrong setting breaks the table (the test can fail)', () => {
-    const problem = new Problem({ ...lectureScenario(), gravity: 9.81 });
+    const problem = new Problem({ ...lectureScenario(), params: { gravity: 9.81, drag: 0, wind: [0, 0] } });
     const b = tableBlock(problem, problem.initialControls(), 0);
     expect(Math.abs(b.objective - 100.84)).toBeGreaterThan(1e-3);
   });

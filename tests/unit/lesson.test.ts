@@ -14,7 +14,11 @@ import {
   presetById,
   simulate,
 } from '../../src/core/index.ts';
+
 import type { LessonNumbers, Scenario } from '../../src/core/index.ts';
+
+/** The point mass's one body: positions at components 0 and 1 of the stride-4 state. */
+const POINT_BODY = { x: 0, y: 1 };
 
 /** The lesson at the lecture's iteration `k` (fixed-step GD from (1, 40)). */
 function lectureLesson(
@@ -128,8 +132,7 @@ test('the focus step is clamped to 1..N and defaults to the first keyframe', () 
 function rich(): Scenario {
   return {
     ...presetById('god-forces')!.scenario(),
-    drag: 0.03,
-    wind: [-2, 1],
+    params: { gravity: 9.8, drag: 0.03, wind: [-2, 1] },
     effort: 0.01,
   };
 }
@@ -189,18 +192,18 @@ describe('the predicted arc x(u) + (dx/du) Δu', () => {
       gd.step();
       const predicted = pred.predict(gd.previousU, gd.u).slice();
       const actual = simulate(p, gd.u);
-      expect(maxPositionGap(predicted, actual)).toBeLessThan(1e-9);
+      expect(maxPositionGap(predicted, actual, 4, POINT_BODY)).toBeLessThan(1e-9);
       for (let i = 0; i < actual.length; i++) expect(Math.abs(predicted[i]! - actual[i]!)).toBeLessThan(1e-9);
     }
   });
 
   test('is exact with per-step forces and no drag (still linear in u)', () => {
-    const s: Scenario = { ...rich(), drag: 0 };
+    const s: Scenario = { ...rich(), params: { ...rich().params, drag: 0 } };
     const p = new Problem(s);
     const u0 = p.initialControls();
     const u1 = u0.map((v, j) => v + Math.cos(3 * j));
     const predicted = new ArcPrediction(p).predict(u0, u1).slice();
-    expect(maxPositionGap(predicted, simulate(p, u1))).toBeLessThan(1e-9);
+    expect(maxPositionGap(predicted, simulate(p, u1), 4, POINT_BODY)).toBeLessThan(1e-9);
   });
 
   test('with drag: matches central finite differences of the simulation, and misses by O(|Δu|²)', () => {
@@ -223,7 +226,8 @@ describe('the predicted arc x(u) + (dx/du) Δu', () => {
       expect(Math.abs(fd - jd[i]!)).toBeLessThan(1e-6 * scale);
     }
     // The miss of the prediction against the re-simulation is second order: a quarter for half the step.
-    const gap = (s: number): number => maxPositionGap(pred.predict(u, at(s)).slice(), simulate(p, at(s)));
+    const gap = (s: number): number =>
+      maxPositionGap(pred.predict(u, at(s)).slice(), simulate(p, at(s)), 4, POINT_BODY);
     const big = gap(1);
     const half = gap(0.5);
     expect(big).toBeGreaterThan(1e-3); // visibly different with drag

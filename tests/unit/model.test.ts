@@ -5,6 +5,8 @@ import { describe, expect, test } from 'vitest';
 import { ControlLayout, PointMass2D } from '../../src/core/index.ts';
 
 const lecture = new PointMass2D({ dt: 1, gravity: 9.8, drag: 0, wind: [0, 0] });
+/** The per-step input the kernels are given where it does not matter (the point mass's Jacobians do not read it). */
+const ZERO_INPUT = new Float64Array(2);
 
 /** Central-difference Jacobian (4 x m, row-major) of f at z. */
 function fdJacobian(f: (z: Float64Array) => Float64Array, z: Float64Array, h = 1e-6): Float64Array {
@@ -31,7 +33,7 @@ describe('the lecture matrices', () => {
   });
 
   test('dx_0/du = [[0,0],[0,0],[1,0],[0,1]] for initial-velocity controls', () => {
-    const layout = new ControlLayout('initial-velocity', 9);
+    const layout = new ControlLayout('initial-velocity', 9, lecture);
     const col = new Float64Array(8);
     layout.initialStateColumn(col, 0, 0);
     layout.initialStateColumn(col, 4, 1);
@@ -106,11 +108,11 @@ describe('analytic Jacobians equal central finite differences', () => {
         const ja = m.stepJacobianU(new Float64Array(8));
         const dx = Float64Array.from(dxs);
         const da = Float64Array.from(das);
-        const t = m.stepTangent(new Float64Array(4), 0, x, 0, dx, 0, da, 0);
+        const t = m.stepTangent(new Float64Array(4), 0, x, 0, ZERO_INPUT, 0, dx, 0, da, 0);
         const l = Float64Array.from(ls);
         const outL = new Float64Array(4);
         const outA = new Float64Array(2);
-        m.stepAdjoint(outL, 0, outA, 0, x, 0, l, 0);
+        m.stepAdjoint(outL, 0, outA, 0, x, 0, ZERO_INPUT, 0, l, 0);
         for (let r = 0; r < 4; r++) {
           let want = 0;
           for (let c = 0; c < 4; c++) want += jx[r * 4 + c]! * dx[c]!;
@@ -148,13 +150,13 @@ describe('kernels are alias-safe, use offsets and return out', () => {
   test('stepTangent with out = dx and stepAdjoint with outL = l', () => {
     const x = new Float64Array([0, 0, 3, 4]);
     const dx = new Float64Array([1, -1, 0.5, 2]);
-    const want = m.stepTangent(new Float64Array(4), 0, x, 0, dx, 0, null, 0);
-    m.stepTangent(dx, 0, x, 0, dx, 0, null, 0);
+    const want = m.stepTangent(new Float64Array(4), 0, x, 0, ZERO_INPUT, 0, dx, 0, null, 0);
+    m.stepTangent(dx, 0, x, 0, ZERO_INPUT, 0, dx, 0, null, 0);
     expect(Array.from(dx)).toEqual(Array.from(want));
     const l = new Float64Array([1, 2, 3, 4]);
     const wantL = new Float64Array(4);
-    m.stepAdjoint(wantL, 0, null, 0, x, 0, l, 0);
-    m.stepAdjoint(l, 0, null, 0, x, 0, l, 0);
+    m.stepAdjoint(wantL, 0, null, 0, x, 0, ZERO_INPUT, 0, l, 0);
+    m.stepAdjoint(l, 0, null, 0, x, 0, ZERO_INPUT, 0, l, 0);
     expect(Array.from(l)).toEqual(Array.from(wantL));
   });
 });
@@ -179,20 +181,20 @@ describe('sweep kernels equal the per-step kernels', () => {
 
       const t1 = new Float64Array([9, 0.5, -1, 2, 3]);
       const t2 = Float64Array.from(t1);
-      m.tangentSweep(t1, 1, a, 4, n);
-      for (let i = 4; i < n; i++) m.stepTangent(t2, 1, a, 4 * i, t2, 1, null, 0);
+      m.tangentSweep(t1, 1, a, inputs, 3, 2, 4, n, null, 0);
+      for (let i = 4; i < n; i++) m.stepTangent(t2, 1, a, 4 * i, inputs, 3 + 2 * i, t2, 1, null, 0);
       for (let r = 0; r < 5; r++) expect(t1[r]).toBeCloseTo(t2[r]!, 12);
       // With a per-step input direction (stride 2, offset 3), as J v uses it.
-      m.tangentSweep(t1, 1, a, 2, n, inputs, 3);
-      for (let i = 2; i < n; i++) m.stepTangent(t2, 1, a, 4 * i, t2, 1, inputs, 3 + 2 * i);
+      m.tangentSweep(t1, 1, a, inputs, 3, 2, 2, n, inputs, 3);
+      for (let i = 2; i < n; i++) m.stepTangent(t2, 1, a, 4 * i, inputs, 3 + 2 * i, t2, 1, inputs, 3 + 2 * i);
       for (let r = 0; r < 5; r++) expect(t1[r]).toBeCloseTo(t2[r]!, 12);
 
       const l1 = new Float64Array([0.5, -1, 2, 3]);
       const l2 = Float64Array.from(l1);
       const ga = new Float64Array(2 * n);
       const gb = new Float64Array(2 * n);
-      m.adjointSweep(l1, 0, ga, 0, a, 3, n);
-      for (let i = n - 1; i >= 3; i--) m.stepAdjoint(l2, 0, gb, 2 * i, a, 4 * i, l2, 0);
+      m.adjointSweep(l1, 0, ga, 0, a, inputs, 3, 2, 3, n);
+      for (let i = n - 1; i >= 3; i--) m.stepAdjoint(l2, 0, gb, 2 * i, a, 4 * i, inputs, 3 + 2 * i, l2, 0);
       for (let r = 0; r < 4; r++) expect(l1[r]).toBeCloseTo(l2[r]!, 12);
       for (let j = 0; j < 2 * n; j++) expect(ga[j]).toBeCloseTo(gb[j]!, 12);
     },
@@ -200,17 +202,20 @@ describe('sweep kernels equal the per-step kernels', () => {
 });
 
 test('control names follow the layout of u in every mode', () => {
-  expect([0, 1, 2, 3].map((j) => new ControlLayout('both', 5).shortName(j))).toEqual([
+  expect([0, 1, 2, 3].map((j) => new ControlLayout('both', 5, lecture).shortName(j))).toEqual([
     'v0x',
     'v0y',
     'a0x',
     'a0y',
   ]);
-  expect([0, 1, 10, 11].map((j) => new ControlLayout('forces', 6).shortName(j))).toEqual([
+  expect([0, 1, 10, 11].map((j) => new ControlLayout('forces', 6, lecture).shortName(j))).toEqual([
     'a0x',
     'a0y',
     'a5x',
     'a5y',
   ]);
-  expect([0, 1].map((j) => new ControlLayout('initial-velocity', 9).shortName(j))).toEqual(['v0x', 'v0y']);
+  expect([0, 1].map((j) => new ControlLayout('initial-velocity', 9, lecture).shortName(j))).toEqual([
+    'v0x',
+    'v0y',
+  ]);
 });

@@ -24,7 +24,7 @@ function forcesScenario(method: OptimizerSettings['method']): Scenario {
   s.dt = 0.1;
   s.controls = 'both';
   s.effort = 0.01;
-  s.drag = 0.05;
+  s.params.drag = 0.05;
   s.gradient = 'adjoint';
   s.keyframes = [
     { step: 12, position: [3, 2], velocity: null, weight: 1 },
@@ -107,8 +107,8 @@ describe('retarget', () => {
     const changes: ((s: Scenario) => void)[] = [
       (s) => (s.steps = 10),
       (s) => (s.dt = 0.5),
-      (s) => (s.gravity = 9.81),
-      (s) => (s.drag = 0.1),
+      (s) => (s.params.gravity = 9.81),
+      (s) => (s.params.drag = 0.1),
       (s) => (s.start.position = [1, 0]),
       (s) => (s.controls = 'both'),
       (s) => (s.keyframes[0]!.step = 8),

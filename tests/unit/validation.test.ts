@@ -33,10 +33,18 @@ describe('scenario validation', () => {
     [{ dt: 0 }, 'dt', /greater than 0 and at most 1000, got 0/],
     [{ dt: -1 }, 'dt', /greater than 0/],
     [{ dt: Infinity }, 'dt', /finite number, got Infinity/],
-    [{ gravity: 1e6 }, 'gravity', /at least -1000 and at most 1000/],
-    [{ drag: -0.1 }, 'drag', /at least 0 and at most 100/],
-    [{ wind: [1] }, 'wind', /pair \[x, y\]/],
-    [{ wind: [1, Number.NaN] }, 'wind[1]', /finite number, got NaN/],
+    [
+      { params: { gravity: 1e6, drag: 0, wind: [0, 0] } },
+      'params.gravity',
+      /at least -1000 and at most 1000/,
+    ],
+    [{ params: { gravity: 9.8, drag: -0.1, wind: [0, 0] } }, 'params.drag', /at least 0 and at most 100/],
+    [{ params: { gravity: 9.8, drag: 0, wind: [1] } }, 'params.wind', /pair \[x, y\]/],
+    [
+      { params: { gravity: 9.8, drag: 0, wind: [1, Number.NaN] } },
+      'params.wind[1]',
+      /finite number, got NaN/,
+    ],
     [{ controls: 'everything' }, 'controls', /one of initial-velocity, forces, both, got "everything"/],
     [{ effort: -1 }, 'effort', /at least 0/],
     [{ gradient: 'magic' }, 'gradient', /one of auto, forward, adjoint, fd/],
@@ -88,8 +96,8 @@ describe('scenario validation', () => {
   });
 
   test('errorsFor selects a field and its sub-fields', () => {
-    const errors = errorsOf({ steps: 0, wind: [Number.NaN, 1], dt: 0 });
-    expect(errorsFor(errors, 'wind').map((e) => e.field)).toEqual(['wind[0]']);
+    const errors = errorsOf({ steps: 0, params: { gravity: 9.8, drag: 0, wind: [Number.NaN, 1] }, dt: 0 });
+    expect(errorsFor(errors, 'params.wind').map((e) => e.field)).toEqual(['params.wind[0]']);
     expect(errorsFor(errors, 'steps')).toHaveLength(1);
   });
 

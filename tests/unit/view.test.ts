@@ -152,12 +152,12 @@ describe('launch options in the link', () => {
 
   it('keeps saved #scenario= links working, with launch parameters after them too', () => {
     const s = lectureScenario();
-    s.gravity = 9.81;
+    s.params.gravity = 9.81;
     const hash = hashOf(s);
     const plain = scenarioFromHash(hash);
     const withParams = scenarioFromHash(`${hash}&present=1&play=0`);
-    expect(plain?.ok && plain.scenario.gravity).toBe(9.81);
-    expect(withParams?.ok && withParams.scenario.gravity).toBe(9.81);
+    expect(plain?.ok && plain.scenario.params.gravity).toBe(9.81);
+    expect(withParams?.ok && withParams.scenario.params.gravity).toBe(9.81);
   });
 
   it('sets and removes a query parameter and keeps the hash', () => {

@@ -583,8 +583,8 @@ describe('frame extras', () => {
     s.dt = 0.2;
     s.controls = 'forces';
     s.effort = 0.01;
-    s.drag = 0.05;
-    s.wind = [-3, 1];
+    s.params.drag = 0.05;
+    s.params.wind = [-3, 1];
     s.gradient = 'auto';
     s.keyframes = [
       { step: 25, position: [5, 5], velocity: null, weight: 1 },
@@ -618,7 +618,7 @@ describe('frame extras', () => {
     ]);
     expect(f.gradientChecks[0]!.maxRelativeDifference).toBeLessThan(1e-12);
     expect(f.gradientChecks[1]!.maxRelativeDifference).toBeLessThan(1e-7);
-    expect(f.dragStepNumber).toBe(0);
+    expect(f.stabilityNumber).toBe(0);
     expect(f.trajectory.length).toBe(4 * 1001);
   });
 });

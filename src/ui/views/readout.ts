@@ -149,13 +149,16 @@ export class Readout {
     set(el.solver, parts.join(' · '));
 
     let banner = store.workerProblem;
-    if (!banner && f.dragStepNumber > 1) {
+    if (!banner && f.stabilityNumber > 1) {
       // The simulation itself is unstable: no step size of the optimizer can fix that.
       const shown =
-        f.dragStepNumber >= Number.MAX_VALUE ? 'overflows' : `reaches ${formatNumber(f.dragStepNumber, 3)}`;
+        f.stabilityNumber >= Number.MAX_VALUE ? 'overflows' : `reaches ${formatNumber(f.stabilityNumber, 3)}`;
       banner =
-        `The simulation itself is unstable: c·|v − w|·dt ${shown} along the arc, and explicit Euler with ` +
-        `drag needs it below 1 (below ½ to avoid overshooting). Lower the timestep dt or the drag c.`;
+        store.scenario.system === 'point-mass'
+          ? `The simulation itself is unstable: ${f.stabilityLabel} ${shown} along the arc, and explicit Euler with ` +
+            `drag needs it below 1 (below ½ to avoid overshooting). Lower the timestep dt or the drag c.`
+          : `The simulation itself is unstable: ${f.stabilityLabel} ${shown} along the arc, and its time ` +
+            `discretization needs it below 1. Lower the timestep dt.`;
       if (f.stop === 'diverged') banner = `The optimization ${f.stopDetail}. ${banner}`;
     } else if (!banner && f.stop === 'diverged') {
       // The divergence in the method's own terms (stepSize.ts): its own limit, or Adam's step length.
@@ -168,7 +171,7 @@ export class Readout {
     // one-click restart, when the run diverged with a larger step.
     if (el.bannerFix) {
       const proposal =
-        !store.workerProblem && f.stop === 'diverged' && f.dragStepNumber <= 1
+        !store.workerProblem && f.stop === 'diverged' && f.stabilityNumber <= 1
           ? proposeStepSize(method, context)
           : null;
       const fix = proposal !== null && proposal.stepSize < step ? proposal.stepSize : null;

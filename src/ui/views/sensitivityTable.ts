@@ -11,7 +11,7 @@
  * The table's cells are built once per shape and then only their text changes, so a pointer resting
  * on a column keeps its hover while the numbers stream.
  */
-import { ControlLayout, STATE_ROW_NAMES, TABLE_DIGITS, controlCount } from '../../core/index.ts';
+import { STATE_ROW_NAMES, TABLE_DIGITS, controlCount, controlLayoutOf } from '../../core/index.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
 import { PRESENT_TABLE_DIGITS } from '../settings.ts';
@@ -222,7 +222,7 @@ export class SensitivityTable {
       title: `${n} at each timestep`,
       block: -1,
     }));
-    const layout = new ControlLayout(this.store.scenario.controls, this.store.scenario.steps);
+    const layout = controlLayoutOf(this.store.scenario);
     for (let jj = 0; jj < ncols; jj++) {
       const j = col0 + jj;
       const name = layout.shortName(j);
@@ -300,7 +300,7 @@ export class SensitivityTable {
     }
     if (nu > ncols) {
       const s = this.store.scenario;
-      const layout = new ControlLayout(s.controls, s.steps);
+      const layout = controlLayoutOf(s);
       const names = `${layout.shortName(col0)}${ncols > 1 ? `, ${layout.shortName(col0 + ncols - 1)}` : ''}`;
       const group: PagerNode[] = [
         {

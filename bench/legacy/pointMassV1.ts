@@ -1,4 +1,8 @@
 /**
+ * FROZEN COPY (for bench/core.bench.ts only): the point-mass kernels exactly as they were before the
+ * System seam (commit 46698a4, src/core/pointMass.ts), so the bench can time the point mass through
+ * the Model interface against today's kernels, interleaved. Do not edit or import from src.
+ *
  * The 2D point-mass model: a projectile under gravity, with optional quadratic air drag in a
  * constant wind and a per-step "god force" (an acceleration the controls may set).
  *
@@ -23,7 +27,7 @@
  * (each entry is bounded by 2c|r|), so at zero relative velocity we use 0, which is exact.
  */
 
-import type { BodyLayout } from './system.ts';
+import type { BodyLayout } from '../../src/core/system.ts';
 
 /** State size: x, y, xdot, ydot. */
 export const NX = 4;

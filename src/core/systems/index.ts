@@ -1,0 +1,48 @@
+/**
+ * The registry of systems: every System the app, the worker, the CLI and the scenario format know,
+ * by id. Adding a system is one module under src/core/systems/ and one entry in BUILT_IN below
+ * (docs/adding-a-system.md). `registerSystem` adds one at run time: the tests use it to prove that a
+ * made-up system needs no change anywhere else (tests/unit/systemSeam.test.ts).
+ */
+import type { System, SystemId } from '../system.ts';
+import { pointMass } from './pointMass.ts';
+
+/** The systems shipped with the app, in the order of the system menu (the first is the default). */
+const BUILT_IN: readonly System[] = [pointMass];
+
+const registry: System[] = [...BUILT_IN];
+
+/** Every registered system, in menu order (a live view: registerSystem appends to it). */
+export const SYSTEMS: readonly System[] = registry;
+
+/** The default system of a scenario that names none (every version-1 file): the point mass. */
+export const DEFAULT_SYSTEM_ID: SystemId = pointMass.id;
+
+/** The system registered under `id`, or undefined. */
+export function systemById(id: string): System | undefined {
+  return registry.find((s) => s.id === id);
+}
+
+/**
+ * Adds a system to the registry (tests, or a plug-in loaded before the app starts). Throws when the
+ * id is taken or the table repeats a name; returns a function that removes it again.
+ */
+export function registerSystem(system: System): () => void {
+  if (systemById(system.id) !== undefined) throw new Error(`a system with id '${system.id}' is registered`);
+  const names = new Set<string>();
+  for (const spec of system.params) {
+    if (names.has(spec.name)) throw new Error(`system '${system.id}' lists parameter '${spec.name}' twice`);
+    names.add(spec.name);
+  }
+  if (system.controlModes.length === 0) throw new Error(`system '${system.id}' offers no control mode`);
+  registry.push(system);
+  return () => {
+    const at = registry.indexOf(system);
+    if (at >= 0 && !BUILT_IN.includes(system)) registry.splice(at, 1);
+  };
+}
+
+/** The ids, for messages ("known: point-mass, bounce"). */
+export function systemIds(): string[] {
+  return registry.map((s) => s.id);
+}

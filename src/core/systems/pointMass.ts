@@ -1,0 +1,488 @@
+/**
+ * The 2D point-mass model, the first System (src/core/system.ts): a projectile under gravity, with
+ * optional quadratic air drag in a constant wind and a per-step "god force" (an acceleration the
+ * controls may set). `pointMass` is the System the registry lists (id 'point-mass': its parameter
+ * table, control modes and `compile`); `PointMass2D` is the compiled Model with the kernels.
+ *
+ * State  x = [x, y, xdot, ydot]        (m, m, m/s, m/s), NX = 4, flat stride 4.
+ * Input  a = [ax, ay]                  (m/s^2) added to the acceleration during one step, NA = 2.
+ *
+ * One explicit-Euler step, exactly as the lecture writes it (position advances with the OLD velocity):
+ *   r      = v - w                      velocity relative to the wind
+ *   acc    = [0, -g] - c |r| r + a      gravity, quadratic drag, god force
+ *   p'     = p + dt v
+ *   v'     = v + dt acc
+ * With c = 0 and a = 0 this is the lecture's x_{i+1} = x_i + [xdot dt, ydot dt, 0, -9.8 dt].
+ *
+ * Every function stands beside its derivative: `step`, `stepJacobianX`, `stepJacobianU`, and the two
+ * fused products, `stepTangent` (J_x dx + J_u da, forward mode) and `stepAdjoint` (J_x^T l and J_u^T l,
+ * reverse mode). `simulateSweep`, `tangentSweep` and `adjointSweep` run `step`, `stepTangent` and
+ * `stepAdjoint` over a stretch of steps with the state in locals, for the solvers' hot loops (tests
+ * hold them equal to the per-step kernels). All are allocation-free and alias-safe: they read their
+ * inputs into locals before writing, so an output may be the same array region as an input.
+ *
+ * The drag Jacobian: d(-c|r|r)/dr = -c (|r| I + r r^T / |r|). Its limit at r = 0 is the zero matrix
+ * (each entry is bounded by 2c|r|), so at zero relative velocity we use 0, which is exact.
+ *
+ * The step does not depend on the input a except additively, so dS/dx (and the tangent and adjoint
+ * sweeps) ignore the per-step inputs they are given; the interface passes them because a contact's
+ * Jacobian depends on them.
+ */
+
+import type { BodyLayout, Model, ModelSetup, ParamSpec, System } from '../system.ts';
+
+/** State size: x, y, xdot, ydot. */
+export const NX = 4;
+/** Per-step input size: the god force's two acceleration components. */
+export const NA = 2;
+
+/** Physical parameters of the point-mass model. */
+export interface PointMassParams {
+  /** Timestep in s (> 0). */
+  readonly dt: number;
+  /** Gravitational acceleration in m/s^2, pointing down (-y) when positive. */
+  readonly gravity: number;
+  /** Quadratic drag coefficient c in 1/m (acceleration = -c |v - w| (v - w)); 0 turns drag off. */
+  readonly drag: number;
+  /** Constant wind velocity [wx, wy] in m/s. */
+  readonly wind: readonly [number, number];
+}
+
+/**
+ * The model as the solvers see it. Implementations keep the parameters in fields so the hot loops call
+ * monomorphic methods on one object.
+ */
+export class PointMass2D implements Model {
+  readonly nx = NX;
+  readonly na = NA;
+  /** One body, the ball: position at 0-1, velocity at 2-3 (see system.ts BodyLayout). */
+  readonly bodies: readonly BodyLayout[] = [{ name: 'ball', x: 0, y: 1, vx: 2, vy: 3 }];
+  readonly defaultBody = 0;
+  /** The initial velocity (x_0 components 2, 3) is what 'initial-velocity' controls free. */
+  readonly velocityIndices = Int32Array.of(2, 3);
+  /** What stabilityNumber measures: c |v - w| dt (see stabilityNumber). */
+  readonly stabilityLabel = 'c·|v − w|·dt';
+  readonly dt: number;
+  readonly gravity: number;
+  readonly drag: number;
+  readonly windX: number;
+  readonly windY: number;
+
+  constructor(params: PointMassParams) {
+    this.dt = params.dt;
+    this.gravity = params.gravity;
+    this.drag = params.drag;
+    this.windX = params.wind[0];
+    this.windY = params.wind[1];
+  }
+
+  /** out[o..o+3] = x_0 = [position, velocity] (controls then overwrite the velocity when free). */
+  initialState(
+    out: Float64Array,
+    o: number,
+    position: readonly [number, number],
+    velocity: readonly [number, number],
+  ): Float64Array {
+    out[o] = position[0];
+    out[o + 1] = position[1];
+    out[o + 2] = velocity[0];
+    out[o + 3] = velocity[1];
+    return out;
+  }
+
+  /** out[o..o+3] = S(x[xo..xo+3], a[ao..ao+1]). Alias-safe. Returns out. */
+  step(out: Float64Array, o: number, x: Float64Array, xo: number, a: Float64Array, ao: number): Float64Array {
+    const px = x[xo]!,
+      py = x[xo + 1]!,
+      vx = x[xo + 2]!,
+      vy = x[xo + 3]!;
+    const ax = a[ao]!,
+      ay = a[ao + 1]!;
+    const dt = this.dt;
+    let accX = ax;
+    let accY = ay - this.gravity;
+    const c = this.drag;
+    if (c !== 0) {
+      const rx = vx - this.windX,
+        ry = vy - this.windY;
+      const s = Math.sqrt(rx * rx + ry * ry);
+      accX -= c * s * rx;
+      accY -= c * s * ry;
+    }
+    out[o] = px + dt * vx;
+    out[o + 1] = py + dt * vy;
+    out[o + 2] = vx + dt * accX;
+    out[o + 3] = vy + dt * accY;
+    return out;
+  }
+
+  /**
+   * out (4x4, row-major, out[r*4 + c] = dS_r/dx_c) = dS/dx at state x. Returns out.
+   *   [[1, 0, dt, 0], [0, 1, 0, dt], [0, 0, 1 + dt Dxx, dt Dxy], [0, 0, dt Dyx, 1 + dt Dyy]]
+   * with D = -c (|r| I + r r^T / |r|) the drag Jacobian (0 when c = 0 or r = 0).
+   */
+  stepJacobianX(out: Float64Array, x: Float64Array, xo: number): Float64Array {
+    const dt = this.dt;
+    const d = this.dragJacobian(x[xo + 2]!, x[xo + 3]!);
+    out.fill(0, 0, 16);
+    out[0] = 1;
+    out[2] = dt;
+    out[5] = 1;
+    out[7] = dt;
+    out[10] = 1 + dt * d.xx;
+    out[11] = dt * d.xy;
+    out[14] = dt * d.xy;
+    out[15] = 1 + dt * d.yy;
+    return out;
+  }
+
+  /** out (4x2, row-major, out[r*2 + c] = dS_r/da_c) = dS/da: the force enters the velocity only. */
+  stepJacobianU(out: Float64Array): Float64Array {
+    out.fill(0, 0, 8);
+    out[4] = this.dt;
+    out[7] = this.dt;
+    return out;
+  }
+
+  /**
+   * Forward tangent: out = (dS/dx) dx + (dS/da) da at state x (input a[ao..], which dS/dx does not
+   * depend on). `da` may be null (the input does not depend on this control). Alias-safe (out may be
+   * dx). Returns out.
+   */
+  stepTangent(
+    out: Float64Array,
+    o: number,
+    x: Float64Array,
+    xo: number,
+    _a: Float64Array,
+    _ao: number,
+    dx: Float64Array,
+    dxo: number,
+    da: Float64Array | null,
+    dao: number,
+  ): Float64Array {
+    const dt = this.dt;
+    const dpx = dx[dxo]!,
+      dpy = dx[dxo + 1]!,
+      dvx = dx[dxo + 2]!,
+      dvy = dx[dxo + 3]!;
+    let dAccX = 0,
+      dAccY = 0;
+    if (da !== null) {
+      dAccX = da[dao]!;
+      dAccY = da[dao + 1]!;
+    }
+    const c = this.drag;
+    if (c !== 0) {
+      const rx = x[xo + 2]! - this.windX,
+        ry = x[xo + 3]! - this.windY;
+      const s = Math.sqrt(rx * rx + ry * ry);
+      if (s > 0) {
+        // D dv with D = -c (s I + r r^T / s)
+        const rDotDv = (rx * dvx + ry * dvy) / s;
+        dAccX -= c * (s * dvx + rx * rDotDv);
+        dAccY -= c * (s * dvy + ry * rDotDv);
+      }
+    }
+    out[o] = dpx + dt * dvx;
+    out[o + 1] = dpy + dt * dvy;
+    out[o + 2] = dvx + dt * dAccX;
+    out[o + 3] = dvy + dt * dAccY;
+    return out;
+  }
+
+  /**
+   * Reverse (adjoint) product at state x: outL = (dS/dx)^T l and outA = (dS/da)^T l, for the adjoint
+   * l of the next state, at state x with input a[ao..] (unused: the Jacobians do not depend on it).
+   * `outA` may be null when the inputs are not controls. Alias-safe (outL may be l).
+   */
+  stepAdjoint(
+    outL: Float64Array,
+    lo: number,
+    outA: Float64Array | null,
+    oa: number,
+    x: Float64Array,
+    xo: number,
+    _a: Float64Array,
+    _ao: number,
+    l: Float64Array,
+    lio: number,
+  ): void {
+    const dt = this.dt;
+    const lpx = l[lio]!,
+      lpy = l[lio + 1]!,
+      lvx = l[lio + 2]!,
+      lvy = l[lio + 3]!;
+    let gvx = lvx + dt * lpx;
+    let gvy = lvy + dt * lpy;
+    const c = this.drag;
+    if (c !== 0) {
+      const rx = x[xo + 2]! - this.windX,
+        ry = x[xo + 3]! - this.windY;
+      const s = Math.sqrt(rx * rx + ry * ry);
+      if (s > 0) {
+        // D is symmetric, so D^T (dt lv) = D (dt lv).
+        const qx = dt * lvx,
+          qy = dt * lvy;
+        const rDotQ = (rx * qx + ry * qy) / s;
+        gvx -= c * (s * qx + rx * rDotQ);
+        gvy -= c * (s * qy + ry * rDotQ);
+      }
+    }
+    outL[lo] = lpx;
+    outL[lo + 1] = lpy;
+    outL[lo + 2] = gvx;
+    outL[lo + 3] = gvy;
+    if (outA !== null) {
+      outA[oa] = dt * lvx;
+      outA[oa + 1] = dt * lvy;
+    }
+  }
+
+  /**
+   * Simulates steps from..to-1 in place: x_{i+1} = S(x_i, a_i) with a_i = inputs[io + stride * i ..].
+   * The same arithmetic as `step`, in one loop with the state in locals (the per-step call is what a
+   * hand-written loop saves; this is that loop). stride 0 with a zero input means no god forces.
+   */
+  simulateSweep(
+    x: Float64Array,
+    from: number,
+    to: number,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+  ): void {
+    const dt = this.dt,
+      g = this.gravity,
+      c = this.drag,
+      wx = this.windX,
+      wy = this.windY;
+    let o = NX * from;
+    let px = x[o]!,
+      py = x[o + 1]!,
+      vx = x[o + 2]!,
+      vy = x[o + 3]!;
+    let a = io + stride * from;
+    for (let i = from; i < to; i++) {
+      let accX = inputs[a]!;
+      let accY = inputs[a + 1]! - g;
+      if (c !== 0) {
+        const rx = vx - wx,
+          ry = vy - wy;
+        const sp = Math.sqrt(rx * rx + ry * ry);
+        accX -= c * sp * rx;
+        accY -= c * sp * ry;
+      }
+      px += dt * vx;
+      py += dt * vy;
+      vx += dt * accX;
+      vy += dt * accY;
+      o += NX;
+      a += stride;
+      x[o] = px;
+      x[o + 1] = py;
+      x[o + 2] = vx;
+      x[o + 3] = vy;
+    }
+  }
+
+  /**
+   * Backward sweep over steps to-1 down to from: l <- (dS/dx_i)^T l, and, when outA is given,
+   * outA[oa + 2i ..] = (dS/da_i)^T l_{i+1}. On entry l[lo..] holds the adjoint of x_to, on exit that of
+   * x_from (before step `from`'s own objective terms are added). The same maths as `stepAdjoint`,
+   * with the adjoint in locals. The inputs (inputs, io, stride) are not read: the Jacobians do not
+   * depend on them.
+   */
+  adjointSweep(
+    l: Float64Array,
+    lo: number,
+    outA: Float64Array | null,
+    oa: number,
+    x: Float64Array,
+    _inputs: Float64Array,
+    _io: number,
+    _stride: number,
+    from: number,
+    to: number,
+  ): void {
+    const dt = this.dt,
+      c = this.drag,
+      wx = this.windX,
+      wy = this.windY;
+    const lpx = l[lo]!,
+      lpy = l[lo + 1]!;
+    let lvx = l[lo + 2]!,
+      lvy = l[lo + 3]!;
+    // Position adjoints are constant along the sweep: (dS/dx)^T leaves them unchanged.
+    const dpx = dt * lpx,
+      dpy = dt * lpy;
+    for (let i = to - 1; i >= from; i--) {
+      if (outA !== null) {
+        outA[oa + NA * i] = dt * lvx;
+        outA[oa + NA * i + 1] = dt * lvy;
+      }
+      let gvx = lvx + dpx;
+      let gvy = lvy + dpy;
+      if (c !== 0) {
+        const o = NX * i;
+        const rx = x[o + 2]! - wx,
+          ry = x[o + 3]! - wy;
+        const sp = Math.sqrt(rx * rx + ry * ry);
+        if (sp > 0) {
+          const qx = dt * lvx,
+            qy = dt * lvy;
+          const rDotQ = (rx * qx + ry * qy) / sp;
+          gvx -= c * (sp * qx + rx * rDotQ);
+          gvy -= c * (sp * qy + ry * rDotQ);
+        }
+      }
+      lvx = gvx;
+      lvy = gvy;
+    }
+    l[lo + 2] = lvx;
+    l[lo + 3] = lvy;
+  }
+
+  /**
+   * Forward sweep of one tangent over steps from..to-1: dx <- (dS/dx_i) dx + (dS/da_i) da_i, in place
+   * at dx[o..o+3], with da_i = da[dao + 2i ..] (per-step input directions, stride 2) or none when da
+   * is null. The same maths as `stepTangent`, with the tangent in locals. Sensitivity columns are
+   * independent, so the solvers sweep them one after another. The inputs (inputs, io, stride) are not
+   * read: dS/dx does not depend on them.
+   */
+  tangentSweep(
+    dx: Float64Array,
+    o: number,
+    x: Float64Array,
+    _inputs: Float64Array,
+    _io: number,
+    _stride: number,
+    from: number,
+    to: number,
+    da: Float64Array | null,
+    dao: number,
+  ): void {
+    const dt = this.dt,
+      c = this.drag,
+      wx = this.windX,
+      wy = this.windY;
+    let dpx = dx[o]!,
+      dpy = dx[o + 1]!,
+      dvx = dx[o + 2]!,
+      dvy = dx[o + 3]!;
+    for (let i = from; i < to; i++) {
+      let dAccX = 0,
+        dAccY = 0;
+      if (da !== null) {
+        dAccX = da[dao + NA * i]!;
+        dAccY = da[dao + NA * i + 1]!;
+      }
+      if (c !== 0) {
+        const q = NX * i;
+        const rx = x[q + 2]! - wx,
+          ry = x[q + 3]! - wy;
+        const sp = Math.sqrt(rx * rx + ry * ry);
+        if (sp > 0) {
+          const rDotDv = (rx * dvx + ry * dvy) / sp;
+          dAccX -= c * (sp * dvx + rx * rDotDv);
+          dAccY -= c * (sp * dvy + ry * rDotDv);
+        }
+      }
+      dpx += dt * dvx;
+      dpy += dt * dvy;
+      dvx += dt * dAccX;
+      dvy += dt * dAccY;
+    }
+    dx[o] = dpx;
+    dx[o + 1] = dpy;
+    dx[o + 2] = dvx;
+    dx[o + 3] = dvy;
+  }
+
+  /**
+   * The largest c |v_i - w| dt over the states x_0..x_{steps-1} of trajectory x: 0 without drag,
+   * Infinity once the trajectory holds a non-finite velocity. Explicit Euler multiplies the velocity
+   * relative to the wind by about 1 - 2 c |r| dt per step (the drag Jacobian's eigenvalue -2c|r|
+   * along r): above 1/2 the velocity overshoots zero each step, above 1 the simulation blows up.
+   */
+  stabilityNumber(x: Float64Array, steps: number): number {
+    if (this.drag === 0) return 0;
+    let worst = 0;
+    for (let i = 0; i < steps; i++) {
+      const rx = x[NX * i + 2]! - this.windX;
+      const ry = x[NX * i + 3]! - this.windY;
+      const v = this.drag * Math.sqrt(rx * rx + ry * ry) * this.dt;
+      if (!Number.isFinite(v)) return Infinity; // the simulation already blew up
+      if (v > worst) worst = v;
+    }
+    return worst;
+  }
+
+  /** Entries of the (symmetric) drag Jacobian D = -c (|r| I + r r^T/|r|) at velocity v. */
+  private dragJacobian(vx: number, vy: number): { xx: number; xy: number; yy: number } {
+    const c = this.drag;
+    const rx = vx - this.windX,
+      ry = vy - this.windY;
+    const s = Math.sqrt(rx * rx + ry * ry);
+    if (c === 0 || s === 0) return { xx: 0, xy: 0, yy: 0 };
+    return { xx: -c * (s + (rx * rx) / s), xy: -c * ((rx * ry) / s), yy: -c * (s + (ry * ry) / s) };
+  }
+}
+
+/**
+ * The point mass's parameter table (the one place its ranges live: validation, messages, the app's
+ * fields, the CLI's --param flags and docs/model.md's table are made from it). The ranges are the
+ * limits the scenario format has always had: |g| ≤ 1000 m/s² (Jupiter is 24.8, leaving room for
+ * play), 0 ≤ c ≤ 100 1/m, wind components within ±10⁹ m/s (the coordinate limit).
+ */
+export const POINT_MASS_PARAMS: readonly ParamSpec[] = [
+  {
+    kind: 'number',
+    name: 'gravity',
+    label: 'Gravity g',
+    unit: 'm/s²',
+    default: 9.8,
+    min: -1000,
+    max: 1000,
+    describe: 'gravitational acceleration in m/s² (positive pulls towards −y)',
+    cliAliases: ['gravity'],
+  },
+  {
+    kind: 'number',
+    name: 'drag',
+    label: 'Drag c',
+    unit: '1/m',
+    default: 0,
+    min: 0,
+    max: 100,
+    describe: 'quadratic drag coefficient c in 1/m (acceleration −c|v−w|(v−w)); 0 turns drag off',
+    cliAliases: ['drag'],
+  },
+  {
+    kind: 'pair',
+    name: 'wind',
+    label: 'Wind w',
+    unit: 'm/s',
+    default: [0, 0],
+    min: -1e9,
+    max: 1e9,
+    describe: 'constant wind [wx, wy] in m/s (felt only through drag)',
+    cliAliases: ['wind'],
+  },
+];
+
+/** The point mass as the registry lists it (src/core/systems/index.ts). */
+export const pointMass: System = {
+  id: 'point-mass',
+  title: 'Point mass',
+  describe: 'A ball thrown under gravity, with optional air drag in a constant wind (the lecture).',
+  params: POINT_MASS_PARAMS,
+  controlModes: ['initial-velocity', 'forces', 'both'],
+  compile(setup: ModelSetup): PointMass2D {
+    const { gravity, drag, wind } = setup.params;
+    if (typeof gravity !== 'number' || typeof drag !== 'number' || !Array.isArray(wind))
+      throw new TypeError('point-mass: params must hold gravity, drag (numbers) and wind (a pair)');
+    const w = wind as readonly [number, number];
+    return new PointMass2D({ dt: setup.dt, gravity, drag, wind: [w[0], w[1]] });
+  },
+};
