@@ -76,7 +76,7 @@ export const FIELDS: readonly FieldSpec[] = [
     unit: 'm/s²',
     help: 'Gravitational acceleration, pulling towards −y (9.8 on Earth)',
     warmStart: false,
-    path: () => 'gravity',
+    path: () => 'params.gravity',
   },
   {
     id: 'step-size',
@@ -125,7 +125,7 @@ export const FIELDS: readonly FieldSpec[] = [
     unit: '1/m',
     help: 'Quadratic drag coefficient: acceleration −c |v − w| (v − w); 0 is the lecture (no air)',
     warmStart: false,
-    path: () => 'drag',
+    path: () => 'params.drag',
   },
   {
     id: 'wind-x',
@@ -133,7 +133,7 @@ export const FIELDS: readonly FieldSpec[] = [
     unit: 'm/s',
     help: 'Constant wind, x component (felt only through drag)',
     warmStart: false,
-    path: () => 'wind[0]',
+    path: () => 'params.wind[0]',
   },
   {
     id: 'wind-y',
@@ -141,7 +141,7 @@ export const FIELDS: readonly FieldSpec[] = [
     unit: 'm/s',
     help: 'Constant wind, y component (felt only through drag)',
     warmStart: false,
-    path: () => 'wind[1]',
+    path: () => 'params.wind[1]',
   },
   // Optimizer settings beyond the step size.
   {

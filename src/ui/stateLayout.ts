@@ -5,11 +5,11 @@
  * (x_i[bodies[b].x], x_i[bodies[b].y]). Pure functions, no DOM, so Node tests import them; the views
  * never write a literal 4.
  *
- * Controls are read through the core's ControlLayout (a pure helper): the initial-velocity controls
- * sit at `velocityOffset`, the per-step inputs a_i at forceOffset + na i, na = (nu - forceOffset) / N.
+ * Controls are read through the core's ControlLayout of the scenario (a pure helper): the initial-state
+ * controls sit at `velocityOffset`, the per-step inputs a_i at forceOffset + na i.
  */
-import { ControlLayout } from '../core/index.ts';
-import type { ControlMode } from '../core/index.ts';
+import { controlLayoutOf } from '../core/index.ts';
+import type { Scenario } from '../core/index.ts';
 import type { StateLayout } from '../worker/protocol.ts';
 
 /** The point mass's layout (nx 4: [x, y, xdot, ydot]): what a v1 scenario and the lecture use. */
@@ -118,9 +118,23 @@ export interface ControlPlaces {
   forceStride: number;
 }
 
-/** The control places of a scenario's mode and N (from the core's ControlLayout, not restated here). */
-export function controlPlaces(mode: ControlMode, steps: number): ControlPlaces {
-  const c = new ControlLayout(mode, steps);
-  const forceStride = c.forceOffset >= 0 && steps > 0 ? (c.nu - c.forceOffset) / steps : 0;
-  return { nu: c.nu, velocityOffset: c.velocityOffset, forceOffset: c.forceOffset, forceStride };
+const placesOf = new WeakMap<Scenario, ControlPlaces>();
+
+/**
+ * The control places of a scenario (from the core's ControlLayout of its system, not restated here),
+ * remembered per scenario object: the chart asks every frame, and a new edit is a new object.
+ */
+export function controlPlaces(s: Scenario): ControlPlaces {
+  let p = placesOf.get(s);
+  if (!p) {
+    const c = controlLayoutOf(s);
+    p = {
+      nu: c.nu,
+      velocityOffset: c.velocityOffset,
+      forceOffset: c.forceOffset,
+      forceStride: c.hasForces ? c.na : 0,
+    };
+    placesOf.set(s, p);
+  }
+  return p;
 }

@@ -36,7 +36,7 @@ describe('paths', () => {
 describe('what is allowed comes from the core', () => {
   const s = lectureScenario();
   it('words the core’s ranges as the fields always did', () => {
-    expect(allowedText(s, 'gravity')).toBe('a number from −1000 to 1000');
+    expect(allowedText(s, 'params.gravity')).toBe('a number from −1000 to 1000');
     expect(allowedText(s, 'dt')).toBe(`a number greater than 0 and at most ${LIMITS.maxDt}`);
     expect(allowedText(s, 'steps')).toBe(`a whole number from 1 to ${formatBound(LIMITS.maxSteps)}`);
     expect(allowedText(s, 'keyframes[0].position[0]')).toBe('a number from −1e+9 to 1e+9');
@@ -103,7 +103,7 @@ describe('checkForm', () => {
   const base = lectureScenario();
   it('keeps a bad text’s message and applies every good value (the last good settings keep running)', () => {
     const check = checkForm(base, [
-      { id: 'g', kind: 'number', path: 'gravity', text: 'strong' },
+      { id: 'g', kind: 'number', path: 'params.gravity', text: 'strong' },
       { id: 'dt', kind: 'number', path: 'dt', text: '0.5' },
       { id: 'beta', kind: 'number', path: 'optimizer.momentum', text: '1' },
       { id: 'm', kind: 'choice', path: 'optimizer.method', text: 'adam', options: ['gd', 'adam'] },
@@ -113,7 +113,7 @@ describe('checkForm', () => {
       beta: 'Must be at least 0 and below 1, got 1.',
     });
     expect(check.scenario?.dt).toBe(0.5);
-    expect(check.scenario?.gravity).toBe(9.8);
+    expect(check.scenario?.params.gravity).toBe(9.8);
     expect(check.scenario?.optimizer.momentum).toBe(0.9);
     expect(check.scenario?.optimizer.method).toBe('adam');
     expect(check.rest).toEqual([]);

@@ -4,6 +4,8 @@
 // deliberately odd layout) is read exactly, and the point mass reads as before.
 import { describe, expect, it } from 'vitest';
 import type { StateLayout } from '../../src/worker/protocol.ts';
+import { lectureScenario } from '../../src/core/index.ts';
+import type { ControlMode, Scenario } from '../../src/core/index.ts';
 import {
   POINT_MASS_LAYOUT,
   arcBodies,
@@ -79,19 +81,25 @@ describe('stateLayout', () => {
   });
 
   it('places the controls as the core lays them out (no offset restated in the UI)', () => {
-    expect(controlPlaces('initial-velocity', 9)).toEqual({
+    const mode = (controls: ControlMode): Scenario => ({ ...lectureScenario(), controls });
+    expect(controlPlaces(mode('initial-velocity'))).toEqual({
       nu: 2,
       velocityOffset: 0,
       forceOffset: -1,
       forceStride: 0,
     });
-    expect(controlPlaces('forces', 9)).toEqual({
+    expect(controlPlaces(mode('forces'))).toEqual({
       nu: 18,
       velocityOffset: -1,
       forceOffset: 0,
       forceStride: 2,
     });
-    expect(controlPlaces('both', 9)).toEqual({ nu: 20, velocityOffset: 0, forceOffset: 2, forceStride: 2 });
+    expect(controlPlaces(mode('both'))).toEqual({
+      nu: 20,
+      velocityOffset: 0,
+      forceOffset: 2,
+      forceStride: 2,
+    });
   });
 });
 

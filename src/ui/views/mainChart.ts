@@ -500,7 +500,7 @@ export class MainChart {
     const text: string[] = [];
     const n = s.steps;
     // a_i = u[offset + na i ..]; drawn as an arrow only when it is a 2-D force (na = 2) on body 0.
-    const places = controlPlaces(s.controls, n);
+    const places = controlPlaces(s);
     const offset = places.forceOffset;
     const na = places.forceStride;
     const u = frame?.controls;
@@ -571,7 +571,7 @@ export class MainChart {
     const frame = this.store.shownFrame;
     let vx = s.start.velocity[0];
     let vy = s.start.velocity[1];
-    const vo = controlPlaces(s.controls, s.steps).velocityOffset;
+    const vo = controlPlaces(s).velocityOffset;
     if (frame && vo >= 0 && frame.controls.length >= vo + 2) {
       vx = finiteOr(frame.controls[vo]!, vx);
       vy = finiteOr(frame.controls[vo + 1]!, vy);

@@ -11,7 +11,7 @@
  * The table's cells are built once per shape and then only their text changes, so a pointer resting
  * on a column keeps its hover while the numbers stream.
  */
-import { ControlLayout, TABLE_DIGITS, controlCount } from '../../core/index.ts';
+import { TABLE_DIGITS, controlCount, controlLayoutOf } from '../../core/index.ts';
 import type { StateLayout } from '../../worker/protocol.ts';
 import { POINT_MASS_LAYOUT, controlPlaces, stateNames } from '../stateLayout.ts';
 import type { AppStore } from '../store.ts';
@@ -90,7 +90,7 @@ export class SensitivityTable {
           break;
         case 'forces-here': {
           // The force acting from the first shown step: a_{step0} = u[offset + na step0 ..].
-          const places = controlPlaces(s.scenario.controls, s.scenario.steps);
+          const places = controlPlaces(s.scenario);
           if (places.forceOffset < 0) break;
           col0 = Math.min(
             Math.max(0, nu - this.controlColumns),
@@ -238,7 +238,7 @@ export class SensitivityTable {
       title: `${n} at each timestep`,
       block: -1,
     }));
-    const layout = new ControlLayout(this.store.scenario.controls, this.store.scenario.steps);
+    const layout = controlLayoutOf(this.store.scenario);
     for (let jj = 0; jj < ncols; jj++) {
       const j = col0 + jj;
       const name = layout.shortName(j);
@@ -316,7 +316,7 @@ export class SensitivityTable {
     }
     if (nu > ncols) {
       const s = this.store.scenario;
-      const layout = new ControlLayout(s.controls, s.steps);
+      const layout = controlLayoutOf(s);
       const names = `${layout.shortName(col0)}${ncols > 1 ? `, ${layout.shortName(col0 + ncols - 1)}` : ''}`;
       const group: PagerNode[] = [
         {
