@@ -259,6 +259,7 @@ export class App {
     });
     this.panel = new ParameterPanel(
       byId('fields'),
+      byId<HTMLSelectElement>('system-select'),
       byId<HTMLSelectElement>('preset'),
       byId('other-errors'),
       byId('target-legend'),
@@ -266,6 +267,7 @@ export class App {
       {
         fieldInput: (id, text) => edits.edit(`field-${id}`, () => editor.fieldInput(id, text)),
         preset: (id) => edits.edit('', () => editor.choosePreset(id)),
+        system: (id) => edits.edit('', () => editor.chooseSystem(id)),
       },
     );
     // The gradient info and the stability gauge sit in the panel, beside the fields they explain.

@@ -4,29 +4,20 @@
  * pipeline (form.ts), which the keyframe panel uses too: parsing, the core's validation, the messages
  * and what is allowed all come from there and from the core. Pure functions, no DOM.
  */
-import type { Scenario } from '../core/index.ts';
-import { checkForm, parseFieldText, readPath } from './form.ts';
+import { PRESETS, SYSTEMS, systemById } from '../core/index.ts';
+import type { ParamSpec, Preset, Scenario, System } from '../core/index.ts';
+import { checkForm, parseFieldText, rangeText, readPath } from './form.ts';
 import type { FormEntry } from './form.ts';
 
-export type FieldId =
-  | 'steps'
-  | 'target-step'
-  | 'dt'
-  | 'gravity'
-  | 'step-size'
-  | 'vx'
-  | 'vy'
-  | 'target-x'
-  | 'target-y'
-  | 'drag'
-  | 'wind-x'
-  | 'wind-y'
-  | 'momentum'
-  | 'max-iterations'
-  | ChoiceFieldId;
+/**
+ * A field's id (its input is `field-<id>`, its message `error-<id>`): the general fields' fixed ids
+ * ('steps', 'dt', 'target-x', …, 'optimizer', 'gradient'), and for the system's parameters the
+ * parameter's name ('gravity', 'drag'), a pair's as `<name>-x` / `<name>-y` ('wind-x').
+ */
+export type FieldId = string;
 
 /** Fields that pick one of a few named values (a select, not a number). */
-export type ChoiceFieldId = 'optimizer' | 'gradient';
+export type ChoiceFieldId = string;
 
 export interface FieldSpec {
   id: FieldId;
@@ -43,6 +34,10 @@ export interface FieldSpec {
    * core's to say (form.ts asks its validation), never restated here.
    */
   path(keyframe: number): string;
+  /** What is allowed, when a ParamSpec row says it (form.ts rangeText); else the core's validation is asked. */
+  allowed?: string;
+  /** 'system': one of the system's parameters (generated from its table), in the physics fieldset. */
+  group?: 'system';
 }
 
 export const FIELDS: readonly FieldSpec[] = [
@@ -69,14 +64,6 @@ export const FIELDS: readonly FieldSpec[] = [
     help: 'Length of one explicit Euler step',
     warmStart: false,
     path: () => 'dt',
-  },
-  {
-    id: 'gravity',
-    label: 'Gravity g',
-    unit: 'm/s²',
-    help: 'Gravitational acceleration, pulling towards −y (9.8 on Earth)',
-    warmStart: false,
-    path: () => 'params.gravity',
   },
   {
     id: 'step-size',
@@ -118,31 +105,6 @@ export const FIELDS: readonly FieldSpec[] = [
     warmStart: true,
     path: (k) => `keyframes[${k}].position[1]`,
   },
-  // Physics beyond the lecture: quadratic air drag −c |v − w| (v − w) and a constant wind w.
-  {
-    id: 'drag',
-    label: 'Air drag c',
-    unit: '1/m',
-    help: 'Quadratic drag coefficient: acceleration −c |v − w| (v − w); 0 is the lecture (no air)',
-    warmStart: false,
-    path: () => 'params.drag',
-  },
-  {
-    id: 'wind-x',
-    label: 'Wind wx',
-    unit: 'm/s',
-    help: 'Constant wind, x component (felt only through drag)',
-    warmStart: false,
-    path: () => 'params.wind[0]',
-  },
-  {
-    id: 'wind-y',
-    label: 'Wind wy',
-    unit: 'm/s',
-    help: 'Constant wind, y component (felt only through drag)',
-    warmStart: false,
-    path: () => 'params.wind[1]',
-  },
   // Optimizer settings beyond the step size.
   {
     id: 'momentum',
@@ -169,6 +131,8 @@ export interface ChoiceSpec {
   options: readonly { value: string; label: string }[];
   /** The scenario value this select edits (the core's field path). */
   path(): string;
+  /** 'system': one of the system's parameters (generated from its table). */
+  group?: 'system';
 }
 
 /** The select fields: which optimizer and which gradient method (applied like the number fields). */
@@ -200,6 +164,100 @@ export const CHOICE_FIELDS: readonly ChoiceSpec[] = [
   },
 ];
 
+// ---- The system's parameter fields, generated from its ParamSpec table ----------------------------
+
+/** Ids of the general fields, which a parameter's field id must not take. */
+const GENERAL_IDS = new Set<string>([...FIELDS.map((f) => f.id), ...CHOICE_FIELDS.map((c) => c.id)]);
+
+/** A parameter's field id: its name ('param-<name>' if a general field already has that id). */
+const paramFieldId = (name: string): string => (GENERAL_IDS.has(name) ? `param-${name}` : name);
+
+/** The help text of a parameter: its table's plain words, as a sentence. */
+const helpOf = (spec: ParamSpec): string =>
+  `${spec.describe.charAt(0).toUpperCase()}${spec.describe.slice(1)}`;
+
+/** A pair component's label: "Wind w" → "Wind wx", "Floor normal" → "Floor normal x". */
+function componentLabel(label: string, axis: 'x' | 'y'): string {
+  const last = label.split(' ').pop() ?? '';
+  return last.length === 1 ? `${label}${axis}` : `${label} ${axis}`;
+}
+
+/** The system's parameter fields: a number field per scalar, two per pair, a select per choice. */
+export interface SystemFields {
+  numbers: readonly FieldSpec[];
+  choices: readonly ChoiceSpec[];
+}
+
+const generated = new WeakMap<System, SystemFields>();
+
+/** The fields of a system's parameter table (made once per system). */
+export function systemFields(system: System): SystemFields {
+  let out = generated.get(system);
+  if (out) return out;
+  const numbers: FieldSpec[] = [];
+  const choices: ChoiceSpec[] = [];
+  for (const spec of system.params) {
+    const id = paramFieldId(spec.name);
+    const base = { unit: spec.unit, help: helpOf(spec), warmStart: false, group: 'system' as const };
+    if (spec.kind === 'number') {
+      numbers.push({
+        ...base,
+        id,
+        label: spec.label,
+        allowed: rangeText(spec),
+        path: () => `params.${spec.name}`,
+      });
+    } else if (spec.kind === 'pair') {
+      (['x', 'y'] as const).forEach((axis, c) =>
+        numbers.push({
+          ...base,
+          id: `${id}-${axis}`,
+          label: componentLabel(spec.label, axis),
+          help: `${helpOf(spec)} (${axis} component)`,
+          allowed: rangeText(spec),
+          path: () => `params.${spec.name}[${c}]`,
+        }),
+      );
+    } else {
+      choices.push({
+        id,
+        label: spec.label,
+        help: helpOf(spec),
+        options: spec.choices.map((o) => ({ value: o.value, label: o.label })),
+        path: () => `params.${spec.name}`,
+        group: 'system',
+      });
+    }
+  }
+  out = { numbers, choices };
+  generated.set(system, out);
+  return out;
+}
+
+const presetsBySystem = new Map<string, Preset[]>();
+
+/** The presets of a system, in menu order (the first is the system's default scenario). */
+export function presetsOf(systemId: string): Preset[] {
+  let list = presetsBySystem.get(systemId);
+  if (!list) presetsBySystem.set(systemId, (list = PRESETS.filter((p) => p.scenario().system === systemId)));
+  return list;
+}
+
+/** The system of a scenario (the point mass for one whose system is unknown: validation says so). */
+function systemOf(s: Scenario): System {
+  return systemById(s.system) ?? SYSTEMS[0]!;
+}
+
+/** Every number field of a scenario: the general ones, then its system's parameters. */
+export function numberFieldsOf(s: Scenario): readonly FieldSpec[] {
+  return [...FIELDS, ...systemFields(systemOf(s)).numbers];
+}
+
+/** Every select of a scenario: the optimizer and gradient method, then its system's choice parameters. */
+export function choiceFieldsOf(s: Scenario): readonly ChoiceSpec[] {
+  return [...CHOICE_FIELDS, ...systemFields(systemOf(s)).choices];
+}
+
 export type FieldTexts = Record<FieldId, string>;
 
 /** The selected keyframe, clamped to the keyframes the scenario has. */
@@ -216,9 +274,9 @@ export function fieldTextOf(spec: FieldSpec, s: Scenario, keyframe: number): str
 }
 
 export function fieldTextsOf(s: Scenario, keyframe: number): FieldTexts {
-  const out = {} as FieldTexts;
-  for (const f of FIELDS) out[f.id] = fieldTextOf(f, s, keyframe);
-  for (const c of CHOICE_FIELDS) out[c.id] = String(readPath(s, c.path()));
+  const out: FieldTexts = {};
+  for (const f of numberFieldsOf(s)) out[f.id] = fieldTextOf(f, s, keyframe);
+  for (const c of choiceFieldsOf(s)) out[c.id] = String(readPath(s, c.path()));
   return out;
 }
 
@@ -240,12 +298,18 @@ export interface FieldCheck {
 function fieldEntries(base: Scenario, keyframe: number, texts: FieldTexts): FormEntry[] {
   const k = selected(base, keyframe);
   return [
-    ...FIELDS.map((f): FormEntry => ({ id: f.id, kind: 'number', path: f.path(k), text: texts[f.id] })),
-    ...CHOICE_FIELDS.map((c): FormEntry => ({
+    ...numberFieldsOf(base).map((f): FormEntry => ({
+      id: f.id,
+      kind: 'number',
+      path: f.path(k),
+      text: texts[f.id] ?? '',
+      allowed: f.allowed,
+    })),
+    ...choiceFieldsOf(base).map((c): FormEntry => ({
       id: c.id,
       kind: 'choice',
       path: c.path(),
-      text: texts[c.id],
+      text: texts[c.id] ?? '',
       options: c.options.map((o) => o.value),
     })),
   ];

@@ -6,10 +6,18 @@
  * Text is checked by the field pipelines (fields.ts, objectiveEditing.ts); a bad value keeps its
  * message at the field and the app keeps running the last good scenario.
  */
-import { LIMITS, cloneScenario, lectureScenario, presetById, proposeStepSize } from '../core/index.ts';
+import {
+  LIMITS,
+  cloneScenario,
+  defaultParams,
+  lectureScenario,
+  presetById,
+  proposeStepSize,
+  systemById,
+} from '../core/index.ts';
 import type { ControlMode, OptimizerMethod, Scenario } from '../core/index.ts';
 import type { FieldId } from './fields.ts';
-import { FIELDS, changedFields, checkFields, fieldTextOf } from './fields.ts';
+import { FIELDS, changedFields, checkFields, fieldTextOf, presetsOf } from './fields.ts';
 import type { Metrics } from './metrics.ts';
 import type { KeyframeKey } from './objectiveEditing.ts';
 import {
@@ -357,6 +365,31 @@ export class ScenarioEditor {
       return;
     }
     this.useScenario(p.scenario(), p.id);
+  }
+
+  /**
+   * The system menu: the system's default scenario (its first preset; a system without presets gets
+   * the lecture's settings with its own default parameters and first control mode), its fields and
+   * control modes follow from the scenario. An unknown id changes nothing.
+   */
+  chooseSystem(id: string): void {
+    const system = systemById(id);
+    if (!system || id === this.store.scenario.system) {
+      this.store.dirty.fields = true;
+      this.host.request();
+      return;
+    }
+    const first = presetsOf(id)[0];
+    if (first) {
+      this.useScenario(first.scenario(), first.id);
+      return;
+    }
+    const s = lectureScenario();
+    s.system = id;
+    s.name = system.title;
+    s.params = defaultParams(system);
+    s.controls = system.controlModes[0]!;
+    this.useScenario(s, '');
   }
 
   /** A preset, a link or a file: runs it cold, and it is what "Reset all" returns to from now on. */

@@ -19,9 +19,9 @@ const KEY = 'scenario=';
 
 export type LoadResult = { ok: true; scenario: Scenario } | { ok: false; message: string };
 
-/** The hash that encodes a scenario. */
+/** The hash that encodes a scenario (format version 2: it names its system; version-1 links still open). */
 export function hashOf(s: Scenario): string {
-  return `#${KEY}${encodeURIComponent(JSON.stringify(s))}`;
+  return `#${KEY}${encodeURIComponent(JSON.stringify({ version: 2, ...s }))}`;
 }
 
 /** Reads a scenario from a hash; null when the hash holds none. */

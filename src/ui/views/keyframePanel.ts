@@ -10,6 +10,7 @@
  * Also the compromise notice over the chart: when the run converged to a compromise it says so and
  * lists each keyframe's residual distance.
  */
+import { systemById } from '../../core/index.ts';
 import type { Compromise, ControlMode } from '../../core/index.ts';
 import { formatNumber } from '../format.ts';
 import type { KeyframeKey } from '../objectiveEditing.ts';
@@ -81,6 +82,8 @@ export class KeyframePanel {
   private readonly store: AppStore;
   private readonly events: KeyframePanelEvents;
   private readonly compromise: HTMLElement;
+  /** The control modes the select lists now (joined), so it is rebuilt only when the system changes. */
+  private controlModesKey = '';
   private readonly controls: HTMLSelectElement;
   private readonly controlsError: HTMLElement;
   private readonly effort: HTMLInputElement;
@@ -108,7 +111,7 @@ export class KeyframePanel {
     this.controls.dataset.testid = 'field-controls';
     this.controls.title = cLabel.title;
     this.controls.setAttribute('aria-describedby', 'error-controls');
-    for (const o of CONTROL_OPTIONS) this.controls.add(new Option(o.label, o.value));
+    this.drawControlModes();
     this.controls.addEventListener('change', () => events.controls(this.controls.value as ControlMode));
     this.controlsError = this.errorEl('controls');
     cWrap.append(cLabel, this.controls, el('span', 'unit'), this.controlsError);
@@ -232,10 +235,23 @@ export class KeyframePanel {
     };
   }
 
+  /** The control modes the scenario's system offers (system.controlModes), rebuilt when the system changes. */
+  private drawControlModes(): void {
+    const system = systemById(this.store.scenario.system);
+    const modes = system?.controlModes ?? CONTROL_OPTIONS.map((o) => o.value);
+    const key = modes.join(',');
+    if (key === this.controlModesKey) return;
+    this.controlModesKey = key;
+    this.controls.replaceChildren();
+    for (const o of CONTROL_OPTIONS)
+      if (modes.includes(o.value)) this.controls.add(new Option(o.label, o.value));
+  }
+
   draw(): void {
     const s = this.store;
     const sc = s.scenario;
     const errors = s.objectiveErrors;
+    this.drawControlModes();
     if (this.controls.value !== s.controlsText) this.controls.value = s.controlsText;
     this.showError(this.controlsError, this.controls, errors.controls);
     if (this.effort.value !== s.objectiveTexts.effort && document.activeElement !== this.effort)

@@ -5,29 +5,42 @@
  * which validates and answers through the store. A field being edited is never overwritten from the
  * store.
  *
- * Layout: the fields go into the fieldsets of index.html by group (simulation, air drag and wind,
- * optimizer and gradient, target). The optimizer group adapts to the chosen method: the step-size label
+ * Layout: the fields go into the fieldsets of index.html by group (simulation, the system's physics,
+ * optimizer and gradient, target). The physics fieldset is generated from the system's parameter
+ * table (fields.ts systemFields: label, unit, help from `describe`, choices as a select) and rebuilt
+ * when the scenario's system changes; the system menu above the presets lists the registry's systems
+ * and the preset menu only the chosen system's presets. The optimizer group adapts to the chosen method: the step-size label
  * says what the step means for it, the momentum field shows only for momentum, and slots under the
  * step size and the gradient method hold the stability gauge and the gradient info (drawn by their
  * own views).
  */
-import { PRESETS } from '../../core/index.ts';
+import { SYSTEMS, systemById } from '../../core/index.ts';
 import type { OptimizerMethod } from '../../core/index.ts';
-import type { ChoiceFieldId, FieldId } from '../fields.ts';
-import { CHOICE_FIELDS, FIELDS } from '../fields.ts';
+import type { FieldId } from '../fields.ts';
+import { CHOICE_FIELDS, FIELDS, presetsOf, systemFields } from '../fields.ts';
 import type { AppStore } from '../store.ts';
 
 export interface PanelEvents {
   fieldInput(id: FieldId, text: string): void;
   preset(id: string): void;
+  /** The system menu: switch to system `id` (its first preset). */
+  system(id: string): void;
 }
 
-/** Which fieldset each field goes in (fields not listed go in 'main'), in display order. */
+/** Which fieldset each general field goes in (fields not listed go in 'main'), in display order. */
 const GROUPS: Record<string, readonly FieldId[]> = {
-  physics: ['drag', 'wind-x', 'wind-y'],
   optimizer: ['optimizer', 'step-size', 'momentum', 'max-iterations', 'gradient'],
   target: ['target-x', 'target-y'],
 };
+
+/** A field as the panel builds it: a text input, or a select with its options. */
+interface FieldView {
+  id: FieldId;
+  label: string;
+  unit: string;
+  help: string;
+  options?: readonly { value: string; label: string }[];
+}
 
 /** What the step size means for each optimizer: label and help. */
 const STEP_MEANING: Record<OptimizerMethod, { label: string; help: string }> = {
@@ -60,6 +73,12 @@ export class ParameterPanel {
   private readonly wraps = new Map<FieldId, HTMLElement>();
   private readonly labels = new Map<FieldId, HTMLLabelElement>();
   private readonly preset: HTMLSelectElement;
+  private readonly systemSelect: HTMLSelectElement;
+  private readonly events: PanelEvents;
+  private readonly fieldsEl: HTMLElement;
+  /** The system whose parameter fields are built, and their ids. */
+  private builtSystem = '';
+  private systemIds: FieldId[] = [];
   private readonly other: HTMLElement;
   private readonly legend: HTMLElement;
   /** Under the step size: the stability gauge (drawn by StabilityGauge). */
@@ -70,6 +89,7 @@ export class ParameterPanel {
 
   constructor(
     fieldsEl: HTMLElement,
+    systemSelect: HTMLSelectElement,
     preset: HTMLSelectElement,
     other: HTMLElement,
     legend: HTMLElement,
@@ -80,66 +100,23 @@ export class ParameterPanel {
     this.preset = preset;
     this.other = other;
     this.legend = legend;
-    for (const p of PRESETS) preset.add(new Option(p.label, p.id));
-    preset.add(new Option('Custom (edited or from a link)', ''));
+    this.events = events;
+    this.fieldsEl = fieldsEl;
+    this.systemSelect = systemSelect;
+    for (const sys of SYSTEMS) systemSelect.add(new Option(sys.title, sys.id));
+    systemSelect.addEventListener('change', () => events.system(systemSelect.value));
     preset.addEventListener('change', () => events.preset(preset.value));
 
-    const all: { id: FieldId; label: string; unit: string; help: string; choice?: ChoiceFieldId }[] = [
+    const all: FieldView[] = [
       ...FIELDS.map((f) => ({ id: f.id, label: f.label, unit: f.unit, help: f.help })),
-      ...CHOICE_FIELDS.map((c) => ({ id: c.id, label: c.label, unit: '', help: c.help, choice: c.id })),
+      ...CHOICE_FIELDS.map((c) => ({ id: c.id, label: c.label, unit: '', help: c.help, options: c.options })),
     ];
-    for (const f of all) {
-      const wrap = document.createElement('div');
-      wrap.className = 'field';
-      wrap.dataset.field = f.id;
-      const id = `field-${f.id}`;
-      const label = document.createElement('label');
-      label.htmlFor = id;
-      label.textContent = f.label;
-      label.title = f.help;
-      let input: HTMLInputElement | HTMLSelectElement;
-      if (f.choice) {
-        const select = document.createElement('select');
-        for (const o of CHOICE_FIELDS.find((c) => c.id === f.choice)!.options)
-          select.add(new Option(o.label, o.value));
-        select.addEventListener('change', () => events.fieldInput(f.id, select.value));
-        wrap.classList.add('choice');
-        input = select;
-      } else {
-        const text = document.createElement('input');
-        text.type = 'text';
-        text.inputMode = 'decimal';
-        text.autocomplete = 'off';
-        text.spellcheck = false;
-        text.addEventListener('input', () => events.fieldInput(f.id, text.value));
-        input = text;
-      }
-      input.id = id;
-      input.dataset.testid = id;
-      input.title = f.help;
-      input.setAttribute('aria-describedby', `error-${f.id}`);
-      const unit = document.createElement('span');
-      unit.className = 'unit';
-      unit.textContent = f.unit;
-      const error = document.createElement('p');
-      error.className = 'field-error';
-      error.id = `error-${f.id}`;
-      error.dataset.testid = `error-${f.id}`;
-      error.setAttribute('aria-live', 'polite');
-      error.hidden = true;
-      wrap.append(label, input, unit, error);
-      this.inputs.set(f.id, input);
-      this.errors.set(f.id, error);
-      this.wraps.set(f.id, wrap);
-      this.labels.set(f.id, label);
-    }
-
-    const group = (name: string): HTMLElement =>
-      fieldsEl.querySelector<HTMLElement>(`[data-group="${name}"]`) ?? fieldsEl;
+    for (const f of all) this.build(f);
     const grouped = new Set(Object.values(GROUPS).flat());
-    for (const f of all) if (!grouped.has(f.id)) group('main').appendChild(this.wraps.get(f.id)!);
+    for (const f of all) if (!grouped.has(f.id)) this.group('main').appendChild(this.wraps.get(f.id)!);
     for (const [name, ids] of Object.entries(GROUPS))
-      for (const id of ids) group(name).appendChild(this.wraps.get(id)!);
+      for (const id of ids) this.group(name).appendChild(this.wraps.get(id)!);
+    this.buildSystem();
 
     this.gaugeSlot = document.createElement('div');
     this.gaugeSlot.className = 'gauge-slot';
@@ -155,11 +132,102 @@ export class ParameterPanel {
     this.wraps.get('gradient')!.after(info);
   }
 
+  /** The fieldset of a group in index.html (the fields' container when it has none). */
+  private group(name: string): HTMLElement {
+    return this.fieldsEl.querySelector<HTMLElement>(`[data-group="${name}"]`) ?? this.fieldsEl;
+  }
+
+  /** Builds one field (label, input or select, unit, message slot) and keeps its elements. */
+  private build(f: FieldView): HTMLElement {
+    const wrap = document.createElement('div');
+    wrap.className = 'field';
+    wrap.dataset.field = f.id;
+    const id = `field-${f.id}`;
+    const label = document.createElement('label');
+    label.htmlFor = id;
+    label.textContent = f.label;
+    label.title = f.help;
+    let input: HTMLInputElement | HTMLSelectElement;
+    if (f.options) {
+      const select = document.createElement('select');
+      for (const o of f.options) select.add(new Option(o.label, o.value));
+      select.addEventListener('change', () => this.events.fieldInput(f.id, select.value));
+      wrap.classList.add('choice');
+      input = select;
+    } else {
+      const text = document.createElement('input');
+      text.type = 'text';
+      text.inputMode = 'decimal';
+      text.autocomplete = 'off';
+      text.spellcheck = false;
+      text.addEventListener('input', () => this.events.fieldInput(f.id, text.value));
+      input = text;
+    }
+    input.id = id;
+    input.dataset.testid = id;
+    input.title = f.help;
+    input.setAttribute('aria-describedby', `error-${f.id}`);
+    const unit = document.createElement('span');
+    unit.className = 'unit';
+    unit.textContent = f.unit;
+    const error = document.createElement('p');
+    error.className = 'field-error';
+    error.id = `error-${f.id}`;
+    error.dataset.testid = `error-${f.id}`;
+    error.setAttribute('aria-live', 'polite');
+    error.hidden = true;
+    wrap.append(label, input, unit, error);
+    this.inputs.set(f.id, input);
+    this.errors.set(f.id, error);
+    this.wraps.set(f.id, wrap);
+    this.labels.set(f.id, label);
+    return wrap;
+  }
+
+  /**
+   * (Re)builds the physics fieldset from the scenario's system table, its legend the system's title,
+   * and the preset menu from that system's presets (plus "Custom").
+   */
+  private buildSystem(): void {
+    const system = systemById(this.store.scenario.system) ?? SYSTEMS[0]!;
+    if (system.id === this.builtSystem) return;
+    this.builtSystem = system.id;
+    for (const id of this.systemIds) {
+      this.wraps.get(id)?.remove();
+      this.inputs.delete(id);
+      this.errors.delete(id);
+      this.wraps.delete(id);
+      this.labels.delete(id);
+    }
+    const fields = systemFields(system);
+    const views: FieldView[] = [
+      ...fields.numbers.map((f) => ({ id: f.id, label: f.label, unit: f.unit, help: f.help })),
+      ...fields.choices.map((c) => ({
+        id: c.id,
+        label: c.label,
+        unit: '',
+        help: c.help,
+        options: c.options,
+      })),
+    ];
+    const physics = this.group('physics');
+    for (const v of views) physics.appendChild(this.build(v));
+    this.systemIds = views.map((v) => v.id);
+    const legend = physics.querySelector('legend');
+    if (legend) legend.textContent = `Physics: ${system.title.toLowerCase()}`;
+    physics.title = system.describe;
+    this.preset.replaceChildren();
+    for (const p of presetsOf(system.id)) this.preset.add(new Option(p.label, p.id));
+    this.preset.add(new Option('Custom (edited or from a link)', ''));
+  }
+
   draw(): void {
     const s = this.store;
+    this.buildSystem();
+    if (this.systemSelect.value !== s.scenario.system) this.systemSelect.value = s.scenario.system;
     if (this.preset.value !== s.presetId) this.preset.value = s.presetId;
     for (const [id, input] of this.inputs) {
-      const text = s.fieldTexts[id];
+      const text = s.fieldTexts[id] ?? '';
       if (input.value !== text && document.activeElement !== input) input.value = text;
       const msg = s.fieldErrors[id] ?? '';
       const err = this.errors.get(id)!;
