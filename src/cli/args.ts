@@ -299,7 +299,7 @@ export function applyFlags(base: Scenario, a: ParsedArgs): Scenario {
 
 /**
  * --system, then the alias flags (--gravity, --drag, --wind: a parameter whose table row lists the
- * flag in cliAliases), then each --param in order. A changed system starts from its own defaults.
+ * flag in cliAliases, else one of that name), then each --param in order. A changed system starts from its own defaults.
  * An unknown system is left for validation to name (with the list of known ones).
  */
 function applySystemFlags(s: Scenario, a: ParsedArgs): void {
@@ -321,7 +321,9 @@ function applySystemFlags(s: Scenario, a: ParsedArgs): void {
   ];
   for (const [flag, value] of aliases) {
     if (value === undefined) continue;
-    const spec = system.params.find((q) => q.cliAliases?.includes(flag) === true);
+    const spec =
+      system.params.find((q) => q.cliAliases?.includes(flag) === true) ??
+      system.params.find((q) => q.name === flag && q.kind !== 'choice');
     if (spec === undefined)
       throw new UsageError(
         `--${flag}: the system ${system.id} has no such parameter (its parameters: ${system.params.map((q) => q.name).join(', ') || 'none'}; set them with --param NAME=VALUE)`,

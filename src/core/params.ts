@@ -264,17 +264,19 @@ const cell = (text: string): string => text.replace(/\|/g, '\\|');
  * unit test keeps them equal): one row per parameter with its key, unit, default, range and meaning.
  */
 export function paramsDocTable(system: System): string {
-  const rows = [
-    '| parameter | unit | default | allowed | meaning |',
-    '| --- | --- | --- | --- | --- |',
-    ...system.params.map(
-      (p) =>
-        `| \`params.${p.name}\` | ${cell(p.unit || '–')} | ${cell(formatDefault(p))} | ${cell(allowedText(p))} | ${cell(p.describe)}${
-          p.kind === 'choice'
-            ? ` (${p.choices.map((c) => `\`${c.value}\`: ${cell(c.describe)}`).join('; ')})`
-            : ''
-        } |`,
-    ),
-  ];
-  return rows.join('\n');
+  const header = ['parameter', 'unit', 'default', 'allowed', 'meaning'];
+  const body = system.params.map((p) => [
+    `\`params.${p.name}\``,
+    cell(p.unit || '–'),
+    cell(formatDefault(p)),
+    cell(allowedText(p)),
+    cell(p.describe) +
+      (p.kind === 'choice'
+        ? ` (${p.choices.map((c) => `\`${c.value}\`: ${cell(c.describe)}`).join('; ')})`
+        : ''),
+  ]);
+  // Columns padded to their widest cell, as Prettier lays out markdown tables (so it leaves them be).
+  const widths = header.map((h, c) => Math.max(3, h.length, ...body.map((r) => r[c]!.length)));
+  const line = (cells: string[]): string => `| ${cells.map((t, c) => t.padEnd(widths[c]!)).join(' | ')} |`;
+  return [line(header), line(widths.map((w) => '-'.repeat(w))), ...body.map(line)].join('\n');
 }

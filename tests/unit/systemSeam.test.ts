@@ -1,0 +1,311 @@
+/**
+ * The System interface is the only seam (issue 11 §1): a made-up test-only system with nx = 6 and
+ * na = 3 (tests/unit/fixtures/springBall3d.ts), registered here and nowhere else, goes through the
+ * scenario format, Problem, every gradient method (forward = adjoint to 1e-10, both = central finite
+ * differences to 1e-6), the residual products, Gauss-Newton and the CLI's run functions.
+ */
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { SolveOutput } from '../../src/cli/run.ts';
+import { run } from '../../src/cli/run.ts';
+import type { ConcreteGradientMethod, ControlMode, Scenario } from '../../src/core/index.ts';
+import {
+  Problem,
+  SYSTEMS,
+  createOptimizer,
+  forwardSensitivities,
+  parseScenario,
+  registerSystem,
+  simulate,
+  stabilityNumber,
+  systemById,
+  tableBlock,
+  validateProblem,
+} from '../../src/core/index.ts';
+import { springBall3d } from './fixtures/springBall3d.ts';
+
+const ID = springBall3d.id;
+let unregister: () => void = () => {};
+beforeAll(() => {
+  unregister = registerSystem(springBall3d);
+});
+afterAll(() => unregister());
+
+/** A version-2 scenario of the test system: 24 steps of 0.05 s, two keyframes (one with a velocity). */
+function scenario(controls: ControlMode, effort = 0): Scenario {
+  const r = parseScenario({
+    version: 2,
+    name: 'spring ball',
+    system: ID,
+    steps: 24,
+    dt: 0.05,
+    params: { stiffness: 6, drag: 0.08 },
+    start: { position: [0, 1], velocity: [3, 6] },
+    controls,
+    effort,
+    keyframes: [
+      { step: 10, position: [1.8, 2.5], weight: 2 },
+      { step: 24, position: [4, 1], velocity: [2, -1] },
+    ],
+    optimizer: { method: 'gauss-newton', stepSize: 0.01, momentum: 0.9, maxIterations: 60 },
+    gradient: 'adjoint',
+  });
+  if (!r.ok) throw new Error(JSON.stringify(r.errors));
+  return r.scenario;
+}
+
+/** Deterministic controls near the initial guess: u0 + 0.3 sin(1.3 j + seed). */
+function controlsNear(p: Problem, seed: number): Float64Array {
+  const u = p.initialControls();
+  for (let j = 0; j < u.length; j++) u[j]! += 0.3 * Math.sin(1.3 * j + seed);
+  return u;
+}
+
+const maxAbs = (v: ArrayLike<number>): number => {
+  let m = 0;
+  for (let j = 0; j < v.length; j++) m = Math.max(m, Math.abs(v[j]!));
+  return m;
+};
+/** |a - b|_inf relative to max(1, |b|_inf). */
+const relDiff = (a: Float64Array, b: Float64Array): number => {
+  let d = 0;
+  for (let j = 0; j < a.length; j++) d = Math.max(d, Math.abs(a[j]! - b[j]!));
+  return d / Math.max(1, maxAbs(b));
+};
+
+describe('the registry and the scenario format know the test system', () => {
+  test('registered, listed, with its defaults filled in and its ranges checked', () => {
+    expect(systemById(ID)).toBe(springBall3d);
+    expect(SYSTEMS.map((s) => s.id)).toEqual(['point-mass', ID]);
+    const s = scenario('initial-velocity');
+    expect(s.system).toBe(ID);
+    expect(s.params).toEqual({ gravity: 9.8, stiffness: 6, drag: 0.08 });
+    const bad = parseScenario({ ...s, version: 2, params: { stiffness: 80, wind: [0, 0] } });
+    expect(bad.ok).toBe(false);
+    const errors = bad.ok ? [] : bad.errors;
+    expect(errors).toContainEqual({
+      field: 'params.stiffness',
+      message: 'must be at least 0 and at most 50, got 80',
+    });
+    expect(errors.find((e) => e.field === 'params.wind')?.message).toMatch(
+      /is not a parameter of the system test-spring-ball-3d \(known: gravity, stiffness, drag\)/,
+    );
+    const body = parseScenario({ ...s, version: 2, keyframes: [{ step: 3, position: [0, 0], body: 1 }] });
+    expect(body.ok ? [] : body.errors).toEqual([
+      {
+        field: 'keyframes[0].body',
+        message: `must be a whole body index from 0 to 0 (${ID} has 1 body), got 1`,
+      },
+    ]);
+  });
+
+  test('a round trip through JSON keeps the scenario', () => {
+    const s = scenario('both', 0.01);
+    const again = parseScenario(JSON.parse(JSON.stringify({ version: 2, ...s })));
+    expect(again).toEqual({ ok: true, scenario: s });
+  });
+});
+
+describe('Problem and every gradient method on nx = 6, na = 3', () => {
+  test.each([
+    ['initial-velocity', 3],
+    ['forces', 3 * 24],
+    ['both', 3 + 3 * 24],
+  ] as const)('%s: %i controls, stride 6, the initial guess from the start', (controls, nu) => {
+    const p = new Problem(scenario(controls, 0.01));
+    expect(p.model.nx).toBe(6);
+    expect(p.nu).toBe(nu);
+    expect(p.x.length).toBe(6 * 25);
+    const u = p.initialControls();
+    simulate(p, u);
+    // x_0 = [0, 1, 0.5, 3, 6, 0]: the initial-state controls are the three velocity components.
+    expect(Array.from(p.x.subarray(0, 6))).toEqual([0, 1, 0.5, 3, 6, 0]);
+    expect(Array.from(u.subarray(0, controls === 'forces' ? 0 : 3))).toEqual(
+      controls === 'forces' ? [] : [3, 6, 0],
+    );
+    expect(stabilityNumber(p)).toBeCloseTo(6 * 0.05 * 0.05, 15);
+  });
+
+  test.each(['initial-velocity', 'forces', 'both'] as const)(
+    '%s: forward = adjoint to 1e-10 and both = central finite differences to 1e-6',
+    (controls) => {
+      const p = new Problem(scenario(controls, 0.02));
+      for (const seed of [0, 1, 2]) {
+        const u = controlsNear(p, seed);
+        const grads = {} as Record<ConcreteGradientMethod, Float64Array>;
+        const values: number[] = [];
+        for (const m of ['forward', 'adjoint', 'fd'] as const) {
+          grads[m] = new Float64Array(p.nu);
+          values.push(p.valueAndGradient(u, grads[m], m));
+        }
+        expect(values[1]).toBe(values[0]);
+        expect(Math.abs(values[2]! - values[0]!)).toBeLessThanOrEqual(1e-12 * values[0]!);
+        expect(maxAbs(grads.adjoint)).toBeGreaterThan(0.1); // a real gradient, not a trivial zero
+        expect(relDiff(grads.forward, grads.adjoint)).toBeLessThan(1e-10);
+        expect(relDiff(grads.fd, grads.adjoint)).toBeLessThan(1e-6);
+      }
+    },
+  );
+
+  test('stored sensitivities match central differences of the trajectory (hidden z included)', () => {
+    const p = new Problem(scenario('both'));
+    const u = controlsNear(p, 4);
+    const sens = forwardSensitivities(p, u).slice();
+    const h = 1e-6;
+    for (const j of [0, 2, 3 + 3 * 5 + 2]) {
+      const up = Float64Array.from(u);
+      const um = Float64Array.from(u);
+      up[j]! += h;
+      um[j]! -= h;
+      const xp = simulate(p, up).slice();
+      const xm = simulate(p, um).slice();
+      for (let i = 0; i <= 24; i++)
+        for (let r = 0; r < 6; r++) {
+          const fd = (xp[6 * i + r]! - xm[6 * i + r]!) / (2 * h);
+          expect(Math.abs(sens[6 * (i * p.nu + j) + r]! - fd)).toBeLessThan(1e-6 * Math.max(1, Math.abs(fd)));
+        }
+    }
+  });
+
+  test('<J v, w> = <v, J^T w> and grad = 2 J^T r', () => {
+    const p = new Problem(scenario('both', 0.05));
+    const u = controlsNear(p, 7);
+    const r = p.residuals(u, new Float64Array(p.residualCount));
+    const v = Float64Array.from({ length: p.nu }, (_, j) => Math.cos(0.7 * j));
+    const w = Float64Array.from({ length: p.residualCount }, (_, k) => Math.sin(0.9 * k + 1));
+    const jv = p.residualJvp(v, new Float64Array(p.residualCount));
+    const jtw = p.residualVjp(w, new Float64Array(p.nu));
+    let a = 0;
+    let b = 0;
+    for (let k = 0; k < w.length; k++) a += jv[k]! * w[k]!;
+    for (let j = 0; j < v.length; j++) b += v[j]! * jtw[j]!;
+    expect(Math.abs(a - b)).toBeLessThan(1e-12 * Math.max(1, Math.abs(a)));
+    const jtr = p.residualVjp(r, new Float64Array(p.nu));
+    const grad = new Float64Array(p.nu);
+    p.valueAndGradient(u, grad, 'adjoint');
+    for (let j = 0; j < p.nu; j++) expect(grad[j]).toBeCloseTo(2 * jtr[j]!, 10);
+  });
+
+  test('Gauss-Newton meets both keyframes with per-step forces', () => {
+    const s = scenario('both', 1e-6);
+    const p = new Problem(s);
+    const o = createOptimizer(p, p.initialControls(), s.optimizer);
+    const start = o.objective;
+    while (o.stopReason === null) o.step();
+    expect(o.stopReason).toBe('converged');
+    expect(start).toBeGreaterThan(1);
+    simulate(p, o.u);
+    const errors = p.keyframeErrors();
+    expect(maxAbs(errors)).toBeLessThan(1e-3);
+  });
+
+  test('the table names the six state rows from the body layout', () => {
+    const p = new Problem(scenario('initial-velocity'));
+    const b = tableBlock(p, p.initialControls(), 0);
+    expect(b.rows.slice(0, 6).map((r) => r.label)).toEqual(['xpos', 'ypos', 'x[2]', 'xvel', 'yvel', 'x[5]']);
+    expect(b.rows.length).toBe(6 + 6 * 3);
+    expect(b.rows[6]!.label).toBe('dxpos/dc1');
+  });
+});
+
+describe("the CLI's run functions", () => {
+  function cli(args: string[], files: Record<string, string> = {}) {
+    let stdout = '';
+    let stderr = '';
+    const code = run(args, {
+      stdout: (t) => void (stdout += t),
+      stderr: (t) => void (stderr += t),
+      readFile: (path) => {
+        const text = files[path];
+        if (text === undefined) throw Object.assign(new Error('ENOENT'), { code: 'ENOENT' });
+        return text;
+      },
+    });
+    return { code, stdout, stderr };
+  }
+
+  test('--system and --param pick the system and its parameters; solve --format json converges', () => {
+    const r = cli([
+      'solve',
+      '--system',
+      ID,
+      '--param',
+      'stiffness=6',
+      '--gravity',
+      '9.81',
+      '--dt',
+      '0.05',
+      '--steps',
+      '24',
+      '--keyframe',
+      '24:4,1',
+      '--optimizer',
+      'gauss-newton',
+      '--iterations',
+      '20',
+      '--format',
+      'json',
+    ]);
+    expect(r.stderr).toBe('');
+    expect(r.code).toBe(0);
+    const out = JSON.parse(r.stdout) as SolveOutput;
+    expect(out.scenario.system).toBe(ID);
+    expect(out.scenario.params).toEqual({ gravity: 9.81, stiffness: 6, drag: 0.05 });
+    const first = out.iterations[0]!;
+    expect(first.trajectory[0]).toEqual([0, 0, 0.5, 1, 40, 0]); // the lecture's start, z0 = 0.5
+    expect(first.controls).toEqual([1, 40, 0]);
+    const last = out.iterations[out.iterations.length - 1]!;
+    expect(last.objective).toBeLessThan(1e-10);
+    expect(last.trajectory[24]![0]).toBeCloseTo(4, 4);
+    expect(last.trajectory[24]![1]).toBeCloseTo(1, 4);
+  });
+
+  test('--scenario reads a version-2 file of the system; scenario writes version 2 back', () => {
+    const file = JSON.stringify({ version: 2, ...scenario('forces', 0.01) });
+    const r = cli(['scenario', '--scenario', 'ball.json'], { 'ball.json': file });
+    expect(r.code).toBe(0);
+    const back = JSON.parse(r.stdout) as Record<string, unknown>;
+    expect(back.version).toBe(2);
+    expect(back.system).toBe(ID);
+    expect(parseScenario(back)).toEqual({ ok: true, scenario: scenario('forces', 0.01) });
+    const t = cli([
+      'table',
+      '--scenario',
+      'ball.json',
+      '--iterations',
+      '1',
+      '--controls',
+      'initial-velocity',
+    ]);
+    expect(t.stderr).toMatch(/cannot read/); // (the file only exists in the first call's file system)
+    const table = cli(
+      ['table', '--scenario', 'ball.json', '--iterations', '1', '--controls', 'initial-velocity'],
+      {
+        'ball.json': file,
+      },
+    );
+    expect(table.code).toBe(0);
+    const rows = table.stdout.trimEnd().split('\n');
+    expect(rows[0]).toMatch(/^iteration,row,0,1,/);
+    const names = ['xpos', 'ypos', 'x[2]', 'xvel', 'yvel', 'x[5]'];
+    expect(rows.filter((l) => l.startsWith('0,')).map((l) => l.split(',')[1])).toEqual([
+      ...names,
+      ...[1, 2, 3].flatMap((c) => names.map((n) => `d${n}/dc${c}`)),
+    ]);
+  });
+
+  test('a parameter the system lacks, and an unknown system, are named on one line', () => {
+    const wind = cli(['solve', '--system', ID, '--wind', '1,0']);
+    expect(wind.code).toBe(2);
+    expect(wind.stderr).toMatch(/^error: --wind: the system test-spring-ball-3d has no such parameter/);
+    const param = cli(['solve', '--system', ID, '--param', 'spring=3']);
+    expect(param.stderr).toBe(
+      'error: --param the system test-spring-ball-3d has no parameter "spring" (known: gravity, stiffness, drag)\n',
+    );
+    const unknown = cli(['solve', '--system', 'pendulum']);
+    expect(unknown.code).toBe(2);
+    expect(unknown.stderr).toMatch(
+      /^error: --system \(system\) must be one of the known systems point-mass, test-spring-ball-3d, got "pendulum"/,
+    );
+    expect(validateProblem(scenario('both'))).toEqual([]);
+  });
+});
