@@ -15,6 +15,12 @@
  *    simulation + two sensitivity sweeps), beside one adjoint value + gradient, with drag and per-step
  *    forces. The worker recomputes them while playing only after 20 times their cost (lessonFrame.ts).
  *
+ * 4. Issue 11: the point mass through the System seam against today's kernels: the sweeps
+ *    (simulateSweep, tangentSweep, adjointSweep) of the Model the registry compiles, called through
+ *    the `Model` interface, against a frozen copy of the kernels as they were before the seam
+ *    (bench/legacy/pointMassV1.ts), and one adjoint value + gradient of today's Problem against a
+ *    frozen copy of the old driver (bench/legacy/adjointV1.ts). Goal: within 5 % (ratio <= 1.05).
+ *
  * Every figure is the median of several timed samples after a warm-up; a sample repeats the call
  * until it lasts SAMPLE_MS. Every ratio is measured interleaved (issue 9 §5): samples of the two sides
  * alternate (A B, B A, A B, ...), each pair gives one ratio, and the median of those ratios is printed
@@ -22,6 +28,10 @@
  * both sides of a pair alike instead of one figure only. The whole run takes about 30-40 s.
  */
 import type { ConcreteGradientMethod, Scenario } from '../src/core/index.ts';
+import type { Model } from '../src/core/index.ts';
+import { pointMass } from '../src/core/index.ts';
+import { PointMass2D as LegacyPointMass } from './legacy/pointMassV1.ts';
+import { legacyAdjointGradient, legacyProblem } from './legacy/adjointV1.ts';
 import {
   ArcPrediction,
   GradientDescent,
@@ -490,8 +500,117 @@ function benchLesson(): void {
   console.log('');
 }
 
+// ---------------------------------------------------------------------------------------------------
+// 4. The point mass through the System seam against the frozen kernels of before
+// ---------------------------------------------------------------------------------------------------
+
+/** Pairs per ratio of section 4: more than elsewhere, as its goal (5 %) is tighter than the others'. */
+const SEAM_PAIRS = 21;
+
+function benchSeam(): void {
+  const n = 10_000;
+  console.log(
+    `4. The point mass through the Model interface against the kernels before the seam (N = ${n}; time(today) / time(frozen copy), ${SEAM_PAIRS} interleaved pairs; goal <= 1.05)`,
+  );
+  const same = (a: Float64Array, b: Float64Array): boolean => a.every((v, i) => Object.is(v, b[i]));
+  let allSame = true;
+  for (const withDrag of [false, true]) {
+    const params = { dt: 10 / n, gravity: 9.8, drag: withDrag ? 0.01 : 0, wind: [2, 0] as [number, number] };
+    // Today's model as every solver sees it: compiled by the registry's System, typed as the interface.
+    const model: Model = pointMass.compile({
+      dt: params.dt,
+      params: { gravity: params.gravity, drag: params.drag, wind: params.wind },
+      controls: 'both',
+    });
+    const legacy = new LegacyPointMass(params);
+    const inputs = Float64Array.from({ length: 2 + 2 * n }, (_, i) => 0.5 * Math.sin(0.01 * i));
+    const x0 = [0, 0, 10, 40];
+    const xa = new Float64Array(4 * (n + 1));
+    const xb = new Float64Array(4 * (n + 1));
+    xa.set(x0);
+    xb.set(x0);
+    const simA = (): void => model.simulateSweep(xa, 0, n, inputs, 2, 2);
+    const simB = (): void => legacy.simulateSweep(xb, 0, n, inputs, 2, 2);
+    simA();
+    simB();
+    allSame &&= same(xa, xb);
+    const ta = new Float64Array(4);
+    const tb = new Float64Array(4);
+    const tanA = (): void => {
+      ta.set([0, 0, 1, 0]);
+      model.tangentSweep(ta, 0, xa, inputs, 2, 2, 0, n, inputs, 2);
+      sink += ta[0]!;
+    };
+    const tanB = (): void => {
+      tb.set([0, 0, 1, 0]);
+      legacy.tangentSweep(tb, 0, xb, 0, n, inputs, 2);
+      sink += tb[0]!;
+    };
+    tanA();
+    tanB();
+    allSame &&= same(ta, tb);
+    const la = new Float64Array(4);
+    const lb = new Float64Array(4);
+    const ga = new Float64Array(2 * n);
+    const gb = new Float64Array(2 * n);
+    const adjA = (): void => {
+      la.set([1, -2, 0, 0]);
+      model.adjointSweep(la, 0, ga, 0, xa, inputs, 2, 2, 0, n);
+      sink += la[2]!;
+    };
+    const adjB = (): void => {
+      lb.set([1, -2, 0, 0]);
+      legacy.adjointSweep(lb, 0, gb, 0, xb, 0, n);
+      sink += lb[2]!;
+    };
+    adjA();
+    adjB();
+    allSame &&= same(la, lb) && same(ga, gb);
+    // One adjoint value + gradient of the whole Problem ('both' controls, effort), against the old driver.
+    const s = scalingScenario(n, withDrag, 'both');
+    const problem = new Problem(s);
+    const u = problem.initialControls();
+    for (let j = 2; j < u.length; j++) u[j] = 0.1 * Math.cos(0.003 * j);
+    const g = new Float64Array(problem.nu);
+    const old = legacyProblem(
+      { dt: s.dt, gravity: 9.8, drag: withDrag ? 0.01 : 0, wind: withDrag ? [2, 0] : [0, 0] },
+      n,
+      [0, 0],
+      [{ step: n, position: [100, 0] }],
+      true,
+      s.effort,
+    );
+    const gOld = new Float64Array(problem.nu);
+    const fullA = (): void => void (sink += problem.valueAndGradient(u, g, 'adjoint'));
+    const fullB = (): void => void (sink += legacyAdjointGradient(old, u, gOld));
+    const phiA = problem.valueAndGradient(u, g, 'adjoint');
+    const phiB = legacyAdjointGradient(old, u, gOld);
+    allSame &&= phiA === phiB && same(g, gOld);
+    const tag = withDrag ? 'drag' : 'no drag';
+    for (const [label, a, b] of [
+      ['simulateSweep', simA, simB],
+      ['tangentSweep (with input direction)', tanA, tanB],
+      ['adjointSweep (with force gradient)', adjA, adjB],
+      ['Problem adjoint value + gradient', fullA, fullB],
+    ] as const) {
+      // pairedRatio(a, b) is time(b) / time(a): the frozen copy first, so the ratio is today / before.
+      const r = pairedRatio(b, a, SEAM_PAIRS);
+      console.log(
+        `   ${`${label}, ${tag}`.padEnd(50)} today ${fmt(r.nsB / n).padStart(6)} ns/step, before ${fmt(r.nsA / n).padStart(6)} ns/step, ratio ${ratioText(r, SEAM_PAIRS)}`,
+      );
+    }
+  }
+  console.log(
+    `   Today's and the frozen copy's results are ${allSame ? 'bit-identical' : 'NOT bit-identical (a defect)'} (trajectories, tangents, adjoints, phi and gradients).`,
+  );
+  console.log('');
+}
+
+// BENCH_SECTIONS=4 (a comma list) runs only those sections, e.g. to repeat one on a busy machine.
+const sections = (process.env.BENCH_SECTIONS ?? '1,2,3,4').split(',').map((t) => t.trim());
 const t0 = performance.now();
-benchLectureGd();
-benchScaling();
-benchLesson();
+if (sections.includes('1')) benchLectureGd();
+if (sections.includes('2')) benchScaling();
+if (sections.includes('3')) benchLesson();
+if (sections.includes('4')) benchSeam();
 console.log(`\n(total ${((performance.now() - t0) / 1000).toFixed(1)} s; sink ${sink === 0 ? 0 : 1})`);
