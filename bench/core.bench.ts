@@ -91,6 +91,9 @@ interface PairedRatio {
   hi: number;
   nsA: number;
   nsB: number;
+  /** Each side's fastest sample, ns per call (the least disturbed by other load on a shared machine). */
+  minA: number;
+  minB: number;
 }
 
 /**
@@ -123,6 +126,8 @@ function pairedRatio(a: () => void, b: () => void, pairs = 9, sampleMs = SAMPLE_
     hi: Math.max(...ratios),
     nsA: median(nsA),
     nsB: median(nsB),
+    minA: Math.min(...nsA),
+    minB: Math.min(...nsB),
   };
 }
 
@@ -504,8 +509,13 @@ function benchLesson(): void {
 // 4. The point mass through the System seam against the frozen kernels of before
 // ---------------------------------------------------------------------------------------------------
 
-/** Pairs per ratio of section 4: more than elsewhere, as its goal (5 %) is tighter than the others'. */
-const SEAM_PAIRS = 21;
+/**
+ * Pairs per ratio of section 4, and their length in ms: many short samples, as its goal (5 %) is
+ * tighter than the others' and a loaded machine preempts long samples; the fastest samples of each
+ * side (the least disturbed) give the headline ratio, the median of the pairs is printed beside it.
+ */
+const SEAM_PAIRS = 41;
+const SEAM_SAMPLE_MS = 4;
 
 function benchSeam(): void {
   const n = 10_000;
@@ -593,10 +603,15 @@ function benchSeam(): void {
       ['adjointSweep (with force gradient)', adjA, adjB],
       ['Problem adjoint value + gradient', fullA, fullB],
     ] as const) {
+      // Both sides warmed up alike first (so both run in V8's top tier), then timed.
+      for (let k = 0; k < 100; k++) {
+        a();
+        b();
+      }
       // pairedRatio(a, b) is time(b) / time(a): the frozen copy first, so the ratio is today / before.
-      const r = pairedRatio(b, a, SEAM_PAIRS);
+      const r = pairedRatio(b, a, SEAM_PAIRS, SEAM_SAMPLE_MS);
       console.log(
-        `   ${`${label}, ${tag}`.padEnd(50)} today ${fmt(r.nsB / n).padStart(6)} ns/step, before ${fmt(r.nsA / n).padStart(6)} ns/step, ratio ${ratioText(r, SEAM_PAIRS)}`,
+        `   ${`${label}, ${tag}`.padEnd(48)} fastest today ${fmt(r.minB / n).padStart(5)} / before ${fmt(r.minA / n).padStart(5)} ns/step = ${(r.minB / r.minA).toFixed(3)}; median of pairs ${ratioText(r, SEAM_PAIRS)}`,
       );
     }
   }
