@@ -223,9 +223,9 @@ export function lessonNumbers(p: Problem, u: Float64Array, input: LessonInput): 
   const model = p.model;
   if (!(model instanceof PointMass2D))
     throw new TypeError(`the lesson numbers are the point mass's; this problem's system is ${p.system.id}`);
-  const inputs = p.inputs;
   const i = lessonStep(p, input.focusStep);
   const x = simulate(p, u);
+  const inputs = p.inputs; // (after simulate: the inputs of u)
   const f0 = layout.forceOffset;
   // The controls shown: the initial velocity when it is free, else the force a_{i-1} that acts on x_i.
   const col0 = layout.velocityOffset >= 0 ? layout.velocityOffset : f0 + NA * (i - 1);
