@@ -23,20 +23,18 @@ import {
 } from './helpers.ts';
 
 test('loads without console errors and shows the lecture’s first iterations', async ({ page }) => {
-  const errors = await openApp(page);
-  // Polled every animation frame: at the teaching pace iteration 1 is on screen for half a second.
-  const first = await page.waitForFunction(
-    () => {
-      const text = (id: string): string =>
-        document.querySelector(`[data-testid="${id}"]`)?.textContent?.trim() ?? '';
-      return text('readout-iteration') === '1'
-        ? { objective: text('readout-objective'), controls: text('readout-controls') }
-        : null;
-    },
-    undefined,
-    { polling: 'raf', timeout: 10_000 },
-  );
-  expect(await first.jsonValue()).toEqual({ objective: '38.762896', controls: '(2.26, 38.704)' });
+  // Opened paused: on a loaded machine the lazily loaded charts can arrive after the teaching pace has
+  // already shown iteration 1 (half a second on screen), so the test steps to it instead of racing it.
+  const errors = await openApp(page, '/?play=0');
+  await expect(page.getByTestId('readout-iteration')).toHaveText('0');
+  await expect(page.getByTestId('readout-controls')).toHaveText('(1, 40)');
+  await page.getByTestId('step').click();
+  await expect(page.getByTestId('readout-iteration')).toHaveText('1');
+  await expect(page.getByTestId('readout-objective')).toHaveText('38.762896');
+  await expect(page.getByTestId('readout-controls')).toHaveText('(2.26, 38.704)');
+  // Play runs on from there.
+  await page.getByTestId('play').click();
+  await expect.poll(() => iteration(page)).toBeGreaterThan(1);
   // The arc, the start and the target are drawn; the target is labelled with its step.
   const arc = await trace(page, 'arc');
   expect(arc.x).toHaveLength(10);

@@ -302,7 +302,14 @@ test('a bad keyframe value shows its message at the field, keeps the text, and t
 }) => {
   const errors = await openApp(page);
   for (const { field, text, message } of BAD_KEYFRAME_VALUES) {
-    if (field === 'effort') await page.getByTestId('field-controls').selectOption('both');
+    if (field === 'effort') {
+      // Per-step forces lower the stability limit of fixed-step GD below the lecture's 0.01 (about
+      // 0.0035 here): at 0.01 the run diverges and stops within a few iterations, and a stopped run
+      // cannot show that it keeps iterating. A step of 0.001 is inside the limit.
+      await page.getByTestId('field-controls').selectOption('both');
+      await page.getByTestId('field-step-size').fill('0.001');
+      await expect.poll(async () => (await state(page)).scenario.optimizer.stepSize).toBe(0.001);
+    }
     // Still iterating with the last good settings: the target is still (16, 0) at step 9.
     await expectBadValueKept(
       page,
