@@ -10,7 +10,7 @@
  * Also the compromise notice over the chart: when the run converged to a compromise it says so and
  * lists each keyframe's residual distance.
  */
-import { systemById } from '../../core/index.ts';
+import { LIMITS, systemById } from '../../core/index.ts';
 import type { Compromise, ControlMode } from '../../core/index.ts';
 import { formatNumber } from '../format.ts';
 import type { KeyframeKey } from '../objectiveEditing.ts';
@@ -304,7 +304,7 @@ export class KeyframePanel {
       r.remove.title = one ? 'Remove: the last keyframe cannot be removed' : `Remove keyframe #${i + 1}`;
       r.remove.setAttribute('aria-label', r.remove.title);
     });
-    this.addButton.disabled = texts.length >= 64;
+    this.addButton.disabled = texts.length >= LIMITS.maxKeyframes;
     this.drawCompromise();
   }
 
