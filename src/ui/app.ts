@@ -402,7 +402,7 @@ export class App {
    */
   private fitTableToScreen(): void {
     const s = this.store;
-    const key = `${s.scenario.steps}|${s.scenario.controls}|${window.innerWidth}`;
+    const key = `${s.scenario.system}|${s.scenario.steps}|${s.scenario.controls}|${window.innerWidth}`;
     if (key !== this.tableFitKey) {
       this.tableFitKey = key;
       if (s.tableStepColumns !== PRESENT_TABLE_STEP_COLUMNS)

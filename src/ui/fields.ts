@@ -326,11 +326,12 @@ export function checkFields(base: Scenario, keyframe: number, texts: FieldTexts)
 
 /** Which fields differ between two scenarios (to decide between a warm and a cold restart). */
 export function changedFields(a: Scenario, b: Scenario, keyframe: number): FieldId[] {
-  const numbers = FIELDS.filter(
-    (f) => !Object.is(fieldValue(f, a, keyframe), fieldValue(f, b, keyframe)),
-  ).map((f) => f.id);
-  const choices = CHOICE_FIELDS.filter((c) => readPath(a, c.path()) !== readPath(b, c.path())).map(
-    (c) => c.id,
-  );
+  // The system's fields too (b's: a field a lacks reads as undefined there, so it counts as changed).
+  const numbers = numberFieldsOf(b)
+    .filter((f) => !Object.is(fieldValue(f, a, keyframe), fieldValue(f, b, keyframe)))
+    .map((f) => f.id);
+  const choices = choiceFieldsOf(b)
+    .filter((c) => readPath(a, c.path()) !== readPath(b, c.path()))
+    .map((c) => c.id);
   return [...numbers, ...choices];
 }

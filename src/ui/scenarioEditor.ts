@@ -411,14 +411,20 @@ export class ScenarioEditor {
     this.edits.edit('', () => this.useScenario(base.scenario, base.presetId));
   }
 
-  /** Shows a snapshot: warm when only targets or settings moved, cold when N or the controls changed. */
+  /**
+   * Shows a snapshot: warm when only targets or settings moved, cold when the system, N or the
+   * controls changed (the same u means something else then).
+   */
   private restore(snap: Snapshot): void {
     const s = this.store;
     const previous = s.scenario;
     s.selectedKeyframe = Math.min(snap.selectedKeyframe, snap.scenario.keyframes.length - 1);
     s.stepNote = '';
     s.setScenario(snap.scenario, snap.presetId);
-    const cold = previous.steps !== snap.scenario.steps || previous.controls !== snap.scenario.controls;
+    const cold =
+      previous.system !== snap.scenario.system ||
+      previous.steps !== snap.scenario.steps ||
+      previous.controls !== snap.scenario.controls;
     if (cold) {
       s.tableStep0 = s.tableCol0 = 0;
       this.host.refitChart();

@@ -158,4 +158,16 @@ test('choosing another system opens its first preset, its fields and control mod
   await expect(menu).toHaveValue('point-mass');
   expect(await physicsFieldIds(page)).toEqual(['gravity', 'drag', 'wind-x', 'wind-y']);
   await expect(page.getByTestId('preset')).toHaveValue('lecture');
+  // ... and a cold run of the lecture: its iteration 1 is the lecture's (not warm from the other
+  // system's controls). Polled every animation frame: at 2 it/s iteration 1 shows for half a second.
+  const first = await page.waitForFunction(
+    () => {
+      const text = (id: string): string =>
+        document.querySelector(`[data-testid="${id}"]`)?.textContent?.trim() ?? '';
+      return text('readout-iteration') === '1' ? text('readout-objective') : null;
+    },
+    undefined,
+    { polling: 'raf', timeout: 15_000 },
+  );
+  expect(await first.jsonValue()).toBe('38.762896');
 });

@@ -12,6 +12,7 @@ import {
 } from '../../src/core/index.ts';
 import type { Scenario, System } from '../../src/core/index.ts';
 import {
+  changedFields,
   checkFields,
   choiceFieldsOf,
   fieldTextsOf,
@@ -94,6 +95,17 @@ describe('the point mass’s fields from its table', () => {
     expect(check.fieldErrors.drag).toMatch(/^Must be at least 0 and at most 100, got 200\.$/);
     expect(check.scenario?.params).toEqual({ gravity: 9.8, drag: 0, wind: [0, 0] });
     expect(check.scenario?.dt).toBe(0.5);
+  });
+
+  it('count as changed fields, so a new parameter value restarts cold (not from the old optimum)', () => {
+    const s = lectureScenario();
+    const texts = fieldTextsOf(s, 0);
+    texts['wind-x'] = '3';
+    texts.drag = 'lots'; // a bad text elsewhere: the good wind still applies
+    const next = checkFields(s, 0, texts).scenario!;
+    expect(next.params.wind).toEqual([3, 0]);
+    expect(changedFields(s, next, 0)).toEqual(['wind-x']);
+    expect(s.params.wind).toEqual([0, 0]); // the last good scenario is never written
   });
 });
 
