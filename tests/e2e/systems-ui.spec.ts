@@ -115,8 +115,9 @@ test('the link carries the system; a version-1 link opens as the point mass with
   await page.getByTestId('field-gravity').fill('5');
   await expect
     .poll(() => page.evaluate(() => decodeURIComponent(location.hash)), { timeout: 10_000 })
-    .toContain('"version":2');
+    .toContain('"gravity":5');
   const hash = await page.evaluate(() => decodeURIComponent(location.hash));
+  expect(hash).toContain('"version":2');
   expect(hash).toContain('"system":"point-mass"');
   expect(hash).toContain('"params":{"gravity":5,"drag":0.01,"wind":[2,0]}');
   // That link opens the same scenario in a fresh page.
@@ -160,7 +161,7 @@ test('choosing another system opens its first preset, its fields and control mod
   await expect(page.getByTestId('preset')).toHaveValue('lecture');
   // ... and a cold run of the lecture: its iteration 1 is the lecture's (not warm from the other
   // system's controls). Polled every animation frame: at 2 it/s iteration 1 shows for half a second.
-  const first = await page.waitForFunction(
+  const lectureFirst = await page.waitForFunction(
     () => {
       const text = (id: string): string =>
         document.querySelector(`[data-testid="${id}"]`)?.textContent?.trim() ?? '';
@@ -169,5 +170,5 @@ test('choosing another system opens its first preset, its fields and control mod
     undefined,
     { polling: 'raf', timeout: 15_000 },
   );
-  expect(await first.jsonValue()).toBe('38.762896');
+  expect(await lectureFirst.jsonValue()).toBe('38.762896');
 });
