@@ -2,7 +2,8 @@
  * The System interface is the only seam (issue 11 §1): a made-up test-only system with nx = 6 and
  * na = 3 (tests/unit/fixtures/springBall3d.ts), registered here and nowhere else, goes through the
  * scenario format, Problem, every gradient method (forward = adjoint to 1e-10, both = central finite
- * differences to 1e-6), the residual products, Gauss-Newton and the CLI's run functions.
+ * differences to 1e-6), the residual products, Gauss-Newton, the solver worker and the CLI's run
+ * functions.
  */
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SolveOutput } from '../../src/cli/run.ts';
@@ -21,6 +22,8 @@ import {
   tableBlock,
   validateProblem,
 } from '../../src/core/index.ts';
+import type { Frame, FromWorker, PortLike } from '../../src/worker/protocol.ts';
+import { createSolver } from '../../src/worker/solver.ts';
 import { springBall3d } from './fixtures/springBall3d.ts';
 
 const ID = springBall3d.id;
@@ -307,5 +310,60 @@ describe("the CLI's run functions", () => {
       /^error: --system \(system\) must be one of the known systems point-mass, test-spring-ball-3d, got "pendulum"/,
     );
     expect(validateProblem(scenario('both'))).toEqual([]);
+  });
+});
+
+describe('the solver worker', () => {
+  test('streams frames of the test system (layout nx = 6, sensitivities, stability number) until Gauss-Newton converges', () => {
+    // A fake clock and task queue (the worker's timers), and a UI port that acknowledges each frame.
+    let now = 0;
+    const tasks: (() => void)[] = [];
+    const messages: FromWorker[] = [];
+    const port: PortLike = {
+      postMessage: (m: FromWorker) => {
+        messages.push(m);
+        if (m.type === 'frame') tasks.push(() => solver.handle({ type: 'ack', frameId: m.frameId }));
+      },
+    };
+    const solver = createSolver(port, {
+      now: () => (now += 0.05),
+      schedule: (cb) => {
+        tasks.push(cb);
+        return () => {
+          const at = tasks.indexOf(cb);
+          if (at >= 0) tasks.splice(at, 1);
+        };
+      },
+    });
+    const s = scenario('both', 1e-6);
+    const window = { col0: 0, ncols: 3, step0: 8, step1: 12 };
+    solver.handle({
+      type: 'configure',
+      runId: 1,
+      scenario: s,
+      warmStart: null,
+      playing: true,
+      speed: 'max',
+      sensitivities: window,
+    });
+    const frames = (): Frame[] => messages.filter((m): m is Frame => m.type === 'frame');
+    for (let k = 0; k < 20_000 && frames().at(-1)?.stop == null; k++) tasks.shift()?.();
+    solver.dispose();
+    expect(messages.filter((m) => m.type === 'error')).toEqual([]);
+    const f = frames().at(-1)!;
+    expect(f.stop).toBe('converged');
+    expect(f.layout).toEqual({ nx: 6, bodies: [{ name: 'ball', x: 0, y: 1, vx: 3, vy: 4 }] });
+    expect(f.trajectory.length).toBe(6 * 25);
+    expect(f.controls.length).toBe(3 + 3 * 24);
+    expect(f.contacts).toEqual([]);
+    expect(f.stabilityNumber).toBeCloseTo(6 * 0.05 * 0.05, 15);
+    expect(f.stabilityLabel).toBe('k·dt²');
+    // The frame's trajectory and sensitivity block are those of its controls, at stride 6.
+    const p = new Problem(s);
+    expect(Array.from(f.trajectory)).toEqual(Array.from(simulate(p, f.controls)));
+    const all = forwardSensitivities(p, f.controls, 0, 3);
+    expect(f.sensitivities?.values.length).toBe(4 * 3 * 6);
+    expect(Array.from(f.sensitivities!.values)).toEqual(Array.from(all.subarray(8 * 3 * 6, 12 * 3 * 6)));
+    expect(f.keyframes.every((k) => k.positionError < 1e-3)).toBe(true);
   });
 });
