@@ -133,6 +133,7 @@ export function usage(): string {
     '  npm run -s cli -- table --preset lecture --iterations 6 --format csv',
     '  npm run -s cli -- solve --preset lecture --iterations 6 --format json',
     '  npm run -s cli -- solve --controls both --effort 0.01 --keyframe 5:8,20 --keyframe 9:16,0:0,0:2',
+    '  npm run -s cli -- solve --system point-mass --param gravity=1.62 --param wind=-3,0 --optimizer gauss-newton',
     '',
   ].join('\n');
 }
