@@ -332,20 +332,5 @@ export function changedFields(a: Scenario, b: Scenario, keyframe: number): Field
   const choices = CHOICE_FIELDS.filter((c) => readPath(a, c.path()) !== readPath(b, c.path())).map(
     (c) => c.id,
   );
-  // The system's generated parameter fields are not in FIELDS: a changed parameter changes the
-  // physics, so it must count as a change (warmStart false) rather than as none (which warm-started).
-  const system = systemById(b.system);
-  const params =
-    a.system !== b.system
-      ? ['system']
-      : system === undefined
-        ? []
-        : [...systemFields(system).numbers, ...systemFields(system).choices]
-            .filter(
-              (f) =>
-                JSON.stringify(readPath(a, f.path(keyframe))) !==
-                JSON.stringify(readPath(b, f.path(keyframe))),
-            )
-            .map((f) => f.id);
-  return [...numbers, ...choices, ...params];
+  return [...numbers, ...choices];
 }
