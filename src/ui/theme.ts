@@ -111,3 +111,13 @@ export const LESSON_COLORS = {
     '#b8860b',
   ],
 } as const;
+
+/** The bouncing ball's surfaces (views/surfaces.ts): solid ground and walls, the ledge, bounce points. */
+export const SURFACE_COLORS = {
+  /** Edges of the floor, walls and ledge: 4.7:1 on white, as a graphic must be at least 3:1. */
+  edge: '#5c636a',
+  /** The solid region under the floor and beyond a wall. */
+  fill: 'rgba(173, 181, 189, 0.35)',
+  /** Each bounce point on the arc: teal, apart from the arc's blue and the target's orange. */
+  bounce: '#0b7285',
+} as const;
