@@ -1,0 +1,96 @@
+// The surfaces view's pure parts (src/ui/views/surfaces.ts): which surfaces a parameter set declares,
+// the traces drawn for them (regions reaching past the view, one marker per bounce), and the readout's
+// bounce summary.
+import { describe, expect, test } from 'vitest';
+import type { Contact } from '../../src/core/system.ts';
+import { bounceSummary, surfaceGeometry, surfaceTraces } from '../../src/ui/views/surfaces.ts';
+
+const bounceParams = {
+  gravity: 9.8,
+  drag: 0,
+  wind: [0, 0] as [number, number],
+  contact: 'toi',
+  restitution: 0.8,
+  friction: 0,
+  floor: -1,
+  walls: 'right',
+  leftWall: -5,
+  rightWall: 30,
+  ledge: 'on',
+  ledgeHeight: 2,
+  ledgeLeft: 8,
+  ledgeWidth: 4,
+};
+
+const contact = (step: number, surface: string, x: number, y: number): Contact => ({
+  step,
+  fraction: 0.25,
+  body: 0,
+  surface,
+  x,
+  y,
+});
+
+describe('surface geometry', () => {
+  test('the bouncing ball: floor, the walls it has, the ledge span', () => {
+    expect(surfaceGeometry(bounceParams)).toEqual({
+      floor: -1,
+      leftWall: null,
+      rightWall: 30,
+      ledge: { y: 2, x0: 8, x1: 12 },
+    });
+    expect(surfaceGeometry({ ...bounceParams, walls: 'both', ledge: 'off' })).toMatchObject({
+      leftWall: -5,
+      rightWall: 30,
+      ledge: null,
+    });
+  });
+
+  test('the point mass declares none', () => {
+    expect(surfaceGeometry({ gravity: 9.8, drag: 0, wind: [0, 0] })).toEqual({
+      floor: null,
+      leftWall: null,
+      rightWall: null,
+      ledge: null,
+    });
+  });
+});
+
+describe('traces', () => {
+  const view = { x0: 0, x1: 20, y0: -2, y1: 8 };
+  const traces = surfaceTraces(
+    surfaceGeometry(bounceParams),
+    [contact(14, 'floor', 5.5, -1), contact(31, 'ledge', 10, 2)],
+    view,
+    { edgeWidth: 2, marker: 12 },
+  );
+  const byName = (name: string) =>
+    traces.find((t) => t.name === name) as { x: (number | null)[]; y: (number | null)[] };
+
+  test('the floor region spans a view width beyond each side, and the wall reaches past the top', () => {
+    const floor = byName('surfaces');
+    const xs = floor.x.filter((v): v is number => v !== null);
+    expect(Math.min(...xs)).toBe(-20);
+    expect(Math.max(...xs)).toBe(40);
+    expect(floor.y.slice(0, 5)).toEqual([-1, -1, -12, -12, -1]);
+    const edges = byName('surface edges');
+    expect(edges.x).toEqual([-20, 40, null, 30, 30, null]);
+    expect(edges.y).toEqual([-1, -1, null, -12, 18, null]);
+  });
+
+  test('the ledge is its span, and each bounce is one marker where it happened', () => {
+    expect(byName('ledge').x).toEqual([8, 12]);
+    expect(byName('ledge').y).toEqual([2, 2]);
+    expect(byName('bounces').x).toEqual([5.5, 10]);
+    expect(byName('bounces').y).toEqual([-1, 2]);
+  });
+});
+
+describe('bounce summary', () => {
+  test('none, a few listed, many counted', () => {
+    expect(bounceSummary([])).toBe('none');
+    expect(bounceSummary([contact(14, 'floor', 0, 0)])).toBe('1 (floor at step 14)');
+    const many = [1, 2, 3, 4, 5].map((s) => contact(s, 'floor', 0, 0));
+    expect(bounceSummary(many)).toBe('5 (floor at step 1, floor at step 2, floor at step 3, … 2 more)');
+  });
+});
