@@ -591,17 +591,22 @@ describe('contacts and resting', () => {
     expect(m.contacts!(x, new Float64Array(2), 0, 0, 1).length).toBe(MAX_CONTACTS);
   });
 
-  test('the ledge is solid from above only, and only over its span', () => {
+  test('the ledge is a solid block on the floor: its top, its sides, and the floor beside it', () => {
     const m = compile(0.1, { restitution: 0.5, ledge: 'on', ledgeHeight: 1, ledgeLeft: 2, ledgeWidth: 2 });
     const surfaces = (px: number, py: number, vx: number, vy: number, n: number): string[] => {
       const x = new Float64Array(4 * (n + 1));
       x.set([px, py, vx, vy]);
       const a = new Float64Array(2);
       m.simulateSweep(x, 0, n, a, 0, 0);
+      for (let i = 0; i <= n; i++) {
+        const inside = x[4 * i]! > 2 && x[4 * i]! < 4 && x[4 * i + 1]! < 1 - 1e-12;
+        expect(inside).toBe(false); // never inside the block
+      }
       return m.contacts!(x, a, 0, 0, n).map((c) => c.surface);
     };
-    expect(surfaces(3, 2, 0, 0, 10)[0]).toBe('ledge'); // falls onto it
-    expect(surfaces(3, 0.5, 0, 6, 3)).toEqual([]); // rises through it from below
+    expect(surfaces(3, 2, 0, 0, 10)[0]).toBe('ledge'); // falls onto its top
+    expect(surfaces(0, 0.9, 10, 0, 6)[0]).toBe('ledge side'); // thrown at its left side
+    expect(surfaces(6, 0.9, -10, 0, 6)[0]).toBe('ledge side'); // and at its right side
     expect(surfaces(5, 2, 0, 0, 10)[0]).toBe('floor'); // beside it
   });
 });

@@ -67,15 +67,16 @@ describe('traces', () => {
   const byName = (name: string) =>
     traces.find((t) => t.name === name) as { x: (number | null)[]; y: (number | null)[] };
 
-  test('the floor region spans a view width beyond each side, and the wall reaches past the top', () => {
+  test('the floor region spans a view width beyond each side, the wall reaches past the top, the ledge is a block', () => {
     const floor = byName('surfaces');
     const xs = floor.x.filter((v): v is number => v !== null);
     expect(Math.min(...xs)).toBe(-20);
     expect(Math.max(...xs)).toBe(40);
     expect(floor.y.slice(0, 5)).toEqual([-1, -1, -12, -12, -1]);
     const edges = byName('surface edges');
-    expect(edges.x).toEqual([-20, 40, null, 30, 30, null]);
-    expect(edges.y).toEqual([-1, -1, null, -12, 18, null]);
+    // floor, right wall, then the ledge block's two sides (from the floor up to its top)
+    expect(edges.x).toEqual([-20, 40, null, 30, 30, null, 8, 8, null, 12, 12, null]);
+    expect(edges.y).toEqual([-1, -1, null, -12, 18, null, -1, 2, null, -1, 2, null]);
   });
 
   test('the ledge is its span, and each bounce is one marker where it happened', () => {

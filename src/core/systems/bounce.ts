@@ -17,8 +17,10 @@
  * step's constant acceleration traces, and the TOI step below continues that parabola through a bounce.
  *
  * ## Time of impact ('toi')
- * A surface is a line n·p = s with the free side n·p > s (floor: y = floor; ledge: y = height over
- * [left, left + width], solid from above only; left wall x = left; right wall x = right, n = -x̂).
+ * A surface is a line n·p = s with the free side n·p > s (floor: y = floor; left wall x = left;
+ * right wall x = right, n = -x̂; the ledge is a solid block standing on the floor, x in [left,
+ * left + width] up to y = height: its top y = height over that span, and its two sides x = left and
+ * x = left + width over [floor, height]).
  * Along the step's parabola f(t) = n·p(t) - s = f0 + (n·u) t + ½ (n·A) t². The impact is the first
  * root t_c in [0, h) with f'(t_c) = n·u(t_c) < 0 (moving in); h is the time left in the step. There:
  *   p_c = p + u t_c + ½ A t_c²        (its normal coordinate set to s exactly)
@@ -69,8 +71,20 @@ export const MAX_CONTACTS = 8;
 const FLOOR = 0,
   LEDGE = 1,
   LEFT_WALL = 2,
-  RIGHT_WALL = 3;
-export const SURFACE_NAMES: readonly string[] = ['floor', 'ledge', 'left wall', 'right wall'];
+  RIGHT_WALL = 3,
+  LEDGE_LEFT_SIDE = 4,
+  LEDGE_RIGHT_SIDE = 5;
+export const SURFACE_NAMES: readonly string[] = [
+  'floor',
+  'ledge',
+  'left wall',
+  'right wall',
+  'ledge side',
+  'ledge side',
+];
+/** Whether a surface code's normal is along x (walls and the ledge's sides). */
+const isVertical = (surf: number): boolean =>
+  surf === LEFT_WALL || surf === RIGHT_WALL || surf >= LEDGE_LEFT_SIDE;
 
 /** Tape layout: one record of TAPE_STRIDE numbers per contact of the step being replayed. */
 const T = 0, // time since the last contact (or the step's start), s
@@ -219,10 +233,10 @@ export const BOUNCE_PARAMS: readonly ParamSpec[] = [
       {
         value: 'on',
         label: 'On',
-        describe: 'A horizontal shelf the ball can land on from above (it passes it from below).',
+        describe: 'A solid block standing on the floor: the ball lands on its top or bounces off its sides.',
       },
     ],
-    describe: 'A thin horizontal shelf, solid from above, for bank shots.',
+    describe: 'A raised ledge (a solid block on the floor) to land on, for bank shots.',
   },
   {
     kind: 'number',
@@ -232,7 +246,7 @@ export const BOUNCE_PARAMS: readonly ParamSpec[] = [
     default: 4,
     min: -1e6,
     max: 1e6,
-    describe: 'Height y of the ledge top.',
+    describe: 'Height y of the ledge top (above the floor).',
   },
   {
     kind: 'number',
@@ -533,6 +547,24 @@ export class BouncingBall implements Model {
           }
         }
       }
+      if (this.hasLedge) {
+        // The block's sides: x = left from the left (f = left - x), x = right from the right, over
+        // heights floor..top at the moment of contact.
+        for (let side = LEDGE_LEFT_SIDE; side <= LEDGE_RIGHT_SIDE; side++) {
+          t =
+            side === LEDGE_LEFT_SIDE
+              ? downwardRoot(this.ledgeLeft - qx, -ux, -accX, h)
+              : downwardRoot(qx - this.ledgeRight, ux, accX, h);
+          const tc = t === -2 ? 0 : t;
+          if (t !== -1 && (tc < best || surf === -1)) {
+            const yc = qy + uy * tc + 0.5 * accY * tc * tc;
+            if (yc >= this.floor && yc <= this.ledgeHeight) {
+              best = tc;
+              surf = t === -2 ? -2 - side : side;
+            }
+          }
+        }
+      }
       if (this.hasLeftWall) {
         t = downwardRoot(qx - this.leftWall, ux, accX, h);
         const tc = t === -2 ? 0 : t;
@@ -552,10 +584,10 @@ export class BouncingBall implements Model {
       if (surf === -1) break;
       if (surf <= -2) {
         // Resting on a surface: no normal velocity, pressed into it.
-        rest = surf === -2 - LEFT_WALL || surf === -2 - RIGHT_WALL ? 0 : 1;
+        rest = isVertical(-2 - surf) ? 0 : 1;
         break;
       }
-      const axis = surf === LEFT_WALL || surf === RIGHT_WALL ? 0 : 1;
+      const axis = isVertical(surf) ? 0 : 1;
       if (n === MAX_CONTACTS) {
         rest = axis;
         break;
@@ -567,7 +599,9 @@ export class BouncingBall implements Model {
       if (surf === FLOOR) qy = this.floor;
       else if (surf === LEDGE) qy = this.ledgeHeight;
       else if (surf === LEFT_WALL) qx = this.leftWall;
-      else qx = this.rightWall;
+      else if (surf === RIGHT_WALL) qx = this.rightWall;
+      else if (surf === LEDGE_LEFT_SIDE) qx = this.ledgeLeft;
+      else qx = this.ledgeRight;
       ux += accX * tc;
       uy += accY * tc;
       elapsed += tc;
@@ -620,22 +654,25 @@ export class BouncingBall implements Model {
     let ux = vx + dt * this.accX,
       uy = vy + dt * this.accY;
     let n = 0;
-    for (let surf = FLOOR; surf <= RIGHT_WALL; surf++) {
+    // Inside the ledge's block at the end: through its top if the step began above it, else a side.
+    const inBlock =
+      this.hasLedge &&
+      ny < this.ledgeHeight &&
+      ny >= this.floor &&
+      nx >= this.ledgeLeft &&
+      nx <= this.ledgeRight;
+    for (let surf = FLOOR; surf <= LEDGE_RIGHT_SIDE; surf++) {
       let hit: boolean;
       if (surf === FLOOR) hit = ny < this.floor && uy < 0;
-      else if (surf === LEDGE)
-        hit =
-          this.hasLedge &&
-          py >= this.ledgeHeight &&
-          ny < this.ledgeHeight &&
-          nx >= this.ledgeLeft &&
-          nx <= this.ledgeRight &&
-          uy < 0;
+      else if (surf === LEDGE) hit = inBlock && py >= this.ledgeHeight && uy < 0;
       else if (surf === LEFT_WALL) hit = this.hasLeftWall && nx < this.leftWall && ux < 0;
-      else hit = this.hasRightWall && nx > this.rightWall && ux > 0;
+      else if (surf === RIGHT_WALL) hit = this.hasRightWall && nx > this.rightWall && ux > 0;
+      else if (surf === LEDGE_LEFT_SIDE)
+        hit = inBlock && py < this.ledgeHeight && px < this.ledgeLeft && ux > 0;
+      else hit = inBlock && py < this.ledgeHeight && px > this.ledgeRight && ux < 0;
       if (!hit) continue;
       const r = TAPE_STRIDE * n;
-      const axis = surf === LEFT_WALL || surf === RIGHT_WALL ? 0 : 1;
+      const axis = isVertical(surf) ? 0 : 1;
       tape[r + T] = dt;
       tape[r + T_ABS] = dt;
       tape[r + AXIS] = axis;

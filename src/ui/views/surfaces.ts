@@ -1,6 +1,6 @@
 /**
- * The surfaces of a system with contacts, drawn on the main chart: the floor and walls as solid
- * regions with an edge, the ledge as a thick shelf, and each bounce of the shown trajectory as a marker
+ * The surfaces of a system with contacts, drawn on the main chart: the floor, the walls and the
+ * ledge (a block on the floor) as solid regions with edges, the ledge's top thicker, and each bounce of the shown trajectory as a marker
  * (trace `bounces`, hover: which surface, at which step and fraction of it). Also the bounce summary for
  * the readout. Pure: it reads the scenario's parameters and the frame's contacts (computed by the
  * worker, protocol `Frame.contacts`) and returns Plotly traces; it computes no physics.
@@ -105,6 +105,16 @@ export function surfaceTraces(
     region([x, x, right, right, x], [bottom, top, top, bottom, bottom]);
     edge(x, bottom, x, top);
   }
+  if (g.ledge) {
+    // A block standing on the floor (or reaching below the view when there is none).
+    const base = g.floor ?? bottom;
+    region(
+      [g.ledge.x0, g.ledge.x1, g.ledge.x1, g.ledge.x0, g.ledge.x0],
+      [base, base, g.ledge.y, g.ledge.y, base],
+    );
+    edge(g.ledge.x0, base, g.ledge.x0, g.ledge.y);
+    edge(g.ledge.x1, base, g.ledge.x1, g.ledge.y);
+  }
   const traces: Data[] = [
     {
       type: 'scatter',
@@ -136,8 +146,8 @@ export function surfaceTraces(
       name: 'ledge',
       x: [g.ledge.x0, g.ledge.x1],
       y: [g.ledge.y, g.ledge.y],
-      line: { color: SURFACE_COLORS.edge, width: 3 * style.edgeWidth },
-      hovertemplate: `ledge at y = ${g.ledge.y} m<extra></extra>`,
+      line: { color: SURFACE_COLORS.edge, width: 2 * style.edgeWidth },
+      hovertemplate: `ledge top, y = ${g.ledge.y} m<extra></extra>`,
       showlegend: false,
     });
   }
