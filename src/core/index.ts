@@ -3,6 +3,8 @@
  * Pure TypeScript, no DOM, no worker API, no Node: it runs anywhere.
  */
 export * from './systems/pointMass.ts';
+export * from './systems/bounce.ts';
+export * from './systems/bouncePresets.ts';
 export * from './systems/index.ts';
 export * from './params.ts';
 export * from './scenario.ts';

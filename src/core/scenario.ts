@@ -11,6 +11,7 @@
  */
 import type { ParamValue, System, SystemId } from './system.ts';
 import { DEFAULT_SYSTEM_ID, systemById, systemIds } from './systems/index.ts';
+import { BOUNCE_PRESETS } from './systems/bouncePresets.ts';
 import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
 /** Which components of the control vector u are free. */
@@ -199,6 +200,8 @@ export const PRESETS: readonly Preset[] = [
       optimizer: { method: 'gd', stepSize: 0.005, momentum: 0.9, maxIterations: 1000 },
     }),
   },
+  // The bouncing ball's (src/core/systems/bouncePresets.ts).
+  ...BOUNCE_PRESETS,
 ];
 
 export function presetById(id: string): Preset | undefined {
