@@ -174,15 +174,14 @@ describe('one step: tangent and adjoint = central finite differences of step', (
     }
   });
 
-  test('the impact time moves with the god force (dτ/da ≠ 0): the landing x depends on ay', () => {
-    // A ball 0.2 m over the floor, state velocity (2, -1) m/s, dt = 0.5: the impact is inside the step.
-    // The state's v is the step's mean velocity, so the true velocity at the start is v - ½ dt A: a
-    // push down (ay < 0) makes the ball start the step slower downwards and curve more, which moves
-    // the impact; the FD derivative of the whole step by ay is matched by the tangent.
-    const m = compile(0.5, { restitution: 0.5 });
+  test('the god force does not move a step’s first impact, but changes what follows it', () => {
+    // A ball 0.2 m over the floor, velocity (2, -1) m/s, dt = 0.5: the path p + t v (old velocity)
+    // reaches the floor at t_c = 0.2 s, whatever the god force (dτ/da = 0 for a first impact). The
+    // push before the impact is reflected with the velocity: dv_y'/da_y = -e t_c + (dt - t_c).
+    const e = 0.5,
+      dt = 0.5;
+    const m = compile(dt, { restitution: e });
     const z = [0, 0.2, 2, -1, 0, 0];
-    const before = stepSignature(m, z);
-    expect(before).toBe('floor');
     const x = Float64Array.from(z.slice(0, 4));
     const contactAt = (ay: number): number => {
       const xs = new Float64Array(8);
@@ -191,7 +190,8 @@ describe('one step: tangent and adjoint = central finite differences of step', (
       m.step(xs, 4, xs, 0, a, 0);
       return m.contacts!(xs, a, 0, 0, 1)[0]!.fraction;
     };
-    expect(Math.abs(contactAt(-1) - contactAt(0))).toBeGreaterThan(5e-3);
+    expect(contactAt(0)).toBeCloseTo(0.4, 14);
+    expect(contactAt(-1)).toBe(contactAt(0));
     const t = m.stepTangent(
       new Float64Array(4),
       0,
@@ -204,11 +204,10 @@ describe('one step: tangent and adjoint = central finite differences of step', (
       Float64Array.of(0, 1),
       0,
     );
+    expect(t[3]!).toBeCloseTo(-e * 0.2 + (dt - 0.2), 12);
     const h = 1e-6;
     const fd = (stepOf(m, [0, 0.2, 2, -1, 0, h])[3]! - stepOf(m, [0, 0.2, 2, -1, 0, -h])[3]!) / (2 * h);
     expect(t[3]!).toBeCloseTo(fd, 7);
-    // ... and it is not the free step's dt: the bounce reverses the part of the push before impact.
-    expect(Math.abs(t[3]! - 0.5)).toBeGreaterThan(0.05);
   });
 });
 
@@ -455,6 +454,10 @@ describe('whole trajectories', () => {
         if (base.sig !== '') bounced++;
         const h = 1e-6;
         const fd = (at(h).phi - at(-h).phi) / (2 * h);
+        // ... and where FD itself is accurate: near rest a ball makes many tiny bounces and the
+        // slopes grow to hundreds, so h³ terms matter; FD at 10 h must agree with FD at h.
+        const fd10 = (at(10 * h).phi - at(-10 * h).phi) / (20 * h);
+        fc.pre(Math.abs(fd10 - fd) <= 1e-7 * Math.max(1, Math.abs(fd)));
         const adj = dot(adjointGradient(m, c, u), d);
         expect(Math.abs(fd - adj)).toBeLessThanOrEqual(1e-6 * Math.max(1, Math.abs(adj)));
       }),
@@ -466,8 +469,8 @@ describe('whole trajectories', () => {
 
 describe('the naive contact mode: the derivative of what it computes, not of the motion', () => {
   // The documented case (docs/model.md, "Contacts: the bouncing ball"): a ball thrown from (0, 2) m
-  // with velocity (1, 0.5) m/s, dt = 0.1 s, e = 1, no drag, lands on the floor in step 7 (at 48 % of
-  // it) and is scored at step 10 against the target (1.5, 1.5): φ = |p_10 - p̂|².
+  // with velocity (1, 0) m/s, dt = 0.1 s, e = 1, no drag, lands on the floor in step 6 (at 90 % of
+  // it) and is scored at step 10 against the target (1.5, 1.5): φ = |p_10 - p̂|², by v_y.
   const dt = 0.1,
     n = 10;
   const zero = new Float64Array(2);
@@ -494,37 +497,38 @@ describe('the naive contact mode: the derivative of what it computes, not of the
   const fd = (m: Model, vy: number, h = 1e-6): number =>
     (phiOf(m, vy + h).phi - phiOf(m, vy - h).phi) / (2 * h);
 
-  test('both modes bounce once, in step 7', () => {
+  test('both modes bounce once, in step 6', () => {
     for (const m of [toi, naive]) {
-      const c = m.contacts!(phiOf(m, 0.5).x, zero, 0, 0, n);
-      expect(c.map((k) => [k.step, k.surface])).toEqual([[7, 'floor']]);
+      const c = m.contacts!(phiOf(m, 0).x, zero, 0, 0, n);
+      expect(c.map((k) => [k.step, k.surface])).toEqual([[6, 'floor']]);
     }
-    expect(toi.contacts!(phiOf(toi, 0.5).x, zero, 0, 0, n)[0]!.fraction).toBeCloseTo(0.478, 3);
+    expect(toi.contacts!(phiOf(toi, 0).x, zero, 0, 0, n)[0]!.fraction).toBeCloseTo(0.901, 3);
   });
 
   test('naive: adjoint = its own forward to 1e-10, and = FD of its own φ (what it computes)', () => {
-    const s = slopes(naive, 0.5);
+    const s = slopes(naive, 0);
     expect(Math.abs(s.adjoint - s.forward)).toBeLessThan(1e-10);
-    expect(s.adjoint).toBeCloseTo(-0.5688, 10);
-    expect(Math.abs(fd(naive, 0.5) - s.adjoint)).toBeLessThan(1e-6);
+    expect(s.adjoint).toBeCloseTo(0.1648, 10);
+    expect(Math.abs(fd(naive, 0) - s.adjoint)).toBeLessThan(1e-6);
   });
 
   test('naive: its gradient differs from FD of the true (time-of-impact) motion by more than 1e-2, with the wrong sign', () => {
     // The FD that makes the point is that of the physical motion: the TOI trajectory, whose own
-    // gradient matches it to 1e-6. Throwing a little faster upwards makes the ball land later, so it
-    // has less time to rise before step 10 and ends lower, nearer the target below... in the naive
-    // step the ball instead keeps its whole-step position below the floor and only flips its
-    // velocity, so raising vy raises it after the bounce: dφ/dvy = -0.569 where the motion has +0.178.
-    const truth = fd(toi, 0.5);
-    expect(Math.abs(slopes(toi, 0.5).adjoint - truth)).toBeLessThan(1e-6);
-    expect(truth).toBeCloseTo(0.17773, 4);
-    const naiveSlope = slopes(naive, 0.5).adjoint;
+    // gradient matches it to 1e-6. Throwing a little upwards makes the ball land later, so it has
+    // less time to rise again before step 10 and ends lower, nearer the target below it (y_10 = 1.77
+    // > 1.5): dφ/dvy = -0.219. The naive step keeps the whole step's position (below the floor) and
+    // only flips the velocity, so raising vy raises the ball after the bounce too, away from the
+    // target: dφ/dvy = +0.165, the wrong sign.
+    const truth = fd(toi, 0);
+    expect(Math.abs(slopes(toi, 0).adjoint - truth)).toBeLessThan(1e-6);
+    expect(truth).toBeCloseTo(-0.21937, 4);
+    const naiveSlope = slopes(naive, 0).adjoint;
     expect(Math.abs(naiveSlope - truth)).toBeGreaterThan(1e-2);
     expect(Math.sign(naiveSlope)).toBe(-Math.sign(truth));
   });
 });
 
-describe('energy and the exact motion (e = 1, no drag, no god force)', () => {
+describe('energy (e = 1, no drag, no god force)', () => {
   const dt = 0.05,
     g = 9.8,
     n = 400;
@@ -535,31 +539,41 @@ describe('energy and the exact motion (e = 1, no drag, no god force)', () => {
     m.simulateSweep(x, 0, n, new Float64Array(2), 0, 0);
     return { x, m };
   };
-  // The Euler state's v is the step's mean velocity; the true velocity at the step's start is
-  // v - ½ dt A = (vx, vy + ½ g dt), and E = ½ |u|² + g y is the motion's energy per unit mass.
   const energy = (x: Float64Array, i: number): number =>
-    0.5 * (x[4 * i + 2]! ** 2 + (x[4 * i + 3]! + 0.5 * g * dt) ** 2) + g * x[4 * i + 1]!;
+    0.5 * (x[4 * i + 2]! ** 2 + x[4 * i + 3]! ** 2) + g * x[4 * i + 1]!;
 
-  test('time of impact conserves it to round-off across floor and wall bounces', () => {
+  test('time of impact: a bounce adds nothing to explicit Euler’s own drift, to round-off', () => {
+    // A stretch of length h changes E = ½|v|² + g y by exactly ½ g² h² (Δ½v_y² = -g h v_y + ½ g² h²,
+    // Δ g y = g h v_y); an elastic impact keeps |v| at the surface. So over step i, with its impacts
+    // at times t_1 < t_2 < ... (from the contacts), E_{i+1} - E_i = ½ g² Σ h_k² over its stretches.
     const { x, m } = run('toi');
     const contacts = m.contacts!(x, new Float64Array(2), 0, 0, n);
     expect(contacts.filter((c) => c.surface === 'floor').length).toBeGreaterThanOrEqual(5);
     expect(contacts.filter((c) => c.surface !== 'floor').length).toBeGreaterThanOrEqual(3);
-    const e0 = energy(x, 0);
-    for (let i = 1; i <= n; i++) expect(Math.abs(energy(x, i) - e0)).toBeLessThan(1e-11 * e0);
-    // The floor bounces are the exact elastic motion's: equally spaced in time, 2 u_n / g apart.
-    const floorTimes = contacts.filter((c) => c.surface === 'floor').map((c) => (c.step + c.fraction) * dt);
-    const un = Math.sqrt(2 * (e0 - 0.5 * 2.3 ** 2)); // impact speed from the energy at y = 0
-    for (let k = 1; k < floorTimes.length; k++)
-      expect(floorTimes[k]! - floorTimes[k - 1]!).toBeCloseTo((2 * un) / g, 10);
+    let bounceSteps = 0;
+    for (let i = 0; i < n; i++) {
+      const times = contacts.filter((c) => c.step === i).map((c) => c.fraction * dt);
+      if (times.length > 0) bounceSteps++;
+      let drift = 0,
+        t0 = 0;
+      for (const t of [...times, dt]) {
+        drift += 0.5 * g * g * (t - t0) ** 2;
+        t0 = t;
+      }
+      const e0 = energy(x, 0);
+      expect(Math.abs(energy(x, i + 1) - energy(x, i) - drift)).toBeLessThan(1e-12 * e0);
+    }
+    expect(bounceSteps).toBeGreaterThanOrEqual(8);
   });
 
-  test('the naive mode does not: each floor bounce changes the energy', () => {
-    const { x } = run('naive');
-    const e0 = energy(x, 0);
-    let worst = 0;
-    for (let i = 1; i <= n; i++) worst = Math.max(worst, Math.abs(energy(x, i) - e0) / e0);
-    expect(worst).toBeGreaterThan(1e-2);
+  test('naive: every floor bounce ends the step below the floor', () => {
+    const { x, m } = run('naive');
+    const floorSteps = m.contacts!(x, new Float64Array(2), 0, 0, n).filter((c) => c.surface === 'floor');
+    expect(floorSteps.length).toBeGreaterThanOrEqual(5);
+    for (const c of floorSteps) expect(x[4 * (c.step + 1) + 1]!).toBeLessThan(0);
+    // ... while time of impact never leaves the free side.
+    const toi = run('toi').x;
+    for (let i = 0; i <= n; i++) expect(toi[4 * i + 1]!).toBeGreaterThanOrEqual(0);
   });
 });
 
@@ -576,19 +590,22 @@ describe('contacts and resting', () => {
     expect(x[4 * n]!).toBeCloseTo(5, 10);
   });
 
-  test('many small bounces in one step stop at MAX_CONTACTS and rest', () => {
-    const m = compile(1, { restitution: 0.5 });
-    const out = m.step(
-      new Float64Array(8),
-      4,
-      Float64Array.of(0, 0.01, 0, -5.4, 0, 0),
-      0,
-      new Float64Array(2),
-      0,
-    );
-    expect(out[5]).toBeGreaterThanOrEqual(0);
-    const x = Float64Array.of(0, 0.01, 0, -5.4, ...out.subarray(4));
-    expect(m.contacts!(x, new Float64Array(2), 0, 0, 1).length).toBe(MAX_CONTACTS);
+  test('a corner: floor and wall in one step, and the ball never leaves the box', () => {
+    const m = compile(0.2, { restitution: 0.9, walls: 'both', leftWall: 0, rightWall: 1 });
+    const n = 200;
+    const x = new Float64Array(4 * (n + 1));
+    x.set([0.5, 0.5, 7, -3]);
+    m.simulateSweep(x, 0, n, new Float64Array(2), 0, 0);
+    for (let i = 0; i <= n; i++) {
+      expect(x[4 * i]!).toBeGreaterThanOrEqual(0);
+      expect(x[4 * i]!).toBeLessThanOrEqual(1);
+      expect(x[4 * i + 1]!).toBeGreaterThanOrEqual(0);
+    }
+    const perStep = new Map<number, number>();
+    for (const c of m.contacts!(x, new Float64Array(2), 0, 0, n))
+      perStep.set(c.step, (perStep.get(c.step) ?? 0) + 1);
+    expect(Math.max(...perStep.values())).toBeGreaterThanOrEqual(2);
+    expect(Math.max(...perStep.values())).toBeLessThanOrEqual(MAX_CONTACTS);
   });
 
   test('the ledge is a solid block on the floor: its top, its sides, and the floor beside it', () => {

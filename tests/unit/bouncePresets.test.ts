@@ -82,11 +82,17 @@ describe('the bouncing ball presets', () => {
 
 describe('the core on the bouncing ball (Problem over the Model)', () => {
   test('forward sensitivities = adjoint to 1e-10 and = central FD to 1e-6 on every preset, at its guess and its answer', () => {
+    let checked = 0;
     for (const preset of BOUNCE_PRESETS) {
       const s = preset.scenario();
       const p = new Problem(s);
       const answer = runToStop(createOptimizer(p, p.initialControls(), s.optimizer)).controls;
       for (const u of [p.initialControls(), answer]) {
+        // Not where an impact sits on a step boundary: φ has a kink there (the egg's optimum does).
+        p.value(u);
+        const contacts = p.model.contacts!(p.x, p.inputs, p.inputOffset, p.inputStride, p.steps);
+        if (contacts.some((c) => c.fraction < 1e-9 || c.fraction > 1 - 1e-9)) continue;
+        checked++;
         const gf = new Float64Array(p.nu),
           ga = new Float64Array(p.nu),
           gd = new Float64Array(p.nu);
@@ -100,5 +106,6 @@ describe('the core on the bouncing ball (Problem over the Model)', () => {
         }
       }
     }
+    expect(checked).toBeGreaterThanOrEqual(5);
   });
 });

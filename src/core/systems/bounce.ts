@@ -6,52 +6,49 @@
  * State  x = [x, y, vx, vy]   (m, m, m/s, m/s), nx = 4, flat stride 4 (as the point mass).
  * Input  a = [ax, ay]         (m/s²), the per-step god force, na = 2.
  *
- * ## Free flight: the lecture's explicit Euler step, read as exact motion
- *   A   = [ax, ay - g] - c |v - w| (v - w)      the step's acceleration, evaluated once at the start
- *   p'  = p + dt v                              (position advances with the OLD velocity)
- *   v'  = v + dt A
- * With A constant over the step this is the exact motion p(t) = p + u0 t + ½ A t², t ∈ [0, dt], of a
- * ball whose true velocity at the start is u0 = v - ½ dt A: indeed p(dt) = p + dt v. The state's v is
- * the step's mean velocity (the velocity at its middle), and v' = u(dt) + ½ dt A closes the loop
- * (u(dt) = u0 + dt A gives v' = v + dt A). So the Euler positions lie exactly on the parabola the
- * step's constant acceleration traces, and the TOI step below continues that parabola through a bounce.
+ * ## Free flight: the lecture's explicit Euler step
+ *   A   = [ax, ay - g] - c |v - w| (v - w)      the acceleration, at the velocity the stretch starts with
+ *   p'  = p + h v                               (position advances with the OLD velocity)
+ *   v'  = v + h A                               over a stretch of length h (h = dt without contacts)
+ * With c = 0 and a = 0 this is the lecture's x_{i+1} = x_i + [xdot dt, ydot dt, 0, -g dt].
  *
  * ## Time of impact ('toi')
  * A surface is a line n·p = s with the free side n·p > s (floor: y = floor; left wall x = left;
  * right wall x = right, n = -x̂; the ledge is a solid block standing on the floor, x in [left,
  * left + width] up to y = height: its top y = height over that span, and its two sides x = left and
- * x = left + width over [floor, height]).
- * Along the step's parabola f(t) = n·p(t) - s = f0 + (n·u) t + ½ (n·A) t². The impact is the first
- * root t_c in [0, h) with f'(t_c) = n·u(t_c) < 0 (moving in); h is the time left in the step. There:
- *   p_c = p + u t_c + ½ A t_c²        (its normal coordinate set to s exactly)
- *   u_c = u + A t_c                   the velocity at impact
- *   u+  = C(u_c): normal  u_n+ = -e u_n ;   tangential (friction, below)
- * and the parabola continues from (p_c, u+) for the rest h - t_c of the step, which may hold further
- * contacts (a corner, a second bounce; at most MAX_CONTACTS per step). The step ends with
- * p' = p(h), v' = u(h) + ½ dt A. The fraction of the step at impact is τ = t_c / dt (summed times for
- * later contacts). With e = 1, no drag and no god force the positions are exact samples of the
- * elastic bouncing parabola, and the energy ½ |v - ½ dt A|² + g y is conserved to round-off.
+ * x = left + width over [floor, height]). Within a stretch the position moves on the straight line
+ * p + t v (old velocity), so it reaches the surface at the root of n·(p + t v) = s:
+ *   t_c = (s - n·p) / (n·v),   for n·v < 0 (moving in) and 0 <= t_c < h;   τ = t_c / dt
+ * The step is split there into two explicit Euler stretches with the impact between them:
+ *   p_c = p + t_c v                   (its normal coordinate set to s exactly)
+ *   v_c = v + t_c A                   the velocity at impact
+ *   v+  = C(v_c): normal  v_n+ = -e v_n (when v_c still moves in; else unchanged: it only touched);
+ *                 tangential by friction (below)
+ * and a new stretch of length h - t_c starts from (p_c, v+) with A re-evaluated at v+ (drag acts
+ * against the new velocity). It may hold further contacts (a corner; at most MAX_CONTACTS per step).
+ * After a reflection the ball moves out of (or along) the surface, so the straight stretch never
+ * crosses it again: no step ends inside a surface, and a ball with e = 0 comes to rest on the floor
+ * by itself (each step: touch at t = 0, lose the normal velocity, slide).
+ * An impact moving from the end of one step (τ -> 1) to the start of the next (τ -> 0) gives the same
+ * trajectory both ways, so the trajectory is continuous there even with per-step god forces.
+ * Energy: with e = 1, no drag and no god force, a stretch of length h changes ½|v|² + g y by exactly
+ * ½ g² h² (explicit Euler's own drift) and the impact by nothing, to round-off (a unit test).
  *
- * Derivatives (tangent; the adjoint is its transpose, in reverse): the impact time moves with the
- * state by the implicit function theorem on f(t_c) = 0:
- *   dt_c = -(dp_n + t_c du_n + ½ t_c² dA_n) / u_c,n
- *   dp_c = dp + t_c du + ½ t_c² dA + u_c dt_c     (its normal part is 0 by construction)
- *   du_c = du + t_c dA + A dt_c,    du+ = (dC/du_c) du_c,    dh = -dt_c
- * and the final free stretch of length h: dp' = dp + h du + (u + A h) dh + ½ h² dA,
- * du' = du + h dA + A dh; at the start du0 = dv - ½ dt dA, dA = da + D dv (D the drag Jacobian, as
- * the point mass's). dτ/da enters through dA (a god force bends the parabola, moving the impact).
+ * Derivatives (tangent; the adjoint is its transpose, in reverse). The impact time moves with the
+ * state by the implicit function theorem on n·p(t_c) = s:
+ *   dt_c = -(dp_n + t_c dv_n) / v_n      (dτ/dx; dτ/da = 0 for a step's first impact, since the
+ *                                          path p + t v does not depend on a; later impacts of the
+ *                                          step depend on a through v+)
+ *   dp_c = dp + t_c dv + v dt_c           (its normal part is 0 by construction)
+ *   dv_c = dv + t_c dA + A dt_c,   dv+ = (dC/dv_c) dv_c,   dh' = dh - dt_c
+ * a stretch without impact: dp' = dp + h dv + v dh, dv' = dv + h dA + A dh; and dA = da + D dv with
+ * D = -c (|r| I + r rᵀ / |r|) the drag Jacobian at the stretch's velocity (0 at r = 0, its limit).
  *
  * ## Friction at impact (Coulomb's law for the impulse)
  * The normal impulse per unit mass is j = (1 + e) |u_n|. Friction opposes the tangential velocity u_t
  * with an impulse at most μ j: sliding, when |u_t| > μ j, u_t+ = u_t - sgn(u_t) μ j; sticking
  * otherwise, u_t+ = 0. Each case is linear in u_c, so C is differentiable away from the switch
  * |u_t| = μ (1 + e) |u_n| and from u_t = 0 (a contact change, like a bounce appearing).
- *
- * ## Resting contact
- * When the normal velocity after an impact is 0 (e = 0) while the acceleration presses the ball into
- * the surface (or after MAX_CONTACTS impacts in one step, the Zeno limit of small e), the ball slides
- * along that surface for the rest of the step: normal position and velocity held, tangential motion
- * as free flight. Other surfaces are not looked at during that stretch (the next step does again).
  *
  * ## Naive ('naive'), what many simulators do
  * The free Euler step, then at its end, for each surface the ball has passed while moving in, the
@@ -86,18 +83,29 @@ export const SURFACE_NAMES: readonly string[] = [
 const isVertical = (surf: number): boolean =>
   surf === LEFT_WALL || surf === RIGHT_WALL || surf >= LEDGE_LEFT_SIDE;
 
-/** Tape layout: one record of TAPE_STRIDE numbers per contact of the step being replayed. */
-const T = 0, // time since the last contact (or the step's start), s
-  T_ABS = 1, // time since the step's start, s
-  AXIS = 2, // the normal's axis: 0 (x, walls) or 1 (y, floor and ledge)
-  UCX = 3, // velocity at impact, before the reflection, m/s
-  UCY = 4,
-  JTN = 5, // d u_t+ / d u_n of the reflection (friction while sliding)
-  JTT = 6, // d u_t+ / d u_t: 1 sliding, 0 sticking
-  SURF = 7, // surface code
-  QCX = 8, // where, m
-  QCY = 9;
-const TAPE_STRIDE = 10;
+/**
+ * Tape layout: one record of TAPE_STRIDE numbers per contact of the step being replayed, describing
+ * the stretch that ends at that contact and the contact itself.
+ */
+const T = 0, // the stretch's length: time from its start to the impact, s
+  T_ABS = 1, // time of the impact since the step's start, s
+  AXIS = 2, // the normal's axis: 0 (x: walls, the ledge's sides) or 1 (y: floor, the ledge's top)
+  VX = 3, // the stretch's velocity, m/s
+  VY = 4,
+  AX = 5, // the stretch's acceleration, m/s²
+  AY = 6,
+  DXX = 7, // the drag Jacobian dA/dv at the stretch's velocity, 1/s
+  DXY = 8,
+  DYY = 9,
+  UCX = 10, // velocity at impact, before the reflection, m/s
+  UCY = 11,
+  JNN = 12, // d v_n+ / d v_n: -e, or 1 when the ball only touched (already moving out)
+  JTN = 13, // d v_t+ / d v_n of the reflection (friction while sliding)
+  JTT = 14, // d v_t+ / d v_t: 1 sliding (or no friction), 0 sticking
+  SURF = 15, // surface code
+  QCX = 16, // where, m
+  QCY = 17;
+const TAPE_STRIDE = 18;
 
 /** The parameter table (docs, validation, the app's fields and the CLI's flags are made from it). */
 export const BOUNCE_PARAMS: readonly ParamSpec[] = [
@@ -332,31 +340,6 @@ function settingsFrom(dt: number, values: ParamValues): BounceSettings {
   };
 }
 
-/**
- * The first time t in [0, h) at which f(t) = f0 + f1 t + ½ f2 t² crosses zero downwards (f'(t) < 0),
- * or -1 when there is none; -2 when the ball rests on the surface (f0 = f1 = 0 and f2 < 0: pressed
- * into it with no normal velocity). A parabola crosses downwards at most once. Roots by the stable
- * quadratic formula (no cancellation): q = -(f1 + sgn(f1) √(f1² - 2 f2 f0)) / 2, t = 2q / f2, f0 / q.
- */
-function downwardRoot(f0: number, f1: number, f2: number, h: number): number {
-  if (f2 === 0) {
-    if (f1 >= 0) return -1;
-    const t = -f0 / f1;
-    return t >= 0 && t < h ? t : -1;
-  }
-  const disc = f1 * f1 - 2 * f2 * f0;
-  if (disc < 0) return -1;
-  const q = -0.5 * (f1 + (f1 >= 0 ? Math.sqrt(disc) : -Math.sqrt(disc)));
-  if (q === 0) return f0 === 0 && f2 < 0 ? -2 : -1; // double root at 0: touching
-  const r1 = (2 * q) / f2,
-    r2 = f0 / q;
-  const lo = r1 < r2 ? r1 : r2,
-    hi = r1 < r2 ? r2 : r1;
-  if (lo >= 0 && lo < h && f1 + f2 * lo < 0) return lo;
-  if (hi >= 0 && hi < h && f1 + f2 * hi < 0) return hi;
-  return -1;
-}
-
 /** A compiled bouncing ball: parameters in fields, one contact tape, the kernels. */
 export class BouncingBall implements Model {
   readonly nx = 4;
@@ -385,22 +368,20 @@ export class BouncingBall implements Model {
   readonly ledgeRight: number;
 
   // The replayed step, written by `replay` and read by the derivative kernels (reused, never shared
-  // across calls). The tape holds the step's contacts; the rest describes its last free stretch.
+  // across calls). The tape holds the step's contacts; the fields below its last stretch.
   private readonly tape = new Float64Array(TAPE_STRIDE * MAX_CONTACTS);
   /** Contacts in the replayed step. */
   private nContacts = 0;
-  /** The resting axis (0 x, 1 y) of the last stretch, or -1 when it is free flight. */
-  private restAxis = -1;
-  /** The step's acceleration A (m/s²) and drag Jacobian D = dA/dv (symmetric, 1/s). */
+  /** The current stretch's acceleration A (m/s²) and drag Jacobian D = dA/dv (symmetric, 1/s). */
   private accX = 0;
   private accY = 0;
   private dXX = 0;
   private dXY = 0;
   private dYY = 0;
-  /** The last stretch: its length (s) and the velocity at its start (m/s). */
+  /** The last stretch: its length (s) and velocity (m/s). */
   private lastH = 0;
-  private lastUX = 0;
-  private lastUY = 0;
+  private lastVX = 0;
+  private lastVY = 0;
   /** The replayed step's result [x', y', vx', vy']. */
   private readonly next = new Float64Array(4);
 
@@ -471,34 +452,45 @@ export class BouncingBall implements Model {
     this.dYY = dYY;
   }
 
-  /** The reflection C at a contact with normal axis `axis`, into the tape record at r (see header). */
-  private reflect(r: number, axis: number, ux: number, uy: number): void {
+  /**
+   * The reflection C at a contact with normal axis `axis` and normal sign `sign` (+1: the free side is
+   * towards +axis), of the velocity (vx, vy) at impact: the Jacobian into the tape record at r and the
+   * velocity after into lastVX, lastVY (see the header).
+   */
+  private reflect(r: number, axis: number, sign: number, vx: number, vy: number): void {
     const tape = this.tape;
     const e = this.restitution,
       mu = this.friction;
-    const un = axis === 0 ? ux : uy;
-    let ut = axis === 0 ? uy : ux;
-    let jtn = 0,
+    const vn = axis === 0 ? vx : vy;
+    let vt = axis === 0 ? vy : vx;
+    let jnn = -e,
+      jtn = 0,
       jtt = 1;
-    if (mu !== 0) {
-      const limit = mu * (1 + e) * Math.abs(un);
-      if (Math.abs(ut) > limit) {
-        const sgnT = ut > 0 ? 1 : -1;
-        ut -= sgnT * limit;
-        jtn = -sgnT * mu * (1 + e) * (un > 0 ? 1 : -1);
+    let vnAfter = -e * vn;
+    if (sign * vn >= 0) {
+      // Already moving out (the acceleration turned it before the impact): it only touched.
+      jnn = 1;
+      vnAfter = vn;
+    } else if (mu !== 0) {
+      const limit = mu * (1 + e) * Math.abs(vn);
+      if (Math.abs(vt) > limit) {
+        const sgnT = vt > 0 ? 1 : -1;
+        vt -= sgnT * limit;
+        jtn = -sgnT * mu * (1 + e) * (vn > 0 ? 1 : -1);
       } else {
-        ut = 0;
+        vt = 0;
         jtt = 0;
       }
     }
+    tape[r + JNN] = jnn;
     tape[r + JTN] = jtn;
     tape[r + JTT] = jtt;
     if (axis === 0) {
-      this.lastUX = -e * un;
-      this.lastUY = ut;
+      this.lastVX = vnAfter;
+      this.lastVY = vt;
     } else {
-      this.lastUX = ut;
-      this.lastUY = -e * un;
+      this.lastVX = vt;
+      this.lastVY = vnAfter;
     }
   }
 
@@ -508,142 +500,124 @@ export class BouncingBall implements Model {
    */
   private replay(px: number, py: number, vx: number, vy: number, ax: number, ay: number): void {
     this.acceleration(vx, vy, ax, ay);
-    if (this.toi) this.replayToi(px, py, vx, vy);
+    if (this.toi) this.replayToi(px, py, vx, vy, ax, ay);
     else this.replayNaive(px, py, vx, vy);
   }
 
-  private replayToi(px: number, py: number, vx: number, vy: number): void {
-    const dt = this.dt,
-      accX = this.accX,
-      accY = this.accY;
+  /**
+   * The time t in [0, h) at which the line f0 + f1 t (f = signed distance to a surface, positive on
+   * its free side) reaches 0 moving in (f1 < 0), or -1. A ball on the surface moving in (f0 = 0) hits
+   * at t = 0; one already past it (f0 < 0, only by round-off or a start inside) is not stopped.
+   */
+  private static crossing(f0: number, f1: number, h: number): number {
+    if (f1 >= 0 || f0 < 0) return -1;
+    const t = -f0 / f1;
+    return t < h ? t : -1;
+  }
+
+  private replayToi(px: number, py: number, vx: number, vy: number, ax: number, ay: number): void {
     const tape = this.tape;
-    // The true velocity at the step's start: v is the step's mean velocity.
-    let ux = vx - 0.5 * dt * accX,
-      uy = vy - 0.5 * dt * accY;
     let qx = px,
       qy = py;
-    let h = dt,
+    let h = this.dt,
       elapsed = 0,
-      n = 0,
-      rest = -1;
-    for (;;) {
-      // The earliest downward crossing of any surface within the time left (a rest counts as t = 0;
-      // on a tie the surface looked at first wins).
+      n = 0;
+    while (n < MAX_CONTACTS) {
+      // The earliest surface the stretch q + t v reaches within the time left (on a tie, the first).
       let best = h,
-        surf = -1;
-      let t = downwardRoot(qy - this.floor, uy, accY, h);
-      if (t !== -1) {
-        best = t === -2 ? 0 : t;
-        surf = t === -2 ? -2 - FLOOR : FLOOR;
+        surf = -1,
+        t = BouncingBall.crossing(qy - this.floor, vy, h);
+      if (t >= 0) {
+        best = t;
+        surf = FLOOR;
       }
       if (this.hasLedge) {
-        t = downwardRoot(qy - this.ledgeHeight, uy, accY, h);
-        const tc = t === -2 ? 0 : t;
-        if (t !== -1 && (tc < best || surf === -1)) {
-          const xc = qx + ux * tc + 0.5 * accX * tc * tc;
+        t = BouncingBall.crossing(qy - this.ledgeHeight, vy, h);
+        if (t >= 0 && t < best) {
+          const xc = qx + t * vx;
           if (xc >= this.ledgeLeft && xc <= this.ledgeRight) {
-            best = tc;
-            surf = t === -2 ? -2 - LEDGE : LEDGE;
+            best = t;
+            surf = LEDGE;
           }
         }
-      }
-      if (this.hasLedge) {
-        // The block's sides: x = left from the left (f = left - x), x = right from the right, over
-        // heights floor..top at the moment of contact.
+        // Its sides, over heights floor..top at the moment of contact.
         for (let side = LEDGE_LEFT_SIDE; side <= LEDGE_RIGHT_SIDE; side++) {
           t =
             side === LEDGE_LEFT_SIDE
-              ? downwardRoot(this.ledgeLeft - qx, -ux, -accX, h)
-              : downwardRoot(qx - this.ledgeRight, ux, accX, h);
-          const tc = t === -2 ? 0 : t;
-          if (t !== -1 && (tc < best || surf === -1)) {
-            const yc = qy + uy * tc + 0.5 * accY * tc * tc;
+              ? BouncingBall.crossing(this.ledgeLeft - qx, -vx, h)
+              : BouncingBall.crossing(qx - this.ledgeRight, vx, h);
+          if (t >= 0 && t < best) {
+            const yc = qy + t * vy;
             if (yc >= this.floor && yc <= this.ledgeHeight) {
-              best = tc;
-              surf = t === -2 ? -2 - side : side;
+              best = t;
+              surf = side;
             }
           }
         }
       }
       if (this.hasLeftWall) {
-        t = downwardRoot(qx - this.leftWall, ux, accX, h);
-        const tc = t === -2 ? 0 : t;
-        if (t !== -1 && (tc < best || surf === -1)) {
-          best = tc;
-          surf = t === -2 ? -2 - LEFT_WALL : LEFT_WALL;
+        t = BouncingBall.crossing(qx - this.leftWall, vx, h);
+        if (t >= 0 && t < best) {
+          best = t;
+          surf = LEFT_WALL;
         }
       }
       if (this.hasRightWall) {
-        t = downwardRoot(this.rightWall - qx, -ux, -accX, h);
-        const tc = t === -2 ? 0 : t;
-        if (t !== -1 && (tc < best || surf === -1)) {
-          best = tc;
-          surf = t === -2 ? -2 - RIGHT_WALL : RIGHT_WALL;
+        t = BouncingBall.crossing(this.rightWall - qx, -vx, h);
+        if (t >= 0 && t < best) {
+          best = t;
+          surf = RIGHT_WALL;
         }
       }
       if (surf === -1) break;
-      if (surf <= -2) {
-        // Resting on a surface: no normal velocity, pressed into it.
-        rest = isVertical(-2 - surf) ? 0 : 1;
-        break;
-      }
       const axis = isVertical(surf) ? 0 : 1;
-      if (n === MAX_CONTACTS) {
-        rest = axis;
-        break;
-      }
+      const sign = surf === RIGHT_WALL || surf === LEDGE_LEFT_SIDE ? -1 : 1;
       const r = TAPE_STRIDE * n;
       const tc = best;
-      qx += ux * tc + 0.5 * accX * tc * tc;
-      qy += uy * tc + 0.5 * accY * tc * tc;
+      tape[r + T] = tc;
+      tape[r + VX] = vx;
+      tape[r + VY] = vy;
+      tape[r + AX] = this.accX;
+      tape[r + AY] = this.accY;
+      tape[r + DXX] = this.dXX;
+      tape[r + DXY] = this.dXY;
+      tape[r + DYY] = this.dYY;
+      // The first stretch: to the impact, position with the old velocity.
+      qx += tc * vx;
+      qy += tc * vy;
       if (surf === FLOOR) qy = this.floor;
       else if (surf === LEDGE) qy = this.ledgeHeight;
       else if (surf === LEFT_WALL) qx = this.leftWall;
       else if (surf === RIGHT_WALL) qx = this.rightWall;
       else if (surf === LEDGE_LEFT_SIDE) qx = this.ledgeLeft;
       else qx = this.ledgeRight;
-      ux += accX * tc;
-      uy += accY * tc;
+      const ucx = vx + tc * this.accX,
+        ucy = vy + tc * this.accY;
       elapsed += tc;
       h -= tc;
-      tape[r + T] = tc;
       tape[r + T_ABS] = elapsed;
       tape[r + AXIS] = axis;
-      tape[r + UCX] = ux;
-      tape[r + UCY] = uy;
+      tape[r + UCX] = ucx;
+      tape[r + UCY] = ucy;
       tape[r + SURF] = surf;
       tape[r + QCX] = qx;
       tape[r + QCY] = qy;
-      this.reflect(r, axis, ux, uy);
-      ux = this.lastUX;
-      uy = this.lastUY;
+      this.reflect(r, axis, sign, ucx, ucy);
+      vx = this.lastVX;
+      vy = this.lastVY;
+      // The next stretch starts with the reflected velocity: drag acts against it.
+      this.acceleration(vx, vy, ax, ay);
       n++;
-      if (h <= 0) break;
     }
     this.nContacts = n;
-    this.restAxis = rest;
     this.lastH = h;
-    this.lastUX = ux;
-    this.lastUY = uy;
+    this.lastVX = vx;
+    this.lastVY = vy;
     const next = this.next;
-    if (rest === 0) {
-      next[0] = qx;
-      next[1] = qy + uy * h + 0.5 * accY * h * h;
-      ux = 0;
-      uy += accY * h;
-    } else if (rest === 1) {
-      next[0] = qx + ux * h + 0.5 * accX * h * h;
-      next[1] = qy;
-      ux += accX * h;
-      uy = 0;
-    } else {
-      next[0] = qx + ux * h + 0.5 * accX * h * h;
-      next[1] = qy + uy * h + 0.5 * accY * h * h;
-      ux += accX * h;
-      uy += accY * h;
-    }
-    next[2] = ux + 0.5 * dt * accX;
-    next[3] = uy + 0.5 * dt * accY;
+    next[0] = qx + h * vx;
+    next[1] = qy + h * vy;
+    next[2] = vx + h * this.accX;
+    next[3] = vy + h * this.accY;
   }
 
   private replayNaive(px: number, py: number, vx: number, vy: number): void {
@@ -681,13 +655,12 @@ export class BouncingBall implements Model {
       tape[r + SURF] = surf;
       tape[r + QCX] = nx;
       tape[r + QCY] = ny;
-      this.reflect(r, axis, ux, uy);
-      ux = this.lastUX;
-      uy = this.lastUY;
+      this.reflect(r, axis, surf === RIGHT_WALL || surf === LEDGE_LEFT_SIDE ? -1 : 1, ux, uy);
+      ux = this.lastVX;
+      uy = this.lastVY;
       n++;
     }
     this.nContacts = n;
-    this.restAxis = -1;
     const next = this.next;
     next[0] = nx;
     next[1] = ny;
@@ -713,27 +686,28 @@ export class BouncingBall implements Model {
     day: number,
   ): void {
     const dt = this.dt,
-      e = this.restitution,
       accX = this.accX,
       accY = this.accY;
     const tape = this.tape;
-    const dAx = dax + this.dXX * dvx + this.dXY * dvy;
-    const dAy = day + this.dXY * dvx + this.dYY * dvy;
     const n = this.nContacts;
     if (!this.toi) {
+      // The free step, then the reflections at its end: dv' <- (dC) dv'.
+      const dAx = dax + this.dXX * dvx + this.dXY * dvy;
+      const dAy = day + this.dXY * dvx + this.dYY * dvy;
       let dux = dvx + dt * dAx,
         duy = dvy + dt * dAy;
       for (let k = 0; k < n; k++) {
         const r = TAPE_STRIDE * k;
-        const jtn = tape[r + JTN]!,
+        const jnn = tape[r + JNN]!,
+          jtn = tape[r + JTN]!,
           jtt = tape[r + JTT]!;
         if (tape[r + AXIS] === 0) {
           const dn = dux;
-          dux = -e * dn;
+          dux = jnn * dn;
           duy = jtt * duy + jtn * dn;
         } else {
           const dn = duy;
-          duy = -e * dn;
+          duy = jnn * dn;
           dux = jtt * dux + jtn * dn;
         }
       }
@@ -743,59 +717,54 @@ export class BouncingBall implements Model {
       out[o + 3] = duy;
       return;
     }
+    // Time of impact: the stretches and impacts of the tape, then the last stretch (fields).
     let dqx = dpx,
-      dqy = dpy;
-    let dux = dvx - 0.5 * dt * dAx,
-      duy = dvy - 0.5 * dt * dAy;
-    let dh = 0;
+      dqy = dpy,
+      dux = dvx,
+      duy = dvy,
+      dh = 0;
     for (let k = 0; k < n; k++) {
       const r = TAPE_STRIDE * k;
       const t = tape[r + T]!,
-        ucx = tape[r + UCX]!,
-        ucy = tape[r + UCY]!;
-      const jtn = tape[r + JTN]!,
+        vx = tape[r + VX]!,
+        vy = tape[r + VY]!,
+        sAx = tape[r + AX]!,
+        sAy = tape[r + AY]!;
+      // dA = da + D dv at the stretch's velocity
+      const dAx = dax + tape[r + DXX]! * dux + tape[r + DXY]! * duy;
+      const dAy = day + tape[r + DXY]! * dux + tape[r + DYY]! * duy;
+      const jnn = tape[r + JNN]!,
+        jtn = tape[r + JTN]!,
         jtt = tape[r + JTT]!;
-      const half = 0.5 * t * t;
       if (tape[r + AXIS] === 0) {
-        const dtc = -(dqx + t * dux + half * dAx) / ucx;
-        dqy += t * duy + half * dAy + ucy * dtc;
+        const dtc = -(dqx + t * dux) / vx;
+        dqy += t * duy + vy * dtc;
         dqx = 0;
-        const dn = dux + t * dAx + accX * dtc;
-        const dtan = duy + t * dAy + accY * dtc;
-        dux = -e * dn;
+        const dn = dux + t * dAx + sAx * dtc;
+        const dtan = duy + t * dAy + sAy * dtc;
+        dux = jnn * dn;
         duy = jtt * dtan + jtn * dn;
         dh -= dtc;
       } else {
-        const dtc = -(dqy + t * duy + half * dAy) / ucy;
-        dqx += t * dux + half * dAx + ucx * dtc;
+        const dtc = -(dqy + t * duy) / vy;
+        dqx += t * dux + vx * dtc;
         dqy = 0;
-        const dn = duy + t * dAy + accY * dtc;
-        const dtan = dux + t * dAx + accX * dtc;
-        duy = -e * dn;
+        const dn = duy + t * dAy + sAy * dtc;
+        const dtan = dux + t * dAx + sAx * dtc;
+        duy = jnn * dn;
         dux = jtt * dtan + jtn * dn;
         dh -= dtc;
       }
     }
     const h = this.lastH,
-      ux = this.lastUX,
-      uy = this.lastUY;
-    const half = 0.5 * h * h;
-    if (this.restAxis !== 0) {
-      dqx += h * dux + (ux + accX * h) * dh + half * dAx;
-      dux += h * dAx + accX * dh;
-    } else {
-      dux = 0;
-    }
-    if (this.restAxis !== 1) {
-      dqy += h * duy + (uy + accY * h) * dh + half * dAy;
-      duy += h * dAy + accY * dh;
-    } else {
-      duy = 0;
-    }
-    out[o] = dqx;
-    out[o + 1] = dqy;
-    out[o + 2] = dux + 0.5 * dt * dAx;
-    out[o + 3] = duy + 0.5 * dt * dAy;
+      vx = this.lastVX,
+      vy = this.lastVY;
+    const dAx = dax + this.dXX * dux + this.dXY * duy;
+    const dAy = day + this.dXY * dux + this.dYY * duy;
+    out[o] = dqx + h * dux + vx * dh;
+    out[o + 1] = dqy + h * duy + vy * dh;
+    out[o + 2] = dux + h * dAx + accX * dh;
+    out[o + 3] = duy + h * dAy + accY * dh;
   }
 
   /**
@@ -812,115 +781,95 @@ export class BouncingBall implements Model {
     lvx: number,
     lvy: number,
   ): void {
-    const dt = this.dt,
-      e = this.restitution,
-      accX = this.accX,
-      accY = this.accY;
     const tape = this.tape;
     const n = this.nContacts;
-    // Adjoints of q (position), u (velocity) and A (acceleration) as the replay runs backwards.
+    // Adjoints of the position q, the velocity u and the input a as the replay runs backwards.
     let lqx = lpx,
       lqy = lpy,
-      lux: number,
-      luy: number,
-      lAx: number,
-      lAy: number;
+      lux = lvx,
+      luy = lvy,
+      lax: number,
+      lay: number;
     if (!this.toi) {
-      lux = lvx;
-      luy = lvy;
       for (let k = n - 1; k >= 0; k--) {
         const r = TAPE_STRIDE * k;
-        const jtn = tape[r + JTN]!,
+        const jnn = tape[r + JNN]!,
+          jtn = tape[r + JTN]!,
           jtt = tape[r + JTT]!;
         if (tape[r + AXIS] === 0) {
-          const ln = -e * lux + jtn * luy;
+          const ln = jnn * lux + jtn * luy;
           luy = jtt * luy;
           lux = ln;
         } else {
-          const ln = -e * luy + jtn * lux;
+          const ln = jnn * luy + jtn * lux;
           lux = jtt * lux;
           luy = ln;
         }
       }
-      // p' = p + dt v, u' = v + dt A
-      lAx = dt * lux;
-      lAy = dt * luy;
-      lux += dt * lqx;
-      luy += dt * lqy;
+      // p' = p + dt v, v' = v + dt A, dA = da + D dv (D symmetric)
+      const dt = this.dt;
+      lax = dt * lux;
+      lay = dt * luy;
+      lux += dt * lqx + this.dXX * lax + this.dXY * lay;
+      luy += dt * lqy + this.dXY * lax + this.dYY * lay;
     } else {
-      lux = lvx;
-      luy = lvy;
-      lAx = 0.5 * dt * lvx;
-      lAy = 0.5 * dt * lvy;
-      let lh = 0;
-      const h = this.lastH,
-        ux = this.lastUX,
-        uy = this.lastUY;
-      const half = 0.5 * h * h;
-      if (this.restAxis !== 0) {
-        lAx += half * lqx + h * lux;
-        lh += (ux + accX * h) * lqx + accX * lux;
-        lux += h * lqx;
-      } else {
-        lux = 0;
-      }
-      if (this.restAxis !== 1) {
-        lAy += half * lqy + h * luy;
-        lh += (uy + accY * h) * lqy + accY * luy;
-        luy += h * lqy;
-      } else {
-        luy = 0;
-      }
+      // The last stretch: dq' = dq + h dv + v dh, dv' = dv + h dA + A dh.
+      const h = this.lastH;
+      // (dh passes through each impact unchanged, dh' = dh - dt_c: its adjoint is one number.)
+      const lh = this.lastVX * lqx + this.lastVY * lqy + this.accX * lux + this.accY * luy;
+      lax = h * lux;
+      lay = h * luy;
+      lux += h * lqx + this.dXX * lax + this.dXY * lay;
+      luy += h * lqy + this.dXY * lax + this.dYY * lay;
       for (let k = n - 1; k >= 0; k--) {
         const r = TAPE_STRIDE * k;
         const t = tape[r + T]!,
-          ucx = tape[r + UCX]!,
-          ucy = tape[r + UCY]!;
-        const jtn = tape[r + JTN]!,
+          vx = tape[r + VX]!,
+          vy = tape[r + VY]!;
+        const jnn = tape[r + JNN]!,
+          jtn = tape[r + JTN]!,
           jtt = tape[r + JTT]!;
-        const halfT = 0.5 * t * t;
-        // u_c's adjoint from u+ = C(u_c); the zeroed normal position component passes nothing.
+        // dv+ = (dC) dv_c; the zeroed normal position component passes nothing back.
         let lcx: number, lcy: number;
         if (tape[r + AXIS] === 0) {
-          lcx = -e * lux + jtn * luy;
+          lcx = jnn * lux + jtn * luy;
           lcy = jtt * luy;
           lqx = 0;
         } else {
-          lcy = -e * luy + jtn * lux;
+          lcy = jnn * luy + jtn * lux;
           lcx = jtt * lux;
           lqy = 0;
         }
-        // dh' = dh - dt_c, dq_c = ... + u_c dt_c, du_c = ... + A dt_c
-        const lt = ucx * lqx + ucy * lqy + accX * lcx + accY * lcy - lh;
-        lAx += halfT * lqx + t * lcx;
-        lAy += halfT * lqy + t * lcy;
+        // dh' = dh - dt_c, dq_c = dq + t dv + v dt_c, dv_c = dv + t dA + A dt_c
+        const lt = vx * lqx + vy * lqy + tape[r + AX]! * lcx + tape[r + AY]! * lcy - lh;
+        const lAx = t * lcx,
+          lAy = t * lcy;
         lux = t * lqx + lcx;
         luy = t * lqy + lcy;
-        // dt_c = -(dq_n + t du_n + ½ t² dA_n) / u_c,n
+        // dt_c = -(dq_n + t dv_n) / v_n
         if (tape[r + AXIS] === 0) {
-          const c = -lt / ucx;
+          const c = -lt / vx;
           lqx += c;
           lux += t * c;
-          lAx += halfT * c;
         } else {
-          const c = -lt / ucy;
+          const c = -lt / vy;
           lqy += c;
           luy += t * c;
-          lAy += halfT * c;
         }
+        // dA = da + D dv at the stretch's velocity
+        lux += tape[r + DXX]! * lAx + tape[r + DXY]! * lAy;
+        luy += tape[r + DXY]! * lAx + tape[r + DYY]! * lAy;
+        lax += lAx;
+        lay += lAy;
       }
-      // u0 = v - ½ dt A
-      lAx -= 0.5 * dt * lux;
-      lAy -= 0.5 * dt * luy;
     }
-    // A = a + [0, -g] + drag(v): dA = da + D dv, D symmetric.
     outL[lo] = lqx;
     outL[lo + 1] = lqy;
-    outL[lo + 2] = lux + this.dXX * lAx + this.dXY * lAy;
-    outL[lo + 3] = luy + this.dXY * lAx + this.dYY * lAy;
+    outL[lo + 2] = lux;
+    outL[lo + 3] = luy;
     if (outA !== null) {
-      outA[oa] = lAx;
-      outA[oa + 1] = lAy;
+      outA[oa] = lax;
+      outA[oa + 1] = lay;
     }
   }
 

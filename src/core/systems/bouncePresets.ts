@@ -43,7 +43,7 @@ export function bankShotScenario(): Scenario {
     start: { position: [0, 4], velocity: [4, 0] },
     controls: 'initial-velocity',
     effort: 0,
-    keyframes: [{ step: 40, position: [11, 1.7], velocity: null, weight: 1 }],
+    keyframes: [{ step: 40, position: [11, 1.9], velocity: null, weight: 1 }],
     optimizer: { method: 'gauss-newton', stepSize: 0.01, momentum: 0.9, maxIterations: 200 },
     gradient: 'auto',
   };
