@@ -296,6 +296,8 @@ export class App {
         gradient: byId('readout-gradient'),
         gradientNorm: byId('readout-gradient-norm'),
         stop: byId('readout-stop'),
+        bounces: byId('readout-bounces'),
+        bouncesRow: byId('readout-bounces-row'),
         solver: byId('readout-solver'),
         banner: byId('banner'),
         bannerFix: byId<HTMLButtonElement>('banner-fix'),

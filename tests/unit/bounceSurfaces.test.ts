@@ -3,7 +3,7 @@
 // bounce summary.
 import { describe, expect, test } from 'vitest';
 import type { Contact } from '../../src/core/system.ts';
-import { bounceSummary, surfaceGeometry, surfaceTraces } from '../../src/ui/views/surfaces.ts';
+import { bounceSummary, bounceTrace, surfaceGeometry, surfaceTraces } from '../../src/ui/views/surfaces.ts';
 
 const bounceParams = {
   gravity: 9.8,
@@ -46,7 +46,14 @@ describe('surface geometry', () => {
     });
   });
 
-  test('the point mass declares none', () => {
+  test('the point mass declares none, and gets no surface traces', () => {
+    expect(
+      surfaceTraces(
+        surfaceGeometry({ gravity: 9.8, drag: 0, wind: [0, 0] }),
+        { x0: 0, x1: 1, y0: 0, y1: 1 },
+        2,
+      ),
+    ).toEqual([]);
     expect(surfaceGeometry({ gravity: 9.8, drag: 0, wind: [0, 0] })).toEqual({
       floor: null,
       leftWall: null,
@@ -58,12 +65,10 @@ describe('surface geometry', () => {
 
 describe('traces', () => {
   const view = { x0: 0, x1: 20, y0: -2, y1: 8 };
-  const traces = surfaceTraces(
-    surfaceGeometry(bounceParams),
-    [contact(14, 'floor', 5.5, -1), contact(31, 'ledge', 10, 2)],
-    view,
-    { edgeWidth: 2, marker: 12 },
-  );
+  const traces = [
+    ...surfaceTraces(surfaceGeometry(bounceParams), view, 2),
+    bounceTrace([contact(14, 'floor', 5.5, -1), contact(31, 'ledge', 10, 2)], 12),
+  ];
   const byName = (name: string) =>
     traces.find((t) => t.name === name) as { x: (number | null)[]; y: (number | null)[] };
 

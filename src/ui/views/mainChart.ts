@@ -51,6 +51,7 @@ import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View } from '../view.ts';
 import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
 import { addLessonTraces, lessonLayout } from './lessonTraces.ts';
+import { bounceTrace, surfaceGeometry, surfacePoints, surfaceTraces } from './surfaces.ts';
 
 /** Traces the ghost arcs share (each holds GHOST_COUNT / GHOST_TRACES arcs, oldest first). */
 const GHOST_TRACES = 3;
@@ -234,6 +235,8 @@ export class MainChart {
   private contentBox(): View {
     const s = this.store.scenario;
     const b = addPoint(this.targetBox(), s.start.position[0], s.start.position[1]);
+    // The floor under the start and the ledge (systems with surfaces, views/surfaces.ts).
+    for (const [x, y] of surfacePoints(surfaceGeometry(s.params), s.start.position[0])) addPoint(b, x, y);
     // While a cold run (a new scenario, a reset) has drawn nothing yet, the frame and the ghosts are
     // the previous problem's: their arcs must not size the new scenario's view.
     if (this.store.coldRunId !== -1) return b;
@@ -271,6 +274,9 @@ export class MainChart {
     const data: Data[] = [...this.ghostData(now)];
     const v = this.chooseView();
     const st = chartStyle(store.presenting);
+    // Floor, walls and ledge beneath everything else (views/surfaces.ts; none for the point mass).
+    const surfaces = surfaceTraces(surfaceGeometry(s.params), v, st.arcWidth - 1);
+    data.push(...surfaces);
 
     // Residuals: from the arc's point at step k to keyframe k's target.
     const rx: (number | null)[] = [];
@@ -313,6 +319,9 @@ export class MainChart {
       showlegend: false,
     });
 
+    // Each bounce of the shown trajectory, on the arc (systems with contacts).
+    const contacts = frame?.contacts ?? [];
+    if (surfaces.length > 0 || contacts.length > 0) data.push(bounceTrace(contacts, st.arcMarker + 6));
     data.push(this.forcesTrace());
     data.push(this.velocityTrace());
 

@@ -7,6 +7,7 @@
 import { divergenceAdvice, proposeStepSize } from '../../core/stepSize.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber, formatVector } from '../format.ts';
+import { bounceSummary, surfaceGeometry } from './surfaces.ts';
 
 export interface ReadoutElements {
   iteration: HTMLElement;
@@ -26,6 +27,9 @@ export interface ReadoutElements {
   gradientInfo?: HTMLElement;
   /** The live gradient check against the other methods. */
   gradientCheck?: HTMLElement;
+  /** The number of bounces (systems with contacts; its row is hidden for the others). */
+  bounces?: HTMLElement;
+  bouncesRow?: HTMLElement;
 }
 
 /** How the optimizers are named in the status line. */
@@ -113,6 +117,12 @@ export class Readout {
     for (const e of [el.controls, el.gradient])
       e.toggleAttribute('data-long', (e.textContent ?? '').length > 24);
     set(el.gradientNorm, formatNumber(f.gradientNorm, 6));
+    if (el.bounces && el.bouncesRow) {
+      const g = surfaceGeometry(store.scenario.params);
+      const shown = g.floor !== null || g.leftWall !== null || g.rightWall !== null || f.contacts.length > 0;
+      el.bouncesRow.hidden = !shown;
+      if (shown) set(el.bounces, bounceSummary(f.contacts));
+    }
 
     let status: string;
     if (store.workerStatus?.kind === 'stopped') status = 'Solver stopped (see the message at the top)';

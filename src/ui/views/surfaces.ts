@@ -59,16 +59,12 @@ export function bounceSummary(contacts: readonly Contact[], listed = 3): string 
 }
 
 /**
- * The traces: `surfaces` (solid regions and edges, beneath the arc) and `bounces` (a marker per
- * contact). The regions reach well past the view (its size again on each side), so panning and
- * refitting never show their ends.
+ * The surfaces' traces, drawn beneath the arc: `surfaces` (the solid regions), `surface edges` and
+ * `ledge` (its top, thicker). The regions reach well past the view (its size again on each side), so
+ * refitting never shows their ends. None when the parameters declare no surface.
  */
-export function surfaceTraces(
-  g: SurfaceGeometry,
-  contacts: readonly Contact[],
-  view: Box,
-  style: { edgeWidth: number; marker: number },
-): Data[] {
+export function surfaceTraces(g: SurfaceGeometry, view: Box, edgeWidth: number): Data[] {
+  if (g.floor === null && g.leftWall === null && g.rightWall === null && g.ledge === null) return [];
   const w = Math.max(view.x1 - view.x0, 1e-9),
     h = Math.max(view.y1 - view.y0, 1e-9);
   const left = view.x0 - w,
@@ -134,7 +130,7 @@ export function surfaceTraces(
       name: 'surface edges',
       x: ex,
       y: ey,
-      line: { color: SURFACE_COLORS.edge, width: style.edgeWidth },
+      line: { color: SURFACE_COLORS.edge, width: edgeWidth },
       hoverinfo: 'skip',
       showlegend: false,
     },
@@ -146,12 +142,17 @@ export function surfaceTraces(
       name: 'ledge',
       x: [g.ledge.x0, g.ledge.x1],
       y: [g.ledge.y, g.ledge.y],
-      line: { color: SURFACE_COLORS.edge, width: 2 * style.edgeWidth },
+      line: { color: SURFACE_COLORS.edge, width: 2 * edgeWidth },
       hovertemplate: `ledge top, y = ${g.ledge.y} m<extra></extra>`,
       showlegend: false,
     });
   }
-  traces.push({
+  return traces;
+}
+
+/** The `bounces` trace: a marker at each contact of the shown trajectory (drawn above the arc). */
+export function bounceTrace(contacts: readonly Contact[], marker: number): Data {
+  return {
     type: 'scatter',
     mode: 'markers',
     name: 'bounces',
@@ -160,13 +161,12 @@ export function surfaceTraces(
     customdata: contacts.map((c) => [c.surface, c.step, Math.round(c.fraction * 100)]),
     marker: {
       symbol: 'diamond',
-      size: style.marker,
+      size: marker,
       color: SURFACE_COLORS.bounce,
       line: { width: 1, color: '#ffffff' },
     },
     hovertemplate:
       'bounce on the %{customdata[0]}<br>in step %{customdata[1]} (at %{customdata[2]} % of it)<br>x = %{x:.4g} m, y = %{y:.4g} m<extra></extra>',
     showlegend: false,
-  });
-  return traces;
+  };
 }
