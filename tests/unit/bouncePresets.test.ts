@@ -74,9 +74,9 @@ describe('the bouncing ball presets', () => {
     const [tx, ty] = s.keyframes[0]!.position;
     // Within 10 cm of the cup's mouth (the effort weight buys a small miss) ...
     expect(Math.hypot(end[0]! - tx, end[1]! - ty)).toBeLessThan(0.1);
-    // ... moving down into it, within 2 degrees of the vertical, at about the keyframe's 5 m/s.
+    // ... moving down into it, within 2 degrees of the vertical, at about the keyframe's 6 m/s.
     expect((Math.atan2(Math.abs(end[2]!), -end[3]!) * 180) / Math.PI).toBeLessThan(2);
-    expect(Math.hypot(end[2]!, end[3]!)).toBeCloseTo(5, 0);
+    expect(Math.hypot(end[2]!, end[3]!)).toBeCloseTo(6, 0);
   });
 });
 
