@@ -2,8 +2,8 @@
  * Benchmark of the bouncing ball (`npm run bench`, issue 11): nanoseconds per timestep of one value +
  * gradient (simulate, then one adjoint sweep for the gradient by the initial velocity and every
  * per-step god force) through the System's kernels (src/core/systems/bounce.ts), beside a plain
- * hand-written loop doing the same arithmetic (time of impact on a floor: the step's parabola, its
- * downward root, the reflection, and the backward pass replaying each step). Goal: the kernels within
+ * hand-written loop doing the same arithmetic (time of impact on a floor: the step's straight stretch,
+ * the impact time, the reflection, and the backward pass replaying each step). Goal: the kernels within
  * 1.5x of the plain loop. Also the naive mode and the full scene (walls, ledge, drag, friction) for
  * scale. Prints figures, asserts nothing.
  *
@@ -121,131 +121,119 @@ function makeKernelRun(m: Model, n: number): () => void {
 
 /**
  * The same value + gradient written out by hand for a floor with time of impact (no drag, no
- * friction, no walls): per step A = a + [0, -g], u0 = v - ½ dt A, the floor's downward root on the
- * parabola, the reflection u_y <- -e u_y, the rest of the step; backwards each step is replayed into a
- * small tape and its adjoint taken (the statements of bounce.ts's adjoint, specialised to the floor).
+ * friction, no walls): per step the straight stretch p + t v to the floor, the impact time
+ * t = (floor - y) / v_y, the reflection v_y <- -e v_y of the velocity at impact, the rest of the step;
+ * backwards each step is replayed into a small tape and its adjoint taken (the statements of
+ * bounce.ts's adjoint, specialised to the floor). A step that cannot reach the floor is a plain Euler
+ * step both ways, as in the kernels' sweeps.
  */
 function makePlainRun(n: number): () => void {
   const x = new Float64Array(4 * (n + 1));
   const forces = forcesFor(n);
   const g = new Float64Array(2 + 2 * n);
   const tapeT = new Float64Array(MAX_CONTACTS);
-  const tapeUy = new Float64Array(MAX_CONTACTS);
+  const tapeVx = new Float64Array(MAX_CONTACTS);
+  const tapeVy = new Float64Array(MAX_CONTACTS);
+  const tapeJ = new Float64Array(MAX_CONTACTS);
   let nc = 0,
     lastH = 0,
-    lastUx = 0,
-    lastUy = 0,
-    rest = false;
+    lastVx = 0,
+    lastVy = 0;
   // One TOI step from x[o..] with force (ax, ay) into x[o + 4..] (when write), the contacts in the tape.
   const replay = (o: number, ax: number, ay: number, write: boolean): void => {
     const accY = ay - G;
     let qx = x[o]!,
-      qy = x[o + 1]!;
-    let ux = x[o + 2]! - 0.5 * DT * ax,
-      uy = x[o + 3]! - 0.5 * DT * accY;
+      qy = x[o + 1]!,
+      vx = x[o + 2]!,
+      vy = x[o + 3]!;
     let h = DT;
     nc = 0;
-    rest = false;
-    for (;;) {
+    while (nc < MAX_CONTACTS) {
       const f0 = qy - FLOOR;
-      let t = -1;
-      if (accY === 0) {
-        if (uy < 0) {
-          const r = -f0 / uy;
-          if (r >= 0 && r < h) t = r;
-        }
-      } else {
-        const disc = uy * uy - 2 * accY * f0;
-        if (disc >= 0) {
-          const q = -0.5 * (uy + (uy >= 0 ? Math.sqrt(disc) : -Math.sqrt(disc)));
-          if (q === 0) {
-            if (f0 === 0 && accY < 0) rest = true;
-          } else {
-            const r1 = (2 * q) / accY,
-              r2 = f0 / q;
-            const lo = r1 < r2 ? r1 : r2,
-              hi = r1 < r2 ? r2 : r1;
-            if (lo >= 0 && lo < h && uy + accY * lo < 0) t = lo;
-            else if (hi >= 0 && hi < h && uy + accY * hi < 0) t = hi;
-          }
-        }
-      }
-      if (rest || t < 0) break;
-      if (nc === MAX_CONTACTS) {
-        rest = true;
-        break;
-      }
-      qx += ux * t + 0.5 * ax * t * t;
-      qy = FLOOR;
-      ux += ax * t;
-      uy += accY * t;
+      if (vy >= 0 || f0 < 0) break;
+      const t = -f0 / vy;
+      if (t >= h) break;
       tapeT[nc] = t;
-      tapeUy[nc] = uy;
-      uy = -E * uy;
+      tapeVx[nc] = vx;
+      tapeVy[nc] = vy;
+      qx += t * vx;
+      qy = FLOOR;
+      vx += t * ax;
+      vy += t * accY;
+      const j = vy < 0 ? -E : 1; // reflect, or it only touched
+      tapeJ[nc] = j;
+      vy *= j;
       h -= t;
       nc++;
     }
     lastH = h;
-    lastUx = ux;
-    lastUy = uy;
+    lastVx = vx;
+    lastVy = vy;
     if (!write) return;
-    x[o + 4] = qx + ux * h + 0.5 * ax * h * h;
-    x[o + 5] = rest ? qy : qy + uy * h + 0.5 * accY * h * h;
-    x[o + 6] = ux + ax * h + 0.5 * DT * ax;
-    x[o + 7] = (rest ? 0 : uy + accY * h) + 0.5 * DT * accY;
+    x[o + 4] = qx + h * vx;
+    x[o + 5] = qy + h * vy;
+    x[o + 6] = vx + h * ax;
+    x[o + 7] = vy + h * accY;
+  };
+  /** Whether the step from x[o..] reaches the floor (the same test as replay's first stretch). */
+  const reaches = (o: number): boolean => {
+    const f0 = x[o + 1]! - FLOOR,
+      vy = x[o + 3]!;
+    return vy < 0 && f0 >= 0 && -f0 / vy < DT;
   };
   return () => {
     x.set(START);
-    for (let i = 0; i < n; i++) replay(4 * i, forces[2 * i]!, forces[2 * i + 1]!, true);
+    for (let i = 0; i < n; i++) {
+      const o = 4 * i;
+      if (reaches(o)) replay(o, forces[2 * i]!, forces[2 * i + 1]!, true);
+      else {
+        x[o + 4] = x[o]! + DT * x[o + 2]!;
+        x[o + 5] = x[o + 1]! + DT * x[o + 3]!;
+        x[o + 6] = x[o + 2]! + DT * forces[2 * i]!;
+        x[o + 7] = x[o + 3]! + DT * (forces[2 * i + 1]! - G);
+      }
+    }
     const rx = x[4 * n]! - TARGET[0],
       ry = x[4 * n + 1]! - TARGET[1];
-    const lqx = 2 * rx; // the x position's adjoint is constant: no floor contact moves x's adjoint
+    const lqx = 2 * rx; // the x position's adjoint is constant: a floor contact never zeroes it
     let lqy = 2 * ry,
       lvx = 0,
       lvy = 0;
     for (let i = n - 1; i >= 0; i--) {
       const ax = forces[2 * i]!,
         accY = forces[2 * i + 1]! - G;
-      replay(4 * i, ax, forces[2 * i + 1]!, false);
-      let lux = lvx,
-        luy = lvy;
-      let lAx = 0.5 * DT * lvx,
-        lAy = 0.5 * DT * lvy;
-      let lh = 0;
-      const h = lastH,
-        half = 0.5 * h * h;
-      lAx += half * lqx + h * lux;
-      lh += (lastUx + ax * h) * lqx + ax * lux;
-      lux += h * lqx;
-      if (!rest) {
-        lAy += half * lqy + h * luy;
-        lh += (lastUy + accY * h) * lqy + accY * luy;
-        luy += h * lqy;
-      } else {
-        luy = 0;
+      if (!reaches(4 * i)) {
+        // No impact: the Euler step's adjoint (no drag).
+        g[2 + 2 * i] = DT * lvx;
+        g[3 + 2 * i] = DT * lvy;
+        lvx += DT * lqx;
+        lvy += DT * lqy;
+        continue;
       }
+      replay(4 * i, ax, forces[2 * i + 1]!, false);
+      const h = lastH;
+      const lh = lastVx * lqx + lastVy * lqy + ax * lvx + accY * lvy;
+      let lax = h * lvx,
+        lay = h * lvy;
+      let lux = lvx + h * lqx,
+        luy = lvy + h * lqy;
       for (let k = nc - 1; k >= 0; k--) {
         const t = tapeT[k]!,
-          ucy = tapeUy[k]!,
-          halfT = 0.5 * t * t;
-        const ucx = lastUx; // no friction: u_x is not changed by a floor contact
-        const lcy = -E * luy,
+          vx = tapeVx[k]!,
+          vy = tapeVy[k]!;
+        const lcy = tapeJ[k]! * luy,
           lcx = lux;
         lqy = 0;
-        const lt = ucx * lqx + ax * lcx + accY * lcy - lh;
-        lAx += halfT * lqx + t * lcx;
-        lAy += t * lcy;
+        const lt = vx * lqx + ax * lcx + accY * lcy - lh;
+        lax += t * lcx;
+        lay += t * lcy;
         lux = t * lqx + lcx;
-        luy = lcy;
-        const c = -lt / ucy;
+        const c = -lt / vy;
         lqy += c;
-        luy += t * c;
-        lAy += halfT * c;
+        luy = lcy + t * c;
       }
-      lAx -= 0.5 * DT * lux;
-      lAy -= 0.5 * DT * luy;
-      g[2 + 2 * i] = lAx;
-      g[3 + 2 * i] = lAy;
+      g[2 + 2 * i] = lax;
+      g[3 + 2 * i] = lay;
       lvx = lux;
       lvy = luy;
     }

@@ -384,6 +384,8 @@ export class BouncingBall implements Model {
   private lastVY = 0;
   /** The replayed step's result [x', y', vx', vy']. */
   private readonly next = new Float64Array(4);
+  /** Time of impact without a ledge: the sweeps may take steps that meet no surface as plain Euler. */
+  private readonly fastPath: boolean;
 
   constructor(s: BounceSettings) {
     this.dt = s.dt;
@@ -403,6 +405,7 @@ export class BouncingBall implements Model {
     this.ledgeHeight = s.ledgeHeight;
     this.ledgeLeft = s.ledgeLeft;
     this.ledgeRight = s.ledgeLeft + s.ledgeWidth;
+    this.fastPath = this.toi && !this.hasLedge;
   }
 
   initialState(
@@ -930,6 +933,28 @@ export class BouncingBall implements Model {
     this.adjointOfReplay(outL, lo, outA, oa, lpx, lpy, lvx, lvy);
   }
 
+  /**
+   * Whether a time-of-impact step from (px, py) with velocity v certainly meets no surface: the same
+   * tests replayToi's first stretch makes (`crossing`, written out) for the floor and the walls, so
+   * the answer is exact; with a ledge, or in the naive mode, false. The sweeps then take that step as
+   * plain Euler in locals, with the same arithmetic as the replay (bit for bit), and skip the tape.
+   */
+  private free(px: number, py: number, vx: number, vy: number): boolean {
+    if (!this.fastPath) return false;
+    const dt = this.dt;
+    let f = py - this.floor;
+    if (vy < 0 && f >= 0 && -f / vy < dt) return false;
+    if (this.hasLeftWall) {
+      f = px - this.leftWall;
+      if (vx < 0 && f >= 0 && -f / vx < dt) return false;
+    }
+    if (this.hasRightWall) {
+      f = this.rightWall - px;
+      if (-vx < 0 && f >= 0 && -f / -vx < dt) return false;
+    }
+    return true;
+  }
+
   simulateSweep(
     x: Float64Array,
     from: number,
@@ -938,19 +963,41 @@ export class BouncingBall implements Model {
     io: number,
     stride: number,
   ): void {
-    const next = this.next;
+    const next = this.next,
+      dt = this.dt;
     let o = 4 * from;
     let a = io + stride * from;
     let px = x[o]!,
       py = x[o + 1]!,
       vx = x[o + 2]!,
       vy = x[o + 3]!;
+    const fast = this.fastPath,
+      floor = this.floor,
+      walls = this.hasLeftWall || this.hasRightWall,
+      g = this.gravity,
+      c = this.drag;
     for (let i = from; i < to; i++) {
-      this.replay(px, py, vx, vy, inputs[a]!, inputs[a + 1]!);
-      px = next[0]!;
-      py = next[1]!;
-      vx = next[2]!;
-      vy = next[3]!;
+      // this.free, its floor test written out (the walls' through the method).
+      const f = py - floor;
+      if (fast && !(vy < 0 && f >= 0 && -f / vy < dt) && (!walls || this.free(px, py, vx, vy))) {
+        let accX = inputs[a]!,
+          accY = inputs[a + 1]! - g;
+        if (c !== 0) {
+          this.acceleration(vx, vy, accX, inputs[a + 1]!);
+          accX = this.accX;
+          accY = this.accY;
+        }
+        px = px + dt * vx;
+        py = py + dt * vy;
+        vx = vx + dt * accX;
+        vy = vy + dt * accY;
+      } else {
+        this.replay(px, py, vx, vy, inputs[a]!, inputs[a + 1]!);
+        px = next[0]!;
+        py = next[1]!;
+        vx = next[2]!;
+        vy = next[3]!;
+      }
       o += 4;
       a += stride;
       x[o] = px;
@@ -972,18 +1019,51 @@ export class BouncingBall implements Model {
     da: Float64Array | null,
     dao: number,
   ): void {
+    const dt = this.dt;
+    // The tangent stays in locals across steps without impact; a replayed step goes through dx.
+    let dpx = dx[o]!,
+      dpy = dx[o + 1]!,
+      dvx = dx[o + 2]!,
+      dvy = dx[o + 3]!;
     for (let i = from; i < to; i++) {
       const q = 4 * i,
         a = io + stride * i;
-      const dpx = dx[o]!,
-        dpy = dx[o + 1]!,
-        dvx = dx[o + 2]!,
-        dvy = dx[o + 3]!;
       const dax = da === null ? 0 : da[dao + 2 * i]!,
         day = da === null ? 0 : da[dao + 2 * i + 1]!;
-      this.replay(x[q]!, x[q + 1]!, x[q + 2]!, x[q + 3]!, inputs[a]!, inputs[a + 1]!);
-      this.tangentOfReplay(dx, o, dpx, dpy, dvx, dvy, dax, day);
+      const px = x[q]!,
+        py = x[q + 1]!,
+        vx = x[q + 2]!,
+        vy = x[q + 3]!;
+      if (this.free(px, py, vx, vy)) {
+        // tangentOfReplay's last stretch with no impact before it (dh = 0), statement for statement
+        // (without drag, D stays 0 and A is the input plus gravity).
+        let accX = inputs[a]!,
+          accY = inputs[a + 1]! - this.gravity;
+        if (this.drag !== 0) {
+          this.acceleration(vx, vy, accX, inputs[a + 1]!);
+          accX = this.accX;
+          accY = this.accY;
+        }
+        const dh = 0;
+        const dAx = dax + this.dXX * dvx + this.dXY * dvy;
+        const dAy = day + this.dXY * dvx + this.dYY * dvy;
+        dpx = dpx + dt * dvx + vx * dh;
+        dpy = dpy + dt * dvy + vy * dh;
+        dvx = dvx + dt * dAx + accX * dh;
+        dvy = dvy + dt * dAy + accY * dh;
+      } else {
+        this.replay(px, py, vx, vy, inputs[a]!, inputs[a + 1]!);
+        this.tangentOfReplay(dx, o, dpx, dpy, dvx, dvy, dax, day);
+        dpx = dx[o]!;
+        dpy = dx[o + 1]!;
+        dvx = dx[o + 2]!;
+        dvy = dx[o + 3]!;
+      }
     }
+    dx[o] = dpx;
+    dx[o + 1] = dpy;
+    dx[o + 2] = dvx;
+    dx[o + 3] = dvy;
   }
 
   adjointSweep(
@@ -998,16 +1078,44 @@ export class BouncingBall implements Model {
     from: number,
     to: number,
   ): void {
+    const dt = this.dt;
+    // The adjoint stays in locals across steps without impact (the position's is constant there).
+    let lpx = l[lo]!,
+      lpy = l[lo + 1]!,
+      lvx = l[lo + 2]!,
+      lvy = l[lo + 3]!;
     for (let i = to - 1; i >= from; i--) {
       const q = 4 * i,
         a = io + stride * i;
-      const lpx = l[lo]!,
-        lpy = l[lo + 1]!,
-        lvx = l[lo + 2]!,
+      const px = x[q]!,
+        py = x[q + 1]!,
+        vx = x[q + 2]!,
+        vy = x[q + 3]!;
+      if (this.free(px, py, vx, vy)) {
+        // adjointOfReplay's last stretch with no impact before it, statement for statement (it needs
+        // only D, which stays 0 without drag).
+        if (this.drag !== 0) this.acceleration(vx, vy, inputs[a]!, inputs[a + 1]!);
+        const lax = dt * lvx,
+          lay = dt * lvy;
+        lvx = lvx + (dt * lpx + this.dXX * lax + this.dXY * lay);
+        lvy = lvy + (dt * lpy + this.dXY * lax + this.dYY * lay);
+        if (outA !== null) {
+          outA[oa + 2 * i] = lax;
+          outA[oa + 2 * i + 1] = lay;
+        }
+      } else {
+        this.replay(px, py, vx, vy, inputs[a]!, inputs[a + 1]!);
+        this.adjointOfReplay(l, lo, outA, oa + 2 * i, lpx, lpy, lvx, lvy);
+        lpx = l[lo]!;
+        lpy = l[lo + 1]!;
+        lvx = l[lo + 2]!;
         lvy = l[lo + 3]!;
-      this.replay(x[q]!, x[q + 1]!, x[q + 2]!, x[q + 3]!, inputs[a]!, inputs[a + 1]!);
-      this.adjointOfReplay(l, lo, outA, oa + 2 * i, lpx, lpy, lvx, lvy);
+      }
     }
+    l[lo] = lpx;
+    l[lo + 1] = lpy;
+    l[lo + 2] = lvx;
+    l[lo + 3] = lvy;
   }
 
   contacts(x: Float64Array, inputs: Float64Array, io: number, stride: number, steps: number): Contact[] {
