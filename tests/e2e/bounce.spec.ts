@@ -1,4 +1,4 @@
-// The bouncing ball in the browser (issue 11 §2): choose the system through its preset, see the floor
+// The bouncing ball in the browser (issue 11 §2): choose the system in the system menu, see the floor
 // and the ledge drawn, drag the target to another place on the ledge, and the arc converges with one
 // bounce (off the floor), which the readout counts and the chart marks; axe finds nothing on the page.
 import AxeBuilder from '@axe-core/playwright';
@@ -30,7 +30,9 @@ test('bank shot: drag the target along the ledge, the arc converges with one bou
 }) => {
   test.setTimeout(120_000);
   const errors = await openApp(page);
-  await page.getByTestId('preset').selectOption('bank-shot');
+  // Choose the system: it opens its first preset, the bank shot.
+  await page.getByTestId('system-select').selectOption('bounce');
+  await expect(page.getByTestId('preset')).toHaveValue('bank-shot');
   // The surfaces are drawn: the floor's edge at y = 0 and the ledge's top over x = 8..14 at 1.5 m.
   await expect.poll(async () => (await trace(page, 'ledge')).x, { timeout: 15_000 }).toEqual([8, 14]);
   expect((await trace(page, 'ledge')).y).toEqual([1.5, 1.5]);
@@ -66,6 +68,7 @@ test('bank shot: drag the target along the ledge, the arc converges with one bou
 test('the bouncing ball presets have no axe violations and name their bounces', async ({ page }) => {
   test.setTimeout(120_000);
   await openApp(page);
+  await page.getByTestId('system-select').selectOption('bounce');
   for (const [preset, bounces] of [
     ['two-bounces', /^2 \(floor at step \d+, floor at step \d+\)$/],
     ['egg-cup', /^1 \(right wall at step \d+\)$/],
