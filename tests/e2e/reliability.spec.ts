@@ -324,6 +324,9 @@ test.describe('content security policy', () => {
     });
     const errors = await openApp(page);
     for (const p of PRESETS) {
+      // The preset menu lists the chosen system's presets (the bouncing ball's are under its system).
+      const system = page.getByTestId('system-select');
+      if ((await system.inputValue()) !== p.scenario().system) await system.selectOption(p.scenario().system);
       await page.getByTestId('preset').selectOption(p.id);
       await expect
         .poll(async () => {
