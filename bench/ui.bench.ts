@@ -7,12 +7,18 @@
 //      main-thread work per drawn frame, frames drawn per second while the arc moves, long tasks;
 //   4. jumps of the target (one move, then hold): move -> arc on target latency, in ms and display frames;
 //   5. the drag storm: 250 and 1,000 pointer moves/s for 3 s each: frames drawn per second, long tasks.
+// The drag and storm figures are noisy on a shared machine, so each is measured REPEATS times (env
+// BENCH_REPEATS, default 3) and printed as the median over the repeats with their range, beside the
+// 1-minute load average when each was taken (os.loadavg; on 2 cores a load above 2 means the page
+// waited for a CPU).
 // Figures only: nothing here asserts a time (goals in the README and issues 9 and 10).
+import { loadavg } from 'node:os';
 import { gzipSync } from 'node:zlib';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium } from '@playwright/test';
 import type { Browser, Page } from '@playwright/test';
+import type { Window } from './benchUtil.ts';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { startPreview } from '../scripts/preview.ts';
 import {
@@ -29,6 +35,30 @@ import {
 
 const DIST = process.env.PW_DIST ?? 'dist';
 const LOADS = 5;
+const REPEATS = Number(process.env.BENCH_REPEATS ?? 3);
+
+/** The 1-minute load average now, as text. */
+const load = (): string => loadavg()[0]!.toFixed(1);
+
+/** "12.3 (10.1-14.0)": the median of per-repeat values and their range. */
+function overRepeats(values: readonly number[], digits = 1): string {
+  return `${fmt(median(values), digits)} (${fmt(Math.min(...values), digits)}-${fmt(Math.max(...values), digits)})`;
+}
+
+/** One measured drag: pointer moves at `rate` per second for `ms` from the grabbed target. */
+async function measuredDrag(
+  page: Page,
+  rate: number,
+  ms: number,
+): Promise<{ w: Window; moves: number; load: string }> {
+  const c = await grabTarget(page);
+  const before = load();
+  const t0 = await startWindow(page);
+  const moves = await pointerStorm(page, c, rate, ms, 110);
+  const w = await endWindow(page, t0);
+  await page.mouse.up();
+  return { w, moves, load: before };
+}
 
 function bundleFigures(): void {
   const dir = join(DIST, 'assets');
@@ -102,22 +132,33 @@ async function fullSpeed(page: Page): Promise<void> {
 }
 
 async function dragFigures(page: Page): Promise<void> {
-  const c = await grabTarget(page);
-  const t0 = await startWindow(page);
-  const moves = await pointerStorm(page, c, 120, 3000, 110);
-  const w = await endWindow(page, t0);
-  await page.mouse.up();
+  const runs: Awaited<ReturnType<typeof measuredDrag>>[] = [];
+  for (let r = 0; r < REPEATS; r++) runs.push(await measuredDrag(page, 120, 3000));
+  const work = runs.map((x) => median(x.w.frameWork));
   console.log(
-    `Drag: ${fmt(w.elapsedMs / 1000, 2)} s of the lecture's target at 120 pointer moves/s (${moves} moves), full speed`,
+    `Drag: 3 s of the lecture's target at 120 pointer moves/s, full speed; median over ${REPEATS} drags (range), load average ${runs.map((x) => x.load).join(', ')} at their starts`,
   );
   console.log(
-    `  main-thread work per drawn frame  median ${fmt(median(w.frameWork))} ms   p95 ${fmt(quantile(w.frameWork, 0.95))} ms   max ${fmt(Math.max(...w.frameWork))} ms   (goal: median <= 8)`,
+    `  main-thread work per drawn frame  median ${overRepeats(work)} ms   p95 ${overRepeats(runs.map((x) => quantile(x.w.frameWork, 0.95)))} ms   max ${overRepeats(runs.map((x) => Math.max(...x.w.frameWork)))} ms   (goal: median <= 8)`,
   );
   console.log(
-    `  frames drawn per second           ${fmt(w.drawnFps)}   (display ${fmt(w.displayFps)}; goal >= 55 while the arc moves)`,
+    `  frames drawn per second           ${overRepeats(runs.map((x) => x.w.drawnFps))}   (display ${overRepeats(runs.map((x) => x.w.displayFps))}; goal >= 55 while the arc moves)`,
   );
-  console.log(`  worker iterations per second      median ${fmt(median(w.workerRates), 0)}`);
-  console.log(`  main-thread tasks                 ${longTaskText(w.longTasks)}   (goal: none over 50 ms)`);
+  console.log(
+    `  worker iterations per second      median ${overRepeats(
+      runs.map((x) => median(x.w.workerRates)),
+      0,
+    )}`,
+  );
+  console.log(
+    `  main-thread tasks over 50 ms      ${overRepeats(
+      runs.map((x) => x.w.longTasks.length),
+      0,
+    )} per drag, longest ${overRepeats(
+      runs.map((x) => Math.max(0, ...x.w.longTasks)),
+      0,
+    )} ms   (goal: none; per drag: ${runs.map((x) => longTaskText(x.w.longTasks)).join('; ')})`,
+  );
 }
 
 async function jumpFigures(page: Page): Promise<void> {
@@ -152,18 +193,26 @@ async function jumpFigures(page: Page): Promise<void> {
 
 async function stormFigures(page: Page): Promise<void> {
   for (const rate of [250, 1000]) {
-    const c = await grabTarget(page);
-    const t0 = await startWindow(page);
-    const moves = await pointerStorm(page, c, rate, 3000, 110);
-    const w = await endWindow(page, t0);
-    await page.mouse.up();
+    const runs: Awaited<ReturnType<typeof measuredDrag>>[] = [];
+    for (let r = 0; r < REPEATS; r++) runs.push(await measuredDrag(page, rate, 3000));
     console.log(
-      `Drag storm ${rate} moves/s (${moves} in ${fmt(w.elapsedMs / 1000, 2)} s): frames drawn per second ${fmt(w.drawnFps)} (display ${fmt(w.displayFps)}; goal >= ${rate === 1000 ? 30 : 55})   work per drawn frame median ${fmt(median(w.frameWork))} ms   tasks ${longTaskText(w.longTasks)}`,
+      `Drag storm ${rate} moves/s, 3 s, median over ${REPEATS} (range), load ${runs.map((x) => x.load).join(', ')}: frames drawn per second ${overRepeats(runs.map((x) => x.w.drawnFps))} (display ${overRepeats(runs.map((x) => x.w.displayFps))}; goal >= ${rate === 1000 ? 30 : 55})   work per drawn frame median ${overRepeats(runs.map((x) => median(x.w.frameWork)))} ms   tasks over 50 ms ${overRepeats(
+        runs.map((x) => x.w.longTasks.length),
+        0,
+      )}, longest ${overRepeats(
+        runs.map((x) => Math.max(0, ...x.w.longTasks)),
+        0,
+      )} ms (goal: none)`,
     );
   }
 }
 
 async function main(): Promise<void> {
+  console.log(
+    `Load average at the start: ${loadavg()
+      .map((v) => v.toFixed(1))
+      .join(', ')} (1, 5, 15 min; 2 cores here)`,
+  );
   bundleFigures();
   const server = await startPreview();
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
