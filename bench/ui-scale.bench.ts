@@ -1,10 +1,12 @@
 // UI benchmark at scale (issue 9 §4): the built app in Chromium on a 100,000-step scenario with per-step
 // forces ('both' controls, 200,002 controls, auto -> adjoint, line search) at full speed. Prints
-//   1. 6 s of running: worker iterations per second, frames drawn per second, main-thread long tasks;
+//   1. 6 s of running: worker iterations per second, frames drawn per second, main-thread work per drawn
+//      frame and long tasks, and the size of a frame's trajectory (thinned by the worker) and controls;
 //   2. a 10 s drag of the step-50,000 target at 100 pointer moves/s (1,000 moves): frames drawn per
 //      second, long tasks, and the JS heap of the page and of the worker after a forced GC before and
 //      after it, so the allocation per drag move (a target-only configure reuses the Problem's buffers).
 // Figures only: nothing is asserted. Run with `npm run bench:ui` (after the lecture benchmark).
+import { loadavg } from 'node:os';
 import { chromium } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { startPreview } from '../scripts/preview.ts';
@@ -55,7 +57,7 @@ try {
   const slider = page.getByTestId('speed');
   await slider.fill((await slider.getAttribute('max')) ?? '10');
   console.log(
-    `UI benchmark at scale: N = ${STEPS}, controls both (${2 * STEPS + 2} controls), line search, full speed`,
+    `UI benchmark at scale: N = ${STEPS}, controls both (${2 * STEPS + 2} controls), line search, full speed; load average ${loadavg()[0]!.toFixed(1)}`,
   );
 
   const it0 = Number(await page.getByTestId('readout-iteration').textContent());
@@ -66,7 +68,18 @@ try {
   console.log(`Running ${fmt(run.elapsedMs / 1000, 1)} s:`);
   console.log(`  worker iterations per second      ${fmt(((it1 - it0) * 1000) / run.elapsedMs, 0)}`);
   console.log(`  frames drawn per second           ${fmt(run.drawnFps)}   (display ${fmt(run.displayFps)})`);
+  console.log(`  main-thread work per drawn frame  median ${fmt(median(run.frameWork))} ms`);
   console.log(`  main-thread tasks                 ${longTaskText(run.longTasks)}`);
+  // What one frame carries (issue 9 §4: the worker thins a long trajectory to the states drawn and read).
+  const sizes = await page.evaluate(`(() => {
+    const f = window.__stc.app.store.frame;
+    return { trajectory: f.trajectory.byteLength, steps: f.trajectorySteps ? f.trajectorySteps.byteLength : 0,
+      states: f.trajectorySteps ? f.trajectorySteps.length : f.trajectory.length / 4, controls: f.controls.byteLength };
+  })()`);
+  const z = sizes as { trajectory: number; steps: number; states: number; controls: number };
+  console.log(
+    `  frame size                        trajectory ${fmt((z.trajectory + z.steps) / 1000, 1)} kB (${z.states} states of ${STEPS + 1}), controls ${fmt(z.controls / 1000, 0)} kB`,
+  );
 
   const cdp = await page.context().newCDPSession(page);
   const worker = await workerHeap(cdp);

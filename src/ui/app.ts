@@ -78,6 +78,7 @@ import { shownBlock } from './tableCopy.ts';
 import { ScenarioEdits } from './scenarioEdits.ts';
 import type { Snapshot } from './scenarioEdits.ts';
 import { CONVERGENCE_SUBTITLE, ConvergenceChart } from './views/convergenceChart.ts';
+import { nearestStateIndex, stateCount, stepOfState } from './frameStates.ts';
 import { loadPlotly } from './plotly.ts';
 import { ChartLoading } from './views/chartLoading.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
@@ -955,6 +956,7 @@ export class App {
         f?.runId ?? -1,
         f?.trajectory ?? null,
         f?.iterationsPerSecond ?? 0,
+        f?.trajectorySteps,
       );
     }
     this.writeUrl(now);
@@ -1230,15 +1232,17 @@ export class App {
         break;
       }
     }
-    const traj = s.frame?.trajectory;
+    const f = s.frame;
     let x = sc.start.position[0];
     let y = sc.start.position[1];
-    // The arc's point there, when it is a coordinate a scenario may hold (after a divergence it may
-    // be astronomically far: then the start position, which always is).
+    // The arc's point there (at large N the held state nearest: the frame may be thinned), when it is a
+    // coordinate a scenario may hold (after a divergence it may be astronomically far: then the start
+    // position, which always is).
     const inRange = (v: number): boolean => Math.abs(v) <= LIMITS.maxCoordinate;
-    if (traj && traj.length === 4 * (n + 1) && inRange(traj[4 * step]!) && inRange(traj[4 * step + 1]!)) {
-      x = Number(traj[4 * step]!.toPrecision(6));
-      y = Number(traj[4 * step + 1]!.toPrecision(6));
+    const j = f && stepOfState(f, stateCount(f) - 1) === n ? nearestStateIndex(f, step) : -1;
+    if (f && j >= 0 && inRange(f.trajectory[4 * j]!) && inRange(f.trajectory[4 * j + 1]!)) {
+      x = Number(f.trajectory[4 * j]!.toPrecision(6));
+      y = Number(f.trajectory[4 * j + 1]!.toPrecision(6));
     }
     this.useAddedKeyframe(withKeyframe(sc, step, x, y));
   }

@@ -9,6 +9,7 @@
  * peaks). Steps in `keepSteps` (keyframes, a highlighted step) and both endpoints are always kept, so
  * what the user aims at is drawn exactly where it is.
  */
+import { indexOfStep } from '../core/thin.ts';
 
 /** Points of a trajectory to draw, in step order. */
 export interface DecimatedArc {
@@ -25,19 +26,25 @@ const PER_BUCKET = 4;
  * The points of trajectory `traj` (flat [x, y, vx, vy] per step) to draw: all of them when there are at
  * most `maxPoints`, else at most `maxPoints` chosen by min/max per bucket, plus `keepSteps` and the two
  * endpoints (so the count is at most maxPoints + keepSteps.length + 2). Steps outside 0..N are ignored.
+ * With `trajectorySteps` the trajectory is a thinned one, its state i being that step's.
  */
 export function decimateTrajectory(
   traj: ArrayLike<number>,
   maxPoints: number,
   keepSteps: readonly number[] = [],
+  trajectorySteps?: Int32Array,
 ): DecimatedArc {
   const n1 = Math.floor(traj.length / 4);
   const out: DecimatedArc = { x: [], y: [], step: [] };
   if (n1 === 0) return out;
+  // A thinned trajectory (Frame.trajectorySteps): state i is step trajectorySteps[i], and the steps to
+  // keep are found among the held ones (the worker holds every keyframe's step).
+  if (trajectorySteps)
+    keepSteps = keepSteps.map((k) => indexOfStep(trajectorySteps, k)).filter((i) => i >= 0);
   const push = (i: number): void => {
     out.x.push(traj[4 * i]!);
     out.y.push(traj[4 * i + 1]!);
-    out.step.push(i);
+    out.step.push(trajectorySteps ? trajectorySteps[i]! : i);
   };
   if (n1 <= Math.max(2, maxPoints)) {
     for (let i = 0; i < n1; i++) push(i);
@@ -172,13 +179,15 @@ export function decimateTrajectoryCached(
   traj: Float64Array,
   maxPoints: number,
   keepSteps: readonly number[] = [],
+  trajectorySteps?: Int32Array,
 ): DecimatedArc {
   let byKey = decimated.get(traj);
   if (!byKey) decimated.set(traj, (byKey = new Map<string, DecimatedArc>()));
   const key = `${maxPoints}|${keepSteps.join(',')}`;
   let d = byKey.get(key);
   if (!d) {
-    d = decimateTrajectory(traj, maxPoints, keepSteps);
+    // A trajectory array comes with one step list (its frame's), so the key needs no steps.
+    d = decimateTrajectory(traj, maxPoints, keepSteps, trajectorySteps);
     // A few keys per trajectory at most (the arc's, the ghosts'); a highlight sweep must not grow it.
     if (byKey.size > 8) byKey.clear();
     byKey.set(key, d);

@@ -3,6 +3,7 @@
  * as `window.__stc`: per drawn frame its time and the main-thread work it took, and per drag move the
  * latency to the first drawn frame whose arc meets the moved target. Cheap enough to stay on always.
  */
+import { indexOfStep } from '../core/thin.ts';
 import { ON_TARGET_TOLERANCE } from './settings.ts';
 
 /**
@@ -71,6 +72,7 @@ export class Metrics {
     runId: number,
     trajectory: Float64Array | null,
     rate: number,
+    trajectorySteps?: Int32Array,
   ): void {
     this.framesDrawn++;
     record(this.frameTimes, rafTime);
@@ -78,9 +80,11 @@ export class Metrics {
     if (rate > 0) record(this.workerRates, rate);
     const m = this.lastMove;
     if (!m || m.done || !trajectory || runId <= m.runIdBefore) return;
-    const px = trajectory[4 * m.step];
-    const py = trajectory[4 * m.step + 1];
-    if (px === undefined || py === undefined) return;
+    // A thinned trajectory (large N) holds every keyframe's step, so the moved one's too.
+    const j = trajectorySteps ? indexOfStep(trajectorySteps, m.step) : m.step;
+    const px = trajectory[4 * j];
+    const py = trajectory[4 * j + 1];
+    if (j < 0 || px === undefined || py === undefined) return;
     if (Math.hypot(px - m.x, py - m.y) <= ON_TARGET_TOLERANCE) {
       m.done = true;
       record(this.dragLatencies, now - m.time);

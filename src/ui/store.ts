@@ -216,7 +216,10 @@ export class AppStore {
     }
     const previous = this.frame;
     if (!allFinite(f.trajectory) && previous) {
+      // The last finite arc, with the steps its states are at (a thinned trajectory's).
       f = { ...f, trajectory: previous.trajectory, controls: previous.controls };
+      if (previous.trajectorySteps) f.trajectorySteps = previous.trajectorySteps;
+      else delete f.trajectorySteps;
     }
     if (previous && previous.trajectory !== f.trajectory && previous.iteration !== f.iteration) {
       this.ghosts.push(previous.trajectory);
@@ -262,6 +265,8 @@ export class AppStore {
       iteration: m.iteration,
       controls: it.controls,
       trajectory: allFinite(it.trajectory) ? it.trajectory : live.trajectory,
+      // The steps of whichever trajectory was taken (a thinned one's), none for a whole one.
+      trajectorySteps: allFinite(it.trajectory) ? it.trajectorySteps : live.trajectorySteps,
       objective: it.objective,
       gradient: it.gradient,
       gradientNorm: it.gradientNorm,

@@ -8,6 +8,7 @@
 import { STATE_ROW_NAMES } from '../core/index.ts';
 import type { TableBlock } from '../core/index.ts';
 import type { Frame, SensitivityWindow } from '../worker/protocol.ts';
+import { stateAt, stateIndexOf } from './frameStates.ts';
 
 /** Entries of the state per timestep on the wire (x, y, xdot, ydot; protocol.ts). */
 const STATE_SIZE = STATE_ROW_NAMES.length;
@@ -24,10 +25,12 @@ export function shownBlock(f: Frame, win: SensitivityWindow): TableBlock | null 
     if (sw.step1 < win.step1) return null;
   }
   const steps = win.step1 - win.step0;
+  // A thinned trajectory must hold every row of the window (the worker adds them), else there is no block yet.
+  for (let c = 0; c < steps; c++) if (stateIndexOf(f, win.step0 + c) < 0) return null;
   const rows: TableBlock['rows'] = [];
   for (let r = 0; r < STATE_SIZE; r++) {
     const values: number[] = [];
-    for (let c = 0; c < steps; c++) values.push(f.trajectory[STATE_SIZE * (win.step0 + c) + r]!);
+    for (let c = 0; c < steps; c++) values.push(stateAt(f, win.step0 + c, r));
     rows.push({ label: STATE_ROW_NAMES[r]!, values });
   }
   const gradientRow: number[] = [];

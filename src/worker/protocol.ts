@@ -50,7 +50,7 @@ export interface LessonRequest {
 export interface PredictedArc {
   /** The iteration k - 1 it was made at; the frame's iteration k is the re-simulated arc it predicts. */
   fromIteration: number;
-  /** Flat [x, y, xdot, ydot] per step, N + 1 states. */
+  /** Flat [x, y, xdot, ydot] per step, N + 1 states (at the frame's trajectorySteps when it has them). */
   trajectory: Float64Array;
   /** max_i |predicted p_i - re-simulated p_i| in m. */
   maxGap: number;
@@ -138,6 +138,13 @@ export interface Frame {
   controls: Float64Array;
   /** Trajectory x_0..x_N, flat with stride layout.nx (the point mass: [x, y, xdot, ydot] per step). */
   trajectory: Float64Array;
+  /**
+   * Present when the worker thinned a long trajectory (more than 4,096 states, src/worker/frameTrajectory.ts):
+   * the ascending steps whose states `trajectory` holds (state j is x_{trajectorySteps[j]}). Every
+   * keyframe's step, each contact's step and the next, and the table window's rows are among them.
+   * Absent: `trajectory` holds every step. Read it through src/ui/frameStates.ts.
+   */
+  trajectorySteps?: Int32Array;
   /** The state's size and body layout, for reading `trajectory`. */
   layout: StateLayout;
   /** Contacts (bounces) along this trajectory, in step order; empty for systems without contacts. */
@@ -196,6 +203,8 @@ export interface Recalled {
   iterate: {
     controls: Float64Array;
     trajectory: Float64Array;
+    /** As Frame.trajectorySteps. */
+    trajectorySteps?: Int32Array;
     layout: StateLayout;
     contacts: Contact[];
     objective: number;
@@ -270,7 +279,7 @@ export interface PortLike {
 
 /** Buffers of a frame, for the transfer list. */
 export function frameTransferables(f: Frame): ArrayBuffer[] {
-  const list = [
+  const list: ArrayBufferView[] = [
     f.controls,
     f.trajectory,
     f.gradient,
@@ -280,6 +289,7 @@ export function frameTransferables(f: Frame): ArrayBuffer[] {
   ];
   if (f.sensitivities) list.push(f.sensitivities.values);
   if (f.predicted) list.push(f.predicted.trajectory);
+  if (f.trajectorySteps) list.push(f.trajectorySteps);
   for (const a of f.iterationArcs ?? []) list.push(a.positions);
   return list.map((a) => a.buffer as ArrayBuffer);
 }
@@ -297,5 +307,6 @@ export function recalledTransferables(r: Recalled): ArrayBuffer[] {
   if (!it) return [];
   const list: ArrayBufferView[] = [it.controls, it.trajectory, it.gradient];
   if (it.sensitivities) list.push(it.sensitivities.values);
+  if (it.trajectorySteps) list.push(it.trajectorySteps);
   return list.map((a) => a.buffer as ArrayBuffer);
 }

@@ -58,6 +58,7 @@ import type {
 } from './protocol.ts';
 import { frameTransferables, landscapeTransferables, recalledTransferables } from './protocol.ts';
 import { IterateRing } from './iterateRing.ts';
+import { atWireSteps, wireTrajectory } from './frameTrajectory.ts';
 import { LANDSCAPE_SETTINGS, LandscapeJob } from './landscapeJob.ts';
 import type { Cancel, ScheduleFn } from './scheduler.ts';
 import { IterationArcs } from './iterationArcs.ts';
@@ -558,13 +559,17 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       });
     }
     const h = history.take();
+    const wire = wireTrajectory(p, sensitivities?.window ?? null, []);
+    if (lessonExtras.predicted)
+      lessonExtras.predicted.trajectory = atWireSteps(lessonExtras.predicted.trajectory, p.model.nx, wire);
     const frame: Frame = {
       type: 'frame',
       runId: r.runId,
       frameId: nextFrameId++,
       iteration: o.iteration,
       controls: finiteArray(o.u.slice()),
-      trajectory: finiteArray(p.x.slice()),
+      trajectory: finiteArray(wire.trajectory),
+      ...(wire.trajectorySteps ? { trajectorySteps: wire.trajectorySteps } : {}),
       layout: stateLayout(p),
       contacts: [],
       objective: finite(o.objective),
@@ -649,9 +654,11 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
           term: finite(p.objective.keyframeTerm(k, p.x)),
         });
       }
+      const wire = wireTrajectory(p, sensitivities?.window ?? null, []);
       reply.iterate = {
         controls: finiteArray(u),
-        trajectory: finiteArray(p.x.slice()),
+        trajectory: finiteArray(wire.trajectory),
+        ...(wire.trajectorySteps ? { trajectorySteps: wire.trajectorySteps } : {}),
         layout: stateLayout(p),
         contacts: [],
         objective: finite(objective),

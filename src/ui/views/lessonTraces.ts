@@ -9,6 +9,7 @@
 import type { Data, Layout } from 'plotly.js-dist-min';
 import type { AppStore } from '../store.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
+import { nearestStateIndex, stateCount, stepOfState } from '../frameStates.ts';
 import { MAX_ARC_POINTS } from '../settings.ts';
 import { FONT, LESSON_COLORS } from '../theme.ts';
 
@@ -43,15 +44,22 @@ export function labelledSteps(n: number, max = MAX_TIMESTEP_LABELS): number[] {
 
 /** The arc's dots numbered i = 0..N (thinned when N is large). Emphasised on lesson step 1. */
 export function timestepTrace(store: AppStore): Data {
-  const traj = store.shownFrame?.trajectory;
+  const f = store.shownFrame;
   const x: number[] = [];
   const y: number[] = [];
   const text: string[] = [];
-  if (traj) {
-    const n = traj.length / 4 - 1;
-    for (const i of labelledSteps(n)) {
-      const px = traj[4 * i]!;
-      const py = traj[4 * i + 1]!;
+  if (f && stateCount(f) > 0) {
+    const n = stepOfState(f, stateCount(f) - 1);
+    let previous = -1;
+    for (const every of labelledSteps(n)) {
+      // A thinned trajectory (large N) holds some steps only: the dot goes to the held step nearest,
+      // labelled with its own number.
+      const j = nearestStateIndex(f, every);
+      const i = stepOfState(f, j);
+      if (i === previous) continue;
+      previous = i;
+      const px = f.trajectory[4 * j]!;
+      const py = f.trajectory[4 * j + 1]!;
       if (!drawable(px) || !drawable(py)) continue;
       x.push(px);
       y.push(py);
@@ -109,7 +117,8 @@ export function predictedTrace(store: AppStore, keepSteps: readonly number[]): D
   const p = store.predicted;
   if (!store.showPredicted || !f || !p || p.fromIteration !== f.iteration - 1) return null;
   if (p.trajectory.length !== f.trajectory.length) return null;
-  const pts = decimateTrajectoryCached(p.trajectory, MAX_ARC_POINTS, keepSteps);
+  // Thinned at the frame's steps when the frame is (the worker does both alike).
+  const pts = decimateTrajectoryCached(p.trajectory, MAX_ARC_POINTS, keepSteps, f.trajectorySteps);
   const few = pts.x.length <= PREDICTED_MARKERS;
   return {
     type: 'scatter',

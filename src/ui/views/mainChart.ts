@@ -50,6 +50,7 @@ import { plotGeometry } from '../plotlyAxes.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View } from '../view.ts';
 import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
+import { nearestStateIndex, stateAt, stateCount, stepOfState } from '../frameStates.ts';
 import { addLessonTraces, lessonLayout } from './lessonTraces.ts';
 
 /** Traces the ghost arcs share (each holds GHOST_COUNT / GHOST_TRACES arcs, oldest first). */
@@ -65,8 +66,9 @@ function arcPoints(
   traj: Float64Array,
   maxPoints: number,
   keepSteps: readonly number[] = [],
+  trajectorySteps?: Int32Array,
 ): { x: (number | null)[]; y: (number | null)[]; step: number[] } {
-  const p = decimateTrajectoryCached(traj, maxPoints, keepSteps);
+  const p = decimateTrajectoryCached(traj, maxPoints, keepSteps, trajectorySteps);
   if (p.x.every(drawable) && p.y.every(drawable)) return p;
   // A simulation that blew up (up to the worker's sentinel ±Number.MAX_VALUE, protocol.ts): such points
   // become gaps (null), never coordinates (fresh arrays: the cached ones stay as they are).
@@ -276,12 +278,14 @@ export class MainChart {
     const rx: (number | null)[] = [];
     const ry: (number | null)[] = [];
     const traj = frame?.trajectory ?? null;
-    if (traj) {
-      const n1 = traj.length / 4;
+    if (frame) {
       for (const k of s.keyframes) {
-        if (k.step >= n1 || !drawable(traj[4 * k.step]!) || !drawable(traj[4 * k.step + 1]!)) continue;
-        rx.push(traj[4 * k.step]!, k.position[0], null);
-        ry.push(traj[4 * k.step + 1]!, k.position[1], null);
+        // NaN (not drawable) when the frame lacks the step (another scenario's frame).
+        const px = stateAt(frame, k.step, 0);
+        const py = stateAt(frame, k.step, 1);
+        if (!drawable(px) || !drawable(py)) continue;
+        rx.push(px, k.position[0], null);
+        ry.push(py, k.position[1], null);
       }
     }
     data.push({
@@ -298,7 +302,9 @@ export class MainChart {
     // The current arc, a marker per timestep.
     const keepSteps = s.keyframes.map((k) => k.step);
     if (store.highlightStep !== null) keepSteps.push(store.highlightStep);
-    const pts = traj ? arcPoints(traj, MAX_ARC_POINTS, keepSteps) : { x: [], y: [], step: [] };
+    const pts = traj
+      ? arcPoints(traj, MAX_ARC_POINTS, keepSteps, frame?.trajectorySteps)
+      : { x: [], y: [], step: [] };
     const markers = pts.x.length <= MAX_ARC_MARKERS + 1;
     data.push({
       type: 'scatter',
@@ -453,9 +459,10 @@ export class MainChart {
     if (
       s.controls !== 'initial-velocity' &&
       u &&
+      frame &&
       traj &&
       u.length === offset + 2 * n &&
-      traj.length === 4 * (n + 1)
+      stepOfState(frame, stateCount(frame) - 1) === n
     ) {
       const stride = Math.max(1, Math.ceil(n / MAX_FORCE_ARROWS));
       let maxA = 0;
@@ -469,11 +476,17 @@ export class MainChart {
       // Head strokes: 28% of the shaft, at ±25° from it (cos, sin).
       const hc = Math.cos((25 * Math.PI) / 180);
       const hs = Math.sin((25 * Math.PI) / 180);
-      for (let i = 0; i < n && scale > 0; i += stride) {
+      let previous = -1;
+      for (let every = 0; every < n && scale > 0; every += stride) {
+        // A thinned trajectory holds some steps only: the arrow goes to the held step nearest.
+        const j = nearestStateIndex(frame, every);
+        const i = stepOfState(frame, j);
+        if (i === previous || i >= n) continue;
+        previous = i;
         const ax = u[offset + 2 * i]!;
         const ay = u[offset + 2 * i + 1]!;
-        const x0 = traj[4 * i]!;
-        const y0 = traj[4 * i + 1]!;
+        const x0 = traj[4 * j]!;
+        const y0 = traj[4 * j + 1]!;
         const dx = ax * scale;
         const dy = ay * scale;
         const len = Math.hypot(dx, dy);

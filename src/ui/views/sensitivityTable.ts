@@ -15,6 +15,7 @@ import { ControlLayout, STATE_ROW_NAMES, TABLE_DIGITS, controlCount } from '../.
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
 import { PRESENT_TABLE_DIGITS } from '../settings.ts';
+import { stateIndexOf } from '../frameStates.ts';
 
 export interface TableEvents {
   hoverStep(step: number | null): void;
@@ -166,7 +167,10 @@ export class SensitivityTable {
     const objectiveDigits = s.presenting ? PRESENT_TABLE_DIGITS + 2 : TABLE_DIGITS;
     for (let c = 0; c < win.step1 - win.step0; c++) {
       const i = win.step0 + c;
-      for (let r = 0; r < 4; r++) setText(this.cells[r]![c]!, formatNumber(traj[4 * i + r] ?? NaN, digits));
+      // A thinned trajectory (large N) holds the rows the worker was asked for: '…' until it has them.
+      const j = stateIndexOf(f, i);
+      for (let r = 0; r < 4; r++)
+        setText(this.cells[r]![c]!, j < 0 ? '…' : formatNumber(traj[4 * j + r] ?? NaN, digits));
       for (let jj = 0; jj < win.ncols; jj++) {
         for (let r = 0; r < 4; r++) {
           const cell = this.cells[4 + 4 * jj + r]![c]!;

@@ -23,6 +23,7 @@ import {
   NUDGE_SHIFT_FACTOR,
 } from '../settings.ts';
 import { formatNumber } from '../format.ts';
+import { stepOfState } from '../frameStates.ts';
 
 export interface TargetHandleEvents {
   dragStart(keyframe: number): void;
@@ -197,9 +198,10 @@ export class TargetHandles {
    * arc is the store's current iterate; every step is tested, not only the drawn markers).
    */
   private arcStepAt(clientX: number, clientY: number, radius: number): number | null {
-    const traj = this.store.shownFrame?.trajectory;
+    const frame = this.store.shownFrame;
+    const traj = frame?.trajectory;
     const g = this.geometry();
-    if (!traj || !g) return null;
+    if (!frame || !traj || !g) return null;
     const r = this.gd.getBoundingClientRect();
     const px = clientX - r.left;
     const py = clientY - r.top;
@@ -218,7 +220,8 @@ export class TargetHandles {
         best = i;
       }
     }
-    return best >= 0 ? best : null;
+    // The held state's own step (a thinned trajectory holds some steps only, every drawn one among them).
+    return best >= 0 ? stepOfState(frame, best) : null;
   }
 
   private onArcPointerDown(e: PointerEvent): void {

@@ -1,0 +1,51 @@
+/**
+ * The trajectory a frame carries (issue 9 §4): the whole of it up to THIN_ABOVE_STATES states, else only
+ * the states the UI draws and reads, at the steps src/core/thin.ts chooses (min/max per body and bucket,
+ * about THIN_POINTS of them) plus every keyframe's step, each contact's step and the step after, and the
+ * rows of the sensitivity table's window. At N = 100,000 that is ~2,100 states (67 kB) instead of
+ * 100,001 (3.2 MB) per frame; the UI reads a step's state through `trajectorySteps` (src/ui/frameStates.ts).
+ */
+import type { Problem } from '../core/index.ts';
+import type { Contact } from '../core/system.ts';
+import { THIN_ABOVE_STATES, gatherStates, thinnedSteps } from '../core/thin.ts';
+import type { SensitivityWindow } from './protocol.ts';
+
+/**
+ * States kept by thinning besides the forced ones: the chart draws at most 2,000 arc points
+ * (src/ui/settings.ts MAX_ARC_POINTS), so about as many reach every extreme the plot can show.
+ */
+export const THIN_POINTS = 2048;
+
+/** A frame's trajectory and, when it was thinned, the steps of its states (ascending). */
+export interface WireTrajectory {
+  trajectory: Float64Array;
+  trajectorySteps?: Int32Array;
+}
+
+/**
+ * The trajectory in p.x (the caller simulated the iterate) as a frame sends it, before the finite guard:
+ * a fresh copy of all of it, or of the chosen states with their steps.
+ */
+export function wireTrajectory(
+  p: Problem,
+  window: SensitivityWindow | null,
+  contacts: readonly Contact[],
+): WireTrajectory {
+  const states = p.steps + 1;
+  if (states <= THIN_ABOVE_STATES) return { trajectory: p.x.slice() };
+  const keep: number[] = [];
+  for (let k = 0; k < p.objective.count; k++) keep.push(p.objective.stepOf[k]!);
+  for (const c of contacts) keep.push(c.step, c.step + 1);
+  if (window !== null) {
+    const last = Math.min(window.step1, states);
+    for (let i = Math.max(0, window.step0); i < last; i++) keep.push(i);
+  }
+  const nx = p.model.nx;
+  const steps = thinnedSteps(p.x, nx, p.model.bodies, states, THIN_POINTS, keep);
+  return { trajectory: gatherStates(p.x, nx, steps), trajectorySteps: steps };
+}
+
+/** Another trajectory of the same problem (the predicted arc) at the steps of `wire`. */
+export function atWireSteps(x: Float64Array, nx: number, wire: WireTrajectory): Float64Array {
+  return wire.trajectorySteps ? gatherStates(x, nx, wire.trajectorySteps) : x;
+}
