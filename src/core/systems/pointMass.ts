@@ -263,10 +263,17 @@ export class PointMass2D implements Model {
       vx = x[o + 2]!,
       vy = x[o + 3]!;
     let a = io + stride * from;
+    // Without drag, a loop of its own in a function of its own: a drag test inside the loop (never
+    // taken) or a second loop sharing these locals doubles its cost here (measured, bench/core.bench.ts),
+    // and this loop is most of the lecture's iteration.
+    if (c === 0) {
+      this.simulateSweepNoDrag(x, from, to, inputs, io, stride);
+      return;
+    }
     for (let i = from; i < to; i++) {
       let accX = inputs[a]!;
       let accY = inputs[a + 1]! - g;
-      if (c !== 0) {
+      {
         const rx = vx - wx,
           ry = vy - wy;
         const sp = Math.sqrt(rx * rx + ry * ry);
@@ -284,6 +291,54 @@ export class PointMass2D implements Model {
       x[o + 2] = vx;
       x[o + 3] = vy;
     }
+  }
+
+  /** simulateSweep without drag (c = 0): the same arithmetic, x_{i+1} = x_i + dt [v_i, a_i - g]. */
+  private simulateSweepNoDrag(
+    x: Float64Array,
+    from: number,
+    to: number,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+  ): void {
+    const dt = this.dt,
+      g = this.gravity;
+    let o = NX * from;
+    let px = x[o]!,
+      py = x[o + 1]!,
+      vx = x[o + 2]!,
+      vy = x[o + 3]!;
+    let a = io + stride * from;
+    for (let i = from; i < to; i++) {
+      const accX = inputs[a]!;
+      const accY = inputs[a + 1]! - g;
+      px += dt * vx;
+      py += dt * vy;
+      vx += dt * accX;
+      vy += dt * accY;
+      o += NX;
+      a += stride;
+      x[o] = px;
+      x[o + 1] = py;
+      x[o + 2] = vx;
+      x[o + 3] = vy;
+    }
+  }
+
+  /** tangentSweep without drag and input direction: dp <- dp + dt dv per step, dv constant. */
+  private tangentSweepNoDrag(dx: Float64Array, o: number, from: number, to: number): void {
+    const dt = this.dt;
+    const dvx = dx[o + 2]!,
+      dvy = dx[o + 3]!;
+    let dpx = dx[o]!,
+      dpy = dx[o + 1]!;
+    for (let i = from; i < to; i++) {
+      dpx += dt * dvx;
+      dpy += dt * dvy;
+    }
+    dx[o] = dpx;
+    dx[o + 1] = dpy;
   }
 
   /**
@@ -316,6 +371,11 @@ export class PointMass2D implements Model {
     // Position adjoints are constant along the sweep: (dS/dx)^T leaves them unchanged.
     const dpx = dt * lpx,
       dpy = dt * lpy;
+    if (c === 0) {
+      // Without drag a loop in a function of its own (see simulateSweep).
+      this.adjointSweepNoDrag(l, lo, outA, oa, from, to, dpx, dpy);
+      return;
+    }
     for (let i = to - 1; i >= from; i--) {
       if (outA !== null) {
         outA[oa + NA * i] = dt * lvx;
@@ -338,6 +398,40 @@ export class PointMass2D implements Model {
       }
       lvx = gvx;
       lvy = gvy;
+    }
+    l[lo + 2] = lvx;
+    l[lo + 3] = lvy;
+  }
+
+  /**
+   * adjointSweep without drag: lv <- lv + dt lp per step backwards (dpx, dpy = dt lp), writing
+   * (dS/da_i)^T l_{i+1} = dt lv_{i+1} into outA when given.
+   */
+  private adjointSweepNoDrag(
+    l: Float64Array,
+    lo: number,
+    outA: Float64Array | null,
+    oa: number,
+    from: number,
+    to: number,
+    dpx: number,
+    dpy: number,
+  ): void {
+    const dt = this.dt;
+    let lvx = l[lo + 2]!,
+      lvy = l[lo + 3]!;
+    if (outA !== null) {
+      for (let i = to - 1; i >= from; i--) {
+        outA[oa + NA * i] = dt * lvx;
+        outA[oa + NA * i + 1] = dt * lvy;
+        lvx += dpx;
+        lvy += dpy;
+      }
+    } else {
+      for (let i = to - 1; i >= from; i--) {
+        lvx += dpx;
+        lvy += dpy;
+      }
     }
     l[lo + 2] = lvx;
     l[lo + 3] = lvy;
@@ -370,6 +464,12 @@ export class PointMass2D implements Model {
       dpy = dx[o + 1]!,
       dvx = dx[o + 2]!,
       dvy = dx[o + 3]!;
+    if (c === 0 && da === null) {
+      // Without drag and input direction the velocity tangent is constant: dp advances by dt dv per
+      // step (a loop in a function of its own, as in simulateSweep).
+      this.tangentSweepNoDrag(dx, o, from, to);
+      return;
+    }
     for (let i = from; i < to; i++) {
       let dAccX = 0,
         dAccY = 0;
