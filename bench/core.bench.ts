@@ -16,11 +16,13 @@
  *    forces. The worker recomputes them while playing only after 20 times their cost (lessonFrame.ts).
  *
  * Every figure is the median of several timed samples after a warm-up; a sample repeats the call
- * until it lasts SAMPLE_MS. Every ratio is measured interleaved (issue 9 §5): samples of the two sides
+ * until it lasts SAMPLE_MS of this process's CPU time (not wall time: see clockMs), and the load
+ * average is printed at the start. Every ratio is measured interleaved (issue 9 §5): samples of the two sides
  * alternate (A B, B A, A B, ...), each pair gives one ratio, and the median of those ratios is printed
  * with their spread (lowest and highest pair), so a load that comes and goes on a shared machine hits
  * both sides of a pair alike instead of one figure only. The whole run takes about 30-40 s.
  */
+import { loadavg } from 'node:os';
 import type { ConcreteGradientMethod, Scenario } from '../src/core/index.ts';
 import {
   ArcPrediction,
@@ -47,19 +49,33 @@ const median = (xs: number[]): number => {
 function calibrate(fn: () => void, sampleMs: number): number {
   let reps = 1;
   for (;;) {
-    const t0 = performance.now();
+    const t0 = clockMs();
     for (let r = 0; r < reps; r++) fn();
-    const ms = performance.now() - t0;
+    const ms = clockMs() - t0;
     if (ms >= sampleMs / 2) return Math.max(1, Math.round((reps * sampleMs) / ms));
     reps *= 2;
   }
 }
 
-/** ns per call of `fn` over one sample of `reps` calls. */
+/**
+ * This process's CPU time in ms (user + system, process.cpuUsage), the clock of every sample: on a
+ * shared machine the wall clock also counts the time other processes held the CPU (with a load average
+ * of 20 on 2 cores a ratio's pairs spread 0.2-0.7 by wall time, 0.40-0.43 by CPU time), while the CPU
+ * time of a single-threaded loop is what it costs. BENCH_CLOCK=wall times by the wall clock instead.
+ */
+const clockMs =
+  process.env.BENCH_CLOCK === 'wall'
+    ? (): number => performance.now()
+    : (): number => {
+        const c = process.cpuUsage();
+        return (c.user + c.system) / 1000;
+      };
+
+/** ns per call of `fn` over one sample of `reps` calls (CPU time, see clockMs). */
 function sample(fn: () => void, reps: number): number {
-  const t0 = performance.now();
+  const t0 = clockMs();
   for (let r = 0; r < reps; r++) fn();
-  return ((performance.now() - t0) * 1e6) / reps;
+  return ((clockMs() - t0) * 1e6) / reps;
 }
 
 /** Timed samples of a figure that is no ratio (the median is printed). */
@@ -490,6 +506,13 @@ function benchLesson(): void {
   console.log('');
 }
 
+console.log(
+  `load average ${loadavg()
+    .map((v) => v.toFixed(1))
+    .join(
+      ', ',
+    )} (1, 5, 15 min); samples timed by ${process.env.BENCH_CLOCK === 'wall' ? 'the wall clock' : 'CPU time'}\n`,
+);
 const t0 = performance.now();
 benchLectureGd();
 benchScaling();
