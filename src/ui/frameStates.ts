@@ -17,7 +17,7 @@ export interface FrameStates {
 const strideOf = (f: FrameStates): number => f.layout?.nx ?? 4;
 
 /** Number of states the frame holds. */
-export function stateCount(f: FrameStates): number {
+export function heldStates(f: FrameStates): number {
   return Math.floor(f.trajectory.length / strideOf(f));
 }
 
@@ -29,13 +29,13 @@ export function stepOfState(f: FrameStates, j: number): number {
 /** Index j of step's state in the frame, or -1 when the frame does not hold it. */
 export function stateIndexOf(f: FrameStates, step: number): number {
   if (f.trajectorySteps) return indexOfStep(f.trajectorySteps, step);
-  return Number.isInteger(step) && step >= 0 && step < stateCount(f) ? step : -1;
+  return Number.isInteger(step) && step >= 0 && step < heldStates(f) ? step : -1;
 }
 
 /** Index j of the held state whose step is nearest to `step` (itself when held); -1 when none. */
 export function nearestStateIndex(f: FrameStates, step: number): number {
   if (f.trajectorySteps) return nearestIndexOfStep(f.trajectorySteps, step);
-  const n = stateCount(f);
+  const n = heldStates(f);
   return n === 0 ? -1 : Math.max(0, Math.min(n - 1, Math.round(step)));
 }
 

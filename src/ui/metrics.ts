@@ -5,6 +5,8 @@
  */
 import { indexOfStep } from '../core/thin.ts';
 import { ON_TARGET_TOLERANCE } from './settings.ts';
+import type { StateLayout } from '../worker/protocol.ts';
+import { bodyIndex, bodyPosition } from './stateLayout.ts';
 
 /**
  * Most records kept per series, the oldest dropped first: about a minute of frames at 60 per second,
@@ -23,6 +25,8 @@ interface Move {
   x: number;
   y: number;
   step: number;
+  /** The body the moved keyframe addresses (index into the layout's bodies). */
+  body: number;
   /** Runs up to this id started before the move; only a later run can answer it. */
   runIdBefore: number;
   done: boolean;
@@ -59,18 +63,19 @@ export class Metrics {
     this.lastMove = null;
   }
 
-  move(time: number, x: number, y: number, step: number, runIdBefore: number): void {
+  move(time: number, x: number, y: number, step: number, runIdBefore: number, body = 0): void {
     this.movesRecorded++;
-    this.lastMove = { time, x, y, step, runIdBefore, done: false };
+    this.lastMove = { time, x, y, step, body, runIdBefore, done: false };
   }
 
-  /** Records a drawn frame; `trajectory` and `runId` are the frame's, `now` is performance.now(). */
+  /** Records a drawn frame; `trajectory`, its `layout` and `runId` are the frame's, `now` is performance.now(). */
   drawn(
     rafTime: number,
     work: number,
     now: number,
     runId: number,
     trajectory: Float64Array | null,
+    layout: StateLayout | null,
     rate: number,
     trajectorySteps?: Int32Array,
   ): void {
@@ -82,9 +87,9 @@ export class Metrics {
     if (!m || m.done || !trajectory || runId <= m.runIdBefore) return;
     // A thinned trajectory (large N) holds every keyframe's step, so the moved one's too.
     const j = trajectorySteps ? indexOfStep(trajectorySteps, m.step) : m.step;
-    const px = trajectory[4 * j];
-    const py = trajectory[4 * j + 1];
-    if (j < 0 || px === undefined || py === undefined) return;
+    const p = layout ? bodyPosition(trajectory, layout, bodyIndex(layout, m.body), j) : null;
+    if (!p) return;
+    const [px, py] = p;
     if (Math.hypot(px - m.x, py - m.y) <= ON_TARGET_TOLERANCE) {
       m.done = true;
       record(this.dragLatencies, now - m.time);

@@ -216,8 +216,15 @@ export class AppStore {
     }
     const previous = this.frame;
     if (!allFinite(f.trajectory) && previous) {
-      // The last finite arc, with the steps its states are at (a thinned trajectory's).
-      f = { ...f, trajectory: previous.trajectory, controls: previous.controls };
+      // The last finite arc, with its layout and contacts and the steps its states are at (a thinned
+      // trajectory's).
+      f = {
+        ...f,
+        trajectory: previous.trajectory,
+        layout: previous.layout,
+        contacts: previous.contacts,
+        controls: previous.controls,
+      };
       if (previous.trajectorySteps) f.trajectorySteps = previous.trajectorySteps;
       else delete f.trajectorySteps;
     }
@@ -264,7 +271,10 @@ export class AppStore {
       ...live,
       iteration: m.iteration,
       controls: it.controls,
+      // The recalled arc with its own layout (the live one's when the recalled arc blew up).
       trajectory: allFinite(it.trajectory) ? it.trajectory : live.trajectory,
+      layout: allFinite(it.trajectory) ? it.layout : live.layout,
+      contacts: allFinite(it.trajectory) ? it.contacts : live.contacts,
       // The steps of whichever trajectory was taken (a thinned one's), none for a whole one.
       trajectorySteps: allFinite(it.trajectory) ? it.trajectorySteps : live.trajectorySteps,
       objective: it.objective,

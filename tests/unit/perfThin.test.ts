@@ -22,7 +22,7 @@ import { THIN_POINTS } from '../../src/worker/frameTrajectory.ts';
 import {
   nearestStateIndex,
   stateAt,
-  stateCount,
+  heldStates,
   stateIndexOf,
   stepOfState,
 } from '../../src/ui/frameStates.ts';
@@ -103,10 +103,10 @@ describe('the UI reads a thinned frame by step', () => {
   const f = {
     trajectory: Float64Array.from([0, 0, 1, 1, 5, 6, 1, 1, 9, 7, 1, 1]),
     trajectorySteps: Int32Array.from([0, 500, 9000]),
-    layout: { nx: 4 },
+    layout: { nx: 4, bodies: [{ name: 'ball', x: 0, y: 1, vx: 2, vy: 3 }] },
   };
-  it('stateAt, stateIndexOf, stepOfState, nearestStateIndex, stateCount', () => {
-    expect(stateCount(f)).toBe(3);
+  it('stateAt, stateIndexOf, stepOfState, nearestStateIndex, heldStates', () => {
+    expect(heldStates(f)).toBe(3);
     expect([stateAt(f, 500, 0), stateAt(f, 500, 1), stateAt(f, 9000, 1)]).toEqual([5, 6, 7]);
     expect(stateAt(f, 501, 0)).toBeNaN();
     expect([
@@ -124,7 +124,7 @@ describe('the UI reads a thinned frame by step', () => {
     ]).toEqual([2, -1, 2, 2]);
   });
   it('decimateTrajectory of a thinned arc reports the true steps and keeps held keyframe steps', () => {
-    const d = decimateTrajectory(f.trajectory, 2, [500, 501], f.trajectorySteps);
+    const d = decimateTrajectory(f.trajectory, f.layout, 0, 2, [500, 501], f.trajectorySteps);
     expect(d.step).toEqual([0, 500, 9000]);
     expect(d.x).toEqual([0, 5, 9]);
   });
@@ -183,7 +183,7 @@ describe('a worker frame at N = 100,000', () => {
       for (let r = 0; r < 4; r++) expect(f!.trajectory[4 * j + r]).toBe(full[4 * steps[j]! + r]);
     expect(stateAt(f!, 50_000, 1)).toBe(full[4 * 50_000 + 1]);
     // The bounding box of what is drawn is the whole arc's.
-    expect(trajectoryBounds(f!.trajectory)).toEqual(trajectoryBounds(full));
+    expect(trajectoryBounds(f!.trajectory, f!.layout)).toEqual(trajectoryBounds(full, f!.layout));
     // The steps travel with the frame, transferred.
     expect(frameTransferables(f!)).toContain(steps.buffer);
     expect(transfers[messages.indexOf(f!)]).toContain(steps.buffer);

@@ -9,7 +9,8 @@
 import type { Data, Layout } from 'plotly.js-dist-min';
 import type { AppStore } from '../store.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
-import { nearestStateIndex, stateCount, stepOfState } from '../frameStates.ts';
+import { nearestStateIndex, stepOfState } from '../frameStates.ts';
+import { bodyX, bodyY, stateCount } from '../stateLayout.ts';
 import { MAX_ARC_POINTS } from '../settings.ts';
 import { FONT, LESSON_COLORS } from '../theme.ts';
 
@@ -44,22 +45,24 @@ export function labelledSteps(n: number, max = MAX_TIMESTEP_LABELS): number[] {
 
 /** The arc's dots numbered i = 0..N (thinned when N is large). Emphasised on lesson step 1. */
 export function timestepTrace(store: AppStore): Data {
-  const f = store.shownFrame;
+  const frame = store.shownFrame;
   const x: number[] = [];
   const y: number[] = [];
   const text: string[] = [];
-  if (f && stateCount(f) > 0) {
-    const n = stepOfState(f, stateCount(f) - 1);
+  if (frame) {
+    const { trajectory: traj, layout } = frame;
+    const held = stateCount(traj, layout);
+    const n = held > 0 ? stepOfState(frame, held - 1) : -1;
     let previous = -1;
+    // The lesson follows body 0 (the lecture's ball). A thinned trajectory (large N) holds some steps
+    // only: each dot goes to the held step nearest, labelled with its own number.
     for (const every of labelledSteps(n)) {
-      // A thinned trajectory (large N) holds some steps only: the dot goes to the held step nearest,
-      // labelled with its own number.
-      const j = nearestStateIndex(f, every);
-      const i = stepOfState(f, j);
-      if (i === previous) continue;
+      const j = nearestStateIndex(frame, every);
+      const i = stepOfState(frame, j);
+      if (j < 0 || i === previous) continue;
       previous = i;
-      const px = f.trajectory[4 * j]!;
-      const py = f.trajectory[4 * j + 1]!;
+      const px = bodyX(traj, layout, 0, j);
+      const py = bodyY(traj, layout, 0, j);
       if (!drawable(px) || !drawable(py)) continue;
       x.push(px);
       y.push(py);
@@ -117,8 +120,16 @@ export function predictedTrace(store: AppStore, keepSteps: readonly number[]): D
   const p = store.predicted;
   if (!store.showPredicted || !f || !p || p.fromIteration !== f.iteration - 1) return null;
   if (p.trajectory.length !== f.trajectory.length) return null;
-  // Thinned at the frame's steps when the frame is (the worker does both alike).
-  const pts = decimateTrajectoryCached(p.trajectory, MAX_ARC_POINTS, keepSteps, f.trajectorySteps);
+  // The prediction has the shown frame's layout (the same run's states, x_i + (dx_i/du) Δu), and is
+  // thinned at the frame's steps when the frame is (the worker does both alike).
+  const pts = decimateTrajectoryCached(
+    p.trajectory,
+    f.layout,
+    0,
+    MAX_ARC_POINTS,
+    keepSteps,
+    f.trajectorySteps,
+  );
   const few = pts.x.length <= PREDICTED_MARKERS;
   return {
     type: 'scatter',
