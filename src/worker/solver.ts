@@ -566,7 +566,9 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       });
     }
     const h = history.take();
-    const wire = wireTrajectory(p, sensitivities?.window ?? null, []);
+    const contacts = contactsOf(p);
+    // Thinned at large N, keeping every contact's step and the next (the chart marks them).
+    const wire = wireTrajectory(p, sensitivities?.window ?? null, contacts);
     if (lessonExtras.predicted)
       lessonExtras.predicted.trajectory = atWireSteps(lessonExtras.predicted.trajectory, p.model.nx, wire);
     const frame: Frame = {
@@ -578,7 +580,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       trajectory: finiteArray(wire.trajectory),
       ...(wire.trajectorySteps ? { trajectorySteps: wire.trajectorySteps } : {}),
       layout: stateLayout(p),
-      contacts: contactsOf(p),
+      contacts,
       objective: finite(o.objective),
       gradient: finiteArray(o.gradient.slice()),
       gradientNorm: finite(o.gradientNorm),
@@ -662,13 +664,14 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
           term: finite(p.objective.keyframeTerm(k, p.x)),
         });
       }
-      const wire = wireTrajectory(p, sensitivities?.window ?? null, []);
+      const contacts = contactsOf(p);
+      const wire = wireTrajectory(p, sensitivities?.window ?? null, contacts);
       reply.iterate = {
         controls: finiteArray(u),
         trajectory: finiteArray(wire.trajectory),
         ...(wire.trajectorySteps ? { trajectorySteps: wire.trajectorySteps } : {}),
         layout: stateLayout(p),
-        contacts: contactsOf(p),
+        contacts,
         objective: finite(objective),
         gradient: finiteArray(gradient),
         gradientNorm: finite(Math.sqrt(gg)),
