@@ -74,6 +74,8 @@ export interface DebugHook {
     /** Each keyframe's position error |p - p̂| in m at the current iterate (the worker's report). */
     residuals: number[];
     arc: number[][];
+    /** The timestep of each arc point when the worker thinned the trajectory (large N), else null. */
+    arcSteps: number[] | null;
     playing: boolean;
     speed: number | 'max';
     /** Whether the worker was iterating on its own when it sent the drawn frame (null before one). */
@@ -476,6 +478,7 @@ export class App {
           objective: f ? f.objective : null,
           controls: f ? Array.from(f.controls) : [],
           gradient: f ? Array.from(f.gradient) : [],
+          arcSteps: f?.trajectorySteps ? Array.from(f.trajectorySteps) : null,
           targets: store.scenario.keyframes.map((k) => ({
             step: k.step,
             x: k.position[0],

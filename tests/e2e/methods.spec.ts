@@ -137,10 +137,12 @@ test('a bad drag value shows its message and the app keeps iterating with the la
   await expect(drag).toHaveAttribute('aria-invalid', 'true');
   await drag.fill('lots');
   await expect(message).toContainText('“lots” is not a number');
-  // The last good scenario keeps running: at full speed from a fresh restart the count moves on.
-  await page.getByTestId('reset').click();
+  // The last good scenario keeps running: at full speed from a fresh restart the count moves on. The
+  // wind goes in first: typed after Reset, it warm-starts from an iterate that may already have
+  // converged (without drag the wind changes nothing), which stops at iteration 0, correctly.
   await page.getByTestId('field-wind-x').fill('3');
   await expect(page.getByTestId('error-wind-x')).toBeHidden();
+  await page.getByTestId('reset').click();
   await iterationAbove(page, 0).catch(async (e: unknown) => {
     throw new Error(`${String(e)}; status: ${await page.getByTestId('readout-stop').textContent()}`);
   });
@@ -200,11 +202,20 @@ test('a 100,000-step god-forces scenario keeps iterating with a decimated, finit
   expect(arc.y.length).toBe(arc.x.length);
   expect([...arc.x, ...arc.y].every((v) => v !== null && Number.isFinite(v))).toBe(true);
   // The keyframes' steps and the endpoints are drawn exactly.
+  // The worker thins a trajectory this long (README "Long runs and memory"): the frame holds the
+  // keyframes' steps and the endpoints among ~1,000-2,100 states.
   const state = await page.evaluate(() => {
-    const stc = (window as unknown as { __stc: { state(): { arc: number[][] } } }).__stc.state();
-    return { mid: stc.arc[50_000]!, end: stc.arc[100_000]!, n: stc.arc.length };
+    const stc = (
+      window as unknown as { __stc: { state(): { arc: number[][]; arcSteps: number[] | null } } }
+    ).__stc.state();
+    const at = (k: number): number[] | null => stc.arc[stc.arcSteps ? stc.arcSteps.indexOf(k) : k] ?? null;
+    return { mid: at(50_000), end: at(100_000), n: stc.arc.length, steps: stc.arcSteps?.length ?? null };
   });
-  expect(state.n).toBe(100_001);
+  expect(state.steps).toBe(state.n);
+  expect(state.n).toBeGreaterThan(500);
+  expect(state.n).toBeLessThan(2200);
+  expect(state.mid).not.toBeNull();
+  expect(state.end).not.toBeNull();
   const mid = await arcPointAt(page, 50_000);
   expect(mid).not.toBeNull();
   expect(Number.isFinite(mid![0]) && Number.isFinite(mid![1])).toBe(true);
