@@ -137,12 +137,10 @@ test('a bad drag value shows its message and the app keeps iterating with the la
   await expect(drag).toHaveAttribute('aria-invalid', 'true');
   await drag.fill('lots');
   await expect(message).toContainText('“lots” is not a number');
-  // The last good scenario keeps running: at full speed from a fresh restart the count moves on. The
-  // wind goes in first: typed after Reset, it warm-starts from an iterate that may already have
-  // converged (without drag the wind changes nothing), which stops at iteration 0, correctly.
+  // The last good scenario keeps running: at full speed from a fresh restart the count moves on.
+  await page.getByTestId('reset').click();
   await page.getByTestId('field-wind-x').fill('3');
   await expect(page.getByTestId('error-wind-x')).toBeHidden();
-  await page.getByTestId('reset').click();
   await iterationAbove(page, 0).catch(async (e: unknown) => {
     throw new Error(`${String(e)}; status: ${await page.getByTestId('readout-stop').textContent()}`);
   });
