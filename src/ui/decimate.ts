@@ -12,6 +12,7 @@
  * A trajectory is read through its layout (stateLayout.ts): one body's positions are decimated; a
  * bounding box covers every body.
  */
+import { indexOfStep } from '../core/thin.ts';
 import type { StateLayout } from '../worker/protocol.ts';
 import { bodyX, bodyY, stateCount } from './stateLayout.ts';
 
@@ -30,7 +31,7 @@ const PER_BUCKET = 4;
  * The points of body `body` of trajectory `traj` (flat, stride layout.nx) to draw: all of them when
  * there are at most `maxPoints`, else at most `maxPoints` chosen by min/max per bucket, plus `keepSteps`
  * and the two endpoints (so the count is at most maxPoints + keepSteps.length + 2). Steps outside 0..N
- * are ignored.
+ * are ignored. With `trajectorySteps` the trajectory is a thinned one, its state i being that step's.
  */
 export function decimateTrajectory(
   traj: ArrayLike<number>,
@@ -38,16 +39,21 @@ export function decimateTrajectory(
   body: number,
   maxPoints: number,
   keepSteps: readonly number[] = [],
+  trajectorySteps?: Int32Array,
 ): DecimatedArc {
   const n1 = stateCount(traj, layout);
   const out: DecimatedArc = { x: [], y: [], step: [] };
   if (n1 === 0) return out;
   const xAt = (i: number): number => bodyX(traj, layout, body, i);
   const yAt = (i: number): number => bodyY(traj, layout, body, i);
+  // A thinned trajectory (Frame.trajectorySteps): state i is step trajectorySteps[i], and the steps to
+  // keep are found among the held ones (the worker holds every keyframe's step).
+  if (trajectorySteps)
+    keepSteps = keepSteps.map((k) => indexOfStep(trajectorySteps, k)).filter((i) => i >= 0);
   const push = (i: number): void => {
     out.x.push(xAt(i));
     out.y.push(yAt(i));
-    out.step.push(i);
+    out.step.push(trajectorySteps ? trajectorySteps[i]! : i);
   };
   if (n1 <= Math.max(2, maxPoints)) {
     for (let i = 0; i < n1; i++) push(i);
@@ -188,6 +194,7 @@ export function decimateTrajectoryCached(
   body: number,
   maxPoints: number,
   keepSteps: readonly number[] = [],
+  trajectorySteps?: Int32Array,
 ): DecimatedArc {
   let byKey = decimated.get(traj);
   if (!byKey) decimated.set(traj, (byKey = new Map<string, DecimatedArc>()));
@@ -195,7 +202,8 @@ export function decimateTrajectoryCached(
   const key = `${body}|${maxPoints}|${keepSteps.join(',')}`;
   let d = byKey.get(key);
   if (!d) {
-    d = decimateTrajectory(traj, layout, body, maxPoints, keepSteps);
+    // A trajectory array comes with one step list (its frame's), so the key needs no steps.
+    d = decimateTrajectory(traj, layout, body, maxPoints, keepSteps, trajectorySteps);
     // A few keys per trajectory at most (the arc's, the ghosts'); a highlight sweep must not grow it.
     if (byKey.size > 8) byKey.clear();
     byKey.set(key, d);

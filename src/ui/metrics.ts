@@ -3,6 +3,7 @@
  * as `window.__stc`: per drawn frame its time and the main-thread work it took, and per drag move the
  * latency to the first drawn frame whose arc meets the moved target. Cheap enough to stay on always.
  */
+import { indexOfStep } from '../core/thin.ts';
 import { ON_TARGET_TOLERANCE } from './settings.ts';
 import type { StateLayout } from '../worker/protocol.ts';
 import { bodyIndex, bodyPosition } from './stateLayout.ts';
@@ -76,6 +77,7 @@ export class Metrics {
     trajectory: Float64Array | null,
     layout: StateLayout | null,
     rate: number,
+    trajectorySteps?: Int32Array,
   ): void {
     this.framesDrawn++;
     record(this.frameTimes, rafTime);
@@ -83,7 +85,9 @@ export class Metrics {
     if (rate > 0) record(this.workerRates, rate);
     const m = this.lastMove;
     if (!m || m.done || !trajectory || runId <= m.runIdBefore) return;
-    const p = layout ? bodyPosition(trajectory, layout, bodyIndex(layout, m.body), m.step) : null;
+    // A thinned trajectory (large N) holds every keyframe's step, so the moved one's too.
+    const j = trajectorySteps ? indexOfStep(trajectorySteps, m.step) : m.step;
+    const p = layout ? bodyPosition(trajectory, layout, bodyIndex(layout, m.body), j) : null;
     if (!p) return;
     const [px, py] = p;
     if (Math.hypot(px - m.x, py - m.y) <= ON_TARGET_TOLERANCE) {

@@ -216,6 +216,8 @@ export class AppStore {
     }
     const previous = this.frame;
     if (!allFinite(f.trajectory) && previous) {
+      // The last finite arc, with its layout and contacts and the steps its states are at (a thinned
+      // trajectory's).
       f = {
         ...f,
         trajectory: previous.trajectory,
@@ -223,6 +225,8 @@ export class AppStore {
         contacts: previous.contacts,
         controls: previous.controls,
       };
+      if (previous.trajectorySteps) f.trajectorySteps = previous.trajectorySteps;
+      else delete f.trajectorySteps;
     }
     if (previous && previous.trajectory !== f.trajectory && previous.iteration !== f.iteration) {
       this.ghosts.push(previous.trajectory);
@@ -271,6 +275,8 @@ export class AppStore {
       trajectory: allFinite(it.trajectory) ? it.trajectory : live.trajectory,
       layout: allFinite(it.trajectory) ? it.layout : live.layout,
       contacts: allFinite(it.trajectory) ? it.contacts : live.contacts,
+      // The steps of whichever trajectory was taken (a thinned one's), none for a whole one.
+      trajectorySteps: allFinite(it.trajectory) ? it.trajectorySteps : live.trajectorySteps,
       objective: it.objective,
       gradient: it.gradient,
       gradientNorm: it.gradientNorm,

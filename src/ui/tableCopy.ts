@@ -7,6 +7,7 @@
  */
 import type { TableBlock } from '../core/index.ts';
 import type { Frame, SensitivityWindow } from '../worker/protocol.ts';
+import { stateAt, stateIndexOf } from './frameStates.ts';
 import { stateNames } from './stateLayout.ts';
 
 /**
@@ -21,13 +22,15 @@ export function shownBlock(f: Frame, win: SensitivityWindow): TableBlock | null 
     if (sw.step1 < win.step1) return null;
   }
   const steps = win.step1 - win.step0;
+  // A thinned trajectory must hold every row of the window (the worker adds them), else there is no block yet.
+  for (let c = 0; c < steps; c++) if (stateIndexOf(f, win.step0 + c) < 0) return null;
   // Entries of the state per timestep on the wire: the frame's layout.nx (protocol.ts).
   const nx = f.layout.nx;
   const names = stateNames(f.layout);
   const rows: TableBlock['rows'] = [];
   for (let r = 0; r < nx; r++) {
     const values: number[] = [];
-    for (let c = 0; c < steps; c++) values.push(f.trajectory[nx * (win.step0 + c) + r]!);
+    for (let c = 0; c < steps; c++) values.push(stateAt(f, win.step0 + c, r));
     rows.push({ label: names[r]!, values });
   }
   const gradientRow: number[] = [];

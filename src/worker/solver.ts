@@ -58,6 +58,7 @@ import type {
 } from './protocol.ts';
 import { frameTransferables, landscapeTransferables, recalledTransferables } from './protocol.ts';
 import { IterateRing } from './iterateRing.ts';
+import { atWireSteps, wireTrajectory } from './frameTrajectory.ts';
 import { LANDSCAPE_SETTINGS, LandscapeJob } from './landscapeJob.ts';
 import type { Cancel, ScheduleFn } from './scheduler.ts';
 import { IterationArcs } from './iterationArcs.ts';
@@ -565,15 +566,21 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       });
     }
     const h = history.take();
+    const contacts = contactsOf(p);
+    // Thinned at large N, keeping every contact's step and the next (the chart marks them).
+    const wire = wireTrajectory(p, sensitivities?.window ?? null, contacts);
+    if (lessonExtras.predicted)
+      lessonExtras.predicted.trajectory = atWireSteps(lessonExtras.predicted.trajectory, p.model.nx, wire);
     const frame: Frame = {
       type: 'frame',
       runId: r.runId,
       frameId: nextFrameId++,
       iteration: o.iteration,
       controls: finiteArray(o.u.slice()),
-      trajectory: finiteArray(p.x.slice()),
+      trajectory: finiteArray(wire.trajectory),
+      ...(wire.trajectorySteps ? { trajectorySteps: wire.trajectorySteps } : {}),
       layout: stateLayout(p),
-      contacts: contactsOf(p),
+      contacts,
       objective: finite(o.objective),
       gradient: finiteArray(o.gradient.slice()),
       gradientNorm: finite(o.gradientNorm),
@@ -657,11 +664,14 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
           term: finite(p.objective.keyframeTerm(k, p.x)),
         });
       }
+      const contacts = contactsOf(p);
+      const wire = wireTrajectory(p, sensitivities?.window ?? null, contacts);
       reply.iterate = {
         controls: finiteArray(u),
-        trajectory: finiteArray(p.x.slice()),
+        trajectory: finiteArray(wire.trajectory),
+        ...(wire.trajectorySteps ? { trajectorySteps: wire.trajectorySteps } : {}),
         layout: stateLayout(p),
-        contacts: contactsOf(p),
+        contacts,
         objective: finite(objective),
         gradient: finiteArray(gradient),
         gradientNorm: finite(Math.sqrt(gg)),

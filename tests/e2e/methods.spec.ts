@@ -200,11 +200,20 @@ test('a 100,000-step god-forces scenario keeps iterating with a decimated, finit
   expect(arc.y.length).toBe(arc.x.length);
   expect([...arc.x, ...arc.y].every((v) => v !== null && Number.isFinite(v))).toBe(true);
   // The keyframes' steps and the endpoints are drawn exactly.
+  // The worker thins a trajectory this long (README "Long runs and memory"): the frame holds the
+  // keyframes' steps and the endpoints among ~1,000-2,100 states.
   const state = await page.evaluate(() => {
-    const stc = (window as unknown as { __stc: { state(): { arc: number[][] } } }).__stc.state();
-    return { mid: stc.arc[50_000]!, end: stc.arc[100_000]!, n: stc.arc.length };
+    const stc = (
+      window as unknown as { __stc: { state(): { arc: number[][]; arcSteps: number[] | null } } }
+    ).__stc.state();
+    const at = (k: number): number[] | null => stc.arc[stc.arcSteps ? stc.arcSteps.indexOf(k) : k] ?? null;
+    return { mid: at(50_000), end: at(100_000), n: stc.arc.length, steps: stc.arcSteps?.length ?? null };
   });
-  expect(state.n).toBe(100_001);
+  expect(state.steps).toBe(state.n);
+  expect(state.n).toBeGreaterThan(500);
+  expect(state.n).toBeLessThan(2200);
+  expect(state.mid).not.toBeNull();
+  expect(state.end).not.toBeNull();
   const mid = await arcPointAt(page, 50_000);
   expect(mid).not.toBeNull();
   expect(Number.isFinite(mid![0]) && Number.isFinite(mid![1])).toBe(true);

@@ -9,6 +9,7 @@
 import type { Data, Layout } from 'plotly.js-dist-min';
 import type { AppStore } from '../store.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
+import { nearestStateIndex, stepOfState } from '../frameStates.ts';
 import { bodyX, bodyY, stateCount } from '../stateLayout.ts';
 import { MAX_ARC_POINTS } from '../settings.ts';
 import { FONT, LESSON_COLORS } from '../theme.ts';
@@ -50,11 +51,18 @@ export function timestepTrace(store: AppStore): Data {
   const text: string[] = [];
   if (frame) {
     const { trajectory: traj, layout } = frame;
-    const n = stateCount(traj, layout) - 1;
-    // The lesson follows body 0 (the lecture's ball).
-    for (const i of labelledSteps(n)) {
-      const px = bodyX(traj, layout, 0, i);
-      const py = bodyY(traj, layout, 0, i);
+    const held = stateCount(traj, layout);
+    const n = held > 0 ? stepOfState(frame, held - 1) : -1;
+    let previous = -1;
+    // The lesson follows body 0 (the lecture's ball). A thinned trajectory (large N) holds some steps
+    // only: each dot goes to the held step nearest, labelled with its own number.
+    for (const every of labelledSteps(n)) {
+      const j = nearestStateIndex(frame, every);
+      const i = stepOfState(frame, j);
+      if (j < 0 || i === previous) continue;
+      previous = i;
+      const px = bodyX(traj, layout, 0, j);
+      const py = bodyY(traj, layout, 0, j);
       if (!drawable(px) || !drawable(py)) continue;
       x.push(px);
       y.push(py);
@@ -112,8 +120,16 @@ export function predictedTrace(store: AppStore, keepSteps: readonly number[]): D
   const p = store.predicted;
   if (!store.showPredicted || !f || !p || p.fromIteration !== f.iteration - 1) return null;
   if (p.trajectory.length !== f.trajectory.length) return null;
-  // The prediction has the shown frame's layout (the same run's states, x_i + (dx_i/du) Δu).
-  const pts = decimateTrajectoryCached(p.trajectory, f.layout, 0, MAX_ARC_POINTS, keepSteps);
+  // The prediction has the shown frame's layout (the same run's states, x_i + (dx_i/du) Δu), and is
+  // thinned at the frame's steps when the frame is (the worker does both alike).
+  const pts = decimateTrajectoryCached(
+    p.trajectory,
+    f.layout,
+    0,
+    MAX_ARC_POINTS,
+    keepSteps,
+    f.trajectorySteps,
+  );
   const few = pts.x.length <= PREDICTED_MARKERS;
   return {
     type: 'scatter',

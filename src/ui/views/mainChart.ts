@@ -50,6 +50,7 @@ import { plotGeometry } from '../plotlyAxes.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View } from '../view.ts';
 import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
+import { heldStates, nearestStateIndex, stateIndexOf, stepOfState } from '../frameStates.ts';
 import { addLessonTraces, lessonLayout } from './lessonTraces.ts';
 import { bounceTrace, surfaceGeometry, surfacePoints, surfaceTraces } from './surfaces.ts';
 import type { StateLayout } from '../../worker/protocol.ts';
@@ -81,9 +82,10 @@ function arcPoints(
   bodies: readonly number[],
   maxPoints: number,
   keepSteps: readonly number[] = [],
+  trajectorySteps?: Int32Array,
 ): { x: (number | null)[]; y: (number | null)[]; step: (number | null)[] } {
   if (bodies.length === 1) {
-    const p = decimateTrajectoryCached(traj, layout, bodies[0]!, maxPoints, keepSteps);
+    const p = decimateTrajectoryCached(traj, layout, bodies[0]!, maxPoints, keepSteps, trajectorySteps);
     if (p.x.every(drawable) && p.y.every(drawable)) return p;
     // A simulation that blew up (up to the worker's sentinel ±Number.MAX_VALUE, protocol.ts): such points
     // become gaps (null), never coordinates (fresh arrays: the cached ones stay as they are).
@@ -96,7 +98,7 @@ function arcPoints(
   };
   const each = Math.max(2, Math.ceil(maxPoints / bodies.length));
   for (const b of bodies) {
-    const p = decimateTrajectoryCached(traj, layout, b, each, keepSteps);
+    const p = decimateTrajectoryCached(traj, layout, b, each, keepSteps, trajectorySteps);
     if (out.x.length > 0) {
       out.x.push(null);
       out.y.push(null);
@@ -323,13 +325,15 @@ export class MainChart {
     const ry: (number | null)[] = [];
     const traj = frame?.trajectory ?? null;
     const layout = frame?.layout ?? null;
-    if (traj && layout) {
-      const n1 = stateCount(traj, layout);
+    if (frame && traj && layout) {
       for (const k of s.keyframes) {
-        if (k.step >= n1) continue;
+        // The keyframe step's state (a thinned trajectory holds every keyframe's step); -1 when the
+        // frame lacks it (another scenario's frame).
+        const j = stateIndexOf(frame, k.step);
+        if (j < 0) continue;
         const body = keyframeBody(layout, k);
-        const px = bodyX(traj, layout, body, k.step);
-        const py = bodyY(traj, layout, body, k.step);
+        const px = bodyX(traj, layout, body, j);
+        const py = bodyY(traj, layout, body, j);
         if (!drawable(px) || !drawable(py)) continue;
         rx.push(px, k.position[0], null);
         ry.push(py, k.position[1], null);
@@ -352,7 +356,7 @@ export class MainChart {
     const bodies = layout ? arcBodies(layout, s.keyframes) : [0];
     const pts =
       traj && layout
-        ? arcPoints(traj, layout, bodies, MAX_ARC_POINTS, keepSteps)
+        ? arcPoints(traj, layout, bodies, MAX_ARC_POINTS, keepSteps, frame?.trajectorySteps)
         : { x: [], y: [], step: [] };
     const markers = pts.x.length <= MAX_ARC_MARKERS + 1;
     data.push({
@@ -519,10 +523,12 @@ export class MainChart {
       offset >= 0 &&
       na === 2 &&
       u &&
+      frame &&
       traj &&
       layout &&
       u.length === places.nu &&
-      isWholeArc(traj, layout, n)
+      // The whole arc, or a thinned one of it (its last held state is step N).
+      (isWholeArc(traj, layout, n) || stepOfState(frame, heldStates(frame) - 1) === n)
     ) {
       const stride = Math.max(1, Math.ceil(n / MAX_FORCE_ARROWS));
       let maxA = 0;
@@ -536,11 +542,17 @@ export class MainChart {
       // Head strokes: 28% of the shaft, at ±25° from it (cos, sin).
       const hc = Math.cos((25 * Math.PI) / 180);
       const hs = Math.sin((25 * Math.PI) / 180);
-      for (let i = 0; i < n && scale > 0; i += stride) {
+      let previous = -1;
+      for (let every = 0; every < n && scale > 0; every += stride) {
+        // A thinned trajectory holds some steps only: the arrow goes to the held step nearest.
+        const j = nearestStateIndex(frame, every);
+        const i = stepOfState(frame, j);
+        if (i === previous || i >= n) continue;
+        previous = i;
         const ax = u[offset + na * i]!;
         const ay = u[offset + na * i + 1]!;
-        const x0 = bodyX(traj, layout, 0, i);
-        const y0 = bodyY(traj, layout, 0, i);
+        const x0 = bodyX(traj, layout, 0, j);
+        const y0 = bodyY(traj, layout, 0, j);
         const dx = ax * scale;
         const dy = ay * scale;
         const len = Math.hypot(dx, dy);

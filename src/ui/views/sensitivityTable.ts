@@ -17,6 +17,7 @@ import { POINT_MASS_LAYOUT, controlPlaces, stateNames } from '../stateLayout.ts'
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
 import { PRESENT_TABLE_DIGITS } from '../settings.ts';
+import { stateIndexOf } from '../frameStates.ts';
 
 export interface TableEvents {
   hoverStep(step: number | null): void;
@@ -173,7 +174,10 @@ export class SensitivityTable {
     const objectiveDigits = s.presenting ? PRESENT_TABLE_DIGITS + 2 : TABLE_DIGITS;
     for (let c = 0; c < win.step1 - win.step0; c++) {
       const i = win.step0 + c;
-      for (let r = 0; r < nx; r++) setText(this.cells[r]![c]!, formatNumber(traj[nx * i + r] ?? NaN, digits));
+      // A thinned trajectory (large N) holds the rows the worker was asked for: '…' until it has them.
+      const j = stateIndexOf(f, i);
+      for (let r = 0; r < nx; r++)
+        setText(this.cells[r]![c]!, j < 0 ? '…' : formatNumber(traj[nx * j + r] ?? NaN, digits));
       for (let jj = 0; jj < win.ncols; jj++) {
         for (let r = 0; r < nx; r++) {
           const cell = this.cells[nx + nx * jj + r]![c]!;

@@ -23,6 +23,7 @@ import {
   NUDGE_SHIFT_FACTOR,
 } from '../settings.ts';
 import { formatNumber } from '../format.ts';
+import { stepOfState } from '../frameStates.ts';
 import { arcBodies, bodyX, bodyY, stateCount } from '../stateLayout.ts';
 
 export interface TargetHandleEvents {
@@ -223,7 +224,8 @@ export class TargetHandles {
         }
       }
     }
-    return best >= 0 ? best : null;
+    // The held state's own step (a thinned trajectory holds some steps only, every drawn one among them).
+    return best >= 0 ? stepOfState(frame, best) : null;
   }
 
   private onArcPointerDown(e: PointerEvent): void {
