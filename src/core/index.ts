@@ -28,3 +28,5 @@ export * from './numberFormat.ts';
 export * from './stepSize.ts';
 export * from './lesson.ts';
 export * from './system.ts';
+export * from './slice.ts';
+export * from './checkVerdict.ts';

@@ -1,0 +1,83 @@
+/**
+ * What a gradient cross-check's mismatch means (issue 11 §3: "the readout's gradient check says which
+ * of these is happening instead of a bare mismatch"). Pure: the worker gathers the evidence, the
+ * readout prints the case in words.
+ *
+ * The cases, tried in this order:
+ *  - 'agree'               every difference is within the tolerance (1e-4 relative, as the readout).
+ *  - 'disagreement'        forward and adjoint differ beyond round-off: two derivatives of the same
+ *                          simulation must agree to round-off whatever the physics, so this is a bug.
+ *  - 'contact-in-stencil'  only finite differences differ, and the contact count at one of FD's
+ *                          evaluations u ± h e differs from that at u: a bounce appears or disappears
+ *                          inside the stencil, so FD measures (phi's jump) / 2h, not a slope.
+ *  - 'round-off'           the absolute difference is below what FD can resolve, 100 eps max(1, |phi|) / h
+ *                          (its round-off is about eps |phi| / h): near a stationary point |g| is tiny and
+ *                          the relative difference divides round-off by it.
+ *  - 'naive-contacts'      the model handles contacts naively (reflects at the end of a step): its
+ *                          gradient is the exact derivative of a simulation whose contact does not move
+ *                          with the controls, so it differs from FD even away from any jump.
+ *  - 'disagreement'        anything else: the methods should agree and do not.
+ */
+
+/** The readout's tolerance: a relative difference above it is a mismatch. */
+export const CHECK_TOLERANCE = 1e-4;
+
+export type CheckCase = 'agree' | 'round-off' | 'contact-in-stencil' | 'naive-contacts' | 'disagreement';
+
+export interface CheckEvidence {
+  /** Forward vs adjoint, relative (as GradientCheck.maxRelativeDifference), or null when not compared. */
+  analyticDifference: number | null;
+  /** The analytic gradient vs central FD, relative, or null when not compared. */
+  fdDifference: number | null;
+  /** What the relative differences were divided by: max(|g|_inf, floor) (or |g| |d| along a direction). */
+  scale: number;
+  /** phi at the iterate. */
+  objective: number;
+  /** FD's step h (the largest of its per-control steps). */
+  fdStep: number;
+  /** Whether the contact count at one of FD's evaluations differs from that at u. */
+  contactChangeInStencil: boolean;
+  /** Whether the model handles contacts naively (reflect at the end of the step). */
+  naiveContacts: boolean;
+  tolerance?: number;
+}
+
+/** FD's resolution in absolute terms: 100 eps max(1, |phi|) / h. */
+export function fdRoundOff(objective: number, fdStep: number): number {
+  return (100 * Number.EPSILON * Math.max(1, Math.abs(objective))) / Math.max(fdStep, 1e-300);
+}
+
+export function classifyGradientCheck(e: CheckEvidence): CheckCase {
+  const tol = e.tolerance ?? CHECK_TOLERANCE;
+  const roundOff = fdRoundOff(e.objective, e.fdStep);
+  const analytic = e.analyticDifference ?? 0;
+  const fd = e.fdDifference ?? 0;
+  // A NaN difference is a mismatch too (!(x <= tol)).
+  const analyticBad = !(analytic <= tol);
+  const fdBad = !(fd <= tol);
+  if (!analyticBad && !fdBad) return 'agree';
+  if (analyticBad && !(analytic * e.scale <= roundOff)) return 'disagreement';
+  if (fdBad) {
+    if (e.contactChangeInStencil) return 'contact-in-stencil';
+    if (fd * e.scale <= roundOff) return 'round-off';
+    if (e.naiveContacts) return 'naive-contacts';
+    return 'disagreement';
+  }
+  return 'round-off';
+}
+
+/** The case in plain words, for the readout (after "check: …"). */
+export function checkCaseText(c: CheckCase): string {
+  switch (c) {
+    case 'agree':
+      return 'the methods agree';
+    case 'round-off':
+      return 'round-off near a stationary point: the gradient is so small that the difference is finite differences’ own rounding, not an error';
+    case 'contact-in-stencil':
+      return 'a contact change inside the finite-difference stencil: a bounce appears or disappears between u − h and u + h, so finite differences measure a jump, not a slope';
+    case 'naive-contacts':
+      return 'the naive contact mode: its gradient is the exact derivative of a simulation that reflects at the end of the step, which is not the one finite differences see (time of impact agrees)';
+    case 'disagreement':
+      return 'a real disagreement: these methods should agree here, so one of the derivatives is wrong';
+  }
+}

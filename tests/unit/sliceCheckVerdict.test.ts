@@ -1,0 +1,99 @@
+// The readout's gradient check names its case (src/core/checkVerdict.ts): each case from evidence with
+// real numbers, including the lecture at its optimum (round-off) and the boundary of FD's resolution.
+import { describe, expect, test } from 'vitest';
+import {
+  CHECK_TOLERANCE,
+  Problem,
+  checkCaseText,
+  classifyGradientCheck,
+  fdRoundOff,
+  lectureScenario,
+} from '../../src/core/index.ts';
+import type { CheckEvidence } from '../../src/core/index.ts';
+
+const base: CheckEvidence = {
+  analyticDifference: 1e-13,
+  fdDifference: 3e-9,
+  scale: 180,
+  objective: 100.84,
+  fdStep: 2.4e-4,
+  contactChangeInStencil: false,
+  naiveContacts: false,
+};
+
+describe('classifyGradientCheck', () => {
+  test('differences within 1e-4 agree', () => {
+    expect(CHECK_TOLERANCE).toBe(1e-4);
+    expect(classifyGradientCheck(base)).toBe('agree');
+    expect(classifyGradientCheck({ ...base, fdDifference: 1e-4 })).toBe('agree');
+  });
+
+  test('FD round-off near a stationary point: below 100 eps max(1, phi) / h in absolute terms', () => {
+    // 100 * 2.22e-16 * 100.84 / 2.4e-4 = 9.33e-9.
+    expect(fdRoundOff(100.84, 2.4e-4)).toBeCloseTo(9.329e-9, 11);
+    // Near the optimum phi = 0.5, |u| <= 1 (h = 6e-6): FD resolves 100 * 2.22e-16 / 6e-6 = 3.7e-9. With
+    // |g| floored at 1e-6, a relative 2e-3 is an absolute 2e-9: round-off.
+    expect(fdRoundOff(0.5, 6e-6)).toBeCloseTo(3.7007e-9, 12);
+    const e = { ...base, objective: 0.5, fdStep: 6e-6, scale: 1e-6, fdDifference: 2e-3 };
+    expect(classifyGradientCheck(e)).toBe('round-off');
+    // The same relative difference at |g| = 180 is 0.9 absolute: not round-off.
+    expect(classifyGradientCheck({ ...e, scale: 180 })).toBe('disagreement');
+  });
+
+  test('a contact change inside the stencil comes before round-off and the naive mode', () => {
+    const e = { ...base, fdDifference: 0.3, contactChangeInStencil: true, naiveContacts: true };
+    expect(classifyGradientCheck(e)).toBe('contact-in-stencil');
+  });
+
+  test('the naive contact mode: adjoint = forward, both differ from FD away from jumps', () => {
+    expect(classifyGradientCheck({ ...base, fdDifference: 0.05, naiveContacts: true })).toBe(
+      'naive-contacts',
+    );
+    expect(
+      classifyGradientCheck({ ...base, fdDifference: 0.05, analyticDifference: null, naiveContacts: true }),
+    ).toBe('naive-contacts');
+    // Without the naive mode the same numbers are a real disagreement.
+    expect(classifyGradientCheck({ ...base, fdDifference: 0.05 })).toBe('disagreement');
+  });
+
+  test('forward and adjoint disagreeing beyond round-off is a real disagreement, whatever else', () => {
+    const e = {
+      ...base,
+      analyticDifference: 1e-2,
+      fdDifference: 0.3,
+      contactChangeInStencil: true,
+      naiveContacts: true,
+    };
+    expect(classifyGradientCheck(e)).toBe('disagreement');
+    expect(classifyGradientCheck({ ...base, analyticDifference: NaN })).toBe('disagreement');
+    // Tiny in absolute terms (a stationary point): round-off.
+    expect(classifyGradientCheck({ ...base, analyticDifference: 1e-3, scale: 1e-8 })).toBe('round-off');
+  });
+
+  test('every case has words', () => {
+    for (const c of ['agree', 'round-off', 'contact-in-stencil', 'naive-contacts', 'disagreement'] as const)
+      expect(checkCaseText(c).length).toBeGreaterThan(10);
+    expect(checkCaseText('contact-in-stencil')).toMatch(/stencil/);
+  });
+
+  test('on the lecture at its optimum the FD difference is round-off, not a mismatch', () => {
+    const p = new Problem({ ...lectureScenario(), gradient: 'forward' });
+    const u = Float64Array.of(16 / 9, 39.2);
+    const g = new Float64Array(2);
+    const fd = new Float64Array(2);
+    const phi = p.valueAndGradient(u, g, 'forward');
+    p.valueAndGradient(u, fd, 'fd');
+    const scale = Math.max(1e-6 * Math.max(1, phi), Math.abs(g[0]!), Math.abs(g[1]!));
+    const diff = Math.max(Math.abs(g[0]! - fd[0]!), Math.abs(g[1]! - fd[1]!));
+    const h = 6e-6 * 39.2;
+    const c = classifyGradientCheck({
+      ...base,
+      objective: phi,
+      scale,
+      fdDifference: diff / scale,
+      fdStep: h,
+    });
+    expect(['agree', 'round-off']).toContain(c);
+    expect(diff).toBeLessThanOrEqual(fdRoundOff(phi, h));
+  });
+});
