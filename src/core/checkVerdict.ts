@@ -18,6 +18,8 @@
  *                          with the controls, so it differs from FD even away from any jump.
  *  - 'disagreement'        anything else: the methods should agree and do not.
  */
+import { DEFAULT_FD_STEP } from './finiteDifference.ts';
+import type { ContactCounter, SliceProblem } from './slice.ts';
 
 /** The readout's tolerance: a relative difference above it is a mismatch. */
 export const CHECK_TOLERANCE = 1e-4;
@@ -29,8 +31,10 @@ export interface CheckEvidence {
   analyticDifference: number | null;
   /** The analytic gradient vs central FD, relative, or null when not compared. */
   fdDifference: number | null;
-  /** What the relative differences were divided by: max(|g|_inf, floor) (or |g| |d| along a direction). */
+  /** What the FD difference was divided by: max(|g|_inf, floor) (or max(|g|, floor) |d| along a direction). */
   scale: number;
+  /** What the analytic difference was divided by (default: scale). */
+  analyticScale?: number;
   /** phi at the iterate. */
   objective: number;
   /** FD's step h (the largest of its per-control steps). */
@@ -56,7 +60,7 @@ export function classifyGradientCheck(e: CheckEvidence): CheckCase {
   const analyticBad = !(analytic <= tol);
   const fdBad = !(fd <= tol);
   if (!analyticBad && !fdBad) return 'agree';
-  if (analyticBad && !(analytic * e.scale <= roundOff)) return 'disagreement';
+  if (analyticBad && !(analytic * (e.analyticScale ?? e.scale) <= roundOff)) return 'disagreement';
   if (fdBad) {
     if (e.contactChangeInStencil) return 'contact-in-stencil';
     if (fd * e.scale <= roundOff) return 'round-off';
@@ -80,4 +84,56 @@ export function checkCaseText(c: CheckCase): string {
     case 'disagreement':
       return 'a real disagreement: these methods should agree here, so one of the derivatives is wrong';
   }
+}
+
+/**
+ * Whether the model handles contacts naively: a choice parameter whose value is 'naive' (the bounce
+ * system's contact handling, 'toi' | 'naive'). `params` is the scenario's parameter table, if any.
+ */
+export function usesNaiveContacts(params: unknown): boolean {
+  if (typeof params !== 'object' || params === null) return false;
+  return Object.values(params as Record<string, unknown>).some((v) => v === 'naive');
+}
+
+/**
+ * Whether the contact count at one of central FD's evaluations differs from that at u: along every
+ * control axis as finiteDifferenceGradient steps (h_j = relStep max(1, |u_j|); 2 nu simulations), or
+ * along one direction d as the directional check steps (h = relStep max(1, |u|_inf); 2 simulations).
+ * `scratch` has length nu. Leaves u's trajectory in the problem.
+ */
+export function fdStencilChangesContacts(
+  p: Pick<SliceProblem, 'nu' | 'value'>,
+  counter: ContactCounter,
+  u: Float64Array,
+  direction: Float64Array | null,
+  scratch: Float64Array,
+  relStep = DEFAULT_FD_STEP,
+): boolean {
+  p.value(u);
+  const c0 = counter(u);
+  let changed = false;
+  scratch.set(u);
+  if (direction) {
+    let uMax = 0;
+    for (let j = 0; j < u.length; j++) uMax = Math.max(uMax, Math.abs(u[j]!));
+    const h = relStep * Math.max(1, uMax);
+    for (const sign of [1, -1]) {
+      for (let j = 0; j < u.length; j++) scratch[j] = u[j]! + sign * h * direction[j]!;
+      p.value(scratch);
+      if (counter(scratch) !== c0) changed = true;
+    }
+  } else {
+    for (let j = 0; j < u.length && !changed; j++) {
+      const uj = u[j]!;
+      const plus = uj + relStep * Math.max(1, Math.abs(uj));
+      for (const v of [plus, uj - (plus - uj)]) {
+        scratch[j] = v;
+        p.value(scratch);
+        if (counter(scratch) !== c0) changed = true;
+      }
+      scratch[j] = uj;
+    }
+  }
+  p.value(u);
+  return changed;
 }

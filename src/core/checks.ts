@@ -46,6 +46,11 @@ export class DirectionalCheck {
   private readonly residual: Float64Array;
   private readonly jd: Float64Array;
 
+  /** The fixed +-1 direction d the check compares along (read-only for callers). */
+  get along(): Float64Array {
+    return this.direction;
+  }
+
   constructor(problem: Problem) {
     this.problem = problem;
     const nu = problem.nu;

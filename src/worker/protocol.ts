@@ -19,6 +19,8 @@ import type { Scenario, ValidationError } from '../core/scenario.ts';
 import type { Compromise, StopReason } from '../core/optimizers/optimizer.ts';
 import type { LessonNumbers } from '../core/lesson.ts';
 import type { BodyLayout, Contact } from '../core/system.ts';
+import type { ContactChange, SliceDirection, SliceSummary } from '../core/slice.ts';
+import type { CheckCase } from '../core/checkVerdict.ts';
 
 /**
  * How to read a trajectory: x_i = trajectory[nx i .. nx i + nx - 1], and where each body's position and
@@ -109,7 +111,21 @@ export type ToWorker =
       sensitivities: SensitivityWindow | null;
     }
   /** Whether the loss landscape is on screen (it is computed only then). */
-  | { type: 'landscape'; on: boolean };
+  | { type: 'landscape'; on: boolean }
+  /** The discontinuity lab's request (computed only while `on`; the latest requestId wins). */
+  | { type: 'slice'; request: SliceRequest };
+
+/** What the discontinuity lab asks for (src/worker/sliceJob.ts). */
+export interface SliceRequest {
+  /** Whether the lab is on screen: slices are computed only then. */
+  on: boolean;
+  /** Along the gradient at the current iterate, or along one control. */
+  direction: SliceDirection;
+  /** The range's multiplier (1: the automatic range; 2: twice as wide). */
+  zoom: number;
+  /** Increases with every change of the request: a result answers the newest. */
+  requestId: number;
+}
 
 /** One keyframe's state at the current iterate. */
 export interface KeyframeReport {
@@ -161,6 +177,8 @@ export interface Frame {
   evaluationMs: number;
   /** Cross-checks against the other methods (when affordable), or empty. */
   gradientChecks: GradientCheck[];
+  /** What the checks' differences mean (src/core/checkVerdict.ts): 'agree' when there are none. */
+  checkCase: CheckCase;
   /** Fixed-step GD stability limit 2 / lambda_max at this iterate, or null when not computed. */
   stabilityLimit: number | null;
   /**
@@ -254,10 +272,58 @@ export interface LandscapeFrame {
   computeMs: number;
 }
 
+/**
+ * The discontinuity lab's slice (src/core/slice.ts): phi along u(s) = u0 + s d through iteration
+ * `iteration` of run `runId`, s over [-halfWidth, halfWidth], with the adjoint's, the forward's and
+ * central FD's slopes dphi/ds, the contact count at each sample, and the located count changes.
+ * Non-finite values are sent as the overflow sentinel ±Number.MAX_VALUE.
+ */
+export interface SliceFrame {
+  type: 'sliceResult';
+  runId: number;
+  requestId: number;
+  iteration: number;
+  /** The direction asked for, and the one used: 'axis' when the gradient was zero (d = e_controlIndex). */
+  direction: SliceDirection;
+  directionUsed: 'gradient' | 'control' | 'axis';
+  controlIndex: number;
+  /** The control's short name (v0x, a12y, …) when d follows one, else ''. */
+  controlName: string;
+  /** Why the request was not followed as asked (a control that no longer exists), else ''. */
+  note: string;
+  phi0: number;
+  gradientNorm: number;
+  /** g(u0).d and the bottom s* of the Gauss-Newton parabola along d (NaN on the wire as MAX_VALUE). */
+  slope0: number;
+  sBottom: number;
+  halfWidth: number;
+  /** Bisection tolerance in s. */
+  tolerance: number;
+  s: Float64Array;
+  phi: Float64Array;
+  adjointSlope: Float64Array;
+  forwardSlope: Float64Array;
+  fdSlope: Float64Array;
+  fdStep: Float64Array;
+  contacts: Int32Array;
+  stencilCrossesChange: Uint8Array;
+  changes: ContactChange[];
+  changesTruncated: boolean;
+  /** Whether the system reports contacts at all (false: counts are 0 by construction). */
+  hasContacts: boolean;
+  /** Whether the contacts are handled naively (reflect at the end of the step). */
+  naiveContacts: boolean;
+  summary: SliceSummary;
+  /** Model steps and wall time the slice cost. */
+  modelSteps: number;
+  computeMs: number;
+}
+
 export type FromWorker =
   | Frame
   | Recalled
   | LandscapeFrame
+  | SliceFrame
   /** The scenario of `runId` was rejected; the worker keeps running the last good one. */
   | { type: 'invalid'; runId: number; errors: ValidationError[] }
   /** An unexpected failure inside the worker (a bug): reported, never silent. */
@@ -289,6 +355,20 @@ export function landscapeTransferables(f: LandscapeFrame): ArrayBuffer[] {
   return [f.logPhi, f.levels, f.lineXY, f.lineStarts, f.lineLevel, f.path].map(
     (a) => a.buffer as ArrayBuffer,
   );
+}
+
+/** Buffers of a slice, for the transfer list. */
+export function sliceTransferables(f: SliceFrame): ArrayBuffer[] {
+  return [
+    f.s,
+    f.phi,
+    f.adjointSlope,
+    f.forwardSlope,
+    f.fdSlope,
+    f.fdStep,
+    f.contacts,
+    f.stencilCrossesChange,
+  ].map((a) => a.buffer as ArrayBuffer);
 }
 
 /** Buffers of a recalled iterate, for the transfer list. */

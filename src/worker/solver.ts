@@ -43,7 +43,7 @@ import {
   simulate,
   validateProblem,
 } from '../core/index.ts';
-import type { ConcreteGradientMethod, Optimizer, ValidationError } from '../core/index.ts';
+import type { CheckCase, ConcreteGradientMethod, Optimizer, ValidationError } from '../core/index.ts';
 import type {
   Frame,
   FromWorker,
@@ -56,9 +56,16 @@ import type {
   StateLayout,
   ToWorker,
 } from './protocol.ts';
-import { frameTransferables, landscapeTransferables, recalledTransferables } from './protocol.ts';
+import {
+  frameTransferables,
+  landscapeTransferables,
+  recalledTransferables,
+  sliceTransferables,
+} from './protocol.ts';
 import { IterateRing } from './iterateRing.ts';
 import { LANDSCAPE_SETTINGS, LandscapeJob } from './landscapeJob.ts';
+import { SLICE_SETTINGS, SliceJob } from './sliceJob.ts';
+import { checkCaseOf } from './checkCase.ts';
 import type { Cancel, ScheduleFn } from './scheduler.ts';
 import { IterationArcs } from './iterationArcs.ts';
 import { LessonFrames, sanitize } from './lessonFrame.ts';
@@ -340,6 +347,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   const meter = new RateMeter(settings.rateWindowMs);
   const ring = new IterateRing(settings.recallIterations, settings.recallMaxDoubles);
   const landscape = new LandscapeJob(ring, now, LANDSCAPE_SETTINGS);
+  /** The discontinuity lab's slices (sliceJob.ts), only while the lab is on screen. */
+  const slices = new SliceJob(now, SLICE_SETTINGS);
   /** The newest unanswered `recall` (latest wins). */
   let pendingRecall: Extract<ToWorker, { type: 'recall' }> | null = null;
 
@@ -350,6 +359,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   // Gradient cross-checks and stability limit: the last results, kept across runs of one shape.
   let checkShape = '';
   let checks: GradientCheck[] = [];
+  let checkCase: CheckCase = 'agree';
   let lastCheckTime = -Infinity;
   let stabilityShape = '';
   let stabilityLimit: number | null = null;
@@ -487,6 +497,17 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     const first = r.framesSent === 0 && key !== checkShape;
     if (!first && t - lastCheckTime < settings.gradientCheckIntervalMs) return;
     checks = computeChecks(r);
+    const o = r.optimizer;
+    checkCase = checkCaseOf(
+      r.problem,
+      o.u,
+      o.gradient,
+      o.objective,
+      checks,
+      1e-6 * Math.max(1, Math.abs(o.objective)),
+      r.directional,
+      r.scratchGradient,
+    );
     checkShape = key;
     lastCheckTime = t;
   };
@@ -581,6 +602,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       gradientMethod: p.gradientMethod,
       evaluationMs: evalCount > 0 ? finite(evalTimeMs / evalCount) : 0,
       gradientChecks: checks,
+      checkCase,
       stabilityLimit,
       dragStepNumber: finite(dragStepNumber(p)),
       iterationsPerSecond: finite(meter.rate(t, totalIterations)),
@@ -669,6 +691,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   const pumpLandscape = (): void => {
     const msg = landscape.pump(run, stabilityLimit);
     if (msg) post(msg, landscapeTransferables(msg));
+    const slice = slices.pump(run);
+    if (slice) post(slice, sliceTransferables(slice));
   };
 
   // ---- Scheduling: one pending wake-up, moved earlier when needed. ----
@@ -698,7 +722,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     if (r.version !== r.sentVersion && outstanding === null)
       delay = Math.min(delay, r.framesSent === 0 ? 0 : Math.max(0, lastFrameTime + frameIntervalMs() - t));
     if (pendingRecall !== null) delay = 0;
-    delay = Math.min(delay, landscape.wakeDelay(r, t));
+    delay = Math.min(delay, landscape.wakeDelay(r, t), slices.wakeDelay(r, t));
     if (delay === Infinity) return;
     const at = t + delay;
     if (cancelScheduled !== null && scheduledAt <= at) return;
@@ -889,6 +913,9 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
           break;
         case 'landscape':
           landscape.on = msg.on;
+          break;
+        case 'slice':
+          slices.request = msg.request;
           break;
         default: {
           const unknown: never = msg;

@@ -7,6 +7,8 @@ import {
   checkCaseText,
   classifyGradientCheck,
   fdRoundOff,
+  fdStencilChangesContacts,
+  usesNaiveContacts,
   lectureScenario,
 } from '../../src/core/index.ts';
 import type { CheckEvidence } from '../../src/core/index.ts';
@@ -95,5 +97,31 @@ describe('classifyGradientCheck', () => {
     });
     expect(['agree', 'round-off']).toContain(c);
     expect(diff).toBeLessThanOrEqual(fdRoundOff(phi, h));
+  });
+});
+
+describe('FD stencil and contacts', () => {
+  test('a count change within ±h along an axis or a direction is found; none elsewhere', () => {
+    const p = new Problem(lectureScenario());
+    // A test-only count: 1 when v_y is above 39.2 (any function of the last simulated u will do).
+    let last = new Float64Array(2);
+    const counter = (u: Float64Array): number => {
+      last = u;
+      return u[1]! > 39.2 ? 1 : 0;
+    };
+    const scratch = new Float64Array(2);
+    const h = 6e-6 * 39.2;
+    expect(fdStencilChangesContacts(p, counter, Float64Array.of(1, 39.2 + h / 2), null, scratch)).toBe(true);
+    expect(fdStencilChangesContacts(p, counter, Float64Array.of(1, 39.2 + 3 * h), null, scratch)).toBe(false);
+    const d = Float64Array.of(1, -1);
+    expect(fdStencilChangesContacts(p, counter, Float64Array.of(1, 39.2 + h / 2), d, scratch)).toBe(true);
+    expect(fdStencilChangesContacts(p, counter, Float64Array.of(1, 39.2 - 3 * h), d, scratch)).toBe(false);
+    expect(last.length).toBe(2);
+  });
+
+  test('the naive mode is a choice parameter set to naive', () => {
+    expect(usesNaiveContacts({ restitution: 0.8, contact: 'naive' })).toBe(true);
+    expect(usesNaiveContacts({ restitution: 0.8, contact: 'toi' })).toBe(false);
+    expect(usesNaiveContacts(undefined)).toBe(false);
   });
 });
