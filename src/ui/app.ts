@@ -46,6 +46,7 @@ import {
 import {
   CONVERGENCE_INTERVAL_MS,
   LANDSCAPE_DRAW_INTERVAL_MS,
+  LAB_DRAW_INTERVAL_MS,
   CSV_ALL_CONTROLS,
   RUN_PROGRESS_WAIT_MS,
   SPEEDS,
@@ -82,6 +83,7 @@ import { loadPlotly } from './plotly.ts';
 import { ChartLoading } from './views/chartLoading.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
 import { LandscapeChart } from './views/landscapeChart.ts';
+import { DiscontinuityLab } from './views/discontinuityLab.ts';
 import { CopyDialog } from './views/copyDialog.ts';
 import { addFigureButtons, figureName } from './views/figureButtons.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
@@ -154,6 +156,8 @@ export class App {
   private readonly keyframePanel: KeyframePanel;
   private readonly chartLoading: ChartLoading;
   private readonly landscape: LandscapeChart;
+  private readonly lab: DiscontinuityLab;
+  private lastLabDraw = -Infinity;
   private readonly scrubber: HistoryScrubber;
   private lastLandscapeDraw = -Infinity;
   /** Id of the newest history `recall` request. */
@@ -358,6 +362,17 @@ export class App {
       store.dirty.landscape = true;
       this.clock.request();
     }).observe(this.landscape.el);
+    this.lab = new DiscontinuityLab(byId('lab-slot'), byId<HTMLButtonElement>('lab-toggle'), store, {
+      request: (request) => {
+        this.solver.send({ type: 'slice', request });
+        this.clock.request();
+      },
+      // In presentation mode the lab takes the chart's place, where the landscape's tab would be.
+      opened: (open) => {
+        if (open) this.presentation.showLandscape(false);
+        this.clock.request();
+      },
+    });
     this.presentation = new Presentation(
       {
         toggle: byId<HTMLButtonElement>('present-toggle'),
@@ -511,6 +526,7 @@ export class App {
     this.table.setStepColumns(s.tableStepColumns);
     this.tableFitKey = '';
     this.mainChart.refit();
+    this.lab.place(); // an open lab takes the chart's place while presenting
     s.touchAll();
     this.sendSensitivityWindow();
     // Plotly resizes its charts on window resize (responsive: true); the layout changed without one.
@@ -621,6 +637,7 @@ export class App {
     this.lessonRequestSent = ''; // a fresh worker has not been told what the lesson needs
     this.workerHasRun = false;
     this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
+    this.lab.resend(); // nor what the discontinuity lab asks for
     s.workerStatus = {
       kind: 'restarted',
       text: `The solver ${what}; a fresh one was started and resumes from the last drawn iterate.`,
@@ -646,6 +663,7 @@ export class App {
     this.lessonRequestSent = ''; // a fresh worker has not been told what the lesson needs
     this.workerHasRun = false;
     this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
+    this.lab.resend(); // nor what the discontinuity lab asks for
     this.watchdog.reset(performance.now());
     this.store.workerStatus = null;
     this.store.dirty.readout = true;
@@ -831,6 +849,14 @@ export class App {
         s.dirty.landscape = true;
         this.clock.request();
         return;
+      case 'sliceResult':
+        // The newest run's slice of the newest request (latest wins).
+        if (m.runId > s.runId || m.requestId !== s.sliceRequest.requestId) return;
+        if (s.slice && m.runId < s.slice.runId && s.slice.requestId === m.requestId) return;
+        s.slice = m;
+        s.dirty.lab = true;
+        this.clock.request();
+        return;
       case 'error':
         // The worker caught a failure of its own and stopped the run: shown until a good frame of a
         // later run, and the run is started again (warm) unless it keeps failing on this scenario.
@@ -937,6 +963,19 @@ export class App {
         d.landscape = true;
         this.clock.request();
       }
+    }
+    // The discontinuity lab: a few times a second at most, only while open.
+    if (d.lab && s.labOpen) {
+      if (now - this.lastLabDraw >= LAB_DRAW_INTERVAL_MS && !this.lab.busy) {
+        this.lab.draw()?.catch((e: unknown) => {
+          console.error(e);
+          this.showNotice(
+            `The discontinuity lab could not be drawn: ${e instanceof Error ? e.message : String(e)}`,
+          );
+        });
+        this.lastLabDraw = now;
+        d.lab = false;
+      } else this.clock.request();
     }
     this.sendLessonRequest(); // the table highlight or the selected keyframe may have moved the focus step
     if (d.lesson) this.lessonPanel.draw();

@@ -140,3 +140,10 @@ export const UNDO_MERGE_MS = 1000;
 
 /** Export CSV holds every control's sensitivities up to this many controls (else the table's page of them). */
 export const CSV_ALL_CONTROLS = 16;
+
+/** The discontinuity lab redraws at most this often in ms (a slice arrives a few times a second). */
+export const LAB_DRAW_INTERVAL_MS = 150;
+/** The lab lists every control in its direction menu up to this many; beyond, a number field picks one. */
+export const LAB_MENU_CONTROLS = 16;
+/** The lab's range multiplier goes from 1/LAB_ZOOM_LIMIT to LAB_ZOOM_LIMIT (powers of 2). */
+export const LAB_ZOOM_LIMIT = 1024;

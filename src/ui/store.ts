@@ -14,6 +14,8 @@ import type {
   PredictedArc,
   Recalled,
   SensitivityWindow,
+  SliceFrame,
+  SliceRequest,
   Speed,
 } from '../worker/protocol.ts';
 import type { FieldId, FieldTexts } from './fields.ts';
@@ -62,6 +64,8 @@ export interface Dirty {
   landscape: boolean;
   /** The history scrubber (its range follows every frame). */
   history: boolean;
+  /** The discontinuity lab (views/discontinuityLab.ts). */
+  lab: boolean;
 }
 
 /** The history scrubber's state: an earlier iterate of the current run is being looked at. */
@@ -135,6 +139,13 @@ export class AppStore {
   landscapeVisible = false;
   /** The history scrubber's iterate, or null while the views follow the live run. */
   recall: RecallState | null = null;
+  /** Whether the discontinuity lab is open (its button), and whether it is on screen (slices computed only then). */
+  labOpen = false;
+  labVisible = false;
+  /** What the lab asks the worker for (direction, zoom); `on` follows labVisible. */
+  sliceRequest: SliceRequest = { on: false, direction: { kind: 'gradient' }, zoom: 1, requestId: 0 };
+  /** The newest slice of the current request (null until the first). */
+  slice: SliceFrame | null = null;
   /** Presentation mode (projector layout, large type; src/ui/presentation.ts). */
   presenting = false;
   /** Timestep columns the sensitivity table shows at once (fewer in presentation mode). */
@@ -157,6 +168,7 @@ export class AppStore {
     lesson: true,
     landscape: true,
     history: true,
+    lab: true,
   };
 
   // ---- The lesson (src/ui/views/lessonPanel.ts, lessonTraces.ts) ----

@@ -111,3 +111,17 @@ export const LESSON_COLORS = {
     '#b8860b',
   ],
 } as const;
+
+/**
+ * The discontinuity lab: phi, the three slopes (Okabe-Ito blue, vermillion, bluish green: told apart
+ * by colour-blind viewers, and by line style too: solid, dashed, dotted), the contact-change marks.
+ */
+export const LAB_COLORS = {
+  phi: '#212529',
+  adjoint: '#0072b2',
+  forward: '#d55e00',
+  fd: '#009e73',
+  change: '#7f3c8d',
+  current: '#c2410c',
+  stencil: '#7f3c8d',
+} as const;

@@ -104,7 +104,7 @@ describe('FD stencil and contacts', () => {
   test('a count change within ±h along an axis or a direction is found; none elsewhere', () => {
     const p = new Problem(lectureScenario());
     // A test-only count: 1 when v_y is above 39.2 (any function of the last simulated u will do).
-    let last = new Float64Array(2);
+    let last: Float64Array = new Float64Array(2);
     const counter = (u: Float64Array): number => {
       last = u;
       return u[1]! > 39.2 ? 1 : 0;

@@ -5,6 +5,7 @@
  * readers and tests read the same thing people see.
  */
 import { divergenceAdvice, proposeStepSize } from '../../core/stepSize.ts';
+import { CHECK_TOLERANCE, checkCaseText } from '../../core/checkVerdict.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber, formatVector } from '../format.ts';
 
@@ -204,7 +205,6 @@ export class Readout {
       checks.length === 0
         ? 'check: the other methods cost too much at this size'
         : `check: ${checks.map((c) => `${METHOD_NAMES[c.method]} ${formatRelative(c.maxRelativeDifference)}${c.directional ? ' (along one direction)' : ''}`).join(', ')}`;
-    if (el.gradientCheck.textContent !== text) el.gradientCheck.textContent = text;
     el.gradientCheck.title =
       'Largest relative difference max_j |g_j − g′_j| / max_j |g_j| between this gradient and the other methods’ at the same iterate; ' +
       'for a method too costly in full, |g·d − φ′(u)[d]| / (|g| |d|) along one fixed direction d';
@@ -213,7 +213,14 @@ export class Readout {
       if (c) el.gradientCheck.dataset[m] = String(c.maxRelativeDifference);
       else delete el.gradientCheck.dataset[m];
     }
+    // Not a bare "mismatch": which case it is (src/core/checkVerdict.ts), said after the numbers.
     const worst = Math.max(0, ...checks.map((c) => c.maxRelativeDifference));
-    el.gradientCheck.classList.toggle('bad', worst > 1e-4);
+    const verdict = f.checkCase ?? (worst > CHECK_TOLERANCE ? 'disagreement' : 'agree');
+    const said = verdict === 'agree' ? text : `${text}: ${checkCaseText(verdict)}`;
+    if (el.gradientCheck.textContent !== said) el.gradientCheck.textContent = said;
+    el.gradientCheck.dataset.case = verdict;
+    // Red for a gradient that is wrong (a real disagreement, or the naive contacts' instructive one).
+    el.gradientCheck.classList.toggle('bad', verdict === 'disagreement' || verdict === 'naive-contacts');
+    el.gradientCheck.classList.toggle('explained', verdict === 'round-off' || verdict === 'contact-in-stencil');
   }
 }
