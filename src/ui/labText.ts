@@ -73,8 +73,8 @@ export function labSentence(f: SliceFrame): string {
 
 /** What the slice is along, for the chart's axis and the caption. */
 export function labAxisTitle(f: SliceFrame): string {
-  if (f.directionUsed === 'gradient') return 's along the gradient (u = u₀ + s ∇φ/|∇φ|)';
-  return `s along ${f.controlName} alone (u = u₀ + s e)`;
+  if (f.directionUsed === 'gradient') return 's along ∇φ/|∇φ|';
+  return `s = change of ${f.controlName}`;
 }
 
 /** One line about the slice itself. */
@@ -83,5 +83,6 @@ export function labCaption(f: SliceFrame, stepSize: number): string {
     f.directionUsed === 'gradient'
       ? `along the gradient through iteration ${f.iteration} (s > 0 goes uphill; a gradient step of α = ${formatNumber(stepSize, 3)} lands at s = ${s3(-stepSize * f.gradientNorm)})`
       : `along ${f.controlName} alone through iteration ${f.iteration}${f.directionUsed === 'axis' ? ' (the gradient is zero here)' : ''}`;
-  return `φ on the line ${along}, ${f.s.length} samples over s ∈ [${s3(-f.halfWidth)}, ${s3(f.halfWidth)}]; changes located to ${formatNumber(f.tolerance, 2)}; ${f.modelSteps.toLocaleString('en')} model steps.`;
+  const located = f.hasContacts ? `; contact changes located to ±${formatNumber(f.tolerance, 2)} in s` : '';
+  return `φ on the line ${along}, ${f.s.length} samples over s ∈ [${s3(-f.halfWidth)}, ${s3(f.halfWidth)}]${located}; ${f.modelSteps.toLocaleString('en')} model steps.`;
 }

@@ -102,8 +102,8 @@ export class DiscontinuityLab {
     const narrower = this.button('Narrower', 'Narrower: half the range of s', () => this.zoom(0.5));
     const wider = this.button('Wider', 'Wider: twice the range of s', () => this.zoom(2));
     const auto = this.button(
-      'Automatic range',
-      'Automatic range: twice the way to the bottom of φ along the line',
+      'Auto range',
+      'Auto range: twice the way to the bottom of φ along the line',
       () => this.zoom(0),
     );
     narrower.dataset.testid = 'lab-narrower';
@@ -233,7 +233,7 @@ export class DiscontinuityLab {
     const nu = this.controlCount();
     if (nu === this.menuFor) return;
     this.menuFor = nu;
-    const options: [string, string][] = [['gradient', 'the gradient (steepest ascent)']];
+    const options: [string, string][] = [['gradient', 'the gradient ∇φ']];
     const names = this.store.frame ? this.controlNames(nu) : [];
     if (nu <= LAB_MENU_CONTROLS) names.forEach((n, j) => options.push([`control-${j}`, `${n} alone`]));
     else options.push(['control', 'one control (by number)']);
@@ -482,8 +482,9 @@ export class DiscontinuityLab {
       yref: 'y' as const,
       text: `${ch.countLeft} → ${ch.countRight}`,
       showarrow: false,
-      yanchor: 'bottom' as const,
-      yshift: (i % 2) * 14,
+      yanchor: 'top' as const,
+      bgcolor: COLORS.paper,
+      yshift: -(i % 2) * 16,
       font: { color: LAB_COLORS.change, size: FONT.size - 1 },
     }));
     const axis = {
@@ -512,11 +513,15 @@ export class DiscontinuityLab {
       font: { family: FONT.family, size: FONT.size, color: COLORS.text },
       paper_bgcolor: COLORS.paper,
       plot_bgcolor: COLORS.paper,
-      margin: { l: 64, r: 16, t: 26, b: 50 },
+      margin: { l: 64, r: 16, t: 10, b: 50 },
       dragmode: false,
       hovermode: 'closest',
       showlegend: true,
-      legend: { orientation: 'h', x: 0, y: -0.22, yanchor: 'top', font: { size: FONT.size - 1 } },
+      // Above the plot at a desk (clear of the axis title at any width); beside it on a projector,
+      // where the card is wide and short.
+      legend: this.store.presenting
+        ? { orientation: 'v', x: 1.02, y: 1, yanchor: 'top', font: { size: FONT.size - 2 } }
+        : { orientation: 'h', x: 0, y: 1.02, yanchor: 'bottom', font: { size: FONT.size - 1 } },
       xaxis: { ...axis, title: { text: labAxisTitle(f) }, range: [f.s[0]! - half, f.s[m - 1]! + half] },
       yaxis: { ...axis, title: { text: 'φ' }, range: [y0, y1] },
       annotations,
