@@ -14,8 +14,10 @@
  *                          (its round-off is about eps |phi| / h): near a stationary point |g| is tiny and
  *                          the relative difference divides round-off by it.
  *  - 'naive-contacts'      the model handles contacts naively (reflects at the end of a step): its
- *                          gradient is the exact derivative of a simulation whose contact does not move
- *                          with the controls, so it differs from FD even away from any jump.
+ *                          gradient is the exact derivative of what it computes (so it agrees with FD
+ *                          of its own phi away from jumps) but not of the physical motion: it differs
+ *                          from FD of the time-of-impact simulation (`motionDifference`), or from FD
+ *                          itself where nothing else explains it.
  *  - 'disagreement'        anything else: the methods should agree and do not.
  */
 import { DEFAULT_FD_STEP } from './finiteDifference.ts';
@@ -43,6 +45,11 @@ export interface CheckEvidence {
   contactChangeInStencil: boolean;
   /** Whether the model handles contacts naively (reflect at the end of the step). */
   naiveContacts: boolean;
+  /**
+   * For a naive-contact model: |g.d - dphi_motion[d]| / (max(|g|, floor) |d|), the gradient against
+   * central FD of the physical (time-of-impact) motion along one direction d; null when not compared.
+   */
+  motionDifference?: number | null;
   tolerance?: number;
 }
 
@@ -59,7 +66,6 @@ export function classifyGradientCheck(e: CheckEvidence): CheckCase {
   // A NaN difference is a mismatch too (!(x <= tol)).
   const analyticBad = !(analytic <= tol);
   const fdBad = !(fd <= tol);
-  if (!analyticBad && !fdBad) return 'agree';
   if (analyticBad && !(analytic * (e.analyticScale ?? e.scale) <= roundOff)) return 'disagreement';
   if (fdBad) {
     if (e.contactChangeInStencil) return 'contact-in-stencil';
@@ -67,7 +73,10 @@ export function classifyGradientCheck(e: CheckEvidence): CheckCase {
     if (e.naiveContacts) return 'naive-contacts';
     return 'disagreement';
   }
-  return 'round-off';
+  // The naive model's gradient agrees with FD of its own phi (it is that phi's derivative), but not
+  // with the motion it stands for.
+  if (e.naiveContacts && !((e.motionDifference ?? 0) <= tol)) return 'naive-contacts';
+  return analyticBad ? 'round-off' : 'agree';
 }
 
 /** The case in plain words, for the readout (after "check: …"). */
@@ -80,7 +89,7 @@ export function checkCaseText(c: CheckCase): string {
     case 'contact-in-stencil':
       return 'a contact change inside the finite-difference stencil: a bounce appears or disappears between u − h and u + h, so finite differences measure a jump, not a slope';
     case 'naive-contacts':
-      return 'the naive contact mode: its gradient is the exact derivative of a simulation that reflects at the end of the step, which is not the one finite differences see (time of impact agrees)';
+      return 'the naive contact mode: its gradient is the derivative of a different simulation (one that reflects at the end of the step), so it differs from finite differences of the bouncing motion; time of impact agrees';
     case 'disagreement':
       return 'a real disagreement: these methods should agree here, so one of the derivatives is wrong';
   }
@@ -136,4 +145,15 @@ export function fdStencilChangesContacts(
   }
   p.value(u);
   return changed;
+}
+
+/**
+ * The parameters of the physical motion a naive-contact model stands for: every value 'naive'
+ * replaced by 'toi' (the bounce system's contact choice), or null when nothing is naive.
+ */
+export function physicalParams(params: unknown): Record<string, unknown> | null {
+  if (!usesNaiveContacts(params)) return null;
+  const out: Record<string, unknown> = {};
+  for (const [k, v] of Object.entries(params as Record<string, unknown>)) out[k] = v === 'naive' ? 'toi' : v;
+  return out;
 }

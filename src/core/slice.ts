@@ -123,6 +123,12 @@ export interface SliceOptions {
   fdRelStep?: number;
   /** Bisection tolerance as a fraction of 2W. */
   tolerance?: number;
+  /**
+   * The simulation finite differences measure, when it is not the one differentiated: a naive-contact
+   * model's gradient is compared with FD of the physical (time-of-impact) motion, the motion it claims
+   * to differentiate. Its phi is recorded too (`referencePhi`); the FD stencil's contact counts are its.
+   */
+  reference?: { problem: SliceProblem; counter: ContactCounter | null };
 }
 
 /** One bracket still being bisected. */
@@ -174,6 +180,8 @@ export class SliceComputation {
   /** 1 when the contact count at s_k - h or s_k + h differs from that at s_k (FD straddles a change). */
   readonly stencilCrossesChange: Uint8Array;
   readonly fdStep: Float64Array;
+  /** phi of the reference simulation at each sample (FD's), or null without a reference. */
+  readonly referencePhi: Float64Array | null;
   readonly changes: ContactChange[] = [];
   /** True when more changes existed than SLICE_MAX_CHANGES (the rest are not located). */
   changesTruncated = false;
@@ -183,6 +191,7 @@ export class SliceComputation {
   private readonly p: SliceProblem;
   private readonly counter: ContactCounter | null;
   private readonly fdRelStep: number;
+  private readonly reference: { problem: SliceProblem; counter: ContactCounter | null } | null;
   private next = 0;
   private readonly brackets: Bracket[] = [];
   private bracketsQueued = false;
@@ -211,6 +220,9 @@ export class SliceComputation {
     this.residual = new Float64Array(p.residualCount);
     this.jd = new Float64Array(p.residualCount);
     this.fdRelStep = options.fdRelStep ?? DEFAULT_FD_STEP;
+    this.reference = options.reference ?? null;
+    if (this.reference && this.reference.problem.nu !== nu)
+      throw new RangeError(`the reference simulation has ${this.reference.problem.nu} controls, not ${nu}`);
 
     // Setup: the gradient at u0 (adjoint), the direction, and the curvature along it.
     this.phi0 = p.valueAndGradient(this.u0, this.grad, 'adjoint');
@@ -266,6 +278,7 @@ export class SliceComputation {
     this.contacts = new Int32Array(m);
     this.stencilCrossesChange = new Uint8Array(m);
     this.fdStep = new Float64Array(m);
+    this.referencePhi = this.reference ? new Float64Array(m) : null;
   }
 
   /** 'samples' until every sample is done, then 'changes' while brackets remain, then 'done'. */
@@ -328,18 +341,27 @@ export class SliceComputation {
     let uMax = 0;
     for (let j = 0; j < this.nu; j++) uMax = Math.max(uMax, Math.abs(u[j]!));
     const h = this.fdRelStep * Math.max(1, uMax);
-    const plus = p.value(this.at(s + h));
-    const cPlus = this.count(this.trial);
-    const minus = p.value(this.at(s - h));
-    const cMinus = this.count(this.trial);
+    // FD and its stencil's counts come from the reference simulation when there is one.
+    const fdp = this.reference?.problem ?? p;
+    const fdCount = (v: Float64Array): number =>
+      this.reference ? (this.reference.counter ? this.reference.counter(v) : 0) : this.count(v);
+    let cRef = c;
+    if (this.referencePhi) {
+      this.referencePhi[k] = fdp.value(this.at(s));
+      cRef = fdCount(this.trial);
+    }
+    const plus = fdp.value(this.at(s + h));
+    const cPlus = fdCount(this.trial);
+    const minus = fdp.value(this.at(s - h));
+    const cMinus = fdCount(this.trial);
     this.phi[k] = phi;
     this.adjointSlope[k] = gd;
     this.forwardSlope[k] = fwd;
     this.fdSlope[k] = (plus - minus) / (2 * h);
     this.fdStep[k] = h;
     this.contacts[k] = c;
-    this.stencilCrossesChange[k] = cPlus !== c || cMinus !== c ? 1 : 0;
-    this.modelSteps += SLICE_PASSES_PER_SAMPLE * p.steps;
+    this.stencilCrossesChange[k] = cPlus !== cRef || cMinus !== cRef ? 1 : 0;
+    this.modelSteps += (SLICE_PASSES_PER_SAMPLE + (this.referencePhi ? 1 : 0)) * p.steps;
   }
 
   /** A bracket for every sample interval whose ends' counts differ (at most SLICE_MAX_CHANGES). */

@@ -48,7 +48,7 @@ export function labSentence(f: SliceFrame): string {
   if (offFd > 0) {
     if (f.naiveContacts)
       parts.push(
-        `The adjoint disagrees with finite differences away from jumps (at ${offFd} of ${m} samples, by up to ${s3(summary.worstAdjointFd * 100)} %): the naive contact gradient is the derivative of a different simulation. Time of impact agrees.`,
+        `The adjoint disagrees with finite differences away from jumps (at ${offFd} of ${m} samples, by up to ${s3(summary.worstAdjointFd * 100)} %): the naive contact gradient is the derivative of a different simulation. Here finite differences are of the bouncing motion itself (time of impact, the dash-dotted φ); switch the contact handling to time of impact and the three slopes agree.`,
       );
     else
       parts.push(

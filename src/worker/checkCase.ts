@@ -15,6 +15,7 @@ import {
 } from '../core/index.ts';
 import type { CheckCase, DirectionalCheck, Problem } from '../core/index.ts';
 import type { GradientCheck } from './protocol.ts';
+import { physicalReference } from './physicalReference.ts';
 
 /**
  * The case of `checks` at the iterate (u, g, phi). `floor` is the solver's floor of |g| (the checks'
@@ -63,7 +64,26 @@ export function checkCaseOf(
   const contactChangeInStencil =
     counter !== null &&
     fdStencilChangesContacts(p, counter, u, fd!.directional ? directional.along : null, scratch);
+  // A naive-contact model: its gradient along the check's direction d against FD of the physical
+  // motion (two simulations of the time-of-impact twin).
+  let motionDifference: number | null = null;
+  const ref = physicalReference(p);
+  if (ref) {
+    const d = directional.along;
+    const h = DEFAULT_FD_STEP * Math.max(1, uInf);
+    let gd = 0;
+    for (let j = 0; j < g.length; j++) {
+      gd += g[j]! * d[j]!;
+      scratch[j] = u[j]! + h * d[j]!;
+    }
+    const plus = ref.problem.value(scratch);
+    for (let j = 0; j < g.length; j++) scratch[j] = u[j]! - h * d[j]!;
+    const minus = ref.problem.value(scratch);
+    const scale = Math.max(Math.sqrt(g2), floor) * Math.sqrt(g.length);
+    motionDifference = Math.abs(gd - (plus - minus) / (2 * h)) / Math.max(scale, 1e-300);
+  }
   return classifyGradientCheck({
+    motionDifference,
     analyticDifference: analytic?.maxRelativeDifference ?? null,
     fdDifference: fd?.maxRelativeDifference ?? null,
     scale: scaleOf(fd),
@@ -71,6 +91,7 @@ export function checkCaseOf(
     objective: phi,
     fdStep: DEFAULT_FD_STEP * Math.max(1, uInf),
     contactChangeInStencil,
-    naiveContacts: counter !== null && usesNaiveContacts((p.scenario as { params?: unknown }).params),
+    naiveContacts:
+      ref !== null || (counter !== null && usesNaiveContacts((p.scenario as { params?: unknown }).params)),
   });
 }

@@ -313,6 +313,11 @@ export interface SliceFrame {
   hasContacts: boolean;
   /** Whether the contacts are handled naively (reflect at the end of the step). */
   naiveContacts: boolean;
+  /**
+   * With naive contacts: phi of the physical (time-of-impact) motion at each sample, whose finite
+   * differences `fdSlope` then are (the naive gradient is compared with the motion it stands for).
+   */
+  referencePhi: Float64Array | null;
   summary: SliceSummary;
   /** Model steps and wall time the slice cost. */
   modelSteps: number;
@@ -368,6 +373,7 @@ export function sliceTransferables(f: SliceFrame): ArrayBuffer[] {
     f.fdStep,
     f.contacts,
     f.stencilCrossesChange,
+    ...(f.referencePhi ? [f.referencePhi] : []),
   ].map((a) => a.buffer as ArrayBuffer);
 }
 

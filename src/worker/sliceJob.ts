@@ -16,6 +16,7 @@
 import { SliceComputation, contactCounterOf, summarizeSlice, usesNaiveContacts } from '../core/index.ts';
 import type { Optimizer, Problem, SliceDirection } from '../core/index.ts';
 import type { SliceFrame, SliceRequest } from './protocol.ts';
+import { physicalReference } from './physicalReference.ts';
 
 export interface SliceSettings {
   /** Least time between two slices in ms (a few a second while the run iterates). */
@@ -151,7 +152,11 @@ export class SliceJob {
       iteration: run.optimizer.iteration,
       direction: req.direction,
       note,
-      computation: new SliceComputation(p, counter, run.optimizer.u, direction, { zoom }),
+      // A naive-contact model: FD of the physical (time-of-impact) motion, which its gradient claims to be.
+      computation: new SliceComputation(p, counter, run.optimizer.u, direction, {
+        zoom,
+        reference: physicalReference(p) ?? undefined,
+      }),
       hasContacts: counter !== null,
       ms: 0,
     };
@@ -198,6 +203,7 @@ export class SliceJob {
       changesTruncated: k.changesTruncated,
       hasContacts: c.hasContacts,
       naiveContacts: c.hasContacts && usesNaiveContacts(params),
+      referencePhi: k.referencePhi ? finiteCopy(k.referencePhi) : null,
       summary: sanitizeSummary(summarizeSlice(k)),
       modelSteps: k.modelSteps,
       computeMs: c.ms,

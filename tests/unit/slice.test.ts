@@ -260,3 +260,39 @@ describe('summarizeSlice classifies samples and changes', () => {
     expect(s.changes[0]!.jump).toBe(1);
   });
 });
+
+describe('a reference simulation for FD (what a naive-contact gradient is compared with)', () => {
+  test('FD measures the reference; adjoint and forward the differentiated simulation', () => {
+    // The differentiated simulation: the lecture (g = 9.8). The reference: g = 10, whose phi along
+    // v0y is (x9 - 16)² + (9 v_y - 360)² at v_x = 1: slope 18 (9 v_y - 360) per unit v_y.
+    const p = new Problem(lectureScenario());
+    const ref = new Problem({ ...lectureScenario(), gravity: 10 });
+    const c = new SliceComputation(
+      p,
+      null,
+      U0,
+      { kind: 'control', index: 1 },
+      { samples: 5, reference: { problem: ref, counter: null } },
+    ).run();
+    for (let k = 0; k < 5; k++) {
+      const vy = 40 + c.s[k]!;
+      expect(c.adjointSlope[k]).toBeCloseTo(18 * (9 * vy - 352.8), 8);
+      expect(c.forwardSlope[k]).toBeCloseTo(18 * (9 * vy - 352.8), 8);
+      expect(c.fdSlope[k]).toBeCloseTo(18 * (9 * vy - 360), 5);
+      expect(c.referencePhi![k]).toBeCloseTo(49 + (9 * vy - 360) ** 2, 8);
+    }
+    // 0.1 (1 + 40) = 4.1 half-width: the slopes differ by 18 * 7.2 = 129.6 everywhere.
+    expect(summarizeSlice(c).counts['analytic-vs-fd']).toBe(5);
+    expect(c.modelSteps).toBe((3 + 7 * 5) * 9);
+    expect(
+      () =>
+        new SliceComputation(
+          p,
+          null,
+          U0,
+          { kind: 'gradient' },
+          { reference: { problem: new Problem({ ...lectureScenario(), controls: 'both' }), counter: null } },
+        ),
+    ).toThrow(/reference simulation has 20 controls/);
+  });
+});

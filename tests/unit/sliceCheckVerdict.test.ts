@@ -8,6 +8,7 @@ import {
   classifyGradientCheck,
   fdRoundOff,
   fdStencilChangesContacts,
+  physicalParams,
   usesNaiveContacts,
   lectureScenario,
 } from '../../src/core/index.ts';
@@ -123,5 +124,22 @@ describe('FD stencil and contacts', () => {
     expect(usesNaiveContacts({ restitution: 0.8, contact: 'naive' })).toBe(true);
     expect(usesNaiveContacts({ restitution: 0.8, contact: 'toi' })).toBe(false);
     expect(usesNaiveContacts(undefined)).toBe(false);
+  });
+});
+
+describe('the naive mode against the motion', () => {
+  test('FD of its own phi agrees, FD of the time-of-impact motion does not: naive-contacts', () => {
+    const e = { ...base, naiveContacts: true, motionDifference: 0.3 };
+    expect(classifyGradientCheck(e)).toBe('naive-contacts');
+    expect(classifyGradientCheck({ ...e, motionDifference: 1e-7 })).toBe('agree');
+    expect(classifyGradientCheck({ ...e, naiveContacts: false })).toBe('agree');
+  });
+
+  test('the physical parameters replace naive by toi', () => {
+    expect(physicalParams({ contact: 'naive', restitution: 0.8 })).toEqual({
+      contact: 'toi',
+      restitution: 0.8,
+    });
+    expect(physicalParams({ contact: 'toi' })).toBeNull();
   });
 });

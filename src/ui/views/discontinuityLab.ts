@@ -348,13 +348,14 @@ export class DiscontinuityLab {
     const half = m > 1 ? (0.4 * (f.s[m - 1]! - f.s[0]!)) / (m - 1) : 0.1 * f.halfWidth;
     const segments = (
       slope: Float64Array,
+      base: Float64Array = f.phi,
     ): { x: (number | null)[]; y: (number | null)[]; c: (number | null)[] } => {
       const x: (number | null)[] = [];
       const y: (number | null)[] = [];
       const c: (number | null)[] = [];
       for (let k = 0; k < m; k++) {
         const g = slope[k]!;
-        const v = f.phi[k]!;
+        const v = base[k]!;
         if (!drawable(g) || !drawable(v)) continue;
         x.push(f.s[k]! - half, f.s[k]! + half, null);
         y.push(v - g * half, v + g * half, null);
@@ -405,8 +406,10 @@ export class DiscontinuityLab {
         opacity: 1,
       },
     ] as const;
+    // With naive contacts FD is of the physical motion: its segments sit on that motion's phi.
+    const ref = f.referencePhi;
     styles.forEach((st, i) => {
-      const seg = segments(st.slope);
+      const seg = segments(st.slope, st.name === 'fd slope' && ref ? ref : f.phi);
       data.push({
         type: 'scatter',
         mode: 'lines',
@@ -420,6 +423,25 @@ export class DiscontinuityLab {
         hovertemplate: `${st.label}: dφ/ds = %{customdata:.8g}<extra></extra>`,
       });
     });
+    if (ref) {
+      const rx: number[] = [];
+      const ry: number[] = [];
+      for (let k = 0; k < m; k++)
+        if (drawable(ref[k]!)) {
+          rx.push(f.s[k]!);
+          ry.push(ref[k]!);
+        }
+      data.push({
+        type: 'scatter',
+        mode: 'lines',
+        name: 'motion phi',
+        legendrank: 1.5,
+        x: rx,
+        y: ry,
+        line: { color: COLORS.axis, width: 1.5, dash: 'dashdot' },
+        hovertemplate: 's = %{x:.6g}<br>φ of the motion (time of impact) = %{y:.8g}<extra></extra>',
+      } as Data);
+    }
     // Where FD's stencil straddles a change: a cross on phi.
     const stencilX: number[] = [];
     const stencilY: number[] = [];
@@ -497,10 +519,11 @@ export class DiscontinuityLab {
     // The legend says which is which in words (as well as by colour and line style); `uid` keeps
     // each trace's id for readers of the graph div's data (the browser tests).
     const legend: Record<string, string> = {
-      phi: 'φ(s)',
+      phi: ref ? 'φ(s), naive contacts' : 'φ(s)',
+      'motion phi': 'φ of the motion (time of impact)',
       'adjoint slope': 'adjoint slope (solid)',
       'forward slope': 'forward slope (dashed)',
-      'fd slope': 'finite differences (dotted)',
+      'fd slope': ref ? 'finite differences of the motion (dotted)' : 'finite differences (dotted)',
       'fd straddles': 'FD straddles a change (×)',
       'contact change': 'contact count changes',
       current: 'current iterate (s = 0)',
