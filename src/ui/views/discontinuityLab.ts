@@ -440,7 +440,7 @@ export class DiscontinuityLab {
         y: ry,
         line: { color: COLORS.axis, width: 1.5, dash: 'dashdot' },
         hovertemplate: 's = %{x:.6g}<br>φ of the motion (time of impact) = %{y:.8g}<extra></extra>',
-      } as Data);
+      });
     }
     // Where FD's stencil straddles a change: a cross on phi.
     const stencilX: number[] = [];
