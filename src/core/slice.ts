@@ -46,30 +46,23 @@ export interface SliceProblem {
 /** The number of contacts along the trajectory that the last evaluation at u left in the problem. */
 export type ContactCounter = (u: Float64Array) => number;
 
-/** What a Problem-like object offers to count its contacts (the model's optional `contacts`). */
+/** What a Problem-like object offers to count its contacts: its trajectory and per-step inputs. */
 interface ContactSource {
   readonly x: Float64Array;
   readonly steps: number;
-  readonly zeroInput: Float64Array;
-  readonly layout: { readonly forceOffset: number; readonly hasForces: boolean };
+  readonly inputs: Float64Array;
+  readonly inputOffset: number;
+  readonly inputStride: number;
 }
 
 /**
  * The contact counter of a problem whose model has the optional `contacts` kernel (system.ts), or
- * null (no contacts: the count is 0 everywhere). The per-step inputs are the controls' forces when the
- * controls have them (as simulate passes them), else the zero input.
+ * null (no contacts: the count is 0 everywhere). It reads the trajectory and the per-step inputs the
+ * problem's last simulation left (so it must be called right after simulating u).
  */
-export function contactCounterOf(
-  p: ContactSource,
-  model: Partial<Pick<Model, 'contacts' | 'na'>>,
-): ContactCounter | null {
-  const contacts = model.contacts;
-  if (!contacts) return null;
-  const na = model.na ?? 0;
-  return (u) =>
-    p.layout.hasForces
-      ? contacts.call(model, p.x, u, p.layout.forceOffset, na, p.steps).length
-      : contacts.call(model, p.x, p.zeroInput, 0, 0, p.steps).length;
+export function contactCounterOf(p: ContactSource, model: Model): ContactCounter | null {
+  if (!model.contacts) return null;
+  return () => model.contacts!(p.x, p.inputs, p.inputOffset, p.inputStride, p.steps).length;
 }
 
 /** Which way the slice goes: along the gradient at u0, or along one control (index into u). */

@@ -91,7 +91,6 @@ export function checkCaseOf(
     objective: phi,
     fdStep: DEFAULT_FD_STEP * Math.max(1, uInf),
     contactChangeInStencil,
-    naiveContacts:
-      ref !== null || (counter !== null && usesNaiveContacts((p.scenario as { params?: unknown }).params)),
+    naiveContacts: ref !== null || (counter !== null && usesNaiveContacts(p.scenario.params)),
   });
 }

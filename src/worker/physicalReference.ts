@@ -18,10 +18,13 @@ const cache = new WeakMap<Problem, PhysicalReference | null>();
 export function physicalReference(p: Problem): PhysicalReference | null {
   if (cache.has(p)) return cache.get(p)!;
   let ref: PhysicalReference | null = null;
-  const params = physicalParams((p.scenario as { params?: unknown }).params);
+  const params = physicalParams(p.scenario.params);
   if (params) {
     try {
-      const problem = new Problem({ ...p.scenario, params } as typeof p.scenario, p.gradientMethod);
+      const problem = new Problem(
+        { ...p.scenario, params: params as typeof p.scenario.params },
+        p.gradientMethod,
+      );
       ref = { problem, counter: contactCounterOf(problem, problem.model) };
     } catch {
       ref = null; // a system without a time-of-impact choice: compared with FD of itself only

@@ -165,7 +165,7 @@ export class SliceJob {
   private message(c: Computing): SliceFrame {
     const k = c.computation;
     const p = c.run.problem;
-    const params = (p.scenario as { params?: unknown }).params;
+    const params = p.scenario.params;
     return {
       type: 'sliceResult',
       runId: c.run.runId,

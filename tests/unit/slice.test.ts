@@ -122,14 +122,15 @@ class FloorLine extends PointMass2D {
 describe('contact changes along a slice (test-only model with contacts)', () => {
   const scenario = lectureScenario();
   const p = new Problem(scenario);
-  const counter = contactCounterOf(p, new FloorLine(scenario))!;
+  const params = { dt: 1, gravity: 9.8, drag: 0, wind: [0, 0] as const };
+  const counter = contactCounterOf(p, new FloorLine(params))!;
 
   test('the counter reads the trajectory the last evaluation left', () => {
     p.value(Float64Array.of(1, 40));
     expect(counter(Float64Array.of(1, 40))).toBe(0);
     p.value(Float64Array.of(1, 30));
     expect(counter(Float64Array.of(1, 30))).toBe(2); // v_y = 30 < 34.3 and < 39.2: states 8 and 9
-    expect(contactCounterOf(p, new PointMass2D(scenario))).toBeNull();
+    expect(contactCounterOf(p, new PointMass2D(params))).toBeNull();
   });
 
   test('both changes are located to the bisection tolerance, counts written', () => {
@@ -266,7 +267,7 @@ describe('a reference simulation for FD (what a naive-contact gradient is compar
     // The differentiated simulation: the lecture (g = 9.8). The reference: g = 10, whose phi along
     // v0y is (x9 - 16)² + (9 v_y - 360)² at v_x = 1: slope 18 (9 v_y - 360) per unit v_y.
     const p = new Problem(lectureScenario());
-    const ref = new Problem({ ...lectureScenario(), gravity: 10 });
+    const ref = new Problem({ ...lectureScenario(), params: { ...lectureScenario().params, gravity: 10 } });
     const c = new SliceComputation(
       p,
       null,

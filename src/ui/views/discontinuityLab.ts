@@ -14,7 +14,7 @@
  * this file turns it into Plotly `scatter` traces only (the basic bundle has no other type).
  */
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
-import { ControlLayout } from '../../core/controls.ts';
+import { controlLayoutOf } from '../../core/problem.ts';
 import type { SliceFrame, SliceRequest } from '../../worker/protocol.ts';
 import { plotlyNow } from '../plotly.ts';
 import type { AppStore } from '../store.ts';
@@ -257,8 +257,7 @@ export class DiscontinuityLab {
 
   /** Short names as the table's pager writes them (v0x, v0y, a12x, …): the core's control layout. */
   private controlNames(nu: number): string[] {
-    const s = this.store.scenario;
-    const layout = new ControlLayout(s.controls, s.steps);
+    const layout = controlLayoutOf(this.store.scenario);
     if (layout.nu !== nu) return Array.from({ length: nu }, (_, j) => `control ${j + 1}`);
     return Array.from({ length: nu }, (_, j) => layout.shortName(j));
   }
