@@ -118,8 +118,10 @@ export function fdStencilChangesContacts(
   scratch: Float64Array,
   relStep = DEFAULT_FD_STEP,
 ): boolean {
+  // Compared by key where the counter has one: a contact moving into another step counts too.
+  const keyOf = counter.key ?? counter;
   p.value(u);
-  const c0 = counter(u);
+  const c0 = keyOf(u);
   let changed = false;
   scratch.set(u);
   if (direction) {
@@ -129,7 +131,7 @@ export function fdStencilChangesContacts(
     for (const sign of [1, -1]) {
       for (let j = 0; j < u.length; j++) scratch[j] = u[j]! + sign * h * direction[j]!;
       p.value(scratch);
-      if (counter(scratch) !== c0) changed = true;
+      if (keyOf(scratch) !== c0) changed = true;
     }
   } else {
     for (let j = 0; j < u.length && !changed; j++) {
@@ -138,7 +140,7 @@ export function fdStencilChangesContacts(
       for (const v of [plus, uj - (plus - uj)]) {
         scratch[j] = v;
         p.value(scratch);
-        if (counter(scratch) !== c0) changed = true;
+        if (keyOf(scratch) !== c0) changed = true;
       }
       scratch[j] = uj;
     }

@@ -18,6 +18,9 @@
  * W = max(2 |s*|, 0.1 (1 + |u0|_inf)) times the user's zoom: the slice shows the way down and, around
  * a converged iterate, a stretch in proportion to the controls' own size.
  *
+ * FD's stencil [s - h, s + h] is flagged when the contacts' key (count, steps, surfaces) at s ± h
+ * differs from that at s: there FD measures a jump or straddles a kink, not a slope.
+ *
  * Cost. A sample is about 6 passes of N model steps (value + adjoint, tangent, two FD simulations); a
  * bisection iteration one simulation. `sliceSampleCount` picks at most SLICE_MAX_SAMPLES samples within
  * SLICE_MAX_STEPS, and at most SLICE_MAX_CHANGES changes are located, so one slice costs at most about
@@ -26,7 +29,8 @@
  * once per slice, none per unit (the contacts callback may allocate its list).
  */
 import { DEFAULT_FD_STEP } from './finiteDifference.ts';
-import type { Model } from './system.ts';
+import { fdRoundOff } from './checkVerdict.ts';
+import type { Contact, Model } from './system.ts';
 
 /** What a slice needs of a compiled problem (a Problem has all of it). */
 export interface SliceProblem {
@@ -43,8 +47,27 @@ export interface SliceProblem {
   residualJvp(v: Float64Array, out: Float64Array): Float64Array;
 }
 
-/** The number of contacts along the trajectory that the last evaluation at u left in the problem. */
-export type ContactCounter = (u: Float64Array) => number;
+/**
+ * The number of contacts along the trajectory that the last evaluation at u left in the problem; its
+ * optional `key` says more: equal keys mean the same contacts (body, surface) in the same steps. A
+ * contact that moves into the next step keeps the count but changes the step's Jacobian (phi may
+ * kink there), so FD stencils are checked by key.
+ */
+export interface ContactCounter {
+  (u: Float64Array): number;
+  key?: (u: Float64Array) => number;
+}
+
+/** A number that changes when the list of (step, body, surface) of the contacts changes. */
+export function contactKey(contacts: readonly Contact[]): number {
+  let k = contacts.length;
+  for (const c of contacts) {
+    let surface = 0;
+    for (let i = 0; i < c.surface.length; i++) surface = (surface * 31 + c.surface.charCodeAt(i)) % 65521;
+    k = (k * 1000003 + (c.step + 1) * 64 + c.body * 4093 + surface) % 2147483647;
+  }
+  return k;
+}
 
 /** What a Problem-like object offers to count its contacts: its trajectory and per-step inputs. */
 interface ContactSource {
@@ -62,7 +85,10 @@ interface ContactSource {
  */
 export function contactCounterOf(p: ContactSource, model: Model): ContactCounter | null {
   if (!model.contacts) return null;
-  return () => model.contacts!(p.x, p.inputs, p.inputOffset, p.inputStride, p.steps).length;
+  const list = (): Contact[] => model.contacts!(p.x, p.inputs, p.inputOffset, p.inputStride, p.steps);
+  const counter: ContactCounter = () => list().length;
+  counter.key = () => contactKey(list());
+  return counter;
 }
 
 /** Which way the slice goes: along the gradient at u0, or along one control (index into u). */
@@ -315,6 +341,12 @@ export class SliceComputation {
     return this.counter ? this.counter(u) : 0;
   }
 
+  /** The contacts' key (their count when the counter has no key; 0 without contacts). */
+  private keyOf(counter: ContactCounter | null, u: Float64Array): number {
+    if (!counter) return 0;
+    return counter.key ? counter.key(u) : counter(u);
+  }
+
   private sample(k: number): void {
     const p = this.p;
     const d = this.d;
@@ -325,6 +357,7 @@ export class SliceComputation {
     let gd = 0;
     for (let j = 0; j < this.nu; j++) gd += this.grad[j]! * d[j]!;
     const c = this.count(u);
+    const key = this.keyOf(this.counter, u);
     // Forward: one tangent pass along d, dphi[d] = 2 r . (J d).
     p.residuals(u, this.residual);
     p.residualJvp(d, this.jd);
@@ -334,26 +367,25 @@ export class SliceComputation {
     let uMax = 0;
     for (let j = 0; j < this.nu; j++) uMax = Math.max(uMax, Math.abs(u[j]!));
     const h = this.fdRelStep * Math.max(1, uMax);
-    // FD and its stencil's counts come from the reference simulation when there is one.
+    // FD and its stencil's contacts come from the reference simulation when there is one.
     const fdp = this.reference?.problem ?? p;
-    const fdCount = (v: Float64Array): number =>
-      this.reference ? (this.reference.counter ? this.reference.counter(v) : 0) : this.count(v);
-    let cRef = c;
+    const fdCounter = this.reference ? this.reference.counter : this.counter;
+    let keyRef = key;
     if (this.referencePhi) {
       this.referencePhi[k] = fdp.value(this.at(s));
-      cRef = fdCount(this.trial);
+      keyRef = this.keyOf(fdCounter, this.trial);
     }
     const plus = fdp.value(this.at(s + h));
-    const cPlus = fdCount(this.trial);
+    const keyPlus = this.keyOf(fdCounter, this.trial);
     const minus = fdp.value(this.at(s - h));
-    const cMinus = fdCount(this.trial);
+    const keyMinus = this.keyOf(fdCounter, this.trial);
     this.phi[k] = phi;
     this.adjointSlope[k] = gd;
     this.forwardSlope[k] = fwd;
     this.fdSlope[k] = (plus - minus) / (2 * h);
     this.fdStep[k] = h;
     this.contacts[k] = c;
-    this.stencilCrossesChange[k] = cPlus !== cRef || cMinus !== cRef ? 1 : 0;
+    this.stencilCrossesChange[k] = keyPlus !== keyRef || keyMinus !== keyRef ? 1 : 0;
     this.modelSteps += (SLICE_PASSES_PER_SAMPLE + (this.referencePhi ? 1 : 0)) * p.steps;
   }
 
@@ -481,7 +513,7 @@ export const SLICE_AGREEMENT_TOLERANCE = 1e-4;
 /**
  * Classifies every sample and every change. The slopes' relative differences use the floor
  * 1e-6 max_k |adjoint slope_k| (a sample at phi's bottom along d has slope ~0, where round-off would
- * otherwise be divided by ~0). A change is a jump when |phi_R - phi_L| exceeds 10 (|slope| (sR - sL) +
+ * otherwise be divided by ~0), and FD's also its resolution 100 eps max(1, |phi|) / h (checkVerdict.ts). A change is a jump when |phi_R - phi_L| exceeds 10 (|slope| (sR - sL) +
  * 1e-9 max(1, |phi|)) (far more than a continuous phi can change across the bracket), a kink when the
  * slope changes by more than 10 rate (sR - sL) + 1e-3 max(|slope_L|, |slope_R|), rate the largest
  * |d slope / ds| between neighbouring samples (what a smooth phi's curvature changes the slope by
@@ -490,7 +522,15 @@ export const SLICE_AGREEMENT_TOLERANCE = 1e-4;
 export function summarizeSlice(
   c: Pick<
     SliceComputation,
-    's' | 'samples' | 'phi' | 'adjointSlope' | 'forwardSlope' | 'fdSlope' | 'stencilCrossesChange' | 'changes'
+    | 's'
+    | 'samples'
+    | 'phi'
+    | 'adjointSlope'
+    | 'forwardSlope'
+    | 'fdSlope'
+    | 'fdStep'
+    | 'stencilCrossesChange'
+    | 'changes'
   >,
   tolerance = SLICE_AGREEMENT_TOLERANCE,
 ): SliceSummary {
@@ -509,7 +549,9 @@ export function summarizeSlice(
   for (let k = 0; k < c.samples; k++) {
     const a = c.adjointSlope[k]!;
     const af = relativeDifference(a, c.forwardSlope[k]!, floor);
-    const ad = relativeDifference(a, c.fdSlope[k]!, floor);
+    // FD is also floored at its own resolution (round-off ~ eps phi / h: at phi's bottom along d the
+    // slope is ~0 and FD cannot resolve it).
+    const ad = relativeDifference(a, c.fdSlope[k]!, Math.max(floor, fdRoundOff(c.phi[k]!, c.fdStep[k]!)));
     let kind: SampleAgreement;
     if (af > tolerance) kind = 'adjoint-vs-forward';
     else if (c.stencilCrossesChange[k]) kind = 'stencil';

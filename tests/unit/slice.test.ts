@@ -9,6 +9,7 @@ import {
   Problem,
   SliceComputation,
   contactCounterOf,
+  contactKey,
   lectureScenario,
   sliceSampleCount,
   summarizeSlice,
@@ -217,6 +218,7 @@ describe('summarizeSlice classifies samples and changes', () => {
     adjointSlope: Float64Array.of(1, 2, 3, 4),
     forwardSlope: Float64Array.of(1, 2, 3, 4.1),
     fdSlope: Float64Array.of(1, 2.5, 3, 4.1),
+    fdStep: Float64Array.of(1e-5, 1e-5, 1e-5, 1e-5),
     stencilCrossesChange: Uint8Array.of(0, 0, 1, 0),
     changes: [
       {
@@ -295,5 +297,22 @@ describe('a reference simulation for FD (what a naive-contact gradient is compar
           { reference: { problem: new Problem({ ...lectureScenario(), controls: 'both' }), counter: null } },
         ),
     ).toThrow(/reference simulation has 20 controls/);
+  });
+});
+
+describe('contactKey', () => {
+  test('equal for the same contacts; changes when one moves into the next step or to another surface', () => {
+    const c = (step: number, surface = 'floor'): Contact => ({
+      step,
+      fraction: 0.5,
+      body: 0,
+      surface,
+      x: 0,
+      y: 0,
+    });
+    expect(contactKey([c(3), c(9)])).toBe(contactKey([{ ...c(3), fraction: 0.9 }, c(9)]));
+    expect(contactKey([c(3), c(9)])).not.toBe(contactKey([c(4), c(9)]));
+    expect(contactKey([c(3)])).not.toBe(contactKey([c(3, 'right wall')]));
+    expect(contactKey([])).toBe(0);
   });
 });
