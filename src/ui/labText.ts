@@ -29,7 +29,8 @@ export function labSentence(f: SliceFrame): string {
   const shown = summary.changes.slice(0, 3);
   for (const ch of shown) {
     const where = `at s = ${s3(ch.s)} where ${bounceWords(ch.countLeft, ch.countRight)} (${ch.countLeft} → ${ch.countRight} contacts)`;
-    if (ch.kind === 'jump') parts.push(`φ jumps by ${s3(ch.jump)} ${where}.`);
+    if (ch.kind === 'jump')
+      parts.push(`φ ${ch.jump > 0 ? 'jumps up' : 'drops'} by ${s3(Math.abs(ch.jump))} ${where}.`);
     else if (ch.kind === 'kink') {
       const c = f.changes[summary.changes.indexOf(ch)]!;
       parts.push(`φ has a kink ${where}: its slope changes from ${s3(c.slopeLeft)} to ${s3(c.slopeRight)}.`);
@@ -78,10 +79,13 @@ export function labAxisTitle(f: SliceFrame): string {
 }
 
 /** One line about the slice itself. */
-export function labCaption(f: SliceFrame, stepSize: number): string {
+export function labCaption(f: SliceFrame, stepSize: number, fixedStep = true): string {
+  const step = fixedStep
+    ? `; a gradient step of α = ${formatNumber(stepSize, 3)} lands at s = ${s3(-stepSize * f.gradientNorm)}`
+    : '';
   const along =
     f.directionUsed === 'gradient'
-      ? `along the gradient through iteration ${f.iteration} (s > 0 goes uphill; a gradient step of α = ${formatNumber(stepSize, 3)} lands at s = ${s3(-stepSize * f.gradientNorm)})`
+      ? `along the gradient through iteration ${f.iteration} (s > 0 goes uphill${step})`
       : `along ${f.controlName} alone through iteration ${f.iteration}${f.directionUsed === 'axis' ? ' (the gradient is zero here)' : ''}`;
   const located = f.hasContacts ? `; contact changes located to ±${formatNumber(f.tolerance, 2)} in s` : '';
   return `φ on the line ${along}, ${f.s.length} samples over s ∈ [${s3(-f.halfWidth)}, ${s3(f.halfWidth)}]${located}; ${f.modelSteps.toLocaleString('en')} model steps.`;

@@ -97,7 +97,8 @@ describe('labSentence', () => {
       naiveContacts: true,
     });
     const text = labSentence(f);
-    expect(text).toContain('φ jumps by 3.25 at s = 1.5 where a bounce appears (1 → 2 contacts).');
+    expect(text).toContain('φ jumps up by 3.25 at s = 1.5 where a bounce appears (1 → 2 contacts).');
+    expect(labCaption(f, 0.01, false)).not.toContain('gradient step');
     expect(text).toContain(
       'φ has a kink at s = -2 where a bounce disappears (2 → 1 contacts): its slope changes from 4 to -3.',
     );

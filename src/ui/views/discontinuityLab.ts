@@ -309,7 +309,7 @@ export class DiscontinuityLab {
     }
     const sentence = labSentence(f);
     if (this.summary.textContent !== sentence) this.summary.textContent = sentence;
-    const caption = labCaption(f, s.scenario.optimizer.stepSize);
+    const caption = labCaption(f, s.scenario.optimizer.stepSize, s.scenario.optimizer.method === 'gd');
     if (this.caption.textContent !== caption) this.caption.textContent = caption;
     this.card.dataset.agree = String(f.summary.counts.agree);
     this.card.dataset.changes = String(f.changes.length);
@@ -325,16 +325,36 @@ export class DiscontinuityLab {
 
   private figure(f: SliceFrame): { data: Data[]; layout: Partial<Layout> } {
     const m = f.s.length;
-    const sx: number[] = [];
-    const py: number[] = [];
+    // phi through the samples and, at each located change, the two ends of its bracket; the line is
+    // broken across a jump (drawing the jump as a steep line would show a slope that is not there).
+    const points: { s: number; phi: number; count: number; breakBefore: boolean }[] = [];
+    for (let k = 0; k < m; k++)
+      if (drawable(f.phi[k]!))
+        points.push({ s: f.s[k]!, phi: f.phi[k]!, count: f.contacts[k]!, breakBefore: false });
+    f.changes.forEach((ch, i) => {
+      const jump = f.summary.changes[i]?.kind === 'jump';
+      if (drawable(ch.phiLeft))
+        points.push({ s: ch.sLeft, phi: ch.phiLeft, count: ch.countLeft, breakBefore: false });
+      if (drawable(ch.phiRight))
+        points.push({ s: ch.sRight, phi: ch.phiRight, count: ch.countRight, breakBefore: jump });
+    });
+    points.sort((a, b) => a.s - b.s || (a.breakBefore ? 1 : 0) - (b.breakBefore ? 1 : 0));
+    const sx: (number | null)[] = [];
+    const py: (number | null)[] = [];
+    const counts: (number | null)[] = [];
     let lo = Infinity;
     let hi = -Infinity;
-    for (let k = 0; k < m; k++) {
-      if (!drawable(f.phi[k]!)) continue;
-      sx.push(f.s[k]!);
-      py.push(f.phi[k]!);
-      lo = Math.min(lo, f.phi[k]!);
-      hi = Math.max(hi, f.phi[k]!);
+    for (const q of points) {
+      if (q.breakBefore && sx.length > 0) {
+        sx.push(null);
+        py.push(null);
+        counts.push(null);
+      }
+      sx.push(q.s);
+      py.push(q.phi);
+      counts.push(q.count);
+      lo = Math.min(lo, q.phi);
+      hi = Math.max(hi, q.phi);
     }
     if (!(hi >= lo)) {
       lo = 0;
@@ -370,7 +390,7 @@ export class DiscontinuityLab {
         legendrank: 1,
         x: sx,
         y: py,
-        customdata: Array.from(f.contacts),
+        customdata: counts,
         line: { color: LAB_COLORS.phi, width: 2 },
         marker: { color: LAB_COLORS.phi, size: 5 },
         hovertemplate: 's = %{x:.6g}<br>φ = %{y:.8g}<br>contacts: %{customdata}<extra></extra>',
