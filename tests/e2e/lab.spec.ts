@@ -159,6 +159,13 @@ test('axe: no violations with the lab open, full page and presentation mode', as
   expect(
     present.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`),
   ).toEqual([]);
+  // Its Close button gives the chart back; the button under the chart opens it again.
+  await page.getByTestId('lab-close').click();
+  await expect(page.locator('html')).not.toHaveAttribute('data-present-view', 'lab');
+  await expect(page.getByTestId('lab-toggle')).toHaveAttribute('aria-pressed', 'false');
+  await expect(page.getByTestId('lab-toggle')).toBeFocused();
+  await page.getByTestId('lab-toggle').click();
+  await expect(page.locator('html')).toHaveAttribute('data-present-view', 'lab');
   // The Landscape tab takes the chart's place instead; the lab closes.
   await page.getByTestId('landscape-toggle').click();
   await expect(page.getByTestId('lab-toggle')).toHaveAttribute('aria-pressed', 'false');

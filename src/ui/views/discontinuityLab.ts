@@ -7,8 +7,9 @@
  * (`fd straddles`), and the current iterate at s = 0 (`current`). A direction chooser (the gradient or
  * one control), a range (narrower / wider / automatic) and a sentence saying what the chart shows.
  *
- * Opened by its button (#lab-toggle): on the full page the card appears under the landscape; in
- * presentation mode it takes the chart's place (like the landscape's tab). The worker computes
+ * Opened by its button under the main chart (#lab-toggle, beside True proportions): on the full page
+ * the card appears under the landscape; in presentation mode it takes the chart's place (like the
+ * landscape's tab) and its own Close button gives the chart back. The worker computes
  * slices only while the card is on screen (an IntersectionObserver; the request goes through the
  * store's `sliceRequest`). Everything drawn comes from the worker's `sliceResult` (src/worker/sliceJob.ts);
  * this file turns it into Plotly `scatter` traces only (the basic bundle has no other type).
@@ -106,6 +107,13 @@ export class DiscontinuityLab {
       'Auto range: twice the way to the bottom of φ along the line',
       () => this.zoom(0),
     );
+    // In presentation mode the lab covers the chart and its tools (where its button is): it closes itself.
+    const close = this.button('Close', 'Close the discontinuity lab', () => {
+      this.setOpen(false);
+      this.toggle.focus();
+    });
+    close.dataset.testid = 'lab-close';
+    close.className = 'lab-close';
     narrower.dataset.testid = 'lab-narrower';
     wider.dataset.testid = 'lab-wider';
     auto.dataset.testid = 'lab-auto-range';
@@ -122,6 +130,7 @@ export class DiscontinuityLab {
       wider,
       auto,
       this.rangeText,
+      close,
     );
 
     this.el = document.createElement('div');
