@@ -128,6 +128,71 @@ test('lecture: the lab shows phi along the gradient, a parabola, with the three 
   expect(errors).toEqual([]);
 });
 
+/** Whether the bouncing ball's presets are in the menu (the `bounce` system is merged separately). */
+async function hasBounce(page: Page): Promise<boolean> {
+  return (await page.getByTestId('preset').locator('option[value="bank-shot"]').count()) > 0;
+}
+
+test('bounce: the lab marks a contact change, and the three slopes agree away from it (time of impact)', async ({
+  page,
+}) => {
+  // The bank shot's initial guess (thrown level at 4 m/s from 4 m up): along the gradient the lab's
+  // automatic range reaches a throw that bounces twice before the keyframe, so the count changes
+  // (2 -> 1 as s grows) and phi jumps there; away from it the three slopes agree.
+  const errors = await openApp(page, '/?play=0');
+  test.skip(!(await hasBounce(page)), 'the bounce system is not on this branch yet');
+  await page.getByTestId('preset').selectOption('bank-shot');
+  await openLab(page);
+  const changes = async (): Promise<number> => (await labTraces(page))['contact change']?.x.length ?? 0;
+  await expect.poll(changes, { timeout: 20_000 }).toBeGreaterThanOrEqual(2);
+  const t = await labTraces(page);
+  const mark = t['contact change']!;
+  expect(mark.x[0]).toBe(mark.x[1]);
+  expect(mark.y[1]! - mark.y[0]!).toBeGreaterThan(0);
+  await expect(page.getByTestId('lab-summary')).toContainText(
+    /φ (jumps (up )?|drops )by .* where a bounce (dis)?appears/,
+  );
+  await expect(page.getByTestId('lab-summary')).toContainText('three slopes agree');
+  const phiSamples = t['phi']!.x.filter((s): s is number => s !== null);
+  const adjoint = slopes(t['adjoint slope']!);
+  const fd = slopes(t['fd slope']!);
+  const straddles = new Set(t['fd straddles']!.x);
+  let compared = 0;
+  adjoint.forEach((a, k) => {
+    if (straddles.has(phiSamples[k]!)) return;
+    compared++;
+    expect(Math.abs(fd[k]! - a)).toBeLessThan(1e-4 * Math.max(1, Math.abs(a)));
+  });
+  expect(compared).toBeGreaterThan(30);
+  expect(errors).toEqual([]);
+});
+
+test('bounce, naive contacts: the adjoint disagrees with FD of the motion; the check says why', async ({
+  page,
+}) => {
+  await openApp(page, '/?play=0');
+  test.skip(!(await hasBounce(page)), 'the bounce system is not on this branch yet');
+  await page.getByTestId('preset').selectOption('bank-shot');
+  const s = await page.evaluate(
+    () =>
+      (
+        window as unknown as { __stc: { state(): { scenario: { params: Record<string, unknown> } } } }
+      ).__stc.state().scenario,
+  );
+  s.params = { ...s.params, contact: 'naive' };
+  const errors = await openApp(page, `/?play=0#scenario=${encodeURIComponent(JSON.stringify(s))}`);
+  await openLab(page);
+  await expect(page.getByTestId('lab-summary')).toContainText(
+    'the naive contact gradient is the derivative of a different simulation',
+    { timeout: 20_000 },
+  );
+  await expect(page.getByTestId('gradient-check')).toHaveAttribute('data-case', 'naive-contacts', {
+    timeout: 20_000,
+  });
+  await expect(page.getByTestId('gradient-check')).toContainText('naive contact mode');
+  expect(errors).toEqual([]);
+});
+
 test('many controls: a control number is validated where it is typed', async ({ page }) => {
   const errors = await openApp(page, '/?play=0');
   await page.getByTestId('preset').selectOption('god-forces');
