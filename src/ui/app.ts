@@ -28,6 +28,7 @@ import type { SolverClient } from './solverClient.ts';
 import {
   CONVERGENCE_INTERVAL_MS,
   LANDSCAPE_DRAW_INTERVAL_MS,
+  LAB_DRAW_INTERVAL_MS,
   PRESENT_TABLE_MIN_STEP_COLUMNS,
   PRESENT_TABLE_STEP_COLUMNS,
   TABLE_CONTROL_COLUMNS,
@@ -42,6 +43,7 @@ import { loadPlotly } from './plotly.ts';
 import { ChartLoading } from './views/chartLoading.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
 import { LandscapeChart } from './views/landscapeChart.ts';
+import { DiscontinuityLab } from './views/discontinuityLab.ts';
 import { CopyDialog } from './views/copyDialog.ts';
 import { addFigureButtons, figureName } from './views/figureButtons.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
@@ -115,6 +117,8 @@ export class App {
   private readonly keyframePanel: KeyframePanel;
   private readonly chartLoading: ChartLoading;
   private readonly landscape: LandscapeChart;
+  private readonly lab: DiscontinuityLab;
+  private lastLabDraw = -Infinity;
   private readonly scrubber: HistoryScrubber;
   private lastLandscapeDraw = -Infinity;
   private readonly presentation: Presentation;
@@ -314,6 +318,17 @@ export class App {
       store.dirty.landscape = true;
       this.clock.request();
     }).observe(this.landscape.el);
+    this.lab = new DiscontinuityLab(byId('lab-slot'), byId<HTMLButtonElement>('lab-toggle'), store, {
+      request: (request) => {
+        runs.sendSlice(request);
+        this.clock.request();
+      },
+      // In presentation mode the lab takes the chart's place, where the landscape's tab would be.
+      opened: (open) => {
+        if (open) this.presentation.showLandscape(false);
+        this.clock.request();
+      },
+    });
     this.presentation = new Presentation(
       {
         toggle: byId<HTMLButtonElement>('present-toggle'),
@@ -440,6 +455,7 @@ export class App {
     this.table.setStepColumns(s.tableStepColumns);
     this.tableFitKey = '';
     this.mainChart.refit();
+    this.lab.place(); // an open lab takes the chart's place while presenting
     s.touchAll();
     this.runs.sendSensitivityWindow();
     // Plotly resizes its charts on window resize (responsive: true); the layout changed without one.
@@ -589,6 +605,19 @@ export class App {
         d.landscape = true;
         this.clock.request();
       }
+    }
+    // The discontinuity lab: a few times a second at most, only while open.
+    if (d.lab && s.labOpen) {
+      if (now - this.lastLabDraw >= LAB_DRAW_INTERVAL_MS && !this.lab.busy) {
+        this.lab.draw()?.catch((e: unknown) => {
+          console.error(e);
+          this.showNotice(
+            `The discontinuity lab could not be drawn: ${e instanceof Error ? e.message : String(e)}`,
+          );
+        });
+        this.lastLabDraw = now;
+        d.lab = false;
+      } else this.clock.request();
     }
     this.runs.sendLessonRequest(); // the table highlight or the selected keyframe may have moved the focus step
     if (d.lesson) this.lessonPanel.draw();

@@ -15,7 +15,13 @@ import {
   lectureScenario,
 } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
-import type { Frame, FromWorker, LessonRequest, SensitivityWindow } from '../worker/protocol.ts';
+import type {
+  Frame,
+  FromWorker,
+  LessonRequest,
+  SensitivityWindow,
+  SliceRequest,
+} from '../worker/protocol.ts';
 import type { Metrics } from './metrics.ts';
 import {
   RUN_PROGRESS_WAIT_MS,
@@ -162,6 +168,7 @@ export class RunController {
     this.lessonRequestSent = ''; // a fresh worker has not been told what the lesson needs
     this.workerHasRun = false;
     this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
+    this.solver.send({ type: 'slice', request: { ...this.store.sliceRequest } }); // nor what the lab asks
   }
 
   /** The "stopped" line's button: the last scenario that ran well, else the lecture example. */
@@ -280,6 +287,11 @@ export class RunController {
   /** Whether the loss landscape is on screen: the worker computes it only then. */
   setLandscapeVisible(visible: boolean): void {
     this.solver.send({ type: 'landscape', on: visible });
+  }
+
+  /** What the discontinuity lab asks for (direction, range, on screen): the latest request wins. */
+  sendSlice(request: SliceRequest): void {
+    this.solver.send({ type: 'slice', request });
   }
 
   /** A target drag began or ended: the worker follows the pointer at full speed, then returns to the set pace. */
@@ -460,6 +472,14 @@ export class RunController {
         if (m.runId > s.runId || (s.landscape && m.runId < s.landscape.runId)) return;
         s.landscape = m;
         s.dirty.landscape = true;
+        this.host.request();
+        return;
+      case 'sliceResult':
+        // The newest run's slice of the newest request (latest wins).
+        if (m.runId > s.runId || m.requestId !== s.sliceRequest.requestId) return;
+        if (s.slice && m.runId < s.slice.runId && s.slice.requestId === m.requestId) return;
+        s.slice = m;
+        s.dirty.lab = true;
         this.host.request();
         return;
       case 'error':
