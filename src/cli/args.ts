@@ -48,7 +48,7 @@ export const FLAGS = {
   },
   controls: { kind: 'text', arg: 'M', help: 'initial-velocity|forces|both' },
   effort: { kind: 'number', arg: 'L', help: 'effort weight lambda on sum |a_i|^2' },
-  optimizer: { kind: 'text', arg: 'M', help: 'gd|gd-line-search|momentum|adam|gauss-newton' },
+  optimizer: { kind: 'text', arg: 'M', help: 'gd|gd-line-search|momentum|adam|gauss-newton|lbfgs' },
   'step-size': { kind: 'number', arg: 'ETA', help: 'optimizer step size' },
   momentum: { kind: 'number', arg: 'B', help: 'momentum coefficient in [0, 1)' },
   'max-iterations': {

@@ -21,6 +21,7 @@ export * from './optimizers/lineSearch.ts';
 export * from './optimizers/momentum.ts';
 export * from './optimizers/adam.ts';
 export * from './optimizers/gaussNewton.ts';
+export * from './optimizers/lbfgs.ts';
 export * from './checks.ts';
 export * from './landscape.ts';
 export * from './contours.ts';

@@ -6,7 +6,7 @@
  */
 
 /** Which components of the control vector u are free. */
-export type ControlMode = 'initial-velocity' | 'forces' | 'both';
+export type ControlMode = 'initial-velocity' | 'forces' | 'both' | 'hand';
 export const CONTROL_MODES: readonly ControlMode[] = ['initial-velocity', 'forces', 'both'];
 
 /** How the gradient is computed: forward sensitivities, the adjoint, central finite differences, or chosen. */
@@ -14,13 +14,14 @@ export type GradientMethod = 'auto' | 'forward' | 'adjoint' | 'fd';
 export const GRADIENT_METHODS: readonly GradientMethod[] = ['auto', 'forward', 'adjoint', 'fd'];
 
 /** Optimizers of the core (src/core/optimizers). */
-export type OptimizerMethod = 'gd' | 'gd-line-search' | 'momentum' | 'adam' | 'gauss-newton';
+export type OptimizerMethod = 'gd' | 'gd-line-search' | 'momentum' | 'adam' | 'gauss-newton' | 'lbfgs';
 export const OPTIMIZER_METHODS: readonly OptimizerMethod[] = [
   'gd',
   'gd-line-search',
   'momentum',
   'adam',
   'gauss-newton',
+  'lbfgs',
 ];
 
 /** A goal at one timestep: be at `position` (and, if given, move with `velocity`) at step `step`. */

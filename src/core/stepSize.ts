@@ -15,6 +15,8 @@
  *                   length in the controls' units: proposed a tenth of the distance to the optimum along the
  *                   steepest control, max_j |g_j| / lambda_max = max_j |g_j| L / 2 (a Newton step on the bowl).
  *   gauss-newton    takes no step size.
+ *   lbfgs           the first line search's first trial only (later searches try the quasi-Newton step
+ *                   1 first), so the same proposal as gd-line-search: L / 2, which the cubic zoom refines.
  * Proposals are rounded to two significant digits (a number people can read and type).
  */
 import type { OptimizerMethod } from './scenario.ts';
@@ -57,6 +59,11 @@ export function proposeStepSize(method: OptimizerMethod, c: StepContext): StepPr
       return {
         stepSize: round2(L / 2),
         note: `Proposed first trial step: half the stability limit 2/λmax = ${show(L)}; the line search then tries twice its last step and halves it until the objective drops.`,
+      };
+    case 'lbfgs':
+      return {
+        stepSize: round2(L / 2),
+        note: `Proposed first trial step of L-BFGS's first line search: half the stability limit 2/λmax = ${show(L)}; later iterations try the quasi-Newton step first.`,
       };
     case 'momentum': {
       const limit = momentumStabilityLimit(L, c.momentum);
@@ -102,6 +109,7 @@ export function divergenceAdvice(method: OptimizerMethod, stepSize: number, c: S
       return `Adam moves each control by about η = ${show(stepSize)} per iteration whatever the gradient’s size (η is a length in the controls’ units): that overshoots here.`;
     case 'gd-line-search':
     case 'gauss-newton':
+    case 'lbfgs':
       return '';
   }
 }

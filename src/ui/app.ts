@@ -136,7 +136,14 @@ export interface DebugHook {
   faults: { terminateWorker(): void; sendRaw(message: unknown): void };
 }
 
-const OPTIMIZER_METHODS: readonly string[] = ['gd', 'gd-line-search', 'momentum', 'adam', 'gauss-newton'];
+const OPTIMIZER_METHODS: readonly string[] = [
+  'gd',
+  'gd-line-search',
+  'momentum',
+  'adam',
+  'gauss-newton',
+  'lbfgs',
+];
 
 export class App {
   readonly store = new AppStore();

@@ -230,6 +230,7 @@ export const CHOICE_FIELDS: readonly ChoiceSpec[] = [
       { value: 'momentum', label: 'Momentum (Nesterov)' },
       { value: 'adam', label: 'Adam' },
       { value: 'gauss-newton', label: 'Gauss–Newton / LM' },
+      { value: 'lbfgs', label: 'L-BFGS (quasi-Newton)' },
     ],
     path: () => 'optimizer.method',
     read: (s) => s.optimizer.method,

@@ -10,6 +10,7 @@ import {
   Adam,
   GaussNewton,
   GradientDescent,
+  Lbfgs,
   LineSearchDescent,
   Momentum,
   Problem,
@@ -302,7 +303,14 @@ describe('Adam', () => {
 });
 
 describe('every optimizer', () => {
-  const methods: OptimizerSettings['method'][] = ['gd', 'gd-line-search', 'momentum', 'adam', 'gauss-newton'];
+  const methods: OptimizerSettings['method'][] = [
+    'gd',
+    'gd-line-search',
+    'momentum',
+    'adam',
+    'gauss-newton',
+    'lbfgs',
+  ];
 
   test.each(methods)('%s is deterministic: two runs give identical numbers', (method) => {
     const settings = { method, stepSize: method === 'adam' ? 0.1 : 0.005, momentum: 0.5, maxIterations: 50 };
@@ -340,7 +348,7 @@ describe('every optimizer', () => {
   });
 
   test('createOptimizer maps each method to its class', () => {
-    const classes = [GradientDescent, LineSearchDescent, Momentum, Adam, GaussNewton];
+    const classes = [GradientDescent, LineSearchDescent, Momentum, Adam, GaussNewton, Lbfgs];
     methods.forEach((method, i) => {
       const p = new Problem(lectureScenario());
       const o = createOptimizer(p, p.initialControls(), { ...lectureScenario().optimizer, method });

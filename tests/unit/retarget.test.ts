@@ -15,7 +15,14 @@ import {
 } from '../../src/core/index.ts';
 import type { OptimizerSettings, Scenario } from '../../src/core/index.ts';
 
-const METHODS: OptimizerSettings['method'][] = ['gd', 'gd-line-search', 'momentum', 'adam', 'gauss-newton'];
+const METHODS: OptimizerSettings['method'][] = [
+  'gd',
+  'gd-line-search',
+  'momentum',
+  'adam',
+  'gauss-newton',
+  'lbfgs',
+];
 
 /** Per-step forces, drag and two keyframes: every part of the objective is exercised. */
 function forcesScenario(method: OptimizerSettings['method']): Scenario {

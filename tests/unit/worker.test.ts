@@ -461,7 +461,7 @@ describe('runs', () => {
   });
 
   test('every optimizer of the core runs in the worker: the same first iterate as the core, bit for bit', () => {
-    for (const method of ['gd-line-search', 'momentum', 'adam', 'gauss-newton'] as const) {
+    for (const method of ['gd-line-search', 'momentum', 'adam', 'gauss-newton', 'lbfgs'] as const) {
       const { time, ui, solver } = setup({ tickMs: 0.001 });
       const s = lectureScenario();
       s.optimizer = { ...s.optimizer, method };

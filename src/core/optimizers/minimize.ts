@@ -7,6 +7,7 @@ import type { OptimizerSettings } from '../scenario.ts';
 import { Adam } from './adam.ts';
 import { GaussNewton } from './gaussNewton.ts';
 import { GradientDescent } from './gradientDescent.ts';
+import { Lbfgs } from './lbfgs.ts';
 import { LineSearchDescent } from './lineSearch.ts';
 import { Momentum } from './momentum.ts';
 import type { Optimizer, StopCriteria, StopReason } from './optimizer.ts';
@@ -30,6 +31,8 @@ export interface OptimizeResult {
  *   momentum        stepSize = eta, momentum = beta (Nesterov form, momentum.ts)
  *   adam            stepSize = learning rate (controls' units per iteration), beta1 0.9, beta2 0.999
  *   gauss-newton    neither: it solves for its step (Levenberg-Marquardt damping starts at 0)
+ *   lbfgs           stepSize = first trial step of the first line search (later ones try the
+ *                   quasi-Newton step 1 first); memory 8, strong Wolfe c1 = 1e-4, c2 = 0.9
  * maxIterations is the iteration limit of every method (one iteration = one accepted update).
  */
 export function createOptimizer(
@@ -55,6 +58,8 @@ export function createOptimizer(
       return new Adam(problem, u0, { learningRate: settings.stepSize }, stop);
     case 'gauss-newton':
       return new GaussNewton(problem, u0, {}, stop);
+    case 'lbfgs':
+      return new Lbfgs(problem, u0, { initialStep: settings.stepSize }, stop);
   }
 }
 

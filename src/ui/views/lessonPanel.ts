@@ -57,6 +57,7 @@ const METHOD_TEXT: Record<string, string> = {
   momentum: 'Nesterov momentum',
   adam: 'Adam',
   'gauss-newton': 'Gauss–Newton / Levenberg–Marquardt',
+  lbfgs: 'L-BFGS (a quasi-Newton method with a Wolfe line search)',
 };
 
 /** The state components' symbols, in the state's order. */

@@ -51,6 +51,10 @@ const STEP_MEANING: Record<OptimizerMethod, { label: string; help: string }> = {
     label: 'Step size (unused)',
     help: 'Gauss–Newton solves for its own step (damped by Levenberg–Marquardt); this value is not used',
   },
+  lbfgs: {
+    label: 'First trial step',
+    help: 'L-BFGS: the first line search tries this step along −dφ/du; later ones try the quasi-Newton step 1 (strong Wolfe conditions)',
+  },
 };
 
 export class ParameterPanel {

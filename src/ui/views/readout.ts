@@ -35,6 +35,7 @@ const OPTIMIZER_NAMES = {
   momentum: 'Nesterov momentum',
   adam: 'Adam',
   'gauss-newton': 'Gauss–Newton / LM',
+  lbfgs: 'L-BFGS',
 } as const;
 
 /** How the gradient methods are named on screen. */

@@ -197,6 +197,8 @@ function notApplicable(method: Scenario['optimizer']['method'], limit: number | 
       return 'Adam scales each component’s step by its gradient history: the fixed-step limit does not apply.';
     case 'gauss-newton':
       return 'Gauss–Newton solves for its step (damped when needed): no step size, no limit.';
+    case 'lbfgs':
+      return 'L-BFGS learns the curvature from its last 8 steps and line-searches each step (strong Wolfe), so it cannot diverge: no limit to respect.';
     default:
       return '';
   }

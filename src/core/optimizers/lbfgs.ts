@@ -1,0 +1,461 @@
+/**
+ * L-BFGS: a quasi-Newton method that builds an approximation of the inverse Hessian from the last m
+ * steps s_k = u_{k+1} - u_k and gradient changes y_k = g_{k+1} - g_k, without ever forming a matrix
+ * (Nocedal & Wright, Numerical Optimization, 2nd ed., alg. 7.4 and 7.5). Plain gradient descent on a
+ * rope (thousands of controls, springs that make the curvature differ by orders of magnitude between
+ * directions) needs a step below 2 / lambda_max and then crawls along the flat directions; L-BFGS
+ * learns the curvature along the directions it has walked and rescales them.
+ *
+ * Direction, by the two-loop recursion (alg. 7.4), d = -H g with H the BFGS matrix built from
+ * H_0 = gamma I, gamma = s^T y / y^T y of the newest pair, updated with each stored pair oldest first:
+ *   q = g;  for k = newest..oldest: a_k = rho_k s_k^T q, q -= a_k y_k        (rho_k = 1 / y_k^T s_k)
+ *   r = gamma q;  for k = oldest..newest: b = rho_k y_k^T r, r += (a_k - b) s_k;   d = -r.
+ * Cost 4 m nu multiply-adds, no allocation (the pairs live in two m x nu ring buffers).
+ *
+ * Step length, by a line search satisfying the strong Wolfe conditions (alg. 3.5 with zoom, alg. 3.6)
+ * on f(t) = phi(u + t d), f'(t) = g(u + t d)^T d:
+ *   sufficient decrease  f(t) <= f(0) + c1 t f'(0)         (c1 = 1e-4)
+ *   curvature            |f'(t)| <= c2 |f'(0)|              (c2 = 0.9, the usual quasi-Newton value)
+ * The curvature condition guarantees y^T s = t (f'(t) - f'(0)) > 0, so every accepted pair keeps H
+ * positive definite and the next direction is a descent direction. Trial steps inside a bracket come
+ * from the cubic interpolating f and f' at both ends (N&W eq. 3.59), safeguarded to the middle 80 %
+ * of the bracket (bisection when the cubic has no minimizer there or a value is not finite). The
+ * first trial is t = 1 (the quasi-Newton step, accepted near a minimum: superlinear convergence);
+ * with no pairs yet (the first iteration, after a restart) the direction is -g and the first trial is
+ * the scenario's step size, as for gd-line-search.
+ *
+ * On the lecture (phi quadratic with Hessian 2·81 I) the first search interpolates the exact minimizer
+ * along -g; the pair it leaves gives gamma = 1/162, H = Hessian^-1, and the next step is exact.
+ *
+ * Every trial costs one value + gradient evaluation (counted in `evaluations`): f'(t) is needed for
+ * the curvature condition and makes the cubic interpolation exact on quadratics. The accepted trial's
+ * gradient is kept, so the update itself costs nothing more. When no step satisfying the conditions is
+ * found within maxEvaluations, the search falls back to the best trial that lowered phi; with none, the
+ * memory is dropped and steepest descent tried once; if that fails too the run stops as 'converged'
+ * (a stationary point up to round-off), keeping the current iterate.
+ */
+import type { Problem } from '../problem.ts';
+import type { StopCriteria } from './optimizer.ts';
+import { Optimizer } from './optimizer.ts';
+
+/** What the line search needs of an objective: phi(u), with dphi/du written into `gradient`. */
+export interface SmoothObjective {
+  valueAndGradient(u: Float64Array, gradient: Float64Array): number;
+}
+
+export interface LbfgsOptions {
+  /** First trial step when no curvature pairs are stored (the scenario's stepSize), > 0. */
+  initialStep: number;
+  /** Pairs kept, m >= 1. Default 8. */
+  memory?: number;
+  /** Sufficient-decrease constant c1, in (0, c2). Default 1e-4. */
+  sufficientDecrease?: number;
+  /** Curvature constant c2, in (c1, 1). Default 0.9. */
+  curvature?: number;
+  /** Most value + gradient evaluations in one line search. Default 30. */
+  maxEvaluations?: number;
+}
+
+export const LBFGS_DEFAULTS = {
+  memory: 8,
+  sufficientDecrease: 1e-4,
+  curvature: 0.9,
+  maxEvaluations: 30,
+} as const;
+
+/** One line search's numbers, for the readout and the tests (which assert the Wolfe conditions). */
+export interface LineSearchRecord {
+  /** f(0) = phi(u_k) and f'(0) = g_k^T d (< 0). */
+  phi0: number;
+  slope0: number;
+  /** The accepted step t and f(t), f'(t) there. */
+  step: number;
+  phi: number;
+  slope: number;
+  /** Evaluations this search made. */
+  evaluations: number;
+  /** True when t satisfies both strong Wolfe conditions (false: the best-decrease fallback). */
+  wolfe: boolean;
+}
+
+/**
+ * A strong Wolfe line search (N&W alg. 3.5 / 3.6) with its buffers, allocated once for n unknowns.
+ * `search` leaves the accepted point in `point`, its gradient in `pointGradient`, and the numbers in
+ * `record`.
+ */
+export class StrongWolfeSearch {
+  readonly point: Float64Array;
+  readonly pointGradient: Float64Array;
+  readonly record: LineSearchRecord = {
+    phi0: 0,
+    slope0: 0,
+    step: 0,
+    phi: 0,
+    slope: 0,
+    evaluations: 0,
+    wolfe: false,
+  };
+  /** Total evaluations made by every search. */
+  evaluations = 0;
+  private readonly c1: number;
+  private readonly c2: number;
+  private readonly maxEvaluations: number;
+  // The current search (fields rather than locals so `try_` can update them without allocating).
+  private f!: SmoothObjective;
+  private u!: Float64Array;
+  private d!: Float64Array;
+  private phi0 = 0;
+  private slope0 = 0;
+  private count = 0;
+  /** The lowest trial that satisfied sufficient decrease (the fallback), and its values. */
+  private bestStep = 0;
+  private bestPhi = Infinity;
+  /** Values at the last trial. */
+  private lastPhi = 0;
+  private lastSlope = 0;
+  private lastStep = 0;
+
+  constructor(
+    n: number,
+    c1: number = LBFGS_DEFAULTS.sufficientDecrease,
+    c2: number = LBFGS_DEFAULTS.curvature,
+    maxEvaluations: number = LBFGS_DEFAULTS.maxEvaluations,
+  ) {
+    if (!(c1 > 0 && c1 < c2 && c2 < 1))
+      throw new RangeError(`need 0 < c1 < c2 < 1, got c1 = ${c1}, c2 = ${c2}`);
+    if (!(maxEvaluations >= 2)) throw new RangeError(`maxEvaluations must be >= 2, got ${maxEvaluations}`);
+    this.point = new Float64Array(n);
+    this.pointGradient = new Float64Array(n);
+    this.c1 = c1;
+    this.c2 = c2;
+    this.maxEvaluations = Math.floor(maxEvaluations);
+  }
+
+  /**
+   * Searches along d from u (phi0 = phi(u), slope0 = g(u)^T d < 0) starting with the trial t1 > 0.
+   * Returns true when `point` holds an accepted point (strong Wolfe, or else the best trial below
+   * phi0), false when no trial lowered phi.
+   */
+  search(
+    f: SmoothObjective,
+    u: Float64Array,
+    d: Float64Array,
+    phi0: number,
+    slope0: number,
+    t1: number,
+  ): boolean {
+    this.f = f;
+    this.u = u;
+    this.d = d;
+    this.phi0 = phi0;
+    this.slope0 = slope0;
+    this.count = 0;
+    this.bestStep = 0;
+    this.bestPhi = Infinity;
+    const r = this.record;
+    r.phi0 = phi0;
+    r.slope0 = slope0;
+    r.wolfe = false;
+    if (!(slope0 < 0) || !(t1 > 0)) return this.finish();
+    // Alg. 3.5: widen [tPrev, t] until it brackets a Wolfe point or t is one.
+    let tPrev = 0,
+      phiPrev = phi0,
+      slopePrev = slope0;
+    let t = t1;
+    for (;;) {
+      this.try_(t);
+      const phi = this.lastPhi,
+        slope = this.lastSlope;
+      if (!(phi <= phi0 + this.c1 * t * slope0) || (this.count > 1 && phi >= phiPrev))
+        return this.zoom(tPrev, phiPrev, slopePrev, t, phi, slope);
+      if (Math.abs(slope) <= -this.c2 * slope0) return this.accept();
+      if (slope >= 0) return this.zoom(t, phi, slope, tPrev, phiPrev, slopePrev);
+      if (this.count >= this.maxEvaluations) return this.finish();
+      // Still going down steeply: extrapolate, by the cubic's minimizer when it lies beyond t
+      // (clamped to [2t, 10t]), else 4t.
+      const c = cubicMinimizer(tPrev, phiPrev, slopePrev, t, phi, slope);
+      const next = Number.isFinite(c) && c > t ? Math.min(Math.max(c, 2 * t), 10 * t) : 4 * t;
+      tPrev = t;
+      phiPrev = phi;
+      slopePrev = slope;
+      t = next;
+    }
+  }
+
+  /**
+   * Alg. 3.6: lo satisfies sufficient decrease and has the lowest phi seen in the bracket; the bracket
+   * [lo, hi] (either order) contains a strong Wolfe point because slopeLo (hi - lo) < 0.
+   */
+  private zoom(
+    lo: number,
+    phiLo: number,
+    slopeLo: number,
+    hi: number,
+    phiHi: number,
+    slopeHi: number,
+  ): boolean {
+    while (this.count < this.maxEvaluations) {
+      const a = Math.min(lo, hi),
+        b = Math.max(lo, hi),
+        width = b - a;
+      // Round-off: the bracket no longer separates representable steps.
+      if (!(width > 1e-15 * b)) break;
+      let t = cubicMinimizer(lo, phiLo, slopeLo, hi, phiHi, slopeHi);
+      if (!(t >= a + 0.1 * width && t <= b - 0.1 * width)) {
+        // Outside the safe middle (or not finite): clamp a finite cubic step, bisect otherwise.
+        t = Number.isFinite(t) ? Math.min(Math.max(t, a + 0.1 * width), b - 0.1 * width) : a + 0.5 * width;
+      }
+      this.try_(t);
+      const phi = this.lastPhi,
+        slope = this.lastSlope;
+      if (!(phi <= this.phi0 + this.c1 * t * this.slope0) || phi >= phiLo) {
+        hi = t;
+        phiHi = phi;
+        slopeHi = slope;
+      } else {
+        if (Math.abs(slope) <= -this.c2 * this.slope0) return this.accept();
+        if (slope * (hi - lo) >= 0) {
+          hi = lo;
+          phiHi = phiLo;
+          slopeHi = slopeLo;
+        }
+        lo = t;
+        phiLo = phi;
+        slopeLo = slope;
+      }
+    }
+    return this.finish();
+  }
+
+  /** Evaluates the trial u + t d into point / pointGradient; phi and slope go to lastPhi / lastSlope. */
+  private try_(t: number): void {
+    const { u, d, point, pointGradient } = this;
+    for (let j = 0; j < u.length; j++) point[j] = u[j]! + t * d[j]!;
+    const phi = this.f.valueAndGradient(point, pointGradient);
+    let slope = 0;
+    for (let j = 0; j < d.length; j++) slope += pointGradient[j]! * d[j]!;
+    this.count++;
+    this.evaluations++;
+    this.lastStep = t;
+    this.lastPhi = Number.isFinite(phi) && Number.isFinite(slope) ? phi : NaN;
+    this.lastSlope = Number.isFinite(slope) ? slope : NaN;
+    if (phi < this.bestPhi && phi < this.phi0 && Number.isFinite(slope)) {
+      this.bestPhi = phi;
+      this.bestStep = t;
+    }
+  }
+
+  /** The last trial satisfies both conditions: it is the result (already in point / pointGradient). */
+  private accept(): boolean {
+    const r = this.record;
+    r.step = this.lastStep;
+    r.phi = this.lastPhi;
+    r.slope = this.lastSlope;
+    r.evaluations = this.count;
+    r.wolfe = true;
+    return true;
+  }
+
+  /** Out of evaluations: fall back to the lowest trial below phi0 (re-evaluated), or report failure. */
+  private finish(): boolean {
+    const r = this.record;
+    r.wolfe = false;
+    if (this.bestStep > 0 && this.bestPhi < this.phi0) {
+      if (this.lastStep !== this.bestStep) this.try_(this.bestStep);
+      r.step = this.lastStep;
+      r.phi = this.lastPhi;
+      r.slope = this.lastSlope;
+      r.evaluations = this.count;
+      return this.lastPhi < this.phi0;
+    }
+    r.step = 0;
+    r.phi = this.phi0;
+    r.slope = this.slope0;
+    r.evaluations = this.count;
+    return false;
+  }
+}
+
+/**
+ * Minimizer of the cubic matching f and f' at a and b (N&W eq. 3.59), or NaN when the cubic has no
+ * real minimizer (or a value is not finite). Symmetric in its two ends.
+ */
+export function cubicMinimizer(a: number, fa: number, da: number, b: number, fb: number, db: number): number {
+  const d1 = da + db - (3 * (fa - fb)) / (a - b);
+  const disc = d1 * d1 - da * db;
+  if (!(disc >= 0)) return NaN;
+  const d2 = Math.sign(b - a) * Math.sqrt(disc);
+  const t = b - ((b - a) * (db + d2 - d1)) / (db - da + 2 * d2);
+  return Number.isFinite(t) ? t : NaN;
+}
+
+/**
+ * The L-BFGS memory: up to m pairs (s, y) in ring buffers, and the two-loop product r = H q
+ * (alg. 7.4). Allocation-free after construction.
+ */
+export class LbfgsMemory {
+  readonly capacity: number;
+  readonly n: number;
+  /** s_k at s[n slot ..], y_k at y[n slot ..]; slot = (first + k) mod capacity for the k-th oldest. */
+  private readonly s: Float64Array;
+  private readonly y: Float64Array;
+  private readonly rho: Float64Array;
+  private readonly alpha: Float64Array;
+  /** Pairs stored, and the slot of the oldest. */
+  count = 0;
+  private first = 0;
+
+  constructor(n: number, capacity: number) {
+    if (!(capacity >= 1 && Number.isInteger(capacity)))
+      throw new RangeError(`memory must be a whole number >= 1, got ${capacity}`);
+    this.n = n;
+    this.capacity = capacity;
+    this.s = new Float64Array(n * capacity);
+    this.y = new Float64Array(n * capacity);
+    this.rho = new Float64Array(capacity);
+    this.alpha = new Float64Array(capacity);
+  }
+
+  clear(): void {
+    this.count = 0;
+    this.first = 0;
+  }
+
+  /**
+   * Stores the pair s = uNext - u, y = gNext - g, dropping the oldest when full. A pair with
+   * y^T s <= 1e-12 |y| |s| is skipped (it would make H indefinite or blow up rho); returns false then.
+   */
+  push(u: Float64Array, uNext: Float64Array, g: Float64Array, gNext: Float64Array): boolean {
+    const n = this.n;
+    const slot = this.count < this.capacity ? (this.first + this.count) % this.capacity : this.first;
+    const o = n * slot;
+    const { s, y } = this;
+    let ys = 0,
+      ss = 0,
+      yy = 0;
+    for (let j = 0; j < n; j++) {
+      const sj = uNext[j]! - u[j]!;
+      const yj = gNext[j]! - g[j]!;
+      s[o + j] = sj;
+      y[o + j] = yj;
+      ys += yj * sj;
+      ss += sj * sj;
+      yy += yj * yj;
+    }
+    if (!(ys > 1e-12 * Math.sqrt(ss * yy))) return false; // slot not committed: overwritten next time
+    this.rho[slot] = 1 / ys;
+    if (this.count < this.capacity) this.count++;
+    else this.first = (this.first + 1) % this.capacity;
+    return true;
+  }
+
+  /** out = H q by the two-loop recursion (out may be q). With no pairs, H = I. Returns out. */
+  apply(out: Float64Array, q: Float64Array): Float64Array {
+    const { n, s, y, rho, alpha, capacity, count, first } = this;
+    if (out !== q) for (let j = 0; j < n; j++) out[j] = q[j]!;
+    if (count === 0) return out;
+    for (let k = count - 1; k >= 0; k--) {
+      const slot = (first + k) % capacity;
+      const o = n * slot;
+      let a = 0;
+      for (let j = 0; j < n; j++) a += s[o + j]! * out[j]!;
+      a *= rho[slot]!;
+      alpha[slot] = a;
+      for (let j = 0; j < n; j++) out[j]! -= a * y[o + j]!;
+    }
+    // H_0 = gamma I with gamma = s^T y / y^T y of the newest pair (N&W eq. 7.20).
+    const newest = n * ((first + count - 1) % capacity);
+    let yy = 0;
+    for (let j = 0; j < n; j++) yy += y[newest + j]! * y[newest + j]!;
+    const gamma = 1 / (rho[(first + count - 1) % capacity]! * yy);
+    for (let j = 0; j < n; j++) out[j]! *= gamma;
+    for (let k = 0; k < count; k++) {
+      const slot = (first + k) % capacity;
+      const o = n * slot;
+      let b = 0;
+      for (let j = 0; j < n; j++) b += y[o + j]! * out[j]!;
+      b *= rho[slot]!;
+      const c = alpha[slot]! - b;
+      for (let j = 0; j < n; j++) out[j]! += c * s[o + j]!;
+    }
+    return out;
+  }
+}
+
+export class Lbfgs extends Optimizer {
+  readonly method = 'lbfgs';
+  readonly initialStep: number;
+  readonly memory: LbfgsMemory;
+  readonly lineSearch: StrongWolfeSearch;
+  /** The last search's numbers (step, f, f' at both ends); valid once iteration > 0. */
+  get lastSearch(): Readonly<LineSearchRecord> {
+    return this.lineSearch.record;
+  }
+  /** Times the memory was dropped because its direction failed (not counting restarts). */
+  memoryResets = 0;
+  /** The search direction d of the last iteration. */
+  private readonly direction: Float64Array;
+  private readonly objectiveFunction: SmoothObjective;
+
+  constructor(
+    problem: Problem,
+    u0: Float64Array,
+    options: LbfgsOptions,
+    criteria: Partial<StopCriteria> = {},
+  ) {
+    super(problem, u0, criteria);
+    const o = { ...LBFGS_DEFAULTS, ...options };
+    if (!(o.initialStep > 0)) throw new RangeError(`initialStep must be > 0, got ${o.initialStep}`);
+    this.initialStep = o.initialStep;
+    const nu = problem.nu;
+    this.memory = new LbfgsMemory(nu, o.memory);
+    this.lineSearch = new StrongWolfeSearch(nu, o.sufficientDecrease, o.curvature, o.maxEvaluations);
+    this.direction = new Float64Array(nu);
+    // The problem's own gradient method (its default argument), whatever it is.
+    this.objectiveFunction = { valueAndGradient: (u, g) => problem.valueAndGradient(u, g) };
+  }
+
+  protected override resetMethodState(): void {
+    this.memory.clear();
+  }
+
+  /** Direction and line search; null when the line search holds an accepted point, else why it stalled. */
+  protected override prepareStep(): string | null {
+    for (let attempt = 0; attempt < 2; attempt++) {
+      const { direction, gradient } = this;
+      this.memory.apply(direction, gradient);
+      let slope = 0;
+      for (let j = 0; j < direction.length; j++) {
+        direction[j] = -direction[j]!;
+        slope += direction[j]! * gradient[j]!;
+      }
+      const t1 = this.memory.count > 0 ? 1 : this.initialStep;
+      const evaluationsBefore = this.lineSearch.evaluations;
+      const found =
+        slope < 0 &&
+        this.lineSearch.search(this.objectiveFunction, this.u, direction, this.objective, slope, t1);
+      this.evaluations += this.lineSearch.evaluations - evaluationsBefore;
+      if (found) return null;
+      if (this.memory.count === 0) break; // steepest descent failed as well
+      // The curvature pairs led nowhere (round-off near the minimum, or the objective changed):
+      // forget them and try steepest descent once.
+      this.memory.clear();
+      this.memoryResets++;
+    }
+    // The problem's trajectory is the last trial's; the base class re-simulates the current iterate.
+    return (
+      `the L-BFGS line search stalled (no step along the steepest-descent direction from ` +
+      `${this.initialStep.toPrecision(3)} lowered the objective ${this.objective.toPrecision(6)}; ` +
+      `a stationary point up to round-off)`
+    );
+  }
+
+  /** u <- the accepted point (its gradient came with it); stores the new curvature pair. */
+  protected update(): number {
+    const { u, gradient, lineSearch } = this;
+    this.memory.push(u, lineSearch.point, gradient, lineSearch.pointGradient);
+    u.set(lineSearch.point);
+    gradient.set(lineSearch.pointGradient);
+    return lineSearch.record.phi;
+  }
+}
