@@ -367,17 +367,22 @@ export class RopeModel implements Model {
   private accelerations(x: Float64Array, xo: number, a: Float64Array, ao: number): void {
     const M = this.particles;
     const { acc, b, g, k, rest, c, invMass } = this;
-    for (let j = 0; j < M; j++) {
-      const q = xo + 4 * j;
-      let ax = -b * x[q + 2]!,
-        ay = -g - b * x[q + 3]!;
-      if (this.forced) {
-        ax += a[ao + 2 * j]!;
-        ay += a[ao + 2 * j + 1]!;
+    // Gravity and the god force first (one branch per call, not per particle), then drag if on.
+    if (this.forced)
+      for (let j = 0; j < 2 * M; j += 2) {
+        acc[j] = a[ao + j]!;
+        acc[j + 1] = a[ao + j + 1]! - g;
       }
-      acc[2 * j] = ax;
-      acc[2 * j + 1] = ay;
-    }
+    else
+      for (let j = 0; j < 2 * M; j += 2) {
+        acc[j] = 0;
+        acc[j + 1] = -g;
+      }
+    if (b !== 0)
+      for (let j = 0; j < M; j++) {
+        acc[2 * j]! -= b * x[xo + 4 * j + 2]!;
+        acc[2 * j + 1]! -= b * x[xo + 4 * j + 3]!;
+      }
     for (let s = 0; s + 1 < M; s++) {
       const q = xo + 4 * s;
       const dx = x[q + 4]! - x[q]!,
@@ -422,24 +427,27 @@ export class RopeModel implements Model {
       out[o + 2] = 0;
       out[o + 3] = 0;
     }
-    for (let j = first; j < M; j++) {
-      const q = 4 * j;
-      const px = x[xo + q]!,
-        py = x[xo + q + 1]!,
-        vx = x[xo + q + 2]!,
-        vy = x[xo + q + 3]!;
-      const vx1 = vx + dt * acc[2 * j]!,
-        vy1 = vy + dt * acc[2 * j + 1]!;
-      if (this.symplectic) {
-        out[o + q] = px + dt * vx1;
-        out[o + q + 1] = py + dt * vy1;
-      } else {
-        out[o + q] = px + dt * vx;
-        out[o + q + 1] = py + dt * vy;
+    // One loop per integrator (the branch out of the hot loop); each reads a particle before writing it.
+    if (this.symplectic)
+      for (let j = first; j < M; j++) {
+        const q = 4 * j;
+        const vx1 = x[xo + q + 2]! + dt * acc[2 * j]!,
+          vy1 = x[xo + q + 3]! + dt * acc[2 * j + 1]!;
+        out[o + q] = x[xo + q]! + dt * vx1;
+        out[o + q + 1] = x[xo + q + 1]! + dt * vy1;
+        out[o + q + 2] = vx1;
+        out[o + q + 3] = vy1;
       }
-      out[o + q + 2] = vx1;
-      out[o + q + 3] = vy1;
-    }
+    else
+      for (let j = first; j < M; j++) {
+        const q = 4 * j;
+        const vx = x[xo + q + 2]!,
+          vy = x[xo + q + 3]!;
+        out[o + q] = x[xo + q]! + dt * vx;
+        out[o + q + 1] = x[xo + q + 1]! + dt * vy;
+        out[o + q + 2] = vx + dt * acc[2 * j]!;
+        out[o + q + 3] = vy + dt * acc[2 * j + 1]!;
+      }
     return out;
   }
 
@@ -620,34 +628,44 @@ export class RopeModel implements Model {
       lacc[0] = 0;
       lacc[1] = 0;
     }
-    for (let j = first; j < M; j++) {
-      const q = 4 * j;
-      const lpx = l[lio + q]!,
-        lpy = l[lio + q + 1]!,
-        lvx = l[lio + q + 2]!,
-        lvy = l[lio + q + 3]!;
-      // symplectic: v' = v + dt acc, p' = p + dt v'  =>  vbar' total = lv + dt lp, feeding v and acc.
-      // explicit:   p' = p + dt v,  v' = v + dt acc  =>  vbar = lv + dt lp, accbar = dt lv.
-      const tx = lvx + dt * lpx,
-        ty = lvy + dt * lpy;
-      outL[lo + q] = lpx;
-      outL[lo + q + 1] = lpy;
-      outL[lo + q + 2] = tx;
-      outL[lo + q + 3] = ty;
-      if (this.symplectic) {
+    // symplectic: v' = v + dt acc, p' = p + dt v'  =>  vbar = lv + dt lp (= t), accbar = dt t.
+    // explicit:   p' = p + dt v,  v' = v + dt acc  =>  vbar = lv + dt lp (= t), accbar = dt lv.
+    // (One loop per integrator: the branch out of the hot loop.)
+    if (this.symplectic)
+      for (let j = first; j < M; j++) {
+        const q = 4 * j;
+        const lpx = l[lio + q]!,
+          lpy = l[lio + q + 1]!;
+        const tx = l[lio + q + 2]! + dt * lpx,
+          ty = l[lio + q + 3]! + dt * lpy;
+        outL[lo + q] = lpx;
+        outL[lo + q + 1] = lpy;
+        outL[lo + q + 2] = tx;
+        outL[lo + q + 3] = ty;
         lacc[2 * j] = dt * tx;
         lacc[2 * j + 1] = dt * ty;
-      } else {
+      }
+    else
+      for (let j = first; j < M; j++) {
+        const q = 4 * j;
+        const lpx = l[lio + q]!,
+          lpy = l[lio + q + 1]!,
+          lvx = l[lio + q + 2]!,
+          lvy = l[lio + q + 3]!;
+        outL[lo + q] = lpx;
+        outL[lo + q + 1] = lpy;
+        outL[lo + q + 2] = lvx + dt * lpx;
+        outL[lo + q + 3] = lvy + dt * lpy;
         lacc[2 * j] = dt * lvx;
         lacc[2 * j + 1] = dt * lvy;
       }
-    }
-    // acc_j = -b v_j + f_j + ...: the drag and the god force.
-    for (let j = first; j < M; j++) {
-      const q = 4 * j;
-      outL[lo + q + 2]! -= b * lacc[2 * j]!;
-      outL[lo + q + 3]! -= b * lacc[2 * j + 1]!;
-    }
+    // acc_j = -b v_j + f_j + ...: the drag (when on) and the god force.
+    if (b !== 0)
+      for (let j = first; j < M; j++) {
+        const q = 4 * j;
+        outL[lo + q + 2]! -= b * lacc[2 * j]!;
+        outL[lo + q + 3]! -= b * lacc[2 * j + 1]!;
+      }
     if (outA !== null && this.forced) {
       for (let j = 0; j < 2 * M; j++) outA[oa + j] = lacc[j]!;
     }
