@@ -46,7 +46,8 @@ export class ControlLayout {
     this.na = shape.na;
     this.velocityIndices = shape.velocityIndices;
     const nv = shape.velocityIndices.length;
-    const hasVelocity = mode !== 'forces';
+    // 'hand' (a rope's held end) is per-step inputs only, like 'forces'.
+    const hasVelocity = mode === 'initial-velocity' || mode === 'both';
     const hasForces = mode !== 'initial-velocity';
     this.velocityOffset = hasVelocity ? 0 : -1;
     this.forceOffset = hasForces ? (hasVelocity ? nv : 0) : -1;

@@ -11,6 +11,7 @@
  */
 import type { ParamValue, System, SystemId } from './system.ts';
 import { DEFAULT_SYSTEM_ID, systemById, systemIds } from './systems/index.ts';
+import { ROPE_PRESETS } from './systems/rope.ts';
 import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
 /** Which components of the control vector u are free. */
@@ -200,6 +201,8 @@ export const PRESETS: readonly Preset[] = [
       optimizer: { method: 'gd', stepSize: 0.005, momentum: 0.9, maxIterations: 1000 },
     }),
   },
+  // The rope's presets (src/core/systems/rope.ts).
+  ...ROPE_PRESETS,
 ];
 
 export function presetById(id: string): Preset | undefined {

@@ -6,9 +6,10 @@
  */
 import type { System, SystemId } from '../system.ts';
 import { pointMass } from './pointMass.ts';
+import { ROPE } from './rope.ts';
 
 /** The systems shipped with the app, in the order of the system menu (the first is the default). */
-const BUILT_IN: readonly System[] = [pointMass];
+const BUILT_IN: readonly System[] = [pointMass, ROPE];
 
 const registry: System[] = [...BUILT_IN];
 

@@ -51,7 +51,7 @@
  *   adjoint, for the adjoint mu of F:  dbar = k [(n.mu) n + (1 - l/L) P mu] + (c / L) [(n.mu) P w + (n.w) P mu],
  *                                      wbar = c (n.mu) n
  */
-import type { ControlMode } from '../scenario.ts';
+import type { ControlMode, Preset, Scenario } from '../scenario.ts';
 import type { BodyLayout, Model, ModelSetup, ParamSpec, ParamValues, System } from '../system.ts';
 
 /** Limits of the particle count: 2 makes one spring; 128 keeps N = 1,000 gradients near 10 ms. */
@@ -802,3 +802,100 @@ export const ROPE: System = {
     return new RopeModel(ropeConstants(setup.params), setup.dt, setup.controls);
   },
 };
+
+/**
+ * The presets' rope: 16 particles, softer than the table's default (k = 150 N/m, c = 1 N·s/m, S = 0.59
+ * at dt = 0.01 s). With k = 600 the tip's position is a far more nonlinear function of the hand's
+ * path (the rope barely stretches, so only precise whips reach a point) and the optimizers need
+ * hundreds of iterations where these take tens; the soft rope stretches 39 % at the top when hanging.
+ */
+function presetParams(): Scenario['params'] {
+  return {
+    particles: 16,
+    mass: 0.1,
+    stiffness: 150,
+    restLength: 0.25,
+    damping: 1,
+    gravity: 9.8,
+    airDrag: 0,
+    anchor: 'pinned',
+    integrator: 'symplectic',
+    angle: -90,
+  };
+}
+
+/** A rope scenario hanging from the origin at rest, dt = 0.01 s (only what differs is given). */
+function ropeScenario(
+  s: Pick<Scenario, 'name' | 'steps' | 'controls' | 'effort' | 'keyframes' | 'optimizer'>,
+): Scenario {
+  return {
+    name: s.name,
+    system: 'rope',
+    steps: s.steps,
+    dt: 0.01,
+    params: presetParams(),
+    start: { position: [0, 0], velocity: [0, 0] },
+    controls: s.controls,
+    effort: s.effort,
+    keyframes: s.keyframes,
+    optimizer: s.optimizer,
+    gradient: 'auto',
+  };
+}
+
+/**
+ * The rope's presets (the first is the system's default scenario):
+ *   whip   the hand moves so the tip reaches (2.5, 0.5) m, up and to the side, at step 120 (1.2 s);
+ *          L-BFGS meets it to 1e-20 in about 20 iterations;
+ *   lasso  the tip at (-1.5, -2.5) m with zero velocity at step 150: harder (the rest of the rope
+ *          keeps swinging), Gauss-Newton gets within a few cm in about 100 iterations;
+ *   hang   god forces only, effort 1e-6: the middle particle (the 8th of 16) held at (1, -2) m at
+ *          steps 50, 100, 150 and 200, a compromise between the forces and the misses.
+ */
+export const ROPE_PRESETS: readonly Preset[] = [
+  {
+    id: 'rope-whip',
+    label: 'Rope: crack the whip',
+    scenario: () =>
+      ropeScenario({
+        name: 'Crack the whip',
+        steps: 120,
+        controls: 'hand',
+        effort: 0,
+        keyframes: [{ step: 120, position: [2.5, 0.5], velocity: null, weight: 1, body: 15 }],
+        optimizer: { method: 'lbfgs', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
+      }),
+  },
+  {
+    id: 'rope-lasso',
+    label: 'Rope: lasso (the tip at rest on a target)',
+    scenario: () =>
+      ropeScenario({
+        name: 'Lasso',
+        steps: 150,
+        controls: 'hand',
+        effort: 0,
+        keyframes: [{ step: 150, position: [-1.5, -2.5], velocity: [0, 0], weight: 1, body: 15 }],
+        optimizer: { method: 'gauss-newton', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
+      }),
+  },
+  {
+    id: 'rope-hang',
+    label: 'Rope: hang (forces hold the middle)',
+    scenario: () =>
+      ropeScenario({
+        name: 'Hang',
+        steps: 200,
+        controls: 'forces',
+        effort: 1e-6,
+        keyframes: [50, 100, 150, 200].map((step) => ({
+          step,
+          position: [1, -2] as [number, number],
+          velocity: null,
+          weight: 1,
+          body: 7,
+        })),
+        optimizer: { method: 'lbfgs', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
+      }),
+  },
+];
