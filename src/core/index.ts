@@ -4,6 +4,7 @@
  */
 export * from './systems/pointMass.ts';
 export * from './systems/index.ts';
+export * from './systems/rope.ts';
 export * from './params.ts';
 export * from './scenario.ts';
 export * from './controls.ts';

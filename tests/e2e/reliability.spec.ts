@@ -323,7 +323,14 @@ test.describe('content security policy', () => {
       );
     });
     const errors = await openApp(page);
-    for (const p of PRESETS) {
+    // Every preset the menu offers (it lists the systems the app's fields can edit).
+    const offered = await page
+      .getByTestId('preset')
+      .locator('option')
+      .evaluateAll((os) => os.map((o) => (o as HTMLOptionElement).value));
+    const presets = PRESETS.filter((p) => offered.includes(p.id));
+    expect(presets.length).toBeGreaterThanOrEqual(5);
+    for (const p of presets) {
       await page.getByTestId('preset').selectOption(p.id);
       await expect
         .poll(async () => {

@@ -11,7 +11,8 @@
  * step size and the gradient method hold the stability gauge and the gradient info (drawn by their
  * own views).
  */
-import { PRESETS } from '../../core/index.ts';
+import { PRESETS, systemById } from '../../core/index.ts';
+import type { Preset } from '../../core/index.ts';
 import type { OptimizerMethod } from '../../core/index.ts';
 import type { ChoiceFieldId, FieldId } from '../fields.ts';
 import { CHOICE_FIELDS, FIELDS } from '../fields.ts';
@@ -57,6 +58,20 @@ const STEP_MEANING: Record<OptimizerMethod, { label: string; help: string }> = {
   },
 };
 
+/**
+ * Whether the app's parameter fields can edit a preset's system: they read the point mass's gravity,
+ * drag and wind (fields.ts) until the fields come from the system's own table (systems-ui); until
+ * then the menu offers only the presets of systems that have those three (a rope preset would make
+ * the drag field throw). The CLI runs every preset.
+ */
+function fieldsCanEdit(p: Preset): boolean {
+  const system = systemById(p.scenario().system);
+  return (
+    system !== undefined &&
+    ['gravity', 'drag', 'wind'].every((name) => system.params.some((q) => q.name === name))
+  );
+}
+
 export class ParameterPanel {
   private readonly store: AppStore;
   private readonly inputs = new Map<FieldId, HTMLInputElement | HTMLSelectElement>();
@@ -84,7 +99,7 @@ export class ParameterPanel {
     this.preset = preset;
     this.other = other;
     this.legend = legend;
-    for (const p of PRESETS) preset.add(new Option(p.label, p.id));
+    for (const p of PRESETS) if (fieldsCanEdit(p)) preset.add(new Option(p.label, p.id));
     preset.add(new Option('Custom (edited or from a link)', ''));
     preset.addEventListener('change', () => events.preset(preset.value));
 
