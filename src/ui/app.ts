@@ -80,6 +80,7 @@ import type { Snapshot } from './scenarioEdits.ts';
 import { CONVERGENCE_SUBTITLE, ConvergenceChart } from './views/convergenceChart.ts';
 import { loadPlotly } from './plotly.ts';
 import { ChartLoading } from './views/chartLoading.ts';
+import { TimeSlider } from './views/timeSlider.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
 import { LandscapeChart } from './views/landscapeChart.ts';
 import { CopyDialog } from './views/copyDialog.ts';
@@ -162,6 +163,8 @@ export class App {
   private readonly chartLoading: ChartLoading;
   private readonly landscape: LandscapeChart;
   private readonly scrubber: HistoryScrubber;
+  /** A rope's time slider under the chart (hidden for one body). */
+  private readonly timeSlider: TimeSlider;
   private lastLandscapeDraw = -Infinity;
   /** Id of the newest history `recall` request. */
   private recallRequests = 0;
@@ -352,7 +355,11 @@ export class App {
     );
 
     this.landscape = new LandscapeChart(byId('landscape-slot'), store);
-    this.scrubber = new HistoryScrubber(byId('history-slot'), store, {
+    const historySlot = byId('history-slot');
+    this.timeSlider = new TimeSlider(historySlot.parentElement!, historySlot, store, () =>
+      this.clock.request(),
+    );
+    this.scrubber = new HistoryScrubber(historySlot, store, {
       scrub: (n) => this.scrubTo(n),
       live: () => this.leaveHistory(true),
     });
@@ -928,6 +935,7 @@ export class App {
     if (d.readout || d.fields) this.gauge.draw();
     if (d.transport) this.transport.draw();
     if (d.history || d.readout) this.scrubber.draw();
+    this.timeSlider.draw(now);
     d.history = false;
     // The landscape: a few times a second at most (its Plotly call redraws ~15 traces).
     if (d.landscape || d.fields) {

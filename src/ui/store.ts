@@ -120,6 +120,13 @@ export class AppStore {
   stepNote = '';
   /** Timestep the table's pointer is over, highlighted on the arc, or null. */
   highlightStep: number | null = null;
+  /**
+   * Timestep of the chain (a rope) the main chart draws, chosen on the time slider (timeSlider.ts), or
+   * null before any choice (then the first keyframe's step: bodyChain.ts shownTimestep).
+   */
+  timeStep: number | null = null;
+  /** While the time slider plays the motion: the page time (ms) and timestep it started from. */
+  timePlay: { since: number; from: number } | null = null;
   /** Whether the sensitivity table is on screen (sensitivities are only requested then). */
   tableVisible = false;
   /** First timestep column and first control column the table shows. */

@@ -25,6 +25,9 @@ export const COLORS = {
   axis: '#495057',
   text: '#212529',
   paper: '#ffffff',
+  /** A rope's chain at the slider's timestep (7.2:1 on white) and its faint ghosts at other timesteps. */
+  chain: '#0b7285',
+  chainGhost: '#868e96',
 } as const;
 
 export const FONT = {

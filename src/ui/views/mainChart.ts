@@ -51,6 +51,7 @@ import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View } from '../view.ts';
 import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
 import { addLessonTraces, lessonLayout } from './lessonTraces.ts';
+import { addChainTraces } from './chainTraces.ts';
 
 /** Traces the ghost arcs share (each holds GHOST_COUNT / GHOST_TRACES arcs, oldest first). */
 const GHOST_TRACES = 3;
@@ -375,6 +376,8 @@ export class MainChart {
       });
     }
 
+    // A rope's chain at the time slider's timestep and its ghosts (chainTraces.ts; none for one body).
+    addChainTraces(data, store);
     // The lesson's traces (lessonTraces.ts): numbered timesteps, the predicted arc, the Trajectories figure.
     addLessonTraces(data, store, keepSteps);
     return { data, layout: lessonLayout(this.layout(v, st), store, this.el.clientWidth) };
