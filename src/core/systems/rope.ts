@@ -142,8 +142,8 @@ export const ROPE_PARAMS: readonly ParamSpec[] = [
       "Whether the first particle is pinned at the start position or free. With the 'hand' controls it is held by the hand whatever this says.",
     default: 'pinned',
     choices: [
-      { value: 'pinned', label: 'Pinned', describe: 'The first particle stays at the start position.' },
-      { value: 'free', label: 'Free', describe: 'Every particle moves; the whole rope falls.' },
+      { value: 'pinned', label: 'Pinned', describe: 'the first particle stays at the start position' },
+      { value: 'free', label: 'Free', describe: 'every particle moves; the whole rope falls' },
     ],
   },
   {
@@ -158,13 +158,13 @@ export const ROPE_PARAMS: readonly ParamSpec[] = [
       {
         value: 'symplectic',
         label: 'Symplectic Euler',
-        describe: 'v′ = v + dt·acc, then p′ = p + dt·v′: stable below dt·ω_max/2 = 1, energy stays bounded.',
+        describe: 'v′ = v + dt·acc, then p′ = p + dt·v′: stable below dt·ω_max/2 = 1, energy stays bounded',
       },
       {
         value: 'explicit',
         label: 'Explicit Euler',
         describe:
-          'p′ = p + dt·v and v′ = v + dt·acc (the lecture’s): springs without enough damping gain energy.',
+          'p′ = p + dt·v and v′ = v + dt·acc (the lecture’s): springs without enough damping gain energy',
       },
     ],
   },
