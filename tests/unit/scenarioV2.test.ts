@@ -96,7 +96,7 @@ describe('version 2', () => {
   test('an export reads back to the same scenario, and so does a link', () => {
     for (const preset of PRESETS) {
       const s = preset.scenario();
-      expect(s.system).toBe('point-mass');
+      expect(['point-mass', 'rope']).toContain(s.system);
       const text = scenarioJson(s);
       expect((JSON.parse(text) as { version: unknown }).version).toBe(2);
       expect(scenarioFromJson(text)).toEqual({ ok: true, scenario: s });
@@ -127,7 +127,9 @@ describe('version 2', () => {
     const unknown = parseScenario({ version: 2, system: 'pendulum' });
     expect(unknown).toEqual({
       ok: false,
-      errors: [{ field: 'system', message: 'must be one of the known systems point-mass, got "pendulum"' }],
+      errors: [
+        { field: 'system', message: 'must be one of the known systems point-mass, rope, got "pendulum"' },
+      ],
     });
     const flat = parseScenario({ version: 2, system: 'point-mass', gravity: 3 });
     expect(flat.ok ? [] : flat.errors).toEqual([
