@@ -30,6 +30,7 @@ export class TimeSlider {
     play.dataset.testid = 'time-play';
     play.textContent = 'Play motion';
     play.title = 'Play the motion of the shown iterate from the slider’s timestep';
+    play.setAttribute('aria-label', 'Play motion of the shown iterate from the slider’s timestep');
     const range = document.createElement('input');
     range.type = 'range';
     range.min = '0';
@@ -92,6 +93,11 @@ export class TimeSlider {
     if (this.play.textContent !== playText) {
       this.play.textContent = playText;
       this.play.setAttribute('aria-pressed', String(playing));
+      const what = playing
+        ? 'Pause the motion'
+        : 'Play the motion of the shown iterate from the slider’s timestep';
+      this.play.title = what;
+      this.play.setAttribute('aria-label', what);
     }
   }
 }
