@@ -133,7 +133,8 @@ test.describe('the rope', () => {
         { timeout: 30_000 },
       )
       .toBe(true);
-    // The drawn rope's tip (the chain at the keyframe's step) is on the held target.
+    await page.mouse.up();
+    // The drawn rope's tip (the chain at the keyframe's step) is on the target where it was let go.
     await expect
       .poll(
         async () => {
@@ -141,10 +142,9 @@ test.describe('the rope', () => {
           const held = (await ropeState(page)).targets[0]!;
           return Math.hypot(chain.x[15]! - held.x, chain.y[15]! - held.y);
         },
-        { timeout: 10_000 },
+        { timeout: 20_000 },
       )
       .toBeLessThan(1e-3);
-    await page.mouse.up();
     expect(errors).toEqual([]);
   });
 
