@@ -12,10 +12,11 @@
 import type { ParamValue, System, SystemId } from './system.ts';
 import { DEFAULT_SYSTEM_ID, systemById, systemIds } from './systems/index.ts';
 import { BOUNCE_PRESETS } from './systems/bouncePresets.ts';
+import { ROPE_PRESETS } from './systems/rope.ts';
 import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
 /** Which components of the control vector u are free. */
-export type ControlMode = 'initial-velocity' | 'forces' | 'both';
+export type ControlMode = 'initial-velocity' | 'forces' | 'both' | 'hand';
 export const CONTROL_MODES: readonly ControlMode[] = ['initial-velocity', 'forces', 'both'];
 
 /** How the gradient is computed: forward sensitivities, the adjoint, central finite differences, or chosen. */
@@ -23,13 +24,14 @@ export type GradientMethod = 'auto' | 'forward' | 'adjoint' | 'fd';
 export const GRADIENT_METHODS: readonly GradientMethod[] = ['auto', 'forward', 'adjoint', 'fd'];
 
 /** Optimizers of the core (src/core/optimizers). */
-export type OptimizerMethod = 'gd' | 'gd-line-search' | 'momentum' | 'adam' | 'gauss-newton';
+export type OptimizerMethod = 'gd' | 'gd-line-search' | 'momentum' | 'adam' | 'gauss-newton' | 'lbfgs';
 export const OPTIMIZER_METHODS: readonly OptimizerMethod[] = [
   'gd',
   'gd-line-search',
   'momentum',
   'adam',
   'gauss-newton',
+  'lbfgs',
 ];
 
 /** A goal at one timestep: be at `position` (and, if given, move with `velocity`) at step `step`. */
@@ -202,6 +204,8 @@ export const PRESETS: readonly Preset[] = [
   },
   // The bouncing ball's (src/core/systems/bouncePresets.ts).
   ...BOUNCE_PRESETS,
+  // The rope's presets (src/core/systems/rope.ts).
+  ...ROPE_PRESETS,
 ];
 
 export function presetById(id: string): Preset | undefined {

@@ -41,6 +41,7 @@ import { launchOptions } from './urlState.ts';
 import { CONVERGENCE_SUBTITLE, ConvergenceChart } from './views/convergenceChart.ts';
 import { loadPlotly } from './plotly.ts';
 import { ChartLoading } from './views/chartLoading.ts';
+import { TimeSlider } from './views/timeSlider.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
 import { LandscapeChart } from './views/landscapeChart.ts';
 import { DiscontinuityLab } from './views/discontinuityLab.ts';
@@ -120,6 +121,8 @@ export class App {
   private readonly lab: DiscontinuityLab;
   private lastLabDraw = -Infinity;
   private readonly scrubber: HistoryScrubber;
+  /** A rope's time slider under the chart (hidden for one body). */
+  private readonly timeSlider: TimeSlider;
   private lastLandscapeDraw = -Infinity;
   private readonly presentation: Presentation;
   /** The problem shape and window width the table's presentation page width was fitted for. */
@@ -305,7 +308,11 @@ export class App {
     );
 
     this.landscape = new LandscapeChart(byId('landscape-slot'), store);
-    this.scrubber = new HistoryScrubber(byId('history-slot'), store, {
+    const historySlot = byId('history-slot');
+    this.timeSlider = new TimeSlider(historySlot.parentElement!, historySlot, store, () =>
+      this.clock.request(),
+    );
+    this.scrubber = new HistoryScrubber(historySlot, store, {
       scrub: (n) => runs.scrubTo(n),
       live: () => runs.leaveHistory(true),
     });
@@ -589,6 +596,7 @@ export class App {
     if (d.readout || d.fields) this.gauge.draw();
     if (d.transport) this.transport.draw();
     if (d.history || d.readout) this.scrubber.draw();
+    this.timeSlider.draw(now);
     d.history = false;
     // The landscape: a few times a second at most (its Plotly call redraws ~15 traces).
     if (d.landscape || d.fields) {

@@ -38,7 +38,14 @@ import { bodyPosition, isWholeArc } from './stateLayout.ts';
 import type { KeyframeLike } from './stateLayout.ts';
 import type { AppStore } from './store.ts';
 
-const OPTIMIZER_METHODS: readonly string[] = ['gd', 'gd-line-search', 'momentum', 'adam', 'gauss-newton'];
+const OPTIMIZER_METHODS: readonly string[] = [
+  'gd',
+  'gd-line-search',
+  'momentum',
+  'adam',
+  'gauss-newton',
+  'lbfgs',
+];
 
 /** What the editor needs from the rest of the app. */
 export interface EditorHost {

@@ -7,9 +7,10 @@
 import type { System, SystemId } from '../system.ts';
 import { pointMass } from './pointMass.ts';
 import { BOUNCE } from './bounce.ts';
+import { ROPE } from './rope.ts';
 
 /** The systems shipped with the app, in the order of the system menu (the first is the default). */
-const BUILT_IN: readonly System[] = [pointMass, BOUNCE];
+const BUILT_IN: readonly System[] = [pointMass, BOUNCE, ROPE];
 
 const registry: System[] = [...BUILT_IN];
 

@@ -53,6 +53,7 @@ import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajector
 import { heldStates, nearestStateIndex, stateIndexOf, stepOfState } from '../frameStates.ts';
 import { addLessonTraces, lessonLayout } from './lessonTraces.ts';
 import { bounceTrace, surfaceGeometry, surfacePoints, surfaceTraces } from './surfaces.ts';
+import { addChainTraces } from './chainTraces.ts';
 import type { StateLayout } from '../../worker/protocol.ts';
 import {
   arcBodies,
@@ -437,6 +438,8 @@ export class MainChart {
       });
     }
 
+    // A rope's chain at the time slider's timestep and its ghosts (chainTraces.ts; none for one body).
+    addChainTraces(data, store);
     // The lesson's traces (lessonTraces.ts): numbered timesteps, the predicted arc, the Trajectories figure.
     addLessonTraces(data, store, keepSteps);
     return { data, layout: lessonLayout(this.layout(v, st), store, this.el.clientWidth) };
@@ -513,6 +516,7 @@ export class MainChart {
     const text: string[] = [];
     const n = s.steps;
     // a_i = u[offset + na i ..]; drawn as an arrow only when it is a 2-D force (na = 2) on body 0.
+    // A rope's 'hand' inputs are positions, not forces: the held end's own path shows them.
     const places = controlPlaces(s);
     const offset = places.forceOffset;
     const na = places.forceStride;
@@ -522,6 +526,7 @@ export class MainChart {
     if (
       offset >= 0 &&
       na === 2 &&
+      s.controls !== 'hand' &&
       u &&
       frame &&
       traj &&
