@@ -325,3 +325,21 @@ test('pointing at the arc or at a table column shows that timestep’s matrices'
   await expect(page.getByTestId('lesson-where')).toContainText('timestep i = 6');
   await expect.poll(async () => (await matrixOf(page, 'lesson-dxdu'))[0]).toEqual([6, 0]);
 });
+
+test('on another system the lesson says its numbers are the point mass’s, and they come back with it', async ({
+  page,
+}) => {
+  const errors = await openApp(page);
+  const lesson = page.getByTestId('lesson');
+  await expect(page.getByTestId('lesson-where')).toContainText('of this run');
+  await page.getByTestId('system-select').selectOption('bounce');
+  await expect(page.getByTestId('lesson-where')).toContainText(
+    'The worked numbers are the lecture’s point mass',
+  );
+  await expect(page.getByTestId('lesson-where')).toContainText('bouncing ball');
+  // No step of the lecture's worked text stays up for the ball.
+  await expect(lesson.locator('[data-testid^="lesson-step-"]:visible')).toHaveCount(0);
+  await page.getByTestId('system-select').selectOption('point-mass');
+  await expect(page.getByTestId('lesson-where')).toContainText('of this run');
+  expect(errors).toEqual([]);
+});

@@ -10,6 +10,7 @@
  * Options under the steps turn the chart's predicted arc and the "Trajectories" figure on and off.
  */
 import type { LessonKeyframe, LessonNumbers } from '../../core/index.ts';
+import { DEFAULT_SYSTEM_ID, systemById } from '../../core/index.ts';
 import type { LessonRequest } from '../../worker/protocol.ts';
 import type { AppStore } from '../store.ts';
 import {
@@ -244,6 +245,16 @@ export class LessonPanel {
       if (k + 1 === active) b.setAttribute('aria-current', 'step');
       else b.removeAttribute('aria-current');
     });
+    // The worked numbers are the lecture's, for the point mass; another system's S(x, u) has no lesson
+    // numbers (the worker sends none), so say so instead of leaving the lecture's text up.
+    const system = s.scenario.system;
+    if (system !== DEFAULT_SYSTEM_ID) {
+      this.steps.forEach((sec) => (sec.hidden = true));
+      const title = systemById(system)?.title ?? system;
+      this.where.textContent = `The worked numbers are the lecture’s point mass. The ${title.toLowerCase()} follows the same four steps — discretize into x_{i+1} = S(x_i, u_i), add god forces, write the objective, differentiate it — with its own S; docs/model.md describes it. Choose the point mass in the system menu to see every number.`;
+      this.drawNotes();
+      return;
+    }
     this.steps.forEach((sec, k) => (sec.hidden = k + 1 !== active));
     const l = s.shownLesson;
     this.where.textContent = l
