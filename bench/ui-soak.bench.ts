@@ -28,7 +28,8 @@ async function historySizes(page: Page): Promise<Record<string, number>> {
       (document.querySelector('[data-testid="' + id + '"]').data ?? []).reduce((n, t) => n + (t.x?.length ?? 0), 0);
     return {
       ghosts: store.ghosts.length,
-      convergencePoints: store.history.iterations.length,
+      convergencePoints: store.history.all.iterations.length,
+      convergenceRunPoints: store.history.run.iterations.length,
       convergenceChartPoints: points('convergence-chart'),
       mainChartPoints: points('main-chart'),
       metricsFrames: metrics.frameTimes.length,

@@ -129,10 +129,6 @@ test('lecture: the lab shows phi along the gradient, a parabola, with the three 
 });
 
 /** Whether the bouncing ball's presets are in the menu (the `bounce` system is merged separately). */
-async function hasBounce(page: Page): Promise<boolean> {
-  return (await page.getByTestId('preset').locator('option[value="bank-shot"]').count()) > 0;
-}
-
 test('bounce: the lab marks a contact change, and the three slopes agree away from it (time of impact)', async ({
   page,
 }) => {
@@ -140,7 +136,8 @@ test('bounce: the lab marks a contact change, and the three slopes agree away fr
   // automatic range reaches a throw that bounces twice before the keyframe, so the count changes
   // (2 -> 1 as s grows) and phi jumps there; away from it the three slopes agree.
   const errors = await openApp(page, '/?play=0');
-  test.skip(!(await hasBounce(page)), 'the bounce system is not on this branch yet');
+  // The preset menu lists the chosen system's presets: the bank shot is the bouncing ball's.
+  await page.getByTestId('system-select').selectOption('bounce');
   await page.getByTestId('preset').selectOption('bank-shot');
   await openLab(page);
   const changes = async (): Promise<number> => (await labTraces(page))['contact change']?.x.length ?? 0;
@@ -171,7 +168,8 @@ test('bounce, naive contacts: the adjoint disagrees with FD of the motion; the c
   page,
 }) => {
   await openApp(page, '/?play=0');
-  test.skip(!(await hasBounce(page)), 'the bounce system is not on this branch yet');
+  // The preset menu lists the chosen system's presets: the bank shot is the bouncing ball's.
+  await page.getByTestId('system-select').selectOption('bounce');
   await page.getByTestId('preset').selectOption('bank-shot');
   const s = await page.evaluate(
     () =>

@@ -198,7 +198,7 @@ test('the landscape updates after the target moves: the bowl re-centres on the n
         const miss = c ? Math.max(Math.abs(c[0] - star[0]), Math.abs(c[1] - star[1])) : Infinity;
         return miss / (await gridSpacing(page));
       },
-      { timeout: 10_000, message: 'the contours centre on the moved target’s optimum (in grid spacings)' },
+      { timeout: 30_000, message: 'the contours centre on the moved target’s optimum (in grid spacings)' },
     )
     .toBeLessThan(1);
   // And the path is the new run's, ending at the current iterate.

@@ -88,10 +88,23 @@ test.describe('a dead or stalled worker', () => {
     await expect
       .poll(async () => (await state(page)).iteration, { timeout: 15_000 })
       .toBeGreaterThanOrEqual(2);
+    // A frame the worker posted just before it was killed can still be delivered after the kill, so
+    // "the last drawn controls" are those of the last frame of the old run the page ever showed: watched
+    // every animation frame until the new run is there.
     const killed = await page.evaluate(() => {
-      const stc = (window as unknown as { __stc: Stc }).__stc;
+      const w = window as unknown as { __stc: Stc; __lastOld: State | null };
+      const stc = w.__stc;
+      const before = stc.state();
+      w.__lastOld = before;
+      const watch = (): void => {
+        const s = stc.state();
+        if (s.runId === before.runId) w.__lastOld = s;
+        else return;
+        requestAnimationFrame(watch);
+      };
       stc.faults.terminateWorker();
-      return stc.state();
+      requestAnimationFrame(watch);
+      return before;
     });
     // Within the watchdog's 3 s (plus a check period) a fresh worker starts a new run at the drawn controls.
     const resumed = await page.waitForFunction(
@@ -104,8 +117,10 @@ test.describe('a dead or stalled worker', () => {
     );
     const first = (await resumed.jsonValue()) as State;
     expect(first.workersStarted).toBe(2);
-    expect(first.controls).toEqual(killed.controls);
-    expect(first.objective).toBe(killed.objective);
+    const lastOld = await page.evaluate(() => (window as unknown as { __lastOld: State }).__lastOld);
+    expect(lastOld.iteration).toBeGreaterThanOrEqual(killed.iteration!);
+    expect(first.controls).toEqual(lastOld.controls);
+    expect(first.objective).toBe(lastOld.objective);
     expect(first.objective).toBeLessThan(100.84); // not the initial guess u = (1, 40)
     await expect(page.getByTestId('worker-status')).toContainText('resumes from the last drawn iterate');
     // It goes on iterating from there.
