@@ -417,6 +417,41 @@ describe('whole trajectories', () => {
     );
   });
 
+  test('the floor-only, drag-free sweeps (loops of their own) equal the per-step kernels bit for bit', () => {
+    fc.assert(
+      fc.property(trajectoryCase, (c) => {
+        const m = compile(c.dt, { contact: c.contact, restitution: c.restitution });
+        const n = c.steps;
+        const u = controlsOf(c);
+        const forces = u.subarray(2);
+        const x = new Float64Array(4 * (n + 1));
+        x.set([c.px, c.py, c.vx, c.vy]);
+        m.simulateSweep(x, 0, n, forces, 0, 2);
+        const y = new Float64Array(4 * (n + 1));
+        y.set(x.subarray(0, 4));
+        for (let i = 0; i < n; i++) m.step(y, 4 * i + 4, y, 4 * i, forces, 2 * i);
+        expect(Array.from(y)).toEqual(Array.from(x));
+
+        const d = direction(2 + 2 * n, c.seed);
+        const dx = Float64Array.of(0.1, -0.2, d[0]!, d[1]!);
+        const dy = Float64Array.from(dx);
+        m.tangentSweep(dx, 0, x, forces, 0, 2, 0, n, d.subarray(2), 0);
+        for (let i = 0; i < n; i++) m.stepTangent(dy, 0, x, 4 * i, forces, 2 * i, dy, 0, d, 2 + 2 * i);
+        expect(Array.from(dy)).toEqual(Array.from(dx));
+
+        const l = Float64Array.of(0.3, -0.7, 1.1, 0.2);
+        const l2 = Float64Array.from(l);
+        const ga = new Float64Array(2 * n),
+          gb = new Float64Array(2 * n);
+        m.adjointSweep(l, 0, ga, 0, x, forces, 0, 2, 0, n);
+        for (let i = n - 1; i >= 0; i--) m.stepAdjoint(l2, 0, gb, 2 * i, x, 4 * i, forces, 2 * i, l2, 0);
+        expect(Array.from(l2)).toEqual(Array.from(l));
+        expect(Array.from(gb)).toEqual(Array.from(ga));
+      }),
+      { numRuns: 60 },
+    );
+  });
+
   test('forward = adjoint to 1e-10 (both contact modes, all controls)', () => {
     let bounced = 0;
     fc.assert(

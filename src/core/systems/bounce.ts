@@ -976,6 +976,10 @@ export class BouncingBall implements Model {
       walls = this.hasLeftWall || this.hasRightWall,
       g = this.gravity,
       c = this.drag;
+    if (fast && !walls && c === 0) {
+      this.simulateFloorSweep(x, from, to, inputs, io, stride);
+      return;
+    }
     for (let i = from; i < to; i++) {
       // this.free, its floor test written out (the walls' through the method).
       const f = py - floor;
@@ -987,6 +991,55 @@ export class BouncingBall implements Model {
           accX = this.accX;
           accY = this.accY;
         }
+        px = px + dt * vx;
+        py = py + dt * vy;
+        vx = vx + dt * accX;
+        vy = vy + dt * accY;
+      } else {
+        this.replay(px, py, vx, vy, inputs[a]!, inputs[a + 1]!);
+        px = next[0]!;
+        py = next[1]!;
+        vx = next[2]!;
+        vy = next[3]!;
+      }
+      o += 4;
+      a += stride;
+      x[o] = px;
+      x[o + 1] = py;
+      x[o + 2] = vx;
+      x[o + 3] = vy;
+    }
+  }
+
+  /**
+   * simulateSweep for time of impact with only the floor and no drag (the common scene, and the
+   * benchmark's): the loop of its own, so the steps without impact test the floor with locals and do
+   * not carry the walls' and the drag's tests (V8 does not hoist them). The same arithmetic as
+   * simulateSweep's free step and `replay` (bit for bit).
+   */
+  private simulateFloorSweep(
+    x: Float64Array,
+    from: number,
+    to: number,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+  ): void {
+    const next = this.next,
+      dt = this.dt,
+      floor = this.floor,
+      g = this.gravity;
+    let o = 4 * from;
+    let a = io + stride * from;
+    let px = x[o]!,
+      py = x[o + 1]!,
+      vx = x[o + 2]!,
+      vy = x[o + 3]!;
+    for (let i = from; i < to; i++) {
+      const f = py - floor;
+      if (!(vy < 0 && f >= 0 && -f / vy < dt)) {
+        const accX = inputs[a]!,
+          accY = inputs[a + 1]! - g;
         px = px + dt * vx;
         py = py + dt * vy;
         vx = vx + dt * accX;
@@ -1078,6 +1131,10 @@ export class BouncingBall implements Model {
     from: number,
     to: number,
   ): void {
+    if (this.fastPath && !this.hasLeftWall && !this.hasRightWall && this.drag === 0) {
+      this.adjointFloorSweep(l, lo, outA, oa, x, inputs, io, stride, from, to);
+      return;
+    }
     const dt = this.dt;
     // The adjoint stays in locals across steps without impact (the position's is constant there).
     let lpx = l[lo]!,
@@ -1105,6 +1162,61 @@ export class BouncingBall implements Model {
         }
       } else {
         this.replay(px, py, vx, vy, inputs[a]!, inputs[a + 1]!);
+        this.adjointOfReplay(l, lo, outA, oa + 2 * i, lpx, lpy, lvx, lvy);
+        lpx = l[lo]!;
+        lpy = l[lo + 1]!;
+        lvx = l[lo + 2]!;
+        lvy = l[lo + 3]!;
+      }
+    }
+    l[lo] = lpx;
+    l[lo + 1] = lpy;
+    l[lo + 2] = lvx;
+    l[lo + 3] = lvy;
+  }
+
+  /**
+   * adjointSweep for time of impact with only the floor and no drag: the loop of its own (as
+   * simulateFloorSweep), the floor's test with locals. Without drag D is 0 (`acceleration` sets it so),
+   * so the free step's products with D are taken with the constant 0, as the general loop takes them
+   * with the fields (bit for bit, signed zeros and NaN included).
+   */
+  private adjointFloorSweep(
+    l: Float64Array,
+    lo: number,
+    outA: Float64Array | null,
+    oa: number,
+    x: Float64Array,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+    from: number,
+    to: number,
+  ): void {
+    const dt = this.dt,
+      floor = this.floor,
+      d = 0;
+    let lpx = l[lo]!,
+      lpy = l[lo + 1]!,
+      lvx = l[lo + 2]!,
+      lvy = l[lo + 3]!;
+    for (let i = to - 1; i >= from; i--) {
+      const q = 4 * i;
+      const py = x[q + 1]!,
+        vy = x[q + 3]!;
+      const f = py - floor;
+      if (!(vy < 0 && f >= 0 && -f / vy < dt)) {
+        const lax = dt * lvx,
+          lay = dt * lvy;
+        lvx = lvx + (dt * lpx + d * lax + d * lay);
+        lvy = lvy + (dt * lpy + d * lax + d * lay);
+        if (outA !== null) {
+          outA[oa + 2 * i] = lax;
+          outA[oa + 2 * i + 1] = lay;
+        }
+      } else {
+        const a = io + stride * i;
+        this.replay(x[q]!, py, x[q + 2]!, vy, inputs[a]!, inputs[a + 1]!);
         this.adjointOfReplay(l, lo, outA, oa + 2 * i, lpx, lpy, lvx, lvy);
         lpx = l[lo]!;
         lpy = l[lo + 1]!;
