@@ -132,6 +132,12 @@ export class LandscapeJob {
 
   /** Follows the current run: a new problem makes a grid due and drops one being computed. */
   private follow(run: LandscapeRun): void {
+    // A grid half computed for an earlier run is dropped: a retargeted run shares its Problem, whose
+    // targets moved in place, so finishing it would mix two objectives in one picture.
+    if (this.computing && this.computing.run.runId !== run.runId) {
+      this.computing = null;
+      this.gridDue = true;
+    }
     if (run.problem === this.problem) return;
     this.problem = run.problem;
     this.gridDue = true;
