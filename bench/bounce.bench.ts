@@ -13,71 +13,16 @@
  * sample is this process's CPU time, not wall-clock time.
  */
 import type { Model } from '../src/core/system.ts';
+import type { PairedRatio } from './pairedTiming.ts';
+import { pairedRatio as pairedRatioAt } from './pairedTiming.ts';
 import { BOUNCE, MAX_CONTACTS } from '../src/core/systems/bounce.ts';
 
 const SAMPLE_MS = 30;
 const PAIRS = 9;
 let sink = 0;
 
-const median = (xs: number[]): number => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)]!;
-
-/**
- * This process's CPU time in ms (user + system). Six sessions share two cores here: wall-clock
- * samples include the time the scheduler gave to others (spreads of 100x were seen), CPU time does not.
- */
-function cpuMs(): number {
-  const u = process.cpuUsage();
-  return (u.user + u.system) / 1000;
-}
-
-function calibrate(fn: () => void): number {
-  let reps = 1;
-  for (;;) {
-    const t0 = cpuMs();
-    for (let r = 0; r < reps; r++) fn();
-    const ms = cpuMs() - t0;
-    if (ms >= SAMPLE_MS / 2) return Math.max(1, Math.round((reps * SAMPLE_MS) / ms));
-    reps *= 2;
-  }
-}
-
-function sample(fn: () => void, reps: number): number {
-  const t0 = cpuMs();
-  for (let r = 0; r < reps; r++) fn();
-  return ((cpuMs() - t0) * 1e6) / reps;
-}
-
-/** time(b) / time(a) over interleaved pairs: median, spread, and each side's median ns per call. */
-function pairedRatio(
-  a: () => void,
-  b: () => void,
-): { ratio: number; lo: number; hi: number; nsA: number; nsB: number } {
-  const repsA = calibrate(a),
-    repsB = calibrate(b);
-  const ratios: number[] = [],
-    nsA: number[] = [],
-    nsB: number[] = [];
-  for (let k = 0; k < PAIRS; k++) {
-    let ta: number, tb: number;
-    if (k % 2 === 0) {
-      ta = sample(a, repsA);
-      tb = sample(b, repsB);
-    } else {
-      tb = sample(b, repsB);
-      ta = sample(a, repsA);
-    }
-    nsA.push(ta);
-    nsB.push(tb);
-    ratios.push(tb / ta);
-  }
-  return {
-    ratio: median(ratios),
-    lo: Math.min(...ratios),
-    hi: Math.max(...ratios),
-    nsA: median(nsA),
-    nsB: median(nsB),
-  };
-}
+/** time(b) / time(a) over interleaved pairs (bench/pairedTiming.ts). */
+const pairedRatio = (a: () => void, b: () => void): PairedRatio => pairedRatioAt(a, b, PAIRS, SAMPLE_MS);
 
 /** The scene: a ball thrown over a floor for 8 s in N steps, bouncing about once a second. */
 let DT = 0.01;

@@ -22,13 +22,15 @@
  *    frozen copy of the old driver (bench/legacy/adjointV1.ts). Goal: within 5 % (ratio <= 1.05).
  *
  * Every figure is the median of several timed samples after a warm-up; a sample repeats the call
- * until it lasts SAMPLE_MS of this process's CPU time (not wall time: see clockMs), and the load
+ * until it lasts SAMPLE_MS of this process's CPU time (not wall time: see clockMs in bench/pairedTiming.ts), and the load
  * average is printed at the start. Every ratio is measured interleaved (issue 9 §5): samples of the two sides
  * alternate (A B, B A, A B, ...), each pair gives one ratio, and the median of those ratios is printed
  * with their spread (lowest and highest pair), so a load that comes and goes on a shared machine hits
  * both sides of a pair alike instead of one figure only. The whole run takes about 30-40 s.
  */
 import { loadavg } from 'node:os';
+import type { PairedRatio } from './pairedTiming.ts';
+import { median, pairedRatio as pairedRatioAt, timePerCall as timePerCallAt } from './pairedTiming.ts';
 import type { ConcreteGradientMethod, Scenario } from '../src/core/index.ts';
 import type { Model } from '../src/core/index.ts';
 import { pointMass } from '../src/core/index.ts';
@@ -50,102 +52,13 @@ const SAMPLE_MS = 30;
 /** Results are folded into this so the JIT cannot drop the work. */
 let sink = 0;
 
-const median = (xs: number[]): number => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s[Math.floor(s.length / 2)]!;
-};
-
-/** Calls of `fn` that make one sample last about `sampleMs` (after a warm-up). */
-function calibrate(fn: () => void, sampleMs: number): number {
-  let reps = 1;
-  for (;;) {
-    const t0 = clockMs();
-    for (let r = 0; r < reps; r++) fn();
-    const ms = clockMs() - t0;
-    if (ms >= sampleMs / 2) return Math.max(1, Math.round((reps * sampleMs) / ms));
-    reps *= 2;
-  }
-}
-
-/**
- * This process's CPU time in ms (user + system, process.cpuUsage), the clock of every sample: on a
- * shared machine the wall clock also counts the time other processes held the CPU (with a load average
- * of 20 on 2 cores a ratio's pairs spread 0.2-0.7 by wall time, 0.40-0.43 by CPU time), while the CPU
- * time of a single-threaded loop is what it costs. BENCH_CLOCK=wall times by the wall clock instead.
- */
-const clockMs =
-  process.env.BENCH_CLOCK === 'wall'
-    ? (): number => performance.now()
-    : (): number => {
-        const c = process.cpuUsage();
-        return (c.user + c.system) / 1000;
-      };
-
-/** ns per call of `fn` over one sample of `reps` calls (CPU time, see clockMs). */
-function sample(fn: () => void, reps: number): number {
-  const t0 = clockMs();
-  for (let r = 0; r < reps; r++) fn();
-  return ((clockMs() - t0) * 1e6) / reps;
-}
-
 /** Timed samples of a figure that is no ratio (the median is printed). */
 const SAMPLES = 7;
 
-/** Median ns per call of `fn` over `samples` samples of about `sampleMs` each (after a warm-up). */
-function timePerCall(fn: () => void, samples = SAMPLES, sampleMs = SAMPLE_MS): number {
-  const reps = calibrate(fn, sampleMs);
-  const ns: number[] = [];
-  for (let k = 0; k < samples; k++) ns.push(sample(fn, reps));
-  return median(ns);
-}
-
-/** A ratio measured in interleaved pairs: its median and spread, and each side's median ns per call. */
-interface PairedRatio {
-  /** Median over pairs of time(b) / time(a). */
-  ratio: number;
-  lo: number;
-  hi: number;
-  nsA: number;
-  nsB: number;
-  /** Each side's fastest sample, ns per call (the least disturbed by other load on a shared machine). */
-  minA: number;
-  minB: number;
-}
-
-/**
- * time(b) / time(a) per call, from `pairs` interleaved pairs of samples (the order alternates within
- * pairs so neither side always goes first).
- */
-function pairedRatio(a: () => void, b: () => void, pairs = 9, sampleMs = SAMPLE_MS): PairedRatio {
-  const repsA = calibrate(a, sampleMs);
-  const repsB = calibrate(b, sampleMs);
-  const ratios: number[] = [];
-  const nsA: number[] = [];
-  const nsB: number[] = [];
-  for (let k = 0; k < pairs; k++) {
-    let ta: number;
-    let tb: number;
-    if (k % 2 === 0) {
-      ta = sample(a, repsA);
-      tb = sample(b, repsB);
-    } else {
-      tb = sample(b, repsB);
-      ta = sample(a, repsA);
-    }
-    nsA.push(ta);
-    nsB.push(tb);
-    ratios.push(tb / ta);
-  }
-  return {
-    ratio: median(ratios),
-    lo: Math.min(...ratios),
-    hi: Math.max(...ratios),
-    nsA: median(nsA),
-    nsB: median(nsB),
-    minA: Math.min(...nsA),
-    minB: Math.min(...nsB),
-  };
-}
+const timePerCall = (fn: () => void, samples = SAMPLES, sampleMs = SAMPLE_MS): number =>
+  timePerCallAt(fn, sampleMs, samples);
+const pairedRatio = (a: () => void, b: () => void, pairs = 9, sampleMs = SAMPLE_MS): PairedRatio =>
+  pairedRatioAt(a, b, pairs, sampleMs);
 
 /** "0.78 (0.71-0.83 over 9 pairs)". */
 const ratioText = (r: { ratio: number; lo: number; hi: number }, pairs = 9): string =>

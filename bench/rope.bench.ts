@@ -18,78 +18,15 @@
  */
 import { ROPE } from '../src/core/systems/rope.ts';
 import type { RopeModel } from '../src/core/systems/rope.ts';
+import type { PairedRatio } from './pairedTiming.ts';
+import { calibrate, median, pairedRatio as pairedRatioAt, sample } from './pairedTiming.ts';
 
 const SAMPLE_MS = 40;
 let sink = 0;
 
-const median = (xs: number[]): number => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s[Math.floor(s.length / 2)]!;
-};
-
-/**
- * This process's CPU time in ms (user + system), not the wall clock: six helpers share two cores, and
- * time spent descheduled is not the code's cost. (The wall-clock figures of the other benches include it.)
- */
-const cpuMs = (): number => {
-  const u = process.cpuUsage();
-  return (u.user + u.system) / 1000;
-};
-
-function calibrate(fn: () => void, sampleMs: number): number {
-  let reps = 1;
-  for (;;) {
-    const t0 = cpuMs();
-    for (let r = 0; r < reps; r++) fn();
-    const ms = cpuMs() - t0;
-    if (ms >= sampleMs / 2) return Math.max(1, Math.round((reps * sampleMs) / ms));
-    reps *= 2;
-  }
-}
-
-/** ns of CPU time per call of `fn` over `reps` calls. */
-function sample(fn: () => void, reps: number): number {
-  const t0 = cpuMs();
-  for (let r = 0; r < reps; r++) fn();
-  return ((cpuMs() - t0) * 1e6) / reps;
-}
-
-interface PairedRatio {
-  ratio: number;
-  lo: number;
-  hi: number;
-  nsA: number;
-  nsB: number;
-}
-
-/** time(b) / time(a) from interleaved pairs of samples. */
-function pairedRatio(a: () => void, b: () => void, pairs = 9, sampleMs = SAMPLE_MS): PairedRatio {
-  const repsA = calibrate(a, sampleMs);
-  const repsB = calibrate(b, sampleMs);
-  const ratios: number[] = [];
-  const nsA: number[] = [];
-  const nsB: number[] = [];
-  for (let k = 0; k < pairs; k++) {
-    let ta: number, tb: number;
-    if (k % 2 === 0) {
-      ta = sample(a, repsA);
-      tb = sample(b, repsB);
-    } else {
-      tb = sample(b, repsB);
-      ta = sample(a, repsA);
-    }
-    nsA.push(ta);
-    nsB.push(tb);
-    ratios.push(tb / ta);
-  }
-  return {
-    ratio: median(ratios),
-    lo: Math.min(...ratios),
-    hi: Math.max(...ratios),
-    nsA: median(nsA),
-    nsB: median(nsB),
-  };
-}
+/** time(b) / time(a) from interleaved pairs of samples (bench/pairedTiming.ts). */
+const pairedRatio = (a: () => void, b: () => void, pairs = 9, sampleMs = SAMPLE_MS): PairedRatio =>
+  pairedRatioAt(a, b, pairs, sampleMs);
 
 const ratioText = (r: PairedRatio): string =>
   `${r.ratio.toFixed(2)} (${r.lo.toFixed(2)}-${r.hi.toFixed(2)} over 9 pairs)`;
