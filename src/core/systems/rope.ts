@@ -824,16 +824,19 @@ function presetParams(): Scenario['params'] {
   };
 }
 
-/** A rope scenario hanging from the origin at rest, dt = 0.01 s (only what differs is given). */
+/** A rope scenario held at the origin, dt = 0.01 s, hanging at rest unless `angle` pre-swings it (only what differs is given). */
 function ropeScenario(
-  s: Pick<Scenario, 'name' | 'steps' | 'controls' | 'effort' | 'keyframes' | 'optimizer'>,
+  s: Pick<Scenario, 'name' | 'steps' | 'controls' | 'effort' | 'keyframes' | 'optimizer'> & {
+    /** The rope's direction at step 0 in degrees (params.angle), when not hanging (-90). */
+    angle?: number;
+  },
 ): Scenario {
   return {
     name: s.name,
     system: 'rope',
     steps: s.steps,
     dt: 0.01,
-    params: presetParams(),
+    params: { ...presetParams(), ...(s.angle === undefined ? {} : { angle: s.angle }) },
     start: { position: [0, 0], velocity: [0, 0] },
     controls: s.controls,
     effort: s.effort,
@@ -847,8 +850,13 @@ function ropeScenario(
  * The rope's presets (the first is the system's default scenario):
  *   whip   the hand moves so the tip reaches (2.5, 0.5) m, up and to the side, at step 120 (1.2 s);
  *          L-BFGS meets it to 1e-20 in about 20 iterations;
- *   lasso  the tip at (-1.5, -2.5) m with zero velocity at step 150: harder (the rest of the rope
- *          keeps swinging), Gauss-Newton gets within a few cm in about 100 iterations;
+ *   lasso  the rope starts pre-swung, straight at -45° (down and to the right), and falls; the hand
+ *          steers the swing so that the tip comes to rest, position and velocity, at (-2.5, -2.5) m
+ *          at step 200 (2 s), on the far side near the top of its swing. Gauss-Newton meets it to
+ *          phi < 1e-19 (miss and speed below 1e-9) in 28 iterations, about 0.3 s in Node.
+ *          (Hanging at rest with the target 2.9 m from the hand, as before, the optimum folds the
+ *          rope: the hand jumps onto its neighbour, a spring of length ~0 has no direction, phi is
+ *          not smooth there, and Gauss-Newton stalled at a 6.5 cm miss after 1000 iterations.)
  *   hang   god forces only, effort 1e-6: the middle particle (the 8th of 16) held at (1, -2) m at
  *          steps 50, 100, 150 and 200, a compromise between the forces and the misses.
  */
@@ -872,11 +880,12 @@ export const ROPE_PRESETS: readonly Preset[] = [
     scenario: () =>
       ropeScenario({
         name: 'Lasso',
-        steps: 150,
+        steps: 200,
         controls: 'hand',
         effort: 0,
-        keyframes: [{ step: 150, position: [-1.5, -2.5], velocity: [0, 0], weight: 1, body: 15 }],
+        keyframes: [{ step: 200, position: [-2.5, -2.5], velocity: [0, 0], weight: 1, body: 15 }],
         optimizer: { method: 'gauss-newton', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
+        angle: -45,
       }),
   },
   {
