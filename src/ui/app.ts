@@ -196,9 +196,9 @@ export class App {
       nudge: (k, x, y) => edits.edit(`nudge-${k}`, () => editor.moveTarget(k, x, y, performance.now())),
       select: (k) => editor.selectKeyframe(k),
       // A press on the arc adds a keyframe and drags it: one undo step with the drag.
-      arcPress: (step, x, y) => {
+      arcPress: (step, x, y, body) => {
         edits.beginGesture();
-        const k = editor.arcPress(step, x, y);
+        const k = editor.arcPress(step, x, y, body);
         if (k === null) edits.cancelGesture();
         return k;
       },

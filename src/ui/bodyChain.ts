@@ -61,3 +61,24 @@ export function playedTimestep(fromStep: number, elapsedMs: number, dt: number, 
   if (!(dt > 0)) return steps;
   return Math.min(steps, fromStep + Math.floor(elapsedMs / 1000 / dt));
 }
+
+/** Ghost chains drawn (including the ends 0 and N). */
+export const CHAIN_GHOSTS = 5;
+
+/**
+ * Which states of a frame the chart draws as chains: `shown`, the time slider's (its chosen step, else
+ * the first keyframe's, else N; clamped to what the frame holds and to N), and `ghosts`, CHAIN_GHOSTS
+ * spread over the frame without `shown`. Indices of the frame's states (its step for a whole arc). The
+ * chain traces draw these and a press is tested against these (src/ui/chainHit.ts), so what is drawn
+ * is what can be grabbed.
+ */
+export function chainStates(
+  traj: ArrayLike<number>,
+  layout: StateLayout,
+  scenario: { steps: number; keyframes: readonly { step: number }[] },
+  chosen: number | null,
+): { shown: number; ghosts: number[] } {
+  const last = (layout.nx > 0 ? Math.floor(traj.length / layout.nx) : 0) - 1;
+  const shown = shownTimestep(chosen, Math.min(last, scenario.steps), scenario.keyframes);
+  return { shown, ghosts: ghostTimesteps(last, CHAIN_GHOSTS, shown) };
+}

@@ -9,16 +9,19 @@
  *
  * Field ids (also the inputs' data-testid; each message's data-testid is `error-<id>`):
  *   `controls`, `effort`, and per keyframe i: `kf-i-step`, `kf-i-x`, `kf-i-y`, `kf-i-vx`, `kf-i-vy`,
- *   `kf-i-weight`.
+ *   `kf-i-weight`, and on a system of several bodies `kf-i-body` (the particle, counted from 1).
  */
 import { cloneScenario } from '../core/index.ts';
 import type { ControlMode, Keyframe, Scenario } from '../core/index.ts';
 import { checkForm, parseFieldText, readPath } from './form.ts';
 import type { FormEntry } from './form.ts';
+import { bodyInfoOf, bodyOfKeyframe, parseParticle } from './keyframeBodies.ts';
 
 /** The editable numbers of one keyframe. */
 export type KeyframeKey = 'step' | 'x' | 'y' | 'vx' | 'vy' | 'weight';
 export const KEYFRAME_KEYS: readonly KeyframeKey[] = ['step', 'x', 'y', 'vx', 'vy', 'weight'];
+/** Every text of a keyframe row: its numbers and, on a system of several bodies, its particle. */
+export type KeyframeTextKey = KeyframeKey | 'body';
 
 export interface KeyframeRowTexts {
   step: string;
@@ -29,6 +32,11 @@ export interface KeyframeRowTexts {
   weight: string;
   /** Whether the keyframe has a target velocity (vx, vy are ignored when not). */
   velocityOn: boolean;
+  /**
+   * The particle it addresses, counted from 1 (body + 1; keyframeBodies.ts), edited only on a system of
+   * several bodies (a rope); field id `kf-i-body`.
+   */
+  body: string;
 }
 
 export interface ObjectiveTexts {
@@ -46,7 +54,7 @@ export const KEYFRAME_FIELD_INFO: Record<KeyframeKey, { label: string; unit: str
   weight: { label: 'weight', unit: '' },
 };
 
-export const keyframeFieldId = (i: number, key: KeyframeKey): string => `kf-${i}-${key}`;
+export const keyframeFieldId = (i: number, key: KeyframeTextKey): string => `kf-${i}-${key}`;
 
 /** The core's field path of a keyframe value (for `errorsFor`). */
 function keyframePath(i: number, key: KeyframeKey): string {
@@ -72,14 +80,17 @@ export function keyframeValue(k: Keyframe, key: KeyframeKey): number {
   return readPath({ keyframes: [k] }, keyframePath(0, key)) as number;
 }
 
-export function rowTextsOf(k: Keyframe): KeyframeRowTexts {
-  const row = { velocityOn: k.velocity !== null } as KeyframeRowTexts;
+/** The particle text of keyframe k in scenario s (its body, else the model's default, from 1). */
+const particleText = (s: Scenario, k: Keyframe): string => String(bodyOfKeyframe(s, k) + 1);
+
+export function rowTextsOf(k: Keyframe, s: Scenario): KeyframeRowTexts {
+  const row = { velocityOn: k.velocity !== null, body: particleText(s, k) } as KeyframeRowTexts;
   for (const key of KEYFRAME_KEYS) row[key] = String(keyframeValue(k, key));
   return row;
 }
 
 export function objectiveTextsOf(s: Scenario): ObjectiveTexts {
-  return { effort: String(s.effort), keyframes: s.keyframes.map(rowTextsOf) };
+  return { effort: String(s.effort), keyframes: s.keyframes.map((k) => rowTextsOf(k, s)) };
 }
 
 /**
@@ -95,13 +106,16 @@ export function refreshObjectiveTexts(
   if (errors.effort === undefined && parseFieldText(texts.effort) !== s.effort)
     texts.effort = String(s.effort);
   if (texts.keyframes.length !== s.keyframes.length) {
-    texts.keyframes = s.keyframes.map(rowTextsOf);
+    texts.keyframes = s.keyframes.map((k) => rowTextsOf(k, s));
     for (const id of Object.keys(errors)) if (id.startsWith('kf-')) delete errors[id];
     return;
   }
   s.keyframes.forEach((k, i) => {
     const row = texts.keyframes[i]!;
     if (row.velocityOn !== (k.velocity !== null)) row.velocityOn = k.velocity !== null;
+    const particle = particleText(s, k);
+    if (errors[keyframeFieldId(i, 'body')] === undefined && parseFieldText(row.body) !== Number(particle))
+      row.body = particle;
     for (const key of KEYFRAME_KEYS) {
       if (errors[keyframeFieldId(i, key)] !== undefined) continue;
       if (!row.velocityOn && (key === 'vx' || key === 'vy')) continue;
@@ -111,9 +125,10 @@ export function refreshObjectiveTexts(
   });
 }
 
-/** Appends the row texts of a keyframe just added at the end, keeping every other row as typed. */
-export function appendKeyframeTexts(texts: ObjectiveTexts, k: Keyframe): void {
-  texts.keyframes.push(rowTextsOf(k));
+/** Appends the row texts of the keyframe just added at the end of s, keeping every other row as typed. */
+export function appendKeyframeTexts(texts: ObjectiveTexts, s: Scenario): void {
+  const k = s.keyframes[s.keyframes.length - 1];
+  if (k) texts.keyframes.push(rowTextsOf(k, s));
 }
 
 /**
@@ -169,9 +184,22 @@ export function checkObjectives(
   controls: ControlMode,
   texts: ObjectiveTexts,
 ): ObjectiveCheck {
+  // The particle of each keyframe, on a system of several bodies: counted from 1 in the field, so it
+  // is checked here against the core model's count (keyframeBodies.ts), and a bad one keeps the
+  // keyframe on its last good body.
+  const info = bodyInfoOf(base);
+  const bodyErrors: Record<string, string> = {};
+  const bodies: (number | null)[] = texts.keyframes.map((row, i) => {
+    if (info.count < 2) return null;
+    const r = parseParticle(row.body, info);
+    if ('body' in r) return r.body;
+    bodyErrors[keyframeFieldId(i, 'body')] = r.message;
+    return null;
+  });
   const check = checkForm(base, objectiveEntries(texts), {
     restTo: 'controls',
-    // The controls mode (only while it is fine) and each keyframe's velocity switch, before the values.
+    // The controls mode (only while it is fine), each keyframe's velocity switch and good particle,
+    // before the values.
     prepare: (s, errors) => {
       s.controls = errors.controls === undefined ? controls : base.controls;
       texts.keyframes.forEach((row, i) => {
@@ -179,16 +207,27 @@ export function checkObjectives(
         if (!k) return;
         if (row.velocityOn && !k.velocity) k.velocity = [0, 0];
         if (!row.velocityOn) k.velocity = null;
+        const body = bodies[i];
+        if (body !== null && body !== undefined) k.body = body;
       });
     },
   });
-  return { errors: check.errors, scenario: check.scenario };
+  return { errors: { ...check.errors, ...bodyErrors }, scenario: check.scenario };
 }
 
-/** A keyframe at `step` with its target at (x, y), appended to a copy of the scenario. */
-export function withKeyframe(s: Scenario, step: number, x: number, y: number): Scenario {
+/**
+ * A keyframe at `step` with its target at (x, y), appended to a copy of the scenario; on `body` (an
+ * index from 0) when given, else on the model's default body.
+ */
+export function withKeyframe(s: Scenario, step: number, x: number, y: number, body?: number): Scenario {
   const out = cloneScenario(s);
-  out.keyframes.push({ step, position: [x, y], velocity: null, weight: 1 });
+  out.keyframes.push({
+    step,
+    position: [x, y],
+    velocity: null,
+    weight: 1,
+    ...(body === undefined ? {} : { body }),
+  });
   return out;
 }
 

@@ -19,7 +19,7 @@ import type { ControlMode, OptimizerMethod, Scenario } from '../core/index.ts';
 import type { FieldId } from './fields.ts';
 import { FIELDS, changedFields, checkFields, fieldTextOf, presetsOf } from './fields.ts';
 import type { Metrics } from './metrics.ts';
-import type { KeyframeKey } from './objectiveEditing.ts';
+import type { KeyframeTextKey } from './objectiveEditing.ts';
 import {
   appendKeyframeTexts,
   checkObjectives,
@@ -34,6 +34,7 @@ import type { RunController } from './runController.ts';
 import { UNDO_LIMIT, UNDO_MERGE_MS } from './settings.ts';
 import { ScenarioEdits } from './scenarioEdits.ts';
 import type { Snapshot } from './scenarioEdits.ts';
+import { bodyInfoOf, bodyOfKeyframe } from './keyframeBodies.ts';
 import { bodyPosition, isWholeArc } from './stateLayout.ts';
 import type { KeyframeLike } from './stateLayout.ts';
 import type { AppStore } from './store.ts';
@@ -207,7 +208,7 @@ export class ScenarioEditor {
     this.applyObjectives();
   }
 
-  keyframeInput(i: number, key: KeyframeKey, text: string): void {
+  keyframeInput(i: number, key: KeyframeTextKey, text: string): void {
     const row = this.store.objectiveTexts.keyframes[i];
     if (!row) return;
     row[key] = text;
@@ -244,30 +245,42 @@ export class ScenarioEditor {
   }
 
   /**
-   * A press on the arc at timestep `step`: the unpinned keyframe already at that step, or a new one
-   * there with its target under the pointer; null when a pinned one holds that step or there are
-   * already as many keyframes as allowed.
+   * A press on the arc or on a particle of a drawn chain (a rope's), of body `body`, at timestep `step`:
+   * the unpinned keyframe already on that body at that step, or a new one there with its target under
+   * the pointer; null when a pinned one holds it or there are already as many keyframes as allowed.
+   * On a system of one body the keyframe names no body (the scenario stays as it was written).
    */
-  arcPress(step: number, x: number, y: number): number | null {
+  arcPress(step: number, x: number, y: number, body = 0): number | null {
     const s = this.store;
-    const ks = s.scenario.keyframes;
-    const here = ks.findIndex((k) => k.step === step);
+    const sc = s.scenario;
+    const ks = sc.keyframes;
+    const many = bodyInfoOf(sc).count > 1;
+    const here = ks.findIndex((k) => k.step === step && (!many || bodyOfKeyframe(sc, k) === body));
     if (here >= 0) return ks[here]!.pinned === true ? null : here;
     if (ks.length >= LIMITS.maxKeyframes) {
       this.host.notice(`At most ${LIMITS.maxKeyframes} keyframes: remove one to add another.`);
       return null;
     }
-    this.useAddedKeyframe(withKeyframe(s.scenario, step, x, y));
+    this.useAddedKeyframe(withKeyframe(sc, step, x, y, many ? body : undefined));
     return ks.length;
   }
 
-  /** "Add keyframe": at the free timestep nearest the middle, where the arc is now. */
+  /**
+   * "Add keyframe": at the free timestep nearest the middle, where the arc is now; on a system of
+   * several bodies on the selected keyframe's body (its particle and step are then the new row's
+   * fields: the keyboard's way to a keyframe on any particle at any step).
+   */
   addKeyframe(): void {
     const s = this.store;
     const sc = s.scenario;
     if (sc.keyframes.length >= LIMITS.maxKeyframes) return;
     const n = sc.steps;
-    const used = new Set(sc.keyframes.map((k) => k.step));
+    const many = bodyInfoOf(sc).count > 1;
+    const selected = sc.keyframes[s.selectedKeyframe] ?? sc.keyframes[0];
+    const body = selected ? bodyOfKeyframe(sc, selected) : bodyInfoOf(sc).defaultBody;
+    const used = new Set(
+      sc.keyframes.filter((k) => !many || bodyOfKeyframe(sc, k) === body).map((k) => k.step),
+    );
     const mid = Math.round(n / 2);
     let step = mid;
     for (let d = 0; d <= n; d++) {
@@ -283,21 +296,23 @@ export class ScenarioEditor {
     const f = s.frame;
     let x = sc.start.position[0];
     let y = sc.start.position[1];
-    // The arc's point there (body 0's), when it is a coordinate a scenario may hold (after a
-    // divergence it may be astronomically far: then the start position, which always is).
+    // The body's point there (the ball's, the particle's), when it is a coordinate a scenario may
+    // hold (after a divergence it may be astronomically far: then the start position, which always is).
     const inRange = (v: number): boolean => Math.abs(v) <= LIMITS.maxCoordinate;
     const p =
-      f && isWholeArc(f.trajectory, f.layout, n) ? bodyPosition(f.trajectory, f.layout, 0, step) : null;
+      f && isWholeArc(f.trajectory, f.layout, n) && body < f.layout.bodies.length
+        ? bodyPosition(f.trajectory, f.layout, many ? body : 0, step)
+        : null;
     if (p && inRange(p[0]) && inRange(p[1])) {
       x = Number(p[0].toPrecision(6));
       y = Number(p[1].toPrecision(6));
     }
-    this.useAddedKeyframe(withKeyframe(sc, step, x, y));
+    this.useAddedKeyframe(withKeyframe(sc, step, x, y, many ? body : undefined));
   }
 
   /** Runs a scenario with one keyframe appended; the rows already there keep what is typed in them. */
   private useAddedKeyframe(next: Scenario): void {
-    appendKeyframeTexts(this.store.objectiveTexts, next.keyframes[next.keyframes.length - 1]!);
+    appendKeyframeTexts(this.store.objectiveTexts, next);
     this.useObjectives(next, false);
   }
 

@@ -7,22 +7,18 @@
  */
 import type { Data } from 'plotly.js-dist-min';
 import type { AppStore } from '../store.ts';
-import { chainAt, ghostTimesteps, isChain, shownTimestep } from '../bodyChain.ts';
+import { chainAt, chainStates, isChain } from '../bodyChain.ts';
 import { drawable } from '../view.ts';
 import { COLORS } from '../theme.ts';
-
-/** Ghost chains drawn (including the ends 0 and N). */
-const CHAIN_GHOSTS = 5;
 
 export function addChainTraces(data: Data[], store: AppStore): void {
   const frame = store.shownFrame;
   if (!frame || !isChain(frame.layout)) return;
-  const s = store.scenario;
-  const steps = Math.floor(frame.trajectory.length / frame.layout.nx) - 1;
-  const step = shownTimestep(store.timeStep, Math.min(steps, s.steps), s.keyframes);
+  // The same states a press is tested against (chainHit.ts): what is drawn can be grabbed.
+  const { shown: step, ghosts } = chainStates(frame.trajectory, frame.layout, store.scenario, store.timeStep);
   const gx: (number | null)[] = [];
   const gy: (number | null)[] = [];
-  for (const i of ghostTimesteps(steps, CHAIN_GHOSTS, step)) {
+  for (const i of ghosts) {
     const c = chainAt(frame.trajectory, frame.layout, i);
     for (let b = 0; b < c.x.length; b++) {
       gx.push(drawable(c.x[b]!) ? c.x[b]! : null);

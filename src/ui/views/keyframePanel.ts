@@ -13,8 +13,9 @@
 import { LIMITS, systemById } from '../../core/index.ts';
 import type { Compromise, ControlMode } from '../../core/index.ts';
 import { formatNumber } from '../format.ts';
-import type { KeyframeKey } from '../objectiveEditing.ts';
+import type { KeyframeKey, KeyframeTextKey } from '../objectiveEditing.ts';
 import { KEYFRAME_FIELD_INFO, keyframeFieldId } from '../objectiveEditing.ts';
+import { bodyInfoOf, bodyOfKeyframe, particleLabel } from '../keyframeBodies.ts';
 import type { AppStore } from '../store.ts';
 
 /** The compromise notice's explanation, by the core's typed reason (Frame.compromise). */
@@ -30,7 +31,7 @@ const COMPROMISE_WHY: Record<Exclude<Compromise, null>, string> = {
 export interface KeyframePanelEvents {
   controls(mode: ControlMode): void;
   effortInput(text: string): void;
-  keyframeInput(i: number, key: KeyframeKey, text: string): void;
+  keyframeInput(i: number, key: KeyframeTextKey, text: string): void;
   velocityToggle(i: number, on: boolean): void;
   togglePin(i: number): void;
   remove(i: number): void;
@@ -43,6 +44,11 @@ export interface KeyframePanelElements {
   /** The compromise notice over the chart. */
   compromise: HTMLElement;
 }
+
+const HINT_ONE_BODY =
+  'Press on any point of the arc and drag to add a keyframe at that timestep. On a focused target: arrows move it, P pins it, Delete removes it.';
+const HINT_CHAIN =
+  'Press on any particle of the rope (or of a ghost rope) and drag to add a keyframe on that particle at that timestep; or add one here and type its particle and step. On a focused target: arrows move it, P pins it, Delete removes it.';
 
 const CONTROL_OPTIONS: readonly { value: ControlMode; label: string }[] = [
   { value: 'initial-velocity', label: 'Initial velocity v₀' },
@@ -61,6 +67,11 @@ interface Row {
   remove: HTMLButtonElement;
   errors: HTMLElement;
   errorEls: Record<KeyframeKey, HTMLElement>;
+  /** The particle field (a rope's; hidden on a system of one body), its label and its message. */
+  bodyCell: HTMLElement;
+  bodyLabel: HTMLElement;
+  body: HTMLInputElement;
+  bodyError: HTMLElement;
 }
 
 function el<K extends keyof HTMLElementTagNameMap>(
@@ -92,6 +103,9 @@ export class KeyframePanel {
   private readonly list: HTMLElement;
   private readonly addButton: HTMLButtonElement;
   private rows: Row[] = [];
+  /** The row count before "Add keyframe" was pressed: the new row's first field takes the focus. */
+  private focusAdded: number | null = null;
+  private readonly hint: HTMLElement;
 
   constructor(elements: KeyframePanelElements, store: AppStore, events: KeyframePanelEvents) {
     this.store = store;
@@ -129,11 +143,8 @@ export class KeyframePanel {
     eWrap.append(eLabel, this.effort, el('span', 'unit'), this.effortNote, this.effortError);
     top.append(cWrap, eWrap);
 
-    const hint = el(
-      'p',
-      'hint',
-      'Press on any point of the arc and drag to add a keyframe at that timestep. On a focused target: arrows move it, P pins it, Delete removes it.',
-    );
+    const hint = el('p', 'hint', HINT_ONE_BODY);
+    this.hint = hint;
     this.list = el('div', 'kf-list');
     this.list.dataset.testid = 'keyframe-list';
     this.addButton = el('button', 'kf-add', '+ Add keyframe');
@@ -141,7 +152,10 @@ export class KeyframePanel {
     this.addButton.dataset.testid = 'kf-add';
     this.addButton.title = 'Add keyframe: half-way along the arc, where the arc is now';
     this.addButton.setAttribute('aria-label', this.addButton.title);
-    this.addButton.addEventListener('click', () => events.add());
+    this.addButton.addEventListener('click', () => {
+      this.focusAdded = this.store.objectiveTexts.keyframes.length;
+      events.add();
+    });
     root.append(top, hint, this.list, this.addButton);
   }
 
@@ -189,6 +203,18 @@ export class KeyframePanel {
       errorEls[key] = err;
       errors.append(err);
     }
+    // The particle it addresses (counted from 1), on a system of several bodies (a rope).
+    const bodyId = keyframeFieldId(i, 'body');
+    const bodyCell = el('label', 'kf-cell kf-body');
+    bodyCell.htmlFor = bodyId;
+    const bodyLabel = el('span', 'kf-label', 'particle');
+    const body = this.textInput(bodyId, `error-${bodyId}`);
+    body.inputMode = 'numeric';
+    body.addEventListener('input', () => this.events.keyframeInput(i, 'body', body.value));
+    bodyCell.append(bodyLabel, body);
+    bodyCell.hidden = true;
+    const bodyError = this.errorEl(bodyId);
+    errors.prepend(bodyError);
     const vCell = el('label', 'kf-cell kf-vtoggle');
     const velocity = el('input');
     velocity.type = 'checkbox';
@@ -210,6 +236,7 @@ export class KeyframePanel {
     actions.append(pin, remove);
     row.append(
       title,
+      bodyCell,
       cells.step,
       cells.x,
       cells.y,
@@ -232,6 +259,10 @@ export class KeyframePanel {
       remove,
       errors,
       errorEls,
+      bodyCell,
+      bodyLabel,
+      body,
+      bodyError,
     };
   }
 
@@ -270,13 +301,21 @@ export class KeyframePanel {
     while (this.rows.length > texts.length) this.rows.pop()!.el.remove();
     const reports = s.shownFrame?.keyframes ?? [];
     const one = texts.length <= 1;
+    const info = bodyInfoOf(sc);
+    const many = info.count > 1;
+    setText(this.hint, many ? HINT_CHAIN : HINT_ONE_BODY);
     texts.forEach((t, i) => {
       const r = this.rows[i]!;
       const k = sc.keyframes[i];
       const pinned = k?.pinned === true;
       r.el.classList.toggle('pinned', pinned);
       r.el.classList.toggle('selected', i === s.selectedKeyframe && texts.length > 1);
-      setText(r.title, `#${i + 1}`);
+      // On a rope the row says which particle its keyframe is on ("#2 · particle 7 of 16").
+      setText(r.title, many && k ? `#${i + 1} · ${particleLabel(info, bodyOfKeyframe(sc, k))}` : `#${i + 1}`);
+      r.bodyCell.hidden = !many;
+      setText(r.bodyLabel, `particle (1–${info.count})`);
+      if (r.body.value !== t.body && document.activeElement !== r.body) r.body.value = t.body;
+      this.showError(r.bodyError, r.body, many ? errors[keyframeFieldId(i, 'body')] : undefined, 'particle');
       for (const key of ['step', 'x', 'y', 'vx', 'vy', 'weight'] as const) {
         const input = r.inputs[key];
         const text = t[key];
@@ -305,6 +344,12 @@ export class KeyframePanel {
       r.remove.setAttribute('aria-label', r.remove.title);
     });
     this.addButton.disabled = texts.length >= LIMITS.maxKeyframes;
+    // After "Add keyframe" on a rope the keyboard goes on in the new row's particle field.
+    const added = this.focusAdded;
+    if (added !== null && this.rows.length > added) {
+      this.focusAdded = null;
+      if (many) this.rows[added]!.body.focus();
+    }
     this.drawCompromise();
   }
 

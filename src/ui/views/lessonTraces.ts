@@ -10,7 +10,7 @@ import type { Data, Layout } from 'plotly.js-dist-min';
 import type { AppStore } from '../store.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import { nearestStateIndex, stepOfState } from '../frameStates.ts';
-import { arcBodies, bodyX, bodyY, stateCount } from '../stateLayout.ts';
+import { arcBodies, bodyX, bodyY, keyframeBody, stateCount } from '../stateLayout.ts';
 import { MAX_ARC_POINTS } from '../settings.ts';
 import { FONT, LESSON_COLORS } from '../theme.ts';
 
@@ -54,10 +54,12 @@ export function timestepTrace(store: AppStore): Data {
     const held = stateCount(traj, layout);
     const n = held > 0 ? stepOfState(frame, held - 1) : -1;
     let previous = -1;
-    // The numbers follow the body the keyframes address (the lecture's ball; a rope's tip, not its
-    // held end, where they would pile up). A thinned trajectory (large N) holds some steps only: each
-    // dot goes to the held step nearest, labelled with its own number.
-    const body = arcBodies(layout, store.scenario.keyframes)[0] ?? 0;
+    // The numbers follow the body the selected keyframe addresses (the lecture's ball; a rope's tip,
+    // not its held end, where they would pile up; the particle just grabbed). A thinned trajectory
+    // (large N) holds some steps only: each dot goes to the held step nearest, labelled with its own number.
+    const keyframes = store.scenario.keyframes;
+    const selected = keyframes[store.selectedKeyframe];
+    const body = selected ? keyframeBody(layout, selected) : (arcBodies(layout, keyframes)[0] ?? 0);
     for (const every of labelledSteps(n)) {
       const j = nearestStateIndex(frame, every);
       const i = stepOfState(frame, j);

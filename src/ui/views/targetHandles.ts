@@ -12,6 +12,10 @@
  * touch screens a press on the arc cancels the page's scrolling (a non-passive touchstart), elsewhere
  * on the chart the page scrolls as usual. This module turns input into events in data coordinates (m);
  * the controller decides what they do.
+ *
+ * On a system of several bodies (a rope) a press on any particle of a drawn chain (the time slider's
+ * or a ghost chain) grabs that particle at that chain's timestep the same way (src/ui/chainHit.ts
+ * finds the nearest point, arc or particle); a small ring marks the particle under the mouse.
  */
 import type { AppStore } from '../store.ts';
 import { dataToPixel, pixelToData, plotGeometry } from '../plotlyAxes.ts';
@@ -23,8 +27,11 @@ import {
   NUDGE_SHIFT_FACTOR,
 } from '../settings.ts';
 import { formatNumber } from '../format.ts';
-import { stepOfState } from '../frameStates.ts';
-import { arcBodies, bodyX, bodyY, stateCount } from '../stateLayout.ts';
+import { chainStates, isChain } from '../bodyChain.ts';
+import { pressTarget } from '../chainHit.ts';
+import type { ChainHit } from '../chainHit.ts';
+import { bodyInfoOf, bodyOfKeyframe, particleLabel } from '../keyframeBodies.ts';
+import { arcBodies } from '../stateLayout.ts';
 
 export interface TargetHandleEvents {
   dragStart(keyframe: number): void;
@@ -40,10 +47,11 @@ export interface TargetHandleEvents {
   nudge(keyframe: number, x: number, y: number): void;
   select(keyframe: number): void;
   /**
-   * A press on the arc at timestep `step`, at (x, y) in m: returns the keyframe to drag from there (a
-   * new one, or the unpinned one already at that step), or null when none may be dragged.
+   * A press on the arc or on a chain's particle of body `body` at timestep `step`, at (x, y) in m:
+   * returns the keyframe to drag from there (a new one, or the unpinned one already on that body at
+   * that step), or null when none may be dragged.
    */
-  arcPress(step: number, x: number, y: number): number | null;
+  arcPress(step: number, x: number, y: number, body: number): number | null;
   /** Delete / Backspace on a focused target. */
   remove(keyframe: number): void;
   /** P on a focused target. */
@@ -75,12 +83,20 @@ export class TargetHandles {
   private pendingMove: { keyframe: number; clientX: number; clientY: number; time: number } | null = null;
   /** The newest mouse position over the chart not yet judged for the arc's grab cursor, or null. */
   private pendingHover: { clientX: number; clientY: number } | null = null;
+  /** The ring over the chain particle under the mouse (hidden when none). */
+  private readonly hoverRing: HTMLElement;
 
   constructor(overlay: HTMLElement, gd: HTMLElement, store: AppStore, events: TargetHandleEvents) {
     this.overlay = overlay;
     this.gd = gd;
     this.store = store;
     this.events = events;
+    this.hoverRing = document.createElement('div');
+    this.hoverRing.className = 'chain-hover-ring';
+    this.hoverRing.dataset.testid = 'chain-hover-ring';
+    this.hoverRing.setAttribute('aria-hidden', 'true');
+    this.hoverRing.hidden = true;
+    overlay.appendChild(this.hoverRing);
     // Capture phase: seen before Plotly's own handlers on the plot's layers.
     gd.addEventListener('pointerdown', (e) => this.onArcPointerDown(e), { capture: true });
     // A grab cursor over the arc says it can be pressed and dragged (class on the overlay's parent).
@@ -92,16 +108,15 @@ export class TargetHandles {
       this.pendingHover = { clientX: e.clientX, clientY: e.clientY };
       if (first) this.events.dragPending();
     });
-    gd.addEventListener('pointerleave', () => overlay.parentElement?.classList.remove('arc-hover'));
+    gd.addEventListener('pointerleave', () => {
+      overlay.parentElement?.classList.remove('arc-hover');
+      this.hoverRing.hidden = true;
+    });
     gd.addEventListener(
       'touchstart',
       (e) => {
         const t = e.touches[0];
-        if (
-          e.touches.length === 1 &&
-          t &&
-          this.arcStepAt(t.clientX, t.clientY, ARC_HIT_RADIUS_TOUCH_PX) !== null
-        )
+        if (e.touches.length === 1 && t && this.hitAt(t.clientX, t.clientY, ARC_HIT_RADIUS_TOUCH_PX) !== null)
           e.preventDefault();
       },
       { passive: false, capture: true },
@@ -118,15 +133,18 @@ export class TargetHandles {
     const s = this.store.scenario;
     this.ensureCount(s.keyframes.length);
     const g = plotGeometry(this.gd);
+    const info = bodyInfoOf(s);
     s.keyframes.forEach((k, i) => {
       const h = this.handles[i]!;
       const pinned = k.pinned === true;
+      // On a rope the target names its particle: "Target of particle 7 of 16 at step 40".
+      const of = info.count > 1 ? `${particleLabel(info, bodyOfKeyframe(s, k))} at step` : 'step';
       const label = pinned
-        ? `Pinned target of step ${k.step} at x ${formatNumber(k.position[0], 6)} m, y ${formatNumber(k.position[1], 6)} m. It holds; P unpins it, Delete removes it.`
-        : `Target of step ${k.step} at x ${formatNumber(k.position[0], 6)} m, y ${formatNumber(k.position[1], 6)} m. Drag it, or use the arrow keys (Shift moves further); P pins it, Delete removes it.`;
+        ? `Pinned target of ${of} ${k.step} at x ${formatNumber(k.position[0], 6)} m, y ${formatNumber(k.position[1], 6)} m. It holds; P unpins it, Delete removes it.`
+        : `Target of ${of} ${k.step} at x ${formatNumber(k.position[0], 6)} m, y ${formatNumber(k.position[1], 6)} m. Drag it, or use the arrow keys (Shift moves further); P pins it, Delete removes it.`;
       if (h.getAttribute('aria-label') !== label) {
         h.setAttribute('aria-label', label);
-        h.title = `${pinned ? 'Pinned target' : 'Target'} of step ${k.step}: ${pinned ? 'P unpins it' : 'drag it, or arrow keys'}`;
+        h.title = `${pinned ? 'Pinned target' : 'Target'} of ${of} ${k.step}: ${pinned ? 'P unpins it' : 'drag it, or arrow keys'}`;
       }
       h.classList.toggle('selected', i === this.store.selectedKeyframe);
       h.classList.toggle('pinned', pinned);
@@ -195,49 +213,36 @@ export class TargetHandles {
   }
 
   /**
-   * The timestep of the arc point nearest to a page position, if one is within `radius` px (the drawn
-   * arc is the store's current iterate; every step is tested, not only the drawn markers).
+   * What a press at a page position grabs (chainHit.ts): the nearest point within `radius` px of the
+   * arcs of the bodies the keyframes address (every step, not only the drawn markers) or of a drawn
+   * chain's particles (the slider's chain and the ghosts, the states chainTraces.ts draws), or null.
    */
-  private arcStepAt(clientX: number, clientY: number, radius: number): number | null {
+  private hitAt(clientX: number, clientY: number, radius: number): ChainHit | null {
     const frame = this.store.shownFrame;
     const g = this.geometry();
     if (!frame || !g) return null;
     const { trajectory: traj, layout } = frame;
     const r = this.gd.getBoundingClientRect();
-    const px = clientX - r.left;
-    const py = clientY - r.top;
-    if (px < g.left || px > g.left + g.width || py < g.top || py > g.top + g.height) return null;
-    // Pixels per metre on each axis (equal scale, but computed each way to be safe).
-    const sx = g.width / (g.x1 - g.x0);
-    const sy = g.height / (g.y1 - g.y0);
-    let best = -1;
-    let bestD2 = radius * radius;
-    // Every drawn body's arc (the bodies the keyframes address): the nearest point's step wins.
-    for (const b of arcBodies(layout, this.store.scenario.keyframes)) {
-      for (let i = 0, n1 = stateCount(traj, layout); i < n1; i++) {
-        const dx = g.left + (bodyX(traj, layout, b, i) - g.x0) * sx - px;
-        const dy = g.top + (g.y1 - bodyY(traj, layout, b, i)) * sy - py;
-        const d2 = dx * dx + dy * dy;
-        if (d2 <= bestD2) {
-          bestD2 = d2;
-          best = i;
-        }
-      }
+    let states: number[] = [];
+    if (isChain(layout)) {
+      const c = chainStates(traj, layout, this.store.scenario, this.store.timeStep);
+      states = [c.shown, ...c.ghosts];
     }
-    // The held state's own step (a thinned trajectory holds some steps only, every drawn one among them).
-    return best >= 0 ? stepOfState(frame, best) : null;
+    const bodies = arcBodies(layout, this.store.scenario.keyframes);
+    return pressTarget(frame, bodies, states, g, clientX - r.left, clientY - r.top, radius);
   }
 
   private onArcPointerDown(e: PointerEvent): void {
     if ((e.pointerType === 'mouse' && e.button !== 0) || this.dragPointer !== null) return;
     const touch = e.pointerType === 'touch' || e.pointerType === 'pen';
-    const step = this.arcStepAt(e.clientX, e.clientY, touch ? ARC_HIT_RADIUS_TOUCH_PX : ARC_HIT_RADIUS_PX);
-    if (step === null) return;
+    const hit = this.hitAt(e.clientX, e.clientY, touch ? ARC_HIT_RADIUS_TOUCH_PX : ARC_HIT_RADIUS_PX);
+    if (hit === null) return;
     const p = this.dataAt(e);
     if (!p) return;
     e.preventDefault();
     e.stopPropagation();
-    const i = this.events.arcPress(step, p.x, p.y);
+    this.hoverRing.hidden = true;
+    const i = this.events.arcPress(hit.step, p.x, p.y, hit.body);
     if (i === null) return;
     this.position(); // creates the new keyframe's button, under the pointer
     const h = this.handles[i];
@@ -264,15 +269,28 @@ export class TargetHandles {
     const hover = this.pendingHover;
     if (hover !== null) {
       this.pendingHover = null;
-      const on =
-        this.dragPointer === null && this.arcStepAt(hover.clientX, hover.clientY, ARC_HIT_RADIUS_PX) !== null;
-      this.overlay.parentElement?.classList.toggle('arc-hover', on);
+      const hit =
+        this.dragPointer === null ? this.hitAt(hover.clientX, hover.clientY, ARC_HIT_RADIUS_PX) : null;
+      this.overlay.parentElement?.classList.toggle('arc-hover', hit !== null);
+      this.showHoverRing(hit);
     }
     const m = this.pendingMove;
     if (m === null) return;
     this.pendingMove = null;
     const p = this.dataAt(m);
     if (p) this.events.dragMove(m.keyframe, p.x, p.y, m.time);
+  }
+
+  /** The ring over a hovered chain particle (what a press would grab); hidden for the arc or nothing. */
+  private showHoverRing(hit: ChainHit | null): void {
+    const g = hit?.kind === 'chain' ? this.geometry() : null;
+    if (!hit || !g) {
+      if (!this.hoverRing.hidden) this.hoverRing.hidden = true;
+      return;
+    }
+    const { px, py } = dataToPixel(g, hit.x, hit.y);
+    this.hoverRing.style.transform = `translate(${px}px, ${py}px)`;
+    this.hoverRing.hidden = false;
   }
 
   private onPointerEnd(e: PointerEvent, i: number): void {
