@@ -1,0 +1,233 @@
+// Browser tests of rope keyframes on any particle (issue 12) in Chromium: on the whip preset a press on
+// the middle particle of the drawn chain (the time slider's step) or of a ghost chain (its own step)
+// makes a keyframe on that particle at that step, drags it, and the run meets it while the pointer is
+// held; Undo takes it away; the keyframe panel adds one from the keyboard (particle and step fields,
+// with the core's range in the message); no axe violations; screenshots at three sizes. Every wait is
+// a bounded condition.
+import AxeBuilder from '@axe-core/playwright';
+import { expect, test } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { presetById } from '../../src/core/index.ts';
+import { openApp, trace } from './helpers.ts';
+
+const whip = (): unknown => ({ version: 2, ...presetById('rope-whip')!.scenario() });
+const link = (s: unknown): string => `/#scenario=${encodeURIComponent(JSON.stringify(s))}`;
+
+interface KeyState {
+  stop: string | null;
+  objective: number | null;
+  residuals: number[];
+  keyframes: { step: number; body?: number; position: [number, number] }[];
+}
+
+async function keyState(page: Page): Promise<KeyState> {
+  return page.evaluate(() => {
+    const s = (
+      window as unknown as {
+        __stc: {
+          state(): {
+            stop: string | null;
+            objective: number | null;
+            residuals: number[];
+            scenario: { keyframes: { step: number; body?: number; position: [number, number] }[] };
+          };
+        };
+      }
+    ).__stc.state();
+    return { stop: s.stop, objective: s.objective, residuals: s.residuals, keyframes: s.scenario.keyframes };
+  });
+}
+
+/** Page pixels of a data point of the main chart, from Plotly's axes. */
+async function toPixels(page: Page, x: number, y: number): Promise<{ x: number; y: number }> {
+  return page.evaluate(
+    ([px, py]) => {
+      const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+        _fullLayout: {
+          xaxis: { d2p(v: number): number; _offset: number };
+          yaxis: { d2p(v: number): number; _offset: number };
+        };
+      };
+      const box = gd.getBoundingClientRect();
+      const l = gd._fullLayout;
+      return {
+        x: box.left + l.xaxis._offset + l.xaxis.d2p(px!),
+        y: box.top + l.yaxis._offset + l.yaxis.d2p(py!),
+      };
+    },
+    [x, y],
+  );
+}
+
+/** Opens the whip preset and waits for its run to converge (the tip on (2.5, 0.5) at step 120). */
+async function openWhip(page: Page): Promise<string[]> {
+  const errors = await openApp(page, link(whip()));
+  await expect.poll(async () => (await keyState(page)).stop, { timeout: 30_000 }).toBe('converged');
+  await expect(page.getByTestId('time-label')).toHaveText('step 120 of 120 · t = 1.2 s');
+  return errors;
+}
+
+/** Presses at data point (x, y), drags by (dx, dy) m in ten moves and holds still (not released). */
+async function pressAndDrag(page: Page, x: number, y: number, dx: number, dy: number): Promise<void> {
+  const from = await toPixels(page, x, y);
+  const to = await toPixels(page, x + dx, y + dy);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++)
+    await page.mouse.move(from.x + ((to.x - from.x) * k) / 10, from.y + ((to.y - from.y) * k) / 10);
+}
+
+/** Polls until keyframe 1 sits on `body` at `step`, moved > 0.2 m from (x0, y0), and is met to 1 mm. */
+async function expectMetWhileHeld(
+  page: Page,
+  body: number,
+  step: number,
+  x0: number,
+  y0: number,
+): Promise<void> {
+  await expect
+    .poll(
+      async () => {
+        const s = await keyState(page);
+        const k = s.keyframes[1];
+        if (!k || k.body !== body || k.step !== step) return `keyframe 1: ${JSON.stringify(k)}`;
+        const moved = Math.hypot(k.position[0] - x0, k.position[1] - y0);
+        if (moved < 0.2) return `moved ${moved}`;
+        const miss = s.residuals[1];
+        return miss !== undefined && miss < 1e-3 && (s.residuals[0] ?? 1) < 1e-3 ? 'met' : `miss ${miss}`;
+      },
+      { timeout: 45_000 },
+    )
+    .toBe('met');
+}
+
+test.describe('rope keyframes on any particle', () => {
+  test('pressing the middle particle of the drawn chain and dragging it: a keyframe on that particle at the slider’s step, met while held; Undo removes it', async ({
+    page,
+  }) => {
+    const errors = await openWhip(page);
+    const chain = await trace(page, 'chain');
+    expect(chain.x).toHaveLength(16);
+    // Particle 8 of 16 (body 7), the middle of the rope at step 120.
+    const x0 = chain.x[7]!;
+    const y0 = chain.y[7]!;
+    // The mouse over it: the ring marks it (what a press grabs).
+    const at = await toPixels(page, x0, y0);
+    await page.mouse.move(at.x, at.y);
+    const ring = page.getByTestId('chain-hover-ring');
+    await expect(ring).toBeVisible();
+    const box = (await ring.boundingBox())!;
+    expect(Math.abs(box.x + box.width / 2 - at.x)).toBeLessThan(1.5);
+    expect(Math.abs(box.y + box.height / 2 - at.y)).toBeLessThan(1.5);
+    await pressAndDrag(page, x0, y0, -0.3, 0.2);
+    // Still pressed: a second keyframe, on body 7 at step 120, moved with the pointer and met.
+    await expectMetWhileHeld(page, 7, 120, x0, y0);
+    await expect(page.getByTestId('target-handle-1')).toHaveClass(/dragging/);
+    await page.mouse.up();
+    // The panel names its particle and edits it.
+    await expect(page.locator('.kf-row[data-keyframe="1"] .kf-title')).toHaveText('#2 · particle 8 of 16');
+    await expect(page.getByTestId('kf-1-body')).toHaveValue('8');
+    await expect(page.getByTestId('kf-1-step')).toHaveValue('120');
+    await expect(page.getByTestId('target-handle-1')).toHaveAttribute(
+      'aria-label',
+      /^Target of particle 8 of 16 at step 120 at x /,
+    );
+    // The drawn chain's particle 8 is on its target.
+    await expect
+      .poll(
+        async () => {
+          const k = (await keyState(page)).keyframes[1]!;
+          const c = await trace(page, 'chain');
+          return Math.hypot(c.x[7]! - k.position[0], c.y[7]! - k.position[1]);
+        },
+        { timeout: 20_000 },
+      )
+      .toBeLessThan(1e-3);
+    // One press and drag is one undo step: Ctrl+Z takes the keyframe away.
+    await page.keyboard.press('Control+z');
+    await expect.poll(async () => (await keyState(page)).keyframes.length).toBe(1);
+    expect(errors).toEqual([]);
+  });
+
+  test('pressing a particle of a ghost chain grabs it at the ghost’s own step', async ({ page }) => {
+    const errors = await openWhip(page);
+    // Ghost chains at steps 0, 30, 60, 90, one trace split by gaps (16 particles and a null each).
+    const ghosts = await trace(page, 'chain-ghosts');
+    expect(ghosts.x).toHaveLength(4 * 17);
+    const j = 2 * 17 + 7; // step 60, particle 8
+    const x0 = ghosts.x[j]!;
+    const y0 = ghosts.y[j]!;
+    await pressAndDrag(page, x0, y0, 0.25, 0.25);
+    await expectMetWhileHeld(page, 7, 60, x0, y0);
+    await page.mouse.up();
+    await expect(page.getByTestId('kf-1-step')).toHaveValue('60');
+    await expect(page.getByTestId('kf-1-body')).toHaveValue('8');
+    expect(errors).toEqual([]);
+  });
+
+  test('from the keyboard: Add keyframe, then its particle and step; a particle out of range is named at the field', async ({
+    page,
+  }) => {
+    const errors = await openWhip(page);
+    await page.getByTestId('kf-add').focus();
+    await page.keyboard.press('Enter');
+    // The new row (on the tip, like the selected keyframe) takes the focus at its particle field.
+    const body = page.getByTestId('kf-1-body');
+    await expect(body).toBeFocused();
+    await expect(body).toHaveValue('16');
+    // 17 is past the rope's end: the message gives the core model's range, the keyframe keeps the tip.
+    await body.fill('17');
+    await expect(page.getByTestId('error-kf-1-body')).toHaveText(
+      'particle: Must be a whole particle number from 1 to 16 (1 is the hand, 16 the tip), got “17”.',
+    );
+    await expect(body).toHaveAttribute('aria-invalid', 'true');
+    expect((await keyState(page)).keyframes[1]!.body).toBe(15);
+    await body.fill('8');
+    await expect(page.getByTestId('error-kf-1-body')).toBeHidden();
+    await page.keyboard.press('Tab');
+    await expect(page.getByTestId('kf-1-step')).toBeFocused();
+    await page.keyboard.press('Control+a');
+    await page.keyboard.type('60');
+    await expect
+      .poll(async () => {
+        const k = (await keyState(page)).keyframes[1];
+        return k ? [k.body, k.step] : null;
+      })
+      .toEqual([7, 60]);
+    await expect(page.locator('.kf-row[data-keyframe="1"] .kf-title')).toHaveText('#2 · particle 8 of 16');
+    // Its target a little above where particle 8 is at step 60 (the ghost chain there), typed in:
+    // the run meets both keyframes.
+    const ghosts = await trace(page, 'chain-ghosts');
+    const gx = Number((ghosts.x[2 * 17 + 7]! + 0.1).toFixed(3));
+    const gy = Number((ghosts.y[2 * 17 + 7]! + 0.1).toFixed(3));
+    await page.getByTestId('kf-1-x').fill(String(gx));
+    await page.getByTestId('kf-1-y').fill(String(gy));
+    await expect.poll(async () => (await keyState(page)).keyframes[1]!.position).toEqual([gx, gy]);
+    await expect
+      .poll(async () => Math.max(...(await keyState(page)).residuals), { timeout: 45_000 })
+      .toBeLessThan(1e-3);
+    expect(errors).toEqual([]);
+  });
+
+  test('no accessibility violations with a keyframe on a particle; screenshots at three sizes', async ({
+    page,
+  }) => {
+    await openWhip(page);
+    await page.getByTestId('kf-add').click();
+    await expect(page.getByTestId('kf-1-body')).toBeVisible();
+    const result = await new AxeBuilder({ page }).analyze();
+    expect(result.violations.map((v) => v.id)).toEqual([]);
+    for (const [w, h] of [
+      [1280, 720],
+      [1024, 768],
+      [390, 844],
+    ] as const) {
+      await page.setViewportSize({ width: w, height: h });
+      await expect(page.getByTestId('kf-1-body')).toBeVisible();
+      await page.locator('.kf-row[data-keyframe="1"]').scrollIntoViewIfNeeded();
+      await page.screenshot({ path: `test-results/ropekeys-panel-${w}x${h}.png` });
+      await page.getByTestId('main-chart').scrollIntoViewIfNeeded();
+      await page.screenshot({ path: `test-results/ropekeys-chart-${w}x${h}.png` });
+    }
+  });
+});
