@@ -51,6 +51,8 @@ const HINT_CHAIN =
   'Press on any particle of the rope (or of a ghost rope) and drag to add a keyframe on that particle at that timestep; or add one here and type its particle and step. On a focused target: arrows move it, P pins it, Delete removes it.';
 
 const CONTROL_OPTIONS: readonly { value: ControlMode; label: string }[] = [
+  // A rope's first mode: listed here too, or the menu is blank on the rope presets.
+  { value: 'hand', label: 'Hand position per step' },
   { value: 'initial-velocity', label: 'Initial velocity v₀' },
   { value: 'forces', label: 'Per-step forces aᵢ' },
   { value: 'both', label: 'Both v₀ and aᵢ' },
