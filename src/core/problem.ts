@@ -73,7 +73,7 @@ export function validateProblem(s: Scenario): { field: string; message: string }
 }
 
 /** A scenario with its keyframes' targets blanked: equal for two scenarios that differ only there. */
-function withoutTargets(s: Scenario): string {
+export function withoutTargets(s: Scenario): string {
   return JSON.stringify({
     ...s,
     name: '',

@@ -13,6 +13,7 @@ import {
   controlCount,
   formatErrors,
   lectureScenario,
+  withoutTargets,
 } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import type {
@@ -70,8 +71,19 @@ export class RunController {
    * first frame, still gets a proposal.
    */
   stepContext: StepContext | null = null;
-  /** Frames received since the last render, oldest first. */
-  private inbox: Frame[] = [];
+  /**
+   * Frames received since the last render, oldest first; `acked` when acknowledged on arrival (a
+   * superseded run's frame: its credit goes back at once, it is only kept in case it is drawn).
+   */
+  private inbox: { frame: Frame; acked: boolean }[] = [];
+  /**
+   * The first run of the current chain of retargeted runs (each differs from the one before only in
+   * its targets, warm-started from it): frames of a run in the chain that a newer run superseded may
+   * still be drawn (takeFrames). Any other new run starts a chain of its own.
+   */
+  private chainFromRunId = 0;
+  /** The last run sent, its scenario without targets (Problem's `withoutTargets`), for the chain. */
+  private sentProblemKey = '';
   /** A run to start at the next animation frame: warm (from the current controls) or cold. */
   private pendingRun: { warm: boolean } | null = null;
   /** Whether the worker running now was sent a run (else it is fresh and has no iterate of its own). */
@@ -221,7 +233,11 @@ export class RunController {
     // start, for at most RUN_PROGRESS_WAIT_MS: the worker's first frame of a run is its starting guess,
     // so replacing runs every display frame would warm-start each from the last one's start, forever.
     const waiting =
-      pending.warm && s.playing && !s.runShowedProgress && now - this.lastRunSent < RUN_PROGRESS_WAIT_MS;
+      pending.warm &&
+      s.playing &&
+      !s.runShowedProgress &&
+      !this.inboxShowsProgress() &&
+      now - this.lastRunSent < RUN_PROGRESS_WAIT_MS;
     if (waiting) {
       this.host.request();
       return;
@@ -252,6 +268,11 @@ export class RunController {
       pending.warm && !coldPending && !diverged && current && current.length === controlCount(s.scenario);
     const warmStart = !warm ? null : this.workerHasRun ? ('previous' as const) : Float64Array.from(current);
     if (!warmStart) s.coldRunId = s.runId;
+    // A retarget (a drag move: only targets moved, warm from the same worker's iterate) continues the
+    // chain whose superseded frames may be drawn; anything else starts a new one.
+    const problemKey = withoutTargets(s.scenario);
+    if (warmStart !== 'previous' || problemKey !== this.sentProblemKey) this.chainFromRunId = s.runId;
+    this.sentProblemKey = problemKey;
     this.solver.send(
       {
         type: 'configure',
@@ -303,17 +324,49 @@ export class RunController {
     } else this.solver.send({ type: 'speed', speed: s.speed });
   }
 
+  /** Whether a frame of the current run waiting in the inbox shows an iterate past its start (or its stop). */
+  private inboxShowsProgress(): boolean {
+    const runId = this.store.runId;
+    return this.inbox.some(
+      (e) => e.frame.runId === runId && (e.frame.iteration > 0 || e.frame.stop !== null),
+    );
+  }
+
   /**
-   * The frames that arrived since the last render, taken into the store (only the current run's),
-   * acknowledged (the worker's credit for the next) and returned. Called once per animation frame
-   * when the chart is free to draw.
+   * Whether a frame may be drawn: the current run's always; a superseded run's only when it belongs
+   * to the current chain of retargets (same problem, only targets moved), no frame of a newer run is
+   * shown yet, and no cold run waits for its first frame. Such a frame is the arc for a target one
+   * pointer move old (the new run has none yet): drawing it keeps the arc moving every display frame
+   * during a drag, where dropping it left every other display frame without a new arc. Run ids only
+   * grow along the chain, so the latest drag still wins: an older run never replaces a newer one's arc.
+   */
+  private drawable(f: Frame): boolean {
+    const s = this.store;
+    if (f.runId === s.runId) return true;
+    return (
+      f.runId < s.runId &&
+      f.runId >= this.chainFromRunId &&
+      s.coldRunId === -1 &&
+      (s.frame === null || f.runId >= s.frame.runId)
+    );
+  }
+
+  /**
+   * The frames that arrived since the last render that may be drawn (drawable), taken into the store,
+   * every one acknowledged (the worker's credit for the next) and the taken ones returned. Called once
+   * per animation frame when the chart is free to draw.
    */
   takeFrames(now: number): Frame[] {
     const s = this.store;
-    const frames = this.inbox;
+    const entries = this.inbox;
     this.inbox = [];
-    for (const f of frames) if (f.runId === s.runId) s.acceptFrame(f);
-    const latest = frames.length > 0 ? s.frame : null;
+    const taken: Frame[] = [];
+    for (const e of entries)
+      if (this.drawable(e.frame)) {
+        s.acceptFrame(e.frame);
+        taken.push(e.frame);
+      }
+    const latest = taken.length > 0 ? s.frame : null;
     if (latest && latest.runId === s.runId && latest.stabilityLimit !== null)
       this.stepContext = {
         physics: physicsKey(s.scenario),
@@ -323,12 +376,13 @@ export class RunController {
     // Acknowledged now, though drawn below: the drawing runs in this same task, so nothing can come
     // in between, and the worker prepares its next frame while Plotly draws this one (acknowledging
     // after the draw made every other display frame miss its iterate).
-    for (const f of frames) {
-      this.solver.send({ type: 'ack', frameId: f.frameId });
+    for (const e of entries) {
+      if (e.acked) continue;
+      this.solver.send({ type: 'ack', frameId: e.frame.frameId });
       this.watchdog.acked(now);
     }
-    if (frames.some((f) => f.runId === s.runId)) this.frameDrawn(now);
-    return frames;
+    if (taken.some((f) => f.runId === s.runId)) this.frameDrawn(now);
+    return taken;
   }
 
   /** A good frame of the current run: its scenario ran well, and a "restarted" line may now time out. */
@@ -447,12 +501,17 @@ export class RunController {
         this.metrics.firstWorkerFrame ??= performance.now();
         this.watchdog.frame(performance.now(), m.runId === s.runId, m.playing && m.stop === null);
         if (m.runId < s.runId) {
-          // A stale run's frame: not drawn, but acknowledged so the worker is never left waiting.
+          // A superseded run's frame: acknowledged at once so the worker is never left waiting, and
+          // kept only if it may still be drawn (a retarget's: takeFrames).
           this.solver.send({ type: 'ack', frameId: m.frameId });
           this.watchdog.acked(performance.now());
+          if (this.drawable(m)) {
+            this.inbox.push({ frame: m, acked: true });
+            this.host.request();
+          }
           return;
         }
-        this.inbox.push(m);
+        this.inbox.push({ frame: m, acked: false });
         this.host.request();
         return;
       case 'invalid':

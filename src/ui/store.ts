@@ -107,7 +107,10 @@ export class AppStore {
   runId = 0;
   /** Whether the current run has shown an iterate past its start (or its stop). */
   runShowedProgress = false;
-  /** The latest accepted frame of the current run (null until the first arrives). */
+  /**
+   * The latest accepted frame: the current run's, or until it has one, a frame of the retargeted run
+   * it superseded (runController.ts `drawable`); null until the first arrives.
+   */
   frame: IterateFrame | null = null;
   /** The trajectories of the last few drawn iterates, newest last (for the ghost arcs). */
   ghosts: Float64Array[] = [];

@@ -14,8 +14,12 @@
  * since the previous frame of the run, so the convergence chart misses none. Anything the UI has not
  * seen yet (an iteration, the stop, a step, play/pause, a new table window) marks the run dirty and
  * is sent as soon as credit allows. Buffers are fresh copies, transferred. The UI must ack every
- * frame it receives, also frames of older runs it does not draw: credit is not reset by a new run
- * (that would let frames pile up during a drag), so an unacknowledged frame holds all later ones.
+ * frame it receives, also frames of older runs it does not draw. A new run sets an unacknowledged
+ * frame of an older run aside once (its credit is owed to the UI's next display frame, so a drag's
+ * new run would otherwise wait a whole display frame for it before its own first frame could go):
+ * the new run may then send while that one is still in flight, but only while nothing else is set
+ * aside, so at most two frames are ever unacknowledged, one of them an older run's. Credit is never
+ * simply reset by a new run (frames would pile up during a drag).
  *
  * Runs. `configure` with a new runId replaces the run at once (latest wins: the old run is dropped
  * between two slices, nothing queues). An invalid scenario is answered with `invalid` and the last
@@ -348,8 +352,11 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   let tableWindow: SensitivityWindow | null = null;
   /** The lesson panel's request and its per-frame numbers (lessonFrame.ts). */
   const lesson = new LessonFrames(now);
-  /** frameId awaiting its ack, or null when the UI has credit for one frame. */
+  /** frameId awaiting its ack, or null when the UI has credit for one frame; and its run. */
   let outstanding: number | null = null;
+  let outstandingRunId = 0;
+  /** An older run's frame set aside by a newer run while still awaiting its ack (at most one: see above). */
+  let supersededOutstanding: number | null = null;
   let nextFrameId = 1;
   let lastFrameTime = -Infinity;
   /** Pacing clock of a numeric speed: when the next iteration is due, in ms. */
@@ -635,6 +642,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     };
     // Take the credit before posting, so a port that answers synchronously cannot double-send.
     outstanding = frame.frameId;
+    outstandingRunId = r.runId;
     lastFrameTime = t;
     r.sentVersion = r.version;
     r.framesSent++;
@@ -841,6 +849,11 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     calibrate(r, t1 - t0, optimizer.evaluations);
     r.arcs.record(optimizer.iteration, optimizer.u);
     run = r;
+    // The older run's frame in flight no longer holds the new run's first frame (header: Frames).
+    if (outstanding !== null && outstandingRunId < r.runId && supersededOutstanding === null) {
+      supersededOutstanding = outstanding;
+      outstanding = null;
+    }
     playing = msg.playing;
     speed = msg.speed;
     tableWindow = msg.sensitivities;
@@ -931,6 +944,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
           break;
         case 'ack':
           if (msg.frameId === outstanding) outstanding = null;
+          else if (msg.frameId === supersededOutstanding) supersededOutstanding = null;
           break;
         case 'recall':
           pendingRecall = msg;

@@ -22,50 +22,19 @@ import type {
 } from '../../src/worker/protocol.ts';
 import { clipWindow, createSolver } from '../../src/worker/solver.ts';
 import type { Solver } from '../../src/worker/solver.ts';
+import { CreditLedger, FakeTime } from './workerHarness.ts';
 
 // ---------- Harness: fake clock, fake scheduler, fake UI ----------
-
-/** A clock and a timer queue; `advance` runs due callbacks in time order. `tickMs` advances the clock on every read (work takes time). */
-class FakeTime {
-  t = 0;
-  private seq = 0;
-  private tasks: { at: number; seq: number; cb: () => void; live: boolean }[] = [];
-  constructor(private readonly tickMs = 0) {}
-  now = (): number => {
-    this.t += this.tickMs;
-    return this.t;
-  };
-  schedule = (cb: () => void, delayMs: number): (() => void) => {
-    const task = { at: this.t + Math.max(0, delayMs), seq: this.seq++, cb, live: true };
-    this.tasks.push(task);
-    return () => {
-      task.live = false;
-    };
-  };
-  advance(ms: number): void {
-    const end = this.t + ms;
-    for (let guard = 0; ; guard++) {
-      if (guard > 5e6) throw new Error('fake time: runaway task loop');
-      this.tasks = this.tasks.filter((k) => k.live);
-      let best: (typeof this.tasks)[number] | undefined;
-      for (const k of this.tasks)
-        if (k.at <= end && (!best || k.at < best.at || (k.at === best.at && k.seq < best.seq))) best = k;
-      if (!best) break;
-      best.live = false;
-      if (best.at > this.t) this.t = best.at;
-      best.cb();
-    }
-    if (end > this.t) this.t = end;
-  }
-}
 
 /** The UI side: records messages, acks each frame after `ackDelayMs` (as after a requestAnimationFrame draw). */
 class FakeUi implements PortLike {
   readonly messages: FromWorker[] = [];
   readonly frameTimes: number[] = [];
-  outstanding: number | null = null;
-  /** Frames received while another was unacknowledged (must stay 0). */
-  creditViolations = 0;
+  readonly credit = new CreditLedger();
+  /** Frames received against the credit contract (must stay 0). */
+  get creditViolations(): number {
+    return this.credit.violations;
+  }
   /** Frames whose transfer list did not hold exactly the frame's buffers. */
   transferViolations = 0;
   solver!: Solver;
@@ -89,15 +58,14 @@ class FakeUi implements PortLike {
     ].map((a) => a.buffer);
     if (!transfer || transfer.length !== buffers.length || !buffers.every((b) => transfer.includes(b)))
       this.transferViolations++;
-    if (this.outstanding !== null) this.creditViolations++;
-    this.outstanding = message.frameId;
+    this.credit.received(message.frameId, message.runId);
     if (this.autoAck) {
       const id = message.frameId;
       this.time.schedule(() => this.ack(id), this.ackDelayMs);
     }
   }
   ack(frameId: number): void {
-    if (this.outstanding === frameId) this.outstanding = null;
+    this.credit.acked(frameId);
     this.solver.handle({ type: 'ack', frameId });
   }
   frames(runId?: number): Frame[] {
@@ -638,21 +606,22 @@ describe('over a MessageChannel', () => {
     };
     const solver = createSolver(port);
     channel.port1.on('message', (m: ToWorker) => solver.handle(m));
-    let outstanding: number | null = null;
+    const credit = new CreditLedger();
     const timers: NodeJS.Timeout[] = [];
     const ui = {
       messages: [] as FromWorker[],
-      creditViolations: 0,
+      get creditViolations(): number {
+        return credit.violations;
+      },
       send: (m: ToWorker) => channel.port2.postMessage(m),
     };
     channel.port2.on('message', (m: FromWorker) => {
       ui.messages.push(m);
       if (m.type !== 'frame') return;
-      if (outstanding !== null) ui.creditViolations++;
-      outstanding = m.frameId;
+      credit.received(m.frameId, m.runId);
       timers.push(
         setTimeout(() => {
-          outstanding = null;
+          credit.acked(m.frameId);
           ui.send({ type: 'ack', frameId: m.frameId });
         }, 16),
       );
