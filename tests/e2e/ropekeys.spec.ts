@@ -8,7 +8,7 @@ import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { presetById } from '../../src/core/index.ts';
-import { openApp, trace } from './helpers.ts';
+import { fullSpeed, openApp, trace } from './helpers.ts';
 
 const whip = (): unknown => ({ version: 2, ...presetById('rope-whip')!.scenario() });
 const link = (s: unknown): string => `/#scenario=${encodeURIComponent(JSON.stringify(s))}`;
@@ -62,7 +62,8 @@ async function toPixels(page: Page, x: number, y: number): Promise<{ x: number; 
 /** Opens the whip preset and waits for its run to converge (the tip on (2.5, 0.5) at step 120). */
 async function openWhip(page: Page): Promise<string[]> {
   const errors = await openApp(page, link(whip()));
-  await expect.poll(async () => (await keyState(page)).stop, { timeout: 30_000 }).toBe('converged');
+  await fullSpeed(page); // edits from the keyboard run at the speed set, drags at full speed anyway
+  await expect.poll(async () => (await keyState(page)).stop, { timeout: 60_000 }).toBe('converged');
   await expect(page.getByTestId('time-label')).toHaveText('step 120 of 120 · t = 1.2 s');
   return errors;
 }
@@ -96,12 +97,14 @@ async function expectMetWhileHeld(
         const miss = s.residuals[1];
         return miss !== undefined && miss < 1e-3 && (s.residuals[0] ?? 1) < 1e-3 ? 'met' : `miss ${miss}`;
       },
-      { timeout: 45_000 },
+      { timeout: 90_000 },
     )
     .toBe('met');
 }
 
 test.describe('rope keyframes on any particle', () => {
+  // A loaded 2-core machine: opening, converging and meeting a new keyframe can each take tens of s.
+  test.describe.configure({ timeout: 180_000 });
   test('pressing the middle particle of the drawn chain and dragging it: a keyframe on that particle at the slider’s step, met while held; Undo removes it', async ({
     page,
   }) => {
@@ -204,7 +207,7 @@ test.describe('rope keyframes on any particle', () => {
     await page.getByTestId('kf-1-y').fill(String(gy));
     await expect.poll(async () => (await keyState(page)).keyframes[1]!.position).toEqual([gx, gy]);
     await expect
-      .poll(async () => Math.max(...(await keyState(page)).residuals), { timeout: 45_000 })
+      .poll(async () => Math.max(...(await keyState(page)).residuals), { timeout: 90_000 })
       .toBeLessThan(1e-3);
     expect(errors).toEqual([]);
   });
