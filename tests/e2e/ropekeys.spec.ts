@@ -8,7 +8,7 @@ import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { presetById } from '../../src/core/index.ts';
-import { fullSpeed, openApp, trace } from './helpers.ts';
+import { fullSpeed, openApp, touchDriver, trace } from './helpers.ts';
 
 const whip = (): unknown => ({ version: 2, ...presetById('rope-whip')!.scenario() });
 const link = (s: unknown): string => `/#scenario=${encodeURIComponent(JSON.stringify(s))}`;
@@ -78,13 +78,14 @@ async function pressAndDrag(page: Page, x: number, y: number, dx: number, dy: nu
     await page.mouse.move(from.x + ((to.x - from.x) * k) / 10, from.y + ((to.y - from.y) * k) / 10);
 }
 
-/** Polls until keyframe 1 sits on `body` at `step`, moved > 0.2 m from (x0, y0), and is met to 1 mm. */
+/** Polls until keyframe 1 sits on `body` at `step`, moved > minMove m from (x0, y0), and is met to 1 mm. */
 async function expectMetWhileHeld(
   page: Page,
   body: number,
   step: number,
   x0: number,
   y0: number,
+  minMove = 0.2,
 ): Promise<void> {
   await expect
     .poll(
@@ -93,7 +94,7 @@ async function expectMetWhileHeld(
         const k = s.keyframes[1];
         if (!k || k.body !== body || k.step !== step) return `keyframe 1: ${JSON.stringify(k)}`;
         const moved = Math.hypot(k.position[0] - x0, k.position[1] - y0);
-        if (moved < 0.2) return `moved ${moved}`;
+        if (moved < minMove) return `moved ${moved}`;
         const miss = s.residuals[1];
         return miss !== undefined && miss < 1e-3 && (s.residuals[0] ?? 1) < 1e-3 ? 'met' : `miss ${miss}`;
       },
@@ -232,5 +233,31 @@ test.describe('rope keyframes on any particle', () => {
       await page.getByTestId('main-chart').scrollIntoViewIfNeeded();
       await page.screenshot({ path: `test-results/ropekeys-chart-${w}x${h}.png` });
     }
+  });
+});
+
+test.describe('rope keyframes on a touch screen', () => {
+  test.describe.configure({ timeout: 180_000 });
+  test.use({ hasTouch: true, isMobile: true, viewport: { width: 390, height: 844 } });
+
+  test('a finger on the middle particle grabs it and drags it; the page does not scroll', async ({
+    page,
+  }) => {
+    const errors = await openWhip(page);
+    await page.getByTestId('main-chart').scrollIntoViewIfNeeded();
+    const chain = await trace(page, 'chain');
+    const x0 = chain.x[7]!;
+    const y0 = chain.y[7]!;
+    const c = await toPixels(page, x0, y0);
+    const scrollBefore = await page.evaluate(() => window.scrollY);
+    const touch = await touchDriver(page);
+    await touch('touchStart', c.x, c.y);
+    // 20 px right and down, towards the tip (a few tenths of a metre at this size; the rope beyond
+    // particle 8 is already stretched, so a pull away from the tip could not be met).
+    for (let i = 1; i <= 10; i++) await touch('touchMove', c.x + 2 * i, c.y + 2 * i);
+    await expectMetWhileHeld(page, 7, 120, x0, y0, 0.1);
+    expect(await page.evaluate(() => window.scrollY)).toBe(scrollBefore);
+    await touch('touchEnd', c.x + 20, c.y + 20);
+    expect(errors).toEqual([]);
   });
 });
