@@ -386,6 +386,13 @@ export class BouncingBall implements Model {
   private readonly next = new Float64Array(4);
   /** Time of impact without a ledge: the sweeps may take steps that meet no surface as plain Euler. */
   private readonly fastPath: boolean;
+  /**
+   * [dt, floor, gravity] for the floor sweeps' loops. A number field that may hold a small integer
+   * (floor = 0) is stored tagged, and V8 converts a tagged number where it is used, so a loop reading
+   * the field once into a local still unboxed it at every use in every step; read from a
+   * Float64Array, the local is an unboxed double.
+   */
+  private readonly floorScalars: Float64Array;
 
   constructor(s: BounceSettings) {
     this.dt = s.dt;
@@ -406,6 +413,7 @@ export class BouncingBall implements Model {
     this.ledgeLeft = s.ledgeLeft;
     this.ledgeRight = s.ledgeLeft + s.ledgeWidth;
     this.fastPath = this.toi && !this.hasLedge;
+    this.floorScalars = Float64Array.of(s.dt, s.floor, s.gravity);
   }
 
   initialState(
@@ -1026,9 +1034,10 @@ export class BouncingBall implements Model {
     stride: number,
   ): void {
     const next = this.next,
-      dt = this.dt,
-      floor = this.floor,
-      g = this.gravity;
+      scalars = this.floorScalars;
+    const dt = scalars[0]!,
+      floor = scalars[1]!,
+      g = scalars[2]!;
     let o = 4 * from;
     let a = io + stride * from;
     let px = x[o]!,
@@ -1193,13 +1202,24 @@ export class BouncingBall implements Model {
     from: number,
     to: number,
   ): void {
-    const dt = this.dt,
-      floor = this.floor,
+    const scalars = this.floorScalars;
+    const dt = scalars[0]!,
+      floor = scalars[1]!,
       d = 0;
     let lpx = l[lo]!,
       lpy = l[lo + 1]!,
       lvx = l[lo + 2]!,
       lvy = l[lo + 3]!;
+    // The free step's velocity adjoint gains sx = dt lpx + 0 lax + 0 lay (and sy likewise). Taken as
+    // written, each step waits for the previous one's lax = dt lvx: a chain of five dependent
+    // floating-point operations per step. But 0 lax is ±0 for a finite lax, and s + ±0 = s for s != 0
+    // (NaN and ±Infinity included), so while dt lpx and dt lpy are not zero (they change only at a
+    // replayed step) and lax, lay are finite, the gain is dt lpx itself: the same number, bit for bit,
+    // with one addition per step in the chain. Otherwise (a zero, which the sign of 0 lax can flip,
+    // or a non-finite lax, which makes it NaN) the step is taken as written.
+    let sx = dt * lpx,
+      sy = dt * lpy;
+    let exact = sx !== 0 && sy !== 0;
     for (let i = to - 1; i >= from; i--) {
       const q = 4 * i;
       const py = x[q + 1]!,
@@ -1208,8 +1228,13 @@ export class BouncingBall implements Model {
       if (!(vy < 0 && f >= 0 && -f / vy < dt)) {
         const lax = dt * lvx,
           lay = dt * lvy;
-        lvx = lvx + (dt * lpx + d * lax + d * lay);
-        lvy = lvy + (dt * lpy + d * lax + d * lay);
+        if (exact && lax - lax === 0 && lay - lay === 0) {
+          lvx = lvx + sx;
+          lvy = lvy + sy;
+        } else {
+          lvx = lvx + (dt * lpx + d * lax + d * lay);
+          lvy = lvy + (dt * lpy + d * lax + d * lay);
+        }
         if (outA !== null) {
           outA[oa + 2 * i] = lax;
           outA[oa + 2 * i + 1] = lay;
@@ -1222,6 +1247,9 @@ export class BouncingBall implements Model {
         lpy = l[lo + 1]!;
         lvx = l[lo + 2]!;
         lvy = l[lo + 3]!;
+        sx = dt * lpx;
+        sy = dt * lpy;
+        exact = sx !== 0 && sy !== 0;
       }
     }
     l[lo] = lpx;
