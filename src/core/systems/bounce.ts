@@ -1210,16 +1210,6 @@ export class BouncingBall implements Model {
       lpy = l[lo + 1]!,
       lvx = l[lo + 2]!,
       lvy = l[lo + 3]!;
-    // The free step's velocity adjoint gains sx = dt lpx + 0 lax + 0 lay (and sy likewise). Taken as
-    // written, each step waits for the previous one's lax = dt lvx: a chain of five dependent
-    // floating-point operations per step. But 0 lax is ±0 for a finite lax, and s + ±0 = s for s != 0
-    // (NaN and ±Infinity included), so while dt lpx and dt lpy are not zero (they change only at a
-    // replayed step) and lax, lay are finite, the gain is dt lpx itself: the same number, bit for bit,
-    // with one addition per step in the chain. Otherwise (a zero, which the sign of 0 lax can flip,
-    // or a non-finite lax, which makes it NaN) the step is taken as written.
-    let sx = dt * lpx,
-      sy = dt * lpy;
-    let exact = sx !== 0 && sy !== 0;
     for (let i = to - 1; i >= from; i--) {
       const q = 4 * i;
       const py = x[q + 1]!,
@@ -1228,13 +1218,8 @@ export class BouncingBall implements Model {
       if (!(vy < 0 && f >= 0 && -f / vy < dt)) {
         const lax = dt * lvx,
           lay = dt * lvy;
-        if (exact && lax - lax === 0 && lay - lay === 0) {
-          lvx = lvx + sx;
-          lvy = lvy + sy;
-        } else {
-          lvx = lvx + (dt * lpx + d * lax + d * lay);
-          lvy = lvy + (dt * lpy + d * lax + d * lay);
-        }
+        lvx = lvx + (dt * lpx + d * lax + d * lay);
+        lvy = lvy + (dt * lpy + d * lax + d * lay);
         if (outA !== null) {
           outA[oa + 2 * i] = lax;
           outA[oa + 2 * i + 1] = lay;
@@ -1247,9 +1232,6 @@ export class BouncingBall implements Model {
         lpy = l[lo + 1]!;
         lvx = l[lo + 2]!;
         lvy = l[lo + 3]!;
-        sx = dt * lpx;
-        sy = dt * lpy;
-        exact = sx !== 0 && sy !== 0;
       }
     }
     l[lo] = lpx;
