@@ -31,6 +31,9 @@ import type { Model } from '../src/core/system.ts';
 import type { PairedRatio } from './pairedTiming.ts';
 import { pairedRatio as pairedRatioAt } from './pairedTiming.ts';
 import { BOUNCE, MAX_CONTACTS } from '../src/core/systems/bounce.ts';
+import { Problem } from '../src/core/problem.ts';
+import type { Scenario } from '../src/core/scenario.ts';
+import { defaultParams } from '../src/core/params.ts';
 
 const SAMPLE_MS = 30;
 const PAIRS = 9;
@@ -244,6 +247,13 @@ function plainValueAndGradient(
   return rx * rx + ry * ry + grad[0] + grad[n]!;
 }
 
+/** The first index where a and b differ (Object.is: signed zeros and NaN count), or -1. */
+function firstDifference(a: Float64Array, b: Float64Array): number {
+  if (a.length !== b.length) return 0;
+  for (let i = 0; i < a.length; i++) if (!Object.is(a[i], b[i])) return i;
+  return -1;
+}
+
 /** Bounces in the trajectory of the bench's scene at N steps (for the printout). */
 function bounces(n: number): number {
   const m = BOUNCE.compile({ dt: 8 / n, controls: 'both', params: { restitution: E } });
@@ -278,6 +288,41 @@ function plainRun(n: number): { run: () => void; grad: Float64Array } {
   return { run, grad };
 }
 
+/**
+ * The bench's scene as a scenario, for Problem.valueAndGradient (the path the app's worker and the CLI
+ * take): the start's velocity and every step's force free, one keyframe at step N, no effort term,
+ * the adjoint gradient. Its φ and gradient are the kernels' (checked bit for bit).
+ */
+function sceneScenario(n: number): Scenario {
+  return {
+    name: 'bounce bench',
+    system: 'bounce',
+    steps: n,
+    dt: 8 / n,
+    params: { ...defaultParams(BOUNCE), restitution: E },
+    start: { position: [START[0], START[1]], velocity: [START[2], START[3]] },
+    controls: 'both',
+    effort: 0,
+    keyframes: [{ step: n, position: [TARGET[0], TARGET[1]], velocity: null, weight: 1 }],
+    optimizer: { method: 'gd', stepSize: 0.01, momentum: 0, maxIterations: 1 },
+    gradient: 'adjoint',
+  };
+}
+
+/** The timed call of Problem.valueAndGradient at the scene's controls (u = [v_0, a_0, ..., a_{N-1}]). */
+function problemRun(n: number): { run: () => void; grad: Float64Array } {
+  const p = new Problem(sceneScenario(n));
+  const u = new Float64Array(p.nu);
+  u[0] = START[2];
+  u[1] = START[3];
+  u.set(forcesFor(n), 2);
+  const grad = new Float64Array(p.nu);
+  const run = (): void => {
+    sink += p.valueAndGradient(u, grad) + grad[0]! + grad[n]!;
+  };
+  return { run, grad };
+}
+
 /** The step counts timed, in this order (BENCH_BOUNCE_N=10000,1000 reverses it, to check the order does not matter). */
 const STEP_COUNTS = (process.env.BENCH_BOUNCE_N ?? '1000,10000').split(',').map(Number);
 
@@ -291,14 +336,23 @@ function main(): void {
     // The same numbers on both sides, bit for bit, before they are timed.
     kernels.run();
     plain.run();
-    for (let j = 0; j < kernels.grad.length; j++)
-      if (!Object.is(kernels.grad[j], plain.grad[j]))
-        throw new Error(
-          `plain loop disagrees at gradient entry ${j}: ${kernels.grad[j]} vs ${plain.grad[j]}`,
-        );
+    const j = firstDifference(plain.grad, kernels.grad);
+    if (j >= 0)
+      throw new Error(`plain loop disagrees at gradient entry ${j}: ${plain.grad[j]} vs ${kernels.grad[j]}`);
+    const problem = problemRun(n);
+    problem.run();
+    const pj = firstDifference(problem.grad, kernels.grad);
+    if (pj >= 0)
+      throw new Error(
+        `Problem disagrees at gradient entry ${pj}: ${problem.grad[pj]} vs ${kernels.grad[pj]}`,
+      );
     const r = pairedRatio(plain.run, kernels.run);
+    const rp = pairedRatio(plain.run, problem.run);
     console.log(
       `  N = ${n} (${bounces(n)} bounces), TOI, floor: kernels ${(r.nsB / n).toFixed(1)} ns/step, plain ${(r.nsA / n).toFixed(1)} ns/step, ratio ${r.ratio.toFixed(2)} (${r.lo.toFixed(2)}-${r.hi.toFixed(2)} over ${PAIRS} pairs)`,
+    );
+    console.log(
+      `    through Problem.valueAndGradient: ${(rp.nsB / n).toFixed(1)} ns/step, ratio ${rp.ratio.toFixed(2)} (${rp.lo.toFixed(2)}-${rp.hi.toFixed(2)})`,
     );
   }
   const n = 10000;
