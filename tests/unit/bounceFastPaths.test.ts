@@ -2,8 +2,10 @@
 // (Object.is on every number: signed zeros and NaN count): the floor-only, drag-free sweeps
 // (simulateFloorSweep, adjointFloorSweep) against the per-step kernels and against the general sweeps
 // of the same scene with walls too far away to be reached, at any floor height and gravity, and with
-// adjoint seeds that include ±0, ±Infinity, NaN and numbers so large that the backward pass overflows
-// (where adjointFloorSweep's one-addition step must give way to the statement as written).
+// adjoint seeds that include ±0, ±Infinity, NaN and numbers so large that the backward pass
+// overflows; and the sweeps' test for a step that meets no surface (`free`) at the ledge's corners,
+// where a straight path meets its top or a side exactly at an end (random trajectories through walls
+// and the ledge are in bounce.test.ts, "the sweeps equal the per-step kernels bit for bit").
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import type { Model } from '../../src/core/system.ts';
@@ -158,7 +160,7 @@ describe('the floor-only, drag-free sweeps equal the general code bit for bit', 
     expect(special).toBeGreaterThan(50);
   });
 
-  test('a zero position adjoint, and an adjoint that overflows, take the free step as written', () => {
+  test('a zero position adjoint, and an adjoint that overflows, keep the free step as written', () => {
     // Free flight well above the floor: every step is a free step.
     const c: FloorCase = {
       dt: 0.05,
@@ -194,5 +196,106 @@ describe('the floor-only, drag-free sweeps equal the general code bit for bit', 
     const os = adjointByStep(fast, big, x, forces, 0, c.steps);
     expect(firstDifference(o.l, os.l)).toBe(-1);
     expect(firstDifference(o.outA, os.outA)).toBe(-1);
+  });
+});
+
+/**
+ * The three sweeps of m over n steps from x0 (zero forces) against the per-step kernels, Object.is
+ * on every number; returns the contacts' surfaces.
+ */
+function sweepsAgainstSteps(m: Model, x0: readonly number[], n: number): string[] {
+  const forces = new Float64Array(2 * n);
+  const x = new Float64Array(4 * (n + 1));
+  x.set(x0);
+  m.simulateSweep(x, 0, n, forces, 0, 2);
+  const y = new Float64Array(x.length);
+  y.set(x0);
+  for (let i = 0; i < n; i++) m.step(y, 4 * i + 4, y, 4 * i, forces, 2 * i);
+  expect(firstDifference(x, y)).toBe(-1);
+  const d = Float64Array.of(0.3, -0.2, 0.7, 1.1);
+  const da = new Float64Array(2 * n).fill(0.5);
+  const dx = Float64Array.from(d),
+    dy = Float64Array.from(d);
+  m.tangentSweep(dx, 0, x, forces, 0, 2, 0, n, da, 0);
+  for (let i = 0; i < n; i++) m.stepTangent(dy, 0, x, 4 * i, forces, 2 * i, dy, 0, da, 2 * i);
+  expect(firstDifference(dx, dy)).toBe(-1);
+  const l = Float64Array.of(0.3, -0.7, 1.1, 0.2),
+    l2 = Float64Array.from(l);
+  const ga = new Float64Array(2 * n),
+    gb = new Float64Array(2 * n);
+  m.adjointSweep(l, 0, ga, 0, x, forces, 0, 2, 0, n);
+  for (let i = n - 1; i >= 0; i--) m.stepAdjoint(l2, 0, gb, 2 * i, x, 4 * i, forces, 2 * i, l2, 0);
+  expect(firstDifference(l, l2)).toBe(-1);
+  expect(firstDifference(ga, gb)).toBe(-1);
+  return m.contacts!(x, forces, 0, 2, n).map((c) => c.surface);
+}
+
+describe('a step that meets no surface (the sweeps take it as plain Euler) is decided exactly', () => {
+  // dt = 1/4 s, a ledge on a floor at y = -1 reaching y = 1 over x = 2..4: dyadic numbers, so each
+  // path below meets a ledge's corner exactly, with no rounding.
+  const ledgeScene = (gravity: number): Model =>
+    BOUNCE.compile({
+      dt: 0.25,
+      controls: 'both',
+      params: {
+        gravity,
+        restitution: 0.5,
+        floor: -1,
+        ledge: 'on',
+        ledgeHeight: 1,
+        ledgeLeft: 2,
+        ledgeWidth: 2,
+        walls: 'both',
+        leftWall: -8,
+        rightWall: 8,
+      },
+    });
+
+  test('a path that meets the ledge at a corner or at an end of a side is a contact, in every sweep', () => {
+    const m = ledgeScene(0);
+    // The top at its right end: from (3.5, 1.5) at (4, -4) m/s, at t = 1/8 s, x = 4.
+    expect(sweepsAgainstSteps(m, [3.5, 1.5, 4, -4], 2)[0]).toBe('ledge');
+    // The top at its left end (and the left side at its top, at the same moment).
+    expect(sweepsAgainstSteps(m, [1.5, 1.5, 4, -4], 2)[0]).toBe('ledge');
+    // The left side at the floor's height, sliding along the floor.
+    expect(sweepsAgainstSteps(m, [1.5, -1, 4, 0], 2)[0]).toBe('ledge side');
+    // The right side at the top's height, from the right (the top's right end at the same moment).
+    expect(sweepsAgainstSteps(m, [4.5, 1.5, -4, -4], 2)[0]).toBe('ledge');
+    // The right side at its top end, moving up (it meets no top from below).
+    expect(sweepsAgainstSteps(m, [4.5, 0.5, -4, 4], 1)).toEqual(['ledge side']);
+    // The right side just below its top, and the left wall's and the right wall's planes.
+    expect(sweepsAgainstSteps(m, [4.5, 0.5, -4, 0], 2)[0]).toBe('ledge side');
+    expect(sweepsAgainstSteps(m, [-7.5, 0, -2, 0], 2)[0]).toBe('left wall');
+    expect(sweepsAgainstSteps(m, [7.5, 0, 2, 0], 2)[0]).toBe('right wall');
+  });
+
+  test('a path that passes a corner by one step of round-off is free, in every sweep', () => {
+    const m = ledgeScene(0);
+    // Just right of the top's right end; just above the right side's top end (moving up).
+    expect(sweepsAgainstSteps(m, [3.5 + 2 ** -40, 1.5, 4, -4], 2)).toEqual([]);
+    expect(sweepsAgainstSteps(m, [4.5, 0.5 + 2 ** -40, -4, 4], 1)).toEqual([]);
+  });
+
+  test('with gravity and drag, through walls and the ledge, the sweeps equal the kernels', () => {
+    const m = BOUNCE.compile({
+      dt: 0.05,
+      controls: 'both',
+      params: {
+        restitution: 0.9,
+        drag: 0.05,
+        wind: [1, -0.5],
+        floor: 0,
+        ledge: 'on',
+        ledgeHeight: 1,
+        ledgeLeft: 2,
+        ledgeWidth: 1.5,
+        walls: 'both',
+        leftWall: -1,
+        rightWall: 5,
+      },
+    });
+    const surfaces = sweepsAgainstSteps(m, [0, 3, 4, 2], 400);
+    for (const s of ['floor', 'ledge', 'ledge side', 'left wall', 'right wall'])
+      expect(surfaces).toContain(s);
   });
 });

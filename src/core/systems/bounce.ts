@@ -107,6 +107,18 @@ const T = 0, // the stretch's length: time from its start to the impact, s
   QCY = 17;
 const TAPE_STRIDE = 18;
 
+/** Indices into BouncingBall.scalars. */
+const S_DT = 0, // s
+  S_FLOOR = 1, // m
+  S_GRAVITY = 2, // m/s²
+  S_DRAG = 3, // 1/m
+  S_LEFT_WALL = 4, // m
+  S_RIGHT_WALL = 5,
+  S_LEDGE_TOP = 6,
+  S_LEDGE_LEFT = 7,
+  S_LEDGE_RIGHT = 8,
+  S_COUNT = 9;
+
 /** The parameter table (docs, validation, the app's fields and the CLI's flags are made from it). */
 export const BOUNCE_PARAMS: readonly ParamSpec[] = [
   {
@@ -384,15 +396,17 @@ export class BouncingBall implements Model {
   private lastVY = 0;
   /** The replayed step's result [x', y', vx', vy']. */
   private readonly next = new Float64Array(4);
-  /** Time of impact without a ledge: the sweeps may take steps that meet no surface as plain Euler. */
+  /** Time of impact: the sweeps may take steps that meet no surface as plain Euler (`free`). */
   private readonly fastPath: boolean;
+  /** Whether `free` has more to test than the floor (walls, the ledge). */
+  private readonly moreSurfaces: boolean;
   /**
-   * [dt, floor, gravity] for the floor sweeps' loops. A number field that may hold a small integer
-   * (floor = 0) is stored tagged, and V8 converts a tagged number where it is used, so a loop reading
-   * the field once into a local still unboxed it at every use in every step; read from a
+   * The numbers the sweeps' loops and `free` read, at the S_* indices. A number field that may hold a
+   * small integer (floor = 0) is stored tagged, and V8 converts a tagged number where it is used, so a
+   * loop reading the field once into a local still unboxed it at every use in every step; read from a
    * Float64Array, the local is an unboxed double.
    */
-  private readonly floorScalars: Float64Array;
+  private readonly scalars: Float64Array;
 
   constructor(s: BounceSettings) {
     this.dt = s.dt;
@@ -412,8 +426,19 @@ export class BouncingBall implements Model {
     this.ledgeHeight = s.ledgeHeight;
     this.ledgeLeft = s.ledgeLeft;
     this.ledgeRight = s.ledgeLeft + s.ledgeWidth;
-    this.fastPath = this.toi && !this.hasLedge;
-    this.floorScalars = Float64Array.of(s.dt, s.floor, s.gravity);
+    this.fastPath = this.toi;
+    this.moreSurfaces = this.hasLeftWall || this.hasRightWall || this.hasLedge;
+    const scalars = new Float64Array(S_COUNT);
+    scalars[S_DT] = s.dt;
+    scalars[S_FLOOR] = s.floor;
+    scalars[S_GRAVITY] = s.gravity;
+    scalars[S_DRAG] = s.drag;
+    scalars[S_LEFT_WALL] = s.leftWall;
+    scalars[S_RIGHT_WALL] = s.rightWall;
+    scalars[S_LEDGE_TOP] = s.ledgeHeight;
+    scalars[S_LEDGE_LEFT] = s.ledgeLeft;
+    scalars[S_LEDGE_RIGHT] = this.ledgeRight;
+    this.scalars = scalars;
   }
 
   initialState(
@@ -942,23 +967,56 @@ export class BouncingBall implements Model {
   }
 
   /**
-   * Whether a time-of-impact step from (px, py) with velocity v certainly meets no surface: the same
-   * tests replayToi's first stretch makes (`crossing`, written out) for the floor and the walls, so
-   * the answer is exact; with a ledge, or in the naive mode, false. The sweeps then take that step as
-   * plain Euler in locals, with the same arithmetic as the replay (bit for bit), and skip the tape.
+   * Whether a time-of-impact step from (px, py) with velocity v certainly meets no surface: the tests
+   * replayToi's first stretch makes (`crossing`, written out, with the same operations) for the floor,
+   * the walls and the ledge's top and sides, so the answer is exact; in the naive mode, false. The
+   * sweeps then take that step as plain Euler in locals, with the same arithmetic as the replay (bit
+   * for bit), and skip the tape.
    */
   private free(px: number, py: number, vx: number, vy: number): boolean {
     if (!this.fastPath) return false;
-    const dt = this.dt;
-    let f = py - this.floor;
+    const s = this.scalars;
+    const dt = s[S_DT]!,
+      floor = s[S_FLOOR]!;
+    let f = py - floor;
     if (vy < 0 && f >= 0 && -f / vy < dt) return false;
     if (this.hasLeftWall) {
-      f = px - this.leftWall;
+      f = px - s[S_LEFT_WALL]!;
       if (vx < 0 && f >= 0 && -f / vx < dt) return false;
     }
     if (this.hasRightWall) {
-      f = this.rightWall - px;
+      f = s[S_RIGHT_WALL]! - px;
       if (-vx < 0 && f >= 0 && -f / -vx < dt) return false;
+    }
+    if (this.hasLedge) {
+      const top = s[S_LEDGE_TOP]!,
+        left = s[S_LEDGE_LEFT]!,
+        right = s[S_LEDGE_RIGHT]!;
+      // Its top, reached over [left, right]; its sides, reached at heights floor..top.
+      f = py - top;
+      if (vy < 0 && f >= 0) {
+        const t = -f / vy;
+        if (t < dt) {
+          const xc = px + t * vx;
+          if (xc >= left && xc <= right) return false;
+        }
+      }
+      f = left - px;
+      if (-vx < 0 && f >= 0) {
+        const t = -f / -vx;
+        if (t < dt) {
+          const yc = py + t * vy;
+          if (yc >= floor && yc <= top) return false;
+        }
+      }
+      f = px - right;
+      if (vx < 0 && f >= 0) {
+        const t = -f / vx;
+        if (t < dt) {
+          const yc = py + t * vy;
+          if (yc >= floor && yc <= top) return false;
+        }
+      }
     }
     return true;
   }
@@ -972,7 +1030,11 @@ export class BouncingBall implements Model {
     stride: number,
   ): void {
     const next = this.next,
-      dt = this.dt;
+      scalars = this.scalars;
+    const dt = scalars[S_DT]!,
+      floor = scalars[S_FLOOR]!,
+      g = scalars[S_GRAVITY]!,
+      c = scalars[S_DRAG]!;
     let o = 4 * from;
     let a = io + stride * from;
     let px = x[o]!,
@@ -980,18 +1042,15 @@ export class BouncingBall implements Model {
       vx = x[o + 2]!,
       vy = x[o + 3]!;
     const fast = this.fastPath,
-      floor = this.floor,
-      walls = this.hasLeftWall || this.hasRightWall,
-      g = this.gravity,
-      c = this.drag;
-    if (fast && !walls && c === 0) {
+      more = this.moreSurfaces;
+    if (fast && !more && c === 0) {
       this.simulateFloorSweep(x, from, to, inputs, io, stride);
       return;
     }
     for (let i = from; i < to; i++) {
-      // this.free, its floor test written out (the walls' through the method).
+      // this.free, its floor test written out (the walls' and the ledge's through the method).
       const f = py - floor;
-      if (fast && !(vy < 0 && f >= 0 && -f / vy < dt) && (!walls || this.free(px, py, vx, vy))) {
+      if (fast && !(vy < 0 && f >= 0 && -f / vy < dt) && (!more || this.free(px, py, vx, vy))) {
         let accX = inputs[a]!,
           accY = inputs[a + 1]! - g;
         if (c !== 0) {
@@ -1034,10 +1093,10 @@ export class BouncingBall implements Model {
     stride: number,
   ): void {
     const next = this.next,
-      scalars = this.floorScalars;
-    const dt = scalars[0]!,
-      floor = scalars[1]!,
-      g = scalars[2]!;
+      scalars = this.scalars;
+    const dt = scalars[S_DT]!,
+      floor = scalars[S_FLOOR]!,
+      g = scalars[S_GRAVITY]!;
     let o = 4 * from;
     let a = io + stride * from;
     let px = x[o]!,
@@ -1081,7 +1140,10 @@ export class BouncingBall implements Model {
     da: Float64Array | null,
     dao: number,
   ): void {
-    const dt = this.dt;
+    const scalars = this.scalars;
+    const dt = scalars[S_DT]!,
+      g = scalars[S_GRAVITY]!,
+      c = scalars[S_DRAG]!;
     // The tangent stays in locals across steps without impact; a replayed step goes through dx.
     let dpx = dx[o]!,
       dpy = dx[o + 1]!,
@@ -1100,8 +1162,8 @@ export class BouncingBall implements Model {
         // tangentOfReplay's last stretch with no impact before it (dh = 0), statement for statement
         // (without drag, D stays 0 and A is the input plus gravity).
         let accX = inputs[a]!,
-          accY = inputs[a + 1]! - this.gravity;
-        if (this.drag !== 0) {
+          accY = inputs[a + 1]! - g;
+        if (c !== 0) {
           this.acceleration(vx, vy, accX, inputs[a + 1]!);
           accX = this.accX;
           accY = this.accY;
@@ -1140,11 +1202,13 @@ export class BouncingBall implements Model {
     from: number,
     to: number,
   ): void {
-    if (this.fastPath && !this.hasLeftWall && !this.hasRightWall && this.drag === 0) {
+    if (this.fastPath && !this.moreSurfaces && this.drag === 0) {
       this.adjointFloorSweep(l, lo, outA, oa, x, inputs, io, stride, from, to);
       return;
     }
-    const dt = this.dt;
+    const scalars = this.scalars;
+    const dt = scalars[S_DT]!,
+      c = scalars[S_DRAG]!;
     // The adjoint stays in locals across steps without impact (the position's is constant there).
     let lpx = l[lo]!,
       lpy = l[lo + 1]!,
@@ -1160,7 +1224,7 @@ export class BouncingBall implements Model {
       if (this.free(px, py, vx, vy)) {
         // adjointOfReplay's last stretch with no impact before it, statement for statement (it needs
         // only D, which stays 0 without drag).
-        if (this.drag !== 0) this.acceleration(vx, vy, inputs[a]!, inputs[a + 1]!);
+        if (c !== 0) this.acceleration(vx, vy, inputs[a]!, inputs[a + 1]!);
         const lax = dt * lvx,
           lay = dt * lvy;
         lvx = lvx + (dt * lpx + this.dXX * lax + this.dXY * lay);
@@ -1202,9 +1266,9 @@ export class BouncingBall implements Model {
     from: number,
     to: number,
   ): void {
-    const scalars = this.floorScalars;
-    const dt = scalars[0]!,
-      floor = scalars[1]!,
+    const scalars = this.scalars;
+    const dt = scalars[S_DT]!,
+      floor = scalars[S_FLOOR]!,
       d = 0;
     let lpx = l[lo]!,
       lpy = l[lo + 1]!,
