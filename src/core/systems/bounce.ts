@@ -1103,28 +1103,40 @@ export class BouncingBall implements Model {
       py = x[o + 1]!,
       vx = x[o + 2]!,
       vy = x[o + 3]!;
-    for (let i = from; i < to; i++) {
-      const f = py - floor;
-      if (!(vy < 0 && f >= 0 && -f / vy < dt)) {
+    let i = from;
+    while (i < to) {
+      // The steps that meet no surface, in a loop of their own without a call: with the replay's call
+      // in the same loop V8 kept the state on the stack, through memory from step to step.
+      for (; i < to; i++) {
+        const f = py - floor;
+        if (vy < 0 && f >= 0 && -f / vy < dt) break;
         const accX = inputs[a]!,
           accY = inputs[a + 1]! - g;
         px = px + dt * vx;
         py = py + dt * vy;
         vx = vx + dt * accX;
         vy = vy + dt * accY;
-      } else {
-        this.replay(px, py, vx, vy, inputs[a]!, inputs[a + 1]!);
-        px = next[0]!;
-        py = next[1]!;
-        vx = next[2]!;
-        vy = next[3]!;
+        o += 4;
+        a += stride;
+        x[o] = px;
+        x[o + 1] = py;
+        x[o + 2] = vx;
+        x[o + 3] = vy;
       }
+      if (i >= to) break;
+      // Step i reaches the floor: replayed.
+      this.replay(px, py, vx, vy, inputs[a]!, inputs[a + 1]!);
+      px = next[0]!;
+      py = next[1]!;
+      vx = next[2]!;
+      vy = next[3]!;
       o += 4;
       a += stride;
       x[o] = px;
       x[o + 1] = py;
       x[o + 2] = vx;
       x[o + 3] = vy;
+      i++;
     }
   }
 
@@ -1274,12 +1286,15 @@ export class BouncingBall implements Model {
       lpy = l[lo + 1]!,
       lvx = l[lo + 2]!,
       lvy = l[lo + 3]!;
-    for (let i = to - 1; i >= from; i--) {
-      const q = 4 * i;
-      const py = x[q + 1]!,
-        vy = x[q + 3]!;
-      const f = py - floor;
-      if (!(vy < 0 && f >= 0 && -f / vy < dt)) {
+    let i = to - 1;
+    while (i >= from) {
+      // The steps that meet no surface, in a loop of their own without a call (as simulateFloorSweep).
+      for (; i >= from; i--) {
+        const q = 4 * i;
+        const py = x[q + 1]!,
+          vy = x[q + 3]!;
+        const f = py - floor;
+        if (vy < 0 && f >= 0 && -f / vy < dt) break;
         const lax = dt * lvx,
           lay = dt * lvy;
         lvx = lvx + (dt * lpx + d * lax + d * lay);
@@ -1288,15 +1303,18 @@ export class BouncingBall implements Model {
           outA[oa + 2 * i] = lax;
           outA[oa + 2 * i + 1] = lay;
         }
-      } else {
-        const a = io + stride * i;
-        this.replay(x[q]!, py, x[q + 2]!, vy, inputs[a]!, inputs[a + 1]!);
-        this.adjointOfReplay(l, lo, outA, oa + 2 * i, lpx, lpy, lvx, lvy);
-        lpx = l[lo]!;
-        lpy = l[lo + 1]!;
-        lvx = l[lo + 2]!;
-        lvy = l[lo + 3]!;
       }
+      if (i < from) break;
+      // Step i reaches the floor: replayed, and the adjoint of the replay.
+      const q = 4 * i,
+        a = io + stride * i;
+      this.replay(x[q]!, x[q + 1]!, x[q + 2]!, x[q + 3]!, inputs[a]!, inputs[a + 1]!);
+      this.adjointOfReplay(l, lo, outA, oa + 2 * i, lpx, lpy, lvx, lvy);
+      lpx = l[lo]!;
+      lpy = l[lo + 1]!;
+      lvx = l[lo + 2]!;
+      lvy = l[lo + 3]!;
+      i--;
     }
     l[lo] = lpx;
     l[lo + 1] = lpy;
