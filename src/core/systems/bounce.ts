@@ -401,10 +401,11 @@ export class BouncingBall implements Model {
   /** Whether `free` has more to test than the floor (walls, the ledge). */
   private readonly moreSurfaces: boolean;
   /**
-   * The numbers the sweeps' loops and `free` read, at the S_* indices. A number field that may hold a
-   * small integer (floor = 0) is stored tagged, and V8 converts a tagged number where it is used, so a
-   * loop reading the field once into a local still unboxed it at every use in every step; read from a
-   * Float64Array, the local is an unboxed double.
+   * The numbers the sweeps' loops and `free` read, at the S_* indices. The readonly number fields
+   * above are declared without a value, so (ES2022 class fields) each starts as undefined and V8
+   * stores the number later assigned to it tagged; a loop that read such a field into a local still
+   * unboxed it at every use in every step (the forward floor sweep took 2.4x the plain loop's time).
+   * Read from a Float64Array, the local is an unboxed double.
    */
   private readonly scalars: Float64Array;
 
