@@ -15,7 +15,7 @@ import { residualJvp, residualVjp } from './leastSquares.ts';
 import { Objective } from './objective.ts';
 import type { GradientMethod, Scenario } from './scenario.ts';
 import { scenarioParams, scenarioSystem, validateScenario } from './scenario.ts';
-import { forwardGradient } from './sensitivity.ts';
+import { forwardGradient, forwardGradientInitialState } from './sensitivity.ts';
 import { checkLength, simulate } from './simulate.ts';
 import type { Model, System } from './system.ts';
 
@@ -130,6 +130,13 @@ export class Problem {
   readonly tangentState: Float64Array;
   /** Copy of u for finite differences. */
   readonly fdControls: Float64Array;
+  /**
+   * True when u holds only freed x_0 components (no per-step inputs): forward sensitivities then take
+   * forwardGradientInitialState, a path of their own for this common case (the lecture's), decided here once.
+   */
+  readonly initialStateOnly: boolean;
+  /** Each keyframe's term of phi, scratch of forwardGradientInitialState (summed in keyframe order). */
+  readonly keyframeTerms: Float64Array;
 
   constructor(scenario: Scenario, gradientMethod?: ConcreteGradientMethod) {
     const errors = validateProblem(gradientMethod ? { ...scenario, gradient: gradientMethod } : scenario);
@@ -165,6 +172,8 @@ export class Problem {
     this.adjointState = new Float64Array(nx);
     this.tangentState = new Float64Array(nx);
     this.fdControls = new Float64Array(this.nu);
+    this.initialStateOnly = !this.layout.hasForces;
+    this.keyframeTerms = new Float64Array(this.objective.count);
   }
 
   /**
@@ -209,7 +218,9 @@ export class Problem {
     checkLength('the gradient buffer', grad, this.nu);
     switch (method) {
       case 'forward':
-        return forwardGradient(this, u, grad);
+        return this.initialStateOnly
+          ? forwardGradientInitialState(this, u, grad)
+          : forwardGradient(this, u, grad);
       case 'adjoint':
         return adjointGradient(this, u, grad);
       case 'fd':

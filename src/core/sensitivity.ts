@@ -19,7 +19,7 @@
  * (p.unitInput at offset na - 1 - c).
  */
 import type { Problem } from './problem.ts';
-import { simulate } from './simulate.ts';
+import { checkLength, simulate } from './simulate.ts';
 
 /**
  * Sensitivities of the states x_0..x_last to controls col0 .. col0+ncols-1 (and simulates u), where
@@ -126,6 +126,84 @@ export function forwardGradient(p: Problem, u: Float64Array, grad: Float64Array)
     for (let j = 0; j < na * steps; j++) grad[f0 + j]! += twoLambda * u[f0 + j]!;
   }
   return objective.value(x, u, layout);
+}
+
+/**
+ * forwardGradient for the common case of no per-step inputs among the controls (u = the freed x_0
+ * components only; Problem.initialStateOnly, decided once when the problem is compiled): the same
+ * arithmetic in the same order, bit for bit (tests/unit/coreperfForward.test.ts holds it to the
+ * general path on random scenarios), without what that case never needs. The lecture's iteration is
+ * a 9-step sweep, so the generic glue around the sweeps (a loop per column for dx_0/du, the layout's
+ * getters, a second pass over the keyframes for phi) cost as much as the sweeps themselves.
+ *
+ * Fused: x_0 is written here (start state, then u into its freed components), and each keyframe's
+ * error e = x - x̂ is computed once, for both its gradient 2 w e . (dx/du) and its term w |e|^2 of
+ * phi. The terms are kept per keyframe and summed in keyframe order afterwards, as
+ * Objective.value sums them (the sweep visits keyframes in step order). Allocation-free.
+ */
+export function forwardGradientInitialState(p: Problem, u: Float64Array, grad: Float64Array): number {
+  checkLength('the control vector u', u, p.nu);
+  const { model, objective, x, steps, nu, startState } = p;
+  const nx = model.nx;
+  const vi = model.velocityIndices;
+  // x_0(u): the start state with the freed components from u (u holds only those, from index 0).
+  for (let r = 0; r < nx; r++) x[r] = startState[r]!;
+  for (let j = 0; j < nu; j++) x[vi[j]!] = u[j]!;
+  const zero = p.zeroInput;
+  p.inputs = zero;
+  model.simulateSweep(x, 0, steps, zero, 0, 0);
+  // Columns dx_0/du_j = e_{vi[j]}, one layer of nu columns, and grad = 0.
+  const s = p.forwardLayer();
+  for (let q = 0; q < s.length; q++) s[q] = 0;
+  for (let j = 0; j < nu; j++) {
+    s[nx * j + vi[j]!] = 1;
+    grad[j] = 0;
+  }
+  const { keyframeSteps, stepStart, byStep, weight, stateIndex, target, hasVelocity } = objective;
+  const terms = p.keyframeTerms;
+  let at = 0;
+  for (let q = 0; q < keyframeSteps.length; q++) {
+    const k = keyframeSteps[q]!;
+    for (let j = 0; j < nu; j++) model.tangentSweep(s, nx * j, x, zero, 0, 0, at, k, null, 0);
+    at = k;
+    const o = nx * k;
+    for (let e = stepStart[k]!; e < stepStart[k + 1]!; e++) {
+      // Objective.dotStateGradient and Objective.keyframeTerm of keyframe kf, sharing the errors.
+      const kf = byStep[e]!;
+      const w = weight[kf]!;
+      const w2 = 2 * w;
+      const t = 4 * kf;
+      const i0 = stateIndex[t]!,
+        i1 = stateIndex[t + 1]!,
+        i2 = stateIndex[t + 2]!,
+        i3 = stateIndex[t + 3]!;
+      const e0 = x[o + i0]! - target[t]!;
+      const e1 = x[o + i1]! - target[t + 1]!;
+      let sum = 0;
+      sum += e0 * e0;
+      sum += e1 * e1;
+      let g2 = 0,
+        g3 = 0;
+      if (hasVelocity[kf] === 1) {
+        const e2 = x[o + i2]! - target[t + 2]!;
+        const e3 = x[o + i3]! - target[t + 3]!;
+        sum += e2 * e2;
+        sum += e3 * e3;
+        g2 = w2 * e2;
+        g3 = w2 * e3;
+      }
+      terms[kf] = w * sum;
+      const g0 = w2 * e0,
+        g1 = w2 * e1;
+      for (let j = 0; j < nu; j++) {
+        const c = nx * j;
+        grad[j]! += g0 * s[c + i0]! + g1 * s[c + i1]! + g2 * s[c + i2]! + g3 * s[c + i3]!;
+      }
+    }
+  }
+  let phi = 0;
+  for (let kf = 0; kf < terms.length; kf++) phi += terms[kf]!;
+  return phi;
 }
 
 /** The gradient from full stored sensitivities (as the lecture's table shows it), for checking and display. */

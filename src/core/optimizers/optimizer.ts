@@ -95,6 +95,13 @@ export abstract class Optimizer {
   private bestObjective = Infinity;
   /** Iteration of bestU (-1 until one is kept). */
   private bestIteration = -1;
+  /**
+   * The stop thresholds of this run, computed once from the initial guess (start()), so a step
+   * compares against numbers instead of recomputing them: phi > divergenceLimit is divergence,
+   * |grad| <= gradientLimit a vanished gradient (see the file's comment for their definitions).
+   */
+  private divergenceLimit = Infinity;
+  private gradientLimit = 0;
 
   constructor(problem: Problem, u0: Float64Array, criteria: Partial<StopCriteria> = {}) {
     this.problem = problem;
@@ -118,6 +125,8 @@ export abstract class Optimizer {
     this.gradientNorm = norm2(this.gradient);
     this.initialObjective = this.objective;
     this.initialGradientNorm = this.gradientNorm;
+    this.divergenceLimit = this.criteria.divergenceFactor * Math.max(this.initialObjective, 1);
+    this.gradientLimit = this.criteria.gradientTolerance * Math.max(1, this.initialGradientNorm);
     if (!Number.isFinite(this.objective) || !allFinite(this.gradient)) {
       this.stopReason = 'diverged';
       this.stopDetail =
@@ -189,10 +198,19 @@ export abstract class Optimizer {
     const previousObjective = this.objective;
     const phi = this.update();
     this.iteration++;
-    // One pass for both: the norm is finite exactly when every gradient entry is (a sum of squares
-    // overflowing to Infinity also counts as non-finite, which it is for any practical purpose).
-    const gradientNorm = norm2(gradient);
-    const finite = Number.isFinite(phi) && Number.isFinite(gradientNorm) && allFinite(u);
+    // One pass for the gradient norm and the finiteness of u. The norm is finite exactly when every
+    // gradient entry is (a sum of squares overflowing to Infinity also counts as non-finite, which it
+    // is for any practical purpose); u_j - u_j is +0 for a finite u_j and NaN otherwise, so their sum
+    // is 0 exactly when all of u is finite (allFinite without a branch per entry).
+    let squares = 0;
+    let uCheck = 0;
+    for (let j = 0; j < u.length; j++) {
+      const g = gradient[j]!;
+      squares += g * g;
+      uCheck += u[j]! - u[j]!;
+    }
+    const gradientNorm = Math.sqrt(squares);
+    const finite = Number.isFinite(phi) && Number.isFinite(gradientNorm) && uCheck === 0;
     // Worse than before (or not finite): the previous iterate may be the best so far; keep it.
     if (!(finite && phi < previousObjective) && previousObjective < this.bestObjective) {
       for (let j = 0; j < u.length; j++) {
@@ -212,7 +230,7 @@ export abstract class Optimizer {
     }
     this.objective = phi;
     this.gradientNorm = gradientNorm;
-    if (phi > this.criteria.divergenceFactor * Math.max(this.initialObjective, 1)) {
+    if (phi > this.divergenceLimit) {
       this.restoreBest();
       this.stopReason = 'diverged';
       this.stopDetail = `diverged at iteration ${this.iteration}: the objective grew from ${fmt(this.initialObjective)} to ${fmt(phi)}; kept the best iterate, iteration ${this.bestIteration} (objective ${fmt(this.objective)})`;
@@ -284,7 +302,7 @@ export abstract class Optimizer {
       this.stopDetail = `converged at iteration ${this.iteration}: the goal is met (objective ${fmt(this.objective)})`;
       return true;
     }
-    if (this.gradientNorm <= c.gradientTolerance * Math.max(1, this.initialGradientNorm)) {
+    if (this.gradientNorm <= this.gradientLimit) {
       this.stopReason = 'converged';
       this.stopDetail = this.isCompromise()
         ? `converged at iteration ${this.iteration}${this.compromiseClause()}: the gradient vanished with objective ${fmt(this.objective)}`
