@@ -252,9 +252,17 @@ export class PointMass2D implements Model {
     io: number,
     stride: number,
   ): void {
+    const c = this.drag;
+    // Without drag, a loop of its own in a function of its own: a drag test inside the loop (never
+    // taken) or a second loop sharing these locals doubles its cost here (measured, bench/core.bench.ts),
+    // and this loop is most of the lecture's iteration. Tested first, before the locals below are
+    // loaded for nothing.
+    if (c === 0) {
+      this.simulateSweepNoDrag(x, from, to, inputs, io, stride);
+      return;
+    }
     const dt = this.dt,
       g = this.gravity,
-      c = this.drag,
       wx = this.windX,
       wy = this.windY;
     let o = NX * from;
@@ -263,13 +271,6 @@ export class PointMass2D implements Model {
       vx = x[o + 2]!,
       vy = x[o + 3]!;
     let a = io + stride * from;
-    // Without drag, a loop of its own in a function of its own: a drag test inside the loop (never
-    // taken) or a second loop sharing these locals doubles its cost here (measured, bench/core.bench.ts),
-    // and this loop is most of the lecture's iteration.
-    if (c === 0) {
-      this.simulateSweepNoDrag(x, from, to, inputs, io, stride);
-      return;
-    }
     for (let i = from; i < to; i++) {
       let accX = inputs[a]!;
       let accY = inputs[a + 1]! - g;
@@ -456,20 +457,20 @@ export class PointMass2D implements Model {
     da: Float64Array | null,
     dao: number,
   ): void {
-    const dt = this.dt,
-      c = this.drag,
-      wx = this.windX,
-      wy = this.windY;
-    let dpx = dx[o]!,
-      dpy = dx[o + 1]!,
-      dvx = dx[o + 2]!,
-      dvy = dx[o + 3]!;
+    const c = this.drag;
     if (c === 0 && da === null) {
       // Without drag and input direction the velocity tangent is constant: dp advances by dt dv per
       // step (a loop in a function of its own, as in simulateSweep).
       this.tangentSweepNoDrag(dx, o, from, to);
       return;
     }
+    const dt = this.dt,
+      wx = this.windX,
+      wy = this.windY;
+    let dpx = dx[o]!,
+      dpy = dx[o + 1]!,
+      dvx = dx[o + 2]!,
+      dvy = dx[o + 3]!;
     for (let i = from; i < to; i++) {
       let dAccX = 0,
         dAccY = 0;
