@@ -121,11 +121,21 @@ export function forwardGradient(p: Problem, u: Float64Array, grad: Float64Array)
     const active = layout.hasForces ? f0 + na * k : nu;
     objective.dotStateGradient(grad, s, active, x, k);
   }
+  // phi as Objective.value computes it, the effort's squares summed in its gradient's pass (as in
+  // adjointGradient, adjoint.ts).
+  let phi = 0;
+  for (let k = 0; k < objective.count; k++) phi += objective.keyframeTerm(k, x);
   if (objective.effort > 0) {
     const twoLambda = 2 * objective.effort;
-    for (let j = 0; j < na * steps; j++) grad[f0 + j]! += twoLambda * u[f0 + j]!;
+    let squares = 0;
+    for (let j = 0; j < na * steps; j++) {
+      const a = u[f0 + j]!;
+      grad[f0 + j]! += twoLambda * a;
+      squares += a * a;
+    }
+    phi += objective.effort * squares;
   }
-  return objective.value(x, u, layout);
+  return phi;
 }
 
 /**
