@@ -27,9 +27,18 @@ export class GradientDescent extends Optimizer {
     this.stepSize = options.stepSize;
   }
 
+  /** The base step leaves the copy of u_k and its gradient to update(), which reads them anyway. */
+  protected override readonly copiesPrevious = false;
+
   protected update(): number {
-    const { u, gradient, stepSize } = this;
-    for (let j = 0; j < u.length; j++) u[j]! -= stepSize * gradient[j]!;
+    const { u, gradient, stepSize, previousU, previousGradient } = this;
+    for (let j = 0; j < u.length; j++) {
+      const uj = u[j]!,
+        gj = gradient[j]!;
+      previousU[j] = uj;
+      previousGradient[j] = gj;
+      u[j] = uj - stepSize * gj;
+    }
     return this.evaluate();
   }
 }

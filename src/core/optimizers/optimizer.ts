@@ -88,7 +88,13 @@ export abstract class Optimizer {
   /** u_{k-1}, the iterate before the last update (meaningful once iteration > 0; equal to u after a
    * non-finite step was undone). The app predicts the arc of the step u_{k-1} -> u_k from it. */
   readonly previousU: Float64Array;
-  private readonly previousGradient: Float64Array;
+  protected readonly previousGradient: Float64Array;
+  /**
+   * Whether step() copies u and the gradient into previousU and previousGradient before update().
+   * A method whose update reads both once anyway turns it off and copies them in its own loop
+   * (gradient descent: one pass over u instead of two, for a handful of controls the loop's own cost).
+   */
+  protected readonly copiesPrevious: boolean = true;
   /**
    * The best iterate seen before the current one (lowest phi), kept lazily: it is copied only when
    * an update makes phi worse (the previous iterate may then be the best), so a descending run pays
@@ -195,9 +201,11 @@ export abstract class Optimizer {
     }
     // Index loops: TypedArray.set costs more than the copy itself for a handful of controls.
     const { u, gradient, previousU, previousGradient } = this;
-    for (let j = 0; j < u.length; j++) {
-      previousU[j] = u[j]!;
-      previousGradient[j] = gradient[j]!;
+    if (this.copiesPrevious) {
+      for (let j = 0; j < u.length; j++) {
+        previousU[j] = u[j]!;
+        previousGradient[j] = gradient[j]!;
+      }
     }
     const previousObjective = this.objective;
     const phi = this.update();
