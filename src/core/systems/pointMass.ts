@@ -252,15 +252,25 @@ export class PointMass2D implements Model {
     io: number,
     stride: number,
   ): void {
-    const c = this.drag;
     // Without drag, a loop of its own in a function of its own: a drag test inside the loop (never
     // taken) or a second loop sharing these locals doubles its cost here (measured, bench/core.bench.ts),
-    // and this loop is most of the lecture's iteration. Tested first, before the locals below are
-    // loaded for nothing.
-    if (c === 0) {
-      this.simulateSweepNoDrag(x, from, to, inputs, io, stride);
-      return;
-    }
+    // and this loop is most of the lecture's iteration. The drag loop has a function of its own too, so
+    // this one is a small dispatcher that V8 inlines into the solver's driver (it did not inline the
+    // 366-byte function with both, which cost a call per sweep: 9 steps in the lecture).
+    if (this.drag === 0) this.simulateSweepNoDrag(x, from, to, inputs, io, stride);
+    else this.simulateSweepDrag(x, from, to, inputs, io, stride);
+  }
+
+  /** simulateSweep with drag (c > 0). */
+  private simulateSweepDrag(
+    x: Float64Array,
+    from: number,
+    to: number,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+  ): void {
+    const c = this.drag;
     const dt = this.dt,
       g = this.gravity,
       wx = this.windX,
@@ -457,13 +467,23 @@ export class PointMass2D implements Model {
     da: Float64Array | null,
     dao: number,
   ): void {
+    // Without drag and input direction the velocity tangent is constant: dp advances by dt dv per
+    // step. Each case in a function of its own, as in simulateSweep.
+    if (this.drag === 0 && da === null) this.tangentSweepNoDrag(dx, o, from, to);
+    else this.tangentSweepGeneral(dx, o, x, from, to, da, dao);
+  }
+
+  /** tangentSweep with drag or an input direction (the general case). */
+  private tangentSweepGeneral(
+    dx: Float64Array,
+    o: number,
+    x: Float64Array,
+    from: number,
+    to: number,
+    da: Float64Array | null,
+    dao: number,
+  ): void {
     const c = this.drag;
-    if (c === 0 && da === null) {
-      // Without drag and input direction the velocity tangent is constant: dp advances by dt dv per
-      // step (a loop in a function of its own, as in simulateSweep).
-      this.tangentSweepNoDrag(dx, o, from, to);
-      return;
-    }
     const dt = this.dt,
       wx = this.windX,
       wy = this.windY;
