@@ -1,10 +1,15 @@
 /**
  * Benchmark of the numeric core (`npm run bench`). Prints figures, asserts nothing.
  *
- * 1. Issue 2: the lecture example, gradient-descent iterations per second (simulate + forward
- *    sensitivities + gradient + update) through the project's optimizer step (GradientDescent with
- *    stop criteria that never fire), beside a plain hand-written loop over Float64Arrays doing the
- *    same arithmetic. Goal: the project at least half the plain loop's rate.
+ * 1. Issue 2, raised by issue 9 §5: the lecture example, gradient-descent iterations per second
+ *    (simulate + forward sensitivities + gradient + update) through the project's optimizer step
+ *    (GradientDescent with stop criteria that never fire), beside a plain hand-written loop over
+ *    Float64Arrays doing the same arithmetic. Goal: the project at least 0.7 of the plain loop's rate.
+ *    The project does a little more per iteration than the loop, on purpose, and the figure includes
+ *    it: the stop checks (|grad| with its square root, the finiteness of phi, the gradient and u, the
+ *    divergence and convergence thresholds), the history the app reads (u_{k-1} and its gradient, the
+ *    best iterate when phi rises) and the keyframe weight w. The plain loop is left as it was
+ *    (issue 2's baseline), so the figure stays comparable with earlier runs.
  * 2. Issue 4: nanoseconds per timestep of one value+gradient for N = 10 .. 1e5, by forward
  *    sensitivities, the adjoint and central finite differences, without and with drag, beside a plain
  *    hand-written adjoint loop; also the adjoint with per-step forces ('both' controls). Goals: the
