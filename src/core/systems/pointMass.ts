@@ -371,6 +371,21 @@ export class PointMass2D implements Model {
     from: number,
     to: number,
   ): void {
+    // Each case in a function of its own, this one a small dispatcher (see simulateSweep).
+    if (this.drag === 0) this.adjointSweepNoDrag(l, lo, outA, oa, from, to);
+    else this.adjointSweepDrag(l, lo, outA, oa, x, from, to);
+  }
+
+  /** adjointSweep with drag (c > 0). */
+  private adjointSweepDrag(
+    l: Float64Array,
+    lo: number,
+    outA: Float64Array | null,
+    oa: number,
+    x: Float64Array,
+    from: number,
+    to: number,
+  ): void {
     const dt = this.dt,
       c = this.drag,
       wx = this.windX,
@@ -382,11 +397,6 @@ export class PointMass2D implements Model {
     // Position adjoints are constant along the sweep: (dS/dx)^T leaves them unchanged.
     const dpx = dt * lpx,
       dpy = dt * lpy;
-    if (c === 0) {
-      // Without drag a loop in a function of its own (see simulateSweep).
-      this.adjointSweepNoDrag(l, lo, outA, oa, from, to, dpx, dpy);
-      return;
-    }
     for (let i = to - 1; i >= from; i--) {
       if (outA !== null) {
         outA[oa + NA * i] = dt * lvx;
@@ -415,8 +425,8 @@ export class PointMass2D implements Model {
   }
 
   /**
-   * adjointSweep without drag: lv <- lv + dt lp per step backwards (dpx, dpy = dt lp), writing
-   * (dS/da_i)^T l_{i+1} = dt lv_{i+1} into outA when given.
+   * adjointSweep without drag: lv <- lv + dt lp per step backwards (the position adjoints lp are
+   * constant), writing (dS/da_i)^T l_{i+1} = dt lv_{i+1} into outA when given.
    */
   private adjointSweepNoDrag(
     l: Float64Array,
@@ -425,10 +435,10 @@ export class PointMass2D implements Model {
     oa: number,
     from: number,
     to: number,
-    dpx: number,
-    dpy: number,
   ): void {
     const dt = this.dt;
+    const dpx = dt * l[lo]!,
+      dpy = dt * l[lo + 1]!;
     let lvx = l[lo + 2]!,
       lvy = l[lo + 3]!;
     if (outA !== null) {
