@@ -15,7 +15,7 @@
  * grad phi = 2 J^T r, so the two are one computation.
  */
 import type { Problem } from './problem.ts';
-import { simulate } from './simulate.ts';
+import { checkLength, simulate } from './simulate.ts';
 
 /**
  * The backward sweep at the trajectory in p.x, from x_N down to x_0: seeds the adjoint l with the
@@ -78,5 +78,46 @@ export function adjointGradient(p: Problem, u: Float64Array, grad: Float64Array)
     }
     phi += objective.effort * squares;
   }
+  return phi;
+}
+
+/**
+ * adjointGradient for controls that are only freed x_0 components (Problem.initialStateOnly, as
+ * forwardGradientInitialState in sensitivity.ts): the same arithmetic in the same order, bit for bit
+ * (tests/unit/coreperfPaths.test.ts), with x_0 written here, the seeds added here and no force
+ * output, so a short run (the lecture's 9 steps) does not pay the generic glue of the layout. Allocation-free.
+ */
+export function adjointGradientInitialState(p: Problem, u: Float64Array, grad: Float64Array): number {
+  checkLength('the control vector u', u, p.nu);
+  const { model, objective, x, steps, nu, startState } = p;
+  const nx = model.nx;
+  const vi = model.velocityIndices;
+  for (let r = 0; r < nx; r++) x[r] = startState[r]!;
+  for (let j = 0; j < nu; j++) x[vi[j]!] = u[j]!;
+  const zero = p.zeroInput;
+  p.inputs = zero;
+  model.simulateSweep(x, 0, steps, zero, 0, 0);
+  // backwardSweep(p, null, null): l_N = dphi/dx_N, then model sweeps between the keyframe steps.
+  const l = p.adjointState;
+  for (let r = 0; r < nx; r++) l[r] = 0;
+  objective.addStateGradient(l, 0, x, steps);
+  const f0 = p.layout.forceOffset;
+  const kSteps = objective.keyframeSteps;
+  let to = steps;
+  for (let q = kSteps.length - 1; q >= 0; q--) {
+    const s = kSteps[q]!;
+    if (s >= to) continue;
+    model.adjointSweep(l, 0, null, f0, x, zero, 0, 0, s, to);
+    objective.addStateGradient(l, 0, x, s);
+    to = s;
+  }
+  if (to > 0) model.adjointSweep(l, 0, null, f0, x, zero, 0, 0, 0, to);
+  // dphi/du_j = (dx_0/du)^T l_0: the adjoint of x_0's freed component j (added to a zeroed gradient).
+  for (let j = 0; j < nu; j++) {
+    grad[j] = 0;
+    grad[j]! += l[vi[j]!]!;
+  }
+  let phi = 0;
+  for (let k = 0; k < objective.count; k++) phi += objective.keyframeTerm(k, x);
   return phi;
 }

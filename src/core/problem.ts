@@ -8,7 +8,7 @@
  *
  * A Problem is not safe to use from two callers at once (it owns one trajectory buffer).
  */
-import { adjointGradient } from './adjoint.ts';
+import { adjointGradient, adjointGradientInitialState } from './adjoint.ts';
 import { ControlLayout } from './controls.ts';
 import { finiteDifferenceGradient } from './finiteDifference.ts';
 import { residualJvp, residualVjp } from './leastSquares.ts';
@@ -131,8 +131,9 @@ export class Problem {
   /** Copy of u for finite differences. */
   readonly fdControls: Float64Array;
   /**
-   * True when u holds only freed x_0 components (no per-step inputs): forward sensitivities then take
-   * forwardGradientInitialState, a path of their own for this common case (the lecture's), decided here once.
+   * True when u holds only freed x_0 components (no per-step inputs): forward sensitivities and the
+   * adjoint then take forwardGradientInitialState and adjointGradientInitialState, paths of their own
+   * for this common case (the lecture's), decided here once.
    */
   readonly initialStateOnly: boolean;
   /** Each keyframe's term of phi, scratch of forwardGradientInitialState (summed in keyframe order). */
@@ -222,7 +223,9 @@ export class Problem {
           ? forwardGradientInitialState(this, u, grad)
           : forwardGradient(this, u, grad);
       case 'adjoint':
-        return adjointGradient(this, u, grad);
+        return this.initialStateOnly
+          ? adjointGradientInitialState(this, u, grad)
+          : adjointGradient(this, u, grad);
       case 'fd':
         return finiteDifferenceGradient(this, u, grad);
     }

@@ -1,7 +1,7 @@
 // The specialised paths of the core's speed work (issue 9 §5, issue 11 benchmark) give bit-identical
 // results to the general paths, on random scenarios (fast-check):
-// - forwardGradientInitialState (Problem.initialStateOnly: u holds only x_0 components) against the
-//   general forwardGradient and Objective.value, for the point mass with and without drag, the
+// - forwardGradientInitialState and adjointGradientInitialState (Problem.initialStateOnly: u holds
+//   only x_0 components) against the general forwardGradient, adjointGradient and Objective.value, for the point mass with and without drag, the
 //   bouncing ball and the rope, with keyframes in any order, repeated steps and target velocities;
 // - phi of the adjoint and forward gradients (the effort's squares summed in the gradient's pass)
 //   against Objective.value, in every control mode;
@@ -13,6 +13,8 @@ import { describe, expect, test } from 'vitest';
 import {
   GradientDescent,
   Problem,
+  adjointGradient,
+  adjointGradientInitialState,
   bankShotScenario,
   forwardGradient,
   forwardGradientInitialState,
@@ -77,8 +79,8 @@ function sameBits(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
   return true;
 }
 
-/** The special forward path against the general one: phi, gradient and the trajectory left in x. */
-function expectForwardPathsEqual(p: Problem, u: Float64Array): void {
+/** The special paths against the general ones: phi, gradient, the trajectory left in x, l_0. */
+function expectSpecialPathsEqual(p: Problem, u: Float64Array): void {
   expect(p.initialStateOnly).toBe(true);
   const gSpecial = new Float64Array(p.nu);
   const gGeneral = new Float64Array(p.nu);
@@ -93,15 +95,28 @@ function expectForwardPathsEqual(p: Problem, u: Float64Array): void {
   const gProblem = new Float64Array(p.nu);
   expect(Object.is(p.valueAndGradient(u, gProblem, 'forward'), phiGeneral)).toBe(true);
   expect(sameBits(gProblem, gGeneral)).toBe(true);
+  // The adjoint's path of its own against the general adjoint, likewise.
+  const aSpecial = new Float64Array(p.nu);
+  const aGeneral = new Float64Array(p.nu);
+  const phiAdjointSpecial = adjointGradientInitialState(p, u, aSpecial);
+  const lSpecial = Float64Array.from(p.adjointState);
+  const phiAdjointGeneral = adjointGradient(p, u, aGeneral);
+  expect(Object.is(phiAdjointSpecial, phiAdjointGeneral)).toBe(true);
+  expect(Object.is(phiAdjointSpecial, phiGeneral)).toBe(true);
+  expect(sameBits(aSpecial, aGeneral)).toBe(true);
+  expect(sameBits(lSpecial, p.adjointState)).toBe(true);
+  expect(sameBits(xSpecial, p.x)).toBe(true);
+  expect(Object.is(p.valueAndGradient(u, gProblem, 'adjoint'), phiAdjointGeneral)).toBe(true);
+  expect(sameBits(gProblem, aGeneral)).toBe(true);
 }
 
-describe('forwardGradientInitialState is the general forward gradient, bit for bit', () => {
+describe('forward/adjointGradientInitialState are the general forward and adjoint gradients, bit for bit', () => {
   for (const withDrag of [false, true]) {
     test(`point mass ${withDrag ? 'with' : 'without'} drag, random scenarios`, () => {
       fc.assert(
         fc.property(pointMassArb(['initial-velocity'], withDrag), offsetArb, (s, offset) => {
           const p = new Problem(s);
-          expectForwardPathsEqual(p, controlsOf(p, offset));
+          expectSpecialPathsEqual(p, controlsOf(p, offset));
         }),
         { numRuns: 150 },
       );
@@ -115,7 +130,7 @@ describe('forwardGradientInitialState is the general forward gradient, bit for b
     expect(phi).toBeCloseTo(100.84, 10);
     expect(g[0]).toBeCloseTo(-126, 10);
     expect(g[1]).toBeCloseTo(129.6, 10);
-    expectForwardPathsEqual(p, p.initialControls());
+    expectSpecialPathsEqual(p, p.initialControls());
   });
 
   test('the bouncing ball (bank shot, initial velocity), random launches', () => {
@@ -127,7 +142,7 @@ describe('forwardGradientInitialState is the general forward gradient, bit for b
     fc.assert(
       fc.property(offsetArb, (offset) => {
         const p = new Problem(base);
-        expectForwardPathsEqual(p, controlsOf(p, offset));
+        expectSpecialPathsEqual(p, controlsOf(p, offset));
       }),
       { numRuns: 60 },
     );
@@ -161,7 +176,7 @@ describe('forwardGradientInitialState is the general forward gradient, bit for b
     fc.assert(
       fc.property(offsetArb, (offset) => {
         const p = new Problem(s.scenario);
-        expectForwardPathsEqual(
+        expectSpecialPathsEqual(
           p,
           controlsOf(
             p,
