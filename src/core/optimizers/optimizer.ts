@@ -66,13 +66,17 @@ export abstract class Optimizer {
   readonly u: Float64Array;
   /** dphi/du at u. */
   readonly gradient: Float64Array;
-  objective: number;
-  gradientNorm: number;
+  // Number fields written every iteration start as numbers, not undefined: a class field declared
+  // without a value is defined as undefined first (ES2022 semantics), which gives V8 a tagged field,
+  // and then every store of a double allocates a heap number (one per iteration, measured: a
+  // scavenge every 35 ms in the lecture's loop). Started at 0 the field holds doubles in place.
+  objective = 0;
+  gradientNorm = 0;
   /** Number of updates made so far (0 = the initial guess). */
   iteration = 0;
   /** Objective and gradient norm of the initial guess. */
-  initialObjective: number;
-  initialGradientNorm: number;
+  initialObjective = 0;
+  initialGradientNorm = 0;
   /** Why the run ended, or null while it can go on. */
   stopReason: StopReason | null = null;
   /** A sentence on why it stopped, for people. */
@@ -84,7 +88,13 @@ export abstract class Optimizer {
   /** u_{k-1}, the iterate before the last update (meaningful once iteration > 0; equal to u after a
    * non-finite step was undone). The app predicts the arc of the step u_{k-1} -> u_k from it. */
   readonly previousU: Float64Array;
-  private readonly previousGradient: Float64Array;
+  protected readonly previousGradient: Float64Array;
+  /**
+   * Whether step() copies u and the gradient into previousU and previousGradient before update().
+   * A method whose update reads both once anyway turns it off and copies them in its own loop
+   * (gradient descent: one pass over u instead of two, for a handful of controls the loop's own cost).
+   */
+  protected readonly copiesPrevious: boolean = true;
   /**
    * The best iterate seen before the current one (lowest phi), kept lazily: it is copied only when
    * an update makes phi worse (the previous iterate may then be the best), so a descending run pays
@@ -95,6 +105,13 @@ export abstract class Optimizer {
   private bestObjective = Infinity;
   /** Iteration of bestU (-1 until one is kept). */
   private bestIteration = -1;
+  /**
+   * The stop thresholds of this run, computed once from the initial guess (start()), so a step
+   * compares against numbers instead of recomputing them: phi > divergenceLimit is divergence,
+   * |grad| <= gradientLimit a vanished gradient (see the file's comment for their definitions).
+   */
+  private divergenceLimit = Infinity;
+  private gradientLimit = 0;
 
   constructor(problem: Problem, u0: Float64Array, criteria: Partial<StopCriteria> = {}) {
     this.problem = problem;
@@ -118,6 +135,8 @@ export abstract class Optimizer {
     this.gradientNorm = norm2(this.gradient);
     this.initialObjective = this.objective;
     this.initialGradientNorm = this.gradientNorm;
+    this.divergenceLimit = this.criteria.divergenceFactor * Math.max(this.initialObjective, 1);
+    this.gradientLimit = this.criteria.gradientTolerance * Math.max(1, this.initialGradientNorm);
     if (!Number.isFinite(this.objective) || !allFinite(this.gradient)) {
       this.stopReason = 'diverged';
       this.stopDetail =
@@ -182,17 +201,28 @@ export abstract class Optimizer {
     }
     // Index loops: TypedArray.set costs more than the copy itself for a handful of controls.
     const { u, gradient, previousU, previousGradient } = this;
-    for (let j = 0; j < u.length; j++) {
-      previousU[j] = u[j]!;
-      previousGradient[j] = gradient[j]!;
+    if (this.copiesPrevious) {
+      for (let j = 0; j < u.length; j++) {
+        previousU[j] = u[j]!;
+        previousGradient[j] = gradient[j]!;
+      }
     }
     const previousObjective = this.objective;
     const phi = this.update();
     this.iteration++;
-    // One pass for both: the norm is finite exactly when every gradient entry is (a sum of squares
-    // overflowing to Infinity also counts as non-finite, which it is for any practical purpose).
-    const gradientNorm = norm2(gradient);
-    const finite = Number.isFinite(phi) && Number.isFinite(gradientNorm) && allFinite(u);
+    // One pass for the gradient norm and the finiteness of u. The norm is finite exactly when every
+    // gradient entry is (a sum of squares overflowing to Infinity also counts as non-finite, which it
+    // is for any practical purpose); u_j - u_j is +0 for a finite u_j and NaN otherwise, so their sum
+    // is 0 exactly when all of u is finite (allFinite without a branch per entry).
+    let squares = 0;
+    let uCheck = 0;
+    for (let j = 0; j < u.length; j++) {
+      const g = gradient[j]!;
+      squares += g * g;
+      uCheck += u[j]! - u[j]!;
+    }
+    const gradientNorm = Math.sqrt(squares);
+    const finite = Number.isFinite(phi) && Number.isFinite(gradientNorm) && uCheck === 0;
     // Worse than before (or not finite): the previous iterate may be the best so far; keep it.
     if (!(finite && phi < previousObjective) && previousObjective < this.bestObjective) {
       for (let j = 0; j < u.length; j++) {
@@ -212,7 +242,7 @@ export abstract class Optimizer {
     }
     this.objective = phi;
     this.gradientNorm = gradientNorm;
-    if (phi > this.criteria.divergenceFactor * Math.max(this.initialObjective, 1)) {
+    if (phi > this.divergenceLimit) {
       this.restoreBest();
       this.stopReason = 'diverged';
       this.stopDetail = `diverged at iteration ${this.iteration}: the objective grew from ${fmt(this.initialObjective)} to ${fmt(phi)}; kept the best iterate, iteration ${this.bestIteration} (objective ${fmt(this.objective)})`;
@@ -284,7 +314,7 @@ export abstract class Optimizer {
       this.stopDetail = `converged at iteration ${this.iteration}: the goal is met (objective ${fmt(this.objective)})`;
       return true;
     }
-    if (this.gradientNorm <= c.gradientTolerance * Math.max(1, this.initialGradientNorm)) {
+    if (this.gradientNorm <= this.gradientLimit) {
       this.stopReason = 'converged';
       this.stopDetail = this.isCompromise()
         ? `converged at iteration ${this.iteration}${this.compromiseClause()}: the gradient vanished with objective ${fmt(this.objective)}`

@@ -252,9 +252,27 @@ export class PointMass2D implements Model {
     io: number,
     stride: number,
   ): void {
+    // Without drag, a loop of its own in a function of its own: a drag test inside the loop (never
+    // taken) or a second loop sharing these locals doubles its cost here (measured, bench/core.bench.ts),
+    // and this loop is most of the lecture's iteration. The drag loop has a function of its own too, so
+    // this one is a small dispatcher that V8 inlines into the solver's driver (it did not inline the
+    // 366-byte function with both, which cost a call per sweep: 9 steps in the lecture).
+    if (this.drag === 0) this.simulateSweepNoDrag(x, from, to, inputs, io, stride);
+    else this.simulateSweepDrag(x, from, to, inputs, io, stride);
+  }
+
+  /** simulateSweep with drag (c > 0). */
+  private simulateSweepDrag(
+    x: Float64Array,
+    from: number,
+    to: number,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+  ): void {
+    const c = this.drag;
     const dt = this.dt,
       g = this.gravity,
-      c = this.drag,
       wx = this.windX,
       wy = this.windY;
     let o = NX * from;
@@ -263,13 +281,6 @@ export class PointMass2D implements Model {
       vx = x[o + 2]!,
       vy = x[o + 3]!;
     let a = io + stride * from;
-    // Without drag, a loop of its own in a function of its own: a drag test inside the loop (never
-    // taken) or a second loop sharing these locals doubles its cost here (measured, bench/core.bench.ts),
-    // and this loop is most of the lecture's iteration.
-    if (c === 0) {
-      this.simulateSweepNoDrag(x, from, to, inputs, io, stride);
-      return;
-    }
     for (let i = from; i < to; i++) {
       let accX = inputs[a]!;
       let accY = inputs[a + 1]! - g;
@@ -360,6 +371,21 @@ export class PointMass2D implements Model {
     from: number,
     to: number,
   ): void {
+    // Each case in a function of its own, this one a small dispatcher (see simulateSweep).
+    if (this.drag === 0) this.adjointSweepNoDrag(l, lo, outA, oa, from, to);
+    else this.adjointSweepDrag(l, lo, outA, oa, x, from, to);
+  }
+
+  /** adjointSweep with drag (c > 0). */
+  private adjointSweepDrag(
+    l: Float64Array,
+    lo: number,
+    outA: Float64Array | null,
+    oa: number,
+    x: Float64Array,
+    from: number,
+    to: number,
+  ): void {
     const dt = this.dt,
       c = this.drag,
       wx = this.windX,
@@ -371,11 +397,6 @@ export class PointMass2D implements Model {
     // Position adjoints are constant along the sweep: (dS/dx)^T leaves them unchanged.
     const dpx = dt * lpx,
       dpy = dt * lpy;
-    if (c === 0) {
-      // Without drag a loop in a function of its own (see simulateSweep).
-      this.adjointSweepNoDrag(l, lo, outA, oa, from, to, dpx, dpy);
-      return;
-    }
     for (let i = to - 1; i >= from; i--) {
       if (outA !== null) {
         outA[oa + NA * i] = dt * lvx;
@@ -404,8 +425,8 @@ export class PointMass2D implements Model {
   }
 
   /**
-   * adjointSweep without drag: lv <- lv + dt lp per step backwards (dpx, dpy = dt lp), writing
-   * (dS/da_i)^T l_{i+1} = dt lv_{i+1} into outA when given.
+   * adjointSweep without drag: lv <- lv + dt lp per step backwards (the position adjoints lp are
+   * constant), writing (dS/da_i)^T l_{i+1} = dt lv_{i+1} into outA when given.
    */
   private adjointSweepNoDrag(
     l: Float64Array,
@@ -414,10 +435,10 @@ export class PointMass2D implements Model {
     oa: number,
     from: number,
     to: number,
-    dpx: number,
-    dpy: number,
   ): void {
     const dt = this.dt;
+    const dpx = dt * l[lo]!,
+      dpy = dt * l[lo + 1]!;
     let lvx = l[lo + 2]!,
       lvy = l[lo + 3]!;
     if (outA !== null) {
@@ -456,20 +477,30 @@ export class PointMass2D implements Model {
     da: Float64Array | null,
     dao: number,
   ): void {
+    // Without drag and input direction the velocity tangent is constant: dp advances by dt dv per
+    // step. Each case in a function of its own, as in simulateSweep.
+    if (this.drag === 0 && da === null) this.tangentSweepNoDrag(dx, o, from, to);
+    else this.tangentSweepGeneral(dx, o, x, from, to, da, dao);
+  }
+
+  /** tangentSweep with drag or an input direction (the general case). */
+  private tangentSweepGeneral(
+    dx: Float64Array,
+    o: number,
+    x: Float64Array,
+    from: number,
+    to: number,
+    da: Float64Array | null,
+    dao: number,
+  ): void {
+    const c = this.drag;
     const dt = this.dt,
-      c = this.drag,
       wx = this.windX,
       wy = this.windY;
     let dpx = dx[o]!,
       dpy = dx[o + 1]!,
       dvx = dx[o + 2]!,
       dvy = dx[o + 3]!;
-    if (c === 0 && da === null) {
-      // Without drag and input direction the velocity tangent is constant: dp advances by dt dv per
-      // step (a loop in a function of its own, as in simulateSweep).
-      this.tangentSweepNoDrag(dx, o, from, to);
-      return;
-    }
     for (let i = from; i < to; i++) {
       let dAccX = 0,
         dAccY = 0;
