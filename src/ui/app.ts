@@ -26,6 +26,7 @@ import { RunController } from './runController.ts';
 import { ScenarioEditor } from './scenarioEditor.ts';
 import type { SolverClient } from './solverClient.ts';
 import {
+  CONVERGENCE_DRAG_INTERVAL_MS,
   CONVERGENCE_INTERVAL_MS,
   LANDSCAPE_DRAW_INTERVAL_MS,
   LAB_DRAW_INTERVAL_MS,
@@ -558,6 +559,7 @@ export class App {
     const frames = this.runs.takeFrames(now);
 
     const d = s.dirty;
+    const mainPlotlyCalls = this.mainChart.plotlyCalls;
     // Null while the chart library loads: the chart stays marked dirty and draws once it is there.
     const chartDraw = d.chart || this.mainChart.owesDraw ? this.mainChart.draw(now) : undefined;
     if (chartDraw)
@@ -572,8 +574,13 @@ export class App {
           this.showNotice(`The chart could not be drawn: ${e instanceof Error ? e.message : String(e)}`);
         });
     if (this.mainChart.owesDraw) this.clock.request();
-    // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough.
-    const convergenceDue = now - this.lastConvergenceDraw >= CONVERGENCE_INTERVAL_MS;
+    // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough,
+    // less during a drag, and never in the same frame as a real Plotly call of the main chart (a view
+    // change, the sync after a drag): the two together made the drag's one task over 50 ms.
+    const convergenceInterval =
+      s.draggingKeyframe !== null ? CONVERGENCE_DRAG_INTERVAL_MS : CONVERGENCE_INTERVAL_MS;
+    const convergenceDue =
+      now - this.lastConvergenceDraw >= convergenceInterval && this.mainChart.plotlyCalls === mainPlotlyCalls;
     if (d.convergence && convergenceDue && !this.convergence.busy) {
       if (this.convergence.draw(s.history, s.convergenceScope)) {
         this.lastConvergenceDraw = now;

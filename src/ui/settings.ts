@@ -86,6 +86,13 @@ export const RUN_PROGRESS_WAIT_MS = 50;
 /** Least time between two redraws of the convergence chart in ms (a Plotly call costs ~7 ms here). */
 export const CONVERGENCE_INTERVAL_MS = 200;
 
+/**
+ * The same while a target is dragged, in ms: every drag move starts a run, so each redraw is a full
+ * Plotly.react of a new series with both axes fitted afresh (~15 ms of CPU here, the largest part of
+ * the drag's heaviest frames), and its curves only last until the next move anyway.
+ */
+export const CONVERGENCE_DRAG_INTERVAL_MS = 1000;
+
 /** Least time between URL hash updates in ms while dragging (history.replaceState is not free). */
 export const URL_UPDATE_MS = 300;
 
