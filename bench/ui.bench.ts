@@ -4,7 +4,8 @@
 //   2. the load: navigation -> first chart drawn and -> first worker frame, at 1x and 4x CPU throttle
 //      (CDP Emulation.setCPUThrottlingRate), median of 5 loads each;
 //   3. a 3 s drag of the lecture's target at 120 pointer moves/s (a mouse's rate) at full speed:
-//      main-thread work per drawn frame, frames drawn per second while the arc moves, long tasks;
+//      main-thread work per drawn frame, frames drawn per second while the arc moves (and per display
+//      frame), long tasks;
 //   4. jumps of the target (one move, then hold): move -> arc on target latency, in ms and display frames;
 //   5. the drag storm: 250 and 1,000 pointer moves/s for 3 s each: frames drawn per second, long tasks.
 // The drag and storm figures are noisy on a shared machine, so each is measured REPEATS times (env
@@ -44,6 +45,12 @@ const load = (): string => loadavg()[0]!.toFixed(1);
 function overRepeats(values: readonly number[], digits = 1): string {
   return `${fmt(median(values), digits)} (${fmt(Math.min(...values), digits)}-${fmt(Math.max(...values), digits)})`;
 }
+
+/**
+ * Drawn frames per display frame: a headless display runs at ~54-57 Hz, so "55 drawn per second" means
+ * essentially every display frame; this share says so whatever the display's rate (1 at best).
+ */
+const drawnShare = (x: { w: Window }): number => x.w.drawnFps / x.w.displayFps;
 
 /** One measured drag: pointer moves at `rate` per second for `ms` from the grabbed target. */
 async function measuredDrag(
@@ -142,7 +149,7 @@ async function dragFigures(page: Page): Promise<void> {
     `  main-thread work per drawn frame  median ${overRepeats(work)} ms   p95 ${overRepeats(runs.map((x) => quantile(x.w.frameWork, 0.95)))} ms   max ${overRepeats(runs.map((x) => Math.max(...x.w.frameWork)))} ms   (goal: median <= 8)`,
   );
   console.log(
-    `  frames drawn per second           ${overRepeats(runs.map((x) => x.w.drawnFps))}   (display ${overRepeats(runs.map((x) => x.w.displayFps))}; goal >= 55 while the arc moves)`,
+    `  frames drawn per second           ${overRepeats(runs.map((x) => x.w.drawnFps))}   (display ${overRepeats(runs.map((x) => x.w.displayFps))}; drawn/display ${overRepeats(runs.map(drawnShare), 2)}; goal >= 55 while the arc moves)`,
   );
   console.log(
     `  worker iterations per second      median ${overRepeats(
@@ -196,7 +203,7 @@ async function stormFigures(page: Page): Promise<void> {
     const runs: Awaited<ReturnType<typeof measuredDrag>>[] = [];
     for (let r = 0; r < REPEATS; r++) runs.push(await measuredDrag(page, rate, 3000));
     console.log(
-      `Drag storm ${rate} moves/s, 3 s, median over ${REPEATS} (range), load ${runs.map((x) => x.load).join(', ')}: frames drawn per second ${overRepeats(runs.map((x) => x.w.drawnFps))} (display ${overRepeats(runs.map((x) => x.w.displayFps))}; goal >= ${rate === 1000 ? 30 : 55})   work per drawn frame median ${overRepeats(runs.map((x) => median(x.w.frameWork)))} ms   tasks over 50 ms ${overRepeats(
+      `Drag storm ${rate} moves/s, 3 s, median over ${REPEATS} (range), load ${runs.map((x) => x.load).join(', ')}: frames drawn per second ${overRepeats(runs.map((x) => x.w.drawnFps))} (display ${overRepeats(runs.map((x) => x.w.displayFps))}; drawn/display ${overRepeats(runs.map(drawnShare), 2)}; goal >= ${rate === 1000 ? 30 : 55})   work per drawn frame median ${overRepeats(runs.map((x) => median(x.w.frameWork)))} ms   tasks over 50 ms ${overRepeats(
         runs.map((x) => x.w.longTasks.length),
         0,
       )}, longest ${overRepeats(
