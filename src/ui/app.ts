@@ -576,7 +576,8 @@ export class App {
     if (this.mainChart.owesDraw) this.clock.request();
     // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough,
     // less during a drag, and never in the same frame as a real Plotly call of the main chart (a view
-    // change, the sync after a drag): the two together made the drag's one task over 50 ms.
+    // change, the sync after a drag): its full redraw was the largest part of the drag's heaviest
+    // frames (bench/ui-profile.bench.ts; settings.ts CONVERGENCE_DRAG_INTERVAL_MS).
     const convergenceInterval =
       s.draggingKeyframe !== null ? CONVERGENCE_DRAG_INTERVAL_MS : CONVERGENCE_INTERVAL_MS;
     const convergenceDue =
