@@ -70,6 +70,14 @@ function byId<T extends HTMLElement = HTMLElement>(id: string): T {
 export interface DebugHook {
   state(): {
     runId: number;
+    /** The run of the shown frame (null before one): below runId while a superseded run's frame is shown. */
+    frameRunId: number | null;
+    /**
+     * Whether the shown frame is the current run's. While it is not (a retarget's superseded run,
+     * drawn until the new run has a frame), `stop` is null and the numbers are for the targets that run
+     * had: a test that waits for a result waits for `current` too.
+     */
+    current: boolean;
     iteration: number | null;
     objective: number | null;
     controls: number[];
@@ -498,8 +506,11 @@ export class App {
         if (f)
           for (let i = 0, n1 = stateCount(f.trajectory, f.layout); i < n1; i++)
             arc.push([bodyX(f.trajectory, f.layout, 0, i), bodyY(f.trajectory, f.layout, 0, i)]);
+        const current = f !== null && !store.frameSuperseded;
         return {
           runId: store.runId,
+          frameRunId: f ? f.runId : null,
+          current,
           iteration: f ? f.iteration : null,
           objective: f ? f.objective : null,
           controls: f ? Array.from(f.controls) : [],
@@ -516,9 +527,9 @@ export class App {
           playing: store.playing,
           speed: store.speed,
           workerPlaying: f ? f.playing : null,
-          stop: f ? f.stop : null,
+          stop: f && current ? f.stop : null,
           stopDetail: f ? f.stopDetail : '',
-          compromise: f ? f.compromise : null,
+          compromise: f && current ? f.compromise : null,
           scenario: cloneScenario(store.scenario),
           workersStarted: this.runs.solver.started,
           workerStatus: store.workerStatus?.text ?? '',

@@ -270,6 +270,16 @@ export class AppStore {
     return this.recall?.frame ?? this.frame;
   }
 
+  /**
+   * Whether the live frame belongs to an older run than the newest one asked for: a retarget's
+   * superseded run (drawn until the new run has a frame, runController.ts `drawable`) or a run not
+   * answered yet. Its arc is drawn, but its stop reason and keyframe misses are for the targets that
+   * run had, so the views do not claim them (the status says the run follows, the misses wait).
+   */
+  get frameSuperseded(): boolean {
+    return this.recall === null && this.frame !== null && this.frame.runId < this.runId;
+  }
+
   /** The ghost arcs to draw: none while an earlier iterate is shown (they belong to the live run). */
   get shownGhosts(): Float64Array[] {
     return this.recall ? [] : this.ghosts;

@@ -23,6 +23,16 @@ const RAF_DRAG = `
   document.addEventListener('pointerdown', (e) => { window.__pointerId = e.pointerId; }, true);
   requestAnimationFrame(function tick() {
     const d = window.__drag;
+    if (d && d.sent > 0 && d.drawn1 === null) {
+      // What the last render left: a superseded run's frame (drawn until the new run has one) must
+      // not have its stop claimed for the moved target.
+      const s = window.__stc.state();
+      const status = document.querySelector('[data-testid="readout-stop"]').textContent;
+      if (s.frameRunId !== null && s.frameRunId < s.runId) {
+        d.superseded++;
+        if (s.current || s.stop !== null || /Stopped|converged/.test(status)) d.claimed++;
+      }
+    }
     if (d && d.sent < d.moves) {
       if (d.sent === 0) d.drawn0 = window.__stc.metrics.framesDrawn;
       else d.ticks++;
@@ -45,6 +55,9 @@ interface DragCount {
   ticks: number;
   /** Frames the app drew in them. */
   drawn: number;
+  /** Animation frames that found a superseded run's frame shown, and of those, ones that claimed its stop. */
+  superseded: number;
+  claimed: number;
 }
 
 /** Drags the grabbed target with one move per animation frame for `moves` frames; counts the frames drawn. */
@@ -59,6 +72,8 @@ async function rafDrag(page: Page, center: { x: number; y: number }, moves: numb
         ticks: 0,
         drawn0: 0,
         drawn1: null,
+        superseded: 0,
+        claimed: 0,
       };
     },
     { cx: center.x, cy: center.y, n: moves },
@@ -66,9 +81,11 @@ async function rafDrag(page: Page, center: { x: number; y: number }, moves: numb
   // Bounded: at 5 animation frames a second (a very loaded machine) 150 moves take 30 s.
   const done = await page.waitForFunction(
     () => {
-      const d = (window as unknown as { __drag: { ticks: number; drawn0: number; drawn1: number | null } })
+      const d = (window as unknown as { __drag: DragCount & { drawn0: number; drawn1: number | null } })
         .__drag;
-      return d.drawn1 === null ? null : { ticks: d.ticks, drawn: d.drawn1 - d.drawn0 };
+      return d.drawn1 === null
+        ? null
+        : { ticks: d.ticks, drawn: d.drawn1 - d.drawn0, superseded: d.superseded, claimed: d.claimed };
     },
     undefined,
     { timeout: 45_000 },
@@ -76,7 +93,7 @@ async function rafDrag(page: Page, center: { x: number; y: number }, moves: numb
   return (await done.jsonValue())!;
 }
 
-test('during a drag with a move every animation frame the arc is drawn at most animation frames, and ends on the target', async ({
+test('during a drag with a move every animation frame the arc is drawn at most animation frames, never claims a superseded run’s stop, and ends on the target', async ({
   page,
 }) => {
   test.setTimeout(120_000);
@@ -98,7 +115,12 @@ test('during a drag with a move every animation frame the arc is drawn at most a
   });
   expect(count.ticks).toBeGreaterThanOrEqual(150);
   expect(ratio).toBeGreaterThanOrEqual(0.75);
-  // Latest drag wins: after the release the arc meets the target where the last move left it.
+  // Superseded runs' frames were shown (that is how the arc keeps up), and none claimed its stop.
+  expect(count.superseded).toBeGreaterThan(0);
+  expect(count.claimed).toBe(0);
+  // Latest drag wins: after the release the arc meets the target where the last move left it, and
+  // the status is the current run's own.
   await waitOnTarget(page);
+  await expect(page.getByTestId('readout-stop')).toContainText('converged', { timeout: 20_000 });
   expect(errors).toEqual([]);
 });

@@ -12,6 +12,8 @@ const whip = (): unknown => ({ version: 2, ...presetById('rope-whip')!.scenario(
 const link = (s: unknown): string => `/#scenario=${encodeURIComponent(JSON.stringify(s))}`;
 
 interface RopeState {
+  /** Whether the shown frame is the current run's (not a superseded run's, drawn during a drag). */
+  current: boolean;
   objective: number | null;
   stop: string | null;
   iteration: number | null;
@@ -25,6 +27,7 @@ async function ropeState(page: Page): Promise<RopeState> {
       window as unknown as {
         __stc: {
           state(): {
+            current: boolean;
             objective: number | null;
             stop: string | null;
             iteration: number | null;
@@ -35,6 +38,7 @@ async function ropeState(page: Page): Promise<RopeState> {
       }
     ).__stc.state();
     return {
+      current: s.current,
       objective: s.objective,
       stop: s.stop,
       iteration: s.iteration,
@@ -120,14 +124,18 @@ test.describe('the rope', () => {
     await page.mouse.down();
     for (let k = 1; k <= 10; k++)
       await page.mouse.move(from.x + ((to.x - from.x) * k) / 10, from.y + ((to.y - from.y) * k) / 10);
-    // Held still, not released: the target moved and the tip reaches it (phi < 1e-6, 1 mm).
+    // Held still, not released: the target moved and the tip reaches it (phi < 1e-6, 1 mm), in the
+    // current run's own frame (a superseded run's is for a target one move old).
     await expect
       .poll(
         async () => {
           const s = await ropeState(page);
           const t = s.targets[0]!;
           return (
-            Math.hypot(t.x - before.x, t.y - before.y) > 0.2 && s.objective !== null && s.objective < 1e-6
+            Math.hypot(t.x - before.x, t.y - before.y) > 0.2 &&
+            s.current &&
+            s.objective !== null &&
+            s.objective < 1e-6
           );
         },
         { timeout: 30_000 },

@@ -269,10 +269,18 @@ describe('the pipeline, RunController to solver and back', () => {
     const ids = taken.flat();
     for (let i = 1; i < ids.length; i++) expect(ids[i]!).toBeGreaterThanOrEqual(ids[i - 1]!);
     expect(store.runId).toBe(1 + TICKS);
-    // The arc drawn last is a run at most one move old, on its own target to 1e-6 m (converged).
+    // The arc drawn last is a run at most one move old, on its own target to 1e-6 m (converged); the
+    // store says it is superseded, so no view claims its stop for the moved target.
     const f = store.frame!;
     expect(f.runId).toBeGreaterThanOrEqual(store.runId - 1);
     expect(f.keyframes[0]!.positionError).toBeLessThan(1e-6);
+    expect(store.frameSuperseded).toBe(f.runId < store.runId);
+    // Held still: the next display frames bring the current run's own frame.
+    displayFrame();
+    displayFrame();
+    expect(store.frame!.runId).toBe(store.runId);
+    expect(store.frameSuperseded).toBe(false);
+    expect(store.frame!.stop).toBe('converged');
   });
 
   test('a target jump is on the arc at the display frame after the one that sent it', () => {

@@ -268,7 +268,8 @@ export class KeyframePanel {
       this.rows.push(r);
     }
     while (this.rows.length > texts.length) this.rows.pop()!.el.remove();
-    const reports = s.shownFrame?.keyframes ?? [];
+    // A superseded run's misses are to the targets it had (before the last move): none until the run's own.
+    const reports = s.frameSuperseded ? [] : (s.shownFrame?.keyframes ?? []);
     const one = texts.length <= 1;
     texts.forEach((t, i) => {
       const r = this.rows[i]!;

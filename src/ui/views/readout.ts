@@ -127,10 +127,12 @@ export class Readout {
     }
 
     let status: string;
+    // A superseded run's stop (converged for the target before the last move) is not the current run's.
+    const stop = store.frameSuperseded ? null : f.stop;
     if (store.workerStatus?.kind === 'stopped') status = 'Solver stopped (see the message at the top)';
     // Presentation mode: the short label on the wall; the full reason in the tooltip (and on the full page).
-    else if (f.stop && store.presenting) status = STOP_LABEL[f.stop];
-    else if (f.stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[f.stop];
+    else if (stop && store.presenting) status = STOP_LABEL[stop];
+    else if (stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[stop];
     // Never claim work that is not happening: paused, a drag moves the target and the arc waits.
     else if (!store.playing && (store.draggingKeyframe !== null || store.awaitingStep))
       status = 'Paused: press Step or Play';
@@ -138,8 +140,8 @@ export class Readout {
     else status = store.playing ? 'Running' : 'Paused';
     if (store.recall) status = store.historyNote();
     set(el.stop, status);
-    el.stop.title = f.stop && f.stopDetail ? `Stopped: ${f.stopDetail}` : '';
-    el.stop.dataset.stop = store.recall ? 'history' : (f.stop ?? (store.playing ? 'running' : 'paused'));
+    el.stop.title = stop && f.stopDetail ? `Stopped: ${f.stopDetail}` : '';
+    el.stop.dataset.stop = store.recall ? 'history' : (stop ?? (store.playing ? 'running' : 'paused'));
 
     this.drawGradient();
     const parts: string[] = [OPTIMIZER_NAMES[store.scenario.optimizer.method]];
