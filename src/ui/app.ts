@@ -26,6 +26,7 @@ import { RunController } from './runController.ts';
 import { ScenarioEditor } from './scenarioEditor.ts';
 import type { SolverClient } from './solverClient.ts';
 import {
+  CONVERGENCE_DRAG_INTERVAL_MS,
   CONVERGENCE_INTERVAL_MS,
   LANDSCAPE_DRAW_INTERVAL_MS,
   LAB_DRAW_INTERVAL_MS,
@@ -69,6 +70,14 @@ function byId<T extends HTMLElement = HTMLElement>(id: string): T {
 export interface DebugHook {
   state(): {
     runId: number;
+    /** The run of the shown frame (null before one): below runId while a superseded run's frame is shown. */
+    frameRunId: number | null;
+    /**
+     * Whether the shown frame is the current run's. While it is not (a retarget's superseded run,
+     * drawn until the new run has a frame), `stop` is null and the numbers are for the targets that run
+     * had: a test that waits for a result waits for `current` too.
+     */
+    current: boolean;
     iteration: number | null;
     objective: number | null;
     controls: number[];
@@ -497,8 +506,11 @@ export class App {
         if (f)
           for (let i = 0, n1 = stateCount(f.trajectory, f.layout); i < n1; i++)
             arc.push([bodyX(f.trajectory, f.layout, 0, i), bodyY(f.trajectory, f.layout, 0, i)]);
+        const current = f !== null && !store.frameSuperseded;
         return {
           runId: store.runId,
+          frameRunId: f ? f.runId : null,
+          current,
           iteration: f ? f.iteration : null,
           objective: f ? f.objective : null,
           controls: f ? Array.from(f.controls) : [],
@@ -515,9 +527,9 @@ export class App {
           playing: store.playing,
           speed: store.speed,
           workerPlaying: f ? f.playing : null,
-          stop: f ? f.stop : null,
+          stop: f && current ? f.stop : null,
           stopDetail: f ? f.stopDetail : '',
-          compromise: f ? f.compromise : null,
+          compromise: f && current ? f.compromise : null,
           scenario: cloneScenario(store.scenario),
           workersStarted: this.runs.solver.started,
           workerStatus: store.workerStatus?.text ?? '',
@@ -558,6 +570,7 @@ export class App {
     const frames = this.runs.takeFrames(now);
 
     const d = s.dirty;
+    const mainPlotlyCalls = this.mainChart.plotlyCalls;
     // Null while the chart library loads: the chart stays marked dirty and draws once it is there.
     const chartDraw = d.chart || this.mainChart.owesDraw ? this.mainChart.draw(now) : undefined;
     if (chartDraw)
@@ -572,8 +585,14 @@ export class App {
           this.showNotice(`The chart could not be drawn: ${e instanceof Error ? e.message : String(e)}`);
         });
     if (this.mainChart.owesDraw) this.clock.request();
-    // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough.
-    const convergenceDue = now - this.lastConvergenceDraw >= CONVERGENCE_INTERVAL_MS;
+    // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough,
+    // less during a drag, and never in the same frame as a real Plotly call of the main chart (a view
+    // change, the sync after a drag): its full redraw was the largest part of the drag's heaviest
+    // frames (bench/ui-profile.bench.ts; settings.ts CONVERGENCE_DRAG_INTERVAL_MS).
+    const convergenceInterval =
+      s.draggingKeyframe !== null ? CONVERGENCE_DRAG_INTERVAL_MS : CONVERGENCE_INTERVAL_MS;
+    const convergenceDue =
+      now - this.lastConvergenceDraw >= convergenceInterval && this.mainChart.plotlyCalls === mainPlotlyCalls;
     if (d.convergence && convergenceDue && !this.convergence.busy) {
       if (this.convergence.draw(s.history, s.convergenceScope)) {
         this.lastConvergenceDraw = now;
