@@ -27,6 +27,8 @@ const RATE = Number(process.env.PROFILE_RATE ?? 1000);
 const MS = Number(process.env.PROFILE_MS ?? 4000);
 /** PROFILE_STEPS=100000: the scale benchmark's scenario (per-step forces, line search) instead of the lecture. */
 const STEPS = Number(process.env.PROFILE_STEPS ?? 0);
+/** PROFILE_DRAG=0: profile the app running at full speed with no drag (the scale bench's "running" window). */
+const DRAG = process.env.PROFILE_DRAG !== '0';
 
 function scaleScenario(n: number): Scenario {
   return {
@@ -114,14 +116,16 @@ async function main(): Promise<void> {
     const load = loadavg()[0]!.toFixed(1);
     const t0 = await startWindow(page);
     await cdp.send('Profiler.start');
-    const moves = await pointerStorm(page, c, RATE, MS, 110);
+    const moves = DRAG ? await pointerStorm(page, c, RATE, MS, 110) : 0;
+    if (!DRAG) await page.mouse.up();
+    if (!DRAG) await page.waitForTimeout(MS); // a measuring window, not a wait for a condition
     const { profile } = (await cdp.send('Profiler.stop')) as { profile: Profile };
     const w = await endWindow(page, t0);
     await page.mouse.up();
     const t = selfTimes(profile);
     const pct = (ms: number): string => `${((100 * ms) / t.totalMs).toFixed(1).padStart(5)} %`;
     console.log(
-      `Drag storm ${RATE} moves/s for ${fmt(w.elapsedMs / 1000, 2)} s (${moves} moves), load average ${load}: frames drawn per second ${fmt(w.drawnFps)}, work per drawn frame median ${fmt(median(w.frameWork))} ms, tasks ${longTaskText(w.longTasks)}`,
+      `${DRAG ? `Drag storm ${RATE} moves/s` : 'Running, no drag,'} for ${fmt(w.elapsedMs / 1000, 2)} s (${moves} moves), load average ${load}: frames drawn per second ${fmt(w.drawnFps)}, work per drawn frame median ${fmt(median(w.frameWork))} ms, tasks ${longTaskText(w.longTasks)}`,
     );
     console.log(`Main thread by script (self time, ${fmt(t.totalMs, 0)} ms profiled):`);
     for (const [k, ms] of t.byScript.slice(0, 10))

@@ -4,10 +4,16 @@
 //      frame and long tasks, and the size of a frame's trajectory (thinned by the worker) and controls;
 //   2. a 10 s drag of the step-50,000 target at 100 pointer moves/s (1,000 moves): frames drawn per
 //      second, long tasks, and the JS heap of the page and of the worker after a forced GC before and
-//      after it, so the allocation per drag move (a target-only configure reuses the Problem's buffers).
-// Figures only: nothing is asserted. Run with `npm run bench:ui` (after the lecture benchmark).
+//      after it, so the allocation per drag move (a target-only configure reuses the Problem's buffers);
+//   3. the rope at M = 32, N = 1,000 with god forces (64,000 controls, L-BFGS, issue 12): a 3 s drag of
+//      the tip's keyframe, then held still: frames drawn per second, long tasks, work per drawn frame,
+//      the frame's size, and the time from holding still until the drawn iterate of the held target
+//      has the tip within 1e-3 m of it (goals: >= 50 frames/s, no task over 50 ms, within 2 s).
+// Figures only: nothing is asserted. Run with `npm run bench:ui` (after the lecture benchmark);
+// SCALE_PART=points or SCALE_PART=rope runs one of the two scenarios.
 import { loadavg } from 'node:os';
 import { chromium } from '@playwright/test';
+import type { Browser, Page } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { startPreview } from '../scripts/preview.ts';
 import { lectureScenario } from '../src/core/index.ts';
@@ -29,6 +35,12 @@ const STEPS = 100_000;
 const RUN_MS = 6000;
 const DRAG_MS = 10_000;
 const DRAG_RATE = 100;
+const PART = process.env.SCALE_PART ?? 'all';
+/** The rope's drag (ms) and how long the bench waits, at most, for the held keyframe to be reached. */
+const ROPE_DRAG_MS = 3000;
+const ROPE_REACH_TIMEOUT_MS = 30_000;
+/** Reached: the tip within this distance of the held target (m), as issue 12 asks. */
+const ROPE_REACHED_M = 1e-3;
 
 const scenario: Scenario = {
   ...lectureScenario(),
@@ -45,15 +57,58 @@ const scenario: Scenario = {
   optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
 };
 
+/** The rope of issue 12's browser goal: 32 particles, 1,000 steps, a god force on each (64,000 controls). */
+export const ropeScenario: Scenario = {
+  name: 'Scale: rope of 32 particles, 1,000 steps of god forces',
+  system: 'rope',
+  steps: 1000,
+  dt: 0.01,
+  params: {
+    particles: 32,
+    mass: 0.1,
+    stiffness: 150,
+    restLength: 0.25,
+    damping: 1,
+    gravity: 9.8,
+    airDrag: 0,
+    anchor: 'pinned',
+    integrator: 'symplectic',
+    angle: -90,
+  },
+  start: { position: [0, 0], velocity: [0, 0] },
+  controls: 'forces',
+  effort: 0,
+  gradient: 'auto',
+  keyframes: [{ step: 1000, position: [3, -6], velocity: null, weight: 1, body: 31 }],
+  optimizer: { method: 'lbfgs', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
+};
+
 const mb = (bytes: number): string => fmt(bytes / 1e6, 2);
 
-const server = await startPreview();
-try {
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
+/** What the page's current frame carries over the wire, in bytes. */
+async function frameSize(
+  page: Page,
+): Promise<{ trajectory: number; steps: number; states: number; controls: number; gradient: number }> {
+  return page.evaluate<{
+    trajectory: number;
+    steps: number;
+    states: number;
+    controls: number;
+    gradient: number;
+  }>(`(() => {
+    const f = window.__stc.app.store.frame;
+    return { trajectory: f.trajectory.byteLength, steps: f.trajectorySteps ? f.trajectorySteps.byteLength : 0,
+      states: f.trajectorySteps ? f.trajectorySteps.length : f.trajectory.length / f.layout.nx,
+      controls: f.controls.byteLength, gradient: f.gradient.byteLength };
+  })()`);
+}
+
+/** Part 1 and 2: N = 100,000 with per-step forces, running and dragged. */
+async function pointsAtScale(browser: Browser, url: string): Promise<void> {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
   await page.addInitScript({ content: PROBES });
-  await page.goto(`${server.url}#scenario=${encodeURIComponent(JSON.stringify(scenario))}`);
-  await page.getByTestId('target-handle').waitFor({ state: 'visible', timeout: 60_000 });
+  await page.goto(`${url}#scenario=${encodeURIComponent(JSON.stringify(scenario))}`);
+  await page.getByTestId('target-handle').first().waitFor({ state: 'visible', timeout: 60_000 });
   const slider = page.getByTestId('speed');
   await slider.fill((await slider.getAttribute('max')) ?? '10');
   console.log(
@@ -71,14 +126,9 @@ try {
   console.log(`  main-thread work per drawn frame  median ${fmt(median(run.frameWork))} ms`);
   console.log(`  main-thread tasks                 ${longTaskText(run.longTasks)}`);
   // What one frame carries (issue 9 §4: the worker thins a long trajectory to the states drawn and read).
-  const sizes = await page.evaluate(`(() => {
-    const f = window.__stc.app.store.frame;
-    return { trajectory: f.trajectory.byteLength, steps: f.trajectorySteps ? f.trajectorySteps.byteLength : 0,
-      states: f.trajectorySteps ? f.trajectorySteps.length : f.trajectory.length / 4, controls: f.controls.byteLength };
-  })()`);
-  const z = sizes as { trajectory: number; steps: number; states: number; controls: number };
+  const z = await frameSize(page);
   console.log(
-    `  frame size                        trajectory ${fmt((z.trajectory + z.steps) / 1000, 1)} kB (${z.states} states of ${STEPS + 1}), controls ${fmt(z.controls / 1000, 0)} kB`,
+    `  frame size                        trajectory ${fmt((z.trajectory + z.steps) / 1000, 1)} kB (${z.states} states of ${STEPS + 1}), controls ${fmt(z.controls / 1000, 0)} kB, gradient ${fmt(z.gradient / 1000, 0)} kB`,
   );
 
   const cdp = await page.context().newCDPSession(page);
@@ -106,6 +156,74 @@ try {
   console.log(
     `  heap after forced GC, worker      ${mb(workerBefore)} -> ${mb(workerAfter)} MB (${mb(workerAfter - workerBefore)} MB, ${fmt((workerAfter - workerBefore) / moves / 1000, 2)} kB per move; goal: within 2 MB)`,
   );
+  await page.close();
+}
+
+/**
+ * Ms from now until the page draws a frame of the current run (the held target's) whose keyframe 0
+ * is within `metres` of its target, polled once per animation frame in the page; NaN on timeout.
+ */
+async function msUntilReached(page: Page, metres: number, timeoutMs: number): Promise<number> {
+  return page.evaluate<number>(`new Promise((resolve) => {
+    const t0 = performance.now();
+    const s = window.__stc.app.store;
+    const tick = () => {
+      const f = s.frame;
+      const now = performance.now();
+      if (f && f.runId === s.runId && f.keyframes.length > 0 && f.keyframes[0].positionError < ${metres})
+        resolve(now - t0);
+      else if (now - t0 > ${timeoutMs}) resolve(NaN);
+      else requestAnimationFrame(tick);
+    };
+    tick();
+  })`);
+}
+
+/** Part 3: the rope at M = 32, N = 1,000 with 64,000 force controls: drag the tip's keyframe, hold still. */
+async function ropeAtScale(browser: Browser, url: string): Promise<void> {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  await page.addInitScript({ content: PROBES });
+  await page.goto(`${url}#scenario=${encodeURIComponent(JSON.stringify({ version: 2, ...ropeScenario }))}`);
+  await page.getByTestId('target-handle').first().waitFor({ state: 'visible', timeout: 60_000 });
+  const slider = page.getByTestId('speed');
+  await slider.fill((await slider.getAttribute('max')) ?? '10');
+  const first = await msUntilReached(page, ROPE_REACHED_M, 60_000);
+  const m = ropeScenario.params.particles as number;
+  console.log(
+    `Rope: M = ${m}, N = ${ropeScenario.steps}, god forces (${2 * m * ropeScenario.steps} controls), L-BFGS, full speed; load average ${loadavg()[0]!.toFixed(1)}`,
+  );
+  console.log(`  first run reached to ${ROPE_REACHED_M} m   after ${fmt(first / 1000, 2)} s`);
+  const z = await frameSize(page);
+  console.log(
+    `  frame size                        trajectory ${fmt((z.trajectory + z.steps) / 1000, 1)} kB (${z.states} states), controls ${fmt(z.controls / 1000, 0)} kB, gradient ${fmt(z.gradient / 1000, 0)} kB`,
+  );
+  const c = await grabTarget(page);
+  const d0 = await startWindow(page);
+  const moves = await pointerStorm(page, c, DRAG_RATE, ROPE_DRAG_MS, 80);
+  const drag = await endWindow(page, d0);
+  const held = await msUntilReached(page, ROPE_REACHED_M, ROPE_REACH_TIMEOUT_MS);
+  await page.mouse.up();
+  console.log(
+    `Drag of the tip's keyframe ${fmt(ROPE_DRAG_MS / 1000, 1)} s at ${DRAG_RATE} moves/s (${moves} moves), then held:`,
+  );
+  console.log(
+    `  frames drawn per second           ${fmt(drag.drawnFps)}   (display ${fmt(drag.displayFps)}; goal >= 50)`,
+  );
+  console.log(`  main-thread work per drawn frame  median ${fmt(median(drag.frameWork))} ms`);
+  console.log(
+    `  main-thread tasks                 ${longTaskText(drag.longTasks)}   (goal: none over 50 ms)`,
+  );
+  console.log(
+    `  held still -> tip within ${ROPE_REACHED_M} m    ${Number.isFinite(held) ? `${fmt(held / 1000, 2)} s` : `not within ${ROPE_REACH_TIMEOUT_MS / 1000} s`}   (goal: within 2 s)`,
+  );
+  await page.close();
+}
+
+const server = await startPreview();
+try {
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  if (PART === 'all' || PART === 'points') await pointsAtScale(browser, server.url);
+  if (PART === 'all' || PART === 'rope') await ropeAtScale(browser, server.url);
   await browser.close();
 } finally {
   server.stop();

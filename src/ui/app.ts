@@ -559,7 +559,11 @@ export class App {
 
     const d = s.dirty;
     // Null while the chart library loads: the chart stays marked dirty and draws once it is there.
+    const plotlyCallsBefore = this.mainChart.plotlyCalls;
     const chartDraw = d.chart || this.mainChart.owesDraw ? this.mainChart.draw(now) : undefined;
+    // At most one Plotly call per animation frame: two in one (the main chart's sync and the
+    // convergence chart's, 25-40 ms and 10-20 ms at N = 100,000) made one task over 50 ms.
+    let plotlyBusy = this.mainChart.plotlyCalls !== plotlyCallsBefore;
     if (chartDraw)
       chartDraw
         .then(() => {
@@ -574,10 +578,11 @@ export class App {
     if (this.mainChart.owesDraw) this.clock.request();
     // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough.
     const convergenceDue = now - this.lastConvergenceDraw >= CONVERGENCE_INTERVAL_MS;
-    if (d.convergence && convergenceDue && !this.convergence.busy) {
+    if (d.convergence && convergenceDue && !this.convergence.busy && !plotlyBusy) {
       if (this.convergence.draw(s.history, s.convergenceScope)) {
         this.lastConvergenceDraw = now;
         d.convergence = false;
+        plotlyBusy = true;
       }
     } else if (d.convergence) this.clock.request();
     if (d.table && s.tableVisible) {
@@ -602,13 +607,14 @@ export class App {
     if (d.landscape || d.fields) {
       // While a target is dragged the main chart comes first: the landscape redraws less often then.
       const interval = LANDSCAPE_DRAW_INTERVAL_MS * (s.draggingKeyframe !== null ? 2.5 : 1);
-      if (now - this.lastLandscapeDraw >= interval && !this.landscape.busy) {
+      if (now - this.lastLandscapeDraw >= interval && !this.landscape.busy && !plotlyBusy) {
         this.landscape.draw()?.catch((e: unknown) => {
           console.error(e);
           this.showNotice(`The landscape could not be drawn: ${e instanceof Error ? e.message : String(e)}`);
         });
         this.lastLandscapeDraw = now;
         d.landscape = false;
+        plotlyBusy = true;
       } else {
         d.landscape = true;
         this.clock.request();
@@ -616,7 +622,7 @@ export class App {
     }
     // The discontinuity lab: a few times a second at most, only while open.
     if (d.lab && s.labOpen) {
-      if (now - this.lastLabDraw >= LAB_DRAW_INTERVAL_MS && !this.lab.busy) {
+      if (now - this.lastLabDraw >= LAB_DRAW_INTERVAL_MS && !this.lab.busy && !plotlyBusy) {
         this.lab.draw()?.catch((e: unknown) => {
           console.error(e);
           this.showNotice(

@@ -49,6 +49,14 @@ function sameShape(a: Coords, b: Coords): boolean {
   return true;
 }
 
+/** Whether two `text` values are the same labels (one string, or equal arrays of them). */
+function sameTexts(a: unknown, b: unknown): boolean {
+  if (a === b) return true;
+  if (!Array.isArray(a) || !Array.isArray(b) || a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
 const isPoint = (v: number | null | undefined): v is number => typeof v === 'number' && Number.isFinite(v);
 
 /** A pixel coordinate as SVG text (two decimals, as Plotly writes them). */
@@ -118,7 +126,11 @@ export function moveTracesInPlace(
     // A line is one path `d` of any length, so a lines-only trace may change its point count (a
     // decimated arc at N = 100,000, force arrows coming and going).
     const perPoint = mode.includes('markers') || mode.includes('text');
-    if (mode.includes('text') && changed.includes('text')) return false; // new label text
+    // New label text on this trace cannot be moved in place. Compared per trace: `changed` is the
+    // union over all moved traces, and the force arrows' hover texts change with every iterate while
+    // the timestep labels (text mode) keep theirs; refusing on the union sent every frame at
+    // N = 100,000 with god forces to a full Plotly restyle (25-40 ms).
+    if (mode.includes('text') && changed.includes('text') && !sameTexts(b.text, p.text)) return false;
     if (perPoint && (!sameShape(bx, px) || !sameShape(by, py) || !sameShape(bx, by))) return false;
     const marker = b.marker as { angleref?: unknown } | undefined;
     if (marker?.angleref !== undefined && marker.angleref !== 'up') return false;

@@ -160,8 +160,11 @@ export class MainChart {
   /** The traces of the last real Plotly call (the structure of its SVG), and when it was made. */
   private plotlyData: Data[] | null = null;
   private lastPlotlyDraw = -Infinity;
-  /** Traces were moved in place since the last Plotly call (plotlyInPlace.ts). */
+  /** Traces were moved in place since the last Plotly call (plotlyInPlace.ts), and when last. */
   private movedInPlace = false;
+  private lastInPlaceMove = -Infinity;
+  /** The pointer is over the chart: only then can Plotly's hover (its own copy of the data) be seen. */
+  private pointerOver = false;
   /** Plotly's `datarevision`, bumped when the arrays changed behind its back. */
   private dataRevision = 0;
   /** Counts of the two ways of drawing, for the benchmark (window.__stc.app). */
@@ -185,6 +188,8 @@ export class MainChart {
   constructor(el: HTMLElement, store: AppStore) {
     this.el = el;
     this.store = store;
+    el.addEventListener('pointerenter', () => (this.pointerOver = true));
+    el.addEventListener('pointerleave', () => (this.pointerOver = false));
   }
 
   /** Whether a draw is still in progress (the render loop then keeps its frames for the next one). */
@@ -199,10 +204,12 @@ export class MainChart {
 
   /**
    * Brings the chart up to date with the store the cheapest way: nothing when nothing changed; moving
-   * the changed traces' SVG in place (plotlyInPlace.ts) while the layout stands, for at most
-   * SYNC_INTERVAL_MS before a real Plotly call (none during a drag: hover is off then); else
-   * `restyle` of the changed traces, or `react`. Null when the chart library has not loaded yet
-   * (nothing drawn: the caller keeps the chart marked dirty).
+   * the changed traces' SVG in place (plotlyInPlace.ts) while the layout stands, with a real Plotly
+   * call (the sync: Plotly's hover data up to date again) SYNC_INTERVAL_MS after the last one while the
+   * pointer is over the chart, else only once the iterates have stood still for SYNC_INTERVAL_MS (no
+   * one can hover meanwhile; at N = 100,000 a sync is a 25-40 ms task, four a second while running),
+   * and none during a drag (hover is off then); else `restyle` of the changed traces, or `react`.
+   * Null when the chart library has not loaded yet (nothing drawn: the caller keeps it dirty).
    */
   draw(now = performance.now()): Promise<unknown> | null {
     const Plotly = plotlyNow();
@@ -211,7 +218,11 @@ export class MainChart {
     let layoutJson = JSON.stringify(layout);
     let plan = planFigureUpdate(this.drawnData, data, layoutJson !== this.drawnLayout);
     const dragging = this.store.draggingKeyframe !== null;
-    const syncDue = this.movedInPlace && !dragging && now - this.lastPlotlyDraw >= SYNC_INTERVAL_MS;
+    const syncDue =
+      this.movedInPlace &&
+      !dragging &&
+      now - this.lastPlotlyDraw >= SYNC_INTERVAL_MS &&
+      (this.pointerOver || now - this.lastInPlaceMove >= SYNC_INTERVAL_MS);
     if (!syncDue) {
       if (plan.kind === 'none') return Promise.resolve();
       const g = plan.kind === 'restyle' ? plotGeometry(this.el) : null;
@@ -219,11 +230,12 @@ export class MainChart {
         plan.kind === 'restyle' &&
         g &&
         this.plotlyData &&
-        (dragging || now - this.lastPlotlyDraw < SYNC_INTERVAL_MS) &&
+        (dragging || !this.pointerOver || now - this.lastPlotlyDraw < SYNC_INTERVAL_MS) &&
         moveTracesInPlace(this.el, plan.indices, Object.keys(plan.update), data, this.plotlyData, g)
       ) {
         this.drawnData = data;
         this.movedInPlace = true;
+        this.lastInPlaceMove = now;
         this.inPlaceMoves++;
         return Promise.resolve();
       }
