@@ -1,0 +1,202 @@
+// Browser tests at scale (issue 9 §4, issue 12 "in the browser"): at N = 100,000 with per-step forces
+// (200,002 controls) a drag of the middle keyframe converges while the pointer is held, and what a
+// frame carries stays small (the trajectory thinned by the worker to the states the chart draws, the
+// force arrows a bounded set); the rope of 32 particles over 1,000 steps with a god force on each
+// (64,000 controls, L-BFGS) reaches its dragged tip keyframe to 1e-3 m while the pointer is held.
+// Speed goals live in bench/ui-scale.bench.ts; these bounds are loose enough for a loaded 2-core
+// machine. Every wait is a bounded condition.
+import { expect, test } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import type { Scenario } from '../../src/core/index.ts';
+import { lectureScenario } from '../../src/core/index.ts';
+import { MAX_FORCE_ARROWS } from '../../src/ui/settings.ts';
+import { THIN_POINTS } from '../../src/worker/frameTrajectory.ts';
+import { openApp, trace } from './helpers.ts';
+
+const link = (s: Scenario): string =>
+  `/#scenario=${encodeURIComponent(JSON.stringify({ version: 2, ...s }))}`;
+
+const STEPS = 100_000;
+
+/** N = 100,000, the start velocity and a force per step as controls, L-BFGS, a small effort. */
+const longScenario: Scenario = {
+  ...lectureScenario(),
+  name: 'Scale test: 100,000 steps of god forces',
+  steps: STEPS,
+  dt: 1e-4,
+  controls: 'both',
+  effort: 1e-9,
+  gradient: 'auto',
+  keyframes: [
+    { step: STEPS / 2, position: [5, 5], velocity: null, weight: 1 },
+    { step: STEPS, position: [10, 0], velocity: null, weight: 1 },
+  ],
+  optimizer: { method: 'lbfgs', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
+};
+
+/** The rope of issue 12's browser goal: 32 particles, 1,000 steps, 64,000 force controls, the tip keyed. */
+const ropeScenario: Scenario = {
+  name: 'Scale test: rope of 32 particles, 1,000 steps of god forces',
+  system: 'rope',
+  steps: 1000,
+  dt: 0.01,
+  params: {
+    particles: 32,
+    mass: 0.1,
+    stiffness: 150,
+    restLength: 0.25,
+    damping: 1,
+    gravity: 9.8,
+    airDrag: 0,
+    anchor: 'pinned',
+    integrator: 'symplectic',
+    angle: -90,
+  },
+  start: { position: [0, 0], velocity: [0, 0] },
+  controls: 'forces',
+  effort: 0,
+  gradient: 'auto',
+  keyframes: [{ step: 1000, position: [3, -6], velocity: null, weight: 1, body: 31 }],
+  optimizer: { method: 'lbfgs', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
+};
+
+interface Shown {
+  /** The drawn frame is of the newest run (its targets are the scenario's). */
+  current: boolean;
+  stop: string | null;
+  /** Keyframe 0's target and its miss |p - p̂| (m) in the drawn frame. */
+  target: [number, number];
+  error: number;
+  /** Bytes of the frame's trajectory (with its step list) and the number of states it holds. */
+  trajectoryBytes: number;
+  states: number;
+  controls: number;
+}
+
+/** What the drawn frame says, read from the store (cheap: no copy of 200,002 controls per poll). */
+async function shown(page: Page): Promise<Shown> {
+  return page.evaluate(() => {
+    const s = (
+      window as unknown as {
+        __stc: {
+          app: {
+            store: {
+              runId: number;
+              scenario: { keyframes: { position: [number, number] }[] };
+              frame: {
+                runId: number;
+                stop: string | null;
+                keyframes: { positionError: number }[];
+                trajectory: Float64Array;
+                trajectorySteps?: Int32Array;
+                layout: { nx: number };
+                controls: Float64Array;
+              } | null;
+            };
+          };
+        };
+      }
+    ).__stc.app.store;
+    const f = s.frame;
+    const k = s.scenario.keyframes[0]!.position;
+    return {
+      current: f !== null && f.runId === s.runId,
+      stop: f?.stop ?? null,
+      target: [k[0], k[1]],
+      error: f?.keyframes[0]?.positionError ?? Infinity,
+      trajectoryBytes: f ? f.trajectory.byteLength + (f.trajectorySteps?.byteLength ?? 0) : 0,
+      states: f ? (f.trajectorySteps?.length ?? f.trajectory.length / f.layout.nx) : 0,
+      controls: f?.controls.length ?? 0,
+    };
+  });
+}
+
+/** Presses on the (first) target handle, moves it by (dx, dy) px in ten steps and keeps it pressed. */
+async function dragAndHold(page: Page, dx: number, dy: number): Promise<void> {
+  const box = await page.getByTestId('target-handle').boundingBox();
+  if (!box) throw new Error('no target handle');
+  const x = box.x + box.width / 2;
+  const y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(x + (dx * k) / 10, y + (dy * k) / 10);
+}
+
+test.describe('at scale', () => {
+  test('N = 100,000 with per-step forces: a held drag converges, and a frame stays small', async ({
+    page,
+  }) => {
+    test.setTimeout(120_000);
+    const errors = await openApp(page, link(longScenario));
+    await page.getByTestId('speed').fill((await page.getByTestId('speed').getAttribute('max')) ?? '10');
+    await expect.poll(async () => (await shown(page)).stop, { timeout: 60_000 }).toBe('converged');
+    const before = await shown(page);
+    // L-BFGS meets both keyframes to about 6e-5 m (effort 1e-9; the CLI gives 5.6e-5 on the first).
+    expect(before.error).toBeLessThan(1e-3);
+    expect(before.controls).toBe(2 * STEPS + 2);
+    // The trajectory is thinned: at most THIN_POINTS states from the buckets plus a few forced ones
+    // (both ends, the keyframes), 32 B a state and 4 B a step: ~37 kB instead of 3.2 MB.
+    expect(before.states).toBeGreaterThan(500);
+    expect(before.states).toBeLessThanOrEqual(THIN_POINTS + 8);
+    expect(before.trajectoryBytes).toBeLessThan(36 * (THIN_POINTS + 8));
+    // The force arrows: at most MAX_FORCE_ARROWS of them, 7 points each (shaft, head, two gaps).
+    const forces = await trace(page, 'forces');
+    expect(forces.x.length).toBeGreaterThan(0);
+    expect(forces.x.length).toBeLessThanOrEqual(7 * MAX_FORCE_ARROWS);
+
+    await dragAndHold(page, 60, -40);
+    // Held still, not released: the target moved and the drawn iterate of the held target meets it.
+    await expect
+      .poll(
+        async () => {
+          const s = await shown(page);
+          const moved = Math.hypot(s.target[0] - before.target[0], s.target[1] - before.target[1]);
+          return s.current && moved > 0.1 && s.error < 1e-3;
+        },
+        { timeout: 60_000 },
+      )
+      .toBe(true);
+    const held = await shown(page);
+    expect(held.trajectoryBytes).toBeLessThan(36 * (THIN_POINTS + 8));
+    await page.mouse.up();
+    expect(errors).toEqual([]);
+  });
+
+  test('the rope of 32 particles over 1,000 steps (64,000 force controls): the held tip keyframe is reached', async ({
+    page,
+  }) => {
+    test.setTimeout(120_000);
+    const errors = await openApp(page, link(ropeScenario));
+    await page.getByTestId('speed').fill((await page.getByTestId('speed').getAttribute('max')) ?? '10');
+    await expect.poll(async () => (await shown(page)).error, { timeout: 60_000 }).toBeLessThan(1e-3);
+    const before = await shown(page);
+    expect(before.controls).toBe(2 * 32 * 1000);
+    // The drawn rope: all 32 particles at the slider's step.
+    await expect.poll(async () => (await trace(page, 'chain')).x.length, { timeout: 20_000 }).toBe(32);
+
+    await dragAndHold(page, -50, -30);
+    await expect
+      .poll(
+        async () => {
+          const s = await shown(page);
+          const moved = Math.hypot(s.target[0] - before.target[0], s.target[1] - before.target[1]);
+          return s.current && moved > 0.1 && s.error < 1e-3;
+        },
+        { timeout: 60_000 },
+      )
+      .toBe(true);
+    await page.mouse.up();
+    // The drawn chain at the keyframe's step ends on the target where it was let go.
+    const target = (await shown(page)).target;
+    await expect
+      .poll(
+        async () => {
+          const chain = await trace(page, 'chain');
+          return Math.hypot(chain.x[31]! - target[0], chain.y[31]! - target[1]);
+        },
+        { timeout: 30_000 },
+      )
+      .toBeLessThan(1e-3);
+    expect(errors).toEqual([]);
+  });
+});
