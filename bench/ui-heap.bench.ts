@@ -4,11 +4,15 @@
 // objects allocated since the first snapshot and still alive, by class (largest first), with a few
 // retainer paths of the largest classes. Figures only, nothing asserted.
 // `npx tsx bench/ui-heap.bench.ts` (after `vite build`); HEAP_MINUTES (default 3) sets the length,
-// HEAP_SNAPSHOTS (default 3) the number of snapshots after the first.
+// HEAP_SNAPSHOTS (default 3) the number of snapshots after the first; HEAP_STEPS=100000 drags the scale
+// benchmark's scenario (per-step forces, 200,002 controls) instead of the lecture, HEAP_RATE (default
+// 250) sets the pointer moves per second and HEAP_WARMUP_MS (default 20,000) the warm-up drag.
 import { chromium } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { findBrowser } from '../scripts/find-browser.ts';
 import { startPreview } from '../scripts/preview.ts';
+import { lectureScenario } from '../src/core/index.ts';
+import type { Scenario } from '../src/core/index.ts';
 import { PROBES, grabTarget, pointerStorm } from './benchUtil.ts';
 import {
   diffSummaries,
@@ -21,7 +25,27 @@ import {
 
 const MINUTES = Number(process.env.HEAP_MINUTES ?? 3);
 const SNAPSHOTS = Number(process.env.HEAP_SNAPSHOTS ?? 3);
-const MOVES_PER_SECOND = 250;
+const MOVES_PER_SECOND = Number(process.env.HEAP_RATE ?? 250);
+const STEPS = Number(process.env.HEAP_STEPS ?? 0);
+const WARMUP_MS = Number(process.env.HEAP_WARMUP_MS ?? 20_000);
+
+/** The scale benchmark's scenario at N steps (bench/ui-scale.bench.ts). */
+function scaleScenario(n: number): Scenario {
+  return {
+    ...lectureScenario(),
+    name: `Scale: ${n} steps of god forces`,
+    steps: n,
+    dt: 10 / n,
+    controls: 'both',
+    effort: 1e-4,
+    gradient: 'auto',
+    keyframes: [
+      { step: n / 2, position: [5, 5], velocity: null, weight: 1 },
+      { step: n, position: [10, 0], velocity: null, weight: 1 },
+    ],
+    optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
+  };
+}
 
 async function main(): Promise<void> {
   const server = await startPreview();
@@ -32,8 +56,13 @@ async function main(): Promise<void> {
   try {
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     await page.addInitScript(PROBES);
-    await page.goto(server.url);
+    await page.goto(
+      STEPS > 0
+        ? `${server.url}#scenario=${encodeURIComponent(JSON.stringify(scaleScenario(STEPS)))}`
+        : server.url,
+    );
     await page.waitForFunction(() => (window as unknown as { __stc?: unknown }).__stc !== undefined);
+    await page.getByTestId('target-handle').waitFor({ state: 'visible', timeout: 60_000 });
     const slider = page.getByTestId('speed');
     await slider.fill((await slider.getAttribute('max')) ?? '10');
     const cdp = await page.context().newCDPSession(page);
@@ -43,7 +72,7 @@ async function main(): Promise<void> {
       await page.mouse.up();
       return n;
     };
-    await drag(20_000); // warm-up: every code path compiled, every lazy chunk loaded
+    await drag(WARMUP_MS); // warm-up: every code path compiled, every lazy chunk loaded
     const first = await takeSnapshot(cdp);
     const firstIds = nodeIds(first);
     const used0 = first.nodes.length;

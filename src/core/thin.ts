@@ -130,3 +130,73 @@ export function nearestIndexOfStep(steps: ArrayLike<number>, step: number): numb
   if (lo > 0 && step - steps[lo - 1]! <= Math.abs(steps[lo]! - step)) return lo - 1;
   return lo;
 }
+
+/**
+ * Thinning the controls for the wire (issue 9 §4): at N = 100,000 with per-step forces a frame's
+ * controls and gradient are 200,002 doubles each (3.2 MB together), copied by the worker and collected
+ * by both threads up to 60 times a second, while the page reads a few dozen of them: the first ones
+ * (the readout), the initial-state controls (the velocity arrow), the inputs at the steps where force
+ * arrows are drawn, and the sensitivity table's columns. Above THIN_CONTROLS_ABOVE controls a frame of
+ * a streaming run carries only those (src/worker/solver.ts); a run that stops sends them all.
+ */
+export const THIN_CONTROLS_ABOVE = 8192;
+
+/** Most force arrows drawn along the arc (the chart spreads them over the steps). */
+export const FORCE_ARROWS = 40;
+
+/** Controls always kept from the front of u (the readout shows the first four). */
+export const THIN_FIRST_CONTROLS = 8;
+
+/**
+ * The steps 0..n-1 where force arrows are drawn: every ceil(n / maxArrows)-th step, each moved to the
+ * nearest step the frame holds when its trajectory was thinned (`held`, ascending; null: every step is
+ * held), without repeats, ascending. The chart and the worker share it, so the worker sends the inputs
+ * of exactly the steps the chart draws.
+ */
+export function forceArrowSteps(n: number, maxArrows: number, held: ArrayLike<number> | null): Int32Array {
+  const out: number[] = [];
+  if (n <= 0 || maxArrows <= 0 || (held !== null && held.length === 0)) return new Int32Array(0);
+  const stride = Math.max(1, Math.ceil(n / maxArrows));
+  let previous = -1;
+  for (let every = 0; every < n; every += stride) {
+    const i = held === null ? every : held[nearestIndexOfStep(held, every)]!;
+    if (i === previous || i >= n) continue;
+    previous = i;
+    out.push(i);
+  }
+  return Int32Array.from(out);
+}
+
+/** Where a layout keeps its controls (src/core/controls.ts ControlLayout). */
+export interface ControlPlacesOfLayout {
+  readonly nu: number;
+  /** First initial-state control, or -1; `velocityCount` of them. */
+  readonly velocityOffset: number;
+  readonly velocityCount: number;
+  /** a_0's first component, or -1; `na` components a step. */
+  readonly forceOffset: number;
+  readonly na: number;
+}
+
+/**
+ * The control indices a thinned frame keeps, ascending and distinct: the first THIN_FIRST_CONTROLS,
+ * the initial-state controls, the na inputs of every step in `arrowSteps`, and the columns
+ * col0..col0+ncols-1 of the table's window (null: no table). Indices outside 0..nu-1 are dropped.
+ */
+export function thinnedControlIndices(
+  c: ControlPlacesOfLayout,
+  arrowSteps: ArrayLike<number>,
+  columns: { col0: number; ncols: number } | null,
+): Int32Array {
+  const keep: number[] = [];
+  for (let j = 0; j < THIN_FIRST_CONTROLS; j++) keep.push(j);
+  if (c.velocityOffset >= 0) for (let j = 0; j < c.velocityCount; j++) keep.push(c.velocityOffset + j);
+  if (c.forceOffset >= 0)
+    for (let k = 0; k < arrowSteps.length; k++)
+      for (let r = 0; r < c.na; r++) keep.push(c.forceOffset + c.na * arrowSteps[k]! + r);
+  if (columns !== null) for (let j = 0; j < columns.ncols; j++) keep.push(columns.col0 + j);
+  keep.sort((a, b) => a - b);
+  const out: number[] = [];
+  for (const j of keep) if (j >= 0 && j < c.nu && j !== out[out.length - 1]) out.push(j);
+  return Int32Array.from(out);
+}

@@ -18,6 +18,7 @@ import {
 } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import { download, slug } from './files.ts';
+import { holdsAllControls } from './frameStates.ts';
 import { CSV_ALL_CONTROLS, TABLE_CONTROL_COLUMNS, TABLE_STEP_COLUMNS, URL_UPDATE_MS } from './settings.ts';
 import type { AppStore } from './store.ts';
 import { shownBlock } from './tableCopy.ts';
@@ -159,6 +160,9 @@ export class FileActions {
     // Only an iterate of the run of the current scenario: right after a change (a cold restart, a
     // drag) the frame is still the previous run's, whose controls belong to another problem.
     if (!f || f.runId !== s.runId) return null;
+    // A streaming run's frame above 8,192 controls holds only some of them (frameStates.ts); the
+    // table is computed from all, so only once the run stops or pauses (its frame then holds all).
+    if (!holdsAllControls(f)) return null;
     const problem = new Problem(s.scenario);
     const win = s.tableWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, problem.nu);
     // All controls when they are few (the lecture's table); the table's page of them with god forces.
@@ -172,7 +176,12 @@ export class FileActions {
   private exportCsv(): void {
     const csv = this.csvOfCurrentIterate();
     if (csv === null) {
-      this.host.notice('The table is being computed for the new settings: export again in a moment.');
+      const f = this.store.shownFrame;
+      this.host.notice(
+        f && !holdsAllControls(f)
+          ? 'While the run streams only some of its controls reach the page: pause it (or let it converge), then export.'
+          : 'The table is being computed for the new settings: export again in a moment.',
+      );
       return;
     }
     download(`sensitivity-table-iteration-${this.store.shownFrame?.iteration ?? 0}.csv`, csv, 'text/csv');

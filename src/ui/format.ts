@@ -13,11 +13,14 @@ export function formatNumber(v: number, digits = 8): string {
   return formatSignificant(v, digits);
 }
 
-/** "(a, b)" for a short vector, or the first `shown` entries and a count for a long one. */
-export function formatVector(v: ArrayLike<number>, digits = 8, shown = 4): string {
+/**
+ * "(a, b)" for a short vector, or the first `shown` entries and a count for a long one; `length` is the
+ * vector's true length when v holds only its first entries (a thinned frame's controls begin with them).
+ */
+export function formatVector(v: ArrayLike<number>, digits = 8, shown = 4, length = v.length): string {
   const parts: string[] = [];
-  const n = Math.min(v.length, shown);
+  const n = Math.min(v.length, shown, length);
   for (let i = 0; i < n; i++) parts.push(formatNumber(v[i]!, digits));
-  const rest = v.length > n ? `, … (${v.length} values)` : '';
+  const rest = length > n ? `, … (${length} values)` : '';
   return `(${parts.join(', ')}${rest})`;
 }

@@ -34,6 +34,7 @@ import {
   WORKER_RESTART_WINDOW_MS,
   WORKER_STALL_MS,
 } from './settings.ts';
+import { controlCountOf, holdsAllControls, stepGradient } from './frameStates.ts';
 import { SolverClient } from './solverClient.ts';
 import type { AppStore } from './store.ts';
 import { RestartGuard, Watchdog } from './watchdog.ts';
@@ -248,9 +249,22 @@ export class RunController {
     // 'previous': the worker starts from the iterate it has (newer than the one drawn here), and no
     // copy of the controls (200,002 of them at N = 100,000) crosses over per drag move.
     // A fresh worker (after a failure) has no iterate of its own: it gets the drawn controls.
+    const shown = s.frame;
     const warm =
-      pending.warm && !coldPending && !diverged && current && current.length === controlCount(s.scenario);
-    const warmStart = !warm ? null : this.workerHasRun ? ('previous' as const) : Float64Array.from(current);
+      pending.warm &&
+      !coldPending &&
+      !diverged &&
+      shown &&
+      controlCountOf(shown) === controlCount(s.scenario);
+    // A fresh worker needs the controls themselves: a thinned frame (a streaming run above 8,192
+    // controls, frameStates.ts) holds only some, so that worker starts from the initial guess.
+    const warmStart = !warm
+      ? null
+      : this.workerHasRun
+        ? ('previous' as const)
+        : current && holdsAllControls(shown)
+          ? Float64Array.from(current)
+          : null;
     if (!warmStart) s.coldRunId = s.runId;
     this.solver.send(
       {
@@ -318,7 +332,7 @@ export class RunController {
       this.stepContext = {
         physics: physicsKey(s.scenario),
         limit: latest.stabilityLimit,
-        gradient: latest.gradient,
+        gradient: stepGradient(latest),
       };
     // Acknowledged now, though drawn below: the drawing runs in this same task, so nothing can come
     // in between, and the worker prepares its next frame while Plotly draws this one (acknowledging

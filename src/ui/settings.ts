@@ -3,6 +3,7 @@
  * its unit and why it has that value. Visual theme (colours, fonts) is in theme.ts.
  */
 import type { Speed } from '../worker/protocol.ts';
+import { FORCE_ARROWS } from '../core/thin.ts';
 
 /** Speeds offered by the slider, in iterations per second; 'max' is as fast as the worker goes. */
 export const SPEEDS: readonly Speed[] = [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 'max'];
@@ -92,8 +93,9 @@ export const URL_UPDATE_MS = 300;
 /** Distance from the target in m under which the arc counts as "on target" (bench latency, e2e tests). */
 export const ON_TARGET_TOLERANCE = 1e-3;
 
-/** Most god-force arrows drawn along the arc; beyond, every stride-th step's (40 stay readable and cheap). */
-export const MAX_FORCE_ARROWS = 40;
+/** Most god-force arrows drawn along the arc; beyond, every stride-th step's (40 stay readable and cheap; the
+ * worker sends the forces of those steps only, so the number lives in src/core/thin.ts). */
+export const MAX_FORCE_ARROWS = FORCE_ARROWS;
 
 /** Length of the longest god-force arrow as a fraction of the view's diagonal (the others in proportion). */
 export const FORCE_ARROW_FRACTION = 0.08;

@@ -246,6 +246,9 @@ export class AppStore {
       };
       if (previous.trajectorySteps) f.trajectorySteps = previous.trajectorySteps;
       else delete f.trajectorySteps;
+      // The controls' indices go with the controls (a thinned frame's, frameStates.ts).
+      if (previous.thinnedControls) f.thinnedControls = previous.thinnedControls;
+      else delete f.thinnedControls;
     }
     if (previous && previous.trajectory !== f.trajectory && previous.iteration !== f.iteration) {
       this.ghosts.push(previous.trajectory);
@@ -289,7 +292,9 @@ export class AppStore {
     r.frame = {
       ...live,
       iteration: m.iteration,
+      // A recalled iterate holds every control (the live frame's may have been thinned).
       controls: it.controls,
+      thinnedControls: undefined,
       // The recalled arc with its own layout (the live one's when the recalled arc blew up).
       trajectory: allFinite(it.trajectory) ? it.trajectory : live.trajectory,
       layout: allFinite(it.trajectory) ? it.layout : live.layout,

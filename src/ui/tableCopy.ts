@@ -7,7 +7,7 @@
  */
 import type { TableBlock } from '../core/index.ts';
 import type { Frame, SensitivityWindow } from '../worker/protocol.ts';
-import { stateAt, stateIndexOf } from './frameStates.ts';
+import { gradientAt, stateAt, stateIndexOf } from './frameStates.ts';
 import { stateNames } from './stateLayout.ts';
 
 /**
@@ -37,7 +37,7 @@ export function shownBlock(f: Frame, win: SensitivityWindow): TableBlock | null 
   const gradient: number[] = [];
   for (let jj = 0; jj < win.ncols; jj++) {
     gradientRow.push(rows.length);
-    gradient.push(f.gradient[win.col0 + jj]!);
+    gradient.push(gradientAt(f, win.col0 + jj));
     for (let r = 0; r < nx; r++) {
       const values: number[] = [];
       for (let c = 0; c < steps; c++) values.push(f.sensitivities!.values[(c * sw!.ncols + jj) * nx + r]!);

@@ -1,14 +1,24 @@
 /**
- * The trajectory a frame carries (issue 9 §4): the whole of it up to THIN_ABOVE_STATES states, else only
+ * The trajectory and the controls a frame carries (issue 9 §4): the whole of it up to THIN_ABOVE_STATES states, else only
  * the states the UI draws and reads, at the steps src/core/thin.ts chooses (min/max per body and bucket,
  * about THIN_POINTS of them) plus every keyframe's step, each contact's step and the step after, and the
  * rows of the sensitivity table's window. At N = 100,000 that is ~2,100 states (67 kB) instead of
  * 100,001 (3.2 MB) per frame; the UI reads a step's state through `trajectorySteps` (src/ui/frameStates.ts).
+ * Likewise the controls and the gradient of a streaming run above THIN_CONTROLS_ABOVE controls: only
+ * the entries the page reads (`wireControls`), about 90 of 200,002 at N = 100,000 with god forces.
  */
 import type { Problem } from '../core/index.ts';
 import type { Contact } from '../core/system.ts';
-import { THIN_ABOVE_STATES, gatherStates, thinnedSteps } from '../core/thin.ts';
-import type { SensitivityWindow } from './protocol.ts';
+import {
+  FORCE_ARROWS,
+  THIN_ABOVE_STATES,
+  THIN_CONTROLS_ABOVE,
+  forceArrowSteps,
+  gatherStates,
+  thinnedControlIndices,
+  thinnedSteps,
+} from '../core/thin.ts';
+import type { Frame, SensitivityWindow } from './protocol.ts';
 
 /**
  * States kept by thinning besides the forced ones: the chart draws at most 2,000 arc points
@@ -48,4 +58,54 @@ export function wireTrajectory(
 /** Another trajectory of the same problem (the predicted arc) at the steps of `wire`. */
 export function atWireSteps(x: Float64Array, nx: number, wire: WireTrajectory): Float64Array {
   return wire.trajectorySteps ? gatherStates(x, nx, wire.trajectorySteps) : x;
+}
+
+/** A frame's controls and gradient: fresh copies of all of them, or of the entries the page reads. */
+export type WireControls = Pick<Frame, 'controls' | 'gradient' | 'thinnedControls'>;
+
+/**
+ * The controls u and gradient g of an iterate as a frame sends them, before the finite guard: whole
+ * copies when there are at most THIN_CONTROLS_ABOVE controls or `streaming` is false (a stopped or
+ * paused run: the page may export the table or restart a worker from them), else the entries at
+ * `thinnedControlIndices` (the first ones, the initial-state controls, the inputs at the force
+ * arrows' steps of the trajectory in `wire`, the table's columns) with nu and max |g_j|.
+ */
+export function wireControls(
+  p: Problem,
+  u: Float64Array,
+  gradient: Float64Array,
+  wire: WireTrajectory,
+  window: SensitivityWindow | null,
+  streaming: boolean,
+): WireControls {
+  const c = p.layout;
+  if (!streaming || c.nu <= THIN_CONTROLS_ABOVE) return { controls: u.slice(), gradient: gradient.slice() };
+  const arrows = forceArrowSteps(p.steps, FORCE_ARROWS, wire.trajectorySteps ?? null);
+  const indices = thinnedControlIndices(
+    {
+      nu: c.nu,
+      velocityOffset: c.velocityOffset,
+      velocityCount: c.velocityIndices.length,
+      forceOffset: c.forceOffset,
+      na: c.na,
+    },
+    arrows,
+    window,
+  );
+  let gradientMaxAbs = 0;
+  for (let j = 0; j < gradient.length; j++) {
+    const a = Math.abs(gradient[j]!);
+    if (a > gradientMaxAbs) gradientMaxAbs = a;
+    else if (!Number.isFinite(a)) {
+      // The wire's overflow sentinel (solver.ts `finite`), as the whole gradient would carry.
+      gradientMaxAbs = Number.MAX_VALUE;
+      break;
+    }
+  }
+  if (!Number.isFinite(gradientMaxAbs)) gradientMaxAbs = Number.MAX_VALUE;
+  return {
+    controls: gatherStates(u, 1, indices),
+    gradient: gatherStates(gradient, 1, indices),
+    thinnedControls: { indices, count: c.nu, gradientMaxAbs },
+  };
 }

@@ -153,8 +153,17 @@ export interface Frame {
   frameId: number;
   /** Iteration of the current iterate within this run (0 = the run's starting guess). */
   iteration: number;
-  /** Controls u at this iterate (length nu). */
+  /** Controls u at this iterate (length nu; only some of them when `thinnedControls` is present). */
   controls: Float64Array;
+  /**
+   * Present when the worker thinned a long control vector (more than 8,192 controls, in the frames of
+   * a streaming run; src/core/thin.ts THIN_CONTROLS_ABOVE): `controls` and `gradient` then hold the
+   * entries at these control indices only (ascending: the first ones, the initial-state controls, the
+   * inputs at the force arrows' steps, the table window's columns); `count` is nu and
+   * `gradientMaxAbs` is max_j |g_j| over all nu. Absent: both hold every control. A frame of a stopped
+   * or paused run is never thinned. Read them through src/ui/frameStates.ts.
+   */
+  thinnedControls?: { indices: Int32Array; count: number; gradientMaxAbs: number };
   /** Trajectory x_0..x_N, flat with stride layout.nx (the point mass: [x, y, xdot, ydot] per step). */
   trajectory: Float64Array;
   /**
@@ -367,6 +376,7 @@ export function frameTransferables(f: Frame): ArrayBuffer[] {
   if (f.sensitivities) list.push(f.sensitivities.values);
   if (f.predicted) list.push(f.predicted.trajectory);
   if (f.trajectorySteps) list.push(f.trajectorySteps);
+  if (f.thinnedControls) list.push(f.thinnedControls.indices);
   for (const a of f.iterationArcs ?? []) list.push(a.positions);
   return list.map((a) => a.buffer as ArrayBuffer);
 }

@@ -69,7 +69,7 @@ import {
   sliceTransferables,
 } from './protocol.ts';
 import { IterateRing } from './iterateRing.ts';
-import { atWireSteps, wireTrajectory } from './frameTrajectory.ts';
+import { atWireSteps, wireControls, wireTrajectory } from './frameTrajectory.ts';
 import { LANDSCAPE_SETTINGS, LandscapeJob } from './landscapeJob.ts';
 import { SLICE_SETTINGS, SliceJob } from './sliceJob.ts';
 import { checkCaseOf } from './checkCase.ts';
@@ -598,18 +598,22 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     const wire = wireTrajectory(p, sensitivities?.window ?? null, contacts);
     if (lessonExtras.predicted)
       lessonExtras.predicted.trajectory = atWireSteps(lessonExtras.predicted.trajectory, p.model.nx, wire);
+    // Thinned above 8,192 controls while the run streams (a stopped or paused run sends them all).
+    const streaming = playing && o.stopReason === null;
+    const u = wireControls(p, o.u, o.gradient, wire, sensitivities?.window ?? null, streaming);
     const frame: Frame = {
       type: 'frame',
       runId: r.runId,
       frameId: nextFrameId++,
       iteration: o.iteration,
-      controls: finiteArray(o.u.slice()),
+      controls: finiteArray(u.controls),
+      ...(u.thinnedControls ? { thinnedControls: u.thinnedControls } : {}),
       trajectory: finiteArray(wire.trajectory),
       ...(wire.trajectorySteps ? { trajectorySteps: wire.trajectorySteps } : {}),
       layout: stateLayout(p),
       contacts,
       objective: finite(o.objective),
-      gradient: finiteArray(o.gradient.slice()),
+      gradient: finiteArray(u.gradient),
       gradientNorm: finite(o.gradientNorm),
       historyIterations: h.iterations,
       historyObjective: h.objective,

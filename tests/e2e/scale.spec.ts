@@ -1,7 +1,8 @@
 // Browser tests at scale (issue 9 §4, issue 12 "in the browser"): at N = 100,000 with per-step forces
 // (200,002 controls) a drag of the middle keyframe converges while the pointer is held, and what a
-// frame carries stays small (the trajectory thinned by the worker to the states the chart draws, the
-// force arrows a bounded set); the rope of 32 particles over 1,000 steps with a god force on each
+// streaming frame carries stays small (the trajectory thinned by the worker to the states the chart
+// draws, the controls and gradient to the entries the page reads, the force arrows a bounded set;
+// the converged run's last frame carries every control again); the rope of 32 particles over 1,000 steps with a god force on each
 // (64,000 controls, L-BFGS) reaches its dragged tip keyframe to 1e-3 m while the pointer is held.
 // Speed goals live in bench/ui-scale.bench.ts; these bounds are loose enough for a loaded 2-core
 // machine. Every wait is a bounded condition.
@@ -11,6 +12,7 @@ import type { Scenario } from '../../src/core/index.ts';
 import { lectureScenario } from '../../src/core/index.ts';
 import { MAX_FORCE_ARROWS } from '../../src/ui/settings.ts';
 import { THIN_POINTS } from '../../src/worker/frameTrajectory.ts';
+import { THIN_CONTROLS_ABOVE } from '../../src/core/thin.ts';
 import { openApp, trace } from './helpers.ts';
 
 const link = (s: Scenario): string =>
@@ -91,6 +93,7 @@ async function shown(page: Page): Promise<Shown> {
                 trajectorySteps?: Int32Array;
                 layout: { nx: number };
                 controls: Float64Array;
+                thinnedControls?: { count: number };
               } | null;
             };
           };
@@ -106,9 +109,56 @@ async function shown(page: Page): Promise<Shown> {
       error: f?.keyframes[0]?.positionError ?? Infinity,
       trajectoryBytes: f ? f.trajectory.byteLength + (f.trajectorySteps?.byteLength ?? 0) : 0,
       states: f ? (f.trajectorySteps?.length ?? f.trajectory.length / f.layout.nx) : 0,
-      controls: f?.controls.length ?? 0,
+      controls: f ? (f.thinnedControls?.count ?? f.controls.length) : 0,
     };
   });
+}
+
+/** Bytes the frames carried, recorded from now on: the largest of the streaming (unstopped) ones. */
+async function recordFrameSizes(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const w = window as unknown as {
+      __sizes: { frames: number; trajectory: number; controls: number; thinned: number };
+      __stc: { app: { store: { acceptFrame(f: unknown): void } } };
+    };
+    const store = w.__stc.app.store;
+    w.__sizes = { frames: 0, trajectory: 0, controls: 0, thinned: 0 };
+    const accept = store.acceptFrame.bind(store);
+    store.acceptFrame = (f: unknown): void => {
+      const g = f as {
+        stop: string | null;
+        trajectory: Float64Array;
+        trajectorySteps?: Int32Array;
+        controls: Float64Array;
+        gradient: Float64Array;
+        thinnedControls?: { indices: Int32Array };
+      };
+      if (g.stop === null) {
+        const s = w.__sizes;
+        s.frames++;
+        s.trajectory = Math.max(s.trajectory, g.trajectory.byteLength + (g.trajectorySteps?.byteLength ?? 0));
+        s.controls = Math.max(
+          s.controls,
+          g.controls.byteLength + g.gradient.byteLength + (g.thinnedControls?.indices.byteLength ?? 0),
+        );
+        if (g.thinnedControls) s.thinned++;
+      }
+      accept(f);
+    };
+  });
+}
+
+async function frameSizes(
+  page: Page,
+): Promise<{ frames: number; trajectory: number; controls: number; thinned: number }> {
+  return page.evaluate(
+    () =>
+      (
+        window as unknown as {
+          __sizes: { frames: number; trajectory: number; controls: number; thinned: number };
+        }
+      ).__sizes,
+  );
 }
 
 /** Presses on the (first) target handle, moves it by (dx, dy) px in ten steps and keeps it pressed. */
@@ -144,6 +194,7 @@ test.describe('at scale', () => {
     expect(forces.x.length).toBeGreaterThan(0);
     expect(forces.x.length).toBeLessThanOrEqual(7 * MAX_FORCE_ARROWS);
 
+    await recordFrameSizes(page);
     await dragAndHold(page, 60, -40);
     // Held still, not released: the target moved and the drawn iterate of the held target meets it.
     await expect
@@ -156,9 +207,24 @@ test.describe('at scale', () => {
         { timeout: 60_000 },
       )
       .toBe(true);
-    const held = await shown(page);
-    expect(held.trajectoryBytes).toBeLessThan(36 * (THIN_POINTS + 8));
     await page.mouse.up();
+    // The frames streamed while the run iterated: each thinned, the controls and gradient to the
+    // first ones, the velocity and the arrows' steps' forces (~90 entries of 200,002, 16 B + 4 B each).
+    const sizes = await frameSizes(page);
+    expect(sizes.frames).toBeGreaterThan(0);
+    expect(sizes.thinned).toBe(sizes.frames);
+    expect(sizes.trajectory).toBeLessThan(36 * (THIN_POINTS + 8));
+    expect(sizes.controls).toBeLessThan(20 * (8 + 2 + 2 * MAX_FORCE_ARROWS + 4));
+    expect(2 * STEPS + 2).toBeGreaterThan(THIN_CONTROLS_ABOVE);
+    // The converged run's last frame holds every control.
+    await expect.poll(async () => (await shown(page)).stop, { timeout: 60_000 }).toBe('converged');
+    expect(
+      await page.evaluate(() => {
+        const f = (window as unknown as { __stc: { app: { store: { frame: { controls: Float64Array } } } } })
+          .__stc.app.store.frame;
+        return f.controls.length;
+      }),
+    ).toBe(2 * STEPS + 2);
     expect(errors).toEqual([]);
   });
 

@@ -20,6 +20,7 @@ import type { SliceFrame, SliceRequest } from '../../worker/protocol.ts';
 import { plotlyNow } from '../plotly.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
+import { controlCountOf } from '../frameStates.ts';
 import { labAxisTitle, labCaption, labSentence } from '../labText.ts';
 import { LAB_MENU_CONTROLS, LAB_ZOOM_LIMIT } from '../settings.ts';
 import { COLORS, FONT, LAB_COLORS } from '../theme.ts';
@@ -261,7 +262,8 @@ export class DiscontinuityLab {
   }
 
   private controlCount(): number {
-    return this.store.frame?.controls.length ?? 0;
+    const f = this.store.frame;
+    return f ? controlCountOf(f) : 0;
   }
 
   /** Short names as the table's pager writes them (v0x, v0y, a12x, …): the core's control layout. */

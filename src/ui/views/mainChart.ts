@@ -50,7 +50,8 @@ import { plotGeometry } from '../plotlyAxes.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View } from '../view.ts';
 import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
-import { heldStates, nearestStateIndex, stateIndexOf, stepOfState } from '../frameStates.ts';
+import { controlAt, controlCountOf, heldStates, stateIndexOf, stepOfState } from '../frameStates.ts';
+import { forceArrowSteps } from '../../core/thin.ts';
 import { addLessonTraces, lessonLayout } from './lessonTraces.ts';
 import { bounceTrace, surfaceGeometry, surfacePoints, surfaceTraces } from './surfaces.ts';
 import { addChainTraces } from './chainTraces.ts';
@@ -543,14 +544,16 @@ export class MainChart {
       frame &&
       traj &&
       layout &&
-      u.length === places.nu &&
+      controlCountOf(frame) === places.nu &&
       // The whole arc, or a thinned one of it (its last held state is step N).
       (isWholeArc(traj, layout, n) || stepOfState(frame, heldStates(frame) - 1) === n)
     ) {
-      const stride = Math.max(1, Math.ceil(n / MAX_FORCE_ARROWS));
+      // The arrows' steps: every stride-th, moved to the nearest step the frame holds (core/thin.ts;
+      // the worker sends these steps' forces when it thins the controls).
+      const steps = forceArrowSteps(n, MAX_FORCE_ARROWS, frame.trajectorySteps ?? null);
       let maxA = 0;
-      for (let i = 0; i < n; i += stride) {
-        const a = Math.hypot(u[offset + na * i]!, u[offset + na * i + 1]!);
+      for (const i of steps) {
+        const a = Math.hypot(controlAt(frame, offset + na * i), controlAt(frame, offset + na * i + 1));
         if (Number.isFinite(a) && a > maxA) maxA = a;
       }
       const v = this.view ?? this.contentBox();
@@ -559,15 +562,11 @@ export class MainChart {
       // Head strokes: 28% of the shaft, at ±25° from it (cos, sin).
       const hc = Math.cos((25 * Math.PI) / 180);
       const hs = Math.sin((25 * Math.PI) / 180);
-      let previous = -1;
-      for (let every = 0; every < n && scale > 0; every += stride) {
-        // A thinned trajectory holds some steps only: the arrow goes to the held step nearest.
-        const j = nearestStateIndex(frame, every);
-        const i = stepOfState(frame, j);
-        if (i === previous || i >= n) continue;
-        previous = i;
-        const ax = u[offset + na * i]!;
-        const ay = u[offset + na * i + 1]!;
+      for (const i of scale > 0 ? steps : []) {
+        // A thinned trajectory holds some steps only: the arrow sits on a held step (forceArrowSteps).
+        const j = stateIndexOf(frame, i);
+        const ax = controlAt(frame, offset + na * i);
+        const ay = controlAt(frame, offset + na * i + 1);
         const x0 = bodyX(traj, layout, 0, j);
         const y0 = bodyY(traj, layout, 0, j);
         const dx = ax * scale;
@@ -610,9 +609,9 @@ export class MainChart {
     let vx = s.start.velocity[0];
     let vy = s.start.velocity[1];
     const vo = controlPlaces(s).velocityOffset;
-    if (frame && vo >= 0 && frame.controls.length >= vo + 2) {
-      vx = finiteOr(frame.controls[vo]!, vx);
-      vy = finiteOr(frame.controls[vo + 1]!, vy);
+    if (frame && vo >= 0 && controlCountOf(frame) >= vo + 2) {
+      vx = finiteOr(controlAt(frame, vo), vx);
+      vy = finiteOr(controlAt(frame, vo + 1), vy);
     }
     // The direction only: scaled by the larger component first, so huge (overflowed) controls give a
     // finite direction instead of Infinity / Infinity.

@@ -8,6 +8,7 @@ import { divergenceAdvice, proposeStepSize } from '../../core/stepSize.ts';
 import { CHECK_TOLERANCE, checkCaseText } from '../../core/checkVerdict.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber, formatVector } from '../format.ts';
+import { controlCountOf, stepGradient } from '../frameStates.ts';
 import { bounceSummary, surfaceGeometry } from './surfaces.ts';
 
 export interface ReadoutElements {
@@ -110,10 +111,12 @@ export class Readout {
     set(el.objective, formatNumber(f.objective, 8));
     // On a projector a long vector shows its first two entries (the table pages through the rest) and,
     // if still long, in smaller type (data-long), so the readout keeps to its box beside the chart.
+    // A thinned frame (src/ui/frameStates.ts) holds the first controls and gradient entries, and nu.
+    const nu = controlCountOf(f);
     const vector = (v: Float64Array): string =>
-      store.presenting && v.length > 2
-        ? formatVector(v, 4, 2).replace(` (${v.length} values)`, ` of ${v.length}`)
-        : formatVector(v, 8);
+      store.presenting && nu > 2
+        ? formatVector(v, 4, 2, nu).replace(` (${nu} values)`, ` of ${nu}`)
+        : formatVector(v, 8, 4, nu);
     set(el.controls, vector(f.controls));
     set(el.gradient, vector(f.gradient));
     for (const e of [el.controls, el.gradient])
@@ -150,7 +153,7 @@ export class Readout {
     const context = {
       limit: f.stabilityLimit,
       momentum: store.scenario.optimizer.momentum,
-      gradient: f.gradient,
+      gradient: stepGradient(f),
     };
     if (f.stabilityLimit !== null && store.scenario.optimizer.method === 'gd') {
       const above = step > f.stabilityLimit;

@@ -17,7 +17,7 @@ import { POINT_MASS_LAYOUT, controlPlaces, stateNames } from '../stateLayout.ts'
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
 import { PRESENT_TABLE_DIGITS } from '../settings.ts';
-import { stateIndexOf } from '../frameStates.ts';
+import { gradientAt, stateIndexOf } from '../frameStates.ts';
 
 export interface TableEvents {
   hoverStep(step: number | null): void;
@@ -189,7 +189,7 @@ export class SensitivityTable {
       }
     }
     this.gradientCells.forEach((td, jj) => {
-      setText(td, formatNumber(f.gradient[win.col0 + jj] ?? NaN, objectiveDigits));
+      setText(td, formatNumber(gradientAt(f, win.col0 + jj), objectiveDigits));
     });
     if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, objectiveDigits);
   }
