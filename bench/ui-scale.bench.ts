@@ -2,9 +2,10 @@
 // forces ('both' controls, 200,002 controls, auto -> adjoint, line search) at full speed. Prints
 //   1. 6 s of running: worker iterations per second, frames drawn per second, main-thread work per drawn
 //      frame and long tasks, and the size of a frame's trajectory (thinned by the worker) and controls;
-//   2. a 10 s drag of the step-50,000 target at 100 pointer moves/s (1,000 moves): frames drawn per
-//      second, long tasks, and the JS heap of the page and of the worker after a forced GC before and
-//      after it, so the allocation per drag move (a target-only configure reuses the Problem's buffers);
+//   2. after a 2 s warm-up drag, a 10 s drag of the step-50,000 target at 100 pointer moves/s (1,000
+//      moves): frames drawn per second, long tasks, the largest frame a streaming run sent, and the JS
+//      heap of the page and of the worker after a forced GC before and after it, so the allocation
+//      per drag move (a target-only configure reuses the Problem's buffers);
 //   3. the rope at M = 32, N = 1,000 with god forces (64,000 controls, L-BFGS, issue 12): a 3 s drag of
 //      the tip's keyframe, then held still: frames drawn per second, long tasks, work per drawn frame,
 //      the frame's size, and the time from holding still until the drawn iterate of the held target
@@ -35,6 +36,8 @@ const STEPS = 100_000;
 const RUN_MS = 6000;
 const DRAG_MS = 10_000;
 const DRAG_RATE = 100;
+/** The drag before the measured one (ms): compiles the drag's code paths before the heap is read. */
+const WARMUP_DRAG_MS = 2000;
 const PART = process.env.SCALE_PART ?? 'all';
 /** The rope's drag (ms) and how long the bench waits, at most, for the held keyframe to be reached. */
 const ROPE_DRAG_MS = 3000;
@@ -133,6 +136,11 @@ async function pointsAtScale(browser: Browser, url: string): Promise<void> {
 
   const cdp = await page.context().newCDPSession(page);
   const worker = await workerHeap(cdp);
+  // A short drag first: the drag's code paths are compiled then (about 0.6 MB of code on a first
+  // drag, in heap snapshots: bench/ui-heap.bench.ts), which is not an allocation per move.
+  await pointerStorm(page, await grabTarget(page), DRAG_RATE, WARMUP_DRAG_MS, 120);
+  await page.mouse.up();
+  await recordStreamingFrames(page);
   const pageBefore = await usedHeapAfterGc(cdp);
   const workerBefore = await worker.usedAfterGc();
   const c = await grabTarget(page);
@@ -150,6 +158,7 @@ async function pointsAtScale(browser: Browser, url: string): Promise<void> {
   console.log(
     `  main-thread tasks                 ${longTaskText(drag.longTasks)}   (goal: none over 50 ms)`,
   );
+  console.log(`  streaming frames                  ${await streamingFrameText(page)}`);
   console.log(
     `  heap after forced GC, page        ${mb(pageBefore)} -> ${mb(pageAfter)} MB (${mb(pageAfter - pageBefore)} MB, ${fmt((pageAfter - pageBefore) / moves / 1000, 2)} kB per move)`,
   );
@@ -157,6 +166,35 @@ async function pointsAtScale(browser: Browser, url: string): Promise<void> {
     `  heap after forced GC, worker      ${mb(workerBefore)} -> ${mb(workerAfter)} MB (${mb(workerAfter - workerBefore)} MB, ${fmt((workerAfter - workerBefore) / moves / 1000, 2)} kB per move; goal: within 2 MB)`,
   );
   await page.close();
+}
+
+/**
+ * From now on, records the largest frame a streaming (unstopped) run sent: its trajectory (with the
+ * step list) and its controls with the gradient (and their index list when thinned), in bytes.
+ */
+async function recordStreamingFrames(page: Page): Promise<void> {
+  await page.evaluate(`(() => {
+    const store = window.__stc.app.store;
+    const accept = store.acceptFrame.bind(store);
+    window.__frameBytes = { frames: 0, trajectory: 0, controls: 0 };
+    store.acceptFrame = (f) => {
+      const b = window.__frameBytes;
+      if (f.stop === null) {
+        b.frames++;
+        b.trajectory = Math.max(b.trajectory, f.trajectory.byteLength + (f.trajectorySteps ? f.trajectorySteps.byteLength : 0));
+        b.controls = Math.max(b.controls, f.controls.byteLength + f.gradient.byteLength +
+          (f.thinnedControls ? f.thinnedControls.indices.byteLength : 0));
+      }
+      accept(f);
+    };
+  })()`);
+}
+
+async function streamingFrameText(page: Page): Promise<string> {
+  const b = await page.evaluate<{ frames: number; trajectory: number; controls: number }>(
+    'window.__frameBytes',
+  );
+  return `largest of ${b.frames}: trajectory ${fmt(b.trajectory / 1000, 1)} kB, controls + gradient ${fmt(b.controls / 1000, 1)} kB`;
 }
 
 /**
@@ -197,6 +235,7 @@ async function ropeAtScale(browser: Browser, url: string): Promise<void> {
   console.log(
     `  frame size                        trajectory ${fmt((z.trajectory + z.steps) / 1000, 1)} kB (${z.states} states), controls ${fmt(z.controls / 1000, 0)} kB, gradient ${fmt(z.gradient / 1000, 0)} kB`,
   );
+  await recordStreamingFrames(page);
   const c = await grabTarget(page);
   const d0 = await startWindow(page);
   const moves = await pointerStorm(page, c, DRAG_RATE, ROPE_DRAG_MS, 80);
@@ -213,6 +252,7 @@ async function ropeAtScale(browser: Browser, url: string): Promise<void> {
   console.log(
     `  main-thread tasks                 ${longTaskText(drag.longTasks)}   (goal: none over 50 ms)`,
   );
+  console.log(`  streaming frames                  ${await streamingFrameText(page)}`);
   console.log(
     `  held still -> tip within ${ROPE_REACHED_M} m    ${Number.isFinite(held) ? `${fmt(held / 1000, 2)} s` : `not within ${ROPE_REACH_TIMEOUT_MS / 1000} s`}   (goal: within 2 s)`,
   );
