@@ -179,7 +179,15 @@ test.describe('at scale', () => {
     test.setTimeout(120_000);
     const errors = await openApp(page, link(longScenario));
     await page.getByTestId('speed').fill((await page.getByTestId('speed').getAttribute('max')) ?? '10');
-    await expect.poll(async () => (await shown(page)).stop, { timeout: 60_000 }).toBe('converged');
+    await expect
+      .poll(
+        async () => {
+          const s = await shown(page);
+          return s.current && s.stop === 'converged';
+        },
+        { timeout: 60_000 },
+      )
+      .toBe(true);
     const before = await shown(page);
     // L-BFGS meets both keyframes to about 6e-5 m (effort 1e-9; the CLI gives 5.6e-5 on the first).
     expect(before.error).toBeLessThan(1e-3);
@@ -216,8 +224,16 @@ test.describe('at scale', () => {
     expect(sizes.trajectory).toBeLessThan(36 * (THIN_POINTS + 8));
     expect(sizes.controls).toBeLessThan(20 * (8 + 2 + 2 * MAX_FORCE_ARROWS + 4));
     expect(2 * STEPS + 2).toBeGreaterThan(THIN_CONTROLS_ABOVE);
-    // The converged run's last frame holds every control.
-    await expect.poll(async () => (await shown(page)).stop, { timeout: 60_000 }).toBe('converged');
+    // The current (held target's) run's last frame, once converged, holds every control.
+    await expect
+      .poll(
+        async () => {
+          const s = await shown(page);
+          return s.current && s.stop === 'converged';
+        },
+        { timeout: 60_000 },
+      )
+      .toBe(true);
     expect(
       await page.evaluate(() => {
         const f = (window as unknown as { __stc: { app: { store: { frame: { controls: Float64Array } } } } })
