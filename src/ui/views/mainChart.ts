@@ -50,7 +50,8 @@ import { plotGeometry } from '../plotlyAxes.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View } from '../view.ts';
 import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
-import { heldStates, nearestStateIndex, stateIndexOf, stepOfState } from '../frameStates.ts';
+import { controlAt, controlCountOf, heldStates, stateIndexOf, stepOfState } from '../frameStates.ts';
+import { forceArrowSteps } from '../../core/thin.ts';
 import { addLessonTraces, lessonLayout } from './lessonTraces.ts';
 import { bounceTrace, surfaceGeometry, surfacePoints, surfaceTraces } from './surfaces.ts';
 import { addChainTraces } from './chainTraces.ts';
@@ -160,8 +161,11 @@ export class MainChart {
   /** The traces of the last real Plotly call (the structure of its SVG), and when it was made. */
   private plotlyData: Data[] | null = null;
   private lastPlotlyDraw = -Infinity;
-  /** Traces were moved in place since the last Plotly call (plotlyInPlace.ts). */
+  /** Traces were moved in place since the last Plotly call (plotlyInPlace.ts), and when last. */
   private movedInPlace = false;
+  private lastInPlaceMove = -Infinity;
+  /** The pointer is over the chart: only then can Plotly's hover (its own copy of the data) be seen. */
+  private pointerOver = false;
   /** Plotly's `datarevision`, bumped when the arrays changed behind its back. */
   private dataRevision = 0;
   /** Counts of the two ways of drawing, for the benchmark (window.__stc.app). */
@@ -185,6 +189,8 @@ export class MainChart {
   constructor(el: HTMLElement, store: AppStore) {
     this.el = el;
     this.store = store;
+    el.addEventListener('pointerenter', () => (this.pointerOver = true));
+    el.addEventListener('pointerleave', () => (this.pointerOver = false));
   }
 
   /** Whether a draw is still in progress (the render loop then keeps its frames for the next one). */
@@ -199,10 +205,12 @@ export class MainChart {
 
   /**
    * Brings the chart up to date with the store the cheapest way: nothing when nothing changed; moving
-   * the changed traces' SVG in place (plotlyInPlace.ts) while the layout stands, for at most
-   * SYNC_INTERVAL_MS before a real Plotly call (none during a drag: hover is off then); else
-   * `restyle` of the changed traces, or `react`. Null when the chart library has not loaded yet
-   * (nothing drawn: the caller keeps the chart marked dirty).
+   * the changed traces' SVG in place (plotlyInPlace.ts) while the layout stands, with a real Plotly
+   * call (the sync: Plotly's hover data up to date again) SYNC_INTERVAL_MS after the last one while the
+   * pointer is over the chart, else only once the iterates have stood still for SYNC_INTERVAL_MS (no
+   * one can hover meanwhile; at N = 100,000 a sync is a 25-40 ms task, four a second while running),
+   * and none during a drag (hover is off then); else `restyle` of the changed traces, or `react`.
+   * Null when the chart library has not loaded yet (nothing drawn: the caller keeps it dirty).
    */
   draw(now = performance.now()): Promise<unknown> | null {
     const Plotly = plotlyNow();
@@ -211,7 +219,11 @@ export class MainChart {
     let layoutJson = JSON.stringify(layout);
     let plan = planFigureUpdate(this.drawnData, data, layoutJson !== this.drawnLayout);
     const dragging = this.store.draggingKeyframe !== null;
-    const syncDue = this.movedInPlace && !dragging && now - this.lastPlotlyDraw >= SYNC_INTERVAL_MS;
+    const syncDue =
+      this.movedInPlace &&
+      !dragging &&
+      now - this.lastPlotlyDraw >= SYNC_INTERVAL_MS &&
+      (this.pointerOver || now - this.lastInPlaceMove >= SYNC_INTERVAL_MS);
     if (!syncDue) {
       if (plan.kind === 'none') return Promise.resolve();
       const g = plan.kind === 'restyle' ? plotGeometry(this.el) : null;
@@ -219,11 +231,12 @@ export class MainChart {
         plan.kind === 'restyle' &&
         g &&
         this.plotlyData &&
-        (dragging || now - this.lastPlotlyDraw < SYNC_INTERVAL_MS) &&
+        (dragging || !this.pointerOver || now - this.lastPlotlyDraw < SYNC_INTERVAL_MS) &&
         moveTracesInPlace(this.el, plan.indices, Object.keys(plan.update), data, this.plotlyData, g)
       ) {
         this.drawnData = data;
         this.movedInPlace = true;
+        this.lastInPlaceMove = now;
         this.inPlaceMoves++;
         return Promise.resolve();
       }
@@ -531,14 +544,16 @@ export class MainChart {
       frame &&
       traj &&
       layout &&
-      u.length === places.nu &&
+      controlCountOf(frame) === places.nu &&
       // The whole arc, or a thinned one of it (its last held state is step N).
       (isWholeArc(traj, layout, n) || stepOfState(frame, heldStates(frame) - 1) === n)
     ) {
-      const stride = Math.max(1, Math.ceil(n / MAX_FORCE_ARROWS));
+      // The arrows' steps: every stride-th, moved to the nearest step the frame holds (core/thin.ts;
+      // the worker sends these steps' forces when it thins the controls).
+      const steps = forceArrowSteps(n, MAX_FORCE_ARROWS, frame.trajectorySteps ?? null);
       let maxA = 0;
-      for (let i = 0; i < n; i += stride) {
-        const a = Math.hypot(u[offset + na * i]!, u[offset + na * i + 1]!);
+      for (const i of steps) {
+        const a = Math.hypot(controlAt(frame, offset + na * i), controlAt(frame, offset + na * i + 1));
         if (Number.isFinite(a) && a > maxA) maxA = a;
       }
       const v = this.view ?? this.contentBox();
@@ -547,15 +562,11 @@ export class MainChart {
       // Head strokes: 28% of the shaft, at ±25° from it (cos, sin).
       const hc = Math.cos((25 * Math.PI) / 180);
       const hs = Math.sin((25 * Math.PI) / 180);
-      let previous = -1;
-      for (let every = 0; every < n && scale > 0; every += stride) {
-        // A thinned trajectory holds some steps only: the arrow goes to the held step nearest.
-        const j = nearestStateIndex(frame, every);
-        const i = stepOfState(frame, j);
-        if (i === previous || i >= n) continue;
-        previous = i;
-        const ax = u[offset + na * i]!;
-        const ay = u[offset + na * i + 1]!;
+      for (const i of scale > 0 ? steps : []) {
+        // A thinned trajectory holds some steps only: the arrow sits on a held step (forceArrowSteps).
+        const j = stateIndexOf(frame, i);
+        const ax = controlAt(frame, offset + na * i);
+        const ay = controlAt(frame, offset + na * i + 1);
         const x0 = bodyX(traj, layout, 0, j);
         const y0 = bodyY(traj, layout, 0, j);
         const dx = ax * scale;
@@ -598,9 +609,9 @@ export class MainChart {
     let vx = s.start.velocity[0];
     let vy = s.start.velocity[1];
     const vo = controlPlaces(s).velocityOffset;
-    if (frame && vo >= 0 && frame.controls.length >= vo + 2) {
-      vx = finiteOr(frame.controls[vo]!, vx);
-      vy = finiteOr(frame.controls[vo + 1]!, vy);
+    if (frame && vo >= 0 && controlCountOf(frame) >= vo + 2) {
+      vx = finiteOr(controlAt(frame, vo), vx);
+      vy = finiteOr(controlAt(frame, vo + 1), vy);
     }
     // The direction only: scaled by the larger component first, so huge (overflowed) controls give a
     // finite direction instead of Infinity / Infinity.
