@@ -115,7 +115,9 @@ function main(): void {
       console.log(`  ${kb(rest)} kB  ${rows.length - shown.length} more sources`);
     }
   }
-  console.log(`\nfirst paint (${[...first].join(', ')}): gzip ${kb(firstGzip)} kB;  all JS gzip ${kb(allGzip)} kB`);
+  console.log(
+    `\nfirst paint (${[...first].join(', ')}): gzip ${kb(firstGzip)} kB;  all JS gzip ${kb(allGzip)} kB`,
+  );
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) main();

@@ -43,12 +43,13 @@ import { loadPlotly } from './plotly.ts';
 import { ChartLoading } from './views/chartLoading.ts';
 import { TimeSlider } from './views/timeSlider.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
-import { LandscapeChart } from './views/landscapeChart.ts';
-import { DiscontinuityLab } from './views/discontinuityLab.ts';
-import { CopyDialog } from './views/copyDialog.ts';
+import type { LandscapeChart } from './views/landscapeChart.ts';
+import type { DiscontinuityLab } from './views/discontinuityLab.ts';
 import { addFigureButtons, figureName } from './views/figureButtons.ts';
 import { KeyframePanel } from './views/keyframePanel.ts';
-import { LessonPanel } from './views/lessonPanel.ts';
+import { LazyView } from './views/lazyView.ts';
+import { lessonRequestOf, wireLessonKeys } from './views/lessonNav.ts';
+import type { LessonPanel } from './views/lessonPanel.ts';
 import { MainChart } from './views/mainChart.ts';
 import { ParameterPanel } from './views/parameterPanel.ts';
 import { Readout } from './views/readout.ts';
@@ -117,9 +118,14 @@ export class App {
   private readonly handles: TargetHandles;
   private readonly keyframePanel: KeyframePanel;
   private readonly chartLoading: ChartLoading;
-  private readonly landscape: LandscapeChart;
-  private readonly lab: DiscontinuityLab;
+  // Views in chunks of their own (lazyView.ts): built when first wanted or after the first chart.
+  private readonly landscape: LazyView<LandscapeChart>;
+  private readonly lab: LazyView<DiscontinuityLab>;
+  /** The lab's button was pressed while its chunk loads: open it when it arrives. */
+  private labWanted = false;
   private lastLabDraw = -Infinity;
+  /** Whether the lazily loaded views' chunks were asked for after the first chart (prefetchViews). */
+  private prefetched = false;
   private readonly scrubber: HistoryScrubber;
   /** A rope's time slider under the chart (hidden for one body). */
   private readonly timeSlider: TimeSlider;
@@ -127,10 +133,9 @@ export class App {
   private readonly presentation: Presentation;
   /** The problem shape and window width the table's presentation page width was fitted for. */
   private tableFitKey = '';
-  private readonly lessonPanel: LessonPanel;
+  private readonly lessonPanel: LazyView<LessonPanel>;
   private readonly notice: HTMLElement;
   private lastConvergenceDraw = -Infinity;
-  private readonly copyDialog = new CopyDialog(document);
   /** Under the step-size field: where a proposed step size came from (optimizer switch). */
   private readonly stepNote: HTMLElement;
   private readonly scopeButton: HTMLButtonElement;
@@ -145,7 +150,7 @@ export class App {
       this.editor.useScenario(scenario, presetId);
     this.runs = new RunController(store, this.metrics, {
       request,
-      lessonRequest: () => this.lessonPanel.request(),
+      lessonRequest: () => this.lessonPanel.now?.request() ?? lessonRequestOf(store, null),
       runRequested: () => this.files.markUrlDirty(),
       openScenario,
     });
@@ -164,7 +169,6 @@ export class App {
     );
     this.files = new FileActions(
       store,
-      this.copyDialog,
       {
         request,
         notice: (text) => this.showNotice(text),
@@ -307,7 +311,18 @@ export class App {
       },
     );
 
-    this.landscape = new LandscapeChart(byId('landscape-slot'), store);
+    const landscapeSlot = byId('landscape-slot');
+    this.landscape = new LazyView({
+      slot: landscapeSlot,
+      what: 'the loss landscape',
+      statusAtStart: true,
+      create: () =>
+        import('./views/landscapeChart.ts').then((m) => new m.LandscapeChart(landscapeSlot, store)),
+      ready: () => {
+        store.dirty.landscape = true;
+        this.clock.request();
+      },
+    });
     const historySlot = byId('history-slot');
     this.timeSlider = new TimeSlider(historySlot.parentElement!, historySlot, store, () =>
       this.clock.request(),
@@ -316,26 +331,44 @@ export class App {
       scrub: (n) => runs.scrubTo(n),
       live: () => runs.leaveHistory(true),
     });
-    // The landscape costs the worker grid simulations: ask for it only while it is on screen.
+    // The landscape costs the worker grid simulations: ask for it only while it is on screen (its
+    // slot: the card, or the loading state before it; on screen, its chunk is wanted now).
     new IntersectionObserver((entries) => {
       const visible = entries.some((e) => e.isIntersecting);
+      if (visible) void this.landscape.load();
       if (visible === store.landscapeVisible) return;
       store.landscapeVisible = visible;
       runs.setLandscapeVisible(visible);
       store.dirty.landscape = true;
       this.clock.request();
-    }).observe(this.landscape.el);
-    this.lab = new DiscontinuityLab(byId('lab-slot'), byId<HTMLButtonElement>('lab-toggle'), store, {
-      request: (request) => {
-        runs.sendSlice(request);
-        this.clock.request();
+    }).observe(landscapeSlot);
+    const labSlot = byId('lab-slot');
+    const labToggle = byId<HTMLButtonElement>('lab-toggle');
+    this.lab = new LazyView({
+      slot: labSlot,
+      what: 'the discontinuity lab',
+      create: () =>
+        import('./views/discontinuityLab.ts').then(
+          (m) =>
+            new m.DiscontinuityLab(labSlot, labToggle, store, {
+              request: (request) => {
+                runs.sendSlice(request);
+                this.clock.request();
+              },
+              // In presentation mode the lab takes the chart's place, where the landscape's tab would be.
+              opened: (open) => {
+                if (open) this.presentation.showLandscape(false);
+                this.clock.request();
+              },
+            }),
+        ),
+      ready: (lab) => {
+        if (this.labWanted) lab.setOpen(true);
+        this.labWanted = false;
       },
-      // In presentation mode the lab takes the chart's place, where the landscape's tab would be.
-      opened: (open) => {
-        if (open) this.presentation.showLandscape(false);
-        this.clock.request();
-      },
+      close: () => this.toggleLab(),
     });
+    labToggle.addEventListener('click', () => this.toggleLab());
     this.presentation = new Presentation(
       {
         toggle: byId<HTMLButtonElement>('present-toggle'),
@@ -363,18 +396,36 @@ export class App {
       this.clock.request();
     });
 
-    this.lessonPanel = new LessonPanel(
-      byId('lesson-slot'),
-      store,
-      {
-        requestChanged: () => runs.sendLessonRequest(),
-        redrawChart: () => {
-          store.dirty.chart = true;
-          this.clock.request();
-        },
+    const lessonSlot = byId('lesson-slot');
+    const redrawChart = (): void => {
+      store.dirty.chart = true;
+      this.clock.request();
+    };
+    this.lessonPanel = new LazyView({
+      slot: lessonSlot,
+      what: 'the lesson',
+      statusAtStart: true,
+      create: () =>
+        import('./views/lessonPanel.ts').then(
+          (m) =>
+            new m.LessonPanel(
+              lessonSlot,
+              store,
+              { requestChanged: () => runs.sendLessonRequest(), redrawChart },
+              gd,
+            ),
+        ),
+      ready: () => {
+        store.dirty.lesson = true;
+        this.clock.request();
       },
-      gd,
-    );
+    });
+    // The lesson's keys work before its panel has loaded: the step is the store's, drawn when it comes.
+    wireLessonKeys(window, store, () => {
+      redrawChart();
+      void this.lessonPanel.load();
+    });
+    byId('lesson-toggle').addEventListener('click', () => void this.lessonPanel.load());
     runs.sendLessonRequest();
 
     const report = (message: string): void => this.showNotice(message);
@@ -462,7 +513,7 @@ export class App {
     this.table.setStepColumns(s.tableStepColumns);
     this.tableFitKey = '';
     this.mainChart.refit();
-    this.lab.place(); // an open lab takes the chart's place while presenting
+    this.lab.now?.place(); // an open lab takes the chart's place while presenting
     s.touchAll();
     this.runs.sendSensitivityWindow();
     // Plotly resizes its charts on window resize (responsive: true); the layout changed without one.
@@ -482,8 +533,48 @@ export class App {
       (e: unknown) => {
         console.error(e);
         this.chartLoading.failed(e instanceof Error ? e.message : String(e));
+        this.prefetchViews(); // the views do not need Plotly to load (their charts wait for it)
       },
     );
+  }
+
+  /**
+   * Loads the lazily loaded views' chunks once the first chart is on screen (or the charts failed):
+   * after the first paint, so they never delay it, and before most people scroll or press a button.
+   */
+  private prefetchViews(): void {
+    if (this.prefetched) return;
+    this.prefetched = true;
+    void this.lessonPanel.load();
+    void this.landscape.load();
+    void this.lab.load(false);
+  }
+
+  /**
+   * The lab's button: opens or closes the lab; before its chunk has arrived, says "Loading the
+   * discontinuity lab…" where the lab goes (in presentation mode in the chart's place) and opens it
+   * once loaded; a second press (or Close after a failure) takes that back.
+   */
+  private toggleLab(): void {
+    const lab = this.lab.now;
+    if (lab) {
+      lab.setOpen(!this.store.labOpen);
+      return;
+    }
+    const root = document.documentElement;
+    if (this.labWanted || this.lab.statusShown) {
+      this.labWanted = false;
+      this.lab.hideStatus();
+      if (root.dataset.presentView === 'lab') delete root.dataset.presentView;
+      return;
+    }
+    this.labWanted = true;
+    if (this.store.presenting) {
+      this.presentation.showLandscape(false);
+      root.dataset.presentView = 'lab';
+    }
+    void this.lab.load(true);
+    if (!this.store.presenting) byId('lab-slot').scrollIntoView({ block: 'nearest' });
   }
 
   /** The hook for tests and the benchmark. */
@@ -538,7 +629,7 @@ export class App {
   }
 
   /** The table of the current iterate as CSV (fileActions.ts), for the browser tests. */
-  csvOfCurrentIterate(): string | null {
+  csvOfCurrentIterate(): Promise<string | null> {
     return this.files.csvOfCurrentIterate();
   }
 
@@ -565,6 +656,7 @@ export class App {
         .then(() => {
           this.metrics.firstChartDrawn ??= performance.now();
           this.handles.position();
+          this.prefetchViews();
         })
         // A failed draw is a bug: say so on the page (and in the console) instead of failing silently.
         .catch((e: unknown) => {
@@ -602,8 +694,11 @@ export class App {
     if (d.landscape || d.fields) {
       // While a target is dragged the main chart comes first: the landscape redraws less often then.
       const interval = LANDSCAPE_DRAW_INTERVAL_MS * (s.draggingKeyframe !== null ? 2.5 : 1);
-      if (now - this.lastLandscapeDraw >= interval && !this.landscape.busy) {
-        this.landscape.draw()?.catch((e: unknown) => {
+      const landscape = this.landscape.now;
+      if (!landscape)
+        d.landscape = true; // drawn once its chunk is there (ready marks it dirty)
+      else if (now - this.lastLandscapeDraw >= interval && !landscape.busy) {
+        landscape.draw()?.catch((e: unknown) => {
           console.error(e);
           this.showNotice(`The landscape could not be drawn: ${e instanceof Error ? e.message : String(e)}`);
         });
@@ -615,9 +710,10 @@ export class App {
       }
     }
     // The discontinuity lab: a few times a second at most, only while open.
-    if (d.lab && s.labOpen) {
-      if (now - this.lastLabDraw >= LAB_DRAW_INTERVAL_MS && !this.lab.busy) {
-        this.lab.draw()?.catch((e: unknown) => {
+    const lab = this.lab.now;
+    if (d.lab && s.labOpen && lab) {
+      if (now - this.lastLabDraw >= LAB_DRAW_INTERVAL_MS && !lab.busy) {
+        lab.draw()?.catch((e: unknown) => {
           console.error(e);
           this.showNotice(
             `The discontinuity lab could not be drawn: ${e instanceof Error ? e.message : String(e)}`,
@@ -628,8 +724,11 @@ export class App {
       } else this.clock.request();
     }
     this.runs.sendLessonRequest(); // the table highlight or the selected keyframe may have moved the focus step
-    if (d.lesson) this.lessonPanel.draw();
-    d.lesson = false;
+    const lesson = this.lessonPanel.now;
+    if (d.lesson && lesson) {
+      lesson.draw();
+      d.lesson = false;
+    }
     this.workerStatus.draw();
     if (chartDraw !== null) d.chart = false;
     d.readout = d.fields = d.transport = false;

@@ -5,24 +5,13 @@
  * Markdown / LaTeX of the block shown. Every refusal is said in the notice line; the app keeps the
  * scenario it was running.
  */
-import {
-  PRESETS,
-  Problem,
-  clipText,
-  controlCount,
-  formatTableCsv,
-  formatTableLatex,
-  formatTableMarkdown,
-  lectureScenario,
-  tableBlock,
-} from '../core/index.ts';
+import { PRESETS, clipText, controlCount, lectureScenario } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import { download, slug } from './files.ts';
 import { CSV_ALL_CONTROLS, TABLE_CONTROL_COLUMNS, TABLE_STEP_COLUMNS, URL_UPDATE_MS } from './settings.ts';
 import type { AppStore } from './store.ts';
 import { shownBlock } from './tableCopy.ts';
 import { hashOf, importRefusal, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
-import type { CopyDialog } from './views/copyDialog.ts';
 
 /** What the file actions need from the rest of the app. */
 export interface FileHost {
@@ -54,11 +43,10 @@ export class FileActions {
 
   constructor(
     private readonly store: AppStore,
-    private readonly copyDialog: CopyDialog,
     private readonly host: FileHost,
     el: FileElements,
   ) {
-    el.exportCsv.addEventListener('click', () => this.exportCsv());
+    el.exportCsv.addEventListener('click', () => void this.exportCsv());
     el.copyMarkdown.addEventListener('click', () => void this.copyTable('md'));
     el.copyLatex.addEventListener('click', () => void this.copyTable('latex'));
     el.exportScenario.addEventListener('click', () =>
@@ -152,25 +140,31 @@ export class FileActions {
 
   // ----- The table's exports ----------------------------------------------------------------------
 
-  /** The table of the current iterate as CSV, in the CLI's `table --format csv` format. */
-  csvOfCurrentIterate(): string | null {
+  /**
+   * The table of the current iterate as CSV, in the CLI's `table --format csv` format (its writer
+   * comes in its own chunk, tableExports.ts, at the first export).
+   */
+  async csvOfCurrentIterate(): Promise<string | null> {
+    const exports = await import('./tableExports.ts');
+    // Read after the chunk has come: the frame on screen then is the one exported.
     const s = this.store;
     const f = s.shownFrame;
     // Only an iterate of the run of the current scenario: right after a change (a cold restart, a
     // drag) the frame is still the previous run's, whose controls belong to another problem.
     if (!f || f.runId !== s.runId) return null;
-    const problem = new Problem(s.scenario);
-    const win = s.tableWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, problem.nu);
+    const win = s.tableWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
     // All controls when they are few (the lecture's table); the table's page of them with god forces.
-    const block =
-      problem.nu <= CSV_ALL_CONTROLS
-        ? tableBlock(problem, f.controls, f.iteration)
-        : tableBlock(problem, f.controls, f.iteration, win.col0, win.ncols);
-    return formatTableCsv([block]);
+    return exports.csvOfIterate(s.scenario, f.controls, f.iteration, CSV_ALL_CONTROLS, win);
   }
 
-  private exportCsv(): void {
-    const csv = this.csvOfCurrentIterate();
+  private async exportCsv(): Promise<void> {
+    let csv: string | null;
+    try {
+      csv = await this.csvOfCurrentIterate();
+    } catch (e) {
+      this.host.notice(`Export CSV could not be loaded (${e instanceof Error ? e.message : String(e)}).`);
+      return;
+    }
     if (csv === null) {
       this.host.notice('The table is being computed for the new settings: export again in a moment.');
       return;
@@ -189,8 +183,13 @@ export class FileActions {
       return;
     }
     const name = kind === 'md' ? 'Markdown' : 'LaTeX';
-    const text = kind === 'md' ? formatTableMarkdown([block]) : formatTableLatex([block]);
-    const how = await this.copyDialog.copy(text, `the table (iteration ${f.iteration}) as ${name}`);
+    const exports = await import('./tableExports.ts').catch((e: unknown) => {
+      this.host.notice(`Copy ${name} could not be loaded (${e instanceof Error ? e.message : String(e)}).`);
+      return null;
+    });
+    if (!exports) return;
+    const text = exports.formatBlock(kind, block);
+    const how = await exports.copyText(text, `the table (iteration ${f.iteration}) as ${name}`);
     if (how === 'clipboard') this.host.notice(`Copied the table (iteration ${f.iteration}) as ${name}.`);
   }
 }

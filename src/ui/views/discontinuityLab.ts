@@ -7,7 +7,8 @@
  * (`fd straddles`), and the current iterate at s = 0 (`current`). A direction chooser (the gradient or
  * one control), a range (narrower / wider / automatic) and a sentence saying what the chart shows.
  *
- * Opened by its button under the main chart (#lab-toggle, beside True proportions): on the full page
+ * Opened by its button under the main chart (#lab-toggle, beside True proportions; the app builds the
+ * lab from its own chunk, lazyView.ts, at the first press or after the first chart): on the full page
  * the card appears under the landscape; in presentation mode it takes the chart's place (like the
  * landscape's tab) and its own Close button gives the chart back. The worker computes
  * slices only while the card is on screen (an IntersectionObserver; the request goes through the
@@ -146,7 +147,7 @@ export class DiscontinuityLab {
     this.card.append(h, tools, this.el, this.summary, this.caption);
     slot.append(this.card);
 
-    toggle.addEventListener('click', () => this.setOpen(!this.store.labOpen));
+    // Its button (#lab-toggle) is wired by app.ts, which loads this file's chunk on the first press.
     // Slices cost the worker about 6 simulations per sample: ask for them only while on screen.
     new IntersectionObserver((entries) => {
       this.onScreen = entries.some((e) => e.isIntersecting);

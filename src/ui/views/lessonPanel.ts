@@ -6,13 +6,15 @@
  * x_9 − x̂ for a printed difference).
  *
  * Navigation: Previous / Next buttons, a row of step buttons, and keys N / B or PageDown / PageUp (a
- * presenter's clicker sends those), which act wherever the focus is except inside a text field.
+ * presenter's clicker sends those), which act wherever the focus is except inside a text field (bound
+ * in lessonNav.ts, so they work before this file's chunk has loaded: app.ts loads it lazily).
  * Options under the steps turn the chart's predicted arc and the "Trajectories" figure on and off.
  */
 import type { LessonKeyframe, LessonNumbers } from '../../core/index.ts';
 import { DEFAULT_SYSTEM_ID, systemById } from '../../core/index.ts';
 import type { LessonRequest } from '../../worker/protocol.ts';
 import type { AppStore } from '../store.ts';
+import { LESSON_STEPS, lessonRequestOf, setLessonStep } from './lessonNav.ts';
 import {
   column,
   deriv,
@@ -39,15 +41,6 @@ export interface LessonEvents {
   redrawChart(): void;
 }
 
-/** The steps' titles, in the lecture's order. */
-export const LESSON_STEPS = [
-  'Discretize',
-  'Controls (“god forces”)',
-  'Objective',
-  'Sensitivities',
-  'Update',
-] as const;
-
 /** Most keyframe terms written out one by one (the rest are summed in one line). */
 const MAX_TERMS = 6;
 
@@ -71,16 +64,6 @@ type GraphDiv = HTMLElement & {
     cb: (e: { points?: { data?: { name?: string }; customdata?: unknown }[] }) => void,
   ) => void;
 };
-
-/** Whether a key press comes from inside a text field (where N, B and PageUp/Down keep their meaning). */
-export function inTextField(target: EventTarget | null): boolean {
-  const el = target as HTMLElement | null;
-  if (!el || typeof el.closest !== 'function') return false;
-  if (el.closest('textarea, select, [contenteditable=""], [contenteditable="true"]')) return true;
-  const input = el.closest('input');
-  if (!input) return false;
-  return !['range', 'checkbox', 'radio', 'button', 'submit', 'reset', 'color', 'file'].includes(input.type);
-}
 
 export class LessonPanel {
   readonly root: HTMLElement;
@@ -177,19 +160,11 @@ export class LessonPanel {
       store.dirty.lesson = true;
       this.events.redrawChart();
     });
-    // Capture phase: the keys work wherever the focus is (a focused target handle included), except
-    // while typing in a text field.
-    window.addEventListener('keydown', (e) => this.onKey(e), true);
   }
 
   /** What the worker should compute for the panel. */
   request(): LessonRequest {
-    const s = this.store;
-    const selected = s.scenario.keyframes[s.selectedKeyframe] ?? s.scenario.keyframes[0];
-    return {
-      focusStep: this.hoverStep ?? s.highlightStep ?? selected?.step ?? null,
-      predicted: s.showPredicted,
-    };
+    return lessonRequestOf(this.store, this.hoverStep);
   }
 
   /**
@@ -216,23 +191,7 @@ export class LessonPanel {
 
   /** Shows lesson step k (clamped to 1..5). */
   go(k: number): void {
-    const s = this.store;
-    const step = Math.max(1, Math.min(LESSON_STEPS.length, k));
-    if (step === s.lessonStep) return;
-    s.lessonStep = step;
-    s.dirty.lesson = true;
-    this.events.redrawChart();
-  }
-
-  private onKey(e: KeyboardEvent): void {
-    if (e.defaultPrevented || e.ctrlKey || e.metaKey || e.altKey || inTextField(e.target)) return;
-    let delta = 0;
-    if (e.key === 'n' || e.key === 'N' || e.key === 'PageDown') delta = 1;
-    else if (e.key === 'b' || e.key === 'B' || e.key === 'PageUp') delta = -1;
-    if (delta === 0) return;
-    e.preventDefault();
-    e.stopPropagation();
-    this.go(this.store.lessonStep + delta);
+    if (setLessonStep(this.store, k)) this.events.redrawChart();
   }
 
   draw(): void {

@@ -1,0 +1,42 @@
+/**
+ * The sensitivity table's exports, in a chunk of their own (issue 9 §2): Export CSV builds the current
+ * iterate's block with the core's `Problem` and `tableBlock` (forward sensitivities of the frame's
+ * controls) and writes it in the CLI's `table --format csv` format; Copy Markdown / LaTeX write the
+ * block shown in the CLI's other two formats, through the clipboard or, without it, the copy dialog.
+ * fileActions.ts loads this at the first press, so the page's own script carries none of it.
+ */
+import { Problem, formatTableCsv, formatTableLatex, formatTableMarkdown, tableBlock } from '../core/index.ts';
+import type { Scenario, TableBlock } from '../core/index.ts';
+import { CopyDialog } from './views/copyDialog.ts';
+
+/**
+ * The CSV of one iterate's block: every control when there are at most `allControls`, otherwise the
+ * controls col0 .. col0 + ncols − 1 (the table's page of them).
+ */
+export function csvOfIterate(
+  scenario: Scenario,
+  controls: Float64Array,
+  iteration: number,
+  allControls: number,
+  page: { col0: number; ncols: number },
+): string {
+  const problem = new Problem(scenario);
+  const block =
+    problem.nu <= allControls
+      ? tableBlock(problem, controls, iteration)
+      : tableBlock(problem, controls, iteration, page.col0, page.ncols);
+  return formatTableCsv([block]);
+}
+
+/** The block as Markdown or LaTeX (the CLI's `table --format md|latex`). */
+export function formatBlock(kind: 'md' | 'latex', block: TableBlock): string {
+  return kind === 'md' ? formatTableMarkdown([block]) : formatTableLatex([block]);
+}
+
+let dialog: CopyDialog | null = null;
+
+/** Copies `text` (what: how the fallback dialog names it); 'dialog' when it had to be shown. */
+export function copyText(text: string, what: string): Promise<'clipboard' | 'dialog'> {
+  dialog ??= new CopyDialog(document);
+  return dialog.copy(text, what);
+}
