@@ -7,7 +7,18 @@ export default defineConfig({
   base: './',
   plugins: [plotlyTextCachePlugin()],
   worker: { format: 'es' },
-  build: { target: 'es2022', sourcemap: true, chunkSizeWarningLimit: 5000 },
+  build: {
+    target: 'es2022',
+    sourcemap: true,
+    chunkSizeWarningLimit: 5000,
+    rolldownOptions: {
+      // src/core is pure (no DOM, no globals, nothing done on import: the project's first rule), so the
+      // bundler may drop or move any of its modules that a chunk does not use. Without this a core class
+      // that `extends Error` counts as a side effect and keeps its module, and everything it imports
+      // (the Problem and its solvers), in the page's own script although only a lazy chunk uses it.
+      treeshake: { moduleSideEffects: [{ test: /[\\/]src[\\/]core[\\/]/, sideEffects: false }] },
+    },
+  },
   server: { strictPort: true },
   preview: { strictPort: true },
 });

@@ -11,6 +11,7 @@ export * from './params.ts';
 export * from './scenario.ts';
 export * from './controls.ts';
 export * from './objective.ts';
+export * from './problemShape.ts';
 export * from './problem.ts';
 export * from './simulate.ts';
 export * from './sensitivity.ts';

@@ -13,64 +13,17 @@ import { ControlLayout } from './controls.ts';
 import { finiteDifferenceGradient } from './finiteDifference.ts';
 import { residualJvp, residualVjp } from './leastSquares.ts';
 import { Objective } from './objective.ts';
-import type { GradientMethod, Scenario } from './scenario.ts';
-import { scenarioParams, scenarioSystem, validateScenario } from './scenario.ts';
+import type { Scenario } from './scenario.ts';
+import { scenarioParams, scenarioSystem } from './scenario.ts';
 import { forwardGradient } from './sensitivity.ts';
 import { checkLength, simulate } from './simulate.ts';
 import type { Model, System } from './system.ts';
 
-/** A gradient method that computes something (auto resolved). */
-export type ConcreteGradientMethod = Exclude<GradientMethod, 'auto'>;
-
-/**
- * Largest N * nu for forward sensitivities and finite differences: both cost one pass per control,
- * so with per-step forces they grow as N^2. 2e7 tangent steps take about a tenth of a second here.
- */
-export const MAX_FORWARD_COST = 2e7;
-
-/** The objective terms: keyframes plus the effort term when it is on. */
-export function objectiveTermCount(s: Scenario): number {
-  return s.keyframes.length + (s.controls !== 'initial-velocity' && s.effort > 0 ? 1 : 0);
-}
-
-/** The scenario's model, compiled from its system and parameters (the scenario must be valid). */
-export function compileModel(s: Scenario): Model {
-  return scenarioSystem(s).compile({ dt: s.dt, params: scenarioParams(s), controls: s.controls });
-}
-
-/** The control layout of a (valid) scenario: which controls u holds and where. */
-export function controlLayoutOf(s: Scenario, model: Model = compileModel(s)): ControlLayout {
-  return new ControlLayout(s.controls, s.steps, model);
-}
-
-/** Number of controls of a scenario. */
-export function controlCount(s: Scenario): number {
-  return controlLayoutOf(s).nu;
-}
-
-/**
- * The method 'auto' picks: the adjoint when the controls outnumber the objective terms (its one
- * backward sweep then beats one forward column per control), otherwise forward sensitivities.
- */
-export function resolveGradientMethod(s: Scenario): ConcreteGradientMethod {
-  if (s.gradient !== 'auto') return s.gradient;
-  return controlCount(s) > objectiveTermCount(s) ? 'adjoint' : 'forward';
-}
-
-/** Validation beyond single fields: combinations that make a scenario too costly. */
-export function validateProblem(s: Scenario): { field: string; message: string }[] {
-  const errors = validateScenario(s);
-  if (errors.length > 0) return errors;
-  const method = resolveGradientMethod(s);
-  const cost = s.steps * controlCount(s);
-  if ((method === 'forward' || method === 'fd') && cost > MAX_FORWARD_COST) {
-    errors.push({
-      field: 'gradient',
-      message: `is '${method}' (${method === 'fd' ? 'finite differences' : 'forward sensitivities'}), which costs one pass per control: N × controls = ${cost.toExponential(1)} exceeds ${MAX_FORWARD_COST.toExponential(0)}; choose adjoint or auto`,
-    });
-  }
-  return errors;
-}
+// The scenario-level helpers (controlCount, validateProblem, …) live in problemShape.ts, which has no
+// solver code: the UI imports them without pulling the Problem into the page's own script.
+export type { ConcreteGradientMethod } from './problemShape.ts';
+import { ScenarioError, resolveGradientMethod, validateProblem } from './problemShape.ts';
+import type { ConcreteGradientMethod } from './problemShape.ts';
 
 /** A scenario with its keyframes' targets blanked: equal for two scenarios that differ only there. */
 function withoutTargets(s: Scenario): string {
@@ -242,15 +195,5 @@ export class Problem {
   keyframeErrors(out: Float64Array = new Float64Array(this.objective.count)): Float64Array {
     for (let k = 0; k < this.objective.count; k++) out[k] = this.objective.positionError(k, this.x);
     return out;
-  }
-}
-
-/** Thrown when a Problem is built from an invalid scenario; carries every field error. */
-export class ScenarioError extends Error {
-  readonly errors: { field: string; message: string }[];
-  constructor(errors: { field: string; message: string }[]) {
-    super(errors.map((e) => `${e.field}: ${e.message}`).join('; '));
-    this.name = 'ScenarioError';
-    this.errors = errors;
   }
 }

@@ -5,8 +5,11 @@
  * block shown in the CLI's other two formats, through the clipboard or, without it, the copy dialog.
  * fileActions.ts loads this at the first press, so the page's own script carries none of it.
  */
-import { Problem, formatTableCsv, formatTableLatex, formatTableMarkdown, tableBlock } from '../core/index.ts';
-import type { Scenario, TableBlock } from '../core/index.ts';
+// Straight from the core's modules, not its index: what only this chunk uses stays in this chunk.
+import { Problem } from '../core/problem.ts';
+import type { Scenario } from '../core/scenario.ts';
+import { formatTableCsv, formatTableLatex, formatTableMarkdown, tableBlock } from '../core/table.ts';
+import type { TableBlock } from '../core/table.ts';
 import { CopyDialog } from './views/copyDialog.ts';
 
 /**

@@ -16,7 +16,7 @@
  * this file turns it into Plotly `scatter` traces only (the basic bundle has no other type).
  */
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
-import { controlLayoutOf } from '../../core/problem.ts';
+import { controlLayoutOf } from '../../core/index.ts';
 import type { SliceFrame, SliceRequest } from '../../worker/protocol.ts';
 import { plotlyNow } from '../plotly.ts';
 import type { AppStore } from '../store.ts';

@@ -1,0 +1,77 @@
+/**
+ * What a scenario compiles to, without the buffers of a Problem (problem.ts): its model, its control
+ * layout and count, the objective's term count, the method 'auto' resolves to, and the validation of
+ * combinations that would be too costly. Apart from problem.ts so that code which only asks these
+ * questions (the UI's fields and links) does not carry the solvers (the page's own script, issue 9 §2).
+ */
+import { ControlLayout } from './controls.ts';
+import type { GradientMethod, Scenario } from './scenario.ts';
+import { scenarioParams, scenarioSystem, validateScenario } from './scenario.ts';
+import type { Model } from './system.ts';
+
+/** A gradient method that computes something (auto resolved). */
+export type ConcreteGradientMethod = Exclude<GradientMethod, 'auto'>;
+
+/**
+ * Largest N * nu for forward sensitivities and finite differences: both cost one pass per control,
+ * so with per-step forces they grow as N^2. 2e7 tangent steps take about a tenth of a second here.
+ */
+export const MAX_FORWARD_COST = 2e7;
+
+/** The objective terms: keyframes plus the effort term when it is on. */
+export function objectiveTermCount(s: Scenario): number {
+  return s.keyframes.length + (s.controls !== 'initial-velocity' && s.effort > 0 ? 1 : 0);
+}
+
+/** The scenario's model, compiled from its system and parameters (the scenario must be valid). */
+export function compileModel(s: Scenario): Model {
+  return scenarioSystem(s).compile({ dt: s.dt, params: scenarioParams(s), controls: s.controls });
+}
+
+/** The control layout of a (valid) scenario: which controls u holds and where. */
+export function controlLayoutOf(s: Scenario, model: Model = compileModel(s)): ControlLayout {
+  return new ControlLayout(s.controls, s.steps, model);
+}
+
+/** Number of controls of a scenario. */
+export function controlCount(s: Scenario): number {
+  return controlLayoutOf(s).nu;
+}
+
+/**
+ * The method 'auto' picks: the adjoint when the controls outnumber the objective terms (its one
+ * backward sweep then beats one forward column per control), otherwise forward sensitivities.
+ */
+export function resolveGradientMethod(s: Scenario): ConcreteGradientMethod {
+  if (s.gradient !== 'auto') return s.gradient;
+  return controlCount(s) > objectiveTermCount(s) ? 'adjoint' : 'forward';
+}
+
+/** Validation beyond single fields: combinations that make a scenario too costly. */
+export function validateProblem(s: Scenario): { field: string; message: string }[] {
+  const errors = validateScenario(s);
+  if (errors.length > 0) return errors;
+  const method = resolveGradientMethod(s);
+  const cost = s.steps * controlCount(s);
+  if ((method === 'forward' || method === 'fd') && cost > MAX_FORWARD_COST) {
+    errors.push({
+      field: 'gradient',
+      message: `is '${method}' (${method === 'fd' ? 'finite differences' : 'forward sensitivities'}), which costs one pass per control: N × controls = ${cost.toExponential(1)} exceeds ${MAX_FORWARD_COST.toExponential(0)}; choose adjoint or auto`,
+    });
+  }
+  return errors;
+}
+
+/**
+ * Thrown when a Problem is built from an invalid scenario; carries every field error. (Here, not in
+ * problem.ts: a class that extends Error counts as a side effect for the bundler, which would keep
+ * problem.ts, and the solvers it imports, in every chunk that reaches it.)
+ */
+export class ScenarioError extends Error {
+  readonly errors: { field: string; message: string }[];
+  constructor(errors: { field: string; message: string }[]) {
+    super(errors.map((e) => `${e.field}: ${e.message}`).join('; '));
+    this.name = 'ScenarioError';
+    this.errors = errors;
+  }
+}
