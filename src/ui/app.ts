@@ -46,7 +46,8 @@ import { HistoryScrubber } from './views/historyScrubber.ts';
 import type { LandscapeChart } from './views/landscapeChart.ts';
 import type { DiscontinuityLab } from './views/discontinuityLab.ts';
 import { addFigureButtons, figureName } from './views/figureButtons.ts';
-import { KeyframePanel } from './views/keyframePanel.ts';
+import { CompromiseNotice } from './views/compromiseNotice.ts';
+import type { KeyframePanel } from './views/keyframePanel.ts';
 import { LazyView } from './views/lazyView.ts';
 import { lessonRequestOf, wireLessonKeys } from './views/lessonNav.ts';
 import type { LessonPanel } from './views/lessonPanel.ts';
@@ -116,7 +117,8 @@ export class App {
   private readonly gauge: StabilityGauge;
   private readonly transport: Transport;
   private readonly handles: TargetHandles;
-  private readonly keyframePanel: KeyframePanel;
+  private readonly keyframePanel: LazyView<KeyframePanel>;
+  private readonly compromise: CompromiseNotice;
   private readonly chartLoading: ChartLoading;
   // Views in chunks of their own (lazyView.ts): built when first wanted or after the first chart.
   private readonly landscape: LazyView<LandscapeChart>;
@@ -209,20 +211,31 @@ export class App {
       remove: (k) => edits.edit('', () => editor.removeKeyframe(k)),
       togglePin: (k) => edits.edit('', () => editor.togglePin(k)),
     });
-    this.keyframePanel = new KeyframePanel(
-      { root: byId('keyframe-panel'), compromise: byId('compromise') },
-      store,
-      {
-        controls: (mode) => edits.edit('', () => editor.setControls(mode)),
-        effortInput: (text) => edits.edit('effort', () => editor.effortInput(text)),
-        keyframeInput: (i, key, text) =>
-          edits.edit(`keyframe-${i}-${key}`, () => editor.keyframeInput(i, key, text)),
-        velocityToggle: (i, on) => edits.edit('', () => editor.velocityToggle(i, on)),
-        togglePin: (i) => edits.edit('', () => editor.togglePin(i)),
-        remove: (i) => edits.edit('', () => editor.removeKeyframe(i)),
-        add: () => edits.edit('', () => editor.addKeyframe()),
+    this.compromise = new CompromiseNotice(byId('compromise'), store);
+    const keyframeRoot = byId('keyframe-panel');
+    this.keyframePanel = new LazyView({
+      slot: keyframeRoot,
+      what: 'the keyframe panel',
+      statusAtStart: true,
+      create: () =>
+        import('./views/keyframePanel.ts').then(
+          (m) =>
+            new m.KeyframePanel(keyframeRoot, store, {
+              controls: (mode) => edits.edit('', () => editor.setControls(mode)),
+              effortInput: (text) => edits.edit('effort', () => editor.effortInput(text)),
+              keyframeInput: (i, key, text) =>
+                edits.edit(`keyframe-${i}-${key}`, () => editor.keyframeInput(i, key, text)),
+              velocityToggle: (i, on) => edits.edit('', () => editor.velocityToggle(i, on)),
+              togglePin: (i) => edits.edit('', () => editor.togglePin(i)),
+              remove: (i) => edits.edit('', () => editor.removeKeyframe(i)),
+              add: () => edits.edit('', () => editor.addKeyframe()),
+            }),
+        ),
+      ready: () => {
+        store.dirty.keyframes = true;
+        this.clock.request();
       },
-    );
+    });
     this.convergence = new ConvergenceChart(byId('convergence-chart'));
     // Plotly arrives in its own chunk (src/ui/plotly.ts): the page and the solver start without it.
     this.chartLoading = new ChartLoading([gd, this.convergence.el], () => this.loadCharts());
@@ -545,6 +558,7 @@ export class App {
   private prefetchViews(): void {
     if (this.prefetched) return;
     this.prefetched = true;
+    void this.keyframePanel.load();
     void this.lessonPanel.load();
     void this.landscape.load();
     void this.lab.load(false);
@@ -683,8 +697,11 @@ export class App {
       this.stepNote.hidden = s.stepNote === '';
     }
     this.editor.syncObjectiveTexts();
-    if (d.keyframes || frames.length > 0) this.keyframePanel.draw();
-    d.keyframes = false;
+    if (d.keyframes || frames.length > 0) {
+      this.keyframePanel.now?.draw();
+      this.compromise.draw();
+    }
+    if (this.keyframePanel.now) d.keyframes = false; // else drawn once it is there (ready)
     if (d.readout || d.fields) this.gauge.draw();
     if (d.transport) this.transport.draw();
     if (d.history || d.readout) this.scrubber.draw();

@@ -5,27 +5,15 @@
  * its miss at the current iterate (from the worker's frame), pin and remove. Every value is a text
  * input whose text stays even when it is wrong, with its message under the row; the controller
  * validates (objectiveEditing.ts) and answers through the store. A field being edited is never
- * overwritten from the store.
- *
- * Also the compromise notice over the chart: when the run converged to a compromise it says so and
- * lists each keyframe's residual distance.
+ * overwritten from the store. The panel sits below the first screen, so app.ts builds it from its own
+ * chunk (lazyView.ts); the compromise notice over the chart is compromiseNotice.ts.
  */
 import { LIMITS, systemById } from '../../core/index.ts';
-import type { Compromise, ControlMode } from '../../core/index.ts';
+import type { ControlMode } from '../../core/index.ts';
 import { formatNumber } from '../format.ts';
 import type { KeyframeKey } from '../objectiveEditing.ts';
 import { KEYFRAME_FIELD_INFO, keyframeFieldId } from '../objectiveEditing.ts';
 import type { AppStore } from '../store.ts';
-
-/** The compromise notice's explanation, by the core's typed reason (Frame.compromise). */
-const COMPROMISE_WHY: Record<Exclude<Compromise, null>, string> = {
-  effort:
-    'the effort weight λ costs more than the keyframe misses it would remove; lower it to hit the targets closer.',
-  keyframes:
-    'the keyframes cannot all be met at once with these controls, so the optimizer stopped where their misses balance.',
-  start:
-    'a keyframe at step 0 asks to move the start position, which no control changes; move that keyframe to a later step, or move the start.',
-};
 
 export interface KeyframePanelEvents {
   controls(mode: ControlMode): void;
@@ -35,13 +23,6 @@ export interface KeyframePanelEvents {
   togglePin(i: number): void;
   remove(i: number): void;
   add(): void;
-}
-
-export interface KeyframePanelElements {
-  /** The panel's body (filled here). */
-  root: HTMLElement;
-  /** The compromise notice over the chart. */
-  compromise: HTMLElement;
 }
 
 const CONTROL_OPTIONS: readonly { value: ControlMode; label: string }[] = [
@@ -81,7 +62,6 @@ const setText = (e: HTMLElement, text: string): void => {
 export class KeyframePanel {
   private readonly store: AppStore;
   private readonly events: KeyframePanelEvents;
-  private readonly compromise: HTMLElement;
   /** The control modes the select lists now (joined), so it is rebuilt only when the system changes. */
   private controlModesKey = '';
   private readonly controls: HTMLSelectElement;
@@ -93,11 +73,10 @@ export class KeyframePanel {
   private readonly addButton: HTMLButtonElement;
   private rows: Row[] = [];
 
-  constructor(elements: KeyframePanelElements, store: AppStore, events: KeyframePanelEvents) {
+  /** `root`: the panel's body (filled here). */
+  constructor(root: HTMLElement, store: AppStore, events: KeyframePanelEvents) {
     this.store = store;
     this.events = events;
-    this.compromise = elements.compromise;
-    const root = elements.root;
 
     const top = el('div', 'objective-fields');
     // Controls mode.
@@ -305,7 +284,6 @@ export class KeyframePanel {
       r.remove.setAttribute('aria-label', r.remove.title);
     });
     this.addButton.disabled = texts.length >= LIMITS.maxKeyframes;
-    this.drawCompromise();
   }
 
   private showError(e: HTMLElement, input: HTMLElement, msg: string | undefined, prefix = ''): void {
@@ -313,44 +291,5 @@ export class KeyframePanel {
     setText(e, text);
     e.hidden = text === '';
     input.setAttribute('aria-invalid', text === '' ? 'false' : 'true');
-  }
-
-  /**
-   * The notice over the chart when the optimum is a compromise, with every keyframe's miss (each in
-   * its own element, data-testid `compromise-residual-i`, its value in data-value).
-   */
-  private drawCompromise(): void {
-    const s = this.store;
-    const f = s.frame;
-    const reason = f !== null && f.runId === s.runId ? f.compromise : null;
-    if (!f || reason === null || f.keyframes.length !== s.scenario.keyframes.length) {
-      if (!this.compromise.hidden) this.compromise.hidden = true;
-      return;
-    }
-    const why = COMPROMISE_WHY[reason];
-    this.compromise.dataset.reason = reason;
-    const key = `${why}|${f.keyframes.map((r) => r.positionError).join(',')}|${s.scenario.keyframes.map((k) => k.step).join(',')}`;
-    if (this.compromise.dataset.key !== key) {
-      this.compromise.dataset.key = key;
-      const parts: (Node | string)[] = [
-        el('strong', '', 'The optimum is a compromise:'),
-        ` ${why} Residual distances: `,
-      ];
-      f.keyframes.forEach((r, i) => {
-        const k = s.scenario.keyframes[i]!;
-        const item = el(
-          'span',
-          'residual-item',
-          `#${i + 1} (k = ${k.step}) ${formatNumber(r.positionError, 4)} m`,
-        );
-        item.dataset.testid = `compromise-residual-${i}`;
-        item.dataset.value = String(r.positionError);
-        if (i > 0) parts.push(' · ');
-        parts.push(item);
-      });
-      parts.push('.');
-      this.compromise.replaceChildren(...parts);
-    }
-    this.compromise.hidden = false;
   }
 }

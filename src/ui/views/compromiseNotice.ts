@@ -1,0 +1,75 @@
+/**
+ * The compromise notice over the chart: when the run converged to a compromise it says so, why (by
+ * the core's typed reason, Frame.compromise), and lists each keyframe's residual distance. Part of the
+ * first paint (it sits under the chart), apart from the keyframe panel, which loads later.
+ */
+import type { Compromise } from '../../core/index.ts';
+import { formatNumber } from '../format.ts';
+import type { AppStore } from '../store.ts';
+
+/** The compromise notice's explanation, by the core's typed reason (Frame.compromise). */
+const COMPROMISE_WHY: Record<Exclude<Compromise, null>, string> = {
+  effort:
+    'the effort weight λ costs more than the keyframe misses it would remove; lower it to hit the targets closer.',
+  keyframes:
+    'the keyframes cannot all be met at once with these controls, so the optimizer stopped where their misses balance.',
+  start:
+    'a keyframe at step 0 asks to move the start position, which no control changes; move that keyframe to a later step, or move the start.',
+};
+
+function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  className: string,
+  text: string,
+): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  e.className = className;
+  e.textContent = text;
+  return e;
+}
+
+export class CompromiseNotice {
+  constructor(
+    private readonly compromise: HTMLElement,
+    private readonly store: AppStore,
+  ) {}
+
+  /**
+   * The notice over the chart when the optimum is a compromise, with every keyframe's miss (each in
+   * its own element, data-testid `compromise-residual-i`, its value in data-value).
+   */
+  draw(): void {
+    const s = this.store;
+    const f = s.frame;
+    const reason = f !== null && f.runId === s.runId ? f.compromise : null;
+    if (!f || reason === null || f.keyframes.length !== s.scenario.keyframes.length) {
+      if (!this.compromise.hidden) this.compromise.hidden = true;
+      return;
+    }
+    const why = COMPROMISE_WHY[reason];
+    this.compromise.dataset.reason = reason;
+    const key = `${why}|${f.keyframes.map((r) => r.positionError).join(',')}|${s.scenario.keyframes.map((k) => k.step).join(',')}`;
+    if (this.compromise.dataset.key !== key) {
+      this.compromise.dataset.key = key;
+      const parts: (Node | string)[] = [
+        el('strong', '', 'The optimum is a compromise:'),
+        ` ${why} Residual distances: `,
+      ];
+      f.keyframes.forEach((r, i) => {
+        const k = s.scenario.keyframes[i]!;
+        const item = el(
+          'span',
+          'residual-item',
+          `#${i + 1} (k = ${k.step}) ${formatNumber(r.positionError, 4)} m`,
+        );
+        item.dataset.testid = `compromise-residual-${i}`;
+        item.dataset.value = String(r.positionError);
+        if (i > 0) parts.push(' · ');
+        parts.push(item);
+      });
+      parts.push('.');
+      this.compromise.replaceChildren(...parts);
+    }
+    this.compromise.hidden = false;
+  }
+}
