@@ -54,8 +54,8 @@ import type { LessonPanel } from './views/lessonPanel.ts';
 import { MainChart } from './views/mainChart.ts';
 import { ParameterPanel } from './views/parameterPanel.ts';
 import { Readout } from './views/readout.ts';
-import { SensitivityTable } from './views/sensitivityTable.ts';
-import { StabilityGauge } from './views/stabilityGauge.ts';
+import type { SensitivityTable } from './views/sensitivityTable.ts';
+import type { StabilityGauge } from './views/stabilityGauge.ts';
 import { TargetHandles } from './views/targetHandles.ts';
 import { Transport } from './views/transport.ts';
 import { WorkerStatusLine } from './views/workerStatus.ts';
@@ -111,10 +111,10 @@ export class App {
   private readonly clock: RenderClock;
   private readonly mainChart: MainChart;
   private readonly convergence: ConvergenceChart;
-  private readonly table: SensitivityTable;
+  private readonly table: LazyView<SensitivityTable>;
   private readonly readout: Readout;
   private readonly panel: ParameterPanel;
-  private readonly gauge: StabilityGauge;
+  private readonly gauge: LazyView<StabilityGauge>;
   private readonly transport: Transport;
   private readonly handles: TargetHandles;
   private readonly keyframePanel: LazyView<KeyframePanel>;
@@ -240,29 +240,46 @@ export class App {
     // Plotly arrives in its own chunk (src/ui/plotly.ts): the page and the solver start without it.
     this.chartLoading = new ChartLoading([gd, this.convergence.el], () => this.loadCharts());
     this.loadCharts();
-    this.table = new SensitivityTable(
-      byId<HTMLTableElement>('sensitivity-table'),
-      byId('table-caption'),
-      byId('table-pager'),
-      store,
-      {
-        hoverStep: (i) => {
-          if (store.highlightStep === i) return;
-          store.highlightStep = i;
-          store.dirty.chart = store.dirty.table = true;
-          this.clock.request();
-        },
-        page: (step0, col0) => {
-          store.tableStep0 = step0;
-          store.tableCol0 = col0;
-          store.dirty.table = true;
-          runs.sendSensitivityWindow();
-          this.clock.request();
-        },
+    // The table is built when its card comes on screen (at once in presentation mode) or after the
+    // first chart; until then its box says "Loading the sensitivity table…".
+    const tableEl = byId<HTMLTableElement>('sensitivity-table');
+    this.table = new LazyView({
+      slot: tableEl.parentElement ?? tableEl,
+      what: 'the sensitivity table',
+      statusAtStart: true,
+      statusClass: 'view-status',
+      create: () =>
+        import('./views/sensitivityTable.ts').then(
+          (m) =>
+            new m.SensitivityTable(
+              tableEl,
+              byId('table-caption'),
+              byId('table-pager'),
+              store,
+              {
+                hoverStep: (i) => {
+                  if (store.highlightStep === i) return;
+                  store.highlightStep = i;
+                  store.dirty.chart = store.dirty.table = true;
+                  this.clock.request();
+                },
+                page: (step0, col0) => {
+                  store.tableStep0 = step0;
+                  store.tableCol0 = col0;
+                  store.dirty.table = true;
+                  runs.sendSensitivityWindow();
+                  this.clock.request();
+                },
+              },
+              store.tableStepColumns,
+              TABLE_CONTROL_COLUMNS,
+            ),
+        ),
+      ready: () => {
+        store.dirty.table = true;
+        this.clock.request();
       },
-      TABLE_STEP_COLUMNS,
-      TABLE_CONTROL_COLUMNS,
-    );
+    });
     this.readout = new Readout(
       {
         iteration: byId('readout-iteration'),
@@ -300,7 +317,19 @@ export class App {
     );
     // The gradient info and the stability gauge sit in the panel, beside the fields they explain.
     this.readout.showGradientIn(this.panel.gradientInfo, this.panel.gradientCheck);
-    this.gauge = new StabilityGauge(this.panel.gaugeSlot, store);
+    const gaugeSlot = this.panel.gaugeSlot;
+    this.gauge = new LazyView({
+      slot: gaugeSlot,
+      what: 'the stability gauge',
+      statusAtStart: true,
+      statusClass: 'view-status',
+      whenVisible: true,
+      create: () => import('./views/stabilityGauge.ts').then((m) => new m.StabilityGauge(gaugeSlot, store)),
+      ready: () => {
+        store.dirty.fields = true;
+        this.clock.request();
+      },
+    });
     this.stepNote = document.createElement('p');
     this.stepNote.className = 'step-note';
     this.stepNote.dataset.testid = 'step-note';
@@ -467,6 +496,7 @@ export class App {
     // screen, so at the page's end it could touch the viewport, fill, and push itself out of view.
     new IntersectionObserver((entries) => {
       const visible = entries.some((e) => e.isIntersecting);
+      if (visible) void this.table.load();
       if (visible === store.tableVisible) return;
       store.tableVisible = visible;
       store.dirty.table = true;
@@ -500,20 +530,22 @@ export class App {
       return;
     }
     // Narrowed and redrawn at once (a few synchronous layouts), not one column per worker frame.
-    const scroller = this.table.scroller;
+    const table = this.table.now;
+    if (!table) return;
+    const scroller = table.scroller;
     while (
       scroller.scrollWidth > scroller.clientWidth + 1 &&
       s.tableStepColumns > PRESENT_TABLE_MIN_STEP_COLUMNS
     ) {
       this.setTableStepColumns(s.tableStepColumns - 1);
-      this.table.draw();
+      table.draw();
     }
   }
 
   private setTableStepColumns(n: number): void {
     const s = this.store;
     s.tableStepColumns = n;
-    this.table.setStepColumns(n);
+    this.table.now?.setStepColumns(n);
     s.dirty.table = true;
     this.runs.sendSensitivityWindow();
     this.clock.request();
@@ -523,7 +555,7 @@ export class App {
   private presentationChanged(on: boolean): void {
     const s = this.store;
     s.tableStepColumns = on ? PRESENT_TABLE_STEP_COLUMNS : TABLE_STEP_COLUMNS;
-    this.table.setStepColumns(s.tableStepColumns);
+    this.table.now?.setStepColumns(s.tableStepColumns);
     this.tableFitKey = '';
     this.mainChart.refit();
     this.lab.now?.place(); // an open lab takes the chart's place while presenting
@@ -558,6 +590,8 @@ export class App {
   private prefetchViews(): void {
     if (this.prefetched) return;
     this.prefetched = true;
+    void this.table.load();
+    void this.gauge.load();
     void this.keyframePanel.load();
     void this.lessonPanel.load();
     void this.landscape.load();
@@ -686,8 +720,9 @@ export class App {
         d.convergence = false;
       }
     } else if (d.convergence) this.clock.request();
-    if (d.table && s.tableVisible) {
-      this.table.draw();
+    const table = this.table.now;
+    if (d.table && s.tableVisible && table) {
+      table.draw();
       if (s.presenting) this.fitTableToScreen();
     }
     if (d.readout || d.transport) this.readout.draw();
@@ -702,7 +737,7 @@ export class App {
       this.compromise.draw();
     }
     if (this.keyframePanel.now) d.keyframes = false; // else drawn once it is there (ready)
-    if (d.readout || d.fields) this.gauge.draw();
+    if (d.readout || d.fields) this.gauge.now?.draw();
     if (d.transport) this.transport.draw();
     if (d.history || d.readout) this.scrubber.draw();
     this.timeSlider.draw(now);
@@ -749,7 +784,7 @@ export class App {
     this.workerStatus.draw();
     if (chartDraw !== null) d.chart = false;
     d.readout = d.fields = d.transport = false;
-    if (s.tableVisible) d.table = false;
+    if (s.tableVisible && table) d.table = false;
 
     if (frames.length > 0) {
       const f = s.frame;

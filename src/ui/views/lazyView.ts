@@ -22,6 +22,10 @@ export interface LazyViewOptions<T> {
   ready?: (view: T) => void;
   /** Say "Loading …" in the slot from the start (a slot that is on the page before anything is asked). */
   statusAtStart?: boolean;
+  /** Class of the status box: 'card view-status' (default, a card of its own) or 'view-status' (in a card). */
+  statusClass?: string;
+  /** Load as soon as the slot comes on screen (an IntersectionObserver), not only when asked. */
+  whenVisible?: boolean;
   /** After a failure, a Close button beside Retry calls this (a box that covers the chart). */
   close?: () => void;
 }
@@ -33,6 +37,14 @@ export class LazyView<T> {
 
   constructor(private readonly opts: LazyViewOptions<T>) {
     if (opts.statusAtStart) this.showStatus();
+    if (opts.whenVisible) {
+      const seen = new IntersectionObserver((entries) => {
+        if (!entries.some((e) => e.isIntersecting)) return;
+        seen.disconnect();
+        void this.load();
+      });
+      seen.observe(opts.slot);
+    }
   }
 
   /** The view once built, else null (callers skip what needs it; the store keeps the state). */
@@ -90,7 +102,7 @@ export class LazyView<T> {
         failed: (reason) =>
           `${what.charAt(0).toUpperCase()}${what.slice(1)} could not be loaded (${reason}). The rest of the page still works.`,
         testid: 'view-status',
-        className: 'card view-status',
+        className: this.opts.statusClass ?? 'card view-status',
       },
       this.opts.close ?? null,
     );
