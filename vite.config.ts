@@ -11,6 +11,9 @@ export default defineConfig({
     target: 'es2022',
     sourcemap: true,
     chunkSizeWarningLimit: 5000,
+    // Every browser the es2022 target runs supports <link rel=modulepreload> or ignores it harmlessly
+    // (the page has one entry script): the polyfill would only add to the page's own script.
+    modulePreload: { polyfill: false },
     rolldownOptions: {
       // src/core is pure (no DOM, no globals, nothing done on import: the project's first rule), so the
       // bundler may drop or move any of its modules that a chunk does not use. Without this a core class

@@ -41,7 +41,8 @@ import { launchOptions } from './urlState.ts';
 import { CONVERGENCE_SUBTITLE, ConvergenceChart } from './views/convergenceChart.ts';
 import { loadPlotly } from './plotly.ts';
 import { ChartLoading } from './views/chartLoading.ts';
-import { TimeSlider } from './views/timeSlider.ts';
+import type { TimeSlider } from './views/timeSlider.ts';
+import { isChain } from './bodyChain.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
 import type { LandscapeChart } from './views/landscapeChart.ts';
 import type { DiscontinuityLab } from './views/discontinuityLab.ts';
@@ -130,7 +131,7 @@ export class App {
   private prefetched = false;
   private readonly scrubber: HistoryScrubber;
   /** A rope's time slider under the chart (hidden for one body). */
-  private readonly timeSlider: TimeSlider;
+  private readonly timeSlider: LazyView<TimeSlider>;
   private lastLandscapeDraw = -Infinity;
   private readonly presentation: Presentation;
   /** The problem shape and window width the table's presentation page width was fitted for. */
@@ -366,9 +367,17 @@ export class App {
       },
     });
     const historySlot = byId('history-slot');
-    this.timeSlider = new TimeSlider(historySlot.parentElement!, historySlot, store, () =>
-      this.clock.request(),
-    );
+    // Only a rope (a chain of bodies) has a time slider: its chunk comes with the first rope frame.
+    this.timeSlider = new LazyView({
+      slot: historySlot,
+      statusClass: 'view-status',
+      what: 'the time slider',
+      create: () =>
+        import('./views/timeSlider.ts').then(
+          (m) => new m.TimeSlider(historySlot.parentElement!, historySlot, store, () => this.clock.request()),
+        ),
+      ready: () => this.clock.request(),
+    });
     this.scrubber = new HistoryScrubber(historySlot, store, {
       scrub: (n) => runs.scrubTo(n),
       live: () => runs.leaveHistory(true),
@@ -740,7 +749,9 @@ export class App {
     if (d.readout || d.fields) this.gauge.now?.draw();
     if (d.transport) this.transport.draw();
     if (d.history || d.readout) this.scrubber.draw();
-    this.timeSlider.draw(now);
+    const timeSlider = this.timeSlider.now;
+    if (timeSlider) timeSlider.draw(now);
+    else if (isChain(s.shownFrame?.layout)) void this.timeSlider.load();
     d.history = false;
     // The landscape: a few times a second at most (its Plotly call redraws ~15 traces).
     if (d.landscape || d.fields) {
