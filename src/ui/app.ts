@@ -34,7 +34,7 @@ import {
   TABLE_CONTROL_COLUMNS,
   TABLE_STEP_COLUMNS,
 } from './settings.ts';
-import { Presentation } from './presentation.ts';
+import { LazyPresentation } from './presentationLoader.ts';
 import { bodyX, bodyY, stateCount } from './stateLayout.ts';
 import { AppStore } from './store.ts';
 import { launchOptions } from './urlState.ts';
@@ -133,7 +133,7 @@ export class App {
   /** A rope's time slider under the chart (hidden for one body). */
   private readonly timeSlider: LazyView<TimeSlider>;
   private lastLandscapeDraw = -Infinity;
-  private readonly presentation: Presentation;
+  private readonly presentation: LazyPresentation;
   /** The problem shape and window width the table's presentation page width was fitted for. */
   private tableFitKey = '';
   private readonly lessonPanel: LazyView<LessonPanel>;
@@ -408,7 +408,7 @@ export class App {
               },
               // In presentation mode the lab takes the chart's place, where the landscape's tab would be.
               opened: (open) => {
-                if (open) this.presentation.showLandscape(false);
+                if (open) this.presentation.now?.showLandscape(false);
                 this.clock.request();
               },
             }),
@@ -420,7 +420,7 @@ export class App {
       close: () => this.toggleLab(),
     });
     labToggle.addEventListener('click', () => this.toggleLab());
-    this.presentation = new Presentation(
+    this.presentation = new LazyPresentation(
       {
         toggle: byId<HTMLButtonElement>('present-toggle'),
         settingsButton: byId<HTMLButtonElement>('settings-open'),
@@ -437,6 +437,7 @@ export class App {
       },
       store,
       { changed: (on) => this.presentationChanged(on) },
+      (text) => this.showNotice(text),
     );
     const proportions = byId<HTMLButtonElement>('true-proportions');
     proportions.addEventListener('click', () => {
@@ -517,7 +518,7 @@ export class App {
     // The link's launch options: `play=0` opens paused at iteration 0, `present=1` in presentation mode.
     const launch = launchOptions(location.search, location.hash);
     if (launch.play === false) store.playing = false;
-    if (launch.present) this.presentation.set(true, false);
+    if (launch.present) void this.presentation.set(true, false);
     this.files.loadHash();
     runs.restart(false);
     this.clock.request();
@@ -605,6 +606,7 @@ export class App {
     void this.lessonPanel.load();
     void this.landscape.load();
     void this.lab.load(false);
+    this.presentation.prefetch();
   }
 
   /**
@@ -627,7 +629,7 @@ export class App {
     }
     this.labWanted = true;
     if (this.store.presenting) {
-      this.presentation.showLandscape(false);
+      this.presentation.now?.showLandscape(false);
       root.dataset.presentView = 'lab';
     }
     void this.lab.load(true);

@@ -7,13 +7,15 @@
  * column beside the chart, each scrolling inside its box, so they never push the chart or the table
  * off screen.
  *
- * Entered from the toggle button, the key F, or `present=1` in the URL (urlState.ts). From a click or
+ * Entered from the toggle button, the key F, or `present=1` in the URL (urlState.ts); this file comes in
+ * a chunk of its own, loaded by presentationLoader.ts at the first of those or after the first chart. From a click or
  * a key it also asks for fullscreen (the Fullscreen API needs a user gesture, so a link cannot); a
  * browser that refuses leaves the mode working in the window. It changes no physics: it sets
  * `store.presenting` (the main chart's sizes, theme.ts) and the table's page width, and moves DOM
  * nodes, which keep their listeners and the views' references.
  */
 import type { AppStore } from './store.ts';
+import { isPresentKey } from './presentationLoader.ts';
 import { withLaunchParam } from './urlState.ts';
 
 export interface PresentationElements {
@@ -225,9 +227,7 @@ export class Presentation {
       this.keepFocusInDrawer(e);
       return;
     }
-    if (e.key !== 'f' && e.key !== 'F') return;
-    const t = e.target as HTMLElement | null;
-    if (t?.closest('input, select, textarea, [contenteditable="true"]')) return;
+    if (!isPresentKey(e)) return;
     e.preventDefault();
     this.toggle(true);
   }
