@@ -38,7 +38,7 @@ import { LazyPresentation } from './presentationLoader.ts';
 import { bodyX, bodyY, stateCount } from './stateLayout.ts';
 import { AppStore } from './store.ts';
 import { launchOptions } from './urlState.ts';
-import { CONVERGENCE_SUBTITLE, ConvergenceChart } from './views/convergenceChart.ts';
+import type { ConvergenceChart } from './views/convergenceChart.ts';
 import { loadPlotly } from './plotly.ts';
 import { ChartLoading } from './views/chartLoading.ts';
 import type { TimeSlider } from './views/timeSlider.ts';
@@ -111,7 +111,7 @@ export class App {
   private readonly files: FileActions;
   private readonly clock: RenderClock;
   private readonly mainChart: MainChart;
-  private readonly convergence: ConvergenceChart;
+  private readonly convergence: LazyView<ConvergenceChart>;
   private readonly table: LazyView<SensitivityTable>;
   private readonly readout: Readout;
   private readonly panel: ParameterPanel;
@@ -237,9 +237,22 @@ export class App {
         this.clock.request();
       },
     });
-    this.convergence = new ConvergenceChart(byId('convergence-chart'));
+    // The convergence chart's code comes when its card is on screen or after the first chart; its
+    // area says "Loading charts…" (below) until it has drawn.
+    const convergenceEl = byId('convergence-chart');
+    this.convergence = new LazyView({
+      slot: convergenceEl,
+      what: 'the convergence chart',
+      statusClass: 'view-status',
+      whenVisible: true,
+      create: () => import('./views/convergenceChart.ts').then((m) => new m.ConvergenceChart(convergenceEl)),
+      ready: () => {
+        store.dirty.convergence = true;
+        this.clock.request();
+      },
+    });
     // Plotly arrives in its own chunk (src/ui/plotly.ts): the page and the solver start without it.
-    this.chartLoading = new ChartLoading([gd, this.convergence.el], () => this.loadCharts());
+    this.chartLoading = new ChartLoading([gd, convergenceEl], () => this.loadCharts());
     this.loadCharts();
     // The table is built when its card comes on screen (at once in presentation mode) or after the
     // first chart; until then its box says "Loading the sensitivity table…".
@@ -602,6 +615,7 @@ export class App {
     this.prefetched = true;
     void this.table.load();
     void this.gauge.load();
+    void this.convergence.load(false);
     void this.keyframePanel.load();
     void this.lessonPanel.load();
     void this.landscape.load();
@@ -725,8 +739,11 @@ export class App {
     if (this.mainChart.owesDraw) this.clock.request();
     // The convergence chart is secondary and a Plotly call costs ~7 ms: a few times a second is enough.
     const convergenceDue = now - this.lastConvergenceDraw >= CONVERGENCE_INTERVAL_MS;
-    if (d.convergence && convergenceDue && !this.convergence.busy) {
-      if (this.convergence.draw(s.history, s.convergenceScope)) {
+    const convergence = this.convergence.now;
+    if (!convergence) {
+      // drawn once its chunk is there (ready marks it dirty)
+    } else if (d.convergence && convergenceDue && !convergence.busy) {
+      if (convergence.draw(s.history, s.convergenceScope)) {
         this.lastConvergenceDraw = now;
         d.convergence = false;
       }
@@ -830,7 +847,10 @@ export class App {
     s.convergenceScope = s.convergenceScope === 'run' ? 'all' : 'run';
     const all = s.convergenceScope === 'all';
     this.scopeButton.setAttribute('aria-pressed', String(all));
-    byId('convergence-subtitle').textContent = CONVERGENCE_SUBTITLE[s.convergenceScope];
+    // The subtitles are the chart's (its module is loaded by the time its button can be pressed).
+    void import('./views/convergenceChart.ts').then(
+      (m) => (byId('convergence-subtitle').textContent = m.CONVERGENCE_SUBTITLE[s.convergenceScope]),
+    );
     s.dirty.convergence = true;
     this.lastConvergenceDraw = -Infinity;
     this.clock.request();
