@@ -1,6 +1,7 @@
 // UI benchmark (`npm run bench:ui`, after `vite build`; PW_DIST names another build folder): drives the
 // built app in Debian's Chromium and prints
-//   1. the bundle: all JS gzip kB, the page's own script, the Plotly chunk, the worker;
+//   1. the bundle: all JS gzip kB, the page's own script (index.html's first-paint chunks), the Plotly
+//      chunk, the worker, and the views' lazily loaded chunks;
 //   2. the load: navigation -> first chart drawn and -> first worker frame, at 1x and 4x CPU throttle
 //      (CDP Emulation.setCPUThrottlingRate), median of 5 loads each;
 //   3. a 3 s drag of the lecture's target at 120 pointer moves/s (a mouse's rate) at full speed:
@@ -20,6 +21,7 @@ import { chromium } from '@playwright/test';
 import type { Browser, Page } from '@playwright/test';
 import type { Window } from './benchUtil.ts';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
+import { firstPaintChunks } from '../scripts/bundle-sizes.ts';
 import { startPreview } from '../scripts/preview.ts';
 import {
   PROBES,
@@ -66,12 +68,22 @@ function bundleFigures(): void {
   const gz = (f: string): number => gzipSync(readFileSync(join(dir, f))).length / 1000;
   const sizes = js.map((f) => ({ f, kb: gz(f) }));
   const total = sizes.reduce((s, x) => s + x.kb, 0);
-  const page = sizes.filter((x) => x.f.startsWith('index-')).reduce((s, x) => s + x.kb, 0);
+  // The page's own script: what index.html loads before anything is asked (its module script and
+  // modulepreloads); the views that come later have chunks of their own (src/ui/views/lazyView.ts).
+  const first = new Set(firstPaintChunks(DIST));
+  const page = sizes.filter((x) => first.has(x.f)).reduce((s, x) => s + x.kb, 0);
   const plotly = sizes.filter((x) => x.f.startsWith('plotly')).reduce((s, x) => s + x.kb, 0);
   const worker = sizes.filter((x) => x.f.includes('worker')).reduce((s, x) => s + x.kb, 0);
+  const lazy = sizes
+    .filter((x) => !first.has(x.f) && !x.f.startsWith('plotly') && !x.f.includes('worker'))
+    .sort((a, b) => b.kb - a.kb);
+  const lazyTotal = lazy.reduce((s, x) => s + x.kb, 0);
   console.log(`Bundle (${DIST}/assets, gzip):`);
   console.log(
     `  all JS ${fmt(total, 0)} kB (goal <= 520)   page's own script ${fmt(page, 1)} kB (goal <= 60)   Plotly chunk ${fmt(plotly, 0)} kB   worker ${fmt(worker, 1)} kB`,
+  );
+  console.log(
+    `  views loaded later ${fmt(lazyTotal, 1)} kB in ${lazy.length} chunks: ${lazy.map((x) => `${x.f.replace(/-[\w-]{8}\.js$/, '')} ${fmt(x.kb, 1)}`).join(', ')}`,
   );
 }
 
@@ -218,6 +230,7 @@ async function main(): Promise<void> {
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
   try {
     if (process.env.BENCH_SKIP_LOAD !== '1') await loadFigures(browser, server.url);
+    if (process.env.BENCH_ONLY_LOAD === '1') return; // sections 1-2 only (bundle and load)
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     await openFast(page, server.url);
     await fullSpeed(page);
