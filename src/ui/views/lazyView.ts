@@ -30,6 +30,17 @@ export interface LazyViewOptions<T> {
   close?: () => void;
 }
 
+/**
+ * The reason in a failure's one line: a chunk that could not be fetched is said in words (the
+ * browser's message is a long URL); anything else by its message, clipped.
+ */
+export function failureReason(e: unknown): string {
+  const message = e instanceof Error ? e.message : String(e);
+  if (/dynamically imported module|Importing a module script failed|error loading dynamically/i.test(message))
+    return 'its file could not be fetched';
+  return message.length > 160 ? `${message.slice(0, 159)}…` : message;
+}
+
 export class LazyView<T> {
   private built: T | null = null;
   private pending: Promise<T | null> | null = null;
@@ -78,7 +89,7 @@ export class LazyView<T> {
       (e: unknown) => {
         this.pending = null;
         console.error(e);
-        this.status?.failed(e instanceof Error ? e.message : String(e));
+        this.status?.failed(failureReason(e));
         return null;
       },
     );
