@@ -26,7 +26,7 @@ import { ScenarioError, resolveGradientMethod, validateProblem } from './problem
 import type { ConcreteGradientMethod } from './problemShape.ts';
 
 /** A scenario with its keyframes' targets blanked: equal for two scenarios that differ only there. */
-function withoutTargets(s: Scenario): string {
+export function withoutTargets(s: Scenario): string {
   return JSON.stringify({
     ...s,
     name: '',
