@@ -22,22 +22,8 @@ import type { Model, System } from './system.ts';
 // The scenario-level helpers (controlCount, validateProblem, …) live in problemShape.ts, which has no
 // solver code: the UI imports them without pulling the Problem into the page's own script.
 export type { ConcreteGradientMethod } from './problemShape.ts';
-import { ScenarioError, resolveGradientMethod, validateProblem } from './problemShape.ts';
+import { ScenarioError, resolveGradientMethod, validateProblem, withoutTargets } from './problemShape.ts';
 import type { ConcreteGradientMethod } from './problemShape.ts';
-
-/** A scenario with its keyframes' targets blanked: equal for two scenarios that differ only there. */
-export function withoutTargets(s: Scenario): string {
-  return JSON.stringify({
-    ...s,
-    name: '',
-    keyframes: s.keyframes.map((k) => ({
-      ...k,
-      position: null,
-      velocity: k.velocity == null ? null : 0,
-      pinned: null,
-    })),
-  });
-}
 
 export class Problem {
   /** The scenario compiled here (replaced by `retarget`, which moves only targets). */

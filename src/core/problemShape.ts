@@ -63,6 +63,23 @@ export function validateProblem(s: Scenario): { field: string; message: string }
 }
 
 /**
+ * A scenario with its keyframes' targets blanked: equal for two scenarios that differ only there
+ * (Problem.retarget, and the UI's chain of retargeted runs).
+ */
+export function withoutTargets(s: Scenario): string {
+  return JSON.stringify({
+    ...s,
+    name: '',
+    keyframes: s.keyframes.map((k) => ({
+      ...k,
+      position: null,
+      velocity: k.velocity == null ? null : 0,
+      pinned: null,
+    })),
+  });
+}
+
+/**
  * Thrown when a Problem is built from an invalid scenario; carries every field error. (Here, not in
  * problem.ts: a class that extends Error counts as a side effect for the bundler, which would keep
  * problem.ts, and the solvers it imports, in every chunk that reaches it.)
