@@ -291,6 +291,7 @@ export class App {
         ),
       ready: () => {
         store.dirty.table = true;
+        this.tableFitKey = ''; // presenting: fit its page width afresh (fitTableToScreen)
         this.clock.request();
       },
     });
@@ -482,6 +483,8 @@ export class App {
         ),
       ready: () => {
         store.dirty.lesson = true;
+        // Presenting, the panel's arrival changes the layout: the table's page width is fitted afresh.
+        this.tableFitKey = '';
         this.clock.request();
       },
     });

@@ -66,7 +66,9 @@ export class Presentation {
       this.drawerOpen ? this.closeDrawer() : this.openDrawer(),
     );
     el.drawerClose.addEventListener('click', () => this.closeDrawer());
-    document.addEventListener('keydown', (e) => this.onKey(e));
+    // Capture phase: this file comes in a chunk of its own after the keymap's listener (keymap.ts) was
+    // bound, and Escape must close the drawer before the keymap takes it (leave the history scrubber).
+    document.addEventListener('keydown', (e) => this.onKey(e), true);
     el.landscapeToggle.addEventListener('click', () => this.showLandscape(!this.landscapeShown));
     el.lessonToggle.addEventListener('click', () => this.showLesson(!this.lessonShown));
     // The landscape's view fills its slot at start-up or later: offer the tab once it has something.
