@@ -8,14 +8,14 @@
  *
  * A Problem is not safe to use from two callers at once (it owns one trajectory buffer).
  */
-import { adjointGradient } from './adjoint.ts';
+import { adjointGradient, adjointGradientInitialState } from './adjoint.ts';
 import { ControlLayout } from './controls.ts';
 import { finiteDifferenceGradient } from './finiteDifference.ts';
 import { residualJvp, residualVjp } from './leastSquares.ts';
 import { Objective } from './objective.ts';
 import type { Scenario } from './scenario.ts';
 import { scenarioParams, scenarioSystem } from './scenario.ts';
-import { forwardGradient } from './sensitivity.ts';
+import { forwardGradient, forwardGradientInitialState } from './sensitivity.ts';
 import { checkLength, simulate } from './simulate.ts';
 import type { Model, System } from './system.ts';
 
@@ -69,6 +69,14 @@ export class Problem {
   readonly tangentState: Float64Array;
   /** Copy of u for finite differences. */
   readonly fdControls: Float64Array;
+  /**
+   * True when u holds only freed x_0 components (no per-step inputs): forward sensitivities and the
+   * adjoint then take forwardGradientInitialState and adjointGradientInitialState, paths of their own
+   * for this common case (the lecture's), decided here once.
+   */
+  readonly initialStateOnly: boolean;
+  /** Each keyframe's term of phi, scratch of forwardGradientInitialState (summed in keyframe order). */
+  readonly keyframeTerms: Float64Array;
 
   constructor(scenario: Scenario, gradientMethod?: ConcreteGradientMethod) {
     const errors = validateProblem(gradientMethod ? { ...scenario, gradient: gradientMethod } : scenario);
@@ -104,6 +112,8 @@ export class Problem {
     this.adjointState = new Float64Array(nx);
     this.tangentState = new Float64Array(nx);
     this.fdControls = new Float64Array(this.nu);
+    this.initialStateOnly = !this.layout.hasForces;
+    this.keyframeTerms = new Float64Array(this.objective.count);
   }
 
   /**
@@ -148,9 +158,13 @@ export class Problem {
     checkLength('the gradient buffer', grad, this.nu);
     switch (method) {
       case 'forward':
-        return forwardGradient(this, u, grad);
+        return this.initialStateOnly
+          ? forwardGradientInitialState(this, u, grad)
+          : forwardGradient(this, u, grad);
       case 'adjoint':
-        return adjointGradient(this, u, grad);
+        return this.initialStateOnly
+          ? adjointGradientInitialState(this, u, grad)
+          : adjointGradient(this, u, grad);
       case 'fd':
         return finiteDifferenceGradient(this, u, grad);
     }
