@@ -35,26 +35,29 @@ import {
   TABLE_CONTROL_COLUMNS,
   TABLE_STEP_COLUMNS,
 } from './settings.ts';
-import { Presentation } from './presentation.ts';
+import { LazyPresentation } from './presentationLoader.ts';
 import { bodyX, bodyY, stateCount } from './stateLayout.ts';
 import { AppStore } from './store.ts';
 import { launchOptions } from './urlState.ts';
-import { CONVERGENCE_SUBTITLE, ConvergenceChart } from './views/convergenceChart.ts';
+import type { ConvergenceChart } from './views/convergenceChart.ts';
 import { loadPlotly } from './plotly.ts';
 import { ChartLoading } from './views/chartLoading.ts';
-import { TimeSlider } from './views/timeSlider.ts';
+import type { TimeSlider } from './views/timeSlider.ts';
+import { isChain } from './bodyChain.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
-import { LandscapeChart } from './views/landscapeChart.ts';
-import { DiscontinuityLab } from './views/discontinuityLab.ts';
-import { CopyDialog } from './views/copyDialog.ts';
+import type { LandscapeChart } from './views/landscapeChart.ts';
+import type { DiscontinuityLab } from './views/discontinuityLab.ts';
 import { addFigureButtons, figureName } from './views/figureButtons.ts';
-import { KeyframePanel } from './views/keyframePanel.ts';
-import { LessonPanel } from './views/lessonPanel.ts';
+import { CompromiseNotice } from './views/compromiseNotice.ts';
+import type { KeyframePanel } from './views/keyframePanel.ts';
+import { LazyView } from './views/lazyView.ts';
+import { lessonRequestOf, wireLessonKeys } from './views/lessonNav.ts';
+import type { LessonPanel } from './views/lessonPanel.ts';
 import { MainChart } from './views/mainChart.ts';
 import { ParameterPanel } from './views/parameterPanel.ts';
 import { Readout } from './views/readout.ts';
-import { SensitivityTable } from './views/sensitivityTable.ts';
-import { StabilityGauge } from './views/stabilityGauge.ts';
+import type { SensitivityTable } from './views/sensitivityTable.ts';
+import type { StabilityGauge } from './views/stabilityGauge.ts';
 import { TargetHandles } from './views/targetHandles.ts';
 import { Transport } from './views/transport.ts';
 import { WorkerStatusLine } from './views/workerStatus.ts';
@@ -117,29 +120,34 @@ export class App {
   private readonly files: FileActions;
   private readonly clock: RenderClock;
   private readonly mainChart: MainChart;
-  private readonly convergence: ConvergenceChart;
-  private readonly table: SensitivityTable;
+  private readonly convergence: LazyView<ConvergenceChart>;
+  private readonly table: LazyView<SensitivityTable>;
   private readonly readout: Readout;
   private readonly panel: ParameterPanel;
-  private readonly gauge: StabilityGauge;
+  private readonly gauge: LazyView<StabilityGauge>;
   private readonly transport: Transport;
   private readonly handles: TargetHandles;
-  private readonly keyframePanel: KeyframePanel;
+  private readonly keyframePanel: LazyView<KeyframePanel>;
+  private readonly compromise: CompromiseNotice;
   private readonly chartLoading: ChartLoading;
-  private readonly landscape: LandscapeChart;
-  private readonly lab: DiscontinuityLab;
+  // Views in chunks of their own (lazyView.ts): built when first wanted or after the first chart.
+  private readonly landscape: LazyView<LandscapeChart>;
+  private readonly lab: LazyView<DiscontinuityLab>;
+  /** The lab's button was pressed while its chunk loads: open it when it arrives. */
+  private labWanted = false;
   private lastLabDraw = -Infinity;
+  /** Whether the lazily loaded views' chunks were asked for after the first chart (prefetchViews). */
+  private prefetched = false;
   private readonly scrubber: HistoryScrubber;
   /** A rope's time slider under the chart (hidden for one body). */
-  private readonly timeSlider: TimeSlider;
+  private readonly timeSlider: LazyView<TimeSlider>;
   private lastLandscapeDraw = -Infinity;
-  private readonly presentation: Presentation;
+  private readonly presentation: LazyPresentation;
   /** The problem shape and window width the table's presentation page width was fitted for. */
   private tableFitKey = '';
-  private readonly lessonPanel: LessonPanel;
+  private readonly lessonPanel: LazyView<LessonPanel>;
   private readonly notice: HTMLElement;
   private lastConvergenceDraw = -Infinity;
-  private readonly copyDialog = new CopyDialog(document);
   /** Under the step-size field: where a proposed step size came from (optimizer switch). */
   private readonly stepNote: HTMLElement;
   private readonly scopeButton: HTMLButtonElement;
@@ -154,7 +162,7 @@ export class App {
       this.editor.useScenario(scenario, presetId);
     this.runs = new RunController(store, this.metrics, {
       request,
-      lessonRequest: () => this.lessonPanel.request(),
+      lessonRequest: () => this.lessonPanel.now?.request() ?? lessonRequestOf(store, null),
       runRequested: () => this.files.markUrlDirty(),
       openScenario,
     });
@@ -173,7 +181,6 @@ export class App {
     );
     this.files = new FileActions(
       store,
-      this.copyDialog,
       {
         request,
         notice: (text) => this.showNotice(text),
@@ -214,47 +221,89 @@ export class App {
       remove: (k) => edits.edit('', () => editor.removeKeyframe(k)),
       togglePin: (k) => edits.edit('', () => editor.togglePin(k)),
     });
-    this.keyframePanel = new KeyframePanel(
-      { root: byId('keyframe-panel'), compromise: byId('compromise') },
-      store,
-      {
-        controls: (mode) => edits.edit('', () => editor.setControls(mode)),
-        effortInput: (text) => edits.edit('effort', () => editor.effortInput(text)),
-        keyframeInput: (i, key, text) =>
-          edits.edit(`keyframe-${i}-${key}`, () => editor.keyframeInput(i, key, text)),
-        velocityToggle: (i, on) => edits.edit('', () => editor.velocityToggle(i, on)),
-        togglePin: (i) => edits.edit('', () => editor.togglePin(i)),
-        remove: (i) => edits.edit('', () => editor.removeKeyframe(i)),
-        add: () => edits.edit('', () => editor.addKeyframe()),
+    this.compromise = new CompromiseNotice(byId('compromise'), store);
+    const keyframeRoot = byId('keyframe-panel');
+    this.keyframePanel = new LazyView({
+      slot: keyframeRoot,
+      what: 'the keyframe panel',
+      statusAtStart: true,
+      create: () =>
+        import('./views/keyframePanel.ts').then(
+          (m) =>
+            new m.KeyframePanel(keyframeRoot, store, {
+              controls: (mode) => edits.edit('', () => editor.setControls(mode)),
+              effortInput: (text) => edits.edit('effort', () => editor.effortInput(text)),
+              keyframeInput: (i, key, text) =>
+                edits.edit(`keyframe-${i}-${key}`, () => editor.keyframeInput(i, key, text)),
+              velocityToggle: (i, on) => edits.edit('', () => editor.velocityToggle(i, on)),
+              togglePin: (i) => edits.edit('', () => editor.togglePin(i)),
+              remove: (i) => edits.edit('', () => editor.removeKeyframe(i)),
+              add: () => edits.edit('', () => editor.addKeyframe()),
+            }),
+        ),
+      ready: () => {
+        store.dirty.keyframes = true;
+        this.clock.request();
       },
-    );
-    this.convergence = new ConvergenceChart(byId('convergence-chart'));
+    });
+    // The convergence chart's code comes when its card is on screen or after the first chart; its
+    // area says "Loading charts…" (below) until it has drawn.
+    const convergenceEl = byId('convergence-chart');
+    this.convergence = new LazyView({
+      slot: convergenceEl,
+      what: 'the convergence chart',
+      statusClass: 'view-status',
+      whenVisible: true,
+      create: () => import('./views/convergenceChart.ts').then((m) => new m.ConvergenceChart(convergenceEl)),
+      ready: () => {
+        store.dirty.convergence = true;
+        this.clock.request();
+      },
+    });
     // Plotly arrives in its own chunk (src/ui/plotly.ts): the page and the solver start without it.
-    this.chartLoading = new ChartLoading([gd, this.convergence.el], () => this.loadCharts());
+    this.chartLoading = new ChartLoading([gd, convergenceEl], () => this.loadCharts());
     this.loadCharts();
-    this.table = new SensitivityTable(
-      byId<HTMLTableElement>('sensitivity-table'),
-      byId('table-caption'),
-      byId('table-pager'),
-      store,
-      {
-        hoverStep: (i) => {
-          if (store.highlightStep === i) return;
-          store.highlightStep = i;
-          store.dirty.chart = store.dirty.table = true;
-          this.clock.request();
-        },
-        page: (step0, col0) => {
-          store.tableStep0 = step0;
-          store.tableCol0 = col0;
-          store.dirty.table = true;
-          runs.sendSensitivityWindow();
-          this.clock.request();
-        },
+    // The table is built when its card comes on screen (at once in presentation mode) or after the
+    // first chart; until then its box says "Loading the sensitivity table…".
+    const tableEl = byId<HTMLTableElement>('sensitivity-table');
+    this.table = new LazyView({
+      slot: tableEl.parentElement ?? tableEl,
+      what: 'the sensitivity table',
+      statusAtStart: true,
+      statusClass: 'view-status',
+      create: () =>
+        import('./views/sensitivityTable.ts').then(
+          (m) =>
+            new m.SensitivityTable(
+              tableEl,
+              byId('table-caption'),
+              byId('table-pager'),
+              store,
+              {
+                hoverStep: (i) => {
+                  if (store.highlightStep === i) return;
+                  store.highlightStep = i;
+                  store.dirty.chart = store.dirty.table = true;
+                  this.clock.request();
+                },
+                page: (step0, col0) => {
+                  store.tableStep0 = step0;
+                  store.tableCol0 = col0;
+                  store.dirty.table = true;
+                  runs.sendSensitivityWindow();
+                  this.clock.request();
+                },
+              },
+              store.tableStepColumns,
+              TABLE_CONTROL_COLUMNS,
+            ),
+        ),
+      ready: () => {
+        store.dirty.table = true;
+        this.tableFitKey = ''; // presenting: fit its page width afresh (fitTableToScreen)
+        this.clock.request();
       },
-      TABLE_STEP_COLUMNS,
-      TABLE_CONTROL_COLUMNS,
-    );
+    });
     this.readout = new Readout(
       {
         iteration: byId('readout-iteration'),
@@ -292,7 +341,19 @@ export class App {
     );
     // The gradient info and the stability gauge sit in the panel, beside the fields they explain.
     this.readout.showGradientIn(this.panel.gradientInfo, this.panel.gradientCheck);
-    this.gauge = new StabilityGauge(this.panel.gaugeSlot, store);
+    const gaugeSlot = this.panel.gaugeSlot;
+    this.gauge = new LazyView({
+      slot: gaugeSlot,
+      what: 'the stability gauge',
+      statusAtStart: true,
+      statusClass: 'view-status',
+      whenVisible: true,
+      create: () => import('./views/stabilityGauge.ts').then((m) => new m.StabilityGauge(gaugeSlot, store)),
+      ready: () => {
+        store.dirty.fields = true;
+        this.clock.request();
+      },
+    });
     this.stepNote = document.createElement('p');
     this.stepNote.className = 'step-note';
     this.stepNote.dataset.testid = 'step-note';
@@ -316,36 +377,73 @@ export class App {
       },
     );
 
-    this.landscape = new LandscapeChart(byId('landscape-slot'), store);
+    const landscapeSlot = byId('landscape-slot');
+    this.landscape = new LazyView({
+      slot: landscapeSlot,
+      what: 'the loss landscape',
+      statusAtStart: true,
+      create: () =>
+        import('./views/landscapeChart.ts').then((m) => new m.LandscapeChart(landscapeSlot, store)),
+      ready: () => {
+        store.dirty.landscape = true;
+        this.clock.request();
+      },
+    });
     const historySlot = byId('history-slot');
-    this.timeSlider = new TimeSlider(historySlot.parentElement!, historySlot, store, () =>
-      this.clock.request(),
-    );
+    // Only a rope (a chain of bodies) has a time slider: its chunk comes with the first rope frame.
+    this.timeSlider = new LazyView({
+      slot: historySlot,
+      statusClass: 'view-status',
+      what: 'the time slider',
+      create: () =>
+        import('./views/timeSlider.ts').then(
+          (m) => new m.TimeSlider(historySlot.parentElement!, historySlot, store, () => this.clock.request()),
+        ),
+      ready: () => this.clock.request(),
+    });
     this.scrubber = new HistoryScrubber(historySlot, store, {
       scrub: (n) => runs.scrubTo(n),
       live: () => runs.leaveHistory(true),
     });
-    // The landscape costs the worker grid simulations: ask for it only while it is on screen.
+    // The landscape costs the worker grid simulations: ask for it only while it is on screen (its
+    // slot: the card, or the loading state before it; on screen, its chunk is wanted now).
     new IntersectionObserver((entries) => {
       const visible = entries.some((e) => e.isIntersecting);
+      if (visible) void this.landscape.load();
       if (visible === store.landscapeVisible) return;
       store.landscapeVisible = visible;
       runs.setLandscapeVisible(visible);
       store.dirty.landscape = true;
       this.clock.request();
-    }).observe(this.landscape.el);
-    this.lab = new DiscontinuityLab(byId('lab-slot'), byId<HTMLButtonElement>('lab-toggle'), store, {
-      request: (request) => {
-        runs.sendSlice(request);
-        this.clock.request();
+    }).observe(landscapeSlot);
+    const labSlot = byId('lab-slot');
+    const labToggle = byId<HTMLButtonElement>('lab-toggle');
+    this.lab = new LazyView({
+      slot: labSlot,
+      what: 'the discontinuity lab',
+      create: () =>
+        import('./views/discontinuityLab.ts').then(
+          (m) =>
+            new m.DiscontinuityLab(labSlot, labToggle, store, {
+              request: (request) => {
+                runs.sendSlice(request);
+                this.clock.request();
+              },
+              // In presentation mode the lab takes the chart's place, where the landscape's tab would be.
+              opened: (open) => {
+                if (open) this.presentation.now?.showLandscape(false);
+                this.clock.request();
+              },
+            }),
+        ),
+      ready: (lab) => {
+        if (this.labWanted) lab.setOpen(true);
+        this.labWanted = false;
       },
-      // In presentation mode the lab takes the chart's place, where the landscape's tab would be.
-      opened: (open) => {
-        if (open) this.presentation.showLandscape(false);
-        this.clock.request();
-      },
+      close: () => this.toggleLab(),
     });
-    this.presentation = new Presentation(
+    labToggle.addEventListener('click', () => this.toggleLab());
+    this.presentation = new LazyPresentation(
       {
         toggle: byId<HTMLButtonElement>('present-toggle'),
         settingsButton: byId<HTMLButtonElement>('settings-open'),
@@ -362,6 +460,7 @@ export class App {
       },
       store,
       { changed: (on) => this.presentationChanged(on) },
+      (text) => this.showNotice(text),
     );
     const proportions = byId<HTMLButtonElement>('true-proportions');
     proportions.addEventListener('click', () => {
@@ -372,18 +471,38 @@ export class App {
       this.clock.request();
     });
 
-    this.lessonPanel = new LessonPanel(
-      byId('lesson-slot'),
-      store,
-      {
-        requestChanged: () => runs.sendLessonRequest(),
-        redrawChart: () => {
-          store.dirty.chart = true;
-          this.clock.request();
-        },
+    const lessonSlot = byId('lesson-slot');
+    const redrawChart = (): void => {
+      store.dirty.chart = true;
+      this.clock.request();
+    };
+    this.lessonPanel = new LazyView({
+      slot: lessonSlot,
+      what: 'the lesson',
+      statusAtStart: true,
+      create: () =>
+        import('./views/lessonPanel.ts').then(
+          (m) =>
+            new m.LessonPanel(
+              lessonSlot,
+              store,
+              { requestChanged: () => runs.sendLessonRequest(), redrawChart },
+              gd,
+            ),
+        ),
+      ready: () => {
+        store.dirty.lesson = true;
+        // Presenting, the panel's arrival changes the layout: the table's page width is fitted afresh.
+        this.tableFitKey = '';
+        this.clock.request();
       },
-      gd,
-    );
+    });
+    // The lesson's keys work before its panel has loaded: the step is the store's, drawn when it comes.
+    wireLessonKeys(window, store, () => {
+      redrawChart();
+      void this.lessonPanel.load();
+    });
+    byId('lesson-toggle').addEventListener('click', () => void this.lessonPanel.load());
     runs.sendLessonRequest();
 
     const report = (message: string): void => this.showNotice(message);
@@ -412,6 +531,7 @@ export class App {
     // screen, so at the page's end it could touch the viewport, fill, and push itself out of view.
     new IntersectionObserver((entries) => {
       const visible = entries.some((e) => e.isIntersecting);
+      if (visible) void this.table.load();
       if (visible === store.tableVisible) return;
       store.tableVisible = visible;
       store.dirty.table = true;
@@ -423,7 +543,7 @@ export class App {
     // The link's launch options: `play=0` opens paused at iteration 0, `present=1` in presentation mode.
     const launch = launchOptions(location.search, location.hash);
     if (launch.play === false) store.playing = false;
-    if (launch.present) this.presentation.set(true, false);
+    if (launch.present) void this.presentation.set(true, false);
     this.files.loadHash();
     runs.restart(false);
     this.clock.request();
@@ -445,20 +565,22 @@ export class App {
       return;
     }
     // Narrowed and redrawn at once (a few synchronous layouts), not one column per worker frame.
-    const scroller = this.table.scroller;
+    const table = this.table.now;
+    if (!table) return;
+    const scroller = table.scroller;
     while (
       scroller.scrollWidth > scroller.clientWidth + 1 &&
       s.tableStepColumns > PRESENT_TABLE_MIN_STEP_COLUMNS
     ) {
       this.setTableStepColumns(s.tableStepColumns - 1);
-      this.table.draw();
+      table.draw();
     }
   }
 
   private setTableStepColumns(n: number): void {
     const s = this.store;
     s.tableStepColumns = n;
-    this.table.setStepColumns(n);
+    this.table.now?.setStepColumns(n);
     s.dirty.table = true;
     this.runs.sendSensitivityWindow();
     this.clock.request();
@@ -468,10 +590,10 @@ export class App {
   private presentationChanged(on: boolean): void {
     const s = this.store;
     s.tableStepColumns = on ? PRESENT_TABLE_STEP_COLUMNS : TABLE_STEP_COLUMNS;
-    this.table.setStepColumns(s.tableStepColumns);
+    this.table.now?.setStepColumns(s.tableStepColumns);
     this.tableFitKey = '';
     this.mainChart.refit();
-    this.lab.place(); // an open lab takes the chart's place while presenting
+    this.lab.now?.place(); // an open lab takes the chart's place while presenting
     s.touchAll();
     this.runs.sendSensitivityWindow();
     // Plotly resizes its charts on window resize (responsive: true); the layout changed without one.
@@ -491,8 +613,53 @@ export class App {
       (e: unknown) => {
         console.error(e);
         this.chartLoading.failed(e instanceof Error ? e.message : String(e));
+        this.prefetchViews(); // the views do not need Plotly to load (their charts wait for it)
       },
     );
+  }
+
+  /**
+   * Loads the lazily loaded views' chunks once the first chart is on screen (or the charts failed):
+   * after the first paint, so they never delay it, and before most people scroll or press a button.
+   */
+  private prefetchViews(): void {
+    if (this.prefetched) return;
+    this.prefetched = true;
+    void this.table.load();
+    void this.gauge.load();
+    void this.convergence.load(false);
+    void this.keyframePanel.load();
+    void this.lessonPanel.load();
+    void this.landscape.load();
+    void this.lab.load(false);
+    this.presentation.prefetch();
+  }
+
+  /**
+   * The lab's button: opens or closes the lab; before its chunk has arrived, says "Loading the
+   * discontinuity lab…" where the lab goes (in presentation mode in the chart's place) and opens it
+   * once loaded; a second press (or Close after a failure) takes that back.
+   */
+  private toggleLab(): void {
+    const lab = this.lab.now;
+    if (lab) {
+      lab.setOpen(!this.store.labOpen);
+      return;
+    }
+    const root = document.documentElement;
+    if (this.labWanted || this.lab.statusShown) {
+      this.labWanted = false;
+      this.lab.hideStatus();
+      if (root.dataset.presentView === 'lab') delete root.dataset.presentView;
+      return;
+    }
+    this.labWanted = true;
+    if (this.store.presenting) {
+      this.presentation.now?.showLandscape(false);
+      root.dataset.presentView = 'lab';
+    }
+    void this.lab.load(true);
+    if (!this.store.presenting) byId('lab-slot').scrollIntoView({ block: 'nearest' });
   }
 
   /** The hook for tests and the benchmark. */
@@ -550,7 +717,7 @@ export class App {
   }
 
   /** The table of the current iterate as CSV (fileActions.ts), for the browser tests. */
-  csvOfCurrentIterate(): string | null {
+  csvOfCurrentIterate(): Promise<string | null> {
     return this.files.csvOfCurrentIterate();
   }
 
@@ -581,6 +748,7 @@ export class App {
         .then(() => {
           this.metrics.firstChartDrawn ??= performance.now();
           this.handles.position();
+          this.prefetchViews();
         })
         // A failed draw is a bug: say so on the page (and in the console) instead of failing silently.
         .catch((e: unknown) => {
@@ -595,15 +763,19 @@ export class App {
     const convergenceInterval =
       s.draggingKeyframe !== null ? CONVERGENCE_DRAG_INTERVAL_MS : CONVERGENCE_INTERVAL_MS;
     const convergenceDue = now - this.lastConvergenceDraw >= convergenceInterval;
-    if (d.convergence && convergenceDue && !this.convergence.busy && !plotlyBusy) {
-      if (this.convergence.draw(s.history, s.convergenceScope)) {
+    const convergence = this.convergence.now;
+    if (!convergence) {
+      // drawn once its chunk is there (ready marks it dirty)
+    } else if (d.convergence && convergenceDue && !convergence.busy && !plotlyBusy) {
+      if (convergence.draw(s.history, s.convergenceScope)) {
         this.lastConvergenceDraw = now;
         d.convergence = false;
         plotlyBusy = true;
       }
     } else if (d.convergence) this.clock.request();
-    if (d.table && s.tableVisible) {
-      this.table.draw();
+    const table = this.table.now;
+    if (d.table && s.tableVisible && table) {
+      table.draw();
       if (s.presenting) this.fitTableToScreen();
     }
     if (d.readout || d.transport) this.readout.draw();
@@ -613,19 +785,27 @@ export class App {
       this.stepNote.hidden = s.stepNote === '';
     }
     this.editor.syncObjectiveTexts();
-    if (d.keyframes || frames.length > 0) this.keyframePanel.draw();
-    d.keyframes = false;
-    if (d.readout || d.fields) this.gauge.draw();
+    if (d.keyframes || frames.length > 0) {
+      this.keyframePanel.now?.draw();
+      this.compromise.draw();
+    }
+    if (this.keyframePanel.now) d.keyframes = false; // else drawn once it is there (ready)
+    if (d.readout || d.fields) this.gauge.now?.draw();
     if (d.transport) this.transport.draw();
     if (d.history || d.readout) this.scrubber.draw();
-    this.timeSlider.draw(now);
+    const timeSlider = this.timeSlider.now;
+    if (timeSlider) timeSlider.draw(now);
+    else if (isChain(s.shownFrame?.layout)) void this.timeSlider.load();
     d.history = false;
     // The landscape: a few times a second at most (its Plotly call redraws ~15 traces).
     if (d.landscape || d.fields) {
       // While a target is dragged the main chart comes first: the landscape redraws less often then.
       const interval = LANDSCAPE_DRAW_INTERVAL_MS * (s.draggingKeyframe !== null ? 2.5 : 1);
-      if (now - this.lastLandscapeDraw >= interval && !this.landscape.busy && !plotlyBusy) {
-        this.landscape.draw()?.catch((e: unknown) => {
+      const landscape = this.landscape.now;
+      if (!landscape)
+        d.landscape = true; // drawn once its chunk is there (ready marks it dirty)
+      else if (now - this.lastLandscapeDraw >= interval && !landscape.busy && !plotlyBusy) {
+        landscape.draw()?.catch((e: unknown) => {
           console.error(e);
           this.showNotice(`The landscape could not be drawn: ${e instanceof Error ? e.message : String(e)}`);
         });
@@ -638,9 +818,10 @@ export class App {
       }
     }
     // The discontinuity lab: a few times a second at most, only while open.
-    if (d.lab && s.labOpen) {
-      if (now - this.lastLabDraw >= LAB_DRAW_INTERVAL_MS && !this.lab.busy && !plotlyBusy) {
-        this.lab.draw()?.catch((e: unknown) => {
+    const lab = this.lab.now;
+    if (d.lab && s.labOpen && lab) {
+      if (now - this.lastLabDraw >= LAB_DRAW_INTERVAL_MS && !lab.busy && !plotlyBusy) {
+        lab.draw()?.catch((e: unknown) => {
           console.error(e);
           this.showNotice(
             `The discontinuity lab could not be drawn: ${e instanceof Error ? e.message : String(e)}`,
@@ -651,12 +832,15 @@ export class App {
       } else this.clock.request();
     }
     this.runs.sendLessonRequest(); // the table highlight or the selected keyframe may have moved the focus step
-    if (d.lesson) this.lessonPanel.draw();
-    d.lesson = false;
+    const lesson = this.lessonPanel.now;
+    if (d.lesson && lesson) {
+      lesson.draw();
+      d.lesson = false;
+    }
     this.workerStatus.draw();
     if (chartDraw !== null) d.chart = false;
     d.readout = d.fields = d.transport = false;
-    if (s.tableVisible) d.table = false;
+    if (s.tableVisible && table) d.table = false;
 
     if (frames.length > 0) {
       const f = s.frame;
@@ -689,7 +873,10 @@ export class App {
     s.convergenceScope = s.convergenceScope === 'run' ? 'all' : 'run';
     const all = s.convergenceScope === 'all';
     this.scopeButton.setAttribute('aria-pressed', String(all));
-    byId('convergence-subtitle').textContent = CONVERGENCE_SUBTITLE[s.convergenceScope];
+    // The subtitles are the chart's (its module is loaded by the time its button can be pressed).
+    void import('./views/convergenceChart.ts').then(
+      (m) => (byId('convergence-subtitle').textContent = m.CONVERGENCE_SUBTITLE[s.convergenceScope]),
+    );
     s.dirty.convergence = true;
     this.lastConvergenceDraw = -Infinity;
     this.clock.request();
