@@ -145,6 +145,8 @@ export class App {
   private readonly presentation: LazyPresentation;
   /** The problem shape and window width the table's presentation page width was fitted for. */
   private tableFitKey = '';
+  /** The table scroller's clientWidth in px when the fit last ran (it re-fits from the most if wider). */
+  private tableFitWidthPx = 0;
   private readonly lessonPanel: LazyView<LessonPanel>;
   private readonly notice: HTMLElement;
   private lastConvergenceDraw = -Infinity;
@@ -539,6 +541,13 @@ export class App {
       this.clock.request();
     }).observe(byId('sensitivity-table').closest('.table-card') ?? byId('sensitivity-table'));
     new ResizeObserver(() => this.handles.position()).observe(gd);
+    // Presenting, the table's box can change width with no window resize (a lazy view arriving, fonts,
+    // the chart sizing itself): the next draw fits the table's page width again (fitTableToScreen).
+    new ResizeObserver(() => {
+      if (!store.presenting) return;
+      store.dirty.table = true;
+      this.clock.request();
+    }).observe(byId('sensitivity-table').parentElement ?? byId('sensitivity-table'));
 
     // The link's launch options: `play=0` opens paused at iteration 0, `present=1` in presentation mode.
     const launch = launchOptions(location.search, location.hash);
@@ -553,7 +562,10 @@ export class App {
    * Presentation mode shows the table block without scrolling: when its numbers are too wide for the
    * screen (drag's −0.06282 against the lecture's 9), one timestep column fewer per page, down to
    * PRESENT_TABLE_MIN_STEP_COLUMNS. It only shrinks while the problem's shape and the window stay the
-   * same (no back and forth as numbers change width); a new shape or size starts again from the most.
+   * same (no back and forth as numbers change width); a new shape or size starts again from the most,
+   * and so does a scroller grown wider than at the last fit (a transient layout narrowed it: a lazy
+   * view arriving, fonts, the chart not yet sized). The width is read after the fit, so a fit that
+   * changes the scroller's own width does not trigger another one.
    */
   private fitTableToScreen(): void {
     const s = this.store;
@@ -568,6 +580,10 @@ export class App {
     const table = this.table.now;
     if (!table) return;
     const scroller = table.scroller;
+    if (scroller.clientWidth > this.tableFitWidthPx + 1 && s.tableStepColumns < PRESENT_TABLE_STEP_COLUMNS) {
+      this.setTableStepColumns(PRESENT_TABLE_STEP_COLUMNS);
+      table.draw();
+    }
     while (
       scroller.scrollWidth > scroller.clientWidth + 1 &&
       s.tableStepColumns > PRESENT_TABLE_MIN_STEP_COLUMNS
@@ -575,6 +591,7 @@ export class App {
       this.setTableStepColumns(s.tableStepColumns - 1);
       table.draw();
     }
+    this.tableFitWidthPx = scroller.clientWidth;
   }
 
   private setTableStepColumns(n: number): void {
