@@ -77,6 +77,14 @@ export class FileActions {
     // Not while a target is dragged: history.replaceState costs 10-15 ms here, a dropped frame each
     // time; the drag's end writes the URL (dragEnd marks it dirty).
     if (this.store.draggingKeyframe !== null) return;
+    // The address changed under us: a link was opened on this page (a same-document navigation) and
+    // its hashchange event is still queued behind this frame. Writing now would replace the link's
+    // scenario with the older one this write was for, and the event would then see our own hash and
+    // do nothing: the link's scenario wins instead, as the event would have had it.
+    if (location.hash !== this.lastHash && scenarioFromHash(location.hash)) {
+      this.loadHash();
+      return;
+    }
     if (!this.urlDirty || now - this.lastUrlWrite < URL_UPDATE_MS) {
       if (this.urlDirty) this.host.request();
       return;
@@ -86,8 +94,8 @@ export class FileActions {
     const hash = hashOf(this.store.scenario);
     const atStart = this.store.presetId === 'lecture' && location.hash === '';
     if (hash !== location.hash && !atStart) {
-      this.lastHash = hash;
       history.replaceState(null, '', hash);
+      this.lastHash = location.hash; // as the browser spells it (the check above compares with it)
     }
   }
 
@@ -108,8 +116,8 @@ export class FileActions {
 
   private async copyLink(): Promise<void> {
     const hash = hashOf(this.store.scenario);
-    this.lastHash = hash;
     history.replaceState(null, '', hash);
+    this.lastHash = location.hash;
     try {
       await navigator.clipboard.writeText(location.href);
       this.host.notice('Link copied: it opens this scenario.');

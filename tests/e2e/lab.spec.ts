@@ -178,7 +178,23 @@ test('bounce, naive contacts: the adjoint disagrees with FD of the motion; the c
       ).__stc.state().scenario,
   );
   s.params = { ...s.params, contact: 'naive' };
+  // Only the hash differs from the page's address: a same-document navigation, no reload, so the
+  // page is ready at once with the bank shot still shown. Wait for the link's scenario itself.
   const errors = await openApp(page, `/?play=0#scenario=${encodeURIComponent(JSON.stringify(s))}`);
+  await expect
+    .poll(
+      () =>
+        page.evaluate(
+          () =>
+            (
+              window as unknown as {
+                __stc: { state(): { scenario: { params: Record<string, unknown> } } };
+              }
+            ).__stc.state().scenario.params.contact,
+        ),
+      { timeout: 20_000 },
+    )
+    .toBe('naive');
   await openLab(page);
   await expect(page.getByTestId('lab-summary')).toContainText(
     'the naive contact gradient is the derivative of a different simulation',
