@@ -154,21 +154,20 @@ test('choosing another system opens its first preset, its fields and control mod
   for (const name of params) expect(fields.some((f) => f === name || f.startsWith(`${name}-`))).toBe(true);
   // It runs (a fresh run of the new system).
   await expect.poll(() => iteration(page), { timeout: 20_000 }).toBeGreaterThan(0);
+  // Paused first, so the lecture's run below waits at iteration 0 and each number stays on screen
+  // until it is read (at 2 it/s iteration 1 would show for half a second only).
+  await page.getByTestId('play').click();
+  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
   // Undo: back to the point mass, its fields and the lecture preset.
   await page.getByTestId('undo').click();
   await expect(menu).toHaveValue('point-mass');
   expect(await physicsFieldIds(page)).toEqual(['gravity', 'drag', 'wind-x', 'wind-y']);
   await expect(page.getByTestId('preset')).toHaveValue('lecture');
-  // ... and a cold run of the lecture: its iteration 1 is the lecture's (not warm from the other
-  // system's controls). Polled every animation frame: at 2 it/s iteration 1 shows for half a second.
-  const lectureFirst = await page.waitForFunction(
-    () => {
-      const text = (id: string): string =>
-        document.querySelector(`[data-testid="${id}"]`)?.textContent?.trim() ?? '';
-      return text('readout-iteration') === '1' ? text('readout-objective') : null;
-    },
-    undefined,
-    { polling: 'raf', timeout: 15_000 },
-  );
-  expect(await lectureFirst.jsonValue()).toBe('38.762896');
+  // ... and a cold run of the lecture (not warm from the other system's controls): iteration 0 is the
+  // lecture's initial guess u = (1, 40), φ = 7² + 7.2² = 100.84, and one Step gives its iteration 1.
+  await expect(page.getByTestId('readout-iteration')).toHaveText('0', { timeout: 15_000 });
+  await expect(page.getByTestId('readout-objective')).toHaveText('100.84', { timeout: 15_000 });
+  await page.getByTestId('step').click();
+  await expect(page.getByTestId('readout-iteration')).toHaveText('1', { timeout: 15_000 });
+  await expect(page.getByTestId('readout-objective')).toHaveText('38.762896');
 });
