@@ -8,7 +8,7 @@
 import { PRESETS, clipText, controlCount, lectureScenario } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import { download, slug } from './files.ts';
-import { holdsAllControls } from './frameStates.ts';
+import { controlCountOf, holdsAllControls } from './frameStates.ts';
 import { CSV_ALL_CONTROLS, TABLE_CONTROL_COLUMNS, TABLE_STEP_COLUMNS, URL_UPDATE_MS } from './settings.ts';
 import type { AppStore } from './store.ts';
 import { shownBlock } from './tableCopy.ts';
@@ -161,6 +161,9 @@ export class FileActions {
     // Only an iterate of the run of the current scenario: right after a change (a cold restart, a
     // drag) the frame is still the previous run's, whose controls belong to another problem.
     if (!f || f.runId !== s.runId) return null;
+    // ... and of as many controls as the scenario has: while a restarted worker takes over, the frame
+    // on screen can still be one of the scenario before the edit under the current id.
+    if (controlCountOf(f) !== controlCount(s.scenario)) return null;
     // A streaming run's frame above 8,192 controls holds only some of them (frameStates.ts); the
     // table is computed from all, so only once the run stops or pauses (its frame then holds all).
     if (!holdsAllControls(f)) return null;
