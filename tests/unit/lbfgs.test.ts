@@ -283,6 +283,32 @@ describe('the strong Wolfe line search', () => {
     expect(cubicMinimizer(1, g(1), dg(1), 5, g(5), dg(5))).toBeCloseTo(4, 12);
   });
 
+  test('a failed search tells a jump (steps resolvable above round-off) from round-off (none are)', () => {
+    // f jumps by 2 just right of u = 0, where f = 1 and f' = -2: along d = +1 no step lowers f. With
+    // c1 = 1e-4 a trial t resolves when 1e-4 t 2 > 1e-10 (LBFGS_ROUND_OFF |f(0)|), i.e. t > 5e-7.
+    const jump = {
+      valueAndGradient(u: Float64Array, g: Float64Array): number {
+        const e = u[0]! - 1;
+        g[0] = 2 * e;
+        return e * e + (u[0]! > 0 ? 2 : 0);
+      },
+    };
+    const search = new StrongWolfeSearch(1);
+    const d = Float64Array.from([1]);
+    expect(search.search(jump, Float64Array.from([0]), d, 1, -2, 0.01)).toBe(false);
+    expect(search.record.smallestResolvedStep).toBeGreaterThan(5e-7);
+    expect(search.record.smallestResolvedStep).toBeLessThan(0.01);
+    // A flat f whose slope -1e-20 is below round-off: no trial up to t = 1 resolves (1e-24 << 1e-10).
+    const flat = {
+      valueAndGradient(_u: Float64Array, g: Float64Array): number {
+        g[0] = -1e-20;
+        return 1;
+      },
+    };
+    expect(search.search(flat, Float64Array.from([0]), d, 1, -1e-20, 1)).toBe(false);
+    expect(search.record.smallestResolvedStep).toBe(0);
+  });
+
   test('on random 1-D problems every accepted step satisfies both conditions', () => {
     fc.assert(
       fc.property(

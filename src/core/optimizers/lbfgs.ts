@@ -31,12 +31,21 @@
  * the curvature condition and makes the cubic interpolation exact on quadratics. The accepted trial's
  * gradient is kept, so the update itself costs nothing more. When no step satisfying the conditions is
  * found within maxEvaluations, the search falls back to the best trial that lowered phi; with none, the
- * memory is dropped and steepest descent tried once; if that fails too the run stops as 'converged'
- * (a stationary point up to round-off), keeping the current iterate.
+ * memory is dropped and steepest descent tried once; if that fails too the run stops as 'converged',
+ * keeping the current iterate, and says why: a stationary point up to round-off when the gradient's
+ * predicted decrease over the smallest trial is below phi's round-off, else that phi is not smooth
+ * there (a kink or a well narrower than the smallest trial step, where a smooth model would go on).
  */
 import type { Problem } from '../problem.ts';
 import type { StopCriteria } from './optimizer.ts';
 import { Optimizer } from './optimizer.ts';
+
+/**
+ * The relative round-off taken for phi when the line search stalls: 1e-10, far above one ulp
+ * (2.2e-16) times the steps summed (N <= 10^5), so "round-off" is claimed only when the gradient's
+ * predicted decrease is truly below what the sums can resolve.
+ */
+export const LBFGS_ROUND_OFF = 1e-10;
 
 /** What the line search needs of an objective: phi(u), with dphi/du written into `gradient`. */
 export interface SmoothObjective {
@@ -76,6 +85,11 @@ export interface LineSearchRecord {
   evaluations: number;
   /** True when t satisfies both strong Wolfe conditions (false: the best-decrease fallback). */
   wolfe: boolean;
+  /**
+   * The smallest trial step t whose first-order decrease c1 t |f'(0)| is above phi's round-off
+   * (LBFGS_ROUND_OFF |f(0)|), 0 when no trial was that large: below it a failed trial says nothing.
+   */
+  smallestResolvedStep: number;
 }
 
 /**
@@ -94,10 +108,12 @@ export class StrongWolfeSearch {
     slope: 0,
     evaluations: 0,
     wolfe: false,
+    smallestResolvedStep: 0,
   };
   /** Total evaluations made by every search. */
   evaluations = 0;
-  private readonly c1: number;
+  /** Sufficient-decrease constant c1 (Armijo). */
+  readonly c1: number;
   private readonly c2: number;
   private readonly maxEvaluations: number;
   // The current search (fields rather than locals so `try_` can update them without allocating).
@@ -156,6 +172,7 @@ export class StrongWolfeSearch {
     r.phi0 = phi0;
     r.slope0 = slope0;
     r.wolfe = false;
+    r.smallestResolvedStep = 0;
     if (!(slope0 < 0) || !(t1 > 0)) return this.finish();
     // Alg. 3.5: widen [tPrev, t] until it brackets a Wolfe point or t is one.
     let tPrev = 0,
@@ -237,6 +254,12 @@ export class StrongWolfeSearch {
     this.count++;
     this.evaluations++;
     this.lastStep = t;
+    const r = this.record;
+    if (
+      this.c1 * t * -this.slope0 > LBFGS_ROUND_OFF * Math.abs(this.phi0) &&
+      (r.smallestResolvedStep === 0 || t < r.smallestResolvedStep)
+    )
+      r.smallestResolvedStep = t;
     this.lastPhi = Number.isFinite(phi) && Number.isFinite(slope) ? phi : NaN;
     this.lastSlope = Number.isFinite(slope) ? slope : NaN;
     if (phi < this.bestPhi && phi < this.phi0 && Number.isFinite(slope)) {
@@ -443,10 +466,22 @@ export class Lbfgs extends Optimizer {
       this.memoryResets++;
     }
     // The problem's trajectory is the last trial's; the base class re-simulates the current iterate.
+    // Stationary up to round-off, or not smooth? Along -g a smooth phi drops by t |g|^2 (1 - O(t)) for
+    // small steps t. The search tried steps down to t_res whose predicted drop c1 t_res |g|^2 is above
+    // phi's round-off; when none of them lowered phi, phi is not smooth on that scale (a kink, or a
+    // well narrower than t_res |g| in u), which is not the same as g vanishing. Only when no trial was
+    // resolvable (|g| tiny) is this a stationary point up to round-off.
+    const tRes = this.lineSearch.record.smallestResolvedStep;
+    const where =
+      tRes > 0
+        ? `the objective is not smooth here: |g| = ${this.gradientNorm.toPrecision(3)}, yet no step ` +
+          `down to ${tRes.toPrecision(3)} (predicted to lower it by ` +
+          `${(this.lineSearch.c1 * tRes * this.gradientNorm * this.gradientNorm).toPrecision(3)}) did`
+        : 'a stationary point up to round-off';
     return (
       `the L-BFGS line search stalled (no step along the steepest-descent direction from ` +
       `${this.initialStep.toPrecision(3)} lowered the objective ${this.objective.toPrecision(6)}; ` +
-      `a stationary point up to round-off)`
+      `${where})`
     );
   }
 
