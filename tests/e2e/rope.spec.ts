@@ -6,7 +6,7 @@ import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { presetById } from '../../src/core/index.ts';
-import { openApp, trace, traces } from './helpers.ts';
+import { fullSpeed, openApp, trace, traces } from './helpers.ts';
 
 const whip = (): unknown => ({ version: 2, ...presetById('rope-whip')!.scenario() });
 /**
@@ -126,6 +126,9 @@ test.describe('the rope', () => {
 
   test('dragging the tip’s keyframe: the run converges while the pointer is held', async ({ page }) => {
     const errors = await openApp(page, link(whipGaussNewton()));
+    // Gauss-Newton needs ~120 iterations from the hanging rope (L-BFGS 18): at the slider's default 2 it/s
+    // that is a minute, so run at full speed (drags run at full speed anyway).
+    await fullSpeed(page);
     await expect.poll(async () => (await ropeState(page)).stop, { timeout: 30_000 }).toBe('converged');
     const before = (await ropeState(page)).targets[0]!;
     expect([before.x, before.y]).toEqual([2.5, 0.5]);
