@@ -60,8 +60,13 @@ async function toPixels(page: Page, x: number, y: number): Promise<{ x: number; 
 }
 
 /** Opens the whip preset and waits for its run to converge (the tip on (2.5, 0.5) at step 120). */
-async function openWhip(page: Page): Promise<string[]> {
-  const errors = await openApp(page, link(whip()));
+/**
+ * Opens the whip (solved by `method`: Gauss-Newton where a drag may fold the rope so that a spring
+ * nearly vanishes, a cliff in the objective where L-BFGS's line search stalls; docs/model.md, rope).
+ */
+async function openWhip(page: Page, method: 'lbfgs' | 'gauss-newton' = 'lbfgs'): Promise<string[]> {
+  const s = whip() as { optimizer: object };
+  const errors = await openApp(page, link({ ...s, optimizer: { ...s.optimizer, method } }));
   await fullSpeed(page); // edits from the keyboard run at the speed set, drags at full speed anyway
   await expect.poll(async () => (await keyState(page)).stop, { timeout: 60_000 }).toBe('converged');
   await expect(page.getByTestId('time-label')).toHaveText('step 120 of 120 · t = 1.2 s');
@@ -276,7 +281,8 @@ test.describe('rope keyframes on a touch screen', () => {
   test('a finger on the middle particle grabs it and drags it; the page does not scroll', async ({
     page,
   }) => {
-    const errors = await openWhip(page);
+    // Gauss-Newton: this drag stalled L-BFGS at |g| ~ 8e7 ("the objective is not smooth here").
+    const errors = await openWhip(page, 'gauss-newton');
     await page.getByTestId('main-chart').scrollIntoViewIfNeeded();
     const chain = await trace(page, 'chain');
     const x0 = chain.x[7]!;
