@@ -13,8 +13,9 @@
  * `pathIntervalMs`, with the last grid's contours.
  *
  * Box. Plane mode: the bounding square of the path and of the Newton point u - H^-1 g (the bowl's
- * predicted bottom), padded; kept while its content stays inside and fills at least a quarter of it, so
- * the axes hold still while the arc converges or the target is dragged a little.
+ * predicted bottom), padded; kept while its content stays inside (a tenth of its width from the edges)
+ * and fills at least a quarter of it, so the axes hold still while the arc converges or the target is
+ * dragged a little.
  */
 import {
   LANDSCAPE_MAX_STEPS,
@@ -300,11 +301,16 @@ export class LandscapeJob {
       b1: (b0 + b1) / 2 + extent / 2,
       side,
     };
-    // Plane mode keeps the previous box while the content stays inside and fills a quarter of it.
+    // Plane mode keeps the previous box while the content stays inside, at least a tenth of the box's
+    // width from each edge, and fills a quarter of it. The margin keeps the bowl's bottom (the Newton
+    // point) away from the edge, so its inner contours are whole rings: a retarget whose new bottom
+    // sat 0.08 of the width from the old box's edge showed those rings cut off (a fresh box leaves
+    // (1 - 1/1.3) / 2 = 0.115 of its width).
     const prev = this.result;
     if (mode === 'plane' && prev && prev.mode === 'plane' && prev.nu === nu) {
       const q = prev.grid;
-      const inside = a0 >= q.a0 && a1 <= q.a1 && b0 >= q.b0 && b1 <= q.b1;
+      const m = 0.1 * (q.a1 - q.a0);
+      const inside = a0 >= q.a0 + m && a1 <= q.a1 - m && b0 >= q.b0 + m && b1 <= q.b1 - m;
       const big = Math.max(a1 - a0, b1 - b0, minExtent) >= 0.25 * (q.a1 - q.a0);
       if (inside && big) grid = { ...q, side };
     }

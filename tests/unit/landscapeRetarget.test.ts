@@ -88,3 +88,50 @@ describe('landscape after four retargets', () => {
     },
   );
 });
+
+describe('landscape box after a retarget', () => {
+  test('a new bowl bottom near the old box’s edge gets a new box: its inner contours are not cut off', () => {
+    // The lecture's first grid (at iteration 0) spans v0x 0.364..2.414. The target (21, 0) puts u* at
+    // v0x = 21/9 = 2.333, inside that box but 0.08 from its edge: kept, the box would cut the bowl's
+    // inner rings there and their mean would miss u* (the re-centre e2e test's 1.77 half spacings).
+    const time = new FakeTime(0);
+    const messages: FromWorker[] = [];
+    let solver: ReturnType<typeof createSolver> | null = null;
+    const port: PortLike = {
+      postMessage(m) {
+        messages.push(m);
+        if (m.type === 'frame') time.schedule(() => solver?.handle({ type: 'ack', frameId: m.frameId }), 3);
+      },
+    };
+    solver = createSolver(port, { now: time.now, schedule: time.schedule });
+    solver.handle({ type: 'landscape', on: true });
+    const configure = (runId: number, x: number, y: number): void => {
+      const s = lectureScenario();
+      s.keyframes[0]!.position = [x, y];
+      solver.handle({
+        type: 'configure',
+        runId,
+        scenario: s,
+        warmStart: 'previous',
+        playing: false,
+        speed: 2,
+        sensitivities: null,
+      });
+    };
+    configure(1, 16, 0);
+    time.advance(500);
+    const first = messages.filter((m): m is LandscapeFrame => m.type === 'landscape').at(-1)!;
+    expect(first.a0).toBeCloseTo(0.3638888888888887, 12);
+    expect(first.a1).toBeCloseTo(2.4138888888888888, 12);
+    configure(2, 21, 0);
+    time.advance(1000);
+    const moved = messages.filter((m): m is LandscapeFrame => m.type === 'landscape').at(-1)!;
+    expect(moved.runId).toBe(2);
+    // u* = (21/9, 39.2) at least a tenth of the box's width from each edge, and the bowl centred on it.
+    const margin = 0.1 * (moved.a1 - moved.a0);
+    expect(21 / 9).toBeLessThan(moved.a1 - margin);
+    expect(21 / 9).toBeGreaterThan(moved.a0 + margin);
+    expect(ringMiss(moved, 21, 0)).toBeLessThan(1);
+    solver.dispose();
+  });
+});
