@@ -254,3 +254,24 @@ export async function touchDriver(
   return (type, x, y) =>
     cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }] });
 }
+
+/** Page pixels of a data point of the main chart, from Plotly's axes. */
+export async function toPixels(page: Page, x: number, y: number): Promise<{ x: number; y: number }> {
+  return page.evaluate(
+    ([px, py]) => {
+      const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+        _fullLayout: {
+          xaxis: { d2p(v: number): number; _offset: number };
+          yaxis: { d2p(v: number): number; _offset: number };
+        };
+      };
+      const box = gd.getBoundingClientRect();
+      const l = gd._fullLayout;
+      return {
+        x: box.left + l.xaxis._offset + l.xaxis.d2p(px!),
+        y: box.top + l.yaxis._offset + l.yaxis.d2p(py!),
+      };
+    },
+    [x, y],
+  );
+}

@@ -6,7 +6,7 @@ import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { presetById } from '../../src/core/index.ts';
-import { fullSpeed, openApp, trace, traces } from './helpers.ts';
+import { fullSpeed, openApp, toPixels, trace, traces } from './helpers.ts';
 
 const whip = (): unknown => ({ version: 2, ...presetById('rope-whip')!.scenario() });
 /**
@@ -57,27 +57,6 @@ async function ropeState(page: Page): Promise<RopeState> {
       system: s.scenario.system,
     };
   });
-}
-
-/** Page pixels of a data point of the main chart, from Plotly's axes. */
-async function toPixels(page: Page, x: number, y: number): Promise<{ x: number; y: number }> {
-  return page.evaluate(
-    ([px, py]) => {
-      const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
-        _fullLayout: {
-          xaxis: { d2p(v: number): number; _offset: number };
-          yaxis: { d2p(v: number): number; _offset: number };
-        };
-      };
-      const box = gd.getBoundingClientRect();
-      const l = gd._fullLayout;
-      return {
-        x: box.left + l.xaxis._offset + l.xaxis.d2p(px!),
-        y: box.top + l.yaxis._offset + l.yaxis.d2p(py!),
-      };
-    },
-    [x, y],
-  );
 }
 
 test.describe('the rope', () => {
