@@ -17,7 +17,7 @@ import { chromium } from '@playwright/test';
 import type { Browser, Page } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { startPreview } from '../scripts/preview.ts';
-import { lectureScenario } from '../src/core/index.ts';
+import { lectureScenario, ropeAtScaleScenario } from '../src/core/index.ts';
 import type { Scenario } from '../src/core/index.ts';
 import {
   PROBES,
@@ -60,31 +60,8 @@ const scenario: Scenario = {
   optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
 };
 
-/** The rope of issue 12's browser goal: 32 particles, 1,000 steps, a god force on each (64,000 controls). */
-export const ropeScenario: Scenario = {
-  name: 'Scale: rope of 32 particles, 1,000 steps of god forces',
-  system: 'rope',
-  steps: 1000,
-  dt: 0.01,
-  params: {
-    particles: 32,
-    mass: 0.1,
-    stiffness: 150,
-    restLength: 0.25,
-    damping: 1,
-    gravity: 9.8,
-    airDrag: 0,
-    anchor: 'pinned',
-    integrator: 'symplectic',
-    angle: -90,
-  },
-  start: { position: [0, 0], velocity: [0, 0] },
-  controls: 'forces',
-  effort: 0,
-  gradient: 'auto',
-  keyframes: [{ step: 1000, position: [3, -6], velocity: null, weight: 1, body: 31 }],
-  optimizer: { method: 'lbfgs', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
-};
+/** The rope of issue 12's browser goal (rope.ts ropeAtScaleScenario). */
+export const ropeScenario: Scenario = ropeAtScaleScenario();
 
 const mb = (bytes: number): string => fmt(bytes / 1e6, 2);
 

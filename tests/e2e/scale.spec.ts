@@ -9,7 +9,7 @@
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import type { Scenario } from '../../src/core/index.ts';
-import { lectureScenario } from '../../src/core/index.ts';
+import { lectureScenario, ropeAtScaleScenario } from '../../src/core/index.ts';
 import { MAX_FORCE_ARROWS } from '../../src/ui/settings.ts';
 import { THIN_POINTS } from '../../src/worker/frameTrajectory.ts';
 import { THIN_CONTROLS_ABOVE } from '../../src/core/thin.ts';
@@ -37,30 +37,7 @@ const longScenario: Scenario = {
 };
 
 /** The rope of issue 12's browser goal: 32 particles, 1,000 steps, 64,000 force controls, the tip keyed. */
-const ropeScenario: Scenario = {
-  name: 'Scale test: rope of 32 particles, 1,000 steps of god forces',
-  system: 'rope',
-  steps: 1000,
-  dt: 0.01,
-  params: {
-    particles: 32,
-    mass: 0.1,
-    stiffness: 150,
-    restLength: 0.25,
-    damping: 1,
-    gravity: 9.8,
-    airDrag: 0,
-    anchor: 'pinned',
-    integrator: 'symplectic',
-    angle: -90,
-  },
-  start: { position: [0, 0], velocity: [0, 0] },
-  controls: 'forces',
-  effort: 0,
-  gradient: 'auto',
-  keyframes: [{ step: 1000, position: [3, -6], velocity: null, weight: 1, body: 31 }],
-  optimizer: { method: 'lbfgs', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
-};
+const ropeScenario: Scenario = ropeAtScaleScenario();
 
 interface Shown {
   /** The drawn frame is of the newest run (its targets are the scenario's). */

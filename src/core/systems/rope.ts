@@ -908,3 +908,23 @@ export const ROPE_PRESETS: readonly Preset[] = [
       }),
   },
 ];
+
+/**
+ * Issue 12's speed scenario (not a preset): the presets' rope with 32 particles over 1,000 steps, a god
+ * force on every particle at every step (64,000 controls), L-BFGS, the tip keyed at (3, -6) m at the
+ * last step. The UI benchmark (bench/ui-scale.bench.ts) and its browser test (tests/e2e/scale.spec.ts)
+ * drag this one.
+ */
+export function ropeAtScaleScenario(): Scenario {
+  return {
+    ...ropeScenario({
+      name: 'Rope of 32 particles, 1,000 steps of god forces',
+      steps: 1000,
+      controls: 'forces',
+      effort: 0,
+      keyframes: [{ step: 1000, position: [3, -6], velocity: null, weight: 1, body: 31 }],
+      optimizer: { method: 'lbfgs', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
+    }),
+    params: { ...presetParams(), particles: 32 },
+  };
+}
