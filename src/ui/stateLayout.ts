@@ -31,14 +31,19 @@ export function keyframeBody(layout: StateLayout, k: KeyframeLike): number {
   return bodyIndex(layout, k.body);
 }
 
-/** The body index a keyframe (or anything that may name a body) addresses: its own if valid, else 0. */
+/**
+ * The body index a keyframe (or anything that may name a body) addresses: its own if valid, else the
+ * model's default (the core's rule, objective.ts: the rope's tip), else 0.
+ */
 export function bodyIndex(layout: StateLayout, body: number | undefined): number {
-  return body !== undefined && Number.isInteger(body) && body >= 0 && body < layout.bodies.length ? body : 0;
+  const valid = (b: number | undefined): b is number =>
+    b !== undefined && Number.isInteger(b) && b >= 0 && b < layout.bodies.length;
+  return valid(body) ? body : valid(layout.defaultBody) ? layout.defaultBody : 0;
 }
 
 /**
  * The bodies whose arcs the chart draws: those the keyframes address (a keyframe without `body`
- * addresses body 0), in body order; body 0 alone when there are no keyframes.
+ * addresses the model's default body), in body order; body 0 alone when there are no keyframes.
  */
 export function arcBodies(layout: StateLayout, keyframes: readonly KeyframeLike[]): number[] {
   const set = new Set<number>(keyframes.map((k) => bodyIndex(layout, k.body)));

@@ -29,6 +29,8 @@ import type { CheckCase } from '../core/checkVerdict.ts';
 export interface StateLayout {
   nx: number;
   bodies: BodyLayout[];
+  /** The body a keyframe without `body` addresses (the model's defaultBody: the rope's tip); absent: 0. */
+  defaultBody?: number;
 }
 
 /** Which block of the sensitivity table the UI shows: controls col0..col0+ncols-1 at steps step0..step1-1. */

@@ -276,7 +276,7 @@ const GRADIENT_METHODS: readonly ConcreteGradientMethod[] = ['forward', 'adjoint
 
 /** The frame's reading guide for the trajectory: state size and bodies, from the compiled model. */
 function stateLayout(p: Problem): StateLayout {
-  return { nx: p.model.nx, bodies: p.model.bodies.map((b) => ({ ...b })) };
+  return { nx: p.model.nx, bodies: p.model.bodies.map((b) => ({ ...b })), defaultBody: p.model.defaultBody };
 }
 
 /** The contacts along the trajectory in p.x (simulated last), from the model; none for a model without contacts. */

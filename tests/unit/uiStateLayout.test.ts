@@ -168,3 +168,24 @@ describe('the copied table block', () => {
     expect(block.gradient).toEqual([2.5]);
   });
 });
+
+describe('a keyframe without a body addresses the model’s default body, as in the core', () => {
+  it('the rope’s frames say its tip: the UI draws and keys that body, not the held end', async () => {
+    const { ROPE_PRESETS, Problem } = await import('../../src/core/index.ts');
+    const s = ROPE_PRESETS[0]!.scenario();
+    const p = new Problem(s);
+    const layout: StateLayout = {
+      nx: p.model.nx,
+      bodies: [...p.model.bodies],
+      defaultBody: p.model.defaultBody,
+    };
+    expect(layout.defaultBody).toBe(15);
+    expect(keyframeBody(layout, { step: 120 })).toBe(15);
+    expect(keyframeBody(layout, { step: 120, body: 99 })).toBe(15);
+    expect(keyframeBody(layout, { step: 120, body: 7 })).toBe(7);
+    expect(arcBodies(layout, [{ step: 120 }, { step: 60, body: 3 }])).toEqual([3, 15]);
+    // A layout that names no default (the point mass, recalled older frames): body 0.
+    expect(keyframeBody(POINT_MASS_LAYOUT, { step: 120 })).toBe(0);
+    expect(keyframeBody({ nx: TWO.nx, bodies: TWO.bodies }, { step: 120 })).toBe(0);
+  });
+});
