@@ -352,7 +352,7 @@ describe('the solver worker', () => {
     expect(messages.filter((m) => m.type === 'error')).toEqual([]);
     const f = frames().at(-1)!;
     expect(f.stop).toBe('converged');
-    expect(f.layout).toEqual({ nx: 6, bodies: [{ name: 'ball', x: 0, y: 1, vx: 3, vy: 4 }] });
+    expect(f.layout).toEqual({ nx: 6, bodies: [{ name: 'ball', x: 0, y: 1, vx: 3, vy: 4 }], defaultBody: 0 });
     expect(f.trajectory.length).toBe(6 * 25);
     expect(f.controls.length).toBe(3 + 3 * 24);
     expect(f.contacts).toEqual([]);
