@@ -61,6 +61,7 @@ import type { StabilityGauge } from './views/stabilityGauge.ts';
 import { TargetHandles } from './views/targetHandles.ts';
 import { Transport } from './views/transport.ts';
 import { WorkerStatusLine } from './views/workerStatus.ts';
+import { Subtitle } from './views/subtitle.ts';
 
 /** The elements the app needs from index.html. */
 function byId<T extends HTMLElement = HTMLElement>(id: string): T {
@@ -154,6 +155,7 @@ export class App {
   private readonly stepNote: HTMLElement;
   private readonly scopeButton: HTMLButtonElement;
   private readonly workerStatus: WorkerStatusLine;
+  private readonly subtitle: Subtitle;
 
   constructor() {
     const store = this.store;
@@ -203,6 +205,7 @@ export class App {
     const editor = this.editor;
     const edits = editor.edits;
     this.workerStatus = new WorkerStatusLine(byId('worker-status'), store, () => runs.openGoodScenario());
+    this.subtitle = new Subtitle(byId('subtitle'), store);
 
     const gd = byId('main-chart');
     this.mainChart = new MainChart(gd, store);
@@ -855,6 +858,7 @@ export class App {
       d.lesson = false;
     }
     this.workerStatus.draw();
+    this.subtitle.draw();
     if (chartDraw !== null) d.chart = false;
     d.readout = d.fields = d.transport = false;
     if (s.tableVisible && table) d.table = false;
