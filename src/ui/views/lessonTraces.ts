@@ -12,6 +12,8 @@ import { decimateTrajectoryCached } from '../decimate.ts';
 import { nearestStateIndex, stepOfState } from '../frameStates.ts';
 import { arcBodies, bodyX, bodyY, keyframeBody, stateCount } from '../stateLayout.ts';
 import { MAX_ARC_POINTS } from '../settings.ts';
+import { spacedLabels } from '../labelSpacing.ts';
+import type { AxisMap } from '../plotlyInPlace.ts';
 import { FONT, LESSON_COLORS } from '../theme.ts';
 
 /**
@@ -43,8 +45,16 @@ export function labelledSteps(n: number, max = MAX_TIMESTEP_LABELS): number[] {
   return steps;
 }
 
-/** The arc's dots numbered i = 0..N (thinned when N is large). Emphasised on lesson step 1. */
-export function timestepTrace(store: AppStore): Data {
+/**
+ * The arc's dots numbered i = 0..N (thinned when N is large). Emphasised on lesson step 1. With the
+ * chart's axis mapping `plot`, a number whose box would overlap one already placed is left out
+ * (labelSpacing.ts: where the body barely moves, as the rope's held middle, they would pile up).
+ * With `drawn`, the numbers Plotly last drew, exactly those are kept (at their new places) while each
+ * is still one of the arc's: the main chart moves its SVG in place between Plotly calls
+ * (plotlyInPlace.ts), which a changed set of labels would turn into a 15-40 ms Plotly call, so it
+ * spaces them afresh only when it makes a Plotly call anyway.
+ */
+export function timestepTrace(store: AppStore, plot?: AxisMap, drawn?: readonly string[] | null): Data {
   const frame = store.shownFrame;
   const x: number[] = [];
   const y: number[] = [];
@@ -74,15 +84,21 @@ export function timestepTrace(store: AppStore): Data {
     }
   }
   const emphasis = store.lessonStep === 1;
+  const fontPx = emphasis ? FONT.size + 4 : FONT.size - 1;
+  // The drawn numbers while each is still on the arc, else spaced afresh (null: all of them).
+  const stay = drawn?.map((label) => text.indexOf(label)) ?? null;
+  const kept =
+    stay && stay.every((i) => i >= 0) ? stay : plot ? spacedLabels(x, y, text, plot, fontPx) : null;
+  const apart = kept !== null && kept.length < text.length;
   return {
     type: 'scatter',
     mode: 'text',
     name: 'timesteps',
-    x,
-    y,
-    text,
+    x: apart ? kept.map((i) => x[i]!) : x,
+    y: apart ? kept.map((i) => y[i]!) : y,
+    text: apart ? kept.map((i) => text[i]!) : text,
     textposition: 'top left',
-    textfont: { color: LESSON_COLORS.timestep, size: emphasis ? FONT.size + 4 : FONT.size - 1 },
+    textfont: { color: LESSON_COLORS.timestep, size: fontPx },
     hoverinfo: 'skip',
     showlegend: false,
   };
@@ -181,16 +197,23 @@ export function iterationTraces(store: AppStore): Data[] {
 
 /**
  * Adds the lesson's traces to the main chart's figure: the halos just beneath the arrows they mark,
- * then on top the iterations, the prediction and the timestep numbers. Only adds; moves nothing else.
+ * then on top the iterations, the prediction and the timestep numbers (kept apart on `plot`, the
+ * chart's axis mapping, or the `drawnTimesteps` numbers: see timestepTrace). Only adds; moves nothing else.
  */
-export function addLessonTraces(data: Data[], store: AppStore, keepSteps: readonly number[]): void {
+export function addLessonTraces(
+  data: Data[],
+  store: AppStore,
+  keepSteps: readonly number[],
+  plot?: AxisMap,
+  drawnTimesteps?: readonly string[] | null,
+): void {
   const halos = controlHaloTraces(data, store);
   const first = data.findIndex((d) => ['forces', 'velocity'].includes((d as { name?: string }).name ?? ''));
   data.splice(first >= 0 ? first : data.length, 0, ...halos);
   data.push(...iterationTraces(store));
   const predicted = predictedTrace(store, keepSteps);
   if (predicted) data.push(predicted);
-  data.push(timestepTrace(store));
+  data.push(timestepTrace(store, plot, drawnTimesteps));
 }
 
 /** The legend of the "Trajectories" figure (only while it is on), beside the plot, readable from afar. */

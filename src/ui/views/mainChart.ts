@@ -30,6 +30,7 @@ import type { AppStore } from '../store.ts';
 import { plotlyNow } from '../plotly.ts';
 import { planFigureUpdate } from '../figureDiff.ts';
 import { moveTracesInPlace } from '../plotlyInPlace.ts';
+import type { AxisMap } from '../plotlyInPlace.ts';
 import {
   FORCE_ARROW_FRACTION,
   GHOST_COUNT,
@@ -47,12 +48,13 @@ import { COLORS, FONT, chartStyle } from '../theme.ts';
 import type { ChartStyle } from '../theme.ts';
 import { formatNumber } from '../format.ts';
 import { plotGeometry } from '../plotlyAxes.ts';
+import { labelAxisMap } from '../labelSpacing.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View } from '../view.ts';
 import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
 import { controlAt, controlCountOf, heldStates, stateIndexOf, stepOfState } from '../frameStates.ts';
 import { forceArrowSteps } from '../../core/thin.ts';
-import { addLessonTraces, lessonLayout } from './lessonTraces.ts';
+import { addLessonTraces, lessonLayout, timestepTrace } from './lessonTraces.ts';
 import { bounceTrace, surfaceGeometry, surfacePoints, surfaceTraces } from './surfaces.ts';
 import { addChainTraces } from './chainTraces.ts';
 import type { StateLayout } from '../../worker/protocol.ts';
@@ -119,6 +121,12 @@ function arcPoints(
 // to the worker's overflow sentinel), and SVG cannot even parse the pixel positions it would give.
 const orGap = (v: number): number | null => (drawable(v) ? v : null);
 
+/** The labels of trace `name` in a figure (the one Plotly last drew), or null. */
+function drawnTexts(data: readonly Data[] | null, name: string): string[] | null {
+  const t = data?.find((d) => (d as { name?: string }).name === name) as { text?: unknown } | undefined;
+  return Array.isArray(t?.text) ? (t.text as string[]) : null;
+}
+
 /**
  * The two ends of an arrow head's strokes at the tip (tx, ty) of a shaft from (x0, y0): each stroke
  * `fraction` of the shaft long, at ±25° from it on screen. The axes need not share a scale (the fitted
@@ -168,6 +176,8 @@ export class MainChart {
   private pointerOver = false;
   /** Plotly's `datarevision`, bumped when the arrays changed behind its back. */
   private dataRevision = 0;
+  /** The axis mapping the last figure's timestep numbers were spaced on (labelSpacing.ts). */
+  private labelPlot: AxisMap | null = null;
   /** Counts of the two ways of drawing, for the benchmark (window.__stc.app). */
   plotlyCalls = 0;
   inPlaceMoves = 0;
@@ -248,6 +258,9 @@ export class MainChart {
       layoutJson = JSON.stringify(layout);
       plan = { kind: 'react' };
     }
+    // A Plotly call: the timestep numbers are spaced afresh (moves in place keep the ones Plotly drew).
+    if (this.respaceTimesteps(data) && plan.kind === 'restyle')
+      plan = planFigureUpdate(this.drawnData, data, false);
     const call =
       plan.kind === 'react' || plan.kind === 'none'
         ? Plotly.react(this.el, data, layout, this.config)
@@ -269,6 +282,21 @@ export class MainChart {
       });
     this.drawing = p;
     return p;
+  }
+
+  /**
+   * Replaces the figure's timestep numbers (built to keep the set Plotly last drew) by freshly spaced
+   * ones on the same axis mapping; whether they differ.
+   */
+  private respaceTimesteps(data: Data[]): boolean {
+    const i = data.findIndex((d) => (d as { name?: string }).name === 'timesteps');
+    if (i < 0 || !this.labelPlot) return false;
+    const fresh = timestepTrace(this.store, this.labelPlot);
+    const was = (data[i] as { text?: unknown }).text;
+    const now = (fresh as { text?: unknown }).text;
+    if (JSON.stringify(was) === JSON.stringify(now)) return false;
+    data[i] = fresh;
+    return true;
   }
 
   /** Forget the view so the next draw fits the content afresh (a new scenario, a reset). */
@@ -453,8 +481,16 @@ export class MainChart {
 
     // A rope's chain at the time slider's timestep and its ghosts (chainTraces.ts; none for one body).
     addChainTraces(data, store);
-    // The lesson's traces (lessonTraces.ts): numbered timesteps, the predicted arc, the Trajectories figure.
-    addLessonTraces(data, store, keepSteps);
+    // The lesson's traces (lessonTraces.ts): numbered timesteps (kept apart on the plot's pixels, the
+    // drawn plot area's size or, before the first draw, the element's less the margins), the predicted
+    // arc, the Trajectories figure.
+    const g = plotGeometry(this.el);
+    const plotSize = g ?? {
+      width: Math.max(50, this.el.clientWidth - st.margin.l - st.margin.r),
+      height: Math.max(50, this.el.clientHeight - st.margin.t - st.margin.b),
+    };
+    this.labelPlot = labelAxisMap(v, plotSize, store.trueProportions);
+    addLessonTraces(data, store, keepSteps, this.labelPlot, drawnTexts(this.plotlyData, 'timesteps'));
     return { data, layout: lessonLayout(this.layout(v, st), store, this.el.clientWidth) };
   }
 

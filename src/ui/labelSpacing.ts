@@ -1,0 +1,110 @@
+/**
+ * Which of the chart's text labels to draw so that none sits on another: the timestep numbers along an
+ * arc (views/lessonTraces.ts) pile up where a body barely moves (the rope's hang preset holds its
+ * middle particle still from step 50 to 200, so "50" … "200" land on one spot). Greedy in the given
+ * order (the numbers in step order): a label is kept unless its box would overlap the box of a label
+ * already kept. Pure, no DOM: the boxes are estimated from the text and the font size, and placed with
+ * the axis mapping the chart already has (its view ranges and plot size), the same linear map as
+ * plotlyInPlace.ts:
+ *
+ *   px = (x - x0) / (x1 - x0) · width,   py = (y1 - y) / (y1 - y0) · height   (plot-area pixels).
+ *
+ * Every label has the same anchor (Plotly's textposition 'top left': the text's bottom-right corner
+ * at the point, shifted by the same offset for all), so its box is [px - w, px] × [py - h, py] and two
+ * boxes overlap when
+ *
+ *   px_b - w_b < px_a + gap  and  px_a - w_a < px_b + gap  and  |py_a - py_b| < h + gap.
+ *
+ * Cost: O(L²) for L labels (at most lessonTraces' MAX_TIMESTEP_LABELS = 24), independent of N.
+ */
+import type { AxisMap } from './plotlyInPlace.ts';
+
+/**
+ * Average advance of one character in font-size units: digits in the chart's sans-serif fonts are
+ * about 0.55 em wide; 0.6 leaves room for wider faces rather than let two labels touch.
+ */
+export const LABEL_CHAR_EM = 0.6;
+/** Height of a one-line label in font-size units (the text's ascent and descent). */
+export const LABEL_HEIGHT_EM = 1;
+/** Least clear space in px between two kept labels' boxes. */
+export const LABEL_GAP_PX = 2;
+
+/**
+ * Indices (ascending) of the labels to keep, at most `texts.length`; a label whose point is not finite
+ * is dropped. With an unusable mapping (a zero range or size) every finite label is kept: the chart
+ * has not been laid out yet, and the next draw decides.
+ */
+export function spacedLabels(
+  xs: readonly number[],
+  ys: readonly number[],
+  texts: readonly string[],
+  m: AxisMap,
+  fontPx: number,
+): number[] {
+  const n = Math.min(xs.length, ys.length, texts.length);
+  const kept: number[] = [];
+  const sx = m.width / (m.x1 - m.x0);
+  const sy = m.height / (m.y1 - m.y0);
+  const usable = m.width > 0 && m.height > 0 && Number.isFinite(sx) && Number.isFinite(sy);
+  // The kept labels' anchor points and widths in px (at most n of each, n <= 24 here).
+  const keptX: number[] = [];
+  const keptY: number[] = [];
+  const keptW: number[] = [];
+  const h = LABEL_HEIGHT_EM * fontPx;
+  for (let i = 0; i < n; i++) {
+    const x = xs[i]!;
+    const y = ys[i]!;
+    if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+    if (!usable) {
+      kept.push(i);
+      continue;
+    }
+    const px = (x - m.x0) * sx;
+    const py = (m.y1 - y) * sy;
+    const w = texts[i]!.length * LABEL_CHAR_EM * fontPx;
+    let free = true;
+    for (let j = 0; j < keptX.length; j++) {
+      const qx = keptX[j]!;
+      if (
+        qx - keptW[j]! < px + LABEL_GAP_PX &&
+        px - w < qx + LABEL_GAP_PX &&
+        Math.abs(py - keptY[j]!) < h + LABEL_GAP_PX
+      ) {
+        free = false;
+        break;
+      }
+    }
+    if (!free) continue;
+    kept.push(i);
+    keptX.push(px);
+    keptY.push(py);
+    keptW.push(w);
+  }
+  return kept;
+}
+
+/**
+ * The axis mapping a figure about to be drawn will have: its view's ranges on the plot area's size
+ * (Plotly's drawn one, else the estimate `fallback` before the first draw). With equal scales on both
+ * axes ("true proportions", Plotly's scaleanchor with constrain 'range') Plotly widens one range so
+ * both axes have the larger of the two metres per pixel: the ranges here are widened the same way
+ * about their centres.
+ */
+export function labelAxisMap(
+  view: { x0: number; x1: number; y0: number; y1: number },
+  plotSize: { width: number; height: number },
+  equalScales: boolean,
+): AxisMap {
+  const { width, height } = plotSize;
+  let { x0, x1, y0, y1 } = view;
+  if (equalScales && width > 0 && height > 0) {
+    const perPx = Math.max((x1 - x0) / width, (y1 - y0) / height);
+    const cx = (x0 + x1) / 2;
+    const cy = (y0 + y1) / 2;
+    x0 = cx - (perPx * width) / 2;
+    x1 = cx + (perPx * width) / 2;
+    y0 = cy - (perPx * height) / 2;
+    y1 = cy + (perPx * height) / 2;
+  }
+  return { x0, x1, y0, y1, width, height };
+}

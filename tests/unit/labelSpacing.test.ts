@@ -1,0 +1,113 @@
+// The chart's label spacing (src/ui/labelSpacing.ts, used by views/lessonTraces.ts timestepTrace): a
+// timestep number whose box would overlap an already kept one is left out, at the exact pixel
+// thresholds of the box estimate (0.6 em per character, 1 em high, 2 px gap); the data-to-pixel map is
+// the chart's linear one; equal scales widen a range as Plotly does; and on an arc that moves, then
+// stands still from step 10 to 30, the numbers 12 … 30 go while 0 … 10 stay (and between Plotly
+// calls the numbers Plotly drew stay, see lessonTraces.ts).
+import { describe, expect, it } from 'vitest';
+import type { Frame } from '../../src/worker/protocol.ts';
+import { LABEL_GAP_PX, labelAxisMap, spacedLabels } from '../../src/ui/labelSpacing.ts';
+import { AppStore } from '../../src/ui/store.ts';
+import { POINT_MASS_LAYOUT } from '../../src/ui/stateLayout.ts';
+import { timestepTrace } from '../../src/ui/views/lessonTraces.ts';
+
+/** 100 px per metre on both axes, y up: data (x, y) sits at px (100 x, 100 (10 - y)). */
+const MAP = { x0: 0, x1: 10, y0: 0, y1: 10, width: 1000, height: 1000 };
+const FONT_PX = 10;
+
+describe('spacedLabels', () => {
+  it('keeps labels that are apart, and drops one on top of a kept one', () => {
+    expect(spacedLabels([1, 2, 3], [1, 1, 1], ['1', '2', '3'], MAP, FONT_PX)).toEqual([0, 1, 2]);
+    // Five labels on one point: only the first stays.
+    expect(
+      spacedLabels([5, 5, 5, 5, 5], [5, 5, 5, 5, 5], ['10', '20', '30', '40', '50'], MAP, FONT_PX),
+    ).toEqual([0]);
+  });
+
+  it('drops at the box’s exact edges: two characters are 12 px wide and 10 px high, plus the 2 px gap', () => {
+    expect(LABEL_GAP_PX).toBe(2);
+    // Side by side at the same height: overlapping while the distance is below 12 + 2 = 14 px.
+    const side = (px: number): number[] =>
+      spacedLabels([1, 1 + px / 100], [5, 5], ['10', '20'], MAP, FONT_PX);
+    expect(side(13.9)).toEqual([0]);
+    expect(side(14.1)).toEqual([0, 1]);
+    // The second to the left of the first: the first's box (12 px wide) now is the one in the way.
+    expect(spacedLabels([1, 1 - 0.139], [5, 5], ['10', '20'], MAP, FONT_PX)).toEqual([0]);
+    expect(spacedLabels([1, 1 - 0.141], [5, 5], ['10', '20'], MAP, FONT_PX)).toEqual([0, 1]);
+    // A longer text reaches further left: '100' is 18 px wide, so a label to its left must be more
+    // than 18 + 2 = 20 px away.
+    expect(spacedLabels([1, 1 - 0.199], [5, 5], ['100', '2'], MAP, FONT_PX)).toEqual([0]);
+    expect(spacedLabels([1, 1 - 0.201], [5, 5], ['100', '2'], MAP, FONT_PX)).toEqual([0, 1]);
+    // One above the other: overlapping while |dy| is below 10 + 2 = 12 px.
+    const above = (px: number): number[] =>
+      spacedLabels([1, 1], [5, 5 + px / 100], ['10', '20'], MAP, FONT_PX);
+    expect(above(11.9)).toEqual([0]);
+    expect(above(12.1)).toEqual([0, 1]);
+  });
+
+  it('decides in the given order (a dropped label blocks nothing)', () => {
+    // 0 and 1 overlap, 1 and 2 overlap, 0 and 2 are 16 px apart: 1 goes, 2 stays.
+    expect(spacedLabels([1, 1.08, 1.16], [5, 5, 5], ['10', '20', '30'], MAP, FONT_PX)).toEqual([0, 2]);
+  });
+
+  it('uses the axis ranges and the plot size: the same data apart on a large plot, together on a small one', () => {
+    const xs = [0, 1];
+    const ys = [0, 0];
+    expect(spacedLabels(xs, ys, ['10', '20'], { ...MAP, width: 1000 }, FONT_PX)).toEqual([0, 1]); // 100 px apart
+    expect(spacedLabels(xs, ys, ['10', '20'], { ...MAP, width: 100 }, FONT_PX)).toEqual([0]); // 10 px apart
+    expect(spacedLabels(xs, ys, ['10', '20'], { ...MAP, x1: 100, width: 1000 }, FONT_PX)).toEqual([0]); // 10 px
+  });
+
+  it('drops non-finite points, and keeps every finite label while the plot has no size yet', () => {
+    expect(spacedLabels([1, NaN, 3], [1, 1, Infinity], ['a', 'b', 'c'], MAP, FONT_PX)).toEqual([0]);
+    expect(spacedLabels([5, 5, NaN], [5, 5, 5], ['a', 'b', 'c'], { ...MAP, width: 0 }, FONT_PX)).toEqual([
+      0, 1,
+    ]);
+  });
+});
+
+describe('labelAxisMap', () => {
+  it('is the view on the plot size, and with equal scales widens the range with fewer metres per pixel', () => {
+    const view = { x0: 0, x1: 10, y0: 0, y1: 2 };
+    expect(labelAxisMap(view, { width: 500, height: 500 }, false)).toEqual({
+      ...view,
+      width: 500,
+      height: 500,
+    });
+    // 10 m / 500 px = 0.02 m/px on x, 2 m / 500 px on y: y widens to 10 m about its centre y = 1.
+    expect(labelAxisMap(view, { width: 500, height: 500 }, true)).toEqual({
+      x0: 0,
+      x1: 10,
+      y0: -4,
+      y1: 6,
+      width: 500,
+      height: 500,
+    });
+  });
+});
+
+describe('timestepTrace', () => {
+  it('numbers every other step of an arc that stands still from step 10 on, without the pile-up', () => {
+    const N = 30;
+    // The ball moves 1 m right per step until step 10, then stays at (10, 0).
+    const trajectory = new Float64Array(4 * (N + 1));
+    for (let i = 0; i <= N; i++) trajectory[4 * i] = Math.min(i, 10);
+    const store = new AppStore();
+    store.frame = { trajectory, layout: POINT_MASS_LAYOUT } as unknown as Frame;
+    store.scenario = { ...store.scenario, steps: N };
+    // 0 … 12 m on 600 px: 50 px per metre, 100 px per labelled step (every 2nd of 0..30).
+    const plot = { x0: 0, x1: 12, y0: -1, y1: 1, width: 600, height: 300 };
+    const all = timestepTrace(store) as { text: string[]; x: number[] };
+    expect(all.text).toEqual(Array.from({ length: 16 }, (_, k) => String(2 * k)));
+    const spaced = timestepTrace(store, plot) as { text: string[]; x: number[] };
+    expect(spaced.text).toEqual(['0', '2', '4', '6', '8', '10']);
+    expect(spaced.x).toEqual([0, 2, 4, 6, 8, 10]);
+    // Between Plotly calls the numbers Plotly drew stay (the SVG moves in place), even on one spot ...
+    const drawn = ['0', '2', '12', '14'];
+    const kept = timestepTrace(store, plot, drawn) as { text: string[]; x: number[] };
+    expect(kept.text).toEqual(drawn);
+    expect(kept.x).toEqual([0, 2, 10, 10]);
+    // ... unless one of them is no longer on the arc: then they are spaced afresh.
+    expect((timestepTrace(store, plot, ['0', '31']) as { text: string[] }).text).toEqual(spaced.text);
+  });
+});
