@@ -94,3 +94,70 @@ test('a drag rewrites no subtitle; presentation mode keeps it for screen readers
     .toBe(true);
   await expect(subtitle).toHaveText(LECTURE);
 });
+
+/** The drawn timestep numbers' boxes in page pixels, and how many the figure holds. */
+async function timestepBoxes(
+  page: Page,
+): Promise<{ inData: number; boxes: { l: number; r: number; t: number; b: number; text: string }[] }> {
+  return page.evaluate(() => {
+    const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+      data?: { name?: string; text?: string[] }[];
+    };
+    const index = (gd.data ?? []).findIndex((d) => d.name === 'timesteps');
+    const inData = index >= 0 ? (gd.data![index]!.text ?? []).length : -1;
+    const boxes: { l: number; r: number; t: number; b: number; text: string }[] = [];
+    for (const g of gd.querySelectorAll('.scatterlayer > g.trace')) {
+      const datum = (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__;
+      if (datum?.[0]?.trace?.index !== index) continue;
+      for (const t of g.querySelectorAll('g.textpoint > text')) {
+        const r = t.getBoundingClientRect();
+        boxes.push({ l: r.left, r: r.right, t: r.top, b: r.bottom, text: t.textContent ?? '' });
+      }
+    }
+    return { inData, boxes };
+  });
+}
+
+/** Pairs of drawn boxes that overlap (by more than half a pixel each way). */
+function overlaps(boxes: { l: number; r: number; t: number; b: number; text: string }[]): string[] {
+  const out: string[] = [];
+  for (let i = 0; i < boxes.length; i++)
+    for (let j = i + 1; j < boxes.length; j++) {
+      const a = boxes[i]!;
+      const b = boxes[j]!;
+      if (Math.min(a.r, b.r) - Math.max(a.l, b.l) > 0.5 && Math.min(a.b, b.b) - Math.max(a.t, b.t) > 0.5)
+        out.push(`${a.text}/${b.text}`);
+    }
+  return out;
+}
+
+for (const viewport of [
+  { width: 1280, height: 720 },
+  { width: 390, height: 844 },
+]) {
+  test(`the rope hang's timestep numbers do not overlap (${viewport.width}×${viewport.height})`, async ({
+    page,
+  }) => {
+    await page.setViewportSize(viewport);
+    await openApp(page);
+    await page.getByTestId('system-select').selectOption('rope');
+    await page.getByTestId('preset').selectOption('rope-hang');
+    await expect.poll(() => systemOf(page), { timeout: 15_000 }).toBe('rope');
+    // Paused, the chart's next Plotly call spaces the numbers afresh on the arc it shows.
+    await page.getByTestId('play').click();
+    await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
+    await expect
+      .poll(
+        async () => {
+          const { inData, boxes } = await timestepBoxes(page);
+          // Every number of the figure drawn, 0 among them, fewer than the 21 of 0, 10, …, 200, none on another.
+          if (inData <= 0 || boxes.length !== inData || boxes[0]?.text !== '0')
+            return `not drawn yet (${inData})`;
+          if (inData >= 21) return `all ${inData} numbers drawn`;
+          return overlaps(boxes);
+        },
+        { timeout: 20_000 },
+      )
+      .toEqual([]);
+  });
+}
