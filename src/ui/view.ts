@@ -183,27 +183,35 @@ export function nextView(input: ViewInput, o: ViewOptions): Box {
   return big ? previous : fresh();
 }
 
-/** Where Plotly puts a target's label, cycled among keyframes that share a timestep. */
+/** Where Plotly puts a target's label, cycled among keyframes that share a timestep or a place. */
 const LABEL_POSITIONS = ['top right', 'bottom right', 'top left', 'bottom left'] as const;
 export type LabelPosition = (typeof LABEL_POSITIONS)[number];
 
 /**
  * The targets' labels: "k = 9" (and "· pinned"); keyframes that share a timestep are told apart by
- * their number (#1, #2: the keyframe panel's titles) and put on different sides of their ring, so two
- * keyframes at one step (often at one place, just added) never print on top of each other.
+ * their number (#1, #2: the keyframe panel's titles). Keyframes that share a timestep or a place (the
+ * rope's hang preset holds one particle at one point at four steps) put their labels on different
+ * sides of their ring, so they never print on top of each other.
  */
-export function targetLabels(keyframes: readonly { step: number; pinned?: boolean }[]): {
+export function targetLabels(
+  keyframes: readonly { step: number; pinned?: boolean; position?: readonly [number, number] }[],
+): {
   text: string[];
   position: LabelPosition[];
 } {
   const perStep = new Map<number, number>();
   for (const k of keyframes) perStep.set(k.step, (perStep.get(k.step) ?? 0) + 1);
-  const seen = new Map<number, number>();
+  const samePlace = (a: (typeof keyframes)[number], b: (typeof keyframes)[number]): boolean =>
+    a.position !== undefined &&
+    b.position !== undefined &&
+    a.position[0] === b.position[0] &&
+    a.position[1] === b.position[1];
   const text: string[] = [];
   const position: LabelPosition[] = [];
   keyframes.forEach((k, i) => {
-    const nth = seen.get(k.step) ?? 0;
-    seen.set(k.step, nth + 1);
+    // The earlier keyframes at this step or this place (at most 64 keyframes: O(K²) is nothing).
+    let nth = 0;
+    for (let j = 0; j < i; j++) if (keyframes[j]!.step === k.step || samePlace(keyframes[j]!, k)) nth++;
     const shared = (perStep.get(k.step) ?? 1) > 1;
     text.push(`k = ${k.step}${shared ? ` · #${i + 1}` : ''}${k.pinned === true ? ' · pinned' : ''}`);
     position.push(LABEL_POSITIONS[nth % LABEL_POSITIONS.length]!);

@@ -141,6 +141,23 @@ describe('targetLabels', () => {
   it('keeps the plain label for a step of its own', () => {
     expect(targetLabels([{ step: 9 }]).text).toEqual(['k = 9']);
   });
+  it('puts the labels of keyframes at one place (the rope hang: four steps) on different sides', () => {
+    const at = (step: number, x: number): { step: number; position: [number, number] } => ({
+      step,
+      position: [x, -2],
+    });
+    const l = targetLabels([at(50, 1), at(100, 1), at(150, 3), at(200, 1), at(250, 1), at(300, 1)]);
+    expect(l.text).toEqual(['k = 50', 'k = 100', 'k = 150', 'k = 200', 'k = 250', 'k = 300']);
+    // The one at x = 3 has the first side; the five at x = 1 cycle through the four sides.
+    expect(l.position).toEqual([
+      'top right',
+      'bottom right',
+      'top right',
+      'top left',
+      'bottom left',
+      'top right',
+    ]);
+  });
 });
 
 describe('launch options in the link', () => {
