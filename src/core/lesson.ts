@@ -20,19 +20,32 @@
  *
  * The prediction works for any system (through the Model's kernels); the lesson numbers are the
  * lecture's, for the point mass only (its gravity, drag and dense 4 x 4 Jacobians): `hasLesson` says
- * whether a problem has them.
+ * whether a problem has them, `systemHasLesson` whether a scenario's system does (the same rule).
  */
 import type { Problem } from './problem.ts';
 import { simulate } from './simulate.ts';
-import type { BodyLayout } from './system.ts';
-import { NA, NX, PointMass2D } from './systems/pointMass.ts';
+import type { BodyLayout, SystemId } from './system.ts';
+import { NA, NX, PointMass2D, pointMass } from './systems/pointMass.ts';
 
-/** [1, 0, 1]: e_x at offset 0 and e_y at offset 1, the input direction of one force control. */
-const UNIT = new Float64Array([1, 0, 1]);
+/**
+ * [1, 0, 1]: e_x at offset 0 and e_y at offset 1, the input direction of one force control. Marked
+ * pure so that a bundle taking only systemHasLesson from this module (the UI's lesson panel) drops it.
+ */
+const UNIT = /* @__PURE__ */ new Float64Array([1, 0, 1]);
 
-/** Whether the lesson panel's numbers exist for this problem (the lecture's model, the point mass). */
+/**
+ * Whether the lesson panel's numbers exist for a scenario of this system: the lecture's point mass
+ * only (its gravity, drag and dense 4 x 4 Jacobians). The one rule: the worker asks it of its problem
+ * (`hasLesson`), the UI's lesson panel of the scenario it shows (so the panel says so before the new
+ * system's first frame).
+ */
+export function systemHasLesson(system: SystemId): boolean {
+  return system === pointMass.id;
+}
+
+/** Whether the lesson panel's numbers exist for this problem: `systemHasLesson` of its system. */
 export function hasLesson(p: Problem): boolean {
-  return p.model instanceof PointMass2D;
+  return systemHasLesson(p.system.id);
 }
 
 /**

@@ -11,7 +11,7 @@
  * Options under the steps turn the chart's predicted arc and the "Trajectories" figure on and off.
  */
 import type { LessonKeyframe, LessonNumbers } from '../../core/index.ts';
-import { DEFAULT_SYSTEM_ID, systemById } from '../../core/index.ts';
+import { systemById, systemHasLesson } from '../../core/index.ts';
 import type { LessonRequest } from '../../worker/protocol.ts';
 import type { AppStore } from '../store.ts';
 import { LESSON_STEPS, lessonRequestOf, setLessonStep } from './lessonNav.ts';
@@ -205,9 +205,10 @@ export class LessonPanel {
       else b.removeAttribute('aria-current');
     });
     // The worked numbers are the lecture's, for the point mass; another system's S(x, u) has no lesson
-    // numbers (the worker sends none), so say so instead of leaving the lecture's text up.
+    // numbers (the core's systemHasLesson, the rule the worker's hasLesson applies: it sends none), so
+    // say so instead of leaving the lecture's text up.
     const system = s.scenario.system;
-    if (system !== DEFAULT_SYSTEM_ID) {
+    if (!systemHasLesson(system)) {
       this.steps.forEach((sec) => (sec.hidden = true));
       const title = systemById(system)?.title ?? system;
       this.where.textContent = `The worked numbers are the lecture’s point mass. The ${title.toLowerCase()} follows the same four steps — discretize into x_{i+1} = S(x_i, u_i), add god forces, write the objective, differentiate it — with its own S; docs/model.md describes it. Choose the point mass in the system menu to see every number.`;
