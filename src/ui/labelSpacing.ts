@@ -29,10 +29,25 @@ export const LABEL_HEIGHT_EM = 1;
 /** Least clear space in px between two kept labels' boxes. */
 export const LABEL_GAP_PX = 2;
 
+/** A box on the plot area in px (y down), e.g. a target's label the numbers must keep clear of. */
+export interface PixelBox {
+  l: number;
+  r: number;
+  t: number;
+  b: number;
+}
+
+/** Where labels are spaced: the chart's axis mapping, and the boxes already taken (other labels). */
+export interface LabelSpace {
+  plot: AxisMap;
+  obstacles: readonly PixelBox[];
+}
+
 /**
  * Indices (ascending) of the labels to keep, at most `texts.length`; a label whose point is not finite
- * is dropped. With an unusable mapping (a zero range or size) every finite label is kept: the chart
- * has not been laid out yet, and the next draw decides.
+ * is dropped, and so is one whose box would overlap one of the `obstacles` (labels placed before these,
+ * such as the targets'). With an unusable mapping (a zero range or size) every finite label is kept:
+ * the chart has not been laid out yet, and the next draw decides.
  */
 export function spacedLabels(
   xs: readonly number[],
@@ -40,6 +55,7 @@ export function spacedLabels(
   texts: readonly string[],
   m: AxisMap,
   fontPx: number,
+  obstacles: readonly PixelBox[] = [],
 ): number[] {
   const n = Math.min(xs.length, ys.length, texts.length);
   const kept: number[] = [];
@@ -63,7 +79,17 @@ export function spacedLabels(
     const py = (m.y1 - y) * sy;
     const w = texts[i]!.length * LABEL_CHAR_EM * fontPx;
     let free = true;
-    for (let j = 0; j < keptX.length; j++) {
+    for (const o of obstacles)
+      if (
+        o.l < px + LABEL_GAP_PX &&
+        px - w < o.r + LABEL_GAP_PX &&
+        o.t < py + LABEL_GAP_PX &&
+        py - h < o.b + LABEL_GAP_PX
+      ) {
+        free = false;
+        break;
+      }
+    for (let j = 0; free && j < keptX.length; j++) {
       const qx = keptX[j]!;
       if (
         qx - keptW[j]! < px + LABEL_GAP_PX &&
@@ -107,4 +133,41 @@ export function labelAxisMap(
     y1 = cy + (perPx * height) / 2;
   }
   return { x0, x1, y0, y1, width, height };
+}
+
+/**
+ * The boxes in plot px of labels drawn beside markers (the targets' "k = 9"), for `spacedLabels`'s
+ * obstacles. Plotly puts such a label off its marker by r / 0.8 + 1 px on each axis it is shifted
+ * along (r the marker's radius in px: plotly.js Drawing.textPointPosition), to the side its
+ * textposition names ('top right': right of and above the marker). Non-finite points give no box.
+ */
+export function markerLabelBoxes(
+  xs: readonly number[],
+  ys: readonly number[],
+  texts: readonly string[],
+  positions: readonly string[],
+  m: AxisMap,
+  fontPx: number,
+  markerSizePx: number,
+): PixelBox[] {
+  const sx = m.width / (m.x1 - m.x0);
+  const sy = m.height / (m.y1 - m.y0);
+  if (!(m.width > 0 && m.height > 0 && Number.isFinite(sx) && Number.isFinite(sy))) return [];
+  const off = markerSizePx / 2 / 0.8 + 1;
+  const h = LABEL_HEIGHT_EM * fontPx;
+  const boxes: PixelBox[] = [];
+  const n = Math.min(xs.length, ys.length, texts.length, positions.length);
+  for (let i = 0; i < n; i++) {
+    const x = xs[i]!;
+    const y = ys[i]!;
+    if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+    const px = (x - m.x0) * sx;
+    const py = (m.y1 - y) * sy;
+    const w = texts[i]!.length * LABEL_CHAR_EM * fontPx;
+    const pos = positions[i]!;
+    const l = pos.includes('right') ? px + off : pos.includes('left') ? px - off - w : px - w / 2;
+    const t = pos.includes('top') ? py - off - h : pos.includes('bottom') ? py + off : py - h / 2;
+    boxes.push({ l, r: l + w, t, b: t + h });
+  }
+  return boxes;
 }

@@ -95,31 +95,48 @@ test('a drag rewrites no subtitle; presentation mode keeps it for screen readers
   await expect(subtitle).toHaveText(LECTURE);
 });
 
-/** The drawn timestep numbers' boxes in page pixels, and how many the figure holds. */
-async function timestepBoxes(
-  page: Page,
-): Promise<{ inData: number; boxes: { l: number; r: number; t: number; b: number; text: string }[] }> {
+interface Box {
+  l: number;
+  r: number;
+  t: number;
+  b: number;
+  text: string;
+}
+
+/**
+ * The drawn labels' boxes in page pixels: the timestep numbers (and how many the figure holds), then
+ * the targets' and the start's labels.
+ */
+async function labelBoxes(page: Page): Promise<{ inData: number; numbers: Box[]; others: Box[] }> {
   return page.evaluate(() => {
     const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
       data?: { name?: string; text?: string[] }[];
     };
-    const index = (gd.data ?? []).findIndex((d) => d.name === 'timesteps');
-    const inData = index >= 0 ? (gd.data![index]!.text ?? []).length : -1;
-    const boxes: { l: number; r: number; t: number; b: number; text: string }[] = [];
-    for (const g of gd.querySelectorAll('.scatterlayer > g.trace')) {
-      const datum = (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__;
-      if (datum?.[0]?.trace?.index !== index) continue;
-      for (const t of g.querySelectorAll('g.textpoint > text')) {
-        const r = t.getBoundingClientRect();
-        boxes.push({ l: r.left, r: r.right, t: r.top, b: r.bottom, text: t.textContent ?? '' });
+    const data = gd.data ?? [];
+    const index = (name: string): number => data.findIndex((d) => d.name === name);
+    const boxesOf = (i: number): { l: number; r: number; t: number; b: number; text: string }[] => {
+      const out: { l: number; r: number; t: number; b: number; text: string }[] = [];
+      for (const g of gd.querySelectorAll('.scatterlayer > g.trace')) {
+        const datum = (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__;
+        if (datum?.[0]?.trace?.index !== i) continue;
+        for (const t of g.querySelectorAll('g.textpoint > text')) {
+          const r = t.getBoundingClientRect();
+          out.push({ l: r.left, r: r.right, t: r.top, b: r.bottom, text: t.textContent ?? '' });
+        }
       }
-    }
-    return { inData, boxes };
+      return out;
+    };
+    const numbers = index('timesteps');
+    return {
+      inData: numbers >= 0 ? (data[numbers]!.text ?? []).length : -1,
+      numbers: boxesOf(numbers),
+      others: [...boxesOf(index('target')), ...boxesOf(index('start'))],
+    };
   });
 }
 
 /** Pairs of drawn boxes that overlap (by more than half a pixel each way). */
-function overlaps(boxes: { l: number; r: number; t: number; b: number; text: string }[]): string[] {
+function overlaps(boxes: Box[]): string[] {
   const out: string[] = [];
   for (let i = 0; i < boxes.length; i++)
     for (let j = i + 1; j < boxes.length; j++) {
@@ -135,26 +152,31 @@ for (const viewport of [
   { width: 1280, height: 720 },
   { width: 390, height: 844 },
 ]) {
-  test(`the rope hang's timestep numbers do not overlap (${viewport.width}×${viewport.height})`, async ({
+  test(`the rope hang's labels do not overlap: numbers, targets, start (${viewport.width}×${viewport.height})`, async ({
     page,
   }) => {
     await page.setViewportSize(viewport);
     await openApp(page);
     await page.getByTestId('system-select').selectOption('rope');
+    await expect(page.getByTestId('subtitle')).toHaveText(WHIP);
     await page.getByTestId('preset').selectOption('rope-hang');
-    await expect.poll(() => systemOf(page), { timeout: 15_000 }).toBe('rope');
+    await expect(page.getByTestId('subtitle')).toHaveText(HANG);
+    // The chart has drawn the hang (its four targets) before the pause: paused at once, the chart
+    // can keep the previous preset's drawing (reported; not this test's subject).
+    await expect.poll(async () => (await labelBoxes(page)).others.length, { timeout: 20_000 }).toBe(5);
     // Paused, the chart's next Plotly call spaces the numbers afresh on the arc it shows.
     await page.getByTestId('play').click();
     await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
     await expect
       .poll(
         async () => {
-          const { inData, boxes } = await timestepBoxes(page);
-          // Every number of the figure drawn, 0 among them, fewer than the 21 of 0, 10, …, 200, none on another.
-          if (inData <= 0 || boxes.length !== inData || boxes[0]?.text !== '0')
-            return `not drawn yet (${inData})`;
+          const { inData, numbers, others } = await labelBoxes(page);
+          // Every number of the figure drawn, fewer than the 21 of 0, 10, …, 200, none on another,
+          // none on a target's label (four of them at one place) or the start's.
+          if (inData <= 0 || numbers.length !== inData) return `not drawn yet (${inData})`;
           if (inData >= 21) return `all ${inData} numbers drawn`;
-          return overlaps(boxes);
+          if (others.length !== 5) return `${others.length} target and start labels`;
+          return overlaps([...numbers, ...others]);
         },
         { timeout: 20_000 },
       )

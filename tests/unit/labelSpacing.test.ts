@@ -1,12 +1,13 @@
 // The chart's label spacing (src/ui/labelSpacing.ts, used by views/lessonTraces.ts timestepTrace): a
 // timestep number whose box would overlap an already kept one is left out, at the exact pixel
 // thresholds of the box estimate (0.6 em per character, 1 em high, 2 px gap); the data-to-pixel map is
-// the chart's linear one; equal scales widen a range as Plotly does; and on an arc that moves, then
+// the chart's linear one; the targets' labels are obstacles placed beside their rings as Plotly
+// places them; equal scales widen a range as Plotly does; and on an arc that moves, then
 // stands still from step 10 to 30, the numbers 12 … 30 go while 0 … 10 stay (and between Plotly
 // calls the numbers Plotly drew stay, see lessonTraces.ts).
 import { describe, expect, it } from 'vitest';
 import type { Frame } from '../../src/worker/protocol.ts';
-import { LABEL_GAP_PX, labelAxisMap, spacedLabels } from '../../src/ui/labelSpacing.ts';
+import { LABEL_GAP_PX, labelAxisMap, markerLabelBoxes, spacedLabels } from '../../src/ui/labelSpacing.ts';
 import { AppStore } from '../../src/ui/store.ts';
 import { POINT_MASS_LAYOUT } from '../../src/ui/stateLayout.ts';
 import { timestepTrace } from '../../src/ui/views/lessonTraces.ts';
@@ -66,6 +67,30 @@ describe('spacedLabels', () => {
   });
 });
 
+describe('obstacles: the targets’ labels', () => {
+  it('places a marker’s label off it by r / 0.8 + 1 px on the side its position names', () => {
+    // A 20 px ring at px (100, 500): off = 10 / 0.8 + 1 = 13.5 px; 'k = 9' is 5 · 0.6 · 10 = 30 px wide.
+    const box = (pos: string) => markerLabelBoxes([1], [5], ['k = 9'], [pos], MAP, FONT_PX, 20)[0];
+    expect(box('top right')).toEqual({ l: 113.5, r: 143.5, t: 476.5, b: 486.5 });
+    expect(box('bottom left')).toEqual({ l: 56.5, r: 86.5, t: 513.5, b: 523.5 });
+    expect(box('bottom center')).toEqual({ l: 85, r: 115, t: 513.5, b: 523.5 });
+    expect(markerLabelBoxes([NaN], [5], ['k = 9'], ['top right'], MAP, FONT_PX, 20)).toEqual([]);
+  });
+
+  it('drops a number whose box would overlap an obstacle, by the same 2 px gap', () => {
+    // A number at px (100, 500) takes [88, 100] x [490, 500]; an obstacle just right of it:
+    const at = (l: number): number[] =>
+      spacedLabels([1], [5], ['10'], MAP, FONT_PX, [{ l, r: l + 30, t: 480, b: 520 }]);
+    expect(at(101.9)).toEqual([]);
+    expect(at(102.1)).toEqual([0]);
+    // Above it: its top is 490, so an obstacle ending at 488.1 px is too close, at 487.9 it is clear.
+    const above = (b: number): number[] =>
+      spacedLabels([1], [5], ['10'], MAP, FONT_PX, [{ l: 80, r: 120, t: b - 10, b }]);
+    expect(above(488.1)).toEqual([]);
+    expect(above(487.9)).toEqual([0]);
+  });
+});
+
 describe('labelAxisMap', () => {
   it('is the view on the plot size, and with equal scales widens the range with fewer metres per pixel', () => {
     const view = { x0: 0, x1: 10, y0: 0, y1: 2 };
@@ -99,15 +124,17 @@ describe('timestepTrace', () => {
     const plot = { x0: 0, x1: 12, y0: -1, y1: 1, width: 600, height: 300 };
     const all = timestepTrace(store) as { text: string[]; x: number[] };
     expect(all.text).toEqual(Array.from({ length: 16 }, (_, k) => String(2 * k)));
-    const spaced = timestepTrace(store, plot) as { text: string[]; x: number[] };
+    const spaced = timestepTrace(store, { plot, obstacles: [] }) as { text: string[]; x: number[] };
     expect(spaced.text).toEqual(['0', '2', '4', '6', '8', '10']);
     expect(spaced.x).toEqual([0, 2, 4, 6, 8, 10]);
     // Between Plotly calls the numbers Plotly drew stay (the SVG moves in place), even on one spot ...
     const drawn = ['0', '2', '12', '14'];
-    const kept = timestepTrace(store, plot, drawn) as { text: string[]; x: number[] };
+    const kept = timestepTrace(store, { plot, obstacles: [] }, drawn) as { text: string[]; x: number[] };
     expect(kept.text).toEqual(drawn);
     expect(kept.x).toEqual([0, 2, 10, 10]);
     // ... unless one of them is no longer on the arc: then they are spaced afresh.
-    expect((timestepTrace(store, plot, ['0', '31']) as { text: string[] }).text).toEqual(spaced.text);
+    expect((timestepTrace(store, { plot, obstacles: [] }, ['0', '31']) as { text: string[] }).text).toEqual(
+      spaced.text,
+    );
   });
 });

@@ -13,7 +13,7 @@ import { nearestStateIndex, stepOfState } from '../frameStates.ts';
 import { arcBodies, bodyX, bodyY, keyframeBody, stateCount } from '../stateLayout.ts';
 import { MAX_ARC_POINTS } from '../settings.ts';
 import { spacedLabels } from '../labelSpacing.ts';
-import type { AxisMap } from '../plotlyInPlace.ts';
+import type { LabelSpace } from '../labelSpacing.ts';
 import { FONT, LESSON_COLORS } from '../theme.ts';
 
 /**
@@ -47,14 +47,19 @@ export function labelledSteps(n: number, max = MAX_TIMESTEP_LABELS): number[] {
 
 /**
  * The arc's dots numbered i = 0..N (thinned when N is large). Emphasised on lesson step 1. With the
- * chart's axis mapping `plot`, a number whose box would overlap one already placed is left out
- * (labelSpacing.ts: where the body barely moves, as the rope's held middle, they would pile up).
+ * chart's axis mapping and the boxes other labels take (`space`), a number whose box would overlap one
+ * of those or a number already placed is left out (labelSpacing.ts: where the body barely moves, as
+ * the rope's held middle, they would pile up).
  * With `drawn`, the numbers Plotly last drew, exactly those are kept (at their new places) while each
  * is still one of the arc's: the main chart moves its SVG in place between Plotly calls
  * (plotlyInPlace.ts), which a changed set of labels would turn into a 15-40 ms Plotly call, so it
  * spaces them afresh only when it makes a Plotly call anyway.
  */
-export function timestepTrace(store: AppStore, plot?: AxisMap, drawn?: readonly string[] | null): Data {
+export function timestepTrace(
+  store: AppStore,
+  space?: LabelSpace | null,
+  drawn?: readonly string[] | null,
+): Data {
   const frame = store.shownFrame;
   const x: number[] = [];
   const y: number[] = [];
@@ -88,7 +93,11 @@ export function timestepTrace(store: AppStore, plot?: AxisMap, drawn?: readonly 
   // The drawn numbers while each is still on the arc, else spaced afresh (null: all of them).
   const stay = drawn?.map((label) => text.indexOf(label)) ?? null;
   const kept =
-    stay && stay.every((i) => i >= 0) ? stay : plot ? spacedLabels(x, y, text, plot, fontPx) : null;
+    stay && stay.every((i) => i >= 0)
+      ? stay
+      : space
+        ? spacedLabels(x, y, text, space.plot, fontPx, space.obstacles)
+        : null;
   const apart = kept !== null && kept.length < text.length;
   return {
     type: 'scatter',
@@ -197,14 +206,14 @@ export function iterationTraces(store: AppStore): Data[] {
 
 /**
  * Adds the lesson's traces to the main chart's figure: the halos just beneath the arrows they mark,
- * then on top the iterations, the prediction and the timestep numbers (kept apart on `plot`, the
- * chart's axis mapping, or the `drawnTimesteps` numbers: see timestepTrace). Only adds; moves nothing else.
+ * then on top the iterations, the prediction and the timestep numbers (kept apart in `space`, or the
+ * `drawnTimesteps` numbers: see timestepTrace). Only adds; moves nothing else.
  */
 export function addLessonTraces(
   data: Data[],
   store: AppStore,
   keepSteps: readonly number[],
-  plot?: AxisMap,
+  space?: LabelSpace | null,
   drawnTimesteps?: readonly string[] | null,
 ): void {
   const halos = controlHaloTraces(data, store);
@@ -213,7 +222,7 @@ export function addLessonTraces(
   data.push(...iterationTraces(store));
   const predicted = predictedTrace(store, keepSteps);
   if (predicted) data.push(predicted);
-  data.push(timestepTrace(store, plot, drawnTimesteps));
+  data.push(timestepTrace(store, space, drawnTimesteps));
 }
 
 /** The legend of the "Trajectories" figure (only while it is on), beside the plot, readable from afar. */

@@ -30,7 +30,6 @@ import type { AppStore } from '../store.ts';
 import { plotlyNow } from '../plotly.ts';
 import { planFigureUpdate } from '../figureDiff.ts';
 import { moveTracesInPlace } from '../plotlyInPlace.ts';
-import type { AxisMap } from '../plotlyInPlace.ts';
 import {
   FORCE_ARROW_FRACTION,
   GHOST_COUNT,
@@ -48,7 +47,8 @@ import { COLORS, FONT, chartStyle } from '../theme.ts';
 import type { ChartStyle } from '../theme.ts';
 import { formatNumber } from '../format.ts';
 import { plotGeometry } from '../plotlyAxes.ts';
-import { labelAxisMap } from '../labelSpacing.ts';
+import { labelAxisMap, markerLabelBoxes } from '../labelSpacing.ts';
+import type { LabelSpace } from '../labelSpacing.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View } from '../view.ts';
 import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
@@ -67,6 +67,11 @@ import {
   isWholeArc,
   stateCount,
 } from '../stateLayout.ts';
+
+/** Diameter in px of a target's ring (its label sits beside it, labelSpacing.ts markerLabelBoxes). */
+const TARGET_MARKER_PX = 20;
+/** Side in px of the start's square (its label "start" sits under it). */
+const START_MARKER_PX = 12;
 
 /** Traces the ghost arcs share (each holds GHOST_COUNT / GHOST_TRACES arcs, oldest first). */
 const GHOST_TRACES = 3;
@@ -176,8 +181,8 @@ export class MainChart {
   private pointerOver = false;
   /** Plotly's `datarevision`, bumped when the arrays changed behind its back. */
   private dataRevision = 0;
-  /** The axis mapping the last figure's timestep numbers were spaced on (labelSpacing.ts). */
-  private labelPlot: AxisMap | null = null;
+  /** Where the last figure's timestep numbers were spaced (labelSpacing.ts). */
+  private labelSpace: LabelSpace | null = null;
   /** Counts of the two ways of drawing, for the benchmark (window.__stc.app). */
   plotlyCalls = 0;
   inPlaceMoves = 0;
@@ -290,8 +295,8 @@ export class MainChart {
    */
   private respaceTimesteps(data: Data[]): boolean {
     const i = data.findIndex((d) => (d as { name?: string }).name === 'timesteps');
-    if (i < 0 || !this.labelPlot) return false;
-    const fresh = timestepTrace(this.store, this.labelPlot);
+    if (i < 0 || !this.labelSpace) return false;
+    const fresh = timestepTrace(this.store, this.labelSpace);
     const was = (data[i] as { text?: unknown }).text;
     const now = (fresh as { text?: unknown }).text;
     if (JSON.stringify(was) === JSON.stringify(now)) return false;
@@ -429,7 +434,7 @@ export class MainChart {
       text: ['start'],
       textposition: 'bottom center',
       textfont: { color: COLORS.start, size: st.font },
-      marker: { symbol: 'square', size: 12, color: COLORS.start },
+      marker: { symbol: 'square', size: START_MARKER_PX, color: COLORS.start },
       hovertemplate: 'start (step 0)<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>',
       showlegend: false,
     });
@@ -451,7 +456,7 @@ export class MainChart {
       },
       marker: {
         symbol: s.keyframes.map((k) => (k.pinned === true ? 'square-x-open' : 'circle-x-open')),
-        size: 20,
+        size: TARGET_MARKER_PX,
         color: s.keyframes.map((k) => (k.pinned === true ? COLORS.pinned : COLORS.target)),
         line: {
           width: 3,
@@ -489,8 +494,31 @@ export class MainChart {
       width: Math.max(50, this.el.clientWidth - st.margin.l - st.margin.r),
       height: Math.max(50, this.el.clientHeight - st.margin.t - st.margin.b),
     };
-    this.labelPlot = labelAxisMap(v, plotSize, store.trueProportions);
-    addLessonTraces(data, store, keepSteps, this.labelPlot, drawnTexts(this.plotlyData, 'timesteps'));
+    const plot = labelAxisMap(v, plotSize, store.trueProportions);
+    // The targets' labels and the start's are placed first: the numbers keep clear of them.
+    const targets = s.keyframes.map((k) => k.position);
+    const obstacles = [
+      ...markerLabelBoxes(
+        targets.map((p) => p[0]),
+        targets.map((p) => p[1]),
+        labels.text,
+        labels.position,
+        plot,
+        st.labelFont,
+        TARGET_MARKER_PX,
+      ),
+      ...markerLabelBoxes(
+        [s.start.position[0]],
+        [s.start.position[1]],
+        ['start'],
+        ['bottom center'],
+        plot,
+        st.font,
+        START_MARKER_PX,
+      ),
+    ];
+    this.labelSpace = { plot, obstacles };
+    addLessonTraces(data, store, keepSteps, this.labelSpace, drawnTexts(this.plotlyData, 'timesteps'));
     return { data, layout: lessonLayout(this.layout(v, st), store, this.el.clientWidth) };
   }
 
