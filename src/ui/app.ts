@@ -167,6 +167,10 @@ export class App {
       lessonRequest: () => this.lessonPanel.now?.request() ?? lessonRequestOf(store, null),
       runRequested: () => this.files.markUrlDirty(),
       openScenario,
+      progressArrived: () => {
+        this.handles.flushDrag();
+        this.runs.flushRun();
+      },
     });
     this.editor = new ScenarioEditor(
       store,

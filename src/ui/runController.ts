@@ -1,6 +1,9 @@
 /**
  * The run lifecycle: everything between the store and the solver worker. It owns the worker client
- * and decides when a run starts (`configure`, at most one per animation frame, warm or cold), keeps
+ * and decides when a run starts (`configure`, warm or cold: at the start of an animation frame, or,
+ * during a drag, as soon as a frame of the current run shows progress: the pipelined drag, where the
+ * worker already computes the pointer's newest target while the page waits to draw this frame, so a
+ * drag move costs one worker iteration rather than that plus the wait for the next display frame), keeps
  * the worker's frames until the render loop takes them (latest wins, each acknowledged as the
  * worker's credit), plays, pauses and steps, recalls earlier iterates for the history scrubber, and
  * watches the worker's health (a dead or stalled worker is replaced; a restart loop is stopped).
@@ -50,6 +53,12 @@ export interface RunHost {
   runRequested(): void;
   /** Opens a scenario as a preset or a link would (the "last good scenario" offer after failures). */
   openScenario(scenario: Scenario, presetId: string): void;
+  /**
+   * During a drag, a frame of the current run showing progress just arrived: the host hands on the
+   * newest pointer move and sends the run it asks for now (flushRun), not at the next animation frame,
+   * so the worker computes the next target while this frame waits to be drawn.
+   */
+  progressArrived(): void;
 }
 
 /** The latest stability limit and gradient the worker reported, with the physics they belong to. */
@@ -526,6 +535,8 @@ export class RunController {
           return;
         }
         this.inbox.push({ frame: m, acked: false });
+        // The pipelined drag (see the file's header): the run for the pointer's newest position goes now.
+        if (s.draggingKeyframe !== null && (m.iteration > 0 || m.stop !== null)) this.host.progressArrived();
         this.host.request();
         return;
       case 'invalid':

@@ -86,6 +86,12 @@ import { createDefaultScheduler } from './scheduler.ts';
 export const SOLVER_SETTINGS = {
   /** Work per slice in ms: half a 60 Hz display frame, so a message waits at most about this long. */
   sliceMs: 8,
+  /**
+   * Work per slice in ms for a run retargeted from the one before (a drag): the next drag move's
+   * `configure` waits for the slice in progress, and that wait is the chart's lag behind the pointer
+   * (at least one iteration still runs per slice: 5-6 ms on the rope at M = 32, N = 1,000).
+   */
+  dragSliceMs: 2,
   /** Least time between two frames of a run in ms: one 60 Hz display frame (16.7 ms), a little less
    * so a frame acknowledged in the next requestAnimationFrame is never held back a whole frame. */
   frameIntervalMs: 16,
@@ -270,6 +276,16 @@ interface Run {
    * replaces the run every display frame would show nothing but unimproved starting guesses.
    */
   holdFirstFrame: boolean;
+  /** Made by a retarget (only targets moved since the run before: a drag move); slices are short then. */
+  retargeted: boolean;
+  /** When the run was configured (the solver's clock, ms). */
+  startedAt: number;
+  /**
+   * Whether the run records its first iterations' arcs (IterationArcs: the lesson's Trajectories
+   * figure, for the problems that have a lesson): each costs a simulation, which on the rope at
+   * M = 32, N = 1,000 is a tenth of a drag move's work for a figure nobody can see.
+   */
+  recordsArcs: boolean;
 }
 
 const GRADIENT_METHODS: readonly ConcreteGradientMethod[] = ['forward', 'adjoint', 'fd'];
@@ -426,7 +442,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       history.push(o.iteration, o.objective, o.gradientNorm);
       ring.push(o.iteration, o.u);
       totalIterations++;
-      if (r.arcs.wants(o.iteration)) r.arcs.record(o.iteration, o.u);
+      if (r.recordsArcs && r.arcs.wants(o.iteration)) r.arcs.record(o.iteration, o.u);
     }
   };
 
@@ -438,7 +454,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     const t0 = now();
     // End the slice early when the display interval runs out while the UI has credit, so the frame
     // leaves at once instead of up to a slice late (which would miss the UI's next animation frame).
-    let deadline = t0 + settings.sliceMs;
+    let deadline = t0 + (r.retargeted ? settings.dragSliceMs : settings.sliceMs);
     if (outstanding === null && r.framesSent > 0)
       deadline = Math.min(deadline, Math.max(t0, lastFrameTime + frameIntervalMs()));
     const evals0 = o.evaluations;
@@ -512,7 +528,18 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     return out;
   };
 
+  /**
+   * Whether r is a drag move's run too young to check: during a drag the UI replaces the run every
+   * display frame, and the cross-checks and the stability estimate (several gradients' worth each: an
+   * estimate is ~20 ms on the rope at M = 32, N = 1,000) would only delay the frame the pointer waits
+   * for, on the same problem shape as the last estimate. They resume once a run has lasted the
+   * interval or has stopped (the drag's last run converging).
+   */
+  const followingDrag = (r: Run, t: number, intervalMs: number): boolean =>
+    r.retargeted && r.optimizer.stopReason === null && t - r.startedAt < intervalMs;
+
   const updateChecks = (r: Run, t: number): void => {
+    if (followingDrag(r, t, settings.gradientCheckIntervalMs)) return;
     const key = shapeKey(r.problem);
     const first = r.framesSent === 0 && key !== checkShape;
     if (!first && t - lastCheckTime < settings.gradientCheckIntervalMs) return;
@@ -544,6 +571,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       stabilityLimit = null;
       return;
     }
+    if (followingDrag(r, t, settings.stabilityIntervalMs)) return;
     const atStart = r.framesSent === 0 && lastStabilityMs <= settings.stabilityFastMs;
     const interval = Math.max(settings.stabilityIntervalMs, settings.stabilityCostFactor * lastStabilityMs);
     if (!atStart && t - lastStabilityTime < interval) return;
@@ -795,8 +823,11 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       const u0 =
         warm instanceof Float64Array && warm.length === previous.problem.nu && allFinite(warm) ? warm : null;
       warmUsable = u0 !== null || previousUsable;
-      previous.optimizer.restart(u0 ?? (previousUsable ? null : previous.problem.initialControls()));
-      r = { ...previous, runId: msg.runId };
+      previous.optimizer.restart(
+        u0 ?? (previousUsable ? null : previous.problem.initialControls()),
+        warmUsable ? 'curvature' : 'nothing',
+      );
+      r = { ...previous, runId: msg.runId, retargeted: true };
       r.arcs.reset();
     } else {
       let problem: Problem;
@@ -841,6 +872,9 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
         framesSent: 0,
         recordedIteration: 0,
         holdFirstFrame: false,
+        retargeted: false,
+        startedAt: 0,
+        recordsArcs: hasLesson(problem),
       };
     }
     const optimizer = r.optimizer;
@@ -850,8 +884,9 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     r.framesSent = 0;
     r.recordedIteration = optimizer.iteration;
     r.holdFirstFrame = warmUsable && msg.playing && msg.speed === 'max';
+    r.startedAt = t1;
     calibrate(r, t1 - t0, optimizer.evaluations);
-    r.arcs.record(optimizer.iteration, optimizer.u);
+    if (r.recordsArcs) r.arcs.record(optimizer.iteration, optimizer.u);
     run = r;
     // The older run's frame in flight no longer holds the new run's first frame (header: Frames).
     if (outstanding !== null && outstandingRunId < r.runId && supersededOutstanding === null) {

@@ -13,6 +13,7 @@ import {
   StrongWolfeSearch,
   createOptimizer,
   cubicMinimizer,
+  dotAt,
   lectureScenario,
   runToStop,
 } from '../../src/core/index.ts';
@@ -337,5 +338,24 @@ describe('the strong Wolfe line search', () => {
       ),
       { numRuns: 300 },
     );
+  });
+});
+
+describe('dotAt (the two-loop recursion dot product, four partial sums)', () => {
+  test('equals the plain sum up to round-off for every length mod 4 and any offset', () => {
+    const a = Float64Array.from({ length: 64 }, (_, j) => Math.sin(1.3 * j) * 10 ** ((j % 7) - 3));
+    const b = Float64Array.from({ length: 57 }, (_, j) => Math.cos(0.7 * j) + 0.25);
+    for (const n of [0, 1, 2, 3, 4, 5, 6, 7, 8, 31, 57])
+      for (const ao of [0, 1, 3, 7]) {
+        let plain = 0;
+        let scale = 0;
+        for (let j = 0; j < n; j++) {
+          plain += a[ao + j]! * b[j]!;
+          scale += Math.abs(a[ao + j]! * b[j]!);
+        }
+        expect(Math.abs(dotAt(a, ao, b, n) - plain)).toBeLessThanOrEqual(4 * n * Number.EPSILON * scale);
+      }
+    // Exact where every partial sum is exact: small integers.
+    expect(dotAt(Float64Array.of(9, 1, 2, 3, 4, 5), 1, Float64Array.of(1, 2, 3, 4, 5), 5)).toBe(55);
   });
 });

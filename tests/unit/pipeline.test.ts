@@ -224,6 +224,8 @@ describe('the pipeline, RunController to solver and back', () => {
       lessonRequest: () => null,
       runRequested: () => undefined,
       openScenario: () => undefined,
+      // As the app does (its drag handles have no moves waiting here): the pending run goes now.
+      progressArrived: () => runs.flushRun(time.t),
     });
     taken = [];
   });
@@ -293,6 +295,32 @@ describe('the pipeline, RunController to solver and back', () => {
     const f = store.frame!;
     expect(f.trajectory[4 * 9]).toBeCloseTo(17, 6);
     expect(f.trajectory[4 * 9 + 1]).toBeCloseTo(0.5, 6);
+  });
+
+  test("during a drag the next move's run goes as soon as the current run's frame is in, not at the next display frame", () => {
+    startLecture();
+    dragTo(1, 0.5);
+    displayFrame(); // sends run 2
+    expect(store.runId).toBe(2);
+    dragTo(1.2, 0.6); // waits: run 2 has shown no progress yet
+    runs.flushRun(time.t);
+    expect(store.runId).toBe(2);
+    // Not dragging (a typed edit, a nudge): the waiting run goes at the next display frame only.
+    time.advance(DISPLAY_MS / 2);
+    expect(store.runId).toBe(2);
+    displayFrame();
+    expect(store.runId).toBe(3);
+    // Dragging: run 3's frame arriving mid-display-frame sends run 4 at once.
+    store.draggingKeyframe = 0;
+    dragTo(1.4, 0.7);
+    time.advance(DISPLAY_MS / 2);
+    expect(store.runId).toBe(4);
+    // Its frame is drawn at the next display frame with the newest target.
+    displayFrame();
+    displayFrame();
+    expect(store.frame!.runId).toBe(4);
+    expect(store.frame!.trajectory[4 * 9]).toBeCloseTo(17.4, 6);
+    expect(store.frame!.trajectory[4 * 9 + 1]).toBeCloseTo(0.7, 6);
   });
 
   test("after a cold run (a new problem) the superseded run's frames are never drawn", () => {

@@ -3,7 +3,8 @@
  * moves the targets (Problem.retarget) and restarts the run in place (Optimizer.restart). These tests
  * hold that to the slow way: every method, restarted after a retarget, makes exactly the iterates a
  * fresh Problem and optimizer make (same numbers, bit for bit), reuses its buffers, and any change
- * beyond target positions and velocities is refused.
+ * beyond target positions and velocities is refused; with 'curvature' (what the worker does for a
+ * drag move) the methods that model phi's curvature keep that model and the others still start afresh.
  */
 import { describe, expect, test } from 'vitest';
 import {
@@ -157,4 +158,83 @@ describe('a compromise ends with its cause', () => {
     expect(o.objective).toBeLessThan(1e-9);
     expect(o.compromise).toBeNull();
   });
+});
+
+describe("restart after retarget keeping the curvature ('curvature', the worker's drag moves)", () => {
+  test('L-BFGS keeps its pairs: on the lecture (linear, H = Hessian^-1 exactly) one quasi-Newton step lands on the new target', () => {
+    const s = lectureScenario();
+    s.optimizer = { ...s.optimizer, method: 'lbfgs' };
+    const p = new Problem(s);
+    const o = createOptimizer(p, p.initialControls(), s.optimizer);
+    while (o.stopReason === null) o.step();
+    const lbfgs = o as unknown as { memory: { count: number }; lastSearch: { step: number } };
+    const pairs = lbfgs.memory.count;
+    expect(pairs).toBeGreaterThan(0);
+    const t = cloneScenario(s);
+    t.keyframes[0]!.position = [20, 5];
+    expect(p.retarget(t)).toBe(true);
+    const evaluations = o.evaluations;
+    o.restart(null, 'curvature');
+    expect(lbfgs.memory.count).toBe(pairs);
+    o.step();
+    expect(o.evaluations - evaluations).toBe(2); // phi at the start, then the accepted trial t = 1
+    expect(lbfgs.lastSearch.step).toBe(1);
+    expect(o.objective).toBeLessThan(1e-18);
+    // x_9 = 9 u (start 0, dt 1, gravity 9.8: y_9 = 9 u2 - 352.8): u* = (20/9, (5 + 352.8) / 9).
+    expect(o.u[0]).toBeCloseTo(20 / 9, 9);
+    expect(o.u[1]).toBeCloseTo(357.8 / 9, 9);
+    // The default forgets them: the first search starts from the scenario's step size again.
+    expect(p.retarget(s)).toBe(true);
+    o.restart(null);
+    expect(lbfgs.memory.count).toBe(0);
+  });
+
+  test('Gauss-Newton keeps its damping and the line search its step: each does at least as well as a fresh start', () => {
+    for (const method of ['gauss-newton', 'gd-line-search'] as const) {
+      const s0 = forcesScenario(method);
+      const p = new Problem(s0);
+      const o = createOptimizer(p, p.initialControls(), s0.optimizer);
+      for (let k = 0; k < 5; k++) o.step();
+      const warm = Float64Array.from(o.u);
+      const damping = (o as unknown as { damping?: number }).damping;
+      expect(p.retarget(moved(s0))).toBe(true);
+      o.restart(null, 'curvature');
+      expect((o as unknown as { damping?: number }).damping).toBe(damping);
+      const fresh = createOptimizer(new Problem(moved(s0)), warm, s0.optimizer);
+      while (o.stopReason === null) o.step();
+      while (fresh.stopReason === null) fresh.step();
+      expect(o.stopReason).toBe(fresh.stopReason);
+      if (method === 'gauss-newton') {
+        // Both converge to the same minimum (phi = 18.5643755...), the kept damping in no more iterations.
+        expect(o.stopReason).toBe('converged');
+        expect(o.objective).toBeCloseTo(fresh.objective, 9);
+        expect(o.iteration).toBeLessThanOrEqual(fresh.iteration);
+      } else {
+        // 1,000 iterations of a slow descent each: starting from the kept step gets lower.
+        expect(o.stopReason).toBe('iteration-limit');
+        expect(o.objective).toBeLessThan(fresh.objective);
+      }
+    }
+  });
+
+  test.each(['gd', 'momentum', 'adam'] as const)(
+    '%s keeps nothing: the iterates of a fresh optimizer, bit for bit',
+    (method) => {
+      const s0 = forcesScenario(method);
+      const p = new Problem(s0);
+      const o = createOptimizer(p, p.initialControls(), s0.optimizer);
+      for (let k = 0; k < 5; k++) o.step();
+      const warm = Float64Array.from(o.u);
+      const s1 = moved(s0);
+      expect(p.retarget(s1)).toBe(true);
+      o.restart(null, 'curvature');
+      const f = createOptimizer(new Problem(s1), warm, s1.optimizer);
+      for (let k = 0; k < 8; k++) {
+        o.step();
+        f.step();
+        expect(o.objective).toBe(f.objective);
+        expect(Array.from(o.u)).toEqual(Array.from(f.u));
+      }
+    },
+  );
 });

@@ -5,10 +5,11 @@
  * synchronous fake port and clock.
  */
 import { afterEach, expect, test, vi } from 'vitest';
-import { Problem, lectureScenario } from '../../src/core/index.ts';
+import { Optimizer, Problem, StabilityEstimator, lectureScenario } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
 import type { Frame, FromWorker, PortLike, ToWorker } from '../../src/worker/protocol.ts';
 import { createSolver } from '../../src/worker/solver.ts';
+import { FakeTime } from './workerHarness.ts';
 
 afterEach(() => vi.restoreAllMocks());
 
@@ -80,4 +81,54 @@ test('a change beyond the targets builds a new Problem; a cold configure starts 
   const first = h.frames().filter((x) => x.runId === 2)[0]!;
   expect(Array.from(first.controls)).toEqual([1, 40]);
   expect(first.trajectory.length).toBe(4 * 11);
+});
+
+test("a drag's runs skip the checks and the stability estimate while young, keep the curvature, and the last run checks again", () => {
+  const time = new FakeTime(0.01); // every clock read takes 10 µs: the work takes time
+  const frames: Frame[] = [];
+  const port: PortLike = {
+    postMessage: (m: FromWorker) => {
+      if (m.type !== 'frame') return;
+      frames.push(m);
+      time.schedule(() => solver.handle({ type: 'ack', frameId: m.frameId }), 1);
+    },
+  };
+  const solver = createSolver(port, { now: time.now, schedule: time.schedule });
+  const limit = vi.spyOn(StabilityEstimator.prototype, 'limit');
+  // The cross-checks are the other two gradient methods, asked for by name.
+  const evaluate = vi.spyOn(Problem.prototype, 'valueAndGradient');
+  const checks = (): number => evaluate.mock.calls.filter((c) => c[2] !== undefined).length;
+  // The lecture with a step so small that no run converges here, at full speed.
+  const slow = (dx: number): Scenario => {
+    const s = lectureScenario();
+    s.keyframes[0]!.position = [s.keyframes[0]!.position[0] + dx, s.keyframes[0]!.position[1]];
+    s.optimizer = { ...s.optimizer, stepSize: 1e-7, maxIterations: 1_000_000 };
+    return s;
+  };
+  const play = (runId: number, s: Scenario, warm: 'previous' | null): ToWorker => ({
+    ...configure(runId, s, warm),
+    playing: true,
+  });
+  solver.handle(play(1, slow(0), null));
+  time.advance(1000);
+  const limitsBefore = limit.mock.calls.length;
+  const checksBefore = checks();
+  expect(limitsBefore).toBeGreaterThan(0);
+  expect(checksBefore).toBeGreaterThan(0);
+  const restart = vi.spyOn(Optimizer.prototype, 'restart');
+  // A drag: a move every display frame for a second.
+  for (let k = 1; k <= 60; k++) {
+    solver.handle(play(1 + k, slow(0.01 * k), 'previous'));
+    time.advance(16);
+  }
+  expect(limit.mock.calls.length).toBe(limitsBefore);
+  expect(checks()).toBe(checksBefore);
+  expect(restart).toHaveBeenCalledTimes(60);
+  expect(restart.mock.calls.every((c) => c[0] === null && c[1] === 'curvature')).toBe(true);
+  expect(frames.filter((f) => f.runId > 1 && f.iteration > 0).length).toBeGreaterThan(30);
+  // Held still: the last run outlives the intervals and is checked again.
+  time.advance(1000);
+  expect(limit.mock.calls.length).toBeGreaterThan(limitsBefore);
+  expect(checks()).toBeGreaterThan(checksBefore);
+  solver.dispose();
 });

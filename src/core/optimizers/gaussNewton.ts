@@ -119,6 +119,12 @@ export class GaussNewton extends Optimizer {
     this.lastRejections = 0;
   }
 
+  /** A retarget keeps the damping mu and the curvature scale (J does not depend on the targets). */
+  protected override retargetMethodState(): void {
+    this.lastCgIterations = 0;
+    this.lastRejections = 0;
+  }
+
   /** Searches from the current iterate; null when `trial` holds an accepted point, else why it stalled. */
   protected override prepareStep(): string | null {
     if (this.search()) return null;

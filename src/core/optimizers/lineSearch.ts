@@ -87,6 +87,11 @@ export class LineSearchDescent extends Optimizer {
     this.lastHalvings = 0;
   }
 
+  /** A retarget keeps the last accepted step (the next search starts from growth times it). */
+  protected override retargetMethodState(): void {
+    this.lastHalvings = 0;
+  }
+
   /** Searches from the current iterate; null when `trial` holds an accepted point, else why it stalled. */
   protected override prepareStep(): string | null {
     if (this.search()) return null;
