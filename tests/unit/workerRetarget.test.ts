@@ -106,8 +106,13 @@ test("a drag's runs skip the checks and the stability estimate while young, keep
     return s;
   };
   const play = (runId: number, s: Scenario, warm: 'previous' | null): ToWorker => ({
-    ...configure(runId, s, warm),
+    type: 'configure',
+    runId,
+    scenario: s,
+    warmStart: warm,
     playing: true,
+    speed: 'max',
+    sensitivities: null,
   });
   solver.handle(play(1, slow(0), null));
   time.advance(1000);
