@@ -65,6 +65,15 @@ export const NUDGE_SHIFT_FACTOR = 10;
 /** Padding around the content when the main chart picks its view, as a fraction of the content size. */
 export const VIEW_PADDING = 0.12;
 
+/**
+ * Least time in ms between two growths of the view while a target is dragged against the chart's
+ * edge. The frozen view grows to keep the target inside (view.ts), and a pointer held in the edge's
+ * margin makes it grow again at once (the same pixel now maps further out): each growth is a Plotly
+ * relayout (20-40 ms), so every display frame would be a long task. Five steps a second still keep
+ * the target on the chart (it may pass the edge by part of a step meanwhile).
+ */
+export const VIEW_GROW_INTERVAL_MS = 200;
+
 /** The view shrinks only when the content fills less than this fraction of it (hysteresis: no jitter). */
 export const VIEW_SHRINK_BELOW = 0.35;
 
@@ -88,11 +97,13 @@ export const RUN_PROGRESS_WAIT_MS = 50;
 export const CONVERGENCE_INTERVAL_MS = 200;
 
 /**
- * The same while a target is dragged, in ms: every drag move starts a run, so each redraw is a full
- * Plotly.react of a new series with both axes fitted afresh (~15 ms of CPU here, the largest part of
- * the drag's heaviest frames), and its curves only last until the next move anyway.
+ * The same while a target is dragged, in ms: never (the chart is drawn again when the target is let
+ * go). Every drag move starts a run, so each redraw is a full Plotly.react of a new series with both
+ * axes fitted afresh and their labels measured (30-50 ms of main thread on the rope at M = 32, so a
+ * long task each time, where the drag's other frames take 2-3 ms), and its curves would only show a
+ * run that lasts until the next move.
  */
-export const CONVERGENCE_DRAG_INTERVAL_MS = 1000;
+export const CONVERGENCE_DRAG_INTERVAL_MS = Infinity;
 
 /** Least time between URL hash updates in ms while dragging (history.replaceState is not free). */
 export const URL_UPDATE_MS = 300;

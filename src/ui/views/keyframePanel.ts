@@ -15,6 +15,7 @@ import type { KeyframeKey, KeyframeTextKey } from '../objectiveEditing.ts';
 import { KEYFRAME_FIELD_INFO, keyframeFieldId } from '../objectiveEditing.ts';
 import { bodyInfoOf, bodyOfKeyframe, particleLabel } from '../keyframeBodies.ts';
 import type { AppStore } from '../store.ts';
+import { setAttr, setHidden, setText } from '../domPatch.ts';
 
 export interface KeyframePanelEvents {
   controls(mode: ControlMode): void;
@@ -67,10 +68,6 @@ function el<K extends keyof HTMLElementTagNameMap>(
   if (text) e.textContent = text;
   return e;
 }
-
-const setText = (e: HTMLElement, text: string): void => {
-  if (e.textContent !== text) e.textContent = text;
-};
 
 export class KeyframePanel {
   private readonly store: AppStore;
@@ -269,8 +266,9 @@ export class KeyframePanel {
     if (this.effort.value !== s.objectiveTexts.effort && document.activeElement !== this.effort)
       this.effort.value = s.objectiveTexts.effort;
     const noForces = s.controlsText === 'initial-velocity';
-    this.effort.disabled = noForces;
-    this.effortNote.hidden = !noForces;
+    // Drawn with every frame while the run moves: only what changed is written (domPatch.ts).
+    if (this.effort.disabled !== noForces) this.effort.disabled = noForces;
+    setHidden(this.effortNote, !noForces);
     this.showError(this.effortError, this.effort, errors.effort);
 
     const texts = s.objectiveTexts.keyframes;
@@ -294,7 +292,7 @@ export class KeyframePanel {
       r.el.classList.toggle('selected', i === s.selectedKeyframe && texts.length > 1);
       // On a rope the row says which particle its keyframe is on ("#2 · particle 7 of 16").
       setText(r.title, many && k ? `#${i + 1} · ${particleLabel(info, bodyOfKeyframe(sc, k))}` : `#${i + 1}`);
-      r.bodyCell.hidden = !many;
+      setHidden(r.bodyCell, !many);
       setText(r.bodyLabel, `particle (1–${info.count})`);
       if (r.body.value !== t.body && document.activeElement !== r.body) r.body.value = t.body;
       this.showError(r.bodyError, r.body, many ? errors[keyframeFieldId(i, 'body')] : undefined, 'particle');
@@ -309,23 +307,26 @@ export class KeyframePanel {
           KEYFRAME_FIELD_INFO[key].label,
         );
       }
-      r.velocity.checked = t.velocityOn;
-      for (const c of r.velocityCells) c.hidden = !t.velocityOn;
-      r.errors.hidden = r.errors.querySelector('.field-error:not([hidden])') === null;
+      if (r.velocity.checked !== t.velocityOn) r.velocity.checked = t.velocityOn;
+      for (const c of r.velocityCells) setHidden(c, !t.velocityOn);
+      setHidden(r.errors, r.errors.querySelector('.field-error:not([hidden])') === null);
       const rep = reports.length === sc.keyframes.length ? reports[i] : undefined;
       setText(r.residual, rep ? `miss ${formatNumber(rep.positionError, 4)} m` : 'miss –');
-      r.residual.dataset.value = rep ? String(rep.positionError) : '';
+      setAttr(r.residual, 'data-value', rep ? String(rep.positionError) : '');
       setText(r.pin, pinned ? 'Pinned' : 'Pin');
-      r.pin.setAttribute('aria-pressed', pinned ? 'true' : 'false');
-      r.pin.title = pinned
+      setAttr(r.pin, 'aria-pressed', pinned ? 'true' : 'false');
+      const pinTitle = pinned
         ? `Pinned: keyframe #${i + 1} holds while others are dragged. Press to unpin.`
         : `Pin keyframe #${i + 1}: hold this target`;
-      r.pin.setAttribute('aria-label', r.pin.title);
-      r.remove.disabled = one;
-      r.remove.title = one ? 'Remove: the last keyframe cannot be removed' : `Remove keyframe #${i + 1}`;
-      r.remove.setAttribute('aria-label', r.remove.title);
+      setAttr(r.pin, 'title', pinTitle);
+      setAttr(r.pin, 'aria-label', pinTitle);
+      if (r.remove.disabled !== one) r.remove.disabled = one;
+      const removeTitle = one ? 'Remove: the last keyframe cannot be removed' : `Remove keyframe #${i + 1}`;
+      setAttr(r.remove, 'title', removeTitle);
+      setAttr(r.remove, 'aria-label', removeTitle);
     });
-    this.addButton.disabled = texts.length >= LIMITS.maxKeyframes;
+    const full = texts.length >= LIMITS.maxKeyframes;
+    if (this.addButton.disabled !== full) this.addButton.disabled = full;
     // After "Add keyframe" on a rope the keyboard goes on in the new row's particle field.
     const added = this.focusAdded;
     if (added !== null && this.rows.length > added) {
@@ -337,7 +338,7 @@ export class KeyframePanel {
   private showError(e: HTMLElement, input: HTMLElement, msg: string | undefined, prefix = ''): void {
     const text = msg === undefined ? '' : prefix ? `${prefix}: ${msg}` : msg;
     setText(e, text);
-    e.hidden = text === '';
-    input.setAttribute('aria-invalid', text === '' ? 'false' : 'true');
+    setHidden(e, text === '');
+    setAttr(input, 'aria-invalid', text === '' ? 'false' : 'true');
   }
 }

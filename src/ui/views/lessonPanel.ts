@@ -14,6 +14,7 @@ import type { LessonKeyframe, LessonNumbers } from '../../core/index.ts';
 import { DEFAULT_SYSTEM_ID, systemById } from '../../core/index.ts';
 import type { LessonRequest } from '../../worker/protocol.ts';
 import type { AppStore } from '../store.ts';
+import { patchHtml, setAttr, setHidden, setText } from '../domPatch.ts';
 import { LESSON_STEPS, lessonRequestOf, setLessonStep } from './lessonNav.ts';
 import {
   column,
@@ -198,31 +199,38 @@ export class LessonPanel {
     this.hookChart();
     const s = this.store;
     const active = s.lessonStep;
-    this.prev.disabled = active <= 1;
-    this.next.disabled = active >= LESSON_STEPS.length;
-    this.stepButtons.forEach((b, k) => {
-      if (k + 1 === active) b.setAttribute('aria-current', 'step');
-      else b.removeAttribute('aria-current');
-    });
+    // Drawn every display frame while the run moves: only what changed is written (domPatch.ts).
+    if (this.prev.disabled !== active <= 1) this.prev.disabled = active <= 1;
+    if (this.next.disabled !== active >= LESSON_STEPS.length)
+      this.next.disabled = active >= LESSON_STEPS.length;
+    this.stepButtons.forEach((b, k) => setAttr(b, 'aria-current', k + 1 === active ? 'step' : null));
     // The worked numbers are the lecture's, for the point mass; another system's S(x, u) has no lesson
     // numbers (the worker sends none), so say so instead of leaving the lecture's text up.
     const system = s.scenario.system;
     if (system !== DEFAULT_SYSTEM_ID) {
-      this.steps.forEach((sec) => (sec.hidden = true));
+      this.steps.forEach((sec) => setHidden(sec, true));
       const title = systemById(system)?.title ?? system;
-      this.where.textContent = `The worked numbers are the lecture’s point mass. The ${title.toLowerCase()} follows the same four steps — discretize into x_{i+1} = S(x_i, u_i), add god forces, write the objective, differentiate it — with its own S; docs/model.md describes it. Choose the point mass in the system menu to see every number.`;
+      setText(
+        this.where,
+        `The worked numbers are the lecture’s point mass. The ${title.toLowerCase()} follows the same four steps — discretize into x_{i+1} = S(x_i, u_i), add god forces, write the objective, differentiate it — with its own S; docs/model.md describes it. Choose the point mass in the system menu to see every number.`,
+      );
       this.drawNotes();
       return;
     }
-    this.steps.forEach((sec, k) => (sec.hidden = k + 1 !== active));
+    this.steps.forEach((sec, k) => setHidden(sec, k + 1 !== active));
     const l = s.shownLesson;
-    this.where.textContent = l
-      ? `Iteration ${l.iteration} of this run · timestep i = ${l.step} (point at the arc or a column of the sensitivity table to choose i)`
-      : 'Waiting for the solver…';
+    setText(
+      this.where,
+      l
+        ? `Iteration ${l.iteration} of this run · timestep i = ${l.step} (point at the arc or a column of the sensitivity table to choose i)`
+        : 'Waiting for the solver…',
+    );
     if (l) {
       const html = this.stepMarkup(active, l);
       if (html !== this.written[active - 1]) {
-        this.steps[active - 1]!.innerHTML = html;
+        // Morphed, not replaced: from one iterate to the next only numbers change, so only their
+        // text nodes are written (a fresh innerHTML rebuilt the layout of every MathML element).
+        patchHtml(this.steps[active - 1]!, html);
         this.written[active - 1] = html;
       }
     }
@@ -235,6 +243,7 @@ export class LessonPanel {
     const f = s.frame;
     let note: string;
     if (!s.showPredicted) note = 'off';
+    else if (s.draggingKeyframe !== null) note = 'shown again when the target is let go';
     else if (!f || f.iteration === 0)
       note = 'shown once the optimizer has taken a step (from iteration 1 on)';
     else if (!p || p.fromIteration !== f.iteration - 1)
@@ -243,13 +252,16 @@ export class LessonPanel {
       note = `iteration ${p.fromIteration} → ${f.iteration}: it lies on the re-simulated arc (largest gap ${num(p.maxGap, 2)} m): the model is linear in u, so the first-order prediction is exact`;
     else
       note = `iteration ${p.fromIteration} → ${f.iteration}: up to ${num(p.maxGap, 3)} m from the re-simulated arc: with drag the model is nonlinear in u and the sensitivities only linearize it`;
-    this.predictedNote.textContent = note;
+    setText(this.predictedNote, note);
     const n = s.iterationArcs.length;
-    this.trajectoriesNote.textContent = !s.showTrajectories
-      ? 'off'
-      : n === 0
-        ? 'waiting for the run’s first iterate'
-        : `iterations 0–${s.iterationArcs[n - 1]!.iteration} of this run, each in its colour (the first 12 are kept; Reset starts a new run)`;
+    setText(
+      this.trajectoriesNote,
+      !s.showTrajectories
+        ? 'off'
+        : n === 0
+          ? 'waiting for the run’s first iterate'
+          : `iterations 0–${s.iterationArcs[n - 1]!.iteration} of this run, each in its colour (the first 12 are kept; Reset starts a new run)`,
+    );
   }
 
   private stepMarkup(k: number, l: LessonNumbers): string {

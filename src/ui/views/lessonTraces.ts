@@ -117,12 +117,15 @@ export function controlHaloTraces(data: readonly Data[], store: AppStore): Data[
 /**
  * The first-order prediction of the current arc from the previous iterate, dashed, with open markers
  * so it shows even where it lies exactly on the arc (the lecture: the model is linear in u). Null when
- * off, at a run's start, or when the prediction is of an older iterate than the one drawn.
+ * off, at a run's start, when the prediction is of an older iterate than the one drawn, and while a
+ * target is dragged (each move starts a run whose first frame has a prediction and whose next ones
+ * may not: the dashed arc would blink, and the chart's traces change every frame).
  */
 export function predictedTrace(store: AppStore, keepSteps: readonly number[]): Data | null {
   const f = store.shownFrame;
   const p = store.predicted;
-  if (!store.showPredicted || !f || !p || p.fromIteration !== f.iteration - 1) return null;
+  if (!store.showPredicted || store.draggingKeyframe !== null) return null;
+  if (!f || !p || p.fromIteration !== f.iteration - 1) return null;
   if (p.trajectory.length !== f.trajectory.length) return null;
   // The prediction has the shown frame's layout (the same run's states, x_i + (dx_i/du) Δu), and is
   // thinned at the frame's steps when the frame is (the worker does both alike).

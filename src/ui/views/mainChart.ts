@@ -40,6 +40,7 @@ import {
   MIN_VIEW_EXTENT,
   VIEW_MIN_ASPECT,
   SYNC_INTERVAL_MS,
+  VIEW_GROW_INTERVAL_MS,
   VIEW_PADDING,
   VIEW_SHRINK_BELOW,
 } from '../settings.ts';
@@ -177,6 +178,9 @@ export class MainChart {
   private ghostTime = -Infinity;
   /** A ghost update was put off: the next draw (GHOST_REDRAW_MS on) must make it. */
   private ghostsDeferred = false;
+  /** The view's last growth under a dragged target (ms), and whether one is put off (chooseView). */
+  private lastGrowth = -Infinity;
+  private growthDeferred = false;
   private readonly config: Partial<Config> = {
     responsive: true,
     displaylogo: false,
@@ -200,7 +204,7 @@ export class MainChart {
 
   /** Whether a later draw is owed (ghosts put off, or Plotly behind the SVG moved in place). */
   get owesDraw(): boolean {
-    return this.ghostsDeferred || this.movedInPlace;
+    return this.ghostsDeferred || this.movedInPlace || this.growthDeferred;
   }
 
   /**
@@ -302,14 +306,16 @@ export class MainChart {
     return b;
   }
 
-  private chooseView(): View {
+  private chooseView(now: number): View {
     const g = plotGeometry(this.el);
-    this.view = nextView(
+    const previous = this.view;
+    const dragging = this.store.draggingKeyframe !== null;
+    const next = nextView(
       {
         previous: this.view,
         content: this.contentBox(),
         targets: this.targetBox(),
-        dragging: this.store.draggingKeyframe !== null,
+        dragging,
         shown: g ? { x0: g.x0, x1: g.x1, y0: g.y0, y1: g.y1 } : null,
       },
       {
@@ -320,7 +326,17 @@ export class MainChart {
         equal: this.store.trueProportions,
       },
     );
-    return this.view;
+    // Growing under a dragged target: at most every VIEW_GROW_INTERVAL_MS (settings.ts says why).
+    this.growthDeferred = false;
+    if (dragging && previous && next !== previous) {
+      if (now - this.lastGrowth < VIEW_GROW_INTERVAL_MS) {
+        this.growthDeferred = true;
+        return previous;
+      }
+      this.lastGrowth = now;
+    }
+    this.view = next;
+    return next;
   }
 
   private figure(now: number): { data: Data[]; layout: Partial<Layout> } {
@@ -328,7 +344,7 @@ export class MainChart {
     const s = store.scenario;
     const frame = store.shownFrame;
     const data: Data[] = [...this.ghostData(now)];
-    const v = this.chooseView();
+    const v = this.chooseView(now);
     const st = chartStyle(store.presenting);
     // Floor, walls and ledge beneath everything else (views/surfaces.ts; none for the point mass).
     const surfaces = surfaceTraces(surfaceGeometry(s.params), v, st.arcWidth - 1);

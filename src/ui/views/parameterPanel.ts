@@ -19,6 +19,7 @@ import type { OptimizerMethod } from '../../core/index.ts';
 import type { FieldId } from '../fields.ts';
 import { CHOICE_FIELDS, FIELDS, presetsOf, systemFields } from '../fields.ts';
 import type { AppStore } from '../store.ts';
+import { setAttr, setHidden, setText } from '../domPatch.ts';
 
 export interface PanelEvents {
   fieldInput(id: FieldId, text: string): void;
@@ -235,9 +236,9 @@ export class ParameterPanel {
       if (input.value !== text && document.activeElement !== input) input.value = text;
       const msg = s.fieldErrors[id] ?? '';
       const err = this.errors.get(id)!;
-      if (err.textContent !== msg) err.textContent = msg;
-      err.hidden = msg === '';
-      input.setAttribute('aria-invalid', msg === '' ? 'false' : 'true');
+      setText(err, msg);
+      setHidden(err, msg === '');
+      setAttr(input, 'aria-invalid', msg === '' ? 'false' : 'true');
     }
     // The optimizer group follows the method that runs.
     const method = s.scenario.optimizer.method;
@@ -251,13 +252,13 @@ export class ParameterPanel {
     this.wraps.get('step-size')!.classList.toggle('unused', method === 'gauss-newton');
     // β matters only for momentum; a bad β being fixed stays visible.
     const momentumWrap = this.wraps.get('momentum')!;
-    momentumWrap.hidden = method !== 'momentum' && s.fieldErrors.momentum === undefined;
+    setHidden(momentumWrap, method !== 'momentum' && s.fieldErrors.momentum === undefined);
 
     const other = s.otherErrors.join(' ');
-    if (this.other.textContent !== other) this.other.textContent = other;
-    this.other.hidden = other === '';
+    setText(this.other, other);
+    setHidden(this.other, other === '');
     const n = s.scenario.keyframes.length;
-    this.legend.textContent = n > 1 ? `Target (keyframe ${s.selectedKeyframe + 1} of ${n})` : 'Target';
+    setText(this.legend, n > 1 ? `Target (keyframe ${s.selectedKeyframe + 1} of ${n})` : 'Target');
   }
 
   /** Whether the user is typing in one of the fields (then its text is theirs). */

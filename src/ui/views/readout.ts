@@ -10,6 +10,7 @@ import type { AppStore } from '../store.ts';
 import { formatNumber, formatVector } from '../format.ts';
 import { controlCountOf, stepGradient } from '../frameStates.ts';
 import { bounceSummary, surfaceGeometry } from './surfaces.ts';
+import { setAttr, setHidden, setText } from '../domPatch.ts';
 
 export interface ReadoutElements {
   iteration: HTMLElement;
@@ -91,9 +92,8 @@ export class Readout {
   draw(): void {
     const { el, store } = this;
     const f = store.shownFrame;
-    const set = (e: HTMLElement, text: string): void => {
-      if (e.textContent !== text) e.textContent = text;
-    };
+    // Drawn every display frame while the run moves: only what changed is written (domPatch.ts).
+    const set = setText;
     if (!f) {
       set(el.iteration, '–');
       set(el.objective, '–');
@@ -101,7 +101,7 @@ export class Readout {
       set(el.gradient, '–');
       set(el.gradientNorm, '–');
       set(el.stop, store.workerProblem || 'starting…');
-      el.banner.hidden = store.workerProblem === '';
+      setHidden(el.banner, store.workerProblem === '');
       set(el.banner, store.workerProblem);
       return;
     }
@@ -125,7 +125,7 @@ export class Readout {
     if (el.bounces && el.bouncesRow) {
       const g = surfaceGeometry(store.scenario.params);
       const shown = g.floor !== null || g.leftWall !== null || g.rightWall !== null || f.contacts.length > 0;
-      el.bouncesRow.hidden = !shown;
+      setHidden(el.bouncesRow, !shown);
       if (shown) set(el.bounces, bounceSummary(f.contacts));
     }
 
@@ -143,8 +143,12 @@ export class Readout {
     else status = store.playing ? 'Running' : 'Paused';
     if (store.recall) status = store.historyNote();
     set(el.stop, status);
-    el.stop.title = stop && f.stopDetail ? `Stopped: ${f.stopDetail}` : '';
-    el.stop.dataset.stop = store.recall ? 'history' : (stop ?? (store.playing ? 'running' : 'paused'));
+    setAttr(el.stop, 'title', stop && f.stopDetail ? `Stopped: ${f.stopDetail}` : '');
+    setAttr(
+      el.stop,
+      'data-stop',
+      store.recall ? 'history' : (stop ?? (store.playing ? 'running' : 'paused')),
+    );
 
     this.drawGradient();
     const parts: string[] = [OPTIMIZER_NAMES[store.scenario.optimizer.method]];
@@ -183,7 +187,7 @@ export class Readout {
       banner = `The optimization ${f.stopDetail}. ${advice || 'The best arc of the run is shown. Lower the step size, or press Reset.'}`;
     }
     set(el.banner, banner);
-    el.banner.hidden = banner === '';
+    setHidden(el.banner, banner === '');
     // A method's own proposal (half its stability limit; Adam: a length in the controls' units) as a
     // one-click restart, when the run diverged with a larger step.
     if (el.bannerFix) {
@@ -192,16 +196,14 @@ export class Readout {
           ? proposeStepSize(method, context)
           : null;
       const fix = proposal !== null && proposal.stepSize < step ? proposal.stepSize : null;
-      el.bannerFix.hidden = fix === null;
+      setHidden(el.bannerFix, fix === null);
       if (fix !== null) {
         const why = method === 'adam' ? 'a tenth of the distance to the optimum' : 'half the limit';
         const text = `Use step ${fix} (${why}) and start again`;
         set(el.bannerFix, text);
-        el.bannerFix.title = text;
-        el.bannerFix.setAttribute('aria-label', text);
-        el.bannerFix.dataset.step = String(fix);
-        el.bannerFix.title = proposal!.note;
-        el.bannerFix.setAttribute('aria-label', `${text}. ${proposal!.note}`);
+        setAttr(el.bannerFix, 'data-step', String(fix));
+        setAttr(el.bannerFix, 'title', proposal!.note);
+        setAttr(el.bannerFix, 'aria-label', `${text}. ${proposal!.note}`);
       }
     }
   }
@@ -217,27 +219,29 @@ export class Readout {
     const cost = f.evaluationMs > 0 ? `${formatDuration(f.evaluationMs)} per value + gradient` : 'timing…';
     const info = `Gradient by ${method} · ${cost}`;
     if (el.gradientInfo.textContent !== info) el.gradientInfo.textContent = info;
-    el.gradientInfo.dataset.method = f.gradientMethod;
-    el.gradientInfo.dataset.evaluationMs = String(f.evaluationMs);
+    setAttr(el.gradientInfo, 'data-method', f.gradientMethod);
+    setAttr(el.gradientInfo, 'data-evaluation-ms', String(f.evaluationMs));
     const checks = f.gradientChecks;
     const text =
       checks.length === 0
         ? 'check: the other methods cost too much at this size'
         : `check: ${checks.map((c) => `${METHOD_NAMES[c.method]} ${formatRelative(c.maxRelativeDifference)}${c.directional ? ' (along one direction)' : ''}`).join(', ')}`;
-    el.gradientCheck.title =
+    setAttr(
+      el.gradientCheck,
+      'title',
       'Largest relative difference max_j |g_j − g′_j| / max_j |g_j| between this gradient and the other methods’ at the same iterate; ' +
-      'for a method too costly in full, |g·d − φ′(u)[d]| / (|g| |d|) along one fixed direction d';
+        'for a method too costly in full, |g·d − φ′(u)[d]| / (|g| |d|) along one fixed direction d',
+    );
     for (const m of ['forward', 'adjoint', 'fd'] as const) {
       const c = checks.find((x) => x.method === m);
-      if (c) el.gradientCheck.dataset[m] = String(c.maxRelativeDifference);
-      else delete el.gradientCheck.dataset[m];
+      setAttr(el.gradientCheck, `data-${m}`, c ? String(c.maxRelativeDifference) : null);
     }
     // Not a bare "mismatch": which case it is (src/core/checkVerdict.ts), said after the numbers.
     const worst = Math.max(0, ...checks.map((c) => c.maxRelativeDifference));
     const verdict = f.checkCase ?? (worst > CHECK_TOLERANCE ? 'disagreement' : 'agree');
     const said = verdict === 'agree' ? text : `${text}: ${checkCaseText(verdict)}`;
     if (el.gradientCheck.textContent !== said) el.gradientCheck.textContent = said;
-    el.gradientCheck.dataset.case = verdict;
+    setAttr(el.gradientCheck, 'data-case', verdict);
     // Red for a gradient that is wrong (a real disagreement, or the naive contacts' instructive one).
     el.gradientCheck.classList.toggle('bad', verdict === 'disagreement' || verdict === 'naive-contacts');
     el.gradientCheck.classList.toggle(

@@ -18,6 +18,7 @@ import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
 import { PRESENT_TABLE_DIGITS } from '../settings.ts';
 import { gradientAt, stateIndexOf } from '../frameStates.ts';
+import { setText } from '../domPatch.ts';
 
 export interface TableEvents {
   hoverStep(step: number | null): void;
@@ -379,11 +380,6 @@ export class SensitivityTable {
     }
     this.pager.hidden = pages.length === 0;
   }
-}
-
-/** Writes a cell's text only when it changed: an unchanged write still invalidates the page's layout. */
-function setText(el: HTMLElement, text: string): void {
-  if (el.textContent !== text) el.textContent = text;
 }
 
 /** One item of the table's pager: a page button, a text, or a "jump to" number box. */
