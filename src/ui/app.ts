@@ -747,6 +747,7 @@ export class App {
   private render(now: number): void {
     const t0 = performance.now();
     const s = this.store;
+    this.runs.beginDisplayFrame();
     this.handles.flushDrag();
     this.runs.flushRun(now);
     if (this.mainChart.busy) {

@@ -96,6 +96,8 @@ export class RunController {
   private sentProblemKey = '';
   /** A run to start at the next animation frame: warm (from the current controls) or cold. */
   private pendingRun: { warm: boolean } | null = null;
+  /** A run was sent since the display frame began (beginDisplayFrame): the pipelined drag waits then. */
+  private sentThisDisplayFrame = false;
   /** Whether the worker running now was sent a run (else it is fresh and has no iterate of its own). */
   private workerHasRun = false;
   /** When the last `configure` went out (performance.now clock). */
@@ -234,6 +236,11 @@ export class RunController {
     return s.sensitivityWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
   }
 
+  /** A display frame begins (app.ts render): one run may be sent in it (flushRun, or early: progressArrived). */
+  beginDisplayFrame(): void {
+    this.sentThisDisplayFrame = false;
+  }
+
   /** Sends the pending run, if any (called at the start of each animation frame, and before a Step). */
   flushRun(now = performance.now()): void {
     const pending = this.pendingRun;
@@ -254,6 +261,7 @@ export class RunController {
     }
     this.pendingRun = null;
     this.lastRunSent = now;
+    this.sentThisDisplayFrame = true;
     // A new run has its own history: the scrubber returns to live (and to playing, if it paused it).
     if (s.recall) {
       if (s.recall.resumePlaying) s.playing = true;
@@ -535,8 +543,10 @@ export class RunController {
           return;
         }
         this.inbox.push({ frame: m, acked: false });
-        // The pipelined drag (see the file's header): the run for the pointer's newest position goes now.
-        if (s.draggingKeyframe !== null && (m.iteration > 0 || m.stop !== null)) this.host.progressArrived();
+        // The pipelined drag (see the file's header): the run for the pointer's newest position goes
+        // now, at most once per display frame (one configure per display frame, as without it).
+        if (s.draggingKeyframe !== null && !this.sentThisDisplayFrame && (m.iteration > 0 || m.stop !== null))
+          this.host.progressArrived();
         this.host.request();
         return;
       case 'invalid':

@@ -212,6 +212,8 @@ describe('the pipeline, RunController to solver and back', () => {
   let runs: RunController;
   /** The run ids of the frames each display frame took (empty: nothing new to draw). */
   let taken: number[][];
+  /** A pointer that has moved again whenever the app looks (the drag handles' waiting move), or none. */
+  let pointerMove: (() => void) | null = null;
 
   beforeEach(() => {
     vi.useFakeTimers({ toFake: ['setInterval', 'clearInterval'] });
@@ -224,10 +226,14 @@ describe('the pipeline, RunController to solver and back', () => {
       lessonRequest: () => null,
       runRequested: () => undefined,
       openScenario: () => undefined,
-      // As the app does (its drag handles have no moves waiting here): the pending run goes now.
-      progressArrived: () => runs.flushRun(time.t),
+      // As the app does: the drag handles hand on the pointer's newest move, the pending run goes now.
+      progressArrived: () => {
+        pointerMove?.();
+        runs.flushRun(time.t);
+      },
     });
     taken = [];
+    pointerMove = null;
   });
   afterEach(() => {
     LoopbackWorker.last?.terminate();
@@ -238,6 +244,7 @@ describe('the pipeline, RunController to solver and back', () => {
   /** One animation frame of the app's render loop (app.ts render): send the pending run, take frames. */
   function displayFrame(): void {
     time.advance(DISPLAY_MS);
+    runs.beginDisplayFrame();
     runs.flushRun(time.t);
     taken.push(runs.takeFrames(time.t).map((f) => f.runId));
   }
@@ -297,29 +304,46 @@ describe('the pipeline, RunController to solver and back', () => {
     expect(f.trajectory[4 * 9 + 1]).toBeCloseTo(0.5, 6);
   });
 
-  test("during a drag the next move's run goes as soon as the current run's frame is in, not at the next display frame", () => {
+  test("during a drag the next move's run goes as soon as the current run's frame is in, once per display frame", () => {
     startLecture();
+    /** A display frame that begins before the current run's frame is in: the waiting run stays. */
+    const earlyDisplayFrame = (dx: number, dy: number): void => {
+      runs.beginDisplayFrame();
+      dragTo(dx, dy);
+      runs.flushRun(time.t);
+    };
     dragTo(1, 0.5);
     displayFrame(); // sends run 2
     expect(store.runId).toBe(2);
-    dragTo(1.2, 0.6); // waits: run 2 has shown no progress yet
-    runs.flushRun(time.t);
+    earlyDisplayFrame(1.2, 0.6);
     expect(store.runId).toBe(2);
     // Not dragging (a typed edit, a nudge): the waiting run goes at the next display frame only.
     time.advance(DISPLAY_MS / 2);
     expect(store.runId).toBe(2);
     displayFrame();
     expect(store.runId).toBe(3);
-    // Dragging: run 3's frame arriving mid-display-frame sends run 4 at once.
+    // Dragging: run 3's frame arriving mid-display-frame sends run 4 at once...
     store.draggingKeyframe = 0;
-    dragTo(1.4, 0.7);
+    earlyDisplayFrame(1.4, 0.7);
+    expect(store.runId).toBe(3);
     time.advance(DISPLAY_MS / 2);
     expect(store.runId).toBe(4);
-    // Its frame is drawn at the next display frame with the newest target.
+    // ...but one run per display frame, however fast the pointer: with a move waiting at every frame's
+    // arrival, the next frame in the same display frame sends none (the credit holds it too).
+    let dx = 1.4;
+    pointerMove = () => dragTo((dx += 0.01), 0.7);
+    earlyDisplayFrame(dx, 0.7);
+    time.advance(DISPLAY_MS / 2);
+    expect(store.runId).toBe(5);
+    time.advance(DISPLAY_MS / 2);
+    expect(store.runId).toBe(5);
+    // Held still: the newest target is drawn after the next display frames.
+    pointerMove = null;
     displayFrame();
     displayFrame();
-    expect(store.frame!.runId).toBe(4);
-    expect(store.frame!.trajectory[4 * 9]).toBeCloseTo(17.4, 6);
+    displayFrame();
+    expect(store.frame!.runId).toBe(store.runId);
+    expect(store.frame!.trajectory[4 * 9]).toBeCloseTo(16 + dx, 6);
     expect(store.frame!.trajectory[4 * 9 + 1]).toBeCloseTo(0.7, 6);
   });
 
