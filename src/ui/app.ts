@@ -169,6 +169,10 @@ export class App {
       lessonRequest: () => this.lessonPanel.now?.request() ?? lessonRequestOf(store, null),
       runRequested: () => this.files.markUrlDirty(),
       openScenario,
+      progressArrived: () => {
+        this.handles.flushDrag();
+        this.runs.flushRun();
+      },
     });
     this.editor = new ScenarioEditor(
       store,
@@ -746,6 +750,7 @@ export class App {
   private render(now: number): void {
     const t0 = performance.now();
     const s = this.store;
+    this.runs.beginDisplayFrame();
     this.handles.flushDrag();
     this.runs.flushRun(now);
     if (this.mainChart.busy) {
