@@ -94,8 +94,13 @@ export function subtitleOf(s: SubtitleScenario): string {
   const who = METHOD_WORDS[s.optimizer.method] ?? 'The optimizer';
   const drag = s.keyframes.length > 1 ? 'Drag a target.' : 'Drag the target.';
   const goal = goalOf(s.keyframes);
-  // God forces with an effort weight trade the misses against the pushes' size.
-  const gentle = s.controls !== 'initial-velocity' && s.effort > 0 ? ', keeping the pushes small' : '';
+  // Per-step controls with an effort weight trade the misses against the pushes' size (the hand's distance from its start: a_i is relative to it).
+  const effortOn = s.controls !== 'initial-velocity' && s.effort > 0;
+  const gentle = !effortOn
+    ? ''
+    : s.controls === 'hand'
+      ? ', keeping the hand near where it started'
+      : ', keeping the pushes small';
   if (s.system === 'rope') {
     const body = ropeBody(s);
     const so =

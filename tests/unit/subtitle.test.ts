@@ -57,6 +57,9 @@ describe('subtitleOf', () => {
     // Without `body` a keyframe addresses the model's default body, the tip.
     const { body: _omitted, ...noBody } = k;
     expect(subtitleOf({ ...whip, keyframes: [noBody] })).toContain('so its tip is at the target');
+    expect(subtitleOf({ ...whip, effort: 0.01 })).toBe(
+      'L-BFGS moves the held end of the rope so its tip is at the target at step 120, keeping the hand near where it started. Drag the target.',
+    );
     expect(subtitleOf({ ...whip, controls: 'initial-velocity' })).toBe(
       'L-BFGS chooses how the rope is flung (every particle’s starting velocity) so its tip is at the target at step 120. Drag the target.',
     );
