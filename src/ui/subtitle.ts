@@ -94,7 +94,8 @@ export function subtitleOf(s: SubtitleScenario): string {
   const who = METHOD_WORDS[s.optimizer.method] ?? 'The optimizer';
   const drag = s.keyframes.length > 1 ? 'Drag a target.' : 'Drag the target.';
   const goal = goalOf(s.keyframes);
-  // Per-step controls with an effort weight trade the misses against the pushes' size (the hand's distance from its start: a_i is relative to it).
+  // Per-step controls with an effort weight trade the misses against the pushes' size (for the
+  // rope's hand, its distance from where it started: a_i is relative to that).
   const effortOn = s.controls !== 'initial-velocity' && s.effort > 0;
   const gentle = !effortOn
     ? ''
