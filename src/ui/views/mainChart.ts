@@ -51,7 +51,7 @@ import { plotGeometry } from '../plotlyAxes.ts';
 import { labelAxisMap, markerLabelBoxes } from '../labelSpacing.ts';
 import type { LabelSpace } from '../labelSpacing.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
-import type { Box as View } from '../view.ts';
+import type { Box as View, LabelPosition } from '../view.ts';
 import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
 import { controlAt, controlCountOf, heldStates, stateIndexOf, stepOfState } from '../frameStates.ts';
 import { forceArrowSteps } from '../../core/thin.ts';
@@ -182,6 +182,8 @@ export class MainChart {
   private pointerOver = false;
   /** Plotly's `datarevision`, bumped when the arrays changed behind its back. */
   private dataRevision = 0;
+  /** The target labels' sides (view.ts targetLabels), held while a target is dragged. */
+  private targetSides: LabelPosition[] | null = null;
   /** Where the last figure's timestep numbers were spaced (labelSpacing.ts). */
   private labelSpace: LabelSpace | null = null;
   /** Counts of the two ways of drawing, for the benchmark (window.__stc.app). */
@@ -462,6 +464,11 @@ export class MainChart {
     });
 
     const labels = targetLabels(s.keyframes);
+    // While a target is dragged the labels keep their sides (the dragged one leaving a shared place
+    // would move the others' labels: a Plotly call instead of a move in place).
+    if (store.draggingKeyframe !== null && this.targetSides?.length === labels.position.length)
+      labels.position = this.targetSides;
+    else this.targetSides = labels.position;
     data.push({
       type: 'scatter',
       mode: 'text+markers',
