@@ -178,10 +178,18 @@ export class ConvergenceChart {
         title: { text: CONVERGENCE_AXIS_TITLE[scope] },
         gridcolor: COLORS.grid,
         rangemode: 'tozero',
+        // Not measured per label to hide those past the edge (a forced layout each; see mainChart.ts).
+        ticklabeloverflow: 'allow',
         // Iterations are whole numbers: a short run gets one tick per iteration (no 0.2, 0.4 ticks).
         ...(this.unitTicks ? { dtick: 1, tick0: 0 } : {}),
       },
-      yaxis: { type: 'log', title: { text: 'log scale' }, gridcolor: COLORS.grid, exponentformat: 'power' },
+      yaxis: {
+        type: 'log',
+        title: { text: 'log scale' },
+        gridcolor: COLORS.grid,
+        exponentformat: 'power',
+        ticklabeloverflow: 'allow',
+      },
     };
   }
 }

@@ -671,8 +671,10 @@ export class MainChart {
       uirevision: 'main',
       datarevision: this.dataRevision,
       dragmode: false,
-      // No hover while a target is dragged: Plotly's hover search on every pointer move costs frames.
-      hovermode: this.store.draggingKeyframe !== null ? false : 'closest',
+      // The same while a target is dragged: Plotly never sees those pointer moves (the handle holds the
+      // pointer capture), and switching hover off and on made a full relayout (40-90 ms) of the first
+      // and last frame of every drag.
+      hovermode: 'closest',
       showlegend: false,
       autosize: true,
       margin: st.margin,
@@ -683,6 +685,9 @@ export class MainChart {
         title: { text: 'x (m)' },
         range: [v.x0, v.x1],
         autorange: false,
+        // Labels are not measured to hide those past the chart's edge: that measuring (a forced
+        // layout per tick label) was a third of each relayout while a target grows the view.
+        ticklabeloverflow: 'allow',
         gridcolor: COLORS.grid,
         zerolinecolor: COLORS.zeroline,
         zerolinewidth: 2,
@@ -692,6 +697,7 @@ export class MainChart {
         title: { text: 'y (m)' },
         range: [v.y0, v.y1],
         autorange: false,
+        ticklabeloverflow: 'allow',
         // Equal scales only for "true proportions"; by default each axis fits the content (view.ts).
         ...(this.store.trueProportions ? { scaleanchor: 'x' as const, scaleratio: 1 } : {}),
         gridcolor: COLORS.grid,
