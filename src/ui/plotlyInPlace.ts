@@ -16,7 +16,7 @@
  * It refuses (returns false, having changed nothing) whenever the drawn structure does not match:
  * a trace with markers or labels whose point count or gap pattern changed since Plotly drew it, a
  * lines-only trace that had no line when Plotly drew it, an attribute other than
- * positions and hover texts changed, a marker whose shape depends on position (angleref), or any
+ * positions, hover texts and plain label texts changed, a marker whose shape depends on position (angleref), or any
  * element not found as expected. Plotly's DOM for a scatter trace (checked with plotly.js 4.1):
  * `.scatterlayer > g.trace` (its d3 datum's `[0].trace.index` is the trace index) holding
  * `g.lines > path.js-line` (one per gap-free segment), `g.points > path.point` (one per point with
@@ -56,6 +56,9 @@ function sameTexts(a: unknown, b: unknown): boolean {
   for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
   return true;
 }
+
+/** A label Plotly writes as one text node: a string without markup (tags, line breaks, TeX). */
+const plainLabel = (v: unknown): boolean => typeof v === 'string' && !/[<>\n$&]/.test(v);
 
 const isPoint = (v: number | null | undefined): v is number => typeof v === 'number' && Number.isFinite(v);
 
@@ -126,11 +129,13 @@ export function moveTracesInPlace(
     // A line is one path `d` of any length, so a lines-only trace may change its point count (a
     // decimated arc at N = 100,000, force arrows coming and going).
     const perPoint = mode.includes('markers') || mode.includes('text');
-    // New label text on this trace cannot be moved in place. Compared per trace: `changed` is the
-    // union over all moved traces, and the force arrows' hover texts change with every iterate while
-    // the timestep labels (text mode) keep theirs; refusing on the union sent every frame at
-    // N = 100,000 with god forces to a full Plotly restyle (25-40 ms).
-    if (mode.includes('text') && changed.includes('text') && !sameTexts(b.text, p.text)) return false;
+    // New label texts on this trace (compared per trace: `changed` is the union over all moved
+    // traces) are written in place when every label is plain text, as Plotly wrote it: one text node
+    // per label, no tspans (a thinned trajectory at N = 100,000 labels its nearest held step, which
+    // can change from frame to frame; refusing sent each such frame to a full Plotly restyle).
+    const relabel = mode.includes('text') && changed.includes('text') && !sameTexts(b.text, p.text);
+    if (relabel && !(Array.isArray(b.text) && b.text.every(plainLabel))) return false;
+    const labels = relabel ? (b.text as readonly string[]) : null;
     if (perPoint && (!sameShape(bx, px) || !sameShape(by, py) || !sameShape(bx, by))) return false;
     const marker = b.marker as { angleref?: unknown } | undefined;
     if (marker?.angleref !== undefined && marker.angleref !== 'up') return false;
@@ -145,6 +150,7 @@ export function moveTracesInPlace(
       writes.push(() => lines.forEach((l) => l.setAttribute('d', 'M0,0')));
     if (mode.includes('markers') && points.length !== count) return false;
     if (mode.includes('text') && texts.length !== count) return false;
+    if (labels) for (const t of texts) if (t.childElementCount > 0) return false; // tspans: not plain
     if (wantLines) {
       const d = polylinePath(bx, by, m);
       writes.push(() => {
@@ -167,6 +173,11 @@ export function moveTracesInPlace(
             t.setAttribute('x', px2(cx));
             t.setAttribute('y', px2(cy));
             for (const span of t.querySelectorAll('tspan[x]')) span.setAttribute('x', px2(cx));
+            const label = labels?.[j];
+            if (label !== undefined && t.textContent !== label) {
+              t.textContent = label;
+              t.setAttribute('data-unformatted', label);
+            }
           }
           n++;
         }

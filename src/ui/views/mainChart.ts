@@ -481,7 +481,11 @@ export class MainChart {
    */
   private ghostData(now: number): Data[] {
     const st = chartStyle(this.store.presenting);
-    const ghosts = this.store.shownGhosts;
+    // None while a target is dragged: each drag move's run lasts about one display frame, so its
+    // earlier iterates are the arc of a frame ago, and ghosts that were empty when Plotly last drew
+    // cannot be filled in place (plotlyInPlace.ts): each would cost a full Plotly call (25-150 ms at
+    // N = 100,000). They come back with the run after the release.
+    const ghosts = this.store.draggingKeyframe !== null ? [] : this.store.shownGhosts;
     // Ghosts are earlier iterates of the shown run: read with its layout, for the bodies the arc shows.
     const layout = this.store.shownFrame?.layout ?? null;
     const bodies = layout ? arcBodies(layout, this.store.scenario.keyframes) : [0];
