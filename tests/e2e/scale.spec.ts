@@ -180,6 +180,13 @@ test.describe('at scale', () => {
     expect(forces.x.length).toBeLessThanOrEqual(7 * MAX_FORCE_ARROWS);
 
     await recordFrameSizes(page);
+    const plotlyCalls = (): Promise<number> =>
+      page.evaluate(
+        () =>
+          (window as unknown as { __stc: { app: { mainChart: { plotlyCalls: number } } } }).__stc.app
+            .mainChart.plotlyCalls,
+      );
+    const callsBefore = await plotlyCalls();
     await dragAndHold(page, 60, -40);
     // Held still, not released: the target moved and the drawn iterate of the held target meets it.
     await expect
@@ -192,6 +199,9 @@ test.describe('at scale', () => {
         { timeout: 60_000 },
       )
       .toBe(true);
+    // Meanwhile the arc, its labels and the arrows were moved in place: no full Plotly call (25-150 ms
+    // each at this size) while the target moved and the run followed, but the drag's first frame.
+    expect((await plotlyCalls()) - callsBefore).toBeLessThanOrEqual(1);
     await page.mouse.up();
     // The frames streamed while the run iterated: each thinned, the controls and gradient to the
     // first ones, the velocity and the arrows' steps' forces (~90 entries of 200,002, 16 B + 4 B each).
