@@ -61,6 +61,36 @@ function rosenbrock(u: Float64Array, g: Float64Array): number {
   return f;
 }
 
+function bfgsMatrix(n: number, pairs: { s: number[]; y: number[] }[]): number[] {
+  const last = pairs[pairs.length - 1]!;
+  const dot = (a: number[], b: number[]): number => a.reduce((t, v, i) => t + v * b[i]!, 0);
+  const gamma = dot(last.s, last.y) / dot(last.y, last.y);
+  let h = Array.from({ length: n * n }, (_, k) => (Math.floor(k / n) === k % n ? gamma : 0));
+  for (const { s, y } of pairs) {
+    const rho = 1 / dot(y, s);
+    // H <- (I - rho s y^T) H (I - rho y s^T) + rho s s^T
+    const v = Array.from(
+      { length: n * n },
+      (_, k) => (Math.floor(k / n) === k % n ? 1 : 0) - rho * y[Math.floor(k / n)]! * s[k % n]!,
+    );
+    const hv = Array.from({ length: n * n }, (_, k) => {
+      const i = Math.floor(k / n),
+        j = k % n;
+      let t = 0;
+      for (let q = 0; q < n; q++) t += h[i * n + q]! * v[q * n + j]!;
+      return t;
+    });
+    h = Array.from({ length: n * n }, (_, k) => {
+      const i = Math.floor(k / n),
+        j = k % n;
+      let t = 0;
+      for (let q = 0; q < n; q++) t += v[q * n + i]! * hv[q * n + j]!; // V^T (H V)
+      return t + rho * s[i]! * s[j]!;
+    });
+  }
+  return h;
+}
+
 describe('L-BFGS on the lecture (a quadratic in 2 unknowns, Hessian 162 I)', () => {
   test('reaches phi < 1e-20 in at most 3 iterations, every step satisfying the strong Wolfe conditions', () => {
     const s = lectureScenario();
@@ -183,35 +213,6 @@ describe('L-BFGS on the Rosenbrock function', () => {
 
 describe('the two-loop recursion', () => {
   /** n x n row-major BFGS inverse-Hessian from pairs (oldest first), H_0 = gamma I (newest pair). */
-  function bfgsMatrix(n: number, pairs: { s: number[]; y: number[] }[]): number[] {
-    const last = pairs[pairs.length - 1]!;
-    const dot = (a: number[], b: number[]): number => a.reduce((t, v, i) => t + v * b[i]!, 0);
-    const gamma = dot(last.s, last.y) / dot(last.y, last.y);
-    let h = Array.from({ length: n * n }, (_, k) => (Math.floor(k / n) === k % n ? gamma : 0));
-    for (const { s, y } of pairs) {
-      const rho = 1 / dot(y, s);
-      // H <- (I - rho s y^T) H (I - rho y s^T) + rho s s^T
-      const v = Array.from(
-        { length: n * n },
-        (_, k) => (Math.floor(k / n) === k % n ? 1 : 0) - rho * y[Math.floor(k / n)]! * s[k % n]!,
-      );
-      const hv = Array.from({ length: n * n }, (_, k) => {
-        const i = Math.floor(k / n),
-          j = k % n;
-        let t = 0;
-        for (let q = 0; q < n; q++) t += h[i * n + q]! * v[q * n + j]!;
-        return t;
-      });
-      h = Array.from({ length: n * n }, (_, k) => {
-        const i = Math.floor(k / n),
-          j = k % n;
-        let t = 0;
-        for (let q = 0; q < n; q++) t += v[q * n + i]! * hv[q * n + j]!; // V^T (H V)
-        return t + rho * s[i]! * s[j]!;
-      });
-    }
-    return h;
-  }
 
   const pairArb = (n: number) =>
     fc.record({
@@ -357,5 +358,64 @@ describe('dotAt (the two-loop recursion dot product, four partial sums)', () => 
       }
     // Exact where every partial sum is exact: small integers.
     expect(dotAt(Float64Array.of(9, 1, 2, 3, 4, 5), 1, Float64Array.of(1, 2, 3, 4, 5), 5)).toBe(55);
+  });
+});
+
+describe('the compact product (memory 8, Byrd-Nocedal-Schnabel) against the BFGS matrix and the two-loop recursion', () => {
+  test('equal up to round-off for random pairs, with the memory wrapping around and out = q', () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 1, max: 9 }).chain((n) =>
+          fc.record({
+            n: fc.constant(n),
+            raw: fc.array(
+              fc.record({
+                s: fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: n, maxLength: n }),
+                d: fc.array(fc.double({ min: 0, max: 4, noNaN: true }), { minLength: n, maxLength: n }),
+              }),
+              { minLength: 1, maxLength: 14 },
+            ),
+            g: fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { minLength: n, maxLength: n }),
+          }),
+        ),
+        ({ n, raw, g }) => {
+          // y = (I + diag(d)) s: y^T s > 0, as the Wolfe conditions guarantee.
+          const pairs = raw
+            .map(({ s, d }) => ({ s, y: s.map((v, i) => v * (1 + d[i]!)) }))
+            .filter(({ s }) => Math.hypot(...s) > 1e-2);
+          fc.pre(pairs.length > 0);
+          const memory = new LbfgsMemory(n, 8);
+          expect(memory.compact).toBe(true);
+          const zero = new Float64Array(n);
+          for (const p of pairs) memory.push(zero, Float64Array.from(p.s), zero, Float64Array.from(p.y));
+          const kept = pairs.slice(-8);
+          expect(memory.count).toBe(kept.length);
+          const h = bfgsMatrix(n, kept);
+          const compact = memory.apply(new Float64Array(n), Float64Array.from(g));
+          const twoLoop = memory.applyTwoLoop(new Float64Array(n), Float64Array.from(g));
+          const scale = Math.max(1, ...h.map(Math.abs)) * Math.max(1, ...g.map(Math.abs));
+          for (let i = 0; i < n; i++) {
+            let hg = 0;
+            for (let j = 0; j < n; j++) hg += h[i * n + j]! * g[j]!;
+            expect(Math.abs(compact[i]! - hg)).toBeLessThanOrEqual(1e-9 * scale);
+            expect(Math.abs(compact[i]! - twoLoop[i]!)).toBeLessThanOrEqual(1e-9 * scale);
+          }
+          const inPlace = Float64Array.from(g);
+          memory.apply(inPlace, inPlace);
+          for (let i = 0; i < n; i++) expect(inPlace[i]).toBe(compact[i]);
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+
+  test('a skipped pair leaves no trace in the product (its slot is zeroed, even when it held non-finite numbers)', () => {
+    const memory = new LbfgsMemory(3, 8);
+    const zero = new Float64Array(3);
+    expect(memory.push(zero, Float64Array.of(1, 0, 0), zero, Float64Array.of(2, 0, 0))).toBe(true);
+    expect(memory.push(zero, Float64Array.of(0, 1, 0), zero, Float64Array.of(0, Infinity, 0))).toBe(false);
+    const out = memory.apply(new Float64Array(3), Float64Array.of(1, 1, 1));
+    // One pair s = e1, y = 2 e1: gamma = 1/2, and H e1 = e1 / 2 exactly, H e2 = gamma e2.
+    expect(Array.from(out)).toEqual([0.5, 0.5, 0.5]);
   });
 });

@@ -124,9 +124,11 @@ describe('golden run: "crack the whip" with L-BFGS', () => {
     // the tip is at y = -(15 * 0.25 + 0.1 * 9.8 / 150 * (15 + 14 + ... + 1)) = -4.534 m:
     // phi_0 = 2.5^2 + 5.034^2 = 31.591156.
     expect(objectives[0]).toBeCloseTo(31.591156, 10);
-    // The next iterates of this machine's run (IEEE doubles, so any machine's): a golden record.
+    // The next iterates of this machine's run (IEEE doubles, so any machine's): a golden record. (The
+    // L-BFGS product's order of summation moves the fifth by ~1e-9 relative: recorded with the
+    // compact product, memory 8.)
     const golden = [
-      19.556396696407596, 15.462808688214587, 6.284054742932938, 1.1200386585162936, 0.06805131992028364,
+      19.556396696407596, 15.462808688214619, 6.284054742932906, 1.1200386585153952, 0.0680513199617131,
     ];
     for (let k = 0; k < golden.length; k++) expect(objectives[k + 1]! / golden[k]! - 1).toBeCloseTo(0, 9);
     expect(r.stop).toBe('converged');

@@ -333,9 +333,93 @@ export function dotAt(a: Float64Array, ao: number, b: Float64Array, n: number): 
   return s0 + s1 + (s2 + s3);
 }
 
+/** The memory the compact product is specialised for (the default, LBFGS_DEFAULTS.memory). */
+export const COMPACT_MEMORY = 8;
+
 /**
- * The L-BFGS memory: up to m pairs (s, y) in ring buffers, and the two-loop product r = H q
- * (alg. 7.4). Allocation-free after construction.
+ * out[k] = sum_j m[k n + j] q[qo + j] for the 8 vectors of an 8-slot buffer, in one pass over j: eight
+ * independent running sums keep the multiply-adds flowing where eight separate dot products each wait
+ * on their own sum (0.17 against 0.44 ms for 64,000 entries here). Slots not yet filled hold zeros or
+ * an old pair: the caller ignores their sums.
+ */
+function dots8(m: Float64Array, q: Float64Array, qo: number, n: number, out: Float64Array): void {
+  const o1 = n,
+    o2 = 2 * n,
+    o3 = 3 * n,
+    o4 = 4 * n,
+    o5 = 5 * n,
+    o6 = 6 * n,
+    o7 = 7 * n;
+  let a0 = 0,
+    a1 = 0,
+    a2 = 0,
+    a3 = 0,
+    a4 = 0,
+    a5 = 0,
+    a6 = 0,
+    a7 = 0;
+  for (let j = 0; j < n; j++) {
+    const x = q[qo + j]!;
+    a0 += m[j]! * x;
+    a1 += m[o1 + j]! * x;
+    a2 += m[o2 + j]! * x;
+    a3 += m[o3 + j]! * x;
+    a4 += m[o4 + j]! * x;
+    a5 += m[o5 + j]! * x;
+    a6 += m[o6 + j]! * x;
+    a7 += m[o7 + j]! * x;
+  }
+  out[0] = a0;
+  out[1] = a1;
+  out[2] = a2;
+  out[3] = a3;
+  out[4] = a4;
+  out[5] = a5;
+  out[6] = a6;
+  out[7] = a7;
+}
+
+/** out[j] += sum_k c[k] m[k n + j] over the 8 slots of an 8-slot buffer, in one pass (alias-safe for out). */
+function combine8(m: Float64Array, c: Float64Array, n: number, out: Float64Array): void {
+  const c0 = c[0]!,
+    c1 = c[1]!,
+    c2 = c[2]!,
+    c3 = c[3]!,
+    c4 = c[4]!,
+    c5 = c[5]!,
+    c6 = c[6]!,
+    c7 = c[7]!;
+  const o1 = n,
+    o2 = 2 * n,
+    o3 = 3 * n,
+    o4 = 4 * n,
+    o5 = 5 * n,
+    o6 = 6 * n,
+    o7 = 7 * n;
+  for (let j = 0; j < n; j++) {
+    // Two partial sums, so each j waits on four adds rather than eight.
+    const a = c0 * m[j]! + c1 * m[o1 + j]! + (c2 * m[o2 + j]! + c3 * m[o3 + j]!);
+    const b = c4 * m[o4 + j]! + c5 * m[o5 + j]! + (c6 * m[o6 + j]! + c7 * m[o7 + j]!);
+    out[j]! += a + b;
+  }
+}
+
+/**
+ * The L-BFGS memory: up to m pairs (s, y) in ring buffers, and the product r = H q with H the L-BFGS
+ * matrix of the stored pairs and H_0 = gamma I.
+ *
+ * With the default memory of 8 the product uses the compact representation (Byrd, Nocedal & Schnabel
+ * 1994, thm. 2.2; N&W eq. 7.24 for B), which is the same matrix:
+ *   H = gamma I + [S  gamma Y] [ R^-T (D + gamma Y^T Y) R^-1   -R^-T ] [ S^T       ]
+ *                              [ -R^-1                          0    ] [ gamma Y^T ]
+ * with S, Y the pairs as columns (oldest first), R the upper triangle of S^T Y (R_kl = s_k^T y_l,
+ * k <= l) and D its diagonal. So, with a = S^T q, b = Y^T q, v = R^-1 a and
+ * p = R^-T ((D + gamma Y^T Y) v - gamma b):   H q = gamma q + S p - gamma Y v.
+ * Two passes over the pairs for the eight dot products each (dots8) and two for the sums (combine8),
+ * against 4 m dependent passes for the two-loop recursion: on the rope's 64,000 controls 0.7 ms
+ * against 2.5-3.5 ms, the largest part of a drag move's L-BFGS iteration. R and Y^T Y are kept by
+ * push (one more such pass per pair). Other memories use the two-loop recursion (alg. 7.4), which is
+ * also the reference the compact product is tested against. Allocation-free after construction.
  */
 export class LbfgsMemory {
   readonly capacity: number;
@@ -347,6 +431,19 @@ export class LbfgsMemory {
   private readonly alpha: Float64Array;
   /** y_k^T y_k of each stored pair (for H_0's scale gamma). */
   private readonly yy: Float64Array;
+  /**
+   * The compact form's small matrices, by slot (capacity x capacity, only with COMPACT_MEMORY):
+   * sy[k capacity + l] = s_k^T y_l for pair k stored before (or as) pair l; yyMatrix the same for
+   * y_k^T y_l (symmetric). And its scratch: per-slot sums and coefficients.
+   */
+  private readonly sy: Float64Array;
+  private readonly yyMatrix: Float64Array;
+  private readonly sums: Float64Array;
+  private readonly sums2: Float64Array;
+  private readonly coefficients: Float64Array;
+  private readonly v: Float64Array;
+  /** Whether the compact product is used (capacity COMPACT_MEMORY). */
+  readonly compact: boolean;
   /** Pairs stored, and the slot of the oldest. */
   count = 0;
   private first = 0;
@@ -361,6 +458,14 @@ export class LbfgsMemory {
     this.rho = new Float64Array(capacity);
     this.alpha = new Float64Array(capacity);
     this.yy = new Float64Array(capacity);
+    this.compact = capacity === COMPACT_MEMORY;
+    const small = this.compact ? capacity * capacity : 0;
+    this.sy = new Float64Array(small);
+    this.yyMatrix = new Float64Array(small);
+    this.sums = new Float64Array(capacity);
+    this.sums2 = new Float64Array(capacity);
+    this.coefficients = new Float64Array(capacity);
+    this.v = new Float64Array(capacity);
   }
 
   clear(): void {
@@ -389,16 +494,87 @@ export class LbfgsMemory {
       ss += sj * sj;
       yy += yj * yj;
     }
-    if (!(ys > 1e-12 * Math.sqrt(ss * yy))) return false; // slot not committed: overwritten next time
+    if (!(ys > 1e-12 * Math.sqrt(ss * yy))) {
+      // Not committed (overwritten next time); zeroed, since the compact product's sums run over
+      // every slot (with coefficient 0 for the empty ones, and 0 times a non-finite entry is NaN).
+      s.fill(0, o, o + n);
+      y.fill(0, o, o + n);
+      return false;
+    }
     this.rho[slot] = 1 / ys;
     this.yy[slot] = yy;
     if (this.count < this.capacity) this.count++;
     else this.first = (this.first + 1) % this.capacity;
+    if (this.compact) {
+      // The new column of R (s_k^T y_new for every stored k, the new pair's own s^T y included) and
+      // the new row and column of Y^T Y; other slots' sums are stale and never read.
+      const c = this.capacity;
+      dots8(this.s, this.y, o, n, this.sums);
+      dots8(this.y, this.y, o, n, this.sums2);
+      for (let k = 0; k < c; k++) {
+        this.sy[k * c + slot] = this.sums[k]!;
+        this.yyMatrix[k * c + slot] = this.yyMatrix[slot * c + k] = this.sums2[k]!;
+      }
+      // Exactly the committed pair's own numbers on the diagonal (the pass summed in another order).
+      this.sy[slot * c + slot] = ys;
+      this.yyMatrix[slot * c + slot] = yy;
+    }
     return true;
   }
 
-  /** out = H q by the two-loop recursion (out may be q). With no pairs, H = I. Returns out. */
+  /** The compact product (see the class comment); count >= 1 and capacity COMPACT_MEMORY. */
+  private applyCompact(out: Float64Array, q: Float64Array): Float64Array {
+    const { n, s, y, capacity: c, count, first, sy, yyMatrix: yyM, sums: a, sums2: b, v } = this;
+    const p = this.coefficients;
+    dots8(s, q, 0, n, a); // a = S^T q, b = Y^T q, by slot
+    dots8(y, q, 0, n, b);
+    const newest = (first + count - 1) % c;
+    const gamma = 1 / (this.rho[newest]! * this.yy[newest]!);
+    // v = R^-1 a (back substitution, newest first), in chronological order k -> slot (first + k) mod c.
+    for (let k = count - 1; k >= 0; k--) {
+      const sk = (first + k) % c;
+      let t = a[sk]!;
+      for (let l = k + 1; l < count; l++) {
+        const sl = (first + l) % c;
+        t -= sy[sk * c + sl]! * v[sl]!;
+      }
+      v[sk] = t / sy[sk * c + sk]!;
+    }
+    // p = R^-T ((D + gamma Y^T Y) v - gamma b) (forward substitution, oldest first).
+    for (let k = 0; k < count; k++) {
+      const sk = (first + k) % c;
+      let w = sy[sk * c + sk]! * v[sk]! - gamma * b[sk]!;
+      for (let l = 0; l < count; l++) {
+        const sl = (first + l) % c;
+        w += gamma * yyM[sk * c + sl]! * v[sl]!;
+      }
+      for (let l = 0; l < k; l++) {
+        const sl = (first + l) % c;
+        w -= sy[sl * c + sk]! * p[sl]!;
+      }
+      p[sk] = w / sy[sk * c + sk]!;
+    }
+    // H q = gamma q + S p - gamma Y v; unfilled slots get coefficient 0.
+    for (let k = count; k < c; k++) {
+      const sk = (first + k) % c;
+      p[sk] = 0;
+      v[sk] = 0;
+    }
+    for (let k = 0; k < c; k++) v[k] = -gamma * v[k]!;
+    for (let j = 0; j < n; j++) out[j] = gamma * q[j]!;
+    combine8(s, p, n, out);
+    combine8(y, v, n, out);
+    return out;
+  }
+
+  /** out = H q (out may be q). With no pairs, H = I. Returns out. */
   apply(out: Float64Array, q: Float64Array): Float64Array {
+    if (this.compact && this.count > 0) return this.applyCompact(out, q);
+    return this.applyTwoLoop(out, q);
+  }
+
+  /** out = H q by the two-loop recursion, N&W alg. 7.4 (out may be q). */
+  applyTwoLoop(out: Float64Array, q: Float64Array): Float64Array {
     const { n, s, y, rho, alpha, capacity, count, first } = this;
     if (out !== q) for (let j = 0; j < n; j++) out[j] = q[j]!;
     if (count === 0) return out;
