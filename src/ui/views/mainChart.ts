@@ -558,7 +558,11 @@ export class MainChart {
    */
   private ghostData(now: number): Data[] {
     const st = chartStyle(this.store.presenting);
-    const ghosts = this.store.shownGhosts;
+    // None while a target is dragged: each drag move's run lasts about one display frame, so its
+    // earlier iterates are the arc of a frame ago, and ghosts that were empty when Plotly last drew
+    // cannot be filled in place (plotlyInPlace.ts): each would cost a full Plotly call (25-150 ms at
+    // N = 100,000). They come back with the run after the release.
+    const ghosts = this.store.draggingKeyframe !== null ? [] : this.store.shownGhosts;
     // Ghosts are earlier iterates of the shown run: read with its layout, for the bodies the arc shows.
     const layout = this.store.shownFrame?.layout ?? null;
     const bodies = layout ? arcBodies(layout, this.store.scenario.keyframes) : [0];
@@ -748,8 +752,10 @@ export class MainChart {
       uirevision: 'main',
       datarevision: this.dataRevision,
       dragmode: false,
-      // No hover while a target is dragged: Plotly's hover search on every pointer move costs frames.
-      hovermode: this.store.draggingKeyframe !== null ? false : 'closest',
+      // The same while a target is dragged: Plotly never sees those pointer moves (the handle holds the
+      // pointer capture), and switching hover off and on made a full relayout (40-90 ms) of the first
+      // and last frame of every drag.
+      hovermode: 'closest',
       showlegend: false,
       autosize: true,
       margin: st.margin,
@@ -760,6 +766,9 @@ export class MainChart {
         title: { text: 'x (m)' },
         range: [v.x0, v.x1],
         autorange: false,
+        // Labels are not measured to hide those past the chart's edge: that measuring (a forced
+        // layout per tick label) was a third of each relayout while a target grows the view.
+        ticklabeloverflow: 'allow',
         gridcolor: COLORS.grid,
         zerolinecolor: COLORS.zeroline,
         zerolinewidth: 2,
@@ -769,6 +778,7 @@ export class MainChart {
         title: { text: 'y (m)' },
         range: [v.y0, v.y1],
         autorange: false,
+        ticklabeloverflow: 'allow',
         // Equal scales only for "true proportions"; by default each axis fits the content (view.ts).
         ...(this.store.trueProportions ? { scaleanchor: 'x' as const, scaleratio: 1 } : {}),
         gridcolor: COLORS.grid,
