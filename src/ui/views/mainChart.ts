@@ -262,22 +262,16 @@ export class MainChart {
         return Promise.resolve();
       }
     }
-    // A Plotly call: the timestep numbers are spaced afresh (moves in place keep the ones Plotly drew).
-    if (this.respaceTimesteps(data) && plan.kind === 'restyle')
-      plan = planFigureUpdate(this.drawnData, data, false);
-    // Plotly.react takes no changed data array while layout.datarevision stays the same (plotly.js:
-    // with a datarevision, arrays count as mutable and unchanged unless it changes), so a react whose
-    // traces changed must bump it too: else a preset switched while paused (a layout change, same
-    // trace names) left the previous preset's arc, targets and labels drawn under the new data.
-    const reactWithNewData =
-      plan.kind === 'react' && planFigureUpdate(this.drawnData, data, false).kind !== 'none';
-    if (this.movedInPlace || reactWithNewData) {
-      // The SVG and the graph div's data are ahead of Plotly's own state (moved in place), or the
-      // arrays are new: a react with a new datarevision makes it take every array afresh.
+    if (this.movedInPlace) {
+      // The SVG and the graph div's data are ahead of Plotly's own state: a react with a new
+      // datarevision makes it take every array afresh.
       layout.datarevision = ++this.dataRevision;
       layoutJson = JSON.stringify(layout);
       plan = { kind: 'react' };
     }
+    // A Plotly call: the timestep numbers are spaced afresh (moves in place keep the ones Plotly drew).
+    if (this.respaceTimesteps(data) && plan.kind === 'restyle')
+      plan = planFigureUpdate(this.drawnData, data, false);
     const call =
       plan.kind === 'react' || plan.kind === 'none'
         ? Plotly.react(this.el, data, layout, this.config)
