@@ -158,3 +158,33 @@ test('a target held against the chart’s bottom edge grows the view in steps, a
   for (let i = 1; i < growths.length; i++) expect(growths[i]! - growths[i - 1]!).toBeGreaterThan(150);
   expect(errors).toEqual([]);
 });
+
+test('a preset chosen and paused at once is drawn with its own data, not the previous preset’s', async ({
+  page,
+}) => {
+  const errors = await openApp(page);
+  await page.getByTestId('system-select').selectOption('rope');
+  await expect
+    .poll(async () => (await traces(page)).some((t) => t.name === 'chain'), { timeout: 15_000 })
+    .toBe(true);
+  // The hang has four keyframes, the whip one: chosen, then paused before its run shows anything.
+  await page.getByTestId('preset').selectOption('rope-hang');
+  const play = page.getByTestId('play');
+  if ((await play.getAttribute('aria-pressed')) === 'true') await play.click();
+  /** The target labels Plotly drew (SVG text), against the four of the hang's data. */
+  const drawnTargetLabels = (): Promise<number> =>
+    page.evaluate(() => {
+      const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+        data: { name?: string }[];
+      };
+      const i = gd.data.findIndex((t) => t.name === 'target');
+      for (const g of gd.querySelectorAll('.scatterlayer > g.trace')) {
+        const d = (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__;
+        if (d?.[0]?.trace?.index === i) return g.querySelectorAll('g.textpoint text').length;
+      }
+      return -1;
+    });
+  // Was 1 for good: Plotly.react ignored the new arrays while `datarevision` stayed the same.
+  await expect.poll(drawnTargetLabels, { timeout: 15_000 }).toBe(4);
+  expect(errors).toEqual([]);
+});

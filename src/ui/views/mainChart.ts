@@ -262,20 +262,23 @@ export class MainChart {
         return Promise.resolve();
       }
     }
-    if (this.movedInPlace) {
-      // The SVG and the graph div's data are ahead of Plotly's own state: a react with a new
-      // datarevision makes it take every array afresh.
-      layout.datarevision = ++this.dataRevision;
-      layoutJson = JSON.stringify(layout);
-      plan = { kind: 'react' };
-    }
+    // The SVG and the graph div's data are ahead of Plotly's own state: a react takes every array afresh.
+    if (this.movedInPlace) plan = { kind: 'react' };
     // A Plotly call: the timestep numbers are spaced afresh (moves in place keep the ones Plotly drew).
     if (this.respaceTimesteps(data) && plan.kind === 'restyle')
       plan = planFigureUpdate(this.drawnData, data, false);
+    const react = plan.kind === 'react' || plan.kind === 'none';
+    if (react) {
+      // Every react bumps `datarevision`: with it set (as moves in place need), Plotly.react ignores
+      // changed data arrays while it stays the same, so a preset chosen and paused at once kept the
+      // previous preset's drawing under the new data (1 of the hang's 4 target labels).
+      layout.datarevision = ++this.dataRevision;
+      layoutJson = JSON.stringify(layout);
+    }
     const call =
-      plan.kind === 'react' || plan.kind === 'none'
-        ? Plotly.react(this.el, data, layout, this.config)
-        : Plotly.restyle(this.el, plan.update, plan.indices);
+      plan.kind === 'restyle'
+        ? Plotly.restyle(this.el, plan.update, plan.indices)
+        : Plotly.react(this.el, data, layout, this.config);
     this.drawnData = data;
     this.plotlyData = data;
     this.drawnLayout = layoutJson;
