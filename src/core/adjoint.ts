@@ -56,30 +56,13 @@ function seed(p: Problem, residualWeights: Float64Array | null, i: number): void
 
 /** Writes dphi/du into grad and returns phi(u). Allocation-free. */
 export function adjointGradient(p: Problem, u: Float64Array, grad: Float64Array): number {
-  const { layout, objective, x, steps, nu } = p;
+  const { layout, objective, x, nu } = p;
   simulate(p, u);
   // A native fill: a loop of stores here cost 1.4 ns per timestep of the bounce bench's 12 (issue 11).
   grad.fill(0, 0, nu);
   const l = backwardSweep(p, null, layout.hasForces ? grad : null);
   layout.addInitialStateAdjoint(grad, l, 0);
-  // phi as Objective.value computes it (the keyframe terms in order, then lambda sum |a_i|^2), with
-  // the effort's sum taken in the pass that adds its gradient 2 lambda a: a second pass over the
-  // na N forces only to sum their squares cost 10 % of the whole evaluation at N = 10^4 (its sum is
-  // one long chain of dependent additions; beside the gradient's stores it comes for free).
-  let phi = 0;
-  for (let k = 0; k < objective.count; k++) phi += objective.keyframeTerm(k, x);
-  if (objective.effort > 0) {
-    const f0 = layout.forceOffset;
-    const twoLambda = 2 * objective.effort;
-    let squares = 0;
-    for (let j = 0; j < layout.na * steps; j++) {
-      const a = u[f0 + j]!;
-      grad[f0 + j]! += twoLambda * a;
-      squares += a * a;
-    }
-    phi += objective.effort * squares;
-  }
-  return phi;
+  return objective.valueAddingEffortGradient(x, u, layout, grad);
 }
 
 /**

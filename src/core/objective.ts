@@ -180,6 +180,35 @@ export class Objective {
     return phi;
   }
 
+  /**
+   * phi as `value` computes it (the keyframe terms in order, then lambda sum |a_i|^2), adding the
+   * effort's gradient 2 lambda a_i into grad[forceOffset..] in the same pass: a second pass over the
+   * na N forces only to sum their squares cost 10 % of a whole evaluation at N = 10^4 (the sum is one
+   * long chain of dependent additions; beside the gradient's stores it comes for free). For the
+   * gradient drivers (adjoint.ts, sensitivity.ts), after the state terms are in grad.
+   */
+  valueAddingEffortGradient(
+    x: Float64Array,
+    u: Float64Array,
+    layout: ControlLayout,
+    grad: Float64Array,
+  ): number {
+    let phi = 0;
+    for (let k = 0; k < this.count; k++) phi += this.keyframeTerm(k, x);
+    if (this.effort > 0) {
+      const f0 = layout.forceOffset;
+      const twoLambda = 2 * this.effort;
+      let squares = 0;
+      for (let j = 0; j < layout.na * layout.steps; j++) {
+        const a = u[f0 + j]!;
+        grad[f0 + j]! += twoLambda * a;
+        squares += a * a;
+      }
+      phi += this.effort * squares;
+    }
+    return phi;
+  }
+
   /** out[o..o+nx-1] += dphi/dx_i (the explicit state gradient at step i): sum over its keyframes of 2 w (x - x̂). */
   addStateGradient(out: Float64Array, o: number, x: Float64Array, i: number): void {
     const xi = this.nx * i;

@@ -76,7 +76,7 @@ export function forwardSensitivities(
  * The column of a force at step m is zero up to step m and (dS/da) e = dt e on the velocity at m + 1.
  */
 export function forwardGradient(p: Problem, u: Float64Array, grad: Float64Array): number {
-  const { model, layout, objective, x, steps, nu } = p;
+  const { model, layout, objective, x, nu } = p;
   simulate(p, u);
   const { inputs, inputOffset, inputStride } = p;
   const nx = model.nx,
@@ -121,21 +121,7 @@ export function forwardGradient(p: Problem, u: Float64Array, grad: Float64Array)
     const active = layout.hasForces ? f0 + na * k : nu;
     objective.dotStateGradient(grad, s, active, x, k);
   }
-  // phi as Objective.value computes it, the effort's squares summed in its gradient's pass (as in
-  // adjointGradient, adjoint.ts).
-  let phi = 0;
-  for (let k = 0; k < objective.count; k++) phi += objective.keyframeTerm(k, x);
-  if (objective.effort > 0) {
-    const twoLambda = 2 * objective.effort;
-    let squares = 0;
-    for (let j = 0; j < na * steps; j++) {
-      const a = u[f0 + j]!;
-      grad[f0 + j]! += twoLambda * a;
-      squares += a * a;
-    }
-    phi += objective.effort * squares;
-  }
-  return phi;
+  return objective.valueAddingEffortGradient(x, u, layout, grad);
 }
 
 /**
