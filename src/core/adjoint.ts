@@ -76,6 +76,7 @@ export function adjointGradientInitialState(p: Problem, u: Float64Array, grad: F
   const { model, objective, x, steps, nu, startState } = p;
   const nx = model.nx;
   const vi = model.velocityIndices;
+  p.trajectoryHeld = false; // x is written here, not by simulate
   for (let r = 0; r < nx; r++) x[r] = startState[r]!;
   for (let j = 0; j < nu; j++) x[vi[j]!] = u[j]!;
   const zero = p.zeroInput;

@@ -48,6 +48,12 @@ export class Problem {
   /** Trajectory of the last simulation: x_i = x[nx i .. nx i + nx - 1], i = 0..N. */
   readonly x: Float64Array;
   /**
+   * The controls whose trajectory `x` holds, valid while trajectoryHeld: simulate skips a sweep that
+   * would rewrite the same trajectory. Whatever writes `x` other than simulate clears trajectoryHeld.
+   */
+  readonly simulatedControls: Float64Array;
+  trajectoryHeld = false;
+  /**
    * The per-step inputs of the last simulation, as the kernels read them: a_i = inputs[inputOffset +
    * inputStride i ..]. With inputs these are the simulated controls u themselves (a reference, not a
    * copy: products at the stored trajectory must not be asked after u was changed); without, a zero
@@ -103,6 +109,7 @@ export class Problem {
       scenario.start.velocity,
     );
     this.x = new Float64Array(nx * (this.steps + 1));
+    this.simulatedControls = new Float64Array(this.nu);
     this.zeroInput = new Float64Array(Math.max(1, model.na));
     this.unitInput = new Float64Array(Math.max(1, 2 * model.na - 1));
     if (model.na > 0) this.unitInput[model.na - 1] = 1;

@@ -142,6 +142,7 @@ export function forwardGradientInitialState(p: Problem, u: Float64Array, grad: F
   const { model, objective, x, steps, nu, startState } = p;
   const nx = model.nx;
   const vi = model.velocityIndices;
+  p.trajectoryHeld = false; // x is written here, not by simulate
   // x_0(u): the start state with the freed components from u (u holds only those, from index 0).
   for (let r = 0; r < nx; r++) x[r] = startState[r]!;
   for (let j = 0; j < nu; j++) x[vi[j]!] = u[j]!;

@@ -92,6 +92,16 @@ export const SOLVER_SETTINGS = {
    * (at least one iteration still runs per slice: 5-6 ms on the rope at M = 32, N = 1,000).
    */
   dragSliceMs: 2,
+  /**
+   * How long in ms a run retargeted from the one before (a drag move) waits, after the frame that
+   * shows its first progress, for the next drag move before it iterates on. The UI sends the next
+   * move as soon as that frame arrives (or at its next animation frame), so iterating meanwhile only
+   * makes that move wait for an iteration in progress (5-8 ms on the rope at M = 32, N = 1,000 in
+   * the browser: configure -> frame took two iterations instead of one) and takes the core the
+   * page's drawing shares. One display frame and a half: when no move comes in that time the
+   * pointer rests, and the run goes on at full speed.
+   */
+  dragWaitMs: 25,
   /** Least time between two frames of a run in ms: one 60 Hz display frame (16.7 ms), a little less
    * so a frame acknowledged in the next requestAnimationFrame is never held back a whole frame. */
   frameIntervalMs: 16,
@@ -280,6 +290,8 @@ interface Run {
   retargeted: boolean;
   /** When the run was configured (the solver's clock, ms). */
   startedAt: number;
+  /** When the run sent its first frame past its start (iteration > 0 or stopped), -1 before. */
+  progressSentAt: number;
   /**
    * Whether the run records its first iterations' arcs (IterationArcs: the lesson's Trajectories
    * figure, for the problems that have a lesson): each costs a simulation, which on the rope at
@@ -446,12 +458,17 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     }
   };
 
+  /** Until when (solver clock, ms) the run waits for the next drag move (dragWaitMs); -Infinity: it does not. */
+  const dragWaitEnd = (r: Run): number =>
+    r.retargeted && r.progressSentAt >= 0 ? r.progressSentAt + settings.dragWaitMs : -Infinity;
+
   /** One slice of work on the current run (when playing). */
   const work = (): void => {
     const r = run;
     if (!r || !playing || r.optimizer.stopReason !== null) return;
     const o = r.optimizer;
     const t0 = now();
+    if (t0 < dragWaitEnd(r)) return;
     // End the slice early when the display interval runs out while the UI has credit, so the frame
     // leaves at once instead of up to a slice late (which would miss the UI's next animation frame).
     let deadline = t0 + (r.retargeted ? settings.dragSliceMs : settings.sliceMs);
@@ -678,6 +695,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     lastFrameTime = t;
     r.sentVersion = r.version;
     r.framesSent++;
+    if (r.progressSentAt < 0 && (o.iteration > 0 || o.stopReason !== null)) r.progressSentAt = t;
     post(frame, frameTransferables(frame));
     lastFrameBuildMs = now() - buildStart;
   };
@@ -782,7 +800,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     const t = now();
     let delay = Infinity;
     if (playing && r.optimizer.stopReason === null)
-      delay = speed === 'max' ? 0 : Math.max(0, nextIterationTime - t);
+      delay = Math.max(speed === 'max' ? 0 : nextIterationTime - t, dragWaitEnd(r) - t, 0);
     if (r.version !== r.sentVersion && outstanding === null)
       delay = Math.min(delay, r.framesSent === 0 ? 0 : Math.max(0, lastFrameTime + frameIntervalMs() - t));
     if (pendingRecall !== null) delay = 0;
@@ -874,6 +892,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
         holdFirstFrame: false,
         retargeted: false,
         startedAt: 0,
+        progressSentAt: -1,
         recordsArcs: hasLesson(problem),
       };
     }
@@ -885,6 +904,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     r.recordedIteration = optimizer.iteration;
     r.holdFirstFrame = warmUsable && msg.playing && msg.speed === 'max';
     r.startedAt = t1;
+    r.progressSentAt = -1;
     calibrate(r, t1 - t0, optimizer.evaluations);
     if (r.recordsArcs) r.arcs.record(optimizer.iteration, optimizer.u);
     run = r;

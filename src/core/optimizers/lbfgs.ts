@@ -379,6 +379,91 @@ function dots8(m: Float64Array, q: Float64Array, qo: number, n: number, out: Flo
   out[7] = a7;
 }
 
+/**
+ * dots8 of m with two vectors at once, in one pass over m: outA[k] = m_k . a[ao ..], outB[k] = m_k . b.
+ * The product after a new pair needs both S^T y_new (R's new column, deferred from push) and S^T q:
+ * reading the 8 x n buffer once instead of twice is what counts at 64,000 controls, where the pass is
+ * bound by memory, not by the multiply-adds. Each sum runs over j in order, as in dots8: the same
+ * numbers bit for bit.
+ */
+function dots8Twice(
+  m: Float64Array,
+  a: Float64Array,
+  ao: number,
+  b: Float64Array,
+  n: number,
+  outA: Float64Array,
+  outB: Float64Array,
+): void {
+  const o1 = n,
+    o2 = 2 * n,
+    o3 = 3 * n,
+    o4 = 4 * n,
+    o5 = 5 * n,
+    o6 = 6 * n,
+    o7 = 7 * n;
+  let a0 = 0,
+    a1 = 0,
+    a2 = 0,
+    a3 = 0,
+    a4 = 0,
+    a5 = 0,
+    a6 = 0,
+    a7 = 0;
+  let b0 = 0,
+    b1 = 0,
+    b2 = 0,
+    b3 = 0,
+    b4 = 0,
+    b5 = 0,
+    b6 = 0,
+    b7 = 0;
+  for (let j = 0; j < n; j++) {
+    const x = a[ao + j]!,
+      z = b[j]!;
+    const m0 = m[j]!,
+      m1 = m[o1 + j]!,
+      m2 = m[o2 + j]!,
+      m3 = m[o3 + j]!;
+    a0 += m0 * x;
+    b0 += m0 * z;
+    a1 += m1 * x;
+    b1 += m1 * z;
+    a2 += m2 * x;
+    b2 += m2 * z;
+    a3 += m3 * x;
+    b3 += m3 * z;
+    const m4 = m[o4 + j]!,
+      m5 = m[o5 + j]!,
+      m6 = m[o6 + j]!,
+      m7 = m[o7 + j]!;
+    a4 += m4 * x;
+    b4 += m4 * z;
+    a5 += m5 * x;
+    b5 += m5 * z;
+    a6 += m6 * x;
+    b6 += m6 * z;
+    a7 += m7 * x;
+    b7 += m7 * z;
+  }
+  outA[0] = a0;
+  outA[1] = a1;
+  outA[2] = a2;
+  outA[3] = a3;
+  outA[4] = a4;
+  outA[5] = a5;
+  outA[6] = a6;
+  outA[7] = a7;
+  outB[0] = b0;
+  outB[1] = b1;
+  outB[2] = b2;
+  outB[3] = b3;
+  outB[4] = b4;
+  outB[5] = b5;
+  outB[6] = b6;
+  outB[7] = b7;
+}
+
 /** out[j] += sum_k c[k] m[k n + j] over the 8 slots of an 8-slot buffer, in one pass (alias-safe for out). */
 function combine8(m: Float64Array, c: Float64Array, n: number, out: Float64Array): void {
   const c0 = c[0]!,
@@ -417,8 +502,10 @@ function combine8(m: Float64Array, c: Float64Array, n: number, out: Float64Array
  * p = R^-T ((D + gamma Y^T Y) v - gamma b):   H q = gamma q + S p - gamma Y v.
  * Two passes over the pairs for the eight dot products each (dots8) and two for the sums (combine8),
  * against 4 m dependent passes for the two-loop recursion: on the rope's 64,000 controls 0.7 ms
- * against 2.5-3.5 ms, the largest part of a drag move's L-BFGS iteration. R and Y^T Y are kept by
- * push (one more such pass per pair). Other memories use the two-loop recursion (alg. 7.4), which is
+ * against 2.5-3.5 ms, the largest part of a drag move's L-BFGS iteration. R and Y^T Y are kept up to
+ * date with each new pair: its column (S^T y_new, Y^T y_new) needs one more pass over the pairs, which
+ * push leaves to the next product, where it shares the pass of the product's own dot products
+ * (dots8Twice; a second push first completes the column on its own). Other memories use the two-loop recursion (alg. 7.4), which is
  * also the reference the compact product is tested against. Allocation-free after construction.
  */
 export class LbfgsMemory {
@@ -447,6 +534,14 @@ export class LbfgsMemory {
   /** Pairs stored, and the slot of the oldest. */
   count = 0;
   private first = 0;
+  /** The slot of the newest pair while its column of R and Y^T Y is not yet computed, else -1. */
+  private pendingSlot = -1;
+  /** That pair's own s^T y and y^T y, as push summed them. */
+  private pendingYs = 0;
+  private pendingYy = 0;
+  /** Scratch: y_new's sums, per slot, while the pending column is completed with a product's. */
+  private readonly columnSums: Float64Array;
+  private readonly columnSums2: Float64Array;
 
   constructor(n: number, capacity: number) {
     if (!(capacity >= 1 && Number.isInteger(capacity)))
@@ -466,11 +561,14 @@ export class LbfgsMemory {
     this.sums2 = new Float64Array(capacity);
     this.coefficients = new Float64Array(capacity);
     this.v = new Float64Array(capacity);
+    this.columnSums = new Float64Array(capacity);
+    this.columnSums2 = new Float64Array(capacity);
   }
 
   clear(): void {
     this.count = 0;
     this.first = 0;
+    this.pendingSlot = -1;
   }
 
   /**
@@ -479,6 +577,13 @@ export class LbfgsMemory {
    */
   push(u: Float64Array, uNext: Float64Array, g: Float64Array, gNext: Float64Array): boolean {
     const n = this.n;
+    if (this.pendingSlot >= 0) {
+      // Two pushes without a product between them: the earlier pair's column on its own.
+      const o = n * this.pendingSlot;
+      dots8(this.s, this.y, o, n, this.columnSums);
+      dots8(this.y, this.y, o, n, this.columnSums2);
+      this.writePendingColumn(this.columnSums, this.columnSums2);
+    }
     const slot = this.count < this.capacity ? (this.first + this.count) % this.capacity : this.first;
     const o = n * slot;
     const { s, y } = this;
@@ -505,29 +610,47 @@ export class LbfgsMemory {
     this.yy[slot] = yy;
     if (this.count < this.capacity) this.count++;
     else this.first = (this.first + 1) % this.capacity;
+    // The new column of R and Y^T Y comes with the next product (completePendingColumn).
     if (this.compact) {
-      // The new column of R (s_k^T y_new for every stored k, the new pair's own s^T y included) and
-      // the new row and column of Y^T Y; other slots' sums are stale and never read.
-      const c = this.capacity;
-      dots8(this.s, this.y, o, n, this.sums);
-      dots8(this.y, this.y, o, n, this.sums2);
-      for (let k = 0; k < c; k++) {
-        this.sy[k * c + slot] = this.sums[k]!;
-        this.yyMatrix[k * c + slot] = this.yyMatrix[slot * c + k] = this.sums2[k]!;
-      }
-      // Exactly the committed pair's own numbers on the diagonal (the pass summed in another order).
-      this.sy[slot * c + slot] = ys;
-      this.yyMatrix[slot * c + slot] = yy;
+      this.pendingSlot = slot;
+      this.pendingYs = ys;
+      this.pendingYy = yy;
     }
     return true;
+  }
+
+  /**
+   * Writes the pending pair's column: R's (s_k^T y_new for every stored k, the new pair's own s^T y
+   * included) and the row and column of Y^T Y, from sums[k] = s_k . y_new and sums2[k] = y_k . y_new
+   * by slot; other slots' sums are stale and never read.
+   */
+  private writePendingColumn(sums: Float64Array, sums2: Float64Array): void {
+    const slot = this.pendingSlot;
+    const c = this.capacity;
+    for (let k = 0; k < c; k++) {
+      this.sy[k * c + slot] = sums[k]!;
+      this.yyMatrix[k * c + slot] = this.yyMatrix[slot * c + k] = sums2[k]!;
+    }
+    // Exactly the committed pair's own numbers on the diagonal (the pass summed in another order).
+    this.sy[slot * c + slot] = this.pendingYs;
+    this.yyMatrix[slot * c + slot] = this.pendingYy;
+    this.pendingSlot = -1;
   }
 
   /** The compact product (see the class comment); count >= 1 and capacity COMPACT_MEMORY. */
   private applyCompact(out: Float64Array, q: Float64Array): Float64Array {
     const { n, s, y, capacity: c, count, first, sy, yyMatrix: yyM, sums: a, sums2: b, v } = this;
     const p = this.coefficients;
-    dots8(s, q, 0, n, a); // a = S^T q, b = Y^T q, by slot
-    dots8(y, q, 0, n, b);
+    // a = S^T q, b = Y^T q, by slot; with the newest pair's column of R and Y^T Y in the same passes.
+    if (this.pendingSlot >= 0) {
+      const o = n * this.pendingSlot;
+      dots8Twice(s, y, o, q, n, this.columnSums, a);
+      dots8Twice(y, y, o, q, n, this.columnSums2, b);
+      this.writePendingColumn(this.columnSums, this.columnSums2);
+    } else {
+      dots8(s, q, 0, n, a);
+      dots8(y, q, 0, n, b);
+    }
     const newest = (first + count - 1) % c;
     const gamma = 1 / (this.rho[newest]! * this.yy[newest]!);
     // v = R^-1 a (back substitution, newest first), in chronological order k -> slot (first + k) mod c.
