@@ -409,6 +409,51 @@ describe('the compact product (memory 8, Byrd-Nocedal-Schnabel) against the BFGS
     );
   });
 
+  test('a product after every push (the new column summed in its passes) equals pushes then one product, bit for bit', () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 1, max: 9 }).chain((n) =>
+          fc.record({
+            n: fc.constant(n),
+            raw: fc.array(
+              fc.record({
+                s: fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: n, maxLength: n }),
+                d: fc.array(fc.double({ min: 0, max: 4, noNaN: true }), { minLength: n, maxLength: n }),
+                g: fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { minLength: n, maxLength: n }),
+              }),
+              { minLength: 1, maxLength: 14 },
+            ),
+          }),
+        ),
+        ({ n, raw }) => {
+          const pairs = raw
+            .map(({ s, d, g }) => ({ s, y: s.map((v, i) => v * (1 + d[i]!)), g }))
+            .filter(({ s }) => Math.hypot(...s) > 1e-2);
+          fc.pre(pairs.length > 0);
+          const zero = new Float64Array(n);
+          const interleaved = new LbfgsMemory(n, 8);
+          const batched = new LbfgsMemory(n, 8);
+          const out = new Float64Array(n);
+          for (const p of pairs) {
+            interleaved.push(zero, Float64Array.from(p.s), zero, Float64Array.from(p.y));
+            batched.push(zero, Float64Array.from(p.s), zero, Float64Array.from(p.y));
+            interleaved.apply(out, Float64Array.from(p.g));
+            // Against the two-loop recursion at every step (a wrong column would show at once).
+            const twoLoop = interleaved.applyTwoLoop(new Float64Array(n), Float64Array.from(p.g));
+            const scale = Math.max(1, ...out.map(Math.abs), ...twoLoop.map(Math.abs));
+            for (let i = 0; i < n; i++)
+              expect(Math.abs(out[i]! - twoLoop[i]!)).toBeLessThanOrEqual(1e-8 * scale);
+          }
+          const g = Float64Array.from(pairs[pairs.length - 1]!.g);
+          const a = interleaved.apply(new Float64Array(n), g);
+          const b = batched.apply(new Float64Array(n), g);
+          expect(Array.from(a)).toEqual(Array.from(b));
+        },
+      ),
+      { numRuns: 200 },
+    );
+  });
+
   test('a skipped pair leaves no trace in the product (its slot is zeroed, even when it held non-finite numbers)', () => {
     const memory = new LbfgsMemory(3, 8);
     const zero = new Float64Array(3);

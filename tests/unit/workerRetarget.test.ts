@@ -6,9 +6,9 @@
  */
 import { afterEach, expect, test, vi } from 'vitest';
 import { Optimizer, Problem, StabilityEstimator, lectureScenario } from '../../src/core/index.ts';
-import type { Scenario } from '../../src/core/index.ts';
+import type { Scenario, StopReason } from '../../src/core/index.ts';
 import type { Frame, FromWorker, PortLike, ToWorker } from '../../src/worker/protocol.ts';
-import { createSolver } from '../../src/worker/solver.ts';
+import { SOLVER_SETTINGS, createSolver } from '../../src/worker/solver.ts';
 import { FakeTime } from './workerHarness.ts';
 
 afterEach(() => vi.restoreAllMocks());
@@ -135,5 +135,56 @@ test("a drag's runs skip the checks and the stability estimate while young, keep
   time.advance(1000);
   expect(limit.mock.calls.length).toBeGreaterThan(limitsBefore);
   expect(checks()).toBeGreaterThan(checksBefore);
+  solver.dispose();
+});
+
+test("after a drag move's first progress frame the run waits dragWaitMs for the next move, then goes on at full speed; a run of its own never waits", () => {
+  const time = new FakeTime(0.01);
+  const frames: { runId: number; iteration: number; at: number }[] = [];
+  const port: PortLike = {
+    postMessage: (m: FromWorker) => {
+      if (m.type !== 'frame') return;
+      frames.push({ runId: m.runId, iteration: m.iteration, at: time.t });
+      time.schedule(() => solver.handle({ type: 'ack', frameId: m.frameId }), 1);
+    },
+  };
+  const solver = createSolver(port, { now: time.now, schedule: time.schedule });
+  // When each iteration ran (the restart's evaluation is not one: it calls `evaluate`, not `step`).
+  const steps: number[] = [];
+  const step: (this: Optimizer) => StopReason | null = Reflect.get(Optimizer.prototype, 'step');
+  vi.spyOn(Optimizer.prototype, 'step').mockImplementation(function (this: Optimizer) {
+    steps.push(time.t);
+    return step.call(this);
+  });
+  const slow = (dx: number): Scenario => {
+    const s = lectureScenario();
+    s.keyframes[0]!.position = [s.keyframes[0]!.position[0] + dx, s.keyframes[0]!.position[1]];
+    s.optimizer = { ...s.optimizer, stepSize: 1e-7, maxIterations: 1_000_000 };
+    return s;
+  };
+  const play = (runId: number, s: Scenario, warm: 'previous' | null): ToWorker => ({
+    type: 'configure',
+    runId,
+    scenario: s,
+    warmStart: warm,
+    playing: true,
+    speed: 'max',
+    sensitivities: null,
+  });
+  const wait = SOLVER_SETTINGS.dragWaitMs;
+  const stepsIn = (from: number, to: number): number => steps.filter((t) => t > from && t < to).length;
+  solver.handle(play(1, slow(0), null));
+  time.advance(200);
+  const own = frames.find((f) => f.runId === 1 && f.iteration > 0)!;
+  expect(stepsIn(own.at, own.at + wait)).toBeGreaterThan(0);
+  solver.handle(play(2, slow(0.5), 'previous'));
+  time.advance(200);
+  const first = frames.find((f) => f.runId === 2 && f.iteration > 0)!;
+  expect(first).toBeDefined();
+  // Nothing between that frame and the end of the wait (the clock ticks 10 µs per read: the frame's
+  // own reads take a few of them), then iterations again, and frames with them.
+  expect(stepsIn(first.at + 0.5, first.at + wait - 0.5)).toBe(0);
+  expect(stepsIn(first.at + wait, first.at + 2 * wait)).toBeGreaterThan(0);
+  expect(frames.some((f) => f.runId === 2 && f.at > first.at + wait)).toBe(true);
   solver.dispose();
 });
