@@ -27,6 +27,7 @@ import { ScenarioEditor } from './scenarioEditor.ts';
 import type { SolverClient } from './solverClient.ts';
 import {
   CONVERGENCE_DRAG_INTERVAL_MS,
+  PANEL_DRAG_INTERVAL_MS,
   CONVERGENCE_INTERVAL_MS,
   LANDSCAPE_DRAW_INTERVAL_MS,
   LAB_DRAW_INTERVAL_MS,
@@ -151,6 +152,8 @@ export class App {
   private readonly lessonPanel: LazyView<LessonPanel>;
   private readonly notice: HTMLElement;
   private lastConvergenceDraw = -Infinity;
+  /** When the panels around the chart were last drawn while a target is dragged (PANEL_DRAG_INTERVAL_MS). */
+  private lastPanelDraw = -Infinity;
   /** Under the step-size field: where a proposed step size came from (optimizer switch). */
   private readonly stepNote: HTMLElement;
   private readonly scopeButton: HTMLButtonElement;
@@ -798,30 +801,39 @@ export class App {
         plotlyBusy = true;
       }
     } else if (d.convergence) this.clock.request();
+    // The panels around the chart: every frame, but while a target is dragged at most every
+    // PANEL_DRAG_INTERVAL_MS (settings.ts says why); what they skip stays dirty for the next time.
+    const panelsDue = s.draggingKeyframe === null || now - this.lastPanelDraw >= PANEL_DRAG_INTERVAL_MS;
+    const panelsDirty = d.table || d.readout || d.fields || d.keyframes || d.history || frames.length > 0;
+    if (panelsDue && s.draggingKeyframe !== null && panelsDirty) this.lastPanelDraw = now;
+    if (!panelsDue) {
+      if (frames.length > 0) d.keyframes = true;
+      if (panelsDirty) this.clock.request();
+    }
     const table = this.table.now;
-    if (d.table && s.tableVisible && table) {
+    if (panelsDue && d.table && s.tableVisible && table) {
       table.draw();
       if (s.presenting) this.fitTableToScreen();
     }
-    if (d.readout || d.transport) this.readout.draw();
-    if (d.fields) {
+    if ((panelsDue && d.readout) || d.transport) this.readout.draw();
+    if (panelsDue && d.fields) {
       this.panel.draw();
       if (this.stepNote.textContent !== s.stepNote) this.stepNote.textContent = s.stepNote;
       this.stepNote.hidden = s.stepNote === '';
     }
     this.editor.syncObjectiveTexts();
-    if (d.keyframes || frames.length > 0) {
+    if (panelsDue && (d.keyframes || frames.length > 0)) {
       this.keyframePanel.now?.draw();
       this.compromise.draw();
     }
-    if (this.keyframePanel.now) d.keyframes = false; // else drawn once it is there (ready)
-    if (d.readout || d.fields) this.gauge.now?.draw();
+    if (panelsDue && this.keyframePanel.now) d.keyframes = false; // else drawn once it is there (ready)
+    if (panelsDue && (d.readout || d.fields)) this.gauge.now?.draw();
     if (d.transport) this.transport.draw();
-    if (d.history || d.readout) this.scrubber.draw();
+    if (panelsDue && (d.history || d.readout)) this.scrubber.draw();
     const timeSlider = this.timeSlider.now;
     if (timeSlider) timeSlider.draw(now);
     else if (isChain(s.shownFrame?.layout)) void this.timeSlider.load();
-    d.history = false;
+    if (panelsDue) d.history = false;
     // The landscape: a few times a second at most (its Plotly call redraws ~15 traces).
     if (d.landscape || d.fields) {
       // While a target is dragged the main chart comes first: the landscape redraws less often then.
@@ -865,8 +877,11 @@ export class App {
     this.workerStatus.draw();
     this.subtitle.draw();
     if (chartDraw !== null) d.chart = false;
-    d.readout = d.fields = d.transport = false;
-    if (s.tableVisible && table) d.table = false;
+    d.transport = false;
+    if (panelsDue) {
+      d.readout = d.fields = false;
+      if (s.tableVisible && table) d.table = false;
+    }
 
     if (frames.length > 0) {
       const f = s.frame;

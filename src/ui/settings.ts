@@ -105,6 +105,18 @@ export const CONVERGENCE_INTERVAL_MS = 200;
  */
 export const CONVERGENCE_DRAG_INTERVAL_MS = Infinity;
 
+/**
+ * Least time in ms between two redraws of the panels around the chart (the readout, the keyframe
+ * panel, the settings fields, the stability gauge, the history scrubber, the table) while a target is
+ * dragged; the chart itself follows every display frame. Numbers that change 60 times a second cannot
+ * be read, and each redraw is text layout, paint and raster outside the chart: on the rope at M = 32,
+ * N = 1,000 the panels took about a quarter of the page's CPU per drawn frame (main thread, raster
+ * and compositor: 19 ms of CPU per frame against 16.7 ms of display frame on this 2-core machine, with
+ * the worker needing the rest). Ten times a second reads as live; everything is drawn at the frame
+ * after the drag ends.
+ */
+export const PANEL_DRAG_INTERVAL_MS = 100;
+
 /** Least time between URL hash updates in ms while dragging (history.replaceState is not free). */
 export const URL_UPDATE_MS = 300;
 
