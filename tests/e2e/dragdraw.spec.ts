@@ -188,3 +188,59 @@ test('a preset chosen and paused at once is drawn with its own data, not the pre
   await expect.poll(drawnTargetLabels, { timeout: 15_000 }).toBe(4);
   expect(errors).toEqual([]);
 });
+
+test('while a target is dragged the readout redraws at most every 100 ms and the chart at every frame; after the release it shows the drawn iterate', async ({
+  page,
+}) => {
+  const errors = await openApp(page);
+  await fullSpeed(page);
+  // Every change of the readout's numbers, by time (a MutationObserver sees each write).
+  await page.getByTestId('readout-objective').evaluate((el) => {
+    const w = window as unknown as { __readoutAt: number[] };
+    w.__readoutAt = [];
+    new MutationObserver(() => w.__readoutAt.push(performance.now())).observe(el, {
+      subtree: true,
+      childList: true,
+      characterData: true,
+    });
+  });
+  const drawn = (): Promise<{ frames: number[]; readout: number[] }> =>
+    page.evaluate(() => {
+      const w = window as unknown as { __readoutAt: number[]; __stc: { metrics: { frameTimes: number[] } } };
+      return { frames: [...w.__stc.metrics.frameTimes], readout: [...w.__readoutAt] };
+    });
+  const c = await targetCenter(page);
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.down();
+  const start = await page.evaluate(() => performance.now());
+  // Moves until the chart has drawn 30 frames of the drag (bounded: 600 moves).
+  let k = 0;
+  for (; k < 600; k++) {
+    await page.mouse.move(c.x + 30 * Math.sin(k / 8), c.y - 20 * Math.sin(k / 5), { steps: 1 });
+    if (k % 10 === 9 && (await drawn()).frames.filter((t) => t > start).length >= 30) break;
+  }
+  const during = await drawn();
+  await page.mouse.up();
+  const frames = during.frames.filter((t) => t > start);
+  const readout = during.readout.filter((t) => t > start);
+  expect(frames.length).toBeGreaterThanOrEqual(30);
+  expect(readout.length).toBeGreaterThan(0);
+  expect(readout.length).toBeLessThan(frames.length);
+  // Gaps between readout redraws: PANEL_DRAG_INTERVAL_MS, less at most one display frame's jitter
+  // (the interval is measured between animation-frame timestamps, the observer runs a little later).
+  for (let i = 1; i < readout.length; i++) expect(readout[i]! - readout[i - 1]!).toBeGreaterThan(80);
+  await dragEnded(page);
+  // After the release the readout is the drawn frame's again, at once and for good.
+  await expect
+    .poll(() =>
+      page.evaluate(() => {
+        const s = (window as unknown as { __stc: { state(): { objective: number | null } } }).__stc.state();
+        const shown = document.querySelector('[data-testid="readout-objective"]')!.textContent ?? '';
+        return (
+          s.objective !== null && Math.abs(Number(shown) - s.objective) <= 1e-7 * Math.max(1, s.objective)
+        );
+      }),
+    )
+    .toBe(true);
+  expect(errors).toEqual([]);
+});
