@@ -24,8 +24,13 @@ import type { AxisMap } from './plotlyInPlace.ts';
  * about 0.55 em wide; 0.6 leaves room for wider faces rather than let two labels touch.
  */
 export const LABEL_CHAR_EM = 0.6;
-/** Height of a one-line label in font-size units (the text's ascent and descent). */
-export const LABEL_HEIGHT_EM = 1;
+/**
+ * Height of a one-line label in font-size units: the text's line box, ascent plus descent, which is
+ * what the eye sees as touching (DejaVu Sans 1.164 em, Arial and Helvetica about 1.15; an 18 px number
+ * is drawn 21 px tall). 1 em let a number's top sit half a pixel inside a target's label above it on
+ * the rope's hang.
+ */
+export const LABEL_HEIGHT_EM = 1.2;
 /** Least clear space in px between two kept labels' boxes. */
 export const LABEL_GAP_PX = 2;
 

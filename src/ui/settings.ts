@@ -26,6 +26,16 @@ export const GHOST_REDRAW_MS = 150;
  */
 export const SYNC_INTERVAL_MS = 250;
 
+/**
+ * At this speed (iterations per second) or slower, and while no target is dragged, every drawn iterate
+ * has its timestep numbers spaced afresh (labelSpacing.ts) even when its arc is moved in place: each
+ * iterate stays on screen a tenth of a second or more, and numbers moved with the arc onto a target's
+ * label (the rope's hang at the default 2 it/s: "90" on "k = 150" at iteration 4) stayed there until
+ * the next Plotly call. A different set of numbers is then a Plotly call per iterate, at this pace at
+ * most ten a second; faster, the numbers are spaced at the syncs (SYNC_INTERVAL_MS).
+ */
+export const RESPACE_LABELS_MAX_RATE = 10;
+
 /** Most points drawn per arc; longer trajectories are thinned (SVG markers cost ~70 µs each per redraw). */
 export const MAX_ARC_POINTS = 2000;
 

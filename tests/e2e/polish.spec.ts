@@ -183,3 +183,68 @@ for (const viewport of [
       .toEqual([]);
   });
 }
+
+test("the rope hang at the teaching pace (2 it/s): no drawn iterate's numbers overlap each other or a target's label", async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await openApp(page);
+  await page.getByTestId('system-select').selectOption('rope');
+  await expect(page.getByTestId('subtitle')).toHaveText(WHIP);
+  await page.getByTestId('preset').selectOption('rope-hang');
+  await expect(page.getByTestId('subtitle')).toHaveText(HANG);
+  await expect(page.getByTestId('speed-label')).toHaveText('2 it/s');
+  await expect.poll(async () => (await labelBoxes(page)).others.length, { timeout: 20_000 }).toBe(5);
+  // From here on, after every animation frame: the drawn numbers' and labels' boxes, and any overlap,
+  // with the iteration the readout shows (a frame Plotly has not finished drawing is skipped).
+  await page.evaluate(() => {
+    const w = window as unknown as { __overlaps: string[]; __iterations: Set<string>; __watch: boolean };
+    w.__overlaps = [];
+    w.__iterations = new Set();
+    w.__watch = true;
+    const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+      data?: { name?: string }[];
+    };
+    const boxes = (name: string): { l: number; r: number; t: number; b: number; text: string }[] => {
+      const i = (gd.data ?? []).findIndex((d) => d.name === name);
+      const out: { l: number; r: number; t: number; b: number; text: string }[] = [];
+      for (const g of gd.querySelectorAll('.scatterlayer > g.trace')) {
+        const datum = (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__;
+        if (i < 0 || datum?.[0]?.trace?.index !== i) continue;
+        for (const t of g.querySelectorAll('g.textpoint > text')) {
+          const r = t.getBoundingClientRect();
+          if (r.width > 0)
+            out.push({ l: r.left, r: r.right, t: r.top, b: r.bottom, text: t.textContent ?? '' });
+        }
+      }
+      return out;
+    };
+    const tick = (): void => {
+      if (!w.__watch) return;
+      const iteration = document.querySelector('[data-testid="readout-iteration"]')?.textContent ?? '';
+      w.__iterations.add(iteration);
+      const all = [...boxes('timesteps'), ...boxes('target'), ...boxes('start')];
+      for (let a = 0; a < all.length; a++)
+        for (let b = a + 1; b < all.length; b++) {
+          const p = all[a]!;
+          const q = all[b]!;
+          if (Math.min(p.r, q.r) - Math.max(p.l, q.l) > 0.5 && Math.min(p.b, q.b) - Math.max(p.t, q.t) > 0.5)
+            w.__overlaps.push(`iteration ${iteration}: ${p.text}/${q.text}`);
+        }
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  // Six iterates drawn at 2 it/s (about 3 s), each watched at every frame it was on screen.
+  await expect
+    .poll(() => page.evaluate(() => (window as unknown as { __iterations: Set<string> }).__iterations.size), {
+      timeout: 30_000,
+    })
+    .toBeGreaterThanOrEqual(7);
+  const overlaps = await page.evaluate(() => {
+    const w = window as unknown as { __overlaps: string[]; __watch: boolean };
+    w.__watch = false;
+    return [...new Set(w.__overlaps)];
+  });
+  expect(overlaps).toEqual([]);
+});

@@ -1,6 +1,6 @@
 // The chart's label spacing (src/ui/labelSpacing.ts, used by views/lessonTraces.ts timestepTrace): a
 // timestep number whose box would overlap an already kept one is left out, at the exact pixel
-// thresholds of the box estimate (0.6 em per character, 1 em high, 2 px gap); the data-to-pixel map is
+// thresholds of the box estimate (0.6 em per character, 1.2 em high, 2 px gap); the data-to-pixel map is
 // the chart's linear one; the targets' labels are obstacles placed beside their rings as Plotly
 // places them; equal scales widen a range as Plotly does; and on an arc that moves, then
 // stands still from step 10 to 30, the numbers 12 … 30 go while 0 … 10 stay (and between Plotly
@@ -25,7 +25,7 @@ describe('spacedLabels', () => {
     ).toEqual([0]);
   });
 
-  it('drops at the box’s exact edges: two characters are 12 px wide and 10 px high, plus the 2 px gap', () => {
+  it('drops at the box’s exact edges: two characters are 12 px wide and 12 px high (the line box, 1.2 em), plus the 2 px gap', () => {
     expect(LABEL_GAP_PX).toBe(2);
     // Side by side at the same height: overlapping while the distance is below 12 + 2 = 14 px.
     const side = (px: number): number[] =>
@@ -39,11 +39,11 @@ describe('spacedLabels', () => {
     // than 18 + 2 = 20 px away.
     expect(spacedLabels([1, 1 - 0.199], [5, 5], ['100', '2'], MAP, FONT_PX)).toEqual([0]);
     expect(spacedLabels([1, 1 - 0.201], [5, 5], ['100', '2'], MAP, FONT_PX)).toEqual([0, 1]);
-    // One above the other: overlapping while |dy| is below 10 + 2 = 12 px.
+    // One above the other: overlapping while |dy| is below 12 + 2 = 14 px.
     const above = (px: number): number[] =>
       spacedLabels([1, 1], [5, 5 + px / 100], ['10', '20'], MAP, FONT_PX);
-    expect(above(11.9)).toEqual([0]);
-    expect(above(12.1)).toEqual([0, 1]);
+    expect(above(13.9)).toEqual([0]);
+    expect(above(14.1)).toEqual([0, 1]);
   });
 
   it('decides in the given order (a dropped label blocks nothing)', () => {
@@ -71,23 +71,23 @@ describe('obstacles: the targets’ labels', () => {
   it('places a marker’s label off it by r / 0.8 + 1 px on the side its position names', () => {
     // A 20 px ring at px (100, 500): off = 10 / 0.8 + 1 = 13.5 px; 'k = 9' is 5 · 0.6 · 10 = 30 px wide.
     const box = (pos: string) => markerLabelBoxes([1], [5], ['k = 9'], [pos], MAP, FONT_PX, 20)[0];
-    expect(box('top right')).toEqual({ l: 113.5, r: 143.5, t: 476.5, b: 486.5 });
-    expect(box('bottom left')).toEqual({ l: 56.5, r: 86.5, t: 513.5, b: 523.5 });
-    expect(box('bottom center')).toEqual({ l: 85, r: 115, t: 513.5, b: 523.5 });
+    expect(box('top right')).toEqual({ l: 113.5, r: 143.5, t: 474.5, b: 486.5 });
+    expect(box('bottom left')).toEqual({ l: 56.5, r: 86.5, t: 513.5, b: 525.5 });
+    expect(box('bottom center')).toEqual({ l: 85, r: 115, t: 513.5, b: 525.5 });
     expect(markerLabelBoxes([NaN], [5], ['k = 9'], ['top right'], MAP, FONT_PX, 20)).toEqual([]);
   });
 
   it('drops a number whose box would overlap an obstacle, by the same 2 px gap', () => {
-    // A number at px (100, 500) takes [88, 100] x [490, 500]; an obstacle just right of it:
+    // A number at px (100, 500) takes [88, 100] x [488, 500]; an obstacle just right of it:
     const at = (l: number): number[] =>
       spacedLabels([1], [5], ['10'], MAP, FONT_PX, [{ l, r: l + 30, t: 480, b: 520 }]);
     expect(at(101.9)).toEqual([]);
     expect(at(102.1)).toEqual([0]);
-    // Above it: its top is 490, so an obstacle ending at 488.1 px is too close, at 487.9 it is clear.
+    // Above it: its top is 488, so an obstacle ending at 486.1 px is too close, at 485.9 it is clear.
     const above = (b: number): number[] =>
       spacedLabels([1], [5], ['10'], MAP, FONT_PX, [{ l: 80, r: 120, t: b - 10, b }]);
-    expect(above(488.1)).toEqual([]);
-    expect(above(487.9)).toEqual([0]);
+    expect(above(486.1)).toEqual([]);
+    expect(above(485.9)).toEqual([0]);
   });
 });
 

@@ -38,6 +38,7 @@ import {
   MAX_ARC_POINTS,
   MAX_FORCE_ARROWS,
   MIN_VIEW_EXTENT,
+  RESPACE_LABELS_MAX_RATE,
   VIEW_MIN_ASPECT,
   SYNC_INTERVAL_MS,
   VIEW_GROW_INTERVAL_MS,
@@ -237,9 +238,13 @@ export class MainChart {
     const Plotly = plotlyNow();
     if (!Plotly) return null;
     const { data, layout } = this.figure(now);
+    const dragging = this.store.draggingKeyframe !== null;
+    // At a teaching pace each iterate's numbers are spaced for it (settings.ts RESPACE_LABELS_MAX_RATE).
+    const speed = this.store.speed;
+    const respaced =
+      !dragging && speed !== 'max' && speed <= RESPACE_LABELS_MAX_RATE && this.respaceTimesteps(data);
     let layoutJson = JSON.stringify(layout);
     let plan = planFigureUpdate(this.drawnData, data, layoutJson !== this.drawnLayout);
-    const dragging = this.store.draggingKeyframe !== null;
     const syncDue =
       this.movedInPlace &&
       !dragging &&
@@ -265,7 +270,7 @@ export class MainChart {
     // The SVG and the graph div's data are ahead of Plotly's own state: a react takes every array afresh.
     if (this.movedInPlace) plan = { kind: 'react' };
     // A Plotly call: the timestep numbers are spaced afresh (moves in place keep the ones Plotly drew).
-    if (this.respaceTimesteps(data) && plan.kind === 'restyle')
+    if (!respaced && this.respaceTimesteps(data) && plan.kind === 'restyle')
       plan = planFigureUpdate(this.drawnData, data, false);
     const react = plan.kind === 'react' || plan.kind === 'none';
     if (react) {
