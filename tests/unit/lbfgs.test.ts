@@ -361,95 +361,83 @@ describe('dotAt (the two-loop recursion dot product, four partial sums)', () => 
   });
 });
 
+/**
+ * n in 1..9 and up to 14 curvature pairs s, y = (I + diag(d)) s (so y^T s > 0, as the Wolfe conditions
+ * guarantee), each with a gradient g to multiply; pairs with |s| <= 1e-2 are dropped.
+ */
+const curvaturePairs = fc
+  .integer({ min: 1, max: 9 })
+  .chain((n) => {
+    const vector = (min: number, max: number) =>
+      fc.array(fc.double({ min, max, noNaN: true }), { minLength: n, maxLength: n });
+    return fc.record({
+      n: fc.constant(n),
+      raw: fc.array(fc.record({ s: vector(-3, 3), d: vector(0, 4), g: vector(-2, 2) }), {
+        minLength: 1,
+        maxLength: 14,
+      }),
+    });
+  })
+  .map(({ n, raw }) => ({
+    n,
+    pairs: raw
+      .map(({ s, d, g }) => ({ s, y: s.map((v, i) => v * (1 + d[i]!)), g }))
+      .filter(({ s }) => Math.hypot(...s) > 1e-2),
+  }));
+
 describe('the compact product (memory 8, Byrd-Nocedal-Schnabel) against the BFGS matrix and the two-loop recursion', () => {
   test('equal up to round-off for random pairs, with the memory wrapping around and out = q', () => {
     fc.assert(
-      fc.property(
-        fc.integer({ min: 1, max: 9 }).chain((n) =>
-          fc.record({
-            n: fc.constant(n),
-            raw: fc.array(
-              fc.record({
-                s: fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: n, maxLength: n }),
-                d: fc.array(fc.double({ min: 0, max: 4, noNaN: true }), { minLength: n, maxLength: n }),
-              }),
-              { minLength: 1, maxLength: 14 },
-            ),
-            g: fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { minLength: n, maxLength: n }),
-          }),
-        ),
-        ({ n, raw, g }) => {
-          // y = (I + diag(d)) s: y^T s > 0, as the Wolfe conditions guarantee.
-          const pairs = raw
-            .map(({ s, d }) => ({ s, y: s.map((v, i) => v * (1 + d[i]!)) }))
-            .filter(({ s }) => Math.hypot(...s) > 1e-2);
-          fc.pre(pairs.length > 0);
-          const memory = new LbfgsMemory(n, 8);
-          expect(memory.compact).toBe(true);
-          const zero = new Float64Array(n);
-          for (const p of pairs) memory.push(zero, Float64Array.from(p.s), zero, Float64Array.from(p.y));
-          const kept = pairs.slice(-8);
-          expect(memory.count).toBe(kept.length);
-          const h = bfgsMatrix(n, kept);
-          const compact = memory.apply(new Float64Array(n), Float64Array.from(g));
-          const twoLoop = memory.applyTwoLoop(new Float64Array(n), Float64Array.from(g));
-          const scale = Math.max(1, ...h.map(Math.abs)) * Math.max(1, ...g.map(Math.abs));
-          for (let i = 0; i < n; i++) {
-            let hg = 0;
-            for (let j = 0; j < n; j++) hg += h[i * n + j]! * g[j]!;
-            expect(Math.abs(compact[i]! - hg)).toBeLessThanOrEqual(1e-9 * scale);
-            expect(Math.abs(compact[i]! - twoLoop[i]!)).toBeLessThanOrEqual(1e-9 * scale);
-          }
-          const inPlace = Float64Array.from(g);
-          memory.apply(inPlace, inPlace);
-          for (let i = 0; i < n; i++) expect(inPlace[i]).toBe(compact[i]);
-        },
-      ),
+      fc.property(curvaturePairs, ({ n, pairs }) => {
+        fc.pre(pairs.length > 0);
+        const g = pairs[0]!.g;
+        const memory = new LbfgsMemory(n, 8);
+        expect(memory.compact).toBe(true);
+        const zero = new Float64Array(n);
+        for (const p of pairs) memory.push(zero, Float64Array.from(p.s), zero, Float64Array.from(p.y));
+        const kept = pairs.slice(-8);
+        expect(memory.count).toBe(kept.length);
+        const h = bfgsMatrix(n, kept);
+        const compact = memory.apply(new Float64Array(n), Float64Array.from(g));
+        const twoLoop = memory.applyTwoLoop(new Float64Array(n), Float64Array.from(g));
+        const scale = Math.max(1, ...h.map(Math.abs)) * Math.max(1, ...g.map(Math.abs));
+        for (let i = 0; i < n; i++) {
+          let hg = 0;
+          for (let j = 0; j < n; j++) hg += h[i * n + j]! * g[j]!;
+          expect(Math.abs(compact[i]! - hg)).toBeLessThanOrEqual(1e-9 * scale);
+          expect(Math.abs(compact[i]! - twoLoop[i]!)).toBeLessThanOrEqual(1e-9 * scale);
+        }
+        const inPlace = Float64Array.from(g);
+        memory.apply(inPlace, inPlace);
+        for (let i = 0; i < n; i++) expect(inPlace[i]).toBe(compact[i]);
+      }),
       { numRuns: 300 },
     );
   });
 
   test('a product after every push (the new column summed in its passes) equals pushes then one product, bit for bit', () => {
     fc.assert(
-      fc.property(
-        fc.integer({ min: 1, max: 9 }).chain((n) =>
-          fc.record({
-            n: fc.constant(n),
-            raw: fc.array(
-              fc.record({
-                s: fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: n, maxLength: n }),
-                d: fc.array(fc.double({ min: 0, max: 4, noNaN: true }), { minLength: n, maxLength: n }),
-                g: fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { minLength: n, maxLength: n }),
-              }),
-              { minLength: 1, maxLength: 14 },
-            ),
-          }),
-        ),
-        ({ n, raw }) => {
-          const pairs = raw
-            .map(({ s, d, g }) => ({ s, y: s.map((v, i) => v * (1 + d[i]!)), g }))
-            .filter(({ s }) => Math.hypot(...s) > 1e-2);
-          fc.pre(pairs.length > 0);
-          const zero = new Float64Array(n);
-          const interleaved = new LbfgsMemory(n, 8);
-          const batched = new LbfgsMemory(n, 8);
-          const out = new Float64Array(n);
-          for (const p of pairs) {
-            interleaved.push(zero, Float64Array.from(p.s), zero, Float64Array.from(p.y));
-            batched.push(zero, Float64Array.from(p.s), zero, Float64Array.from(p.y));
-            interleaved.apply(out, Float64Array.from(p.g));
-            // Against the two-loop recursion at every step (a wrong column would show at once).
-            const twoLoop = interleaved.applyTwoLoop(new Float64Array(n), Float64Array.from(p.g));
-            const scale = Math.max(1, ...out.map(Math.abs), ...twoLoop.map(Math.abs));
-            for (let i = 0; i < n; i++)
-              expect(Math.abs(out[i]! - twoLoop[i]!)).toBeLessThanOrEqual(1e-8 * scale);
-          }
-          const g = Float64Array.from(pairs[pairs.length - 1]!.g);
-          const a = interleaved.apply(new Float64Array(n), g);
-          const b = batched.apply(new Float64Array(n), g);
-          expect(Array.from(a)).toEqual(Array.from(b));
-        },
-      ),
+      fc.property(curvaturePairs, ({ n, pairs }) => {
+        fc.pre(pairs.length > 0);
+        const zero = new Float64Array(n);
+        const interleaved = new LbfgsMemory(n, 8);
+        const batched = new LbfgsMemory(n, 8);
+        const out = new Float64Array(n);
+        for (const p of pairs) {
+          interleaved.push(zero, Float64Array.from(p.s), zero, Float64Array.from(p.y));
+          batched.push(zero, Float64Array.from(p.s), zero, Float64Array.from(p.y));
+          interleaved.apply(out, Float64Array.from(p.g));
+          // Against the two-loop recursion at every step (a wrong column would show at once).
+          const twoLoop = interleaved.applyTwoLoop(new Float64Array(n), Float64Array.from(p.g));
+          const scale = Math.max(1, ...out.map(Math.abs), ...twoLoop.map(Math.abs));
+          for (let i = 0; i < n; i++)
+            expect(Math.abs(out[i]! - twoLoop[i]!)).toBeLessThanOrEqual(1e-8 * scale);
+        }
+        const g = Float64Array.from(pairs[pairs.length - 1]!.g);
+        const a = interleaved.apply(new Float64Array(n), g);
+        const b = batched.apply(new Float64Array(n), g);
+        expect(Array.from(a)).toEqual(Array.from(b));
+      }),
       { numRuns: 200 },
     );
   });

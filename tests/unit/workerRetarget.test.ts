@@ -83,6 +83,25 @@ test('a change beyond the targets builds a new Problem; a cold configure starts 
   expect(first.trajectory.length).toBe(4 * 11);
 });
 
+/** The lecture with its target moved right by dx and a step so small that no run converges here. */
+const slow = (dx: number): Scenario => {
+  const s = lectureScenario();
+  s.keyframes[0]!.position = [s.keyframes[0]!.position[0] + dx, s.keyframes[0]!.position[1]];
+  s.optimizer = { ...s.optimizer, stepSize: 1e-7, maxIterations: 1_000_000 };
+  return s;
+};
+
+/** A run of s playing at full speed, as a drag move sends it (warm 'previous') or a first run (null). */
+const play = (runId: number, s: Scenario, warm: 'previous' | null): ToWorker => ({
+  type: 'configure',
+  runId,
+  scenario: s,
+  warmStart: warm,
+  playing: true,
+  speed: 'max',
+  sensitivities: null,
+});
+
 test("a drag's runs skip the checks and the stability estimate while young, keep the curvature, and the last run checks again", () => {
   const time = new FakeTime(0.01); // every clock read takes 10 µs: the work takes time
   const frames: Frame[] = [];
@@ -98,22 +117,6 @@ test("a drag's runs skip the checks and the stability estimate while young, keep
   // The cross-checks are the other two gradient methods, asked for by name.
   const evaluate = vi.spyOn(Problem.prototype, 'valueAndGradient');
   const checks = (): number => evaluate.mock.calls.filter((c) => c[2] !== undefined).length;
-  // The lecture with a step so small that no run converges here, at full speed.
-  const slow = (dx: number): Scenario => {
-    const s = lectureScenario();
-    s.keyframes[0]!.position = [s.keyframes[0]!.position[0] + dx, s.keyframes[0]!.position[1]];
-    s.optimizer = { ...s.optimizer, stepSize: 1e-7, maxIterations: 1_000_000 };
-    return s;
-  };
-  const play = (runId: number, s: Scenario, warm: 'previous' | null): ToWorker => ({
-    type: 'configure',
-    runId,
-    scenario: s,
-    warmStart: warm,
-    playing: true,
-    speed: 'max',
-    sensitivities: null,
-  });
   solver.handle(play(1, slow(0), null));
   time.advance(1000);
   const limitsBefore = limit.mock.calls.length;
@@ -155,21 +158,6 @@ test("after a drag move's first progress frame the run waits dragWaitMs for the 
   vi.spyOn(Optimizer.prototype, 'step').mockImplementation(function (this: Optimizer) {
     steps.push(time.t);
     return step.call(this);
-  });
-  const slow = (dx: number): Scenario => {
-    const s = lectureScenario();
-    s.keyframes[0]!.position = [s.keyframes[0]!.position[0] + dx, s.keyframes[0]!.position[1]];
-    s.optimizer = { ...s.optimizer, stepSize: 1e-7, maxIterations: 1_000_000 };
-    return s;
-  };
-  const play = (runId: number, s: Scenario, warm: 'previous' | null): ToWorker => ({
-    type: 'configure',
-    runId,
-    scenario: s,
-    warmStart: warm,
-    playing: true,
-    speed: 'max',
-    sensitivities: null,
   });
   const wait = SOLVER_SETTINGS.dragWaitMs;
   const stepsIn = (from: number, to: number): number => steps.filter((t) => t > from && t < to).length;
