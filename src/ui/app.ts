@@ -818,6 +818,7 @@ export class App {
       if (s.presenting) this.fitTableToScreen();
     }
     if (panelsDue && (d.readout || d.transport)) this.readout.draw();
+    else if (d.readout || d.transport) this.readout.drawStatus(); // never a superseded run's stop
     if (panelsDue && d.fields) {
       this.panel.draw();
       if (this.stepNote.textContent !== s.stepNote) this.stepNote.textContent = s.stepNote;

@@ -194,11 +194,15 @@ test('a storm of pointer moves in one task is handed on once, with the newest po
       ),
     )
     .toBe(1);
-  const field = Number(await page.getByTestId('field-target-x').inputValue());
-  await page.mouse.up();
   // The one move handed on is the last: 60 px right of the lecture's x = 16 m. Within 3 px (the handle's centre and the rounding to a tenth of a pixel's metres); the first
-  // move of the storm would be 0.03 px from the start.
-  expect(Math.abs(field - (16 + 60 * mPerPx))).toBeLessThan(3 * mPerPx);
+  // move of the storm would be 0.03 px from the start. The fields follow a drag within
+  // PANEL_DRAG_INTERVAL_MS (100 ms), so the field is polled while the button is still down.
+  await expect
+    .poll(async () =>
+      Math.abs(Number(await page.getByTestId('field-target-x').inputValue()) - (16 + 60 * mPerPx)),
+    )
+    .toBeLessThan(3 * mPerPx);
+  await page.mouse.up();
   expect(errors).toEqual([]);
 });
 

@@ -89,6 +89,38 @@ export class Readout {
     this.el.gradientCheck = check;
   }
 
+  /**
+   * The status line alone: whether the run is running, paused, following a dragged target or stopped,
+   * and why. Drawn at every frame also while a drag redraws the other numbers less often (app.ts,
+   * PANEL_DRAG_INTERVAL_MS): it must never claim the stop of a run that a drag move has superseded.
+   */
+  drawStatus(): void {
+    const { el, store } = this;
+    const f = store.shownFrame;
+    if (!f) return;
+    const set = setText;
+    let status: string;
+    // A superseded run's stop (converged for the target before the last move) is not the current run's.
+    const stop = store.frameSuperseded ? null : f.stop;
+    if (store.workerStatus?.kind === 'stopped') status = 'Solver stopped (see the message at the top)';
+    // Presentation mode: the short label on the wall; the full reason in the tooltip (and on the full page).
+    else if (stop && store.presenting) status = STOP_LABEL[stop];
+    else if (stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[stop];
+    // Never claim work that is not happening: paused, a drag moves the target and the arc waits.
+    else if (!store.playing && (store.draggingKeyframe !== null || store.awaitingStep))
+      status = 'Paused: press Step or Play';
+    else if (store.draggingKeyframe !== null) status = 'Following the target (solving at full speed)';
+    else status = store.playing ? 'Running' : 'Paused';
+    if (store.recall) status = store.historyNote();
+    set(el.stop, status);
+    setAttr(el.stop, 'title', stop && f.stopDetail ? `Stopped: ${f.stopDetail}` : '');
+    setAttr(
+      el.stop,
+      'data-stop',
+      store.recall ? 'history' : (stop ?? (store.playing ? 'running' : 'paused')),
+    );
+  }
+
   draw(): void {
     const { el, store } = this;
     const f = store.shownFrame;
@@ -129,26 +161,7 @@ export class Readout {
       if (shown) set(el.bounces, bounceSummary(f.contacts));
     }
 
-    let status: string;
-    // A superseded run's stop (converged for the target before the last move) is not the current run's.
-    const stop = store.frameSuperseded ? null : f.stop;
-    if (store.workerStatus?.kind === 'stopped') status = 'Solver stopped (see the message at the top)';
-    // Presentation mode: the short label on the wall; the full reason in the tooltip (and on the full page).
-    else if (stop && store.presenting) status = STOP_LABEL[stop];
-    else if (stop) status = f.stopDetail ? `Stopped: ${f.stopDetail}` : STOP_LABEL[stop];
-    // Never claim work that is not happening: paused, a drag moves the target and the arc waits.
-    else if (!store.playing && (store.draggingKeyframe !== null || store.awaitingStep))
-      status = 'Paused: press Step or Play';
-    else if (store.draggingKeyframe !== null) status = 'Following the target (solving at full speed)';
-    else status = store.playing ? 'Running' : 'Paused';
-    if (store.recall) status = store.historyNote();
-    set(el.stop, status);
-    setAttr(el.stop, 'title', stop && f.stopDetail ? `Stopped: ${f.stopDetail}` : '');
-    setAttr(
-      el.stop,
-      'data-stop',
-      store.recall ? 'history' : (stop ?? (store.playing ? 'running' : 'paused')),
-    );
+    this.drawStatus();
 
     this.drawGradient();
     const parts: string[] = [OPTIMIZER_NAMES[store.scenario.optimizer.method]];
