@@ -142,12 +142,13 @@ test('choosing another system opens its first preset, its fields and control mod
   await menu.selectOption(other);
   await expect.poll(async () => (await scenarioOf(page)).system).toBe(other);
   await expect(menu).toHaveValue(other);
-  // Its preset menu holds only its presets, with the first chosen.
+  // Its preset menu holds only its presets, with the first chosen (the menu is rebuilt at the next
+  // animation frame after the store took the new system: polled, not read at once).
+  await expect
+    .poll(() => page.getByTestId('preset').locator('option').allTextContents())
+    .not.toContain('Lecture example');
   const first = await page.getByTestId('preset').inputValue();
   expect(first).not.toBe('');
-  expect(await page.getByTestId('preset').locator('option').allTextContents()).not.toContain(
-    'Lecture example',
-  );
   // Its fields come from its own table (not the point mass's four).
   const fields = await physicsFieldIds(page);
   const params = Object.keys((await scenarioOf(page)).params);
