@@ -804,8 +804,6 @@ export class App {
     // The panels around the chart: every frame, but while a target is dragged at most every
     // PANEL_DRAG_INTERVAL_MS (settings.ts says why); what they skip stays dirty for the next time.
     const panelsDue = s.draggingKeyframe === null || now - this.lastPanelDraw >= PANEL_DRAG_INTERVAL_MS;
-    // The readout's status line follows the transport (running, stopped): it waits with the panels.
-    if (!panelsDue && d.transport) d.readout = true;
     const panelsDirty = d.table || d.readout || d.fields || d.keyframes || d.history || frames.length > 0;
     if (panelsDue && s.draggingKeyframe !== null && panelsDirty) this.lastPanelDraw = now;
     if (!panelsDue) {

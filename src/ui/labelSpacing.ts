@@ -116,7 +116,7 @@ export function spacedLabels(
 
 /**
  * The axis mapping a figure about to be drawn will have: its view's ranges on the plot area's size
- * (Plotly's drawn one, else the estimate `fallback` before the first draw). With equal scales on both
+ * (the caller's: Plotly's drawn one, or an estimate before the first draw). With equal scales on both
  * axes ("true proportions", Plotly's scaleanchor with constrain 'range') Plotly widens one range so
  * both axes have the larger of the two metres per pixel: the ranges here are widened the same way
  * about their centres.

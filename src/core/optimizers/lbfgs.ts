@@ -382,9 +382,9 @@ function dots8(m: Float64Array, q: Float64Array, qo: number, n: number, out: Flo
 /**
  * dots8 of m with two vectors at once, in one pass over m: outA[k] = m_k . a[ao ..], outB[k] = m_k . b.
  * The product after a new pair needs both S^T y_new (R's new column, deferred from push) and S^T q:
- * reading the 8 x n buffer once instead of twice is what counts at 64,000 controls, where the pass is
- * bound by memory, not by the multiply-adds. Each sum runs over j in order, as in dots8: the same
- * numbers bit for bit.
+ * one pass loads each of the 8 x n entries once for two multiply-adds, where two passes load it twice
+ * (push's cost went from 1.0 to 0.3 ms at 64,000 controls, the product's up by 0.35 ms). Each sum runs
+ * over j in order, as in dots8: the same numbers bit for bit.
  */
 function dots8Twice(
   m: Float64Array,
@@ -505,8 +505,9 @@ function combine8(m: Float64Array, c: Float64Array, n: number, out: Float64Array
  * against 2.5-3.5 ms, the largest part of a drag move's L-BFGS iteration. R and Y^T Y are kept up to
  * date with each new pair: its column (S^T y_new, Y^T y_new) needs one more pass over the pairs, which
  * push leaves to the next product, where it shares the pass of the product's own dot products
- * (dots8Twice; a second push first completes the column on its own). Other memories use the two-loop recursion (alg. 7.4), which is
- * also the reference the compact product is tested against. Allocation-free after construction.
+ * (dots8Twice; a second push first completes the column on its own). Other memories use the two-loop
+ * recursion (alg. 7.4), which is also the reference the compact product is tested against.
+ * Allocation-free after construction.
  */
 export class LbfgsMemory {
   readonly capacity: number;
@@ -610,7 +611,7 @@ export class LbfgsMemory {
     this.yy[slot] = yy;
     if (this.count < this.capacity) this.count++;
     else this.first = (this.first + 1) % this.capacity;
-    // The new column of R and Y^T Y comes with the next product (completePendingColumn).
+    // The new column of R and Y^T Y comes with the next product (writePendingColumn).
     if (this.compact) {
       this.pendingSlot = slot;
       this.pendingYs = ys;
