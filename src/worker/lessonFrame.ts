@@ -9,7 +9,9 @@
  * at most about 1/costFactor of the worker's time (the frame then leaves the fields out and the UI
  * keeps the last ones, which name their iteration); and the predicted arc goes with playing frames
  * only while it costs under `predictionBudgetMs` (a dashed arc fresh one frame in fifty would blink).
- * Paused or stepping, every frame carries fresh numbers and the prediction.
+ * Paused or stepping, every frame carries fresh numbers and the prediction, and so does a stopped
+ * run's frame, its last: paced out, it left the lesson and the predicted arc at an older iterate for
+ * good (a drag's last run converging in its first slice, just after the run before had sent numbers).
  */
 import {
   ArcPrediction,
@@ -78,7 +80,9 @@ export class LessonFrames {
       this.lessonCostMs = 0;
       this.predictionCostMs = 0;
     }
-    if (playing && t - this.lastTime < LESSON_SETTINGS.costFactor * this.lessonCostMs) return {};
+    // Paced only while the run goes on (the header: a stopped run's frame is its last).
+    const live = playing && o.stopReason === null;
+    if (live && t - this.lastTime < LESSON_SETTINGS.costFactor * this.lessonCostMs) return {};
     this.lastTime = t;
     const settings = problem.scenario.optimizer;
     const hasPrevious = o.iteration > 0;
@@ -100,7 +104,7 @@ export class LessonFrames {
     const t1 = this.now();
     this.lessonCostMs = t1 - t0;
     let predicted: PredictedArc | null = null;
-    const affordable = !playing || this.predictionCostMs <= LESSON_SETTINGS.predictionBudgetMs;
+    const affordable = !live || this.predictionCostMs <= LESSON_SETTINGS.predictionBudgetMs;
     if (req.predicted && hasPrevious && affordable) {
       if (this.predictionProblem !== problem) {
         this.prediction = new ArcPrediction(problem);

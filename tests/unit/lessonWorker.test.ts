@@ -3,10 +3,11 @@
 // lesson numbers, the predicted arc of the last step (equal to the frame's own trajectory on the
 // lecture, off it with drag) and the first iterations' arcs, every buffer in the transfer list.
 import { describe, expect, test } from 'vitest';
-import { lectureScenario, presetById } from '../../src/core/index.ts';
+import { Problem, createOptimizer, lectureScenario, presetById } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
 import type { Frame, FromWorker, PortLike, ToWorker } from '../../src/worker/protocol.ts';
 import { frameTransferables } from '../../src/worker/protocol.ts';
+import { LessonFrames } from '../../src/worker/lessonFrame.ts';
 import { createSolver } from '../../src/worker/solver.ts';
 
 /** A port that records messages and acknowledges every frame at once. */
@@ -157,5 +158,27 @@ describe('lesson frames', () => {
     // Steps 0, 6, ..., 9996, then N = 9999 itself: x_N = N * 1 (u = (1, 40), dt = 1).
     expect(a.positions[a.positions.length - 2]).toBeCloseTo(9999, 9);
     expect(a.positions[2]).toBeCloseTo(6, 12);
+  });
+});
+
+describe('lesson pacing', () => {
+  test("while playing the numbers are paced, but a stopped run's frame (its last) always carries them", () => {
+    const p = new Problem(lectureScenario());
+    const o = createOptimizer(p, p.initialControls(), lectureScenario().optimizer);
+    // Every clock read takes 1 ms: the lesson's measured cost is about 1 ms, so it waits 20 ms.
+    let clock = 0;
+    const lesson = new LessonFrames(() => (clock += 1));
+    lesson.request = { focusStep: null, predicted: true };
+    o.step();
+    const t = 1000;
+    const first = lesson.extras(p, o, null, true, t);
+    expect(first.lesson!.iteration).toBe(1);
+    expect(first.predicted!.fromIteration).toBe(0);
+    o.step();
+    expect(lesson.extras(p, o, null, true, t + 1)).toEqual({}); // paced: the UI keeps iteration 1's
+    while (o.stopReason === null) o.step();
+    const last = lesson.extras(p, o, null, true, t + 2);
+    expect(last.lesson!.iteration).toBe(o.iteration);
+    expect(last.predicted!.fromIteration).toBe(o.iteration - 1);
   });
 });
