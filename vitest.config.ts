@@ -6,5 +6,7 @@ export default defineConfig({
     include: ['tests/unit/**/*.test.ts'],
     environment: 'node',
     testTimeout: 30000,
+    // Every system's kernels loaded before a test runs (System.load).
+    setupFiles: ['tests/unit/setup.ts'],
   },
 });

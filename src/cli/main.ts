@@ -3,6 +3,7 @@
  * process's streams and file system and sets the exit code. All logic lives in run.ts.
  */
 import { readFileSync, statSync } from 'node:fs';
+import { loadSystems } from '../core/systems/index.ts';
 import { run } from './run.ts';
 
 // A reader that closes the pipe early (`| head`) is not an error of ours: stop quietly.
@@ -10,6 +11,9 @@ process.stdout.on('error', (err: NodeJS.ErrnoException) => {
   if (err.code === 'EPIPE') process.exit(0);
   throw err;
 });
+
+// Systems whose kernels are a chunk of their own (the smoke's) load before the first problem.
+await loadSystems();
 
 process.exitCode = run(process.argv.slice(2), {
   stdout: (text) => void process.stdout.write(text),

@@ -14,16 +14,25 @@
  * A keyframe addresses one body of the model (`body`, default the model's defaultBody): p and v are
  * the state components bodies[b].x, .y and .vx, .vy, read through `stateIndex` (4 per keyframe), so
  * the objective works for any state layout (the point mass: indices 0, 1, 2, 3).
+ *
+ * A model may bring its own keyframe terms instead (Model.keyframeTerms, src/core/system.ts: the
+ * smoke compares a keyframe's density image with a target image). Every keyframe method then hands
+ * keyframe k to those terms (`custom`), and the body-position arrays are left unused; the effort term,
+ * the grouping by step and the residual layout stay as here. Models without them take exactly the
+ * code paths they took before (the branch is one null test per keyframe), so their numbers are
+ * bit for bit the same.
  */
 import type { ControlLayout } from './controls.ts';
 import type { Keyframe } from './scenario.ts';
-import type { BodyLayout } from './system.ts';
+import type { BodyLayout, KeyframeTerms } from './system.ts';
 
 /** What the objective needs of a model: the state size and where each body's position and velocity sit. */
 export interface ObjectiveShape {
   readonly nx: number;
   readonly bodies: readonly BodyLayout[];
   readonly defaultBody: number;
+  /** The model's own keyframe terms, when it has them (Model.keyframeTerms). */
+  keyframeTerms?(keyframes: readonly Keyframe[]): KeyframeTerms;
 }
 
 export class Objective {
@@ -57,6 +66,12 @@ export class Objective {
   readonly residualCount: number;
   /** Where keyframe k's residuals start in r. */
   readonly residualOffset: Int32Array;
+  /** The model's own keyframe terms, or null for body positions. */
+  readonly custom: KeyframeTerms | null;
+  /** dphi/dx of one keyframe step (custom terms only; scratch of dotStateGradient). */
+  private readonly customGradient: Float64Array;
+  /** Each keyframe's target shape (custom terms only: a changed shape is a new objective). */
+  private readonly shapeOf: readonly (string | undefined)[];
 
   constructor(keyframes: readonly Keyframe[], effort: number, layout: ControlLayout, shape: ObjectiveShape) {
     const n = layout.steps;
@@ -72,8 +87,20 @@ export class Objective {
     this.sqrtWeight = new Float64Array(count);
     this.residualOffset = new Int32Array(count);
     let offset = 0;
+    this.custom = shape.keyframeTerms?.(keyframes) ?? null;
+    this.customGradient = new Float64Array(this.custom === null ? 0 : shape.nx);
+    this.shapeOf = keyframes.map((k) => k.shape);
     keyframes.forEach((kf, k) => {
       this.stepOf[k] = kf.step;
+      if (this.custom !== null) {
+        this.weight[k] = kf.weight;
+        this.sqrtWeight[k] = Math.sqrt(kf.weight);
+        this.target[4 * k] = kf.position[0];
+        this.target[4 * k + 1] = kf.position[1];
+        this.residualOffset[k] = offset;
+        offset += this.custom.residualCount(k);
+        return;
+      }
       const b = kf.body ?? shape.defaultBody;
       const body = shape.bodies[b];
       if (body === undefined)
@@ -117,6 +144,7 @@ export class Objective {
    * else changes, and nothing is allocated (a drag moves a target every display frame).
    */
   retarget(keyframes: readonly Keyframe[]): void {
+    this.custom?.retarget(keyframes);
     keyframes.forEach((kf, k) => {
       this.target[4 * k] = kf.position[0];
       this.target[4 * k + 1] = kf.position[1];
@@ -135,6 +163,7 @@ export class Objective {
       if (kf.step !== this.stepOf[k] || kf.weight !== this.weight[k]) return false;
       if (kf.body !== undefined && kf.body !== this.bodyOf[k]) return false;
       if ((kf.velocity != null ? 1 : 0) !== this.hasVelocity[k]) return false;
+      if (this.custom !== null && kf.shape !== this.shapeOf[k]) return false;
     }
     return true;
   }
@@ -147,6 +176,7 @@ export class Objective {
   /** Keyframe k's weighted squared error at trajectory x (the term it adds to phi). */
   keyframeTerm(k: number, x: Float64Array): number {
     const o = this.nx * this.stepOf[k]!;
+    if (this.custom !== null) return this.custom.term(k, x, o);
     let sum = 0;
     const c = this.components(k);
     for (let r = 0; r < c; r++) {
@@ -159,6 +189,7 @@ export class Objective {
   /** Distance |p - p̂| of keyframe k's position from its target, in m. */
   positionError(k: number, x: Float64Array): number {
     const o = this.nx * this.stepOf[k]!;
+    if (this.custom !== null) return this.custom.error(k, x, o);
     const ix = this.stateIndex[4 * k]!,
       iy = this.stateIndex[4 * k + 1]!;
     return Math.hypot(x[o + ix]! - this.target[4 * k]!, x[o + iy]! - this.target[4 * k + 1]!);
@@ -214,6 +245,10 @@ export class Objective {
     const xi = this.nx * i;
     for (let q = this.stepStart[i]!; q < this.stepStart[i + 1]!; q++) {
       const k = this.byStep[q]!;
+      if (this.custom !== null) {
+        this.custom.addGradient(k, out, o, x, xi, 1);
+        continue;
+      }
       const w2 = 2 * this.weight[k]!;
       const c = this.components(k);
       for (let r = 0; r < c; r++) {
@@ -227,6 +262,10 @@ export class Objective {
   addResidualAdjoint(out: Float64Array, o: number, w: Float64Array, i: number): void {
     for (let q = this.stepStart[i]!; q < this.stepStart[i + 1]!; q++) {
       const k = this.byStep[q]!;
+      if (this.custom !== null) {
+        this.custom.addResidualAdjoint(k, out, o, w, this.residualOffset[k]!);
+        continue;
+      }
       const sw = this.sqrtWeight[k]!;
       const ro = this.residualOffset[k]!;
       const c = this.components(k);
@@ -238,6 +277,10 @@ export class Objective {
   residualTangent(out: Float64Array, dx: Float64Array, o: number, i: number): void {
     for (let q = this.stepStart[i]!; q < this.stepStart[i + 1]!; q++) {
       const k = this.byStep[q]!;
+      if (this.custom !== null) {
+        this.custom.residualTangent(k, out, this.residualOffset[k]!, dx, o);
+        continue;
+      }
       const sw = this.sqrtWeight[k]!;
       const ro = this.residualOffset[k]!;
       const c = this.components(k);
@@ -251,6 +294,18 @@ export class Objective {
    */
   dotStateGradient(grad: Float64Array, s: Float64Array, ncols: number, x: Float64Array, i: number): void {
     const nx = this.nx;
+    if (this.custom !== null) {
+      const g = this.customGradient;
+      g.fill(0);
+      this.addStateGradient(g, 0, x, i);
+      for (let j = 0; j < ncols; j++) {
+        const c = nx * j;
+        let sum = 0;
+        for (let r = 0; r < nx; r++) sum += g[r]! * s[c + r]!;
+        grad[j]! += sum;
+      }
+      return;
+    }
     for (let q = this.stepStart[i]!; q < this.stepStart[i + 1]!; q++) {
       const k = this.byStep[q]!;
       const w2 = 2 * this.weight[k]!;
@@ -276,6 +331,10 @@ export class Objective {
   residuals(out: Float64Array, x: Float64Array, u: Float64Array, layout: ControlLayout): Float64Array {
     for (let k = 0; k < this.count; k++) {
       const o = this.nx * this.stepOf[k]!;
+      if (this.custom !== null) {
+        this.custom.residuals(k, out, this.residualOffset[k]!, x, o);
+        continue;
+      }
       const sw = this.sqrtWeight[k]!;
       const ro = this.residualOffset[k]!;
       for (let r = 0; r < this.components(k); r++)

@@ -51,6 +51,9 @@ export function resolveGradientMethod(s: Scenario): ConcreteGradientMethod {
 export function validateProblem(s: Scenario): { field: string; message: string }[] {
   const errors = validateScenario(s);
   if (errors.length > 0) return errors;
+  const model = compileModel(s);
+  const sizeProblem = model.sizeProblem?.(s.steps, controlLayoutOf(s, model).nu) ?? null;
+  if (sizeProblem !== null) return [{ field: 'steps', message: sizeProblem }];
   const method = resolveGradientMethod(s);
   const cost = s.steps * controlCount(s);
   if ((method === 'forward' || method === 'fd') && cost > MAX_FORWARD_COST) {

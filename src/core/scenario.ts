@@ -13,10 +13,11 @@ import type { ParamValue, System, SystemId } from './system.ts';
 import { DEFAULT_SYSTEM_ID, systemById, systemIds } from './systems/index.ts';
 import { BOUNCE_PRESETS } from './systems/bouncePresets.ts';
 import { ROPE_PRESETS } from './systems/rope.ts';
+import { SMOKE_PRESETS } from './systems/smoke/presets.ts';
 import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
 /** Which components of the control vector u are free. */
-export type ControlMode = 'initial-velocity' | 'forces' | 'both' | 'hand';
+export type ControlMode = 'initial-velocity' | 'forces' | 'both' | 'hand' | 'wind';
 export const CONTROL_MODES: readonly ControlMode[] = ['initial-velocity', 'forces', 'both'];
 
 /** How the gradient is computed: forward sensitivities, the adjoint, central finite differences, or chosen. */
@@ -48,6 +49,11 @@ export interface Keyframe {
   body?: number;
   /** App state: a pinned keyframe holds while another is dragged. No effect on the maths. */
   pinned?: boolean;
+  /**
+   * A target shape of the system's (System.targetShapes: the smoke's density images, centred on
+   * `position`); absent: the system's default target.
+   */
+  shape?: string;
 }
 
 export interface OptimizerSettings {
@@ -206,6 +212,8 @@ export const PRESETS: readonly Preset[] = [
   ...BOUNCE_PRESETS,
   // The rope's presets (src/core/systems/rope.ts).
   ...ROPE_PRESETS,
+  // The smoke's (src/core/systems/smoke/presets.ts).
+  ...SMOKE_PRESETS,
 ];
 
 export function presetById(id: string): Preset | undefined {
@@ -489,10 +497,20 @@ export function validateScenario(s: unknown): ValidationError[] {
       if (!isRecord(k))
         return err(f, `must be an object {step, position, velocity, weight}, got ${describe(k)}`);
       for (const key of Object.keys(k)) {
-        if (!['step', 'position', 'velocity', 'weight', 'pinned', 'body'].includes(key))
+        if (!['step', 'position', 'velocity', 'weight', 'pinned', 'body', 'shape'].includes(key))
           err(
             `${f}.${key}`,
-            'is not a keyframe field (known: step, position, velocity, weight, pinned, body)',
+            'is not a keyframe field (known: step, position, velocity, weight, pinned, body, shape)',
+          );
+      }
+      if (k.shape !== undefined && system !== undefined) {
+        const shapes = system.targetShapes ?? [];
+        if (shapes.length === 0)
+          err(`${f}.shape`, `is not used by ${system.id} (its keyframes address bodies, not shapes)`);
+        else if (typeof k.shape !== 'string' || !shapes.some((t) => t.value === k.shape))
+          err(
+            `${f}.shape`,
+            `must be one of ${shapes.map((t) => t.value).join(', ')}, got ${describe(k.shape)}`,
           );
       }
       if (typeof k.step !== 'number' || !Number.isInteger(k.step) || k.step < 0 || k.step > n) {

@@ -27,7 +27,7 @@
  *   state in locals and one polymorphic call per stretch costs nothing measurable. The per-step kernels
  *   are the tests' oracles for the sweeps.
  */
-import type { ControlMode } from './scenario.ts';
+import type { ControlMode, Keyframe } from './scenario.ts';
 
 /** A system's registry key, as written in scenario files (`"system": "bounce"`). */
 export type SystemId = string;
@@ -239,6 +239,41 @@ export interface Model {
   stabilityNumber?(x: Float64Array, steps: number): number;
   /** Plain words for the stability number, e.g. 'c·|v−w|·dt'. */
   readonly stabilityLabel?: string;
+
+  /**
+   * Optional: the system's own keyframe terms, replacing the body-position terms of objective.ts (a
+   * grid system compares a keyframe's whole density image with a target image). Built once per
+   * objective from the scenario's keyframes; keyframes then need not address a body.
+   */
+  keyframeTerms?(keyframes: readonly Keyframe[]): KeyframeTerms;
+  /**
+   * Optional: why a run of `steps` steps with `nu` controls is refused (its memory above the system's
+   * stated bound), or null when it fits. Checked by validateProblem before any buffer is allocated.
+   */
+  sizeProblem?(steps: number, nu: number): string | null;
+}
+
+/**
+ * A system's keyframe terms (Model.keyframeTerms): keyframe k's term is |r_k|² with residuals r_k, a
+ * function of the state x_{s_k} alone (s_k its step). Allocation-free; x[xo ..] is that state.
+ */
+export interface KeyframeTerms {
+  /** Number of residuals of keyframe k. */
+  residualCount(k: number): number;
+  /** Keyframe k's term |r_k|² at the state x[xo ..]. */
+  term(k: number, x: Float64Array, xo: number): number;
+  /** A size of keyframe k's mismatch for the readout (the smoke: the RMS density difference). */
+  error(k: number, x: Float64Array, xo: number): number;
+  /** out[o ..] += scale ∂|r_k|²/∂x at x[xo ..]. */
+  addGradient(k: number, out: Float64Array, o: number, x: Float64Array, xo: number, scale: number): void;
+  /** out[ro ..] = r_k(x[xo ..]). */
+  residuals(k: number, out: Float64Array, ro: number, x: Float64Array, xo: number): void;
+  /** out[ro ..] = (∂r_k/∂x) dx[dxo ..]. */
+  residualTangent(k: number, out: Float64Array, ro: number, dx: Float64Array, dxo: number): void;
+  /** out[o ..] += (∂r_k/∂x)ᵀ w[wo ..]. */
+  addResidualAdjoint(k: number, out: Float64Array, o: number, w: Float64Array, wo: number): void;
+  /** Moves the targets to those of `keyframes` (same count, steps and weights); no allocation. */
+  retarget(keyframes: readonly Keyframe[]): void;
 }
 
 /** A physical system: the description the registry holds. */
@@ -254,4 +289,16 @@ export interface System {
   readonly controlModes: readonly ControlMode[];
   /** Compiles validated parameter values; throws only on values validation lets through by mistake. */
   compile(setup: ModelSetup): Model;
+  /**
+   * Optional: the target shapes a keyframe's `shape` may name (the smoke's density images), in menu
+   * order. A system without them refuses a keyframe with a shape.
+   */
+  readonly targetShapes?: readonly { readonly value: string; readonly label: string }[];
+  /**
+   * Optional: loads the system's kernels when they sit in a chunk of their own (the smoke's are too
+   * big for the page's script, which never runs a kernel). Until it resolves, `compile` gives a
+   * model with the sizes and layout only, whose kernels throw. The worker and the CLI await
+   * loadSystems() (src/core/systems/index.ts) before their first problem; a test setup does too.
+   */
+  load?(): Promise<void>;
 }

@@ -8,8 +8,11 @@
 /// <reference lib="webworker" />
 import type { ToWorker } from './protocol.ts';
 import { createSolver } from './solver.ts';
+import { loadSystems } from '../core/systems/index.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
 
 const solver = createSolver(self);
-self.onmessage = (event: MessageEvent<ToWorker>): void => solver.handle(event.data);
+// Systems whose kernels are a chunk of their own load first; messages wait for them in order.
+const ready = loadSystems();
+self.onmessage = (event: MessageEvent<ToWorker>): void => void ready.then(() => solver.handle(event.data));

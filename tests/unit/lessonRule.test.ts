@@ -35,6 +35,11 @@ describe('systemHasLesson', () => {
     }
     // Every registered system has a preset here, and only the lecture's has the numbers.
     expect([...seen.keys()].sort()).toEqual(SYSTEMS.map((x) => x.id).sort());
-    expect(Object.fromEntries(seen)).toEqual({ 'point-mass': true, bounce: false, rope: false });
+    expect(Object.fromEntries(seen)).toEqual({
+      'point-mass': true,
+      bounce: false,
+      rope: false,
+      smoke: false,
+    });
   });
 });

@@ -96,7 +96,7 @@ describe('version 2', () => {
   test('an export reads back to the same scenario, and so does a link', () => {
     for (const preset of PRESETS) {
       const s = preset.scenario();
-      expect(['point-mass', 'bounce', 'rope']).toContain(s.system);
+      expect(['point-mass', 'bounce', 'rope', 'smoke']).toContain(s.system);
       const text = scenarioJson(s);
       expect((JSON.parse(text) as { version: unknown }).version).toBe(2);
       expect(scenarioFromJson(text)).toEqual({ ok: true, scenario: s });
@@ -130,7 +130,7 @@ describe('version 2', () => {
       errors: [
         {
           field: 'system',
-          message: 'must be one of the known systems point-mass, bounce, rope, got "pendulum"',
+          message: 'must be one of the known systems point-mass, bounce, rope, smoke, got "pendulum"',
         },
       ],
     });

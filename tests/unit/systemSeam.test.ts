@@ -78,7 +78,7 @@ const relDiff = (a: Float64Array, b: Float64Array): number => {
 describe('the registry and the scenario format know the test system', () => {
   test('registered, listed, with its defaults filled in and its ranges checked', () => {
     expect(systemById(ID)).toBe(springBall3d);
-    expect(SYSTEMS.map((s) => s.id)).toEqual(['point-mass', 'bounce', 'rope', ID]);
+    expect(SYSTEMS.map((s) => s.id)).toEqual(['point-mass', 'bounce', 'rope', 'smoke', ID]);
     const s = scenario('initial-velocity');
     expect(s.system).toBe(ID);
     expect(s.params).toEqual({ gravity: 9.8, stiffness: 6, drag: 0.08 });
@@ -307,7 +307,7 @@ describe("the CLI's run functions", () => {
     const unknown = cli(['solve', '--system', 'pendulum']);
     expect(unknown.code).toBe(2);
     expect(unknown.stderr).toMatch(
-      /^error: --system \(system\) must be one of the known systems point-mass, bounce, rope, test-spring-ball-3d, got "pendulum"/,
+      /^error: --system \(system\) must be one of the known systems point-mass, bounce, rope, smoke, test-spring-ball-3d, got "pendulum"/,
     );
     expect(validateProblem(scenario('both'))).toEqual([]);
   });

@@ -8,9 +8,10 @@ import type { System, SystemId } from '../system.ts';
 import { pointMass } from './pointMass.ts';
 import { BOUNCE } from './bounce.ts';
 import { ROPE } from './rope.ts';
+import { SMOKE } from './smoke/smoke.ts';
 
 /** The systems shipped with the app, in the order of the system menu (the first is the default). */
-const BUILT_IN: readonly System[] = [pointMass, BOUNCE, ROPE];
+const BUILT_IN: readonly System[] = [pointMass, BOUNCE, ROPE, SMOKE];
 
 const registry: System[] = [...BUILT_IN];
 
@@ -42,6 +43,14 @@ export function registerSystem(system: System): () => void {
     const at = registry.indexOf(system);
     if (at >= 0 && !BUILT_IN.includes(system)) registry.splice(at, 1);
   };
+}
+
+/**
+ * Loads every registered system's kernels that sit in chunks of their own (System.load); resolves
+ * when all are there. The worker and the CLI await it before their first problem.
+ */
+export function loadSystems(): Promise<void> {
+  return Promise.all(registry.map((s) => s.load?.() ?? Promise.resolve())).then(() => undefined);
 }
 
 /** The ids, for messages ("known: point-mass, bounce"). */

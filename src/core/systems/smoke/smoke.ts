@@ -1,0 +1,266 @@
+/**
+ * The smoke: a 2-D incompressible fluid carrying a density (a puff of smoke) on an n × n grid over the
+ * unit square, steered by wind so that its density matches target images at keyframes (Treuille et
+ * al. 2003, McNamara et al. 2004; DiffTaichi's smoke example). The grid, its kernels and their
+ * derivatives are in grid.ts, the targets and the keyframe terms in targets.ts; docs/model.md,
+ * section "Smoke", has the model in words and formulas.
+ *
+ * State  x = [u ((n + 1) n faces), v (n (n + 1) faces), ρ (n² cells)] (grid.ts), nx = 2 n (n + 1) + n².
+ * Input  'forces': an acceleration (m/s² on a 1 m square) on every interior face, na = 2 n (n - 1)
+ *          (u faces then v faces, grid.faces' order);
+ *        'wind': the coefficients of a k × k lattice of smooth bumps per velocity component,
+ *          na = 2 k², each bump exp(-½ |p - c_b|² / σ²) with centres c_b = ((b_x + ½)/k, (b_y + ½)/k)
+ *          and σ = 0.6 / k, so a few controls can be compared with many;
+ *        'initial-velocity': none (na = 0); the controls are x_0's interior faces (DiffTaichi's task).
+ * The start: the puff, a disk of radius R (parameter) at the scenario's start position; the start
+ * velocity fills every interior face with that uniform (vx, vy).
+ *
+ * The tape: the adjoint needs each step's x_i and x_{i+1} (the trajectory the Problem keeps) and
+ * recomputes the rest of the step from them (forces, buoyancy, the advected velocity: O(n²) each),
+ * so its memory is the trajectory, 8 nx (N + 1) bytes: 6.1 MB at n = 64, N = 60. `sizeProblem`
+ * refuses a run whose trajectory and optimizer vectors would pass SMOKE_MAX_BYTES.
+ *
+ * This file is the description the page needs (parameters, modes, shapes, sizes: SmokeLayout); the
+ * kernels are in model.ts, a chunk of their own that `SMOKE.load` brings in (the worker and the CLI
+ * await loadSystems() at start; the page never runs a kernel and does not carry them).
+ */
+import type { ControlMode, Keyframe } from '../../scenario.ts';
+import type {
+  BodyLayout,
+  KeyframeTerms,
+  Model,
+  ModelSetup,
+  ParamSpec,
+  ParamValues,
+  System,
+} from '../../system.ts';
+
+/** Grid sizes: 8 resolves a puff; 128 keeps one value and gradient of N = 60 steps near a second. */
+export const SMOKE_MIN_CELLS = 8;
+export const SMOKE_MAX_CELLS = 128;
+/**
+ * Most memory a smoke run may take, in bytes: the trajectory (8 nx (N + 1)) plus the optimizer's
+ * vectors of the controls (SMOKE_CONTROL_VECTORS of 8 nu bytes: L-BFGS keeps 2 × 8 pairs and a few
+ * more). 512 MB stays inside a browser tab's worker on a laptop; n = 128 then allows N ≈ 1,000 steps
+ * with initial-velocity controls and N ≈ 40 with per-face forces.
+ */
+export const SMOKE_MAX_BYTES = 512e6;
+export const SMOKE_CONTROL_VECTORS = 24;
+
+/** Bytes a smoke run of these sizes takes (the estimate SMOKE_MAX_BYTES bounds). */
+export function smokeRunBytes(nx: number, steps: number, nu: number): number {
+  return 8 * nx * (steps + 1) + 8 * SMOKE_CONTROL_VECTORS * nu;
+}
+
+export const SMOKE_PARAMS: readonly ParamSpec[] = [
+  {
+    kind: 'number',
+    name: 'cells',
+    label: 'Grid cells n',
+    unit: '',
+    describe: 'Cells per side of the square grid (n × n cells of size 1/n).',
+    default: 64,
+    min: SMOKE_MIN_CELLS,
+    max: SMOKE_MAX_CELLS,
+    integer: true,
+  },
+  {
+    kind: 'choice',
+    name: 'projection',
+    label: 'Pressure projection',
+    unit: '',
+    describe: 'How the velocity is made divergence-free each step.',
+    default: 'exact',
+    choices: [
+      {
+        value: 'exact',
+        label: 'Exact (fast Poisson solve)',
+        describe: 'A direct solve by cosine transforms: the divergence after it is 0 to rounding.',
+      },
+      {
+        value: 'jacobi',
+        label: 'Jacobi sweeps',
+        describe: 'A fixed number of Jacobi sweeps (DiffTaichi uses 6): cheaper, leaves some divergence.',
+      },
+    ],
+  },
+  {
+    kind: 'number',
+    name: 'jacobiSweeps',
+    label: 'Jacobi sweeps K',
+    unit: '',
+    describe: 'Sweeps of the Jacobi projection (read only when the projection is Jacobi).',
+    default: 6,
+    min: 1,
+    max: 200,
+    integer: true,
+  },
+  {
+    kind: 'number',
+    name: 'buoyancy',
+    label: 'Buoyancy β',
+    unit: 'm/s²',
+    describe: 'Upward acceleration per unit density (0: none; positive: the smoke rises).',
+    default: 0,
+    min: -100,
+    max: 100,
+  },
+  {
+    kind: 'number',
+    name: 'puffRadius',
+    label: 'Puff radius R',
+    unit: 'm',
+    describe: 'Radius of the starting puff; the target shapes are sized from it (the square is 1 m).',
+    default: 0.12,
+    min: 0.03,
+    max: 0.4,
+  },
+  {
+    kind: 'number',
+    name: 'blur',
+    label: 'Target blur σ',
+    unit: 'm',
+    describe:
+      'Width of the blur applied to both densities before they are compared (0: none); a wider blur lets a distant target pull.',
+    default: 0,
+    min: 0,
+    max: 0.3,
+  },
+  {
+    kind: 'number',
+    name: 'windLattice',
+    label: 'Wind lattice k',
+    unit: '',
+    describe: 'Bumps per side of the coarse wind basis (the wind control mode: 2 k² controls per step).',
+    default: 4,
+    min: 2,
+    max: 16,
+    integer: true,
+  },
+];
+
+/** The capitals targets.ts draws (straight strokes). */
+export const SMOKE_LETTERS = 'AEFHKLMNTVWXYZ';
+
+/** The shapes a smoke keyframe may name, in menu order. */
+export const SMOKE_SHAPES: readonly { readonly value: string; readonly label: string }[] = [
+  { value: 'puff', label: 'Puff (a disk)' },
+  { value: 'ring', label: 'Ring' },
+  { value: 'two-puffs', label: 'Two puffs' },
+  ...[...SMOKE_LETTERS].map((c) => ({ value: `letter-${c}`, label: `Letter ${c}` })),
+];
+
+/** The interior faces of an n × n grid as state indices: u faces (i = 1..n-1) row by row, then v faces. */
+export function interiorFaces(n: number): Int32Array {
+  const faces = new Int32Array(2 * n * (n - 1));
+  const vo = (n + 1) * n;
+  let q = 0;
+  for (let j = 0; j < n; j++) for (let i = 1; i < n; i++) faces[q++] = j * (n + 1) + i;
+  for (let j = 1; j < n; j++) for (let i = 0; i < n; i++) faces[q++] = vo + j * n + i;
+  return faces;
+}
+
+function notLoaded(): never {
+  throw new Error("the smoke's kernels are not loaded (await loadSystems() before running a smoke problem)");
+}
+
+/**
+ * A compiled smoke's sizes and layout, without kernels: what the page asks of a scenario (control
+ * counts, memory refusals). Its kernels throw; SmokeModel (model.ts) has them.
+ */
+export class SmokeLayout implements Model {
+  readonly nx: number;
+  readonly na: number;
+  readonly dt: number;
+  /** Cells per side. */
+  readonly n: number;
+  readonly mode: ControlMode;
+  /** The puff's radius R in m. */
+  readonly puffRadius: number;
+  /** The blur width σ in m of the keyframe comparison (0: none). */
+  readonly blurWidth: number;
+  /** Wind lattice k (wind mode). */
+  readonly lattice: number;
+  /**
+   * No body: the state is a field. The chart's body reads x[0], a wall face (always 0); keyframes are
+   * density images (keyframeTerms), not body positions.
+   */
+  readonly bodies: readonly BodyLayout[] = [{ name: 'smoke', x: 0, y: 0, vx: 0, vy: 0 }];
+  readonly defaultBody = 0;
+  /** The interior faces (interiorFaces): the forces' and the initial velocity's order. */
+  readonly faces: Int32Array;
+  readonly velocityIndices: Int32Array;
+
+  constructor(setup: ModelSetup) {
+    const p = setup.params;
+    const n = p.cells as number;
+    this.n = n;
+    this.dt = setup.dt;
+    this.mode = setup.controls;
+    this.nx = 2 * n * (n + 1) + n * n;
+    this.puffRadius = p.puffRadius as number;
+    this.blurWidth = p.blur as number;
+    this.lattice = p.windLattice as number;
+    this.faces = interiorFaces(n);
+    const k = this.lattice;
+    this.na = setup.controls === 'forces' ? this.faces.length : setup.controls === 'wind' ? 2 * k * k : 0;
+    this.velocityIndices = setup.controls === 'initial-velocity' ? this.faces : new Int32Array(0);
+  }
+
+  sizeProblem(steps: number, nu: number): string | null {
+    const bytes = smokeRunBytes(this.nx, steps, nu);
+    if (bytes <= SMOKE_MAX_BYTES) return null;
+    const mb = (b: number): string => `${Math.round(b / 1e6).toLocaleString('en-US')} MB`;
+    return `needs about ${mb(bytes)} (the trajectory of ${steps} steps on the ${this.n} × ${this.n} grid and the optimizer's vectors of ${nu.toLocaleString('en-US')} controls), above the ${mb(SMOKE_MAX_BYTES)} a smoke run may take: fewer steps, fewer cells or a coarser control mode`;
+  }
+
+  keyframeTerms(_keyframes: readonly Keyframe[]): KeyframeTerms {
+    return notLoaded();
+  }
+  initialState(..._args: Parameters<Model['initialState']>): Float64Array {
+    return notLoaded();
+  }
+  step(..._args: Parameters<Model['step']>): Float64Array {
+    return notLoaded();
+  }
+  stepTangent(..._args: Parameters<Model['stepTangent']>): Float64Array {
+    return notLoaded();
+  }
+  stepAdjoint(..._args: Parameters<Model['stepAdjoint']>): void {
+    notLoaded();
+  }
+  simulateSweep(..._args: Parameters<Model['simulateSweep']>): void {
+    notLoaded();
+  }
+  tangentSweep(..._args: Parameters<Model['tangentSweep']>): void {
+    notLoaded();
+  }
+  adjointSweep(..._args: Parameters<Model['adjointSweep']>): void {
+    notLoaded();
+  }
+}
+
+/** The kernels' constructor, once model.ts is loaded. */
+let createModel: ((setup: ModelSetup) => Model) | null = null;
+let loading: Promise<void> | null = null;
+
+export const SMOKE: System = {
+  id: 'smoke',
+  title: 'Smoke',
+  describe: 'A puff of smoke in a 2-D fluid, steered by wind into target shapes (density keyframes).',
+  params: SMOKE_PARAMS,
+  controlModes: ['forces', 'wind', 'initial-velocity'],
+  targetShapes: SMOKE_SHAPES,
+  compile: (setup) => (createModel !== null ? createModel(setup) : new SmokeLayout(setup)),
+  load: () =>
+    (loading ??= import('./model.ts').then((m) => {
+      createModel = m.createSmokeModel;
+    })),
+};
+
+/** The parameter values of a smoke scenario with the defaults filled in (presets). */
+export function smokeParams(values: Partial<Record<string, number | string>> = {}): ParamValues {
+  const out: Record<string, number | string> = {};
+  for (const spec of SMOKE_PARAMS) out[spec.name] = (values[spec.name] ?? spec.default) as number | string;
+  return out;
+}
