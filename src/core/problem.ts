@@ -7,6 +7,10 @@
  * `out` argument; none allocates.
  *
  * A Problem is not safe to use from two callers at once (it owns one trajectory buffer).
+ *
+ * The scenario must be valid (validateProblem): it is checked once, where it enters (the worker's
+ * `configure`, the CLI's scenario reader, the UI's form), not again here, so a Problem never holds
+ * a second, possibly different verdict on the same scenario.
  */
 import { adjointGradient, adjointGradientInitialState } from './adjoint.ts';
 import { ControlLayout } from './controls.ts';
@@ -22,7 +26,7 @@ import type { Model, System } from './system.ts';
 // The scenario-level helpers (controlCount, validateProblem, …) live in problemShape.ts, which has no
 // solver code: the UI imports them without pulling the Problem into the page's own script.
 export type { ConcreteGradientMethod } from './problemShape.ts';
-import { ScenarioError, resolveGradientMethod, validateProblem, withoutTargets } from './problemShape.ts';
+import { resolveGradientMethod, withoutTargets } from './problemShape.ts';
 import type { ConcreteGradientMethod } from './problemShape.ts';
 
 export class Problem {
@@ -84,9 +88,8 @@ export class Problem {
   /** Each keyframe's term of phi, scratch of forwardGradientInitialState (summed in keyframe order). */
   readonly keyframeTerms: Float64Array;
 
+  /** `scenario` must be valid (validateProblem); `gradientMethod` overrides its gradient choice. */
   constructor(scenario: Scenario, gradientMethod?: ConcreteGradientMethod) {
-    const errors = validateProblem(gradientMethod ? { ...scenario, gradient: gradientMethod } : scenario);
-    if (errors.length > 0) throw new ScenarioError(errors);
     this.scenario = scenario;
     this.system = scenarioSystem(scenario);
     const model = this.system.compile({

@@ -78,17 +78,3 @@ export function withoutTargets(s: Scenario): string {
     })),
   });
 }
-
-/**
- * Thrown when a Problem is built from an invalid scenario; carries every field error. (Here, not in
- * problem.ts: a class that extends Error counts as a side effect for the bundler, which would keep
- * problem.ts, and the solvers it imports, in every chunk that reaches it.)
- */
-export class ScenarioError extends Error {
-  readonly errors: { field: string; message: string }[];
-  constructor(errors: { field: string; message: string }[]) {
-    super(errors.map((e) => `${e.field}: ${e.message}`).join('; '));
-    this.name = 'ScenarioError';
-    this.errors = errors;
-  }
-}

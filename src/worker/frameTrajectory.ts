@@ -19,6 +19,7 @@ import {
   thinnedSteps,
 } from '../core/thin.ts';
 import type { Frame, SensitivityWindow } from './protocol.ts';
+import { OVERFLOW, finite } from './protocol.ts';
 
 /**
  * States kept by thinning besides the forced ones: the chart draws at most 2,000 arc points
@@ -97,12 +98,12 @@ export function wireControls(
     const a = Math.abs(gradient[j]!);
     if (a > gradientMaxAbs) gradientMaxAbs = a;
     else if (!Number.isFinite(a)) {
-      // The wire's overflow sentinel (solver.ts `finite`), as the whole gradient would carry.
-      gradientMaxAbs = Number.MAX_VALUE;
+      // The wire's overflow sentinel (protocol.ts `finite`), as the whole gradient would carry.
+      gradientMaxAbs = OVERFLOW;
       break;
     }
   }
-  if (!Number.isFinite(gradientMaxAbs)) gradientMaxAbs = Number.MAX_VALUE;
+  gradientMaxAbs = finite(gradientMaxAbs);
   return {
     controls: gatherStates(u, 1, indices),
     gradient: gatherStates(gradient, 1, indices),

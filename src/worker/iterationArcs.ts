@@ -11,6 +11,7 @@
 import { simulate } from '../core/index.ts';
 import type { Problem } from '../core/index.ts';
 import type { IterationArc } from './protocol.ts';
+import { finite } from './protocol.ts';
 
 export class IterationArcs {
   private readonly problem: Problem;
@@ -84,10 +85,4 @@ export class IterationArcs {
     }
     return out;
   }
-}
-
-/** Non-finite numbers never go on the wire (protocol.ts): the overflow sentinel instead. */
-function finite(v: number): number {
-  if (Number.isFinite(v)) return v;
-  return v < 0 ? -Number.MAX_VALUE : Number.MAX_VALUE;
 }

@@ -33,6 +33,7 @@ import {
 import type { LandscapeGrid, LandscapePlane, Optimizer, Problem } from '../core/index.ts';
 import type { IterateRing } from './iterateRing.ts';
 import type { LandscapeFrame } from './protocol.ts';
+import { finite } from './protocol.ts';
 
 export interface LandscapeSettings {
   /** Least time between two grids in ms (10 a second at most: live while dragging). */
@@ -457,7 +458,7 @@ export class LandscapeJob {
       lineXY: r.lineXY.slice(),
       lineStarts: r.lineStarts.slice(),
       lineLevel: r.lineLevel.slice(),
-      path: path.map((v) => (Number.isFinite(v) ? v : v < 0 ? -Number.MAX_VALUE : Number.MAX_VALUE)),
+      path: path.map(finite),
       pathFrom: ring.oldest,
       hessian,
       stabilityLimit: limit !== null && Number.isFinite(limit) ? limit : null,

@@ -23,6 +23,7 @@ import {
 } from '../core/index.ts';
 import type { LessonNumbers, Optimizer, Problem } from '../core/index.ts';
 import type { Frame, LessonRequest, PredictedArc } from './protocol.ts';
+import { finite } from './protocol.ts';
 
 export const LESSON_SETTINGS = {
   /** While playing, the lesson waits at least this many times its own last cost between two computations. */
@@ -125,12 +126,6 @@ export class LessonFrames {
     }
     return { lesson, predicted };
   }
-}
-
-/** Non-finite numbers never go on the wire (protocol.ts): the overflow sentinel ±Number.MAX_VALUE instead. */
-function finite(v: number): number {
-  if (Number.isFinite(v)) return v;
-  return v < 0 ? -Number.MAX_VALUE : Number.MAX_VALUE;
 }
 
 /** The lesson numbers with every non-finite number replaced by the sentinel (a blown-up iterate). */

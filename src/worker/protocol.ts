@@ -360,6 +360,30 @@ export type FromWorker =
   /** An unexpected failure inside the worker (a bug): reported, never silent. */
   | { type: 'error'; runId: number; message: string };
 
+/** The overflow sentinel's magnitude: a wire number with |v| = OVERFLOW stands for ±Infinity or NaN. */
+export const OVERFLOW = Number.MAX_VALUE;
+
+/**
+ * v if finite, else the overflow sentinel ±OVERFLOW (NaN -> +OVERFLOW): the guard that keeps
+ * non-finite numbers off the wire. The UI reads |v| = OVERFLOW as "overflowed", never as a value.
+ */
+export function finite(v: number): number {
+  if (Number.isFinite(v)) return v;
+  return v < 0 ? -OVERFLOW : OVERFLOW;
+}
+
+/** Applies `finite` to every entry of a buffer in place (a fresh copy for the wire); returns it. */
+export function finiteArray(a: Float64Array): Float64Array {
+  for (let i = 0; i < a.length; i++) if (!Number.isFinite(a[i]!)) a[i] = finite(a[i]!);
+  return a;
+}
+
+/** Whether every entry is finite (a warm start or an iterate that may be resumed from). */
+export function allFinite(a: ArrayLike<number>): boolean {
+  for (let i = 0; i < a.length; i++) if (!Number.isFinite(a[i]!)) return false;
+  return true;
+}
+
 /** The part of a MessagePort / worker scope the handler needs, so it runs in Node over a MessageChannel. */
 export interface PortLike {
   postMessage(message: FromWorker, transfer?: Transferable[]): void;

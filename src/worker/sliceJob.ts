@@ -16,6 +16,7 @@
 import { SliceComputation, contactCounterOf, summarizeSlice, usesNaiveContacts } from '../core/index.ts';
 import type { Optimizer, Problem, SliceDirection } from '../core/index.ts';
 import type { SliceFrame, SliceRequest } from './protocol.ts';
+import { finite } from './protocol.ts';
 import { physicalReference } from './physicalReference.ts';
 
 export interface SliceSettings {
@@ -47,8 +48,6 @@ interface Computing {
   ms: number;
 }
 
-/** A finite number for the wire: NaN and ±Infinity as ±Number.MAX_VALUE (protocol.ts). */
-const finite = (v: number): number => (Number.isFinite(v) ? v : v < 0 ? -Number.MAX_VALUE : Number.MAX_VALUE);
 const finiteCopy = (a: Float64Array): Float64Array => a.map(finite);
 
 export class SliceJob {

@@ -11,6 +11,7 @@ import {
   gradientFromSensitivities,
   lectureScenario,
   simulate,
+  validateProblem,
 } from '../../src/core/index.ts';
 import type { ControlMode, Scenario } from '../../src/core/index.ts';
 
@@ -209,9 +210,16 @@ describe('gradient method choice', () => {
   });
 
   test('forward sensitivities refuse a problem too large for them, naming the field', () => {
-    expect(
-      () => new Problem({ ...lectureScenario(), steps: 100_000, controls: 'forces', gradient: 'forward' }),
-    ).toThrow(/gradient: is 'forward' \(forward sensitivities\), which costs one pass per control/);
+    const errors = validateProblem({
+      ...lectureScenario(),
+      steps: 100_000,
+      controls: 'forces',
+      gradient: 'forward',
+    });
+    expect(errors.map((e) => e.field)).toEqual(['gradient']);
+    expect(errors[0]!.message).toMatch(
+      /is 'forward' \(forward sensitivities\), which costs one pass per control/,
+    );
   });
 });
 

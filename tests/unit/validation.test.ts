@@ -3,7 +3,6 @@ import { describe, expect, test } from 'vitest';
 import {
   LIMITS,
   Problem,
-  ScenarioError,
   errorsFor,
   lectureScenario,
   parseScenario,
@@ -99,19 +98,6 @@ describe('scenario validation', () => {
     const errors = errorsOf({ steps: 0, params: { gravity: 9.8, drag: 0, wind: [Number.NaN, 1] }, dt: 0 });
     expect(errorsFor(errors, 'params.wind').map((e) => e.field)).toEqual(['params.wind[0]']);
     expect(errorsFor(errors, 'steps')).toHaveLength(1);
-  });
-
-  test('a Problem refuses an invalid scenario with every error', () => {
-    let caught: unknown;
-    try {
-      new Problem({ ...lectureScenario(), steps: 0, dt: -1 });
-    } catch (e) {
-      caught = e;
-    }
-    expect(caught).toBeInstanceOf(ScenarioError);
-    expect((caught as ScenarioError).errors.map((e) => e.field)).toEqual(
-      expect.arrayContaining(['steps', 'dt']),
-    );
   });
 });
 
