@@ -13,7 +13,7 @@
 // BENCH_REPEATS, default 3) and printed as the median over the repeats with their range, beside the
 // 1-minute load average when each was taken (os.loadavg; on 2 cores a load above 2 means the page
 // waited for a CPU).
-// Figures only: nothing here asserts a time (goals in the README and issues 9 and 10).
+// Figures only: nothing here asserts a time (goals in docs/performance.md).
 import { loadavg } from 'node:os';
 import { gzipSync } from 'node:zlib';
 import { readdirSync, readFileSync } from 'node:fs';

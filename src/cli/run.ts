@@ -441,7 +441,7 @@ export function canonicalScenario(s: Scenario): Scenario {
   };
 }
 
-/** Indented JSON with short number lists ([x, y]) kept on one line, as in the README. */
+/** Indented JSON with short number lists ([x, y]) kept on one line, as in docs/architecture.md ("The scenario format"). */
 export function prettyJson(value: unknown): string {
   return JSON.stringify(value, null, 2).replace(
     /\[\s*(-?[\d.eE+-]+(?:,\s*-?[\d.eE+-]+)*)\s*\]/g,
@@ -455,7 +455,7 @@ export function prettyJson(value: unknown): string {
 
 function scenarioCommand(a: ParsedArgs, io: CliIo): void {
   format(a, ['json'], 'scenario');
-  // The file format's version first, as in the README and the app's export (urlState.scenarioJson).
+  // The file format's version first, as in docs/architecture.md and the app's export (urlState.scenarioJson).
   io.stdout(prettyJson({ version: 2, ...canonicalScenario(scenarioFromArgs(a, io)) }) + '\n');
 }
 

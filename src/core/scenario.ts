@@ -1,7 +1,7 @@
 /**
  * Scenarios: the one description of a problem that the core, the worker, the CLI and the app share,
  * and that the app exports and the CLI reads (`--scenario file.json`). The JSON format is documented in
- * README.md ("Scenario format"). `validateScenario` checks every value and names the field, what is
+ * docs/architecture.md ("The scenario format"). `validateScenario` checks every value and names the field, what is
  * wrong and what is allowed; nothing downstream has to re-check.
  *
  * Format version 2 names the system (`"system": "point-mass"`, src/core/systems/index.ts) and holds

@@ -200,7 +200,7 @@ test('a 100,000-step god-forces scenario keeps iterating with a decimated, finit
   expect(arc.y.length).toBe(arc.x.length);
   expect([...arc.x, ...arc.y].every((v) => v !== null && Number.isFinite(v))).toBe(true);
   // The keyframes' steps and the endpoints are drawn exactly.
-  // The worker thins a trajectory this long (README "Long runs and memory"): the frame holds the
+  // The worker thins a trajectory this long (docs/architecture.md, "Long runs and memory"): the frame holds the
   // keyframes' steps and the endpoints among ~1,000-2,100 states.
   const state = await page.evaluate(() => {
     const stc = (
