@@ -31,6 +31,9 @@ export default defineConfig({
     baseURL: `http://127.0.0.1:${PORT}/`,
     launchOptions: { executablePath: findBrowser()?.path ?? '/usr/bin/chromium', args: CHROMIUM_ARGS },
     viewport: { width: 1400, height: 900 },
+    // The app registers a service worker for offline use (src/ui/offline.ts); the suite blocks it so
+    // every test talks to the server it started, except tests/e2e/offline.spec.ts, which allows it.
+    serviceWorkers: 'block',
   },
   webServer: {
     // --bypass-lock: Vite 8 holds a per-project lock, so a second preview of the same project (a

@@ -7,6 +7,7 @@
  * a replaced worker are dropped (each worker's handlers check they still belong to the current one).
  */
 import type { FromWorker, ToWorker } from '../worker/protocol.ts';
+import { startSolverWorker } from './solverWorker.ts';
 
 export interface SolverHandlers {
   onMessage(message: FromWorker): void;
@@ -28,7 +29,7 @@ export class SolverClient {
   /** Terminates the current worker (if any) and starts a fresh one; it knows nothing until `configure`. */
   restart(): void {
     this.worker?.terminate();
-    const worker = new Worker(new URL('../worker/solver.worker.ts', import.meta.url), { type: 'module' });
+    const worker = startSolverWorker();
     this.worker = worker;
     this.started++;
     worker.onmessage = (e: MessageEvent<FromWorker>) => {

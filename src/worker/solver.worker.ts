@@ -3,7 +3,7 @@
  * (solver.ts) and its messages to the handler. All logic lives in solver.ts so it can be tested in
  * Node over a MessageChannel; this file only touches `self`.
  *
- * The UI starts it with `new Worker(new URL('../worker/solver.worker.ts', import.meta.url), { type: 'module' })`.
+ * The UI starts it in src/ui/solverWorker.ts (a module worker; the single-file build inlines it).
  */
 /// <reference lib="webworker" />
 import type { ToWorker } from './protocol.ts';
