@@ -10,10 +10,9 @@
  * migrates it, so every file and link saved before version 2 still opens.
  */
 import type { ParamValue, System, SystemId } from './system.ts';
-import { DEFAULT_SYSTEM_ID, systemById, systemIds } from './systems/index.ts';
+import { DEFAULT_SYSTEM_ID, REGISTERED_PRESETS, systemById, systemIds } from './systems/index.ts';
 import { BOUNCE_PRESETS } from './systems/bouncePresets.ts';
 import { ROPE_PRESETS } from './systems/rope.ts';
-import { SMOKE_PRESETS } from './systems/smoke/presets.ts';
 import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
 /** Which components of the control vector u are free. */
@@ -148,8 +147,8 @@ export interface Preset {
   scenario: () => Scenario;
 }
 
-/** Presets offered by the app's menu and the CLI's `--preset`; the lecture comes first. */
-export const PRESETS: readonly Preset[] = [
+/** The built-in systems' presets; the lecture comes first. */
+const BUILT_IN_PRESETS: readonly Preset[] = [
   { id: 'lecture', label: 'Lecture example', scenario: lectureScenario },
   {
     id: 'unstable',
@@ -212,9 +211,14 @@ export const PRESETS: readonly Preset[] = [
   ...BOUNCE_PRESETS,
   // The rope's presets (src/core/systems/rope.ts).
   ...ROPE_PRESETS,
-  // The smoke's (src/core/systems/smoke/presets.ts).
-  ...SMOKE_PRESETS,
 ];
+REGISTERED_PRESETS.unshift(...BUILT_IN_PRESETS);
+
+/**
+ * Presets offered by the app's menu and the CLI's `--preset`, the lecture first: the built-in ones,
+ * then those of systems registered later with presets of their own (a live list, System.presets).
+ */
+export const PRESETS: readonly Preset[] = REGISTERED_PRESETS;
 
 export function presetById(id: string): Preset | undefined {
   return PRESETS.find((p) => p.id === id);

@@ -27,7 +27,7 @@
  *   state in locals and one polymorphic call per stretch costs nothing measurable. The per-step kernels
  *   are the tests' oracles for the sweeps.
  */
-import type { ControlMode, Keyframe } from './scenario.ts';
+import type { ControlMode, Keyframe, Preset } from './scenario.ts';
 
 /** A system's registry key, as written in scenario files (`"system": "bounce"`). */
 export type SystemId = string;
@@ -287,6 +287,8 @@ export interface System {
   readonly params: readonly ParamSpec[];
   /** The control modes this system offers (the first is its default). */
   readonly controlModes: readonly ControlMode[];
+  /** Its own presets, appended to the menu's when the system is registered (registerSystem). */
+  readonly presets?: readonly Preset[];
   /** Compiles validated parameter values; throws only on values validation lets through by mistake. */
   compile(setup: ModelSetup): Model;
   /**

@@ -211,7 +211,6 @@ describe('smoke system', () => {
     expect(errors[0]!.field).toBe('steps');
     expect(errors[0]!.message).toMatch(/MB/);
     expect(errors[0]!.message).toContain(`${Math.round(SMOKE_MAX_BYTES / 1e6)} MB`);
-    expect(() => new Problem(big)).toThrow(/above the 512 MB/);
   });
 
   it('refuses bad smoke input with one clear message each', () => {

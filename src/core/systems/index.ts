@@ -4,16 +4,29 @@
  * (docs/adding-a-system.md). `registerSystem` adds one at run time: the tests use it to prove that a
  * made-up system needs no change anywhere else (tests/unit/systemSeam.test.ts).
  */
+import type { Preset } from '../scenario.ts';
 import type { System, SystemId } from '../system.ts';
 import { pointMass } from './pointMass.ts';
 import { BOUNCE } from './bounce.ts';
 import { ROPE } from './rope.ts';
-import { SMOKE } from './smoke/smoke.ts';
 
 /** The systems shipped with the app, in the order of the system menu (the first is the default). */
-const BUILT_IN: readonly System[] = [pointMass, BOUNCE, ROPE, SMOKE];
+const BUILT_IN: readonly System[] = [pointMass, BOUNCE, ROPE];
+
+/**
+ * Shipped systems whose whole code is a chunk of its own, registered by loadSystems() (after the
+ * built-in ones, in this order). The smoke: its description, presets and kernels are too big for
+ * the page's own script; the worker, the CLI and the tests load it at start.
+ */
+const LAZY: readonly (() => Promise<System>)[] = [() => import('./smoke/smoke.ts').then((m) => m.SMOKE)];
 
 const registry: System[] = [...BUILT_IN];
+
+/**
+ * Every preset of the app's menu and the CLI's `--preset`, in order (a live list: scenario.ts puts
+ * the built-in systems' presets first; registerSystem appends a system's own `presets`).
+ */
+export const REGISTERED_PRESETS: Preset[] = [];
 
 /** Every registered system, in menu order (a live view: registerSystem appends to it). */
 export const SYSTEMS: readonly System[] = registry;
@@ -39,9 +52,15 @@ export function registerSystem(system: System): () => void {
   }
   if (system.controlModes.length === 0) throw new Error(`system '${system.id}' offers no control mode`);
   registry.push(system);
+  const presets = system.presets ?? [];
+  REGISTERED_PRESETS.push(...presets);
   return () => {
     const at = registry.indexOf(system);
     if (at >= 0 && !BUILT_IN.includes(system)) registry.splice(at, 1);
+    for (const p of presets) {
+      const q = REGISTERED_PRESETS.indexOf(p);
+      if (q >= 0) REGISTERED_PRESETS.splice(q, 1);
+    }
   };
 }
 
@@ -49,8 +68,12 @@ export function registerSystem(system: System): () => void {
  * Loads every registered system's kernels that sit in chunks of their own (System.load); resolves
  * when all are there. The worker and the CLI await it before their first problem.
  */
-export function loadSystems(): Promise<void> {
-  return Promise.all(registry.map((s) => s.load?.() ?? Promise.resolve())).then(() => undefined);
+export async function loadSystems(): Promise<void> {
+  for (const load of LAZY) {
+    const system = await load();
+    if (systemById(system.id) === undefined) registerSystem(system);
+  }
+  await Promise.all(registry.map((s) => s.load?.() ?? Promise.resolve()));
 }
 
 /** The ids, for messages ("known: point-mass, bounce"). */

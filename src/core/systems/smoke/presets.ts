@@ -5,7 +5,7 @@
  * compared; the others use per-face forces on the default 64 × 64 grid over 60 steps of 1/60 s.
  */
 import type { Keyframe, Preset, Scenario } from '../../scenario.ts';
-import { smokeParams } from './smoke.ts';
+import { smokeParams } from './params.ts';
 
 interface SmokeSetup {
   name: string;
