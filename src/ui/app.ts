@@ -333,10 +333,13 @@ export class App {
       },
       store,
     );
-    // The divergence banner's remedy: the suggested step, as if typed into the step-size field.
+    // The banner's remedy: after a divergence the suggested step, as if typed into the step-size
+    // field; after a stall Gauss-Newton as if chosen in the optimizer menu, or a nudge of the controls.
     byId<HTMLButtonElement>('banner-fix').addEventListener('click', (e) => {
-      const step = (e.currentTarget as HTMLButtonElement).dataset.step;
-      if (step !== undefined) edits.edit('', () => editor.fieldInput('step-size', step));
+      const { action, step } = (e.currentTarget as HTMLButtonElement).dataset;
+      if (action === 'gauss-newton') edits.edit('', () => editor.fieldInput('optimizer', 'gauss-newton'));
+      else if (action === 'nudge') this.runs.nudge();
+      else if (step !== undefined) edits.edit('', () => editor.fieldInput('step-size', step));
     });
     this.panel = new ParameterPanel(
       byId('fields'),

@@ -95,7 +95,7 @@ export class RunController {
   /** The last run sent, its scenario without targets (Problem's `withoutTargets`), for the chain. */
   private sentProblemKey = '';
   /** A run to start at the next animation frame: warm (from the current controls) or cold. */
-  private pendingRun: { warm: boolean } | null = null;
+  private pendingRun: { warm: boolean; nudge?: boolean } | null = null;
   /** A run was sent since the display frame began (beginDisplayFrame): the pipelined drag waits then. */
   private sentThisDisplayFrame = false;
   /** Whether the worker running now was sent a run (else it is fresh and has no iterate of its own). */
@@ -215,6 +215,16 @@ export class RunController {
 
   // ----- Runs -------------------------------------------------------------------------------------
 
+  /**
+   * A stalled run's remedy: a new run from the shown controls moved by NUDGE_FRACTION of their RMS
+   * size along a fixed pseudo-random direction (the same nudge every time, so a lecture can repeat
+   * it), so the next search starts off the kink it stalled at.
+   */
+  nudge(): void {
+    this.restart(true);
+    if (this.pendingRun) this.pendingRun.nudge = true;
+  }
+
   /** Asks for a new run at the next animation frame (warm: from the current controls). */
   restart(warm: boolean): void {
     this.pendingRun = { warm: this.pendingRun ? this.pendingRun.warm && warm : warm };
@@ -291,13 +301,17 @@ export class RunController {
       controlCountOf(shown) === controlCount(s.scenario);
     // A fresh worker needs the controls themselves: a thinned frame (a streaming run above 8,192
     // controls, frameStates.ts) holds only some, so that worker starts from the initial guess.
+    const nudged =
+      pending.nudge === true && warm && current && holdsAllControls(shown) ? nudgedControls(current) : null;
     const warmStart = !warm
       ? null
-      : this.workerHasRun
-        ? ('previous' as const)
-        : current && holdsAllControls(shown)
-          ? Float64Array.from(current)
-          : null;
+      : nudged
+        ? nudged
+        : this.workerHasRun
+          ? ('previous' as const)
+          : current && holdsAllControls(shown)
+            ? Float64Array.from(current)
+            : null;
     if (!warmStart) s.coldRunId = s.runId;
     // A retarget (a drag move: only targets moved, warm from the same worker's iterate) continues the
     // chain whose superseded frames may be drawn; anything else starts a new one.
@@ -595,4 +609,24 @@ export class RunController {
       }
     }
   }
+}
+
+/** The nudge's size: 1 % of the controls' RMS value (1e-6 when they are all zero). */
+export const NUDGE_FRACTION = 0.01;
+
+/**
+ * u + NUDGE_FRACTION max(rms(u), 1e-6) xi, xi_j in [-1, 1] from a fixed linear congruential sequence
+ * (Numerical Recipes' constants): deterministic, so the same stall is nudged the same way.
+ */
+export function nudgedControls(u: Float64Array): Float64Array {
+  let ss = 0;
+  for (let j = 0; j < u.length; j++) ss += u[j]! * u[j]!;
+  const size = NUDGE_FRACTION * Math.max(Math.sqrt(ss / Math.max(1, u.length)), 1e-6);
+  const out = new Float64Array(u.length);
+  let seed = 12345;
+  for (let j = 0; j < u.length; j++) {
+    seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0;
+    out[j] = u[j]! + size * (seed / 2 ** 31 - 1);
+  }
+  return out;
 }

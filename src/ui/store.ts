@@ -305,6 +305,7 @@ export class AppStore {
     r.frame = {
       ...live,
       iteration: m.iteration,
+      shownIteration: m.iteration,
       // A recalled iterate holds every control (the live frame's may have been thinned).
       controls: it.controls,
       thinnedControls: undefined,
@@ -326,6 +327,7 @@ export class AppStore {
       historyGradientNorm: new Float64Array(0),
       stop: null,
       stopDetail: '',
+      linearizedObjective: null,
       recallFrom: m.recallFrom,
     };
     this.dirty.chart = this.dirty.table = this.dirty.readout = this.dirty.keyframes = true;

@@ -153,8 +153,13 @@ export interface Frame {
   type: 'frame';
   runId: number;
   frameId: number;
-  /** Iteration of the current iterate within this run (0 = the run's starting guess). */
+  /** Updates this run has made (0 = the run's starting guess). */
   iteration: number;
+  /**
+   * Iteration of the iterate this frame carries: `iteration`, except after a divergence, where the
+   * run keeps (and sends) its best iterate, an earlier one (the core's Optimizer.shownIteration).
+   */
+  shownIteration: number;
   /** Controls u at this iterate (length nu; only some of them when `thinnedControls` is present). */
   controls: Float64Array;
   /**
@@ -186,11 +191,19 @@ export interface Frame {
   historyIterations: Float64Array;
   historyObjective: Float64Array;
   historyGradientNorm: Float64Array;
-  /** Why the run stopped, or null while it goes on. */
+  /**
+   * Why the run stopped, or null while it goes on. 'stalled': the method found no lower objective
+   * where the linearized residuals still reach far lower (not a compromise, optimizer.ts).
+   */
   stop: StopReason | null;
   stopDetail: string;
   /** A converged run that stays above zero: what keeps it there (the core's Optimizer.compromise), else null. */
   compromise: Compromise;
+  /**
+   * A stalled run's lowest objective of the linearized residuals from its iterate (the Gauss-Newton
+   * model, the core's StallEvidence), else null.
+   */
+  linearizedObjective: number | null;
   playing: boolean;
   keyframes: KeyframeReport[];
   gradientMethod: ConcreteGradientMethod;

@@ -658,6 +658,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       runId: r.runId,
       frameId: nextFrameId++,
       iteration: o.iteration,
+      shownIteration: o.shownIteration,
       controls: finiteArray(u.controls),
       ...(u.thinnedControls ? { thinnedControls: u.thinnedControls } : {}),
       trajectory: finiteArray(wire.trajectory),
@@ -673,6 +674,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       stop: o.stopReason,
       stopDetail: o.stopDetail,
       compromise: o.stopReason === 'converged' ? o.compromise : null,
+      linearizedObjective:
+        o.stopReason === 'stalled' && o.stallEvidence ? finite(o.stallEvidence.linearizedObjective) : null,
       playing,
       keyframes,
       gradientMethod: p.gradientMethod,

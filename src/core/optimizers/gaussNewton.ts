@@ -17,7 +17,8 @@
  * (from 0 to initialDamping times the curvature scale rho = |J g|^2 / |g|^2, else times 4) and the
  * step re-solved, within the same iteration, at most maxRejections times. Large mu turns the step
  * into a short gradient step, so a decrease is found unless u is stationary up to round-off; if none
- * is, the run stops as 'converged' with a stopDetail saying it stalled.
+ * is, the run stops with a stopDetail saying it stalled: 'converged' or 'stalled' as the base class
+ * decides (optimizer.ts, stallEvidence.ts).
  *
  * The lecture's example is linear with J = 9 I: one CG iteration solves 81 du = -9 r exactly, so the
  * first step lands on the target (phi ~ 1e-29) and the run converges in one iteration.
@@ -131,7 +132,7 @@ export class GaussNewton extends Optimizer {
     return (
       `Gauss-Newton stalled (${this.lastRejections} damped ` +
       `steps, up to mu = ${this.damping.toPrecision(3)}, none lowered the objective ` +
-      `${this.objective.toPrecision(6)}; a stationary point up to round-off)`
+      `${this.objective.toPrecision(6)})`
     );
   }
 

@@ -13,8 +13,9 @@
  *
  * Trials cost one simulation each (phi only, counted in `objectiveEvaluations`); the accepted point
  * costs one value+gradient evaluation (counted in `evaluations`). When no trial within maxHalvings
- * lowers phi (round-off near a minimum, or a gradient that is wrong), the run stops as 'converged'
- * with a stopDetail saying the line search stalled, and keeps the current iterate.
+ * lowers phi (round-off near a minimum, a kink, or a gradient that is wrong), the run stops with a
+ * stopDetail saying the line search stalled and keeps the current iterate: 'converged' or 'stalled'
+ * as the base class decides (optimizer.ts, stallEvidence.ts).
  */
 import type { Problem } from '../problem.ts';
 import type { StopCriteria } from './optimizer.ts';
@@ -97,8 +98,7 @@ export class LineSearchDescent extends Optimizer {
     if (this.search()) return null;
     return (
       `the line search stalled (no step down to ` +
-      `${this.lastStep.toPrecision(3)} lowered the objective ${this.objective.toPrecision(6)}; ` +
-      `a stationary point up to round-off)`
+      `${this.lastStep.toPrecision(3)} lowered the objective ${this.objective.toPrecision(6)})`
     );
   }
 

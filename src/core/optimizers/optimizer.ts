@@ -14,11 +14,18 @@
  *              |grad| <= gradientTolerance * max(1, |grad_0|) (a stationary point: the goal, or the best
  *              compromise when it cannot be met);
  *   iteration-limit  k+1 >= maxIterations.
+ * A method that searches before it moves (prepareStep) may find no step that lowers phi. That stop is
+ * 'converged' when phi is already at round-off level or when the point is shown to be stationary with
+ * a nonzero residual (stallEvidence.ts: the Gauss-Newton model cannot lower phi either, a compromise);
+ * otherwise it is 'stalled': the search failed where the linearized residuals still reach far lower,
+ * so nothing says the keyframes cannot be met (a kink, or a well narrower than the smallest step).
  * All buffers are allocated in the constructor; `step()` allocates nothing.
  */
 import type { Problem } from '../problem.ts';
+import type { StallEvidence } from './stallEvidence.ts';
+import { StallTest } from './stallEvidence.ts';
 
-export type StopReason = 'converged' | 'iteration-limit' | 'diverged';
+export type StopReason = 'converged' | 'stalled' | 'iteration-limit' | 'diverged';
 
 /**
  * Why a converged run stays above zero, as data (the UI explains each in its own words):
@@ -83,6 +90,17 @@ export abstract class Optimizer {
   stopDetail = '';
   /** What the stop detail's compromise clause names, or null (set with stopDetail). */
   compromise: Compromise = null;
+  /**
+   * At a stop after a failed search with phi clearly above zero: the compromise test's findings
+   * (stallEvidence.ts: the cosine between r and J's range, the lowest objective of the Gauss-Newton
+   * model from u), else null. A 'stalled' stop's model objective says how far below phi it goes.
+   */
+  stallEvidence: StallEvidence | null = null;
+  /**
+   * Iteration of the iterate in u: the same as `iteration` except after a divergence, where u is the
+   * kept best iterate and `iteration` counts the updates made.
+   */
+  shownIteration = 0;
   /** Gradient evaluations so far (line searches and finite differences make several per iteration). */
   evaluations = 0;
   /** u_{k-1}, the iterate before the last update (meaningful once iteration > 0; equal to u after a
@@ -112,6 +130,8 @@ export abstract class Optimizer {
    */
   private divergenceLimit = Infinity;
   private gradientLimit = 0;
+  /** Scratch of the compromise test, allocated at the first stop that needs it. */
+  private stallTest: StallTest | null = null;
 
   constructor(problem: Problem, u0: Float64Array, criteria: Partial<StopCriteria> = {}) {
     this.problem = problem;
@@ -131,6 +151,7 @@ export abstract class Optimizer {
 
   /** Iteration 0: evaluates the initial guess in u and checks it. */
   private start(): void {
+    this.shownIteration = this.iteration;
     this.objective = this.evaluate();
     this.gradientNorm = norm2(this.gradient);
     this.initialObjective = this.objective;
@@ -172,6 +193,7 @@ export abstract class Optimizer {
     this.stopReason = null;
     this.stopDetail = '';
     this.compromise = null;
+    this.stallEvidence = null;
     this.bestObjective = Infinity;
     this.bestIteration = -1;
     if (keep === 'curvature') this.retargetMethodState();
@@ -202,7 +224,8 @@ export abstract class Optimizer {
   /**
    * Hook for methods that search before they move (line search, Gauss-Newton): find the next step
    * from the current iterate and return null, or return why none lowers the objective. A stall ends
-   * the run as converged (a stationary point up to round-off), keeping the current iterate.
+   * the run, keeping the current iterate: converged (a stationary point up to round-off, or a
+   * compromise shown by stallEvidence.ts) or stalled (stopAfterStall).
    */
   protected prepareStep(): string | null {
     return null;
@@ -214,8 +237,7 @@ export abstract class Optimizer {
     const stall = this.prepareStep();
     if (stall !== null) {
       this.problem.value(this.u); // leave the current iterate's trajectory in the problem
-      this.stopReason = 'converged';
-      this.stopDetail = `converged at iteration ${this.iteration}${this.compromiseClause()}: ${stall}`;
+      this.stopAfterStall(stall);
       return this.stopReason;
     }
     // Index loops: TypedArray.set costs more than the copy itself for a handful of controls.
@@ -229,6 +251,7 @@ export abstract class Optimizer {
     const previousObjective = this.objective;
     const phi = this.update();
     this.iteration++;
+    this.shownIteration = this.iteration;
     // One pass for the gradient norm and the finiteness of u. The norm is finite exactly when every
     // gradient entry is (a sum of squares overflowing to Infinity also counts as non-finite, which it
     // is for any practical purpose); u_j - u_j is +0 for a finite u_j and NaN otherwise, so their sum
@@ -283,8 +306,10 @@ export abstract class Optimizer {
   private restoreBest(): void {
     if (!(this.bestObjective < this.objective) && Number.isFinite(this.objective)) {
       this.bestIteration = this.iteration;
+      this.shownIteration = this.iteration;
       return;
     }
+    this.shownIteration = this.bestIteration;
     this.u.set(this.bestU);
     this.gradient.set(this.bestGradient);
     this.objective = this.bestObjective;
@@ -323,6 +348,31 @@ export abstract class Optimizer {
     return effort > keyframes
       ? ` to a compromise (the effort term ${fmt(effort)} outweighs the keyframe misses ${fmt(keyframes)}: lower the effort weight to hit them closer)`
       : ` to a compromise (the keyframes cannot all be met at once; their misses add ${fmt(keyframes)} to the objective)`;
+  }
+
+  /**
+   * The stop after a search found no lower phi: converged when phi is at round-off level (no
+   * compromise) or the Gauss-Newton model shows a stationary point with a nonzero residual (a
+   * compromise, with its clause), else stalled, saying how low the linearized model still reaches.
+   */
+  private stopAfterStall(stall: string): void {
+    this.stallEvidence = null;
+    this.stopReason = 'converged';
+    if (this.isCompromise()) {
+      this.stallTest ??= new StallTest(this.problem);
+      const e = this.stallTest.evaluate(this.problem, this.u);
+      this.stallEvidence = e;
+      if (!e.compromise) {
+        this.stopReason = 'stalled';
+        this.compromise = null;
+        const model = e.solved
+          ? `the linearized residuals (the Gauss-Newton model) reach objective ${fmt(e.linearizedObjective)} from here`
+          : `the linearized residuals (the Gauss-Newton model) reach objective ${fmt(e.linearizedObjective)} or lower from here`;
+        this.stopDetail = `stalled at iteration ${this.iteration}: ${stall}. This is no compromise: ${model}, so the keyframes may still be met`;
+        return;
+      }
+    }
+    this.stopDetail = `converged at iteration ${this.iteration}${this.compromiseClause()}: ${stall}`;
   }
 
   private checkConverged(): boolean {

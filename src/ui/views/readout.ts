@@ -61,6 +61,22 @@ export function formatDuration(ms: number): string {
   return `${formatNumber(ms / 1000, 3)} s`;
 }
 
+/**
+ * The stalled run's banner: the method found no lower objective although the linearized model (the
+ * Gauss-Newton model of the residuals) reaches far lower, so the keyframes may still be met.
+ */
+export function stallText(method: string, objective: number, linearized: number | null): string {
+  const model =
+    linearized !== null && Number.isFinite(linearized)
+      ? `, yet the linearized model reaches φ = ${formatNumber(linearized, 3)} from here`
+      : '';
+  return (
+    `Stalled, not converged: ${method} found no step that lowers φ = ${formatNumber(objective, 6)}${model}. ` +
+    `The objective has a kink here (a contact moving from one step to the next, say): this shows no ` +
+    `compromise, and the keyframes may still be met from elsewhere.`
+  );
+}
+
 /** A relative difference in short exponent form ("3e-16", "2.1e-10"). */
 function formatRelative(v: number): string {
   if (v === 0) return '0';
@@ -70,6 +86,7 @@ function formatRelative(v: number): string {
 
 const STOP_LABEL = {
   converged: 'Converged',
+  stalled: 'Stalled',
   'iteration-limit': 'Iteration limit',
   diverged: 'Diverged',
 } as const;
@@ -139,7 +156,13 @@ export class Readout {
     }
     const controlsLabel = store.scenario.controls === 'initial-velocity' ? 'Controls u = v₀' : 'Controls u';
     set(el.controlsLabel, controlsLabel);
-    set(el.iteration, String(f.iteration));
+    // A diverged run keeps (and shows) its best iterate, an earlier one than its last update.
+    set(
+      el.iteration,
+      f.shownIteration !== f.iteration
+        ? `${f.shownIteration} (the best kept; diverged at ${f.iteration})`
+        : String(f.iteration),
+    );
     set(el.objective, formatNumber(f.objective, 8));
     // On a projector a long vector shows its first two entries (the table pages through the rest) and,
     // if still long, in smaller type (data-long), so the readout keeps to its box beside the chart.
@@ -199,8 +222,12 @@ export class Readout {
       const advice = divergenceAdvice(method, step, context);
       banner = `The optimization ${f.stopDetail}. ${advice || 'The best arc of the run is shown. Lower the step size, or press Reset.'}`;
     }
+    // A stall is not a compromise (optimizer.ts): said in plain words, with its remedy beside it.
+    const stalled = !banner && f.stop === 'stalled' && !store.frameSuperseded && !store.recall;
+    if (stalled) banner = stallText(OPTIMIZER_NAMES[method], f.objective, f.linearizedObjective);
     set(el.banner, banner);
     setHidden(el.banner, banner === '');
+    el.banner.classList.toggle('warning', stalled);
     // A method's own proposal (half its stability limit; Adam: a length in the controls' units) as a
     // one-click restart, when the run diverged with a larger step.
     if (el.bannerFix) {
@@ -209,8 +236,24 @@ export class Readout {
           ? proposeStepSize(method, context)
           : null;
       const fix = proposal !== null && proposal.stepSize < step ? proposal.stepSize : null;
-      setHidden(el.bannerFix, fix === null);
-      if (fix !== null) {
+      setHidden(el.bannerFix, fix === null && !stalled);
+      el.bannerFix.classList.toggle('warning', stalled);
+      if (stalled) {
+        // Gauss-Newton solves the linearized problem that says the goal is in reach; once it is the
+        // method, a nudge of the controls moves the next search off the kink.
+        const action = method === 'gauss-newton' ? 'nudge' : 'gauss-newton';
+        const text = action === 'nudge' ? 'Nudge the controls and go on' : 'Switch to Gauss–Newton and go on';
+        const note =
+          action === 'nudge'
+            ? 'Moves every control by 1 % of their size in a fixed random direction and runs again from there'
+            : 'Runs Gauss–Newton / Levenberg–Marquardt from this iterate: it solves the linearized problem';
+        set(el.bannerFix, text);
+        setAttr(el.bannerFix, 'data-action', action);
+        setAttr(el.bannerFix, 'data-step', null);
+        setAttr(el.bannerFix, 'title', note);
+        setAttr(el.bannerFix, 'aria-label', `${text}. ${note}`);
+      } else if (fix !== null) {
+        setAttr(el.bannerFix, 'data-action', 'step');
         const why = method === 'adam' ? 'a tenth of the distance to the optimum' : 'half the limit';
         const text = `Use step ${fix} (${why}) and start again`;
         set(el.bannerFix, text);

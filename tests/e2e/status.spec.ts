@@ -1,0 +1,99 @@
+// Honest status in the browser: a stall is said on screen as a stall (never a green "Converged" or a
+// compromise) with its one-click remedy; a diverged run names the iterate it shows.
+import { expect, test } from '@playwright/test';
+import { presetById } from '../../src/core/index.ts';
+import type { Scenario } from '../../src/core/index.ts';
+import type { Page } from '@playwright/test';
+import { chartDrawn, fullSpeed } from './helpers.ts';
+
+/** openApp with a patient first frame (a loaded machine takes more than 5 s to draw it). */
+async function open(page: Page, path: string): Promise<string[]> {
+  const errors: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(m.text());
+  });
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(path);
+  await expect(page.getByTestId('readout-iteration')).not.toHaveText('–', { timeout: 30_000 });
+  await chartDrawn(page);
+  return errors;
+}
+
+interface AppState {
+  runId: number;
+  controls: number[];
+  scenario: Scenario;
+}
+const state = (page: Page): Promise<AppState> =>
+  page.evaluate(() => (window as unknown as { __stc: { state(): AppState } }).__stc.state());
+
+const linkOf = (s: Scenario, query = ''): string =>
+  `/${query}#scenario=${encodeURIComponent(JSON.stringify({ version: 2, ...s }))}`;
+
+test('L-BFGS stalled at the two-bounces kink: "Stalled" on screen, one click to Gauss-Newton meets the keyframe', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  const s = presetById('two-bounces')!.scenario();
+  s.optimizer.method = 'lbfgs';
+  const errors = await open(page, linkOf(s));
+  await fullSpeed(page);
+  const stop = page.getByTestId('readout-stop');
+  await expect(stop).toHaveAttribute('data-stop', 'stalled', { timeout: 30_000 });
+  await expect(stop).not.toHaveText(/to a compromise|cannot all be met/);
+  // Said in plain words on the page, not only in a tooltip.
+  const banner = page.getByTestId('banner');
+  await expect(banner).toBeVisible();
+  await expect(banner).toHaveText(/^Stalled, not converged: L-BFGS found no step that lowers φ = 0\.0754569/);
+  await expect(banner).toHaveText(/the linearized model reaches φ = [0-9.]+e-\d\d from here/);
+  await expect(page.getByTestId('compromise')).toBeHidden();
+  const fix = page.getByTestId('banner-fix');
+  await expect(fix).toHaveText('Switch to Gauss–Newton and go on');
+  await fix.click();
+  await expect(page.getByTestId('field-optimizer')).toHaveValue('gauss-newton');
+  await expect(stop).toHaveAttribute('data-stop', 'converged', { timeout: 30_000 });
+  await expect(stop).toHaveText(/the goal is met/);
+  await expect(banner).toBeHidden();
+  expect(Number(await page.getByTestId('readout-objective').textContent())).toBeLessThan(1e-18);
+  expect(errors).toEqual([]);
+});
+
+test('a stalled Gauss-Newton run offers a nudge, which starts a new run from moved controls', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  // The bank shot with its target on the ledge's top at x = 9: Gauss-Newton stalls at a kink of phi
+  // (the linear model reaches 2e-17 from phi = 0.058), so it says so and offers the nudge.
+  const s = presetById('bank-shot')!.scenario();
+  s.keyframes = [{ ...s.keyframes[0]!, position: [9, 1.5] }];
+  await open(page, linkOf(s));
+  await fullSpeed(page);
+  const stop = page.getByTestId('readout-stop');
+  await expect(stop).toHaveAttribute('data-stop', 'stalled', { timeout: 30_000 });
+  await expect(page.getByTestId('banner')).toHaveText(
+    /^Stalled, not converged: Gauss–Newton \/ LM found no step/,
+  );
+  const fix = page.getByTestId('banner-fix');
+  await expect(fix).toHaveText('Nudge the controls and go on');
+  const before = await state(page);
+  await fix.click();
+  await expect.poll(async () => (await state(page)).runId, { timeout: 15_000 }).toBeGreaterThan(before.runId);
+  await expect(stop).toHaveAttribute('data-stop', /stalled|converged/, { timeout: 30_000 });
+  const after = await state(page);
+  expect(after.controls).not.toEqual(before.controls);
+  expect(after.scenario.optimizer.method).toBe('gauss-newton');
+});
+
+test('a diverged run names the iterate it shows: the best one kept, not the last update', async ({
+  page,
+}) => {
+  test.setTimeout(60_000);
+  const errors = await open(page, linkOf(presetById('unstable')!.scenario()));
+  await fullSpeed(page);
+  await expect(page.getByTestId('readout-stop')).toHaveAttribute('data-stop', 'diverged', {
+    timeout: 30_000,
+  });
+  await expect(page.getByTestId('readout-iteration')).toHaveText('0 (the best kept; diverged at 9)');
+  await expect(page.getByTestId('readout-objective')).toHaveText(/^100\.84/);
+  expect(errors).toEqual([]);
+});
