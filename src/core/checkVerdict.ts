@@ -89,7 +89,7 @@ export function checkCaseText(c: CheckCase): string {
     case 'contact-in-stencil':
       return 'a contact change inside the finite-difference stencil: a bounce appears or disappears between u − h and u + h, so finite differences measure a jump, not a slope';
     case 'naive-contacts':
-      return 'the naive contact mode: its gradient is the derivative of a different simulation (one that reflects at the end of the step), so it differs from finite differences of the bouncing motion; time of impact agrees';
+      return 'the naive contact mode: its gradient is the derivative of a different simulation (one that reflects at the end of the step), not of the bouncing motion finite differences measure. With time of impact the three agree';
     case 'disagreement':
       return 'a real disagreement: these methods should agree here, so one of the derivatives is wrong';
   }

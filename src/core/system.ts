@@ -239,6 +239,11 @@ export interface Model {
   stabilityNumber?(x: Float64Array, steps: number): number;
   /** Plain words for the stability number, e.g. 'c·|v−w|·dt'. */
   readonly stabilityLabel?: string;
+  /**
+   * What makes the motion nonlinear in the controls, in plain words for the predicted arc's note
+   * ('the springs: …'), or '' when it is linear (the prediction from the sensitivities is then exact).
+   */
+  readonly nonlinearity?: string;
 }
 
 /** A physical system: the description the registry holds. */

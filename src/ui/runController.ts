@@ -446,9 +446,12 @@ export class RunController {
     const s = this.store;
     // Play while looking back: back to the live run, which then plays.
     if (s.recall) this.leaveHistory(false);
-    if (s.runEnded() || !this.solver.running) {
-      // Play after a stop runs again: on from the current iterate (a fresh iteration budget), or
-      // from the initial guess after a divergence.
+    const stopped = s.frame !== null && s.frame.runId === s.runId && s.frame.stop !== null;
+    if ((!s.playing && stopped) || !this.solver.running) {
+      // Play on a stopped run runs it again: on from the current iterate (a fresh iteration budget),
+      // or from the initial guess after a divergence.
+      s.playing = true;
+      s.awaitingStep = false;
       this.restart(s.frame?.stop !== 'diverged');
       s.dirty.transport = s.dirty.readout = true;
       this.host.request();

@@ -68,14 +68,18 @@ function goalOf(keyframes: readonly Keyframe[]): string {
   return `passes through the ${n} targets ${atSteps(keyframes)}`;
 }
 
-/** ", bouncing off the floor, the right wall and the ledge," from the bounce's surface parameters. */
+/**
+ * ", with the floor, the right wall and the ledge to bounce off," from the bounce's surface
+ * parameters: the surfaces in the scene, not a claim that the arc touches each (the bank shot
+ * bounces off the floor only, over the ledge).
+ */
 function bouncingOff(params: Scenario['params']): string {
   const surfaces = ['the floor'];
   const walls = params.walls;
   if (walls === 'left' || walls === 'right') surfaces.push(`the ${walls} wall`);
   else if (walls === 'both') surfaces.push('the walls');
   if (params.ledge === 'on') surfaces.push('the ledge');
-  return `, bouncing off ${listOf(surfaces)},`;
+  return `, with ${listOf(surfaces)} to bounce off,`;
 }
 
 /** The rope's keyed particle: "its tip", "its hand", "particle 8"; null when the keyframes key several. */

@@ -120,6 +120,7 @@ export class LessonFrames {
         trajectory,
         maxGap: finite(maxGap),
         linearModel: isLinearModel(problem),
+        nonlinearity: model.nonlinearity ?? '',
       };
       this.predictionCostMs = this.now() - t1;
     }

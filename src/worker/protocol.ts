@@ -63,6 +63,8 @@ export interface PredictedArc {
   maxGap: number;
   /** True when the model is linear in u (no drag): the prediction is then exact up to round-off. */
   linearModel: boolean;
+  /** What makes the model nonlinear in u, in plain words (the core's Model.nonlinearity), or ''. */
+  nonlinearity: string;
 }
 
 /** The arc of one early iteration of the run, for the slide's "Trajectories" figure. */
@@ -224,7 +226,10 @@ export interface Frame {
   stabilityNumber: number;
   /** What the stability number measures, in plain symbols (Model.stabilityLabel: 'c·|v − w|·dt'), or ''. */
   stabilityLabel: string;
-  /** Worker iterations per second over the last second. */
+  /**
+   * Worker iterations per second over the last second while the run streams (playing, not stopped);
+   * 0 otherwise: a paused or stepped run has no rate (the UI then shows none).
+   */
   iterationsPerSecond: number;
   /** The requested sensitivity block: [((i - step0) * ncols + jj) * nx + r] = dx_i[r]/du_{col0+jj}; or null. */
   sensitivities: { window: SensitivityWindow; values: Float64Array } | null;

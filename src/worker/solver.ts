@@ -254,7 +254,10 @@ class RateMeter {
         break;
       }
     }
-    if (idx >= 0) return ((cumulative - this.counts[idx]!) * 1000) / this.windowMs;
+    // Over the time those iterations really took: a sample long before the window start (a pause,
+    // steps seconds apart) would otherwise count all its later iterations as the window's.
+    if (idx >= 0)
+      return ((cumulative - this.counts[idx]!) * 1000) / Math.max(this.windowMs, timeMs - this.times[idx]!);
     const oldest = (this.head - this.size + 1 + 256) % 256;
     const span = timeMs - this.times[oldest]!;
     return span > 0 ? ((cumulative - this.counts[oldest]!) * 1000) / span : 0;
@@ -685,7 +688,9 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       stabilityLimit,
       stabilityNumber: finite(stabilityNumber(p)),
       stabilityLabel: p.model.stabilityLabel ?? '',
-      iterationsPerSecond: finite(meter.rate(t, totalIterations)),
+      // A rate only while the run streams: paused or stepped, iterations come when asked for (a Step
+      // per click), and a count of them per window is no speed of the solver.
+      iterationsPerSecond: streaming ? finite(meter.rate(t, totalIterations)) : 0,
       sensitivities,
       recallFrom: ring.oldest,
       ...lessonExtras,

@@ -319,12 +319,18 @@ test('after a divergence the banner offers half the stability limit, and one cli
   expect(arc.y[9]).toBeCloseTo(0, 6);
 });
 
-test('a stopped run offers Play, and Play runs on from where it stopped', async ({ page }) => {
+test('a stopped run keeps the transport playing (the button says Pause); paused, Play runs on from where it stopped', async ({
+  page,
+}) => {
   await openApp(page);
   await fullSpeed(page);
   await page.getByTestId('field-max-iterations').fill('3');
   await expect(page.getByTestId('readout-stop')).toContainText('limit of 3 iterations', { timeout: 15_000 });
   const play = page.getByTestId('play');
+  // Still playing (edits are solved at once), and the button says so.
+  await expect(play).toHaveAttribute('aria-pressed', 'true');
+  await expect(play).toContainText('Pause');
+  await play.click();
   await expect(play).toHaveAttribute('aria-pressed', 'false');
   await expect(play).toContainText('Play');
   const before = Number(await page.getByTestId('readout-objective').textContent());
@@ -334,5 +340,29 @@ test('a stopped run offers Play, and Play runs on from where it stopped', async 
   await expect
     .poll(async () => Number(await page.getByTestId('readout-objective').textContent()), { timeout: 15_000 })
     .toBeCloseTo(5.7277357563 * 0.3844 ** 3, 5);
+  await expect(play).toContainText('Pause');
+});
+
+test('the transport is what the button says: after a run converges, a preset runs only if the button says Pause', async ({
+  page,
+}) => {
+  await openApp(page);
+  await fullSpeed(page);
+  const play = page.getByTestId('play');
+  await expect(page.getByTestId('readout-stop')).toContainText('Stopped: converged', { timeout: 20_000 });
+  await expect(play).toContainText('Pause');
+  // Playing: the next preset is solved at once.
+  await page.getByTestId('preset').selectOption('drag');
+  await expect(page.getByTestId('readout-stop')).toContainText('Stopped: converged', { timeout: 20_000 });
+  // Paused after the stop: the button says Play, and the next preset waits at its start for it.
+  await play.click();
   await expect(play).toContainText('Play');
+  await page.getByTestId('preset').selectOption('lecture');
+  await expect(page.getByTestId('readout-stop')).toHaveText('Paused: press Step or Play', {
+    timeout: 10_000,
+  });
+  await expect(page.getByTestId('readout-iteration')).toHaveText('0');
+  await expect(play).toContainText('Play');
+  await play.click();
+  await expect(page.getByTestId('readout-stop')).toContainText('Stopped: converged', { timeout: 20_000 });
 });

@@ -229,9 +229,9 @@ test('two keyframes that disagree: the app says the optimum is a compromise and 
       return Math.hypot(arc9.x - 18, arc9.y - 5);
     })
     .toBeLessThan(1e-3);
-  // It stopped: the status says so and Play offers to run again (the worker iterates no further).
+  // It stopped: the status says so (the worker iterates no further); the transport stays playing.
   await expect(page.getByTestId('readout-stop')).toContainText('Stopped: converged');
-  await expect(page.getByTestId('play')).toContainText('Play');
+  await expect(page.getByTestId('play')).toContainText('Pause');
   expect(await iteration(page)).toBe(s.iteration);
   // Moving one target onto the other ends the compromise.
   await page.getByTestId('kf-1-x').fill('16');

@@ -12,7 +12,7 @@ const WHIP =
 const HANG =
   'L-BFGS pushes every particle of the rope at every step so particle 8 is at the target at steps 50, 100, 150 and 200, keeping the pushes small. Drag a target.';
 const BANK =
-  'Gauss–Newton chooses the throw so the ball, bouncing off the floor and the ledge, is at the target at step 40. Drag the target.';
+  'Gauss–Newton chooses the throw so the ball, with the floor and the ledge to bounce off, is at the target at step 40. Drag the target.';
 
 /** The scenario's system as the app holds it. */
 async function systemOf(page: Page): Promise<string> {

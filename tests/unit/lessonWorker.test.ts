@@ -136,6 +136,24 @@ describe('lesson frames', () => {
     expect(worst).toBeCloseTo(f.predicted!.maxGap, 12);
     expect(f.lesson!.drag).toBe(0.02);
     expect(f.lesson!.stateJacobian[10]).toBeLessThan(1); // drag damps the velocity
+    expect(f.predicted!.nonlinearity).toMatch(/^drag: /);
+  });
+
+  test('the predicted arc names what makes each model nonlinear: the rope its springs (it has no drag), the lecture nothing', () => {
+    for (const [id, words] of [
+      ['rope-whip', /^the springs: /],
+      ['two-bounces', /^the contacts: /],
+      ['lecture', /^$/],
+    ] as const) {
+      const h = harness();
+      h.send({ type: 'lesson', request: { focusStep: null, predicted: true } });
+      h.send(configure(presetById(id)!.scenario()));
+      h.send({ type: 'step' });
+      const p = h.frames[h.frames.length - 1]!.predicted!;
+      expect(p.linearModel).toBe(id === 'lecture');
+      expect(p.nonlinearity).toMatch(words);
+      expect(p.nonlinearity).not.toMatch(/drag/);
+    }
   });
 
   test('the figure keeps at most 12 iterations, thinned to at most 2000 points at large N', () => {

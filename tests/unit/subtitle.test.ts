@@ -22,11 +22,11 @@ describe('subtitleOf', () => {
       compromise:
         'Gradient descent chooses the throw so the ball gets as near as it can to the 2 targets at step 9. Drag a target.',
       'bank-shot':
-        'Gauss–Newton chooses the throw so the ball, bouncing off the floor and the ledge, is at the target at step 40. Drag the target.',
+        'Gauss–Newton chooses the throw so the ball, with the floor and the ledge to bounce off, is at the target at step 40. Drag the target.',
       'two-bounces':
-        'Gauss–Newton chooses the throw so the ball, bouncing off the floor, is at the target at step 60. Drag the target.',
+        'Gauss–Newton chooses the throw so the ball, with the floor to bounce off, is at the target at step 60. Drag the target.',
       'egg-cup':
-        'Gauss–Newton chooses the throw and a push at every step so the ball, bouncing off the floor and the right wall, is at the target at step 22 with the velocity it asks for, keeping the pushes small. Drag the target.',
+        'Gauss–Newton chooses the throw and a push at every step so the ball, with the floor and the right wall to bounce off, is at the target at step 22 with the velocity it asks for, keeping the pushes small. Drag the target.',
       'rope-whip':
         'L-BFGS moves the held end of the rope so its tip is at the target at step 120. Drag the target.',
       'rope-lasso':

@@ -302,6 +302,27 @@ describe('pacing', () => {
     expect(ui.frames().length).toBeLessThanOrEqual(12);
   });
 
+  test('stepping reports no rate: iterations per second is 0 for every stepped frame, a rate again at Play', () => {
+    const { time, ui, solver } = setup();
+    solver.handle(configure(1, lectureWithStep(0.001), { playing: false }));
+    time.advance(100);
+    for (let k = 1; k <= 6; k++) {
+      solver.handle({ type: 'step' });
+      time.advance(400);
+      const f = ui.last();
+      expect(f.iteration).toBe(k);
+      expect(f.iterationsPerSecond).toBe(0);
+    }
+    solver.handle({ type: 'speed', speed: 2 });
+    solver.handle({ type: 'play' });
+    time.advance(5000);
+    const f = ui.last();
+    expect(f.iteration).toBeGreaterThan(12);
+    // Over the last second, not the 6 steps' 3 s before it counted as a second's work.
+    expect(f.iterationsPerSecond).toBeGreaterThan(1.5);
+    expect(f.iterationsPerSecond).toBeLessThan(2.5);
+  });
+
   test('speed changes take effect and max races ahead', () => {
     const { time, ui, solver } = setup();
     solver.handle(configure(1, lectureWithStep(0.0001, 100_000), { speed: 2 }));

@@ -360,6 +360,7 @@ export class BouncingBall implements Model {
   readonly defaultBody = 0;
   readonly velocityIndices = Int32Array.of(2, 3);
   readonly stabilityLabel = 'c·|v−w|·dt';
+  readonly nonlinearity = 'the contacts: when and where the ball bounces moves with the controls';
 
   readonly dt: number;
   readonly gravity: number;

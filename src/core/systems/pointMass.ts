@@ -63,6 +63,10 @@ export class PointMass2D implements Model {
   /** What stabilityNumber measures: c |v - w| dt (see stabilityNumber). */
   readonly stabilityLabel = 'c·|v − w|·dt';
   readonly dt: number;
+  /** Drag, the one nonlinear term: '' without it (positions are then affine in u). */
+  get nonlinearity(): string {
+    return this.drag === 0 ? '' : 'drag: its force c·|v − w|·(v − w) grows with the square of the speed';
+  }
   readonly gravity: number;
   readonly drag: number;
   readonly windX: number;

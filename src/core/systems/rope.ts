@@ -261,6 +261,8 @@ export class RopeModel implements Model {
   readonly defaultBody: number;
   readonly velocityIndices: Int32Array;
   readonly stabilityLabel = 'dt·ω_max/2';
+  readonly nonlinearity =
+    'the springs: each pulls along the line between its two particles, by how far apart they are, and both move with the controls';
   readonly constants: RopeConstants;
   /** M, the particle count. */
   readonly particles: number;

@@ -252,7 +252,7 @@ export class LessonPanel {
     else if (p.linearModel)
       note = `iteration ${p.fromIteration} → ${f.iteration}: it lies on the re-simulated arc (largest gap ${num(p.maxGap, 2)} m): the model is linear in u, so the first-order prediction is exact`;
     else
-      note = `iteration ${p.fromIteration} → ${f.iteration}: up to ${num(p.maxGap, 3)} m from the re-simulated arc: with drag the model is nonlinear in u and the sensitivities only linearize it`;
+      note = `iteration ${p.fromIteration} → ${f.iteration}: up to ${num(p.maxGap, 3)} m from the re-simulated arc: the model is nonlinear in u (${p.nonlinearity || 'its dynamics'}), and the sensitivities only linearize it`;
     setText(this.predictedNote, note);
     const n = s.iterationArcs.length;
     setText(

@@ -77,6 +77,34 @@ export function stallText(method: string, objective: number, linearized: number 
   );
 }
 
+/**
+ * "check: forward sensitivities agrees (difference 0). But finite differences differs (0.43): <why>."
+ * The checks that agree (within CHECK_TOLERANCE) in one sentence, those that differ in the next, with
+ * the reason: one sentence held a match and a mismatch.
+ */
+export function splitCheckText(
+  checks: readonly {
+    method: keyof typeof METHOD_NAMES;
+    maxRelativeDifference: number;
+    directional: boolean;
+  }[],
+  why: string,
+): string {
+  const names = (cs: typeof checks): string => cs.map((c) => METHOD_NAMES[c.method]).join(' and ');
+  const values = (cs: typeof checks): string =>
+    cs
+      .map((c) => `${formatRelative(c.maxRelativeDifference)}${c.directional ? ' along one direction' : ''}`)
+      .join(', ');
+  const agree = checks.filter((c) => c.maxRelativeDifference <= CHECK_TOLERANCE);
+  const differ = checks.filter((c) => !(c.maxRelativeDifference <= CHECK_TOLERANCE));
+  const verb = (cs: typeof checks, one: string, many: string): string => (cs.length === 1 ? one : many);
+  const first =
+    agree.length > 0
+      ? `check: ${names(agree)} ${verb(agree, 'agrees', 'agree')} (difference ${values(agree)}). But `
+      : 'check: ';
+  return `${first}${names(differ)} ${verb(differ, 'differs', 'differ')} (${values(differ)}): ${why}.`;
+}
+
 /** A relative difference in short exponent form ("3e-16", "2.1e-10"). */
 function formatRelative(v: number): string {
   if (v === 0) return '0';
@@ -295,7 +323,14 @@ export class Readout {
     // Not a bare "mismatch": which case it is (src/core/checkVerdict.ts), said after the numbers.
     const worst = Math.max(0, ...checks.map((c) => c.maxRelativeDifference));
     const verdict = f.checkCase ?? (worst > CHECK_TOLERANCE ? 'disagreement' : 'agree');
-    const said = verdict === 'agree' ? text : `${text}: ${checkCaseText(verdict)}`;
+    // A gradient said to be wrong: the methods that agree and those that differ in sentences of their
+    // own (one sentence held a match and a mismatch), the explanation after the differing ones.
+    const said =
+      verdict === 'agree'
+        ? text
+        : verdict === 'naive-contacts' || verdict === 'disagreement'
+          ? splitCheckText(checks, checkCaseText(verdict))
+          : `${text}: ${checkCaseText(verdict)}`;
     if (el.gradientCheck.textContent !== said) el.gradientCheck.textContent = said;
     setAttr(el.gradientCheck, 'data-case', verdict);
     // Red for a gradient that is wrong (a real disagreement, or the naive contacts' instructive one).

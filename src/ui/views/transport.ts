@@ -44,10 +44,13 @@ export class Transport {
 
   draw(): void {
     const { el, store } = this;
-    // Playing but the run has stopped (converged, diverged, limit): nothing runs, so offer Play,
-    // which runs again (see App.togglePlay).
+    // The button says the transport's state, nothing else: while playing it reads Pause, also when
+    // the run has stopped (converged, stalled, diverged, at its limit). Playing is live: a dragged
+    // target, an edit or a new preset is solved at once, which is what a user who pressed Play and
+    // saw it converge expects of the next drag. Pause makes the next ones wait; Play on a stopped run
+    // runs it on (RunController.togglePlay).
     const ended = store.runEnded();
-    const running = store.playing && !ended;
+    const running = store.playing;
     const label = running ? 'Pause' : 'Play';
     const state = `${label}|${ended}`;
     if (el.play.dataset.state !== state) {
@@ -56,8 +59,10 @@ export class Transport {
       el.play.querySelector('.icon')!.textContent = running ? '❚❚' : '▶';
       el.play.setAttribute('aria-pressed', String(running));
       const tip = ended
-        ? 'Play: the run has stopped (see Status), Play runs it again (Space or P)'
-        : 'Play or pause the optimization (Space or P)';
+        ? 'Pause: the run has stopped (see Status); while playing, every change is solved at once (Space or P)'
+        : running
+          ? 'Pause the optimization (Space or P)'
+          : 'Play the optimization; a stopped run runs on from where it stopped (Space or P)';
       el.play.title = tip;
       el.play.setAttribute('aria-label', tip);
     }
