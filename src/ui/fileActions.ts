@@ -12,7 +12,14 @@ import { controlCountOf, holdsAllControls } from './frameStates.ts';
 import { CSV_ALL_CONTROLS, TABLE_CONTROL_COLUMNS, TABLE_STEP_COLUMNS, URL_UPDATE_MS } from './settings.ts';
 import type { AppStore } from './store.ts';
 import { shownBlock } from './tableCopy.ts';
-import { hashOf, importRefusal, scenarioFromHash, scenarioFromJson, scenarioJson } from './urlState.ts';
+import {
+  hashOf,
+  importRefusal,
+  presetParam,
+  scenarioFromHash,
+  scenarioFromJson,
+  scenarioJson,
+} from './urlState.ts';
 
 /** What the file actions need from the rest of the app. */
 export interface FileHost {
@@ -102,7 +109,10 @@ export class FileActions {
   /** Reads the scenario from the URL hash, if it holds one. */
   loadHash(): void {
     const r = scenarioFromHash(location.hash);
-    if (!r) return;
+    if (!r) {
+      this.loadPresetParam();
+      return;
+    }
     this.lastHash = location.hash;
     if (!r.ok) {
       this.host.notice(`The link’s scenario could not be used: ${r.message}. Showing the lecture example.`);
@@ -112,6 +122,23 @@ export class FileActions {
     const same = PRESETS.find((p) => JSON.stringify(p.scenario()) === JSON.stringify(r.scenario));
     this.host.openScenario(r.scenario, same?.id ?? '');
     this.host.notice('');
+  }
+
+  /**
+   * `preset=ID` in a link without a saved scenario opens that preset (a short link for a worksheet
+   * or a slide: `?preset=unstable&play=0`); an unknown id is named in the notice, with the known ones.
+   */
+  private loadPresetParam(): void {
+    const id = presetParam(location.search, location.hash);
+    if (id === null) return;
+    const preset = PRESETS.find((p) => p.id === id);
+    if (!preset) {
+      this.host.notice(
+        `The link's preset= names "${clipText(id, 40)}", which is not a preset (showing the lecture example; presets: ${PRESETS.map((p) => p.id).join(', ')}).`,
+      );
+      return;
+    }
+    this.host.openScenario(preset.scenario(), preset.id);
   }
 
   private async copyLink(): Promise<void> {

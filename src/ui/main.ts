@@ -1,12 +1,14 @@
 /**
- * Entry point of the browser app: loads the styles, starts the controller (which starts the solver
- * worker and the views), exposes the test and benchmark hook `window.__stc`, and registers the
+ * Entry point of the browser app: lays out the parts of the page the link asks for (pageParts.ts:
+ * `embed=`, `hide=`), loads the styles, starts the controller (which starts the solver worker and the
+ * views), exposes the test and benchmark hook `window.__stc`, wires Share → Embed, and registers the
  * offline cache (offline.ts).
  */
 import './style.css';
 import { App } from './app.ts';
 import type { DebugHook } from './app.ts';
 import { registerOfflineCache } from './offline.ts';
+import type { PageParts } from './pageParts.ts';
 
 declare global {
   interface Window {
@@ -14,6 +16,34 @@ declare global {
   }
 }
 
-const app = new App();
-window.__stc = { ...app.debugHook(), app };
-registerOfflineCache();
+function start(parts: PageParts | null): void {
+  const app = new App();
+  window.__stc = { ...app.debugHook(), app };
+  const notice = document.getElementById('notice');
+  if (parts && parts.ignored.length > 0 && notice) {
+    notice.textContent = parts.ignored.join(' ');
+    notice.hidden = false;
+  }
+  // Share → Embed: the dialog's code comes on first use.
+  const embedOpen = document.getElementById('embed-open');
+  embedOpen?.addEventListener('click', () => {
+    void import('./embedDialog.ts').then((m) =>
+      m.openEmbedDialog(
+        embedOpen,
+        () => app.store.scenario,
+        () => `Spacetime Control: ${document.getElementById('subtitle')?.textContent?.trim() ?? ''}`,
+      ),
+    );
+  });
+  registerOfflineCache();
+}
+
+// The parts are laid out before the App starts, so the charts size themselves to the boxes the parts
+// leave them; only a link that names parts waits for their (small) chunk.
+if (/[?&#](embed|hide)=/.test(location.search + location.hash)) {
+  void import('./pageParts.ts').then((m) => {
+    const parts = m.pagePartsOf(location.search, location.hash);
+    m.applyPageParts(document.documentElement, parts);
+    start(parts);
+  });
+} else start(null);

@@ -119,3 +119,11 @@ export function withLaunchParam(href: string, key: string, value: string | null)
   else url.searchParams.set(key, value);
   return url.href;
 }
+
+/** The link's `preset=` value (query first, then after the scenario in the hash), or null. */
+export function presetParam(search: string, hash: string): string | null {
+  const q = new URLSearchParams(search.startsWith('?') ? search.slice(1) : search);
+  const h = new URLSearchParams(hash.startsWith('#') ? hash.slice(1) : hash);
+  const v = (q.get('preset') ?? h.get('preset'))?.trim();
+  return v ? v : null;
+}

@@ -17,7 +17,8 @@ export async function openApp(page: Page, path = '/'): Promise<string[]> {
   });
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(path);
-  await expect(page.getByTestId('readout-iteration')).not.toHaveText('–');
+  // The first frame: the worker's start and first iterate (slow on a loaded machine, hence the bound).
+  await expect(page.getByTestId('readout-iteration')).not.toHaveText('–', { timeout: 30_000 });
   // The chart library comes in its own chunk after the page: a test reads the charts only once drawn.
   await chartDrawn(page);
   return errors;
