@@ -251,6 +251,11 @@ export interface Model {
    * stated bound), or null when it fits. Checked by validateProblem before any buffer is allocated.
    */
   sizeProblem?(steps: number, nu: number): string | null;
+  /**
+   * What makes the motion nonlinear in the controls, in plain words for the predicted arc's note
+   * ('the springs: …'), or '' when it is linear (the prediction from the sensitivities is then exact).
+   */
+  readonly nonlinearity?: string;
 }
 
 /**
