@@ -51,6 +51,8 @@ export const SMOKE_PRESETS: readonly Preset[] = [
     scenario: () =>
       smokeScenario({
         name: 'Move the puff',
+        // Blurred: the target does not overlap the start, and unblurred it would not pull.
+        params: { blur: 0.08 },
         start: [0.3, 0.35],
         keyframes: [target(60, [0.68, 0.62], 'puff')],
       }),
