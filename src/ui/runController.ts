@@ -124,7 +124,7 @@ export class RunController {
         // One lost message: the run goes on (the next frame clears this; the watchdog covers a stall).
         store.workerProblem = 'A message from the solver could not be read.';
         store.workerProblemRunId = store.runId - 1;
-        store.dirty.readout = true;
+        store.touch('status');
         this.host.request();
       },
     });
@@ -210,7 +210,7 @@ export class RunController {
     this.freshWorker();
     this.watchdog.reset(performance.now());
     this.store.workerStatus = null;
-    this.store.dirty.readout = true;
+    this.store.touch('status');
   }
 
   // ----- Runs -------------------------------------------------------------------------------------
@@ -221,7 +221,7 @@ export class RunController {
     // Paused, a new run waits at its start for Step or Play (and the status says so).
     if (!this.store.playing) {
       this.store.awaitingStep = true;
-      this.store.dirty.readout = true;
+      this.store.touch('status');
     }
     this.host.runRequested();
     this.host.request();
@@ -236,7 +236,7 @@ export class RunController {
     return s.sensitivityWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
   }
 
-  /** A display frame begins (app.ts render): one run may be sent in it (flushRun, or early: progressArrived). */
+  /** A display frame begins (renderScheduler.ts): one run may be sent in it (flushRun, or early: progressArrived). */
   beginDisplayFrame(): void {
     this.sentThisDisplayFrame = false;
   }
@@ -266,8 +266,7 @@ export class RunController {
     if (s.recall) {
       if (s.recall.resumePlaying) s.playing = true;
       s.recall = null;
-      s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = s.dirty.history = true;
-      s.dirty.transport = true;
+      s.touch('recall');
     }
     this.ensureWorker();
     s.runId++;
@@ -436,7 +435,7 @@ export class RunController {
       // Play after a stop runs again: on from the current iterate (a fresh iteration budget), or
       // from the initial guess after a divergence.
       this.restart(s.frame?.stop !== 'diverged');
-      s.dirty.transport = s.dirty.readout = true;
+      s.touch('transport');
       this.host.request();
       return;
     }
@@ -445,7 +444,7 @@ export class RunController {
     this.solver.send({ type: s.playing ? 'play' : 'pause' });
     // Play always brings a frame (the worker's run changes state); pause may not (already paused there).
     if (s.playing) this.watchdog.requested(performance.now());
-    s.dirty.transport = s.dirty.readout = true;
+    s.touch('transport');
     this.host.request();
   }
 
@@ -458,7 +457,7 @@ export class RunController {
     s.awaitingStep = false;
     this.solver.send({ type: 'step' });
     this.watchdog.requested(performance.now());
-    s.dirty.transport = s.dirty.readout = true;
+    s.touch('transport');
     this.host.request();
   }
 
@@ -466,7 +465,7 @@ export class RunController {
     const s = this.store;
     s.speedIndex = Math.max(0, Math.min(SPEEDS.length - 1, index));
     if (s.draggingKeyframe === null) this.solver.send({ type: 'speed', speed: s.speed });
-    s.dirty.transport = true;
+    s.touch('transport');
     this.host.request();
   }
 
@@ -503,7 +502,7 @@ export class RunController {
       requestId: s.recall.requestId,
       sensitivities: this.windowForWorker(),
     });
-    s.dirty.history = s.dirty.readout = s.dirty.transport = s.dirty.landscape = true;
+    s.touch('recall');
     this.host.request();
   }
 
@@ -517,8 +516,7 @@ export class RunController {
       s.playing = true;
       this.solver.send({ type: 'play' });
     }
-    s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = true;
-    s.dirty.history = s.dirty.landscape = s.dirty.transport = true;
+    s.touch('recall');
     this.host.request();
   }
 
@@ -554,7 +552,7 @@ export class RunController {
         if (m.runId !== s.runId) return;
         s.workerProblem = `The solver rejected these settings: ${formatErrors(m.errors)}`;
         s.workerProblemRunId = m.runId;
-        s.dirty.readout = true;
+        s.touch('status');
         this.host.request();
         return;
       case 'recalled':
@@ -565,7 +563,7 @@ export class RunController {
         // The newest run's landscape (an older run's stays until the new one's arrives).
         if (m.runId > s.runId || (s.landscape && m.runId < s.landscape.runId)) return;
         s.landscape = m;
-        s.dirty.landscape = true;
+        s.touch('landscape');
         this.host.request();
         return;
       case 'sliceResult':
@@ -573,7 +571,7 @@ export class RunController {
         if (m.runId > s.runId || m.requestId !== s.sliceRequest.requestId) return;
         if (s.slice && m.runId < s.slice.runId && s.slice.requestId === m.requestId) return;
         s.slice = m;
-        s.dirty.lab = true;
+        s.touch('slice');
         this.host.request();
         return;
       case 'error':
@@ -582,7 +580,7 @@ export class RunController {
         this.watchdog.message(performance.now());
         s.workerProblem = `Solver error: ${clipText(String(m.message), 200)}`;
         s.workerProblemRunId = s.runId;
-        s.dirty.readout = true;
+        s.touch('status');
         this.workerFailed(`reported an error (${clipText(String(m.message), 120)})`);
         return;
       default: {
@@ -590,7 +588,7 @@ export class RunController {
         const never: never = m;
         s.workerProblem = `Solver error: unknown message ${clipText(JSON.stringify(never) ?? String(never), 120)}`;
         s.workerProblemRunId = s.runId - 1;
-        s.dirty.readout = true;
+        s.touch('status');
         this.host.request();
       }
     }

@@ -99,7 +99,7 @@ export class ScenarioEditor {
       s.fieldTexts[f.id] = fieldTextOf(f, s.scenario, k);
       delete s.fieldErrors[f.id];
     }
-    s.dirty.fields = s.dirty.chart = true;
+    s.touch('selection');
     this.host.request();
   }
 
@@ -110,7 +110,7 @@ export class ScenarioEditor {
     s.draggingKeyframe = k;
     // Follow the pointer at full speed.
     this.runs.followDrag(true);
-    s.dirty.readout = true;
+    s.touch('status');
     this.host.request();
   }
 
@@ -120,7 +120,7 @@ export class ScenarioEditor {
     this.edits.endDrag(); // one drag, one undo step
     this.runs.followDrag(false);
     this.host.scenarioChanged();
-    s.dirty.readout = s.dirty.chart = true;
+    s.touch('drag');
     this.host.request();
   }
 
@@ -145,7 +145,7 @@ export class ScenarioEditor {
     this.seenScenario = s.scenario;
     refreshObjectiveTexts(s.objectiveTexts, s.objectiveErrors, s.scenario);
     if (s.objectiveErrors.controls === undefined) s.controlsText = s.scenario.controls;
-    s.dirty.keyframes = true;
+    s.touch('objectiveTexts');
   }
 
   /**
@@ -168,7 +168,7 @@ export class ScenarioEditor {
       if (s.fieldErrors[f.id] !== undefined && !changed) continue;
       s.fieldTexts[f.id] = now;
     }
-    s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.fields = s.dirty.keyframes = true;
+    s.touch('edit');
     if (cold) this.host.refitChart();
     this.runs.restart(!cold);
     // The settings fields may hold text that was invalid only against the old scenario (steps 5
@@ -192,7 +192,7 @@ export class ScenarioEditor {
     const s = this.store;
     const check = checkObjectives(s.scenario, s.controlsText, s.objectiveTexts);
     s.objectiveErrors = check.errors;
-    s.dirty.keyframes = true;
+    s.touch('objectiveTexts');
     if (check.scenario && JSON.stringify(check.scenario) !== JSON.stringify(s.scenario))
       this.useObjectives(check.scenario, check.scenario.controls !== s.scenario.controls);
     this.host.request();
@@ -230,7 +230,7 @@ export class ScenarioEditor {
     s.scenario = withPin(s.scenario, i, k.pinned !== true);
     s.presetId = '';
     this.host.scenarioChanged();
-    s.dirty.chart = s.dirty.keyframes = s.dirty.fields = true;
+    s.touch('edit');
     this.host.request();
   }
 
@@ -351,7 +351,7 @@ export class ScenarioEditor {
         method === 'gauss-newton'
           ? ''
           : 'The step size is kept: this problem’s stability limit is not known yet (it is not computed for very large problems).';
-    s.dirty.fields = true;
+    s.touch('fieldTexts');
   }
 
   /** Validates every field; runs the result when it is good and differs from what runs now. */
@@ -360,13 +360,13 @@ export class ScenarioEditor {
     const check = checkFields(s.scenario, s.selectedKeyframe, s.fieldTexts);
     s.fieldErrors = check.fieldErrors;
     s.otherErrors = check.otherErrors;
-    s.dirty.fields = true;
+    s.touch('fieldTexts');
     if (check.scenario && JSON.stringify(check.scenario) !== JSON.stringify(s.scenario)) {
       const changed = changedFields(s.scenario, check.scenario, s.selectedKeyframe);
       const warm = changed.every((id) => FIELDS.find((f) => f.id === id)?.warmStart === true);
       s.scenario = check.scenario;
       s.presetId = '';
-      s.dirty.chart = s.dirty.readout = s.dirty.table = true;
+      s.touch('edit');
       if (!warm) this.host.refitChart();
       this.runs.restart(warm);
       // And the keyframe panel may hold text that was invalid only against the old scenario. Its
@@ -382,7 +382,7 @@ export class ScenarioEditor {
   choosePreset(id: string): void {
     const p = presetById(id);
     if (!p) {
-      this.store.dirty.fields = true;
+      this.store.touch('fieldTexts');
       this.host.request();
       return;
     }
@@ -397,7 +397,7 @@ export class ScenarioEditor {
   chooseSystem(id: string): void {
     const system = systemById(id);
     if (!system || id === this.store.scenario.system) {
-      this.store.dirty.fields = true;
+      this.store.touch('fieldTexts');
       this.host.request();
       return;
     }

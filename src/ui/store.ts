@@ -1,9 +1,9 @@
 /**
  * The app's state, in one place: the scenario the worker runs (the last good one), what the user typed,
  * the latest finite iterate the worker streamed, the recent arcs, the convergence history, and the view
- * state (playing, speed, dragging, highlighted timestep). Views only read it; the controller (app.ts)
- * changes it and tells the views what changed through `dirty` flags, which the render loop clears
- * after drawing. No physics is computed here: every number about the arc comes from the worker.
+ * state (playing, speed, dragging, highlighted timestep). Views only read it; whoever changes it bumps
+ * the topics of what changed (`touch`, topics.ts), and the render scheduler draws the views that read
+ * them (renderScheduler.ts). No physics is computed here: every number about the arc comes from the worker.
  */
 import { cloneScenario, lectureScenario } from '../core/index.ts';
 import type { ControlMode, LessonNumbers, Scenario } from '../core/index.ts';
@@ -31,6 +31,8 @@ import {
   SPEEDS,
   TABLE_STEP_COLUMNS,
 } from './settings.ts';
+import { TopicVersions } from './topics.ts';
+import type { Topic } from './topics.ts';
 
 /** The latest frame the UI accepted: a worker frame whose trajectory is finite. */
 export type IterateFrame = Frame;
@@ -44,28 +46,6 @@ export interface WorkerStatus {
   offer: string | null;
   /** For 'restarted': when (performance.now, ms) the line may go, set at the first good frame. */
   until: number | null;
-}
-
-export interface Dirty {
-  /** The main chart (arc, ghosts, target, highlight). */
-  chart: boolean;
-  convergence: boolean;
-  table: boolean;
-  readout: boolean;
-  /** The parameter fields' texts (not while the user is typing in them). */
-  fields: boolean;
-  /** The transport bar (play state, speed). */
-  transport: boolean;
-  /** The controls and keyframes panel (its texts; residuals follow every frame). */
-  keyframes: boolean;
-  /** The lesson panel (the lecture's steps with the current numbers). */
-  lesson: boolean;
-  /** The loss landscape chart and caption. */
-  landscape: boolean;
-  /** The history scrubber (its range follows every frame). */
-  history: boolean;
-  /** The discontinuity lab (views/discontinuityLab.ts). */
-  lab: boolean;
 }
 
 /** The history scrubber's state: an earlier iterate of the current run is being looked at. */
@@ -167,19 +147,8 @@ export class AppStore {
   /** The solver worker's health line (watchdog.ts): a restart, or why it was not restarted; null when well. */
   workerStatus: WorkerStatus | null = null;
 
-  dirty: Dirty = {
-    chart: true,
-    convergence: true,
-    table: true,
-    readout: true,
-    fields: true,
-    transport: true,
-    keyframes: true,
-    lesson: true,
-    landscape: true,
-    history: true,
-    lab: true,
-  };
+  /** A version per topic of what changed (topics.ts); the render scheduler draws what is newer. */
+  readonly topics = new TopicVersions();
 
   // ---- The lesson (src/ui/views/lessonPanel.ts, lessonTraces.ts) ----
   /** The lesson step shown, 1..5 (the lecture's order). */
@@ -201,9 +170,14 @@ export class AppStore {
     return SPEEDS[this.speedIndex] ?? 'max';
   }
 
-  /** Marks every view for redrawing. */
+  /** Marks the topics changed: every view that reads one of them is drawn at the next frame. */
+  touch(...topics: Topic[]): void {
+    this.topics.touch(...topics);
+  }
+
+  /** Marks everything changed: every view is drawn afresh. */
   touchAll(): void {
-    for (const k of Object.keys(this.dirty) as (keyof Dirty)[]) this.dirty[k] = true;
+    this.topics.touchAll();
   }
 
   /** Replaces the scenario (already validated) and the fields that show it. */
@@ -234,7 +208,7 @@ export class AppStore {
     this.history.append(f.runId, f.historyIterations, f.historyObjective, f.historyGradientNorm);
     if (this.workerProblem !== '' && f.runId > this.workerProblemRunId) {
       this.workerProblem = ''; // a good frame after the failure: the banner goes
-      this.dirty.readout = true;
+      this.touch('status');
     }
     const previous = this.frame;
     if (!allFinite(f.trajectory) && previous) {
@@ -260,9 +234,8 @@ export class AppStore {
     this.frame = f;
     this.acceptLesson(f);
     if (f.runId === this.runId && (f.iteration > 0 || f.stop !== null)) this.runShowedProgress = true;
-    this.dirty.chart = this.dirty.convergence = this.dirty.table = this.dirty.readout = true;
-    this.dirty.transport = true; // Play/Pause depends on whether the run has stopped
-    this.dirty.history = true; // the scrubber's range ends at the live iteration
+    // The arc, the numbers, Play/Pause (whether the run has stopped), the scrubber's range.
+    this.touch('frame');
   }
 
   /**
@@ -328,8 +301,7 @@ export class AppStore {
       stopDetail: '',
       recallFrom: m.recallFrom,
     };
-    this.dirty.chart = this.dirty.table = this.dirty.readout = this.dirty.keyframes = true;
-    this.dirty.history = this.dirty.landscape = this.dirty.lesson = true;
+    this.touch('recall');
   }
 
   /** The lesson's numbers to show: the scrubbed iterate's while scrubbing (once answered), else the live ones. */
@@ -346,7 +318,6 @@ export class AppStore {
       this.arcsRunId = f.runId;
     }
     for (const a of f.iterationArcs ?? []) this.iterationArcs.push(a);
-    this.dirty.lesson = true;
   }
 
   /** Whether the app is playing but the current run has stopped (converged, diverged, at its limit). */

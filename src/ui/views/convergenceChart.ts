@@ -9,6 +9,8 @@
  */
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { ConvergenceHistory, Series } from '../convergenceHistory.ts';
+import type { Drawable } from '../renderScheduler.ts';
+import type { AppStore } from '../store.ts';
 import { plotlyNow } from '../plotly.ts';
 import { COLORS, FONT } from '../theme.ts';
 import { decimateSeries } from '../decimate.ts';
@@ -51,8 +53,9 @@ function positive(its: number[], values: number[], from: number): { x: number[];
   return { x, y };
 }
 
-export class ConvergenceChart {
+export class ConvergenceChart implements Drawable {
   readonly el: HTMLElement;
+  private readonly store: AppStore;
   private drawnGeneration = -1;
   private drawnCount = 0;
   private drawnScope: ConvergenceScope | null = null;
@@ -68,16 +71,19 @@ export class ConvergenceChart {
     toImageButtonOptions: { filename: 'spacetime-control-convergence', scale: 2 },
   };
 
-  constructor(el: HTMLElement) {
+  constructor(el: HTMLElement, store: AppStore) {
     this.el = el;
+    this.store = store;
   }
 
   get busy(): boolean {
     return this.drawing !== null;
   }
 
-  /** Draws the history; false when the chart library has not loaded yet (nothing drawn). */
-  draw(history: ConvergenceHistory, scope: ConvergenceScope): boolean {
+  /** Draws the store's history in its scope; false when the chart library has not loaded yet (nothing drawn). */
+  draw(): boolean {
+    const history = this.store.history;
+    const scope = this.store.convergenceScope;
     const Plotly = plotlyNow();
     if (!Plotly) return false;
     if (this.drawing) return true;

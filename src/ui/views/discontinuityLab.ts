@@ -148,7 +148,7 @@ export class DiscontinuityLab {
     this.card.append(h, tools, this.el, this.summary, this.caption);
     slot.append(this.card);
 
-    // Its button (#lab-toggle) is wired by app.ts, which loads this file's chunk on the first press.
+    // Its button (#lab-toggle) is wired by app.ts and viewTable.ts, which loads this file's chunk on the first press.
     // Slices cost the worker about 6 simulations per sample: ask for them only while on screen.
     new IntersectionObserver((entries) => {
       this.onScreen = entries.some((e) => e.isIntersecting);
@@ -188,7 +188,7 @@ export class DiscontinuityLab {
     this.place();
     this.drawToggle();
     if (open && !s.presenting) this.card.scrollIntoView({ block: 'nearest' });
-    s.dirty.lab = true;
+    s.touch('slice');
     this.sendIfChanged();
   }
 
@@ -230,7 +230,7 @@ export class DiscontinuityLab {
     const s = this.store;
     s.sliceRequest = { ...s.sliceRequest, ...change, requestId: s.sliceRequest.requestId + 1 };
     this.events.request({ ...s.sliceRequest });
-    s.dirty.lab = true;
+    s.touch('slice');
   }
 
   /** Range: ×factor, or 0 for the automatic range. */

@@ -5,7 +5,7 @@
  * its miss at the current iterate (from the worker's frame), pin and remove. Every value is a text
  * input whose text stays even when it is wrong, with its message under the row; the controller
  * validates (objectiveEditing.ts) and answers through the store. A field being edited is never
- * overwritten from the store. The panel sits below the first screen, so app.ts builds it from its own
+ * overwritten from the store. The panel sits below the first screen, so viewTable.ts builds it from its own
  * chunk (lazyView.ts); the compromise notice over the chart is compromiseNotice.ts.
  */
 import { LIMITS, systemById } from '../../core/index.ts';

@@ -96,7 +96,7 @@ export class LandscapeChart {
       l.mode === 'plane'
         ? 'φ over the two controls, contours on a log scale'
         : 'a 2-D slice of φ through the current iterate, contours on a log scale';
-    // Drawn once the chart library has loaded (app.ts marks the landscape dirty then).
+    // Drawn once the chart library has loaded (its arrival bumps the `charts` topic).
     const Plotly = plotlyNow();
     if (!Plotly) return null;
     const { data, layout } = this.figure(l);

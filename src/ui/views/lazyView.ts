@@ -3,7 +3,7 @@
  * paint needs (the chart, the readout, the fields, the table); views shown further down or only on
  * demand (the lesson panel, the loss landscape, the discontinuity lab, the keyframe panel) are built
  * from a dynamic `import()` when they are first wanted, or after the first chart has been drawn
- * (`App.prefetchViews`), whichever comes first. Until then their slot says "Loading …" and, when the
+ * (`App.prefetchViews`, app.ts), whichever comes first. Until then their slot says "Loading …" and, when the
  * chunk cannot be fetched, one line saying so with a Retry button (the same status box as the charts',
  * chartLoading.ts); the rest of the page keeps working. Everything such a view shows is read from the
  * store, so whatever happened before it arrived (a lesson step chosen by key, a lab opened) is drawn
@@ -18,7 +18,7 @@ export interface LazyViewOptions<T> {
   what: string;
   /** Loads the view's chunk and builds it, e.g. `() => import('./lessonPanel.ts').then((m) => new m.LessonPanel(…))`. */
   create: () => Promise<T>;
-  /** Called once, when the view has been built (mark the store dirty, ask for a render). */
+  /** Called once, when the view has been built (anything besides drawing: the app asks for a frame itself). */
   ready?: (view: T) => void;
   /** Say "Loading …" in the slot from the start (a slot that is on the page before anything is asked). */
   statusAtStart?: boolean;

@@ -31,7 +31,7 @@ export function setLessonStep(store: AppStore, k: number): boolean {
   const step = Math.max(1, Math.min(LESSON_STEPS.length, k));
   if (step === store.lessonStep) return false;
   store.lessonStep = step;
-  store.dirty.lesson = true;
+  store.touch('lesson');
   return true;
 }
 

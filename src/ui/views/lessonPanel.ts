@@ -152,13 +152,13 @@ export class LessonPanel {
     this.trajectoriesToggle.checked = store.showTrajectories;
     this.predictedToggle.addEventListener('change', () => {
       store.showPredicted = this.predictedToggle.checked;
-      store.dirty.lesson = true;
+      store.touch('lesson');
       this.events.requestChanged();
       this.events.redrawChart();
     });
     this.trajectoriesToggle.addEventListener('change', () => {
       store.showTrajectories = this.trajectoriesToggle.checked;
-      store.dirty.lesson = true;
+      store.touch('lesson');
       this.events.redrawChart();
     });
   }

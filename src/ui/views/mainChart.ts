@@ -232,7 +232,7 @@ export class MainChart {
    * pointer is over the chart, else only once the iterates have stood still for SYNC_INTERVAL_MS (no
    * one can hover meanwhile; at N = 100,000 a sync is a 25-40 ms task, four a second while running),
    * and none during a drag (hover is off then); else `restyle` of the changed traces, or `react`.
-   * Null when the chart library has not loaded yet (nothing drawn: the caller keeps it dirty).
+   * Null when the chart library has not loaded yet (nothing drawn: the view stays stale, renderScheduler.ts).
    */
   draw(now = performance.now()): Promise<unknown> | null {
     const Plotly = plotlyNow();

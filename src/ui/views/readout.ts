@@ -91,7 +91,7 @@ export class Readout {
 
   /**
    * The status line alone: whether the run is running, paused, following a dragged target or stopped,
-   * and why. Drawn at every frame also while a drag redraws the other numbers less often (app.ts,
+   * and why. Drawn at every frame also while a drag redraws the other numbers less often (viewTable.ts,
    * PANEL_DRAG_INTERVAL_MS): it must never claim the stop of a run that a drag move has superseded.
    */
   drawStatus(): void {

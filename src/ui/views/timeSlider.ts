@@ -50,7 +50,7 @@ export class TimeSlider {
     range.addEventListener('input', () => {
       store.timePlay = null;
       store.timeStep = Number(range.value);
-      store.dirty.chart = true;
+      store.touch('timeStep');
       requestFrame();
     });
     play.addEventListener('click', () => {
@@ -60,7 +60,7 @@ export class TimeSlider {
         const at = shownTimestep(store.timeStep, s.steps, s.keyframes);
         store.timePlay = { since: performance.now(), from: at >= s.steps ? 0 : at };
       }
-      store.dirty.chart = true;
+      store.touch('timeStep');
       requestFrame();
     });
   }
@@ -76,7 +76,7 @@ export class TimeSlider {
       const step = playedTimestep(s.timePlay.from, now - s.timePlay.since, dt, steps);
       if (step !== s.timeStep) {
         s.timeStep = step;
-        s.dirty.chart = true;
+        s.touch('timeStep');
       }
       if (step >= steps) s.timePlay = null;
       else this.requestFrame();
