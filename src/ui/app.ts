@@ -36,6 +36,7 @@ import { launchOptions } from './urlState.ts';
 import { byId, Views } from './viewTable.ts';
 import { addFigureButtons, figureName } from './views/figureButtons.ts';
 import { wireLessonKeys } from './views/lessonNav.ts';
+import type { MainChart } from './views/mainChart.ts';
 
 export type { DebugHook } from './debugHook.ts';
 
@@ -353,6 +354,11 @@ export class App {
   /** The solver worker's client (runController.ts); the browser tests kill its worker through it. */
   get solver(): SolverClient {
     return this.runs.solver;
+  }
+
+  /** The main chart (viewTable.ts): the browser tests count its Plotly calls. */
+  get mainChart(): MainChart {
+    return this.views.mainChart;
   }
 
   /** The table of the current iterate as CSV (fileActions.ts), for the browser tests. */

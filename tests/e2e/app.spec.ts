@@ -4,7 +4,6 @@
 import { expect, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { Problem, formatTableCsv, lectureScenario, tableBlock } from '../../src/core/index.ts';
-import type { Scenario } from '../../src/core/index.ts';
 import {
   chartNumbers,
   expectBadValueKept,
@@ -245,16 +244,12 @@ test('Export CSV gives the CLI’s table format for the current iterate', async 
   ]);
   const csv = readFileSync(await download.path(), 'utf8');
   const state = await page.evaluate(() => {
-    const s = (
-      window as unknown as {
-        __stc: { state(): { controls: number[]; iteration: number; scenario: Scenario } };
-      }
-    ).__stc.state();
+    const s = window.__stc.state();
     return { controls: s.controls, iteration: s.iteration, scenario: s.scenario };
   });
   expect(state.scenario).toEqual(lectureScenario());
   const expected = formatTableCsv([
-    tableBlock(new Problem(state.scenario), Float64Array.from(state.controls), state.iteration),
+    tableBlock(new Problem(state.scenario), Float64Array.from(state.controls), state.iteration!),
   ]);
   expect(csv).toBe(expected);
   expect(csv.split('\n')[0]).toBe('iteration,row,0,1,2,3,4,5,6,7,8,9,gradient,objective');

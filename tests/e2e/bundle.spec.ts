@@ -130,11 +130,7 @@ test('presentation mode, the lab, the table exports and every lazy view load und
   await chartDrawn(page, 'landscape');
   await expect(page.getByTestId('keyframe-list')).toBeVisible({ timeout: 20_000 });
   await expect(page.getByTestId('stability-gauge')).toBeAttached({ timeout: 20_000 });
-  const csv = await page.evaluate(() =>
-    (
-      window as unknown as { __stc: { app: { csvOfCurrentIterate(): Promise<string | null> } } }
-    ).__stc.app.csvOfCurrentIterate(),
-  );
+  const csv = await page.evaluate(() => window.__stc.app.csvOfCurrentIterate());
   // The lecture's block at iteration 0: its header names the ten timesteps' columns.
   expect(csv?.split('\n')[0]).toBe(
     `iteration,row,${Array.from({ length: 10 }, (_, i) => i).join(',')},gradient,objective`,

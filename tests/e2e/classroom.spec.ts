@@ -21,7 +21,7 @@ interface StcState {
 }
 
 async function state(page: Page): Promise<StcState> {
-  return page.evaluate(() => (window as unknown as { __stc: { state(): StcState } }).__stc.state());
+  return page.evaluate(() => window.__stc.state());
 }
 
 /** The CLI's output for a command line (in-process, as the handouts are made). */

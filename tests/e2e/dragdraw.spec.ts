@@ -20,9 +20,7 @@ async function grabAndMove(page: Page, dx: number, dy: number, steps = 8): Promi
 /** The app's run id and the drawn frame's iteration (window.__stc.state()). */
 async function runState(page: Page): Promise<{ runId: number; frameRunId: number | null }> {
   return page.evaluate(() => {
-    const s = (
-      window as unknown as { __stc: { state(): { runId: number; frameRunId: number | null } } }
-    ).__stc.state();
+    const s = window.__stc.state();
     return { runId: s.runId, frameRunId: s.frameRunId };
   });
 }
@@ -234,7 +232,7 @@ test('while a target is dragged the readout redraws at most every 100 ms and the
   await expect
     .poll(() =>
       page.evaluate(() => {
-        const s = (window as unknown as { __stc: { state(): { objective: number | null } } }).__stc.state();
+        const s = window.__stc.state();
         const shown = document.querySelector('[data-testid="readout-objective"]')!.textContent ?? '';
         return (
           s.objective !== null && Math.abs(Number(shown) - s.objective) <= 1e-7 * Math.max(1, s.objective)

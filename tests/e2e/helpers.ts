@@ -2,6 +2,25 @@
 // traces back from the graph div (what Plotly was given), and drive the speed slider and the target.
 import { expect } from '@playwright/test';
 import type { Locator, Page } from '@playwright/test';
+import type { App } from '../../src/ui/app.ts';
+import type { DebugHook } from '../../src/ui/debugHook.ts';
+
+/** The page's test and benchmark hook (src/ui/main.ts, src/ui/debugHook.ts), with the app itself. */
+export type Stc = DebugHook & { app: App };
+/** What `__stc.state()` returns: the shown frame's numbers, the targets, the worker's health. */
+export type StcState = ReturnType<DebugHook['state']>;
+
+declare global {
+  interface Window {
+    /** Typed once here, so a test reads `window.__stc` inside `page.evaluate` without a cast. */
+    __stc: Stc;
+  }
+}
+
+/** The page's state as the test hook reports it. */
+export function stcState(page: Page): Promise<StcState> {
+  return page.evaluate(() => window.__stc.state());
+}
 
 export interface Trace {
   name: string;
@@ -65,9 +84,7 @@ export async function targetAndArc(page: Page): Promise<{ target: [number, numbe
     const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
       data: { name?: string; x: number[]; y: number[] }[];
     };
-    const state = (
-      window as unknown as { __stc: { state(): { targets: { step: number }[] } } }
-    ).__stc.state();
+    const state = window.__stc.state();
     const k = state.targets[0]!.step;
     const arc = gd.data.find((t) => t.name === 'arc')!;
     const target = gd.data.find((t) => t.name === 'target')!;
@@ -82,7 +99,7 @@ export async function waitOnTarget(page: Page, tol = 1e-3, timeout = 15_000): Pr
       const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
         data?: { name?: string; x: number[]; y: number[] }[];
       };
-      const stc = (window as unknown as { __stc: { state(): { targets: { step: number }[] } } }).__stc;
+      const stc = window.__stc;
       const k = stc.state().targets[0]!.step;
       const arc = gd.data?.find((d) => d.name === 'arc');
       const target = gd.data?.find((d) => d.name === 'target');
@@ -126,11 +143,7 @@ export async function workerPlaying(page: Page): Promise<boolean | null> {
 
 async function appState(page: Page): Promise<{ iteration: number | null; workerPlaying: boolean | null }> {
   return page.evaluate(() => {
-    const s = (
-      window as unknown as {
-        __stc: { state(): { iteration: number | null; workerPlaying: boolean | null } };
-      }
-    ).__stc.state();
+    const s = window.__stc.state();
     return { iteration: s.iteration, workerPlaying: s.workerPlaying };
   });
 }
@@ -155,11 +168,7 @@ export async function viewSettled(page: Page, timeout = 8_000): Promise<boolean>
   return page
     .waitForFunction(
       () => {
-        const stc = (
-          window as unknown as {
-            __stc: { state(): { stop: unknown; workerPlaying: boolean | null; arc: number[][] } };
-          }
-        ).__stc;
+        const stc = window.__stc;
         const s = stc.state();
         if (s.stop === null && s.workerPlaying !== false) return false;
         const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {

@@ -19,8 +19,7 @@ interface AppState {
   iteration: number | null;
 }
 
-const state = (page: Page): Promise<AppState> =>
-  page.evaluate(() => (window as unknown as { __stc: { state(): AppState } }).__stc.state());
+const state = (page: Page): Promise<AppState> => page.evaluate(() => window.__stc.state());
 
 const linkOf = (s: Scenario): string => `/#scenario=${encodeURIComponent(JSON.stringify(s))}`;
 
@@ -73,7 +72,7 @@ async function waitKeyframeMet(page: Page, i: number, tol = 1e-3): Promise<void>
       const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
         data?: { name?: string; x: number[]; y: number[]; customdata?: number[] }[];
       };
-      const stc = (window as unknown as { __stc: { state(): { targets: { step: number }[] } } }).__stc;
+      const stc = window.__stc;
       const step = stc.state().targets[k!]?.step;
       const arc = gd.data?.find((d) => d.name === 'arc');
       const target = gd.data?.find((d) => d.name === 'target');
@@ -164,11 +163,7 @@ test('a pinned keyframe holds while another is dragged, looks different, and can
   await page.keyboard.press('p');
   await expect(page.getByTestId('kf-0-pin')).toHaveAttribute('aria-pressed', 'false');
   // P did not pause (the button itself may read Play once the run has converged).
-  expect(
-    await page.evaluate(
-      () => (window as unknown as { __stc: { state(): { playing: boolean } } }).__stc.state().playing,
-    ),
-  ).toBe(true);
+  expect(await page.evaluate(() => window.__stc.state().playing)).toBe(true);
   await page.keyboard.press('ArrowRight');
   await expect.poll(async () => (await trace(page, 'target')).x[0]).toBeGreaterThan(pinnedAt[0]!);
   expect(errors).toEqual([]);

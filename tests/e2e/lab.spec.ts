@@ -171,29 +171,13 @@ test('bounce, naive contacts: the adjoint disagrees with FD of the motion; the c
   // The preset menu lists the chosen system's presets: the bank shot is the bouncing ball's.
   await page.getByTestId('system-select').selectOption('bounce');
   await page.getByTestId('preset').selectOption('bank-shot');
-  const s = await page.evaluate(
-    () =>
-      (
-        window as unknown as { __stc: { state(): { scenario: { params: Record<string, unknown> } } } }
-      ).__stc.state().scenario,
-  );
+  const s = await page.evaluate(() => window.__stc.state().scenario);
   s.params = { ...s.params, contact: 'naive' };
   // Only the hash differs from the page's address: a same-document navigation, no reload, so the
   // page is ready at once with the bank shot still shown. Wait for the link's scenario itself.
   const errors = await openApp(page, `/?play=0#scenario=${encodeURIComponent(JSON.stringify(s))}`);
   await expect
-    .poll(
-      () =>
-        page.evaluate(
-          () =>
-            (
-              window as unknown as {
-                __stc: { state(): { scenario: { params: Record<string, unknown> } } };
-              }
-            ).__stc.state().scenario.params.contact,
-        ),
-      { timeout: 20_000 },
-    )
+    .poll(() => page.evaluate(() => window.__stc.state().scenario.params.contact), { timeout: 20_000 })
     .toBe('naive');
   await openLab(page);
   await expect(page.getByTestId('lab-summary')).toContainText(

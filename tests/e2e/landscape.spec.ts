@@ -117,9 +117,7 @@ test("the landscape: path = the run's iterates, contours about u*, the Hessian a
   expect(vertices).toBeGreaterThanOrEqual(5);
   // The path's last vertex is the readout's current iterate.
   const path = (await landscapeTraces(page)).find((t) => t.name === 'path')!;
-  const state = await page.evaluate(() =>
-    (window as unknown as { __stc: { state(): { controls: number[] } } }).__stc.state(),
-  );
+  const state = await page.evaluate(() => window.__stc.state());
   expect(path.x.at(-1)).toBeCloseTo(state.controls[0]!, 12);
   expect(path.y.at(-1)).toBeCloseTo(state.controls[1]!, 12);
   // Contours of log10 phi: several levels, only scatter traces; the bowl's bottom is u*.
@@ -160,24 +158,9 @@ test('the landscape updates after the target moves: the bowl re-centres on the n
   for (let k = 0; k < 3; k++) await page.keyboard.press('Shift+ArrowRight');
   await page.keyboard.press('Shift+ArrowUp');
   const target = await expect
-    .poll(
-      async () =>
-        await page.evaluate(
-          () =>
-            (
-              window as unknown as { __stc: { state(): { targets: { x: number; y: number }[] } } }
-            ).__stc.state().targets[0]!,
-        ),
-      { timeout: 5_000 },
-    )
+    .poll(async () => await page.evaluate(() => window.__stc.state().targets[0]!), { timeout: 5_000 })
     .not.toEqual({ x: 16, y: 0 })
-    .then(() =>
-      page.evaluate(
-        () =>
-          (window as unknown as { __stc: { state(): { targets: { x: number; y: number }[] } } }).__stc.state()
-            .targets[0]!,
-      ),
-    );
+    .then(() => page.evaluate(() => window.__stc.state().targets[0]!));
   expect(target.x).toBeGreaterThan(16);
   expect(target.y).toBeGreaterThan(0);
   // Focusing the target scrolled the chart into view; the landscape is computed only while on screen.
@@ -187,12 +170,7 @@ test('the landscape updates after the target moves: the bowl re-centres on the n
   await expect
     .poll(
       async () => {
-        const t = await page.evaluate(
-          () =>
-            (
-              window as unknown as { __stc: { state(): { targets: { x: number; y: number }[] } } }
-            ).__stc.state().targets[0]!,
-        );
+        const t = await page.evaluate(() => window.__stc.state().targets[0]!);
         const star: [number, number] = [t.x / 9, (t.y + 352.8) / 9];
         const c = await bowlCentre(page);
         const miss = c ? Math.max(Math.abs(c[0] - star[0]), Math.abs(c[1] - star[1])) : Infinity;

@@ -176,9 +176,7 @@ test('the objective’s numbers follow a drag of the target', async ({ page }) =
   await expect
     .poll(async () => {
       const { x, y } = await page.evaluate(() => {
-        const t = (
-          window as unknown as { __stc: { state(): { targets: { x: number; y: number }[] } } }
-        ).__stc.state().targets[0]!;
+        const t = window.__stc.state().targets[0]!;
         return { x: t.x, y: t.y };
       });
       const phi = (20.34 - x) ** 2 + (-4.464 - y) ** 2;

@@ -14,9 +14,7 @@ test('a link opened while the page is about to write its own hash: the link’s 
   await expect(page.getByTestId('field-gravity')).toHaveValue('7');
   await page.getByTestId('field-gravity').blur();
   const link = await page.evaluate(() => {
-    const s = (
-      window as unknown as { __stc: { state(): { scenario: { params: Record<string, unknown> } } } }
-    ).__stc.state().scenario;
+    const s = window.__stc.state().scenario;
     return `#scenario=${encodeURIComponent(JSON.stringify({ ...s, params: { ...s.params, gravity: 5 } }))}`;
   });
   // The address holds the link before its hashchange event is delivered (under load, frames run in
@@ -25,18 +23,7 @@ test('a link opened while the page is about to write its own hash: the link’s 
   await page.evaluate((hash) => history.replaceState(null, '', hash), link);
   // The next frames load the link (gravity 5), and the address keeps it.
   await expect
-    .poll(
-      () =>
-        page.evaluate(
-          () =>
-            (
-              window as unknown as {
-                __stc: { state(): { scenario: { params: Record<string, unknown> } } };
-              }
-            ).__stc.state().scenario.params.gravity,
-        ),
-      { timeout: 20_000 },
-    )
+    .poll(() => page.evaluate(() => window.__stc.state().scenario.params.gravity), { timeout: 20_000 })
     .toBe(5);
   await expect(page.getByTestId('field-gravity')).toHaveValue('5');
   await expect

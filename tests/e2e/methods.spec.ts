@@ -144,23 +144,13 @@ test('a bad drag value shows its message and the app keeps iterating with the la
   await iterationAbove(page, 0).catch(async (e: unknown) => {
     throw new Error(`${String(e)}; status: ${await page.getByTestId('readout-stop').textContent()}`);
   });
-  const state = await page.evaluate(() =>
-    (window as unknown as { __stc: { state(): { scenario: Scenario } } }).__stc.state(),
-  );
+  const state = await page.evaluate(() => window.__stc.state());
   expect(state.scenario.params.drag).toBe(0);
   expect(state.scenario.params.wind).toEqual([3, 0]);
   // A good drag value clears the message and runs.
   await drag.fill('0.001');
   await expect(message).toBeHidden();
-  await expect
-    .poll(async () =>
-      page.evaluate(
-        () =>
-          (window as unknown as { __stc: { state(): { scenario: Scenario } } }).__stc.state().scenario.params
-            .drag,
-      ),
-    )
-    .toBe(0.001);
+  await expect.poll(async () => page.evaluate(() => window.__stc.state().scenario.params.drag)).toBe(0.001);
   await iterationAbove(page, 0);
   const arc = await trace(page, 'arc');
   expect(arc.x.every((v) => v !== null && Number.isFinite(v))).toBe(true);
@@ -203,9 +193,7 @@ test('a 100,000-step god-forces scenario keeps iterating with a decimated, finit
   // The worker thins a trajectory this long (docs/architecture.md, "Long runs and memory"): the frame holds the
   // keyframes' steps and the endpoints among ~1,000-2,100 states.
   const state = await page.evaluate(() => {
-    const stc = (
-      window as unknown as { __stc: { state(): { arc: number[][]; arcSteps: number[] | null } } }
-    ).__stc.state();
+    const stc = window.__stc.state();
     const at = (k: number): number[] | null => stc.arc[stc.arcSteps ? stc.arcSteps.indexOf(k) : k] ?? null;
     return { mid: at(50_000), end: at(100_000), n: stc.arc.length, steps: stc.arcSteps?.length ?? null };
   });

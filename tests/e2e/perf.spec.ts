@@ -185,15 +185,7 @@ test('a storm of pointer moves in one task is handed on once, with the newest po
     },
     { x: c.x, y: c.y },
   );
-  await expect
-    .poll(() =>
-      page.evaluate(
-        () =>
-          (window as unknown as { __stc: { metrics: { movesRecorded: number } } }).__stc.metrics
-            .movesRecorded,
-      ),
-    )
-    .toBe(1);
+  await expect.poll(() => page.evaluate(() => window.__stc.metrics.movesRecorded)).toBe(1);
   // The one move handed on is the last: 60 px right of the lecture's x = 16 m. Within 3 px (the handle's centre and the rounding to a tenth of a pixel's metres); the first
   // move of the storm would be 0.03 px from the start. The fields follow a drag within
   // PANEL_DRAG_INTERVAL_MS (100 ms), so the field is polled while the button is still down.

@@ -16,11 +16,7 @@ const BANK =
 
 /** The scenario's system as the app holds it. */
 async function systemOf(page: Page): Promise<string> {
-  return page.evaluate(
-    () =>
-      (window as unknown as { __stc: { state(): { scenario: { system: string } } } }).__stc.state().scenario
-        .system,
-  );
+  return page.evaluate(() => window.__stc.state().scenario.system);
 }
 
 test('the subtitle says what each system and preset optimizes, and follows the menus and Undo', async ({
@@ -60,25 +56,14 @@ test('a drag rewrites no subtitle; presentation mode keeps it for screen readers
       subtree: true,
     });
   });
-  const start = await page.evaluate(
-    () =>
-      (window as unknown as { __stc: { state(): { targets: { x: number }[] } } }).__stc.state().targets[0]!.x,
-  );
+  const start = await page.evaluate(() => window.__stc.state().targets[0]!.x);
   const c = await targetCenter(page);
   await page.mouse.move(c.x, c.y);
   await page.mouse.down();
   for (let i = 1; i <= 10; i++) await page.mouse.move(c.x + 8 * i, c.y - 4 * i);
   await page.mouse.up();
   // The drag changed the scenario (the target moved) ...
-  await expect
-    .poll(() =>
-      page.evaluate(
-        () =>
-          (window as unknown as { __stc: { state(): { targets: { x: number }[] } } }).__stc.state()
-            .targets[0]!.x,
-      ),
-    )
-    .toBeGreaterThan(start + 1);
+  await expect.poll(() => page.evaluate(() => window.__stc.state().targets[0]!.x)).toBeGreaterThan(start + 1);
   // ... but not the sentence, so the subtitle was never written.
   await expect(subtitle).toHaveText(LECTURE);
   expect(await page.evaluate(() => (window as unknown as { subtitleWrites: number }).subtitleWrites)).toBe(0);

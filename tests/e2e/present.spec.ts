@@ -6,16 +6,7 @@
 // tooltip, and a phone gets 44 px tap targets and 16 px input text.
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { chartDrawn, fullSpeed, iteration, openApp, targetCenter, trace } from './helpers.ts';
-
-/** The app's state through the test hook (window.__stc). */
-interface StcState {
-  scenario: { params: { gravity: number; drag: number } };
-  targets: { step: number; x: number; y: number }[];
-}
-function stcState(page: Page): Promise<StcState> {
-  return page.evaluate(() => (window as unknown as { __stc: { state(): StcState } }).__stc.state());
-}
+import { chartDrawn, fullSpeed, iteration, openApp, stcState, targetCenter, trace } from './helpers.ts';
 
 /** The plot area and axis ranges of the main chart (Plotly's full layout), in page pixels. */
 async function plotArea(page: Page): Promise<{

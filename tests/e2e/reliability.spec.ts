@@ -27,8 +27,7 @@ interface Stc {
   app: { csvOfCurrentIterate(): string | null };
 }
 
-const state = (page: Page): Promise<State> =>
-  page.evaluate(() => (window as unknown as { __stc: Stc }).__stc.state());
+const state = (page: Page): Promise<State> => page.evaluate(() => window.__stc.state());
 
 /** The policy index.html ships (issue 10 §4). */
 const POLICY =
@@ -61,11 +60,7 @@ test.describe('a dead or stalled worker', () => {
     await fullSpeed(page);
     await expect(page.getByTestId('readout-stop')).toContainText('converged', { timeout: 20_000 });
     // The issue's console command: the worker dies, nothing tells the page.
-    await page.evaluate(() =>
-      (
-        window as unknown as { __stc: { app: { solver: { terminate(): void } } } }
-      ).__stc.app.solver.terminate(),
-    );
+    await page.evaluate(() => window.__stc.app.solver.terminate());
     await dragConverges(page, 60, -40);
     const status = page.getByTestId('worker-status');
     await expect(status).toContainText('The solver stopped answering for 3 s; a fresh one was started');
@@ -109,7 +104,7 @@ test.describe('a dead or stalled worker', () => {
     // Within the watchdog's 3 s (plus a check period) a fresh worker starts a new run at the drawn controls.
     const resumed = await page.waitForFunction(
       (runId) => {
-        const s = (window as unknown as { __stc: Stc }).__stc.state();
+        const s = window.__stc.state();
         return s.runId > runId && s.iteration === 0 ? s : null;
       },
       killed.runId,
@@ -171,7 +166,7 @@ test.describe('a dead or stalled worker', () => {
   }) => {
     await openApp(page);
     await fullSpeed(page);
-    await page.evaluate(() => (window as unknown as { __stc: Stc }).__stc.faults.sendRaw({ type: 'bogus' }));
+    await page.evaluate(() => window.__stc.faults.sendRaw({ type: 'bogus' }));
     await expect(page.getByTestId('worker-status')).toContainText(
       'The solver reported an error (unknown message {"type":"bogus"})',
     );
@@ -366,13 +361,11 @@ test('Export CSV during a cold restart never pairs the new scenario with the old
   await openApp(page);
   await expect.poll(async () => (await state(page)).iteration).toBeGreaterThanOrEqual(1);
   // A dead worker holds the new run back: the frame on screen stays the lecture's.
-  await page.evaluate(() => (window as unknown as { __stc: Stc }).__stc.faults.terminateWorker());
+  await page.evaluate(() => window.__stc.faults.terminateWorker());
   await page.getByTestId('preset').selectOption('god-forces');
   await expect.poll(async () => (await state(page)).scenario.controls).toBe('both');
   const header = `iteration,row,${Array.from({ length: 61 }, (_, i) => i).join(',')},gradient,objective`;
-  const early = await page.evaluate(() =>
-    (window as unknown as { __stc: Stc }).__stc.app.csvOfCurrentIterate(),
-  );
+  const early = await page.evaluate(() => window.__stc.app.csvOfCurrentIterate());
   if (early === null) {
     // Before the new run's first frame: no CSV, and Export says why.
     await page.getByTestId('export-csv').click();
@@ -389,13 +382,11 @@ test('Export CSV during a cold restart never pairs the new scenario with the old
     timeout: 10_000,
   });
   await expect
-    .poll(() => page.evaluate(() => (window as unknown as { __stc: Stc }).__stc.app.csvOfCurrentIterate()), {
+    .poll(() => page.evaluate(() => window.__stc.app.csvOfCurrentIterate()), {
       timeout: 10_000,
     })
     .not.toBeNull();
-  const csv = (await page.evaluate(() =>
-    (window as unknown as { __stc: Stc }).__stc.app.csvOfCurrentIterate(),
-  ))!;
+  const csv = (await page.evaluate(() => window.__stc.app.csvOfCurrentIterate()))!;
   expect(csv).not.toContain('NaN');
   expect(csv.split('\n')[0]).toBe(header);
 });

@@ -34,20 +34,7 @@ interface RopeState {
 
 async function ropeState(page: Page): Promise<RopeState> {
   return page.evaluate(() => {
-    const s = (
-      window as unknown as {
-        __stc: {
-          state(): {
-            current: boolean;
-            objective: number | null;
-            stop: string | null;
-            iteration: number | null;
-            targets: { step: number; x: number; y: number }[];
-            scenario: { system: string };
-          };
-        };
-      }
-    ).__stc.state();
+    const s = window.__stc.state();
     return {
       current: s.current,
       objective: s.objective,

@@ -22,18 +22,7 @@ interface KeyState {
 
 async function keyState(page: Page): Promise<KeyState> {
   return page.evaluate(() => {
-    const s = (
-      window as unknown as {
-        __stc: {
-          state(): {
-            stop: string | null;
-            objective: number | null;
-            residuals: number[];
-            scenario: { keyframes: { step: number; body?: number; position: [number, number] }[] };
-          };
-        };
-      }
-    ).__stc.state();
+    const s = window.__stc.state();
     return { stop: s.stop, objective: s.objective, residuals: s.residuals, keyframes: s.scenario.keyframes };
   });
 }

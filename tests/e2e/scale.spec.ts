@@ -55,28 +55,7 @@ interface Shown {
 /** What the drawn frame says, read from the store (cheap: no copy of 200,002 controls per poll). */
 async function shown(page: Page): Promise<Shown> {
   return page.evaluate(() => {
-    const s = (
-      window as unknown as {
-        __stc: {
-          app: {
-            store: {
-              runId: number;
-              scenario: { keyframes: { position: [number, number] }[] };
-              frame: {
-                runId: number;
-                stop: string | null;
-                keyframes: { positionError: number }[];
-                trajectory: Float64Array;
-                trajectorySteps?: Int32Array;
-                layout: { nx: number };
-                controls: Float64Array;
-                thinnedControls?: { count: number };
-              } | null;
-            };
-          };
-        };
-      }
-    ).__stc.app.store;
+    const s = window.__stc.app.store;
     const f = s.frame;
     const k = s.scenario.keyframes[0]!.position;
     return {
@@ -180,12 +159,7 @@ test.describe('at scale', () => {
     expect(forces.x.length).toBeLessThanOrEqual(7 * MAX_FORCE_ARROWS);
 
     await recordFrameSizes(page);
-    const plotlyCalls = (): Promise<number> =>
-      page.evaluate(
-        () =>
-          (window as unknown as { __stc: { app: { mainChart: { plotlyCalls: number } } } }).__stc.app
-            .mainChart.plotlyCalls,
-      );
+    const plotlyCalls = (): Promise<number> => page.evaluate(() => window.__stc.app.mainChart.plotlyCalls);
     const callsBefore = await plotlyCalls();
     await dragAndHold(page, 60, -40);
     // Held still, not released: the target moved and the drawn iterate of the held target meets it.
@@ -223,9 +197,8 @@ test.describe('at scale', () => {
       .toBe(true);
     expect(
       await page.evaluate(() => {
-        const f = (window as unknown as { __stc: { app: { store: { frame: { controls: Float64Array } } } } })
-          .__stc.app.store.frame;
-        return f.controls.length;
+        const f = window.__stc.app.store.frame;
+        return f?.controls.length;
       }),
     ).toBe(2 * STEPS + 2);
     expect(errors).toEqual([]);
