@@ -153,10 +153,13 @@ export class App {
       },
     });
     this.loadCharts();
-    // The divergence banner's remedy: the suggested step, as if typed into the step-size field.
+    // The banner's remedy: after a divergence the suggested step, as if typed into the step-size
+    // field; after a stall Gauss-Newton as if chosen in the optimizer menu, or a nudge of the controls.
     byId<HTMLButtonElement>('banner-fix').addEventListener('click', (e) => {
-      const step = (e.currentTarget as HTMLButtonElement).dataset.step;
-      if (step !== undefined) edits.edit('', () => editor.fieldInput('step-size', step));
+      const { action, step } = (e.currentTarget as HTMLButtonElement).dataset;
+      if (action === 'gauss-newton') edits.edit('', () => editor.fieldInput('optimizer', 'gauss-newton'));
+      else if (action === 'nudge') this.runs.nudge();
+      else if (step !== undefined) edits.edit('', () => editor.fieldInput('step-size', step));
     });
     // The landscape costs the worker grid simulations: ask for it only while it is on screen (its
     // slot: the card, or the loading state before it; on screen, its chunk is wanted now).

@@ -278,6 +278,7 @@ export class AppStore {
     r.frame = {
       ...live,
       iteration: m.iteration,
+      shownIteration: m.iteration,
       // A recalled iterate holds every control (the live frame's may have been thinned).
       controls: it.controls,
       thinnedControls: undefined,
@@ -299,6 +300,7 @@ export class AppStore {
       historyGradientNorm: new Float64Array(0),
       stop: null,
       stopDetail: '',
+      linearizedObjective: null,
       recallFrom: m.recallFrom,
     };
     this.touch('recall');

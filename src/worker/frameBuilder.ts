@@ -144,6 +144,7 @@ export class FrameBuilder {
       runId: r.runId,
       frameId: c.frameId,
       iteration: o.iteration,
+      shownIteration: o.shownIteration,
       controls: finiteArray(u.controls),
       ...(u.thinnedControls ? { thinnedControls: u.thinnedControls } : {}),
       trajectory: finiteArray(wire.trajectory),
@@ -159,6 +160,8 @@ export class FrameBuilder {
       stop: o.stopReason,
       stopDetail: o.stopDetail,
       compromise: o.stopReason === 'converged' ? o.compromise : null,
+      linearizedObjective:
+        o.stopReason === 'stalled' && o.stallEvidence ? finite(o.stallEvidence.linearizedObjective) : null,
       playing: c.playing,
       keyframes,
       gradientMethod: p.gradientMethod,
@@ -168,7 +171,9 @@ export class FrameBuilder {
       stabilityLimit,
       stabilityNumber: finite(stabilityNumber(p)),
       stabilityLabel: p.model.stabilityLabel ?? '',
-      iterationsPerSecond: finite(c.iterationsPerSecond),
+      // A rate only while the run streams: paused or stepped, iterations come when asked for (a Step
+      // per click), and a count of them per window is no speed of the solver.
+      iterationsPerSecond: streaming ? finite(c.iterationsPerSecond) : 0,
       sensitivities,
       recallFrom: c.recallFrom,
       ...lessonExtras,

@@ -92,7 +92,10 @@ export class RateMeter {
         break;
       }
     }
-    if (idx >= 0) return ((cumulative - this.counts[idx]!) * 1000) / this.windowMs;
+    // Over the time those iterations really took: a sample long before the window start (a pause,
+    // steps seconds apart) would otherwise count all its later iterations as the window's.
+    if (idx >= 0)
+      return ((cumulative - this.counts[idx]!) * 1000) / Math.max(this.windowMs, timeMs - this.times[idx]!);
     const oldest = (this.head - this.size + 1 + 256) % 256;
     const span = timeMs - this.times[oldest]!;
     return span > 0 ? ((cumulative - this.counts[oldest]!) * 1000) / span : 0;

@@ -63,6 +63,8 @@ export interface PredictedArc {
   maxGap: number;
   /** True when the model is linear in u (no drag): the prediction is then exact up to round-off. */
   linearModel: boolean;
+  /** What makes the model nonlinear in u, in plain words (the core's Model.nonlinearity), or ''. */
+  nonlinearity: string;
 }
 
 /** The arc of one early iteration of the run, for the slide's "Trajectories" figure. */
@@ -153,8 +155,13 @@ export interface Frame {
   type: 'frame';
   runId: number;
   frameId: number;
-  /** Iteration of the current iterate within this run (0 = the run's starting guess). */
+  /** Updates this run has made (0 = the run's starting guess). */
   iteration: number;
+  /**
+   * Iteration of the iterate this frame carries: `iteration`, except after a divergence, where the
+   * run keeps (and sends) its best iterate, an earlier one (the core's Optimizer.shownIteration).
+   */
+  shownIteration: number;
   /** Controls u at this iterate (length nu; only some of them when `thinnedControls` is present). */
   controls: Float64Array;
   /**
@@ -186,11 +193,19 @@ export interface Frame {
   historyIterations: Float64Array;
   historyObjective: Float64Array;
   historyGradientNorm: Float64Array;
-  /** Why the run stopped, or null while it goes on. */
+  /**
+   * Why the run stopped, or null while it goes on. 'stalled': the method found no lower objective
+   * where the linearized residuals still reach far lower (not a compromise, optimizer.ts).
+   */
   stop: StopReason | null;
   stopDetail: string;
   /** A converged run that stays above zero: what keeps it there (the core's Optimizer.compromise), else null. */
   compromise: Compromise;
+  /**
+   * A stalled run's lowest objective of the linearized residuals from its iterate (the Gauss-Newton
+   * model, the core's StallEvidence), else null.
+   */
+  linearizedObjective: number | null;
   playing: boolean;
   keyframes: KeyframeReport[];
   gradientMethod: ConcreteGradientMethod;
@@ -211,7 +226,10 @@ export interface Frame {
   stabilityNumber: number;
   /** What the stability number measures, in plain symbols (Model.stabilityLabel: 'c·|v − w|·dt'), or ''. */
   stabilityLabel: string;
-  /** Worker iterations per second over the last second. */
+  /**
+   * Worker iterations per second over the last second while the run streams (playing, not stopped);
+   * 0 otherwise: a paused or stepped run has no rate (the UI then shows none).
+   */
   iterationsPerSecond: number;
   /** The requested sensitivity block: [((i - step0) * ncols + jj) * nx + r] = dx_i[r]/du_{col0+jj}; or null. */
   sensitivities: { window: SensitivityWindow; values: Float64Array } | null;
