@@ -56,6 +56,9 @@ export class Presentation {
   private returnFocus: HTMLElement | null = null;
   /** Whether this mode asked for fullscreen (so leaving the mode leaves only a fullscreen it made). */
   private madeFullscreen = false;
+  /** Whether the mode wants fullscreen now (the last press's state), and whether a request or exit is under way. */
+  private fullscreenWanted = false;
+  private fullscreenBusy = false;
 
   constructor(el: PresentationElements, store: AppStore, events: PresentationEvents) {
     this.el = el;
@@ -200,21 +203,48 @@ export class Presentation {
     this.homes = [];
   }
 
+  /**
+   * Asks for fullscreen with the mode, or leaves the one it made. Requests and exits are asynchronous:
+   * one is under way at a time, and when it settles the state is brought to the last press's
+   * (presses faster than the browser's answers once ended presenting-off in fullscreen, or the reverse).
+   */
   private fullscreen(on: boolean): void {
+    this.fullscreenWanted = on;
+    this.syncFullscreen();
+  }
+
+  private syncFullscreen(): void {
+    if (this.fullscreenBusy) return; // brought in line when the operation under way settles
+    const settle = (): void => {
+      this.fullscreenBusy = false;
+      this.syncFullscreen();
+    };
     // The Fullscreen API may be missing, refused (an iframe, a policy, no gesture) or fail later: the
     // mode works in the window all the same, so every failure is caught and ignored.
     try {
-      if (on && document.fullscreenEnabled && !document.fullscreenElement) {
+      const full = document.fullscreenElement !== null;
+      if (this.fullscreenWanted && !full && document.fullscreenEnabled) {
         this.madeFullscreen = true;
-        document.documentElement.requestFullscreen().catch(() => {
-          this.madeFullscreen = false;
-        });
-      } else if (!on && this.madeFullscreen && document.fullscreenElement) {
+        this.fullscreenBusy = true;
+        document.documentElement
+          .requestFullscreen()
+          .catch(() => {
+            // Refused: not asked again until the next press (no loop of refusals).
+            this.madeFullscreen = false;
+            this.fullscreenWanted = false;
+          })
+          .finally(settle);
+      } else if (!this.fullscreenWanted && full && this.madeFullscreen) {
         this.madeFullscreen = false;
-        document.exitFullscreen().catch(() => {});
+        this.fullscreenBusy = true;
+        document
+          .exitFullscreen()
+          .catch(() => {})
+          .finally(settle);
       }
     } catch {
       this.madeFullscreen = false;
+      this.fullscreenBusy = false;
     }
   }
 

@@ -19,6 +19,8 @@ export function isPresentKey(e: KeyboardEvent): boolean {
 
 export class LazyPresentation {
   private readonly view: LazyView<Presentation>;
+  /** The state the presses while the code loads ask for (each F press toggles it), or null. */
+  private wanted: boolean | null = null;
 
   constructor(
     private readonly el: PresentationElements,
@@ -32,13 +34,21 @@ export class LazyPresentation {
       create: () => import('./presentation.ts').then((m) => new m.Presentation(el, store, events)),
     });
     // Until the mode's code is here; after that, its own listeners (added at construction) take over.
+    // Each press toggles, also while the code loads (100 presses at load lost toggles: each said
+    // "enter"), and the mode takes the last press's state once it is here.
+    const press = (): void => {
+      this.wanted = !(this.wanted ?? store.presenting);
+      void this.set(this.wanted, true).then(() => {
+        if (this.view.now) this.wanted = null;
+      });
+    };
     el.toggle.addEventListener('click', () => {
-      if (!this.view.now) void this.set(true, true);
+      if (!this.view.now) press();
     });
     document.addEventListener('keydown', (e) => {
       if (this.view.now || !isPresentKey(e)) return;
       e.preventDefault();
-      void this.set(true, true);
+      press();
     });
   }
 
@@ -57,6 +67,8 @@ export class LazyPresentation {
     }
     const mode = await this.view.load(false);
     this.el.toggle.removeAttribute('aria-busy');
+    // Presses while it loaded: the last one's state wins over what this call was asked.
+    if (this.wanted !== null) on = this.wanted;
     if (!mode) {
       if (label) label.textContent = text;
       this.notice(

@@ -115,3 +115,30 @@ test('the presentation table shows the slides’ digits at 1024×768: 38.704, 67
     .toEqual(expect.arrayContaining(['38.704', '67.608', '96.016']));
   expect((await cells()).some((t) => /^[-−]10\.296$/.test(t))).toBe(true);
 });
+
+test('presentation mode holds under 100 rapid F presses right after load: presenting exactly when fullscreen is', async ({
+  page,
+}) => {
+  // Each press re-lays the page out for the room (about 1 s apiece on a loaded 2-core machine).
+  test.setTimeout(300_000);
+  await page.goto('/?play=0');
+  for (let i = 0; i < 100; i++) await page.keyboard.press('f');
+  const mode = (): Promise<{ present: boolean; full: boolean; enabled: boolean }> =>
+    page.evaluate(() => ({
+      present: document.documentElement.dataset.present === '1',
+      full: document.fullscreenElement !== null,
+      enabled: document.fullscreenEnabled,
+    }));
+  await expect(page.getByTestId('present-toggle')).not.toHaveAttribute('aria-busy', 'true', {
+    timeout: 30_000,
+  });
+  // An even number of presses: not presenting, and no fullscreen left behind.
+  await expect.poll(mode, { timeout: 15_000 }).toEqual({ present: false, full: false, enabled: true });
+  // One more: presenting, fullscreen with it; and out again.
+  await page.keyboard.press('f');
+  await expect.poll(mode, { timeout: 15_000 }).toEqual({ present: true, full: true, enabled: true });
+  for (let i = 0; i < 10; i++) await page.keyboard.press('f');
+  await expect.poll(mode, { timeout: 15_000 }).toEqual({ present: true, full: true, enabled: true });
+  await page.keyboard.press('f');
+  await expect.poll(mode, { timeout: 15_000 }).toEqual({ present: false, full: false, enabled: true });
+});
