@@ -83,7 +83,7 @@ export class HistoryScrubber {
     this.input.disabled = !live || max === min;
     this.input.setAttribute('aria-valuetext', `iteration ${value}${recall ? '' : ' (live)'}`);
     const text = recall
-      ? `Showing iteration ${recall.iteration}, not the live run (live: iteration ${max})`
+      ? `Showing iteration ${recall.iteration}, not the live run (live: iteration ${max}; Step goes on from there)`
       : live
         ? `Live · iteration ${max}`
         : 'Live';

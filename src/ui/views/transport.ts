@@ -66,6 +66,14 @@ export class Transport {
       el.play.title = tip;
       el.play.setAttribute('aria-label', tip);
     }
+    // Step while an earlier iterate is shown goes back to the live run and steps it: said on the button.
+    const stepTip = store.recall
+      ? `Step: back to the live run${store.frame ? ` (iteration ${store.frame.iteration})` : ''}, then one iteration from there (S or →)`
+      : 'Step: exactly one iteration, then pause (S or →)';
+    if (el.step.title !== stepTip) {
+      el.step.title = stepTip;
+      el.step.setAttribute('aria-label', stepTip);
+    }
     if (el.speed.value !== String(store.speedIndex)) el.speed.value = String(store.speedIndex);
     const text = speedText(store.speedIndex);
     el.speed.setAttribute('aria-valuetext', text);
