@@ -20,6 +20,7 @@ import {
 } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import type {
+  Checkpoint,
   Frame,
   FromWorker,
   LessonRequest,
@@ -111,6 +112,14 @@ export class RunController {
   private readonly restartGuard = new RestartGuard(WORKER_RESTART_WINDOW_MS, WORKER_MAX_RESTARTS);
   /** The scenarios of the last two runs that drew a frame, newest first (offered after a failure). */
   private goodScenarios: Scenario[] = [];
+  /**
+   * The worker's newest checkpoint (every control of an iterate, protocol.ts) of a run since the last
+   * cold run: with the drawn frame, the page's full copy of the controls that a fresh worker
+   * resumes from after a failure (frames of a streaming run above 8,192 controls carry only some).
+   */
+  checkpoint: Checkpoint | null = null;
+  /** The run id of the last cold run sent: checkpoints of older runs belong to what it replaced. */
+  private checkpointFloor = 0;
 
   constructor(
     private readonly store: AppStore,
@@ -120,6 +129,7 @@ export class RunController {
     this.solver = new SolverClient({
       onMessage: (m) => this.onWorkerMessage(m),
       onFailure: (message) => this.workerFailed(`crashed (${clipText(message, 120)})`),
+      onMalformed: (problem) => this.workerFailed(`sent a malformed message (${clipText(problem, 120)})`),
       onUnreadable: () => {
         // One lost message: the run goes on (the next frame clears this; the watchdog covers a stall).
         store.workerProblem = 'A message from the solver could not be read.';
@@ -177,9 +187,16 @@ export class RunController {
       return;
     }
     this.freshWorker();
+    const resume = this.resumePoint();
+    const from =
+      resume === null
+        ? 'starts from the initial guess (no full copy of the controls was kept)'
+        : resume.from === 'frame'
+          ? 'resumes from the last drawn iterate'
+          : `resumes from its last checkpoint (iteration ${resume.iteration})`;
     s.workerStatus = {
       kind: 'restarted',
-      text: `The solver ${what}; a fresh one was started and resumes from the last drawn iterate.`,
+      text: `The solver ${what}; a fresh one was started and ${from}.`,
       offer: null,
       until: null,
     };
@@ -193,6 +210,26 @@ export class RunController {
     this.workerHasRun = false;
     this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
     this.solver.send({ type: 'slice', request: { ...this.store.sliceRequest } }); // nor what the lab asks
+  }
+
+  /**
+   * The newest full copy of the controls the page holds for the scenario shown: the drawn frame's
+   * controls when it carries all of them, or the last checkpoint when that is newer (or the frame is
+   * thinned); null when neither has the scenario's number of controls.
+   */
+  private resumePoint(): { controls: Float64Array; iteration: number; from: 'frame' | 'checkpoint' } | null {
+    const s = this.store;
+    const nu = controlCount(s.scenario);
+    const shown = s.frame;
+    const c = this.checkpoint;
+    const checkpointFits = c !== null && c.controls.length === nu;
+    const frameFits = shown !== null && holdsAllControls(shown) && shown.controls.length === nu;
+    const checkpointNewer =
+      checkpointFits &&
+      (!frameFits || c.runId > shown.runId || (c.runId === shown.runId && c.iteration > shown.iteration));
+    if (checkpointNewer) return { controls: c.controls, iteration: c.iteration, from: 'checkpoint' };
+    if (frameFits) return { controls: shown.controls, iteration: shown.iteration, from: 'frame' };
+    return null;
   }
 
   /** The "stopped" line's button: the last scenario that ran well, else the lecture example. */
@@ -272,7 +309,6 @@ export class RunController {
     this.ensureWorker();
     s.runId++;
     s.runShowedProgress = false;
-    const current = s.frame?.controls;
     // Warm only from an iterate of the current problem: while a cold run (a reset, a new N or
     // controls mode) has shown nothing yet, s.frame is still the previous problem's, and its
     // controls would undo the reset or mean something else; the new run stays cold then.
@@ -289,16 +325,23 @@ export class RunController {
       !diverged &&
       shown &&
       controlCountOf(shown) === controlCount(s.scenario);
-    // A fresh worker needs the controls themselves: a thinned frame (a streaming run above 8,192
-    // controls, frameStates.ts) holds only some, so that worker starts from the initial guess.
+    // A fresh worker needs the controls themselves: the drawn frame's when it holds them all, else
+    // the worker's last checkpoint (a thinned frame, a streaming run above 8,192 controls, holds
+    // only some of them: frameStates.ts).
+    const resume = warm && !this.workerHasRun ? this.resumePoint() : null;
     const warmStart = !warm
       ? null
       : this.workerHasRun
         ? ('previous' as const)
-        : current && holdsAllControls(shown)
-          ? Float64Array.from(current)
+        : resume
+          ? Float64Array.from(resume.controls)
           : null;
-    if (!warmStart) s.coldRunId = s.runId;
+    if (!warmStart) {
+      s.coldRunId = s.runId;
+      // Checkpoints of the runs before are of what this run replaces (a reset, a new problem).
+      this.checkpoint = null;
+      this.checkpointFloor = s.runId;
+    }
     // A retarget (a drag move: only targets moved, warm from the same worker's iterate) continues the
     // chain whose superseded frames may be drawn; anything else starts a new one.
     const problemKey = withoutTargets(s.scenario);
@@ -557,6 +600,16 @@ export class RunController {
         s.dirty.readout = true;
         this.host.request();
         return;
+      case 'checkpoint':
+        this.watchdog.heard(performance.now());
+        if (m.runId < this.checkpointFloor || m.runId > s.runId) return;
+        if (
+          this.checkpoint === null ||
+          m.runId > this.checkpoint.runId ||
+          (m.runId === this.checkpoint.runId && m.iteration >= this.checkpoint.iteration)
+        )
+          this.checkpoint = m;
+        return;
       case 'recalled':
         s.acceptRecalled(m);
         this.host.request();
@@ -586,12 +639,9 @@ export class RunController {
         this.workerFailed(`reported an error (${clipText(String(m.message), 120)})`);
         return;
       default: {
-        // Not a message of the protocol (a bug on the worker's side): shown until the next good frame.
+        // Exhaustive: solverClient.ts passes only messages of the protocol's shape (workerMessages.ts).
         const never: never = m;
-        s.workerProblem = `Solver error: unknown message ${clipText(JSON.stringify(never) ?? String(never), 120)}`;
-        s.workerProblemRunId = s.runId - 1;
-        s.dirty.readout = true;
-        this.host.request();
+        this.workerFailed(`sent an unknown message (${clipText(JSON.stringify(never) ?? '', 120)})`);
       }
     }
   }

@@ -5,9 +5,12 @@
  * A worker can die (a crash, `self.close()`, terminate) or stall; the controller notices (watchdog.ts)
  * and calls `restart()`, which terminates this worker and starts a fresh one. Messages and errors of
  * a replaced worker are dropped (each worker's handlers check they still belong to the current one).
+ * Every message is checked for its shape here, once (workerMessages.ts): the controller sees only
+ * well-formed messages, and a malformed one is reported as a fault of the worker.
  */
 import type { FromWorker, ToWorker } from '../worker/protocol.ts';
 import { startSolverWorker } from './solverWorker.ts';
+import { readWorkerMessage } from './workerMessages.ts';
 
 export interface SolverHandlers {
   onMessage(message: FromWorker): void;
@@ -15,6 +18,8 @@ export interface SolverHandlers {
   onFailure(message: string): void;
   /** A message from the worker could not be read (structured clone failed). */
   onUnreadable(): void;
+  /** A message from the worker is not of the protocol's shape (`problem` says how, in words). */
+  onMalformed(problem: string): void;
 }
 
 export class SolverClient {
@@ -32,8 +37,8 @@ export class SolverClient {
     const worker = startSolverWorker();
     this.worker = worker;
     this.started++;
-    worker.onmessage = (e: MessageEvent<FromWorker>) => {
-      if (this.worker === worker) this.handlers.onMessage(e.data);
+    worker.onmessage = (e: MessageEvent<unknown>) => {
+      if (this.worker === worker) this.deliver(e.data);
     };
     worker.onerror = (e: ErrorEvent) => {
       e.preventDefault();
@@ -42,6 +47,16 @@ export class SolverClient {
     worker.onmessageerror = () => {
       if (this.worker === worker) this.handlers.onUnreadable();
     };
+  }
+
+  /**
+   * Hands a message of the current worker to the controller once its shape is checked; the browser
+   * tests inject malformed ones through it (`__stc.faults.receiveRaw`).
+   */
+  deliver(data: unknown): void {
+    const read = readWorkerMessage(data);
+    if (read.ok) this.handlers.onMessage(read.message);
+    else this.handlers.onMalformed(read.problem);
   }
 
   /** Whether a worker is running (false after `stop`). */

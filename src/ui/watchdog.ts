@@ -56,6 +56,11 @@ export class Watchdog {
     this.running = false;
   }
 
+  /** A message that answers nothing arrived (a checkpoint): the worker is alive, nothing owed changes. */
+  heard(now: number): void {
+    this.lastHeard = now;
+  }
+
   /** A frame was acknowledged (the worker's credit to send the next). */
   acked(now: number): void {
     this.unacked = Math.max(0, this.unacked - 1);

@@ -11,6 +11,12 @@
  *    the previous one (`ack`, sent after the UI drew it in requestAnimationFrame), and at most one per
  *    display interval however many iterations ran in between. So a slow UI never builds a queue.
  *  - Buffers in frames (Float64Array) are fresh copies and are transferred, not cloned.
+ *  - Checkpoints: a frame of a streaming run above 8,192 controls carries only some of them, so the
+ *    worker also sends every control of such a run (`checkpoint`) every few seconds and whenever it
+ *    stops or pauses. The page keeps the newest full copy (a checkpoint or an unthinned frame), and a
+ *    fresh worker after a failure resumes from it: nothing the optimizer gained is lost.
+ *  - The page checks the shape of every message it receives (src/ui/workerMessages.ts), as the worker
+ *    validates `configure`: a malformed message is a worker fault (banner, restart), never a throw.
  *  - No number on the wire is non-finite: a value that overflowed (or is NaN) is sent as the overflow
  *    sentinel ±Number.MAX_VALUE, which the UI shows as "overflow" and never plots.
  */
@@ -350,8 +356,22 @@ export interface SliceFrame {
   computeMs: number;
 }
 
+/**
+ * Every control of the run's iterate `iteration` (never thinned; all finite), transferred: what a
+ * fresh worker resumes from when this one fails while its frames carry only some controls.
+ */
+export interface Checkpoint {
+  type: 'checkpoint';
+  runId: number;
+  iteration: number;
+  /** phi at these controls (what the resumed run starts at). */
+  objective: number;
+  controls: Float64Array;
+}
+
 export type FromWorker =
   | Frame
+  | Checkpoint
   | Recalled
   | LandscapeFrame
   | SliceFrame

@@ -63,6 +63,13 @@ export const SOLVER_SETTINGS = {
   maxHistory: 1 << 20,
   /** Window of iterationsPerSecond in ms. */
   rateWindowMs: 1000,
+  /**
+   * Least time in ms between two checkpoints (every control, for a restart after a failure) of a run
+   * whose frames are thinned while it streams; a stop or a pause sends one at once. At the largest
+   * accepted size a checkpoint is a copy of a few MB, so one every 3 s costs nothing noticeable, and a
+   * failure loses at most 3 s of optimization.
+   */
+  checkpointIntervalMs: 3000,
   /** Iterates whose controls are kept for `recall` and the landscape's path (the scrubber's reach). */
   recallIterations: 2048,
   /** At most this many doubles (32 MB) for them: with 200,002 controls that is the last 20 iterates. */

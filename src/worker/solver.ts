@@ -31,6 +31,7 @@
  * reused between frames. Copies are made only when a frame is sent.
  */
 import { Problem, createOptimizer, validateProblem } from '../core/index.ts';
+import { THIN_CONTROLS_ABOVE } from '../core/thin.ts';
 import type { Optimizer, ValidationError } from '../core/index.ts';
 import { CreditGate } from './creditGate.ts';
 import { FrameBuilder } from './frameBuilder.ts';
@@ -41,6 +42,7 @@ import { LessonFrames } from './lessonFrame.ts';
 import type { FromWorker, PortLike, Speed, ToWorker } from './protocol.ts';
 import {
   allFinite,
+  finite,
   frameTransferables,
   landscapeTransferables,
   recalledTransferables,
@@ -119,6 +121,11 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   const landscape = new LandscapeJob(ring, now, LANDSCAPE_SETTINGS);
   /** The discontinuity lab's slices (sliceJob.ts), only while the lab is on screen. */
   const slices = new SliceJob(now, SLICE_SETTINGS);
+
+  /** The iterate of the last checkpoint (run and iteration), and when it went (solver clock, ms). */
+  let checkpointRunId = -1;
+  let checkpointIteration = -1;
+  let lastCheckpointTime = -Infinity;
 
   // The one pending wake-up of the loop.
   let scheduledAt = Infinity;
@@ -237,6 +244,35 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     credit.built(now() - buildStart);
   };
 
+  /**
+   * Sends every control of the current iterate when its frames are thinned (above
+   * THIN_CONTROLS_ABOVE controls) and the page's newest full copy is out of date: at most every
+   * checkpointIntervalMs while the run iterates, at once when it has stopped or is paused (protocol.ts).
+   */
+  const trySendCheckpoint = (): void => {
+    const r = run;
+    if (!r || r.problem.nu <= THIN_CONTROLS_ABOVE) return;
+    const o = r.optimizer;
+    if (r.runId === checkpointRunId && o.iteration === checkpointIteration) return;
+    if (!allFinite(o.u)) return;
+    const t = now();
+    if (iterating() && t - lastCheckpointTime < settings.checkpointIntervalMs) return;
+    checkpointRunId = r.runId;
+    checkpointIteration = o.iteration;
+    lastCheckpointTime = t;
+    const controls = o.u.slice();
+    post(
+      {
+        type: 'checkpoint',
+        runId: r.runId,
+        iteration: o.iteration,
+        objective: finite(o.objective),
+        controls,
+      },
+      [controls.buffer],
+    );
+  };
+
   /** Answers the newest `recall`, if one waits. */
   const answerRecall = (): void => {
     const reply = recall.answer(run);
@@ -260,6 +296,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       answerRecall();
       work();
       trySendFrame();
+      trySendCheckpoint();
       pumpLandscape();
     } catch (e) {
       fail(e);
@@ -422,6 +459,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
         }
       }
       trySendFrame();
+      trySendCheckpoint();
     } catch (e) {
       fail(e);
     }
