@@ -108,10 +108,15 @@ export interface DebugHook {
     workerStatus: string;
     /** The failure banner's text ('' when hidden). */
     workerProblem: string;
+    /** The worker's newest checkpoint the page holds (protocol.ts), or null. */
+    checkpoint: { runId: number; iteration: number; objective: number; count: number } | null;
   };
   metrics: Metrics;
-  /** Fault injection for the browser tests: kill the worker as a crash would, or send it any message. */
-  faults: { terminateWorker(): void; sendRaw(message: unknown): void };
+  /**
+   * Fault injection for the browser tests: kill the worker as a crash would, send it any message, or
+   * hand the page any message as if the worker had sent it.
+   */
+  faults: { terminateWorker(): void; sendRaw(message: unknown): void; receiveRaw(message: unknown): void };
 }
 
 export class App {
@@ -728,12 +733,21 @@ export class App {
           workersStarted: this.runs.solver.started,
           workerStatus: store.workerStatus?.text ?? '',
           workerProblem: store.workerProblem,
+          checkpoint: this.runs.checkpoint
+            ? {
+                runId: this.runs.checkpoint.runId,
+                iteration: this.runs.checkpoint.iteration,
+                objective: this.runs.checkpoint.objective,
+                count: this.runs.checkpoint.controls.length,
+              }
+            : null,
         };
       },
       metrics: this.metrics,
       faults: {
         terminateWorker: () => this.runs.solver.terminate(),
         sendRaw: (message) => this.runs.solver.send(message as ToWorker),
+        receiveRaw: (message) => this.runs.solver.deliver(message),
       },
     };
   }
