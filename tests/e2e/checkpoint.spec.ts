@@ -6,7 +6,7 @@
 // Every wait is for a condition, with a bound (no fixed sleeps).
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { PRESETS } from '../../src/core/index.ts';
+import { PRESETS, Problem } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
 import { fullSpeed, openApp } from './helpers.ts';
 
@@ -53,12 +53,13 @@ test('killed mid-run on the rope at M = 32, N = 1,000: the fresh worker resumes 
   // Its first frame takes a few of the rope's evaluations (64,000 controls): longer than openApp waits.
   await expect(page.getByTestId('readout-iteration')).not.toHaveText('–', { timeout: 30_000 });
   await fullSpeed(page);
-  const start = await state(page);
-  const initialObjective = start.objective!;
-  // A checkpoint of an iterate past the start (every 3 s while the run streams).
+  // phi at the initial guess, where a restart without a full copy of the controls would begin.
+  const cold = new Problem(bigHang());
+  const initialObjective = cold.value(cold.initialControls());
+  // A checkpoint of an iterate below the start (every 3 s while the run streams).
   await expect
-    .poll(async () => (await state(page)).checkpoint?.iteration ?? 0, { timeout: 60_000 })
-    .toBeGreaterThan(0);
+    .poll(async () => (await state(page)).checkpoint?.objective ?? Infinity, { timeout: 60_000 })
+    .toBeLessThan(initialObjective);
   const killed = await page.evaluate(() => {
     const stc = (window as unknown as { __stc: Stc }).__stc;
     stc.faults.terminateWorker();
