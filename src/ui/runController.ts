@@ -134,7 +134,7 @@ export class RunController {
         // One lost message: the run goes on (the next frame clears this; the watchdog covers a stall).
         store.workerProblem = 'A message from the solver could not be read.';
         store.workerProblemRunId = store.runId - 1;
-        store.dirty.readout = true;
+        store.touch('status');
         this.host.request();
       },
     });
@@ -247,7 +247,7 @@ export class RunController {
     this.freshWorker();
     this.watchdog.reset(performance.now());
     this.store.workerStatus = null;
-    this.store.dirty.readout = true;
+    this.store.touch('status');
   }
 
   // ----- Runs -------------------------------------------------------------------------------------
@@ -268,7 +268,7 @@ export class RunController {
     // Paused, a new run waits at its start for Step or Play (and the status says so).
     if (!this.store.playing) {
       this.store.awaitingStep = true;
-      this.store.dirty.readout = true;
+      this.store.touch('status');
     }
     this.host.runRequested();
     this.host.request();
@@ -283,7 +283,7 @@ export class RunController {
     return s.sensitivityWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
   }
 
-  /** A display frame begins (app.ts render): one run may be sent in it (flushRun, or early: progressArrived). */
+  /** A display frame begins (renderScheduler.ts): one run may be sent in it (flushRun, or early: progressArrived). */
   beginDisplayFrame(): void {
     this.sentThisDisplayFrame = false;
   }
@@ -313,8 +313,7 @@ export class RunController {
     if (s.recall) {
       if (s.recall.resumePlaying) s.playing = true;
       s.recall = null;
-      s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = s.dirty.history = true;
-      s.dirty.transport = true;
+      s.touch('recall');
     }
     this.ensureWorker();
     s.runId++;
@@ -497,7 +496,7 @@ export class RunController {
       s.playing = true;
       s.awaitingStep = false;
       this.restart(s.frame?.stop !== 'diverged');
-      s.dirty.transport = s.dirty.readout = true;
+      s.touch('transport');
       this.host.request();
       return;
     }
@@ -506,7 +505,7 @@ export class RunController {
     this.solver.send({ type: s.playing ? 'play' : 'pause' });
     // Play always brings a frame (the worker's run changes state); pause may not (already paused there).
     if (s.playing) this.watchdog.requested(performance.now());
-    s.dirty.transport = s.dirty.readout = true;
+    s.touch('transport');
     this.host.request();
   }
 
@@ -519,7 +518,7 @@ export class RunController {
     s.awaitingStep = false;
     this.solver.send({ type: 'step' });
     this.watchdog.requested(performance.now());
-    s.dirty.transport = s.dirty.readout = true;
+    s.touch('transport');
     this.host.request();
   }
 
@@ -527,7 +526,7 @@ export class RunController {
     const s = this.store;
     s.speedIndex = Math.max(0, Math.min(SPEEDS.length - 1, index));
     if (s.draggingKeyframe === null) this.solver.send({ type: 'speed', speed: s.speed });
-    s.dirty.transport = true;
+    s.touch('transport');
     this.host.request();
   }
 
@@ -564,7 +563,7 @@ export class RunController {
       requestId: s.recall.requestId,
       sensitivities: this.windowForWorker(),
     });
-    s.dirty.history = s.dirty.readout = s.dirty.transport = s.dirty.landscape = true;
+    s.touch('recall');
     this.host.request();
   }
 
@@ -578,8 +577,7 @@ export class RunController {
       s.playing = true;
       this.solver.send({ type: 'play' });
     }
-    s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = true;
-    s.dirty.history = s.dirty.landscape = s.dirty.transport = true;
+    s.touch('recall');
     this.host.request();
   }
 
@@ -615,7 +613,7 @@ export class RunController {
         if (m.runId !== s.runId) return;
         s.workerProblem = `The solver rejected these settings: ${formatErrors(m.errors)}`;
         s.workerProblemRunId = m.runId;
-        s.dirty.readout = true;
+        s.touch('status');
         this.host.request();
         return;
       case 'checkpoint':
@@ -636,7 +634,7 @@ export class RunController {
         // The newest run's landscape (an older run's stays until the new one's arrives).
         if (m.runId > s.runId || (s.landscape && m.runId < s.landscape.runId)) return;
         s.landscape = m;
-        s.dirty.landscape = true;
+        s.touch('landscape');
         this.host.request();
         return;
       case 'sliceResult':
@@ -644,7 +642,7 @@ export class RunController {
         if (m.runId > s.runId || m.requestId !== s.sliceRequest.requestId) return;
         if (s.slice && m.runId < s.slice.runId && s.slice.requestId === m.requestId) return;
         s.slice = m;
-        s.dirty.lab = true;
+        s.touch('slice');
         this.host.request();
         return;
       case 'error':
@@ -653,7 +651,7 @@ export class RunController {
         this.watchdog.message(performance.now());
         s.workerProblem = `Solver error: ${clipText(String(m.message), 200)}`;
         s.workerProblemRunId = s.runId;
-        s.dirty.readout = true;
+        s.touch('status');
         this.workerFailed(`reported an error (${clipText(String(m.message), 120)})`);
         return;
       default: {
