@@ -351,7 +351,7 @@ export class App {
 
   /** The hook for tests and the benchmark (debugHook.ts). */
   debugHook(): DebugHook {
-    return debugHook(this.store, this.metrics, this.runs.solver);
+    return debugHook(this.store, this.metrics, this.runs.solver, () => this.runs.checkpoint);
   }
 
   /** The solver worker's client (runController.ts); the browser tests kill its worker through it. */

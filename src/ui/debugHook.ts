@@ -5,7 +5,7 @@
  */
 import { cloneScenario } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
-import type { ToWorker } from '../worker/protocol.ts';
+import type { Checkpoint, ToWorker } from '../worker/protocol.ts';
 import type { Metrics } from './metrics.ts';
 import type { SolverClient } from './solverClient.ts';
 import { bodyX, bodyY, stateCount } from './stateLayout.ts';
@@ -48,14 +48,24 @@ export interface DebugHook {
     workerStatus: string;
     /** The failure banner's text ('' when hidden). */
     workerProblem: string;
+    /** The worker's newest checkpoint the page holds (protocol.ts), or null. */
+    checkpoint: { runId: number; iteration: number; objective: number; count: number } | null;
   };
   metrics: Metrics;
-  /** Fault injection for the browser tests: kill the worker as a crash would, or send it any message. */
-  faults: { terminateWorker(): void; sendRaw(message: unknown): void };
+  /**
+   * Fault injection for the browser tests: kill the worker as a crash would, send it any message, or
+   * hand the page any message as if the worker had sent it.
+   */
+  faults: { terminateWorker(): void; sendRaw(message: unknown): void; receiveRaw(message: unknown): void };
 }
 
 /** The hook for tests and the benchmark: what the page shows, read from the store. */
-export function debugHook(store: AppStore, metrics: Metrics, solver: SolverClient): DebugHook {
+export function debugHook(
+  store: AppStore,
+  metrics: Metrics,
+  solver: SolverClient,
+  checkpoint: () => Checkpoint | null,
+): DebugHook {
   return {
     state: () => {
       const f = store.frame;
@@ -92,12 +102,19 @@ export function debugHook(store: AppStore, metrics: Metrics, solver: SolverClien
         workersStarted: solver.started,
         workerStatus: store.workerStatus?.text ?? '',
         workerProblem: store.workerProblem,
+        checkpoint: (() => {
+          const c = checkpoint();
+          return c
+            ? { runId: c.runId, iteration: c.iteration, objective: c.objective, count: c.controls.length }
+            : null;
+        })(),
       };
     },
     metrics,
     faults: {
       terminateWorker: () => solver.terminate(),
       sendRaw: (message) => solver.send(message as ToWorker),
+      receiveRaw: (message) => solver.deliver(message),
     },
   };
 }
