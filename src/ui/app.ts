@@ -63,6 +63,8 @@ import { TargetHandles } from './views/targetHandles.ts';
 import { Transport } from './views/transport.ts';
 import { WorkerStatusLine } from './views/workerStatus.ts';
 import { Subtitle } from './views/subtitle.ts';
+import { TourLoader, tourLaunch } from './tour/tourLoader.ts';
+import { setLessonStep } from './views/lessonNav.ts';
 
 /** The elements the app needs from index.html. */
 function byId<T extends HTMLElement = HTMLElement>(id: string): T {
@@ -159,6 +161,7 @@ export class App {
   private readonly scopeButton: HTMLButtonElement;
   private readonly workerStatus: WorkerStatusLine;
   private readonly subtitle: Subtitle;
+  private readonly tour: TourLoader;
 
   constructor() {
     const store = this.store;
@@ -509,6 +512,39 @@ export class App {
         this.clock.request();
       },
     });
+    // The tour's keys come first (window, capture): while touring, PageDown/PageUp walk its stops.
+    this.tour = new TourLoader(
+      {
+        store,
+        present: (fromUser) => this.presentation.set(true, fromUser),
+        choosePreset: (id) => edits.edit('', () => editor.choosePreset(id)),
+        reset: () => this.reset(),
+        step: () => runs.step(),
+        setPlaying: (on) => runs.setPlaying(on),
+        setSpeedIndex: (i) => runs.setSpeed(i),
+        showLesson: (on) => {
+          this.presentation.now?.showLesson(on);
+          if (on) void this.lessonPanel.load();
+        },
+        showLandscape: (on) => this.presentation.now?.showLandscape(on),
+        setLab: (on) => {
+          if (on !== (store.labOpen || this.labWanted)) this.toggleLab();
+        },
+        setTrajectories: (on) => {
+          store.showTrajectories = on;
+          redrawChart();
+        },
+        setLessonStep: (k) => {
+          setLessonStep(store, k);
+          redrawChart();
+        },
+        request,
+        ended: () => this.clock.request(),
+      },
+      byId<HTMLButtonElement>('tour-toggle'),
+      byId('tour-slot'),
+      (text) => this.showNotice(text),
+    );
     // The lesson's keys work before its panel has loaded: the step is the store's, drawn when it comes.
     wireLessonKeys(window, store, () => {
       redrawChart();
@@ -565,6 +601,9 @@ export class App {
     if (launch.present) void this.presentation.set(true, false);
     this.files.loadHash();
     runs.restart(false);
+    // `tour=1&stop=N`: the lecture tour at stop N (it enters presentation mode and sets the run).
+    const tour = tourLaunch(location.search, location.hash);
+    if (tour.tour) void this.tour.start(tour.stop, false);
     this.clock.request();
   }
 

@@ -3,6 +3,7 @@
  * worker and the views) and exposes the test and benchmark hook `window.__stc`.
  */
 import './style.css';
+import './tour/tour.css';
 import { App } from './app.ts';
 import type { DebugHook } from './app.ts';
 

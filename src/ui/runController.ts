@@ -449,6 +449,21 @@ export class RunController {
     this.host.request();
   }
 
+  /**
+   * Plays or pauses the current run as it stands (the tour's stops): unlike togglePlay, a run that has
+   * stopped is not started again, so a pause before a new run is only a pause.
+   */
+  setPlaying(on: boolean): void {
+    const s = this.store;
+    if (s.playing === on) return;
+    if (s.recall) this.leaveHistory(false);
+    s.playing = on;
+    s.awaitingStep = false;
+    this.solver.send({ type: on ? 'play' : 'pause' });
+    s.dirty.transport = s.dirty.readout = true;
+    this.host.request();
+  }
+
   step(): void {
     const s = this.store;
     if (s.recall) this.leaveHistory(false);

@@ -26,6 +26,9 @@ import { labAxisTitle, labCaption, labSentence } from '../labText.ts';
 import { LAB_MENU_CONTROLS, LAB_ZOOM_LIMIT } from '../settings.ts';
 import { COLORS, FONT, LAB_COLORS } from '../theme.ts';
 
+/** The lab's type on a projector, px: the room's least size (ticks, legend, the contact marks). */
+const PRESENT_FONT_PX = 18;
+
 export interface LabEvents {
   /** The request changed (direction, range, on screen or not): send it to the worker. */
   request(r: SliceRequest): void;
@@ -537,8 +540,8 @@ export class DiscontinuityLab {
       showarrow: false,
       yanchor: 'top' as const,
       bgcolor: COLORS.paper,
-      yshift: -(i % 2) * 16,
-      font: { color: LAB_COLORS.change, size: FONT.size - 1 },
+      yshift: -(i % 2) * (this.store.presenting ? 22 : 16),
+      font: { color: LAB_COLORS.change, size: this.store.presenting ? PRESENT_FONT_PX : FONT.size - 1 },
     }));
     const axis = {
       gridcolor: COLORS.grid,
@@ -564,18 +567,25 @@ export class DiscontinuityLab {
       d.name = legend[d.name ?? ''] ?? d.name;
     }
     const layout: Partial<Layout> = {
-      font: { family: FONT.family, size: FONT.size, color: COLORS.text },
+      font: {
+        family: FONT.family,
+        size: this.store.presenting ? PRESENT_FONT_PX : FONT.size,
+        color: COLORS.text,
+      },
       paper_bgcolor: COLORS.paper,
       plot_bgcolor: COLORS.paper,
       margin: { l: 64, r: 16, t: 10, b: 50 },
       dragmode: false,
       hovermode: 'closest',
       showlegend: true,
-      // Above the plot at a desk (clear of the axis title at any width); beside it on a projector,
-      // where the card is wide and short.
-      legend: this.store.presenting
-        ? { orientation: 'v', x: 1.02, y: 1, yanchor: 'top', font: { size: FONT.size - 2 } }
-        : { orientation: 'h', x: 0, y: 1.02, yanchor: 'bottom', font: { size: FONT.size - 1 } },
+      // Above the plot, clear of the axis title at any width; on a projector in the room's 18 px.
+      legend: {
+        orientation: 'h',
+        x: 0,
+        y: 1.02,
+        yanchor: 'bottom',
+        font: { size: this.store.presenting ? PRESENT_FONT_PX : FONT.size - 1 },
+      },
       xaxis: { ...axis, title: { text: labAxisTitle(f) }, range: [f.s[0]! - half, f.s[m - 1]! + half] },
       yaxis: { ...axis, title: { text: 'φ' }, range: [y0, y1] },
       annotations,

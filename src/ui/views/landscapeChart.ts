@@ -14,7 +14,7 @@ import type { LandscapeFrame } from '../../worker/protocol.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
 import { LANDSCAPE_PATH_MARKERS } from '../settings.ts';
-import { COLORS, FONT, LANDSCAPE_COLORS } from '../theme.ts';
+import { COLORS, FONT, LANDSCAPE_COLORS, chartStyle } from '../theme.ts';
 
 /** The stability limit as the lecture writes it: "1/81" when 1/limit is a whole number, else 3 digits. */
 export function limitText(limit: number): string {
@@ -86,7 +86,7 @@ export class LandscapeChart {
 
   draw(): Promise<unknown> | null {
     const l = this.store.landscape;
-    this.caption.textContent = this.captionText(l);
+    this.drawCaption(l);
     if (!l || l.mode === 'off') {
       this.el.hidden = l !== null;
       return null;
@@ -196,7 +196,7 @@ export class LandscapeChart {
           y: [cb + 0.6 * r1 * s, cb + 0.6 * r2 * c],
           text: [`λ₁ = ${formatNumber(lambda1, 4)}`, `λ₂ = ${formatNumber(lambda2, 4)}`],
           textposition: ['top center', 'middle right'],
-          textfont: { color: LANDSCAPE_COLORS.hessian, size: FONT.size },
+          textfont: { color: LANDSCAPE_COLORS.hessian, size: chartStyle(this.store.presenting).font },
           hoverinfo: 'skip',
           showlegend: false,
         });
@@ -248,7 +248,7 @@ export class LandscapeChart {
       automargin: true,
     };
     const layout: Partial<Layout> = {
-      font: { family: FONT.family, size: FONT.size, color: COLORS.text },
+      font: { family: FONT.family, size: chartStyle(this.store.presenting).font, color: COLORS.text },
       paper_bgcolor: COLORS.paper,
       plot_bgcolor: COLORS.paper,
       margin: { l: 60, r: 16, t: 10, b: 50 },
@@ -270,25 +270,48 @@ export class LandscapeChart {
     return { data, layout };
   }
 
-  private captionText(l: LandscapeFrame | null): string {
+  /**
+   * The caption, one span per sentence (`data-part`: contours, hessian, limit, grid): on a projector
+   * only the Hessian's and the stability limit's sentences are shown (style.css), beside a chart that
+   * keeps the card's height.
+   */
+  private drawCaption(l: LandscapeFrame | null): void {
+    const parts = this.captionParts(l);
+    const key = parts.map((p) => `${p.kind}:${p.text}`).join('\n');
+    if (this.caption.dataset.key === key) return;
+    this.caption.dataset.key = key;
+    this.caption.replaceChildren(
+      ...parts.flatMap((p, i) => {
+        const span = document.createElement('span');
+        span.dataset.part = p.kind;
+        span.textContent = p.text;
+        return i === 0 ? [span] : [' ', span];
+      }),
+    );
+  }
+
+  private captionParts(l: LandscapeFrame | null): { kind: string; text: string }[] {
     const s = this.store.scenario;
-    if (!l) return 'Computing the landscape…';
-    if (l.mode === 'off') return l.note;
+    if (!l) return [{ kind: 'note', text: 'Computing the landscape…' }];
+    if (l.mode === 'off') return [{ kind: 'note', text: l.note }];
     const count = l.path.length / 2;
-    const parts: string[] = [];
+    const parts: { kind: string; text: string }[] = [];
     const last = l.pathFrom + count - 1;
     if (l.mode === 'plane')
-      parts.push(
-        `Contours of log₁₀ φ over (${l.axes[0]}, ${l.axes[1]}), one every ${l.levels.length > 1 ? formatNumber(l.levels[1]! - l.levels[0]!, 2) : '½'} decade; the path is iterations ${l.pathFrom}–${last} of this run.`,
-      );
+      parts.push({
+        kind: 'contours',
+        text: `Contours of log₁₀ φ over (${l.axes[0]}, ${l.axes[1]}), one every ${l.levels.length > 1 ? formatNumber(l.levels[1]! - l.levels[0]!, 2) : '½'} decade; the path is iterations ${l.pathFrom}–${last} of this run.`,
+      });
     else
-      parts.push(
-        `A slice, not the whole landscape: φ on the plane through iteration ${l.iteration} spanned by d1, d2 (orthonormal, from the ${l.note}); the path is the iterates ${l.pathFrom}–${last} projected onto it.`,
-      );
+      parts.push({
+        kind: 'contours',
+        text: `A slice, not the whole landscape: φ on the plane through iteration ${l.iteration} spanned by d1, d2 (orthonormal, from the ${l.note}); the path is the iterates ${l.pathFrom}–${last} projected onto it.`,
+      });
     if (l.hessian)
-      parts.push(
-        `Hessian 2JᵀJ${l.mode === 'slice' ? ' in the slice' : ''} at iteration ${l.iteration}: λ₁ = ${formatNumber(l.hessian.lambda1, 5)}, λ₂ = ${formatNumber(l.hessian.lambda2, 5)} (green: its eigen-directions).`,
-      );
+      parts.push({
+        kind: 'hessian',
+        text: `Hessian 2JᵀJ${l.mode === 'slice' ? ' in the slice' : ''} at iteration ${l.iteration}: λ₁ = ${formatNumber(l.hessian.lambda1, 5)}, λ₂ = ${formatNumber(l.hessian.lambda2, 5)} (green: its eigen-directions).`,
+      });
     const step = s.optimizer.stepSize;
     if (l.stabilityLimit !== null) {
       const lambdaMax = 2 / l.stabilityLimit;
@@ -302,16 +325,20 @@ export class LandscapeChart {
         verdict = `below 1/λmax: 1 − αλmax = ${formatNumber(factor, 3)} ≥ 0, no overshoot along the steepest direction`;
       const other =
         s.optimizer.method === 'gd' ? '' : ' (this run uses another method; the limit is for fixed-step GD)';
-      parts.push(
-        `The stability limit 2/λmax = ${limitText(l.stabilityLimit)} for fixed-step GD; step α = ${formatNumber(step, 4)}, ${verdict}${other}.`,
-      );
+      parts.push({
+        kind: 'limit',
+        text: `The stability limit 2/λmax = ${limitText(l.stabilityLimit)} for fixed-step GD; step α = ${formatNumber(step, 4)}, ${verdict}${other}.`,
+      });
     }
     const n = s.steps;
     const coarse =
       l.side < 61
         ? ` (coarser at N = ${n.toLocaleString('en')}: a grid may cost at most 2·10⁷ model steps)`
         : '';
-    parts.push(`Grid ${l.side} × ${l.side}, ${l.gridSteps.toLocaleString('en')} model steps${coarse}.`);
-    return parts.join(' ');
+    parts.push({
+      kind: 'grid',
+      text: `Grid ${l.side} × ${l.side}, ${l.gridSteps.toLocaleString('en')} model steps${coarse}.`,
+    });
+    return parts;
   }
 }

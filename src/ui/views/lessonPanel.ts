@@ -239,6 +239,9 @@ export class LessonPanel {
   }
 
   private drawNotes(): void {
+    // The figure may be switched from elsewhere (the lecture tour): the box shows what is drawn.
+    if (this.trajectoriesToggle.checked !== this.store.showTrajectories)
+      this.trajectoriesToggle.checked = this.store.showTrajectories;
     const s = this.store;
     const p = s.predicted;
     const f = s.frame;
@@ -578,7 +581,8 @@ export class LessonPanel {
       );
     const hasExplicit = l.explicitSensitivity.some((v) => v !== 0);
     parts.push(
-      '<p>The recursion runs alongside the simulation (forward sensitivities, one column per control):</p>',
+      // A projector splits this step here (the tour's two stops, tour.css `.lesson-break`).
+      '<p class="lesson-break">The recursion runs alongside the simulation (forward sensitivities, one column per control):</p>',
       math(
         mrow(
           dx('i'),
@@ -665,7 +669,7 @@ export class LessonPanel {
             ? `negative, so every step <strong>overshoots</strong> the answer and the gradient changes sign each iteration: the iterates oscillate. Since |${num(f, 4)}| &lt; 1 they still converge, the error shrinking by that factor per step.`
             : `between 0 and 1: each step lands short of the answer, without overshooting, and the error shrinks by ${num(f, 4)} per step.`;
       parts.push(
-        `<h4>Why α = ${num(l.stepSize)} ${f < 0 && f > -1 ? 'oscillates' : f <= -1 ? 'diverges' : 'converges smoothly'}</h4>`,
+        `<h4 class="lesson-break">Why α = ${num(l.stepSize)} ${f < 0 && f > -1 ? 'oscillates' : f <= -1 ? 'diverges' : 'converges smoothly'}</h4>`,
         `<p>Near the answer φ is a bowl with curvature (Hessian) 2JᵀJ, and one fixed step multiplies the error by 1 − α λ for each eigenvalue λ. Its largest here is λ<sub>max</sub> = ${num(l.lambdaMax, 6)}, so the step is stable only below</p>`,
         math(
           mrow(

@@ -89,7 +89,8 @@ export function timestepTrace(
     }
   }
   const emphasis = store.lessonStep === 1;
-  const fontPx = emphasis ? FONT.size + 4 : FONT.size - 1;
+  // On a projector the numbers keep the room's 18 px at every lesson step.
+  const fontPx = emphasis || store.presenting ? FONT.size + 4 : FONT.size - 1;
   // The drawn numbers while each is still on the arc, else spaced afresh (null: all of them).
   const stay = drawn?.map((label) => text.indexOf(label)) ?? null;
   const kept =
