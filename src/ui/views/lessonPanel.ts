@@ -86,6 +86,8 @@ export class LessonPanel {
   private chartHooked = false;
   /** The arc's timestep under the pointer on the main chart, or null. */
   private hoverStep: number | null = null;
+  /** The step last drawn (a change of step scrolls the panel's box back to its top). */
+  private drawnStep = 0;
 
   constructor(slot: HTMLElement, store: AppStore, events: LessonEvents, chart: HTMLElement | null = null) {
     this.store = store;
@@ -199,6 +201,13 @@ export class LessonPanel {
     this.hookChart();
     const s = this.store;
     const active = s.lessonStep;
+    // A new step starts at its top: its box (presentation mode's slot, or the panel's body) scrolls back.
+    if (active !== this.drawnStep) {
+      this.drawnStep = active;
+      const slot = this.root.parentElement;
+      if (slot && slot.scrollTop !== 0) slot.scrollTop = 0;
+      if (this.root.scrollTop !== 0) this.root.scrollTop = 0;
+    }
     // Drawn every display frame while the run moves: only what changed is written (domPatch.ts).
     if (this.prev.disabled !== active <= 1) this.prev.disabled = active <= 1;
     if (this.next.disabled !== active >= LESSON_STEPS.length)
