@@ -10,13 +10,13 @@
  * migrates it, so every file and link saved before version 2 still opens.
  */
 import type { ParamValue, System, SystemId } from './system.ts';
-import { DEFAULT_SYSTEM_ID, systemById, systemIds } from './systems/index.ts';
+import { DEFAULT_SYSTEM_ID, REGISTERED_PRESETS, systemById, systemIds } from './systems/index.ts';
 import { BOUNCE_PRESETS } from './systems/bouncePresets.ts';
 import { ROPE_PRESETS } from './systems/rope.ts';
 import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
 /** Which components of the control vector u are free. */
-export type ControlMode = 'initial-velocity' | 'forces' | 'both' | 'hand';
+export type ControlMode = 'initial-velocity' | 'forces' | 'both' | 'hand' | 'wind';
 export const CONTROL_MODES: readonly ControlMode[] = ['initial-velocity', 'forces', 'both'];
 
 /** How the gradient is computed: forward sensitivities, the adjoint, central finite differences, or chosen. */
@@ -48,6 +48,11 @@ export interface Keyframe {
   body?: number;
   /** App state: a pinned keyframe holds while another is dragged. No effect on the maths. */
   pinned?: boolean;
+  /**
+   * A target shape of the system's (System.targetShapes: the smoke's density images, centred on
+   * `position`); absent: the system's default target.
+   */
+  shape?: string;
 }
 
 export interface OptimizerSettings {
@@ -142,8 +147,8 @@ export interface Preset {
   scenario: () => Scenario;
 }
 
-/** Presets offered by the app's menu and the CLI's `--preset`; the lecture comes first. */
-export const PRESETS: readonly Preset[] = [
+/** The built-in systems' presets; the lecture comes first. */
+const BUILT_IN_PRESETS: readonly Preset[] = [
   { id: 'lecture', label: 'Lecture example', scenario: lectureScenario },
   {
     id: 'unstable',
@@ -207,6 +212,13 @@ export const PRESETS: readonly Preset[] = [
   // The rope's presets (src/core/systems/rope.ts).
   ...ROPE_PRESETS,
 ];
+REGISTERED_PRESETS.unshift(...BUILT_IN_PRESETS);
+
+/**
+ * Presets offered by the app's menu and the CLI's `--preset`, the lecture first: the built-in ones,
+ * then those of systems registered later with presets of their own (a live list, System.presets).
+ */
+export const PRESETS: readonly Preset[] = REGISTERED_PRESETS;
 
 export function presetById(id: string): Preset | undefined {
   return PRESETS.find((p) => p.id === id);
@@ -489,10 +501,20 @@ export function validateScenario(s: unknown): ValidationError[] {
       if (!isRecord(k))
         return err(f, `must be an object {step, position, velocity, weight}, got ${describe(k)}`);
       for (const key of Object.keys(k)) {
-        if (!['step', 'position', 'velocity', 'weight', 'pinned', 'body'].includes(key))
+        if (!['step', 'position', 'velocity', 'weight', 'pinned', 'body', 'shape'].includes(key))
           err(
             `${f}.${key}`,
-            'is not a keyframe field (known: step, position, velocity, weight, pinned, body)',
+            'is not a keyframe field (known: step, position, velocity, weight, pinned, body, shape)',
+          );
+      }
+      if (k.shape !== undefined && system !== undefined) {
+        const shapes = system.targetShapes ?? [];
+        if (shapes.length === 0)
+          err(`${f}.shape`, `is not used by ${system.id} (its keyframes address bodies, not shapes)`);
+        else if (typeof k.shape !== 'string' || !shapes.some((t) => t.value === k.shape))
+          err(
+            `${f}.shape`,
+            `must be one of ${shapes.map((t) => t.value).join(', ')}, got ${describe(k.shape)}`,
           );
       }
       if (typeof k.step !== 'number' || !Number.isInteger(k.step) || k.step < 0 || k.step > n) {
