@@ -20,6 +20,7 @@ import {
   compileModel,
   Problem,
   clipText,
+  contactCapNote,
   controlCount,
   formatBytes,
   jsonTooDeep,
@@ -75,6 +76,8 @@ export interface SolveOutput {
   scenario: Scenario;
   iterations: IterationRecord[];
   stop: { reason: StopReason; detail: string; iterations: number };
+  /** What the final iterate's run must tell beside its numbers (e.g. the contacts-per-step cap). */
+  notes: string[];
 }
 
 /** One row of solve's text output: what it prints, not the whole iterate. */
@@ -96,6 +99,7 @@ interface SolveSummary {
   /** Position [x, y] at each keyframe's step for the final controls. */
   reached: [number, number][];
   stop: { reason: StopReason; detail: string; iterations: number };
+  notes: string[];
 }
 
 export function usage(): string {
@@ -311,6 +315,22 @@ function tableCommand(a: ParsedArgs, io: CliIo): void {
   );
 }
 
+/** The notes of the trajectory `problem` simulated last (its final iterate's). */
+function trajectoryNotes(problem: Problem): string[] {
+  const notes: string[] = [];
+  const contacts =
+    problem.model.contacts?.(
+      problem.x,
+      problem.inputs,
+      problem.inputOffset,
+      problem.inputStride,
+      problem.steps,
+    ) ?? [];
+  const cap = contactCapNote(contacts);
+  if (cap !== null) notes.push(cap);
+  return notes;
+}
+
 /** Runs `solve` and returns its output object (used by the json and text formats and by tests). */
 export function solveScenario(s: Scenario, updates: number): SolveOutput {
   const problem = new Problem(s);
@@ -339,7 +359,8 @@ export function solveScenario(s: Scenario, updates: number): SolveOutput {
       trajectory,
     };
   });
-  return { scenario: canonicalScenario(s), iterations, stop };
+  simulate(sim, kept[kept.length - 1]!.u);
+  return { scenario: canonicalScenario(s), iterations, stop, notes: trajectoryNotes(sim) };
 }
 
 /** Most iteration rows in solve's text output. */
@@ -380,7 +401,15 @@ export function solveSummary(s: Scenario, updates: number): SolveSummary {
     x[nx * k.step + objective.stateIndex[4 * q]!]!,
     x[nx * k.step + objective.stateIndex[4 * q + 1]!]!,
   ]);
-  return { scenario: canonicalScenario(s), first, last, total, reached, stop };
+  return {
+    scenario: canonicalScenario(s),
+    first,
+    last,
+    total,
+    reached,
+    stop,
+    notes: trajectoryNotes(problem),
+  };
 }
 
 /** solve's text columns: 8 significant digits (the handouts' rule, numberFormat.ts). */
@@ -407,6 +436,7 @@ function solveText(out: SolveSummary): string {
     );
   }
   lines.push(`stop (${out.stop.reason}, ${out.stop.iterations} iterations): ${out.stop.detail}`);
+  for (const note of out.notes) lines.push(`note: ${note}`);
   return lines.join('\n') + '\n';
 }
 

@@ -37,3 +37,4 @@ export * from './lesson.ts';
 export * from './system.ts';
 export * from './slice.ts';
 export * from './checkVerdict.ts';
+export * from './runNotes.ts';

@@ -8,9 +8,13 @@
  *   forward:  2 r . (J d)            (one simulation + one tangent pass, as checks.ts's DirectionalCheck)
  *   FD:       (phi(u(s) + h d) - phi(u(s) - h d)) / 2h,   h = 6e-6 max(1, |u(s)|_inf)
  * and the number of contacts (bounces) along the trajectory at each sample (0 for a system without
- * contacts). Where the count changes between two samples the change is located by bisection on the
- * count to `tolerance` in s; phi and the adjoint slope on both sides then say whether phi jumps there
- * (a bounce appears and the arc's end moves at once) or only kinks (its slope changes).
+ * contacts). Where the contacts change between two samples (their count, or with the count the same
+ * the steps or surfaces they are in: an impact that moves from the end of one step to the start of
+ * the next) the change is located by bisection on the contacts' key to `tolerance` in s; phi and the
+ * adjoint slope on both sides then say whether phi jumps there (a bounce appears and the arc's end
+ * moves at once) or only kinks (its slope changes). An impact crossing a step boundary leaves the
+ * trajectory continuous but changes which step's Jacobian holds the impact, so phi kinks there even
+ * without god forces.
  *
  * Direction. By default d = g(u0) / |g(u0)|, so s > 0 goes uphill and a gradient step lands at
  * s = -alpha |g|; or d = e_j, one control alone. Range. Along d, phi ≈ phi0 + (g.d) s + |J d|² s²
@@ -118,7 +122,10 @@ export function sliceSampleCount(steps: number, maxSteps = SLICE_MAX_STEPS): num
   return Math.max(SLICE_MIN_SAMPLES, m);
 }
 
-/** A located change of the contact count: between sLeft and sRight (sRight - sLeft <= tolerance). */
+/**
+ * A located change of the contacts: between sLeft and sRight (sRight - sLeft <= tolerance). With
+ * countLeft = countRight the contacts moved (to another step or surface) without one appearing.
+ */
 export interface ContactChange {
   sLeft: number;
   sRight: number;
@@ -150,15 +157,18 @@ export interface SliceOptions {
   reference?: { problem: SliceProblem; counter: ContactCounter | null };
 }
 
-/** One bracket still being bisected. */
+/** One bracket still being bisected (by the contacts' key; the counts go with them). */
 interface Bracket {
   sLeft: number;
   countLeft: number;
+  keyLeft: number;
   sRight: number;
   countRight: number;
-  /** The sample interval's right end and its count (a further change may lie beyond sRight). */
+  keyRight: number;
+  /** The sample interval's right end, its count and key (a further change may lie beyond sRight). */
   sEnd: number;
   countEnd: number;
+  keyEnd: number;
 }
 
 /**
@@ -196,6 +206,8 @@ export class SliceComputation {
   readonly forwardSlope: Float64Array;
   readonly fdSlope: Float64Array;
   readonly contacts: Int32Array;
+  /** The contacts' key at each sample (contactKey: count, steps, surfaces). */
+  readonly contactKeys: Float64Array;
   /** 1 when the contact count at s_k - h or s_k + h differs from that at s_k (FD straddles a change). */
   readonly stencilCrossesChange: Uint8Array;
   readonly fdStep: Float64Array;
@@ -295,6 +307,7 @@ export class SliceComputation {
     this.forwardSlope = new Float64Array(m);
     this.fdSlope = new Float64Array(m);
     this.contacts = new Int32Array(m);
+    this.contactKeys = new Float64Array(m);
     this.stencilCrossesChange = new Uint8Array(m);
     this.fdStep = new Float64Array(m);
     this.referencePhi = this.reference ? new Float64Array(m) : null;
@@ -385,15 +398,17 @@ export class SliceComputation {
     this.fdSlope[k] = (plus - minus) / (2 * h);
     this.fdStep[k] = h;
     this.contacts[k] = c;
+    this.contactKeys[k] = key;
     this.stencilCrossesChange[k] = keyPlus !== keyRef || keyMinus !== keyRef ? 1 : 0;
     this.modelSteps += (SLICE_PASSES_PER_SAMPLE + (this.referencePhi ? 1 : 0)) * p.steps;
   }
 
-  /** A bracket for every sample interval whose ends' counts differ (at most SLICE_MAX_CHANGES). */
+  /** A bracket for every sample interval whose ends' contact keys differ (at most SLICE_MAX_CHANGES). */
   private queueBrackets(): void {
     this.bracketsQueued = true;
+    const keys = this.contactKeys;
     for (let k = 0; k + 1 < this.samples; k++) {
-      if (this.contacts[k] === this.contacts[k + 1]) continue;
+      if (keys[k] === keys[k + 1]) continue;
       if (this.brackets.length >= SLICE_MAX_CHANGES) {
         this.changesTruncated = true;
         break;
@@ -401,10 +416,13 @@ export class SliceComputation {
       this.brackets.push({
         sLeft: this.s[k]!,
         countLeft: this.contacts[k]!,
+        keyLeft: keys[k]!,
         sRight: this.s[k + 1]!,
         countRight: this.contacts[k + 1]!,
+        keyRight: keys[k + 1]!,
         sEnd: this.s[k + 1]!,
         countEnd: this.contacts[k + 1]!,
+        keyEnd: keys[k + 1]!,
       });
     }
     // Bisect in s order (pop from the end).
@@ -412,22 +430,23 @@ export class SliceComputation {
   }
 
   /**
-   * One bisection iteration on the last bracket: keep the half whose ends' counts differ, the left
+   * One bisection iteration on the last bracket: keep the half whose ends' keys differ, the left
    * one first (so the first change to the right of sLeft is found). When the bracket is below the
-   * tolerance it becomes a ContactChange; when the count at its right end is not yet the interval's
-   * end count, a further change lies beyond and a new bracket [sRight, sEnd] is queued.
+   * tolerance it becomes a ContactChange; when the key at its right end is not yet the interval's
+   * end key, a further change lies beyond and a new bracket [sRight, sEnd] is queued.
    */
   private bisect(): void {
     const b = this.brackets[this.brackets.length - 1]!;
     if (b.sRight - b.sLeft > this.tolerance) {
       const m = 0.5 * (b.sLeft + b.sRight);
       this.p.value(this.at(m));
-      const cm = this.count(this.trial);
+      const km = this.keyOf(this.counter, this.trial);
       this.modelSteps += this.p.steps;
-      if (cm === b.countLeft) b.sLeft = m;
+      if (km === b.keyLeft) b.sLeft = m;
       else {
         b.sRight = m;
-        b.countRight = cm;
+        b.keyRight = km;
+        b.countRight = this.count(this.trial);
       }
       return;
     }
@@ -452,14 +471,17 @@ export class SliceComputation {
       slopeLeft,
       slopeRight,
     });
-    if (b.countRight !== b.countEnd && b.sRight < b.sEnd)
+    if (b.keyRight !== b.keyEnd && b.sRight < b.sEnd)
       this.brackets.push({
         sLeft: b.sRight,
         countLeft: b.countRight,
+        keyLeft: b.keyRight,
         sRight: b.sEnd,
         countRight: b.countEnd,
+        keyRight: b.keyEnd,
         sEnd: b.sEnd,
         countEnd: b.countEnd,
+        keyEnd: b.keyEnd,
       });
   }
 

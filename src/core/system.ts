@@ -105,6 +105,12 @@ export interface Contact {
   /** Where, in m. */
   readonly x: number;
   readonly y: number;
+  /**
+   * True on the last contact of a step that reached the model's cap of contacts per step with a
+   * further one ahead: the ball was stopped there for the rest of the step (it would else have gone
+   * through that surface).
+   */
+  readonly capped?: true;
 }
 
 /** What `compile` needs besides the parameter values. */

@@ -28,13 +28,22 @@ export function labSentence(f: SliceFrame): string {
   // The changes first: they are what the lab is for.
   const shown = summary.changes.slice(0, 3);
   for (const ch of shown) {
-    const where = `at s = ${s3(ch.s)} where ${bounceWords(ch.countLeft, ch.countRight)} (${ch.countLeft} → ${ch.countRight} contacts)`;
+    // With the count the same the contacts moved: an impact crossed a step boundary (or changed surface).
+    const where =
+      ch.countLeft === ch.countRight
+        ? `at s = ${s3(ch.s)} where a bounce moves from one step to the next (${ch.countLeft} ${ch.countLeft === 1 ? 'contact' : 'contacts'} on both sides)`
+        : `at s = ${s3(ch.s)} where ${bounceWords(ch.countLeft, ch.countRight)} (${ch.countLeft} → ${ch.countRight} contacts)`;
     if (ch.kind === 'jump')
       parts.push(`φ ${ch.jump > 0 ? 'jumps up' : 'drops'} by ${s3(Math.abs(ch.jump))} ${where}.`);
     else if (ch.kind === 'kink') {
       const c = f.changes[summary.changes.indexOf(ch)]!;
       parts.push(`φ has a kink ${where}: its slope changes from ${s3(c.slopeLeft)} to ${s3(c.slopeRight)}.`);
-    } else parts.push(`The contact count changes ${where}, but φ does not notice (a grazing contact).`);
+    } else
+      parts.push(
+        ch.countLeft === ch.countRight
+          ? `The contacts change ${where}, but φ does not notice.`
+          : `The contact count changes ${where}, but φ does not notice (a grazing contact).`,
+      );
   }
   const more = summary.changes.length - shown.length;
   if (more > 0)

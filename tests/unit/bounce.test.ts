@@ -662,3 +662,140 @@ describe('contacts and resting', () => {
     expect(surfaces(5, 2, 0, 0, 10)[0]).toBe('floor'); // beside it
   });
 });
+
+describe('the contacts-per-step cap never lets the ball through a surface', () => {
+  // Issue 19's repro: walls 0.1 m apart, e = 1, 10 m/s, dt 0.1: 10 wall contacts in step 0, more than
+  // MAX_CONTACTS. Before the cap rested the ball, step 0 ended at x = 0.2, outside the box.
+  const box = () => compile(0.1, { restitution: 1, walls: 'both', leftWall: -0.05, rightWall: 0.05 });
+
+  test('walls 0.1 m apart at 10 m/s: the ball rests at its last contact, and the contact says so', () => {
+    const m = box();
+    const x = new Float64Array(4 * 4);
+    x.set([0, 5, 10, 0]);
+    const a = new Float64Array(2);
+    m.simulateSweep(x, 0, 3, a, 0, 0);
+    for (let i = 0; i <= 3; i++) {
+      expect(x[4 * i]!).toBeGreaterThanOrEqual(-0.05);
+      expect(x[4 * i]!).toBeLessThanOrEqual(0.05);
+    }
+    expect(x[4]).toBe(-0.05); // the 8th contact is at the left wall
+    expect([x[6], x[7]]).toEqual([0, 0]);
+    const contacts = m.contacts!(x, a, 0, 0, 3);
+    const step0 = contacts.filter((c) => c.step === 0);
+    expect(step0).toHaveLength(MAX_CONTACTS);
+    expect(step0.map((c) => c.capped ?? false)).toEqual([
+      ...new Array<boolean>(MAX_CONTACTS - 1).fill(false),
+      true,
+    ]);
+    expect(contacts.filter((c) => c.capped)).toHaveLength(1);
+  });
+
+  test('the capped step: tangent = central FD of step, adjoint = its transpose', () => {
+    const m = box();
+    const z = [0.01, 5, 10, 0.5, 0.3, -0.2];
+    const h = 1e-7;
+    const x = Float64Array.from(z.slice(0, 4));
+    const a = Float64Array.from(z.slice(4, 6));
+    const l = Float64Array.of(0.3, -1.2, 0.7, 2.1);
+    const outL = new Float64Array(4),
+      outA = new Float64Array(2);
+    m.stepAdjoint(outL, 0, outA, 0, x, 0, a, 0, l, 0);
+    for (let j = 0; j < 6; j++) {
+      const zp = z.slice(),
+        zm = z.slice();
+      zp[j]! += h;
+      zm[j]! -= h;
+      const fp = stepOf(m, zp),
+        fm = stepOf(m, zm);
+      const dx = new Float64Array(4),
+        da = new Float64Array(2);
+      if (j < 4) dx[j] = 1;
+      else da[j - 4] = 1;
+      const t = m.stepTangent(new Float64Array(4), 0, x, 0, a, 0, dx, 0, da, 0);
+      for (let r = 0; r < 4; r++)
+        expect(Math.abs((fp[r]! - fm[r]!) / (2 * h) - t[r]!)).toBeLessThanOrEqual(
+          1e-6 * (1 + Math.abs(t[r]!)),
+        );
+      const lt = l[0]! * t[0]! + l[1]! * t[1]! + l[2]! * t[2]! + l[3]! * t[3]!;
+      expect(Math.abs(lt - (j < 4 ? outL[j]! : outA[j - 4]!))).toBeLessThanOrEqual(
+        1e-12 * (1 + Math.abs(lt)),
+      );
+    }
+  });
+
+  test('property: random scenes, speeds and forces; no step ends inside or beyond a surface', () => {
+    let capped = 0;
+    fc.assert(
+      fc.property(
+        fc.record({
+          dt: finite(0.01, 0.3),
+          restitution: finite(0, 1),
+          friction: fc.constantFrom(0, 0.4),
+          drag: fc.constantFrom(0, 0.05),
+          walls: fc.constantFrom('none', 'left', 'right', 'both'),
+          gap: finite(0.01, 3), // the box's width, m
+          ledge: fc.constantFrom('off', 'on'),
+          ledgeHeight: finite(0.05, 2),
+          ledgeLeft: finite(-1, 1),
+          ledgeWidth: finite(0.01, 2),
+          speed: finite(0, 300), // m/s
+          angle: finite(0, 2 * Math.PI),
+          height: finite(0, 5), // above the floor or the ledge, m
+          force: finite(0, 50), // m/s², per-step god forces up to this
+          seed: fc.integer({ min: 1, max: 1 << 30 }),
+        }),
+        (c) => {
+          // (Explicit drag is itself unstable for c |v| dt > 2: keep it well inside.)
+          fc.pre(c.drag * (c.speed + c.force * 10) * c.dt < 0.5);
+          const left = -c.gap / 2,
+            right = c.gap / 2;
+          const m = compile(c.dt, {
+            restitution: c.restitution,
+            friction: c.friction,
+            drag: c.drag,
+            walls: c.walls,
+            leftWall: left,
+            rightWall: right,
+            ledge: c.ledge,
+            ledgeHeight: c.ledgeHeight,
+            ledgeLeft: c.ledgeLeft,
+            ledgeWidth: c.ledgeWidth,
+          });
+          const hasLeft = c.walls === 'left' || c.walls === 'both',
+            hasRight = c.walls === 'right' || c.walls === 'both';
+          const ledgeRight = c.ledgeLeft + c.ledgeWidth;
+          // A start on the free side: in the box, above the ledge when over it.
+          const x0 = hasLeft || hasRight ? 0 : c.ledgeLeft - 0.5;
+          const overLedge = c.ledge === 'on' && x0 >= c.ledgeLeft && x0 <= ledgeRight;
+          const n = 60;
+          const x = new Float64Array(4 * (n + 1));
+          x.set([
+            x0,
+            (overLedge ? c.ledgeHeight : 0) + c.height,
+            c.speed * Math.cos(c.angle),
+            c.speed * Math.sin(c.angle),
+          ]);
+          const inputs = new Float64Array(2 * n);
+          let r = c.seed;
+          for (let k = 0; k < 2 * n; k++) {
+            r = (r * 1103515245 + 12345) % 2147483648;
+            inputs[k] = c.force * (2 * (r / 2147483648) - 1);
+          }
+          m.simulateSweep(x, 0, n, inputs, 0, 2);
+          for (let i = 0; i <= n; i++) {
+            const px = x[4 * i]!,
+              py = x[4 * i + 1]!;
+            expect(py).toBeGreaterThanOrEqual(0);
+            if (hasLeft) expect(px).toBeGreaterThanOrEqual(left);
+            if (hasRight) expect(px).toBeLessThanOrEqual(right);
+            if (c.ledge === 'on')
+              expect(px > c.ledgeLeft && px < ledgeRight && py < c.ledgeHeight).toBe(false);
+          }
+          capped += m.contacts!(x, inputs, 0, 2, n).filter((k) => k.capped).length;
+        },
+      ),
+      { numRuns: 400 },
+    );
+    expect(capped).toBeGreaterThan(0); // the cap was exercised
+  });
+});

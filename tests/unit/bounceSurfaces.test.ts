@@ -99,4 +99,11 @@ describe('bounce summary', () => {
     const many = [1, 2, 3, 4, 5].map((s) => contact(s, 'floor', 0, 0));
     expect(bounceSummary(many)).toBe('5 (floor at step 1, floor at step 2, floor at step 3, … 2 more)');
   });
+
+  test('a step that hit the contacts-per-step cap is said', () => {
+    const capped: Contact = { ...contact(0, 'left wall', -0.05, 4.97), capped: true };
+    expect(bounceSummary([contact(0, 'right wall', 0.05, 5), capped])).toBe(
+      '2 (right wall at step 0, left wall at step 0); the cap of contacts per step was reached in step 0: the ball was stopped at its last contact (left wall at step 0) for the rest of the step instead of passing through a surface',
+    );
+  });
 });

@@ -123,7 +123,8 @@ describe('solve --format json', () => {
   const out = solveJson('--preset lecture --iterations 6');
 
   test('one object: scenario, 7 records, stop', () => {
-    expect(Object.keys(out)).toEqual(['scenario', 'iterations', 'stop']);
+    expect(Object.keys(out)).toEqual(['scenario', 'iterations', 'stop', 'notes']);
+    expect(out.notes).toEqual([]);
     expect(out.iterations.map((r) => r.iteration)).toEqual([0, 1, 2, 3, 4, 5, 6]);
     expect(Object.keys(out.iterations[0]!)).toEqual([
       'iteration',
@@ -151,6 +152,36 @@ describe('solve --format json', () => {
     relClose(last[0]!, 20.34);
     relClose(last[1]!, -4.464);
     relClose(out.iterations[5]!.trajectory[9]![0]!, 16.641292982);
+  });
+
+  test('a ball between walls 0.1 m apart at 10 m/s: the contacts-per-step cap is said (json and text)', () => {
+    const file = JSON.stringify({
+      version: 2,
+      system: 'bounce',
+      steps: 3,
+      dt: 0.1,
+      params: { restitution: 1, walls: 'both', leftWall: -0.05, rightWall: 0.05 },
+      start: { position: [0, 5], velocity: [10, 0] },
+      controls: 'initial-velocity',
+      keyframes: [{ step: 3, position: [0, 0], velocity: null, weight: 1 }],
+    });
+    const io = (stdout: string[]) => ({
+      stdout: (t: string) => stdout.push(t),
+      stderr: () => {},
+      readFile: () => file,
+    });
+    const json: string[] = [];
+    expect(run(['solve', '--scenario', 'box.json', '--iterations', '1', '--format', 'json'], io(json))).toBe(
+      0,
+    );
+    const parsed = JSON.parse(json.join('')) as { notes: string[]; iterations: { trajectory: number[][] }[] };
+    expect(parsed.notes).toHaveLength(1);
+    expect(parsed.notes[0]).toMatch(/cap of contacts per step was reached in step 0/);
+    for (const it of parsed.iterations)
+      for (const state of it.trajectory) expect(Math.abs(state[0]!)).toBeLessThanOrEqual(0.05);
+    const text: string[] = [];
+    expect(run(['solve', '--scenario', 'box.json', '--iterations', '1'], io(text))).toBe(0);
+    expect(text.join('')).toMatch(/^note: the cap of contacts per step was reached in step 0/m);
   });
 
   test('the first trajectory is the lecture simulation', () => {

@@ -11,6 +11,7 @@ import {
   contactCounterOf,
   contactKey,
   lectureScenario,
+  parseScenario,
   sliceSampleCount,
   summarizeSlice,
 } from '../../src/core/index.ts';
@@ -314,5 +315,48 @@ describe('contactKey', () => {
     expect(contactKey([c(3), c(9)])).not.toBe(contactKey([c(4), c(9)]));
     expect(contactKey([c(3)])).not.toBe(contactKey([c(3, 'right wall')]));
     expect(contactKey([])).toBe(0);
+  });
+});
+
+describe('an impact crossing a step boundary is a marked kink (the contact count stays 1)', () => {
+  // Issue 19's repro: the ball lands exactly at the end of a step at the iterate, so the adjoint there
+  // is the one-sided slope (-0.0084 along v0y) while central FD straddles the kink (-0.2065).
+  const parsed = parseScenario({
+    version: 2,
+    system: 'bounce',
+    steps: 12,
+    dt: 0.1,
+    params: { restitution: 0.8 },
+    start: { position: [0, 2.058], velocity: [1, 0] },
+    controls: 'initial-velocity',
+    keyframes: [{ step: 12, position: [1.5, 0.5], velocity: null, weight: 1 }],
+  });
+  if (!parsed.ok) throw new Error(JSON.stringify(parsed.errors));
+  const p = new Problem(parsed.scenario);
+  const u0 = p.initialControls();
+
+  test('along v0y: the kink at s = 0 is located, its FD sample is flagged, and nothing is blamed', () => {
+    const slice = new SliceComputation(
+      p,
+      contactCounterOf(p, p.model),
+      u0,
+      { kind: 'control', index: 1 },
+      {
+        halfWidth: 0.5,
+      },
+    ).run();
+    const summary = summarizeSlice(slice);
+    const atZero = summary.changes.filter((ch) => Math.abs(ch.s) < 1e-3);
+    expect(atZero).toHaveLength(1);
+    expect(atZero[0]).toMatchObject({ countLeft: 1, countRight: 1, kind: 'kink' });
+    const k0 = (slice.samples - 1) / 2;
+    expect(slice.adjointSlope[k0]).toBeCloseTo(-0.0084267, 6);
+    expect(slice.fdSlope[k0]).toBeCloseTo(-0.2065, 3);
+    expect(slice.stencilCrossesChange[k0]).toBe(1);
+    expect(summary.counts['analytic-vs-fd']).toBe(0);
+    expect(summary.counts['adjoint-vs-forward']).toBe(0);
+    // The slope changes across it: -0.40 on the far side against -0.0084 (landing in the next step).
+    const ch = slice.changes.find((c) => Math.abs(0.5 * (c.sLeft + c.sRight)) < 1e-3)!;
+    expect(Math.abs(ch.slopeRight - ch.slopeLeft)).toBeGreaterThan(0.3);
   });
 });

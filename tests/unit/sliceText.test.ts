@@ -59,6 +59,21 @@ describe('labSentence', () => {
     expect(labCaption(f, 0.01)).toContain('41 samples over s ∈ [-4.1, 4.1]');
   });
 
+  test('a kink where a bounce moves to the next step (the count stays 1), in words', () => {
+    const moved = { sLeft: 0, sRight: 0, countLeft: 1, countRight: 1, phiLeft: 1, phiRight: 1 };
+    const f = frameOf(c, {
+      hasContacts: true,
+      summary: {
+        ...summarizeSlice(c),
+        changes: [{ s: 0, countLeft: 1, countRight: 1, kind: 'kink', jump: 0 }],
+      },
+      changes: [{ ...moved, slopeLeft: -0.0084, slopeRight: -0.404 }],
+    });
+    expect(labSentence(f)).toContain(
+      'φ has a kink at s = 0 where a bounce moves from one step to the next (1 contact on both sides): its slope changes from -0.0084 to -0.404.',
+    );
+  });
+
   test('jumps, kinks, FD across a change and the naive mode, in words', () => {
     const f = frameOf(c, {
       hasContacts: true,

@@ -25,10 +25,18 @@
  *   v+  = C(v_c): normal  v_n+ = -e v_n (when v_c still moves in; else unchanged: it only touched);
  *                 tangential by friction (below)
  * and a new stretch of length h - t_c starts from (p_c, v+) with A re-evaluated at v+ (drag acts
- * against the new velocity). It may hold further contacts (a corner; at most MAX_CONTACTS per step).
- * After a reflection the ball moves out of (or along) the surface, so the straight stretch never
- * crosses it again: no step ends inside a surface, and a ball with e = 0 comes to rest on the floor
- * by itself (each step: touch at t = 0, lose the normal velocity, slide).
+ * against the new velocity). It may hold further contacts (a corner, walls close together; at most
+ * MAX_CONTACTS per step). After a reflection the ball moves out of (or along) the surface, so the
+ * straight stretch never crosses it again, and a ball with e = 0 comes to rest on the floor by itself
+ * (each step: touch at t = 0, lose the normal velocity, slide). When MAX_CONTACTS contacts are used up
+ * and the rest of the step would reach a surface again, the ball rests at its last contact point for
+ * the rest of the step, x' = [q_c, 0, 0] (derivative [dq_c, 0, 0]); `contacts` marks that contact
+ * `capped`. So no step ends inside or beyond a surface.
+ * Ties: a stretch reaching two surfaces at the same time takes the first in the order floor, ledge
+ * top, ledge sides, left wall, right wall; the other is found at t = 0 of the next stretch. An impact
+ * at exactly t = h (the step's end) is not in this step (0 <= t_c < h): it is the next step's impact
+ * at t = 0. A contact whose velocity at impact already moves out ("touching") reflects nothing: no
+ * restitution and no friction apply.
  * An impact moving from the end of one step (τ -> 1) to the start of the next (τ -> 0) gives the same
  * trajectory both ways, so the trajectory is continuous there even with per-step god forces.
  * Energy: with e = 1, no drag and no god force, a stretch of length h changes ½|v|² + g y by exactly
@@ -266,7 +274,8 @@ export const BOUNCE_PARAMS: readonly ParamSpec[] = [
     default: 4,
     min: -1e6,
     max: 1e6,
-    describe: 'Height y of the ledge top (above the floor).',
+    describe:
+      'Height y of the ledge top, absolute like the floor (not measured from the floor): the block reaches from the floor up to it.',
   },
   {
     kind: 'number',
@@ -384,6 +393,10 @@ export class BouncingBall implements Model {
   private readonly tape = new Float64Array(TAPE_STRIDE * MAX_CONTACTS);
   /** Contacts in the replayed step. */
   private nContacts = 0;
+  /** Whether the replayed step hit MAX_CONTACTS with a further contact ahead (the ball rests). */
+  private capped = false;
+  /** The time of `earliestContact`'s contact into its stretch, s. */
+  private hitT = 0;
   /** The current stretch's acceleration A (m/s²) and drag Jacobian D = dA/dv (symmetric, 1/s). */
   private accX = 0;
   private accY = 0;
@@ -552,6 +565,61 @@ export class BouncingBall implements Model {
     return t < h ? t : -1;
   }
 
+  /**
+   * The earliest surface the stretch q + t v reaches within [0, h) (on a tie, the first in the order
+   * floor, ledge top, ledge left side, ledge right side, left wall, right wall), or -1; its time into
+   * `hitT`.
+   */
+  private earliestContact(qx: number, qy: number, vx: number, vy: number, h: number): number {
+    let best = h,
+      surf = -1,
+      t = BouncingBall.crossing(qy - this.floor, vy, h);
+    if (t >= 0) {
+      best = t;
+      surf = FLOOR;
+    }
+    if (this.hasLedge) {
+      t = BouncingBall.crossing(qy - this.ledgeHeight, vy, h);
+      if (t >= 0 && t < best) {
+        const xc = qx + t * vx;
+        if (xc >= this.ledgeLeft && xc <= this.ledgeRight) {
+          best = t;
+          surf = LEDGE;
+        }
+      }
+      // Its sides, over heights floor..top at the moment of contact.
+      for (let side = LEDGE_LEFT_SIDE; side <= LEDGE_RIGHT_SIDE; side++) {
+        t =
+          side === LEDGE_LEFT_SIDE
+            ? BouncingBall.crossing(this.ledgeLeft - qx, -vx, h)
+            : BouncingBall.crossing(qx - this.ledgeRight, vx, h);
+        if (t >= 0 && t < best) {
+          const yc = qy + t * vy;
+          if (yc >= this.floor && yc <= this.ledgeHeight) {
+            best = t;
+            surf = side;
+          }
+        }
+      }
+    }
+    if (this.hasLeftWall) {
+      t = BouncingBall.crossing(qx - this.leftWall, vx, h);
+      if (t >= 0 && t < best) {
+        best = t;
+        surf = LEFT_WALL;
+      }
+    }
+    if (this.hasRightWall) {
+      t = BouncingBall.crossing(this.rightWall - qx, -vx, h);
+      if (t >= 0 && t < best) {
+        best = t;
+        surf = RIGHT_WALL;
+      }
+    }
+    this.hitT = best;
+    return surf;
+  }
+
   private replayToi(px: number, py: number, vx: number, vy: number, ax: number, ay: number): void {
     const tape = this.tape;
     let qx = px,
@@ -559,58 +627,21 @@ export class BouncingBall implements Model {
     let h = this.dt,
       elapsed = 0,
       n = 0;
-    while (n < MAX_CONTACTS) {
-      // The earliest surface the stretch q + t v reaches within the time left (on a tie, the first).
-      let best = h,
-        surf = -1,
-        t = BouncingBall.crossing(qy - this.floor, vy, h);
-      if (t >= 0) {
-        best = t;
-        surf = FLOOR;
-      }
-      if (this.hasLedge) {
-        t = BouncingBall.crossing(qy - this.ledgeHeight, vy, h);
-        if (t >= 0 && t < best) {
-          const xc = qx + t * vx;
-          if (xc >= this.ledgeLeft && xc <= this.ledgeRight) {
-            best = t;
-            surf = LEDGE;
-          }
-        }
-        // Its sides, over heights floor..top at the moment of contact.
-        for (let side = LEDGE_LEFT_SIDE; side <= LEDGE_RIGHT_SIDE; side++) {
-          t =
-            side === LEDGE_LEFT_SIDE
-              ? BouncingBall.crossing(this.ledgeLeft - qx, -vx, h)
-              : BouncingBall.crossing(qx - this.ledgeRight, vx, h);
-          if (t >= 0 && t < best) {
-            const yc = qy + t * vy;
-            if (yc >= this.floor && yc <= this.ledgeHeight) {
-              best = t;
-              surf = side;
-            }
-          }
-        }
-      }
-      if (this.hasLeftWall) {
-        t = BouncingBall.crossing(qx - this.leftWall, vx, h);
-        if (t >= 0 && t < best) {
-          best = t;
-          surf = LEFT_WALL;
-        }
-      }
-      if (this.hasRightWall) {
-        t = BouncingBall.crossing(this.rightWall - qx, -vx, h);
-        if (t >= 0 && t < best) {
-          best = t;
-          surf = RIGHT_WALL;
-        }
-      }
+    this.capped = false;
+    for (;;) {
+      const surf = this.earliestContact(qx, qy, vx, vy, h);
       if (surf === -1) break;
+      if (n === MAX_CONTACTS) {
+        // The cap: a further contact lies ahead in this step. Carrying on with the last stretch would
+        // cross that surface (the ball would leave the domain), so the ball rests where its last
+        // contact left it for the rest of the step: x' = [q_c, 0, 0], a point of the domain's closure.
+        this.capped = true;
+        break;
+      }
       const axis = isVertical(surf) ? 0 : 1;
       const sign = surf === RIGHT_WALL || surf === LEDGE_LEFT_SIDE ? -1 : 1;
       const r = TAPE_STRIDE * n;
-      const tc = best;
+      const tc = this.hitT;
       tape[r + T] = tc;
       tape[r + VX] = vx;
       tape[r + VY] = vy;
@@ -647,10 +678,20 @@ export class BouncingBall implements Model {
       n++;
     }
     this.nContacts = n;
+    const next = this.next;
+    if (this.capped) {
+      this.lastH = 0;
+      this.lastVX = 0;
+      this.lastVY = 0;
+      next[0] = qx;
+      next[1] = qy;
+      next[2] = 0;
+      next[3] = 0;
+      return;
+    }
     this.lastH = h;
     this.lastVX = vx;
     this.lastVY = vy;
-    const next = this.next;
     next[0] = qx + h * vx;
     next[1] = qy + h * vy;
     next[2] = vx + h * this.accX;
@@ -793,6 +834,14 @@ export class BouncingBall implements Model {
         dh -= dtc;
       }
     }
+    if (this.capped) {
+      // At rest where the last contact left it: x' = [q_c, 0, 0], so dx' = [dq_c, 0, 0].
+      out[o] = dqx;
+      out[o + 1] = dqy;
+      out[o + 2] = 0;
+      out[o + 3] = 0;
+      return;
+    }
     const h = this.lastH,
       vx = this.lastVX,
       vy = this.lastVY;
@@ -853,11 +902,22 @@ export class BouncingBall implements Model {
       // The last stretch: dq' = dq + h dv + v dh, dv' = dv + h dA + A dh.
       const h = this.lastH;
       // (dh passes through each impact unchanged, dh' = dh - dt_c: its adjoint is one number.)
-      const lh = this.lastVX * lqx + this.lastVY * lqy + this.accX * lux + this.accY * luy;
-      lax = h * lux;
-      lay = h * luy;
-      lux += h * lqx + this.dXX * lax + this.dXY * lay;
-      luy += h * lqy + this.dXY * lax + this.dYY * lay;
+      let lh: number;
+      if (this.capped) {
+        // At rest at q_c (the tangent's dx' = [dq_c, 0, 0]): the velocity, the remaining time and the
+        // input pass nothing back.
+        lh = 0;
+        lax = 0;
+        lay = 0;
+        lux = 0;
+        luy = 0;
+      } else {
+        lh = this.lastVX * lqx + this.lastVY * lqy + this.accX * lux + this.accY * luy;
+        lax = h * lux;
+        lay = h * luy;
+        lux += h * lqx + this.dXX * lax + this.dXY * lay;
+        luy += h * lqy + this.dXY * lax + this.dYY * lay;
+      }
       for (let k = n - 1; k >= 0; k--) {
         const r = TAPE_STRIDE * k;
         const t = tape[r + T]!,
@@ -1339,6 +1399,7 @@ export class BouncingBall implements Model {
           surface: SURFACE_NAMES[tape[r + SURF]!]!,
           x: tape[r + QCX]!,
           y: tape[r + QCY]!,
+          ...(this.capped && k === this.nContacts - 1 ? { capped: true } : {}),
         });
       }
     }

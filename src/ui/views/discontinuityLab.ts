@@ -36,6 +36,10 @@ export interface LabEvents {
 /** The sentinel ±Number.MAX_VALUE (overflow) and NaN are not drawn. */
 const drawable = (v: number): boolean => Math.abs(v) < Number.MAX_VALUE;
 
+/** A change's mark: the counts on either side, or, with the count the same, that a bounce changed step. */
+const changeLabel = (ch: { countLeft: number; countRight: number }): string =>
+  ch.countLeft === ch.countRight ? `${ch.countLeft}: next step` : `${ch.countLeft} → ${ch.countRight}`;
+
 export class DiscontinuityLab {
   readonly card: HTMLElement;
   /** The graph div (data-testid lab-chart). */
@@ -499,7 +503,7 @@ export class DiscontinuityLab {
     for (const ch of f.summary.changes) {
       cx.push(ch.s, ch.s, null);
       cy.push(y0, y1, null);
-      cText.push(`${ch.countLeft} → ${ch.countRight}`, `${ch.countLeft} → ${ch.countRight}`, null);
+      cText.push(changeLabel(ch), changeLabel(ch), null);
     }
     data.push({
       type: 'scatter',
@@ -533,7 +537,7 @@ export class DiscontinuityLab {
       x: ch.s,
       y: y1,
       yref: 'y' as const,
-      text: `${ch.countLeft} → ${ch.countRight}`,
+      text: changeLabel(ch),
       showarrow: false,
       yanchor: 'top' as const,
       bgcolor: COLORS.paper,
@@ -556,7 +560,7 @@ export class DiscontinuityLab {
       'forward slope': 'forward slope (dashed)',
       'fd slope': ref ? 'finite differences of the motion (dotted)' : 'finite differences (dotted)',
       'fd straddles': 'FD straddles a change (×)',
-      'contact change': 'contact count changes',
+      'contact change': 'contacts change (count or step)',
       current: 'current iterate (s = 0)',
     };
     for (const d of data as { name?: string; uid?: string }[]) {

@@ -11,6 +11,7 @@
  */
 import type { Data } from 'plotly.js-dist-min';
 import type { Contact, ParamValues } from '../../core/system.ts';
+import { contactCapNote } from '../../core/runNotes.ts';
 import type { Box } from '../view.ts';
 import { SURFACE_COLORS } from '../theme.ts';
 
@@ -55,7 +56,8 @@ export function bounceSummary(contacts: readonly Contact[], listed = 3): string 
   if (contacts.length === 0) return 'none';
   const parts = contacts.slice(0, listed).map((c) => `${c.surface} at step ${c.step}`);
   const more = contacts.length > listed ? `, … ${contacts.length - listed} more` : '';
-  return `${contacts.length} (${parts.join(', ')}${more})`;
+  const cap = contactCapNote(contacts);
+  return `${contacts.length} (${parts.join(', ')}${more})${cap === null ? '' : `; ${cap}`}`;
 }
 
 /**
