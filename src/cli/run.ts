@@ -36,6 +36,7 @@ import {
   parseScenario,
   presetById,
   simulate,
+  systemById,
   tableBlock,
   validateProblem,
 } from '../core/index.ts';
@@ -235,6 +236,20 @@ export function scenarioFromArgs(a: ParsedArgs, io: CliIo): Scenario {
   return parsed.scenario;
 }
 
+/** Before a run: the system's stability warning on stderr ("warning: ..."), where the flags were given. */
+function warnBeforeRun(s: Scenario, io: CliIo): void {
+  const warning = systemById(s.system)?.stabilityWarning?.(s.params, s.dt) ?? null;
+  if (warning !== null)
+    io.stderr(`warning: ${warning.message} (${warning.remedies.map((r) => remedyFlags(r)).join(', or ')})\n`);
+}
+
+/** A remedy as the flags that apply it. */
+function remedyFlags(r: { params?: Record<string, unknown>; dt?: number }): string {
+  const flags = Object.entries(r.params ?? {}).map(([k, v]) => `--param ${k}=${String(v)}`);
+  if (r.dt !== undefined) flags.push(`--dt ${r.dt}`);
+  return flags.join(' ');
+}
+
 function iterationCount(a: ParsedArgs, fallback: number): number {
   const n = a.numbers.iterations ?? fallback;
   if (!Number.isInteger(n) || n < 0 || n > LIMITS.maxIterations)
@@ -294,6 +309,7 @@ function tableCommand(a: ParsedArgs, io: CliIo): void {
   const num = cellFormat(fmt === 'csv' ? 'csv' : fmt === 'md' ? 'md' : 'latex', digitsOf(a));
   const s = scenarioFromArgs(a, io);
   const updates = iterationCount(a, DEFAULT_TABLE_ITERATIONS);
+  warnBeforeRun(s, io);
   const problem = new Problem(s);
   const nx = problem.model.nx;
   const cells = (s.steps + 1) * nx * (problem.nu + 1);
@@ -315,9 +331,14 @@ function tableCommand(a: ParsedArgs, io: CliIo): void {
   );
 }
 
-/** The notes of the trajectory `problem` simulated last (its final iterate's). */
-function trajectoryNotes(problem: Problem): string[] {
+/**
+ * The notes of the trajectory `problem` simulated last (its final iterate's): the system's warning
+ * that its time discretization is unstable with these settings, and the contacts-per-step cap.
+ */
+function trajectoryNotes(problem: Problem, s: Scenario): string[] {
   const notes: string[] = [];
+  const warning = systemById(s.system)?.stabilityWarning?.(s.params, s.dt) ?? null;
+  if (warning !== null) notes.push(warning.message);
   const contacts =
     problem.model.contacts?.(
       problem.x,
@@ -360,7 +381,7 @@ export function solveScenario(s: Scenario, updates: number): SolveOutput {
     };
   });
   simulate(sim, kept[kept.length - 1]!.u);
-  return { scenario: canonicalScenario(s), iterations, stop, notes: trajectoryNotes(sim) };
+  return { scenario: canonicalScenario(s), iterations, stop, notes: trajectoryNotes(sim, s) };
 }
 
 /** Most iteration rows in solve's text output. */
@@ -408,7 +429,7 @@ export function solveSummary(s: Scenario, updates: number): SolveSummary {
     total,
     reached,
     stop,
-    notes: trajectoryNotes(problem),
+    notes: trajectoryNotes(problem, s),
   };
 }
 
@@ -444,6 +465,7 @@ function solveCommand(a: ParsedArgs, io: CliIo): void {
   const fmt = format(a, ['text', 'json'], 'solve');
   const s = scenarioFromArgs(a, io);
   const updates = iterationCount(a, s.optimizer.maxIterations);
+  warnBeforeRun(s, io);
   if (fmt === 'json') {
     // Every record holds the whole trajectory and the controls: refuse output no one can read.
     const nx = compileModel(s).nx;

@@ -260,4 +260,21 @@ export interface System {
   readonly controlModes: readonly ControlMode[];
   /** Compiles validated parameter values; throws only on values validation lets through by mistake. */
   compile(setup: ModelSetup): Model;
+  /**
+   * A warning to give before a run whose time discretization is itself unstable (validated
+   * parameters and dt), with the changes that fix it, or null. Shown where the parameters are
+   * entered, with one button per remedy, and printed by the CLI.
+   */
+  stabilityWarning?(params: ParamValues, dt: number): StabilityWarning | null;
+}
+
+/** What stabilityWarning returns: the sentence and the one-click remedies. */
+export interface StabilityWarning {
+  readonly message: string;
+  /** Each a button: its label, and the parameter values and/or dt it sets. */
+  readonly remedies: readonly {
+    readonly label: string;
+    readonly params?: ParamValues;
+    readonly dt?: number;
+  }[];
 }

@@ -171,7 +171,7 @@ export const CHOICE_FIELDS: readonly ChoiceSpec[] = [
 const GENERAL_IDS = new Set<string>([...FIELDS.map((f) => f.id), ...CHOICE_FIELDS.map((c) => c.id)]);
 
 /** A parameter's field id: its name ('param-<name>' if a general field already has that id). */
-const paramFieldId = (name: string): string => (GENERAL_IDS.has(name) ? `param-${name}` : name);
+export const paramFieldId = (name: string): string => (GENERAL_IDS.has(name) ? `param-${name}` : name);
 
 /** The help text of a parameter: its table's plain words, as a sentence. */
 const helpOf = (spec: ParamSpec): string =>

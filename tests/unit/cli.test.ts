@@ -184,6 +184,21 @@ describe('solve --format json', () => {
     expect(text.join('')).toMatch(/^note: the cap of contacts per step was reached in step 0/m);
   });
 
+  test('an unstable explicit rope is warned about before it runs, with the flags that fix it', () => {
+    const out: string[] = [],
+      err: string[] = [];
+    const io = { stdout: (t: string) => out.push(t), stderr: (t: string) => err.push(t), readFile: () => '' };
+    const argv = ['solve', '--preset', 'rope-hang', '--param', 'integrator=explicit', '--iterations', '1'];
+    expect(run(argv, io)).toBe(0);
+    expect(err.join('')).toMatch(
+      /^warning: Explicit Euler is unstable on this rope: a small disturbance can grow 1\.26× a step .* \(--param integrator=symplectic\)\n$/,
+    );
+    expect(out.join('')).toContain('note: Explicit Euler is unstable on this rope');
+    err.length = 0;
+    expect(run(['solve', '--preset', 'rope-hang', '--iterations', '1'], io)).toBe(0);
+    expect(err).toEqual([]);
+  });
+
   test('the first trajectory is the lecture simulation', () => {
     expect(out.iterations[0]!.trajectory[1]).toEqual([1, 40, 1, 30.2]);
   });

@@ -8,7 +8,13 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import type { RopeModel } from '../../src/core/systems/rope.ts';
-import { ROPE, ropeConstants, ropeStabilityNumber } from '../../src/core/systems/rope.ts';
+import {
+  ROPE,
+  ropeConstants,
+  ropeExplicitStableDt,
+  ropeStabilityNumber,
+  ropeStabilityWarning,
+} from '../../src/core/systems/rope.ts';
 import type { ControlMode } from '../../src/core/scenario.ts';
 import type { ParamValues } from '../../src/core/system.ts';
 
@@ -400,12 +406,83 @@ describe('rope stability and energy', () => {
   test('the stability number: dt sqrt(k/m) undamped (dt omega_max / 2 with omega_max = 2 sqrt(k/m))', () => {
     const c = ropeConstants({ stiffness: 600, mass: 0.1, damping: 0, airDrag: 0 });
     expect(ropeStabilityNumber(c, 0.01)).toBeCloseTo(0.01 * Math.sqrt(6000), 14);
-    expect(ropeStabilityNumber({ ...c, integrator: 'explicit' }, 0.01)).toBeCloseTo(
-      0.01 * Math.sqrt(6000),
-      14,
-    );
+    // Explicit: the growth per step's bound sqrt(1 - b dt + 4 k dt^2 / m) = sqrt(1 + 2.4).
+    expect(ropeStabilityNumber({ ...c, integrator: 'explicit' }, 0.01)).toBeCloseTo(Math.sqrt(3.4), 14);
     // Damped: sqrt(k dt^2/m + 2 c dt/m + b dt/2) = sqrt(0.6 + 0.1 + 0.001).
     expect(ropeStabilityNumber({ ...c, damping: 0.5, airDrag: 0.2 }, 0.01)).toBeCloseTo(Math.sqrt(0.701), 14);
+  });
+
+  test('explicit Euler: S bounds the growth a step; a rope at rest at the defaults explodes and S says so', () => {
+    // Issue 19: at the table's defaults (k = 600 N/m, m = 0.1 kg, c = 0.5 N s/m, b = 0, dt = 0.01 s)
+    // the explicit rope at rest left the hang by 7e9 m in 100 steps while S read 0.77.
+    const params = { integrator: 'explicit' as const };
+    const m = rope(params, 0.01, 'forces');
+    const s = m.stabilityNumber(new Float64Array(0), 0);
+    expect(s).toBeGreaterThan(1);
+    expect(m.stabilityLabel).toBe('the growth per step');
+    const x = new Float64Array(m.nx),
+      rest = new Float64Array(m.nx);
+    m.initialState(x, 0, [0, 0], [0, 0]);
+    const zero = new Float64Array(m.na);
+    // Settle the symplectic twin to rest first, then perturb by 1e-9 m and run explicit Euler.
+    const settle = rope({}, 0.01, 'forces');
+    settle.initialState(rest, 0, [0, 0], [0, 0]);
+    for (let i = 0; i < 3000; i++) settle.step(rest, 0, rest, 0, zero, 0);
+    x.set(rest);
+    for (let j = 1; j < m.particles; j++) x[4 * j] = x[4 * j]! + 1e-9 * Math.sin(j);
+    for (let i = 0; i < 100; i++) m.step(x, 0, x, 0, zero, 0);
+    let off = 0;
+    for (let j = 0; j < m.particles; j++)
+      off = Math.max(off, Math.hypot(x[4 * j]! - rest[4 * j]!, x[4 * j + 1]! - rest[4 * j + 1]!));
+    expect(off).toBeGreaterThan(1e-3); // grew by more than 1e6
+    expect(off).toBeLessThan(1e-9 * 16 * s ** 100); // and no faster than S allows
+    // The hang preset's rope at dt = 0.01291: its stretching mode grows 1.22x a step (the sensitivities'
+    // growth in the issue); the old number read 0.500.
+    const hang = ropeConstants({ stiffness: 150, damping: 1, mass: 0.1, integrator: 'explicit' });
+    const gamma = 40,
+      omega2 = 6000,
+      dt = 0.01291;
+    expect(Math.sqrt(1 - gamma * dt + omega2 * dt * dt)).toBeCloseTo(1.218, 3);
+    expect(ropeStabilityNumber(hang, dt)).toBeGreaterThanOrEqual(1.218);
+  });
+
+  test('explicit Euler with air drag: below the proposed dt a disturbed rope settles, above it it grows', () => {
+    const params = { integrator: 'explicit' as const, airDrag: 4, damping: 0.5, stiffness: 600, mass: 0.1 };
+    const c = ropeConstants(params);
+    const stable = ropeExplicitStableDt(c); // b m / (4 k) = 1/6000 s
+    expect(stable).toBeCloseTo((4 * 0.1) / 2400, 14);
+    expect(ropeStabilityNumber(c, 0.9 * stable)).toBeLessThanOrEqual(1);
+    expect(ropeStabilityNumber(c, 1.1 * stable)).toBeGreaterThan(1);
+    expect(ropeExplicitStableDt({ ...c, airDrag: 0 })).toBe(0);
+    const run = (dt: number): number => {
+      const m = rope(params, dt, 'forces');
+      const x = new Float64Array(m.nx);
+      m.initialState(x, 0, [0, 0], [0, 0]);
+      const rnd = random(7);
+      for (let j = 1; j < m.particles; j++) x[4 * j + 2] = 1e-3 * (rnd() - 0.5);
+      const zero = new Float64Array(m.na);
+      for (let i = 0; i < 20_000; i++) m.step(x, 0, x, 0, zero, 0);
+      let v = 0;
+      for (let j = 0; j < m.particles; j++) v = Math.max(v, Math.abs(x[4 * j + 2]!));
+      return v;
+    };
+    expect(run(0.9 * stable)).toBeLessThan(1e-3);
+  });
+
+  test('the warning before an unstable explicit rope: the growth, and symplectic Euler or a smaller dt', () => {
+    expect(ropeStabilityWarning({}, 0.01)).toBeNull(); // symplectic
+    const noDrag = ropeStabilityWarning({ integrator: 'explicit' }, 0.01)!;
+    expect(noDrag.message).toMatch(
+      /^Explicit Euler is unstable on this rope: a small disturbance can grow 1\.84× a step/,
+    );
+    expect(noDrag.message).toContain('No dt makes it stable without air drag');
+    expect(noDrag.remedies).toEqual([
+      { label: 'Use symplectic Euler', params: { integrator: 'symplectic' } },
+    ]);
+    const drag = ropeStabilityWarning({ integrator: 'explicit', airDrag: 4 }, 0.01)!;
+    expect(drag.remedies[1]).toEqual({ label: 'Use dt = 0.00016 s', dt: 0.00016 });
+    expect(ropeStabilityWarning({ integrator: 'explicit', airDrag: 4 }, 0.00016)).toBeNull();
+    expect(ROPE.stabilityWarning).toBe(ropeStabilityWarning);
   });
 
   test('symplectic Euler is stable just below its limit S = 1 and blows up just above it (M = 32, pinned, undamped)', () => {

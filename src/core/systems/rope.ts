@@ -34,11 +34,20 @@
  *   symplectic Euler's step matrix has det 1 - gamma dt and trace 2 - omega^2 dt^2 - gamma dt; Jury's
  *   test gives stability iff omega^2 dt^2 + 2 gamma dt < 4. At rho = 4 that is
  *   S = sqrt(k dt^2 / m + 2 c dt / m + b dt / 2) < 1,   = dt omega_max / 2 without damping.
- *   explicit Euler multiplies each mode by 1 + dt lambda (lambda^2 + gamma lambda + omega^2 = 0), inside
- *   the unit circle only if dt |lambda| < 2: S = dt |lambda|_max / 2 (= dt omega_max / 2 when
- *   underdamped). This is necessary, not sufficient: an underdamped mode grows by
- *   sqrt(1 - gamma dt + omega^2 dt^2) per step, > 1 unless dt omega^2 < gamma, which is why the
- *   lecture's integrator needs damping (or tiny steps) on springs and symplectic Euler is the default.
+ *   explicit Euler multiplies each mode by mu = 1 + dt lambda (lambda^2 + gamma lambda + omega^2 = 0):
+ *   an underdamped mode by |mu| = sqrt(1 - gamma dt + omega^2 dt^2) per step, an overdamped one by
+ *   |1 + dt lambda| with lambda real in (-gamma, 0). S is the largest growth per step over all the
+ *   chain's motions, bounded sufficiently: the linearized chain is v' = -K p - C v with K symmetric,
+ *   K <= (4 k / m) I (a spring's stiffness is k along it and k (1 - l/L) < k across it), and
+ *   C >= b I (spring damping acts along the springs only, so a sideways vibration is damped by the air
+ *   alone). For an eigenvector z of the step, lambda solves lambda^2 + c_z lambda + k_z = 0 with
+ *   c_z = z*Cz in [b, 4c/m + b] and k_z = z*Kz in [0, 4k/m], so
+ *     S = max( sqrt(max(0, 1 - b dt + 4 k dt^2 / m)),  |1 + dt lambda_min| )
+ *   (lambda_min the overdamped fastest root, when 4c/m + b > 2 omega_max). S > 1 always when b = 0:
+ *   explicit Euler lets an undamped vibration grow by sqrt(1 + omega^2 dt^2) a step, which is why the
+ *   lecture's integrator needs air drag (or tiny steps) on a rope and symplectic Euler is the default.
+ *   The hang at dt = 0.01291: its fastest stretching mode grows 1.22x a step (what the sensitivities
+ *   show), the bound says 1.41.
  *
  * Kernels: `step`, `stepTangent`, `stepAdjoint` per step, the sweeps loops of them (tests hold them
  * equal). Each first computes every particle's acceleration (or its tangent, or the adjoint of the
@@ -52,7 +61,15 @@
  *                                      wbar = c (n.mu) n
  */
 import type { ControlMode, Preset, Scenario } from '../scenario.ts';
-import type { BodyLayout, Model, ModelSetup, ParamSpec, ParamValues, System } from '../system.ts';
+import type {
+  BodyLayout,
+  Model,
+  ModelSetup,
+  ParamSpec,
+  ParamValues,
+  StabilityWarning,
+  System,
+} from '../system.ts';
 
 /** Limits of the particle count: 2 makes one spring; 128 keeps N = 1,000 gradients near 10 ms. */
 export const ROPE_MIN_PARTICLES = 2;
@@ -238,18 +255,81 @@ export function ropeConstants(values: ParamValues): RopeConstants {
 
 /**
  * The stability number S of the rope's time step (> 1: unstable; see the header):
- * symplectic sqrt(k dt^2 / m + 2 c dt / m + b dt / 2), explicit dt |lambda|_max / 2.
+ * symplectic sqrt(k dt^2 / m + 2 c dt / m + b dt / 2) (Jury's test at the fastest mode), explicit the
+ * bound on the growth per step, max(sqrt(1 - b dt + 4 k dt^2 / m), |1 + dt lambda_min|).
  */
 export function ropeStabilityNumber(c: RopeConstants, dt: number): number {
   const { stiffness: k, mass: m, damping, airDrag: b } = c;
   if (c.integrator === 'symplectic')
     return Math.sqrt(Math.max(0, (k * dt * dt) / m + (2 * damping * dt) / m + (b * dt) / 2));
-  // The fastest mode (rho = 4): lambda^2 + gamma lambda + omega^2 = 0.
+  const omega2 = (4 * k) / m;
+  // Underdamped motions (a sideways vibration, damped by the air alone, is always one when k > 0).
+  let growth = Math.sqrt(Math.max(0, 1 - b * dt + omega2 * dt * dt));
+  // Overdamped: the fastest stretching mode's real root lambda_min = -(gamma + sqrt(gamma^2 - 4 omega^2)) / 2.
+  const gamma = (4 * damping) / m + b;
+  const disc = gamma * gamma - 4 * omega2;
+  if (disc > 0) growth = Math.max(growth, Math.abs(1 - (dt * (gamma + Math.sqrt(disc))) / 2));
+  return growth;
+}
+
+/**
+ * The largest dt at which explicit Euler's bound S (ropeStabilityNumber) is at most 1, or 0 when none
+ * is (no air drag: an undamped vibration grows at every dt). From 1 - b dt + 4 k dt^2 / m <= 1,
+ * dt <= b m / (4 k); and, overdamped, dt |lambda_min| <= 2.
+ */
+export function ropeExplicitStableDt(c: RopeConstants): number {
+  const { stiffness: k, mass: m, damping, airDrag: b } = c;
+  let dt = k > 0 ? (b * m) / (4 * k) : Infinity;
   const omega2 = (4 * k) / m;
   const gamma = (4 * damping) / m + b;
   const disc = gamma * gamma - 4 * omega2;
-  const lambdaMax = disc <= 0 ? Math.sqrt(omega2) : (gamma + Math.sqrt(disc)) / 2;
-  return (dt * lambdaMax) / 2;
+  if (disc > 0) dt = Math.min(dt, 4 / (gamma + Math.sqrt(disc)));
+  return dt;
+}
+
+/** Two significant digits, rounded down (a dt proposed below a limit stays below it). */
+function roundDown2(v: number): number {
+  const e = Math.pow(10, Math.floor(Math.log10(v)) - 1);
+  return Number((Math.floor(v / e) * e).toPrecision(2));
+}
+
+/**
+ * The warning before an unstable explicit rope runs (System.stabilityWarning): the growth per step
+ * and over the run's steps are not known here (N is not a parameter), so it gives the growth per step
+ * and the remedies: symplectic Euler, and a smaller dt when one exists.
+ */
+export function ropeStabilityWarning(params: ParamValues, dt: number): StabilityWarning | null {
+  let c: RopeConstants;
+  try {
+    c = ropeConstants(params);
+  } catch {
+    return null;
+  }
+  if (c.integrator !== 'explicit') return null;
+  const s = ropeStabilityNumber(c, dt);
+  if (!(s > 1)) return null;
+  const stable = ropeExplicitStableDt(c);
+  const remedies: { label: string; params?: ParamValues; dt?: number }[] = [
+    { label: 'Use symplectic Euler', params: { integrator: 'symplectic' } },
+  ];
+  let how: string;
+  if (stable > 0 && Number.isFinite(stable)) {
+    const proposed = roundDown2(stable);
+    remedies.push({ label: `Use dt = ${proposed} s`, dt: proposed });
+    how = `Switch to symplectic Euler, or lower dt to at most ${proposed} s.`;
+  } else
+    how =
+      'No dt makes it stable without air drag (a sideways vibration of the rope is undamped, and explicit Euler lets it grow at every dt): switch to symplectic Euler, or add air drag.';
+  const growth = Number.isFinite(s) ? `${s.toPrecision(3)}×` : 'without bound';
+  const symplectic = ropeStabilityNumber({ ...c, integrator: 'symplectic' }, dt);
+  const symplecticNote =
+    symplectic <= 1
+      ? ` (Symplectic Euler is stable at this dt: its dt·ω_max/2 is ${symplectic.toPrecision(3)}.)`
+      : ` (Symplectic Euler too needs a smaller dt here: its dt·ω_max/2 is ${symplectic.toPrecision(3)}.)`;
+  return {
+    message: `Explicit Euler is unstable on this rope: a small disturbance can grow ${growth} a step (a bound over every motion of the chain). ${how}${symplecticNote}`,
+    remedies,
+  };
 }
 
 /** One compiled rope: sizes, layout, scratch and kernels. */
@@ -260,7 +340,8 @@ export class RopeModel implements Model {
   readonly bodies: readonly BodyLayout[];
   readonly defaultBody: number;
   readonly velocityIndices: Int32Array;
-  readonly stabilityLabel = 'dt·ω_max/2';
+  /** Symplectic: dt·ω_max/2 (Jury's test, with damping); explicit: the growth per step's bound. */
+  readonly stabilityLabel: string;
   readonly constants: RopeConstants;
   /** M, the particle count. */
   readonly particles: number;
@@ -290,6 +371,7 @@ export class RopeModel implements Model {
     this.anchored = this.held || constants.anchor === 'pinned';
     this.forced = controls !== 'hand';
     this.symplectic = constants.integrator === 'symplectic';
+    this.stabilityLabel = this.symplectic ? 'dt·ω_max/2' : 'the growth per step';
     this.nx = 4 * M + (this.held ? 2 : 0);
     this.na = this.held ? 2 : 2 * M;
     this.k = constants.stiffness;
@@ -763,7 +845,7 @@ export class RopeModel implements Model {
       this.stepAdjoint(l, lo, outA, oa + na * i, x, nx * i, inputs, io + stride * i, l, lo);
   }
 
-  /** dt·ω_max/2 for the chosen integrator (a property of the parameters, not of the trajectory). */
+  /** S for the chosen integrator (a property of the parameters, not of the trajectory; see the header). */
   stabilityNumber(_x: Float64Array, _steps: number): number {
     return ropeStabilityNumber(this.constants, this.dt);
   }
@@ -801,6 +883,7 @@ export const ROPE: System = {
   compile(setup: ModelSetup): RopeModel {
     return new RopeModel(ropeConstants(setup.params), setup.dt, setup.controls);
   },
+  stabilityWarning: ropeStabilityWarning,
 };
 
 /**

@@ -17,7 +17,7 @@
 import { SYSTEMS, systemById } from '../../core/index.ts';
 import type { OptimizerMethod } from '../../core/index.ts';
 import type { FieldId } from '../fields.ts';
-import { CHOICE_FIELDS, FIELDS, presetsOf, systemFields } from '../fields.ts';
+import { CHOICE_FIELDS, FIELDS, paramFieldId, presetsOf, systemFields } from '../fields.ts';
 import type { AppStore } from '../store.ts';
 import { setAttr, setHidden, setText } from '../domPatch.ts';
 
@@ -86,6 +86,12 @@ export class ParameterPanel {
   private systemIds: FieldId[] = [];
   private readonly other: HTMLElement;
   private readonly legend: HTMLElement;
+  /**
+   * Under the physics fields: the system's warning that its time discretization is unstable with
+   * these settings (System.stabilityWarning), with one button per remedy; its message as drawn.
+   */
+  private readonly stability: HTMLElement;
+  private stabilityShown = '';
   /** Under the step size: the stability gauge (drawn by StabilityGauge). */
   readonly gaugeSlot: HTMLElement;
   /** Under the gradient method: which method ran, its cost, and the live check (drawn by Readout). */
@@ -122,6 +128,12 @@ export class ParameterPanel {
     for (const [name, ids] of Object.entries(GROUPS))
       for (const id of ids) this.group(name).appendChild(this.wraps.get(id)!);
     this.buildSystem();
+    this.stability = document.createElement('div');
+    this.stability.className = 'stability-warning';
+    this.stability.dataset.testid = 'stability-warning';
+    this.stability.setAttribute('role', 'status');
+    this.stability.hidden = true;
+    this.group('physics').after(this.stability);
 
     this.gaugeSlot = document.createElement('div');
     this.gaugeSlot.className = 'gauge-slot';
@@ -254,11 +266,44 @@ export class ParameterPanel {
     const momentumWrap = this.wraps.get('momentum')!;
     setHidden(momentumWrap, method !== 'momentum' && s.fieldErrors.momentum === undefined);
 
+    this.drawStability();
+
     const other = s.otherErrors.join(' ');
     setText(this.other, other);
     setHidden(this.other, other === '');
     const n = s.scenario.keyframes.length;
     setText(this.legend, n > 1 ? `Target (keyframe ${s.selectedKeyframe + 1} of ${n})` : 'Target');
+  }
+
+  /**
+   * The stability warning of the scenario that runs (the last good settings), rebuilt only when its
+   * message changes. A remedy goes through the fields' own path (validation, undo), as if typed.
+   */
+  private drawStability(): void {
+    const s = this.store.scenario;
+    const warning = systemById(s.system)?.stabilityWarning?.(s.params, s.dt) ?? null;
+    const message = warning?.message ?? '';
+    if (message === this.stabilityShown) return;
+    this.stabilityShown = message;
+    const el = this.stability;
+    el.replaceChildren();
+    setHidden(el, warning === null);
+    if (warning === null) return;
+    const text = document.createElement('p');
+    text.textContent = message;
+    el.append(text);
+    for (const r of warning.remedies) {
+      const button = document.createElement('button');
+      button.type = 'button';
+      button.textContent = r.label;
+      button.dataset.testid = 'stability-remedy';
+      button.addEventListener('click', () => {
+        for (const [name, value] of Object.entries(r.params ?? {}))
+          this.events.fieldInput(paramFieldId(name), String(value));
+        if (r.dt !== undefined) this.events.fieldInput('dt', String(r.dt));
+      });
+      el.append(button);
+    }
   }
 
   /** Whether the user is typing in one of the fields (then its text is theirs). */

@@ -6,6 +6,7 @@
  */
 import { divergenceAdvice, proposeStepSize } from '../../core/stepSize.ts';
 import { CHECK_TOLERANCE, checkCaseText } from '../../core/checkVerdict.ts';
+import { systemById } from '../../core/systems/index.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber, formatVector } from '../format.ts';
 import { controlCountOf, stepGradient } from '../frameStates.ts';
@@ -191,8 +192,10 @@ export class Readout {
         store.scenario.system === 'point-mass'
           ? `The simulation itself is unstable: ${f.stabilityLabel} ${shown} along the arc, and explicit Euler with ` +
             `drag needs it below 1 (below ½ to avoid overshooting). Lower the timestep dt or the drag c.`
-          : `The simulation itself is unstable: ${f.stabilityLabel} ${shown} along the arc, and its time ` +
-            `discretization needs it below 1. Lower the timestep dt.`;
+          : (systemById(store.scenario.system)?.stabilityWarning?.(store.scenario.params, store.scenario.dt)
+              ?.message ??
+            `The simulation itself is unstable: ${f.stabilityLabel} ${shown} along the arc, and its time ` +
+              `discretization needs it below 1. Lower the timestep dt.`);
       if (f.stop === 'diverged') banner = `The optimization ${f.stopDetail}. ${banner}`;
     } else if (!banner && f.stop === 'diverged') {
       // The divergence in the method's own terms (stepSize.ts): its own limit, or Adam's step length.
