@@ -13,6 +13,11 @@
  *  - 'round-off'           the absolute difference is below what FD can resolve, 100 eps max(1, |phi|) / h
  *                          (its round-off is about eps |phi| / h): near a stationary point |g| is tiny and
  *                          the relative difference divides round-off by it.
+ *  - 'fd-truncation'       central FD's own truncation error explains the difference: along the check's
+ *                          direction, D(h) = f' + f‴ h²/6 + O(h⁴) and D(2h) - D(h) = f‴ h²/2, so
+ *                          |g.d - D(h)| <= |D(2h) - D(h)| (three times the estimated error of D(h)) plus
+ *                          round-off means the analytic slope is as right as FD can tell. At a converged
+ *                          iterate |g| ~ 1e-10 while FD's h² error is ~1e-7 (the rope whip).
  *  - 'naive-contacts'      the model handles contacts naively (reflects at the end of a step): its
  *                          gradient is the exact derivative of what it computes (so it agrees with FD
  *                          of its own phi away from jumps) but not of the physical motion: it differs
@@ -26,7 +31,8 @@ import type { ContactCounter, SliceProblem } from './slice.ts';
 /** The readout's tolerance: a relative difference above it is a mismatch. */
 export const CHECK_TOLERANCE = 1e-4;
 
-export type CheckCase = 'agree' | 'round-off' | 'contact-in-stencil' | 'naive-contacts' | 'disagreement';
+export type CheckCase =
+  'agree' | 'round-off' | 'contact-in-stencil' | 'fd-truncation' | 'naive-contacts' | 'disagreement';
 
 export interface CheckEvidence {
   /** Forward vs adjoint, relative (as GradientCheck.maxRelativeDifference), or null when not compared. */
@@ -50,7 +56,42 @@ export interface CheckEvidence {
    * central FD of the physical (time-of-impact) motion along one direction d; null when not compared.
    */
   motionDifference?: number | null;
+  /**
+   * Central FD's truncation along one direction d (centralDifferencesAlong): the absolute difference
+   * |g.d - D(h)| and the estimate |D(2h) - D(h)|, or null when not measured.
+   */
+  fdTruncation?: { difference: number; estimate: number } | null;
   tolerance?: number;
+}
+
+/**
+ * Central differences of phi along d with steps h and 2h, D(h) = (phi(u + h d) - phi(u - h d)) / 2h:
+ * four simulations; `scratch` has length nu. Leaves the last trial's trajectory in the problem.
+ */
+export function centralDifferencesAlong(
+  p: Pick<SliceProblem, 'value'>,
+  u: Float64Array,
+  d: Float64Array,
+  h: number,
+  scratch: Float64Array,
+): { h1: number; h2: number } {
+  const at = (s: number): number => {
+    for (let j = 0; j < u.length; j++) scratch[j] = u[j]! + s * d[j]!;
+    return p.value(scratch);
+  };
+  const h1 = (at(h) - at(-h)) / (2 * h);
+  const h2 = (at(2 * h) - at(-2 * h)) / (4 * h);
+  return { h1, h2 };
+}
+
+/** Whether FD's truncation (or its round-off) accounts for |g.d - D(h)| (see 'fd-truncation'). */
+export function truncationExplains(
+  difference: number,
+  estimate: number,
+  objective: number,
+  fdStep: number,
+): boolean {
+  return difference <= estimate + 2 * fdRoundOff(objective, fdStep);
 }
 
 /** FD's resolution in absolute terms: 100 eps max(1, |phi|) / h. */
@@ -71,6 +112,9 @@ export function classifyGradientCheck(e: CheckEvidence): CheckCase {
     if (e.contactChangeInStencil) return 'contact-in-stencil';
     if (fd * e.scale <= roundOff) return 'round-off';
     if (e.naiveContacts) return 'naive-contacts';
+    const t = e.fdTruncation;
+    if (t && !analyticBad && truncationExplains(t.difference, t.estimate, e.objective, e.fdStep))
+      return 'fd-truncation';
     return 'disagreement';
   }
   // The naive model's gradient agrees with FD of its own phi (it is that phi's derivative), but not
@@ -88,6 +132,8 @@ export function checkCaseText(c: CheckCase): string {
       return 'round-off near a stationary point: the gradient is so small that the difference is finite differences’ own rounding, not an error';
     case 'contact-in-stencil':
       return 'a contact change inside the finite-difference stencil: a bounce appears or disappears between u − h and u + h, so finite differences measure a jump, not a slope';
+    case 'fd-truncation':
+      return 'finite differences’ own truncation error (∝ h²): with steps h and 2h they differ by more than they differ from this gradient, so the gradient is as right as finite differences can tell';
     case 'naive-contacts':
       return 'the naive contact mode: its gradient is the derivative of a different simulation (one that reflects at the end of the step), so it differs from finite differences of the bouncing motion; time of impact agrees';
     case 'disagreement':

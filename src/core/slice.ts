@@ -33,7 +33,7 @@
  * once per slice, none per unit (the contacts callback may allocate its list).
  */
 import { DEFAULT_FD_STEP } from './finiteDifference.ts';
-import { fdRoundOff } from './checkVerdict.ts';
+import { fdRoundOff, truncationExplains } from './checkVerdict.ts';
 import type { Contact, Model } from './system.ts';
 
 /** What a slice needs of a compiled problem (a Problem has all of it). */
@@ -211,6 +211,11 @@ export class SliceComputation {
   /** 1 when the contact count at s_k - h or s_k + h differs from that at s_k (FD straddles a change). */
   readonly stencilCrossesChange: Uint8Array;
   readonly fdStep: Float64Array;
+  /**
+   * |D(2h) - D(h)|, FD's truncation estimate (three times D(h)'s h² error), at the samples where FD
+   * and the adjoint disagree (two more simulations there); NaN where not measured.
+   */
+  readonly fdTruncation: Float64Array;
   /** phi of the reference simulation at each sample (FD's), or null without a reference. */
   readonly referencePhi: Float64Array | null;
   readonly changes: ContactChange[] = [];
@@ -310,6 +315,7 @@ export class SliceComputation {
     this.contactKeys = new Float64Array(m);
     this.stencilCrossesChange = new Uint8Array(m);
     this.fdStep = new Float64Array(m);
+    this.fdTruncation = new Float64Array(m).fill(NaN);
     this.referencePhi = this.reference ? new Float64Array(m) : null;
   }
 
@@ -392,6 +398,18 @@ export class SliceComputation {
     const keyPlus = this.keyOf(fdCounter, this.trial);
     const minus = fdp.value(this.at(s - h));
     const keyMinus = this.keyOf(fdCounter, this.trial);
+    // Where FD and the adjoint disagree, FD with 2h too: its h² truncation error may be the reason.
+    const fdSlope = (plus - minus) / (2 * h);
+    if (
+      keyPlus === keyRef &&
+      keyMinus === keyRef &&
+      relativeDifference(gd, fdSlope, fdRoundOff(phi, h)) > SLICE_AGREEMENT_TOLERANCE
+    ) {
+      const plus2 = fdp.value(this.at(s + 2 * h));
+      const minus2 = fdp.value(this.at(s - 2 * h));
+      this.fdTruncation[k] = Math.abs((plus2 - minus2) / (4 * h) - fdSlope);
+      this.modelSteps += 2 * p.steps;
+    }
     this.phi[k] = phi;
     this.adjointSlope[k] = gd;
     this.forwardSlope[k] = fwd;
@@ -498,6 +516,11 @@ export type SampleAgreement =
   | 'agree'
   /** The FD stencil straddles a contact change: FD measures a jump, not a slope. */
   | 'stencil'
+  /**
+   * Adjoint and FD differ, but by no more than FD with h and with 2h differ from each other: FD's own
+   * truncation error (a converged iterate, where the slope is ~1e-10 and FD's h² error ~1e-7).
+   */
+  | 'fd-truncation'
   /** Adjoint and forward agree with each other but not with FD, away from any contact change. */
   | 'analytic-vs-fd'
   /** Adjoint and forward disagree: two derivatives of the same simulation differ (a bug). */
@@ -553,7 +576,8 @@ export function summarizeSlice(
     | 'fdStep'
     | 'stencilCrossesChange'
     | 'changes'
-  >,
+  > &
+    Partial<Pick<SliceComputation, 'fdTruncation'>>,
   tolerance = SLICE_AGREEMENT_TOLERANCE,
 ): SliceSummary {
   let slopeScale = 0;
@@ -563,6 +587,7 @@ export function summarizeSlice(
   const counts: Record<SampleAgreement, number> = {
     agree: 0,
     stencil: 0,
+    'fd-truncation': 0,
     'analytic-vs-fd': 0,
     'adjoint-vs-forward': 0,
   };
@@ -577,7 +602,12 @@ export function summarizeSlice(
     let kind: SampleAgreement;
     if (af > tolerance) kind = 'adjoint-vs-forward';
     else if (c.stencilCrossesChange[k]) kind = 'stencil';
-    else if (ad > tolerance) kind = 'analytic-vs-fd';
+    else if (ad > tolerance)
+      kind =
+        c.fdTruncation !== undefined &&
+        truncationExplains(Math.abs(a - c.fdSlope[k]!), c.fdTruncation[k]!, c.phi[k]!, c.fdStep[k]!)
+          ? 'fd-truncation'
+          : 'analytic-vs-fd';
     else kind = 'agree';
     if (!c.stencilCrossesChange[k]) {
       worstAdjointForward = Math.max(worstAdjointForward, af);

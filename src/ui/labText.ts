@@ -23,7 +23,12 @@ export function labSentence(f: SliceFrame): string {
   const parts: string[] = [];
   const { summary } = f;
   const m = f.s.length;
-  const away = summary.counts.agree + summary.counts['analytic-vs-fd'] + summary.counts['adjoint-vs-forward'];
+  const truncated = summary.counts['fd-truncation'] ?? 0;
+  const away =
+    summary.counts.agree +
+    truncated +
+    summary.counts['analytic-vs-fd'] +
+    summary.counts['adjoint-vs-forward'];
   if (f.note) parts.push(`${f.note[0]!.toUpperCase()}${f.note.slice(1)}.`);
   // The changes first: they are what the lab is for.
   const shown = summary.changes.slice(0, 3);
@@ -69,7 +74,11 @@ export function labSentence(f: SliceFrame): string {
     parts.push(
       `At ${summary.counts.stencil} ${summary.counts.stencil === 1 ? 'sample' : 'samples'} (×) the finite-difference stencil straddles a contact change: there finite differences measure the jump, not a slope.`,
     );
-  if (summary.counts.agree === away && away > 0) {
+  if (truncated > 0)
+    parts.push(
+      `At ${truncated} ${truncated === 1 ? 'sample' : 'samples'} finite differences differ from the adjoint by no more than their own truncation error (with steps h and 2h they differ from each other by as much): near a stationary point the slope is tiny and finite differences' h² error is not; the adjoint is right there.`,
+    );
+  if (summary.counts.agree + truncated === away && away > 0) {
     const worst = Math.max(summary.worstAdjointFd, summary.worstAdjointForward);
     const where =
       summary.changes.length > 0 || summary.counts.stencil > 0 ? 'Away from the marks, the' : 'The';

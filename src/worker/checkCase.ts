@@ -3,11 +3,13 @@
  * classifyGradientCheck (src/core/checkVerdict.ts) needs from the checks the solver just made, and
  * only when FD disagrees and the system has contacts, whether a contact change lies inside FD's
  * stencil (2 nu simulations for a full check, 2 along the directional check's d; the solver's cost
- * bound on checks applies, since a full FD check costs the same).
+ * bound on checks applies, since a full FD check costs the same), and FD's truncation along d
+ * (central differences with h and 2h: 4 simulations).
  */
 import {
   CHECK_TOLERANCE,
   DEFAULT_FD_STEP,
+  centralDifferencesAlong,
   classifyGradientCheck,
   contactCounterOf,
   fdStencilChangesContacts,
@@ -82,7 +84,19 @@ export function checkCaseOf(
     const scale = Math.max(Math.sqrt(g2), floor) * Math.sqrt(g.length);
     motionDifference = Math.abs(gd - (plus - minus) / (2 * h)) / Math.max(scale, 1e-300);
   }
+  // FD's truncation along d, when FD disagrees with nothing else to explain it yet.
+  let fdTruncation: { difference: number; estimate: number } | null = null;
+  if (fdBad && !contactChangeInStencil && ref === null) {
+    const d = directional.along;
+    const h = DEFAULT_FD_STEP * Math.max(1, uInf);
+    let gd = 0;
+    for (let j = 0; j < g.length; j++) gd += g[j]! * d[j]!;
+    const { h1, h2 } = centralDifferencesAlong(p, u, d, h, scratch);
+    fdTruncation = { difference: Math.abs(gd - h1), estimate: Math.abs(h2 - h1) };
+    p.value(u);
+  }
   return classifyGradientCheck({
+    fdTruncation,
     motionDifference,
     analyticDifference: analytic?.maxRelativeDifference ?? null,
     fdDifference: fd?.maxRelativeDifference ?? null,

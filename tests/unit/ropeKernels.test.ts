@@ -482,7 +482,7 @@ describe('rope stability and energy', () => {
     const drag = ropeStabilityWarning({ integrator: 'explicit', airDrag: 4 }, 0.01)!;
     expect(drag.remedies[1]).toEqual({ label: 'Use dt = 0.00016 s', dt: 0.00016 });
     expect(ropeStabilityWarning({ integrator: 'explicit', airDrag: 4 }, 0.00016)).toBeNull();
-    expect(ROPE.stabilityWarning).toBe(ropeStabilityWarning);
+    expect(ROPE.stabilityWarning?.({ integrator: 'explicit' }, 0.01)).toEqual(noDrag);
   });
 
   test('symplectic Euler is stable just below its limit S = 1 and blows up just above it (M = 32, pinned, undamped)', () => {

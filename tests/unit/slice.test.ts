@@ -257,7 +257,13 @@ describe('summarizeSlice classifies samples and changes', () => {
   test('agree, analytic-vs-fd, stencil, adjoint-vs-forward; jump, kink, smooth', () => {
     const s = summarizeSlice(base);
     expect(s.agreement).toEqual(['agree', 'analytic-vs-fd', 'stencil', 'adjoint-vs-forward']);
-    expect(s.counts).toEqual({ agree: 1, 'analytic-vs-fd': 1, stencil: 1, 'adjoint-vs-forward': 1 });
+    expect(s.counts).toEqual({
+      agree: 1,
+      'analytic-vs-fd': 1,
+      stencil: 1,
+      'adjoint-vs-forward': 1,
+      'fd-truncation': 0,
+    });
     expect(s.worstAdjointFd).toBeCloseTo(0.5 / 2.5, 12);
     expect(s.worstAdjointForward).toBeCloseTo(0.1 / 4.1, 12);
     expect(s.changes.map((c) => c.kind)).toEqual(['jump', 'kink', 'smooth']);
@@ -287,7 +293,8 @@ describe('a reference simulation for FD (what a naive-contact gradient is compar
     }
     // 0.1 (1 + 40) = 4.1 half-width: the slopes differ by 18 * 7.2 = 129.6 everywhere.
     expect(summarizeSlice(c).counts['analytic-vs-fd']).toBe(5);
-    expect(c.modelSteps).toBe((3 + 7 * 5) * 9);
+    // 7 passes a sample, and 2 more where FD disagrees (FD with 2h: its truncation, 0 on a quadratic).
+    expect(c.modelSteps).toBe((3 + 9 * 5) * 9);
     expect(
       () =>
         new SliceComputation(

@@ -3,8 +3,15 @@
 import { describe, expect, test } from 'vitest';
 import {
   CHECK_TOLERANCE,
+  DirectionalCheck,
   Problem,
+  SliceComputation,
+  centralDifferencesAlong,
   checkCaseText,
+  contactCounterOf,
+  createOptimizer,
+  presetById,
+  summarizeSlice,
   classifyGradientCheck,
   fdRoundOff,
   fdStencilChangesContacts,
@@ -74,7 +81,14 @@ describe('classifyGradientCheck', () => {
   });
 
   test('every case has words', () => {
-    for (const c of ['agree', 'round-off', 'contact-in-stencil', 'naive-contacts', 'disagreement'] as const)
+    for (const c of [
+      'agree',
+      'round-off',
+      'contact-in-stencil',
+      'fd-truncation',
+      'naive-contacts',
+      'disagreement',
+    ] as const)
       expect(checkCaseText(c).length).toBeGreaterThan(10);
     expect(checkCaseText('contact-in-stencil')).toMatch(/stencil/);
   });
@@ -98,6 +112,65 @@ describe('classifyGradientCheck', () => {
     });
     expect(['agree', 'round-off']).toContain(c);
     expect(diff).toBeLessThanOrEqual(fdRoundOff(phi, h));
+  });
+});
+
+describe("FD's truncation error is never blamed on a right derivative (the rope whip converged)", () => {
+  // Issue 19: at L-BFGS's optimum of the whip the adjoint's slope is ~1e-10 and FD's h² truncation
+  // ~1e-7; the readout said 'a real disagreement' and the lab 'analytic-vs-fd' at s = 0.
+  const s = presetById('rope-whip')!.scenario();
+  const p = new Problem(s);
+  const o = createOptimizer(p, p.initialControls(), s.optimizer);
+  while (o.stopReason === null && o.iteration < 200) o.step();
+  const u = Float64Array.from(o.u);
+  const g = new Float64Array(p.nu);
+  const phi = p.valueAndGradient(u, g, 'adjoint');
+  const check = new DirectionalCheck(p);
+  const d = check.along;
+  let uInf = 0,
+    g2 = 0,
+    gd = 0;
+  for (let j = 0; j < p.nu; j++) {
+    uInf = Math.max(uInf, Math.abs(u[j]!));
+    g2 += g[j]! ** 2;
+    gd += g[j]! * d[j]!;
+  }
+  const h = 6e-6 * Math.max(1, uInf);
+
+  test('the check: h and 2h say truncation, and the case is fd-truncation, not disagreement', () => {
+    expect(o.stopReason).toBe('converged');
+    const scale = Math.max(Math.sqrt(g2), 1e-6 * Math.max(1, phi)) * Math.sqrt(p.nu);
+    const fdDifference = check.relativeDifference(u, g, 'fd', 1e-6 * Math.max(1, phi));
+    expect(fdDifference).toBeGreaterThan(CHECK_TOLERANCE);
+    const evidence = {
+      ...base,
+      analyticDifference: check.relativeDifference(u, g, 'forward', 1e-6),
+      fdDifference,
+      scale,
+      objective: phi,
+      fdStep: h,
+    };
+    expect(classifyGradientCheck(evidence)).toBe('disagreement'); // what it said before
+    const { h1, h2 } = centralDifferencesAlong(p, u, d, h, new Float64Array(p.nu));
+    // D(2h) - D(h) = 3 (D(h) - f'): the h² law.
+    expect(Math.abs(h2 - gd) / Math.abs(h1 - gd)).toBeCloseTo(4, 0);
+    const fdTruncation = { difference: Math.abs(gd - h1), estimate: Math.abs(h2 - h1) };
+    expect(classifyGradientCheck({ ...evidence, fdTruncation })).toBe('fd-truncation');
+    // A wrong gradient (off by the FD difference itself) is still a disagreement.
+    expect(
+      classifyGradientCheck({
+        ...evidence,
+        fdTruncation: { difference: 10 * fdTruncation.estimate, estimate: fdTruncation.estimate },
+      }),
+    ).toBe('disagreement');
+  });
+
+  test('the lab: the sample at s = 0 is fd-truncation, none is analytic-vs-fd', () => {
+    const slice = new SliceComputation(p, contactCounterOf(p, p.model), u, { kind: 'gradient' }).run();
+    const summary = summarizeSlice(slice);
+    expect(summary.agreement[(slice.samples - 1) / 2]).toBe('fd-truncation');
+    expect(summary.counts['analytic-vs-fd']).toBe(0);
+    expect(summary.counts['adjoint-vs-forward']).toBe(0);
   });
 });
 

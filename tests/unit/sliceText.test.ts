@@ -80,7 +80,7 @@ describe('labSentence', () => {
       summary: {
         ...summarizeSlice(c),
         agreement: [],
-        counts: { agree: 30, stencil: 2, 'analytic-vs-fd': 9, 'adjoint-vs-forward': 0 },
+        counts: { agree: 30, stencil: 2, 'fd-truncation': 0, 'analytic-vs-fd': 9, 'adjoint-vs-forward': 0 },
         worstAdjointFd: 0.25,
         changes: [
           { s: 1.5, countLeft: 1, countRight: 2, kind: 'jump', jump: 3.25 },

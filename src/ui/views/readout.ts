@@ -262,7 +262,7 @@ export class Readout {
     el.gradientCheck.classList.toggle('bad', verdict === 'disagreement' || verdict === 'naive-contacts');
     el.gradientCheck.classList.toggle(
       'explained',
-      verdict === 'round-off' || verdict === 'contact-in-stencil',
+      verdict === 'round-off' || verdict === 'contact-in-stencil' || verdict === 'fd-truncation',
     );
   }
 }
