@@ -135,7 +135,7 @@ export function checkCaseText(c: CheckCase): string {
     case 'fd-truncation':
       return 'finite differences’ own truncation error (∝ h²): with steps h and 2h they differ by more than they differ from this gradient, so the gradient is as right as finite differences can tell';
     case 'naive-contacts':
-      return 'the naive contact mode: its gradient is the derivative of a different simulation (one that reflects at the end of the step), so it differs from finite differences of the bouncing motion; time of impact agrees';
+      return 'the naive contact mode: its gradient is the derivative of a different simulation (one that reflects at the end of the step), not of the bouncing motion finite differences measure. With time of impact the three agree';
     case 'disagreement':
       return 'a real disagreement: these methods should agree here, so one of the derivatives is wrong';
   }

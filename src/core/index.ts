@@ -38,3 +38,4 @@ export * from './system.ts';
 export * from './slice.ts';
 export * from './checkVerdict.ts';
 export * from './runNotes.ts';
+export * from './optimizers/stallEvidence.ts';

@@ -342,6 +342,8 @@ export class RopeModel implements Model {
   readonly velocityIndices: Int32Array;
   /** Symplectic: dt·ω_max/2 (Jury's test, with damping); explicit: the growth per step's bound. */
   readonly stabilityLabel: string;
+  readonly nonlinearity =
+    'the springs: each pulls along the line between its two particles, by how far apart they are, and both move with the controls';
   readonly constants: RopeConstants;
   /** M, the particle count. */
   readonly particles: number;
