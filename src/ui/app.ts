@@ -35,7 +35,8 @@ import { AppStore } from './store.ts';
 import { launchOptions } from './urlState.ts';
 import { byId, Views } from './viewTable.ts';
 import { addFigureButtons, figureName } from './views/figureButtons.ts';
-import { wireLessonKeys } from './views/lessonNav.ts';
+import { setLessonStep, wireLessonKeys } from './views/lessonNav.ts';
+import { TourLoader, tourLaunch } from './tour/tourLoader.ts';
 import type { MainChart } from './views/mainChart.ts';
 
 export type { DebugHook } from './debugHook.ts';
@@ -50,6 +51,7 @@ export class App {
   private readonly scheduler: RenderScheduler;
   private readonly views: Views;
   private readonly presentation: LazyPresentation;
+  private readonly tour: TourLoader;
   /** The lab's button was pressed while its chunk loads: open it when it arrives. */
   private labWanted = false;
   /** Whether the lazily loaded views' chunks were asked for after the first chart (prefetchViews). */
@@ -201,6 +203,38 @@ export class App {
       views.mainChart.refit();
       store.touch('chartView');
     });
+    // The tour's keys come first (window, capture): while touring, PageDown/PageUp walk its stops.
+    this.tour = new TourLoader(
+      {
+        store,
+        present: (fromUser) => this.presentation.set(true, fromUser),
+        choosePreset: (id) => edits.edit('', () => editor.choosePreset(id)),
+        reset: () => this.reset(),
+        step: () => runs.step(),
+        setPlaying: (on) => runs.setPlaying(on),
+        setSpeedIndex: (i) => runs.setSpeed(i),
+        showLesson: (on) => {
+          this.presentation.now?.showLesson(on);
+          if (on) void views.lessonPanel.load();
+        },
+        showLandscape: (on) => this.presentation.now?.showLandscape(on),
+        setLab: (on) => {
+          if (on !== (store.labOpen || this.labWanted)) this.toggleLab();
+        },
+        setTrajectories: (on) => {
+          store.showTrajectories = on;
+          store.touch('lesson');
+        },
+        setLessonStep: (k) => {
+          setLessonStep(store, k);
+        },
+        request,
+        ended: () => this.clock.request(),
+      },
+      byId<HTMLButtonElement>('tour-toggle'),
+      byId('tour-slot'),
+      (text) => this.showNotice(text),
+    );
     // The lesson's keys work before its panel has loaded: the step is the store's, drawn when it comes.
     wireLessonKeys(window, store, () => {
       store.touch('lesson');
@@ -255,6 +289,9 @@ export class App {
     if (launch.present) void this.presentation.set(true, false);
     this.files.loadHash();
     runs.restart(false);
+    // `tour=1&stop=N`: the lecture tour at stop N (it enters presentation mode and sets the run).
+    const tour = tourLaunch(location.search, location.hash);
+    if (tour.tour) void this.tour.start(tour.stop, false);
     this.clock.request();
   }
 
