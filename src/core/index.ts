@@ -37,4 +37,5 @@ export * from './lesson.ts';
 export * from './system.ts';
 export * from './slice.ts';
 export * from './checkVerdict.ts';
+export * from './runNotes.ts';
 export * from './optimizers/stallEvidence.ts';

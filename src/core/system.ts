@@ -105,6 +105,12 @@ export interface Contact {
   /** Where, in m. */
   readonly x: number;
   readonly y: number;
+  /**
+   * True on the last contact of a step that reached the model's cap of contacts per step with a
+   * further one ahead: the ball was stopped there for the rest of the step (it would else have gone
+   * through that surface).
+   */
+  readonly capped?: true;
 }
 
 /** What `compile` needs besides the parameter values. */
@@ -308,4 +314,21 @@ export interface System {
    * loadSystems() (src/core/systems/index.ts) before their first problem; a test setup does too.
    */
   load?(): Promise<void>;
+  /**
+   * A warning to give before a run whose time discretization is itself unstable (validated
+   * parameters and dt), with the changes that fix it, or null. Shown where the parameters are
+   * entered, with one button per remedy, and printed by the CLI.
+   */
+  stabilityWarning?(params: ParamValues, dt: number): StabilityWarning | null;
+}
+
+/** What stabilityWarning returns: the sentence and the one-click remedies. */
+export interface StabilityWarning {
+  readonly message: string;
+  /** Each a button: its label, and the parameter values and/or dt it sets. */
+  readonly remedies: readonly {
+    readonly label: string;
+    readonly params?: ParamValues;
+    readonly dt?: number;
+  }[];
 }

@@ -23,18 +23,32 @@ export function labSentence(f: SliceFrame): string {
   const parts: string[] = [];
   const { summary } = f;
   const m = f.s.length;
-  const away = summary.counts.agree + summary.counts['analytic-vs-fd'] + summary.counts['adjoint-vs-forward'];
+  const truncated = summary.counts['fd-truncation'] ?? 0;
+  const away =
+    summary.counts.agree +
+    truncated +
+    summary.counts['analytic-vs-fd'] +
+    summary.counts['adjoint-vs-forward'];
   if (f.note) parts.push(`${f.note[0]!.toUpperCase()}${f.note.slice(1)}.`);
   // The changes first: they are what the lab is for.
   const shown = summary.changes.slice(0, 3);
   for (const ch of shown) {
-    const where = `at s = ${s3(ch.s)} where ${bounceWords(ch.countLeft, ch.countRight)} (${ch.countLeft} → ${ch.countRight} contacts)`;
+    // With the count the same the contacts moved: an impact crossed a step boundary (or changed surface).
+    const where =
+      ch.countLeft === ch.countRight
+        ? `at s = ${s3(ch.s)} where a bounce moves from one step to the next (${ch.countLeft} ${ch.countLeft === 1 ? 'contact' : 'contacts'} on both sides)`
+        : `at s = ${s3(ch.s)} where ${bounceWords(ch.countLeft, ch.countRight)} (${ch.countLeft} → ${ch.countRight} contacts)`;
     if (ch.kind === 'jump')
       parts.push(`φ ${ch.jump > 0 ? 'jumps up' : 'drops'} by ${s3(Math.abs(ch.jump))} ${where}.`);
     else if (ch.kind === 'kink') {
       const c = f.changes[summary.changes.indexOf(ch)]!;
       parts.push(`φ has a kink ${where}: its slope changes from ${s3(c.slopeLeft)} to ${s3(c.slopeRight)}.`);
-    } else parts.push(`The contact count changes ${where}, but φ does not notice (a grazing contact).`);
+    } else
+      parts.push(
+        ch.countLeft === ch.countRight
+          ? `The contacts change ${where}, but φ does not notice.`
+          : `The contact count changes ${where}, but φ does not notice (a grazing contact).`,
+      );
   }
   const more = summary.changes.length - shown.length;
   if (more > 0)
@@ -60,7 +74,11 @@ export function labSentence(f: SliceFrame): string {
     parts.push(
       `At ${summary.counts.stencil} ${summary.counts.stencil === 1 ? 'sample' : 'samples'} (×) the finite-difference stencil straddles a contact change: there finite differences measure the jump, not a slope.`,
     );
-  if (summary.counts.agree === away && away > 0) {
+  if (truncated > 0)
+    parts.push(
+      `At ${truncated} ${truncated === 1 ? 'sample' : 'samples'} finite differences differ from the adjoint by no more than their own truncation error (with steps h and 2h they differ from each other by as much): near a stationary point the slope is tiny and finite differences' h² error is not; the adjoint is right there.`,
+    );
+  if (summary.counts.agree + truncated === away && away > 0) {
     const worst = Math.max(summary.worstAdjointFd, summary.worstAdjointForward);
     const where =
       summary.changes.length > 0 || summary.counts.stencil > 0 ? 'Away from the marks, the' : 'The';
