@@ -31,6 +31,7 @@ import type { Model } from '../src/core/system.ts';
 import type { PairedRatio } from './pairedTiming.ts';
 import { pairedRatio as pairedRatioAt } from './pairedTiming.ts';
 import { BOUNCE, MAX_CONTACTS } from '../src/core/systems/bounce.ts';
+import { BOUNCE_PHYSICS } from '../src/core/systems/bounceModel.ts';
 import { Problem } from '../src/core/problem.ts';
 import type { Scenario } from '../src/core/scenario.ts';
 import { defaultParams } from '../src/core/params.ts';
@@ -256,7 +257,7 @@ function firstDifference(a: Float64Array, b: Float64Array): number {
 
 /** Bounces in the trajectory of the bench's scene at N steps (for the printout). */
 function bounces(n: number): number {
-  const m = BOUNCE.compile({ dt: 8 / n, controls: 'both', params: { restitution: E } });
+  const m = BOUNCE_PHYSICS.compile({ dt: 8 / n, controls: 'both', params: { restitution: E } });
   const x = new Float64Array(4 * (n + 1));
   x.set(START);
   m.simulateSweep(x, 0, n, forcesFor(n), 0, 2);
@@ -330,7 +331,7 @@ function main(): void {
   console.log('Bouncing ball (issue 11): ns per timestep of value + gradient (simulate + adjoint)');
   console.log(`  ${PAIRS} interleaved pairs of ${SAMPLE_MS} ms samples; goal: kernels / plain loop <= 1.5`);
   for (const n of STEP_COUNTS) {
-    const floorOnly = BOUNCE.compile({ dt: 8 / n, controls: 'both', params: { restitution: E } });
+    const floorOnly = BOUNCE_PHYSICS.compile({ dt: 8 / n, controls: 'both', params: { restitution: E } });
     const kernels = kernelRun(floorOnly, n);
     const plain = plainRun(n);
     // The same numbers on both sides, bit for bit, before they are timed.
@@ -358,11 +359,11 @@ function main(): void {
   const n = 10000;
   const dt = 8 / n;
   const naive = kernelRun(
-    BOUNCE.compile({ dt, controls: 'both', params: { restitution: E, contact: 'naive' } }),
+    BOUNCE_PHYSICS.compile({ dt, controls: 'both', params: { restitution: E, contact: 'naive' } }),
     n,
   );
   const full = kernelRun(
-    BOUNCE.compile({
+    BOUNCE_PHYSICS.compile({
       dt,
       controls: 'both',
       params: {

@@ -38,7 +38,7 @@ import type { PairedRatio } from './pairedTiming.ts';
 import { median, pairedRatio as pairedRatioAt, timePerCall as timePerCallAt } from './pairedTiming.ts';
 import type { ConcreteGradientMethod, Scenario } from '../src/core/index.ts';
 import type { Model } from '../src/core/index.ts';
-import { pointMass } from '../src/core/index.ts';
+import { POINT_MASS_PHYSICS } from '../src/core/index.ts';
 import { PointMass2D as LegacyPointMass } from './legacy/pointMassV1.ts';
 import { legacyAdjointGradient, legacyProblem } from './legacy/adjointV1.ts';
 import {
@@ -468,7 +468,7 @@ function benchSeam(): void {
   for (const withDrag of [false, true]) {
     const params = { dt: 10 / n, gravity: 9.8, drag: withDrag ? 0.01 : 0, wind: [2, 0] as [number, number] };
     // Today's model as every solver sees it: compiled by the registry's System, typed as the interface.
-    const model: Model = pointMass.compile({
+    const model: Model = POINT_MASS_PHYSICS.compile({
       dt: params.dt,
       params: { gravity: params.gravity, drag: params.drag, wind: params.wind },
       controls: 'both',

@@ -16,8 +16,8 @@
  * shared cores does not count. Ratios are measured in interleaved pairs (A B, B A, ...), each pair one ratio, the median printed
  * with its spread, so a load that comes and goes on the shared machine hits both sides alike.
  */
-import { ROPE } from '../src/core/systems/rope.ts';
-import type { RopeModel } from '../src/core/systems/rope.ts';
+import { ROPE_PHYSICS } from '../src/core/systems/ropeModel.ts';
+import type { RopeModel } from '../src/core/systems/ropeModel.ts';
 import type { PairedRatio } from './pairedTiming.ts';
 import { calibrate, median, pairedRatio as pairedRatioAt, sample } from './pairedTiming.ts';
 
@@ -34,7 +34,7 @@ const ms = (ns: number): string => (ns / 1e6).toFixed(3);
 
 /** The benchmark's rope: default parameters (k 600 N/m, m 0.1 kg, l 0.25 m, c 0.5 N s/m), pinned, symplectic. */
 function ropeModel(M: number): RopeModel {
-  return ROPE.compile({ dt: 0.01, params: { particles: M }, controls: 'forces' }) as RopeModel;
+  return ROPE_PHYSICS.compile({ dt: 0.01, params: { particles: M }, controls: 'forces' }) as RopeModel;
 }
 
 const TARGET: readonly [number, number] = [2, -1];

@@ -25,7 +25,8 @@
 import type { Problem } from './problem.ts';
 import { simulate } from './simulate.ts';
 import type { BodyLayout, SystemId } from './system.ts';
-import { NA, NX, PointMass2D, pointMass } from './systems/pointMass.ts';
+import { NA, NX, pointMass } from './systems/pointMass.ts';
+import { PointMass2D } from './systems/pointMassModel.ts';
 
 /**
  * [1, 0, 1]: e_x at offset 0 and e_y at offset 1, the input direction of one force control. Marked

@@ -28,6 +28,7 @@ import type { Model, System } from './system.ts';
 export type { ConcreteGradientMethod } from './problemShape.ts';
 import { resolveGradientMethod, withoutTargets } from './problemShape.ts';
 import type { ConcreteGradientMethod } from './problemShape.ts';
+import { compileSystem } from './systems/physics.ts';
 
 export class Problem {
   /** The scenario compiled here (replaced by `retarget`, which moves only targets). */
@@ -92,7 +93,7 @@ export class Problem {
   constructor(scenario: Scenario, gradientMethod?: ConcreteGradientMethod) {
     this.scenario = scenario;
     this.system = scenarioSystem(scenario);
-    const model = this.system.compile({
+    const model = compileSystem(this.system, {
       dt: scenario.dt,
       params: scenarioParams(scenario),
       controls: scenario.controls,

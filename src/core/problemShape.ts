@@ -7,7 +7,8 @@
 import { ControlLayout } from './controls.ts';
 import type { GradientMethod, Scenario } from './scenario.ts';
 import { scenarioParams, scenarioSystem, validateScenario } from './scenario.ts';
-import type { Model } from './system.ts';
+import type { ModelShape } from './system.ts';
+import { systemShape } from './system.ts';
 
 /** A gradient method that computes something (auto resolved). */
 export type ConcreteGradientMethod = Exclude<GradientMethod, 'auto'>;
@@ -23,13 +24,13 @@ export function objectiveTermCount(s: Scenario): number {
   return s.keyframes.length + (s.controls !== 'initial-velocity' && s.effort > 0 ? 1 : 0);
 }
 
-/** The scenario's model, compiled from its system and parameters (the scenario must be valid). */
-export function compileModel(s: Scenario): Model {
-  return scenarioSystem(s).compile({ dt: s.dt, params: scenarioParams(s), controls: s.controls });
+/** The scenario's model shape: sizes and layout, without its kernels (the scenario must be valid). */
+export function shapeOf(s: Scenario): ModelShape {
+  return systemShape(scenarioSystem(s), { dt: s.dt, params: scenarioParams(s), controls: s.controls });
 }
 
 /** The control layout of a (valid) scenario: which controls u holds and where. */
-export function controlLayoutOf(s: Scenario, model: Model = compileModel(s)): ControlLayout {
+export function controlLayoutOf(s: Scenario, model: ModelShape = shapeOf(s)): ControlLayout {
   return new ControlLayout(s.controls, s.steps, model);
 }
 
@@ -51,7 +52,7 @@ export function resolveGradientMethod(s: Scenario): ConcreteGradientMethod {
 export function validateProblem(s: Scenario): { field: string; message: string }[] {
   const errors = validateScenario(s);
   if (errors.length > 0) return errors;
-  const model = compileModel(s);
+  const model = shapeOf(s);
   const sizeProblem = model.sizeProblem?.(s.steps, controlLayoutOf(s, model).nu) ?? null;
   if (sizeProblem !== null) return [{ field: 'steps', message: sizeProblem }];
   const method = resolveGradientMethod(s);

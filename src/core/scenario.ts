@@ -10,6 +10,7 @@
  * migrates it, so every file and link saved before version 2 still opens.
  */
 import type { ParamValue, System, SystemId } from './system.ts';
+import { systemShape } from './system.ts';
 import { DEFAULT_SYSTEM_ID, REGISTERED_PRESETS, systemById, systemIds } from './systems/index.ts';
 import { BOUNCE_PRESETS } from './systems/bouncePresets.ts';
 import { ROPE_PRESETS } from './systems/rope.ts';
@@ -474,7 +475,7 @@ export function validateScenario(s: unknown): ValidationError[] {
   let bodyCount: number | null = null;
   if (system !== undefined && paramsOk && dtOk && controlsOk) {
     try {
-      const model = system.compile({
+      const model = systemShape(system, {
         dt: s.dt as number,
         params: s.params as Record<string, ParamValue>,
         controls: s.controls as ControlMode,

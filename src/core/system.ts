@@ -287,6 +287,12 @@ export interface KeyframeTerms {
   retarget(keyframes: readonly Keyframe[]): void;
 }
 
+/** A compiled model's sizes and layout, known without compiling it (System.shape). */
+export type ModelShape = Pick<
+  Model,
+  'nx' | 'na' | 'dt' | 'bodies' | 'defaultBody' | 'velocityIndices' | 'sizeProblem'
+>;
+
 /** A physical system: the description the registry holds. */
 export interface System {
   readonly id: SystemId;
@@ -300,8 +306,19 @@ export interface System {
   readonly controlModes: readonly ControlMode[];
   /** Its own presets, appended to the menu's when the system is registered (registerSystem). */
   readonly presets?: readonly Preset[];
-  /** Compiles validated parameter values; throws only on values validation lets through by mistake. */
-  compile(setup: ModelSetup): Model;
+  /**
+   * The sizes and layout a compiled model has, without its kernels: what validation and the page need.
+   * Required of a system whose kernels are listed apart (src/core/systems/physics.ts); a system that
+   * carries `compile` itself may leave it out (its compile then answers). Throws where compile would.
+   */
+  shape?(setup: ModelSetup): ModelShape;
+  /**
+   * Compiles validated parameter values; throws only on values validation lets through by mistake.
+   * The shipped systems leave it out and list their kernels in src/core/systems/physics.ts, so that
+   * the page's own script, which describes and validates scenarios but never simulates, does not
+   * carry them; a test's made-up system or a lazily loaded one carries it here.
+   */
+  compile?(setup: ModelSetup): Model;
   /**
    * Optional: the target shapes a keyframe's `shape` may name (the smoke's density images), in menu
    * order. A system without them refuses a keyframe with a shape.
@@ -331,4 +348,18 @@ export interface StabilityWarning {
     readonly params?: ParamValues;
     readonly dt?: number;
   }[];
+}
+
+/** A system's kernels listed apart from its description (src/core/systems/physics.ts). */
+export interface SystemPhysics {
+  readonly id: SystemId;
+  /** Compiles validated parameter values; throws only on values validation lets through by mistake. */
+  compile(setup: ModelSetup): Model;
+}
+
+/** The shape of `system`'s model for `setup`: its `shape`, or its compiled model's when it has none. */
+export function systemShape(system: System, setup: ModelSetup): ModelShape {
+  if (system.shape) return system.shape(setup);
+  if (system.compile) return system.compile(setup);
+  throw new Error(`system '${system.id}' has neither a shape nor a compile`);
 }

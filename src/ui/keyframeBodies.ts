@@ -9,7 +9,7 @@
  * The app counts particles from 1 (the rope's bodies are named "particle 1" .. "particle M"); the
  * scenario's `body` is the core's index from 0: particle n is body n - 1.
  */
-import { systemById } from '../core/index.ts';
+import { systemById, systemShape } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 
 export interface BodyInfo {
@@ -33,7 +33,7 @@ export function bodyInfoOf(s: Pick<Scenario, 'system' | 'dt' | 'controls' | 'par
   info = ONE_BODY;
   if (system) {
     try {
-      const model = system.compile({
+      const model = systemShape(system, {
         dt: s.dt,
         params: s.params,
         controls: s.controls,

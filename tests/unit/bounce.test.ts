@@ -6,9 +6,11 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import type { Model, ParamValues } from '../../src/core/system.ts';
-import { BOUNCE, MAX_CONTACTS } from '../../src/core/systems/bounce.ts';
+import { MAX_CONTACTS } from '../../src/core/systems/bounce.ts';
+import { BOUNCE_PHYSICS } from '../../src/core/systems/bounceModel.ts';
 
-const compile = (dt: number, params: ParamValues): Model => BOUNCE.compile({ dt, params, controls: 'both' });
+const compile = (dt: number, params: ParamValues): Model =>
+  BOUNCE_PHYSICS.compile({ dt, params, controls: 'both' });
 
 /** Uniform numbers in [min, max] (fc.double leans towards tiny magnitudes, which hides bounces). */
 const finite = (min: number, max: number) =>

@@ -9,7 +9,7 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import type { Model } from '../../src/core/system.ts';
-import { BOUNCE } from '../../src/core/systems/bounce.ts';
+import { BOUNCE_PHYSICS } from '../../src/core/systems/bounceModel.ts';
 
 /** Uniform numbers in [min, max] (fc.double leans towards tiny magnitudes, which hides bounces). */
 const finite = (min: number, max: number) =>
@@ -45,8 +45,8 @@ type FloorCase = typeof floorCase extends fc.Arbitrary<infer C> ? C : never;
 function models(c: FloorCase): { fast: Model; general: Model } {
   const params = { restitution: c.restitution, floor: c.floor, gravity: c.gravity };
   return {
-    fast: BOUNCE.compile({ dt: c.dt, controls: 'both', params }),
-    general: BOUNCE.compile({
+    fast: BOUNCE_PHYSICS.compile({ dt: c.dt, controls: 'both', params }),
+    general: BOUNCE_PHYSICS.compile({
       dt: c.dt,
       controls: 'both',
       params: { ...params, walls: 'both', leftWall: -1e9, rightWall: 1e9 },
@@ -234,7 +234,7 @@ describe('a step that meets no surface (the sweeps take it as plain Euler) is de
   // dt = 1/4 s, a ledge on a floor at y = -1 reaching y = 1 over x = 2..4: dyadic numbers, so each
   // path below meets a ledge's corner exactly, with no rounding.
   const ledgeScene = (gravity: number): Model =>
-    BOUNCE.compile({
+    BOUNCE_PHYSICS.compile({
       dt: 0.25,
       controls: 'both',
       params: {
@@ -277,7 +277,7 @@ describe('a step that meets no surface (the sweeps take it as plain Euler) is de
   });
 
   test('with gravity and drag, through walls and the ledge, the sweeps equal the kernels', () => {
-    const m = BOUNCE.compile({
+    const m = BOUNCE_PHYSICS.compile({
       dt: 0.05,
       controls: 'both',
       params: {

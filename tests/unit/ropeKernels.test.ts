@@ -7,7 +7,8 @@
  */
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import type { RopeModel } from '../../src/core/systems/rope.ts';
+import type { RopeModel } from '../../src/core/systems/ropeModel.ts';
+import { ROPE_PHYSICS } from '../../src/core/systems/ropeModel.ts';
 import {
   ROPE,
   ropeConstants,
@@ -23,7 +24,7 @@ const MODES: readonly Mode[] = ['hand', 'forces', 'initial-velocity'];
 const INTEGRATORS = ['symplectic', 'explicit'] as const;
 
 function rope(params: ParamValues, dt: number, controls: Mode): RopeModel {
-  return ROPE.compile({ dt, params, controls }) as RopeModel;
+  return ROPE_PHYSICS.compile({ dt, params, controls }) as RopeModel;
 }
 
 /** A seeded generator (mulberry32) for the states of the property tests. */
