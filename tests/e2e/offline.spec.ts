@@ -55,7 +55,15 @@ test('Chromium finds the built app installable: manifest, icons and a service wo
   const { installabilityErrors } = (await cdp.send('Page.getInstallabilityErrors')) as {
     installabilityErrors: { errorId: string }[];
   };
-  expect(installabilityErrors.map((e) => e.errorId)).toEqual([]);
+  // A test's browser context is incognito, which Chromium names as a reason of its own: every other
+  // criterion (manifest, icons, service worker, start URL) must hold.
+  expect(installabilityErrors.map((e) => e.errorId).filter((id) => id !== 'in-incognito')).toEqual([]);
+  const { url, errors } = (await cdp.send('Page.getAppManifest')) as {
+    url: string;
+    errors: { message: string }[];
+  };
+  expect(url).toMatch(/manifest\.webmanifest$/);
+  expect(errors).toEqual([]);
 });
 
 test('the single-file build runs from disk: arc, iterations and the solver worker, strict policy', async ({
