@@ -3,7 +3,7 @@
  * significant digits, trailing zeros trimmed, an exponent only for very large or small values) plus
  * the worker's overflow sentinel, which the screen spells "overflow".
  */
-import { formatShortest, formatSignificant } from '../core/numberFormat.ts';
+import { formatSignificant } from '../core/numberFormat.ts';
 
 /** v with up to `digits` significant digits, trailing zeros removed; non-finite values spelled out. */
 export function formatNumber(v: number, digits = 8): string {
@@ -11,17 +11,6 @@ export function formatNumber(v: number, digits = 8): string {
   // ±Number.MAX_VALUE is the worker's overflow sentinel (protocol.ts), like ±Infinity.
   if (!(Math.abs(v) < Number.MAX_VALUE)) return v > 0 ? 'overflow' : '−overflow';
   return formatSignificant(v, digits);
-}
-
-/**
- * A presentation table cell: the number's shortest decimal within 1e-9 relative when it needs at
- * most `exactDigits` significant digits (the slides' exact 38.704, −10.296), else `digits` of them.
- */
-export function formatPresented(v: number, digits: number, exactDigits: number): string {
-  if (!Number.isFinite(v) || !(Math.abs(v) < Number.MAX_VALUE)) return formatNumber(v, digits);
-  const short = formatShortest(v, 1e-9);
-  const significant = short.replace(/e.*$/, '').replace(/[-.]/g, '').replace(/^0+/, '').length;
-  return significant <= exactDigits ? short : formatNumber(v, digits);
 }
 
 /**

@@ -97,25 +97,6 @@ test('a diverged run names the iterate it shows: the best one kept, not the last
   await expect(page.getByTestId('readout-objective')).toHaveText(/^100\.84/);
   expect(errors).toEqual([]);
 });
-
-test('the presentation table shows the slides’ digits at 1024×768: 38.704, 67.608, 96.016, −10.296 and φ 38.762896', async ({
-  page,
-}) => {
-  test.setTimeout(90_000);
-  await page.setViewportSize({ width: 1024, height: 768 });
-  await open(page, '/?present=1&play=0');
-  await page.getByTestId('step').click();
-  await expect(page.getByTestId('readout-iteration')).toHaveText('1', { timeout: 20_000 });
-  const table = page.getByTestId('sensitivity-table');
-  await expect(table.getByTestId('table-objective')).toHaveText('38.762896', { timeout: 15_000 });
-  const cells = async (): Promise<string[]> =>
-    table.locator('tbody td').evaluateAll((tds) => tds.map((td) => td.textContent ?? ''));
-  await expect
-    .poll(cells, { timeout: 15_000 })
-    .toEqual(expect.arrayContaining(['38.704', '67.608', '96.016']));
-  expect((await cells()).some((t) => /^[-−]10\.296$/.test(t))).toBe(true);
-});
-
 test('presentation mode holds under 100 rapid F presses right after load: presenting exactly when fullscreen is', async ({
   page,
 }) => {

@@ -15,8 +15,8 @@ import { TABLE_DIGITS, controlCount, controlLayoutOf } from '../../core/index.ts
 import type { StateLayout } from '../../worker/protocol.ts';
 import { POINT_MASS_LAYOUT, controlPlaces, stateNames } from '../stateLayout.ts';
 import type { AppStore } from '../store.ts';
-import { formatNumber, formatPresented } from '../format.ts';
-import { PRESENT_OBJECTIVE_DIGITS, PRESENT_TABLE_DIGITS, PRESENT_TABLE_EXACT_DIGITS } from '../settings.ts';
+import { formatNumber } from '../format.ts';
+import { PRESENT_TABLE_DIGITS } from '../settings.ts';
 import { gradientAt, stateIndexOf } from '../frameStates.ts';
 import { setText } from '../domPatch.ts';
 
@@ -170,25 +170,22 @@ export class SensitivityTable {
     const ncolsBlock = f.sensitivities?.window.ncols ?? 0;
     const sw = f.sensitivities?.window;
     const sameWindow = sw && sw.col0 === win.col0 && sw.step0 === win.step0 && sw.ncols === win.ncols;
-    // Significant digits of the cells: on a projector a short exact decimal as the slides print it
-    // (38.704, −10.296), else fewer digits, so a whole block fits 1024 px at 18 px type.
-    const cell = (v: number): string =>
-      s.presenting
-        ? formatPresented(v, PRESENT_TABLE_DIGITS, PRESENT_TABLE_EXACT_DIGITS)
-        : formatNumber(v, TABLE_DIGITS);
-    const objectiveDigits = s.presenting ? PRESENT_OBJECTIVE_DIGITS : TABLE_DIGITS;
+    // Significant digits of the cells: fewer on a projector, so a whole block fits 1024 px at 18 px type.
+    const digits = s.presenting ? PRESENT_TABLE_DIGITS : TABLE_DIGITS;
+    const objectiveDigits = s.presenting ? PRESENT_TABLE_DIGITS + 2 : TABLE_DIGITS;
     for (let c = 0; c < win.step1 - win.step0; c++) {
       const i = win.step0 + c;
       // A thinned trajectory (large N) holds the rows the worker was asked for: '…' until it has them.
       const j = stateIndexOf(f, i);
-      for (let r = 0; r < nx; r++) setText(this.cells[r]![c]!, j < 0 ? '…' : cell(traj[nx * j + r] ?? NaN));
+      for (let r = 0; r < nx; r++)
+        setText(this.cells[r]![c]!, j < 0 ? '…' : formatNumber(traj[nx * j + r] ?? NaN, digits));
       for (let jj = 0; jj < win.ncols; jj++) {
         for (let r = 0; r < nx; r++) {
-          const target = this.cells[nx + nx * jj + r]![c]!;
+          const cell = this.cells[nx + nx * jj + r]![c]!;
           if (sameWindow && f.sensitivities) {
             const v = f.sensitivities.values[(c * ncolsBlock + jj) * nx + r];
-            setText(target, v === undefined ? '' : cell(v));
-          } else setText(target, '…');
+            setText(cell, v === undefined ? '' : formatNumber(v, digits));
+          } else setText(cell, '…');
         }
       }
     }
