@@ -238,6 +238,8 @@ export class TourController {
       this.observed.add(body);
       this.fitObserver.observe(body);
       for (const step of body.querySelectorAll<HTMLElement>('.lesson-step')) this.fitObserver.observe(step);
+      // The panel rewrites its steps as the worker's numbers arrive: fit again after each rewrite.
+      new MutationObserver(() => this.scheduleFit()).observe(body, { childList: true, subtree: true });
     }
     if (this.fitPending) return;
     this.fitPending = true;
