@@ -20,7 +20,7 @@ const SIZES = [
 ] as const;
 
 /** Launch keys of the current link that an embed keeps (what it shows, not how this page is laid out). */
-const KEPT_KEYS = ['tour', 'stop', 'palette', 'lang'];
+const KEPT_KEYS = ['tour', 'stop', 'palette', 'lang', 'lock'];
 
 const PART_LABELS: Record<EmbedPart, string> = {
   readout: 'the current iterate (readout)',

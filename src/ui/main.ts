@@ -37,11 +37,13 @@ function start(parts: PageParts | null): void {
     );
   });
   registerOfflineCache();
+  const locks = parts?.lock ?? [];
+  if (locks.length > 0) void import('./locks.ts').then((m) => m.applyLocks(app.store, locks));
 }
 
 // The parts are laid out before the App starts, so the charts size themselves to the boxes the parts
 // leave them; only a link that names parts waits for their (small) chunk.
-if (/[?&#](embed|hide)=/.test(location.search + location.hash)) {
+if (/[?&#](embed|hide|lock|lang)=/.test(location.search + location.hash)) {
   void import('./pageParts.ts').then((m) => {
     const parts = m.pagePartsOf(location.search, location.hash);
     m.applyPageParts(document.documentElement, parts);

@@ -8,6 +8,9 @@
  * - `embed=1`: the chart and the transport (play, step, reset, speed) only, sized to the frame, never
  *   scrolling; `embed=readout,table` adds those parts (any of EMBED_PARTS).
  * - `hide=settings,table`: the page without those parts (any of HIDE_PARTS).
+ * - `lock=optimizer,stepSize`: those settings are shown but cannot be changed (any of LOCK_PARTS;
+ *   locks.ts holds them, from every path that edits the scenario).
+ * - `lang=de`: the page's language (any of LANGS; the browser's language when absent).
  */
 // No imports: main.ts awaits this module before the App starts, so it must not share the page's
 // modules (the bundler would split them out of the page's script to keep the wait from deadlocking).
@@ -52,10 +55,37 @@ export const HIDE_PARTS = [
 ] as const;
 export type HidePart = (typeof HIDE_PARTS)[number];
 
+/**
+ * Settings a worksheet link may lock (as the link spells them; matched without regard to case):
+ * the optimizer method, its step size, β, the iteration limit, the gradient method, N, dt, the
+ * initial guess, the objective (targets, keyframes, controls, effort), the system's physics, and the
+ * system and preset menus.
+ */
+export const LOCK_PARTS = [
+  'optimizer',
+  'stepSize',
+  'momentum',
+  'maxIterations',
+  'gradient',
+  'steps',
+  'dt',
+  'guess',
+  'target',
+  'physics',
+  'system',
+] as const;
+export type LockPart = (typeof LOCK_PARTS)[number];
+
+/** Languages of the page's words (src/ui/i18n/: one catalogue file per language). */
+export const LANGS = ['en', 'de'] as const;
+
 export interface PageParts {
   /** null: not embedded; else the parts shown beside the chart and the transport. */
   embed: readonly EmbedPart[] | null;
   hide: readonly HidePart[];
+  lock: readonly LockPart[];
+  /** The link's `lang=` when it names a language the page has, else null (the browser's then). */
+  lang: string | null;
   /** One line per link key with values that were ignored, saying what is allowed; empty when none. */
   ignored: string[];
 }
@@ -80,8 +110,9 @@ function known<T extends string>(
   values: string[],
   allowed: readonly T[],
 ): { ok: T[]; line: string | null } {
-  const ok = values.filter((v): v is T => (allowed as readonly string[]).includes(v));
-  const bad = values.filter((v) => !(allowed as readonly string[]).includes(v));
+  const canonical = (v: string): T | undefined => allowed.find((a) => a.toLowerCase() === v);
+  const ok = values.map(canonical).filter((v): v is T => v !== undefined);
+  const bad = values.filter((v) => canonical(v) === undefined);
   const shown = bad.map((v) => (v.length > 24 ? `${v.slice(0, 24)}…` : v)).slice(0, 3);
   const more = bad.length > 3 ? ` and ${bad.length - 3} more` : '';
   return {
@@ -116,7 +147,22 @@ export function pagePartsOf(search: string, hash: string): PageParts {
     hide = r.ok;
     if (r.line) ignored.push(r.line);
   }
-  return { embed, hide, ignored };
+  let lock: LockPart[] = [];
+  const lockValue = get('lock');
+  if (lockValue !== null) {
+    const r = known('lock', list(lockValue), LOCK_PARTS);
+    lock = r.ok;
+    if (r.line) ignored.push(r.line);
+  }
+  let lang: string | null = null;
+  const langValue = get('lang');
+  if (langValue !== null) {
+    // A region is allowed and dropped ("de-AT" is German).
+    const r = known('lang', list(langValue.split('-')[0] ?? ''), LANGS);
+    lang = r.ok[0] ?? null;
+    if (r.line) ignored.push(r.line);
+  }
+  return { embed, hide, lock, lang, ignored };
 }
 
 /**

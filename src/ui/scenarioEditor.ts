@@ -152,9 +152,17 @@ export class ScenarioEditor {
    * Runs a scenario made by the keyframe panel or a press on the arc: the target fields follow it.
    * Cold (warmStart null) when the controls mode changed, since the same u means other things then.
    */
-  private useObjectives(next: Scenario, cold: boolean): void {
+  private useObjectives(wanted: Scenario, cold: boolean): void {
     const s = this.store;
     const previous = s.scenario;
+    const next = this.locked(wanted);
+    if (!next || JSON.stringify(next) === JSON.stringify(previous)) {
+      // Locked: the panel shows the scenario that runs again.
+      this.seenScenario = null;
+      this.syncObjectiveTexts();
+      this.host.request();
+      return;
+    }
     const previousSelected = s.selectedKeyframe;
     s.scenario = next;
     s.presetId = '';
@@ -361,10 +369,11 @@ export class ScenarioEditor {
     s.fieldErrors = check.fieldErrors;
     s.otherErrors = check.otherErrors;
     s.touch('fieldTexts');
-    if (check.scenario && JSON.stringify(check.scenario) !== JSON.stringify(s.scenario)) {
-      const changed = changedFields(s.scenario, check.scenario, s.selectedKeyframe);
+    const next = check.scenario && this.locked(check.scenario);
+    if (next && JSON.stringify(next) !== JSON.stringify(s.scenario)) {
+      const changed = changedFields(s.scenario, next, s.selectedKeyframe);
       const warm = changed.every((id) => FIELDS.find((f) => f.id === id)?.warmStart === true);
-      s.scenario = check.scenario;
+      s.scenario = next;
       s.presetId = '';
       s.touch('edit');
       if (!warm) this.host.refitChart();
@@ -415,13 +424,21 @@ export class ScenarioEditor {
   }
 
   /** A preset, a link or a file: runs it cold, and it is what "Reset all" returns to from now on. */
-  useScenario(scenario: Scenario, presetId: string): void {
+  useScenario(wanted: Scenario, presetId: string): void {
+    const scenario = this.locked(wanted);
+    if (!scenario) return;
+    if (scenario !== wanted) presetId = '';
     this.base = { scenario: cloneScenario(scenario), presetId, selectedKeyframe: 0 };
     this.store.stepNote = '';
     this.store.setScenario(scenario, presetId);
     this.store.tableStep0 = this.store.tableCol0 = 0;
     this.host.refitChart();
     this.runs.restart(false);
+  }
+
+  /** `next` as the link's locks allow it (store.lock): the same object when nothing is locked or changed. */
+  private locked(next: Scenario): Scenario | null {
+    return this.store.lock ? this.store.lock(next) : next;
   }
 
   // ----- Undo, redo, reset all ------------------------------------------------------------------
@@ -440,6 +457,9 @@ export class ScenarioEditor {
   private restore(snap: Snapshot): void {
     const s = this.store;
     const previous = s.scenario;
+    const scenario = this.locked(snap.scenario);
+    if (!scenario) return;
+    if (scenario !== snap.scenario) snap = { ...snap, scenario, presetId: '' };
     s.selectedKeyframe = Math.min(snap.selectedKeyframe, snap.scenario.keyframes.length - 1);
     s.stepNote = '';
     s.setScenario(snap.scenario, snap.presetId);

@@ -64,6 +64,11 @@ export interface RecallState {
 export class AppStore {
   /** The scenario the worker runs: always valid (the last good settings). */
   scenario: Scenario = lectureScenario();
+  /**
+   * A worksheet link's locks (locks.ts): every new scenario passes through it, which puts the locked
+   * values back (and says so), or refuses it (null); null while nothing is locked.
+   */
+  lock: ((next: Scenario) => Scenario | null) | null = null;
   /** Id of the preset the scenario came from, or '' once edited by hand or loaded from a link. */
   presetId = 'lecture';
   /** What each field shows; may hold bad text the user is still fixing (it is never overwritten). */
