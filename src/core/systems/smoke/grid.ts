@@ -43,13 +43,15 @@
  * wall faces read as 0) and the gradient G φ on interior faces (u(i,j) face: φ(i,j) - φ(i-1,j)),
  * D = -Gᵀ and D G = -L, L the cells' graph Laplacian with Neumann walls ((L φ)(c) = Σ over the
  * neighbours c' of φ(c) - φ(c')). P w = w - G φ with L φ = -d gives D P w = d + L φ = 0.
- *   exact:  φ = -L⁺ d by a fast Poisson solve: the orthonormal DCT-II in x (C(p, i) = s_p cos(π p
- *           (i + ½)/n), s_0 = √(1/n), s_p = √(2/n)) diagonalises L's x part with eigenvalues
- *           λ_p = 2 - 2 cos(π p / n); each mode p is then a tridiagonal system in y,
- *           (λ_p + L_y) φ̂_p = r̂_p, solved by Thomas' algorithm with factors computed once. Mode 0 is
- *           L_y alone, singular (constants): φ̂_0 at j = 0 is pinned to 0, which picks one of the
+ *   exact:  φ = -L⁺ d by a fast Poisson solve: the orthonormal DCT-II in y (C(p, j) = s_p cos(π p
+ *           (j + ½)/n), s_0 = √(1/n), s_p = √(2/n)) diagonalises L's y part with eigenvalues
+ *           λ_p = 2 - 2 cos(π p / n); each mode p is then a tridiagonal system in x,
+ *           (λ_p + L_x) φ̂_p = r̂_p, solved by Thomas' algorithm with factors computed once. Mode 0 is
+ *           L_x alone, singular (constants): φ̂_0 at i = 0 is pinned to 0, which picks one of the
  *           solutions (they differ by a constant, whose gradient is 0), and the compatible right side
- *           (Σ d = 0, the walls' flux) makes it exact. The divergence after is 0 to rounding.
+ *           (Σ d = 0, the walls' flux) makes it exact. The divergence after is 0 to rounding. The
+ *           DCT runs by FFT (fft.ts: Makhoul's reordering, a mixed-radix or Bluestein FFT of length
+ *           n), O(n² log n) for any n.
  *   jacobi: K sweeps of φ ← (-d + Σ_{c'} φ(c')) / deg(c) from φ = 0 (DiffTaichi's setting): a fixed
  *           linear map of d, not divergence-free.
  * Both are fixed linear operators, so P's adjoint is exact: Pᵀ = I - Dᵀ Mᵀ Gᵀ = I - G Mᵀ D with M
@@ -60,6 +62,8 @@
  * Every kernel is allocation-free; the scratch arrays belong to the grid. Kernels that scatter
  * (adjoints of the samplers) add into their output, which the caller zeroes.
  */
+
+import { ColumnDct } from './fft.ts';
 
 /** The grid sizes and indices shared by every kernel. */
 export class SmokeGrid {
@@ -79,9 +83,9 @@ export class SmokeGrid {
   readonly faces: Int32Array;
   /** [dt n, dt, β, jacobi sweeps (0: exact)]: the scalars the hot loops read (see adding-a-system.md). */
   readonly scalars: Float64Array;
-  /** DCT-II matrix C(p, i) at p n + i (orthonormal). */
-  readonly dct: Float64Array;
-  /** Thomas factors of mode p at row j, at j n + p: 1 / den (0 at the pinned j = 0 of mode 0). */
+  /** The orthonormal DCT-II along y (j) of every column, by FFT (fft.ts). */
+  readonly dctY: ColumnDct;
+  /** Thomas factors of y mode p at cell i, at p n + i: 1 / den (0 at the pinned i = 0 of mode 0). */
   readonly invDen: Float64Array;
   /** Each cell's number of neighbours (Jacobi's diagonal), and its inverse. */
   readonly invDegree: Float64Array;
@@ -106,19 +110,15 @@ export class SmokeGrid {
     for (let j = 1; j < n; j++) for (let i = 0; i < n; i++) faces[q++] = this.vo + j * n + i;
     this.faces = faces;
     this.scalars = Float64Array.of(dt * n, dt, buoyancy, jacobiSweeps);
-    this.dct = new Float64Array(n * n);
-    for (let p = 0; p < n; p++) {
-      const s = p === 0 ? Math.sqrt(1 / n) : Math.sqrt(2 / n);
-      for (let i = 0; i < n; i++) this.dct[p * n + i] = s * Math.cos((Math.PI * p * (i + 0.5)) / n);
-    }
+    this.dctY = new ColumnDct(n);
     this.invDen = new Float64Array(n * n);
     for (let p = 0; p < n; p++) {
       const lambda = 2 - 2 * Math.cos((Math.PI * p) / n);
-      let prev = 0; // 1 / den of the row before (0 before row 0, and at mode 0's pinned row 0)
-      for (let j = 0; j < n; j++) {
-        const b = lambda + (j === 0 || j === n - 1 ? 1 : 2);
-        const inv = p === 0 && j === 0 ? 0 : 1 / (b - prev);
-        this.invDen[j * n + p] = inv;
+      let prev = 0; // 1 / den of the cell before (0 before cell 0, and at mode 0's pinned cell 0)
+      for (let i = 0; i < n; i++) {
+        const b = lambda + (i === 0 || i === n - 1 ? 1 : 2);
+        const inv = p === 0 && i === 0 ? 0 : 1 / (b - prev);
+        this.invDen[p * n + i] = inv;
         prev = inv;
       }
     }
@@ -703,55 +703,29 @@ export class SmokeGrid {
   }
 
   /**
-   * φ = -L⁺ d (pinned at cell (0, 0) in mode 0): DCT-II along x, Thomas along y per mode, inverse
-   * DCT. The DCT's even/odd symmetry C(p, n-1-i) = (-1)^p C(p, i) halves its multiplications.
+   * φ = -L⁺ d (pinned at cell (0, 0) in mode 0): the DCT-II along y, Thomas along x per mode, the
+   * inverse DCT.
    */
   private poisson(phi: Float64Array, d: Float64Array): Float64Array {
     const n = this.n;
-    const C = this.dct,
-      inv = this.invDen,
+    const inv = this.invDen,
       m = this.modes;
-    const half = n >> 1,
-      odd = n & 1;
-    // r̂(j, p) = -Σ_i C(p, i) d(j, i)
-    for (let j = 0; j < n; j++) {
-      const r = j * n;
-      for (let p = 0; p < n; p++) {
-        const c = p * n;
-        let s = 0;
-        if ((p & 1) === 0) {
-          for (let i = 0; i < half; i++) s += C[c + i]! * (d[r + i]! + d[r + n - 1 - i]!);
-        } else {
-          for (let i = 0; i < half; i++) s += C[c + i]! * (d[r + i]! - d[r + n - 1 - i]!);
-        }
-        if (odd === 1) s += C[c + half]! * d[r + half]!;
-        m[r + p] = -s;
+    this.dctY.forward(m, d, -1); // r̂(p, i) = -Σ_j C(p, j) d(j, i)
+    // (λ_p + L_x) φ̂_p = r̂_p: z_i = (r_i + z_{i-1}) / den_i, then φ_i = z_i + φ_{i+1} / den_i.
+    for (let p = 0; p < n; p++) {
+      const r = p * n;
+      let z = m[r]! * inv[r]!;
+      m[r] = z;
+      for (let i = 1; i < n; i++) {
+        z = (m[r + i]! + z) * inv[r + i]!;
+        m[r + i] = z;
+      }
+      for (let i = n - 2; i >= 0; i--) {
+        z = m[r + i]! + z * inv[r + i]!;
+        m[r + i] = z;
       }
     }
-    // Thomas in y, all modes at once: z_j = (r_j + z_{j-1}) / den_j, then φ_j = z_j + φ_{j+1} / den_j.
-    for (let p = 0; p < n; p++) m[p] = m[p]! * inv[p]!;
-    for (let j = 1; j < n; j++) {
-      const r = j * n,
-        q = r - n;
-      for (let p = 0; p < n; p++) m[r + p] = (m[r + p]! + m[q + p]!) * inv[r + p]!;
-    }
-    for (let j = n - 2; j >= 0; j--) {
-      const r = j * n,
-        q = r + n;
-      for (let p = 0; p < n; p++) m[r + p] = m[r + p]! + m[q + p]! * inv[r + p]!;
-    }
-    // φ(j, i) = Σ_p C(p, i) φ̂(j, p): even p give the symmetric part, odd p the antisymmetric.
-    for (let j = 0; j < n; j++) {
-      const r = j * n;
-      for (let i = 0; i < half + odd; i++) {
-        let even = 0,
-          oddSum = 0;
-        for (let p = 0; p < n; p += 2) even += C[p * n + i]! * m[r + p]!;
-        for (let p = 1; p < n; p += 2) oddSum += C[p * n + i]! * m[r + p]!;
-        phi[r + i] = even + oddSum;
-        phi[r + n - 1 - i] = even - oddSum;
-      }
-    }
+    this.dctY.inverse(phi, m);
     return phi;
   }
 
