@@ -71,12 +71,29 @@ export interface IterationRecord {
   gradient: number[];
   /** States x_0..x_N, each its nx components (the point mass: [x, y, xdot, ydot]). */
   trajectory: number[][];
+  /** What this iteration spent since the previous record (iteration 0: evaluating the initial guess). */
+  evaluations: EvaluationCounts;
+}
+
+/**
+ * Work, as the problem counted it (Problem.objectiveEvaluations ...): `objective` every evaluation of
+ * phi, with or without a gradient (SciPy's nfev), `gradient` those that also computed dphi/du (njev),
+ * `jacobianProducts` the products J v and J^T w (Gauss-Newton's CG, the compromise test).
+ */
+export interface EvaluationCounts {
+  objective: number;
+  gradient: number;
+  jacobianProducts: number;
 }
 
 export interface SolveOutput {
   scenario: Scenario;
   iterations: IterationRecord[];
-  stop: { reason: StopReason; detail: string; iterations: number };
+  /**
+   * `evaluations`: the run's total, the per-iteration counts plus what was spent after the last
+   * recorded iteration (a search that found no lower phi, the compromise test).
+   */
+  stop: { reason: StopReason; detail: string; iterations: number; evaluations: EvaluationCounts };
   /** What the final iterate's run must tell beside its numbers (e.g. the contacts-per-step cap). */
   notes: string[];
 }
@@ -99,7 +116,7 @@ interface SolveSummary {
   total: number;
   /** Position [x, y] at each keyframe's step for the final controls. */
   reached: [number, number][];
-  stop: { reason: StopReason; detail: string; iterations: number };
+  stop: { reason: StopReason; detail: string; iterations: number; evaluations: EvaluationCounts };
   notes: string[];
 }
 
@@ -355,15 +372,40 @@ function trajectoryNotes(problem: Problem, s: Scenario): string[] {
 /** Runs `solve` and returns its output object (used by the json and text formats and by tests). */
 export function solveScenario(s: Scenario, updates: number): SolveOutput {
   const problem = new Problem(s);
-  const kept: { iteration: number; u: Float64Array; objective: number; gradient: Float64Array }[] = [];
-  const stop = optimize(problem, s, updates, (o) =>
+  const kept: {
+    iteration: number;
+    u: Float64Array;
+    objective: number;
+    gradient: Float64Array;
+    evaluations: EvaluationCounts;
+  }[] = [];
+  let counted: EvaluationCounts = { objective: 0, gradient: 0, jacobianProducts: 0 };
+  /** The problem's counts since the last call. */
+  const spent = (): EvaluationCounts => {
+    const now = {
+      objective: problem.objectiveEvaluations,
+      gradient: problem.gradientEvaluations,
+      jacobianProducts: problem.jacobianProducts,
+    };
+    const d = {
+      objective: now.objective - counted.objective,
+      gradient: now.gradient - counted.gradient,
+      jacobianProducts: now.jacobianProducts - counted.jacobianProducts,
+    };
+    counted = now;
+    return d;
+  };
+  const run = optimize(problem, s, updates, (o) =>
     kept.push({
       iteration: o.iteration,
       u: Float64Array.from(o.u),
       objective: o.objective,
       gradient: Float64Array.from(o.gradient),
+      evaluations: spent(),
     }),
   );
+  spent();
+  const stop = { ...run, evaluations: { ...counted } };
   // Trajectories are re-simulated from each iterate's controls on a problem of their own, so they
   // are exactly the states of the recorded controls whatever the optimizer evaluated last.
   const sim = new Problem(s);
@@ -378,6 +420,7 @@ export function solveScenario(s: Scenario, updates: number): SolveOutput {
       objective: k.objective,
       gradient: Array.from(k.gradient),
       trajectory,
+      evaluations: k.evaluations,
     };
   });
   simulate(sim, kept[kept.length - 1]!.u);
@@ -398,7 +441,7 @@ export function solveSummary(s: Scenario, updates: number): SolveSummary {
   const last: SummaryRow[] = [];
   let total = 0;
   let finalU = problem.initialControls();
-  const stop = optimize(problem, s, updates, (o) => {
+  const run = optimize(problem, s, updates, (o) => {
     const row: SummaryRow = {
       iteration: o.iteration,
       objective: o.objective,
@@ -414,6 +457,14 @@ export function solveSummary(s: Scenario, updates: number): SolveSummary {
     }
     finalU = o.u;
   });
+  const stop = {
+    ...run,
+    evaluations: {
+      objective: problem.objectiveEvaluations,
+      gradient: problem.gradientEvaluations,
+      jacobianProducts: problem.jacobianProducts,
+    },
+  };
   const x = simulate(problem, finalU);
   // Each keyframe's body's position at its step (the objective knows which state components those are).
   const { objective } = problem;
@@ -457,6 +508,11 @@ function solveText(out: SolveSummary): string {
     );
   }
   lines.push(`stop (${out.stop.reason}, ${out.stop.iterations} iterations): ${out.stop.detail}`);
+  const e = out.stop.evaluations;
+  lines.push(
+    `work: ${e.objective} objective evaluations, ${e.gradient} of them with the gradient` +
+      (e.jacobianProducts > 0 ? `, ${e.jacobianProducts} Jacobian products` : ''),
+  );
   for (const note of out.notes) lines.push(`note: ${note}`);
   return lines.join('\n') + '\n';
 }

@@ -154,8 +154,20 @@ export class Problem {
     return this.layout.initialControls(this.startState);
   }
 
+  /**
+   * What this problem was asked to compute so far, for comparing optimizers by their work (the CLI's
+   * solve JSON reports them per iteration): objectiveEvaluations counts every phi(u) (value,
+   * residuals, and valueAndGradient, whose phi comes with its gradient), gradientEvaluations the
+   * valueAndGradient calls (one gradient each, whatever the method: 'fd' makes its 2 nu simulations
+   * inside one), jacobianProducts the products J v and J^T w (one linear O(N) pass each).
+   */
+  objectiveEvaluations = 0;
+  gradientEvaluations = 0;
+  jacobianProducts = 0;
+
   /** phi(u); leaves the trajectory of u in `x`. */
   value(u: Float64Array): number {
+    this.objectiveEvaluations++;
     simulate(this, u);
     return this.objective.value(this.x, u, this.layout);
   }
@@ -167,6 +179,8 @@ export class Problem {
     method: ConcreteGradientMethod = this.gradientMethod,
   ): number {
     checkLength('the gradient buffer', grad, this.nu);
+    this.objectiveEvaluations++;
+    this.gradientEvaluations++;
     switch (method) {
       case 'forward':
         return this.initialStateOnly
@@ -183,17 +197,20 @@ export class Problem {
 
   /** r(u) into out (length residualCount); leaves the trajectory of u in `x`. */
   residuals(u: Float64Array, out: Float64Array): Float64Array {
+    this.objectiveEvaluations++;
     simulate(this, u);
     return this.objective.residuals(out, this.x, u, this.layout);
   }
 
   /** out = J v at the trajectory in `x` (simulate u first). */
   residualJvp(v: Float64Array, out: Float64Array): Float64Array {
+    this.jacobianProducts++;
     return residualJvp(this, v, out);
   }
 
   /** out = J^T w at the trajectory in `x` (simulate u first). */
   residualVjp(w: Float64Array, out: Float64Array): Float64Array {
+    this.jacobianProducts++;
     return residualVjp(this, w, out);
   }
 

@@ -132,6 +132,7 @@ describe('solve --format json', () => {
       'objective',
       'gradient',
       'trajectory',
+      'evaluations',
     ]);
     expect(out.stop).toMatchObject({ reason: 'iteration-limit', iterations: 6 });
     expect(typeof out.stop.detail).toBe('string');
@@ -217,11 +218,43 @@ describe('solve --format json', () => {
     expect(div.iterations.length).toBe(div.stop.iterations + 1);
   });
 
+  test('each record says what its iteration spent; the stop has the totals', () => {
+    // Fixed-step GD: one value + gradient evaluation per iteration, iteration 0's the initial guess.
+    for (const r of out.iterations)
+      expect(r.evaluations).toEqual({ objective: 1, gradient: 1, jacobianProducts: 0 });
+    expect(out.stop.evaluations).toEqual({ objective: 7, gradient: 7, jacobianProducts: 0 });
+    // Gauss-Newton on the lecture: iteration 1 re-simulates u_0 for its products (one value), solves
+    // by CG (one J v and one J^T w per CG iteration: phi is a quadratic of rank 2 along -g, one
+    // iteration), tries the step (one value), and evaluates the gradient at the accepted point.
+    const gn = solveJson('--preset lecture --optimizer gauss-newton');
+    expect(gn.stop.reason).toBe('converged');
+    expect(gn.iterations.map((r) => r.evaluations)).toEqual([
+      { objective: 1, gradient: 1, jacobianProducts: 0 },
+      { objective: 3, gradient: 1, jacobianProducts: 2 },
+    ]);
+    expect(gn.stop.evaluations).toEqual({ objective: 4, gradient: 2, jacobianProducts: 2 });
+    // L-BFGS at a compromise: every trial is a value + gradient, and the totals are the records' sum
+    // plus what the stop itself spent (here nothing: no search after the last accepted step).
+    const lb = solveJson('--preset god-forces --controls forces --effort 0.05 --optimizer lbfgs');
+    const sum = { objective: 0, gradient: 0, jacobianProducts: 0 };
+    for (const r of lb.iterations) {
+      expect(r.evaluations.objective).toBe(r.evaluations.gradient);
+      expect(r.evaluations.gradient).toBeGreaterThanOrEqual(1);
+      sum.objective += r.evaluations.objective;
+      sum.gradient += r.evaluations.gradient;
+      sum.jacobianProducts += r.evaluations.jacobianProducts;
+    }
+    expect(lb.stop.evaluations.gradient).toBe(sum.gradient);
+    expect(lb.stop.evaluations.objective).toBeGreaterThanOrEqual(sum.objective);
+    expect(lb.stop.evaluations.jacobianProducts).toBeGreaterThanOrEqual(sum.jacobianProducts);
+  });
+
   test('the text format names the stop', () => {
     const t = cli('solve --iterations 6');
     expect(t.code).toBe(0);
     expect(t.stdout).toMatch(/^ +1 +38\.762896 /m);
     expect(t.stdout).toMatch(/stop \(iteration-limit, 6 iterations\): reached the limit of 6 iterations/);
+    expect(t.stdout).toMatch(/^work: 7 objective evaluations, 7 of them with the gradient$/m);
   });
 });
 

@@ -22,7 +22,9 @@
  * of the bracket (bisection when the cubic has no minimizer there or a value is not finite). The
  * first trial is t = 1 (the quasi-Newton step, accepted near a minimum: superlinear convergence);
  * with no pairs yet (the first iteration, after a restart) the direction is -g and the first trial is
- * the scenario's step size, as for gd-line-search.
+ * the scenario's step size, as for gd-line-search, unless it is off the scale t* = 2 phi / |g|^2 by
+ * more than a factor FIRST_TRIAL_RANGE: then t* (the minimizer of the parabola through phi with
+ * slope -|g|^2 and minimum 0), as L-BFGS-B scales its first trial by 1 / |g|.
  *
  * On the lecture (phi quadratic with Hessian 2·81 I) the first search interpolates the exact minimizer
  * along -g; the pair it leaves gives gamma = 1/162, H = Hessian^-1, and the next step is exact.
@@ -47,13 +49,25 @@ import { Optimizer } from './optimizer.ts';
  */
 export const LBFGS_ROUND_OFF = 1e-10;
 
+/**
+ * How far the scenario's first trial step may be from the scale t* = 2 phi / |g|^2 before t* is
+ * tried instead: a factor 1000 either way. Extrapolation grows a trial at most tenfold per
+ * evaluation, so a step 1000 times too small costs three or more evaluations before it brackets
+ * anything (the rope's hang: 0.01 against t* = 2660, six evaluations); one 1000 times too large
+ * lands where phi is not the parabola any more.
+ */
+export const FIRST_TRIAL_RANGE = 1000;
+
 /** What the line search needs of an objective: phi(u), with dphi/du written into `gradient`. */
 export interface SmoothObjective {
   valueAndGradient(u: Float64Array, gradient: Float64Array): number;
 }
 
 export interface LbfgsOptions {
-  /** First trial step when no curvature pairs are stored (the scenario's stepSize), > 0. */
+  /**
+   * First trial step when no curvature pairs are stored (the scenario's stepSize), > 0; replaced by
+   * t* = 2 phi / |g|^2 when it is off that scale by more than FIRST_TRIAL_RANGE (see Lbfgs).
+   */
   initialStep: number;
   /** Pairs kept, m >= 1. Default 8. */
   memory?: number;
@@ -691,6 +705,13 @@ export class LbfgsMemory {
     return out;
   }
 
+  /** H_0's scale gamma = s^T y / y^T y of the newest pair (N&W eq. 7.20); 1 with no pairs. */
+  scale(): number {
+    if (this.count === 0) return 1;
+    const newest = (this.first + this.count - 1) % this.capacity;
+    return 1 / (this.rho[newest]! * this.yy[newest]!);
+  }
+
   /** out = H q (out may be q). With no pairs, H = I. Returns out. */
   apply(out: Float64Array, q: Float64Array): Float64Array {
     if (this.compact && this.count > 0) return this.applyCompact(out, q);
@@ -726,6 +747,8 @@ export class LbfgsMemory {
 export class Lbfgs extends Optimizer {
   readonly method = 'lbfgs';
   readonly initialStep: number;
+  /** The first trial of the last search made with no curvature pairs (for the stall message). */
+  private steepestTrial = 0;
   readonly memory: LbfgsMemory;
   readonly lineSearch: StrongWolfeSearch;
   /** The last search's numbers (step, f, f' at both ends); valid once iteration > 0. */
@@ -763,7 +786,17 @@ export class Lbfgs extends Optimizer {
   /** A retarget keeps the curvature pairs: y_k = g(u_k+1) - g(u_k) does not depend on the targets for a model linear in u. */
   protected override retargetMethodState(): void {}
 
-  /** Direction and line search; null when the line search holds an accepted point, else why it stalled. */
+  /**
+   * Direction and line search; null when the line search holds an accepted point, else why it stopped.
+   *
+   * Before searching along the quasi-Newton direction d = -H g, the decrease any step can bring is
+   * estimated: the model phi(u + t d) ~ phi + t g^T d + (t^2 / 2) d^T B d with B = H^-1 has its
+   * minimum at t = 1, where it lies |g^T d| / 2 below phi, and no step of the smooth phi goes much
+   * further. When |g^T d| is at or below phi's round-off (LBFGS_ROUND_OFF |phi|), a search could only
+   * compare values that differ in round-off (it would spend its 30 trials and the steepest-descent
+   * retry's for nothing), so the run stops there: the gradient test is out of reach by round-off.
+   * That is the stop L-BFGS-B makes on a relative decrease below ftol.
+   */
   protected override prepareStep(): string | null {
     for (let attempt = 0; attempt < 2; attempt++) {
       const { direction, gradient } = this;
@@ -773,10 +806,43 @@ export class Lbfgs extends Optimizer {
         direction[j] = -direction[j]!;
         slope += direction[j]! * gradient[j]!;
       }
-      const t1 = this.memory.count > 0 ? 1 : this.initialStep;
+      const roundOff = LBFGS_ROUND_OFF * Math.abs(this.objective);
+      if (
+        this.memory.count > 0 &&
+        slope < 0 &&
+        -slope <= roundOff &&
+        this.memory.scale() * this.gradientNorm * this.gradientNorm <= roundOff
+      )
+        return (
+          `no step can lower the objective beyond round-off: the quasi-Newton step predicts a ` +
+          `decrease of at most ${(-slope).toPrecision(3)}, below the objective's round-off ` +
+          `${roundOff.toPrecision(3)} (${LBFGS_ROUND_OFF} of ${this.objective.toPrecision(6)}), ` +
+          `so the gradient test |g| = ${this.gradientNorm.toPrecision(3)} is out of reach`
+        );
+      let t1 = 1;
+      if (this.memory.count === 0) {
+        // Steepest descent (d = -g), with no curvature known. The natural scale of a first step is
+        // the one that would take phi to zero if phi were the parabola along -g with phi's value,
+        // its slope -|g|^2 and minimum 0 (the keyframes met), f(t) = phi (1 - t / t*)^2:
+        // t* = 2 phi / |g|^2 (for phi = |r|^2 with r linear in u and g an eigenvector of J^T J, the
+        // exact minimizer; where phi's minimum along the line is above zero it overshoots and the
+        // zoom's cubic brings it back). The scenario's step is tried when within FIRST_TRIAL_RANGE
+        // of t*, else t* (L-BFGS-B scales its first trial the same way, by 1 / |g|).
+        const scale = (2 * this.objective) / (this.gradientNorm * this.gradientNorm);
+        t1 = this.initialStep;
+        if (
+          scale > 0 &&
+          Number.isFinite(scale) &&
+          !(t1 * FIRST_TRIAL_RANGE >= scale && t1 <= scale * FIRST_TRIAL_RANGE)
+        )
+          t1 = scale;
+        this.steepestTrial = t1;
+      }
       const evaluationsBefore = this.lineSearch.evaluations;
       const found =
         slope < 0 &&
+        t1 > 0 &&
+        Number.isFinite(t1) &&
         this.lineSearch.search(this.objectiveFunction, this.u, direction, this.objective, slope, t1);
       this.evaluations += this.lineSearch.evaluations - evaluationsBefore;
       if (found) return null;
@@ -801,7 +867,7 @@ export class Lbfgs extends Optimizer {
         : 'a stationary point up to round-off';
     return (
       `the L-BFGS line search stalled (no step along the steepest-descent direction from ` +
-      `${this.initialStep.toPrecision(3)} lowered the objective ${this.objective.toPrecision(6)}; ` +
+      `${this.steepestTrial.toPrecision(3)} lowered the objective ${this.objective.toPrecision(6)}; ` +
       `${where})`
     );
   }

@@ -67,7 +67,7 @@ const STEP_MEANING: Record<OptimizerMethod, { label: string; help: string }> = {
   },
   lbfgs: {
     label: 'First trial step',
-    help: 'L-BFGS: the first line search tries this step along −dφ/du; later ones try the quasi-Newton step 1 (strong Wolfe conditions)',
+    help: 'L-BFGS: the first line search tries this step along −dφ/du (2φ/|dφ/du|² if 1000× off that); later ones try the quasi-Newton step 1 (strong Wolfe conditions)',
   },
 };
 

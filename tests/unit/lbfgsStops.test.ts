@@ -1,0 +1,69 @@
+/**
+ * L-BFGS stops when it should and starts where it should (src/core/optimizers/lbfgs.ts): with the
+ * gradient test out of reach by round-off it stops at once, saying so, instead of spending two line
+ * searches of 30 trials on differences of round-off; and its first trial along -g is 2 phi / |g|^2
+ * (the zero-residual parabola's minimizer) when the scenario's step size is 1000 times off that scale,
+ * so the first search on the rope's hang needs one evaluation instead of six. Counts are bounded above.
+ */
+import { describe, expect, test } from 'vitest';
+import { Problem, createOptimizer, presetById, runToStop } from '../../src/core/index.ts';
+import type { Scenario, Lbfgs } from '../../src/core/index.ts';
+
+const preset = (id: string): Scenario => presetById(id)!.scenario();
+
+/** Runs L-BFGS to its stop; returns it and the evaluations made after its last accepted step. */
+function lbfgs(s: Scenario): { o: Lbfgs; afterLast: number; firstSearch: number } {
+  s.optimizer = { ...s.optimizer, method: 'lbfgs' };
+  const problem = new Problem(s);
+  const o = createOptimizer(problem, problem.initialControls(), s.optimizer) as Lbfgs;
+  let atLast = 0;
+  let firstSearch = 0;
+  runToStop(o, (q) => {
+    if (q.iteration === 1) firstSearch = (q as Lbfgs).lastSearch.evaluations;
+    atLast = q.evaluations;
+  });
+  return { o, afterLast: o.evaluations - atLast, firstSearch };
+}
+
+describe('L-BFGS stops when no step can lower phi beyond round-off', () => {
+  test('the point mass with forces and effort 0.05 (a compromise): no search after the last step', () => {
+    const s = preset('god-forces');
+    s.controls = 'forces';
+    s.effort = 0.05;
+    const { o, afterLast } = lbfgs(s);
+    // Before: 122 evaluations, the last 60 after the last accepted step (iteration 13) in two line
+    // searches that compared round-off; now the quasi-Newton step's predicted decrease |g^T d| and
+    // the steepest-descent model's gamma |g|^2 below 1e-10 phi stop it before any search.
+    expect(afterLast).toBe(0);
+    expect(o.evaluations).toBeLessThanOrEqual(30);
+    expect(o.stopReason).toBe('converged');
+    expect(o.compromise).toBe('effort');
+    expect(o.stopDetail).toMatch(
+      /^converged at iteration \d+ to a compromise \(the effort term .*\): no step can lower the objective beyond round-off: the quasi-Newton step predicts a decrease of at most \S+, below the objective's round-off \S+ \(1e-10 of 240\.209\), so the gradient test \|g\| = \S+ is out of reach$/,
+    );
+    // The same optimum as the gradient test's stop, to round-off.
+    expect(Math.abs(o.objective - 240.20941299806367)).toBeLessThan(1e-8);
+  });
+
+  test('a stop at a kink is still a stall, not round-off (two bounces)', () => {
+    const { o } = lbfgs(preset('two-bounces'));
+    expect(o.stopReason).toBe('stalled');
+    expect(o.stopDetail).not.toMatch(/round-off/);
+  });
+});
+
+describe("L-BFGS's first trial: the scenario's step, or 2 phi / |g|^2 when that is 1000 times off", () => {
+  test('the rope hang (0.01 against t* = 2660): the first line search takes 1 evaluation, not 6', () => {
+    const { o, firstSearch } = lbfgs(preset('rope-hang'));
+    expect(firstSearch).toBeLessThanOrEqual(2);
+    expect(o.stopReason).toBe('converged');
+    expect(o.evaluations).toBeLessThanOrEqual(130);
+  });
+
+  test('a step within the range is the first trial as given (the rope whip: 0.01 against t* = 2.07)', () => {
+    const { o, firstSearch } = lbfgs(preset('rope-whip'));
+    expect(firstSearch).toBe(3);
+    expect(o.iteration).toBe(18);
+    expect(o.objective).toBeLessThan(1e-18);
+  });
+});
