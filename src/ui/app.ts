@@ -348,6 +348,8 @@ export class App {
     if (this.prefetched) return;
     this.prefetched = true;
     const v = this.views;
+    // The targets say nothing while they come; a failure says so in one line with Retry.
+    void v.lazyHandles.load(false).then((h) => h ?? v.lazyHandles.load(true));
     void v.table.load();
     void v.gauge.load();
     void v.convergence.load(false);

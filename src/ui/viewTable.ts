@@ -40,7 +40,7 @@ import { Readout } from './views/readout.ts';
 import type { SensitivityTable } from './views/sensitivityTable.ts';
 import type { StabilityGauge } from './views/stabilityGauge.ts';
 import { Subtitle } from './views/subtitle.ts';
-import { TargetHandles } from './views/targetHandles.ts';
+import type { TargetHandles } from './views/targetHandles.ts';
 import type { TimeSlider } from './views/timeSlider.ts';
 import { Transport } from './views/transport.ts';
 import { WorkerStatusLine } from './views/workerStatus.ts';
@@ -77,6 +77,13 @@ const LANDSCAPE: Topic[] = ['recall', 'landscape', 'charts', ...FIELDS];
  */
 const PANELS: Pace = { idleMs: 0, draggingMs: PANEL_DRAG_INTERVAL_MS };
 
+/** What the rest of the app asks of the targets; nothing until their chunk has arrived. */
+export interface Handles {
+  position(): void;
+  flushDrag(): void;
+  focus(): void;
+}
+
 /** What the views need from the rest of the app. */
 export interface ViewHost {
   store: AppStore;
@@ -99,7 +106,9 @@ export interface ViewHost {
 
 export class Views {
   readonly mainChart: MainChart;
-  readonly handles: TargetHandles;
+  /** The draggable targets (their chunk comes right after the first chart, see `Handles`). */
+  readonly handles: Handles;
+  readonly lazyHandles: LazyView<TargetHandles>;
   readonly readout: Readout;
   readonly panel: ParameterPanel;
   readonly chartLoading: ChartLoading;
@@ -131,23 +140,46 @@ export class Views {
 
     const gd = byId('main-chart');
     const mainChart = (this.mainChart = new MainChart(gd, store));
-    this.handles = new TargetHandles(byId('handles'), gd, store, {
-      dragStart: (k) => editor.dragStart(k),
-      dragMove: (k, x, y, t) => editor.moveTarget(k, x, y, t),
-      dragPending: request,
-      dragEnd: () => editor.dragEnd(),
-      nudge: (k, x, y) => edits.edit(`nudge-${k}`, () => editor.moveTarget(k, x, y, performance.now())),
-      select: (k) => editor.selectKeyframe(k),
-      // A press on the arc adds a keyframe and drags it: one undo step with the drag.
-      arcPress: (step, x, y, body) => {
-        edits.beginGesture();
-        const k = editor.arcPress(step, x, y, body);
-        if (k === null) edits.cancelGesture();
-        return k;
+    // The targets come in a chunk of their own: nothing can be dragged before the first chart is
+    // drawn, so their code need not be in the page's first script. They are asked for after it
+    // (App.prefetchViews) and placed over the chart when they arrive.
+    const handlesRoot = byId('handles');
+    const lazyHandles = (this.lazyHandles = lazy({
+      slot: handlesRoot,
+      what: 'the targets',
+      statusClass: 'view-status',
+      ready: (h) => {
+        handlesRoot.dataset.ready = 'true'; // the browser tests' sign that the targets can be dragged
+        h.position();
       },
-      remove: (k) => edits.edit('', () => editor.removeKeyframe(k)),
-      togglePin: (k) => edits.edit('', () => editor.togglePin(k)),
-    });
+      create: () =>
+        import('./views/targetHandles.ts').then(
+          (m) =>
+            new m.TargetHandles(handlesRoot, gd, store, {
+              dragStart: (k) => editor.dragStart(k),
+              dragMove: (k, x, y, t) => editor.moveTarget(k, x, y, t),
+              dragPending: request,
+              dragEnd: () => editor.dragEnd(),
+              nudge: (k, x, y) =>
+                edits.edit(`nudge-${k}`, () => editor.moveTarget(k, x, y, performance.now())),
+              select: (k) => editor.selectKeyframe(k),
+              // A press on the arc adds a keyframe and drags it: one undo step with the drag.
+              arcPress: (step, x, y, body) => {
+                edits.beginGesture();
+                const k = editor.arcPress(step, x, y, body);
+                if (k === null) edits.cancelGesture();
+                return k;
+              },
+              remove: (k) => edits.edit('', () => editor.removeKeyframe(k)),
+              togglePin: (k) => edits.edit('', () => editor.togglePin(k)),
+            }),
+        ),
+    }));
+    this.handles = {
+      position: () => lazyHandles.now?.position(),
+      flushDrag: () => lazyHandles.now?.flushDrag(),
+      focus: () => lazyHandles.now?.focus(),
+    };
     const compromise = new CompromiseNotice(byId('compromise'), store);
     const keyframeRoot = byId('keyframe-panel');
     this.keyframePanel = lazy({

@@ -55,6 +55,11 @@ export async function chartDrawn(page: Page, testId = 'main-chart'): Promise<voi
     testId,
     { timeout: 30_000 },
   );
+  // The main chart's draggable targets come in a chunk of their own right after it is drawn.
+  if (testId === 'main-chart')
+    await page.waitForFunction(() => document.getElementById('handles')?.dataset.ready === 'true', null, {
+      timeout: 30_000,
+    });
 }
 
 /** The traces of a chart as Plotly holds them (the graph div's `data`). */
@@ -243,8 +248,17 @@ export async function expectBadValueKept(
   await expect(error).toBeVisible();
   await expect(error).toHaveText(message);
   await expect(input).toHaveAttribute('aria-invalid', 'true');
+  // Still running with the last good settings: the iteration moves on. A run that has meanwhile
+  // converged (the lecture's converges at iteration 49, about 25 s at its pace: a loaded machine gets
+  // there before the last field) is started again from the initial guess with Reset, which must run.
   const before = await iteration(page);
-  await expect.poll(() => iteration(page)).toBeGreaterThan(before);
+  await expect
+    .poll(async () => {
+      const now = await iteration(page);
+      if (now === before && (await stcState(page)).stop !== null) await page.getByTestId('reset').click();
+      return now;
+    })
+    .not.toBe(before);
   const target = await trace(page, 'target');
   expect([target.x[0], target.y[0]]).toEqual([16, 0]);
   await extra();
