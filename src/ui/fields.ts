@@ -8,6 +8,7 @@ import { PRESETS, SYSTEMS, systemById } from '../core/index.ts';
 import type { ParamSpec, Preset, Scenario, System } from '../core/index.ts';
 import { checkForm, parseFieldText, rangeText, readPath } from './form.ts';
 import type { FormEntry } from './form.ts';
+import { localDecimal } from './numberLocale.ts';
 
 /**
  * A field's id (its input is `field-<id>`, its message `error-<id>`): the general fields' fixed ids
@@ -271,7 +272,7 @@ function fieldValue(spec: FieldSpec, s: Scenario, keyframe: number): number {
 
 /** The text a field shows for a scenario value (the shortest that reads back as the same number). */
 export function fieldTextOf(spec: FieldSpec, s: Scenario, keyframe: number): string {
-  return String(fieldValue(spec, s, keyframe));
+  return localDecimal(String(fieldValue(spec, s, keyframe)));
 }
 
 export function fieldTextsOf(s: Scenario, keyframe: number): FieldTexts {

@@ -15,6 +15,7 @@
  */
 import { cloneScenario, errorsFor, validateProblem, validateScenario } from '../core/index.ts';
 import type { ParamSpec, Scenario, ValidationError } from '../core/index.ts';
+import { numberLocale } from './numberLocale.ts';
 
 // ---- Paths -------------------------------------------------------------------------------------
 
@@ -57,9 +58,11 @@ export function writePath(s: unknown, path: string, value: unknown): void {
 
 // ---- Numbers and what is allowed ---------------------------------------------------------------
 
-/** Reads a field's text as a number; null when it is not one (empty, letters, a comma decimal). */
+/** Reads a field's text as a number; null when it is not one (empty, letters; a comma decimal outside a comma language). */
 export function parseFieldText(text: string): number | null {
-  const t = text.trim().replace(/^−/, '-');
+  // A decimal comma where the page's language writes one ("1,5"); a point is read there too.
+  const trimmed = text.trim().replace(/^−/, '-');
+  const t = numberLocale.comma ? trimmed.replace(',', '.') : trimmed;
   if (t === '' || !/^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(t)) return null;
   const v = Number(t);
   return Number.isFinite(v) ? v : null;

@@ -1,16 +1,18 @@
 /**
  * Number formatting for people on screen: the core's one formatter (src/core/numberFormat.ts: d
  * significant digits, trailing zeros trimmed, an exponent only for very large or small values) plus
- * the worker's overflow sentinel, which the screen spells "overflow".
+ * the worker's overflow sentinel, which the screen spells "overflow", in the page language's decimal
+ * separator (numberLocale.ts).
  */
 import { formatSignificant } from '../core/numberFormat.ts';
+import { localDecimal, numberLocale } from './numberLocale.ts';
 
 /** v with up to `digits` significant digits, trailing zeros removed; non-finite values spelled out. */
 export function formatNumber(v: number, digits = 8): string {
   if (Number.isNaN(v)) return 'NaN';
   // ±Number.MAX_VALUE is the worker's overflow sentinel (protocol.ts), like ±Infinity.
   if (!(Math.abs(v) < Number.MAX_VALUE)) return v > 0 ? 'overflow' : '−overflow';
-  return formatSignificant(v, digits);
+  return localDecimal(formatSignificant(v, digits));
 }
 
 /**
@@ -22,5 +24,7 @@ export function formatVector(v: ArrayLike<number>, digits = 8, shown = 4, length
   const n = Math.min(v.length, shown, length);
   for (let i = 0; i < n; i++) parts.push(formatNumber(v[i]!, digits));
   const rest = length > n ? `, … (${length} values)` : '';
-  return `(${parts.join(', ')}${rest})`;
+  // A decimal comma would make "(1,5, 2)" ambiguous: a comma language separates with semicolons.
+  const sep = numberLocale.comma ? '; ' : ', ';
+  return `(${parts.join(sep)}${rest})`;
 }

@@ -1,15 +1,21 @@
 /**
  * Entry point of the browser app: lays out the parts of the page the link asks for (pageParts.ts:
  * `embed=`, `hide=`), loads the styles, starts the controller (which starts the solver worker and the
- * views), exposes the test and benchmark hook `window.__stc`, wires Share → Embed, and registers the
- * offline cache (offline.ts).
+ * views), exposes the test and benchmark hook `window.__stc`, wires Share → Embed, registers the
+ * offline cache (offline.ts), and chooses the page's language (`lang=`, else the browser's).
  */
 import './style.css';
 import './tour/tour.css';
 import { App } from './app.ts';
 import type { DebugHook } from './app.ts';
+import { numberLocale } from './numberLocale.ts';
 import { registerOfflineCache } from './offline.ts';
 import type { PageParts } from './pageParts.ts';
+import type { Catalogue } from './translate.ts';
+
+/** The languages besides English: one catalogue file each (translate.ts), loaded only when chosen. */
+const CATALOGUES = import.meta.glob<{ default: Catalogue }>('./i18n/*.ts');
+const LANGS = ['en', ...Object.keys(CATALOGUES).map((path) => path.slice('./i18n/'.length, -'.ts'.length))];
 
 declare global {
   interface Window {
@@ -18,6 +24,14 @@ declare global {
 }
 
 function start(parts: PageParts | null): void {
+  // The link's language, else the browser's when the page has it, else English.
+  const browser = navigator.language.split('-')[0]!.toLowerCase();
+  const lang = parts?.lang ?? (LANGS.includes(browser) ? browser : 'en');
+  const catalogue = CATALOGUES[`./i18n/${lang}.ts`];
+  if (catalogue) {
+    numberLocale.comma = new Intl.NumberFormat(lang).format(1.5).includes(',');
+    void Promise.all([import('./translate.ts'), catalogue()]).then(([t, c]) => t.translatePage(c.default));
+  }
   const app = new App();
   window.__stc = { ...app.debugHook(), app };
   const notice = document.getElementById('notice');
@@ -45,7 +59,7 @@ function start(parts: PageParts | null): void {
 // leave them; only a link that names parts waits for their (small) chunk.
 if (/[?&#](embed|hide|lock|lang)=/.test(location.search + location.hash)) {
   void import('./pageParts.ts').then((m) => {
-    const parts = m.pagePartsOf(location.search, location.hash);
+    const parts = m.pagePartsOf(location.search, location.hash, LANGS);
     m.applyPageParts(document.documentElement, parts);
     start(parts);
   });

@@ -16,6 +16,7 @@ import type { ControlMode, Keyframe, Scenario } from '../core/index.ts';
 import { checkForm, parseFieldText, readPath } from './form.ts';
 import type { FormEntry } from './form.ts';
 import { bodyInfoOf, bodyOfKeyframe, parseParticle } from './keyframeBodies.ts';
+import { localDecimal } from './numberLocale.ts';
 
 /** The editable numbers of one keyframe. */
 export type KeyframeKey = 'step' | 'x' | 'y' | 'vx' | 'vy' | 'weight';
@@ -85,12 +86,12 @@ const particleText = (s: Scenario, k: Keyframe): string => String(bodyOfKeyframe
 
 export function rowTextsOf(k: Keyframe, s: Scenario): KeyframeRowTexts {
   const row = { velocityOn: k.velocity !== null, body: particleText(s, k) } as KeyframeRowTexts;
-  for (const key of KEYFRAME_KEYS) row[key] = String(keyframeValue(k, key));
+  for (const key of KEYFRAME_KEYS) row[key] = localDecimal(String(keyframeValue(k, key)));
   return row;
 }
 
 export function objectiveTextsOf(s: Scenario): ObjectiveTexts {
-  return { effort: String(s.effort), keyframes: s.keyframes.map((k) => rowTextsOf(k, s)) };
+  return { effort: localDecimal(String(s.effort)), keyframes: s.keyframes.map((k) => rowTextsOf(k, s)) };
 }
 
 /**
@@ -104,7 +105,7 @@ export function refreshObjectiveTexts(
   s: Scenario,
 ): void {
   if (errors.effort === undefined && parseFieldText(texts.effort) !== s.effort)
-    texts.effort = String(s.effort);
+    texts.effort = localDecimal(String(s.effort));
   if (texts.keyframes.length !== s.keyframes.length) {
     texts.keyframes = s.keyframes.map((k) => rowTextsOf(k, s));
     for (const id of Object.keys(errors)) if (id.startsWith('kf-')) delete errors[id];
@@ -120,7 +121,7 @@ export function refreshObjectiveTexts(
       if (errors[keyframeFieldId(i, key)] !== undefined) continue;
       if (!row.velocityOn && (key === 'vx' || key === 'vy')) continue;
       const v = keyframeValue(k, key);
-      if (parseFieldText(row[key]) !== v) row[key] = String(v);
+      if (parseFieldText(row[key]) !== v) row[key] = localDecimal(String(v));
     }
   });
 }

@@ -10,7 +10,7 @@
  * - `hide=settings,table`: the page without those parts (any of HIDE_PARTS).
  * - `lock=optimizer,stepSize`: those settings are shown but cannot be changed (any of LOCK_PARTS;
  *   locks.ts holds them, from every path that edits the scenario).
- * - `lang=de`: the page's language (any of LANGS; the browser's language when absent).
+ * - `lang=de`: the page's language (one main.ts has a catalogue for; the browser's when absent).
  */
 // No imports: main.ts awaits this module before the App starts, so it must not share the page's
 // modules (the bundler would split them out of the page's script to keep the wait from deadlocking).
@@ -76,9 +76,6 @@ export const LOCK_PARTS = [
 ] as const;
 export type LockPart = (typeof LOCK_PARTS)[number];
 
-/** Languages of the page's words (src/ui/i18n/: one catalogue file per language). */
-export const LANGS = ['en', 'de'] as const;
-
 export interface PageParts {
   /** null: not embedded; else the parts shown beside the chart and the transport. */
   embed: readonly EmbedPart[] | null;
@@ -125,7 +122,7 @@ function known<T extends string>(
 }
 
 /** The page's parts from the link's query and hash parameters (the query wins, as for `present=`). */
-export function pagePartsOf(search: string, hash: string): PageParts {
+export function pagePartsOf(search: string, hash: string, langs: readonly string[] = ['en']): PageParts {
   const q = new URLSearchParams(search.startsWith('?') ? search.slice(1) : search);
   const h = new URLSearchParams(hash.startsWith('#') ? hash.slice(1) : hash);
   const get = (key: string): string | null => q.get(key) ?? h.get(key);
@@ -158,7 +155,7 @@ export function pagePartsOf(search: string, hash: string): PageParts {
   const langValue = get('lang');
   if (langValue !== null) {
     // A region is allowed and dropped ("de-AT" is German).
-    const r = known('lang', list(langValue.split('-')[0] ?? ''), LANGS);
+    const r = known('lang', list(langValue.split('-')[0] ?? ''), langs);
     lang = r.ok[0] ?? null;
     if (r.line) ignored.push(r.line);
   }

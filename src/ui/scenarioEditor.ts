@@ -38,6 +38,7 @@ import { bodyInfoOf, bodyOfKeyframe } from './keyframeBodies.ts';
 import { bodyPosition, isWholeArc } from './stateLayout.ts';
 import type { KeyframeLike } from './stateLayout.ts';
 import type { AppStore } from './store.ts';
+import { localDecimal } from './numberLocale.ts';
 
 const OPTIMIZER_METHODS: readonly string[] = [
   'gd',
@@ -130,8 +131,8 @@ export class ScenarioEditor {
     if (!key || key.pinned === true || !Number.isFinite(x) || !Number.isFinite(y)) return;
     if (key.position[0] === x && key.position[1] === y) return;
     if (s.selectedKeyframe !== k) this.selectKeyframe(k);
-    s.fieldTexts['target-x'] = String(x);
-    s.fieldTexts['target-y'] = String(y);
+    s.fieldTexts['target-x'] = localDecimal(String(x));
+    s.fieldTexts['target-y'] = localDecimal(String(y));
     this.metrics.move(time, x, y, key.step, this.runs.runIdBeforeMove, (key as KeyframeLike).body);
     this.applyFields();
   }
@@ -352,7 +353,7 @@ export class ScenarioEditor {
           })
         : null;
     if (proposal) {
-      s.fieldTexts['step-size'] = String(proposal.stepSize);
+      s.fieldTexts['step-size'] = localDecimal(String(proposal.stepSize));
       s.stepNote = proposal.note;
     } else
       s.stepNote =
