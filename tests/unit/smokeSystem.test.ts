@@ -59,6 +59,17 @@ const CASES: { name: string; controls: Scenario['controls']; params: Record<stri
   { name: 'wind basis k = 3', controls: 'wind', params: { windLattice: 3, buoyancy: -1 } },
   { name: 'initial velocity, exact', controls: 'initial-velocity', params: { blur: 0.05 } },
   {
+    name: 'forces, periodic, exact, buoyancy',
+    controls: 'forces',
+    params: { boundary: 'periodic', buoyancy: 1.5 },
+  },
+  { name: 'wind basis k = 2, periodic', controls: 'wind', params: { boundary: 'periodic', windLattice: 2 } },
+  {
+    name: 'initial velocity, periodic, 4 Jacobi sweeps',
+    controls: 'initial-velocity',
+    params: { boundary: 'periodic', projection: 'jacobi', jacobiSweeps: 4 },
+  },
+  {
     name: 'initial velocity, 5 Jacobi sweeps',
     controls: 'initial-velocity',
     params: { projection: 'jacobi', jacobiSweeps: 5 },
@@ -79,6 +90,8 @@ describe('smoke system', () => {
     expect(parsed.scenario.controls).toBe('initial-velocity');
     expect(SMOKE.controlModes[0]).toBe('forces');
     expect(SMOKE.targetShapes?.map((t) => t.value)).toContain('letter-A');
+    // What the predicted arc's note says makes the model nonlinear: advection, not drag or springs.
+    expect(new Problem(small()).model.nonlinearity).toMatch(/^advection: /);
   });
 
   for (const c of CASES) {

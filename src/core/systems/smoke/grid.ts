@@ -63,12 +63,32 @@
  * (adjoints of the samplers) add into their output, which the caller zeroes.
  */
 
-import { ColumnDct } from './fft.ts';
+import { BatchFft, ColumnDct } from './fft.ts';
+
+/**
+ * One sampled grid of the state (u faces, v faces or cells): W × H samples in rows of W, the samples
+ * an advection writes (i0 ≤ i < i1, j0 ≤ j < j1), and the backtrace table `trace` fills for them (the
+ * three grids share one table's arrays: they are traced one at a time).
+ */
+interface Sampled {
+  readonly W: number;
+  readonly H: number;
+  readonly i0: number;
+  readonly i1: number;
+  readonly j0: number;
+  readonly j1: number;
+  readonly base: Int32Array;
+  readonly fx: Float64Array;
+  readonly fy: Float64Array;
+  readonly flags: Uint8Array;
+}
 
 /** The grid sizes and indices shared by every kernel. */
 export class SmokeGrid {
   /** Cells per side. */
   readonly n: number;
+  /** Walls (false) or a periodic square (true). */
+  readonly periodic: boolean;
   /** u samples (n + 1) n, v samples n (n + 1): the velocity's length. */
   readonly nu: number;
   readonly nvel: number;
@@ -79,7 +99,10 @@ export class SmokeGrid {
   readonly cells: number;
   /** State size 2 n (n + 1) + n². */
   readonly nx: number;
-  /** Interior faces, as state indices: u faces (i = 1..n-1) row by row, then v faces (j = 1..n-1). */
+  /**
+   * The free faces, as state indices: u faces row by row, then v faces (walls: u at i = 1..n-1, v at
+   * j = 1..n-1; periodic: u at i = 0..n-1, v at j = 0..n-1).
+   */
   readonly faces: Int32Array;
   /** [dt n, dt, β, jacobi sweeps (0: exact)]: the scalars the hot loops read (see adding-a-system.md). */
   readonly scalars: Float64Array;
@@ -87,27 +110,43 @@ export class SmokeGrid {
   readonly dctY: ColumnDct;
   /** Thomas factors of y mode p at cell i, at p n + i: 1 / den (0 at the pinned i = 0 of mode 0). */
   readonly invDen: Float64Array;
+  /** Periodic: the FFT of length n over n columns, and 1 / (λ_p + λ_q) at q n + p (0 at mode (0, 0)). */
+  private readonly fftY: BatchFft | null;
+  private readonly invEigen: Float64Array;
   /** Each cell's number of neighbours (Jacobi's diagonal), and its inverse. */
   readonly invDegree: Float64Array;
+  /** The sampled grids of u, v and ρ (advection). */
+  private readonly uGrid: Sampled;
+  private readonly vGrid: Sampled;
+  private readonly cellGrid: Sampled;
   // Scratch (never read between calls).
   readonly div: Float64Array;
   readonly phi: Float64Array;
   readonly phi2: Float64Array;
   readonly modes: Float64Array;
+  private readonly modes2: Float64Array;
+  private readonly modes3: Float64Array;
+  /** A velocity component at the samples of one grid ((n + 1) n), and a second one for cells. */
+  private readonly avg: Float64Array;
+  private readonly avg2: Float64Array;
+  /** n² zeros (the right side of the transposed sweeps). */
+  private readonly zeros: Float64Array;
 
-  constructor(n: number, dt: number, buoyancy: number, jacobiSweeps: number) {
+  constructor(n: number, dt: number, buoyancy: number, jacobiSweeps: number, periodic = false) {
     if (!Number.isInteger(n) || n < 4) throw new RangeError(`the smoke grid needs n >= 4 cells, got ${n}`);
     this.n = n;
+    this.periodic = periodic;
     this.nu = (n + 1) * n;
     this.nvel = 2 * this.nu;
     this.vo = this.nu;
     this.ro = this.nvel;
     this.cells = n * n;
     this.nx = this.nvel + this.cells;
-    const faces = new Int32Array(2 * n * (n - 1));
+    const first = periodic ? 0 : 1; // the first free face of a row (u) or column (v)
+    const faces = new Int32Array(2 * n * (n - first));
     let q = 0;
-    for (let j = 0; j < n; j++) for (let i = 1; i < n; i++) faces[q++] = j * (n + 1) + i;
-    for (let j = 1; j < n; j++) for (let i = 0; i < n; i++) faces[q++] = this.vo + j * n + i;
+    for (let j = 0; j < n; j++) for (let i = first; i < n; i++) faces[q++] = j * (n + 1) + i;
+    for (let j = first; j < n; j++) for (let i = 0; i < n; i++) faces[q++] = this.vo + j * n + i;
     this.faces = faces;
     this.scalars = Float64Array.of(dt * n, dt, buoyancy, jacobiSweeps);
     this.dctY = new ColumnDct(n);
@@ -122,20 +161,44 @@ export class SmokeGrid {
         prev = inv;
       }
     }
+    this.fftY = periodic ? new BatchFft(n, n) : null;
+    this.invEigen = new Float64Array(periodic ? n * n : 0);
+    if (periodic)
+      for (let q2 = 0; q2 < n; q2++)
+        for (let p = 0; p < n; p++) {
+          const e = 4 - 2 * Math.cos((2 * Math.PI * p) / n) - 2 * Math.cos((2 * Math.PI * q2) / n);
+          this.invEigen[q2 * n + p] = p === 0 && q2 === 0 ? 0 : 1 / e;
+        }
     this.invDegree = new Float64Array(this.cells);
     for (let j = 0; j < n; j++)
       for (let i = 0; i < n; i++) {
-        const deg = (i > 0 ? 1 : 0) + (i < n - 1 ? 1 : 0) + (j > 0 ? 1 : 0) + (j < n - 1 ? 1 : 0);
+        const deg = periodic
+          ? 4
+          : (i > 0 ? 1 : 0) + (i < n - 1 ? 1 : 0) + (j > 0 ? 1 : 0) + (j < n - 1 ? 1 : 0);
         this.invDegree[j * n + i] = 1 / deg;
       }
     this.div = new Float64Array(this.cells);
     this.phi = new Float64Array(this.cells);
     this.phi2 = new Float64Array(this.cells);
     this.modes = new Float64Array(this.cells);
+    this.modes2 = new Float64Array(periodic ? this.cells : 0);
+    this.modes3 = new Float64Array(periodic ? this.cells : 0);
+    this.avg = new Float64Array(this.nu);
+    this.avg2 = new Float64Array(this.cells);
+    this.zeros = new Float64Array(this.cells);
+    const table = {
+      base: new Int32Array(this.nu),
+      fx: new Float64Array(this.nu),
+      fy: new Float64Array(this.nu),
+      flags: new Uint8Array(this.nu),
+    };
+    this.uGrid = { W: n + 1, H: n, i0: first, i1: n, j0: 0, j1: n, ...table };
+    this.vGrid = { W: n, H: n + 1, i0: 0, i1: n, j0: first, j1: n, ...table };
+    this.cellGrid = { W: n, H: n, i0: 0, i1: n, j0: 0, j1: n, ...table };
   }
 
   // ---------------------------------------------------------------------------------------------
-  // 2. Buoyancy: v(i, j) += dt β (ρ(i, j-1) + ρ(i, j)) / 2 on the interior v faces (linear in ρ).
+  // 2. Buoyancy: v(i, j) += dt β (ρ(i, j-1) + ρ(i, j)) / 2 on the free v faces (linear in ρ).
 
   /** w[wo + vo ..] += dt β B ρ[ro ..] (ρ read at x[xo + ro ..]). Also the tangent, with dρ for ρ. */
   addBuoyancy(w: Float64Array, wo: number, x: Float64Array, xo: number): void {
@@ -144,8 +207,10 @@ export class SmokeGrid {
     if (c === 0) return;
     const v0 = wo + this.vo,
       r0 = xo + this.ro;
-    for (let j = 1; j < n; j++)
-      for (let i = 0; i < n; i++) w[v0 + j * n + i]! += c * (x[r0 + (j - 1) * n + i]! + x[r0 + j * n + i]!);
+    for (let j = this.vGrid.j0; j < n; j++) {
+      const below = r0 + (j === 0 ? n - 1 : j - 1) * n;
+      for (let i = 0; i < n; i++) w[v0 + j * n + i]! += c * (x[below + i]! + x[r0 + j * n + i]!);
+    }
   }
 
   /** Adjoint: lRho[lo + ro ..] += dt β Bᵀ l[o + vo ..] (the v faces' adjoint pushed to their two cells). */
@@ -155,20 +220,33 @@ export class SmokeGrid {
     if (c === 0) return;
     const v0 = o + this.vo,
       r0 = lo + this.ro;
-    for (let j = 1; j < n; j++)
+    for (let j = this.vGrid.j0; j < n; j++) {
+      const below = r0 + (j === 0 ? n - 1 : j - 1) * n;
       for (let i = 0; i < n; i++) {
         const g = c * l[v0 + j * n + i]!;
-        lRho[r0 + (j - 1) * n + i]! += g;
+        lRho[below + i]! += g;
         lRho[r0 + j * n + i]! += g;
       }
+    }
   }
 
   // ---------------------------------------------------------------------------------------------
-  // 3. Semi-Lagrangian self-advection of the velocity: out = A(w; w).
+  // 3 and 5. Semi-Lagrangian advection. Each of the three sampled grids (u faces, v faces, cells) is
+  // advected by the same four loops over its samples: `trace` (the backtrace into a table), `gather`
+  // (the bilinear value), `gatherTangent` and `scatter` (its adjoint). What differs between grids is
+  // only the velocity at a sample, made by the `velocityAt…` loops (and their transposes).
 
-  /** out[oo .. oo + nvel) = A(w[wo ..]; w[wo ..]); wall faces 0. out must not overlap w. */
+  /** out[oo .. oo + nvel) = A(w[wo ..]; w[wo ..]); the unused faces 0. out must not overlap w. */
   advectVelocity(out: Float64Array, oo: number, w: Float64Array, wo: number): void {
-    this.advectVelocityKernel(out, oo, w, wo, null, 0, 0);
+    const su = this.uGrid,
+      sv = this.vGrid;
+    this.velocityAtUFaces(this.avg, w, wo);
+    this.trace(su, w, wo, this.avg, 0);
+    this.gather(su, out, oo, w, wo);
+    this.velocityAtVFaces(this.avg, w, wo);
+    this.trace(sv, this.avg, 0, w, wo + this.vo);
+    this.gather(sv, out, oo + this.vo, w, wo + this.vo);
+    this.zeroUnusedFaces(out, oo);
   }
 
   /** Tangent: out = (∂A/∂w) dw at w (both paths: the sampled values and the moved sample points). */
@@ -180,140 +258,19 @@ export class SmokeGrid {
     dw: Float64Array,
     dwo: number,
   ): void {
-    this.advectVelocityKernel(out, oo, w, wo, dw, dwo, 1);
-  }
-
-  /**
-   * Forward (mode 0) or tangent (mode 1, dw given) of the velocity advection; one loop so the two
-   * cannot drift apart. In tangent mode out = W dw + (∂q/∂g)(-dt n) dU, W the bilinear weights.
-   */
-  private advectVelocityKernel(
-    out: Float64Array,
-    oo: number,
-    w: Float64Array,
-    wo: number,
-    dw: Float64Array | null,
-    dwo: number,
-    mode: number,
-  ): void {
-    const n = this.n,
-      n1 = n + 1;
-    const dtn = this.scalars[0]!;
-    const uo = wo,
-      vo = wo + this.vo;
-    const du = dwo,
-      dv = dwo + this.vo;
-    const t = mode === 1 && dw !== null ? dw : w;
-    // u faces: sample the u grid ((n + 1) × n, x index 0..n, y index 0..n-1).
-    for (let j = 0; j < n; j++) {
-      const row = j * n1;
-      out[oo + row] = 0;
-      out[oo + row + n] = 0;
-      for (let i = 1; i < n; i++) {
-        const ux = w[uo + row + i]!;
-        const va = j * n + i - 1,
-          vb = (j + 1) * n + i - 1;
-        const vy = 0.25 * (w[vo + va]! + w[vo + va + 1]! + w[vo + vb]! + w[vo + vb + 1]!);
-        let gx = i - dtn * ux,
-          gy = j - dtn * vy;
-        let sx = 1,
-          sy = 1;
-        if (gx < 0) {
-          gx = 0;
-          sx = 0;
-        } else if (gx > n) {
-          gx = n;
-          sx = 0;
-        }
-        if (gy < 0) {
-          gy = 0;
-          sy = 0;
-        } else if (gy > n - 1) {
-          gy = n - 1;
-          sy = 0;
-        }
-        let i0 = gx | 0,
-          j0 = gy | 0;
-        if (i0 > n - 1) i0 = n - 1;
-        if (j0 > n - 2) j0 = n - 2;
-        const fx = gx - i0,
-          fy = gy - j0;
-        const a = uo + j0 * n1 + i0;
-        const q00 = w[a]!,
-          q10 = w[a + 1]!,
-          q01 = w[a + n1]!,
-          q11 = w[a + n1 + 1]!;
-        if (mode === 0) {
-          out[oo + row + i] = (1 - fx) * ((1 - fy) * q00 + fy * q01) + fx * ((1 - fy) * q10 + fy * q11);
-        } else {
-          const b = du + j0 * n1 + i0;
-          const sampled =
-            (1 - fx) * ((1 - fy) * t[b]! + fy * t[b + n1]!) +
-            fx * ((1 - fy) * t[b + 1]! + fy * t[b + n1 + 1]!);
-          const dux = t[du + row + i]!;
-          const dvy = 0.25 * (t[dv + va]! + t[dv + va + 1]! + t[dv + vb]! + t[dv + vb + 1]!);
-          const slopeX = sx * ((1 - fy) * (q10 - q00) + fy * (q11 - q01));
-          const slopeY = sy * ((1 - fx) * (q01 - q00) + fx * (q11 - q10));
-          out[oo + row + i] = sampled - dtn * (slopeX * dux + slopeY * dvy);
-        }
-      }
-    }
-    // v faces: sample the v grid (n × (n + 1), x index 0..n-1, y index 0..n).
-    const ov = oo + this.vo;
-    for (let i = 0; i < n; i++) {
-      out[ov + i] = 0;
-      out[ov + n * n + i] = 0;
-    }
-    for (let j = 1; j < n; j++) {
-      const row = j * n;
-      for (let i = 0; i < n; i++) {
-        const vy = w[vo + row + i]!;
-        const ua = (j - 1) * n1 + i,
-          ub = j * n1 + i;
-        const ux = 0.25 * (w[uo + ua]! + w[uo + ua + 1]! + w[uo + ub]! + w[uo + ub + 1]!);
-        let gx = i - dtn * ux,
-          gy = j - dtn * vy;
-        let sx = 1,
-          sy = 1;
-        if (gx < 0) {
-          gx = 0;
-          sx = 0;
-        } else if (gx > n - 1) {
-          gx = n - 1;
-          sx = 0;
-        }
-        if (gy < 0) {
-          gy = 0;
-          sy = 0;
-        } else if (gy > n) {
-          gy = n;
-          sy = 0;
-        }
-        let i0 = gx | 0,
-          j0 = gy | 0;
-        if (i0 > n - 2) i0 = n - 2;
-        if (j0 > n - 1) j0 = n - 1;
-        const fx = gx - i0,
-          fy = gy - j0;
-        const a = vo + j0 * n + i0;
-        const q00 = w[a]!,
-          q10 = w[a + 1]!,
-          q01 = w[a + n]!,
-          q11 = w[a + n + 1]!;
-        if (mode === 0) {
-          out[ov + row + i] = (1 - fx) * ((1 - fy) * q00 + fy * q01) + fx * ((1 - fy) * q10 + fy * q11);
-        } else {
-          const b = dv + j0 * n + i0;
-          const sampled =
-            (1 - fx) * ((1 - fy) * t[b]! + fy * t[b + n]!) + fx * ((1 - fy) * t[b + 1]! + fy * t[b + n + 1]!);
-          const dvy = t[dv + row + i]!;
-          const dux = 0.25 * (t[du + ua]! + t[du + ua + 1]! + t[du + ub]! + t[du + ub + 1]!);
-          const slopeX = sx * ((1 - fy) * (q10 - q00) + fy * (q11 - q01));
-          const slopeY = sy * ((1 - fx) * (q01 - q00) + fx * (q11 - q10));
-          out[ov + row + i] = sampled - dtn * (slopeX * dux + slopeY * dvy);
-        }
-      }
-    }
+    const su = this.uGrid,
+      sv = this.vGrid,
+      avg = this.avg;
+    const vo = this.vo;
+    this.velocityAtUFaces(avg, w, wo);
+    this.trace(su, w, wo, avg, 0);
+    this.velocityAtUFaces(avg, dw, dwo);
+    this.gatherTangent(su, out, oo, w, wo, dw, dwo, dw, dwo, avg, 0);
+    this.velocityAtVFaces(avg, w, wo);
+    this.trace(sv, avg, 0, w, wo + vo);
+    this.velocityAtVFaces(avg, dw, dwo);
+    this.gatherTangent(sv, out, oo + vo, w, wo + vo, dw, dwo + vo, avg, 0, dw, dwo + vo);
+    this.zeroUnusedFaces(out, oo);
   }
 
   /**
@@ -329,120 +286,21 @@ export class SmokeGrid {
     l: Float64Array,
     lo: number,
   ): void {
-    const n = this.n,
-      n1 = n + 1;
-    const dtn = this.scalars[0]!;
-    const uo = wo,
-      vo = wo + this.vo;
-    const lu = lwo,
-      lv = lwo + this.vo;
-    for (let j = 0; j < n; j++) {
-      const row = j * n1;
-      for (let i = 1; i < n; i++) {
-        const g = l[lo + row + i]!;
-        if (g === 0) continue;
-        const ux = w[uo + row + i]!;
-        const va = j * n + i - 1,
-          vb = (j + 1) * n + i - 1;
-        const vy = 0.25 * (w[vo + va]! + w[vo + va + 1]! + w[vo + vb]! + w[vo + vb + 1]!);
-        let gx = i - dtn * ux,
-          gy = j - dtn * vy;
-        let sx = 1,
-          sy = 1;
-        if (gx < 0) {
-          gx = 0;
-          sx = 0;
-        } else if (gx > n) {
-          gx = n;
-          sx = 0;
-        }
-        if (gy < 0) {
-          gy = 0;
-          sy = 0;
-        } else if (gy > n - 1) {
-          gy = n - 1;
-          sy = 0;
-        }
-        let i0 = gx | 0,
-          j0 = gy | 0;
-        if (i0 > n - 1) i0 = n - 1;
-        if (j0 > n - 2) j0 = n - 2;
-        const fx = gx - i0,
-          fy = gy - j0;
-        const a = j0 * n1 + i0;
-        const q00 = w[uo + a]!,
-          q10 = w[uo + a + 1]!,
-          q01 = w[uo + a + n1]!,
-          q11 = w[uo + a + n1 + 1]!;
-        lw[lu + a]! += (1 - fx) * (1 - fy) * g;
-        lw[lu + a + 1]! += fx * (1 - fy) * g;
-        lw[lu + a + n1]! += (1 - fx) * fy * g;
-        lw[lu + a + n1 + 1]! += fx * fy * g;
-        const gX = -dtn * g * sx * ((1 - fy) * (q10 - q00) + fy * (q11 - q01));
-        const gY = -0.25 * dtn * g * sy * ((1 - fx) * (q01 - q00) + fx * (q11 - q10));
-        lw[lu + row + i]! += gX;
-        lw[lv + va]! += gY;
-        lw[lv + va + 1]! += gY;
-        lw[lv + vb]! += gY;
-        lw[lv + vb + 1]! += gY;
-      }
-    }
-    const ov = lo + this.vo;
-    for (let j = 1; j < n; j++) {
-      const row = j * n;
-      for (let i = 0; i < n; i++) {
-        const g = l[ov + row + i]!;
-        if (g === 0) continue;
-        const vy = w[vo + row + i]!;
-        const ua = (j - 1) * n1 + i,
-          ub = j * n1 + i;
-        const ux = 0.25 * (w[uo + ua]! + w[uo + ua + 1]! + w[uo + ub]! + w[uo + ub + 1]!);
-        let gx = i - dtn * ux,
-          gy = j - dtn * vy;
-        let sx = 1,
-          sy = 1;
-        if (gx < 0) {
-          gx = 0;
-          sx = 0;
-        } else if (gx > n - 1) {
-          gx = n - 1;
-          sx = 0;
-        }
-        if (gy < 0) {
-          gy = 0;
-          sy = 0;
-        } else if (gy > n) {
-          gy = n;
-          sy = 0;
-        }
-        let i0 = gx | 0,
-          j0 = gy | 0;
-        if (i0 > n - 2) i0 = n - 2;
-        if (j0 > n - 1) j0 = n - 1;
-        const fx = gx - i0,
-          fy = gy - j0;
-        const a = j0 * n + i0;
-        const q00 = w[vo + a]!,
-          q10 = w[vo + a + 1]!,
-          q01 = w[vo + a + n]!,
-          q11 = w[vo + a + n + 1]!;
-        lw[lv + a]! += (1 - fx) * (1 - fy) * g;
-        lw[lv + a + 1]! += fx * (1 - fy) * g;
-        lw[lv + a + n]! += (1 - fx) * fy * g;
-        lw[lv + a + n + 1]! += fx * fy * g;
-        const gX = -0.25 * dtn * g * sx * ((1 - fy) * (q10 - q00) + fy * (q11 - q01));
-        const gY = -dtn * g * sy * ((1 - fx) * (q01 - q00) + fx * (q11 - q10));
-        lw[lv + row + i]! += gY;
-        lw[lu + ua]! += gX;
-        lw[lu + ua + 1]! += gX;
-        lw[lu + ub]! += gX;
-        lw[lu + ub + 1]! += gX;
-      }
-    }
+    const su = this.uGrid,
+      sv = this.vGrid,
+      avg = this.avg;
+    const vo = this.vo;
+    this.velocityAtUFaces(avg, w, wo);
+    this.trace(su, w, wo, avg, 0);
+    avg.fill(0);
+    this.scatter(su, lw, lwo, l, lo, w, wo, lw, lwo, avg, 0);
+    this.velocityAtUFacesAdjoint(lw, lwo, avg);
+    this.velocityAtVFaces(avg, w, wo);
+    this.trace(sv, avg, 0, w, wo + vo);
+    avg.fill(0);
+    this.scatter(sv, lw, lwo + vo, l, lo + vo, w, wo + vo, avg, 0, lw, lwo + vo);
+    this.velocityAtVFacesAdjoint(lw, lwo, avg);
   }
-
-  // ---------------------------------------------------------------------------------------------
-  // 5. Semi-Lagrangian advection of the density by a velocity field: out = R(ρ; u).
 
   /** out[oo .. oo + n²) = R(rho[ro ..]; vel[velo ..]). out must not overlap rho. */
   advectDensity(
@@ -453,7 +311,10 @@ export class SmokeGrid {
     vel: Float64Array,
     velo: number,
   ): void {
-    this.advectDensityKernel(out, oo, rho, rho0, vel, velo, null, 0, null, 0);
+    const sc = this.cellGrid;
+    this.velocityAtCells(this.avg, this.avg2, vel, velo);
+    this.trace(sc, this.avg, 0, this.avg2, 0);
+    this.gather(sc, out, oo, rho, rho0);
   }
 
   /** Tangent: out = (∂R/∂ρ) dρ + (∂R/∂u) du (du null: the velocity does not move). */
@@ -469,84 +330,13 @@ export class SmokeGrid {
     dVel: Float64Array | null,
     dVelo: number,
   ): void {
-    this.advectDensityKernel(out, oo, rho, rho0, vel, velo, dRho, dRho0, dVel, dVelo);
-  }
-
-  private advectDensityKernel(
-    out: Float64Array,
-    oo: number,
-    rho: Float64Array,
-    r0: number,
-    vel: Float64Array,
-    velo: number,
-    dRho: Float64Array | null,
-    dr0: number,
-    dVel: Float64Array | null,
-    dvo: number,
-  ): void {
-    const n = this.n,
-      n1 = n + 1;
-    const dtn = this.scalars[0]!;
-    const uo = velo,
-      vo = velo + this.vo;
-    const tangent = dRho !== null;
-    const dR = dRho ?? rho;
-    const dV = dVel ?? vel;
-    const moves = dVel !== null;
-    for (let j = 0; j < n; j++) {
-      for (let i = 0; i < n; i++) {
-        const ua = j * n1 + i,
-          va = j * n + i;
-        const ux = 0.5 * (vel[uo + ua]! + vel[uo + ua + 1]!);
-        const vy = 0.5 * (vel[vo + va]! + vel[vo + va + n]!);
-        let gx = i - dtn * ux,
-          gy = j - dtn * vy;
-        let sx = 1,
-          sy = 1;
-        if (gx < 0) {
-          gx = 0;
-          sx = 0;
-        } else if (gx > n - 1) {
-          gx = n - 1;
-          sx = 0;
-        }
-        if (gy < 0) {
-          gy = 0;
-          sy = 0;
-        } else if (gy > n - 1) {
-          gy = n - 1;
-          sy = 0;
-        }
-        let i0 = gx | 0,
-          j0 = gy | 0;
-        if (i0 > n - 2) i0 = n - 2;
-        if (j0 > n - 2) j0 = n - 2;
-        const fx = gx - i0,
-          fy = gy - j0;
-        const a = j0 * n + i0;
-        if (!tangent) {
-          out[oo + va] =
-            (1 - fx) * ((1 - fy) * rho[r0 + a]! + fy * rho[r0 + a + n]!) +
-            fx * ((1 - fy) * rho[r0 + a + 1]! + fy * rho[r0 + a + n + 1]!);
-        } else {
-          let d =
-            (1 - fx) * ((1 - fy) * dR[dr0 + a]! + fy * dR[dr0 + a + n]!) +
-            fx * ((1 - fy) * dR[dr0 + a + 1]! + fy * dR[dr0 + a + n + 1]!);
-          if (moves) {
-            const q00 = rho[r0 + a]!,
-              q10 = rho[r0 + a + 1]!,
-              q01 = rho[r0 + a + n]!,
-              q11 = rho[r0 + a + n + 1]!;
-            const dux = 0.5 * (dV[dvo + ua]! + dV[dvo + ua + 1]!);
-            const dvy = 0.5 * (dV[dvo + this.vo + va]! + dV[dvo + this.vo + va + n]!);
-            const slopeX = sx * ((1 - fy) * (q10 - q00) + fy * (q11 - q01));
-            const slopeY = sy * ((1 - fx) * (q01 - q00) + fx * (q11 - q10));
-            d -= dtn * (slopeX * dux + slopeY * dvy);
-          }
-          out[oo + va] = d;
-        }
-      }
-    }
+    const sc = this.cellGrid;
+    this.velocityAtCells(this.avg, this.avg2, vel, velo);
+    this.trace(sc, this.avg, 0, this.avg2, 0);
+    if (dVel !== null) {
+      this.velocityAtCells(this.avg, this.avg2, dVel, dVelo);
+      this.gatherTangent(sc, out, oo, rho, rho0, dRho, dRho0, this.avg, 0, this.avg2, 0);
+    } else this.gather(sc, out, oo, dRho, dRho0);
   }
 
   /**
@@ -565,61 +355,352 @@ export class SmokeGrid {
     l: Float64Array,
     lo: number,
   ): void {
-    const n = this.n,
-      n1 = n + 1;
+    const sc = this.cellGrid;
+    this.velocityAtCells(this.avg, this.avg2, vel, velo);
+    this.trace(sc, this.avg, 0, this.avg2, 0);
+    if (lVel === null) {
+      this.scatter(sc, lRho, lro, l, lo, rho, r0, null, 0, null, 0);
+      return;
+    }
+    this.avg.fill(0);
+    this.avg2.fill(0);
+    this.scatter(sc, lRho, lro, l, lo, rho, r0, this.avg, 0, this.avg2, 0);
+    this.velocityAtCellsAdjoint(lVel, lvo, this.avg, this.avg2);
+  }
+
+  /**
+   * The backtrace of every sample of grid S by the velocity (ux, uy) at the samples (ux[uxo + s],
+   * uy[uyo + s] for sample s = j W + i): g = (i - dt n ux, j - dt n uy). Walls: g is clamped to the
+   * grid's extent and the cell (i0, j0) = ⌊g⌋ to its last; a clamped coordinate has zero derivative.
+   * Periodic: g is wrapped into [0, n)² and the cell's far neighbours wrap too. The table keeps, per
+   * sample, the cell's first index, (fx, fy) = g - (i0, j0), and the flags: bit 0 and 1, the x and y
+   * coordinate moves with the velocity (not clamped); bit 2 and 3, the cell's x and y neighbour wraps
+   * to the grid's first column or row.
+   */
+  private trace(S: Sampled, ux: Float64Array, uxo: number, uy: Float64Array, uyo: number): void {
     const dtn = this.scalars[0]!;
-    const uo = velo,
-      vo = velo + this.vo;
-    for (let j = 0; j < n; j++) {
-      for (let i = 0; i < n; i++) {
-        const va = j * n + i;
-        const g = l[lo + va]!;
-        if (g === 0) continue;
-        const ua = j * n1 + i;
-        const ux = 0.5 * (vel[uo + ua]! + vel[uo + ua + 1]!);
-        const vy = 0.5 * (vel[vo + va]! + vel[vo + va + n]!);
-        let gx = i - dtn * ux,
-          gy = j - dtn * vy;
-        let sx = 1,
-          sy = 1;
+    const W = S.W,
+      H = S.H,
+      n = this.n;
+    const base = S.base,
+      fxs = S.fx,
+      fys = S.fy,
+      flags = S.flags;
+    if (this.periodic) {
+      for (let j = S.j0; j < S.j1; j++)
+        for (let i = S.i0; i < S.i1; i++) {
+          const s = j * W + i;
+          let gx = i - dtn * ux[uxo + s]!,
+            gy = j - dtn * uy[uyo + s]!;
+          gx -= Math.floor(gx / n) * n;
+          gy -= Math.floor(gy / n) * n;
+          if (gx >= n) gx -= n; // rounding of a tiny negative g
+          if (gy >= n) gy -= n;
+          const i0 = gx | 0,
+            j0 = gy | 0;
+          base[s] = j0 * W + i0;
+          fxs[s] = gx - i0;
+          fys[s] = gy - j0;
+          flags[s] = 3 | (i0 === n - 1 ? 4 : 0) | (j0 === n - 1 ? 8 : 0);
+        }
+      return;
+    }
+    for (let j = S.j0; j < S.j1; j++)
+      for (let i = S.i0; i < S.i1; i++) {
+        const s = j * W + i;
+        let gx = i - dtn * ux[uxo + s]!,
+          gy = j - dtn * uy[uyo + s]!;
+        let f = 3;
         if (gx < 0) {
           gx = 0;
-          sx = 0;
-        } else if (gx > n - 1) {
-          gx = n - 1;
-          sx = 0;
+          f = 2;
+        } else if (gx > W - 1) {
+          gx = W - 1;
+          f = 2;
         }
         if (gy < 0) {
           gy = 0;
-          sy = 0;
-        } else if (gy > n - 1) {
-          gy = n - 1;
-          sy = 0;
+          f &= 1;
+        } else if (gy > H - 1) {
+          gy = H - 1;
+          f &= 1;
         }
         let i0 = gx | 0,
           j0 = gy | 0;
-        if (i0 > n - 2) i0 = n - 2;
-        if (j0 > n - 2) j0 = n - 2;
-        const fx = gx - i0,
-          fy = gy - j0;
-        const a = j0 * n + i0;
-        lRho[lro + a]! += (1 - fx) * (1 - fy) * g;
-        lRho[lro + a + 1]! += fx * (1 - fy) * g;
-        lRho[lro + a + n]! += (1 - fx) * fy * g;
-        lRho[lro + a + n + 1]! += fx * fy * g;
-        if (lVel !== null) {
-          const q00 = rho[r0 + a]!,
-            q10 = rho[r0 + a + 1]!,
-            q01 = rho[r0 + a + n]!,
-            q11 = rho[r0 + a + n + 1]!;
-          const gX = -0.5 * dtn * g * sx * ((1 - fy) * (q10 - q00) + fy * (q11 - q01));
-          const gY = -0.5 * dtn * g * sy * ((1 - fx) * (q01 - q00) + fx * (q11 - q10));
-          lVel[lvo + ua]! += gX;
-          lVel[lvo + ua + 1]! += gX;
-          lVel[lvo + this.vo + va]! += gY;
-          lVel[lvo + this.vo + va + n]! += gY;
+        if (i0 > W - 2) i0 = W - 2;
+        if (j0 > H - 2) j0 = H - 2;
+        base[s] = j0 * W + i0;
+        fxs[s] = gx - i0;
+        fys[s] = gy - j0;
+        flags[s] = f;
+      }
+  }
+
+  /**
+   * out[oo + s] = q(g_s), bilinear in the four samples of q[qo ..] around each traced g_s:
+   *   q(g) = (1-fx)(1-fy) q00 + fx (1-fy) q10 + (1-fx) fy q01 + fx fy q11.
+   */
+  private gather(S: Sampled, out: Float64Array, oo: number, q: Float64Array, qo: number): void {
+    const W = S.W,
+      wrapX = 1 - this.n,
+      wrapY = (1 - this.n) * W;
+    const base = S.base,
+      fxs = S.fx,
+      fys = S.fy,
+      flags = S.flags;
+    for (let j = S.j0; j < S.j1; j++)
+      for (let i = S.i0; i < S.i1; i++) {
+        const s = j * W + i;
+        const f = flags[s]!;
+        const a = qo + base[s]!,
+          ox = f & 4 ? wrapX : 1,
+          oy = f & 8 ? wrapY : W;
+        const fx = fxs[s]!,
+          fy = fys[s]!;
+        out[oo + s] =
+          (1 - fx) * ((1 - fy) * q[a]! + fy * q[a + oy]!) +
+          fx * ((1 - fy) * q[a + ox]! + fy * q[a + ox + oy]!);
+      }
+  }
+
+  /**
+   * out[oo + s] = (bilinear of dq at g_s) + ∂q/∂gx (-dt n) dux_s + ∂q/∂gy (-dt n) duy_s, the slopes
+   * ∂q/∂gx = (1-fy)(q10 - q00) + fy (q11 - q01) (likewise in y), 0 for a clamped coordinate.
+   */
+  private gatherTangent(
+    S: Sampled,
+    out: Float64Array,
+    oo: number,
+    q: Float64Array,
+    qo: number,
+    dq: Float64Array,
+    dqo: number,
+    dux: Float64Array,
+    duxo: number,
+    duy: Float64Array,
+    duyo: number,
+  ): void {
+    const dtn = this.scalars[0]!;
+    const W = S.W,
+      wrapX = 1 - this.n,
+      wrapY = (1 - this.n) * W;
+    const base = S.base,
+      fxs = S.fx,
+      fys = S.fy,
+      flags = S.flags;
+    for (let j = S.j0; j < S.j1; j++)
+      for (let i = S.i0; i < S.i1; i++) {
+        const s = j * W + i;
+        const f = flags[s]!;
+        const b = base[s]!,
+          ox = f & 4 ? wrapX : 1,
+          oy = f & 8 ? wrapY : W;
+        const fx = fxs[s]!,
+          fy = fys[s]!;
+        const a = qo + b,
+          d = dqo + b;
+        const q00 = q[a]!,
+          q10 = q[a + ox]!,
+          q01 = q[a + oy]!,
+          q11 = q[a + ox + oy]!;
+        const sampled =
+          (1 - fx) * ((1 - fy) * dq[d]! + fy * dq[d + oy]!) +
+          fx * ((1 - fy) * dq[d + ox]! + fy * dq[d + ox + oy]!);
+        const slopeX = (f & 1) * ((1 - fy) * (q10 - q00) + fy * (q11 - q01));
+        const slopeY = ((f >> 1) & 1) * ((1 - fx) * (q01 - q00) + fx * (q11 - q10));
+        out[oo + s] = sampled - dtn * (slopeX * dux[duxo + s]! + slopeY * duy[duyo + s]!);
+      }
+  }
+
+  /**
+   * The adjoint of gatherTangent: for the adjoint g = l[lo + s] of each sample, lq[lqo ..] += the
+   * bilinear weights times g at its four samples, and lux[luxo + s] += g ∂q/∂gx (-dt n), likewise
+   * luy (skipped when lux is null: the velocity does not move). lq must not overlap l or q.
+   */
+  private scatter(
+    S: Sampled,
+    lq: Float64Array,
+    lqo: number,
+    l: Float64Array,
+    lo: number,
+    q: Float64Array,
+    qo: number,
+    lux: Float64Array | null,
+    luxo: number,
+    luy: Float64Array | null,
+    luyo: number,
+  ): void {
+    const dtn = this.scalars[0]!;
+    const W = S.W,
+      wrapX = 1 - this.n,
+      wrapY = (1 - this.n) * W;
+    const base = S.base,
+      fxs = S.fx,
+      fys = S.fy,
+      flags = S.flags;
+    const moves = lux !== null && luy !== null;
+    const lx = lux ?? lq,
+      ly = luy ?? lq;
+    for (let j = S.j0; j < S.j1; j++)
+      for (let i = S.i0; i < S.i1; i++) {
+        const s = j * W + i;
+        const g = l[lo + s]!;
+        const f = flags[s]!;
+        const b = base[s]!,
+          ox = f & 4 ? wrapX : 1,
+          oy = f & 8 ? wrapY : W;
+        const fx = fxs[s]!,
+          fy = fys[s]!;
+        const d = lqo + b;
+        lq[d]! += (1 - fx) * (1 - fy) * g;
+        lq[d + ox]! += fx * (1 - fy) * g;
+        lq[d + oy]! += (1 - fx) * fy * g;
+        lq[d + ox + oy]! += fx * fy * g;
+        if (moves) {
+          const a = qo + b;
+          const q00 = q[a]!,
+            q10 = q[a + ox]!,
+            q01 = q[a + oy]!,
+            q11 = q[a + ox + oy]!;
+          lx[luxo + s]! -= dtn * g * (f & 1) * ((1 - fy) * (q10 - q00) + fy * (q11 - q01));
+          ly[luyo + s]! -= dtn * g * ((f >> 1) & 1) * ((1 - fx) * (q01 - q00) + fx * (q11 - q10));
         }
       }
+  }
+
+  /**
+   * The y velocity at the u faces, avg[s] for u sample s = j (n + 1) + i: the mean of the four nearest
+   * v faces, v(i-1, j), v(i, j), v(i-1, j+1), v(i, j+1) (indices wrap when periodic).
+   */
+  private velocityAtUFaces(avg: Float64Array, w: Float64Array, wo: number): void {
+    const n = this.n,
+      n1 = n + 1,
+      S = this.uGrid,
+      per = this.periodic;
+    const v = wo + this.vo;
+    for (let j = S.j0; j < S.j1; j++) {
+      const r0 = v + j * n,
+        r1 = v + (per && j === n - 1 ? 0 : j + 1) * n;
+      for (let i = S.i0; i < S.i1; i++) {
+        const im = i === 0 ? n - 1 : i - 1;
+        avg[j * n1 + i] = 0.25 * (w[r0 + im]! + w[r0 + i]! + w[r1 + im]! + w[r1 + i]!);
+      }
+    }
+  }
+
+  /** lw[lwo + vo ..] += the transpose of velocityAtUFaces applied to bar (by u sample). */
+  private velocityAtUFacesAdjoint(lw: Float64Array, lwo: number, bar: Float64Array): void {
+    const n = this.n,
+      n1 = n + 1,
+      S = this.uGrid,
+      per = this.periodic;
+    const v = lwo + this.vo;
+    for (let j = S.j0; j < S.j1; j++) {
+      const r0 = v + j * n,
+        r1 = v + (per && j === n - 1 ? 0 : j + 1) * n;
+      for (let i = S.i0; i < S.i1; i++) {
+        const im = i === 0 ? n - 1 : i - 1;
+        const g = 0.25 * bar[j * n1 + i]!;
+        lw[r0 + im]! += g;
+        lw[r0 + i]! += g;
+        lw[r1 + im]! += g;
+        lw[r1 + i]! += g;
+      }
+    }
+  }
+
+  /**
+   * The x velocity at the v faces, avg[s] for v sample s = j n + i: the mean of u(i, j-1), u(i+1, j-1),
+   * u(i, j), u(i+1, j) (wrapping when periodic).
+   */
+  private velocityAtVFaces(avg: Float64Array, w: Float64Array, wo: number): void {
+    const n = this.n,
+      n1 = n + 1,
+      S = this.vGrid,
+      per = this.periodic;
+    for (let j = S.j0; j < S.j1; j++) {
+      const r0 = wo + (j === 0 ? n - 1 : j - 1) * n1,
+        r1 = wo + j * n1;
+      for (let i = S.i0; i < S.i1; i++) {
+        const ip = per && i === n - 1 ? 0 : i + 1;
+        avg[j * n + i] = 0.25 * (w[r0 + i]! + w[r0 + ip]! + w[r1 + i]! + w[r1 + ip]!);
+      }
+    }
+  }
+
+  /** lw[lwo ..] (u part) += the transpose of velocityAtVFaces applied to bar (by v sample). */
+  private velocityAtVFacesAdjoint(lw: Float64Array, lwo: number, bar: Float64Array): void {
+    const n = this.n,
+      n1 = n + 1,
+      S = this.vGrid,
+      per = this.periodic;
+    for (let j = S.j0; j < S.j1; j++) {
+      const r0 = lwo + (j === 0 ? n - 1 : j - 1) * n1,
+        r1 = lwo + j * n1;
+      for (let i = S.i0; i < S.i1; i++) {
+        const ip = per && i === n - 1 ? 0 : i + 1;
+        const g = 0.25 * bar[j * n + i]!;
+        lw[r0 + i]! += g;
+        lw[r0 + ip]! += g;
+        lw[r1 + i]! += g;
+        lw[r1 + ip]! += g;
+      }
+    }
+  }
+
+  /** The velocity at the cell centres: ax = (u(i, j) + u(i+1, j)) / 2, ay = (v(i, j) + v(i, j+1)) / 2. */
+  private velocityAtCells(ax: Float64Array, ay: Float64Array, vel: Float64Array, velo: number): void {
+    const n = this.n,
+      n1 = n + 1,
+      per = this.periodic;
+    const v = velo + this.vo;
+    for (let j = 0; j < n; j++) {
+      const ru = velo + j * n1,
+        r0 = v + j * n,
+        r1 = v + (per && j === n - 1 ? 0 : j + 1) * n;
+      for (let i = 0; i < n; i++) {
+        const ip = per && i === n - 1 ? 0 : i + 1;
+        ax[j * n + i] = 0.5 * (vel[ru + i]! + vel[ru + ip]!);
+        ay[j * n + i] = 0.5 * (vel[r0 + i]! + vel[r1 + i]!);
+      }
+    }
+  }
+
+  /** lVel[lvo ..] += the transpose of velocityAtCells applied to (bx, by). */
+  private velocityAtCellsAdjoint(lVel: Float64Array, lvo: number, bx: Float64Array, by: Float64Array): void {
+    const n = this.n,
+      n1 = n + 1,
+      per = this.periodic;
+    const v = lvo + this.vo;
+    for (let j = 0; j < n; j++) {
+      const ru = lvo + j * n1,
+        r0 = v + j * n,
+        r1 = v + (per && j === n - 1 ? 0 : j + 1) * n;
+      for (let i = 0; i < n; i++) {
+        const ip = per && i === n - 1 ? 0 : i + 1;
+        const gx = 0.5 * bx[j * n + i]!,
+          gy = 0.5 * by[j * n + i]!;
+        lVel[ru + i]! += gx;
+        lVel[ru + ip]! += gx;
+        lVel[r0 + i]! += gy;
+        lVel[r1 + i]! += gy;
+      }
+    }
+  }
+
+  /** The faces no kernel advects (walls: u at i = 0, n and v at j = 0, n; periodic: u at i = n, v at j = n) set to 0. */
+  zeroUnusedFaces(out: Float64Array, oo: number): void {
+    const n = this.n,
+      n1 = n + 1,
+      per = this.periodic;
+    for (let j = 0; j < n; j++) {
+      if (!per) out[oo + j * n1] = 0;
+      out[oo + j * n1 + n] = 0;
+    }
+    const v = oo + this.vo;
+    for (let i = 0; i < n; i++) {
+      if (!per) out[v + i] = 0;
+      out[v + n * n + i] = 0;
     }
   }
 
@@ -634,8 +715,8 @@ export class SmokeGrid {
   }
 
   /**
-   * Adjoint: out = Pᵀ l = Z l - G Mᵀ D Z l (Z zeroes the wall faces, which P neither reads nor keeps).
-   * Mᵀ = M for both solvers (the header), applied by `solvePressureAdjoint`. out may be l.
+   * Adjoint: out = Pᵀ l = Z l - G Mᵀ D Z l (Z zeroes the unused faces, which P neither reads nor
+   * keeps). Mᵀ = M for both solvers (the header), applied by `solvePressureAdjoint`. out may be l.
    */
   projectAdjoint(out: Float64Array, oo: number, l: Float64Array, lo: number): void {
     this.divergence(this.div, l, lo);
@@ -643,25 +724,33 @@ export class SmokeGrid {
     this.subtractGradient(out, oo, l, lo, this.phi);
   }
 
-  /** d(c) = u(i+1, j) - u(i, j) + v(i, j+1) - v(i, j) of w[wo ..], with the wall faces read as 0. */
+  /**
+   * d(c) = u(i+1, j) - u(i, j) + v(i, j+1) - v(i, j) of w[wo ..]: walls read as 0; periodic, the
+   * faces at i = n and j = n are those at 0.
+   */
   divergence(d: Float64Array, w: Float64Array, wo: number): Float64Array {
     const n = this.n,
-      n1 = n + 1;
-    const uo = wo,
-      vo = wo + this.vo;
+      n1 = n + 1,
+      per = this.periodic;
+    const vo = wo + this.vo;
     for (let j = 0; j < n; j++) {
+      const ru = wo + j * n1,
+        rb = vo + j * n,
+        rt = vo + (per && j === n - 1 ? 0 : j + 1) * n;
+      const bottom = per || j > 0,
+        top = per || j < n - 1;
       for (let i = 0; i < n; i++) {
-        const ul = i > 0 ? w[uo + j * n1 + i]! : 0;
-        const ur = i < n - 1 ? w[uo + j * n1 + i + 1]! : 0;
-        const vb = j > 0 ? w[vo + j * n + i]! : 0;
-        const vt = j < n - 1 ? w[vo + (j + 1) * n + i]! : 0;
+        const ul = per || i > 0 ? w[ru + i]! : 0;
+        const ur = i < n - 1 ? w[ru + i + 1]! : per ? w[ru]! : 0;
+        const vb = bottom ? w[rb + i]! : 0;
+        const vt = top ? w[rt + i]! : 0;
         d[j * n + i] = ur - ul + vt - vb;
       }
     }
     return d;
   }
 
-  /** out = w - G φ on the interior faces, 0 on the walls (out may be w). */
+  /** out = w - G φ on the free faces (u(i, j): φ(i, j) - φ(i-1, j), wrapping), 0 on the others (out may be w). */
   private subtractGradient(
     out: Float64Array,
     oo: number,
@@ -671,35 +760,39 @@ export class SmokeGrid {
   ): void {
     const n = this.n,
       n1 = n + 1;
+    const su = this.uGrid,
+      sv = this.vGrid;
     for (let j = 0; j < n; j++) {
-      const row = j * n1;
-      out[oo + row] = 0;
-      for (let i = 1; i < n; i++)
-        out[oo + row + i] = w[wo + row + i]! - (phi[j * n + i]! - phi[j * n + i - 1]!);
-      out[oo + row + n] = 0;
+      const r = j * n1;
+      for (let i = su.i0; i < n; i++) {
+        const left = i === 0 ? n - 1 : i - 1;
+        out[oo + r + i] = w[wo + r + i]! - (phi[j * n + i]! - phi[j * n + left]!);
+      }
     }
     const ov = oo + this.vo,
       wv = wo + this.vo;
-    for (let i = 0; i < n; i++) {
-      out[ov + i] = 0;
-      out[ov + n * n + i] = 0;
-    }
-    for (let j = 1; j < n; j++)
+    for (let j = sv.j0; j < n; j++) {
+      const below = (j === 0 ? n - 1 : j - 1) * n;
       for (let i = 0; i < n; i++)
-        out[ov + j * n + i] = w[wv + j * n + i]! - (phi[j * n + i]! - phi[(j - 1) * n + i]!);
+        out[ov + j * n + i] = w[wv + j * n + i]! - (phi[j * n + i]! - phi[below + i]!);
+    }
+    this.zeroUnusedFaces(out, oo);
   }
 
   /** φ = M d: the solve of L φ = -d (exact) or K Jacobi sweeps, by the grid's setting. */
   solvePressure(phi: Float64Array, d: Float64Array): Float64Array {
     const sweeps = this.scalars[3]!;
-    return sweeps > 0 ? this.jacobi(phi, d, sweeps) : this.poisson(phi, d);
+    if (sweeps > 0) return this.jacobi(phi, d, sweeps);
+    return this.periodic ? this.poissonPeriodic(phi, d) : this.poisson(phi, d);
   }
 
   /** φ = Mᵀ d. */
   solvePressureAdjoint(phi: Float64Array, d: Float64Array): Float64Array {
     const sweeps = this.scalars[3]!;
-    // The exact solve's code is its own transpose (Cᵀ T⁻¹ C, T symmetric), so it is reused.
-    return sweeps > 0 ? this.jacobiAdjoint(phi, d, sweeps) : this.poisson(phi, d);
+    // The exact solves are their own transposes (Cᵀ T⁻¹ C with T symmetric; F⁻¹ Λ⁻¹ F with Λ real and
+    // even), so they are reused.
+    if (sweeps > 0) return this.jacobiAdjoint(phi, d, sweeps);
+    return this.periodic ? this.poissonPeriodic(phi, d) : this.poisson(phi, d);
   }
 
   /**
@@ -729,63 +822,121 @@ export class SmokeGrid {
     return phi;
   }
 
-  /** K Jacobi sweeps on L φ = -d from φ = 0: φ ← (-d + Σ_{c'} φ(c')) / deg (ping-pong buffers). */
-  private jacobi(phi: Float64Array, d: Float64Array, sweeps: number): Float64Array {
-    const n = this.n;
-    const inv = this.invDegree;
-    let a = this.phi2,
-      b = this.modes;
-    a.fill(0);
-    for (let k = 0; k < sweeps; k++) {
-      for (let j = 0; j < n; j++)
-        for (let i = 0; i < n; i++) {
-          const c = j * n + i;
-          let s = -d[c]!;
-          if (i > 0) s += a[c - 1]!;
-          if (i < n - 1) s += a[c + 1]!;
-          if (j > 0) s += a[c - n]!;
-          if (j < n - 1) s += a[c + n]!;
-          b[c] = s * inv[c]!;
-        }
-      const t = a;
-      a = b;
-      b = t;
+  /**
+   * Periodic: φ = -L⁺ d by the 2-D DFT, where L is diagonal with eigenvalues
+   * λ_p + λ_q = 4 - 2 cos(2πp/n) - 2 cos(2πq/n); the constant mode (0, 0) is set to 0 (φ has mean 0;
+   * d has mean 0, the periodic square's flux). FFT along y, transpose, FFT along x, divide, and back
+   * (the inverse DFT as the conjugate of the forward of the conjugate).
+   */
+  private poissonPeriodic(phi: Float64Array, d: Float64Array): Float64Array {
+    const n = this.n,
+      cells = this.cells;
+    const fft = this.fftY!,
+      ie = this.invEigen;
+    const re = this.modes,
+      im = this.modes2,
+      tr = this.phi2,
+      ti = this.modes3;
+    for (let c = 0; c < cells; c++) {
+      re[c] = -d[c]!;
+      im[c] = 0;
     }
-    for (let c = 0; c < this.cells; c++) phi[c] = a[c]!;
+    fft.forward(re, im);
+    transpose(tr, re, n);
+    transpose(ti, im, n);
+    fft.forward(tr, ti);
+    const scale = 1 / cells;
+    for (let c = 0; c < cells; c++) {
+      const f = ie[c]! * scale;
+      tr[c] = tr[c]! * f;
+      ti[c] = -ti[c]! * f; // conjugated for the inverse
+    }
+    fft.forward(tr, ti);
+    transpose(re, tr, n);
+    transpose(im, ti, n);
+    fft.forward(re, im);
+    for (let c = 0; c < cells; c++) phi[c] = re[c]!; // the real part (conjugation leaves it)
     return phi;
   }
 
   /**
-   * Transpose of `jacobi`'s map d ↦ φ_K: the sweeps backwards. With t = φ̄ / deg, each sweep gives
-   * d̄ -= t and φ̄ ← N t (N the neighbour sum, symmetric). phi receives d̄ = Mᵀ d.
+   * One sweep out = (N a - d) ⊙ inv (d null: N a ⊙ inv), N the neighbour sum: Σ over the neighbours c'
+   * of c of a[c'] (walls: the cells that exist; periodic: wrapping). N is symmetric, so the sweep
+   * serves the iteration and its transpose alike. Rows with both neighbour rows run branch-free.
+   */
+  private sweep(out: Float64Array, a: Float64Array, d: Float64Array | null, inv: Float64Array): void {
+    const n = this.n,
+      per = this.periodic;
+    const rhs = d ?? this.zeros;
+    for (let j = 0; j < n; j++) {
+      const r = j * n;
+      const up = j > 0 ? r - n : per ? (n - 1) * n : -1,
+        dn = j < n - 1 ? r + n : per ? 0 : -1;
+      if (up >= 0 && dn >= 0) {
+        out[r] = (a[r + 1]! + (per ? a[r + n - 1]! : 0) + a[up]! + a[dn]! - rhs[r]!) * inv[r]!;
+        for (let i = 1; i < n - 1; i++)
+          out[r + i] = (a[r + i - 1]! + a[r + i + 1]! + a[up + i]! + a[dn + i]! - rhs[r + i]!) * inv[r + i]!;
+        const e = r + n - 1;
+        out[e] = (a[e - 1]! + (per ? a[r]! : 0) + a[up + n - 1]! + a[dn + n - 1]! - rhs[e]!) * inv[e]!;
+        continue;
+      }
+      for (let i = 0; i < n; i++) {
+        const c = r + i;
+        let s = -rhs[c]!;
+        if (i > 0) s += a[c - 1]!;
+        else if (per) s += a[c + n - 1]!;
+        if (i < n - 1) s += a[c + 1]!;
+        else if (per) s += a[r]!;
+        if (up >= 0) s += a[up + i]!;
+        if (dn >= 0) s += a[dn + i]!;
+        out[c] = s * inv[c]!;
+      }
+    }
+  }
+
+  /** K Jacobi sweeps on L φ = -d from φ = 0: φ_1 = -d / deg, φ_{k+1} = (N φ_k - d) / deg. */
+  private jacobi(phi: Float64Array, d: Float64Array, sweeps: number): Float64Array {
+    const cells = this.cells;
+    const inv = this.invDegree;
+    let a = this.phi2,
+      b = this.modes;
+    for (let c = 0; c < cells; c++) a[c] = -d[c]! * inv[c]!;
+    for (let k = 1; k < sweeps; k++) {
+      this.sweep(b, a, d, inv);
+      const t = a;
+      a = b;
+      b = t;
+    }
+    for (let c = 0; c < cells; c++) phi[c] = a[c]!;
+    return phi;
+  }
+
+  /**
+   * Transpose of `jacobi`'s map d ↦ φ_K: with D = diag(1/deg), φ_K = -Σ_{k<K} (D N)^k D d, so
+   * Mᵀ s = -Σ_k t_k with t_0 = D s, t_{k+1} = D N t_k (N symmetric). out receives Mᵀ seed.
    */
   private jacobiAdjoint(out: Float64Array, seed: Float64Array, sweeps: number): Float64Array {
-    const n = this.n;
+    const cells = this.cells;
     const inv = this.invDegree;
-    const t = this.modes;
-    const bar = this.phi2;
-    for (let c = 0; c < this.cells; c++) {
-      bar[c] = seed[c]!;
-      out[c] = 0;
+    let t = this.modes,
+      next = this.phi2;
+    for (let c = 0; c < cells; c++) {
+      const tc = seed[c]! * inv[c]!;
+      t[c] = tc;
+      out[c] = -tc;
     }
-    for (let k = 0; k < sweeps; k++) {
-      for (let c = 0; c < this.cells; c++) {
-        const tc = bar[c]! * inv[c]!;
-        t[c] = tc;
-        out[c] = out[c]! - tc;
-      }
-      if (k === sweeps - 1) break; // φ_0 = 0 is a constant: its adjoint is not needed
-      for (let j = 0; j < n; j++)
-        for (let i = 0; i < n; i++) {
-          const c = j * n + i;
-          let s = 0;
-          if (i > 0) s += t[c - 1]!;
-          if (i < n - 1) s += t[c + 1]!;
-          if (j > 0) s += t[c - n]!;
-          if (j < n - 1) s += t[c + n]!;
-          bar[c] = s;
-        }
+    for (let k = 1; k < sweeps; k++) {
+      this.sweep(next, t, null, inv);
+      for (let c = 0; c < cells; c++) out[c] = out[c]! - next[c]!;
+      const tmp = t;
+      t = next;
+      next = tmp;
     }
     return out;
   }
+}
+
+/** out[i n + j] = a[j n + i] (n × n). */
+function transpose(out: Float64Array, a: Float64Array, n: number): void {
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) out[i * n + j] = a[j * n + i]!;
 }

@@ -30,7 +30,7 @@ export class SmokeModel extends SmokeLayout {
     const p = setup.params;
     const n = this.n;
     const jacobi = p.projection === 'jacobi' ? (p.jacobiSweeps as number) : 0;
-    this.grid = new SmokeGrid(n, setup.dt, p.buoyancy as number, jacobi);
+    this.grid = new SmokeGrid(n, setup.dt, p.buoyancy as number, jacobi, this.periodic);
     const k = this.lattice;
     const sigma = 0.6 / k;
     const bump = (s: number, b: number): number => Math.exp(-0.5 * ((s - (b + 0.5) / k) / sigma) ** 2);
@@ -84,7 +84,8 @@ export class SmokeModel extends SmokeLayout {
     // Wind: field(face) = Σ_{by, bx} c[by k + bx] gx_bx(face x) gy_by(face y), per component.
     const n = g.n,
       n1 = n + 1,
-      k = this.lattice;
+      k = this.lattice,
+      first = this.periodic ? 0 : 1; // the first free face of a row (u) or column (v)
     const tmp = this.windTmp;
     const gF = this.gFace,
       gC = this.gCell;
@@ -96,7 +97,7 @@ export class SmokeModel extends SmokeLayout {
         tmp[by * n1 + i] = t;
       }
     for (let j = 0; j < n; j++)
-      for (let i = 1; i < n; i++) {
+      for (let i = first; i < n; i++) {
         let f = 0;
         for (let by = 0; by < k; by++) f += gC[by * n + j]! * tmp[by * n1 + i]!;
         s[so + j * n1 + i]! += scale * f;
@@ -110,7 +111,7 @@ export class SmokeModel extends SmokeLayout {
         tmp[by * n1 + i] = t;
       }
     const vo = so + g.vo;
-    for (let j = 1; j < n; j++)
+    for (let j = first; j < n; j++)
       for (let i = 0; i < n; i++) {
         let f = 0;
         for (let by = 0; by < k; by++) f += gF[by * n1 + j]! * tmp[by * n1 + i]!;
@@ -129,7 +130,8 @@ export class SmokeModel extends SmokeLayout {
     }
     const n = g.n,
       n1 = n + 1,
-      k = this.lattice;
+      k = this.lattice,
+      first = this.periodic ? 0 : 1;
     const tmp = this.windTmp;
     const gF = this.gFace,
       gC = this.gCell;
@@ -137,7 +139,7 @@ export class SmokeModel extends SmokeLayout {
     for (let by = 0; by < k; by++)
       for (let i = 0; i <= n; i++) {
         let t = 0;
-        if (i > 0 && i < n) for (let j = 0; j < n; j++) t += gC[by * n + j]! * l[lo + j * n1 + i]!;
+        if (i >= first && i < n) for (let j = 0; j < n; j++) t += gC[by * n + j]! * l[lo + j * n1 + i]!;
         tmp[by * n1 + i] = t;
       }
     for (let by = 0; by < k; by++)
@@ -151,7 +153,7 @@ export class SmokeModel extends SmokeLayout {
     for (let by = 0; by < k; by++)
       for (let i = 0; i < n; i++) {
         let t = 0;
-        for (let j = 1; j < n; j++) t += gF[by * n1 + j]! * l[vo + j * n + i]!;
+        for (let j = first; j < n; j++) t += gF[by * n1 + j]! * l[vo + j * n + i]!;
         tmp[by * n1 + i] = t;
       }
     for (let by = 0; by < k; by++)

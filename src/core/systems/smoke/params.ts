@@ -54,6 +54,27 @@ export const SMOKE_PARAMS: readonly ParamSpec[] = [
     ],
   },
   {
+    kind: 'choice',
+    name: 'boundary',
+    label: 'Boundary',
+    unit: '',
+    describe:
+      'What the square’s edges are: solid walls, or periodic (what leaves one side enters the opposite one).',
+    default: 'walls',
+    choices: [
+      {
+        value: 'walls',
+        label: 'Solid walls',
+        describe: 'No flow through the edges: the normal velocity there is 0.',
+      },
+      {
+        value: 'periodic',
+        label: 'Periodic',
+        describe: 'The square wraps around like a torus: smoke leaving on the right comes back on the left.',
+      },
+    ],
+  },
+  {
     kind: 'number',
     name: 'jacobiSweeps',
     label: 'Jacobi sweeps K',

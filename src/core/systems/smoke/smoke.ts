@@ -6,7 +6,8 @@
  * section "Smoke", has the model in words and formulas.
  *
  * State  x = [u ((n + 1) n faces), v (n (n + 1) faces), ρ (n² cells)] (grid.ts), nx = 2 n (n + 1) + n².
- * Input  'forces': an acceleration (m/s² on a 1 m square) on every interior face, na = 2 n (n - 1)
+ * Input  'forces': an acceleration (m/s² on a 1 m square) on every free face, na = 2 n (n - 1)
+ *          (periodic: 2 n²)
  *          (u faces then v faces, grid.faces' order);
  *        'wind': the coefficients of a k × k lattice of smooth bumps per velocity component,
  *          na = 2 k², each bump exp(-½ |p - c_b|² / σ²) with centres c_b = ((b_x + ½)/k, (b_y + ½)/k)
@@ -50,13 +51,17 @@ export const SMOKE_SHAPES: readonly { readonly value: string; readonly label: st
   ...[...SMOKE_LETTERS].map((c) => ({ value: `letter-${c}`, label: `Letter ${c}` })),
 ];
 
-/** The interior faces of an n × n grid as state indices: u faces (i = 1..n-1) row by row, then v faces. */
-export function interiorFaces(n: number): Int32Array {
-  const faces = new Int32Array(2 * n * (n - 1));
+/**
+ * The free faces of an n × n grid as state indices: u faces row by row, then v faces (walls: u at
+ * i = 1..n-1, v at j = 1..n-1; periodic: u at i = 0..n-1, v at j = 0..n-1, the faces at n being those at 0).
+ */
+export function interiorFaces(n: number, periodic = false): Int32Array {
+  const first = periodic ? 0 : 1;
+  const faces = new Int32Array(2 * n * (n - first));
   const vo = (n + 1) * n;
   let q = 0;
-  for (let j = 0; j < n; j++) for (let i = 1; i < n; i++) faces[q++] = j * (n + 1) + i;
-  for (let j = 1; j < n; j++) for (let i = 0; i < n; i++) faces[q++] = vo + j * n + i;
+  for (let j = 0; j < n; j++) for (let i = first; i < n; i++) faces[q++] = j * (n + 1) + i;
+  for (let j = first; j < n; j++) for (let i = 0; i < n; i++) faces[q++] = vo + j * n + i;
   return faces;
 }
 
@@ -81,6 +86,8 @@ export class SmokeLayout implements Model {
   readonly blurWidth: number;
   /** Wind lattice k (wind mode). */
   readonly lattice: number;
+  /** Periodic square (true) or solid walls. */
+  readonly periodic: boolean;
   /**
    * No body: the state is a field. The chart's body reads x[0], a wall face (always 0); keyframes are
    * density images (keyframeTerms), not body positions.
@@ -90,6 +97,13 @@ export class SmokeLayout implements Model {
   /** The interior faces (interiorFaces): the forces' and the initial velocity's order. */
   readonly faces: Int32Array;
   readonly velocityIndices: Int32Array;
+  /**
+   * Why the density is not linear in the controls (forces, buoyancy and the projection are linear):
+   * semi-Lagrangian advection fetches each sample from where the flow came from, and that place
+   * moves with the velocity the controls make.
+   */
+  readonly nonlinearity =
+    'advection: the flow carries the smoke and itself, and where each cell’s smoke comes from moves with the controls';
 
   constructor(setup: ModelSetup) {
     const p = setup.params;
@@ -101,7 +115,8 @@ export class SmokeLayout implements Model {
     this.puffRadius = p.puffRadius as number;
     this.blurWidth = p.blur as number;
     this.lattice = p.windLattice as number;
-    this.faces = interiorFaces(n);
+    this.periodic = p.boundary === 'periodic';
+    this.faces = interiorFaces(n, this.periodic);
     const k = this.lattice;
     this.na = setup.controls === 'forces' ? this.faces.length : setup.controls === 'wind' ? 2 * k * k : 0;
     this.velocityIndices = setup.controls === 'initial-velocity' ? this.faces : new Int32Array(0);
