@@ -23,6 +23,7 @@ import {
   contactCapNote,
   controlCount,
   formatBytes,
+  formatBytesOver,
   jsonTooDeep,
   createOptimizer,
   norm2,
@@ -187,7 +188,7 @@ function keyframeHint(field: string, given: ReadonlySet<FlagName>): string {
 
 function tooLarge(path: string, bytes: number): UsageError {
   return new UsageError(
-    `--scenario: ${JSON.stringify(path)} is ${formatBytes(bytes)}; a scenario file may be at most ${formatBytes(LIMITS.maxScenarioBytes)} (a real one is a few kB)`,
+    `--scenario: ${JSON.stringify(path)} is ${formatBytesOver(bytes, LIMITS.maxScenarioBytes)}; a scenario file may be at most ${formatBytes(LIMITS.maxScenarioBytes)} (a real one is a few kB)`,
   );
 }
 

@@ -115,7 +115,7 @@ export function validateParams(system: System, values: unknown, report: Report, 
   for (const key of Object.keys(values)) {
     if (!names.includes(key))
       report(
-        `${prefix}.${key}`,
+        `${prefix}.${clipText(key)}`,
         `is not a parameter of the system ${system.id} (known: ${names.join(', ') || 'none'})`,
       );
   }

@@ -281,6 +281,15 @@ export function formatBytes(bytes: number): string {
 }
 
 /**
+ * A size over a limit, for a message that quotes both: formatBytes(bytes), or the exact count of
+ * bytes when that would read the same as the limit ("1,000,001 bytes", never "1 MB ... at most 1 MB").
+ */
+export function formatBytesOver(bytes: number, limit: number): string {
+  const shown = formatBytes(bytes);
+  return shown === formatBytes(limit) ? `${bytes.toLocaleString('en-US')} bytes` : shown;
+}
+
+/**
  * A list of problems as one line for a notice: the first `max` (each message clipped to about 300
  * characters) and how many more, e.g. "steps must be … ; dt must be … (and 999,998 more)".
  */
@@ -292,18 +301,27 @@ export function formatErrors(errors: readonly ValidationError[], max = 3): strin
   return more > 0 ? `${shown.join('; ')} (and ${more.toLocaleString('en-US')} more)` : shown.join('; ');
 }
 
+/**
+ * Longest field path in a listed error: a path names at most a clipped key (params.<key>, where the
+ * key is cut to 60 characters with its real length) and a few indices.
+ */
+const MAX_FIELD = 120;
+
 /** Collects problems, listing at most LIMITS.maxListedErrors and counting the rest. */
 class ErrorList {
   readonly listed: ValidationError[] = [];
   private omitted = 0;
   add(field: string, message: string): void {
-    if (this.listed.length < LIMITS.maxListedErrors) this.listed.push({ field: clipText(field), message });
+    if (this.listed.length < LIMITS.maxListedErrors)
+      this.listed.push({ field: clipText(field, MAX_FIELD), message });
     else this.omitted++;
   }
+  /** Another list's errors, as they are: their fields were clipped there (clipping twice counts the clip). */
   addAll(errors: readonly ValidationError[]): void {
     for (const e of errors) {
       if (e.omitted !== undefined) this.omitted += e.omitted;
-      else this.add(e.field, e.message);
+      else if (this.listed.length < LIMITS.maxListedErrors) this.listed.push(e);
+      else this.omitted++;
     }
   }
   get count(): number {
@@ -378,7 +396,7 @@ export function parseScenario(data: unknown): ParseResult {
       continue;
     }
     errors.add(
-      key,
+      clipText(key),
       listedKnown
         ? 'is not a scenario field'
         : `is not a scenario field (known: ${[...(v2 ? V2_FIELDS : V1_FIELDS)].join(', ')})`,
@@ -462,7 +480,7 @@ export function validateScenario(s: unknown): ValidationError[] {
   const unknownKeys = (field: string, v: Record<string, unknown>, known: readonly string[]): void => {
     for (const key of Object.keys(v))
       if (!known.includes(key))
-        err(`${field}.${key}`, `is not a field of ${field} (known: ${known.join(', ')})`);
+        err(`${field}.${clipText(key)}`, `is not a field of ${field} (known: ${known.join(', ')})`);
   };
   if (!isRecord(s.start)) err('start', `must be an object {position, velocity}, got ${describe(s.start)}`);
   else {
@@ -504,7 +522,7 @@ export function validateScenario(s: unknown): ValidationError[] {
       for (const key of Object.keys(k)) {
         if (!['step', 'position', 'velocity', 'weight', 'pinned', 'body', 'shape'].includes(key))
           err(
-            `${f}.${key}`,
+            `${f}.${clipText(key)}`,
             'is not a keyframe field (known: step, position, velocity, weight, pinned, body, shape)',
           );
       }

@@ -8,6 +8,7 @@ import {
   MAX_JSON_DEPTH,
   clipText,
   formatBytes,
+  formatBytesOver,
   formatErrors,
   jsonTooDeep,
   parseScenario,
@@ -28,11 +29,15 @@ export function hashOf(s: Scenario): string {
 export function scenarioFromHash(hash: string): LoadResult | null {
   const h = hash.startsWith('#') ? hash.slice(1) : hash;
   if (!h.startsWith(KEY)) return null;
-  // Percent-encoding at most triples a scenario's size: a longer link holds more than a file may.
-  if (h.length > 3 * LIMITS.maxScenarioBytes)
+  // A scenario may be LIMITS.maxScenarioBytes, as a file. Percent-encoding at most triples it (one
+  // character becomes %XX), so a link longer than three times that holds more than a file may and is
+  // refused undecoded; a shorter one is decoded (a few ms) and its scenario held to the file's limit.
+  // (Chromium itself opens no URL over 2 MiB: such a link, clicked or typed, never reaches the page.)
+  const limit = LIMITS.maxScenarioBytes;
+  if (h.length > 3 * limit)
     return {
       ok: false,
-      message: `the link’s scenario is ${formatBytes(h.length)} long; at most ${formatBytes(LIMITS.maxScenarioBytes)} is allowed`,
+      message: `the link is ${formatBytesOver(h.length, 3 * limit)} long; a link may be at most ${formatBytes(3 * limit)} (a scenario of at most ${formatBytes(limit)}, as a file, percent-encoded)`,
     };
   let text: string;
   // Launch parameters may follow (`&present=1`, see launchOptions): the encoded JSON holds no bare '&'.
@@ -43,6 +48,11 @@ export function scenarioFromHash(hash: string): LoadResult | null {
   } catch {
     return { ok: false, message: 'the link’s scenario is not valid URL text' };
   }
+  if (text.length > limit)
+    return {
+      ok: false,
+      message: `the link’s scenario is ${formatBytesOver(text.length, limit)} (decoded); a scenario may be at most ${formatBytes(limit)}, as a file`,
+    };
   return scenarioFromJson(text);
 }
 
@@ -75,7 +85,7 @@ export function scenarioFromJson(text: string): LoadResult {
 export function importRefusal(name: string, bytes: number): string | null {
   if (bytes === 0) return `${clipText(name)} is empty: a scenario file holds one JSON object.`;
   if (bytes <= LIMITS.maxScenarioBytes) return null;
-  return `${clipText(name)} is ${formatBytes(bytes)}: a scenario file may be at most ${formatBytes(LIMITS.maxScenarioBytes)} (a real one is a few kB).`;
+  return `${clipText(name)} is ${formatBytesOver(bytes, LIMITS.maxScenarioBytes)}: a scenario file may be at most ${formatBytes(LIMITS.maxScenarioBytes)} (a real one is a few kB).`;
 }
 
 /** The scenario as a file, pretty-printed (what "Export scenario" downloads). */

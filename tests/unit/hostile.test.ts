@@ -162,6 +162,53 @@ describe('each hostile file gives one short message, in the app and the CLI', ()
     );
   });
 
+  test('a 100,000-character parameter key is reported with its real length, wherever it sits', () => {
+    const key = 'k'.repeat(100_000);
+    const clipped = `${'k'.repeat(60)}… (100,000 characters)`;
+    const s = lectureScenario() as unknown as Record<string, unknown>;
+    const withParam = { version: 2, ...s, params: { ...(s.params as object), [key]: 1 } };
+    const r = parseScenario(withParam);
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.errors[0]!.field).toBe(`params.${clipped}`);
+    // The app's reader and the CLI say the same, never "(82 characters)" (the clip clipped again).
+    const text = JSON.stringify(withParam);
+    expect(appMessage(text)).toBe(
+      `params.${clipped} is not a parameter of the system point-mass (known: gravity, drag, wind)`,
+    );
+    expect(cliOn(text).stderr).toContain(`params.${clipped} is not a parameter`);
+    const inStart = parseScenario({
+      ...withParam,
+      params: s.params,
+      start: { ...(s.start as object), [key]: 1 },
+    });
+    if (!inStart.ok) expect(inStart.errors[0]!.field).toBe(`start.${clipped}`);
+    expect(inStart.ok).toBe(false);
+  });
+
+  test('links: over 3 MB refused undecoded, over 1 MB decoded refused, each with its size and limit', () => {
+    const long = scenarioFromHash(`#scenario=${'%20'.repeat(1_100_000)}`);
+    expect(long).toEqual({
+      ok: false,
+      message:
+        'the link is 3.3 MB long; a link may be at most 3 MB (a scenario of at most 1 MB, as a file, percent-encoded)',
+    });
+    const justOver = scenarioFromHash(`#scenario=${'x'.repeat(3 * LIMITS.maxScenarioBytes - 8)}`);
+    expect(justOver).toEqual({
+      ok: false,
+      message:
+        'the link is 3,000,001 bytes long; a link may be at most 3 MB (a scenario of at most 1 MB, as a file, percent-encoded)',
+    });
+    // 2.5 MB of unencoded text is within the link's limit but twice the scenario's: said as such
+    // (before, it was parsed whatever its size).
+    const decoded = scenarioFromHash(
+      `#scenario=${encodeURIComponent(' '.repeat(2_500_000))}`.replace(/%20/g, ' '),
+    );
+    expect(decoded).toEqual({
+      ok: false,
+      message: 'the link’s scenario is 2.5 MB (decoded); a scenario may be at most 1 MB, as a file',
+    });
+  });
+
   test('a name at the limit still loads, and its link stays short', () => {
     const s = { ...lectureScenario(), name: 'n'.repeat(LIMITS.maxTextLength) };
     const r = scenarioFromJson(JSON.stringify(s));
@@ -177,7 +224,10 @@ describe('each hostile file gives one short message, in the app and the CLI', ()
     expect(cliOn('').stderr).toMatch(/^error: --scenario: "hostile\.json" is not valid JSON: /);
     expect(importRefusal('ok.json', LIMITS.maxScenarioBytes)).toBeNull();
     expect(importRefusal('big.json', LIMITS.maxScenarioBytes + 1)).toBe(
-      'big.json is 1 MB: a scenario file may be at most 1 MB (a real one is a few kB).',
+      'big.json is 1,000,001 bytes: a scenario file may be at most 1 MB (a real one is a few kB).',
+    );
+    expect(importRefusal('big.json', 1_200_000)).toBe(
+      'big.json is 1.2 MB: a scenario file may be at most 1 MB (a real one is a few kB).',
     );
   });
 
