@@ -485,8 +485,14 @@ export function validateScenario(s: unknown): ValidationError[] {
   if (!isRecord(s.start)) err('start', `must be an object {position, velocity}, got ${describe(s.start)}`);
   else {
     unknownKeys('start', s.start, ['position', 'velocity']);
-    vec2('start.position', s.start.position, LIMITS.maxCoordinate);
+    const positionOk = vec2('start.position', s.start.position, LIMITS.maxCoordinate);
     vec2('start.velocity', s.start.velocity, LIMITS.maxCoordinate);
+    if (positionOk && paramsOk && system?.startProblems)
+      for (const p of system.startProblems(
+        s.params as Record<string, ParamValue>,
+        s.start.position as [number, number],
+      ))
+        err(p.field, p.message);
   }
   const controlsOk = oneOf('controls', s.controls, system?.controlModes ?? CONTROL_MODES);
   // The body count can depend on the parameters (a rope's particles): known once they are valid.

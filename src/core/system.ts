@@ -337,6 +337,19 @@ export interface System {
    * entered, with one button per remedy, and printed by the CLI.
    */
   stabilityWarning?(params: ParamValues, dt: number): StabilityWarning | null;
+  /**
+   * Optional: why the start position cannot be simulated with these (validated) parameters, e.g. a
+   * ball inside a solid, which the contacts would let it fly out of or through; each problem at the
+   * field it names (`start.position`, and the parameter that put the solid there, so the field where
+   * either was entered shows it). Empty when the start is fine. Checked by validateScenario.
+   */
+  startProblems?(params: ParamValues, position: readonly [number, number]): StartProblem[];
+}
+
+/** One problem of a start position (System.startProblems): a field path and its message. */
+export interface StartProblem {
+  readonly field: string;
+  readonly message: string;
 }
 
 /** What stabilityWarning returns: the sentence and the one-click remedies. */

@@ -67,7 +67,7 @@
  * Kernels are allocation-free and alias-safe: each reads its inputs into locals, replays the step into
  * a tape owned by the model (the contacts of one step), and writes its outputs last.
  */
-import type { ModelSetup, ParamSpec, ParamValues, System } from '../system.ts';
+import type { ModelSetup, ParamSpec, ParamValues, StartProblem, System } from '../system.ts';
 import { ballShape } from './pointMass.ts';
 
 /** Most contacts found inside one step (a corner, repeated small bounces); then the ball rests. */
@@ -326,6 +326,57 @@ export function settingsFrom(dt: number, values: ParamValues): BounceSettings {
   };
 }
 
+/**
+ * The start inside a solid (below the floor, inside the ledge's block, beyond a wall): the contacts
+ * only turn a ball round that crosses a surface from outside, so one that starts inside falls or
+ * flies through it (start y = -1: "the goal is met" below the floor). Touching a surface is fine (the
+ * ball rests on it). Each problem is reported at start.position and at the parameter that placed the
+ * solid, so it shows at the field where either was entered.
+ */
+export function bounceStartProblems(
+  values: ParamValues,
+  position: readonly [number, number],
+): StartProblem[] {
+  const s = settingsFrom(1, values);
+  const [x, y] = position;
+  const m = (v: number): string => `${v} m`;
+  const out: StartProblem[] = [];
+  const both = (param: string, start: string, solid: string): void => {
+    out.push({ field: 'start.position', message: start });
+    out.push({ field: `params.${param}`, message: solid });
+  };
+  if (y < s.floor) {
+    both(
+      'floor',
+      `is inside the floor (y = ${m(y)}, below the floor at y = ${m(s.floor)}): the ball would fall through it; start it at or above the floor`,
+      `is at y = ${m(s.floor)}, above the start (y = ${m(y)}): the ball would start inside the floor and fall through it; keep the floor at or below the start`,
+    );
+    return out;
+  }
+  const right = s.ledgeLeft + s.ledgeWidth;
+  if (s.ledge === 'on' && y < s.ledgeHeight && x > s.ledgeLeft && x < right) {
+    both(
+      'ledgeHeight',
+      `is inside the ledge (x = ${m(x)}, y = ${m(y)}; the block spans x = ${m(s.ledgeLeft)} to ${m(right)} up to y = ${m(s.ledgeHeight)}): the ball would fly through it; start it outside, e.g. on top at y = ${m(s.ledgeHeight)}`,
+      `puts the ledge's block (x = ${m(s.ledgeLeft)} to ${m(right)}, up to y = ${m(s.ledgeHeight)}) around the start (${m(x)}, ${m(y)}): the ball would fly through it; keep the start outside the block`,
+    );
+    return out;
+  }
+  if ((s.walls === 'left' || s.walls === 'both') && x < s.leftWall)
+    both(
+      'leftWall',
+      `is beyond the left wall (x = ${m(x)}, the wall at x = ${m(s.leftWall)}): the ball would fly through it; start it to the wall's right`,
+      `is at x = ${m(s.leftWall)}, right of the start (x = ${m(x)}): the ball would start beyond the wall; keep the left wall left of the start`,
+    );
+  else if ((s.walls === 'right' || s.walls === 'both') && x > s.rightWall)
+    both(
+      'rightWall',
+      `is beyond the right wall (x = ${m(x)}, the wall at x = ${m(s.rightWall)}): the ball would fly through it; start it to the wall's left`,
+      `is at x = ${m(s.rightWall)}, left of the start (x = ${m(x)}): the ball would start beyond the wall; keep the right wall right of the start`,
+    );
+  return out;
+}
+
 /** The registry entry. */
 export const BOUNCE: System = {
   id: 'bounce',
@@ -335,4 +386,5 @@ export const BOUNCE: System = {
   params: BOUNCE_PARAMS,
   controlModes: ['initial-velocity', 'forces', 'both'],
   shape: (setup: ModelSetup) => ballShape(setup.dt),
+  startProblems: bounceStartProblems,
 };
