@@ -276,7 +276,12 @@ export class App {
       store.touch('tableWindow');
       runs.sendSensitivityWindow();
     }).observe(tableEl.closest('.table-card') ?? tableEl);
-    new ResizeObserver(() => views.handles.position()).observe(gd);
+    // A chart that changed size (a notice, the pager, the lesson panel; Plotly follows by itself) has
+    // its labels spaced again for its new plot area.
+    new ResizeObserver(() => {
+      views.handles.position();
+      store.touch('chartView');
+    }).observe(gd);
     // Presenting, the table's box can change width with no window resize (a lazy view arriving, fonts,
     // the chart sizing itself): the next draw fits the table's page width again (tableFit.ts).
     new ResizeObserver(() => {

@@ -3,7 +3,7 @@
  * significant digits, trailing zeros trimmed, an exponent only for very large or small values) plus
  * the worker's overflow sentinel, which the screen spells "overflow".
  */
-import { formatSignificant } from '../core/numberFormat.ts';
+import { formatShortest, formatSignificant } from '../core/numberFormat.ts';
 
 /** v with up to `digits` significant digits, trailing zeros removed; non-finite values spelled out. */
 export function formatNumber(v: number, digits = 8): string {
@@ -11,6 +11,27 @@ export function formatNumber(v: number, digits = 8): string {
   // ±Number.MAX_VALUE is the worker's overflow sentinel (protocol.ts), like ±Infinity.
   if (!(Math.abs(v) < Number.MAX_VALUE)) return v > 0 ? 'overflow' : '−overflow';
   return formatSignificant(v, digits);
+}
+
+/** Below this magnitude a presentation cell is written with an exponent (−4.65e-5, not −0.00004646). */
+const PRESENTED_EXPONENT_BELOW = 1e-3;
+
+/**
+ * A presentation table cell: the number's shortest decimal within 1e-9 relative when it needs at
+ * most `exactDigits` significant digits (the slides' exact 38.704, −10.296), else `digits` of them;
+ * a small remainder (|v| < 1e-3, a converged miss) with an exponent and `digits` − 1 of them, as
+ * narrow as its neighbours, so the lecture's ten columns still fit a projector's width.
+ */
+export function formatPresented(v: number, digits: number, exactDigits: number): string {
+  if (!Number.isFinite(v) || !(Math.abs(v) < Number.MAX_VALUE)) return formatNumber(v, digits);
+  const short = formatShortest(v, 1e-9);
+  const significant = short.replace(/e.*$/, '').replace(/[-.]/g, '').replace(/^0+/, '').length;
+  if (v !== 0 && Math.abs(v) < PRESENTED_EXPONENT_BELOW) {
+    const [mantissa, exponent] = v.toExponential(Math.max(0, digits - 2)).split('e');
+    return `${mantissa!.replace(/\.?0+$/, '')}e${exponent!.replace('+', '')}`;
+  }
+  if (significant <= exactDigits) return short;
+  return formatNumber(v, digits);
 }
 
 /**

@@ -176,3 +176,26 @@ export function markerLabelBoxes(
   }
   return boxes;
 }
+
+/** The boxes in plot px of round markers `sizePx` across at the points (the targets' rings), for `spacedLabels`'s obstacles. */
+export function markerBoxes(
+  xs: readonly number[],
+  ys: readonly number[],
+  m: AxisMap,
+  sizePx: number,
+): PixelBox[] {
+  return markerLabelBoxes(
+    xs,
+    ys,
+    xs.map(() => ''),
+    xs.map(() => 'middle center'),
+    m,
+    0,
+    0,
+  ).map((b) => ({
+    l: b.l - sizePx / 2,
+    r: b.r + sizePx / 2,
+    t: b.t - sizePx / 2,
+    b: b.b + sizePx / 2,
+  }));
+}

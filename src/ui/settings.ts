@@ -62,8 +62,18 @@ export const PRESENT_TABLE_STEP_COLUMNS = 10;
 /** Fewest timestep columns presentation mode narrows the table to when its numbers are wide. */
 export const PRESENT_TABLE_MIN_STEP_COLUMNS = 4;
 
-/** Significant digits of the table's cells in presentation mode (the lecture's slides print 20.34, −4.464). */
+/**
+ * Significant digits of the table's cells in presentation mode for a number with no short exact
+ * decimal (a later iterate's 20.3417…): 4. A number that is a short decimal to 1e-9 (the slides'
+ * 38.704, 67.608, 96.016, −10.296) is written in full, up to PRESENT_TABLE_EXACT_DIGITS.
+ */
 export const PRESENT_TABLE_DIGITS = 4;
+
+/** Most significant digits of a short exact decimal in the presentation table (−10.296, 96.016: 5). */
+export const PRESENT_TABLE_EXACT_DIGITS = 6;
+
+/** Significant digits of the objective in the presentation table: the slides' φ = 38.762896. */
+export const PRESENT_OBJECTIVE_DIGITS = 8;
 
 /** Controls (c1, c2, ...) shown at once in the sensitivity table. */
 export const TABLE_CONTROL_COLUMNS = 2;
@@ -86,6 +96,9 @@ export const VIEW_GROW_INTERVAL_MS = 200;
 
 /** The view shrinks only when the content fills less than this fraction of it (hysteresis: no jitter). */
 export const VIEW_SHRINK_BELOW = 0.35;
+
+/** A ghost arc joins the view only while it stretches no axis past this many times the current content's extent. */
+export const GHOST_VIEW_GROWTH = 1.5;
 
 /** Smallest view extent in m, so a degenerate (all points equal) scene still has a scale. */
 export const MIN_VIEW_EXTENT = 1;

@@ -5,12 +5,15 @@
  * stay the same (no back and forth as numbers change width); a new shape or size starts again from the
  * most, and so does a scroller grown wider than at the last fit (a transient layout narrowed it: a lazy
  * view arriving, fonts, the chart not yet sized). The width is read after the fit, so a fit that
- * changes the scroller's own width does not trigger another one.
+ * changes the scroller's own width does not trigger another one. Narrowing never drops a keyframe's
+ * step that was on the page: the page then starts later.
  */
+import { controlCount } from '../core/index.ts';
 import type { RunController } from './runController.ts';
 import {
   PRESENT_TABLE_MIN_STEP_COLUMNS,
   PRESENT_TABLE_STEP_COLUMNS,
+  TABLE_CONTROL_COLUMNS,
   TABLE_STEP_COLUMNS,
 } from './settings.ts';
 import type { AppStore } from './store.ts';
@@ -71,6 +74,13 @@ export class TableFit {
 
   private setStepColumns(n: number): void {
     const s = this.store;
+    // A keyframe's step on the page before stays on it after (the lecture's step 9 of 0-9 is what the
+    // room looks at): the page starts later, so that step is its last column if need be.
+    const nu = controlCount(s.scenario);
+    const before = s.tableWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, nu);
+    const kept = s.scenario.keyframes.map((k) => k.step).filter((k) => k >= before.step0 && k < before.step1);
+    const last = kept.length > 0 ? Math.max(...kept) : -1;
+    if (last >= s.tableStep0 + n) s.tableStep0 = last - n + 1;
     s.tableStepColumns = n;
     this.table.now?.setStepColumns(n);
     s.touch('tableWindow');

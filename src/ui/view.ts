@@ -1,8 +1,8 @@
 /**
  * The main chart's view (its axis ranges in m), as pure functions so the rules are unit-tested:
  *
- *  - By default the view fits the content (the current arc, the ghost arcs, the start and every
- *    target) with a margin on each side, each axis scaled on its own, so the lecture's tall thin arc
+ *  - By default the view fits the content (the current arc, the ghost arcs near it, the start and
+ *    every target) with a margin on each side, each axis scaled on its own, so the lecture's tall thin arc
  *    fills the plot instead of being a spike between empty margins. "True proportions" (equal scales)
  *    is the option; then Plotly widens one range to keep 1 m the same length on both axes.
  *  - Hysteresis: the view is kept while the content stays inside it and still fills a good share of
@@ -56,6 +56,22 @@ export function addBox(b: Box, other: Box): Box {
   if (isEmpty(other)) return b;
   addPoint(b, other.x0, other.y0);
   return addPoint(b, other.x1, other.y1);
+}
+
+/**
+ * Extends `b` (in place) by a ghost arc's box unless that would stretch an axis of the view past
+ * `maxGrowth` times its extent (at least `minExtent`): a far-off early iterate (god forces' iteration
+ * 0 falling to y = −110 m beside a converged arc 10 m tall) would squash the arc the view is for, so
+ * it is left to run off the chart. The growth is measured against `base` (the content without
+ * ghosts), so several ghosts cannot stretch the view step by step. Returns b.
+ */
+export function addGhostBox(b: Box, ghost: Box, maxGrowth: number, minExtent: number, base: Box = b): Box {
+  if (isEmpty(ghost) || isEmpty(base)) return b;
+  const w = Math.max(base.x1 - base.x0, minExtent);
+  const h = Math.max(base.y1 - base.y0, minExtent);
+  const uw = Math.max(base.x1, ghost.x1) - Math.min(base.x0, ghost.x0);
+  const uh = Math.max(base.y1, ghost.y1) - Math.min(base.y0, ghost.y0);
+  return uw <= maxGrowth * w && uh <= maxGrowth * h ? addBox(b, ghost) : b;
 }
 
 const trajectoryBoxes = new WeakMap<ArrayLike<number>, Box>();

@@ -50,3 +50,54 @@ test('a scroller squeezed for a moment narrows the table; released, the table ha
   expect(counts).toEqual(new Array(30).fill(10));
   expect(errors).toEqual([]);
 });
+
+test('at 1024×768 the table shows the slides’ digits, keeps the target step’s column, and the x title is clear of the buttons', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  const errors = await openApp(page, '/?present=1&play=0');
+  const table = page.getByTestId('sensitivity-table');
+  const cells = (): Promise<string[]> =>
+    table.locator('tbody td').evaluateAll((tds) => tds.map((td) => td.textContent ?? ''));
+  const steps = (): Promise<string[]> => table.locator('thead th[data-step]').allTextContents();
+  const step = async (to: number): Promise<void> => {
+    await page.getByTestId('step').click();
+    await expect(page.getByTestId('readout-iteration')).toHaveText(String(to), { timeout: 20_000 });
+  };
+  await step(1);
+  // The lecture's iteration 1 as the slides print it (4 significant digits read 38.7, 67.61, −10.3).
+  await expect(table.getByTestId('table-objective')).toHaveText('38.762896', { timeout: 15_000 });
+  await expect
+    .poll(cells, { timeout: 15_000 })
+    .toEqual(expect.arrayContaining(['38.704', '67.608', '96.016', '78.12', '-80.352']));
+  expect((await cells()).some((t) => /^[-−]10\.296$/.test(t))).toBe(true);
+  // The lecture's whole table, steps 0-9, beside the gradient and φ.
+  await expect.poll(steps, { timeout: 15_000 }).toEqual(['0', '1', '2', '3', '4', '5', '6', '7', '8', '9']);
+  // Wider numbers later on narrow the table, never past the target's step 9.
+  for (let i = 2; i <= 6; i++) {
+    await step(i);
+    await expect.poll(async () => (await steps()).includes('9'), { timeout: 15_000 }).toBe(true);
+    const fits = await page.evaluate(() => {
+      const s = document.querySelector('.table-scroll') as HTMLElement;
+      return s.scrollWidth <= s.clientWidth + 1 && document.documentElement.scrollHeight <= innerHeight;
+    });
+    expect(fits, `iteration ${i}: the block fits, the page does not scroll`).toBe(true);
+  }
+  // The x axis's title is on screen and under none of the chart's buttons.
+  const overlaps = await page.evaluate(() => {
+    const title = Array.from(document.querySelectorAll('[data-testid="main-chart"] text')).find(
+      (t) => t.textContent === 'x (m)',
+    );
+    if (!title) return ['no x title'];
+    const a = title.getBoundingClientRect();
+    return Array.from(document.querySelectorAll('.stage button'))
+      .map((b) => [b.textContent ?? '', b.getBoundingClientRect()] as const)
+      .filter(
+        ([, b]) =>
+          b.width > 0 && a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom,
+      )
+      .map(([name]) => name);
+  });
+  expect(overlaps).toEqual([]);
+  expect(errors).toEqual([]);
+});

@@ -6,6 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { lectureScenario, Problem, simulate } from '../../src/core/index.ts';
 import type { Box, ViewOptions } from '../../src/ui/view.ts';
 import {
+  addGhostBox,
   addPoint,
   contains,
   emptyBox,
@@ -55,6 +56,23 @@ describe('fitView', () => {
     expect(v.y1 - v.y0).toBeCloseTo(10 * 1.24, 9);
     const p = fitView(box(3, 3, 4, 4), FREE);
     expect([p.x0, p.x1, p.y0, p.y1]).toEqual([3 - 0.62, 3 + 0.62, 4 - 0.62, 4 + 0.62]);
+  });
+});
+
+describe('addGhostBox', () => {
+  it('keeps a ghost near the content, leaves out one that would squash it (god forces’ iteration 0 at y = −110 m)', () => {
+    // The converged god-forces arc: 60 m wide, about 12 m tall; iteration 0 fell to −110 m.
+    const content = (): Box => ({ x0: 0, x1: 60, y0: -1, y1: 11 });
+    const near: Box = { x0: 0, x1: 58, y0: -3, y1: 13 };
+    const far: Box = { x0: 0, x1: 30, y0: -110, y1: 14 };
+    expect(addGhostBox(content(), near, 1.5, 1)).toEqual({ x0: 0, x1: 60, y0: -3, y1: 13 });
+    expect(addGhostBox(content(), far, 1.5, 1)).toEqual(content());
+    // Growth is measured against the content without ghosts: two ghosts cannot stretch it in turn.
+    const b = content();
+    const base = { ...b };
+    addGhostBox(b, { x0: 0, x1: 60, y0: -6, y1: 11 }, 1.5, 1, base);
+    addGhostBox(b, { x0: 0, x1: 60, y0: -12, y1: 11 }, 1.5, 1, base);
+    expect(b).toEqual({ x0: 0, x1: 60, y0: -6, y1: 11 });
   });
 });
 

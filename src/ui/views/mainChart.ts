@@ -34,6 +34,7 @@ import {
   FORCE_ARROW_FRACTION,
   GHOST_COUNT,
   GHOST_REDRAW_MS,
+  GHOST_VIEW_GROWTH,
   MAX_ARC_MARKERS,
   MAX_ARC_POINTS,
   MAX_FORCE_ARROWS,
@@ -49,11 +50,20 @@ import { COLORS, FONT, chartStyle } from '../theme.ts';
 import type { ChartStyle } from '../theme.ts';
 import { formatNumber } from '../format.ts';
 import { plotGeometry } from '../plotlyAxes.ts';
-import { labelAxisMap, markerLabelBoxes } from '../labelSpacing.ts';
+import { labelAxisMap, markerBoxes, markerLabelBoxes } from '../labelSpacing.ts';
 import type { LabelSpace } from '../labelSpacing.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View, LabelPosition } from '../view.ts';
-import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajectoryBox } from '../view.ts';
+import {
+  addBox,
+  addGhostBox,
+  addPoint,
+  drawable,
+  emptyBox,
+  nextView,
+  targetLabels,
+  trajectoryBox,
+} from '../view.ts';
 import { controlAt, controlCountOf, heldStates, stateIndexOf, stepOfState } from '../frameStates.ts';
 import { forceArrowSteps } from '../../core/thin.ts';
 import { addLessonTraces, lessonLayout, timestepTrace } from './lessonTraces.ts';
@@ -72,6 +82,8 @@ import {
 
 /** Diameter in px of a target's ring (its label sits beside it, labelSpacing.ts markerLabelBoxes). */
 const TARGET_MARKER_PX = 20;
+/** Width in px of a target ring's line (drawn half outside the marker's size). */
+const TARGET_RING_LINE_PX = 3;
 /** Side in px of the start's square (its label "start" sits under it). */
 const START_MARKER_PX = 12;
 
@@ -343,8 +355,11 @@ export class MainChart {
     const frame = this.store.shownFrame;
     if (frame) {
       addBox(b, trajectoryBox(frame.trajectory, frame.layout));
-      // The ghosts are earlier iterates of the same run, so of the same layout.
-      for (const g of this.store.shownGhosts) addBox(b, trajectoryBox(g, frame.layout));
+      // The ghosts are earlier iterates of the same run, so of the same layout; one far off does not
+      // squash the current arc (view.ts addGhostBox).
+      const near = { ...b };
+      for (const g of this.store.shownGhosts)
+        addGhostBox(b, trajectoryBox(g, frame.layout), GHOST_VIEW_GROWTH, MIN_VIEW_EXTENT, near);
     }
     return b;
   }
@@ -490,7 +505,7 @@ export class MainChart {
         size: TARGET_MARKER_PX,
         color: s.keyframes.map((k) => (k.pinned === true ? COLORS.pinned : COLORS.target)),
         line: {
-          width: 3,
+          width: TARGET_RING_LINE_PX,
           color: s.keyframes.map((k) => (k.pinned === true ? COLORS.pinned : COLORS.target)),
         },
       },
@@ -517,18 +532,25 @@ export class MainChart {
 
     // A rope's chain at the time slider's timestep and its ghosts (chainTraces.ts; none for one body).
     addChainTraces(data, store);
-    // The lesson's traces (lessonTraces.ts): numbered timesteps (kept apart on the plot's pixels, the
-    // drawn plot area's size or, before the first draw, the element's less the margins), the predicted
+    // The lesson's traces (lessonTraces.ts): numbered timesteps (kept apart on the plot's pixels), the predicted
     // arc, the Trajectories figure.
-    const g = plotGeometry(this.el);
-    const plotSize = g ?? {
+    // The element's size less the margins, not the drawn plot area's: Plotly (autosize) takes the
+    // element's size when it next draws, and the drawn area lags a resize.
+    const plotSize = {
       width: Math.max(50, this.el.clientWidth - st.margin.l - st.margin.r),
       height: Math.max(50, this.el.clientHeight - st.margin.t - st.margin.b),
     };
     const plot = labelAxisMap(v, plotSize, store.trueProportions);
-    // The targets' labels and the start's are placed first: the numbers keep clear of them.
+    // The targets, their labels and the start's are placed first: the numbers keep clear of them.
     const targets = s.keyframes.map((k) => k.position);
     const obstacles = [
+      // The targets' rings: a number on one hides the target the room should see.
+      ...markerBoxes(
+        targets.map((p) => p[0]),
+        targets.map((p) => p[1]),
+        plot,
+        TARGET_MARKER_PX + TARGET_RING_LINE_PX,
+      ),
       ...markerLabelBoxes(
         targets.map((p) => p[0]),
         targets.map((p) => p[1]),
@@ -764,8 +786,29 @@ export class MainChart {
       paper_bgcolor: COLORS.paper,
       plot_bgcolor: COLORS.paper,
       font: { family: FONT.family, size: st.font, color: COLORS.text },
+      // On a projector the chart's buttons sit in its lower right corner, under where Plotly centres
+      // the x title: the title is written in the lower left corner instead, at the tick labels' row.
+      ...(this.store.presenting
+        ? {
+            annotations: [
+              {
+                text: 'x (m)',
+                xref: 'paper' as const,
+                yref: 'paper' as const,
+                x: 0,
+                y: 0,
+                xanchor: 'right' as const,
+                yanchor: 'top' as const,
+                xshift: -10,
+                yshift: -3,
+                showarrow: false,
+                font: { size: st.font, color: COLORS.text },
+              },
+            ],
+          }
+        : {}),
       xaxis: {
-        title: { text: 'x (m)' },
+        title: { text: this.store.presenting ? '' : 'x (m)' },
         range: [v.x0, v.x1],
         autorange: false,
         // Labels are not measured to hide those past the chart's edge: that measuring (a forced

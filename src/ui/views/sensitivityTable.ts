@@ -15,8 +15,8 @@ import { TABLE_DIGITS, controlCount, controlLayoutOf } from '../../core/index.ts
 import type { StateLayout } from '../../worker/protocol.ts';
 import { POINT_MASS_LAYOUT, controlPlaces, stateNames } from '../stateLayout.ts';
 import type { AppStore } from '../store.ts';
-import { formatNumber } from '../format.ts';
-import { PRESENT_TABLE_DIGITS } from '../settings.ts';
+import { formatNumber, formatPresented } from '../format.ts';
+import { PRESENT_OBJECTIVE_DIGITS, PRESENT_TABLE_DIGITS, PRESENT_TABLE_EXACT_DIGITS } from '../settings.ts';
 import { gradientAt, stateIndexOf } from '../frameStates.ts';
 import { setText } from '../domPatch.ts';
 
@@ -170,27 +170,30 @@ export class SensitivityTable {
     const ncolsBlock = f.sensitivities?.window.ncols ?? 0;
     const sw = f.sensitivities?.window;
     const sameWindow = sw && sw.col0 === win.col0 && sw.step0 === win.step0 && sw.ncols === win.ncols;
-    // Significant digits of the cells: fewer on a projector, so a whole block fits 1024 px at 18 px type.
-    const digits = s.presenting ? PRESENT_TABLE_DIGITS : TABLE_DIGITS;
-    const objectiveDigits = s.presenting ? PRESENT_TABLE_DIGITS + 2 : TABLE_DIGITS;
+    // Significant digits of the cells: on a projector a short exact decimal as the slides print it
+    // (38.704, −10.296), else fewer digits, so a whole block fits 1024 px at 18 px type.
+    const cell = (v: number): string =>
+      s.presenting
+        ? formatPresented(v, PRESENT_TABLE_DIGITS, PRESENT_TABLE_EXACT_DIGITS)
+        : formatNumber(v, TABLE_DIGITS);
+    const objectiveDigits = s.presenting ? PRESENT_OBJECTIVE_DIGITS : TABLE_DIGITS;
     for (let c = 0; c < win.step1 - win.step0; c++) {
       const i = win.step0 + c;
       // A thinned trajectory (large N) holds the rows the worker was asked for: '…' until it has them.
       const j = stateIndexOf(f, i);
-      for (let r = 0; r < nx; r++)
-        setText(this.cells[r]![c]!, j < 0 ? '…' : formatNumber(traj[nx * j + r] ?? NaN, digits));
+      for (let r = 0; r < nx; r++) setText(this.cells[r]![c]!, j < 0 ? '…' : cell(traj[nx * j + r] ?? NaN));
       for (let jj = 0; jj < win.ncols; jj++) {
         for (let r = 0; r < nx; r++) {
-          const cell = this.cells[nx + nx * jj + r]![c]!;
+          const target = this.cells[nx + nx * jj + r]![c]!;
           if (sameWindow && f.sensitivities) {
             const v = f.sensitivities.values[(c * ncolsBlock + jj) * nx + r];
-            setText(cell, v === undefined ? '' : formatNumber(v, digits));
-          } else setText(cell, '…');
+            setText(target, v === undefined ? '' : cell(v));
+          } else setText(target, '…');
         }
       }
     }
     this.gradientCells.forEach((td, jj) => {
-      setText(td, formatNumber(gradientAt(f, win.col0 + jj), objectiveDigits));
+      setText(td, cell(gradientAt(f, win.col0 + jj)));
     });
     if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, objectiveDigits);
   }
@@ -224,14 +227,21 @@ export class SensitivityTable {
       hr.appendChild(th);
       this.headerCells.push(th);
     }
-    for (const label of ['dφ/dc', 'φ']) {
+    // On a projector one edge column with the short name (the readout spells it out), φ on its first
+    // rows, which hold no gradient: ten timestep columns at the slides' digits must fit 1024 px.
+    const presenting = this.store.presenting;
+    for (const label of presenting ? ['dφ/dc'] : ['dφ/dc', 'φ']) {
       const th = document.createElement('th');
       th.scope = 'col';
       th.className = 'edge';
-      // On a projector the short names (the readout spells them out): the block must fit 1024 px.
-      if (this.store.presenting) th.textContent = label;
+      if (presenting) th.textContent = label;
       else th.textContent = label === 'dφ/dc' ? 'gradient' : 'objective';
-      th.title = label === 'dφ/dc' ? 'gradient dφ/dc_j' : 'objective φ';
+      th.title =
+        label === 'dφ/dc'
+          ? presenting
+            ? 'gradient dφ/dc_j; objective φ on the first rows'
+            : 'gradient dφ/dc_j'
+          : 'objective φ';
       hr.appendChild(th);
     }
     const tbody = t.createTBody();
@@ -271,15 +281,23 @@ export class SensitivityTable {
       this.cells.push(cells);
       const g = tr.insertCell();
       g.className = 'edge';
-      const o = tr.insertCell();
+      const o = presenting ? g : tr.insertCell();
       o.className = 'edge';
       if (row.block >= 0 && r % nx === 0) {
         g.title = `dφ/dc${col0 + row.block + 1}`;
         g.dataset.testid = `gradient-c${col0 + row.block + 1}`;
         this.gradientCells.push(g);
       }
-      if (r === 0) {
+      // On a projector φ is named on the first row and its value is on the second (the block's
+      // widest number stays its value, not "φ = 38.762896").
+      const objectiveRow = presenting && nx > 1 ? 1 : 0;
+      if (presenting && objectiveRow === 1 && r === 0) {
+        o.textContent = 'φ =';
+        o.classList.add('objective-name');
+      }
+      if (r === objectiveRow) {
         o.dataset.testid = 'table-objective';
+        if (presenting) o.title = 'objective φ';
         this.objectiveCell = o;
       }
     });

@@ -1,0 +1,80 @@
+// The main chart's labels on a projector: the view on god forces fits the converged arc, not the
+// iteration-0 ghost that fell to y = −110 m (it squeezed the arc, its arrows and three rings into
+// ~15 px), and the timestep numbers along it neither pile up nor sit on a target.
+import { expect, test } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { chartDrawn, openApp } from './helpers.ts';
+
+test.use({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
+
+interface Rect {
+  text: string;
+  l: number;
+  r: number;
+  t: number;
+  b: number;
+}
+
+/** The drawn text labels of the main chart and its target markers, in page px. */
+function drawnLabels(page: Page): Promise<{ texts: Rect[]; rings: Rect[] }> {
+  return page.evaluate(() => {
+    const chart = document.querySelector('[data-testid="main-chart"]')!;
+    const rect = (e: Element, text: string) => {
+      const r = e.getBoundingClientRect();
+      return { text, l: r.left, r: r.right, t: r.top, b: r.bottom };
+    };
+    const texts = Array.from(chart.querySelectorAll('.textpoint text'))
+      .filter((t) => t.getBoundingClientRect().width > 0)
+      .map((t) => rect(t, t.textContent ?? ''));
+    // The target trace's markers (the rings under the "k = …" labels).
+    const rings = Array.from(chart.querySelectorAll('.scatterlayer .trace')).flatMap((g) =>
+      Array.from(g.querySelectorAll('.textpoint text')).some((t) => /^k = /.test(t.textContent ?? ''))
+        ? Array.from(g.querySelectorAll('.points path')).map((p) => rect(p, 'ring'))
+        : [],
+    );
+    return { texts, rings };
+  });
+}
+
+const overlap = (a: Rect, b: Rect): boolean =>
+  Math.min(a.r, b.r) - Math.max(a.l, b.l) > 1 && Math.min(a.b, b.b) - Math.max(a.t, b.t) > 1;
+
+test('god forces on a projector: the view fits the converged arc, its numbers apart and off the targets', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  const errors = await openApp(page, '/?present=1&preset=god-forces');
+  await expect(page.getByTestId('readout-stop')).toHaveText(/Converged|compromise/i, { timeout: 30_000 });
+  await chartDrawn(page);
+  const fill = async (): Promise<number> =>
+    page.evaluate(() => {
+      const gd = document.querySelector('[data-testid="main-chart"]') as unknown as {
+        data: { name: string; y: (number | null)[] }[];
+        _fullLayout: { yaxis: { range: [number, number] } };
+      };
+      const arc = gd.data.find((d) => d.name === 'arc')!.y.filter((v): v is number => v !== null);
+      const [y0, y1] = gd._fullLayout.yaxis.range;
+      return (Math.max(...arc) - Math.min(...arc)) / (y1 - y0);
+    });
+  // The converged arc is ~12 m tall: it fills most of the view's height (beside the −110 m ghost: 10 %).
+  await expect.poll(fill, { timeout: 15_000 }).toBeGreaterThan(0.6);
+  await expect
+    .poll(
+      async () => {
+        const { texts, rings } = await drawnLabels(page);
+        const numbers = texts.filter((t) => /^\d+$/.test(t.text));
+        const piled: string[] = [];
+        for (let i = 0; i < numbers.length; i++) {
+          for (let j = i + 1; j < numbers.length; j++)
+            if (overlap(numbers[i]!, numbers[j]!)) piled.push(`${numbers[i]!.text} on ${numbers[j]!.text}`);
+          for (const r of rings) if (overlap(numbers[i]!, r)) piled.push(`${numbers[i]!.text} on a target`);
+          for (const t of texts.filter((x) => /^k = /.test(x.text)))
+            if (overlap(numbers[i]!, t)) piled.push(`${numbers[i]!.text} on ${t.text}`);
+        }
+        return { shown: numbers.length >= 5, piled };
+      },
+      { timeout: 15_000 },
+    )
+    .toEqual({ shown: true, piled: [] });
+  expect(errors).toEqual([]);
+});
