@@ -29,6 +29,7 @@ export function residualJvp(p: Problem, v: Float64Array, out: Float64Array): Flo
     const se = Math.sqrt(objective.effort);
     for (let j = 0; j < layout.na * steps; j++) out[objective.stateResiduals + j] = se * v[f0 + j]!;
   }
+  objective.smoothnessResiduals(out, v, layout); // linear in u: its J v is itself at v
   return out;
 }
 
@@ -43,5 +44,6 @@ export function residualVjp(p: Problem, w: Float64Array, out: Float64Array): Flo
     const se = Math.sqrt(objective.effort);
     for (let j = 0; j < layout.na * steps; j++) out[f0 + j]! += se * w[objective.stateResiduals + j]!;
   }
+  objective.addSmoothnessResidualAdjoint(out, w, layout);
   return out;
 }

@@ -2,6 +2,12 @@
  * The objective phi(x, u): a weighted sum of keyframe terms and an effort term. Lower is better.
  *
  *   phi = sum_k w_k ( |p_{s_k} - p̂_k|^2 + [v̂_k given] |v_{s_k} - v̂_k|^2 )  +  lambda sum_i |a_i|^2
+ *         + mu sum_{i < N-1} |a_{i+1} - a_i|^2
+ *
+ * The last term (smoothness in time, weight mu) is the model's (ObjectiveShape.controlSmoothness,
+ * 0 for most systems): it penalises per-step forces that jump from one step to the next. Its
+ * gradient is 2 mu ((a_i - a_{i-1}) - (a_{i+1} - a_i)) (the missing neighbour's difference left out at
+ * i = 0 and N-1); its residuals sqrt(mu) (a_{i+1} - a_i) follow the effort's.
  *
  * The lecture's objective is one keyframe with w = 1 at step 9: phi = (x_9 - x̂)^2 + (y_9 - ŷ)^2
  * (no factor 1/2: its gradient at the start is 2 (x_9 - x̂) dx_9/du = (-126, 129.6)).
@@ -33,6 +39,8 @@ export interface ObjectiveShape {
   readonly defaultBody: number;
   /** The model's own keyframe terms, when it has them (Model.keyframeTerms). */
   keyframeTerms?(keyframes: readonly Keyframe[]): KeyframeTerms;
+  /** The weight mu of the forces' smoothness in time (Model.controlSmoothness; absent: 0). */
+  readonly controlSmoothness?: number;
 }
 
 export class Objective {
@@ -60,6 +68,10 @@ export class Objective {
   readonly keyframeSteps: Int32Array;
   /** Effort weight lambda (0 without forces). */
   readonly effort: number;
+  /** Smoothness-in-time weight mu (0 without forces, or with fewer than 2 steps). */
+  readonly smoothness: number;
+  /** Where the smoothness residuals start in r (after the effort's). */
+  readonly smoothResiduals: number;
   /** Number of state residuals (2 or 4 per keyframe). */
   readonly stateResiduals: number;
   /** Total residual count m (state residuals + na N effort residuals when lambda > 0 and forces are free). */
@@ -125,7 +137,9 @@ export class Objective {
     });
     this.stateResiduals = offset;
     this.effort = layout.hasForces ? effort : 0;
-    this.residualCount = offset + (this.effort > 0 ? layout.na * n : 0);
+    this.smoothness = layout.hasForces && n >= 2 ? (shape.controlSmoothness ?? 0) : 0;
+    this.smoothResiduals = offset + (this.effort > 0 ? layout.na * n : 0);
+    this.residualCount = this.smoothResiduals + (this.smoothness > 0 ? layout.na * (n - 1) : 0);
     // Group keyframes by step (counting sort).
     this.stepStart = new Int32Array(n + 2);
     for (let k = 0; k < count; k++) this.stepStart[this.stepOf[k]! + 1]!++;
@@ -208,7 +222,29 @@ export class Objective {
       }
       phi += this.effort * e;
     }
+    if (this.smoothness > 0) phi += this.smoothnessTerm(u, layout, null);
     return phi;
+  }
+
+  /**
+   * mu sum_{i < N-1} |a_{i+1} - a_i|^2 of the forces in u, adding its gradient into grad[forceOffset..]
+   * when grad is given.
+   */
+  smoothnessTerm(u: Float64Array, layout: ControlLayout, grad: Float64Array | null): number {
+    const mu = this.smoothness;
+    if (mu === 0) return 0;
+    const f0 = layout.forceOffset,
+      na = layout.na;
+    let s = 0;
+    for (let j = f0; j < f0 + na * (layout.steps - 1); j++) {
+      const d = u[j + na]! - u[j]!;
+      s += d * d;
+      if (grad !== null) {
+        grad[j + na]! += 2 * mu * d;
+        grad[j]! -= 2 * mu * d;
+      }
+    }
+    return mu * s;
   }
 
   /**
@@ -237,6 +273,7 @@ export class Objective {
       }
       phi += this.effort * squares;
     }
+    if (this.smoothness > 0) phi += this.smoothnessTerm(u, layout, grad);
     return phi;
   }
 
@@ -345,6 +382,31 @@ export class Objective {
       const f0 = layout.forceOffset;
       for (let j = 0; j < layout.na * layout.steps; j++) out[this.stateResiduals + j] = se * u[f0 + j]!;
     }
+    this.smoothnessResiduals(out, u, layout);
     return out;
+  }
+
+  /** out[smoothResiduals ..] = sqrt(mu) (a_{i+1} - a_i) of u's forces (also the residuals' J v, for v). */
+  smoothnessResiduals(out: Float64Array, u: Float64Array, layout: ControlLayout): void {
+    if (this.smoothness === 0) return;
+    const sm = Math.sqrt(this.smoothness);
+    const f0 = layout.forceOffset,
+      na = layout.na,
+      o = this.smoothResiduals;
+    for (let j = 0; j < na * (layout.steps - 1); j++) out[o + j] = sm * (u[f0 + j + na]! - u[f0 + j]!);
+  }
+
+  /** out[forceOffset ..] += the transpose of smoothnessResiduals applied to w[smoothResiduals ..]. */
+  addSmoothnessResidualAdjoint(out: Float64Array, w: Float64Array, layout: ControlLayout): void {
+    if (this.smoothness === 0) return;
+    const sm = Math.sqrt(this.smoothness);
+    const f0 = layout.forceOffset,
+      na = layout.na,
+      o = this.smoothResiduals;
+    for (let j = 0; j < na * (layout.steps - 1); j++) {
+      const g = sm * w[o + j]!;
+      out[f0 + j + na]! += g;
+      out[f0 + j]! -= g;
+    }
   }
 }

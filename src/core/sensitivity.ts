@@ -229,5 +229,6 @@ export function gradientFromSensitivities(
     for (let j = 0; j < layout.na * steps; j++)
       grad[layout.forceOffset + j]! += 2 * objective.effort * u[layout.forceOffset + j]!;
   }
+  objective.smoothnessTerm(u, layout, grad);
   return grad;
 }

@@ -262,6 +262,11 @@ export interface Model {
    * ('the springs: …'), or '' when it is linear (the prediction from the sensitivities is then exact).
    */
   readonly nonlinearity?: string;
+  /**
+   * Optional: the weight mu of a smoothness-in-time term on the per-step inputs, mu Σ_i |a_{i+1} - a_i|²,
+   * that the objective adds (src/core/objective.ts); absent or 0: none.
+   */
+  readonly controlSmoothness?: number;
 }
 
 /**

@@ -13,6 +13,7 @@ import { createOptimizer, runToStop } from '../../src/core/optimizers/minimize.t
 import { SMOKE, SMOKE_MAX_BYTES } from '../../src/core/systems/smoke/smoke.ts';
 import type { SmokeModel } from '../../src/core/systems/smoke/model.ts';
 import { smokeScenario } from '../../src/core/systems/smoke/presets.ts';
+import { drawShape } from '../../src/core/systems/smoke/targets.ts';
 
 function rng(seed: number): () => number {
   let a = seed >>> 0;
@@ -55,6 +56,16 @@ const CASES: { name: string; controls: Scenario['controls']; params: Record<stri
     name: 'forces, 6 Jacobi sweeps, buoyancy, blur',
     controls: 'forces',
     params: { projection: 'jacobi', buoyancy: 2, blur: 0.1 },
+  },
+  {
+    name: 'forces, a density source and smoothness in time',
+    controls: 'forces',
+    params: { sourceRate: 3, sourceX: 0.4, sourceY: 0.45, sourceRadius: 0.15, smoothness: 2e-4 },
+  },
+  {
+    name: 'wind basis k = 2, smoothness in time',
+    controls: 'wind',
+    params: { windLattice: 2, smoothness: 0.05 },
   },
   { name: 'wind basis k = 3', controls: 'wind', params: { windLattice: 3, buoyancy: -1 } },
   { name: 'initial velocity, exact', controls: 'initial-velocity', params: { blur: 0.05 } },
@@ -194,6 +205,56 @@ describe('smoke system', () => {
     // phi = |r|^2
     const res = p.residuals(u, new Float64Array(p.residualCount));
     expect(relDiff(dot(res, res), p.value(u))).toBeLessThan(1e-13);
+  });
+
+  it('the smoothness term is μ Σ ‖a_{i+1} − a_i‖², and Gauss-Newton sees it as residuals', () => {
+    const mu = 0.03;
+    const p0 = new Problem(small({ params: {} })),
+      p1 = new Problem(small({ params: { smoothness: mu } }));
+    const u = random(p0.nu, rng(21), 2);
+    const na = (p0.model as SmokeModel).na;
+    let sum = 0;
+    for (let j = 0; j + na < u.length; j++) sum += (u[j + na]! - u[j]!) ** 2;
+    expect(relDiff(p1.value(u) - p0.value(u), mu * sum)).toBeLessThan(1e-12);
+    expect(p1.residualCount - p0.residualCount).toBe(na * 5);
+    const res = p1.residuals(u, new Float64Array(p1.residualCount));
+    expect(relDiff(dot(res, res), p1.value(u))).toBeLessThan(1e-13);
+    const r = rng(22);
+    const v = random(p1.nu, r),
+      w = random(p1.residualCount, r);
+    const jv = p1.residualJvp(v, new Float64Array(p1.residualCount));
+    const jtw = p1.residualVjp(w, new Float64Array(p1.nu));
+    expect(relDiff(dot(jv, w), dot(v, jtw))).toBeLessThan(1e-12);
+    // The forward sensitivities' gradient carries it too.
+    const s = small({ controls: 'wind', params: { windLattice: 2, smoothness: mu } });
+    const pf = new Problem(s, 'forward'),
+      pa = new Problem(s, 'adjoint');
+    const uw = random(pf.nu, rng(23), 2);
+    const gf = new Float64Array(pf.nu),
+      ga = new Float64Array(pa.nu);
+    pf.valueAndGradient(uw, gf);
+    pa.valueAndGradient(uw, ga);
+    for (let j = 0; j < pf.nu; j++) expect(Math.abs(gf[j]! - ga[j]!)).toBeLessThan(1e-10 * Math.hypot(...ga));
+  });
+
+  it('the source adds dt s χ of density per step: at rest, ρ_N = ρ_0 + N dt s χ', () => {
+    const s = small({ params: { sourceRate: 4, sourceX: 0.3, sourceY: 0.6, sourceRadius: 0.2 } });
+    const p = new Problem(s),
+      q = new Problem(small({ params: {} }));
+    const u = new Float64Array(p.nu);
+    p.value(u);
+    q.value(u);
+    const m = p.model as SmokeModel;
+    const chi = new Float64Array(100);
+    drawShape(chi, 0, 10, 'puff', 0.3, 0.6, 0.2);
+    const N = s.steps,
+      o = m.nx * N + m.grid.ro;
+    let mass = 0;
+    for (let c = 0; c < 100; c++) {
+      expect(p.x[o + c]! - q.x[o + c]!).toBeCloseTo(N * s.dt * 4 * chi[c]!, 12);
+      mass += chi[c]!;
+    }
+    expect(mass).toBeGreaterThan(5); // the disk covers cells
   });
 
   it('a keyframe term is w ‖ρ − ρ*‖² / n² and its mismatch the RMS difference', () => {

@@ -24,6 +24,8 @@ export class SmokeModel extends SmokeLayout {
   private readonly rhoTmp: Float64Array;
   private readonly lRho: Float64Array;
   private readonly windTmp: Float64Array;
+  /** dt s χ: the density the source adds per step (s the rate, χ the anti-aliased disk), or null. */
+  private readonly source: Float64Array | null;
 
   constructor(setup: ModelSetup) {
     super(setup);
@@ -49,6 +51,12 @@ export class SmokeModel extends SmokeLayout {
     this.rhoTmp = new Float64Array(this.grid.cells);
     this.lRho = new Float64Array(this.grid.cells);
     this.windTmp = new Float64Array(k * (n + 1));
+    this.source = null;
+    if (this.sourceRate > 0) {
+      const src = drawShape(new Float64Array(n * n), 0, n, 'puff', ...this.sourceCentre, this.sourceRadius);
+      for (let c = 0; c < n * n; c++) src[c] = src[c]! * setup.dt * this.sourceRate;
+      this.source = src;
+    }
   }
 
   override initialState(
@@ -192,7 +200,19 @@ export class SmokeModel extends SmokeLayout {
     for (let c = 0; c < g.cells; c++) rho[c] = x[xo + g.ro + c]!;
     g.project(out, o, this.s2, 0);
     g.advectDensity(out, o + g.ro, rho, 0, out, o);
+    this.addSource(out, o);
     return out;
+  }
+
+  /**
+   * Step 5's source: ρ_{i+1} += dt s χ (x[o ..] a state). A constant, so the step's tangent and adjoint
+   * do not see it.
+   */
+  private addSource(x: Float64Array, o: number): void {
+    const src = this.source;
+    if (src === null) return;
+    const r = o + this.grid.ro;
+    for (let c = 0; c < src.length; c++) x[r + c]! += src[c]!;
   }
 
   override stepTangent(
@@ -319,6 +339,7 @@ export class SmokeModel extends SmokeLayout {
       g.advectVelocity(this.s2, 0, s1, 0);
       g.project(x, next, this.s2, 0);
       g.advectDensity(x, next + g.ro, x, xo + g.ro, x, next);
+      this.addSource(x, next);
     }
   }
 

@@ -88,6 +88,12 @@ export class SmokeLayout implements Model {
   readonly lattice: number;
   /** Periodic square (true) or solid walls. */
   readonly periodic: boolean;
+  /** μ of the objective's smoothness-in-time term μ Σ_i ‖a_{i+1} − a_i‖² on the per-step controls. */
+  readonly controlSmoothness: number;
+  /** The density source: rate in density per second, centre (m) and radius (m) of its disk. */
+  readonly sourceRate: number;
+  readonly sourceCentre: readonly [number, number];
+  readonly sourceRadius: number;
   /**
    * No body: the state is a field. The chart's body reads x[0], a wall face (always 0); keyframes are
    * density images (keyframeTerms), not body positions.
@@ -116,6 +122,10 @@ export class SmokeLayout implements Model {
     this.blurWidth = p.blur as number;
     this.lattice = p.windLattice as number;
     this.periodic = p.boundary === 'periodic';
+    this.controlSmoothness = (p.smoothness as number | undefined) ?? 0;
+    this.sourceRate = (p.sourceRate as number | undefined) ?? 0;
+    this.sourceCentre = [(p.sourceX as number | undefined) ?? 0.5, (p.sourceY as number | undefined) ?? 0.2];
+    this.sourceRadius = (p.sourceRadius as number | undefined) ?? 0.08;
     this.faces = interiorFaces(n, this.periodic);
     const k = this.lattice;
     this.na = setup.controls === 'forces' ? this.faces.length : setup.controls === 'wind' ? 2 * k * k : 0;
