@@ -351,4 +351,34 @@ describe('smoke system', () => {
       expect(result.objective).toBeGreaterThan(0.006);
     },
   );
+  // The other four presets at the golden size (24 × 24 cells, 24 steps, 25 L-BFGS iterations): each
+  // falls by the stated factor (Node; the full-size figures are the bench's and docs/model.md's).
+  for (const [id, start, below, above] of [
+    ['smoke-move', 0.032, 0.0026, 0.0025],
+    ['smoke-split', 0.07076, 0.0032, 0.0031],
+    ['smoke-letter', 0.0445, 0.0075, 0.0073],
+    ['smoke-difftaichi', 0.05471, 0.0071, 0.0069],
+  ] as const) {
+    it(
+      `golden: ${id} on a 24 × 24 grid over 24 steps falls from ${start} to below ${below} in 25 L-BFGS iterations`,
+      { timeout: 60_000 },
+      () => {
+        const base = presetById(id)!.scenario();
+        const s: Scenario = {
+          ...base,
+          steps: 24,
+          dt: 1 / 24,
+          params: { ...base.params, cells: 24 },
+          keyframes: [{ ...base.keyframes[0]!, step: 24 }],
+        };
+        const p = new Problem(s);
+        const u0 = p.initialControls();
+        expect(p.value(u0)).toBeCloseTo(start, 4);
+        const result = runToStop(createOptimizer(p, u0, { ...s.optimizer, maxIterations: 25 }));
+        expect(result.iterations).toBe(25);
+        expect(result.objective).toBeLessThan(below);
+        expect(result.objective).toBeGreaterThan(above);
+      },
+    );
+  }
 });
