@@ -50,6 +50,17 @@ function start(parts: PageParts | null): void {
       ),
     );
   });
+  // The measuring tools: their code comes on first use.
+  const measure = document.getElementById('measure-toggle');
+  const measureSlot = document.getElementById('measure-slot');
+  measure?.addEventListener('click', () => {
+    void import('./measure/measureTools.ts').then((m) => {
+      if (!measureSlot) return;
+      const on = m.toggleMeasureTools(app.store, measureSlot);
+      measure.setAttribute('aria-pressed', String(on));
+      if (on) measureSlot.scrollIntoView({ block: 'nearest' });
+    });
+  });
   registerOfflineCache();
   const locks = parts?.lock ?? [];
   if (locks.length > 0) void import('./locks.ts').then((m) => m.applyLocks(app.store, locks));
