@@ -67,8 +67,11 @@ export class FileActions {
     el.importScenario.addEventListener('click', () => el.importFile.click());
     el.importFile.addEventListener('change', () => void this.importFile(el.importFile));
     el.copyLink.addEventListener('click', () => void this.copyLink());
+    // A link opened on this page (a same-document navigation: a clicked #scenario= link, a hash
+    // typed into the address bar, Back or Forward between two of them) replaces the user's work, so
+    // it is one undo step, as Import is; the page's first load is not (nothing to go back to).
     window.addEventListener('hashchange', () => {
-      if (location.hash !== this.lastHash) this.loadHash();
+      if (location.hash !== this.lastHash) this.loadHash(true);
     });
   }
 
@@ -89,7 +92,7 @@ export class FileActions {
     // scenario with the older one this write was for, and the event would then see our own hash and
     // do nothing: the link's scenario wins instead, as the event would have had it.
     if (location.hash !== this.lastHash && scenarioFromHash(location.hash)) {
-      this.loadHash();
+      this.loadHash(true);
       return;
     }
     if (!this.urlDirty || now - this.lastUrlWrite < URL_UPDATE_MS) {
@@ -106,29 +109,39 @@ export class FileActions {
     }
   }
 
-  /** Reads the scenario from the URL hash, if it holds one. */
-  loadHash(): void {
+  /**
+   * Reads the scenario from the URL hash, if it holds one. `undoable`: a link opened on the page
+   * after it loaded, whose scenario (or the lecture, for a bad link) replaces the user's: one undo
+   * step, so Undo brings their work back.
+   */
+  loadHash(undoable = false): void {
+    const open = (scenario: Scenario, presetId: string): void => {
+      if (undoable) this.host.undoable(() => this.host.openScenario(scenario, presetId));
+      else this.host.openScenario(scenario, presetId);
+    };
     const r = scenarioFromHash(location.hash);
     if (!r) {
-      this.loadPresetParam();
+      this.loadPresetParam(open);
       return;
     }
     this.lastHash = location.hash;
     if (!r.ok) {
-      this.host.notice(`The link’s scenario could not be used: ${r.message}. Showing the lecture example.`);
-      this.host.openScenario(lectureScenario(), 'lecture');
+      this.host.notice(
+        `The link’s scenario could not be used: ${r.message}. Showing the lecture example${undoable ? ' (Undo returns to your scenario)' : ''}.`,
+      );
+      open(lectureScenario(), 'lecture');
       return;
     }
     const same = PRESETS.find((p) => JSON.stringify(p.scenario()) === JSON.stringify(r.scenario));
-    this.host.openScenario(r.scenario, same?.id ?? '');
-    this.host.notice('');
+    open(r.scenario, same?.id ?? '');
+    this.host.notice(undoable ? 'Opened the link’s scenario (Undo returns to yours).' : '');
   }
 
   /**
    * `preset=ID` in a link without a saved scenario opens that preset (a short link for a worksheet
    * or a slide: `?preset=unstable&play=0`); an unknown id is named in the notice, with the known ones.
    */
-  private loadPresetParam(): void {
+  private loadPresetParam(open: (scenario: Scenario, presetId: string) => void): void {
     const id = presetParam(location.search, location.hash);
     if (id === null) return;
     const preset = PRESETS.find((p) => p.id === id);
@@ -138,7 +151,7 @@ export class FileActions {
       );
       return;
     }
-    this.host.openScenario(preset.scenario(), preset.id);
+    open(preset.scenario(), preset.id);
   }
 
   private async copyLink(): Promise<void> {
