@@ -24,6 +24,7 @@ import {
   controlCount,
   formatBytes,
   formatBytesOver,
+  keyframeWarnings,
   jsonTooDeep,
   createOptimizer,
   norm2,
@@ -259,6 +260,7 @@ function warnBeforeRun(s: Scenario, io: CliIo): void {
   const warning = systemById(s.system)?.stabilityWarning?.(s.params, s.dt) ?? null;
   if (warning !== null)
     io.stderr(`warning: ${warning.message} (${warning.remedies.map((r) => remedyFlags(r)).join(', or ')})\n`);
+  for (const w of keyframeWarnings(s)) io.stderr(`warning: ${w.field}: ${w.message}\n`);
 }
 
 /** A remedy as the flags that apply it. */

@@ -67,6 +67,30 @@ export function validateProblem(s: Scenario): { field: string; message: string }
 }
 
 /**
+ * Warnings about keyframes that validation lets through but that cannot do what they seem to ask: one
+ * on a pinned body (no control moves it: its miss stays whatever the optimizer does) or on a held one
+ * (it goes where the hand's control puts it: the keyframe asks the hand itself to be there). Each at
+ * the keyframe's `body` field, for the keyframe panel and the CLI. The scenario must be valid.
+ */
+export function keyframeWarnings(s: Scenario): { field: string; message: string }[] {
+  const model = shapeOf(s);
+  const out: { field: string; message: string }[] = [];
+  s.keyframes.forEach((k, i) => {
+    const b = k.body ?? model.defaultBody;
+    const body = model.bodies[b];
+    if (body?.constraint === undefined) return;
+    out.push({
+      field: `keyframes[${i}].body`,
+      message:
+        body.constraint === 'pinned'
+          ? `keyframe ${i + 1} is on particle ${b + 1}, which is pinned at the start position: no control moves it, so its target is met only where the particle already is; key another particle`
+          : `keyframe ${i + 1} is on particle ${b + 1}, which the hand holds: it goes where the hand's control puts it, so this keyframe asks the hand itself to be there`,
+    });
+  });
+  return out;
+}
+
+/**
  * A scenario with its keyframes' targets blanked: equal for two scenarios that differ only there
  * (Problem.retarget, and the UI's chain of retargeted runs).
  */

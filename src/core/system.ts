@@ -90,6 +90,12 @@ export interface BodyLayout {
   readonly y: number;
   readonly vx: number;
   readonly vy: number;
+  /**
+   * What holds the body, when something does: 'pinned', it stays at the start position and no
+   * control moves it (a keyframe on it can never move it); 'held', it goes exactly where the hand's
+   * control puts it (a keyframe on it asks the hand itself to be there). Absent for a free body.
+   */
+  readonly constraint?: 'pinned' | 'held';
 }
 
 /** A contact found along a trajectory (a bounce), for drawing, the readout and the discontinuity lab. */

@@ -30,9 +30,13 @@ export type StopReason = 'converged' | 'stalled' | 'iteration-limit' | 'diverged
 /**
  * Why a converged run stays above zero, as data (the UI explains each in its own words):
  * 'keyframes' they pull against each other; 'effort' the effort term outweighs the misses; 'start' a
- * keyframe at step 0 asks to move the fixed start; null when the run is no compromise.
+ * keyframe at step 0 asks to move the fixed start; 'unmoved' a keyframe is on a body no control
+ * moves (a pinned particle); 'flat' no control moves a keyframe's body at these controls (its rows of
+ * the Jacobian are zero here, e.g. a ball resting against a surface with restitution 0); 'reach' the
+ * one keyframe is out of reach from here (its body moves, but no small change brings it nearer); null
+ * when the run is no compromise.
  */
-export type Compromise = 'keyframes' | 'effort' | 'start' | null;
+export type Compromise = 'keyframes' | 'effort' | 'start' | 'unmoved' | 'flat' | 'reach' | null;
 
 export interface StopCriteria {
   /** Most updates in one run. */
@@ -344,10 +348,64 @@ export abstract class Optimizer {
         return ` to a compromise (keyframe ${k + 1} is at step 0 and asks to move the start position, which no control changes: move it to a later step or move the start)`;
       }
     }
-    this.compromise = effort > keyframes ? 'effort' : 'keyframes';
-    return effort > keyframes
-      ? ` to a compromise (the effort term ${fmt(effort)} outweighs the keyframe misses ${fmt(keyframes)}: lower the effort weight to hit them closer)`
-      : ` to a compromise (the keyframes cannot all be met at once; their misses add ${fmt(keyframes)} to the objective)`;
+    if (effort > keyframes) {
+      this.compromise = 'effort';
+      return ` to a compromise (the effort term ${fmt(effort)} outweighs the keyframe misses ${fmt(keyframes)}: lower the effort weight to hit them closer)`;
+    }
+    // A keyframe whose body no control moves (here or anywhere) is no conflict between keyframes.
+    const unmoved = this.unmovedKeyframe();
+    if (unmoved !== null) {
+      const { k, pinned } = unmoved;
+      const miss = fmt(p.objective.positionError(k, p.x));
+      const body = p.model.bodies[p.objective.bodyOf[k]!];
+      this.compromise = pinned ? 'unmoved' : 'flat';
+      return pinned
+        ? ` to a compromise (no control moves this body: keyframe ${k + 1} is on ${body?.name ?? 'a body'}, which is pinned at the start position, so its miss ${miss} m stays whatever the controls do; key another body)`
+        : ` to a compromise (the gradient is zero here: no control moves keyframe ${k + 1}'s body at these controls, e.g. a ball at rest against a surface with restitution 0, so its miss ${miss} m gives the optimizer no direction; start from other controls or change the scene)`;
+    }
+    if (p.objective.count === 1) {
+      this.compromise = 'reach';
+      return ` to a compromise (the keyframe is out of reach from here: its body moves with the controls, but no small change brings it nearer than ${fmt(p.objective.positionError(0, p.x))} m to its target)`;
+    }
+    this.compromise = 'keyframes';
+    return ` to a compromise (the keyframes cannot all be met at once; their misses add ${fmt(keyframes)} to the objective)`;
+  }
+
+  /**
+   * The first keyframe with a miss whose body no control moves at u: its rows of the Jacobian
+   * J = dr/du are all zero (each row's J^T e_i by one adjoint pass), with `pinned` when its body is
+   * held still by the model (BodyLayout.constraint), else the rows are zero only here. Null when every
+   * missed keyframe moves. Run at a compromise stop only; allocates its two buffers then.
+   */
+  private unmovedKeyframe(): { k: number; pinned: boolean } | null {
+    const p = this.problem;
+    const o = p.objective;
+    if (o.custom !== null) return null; // a system's own keyframe terms address no body
+    let w: Float64Array | null = null;
+    let out: Float64Array | null = null;
+    for (let k = 0; k < o.count; k++) {
+      if (!(o.keyframeTerm(k, p.x) > 1e-9 * Math.max(this.objective, 1e-300))) continue;
+      if (w === null || out === null) {
+        p.value(this.u); // the Jacobian products need u's trajectory in the problem
+        w = new Float64Array(p.residualCount);
+        out = new Float64Array(p.nu);
+      }
+      const first = o.residualOffset[k]!;
+      const rows = o.hasVelocity[k] ? 4 : 2;
+      let moved = false;
+      for (let i = first; i < first + rows && !moved; i++) {
+        w.fill(0);
+        w[i] = 1;
+        p.residualVjp(w, out);
+        for (let j = 0; j < out.length; j++)
+          if (out[j] !== 0) {
+            moved = true;
+            break;
+          }
+      }
+      if (!moved) return { k, pinned: p.model.bodies[o.bodyOf[k]!]?.constraint === 'pinned' };
+    }
+    return null;
   }
 
   /**

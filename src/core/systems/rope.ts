@@ -355,7 +355,8 @@ export function ropeShape(constants: RopeConstants, dt: number, controls: Contro
               ? 'anchor'
               : 'particle 1'
           : `particle ${j + 1}`;
-    bodies.push({ name, x: 4 * j, y: 4 * j + 1, vx: 4 * j + 2, vy: 4 * j + 3 });
+    const body = { name, x: 4 * j, y: 4 * j + 1, vx: 4 * j + 2, vy: 4 * j + 3 };
+    bodies.push(j === 0 && anchored ? { ...body, constraint: held ? 'held' : 'pinned' } : body);
   }
   const first = anchored ? 1 : 0;
   const velocityIndices = new Int32Array(2 * (M - first));

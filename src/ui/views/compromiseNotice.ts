@@ -15,6 +15,11 @@ const COMPROMISE_WHY: Record<Exclude<Compromise, null>, string> = {
     'the keyframes cannot all be met at once with these controls, so the optimizer stopped where their misses balance.',
   start:
     'a keyframe at step 0 asks to move the start position, which no control changes; move that keyframe to a later step, or move the start.',
+  unmoved:
+    'no control moves this body: a keyframe is on a pinned particle, which stays at the start position; key another particle.',
+  flat: 'the gradient is zero here: no control moves a keyframe’s body at these controls (a ball at rest against a surface without bounce), so the optimizer has no direction; start from other controls.',
+  reach:
+    'the keyframe is out of reach from here: its body moves with the controls, but no small change brings it nearer.',
 };
 
 function el<K extends keyof HTMLElementTagNameMap>(

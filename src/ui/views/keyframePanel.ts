@@ -8,7 +8,7 @@
  * overwritten from the store. The panel sits below the first screen, so viewTable.ts builds it from its own
  * chunk (lazyView.ts); the compromise notice over the chart is compromiseNotice.ts.
  */
-import { LIMITS, systemById } from '../../core/index.ts';
+import { LIMITS, keyframeWarnings, systemById } from '../../core/index.ts';
 import type { ControlMode } from '../../core/index.ts';
 import { formatNumber } from '../format.ts';
 import type { KeyframeKey, KeyframeTextKey } from '../objectiveEditing.ts';
@@ -56,6 +56,8 @@ interface Row {
   bodyLabel: HTMLElement;
   body: HTMLInputElement;
   bodyError: HTMLElement;
+  /** Under the particle field: the core's warning about the keyframe's body (pinned or held). */
+  bodyWarning: HTMLElement;
 }
 
 function el<K extends keyof HTMLElementTagNameMap>(
@@ -193,6 +195,11 @@ export class KeyframePanel {
     bodyCell.hidden = true;
     const bodyError = this.errorEl(bodyId);
     errors.prepend(bodyError);
+    const bodyWarning = el('p', 'kf-warning');
+    bodyWarning.dataset.testid = `warning-${bodyId}`;
+    bodyWarning.setAttribute('aria-live', 'polite');
+    bodyWarning.hidden = true;
+    errors.append(bodyWarning);
     const vCell = el('label', 'kf-cell kf-vtoggle');
     const velocity = el('input');
     velocity.type = 'checkbox';
@@ -241,6 +248,7 @@ export class KeyframePanel {
       bodyLabel,
       body,
       bodyError,
+      bodyWarning,
     };
   }
 
@@ -283,6 +291,8 @@ export class KeyframePanel {
     const one = texts.length <= 1;
     const info = bodyInfoOf(sc);
     const many = info.count > 1;
+    // sc is the last good scenario (always valid): its keyframes on a pinned or held particle.
+    const warnings = many ? keyframeWarnings(sc) : [];
     setText(this.hint, many ? HINT_CHAIN : HINT_ONE_BODY);
     texts.forEach((t, i) => {
       const r = this.rows[i]!;
@@ -296,6 +306,9 @@ export class KeyframePanel {
       setText(r.bodyLabel, `particle (1–${info.count})`);
       if (r.body.value !== t.body && document.activeElement !== r.body) r.body.value = t.body;
       this.showError(r.bodyError, r.body, many ? errors[keyframeFieldId(i, 'body')] : undefined, 'particle');
+      const warning = warnings.find((w) => w.field === `keyframes[${i}].body`)?.message ?? '';
+      setText(r.bodyWarning, warning === '' ? '' : `Warning: ${warning}.`);
+      setHidden(r.bodyWarning, warning === '');
       for (const key of ['step', 'x', 'y', 'vx', 'vy', 'weight'] as const) {
         const input = r.inputs[key];
         const text = t[key];
