@@ -60,7 +60,9 @@ describe('a stop is called a compromise only with evidence', () => {
     s.optimizer.maxIterations = 500;
     const { optimizer: o } = run(s);
     expect(o.stopReason).toBe('converged');
-    expect(o.compromise).toBe('keyframes');
+    // One keyframe: named out of reach, not "the keyframes cannot all be met at once".
+    expect(o.compromise).toBe('reach');
+    expect(o.stopDetail).toMatch(/to a compromise \(the keyframe is out of reach from here: /);
     expect(o.stopDetail).toMatch(/Gauss-Newton stalled/);
     // Stationary by the cosine although the linear model, along J's nearly singular direction, reaches 2e-11.
     expect(o.stallEvidence!.cosine).toBeLessThan(STATIONARY_COSINE);
