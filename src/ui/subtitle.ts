@@ -69,17 +69,17 @@ function goalOf(keyframes: readonly Keyframe[]): string {
 }
 
 /**
- * ", with the floor, the right wall and the ledge to bounce off," from the bounce's surface
- * parameters: the surfaces in the scene, not a claim that the arc touches each (the bank shot
- * bounces off the floor only, over the ledge).
+ * ", with the floor and the right wall to bounce off and the ledge in its way," from the bounce's
+ * surface parameters: the floor and the walls the ball bounces off; the ledge only as an obstacle,
+ * never as something it bounces off (the bank shot passes over it, bouncing off the floor only).
  */
 function bouncingOff(params: Scenario['params']): string {
   const surfaces = ['the floor'];
   const walls = params.walls;
   if (walls === 'left' || walls === 'right') surfaces.push(`the ${walls} wall`);
   else if (walls === 'both') surfaces.push('the walls');
-  if (params.ledge === 'on') surfaces.push('the ledge');
-  return `, with ${listOf(surfaces)} to bounce off,`;
+  const ledge = params.ledge === 'on' ? ' and the ledge in its way' : '';
+  return `, with ${listOf(surfaces)} to bounce off${ledge},`;
 }
 
 /** The rope's keyed particle: "its tip", "its hand", "particle 8"; null when the keyframes key several. */
@@ -118,7 +118,13 @@ export function subtitleOf(s: SubtitleScenario): string {
         : s.controls === 'forces'
           ? 'pushes every particle of the rope at every step'
           : 'chooses how the rope is flung (every particle’s starting velocity)';
-    return `${who} ${how} ${so}${gentle}. ${drag}`;
+    // The held end with no effort term has no limit on its speed: the whip's optimum moves it at
+    // hundreds of m/s, which the room should hear is not a hand's motion.
+    const unlimited =
+      s.controls === 'hand' && !effortOn
+        ? ' Nothing limits the hand’s speed (effort weight 0), so it may move faster than a real hand could.'
+        : '';
+    return `${who} ${how} ${so}${gentle}.${unlimited} ${drag}`;
   }
   const what =
     s.controls === 'forces'

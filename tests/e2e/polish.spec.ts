@@ -8,11 +8,11 @@ import { openApp, targetCenter } from './helpers.ts';
 
 const LECTURE = 'Gradient descent chooses the throw so the ball is at the target at step 9. Drag the target.';
 const WHIP =
-  'L-BFGS moves the held end of the rope so its tip is at the target at step 120. Drag the target.';
+  'L-BFGS moves the held end of the rope so its tip is at the target at step 120. Nothing limits the hand’s speed (effort weight 0), so it may move faster than a real hand could. Drag the target.';
 const HANG =
   'L-BFGS pushes every particle of the rope at every step so particle 8 is at the target at steps 50, 100, 150 and 200, keeping the pushes small. Drag a target.';
 const BANK =
-  'Gauss–Newton chooses the throw so the ball, with the floor and the ledge to bounce off, is at the target at step 40. Drag the target.';
+  'Gauss–Newton chooses the throw so the ball, with the floor to bounce off and the ledge in its way, is at the target at step 40. Drag the target.';
 
 /** The scenario's system as the app holds it. */
 async function systemOf(page: Page): Promise<string> {

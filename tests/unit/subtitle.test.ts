@@ -22,15 +22,15 @@ describe('subtitleOf', () => {
       compromise:
         'Gradient descent chooses the throw so the ball gets as near as it can to the 2 targets at step 9. Drag a target.',
       'bank-shot':
-        'Gauss–Newton chooses the throw so the ball, with the floor and the ledge to bounce off, is at the target at step 40. Drag the target.',
+        'Gauss–Newton chooses the throw so the ball, with the floor to bounce off and the ledge in its way, is at the target at step 40. Drag the target.',
       'two-bounces':
         'Gauss–Newton chooses the throw so the ball, with the floor to bounce off, is at the target at step 60. Drag the target.',
       'egg-cup':
         'Gauss–Newton chooses the throw and a push at every step so the ball, with the floor and the right wall to bounce off, is at the target at step 22 with the velocity it asks for, keeping the pushes small. Drag the target.',
       'rope-whip':
-        'L-BFGS moves the held end of the rope so its tip is at the target at step 120. Drag the target.',
+        'L-BFGS moves the held end of the rope so its tip is at the target at step 120. Nothing limits the hand’s speed (effort weight 0), so it may move faster than a real hand could. Drag the target.',
       'rope-lasso':
-        'Gauss–Newton moves the held end of the rope so its tip comes to rest on the target at step 200. Drag the target.',
+        'Gauss–Newton moves the held end of the rope so its tip comes to rest on the target at step 200. Nothing limits the hand’s speed (effort weight 0), so it may move faster than a real hand could. Drag the target.',
       'rope-hang':
         'L-BFGS pushes every particle of the rope at every step so particle 8 is at the target at steps 50, 100, 150 and 200, keeping the pushes small. Drag a target.',
     };
@@ -49,10 +49,10 @@ describe('subtitleOf', () => {
     // A keyframe on the 5th particle (body 4), then a second one on the tip: "each keyed particle".
     const k = whip.keyframes[0]!;
     expect(subtitleOf({ ...whip, keyframes: [{ ...k, body: 4 }] })).toBe(
-      'L-BFGS moves the held end of the rope so particle 5 is at the target at step 120. Drag the target.',
+      'L-BFGS moves the held end of the rope so particle 5 is at the target at step 120. Nothing limits the hand’s speed (effort weight 0), so it may move faster than a real hand could. Drag the target.',
     );
     expect(subtitleOf({ ...whip, keyframes: [{ ...k, step: 60, body: 4 }, k] })).toBe(
-      'L-BFGS moves the held end of the rope so each keyed particle reaches its target at steps 60 and 120. Drag a target.',
+      'L-BFGS moves the held end of the rope so each keyed particle reaches its target at steps 60 and 120. Nothing limits the hand’s speed (effort weight 0), so it may move faster than a real hand could. Drag a target.',
     );
     // Without `body` a keyframe addresses the model's default body, the tip.
     const { body: _omitted, ...noBody } = k;
