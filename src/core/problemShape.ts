@@ -5,8 +5,8 @@
  * questions (the UI's fields and links) does not carry the solvers (the page's own script, issue 9 §2).
  */
 import { ControlLayout } from './controls.ts';
-import type { GradientMethod, Scenario } from './scenario.ts';
-import { scenarioParams, scenarioSystem, validateScenario } from './scenario.ts';
+import type { GradientMethod, OptimizerMethod, Scenario } from './scenario.ts';
+import { LIMITS, formatBytes, scenarioParams, scenarioSystem, validateScenario } from './scenario.ts';
 import type { ModelShape } from './system.ts';
 import { systemShape } from './system.ts';
 
@@ -48,6 +48,85 @@ export function resolveGradientMethod(s: Scenario): ConcreteGradientMethod {
   return controlCount(s) > objectiveTermCount(s) ? 'adjoint' : 'forward';
 }
 
+/**
+ * Vectors of nu doubles each optimizer keeps, by method (what runSize counts; a unit test holds each
+ * at or above what the optimizer really allocates). The base class keeps 6 (u, the gradient, the
+ * previous and the best iterate with their gradients) and its stop test 4 more; gd-line-search and
+ * momentum add 1 (a trial point, a velocity), Adam 2 moments, Gauss-Newton 5 (its CG vectors and a
+ * trial), L-BFGS 3 (its line search's point and gradient, the direction) and its 8 pairs (s, y).
+ */
+export const OPTIMIZER_CONTROL_VECTORS: Readonly<Record<OptimizerMethod, number>> = {
+  gd: 10,
+  'gd-line-search': 11,
+  momentum: 11,
+  adam: 12,
+  'gauss-newton': 15,
+  lbfgs: 29,
+};
+
+/**
+ * Vectors of nu doubles a run keeps besides its optimizer's: the problem's 2 (the simulated controls,
+ * a copy for finite differences), and the worker's scratch gradient, directional check (2), stability
+ * estimate, landscape slice (3), checkpoint copy and recalled iterate (2): 12.
+ */
+export const RUN_CONTROL_VECTORS = 12;
+
+/** What one run of a scenario costs: the bounds LIMITS states, measured for this scenario. */
+export interface RunSize {
+  /** State updates of one evaluation, nx (N + 1) (LIMITS.maxEvaluationStates). */
+  evaluationStates: number;
+  /** Bytes of the trajectory the adjoint sweeps back over, 8 nx (N + 1) (plus forward mode's layer). */
+  tapeBytes: number;
+  /** Bytes of the vectors of the controls kept by the optimizer and the run, 8 nu × their count. */
+  controlBytes: number;
+  /** Controls. */
+  nu: number;
+}
+
+/** The sizes of a (valid) scenario's run (runSize), without allocating it. */
+export function runSize(s: Scenario, model: ModelShape = shapeOf(s)): RunSize {
+  const nu = controlLayoutOf(s, model).nu;
+  const method = resolveGradientMethod(s);
+  const evaluationStates = model.nx * (s.steps + 1);
+  const forwardLayer = method === 'forward' ? 8 * nu * model.nx : 0;
+  return {
+    evaluationStates,
+    tapeBytes: 8 * evaluationStates + forwardLayer,
+    controlBytes: 8 * nu * (OPTIMIZER_CONTROL_VECTORS[s.optimizer.method] + RUN_CONTROL_VECTORS),
+    nu,
+  };
+}
+
+/** 6,400,000 -> "6.4 million"; small counts in full. */
+function count(n: number): string {
+  return n >= 1e6 ? `${Number((n / 1e6).toPrecision(3))} million` : n.toLocaleString('en-US');
+}
+
+/**
+ * Why a run of this size is refused (its evaluation or its memory above LIMITS), or null when it
+ * fits. The message names the limit and the size asked for, and what would make it fit.
+ */
+export function runSizeProblem(
+  s: Scenario,
+  model: ModelShape = shapeOf(s),
+): { field: string; message: string } | null {
+  const size = runSize(s, model);
+  if (size.evaluationStates > LIMITS.maxEvaluationStates)
+    return {
+      field: 'steps',
+      message: `makes one evaluation update ${count(size.evaluationStates)} state values (${model.nx.toLocaleString('en-US')} per step × ${(s.steps + 1).toLocaleString('en-US')} states), above the limit of ${count(LIMITS.maxEvaluationStates)} that keeps one evaluation short enough for the solver to answer: fewer steps or fewer bodies`,
+    };
+  const total = size.tapeBytes + size.controlBytes;
+  if (total > LIMITS.maxRunBytes) {
+    const vectors = OPTIMIZER_CONTROL_VECTORS[s.optimizer.method] + RUN_CONTROL_VECTORS;
+    return {
+      field: 'steps',
+      message: `makes a run of ${formatBytes(total)} (the trajectory ${formatBytes(size.tapeBytes)}, ${vectors} vectors of ${size.nu.toLocaleString('en-US')} controls for ${s.optimizer.method} and the run ${formatBytes(size.controlBytes)}), above the limit of ${formatBytes(LIMITS.maxRunBytes)} a run may take: fewer steps, fewer controls${s.optimizer.method === 'lbfgs' ? ', or an optimizer with fewer vectors (gd keeps ' + (OPTIMIZER_CONTROL_VECTORS.gd + RUN_CONTROL_VECTORS) + ')' : ''}`,
+    };
+  }
+  return null;
+}
+
 /** Validation beyond single fields: combinations that make a scenario too costly. */
 export function validateProblem(s: Scenario): { field: string; message: string }[] {
   const errors = validateScenario(s);
@@ -55,6 +134,8 @@ export function validateProblem(s: Scenario): { field: string; message: string }
   const model = shapeOf(s);
   const sizeProblem = model.sizeProblem?.(s.steps, controlLayoutOf(s, model).nu) ?? null;
   if (sizeProblem !== null) return [{ field: 'steps', message: sizeProblem }];
+  const tooLarge = runSizeProblem(s, model);
+  if (tooLarge !== null) return [tooLarge];
   const method = resolveGradientMethod(s);
   const cost = s.steps * controlCount(s);
   if ((method === 'forward' || method === 'fd') && cost > MAX_FORWARD_COST) {

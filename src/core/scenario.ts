@@ -123,6 +123,26 @@ export const LIMITS = {
    * file with 10^6 unknown fields then costs ten messages, not 10^6 (which once crashed the tab).
    */
   maxListedErrors: 10,
+  /**
+   * Most state updates of one evaluation, nx (N + 1) (the state's size times the trajectory's
+   * length): a value and gradient costs a forward and a backward sweep over them, so this bounds the
+   * time of one evaluation, which the worker cannot interrupt (a rope at M = 128 and N = 10,000,
+   * 5.1 million, takes about 0.3 s a gradient on a loaded 2-core machine; the limit keeps one
+   * evaluation well inside the watchdog's patience even there).
+   */
+  maxEvaluationStates: 6_500_000,
+  /**
+   * Most memory of a run in bytes: the trajectory the adjoint sweeps back over (the tape, 8 nx (N + 1)),
+   * plus every vector of the controls the optimizer and the run keep (8 nu each: L-BFGS's 8 pairs are
+   * 16 of them; problemShape.ts counts them per method). 512 MB stays inside a browser tab's worker.
+   */
+  maxRunBytes: 512_000_000,
+  /**
+   * Most memory of the history ring in bytes (the controls of the last iterates, for the scrubber and
+   * the landscape's path): it keeps as many iterates as fit, none when one does not (recall then
+   * answers for the current iterate only).
+   */
+  maxHistoryRingBytes: 32 * 1024 * 1024,
 } as const;
 
 /** The lecture's worked example: dt = 1, g = 9.8, u = (1, 40), target (16, 0) at step 9, GD step 0.01. */

@@ -1,10 +1,13 @@
 /**
  * The controls of a run's last iterates, kept so the history scrubber can recompute any of them and
  * the loss landscape can draw the run's path: a ring of `capacity` slots of nu doubles in one
- * preallocated Float64Array. Memory is bounded: capacity = min(maxIterates, floor(maxDoubles / nu)),
- * so the lecture (nu = 2) keeps 2,048 iterates and per-step forces at N = 100,000 (nu = 200,002)
- * keep 20 (32 MB either way at most). The buffer is reused by the next run when it fits, so a drag
- * (a new run per display frame) allocates nothing here. Pushing is a copy of nu doubles, no allocation.
+ * preallocated Float64Array. Memory is bounded at every size: capacity = min(maxIterates,
+ * floor(maxDoubles / nu)), so the lecture (nu = 2) keeps 2,048 iterates, per-step forces at
+ * N = 100,000 (nu = 200,002) keep 20, a run of more than maxDoubles / 2 controls keeps only its
+ * newest iterate, and one of more than maxDoubles keeps none (recall then answers `iterate: null`):
+ * never more than maxDoubles doubles (LIMITS.maxHistoryRingBytes). The buffer is reused by the next
+ * run when it fits, so a drag (a new run per display frame) allocates nothing here. Pushing is a copy
+ * of nu doubles, no allocation.
  */
 
 export class IterateRing {
@@ -25,7 +28,7 @@ export class IterateRing {
 
   /** Empties the ring for a run of nu controls; reallocates only when the size changes. */
   reset(nu: number): void {
-    const capacity = Math.max(2, Math.min(this.maxIterates, Math.floor(this.maxDoubles / Math.max(1, nu))));
+    const capacity = Math.max(0, Math.min(this.maxIterates, Math.floor(this.maxDoubles / Math.max(1, nu))));
     if (capacity * nu !== this.buffer.length) this.buffer = new Float64Array(capacity * nu);
     this.nu = nu;
     this.capacity = capacity;
@@ -39,6 +42,10 @@ export class IterateRing {
    */
   push(iteration: number, u: Float64Array): void {
     if (this.count > 0 && iteration !== this.newest + 1) this.count = 0;
+    if (this.capacity === 0) {
+      this.newest = iteration; // nothing fits: the ring stays empty (oldest = newest + 1)
+      return;
+    }
     const slot = (iteration % this.capacity) * this.nu;
     this.buffer.set(u.length === this.nu ? u : u.subarray(0, this.nu), slot);
     this.newest = iteration;

@@ -6,7 +6,7 @@
  * phi_k = 100.84 * 0.3844^k (iteration 3: 5.7277358...); the Hessian is 162 I, the limit 1/81.
  */
 import { afterEach, describe, expect, test } from 'vitest';
-import { LANDSCAPE_MAX_STEPS, Problem, lectureScenario, presetById } from '../../src/core/index.ts';
+import { LANDSCAPE_MAX_STEPS, LIMITS, Problem, lectureScenario, presetById } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
 import { IterateRing } from '../../src/worker/iterateRing.ts';
 import type { FromWorker, LandscapeFrame, PortLike, Recalled, ToWorker } from '../../src/worker/protocol.ts';
@@ -89,6 +89,29 @@ describe('iterate ring', () => {
     const buffer = ring.data;
     ring.reset(200_002);
     expect(ring.data).toBe(buffer);
+  });
+
+  test('never more than its bound: above 2^21 controls one iterate, above 2^22 none (recall answers null)', () => {
+    const maxDoubles = LIMITS.maxHistoryRingBytes / 8;
+    const ring = new IterateRing(2048, maxDoubles);
+    // The largest rope's forces (M = 128, N = 100,000: 25.6 million controls) and sizes in between:
+    // the ring once kept at least 2 iterates, 410 MB there.
+    for (const nu of [2, 200_002, (1 << 21) + 1, 3_200_000, 1 << 22, (1 << 22) + 1, 25_600_000]) {
+      ring.reset(nu);
+      expect(ring.data.byteLength).toBeLessThanOrEqual(LIMITS.maxHistoryRingBytes);
+    }
+    ring.reset(3_200_000);
+    expect(ring.capacity).toBe(1);
+    ring.push(0, new Float64Array(3_200_000).fill(1));
+    ring.push(1, new Float64Array(3_200_000).fill(2));
+    expect(ring.has(0)).toBe(false);
+    expect(ring.view(1)[5]).toBe(2);
+    ring.reset(25_600_000);
+    expect(ring.capacity).toBe(0);
+    ring.push(0, new Float64Array(1));
+    expect(ring.count).toBe(0);
+    expect(ring.has(0)).toBe(false);
+    expect(ring.oldest).toBe(1);
   });
 
   test('keeps the last `capacity` iterates in order; older ones are gone; a gap restarts it', () => {
