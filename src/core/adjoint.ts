@@ -45,6 +45,7 @@ export function backwardSweep(
     to = s;
   }
   if (to > 0) model.adjointSweep(l, 0, forceOut, f0, x, inputs, inputOffset, inputStride, 0, to);
+  p.onSweep?.();
   return l;
 }
 

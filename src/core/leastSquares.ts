@@ -29,6 +29,7 @@ export function residualJvp(p: Problem, v: Float64Array, out: Float64Array): Flo
     const se = Math.sqrt(objective.effort);
     for (let j = 0; j < layout.na * steps; j++) out[objective.stateResiduals + j] = se * v[f0 + j]!;
   }
+  p.onSweep?.();
   return out;
 }
 

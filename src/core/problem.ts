@@ -59,6 +59,13 @@ export class Problem {
   readonly simulatedControls: Float64Array;
   trajectoryHeld = false;
   /**
+   * Called after every sweep over the trajectory (a simulation, a backward sweep, a tangent pass), or
+   * null: a caller whose work between two answers can be long (the worker, during one optimizer step
+   * of many evaluations) learns there that it is still busy and can say so. It must not touch the
+   * problem; one null check per sweep when unset.
+   */
+  onSweep: (() => void) | null = null;
+  /**
    * The per-step inputs of the last simulation, as the kernels read them: a_i = inputs[inputOffset +
    * inputStride i ..]. With inputs these are the simulated controls u themselves (a reference, not a
    * copy: products at the stored trajectory must not be asked after u was changed); without, a zero

@@ -37,6 +37,7 @@ export function simulate(p: Problem, u: Float64Array): Float64Array {
   model.simulateSweep(x, 0, steps, p.inputs, p.inputOffset, p.inputStride);
   for (let j = 0; j < u.length; j++) held[j] = u[j]!;
   p.trajectoryHeld = true;
+  p.onSweep?.();
   return x;
 }
 

@@ -37,6 +37,7 @@ import {
   WORKER_MAX_RESTARTS,
   WORKER_RECOVERED_NOTICE_MS,
   WORKER_RESTART_WINDOW_MS,
+  WORKER_SLOW_MS,
   WORKER_STALL_MS,
 } from './settings.ts';
 import { controlCountOf, holdsAllControls, stepGradient } from './frameStates.ts';
@@ -108,7 +109,7 @@ export class RunController {
   /** Id of the newest history `recall` request. */
   private recallRequests = 0;
   /** Notices a dead or stalled worker (watchdog.ts); the guard stops a restart loop. */
-  private readonly watchdog = new Watchdog(WORKER_STALL_MS, WORKER_BLOCKED_GAP_MS);
+  private readonly watchdog = new Watchdog(WORKER_STALL_MS, WORKER_BLOCKED_GAP_MS, WORKER_SLOW_MS);
   private readonly restartGuard = new RestartGuard(WORKER_RESTART_WINDOW_MS, WORKER_MAX_RESTARTS);
   /** The scenarios of the last two runs that drew a frame, newest first (offered after a failure). */
   private goodScenarios: Scenario[] = [];
@@ -156,8 +157,37 @@ export class RunController {
       this.store.workerStatus = null;
       this.host.request();
     }
-    if (this.solver.running && this.watchdog.stalled(now))
+    if (this.solver.running && this.watchdog.stalled(now)) {
       this.workerFailed(`stopped answering for ${WORKER_STALL_MS / 1000} s`);
+      return;
+    }
+    this.showSlow(this.solver.running ? this.watchdog.slow(now) : null);
+  }
+
+  /**
+   * The "slow, not stuck" line while the worker owes a frame and keeps saying it is busy (watchdog.ts);
+   * it goes with the next frame. Never over a restart's or a refusal's line.
+   */
+  private showSlow(slow: { owedMs: number; evaluationMs: number } | null): void {
+    const s = this.store;
+    if (slow === null) {
+      if (s.workerStatus?.kind === 'slow') {
+        s.workerStatus = null;
+        this.host.request();
+      }
+      return;
+    }
+    if (s.workerStatus !== null && s.workerStatus.kind !== 'slow') return;
+    const seconds = (ms: number): string =>
+      `${ms < 10_000 ? (ms / 1000).toFixed(1) : Math.round(ms / 1000)} s`;
+    const each = slow.evaluationMs > 0 ? ` (one evaluation takes about ${seconds(slow.evaluationMs)})` : '';
+    s.workerStatus = {
+      kind: 'slow',
+      text: `The solver is slow on this problem, not stuck: working for ${seconds(slow.owedMs)} without a new iterate${each}. It keeps going; fewer steps or bodies run faster.`,
+      offer: null,
+      until: null,
+    };
+    this.host.request();
   }
 
   /**
@@ -605,6 +635,7 @@ export class RunController {
         this.metrics.framesReceived++;
         this.metrics.firstWorkerFrame ??= performance.now();
         this.watchdog.frame(performance.now(), m.runId === s.runId, m.playing && m.stop === null);
+        if (s.workerStatus?.kind === 'slow') this.showSlow(null);
         if (m.runId < s.runId) {
           // A superseded run's frame: acknowledged at once so the worker is never left waiting, and
           // kept only if it may still be drawn (a retarget's: takeFrames).
@@ -630,6 +661,10 @@ export class RunController {
         s.workerProblemRunId = m.runId;
         s.touch('status');
         this.host.request();
+        return;
+      case 'progress':
+        // Alive and busy: never a stall; the slow line is drawn by checkWorker.
+        this.watchdog.progress(performance.now(), m.evaluationMs);
         return;
       case 'checkpoint':
         this.watchdog.heard(performance.now());

@@ -155,9 +155,14 @@ export const LANDSCAPE_PATH_MARKERS = 300;
 /**
  * Owed silence in ms after which the worker counts as stalled (dead, closed, or stuck in a loop): a
  * frame is due every display frame while a run goes on, and one iteration at N = 100,000 with the
- * adjoint takes ~10 ms, so 3 s is far beyond any healthy pause even on a loaded machine.
+ * adjoint takes ~10 ms, so 3 s is far beyond any healthy pause even on a loaded machine. A worker in
+ * long work (the biggest problems LIMITS accepts take a good part of a second per evaluation) sends
+ * `progress` every half second meanwhile, and that counts as an answer: only silence is a stall.
  */
 export const WORKER_STALL_MS = 3000;
+
+/** A frame owed this long (ms) while the worker sends `progress` shows the "slow, not stuck" line. */
+export const WORKER_SLOW_MS = 1000;
 
 /** How often the watchdog looks, in ms. */
 export const WORKER_CHECK_MS = 500;

@@ -39,8 +39,11 @@ export type IterateFrame = Frame;
 
 /** What the worker status line says (views/workerStatus.ts). */
 export interface WorkerStatus {
-  /** 'restarted': a fresh worker resumes; 'stopped': not restarted after failing again. */
-  kind: 'restarted' | 'stopped';
+  /**
+   * 'restarted': a fresh worker resumes; 'stopped': not restarted after failing again; 'slow': the
+   * worker owes a frame for a while but says it is busy (progress messages), so it is left to work.
+   */
+  kind: 'restarted' | 'stopped' | 'slow';
   text: string;
   /** For 'stopped': the button's label offering the last good scenario, or null. */
   offer: string | null;

@@ -11,6 +11,12 @@
  * heard, the last acknowledgement, and the first unanswered request. A worker that terminated,
  * closed itself or spins in a loop goes silent; after `timeoutMs` of owed silence it counts as stalled.
  *
+ * Slow is not dead. A worker in long work (one evaluation of a big problem, an optimizer step of many
+ * evaluations) sends `progress` messages while it owes a frame (protocol.ts): they count as hearing
+ * from it, so it never counts as stalled while they come, and `slow` says that a frame has been owed
+ * for longer than `slowMs` while the worker keeps saying it is busy. Only a silent worker (no frame,
+ * no answer, no progress) is restarted.
+ *
  * A main thread that was itself blocked (a long task, a background tab) cannot tell a silent worker
  * from its own delay: when two checks are further apart than `blockedGapMs`, the silence so far is
  * forgiven.
@@ -26,12 +32,19 @@ export class Watchdog {
   /** Frames received and not yet acknowledged. */
   private unacked = 0;
   private lastCheck = -Infinity;
+  /** When the last frame or answer (anything but progress) arrived. */
+  private lastAnswer = -Infinity;
+  /** When the last `progress` arrived, and its measure of one evaluation in ms. */
+  private lastProgress = -Infinity;
+  private progressEvaluationMs = 0;
 
   constructor(
     /** Owed silence in ms after which the worker counts as stalled. */
     private readonly timeoutMs: number,
     /** Gap in ms between two checks beyond which the main thread itself was blocked. */
     private readonly blockedGapMs: number,
+    /** A frame owed this long (ms) while progress keeps coming makes the worker "slow". */
+    private readonly slowMs: number = timeoutMs / 3,
   ) {}
 
   /** A request that the worker always answers with a frame or a message went out. */
@@ -42,6 +55,7 @@ export class Watchdog {
   /** A frame arrived; `current` when of the newest run, `running` when its run goes on. */
   frame(now: number, current: boolean, running: boolean): void {
     this.lastHeard = now;
+    this.lastAnswer = now;
     this.unacked++;
     if (current) {
       this.requestAt = null;
@@ -52,6 +66,7 @@ export class Watchdog {
   /** Any other message arrived (invalid, error): an answer, after which nothing more is owed. */
   message(now: number): void {
     this.lastHeard = now;
+    this.lastAnswer = now;
     this.requestAt = null;
     this.running = false;
   }
@@ -59,6 +74,26 @@ export class Watchdog {
   /** A message that answers nothing arrived (a checkpoint): the worker is alive, nothing owed changes. */
   heard(now: number): void {
     this.lastHeard = now;
+  }
+
+  /** A `progress` arrived: the worker is alive and busy (one evaluation takes `evaluationMs`, 0: unknown). */
+  progress(now: number, evaluationMs: number): void {
+    this.lastHeard = now;
+    this.lastProgress = now;
+    this.progressEvaluationMs = evaluationMs;
+  }
+
+  /**
+   * Whether the worker is slow rather than dead: it owes a frame, none came for `slowMs`, and it
+   * said it is busy within the stall timeout. With how long it has owed it (ms) and its last measure
+   * of one evaluation (ms, 0 when unknown); null when not slow.
+   */
+  slow(now: number): { owedMs: number; evaluationMs: number } | null {
+    if (this.unacked > 0 || (this.requestAt === null && !this.running)) return null;
+    const owedMs = now - Math.max(this.lastAnswer, this.lastAck, this.requestAt ?? -Infinity);
+    if (owedMs <= this.slowMs || now - this.lastProgress > this.timeoutMs) return null;
+    if (this.lastProgress < Math.max(this.lastAnswer, this.requestAt ?? -Infinity)) return null;
+    return { owedMs, evaluationMs: this.progressEvaluationMs };
   }
 
   /** A frame was acknowledged (the worker's credit to send the next). */
@@ -79,6 +114,8 @@ export class Watchdog {
     this.requestAt = null;
     this.running = false;
     this.unacked = 0;
+    this.lastAnswer = now;
+    this.lastProgress = -Infinity;
   }
 
   /** Whether the worker has owed an answer for longer than the timeout. Call it every ~0.5 s. */

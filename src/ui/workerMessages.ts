@@ -250,6 +250,12 @@ export function readWorkerMessage(data: unknown): ReadResult {
         r.number(data, 'objective', 'checkpoint') &&
         r.float64(data, 'controls', 'checkpoint');
       break;
+    case 'progress':
+      ok =
+        r.number(data, 'runId', 'progress') &&
+        r.number(data, 'busyMs', 'progress') &&
+        r.number(data, 'evaluationMs', 'progress');
+      break;
     case 'recalled':
       ok = readRecalled(r, data);
       break;

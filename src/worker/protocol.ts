@@ -15,6 +15,10 @@
  *    worker also sends every control of such a run (`checkpoint`) every few seconds and whenever it
  *    stops or pauses. The page keeps the newest full copy (a checkpoint or an unthinned frame), and a
  *    fresh worker after a failure resumes from it: nothing the optimizer gained is lost.
+ *  - Progress: during long work (one evaluation can take a good part of a second at the largest
+ *    sizes LIMITS accepts, and an optimizer step many evaluations) the worker sends `progress` at
+ *    most every progressIntervalMs while nothing else goes out, so the page can tell a slow worker
+ *    from a dead one (src/ui/watchdog.ts).
  *  - The page checks the shape of every message it receives (src/ui/workerMessages.ts), as the worker
  *    validates `configure`: a malformed message is a worker fault (banner, restart), never a throw.
  *  - No number on the wire is non-finite: a value that overflowed (or is NaN) is sent as the overflow
@@ -387,9 +391,26 @@ export interface Checkpoint {
   controls: Float64Array;
 }
 
+/**
+ * The worker is alive and busy: sent from inside long work (an optimizer step of many evaluations, a
+ * frame's checks) when nothing else went to the page for SOLVER_SETTINGS.progressIntervalMs. It
+ * answers nothing and needs no ack; the page's watchdog tells "slow" (these keep coming) from "dead"
+ * (silence) by it, and the status line says the solver is slow instead of restarting it.
+ */
+export interface Progress {
+  type: 'progress';
+  /** The run being worked on (the latest configure's). */
+  runId: number;
+  /** Time since the worker last sent a frame or an answer, in ms. */
+  busyMs: number;
+  /** Mean wall time of one value + gradient in ms at this problem's shape (0 before it is known). */
+  evaluationMs: number;
+}
+
 export type FromWorker =
   | Frame
   | Checkpoint
+  | Progress
   | Recalled
   | LandscapeFrame
   | SliceFrame

@@ -3,7 +3,7 @@
  * (solver.ts) and its parts, each with its unit and why it has that value. Tests override entries
  * through createSolver's `settings` option.
  */
-import { MAX_FORWARD_COST } from '../core/index.ts';
+import { LIMITS, MAX_FORWARD_COST } from '../core/index.ts';
 
 /** Tuning of the solver loop, each with its unit and why it has that value. */
 export const SOLVER_SETTINGS = {
@@ -43,9 +43,11 @@ export const SOLVER_SETTINGS = {
   /** Power iterations of one stability estimate (the lecture's example converges in 1; 20 is plenty
    * for a leading eigenvalue that stands apart). */
   stabilityIterations: 20,
-  /** Skip the stability estimate (null) above this many model steps, N * (2 * iterations + 1):
-   * each power iteration is a J v and a J^T w pass of N steps (N = 100,000: about 0.1 s in all). */
-  stabilityMaxSteps: 1e7,
+  /** Skip the stability estimate (null) above this many state updates, nx (N + 1) (2 iterations + 1):
+   * each power iteration is a J v and a J^T w pass over the whole trajectory, so its cost grows with
+   * the state's size as well as N (the point mass at N = 100,000: 1.6e7, about 0.1 s in all; the rope
+   * at M = 128, N = 10,000 would be 2.1e8, seconds in one uninterruptible piece, so it is skipped). */
+  stabilityMaxStates: 2e7,
   /** The periodic estimate waits at least this many times its own last cost, so it takes at most
    * 1/20 of the worker's time at large N. */
   stabilityCostFactor: 20,
@@ -70,10 +72,17 @@ export const SOLVER_SETTINGS = {
    * failure loses at most 3 s of optimization.
    */
   checkpointIntervalMs: 3000,
+  /**
+   * Least time in ms between two `progress` messages, sent from inside long work while nothing else
+   * went to the page (protocol.ts): a fifth of the page's stall timeout (3 s), so several arrive in
+   * any stall window even when the page's thread is slow to read them.
+   */
+  progressIntervalMs: 500,
   /** Iterates whose controls are kept for `recall` and the landscape's path (the scrubber's reach). */
   recallIterations: 2048,
-  /** At most this many doubles (32 MB) for them: with 200,002 controls that is the last 20 iterates. */
-  recallMaxDoubles: 1 << 22,
+  /** At most this many doubles (32 MB, LIMITS.maxHistoryRingBytes) for them at every size: with
+   * 200,002 controls that is the last 20 iterates, above 4,194,304 controls none. */
+  recallMaxDoubles: LIMITS.maxHistoryRingBytes / 8,
   /** Iterations 0..figureIterations-1 of a run are kept for the "Trajectories" figure (the slide shows ~6). */
   figureIterations: 12,
   /** Most positions per arc of that figure (a line of 2000 points is smooth at any N). */

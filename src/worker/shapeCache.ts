@@ -159,7 +159,8 @@ export class StabilityLimit {
       this.lastMs = 0;
     }
     const iterations = settings.stabilityIterations;
-    if (r.problem.steps * (2 * iterations + 1) > settings.stabilityMaxSteps) {
+    const p = r.problem;
+    if (p.model.nx * (p.steps + 1) * (2 * iterations + 1) > settings.stabilityMaxStates) {
       this.limit = null;
       return;
     }

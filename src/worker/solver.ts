@@ -21,6 +21,12 @@
  * answered with `invalid` and the last good run keeps going untouched. What carries over between
  * runs of one problem shape (evaluation cost, cross-checks, stability limit) is in shapeCache.ts.
  *
+ * Progress. A slice ends between iterations, and one iteration can be many evaluations, each up to
+ * what LIMITS.maxEvaluationStates allows (a good part of a second at the largest sizes): so the
+ * problem calls `progress` after every sweep, which sends a `progress` message when the work in
+ * progress has gone on for progressIntervalMs with nothing sent. The page's watchdog then knows the
+ * worker is slow, not dead.
+ *
  * History and landscape. The controls of the run's last iterates are kept in a preallocated ring
  * (iterateRing.ts), so `recall` recomputes any of them on request (recallJob.ts) and the loss
  * landscape (landscapeJob.ts, computed in slices after the frame, only while the UI shows it) draws
@@ -131,9 +137,33 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   let scheduledAt = Infinity;
   let cancelScheduled: Cancel | null = null;
 
+  /** When the worker last posted anything, and last posted something other than `progress` (ms). */
+  let lastPostTime = now();
+  let lastAnswerTime = lastPostTime;
+  /** When the work in progress (a pump or a message's handling) began; Infinity between them. */
+  let workStart = Infinity;
+
   const post = (msg: FromWorker, transfer?: ArrayBuffer[]): void => {
     if (transfer) port.postMessage(msg, transfer);
     else port.postMessage(msg);
+    lastPostTime = now();
+    if (msg.type !== 'progress') lastAnswerTime = lastPostTime;
+  };
+
+  /**
+   * Called after every sweep of the current problem (Problem.onSweep): when the work in progress has
+   * gone on for progressIntervalMs with nothing sent meanwhile, tells the page the worker is alive
+   * and busy (protocol.ts, Progress). Idle time between slices never counts.
+   */
+  const progress = (): void => {
+    const t = now();
+    if (t - Math.max(workStart, lastPostTime) < settings.progressIntervalMs) return;
+    post({
+      type: 'progress',
+      runId: lastRunId,
+      busyMs: finite(t - lastAnswerTime),
+      evaluationMs: finite(cost.meanMs),
+    });
   };
 
   const fail = (e: unknown): void => {
@@ -292,6 +322,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     scheduledAt = Infinity;
     cancelScheduled = null;
     if (disposed) return;
+    workStart = now();
     try {
       answerRecall();
       work();
@@ -301,6 +332,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     } catch (e) {
       fail(e);
     }
+    workStart = Infinity;
     reschedule();
   };
 
@@ -363,6 +395,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       r.arcs.reset();
     } else {
       const problem = new Problem(msg.scenario);
+      problem.onSweep = progress;
       const fromPrevious =
         previousUsable && previous.optimizer.u.length === problem.nu ? previous.optimizer.u : null;
       const sent =
@@ -399,6 +432,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
 
   const handle = (msg: ToWorker): void => {
     if (disposed) return;
+    workStart = now();
     try {
       switch (msg.type) {
         case 'configure':
@@ -463,6 +497,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     } catch (e) {
       fail(e);
     }
+    workStart = Infinity;
     reschedule();
   };
 
