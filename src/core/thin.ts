@@ -200,3 +200,52 @@ export function thinnedControlIndices(
   for (const j of keep) if (j >= 0 && j < c.nu && j !== out[out.length - 1]) out.push(j);
   return Int32Array.from(out);
 }
+
+/**
+ * Most contacts a frame carries (and the chart marks, each an SVG marker): a ball that settles makes
+ * thousands (11,524 on a ledge at N = 100,000), and every marker and every contact step that
+ * thinning keeps costs the page; 128 evenly spread show where the bounces are at any N.
+ */
+export const WIRE_CONTACTS = 128;
+
+/** Capped contacts always carried (their note names the first few), within WIRE_CONTACTS. */
+const WIRE_CAPPED_CONTACTS = 16;
+
+/** A contact list as a frame carries it: at most `max` of them, with the totals when some were left out. */
+export interface WireContacts<C> {
+  contacts: C[];
+  /** The whole trajectory's counts when `contacts` is a selection (else null). */
+  totals: { count: number; capped: number } | null;
+}
+
+/**
+ * At most `max` of `contacts` (in step order): all when they fit, else the first capped ones (up to
+ * 16, the cap note reads them), then evenly spread ones by index (the first and the last included)
+ * up to `max`, in their original order, with the totals of all of them.
+ */
+export function decimateContacts<C extends { readonly capped?: true }>(
+  contacts: readonly C[],
+  max: number = WIRE_CONTACTS,
+): WireContacts<C> {
+  const n = contacts.length;
+  if (n <= max) return { contacts: contacts.slice(), totals: null };
+  const chosen = new Uint8Array(n);
+  let capped = 0;
+  let picked = 0;
+  for (let i = 0; i < n; i++) {
+    if (contacts[i]!.capped !== true) continue;
+    capped++;
+    if (picked < Math.min(WIRE_CAPPED_CONTACTS, max)) {
+      chosen[i] = 1;
+      picked++;
+    }
+  }
+  const spread = max - picked;
+  for (let k = 0; k < spread; k++) {
+    const i = spread === 1 ? 0 : Math.round((k * (n - 1)) / (spread - 1));
+    chosen[i] = 1;
+  }
+  const out: C[] = [];
+  for (let i = 0; i < n && out.length < max; i++) if (chosen[i] === 1) out.push(contacts[i]!);
+  return { contacts: out, totals: { count: n, capped } };
+}

@@ -224,6 +224,8 @@ export class AppStore {
         contacts: previous.contacts,
         controls: previous.controls,
       };
+      if (previous.contactTotals) f.contactTotals = previous.contactTotals;
+      else delete f.contactTotals;
       if (previous.trajectorySteps) f.trajectorySteps = previous.trajectorySteps;
       else delete f.trajectorySteps;
       // The controls' indices go with the controls (a thinned frame's, frameStates.ts).
@@ -289,6 +291,7 @@ export class AppStore {
       trajectory: allFinite(it.trajectory) ? it.trajectory : live.trajectory,
       layout: allFinite(it.trajectory) ? it.layout : live.layout,
       contacts: allFinite(it.trajectory) ? it.contacts : live.contacts,
+      contactTotals: allFinite(it.trajectory) ? it.contactTotals : live.contactTotals,
       // The steps of whichever trajectory was taken (a thinned one's), none for a whole one.
       trajectorySteps: allFinite(it.trajectory) ? it.trajectorySteps : live.trajectorySteps,
       objective: it.objective,

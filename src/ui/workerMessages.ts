@@ -93,6 +93,14 @@ function iterateFields(r: Reader, o: Rec, where: string): boolean {
     r.number(o, 'gradientNorm', where) &&
     r.record(o, 'layout', where) &&
     r.list(o, 'contacts', where, (c, at) => r.number(c, 'step', at) && r.number(c, 'body', at)) &&
+    r.optional(
+      o,
+      'contactTotals',
+      () =>
+        r.record(o, 'contactTotals', where) &&
+        r.number(o.contactTotals as Rec, 'count', `${where}.contactTotals`) &&
+        r.number(o.contactTotals as Rec, 'capped', `${where}.contactTotals`),
+    ) &&
     r.list(o, 'keyframes', where, (k, at) => r.number(k, 'positionError', at) && r.number(k, 'term', at)) &&
     r.optional(o, 'trajectorySteps', () => r.int32(o, 'trajectorySteps', where)) &&
     (o.sensitivities === null ||

@@ -7,6 +7,8 @@
  * because the checks, the estimate and the extras may leave another one in the problem's buffer.
  */
 import { forwardSensitivities, simulate, stabilityNumber } from '../core/index.ts';
+import { decimateContacts } from '../core/thin.ts';
+import type { WireContacts } from '../core/thin.ts';
 import type { Contact, Problem } from '../core/index.ts';
 import { atWireSteps, wireControls, wireTrajectory } from './frameTrajectory.ts';
 import type { History } from './history.ts';
@@ -38,10 +40,15 @@ function stateLayout(p: Problem): StateLayout {
   return { nx: p.model.nx, bodies: p.model.bodies.map((b) => ({ ...b })), defaultBody: p.model.defaultBody };
 }
 
-/** The contacts along the trajectory in p.x (simulated last), from the model; none for a model without contacts. */
-function contactsOf(p: Problem): Contact[] {
+/**
+ * The contacts along the trajectory in p.x (simulated last), from the model, as the wire carries
+ * them: at most WIRE_CONTACTS, evenly spread, with the totals when there are more (thin.ts); none
+ * for a model without contacts.
+ */
+function contactsOf(p: Problem): WireContacts<Contact> {
   const found = p.model.contacts?.(p.x, p.inputs, p.inputOffset, p.inputStride, p.steps) ?? [];
-  return found.map((c) => ({ ...c, x: finite(c.x), y: finite(c.y) }));
+  const wire = decimateContacts(found);
+  return { ...wire, contacts: wire.contacts.map((c) => ({ ...c, x: finite(c.x), y: finite(c.y) })) };
 }
 
 /** Each keyframe's error and term along the trajectory in p.x. */
@@ -131,8 +138,8 @@ export class FrameBuilder {
     simulate(p, o.u);
     const keyframes = keyframeReports(p);
     const h = c.history.take();
-    const contacts = contactsOf(p);
-    // Thinned at large N, keeping every contact's step and the next (the chart marks them).
+    const { contacts, totals } = contactsOf(p);
+    // Thinned at large N, keeping each carried contact's step and the next (the chart marks them).
     const wire = wireTrajectory(p, sensitivities?.window ?? null, contacts);
     if (lessonExtras.predicted)
       lessonExtras.predicted.trajectory = atWireSteps(lessonExtras.predicted.trajectory, p.model.nx, wire);
@@ -151,6 +158,7 @@ export class FrameBuilder {
       ...(wire.trajectorySteps ? { trajectorySteps: wire.trajectorySteps } : {}),
       layout: stateLayout(p),
       contacts,
+      ...(totals ? { contactTotals: totals } : {}),
       objective: finite(o.objective),
       gradient: finiteArray(u.gradient),
       gradientNorm: finite(o.gradientNorm),
@@ -203,7 +211,7 @@ export class FrameBuilder {
     const lesson = lessonAt(gradient);
     simulate(p, u); // last: the arc of the recalled iterate
     const keyframes = keyframeReports(p);
-    const contacts = contactsOf(p);
+    const { contacts, totals } = contactsOf(p);
     const wire = wireTrajectory(p, sensitivities?.window ?? null, contacts);
     return {
       controls: finiteArray(u),
@@ -211,6 +219,7 @@ export class FrameBuilder {
       ...(wire.trajectorySteps ? { trajectorySteps: wire.trajectorySteps } : {}),
       layout: stateLayout(p),
       contacts,
+      ...(totals ? { contactTotals: totals } : {}),
       objective: finite(objective),
       gradient: finiteArray(gradient),
       gradientNorm: finite(Math.sqrt(gg)),

@@ -32,6 +32,13 @@ import type { BodyLayout, Contact } from '../core/system.ts';
 import type { ContactChange, SliceDirection, SliceSummary } from '../core/slice.ts';
 import type { CheckCase } from '../core/checkVerdict.ts';
 
+/** All the contacts of a trajectory when a frame carries a selection of them (Frame.contactTotals). */
+export interface ContactTotals {
+  count: number;
+  /** Steps whose contacts reached the model's cap per step. */
+  capped: number;
+}
+
 /**
  * How to read a trajectory: x_i = trajectory[nx i .. nx i + nx - 1], and where each body's position and
  * velocity sit in a state. The UI draws from this, never from a literal 4 (src/core/system.ts).
@@ -194,8 +201,14 @@ export interface Frame {
   trajectorySteps?: Int32Array;
   /** The state's size and body layout, for reading `trajectory`. */
   layout: StateLayout;
-  /** Contacts (bounces) along this trajectory, in step order; empty for systems without contacts. */
+  /**
+   * Contacts (bounces) along this trajectory, in step order; empty for systems without contacts. At
+   * most WIRE_CONTACTS (src/core/thin.ts), evenly spread, when there are more: `contactTotals` then
+   * counts them all.
+   */
   contacts: Contact[];
+  /** Present when `contacts` is a selection: how many contacts, and capped ones, the trajectory has. */
+  contactTotals?: ContactTotals;
   objective: number;
   gradient: Float64Array;
   gradientNorm: number;
@@ -270,6 +283,8 @@ export interface Recalled {
     trajectorySteps?: Int32Array;
     layout: StateLayout;
     contacts: Contact[];
+    /** As Frame.contactTotals. */
+    contactTotals?: ContactTotals;
     objective: number;
     gradient: Float64Array;
     gradientNorm: number;

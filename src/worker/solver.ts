@@ -75,6 +75,12 @@ export interface SolverOptions {
   schedule?: ScheduleFn;
   /** Overrides of SOLVER_SETTINGS. */
   settings?: Partial<SolverSettings>;
+  /**
+   * The clock of `progress` messages (ms), or null for none. Default: performance.now when `now` is
+   * not given, else none, so that a test's fake clock (often one that advances at every reading)
+   * is not read after every sweep; a test of progress passes one.
+   */
+  progressNow?: (() => number) | null;
 }
 
 export interface Solver {
@@ -137,8 +143,10 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   let scheduledAt = Infinity;
   let cancelScheduled: Cancel | null = null;
 
-  /** When the worker last posted anything, and last posted something other than `progress` (ms). */
-  let lastPostTime = now();
+  const progressNow =
+    options.progressNow !== undefined ? options.progressNow : options.now ? null : () => performance.now();
+  /** On progressNow's clock: when the worker last posted anything, and anything but `progress` (ms). */
+  let lastPostTime = progressNow?.() ?? 0;
   let lastAnswerTime = lastPostTime;
   /** When the work in progress (a pump or a message's handling) began; Infinity between them. */
   let workStart = Infinity;
@@ -146,7 +154,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   const post = (msg: FromWorker, transfer?: ArrayBuffer[]): void => {
     if (transfer) port.postMessage(msg, transfer);
     else port.postMessage(msg);
-    lastPostTime = now();
+    if (progressNow === null) return;
+    lastPostTime = progressNow();
     if (msg.type !== 'progress') lastAnswerTime = lastPostTime;
   };
 
@@ -156,7 +165,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
    * and busy (protocol.ts, Progress). Idle time between slices never counts.
    */
   const progress = (): void => {
-    const t = now();
+    if (progressNow === null) return;
+    const t = progressNow();
     if (t - Math.max(workStart, lastPostTime) < settings.progressIntervalMs) return;
     post({
       type: 'progress',
@@ -322,7 +332,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     scheduledAt = Infinity;
     cancelScheduled = null;
     if (disposed) return;
-    workStart = now();
+    workStart = progressNow?.() ?? Infinity;
     try {
       answerRecall();
       work();
@@ -432,7 +442,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
 
   const handle = (msg: ToWorker): void => {
     if (disposed) return;
-    workStart = now();
+    workStart = progressNow?.() ?? Infinity;
     try {
       switch (msg.type) {
         case 'configure':

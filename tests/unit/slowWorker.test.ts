@@ -32,10 +32,11 @@ describe('progress from the worker', () => {
     // Every reading of the clock is 50 ms later: the configure's evaluations and the first frame's
     // checks (dozens of sweeps) then last seconds on this clock, as they do at the largest sizes.
     let t = 0;
+    const clock = (): number => (t += 50);
     const messages: FromWorker[] = [];
     const solver = createSolver(
       { postMessage: (m: FromWorker) => void messages.push(m) },
-      { now: () => (t += 50), schedule: () => () => {} },
+      { now: clock, progressNow: clock, schedule: () => () => {} },
     );
     solver.handle({
       type: 'configure',

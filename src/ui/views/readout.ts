@@ -210,7 +210,7 @@ export class Readout {
       const g = surfaceGeometry(store.scenario.params);
       const shown = g.floor !== null || g.leftWall !== null || g.rightWall !== null || f.contacts.length > 0;
       setHidden(el.bouncesRow, !shown);
-      if (shown) set(el.bounces, bounceSummary(f.contacts));
+      if (shown) set(el.bounces, bounceSummary(f.contacts, f.contactTotals ?? null));
     }
 
     this.drawStatus();

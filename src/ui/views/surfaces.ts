@@ -11,6 +11,7 @@
  */
 import type { Data } from 'plotly.js-dist-min';
 import type { Contact, ParamValues } from '../../core/system.ts';
+import type { ContactTotals } from '../../worker/protocol.ts';
 import { contactCapNote } from '../../core/runNotes.ts';
 import type { Box } from '../view.ts';
 import { SURFACE_COLORS } from '../theme.ts';
@@ -52,12 +53,18 @@ export function surfacePoints(g: SurfaceGeometry, nearX: number): [number, numbe
 }
 
 /** "2 (floor at step 14, ledge at step 31)", "none"; the readout's bounce line. */
-export function bounceSummary(contacts: readonly Contact[], listed = 3): string {
+export function bounceSummary(
+  contacts: readonly Contact[],
+  totals: ContactTotals | null = null,
+  listed = 3,
+): string {
   if (contacts.length === 0) return 'none';
+  const count = totals?.count ?? contacts.length;
   const parts = contacts.slice(0, listed).map((c) => `${c.surface} at step ${c.step}`);
-  const more = contacts.length > listed ? `, … ${contacts.length - listed} more` : '';
-  const cap = contactCapNote(contacts);
-  return `${contacts.length} (${parts.join(', ')}${more})${cap === null ? '' : `; ${cap}`}`;
+  const more = count > listed ? `, … ${(count - listed).toLocaleString('en-US')} more` : '';
+  const drawn = totals ? `; ${contacts.length} of them marked` : '';
+  const cap = contactCapNote(contacts, 3, totals?.capped);
+  return `${count.toLocaleString('en-US')} (${parts.join(', ')}${more})${drawn}${cap === null ? '' : `; ${cap}`}`;
 }
 
 /**
