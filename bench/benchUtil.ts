@@ -41,6 +41,8 @@ export interface Window {
   displayFps: number;
   drawnFps: number;
   framesDrawn: number;
+  /** Drawn frames per second that showed a new iterate (another run or iteration than the last drawn). */
+  newIteratesFps: number;
   frameWork: number[];
   dragLatencies: number[];
   movesRecorded: number;
@@ -65,6 +67,7 @@ export async function endWindow(page: Page, since: number): Promise<Window> {
         metrics: {
           frameWork: number[];
           framesDrawn: number;
+          newIteratesDrawn: number;
           dragLatencies: number[];
           movesRecorded: number;
           workerRates: number[];
@@ -86,6 +89,7 @@ export async function endWindow(page: Page, since: number): Promise<Window> {
       displayFps: raf.length / s,
       drawnFps: m.framesDrawn / s,
       framesDrawn: m.framesDrawn,
+      newIteratesFps: m.newIteratesDrawn / s,
       frameWork: m.frameWork.slice(),
       dragLatencies: m.dragLatencies.slice(),
       movesRecorded: m.movesRecorded,
@@ -205,4 +209,24 @@ export async function workerHeap(cdp: CDPSession): Promise<{ usedAfterGc(): Prom
       return r.usedSize;
     },
   };
+}
+
+/**
+ * Ms from now until the page draws a frame of the current run (the held target's) whose keyframe 0
+ * is within `metres` of its target, polled once per animation frame in the page; NaN on timeout.
+ */
+export async function msUntilReached(page: Page, metres: number, timeoutMs: number): Promise<number> {
+  return page.evaluate<number>(`new Promise((resolve) => {
+    const t0 = performance.now();
+    const s = window.__stc.app.store;
+    const tick = () => {
+      const f = s.frame;
+      const now = performance.now();
+      if (f && f.runId === s.runId && f.keyframes.length > 0 && f.keyframes[0].positionError < ${metres})
+        resolve(now - t0);
+      else if (now - t0 > ${timeoutMs}) resolve(NaN);
+      else requestAnimationFrame(tick);
+    };
+    tick();
+  })`);
 }

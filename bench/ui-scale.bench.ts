@@ -26,6 +26,7 @@ import {
   grabTarget,
   longTaskText,
   median,
+  msUntilReached,
   pointerStorm,
   startWindow,
   usedHeapAfterGc,
@@ -103,8 +104,9 @@ async function pointsAtScale(browser: Browser, url: string): Promise<void> {
   console.log(`Running ${fmt(run.elapsedMs / 1000, 1)} s:`);
   console.log(`  worker iterations per second      ${fmt(((it1 - it0) * 1000) / run.elapsedMs, 0)}`);
   console.log(`  frames drawn per second           ${fmt(run.drawnFps)}   (display ${fmt(run.displayFps)})`);
+  console.log(`  new iterates drawn per second     ${fmt(run.newIteratesFps)}`);
   console.log(`  main-thread work per drawn frame  median ${fmt(median(run.frameWork))} ms`);
-  console.log(`  main-thread tasks                 ${longTaskText(run.longTasks)}`);
+  console.log(`  main-thread tasks                 ${longTaskText(run.longTasks)}   (goal: none over 50 ms)`);
   // What one frame carries (issue 9 §4: the worker thins a long trajectory to the states drawn and read).
   const z = await frameSize(page);
   console.log(
@@ -174,26 +176,6 @@ async function streamingFrameText(page: Page): Promise<string> {
   return `largest of ${b.frames}: trajectory ${fmt(b.trajectory / 1000, 1)} kB, controls + gradient ${fmt(b.controls / 1000, 1)} kB`;
 }
 
-/**
- * Ms from now until the page draws a frame of the current run (the held target's) whose keyframe 0
- * is within `metres` of its target, polled once per animation frame in the page; NaN on timeout.
- */
-async function msUntilReached(page: Page, metres: number, timeoutMs: number): Promise<number> {
-  return page.evaluate<number>(`new Promise((resolve) => {
-    const t0 = performance.now();
-    const s = window.__stc.app.store;
-    const tick = () => {
-      const f = s.frame;
-      const now = performance.now();
-      if (f && f.runId === s.runId && f.keyframes.length > 0 && f.keyframes[0].positionError < ${metres})
-        resolve(now - t0);
-      else if (now - t0 > ${timeoutMs}) resolve(NaN);
-      else requestAnimationFrame(tick);
-    };
-    tick();
-  })`);
-}
-
 /** Part 3: the rope at M = 32, N = 1,000 with 64,000 force controls: drag the tip's keyframe, hold still. */
 async function ropeAtScale(browser: Browser, url: string): Promise<void> {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
@@ -224,6 +206,9 @@ async function ropeAtScale(browser: Browser, url: string): Promise<void> {
   );
   console.log(
     `  frames drawn per second           ${fmt(drag.drawnFps)}   (display ${fmt(drag.displayFps)}; goal >= 50)`,
+  );
+  console.log(
+    `  new iterates drawn per second     ${fmt(drag.newIteratesFps)}   (the arc really changing; goal >= 50)`,
   );
   console.log(`  main-thread work per drawn frame  median ${fmt(median(drag.frameWork))} ms`);
   console.log(

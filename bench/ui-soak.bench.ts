@@ -4,12 +4,23 @@
 // then Runtime.getHeapUsage). Prints the samples, the heap's slope in MB per minute (least squares
 // after a warm-up sample) and the sizes of the app's histories at the start and the end, so what grows
 // can be named. Figures only, nothing asserted. Length: SOAK_SECONDS (default 60), or SOAK_MINUTES
-// (e.g. SOAK_MINUTES=10 for the issue's goal: flat within 2 MB over 10 minutes).
+// (e.g. SOAK_MINUTES=10 for the issue's goal: flat within 2 MB over 10 minutes). SOAK_SCENARIO=rope soaks
+// the rope at M = 32, N = 1,000 with god forces (ropeAtScaleScenario) instead of the lecture. After the
+// soak the target is held still and the bench prints the final hold: how long until the drawn iterate
+// of the held target is within 1 mm of it (goal: within 10 s).
+import { loadavg } from 'node:os';
 import { chromium } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { findBrowser } from '../scripts/find-browser.ts';
 import { startPreview } from '../scripts/preview.ts';
+import { lectureScenario, ropeAtScaleScenario } from '../src/core/index.ts';
+import { fmt, msUntilReached } from './benchUtil.ts';
+
+const ROPE = process.env.SOAK_SCENARIO === 'rope';
+/** The final hold: the held target reached to this distance (m), within this long (ms). */
+const HOLD_REACHED_M = 1e-3;
+const HOLD_TIMEOUT_MS = 30_000;
 
 const SOAK_MS =
   1000 *
@@ -47,7 +58,10 @@ async function main(): Promise<void> {
   });
   try {
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-    await page.goto(server.url);
+    const scenario = ROPE ? ropeAtScaleScenario() : lectureScenario();
+    await page.goto(
+      `${server.url}#scenario=${encodeURIComponent(JSON.stringify({ version: 2, ...scenario }))}`,
+    );
     await page.waitForFunction(() => (window as unknown as { __stc?: unknown }).__stc !== undefined);
     const slider = page.getByTestId('speed');
     await slider.fill((await slider.getAttribute('max')) ?? '10');
@@ -87,6 +101,15 @@ async function main(): Promise<void> {
         `  t = ${samples[s]!.minutes.toFixed(2)} min: heap ${samples[s]!.mb.toFixed(2)} MB after GC`,
       );
     }
+    // The final hold: the pointer rests on the last target; the run for it must converge there.
+    const handle = await page.getByTestId('target-handle').boundingBox();
+    if (handle) {
+      await page.mouse.move(handle.x + handle.width / 2, handle.y + handle.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(handle.x + handle.width / 2 + 20, handle.y + handle.height / 2 + 10);
+      await page.mouse.up();
+    }
+    const hold = await msUntilReached(page, HOLD_REACHED_M, HOLD_TIMEOUT_MS);
     const after = await historySizes(page);
     // Least-squares slope of heap against time over the samples after the warm-up.
     const fit = samples.slice(1);
@@ -100,6 +123,9 @@ async function main(): Promise<void> {
       `soak: ${(SOAK_MS / 60_000).toFixed(1)} min of dragging (${moves} moves, ${Math.round(moves / (SOAK_MS / 1000))} per s), main-thread heap after GC ` +
         `${samples[0]!.mb.toFixed(2)} → ${samples[samples.length - 1]!.mb.toFixed(2)} MB; ` +
         `slope ${slope.toFixed(3)} MB/min, spread after warm-up ${range.toFixed(2)} MB (goal: flat within 2 MB over 10 min)`,
+    );
+    console.log(
+      `final hold (${scenario.name}): the held target reached to ${HOLD_REACHED_M * 1000} mm ${Number.isFinite(hold) ? `after ${fmt(hold / 1000, 2)} s` : `not within ${HOLD_TIMEOUT_MS / 1000} s`} (goal: within 10 s); load average ${loadavg()[0]!.toFixed(1)}`,
     );
     console.log('histories (start → end):');
     for (const k of Object.keys(after)) console.log(`  ${k}: ${before[k]} → ${after[k]}`);

@@ -308,6 +308,7 @@ export class App {
         f?.layout ?? null,
         f?.iterationsPerSecond ?? 0,
         f?.trajectorySteps,
+        f?.iteration ?? -1,
       );
     }
     this.files.writeUrl(now);

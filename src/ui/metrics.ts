@@ -40,6 +40,13 @@ export class Metrics {
   /** Worker frames received, and drawn. */
   framesReceived = 0;
   framesDrawn = 0;
+  /**
+   * Drawn frames that showed an iterate not drawn before (another run or iteration than the last
+   * drawn frame's): how often the arc on screen really changes, beside framesDrawn.
+   */
+  newIteratesDrawn = 0;
+  private lastDrawnRun = -1;
+  private lastDrawnIteration = -1;
   /** Latency (ms) from a drag move to the first drawn frame on that move's target. */
   dragLatencies: number[] = [];
   movesRecorded = 0;
@@ -57,6 +64,9 @@ export class Metrics {
     this.frameWork = [];
     this.framesReceived = 0;
     this.framesDrawn = 0;
+    this.newIteratesDrawn = 0;
+    this.lastDrawnRun = -1;
+    this.lastDrawnIteration = -1;
     this.dragLatencies = [];
     this.movesRecorded = 0;
     this.workerRates = [];
@@ -78,8 +88,12 @@ export class Metrics {
     layout: StateLayout | null,
     rate: number,
     trajectorySteps?: Int32Array,
+    iteration = -1,
   ): void {
     this.framesDrawn++;
+    if (runId !== this.lastDrawnRun || iteration !== this.lastDrawnIteration) this.newIteratesDrawn++;
+    this.lastDrawnRun = runId;
+    this.lastDrawnIteration = iteration;
     record(this.frameTimes, rafTime);
     record(this.frameWork, work);
     if (rate > 0) record(this.workerRates, rate);
