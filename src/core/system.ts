@@ -262,6 +262,11 @@ export interface Model {
    * ('the springs: …'), or '' when it is linear (the prediction from the sensitivities is then exact).
    */
   readonly nonlinearity?: string;
+  /**
+   * Optional: the weight mu of a smoothness-in-time term on the per-step inputs, mu Σ_i |a_{i+1} - a_i|²,
+   * that the objective adds (src/core/objective.ts); absent or 0: none.
+   */
+  readonly controlSmoothness?: number;
 }
 
 /**
@@ -337,6 +342,19 @@ export interface System {
    * entered, with one button per remedy, and printed by the CLI.
    */
   stabilityWarning?(params: ParamValues, dt: number): StabilityWarning | null;
+  /**
+   * Optional: why the start position cannot be simulated with these (validated) parameters, e.g. a
+   * ball inside a solid, which the contacts would let it fly out of or through; each problem at the
+   * field it names (`start.position`, and the parameter that put the solid there, so the field where
+   * either was entered shows it). Empty when the start is fine. Checked by validateScenario.
+   */
+  startProblems?(params: ParamValues, position: readonly [number, number]): StartProblem[];
+}
+
+/** One problem of a start position (System.startProblems): a field path and its message. */
+export interface StartProblem {
+  readonly field: string;
+  readonly message: string;
 }
 
 /** What stabilityWarning returns: the sentence and the one-click remedies. */
