@@ -30,6 +30,7 @@ export function residualJvp(p: Problem, v: Float64Array, out: Float64Array): Flo
     for (let j = 0; j < layout.na * steps; j++) out[objective.stateResiduals + j] = se * v[f0 + j]!;
   }
   objective.smoothnessResiduals(out, v, layout); // linear in u: its J v is itself at v
+  p.onSweep?.();
   return out;
 }
 

@@ -39,8 +39,11 @@ export type IterateFrame = Frame;
 
 /** What the worker status line says (views/workerStatus.ts). */
 export interface WorkerStatus {
-  /** 'restarted': a fresh worker resumes; 'stopped': not restarted after failing again. */
-  kind: 'restarted' | 'stopped';
+  /**
+   * 'restarted': a fresh worker resumes; 'stopped': not restarted after failing again; 'slow': the
+   * worker owes a frame for a while but says it is busy (progress messages), so it is left to work.
+   */
+  kind: 'restarted' | 'stopped' | 'slow';
   text: string;
   /** For 'stopped': the button's label offering the last good scenario, or null. */
   offer: string | null;
@@ -226,6 +229,8 @@ export class AppStore {
         contacts: previous.contacts,
         controls: previous.controls,
       };
+      if (previous.contactTotals) f.contactTotals = previous.contactTotals;
+      else delete f.contactTotals;
       if (previous.trajectorySteps) f.trajectorySteps = previous.trajectorySteps;
       else delete f.trajectorySteps;
       // The controls' indices go with the controls (a thinned frame's, frameStates.ts).
@@ -291,6 +296,7 @@ export class AppStore {
       trajectory: allFinite(it.trajectory) ? it.trajectory : live.trajectory,
       layout: allFinite(it.trajectory) ? it.layout : live.layout,
       contacts: allFinite(it.trajectory) ? it.contacts : live.contacts,
+      contactTotals: allFinite(it.trajectory) ? it.contactTotals : live.contactTotals,
       // The steps of whichever trajectory was taken (a thinned one's), none for a whole one.
       trajectorySteps: allFinite(it.trajectory) ? it.trajectorySteps : live.trajectorySteps,
       objective: it.objective,

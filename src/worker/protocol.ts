@@ -15,6 +15,10 @@
  *    worker also sends every control of such a run (`checkpoint`) every few seconds and whenever it
  *    stops or pauses. The page keeps the newest full copy (a checkpoint or an unthinned frame), and a
  *    fresh worker after a failure resumes from it: nothing the optimizer gained is lost.
+ *  - Progress: during long work (one evaluation can take a good part of a second at the largest
+ *    sizes LIMITS accepts, and an optimizer step many evaluations) the worker sends `progress` at
+ *    most every progressIntervalMs while nothing else goes out, so the page can tell a slow worker
+ *    from a dead one (src/ui/watchdog.ts).
  *  - The page checks the shape of every message it receives (src/ui/workerMessages.ts), as the worker
  *    validates `configure`: a malformed message is a worker fault (banner, restart), never a throw.
  *  - No number on the wire is non-finite: a value that overflowed (or is NaN) is sent as the overflow
@@ -27,6 +31,13 @@ import type { LessonNumbers } from '../core/lesson.ts';
 import type { BodyLayout, Contact } from '../core/system.ts';
 import type { ContactChange, SliceDirection, SliceSummary } from '../core/slice.ts';
 import type { CheckCase } from '../core/checkVerdict.ts';
+
+/** All the contacts of a trajectory when a frame carries a selection of them (Frame.contactTotals). */
+export interface ContactTotals {
+  count: number;
+  /** Steps whose contacts reached the model's cap per step. */
+  capped: number;
+}
 
 /**
  * How to read a trajectory: x_i = trajectory[nx i .. nx i + nx - 1], and where each body's position and
@@ -190,8 +201,14 @@ export interface Frame {
   trajectorySteps?: Int32Array;
   /** The state's size and body layout, for reading `trajectory`. */
   layout: StateLayout;
-  /** Contacts (bounces) along this trajectory, in step order; empty for systems without contacts. */
+  /**
+   * Contacts (bounces) along this trajectory, in step order; empty for systems without contacts. At
+   * most WIRE_CONTACTS (src/core/thin.ts), evenly spread, when there are more: `contactTotals` then
+   * counts them all.
+   */
   contacts: Contact[];
+  /** Present when `contacts` is a selection: how many contacts, and capped ones, the trajectory has. */
+  contactTotals?: ContactTotals;
   objective: number;
   gradient: Float64Array;
   gradientNorm: number;
@@ -266,6 +283,8 @@ export interface Recalled {
     trajectorySteps?: Int32Array;
     layout: StateLayout;
     contacts: Contact[];
+    /** As Frame.contactTotals. */
+    contactTotals?: ContactTotals;
     objective: number;
     gradient: Float64Array;
     gradientNorm: number;
@@ -387,9 +406,26 @@ export interface Checkpoint {
   controls: Float64Array;
 }
 
+/**
+ * The worker is alive and busy: sent from inside long work (an optimizer step of many evaluations, a
+ * frame's checks) when nothing else went to the page for SOLVER_SETTINGS.progressIntervalMs. It
+ * answers nothing and needs no ack; the page's watchdog tells "slow" (these keep coming) from "dead"
+ * (silence) by it, and the status line says the solver is slow instead of restarting it.
+ */
+export interface Progress {
+  type: 'progress';
+  /** The run being worked on (the latest configure's). */
+  runId: number;
+  /** Time since the worker last sent a frame or an answer, in ms. */
+  busyMs: number;
+  /** Mean wall time of one value + gradient in ms at this problem's shape (0 before it is known). */
+  evaluationMs: number;
+}
+
 export type FromWorker =
   | Frame
   | Checkpoint
+  | Progress
   | Recalled
   | LandscapeFrame
   | SliceFrame
