@@ -258,10 +258,40 @@ export interface Model {
    */
   sizeProblem?(steps: number, nu: number): string | null;
   /**
+   * Optional: the state is a field on a square grid (the smoke's density), drawn as an image rather
+   * than as bodies; frames then carry the field at the steps shown (src/worker/fieldFrame.ts).
+   */
+  readonly field?: FieldView;
+  /**
    * What makes the motion nonlinear in the controls, in plain words for the predicted arc's note
    * ('the springs: …'), or '' when it is linear (the prediction from the sensitivities is then exact).
    */
   readonly nonlinearity?: string;
+}
+
+/** What the app draws of a state that is a field of cells on the unit square (Model.field). */
+export interface FieldView {
+  /** Cells per side n: cell (i, j) is the square [i/n, (i+1)/n] × [j/n, (j+1)/n], row 0 at the bottom. */
+  readonly side: number;
+  /** Where the n² cell values sit in a state: cell (i, j) at x_s[offset + j n + i]. */
+  readonly offset: number;
+  /**
+   * out[o .. o + 2 m²) = the wind that steers step `step`, averaged over the cells of an m × m lattice
+   * (ax, ay per lattice cell, row by row from the bottom; lattice cell (I, J) covers cells
+   * ⌊I n / m⌋ .. ⌊(I + 1) n / m⌋ - 1): the controls' acceleration in m/s² when the mode has per-step
+   * inputs (a_s = inputs[io + stride s ..]), else the state's own velocity in m/s (the
+   * initial-velocity mode, whose controls are x_0's velocity). x is the trajectory (stride nx).
+   */
+  arrows(
+    out: Float64Array,
+    o: number,
+    m: number,
+    x: Float64Array,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+    step: number,
+  ): void;
 }
 
 /**
@@ -324,6 +354,12 @@ export interface System {
    * order. A system without them refuses a keyframe with a shape.
    */
   readonly targetShapes?: readonly { readonly value: string; readonly label: string }[];
+  /**
+   * Optional: out[0 .. n²) = keyframe `keyframe`'s target image on an n × n grid of cells (cell
+   * (i, j) at j n + i, row 0 at the bottom), as the keyframe terms compare it: the app outlines it,
+   * the CLI writes it. Systems with targetShapes have it.
+   */
+  targetImage?(out: Float64Array, n: number, keyframe: Keyframe, params: ParamValues): Float64Array;
   /**
    * Optional: loads the system's kernels when they sit in a chunk of their own (the smoke's are too
    * big for the page's script, which never runs a kernel). Until it resolves, `compile` gives a

@@ -7,6 +7,7 @@
 import './style.css';
 import './tour/tour.css';
 import { App } from './app.ts';
+import { lazySystemsNamedIn, loadSystem } from '../core/systems/index.ts';
 import type { DebugHook } from './app.ts';
 import { registerOfflineCache } from './offline.ts';
 import type { PageParts } from './pageParts.ts';
@@ -39,12 +40,24 @@ function start(parts: PageParts | null): void {
   registerOfflineCache();
 }
 
+// A link that names a system whose description is a chunk of its own (its scenario's system, a
+// preset of it) waits for that chunk, so the link's scenario is read with the system registered;
+// a chunk that fails leaves the link to be refused with a message as naming an unknown system.
+let link = location.search + location.hash;
+try {
+  link = decodeURIComponent(link);
+} catch {
+  // read as it is
+}
+const systems = Promise.all(lazySystemsNamedIn(link).map((id) => loadSystem(id))).catch((e: unknown) =>
+  console.error(e),
+);
 // The parts are laid out before the App starts, so the charts size themselves to the boxes the parts
 // leave them; only a link that names parts waits for their (small) chunk.
 if (/[?&#](embed|hide)=/.test(location.search + location.hash)) {
   void import('./pageParts.ts').then((m) => {
     const parts = m.pagePartsOf(location.search, location.hash);
     m.applyPageParts(document.documentElement, parts);
-    start(parts);
+    void systems.then(() => start(parts));
   });
-} else start(null);
+} else void systems.then(() => start(null));

@@ -16,6 +16,7 @@ import {
   controlCount,
   formatErrors,
   lectureScenario,
+  shapeOf,
   withoutTargets,
 } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
@@ -374,6 +375,12 @@ export class RunController {
       warmStart instanceof Float64Array ? [warmStart.buffer] : [],
     );
     this.workerHasRun = true;
+    // Its first answer takes a few evaluations: about 20 µs per state number and step is far beyond
+    // them (a smoke at n = 64, N = 60: 15 s, for seconds of work on a loaded machine).
+    this.watchdog.timeoutMs = Math.max(
+      this.watchdog.timeoutMs,
+      shapeOf(s.scenario).nx * s.scenario.steps * 0.02,
+    );
     this.watchdog.requested(now);
   }
 
@@ -605,6 +612,8 @@ export class RunController {
         this.metrics.framesReceived++;
         this.metrics.firstWorkerFrame ??= performance.now();
         this.watchdog.frame(performance.now(), m.runId === s.runId, m.playing && m.stop === null);
+        // An iteration takes a few evaluations (a line search): silence up to 30 of them is healthy.
+        this.watchdog.timeoutMs = Math.max(WORKER_STALL_MS, 30 * m.evaluationMs);
         if (m.runId < s.runId) {
           // A superseded run's frame: acknowledged at once so the worker is never left waiting, and
           // kept only if it may still be drawn (a retarget's: takeFrames).

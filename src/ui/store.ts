@@ -294,6 +294,7 @@ export class AppStore {
       keyframes: it.keyframes,
       sensitivities: it.sensitivities,
       lesson: it.lesson,
+      field: it.field ?? live.field,
       predicted: null,
       historyIterations: new Float64Array(0),
       historyObjective: new Float64Array(0),

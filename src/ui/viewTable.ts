@@ -23,10 +23,12 @@ import type { AppStore } from './store.ts';
 import { TableFit } from './tableFit.ts';
 import type { Topic } from './topics.ts';
 import { isChain } from './bodyChain.ts';
+import { loadSystem } from '../core/systems/index.ts';
 import { ChartLoading } from './views/chartLoading.ts';
 import { CompromiseNotice } from './views/compromiseNotice.ts';
 import type { ConvergenceChart } from './views/convergenceChart.ts';
 import type { DiscontinuityLab } from './views/discontinuityLab.ts';
+import type { FieldView } from './views/fieldView.ts';
 import { HistoryScrubber } from './views/historyScrubber.ts';
 import type { KeyframePanel } from './views/keyframePanel.ts';
 import type { LandscapeChart } from './views/landscapeChart.ts';
@@ -112,6 +114,8 @@ export class Views {
   readonly lab: LazyView<DiscontinuityLab>;
   readonly timeSlider: LazyView<TimeSlider>;
   readonly lessonPanel: LazyView<LessonPanel>;
+  /** A field system's image in the chart's place (the smoke); its chunk comes with its first frame. */
+  readonly field: LazyView<FieldView>;
   /** The one table (renderScheduler.ts): drawn in this order. */
   readonly rows: ViewRow[];
 
@@ -245,7 +249,12 @@ export class Views {
       {
         fieldInput: (id, text) => edits.edit(`field-${id}`, () => editor.fieldInput(id, text)),
         preset: (id) => edits.edit('', () => editor.choosePreset(id)),
-        system: (id) => edits.edit('', () => editor.chooseSystem(id)),
+        // A lazily loaded system's description comes first (once); a chunk that fails is said.
+        system: (id) =>
+          void loadSystem(id).then(
+            () => edits.edit('', () => editor.chooseSystem(id)),
+            (e: unknown) => host.notice(`The system could not be loaded: ${String(e)}`),
+          ),
       },
     ));
     // The gradient info and the stability gauge sit in the panel, beside the fields they explain.
@@ -299,6 +308,26 @@ export class Views {
       create: () =>
         import('./views/timeSlider.ts').then(
           (m) => new m.TimeSlider(historySlot.parentElement!, historySlot, store, request),
+        ),
+    });
+    const wrap = gd.parentElement!;
+    this.field = lazy({
+      slot: wrap,
+      statusClass: 'view-status',
+      what: 'the field view',
+      create: () =>
+        import('./views/fieldView.ts').then(
+          (m) =>
+            new m.FieldView(wrap, store, {
+              send: (request) => runs.solver.send({ type: 'field', request }),
+              dragStart: (k) => editor.dragStart(k),
+              dragMove: (k, x, y, t) => editor.moveTarget(k, x, y, t),
+              dragEnd: () => editor.dragEnd(),
+              nudge: (k, x, y) =>
+                edits.edit(`nudge-${k}`, () => editor.moveTarget(k, x, y, performance.now())),
+              firstDrawn: () => host.firstChartDrawn(),
+              request,
+            }),
         ),
     });
     const scrubber = new HistoryScrubber(historySlot, store, {
@@ -361,12 +390,15 @@ export class Views {
       };
     };
     const chartDrawable: Drawable = {
+      // A field is drawn by its own view (below): no Plotly call for it.
       draw: (now) =>
-        mainChart.draw(now)?.then(() => {
-          host.metrics.firstChartDrawn ??= performance.now();
-          this.handles.position();
-          host.firstChartDrawn();
-        }) ?? null,
+        store.shownFrame?.layout.field
+          ? null
+          : (mainChart.draw(now)?.then(() => {
+              host.metrics.firstChartDrawn ??= performance.now();
+              this.handles.position();
+              host.firstChartDrawn();
+            }) ?? null),
       get busy() {
         return mainChart.busy;
       },
@@ -451,8 +483,14 @@ export class Views {
       dom('history', scrubber, READOUT),
       always('time slider', (now) => {
         const t = this.timeSlider.now;
+        const layout = store.shownFrame?.layout;
         if (t) t.draw(now);
-        else if (isChain(store.shownFrame?.layout)) void this.timeSlider.load();
+        else if (isChain(layout) || layout?.field) void this.timeSlider.load();
+      }),
+      always('field', (now) => {
+        const f = this.field.now;
+        if (f) f.draw(now);
+        else if (store.shownFrame?.layout.field) void this.field.load();
       }),
       {
         // While a target is dragged the main chart comes first: the landscape redraws less often then.

@@ -28,8 +28,11 @@ export class Watchdog {
   private lastCheck = -Infinity;
 
   constructor(
-    /** Owed silence in ms after which the worker counts as stalled. */
-    private readonly timeoutMs: number,
+    /**
+     * Owed silence in ms after which the worker counts as stalled (the controller raises it for a
+     * problem whose evaluations are slow: an iteration of a large smoke takes seconds).
+     */
+    public timeoutMs: number,
     /** Gap in ms between two checks beyond which the main thread itself was blocked. */
     private readonly blockedGapMs: number,
   ) {}

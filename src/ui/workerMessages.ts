@@ -101,6 +101,18 @@ function iterateFields(r: Reader, o: Rec, where: string): boolean {
         r.float64(o.sensitivities as Rec, 'values', `${where}.sensitivities`)))
   ))
     return false;
+  // A field's cells: side² bytes per step carried (the rest of it the field view reads as it can).
+  const f = o.field as Rec | undefined;
+  if (
+    f &&
+    !(
+      f.cells instanceof Uint8Array &&
+      f.steps instanceof Int32Array &&
+      f.arrows instanceof Float64Array &&
+      f.cells.length === f.steps.length * (f.side as number) ** 2
+    )
+  )
+    return r.fail(`${where}.field is malformed`);
   const layout = o.layout as Rec;
   if (!(r.number(layout, 'nx', `${where}.layout`) && r.list(layout, 'bodies', `${where}.layout`, () => true)))
     return false;

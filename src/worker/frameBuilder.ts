@@ -8,10 +8,19 @@
  */
 import { forwardSensitivities, simulate, stabilityNumber } from '../core/index.ts';
 import type { Contact, Problem } from '../core/index.ts';
+import { DEFAULT_FIELD_REQUEST, fieldFrame, fieldWire } from './fieldFrame.ts';
 import { atWireSteps, wireControls, wireTrajectory } from './frameTrajectory.ts';
+import type { WireTrajectory } from './frameTrajectory.ts';
 import type { History } from './history.ts';
 import type { LessonFrames } from './lessonFrame.ts';
-import type { Frame, KeyframeReport, Recalled, SensitivityWindow, StateLayout } from './protocol.ts';
+import type {
+  FieldRequest,
+  Frame,
+  KeyframeReport,
+  Recalled,
+  SensitivityWindow,
+  StateLayout,
+} from './protocol.ts';
 import { finite, finiteArray } from './protocol.ts';
 import type { Run } from './run.ts';
 import type { SolverSettings } from './settings.ts';
@@ -78,6 +87,8 @@ export class FrameBuilder {
   readonly stability: StabilityLimit;
   /** The sensitivity block the UI shows, or null when the table is hidden. */
   tableWindow: SensitivityWindow | null = null;
+  /** The steps of a field system the page draws (the `field` message). */
+  fieldRequest: FieldRequest = DEFAULT_FIELD_REQUEST;
 
   constructor(
     settings: SolverSettings,
@@ -99,8 +110,9 @@ export class FrameBuilder {
     u: Float64Array = r.optimizer.u,
     window: SensitivityWindow | null = this.tableWindow,
   ): Frame['sensitivities'] {
-    if (window === null) return null;
     const p = r.problem;
+    // A field's table would be nx = 12,416 rows per step: the page shows none for it.
+    if (window === null || p.model.field !== undefined) return null;
     const w = clipWindow(window, p.nu, p.steps);
     if (w.ncols === 0 || w.step1 === w.step0) return { window: w, values: new Float64Array(0) };
     // Only steps up to the window's last row are propagated.
@@ -126,14 +138,18 @@ export class FrameBuilder {
     // The checks and the stability estimate pace themselves; the rest is the cost of every frame.
     const buildStart = this.now();
     const sensitivities = this.sensitivityBlock(r);
-    const lessonExtras = this.lesson.extras(p, o, stabilityLimit, c.playing, t);
+    const field = p.model.field;
+    // A field has no lesson (its numbers and predicted arc are the bodies', and would cost a tangent pass).
+    const lessonExtras = field ? {} : this.lesson.extras(p, o, stabilityLimit, c.playing, t);
     // Last: the trajectory of the iterate itself (optimizers and the extras may leave another in x).
     simulate(p, o.u);
     const keyframes = keyframeReports(p);
     const h = c.history.take();
     const contacts = contactsOf(p);
-    // Thinned at large N, keeping every contact's step and the next (the chart marks them).
-    const wire = wireTrajectory(p, sensitivities?.window ?? null, contacts);
+    // Thinned at large N, keeping every contact's step and the next (the chart marks them); a
+    // field's frame carries its bodies' components and the cells at the shown steps only.
+    const fieldWired = field ? fieldWire(p, field) : null;
+    const wire: WireTrajectory = fieldWired ?? wireTrajectory(p, sensitivities?.window ?? null, contacts);
     if (lessonExtras.predicted)
       lessonExtras.predicted.trajectory = atWireSteps(lessonExtras.predicted.trajectory, p.model.nx, wire);
     // Thinned above 8,192 controls while the run streams (a stopped or paused run sends them all).
@@ -149,7 +165,7 @@ export class FrameBuilder {
       ...(u.thinnedControls ? { thinnedControls: u.thinnedControls } : {}),
       trajectory: finiteArray(wire.trajectory),
       ...(wire.trajectorySteps ? { trajectorySteps: wire.trajectorySteps } : {}),
-      layout: stateLayout(p),
+      layout: fieldWired?.layout ?? stateLayout(p),
       contacts,
       objective: finite(o.objective),
       gradient: finiteArray(u.gradient),
@@ -176,6 +192,7 @@ export class FrameBuilder {
       iterationsPerSecond: streaming ? finite(c.iterationsPerSecond) : 0,
       sensitivities,
       recallFrom: c.recallFrom,
+      ...(field ? { field: fieldFrame(p, field, this.fieldRequest) } : {}),
       ...lessonExtras,
       // Only for a UI that shows a lesson (recorded always, so none is missed when it starts asking).
       ...(this.lesson.request !== null ? { iterationArcs: r.arcs.take() } : {}),
@@ -204,12 +221,15 @@ export class FrameBuilder {
     simulate(p, u); // last: the arc of the recalled iterate
     const keyframes = keyframeReports(p);
     const contacts = contactsOf(p);
-    const wire = wireTrajectory(p, sensitivities?.window ?? null, contacts);
+    const field = p.model.field;
+    const fieldWired = field ? fieldWire(p, field) : null;
+    const wire: WireTrajectory = fieldWired ?? wireTrajectory(p, sensitivities?.window ?? null, contacts);
     return {
       controls: finiteArray(u),
       trajectory: finiteArray(wire.trajectory),
       ...(wire.trajectorySteps ? { trajectorySteps: wire.trajectorySteps } : {}),
-      layout: stateLayout(p),
+      ...(field ? { field: fieldFrame(p, field, this.fieldRequest) } : {}),
+      layout: fieldWired?.layout ?? stateLayout(p),
       contacts,
       objective: finite(objective),
       gradient: finiteArray(gradient),

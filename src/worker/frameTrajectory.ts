@@ -81,12 +81,16 @@ export function wireControls(
 ): WireControls {
   const c = p.layout;
   if (!streaming || c.nu <= THIN_CONTROLS_ABOVE) return { controls: u.slice(), gradient: gradient.slice() };
-  const arrows = forceArrowSteps(p.steps, FORCE_ARROWS, wire.trajectorySteps ?? null);
+  // A field's wind arrows come in its field frame: none of its inputs are drawn from the controls.
+  const arrows =
+    p.model.field !== undefined
+      ? new Int32Array(0)
+      : forceArrowSteps(p.steps, FORCE_ARROWS, wire.trajectorySteps ?? null);
   const indices = thinnedControlIndices(
     {
       nu: c.nu,
       velocityOffset: c.velocityOffset,
-      velocityCount: c.velocityIndices.length,
+      velocityCount: p.model.field !== undefined ? 0 : c.velocityIndices.length,
       forceOffset: c.forceOffset,
       na: c.na,
     },

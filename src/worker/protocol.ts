@@ -37,6 +37,38 @@ export interface StateLayout {
   bodies: BodyLayout[];
   /** The body a keyframe without `body` addresses (the model's defaultBody: the rope's tip); absent: 0. */
   defaultBody?: number;
+  /**
+   * Present for a system whose state is a field of side × side cells (the smoke): the frame's
+   * `trajectory` then holds only the bodies' components (nx is the wire's, not the model's) and
+   * `field` the cells at the steps the page shows.
+   */
+  field?: { side: number };
+}
+
+/** Which steps of a field the page shows (`field` message): the frames carry those only. */
+export interface FieldRequest {
+  /** The steps drawn (the time slider's and the keyframes'), or 'all' while the motion plays. */
+  steps: number[] | 'all';
+  /** The step whose wind arrows are drawn, or null when the arrows are off. */
+  arrowStep: number | null;
+}
+
+/**
+ * A field system's cells at the shown steps, quantized to bytes: cell value v is stored as
+ * round(255 min(max(v, 0), max) / max) (a colour map has 256 levels; the colour bar reads `max`).
+ * Bytes: side² per step, plus 16 m² for the arrows.
+ */
+export interface FieldFrame {
+  side: number;
+  /** Ascending steps whose cells `cells` holds, side² bytes each (cell (i, j) at j side + i). */
+  steps: Int32Array;
+  cells: Uint8Array;
+  /** The largest cell value over the whole trajectory (at least 1e-12): the colour bar's top. */
+  max: number;
+  /** The wind of step `arrowStep` on an arrowSide² lattice (Model.field.arrows), or empty. */
+  arrowStep: number;
+  arrowSide: number;
+  arrows: Float64Array;
 }
 
 /** Which block of the sensitivity table the UI shows: controls col0..col0+ncols-1 at steps step0..step1-1. */
@@ -126,7 +158,9 @@ export type ToWorker =
   /** Whether the loss landscape is on screen (it is computed only then). */
   | { type: 'landscape'; on: boolean }
   /** The discontinuity lab's request (computed only while `on`; the latest requestId wins). */
-  | { type: 'slice'; request: SliceRequest };
+  | { type: 'slice'; request: SliceRequest }
+  /** Which steps of a field system the page draws (kept across runs). */
+  | { type: 'field'; request: FieldRequest };
 
 /** What the discontinuity lab asks for (src/worker/sliceJob.ts). */
 export interface SliceRequest {
@@ -250,6 +284,8 @@ export interface Frame {
   iterationArcs?: IterationArc[];
   /** Oldest iteration of this run the worker can still `recall` (it keeps the last ones' controls). */
   recallFrom: number;
+  /** A field system's cells at the shown steps (layout.field present), else absent. */
+  field?: FieldFrame;
 }
 
 /** An earlier iterate of a run, recomputed from its kept controls (the answer to `recall`). */
@@ -273,6 +309,8 @@ export interface Recalled {
     sensitivities: Frame['sensitivities'];
     /** The lesson panel's numbers at this iterate, when the UI shows a lesson (else null). */
     lesson: LessonNumbers | null;
+    /** As Frame.field. */
+    field?: FieldFrame;
   } | null;
   /** Oldest iteration still kept. */
   recallFrom: number;

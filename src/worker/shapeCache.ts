@@ -88,7 +88,9 @@ export class GradientChecks {
     const settings = this.settings;
     if (followingDrag(r, t, settings.gradientCheckIntervalMs)) return;
     const key = shapeKey(r.problem);
-    const first = r.framesSent === 0 && key !== this.shape;
+    // A field's first frame goes without them: on its large problems they cost a few evaluations
+    // (seconds on a loaded machine) before the page sees anything; they follow at the interval.
+    const first = r.framesSent === 0 && key !== this.shape && r.problem.model.field === undefined;
     if (!first && t - this.lastTime < settings.gradientCheckIntervalMs) return;
     this.checks = this.compute(r);
     const o = r.optimizer;
@@ -159,7 +161,12 @@ export class StabilityLimit {
       this.lastMs = 0;
     }
     const iterations = settings.stabilityIterations;
-    if (r.problem.steps * (2 * iterations + 1) > settings.stabilityMaxSteps) {
+    // A field (the smoke) is skipped too: a step of it costs as much as thousands of a body's, and
+    // its optimizer (L-BFGS) has no fixed step the limit would bound.
+    if (
+      r.problem.steps * (2 * iterations + 1) > settings.stabilityMaxSteps ||
+      r.problem.model.field !== undefined
+    ) {
       this.limit = null;
       return;
     }

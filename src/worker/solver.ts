@@ -453,6 +453,10 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
         case 'slice':
           slices.request = msg.request;
           break;
+        case 'field':
+          builder.fieldRequest = msg.request;
+          if (run) run.version++;
+          break;
         default: {
           const unknown: never = msg;
           throw new Error(`unknown message ${JSON.stringify(unknown)}`);

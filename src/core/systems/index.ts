@@ -13,12 +13,50 @@ import { ROPE } from './rope.ts';
 /** The systems shipped with the app, in the order of the system menu (the first is the default). */
 const BUILT_IN: readonly System[] = [pointMass, BOUNCE, ROPE];
 
+/** A shipped system whose code is a chunk of its own: what the page's menu knows before loading it. */
+export interface LazySystem {
+  readonly id: SystemId;
+  readonly title: string;
+  /** The start of its presets' ids (a link's `preset=` may name one before the chunk is there). */
+  readonly presets: string;
+  /** Its description (parameters, presets, shapes: no kernels; System.load brings those). */
+  load(): Promise<System>;
+}
+
 /**
- * Shipped systems whose whole code is a chunk of its own, registered by loadSystems() (after the
- * built-in ones, in this order). The smoke: its description, presets and kernels are too big for
- * the page's own script; the worker, the CLI and the tests load it at start.
+ * Shipped systems whose whole code is a chunk of its own, registered by loadSystem(id) or
+ * loadSystems() (after the built-in ones, in this order). The smoke: its description, presets and
+ * kernels are too big for the page's own script; the worker, the CLI and the tests load all of it at
+ * start, the page its description when the smoke is chosen or named by a link.
  */
-const LAZY: readonly (() => Promise<System>)[] = [() => import('./smoke/smoke.ts').then((m) => m.SMOKE)];
+export const LAZY_SYSTEMS: readonly LazySystem[] = [
+  {
+    id: 'smoke',
+    title: 'Smoke',
+    presets: 'smoke-',
+    load: () => import('./smoke/smoke.ts').then((m) => m.SMOKE),
+  },
+];
+
+/**
+ * Registers the lazily loaded system `id` (its description only), when it is one and not yet
+ * registered; resolves with it, or undefined for an id that names no system.
+ */
+export async function loadSystem(id: string): Promise<System | undefined> {
+  const lazy = LAZY_SYSTEMS.find((s) => s.id === id);
+  if (lazy && systemById(id) === undefined) {
+    const system = await lazy.load();
+    if (systemById(id) === undefined) registerSystem(system);
+  }
+  return systemById(id);
+}
+
+/** The lazily loaded systems a link's text names (by a scenario's "system" or a preset id). */
+export function lazySystemsNamedIn(text: string): string[] {
+  return LAZY_SYSTEMS.filter(
+    (s) => text.includes(`"system":"${s.id}"`) || text.includes(`preset=${s.presets}`),
+  ).map((s) => s.id);
+}
 
 const registry: System[] = [...BUILT_IN];
 
@@ -69,10 +107,7 @@ export function registerSystem(system: System): () => void {
  * when all are there. The worker and the CLI await it before their first problem.
  */
 export async function loadSystems(): Promise<void> {
-  for (const load of LAZY) {
-    const system = await load();
-    if (systemById(system.id) === undefined) registerSystem(system);
-  }
+  for (const lazy of LAZY_SYSTEMS) await loadSystem(lazy.id);
   await Promise.all(registry.map((s) => s.load?.() ?? Promise.resolve()));
 }
 

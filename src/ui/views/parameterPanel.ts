@@ -14,7 +14,7 @@
  * step size and the gradient method hold the stability gauge and the gradient info (drawn by their
  * own views).
  */
-import { SYSTEMS, systemById } from '../../core/index.ts';
+import { LAZY_SYSTEMS, SYSTEMS, systemById } from '../../core/index.ts';
 import type { OptimizerMethod } from '../../core/index.ts';
 import type { FieldId } from '../fields.ts';
 import { CHOICE_FIELDS, FIELDS, paramFieldId, presetsOf, systemFields } from '../fields.ts';
@@ -114,7 +114,9 @@ export class ParameterPanel {
     this.events = events;
     this.fieldsEl = fieldsEl;
     this.systemSelect = systemSelect;
-    for (const sys of SYSTEMS) systemSelect.add(new Option(sys.title, sys.id));
+    // The lazily loaded systems are in the menu before their chunk (choosing one loads it).
+    for (const sys of [...SYSTEMS, ...LAZY_SYSTEMS.filter((l) => !systemById(l.id))])
+      systemSelect.add(new Option(sys.title, sys.id));
     systemSelect.addEventListener('change', () => events.system(systemSelect.value));
     preset.addEventListener('change', () => events.preset(preset.value));
 

@@ -68,7 +68,8 @@ export class TimeSlider {
   /** Follows the store; while playing, moves the timestep on and asks for the next frame. */
   draw(now: number): void {
     const s = this.store;
-    const chain = isChain(s.shownFrame?.layout);
+    const layout = s.shownFrame?.layout;
+    const chain = isChain(layout) || layout?.field !== undefined;
     if (this.el.hidden === chain) this.el.hidden = !chain;
     if (!chain) return;
     const { steps, dt, keyframes } = s.scenario;

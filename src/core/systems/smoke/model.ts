@@ -4,7 +4,7 @@
  * SMOKE.load imports it, so the page's script does not carry it.
  */
 import type { Keyframe } from '../../scenario.ts';
-import type { ModelSetup } from '../../system.ts';
+import type { FieldView, ModelSetup } from '../../system.ts';
 import { SmokeGrid } from './grid.ts';
 import { SmokeLayout } from './smoke.ts';
 import { DensityKeyframes, drawShape } from './targets.ts';
@@ -24,6 +24,8 @@ export class SmokeModel extends SmokeLayout {
   private readonly rhoTmp: Float64Array;
   private readonly lRho: Float64Array;
   private readonly windTmp: Float64Array;
+  /** What the app draws (Model.field). */
+  readonly field: FieldView;
 
   constructor(setup: ModelSetup) {
     super(setup);
@@ -49,6 +51,12 @@ export class SmokeModel extends SmokeLayout {
     this.rhoTmp = new Float64Array(this.grid.cells);
     this.lRho = new Float64Array(this.grid.cells);
     this.windTmp = new Float64Array(k * (n + 1));
+    this.field = new SmokeField(this);
+  }
+
+  /** s[0 .. nvel) += F a[ao ..]: the controls' acceleration on every face (for drawing the wind). */
+  controlAcceleration(s: Float64Array, a: Float64Array, ao: number): void {
+    this.addControls(s, 0, a, ao, 1);
   }
 
   override initialState(
@@ -359,6 +367,67 @@ export class SmokeModel extends SmokeLayout {
       const xo = nx * i;
       const s1 = this.preAdvection(x, xo, inputs, io + stride * i);
       this.adjointAt(l, lo, outA, oa + na * i, x, xo, x, xo + nx, s1, l, lo);
+    }
+  }
+}
+
+/**
+ * What the app draws of a smoke (Model.field): the density cells, and the wind as a thinned arrow
+ * field: the face values of the controls' acceleration F a_s (or, in the initial-velocity mode, the
+ * state's velocity) interpolated to the cell centres, ((u_{i,j} + u_{i+1,j}) / 2, (v_{i,j} + v_{i,j+1}) / 2),
+ * and averaged over each lattice cell.
+ */
+class SmokeField implements FieldView {
+  readonly side: number;
+  readonly offset: number;
+  private readonly wind: Float64Array;
+
+  constructor(private readonly model: SmokeModel) {
+    this.side = model.n;
+    this.offset = model.grid.ro;
+    this.wind = new Float64Array(model.grid.nvel);
+  }
+
+  arrows(
+    out: Float64Array,
+    o: number,
+    m: number,
+    x: Float64Array,
+    inputs: Float64Array,
+    io: number,
+    stride: number,
+    step: number,
+  ): void {
+    const model = this.model;
+    const g = model.grid;
+    const n = g.n,
+      n1 = n + 1;
+    let f: Float64Array = this.wind;
+    let fo = 0;
+    if (model.na > 0) {
+      f.fill(0);
+      model.controlAcceleration(f, inputs, io + stride * step);
+    } else {
+      f = x;
+      fo = model.nx * step;
+    }
+    for (let J = 0; J < m; J++) {
+      const j0 = Math.floor((J * n) / m),
+        j1 = Math.floor(((J + 1) * n) / m);
+      for (let I = 0; I < m; I++) {
+        const i0 = Math.floor((I * n) / m),
+          i1 = Math.floor(((I + 1) * n) / m);
+        let ax = 0,
+          ay = 0;
+        for (let j = j0; j < j1; j++)
+          for (let i = i0; i < i1; i++) {
+            ax += f[fo + j * n1 + i]! + f[fo + j * n1 + i + 1]!;
+            ay += f[fo + g.vo + j * n + i]! + f[fo + g.vo + (j + 1) * n + i]!;
+          }
+        const count = 2 * Math.max(1, (j1 - j0) * (i1 - i0));
+        out[o + 2 * (J * m + I)] = ax / count;
+        out[o + 2 * (J * m + I) + 1] = ay / count;
+      }
     }
   }
 }

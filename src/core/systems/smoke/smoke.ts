@@ -28,6 +28,7 @@ import type { ControlMode, Keyframe } from '../../scenario.ts';
 import type { BodyLayout, KeyframeTerms, Model, ModelSetup, System } from '../../system.ts';
 import { SMOKE_MAX_BYTES, SMOKE_PARAMS, smokeRunBytes } from './params.ts';
 import { SMOKE_PRESETS } from './presets.ts';
+import { drawShape } from './targets.ts';
 
 export {
   SMOKE_CONTROL_VECTORS,
@@ -153,6 +154,8 @@ export const SMOKE: System = {
   targetShapes: SMOKE_SHAPES,
   presets: SMOKE_PRESETS,
   compile: (setup) => (createModel !== null ? createModel(setup) : new SmokeLayout(setup)),
+  targetImage: (out, n, k, params) =>
+    drawShape(out, 0, n, k.shape ?? 'puff', k.position[0], k.position[1], params.puffRadius as number),
   load: () =>
     (loading ??= import('./model.ts').then((m) => {
       createModel = m.createSmokeModel;

@@ -1,0 +1,483 @@
+/**
+ * The view of a field system (a frame whose layout has `field`: the smoke): the density at the shown
+ * step as an image on a canvas in a colour map that reads on a projector (dark to bright, with a
+ * colour bar), each keyframe's target as an outline over it, the wind as a thinned arrow field
+ * (toggle), and a short line of numbers (each keyframe's miss, the controls, the time per
+ * iteration). It takes the main chart's place (`data-field` on the root element; style.css).
+ *
+ * Input: a press on the image grabs the nearest target and drags it (pointer capture); the arrow
+ * keys on the focused image move the selected target by a cell (Shift: five). Each change goes
+ * through the editor as a target drag, so the worker re-optimises warm, the latest run winning.
+ *
+ * It tells the worker which steps it draws (the `field` message): the time slider's step and the
+ * keyframes' steps, or every step while the motion plays, so a frame carries only those.
+ */
+import { systemById } from '../../core/systems/index.ts';
+import type { FieldFrame, FieldRequest } from '../../worker/protocol.ts';
+import { shownTimestep } from '../bodyChain.ts';
+import { formatNumber } from '../format.ts';
+import type { AppStore } from '../store.ts';
+
+export interface FieldViewHost {
+  /** Sends the worker the steps drawn. */
+  send(request: FieldRequest): void;
+  dragStart(k: number): void;
+  dragMove(k: number, x: number, y: number, time: number): void;
+  dragEnd(): void;
+  /** A key moved target k to (x, y) (one undo step per key press run). */
+  nudge(k: number, x: number, y: number): void;
+  /** The view drew its first image (the page's lazy views may come now). */
+  firstDrawn(): void;
+  request(): void;
+}
+
+/**
+ * The colour map: black through purple, red and orange to pale yellow (after matplotlib's
+ * "inferno", perceptually ordered and readable in grey), as RGB stops at equal spacing.
+ */
+const STOPS = [
+  [0, 0, 4],
+  [40, 11, 84],
+  [101, 21, 110],
+  [159, 42, 99],
+  [212, 72, 66],
+  [245, 125, 21],
+  [250, 193, 39],
+  [252, 255, 164],
+];
+
+/** 256 RGBA entries of the colour map. */
+export const COLOUR_MAP: Uint8ClampedArray = (() => {
+  const lut = new Uint8ClampedArray(256 * 4);
+  for (let v = 0; v < 256; v++) {
+    const t = (v / 255) * (STOPS.length - 1);
+    const a = Math.min(STOPS.length - 2, Math.floor(t));
+    const f = t - a;
+    for (let c = 0; c < 3; c++) lut[4 * v + c] = STOPS[a]![c]! * (1 - f) + STOPS[a + 1]![c]! * f;
+    lut[4 * v + 3] = 255;
+  }
+  return lut;
+})();
+
+/** The outlines' colour: cyan, far from every colour of the map. */
+const OUTLINE = '#22d3ee';
+/** Cells a key press moves a target (Shift: five times as far). */
+const NUDGE_CELLS = 1;
+
+/**
+ * Marching squares at `level` over an n × n image of cell-centre values (cell (i, j) at j n + i,
+ * centre ((i + ½)/n, (j + ½)/n)): the outline as segments [x0, y0, x1, y1, …] in unit-square
+ * coordinates, linearly interpolated along the cell edges. Outside the image counts as 0, so a shape
+ * touching the wall is closed.
+ */
+export function outlineSegments(img: ArrayLike<number>, n: number, level: number): number[] {
+  const out: number[] = [];
+  const at = (i: number, j: number): number => (i < 0 || j < 0 || i >= n || j >= n ? 0 : img[j * n + i]!);
+  const h = 1 / n;
+  for (let j = -1; j < n; j++)
+    for (let i = -1; i < n; i++) {
+      const a = at(i, j),
+        b = at(i + 1, j),
+        c = at(i + 1, j + 1),
+        d = at(i, j + 1);
+      const code = (a >= level ? 1 : 0) | (b >= level ? 2 : 0) | (c >= level ? 4 : 0) | (d >= level ? 8 : 0);
+      if (code === 0 || code === 15) continue;
+      const x0 = (i + 0.5) * h,
+        y0 = (j + 0.5) * h;
+      const t = (p: number, q: number): number => (p === q ? 0.5 : (level - p) / (q - p));
+      // Edge points: bottom (a-b), right (b-c), top (d-c), left (a-d).
+      const B = [x0 + t(a, b) * h, y0];
+      const R = [x0 + h, y0 + t(b, c) * h];
+      const T = [x0 + t(d, c) * h, y0 + h];
+      const L = [x0, y0 + t(a, d) * h];
+      const seg = (p: number[], q: number[]): void => void out.push(p[0]!, p[1]!, q[0]!, q[1]!);
+      switch (code) {
+        case 1:
+        case 14:
+          seg(L, B);
+          break;
+        case 2:
+        case 13:
+          seg(B, R);
+          break;
+        case 3:
+        case 12:
+          seg(L, R);
+          break;
+        case 4:
+        case 11:
+          seg(R, T);
+          break;
+        case 6:
+        case 9:
+          seg(B, T);
+          break;
+        case 7:
+        case 8:
+          seg(L, T);
+          break;
+        case 5:
+          seg(L, T);
+          seg(B, R);
+          break;
+        case 10:
+          seg(L, B);
+          seg(R, T);
+          break;
+      }
+    }
+  return out;
+}
+
+/** The index in `field.steps` of the carried step nearest to `step` (the frame may lag the slider). */
+export function carriedIndex(field: FieldFrame, step: number): number {
+  let best = 0;
+  for (let q = 1; q < field.steps.length; q++)
+    if (Math.abs(field.steps[q]! - step) < Math.abs(field.steps[best]! - step)) best = q;
+  return best;
+}
+
+export class FieldView {
+  readonly el: HTMLElement;
+  private readonly canvas: HTMLCanvasElement;
+  private readonly bar: HTMLCanvasElement;
+  private readonly barTop: HTMLElement;
+  private readonly info: HTMLElement;
+  private readonly arrowsToggle: HTMLButtonElement;
+  private readonly image: HTMLCanvasElement;
+  private arrowsOn = false;
+  private sent = '';
+  private sentAt = -Infinity;
+  private drawnOnce = false;
+  /** What the canvas shows now (a redraw only when it changes). */
+  private shown = '';
+  /** The square's place on the canvas in CSS px. */
+  private box = { left: 0, top: 0, size: 1 };
+  private drag: { k: number; dx: number; dy: number; pointer: number } | null = null;
+  /** Target images per keyframe, by their scenario's keyframe (recomputed when it changes). */
+  private outlines = new Map<string, number[]>();
+
+  constructor(
+    wrap: HTMLElement,
+    private readonly store: AppStore,
+    private readonly host: FieldViewHost,
+  ) {
+    const el = document.createElement('div');
+    el.className = 'field-view';
+    el.dataset.testid = 'field-view';
+    const canvas = document.createElement('canvas');
+    canvas.className = 'field-canvas';
+    canvas.dataset.testid = 'field-canvas';
+    canvas.tabIndex = 0;
+    canvas.setAttribute('role', 'img');
+    const side = document.createElement('div');
+    side.className = 'field-side';
+    const barBox = document.createElement('div');
+    barBox.className = 'field-bar';
+    this.barTop = document.createElement('span');
+    this.barTop.dataset.testid = 'field-bar-max';
+    const bar = document.createElement('canvas');
+    bar.width = 1;
+    bar.height = 256;
+    bar.setAttribute('aria-hidden', 'true');
+    const barBottom = document.createElement('span');
+    barBottom.textContent = '0';
+    const barLabel = document.createElement('span');
+    barLabel.className = 'field-bar-label';
+    barLabel.textContent = 'density ρ';
+    barBox.append(this.barTop, bar, barBottom, barLabel);
+    const arrows = document.createElement('button');
+    arrows.type = 'button';
+    arrows.dataset.testid = 'field-arrows';
+    arrows.textContent = 'Wind arrows';
+    arrows.setAttribute('aria-pressed', 'false');
+    arrows.title = 'Show the wind that steers the shown step (the controls), thinned to a 16 × 16 lattice';
+    arrows.addEventListener('click', () => {
+      this.arrowsOn = !this.arrowsOn;
+      arrows.setAttribute('aria-pressed', String(this.arrowsOn));
+      this.shown = '';
+      host.request();
+    });
+    this.info = document.createElement('p');
+    this.info.className = 'field-info';
+    this.info.dataset.testid = 'field-info';
+    this.info.setAttribute('aria-live', 'off');
+    side.append(barBox, arrows, this.info);
+    el.append(canvas, side);
+    wrap.append(el);
+    this.el = el;
+    this.canvas = canvas;
+    this.bar = bar;
+    this.arrowsToggle = arrows;
+    this.image = document.createElement('canvas');
+    const barCtx = bar.getContext('2d')!;
+    const barImg = barCtx.createImageData(1, 256);
+    for (let v = 0; v < 256; v++)
+      for (let c = 0; c < 4; c++) barImg.data[4 * (255 - v) + c] = COLOUR_MAP[4 * v + c]!;
+    barCtx.putImageData(barImg, 0, 0);
+    new ResizeObserver(() => {
+      this.shown = '';
+      host.request();
+    }).observe(el);
+    this.wireInput();
+  }
+
+  /** Whether the shown frame is a field's (this view then replaces the chart). */
+  get active(): boolean {
+    return this.store.shownFrame?.layout.field !== undefined;
+  }
+
+  draw(now: number): void {
+    const s = this.store;
+    const frame = s.shownFrame;
+    const field = frame?.field;
+    const on = field !== undefined;
+    const root = document.documentElement;
+    if (on !== (root.dataset.field === '1')) {
+      if (on) root.dataset.field = '1';
+      else delete root.dataset.field;
+      this.shown = '';
+    }
+    if (!on || !frame) return;
+    const sc = s.scenario;
+    const step = shownTimestep(s.timeStep, sc.steps, sc.keyframes);
+    this.sendRequest(now, step, field);
+    const key = `${frame.runId}:${frame.frameId}:${frame.iteration}:${step}:${this.arrowsOn}:${JSON.stringify(sc.keyframes)}:${this.canvas.clientWidth}x${this.canvas.clientHeight}:${s.recall?.iteration ?? ''}`;
+    if (key === this.shown) return;
+    this.shown = key;
+    this.paint(field, step);
+    this.drawInfo(field, step);
+    if (!this.drawnOnce) {
+      this.drawnOnce = true;
+      this.host.firstDrawn();
+    }
+  }
+
+  /** Asks the worker for the steps drawn when they change (and again when a frame lacks them). */
+  private sendRequest(now: number, step: number, field: FieldFrame): void {
+    const s = this.store;
+    const steps = s.timePlay ? ('all' as const) : [step, ...s.scenario.keyframes.map((k) => k.step)];
+    const request: FieldRequest = {
+      steps,
+      arrowStep: this.arrowsOn ? Math.min(step, Math.max(0, s.scenario.steps - 1)) : null,
+    };
+    const json = JSON.stringify(request);
+    const missing = !field.steps.includes(step) && now - this.sentAt > 1000;
+    if (json === this.sent && !missing) return;
+    this.sent = json;
+    this.sentAt = now;
+    this.host.send(request);
+  }
+
+  private paint(field: FieldFrame, step: number): void {
+    const canvas = this.canvas;
+    const dpr = window.devicePixelRatio || 1;
+    const cw = canvas.clientWidth,
+      ch = canvas.clientHeight;
+    if (cw === 0 || ch === 0) return;
+    if (canvas.width !== Math.round(cw * dpr) || canvas.height !== Math.round(ch * dpr)) {
+      canvas.width = Math.round(cw * dpr);
+      canvas.height = Math.round(ch * dpr);
+    }
+    const size = Math.min(cw, ch);
+    const left = (cw - size) / 2,
+      top = (ch - size) / 2;
+    this.box = { left, top, size };
+    const ctx = canvas.getContext('2d')!;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, cw, ch);
+    // The density: one pixel per cell, row 0 at the bottom, scaled up smoothly.
+    const n = field.side;
+    const img = this.image;
+    if (img.width !== n) {
+      img.width = n;
+      img.height = n;
+    }
+    const ictx = img.getContext('2d')!;
+    const data = ictx.createImageData(n, n);
+    const q = carriedIndex(field, step);
+    const o = q * n * n;
+    for (let j = 0; j < n; j++)
+      for (let i = 0; i < n; i++) {
+        const v = field.cells[o + j * n + i]!;
+        const p = 4 * ((n - 1 - j) * n + i);
+        data.data[p] = COLOUR_MAP[4 * v]!;
+        data.data[p + 1] = COLOUR_MAP[4 * v + 1]!;
+        data.data[p + 2] = COLOUR_MAP[4 * v + 2]!;
+        data.data[p + 3] = 255;
+      }
+    ictx.putImageData(data, 0, 0);
+    ctx.imageSmoothingEnabled = true;
+    ctx.drawImage(img, left, top, size, size);
+    const X = (x: number): number => left + x * size;
+    const Y = (y: number): number => top + (1 - y) * size;
+    // The targets of the keyframes at the shown step (all of them, dashed, when none is there).
+    const keyframes = this.store.scenario.keyframes;
+    const here = keyframes.some((k) => k.step === step);
+    ctx.lineJoin = 'round';
+    keyframes.forEach((k, i) => {
+      const segs = this.outline(i, n);
+      ctx.strokeStyle = OUTLINE;
+      ctx.lineWidth = Math.max(2, size / 200);
+      ctx.setLineDash(here && k.step !== step ? [6, 6] : here ? [] : [6, 6]);
+      ctx.globalAlpha = !here || k.step === step ? 1 : 0.5;
+      ctx.beginPath();
+      for (let s = 0; s < segs.length; s += 4) {
+        ctx.moveTo(X(segs[s]!), Y(segs[s + 1]!));
+        ctx.lineTo(X(segs[s + 2]!), Y(segs[s + 3]!));
+      }
+      ctx.stroke();
+    });
+    ctx.setLineDash([]);
+    ctx.globalAlpha = 1;
+    // The wind, thinned: arrows scaled so the longest is one lattice cell.
+    if (this.arrowsOn && field.arrows.length > 0) {
+      const m = field.arrowSide;
+      let big = 0;
+      for (let a = 0; a < field.arrows.length; a += 2)
+        big = Math.max(big, Math.hypot(field.arrows[a]!, field.arrows[a + 1]!));
+      if (big > 0) {
+        const cell = size / m;
+        const k = (0.9 * cell) / big;
+        ctx.strokeStyle = '#e6fffa';
+        ctx.fillStyle = '#e6fffa';
+        ctx.lineWidth = Math.max(1.5, size / 400);
+        ctx.beginPath();
+        for (let J = 0; J < m; J++)
+          for (let I = 0; I < m; I++) {
+            const ax = field.arrows[2 * (J * m + I)]!,
+              ay = field.arrows[2 * (J * m + I) + 1]!;
+            const len = Math.hypot(ax, ay) * k;
+            if (len < 1) continue;
+            const cx = left + (I + 0.5) * cell,
+              cy = top + size - (J + 0.5) * cell;
+            const ux = (ax * k) / len,
+              uy = (-ay * k) / len;
+            const x1 = cx + (ux * len) / 2,
+              y1 = cy + (uy * len) / 2;
+            ctx.moveTo(cx - (ux * len) / 2, cy - (uy * len) / 2);
+            ctx.lineTo(x1, y1);
+            const head = Math.min(len / 3, cell / 4);
+            ctx.moveTo(x1, y1);
+            ctx.lineTo(x1 - head * (ux + 0.5 * uy), y1 - head * (uy - 0.5 * ux));
+            ctx.moveTo(x1, y1);
+            ctx.lineTo(x1 - head * (ux - 0.5 * uy), y1 - head * (uy + 0.5 * ux));
+          }
+        ctx.stroke();
+      }
+    }
+    this.barTop.textContent = formatNumber(field.max, 3);
+    this.canvas.setAttribute(
+      'aria-label',
+      `${systemById(this.store.scenario.system)?.title ?? 'The'} density at step ${step} of ${this.store.scenario.steps} on the ${n} × ${n} grid, the targets outlined; press and drag, or use the arrow keys, to move the selected target`,
+    );
+  }
+
+  /** The outline of keyframe k's target (cached per keyframe and grid size). */
+  private outline(k: number, n: number): number[] {
+    const s = this.store.scenario;
+    const key = s.keyframes[k]!;
+    const system = systemById(s.system);
+    if (!system?.targetImage) return [];
+    const id = `${n}:${JSON.stringify(s.params)}:${JSON.stringify(key)}`;
+    let segs = this.outlines.get(id);
+    if (!segs) {
+      segs = outlineSegments(system.targetImage(new Float64Array(n * n), n, key, s.params), n, 0.5);
+      if (this.outlines.size > 64) this.outlines.clear();
+      this.outlines.set(id, segs);
+    }
+    return segs;
+  }
+
+  private drawInfo(field: FieldFrame, step: number): void {
+    const s = this.store;
+    const f = s.shownFrame!;
+    const parts: string[] = [];
+    s.scenario.keyframes.forEach((k, i) => {
+      const r = f.keyframes[i];
+      if (r && !s.frameSuperseded)
+        parts.push(`Keyframe ${i + 1} (step ${k.step}): miss ${formatNumber(r.positionError, 3)} RMS`);
+    });
+    const controls = f.thinnedControls?.count ?? f.controls.length;
+    parts.push(`${controls.toLocaleString('en-US')} controls`);
+    parts.push(`${formatNumber(f.evaluationMs, 3)} ms per value + gradient`);
+    parts.push(`step ${step}`);
+    const text = parts.join(' · ');
+    if (this.info.textContent !== text) this.info.textContent = text;
+    void field;
+  }
+
+  /** A point of the canvas (CSS px from its corner) in the unit square. */
+  private toUnit(px: number, py: number): [number, number] {
+    const b = this.box;
+    return [(px - b.left) / b.size, 1 - (py - b.top) / b.size];
+  }
+
+  /** The keyframe whose target is nearest to (x, y), unpinned ones only; -1 when none. */
+  private nearest(x: number, y: number): number {
+    let best = -1,
+      bestD = Infinity;
+    this.store.scenario.keyframes.forEach((k, i) => {
+      if (k.pinned === true) return;
+      const d = Math.hypot(k.position[0] - x, k.position[1] - y);
+      if (d < bestD) {
+        bestD = d;
+        best = i;
+      }
+    });
+    return best;
+  }
+
+  private wireInput(): void {
+    const c = this.canvas;
+    const clamp = (v: number): number => Math.min(1, Math.max(0, v));
+    c.addEventListener('pointerdown', (e) => {
+      if (e.button !== 0) return;
+      const r = c.getBoundingClientRect();
+      const [x, y] = this.toUnit(e.clientX - r.left, e.clientY - r.top);
+      if (x < 0 || x > 1 || y < 0 || y > 1) return;
+      const k = this.nearest(x, y);
+      if (k < 0) return;
+      e.preventDefault();
+      c.focus();
+      c.setPointerCapture(e.pointerId);
+      const key = this.store.scenario.keyframes[k]!;
+      this.drag = { k, dx: key.position[0] - x, dy: key.position[1] - y, pointer: e.pointerId };
+      this.host.dragStart(k);
+    });
+    c.addEventListener('pointermove', (e) => {
+      const d = this.drag;
+      if (!d || e.pointerId !== d.pointer) return;
+      const r = c.getBoundingClientRect();
+      const [x, y] = this.toUnit(e.clientX - r.left, e.clientY - r.top);
+      this.host.dragMove(d.k, clamp(x + d.dx), clamp(y + d.dy), e.timeStamp);
+    });
+    const end = (e: PointerEvent): void => {
+      const d = this.drag;
+      if (!d || e.pointerId !== d.pointer) return;
+      this.drag = null;
+      this.host.dragEnd();
+    };
+    c.addEventListener('pointerup', end);
+    c.addEventListener('pointercancel', end);
+    c.addEventListener('keydown', (e) => {
+      const dir: Record<string, [number, number]> = {
+        ArrowLeft: [-1, 0],
+        ArrowRight: [1, 0],
+        ArrowUp: [0, 1],
+        ArrowDown: [0, -1],
+      };
+      const v = dir[e.key];
+      if (!v) return;
+      const s = this.store.scenario;
+      const k = Math.min(this.store.selectedKeyframe, s.keyframes.length - 1);
+      const key = s.keyframes[k];
+      if (!key || key.pinned === true) return;
+      e.preventDefault();
+      const n = this.store.shownFrame?.field?.side ?? 64;
+      const h = (NUDGE_CELLS * (e.shiftKey ? 5 : 1)) / n;
+      const round = (t: number): number => Number(clamp(t).toFixed(6));
+      this.host.nudge(k, round(key.position[0] + v[0] * h), round(key.position[1] + v[1] * h));
+    });
+  }
+}
