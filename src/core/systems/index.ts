@@ -39,6 +39,15 @@ export const LAZY_SYSTEMS: readonly LazySystem[] = [
 ];
 
 /**
+ * The lazily loaded systems' kernels, each a chunk that installs itself into its description as it
+ * loads. Only loadSystems() reaches them (the worker, the CLI, the tests): the page, which never
+ * runs a kernel, does not call it, so its build leaves these chunks out.
+ */
+const LAZY_KERNELS: Readonly<Record<SystemId, () => Promise<unknown>>> = {
+  smoke: () => import('./smoke/model.ts'),
+};
+
+/**
  * Registers the lazily loaded system `id` (its description only), when it is one and not yet
  * registered; resolves with it, or undefined for an id that names no system.
  */
@@ -108,6 +117,7 @@ export function registerSystem(system: System): () => void {
  */
 export async function loadSystems(): Promise<void> {
   for (const lazy of LAZY_SYSTEMS) await loadSystem(lazy.id);
+  await Promise.all(Object.values(LAZY_KERNELS).map((load) => load()));
   await Promise.all(registry.map((s) => s.load?.() ?? Promise.resolve()));
 }
 

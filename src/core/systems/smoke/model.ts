@@ -1,12 +1,12 @@
 /**
  * The smoke's kernels as a Model (the description and sizes are SmokeLayout in smoke.ts; the grid's
  * kernels and their derivatives in grid.ts; the keyframe terms in targets.ts). A chunk of its own:
- * SMOKE.load imports it, so the page's script does not carry it.
+ * loadSystems() imports it (src/core/systems/index.ts), so the page's script does not carry it.
  */
 import type { Keyframe } from '../../scenario.ts';
 import type { FieldView, ModelSetup } from '../../system.ts';
 import { SmokeGrid } from './grid.ts';
-import { SmokeLayout } from './smoke.ts';
+import { SmokeLayout, setSmokeKernels } from './smoke.ts';
 import { DensityKeyframes, drawShape } from './targets.ts';
 
 /** One compiled smoke: the grid, the control map, scratch and the Model kernels. */
@@ -436,3 +436,5 @@ class SmokeField implements FieldView {
 export function createSmokeModel(setup: ModelSetup): SmokeModel {
   return new SmokeModel(setup);
 }
+
+setSmokeKernels(createSmokeModel);

@@ -21,7 +21,7 @@
  * refuses a run whose trajectory and optimizer vectors would pass SMOKE_MAX_BYTES.
  *
  * This file is the description the page needs (parameters, modes, shapes, sizes: SmokeLayout); the
- * kernels are in model.ts, a chunk of their own that `SMOKE.load` brings in (the worker and the CLI
+ * kernels are in model.ts, a chunk of their own that loadSystems() brings in (the worker and the CLI
  * await loadSystems() at start; the page never runs a kernel and does not carry them).
  */
 import type { ControlMode, Keyframe } from '../../scenario.ts';
@@ -143,7 +143,15 @@ export class SmokeLayout implements Model {
 
 /** The kernels' constructor, once model.ts is loaded. */
 let createModel: ((setup: ModelSetup) => Model) | null = null;
-let loading: Promise<void> | null = null;
+
+/**
+ * Called by model.ts as it loads: from then on `compile` gives models with kernels. The registry
+ * imports model.ts in loadSystems() only (the worker, the CLI, the tests), not from here, so the
+ * page's build, which loads this description, has no copy of the kernels' chunk.
+ */
+export function setSmokeKernels(create: (setup: ModelSetup) => Model): void {
+  createModel = create;
+}
 
 export const SMOKE: System = {
   id: 'smoke',
@@ -156,8 +164,4 @@ export const SMOKE: System = {
   compile: (setup) => (createModel !== null ? createModel(setup) : new SmokeLayout(setup)),
   targetImage: (out, n, k, params) =>
     drawShape(out, 0, n, k.shape ?? 'puff', k.position[0], k.position[1], params.puffRadius as number),
-  load: () =>
-    (loading ??= import('./model.ts').then((m) => {
-      createModel = m.createSmokeModel;
-    })),
 };
