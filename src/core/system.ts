@@ -355,6 +355,11 @@ export interface System {
    */
   readonly targetShapes?: readonly { readonly value: string; readonly label: string }[];
   /**
+   * Optional: the lesson panel's text for a system without the lecture's worked numbers (those are
+   * the point mass's): a few short paragraphs in plain words, formulas in Unicode.
+   */
+  readonly lesson?: readonly string[];
+  /**
    * Optional: out[0 .. n²) = keyframe `keyframe`'s target image on an n × n grid of cells (cell
    * (i, j) at j n + i, row 0 at the bottom), as the keyframe terms compare it: the app outlines it,
    * the CLI writes it. Systems with targetShapes have it.

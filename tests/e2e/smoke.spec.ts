@@ -119,8 +119,11 @@ for (const [width, height] of [
     const fit = await page.evaluate(() => {
       const d = document.documentElement;
       const small: string[] = [];
-      for (const el of document.querySelectorAll<HTMLElement>('body *')) {
-        if (!el.offsetParent || el.closest('[hidden]')) continue;
+      // The smoke's own parts (the rest of presentation mode is present.spec.ts's).
+      for (const el of document.querySelectorAll<HTMLElement>(
+        '.field-view *, .time-slider *, #lesson-slot .lesson-where',
+      )) {
+        if (!el.checkVisibility()) continue;
         const own = [...el.childNodes].some((n) => n.nodeType === 3 && n.textContent!.trim() !== '');
         if (own && parseFloat(getComputedStyle(el).fontSize) < 18) small.push(el.outerHTML.slice(0, 80));
       }

@@ -396,13 +396,12 @@ export class FieldView {
     s.scenario.keyframes.forEach((k, i) => {
       const r = f.keyframes[i];
       if (r && !s.frameSuperseded)
-        parts.push(`Keyframe ${i + 1} (step ${k.step}): miss ${formatNumber(r.positionError, 3)} RMS`);
+        parts.push(`Keyframe ${i + 1} (step ${k.step}): RMS miss ${formatNumber(r.positionError, 3)}`);
     });
     const controls = f.thinnedControls?.count ?? f.controls.length;
     parts.push(`${controls.toLocaleString('en-US')} controls`);
-    parts.push(`${formatNumber(f.evaluationMs, 3)} ms per value + gradient`);
-    parts.push(`step ${step}`);
-    const text = parts.join(' · ');
+    parts.push(`${formatNumber(f.evaluationMs, 3)} ms per value + gradient (adjoint)`);
+    const text = parts.join('\n');
     if (this.info.textContent !== text) this.info.textContent = text;
     void field;
   }

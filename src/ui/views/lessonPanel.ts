@@ -217,6 +217,14 @@ export class LessonPanel {
     // numbers (the core's systemHasLesson, the rule the worker's hasLesson applies: it sends none), so
     // say so instead of leaving the lecture's text up.
     const system = s.scenario.system;
+    const own = systemById(system)?.lesson;
+    this.root.classList.toggle('lesson-own', !systemHasLesson(system) && own !== undefined);
+    if (!systemHasLesson(system) && own) {
+      // The system's own short lesson (its controls, its gradient, its maths) in the steps' place.
+      this.steps.forEach((sec) => setHidden(sec, true));
+      setText(this.where, own.join('\n\n'));
+      return;
+    }
     if (!systemHasLesson(system)) {
       this.steps.forEach((sec) => setHidden(sec, true));
       const title = systemById(system)?.title ?? system;
