@@ -39,8 +39,11 @@ export class Watchdog {
   private progressEvaluationMs = 0;
 
   constructor(
-    /** Owed silence in ms after which the worker counts as stalled. */
-    private readonly timeoutMs: number,
+    /**
+     * Owed silence in ms after which the worker counts as stalled (the controller raises it for a
+     * problem whose evaluations are slow: an iteration of a large smoke takes seconds).
+     */
+    public timeoutMs: number,
     /** Gap in ms between two checks beyond which the main thread itself was blocked. */
     private readonly blockedGapMs: number,
     /** A frame owed this long (ms) while progress keeps coming makes the worker "slow". */

@@ -22,13 +22,14 @@
  * refuses a run whose trajectory and optimizer vectors would pass SMOKE_MAX_BYTES.
  *
  * This file is the description the page needs (parameters, modes, shapes, sizes: SmokeLayout); the
- * kernels are in model.ts, a chunk of their own that `SMOKE.load` brings in (the worker and the CLI
+ * kernels are in model.ts, a chunk of their own that loadSystems() brings in (the worker and the CLI
  * await loadSystems() at start; the page never runs a kernel and does not carry them).
  */
 import type { ControlMode, Keyframe } from '../../scenario.ts';
 import type { BodyLayout, KeyframeTerms, Model, ModelSetup, System } from '../../system.ts';
 import { SMOKE_MAX_BYTES, SMOKE_PARAMS, smokeRunBytes } from './params.ts';
 import { SMOKE_PRESETS } from './presets.ts';
+import { drawShape } from './targets.ts';
 
 export {
   SMOKE_CONTROL_VECTORS,
@@ -167,7 +168,15 @@ export class SmokeLayout implements Model {
 
 /** The kernels' constructor, once model.ts is loaded. */
 let createModel: ((setup: ModelSetup) => Model) | null = null;
-let loading: Promise<void> | null = null;
+
+/**
+ * Called by model.ts as it loads: from then on `compile` gives models with kernels. The registry
+ * imports model.ts in loadSystems() only (the worker, the CLI, the tests), not from here, so the
+ * page's build, which loads this description, has no copy of the kernels' chunk.
+ */
+export function setSmokeKernels(create: (setup: ModelSetup) => Model): void {
+  createModel = create;
+}
 
 export const SMOKE: System = {
   id: 'smoke',
@@ -178,8 +187,11 @@ export const SMOKE: System = {
   targetShapes: SMOKE_SHAPES,
   presets: SMOKE_PRESETS,
   compile: (setup) => (createModel !== null ? createModel(setup) : new SmokeLayout(setup)),
-  load: () =>
-    (loading ??= import('./model.ts').then((m) => {
-      createModel = m.createSmokeModel;
-    })),
+  lesson: [
+    'The controls. At every step the wind pushes on every face of the grid: one force per velocity sample and step, u = (f₀, …, f_N−1), 2 n (n − 1) N numbers: 483,840 at n = 64 and N = 60. The density ρ is only carried by the velocity, and the objective φ(u) = Σₖ wₖ ‖ρ(tₖ) − ρ*ₖ‖² / n² + effort · Σᵢ ‖fᵢ‖² asks it to match the target image at each keyframe.',
+    'Why only the adjoint can afford them. Forward sensitivities or finite differences cost one simulation per control: half a million simulations for one gradient. The adjoint runs backwards once, λᵢ = (∂S/∂xᵢ)ᵀ λᵢ₊₁ + ∂φ/∂xᵢ, and then every ∂φ/∂fᵢ = (∂S/∂fᵢ)ᵀ λᵢ₊₁ comes at once, for about the price of two simulations.',
+    'What the projection does. Each step makes the wind incompressible: it solves the Poisson equation ∇²p = ∇·u* and subtracts the pressure gradient, u = u* − ∇p, so that ∇·u = 0: the smoke is pushed around, never squeezed or created. The exact projection P = I − G L⁻¹ D is a fixed linear map and symmetric, so the backward pass applies the same P.',
+  ],
+  targetImage: (out, n, k, params) =>
+    drawShape(out, 0, n, k.shape ?? 'puff', k.position[0], k.position[1], params.puffRadius as number),
 };
