@@ -389,7 +389,7 @@ export class FieldView {
     return segs;
   }
 
-  private drawInfo(field: FieldFrame, step: number): void {
+  private drawInfo(field: FieldFrame, _step: number): void {
     const s = this.store;
     const f = s.shownFrame!;
     const parts: string[] = [];
