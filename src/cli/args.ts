@@ -274,7 +274,7 @@ export function applyFlags(base: Scenario, a: ParsedArgs): Scenario {
   if (n.dt !== undefined) s.dt = n.dt;
   if (p.start !== undefined) s.start.position = p.start;
   if (p.initial !== undefined) s.start.velocity = p.initial;
-  if (t.controls !== undefined) s.controls = t.controls as Scenario['controls'];
+  if (t.controls !== undefined) s.controls = t.controls;
   if (n.effort !== undefined) s.effort = n.effort;
   if (t.gradient !== undefined) s.gradient = t.gradient as Scenario['gradient'];
   if (t.optimizer !== undefined) s.optimizer.method = t.optimizer as Scenario['optimizer']['method'];
@@ -309,7 +309,7 @@ function applySystemFlags(s: Scenario, a: ParsedArgs): void {
     const chosen = systemById(id);
     if (chosen !== undefined) {
       s.params = defaultParams(chosen);
-      if (!chosen.controlModes.includes(s.controls)) s.controls = chosen.controlModes[0]!;
+      if (!chosen.controlModes.some((m) => m.id === s.controls)) s.controls = chosen.controlModes[0]!.id;
     }
   }
   const system = systemById(s.system);

@@ -31,7 +31,7 @@ import {
   formatTableCsv,
   formatTableLatex,
   formatTableMarkdown,
-  lectureScenario,
+  defaultScenario,
   parseScenario,
   presetById,
   simulate,
@@ -221,7 +221,7 @@ export function scenarioFromArgs(a: ParsedArgs, io: CliIo): Scenario {
         `--preset: unknown preset ${JSON.stringify(a.texts.preset)} (presets: ${PRESETS.map((p) => p.id).join(', ')})`,
       );
     base = preset.scenario();
-  } else base = lectureScenario();
+  } else base = defaultScenario();
   const s = applyFlags(base, a);
   // Round-trip through the file parser so flags get exactly the file's checks, then the cost checks.
   const parsed = parseScenario(s);

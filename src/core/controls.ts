@@ -12,8 +12,9 @@
  * a_i acts during the step from x_i to x_{i+1}. The maps are linear, so their Jacobians are constant:
  *   dx_0/du   = E, the nx x nv selection of the freed components (the lecture's [[0,0],[0,0],[1,0],[0,1]]);
  *   da_i/du_j = 1 exactly when u_j is a component of a_i.
+ * Which parts are free is the control mode's descriptor (ControlModeSpec, src/core/system.ts).
  */
-import type { ControlMode } from './scenario.ts';
+import type { ControlMode, ControlModeSpec } from './system.ts';
 
 /** What a layout needs of a model: the state size, the freed x_0 components, the input size. */
 export interface ControlShape {
@@ -39,16 +40,16 @@ export class ControlLayout {
   /** Index of a_0's first component in u, or -1 when there are no per-step inputs. */
   readonly forceOffset: number;
 
-  constructor(mode: ControlMode, steps: number, shape: ControlShape) {
-    this.mode = mode;
+  constructor(mode: Pick<ControlModeSpec, 'id' | 'velocity' | 'inputs'>, steps: number, shape: ControlShape) {
+    this.mode = mode.id;
     this.steps = steps;
     this.nx = shape.nx;
     this.na = shape.na;
     this.velocityIndices = shape.velocityIndices;
     const nv = shape.velocityIndices.length;
-    // 'hand' (a rope's held end) is per-step inputs only, like 'forces'.
-    const hasVelocity = mode === 'initial-velocity' || mode === 'both';
-    const hasForces = mode !== 'initial-velocity';
+    // The inputs are per-step, forces or positions alike (a rope's held end).
+    const hasVelocity = mode.velocity;
+    const hasForces = mode.inputs !== 'none';
     this.velocityOffset = hasVelocity ? 0 : -1;
     this.forceOffset = hasForces ? (hasVelocity ? nv : 0) : -1;
     this.nu = (hasVelocity ? nv : 0) + (hasForces ? shape.na * steps : 0);

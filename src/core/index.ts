@@ -3,6 +3,7 @@
  * Pure TypeScript, no DOM, no worker API, no Node: it runs anywhere.
  */
 export * from './systems/pointMass.ts';
+export * from './systems/pointMassPresets.ts';
 export * from './systems/bounce.ts';
 export * from './systems/bouncePresets.ts';
 export * from './systems/index.ts';

@@ -14,7 +14,7 @@ import { finiteDifferenceGradient } from './finiteDifference.ts';
 import { residualJvp, residualVjp } from './leastSquares.ts';
 import { Objective } from './objective.ts';
 import type { Scenario } from './scenario.ts';
-import { scenarioParams, scenarioSystem } from './scenario.ts';
+import { scenarioControlMode, scenarioParams, scenarioSystem } from './scenario.ts';
 import { forwardGradient, forwardGradientInitialState } from './sensitivity.ts';
 import { checkLength, simulate } from './simulate.ts';
 import type { Model, System } from './system.ts';
@@ -96,7 +96,7 @@ export class Problem {
     });
     this.model = model;
     const nx = model.nx;
-    this.layout = new ControlLayout(scenario.controls, scenario.steps, model);
+    this.layout = new ControlLayout(scenarioControlMode(scenario), scenario.steps, model);
     this.objective = new Objective(scenario.keyframes, scenario.effort, this.layout, model);
     this.steps = scenario.steps;
     this.nu = this.layout.nu;

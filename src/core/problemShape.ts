@@ -6,7 +6,7 @@
  */
 import { ControlLayout } from './controls.ts';
 import type { GradientMethod, Scenario } from './scenario.ts';
-import { scenarioParams, scenarioSystem, validateScenario } from './scenario.ts';
+import { scenarioControlMode, scenarioParams, scenarioSystem, validateScenario } from './scenario.ts';
 import type { Model } from './system.ts';
 
 /** A gradient method that computes something (auto resolved). */
@@ -20,7 +20,7 @@ export const MAX_FORWARD_COST = 2e7;
 
 /** The objective terms: keyframes plus the effort term when it is on. */
 export function objectiveTermCount(s: Scenario): number {
-  return s.keyframes.length + (s.controls !== 'initial-velocity' && s.effort > 0 ? 1 : 0);
+  return s.keyframes.length + (scenarioControlMode(s).inputs !== 'none' && s.effort > 0 ? 1 : 0);
 }
 
 /** The scenario's model, compiled from its system and parameters (the scenario must be valid). */
@@ -30,7 +30,7 @@ export function compileModel(s: Scenario): Model {
 
 /** The control layout of a (valid) scenario: which controls u holds and where. */
 export function controlLayoutOf(s: Scenario, model: Model = compileModel(s)): ControlLayout {
-  return new ControlLayout(s.controls, s.steps, model);
+  return new ControlLayout(scenarioControlMode(s), s.steps, model);
 }
 
 /** Number of controls of a scenario. */

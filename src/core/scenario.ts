@@ -9,85 +9,14 @@
  * (no `system`; the point mass's gravity, drag and wind at the top level) is still read: parseScenario
  * migrates it, so every file and link saved before version 2 still opens.
  */
-import type { ParamValue, System, SystemId } from './system.ts';
-import { DEFAULT_SYSTEM_ID, systemById, systemIds } from './systems/index.ts';
-import { BOUNCE_PRESETS } from './systems/bouncePresets.ts';
-import { ROPE_PRESETS } from './systems/rope.ts';
+import type { ControlModeSpec, ParamValue, System } from './system.ts';
+import { STANDARD_CONTROL_MODES, controlModeOf } from './system.ts';
+import type { ControlMode, Scenario } from './scenarioTypes.ts';
+import { GRADIENT_METHODS, OPTIMIZER_METHODS } from './scenarioTypes.ts';
+import { DEFAULT_SYSTEM_ID, defaultScenario, systemById, systemIds } from './systems/index.ts';
 import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
-/** Which components of the control vector u are free. */
-export type ControlMode = 'initial-velocity' | 'forces' | 'both' | 'hand';
-export const CONTROL_MODES: readonly ControlMode[] = ['initial-velocity', 'forces', 'both'];
-
-/** How the gradient is computed: forward sensitivities, the adjoint, central finite differences, or chosen. */
-export type GradientMethod = 'auto' | 'forward' | 'adjoint' | 'fd';
-export const GRADIENT_METHODS: readonly GradientMethod[] = ['auto', 'forward', 'adjoint', 'fd'];
-
-/** Optimizers of the core (src/core/optimizers). */
-export type OptimizerMethod = 'gd' | 'gd-line-search' | 'momentum' | 'adam' | 'gauss-newton' | 'lbfgs';
-export const OPTIMIZER_METHODS: readonly OptimizerMethod[] = [
-  'gd',
-  'gd-line-search',
-  'momentum',
-  'adam',
-  'gauss-newton',
-  'lbfgs',
-];
-
-/** A goal at one timestep: be at `position` (and, if given, move with `velocity`) at step `step`. */
-export interface Keyframe {
-  /** Timestep index k, 0..steps. */
-  step: number;
-  /** Target position [x, y] in m. */
-  position: [number, number];
-  /** Optional target velocity [vx, vy] in m/s; null when only the position matters. */
-  velocity: [number, number] | null;
-  /** Weight w > 0 of this keyframe's squared error in the objective. */
-  weight: number;
-  /** Which body of the system (index into the model's bodies); absent: the model's defaultBody. */
-  body?: number;
-  /** App state: a pinned keyframe holds while another is dragged. No effect on the maths. */
-  pinned?: boolean;
-}
-
-export interface OptimizerSettings {
-  method: OptimizerMethod;
-  /** Step size (learning rate) of gd, momentum and adam; initial trial step of gd-line-search. */
-  stepSize: number;
-  /** Momentum coefficient beta in [0, 1) (momentum only). */
-  momentum: number;
-  /** Iteration limit of one run. */
-  maxIterations: number;
-}
-
-/** A scenario's parameter values by name (plain JSON data; the system's table says which and their ranges). */
-export type ScenarioParams = Record<string, number | [number, number] | string>;
-
-export interface Scenario {
-  /** Display name. */
-  name: string;
-  /** The system simulated (the registry's id, e.g. 'point-mass'). */
-  system: SystemId;
-  /** Number of timesteps N: the trajectory has states x_0..x_N. */
-  steps: number;
-  /** Timestep in s. */
-  dt: number;
-  /**
-   * The system's parameters, one per row of its table (the point mass: gravity in m/s², drag c in 1/m,
-   * wind [wx, wy] in m/s).
-   */
-  params: ScenarioParams;
-  /** Start position [x, y] in m and initial velocity [vx, vy] in m/s (the initial guess when it is a control). */
-  start: { position: [number, number]; velocity: [number, number] };
-  /** Which controls are free. */
-  controls: ControlMode;
-  /** Effort weight lambda >= 0 on sum_i |a_i|^2 (god forces only). */
-  effort: number;
-  /** The animator's goals. */
-  keyframes: Keyframe[];
-  optimizer: OptimizerSettings;
-  gradient: GradientMethod;
-}
+export * from './scenarioTypes.ts';
 
 /** Limits, each with its reason. */
 export const LIMITS = {
@@ -119,99 +48,6 @@ export const LIMITS = {
   maxListedErrors: 10,
 } as const;
 
-/** The lecture's worked example: dt = 1, g = 9.8, u = (1, 40), target (16, 0) at step 9, GD step 0.01. */
-export function lectureScenario(): Scenario {
-  return {
-    name: 'Lecture example',
-    system: 'point-mass',
-    steps: 9,
-    dt: 1,
-    params: { gravity: 9.8, drag: 0, wind: [0, 0] },
-    start: { position: [0, 0], velocity: [1, 40] },
-    controls: 'initial-velocity',
-    effort: 0,
-    keyframes: [{ step: 9, position: [16, 0], velocity: null, weight: 1 }],
-    optimizer: { method: 'gd', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
-    gradient: 'forward',
-  };
-}
-
-export interface Preset {
-  id: string;
-  label: string;
-  scenario: () => Scenario;
-}
-
-/** Presets offered by the app's menu and the CLI's `--preset`; the lecture comes first. */
-export const PRESETS: readonly Preset[] = [
-  { id: 'lecture', label: 'Lecture example', scenario: lectureScenario },
-  {
-    id: 'unstable',
-    label: 'Lecture, step 0.02 (above the stability limit 1/81)',
-    scenario: () => ({
-      ...lectureScenario(),
-      name: 'Unstable step',
-      optimizer: { ...lectureScenario().optimizer, stepSize: 0.02 },
-    }),
-  },
-  {
-    id: 'drag',
-    label: 'Air drag and head wind',
-    scenario: () => ({
-      ...lectureScenario(),
-      name: 'Air drag and head wind',
-      steps: 40,
-      dt: 0.25,
-      params: { gravity: 9.8, drag: 0.02, wind: [-5, 0] },
-      start: { position: [0, 0], velocity: [10, 25] },
-      keyframes: [{ step: 20, position: [40, 0], velocity: null, weight: 1 }],
-      optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
-      gradient: 'auto',
-    }),
-  },
-  {
-    id: 'god-forces',
-    label: 'God forces through three keyframes',
-    scenario: () => ({
-      ...lectureScenario(),
-      name: 'God forces through three keyframes',
-      steps: 60,
-      dt: 0.1,
-      start: { position: [0, 0], velocity: [5, 10] },
-      controls: 'both',
-      effort: 0.0005,
-      keyframes: [
-        { step: 20, position: [8, 12], velocity: null, weight: 1 },
-        { step: 40, position: [20, 4], velocity: null, weight: 1 },
-        { step: 60, position: [30, 10], velocity: [0, 0], weight: 1 },
-      ],
-      optimizer: { method: 'gauss-newton', stepSize: 0.01, momentum: 0.9, maxIterations: 200 },
-      gradient: 'auto',
-    }),
-  },
-  {
-    id: 'compromise',
-    label: 'Two keyframes that disagree (compromise)',
-    scenario: () => ({
-      ...lectureScenario(),
-      name: 'Two keyframes that disagree',
-      keyframes: [
-        { step: 9, position: [16, 0], velocity: null, weight: 1 },
-        { step: 9, position: [20, 10], velocity: null, weight: 1 },
-      ],
-      optimizer: { method: 'gd', stepSize: 0.005, momentum: 0.9, maxIterations: 1000 },
-    }),
-  },
-  // The bouncing ball's (src/core/systems/bouncePresets.ts).
-  ...BOUNCE_PRESETS,
-  // The rope's presets (src/core/systems/rope.ts).
-  ...ROPE_PRESETS,
-];
-
-export function presetById(id: string): Preset | undefined {
-  return PRESETS.find((p) => p.id === id);
-}
-
 /** Deep copy (scenarios are plain JSON data). */
 export function cloneScenario(s: Scenario): Scenario {
   return JSON.parse(JSON.stringify(s)) as Scenario;
@@ -230,6 +66,14 @@ export function scenarioSystem(s: Pick<Scenario, 'system'>): System {
   const system = systemById(s.system);
   if (system === undefined) throw new RangeError(`unknown system ${JSON.stringify(s.system)}`);
   return system;
+}
+
+/** The scenario's control mode, as its system describes it; throws a RangeError for one it does not offer. */
+export function scenarioControlMode(s: Pick<Scenario, 'system' | 'controls'>): ControlModeSpec {
+  const mode = controlModeOf(scenarioSystem(s), s.controls);
+  if (mode === undefined)
+    throw new RangeError(`system ${s.system} has no control mode ${JSON.stringify(s.controls)}`);
+  return mode;
 }
 
 /** The scenario's parameter values as the system's compile reads them. */
@@ -312,8 +156,12 @@ const isRecord = (v: unknown): v is Record<string, unknown> =>
   typeof v === 'object' && v !== null && !Array.isArray(v);
 
 /** The fields of a version-2 scenario, in the order files and the CLI write them. */
-const V2_FIELDS = Object.keys(lectureScenario());
-/** Version 1 had no system and held the point mass's parameters at the top level. */
+const V2_FIELDS = Object.keys(defaultScenario());
+/**
+ * Version 1 had no system and held the point mass's parameters at the top level. (The format's
+ * history, deliberately here: the only place besides the CLI's v1 flags that names a system's
+ * parameters outside src/core/systems/.)
+ */
 const V1_PARAMS = ['gravity', 'drag', 'wind'];
 const V1_FIELDS = V2_FIELDS.filter((f) => f !== 'system' && f !== 'params').concat(V1_PARAMS);
 
@@ -334,7 +182,7 @@ export function migrateV1(data: Record<string, unknown>): Record<string, unknown
 
 /**
  * Reads a scenario from untrusted JSON data (a file, the URL, the UI's fields), filling missing
- * fields from the lecture example (and missing parameters from the system's defaults), and validates
+ * fields from the default scenario, the lecture (and missing parameters from the system's defaults), and validates
  * every value. Unknown fields are errors so a typo is not silently ignored. Version 1 data (no
  * `version`, or 1, and no `system` or `params`) is migrated first (migrateV1).
  */
@@ -386,13 +234,14 @@ export function parseScenario(data: unknown): ParseResult {
         },
       ],
     };
-  const lecture = lectureScenario();
-  const base: Record<string, unknown> = { ...lecture, system: system.id, params: defaultParams(system) };
-  if (!system.controlModes.includes(lecture.controls)) base.controls = system.controlModes[0];
+  const fallback = defaultScenario();
+  const base: Record<string, unknown> = { ...fallback, system: system.id, params: defaultParams(system) };
+  if (!system.controlModes.some((m) => m.id === fallback.controls))
+    base.controls = system.controlModes[0]!.id;
   const merged: Record<string, unknown> = { ...base, ...input };
   if (isRecord(input.params)) merged.params = { ...(base.params as object), ...input.params };
-  if (isRecord(input.start)) merged.start = { ...lecture.start, ...input.start };
-  if (isRecord(input.optimizer)) merged.optimizer = { ...lecture.optimizer, ...input.optimizer };
+  if (isRecord(input.start)) merged.start = { ...fallback.start, ...input.start };
+  if (isRecord(input.optimizer)) merged.optimizer = { ...fallback.optimizer, ...input.optimizer };
   // (A list longer than allowed is refused by validateScenario as it is: no need to copy 10^6 entries.)
   if (Array.isArray(input.keyframes) && input.keyframes.length <= LIMITS.maxKeyframes) {
     merged.keyframes = input.keyframes.map((k: unknown) =>
@@ -457,7 +306,11 @@ export function validateScenario(s: unknown): ValidationError[] {
     vec2('start.position', s.start.position, LIMITS.maxCoordinate);
     vec2('start.velocity', s.start.velocity, LIMITS.maxCoordinate);
   }
-  const controlsOk = oneOf('controls', s.controls, system?.controlModes ?? CONTROL_MODES);
+  const controlsOk = oneOf(
+    'controls',
+    s.controls,
+    (system?.controlModes ?? STANDARD_CONTROL_MODES).map((m) => m.id),
+  );
   // The body count can depend on the parameters (a rope's particles): known once they are valid.
   let bodyCount: number | null = null;
   if (system !== undefined && paramsOk && dtOk && controlsOk) {

@@ -13,7 +13,7 @@
  *              scenario validation and its messages, the app's fields and help texts, the CLI's
  *              `--param name=value` flags and a section of docs/model.md are generated from the table,
  *              so a range exists in exactly one place (src/core/params.ts reads it).
- *   System     the description: id, title, parameter table, control modes, and `compile`.
+ *   System     the description: id, title, parameter table, control modes, presets, and `compile`.
  *   Model      one compiled parameter set: the sizes (nx, na), the body layout, and the kernels.
  *
  * Kernels (on Model) follow the point mass's conventions (src/core/systems/pointMass.ts):
@@ -27,10 +27,60 @@
  *   state in locals and one polymorphic call per stretch costs nothing measurable. The per-step kernels
  *   are the tests' oracles for the sweeps.
  */
-import type { ControlMode } from './scenario.ts';
+import type { ControlMode, Preset, SystemId } from './scenarioTypes.ts';
 
-/** A system's registry key, as written in scenario files (`"system": "bounce"`). */
-export type SystemId = string;
+export type { ControlMode, SystemId } from './scenarioTypes.ts';
+
+/**
+ * One way of choosing the controls u (a scenario's `controls`): which components of x_0 and which
+ * per-step inputs are free, and what the inputs are. The layout of u follows from it
+ * (src/core/controls.ts): u = [x_0[velocityIndices] when `velocity`, then a_0 .. a_{N-1} when the
+ * inputs are not 'none'].
+ */
+export interface ControlModeSpec {
+  /** As written in scenario files and links (`"controls": "forces"`). */
+  readonly id: ControlMode;
+  /** The control menu's words, e.g. 'Per-step forces aᵢ'. */
+  readonly label: string;
+  /** Whether the initial velocity (the model's velocityIndices of x_0) is free. */
+  readonly velocity: boolean;
+  /**
+   * What the per-step inputs a_i are: none, forces (accelerations in m/s², drawn as arrows and kept
+   * small by the effort weight), or positions (a held end's place, drawn by that body's own path).
+   */
+  readonly inputs: 'none' | 'forces' | 'positions';
+}
+
+/** The standard modes: the lecture's initial velocity, the god forces, or both. */
+export const INITIAL_VELOCITY_MODE: ControlModeSpec = {
+  id: 'initial-velocity',
+  label: 'Initial velocity v₀',
+  velocity: true,
+  inputs: 'none',
+};
+export const FORCES_MODE: ControlModeSpec = {
+  id: 'forces',
+  label: 'Per-step forces aᵢ',
+  velocity: false,
+  inputs: 'forces',
+};
+export const BOTH_MODE: ControlModeSpec = {
+  id: 'both',
+  label: 'Both v₀ and aᵢ',
+  velocity: true,
+  inputs: 'forces',
+};
+/** The standard modes, in the control menu's order. */
+export const STANDARD_CONTROL_MODES: readonly ControlModeSpec[] = [
+  INITIAL_VELOCITY_MODE,
+  FORCES_MODE,
+  BOTH_MODE,
+];
+
+/** The control mode `id` of a system, or undefined when the system does not offer it. */
+export function controlModeOf(system: Pick<System, 'controlModes'>, id: string): ControlModeSpec | undefined {
+  return system.controlModes.find((m) => m.id === id);
+}
 
 /** Fields shared by every parameter row. */
 interface ParamBase {
@@ -250,8 +300,13 @@ export interface System {
   readonly describe: string;
   /** The parameter table (not including N and dt, which every system has). */
   readonly params: readonly ParamSpec[];
-  /** The control modes this system offers (the first is its default). */
-  readonly controlModes: readonly ControlMode[];
+  /** The control modes this system offers (the first is its default), e.g. STANDARD_CONTROL_MODES. */
+  readonly controlModes: readonly ControlModeSpec[];
+  /**
+   * Its ready-made scenarios, in the preset menu's order (after the earlier systems'); ids unique over
+   * all systems. The default system's first preset is the app's default scenario.
+   */
+  readonly presets?: readonly Preset[];
   /** Compiles validated parameter values; throws only on values validation lets through by mistake. */
   compile(setup: ModelSetup): Model;
 }

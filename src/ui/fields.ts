@@ -4,7 +4,7 @@
  * pipeline (form.ts), which the keyframe panel uses too: parsing, the core's validation, the messages
  * and what is allowed all come from there and from the core. Pure functions, no DOM.
  */
-import { PRESETS, SYSTEMS, systemById } from '../core/index.ts';
+import { SYSTEMS, systemById } from '../core/index.ts';
 import type { ParamSpec, Preset, Scenario, System } from '../core/index.ts';
 import { checkForm, parseFieldText, rangeText, readPath } from './form.ts';
 import type { FormEntry } from './form.ts';
@@ -235,13 +235,9 @@ export function systemFields(system: System): SystemFields {
   return out;
 }
 
-const presetsBySystem = new Map<string, Preset[]>();
-
 /** The presets of a system, in menu order (the first is the system's default scenario). */
-export function presetsOf(systemId: string): Preset[] {
-  let list = presetsBySystem.get(systemId);
-  if (!list) presetsBySystem.set(systemId, (list = PRESETS.filter((p) => p.scenario().system === systemId)));
-  return list;
+export function presetsOf(systemId: string): readonly Preset[] {
+  return systemById(systemId)?.presets ?? [];
 }
 
 /** The system of a scenario (the point mass for one whose system is unknown: validation says so). */

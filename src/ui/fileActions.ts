@@ -5,7 +5,7 @@
  * Markdown / LaTeX of the block shown. Every refusal is said in the notice line; the app keeps the
  * scenario it was running.
  */
-import { PRESETS, clipText, controlCount, lectureScenario } from '../core/index.ts';
+import { PRESETS, clipText, controlCount, defaultPreset, defaultScenario } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import { download, slug } from './files.ts';
 import { controlCountOf, holdsAllControls } from './frameStates.ts';
@@ -92,7 +92,7 @@ export class FileActions {
     this.urlDirty = false;
     this.lastUrlWrite = now;
     const hash = hashOf(this.store.scenario);
-    const atStart = this.store.presetId === 'lecture' && location.hash === '';
+    const atStart = this.store.presetId === defaultPreset().id && location.hash === '';
     if (hash !== location.hash && !atStart) {
       history.replaceState(null, '', hash);
       this.lastHash = location.hash; // as the browser spells it (the check above compares with it)
@@ -106,7 +106,7 @@ export class FileActions {
     this.lastHash = location.hash;
     if (!r.ok) {
       this.host.notice(`The link’s scenario could not be used: ${r.message}. Showing the lecture example.`);
-      this.host.openScenario(lectureScenario(), 'lecture');
+      this.host.openScenario(defaultScenario(), defaultPreset().id);
       return;
     }
     const same = PRESETS.find((p) => JSON.stringify(p.scenario()) === JSON.stringify(r.scenario));

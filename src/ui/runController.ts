@@ -15,7 +15,8 @@ import {
   cloneScenario,
   controlCount,
   formatErrors,
-  lectureScenario,
+  defaultPreset,
+  defaultScenario,
   withoutTargets,
 } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
@@ -167,7 +168,7 @@ export class RunController {
         text: `The solver ${what} again within ${WORKER_RESTART_WINDOW_MS / 1000} s on this scenario, so it was not restarted. Change a setting or press Reset to try again.`,
         offer: good
           ? `Open the last good scenario (${clipText(good.name, 40)})`
-          : JSON.stringify(s.scenario) === JSON.stringify(lectureScenario())
+          : JSON.stringify(s.scenario) === JSON.stringify(defaultScenario())
             ? 'Try the lecture example again'
             : 'Open the lecture example',
         until: null,
@@ -201,7 +202,7 @@ export class RunController {
     const good = this.goodScenarios.find((g) => JSON.stringify(g) !== JSON.stringify(s.scenario));
     const same = good && PRESETS.find((p) => JSON.stringify(p.scenario()) === JSON.stringify(good));
     if (good) this.host.openScenario(good, same?.id ?? '');
-    else this.host.openScenario(lectureScenario(), 'lecture');
+    else this.host.openScenario(defaultScenario(), defaultPreset().id);
   }
 
   /** Before a user's action needs the worker: one that was stopped after failures starts afresh. */

@@ -10,7 +10,8 @@ import {
   LIMITS,
   cloneScenario,
   defaultParams,
-  lectureScenario,
+  defaultPreset,
+  defaultScenario,
   presetById,
   proposeStepSize,
   systemById,
@@ -66,7 +67,7 @@ export class ScenarioEditor {
   /** Undo / redo of drags, keyframe edits, field edits, presets (one user action = one step). */
   readonly edits: ScenarioEdits;
   /** What "Reset all" returns to: the preset, link or file the current scenario came from. */
-  private base: Snapshot = { scenario: lectureScenario(), presetId: 'lecture', selectedKeyframe: 0 };
+  private base: Snapshot = { scenario: defaultScenario(), presetId: defaultPreset().id, selectedKeyframe: 0 };
   /** The scenario the keyframe panel's texts were last brought up to date with. */
   private seenScenario: Scenario | null = null;
   /** Set while one panel re-checks the other (see crossCheck). */
@@ -406,11 +407,11 @@ export class ScenarioEditor {
       this.useScenario(first.scenario(), first.id);
       return;
     }
-    const s = lectureScenario();
+    const s = defaultScenario();
     s.system = id;
     s.name = system.title;
     s.params = defaultParams(system);
-    s.controls = system.controlModes[0]!;
+    s.controls = system.controlModes[0]!.id;
     this.useScenario(s, '');
   }
 

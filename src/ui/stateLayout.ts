@@ -8,7 +8,7 @@
  * Controls are read through the core's ControlLayout of the scenario (a pure helper): the initial-state
  * controls sit at `velocityOffset`, the per-step inputs a_i at forceOffset + na i.
  */
-import { controlLayoutOf } from '../core/index.ts';
+import { controlLayoutOf, scenarioControlMode } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import type { StateLayout } from '../worker/protocol.ts';
 
@@ -121,6 +121,8 @@ export interface ControlPlaces {
   forceOffset: number;
   /** Components per step input (na), 0 without per-step inputs. */
   forceStride: number;
+  /** What the per-step inputs are (the control mode's descriptor): forces are drawn as arrows. */
+  inputs: 'none' | 'forces' | 'positions';
 }
 
 const placesOf = new WeakMap<Scenario, ControlPlaces>();
@@ -138,6 +140,7 @@ export function controlPlaces(s: Scenario): ControlPlaces {
       velocityOffset: c.velocityOffset,
       forceOffset: c.forceOffset,
       forceStride: c.hasForces ? c.na : 0,
+      inputs: scenarioControlMode(s).inputs,
     };
     placesOf.set(s, p);
   }

@@ -5,7 +5,7 @@
  * changes it and tells the views what changed through `dirty` flags, which the render loop clears
  * after drawing. No physics is computed here: every number about the arc comes from the worker.
  */
-import { cloneScenario, lectureScenario } from '../core/index.ts';
+import { cloneScenario, defaultPreset, defaultScenario } from '../core/index.ts';
 import type { ControlMode, LessonNumbers, Scenario } from '../core/index.ts';
 import type {
   Frame,
@@ -83,9 +83,9 @@ export interface RecallState {
 
 export class AppStore {
   /** The scenario the worker runs: always valid (the last good settings). */
-  scenario: Scenario = lectureScenario();
+  scenario: Scenario = defaultScenario();
   /** Id of the preset the scenario came from, or '' once edited by hand or loaded from a link. */
-  presetId = 'lecture';
+  presetId = defaultPreset().id;
   /** What each field shows; may hold bad text the user is still fixing (it is never overwritten). */
   fieldTexts: FieldTexts = fieldTextsOf(this.scenario, 0);
   fieldErrors: Partial<Record<FieldId, string>> = {};

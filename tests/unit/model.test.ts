@@ -2,7 +2,13 @@
 // differences, including drag at zero relative velocity, plus the kernels' aliasing contract.
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { ControlLayout, PointMass2D } from '../../src/core/index.ts';
+import {
+  BOTH_MODE,
+  ControlLayout,
+  FORCES_MODE,
+  INITIAL_VELOCITY_MODE,
+  PointMass2D,
+} from '../../src/core/index.ts';
 
 const lecture = new PointMass2D({ dt: 1, gravity: 9.8, drag: 0, wind: [0, 0] });
 /** The per-step input the kernels are given where it does not matter (the point mass's Jacobians do not read it). */
@@ -33,7 +39,7 @@ describe('the lecture matrices', () => {
   });
 
   test('dx_0/du = [[0,0],[0,0],[1,0],[0,1]] for initial-velocity controls', () => {
-    const layout = new ControlLayout('initial-velocity', 9, lecture);
+    const layout = new ControlLayout(INITIAL_VELOCITY_MODE, 9, lecture);
     const col = new Float64Array(8);
     layout.initialStateColumn(col, 0, 0);
     layout.initialStateColumn(col, 4, 1);
@@ -202,19 +208,19 @@ describe('sweep kernels equal the per-step kernels', () => {
 });
 
 test('control names follow the layout of u in every mode', () => {
-  expect([0, 1, 2, 3].map((j) => new ControlLayout('both', 5, lecture).shortName(j))).toEqual([
+  expect([0, 1, 2, 3].map((j) => new ControlLayout(BOTH_MODE, 5, lecture).shortName(j))).toEqual([
     'v0x',
     'v0y',
     'a0x',
     'a0y',
   ]);
-  expect([0, 1, 10, 11].map((j) => new ControlLayout('forces', 6, lecture).shortName(j))).toEqual([
+  expect([0, 1, 10, 11].map((j) => new ControlLayout(FORCES_MODE, 6, lecture).shortName(j))).toEqual([
     'a0x',
     'a0y',
     'a5x',
     'a5y',
   ]);
-  expect([0, 1].map((j) => new ControlLayout('initial-velocity', 9, lecture).shortName(j))).toEqual([
+  expect([0, 1].map((j) => new ControlLayout(INITIAL_VELOCITY_MODE, 9, lecture).shortName(j))).toEqual([
     'v0x',
     'v0y',
   ]);

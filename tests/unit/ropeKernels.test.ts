@@ -12,7 +12,7 @@ import { ROPE, ropeConstants, ropeStabilityNumber } from '../../src/core/systems
 import type { ControlMode } from '../../src/core/scenario.ts';
 import type { ParamValues } from '../../src/core/system.ts';
 
-type Mode = Extract<ControlMode, 'hand' | 'forces' | 'initial-velocity'>;
+type Mode = ControlMode;
 const MODES: readonly Mode[] = ['hand', 'forces', 'initial-velocity'];
 const INTEGRATORS = ['symplectic', 'explicit'] as const;
 

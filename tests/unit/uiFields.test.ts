@@ -4,6 +4,7 @@
 // registered for the test gets its own fields, messages at them, and its presets in the menu.
 import { afterAll, describe, expect, it } from 'vitest';
 import {
+  INITIAL_VELOCITY_MODE,
   POINT_MASS_PARAMS,
   defaultParams,
   lectureScenario,
@@ -54,7 +55,8 @@ const TEST_SYSTEM: System = {
       ],
     },
   ],
-  controlModes: ['initial-velocity'],
+  controlModes: [INITIAL_VELOCITY_MODE],
+  presets: [],
 };
 const unregister = registerSystem(TEST_SYSTEM);
 afterAll(() => unregister());

@@ -87,18 +87,21 @@ describe('stateLayout', () => {
       velocityOffset: 0,
       forceOffset: -1,
       forceStride: 0,
+      inputs: 'none',
     });
     expect(controlPlaces(mode('forces'))).toEqual({
       nu: 18,
       velocityOffset: -1,
       forceOffset: 0,
       forceStride: 2,
+      inputs: 'forces',
     });
     expect(controlPlaces(mode('both'))).toEqual({
       nu: 20,
       velocityOffset: 0,
       forceOffset: 2,
       forceStride: 2,
+      inputs: 'forces',
     });
   });
 });

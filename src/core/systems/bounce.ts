@@ -60,6 +60,8 @@
  * a tape owned by the model (the contacts of one step), and writes its outputs last.
  */
 import type { Contact, Model, ModelSetup, ParamSpec, ParamValues, System } from '../system.ts';
+import { STANDARD_CONTROL_MODES } from '../system.ts';
+import { BOUNCE_PRESETS } from './bouncePresets.ts';
 
 /** Most contacts found inside one step (a corner, repeated small bounces); then the ball rests. */
 export const MAX_CONTACTS = 8;
@@ -1368,7 +1370,8 @@ export const BOUNCE: System = {
   describe:
     'A ball over a floor, with optional walls and a ledge: restitution, impact friction, gravity and drag, and contacts by time of impact or naively.',
   params: BOUNCE_PARAMS,
-  controlModes: ['initial-velocity', 'forces', 'both'],
+  controlModes: STANDARD_CONTROL_MODES,
+  presets: BOUNCE_PRESETS,
   compile(setup: ModelSetup): BouncingBall {
     return new BouncingBall(settingsFrom(setup.dt, setup.params));
   },

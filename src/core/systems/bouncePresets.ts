@@ -1,6 +1,6 @@
 /**
- * The bouncing ball's presets (issue 11 §2), listed in the app's preset menu and the CLI's `--preset`
- * after the point mass's (src/core/scenario.ts PRESETS). Each converges with the optimizer it names
+ * The bouncing ball's presets (BOUNCE.presets), listed in the app's preset menu and the CLI's
+ * `--preset` after the point mass's. Each converges with the optimizer it names
  * and has the number of bounces it is named for (tests/unit/bouncePresets.test.ts):
  *
  * - Bank shot: thrown from 4 m up, the ball must bounce once off the floor to reach a target just
@@ -10,7 +10,7 @@
  *   egg is thrown at a wall, bounces off it once and must arrive at the cup's mouth from above (the
  *   keyframe's velocity points straight down); small god forces and the initial velocity are free.
  */
-import type { Preset, Scenario } from '../scenario.ts';
+import type { Preset, Scenario } from '../scenarioTypes.ts';
 
 /** The bouncing ball's parameter values with the defaults of the table (BOUNCE_PARAMS), for presets. */
 function bounceParams(over: Scenario['params']): Scenario['params'] {

@@ -1,9 +1,10 @@
 /**
  * The registry of systems: every System the app, the worker, the CLI and the scenario format know,
- * by id. Adding a system is one module under src/core/systems/ and one entry in BUILT_IN below
- * (docs/adding-a-system.md). `registerSystem` adds one at run time: the tests use it to prove that a
- * made-up system needs no change anywhere else (tests/unit/systemSeam.test.ts).
+ * by id, and their presets. Adding a system is one module under src/core/systems/ and one entry in
+ * BUILT_IN below (docs/adding-a-system.md). `registerSystem` adds one at run time: the tests use it to
+ * prove that a made-up system needs no change anywhere else (tests/unit/systemSeam.test.ts).
  */
+import type { Preset, Scenario } from '../scenarioTypes.ts';
 import type { System, SystemId } from '../system.ts';
 import { pointMass } from './pointMass.ts';
 import { BOUNCE } from './bounce.ts';
@@ -13,9 +14,31 @@ import { ROPE } from './rope.ts';
 const BUILT_IN: readonly System[] = [pointMass, BOUNCE, ROPE];
 
 const registry: System[] = [...BUILT_IN];
+const presetList: Preset[] = BUILT_IN.flatMap((s) => s.presets ?? []);
 
 /** Every registered system, in menu order (a live view: registerSystem appends to it). */
 export const SYSTEMS: readonly System[] = registry;
+
+/**
+ * Every registered system's presets, in the systems' menu order (a live view, like SYSTEMS): the app's
+ * preset menu and the CLI's `--preset`. The first is the default system's first, the lecture.
+ */
+export const PRESETS: readonly Preset[] = presetList;
+
+/** The preset with this id, of any registered system. */
+export function presetById(id: string): Preset | undefined {
+  return presetList.find((p) => p.id === id);
+}
+
+/** The app's default preset: the default system's first (the lecture). */
+export function defaultPreset(): Preset {
+  return presetList[0]!;
+}
+
+/** A fresh copy of the app's default scenario (the default preset's): the start, and the base missing fields are filled from. */
+export function defaultScenario(): Scenario {
+  return defaultPreset().scenario();
+}
 
 /** The default system of a scenario that names none (every version-1 file): the point mass. */
 export const DEFAULT_SYSTEM_ID: SystemId = pointMass.id;
@@ -37,10 +60,21 @@ export function registerSystem(system: System): () => void {
     names.add(spec.name);
   }
   if (system.controlModes.length === 0) throw new Error(`system '${system.id}' offers no control mode`);
+  const presets = system.presets ?? [];
+  for (const preset of presets) {
+    if (presetById(preset.id) !== undefined || presets.filter((p) => p.id === preset.id).length > 1)
+      throw new Error(`system '${system.id}': a preset with id '${preset.id}' is registered`);
+  }
   registry.push(system);
+  presetList.push(...presets);
   return () => {
     const at = registry.indexOf(system);
-    if (at >= 0 && !BUILT_IN.includes(system)) registry.splice(at, 1);
+    if (at < 0 || BUILT_IN.includes(system)) return;
+    registry.splice(at, 1);
+    for (const preset of presets) {
+      const i = presetList.indexOf(preset);
+      if (i >= 0) presetList.splice(i, 1);
+    }
   };
 }
 

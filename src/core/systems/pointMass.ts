@@ -30,6 +30,8 @@
  */
 
 import type { BodyLayout, Model, ModelSetup, ParamSpec, System } from '../system.ts';
+import { STANDARD_CONTROL_MODES } from '../system.ts';
+import { POINT_MASS_PRESETS } from './pointMassPresets.ts';
 
 /** State size: x, y, xdot, ydot. */
 export const NX = 4;
@@ -608,7 +610,8 @@ export const pointMass: System = {
   title: 'Point mass',
   describe: 'A ball thrown under gravity, with optional air drag in a constant wind (the lecture).',
   params: POINT_MASS_PARAMS,
-  controlModes: ['initial-velocity', 'forces', 'both'],
+  controlModes: STANDARD_CONTROL_MODES,
+  presets: POINT_MASS_PRESETS,
   compile(setup: ModelSetup): PointMass2D {
     const { gravity, drag, wind } = setup.params;
     if (typeof gravity !== 'number' || typeof drag !== 'number' || !Array.isArray(wind))

@@ -51,8 +51,17 @@
  *   adjoint, for the adjoint mu of F:  dbar = k [(n.mu) n + (1 - l/L) P mu] + (c / L) [(n.mu) P w + (n.w) P mu],
  *                                      wbar = c (n.mu) n
  */
-import type { ControlMode, Preset, Scenario } from '../scenario.ts';
-import type { BodyLayout, Model, ModelSetup, ParamSpec, ParamValues, System } from '../system.ts';
+import type { ControlMode, Preset, Scenario } from '../scenarioTypes.ts';
+import type {
+  BodyLayout,
+  ControlModeSpec,
+  Model,
+  ModelSetup,
+  ParamSpec,
+  ParamValues,
+  System,
+} from '../system.ts';
+import { FORCES_MODE, INITIAL_VELOCITY_MODE } from '../system.ts';
 
 /** Limits of the particle count: 2 makes one spring; 128 keeps N = 1,000 gradients near 10 ms. */
 export const ROPE_MIN_PARTICLES = 2;
@@ -791,18 +800,6 @@ export class RopeModel implements Model {
   }
 }
 
-export const ROPE: System = {
-  id: 'rope',
-  title: 'Rope',
-  describe:
-    'A chain of particles joined by damped springs under gravity, held at one end: move the hand, or push every particle.',
-  params: ROPE_PARAMS,
-  controlModes: ['hand', 'forces', 'initial-velocity'],
-  compile(setup: ModelSetup): RopeModel {
-    return new RopeModel(ropeConstants(setup.params), setup.dt, setup.controls);
-  },
-};
-
 /**
  * The presets' rope: 16 particles, softer than the table's default (k = 150 N/m, c = 1 N·s/m, S = 0.59
  * at dt = 0.01 s). With k = 600 the tip's position is a far more nonlinear function of the hand's
@@ -928,3 +925,27 @@ export function ropeAtScaleScenario(): Scenario {
     params: { ...presetParams(), particles: 32 },
   };
 }
+
+/**
+ * The rope's own control mode: the held end (particle 0) follows the hand, whose position per step is
+ * the input (relative to the anchor A). Positions, not forces: the chart draws no arrows for them.
+ */
+export const HAND_MODE: ControlModeSpec = {
+  id: 'hand',
+  label: 'Hand position per step',
+  velocity: false,
+  inputs: 'positions',
+};
+
+export const ROPE: System = {
+  id: 'rope',
+  title: 'Rope',
+  describe:
+    'A chain of particles joined by damped springs under gravity, held at one end: move the hand, or push every particle.',
+  params: ROPE_PARAMS,
+  controlModes: [HAND_MODE, FORCES_MODE, INITIAL_VELOCITY_MODE],
+  presets: ROPE_PRESETS,
+  compile(setup: ModelSetup): RopeModel {
+    return new RopeModel(ropeConstants(setup.params), setup.dt, setup.controls);
+  },
+};

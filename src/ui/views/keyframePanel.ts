@@ -8,8 +8,8 @@
  * overwritten from the store. The panel sits below the first screen, so app.ts builds it from its own
  * chunk (lazyView.ts); the compromise notice over the chart is compromiseNotice.ts.
  */
-import { LIMITS, systemById } from '../../core/index.ts';
-import type { ControlMode } from '../../core/index.ts';
+import { LIMITS, STANDARD_CONTROL_MODES, systemById } from '../../core/index.ts';
+import type { ControlMode, ControlModeSpec } from '../../core/index.ts';
 import { formatNumber } from '../format.ts';
 import type { KeyframeKey, KeyframeTextKey } from '../objectiveEditing.ts';
 import { KEYFRAME_FIELD_INFO, keyframeFieldId } from '../objectiveEditing.ts';
@@ -31,14 +31,6 @@ const HINT_ONE_BODY =
   'Press on any point of the arc and drag to add a keyframe at that timestep. On a focused target: arrows move it, P pins it, Delete removes it.';
 const HINT_CHAIN =
   'Press on any particle of the rope (or of a ghost rope) and drag to add a keyframe on that particle at that timestep; or add one here and type its particle and step. On a focused target: arrows move it, P pins it, Delete removes it.';
-
-const CONTROL_OPTIONS: readonly { value: ControlMode; label: string }[] = [
-  // A rope's first mode: listed here too, or the menu is blank on the rope presets.
-  { value: 'hand', label: 'Hand position per step' },
-  { value: 'initial-velocity', label: 'Initial velocity v₀' },
-  { value: 'forces', label: 'Per-step forces aᵢ' },
-  { value: 'both', label: 'Both v₀ and aᵢ' },
-];
 
 interface Row {
   el: HTMLElement;
@@ -104,7 +96,7 @@ export class KeyframePanel {
     this.controls.title = cLabel.title;
     this.controls.setAttribute('aria-describedby', 'error-controls');
     this.drawControlModes();
-    this.controls.addEventListener('change', () => events.controls(this.controls.value as ControlMode));
+    this.controls.addEventListener('change', () => events.controls(this.controls.value));
     this.controlsError = this.errorEl('controls');
     cWrap.append(cLabel, this.controls, el('span', 'unit'), this.controlsError);
     // Effort weight.
@@ -244,16 +236,18 @@ export class KeyframePanel {
     };
   }
 
-  /** The control modes the scenario's system offers (system.controlModes), rebuilt when the system changes. */
+  /** The control modes the scenario's system offers (its descriptors' labels), rebuilt when the system changes. */
   private drawControlModes(): void {
-    const system = systemById(this.store.scenario.system);
-    const modes = system?.controlModes ?? CONTROL_OPTIONS.map((o) => o.value);
-    const key = modes.join(',');
+    const modes = this.controlModes();
+    const key = modes.map((m) => m.id).join(',');
     if (key === this.controlModesKey) return;
     this.controlModesKey = key;
     this.controls.replaceChildren();
-    for (const o of CONTROL_OPTIONS)
-      if (modes.includes(o.value)) this.controls.add(new Option(o.label, o.value));
+    for (const m of modes) this.controls.add(new Option(m.label, m.id));
+  }
+
+  private controlModes(): readonly ControlModeSpec[] {
+    return systemById(this.store.scenario.system)?.controlModes ?? STANDARD_CONTROL_MODES;
   }
 
   draw(): void {
@@ -265,7 +259,8 @@ export class KeyframePanel {
     this.showError(this.controlsError, this.controls, errors.controls);
     if (this.effort.value !== s.objectiveTexts.effort && document.activeElement !== this.effort)
       this.effort.value = s.objectiveTexts.effort;
-    const noForces = s.controlsText === 'initial-velocity';
+    // The effort weight acts on per-step inputs only.
+    const noForces = this.controlModes().find((m) => m.id === s.controlsText)?.inputs === 'none';
     // Drawn with every frame while the run moves: only what changed is written (domPatch.ts).
     if (this.effort.disabled !== noForces) this.effort.disabled = noForces;
     setHidden(this.effortNote, !noForces);

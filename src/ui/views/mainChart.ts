@@ -628,7 +628,7 @@ export class MainChart {
     const text: string[] = [];
     const n = s.steps;
     // a_i = u[offset + na i ..]; drawn as an arrow only when it is a 2-D force (na = 2) on body 0.
-    // A rope's 'hand' inputs are positions, not forces: the held end's own path shows them.
+    // Inputs that are positions, not forces (a rope's held end), get no arrows: the body's own path shows them.
     const places = controlPlaces(s);
     const offset = places.forceOffset;
     const na = places.forceStride;
@@ -638,7 +638,7 @@ export class MainChart {
     if (
       offset >= 0 &&
       na === 2 &&
-      s.controls !== 'hand' &&
+      places.inputs === 'forces' &&
       u &&
       frame &&
       traj &&
