@@ -51,6 +51,9 @@ export const FLAGS = {
   },
   steps: { kind: 'number', arg: 'N', help: 'number of timesteps N' },
   dt: { kind: 'number', arg: 'S', help: 'timestep in s' },
+  // The version-1 CLI's flags, kept as aliases of the point mass's `--param` (its table's
+  // cliAliases): deliberately the one place outside src/core/systems/ (with the scenario format's v1
+  // migration) that names a system's parameters, so that scripts written for version 1 still run.
   gravity: {
     kind: 'number',
     arg: 'G',

@@ -129,6 +129,7 @@ export function usage(): string {
       ),
     ]),
     '',
+    // The examples are the lecture's (the default system's), as a user starts.
     'Examples:',
     '  npm run -s cli -- table --preset lecture --iterations 6 --format csv',
     '  npm run -s cli -- solve --preset lecture --iterations 6 --format json',

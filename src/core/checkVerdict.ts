@@ -22,6 +22,7 @@
  */
 import { DEFAULT_FD_STEP } from './finiteDifference.ts';
 import type { ContactCounter, SliceProblem } from './slice.ts';
+import type { System } from './system.ts';
 
 /** The readout's tolerance: a relative difference above it is a mismatch. */
 export const CHECK_TOLERANCE = 1e-4;
@@ -96,12 +97,18 @@ export function checkCaseText(c: CheckCase): string {
 }
 
 /**
- * Whether the model handles contacts naively: a choice parameter whose value is 'naive' (the bounce
- * system's contact handling, 'toi' | 'naive'). `params` is the scenario's parameter table, if any.
+ * Whether the model handles contacts naively: a choice parameter of the system whose value is its
+ * `contactHandling.naive` (ChoiceParam). `params` is the scenario's parameter values, if any.
  */
-export function usesNaiveContacts(params: unknown): boolean {
-  if (typeof params !== 'object' || params === null) return false;
-  return Object.values(params as Record<string, unknown>).some((v) => v === 'naive');
+export function usesNaiveContacts(system: Pick<System, 'params'> | undefined, params: unknown): boolean {
+  if (system === undefined || typeof params !== 'object' || params === null) return false;
+  const values = params as Record<string, unknown>;
+  return system.params.some(
+    (spec) =>
+      spec.kind === 'choice' &&
+      spec.contactHandling !== undefined &&
+      values[spec.name] === spec.contactHandling.naive,
+  );
 }
 
 /**
@@ -150,12 +157,21 @@ export function fdStencilChangesContacts(
 }
 
 /**
- * The parameters of the physical motion a naive-contact model stands for: every value 'naive'
- * replaced by 'toi' (the bounce system's contact choice), or null when nothing is naive.
+ * The parameters of the physical motion a naive-contact model stands for: each contact-handling choice
+ * that is naive set to its exact value, or null when nothing is naive.
  */
-export function physicalParams(params: unknown): Record<string, unknown> | null {
-  if (!usesNaiveContacts(params)) return null;
-  const out: Record<string, unknown> = {};
-  for (const [k, v] of Object.entries(params as Record<string, unknown>)) out[k] = v === 'naive' ? 'toi' : v;
+export function physicalParams(
+  system: Pick<System, 'params'> | undefined,
+  params: unknown,
+): Record<string, unknown> | null {
+  if (system === undefined || !usesNaiveContacts(system, params)) return null;
+  const out: Record<string, unknown> = { ...(params as Record<string, unknown>) };
+  for (const spec of system.params)
+    if (
+      spec.kind === 'choice' &&
+      spec.contactHandling !== undefined &&
+      out[spec.name] === spec.contactHandling.naive
+    )
+      out[spec.name] = spec.contactHandling.exact;
   return out;
 }

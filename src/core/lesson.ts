@@ -19,13 +19,14 @@
  * dphi/du_j = sum_k 2 w_k (x_{s_k} - x̂_k) . dx_{s_k}/du_j), worked to numbers.
  *
  * The prediction works for any system (through the Model's kernels); the lesson numbers are the
- * lecture's, for the point mass only (its gravity, drag and dense 4 x 4 Jacobians): `hasLesson` says
- * whether a problem has them, `systemHasLesson` whether a scenario's system does (the same rule).
+ * lecture's, for a system with the `lesson` capability only (System.lesson: the point mass's gravity,
+ * drag and dense 4 x 4 Jacobians): `hasLesson` says whether a problem has them, `systemHasLesson`
+ * whether a scenario's system does (the same rule).
  */
 import type { Problem } from './problem.ts';
 import { simulate } from './simulate.ts';
 import type { BodyLayout, SystemId } from './system.ts';
-import { NA, NX, PointMass2D, pointMass } from './systems/pointMass.ts';
+import { systemById } from './systems/index.ts';
 
 /**
  * [1, 0, 1]: e_x at offset 0 and e_y at offset 1, the input direction of one force control. Marked
@@ -34,26 +35,26 @@ import { NA, NX, PointMass2D, pointMass } from './systems/pointMass.ts';
 const UNIT = /* @__PURE__ */ new Float64Array([1, 0, 1]);
 
 /**
- * Whether the lesson panel's numbers exist for a scenario of this system: the lecture's point mass
- * only (its gravity, drag and dense 4 x 4 Jacobians). The one rule: the worker asks it of its problem
+ * Whether the lesson panel's numbers exist for a scenario of this system: one with the `lesson`
+ * capability (the lecture's point mass). The one rule: the worker asks it of its problem
  * (`hasLesson`), the UI's lesson panel of the scenario it shows (so the panel says so before the new
  * system's first frame).
  */
 export function systemHasLesson(system: SystemId): boolean {
-  return system === pointMass.id;
+  return systemById(system)?.lesson !== undefined;
 }
 
 /** Whether the lesson panel's numbers exist for this problem: `systemHasLesson` of its system. */
 export function hasLesson(p: Problem): boolean {
-  return systemHasLesson(p.system.id);
+  return p.system.lesson !== undefined;
 }
 
 /**
- * Whether the model is linear in the controls, so the first-order prediction is exact: the point mass
- * without drag. (False when unknown: other systems do not say.)
+ * Whether the model is linear in the controls, so the first-order prediction is exact (the point mass
+ * without drag: Model.linearInControls). False when unknown: other systems do not say.
  */
 export function isLinearModel(p: Problem): boolean {
-  return p.model instanceof PointMass2D && p.model.drag === 0;
+  return p.model.linearInControls === true;
 }
 
 /**
@@ -234,8 +235,14 @@ export function lessonStep(p: Problem, focusStep: number | null): number {
 export function lessonNumbers(p: Problem, u: Float64Array, input: LessonInput): LessonNumbers {
   const { layout, objective, steps } = p;
   const model = p.model;
-  if (!(model instanceof PointMass2D))
-    throw new TypeError(`the lesson numbers are the point mass's; this problem's system is ${p.system.id}`);
+  const lesson = p.system.lesson;
+  if (lesson === undefined)
+    throw new TypeError(
+      `the lesson numbers need a system with a lesson; this problem's system is ${p.system.id}`,
+    );
+  // The lecture's sizes: the state [x, y, ẋ, ẏ] and a 2-D input (the point mass's).
+  const NX = model.nx;
+  const NA = model.na;
   const i = lessonStep(p, input.focusStep);
   const x = simulate(p, u);
   const inputs = p.inputs; // (after simulate: the inputs of u)
@@ -290,16 +297,15 @@ export function lessonNumbers(p: Problem, u: Float64Array, input: LessonInput): 
     if (layout.forceStepOf(j) === i - 1) explicit[(2 + ((j - f0) % NA)) * ncols + jj] = model.dt;
   }
 
-  const jac = new Float64Array(16);
-  model.stepJacobianX(jac, x, NX * (i - 1));
-  const inputJacobian = layout.hasForces ? Array.from(model.stepJacobianU(new Float64Array(8))) : null;
+  const jac = new Float64Array(NX * NX);
+  lesson.stepJacobianX(model, jac, x, NX * (i - 1));
+  const inputJacobian = layout.hasForces
+    ? Array.from(lesson.stepJacobianU(model, new Float64Array(NX * NA)))
+    : null;
 
   // The accelerations of the step x_{i-1} -> x_i.
   const o = NX * (i - 1);
-  const rx = x[o + 2]! - model.windX;
-  const ry = x[o + 3]! - model.windY;
-  const speed = Math.hypot(rx, ry);
-  const dragAcc = model.drag !== 0 ? [-model.drag * speed * rx, -model.drag * speed * ry] : [0, 0];
+  const physics = lesson.physics(model, x, o);
   const forceAcc = layout.hasForces ? [u[f0 + NA * (i - 1)]!, u[f0 + NA * (i - 1) + 1]!] : [0, 0];
 
   const keyframes: LessonKeyframe[] = [];
@@ -339,17 +345,17 @@ export function lessonNumbers(p: Problem, u: Float64Array, input: LessonInput): 
     step: i,
     steps,
     dt: model.dt,
-    gravity: model.gravity,
-    drag: model.drag,
-    wind: [model.windX, model.windY],
+    gravity: physics.gravity,
+    drag: physics.drag,
+    wind: physics.wind,
     initialState: Array.from(x.subarray(0, NX)),
     previousState: Array.from(x.subarray(o, o + NX)),
     state: Array.from(x.subarray(NX * i, NX * i + NX)),
-    gravityAcceleration: [0, -model.gravity],
-    dragAcceleration: dragAcc,
+    gravityAcceleration: physics.gravityAcceleration,
+    dragAcceleration: physics.dragAcceleration,
     forceAcceleration: forceAcc,
-    relativeVelocity: [rx, ry],
-    relativeSpeed: speed,
+    relativeVelocity: physics.relativeVelocity,
+    relativeSpeed: physics.relativeSpeed,
     stateJacobian: Array.from(jac),
     inputJacobian,
     columns,

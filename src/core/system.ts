@@ -27,7 +27,7 @@
  *   state in locals and one polymorphic call per stretch costs nothing measurable. The per-step kernels
  *   are the tests' oracles for the sweeps.
  */
-import type { ControlMode, Preset, SystemId } from './scenarioTypes.ts';
+import type { ControlMode, Preset, Scenario, SystemId } from './scenarioTypes.ts';
 
 export type { ControlMode, SystemId } from './scenarioTypes.ts';
 
@@ -120,6 +120,12 @@ export interface ChoiceParam extends ParamBase {
   readonly kind: 'choice';
   readonly default: string;
   readonly choices: readonly { readonly value: string; readonly label: string; readonly describe: string }[];
+  /**
+   * For a choice of how contacts are computed: which value is the naive approximation (its gradient is
+   * that of a different simulation) and which the exact motion it stands for. The gradient checks then
+   * say why the naive gradient differs from finite differences, and compare with the exact one.
+   */
+  readonly contactHandling?: { readonly naive: string; readonly exact: string };
 }
 
 export type ParamSpec = NumberParam | PairParam | ChoiceParam;
@@ -289,6 +295,86 @@ export interface Model {
   stabilityNumber?(x: Float64Array, steps: number): number;
   /** Plain words for the stability number, e.g. 'c·|v−w|·dt'. */
   readonly stabilityLabel?: string;
+  /**
+   * Whether the states depend linearly (affinely) on the controls, so the first-order prediction of
+   * the next arc is exact (the point mass without drag). Absent: not known to be.
+   */
+  readonly linearInControls?: boolean;
+}
+
+/**
+ * The fixed surroundings of a scene (a floor, walls, a ledge), as geometry in m that the app draws
+ * beneath the motion; a coordinate of ±Infinity reaches past any view (a floor runs under all of it).
+ */
+export interface Scene {
+  /** Solid regions, each a closed polygon (drawn filled). */
+  readonly solids: readonly { readonly x: readonly number[]; readonly y: readonly number[] }[];
+  /**
+   * Segments by style: 'edge', a solid's boundary; 'top', a surface to land on (drawn thicker, on its
+   * own, named `name` with the hover text `label`).
+   */
+  readonly segments: readonly SceneSegment[];
+  /** Points the view keeps on screen; x null: at the start's x (a floor's height under the throw). */
+  readonly keepInView: readonly (readonly [number | null, number])[];
+}
+
+export interface SceneSegment {
+  readonly x0: number;
+  readonly y0: number;
+  readonly x1: number;
+  readonly y1: number;
+  readonly style: 'edge' | 'top';
+  /** A 'top' segment's trace name and hover text. */
+  readonly name?: string;
+  readonly label?: string;
+}
+
+/** The system-independent parts of a scenario's header sentence (src/ui/subtitle.ts makes them). */
+export interface SentenceParts {
+  /** What the keyed body does: 'is at the target at step 9', 'passes through the 3 targets at …'. */
+  readonly goal: string;
+  /** When: 'at step 9', 'at steps 20, 40 and 60', 'between steps 5 and 60'. */
+  readonly atSteps: string;
+  /** Whether an effort weight acts on per-step inputs (the sentence adds what it keeps small). */
+  readonly effort: boolean;
+}
+
+/**
+ * The standard sentence of a thrown body: "chooses the throw and a push at every step so the ball is
+ * at the target at step 9, keeping the pushes small" for the standard control modes.
+ */
+export function throwSentence(s: Pick<Scenario, 'controls'>, subject: string, parts: SentenceParts): string {
+  const what =
+    s.controls === 'forces'
+      ? 'a push at every step'
+      : s.controls === 'both'
+        ? 'the throw and a push at every step'
+        : 'the throw';
+  return `chooses ${what} so ${subject} ${parts.goal}${parts.effort ? ', keeping the pushes small' : ''}`;
+}
+
+/**
+ * The lecture's worked numbers (the app's lesson panel, src/core/lesson.ts): what a system offers
+ * that has them (the point mass). Reads a model this system compiled.
+ */
+export interface SystemLesson {
+  /** out[0 .. nx·nx-1] = ∂S/∂x at x[xo ..], row-major. */
+  stepJacobianX(model: Model, out: Float64Array, x: Float64Array, xo: number): Float64Array;
+  /** out[0 .. nx·na-1] = ∂S/∂a, row-major (constant). */
+  stepJacobianU(model: Model, out: Float64Array): Float64Array;
+  /** The step's physics at state x[o ..]: the constants and accelerations the lesson shows. */
+  physics(model: Model, x: Float64Array, o: number): LessonPhysics;
+}
+
+/** The lecture's physical quantities at one state (SI units). */
+export interface LessonPhysics {
+  readonly gravity: number;
+  readonly drag: number;
+  readonly wind: [number, number];
+  readonly gravityAcceleration: [number, number];
+  readonly dragAcceleration: [number, number];
+  readonly relativeVelocity: [number, number];
+  readonly relativeSpeed: number;
 }
 
 /** A physical system: the description the registry holds. */
@@ -307,6 +393,21 @@ export interface System {
    * all systems. The default system's first preset is the app's default scenario.
    */
   readonly presets?: readonly Preset[];
+  /**
+   * The header's sentence after the optimizer's name, e.g. "chooses the throw so the ball is at the
+   * target at step 9" (the app adds "Gradient descent " before and ". Drag the target." after).
+   * Absent: throwSentence with "the <title>".
+   */
+  describeScenario?(s: Scenario, parts: SentenceParts): string;
+  /**
+   * What to do when the stability number exceeds 1, completing "… reaches 1.3 along the arc, and ":
+   * absent, "its time discretization needs it below 1. Lower the timestep dt."
+   */
+  readonly stabilityAdvice?: string;
+  /** The fixed surroundings for validated parameters (absent or empty: none). */
+  scene?(params: ParamValues): Scene;
+  /** The lecture's worked numbers (the point mass only): the lesson panel's capability. */
+  readonly lesson?: SystemLesson;
   /** Compiles validated parameter values; throws only on values validation lets through by mistake. */
   compile(setup: ModelSetup): Model;
 }

@@ -3,12 +3,12 @@
  * scenario (which controls it chooses, for which body, to meet which targets), then what to drag.
  * The lecture reads "Gradient descent chooses the throw so the ball is at the target at step 9. Drag
  * the target."; a rope with hand control, "L-BFGS moves the held end of the rope so its tip is at the
- * target at step 120. Drag the target." Pure (the rope's body names come from the core's compiled
- * model through keyframeBodies.ts, cached), so it is unit tested; views/subtitle.ts writes it.
+ * target at step 120. Drag the target." The generic parts (the optimizer's name, the goal, the steps,
+ * what to drag) are made here; what is chosen for which body is the system's (System.describeScenario).
+ * Pure, so it is unit tested; views/subtitle.ts writes it.
  */
-import type { Keyframe, OptimizerMethod, Scenario } from '../core/index.ts';
-import { systemById } from '../core/index.ts';
-import { bodyInfoOf } from './keyframeBodies.ts';
+import type { Keyframe, OptimizerMethod, Scenario, SentenceParts } from '../core/index.ts';
+import { controlModeOf, systemById, throwSentence } from '../core/index.ts';
 
 /** What the scenario's subtitle is made of. */
 export type SubtitleScenario = Pick<
@@ -68,63 +68,22 @@ function goalOf(keyframes: readonly Keyframe[]): string {
   return `passes through the ${n} targets ${atSteps(keyframes)}`;
 }
 
-/** ", bouncing off the floor, the right wall and the ledge," from the bounce's surface parameters. */
-function bouncingOff(params: Scenario['params']): string {
-  const surfaces = ['the floor'];
-  const walls = params.walls;
-  if (walls === 'left' || walls === 'right') surfaces.push(`the ${walls} wall`);
-  else if (walls === 'both') surfaces.push('the walls');
-  if (params.ledge === 'on') surfaces.push('the ledge');
-  return `, bouncing off ${listOf(surfaces)},`;
-}
-
-/** The rope's keyed particle: "its tip", "its hand", "particle 8"; null when the keyframes key several. */
-function ropeBody(s: SubtitleScenario): string | null {
-  const info = bodyInfoOf(s);
-  // A keyframe without `body` addresses the model's default body (the rope's tip).
-  const bodies = new Set(s.keyframes.map((k) => k.body ?? info.defaultBody));
-  if (bodies.size !== 1) return null;
-  const body = [...bodies][0]!;
-  const name = info.names[body] ?? '';
-  return name === `particle ${body + 1}` || name === '' ? `particle ${body + 1}` : `its ${name}`;
-}
-
 /** The subtitle of a scenario: what is optimized, then what to drag. */
 export function subtitleOf(s: SubtitleScenario): string {
   const who = METHOD_WORDS[s.optimizer.method] ?? 'The optimizer';
   const drag = s.keyframes.length > 1 ? 'Drag a target.' : 'Drag the target.';
-  const goal = goalOf(s.keyframes);
-  // Per-step controls with an effort weight trade the misses against the pushes' size (for the
-  // rope's hand, its distance from where it started: a_i is relative to that).
-  const effortOn = s.controls !== 'initial-velocity' && s.effort > 0;
-  const gentle = !effortOn
-    ? ''
-    : s.controls === 'hand'
-      ? ', keeping the hand near where it started'
-      : ', keeping the pushes small';
-  if (s.system === 'rope') {
-    const body = ropeBody(s);
-    const so =
-      body === null
-        ? `so each keyed particle reaches its target ${atSteps(s.keyframes)}`
-        : `so ${body} ${goal}`;
-    const how =
-      s.controls === 'hand'
-        ? 'moves the held end of the rope'
-        : s.controls === 'forces'
-          ? 'pushes every particle of the rope at every step'
-          : 'chooses how the rope is flung (every particle’s starting velocity)';
-    return `${who} ${how} ${so}${gentle}. ${drag}`;
-  }
+  const system = systemById(s.system);
+  // Per-step controls with an effort weight trade the misses against the inputs' size.
+  const mode = system ? controlModeOf(system, s.controls) : undefined;
+  const parts: SentenceParts = {
+    goal: goalOf(s.keyframes),
+    atSteps: atSteps(s.keyframes),
+    effort: mode !== undefined && mode.inputs !== 'none' && s.effort > 0,
+  };
+  // The system says what is chosen for whom; one that does not is named by its title.
+  const scenario = s as Scenario;
   const what =
-    s.controls === 'forces'
-      ? 'a push at every step'
-      : s.controls === 'both'
-        ? 'the throw and a push at every step'
-        : 'the throw';
-  // The point mass and the bounce throw a ball; another system is named by its title.
-  const title =
-    s.system === 'point-mass' || s.system === 'bounce' ? 'ball' : (systemById(s.system)?.title ?? 'body');
-  const ball = s.system === 'bounce' ? `the ball${bouncingOff(s.params)}` : `the ${title.toLowerCase()}`;
-  return `${who} chooses ${what} so ${ball} ${goal}${gentle}. ${drag}`;
+    system?.describeScenario?.(scenario, parts) ??
+    throwSentence(scenario, `the ${(system?.title ?? 'body').toLowerCase()}`, parts);
+  return `${who} ${what}. ${drag}`;
 }

@@ -91,6 +91,6 @@ export function checkCaseOf(
     objective: phi,
     fdStep: DEFAULT_FD_STEP * Math.max(1, uInf),
     contactChangeInStencil,
-    naiveContacts: ref !== null || (counter !== null && usesNaiveContacts(p.scenario.params)),
+    naiveContacts: ref !== null || (counter !== null && usesNaiveContacts(p.system, p.scenario.params)),
   });
 }

@@ -18,7 +18,7 @@ const cache = new WeakMap<Problem, PhysicalReference | null>();
 export function physicalReference(p: Problem): PhysicalReference | null {
   if (cache.has(p)) return cache.get(p)!;
   let ref: PhysicalReference | null = null;
-  const params = physicalParams(p.scenario.params);
+  const params = physicalParams(p.system, p.scenario.params);
   if (params) {
     try {
       const problem = new Problem(

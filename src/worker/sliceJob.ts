@@ -202,7 +202,7 @@ export class SliceJob {
       })),
       changesTruncated: k.changesTruncated,
       hasContacts: c.hasContacts,
-      naiveContacts: c.hasContacts && usesNaiveContacts(params),
+      naiveContacts: c.hasContacts && usesNaiveContacts(p.system, params),
       referencePhi: k.referencePhi ? finiteCopy(k.referencePhi) : null,
       summary: sanitizeSummary(summarizeSlice(k)),
       modelSteps: k.modelSteps,

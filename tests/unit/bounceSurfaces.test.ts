@@ -1,9 +1,18 @@
-// The surfaces view's pure parts (src/ui/views/surfaces.ts): which surfaces a parameter set declares,
-// the traces drawn for them (regions reaching past the view, one marker per bounce), and the readout's
-// bounce summary.
+// The bouncing ball's scene (BOUNCE.scene: the surfaces its parameters declare, as geometry) and the
+// surfaces view's pure parts (src/ui/views/surfaces.ts): the traces drawn for a scene (regions reaching
+// past the view, one marker per bounce), and the readout's bounce summary.
 import { describe, expect, test } from 'vitest';
-import type { Contact } from '../../src/core/system.ts';
-import { bounceSummary, bounceTrace, surfaceGeometry, surfaceTraces } from '../../src/ui/views/surfaces.ts';
+import type { Contact, ParamValues } from '../../src/core/system.ts';
+import { BOUNCE } from '../../src/core/systems/bounce.ts';
+import {
+  bounceSummary,
+  bounceTrace,
+  sceneOf,
+  surfacePoints,
+  surfaceTraces,
+} from '../../src/ui/views/surfaces.ts';
+
+const scene = (params: ParamValues) => BOUNCE.scene!(params);
 
 const bounceParams = {
   gravity: 9.8,
@@ -32,41 +41,39 @@ const contact = (step: number, surface: string, x: number, y: number): Contact =
 });
 
 describe('surface geometry', () => {
-  test('the bouncing ball: floor, the walls it has, the ledge span', () => {
-    expect(surfaceGeometry(bounceParams)).toEqual({
-      floor: -1,
-      leftWall: null,
-      rightWall: 30,
-      ledge: { y: 2, x0: 8, x1: 12 },
-    });
-    expect(surfaceGeometry({ ...bounceParams, walls: 'both', ledge: 'off' })).toMatchObject({
-      leftWall: -5,
-      rightWall: 30,
-      ledge: null,
-    });
+  test('the bouncing ball: the floor, the walls it has, the ledge span', () => {
+    const g = scene(bounceParams);
+    // floor, right wall, the ledge block (standing on the floor)
+    expect(g.solids.map((r) => r.x)).toEqual([
+      [-Infinity, Infinity, Infinity, -Infinity, -Infinity],
+      [30, 30, Infinity, Infinity, 30],
+      [8, 12, 12, 8, 8],
+    ]);
+    expect(g.solids[2]!.y).toEqual([-1, -1, 2, 2, -1]);
+    expect(g.segments.filter((e) => e.style === 'top')).toEqual([
+      { x0: 8, y0: 2, x1: 12, y1: 2, style: 'top', name: 'ledge', label: 'ledge top, y = 2 m' },
+    ]);
+    expect(surfacePoints(g, 3)).toEqual([
+      [3, -1],
+      [8, 2],
+      [12, 2],
+    ]);
+    const both = scene({ ...bounceParams, walls: 'both', ledge: 'off' });
+    expect(both.solids.map((r) => r.x[0])).toEqual([-Infinity, -5, 30]);
+    expect(both.segments.some((e) => e.style === 'top')).toBe(false);
   });
 
-  test('the point mass declares none, and gets no surface traces', () => {
-    expect(
-      surfaceTraces(
-        surfaceGeometry({ gravity: 9.8, drag: 0, wind: [0, 0] }),
-        { x0: 0, x1: 1, y0: 0, y1: 1 },
-        2,
-      ),
-    ).toEqual([]);
-    expect(surfaceGeometry({ gravity: 9.8, drag: 0, wind: [0, 0] })).toEqual({
-      floor: null,
-      leftWall: null,
-      rightWall: null,
-      ledge: null,
-    });
+  test('the point mass has no scene, and gets no surface traces', () => {
+    const g = sceneOf({ system: 'point-mass', params: { gravity: 9.8, drag: 0, wind: [0, 0] } });
+    expect(g).toEqual({ solids: [], segments: [], keepInView: [] });
+    expect(surfaceTraces(g, { x0: 0, x1: 1, y0: 0, y1: 1 }, 2)).toEqual([]);
   });
 });
 
 describe('traces', () => {
   const view = { x0: 0, x1: 20, y0: -2, y1: 8 };
   const traces = [
-    ...surfaceTraces(surfaceGeometry(bounceParams), view, 2),
+    ...surfaceTraces(scene(bounceParams), view, 2),
     bounceTrace([contact(14, 'floor', 5.5, -1), contact(31, 'ledge', 10, 2)], 12),
   ];
   const byName = (name: string) =>

@@ -2,6 +2,7 @@
 // real numbers, including the lecture at its optimum (round-off) and the boundary of FD's resolution.
 import { describe, expect, test } from 'vitest';
 import {
+  BOUNCE,
   CHECK_TOLERANCE,
   Problem,
   checkCaseText,
@@ -11,6 +12,7 @@ import {
   physicalParams,
   usesNaiveContacts,
   lectureScenario,
+  pointMass,
 } from '../../src/core/index.ts';
 import type { CheckEvidence } from '../../src/core/index.ts';
 
@@ -120,10 +122,12 @@ describe('FD stencil and contacts', () => {
     expect(last.length).toBe(2);
   });
 
-  test('the naive mode is a choice parameter set to naive', () => {
-    expect(usesNaiveContacts({ restitution: 0.8, contact: 'naive' })).toBe(true);
-    expect(usesNaiveContacts({ restitution: 0.8, contact: 'toi' })).toBe(false);
-    expect(usesNaiveContacts(undefined)).toBe(false);
+  test('the naive mode is a contact-handling choice set to its naive value', () => {
+    expect(usesNaiveContacts(BOUNCE, { restitution: 0.8, contact: 'naive' })).toBe(true);
+    expect(usesNaiveContacts(BOUNCE, { restitution: 0.8, contact: 'toi' })).toBe(false);
+    expect(usesNaiveContacts(BOUNCE, undefined)).toBe(false);
+    // The descriptor, not the word: a system without a contact-handling choice is never naive.
+    expect(usesNaiveContacts(pointMass, { restitution: 0.8, contact: 'naive' })).toBe(false);
   });
 });
 
@@ -136,10 +140,10 @@ describe('the naive mode against the motion', () => {
   });
 
   test('the physical parameters replace naive by toi', () => {
-    expect(physicalParams({ contact: 'naive', restitution: 0.8 })).toEqual({
+    expect(physicalParams(BOUNCE, { contact: 'naive', restitution: 0.8 })).toEqual({
       contact: 'toi',
       restitution: 0.8,
     });
-    expect(physicalParams({ contact: 'toi' })).toBeNull();
+    expect(physicalParams(BOUNCE, { contact: 'toi' })).toBeNull();
   });
 });

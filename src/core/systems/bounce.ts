@@ -59,8 +59,18 @@
  * Kernels are allocation-free and alias-safe: each reads its inputs into locals, replays the step into
  * a tape owned by the model (the contacts of one step), and writes its outputs last.
  */
-import type { Contact, Model, ModelSetup, ParamSpec, ParamValues, System } from '../system.ts';
-import { STANDARD_CONTROL_MODES } from '../system.ts';
+import type {
+  Contact,
+  Model,
+  ModelSetup,
+  ParamSpec,
+  ParamValue,
+  ParamValues,
+  Scene,
+  SceneSegment,
+  System,
+} from '../system.ts';
+import { STANDARD_CONTROL_MODES, throwSentence } from '../system.ts';
 import { BOUNCE_PRESETS } from './bouncePresets.ts';
 
 /** Most contacts found inside one step (a corner, repeated small bounces); then the ball rests. */
@@ -177,6 +187,7 @@ export const BOUNCE_PARAMS: readonly ParamSpec[] = [
       },
     ],
     describe: 'How a bounce inside a timestep is computed.',
+    contactHandling: { naive: 'naive', exact: 'toi' },
   },
   {
     kind: 'number',
@@ -1363,6 +1374,78 @@ export class BouncingBall implements Model {
   }
 }
 
+/** "the floor, the right wall and the ledge": the surfaces a parameter set declares, for the header. */
+function surfaceWords(params: ParamValues): string {
+  const surfaces = ['the floor'];
+  const walls = params.walls;
+  if (walls === 'left' || walls === 'right') surfaces.push(`the ${walls} wall`);
+  else if (walls === 'both') surfaces.push('the walls');
+  if (params.ledge === 'on') surfaces.push('the ledge');
+  return surfaces.length === 1
+    ? surfaces[0]!
+    : `${surfaces.slice(0, -1).join(', ')} and ${surfaces[surfaces.length - 1]!}`;
+}
+
+const finite = (v: ParamValue | undefined): number | null =>
+  typeof v === 'number' && Number.isFinite(v) ? v : null;
+
+/**
+ * The floor, the walls and the ledge (a block standing on the floor) as drawable geometry: each a
+ * solid region with its edges, the ledge's top a surface of its own (drawn thicker, with its height).
+ */
+export function bounceScene(params: ParamValues): Scene {
+  const I = Infinity;
+  const solids: { x: number[]; y: number[] }[] = [];
+  const segments: SceneSegment[] = [];
+  const keepInView: [number | null, number][] = [];
+  const edge = (x0: number, y0: number, x1: number, y1: number): void => {
+    segments.push({ x0, y0, x1, y1, style: 'edge' });
+  };
+  const floor = finite(params.floor);
+  const walls = params.walls;
+  const left = walls === 'left' || walls === 'both' ? finite(params.leftWall) : null;
+  const right = walls === 'right' || walls === 'both' ? finite(params.rightWall) : null;
+  const h = finite(params.ledgeHeight),
+    x0 = finite(params.ledgeLeft),
+    w = finite(params.ledgeWidth);
+  const ledge =
+    params.ledge === 'on' && h !== null && x0 !== null && w !== null ? { y: h, x0, x1: x0 + w } : null;
+  if (floor !== null) {
+    solids.push({ x: [-I, I, I, -I, -I], y: [floor, floor, -I, -I, floor] });
+    edge(-I, floor, I, floor);
+    keepInView.push([null, floor]);
+  }
+  if (left !== null) {
+    solids.push({ x: [left, left, -I, -I, left], y: [-I, I, I, -I, -I] });
+    edge(left, -I, left, I);
+  }
+  if (right !== null) {
+    solids.push({ x: [right, right, I, I, right], y: [-I, I, I, -I, -I] });
+    edge(right, -I, right, I);
+  }
+  if (ledge) {
+    // A block standing on the floor (or reaching below the view when there is none).
+    const base = floor ?? -I;
+    solids.push({
+      x: [ledge.x0, ledge.x1, ledge.x1, ledge.x0, ledge.x0],
+      y: [base, base, ledge.y, ledge.y, base],
+    });
+    edge(ledge.x0, base, ledge.x0, ledge.y);
+    edge(ledge.x1, base, ledge.x1, ledge.y);
+    segments.push({
+      x0: ledge.x0,
+      y0: ledge.y,
+      x1: ledge.x1,
+      y1: ledge.y,
+      style: 'top',
+      name: 'ledge',
+      label: `ledge top, y = ${ledge.y} m`,
+    });
+    keepInView.push([ledge.x0, ledge.y], [ledge.x1, ledge.y]);
+  }
+  return { solids, segments, keepInView };
+}
+
 /** The registry entry. */
 export const BOUNCE: System = {
   id: 'bounce',
@@ -1372,6 +1455,9 @@ export const BOUNCE: System = {
   params: BOUNCE_PARAMS,
   controlModes: STANDARD_CONTROL_MODES,
   presets: BOUNCE_PRESETS,
+  describeScenario: (s, parts) =>
+    throwSentence(s, `the ball, bouncing off ${surfaceWords(s.params)},`, parts),
+  scene: bounceScene,
   compile(setup: ModelSetup): BouncingBall {
     return new BouncingBall(settingsFrom(setup.dt, setup.params));
   },

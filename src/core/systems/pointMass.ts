@@ -30,7 +30,7 @@
  */
 
 import type { BodyLayout, Model, ModelSetup, ParamSpec, System } from '../system.ts';
-import { STANDARD_CONTROL_MODES } from '../system.ts';
+import { STANDARD_CONTROL_MODES, throwSentence } from '../system.ts';
 import { POINT_MASS_PRESETS } from './pointMassPresets.ts';
 
 /** State size: x, y, xdot, ydot. */
@@ -69,6 +69,11 @@ export class PointMass2D implements Model {
   readonly drag: number;
   readonly windX: number;
   readonly windY: number;
+
+  /** Without drag the step is affine in x and a, so the arc is affine in u (the prediction is exact). */
+  get linearInControls(): boolean {
+    return this.drag === 0;
+  }
 
   constructor(params: PointMassParams) {
     this.dt = params.dt;
@@ -612,6 +617,28 @@ export const pointMass: System = {
   params: POINT_MASS_PARAMS,
   controlModes: STANDARD_CONTROL_MODES,
   presets: POINT_MASS_PRESETS,
+  describeScenario: (s, parts) => throwSentence(s, 'the ball', parts),
+  stabilityAdvice:
+    'explicit Euler with drag needs it below 1 (below ½ to avoid overshooting). Lower the timestep dt or the drag c.',
+  lesson: {
+    stepJacobianX: (model, out, x, xo) => (model as PointMass2D).stepJacobianX(out, x, xo),
+    stepJacobianU: (model, out) => (model as PointMass2D).stepJacobianU(out),
+    physics(model, x, o) {
+      const m = model as PointMass2D;
+      const rx = x[o + 2]! - m.windX;
+      const ry = x[o + 3]! - m.windY;
+      const speed = Math.hypot(rx, ry);
+      return {
+        gravity: m.gravity,
+        drag: m.drag,
+        wind: [m.windX, m.windY],
+        gravityAcceleration: [0, -m.gravity],
+        dragAcceleration: m.drag !== 0 ? [-m.drag * speed * rx, -m.drag * speed * ry] : [0, 0],
+        relativeVelocity: [rx, ry],
+        relativeSpeed: speed,
+      };
+    },
+  },
   compile(setup: ModelSetup): PointMass2D {
     const { gravity, drag, wind } = setup.params;
     if (typeof gravity !== 'number' || typeof drag !== 'number' || !Array.isArray(wind))

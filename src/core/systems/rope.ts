@@ -59,6 +59,7 @@ import type {
   ModelSetup,
   ParamSpec,
   ParamValues,
+  SentenceParts,
   System,
 } from '../system.ts';
 import { FORCES_MODE, INITIAL_VELOCITY_MODE } from '../system.ts';
@@ -261,6 +262,13 @@ export function ropeStabilityNumber(c: RopeConstants, dt: number): number {
   return (dt * lambdaMax) / 2;
 }
 
+/** Particle j's name among M: 'tip' (the last), 'hand' or 'anchor' (a held or pinned first), else 'particle j+1'. */
+function particleName(j: number, M: number, held: boolean, anchored: boolean): string {
+  if (j === M - 1) return 'tip';
+  if (j === 0) return held ? 'hand' : anchored ? 'anchor' : 'particle 1';
+  return `particle ${j + 1}`;
+}
+
 /** One compiled rope: sizes, layout, scratch and kernels. */
 export class RopeModel implements Model {
   readonly nx: number;
@@ -310,16 +318,7 @@ export class RopeModel implements Model {
     this.acc = new Float64Array(2 * M);
     const bodies: BodyLayout[] = [];
     for (let j = 0; j < M; j++) {
-      const name =
-        j === M - 1
-          ? 'tip'
-          : j === 0
-            ? this.held
-              ? 'hand'
-              : this.anchored
-                ? 'anchor'
-                : 'particle 1'
-            : `particle ${j + 1}`;
+      const name = particleName(j, M, this.held, this.anchored);
       bodies.push({ name, x: 4 * j, y: 4 * j + 1, vx: 4 * j + 2, vy: 4 * j + 3 });
     }
     this.bodies = bodies;
@@ -945,7 +944,37 @@ export const ROPE: System = {
   params: ROPE_PARAMS,
   controlModes: [HAND_MODE, FORCES_MODE, INITIAL_VELOCITY_MODE],
   presets: ROPE_PRESETS,
+  describeScenario: ropeSentence,
   compile(setup: ModelSetup): RopeModel {
     return new RopeModel(ropeConstants(setup.params), setup.dt, setup.controls);
   },
 };
+
+/**
+ * The rope's header sentence: "moves the held end of the rope so its tip is at the target at step
+ * 120", "pushes every particle of the rope at every step so particle 8 …, keeping the pushes small".
+ */
+function ropeSentence(s: Scenario, parts: SentenceParts): string {
+  const M = typeof s.params.particles === 'number' ? s.params.particles : 0;
+  const held = s.controls === HAND_MODE.id;
+  // A keyframe without `body` addresses the default body, the tip.
+  const bodies = new Set(s.keyframes.map((k) => k.body ?? M - 1));
+  let so = `so each keyed particle reaches its target ${parts.atSteps}`;
+  if (bodies.size === 1) {
+    const body = [...bodies][0]!;
+    const name =
+      body >= 0 && body < M ? particleName(body, M, held, held || s.params.anchor === 'pinned') : '';
+    so = `so ${name === `particle ${body + 1}` || name === '' ? `particle ${body + 1}` : `its ${name}`} ${parts.goal}`;
+  }
+  const how = held
+    ? 'moves the held end of the rope'
+    : s.controls === FORCES_MODE.id
+      ? 'pushes every particle of the rope at every step'
+      : 'chooses how the rope is flung (every particle’s starting velocity)';
+  const gentle = !parts.effort
+    ? ''
+    : held
+      ? ', keeping the hand near where it started'
+      : ', keeping the pushes small';
+  return `${how} ${so}${gentle}`;
+}

@@ -57,7 +57,7 @@ import { addBox, addPoint, drawable, emptyBox, nextView, targetLabels, trajector
 import { controlAt, controlCountOf, heldStates, stateIndexOf, stepOfState } from '../frameStates.ts';
 import { forceArrowSteps } from '../../core/thin.ts';
 import { addLessonTraces, lessonLayout, timestepTrace } from './lessonTraces.ts';
-import { bounceTrace, surfaceGeometry, surfacePoints, surfaceTraces } from './surfaces.ts';
+import { bounceTrace, sceneOf, surfacePoints, surfaceTraces } from './surfaces.ts';
 import { addChainTraces } from './chainTraces.ts';
 import type { StateLayout } from '../../worker/protocol.ts';
 import {
@@ -335,8 +335,8 @@ export class MainChart {
   private contentBox(): View {
     const s = this.store.scenario;
     const b = addPoint(this.targetBox(), s.start.position[0], s.start.position[1]);
-    // The floor under the start and the ledge (systems with surfaces, views/surfaces.ts).
-    for (const [x, y] of surfacePoints(surfaceGeometry(s.params), s.start.position[0])) addPoint(b, x, y);
+    // The surroundings the scene keeps in view (a floor under the start, views/surfaces.ts).
+    for (const [x, y] of surfacePoints(sceneOf(s), s.start.position[0])) addPoint(b, x, y);
     // While a cold run (a new scenario, a reset) has drawn nothing yet, the frame and the ghosts are
     // the previous problem's: their arcs must not size the new scenario's view.
     if (this.store.coldRunId !== -1) return b;
@@ -389,8 +389,8 @@ export class MainChart {
     const data: Data[] = [...this.ghostData(now)];
     const v = this.chooseView(now);
     const st = chartStyle(store.presenting);
-    // Floor, walls and ledge beneath everything else (views/surfaces.ts; none for the point mass).
-    const surfaces = surfaceTraces(surfaceGeometry(s.params), v, st.arcWidth - 1);
+    // The system's surroundings beneath everything else (views/surfaces.ts; none without a scene).
+    const surfaces = surfaceTraces(sceneOf(s), v, st.arcWidth - 1);
     data.push(...surfaces);
 
     // Residuals: from the arc's point at step k to keyframe k's target.

@@ -4,12 +4,13 @@
  * iterations per second, stability limit of the step size). Plain text in fixed elements, so screen
  * readers and tests read the same thing people see.
  */
+import { systemById } from '../../core/systems/index.ts';
 import { divergenceAdvice, proposeStepSize } from '../../core/stepSize.ts';
 import { CHECK_TOLERANCE, checkCaseText } from '../../core/checkVerdict.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber, formatVector } from '../format.ts';
 import { controlCountOf, stepGradient } from '../frameStates.ts';
-import { bounceSummary, surfaceGeometry } from './surfaces.ts';
+import { bounceSummary, sceneOf } from './surfaces.ts';
 import { setAttr, setHidden, setText } from '../domPatch.ts';
 
 export interface ReadoutElements {
@@ -155,8 +156,7 @@ export class Readout {
       e.toggleAttribute('data-long', (e.textContent ?? '').length > 24);
     set(el.gradientNorm, formatNumber(f.gradientNorm, 6));
     if (el.bounces && el.bouncesRow) {
-      const g = surfaceGeometry(store.scenario.params);
-      const shown = g.floor !== null || g.leftWall !== null || g.rightWall !== null || f.contacts.length > 0;
+      const shown = sceneOf(store.scenario).solids.length > 0 || f.contacts.length > 0;
       setHidden(el.bouncesRow, !shown);
       if (shown) set(el.bounces, bounceSummary(f.contacts));
     }
@@ -187,12 +187,11 @@ export class Readout {
       // The simulation itself is unstable: no step size of the optimizer can fix that.
       const shown =
         f.stabilityNumber >= Number.MAX_VALUE ? 'overflows' : `reaches ${formatNumber(f.stabilityNumber, 3)}`;
-      banner =
-        store.scenario.system === 'point-mass'
-          ? `The simulation itself is unstable: ${f.stabilityLabel} ${shown} along the arc, and explicit Euler with ` +
-            `drag needs it below 1 (below ½ to avoid overshooting). Lower the timestep dt or the drag c.`
-          : `The simulation itself is unstable: ${f.stabilityLabel} ${shown} along the arc, and its time ` +
-            `discretization needs it below 1. Lower the timestep dt.`;
+      // The system's own advice (System.stabilityAdvice), else the timestep's.
+      const advice =
+        systemById(store.scenario.system)?.stabilityAdvice ??
+        'its time discretization needs it below 1. Lower the timestep dt.';
+      banner = `The simulation itself is unstable: ${f.stabilityLabel} ${shown} along the arc, and ${advice}`;
       if (f.stop === 'diverged') banner = `The optimization ${f.stopDetail}. ${banner}`;
     } else if (!banner && f.stop === 'diverged') {
       // The divergence in the method's own terms (stepSize.ts): its own limit, or Adam's step length.

@@ -1,53 +1,36 @@
 /**
- * The surfaces of a system with contacts, drawn on the main chart: the floor, the walls and the
- * ledge (a block on the floor) as solid regions with edges, the ledge's top thicker, and each bounce of the shown trajectory as a marker
- * (trace `bounces`, hover: which surface, at which step and fraction of it). Also the bounce summary for
- * the readout. Pure: it reads the scenario's parameters and the frame's contacts (computed by the
- * worker, protocol `Frame.contacts`) and returns Plotly traces; it computes no physics.
- *
- * The geometry is read from the bouncing ball's parameter names (src/core/systems/bounce.ts:
- * floor, walls + leftWall/rightWall, ledge + ledgeHeight/ledgeLeft/ledgeWidth); a system without
- * those parameters gets no surfaces, and one without contacts no bounce markers.
+ * The surroundings of a system with a scene, drawn on the main chart: its solids (a floor, walls, a
+ * block) as filled regions with their edges, each surface to land on thicker, and each contact of the
+ * shown trajectory as a marker (trace `bounces`, hover: which surface, at which step and fraction of
+ * it). Also the contact summary for the readout. Pure: it reads the system's scene (System.scene of the
+ * scenario's parameters, geometry in m) and the frame's contacts (computed by the worker, protocol
+ * `Frame.contacts`) and returns Plotly traces; it computes no physics and names no parameter.
  */
 import type { Data } from 'plotly.js-dist-min';
-import type { Contact, ParamValues } from '../../core/system.ts';
+import type { Scenario } from '../../core/scenarioTypes.ts';
+import type { Contact, Scene } from '../../core/system.ts';
+import { systemById } from '../../core/systems/index.ts';
 import type { Box } from '../view.ts';
 import { SURFACE_COLORS } from '../theme.ts';
 
-/** The surfaces as drawable geometry (m): null where a surface is absent. */
-export interface SurfaceGeometry {
-  floor: number | null;
-  leftWall: number | null;
-  rightWall: number | null;
-  ledge: { y: number; x0: number; x1: number } | null;
-}
+const NO_SCENE: Scene = { solids: [], segments: [], keepInView: [] };
+const scenes = new WeakMap<object, { system: string; scene: Scene }>();
 
-const num = (p: ParamValues, name: string): number | null => {
-  const v = p[name];
-  return typeof v === 'number' && Number.isFinite(v) ? v : null;
-};
-
-/** Which surfaces a parameter set declares (none for a system without them, e.g. the point mass). */
-export function surfaceGeometry(params: ParamValues): SurfaceGeometry {
-  const walls = params['walls'];
-  const ledgeOn = params['ledge'] === 'on';
-  const h = num(params, 'ledgeHeight'),
-    x0 = num(params, 'ledgeLeft'),
-    w = num(params, 'ledgeWidth');
-  return {
-    floor: num(params, 'floor'),
-    leftWall: walls === 'left' || walls === 'both' ? num(params, 'leftWall') : null,
-    rightWall: walls === 'right' || walls === 'both' ? num(params, 'rightWall') : null,
-    ledge: ledgeOn && h !== null && x0 !== null && w !== null ? { y: h, x0, x1: x0 + w } : null,
-  };
+/**
+ * The scenario's scene (System.scene of its validated parameters), remembered per parameter object:
+ * the chart asks every frame, and an edit makes a new scenario. None for a system without surroundings.
+ */
+export function sceneOf(s: Pick<Scenario, 'system' | 'params'>): Scene {
+  const known = scenes.get(s.params);
+  if (known?.system === s.system) return known.scene;
+  const scene = systemById(s.system)?.scene?.(s.params) ?? NO_SCENE;
+  scenes.set(s.params, { system: s.system, scene });
+  return scene;
 }
 
 /** Points the view should show so the surfaces near the arc are on screen (the ledge, the floor). */
-export function surfacePoints(g: SurfaceGeometry, nearX: number): [number, number][] {
-  const pts: [number, number][] = [];
-  if (g.floor !== null) pts.push([nearX, g.floor]);
-  if (g.ledge) pts.push([g.ledge.x0, g.ledge.y], [g.ledge.x1, g.ledge.y]);
-  return pts;
+export function surfacePoints(scene: Scene, nearX: number): [number, number][] {
+  return scene.keepInView.map(([x, y]) => [x ?? nearX, y]);
 }
 
 /** "2 (floor at step 14, ledge at step 31)", "none"; the readout's bounce line. */
@@ -63,53 +46,33 @@ export function bounceSummary(contacts: readonly Contact[], listed = 3): string 
  * `ledge` (its top, thicker). The regions reach well past the view (its size again on each side), so
  * refitting never shows their ends. None when the parameters declare no surface.
  */
-export function surfaceTraces(g: SurfaceGeometry, view: Box, edgeWidth: number): Data[] {
-  if (g.floor === null && g.leftWall === null && g.rightWall === null && g.ledge === null) return [];
+export function surfaceTraces(scene: Scene, view: Box, edgeWidth: number): Data[] {
+  if (scene.solids.length === 0 && scene.segments.length === 0) return [];
   const w = Math.max(view.x1 - view.x0, 1e-9),
     h = Math.max(view.y1 - view.y0, 1e-9);
+  // ±Infinity (a surface through the whole scene) ends a view's size past each side.
   const left = view.x0 - w,
     right = view.x1 + w,
     bottom = view.y0 - h,
     top = view.y1 + h;
+  const X = (x: number): number => (x === -Infinity ? left : x === Infinity ? right : x);
+  const Y = (y: number): number => (y === -Infinity ? bottom : y === Infinity ? top : y);
   const fx: (number | null)[] = [],
     fy: (number | null)[] = [];
   const ex: (number | null)[] = [],
     ey: (number | null)[] = [];
-  const region = (xs: number[], ys: number[]): void => {
+  for (const solid of scene.solids) {
     if (fx.length > 0) {
       fx.push(null);
       fy.push(null);
     }
-    fx.push(...xs);
-    fy.push(...ys);
-  };
-  const edge = (x0: number, y0: number, x1: number, y1: number): void => {
-    ex.push(x0, x1, null);
-    ey.push(y0, y1, null);
-  };
-  if (g.floor !== null) {
-    region([left, right, right, left, left], [g.floor, g.floor, bottom, bottom, g.floor]);
-    edge(left, g.floor, right, g.floor);
+    fx.push(...solid.x.map(X));
+    fy.push(...solid.y.map(Y));
   }
-  if (g.leftWall !== null) {
-    const x = g.leftWall;
-    region([x, x, left, left, x], [bottom, top, top, bottom, bottom]);
-    edge(x, bottom, x, top);
-  }
-  if (g.rightWall !== null) {
-    const x = g.rightWall;
-    region([x, x, right, right, x], [bottom, top, top, bottom, bottom]);
-    edge(x, bottom, x, top);
-  }
-  if (g.ledge) {
-    // A block standing on the floor (or reaching below the view when there is none).
-    const base = g.floor ?? bottom;
-    region(
-      [g.ledge.x0, g.ledge.x1, g.ledge.x1, g.ledge.x0, g.ledge.x0],
-      [base, base, g.ledge.y, g.ledge.y, base],
-    );
-    edge(g.ledge.x0, base, g.ledge.x0, g.ledge.y);
-    edge(g.ledge.x1, base, g.ledge.x1, g.ledge.y);
+  for (const e of scene.segments) {
+    if (e.style !== 'edge') continue;
+    ex.push(X(e.x0), X(e.x1), null);
+    ey.push(Y(e.y0), Y(e.y1), null);
   }
   const traces: Data[] = [
     {
@@ -135,15 +98,17 @@ export function surfaceTraces(g: SurfaceGeometry, view: Box, edgeWidth: number):
       showlegend: false,
     },
   ];
-  if (g.ledge) {
+  // A surface to land on (a ledge's top): thicker, on its own, with its hover text.
+  for (const t of scene.segments) {
+    if (t.style !== 'top') continue;
     traces.push({
       type: 'scatter',
       mode: 'lines',
-      name: 'ledge',
-      x: [g.ledge.x0, g.ledge.x1],
-      y: [g.ledge.y, g.ledge.y],
+      name: t.name ?? 'surface top',
+      x: [X(t.x0), X(t.x1)],
+      y: [Y(t.y0), Y(t.y1)],
       line: { color: SURFACE_COLORS.edge, width: 2 * edgeWidth },
-      hovertemplate: `ledge top, y = ${g.ledge.y} m<extra></extra>`,
+      hovertemplate: `${t.label ?? t.name ?? 'surface'}<extra></extra>`,
       showlegend: false,
     });
   }
