@@ -8,6 +8,7 @@
  */
 import {
   LIMITS,
+  OPTIMIZER_METHODS,
   cloneScenario,
   defaultParams,
   defaultPreset,
@@ -39,15 +40,6 @@ import { bodyInfoOf, bodyOfKeyframe } from './keyframeBodies.ts';
 import { bodyPosition, isWholeArc } from './stateLayout.ts';
 import type { KeyframeLike } from './stateLayout.ts';
 import type { AppStore } from './store.ts';
-
-const OPTIMIZER_METHODS: readonly string[] = [
-  'gd',
-  'gd-line-search',
-  'momentum',
-  'adam',
-  'gauss-newton',
-  'lbfgs',
-];
 
 /** What the editor needs from the rest of the app. */
 export interface EditorHost {
@@ -321,7 +313,11 @@ export class ScenarioEditor {
 
   fieldInput(id: FieldId, text: string): void {
     const s = this.store;
-    if (id === 'optimizer' && text !== s.scenario.optimizer.method && OPTIMIZER_METHODS.includes(text))
+    if (
+      id === 'optimizer' &&
+      text !== s.scenario.optimizer.method &&
+      (OPTIMIZER_METHODS as readonly string[]).includes(text)
+    )
       this.proposeStep(text as OptimizerMethod);
     else if (id === 'step-size') s.stepNote = '';
     s.fieldTexts[id] = text;
