@@ -300,6 +300,11 @@ export interface Model {
    * the next arc is exact (the point mass without drag). Absent: not known to be.
    */
   readonly linearInControls?: boolean;
+  /**
+   * What makes the motion nonlinear in the controls, in plain words for the predicted arc's note
+   * ('the springs: …'), or '' when it is linear (the prediction from the sensitivities is then exact).
+   */
+  readonly nonlinearity?: string;
 }
 
 /**

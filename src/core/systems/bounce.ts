@@ -373,6 +373,7 @@ export class BouncingBall implements Model {
   readonly defaultBody = 0;
   readonly velocityIndices = Int32Array.of(2, 3);
   readonly stabilityLabel = 'c·|v−w|·dt';
+  readonly nonlinearity = 'the contacts: when and where the ball bounces moves with the controls';
 
   readonly dt: number;
   readonly gravity: number;
@@ -1374,7 +1375,11 @@ export class BouncingBall implements Model {
   }
 }
 
-/** "the floor, the right wall and the ledge": the surfaces a parameter set declares, for the header. */
+/**
+ * "the floor, the right wall and the ledge": the surfaces a parameter set declares, for the header
+ * (the surfaces in the scene, not a claim that the arc touches each: the bank shot bounces off the
+ * floor only, over the ledge).
+ */
 function surfaceWords(params: ParamValues): string {
   const surfaces = ['the floor'];
   const walls = params.walls;
@@ -1456,7 +1461,7 @@ export const BOUNCE: System = {
   controlModes: STANDARD_CONTROL_MODES,
   presets: BOUNCE_PRESETS,
   describeScenario: (s, parts) =>
-    throwSentence(s, `the ball, bouncing off ${surfaceWords(s.params)},`, parts),
+    throwSentence(s, `the ball, with ${surfaceWords(s.params)} to bounce off,`, parts),
   scene: bounceScene,
   compile(setup: ModelSetup): BouncingBall {
     return new BouncingBall(settingsFrom(setup.dt, setup.params));
