@@ -20,6 +20,7 @@ import {
   compileModel,
   Problem,
   clipText,
+  contactCapNote,
   controlCount,
   formatBytes,
   jsonTooDeep,
@@ -35,6 +36,7 @@ import {
   parseScenario,
   presetById,
   simulate,
+  systemById,
   tableBlock,
   validateProblem,
 } from '../core/index.ts';
@@ -75,6 +77,8 @@ export interface SolveOutput {
   scenario: Scenario;
   iterations: IterationRecord[];
   stop: { reason: StopReason; detail: string; iterations: number };
+  /** What the final iterate's run must tell beside its numbers (e.g. the contacts-per-step cap). */
+  notes: string[];
 }
 
 /** One row of solve's text output: what it prints, not the whole iterate. */
@@ -96,6 +100,7 @@ interface SolveSummary {
   /** Position [x, y] at each keyframe's step for the final controls. */
   reached: [number, number][];
   stop: { reason: StopReason; detail: string; iterations: number };
+  notes: string[];
 }
 
 export function usage(): string {
@@ -232,6 +237,20 @@ export function scenarioFromArgs(a: ParsedArgs, io: CliIo): Scenario {
   return parsed.scenario;
 }
 
+/** Before a run: the system's stability warning on stderr ("warning: ..."), where the flags were given. */
+function warnBeforeRun(s: Scenario, io: CliIo): void {
+  const warning = systemById(s.system)?.stabilityWarning?.(s.params, s.dt) ?? null;
+  if (warning !== null)
+    io.stderr(`warning: ${warning.message} (${warning.remedies.map((r) => remedyFlags(r)).join(', or ')})\n`);
+}
+
+/** A remedy as the flags that apply it. */
+function remedyFlags(r: { params?: Record<string, unknown>; dt?: number }): string {
+  const flags = Object.entries(r.params ?? {}).map(([k, v]) => `--param ${k}=${String(v)}`);
+  if (r.dt !== undefined) flags.push(`--dt ${r.dt}`);
+  return flags.join(' ');
+}
+
 function iterationCount(a: ParsedArgs, fallback: number): number {
   const n = a.numbers.iterations ?? fallback;
   if (!Number.isInteger(n) || n < 0 || n > LIMITS.maxIterations)
@@ -291,6 +310,7 @@ function tableCommand(a: ParsedArgs, io: CliIo): void {
   const num = cellFormat(fmt === 'csv' ? 'csv' : fmt === 'md' ? 'md' : 'latex', digitsOf(a));
   const s = scenarioFromArgs(a, io);
   const updates = iterationCount(a, DEFAULT_TABLE_ITERATIONS);
+  warnBeforeRun(s, io);
   const problem = new Problem(s);
   const nx = problem.model.nx;
   const cells = (s.steps + 1) * nx * (problem.nu + 1);
@@ -310,6 +330,27 @@ function tableCommand(a: ParsedArgs, io: CliIo): void {
         ? formatTableMarkdown(blocks, num)
         : formatTableLatex(blocks, num),
   );
+}
+
+/**
+ * The notes of the trajectory `problem` simulated last (its final iterate's): the system's warning
+ * that its time discretization is unstable with these settings, and the contacts-per-step cap.
+ */
+function trajectoryNotes(problem: Problem, s: Scenario): string[] {
+  const notes: string[] = [];
+  const warning = systemById(s.system)?.stabilityWarning?.(s.params, s.dt) ?? null;
+  if (warning !== null) notes.push(warning.message);
+  const contacts =
+    problem.model.contacts?.(
+      problem.x,
+      problem.inputs,
+      problem.inputOffset,
+      problem.inputStride,
+      problem.steps,
+    ) ?? [];
+  const cap = contactCapNote(contacts);
+  if (cap !== null) notes.push(cap);
+  return notes;
 }
 
 /** Runs `solve` and returns its output object (used by the json and text formats and by tests). */
@@ -340,7 +381,8 @@ export function solveScenario(s: Scenario, updates: number): SolveOutput {
       trajectory,
     };
   });
-  return { scenario: canonicalScenario(s), iterations, stop };
+  simulate(sim, kept[kept.length - 1]!.u);
+  return { scenario: canonicalScenario(s), iterations, stop, notes: trajectoryNotes(sim, s) };
 }
 
 /** Most iteration rows in solve's text output. */
@@ -381,7 +423,15 @@ export function solveSummary(s: Scenario, updates: number): SolveSummary {
     x[nx * k.step + objective.stateIndex[4 * q]!]!,
     x[nx * k.step + objective.stateIndex[4 * q + 1]!]!,
   ]);
-  return { scenario: canonicalScenario(s), first, last, total, reached, stop };
+  return {
+    scenario: canonicalScenario(s),
+    first,
+    last,
+    total,
+    reached,
+    stop,
+    notes: trajectoryNotes(problem, s),
+  };
 }
 
 /** solve's text columns: 8 significant digits (the handouts' rule, numberFormat.ts). */
@@ -408,6 +458,7 @@ function solveText(out: SolveSummary): string {
     );
   }
   lines.push(`stop (${out.stop.reason}, ${out.stop.iterations} iterations): ${out.stop.detail}`);
+  for (const note of out.notes) lines.push(`note: ${note}`);
   return lines.join('\n') + '\n';
 }
 
@@ -415,6 +466,7 @@ function solveCommand(a: ParsedArgs, io: CliIo): void {
   const fmt = format(a, ['text', 'json'], 'solve');
   const s = scenarioFromArgs(a, io);
   const updates = iterationCount(a, s.optimizer.maxIterations);
+  warnBeforeRun(s, io);
   if (fmt === 'json') {
     // Every record holds the whole trajectory and the controls: refuse output no one can read.
     const nx = compileModel(s).nx;

@@ -10,7 +10,7 @@
  * migrates it, so every file and link saved before version 2 still opens.
  */
 import type { ControlModeSpec, ParamValue, System } from './system.ts';
-import { STANDARD_CONTROL_MODES, controlModeOf } from './system.ts';
+import { STANDARD_CONTROL_MODES, controlModeOf, systemShape } from './system.ts';
 import type { ControlMode, Scenario } from './scenarioTypes.ts';
 import { GRADIENT_METHODS, OPTIMIZER_METHODS } from './scenarioTypes.ts';
 import { DEFAULT_SYSTEM_ID, defaultScenario, systemById, systemIds } from './systems/index.ts';
@@ -315,7 +315,7 @@ export function validateScenario(s: unknown): ValidationError[] {
   let bodyCount: number | null = null;
   if (system !== undefined && paramsOk && dtOk && controlsOk) {
     try {
-      const model = system.compile({
+      const model = systemShape(system, {
         dt: s.dt as number,
         params: s.params as Record<string, ParamValue>,
         controls: s.controls as ControlMode,
@@ -342,10 +342,20 @@ export function validateScenario(s: unknown): ValidationError[] {
       if (!isRecord(k))
         return err(f, `must be an object {step, position, velocity, weight}, got ${describe(k)}`);
       for (const key of Object.keys(k)) {
-        if (!['step', 'position', 'velocity', 'weight', 'pinned', 'body'].includes(key))
+        if (!['step', 'position', 'velocity', 'weight', 'pinned', 'body', 'shape'].includes(key))
           err(
             `${f}.${key}`,
-            'is not a keyframe field (known: step, position, velocity, weight, pinned, body)',
+            'is not a keyframe field (known: step, position, velocity, weight, pinned, body, shape)',
+          );
+      }
+      if (k.shape !== undefined && system !== undefined) {
+        const shapes = system.targetShapes ?? [];
+        if (shapes.length === 0)
+          err(`${f}.shape`, `is not used by ${system.id} (its keyframes address bodies, not shapes)`);
+        else if (typeof k.shape !== 'string' || !shapes.some((t) => t.value === k.shape))
+          err(
+            `${f}.shape`,
+            `must be one of ${shapes.map((t) => t.value).join(', ')}, got ${describe(k.shape)}`,
           );
       }
       if (typeof k.step !== 'number' || !Number.isInteger(k.step) || k.step < 0 || k.step > n) {

@@ -43,6 +43,11 @@ export interface Keyframe {
   body?: number;
   /** App state: a pinned keyframe holds while another is dragged. No effect on the maths. */
   pinned?: boolean;
+  /**
+   * A target shape of the system's (System.targetShapes: the smoke's density images, centred on
+   * `position`); absent: the system's default target.
+   */
+  shape?: string;
 }
 
 export interface OptimizerSettings {

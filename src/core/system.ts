@@ -27,7 +27,7 @@
  *   state in locals and one polymorphic call per stretch costs nothing measurable. The per-step kernels
  *   are the tests' oracles for the sweeps.
  */
-import type { ControlMode, Preset, Scenario, SystemId } from './scenarioTypes.ts';
+import type { ControlMode, Keyframe, Preset, Scenario, SystemId } from './scenarioTypes.ts';
 
 export type { ControlMode, SystemId } from './scenarioTypes.ts';
 
@@ -161,6 +161,12 @@ export interface Contact {
   /** Where, in m. */
   readonly x: number;
   readonly y: number;
+  /**
+   * True on the last contact of a step that reached the model's cap of contacts per step with a
+   * further one ahead: the ball was stopped there for the rest of the step (it would else have gone
+   * through that surface).
+   */
+  readonly capped?: true;
 }
 
 /** What `compile` needs besides the parameter values. */
@@ -295,6 +301,18 @@ export interface Model {
   stabilityNumber?(x: Float64Array, steps: number): number;
   /** Plain words for the stability number, e.g. 'c·|v−w|·dt'. */
   readonly stabilityLabel?: string;
+
+  /**
+   * Optional: the system's own keyframe terms, replacing the body-position terms of objective.ts (a
+   * grid system compares a keyframe's whole density image with a target image). Built once per
+   * objective from the scenario's keyframes; keyframes then need not address a body.
+   */
+  keyframeTerms?(keyframes: readonly Keyframe[]): KeyframeTerms;
+  /**
+   * Optional: why a run of `steps` steps with `nu` controls is refused (its memory above the system's
+   * stated bound), or null when it fits. Checked by validateProblem before any buffer is allocated.
+   */
+  sizeProblem?(steps: number, nu: number): string | null;
   /**
    * Whether the states depend linearly (affinely) on the controls, so the first-order prediction of
    * the next arc is exact (the point mass without drag). Absent: not known to be.
@@ -382,6 +400,35 @@ export interface LessonPhysics {
   readonly relativeSpeed: number;
 }
 
+/**
+ * A system's keyframe terms (Model.keyframeTerms): keyframe k's term is |r_k|² with residuals r_k, a
+ * function of the state x_{s_k} alone (s_k its step). Allocation-free; x[xo ..] is that state.
+ */
+export interface KeyframeTerms {
+  /** Number of residuals of keyframe k. */
+  residualCount(k: number): number;
+  /** Keyframe k's term |r_k|² at the state x[xo ..]. */
+  term(k: number, x: Float64Array, xo: number): number;
+  /** A size of keyframe k's mismatch for the readout (the smoke: the RMS density difference). */
+  error(k: number, x: Float64Array, xo: number): number;
+  /** out[o ..] += scale ∂|r_k|²/∂x at x[xo ..]. */
+  addGradient(k: number, out: Float64Array, o: number, x: Float64Array, xo: number, scale: number): void;
+  /** out[ro ..] = r_k(x[xo ..]). */
+  residuals(k: number, out: Float64Array, ro: number, x: Float64Array, xo: number): void;
+  /** out[ro ..] = (∂r_k/∂x) dx[dxo ..]. */
+  residualTangent(k: number, out: Float64Array, ro: number, dx: Float64Array, dxo: number): void;
+  /** out[o ..] += (∂r_k/∂x)ᵀ w[wo ..]. */
+  addResidualAdjoint(k: number, out: Float64Array, o: number, w: Float64Array, wo: number): void;
+  /** Moves the targets to those of `keyframes` (same count, steps and weights); no allocation. */
+  retarget(keyframes: readonly Keyframe[]): void;
+}
+
+/** A compiled model's sizes and layout, known without compiling it (System.shape). */
+export type ModelShape = Pick<
+  Model,
+  'nx' | 'na' | 'dt' | 'bodies' | 'defaultBody' | 'velocityIndices' | 'sizeProblem'
+>;
+
 /** A physical system: the description the registry holds. */
 export interface System {
   readonly id: SystemId;
@@ -413,6 +460,60 @@ export interface System {
   scene?(params: ParamValues): Scene;
   /** The lecture's worked numbers (the point mass only): the lesson panel's capability. */
   readonly lesson?: SystemLesson;
+  /**
+   * The sizes and layout a compiled model has, without its kernels: what validation and the page need.
+   * Required of a system whose kernels are listed apart (src/core/systems/physics.ts); a system that
+   * carries `compile` itself may leave it out (its compile then answers). Throws where compile would.
+   */
+  shape?(setup: ModelSetup): ModelShape;
+  /**
+   * Compiles validated parameter values; throws only on values validation lets through by mistake.
+   * The shipped systems leave it out and list their kernels in src/core/systems/physics.ts, so that
+   * the page's own script, which describes and validates scenarios but never simulates, does not
+   * carry them; a test's made-up system or a lazily loaded one carries it here.
+   */
+  compile?(setup: ModelSetup): Model;
+  /**
+   * Optional: the target shapes a keyframe's `shape` may name (the smoke's density images), in menu
+   * order. A system without them refuses a keyframe with a shape.
+   */
+  readonly targetShapes?: readonly { readonly value: string; readonly label: string }[];
+  /**
+   * Optional: loads the system's kernels when they sit in a chunk of their own (the smoke's are too
+   * big for the page's script, which never runs a kernel). Until it resolves, `compile` gives a
+   * model with the sizes and layout only, whose kernels throw. The worker and the CLI await
+   * loadSystems() (src/core/systems/index.ts) before their first problem; a test setup does too.
+   */
+  load?(): Promise<void>;
+  /**
+   * A warning to give before a run whose time discretization is itself unstable (validated
+   * parameters and dt), with the changes that fix it, or null. Shown where the parameters are
+   * entered, with one button per remedy, and printed by the CLI.
+   */
+  stabilityWarning?(params: ParamValues, dt: number): StabilityWarning | null;
+}
+
+/** What stabilityWarning returns: the sentence and the one-click remedies. */
+export interface StabilityWarning {
+  readonly message: string;
+  /** Each a button: its label, and the parameter values and/or dt it sets. */
+  readonly remedies: readonly {
+    readonly label: string;
+    readonly params?: ParamValues;
+    readonly dt?: number;
+  }[];
+}
+
+/** A system's kernels listed apart from its description (src/core/systems/physics.ts). */
+export interface SystemPhysics {
+  readonly id: SystemId;
   /** Compiles validated parameter values; throws only on values validation lets through by mistake. */
   compile(setup: ModelSetup): Model;
+}
+
+/** The shape of `system`'s model for `setup`: its `shape`, or its compiled model's when it has none. */
+export function systemShape(system: System, setup: ModelSetup): ModelShape {
+  if (system.shape) return system.shape(setup);
+  if (system.compile) return system.compile(setup);
+  throw new Error(`system '${system.id}' has neither a shape nor a compile`);
 }

@@ -5,6 +5,7 @@
  * offline cache (offline.ts).
  */
 import './style.css';
+import './tour/tour.css';
 import { App } from './app.ts';
 import type { DebugHook } from './app.ts';
 import { registerOfflineCache } from './offline.ts';

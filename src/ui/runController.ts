@@ -21,6 +21,7 @@ import {
 } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import type {
+  Checkpoint,
   Frame,
   FromWorker,
   LessonRequest,
@@ -112,6 +113,14 @@ export class RunController {
   private readonly restartGuard = new RestartGuard(WORKER_RESTART_WINDOW_MS, WORKER_MAX_RESTARTS);
   /** The scenarios of the last two runs that drew a frame, newest first (offered after a failure). */
   private goodScenarios: Scenario[] = [];
+  /**
+   * The worker's newest checkpoint (every control of an iterate, protocol.ts) of a run since the last
+   * cold run: with the drawn frame, the page's full copy of the controls that a fresh worker
+   * resumes from after a failure (frames of a streaming run above 8,192 controls carry only some).
+   */
+  checkpoint: Checkpoint | null = null;
+  /** The run id of the last cold run sent: checkpoints of older runs belong to what it replaced. */
+  private checkpointFloor = 0;
 
   constructor(
     private readonly store: AppStore,
@@ -121,11 +130,12 @@ export class RunController {
     this.solver = new SolverClient({
       onMessage: (m) => this.onWorkerMessage(m),
       onFailure: (message) => this.workerFailed(`crashed (${clipText(message, 120)})`),
+      onMalformed: (problem) => this.workerFailed(`sent a malformed message (${clipText(problem, 120)})`),
       onUnreadable: () => {
         // One lost message: the run goes on (the next frame clears this; the watchdog covers a stall).
         store.workerProblem = 'A message from the solver could not be read.';
         store.workerProblemRunId = store.runId - 1;
-        store.dirty.readout = true;
+        store.touch('status');
         this.host.request();
       },
     });
@@ -178,9 +188,16 @@ export class RunController {
       return;
     }
     this.freshWorker();
+    const resume = this.resumePoint();
+    const from =
+      resume === null
+        ? 'starts from the initial guess (no full copy of the controls was kept)'
+        : resume.from === 'frame'
+          ? 'resumes from the last drawn iterate'
+          : `resumes from its last checkpoint (iteration ${resume.iteration})`;
     s.workerStatus = {
       kind: 'restarted',
-      text: `The solver ${what}; a fresh one was started and resumes from the last drawn iterate.`,
+      text: `The solver ${what}; a fresh one was started and ${from}.`,
       offer: null,
       until: null,
     };
@@ -194,6 +211,26 @@ export class RunController {
     this.workerHasRun = false;
     this.solver.send({ type: 'landscape', on: this.store.landscapeVisible }); // nor whether the landscape shows
     this.solver.send({ type: 'slice', request: { ...this.store.sliceRequest } }); // nor what the lab asks
+  }
+
+  /**
+   * The newest full copy of the controls the page holds for the scenario shown: the drawn frame's
+   * controls when it carries all of them, or the last checkpoint when that is newer (or the frame is
+   * thinned); null when neither has the scenario's number of controls.
+   */
+  private resumePoint(): { controls: Float64Array; iteration: number; from: 'frame' | 'checkpoint' } | null {
+    const s = this.store;
+    const nu = controlCount(s.scenario);
+    const shown = s.frame;
+    const c = this.checkpoint;
+    const checkpointFits = c !== null && c.controls.length === nu;
+    const frameFits = shown !== null && holdsAllControls(shown) && shown.controls.length === nu;
+    const checkpointNewer =
+      checkpointFits &&
+      (!frameFits || c.runId > shown.runId || (c.runId === shown.runId && c.iteration > shown.iteration));
+    if (checkpointNewer) return { controls: c.controls, iteration: c.iteration, from: 'checkpoint' };
+    if (frameFits) return { controls: shown.controls, iteration: shown.iteration, from: 'frame' };
+    return null;
   }
 
   /** The "stopped" line's button: the last scenario that ran well, else the lecture example. */
@@ -211,7 +248,7 @@ export class RunController {
     this.freshWorker();
     this.watchdog.reset(performance.now());
     this.store.workerStatus = null;
-    this.store.dirty.readout = true;
+    this.store.touch('status');
   }
 
   // ----- Runs -------------------------------------------------------------------------------------
@@ -232,7 +269,7 @@ export class RunController {
     // Paused, a new run waits at its start for Step or Play (and the status says so).
     if (!this.store.playing) {
       this.store.awaitingStep = true;
-      this.store.dirty.readout = true;
+      this.store.touch('status');
     }
     this.host.runRequested();
     this.host.request();
@@ -247,7 +284,7 @@ export class RunController {
     return s.sensitivityWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
   }
 
-  /** A display frame begins (app.ts render): one run may be sent in it (flushRun, or early: progressArrived). */
+  /** A display frame begins (renderScheduler.ts): one run may be sent in it (flushRun, or early: progressArrived). */
   beginDisplayFrame(): void {
     this.sentThisDisplayFrame = false;
   }
@@ -277,13 +314,11 @@ export class RunController {
     if (s.recall) {
       if (s.recall.resumePlaying) s.playing = true;
       s.recall = null;
-      s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = s.dirty.history = true;
-      s.dirty.transport = true;
+      s.touch('recall');
     }
     this.ensureWorker();
     s.runId++;
     s.runShowedProgress = false;
-    const current = s.frame?.controls;
     // Warm only from an iterate of the current problem: while a cold run (a reset, a new N or
     // controls mode) has shown nothing yet, s.frame is still the previous problem's, and its
     // controls would undo the reset or mean something else; the new run stays cold then.
@@ -294,26 +329,34 @@ export class RunController {
     // copy of the controls (200,002 of them at N = 100,000) crosses over per drag move.
     // A fresh worker (after a failure) has no iterate of its own: it gets the drawn controls.
     const shown = s.frame;
+    const current = shown?.controls;
     const warm =
       pending.warm &&
       !coldPending &&
       !diverged &&
       shown &&
       controlCountOf(shown) === controlCount(s.scenario);
-    // A fresh worker needs the controls themselves: a thinned frame (a streaming run above 8,192
-    // controls, frameStates.ts) holds only some, so that worker starts from the initial guess.
+    // A fresh worker needs the controls themselves: the drawn frame's when it holds them all, else
+    // the worker's last checkpoint (a thinned frame, a streaming run above 8,192 controls, holds
+    // only some of them: frameStates.ts).
     const nudged =
       pending.nudge === true && warm && current && holdsAllControls(shown) ? nudgedControls(current) : null;
+    const resume = warm && !nudged && !this.workerHasRun ? this.resumePoint() : null;
     const warmStart = !warm
       ? null
       : nudged
         ? nudged
         : this.workerHasRun
           ? ('previous' as const)
-          : current && holdsAllControls(shown)
-            ? Float64Array.from(current)
+          : resume
+            ? Float64Array.from(resume.controls)
             : null;
-    if (!warmStart) s.coldRunId = s.runId;
+    if (!warmStart) {
+      s.coldRunId = s.runId;
+      // Checkpoints of the runs before are of what this run replaces (a reset, a new problem).
+      this.checkpoint = null;
+      this.checkpointFloor = s.runId;
+    }
     // A retarget (a drag move: only targets moved, warm from the same worker's iterate) continues the
     // chain whose superseded frames may be drawn; anything else starts a new one.
     const problemKey = withoutTargets(s.scenario);
@@ -454,7 +497,7 @@ export class RunController {
       s.playing = true;
       s.awaitingStep = false;
       this.restart(s.frame?.stop !== 'diverged');
-      s.dirty.transport = s.dirty.readout = true;
+      s.touch('transport');
       this.host.request();
       return;
     }
@@ -463,7 +506,22 @@ export class RunController {
     this.solver.send({ type: s.playing ? 'play' : 'pause' });
     // Play always brings a frame (the worker's run changes state); pause may not (already paused there).
     if (s.playing) this.watchdog.requested(performance.now());
-    s.dirty.transport = s.dirty.readout = true;
+    s.touch('transport');
+    this.host.request();
+  }
+
+  /**
+   * Plays or pauses the current run as it stands (the tour's stops): unlike togglePlay, a run that has
+   * stopped is not started again, so a pause before a new run is only a pause.
+   */
+  setPlaying(on: boolean): void {
+    const s = this.store;
+    if (s.playing === on) return;
+    if (s.recall) this.leaveHistory(false);
+    s.playing = on;
+    s.awaitingStep = false;
+    this.solver.send({ type: on ? 'play' : 'pause' });
+    s.touch('transport');
     this.host.request();
   }
 
@@ -476,7 +534,7 @@ export class RunController {
     s.awaitingStep = false;
     this.solver.send({ type: 'step' });
     this.watchdog.requested(performance.now());
-    s.dirty.transport = s.dirty.readout = true;
+    s.touch('transport');
     this.host.request();
   }
 
@@ -484,7 +542,7 @@ export class RunController {
     const s = this.store;
     s.speedIndex = Math.max(0, Math.min(SPEEDS.length - 1, index));
     if (s.draggingKeyframe === null) this.solver.send({ type: 'speed', speed: s.speed });
-    s.dirty.transport = true;
+    s.touch('transport');
     this.host.request();
   }
 
@@ -521,7 +579,7 @@ export class RunController {
       requestId: s.recall.requestId,
       sensitivities: this.windowForWorker(),
     });
-    s.dirty.history = s.dirty.readout = s.dirty.transport = s.dirty.landscape = true;
+    s.touch('recall');
     this.host.request();
   }
 
@@ -535,8 +593,7 @@ export class RunController {
       s.playing = true;
       this.solver.send({ type: 'play' });
     }
-    s.dirty.chart = s.dirty.readout = s.dirty.table = s.dirty.keyframes = true;
-    s.dirty.history = s.dirty.landscape = s.dirty.transport = true;
+    s.touch('recall');
     this.host.request();
   }
 
@@ -572,8 +629,18 @@ export class RunController {
         if (m.runId !== s.runId) return;
         s.workerProblem = `The solver rejected these settings: ${formatErrors(m.errors)}`;
         s.workerProblemRunId = m.runId;
-        s.dirty.readout = true;
+        s.touch('status');
         this.host.request();
+        return;
+      case 'checkpoint':
+        this.watchdog.heard(performance.now());
+        if (m.runId < this.checkpointFloor || m.runId > s.runId) return;
+        if (
+          this.checkpoint === null ||
+          m.runId > this.checkpoint.runId ||
+          (m.runId === this.checkpoint.runId && m.iteration >= this.checkpoint.iteration)
+        )
+          this.checkpoint = m;
         return;
       case 'recalled':
         s.acceptRecalled(m);
@@ -583,7 +650,7 @@ export class RunController {
         // The newest run's landscape (an older run's stays until the new one's arrives).
         if (m.runId > s.runId || (s.landscape && m.runId < s.landscape.runId)) return;
         s.landscape = m;
-        s.dirty.landscape = true;
+        s.touch('landscape');
         this.host.request();
         return;
       case 'sliceResult':
@@ -591,7 +658,7 @@ export class RunController {
         if (m.runId > s.runId || m.requestId !== s.sliceRequest.requestId) return;
         if (s.slice && m.runId < s.slice.runId && s.slice.requestId === m.requestId) return;
         s.slice = m;
-        s.dirty.lab = true;
+        s.touch('slice');
         this.host.request();
         return;
       case 'error':
@@ -600,16 +667,13 @@ export class RunController {
         this.watchdog.message(performance.now());
         s.workerProblem = `Solver error: ${clipText(String(m.message), 200)}`;
         s.workerProblemRunId = s.runId;
-        s.dirty.readout = true;
+        s.touch('status');
         this.workerFailed(`reported an error (${clipText(String(m.message), 120)})`);
         return;
       default: {
-        // Not a message of the protocol (a bug on the worker's side): shown until the next good frame.
+        // Exhaustive: solverClient.ts passes only messages of the protocol's shape (workerMessages.ts).
         const never: never = m;
-        s.workerProblem = `Solver error: unknown message ${clipText(JSON.stringify(never) ?? String(never), 120)}`;
-        s.workerProblemRunId = s.runId - 1;
-        s.dirty.readout = true;
-        this.host.request();
+        this.workerFailed(`sent an unknown message (${clipText(JSON.stringify(never) ?? '', 120)})`);
       }
     }
   }

@@ -13,6 +13,13 @@ import { ROPE } from './rope.ts';
 /** The systems shipped with the app, in the order of the system menu (the first is the default). */
 const BUILT_IN: readonly System[] = [pointMass, BOUNCE, ROPE];
 
+/**
+ * Shipped systems whose whole code is a chunk of its own, registered by loadSystems() (after the
+ * built-in ones, in this order). The smoke: its description, presets and kernels are too big for
+ * the page's own script; the worker, the CLI and the tests load it at start.
+ */
+const LAZY: readonly (() => Promise<System>)[] = [() => import('./smoke/smoke.ts').then((m) => m.SMOKE)];
+
 const registry: System[] = [...BUILT_IN];
 const presetList: Preset[] = BUILT_IN.flatMap((s) => s.presets ?? []);
 
@@ -76,6 +83,18 @@ export function registerSystem(system: System): () => void {
       if (i >= 0) presetList.splice(i, 1);
     }
   };
+}
+
+/**
+ * Loads every registered system's kernels that sit in chunks of their own (System.load); resolves
+ * when all are there. The worker and the CLI await it before their first problem.
+ */
+export async function loadSystems(): Promise<void> {
+  for (const load of LAZY) {
+    const system = await load();
+    if (systemById(system.id) === undefined) registerSystem(system);
+  }
+  await Promise.all(registry.map((s) => s.load?.() ?? Promise.resolve()));
 }
 
 /** The ids, for messages ("known: point-mass, bounce"). */

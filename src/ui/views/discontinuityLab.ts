@@ -26,6 +26,9 @@ import { labAxisTitle, labCaption, labSentence } from '../labText.ts';
 import { LAB_MENU_CONTROLS, LAB_ZOOM_LIMIT } from '../settings.ts';
 import { COLORS, FONT, LAB_COLORS } from '../theme.ts';
 
+/** The lab's type on a projector, px: the room's least size (ticks, legend, the contact marks). */
+const PRESENT_FONT_PX = 18;
+
 export interface LabEvents {
   /** The request changed (direction, range, on screen or not): send it to the worker. */
   request(r: SliceRequest): void;
@@ -35,6 +38,10 @@ export interface LabEvents {
 
 /** The sentinel ±Number.MAX_VALUE (overflow) and NaN are not drawn. */
 const drawable = (v: number): boolean => Math.abs(v) < Number.MAX_VALUE;
+
+/** A change's mark: the counts on either side, or, with the count the same, that a bounce changed step. */
+const changeLabel = (ch: { countLeft: number; countRight: number }): string =>
+  ch.countLeft === ch.countRight ? `${ch.countLeft}: next step` : `${ch.countLeft} → ${ch.countRight}`;
 
 export class DiscontinuityLab {
   readonly card: HTMLElement;
@@ -148,7 +155,7 @@ export class DiscontinuityLab {
     this.card.append(h, tools, this.el, this.summary, this.caption);
     slot.append(this.card);
 
-    // Its button (#lab-toggle) is wired by app.ts, which loads this file's chunk on the first press.
+    // Its button (#lab-toggle) is wired by app.ts and viewTable.ts, which loads this file's chunk on the first press.
     // Slices cost the worker about 6 simulations per sample: ask for them only while on screen.
     new IntersectionObserver((entries) => {
       this.onScreen = entries.some((e) => e.isIntersecting);
@@ -188,7 +195,7 @@ export class DiscontinuityLab {
     this.place();
     this.drawToggle();
     if (open && !s.presenting) this.card.scrollIntoView({ block: 'nearest' });
-    s.dirty.lab = true;
+    s.touch('slice');
     this.sendIfChanged();
   }
 
@@ -230,7 +237,7 @@ export class DiscontinuityLab {
     const s = this.store;
     s.sliceRequest = { ...s.sliceRequest, ...change, requestId: s.sliceRequest.requestId + 1 };
     this.events.request({ ...s.sliceRequest });
-    s.dirty.lab = true;
+    s.touch('slice');
   }
 
   /** Range: ×factor, or 0 for the automatic range. */
@@ -499,7 +506,7 @@ export class DiscontinuityLab {
     for (const ch of f.summary.changes) {
       cx.push(ch.s, ch.s, null);
       cy.push(y0, y1, null);
-      cText.push(`${ch.countLeft} → ${ch.countRight}`, `${ch.countLeft} → ${ch.countRight}`, null);
+      cText.push(changeLabel(ch), changeLabel(ch), null);
     }
     data.push({
       type: 'scatter',
@@ -533,12 +540,12 @@ export class DiscontinuityLab {
       x: ch.s,
       y: y1,
       yref: 'y' as const,
-      text: `${ch.countLeft} → ${ch.countRight}`,
+      text: changeLabel(ch),
       showarrow: false,
       yanchor: 'top' as const,
       bgcolor: COLORS.paper,
-      yshift: -(i % 2) * 16,
-      font: { color: LAB_COLORS.change, size: FONT.size - 1 },
+      yshift: -(i % 2) * (this.store.presenting ? 22 : 16),
+      font: { color: LAB_COLORS.change, size: this.store.presenting ? PRESENT_FONT_PX : FONT.size - 1 },
     }));
     const axis = {
       gridcolor: COLORS.grid,
@@ -556,7 +563,7 @@ export class DiscontinuityLab {
       'forward slope': 'forward slope (dashed)',
       'fd slope': ref ? 'finite differences of the motion (dotted)' : 'finite differences (dotted)',
       'fd straddles': 'FD straddles a change (×)',
-      'contact change': 'contact count changes',
+      'contact change': 'contacts change (count or step)',
       current: 'current iterate (s = 0)',
     };
     for (const d of data as { name?: string; uid?: string }[]) {
@@ -564,18 +571,25 @@ export class DiscontinuityLab {
       d.name = legend[d.name ?? ''] ?? d.name;
     }
     const layout: Partial<Layout> = {
-      font: { family: FONT.family, size: FONT.size, color: COLORS.text },
+      font: {
+        family: FONT.family,
+        size: this.store.presenting ? PRESENT_FONT_PX : FONT.size,
+        color: COLORS.text,
+      },
       paper_bgcolor: COLORS.paper,
       plot_bgcolor: COLORS.paper,
       margin: { l: 64, r: 16, t: 10, b: 50 },
       dragmode: false,
       hovermode: 'closest',
       showlegend: true,
-      // Above the plot at a desk (clear of the axis title at any width); beside it on a projector,
-      // where the card is wide and short.
-      legend: this.store.presenting
-        ? { orientation: 'v', x: 1.02, y: 1, yanchor: 'top', font: { size: FONT.size - 2 } }
-        : { orientation: 'h', x: 0, y: 1.02, yanchor: 'bottom', font: { size: FONT.size - 1 } },
+      // Above the plot, clear of the axis title at any width; on a projector in the room's 18 px.
+      legend: {
+        orientation: 'h',
+        x: 0,
+        y: 1.02,
+        yanchor: 'bottom',
+        font: { size: this.store.presenting ? PRESENT_FONT_PX : FONT.size - 1 },
+      },
       xaxis: { ...axis, title: { text: labAxisTitle(f) }, range: [f.s[0]! - half, f.s[m - 1]! + half] },
       yaxis: { ...axis, title: { text: 'φ' }, range: [y0, y1] },
       annotations,

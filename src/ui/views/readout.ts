@@ -4,9 +4,9 @@
  * iterations per second, stability limit of the step size). Plain text in fixed elements, so screen
  * readers and tests read the same thing people see.
  */
-import { systemById } from '../../core/systems/index.ts';
 import { divergenceAdvice, proposeStepSize } from '../../core/stepSize.ts';
 import { CHECK_TOLERANCE, checkCaseText } from '../../core/checkVerdict.ts';
+import { systemById } from '../../core/systems/index.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber, formatVector } from '../format.ts';
 import { controlCountOf, stepGradient } from '../frameStates.ts';
@@ -137,7 +137,7 @@ export class Readout {
 
   /**
    * The status line alone: whether the run is running, paused, following a dragged target or stopped,
-   * and why. Drawn at every frame also while a drag redraws the other numbers less often (app.ts,
+   * and why. Drawn at every frame also while a drag redraws the other numbers less often (viewTable.ts,
    * PANEL_DRAG_INTERVAL_MS): it must never claim the stop of a run that a drag move has superseded.
    */
   drawStatus(): void {
@@ -238,11 +238,15 @@ export class Readout {
       // The simulation itself is unstable: no step size of the optimizer can fix that.
       const shown =
         f.stabilityNumber >= Number.MAX_VALUE ? 'overflows' : `reaches ${formatNumber(f.stabilityNumber, 3)}`;
-      // The system's own advice (System.stabilityAdvice), else the timestep's.
-      const advice =
-        systemById(store.scenario.system)?.stabilityAdvice ??
-        'its time discretization needs it below 1. Lower the timestep dt.';
-      banner = `The simulation itself is unstable: ${f.stabilityLabel} ${shown} along the arc, and ${advice}`;
+      // The system's own advice (System.stabilityAdvice), else its warning before a run
+      // (System.stabilityWarning), else the timestep's.
+      const system = systemById(store.scenario.system);
+      const lead = `The simulation itself is unstable: ${f.stabilityLabel} ${shown} along the arc, and `;
+      banner =
+        system?.stabilityAdvice !== undefined
+          ? lead + system.stabilityAdvice
+          : (system?.stabilityWarning?.(store.scenario.params, store.scenario.dt)?.message ??
+            lead + 'its time discretization needs it below 1. Lower the timestep dt.');
       if (f.stop === 'diverged') banner = `The optimization ${f.stopDetail}. ${banner}`;
     } else if (!banner && f.stop === 'diverged') {
       // The divergence in the method's own terms (stepSize.ts): its own limit, or Adam's step length.
@@ -336,7 +340,7 @@ export class Readout {
     el.gradientCheck.classList.toggle('bad', verdict === 'disagreement' || verdict === 'naive-contacts');
     el.gradientCheck.classList.toggle(
       'explained',
-      verdict === 'round-off' || verdict === 'contact-in-stencil',
+      verdict === 'round-off' || verdict === 'contact-in-stencil' || verdict === 'fd-truncation',
     );
   }
 }
