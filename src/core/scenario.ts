@@ -158,16 +158,15 @@ const isRecord = (v: unknown): v is Record<string, unknown> =>
 /** The fields of a version-2 scenario, in the order files and the CLI write them. */
 const V2_FIELDS = Object.keys(defaultScenario());
 /**
- * Version 1 had no system and held the point mass's parameters at the top level. (The format's
- * history, deliberately here: the only place besides the CLI's v1 flags that names a system's
- * parameters outside src/core/systems/.)
+ * Version 1 had no system: it was the default system's (the point mass's), with that system's
+ * parameters at the top level. Read from its table, so the format names no parameter itself.
  */
-const V1_PARAMS = ['gravity', 'drag', 'wind'];
+const V1_PARAMS: readonly string[] = systemById(DEFAULT_SYSTEM_ID)!.params.map((p) => p.name);
 const V1_FIELDS = V2_FIELDS.filter((f) => f !== 'system' && f !== 'params').concat(V1_PARAMS);
 
 /**
- * Version 1 to version 2: the point mass, with the top-level gravity, drag and wind (each absent one
- * keeps the default) moved into params. Other fields stay as they are.
+ * Version 1 to version 2: the default system, with its top-level parameters (each absent one keeps
+ * the default) moved into params. Other fields stay as they are.
  */
 export function migrateV1(data: Record<string, unknown>): Record<string, unknown> {
   const out: Record<string, unknown> = {};
