@@ -7,12 +7,14 @@ import { defineConfig } from 'vite';
 import type { UserConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { plotlyTextCachePlugin } from './scripts/plotlyTextCache.ts';
+import { testSystemsPlugin } from './scripts/testSystems.ts';
 
 /** What both builds share: the worker's format, the target, the tree-shaking rule of the core. */
 export const baseConfig: UserConfig = {
   base: './',
-  plugins: [plotlyTextCachePlugin()],
-  worker: { format: 'es' },
+  // testSystemsPlugin(null): the page's and the worker's `virtual:test-systems` import is empty here.
+  plugins: [plotlyTextCachePlugin(), testSystemsPlugin(null)],
+  worker: { format: 'es', plugins: () => [testSystemsPlugin(null)] },
   build: {
     target: 'es2022',
     sourcemap: true,

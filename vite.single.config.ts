@@ -60,7 +60,7 @@ export default defineConfig({
   },
   // A classic worker: Chromium refuses a module worker from a blob: URL on a `file://` page (its
   // origin is opaque), and starts a classic one; the worker has no imports left to need modules.
-  worker: { format: 'iife' },
+  worker: { ...baseConfig.worker, format: 'iife' },
   // The page's icons are inline (index.html); the public folder's copies are for the installed app.
   publicDir: false,
   plugins: [...(baseConfig.plugins ?? []), viteSingleFile(), cspHashes()],

@@ -4,6 +4,9 @@
  * views), exposes the test and benchmark hook `window.__stc`, wires Share → Embed, and registers the
  * offline cache (offline.ts).
  */
+// Test-only systems: empty in the app's builds; the test build registers made-up systems here,
+// before anything reads the registry (scripts/testSystems.ts, docs/architecture.md).
+import 'virtual:test-systems';
 import './style.css';
 import './tour/tour.css';
 import { App } from './app.ts';

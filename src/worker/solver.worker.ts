@@ -6,6 +6,8 @@
  * The UI starts it in src/ui/solverWorker.ts (a module worker; the single-file build inlines it).
  */
 /// <reference lib="webworker" />
+// Test-only systems, as in the page (src/ui/main.ts): empty in the app's builds.
+import 'virtual:test-systems';
 import type { ToWorker } from './protocol.ts';
 import { createSolver } from './solver.ts';
 import { loadSystems } from '../core/systems/index.ts';

@@ -24,7 +24,7 @@ import {
 } from '../../src/core/index.ts';
 import type { Frame, FromWorker, PortLike } from '../../src/worker/protocol.ts';
 import { createSolver } from '../../src/worker/solver.ts';
-import { springBall3d } from './fixtures/springBall3d.ts';
+import { SPRING_BALL_PRESETS, springBall3d, springBallScenario } from './fixtures/springBall3d.ts';
 
 const ID = springBall3d.id;
 let unregister: () => void = () => {};
@@ -365,5 +365,35 @@ describe('the solver worker', () => {
     expect(f.sensitivities?.values.length).toBe(4 * 3 * 6);
     expect(Array.from(f.sensitivities!.values)).toEqual(Array.from(all.subarray(8 * 3 * 6, 12 * 3 * 6)));
     expect(f.keyframes.every((k) => k.positionError < 1e-3)).toBe(true);
+  });
+});
+
+describe('its own preset and control mode (the product half of the seam)', () => {
+  test('the preset joins the menu with the system and leaves with it', async () => {
+    const { PRESETS, presetById } = await import('../../src/core/index.ts');
+    expect(presetById('test-spring-ball-window')).toBe(SPRING_BALL_PRESETS[0]);
+    expect(PRESETS.at(-1)).toBe(SPRING_BALL_PRESETS[0]);
+    // Preset ids are unique over all systems: a second system with the same preset is refused.
+    expect(() => registerSystem({ ...springBall3d, id: 'test-copy' })).toThrow(
+      "system 'test-copy': a preset with id 'test-spring-ball-window' is registered",
+    );
+    expect(systemById('test-copy')).toBeUndefined();
+  });
+
+  test('its mode frees the 3-D throw and the pushes; Gauss-Newton brings the ball to the window', () => {
+    const s = springBallScenario();
+    expect(parseScenario(s)).toEqual({ ok: true, scenario: s });
+    const p = new Problem(s);
+    expect(p.layout.velocityOffset).toBe(0);
+    expect(p.layout.forceOffset).toBe(3);
+    expect(p.nu).toBe(3 + 3 * 30);
+    const u0 = p.initialControls();
+    expect(Array.from(u0.subarray(0, 3))).toEqual([3, 6, 0]);
+    const o = createOptimizer(p, u0, s.optimizer);
+    while (o.stopReason === null) o.step();
+    expect(o.objective).toBeLessThan(1e-3 * p.value(u0));
+    const x = simulate(p, o.u);
+    expect(x[6 * 30]).toBeCloseTo(4, 1);
+    expect(x[6 * 30 + 1]).toBeCloseTo(1, 1);
   });
 });
