@@ -37,7 +37,7 @@ export * from './checks.ts';
 export * from './landscape.ts';
 export * from './contours.ts';
 export * from './numberFormat.ts';
-export * from './stepSize.ts';
+export * from './optimizerMethods.ts';
 export * from './lesson.ts';
 export * from './system.ts';
 export * from './slice.ts';

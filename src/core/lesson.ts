@@ -24,6 +24,7 @@
  * whether a scenario's system does (the same rule).
  */
 import type { Problem } from './problem.ts';
+import { optimizerById } from './optimizerMethods.ts';
 import { simulate } from './simulate.ts';
 import type { BodyLayout, SystemId } from './system.ts';
 import { systemById } from './systems/index.ts';
@@ -376,7 +377,9 @@ export function lessonNumbers(p: Problem, u: Float64Array, input: LessonInput): 
     method: input.method,
     stepSize: input.stepSize,
     nextControls:
-      input.method === 'gd' ? columns.map((j) => u[j]! - input.stepSize * input.gradient[j]!) : null,
+      optimizerById(input.method)?.fixedStep === true
+        ? columns.map((j) => u[j]! - input.stepSize * input.gradient[j]!)
+        : null,
     previousControls: input.previousControls ? pick(input.previousControls) : null,
     stabilityLimit: lambdaMax !== null ? limit : null,
     lambdaMax,

@@ -156,10 +156,11 @@ export class App {
     });
     this.loadCharts();
     // The banner's remedy: after a divergence the suggested step, as if typed into the step-size
-    // field; after a stall Gauss-Newton as if chosen in the optimizer menu, or a nudge of the controls.
+    // field; after a stall the method's remedy as if chosen in the optimizer menu, or a nudge of the controls.
     byId<HTMLButtonElement>('banner-fix').addEventListener('click', (e) => {
-      const { action, step } = (e.currentTarget as HTMLButtonElement).dataset;
-      if (action === 'gauss-newton') edits.edit('', () => editor.fieldInput('optimizer', 'gauss-newton'));
+      const { action, step, method } = (e.currentTarget as HTMLButtonElement).dataset;
+      if (action === 'switch' && method !== undefined)
+        edits.edit('', () => editor.fieldInput('optimizer', method));
       else if (action === 'nudge') this.runs.nudge();
       else if (step !== undefined) edits.edit('', () => editor.fieldInput('step-size', step));
     });

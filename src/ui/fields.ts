@@ -4,7 +4,7 @@
  * pipeline (form.ts), which the keyframe panel uses too: parsing, the core's validation, the messages
  * and what is allowed all come from there and from the core. Pure functions, no DOM.
  */
-import { SYSTEMS, systemById } from '../core/index.ts';
+import { OPTIMIZERS, OPTIMIZER_METHODS, SYSTEMS, systemById } from '../core/index.ts';
 import type { ParamSpec, Preset, Scenario, System } from '../core/index.ts';
 import { checkForm, parseFieldText, rangeText, readPath } from './form.ts';
 import type { FormEntry } from './form.ts';
@@ -141,14 +141,7 @@ export const CHOICE_FIELDS: readonly ChoiceSpec[] = [
     id: 'optimizer',
     label: 'Optimizer',
     help: 'How the controls are updated from the gradient',
-    options: [
-      { value: 'gd', label: 'Fixed-step GD' },
-      { value: 'gd-line-search', label: 'GD + line search' },
-      { value: 'momentum', label: 'Momentum (Nesterov)' },
-      { value: 'adam', label: 'Adam' },
-      { value: 'gauss-newton', label: 'Gauss–Newton / LM' },
-      { value: 'lbfgs', label: 'L-BFGS (quasi-Newton)' },
-    ],
+    options: OPTIMIZER_METHODS.map((m) => ({ value: m, label: OPTIMIZERS[m].label })),
     path: () => 'optimizer.method',
   },
   {

@@ -84,7 +84,7 @@ export function gradientAt(f: Pick<FrameControls, 'gradient' | 'thinnedControls'
 }
 
 /**
- * A gradient for the step-size proposal (src/core/stepSize.ts reads only max_j |g_j|): the whole one,
+ * A gradient for the step-size proposal (src/core/optimizerMethods.ts reads only max_j |g_j|): the whole one,
  * or, from a thinned frame, the one entry max |g_j| that the worker measured over all of them.
  */
 export function stepGradient(f: FrameControls): Float64Array {

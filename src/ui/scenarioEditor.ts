@@ -8,13 +8,13 @@
  */
 import {
   LIMITS,
+  OPTIMIZERS,
   OPTIMIZER_METHODS,
   cloneScenario,
   defaultParams,
   defaultPreset,
   defaultScenario,
   presetById,
-  proposeStepSize,
   systemById,
 } from '../core/index.ts';
 import type { ControlMode, OptimizerMethod, Scenario } from '../core/index.ts';
@@ -325,7 +325,7 @@ export class ScenarioEditor {
   }
 
   /**
-   * A new optimizer gets a step size that suits it (core stepSize.ts: from the stability limit at the
+   * A new optimizer gets a step size that suits it (core optimizerMethods.ts: from the stability limit at the
    * current iterate, β for momentum, a length in the controls' units for Adam), written into the
    * step-size field as if typed, with a note saying where it comes from.
    */
@@ -334,7 +334,7 @@ export class ScenarioEditor {
     const c = this.runs.stepContext;
     const proposal =
       c && c.physics === physicsKey(s.scenario)
-        ? proposeStepSize(method, {
+        ? OPTIMIZERS[method].proposeStepSize({
             limit: c.limit,
             momentum: s.scenario.optimizer.momentum,
             gradient: c.gradient,
@@ -344,10 +344,9 @@ export class ScenarioEditor {
       s.fieldTexts['step-size'] = String(proposal.stepSize);
       s.stepNote = proposal.note;
     } else
-      s.stepNote =
-        method === 'gauss-newton'
-          ? ''
-          : 'The step size is kept: this problem’s stability limit is not known yet (it is not computed for very large problems).';
+      s.stepNote = !OPTIMIZERS[method].stepSize.used
+        ? ''
+        : 'The step size is kept: this problem’s stability limit is not known yet (it is not computed for very large problems).';
     s.touch('fieldTexts');
   }
 

@@ -7,24 +7,14 @@
  * what to drag) are made here; what is chosen for which body is the system's (System.describeScenario).
  * Pure, so it is unit tested; views/subtitle.ts writes it.
  */
-import type { Keyframe, OptimizerMethod, Scenario, SentenceParts } from '../core/index.ts';
-import { controlModeOf, systemById, throwSentence } from '../core/index.ts';
+import type { Keyframe, Scenario, SentenceParts } from '../core/index.ts';
+import { OPTIMIZERS, controlModeOf, systemById, throwSentence } from '../core/index.ts';
 
 /** What the scenario's subtitle is made of. */
 export type SubtitleScenario = Pick<
   Scenario,
   'system' | 'dt' | 'controls' | 'params' | 'effort' | 'keyframes' | 'optimizer'
 >;
-
-/** The optimizer as the sentence's subject (momentum and the line search are gradient descent too). */
-const METHOD_WORDS: Record<OptimizerMethod, string> = {
-  gd: 'Gradient descent',
-  'gd-line-search': 'Gradient descent',
-  momentum: 'Gradient descent',
-  adam: 'Adam',
-  'gauss-newton': 'Gauss–Newton',
-  lbfgs: 'L-BFGS',
-};
 
 /** Most steps listed by number; beyond, the range ("between steps 5 and 60"). */
 const MAX_LISTED_STEPS = 4;
@@ -70,7 +60,8 @@ function goalOf(keyframes: readonly Keyframe[]): string {
 
 /** The subtitle of a scenario: what is optimized, then what to drag. */
 export function subtitleOf(s: SubtitleScenario): string {
-  const who = METHOD_WORDS[s.optimizer.method] ?? 'The optimizer';
+  // (The optimizer as the sentence's subject: momentum and the line search are gradient descent too.)
+  const who = OPTIMIZERS[s.optimizer.method]?.subject ?? 'The optimizer';
   const drag = s.keyframes.length > 1 ? 'Drag a target.' : 'Drag the target.';
   const system = systemById(s.system);
   // Per-step controls with an effort weight trade the misses against the inputs' size.

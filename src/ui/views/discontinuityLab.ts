@@ -16,7 +16,7 @@
  * this file turns it into Plotly `scatter` traces only (the basic bundle has no other type).
  */
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
-import { controlLayoutOf } from '../../core/index.ts';
+import { OPTIMIZERS, controlLayoutOf } from '../../core/index.ts';
 import type { SliceFrame, SliceRequest } from '../../worker/protocol.ts';
 import { plotlyNow } from '../plotly.ts';
 import type { AppStore } from '../store.ts';
@@ -328,7 +328,11 @@ export class DiscontinuityLab {
     }
     const sentence = labSentence(f);
     if (this.summary.textContent !== sentence) this.summary.textContent = sentence;
-    const caption = labCaption(f, s.scenario.optimizer.stepSize, s.scenario.optimizer.method === 'gd');
+    const caption = labCaption(
+      f,
+      s.scenario.optimizer.stepSize,
+      OPTIMIZERS[s.scenario.optimizer.method].fixedStep,
+    );
     if (this.caption.textContent !== caption) this.caption.textContent = caption;
     this.card.dataset.agree = String(f.summary.counts.agree);
     this.card.dataset.changes = String(f.changes.length);

@@ -12,6 +12,7 @@ import { plotlyNow } from '../plotly.ts';
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { LandscapeFrame } from '../../worker/protocol.ts';
 import type { AppStore } from '../store.ts';
+import { OPTIMIZERS } from '../../core/index.ts';
 import { formatNumber } from '../format.ts';
 import { LANDSCAPE_PATH_MARKERS } from '../settings.ts';
 import { COLORS, FONT, LANDSCAPE_COLORS, chartStyle } from '../theme.ts';
@@ -323,8 +324,9 @@ export class LandscapeChart {
         verdict = `between 1/λmax and the limit: 1 − αλmax = ${formatNumber(factor, 3)} < 0, so each step overshoots the valley's bottom and the path zigzags`;
       else
         verdict = `below 1/λmax: 1 − αλmax = ${formatNumber(factor, 3)} ≥ 0, no overshoot along the steepest direction`;
-      const other =
-        s.optimizer.method === 'gd' ? '' : ' (this run uses another method; the limit is for fixed-step GD)';
+      const other = OPTIMIZERS[s.optimizer.method].fixedStep
+        ? ''
+        : ' (this run uses another method; the limit is for fixed-step GD)';
       parts.push({
         kind: 'limit',
         text: `The stability limit 2/λmax = ${limitText(l.stabilityLimit)} for fixed-step GD; step α = ${formatNumber(step, 4)}, ${verdict}${other}.`,

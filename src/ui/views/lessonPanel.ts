@@ -11,7 +11,7 @@
  * Options under the steps turn the chart's predicted arc and the "Trajectories" figure on and off.
  */
 import type { LessonKeyframe, LessonNumbers } from '../../core/index.ts';
-import { systemById, systemHasLesson } from '../../core/index.ts';
+import { optimizerById, systemById, systemHasLesson } from '../../core/index.ts';
 import type { LessonRequest } from '../../worker/protocol.ts';
 import type { AppStore } from '../store.ts';
 import { patchHtml, setAttr, setHidden, setText } from '../domPatch.ts';
@@ -44,16 +44,6 @@ export interface LessonEvents {
 
 /** Most keyframe terms written out one by one (the rest are summed in one line). */
 const MAX_TERMS = 6;
-
-/** How the optimizers are called in the update step. */
-const METHOD_TEXT: Record<string, string> = {
-  gd: 'fixed-step gradient descent',
-  'gd-line-search': 'gradient descent with a backtracking line search',
-  momentum: 'Nesterov momentum',
-  adam: 'Adam',
-  'gauss-newton': 'Gauss–Newton / Levenberg–Marquardt',
-  lbfgs: 'L-BFGS (a quasi-Newton method with a Wolfe line search)',
-};
 
 /** The state components' symbols, in the state's order. */
 const STATE = ['x', 'y', 'ẋ', 'ẏ'] as const;
@@ -633,7 +623,8 @@ export class LessonPanel {
       l.controlCount > n
         ? ` (shown for ${l.columnNames.join(', ')}, 2 of the ${l.controlCount} controls)`
         : '';
-    if (l.method === 'gd' && l.nextControls) {
+    const method = optimizerById(l.method);
+    if (method?.fixedStep === true && l.nextControls) {
       parts.push(
         `<p>Fixed-step gradient descent with α = ${num(l.stepSize)}${partial}:</p>`,
         math(mrow(mi('u'), mo('←'), mi('u'), mo('−'), mi('α'), mo('∇'), mi('φ'))),
@@ -652,7 +643,7 @@ export class LessonPanel {
       );
     } else {
       parts.push(
-        `<p>The lecture moves u by u ← u − α∇φ. This run uses <strong>${METHOD_TEXT[l.method] ?? l.method}</strong>, which chooses its own step from the same gradient${partial}.</p>`,
+        `<p>The lecture moves u by u ← u − α∇φ. This run uses <strong>${method?.longName ?? l.method}</strong>, which chooses its own step from the same gradient${partial}.</p>`,
         math(mrow(mo('∇'), mi('φ'), mo('='), vec(l.gradient))),
       );
       if (l.previousControls)
@@ -706,7 +697,7 @@ export class LessonPanel {
             mn(f, 6),
           ),
         ),
-        `<p>That factor is ${verdict}${l.method === 'gd' ? '' : ' (This limit is about fixed-step GD; the method of this run adapts its step.)'}</p>`,
+        `<p>That factor is ${verdict}${method?.fixedStep === true ? '' : ' (This limit is about fixed-step GD; the method of this run adapts its step.)'}</p>`,
       );
     } else
       parts.push(

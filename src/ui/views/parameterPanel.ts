@@ -14,8 +14,7 @@
  * step size and the gradient method hold the stability gauge and the gradient info (drawn by their
  * own views).
  */
-import { SYSTEMS, systemById } from '../../core/index.ts';
-import type { OptimizerMethod } from '../../core/index.ts';
+import { OPTIMIZERS, SYSTEMS, systemById } from '../../core/index.ts';
 import type { FieldId } from '../fields.ts';
 import { CHOICE_FIELDS, FIELDS, paramFieldId, presetsOf, systemFields } from '../fields.ts';
 import type { AppStore } from '../store.ts';
@@ -42,34 +41,6 @@ interface FieldView {
   help: string;
   options?: readonly { value: string; label: string }[];
 }
-
-/** What the step size means for each optimizer: label and help. */
-const STEP_MEANING: Record<OptimizerMethod, { label: string; help: string }> = {
-  gd: {
-    label: 'GD step size',
-    help: 'Gradient-descent step: u ← u − step · dφ/du (the lecture uses 0.01)',
-  },
-  'gd-line-search': {
-    label: 'Initial trial step',
-    help: 'Line search: the first iteration tries this step, later ones grow the last accepted one; it is halved until φ falls enough (Armijo)',
-  },
-  momentum: {
-    label: 'Step size (learning rate)',
-    help: 'Nesterov momentum: v ← β v + dφ/du; u ← u − step · (dφ/du + β v)',
-  },
-  adam: {
-    label: 'Learning rate',
-    help: 'Adam: each component moves by about this much per iteration, scaled by its gradient history',
-  },
-  'gauss-newton': {
-    label: 'Step size (unused)',
-    help: 'Gauss–Newton solves for its own step (damped by Levenberg–Marquardt); this value is not used',
-  },
-  lbfgs: {
-    label: 'First trial step',
-    help: 'L-BFGS: the first line search tries this step along −dφ/du; later ones try the quasi-Newton step 1 (strong Wolfe conditions)',
-  },
-};
 
 export class ParameterPanel {
   private readonly store: AppStore;
@@ -253,18 +224,18 @@ export class ParameterPanel {
       setAttr(input, 'aria-invalid', msg === '' ? 'false' : 'true');
     }
     // The optimizer group follows the method that runs.
-    const method = s.scenario.optimizer.method;
-    const meaning = STEP_MEANING[method];
+    const method = OPTIMIZERS[s.scenario.optimizer.method];
+    const meaning = method.stepSize;
     const stepLabel = this.labels.get('step-size')!;
     if (stepLabel.textContent !== meaning.label) {
       stepLabel.textContent = meaning.label;
       stepLabel.title = meaning.help;
       this.inputs.get('step-size')!.title = meaning.help;
     }
-    this.wraps.get('step-size')!.classList.toggle('unused', method === 'gauss-newton');
-    // β matters only for momentum; a bad β being fixed stays visible.
+    this.wraps.get('step-size')!.classList.toggle('unused', !meaning.used);
+    // β matters only to a method that reads it; a bad β being fixed stays visible.
     const momentumWrap = this.wraps.get('momentum')!;
-    setHidden(momentumWrap, method !== 'momentum' && s.fieldErrors.momentum === undefined);
+    setHidden(momentumWrap, !method.usesMomentum && s.fieldErrors.momentum === undefined);
 
     this.drawStability();
 

@@ -4,7 +4,7 @@
  * iterations per second, stability limit of the step size). Plain text in fixed elements, so screen
  * readers and tests read the same thing people see.
  */
-import { divergenceAdvice, proposeStepSize } from '../../core/stepSize.ts';
+import { OPTIMIZERS } from '../../core/optimizerMethods.ts';
 import { CHECK_TOLERANCE, checkCaseText } from '../../core/checkVerdict.ts';
 import { systemById } from '../../core/systems/index.ts';
 import type { AppStore } from '../store.ts';
@@ -35,16 +35,6 @@ export interface ReadoutElements {
   bounces?: HTMLElement;
   bouncesRow?: HTMLElement;
 }
-
-/** How the optimizers are named in the status line. */
-const OPTIMIZER_NAMES = {
-  gd: 'fixed-step GD',
-  'gd-line-search': 'GD + line search',
-  momentum: 'Nesterov momentum',
-  adam: 'Adam',
-  'gauss-newton': 'Gauss–Newton / LM',
-  lbfgs: 'L-BFGS',
-} as const;
 
 /** How the gradient methods are named on screen. */
 export const METHOD_NAMES = {
@@ -215,17 +205,17 @@ export class Readout {
     this.drawStatus();
 
     this.drawGradient();
-    const parts: string[] = [OPTIMIZER_NAMES[store.scenario.optimizer.method]];
+    const parts: string[] = [OPTIMIZERS[store.scenario.optimizer.method].name];
     // "measured": the worker's actual rate, beside the header's "Speed set" (the pace asked for).
     if (f.iterationsPerSecond > 0) parts.push(`measured ${formatNumber(f.iterationsPerSecond, 3)} it/s`);
     const step = store.scenario.optimizer.stepSize;
-    const method = store.scenario.optimizer.method;
+    const method = OPTIMIZERS[store.scenario.optimizer.method];
     const context = {
       limit: f.stabilityLimit,
       momentum: store.scenario.optimizer.momentum,
       gradient: stepGradient(f),
     };
-    if (f.stabilityLimit !== null && store.scenario.optimizer.method === 'gd') {
+    if (f.stabilityLimit !== null && method.fixedStep) {
       const above = step > f.stabilityLimit;
       parts.push(
         `step ${formatNumber(step, 4)} ${above ? '>' : '≤'} stability limit ${formatNumber(f.stabilityLimit, 4)}`,
@@ -249,13 +239,13 @@ export class Readout {
             lead + 'its time discretization needs it below 1. Lower the timestep dt.');
       if (f.stop === 'diverged') banner = `The optimization ${f.stopDetail}. ${banner}`;
     } else if (!banner && f.stop === 'diverged') {
-      // The divergence in the method's own terms (stepSize.ts): its own limit, or Adam's step length.
-      const advice = divergenceAdvice(method, step, context);
+      // The divergence in the method's own terms (OPTIMIZERS, optimizerMethods.ts): its own limit, or Adam's step length.
+      const advice = method.divergenceAdvice(step, context);
       banner = `The optimization ${f.stopDetail}. ${advice || 'The best arc of the run is shown. Lower the step size, or press Reset.'}`;
     }
     // A stall is not a compromise (optimizer.ts): said in plain words, with its remedy beside it.
     const stalled = !banner && f.stop === 'stalled' && !store.frameSuperseded && !store.recall;
-    if (stalled) banner = stallText(OPTIMIZER_NAMES[method], f.objective, f.linearizedObjective);
+    if (stalled) banner = stallText(method.name, f.objective, f.linearizedObjective);
     set(el.banner, banner);
     setHidden(el.banner, banner === '');
     el.banner.classList.toggle('warning', stalled);
@@ -264,28 +254,32 @@ export class Readout {
     if (el.bannerFix) {
       const proposal =
         !store.workerProblem && f.stop === 'diverged' && f.stabilityNumber <= 1
-          ? proposeStepSize(method, context)
+          ? method.proposeStepSize(context)
           : null;
       const fix = proposal !== null && proposal.stepSize < step ? proposal.stepSize : null;
       setHidden(el.bannerFix, fix === null && !stalled);
       el.bannerFix.classList.toggle('warning', stalled);
       if (stalled) {
-        // Gauss-Newton solves the linearized problem that says the goal is in reach; once it is the
-        // method, a nudge of the controls moves the next search off the kink.
-        const action = method === 'gauss-newton' ? 'nudge' : 'gauss-newton';
-        const text = action === 'nudge' ? 'Nudge the controls and go on' : 'Switch to Gauss–Newton and go on';
+        // The method's remedy (OPTIMIZERS: Gauss-Newton solves the linearized problem that says the
+        // goal is in reach); for that method itself, a nudge of the controls moves the next search off
+        // the kink.
+        const remedy = method.stallRemedy === null ? null : OPTIMIZERS[method.stallRemedy];
+        const text =
+          remedy === null ? 'Nudge the controls and go on' : `Switch to ${remedy.subject} and go on`;
         const note =
-          action === 'nudge'
+          remedy === null
             ? 'Moves every control by 1 % of their size in a fixed random direction and runs again from there'
-            : 'Runs Gauss–Newton / Levenberg–Marquardt from this iterate: it solves the linearized problem';
+            : `Runs ${remedy.longName} from this iterate${remedy.switchNote ? `: ${remedy.switchNote}` : ''}`;
         set(el.bannerFix, text);
-        setAttr(el.bannerFix, 'data-action', action);
+        setAttr(el.bannerFix, 'data-action', remedy === null ? 'nudge' : 'switch');
+        setAttr(el.bannerFix, 'data-method', remedy === null ? null : remedy.id);
         setAttr(el.bannerFix, 'data-step', null);
         setAttr(el.bannerFix, 'title', note);
         setAttr(el.bannerFix, 'aria-label', `${text}. ${note}`);
       } else if (fix !== null) {
         setAttr(el.bannerFix, 'data-action', 'step');
-        const why = method === 'adam' ? 'a tenth of the distance to the optimum' : 'half the limit';
+        setAttr(el.bannerFix, 'data-method', null);
+        const why = method.proposalWords;
         const text = `Use step ${fix} (${why}) and start again`;
         set(el.bannerFix, text);
         setAttr(el.bannerFix, 'data-step', String(fix));

@@ -12,6 +12,7 @@
  * Plain DOM and SVG (no Plotly): one bar, three zones, two ticks, one marker; rebuilt only when the
  * numbers it shows change. The numbers are also on data attributes for tests.
  */
+import { OPTIMIZERS } from '../../core/index.ts';
 import type { Scenario } from '../../core/index.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber } from '../format.ts';
@@ -92,7 +93,7 @@ export class StabilityGauge {
     el.dataset.step = String(step);
     el.dataset.limit = limit === null ? '' : String(limit);
     const lim = limit === null ? '' : ` · limit ${formatLimit(limit)}`;
-    if (method !== 'gd') {
+    if (!OPTIMIZERS[method].fixedStep) {
       this.setZone('not-applicable');
       this.svg.replaceChildren();
       this.svg.toggleAttribute('hidden', true);
@@ -102,7 +103,7 @@ export class StabilityGauge {
         limit === null
           ? 'The stability limit is for fixed-step GD only'
           : `Limit ${formatLimit(limit)}: for fixed-step GD only`;
-      this.note.textContent = notApplicable(method, limit, s.optimizer.momentum);
+      this.note.textContent = OPTIMIZERS[method].gaugeNote(limit, s.optimizer.momentum);
       return;
     }
     this.svg.toggleAttribute('hidden', limit === null);
@@ -182,24 +183,5 @@ export class StabilityGauge {
       line(step, 'step', 6, 24),
       marker,
     );
-  }
-}
-
-function notApplicable(method: Scenario['optimizer']['method'], limit: number | null, beta: number): string {
-  switch (method) {
-    case 'gd-line-search':
-      return 'The line search halves a step that would not lower φ, so it cannot diverge: no limit to respect.';
-    case 'momentum':
-      return limit === null
-        ? 'With momentum the limit moves to 2(1 + β)/((1 + 2β) λmax) for Nesterov.'
-        : `With Nesterov momentum β = ${formatNumber(beta, 4)} the limit moves to 2(1 + β)/((1 + 2β) λmax) = ${formatNumber((limit * (1 + beta)) / (1 + 2 * beta), 5)}.`;
-    case 'adam':
-      return 'Adam scales each component’s step by its gradient history: the fixed-step limit does not apply.';
-    case 'gauss-newton':
-      return 'Gauss–Newton solves for its step (damped when needed): no step size, no limit.';
-    case 'lbfgs':
-      return 'L-BFGS learns the curvature from its last 8 steps and line-searches each step (strong Wolfe), so it cannot diverge: no limit to respect.';
-    default:
-      return '';
   }
 }
