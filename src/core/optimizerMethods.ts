@@ -247,7 +247,7 @@ const LBFGS: OptimizerDescriptor = {
   longName: 'L-BFGS (a quasi-Newton method with a Wolfe line search)',
   stepSize: {
     label: 'First trial step',
-    help: 'L-BFGS: the first line search tries this step along −dφ/du; later ones try the quasi-Newton step 1 (strong Wolfe conditions)',
+    help: 'L-BFGS: the first line search tries this step along −dφ/du (2φ/|dφ/du|² if 1000× off that); later ones try the quasi-Newton step 1 (strong Wolfe conditions)',
     used: true,
   },
   usesMomentum: false,

@@ -17,6 +17,10 @@ import { DEFAULT_SYSTEM_ID, defaultScenario, systemById, systemIds } from './sys
 import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
 export * from './scenarioTypes.ts';
+// The presets live with their systems (System.presets) and the registry lists them; named here too,
+// so that `import { presetById, lectureScenario } from 'scenario.ts'` reads as it always has.
+export { PRESETS, defaultPreset, defaultScenario, presetById } from './systems/index.ts';
+export { lectureScenario } from './systems/pointMassPresets.ts';
 
 /** Limits, each with its reason. */
 export const LIMITS = {
