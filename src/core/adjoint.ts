@@ -58,7 +58,7 @@ function seed(p: Problem, residualWeights: Float64Array | null, i: number): void
 export function adjointGradient(p: Problem, u: Float64Array, grad: Float64Array): number {
   const { layout, objective, x, nu } = p;
   simulate(p, u);
-  // A native fill: a loop of stores here cost 1.4 ns per timestep of the bounce bench's 12 (issue 11).
+  // A native fill: a loop of stores is slower (bench/bounce.bench.ts).
   grad.fill(0, 0, nu);
   const l = backwardSweep(p, null, layout.hasForces ? grad : null);
   layout.addInitialStateAdjoint(grad, l, 0);

@@ -1,5 +1,5 @@
 /**
- * What a gradient cross-check's mismatch means (issue 11 §3: "the readout's gradient check says which
+ * What a gradient cross-check's mismatch means ("the readout's gradient check says which
  * of these is happening instead of a bare mismatch"). Pure: the worker gathers the evidence, the
  * readout prints the case in words.
  *

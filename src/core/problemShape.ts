@@ -2,7 +2,7 @@
  * What a scenario compiles to, without the buffers of a Problem (problem.ts): its model, its control
  * layout and count, the objective's term count, the method 'auto' resolves to, and the validation of
  * combinations that would be too costly. Apart from problem.ts so that code which only asks these
- * questions (the UI's fields and links) does not carry the solvers (the page's own script, issue 9 §2).
+ * questions (the UI's fields and links) does not carry the solvers (the page's own script).
  */
 import { ControlLayout } from './controls.ts';
 import type { GradientMethod, Scenario } from './scenario.ts';

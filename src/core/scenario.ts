@@ -90,7 +90,8 @@ export const MAX_JSON_DEPTH = 16;
 
 /**
  * Whether JSON text nests lists/objects deeper than `maxDepth`, by one scan of its brackets outside
- * strings (about 3 ms per MB). Checked before JSON.parse, which takes ~250 ms on 1 MB of '[[[…]]]'.
+ * strings (linear in the text). Checked before JSON.parse, which is far slower on deeply nested text
+ * ('[[[…]]]').
  */
 export function jsonTooDeep(text: string, maxDepth = MAX_JSON_DEPTH): boolean {
   let depth = 0;

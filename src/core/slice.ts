@@ -1,5 +1,5 @@
 /**
- * The discontinuity lab's numerics (issue 11 §3): phi along a 1-D slice of the controls,
+ * The discontinuity lab's numerics: phi along a 1-D slice of the controls,
  *
  *   u(s) = u0 + s d,   |d| = 1,   s in [-W, W],
  *

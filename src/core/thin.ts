@@ -1,5 +1,5 @@
 /**
- * Thinning a long trajectory for the wire (issue 9 §4): at N = 100,000 a frame's trajectory is 100,001
+ * Thinning a long trajectory for the wire: at N = 100,000 a frame's trajectory is 100,001
  * states (3.2 MB for the point mass), sent up to 60 times a second, while the chart that draws it is
  * ~700 px wide. The worker sends only the states at a chosen set of steps, ascending, and the UI reads
  * a step's state through that list (src/ui/frameStates.ts). Pure functions, no allocation beyond the
@@ -132,7 +132,7 @@ export function nearestIndexOfStep(steps: ArrayLike<number>, step: number): numb
 }
 
 /**
- * Thinning the controls for the wire (issue 9 §4): at N = 100,000 with per-step forces a frame's
+ * Thinning the controls for the wire: at N = 100,000 with per-step forces a frame's
  * controls and gradient are 200,002 doubles each (3.2 MB together), copied by the worker and collected
  * by both threads up to 60 times a second, while the page reads a few dozen of them: the first ones
  * (the readout), the initial-state controls (the velocity arrow), the inputs at the steps where force

@@ -1,6 +1,6 @@
 /**
  * Decimation of a trajectory for drawing: at N = 100,000 steps an arc has 100,001 points, far more
- * than a chart can redraw every display frame (SVG lines cost ~5 µs a point here) or a screen can show
+ * than a chart can redraw every display frame (an SVG line's cost grows with its points) or a screen can show
  * (a plot is ~1000 px wide). Pure functions, no DOM, so Node tests import them.
  *
  * Method: the steps are cut into consecutive buckets; in each bucket the points with the smallest and

@@ -81,7 +81,7 @@ export class FileActions {
 
   /** Writes the scenario into the URL when it changed, at most every URL_UPDATE_MS (called per render). */
   writeUrl(now: number): void {
-    // Not while a target is dragged: history.replaceState costs 10-15 ms here, a dropped frame each
+    // Not while a target is dragged: history.replaceState is slow enough to drop a frame each
     // time; the drag's end writes the URL (dragEnd marks it dirty).
     if (this.store.draggingKeyframe !== null) return;
     // The address changed under us: a link was opened on this page (a same-document navigation) and

@@ -1,5 +1,5 @@
 /**
- * The discontinuity lab's sentence: what its chart shows, in plain words (issue 11 §3), from the
+ * The discontinuity lab's sentence: what its chart shows, in plain words, from the
  * worker's slice and the core's summary of it (src/core/slice.ts summarizeSlice). Pure, so it is unit
  * tested; the view (views/discontinuityLab.ts) puts it under the chart.
  */

@@ -10,7 +10,7 @@ import { bodyIndex, bodyPosition } from './stateLayout.ts';
 
 /**
  * Most records kept per series, the oldest dropped first: about a minute of frames at 60 per second,
- * far more than a benchmark's 3-second drag reads, and bounded over a 90-minute class (issue 10 §5).
+ * far more than a benchmark's 3-second drag reads, and bounded over a 90-minute class.
  */
 export const MAX_RECORDS = 4096;
 

@@ -1,7 +1,7 @@
 /**
  * Moving drawn scatter traces in place, without a Plotly call. A Plotly data update (restyle, react,
- * extendTraces) re-runs the whole figure: defaults, calc, axes, every trace, about 15-25 ms here for
- * the main chart, which cannot hold 60 frames a second. While the axes stay put (the view is frozen
+ * extendTraces) re-runs the whole figure: defaults, calc, axes, every trace, longer for the main
+ * chart than a 60 Hz display frame (docs/performance.md). While the axes stay put (the view is frozen
  * during a drag, and has hysteresis otherwise), a new iterate only moves points that are already
  * drawn, so this module rewrites their SVG directly: each line path's `d`, each marker's
  * `translate(px, py)`, each text label's x and y, from the axis mapping

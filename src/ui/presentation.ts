@@ -1,5 +1,5 @@
 /**
- * Presentation mode: the page laid out for a projector (issue 7 §1). The main chart, the current
+ * Presentation mode: the page laid out for a projector. The main chart, the current
  * iterate and the current block of the sensitivity table share one screen with no scrolling at
  * 1280×720 and 1024×768, in type sized for a lecture room (style.css, `:root[data-present]`); the
  * settings, the keyframes, the convergence chart and the keyboard card move into a drawer that opens

@@ -1,6 +1,6 @@
 /**
  * Presentation mode's way in before its code has arrived: presentation.ts comes in a chunk of its own
- * (issue 9 §2; most visits never present). The Present button and the key F load it and then enter the
+ * (most visits never present). The Present button and the key F load it and then enter the
  * mode, as the loaded mode's own button and key do from then on; a link with present=1 loads it at
  * once. While it loads the button is marked busy and says "Loading…"; if it cannot be loaded the
  * notice line says so in one line, and the next press tries again.

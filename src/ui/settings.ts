@@ -36,13 +36,13 @@ export const SYNC_INTERVAL_MS = 250;
  */
 export const RESPACE_LABELS_MAX_RATE = 10;
 
-/** Most points drawn per arc; longer trajectories are thinned (SVG markers cost ~70 µs each per redraw). */
+/** Most points drawn per arc; longer trajectories are thinned (every SVG marker costs at each redraw). */
 export const MAX_ARC_POINTS = 2000;
 
 /** Markers are drawn on the arc (one per timestep) only up to this many timesteps; beyond, lines only. */
 export const MAX_ARC_MARKERS = 200;
 
-/** Most iterations kept in the convergence chart (SVG lines: ~7 ms per redraw at 1000 points); beyond, every other point is dropped. */
+/** Most iterations kept in the convergence chart (an SVG line's redraw grows with its points); beyond, every other point is dropped. */
 export const MAX_HISTORY_POINTS = 5000;
 /**
  * Most run starts the "since the page was opened" convergence view remembers (a drag starts a run per
@@ -103,15 +103,14 @@ export const VIEW_MIN_ASPECT = 0.1;
  */
 export const RUN_PROGRESS_WAIT_MS = 50;
 
-/** Least time between two redraws of the convergence chart in ms (a Plotly call costs ~7 ms here). */
+/** Least time between two redraws of the convergence chart in ms (each is a whole Plotly call). */
 export const CONVERGENCE_INTERVAL_MS = 200;
 
 /**
  * The same while a target is dragged, in ms: never (the chart is drawn again when the target is let
  * go). Every drag move starts a run, so each redraw is a full Plotly.react of a new series with both
- * axes fitted afresh and their labels measured (30-50 ms of main thread on the rope at M = 32, so a
- * long task each time, where the drag's other frames take 2-3 ms), and its curves would only show a
- * run that lasts until the next move.
+ * axes fitted afresh and their labels measured (a long task each time, many times a drag's other
+ * frames: docs/performance.md), and its curves would only show a run that lasts until the next move.
  */
 export const CONVERGENCE_DRAG_INTERVAL_MS = Infinity;
 
@@ -120,10 +119,9 @@ export const CONVERGENCE_DRAG_INTERVAL_MS = Infinity;
  * panel, the settings fields, the stability gauge, the history scrubber, the table) while a target is
  * dragged; the chart itself follows every display frame. Numbers that change 60 times a second cannot
  * be read, and each redraw is text layout, paint and raster outside the chart: on the rope at M = 32,
- * N = 1,000 the panels took about a quarter of the page's CPU per drawn frame (main thread, raster
- * and compositor: 19 ms of CPU per frame against 16.7 ms of display frame on this 2-core machine, with
- * the worker needing the rest). Ten times a second reads as live; everything is drawn at the frame
- * after the drag ends.
+ * N = 1,000 the panels took about a quarter of the page's CPU per drawn frame, when the page's CPU per
+ * frame was already above a display frame with the worker needing the rest (docs/performance.md).
+ * Ten times a second reads as live; everything is drawn at the frame after the drag ends.
  */
 export const PANEL_DRAG_INTERVAL_MS = 100;
 
@@ -144,7 +142,7 @@ export const FORCE_ARROW_FRACTION = 0.08;
 export const ARC_HIT_RADIUS_PX = 14;
 export const ARC_HIT_RADIUS_TOUCH_PX = 24;
 
-/** Least time between two redraws of the loss landscape in ms (a Plotly call of its ~15 traces costs ~10 ms). */
+/** Least time between two redraws of the loss landscape in ms (each is a Plotly call of its ~15 traces). */
 export const LANDSCAPE_DRAW_INTERVAL_MS = 100;
 
 /** Most path points drawn with a marker each on the landscape (SVG markers are what cost); beyond, a line. */
@@ -154,8 +152,9 @@ export const LANDSCAPE_PATH_MARKERS = 300;
 
 /**
  * Owed silence in ms after which the worker counts as stalled (dead, closed, or stuck in a loop): a
- * frame is due every display frame while a run goes on, and one iteration at N = 100,000 with the
- * adjoint takes ~10 ms, so 3 s is far beyond any healthy pause even on a loaded machine.
+ * frame is due every display frame while a run goes on, and the longest iteration the limits allow
+ * (N = 100,000 with the adjoint) is hundreds of times shorter, so 3 s is far beyond any healthy pause
+ * even on a loaded machine.
  */
 export const WORKER_STALL_MS = 3000;
 

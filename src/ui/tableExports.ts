@@ -1,5 +1,5 @@
 /**
- * The sensitivity table's exports, in a chunk of their own (issue 9 §2): Export CSV builds the current
+ * The sensitivity table's exports, in a chunk of their own: Export CSV builds the current
  * iterate's block with the core's `Problem` and `tableBlock` (forward sensitivities of the frame's
  * controls) and writes it in the CLI's `table --format csv` format; Copy Markdown / LaTeX write the
  * block shown in the CLI's other two formats, through the clipboard or, without it, the copy dialog.

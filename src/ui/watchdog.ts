@@ -1,5 +1,5 @@
 /**
- * Notices a dead or stalled solver worker, and decides whether to start a fresh one (issue 10 §1).
+ * Notices a dead or stalled solver worker, and decides whether to start a fresh one.
  * Pure logic on a clock passed in (performance.now in the app, a number in the unit tests); the
  * controller (app.ts) feeds it what it sends and receives and acts on what it says.
  *

@@ -1,5 +1,5 @@
 /**
- * The gradient check's case for a frame (issue 11 §3): gathers the evidence the core's
+ * The gradient check's case for a frame: gathers the evidence the core's
  * classifyGradientCheck (src/core/checkVerdict.ts) needs from the checks the solver just made, and
  * only when FD disagrees and the system has contacts, whether a contact change lies inside FD's
  * stencil (2 nu simulations for a full check, 2 along the directional check's d; the solver's cost

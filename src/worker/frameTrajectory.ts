@@ -1,5 +1,5 @@
 /**
- * The trajectory and the controls a frame carries (issue 9 §4): the whole of it up to THIN_ABOVE_STATES states, else only
+ * The trajectory and the controls a frame carries: the whole of it up to THIN_ABOVE_STATES states, else only
  * the states the UI draws and reads, at the steps src/core/thin.ts chooses (min/max per body and bucket,
  * about THIN_POINTS of them) plus every keyframe's step, each contact's step and the step after, and the
  * rows of the sensitivity table's window. At N = 100,000 that is ~2,100 states (67 kB) instead of

@@ -1,5 +1,5 @@
 /**
- * The physical motion a naive-contact problem stands for (issue 11 §3): the same scenario with its
+ * The physical motion a naive-contact problem stands for: the same scenario with its
  * contact handling set to time of impact (core physicalParams), compiled once per problem and kept
  * while that problem lives (a WeakMap: a replaced run's reference goes with it). The discontinuity
  * lab's finite differences and the readout's check compare the naive gradient with this motion's.

@@ -78,8 +78,8 @@ export function newRun(
 
 /**
  * Whether r is a drag move's run too young to check: during a drag the UI replaces the run every
- * display frame, and the cross-checks and the stability estimate (several gradients' worth each: an
- * estimate is ~20 ms on the rope at M = 32, N = 1,000) would only delay the frame the pointer waits
+ * display frame, and the cross-checks and the stability estimate (several gradients' worth each, more
+ * than a display frame on the rope at M = 32, N = 1,000) would only delay the frame the pointer waits
  * for, on the same problem shape as the last estimate. They resume once a run has lasted the
  * interval or has stopped (the drag's last run converging).
  */

@@ -12,15 +12,15 @@ export const SOLVER_SETTINGS = {
   /**
    * Work per slice in ms for a run retargeted from the one before (a drag): the next drag move's
    * `configure` waits for the slice in progress, and that wait is the chart's lag behind the pointer
-   * (at least one iteration still runs per slice: 5-6 ms on the rope at M = 32, N = 1,000).
+   * (at least one iteration still runs per slice, several ms on the rope at M = 32, N = 1,000).
    */
   dragSliceMs: 2,
   /**
    * How long in ms a run retargeted from the one before (a drag move) waits, after the frame that
    * shows its first progress, for the next drag move before it iterates on. The UI sends the next
    * move as soon as that frame arrives (or at its next animation frame), so iterating meanwhile only
-   * makes that move wait for an iteration in progress (5-8 ms on the rope at M = 32, N = 1,000 in
-   * the browser: configure -> frame took two iterations instead of one) and takes the core the
+   * makes that move wait for an iteration in progress (configure -> frame then takes two iterations
+   * instead of one) and takes the core the
    * page's drawing shares. One display frame and a half: when no move comes in that time the
    * pointer rests, and the run goes on at full speed.
    */
@@ -30,8 +30,8 @@ export const SOLVER_SETTINGS = {
   frameIntervalMs: 16,
   /** Frames wait at least this many times what the last one cost to build (copies of u, x and the
    * gradient, the simulation of the iterate; the checks pace themselves), so building frames takes at most about a
-   * third of the worker's time: at N = 100,000 with per-step forces a frame costs ~15 ms here, and
-   * frames every 16 ms left ~10% of the time for iterating (3.7 it/s against the core's 38). */
+   * third of the worker's time: at N = 100,000 with per-step forces a frame costs about a display
+   * frame, so frames every 16 ms left the worker almost no time for iterating (docs/performance.md). */
   frameCostFactor: 3,
   /** Least time between two gradient cross-checks in ms (they cost two extra gradients). */
   gradientCheckIntervalMs: 250,

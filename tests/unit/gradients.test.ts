@@ -14,6 +14,7 @@ import {
   validateProblem,
 } from '../../src/core/index.ts';
 import type { ControlMode, Scenario } from '../../src/core/index.ts';
+import { relDiff } from './arrays.ts';
 
 const finite = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
 const pair = (m: number) => fc.tuple(finite(-m, m), finite(-m, m));
@@ -72,17 +73,6 @@ function gradient(s: Scenario, u: Float64Array, method: 'forward' | 'adjoint' | 
   const g = new Float64Array(p.nu);
   p.valueAndGradient(u, g);
   return g;
-}
-
-/** max_j |a_j - b_j| / max(1e-300, max_j |b_j|, floor). */
-function relDiff(a: Float64Array, b: Float64Array, floor = 0): number {
-  let d = 0;
-  let scale = floor;
-  for (let j = 0; j < a.length; j++) {
-    d = Math.max(d, Math.abs(a[j]! - b[j]!));
-    scale = Math.max(scale, Math.abs(b[j]!));
-  }
-  return d / Math.max(scale, 1e-300);
 }
 
 describe.each([

@@ -8,6 +8,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { SmokeGrid } from '../../src/core/systems/smoke/grid.ts';
+import { relDiffNumber as relDiff } from './arrays.ts';
 
 /** A seeded generator (mulberry32), uniform in [-1, 1). */
 function rng(seed: number): () => number {
@@ -31,10 +32,6 @@ function dot(a: Float64Array, b: Float64Array): number {
   let s = 0;
   for (let i = 0; i < a.length; i++) s += a[i]! * b[i]!;
   return s;
-}
-
-function relDiff(a: number, b: number): number {
-  return Math.abs(a - b) / Math.max(Math.abs(a), Math.abs(b), 1e-300);
 }
 
 const N = 12;

@@ -14,6 +14,7 @@ import { createOptimizer, runToStop } from '../../src/core/optimizers/minimize.t
 import { SMOKE, SMOKE_MAX_BYTES } from '../../src/core/systems/smoke/smoke.ts';
 import type { SmokeModel } from '../../src/core/systems/smoke/model.ts';
 import { smokeScenario } from '../../src/core/systems/smoke/presets.ts';
+import { relDiffNumber as relDiff } from './arrays.ts';
 
 function rng(seed: number): () => number {
   let a = seed >>> 0;
@@ -28,8 +29,6 @@ function rng(seed: number): () => number {
 const random = (len: number, r: () => number, scale = 1): Float64Array =>
   Float64Array.from({ length: len }, () => scale * r());
 const dot = (a: Float64Array, b: Float64Array): number => a.reduce((s, x, i) => s + x * b[i]!, 0);
-const relDiff = (a: number, b: number): number =>
-  Math.abs(a - b) / Math.max(Math.abs(a), Math.abs(b), 1e-300);
 
 /** A small smoke scenario (n = 10, N = 6) for derivative checks. */
 function small(over: Partial<Scenario> & { params?: Record<string, number | string> } = {}): Scenario {

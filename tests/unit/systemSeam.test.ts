@@ -25,6 +25,7 @@ import {
 import type { Frame, FromWorker, PortLike } from '../../src/worker/protocol.ts';
 import { createSolver } from '../../src/worker/solver.ts';
 import { SPRING_BALL_PRESETS, springBall3d, springBallScenario } from './fixtures/springBall3d.ts';
+import { maxAbs, relDiff } from './arrays.ts';
 
 const ID = springBall3d.id;
 let unregister: () => void = () => {};
@@ -62,18 +63,6 @@ function controlsNear(p: Problem, seed: number): Float64Array {
   for (let j = 0; j < u.length; j++) u[j]! += 0.3 * Math.sin(1.3 * j + seed);
   return u;
 }
-
-const maxAbs = (v: ArrayLike<number>): number => {
-  let m = 0;
-  for (let j = 0; j < v.length; j++) m = Math.max(m, Math.abs(v[j]!));
-  return m;
-};
-/** |a - b|_inf relative to max(1, |b|_inf). */
-const relDiff = (a: Float64Array, b: Float64Array): number => {
-  let d = 0;
-  for (let j = 0; j < a.length; j++) d = Math.max(d, Math.abs(a[j]! - b[j]!));
-  return d / Math.max(1, maxAbs(b));
-};
 
 describe('the registry and the scenario format know the test system', () => {
   test('registered, listed, with its defaults filled in and its ranges checked', () => {
@@ -143,8 +132,9 @@ describe('Problem and every gradient method on nx = 6, na = 3', () => {
         expect(values[1]).toBe(values[0]);
         expect(Math.abs(values[2]! - values[0]!)).toBeLessThanOrEqual(1e-12 * values[0]!);
         expect(maxAbs(grads.adjoint)).toBeGreaterThan(0.1); // a real gradient, not a trivial zero
-        expect(relDiff(grads.forward, grads.adjoint)).toBeLessThan(1e-10);
-        expect(relDiff(grads.fd, grads.adjoint)).toBeLessThan(1e-6);
+        // |a - b|_inf relative to max(1, |b|_inf).
+        expect(relDiff(grads.forward, grads.adjoint, 1)).toBeLessThan(1e-10);
+        expect(relDiff(grads.fd, grads.adjoint, 1)).toBeLessThan(1e-6);
       }
     },
   );

@@ -353,7 +353,7 @@ export const COMPACT_MEMORY = 8;
 /**
  * out[k] = sum_j m[k n + j] q[qo + j] for the 8 vectors of an 8-slot buffer, in one pass over j: eight
  * independent running sums keep the multiply-adds flowing where eight separate dot products each wait
- * on their own sum (0.17 against 0.44 ms for 64,000 entries here). Slots not yet filled hold zeros or
+ * on their own sum (bench/core.bench.ts). Slots not yet filled hold zeros or
  * an old pair: the caller ignores their sums.
  */
 function dots8(m: Float64Array, q: Float64Array, qo: number, n: number, out: Float64Array): void {
@@ -515,8 +515,8 @@ function combine8(m: Float64Array, c: Float64Array, n: number, out: Float64Array
  * k <= l) and D its diagonal. So, with a = S^T q, b = Y^T q, v = R^-1 a and
  * p = R^-T ((D + gamma Y^T Y) v - gamma b):   H q = gamma q + S p - gamma Y v.
  * Two passes over the pairs for the eight dot products each (dots8) and two for the sums (combine8),
- * against 4 m dependent passes for the two-loop recursion: on the rope's 64,000 controls 0.7 ms
- * against 2.5-3.5 ms, the largest part of a drag move's L-BFGS iteration. R and Y^T Y are kept up to
+ * against 4 m dependent passes for the two-loop recursion, which were the largest part of a drag
+ * move's L-BFGS iteration on the rope's 64,000 controls (docs/performance.md). R and Y^T Y are kept up to
  * date with each new pair: its column (S^T y_new, Y^T y_new) needs one more pass over the pairs, which
  * push leaves to the next product, where it shares the pass of the product's own dot products
  * (dots8Twice; a second push first completes the column on its own). Other memories use the two-loop

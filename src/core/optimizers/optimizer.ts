@@ -75,8 +75,8 @@ export abstract class Optimizer {
   readonly gradient: Float64Array;
   // Number fields written every iteration start as numbers, not undefined: a class field declared
   // without a value is defined as undefined first (ES2022 semantics), which gives V8 a tagged field,
-  // and then every store of a double allocates a heap number (one per iteration, measured: a
-  // scavenge every 35 ms in the lecture's loop). Started at 0 the field holds doubles in place.
+  // and then every store of a double allocates a heap number (one per iteration, and the
+  // lecture's loop then scavenges all the time). Started at 0 the field holds doubles in place.
   objective = 0;
   gradientNorm = 0;
   /** Number of updates made so far (0 = the initial guess). */

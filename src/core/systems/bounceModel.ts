@@ -112,7 +112,7 @@ export class BouncingBall implements Model {
    * The numbers the sweeps' loops and `free` read, at the S_* indices. The readonly number fields
    * above are declared without a value, so (ES2022 class fields) each starts as undefined and V8
    * stores the number later assigned to it tagged; a loop that read such a field into a local still
-   * unboxed it at every use in every step (the forward floor sweep took 2.4x the plain loop's time).
+   * unboxed it at every use in every step (bench/bounce.bench.ts).
    * Read from a Float64Array, the local is an unboxed double.
    */
   private readonly scalars: Float64Array;

@@ -222,7 +222,7 @@ export class PointMass2D implements Model {
     stride: number,
   ): void {
     // Without drag, a loop of its own in a function of its own: a drag test inside the loop (never
-    // taken) or a second loop sharing these locals doubles its cost here (measured, bench/core.bench.ts),
+    // taken) or a second loop sharing these locals makes it much slower (bench/core.bench.ts),
     // and this loop is most of the lecture's iteration. The drag loop has a function of its own too, so
     // this one is a small dispatcher that V8 inlines into the solver's driver (it did not inline the
     // 366-byte function with both, which cost a call per sweep: 9 steps in the lecture).

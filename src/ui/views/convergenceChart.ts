@@ -16,7 +16,7 @@ import { COLORS, FONT } from '../theme.ts';
 import { decimateSeries } from '../decimate.ts';
 
 /**
- * Most points per series in a full redraw (Plotly.react of SVG lines costs ~5 µs a point here); points
+ * Most points per series in a full redraw (Plotly.react of SVG lines costs in proportion to the points); points
  * appended afterwards come on top until the history next thins (at MAX_HISTORY_POINTS), so the chart
  * stays bounded.
  */

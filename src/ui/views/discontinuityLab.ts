@@ -1,5 +1,5 @@
 /**
- * The discontinuity lab (issue 11 §3; card data-testid="discontinuity-lab", in #lab-slot): phi along a
+ * The discontinuity lab (card data-testid="discontinuity-lab", in #lab-slot): phi along a
  * line u0 + s d through the current iterate (trace `phi`), with short segments of slope dphi/ds at each
  * sample for the adjoint (`adjoint slope`, solid), the forward sensitivities (`forward slope`, dashed)
  * and central finite differences (`fd slope`, dotted), vertical marks where the number of contacts

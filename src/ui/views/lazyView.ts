@@ -1,5 +1,5 @@
 /**
- * A view whose code is in a chunk of its own (issue 9 §2). The page's own script holds what the first
+ * A view whose code is in a chunk of its own. The page's own script holds what the first
  * paint needs (the chart, the readout, the fields, the table); views shown further down or only on
  * demand (the lesson panel, the loss landscape, the discontinuity lab, the keyframe panel) are built
  * from a dynamic `import()` when they are first wanted, or after the first chart has been drawn

@@ -17,7 +17,7 @@ import type { LabelSpace } from '../labelSpacing.ts';
 import { FONT, LESSON_COLORS } from '../theme.ts';
 
 /**
- * Markers cost about 70 µs each per SVG redraw (TOOLCHAIN.md), and the arc already draws up to 200:
+ * Every marker costs at each SVG redraw, and the arc already draws up to 200:
  * the predicted arc gets open markers only up to PREDICTED_MARKERS points, each iteration of the
  * Trajectories figure up to FIGURE_MARKERS (12 arcs of 10 dots on the lecture, like the slide).
  */
@@ -52,7 +52,7 @@ export function labelledSteps(n: number, max = MAX_TIMESTEP_LABELS): number[] {
  * the rope's held middle, they would pile up).
  * With `drawn`, the numbers Plotly last drew, exactly those are kept (at their new places) while each
  * is still one of the arc's: the main chart moves its SVG in place between Plotly calls
- * (plotlyInPlace.ts), which a changed set of labels would turn into a 15-40 ms Plotly call, so it
+ * (plotlyInPlace.ts), which a changed set of labels would turn into a whole Plotly call, so it
  * spaces them afresh only when it makes a Plotly call anyway.
  */
 export function timestepTrace(

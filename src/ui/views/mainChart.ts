@@ -6,11 +6,10 @@
  * every stride-th step when N is large, all in one trace of line segments split by null gaps), and the
  * timestep highlighted from the table. It draws what the store holds; it computes no physics.
  *
- * Cost. Every Plotly.react that changes data costs about 7 ms here plus about 0.4 ms per trace, and a
- * changing annotation about 5 ms more (measured in headless Chromium on this machine), so the figure
- * is kept small: the ghosts share GHOST_TRACES traces (two arcs each, split by a gap), the velocity
+ * Cost. Every Plotly.react that changes data costs a fixed part, more per trace, and more again for a
+ * changing annotation (docs/performance.md), so the figure is kept small: the ghosts share GHOST_TRACES traces (two arcs each, split by a gap), the velocity
  * arrow is a line trace (shaft and head) rather than an annotation, and the highlight trace exists only
- * while a timestep is highlighted. Even so a Plotly data update is 15-25 ms, so each draw takes the
+ * while a timestep is highlighted. Even so a Plotly data update is longer than a display frame, so each draw takes the
  * cheapest way there (see `draw`): none when nothing changed; while the layout stands, the changed
  * traces' SVG moved in place (plotlyInPlace.ts, well under a millisecond) with a real Plotly call at
  * most every SYNC_INTERVAL_MS; else `restyle` of the changed traces (figureDiff.ts) or `react`. The
@@ -230,7 +229,7 @@ export class MainChart {
    * the changed traces' SVG in place (plotlyInPlace.ts) while the layout stands, with a real Plotly
    * call (the sync: Plotly's hover data up to date again) SYNC_INTERVAL_MS after the last one while the
    * pointer is over the chart, else only once the iterates have stood still for SYNC_INTERVAL_MS (no
-   * one can hover meanwhile; at N = 100,000 a sync is a 25-40 ms task, four a second while running),
+   * one can hover meanwhile; at N = 100,000 a sync is a long task, four a second while running),
    * and none during a drag (hover is off then); else `restyle` of the changed traces, or `react`.
    * Null when the chart library has not loaded yet (nothing drawn: the view stays stale, renderScheduler.ts).
    */
@@ -562,7 +561,7 @@ export class MainChart {
     const st = chartStyle(this.store.presenting);
     // None while a target is dragged: each drag move's run lasts about one display frame, so its
     // earlier iterates are the arc of a frame ago, and ghosts that were empty when Plotly last drew
-    // cannot be filled in place (plotlyInPlace.ts): each would cost a full Plotly call (25-150 ms at
+    // cannot be filled in place (plotlyInPlace.ts): each would cost a full Plotly call (a long task at
     // N = 100,000). They come back with the run after the release.
     const ghosts = this.store.draggingKeyframe !== null ? [] : this.store.shownGhosts;
     // Ghosts are earlier iterates of the shown run: read with its layout, for the bodies the arc shows.
@@ -755,7 +754,7 @@ export class MainChart {
       datarevision: this.dataRevision,
       dragmode: false,
       // The same while a target is dragged: Plotly never sees those pointer moves (the handle holds the
-      // pointer capture), and switching hover off and on made a full relayout (40-90 ms) of the first
+      // pointer capture), and switching hover off and on made a full relayout (a long task) of the first
       // and last frame of every drag.
       hovermode: 'closest',
       showlegend: false,

@@ -1,5 +1,5 @@
 /**
- * The solver worker's health line (issue 10 §1): one line under the top bar saying that the solver
+ * The solver worker's health line: one line under the top bar saying that the solver
  * stopped and a fresh one resumed, or that it failed again on this scenario and was not restarted,
  * then with a button offering the last good scenario. It draws `store.workerStatus`; built with DOM
  * calls (no innerHTML), so no text can become markup.
