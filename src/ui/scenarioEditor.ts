@@ -40,6 +40,7 @@ import { bodyInfoOf, bodyOfKeyframe } from './keyframeBodies.ts';
 import { bodyPosition, isWholeArc } from './stateLayout.ts';
 import type { KeyframeLike } from './stateLayout.ts';
 import type { AppStore } from './store.ts';
+import { localDecimal } from './numberLocale.ts';
 
 /** What the editor needs from the rest of the app. */
 export interface EditorHost {
@@ -123,8 +124,8 @@ export class ScenarioEditor {
     if (!key || key.pinned === true || !Number.isFinite(x) || !Number.isFinite(y)) return;
     if (key.position[0] === x && key.position[1] === y) return;
     if (s.selectedKeyframe !== k) this.selectKeyframe(k);
-    s.fieldTexts['target-x'] = String(x);
-    s.fieldTexts['target-y'] = String(y);
+    s.fieldTexts['target-x'] = localDecimal(String(x));
+    s.fieldTexts['target-y'] = localDecimal(String(y));
     this.metrics.move(time, x, y, key.step, this.runs.runIdBeforeMove, (key as KeyframeLike).body);
     this.applyFields();
   }
@@ -349,7 +350,7 @@ export class ScenarioEditor {
           })
         : null;
     if (proposal) {
-      s.fieldTexts['step-size'] = String(proposal.stepSize);
+      s.fieldTexts['step-size'] = localDecimal(String(proposal.stepSize));
       s.stepNote = proposal.note;
     } else
       s.stepNote = !OPTIMIZERS[method].stepSize.used
