@@ -67,7 +67,6 @@
  * Kernels are allocation-free and alias-safe: each reads its inputs into locals, replays the step into
  * a tape owned by the model (the contacts of one step), and writes its outputs last.
  */
-<<<<<<< HEAD
 import type {
   ModelSetup,
   ParamSpec,
@@ -75,13 +74,11 @@ import type {
   ParamValues,
   Scene,
   SceneSegment,
+  StartProblem,
   System,
 } from '../system.ts';
 import { STANDARD_CONTROL_MODES, throwSentence } from '../system.ts';
 import { BOUNCE_PRESETS } from './bouncePresets.ts';
-=======
-import type { ModelSetup, ParamSpec, ParamValues, StartProblem, System } from '../system.ts';
->>>>>>> main
 import { ballShape } from './pointMass.ts';
 
 /** Most contacts found inside one step (a corner, repeated small bounces); then the ball rests. */
@@ -342,7 +339,6 @@ export function settingsFrom(dt: number, values: ParamValues): BounceSettings {
 }
 
 /**
-<<<<<<< HEAD
  * "the floor, the right wall and the ledge": the surfaces a parameter set declares, for the header
  * (the surfaces in the scene, not a claim that the arc touches each: the bank shot bounces off the
  * floor only, over the ledge).
@@ -416,7 +412,9 @@ export function bounceScene(params: ParamValues): Scene {
     keepInView.push([ledge.x0, ledge.y], [ledge.x1, ledge.y]);
   }
   return { solids, segments, keepInView };
-=======
+}
+
+/**
  * The start inside a solid (below the floor, inside the ledge's block, beyond a wall): the contacts
  * only turn a ball round that crosses a surface from outside, so one that starts inside falls or
  * flies through it (start y = -1: "the goal is met" below the floor). Touching a surface is fine (the
@@ -465,7 +463,6 @@ export function bounceStartProblems(
       `is at x = ${m(s.rightWall)}, left of the start (x = ${m(x)}): the ball would start beyond the wall; keep the right wall right of the start`,
     );
   return out;
->>>>>>> main
 }
 
 /** The registry entry. */
@@ -478,11 +475,8 @@ export const BOUNCE: System = {
   controlModes: STANDARD_CONTROL_MODES,
   presets: BOUNCE_PRESETS,
   shape: (setup: ModelSetup) => ballShape(setup.dt),
-<<<<<<< HEAD
   describeScenario: (s, parts) =>
     throwSentence(s, `the ball, with ${surfaceWords(s.params)} to bounce off,`, parts),
   scene: bounceScene,
-=======
   startProblems: bounceStartProblems,
->>>>>>> main
 };
