@@ -348,10 +348,12 @@ function surfaceWords(params: ParamValues): string {
   const walls = params.walls;
   if (walls === 'left' || walls === 'right') surfaces.push(`the ${walls} wall`);
   else if (walls === 'both') surfaces.push('the walls');
-  if (params.ledge === 'on') surfaces.push('the ledge');
-  return surfaces.length === 1
-    ? surfaces[0]!
-    : `${surfaces.slice(0, -1).join(', ')} and ${surfaces[surfaces.length - 1]!}`;
+  const list =
+    surfaces.length === 1
+      ? surfaces[0]!
+      : `${surfaces.slice(0, -1).join(', ')} and ${surfaces[surfaces.length - 1]!}`;
+  // The ledge only as an obstacle, never as something it bounces off (the bank shot passes over it).
+  return params.ledge === 'on' ? `${list} to bounce off and the ledge in its way` : `${list} to bounce off`;
 }
 
 const finite = (v: ParamValue | undefined): number | null =>
@@ -475,8 +477,7 @@ export const BOUNCE: System = {
   controlModes: STANDARD_CONTROL_MODES,
   presets: BOUNCE_PRESETS,
   shape: (setup: ModelSetup) => ballShape(setup.dt),
-  describeScenario: (s, parts) =>
-    throwSentence(s, `the ball, with ${surfaceWords(s.params)} to bounce off,`, parts),
+  describeScenario: (s, parts) => throwSentence(s, `the ball, with ${surfaceWords(s.params)},`, parts),
   scene: bounceScene,
   startProblems: bounceStartProblems,
 };

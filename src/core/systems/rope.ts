@@ -550,5 +550,11 @@ function ropeSentence(s: Scenario, parts: SentenceParts): string {
     : held
       ? ', keeping the hand near where it started'
       : ', keeping the pushes small';
-  return `${how} ${so}${gentle}`;
+  // The held end with no effort term has no limit on its speed: the whip's optimum moves it at
+  // hundreds of m/s, which the room should hear is not a hand's motion.
+  const unlimited =
+    held && !parts.effort
+      ? '. Nothing limits the hand’s speed (effort weight 0), so it may move faster than a real hand could'
+      : '';
+  return `${how} ${so}${gentle}${unlimited}`;
 }
