@@ -356,7 +356,8 @@ export function ropeShape(constants: RopeConstants, dt: number, controls: Contro
   const bodies: BodyLayout[] = [];
   for (let j = 0; j < M; j++) {
     const name = particleName(j, M, held, anchored);
-    bodies.push({ name, x: 4 * j, y: 4 * j + 1, vx: 4 * j + 2, vy: 4 * j + 3 });
+    const body = { name, x: 4 * j, y: 4 * j + 1, vx: 4 * j + 2, vy: 4 * j + 3 };
+    bodies.push(j === 0 && anchored ? { ...body, constraint: held ? 'held' : 'pinned' } : body);
   }
   const first = anchored ? 1 : 0;
   const velocityIndices = new Int32Array(2 * (M - first));
