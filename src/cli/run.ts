@@ -34,7 +34,7 @@ import {
   formatTableCsv,
   formatTableLatex,
   formatTableMarkdown,
-  lectureScenario,
+  defaultScenario,
   parseScenario,
   presetById,
   simulate,
@@ -153,6 +153,7 @@ export function usage(): string {
       ),
     ]),
     '',
+    // The examples are the lecture's (the default system's), as a user starts.
     'Examples:',
     '  npm run -s cli -- table --preset lecture --iterations 6 --format csv',
     '  npm run -s cli -- solve --preset lecture --iterations 6 --format json',
@@ -245,7 +246,7 @@ export function scenarioFromArgs(a: ParsedArgs, io: CliIo): Scenario {
         `--preset: unknown preset ${JSON.stringify(a.texts.preset)} (presets: ${PRESETS.map((p) => p.id).join(', ')})`,
       );
     base = preset.scenario();
-  } else base = lectureScenario();
+  } else base = defaultScenario();
   const s = applyFlags(base, a);
   // Round-trip through the file parser so flags get exactly the file's checks, then the cost checks.
   const parsed = parseScenario(s);

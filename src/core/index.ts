@@ -3,6 +3,7 @@
  * Pure TypeScript, no DOM, no worker API, no Node: it runs anywhere.
  */
 export * from './systems/pointMass.ts';
+export * from './systems/pointMassPresets.ts';
 export * from './systems/bounce.ts';
 export * from './systems/bouncePresets.ts';
 export * from './systems/index.ts';
@@ -36,7 +37,7 @@ export * from './checks.ts';
 export * from './landscape.ts';
 export * from './contours.ts';
 export * from './numberFormat.ts';
-export * from './stepSize.ts';
+export * from './optimizerMethods.ts';
 export * from './lesson.ts';
 export * from './system.ts';
 export * from './slice.ts';

@@ -2,11 +2,18 @@
  * What a scenario compiles to, without the buffers of a Problem (problem.ts): its model, its control
  * layout and count, the objective's term count, the method 'auto' resolves to, and the validation of
  * combinations that would be too costly. Apart from problem.ts so that code which only asks these
- * questions (the UI's fields and links) does not carry the solvers (the page's own script, issue 9 §2).
+ * questions (the UI's fields and links) does not carry the solvers (the page's own script).
  */
 import { ControlLayout } from './controls.ts';
 import type { GradientMethod, OptimizerMethod, Scenario } from './scenario.ts';
-import { LIMITS, formatBytes, scenarioParams, scenarioSystem, validateScenario } from './scenario.ts';
+import {
+  LIMITS,
+  formatBytes,
+  scenarioControlMode,
+  scenarioParams,
+  scenarioSystem,
+  validateScenario,
+} from './scenario.ts';
 import type { ModelShape } from './system.ts';
 import { systemShape } from './system.ts';
 
@@ -21,7 +28,7 @@ export const MAX_FORWARD_COST = 2e7;
 
 /** The objective terms: keyframes plus the effort term when it is on. */
 export function objectiveTermCount(s: Scenario): number {
-  return s.keyframes.length + (s.controls !== 'initial-velocity' && s.effort > 0 ? 1 : 0);
+  return s.keyframes.length + (scenarioControlMode(s).inputs !== 'none' && s.effort > 0 ? 1 : 0);
 }
 
 /** The scenario's model shape: sizes and layout, without its kernels (the scenario must be valid). */
@@ -31,7 +38,7 @@ export function shapeOf(s: Scenario): ModelShape {
 
 /** The control layout of a (valid) scenario: which controls u holds and where. */
 export function controlLayoutOf(s: Scenario, model: ModelShape = shapeOf(s)): ControlLayout {
-  return new ControlLayout(s.controls, s.steps, model);
+  return new ControlLayout(scenarioControlMode(s), s.steps, model);
 }
 
 /** Number of controls of a scenario. */

@@ -9,91 +9,18 @@
  * (no `system`; the point mass's gravity, drag and wind at the top level) is still read: parseScenario
  * migrates it, so every file and link saved before version 2 still opens.
  */
-import type { ParamValue, System, SystemId } from './system.ts';
-import { systemShape } from './system.ts';
-import { DEFAULT_SYSTEM_ID, REGISTERED_PRESETS, systemById, systemIds } from './systems/index.ts';
-import { BOUNCE_PRESETS } from './systems/bouncePresets.ts';
-import { ROPE_PRESETS } from './systems/rope.ts';
+import type { ControlModeSpec, ParamValue, System } from './system.ts';
+import { STANDARD_CONTROL_MODES, controlModeOf, systemShape } from './system.ts';
+import type { ControlMode, Scenario } from './scenarioTypes.ts';
+import { GRADIENT_METHODS, OPTIMIZER_METHODS } from './scenarioTypes.ts';
+import { DEFAULT_SYSTEM_ID, defaultScenario, systemById, systemIds } from './systems/index.ts';
 import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
-/** Which components of the control vector u are free. */
-export type ControlMode = 'initial-velocity' | 'forces' | 'both' | 'hand' | 'wind';
-export const CONTROL_MODES: readonly ControlMode[] = ['initial-velocity', 'forces', 'both'];
-
-/** How the gradient is computed: forward sensitivities, the adjoint, central finite differences, or chosen. */
-export type GradientMethod = 'auto' | 'forward' | 'adjoint' | 'fd';
-export const GRADIENT_METHODS: readonly GradientMethod[] = ['auto', 'forward', 'adjoint', 'fd'];
-
-/** Optimizers of the core (src/core/optimizers). */
-export type OptimizerMethod = 'gd' | 'gd-line-search' | 'momentum' | 'adam' | 'gauss-newton' | 'lbfgs';
-export const OPTIMIZER_METHODS: readonly OptimizerMethod[] = [
-  'gd',
-  'gd-line-search',
-  'momentum',
-  'adam',
-  'gauss-newton',
-  'lbfgs',
-];
-
-/** A goal at one timestep: be at `position` (and, if given, move with `velocity`) at step `step`. */
-export interface Keyframe {
-  /** Timestep index k, 0..steps. */
-  step: number;
-  /** Target position [x, y] in m. */
-  position: [number, number];
-  /** Optional target velocity [vx, vy] in m/s; null when only the position matters. */
-  velocity: [number, number] | null;
-  /** Weight w > 0 of this keyframe's squared error in the objective. */
-  weight: number;
-  /** Which body of the system (index into the model's bodies); absent: the model's defaultBody. */
-  body?: number;
-  /** App state: a pinned keyframe holds while another is dragged. No effect on the maths. */
-  pinned?: boolean;
-  /**
-   * A target shape of the system's (System.targetShapes: the smoke's density images, centred on
-   * `position`); absent: the system's default target.
-   */
-  shape?: string;
-}
-
-export interface OptimizerSettings {
-  method: OptimizerMethod;
-  /** Step size (learning rate) of gd, momentum and adam; initial trial step of gd-line-search. */
-  stepSize: number;
-  /** Momentum coefficient beta in [0, 1) (momentum only). */
-  momentum: number;
-  /** Iteration limit of one run. */
-  maxIterations: number;
-}
-
-/** A scenario's parameter values by name (plain JSON data; the system's table says which and their ranges). */
-export type ScenarioParams = Record<string, number | [number, number] | string>;
-
-export interface Scenario {
-  /** Display name. */
-  name: string;
-  /** The system simulated (the registry's id, e.g. 'point-mass'). */
-  system: SystemId;
-  /** Number of timesteps N: the trajectory has states x_0..x_N. */
-  steps: number;
-  /** Timestep in s. */
-  dt: number;
-  /**
-   * The system's parameters, one per row of its table (the point mass: gravity in m/s², drag c in 1/m,
-   * wind [wx, wy] in m/s).
-   */
-  params: ScenarioParams;
-  /** Start position [x, y] in m and initial velocity [vx, vy] in m/s (the initial guess when it is a control). */
-  start: { position: [number, number]; velocity: [number, number] };
-  /** Which controls are free. */
-  controls: ControlMode;
-  /** Effort weight lambda >= 0 on sum_i |a_i|^2 (god forces only). */
-  effort: number;
-  /** The animator's goals. */
-  keyframes: Keyframe[];
-  optimizer: OptimizerSettings;
-  gradient: GradientMethod;
-}
+export * from './scenarioTypes.ts';
+// The presets live with their systems (System.presets) and the registry lists them; named here too,
+// so that `import { presetById, lectureScenario } from 'scenario.ts'` reads as it always has.
+export { PRESETS, defaultPreset, defaultScenario, presetById } from './systems/index.ts';
+export { lectureScenario } from './systems/pointMassPresets.ts';
 
 /** Limits, each with its reason. */
 export const LIMITS = {
@@ -145,106 +72,6 @@ export const LIMITS = {
   maxHistoryRingBytes: 32 * 1024 * 1024,
 } as const;
 
-/** The lecture's worked example: dt = 1, g = 9.8, u = (1, 40), target (16, 0) at step 9, GD step 0.01. */
-export function lectureScenario(): Scenario {
-  return {
-    name: 'Lecture example',
-    system: 'point-mass',
-    steps: 9,
-    dt: 1,
-    params: { gravity: 9.8, drag: 0, wind: [0, 0] },
-    start: { position: [0, 0], velocity: [1, 40] },
-    controls: 'initial-velocity',
-    effort: 0,
-    keyframes: [{ step: 9, position: [16, 0], velocity: null, weight: 1 }],
-    optimizer: { method: 'gd', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
-    gradient: 'forward',
-  };
-}
-
-export interface Preset {
-  id: string;
-  label: string;
-  scenario: () => Scenario;
-}
-
-/** The built-in systems' presets; the lecture comes first. */
-const BUILT_IN_PRESETS: readonly Preset[] = [
-  { id: 'lecture', label: 'Lecture example', scenario: lectureScenario },
-  {
-    id: 'unstable',
-    label: 'Lecture, step 0.02 (above the stability limit 1/81)',
-    scenario: () => ({
-      ...lectureScenario(),
-      name: 'Unstable step',
-      optimizer: { ...lectureScenario().optimizer, stepSize: 0.02 },
-    }),
-  },
-  {
-    id: 'drag',
-    label: 'Air drag and head wind',
-    scenario: () => ({
-      ...lectureScenario(),
-      name: 'Air drag and head wind',
-      steps: 40,
-      dt: 0.25,
-      params: { gravity: 9.8, drag: 0.02, wind: [-5, 0] },
-      start: { position: [0, 0], velocity: [10, 25] },
-      keyframes: [{ step: 20, position: [40, 0], velocity: null, weight: 1 }],
-      optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1000 },
-      gradient: 'auto',
-    }),
-  },
-  {
-    id: 'god-forces',
-    label: 'God forces through three keyframes',
-    scenario: () => ({
-      ...lectureScenario(),
-      name: 'God forces through three keyframes',
-      steps: 60,
-      dt: 0.1,
-      start: { position: [0, 0], velocity: [5, 10] },
-      controls: 'both',
-      effort: 0.0005,
-      keyframes: [
-        { step: 20, position: [8, 12], velocity: null, weight: 1 },
-        { step: 40, position: [20, 4], velocity: null, weight: 1 },
-        { step: 60, position: [30, 10], velocity: [0, 0], weight: 1 },
-      ],
-      optimizer: { method: 'gauss-newton', stepSize: 0.01, momentum: 0.9, maxIterations: 200 },
-      gradient: 'auto',
-    }),
-  },
-  {
-    id: 'compromise',
-    label: 'Two keyframes that disagree (compromise)',
-    scenario: () => ({
-      ...lectureScenario(),
-      name: 'Two keyframes that disagree',
-      keyframes: [
-        { step: 9, position: [16, 0], velocity: null, weight: 1 },
-        { step: 9, position: [20, 10], velocity: null, weight: 1 },
-      ],
-      optimizer: { method: 'gd', stepSize: 0.005, momentum: 0.9, maxIterations: 1000 },
-    }),
-  },
-  // The bouncing ball's (src/core/systems/bouncePresets.ts).
-  ...BOUNCE_PRESETS,
-  // The rope's presets (src/core/systems/rope.ts).
-  ...ROPE_PRESETS,
-];
-REGISTERED_PRESETS.unshift(...BUILT_IN_PRESETS);
-
-/**
- * Presets offered by the app's menu and the CLI's `--preset`, the lecture first: the built-in ones,
- * then those of systems registered later with presets of their own (a live list, System.presets).
- */
-export const PRESETS: readonly Preset[] = REGISTERED_PRESETS;
-
-export function presetById(id: string): Preset | undefined {
-  return PRESETS.find((p) => p.id === id);
-}
-
 /** Deep copy (scenarios are plain JSON data). */
 export function cloneScenario(s: Scenario): Scenario {
   return JSON.parse(JSON.stringify(s)) as Scenario;
@@ -265,6 +92,14 @@ export function scenarioSystem(s: Pick<Scenario, 'system'>): System {
   return system;
 }
 
+/** The scenario's control mode, as its system describes it; throws a RangeError for one it does not offer. */
+export function scenarioControlMode(s: Pick<Scenario, 'system' | 'controls'>): ControlModeSpec {
+  const mode = controlModeOf(scenarioSystem(s), s.controls);
+  if (mode === undefined)
+    throw new RangeError(`system ${s.system} has no control mode ${JSON.stringify(s.controls)}`);
+  return mode;
+}
+
 /** The scenario's parameter values as the system's compile reads them. */
 export function scenarioParams(s: Pick<Scenario, 'params'>): Readonly<Record<string, ParamValue>> {
   return s.params;
@@ -275,7 +110,8 @@ export const MAX_JSON_DEPTH = 16;
 
 /**
  * Whether JSON text nests lists/objects deeper than `maxDepth`, by one scan of its brackets outside
- * strings (about 3 ms per MB). Checked before JSON.parse, which takes ~250 ms on 1 MB of '[[[…]]]'.
+ * strings (linear in the text). Checked before JSON.parse, which is far slower on deeply nested text
+ * ('[[[…]]]').
  */
 export function jsonTooDeep(text: string, maxDepth = MAX_JSON_DEPTH): boolean {
   let depth = 0;
@@ -363,14 +199,17 @@ const isRecord = (v: unknown): v is Record<string, unknown> =>
   typeof v === 'object' && v !== null && !Array.isArray(v);
 
 /** The fields of a version-2 scenario, in the order files and the CLI write them. */
-const V2_FIELDS = Object.keys(lectureScenario());
-/** Version 1 had no system and held the point mass's parameters at the top level. */
-const V1_PARAMS = ['gravity', 'drag', 'wind'];
+const V2_FIELDS = Object.keys(defaultScenario());
+/**
+ * Version 1 had no system: it was the default system's (the point mass's), with that system's
+ * parameters at the top level. Read from its table, so the format names no parameter itself.
+ */
+const V1_PARAMS: readonly string[] = systemById(DEFAULT_SYSTEM_ID)!.params.map((p) => p.name);
 const V1_FIELDS = V2_FIELDS.filter((f) => f !== 'system' && f !== 'params').concat(V1_PARAMS);
 
 /**
- * Version 1 to version 2: the point mass, with the top-level gravity, drag and wind (each absent one
- * keeps the default) moved into params. Other fields stay as they are.
+ * Version 1 to version 2: the default system, with its top-level parameters (each absent one keeps
+ * the default) moved into params. Other fields stay as they are.
  */
 export function migrateV1(data: Record<string, unknown>): Record<string, unknown> {
   const out: Record<string, unknown> = {};
@@ -385,7 +224,7 @@ export function migrateV1(data: Record<string, unknown>): Record<string, unknown
 
 /**
  * Reads a scenario from untrusted JSON data (a file, the URL, the UI's fields), filling missing
- * fields from the lecture example (and missing parameters from the system's defaults), and validates
+ * fields from the default scenario, the lecture (and missing parameters from the system's defaults), and validates
  * every value. Unknown fields are errors so a typo is not silently ignored. Version 1 data (no
  * `version`, or 1, and no `system` or `params`) is migrated first (migrateV1).
  */
@@ -437,13 +276,14 @@ export function parseScenario(data: unknown): ParseResult {
         },
       ],
     };
-  const lecture = lectureScenario();
-  const base: Record<string, unknown> = { ...lecture, system: system.id, params: defaultParams(system) };
-  if (!system.controlModes.includes(lecture.controls)) base.controls = system.controlModes[0];
+  const fallback = defaultScenario();
+  const base: Record<string, unknown> = { ...fallback, system: system.id, params: defaultParams(system) };
+  if (!system.controlModes.some((m) => m.id === fallback.controls))
+    base.controls = system.controlModes[0]!.id;
   const merged: Record<string, unknown> = { ...base, ...input };
   if (isRecord(input.params)) merged.params = { ...(base.params as object), ...input.params };
-  if (isRecord(input.start)) merged.start = { ...lecture.start, ...input.start };
-  if (isRecord(input.optimizer)) merged.optimizer = { ...lecture.optimizer, ...input.optimizer };
+  if (isRecord(input.start)) merged.start = { ...fallback.start, ...input.start };
+  if (isRecord(input.optimizer)) merged.optimizer = { ...fallback.optimizer, ...input.optimizer };
   // (A list longer than allowed is refused by validateScenario as it is: no need to copy 10^6 entries.)
   if (Array.isArray(input.keyframes) && input.keyframes.length <= LIMITS.maxKeyframes) {
     merged.keyframes = input.keyframes.map((k: unknown) =>
@@ -514,7 +354,11 @@ export function validateScenario(s: unknown): ValidationError[] {
       ))
         err(p.field, p.message);
   }
-  const controlsOk = oneOf('controls', s.controls, system?.controlModes ?? CONTROL_MODES);
+  const controlsOk = oneOf(
+    'controls',
+    s.controls,
+    (system?.controlModes ?? STANDARD_CONTROL_MODES).map((m) => m.id),
+  );
   // The body count can depend on the parameters (a rope's particles): known once they are valid.
   let bodyCount: number | null = null;
   if (system !== undefined && paramsOk && dtOk && controlsOk) {

@@ -13,7 +13,7 @@
  *              scenario validation and its messages, the app's fields and help texts, the CLI's
  *              `--param name=value` flags and a section of docs/model.md are generated from the table,
  *              so a range exists in exactly one place (src/core/params.ts reads it).
- *   System     the description: id, title, parameter table, control modes, and `compile`.
+ *   System     the description: id, title, parameter table, control modes, presets, and `compile`.
  *   Model      one compiled parameter set: the sizes (nx, na), the body layout, and the kernels.
  *
  * Kernels (on Model) follow the point mass's conventions (src/core/systems/pointMass.ts):
@@ -27,10 +27,60 @@
  *   state in locals and one polymorphic call per stretch costs nothing measurable. The per-step kernels
  *   are the tests' oracles for the sweeps.
  */
-import type { ControlMode, Keyframe, Preset } from './scenario.ts';
+import type { ControlMode, Keyframe, Preset, Scenario, SystemId } from './scenarioTypes.ts';
 
-/** A system's registry key, as written in scenario files (`"system": "bounce"`). */
-export type SystemId = string;
+export type { ControlMode, SystemId } from './scenarioTypes.ts';
+
+/**
+ * One way of choosing the controls u (a scenario's `controls`): which components of x_0 and which
+ * per-step inputs are free, and what the inputs are. The layout of u follows from it
+ * (src/core/controls.ts): u = [x_0[velocityIndices] when `velocity`, then a_0 .. a_{N-1} when the
+ * inputs are not 'none'].
+ */
+export interface ControlModeSpec {
+  /** As written in scenario files and links (`"controls": "forces"`). */
+  readonly id: ControlMode;
+  /** The control menu's words, e.g. 'Per-step forces aᵢ'. */
+  readonly label: string;
+  /** Whether the initial velocity (the model's velocityIndices of x_0) is free. */
+  readonly velocity: boolean;
+  /**
+   * What the per-step inputs a_i are: none, forces (accelerations in m/s², drawn as arrows and kept
+   * small by the effort weight), or positions (a held end's place, drawn by that body's own path).
+   */
+  readonly inputs: 'none' | 'forces' | 'positions';
+}
+
+/** The standard modes: the lecture's initial velocity, the god forces, or both. */
+export const INITIAL_VELOCITY_MODE: ControlModeSpec = {
+  id: 'initial-velocity',
+  label: 'Initial velocity v₀',
+  velocity: true,
+  inputs: 'none',
+};
+export const FORCES_MODE: ControlModeSpec = {
+  id: 'forces',
+  label: 'Per-step forces aᵢ',
+  velocity: false,
+  inputs: 'forces',
+};
+export const BOTH_MODE: ControlModeSpec = {
+  id: 'both',
+  label: 'Both v₀ and aᵢ',
+  velocity: true,
+  inputs: 'forces',
+};
+/** The standard modes, in the control menu's order. */
+export const STANDARD_CONTROL_MODES: readonly ControlModeSpec[] = [
+  INITIAL_VELOCITY_MODE,
+  FORCES_MODE,
+  BOTH_MODE,
+];
+
+/** The control mode `id` of a system, or undefined when the system does not offer it. */
+export function controlModeOf(system: Pick<System, 'controlModes'>, id: string): ControlModeSpec | undefined {
+  return system.controlModes.find((m) => m.id === id);
+}
 
 /** Fields shared by every parameter row. */
 interface ParamBase {
@@ -70,6 +120,12 @@ export interface ChoiceParam extends ParamBase {
   readonly kind: 'choice';
   readonly default: string;
   readonly choices: readonly { readonly value: string; readonly label: string; readonly describe: string }[];
+  /**
+   * For a choice of how contacts are computed: which value is the naive approximation (its gradient is
+   * that of a different simulation) and which the exact motion it stands for. The gradient checks then
+   * say why the naive gradient differs from finite differences, and compare with the exact one.
+   */
+  readonly contactHandling?: { readonly naive: string; readonly exact: string };
 }
 
 export type ParamSpec = NumberParam | PairParam | ChoiceParam;
@@ -269,6 +325,11 @@ export interface Model {
    */
   readonly field?: FieldView;
   /**
+   * Whether the states depend linearly (affinely) on the controls, so the first-order prediction of
+   * the next arc is exact (the point mass without drag). Absent: not known to be.
+   */
+  readonly linearInControls?: boolean;
+  /**
    * What makes the motion nonlinear in the controls, in plain words for the predicted arc's note
    * ('the springs: …'), or '' when it is linear (the prediction from the sensitivities is then exact).
    */
@@ -303,6 +364,81 @@ export interface FieldView {
     stride: number,
     step: number,
   ): void;
+}
+
+/**
+ * The fixed surroundings of a scene (a floor, walls, a ledge), as geometry in m that the app draws
+ * beneath the motion; a coordinate of ±Infinity reaches past any view (a floor runs under all of it).
+ */
+export interface Scene {
+  /** Solid regions, each a closed polygon (drawn filled). */
+  readonly solids: readonly { readonly x: readonly number[]; readonly y: readonly number[] }[];
+  /**
+   * Segments by style: 'edge', a solid's boundary; 'top', a surface to land on (drawn thicker, on its
+   * own, named `name` with the hover text `label`).
+   */
+  readonly segments: readonly SceneSegment[];
+  /** Points the view keeps on screen; x null: at the start's x (a floor's height under the throw). */
+  readonly keepInView: readonly (readonly [number | null, number])[];
+}
+
+export interface SceneSegment {
+  readonly x0: number;
+  readonly y0: number;
+  readonly x1: number;
+  readonly y1: number;
+  readonly style: 'edge' | 'top';
+  /** A 'top' segment's trace name and hover text. */
+  readonly name?: string;
+  readonly label?: string;
+}
+
+/** The system-independent parts of a scenario's header sentence (src/ui/subtitle.ts makes them). */
+export interface SentenceParts {
+  /** What the keyed body does: 'is at the target at step 9', 'passes through the 3 targets at …'. */
+  readonly goal: string;
+  /** When: 'at step 9', 'at steps 20, 40 and 60', 'between steps 5 and 60'. */
+  readonly atSteps: string;
+  /** Whether an effort weight acts on per-step inputs (the sentence adds what it keeps small). */
+  readonly effort: boolean;
+}
+
+/**
+ * The standard sentence of a thrown body: "chooses the throw and a push at every step so the ball is
+ * at the target at step 9, keeping the pushes small" for the standard control modes.
+ */
+export function throwSentence(s: Pick<Scenario, 'controls'>, subject: string, parts: SentenceParts): string {
+  const what =
+    s.controls === 'forces'
+      ? 'a push at every step'
+      : s.controls === 'both'
+        ? 'the throw and a push at every step'
+        : 'the throw';
+  return `chooses ${what} so ${subject} ${parts.goal}${parts.effort ? ', keeping the pushes small' : ''}`;
+}
+
+/**
+ * The lecture's worked numbers (the app's lesson panel, src/core/lesson.ts): what a system offers
+ * that has them (the point mass). Reads a model this system compiled.
+ */
+export interface SystemLesson {
+  /** out[0 .. nx·nx-1] = ∂S/∂x at x[xo ..], row-major. */
+  stepJacobianX(model: Model, out: Float64Array, x: Float64Array, xo: number): Float64Array;
+  /** out[0 .. nx·na-1] = ∂S/∂a, row-major (constant). */
+  stepJacobianU(model: Model, out: Float64Array): Float64Array;
+  /** The step's physics at state x[o ..]: the constants and accelerations the lesson shows. */
+  physics(model: Model, x: Float64Array, o: number): LessonPhysics;
+}
+
+/** The lecture's physical quantities at one state (SI units). */
+export interface LessonPhysics {
+  readonly gravity: number;
+  readonly drag: number;
+  readonly wind: [number, number];
+  readonly gravityAcceleration: [number, number];
+  readonly dragAcceleration: [number, number];
+  readonly relativeVelocity: [number, number];
+  readonly relativeSpeed: number;
 }
 
 /**
@@ -343,10 +479,28 @@ export interface System {
   readonly describe: string;
   /** The parameter table (not including N and dt, which every system has). */
   readonly params: readonly ParamSpec[];
-  /** The control modes this system offers (the first is its default). */
-  readonly controlModes: readonly ControlMode[];
-  /** Its own presets, appended to the menu's when the system is registered (registerSystem). */
+  /** The control modes this system offers (the first is its default), e.g. STANDARD_CONTROL_MODES. */
+  readonly controlModes: readonly ControlModeSpec[];
+  /**
+   * Its ready-made scenarios, in the preset menu's order (after the earlier systems'); ids unique over
+   * all systems. The default system's first preset is the app's default scenario.
+   */
   readonly presets?: readonly Preset[];
+  /**
+   * The header's sentence after the optimizer's name, e.g. "chooses the throw so the ball is at the
+   * target at step 9" (the app adds "Gradient descent " before and ". Drag the target." after).
+   * Absent: throwSentence with "the <title>".
+   */
+  describeScenario?(s: Scenario, parts: SentenceParts): string;
+  /**
+   * What to do when the stability number exceeds 1, completing "… reaches 1.3 along the arc, and ":
+   * absent, "its time discretization needs it below 1. Lower the timestep dt."
+   */
+  readonly stabilityAdvice?: string;
+  /** The fixed surroundings for validated parameters (absent or empty: none). */
+  scene?(params: ParamValues): Scene;
+  /** The lecture's worked numbers (the point mass only): the lesson panel's capability. */
+  readonly lesson?: SystemLesson;
   /**
    * The sizes and layout a compiled model has, without its kernels: what validation and the page need.
    * Required of a system whose kernels are listed apart (src/core/systems/physics.ts); a system that
@@ -369,7 +523,7 @@ export interface System {
    * Optional: the lesson panel's text for a system without the lecture's worked numbers (those are
    * the point mass's): a few short paragraphs in plain words, formulas in Unicode.
    */
-  readonly lesson?: readonly string[];
+  readonly lessonText?: readonly string[];
   /**
    * Optional: out[0 .. n²) = keyframe `keyframe`'s target image on an n × n grid of cells (cell
    * (i, j) at j n + i, row 0 at the bottom), as the keyframe terms compare it: the app outlines it,

@@ -5,7 +5,7 @@
  * Markdown / LaTeX of the block shown. Every refusal is said in the notice line; the app keeps the
  * scenario it was running.
  */
-import { PRESETS, clipText, controlCount, lectureScenario } from '../core/index.ts';
+import { PRESETS, clipText, controlCount, defaultPreset, defaultScenario } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import { download, slug } from './files.ts';
 import { controlCountOf, holdsAllControls } from './frameStates.ts';
@@ -84,7 +84,7 @@ export class FileActions {
 
   /** Writes the scenario into the URL when it changed, at most every URL_UPDATE_MS (called per render). */
   writeUrl(now: number): void {
-    // Not while a target is dragged: history.replaceState costs 10-15 ms here, a dropped frame each
+    // Not while a target is dragged: history.replaceState is slow enough to drop a frame each
     // time; the drag's end writes the URL (dragEnd marks it dirty).
     if (this.store.draggingKeyframe !== null) return;
     // The address changed under us: a link was opened on this page (a same-document navigation) and
@@ -102,7 +102,7 @@ export class FileActions {
     this.urlDirty = false;
     this.lastUrlWrite = now;
     const hash = hashOf(this.store.scenario);
-    const atStart = this.store.presetId === 'lecture' && location.hash === '';
+    const atStart = this.store.presetId === defaultPreset().id && location.hash === '';
     if (hash !== location.hash && !atStart) {
       history.replaceState(null, '', hash);
       this.lastHash = location.hash; // as the browser spells it (the check above compares with it)
@@ -129,7 +129,7 @@ export class FileActions {
       this.host.notice(
         `The link’s scenario could not be used: ${r.message}. Showing the lecture example${undoable ? ' (Undo returns to your scenario)' : ''}.`,
       );
-      open(lectureScenario(), 'lecture');
+      open(defaultScenario(), defaultPreset().id);
       return;
     }
     const same = PRESETS.find((p) => JSON.stringify(p.scenario()) === JSON.stringify(r.scenario));

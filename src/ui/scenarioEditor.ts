@@ -8,11 +8,13 @@
  */
 import {
   LIMITS,
+  OPTIMIZERS,
+  OPTIMIZER_METHODS,
   cloneScenario,
   defaultParams,
-  lectureScenario,
+  defaultPreset,
+  defaultScenario,
   presetById,
-  proposeStepSize,
   systemById,
 } from '../core/index.ts';
 import type { ControlMode, OptimizerMethod, Scenario } from '../core/index.ts';
@@ -40,15 +42,6 @@ import type { KeyframeLike } from './stateLayout.ts';
 import type { AppStore } from './store.ts';
 import { localDecimal } from './numberLocale.ts';
 
-const OPTIMIZER_METHODS: readonly string[] = [
-  'gd',
-  'gd-line-search',
-  'momentum',
-  'adam',
-  'gauss-newton',
-  'lbfgs',
-];
-
 /** What the editor needs from the rest of the app. */
 export interface EditorHost {
   /** Asks for a render at the next animation frame. */
@@ -67,7 +60,7 @@ export class ScenarioEditor {
   /** Undo / redo of drags, keyframe edits, field edits, presets (one user action = one step). */
   readonly edits: ScenarioEdits;
   /** What "Reset all" returns to: the preset, link or file the current scenario came from. */
-  private base: Snapshot = { scenario: lectureScenario(), presetId: 'lecture', selectedKeyframe: 0 };
+  private base: Snapshot = { scenario: defaultScenario(), presetId: defaultPreset().id, selectedKeyframe: 0 };
   /** The scenario the keyframe panel's texts were last brought up to date with. */
   private seenScenario: Scenario | null = null;
   /** Set while one panel re-checks the other (see crossCheck). */
@@ -329,7 +322,11 @@ export class ScenarioEditor {
 
   fieldInput(id: FieldId, text: string): void {
     const s = this.store;
-    if (id === 'optimizer' && text !== s.scenario.optimizer.method && OPTIMIZER_METHODS.includes(text))
+    if (
+      id === 'optimizer' &&
+      text !== s.scenario.optimizer.method &&
+      (OPTIMIZER_METHODS as readonly string[]).includes(text)
+    )
       this.proposeStep(text as OptimizerMethod);
     else if (id === 'step-size') s.stepNote = '';
     s.fieldTexts[id] = text;
@@ -337,7 +334,7 @@ export class ScenarioEditor {
   }
 
   /**
-   * A new optimizer gets a step size that suits it (core stepSize.ts: from the stability limit at the
+   * A new optimizer gets a step size that suits it (core optimizerMethods.ts: from the stability limit at the
    * current iterate, β for momentum, a length in the controls' units for Adam), written into the
    * step-size field as if typed, with a note saying where it comes from.
    */
@@ -346,7 +343,7 @@ export class ScenarioEditor {
     const c = this.runs.stepContext;
     const proposal =
       c && c.physics === physicsKey(s.scenario)
-        ? proposeStepSize(method, {
+        ? OPTIMIZERS[method].proposeStepSize({
             limit: c.limit,
             momentum: s.scenario.optimizer.momentum,
             gradient: c.gradient,
@@ -356,10 +353,9 @@ export class ScenarioEditor {
       s.fieldTexts['step-size'] = localDecimal(String(proposal.stepSize));
       s.stepNote = proposal.note;
     } else
-      s.stepNote =
-        method === 'gauss-newton'
-          ? ''
-          : 'The step size is kept: this problem’s stability limit is not known yet (it is not computed for very large problems).';
+      s.stepNote = !OPTIMIZERS[method].stepSize.used
+        ? ''
+        : 'The step size is kept: this problem’s stability limit is not known yet (it is not computed for very large problems).';
     s.touch('fieldTexts');
   }
 
@@ -416,11 +412,11 @@ export class ScenarioEditor {
       this.useScenario(first.scenario(), first.id);
       return;
     }
-    const s = lectureScenario();
+    const s = defaultScenario();
     s.system = id;
     s.name = system.title;
     s.params = defaultParams(system);
-    s.controls = system.controlModes[0]!;
+    s.controls = system.controlModes[0]!.id;
     this.useScenario(s, '');
   }
 

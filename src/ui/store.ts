@@ -5,7 +5,7 @@
  * the topics of what changed (`touch`, topics.ts), and the render scheduler draws the views that read
  * them (renderScheduler.ts). No physics is computed here: every number about the arc comes from the worker.
  */
-import { cloneScenario, lectureScenario } from '../core/index.ts';
+import { cloneScenario, defaultPreset, defaultScenario } from '../core/index.ts';
 import type { ControlMode, LessonNumbers, Scenario } from '../core/index.ts';
 import type {
   Frame,
@@ -66,14 +66,14 @@ export interface RecallState {
 
 export class AppStore {
   /** The scenario the worker runs: always valid (the last good settings). */
-  scenario: Scenario = lectureScenario();
+  scenario: Scenario = defaultScenario();
   /**
    * A worksheet link's locks (locks.ts): every new scenario passes through it, which puts the locked
    * values back (and says so), or refuses it (null); null while nothing is locked.
    */
   lock: ((next: Scenario) => Scenario | null) | null = null;
   /** Id of the preset the scenario came from, or '' once edited by hand or loaded from a link. */
-  presetId = 'lecture';
+  presetId = defaultPreset().id;
   /** What each field shows; may hold bad text the user is still fixing (it is never overwritten). */
   fieldTexts: FieldTexts = fieldTextsOf(this.scenario, 0);
   fieldErrors: Partial<Record<FieldId, string>> = {};

@@ -1,5 +1,5 @@
 /**
- * The physical motion a naive-contact problem stands for (issue 11 §3): the same scenario with its
+ * The physical motion a naive-contact problem stands for: the same scenario with its
  * contact handling set to time of impact (core physicalParams), compiled once per problem and kept
  * while that problem lives (a WeakMap: a replaced run's reference goes with it). The discontinuity
  * lab's finite differences and the readout's check compare the naive gradient with this motion's.
@@ -18,7 +18,7 @@ const cache = new WeakMap<Problem, PhysicalReference | null>();
 export function physicalReference(p: Problem): PhysicalReference | null {
   if (cache.has(p)) return cache.get(p)!;
   let ref: PhysicalReference | null = null;
-  const params = physicalParams(p.scenario.params);
+  const params = physicalParams(p.system, p.scenario.params);
   if (params) {
     try {
       const problem = new Problem(

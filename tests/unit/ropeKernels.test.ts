@@ -19,7 +19,7 @@ import {
 import type { ControlMode } from '../../src/core/scenario.ts';
 import type { ParamValues } from '../../src/core/system.ts';
 
-type Mode = Extract<ControlMode, 'hand' | 'forces' | 'initial-velocity'>;
+type Mode = ControlMode;
 const MODES: readonly Mode[] = ['hand', 'forces', 'initial-velocity'];
 const INTEGRATORS = ['symplectic', 'explicit'] as const;
 

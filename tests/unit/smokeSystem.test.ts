@@ -7,13 +7,15 @@
 import { describe, expect, it } from 'vitest';
 import { Problem } from '../../src/core/problem.ts';
 import { validateProblem } from '../../src/core/problemShape.ts';
-import { parseScenario, presetById } from '../../src/core/scenario.ts';
+import { parseScenario } from '../../src/core/scenario.ts';
+import { presetById } from '../../src/core/systems/index.ts';
 import type { Scenario } from '../../src/core/scenario.ts';
 import { createOptimizer, runToStop } from '../../src/core/optimizers/minimize.ts';
 import { SMOKE, SMOKE_MAX_BYTES } from '../../src/core/systems/smoke/smoke.ts';
 import type { SmokeModel } from '../../src/core/systems/smoke/model.ts';
 import { smokeScenario } from '../../src/core/systems/smoke/presets.ts';
 import { drawShape } from '../../src/core/systems/smoke/targets.ts';
+import { relDiffNumber as relDiff } from './arrays.ts';
 
 function rng(seed: number): () => number {
   let a = seed >>> 0;
@@ -28,8 +30,6 @@ function rng(seed: number): () => number {
 const random = (len: number, r: () => number, scale = 1): Float64Array =>
   Float64Array.from({ length: len }, () => scale * r());
 const dot = (a: Float64Array, b: Float64Array): number => a.reduce((s, x, i) => s + x * b[i]!, 0);
-const relDiff = (a: number, b: number): number =>
-  Math.abs(a - b) / Math.max(Math.abs(a), Math.abs(b), 1e-300);
 
 /** A small smoke scenario (n = 10, N = 6) for derivative checks. */
 function small(over: Partial<Scenario> & { params?: Record<string, number | string> } = {}): Scenario {
@@ -99,7 +99,7 @@ describe('smoke system', () => {
     expect(parsed.scenario.params.cells).toBe(64);
     // Without `controls` a scenario takes the lecture's initial velocity, which the smoke offers too.
     expect(parsed.scenario.controls).toBe('initial-velocity');
-    expect(SMOKE.controlModes[0]).toBe('forces');
+    expect(SMOKE.controlModes[0]!.id).toBe('forces');
     expect(SMOKE.targetShapes?.map((t) => t.value)).toContain('letter-A');
     // What the predicted arc's note says makes the model nonlinear: advection, not drag or springs.
     expect(new Problem(small()).model.nonlinearity).toMatch(/^advection: /);

@@ -24,7 +24,8 @@ import {
 } from '../../src/core/index.ts';
 import type { Frame, FromWorker, PortLike } from '../../src/worker/protocol.ts';
 import { createSolver } from '../../src/worker/solver.ts';
-import { springBall3d } from './fixtures/springBall3d.ts';
+import { SPRING_BALL_PRESETS, springBall3d, springBallScenario } from './fixtures/springBall3d.ts';
+import { maxAbs, relDiff } from './arrays.ts';
 
 const ID = springBall3d.id;
 let unregister: () => void = () => {};
@@ -62,18 +63,6 @@ function controlsNear(p: Problem, seed: number): Float64Array {
   for (let j = 0; j < u.length; j++) u[j]! += 0.3 * Math.sin(1.3 * j + seed);
   return u;
 }
-
-const maxAbs = (v: ArrayLike<number>): number => {
-  let m = 0;
-  for (let j = 0; j < v.length; j++) m = Math.max(m, Math.abs(v[j]!));
-  return m;
-};
-/** |a - b|_inf relative to max(1, |b|_inf). */
-const relDiff = (a: Float64Array, b: Float64Array): number => {
-  let d = 0;
-  for (let j = 0; j < a.length; j++) d = Math.max(d, Math.abs(a[j]! - b[j]!));
-  return d / Math.max(1, maxAbs(b));
-};
 
 describe('the registry and the scenario format know the test system', () => {
   test('registered, listed, with its defaults filled in and its ranges checked', () => {
@@ -143,8 +132,9 @@ describe('Problem and every gradient method on nx = 6, na = 3', () => {
         expect(values[1]).toBe(values[0]);
         expect(Math.abs(values[2]! - values[0]!)).toBeLessThanOrEqual(1e-12 * values[0]!);
         expect(maxAbs(grads.adjoint)).toBeGreaterThan(0.1); // a real gradient, not a trivial zero
-        expect(relDiff(grads.forward, grads.adjoint)).toBeLessThan(1e-10);
-        expect(relDiff(grads.fd, grads.adjoint)).toBeLessThan(1e-6);
+        // |a - b|_inf relative to max(1, |b|_inf).
+        expect(relDiff(grads.forward, grads.adjoint, 1)).toBeLessThan(1e-10);
+        expect(relDiff(grads.fd, grads.adjoint, 1)).toBeLessThan(1e-6);
       }
     },
   );
@@ -365,5 +355,35 @@ describe('the solver worker', () => {
     expect(f.sensitivities?.values.length).toBe(4 * 3 * 6);
     expect(Array.from(f.sensitivities!.values)).toEqual(Array.from(all.subarray(8 * 3 * 6, 12 * 3 * 6)));
     expect(f.keyframes.every((k) => k.positionError < 1e-3)).toBe(true);
+  });
+});
+
+describe('its own preset and control mode (the product half of the seam)', () => {
+  test('the preset joins the menu with the system and leaves with it', async () => {
+    const { PRESETS, presetById } = await import('../../src/core/index.ts');
+    expect(presetById('test-spring-ball-window')).toBe(SPRING_BALL_PRESETS[0]);
+    expect(PRESETS.at(-1)).toBe(SPRING_BALL_PRESETS[0]);
+    // Preset ids are unique over all systems: a second system with the same preset is refused.
+    expect(() => registerSystem({ ...springBall3d, id: 'test-copy' })).toThrow(
+      "system 'test-copy': a preset with id 'test-spring-ball-window' is registered",
+    );
+    expect(systemById('test-copy')).toBeUndefined();
+  });
+
+  test('its mode frees the 3-D throw and the pushes; Gauss-Newton brings the ball to the window', () => {
+    const s = springBallScenario();
+    expect(parseScenario(s)).toEqual({ ok: true, scenario: s });
+    const p = new Problem(s);
+    expect(p.layout.velocityOffset).toBe(0);
+    expect(p.layout.forceOffset).toBe(3);
+    expect(p.nu).toBe(3 + 3 * 30);
+    const u0 = p.initialControls();
+    expect(Array.from(u0.subarray(0, 3))).toEqual([3, 6, 0]);
+    const o = createOptimizer(p, u0, s.optimizer);
+    while (o.stopReason === null) o.step();
+    expect(o.objective).toBeLessThan(1e-3 * p.value(u0));
+    const x = simulate(p, o.u);
+    expect(x[6 * 30]).toBeCloseTo(4, 1);
+    expect(x[6 * 30 + 1]).toBeCloseTo(1, 1);
   });
 });

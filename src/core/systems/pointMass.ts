@@ -29,7 +29,9 @@
  * Jacobian depends on them.
  */
 
-import type { BodyLayout, ModelSetup, ModelShape, ParamSpec, System } from '../system.ts';
+import type { BodyLayout, Model, ModelSetup, ModelShape, ParamSpec, System } from '../system.ts';
+import { STANDARD_CONTROL_MODES, throwSentence } from '../system.ts';
+import { POINT_MASS_PRESETS } from './pointMassPresets.ts';
 
 /** State size: x, y, xdot, ydot. */
 export const NX = 4;
@@ -100,12 +102,48 @@ export const POINT_MASS_PARAMS: readonly ParamSpec[] = [
   },
 ];
 
+/**
+ * What the lesson capability reads of a compiled point mass (PointMass2D, pointMassModel.ts, has it):
+ * named here so that the description does not import the kernels' module.
+ */
+interface LessonModel extends Model {
+  readonly gravity: number;
+  readonly drag: number;
+  readonly windX: number;
+  readonly windY: number;
+  stepJacobianX(out: Float64Array, x: Float64Array, xo: number): Float64Array;
+  stepJacobianU(out: Float64Array): Float64Array;
+}
+
 /** The point mass as the registry lists it (src/core/systems/index.ts). */
 export const pointMass: System = {
   id: 'point-mass',
   title: 'Point mass',
   describe: 'A ball thrown under gravity, with optional air drag in a constant wind (the lecture).',
   params: POINT_MASS_PARAMS,
-  controlModes: ['initial-velocity', 'forces', 'both'],
+  controlModes: STANDARD_CONTROL_MODES,
+  presets: POINT_MASS_PRESETS,
   shape: (setup: ModelSetup) => ballShape(setup.dt),
+  describeScenario: (s, parts) => throwSentence(s, 'the ball', parts),
+  stabilityAdvice:
+    'explicit Euler with drag needs it below 1 (below ½ to avoid overshooting). Lower the timestep dt or the drag c.',
+  lesson: {
+    stepJacobianX: (model, out, x, xo) => (model as LessonModel).stepJacobianX(out, x, xo),
+    stepJacobianU: (model, out) => (model as LessonModel).stepJacobianU(out),
+    physics(model, x, o) {
+      const m = model as LessonModel;
+      const rx = x[o + 2]! - m.windX;
+      const ry = x[o + 3]! - m.windY;
+      const speed = Math.hypot(rx, ry);
+      return {
+        gravity: m.gravity,
+        drag: m.drag,
+        wind: [m.windX, m.windY],
+        gravityAcceleration: [0, -m.gravity],
+        dragAcceleration: m.drag !== 0 ? [-m.drag * speed * rx, -m.drag * speed * ry] : [0, 0],
+        relativeVelocity: [rx, ry],
+        relativeSpeed: speed,
+      };
+    },
+  },
 };

@@ -60,16 +60,19 @@
  *   adjoint, for the adjoint mu of F:  dbar = k [(n.mu) n + (1 - l/L) P mu] + (c / L) [(n.mu) P w + (n.w) P mu],
  *                                      wbar = c (n.mu) n
  */
-import type { ControlMode, Preset, Scenario } from '../scenario.ts';
+import type { ControlMode, Preset, Scenario } from '../scenarioTypes.ts';
 import type {
   BodyLayout,
+  ControlModeSpec,
   ModelSetup,
   ModelShape,
   ParamSpec,
   ParamValues,
+  SentenceParts,
   StabilityWarning,
   System,
 } from '../system.ts';
+import { FORCES_MODE, INITIAL_VELOCITY_MODE } from '../system.ts';
 
 /** Limits of the particle count: 2 makes one spring; 128 keeps N = 1,000 gradients near 10 ms. */
 export const ROPE_MIN_PARTICLES = 2;
@@ -332,6 +335,13 @@ export function ropeStabilityWarning(params: ParamValues, dt: number): Stability
   };
 }
 
+/** Particle j's name among M: 'tip' (the last), 'hand' or 'anchor' (a held or pinned first), else 'particle j+1'. */
+function particleName(j: number, M: number, held: boolean, anchored: boolean): string {
+  if (j === M - 1) return 'tip';
+  if (j === 0) return held ? 'hand' : anchored ? 'anchor' : 'particle 1';
+  return `particle ${j + 1}`;
+}
+
 /**
  * A rope's sizes and layout: M particles of 4 states each (x, y, ẋ, ẏ), plus the hand's offset from
  * the anchor (2 more) in 'hand' mode; the input is that offset (2) or a god force on every particle
@@ -345,16 +355,7 @@ export function ropeShape(constants: RopeConstants, dt: number, controls: Contro
   const anchored = held || constants.anchor === 'pinned';
   const bodies: BodyLayout[] = [];
   for (let j = 0; j < M; j++) {
-    const name =
-      j === M - 1
-        ? 'tip'
-        : j === 0
-          ? held
-            ? 'hand'
-            : anchored
-              ? 'anchor'
-              : 'particle 1'
-          : `particle ${j + 1}`;
+    const name = particleName(j, M, held, anchored);
     const body = { name, x: 4 * j, y: 4 * j + 1, vx: 4 * j + 2, vy: 4 * j + 3 };
     bodies.push(j === 0 && anchored ? { ...body, constraint: held ? 'held' : 'pinned' } : body);
   }
@@ -373,17 +374,6 @@ export function ropeShape(constants: RopeConstants, dt: number, controls: Contro
     velocityIndices,
   };
 }
-
-export const ROPE: System = {
-  id: 'rope',
-  title: 'Rope',
-  describe:
-    'A chain of particles joined by damped springs under gravity, held at one end: move the hand, or push every particle.',
-  params: ROPE_PARAMS,
-  controlModes: ['hand', 'forces', 'initial-velocity'],
-  shape: (setup: ModelSetup) => ropeShape(ropeConstants(setup.params), setup.dt, setup.controls),
-  stabilityWarning: ropeStabilityWarning,
-};
 
 /**
  * The presets' rope: 16 particles, softer than the table's default (k = 150 N/m, c = 1 N·s/m, S = 0.59
@@ -509,4 +499,63 @@ export function ropeAtScaleScenario(): Scenario {
     }),
     params: { ...presetParams(), particles: 32 },
   };
+}
+
+/**
+ * The rope's own control mode: the held end (particle 0) follows the hand, whose position per step is
+ * the input (relative to the anchor A). Positions, not forces: the chart draws no arrows for them.
+ */
+export const HAND_MODE: ControlModeSpec = {
+  id: 'hand',
+  label: 'Hand position per step',
+  velocity: false,
+  inputs: 'positions',
+};
+
+export const ROPE: System = {
+  id: 'rope',
+  title: 'Rope',
+  describe:
+    'A chain of particles joined by damped springs under gravity, held at one end: move the hand, or push every particle.',
+  params: ROPE_PARAMS,
+  controlModes: [HAND_MODE, FORCES_MODE, INITIAL_VELOCITY_MODE],
+  presets: ROPE_PRESETS,
+  describeScenario: ropeSentence,
+  shape: (setup: ModelSetup) => ropeShape(ropeConstants(setup.params), setup.dt, setup.controls),
+  stabilityWarning: ropeStabilityWarning,
+};
+
+/**
+ * The rope's header sentence: "moves the held end of the rope so its tip is at the target at step
+ * 120", "pushes every particle of the rope at every step so particle 8 …, keeping the pushes small".
+ */
+function ropeSentence(s: Scenario, parts: SentenceParts): string {
+  const M = typeof s.params.particles === 'number' ? s.params.particles : 0;
+  const held = s.controls === HAND_MODE.id;
+  // A keyframe without `body` addresses the default body, the tip.
+  const bodies = new Set(s.keyframes.map((k) => k.body ?? M - 1));
+  let so = `so each keyed particle reaches its target ${parts.atSteps}`;
+  if (bodies.size === 1) {
+    const body = [...bodies][0]!;
+    const name =
+      body >= 0 && body < M ? particleName(body, M, held, held || s.params.anchor === 'pinned') : '';
+    so = `so ${name === `particle ${body + 1}` || name === '' ? `particle ${body + 1}` : `its ${name}`} ${parts.goal}`;
+  }
+  const how = held
+    ? 'moves the held end of the rope'
+    : s.controls === FORCES_MODE.id
+      ? 'pushes every particle of the rope at every step'
+      : 'chooses how the rope is flung (every particle’s starting velocity)';
+  const gentle = !parts.effort
+    ? ''
+    : held
+      ? ', keeping the hand near where it started'
+      : ', keeping the pushes small';
+  // The held end with no effort term has no limit on its speed: the whip's optimum moves it at
+  // hundreds of m/s, which the room should hear is not a hand's motion.
+  const unlimited =
+    held && !parts.effort
+      ? '. Nothing limits the hand’s speed (effort weight 0), so it may move faster than a real hand could'
+      : '';
+  return `${how} ${so}${gentle}${unlimited}`;
 }

@@ -1,5 +1,5 @@
 /**
- * The discontinuity lab (issue 11 §3; card data-testid="discontinuity-lab", in #lab-slot): phi along a
+ * The discontinuity lab (card data-testid="discontinuity-lab", in #lab-slot): phi along a
  * line u0 + s d through the current iterate (trace `phi`), with short segments of slope dphi/ds at each
  * sample for the adjoint (`adjoint slope`, solid), the forward sensitivities (`forward slope`, dashed)
  * and central finite differences (`fd slope`, dotted), vertical marks where the number of contacts
@@ -16,7 +16,7 @@
  * this file turns it into Plotly `scatter` traces only (the basic bundle has no other type).
  */
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
-import { controlLayoutOf } from '../../core/index.ts';
+import { OPTIMIZERS, controlLayoutOf } from '../../core/index.ts';
 import type { SliceFrame, SliceRequest } from '../../worker/protocol.ts';
 import { plotlyNow } from '../plotly.ts';
 import type { AppStore } from '../store.ts';
@@ -328,7 +328,11 @@ export class DiscontinuityLab {
     }
     const sentence = labSentence(f);
     if (this.summary.textContent !== sentence) this.summary.textContent = sentence;
-    const caption = labCaption(f, s.scenario.optimizer.stepSize, s.scenario.optimizer.method === 'gd');
+    const caption = labCaption(
+      f,
+      s.scenario.optimizer.stepSize,
+      OPTIMIZERS[s.scenario.optimizer.method].fixedStep,
+    );
     if (this.caption.textContent !== caption) this.caption.textContent = caption;
     this.card.dataset.agree = String(f.summary.counts.agree);
     this.card.dataset.changes = String(f.changes.length);

@@ -6,11 +6,10 @@
  * every stride-th step when N is large, all in one trace of line segments split by null gaps), and the
  * timestep highlighted from the table. It draws what the store holds; it computes no physics.
  *
- * Cost. Every Plotly.react that changes data costs about 7 ms here plus about 0.4 ms per trace, and a
- * changing annotation about 5 ms more (measured in headless Chromium on this machine), so the figure
- * is kept small: the ghosts share GHOST_TRACES traces (two arcs each, split by a gap), the velocity
+ * Cost. Every Plotly.react that changes data costs a fixed part, more per trace, and more again for a
+ * changing annotation (docs/performance.md), so the figure is kept small: the ghosts share GHOST_TRACES traces (two arcs each, split by a gap), the velocity
  * arrow is a line trace (shaft and head) rather than an annotation, and the highlight trace exists only
- * while a timestep is highlighted. Even so a Plotly data update is 15-25 ms, so each draw takes the
+ * while a timestep is highlighted. Even so a Plotly data update is longer than a display frame, so each draw takes the
  * cheapest way there (see `draw`): none when nothing changed; while the layout stands, the changed
  * traces' SVG moved in place (plotlyInPlace.ts, well under a millisecond) with a real Plotly call at
  * most every SYNC_INTERVAL_MS; else `restyle` of the changed traces (figureDiff.ts) or `react`. The
@@ -67,7 +66,7 @@ import {
 import { controlAt, controlCountOf, heldStates, stateIndexOf, stepOfState } from '../frameStates.ts';
 import { forceArrowSteps } from '../../core/thin.ts';
 import { addLessonTraces, lessonLayout, timestepTrace } from './lessonTraces.ts';
-import { bounceTrace, surfaceGeometry, surfacePoints, surfaceTraces } from './surfaces.ts';
+import { bounceTrace, sceneOf, surfacePoints, surfaceTraces } from './surfaces.ts';
 import { addChainTraces } from './chainTraces.ts';
 import type { StateLayout } from '../../worker/protocol.ts';
 import {
@@ -242,7 +241,7 @@ export class MainChart {
    * the changed traces' SVG in place (plotlyInPlace.ts) while the layout stands, with a real Plotly
    * call (the sync: Plotly's hover data up to date again) SYNC_INTERVAL_MS after the last one while the
    * pointer is over the chart, else only once the iterates have stood still for SYNC_INTERVAL_MS (no
-   * one can hover meanwhile; at N = 100,000 a sync is a 25-40 ms task, four a second while running),
+   * one can hover meanwhile; at N = 100,000 a sync is a long task, four a second while running),
    * and none during a drag (hover is off then); else `restyle` of the changed traces, or `react`.
    * Null when the chart library has not loaded yet (nothing drawn: the view stays stale, renderScheduler.ts).
    */
@@ -347,8 +346,8 @@ export class MainChart {
   private contentBox(): View {
     const s = this.store.scenario;
     const b = addPoint(this.targetBox(), s.start.position[0], s.start.position[1]);
-    // The floor under the start and the ledge (systems with surfaces, views/surfaces.ts).
-    for (const [x, y] of surfacePoints(surfaceGeometry(s.params), s.start.position[0])) addPoint(b, x, y);
+    // The surroundings the scene keeps in view (a floor under the start, views/surfaces.ts).
+    for (const [x, y] of surfacePoints(sceneOf(s), s.start.position[0])) addPoint(b, x, y);
     // While a cold run (a new scenario, a reset) has drawn nothing yet, the frame and the ghosts are
     // the previous problem's: their arcs must not size the new scenario's view.
     if (this.store.coldRunId !== -1) return b;
@@ -404,8 +403,8 @@ export class MainChart {
     const data: Data[] = [...this.ghostData(now)];
     const v = this.chooseView(now);
     const st = chartStyle(store.presenting);
-    // Floor, walls and ledge beneath everything else (views/surfaces.ts; none for the point mass).
-    const surfaces = surfaceTraces(surfaceGeometry(s.params), v, st.arcWidth - 1);
+    // The system's surroundings beneath everything else (views/surfaces.ts; none without a scene).
+    const surfaces = surfaceTraces(sceneOf(s), v, st.arcWidth - 1);
     data.push(...surfaces);
 
     // Residuals: from the arc's point at step k to keyframe k's target.
@@ -584,7 +583,7 @@ export class MainChart {
     const st = chartStyle(this.store.presenting);
     // None while a target is dragged: each drag move's run lasts about one display frame, so its
     // earlier iterates are the arc of a frame ago, and ghosts that were empty when Plotly last drew
-    // cannot be filled in place (plotlyInPlace.ts): each would cost a full Plotly call (25-150 ms at
+    // cannot be filled in place (plotlyInPlace.ts): each would cost a full Plotly call (a long task at
     // N = 100,000). They come back with the run after the release.
     const ghosts = this.store.draggingKeyframe !== null ? [] : this.store.shownGhosts;
     // Ghosts are earlier iterates of the shown run: read with its layout, for the bodies the arc shows.
@@ -650,7 +649,7 @@ export class MainChart {
     const text: string[] = [];
     const n = s.steps;
     // a_i = u[offset + na i ..]; drawn as an arrow only when it is a 2-D force (na = 2) on body 0.
-    // A rope's 'hand' inputs are positions, not forces: the held end's own path shows them.
+    // Inputs that are positions, not forces (a rope's held end), get no arrows: the body's own path shows them.
     const places = controlPlaces(s);
     const offset = places.forceOffset;
     const na = places.forceStride;
@@ -660,7 +659,7 @@ export class MainChart {
     if (
       offset >= 0 &&
       na === 2 &&
-      s.controls !== 'hand' &&
+      places.inputs === 'forces' &&
       u &&
       frame &&
       traj &&
@@ -777,7 +776,7 @@ export class MainChart {
       datarevision: this.dataRevision,
       dragmode: false,
       // The same while a target is dragged: Plotly never sees those pointer moves (the handle holds the
-      // pointer capture), and switching hover off and on made a full relayout (40-90 ms) of the first
+      // pointer capture), and switching hover off and on made a full relayout (a long task) of the first
       // and last frame of every drag.
       hovermode: 'closest',
       showlegend: false,

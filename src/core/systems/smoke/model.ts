@@ -3,7 +3,7 @@
  * kernels and their derivatives in grid.ts; the keyframe terms in targets.ts). A chunk of its own:
  * loadSystems() imports it (src/core/systems/index.ts), so the page's script does not carry it.
  */
-import type { Keyframe } from '../../scenario.ts';
+import type { Keyframe } from '../../scenarioTypes.ts';
 import type { FieldView, ModelSetup } from '../../system.ts';
 import { SmokeGrid } from './grid.ts';
 import { SmokeLayout, setSmokeKernels } from './smoke.ts';

@@ -4,7 +4,7 @@
  * the initial velocity field as the controls, 6 Jacobi sweeps for the pressure), so the two can be
  * compared; the others use per-face forces on the default 64 × 64 grid over 60 steps of 1/60 s.
  */
-import type { Keyframe, Preset, Scenario } from '../../scenario.ts';
+import type { Keyframe, Preset, Scenario } from '../../scenarioTypes.ts';
 import { smokeParams } from './params.ts';
 
 interface SmokeSetup {

@@ -25,8 +25,9 @@
  * kernels are in model.ts, a chunk of their own that loadSystems() brings in (the worker and the CLI
  * await loadSystems() at start; the page never runs a kernel and does not carry them).
  */
-import type { ControlMode, Keyframe } from '../../scenario.ts';
-import type { BodyLayout, KeyframeTerms, Model, ModelSetup, System } from '../../system.ts';
+import type { ControlMode, Keyframe } from '../../scenarioTypes.ts';
+import type { BodyLayout, ControlModeSpec, KeyframeTerms, Model, ModelSetup, System } from '../../system.ts';
+import { FORCES_MODE, INITIAL_VELOCITY_MODE } from '../../system.ts';
 import { SMOKE_MAX_BYTES, SMOKE_PARAMS, smokeRunBytes } from './params.ts';
 import { SMOKE_PRESETS } from './presets.ts';
 import { drawShape } from './targets.ts';
@@ -166,6 +167,17 @@ export class SmokeLayout implements Model {
   }
 }
 
+/**
+ * The smoke's own control mode: per step, the coefficients of a k × k lattice of smooth wind bumps
+ * per velocity component (accelerations, kept small by the effort weight like forces).
+ */
+export const WIND_MODE: ControlModeSpec = {
+  id: 'wind',
+  label: 'Smooth wind per step (k × k bumps)',
+  velocity: false,
+  inputs: 'forces',
+};
+
 /** The kernels' constructor, once model.ts is loaded. */
 let createModel: ((setup: ModelSetup) => Model) | null = null;
 
@@ -183,11 +195,11 @@ export const SMOKE: System = {
   title: 'Smoke',
   describe: 'A puff of smoke in a 2-D fluid, steered by wind into target shapes (density keyframes).',
   params: SMOKE_PARAMS,
-  controlModes: ['forces', 'wind', 'initial-velocity'],
+  controlModes: [FORCES_MODE, WIND_MODE, INITIAL_VELOCITY_MODE],
   targetShapes: SMOKE_SHAPES,
   presets: SMOKE_PRESETS,
   compile: (setup) => (createModel !== null ? createModel(setup) : new SmokeLayout(setup)),
-  lesson: [
+  lessonText: [
     'The controls. At every step the wind pushes on every face of the grid: one force per velocity sample and step, u = (f₀, …, f_N−1), 2 n (n − 1) N numbers: 483,840 at n = 64 and N = 60. The density ρ is only carried by the velocity, and the objective φ(u) = Σₖ wₖ ‖ρ(tₖ) − ρ*ₖ‖² / n² + effort · Σᵢ ‖fᵢ‖² asks it to match the target image at each keyframe.',
     'Why only the adjoint can afford them. Forward sensitivities or finite differences cost one simulation per control: half a million simulations for one gradient. The adjoint runs backwards once, λᵢ = (∂S/∂xᵢ)ᵀ λᵢ₊₁ + ∂φ/∂xᵢ, and then every ∂φ/∂fᵢ = (∂S/∂fᵢ)ᵀ λᵢ₊₁ comes at once, for about the price of two simulations.',
     'What the projection does. Each step makes the wind incompressible: it solves the Poisson equation ∇²p = ∇·u* and subtracts the pressure gradient, u = u* − ∇p, so that ∇·u = 0: the smoke is pushed around, never squeezed or created. The exact projection P = I − G L⁻¹ D is a fixed linear map and symmetric, so the backward pass applies the same P.',

@@ -18,7 +18,7 @@
  *   two-puffs  two disks of radius R / √2, 1.5 R either side of the centre
  *   letter-X   the capital X drawn with straight strokes in a box 4 R high, stroke width from the mass
  */
-import type { Keyframe } from '../../scenario.ts';
+import type { Keyframe } from '../../scenarioTypes.ts';
 import type { KeyframeTerms } from '../../system.ts';
 
 /** Straight-stroke capitals in a box [-1, 1]² (y up): polylines of (x, y) pairs. */
