@@ -19,9 +19,11 @@ export const baseConfig: UserConfig = {
     target: 'es2022',
     sourcemap: true,
     chunkSizeWarningLimit: 5000,
-    // Every browser the es2022 target runs supports <link rel=modulepreload> or ignores it harmlessly
-    // (the page has one entry script): the polyfill would only add to the page's own script.
-    modulePreload: { polyfill: false },
+    // No preload helper: it wraps every dynamic import in the page's own script with a list of the
+    // chunk's dependencies to fetch at once, and the page has one entry script and a dozen lazy views;
+    // a lazy chunk's shared dependencies are fetched when it imports them instead (one round trip
+    // more, after the first paint), and the page's own script keeps within its 60 kB.
+    modulePreload: false,
     rolldownOptions: {
       // src/core is pure (no DOM, no globals, nothing done on import: the project's first rule), so the
       // bundler may drop or move any of its modules that a chunk does not use. Without this a core class

@@ -20,7 +20,6 @@
  */
 import type { Scenario } from '../core/index.ts';
 import { RenderClock } from './clock.ts';
-import { debugHook } from './debugHook.ts';
 import type { DebugHook } from './debugHook.ts';
 import { FileActions } from './fileActions.ts';
 import { wireKeyboard } from './keyboardActions.ts';
@@ -357,6 +356,7 @@ export class App {
     const v = this.views;
     // The targets say nothing while they come; a failure says so in one line with Retry.
     void v.lazyHandles.load(false).then((h) => h ?? v.lazyHandles.load(true));
+    void v.compromise.load(false).then((c) => c ?? v.compromise.load(true));
     void v.table.load();
     void v.gauge.load();
     void v.convergence.load(false);
@@ -395,8 +395,9 @@ export class App {
     if (!this.store.presenting) byId('lab-slot').scrollIntoView({ block: 'nearest' });
   }
 
-  /** The hook for tests and the benchmark (debugHook.ts). */
-  debugHook(): DebugHook {
+  /** The hook for tests and the benchmark (debugHook.ts, in a chunk of its own: users never need it). */
+  async debugHook(): Promise<DebugHook> {
+    const { debugHook } = await import('./debugHook.ts');
     return debugHook(this.store, this.metrics, this.runs.solver, () => this.runs.checkpoint);
   }
 

@@ -5,13 +5,14 @@
  * Markdown / LaTeX of the block shown. Every refusal is said in the notice line; the app keeps the
  * scenario it was running.
  */
-import { PRESETS, clipText, controlCount, defaultPreset, defaultScenario } from '../core/index.ts';
+import { PRESETS, clipText, defaultPreset, defaultScenario } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import { download, slug } from './files.ts';
-import { controlCountOf, holdsAllControls } from './frameStates.ts';
-import { CSV_ALL_CONTROLS, TABLE_CONTROL_COLUMNS, TABLE_STEP_COLUMNS, URL_UPDATE_MS } from './settings.ts';
+import { URL_UPDATE_MS } from './settings.ts';
 import type { AppStore } from './store.ts';
-import { shownBlock } from './tableCopy.ts';
+import type * as TableExportsModule from './tableExports.ts';
+
+type TableExports = typeof TableExportsModule;
 import {
   hashOf,
   importRefusal,
@@ -187,69 +188,27 @@ export class FileActions {
     this.host.undoable(() => this.host.openScenario(r.scenario, ''));
   }
 
-  // ----- The table's exports ----------------------------------------------------------------------
+  // ----- The table's exports (their code is in tableExports.ts's chunk, loaded at the first press) --
 
-  /**
-   * The table of the current iterate as CSV, in the CLI's `table --format csv` format (its writer
-   * comes in its own chunk, tableExports.ts, at the first export).
-   */
+  /** The table of the current iterate as CSV (tableExports.ts), or null while it is not whole. */
   async csvOfCurrentIterate(): Promise<string | null> {
-    const exports = await import('./tableExports.ts');
-    // Read after the chunk has come: the frame on screen then is the one exported.
-    const s = this.store;
-    const f = s.shownFrame;
-    // Only an iterate of the run of the current scenario: right after a change (a cold restart, a
-    // drag) the frame is still the previous run's, whose controls belong to another problem.
-    if (!f || f.runId !== s.runId) return null;
-    // ... and of as many controls as the scenario has: while a restarted worker takes over, the frame
-    // on screen can still be one of the scenario before the edit under the current id.
-    if (controlCountOf(f) !== controlCount(s.scenario)) return null;
-    // A streaming run's frame above 8,192 controls holds only some of them (frameStates.ts); the
-    // table is computed from all, so only once the run stops or pauses (its frame then holds all).
-    if (!holdsAllControls(f)) return null;
-    const win = s.tableWindow(s.tableStepColumns, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
-    // All controls when they are few (the lecture's table); the table's page of them with god forces.
-    return exports.csvOfIterate(s.scenario, f.controls, f.iteration, CSV_ALL_CONTROLS, win);
+    return (await import('./tableExports.ts')).csvOfShownIterate(this.store);
+  }
+
+  private async exports(what: string): Promise<TableExports | null> {
+    return import('./tableExports.ts').catch((e: unknown) => {
+      this.host.notice(`${what} could not be loaded (${e instanceof Error ? e.message : String(e)}).`);
+      return null;
+    });
   }
 
   private async exportCsv(): Promise<void> {
-    let csv: string | null;
-    try {
-      csv = await this.csvOfCurrentIterate();
-    } catch (e) {
-      this.host.notice(`Export CSV could not be loaded (${e instanceof Error ? e.message : String(e)}).`);
-      return;
-    }
-    if (csv === null) {
-      const f = this.store.shownFrame;
-      this.host.notice(
-        f && !holdsAllControls(f)
-          ? 'While the run streams only some of its controls reach the page: pause it (or let it converge), then export.'
-          : 'The table is being computed for the new settings: export again in a moment.',
-      );
-      return;
-    }
-    download(`sensitivity-table-iteration-${this.store.shownFrame?.iteration ?? 0}.csv`, csv, 'text/csv');
+    (await this.exports('Export CSV'))?.exportCsv(this.store, this.host);
   }
 
-  /** Copies the table's block as shown (its page of steps and controls) as Markdown or LaTeX. */
   private async copyTable(kind: 'md' | 'latex'): Promise<void> {
-    const s = this.store;
-    const f = s.frame;
-    const win = s.tableWindow(TABLE_STEP_COLUMNS, TABLE_CONTROL_COLUMNS, controlCount(s.scenario));
-    const block = f && f.runId === s.runId ? shownBlock(f, win) : null;
-    if (!f || !block) {
-      this.host.notice('The table is still filling in: copy it again in a moment.');
-      return;
-    }
-    const name = kind === 'md' ? 'Markdown' : 'LaTeX';
-    const exports = await import('./tableExports.ts').catch((e: unknown) => {
-      this.host.notice(`Copy ${name} could not be loaded (${e instanceof Error ? e.message : String(e)}).`);
-      return null;
-    });
-    if (!exports) return;
-    const text = exports.formatBlock(kind, block);
-    const how = await exports.copyText(text, `the table (iteration ${f.iteration}) as ${name}`);
-    if (how === 'clipboard') this.host.notice(`Copied the table (iteration ${f.iteration}) as ${name}.`);
+    await (
+      await this.exports(`Copy ${kind === 'md' ? 'Markdown' : 'LaTeX'}`)
+    )?.copyTable(kind, this.store, this.host);
   }
 }

@@ -37,7 +37,7 @@ function start(parts: PageParts | null): void {
     void Promise.all([import('./translate.ts'), catalogue()]).then(([t, c]) => t.translatePage(c.default));
   }
   const app = new App();
-  window.__stc = { ...app.debugHook(), app };
+  void app.debugHook().then((hook) => (window.__stc = { ...hook, app }));
   const notice = document.getElementById('notice');
   if (parts && parts.ignored.length > 0 && notice) {
     notice.textContent = parts.ignored.join(' ');

@@ -20,12 +20,13 @@ import {
   TABLE_CONTROL_COLUMNS,
 } from './settings.ts';
 import type { AppStore } from './store.ts';
-import { TableFit } from './tableFit.ts';
+import type { TableFit } from './tableFit.ts';
+import { PRESENT_TABLE_STEP_COLUMNS, TABLE_STEP_COLUMNS } from './settings.ts';
 import type { Topic } from './topics.ts';
 import { isChain } from './bodyChain.ts';
 import { loadSystem } from '../core/systems/index.ts';
 import { ChartLoading } from './views/chartLoading.ts';
-import { CompromiseNotice } from './views/compromiseNotice.ts';
+import type { CompromiseNotice } from './views/compromiseNotice.ts';
 import type { ConvergenceChart } from './views/convergenceChart.ts';
 import type { DiscontinuityLab } from './views/discontinuityLab.ts';
 import type { FieldView } from './views/fieldView.ts';
@@ -111,12 +112,14 @@ export class Views {
   /** The draggable targets (their chunk comes right after the first chart, see `Handles`). */
   readonly handles: Handles;
   readonly lazyHandles: LazyView<TargetHandles>;
+  readonly compromise: LazyView<CompromiseNotice>;
   readonly readout: Readout;
   readonly panel: ParameterPanel;
   readonly chartLoading: ChartLoading;
   readonly convergence: LazyView<ConvergenceChart>;
   readonly table: LazyView<SensitivityTable>;
-  readonly tableFit: TableFit;
+  /** The table's fit to a projector's width (TableFit, once its chunk has come). */
+  readonly tableFit: Pick<TableFit, 'reset' | 'fit' | 'presenting'>;
   readonly gauge: LazyView<StabilityGauge>;
   readonly keyframePanel: LazyView<KeyframePanel>;
   readonly landscape: LazyView<LandscapeChart>;
@@ -184,7 +187,15 @@ export class Views {
       flushDrag: () => lazyHandles.now?.flushDrag(),
       focus: () => lazyHandles.now?.focus(),
     };
-    const compromise = new CompromiseNotice(byId('compromise'), store);
+    // The compromise notice is only ever shown at a stop: its chunk comes after the first chart.
+    const compromiseEl = byId('compromise');
+    this.compromise = lazy({
+      slot: compromiseEl,
+      what: 'the compromise notice',
+      statusClass: 'view-status',
+      create: () =>
+        import('./views/compromiseNotice.ts').then((m) => new m.CompromiseNotice(compromiseEl, store)),
+    });
     const keyframeRoot = byId('keyframe-panel');
     this.keyframePanel = lazy({
       slot: keyframeRoot,
@@ -219,16 +230,23 @@ export class Views {
     // Plotly arrives in its own chunk (src/ui/plotly.ts): the page and the solver start without it.
     this.chartLoading = new ChartLoading([gd, convergenceEl], () => host.loadCharts());
     // The table is built when its card comes on screen (at once in presentation mode) or after the
-    // first chart; until then its box says "Loading the sensitivity table…".
+    // first chart; until then its box says "Loading the sensitivity table…". Its fit to a projector's
+    // width (tableFit.ts) comes with it: until then presentation mode's page width is all there is.
     const tableEl = byId<HTMLTableElement>('sensitivity-table');
+    let fitter: TableFit | null = null;
+    const fitterCode = (): Promise<void> =>
+      import('./tableFit.ts').then((m) => {
+        fitter = new m.TableFit(store, this.table, runs);
+        fitter.presenting(store.presenting);
+      });
     this.table = lazy({
       slot: tableEl.parentElement ?? tableEl,
       what: 'the sensitivity table',
       statusAtStart: true,
       statusClass: 'view-status',
       create: () =>
-        import('./views/sensitivityTable.ts').then(
-          (m) =>
+        Promise.all([import('./views/sensitivityTable.ts'), fitterCode()]).then(
+          ([m]) =>
             new m.SensitivityTable(
               tableEl,
               byId('table-caption'),
@@ -253,7 +271,14 @@ export class Views {
         ),
       ready: () => this.tableFit.reset(), // presenting: fit its page width afresh
     });
-    this.tableFit = new TableFit(store, this.table, runs);
+    this.tableFit = {
+      reset: () => fitter?.reset(),
+      fit: () => fitter?.fit(),
+      presenting: (on) => {
+        if (fitter) fitter.presenting(on);
+        else store.tableStepColumns = on ? PRESENT_TABLE_STEP_COLUMNS : TABLE_STEP_COLUMNS;
+      },
+    };
     const readout = (this.readout = new Readout(
       {
         iteration: byId('readout-iteration'),
@@ -503,7 +528,13 @@ export class Views {
         cost: 'dom',
         every: PANELS,
       },
-      dom('compromise', compromise, KEYFRAMES),
+      {
+        name: 'compromise',
+        view: () => this.compromise.now,
+        reads: KEYFRAMES,
+        cost: 'dom',
+        every: PANELS,
+      },
       {
         name: 'gauge',
         view: () => this.gauge.now,

@@ -18,7 +18,9 @@ declare global {
 }
 
 /** The page's state as the test hook reports it. */
-export function stcState(page: Page): Promise<StcState> {
+export async function stcState(page: Page): Promise<StcState> {
+  // The hook's code comes in a chunk of its own just after the page's (src/ui/main.ts).
+  await page.waitForFunction(() => window.__stc !== undefined, null, { timeout: 30_000 });
   return page.evaluate(() => window.__stc.state());
 }
 
@@ -57,9 +59,13 @@ export async function chartDrawn(page: Page, testId = 'main-chart'): Promise<voi
   );
   // The main chart's draggable targets come in a chunk of their own right after it is drawn.
   if (testId === 'main-chart')
-    await page.waitForFunction(() => document.getElementById('handles')?.dataset.ready === 'true', null, {
-      timeout: 30_000,
-    });
+    await page.waitForFunction(
+      () => document.getElementById('handles')?.dataset.ready === 'true' && window.__stc !== undefined,
+      null,
+      {
+        timeout: 30_000,
+      },
+    );
 }
 
 /** The traces of a chart as Plotly holds them (the graph div's `data`). */

@@ -1,16 +1,11 @@
 // The bouncing ball's scene (BOUNCE.scene: the surfaces its parameters declare, as geometry) and the
-// surfaces view's pure parts (src/ui/views/surfaces.ts): the traces drawn for a scene (regions reaching
+// surfaces view's pure parts (src/ui/views/surfaces.ts, sceneTraces.ts): the traces drawn for a scene (regions reaching
 // past the view, one marker per bounce), and the readout's bounce summary.
 import { describe, expect, test } from 'vitest';
 import type { Contact, ParamValues } from '../../src/core/system.ts';
 import { BOUNCE } from '../../src/core/systems/bounce.ts';
-import {
-  bounceSummary,
-  bounceTrace,
-  sceneOf,
-  surfacePoints,
-  surfaceTraces,
-} from '../../src/ui/views/surfaces.ts';
+import { bounceSummary, sceneOf, surfacePoints } from '../../src/ui/views/surfaces.ts';
+import { bounceTrace, surfaceTraces } from '../../src/ui/views/sceneTraces.ts';
 
 const scene = (params: ParamValues) => BOUNCE.scene!(params);
 

@@ -66,8 +66,10 @@ import {
 import { controlAt, controlCountOf, heldStates, stateIndexOf, stepOfState } from '../frameStates.ts';
 import { forceArrowSteps } from '../../core/thin.ts';
 import { addLessonTraces, lessonLayout, timestepTrace } from './lessonTraces.ts';
-import { bounceTrace, sceneOf, surfacePoints, surfaceTraces } from './surfaces.ts';
-import { addChainTraces } from './chainTraces.ts';
+import { sceneOf, surfacePoints } from './surfaces.ts';
+import { sceneTraces } from './sceneLoader.ts';
+import type { SceneTraces } from './sceneLoader.ts';
+import { isChain } from '../bodyChain.ts';
 import type { StateLayout } from '../../worker/protocol.ts';
 import {
   arcBodies,
@@ -248,7 +250,15 @@ export class MainChart {
   draw(now = performance.now()): Promise<unknown> | null {
     const Plotly = plotlyNow();
     if (!Plotly) return null;
-    const { data, layout } = this.figure(now);
+    // A scene or a chain to draw: their traces' chunk first (sceneLoader.ts), as for Plotly.
+    const s = this.store;
+    const needed =
+      sceneOf(s.scenario).segments.length > 0 ||
+      sceneOf(s.scenario).solids.length > 0 ||
+      isChain(s.shownFrame?.layout);
+    const scene = sceneTraces(needed, () => s.touch('charts'));
+    if (scene === 'wait') return null;
+    const { data, layout } = this.figure(now, scene);
     const dragging = this.store.draggingKeyframe !== null;
     // At a teaching pace each iterate's numbers are spaced for it (settings.ts RESPACE_LABELS_MAX_RATE).
     const speed = this.store.speed;
@@ -396,7 +406,7 @@ export class MainChart {
     return next;
   }
 
-  private figure(now: number): { data: Data[]; layout: Partial<Layout> } {
+  private figure(now: number, scene: SceneTraces | null): { data: Data[]; layout: Partial<Layout> } {
     const { store } = this;
     const s = store.scenario;
     const frame = store.shownFrame;
@@ -404,7 +414,7 @@ export class MainChart {
     const v = this.chooseView(now);
     const st = chartStyle(store.presenting);
     // The system's surroundings beneath everything else (views/surfaces.ts; none without a scene).
-    const surfaces = surfaceTraces(sceneOf(s), v, st.arcWidth - 1);
+    const surfaces = scene?.surfaceTraces(sceneOf(s), v, st.arcWidth - 1) ?? [];
     data.push(...surfaces);
 
     // Residuals: from the arc's point at step k to keyframe k's target.
@@ -461,7 +471,8 @@ export class MainChart {
 
     // Each bounce of the shown trajectory, on the arc (systems with contacts).
     const contacts = frame?.contacts ?? [];
-    if (surfaces.length > 0 || contacts.length > 0) data.push(bounceTrace(contacts, st.arcMarker + 6));
+    if (scene && (surfaces.length > 0 || contacts.length > 0))
+      data.push(scene.bounceTrace(contacts, st.arcMarker + 6));
     data.push(this.forcesTrace());
     data.push(this.velocityTrace());
 
@@ -530,7 +541,7 @@ export class MainChart {
     }
 
     // A rope's chain at the time slider's timestep and its ghosts (chainTraces.ts; none for one body).
-    addChainTraces(data, store);
+    scene?.addChainTraces(data, store);
     // The lesson's traces (lessonTraces.ts): numbered timesteps (kept apart on the plot's pixels), the predicted
     // arc, the Trajectories figure.
     // The element's size less the margins, not the drawn plot area's: Plotly (autosize) takes the
