@@ -16,6 +16,9 @@ import type { StateLayout } from '../../worker/protocol.ts';
 import { POINT_MASS_LAYOUT, controlPlaces, stateNames } from '../stateLayout.ts';
 import type { AppStore } from '../store.ts';
 import { formatNumber, formatPresented } from '../format.ts';
+
+/** Below this the presentation table writes the objective with an exponent. */
+const PRESENT_OBJECTIVE_EXPONENT_BELOW = 1e-3;
 import { PRESENT_OBJECTIVE_DIGITS, PRESENT_TABLE_DIGITS, PRESENT_TABLE_EXACT_DIGITS } from '../settings.ts';
 import { gradientAt, stateIndexOf } from '../frameStates.ts';
 import { setText } from '../domPatch.ts';
@@ -195,7 +198,14 @@ export class SensitivityTable {
     this.gradientCells.forEach((td, jj) => {
       setText(td, cell(gradientAt(f, win.col0 + jj)));
     });
-    if (this.objectiveCell) this.objectiveCell.textContent = formatNumber(f.objective, objectiveDigits);
+    // Presenting, a small objective (a converged run: 2.2917e-5, not 0.000022917482, which grows a
+    // digit with every decade and pushes a step column off the projector's table) has an exponent.
+    const phi = f.objective;
+    const smallPhi = s.presenting && phi !== 0 && Math.abs(phi) < PRESENT_OBJECTIVE_EXPONENT_BELOW;
+    if (this.objectiveCell)
+      this.objectiveCell.textContent = smallPhi
+        ? formatPresented(phi, PRESENT_TABLE_DIGITS + 2, 0)
+        : formatNumber(phi, objectiveDigits);
   }
 
   private build(
