@@ -252,10 +252,8 @@ export class MainChart {
     if (!Plotly) return null;
     // A scene or a chain to draw: their traces' chunk first (sceneLoader.ts), as for Plotly.
     const s = this.store;
-    const needed =
-      sceneOf(s.scenario).segments.length > 0 ||
-      sceneOf(s.scenario).solids.length > 0 ||
-      isChain(s.shownFrame?.layout);
+    const sc = sceneOf(s.scenario);
+    const needed = sc.segments.length > 0 || sc.solids.length > 0 || isChain(s.shownFrame?.layout);
     const scene = sceneTraces(needed, () => s.touch('charts'));
     if (scene === 'wait') return null;
     const { data, layout } = this.figure(now, scene);
