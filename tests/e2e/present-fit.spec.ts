@@ -7,9 +7,7 @@ import { openApp } from './helpers.ts';
 
 test.use({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
 
-// Known defect: after a squeeze and release at iteration 2 the lecture's digits (10.3516, -9.49248)
-// no longer fit ten columns at this width, and the fit settles at nine. Open in issue 21.
-test.fixme('a scroller squeezed for a moment narrows the table; released, the table has its 10 columns again', async ({
+test('a scroller squeezed for a moment narrows the table; released, the table has its 10 columns again', async ({
   page,
 }) => {
   const errors = await openApp(page, '/?present=1');
@@ -75,10 +73,13 @@ test('at 1024×768 the table shows the slides’ digits, keeps the target step�
   expect((await cells()).some((t) => /^[-−]10\.296$/.test(t))).toBe(true);
   // The lecture's whole table, steps 0-9, beside the gradient and φ.
   await expect.poll(steps, { timeout: 15_000 }).toEqual(['0', '1', '2', '3', '4', '5', '6', '7', '8', '9']);
-  // Wider numbers later on narrow the table, never past the target's step 9.
+  // The lecture's widest digits (iteration 2's 10.3516 and −9.49248) still fit all ten columns at
+  // 1024 px, so the whole table stays on the wall through the lecture's six iterations.
   for (let i = 2; i <= 6; i++) {
     await step(i);
-    await expect.poll(async () => (await steps()).includes('9'), { timeout: 15_000 }).toBe(true);
+    await expect
+      .poll(steps, { timeout: 15_000, message: `iteration ${i}: steps 0-9` })
+      .toEqual(['0', '1', '2', '3', '4', '5', '6', '7', '8', '9']);
     const fits = await page.evaluate(() => {
       const s = document.querySelector('.table-scroll') as HTMLElement;
       return s.scrollWidth <= s.clientWidth + 1 && document.documentElement.scrollHeight <= innerHeight;
