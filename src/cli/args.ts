@@ -85,6 +85,11 @@ export const FLAGS = {
     help: "the scenario's iteration limit (solve's default run length)",
   },
   gradient: { kind: 'text', arg: 'M', help: 'forward|adjoint|fd|auto' },
+  'density-out': {
+    kind: 'text',
+    arg: 'DIR',
+    help: 'solve: write the density at the start and at each keyframe, and each target, as PGM images in DIR (the smoke)',
+  },
   help: { kind: 'switch', arg: '', help: 'print this help' },
 } as const satisfies Record<string, { kind: FlagKind; arg: string; help: string }>;
 

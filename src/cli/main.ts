@@ -2,7 +2,8 @@
  * Entry point of the CLI (`npm run -s cli -- <command> [flags]`): wires run() (run.ts) to the
  * process's streams and file system and sets the exit code. All logic lives in run.ts.
  */
-import { readFileSync, statSync } from 'node:fs';
+import { mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { dirname } from 'node:path';
 import { loadSystems } from '../core/systems/index.ts';
 import { run } from './run.ts';
 
@@ -20,4 +21,8 @@ process.exitCode = run(process.argv.slice(2), {
   stderr: (text) => void process.stderr.write(text),
   readFile: (path) => readFileSync(path, 'utf8'),
   fileSize: (path) => statSync(path).size,
+  writeFile: (path, bytes) => {
+    mkdirSync(dirname(path), { recursive: true });
+    writeFileSync(path, bytes);
+  },
 });

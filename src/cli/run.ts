@@ -42,8 +42,10 @@ import {
   tableBlock,
   validateProblem,
 } from '../core/index.ts';
+import { join } from 'node:path';
 import type { FlagName, ParsedArgs } from './args.ts';
 import { FLAGS, UsageError, applyFlags, flagForField, parseArgs } from './args.ts';
+import { densityImages, densityImagesProblem } from './densityImages.ts';
 
 export interface CliIo {
   stdout: (text: string) => void;
@@ -52,6 +54,8 @@ export interface CliIo {
   readFile: (path: string) => string;
   /** The file's size in bytes, asked before reading it (so a huge file is refused unread). */
   fileSize?: (path: string) => number;
+  /** Writes a binary file, making its directory first; throws (with a Node-style `code`) when it cannot. */
+  writeFile?: (path: string, bytes: Uint8Array) => void;
 }
 
 /** Default number of updates of `table`: the lecture's table shows iterations 0..6. */
@@ -116,8 +120,13 @@ interface SolveSummary {
   first: SummaryRow[];
   last: SummaryRow[];
   total: number;
-  /** Position [x, y] at each keyframe's step for the final controls. */
+  /** Position [x, y] at each keyframe's step for the final controls (a system of bodies). */
   reached: [number, number][];
+  /**
+   * A field system (the smoke): each keyframe's mismatch for the final controls (Problem.keyframeErrors,
+   * the RMS density difference), or null for a system of bodies.
+   */
+  mismatch: number[] | null;
   stop: { reason: StopReason; detail: string; iterations: number; evaluations: EvaluationCounts };
   notes: string[];
 }
@@ -246,7 +255,12 @@ export function scenarioFromArgs(a: ParsedArgs, io: CliIo): Scenario {
         `--preset: unknown preset ${JSON.stringify(a.texts.preset)} (presets: ${PRESETS.map((p) => p.id).join(', ')})`,
       );
     base = preset.scenario();
-  } else base = defaultScenario();
+  } else {
+    // `--system ID` alone starts where the app's system menu does: the system's first preset (a
+    // system without presets: the lecture's settings with its defaults, applyFlags).
+    const first = a.texts.system !== undefined ? systemById(a.texts.system)?.presets?.[0] : undefined;
+    base = first !== undefined ? first.scenario() : defaultScenario();
+  }
   const s = applyFlags(base, a);
   // Round-trip through the file parser so flags get exactly the file's checks, then the cost checks.
   const parsed = parseScenario(s);
@@ -373,8 +387,14 @@ function trajectoryNotes(problem: Problem, s: Scenario): string[] {
   return notes;
 }
 
+/**
+ * What a solve hands over besides its output: the problem and trajectory (stride nx) of its final
+ * iterate, for --density-out.
+ */
+export type FinalTrajectory = (problem: Problem, x: Float64Array) => void;
+
 /** Runs `solve` and returns its output object (used by the json and text formats and by tests). */
-export function solveScenario(s: Scenario, updates: number): SolveOutput {
+export function solveScenario(s: Scenario, updates: number, final?: FinalTrajectory): SolveOutput {
   const problem = new Problem(s);
   const kept: {
     iteration: number;
@@ -427,7 +447,7 @@ export function solveScenario(s: Scenario, updates: number): SolveOutput {
       evaluations: k.evaluations,
     };
   });
-  simulate(sim, kept[kept.length - 1]!.u);
+  final?.(sim, simulate(sim, kept[kept.length - 1]!.u));
   return { scenario: canonicalScenario(s), iterations, stop, notes: trajectoryNotes(sim, s) };
 }
 
@@ -438,7 +458,7 @@ const TEXT_ROWS = 20;
  * Runs `solve` keeping only what the text output shows (memory O(controls), whatever the number of
  * iterations): the first and last TEXT_ROWS / 2 rows and the final keyframe positions.
  */
-export function solveSummary(s: Scenario, updates: number): SolveSummary {
+export function solveSummary(s: Scenario, updates: number, final?: FinalTrajectory): SolveSummary {
   const problem = new Problem(s);
   const half = TEXT_ROWS / 2;
   const first: SummaryRow[] = [];
@@ -477,12 +497,15 @@ export function solveSummary(s: Scenario, updates: number): SolveSummary {
     x[nx * k.step + objective.stateIndex[4 * q]!]!,
     x[nx * k.step + objective.stateIndex[4 * q + 1]!]!,
   ]);
+  const mismatch = problem.model.field !== undefined ? Array.from(problem.keyframeErrors()) : null;
+  final?.(problem, x);
   return {
     scenario: canonicalScenario(s),
     first,
     last,
     total,
     reached,
+    mismatch,
     stop,
     notes: trajectoryNotes(problem, s),
   };
@@ -507,8 +530,11 @@ function solveText(out: SolveSummary): string {
   for (const r of out.last) lines.push(row(r));
   for (const [i, k] of s.keyframes.entries()) {
     const p = out.reached[i]!;
+    const m = out.mismatch?.[i];
     lines.push(
-      `keyframe ${i} at step ${k.step}: target (${k.position.join(', ')}), reached (${g8(p[0])}, ${g8(p[1])})`,
+      m !== undefined
+        ? `keyframe ${i} at step ${k.step}: target ${k.shape ?? 'puff'} at (${k.position.join(', ')}), RMS density mismatch ${g8(m)}`
+        : `keyframe ${i} at step ${k.step}: target (${k.position.join(', ')}), reached (${g8(p[0])}, ${g8(p[1])})`,
     );
   }
   lines.push(`stop (${out.stop.reason}, ${out.stop.iterations} iterations): ${out.stop.detail}`);
@@ -521,10 +547,44 @@ function solveText(out: SolveSummary): string {
   return lines.join('\n') + '\n';
 }
 
+/**
+ * --density-out DIR: refused before the run when the system has no field or the CLI cannot write
+ * files; else the writer that solve calls with its final trajectory (densityImages.ts).
+ */
+function densityOut(a: ParsedArgs, s: Scenario, io: CliIo): FinalTrajectory | undefined {
+  const dir = a.texts['density-out'];
+  if (dir === undefined) return undefined;
+  if (dir.trim() === '') throw new UsageError('--density-out needs a directory, got ""');
+  const writeFile = io.writeFile;
+  if (writeFile === undefined) throw new UsageError('--density-out: this CLI cannot write files');
+  const why = densityImagesProblem(new Problem(s));
+  if (why !== null) throw new UsageError(why);
+  return (problem, x) => {
+    const files = densityImages(problem, x);
+    for (const f of files) {
+      const path = join(dir, f.name);
+      try {
+        writeFile(path, f.bytes);
+      } catch (err) {
+        const code = (err as { code?: unknown }).code;
+        const reason =
+          code === 'EACCES'
+            ? 'permission denied'
+            : code === 'ENOTDIR'
+              ? 'a part of it is a file'
+              : oneLine(err);
+        throw new UsageError(`--density-out: cannot write ${JSON.stringify(path)}: ${reason}`);
+      }
+    }
+    io.stderr(`density images: ${files.map((f) => join(dir, f.name)).join(', ')}\n`);
+  };
+}
+
 function solveCommand(a: ParsedArgs, io: CliIo): void {
   const fmt = format(a, ['text', 'json'], 'solve');
   const s = scenarioFromArgs(a, io);
   const updates = iterationCount(a, s.optimizer.maxIterations);
+  const images = densityOut(a, s, io);
   warnBeforeRun(s, io);
   if (fmt === 'json') {
     // Every record holds the whole trajectory and the controls: refuse output no one can read.
@@ -534,8 +594,8 @@ function solveCommand(a: ParsedArgs, io: CliIo): void {
       throw new UsageError(
         `solve --format json: (iterations + 1) x (${nx} (steps + 1) + 2 controls) = ${numbers.toExponential(2)} numbers exceeds ${MAX_JSON_NUMBERS.toExponential(0)}; use fewer --iterations or --steps, or --format text`,
       );
-    io.stdout(JSON.stringify(solveScenario(s, updates)) + '\n');
-  } else io.stdout(solveText(solveSummary(s, updates)));
+    io.stdout(JSON.stringify(solveScenario(s, updates, images)) + '\n');
+  } else io.stdout(solveText(solveSummary(s, updates, images)));
 }
 
 /** The scenario with its keyframes' fields in the documented order (step, position, velocity, weight). */
@@ -549,6 +609,7 @@ export function canonicalScenario(s: Scenario): Scenario {
       weight: k.weight,
       ...(k.body !== undefined ? { body: k.body } : {}),
       ...(k.pinned !== undefined ? { pinned: k.pinned } : {}),
+      ...(k.shape !== undefined ? { shape: k.shape } : {}),
     })),
   };
 }
@@ -585,6 +646,8 @@ export function run(argv: readonly string[], io: CliIo): number {
       io.stdout(usage());
       return 0;
     }
+    if (a.given.has('density-out') && a.command !== null && a.command !== 'solve')
+      throw new UsageError(`--density-out belongs to solve, not ${a.command}`);
     switch (a.command) {
       case null:
         throw new UsageError('no command given (commands: table, solve, scenario; see --help)');

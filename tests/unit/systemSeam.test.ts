@@ -244,8 +244,11 @@ describe("the CLI's run functions", () => {
     expect(out.scenario.system).toBe(ID);
     expect(out.scenario.params).toEqual({ gravity: 9.81, stiffness: 6, drag: 0.05 });
     const first = out.iterations[0]!;
-    expect(first.trajectory[0]).toEqual([0, 0, 0.5, 1, 40, 0]); // the lecture's start, z0 = 0.5
-    expect(first.controls).toEqual([1, 40, 0]);
+    // --system alone starts from the system's first preset, as the app's system menu does: its
+    // start (3, 6) m/s, z0 = 0.5, and its own mode (the throw, then 3 pushes per step).
+    expect(first.trajectory[0]).toEqual([0, 0, 0.5, 3, 6, 0]);
+    expect(first.controls.slice(0, 3)).toEqual([3, 6, 0]);
+    expect(out.scenario.controls).toBe('throw-and-push-3d');
     const last = out.iterations[out.iterations.length - 1]!;
     expect(last.objective).toBeLessThan(1e-10);
     expect(last.trajectory[24]![0]).toBeCloseTo(4, 4);
