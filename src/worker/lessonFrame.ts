@@ -44,6 +44,8 @@ export class LessonFrames {
   /** Wall time in ms of the last lesson numbers and of the last prediction (0: not measured yet). */
   private lessonCostMs = 0;
   private predictionCostMs = 0;
+  /** When the prediction was last computed (the retry clock of one found over budget). */
+  private lastPredictionTime = -Infinity;
   private prediction: ArcPrediction | null = null;
   private predictionProblem: Problem | null = null;
   /** The problem shape the costs were measured on (steps and controls). */
@@ -105,7 +107,12 @@ export class LessonFrames {
     const t1 = this.now();
     this.lessonCostMs = t1 - t0;
     let predicted: PredictedArc | null = null;
-    const affordable = !live || this.predictionCostMs <= LESSON_SETTINGS.predictionBudgetMs;
+    // Over budget once is not over budget for good: one measurement taken while the machine was busy
+    // elsewhere (a GC, another process) would otherwise keep the lecture's dashed arc away for the
+    // rest of the run. An over-budget prediction is measured again after `costFactor` times its cost.
+    const budget = LESSON_SETTINGS.predictionBudgetMs;
+    const remeasure = t - this.lastPredictionTime >= LESSON_SETTINGS.costFactor * this.predictionCostMs;
+    const affordable = !live || this.predictionCostMs <= budget || remeasure;
     if (req.predicted && hasPrevious && affordable) {
       if (this.predictionProblem !== problem) {
         this.prediction = new ArcPrediction(problem);
@@ -116,6 +123,10 @@ export class LessonFrames {
       const model = problem.model;
       const maxGap = maxPositionGap(trajectory, actual, model.nx, model.bodies[model.defaultBody]!);
       for (let i = 0; i < trajectory.length; i++) trajectory[i] = finite(trajectory[i]!);
+      this.predictionCostMs = this.now() - t1;
+      this.lastPredictionTime = t;
+      // Still over budget while playing: a measurement only (a lone fresh arc among stale ones blinks).
+      if (live && this.predictionCostMs > budget) return { lesson };
       predicted = {
         fromIteration: o.iteration - 1,
         trajectory,
@@ -123,7 +134,6 @@ export class LessonFrames {
         linearModel: isLinearModel(problem),
         nonlinearity: model.nonlinearity ?? '',
       };
-      this.predictionCostMs = this.now() - t1;
     }
     return { lesson, predicted };
   }

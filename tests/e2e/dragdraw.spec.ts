@@ -25,9 +25,7 @@ async function runState(page: Page): Promise<{ runId: number; frameRunId: number
   });
 }
 
-// Known defect since the page script's lazy chunks (compromise, exports, scene traces, test hook):
-// the predicted arc does not appear on this lesson step. Open in issue 21.
-test.fixme('during a drag the lesson keeps its MathML nodes and only numbers change; the predicted arc waits for the release', async ({
+test('during a drag the lesson keeps its MathML nodes and only numbers change; the predicted arc waits for the release', async ({
   page,
 }) => {
   const errors = await openApp(page);

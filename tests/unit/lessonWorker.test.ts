@@ -199,4 +199,32 @@ describe('lesson pacing', () => {
     expect(last.lesson!.iteration).toBe(o.iteration);
     expect(last.predicted!.fromIteration).toBe(o.iteration - 1);
   });
+
+  test('a prediction measured over budget once, while the machine was busy, comes back once it is cheap again', () => {
+    const p = new Problem(lectureScenario());
+    const o = createOptimizer(p, p.initialControls(), lectureScenario().optimizer);
+    // Each clock read advances by `tick` ms: the prediction's measured cost is one tick.
+    let clock = 0;
+    let tick = 5;
+    const lesson = new LessonFrames(() => (clock += tick));
+    lesson.request = { focusStep: null, predicted: true };
+    o.step();
+    // Measured at 5 ms (over the 1 ms budget) while playing: measured, not sent.
+    let t = 1000;
+    expect(lesson.extras(p, o, null, true, t).predicted).toBeUndefined();
+    tick = 0.01;
+    o.step();
+    // Too soon to measure again (20 × 5 ms): still none.
+    t += 50;
+    expect(lesson.extras(p, o, null, true, t).predicted).toBeUndefined();
+    o.step();
+    // After 100 ms it is measured again, found cheap and sent, for this iterate.
+    t += 60;
+    const back = lesson.extras(p, o, null, true, t).predicted;
+    expect(back?.fromIteration).toBe(o.iteration - 1);
+    // And it stays: the next due frame carries the next iterate's.
+    o.step();
+    t += 60;
+    expect(lesson.extras(p, o, null, true, t).predicted?.fromIteration).toBe(o.iteration - 1);
+  });
 });

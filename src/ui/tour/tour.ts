@@ -232,23 +232,36 @@ export class TourController {
 
   /** Fits the lesson step to its box at the next animation frame (and whenever either changes size). */
   private scheduleFit(): void {
-    if (!this.fitObserver) this.fitObserver = new ResizeObserver(() => this.scheduleFit());
-    const body = document.querySelector<HTMLElement>('.lesson-body');
-    if (body && !this.observed.has(body)) {
-      this.observed.add(body);
-      this.fitObserver.observe(body);
-      for (const step of body.querySelectorAll<HTMLElement>('.lesson-step')) this.fitObserver.observe(step);
-      // The panel rewrites its steps as the worker's numbers arrive: fit again after each rewrite.
-      new MutationObserver(() => this.scheduleFit()).observe(body, { childList: true, subtree: true });
-    }
+    this.observeLesson();
     if (this.fitPending) return;
     this.fitPending = true;
     requestAnimationFrame(() => {
       this.fitPending = false;
+      // The panel comes in a chunk of its own and may have come since the request: its body and
+      // steps are watched from the frame that first sees them, or a later growth goes unfitted.
+      this.observeLesson();
       this.fitLesson();
-      // The panel comes in a chunk of its own: until it is here, look again next frame.
+      // Until the panel is here, look again next frame.
       if (!document.querySelector('.lesson-body') && this.stop?.views === 'lesson') this.scheduleFit();
     });
+  }
+
+  /**
+   * Watches the lesson's body and every step in it now: a change of either's size, and the panel's
+   * rewrites of its steps as the worker's numbers arrive, fit again. The panel builds its steps after
+   * the body, and a step grows later without a mutation of its own (its numbers shown, a font come);
+   * observing an observed element again does nothing.
+   */
+  private observeLesson(): void {
+    const body = document.querySelector<HTMLElement>('.lesson-body');
+    if (!body) return;
+    if (!this.fitObserver) this.fitObserver = new ResizeObserver(() => this.scheduleFit());
+    if (!this.observed.has(body)) {
+      this.observed.add(body);
+      this.fitObserver.observe(body);
+      new MutationObserver(() => this.scheduleFit()).observe(body, { childList: true, subtree: true });
+    }
+    for (const step of body.querySelectorAll<HTMLElement>('.lesson-step')) this.fitObserver.observe(step);
   }
 
   /**
