@@ -140,9 +140,19 @@ export class RenderScheduler {
     host.end(now, taken);
   }
 
-  /** Draws one view; false when it could not draw yet. */
+  /**
+   * Draws one view; false when it could not draw yet. A draw that throws is reported and counts as
+   * drawn: the views after it still draw this frame, and it is not thrown again every frame until
+   * what it reads changes.
+   */
   private draw(row: ViewRow, view: Drawable, now: number): boolean {
-    const result = view.draw(now);
+    let result: ReturnType<Drawable['draw']>;
+    try {
+      result = view.draw(now);
+    } catch (e) {
+      this.host.failed(row, e);
+      return true;
+    }
     if (result === false || result === null) return false;
     if (result !== undefined && result !== true) result.catch((e: unknown) => this.host.failed(row, e));
     return true;

@@ -253,4 +253,24 @@ describe('the render scheduler', () => {
     await Promise.resolve();
     expect(h.failures).toEqual(['lab: Error: no axis']);
   });
+
+  test('a draw that throws is reported once, and the views after it still draw in that frame', () => {
+    const chart: Drawable = {
+      draw: () => {
+        throw new Error('no trace');
+      },
+    };
+    const table = new FakeView();
+    const h = new Harness([row('chart', chart, ['frame']), row('table', table, ['frame'])]);
+    h.tick();
+    expect(h.failures).toEqual(['chart: Error: no trace']);
+    expect(table.drawnAt).toHaveLength(1);
+    // Marked drawn: not thrown again every frame until what it reads changes.
+    h.tick();
+    expect(h.failures).toHaveLength(1);
+    h.versions.touch('frame');
+    h.tick();
+    expect(h.failures).toHaveLength(2);
+    expect(table.drawnAt).toHaveLength(2);
+  });
 });
