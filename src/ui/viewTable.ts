@@ -547,8 +547,11 @@ export class Views {
       always('time slider', (now) => {
         const t = this.timeSlider.now;
         const layout = store.shownFrame?.layout;
+        const many = isChain(layout) || !!layout?.field;
+        // Presentation mode lays out a chain or a field without the table block (style.css).
+        document.documentElement.toggleAttribute('data-many-bodies', many);
         if (t) t.draw(now);
-        else if (isChain(layout) || layout?.field) void this.timeSlider.load();
+        else if (many) void this.timeSlider.load();
       }),
       always('field', (now) => {
         const f = this.field.now;
