@@ -39,10 +39,9 @@ function bigHang(): Scenario {
     steps: 1000,
     params: { ...hang.params, particles: 32 },
     keyframes: [250, 500, 750, 1000].map((step) => ({ ...hang.keyframes[0]!, step, body: 15 })),
-    // Gradient descent with a line search keeps iterating for the whole test: L-BFGS stops this
-    // problem at about iteration 80 ("no step can lower the objective beyond round-off"), and a stopped
-    // run owes no frames, so there would be nothing left to kill mid-run.
-    optimizer: { ...hang.optimizer, method: 'gd-line-search', maxIterations: 100_000 },
+    // The preset's L-BFGS keeps iterating for the whole test (its steps here promise less than
+    // round-off at times and still gain it), so there is a run to kill mid-run.
+    optimizer: { ...hang.optimizer, maxIterations: 100_000 },
   };
 }
 

@@ -234,7 +234,7 @@ describe('solve --format json', () => {
     ]);
     expect(gn.stop.evaluations).toEqual({ objective: 4, gradient: 2, jacobianProducts: 2 });
     // L-BFGS at a compromise: every trial is a value + gradient, and the totals are the records' sum
-    // plus what the stop itself spent (here nothing: no search after the last accepted step).
+    // plus what the stop itself spent (here the round-off probe's two trials after the last step).
     const lb = solveJson('--preset god-forces --controls forces --effort 0.05 --optimizer lbfgs');
     const sum = { objective: 0, gradient: 0, jacobianProducts: 0 };
     for (const r of lb.iterations) {
@@ -244,7 +244,7 @@ describe('solve --format json', () => {
       sum.gradient += r.evaluations.gradient;
       sum.jacobianProducts += r.evaluations.jacobianProducts;
     }
-    expect(lb.stop.evaluations.gradient).toBe(sum.gradient);
+    expect(lb.stop.evaluations.gradient).toBe(sum.gradient + 2);
     expect(lb.stop.evaluations.objective).toBeGreaterThanOrEqual(sum.objective);
     expect(lb.stop.evaluations.jacobianProducts).toBeGreaterThanOrEqual(sum.jacobianProducts);
   });

@@ -33,7 +33,9 @@
  * the curvature condition and makes the cubic interpolation exact on quadratics. The accepted trial's
  * gradient is kept, so the update itself costs nothing more. When no step satisfying the conditions is
  * found within maxEvaluations, the search falls back to the best trial that lowered phi; with none, the
- * memory is dropped and steepest descent tried once; if that fails too the run stops as 'converged',
+ * memory is dropped and steepest descent tried once (where both directions' predicted gains are below
+ * phi's round-off the search is a short probe instead, see prepareStep); if that fails too the run
+ * stops as 'converged',
  * keeping the current iterate, and says why: a stationary point up to round-off when the gradient's
  * predicted decrease over the smallest trial is below phi's round-off, else that phi is not smooth
  * there (a kink or a well narrower than the smallest trial step, where a smooth model would go on).
@@ -57,6 +59,14 @@ export const LBFGS_ROUND_OFF = 1e-10;
  * lands where phi is not the parabola any more.
  */
 export const FIRST_TRIAL_RANGE = 1000;
+
+/**
+ * Trials a line search may make when both models predict a gain below phi's round-off (see
+ * Lbfgs.prepareStep): a prediction that small is not yet evidence, since a stiff problem's
+ * quasi-Newton steps can promise little and still gain it, but where phi is at round-off a full
+ * search would spend its 30 trials, and the steepest-descent retry's, comparing last digits.
+ */
+export const ROUND_OFF_PROBE = 2;
 
 /** What the line search needs of an objective: phi(u), with dphi/du written into `gradient`. */
 export interface SmoothObjective {
@@ -130,6 +140,8 @@ export class StrongWolfeSearch {
   readonly c1: number;
   private readonly c2: number;
   private readonly maxEvaluations: number;
+  /** This search's budget: maxEvaluations, or a probe's smaller one (see `search`). */
+  private budget = 0;
   // The current search (fields rather than locals so `try_` can update them without allocating).
   private f!: SmoothObjective;
   private u!: Float64Array;
@@ -162,7 +174,8 @@ export class StrongWolfeSearch {
   }
 
   /**
-   * Searches along d from u (phi0 = phi(u), slope0 = g(u)^T d < 0) starting with the trial t1 > 0.
+   * Searches along d from u (phi0 = phi(u), slope0 = g(u)^T d < 0) starting with the trial t1 > 0,
+   * with at most `budget` evaluations (maxEvaluations unless smaller, at least 1).
    * Returns true when `point` holds an accepted point (strong Wolfe, or else the best trial below
    * phi0), false when no trial lowered phi.
    */
@@ -173,7 +186,9 @@ export class StrongWolfeSearch {
     phi0: number,
     slope0: number,
     t1: number,
+    budget: number = this.maxEvaluations,
   ): boolean {
+    this.budget = Math.max(1, Math.min(this.maxEvaluations, Math.floor(budget)));
     this.f = f;
     this.u = u;
     this.d = d;
@@ -201,7 +216,7 @@ export class StrongWolfeSearch {
         return this.zoom(tPrev, phiPrev, slopePrev, t, phi, slope);
       if (Math.abs(slope) <= -this.c2 * slope0) return this.accept();
       if (slope >= 0) return this.zoom(t, phi, slope, tPrev, phiPrev, slopePrev);
-      if (this.count >= this.maxEvaluations) return this.finish();
+      if (this.count >= this.budget) return this.finish();
       // Still going down steeply: extrapolate, by the cubic's minimizer when it lies beyond t
       // (clamped to [2t, 10t]), else 4t.
       const c = cubicMinimizer(tPrev, phiPrev, slopePrev, t, phi, slope);
@@ -225,7 +240,7 @@ export class StrongWolfeSearch {
     phiHi: number,
     slopeHi: number,
   ): boolean {
-    while (this.count < this.maxEvaluations) {
+    while (this.count < this.budget) {
       const a = Math.min(lo, hi),
         b = Math.max(lo, hi),
         width = b - a;
@@ -757,6 +772,8 @@ export class Lbfgs extends Optimizer {
   }
   /** Times the memory was dropped because its direction failed (not counting restarts). */
   memoryResets = 0;
+  /** Round-off probes that found a step and let the run go on (see prepareStep). */
+  roundOffProbesPassed = 0;
   /** The search direction d of the last iteration. */
   private readonly direction: Float64Array;
   private readonly objectiveFunction: SmoothObjective;
@@ -791,11 +808,16 @@ export class Lbfgs extends Optimizer {
    *
    * Before searching along the quasi-Newton direction d = -H g, the decrease any step can bring is
    * estimated: the model phi(u + t d) ~ phi + t g^T d + (t^2 / 2) d^T B d with B = H^-1 has its
-   * minimum at t = 1, where it lies |g^T d| / 2 below phi, and no step of the smooth phi goes much
-   * further. When |g^T d| is at or below phi's round-off (LBFGS_ROUND_OFF |phi|), a search could only
-   * compare values that differ in round-off (it would spend its 30 trials and the steepest-descent
-   * retry's for nothing), so the run stops there: the gradient test is out of reach by round-off.
-   * That is the stop L-BFGS-B makes on a relative decrease below ftol.
+   * minimum at t = 1, where it lies |g^T d| / 2 below phi, and steepest descent's model gains at most
+   * gamma |g|^2. When both are at or below phi's round-off (LBFGS_ROUND_OFF |phi|), the search is a
+   * probe of ROUND_OFF_PROBE trials: a small prediction alone is no proof (a stiff problem's
+   * quasi-Newton step may promise 1e-11 of phi, gain it, and the next promise much more), so the run
+   * goes on when the probe finds a strong Wolfe point (the slope flattened, which round-off in phi
+   * does not fake, since the slope comes from the gradient) or lowers phi by more than the round-off.
+   * Otherwise it stops there: no step lowers phi beyond round-off, the gradient test is out of
+   * reach, and the full search's 30 trials and the steepest-descent retry's are never spent on
+   * comparing last digits. That is the stop L-BFGS-B makes on a relative decrease below ftol, with
+   * evidence from phi itself.
    */
   protected override prepareStep(): string | null {
     for (let attempt = 0; attempt < 2; attempt++) {
@@ -806,19 +828,13 @@ export class Lbfgs extends Optimizer {
         direction[j] = -direction[j]!;
         slope += direction[j]! * gradient[j]!;
       }
+      // Both models predict a gain below phi's round-off: search, but only ROUND_OFF_PROBE trials.
       const roundOff = LBFGS_ROUND_OFF * Math.abs(this.objective);
-      if (
+      const probe =
         this.memory.count > 0 &&
         slope < 0 &&
         -slope <= roundOff &&
-        this.memory.scale() * this.gradientNorm * this.gradientNorm <= roundOff
-      )
-        return (
-          `no step can lower the objective beyond round-off: the quasi-Newton step predicts a ` +
-          `decrease of at most ${(-slope).toPrecision(3)}, below the objective's round-off ` +
-          `${roundOff.toPrecision(3)} (${LBFGS_ROUND_OFF} of ${this.objective.toPrecision(6)}), ` +
-          `so the gradient test |g| = ${this.gradientNorm.toPrecision(3)} is out of reach`
-        );
+        this.memory.scale() * this.gradientNorm * this.gradientNorm <= roundOff;
       let t1 = 1;
       if (this.memory.count === 0) {
         // Steepest descent (d = -g), with no curvature known. The natural scale of a first step is
@@ -843,8 +859,33 @@ export class Lbfgs extends Optimizer {
         slope < 0 &&
         t1 > 0 &&
         Number.isFinite(t1) &&
-        this.lineSearch.search(this.objectiveFunction, this.u, direction, this.objective, slope, t1);
+        this.lineSearch.search(
+          this.objectiveFunction,
+          this.u,
+          direction,
+          this.objective,
+          slope,
+          t1,
+          probe ? ROUND_OFF_PROBE : undefined,
+        );
       this.evaluations += this.lineSearch.evaluations - evaluationsBefore;
+      if (probe) {
+        // A probe goes on when its step is a Wolfe point (the slope flattened as a smooth phi's
+        // does: the prediction was small, not the gain's resolution) or lowered phi beyond round-off.
+        const r = this.lineSearch.record;
+        if (found && (r.wolfe || this.objective - r.phi > roundOff)) {
+          this.roundOffProbesPassed++;
+          return null;
+        }
+        return (
+          `no step can lower the objective beyond round-off: the quasi-Newton step predicts a ` +
+          `decrease of at most ${(-slope).toPrecision(3)}, below the objective's round-off ` +
+          `${roundOff.toPrecision(3)} (${LBFGS_ROUND_OFF} of ${this.objective.toPrecision(6)}), and ` +
+          `${r.evaluations} evaluation${r.evaluations === 1 ? '' : 's'} along it found no step that ` +
+          `flattens the slope or lowers the objective by more, so the gradient test ` +
+          `|g| = ${this.gradientNorm.toPrecision(3)} is out of reach`
+        );
+      }
       if (found) return null;
       if (this.memory.count === 0) break; // steepest descent failed as well
       // The curvature pairs led nowhere (round-off near the minimum, or the objective changed):
