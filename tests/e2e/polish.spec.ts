@@ -149,6 +149,11 @@ for (const viewport of [
     // The chart has drawn the hang (its four targets) before the pause: paused at once, the chart
     // can keep the previous preset's drawing (reported; not this test's subject).
     await expect.poll(async () => (await labelBoxes(page)).others.length, { timeout: 20_000 }).toBe(5);
+    // Paused past the first iterates: there the tip's path lies on the start's and the targets'
+    // labels, and every number is rightly left out (a loaded machine pauses sooner than a quiet one).
+    await expect
+      .poll(() => page.evaluate(() => window.__stc.state().iteration), { timeout: 60_000 })
+      .toBeGreaterThanOrEqual(20);
     // Paused, the chart's next Plotly call spaces the numbers afresh on the arc it shows.
     await page.getByTestId('play').click();
     await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
