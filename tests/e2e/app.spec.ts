@@ -157,6 +157,8 @@ const BAD_VALUES: { field: string; text: string; message: RegExp }[] = [
 test('a bad value in each field shows what is allowed, keeps the text, and the app keeps iterating', async ({
   page,
 }) => {
+  // Each field waits for the run to move on at the teaching pace: a bound per field, not one for all.
+  test.setTimeout(30_000 + 10_000 * BAD_VALUES.length);
   const errors = await openApp(page);
   for (const { field, text, message } of BAD_VALUES) {
     await page.getByTestId('reset').click();
