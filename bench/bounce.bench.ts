@@ -35,6 +35,10 @@ import { BOUNCE_PHYSICS } from '../src/core/systems/bounceModel.ts';
 import { Problem } from '../src/core/problem.ts';
 import type { Scenario } from '../src/core/scenario.ts';
 import { defaultParams } from '../src/core/params.ts';
+import { loadSystems } from '../src/core/systems/index.ts';
+
+// The bouncing ball's description is a chunk of its own: registered before Problem reads the registry.
+await loadSystems();
 
 const SAMPLE_MS = 30;
 const PAIRS = 9;

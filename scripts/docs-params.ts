@@ -5,7 +5,10 @@
  * so the documented ranges cannot drift from the code (tests/unit/scenarioV2.test.ts checks it).
  */
 import { readFileSync, writeFileSync } from 'node:fs';
-import { SYSTEMS, paramsDocTable } from '../src/core/index.ts';
+import { SYSTEMS, loadSystems, paramsDocTable } from '../src/core/index.ts';
+
+// The systems whose descriptions are chunks of their own are registered first.
+await loadSystems();
 
 const path = new URL('../docs/model.md', import.meta.url);
 let doc = readFileSync(path, 'utf8');

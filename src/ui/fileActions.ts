@@ -5,8 +5,17 @@
  * Markdown / LaTeX of the block shown. Every refusal is said in the notice line; the app keeps the
  * scenario it was running.
  */
-import { PRESETS, clipText, defaultPreset, defaultScenario } from '../core/index.ts';
+import {
+  LAZY_SYSTEMS,
+  LIMITS,
+  PRESETS,
+  clipText,
+  defaultPreset,
+  defaultScenario,
+  systemById,
+} from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
+import { lazySystemsNamedIn, loadSystemsNamedIn } from '../core/systems/index.ts';
 import { download, slug } from './files.ts';
 import { URL_UPDATE_MS } from './settings.ts';
 import type { AppStore } from './store.ts';
@@ -49,6 +58,9 @@ export class FileActions {
   private urlDirty = false;
   private lastUrlWrite = -Infinity;
   private lastHash = '';
+  /** A link opened on the page waits for its system's chunk: the URL is not written meanwhile. */
+  private linkPending = false;
+  private linkGeneration = 0;
 
   constructor(
     private readonly store: AppStore,
@@ -87,7 +99,7 @@ export class FileActions {
   writeUrl(now: number): void {
     // Not while a target is dragged: history.replaceState is slow enough to drop a frame each
     // time; the drag's end writes the URL (dragEnd marks it dirty).
-    if (this.store.draggingKeyframe !== null) return;
+    if (this.store.draggingKeyframe !== null || this.linkPending) return;
     // The address changed under us: a link was opened on this page (a same-document navigation) and
     // its hashchange event is still queued behind this frame. Writing now would replace the link's
     // scenario with the older one this write was for, and the event would then see our own hash and
@@ -116,16 +128,45 @@ export class FileActions {
    * step, so Undo brings their work back.
    */
   loadHash(undoable = false): void {
+    // A system whose description is a chunk of its own comes first (the page's first load waited
+    // for it in main.ts); meanwhile the link's hash stays as it is, and is read when the chunk is in.
+    // The latest link wins: one opened while another waits supersedes it.
+    const hash = location.hash;
+    const generation = ++this.linkGeneration;
+    this.linkPending = false;
+    let text = '';
+    try {
+      // A link too long to be read is refused undecoded by scenarioFromHash: no system to load.
+      if (hash.length <= 3 * LIMITS.maxScenarioBytes) text = decodeURIComponent(hash);
+    } catch {
+      // not URL text: scenarioFromHash says so
+    }
+    if (lazySystemsNamedIn(text).some((id) => systemById(id) === undefined)) {
+      this.linkPending = true;
+      this.lastHash = hash;
+      void loadSystemsNamedIn(text)
+        .catch((e: unknown) => console.error(e))
+        .then(() => {
+          if (generation !== this.linkGeneration) return;
+          this.linkPending = false;
+          this.readHash(hash, undoable);
+        });
+      return;
+    }
+    this.readHash(hash, undoable);
+  }
+
+  private readHash(hash: string, undoable: boolean): void {
     const open = (scenario: Scenario, presetId: string): void => {
       if (undoable) this.host.undoable(() => this.host.openScenario(scenario, presetId));
       else this.host.openScenario(scenario, presetId);
     };
-    const r = scenarioFromHash(location.hash);
+    const r = scenarioFromHash(hash);
     if (!r) {
       this.loadPresetParam(open);
       return;
     }
-    this.lastHash = location.hash;
+    this.lastHash = hash;
     if (!r.ok) {
       this.host.notice(
         `The link’s scenario could not be used: ${r.message}. Showing the lecture example${undoable ? ' (Undo returns to your scenario)' : ''}.`,
@@ -147,8 +188,10 @@ export class FileActions {
     if (id === null) return;
     const preset = PRESETS.find((p) => p.id === id);
     if (!preset) {
+      // Every shipped preset is named, the lazily loaded systems' too (loaded or not).
+      const ids = new Set([...PRESETS.map((p) => p.id), ...LAZY_SYSTEMS.flatMap((l) => l.presets)]);
       this.host.notice(
-        `The link's preset= names "${clipText(id, 40)}", which is not a preset (showing the lecture example; presets: ${PRESETS.map((p) => p.id).join(', ')}).`,
+        `The link's preset= names "${clipText(id, 40)}", which is not a preset (showing the lecture example; presets: ${[...ids].join(', ')}).`,
       );
       return;
     }
@@ -179,7 +222,11 @@ export class FileActions {
       this.host.notice(refusal);
       return;
     }
-    const r = scenarioFromJson(await file.text());
+    const text = await file.text();
+    // A system whose description is a chunk of its own is loaded before the file is read; a chunk
+    // that fails leaves the file refused as naming an unknown system, with the reason logged.
+    await loadSystemsNamedIn(text).catch((e: unknown) => console.error(e));
+    const r = scenarioFromJson(text);
     if (!r.ok) {
       this.host.notice(`${clipText(file.name)} could not be used: ${r.message}`);
       return;

@@ -10,7 +10,7 @@ import 'virtual:test-systems';
 import './style.css';
 import './tour/tour.css';
 import { App } from './app.ts';
-import { lazySystemsNamedIn, loadSystem } from '../core/systems/index.ts';
+import { loadSystemsNamedIn } from '../core/systems/index.ts';
 import type { DebugHook } from './app.ts';
 import { numberLocale } from './numberLocale.ts';
 import { registerOfflineCache } from './offline.ts';
@@ -79,9 +79,7 @@ try {
 } catch {
   // read as it is
 }
-const systems = Promise.all(lazySystemsNamedIn(link).map((id) => loadSystem(id))).catch((e: unknown) =>
-  console.error(e),
-);
+const systems = loadSystemsNamedIn(link).catch((e: unknown) => console.error(e));
 // The parts are laid out before the App starts, so the charts size themselves to the boxes the parts
 // leave them; only a link that names parts waits for their (small) chunk.
 if (/[?&#](embed|hide|lock|lang)=/.test(location.search + location.hash)) {

@@ -2,8 +2,14 @@
 // traces back from the graph div (what Plotly was given), and drive the speed slider and the target.
 import { expect } from '@playwright/test';
 import type { Locator, Page } from '@playwright/test';
+import { loadSystems } from '../../src/core/systems/index.ts';
 import type { App } from '../../src/ui/app.ts';
 import type { DebugHook } from '../../src/ui/debugHook.ts';
+
+// The specs' own reads of the registry in Node (PRESETS, presetById, Problem on a preset's scenario)
+// see every shipped system, as the worker and the CLI do: the bouncing ball's, the rope's and the
+// smoke's descriptions are chunks of their own, registered here before any spec reads them.
+await loadSystems();
 
 /** The page's test and benchmark hook (src/ui/main.ts, src/ui/debugHook.ts), with the app itself. */
 export type Stc = DebugHook & { app: App };

@@ -116,10 +116,10 @@ describe('lazily loaded systems', () => {
     expect(lazySystemsNamedIn('?preset=smoke-letter&play=0')).toEqual(['smoke']);
     expect(lazySystemsNamedIn('#s={"version":2,"name":"x","system":"smoke"}')).toEqual(['smoke']);
     expect(lazySystemsNamedIn('?preset=god-forces')).toEqual([]);
-    expect(LAZY_SYSTEMS.map((s) => s.id)).toEqual(['smoke']);
-    expect((await loadSystem('smoke'))?.title).toBe(LAZY_SYSTEMS[0]!.title);
+    const lazy = LAZY_SYSTEMS.find((s) => s.id === 'smoke')!;
+    expect((await loadSystem('smoke'))?.title).toBe(lazy.title);
     expect(await loadSystem('no-such')).toBeUndefined();
-    // Every preset of the smoke starts with the prefix a link is read by.
-    for (const p of SMOKE.presets ?? []) expect(p.id.startsWith(LAZY_SYSTEMS[0]!.presets)).toBe(true);
+    // The menu's list of the smoke's presets is the loaded system's.
+    expect(lazy.presets).toEqual((SMOKE.presets ?? []).map((p) => p.id));
   });
 });

@@ -7,33 +7,50 @@
 import type { Preset, Scenario } from '../scenarioTypes.ts';
 import type { System, SystemId } from '../system.ts';
 import { pointMass } from './pointMass.ts';
-import { BOUNCE } from './bounce.ts';
-import { ROPE } from './rope.ts';
 
-/** The systems shipped with the app, in the order of the system menu (the first is the default). */
-const BUILT_IN: readonly System[] = [pointMass, BOUNCE, ROPE];
+/**
+ * The systems in the page's own script, in the order of the system menu: the default alone (the
+ * lecture's point mass, which every first visit shows).
+ */
+const BUILT_IN: readonly System[] = [pointMass];
 
 /** A shipped system whose code is a chunk of its own: what the page's menu knows before loading it. */
 export interface LazySystem {
   readonly id: SystemId;
   readonly title: string;
-  /** The start of its presets' ids (a link's `preset=` may name one before the chunk is there). */
-  readonly presets: string;
-  /** Its description (parameters, presets, shapes: no kernels; System.load brings those). */
+  /**
+   * Its presets' ids, in its menu order (a link's `preset=`, a tour's stop may name one before the
+   * chunk is there); a unit test holds them equal to the loaded system's.
+   */
+  readonly presets: readonly string[];
+  /** Its description (parameters, presets, shapes: no kernels; those are the solvers' side's). */
   load(): Promise<System>;
 }
 
 /**
- * Shipped systems whose whole code is a chunk of its own, registered by loadSystem(id) or
- * loadSystems() (after the built-in ones, in this order). The smoke: its description, presets and
- * kernels are too big for the page's own script; the worker, the CLI and the tests load all of it at
- * start, the page its description when the smoke is chosen or named by a link.
+ * Shipped systems whose description is a chunk of its own, registered by loadSystem(id) or
+ * loadSystems() (after the built-in ones, in this order: the system menu's). Their descriptions,
+ * presets and kernels are too big for the page's own script, which must paint the lecture fast: the
+ * worker, the CLI and the tests load them all at start (loadSystems), the page a system's
+ * description when it is chosen, or named by a link, a file or a tour stop (loadSystemsNamedIn).
  */
 export const LAZY_SYSTEMS: readonly LazySystem[] = [
   {
+    id: 'bounce',
+    title: 'Bouncing ball',
+    presets: ['bank-shot', 'two-bounces', 'egg-cup'],
+    load: () => import('./bounce.ts').then((m) => m.BOUNCE),
+  },
+  {
+    id: 'rope',
+    title: 'Rope',
+    presets: ['rope-whip', 'rope-lasso', 'rope-hang'],
+    load: () => import('./rope.ts').then((m) => m.ROPE),
+  },
+  {
     id: 'smoke',
     title: 'Smoke',
-    presets: 'smoke-',
+    presets: ['smoke-move', 'smoke-ring', 'smoke-split', 'smoke-letter', 'smoke-difftaichi'],
     load: () => import('./smoke/smoke.ts').then((m) => m.SMOKE),
   },
 ];
@@ -55,16 +72,40 @@ export async function loadSystem(id: string): Promise<System | undefined> {
   const lazy = LAZY_SYSTEMS.find((s) => s.id === id);
   if (lazy && systemById(id) === undefined) {
     const system = await lazy.load();
-    if (systemById(id) === undefined) registerSystem(system);
+    if (systemById(id) === undefined) {
+      registerSystem(system);
+      keepMenuOrder();
+    }
   }
   return systemById(id);
 }
 
-/** The lazily loaded systems a link's text names (by a scenario's "system" or a preset id). */
+/** The lazily loaded system whose presets include `presetId`, or undefined. */
+export function lazySystemOfPreset(presetId: string): LazySystem | undefined {
+  return LAZY_SYSTEMS.find((s) => s.presets.includes(presetId));
+}
+
+/**
+ * The lazily loaded systems a text names: a link, a scenario file or its JSON, by a scenario's
+ * "system" (spaced as JSON allows) or by a `preset=` id (a whole id, not the start of one).
+ */
 export function lazySystemsNamedIn(text: string): string[] {
-  return LAZY_SYSTEMS.filter(
-    (s) => text.includes(`"system":"${s.id}"`) || text.includes(`preset=${s.presets}`),
-  ).map((s) => s.id);
+  const systems = new Set<string>();
+  for (const m of text.matchAll(/"system"\s*:\s*"([^"\\]*)"/g)) systems.add(m[1]!);
+  for (const m of text.matchAll(/preset=([^&#\s]*)/g)) {
+    const lazy = lazySystemOfPreset(m[1]!.trim());
+    if (lazy) systems.add(lazy.id);
+  }
+  return LAZY_SYSTEMS.filter((s) => systems.has(s.id)).map((s) => s.id);
+}
+
+/**
+ * Registers the lazily loaded systems a text names (lazySystemsNamedIn) before it is read, so that a
+ * link's, a file's or a tour's scenario meets its system registered. Resolves when all are there; a
+ * chunk that fails rejects (the caller says so, and the text is then refused as naming an unknown system).
+ */
+export async function loadSystemsNamedIn(text: string): Promise<void> {
+  await Promise.all(lazySystemsNamedIn(text).map((id) => loadSystem(id)));
 }
 
 const registry: System[] = [...BUILT_IN];
@@ -140,6 +181,22 @@ export async function loadSystems(): Promise<void> {
   for (const lazy of LAZY_SYSTEMS) await loadSystem(lazy.id);
   await Promise.all(Object.values(LAZY_KERNELS).map((load) => load()));
   await Promise.all(registry.map((s) => s.load?.() ?? Promise.resolve()));
+}
+
+/**
+ * The lazily loaded systems in the registry in LAZY_SYSTEMS' order, whichever loaded first (a link
+ * to the smoke, then the rope chosen): the menu, the preset list and the CLI's help do not depend on
+ * what was opened before. They sit after the built-in ones and before any registered at run time.
+ */
+function keepMenuOrder(): void {
+  const rank = (s: System): number => {
+    const at = LAZY_SYSTEMS.findIndex((l) => l.id === s.id);
+    return BUILT_IN.includes(s) ? -1 : at < 0 ? LAZY_SYSTEMS.length : at;
+  };
+  registry.sort((a, b) => rank(a) - rank(b)); // stable: systems registered at run time keep theirs
+  const order = new Map(registry.map((s, i) => [s.id, i]));
+  const systemOf = new Map(registry.flatMap((s) => (s.presets ?? []).map((p) => [p, s.id] as const)));
+  presetList.sort((a, b) => order.get(systemOf.get(a)!)! - order.get(systemOf.get(b)!)!);
 }
 
 /** The ids, for messages ("known: point-mass, bounce"). */

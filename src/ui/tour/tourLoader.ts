@@ -11,7 +11,8 @@
  * history scrubber, leave fullscreen). A text field, a slider, a focused target handle and an open
  * dialog keep their keys.
  */
-import { PRESETS } from '../../core/index.ts';
+import { LAZY_SYSTEMS, PRESETS } from '../../core/index.ts';
+import { lazySystemOfPreset, loadSystem } from '../../core/systems/index.ts';
 import type { TourController, TourHost } from './tour.ts';
 
 export interface TourLaunch {
@@ -91,14 +92,17 @@ export class TourLoader {
         import('./tourFormat.ts'),
         import('./lectureTour.ts'),
       ]);
-      const parsed = parseTour(
-        LECTURE_TOUR,
-        PRESETS.map((p) => p.id),
-      );
+      const parsed = parseTour(LECTURE_TOUR, [
+        ...new Set([...PRESETS.map((p) => p.id), ...LAZY_SYSTEMS.flatMap((l) => l.presets)]),
+      ]);
       if (!parsed.ok) {
         this.notice(`The lecture tour cannot be read: ${parsed.errors.slice(0, 3).join('; ')}`);
         return null;
       }
+      // The stops' systems whose descriptions are chunks of their own come with the tour, so that
+      // every stop's preset opens at once when it is reached.
+      const lazy = new Set(parsed.tour.stops.flatMap((s) => lazySystemOfPreset(s.preset)?.id ?? []));
+      await Promise.all([...lazy].map((id) => loadSystem(id)));
       const host: TourHost = {
         ...this.host,
         store: this.host.store,
