@@ -66,4 +66,21 @@ describe('lazily loaded systems', () => {
     await r.loadSystem('bounce');
     expect(r.SYSTEMS).toHaveLength(4);
   });
+
+  it('the menu lists the built-in system, the lazy ones loaded or not, then those registered at run time', async () => {
+    const r = await freshRegistry();
+    r.registerSystem({ ...r.SYSTEMS[0]!, id: 'made-up', title: 'Made up', presets: [] });
+    const menu = (): string[] => r.menuSystems().map((s) => s.id);
+    expect(menu()).toEqual(['point-mass', 'bounce', 'rope', 'smoke', 'made-up']);
+    await r.loadSystem('rope');
+    expect(menu()).toEqual(['point-mass', 'bounce', 'rope', 'smoke', 'made-up']);
+    expect(r.menuSystems().map((s) => s.title)).toEqual([
+      'Point mass',
+      'Bouncing ball',
+      'Rope',
+      'Smoke',
+      'Made up',
+    ]);
+    expect(r.SYSTEMS.map((s) => s.id)).toEqual(['point-mass', 'rope', 'made-up']);
+  });
 });

@@ -199,6 +199,19 @@ function keepMenuOrder(): void {
   presetList.sort((a, b) => order.get(systemOf.get(a)!)! - order.get(systemOf.get(b)!)!);
 }
 
+/**
+ * The system menu's entries, in its order: the built-in systems, the lazily loaded ones (loaded or
+ * not: choosing one loads it), then any registered at run time (a test's made-up system).
+ */
+export function menuSystems(): { readonly id: SystemId; readonly title: string }[] {
+  const lazyIds = new Set(LAZY_SYSTEMS.map((l) => l.id));
+  return [
+    ...BUILT_IN,
+    ...LAZY_SYSTEMS.map((l) => systemById(l.id) ?? l),
+    ...registry.filter((s) => !BUILT_IN.includes(s) && !lazyIds.has(s.id)),
+  ].map((s) => ({ id: s.id, title: s.title }));
+}
+
 /** The ids, for messages ("known: point-mass, bounce"). */
 export function systemIds(): string[] {
   return registry.map((s) => s.id);

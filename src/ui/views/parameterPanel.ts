@@ -14,7 +14,7 @@
  * step size and the gradient method hold the stability gauge and the gradient info (drawn by their
  * own views).
  */
-import { LAZY_SYSTEMS, OPTIMIZERS, SYSTEMS, systemById } from '../../core/index.ts';
+import { OPTIMIZERS, SYSTEMS, menuSystems, systemById } from '../../core/index.ts';
 import type { FieldId } from '../fields.ts';
 import { CHOICE_FIELDS, FIELDS, paramFieldId, presetsOf, systemFields } from '../fields.ts';
 import type { AppStore } from '../store.ts';
@@ -86,8 +86,7 @@ export class ParameterPanel {
     this.fieldsEl = fieldsEl;
     this.systemSelect = systemSelect;
     // The lazily loaded systems are in the menu before their chunk (choosing one loads it).
-    for (const sys of [...SYSTEMS, ...LAZY_SYSTEMS.filter((l) => !systemById(l.id))])
-      systemSelect.add(new Option(sys.title, sys.id));
+    for (const sys of menuSystems()) systemSelect.add(new Option(sys.title, sys.id));
     systemSelect.addEventListener('change', () => events.system(systemSelect.value));
     preset.addEventListener('change', () => events.preset(preset.value));
 
