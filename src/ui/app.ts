@@ -36,7 +36,7 @@ import { byId, Views } from './viewTable.ts';
 import { addFigureButtons, figureName } from './views/figureButtons.ts';
 import { setLessonStep, wireLessonKeys } from './views/lessonNav.ts';
 import { TourLoader, tourLaunch } from './tour/tourLoader.ts';
-import type { MainChart } from './views/mainChart.ts';
+import type { LazyMainChart } from './views/mainChartLoader.ts';
 
 export type { DebugHook } from './debugHook.ts';
 
@@ -330,9 +330,12 @@ export class App {
     requestAnimationFrame(() => window.dispatchEvent(new Event('resize')));
   }
 
-  /** Loads the chart library; once it is there every chart draws (a failure is said in the chart areas). */
+  /**
+   * Loads the chart library and the main chart's code beside it; once both are there every chart
+   * draws (a failure of either is said in the chart areas, whose Retry calls this again).
+   */
   private loadCharts(): void {
-    loadPlotly().then(
+    Promise.all([loadPlotly(), this.views.mainChart.load()]).then(
       () => {
         this.views.chartLoading.done();
         this.metrics.chartsLoaded = performance.now();
@@ -407,7 +410,7 @@ export class App {
   }
 
   /** The main chart (viewTable.ts): the browser tests count its Plotly calls. */
-  get mainChart(): MainChart {
+  get mainChart(): LazyMainChart {
     return this.views.mainChart;
   }
 

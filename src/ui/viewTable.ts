@@ -37,7 +37,7 @@ import { LazyView } from './views/lazyView.ts';
 import type { LazyViewOptions } from './views/lazyView.ts';
 import { lessonRequestOf } from './views/lessonNav.ts';
 import type { LessonPanel } from './views/lessonPanel.ts';
-import { MainChart } from './views/mainChart.ts';
+import { LazyMainChart } from './views/mainChartLoader.ts';
 import { ParameterPanel } from './views/parameterPanel.ts';
 import { Readout } from './views/readout.ts';
 import type { SensitivityTable } from './views/sensitivityTable.ts';
@@ -108,7 +108,8 @@ export interface ViewHost {
 }
 
 export class Views {
-  readonly mainChart: MainChart;
+  /** The main chart (its code comes beside the chart library: mainChartLoader.ts). */
+  readonly mainChart: LazyMainChart;
   /** The draggable targets (their chunk comes right after the first chart, see `Handles`). */
   readonly handles: Handles;
   readonly lazyHandles: LazyView<TargetHandles>;
@@ -146,7 +147,7 @@ export class Views {
       });
 
     const gd = byId('main-chart');
-    const mainChart = (this.mainChart = new MainChart(gd, store));
+    const mainChart = (this.mainChart = new LazyMainChart(gd, store));
     // The targets come in a chunk of their own: nothing can be dragged before the first chart is
     // drawn, so their code need not be in the page's first script. They are asked for after it
     // (App.prefetchViews) and placed over the chart when they arrive.

@@ -224,6 +224,8 @@ export class MainChart {
   constructor(el: HTMLElement, store: AppStore) {
     this.el = el;
     this.store = store;
+    // Made when its chunk arrives (mainChartLoader.ts): the pointer may be over the chart already.
+    this.pointerOver = el.matches(':hover');
     el.addEventListener('pointerenter', () => (this.pointerOver = true));
     el.addEventListener('pointerleave', () => (this.pointerOver = false));
   }
