@@ -139,3 +139,25 @@ test('presentation mode, the lab, the table exports and every lazy view load und
   expect(await page.evaluate(() => (window as unknown as { __csp: string[] }).__csp)).toEqual([]);
   expect(errors).toEqual([]);
 });
+
+test('the main chart’s code comes beside the chart library, and a failed fetch of it is said with Retry', async ({
+  page,
+}) => {
+  const requested: string[] = [];
+  page.on('request', (r) => requested.push(r.url().split('/').pop() ?? ''));
+  let fail = true;
+  await page.route(/\/mainChart-[^/]*\.js$/, (route) => (fail ? route.abort('failed') : route.continue()));
+  const release = await holdChunk(page, /plotly[^/]*\.js$/);
+  await page.goto('/?play=0');
+  // Fetched at once, while Plotly is still on its way (not after it): the first chart waits for neither.
+  await expect.poll(() => requested.some((n) => n.startsWith('mainChart-')), { timeout: 20_000 }).toBe(true);
+  release();
+  const status = page.getByTestId('chart-status').first();
+  await expect(status).toContainText('The charts could not be loaded', { timeout: 30_000 });
+  await expect(status).toContainText('The solver, fields and table still work.');
+  await expect(page.getByTestId('readout-iteration')).not.toHaveText('–');
+  fail = false;
+  await status.getByRole('button', { name: 'Retry' }).click();
+  await chartDrawn(page);
+  await expect(page.getByTestId('chart-status')).toHaveCount(0);
+});
