@@ -16,8 +16,11 @@
  */
 import type { Scenario } from '../src/core/index.ts';
 import { LIMITS, Problem, createOptimizer, presetById, runSize, validateProblem } from '../src/core/index.ts';
+import { loadSystems } from '../src/core/systems/index.ts';
 import type { FromWorker } from '../src/worker/protocol.ts';
 import { createSolver } from '../src/worker/solver.ts';
+
+await loadSystems();
 
 const SAMPLES = 8;
 /** Iterations of the core alone over which the most evaluations per iteration is counted. */

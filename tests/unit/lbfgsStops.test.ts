@@ -72,10 +72,17 @@ describe('L-BFGS stops when no step can lower phi beyond round-off', () => {
     expect(o.objective).toBeLessThan(50.4525);
   });
 
-  test('a stop at a kink is still a stall, not round-off (two bounces)', () => {
-    const { o } = lbfgs(preset('two-bounces'));
+  test('a stop at a kink is still a stall, not round-off, and found in a few trials (two bounces)', () => {
+    const { o, afterLast } = lbfgs(preset('two-bounces'));
     expect(o.stopReason).toBe('stalled');
     expect(o.stopDetail).not.toMatch(/round-off/);
+    // Before: 60 evaluations after the last accepted step (iteration 7), each search shrinking its
+    // step to 1e-24 while phi rose by 2.7e-3 t along the quasi-Newton direction and 6.3e-3 t along
+    // -g, straight: a slope that jumps at t = 0+. Two rises 100 times apart at the same rate per unit
+    // step end each search (KINK_SHRINK): 9 evaluations, 52 in all (was 103).
+    expect(afterLast).toBeLessThanOrEqual(10);
+    expect(o.evaluations).toBeLessThanOrEqual(55);
+    expect(o.stopDetail).toMatch(/rises in proportion to the step down to \S+, .* \(a kink at this point\)/);
   });
 });
 

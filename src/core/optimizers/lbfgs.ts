@@ -68,6 +68,18 @@ export const FIRST_TRIAL_RANGE = 1000;
  */
 export const ROUND_OFF_PROBE = 2;
 
+/**
+ * A kink along the search direction: two trials where phi rose (beyond round-off), the smaller step
+ * at most 1/KINK_SHRINK of the larger, whose rise per unit step (f(t) - f(0)) / t is still at least
+ * half the larger's, and the slope at the smaller one within half of that rate (phi straight and
+ * rising on [0+, t]). For a smooth phi that rate tends to the slope f'(0) < 0 as t shrinks:
+ * (f(t) - f(0)) / t = f'(0) + (f''/2) t + ..., so a rise at t_a, f'(0) + (f''/2) t_a > 0, has shrunk
+ * to 0.99 f'(0) + 0.01 of itself at t_a / 100, below zero. Where the slope jumps at t = 0+ (a contact
+ * that appears, a bounce that moves to another step) the rate tends to the jumped slope, positive, and
+ * no smaller step will lower phi, so the search ends there instead of shrinking the step to round-off.
+ */
+export const KINK_SHRINK = 100;
+
 /** What the line search needs of an objective: phi(u), with dphi/du written into `gradient`. */
 export interface SmoothObjective {
   valueAndGradient(u: Float64Array, gradient: Float64Array): number;
@@ -114,6 +126,8 @@ export interface LineSearchRecord {
    * (LBFGS_ROUND_OFF |f(0)|), 0 when no trial was that large: below it a failed trial says nothing.
    */
   smallestResolvedStep: number;
+  /** The trial step where a kink at t = 0+ was recognised (see KINK_SHRINK), 0 when none was. */
+  kinkStep: number;
 }
 
 /**
@@ -133,6 +147,7 @@ export class StrongWolfeSearch {
     evaluations: 0,
     wolfe: false,
     smallestResolvedStep: 0,
+    kinkStep: 0,
   };
   /** Total evaluations made by every search. */
   evaluations = 0;
@@ -142,6 +157,10 @@ export class StrongWolfeSearch {
   private readonly maxEvaluations: number;
   /** This search's budget: maxEvaluations, or a probe's smaller one (see `search`). */
   private budget = 0;
+  /** The trials of this search where phi rose beyond round-off: their steps and rises per unit step. */
+  private readonly roseSteps: Float64Array;
+  private readonly roseExcessRates: Float64Array;
+  private roseCount = 0;
   // The current search (fields rather than locals so `try_` can update them without allocating).
   private f!: SmoothObjective;
   private u!: Float64Array;
@@ -171,6 +190,8 @@ export class StrongWolfeSearch {
     this.c1 = c1;
     this.c2 = c2;
     this.maxEvaluations = Math.floor(maxEvaluations);
+    this.roseSteps = new Float64Array(this.maxEvaluations + 1);
+    this.roseExcessRates = new Float64Array(this.maxEvaluations + 1);
   }
 
   /**
@@ -202,6 +223,8 @@ export class StrongWolfeSearch {
     r.slope0 = slope0;
     r.wolfe = false;
     r.smallestResolvedStep = 0;
+    r.kinkStep = 0;
+    this.roseCount = 0;
     if (!(slope0 < 0) || !(t1 > 0)) return this.finish();
     // Alg. 3.5: widen [tPrev, t] until it brackets a Wolfe point or t is one.
     let tPrev = 0,
@@ -210,6 +233,7 @@ export class StrongWolfeSearch {
     let t = t1;
     for (;;) {
       this.try_(t);
+      if (r.kinkStep > 0) return this.finish();
       const phi = this.lastPhi,
         slope = this.lastSlope;
       if (!(phi <= phi0 + this.c1 * t * slope0) || (this.count > 1 && phi >= phiPrev))
@@ -252,6 +276,7 @@ export class StrongWolfeSearch {
         t = Number.isFinite(t) ? Math.min(Math.max(t, a + 0.1 * width), b - 0.1 * width) : a + 0.5 * width;
       }
       this.try_(t);
+      if (this.record.kinkStep > 0) break;
       const phi = this.lastPhi,
         slope = this.lastSlope;
       if (!(phi <= this.phi0 + this.c1 * t * this.slope0) || phi >= phiLo) {
@@ -288,6 +313,22 @@ export class StrongWolfeSearch {
       (r.smallestResolvedStep === 0 || t < r.smallestResolvedStep)
     )
       r.smallestResolvedStep = t;
+    const roundOff = LBFGS_ROUND_OFF * Math.abs(this.phi0);
+    if (Number.isFinite(phi) && phi - this.phi0 > roundOff && r.kinkStep === 0) {
+      // phi rose: by as much per unit step as at a trial KINK_SHRINK times longer (KINK_SHRINK)?
+      const rate = (phi - this.phi0) / t;
+      // And phi is straight there, the slope at t its mean rise over [0, t]: a ramp from t = 0+, not
+      // a smooth phi that oscillates on a scale below t (a stiff rope's).
+      const straight = slope > 0 && Math.abs(slope - rate) <= 0.5 * rate;
+      for (let k = 0; k < this.roseCount; k++)
+        if (straight && this.roseSteps[k]! >= KINK_SHRINK * t && rate >= 0.5 * this.roseExcessRates[k]!)
+          r.kinkStep = t;
+      if (this.roseCount < this.roseSteps.length) {
+        this.roseSteps[this.roseCount] = t;
+        this.roseExcessRates[this.roseCount] = rate;
+        this.roseCount++;
+      }
+    }
     this.lastPhi = Number.isFinite(phi) && Number.isFinite(slope) ? phi : NaN;
     this.lastSlope = Number.isFinite(slope) ? slope : NaN;
     if (phi < this.bestPhi && phi < this.phi0 && Number.isFinite(slope)) {
@@ -900,12 +941,17 @@ export class Lbfgs extends Optimizer {
     // well narrower than t_res |g| in u), which is not the same as g vanishing. Only when no trial was
     // resolvable (|g| tiny) is this a stationary point up to round-off.
     const tRes = this.lineSearch.record.smallestResolvedStep;
+    const kink = this.lineSearch.record.kinkStep;
     const where =
-      tRes > 0
-        ? `the objective is not smooth here: |g| = ${this.gradientNorm.toPrecision(3)}, yet no step ` +
-          `down to ${tRes.toPrecision(3)} (predicted to lower it by ` +
-          `${(this.lineSearch.c1 * tRes * this.gradientNorm * this.gradientNorm).toPrecision(3)}) did`
-        : 'a stationary point up to round-off';
+      kink > 0
+        ? `the objective is not smooth here: |g| = ${this.gradientNorm.toPrecision(3)}, yet it rises ` +
+          `in proportion to the step down to ${kink.toPrecision(3)}, where a smooth objective ` +
+          `falls along a downhill slope (a kink at this point)`
+        : tRes > 0
+          ? `the objective is not smooth here: |g| = ${this.gradientNorm.toPrecision(3)}, yet no step ` +
+            `down to ${tRes.toPrecision(3)} (predicted to lower it by ` +
+            `${(this.lineSearch.c1 * tRes * this.gradientNorm * this.gradientNorm).toPrecision(3)}) did`
+          : 'a stationary point up to round-off';
     return (
       `the L-BFGS line search stalled (no step along the steepest-descent direction from ` +
       `${this.steepestTrial.toPrecision(3)} lowered the objective ${this.objective.toPrecision(6)}; ` +
