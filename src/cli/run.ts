@@ -610,6 +610,7 @@ export function canonicalScenario(s: Scenario): Scenario {
       ...(k.body !== undefined ? { body: k.body } : {}),
       ...(k.pinned !== undefined ? { pinned: k.pinned } : {}),
       ...(k.shape !== undefined ? { shape: k.shape } : {}),
+      ...(k.strokes !== undefined ? { strokes: k.strokes } : {}),
     })),
   };
 }

@@ -186,11 +186,10 @@ export function withoutTargets(s: Scenario): string {
   return JSON.stringify({
     ...s,
     name: '',
-    keyframes: s.keyframes.map((k) => ({
-      ...k,
-      position: null,
-      velocity: k.velocity == null ? null : 0,
-      pinned: null,
+    // The targets left out (position, velocity's value, pins, brush strokes), whatever their order.
+    keyframes: s.keyframes.map(({ position: _p, velocity, pinned: _q, strokes: _s, ...rest }) => ({
+      ...rest,
+      velocity: velocity == null ? null : 0,
     })),
   });
 }

@@ -48,6 +48,23 @@ export interface Keyframe {
    * `position`); absent: the system's default target.
    */
   shape?: string;
+  /**
+   * Brush strokes painted over the target image (systems with targetShapes: the smoke), applied in
+   * order after the shape; absent or empty: the shape alone.
+   */
+  strokes?: TargetStroke[];
+}
+
+/**
+ * One stroke of the target brush: a round brush of `radius` (m) drawn along `points`, offsets
+ * [dx0, dy0, dx1, dy1, …] in m from the keyframe's `position`, so a dragged target carries its
+ * painting. 'paint' raises the target to 1 under the brush, 'erase' lowers it to 0 (anti-aliased over
+ * a cell, as the shapes are).
+ */
+export interface TargetStroke {
+  mode: 'paint' | 'erase';
+  radius: number;
+  points: number[];
 }
 
 export interface OptimizerSettings {

@@ -30,7 +30,7 @@ import type { BodyLayout, ControlModeSpec, KeyframeTerms, Model, ModelSetup, Sys
 import { FORCES_MODE, INITIAL_VELOCITY_MODE } from '../../system.ts';
 import { SMOKE_MAX_BYTES, SMOKE_PARAMS, smokeRunBytes } from './params.ts';
 import { SMOKE_PRESETS } from './presets.ts';
-import { drawShape } from './targets.ts';
+import { drawShape, paintStrokes } from './targets.ts';
 
 export {
   SMOKE_CONTROL_VECTORS,
@@ -205,5 +205,12 @@ export const SMOKE: System = {
     'What the projection does. Each step makes the wind incompressible: it solves the Poisson equation ∇²p = ∇·u* and subtracts the pressure gradient, u = u* − ∇p, so that ∇·u = 0: the smoke is pushed around, never squeezed or created. The exact projection P = I − G L⁻¹ D is a fixed linear map and symmetric, so the backward pass applies the same P.',
   ],
   targetImage: (out, n, k, params) =>
-    drawShape(out, 0, n, k.shape ?? 'puff', k.position[0], k.position[1], params.puffRadius as number),
+    paintStrokes(
+      drawShape(out, 0, n, k.shape ?? 'puff', k.position[0], k.position[1], params.puffRadius as number),
+      0,
+      n,
+      k.strokes,
+      k.position[0],
+      k.position[1],
+    ),
 };

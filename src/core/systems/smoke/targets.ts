@@ -17,8 +17,11 @@
  *   ring       an annulus of mid radius 1.3 R and width R / 2.6 (area π R²)
  *   two-puffs  two disks of radius R / √2, 1.5 R either side of the centre
  *   letter-X   the capital X drawn with straight strokes in a box 4 R high, stroke width from the mass
+ * Then the keyframe's brush strokes (Keyframe.strokes), in order: a round brush of radius r along
+ * each stroke's points covers a cell by c = clamp((r - d) / h + ½, 0, 1), d the cell centre's
+ * distance to the stroke's path; paint sets v = max(v, c), erase v = min(v, 1 - c).
  */
-import type { Keyframe } from '../../scenarioTypes.ts';
+import type { Keyframe, TargetStroke } from '../../scenarioTypes.ts';
 import type { KeyframeTerms } from '../../system.ts';
 
 /** Straight-stroke capitals in a box [-1, 1]² (y up): polylines of (x, y) pairs. */
@@ -141,6 +144,47 @@ export function drawShape(
 }
 
 /**
+ * Paints `strokes` over the n × n image at out[o ..], their points offsets from (cx, cy) (the rule in
+ * this file's header). Each segment touches only the cells within its radius. Allocation-free.
+ */
+export function paintStrokes(
+  out: Float64Array,
+  o: number,
+  n: number,
+  strokes: readonly TargetStroke[] | undefined,
+  cx: number,
+  cy: number,
+): Float64Array {
+  if (strokes === undefined) return out;
+  const h = 1 / n;
+  for (const stroke of strokes) {
+    const r = stroke.radius,
+      p = stroke.points,
+      erase = stroke.mode === 'erase';
+    // A stroke of one point is a dab: its one segment has zero length.
+    for (let q = 0; q < p.length; q += 2) {
+      const ax = cx + p[q === 0 ? 0 : q - 2]!,
+        ay = cy + p[q === 0 ? 1 : q - 1]!,
+        bx = cx + p[q]!,
+        by = cy + p[q + 1]!;
+      const i0 = Math.max(0, Math.floor((Math.min(ax, bx) - r) * n - 1)),
+        i1 = Math.min(n - 1, Math.ceil((Math.max(ax, bx) + r) * n)),
+        j0 = Math.max(0, Math.floor((Math.min(ay, by) - r) * n - 1)),
+        j1 = Math.min(n - 1, Math.ceil((Math.max(ay, by) + r) * n));
+      for (let j = j0; j <= j1; j++)
+        for (let i = i0; i <= i1; i++) {
+          const c = coverage(r - segmentDistance((i + 0.5) * h, (j + 0.5) * h, ax, ay, bx, by), h);
+          if (c === 0) continue;
+          const at = o + j * n + i;
+          const v = out[at]!;
+          out[at] = erase ? Math.min(v, 1 - c) : Math.max(v, c);
+        }
+    }
+  }
+  return out;
+}
+
+/**
  * The blur B = e^{-t L}: the discrete heat flow for a time t = (σ n)² / 2 on the cells with Neumann
  * walls (L the cells' graph Laplacian), which spreads a single cell into a bell of standard deviation
  * σ (in m; σ n cells) and keeps the mass. Diagonal in the 2-D DCT-II basis C (grid.ts):
@@ -248,21 +292,16 @@ export class DensityKeyframes implements KeyframeTerms {
     keyframes.forEach((k, q) => {
       const o = q * cells;
       drawShape(this.targets, o, n, this.shapes[q]!, k.position[0], k.position[1], this.radius);
+      paintStrokes(this.targets, o, n, k.strokes, k.position[0], k.position[1]);
       this.blur?.apply(this.targets, o, this.targets, o);
     });
   }
 
   /** The unblurred target image of keyframe k into out (for drawing and the CLI's images). */
   targetImage(out: Float64Array, k: number, keyframe: Keyframe): Float64Array {
-    return drawShape(
-      out,
-      0,
-      this.n,
-      this.shapes[k]!,
-      keyframe.position[0],
-      keyframe.position[1],
-      this.radius,
-    );
+    const [cx, cy] = keyframe.position;
+    drawShape(out, 0, this.n, this.shapes[k]!, cx, cy, this.radius);
+    return paintStrokes(out, 0, this.n, keyframe.strokes, cx, cy);
   }
 
   residualCount(): number {
