@@ -14,6 +14,7 @@ import { STANDARD_CONTROL_MODES, controlModeOf, systemShape } from './system.ts'
 import type { ControlMode, Scenario } from './scenarioTypes.ts';
 import { GRADIENT_METHODS, OPTIMIZER_METHODS } from './scenarioTypes.ts';
 import { DEFAULT_SYSTEM_ID, defaultScenario, systemById, systemIds } from './systems/index.ts';
+import { BRUSH_LIMITS } from './brushLimits.ts';
 import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
 export * from './scenarioTypes.ts';
@@ -70,76 +71,9 @@ export const LIMITS = {
    * answers for the current iterate only).
    */
   maxHistoryRingBytes: 32 * 1024 * 1024,
-  /** Most brush strokes on one keyframe's target (each is one undo step in the app). */
-  maxStrokes: 200,
-  /**
-   * Most brush points (x, y pairs) on one keyframe's target, all its strokes together: each costs a
-   * few cells' work when the target is drawn, and the points travel in every link and file (the app
-   * keeps a point per half brush radius, so a stroke across the square is about 50).
-   */
-  maxStrokePoints: 5000,
-  /** Smallest and largest brush radius in m (the unit square's side is 1 m). */
-  minBrushRadius: 0.002,
-  maxBrushRadius: 0.5,
-  /** Largest |offset| in m of a brush point from its keyframe's position. */
-  maxStrokeOffset: 2,
+  /** The target brush's (Keyframe.strokes), in a module of their own that the systems can import. */
+  ...BRUSH_LIMITS,
 } as const;
-
-/**
- * Checks a keyframe's brush strokes (Keyframe.strokes) against LIMITS: a list of at most maxStrokes
- * {mode, radius, points}, points an even-length list of finite offsets, maxStrokePoints in all.
- * Stops at the first bad stroke (a hostile file gets one message, not thousands).
- */
-function checkStrokes(field: string, v: unknown, err: (field: string, message: string) => void): void {
-  if (!Array.isArray(v)) return err(field, `must be a list of brush strokes, got ${describeValue(v)}`);
-  if (v.length > LIMITS.maxStrokes)
-    return err(
-      field,
-      `may hold at most ${LIMITS.maxStrokes} brush strokes, got ${v.length.toLocaleString('en-US')}`,
-    );
-  let points = 0;
-  for (let i = 0; i < v.length; i++) {
-    const s: unknown = v[i];
-    const f = `${field}[${i}]`;
-    if (!isRecord(s)) return err(f, `must be an object {mode, radius, points}, got ${describeValue(s)}`);
-    for (const key of Object.keys(s))
-      if (!['mode', 'radius', 'points'].includes(key))
-        return err(`${f}.${clipText(key)}`, 'is not a brush stroke field (known: mode, radius, points)');
-    if (s.mode !== 'paint' && s.mode !== 'erase')
-      return err(`${f}.mode`, `must be paint or erase, got ${describeValue(s.mode)}`);
-    const r = s.radius;
-    if (
-      typeof r !== 'number' ||
-      !Number.isFinite(r) ||
-      r < LIMITS.minBrushRadius ||
-      r > LIMITS.maxBrushRadius
-    )
-      return err(
-        `${f}.radius`,
-        `must be a brush radius from ${LIMITS.minBrushRadius} to ${LIMITS.maxBrushRadius} m, got ${describeValue(r)}`,
-      );
-    const p = s.points;
-    if (!Array.isArray(p) || p.length < 2 || p.length % 2 !== 0)
-      return err(
-        `${f}.points`,
-        `must be a list of offsets [dx, dy, …] (at least one pair), got ${describeValue(p)}`,
-      );
-    points += p.length / 2;
-    if (points > LIMITS.maxStrokePoints)
-      return err(
-        `${f}.points`,
-        `make more than ${LIMITS.maxStrokePoints.toLocaleString('en-US')} brush points on one target; fewer or shorter strokes`,
-      );
-    for (let q = 0; q < p.length; q++) {
-      const x: unknown = p[q];
-      if (typeof x !== 'number' || !Number.isFinite(x) || Math.abs(x) > LIMITS.maxStrokeOffset)
-        return err(
-          `${f}.points[${q}]`,
-          `must be an offset from the target's position of at most ${LIMITS.maxStrokeOffset} m, got ${describeValue(x)}`,
-        );
-    }
-  }
-}
 
 /** Deep copy (scenarios are plain JSON data). */
 export function cloneScenario(s: Scenario): Scenario {
@@ -466,9 +400,10 @@ export function validateScenario(s: unknown): ValidationError[] {
           );
       }
       if (k.strokes !== undefined && system !== undefined) {
-        if ((system.targetShapes ?? []).length === 0)
-          err(`${f}.strokes`, `is not used by ${system.id} (its keyframes address bodies, not images)`);
-        else checkStrokes(`${f}.strokes`, k.strokes, err);
+        const bad = system.strokesProblem
+          ? system.strokesProblem(k.strokes)
+          : { path: '', message: `is not used by ${system.id} (its keyframes address bodies, not images)` };
+        if (bad !== null) err(`${f}.strokes${bad.path}`, bad.message);
       }
       if (k.shape !== undefined && system !== undefined) {
         const shapes = system.targetShapes ?? [];

@@ -550,6 +550,12 @@ export interface System {
    * either was entered shows it). Empty when the start is fine. Checked by validateScenario.
    */
   startProblems?(params: ParamValues, position: readonly [number, number]): StartProblem[];
+  /**
+   * Optional: the first problem of a keyframe's brush strokes (Keyframe.strokes, for systems whose
+   * targets are images), as a path below `strokes` ('' or e.g. '[2].radius') and its message, or null
+   * when they are fine (LIMITS bounds them). Absent: the system's keyframes take no strokes.
+   */
+  strokesProblem?(strokes: unknown): { readonly path: string; readonly message: string } | null;
 }
 
 /** One problem of a start position (System.startProblems): a field path and its message. */

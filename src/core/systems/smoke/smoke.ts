@@ -30,6 +30,7 @@ import type { BodyLayout, ControlModeSpec, KeyframeTerms, Model, ModelSetup, Sys
 import { FORCES_MODE, INITIAL_VELOCITY_MODE } from '../../system.ts';
 import { SMOKE_MAX_BYTES, SMOKE_PARAMS, smokeRunBytes } from './params.ts';
 import { SMOKE_PRESETS } from './presets.ts';
+import { strokesProblem } from './strokes.ts';
 import { drawShape, paintStrokes } from './targets.ts';
 
 export {
@@ -197,6 +198,7 @@ export const SMOKE: System = {
   params: SMOKE_PARAMS,
   controlModes: [FORCES_MODE, WIND_MODE, INITIAL_VELOCITY_MODE],
   targetShapes: SMOKE_SHAPES,
+  strokesProblem,
   presets: SMOKE_PRESETS,
   compile: (setup) => (createModel !== null ? createModel(setup) : new SmokeLayout(setup)),
   lessonText: [
