@@ -143,10 +143,11 @@ export class ScenarioEditor {
   }
 
   /**
-   * Runs a scenario made by the keyframe panel or a press on the arc: the target fields follow it.
-   * Cold (warmStart null) when the controls mode changed, since the same u means other things then.
+   * Runs a scenario made by the keyframe panel, a press on the arc or the target brush: the target
+   * fields follow it. Cold (warmStart null) when the controls mode changed, since the same u means
+   * other things then.
    */
-  private useObjectives(wanted: Scenario, cold: boolean): void {
+  useObjectives(wanted: Scenario, cold: boolean): void {
     const s = this.store;
     const previous = s.scenario;
     const next = this.locked(wanted);

@@ -380,6 +380,7 @@ export class Views {
               dragStart: (k) => editor.dragStart(k),
               dragMove: (k, x, y, t) => editor.moveTarget(k, x, y, t),
               dragEnd: () => editor.dragEnd(),
+              paint: (next) => editor.useObjectives(next, false),
               nudge: (k, x, y) =>
                 edits.edit(`nudge-${k}`, () => editor.moveTarget(k, x, y, performance.now())),
               firstDrawn: () => host.firstChartDrawn(),

@@ -5,13 +5,21 @@
  * (toggle), and a short line of numbers (each keyframe's miss, the controls, the time per
  * iteration). It takes the main chart's place (`data-field` on the root element; style.css).
  *
- * Input: a press on the image grabs the nearest target and drags it (pointer capture); the arrow
- * keys on the focused image move the selected target by a cell (Shift: five). Each change goes
- * through the editor as a target drag, so the worker re-optimises warm, the latest run winning.
+ * Input, by the tool chosen beside the image:
+ * - Move: a press grabs the nearest target and drags it (pointer capture); the arrow keys on the
+ *   focused image move the selected target by a cell (Shift: five).
+ * - Paint / Erase: a press and drag (mouse, pen or touch) paints or erases the selected keyframe's
+ *   target with a round brush of the chosen size (Keyframe.strokes, one stroke per press); on the
+ *   focused image the arrow keys move the brush (drawn as a circle) and Space or Enter dabs there.
+ *   Clear painting removes the target's strokes. Each stroke is one undo step (Undo, Ctrl+Z).
+ * Each change goes through the editor as a target drag, so the worker re-optimises warm (a retarget),
+ * the latest run winning. A stroke past the brush's LIMITS is refused with a line beside the image.
  *
  * It tells the worker which steps it draws (the `field` message): the time slider's step and the
  * keyframes' steps, or every step while the motion plays, so a frame carries only those.
  */
+import type { Scenario, TargetStroke } from '../../core/index.ts';
+import { LIMITS, cloneScenario } from '../../core/scenario.ts';
 import { systemById } from '../../core/systems/index.ts';
 import type { FieldFrame, FieldRequest } from '../../worker/protocol.ts';
 import { shownTimestep } from '../bodyChain.ts';
@@ -24,6 +32,8 @@ export interface FieldViewHost {
   dragStart(k: number): void;
   dragMove(k: number, x: number, y: number, time: number): void;
   dragEnd(): void;
+  /** Runs `next`, the scenario with a keyframe's brush strokes changed (between dragStart and dragEnd). */
+  paint(next: Scenario): void;
   /** A key moved target k to (x, y) (one undo step per key press run). */
   nudge(k: number, x: number, y: number): void;
   /** The view drew its first image (the page's lazy views may come now). */
@@ -63,6 +73,35 @@ export const COLOUR_MAP: Uint8ClampedArray = (() => {
 const OUTLINE = '#22d3ee';
 /** Cells a key press moves a target (Shift: five times as far). */
 const NUDGE_CELLS = 1;
+
+/** What a press on the image does. */
+export type FieldTool = 'move' | 'paint' | 'erase';
+
+/** The brush sizes offered: radius in cells. */
+export const BRUSH_SIZES: readonly { readonly label: string; readonly cells: number }[] = [
+  { label: 'Small', cells: 1.5 },
+  { label: 'Medium', cells: 3 },
+  { label: 'Large', cells: 6 },
+];
+
+/** Offsets are kept to 4 decimals (a tenth of a millimetre of the unit square): short links. */
+const round4 = (v: number): number => Math.round(v * 1e4) / 1e4;
+
+/**
+ * Appends (x, y) (offsets in m) to a stroke's points when it is at least `spacing` from the last
+ * point, so a stroke keeps a point per half brush radius however fast the pointer reports. Returns
+ * whether it was added.
+ */
+export function addStrokePoint(points: number[], x: number, y: number, spacing: number): boolean {
+  const m = points.length;
+  if (m >= 2 && Math.hypot(x - points[m - 2]!, y - points[m - 1]!) < spacing) return false;
+  points.push(round4(x), round4(y));
+  return true;
+}
+
+/** Brush points on a target, all its strokes together (LIMITS.maxStrokePoints bounds them). */
+export const strokePoints = (strokes: readonly TargetStroke[]): number =>
+  strokes.reduce((sum, s) => sum + s.points.length / 2, 0);
 
 /**
  * Marching squares at `level` over an n × n image of cell-centre values (cell (i, j) at j n + i,
@@ -154,6 +193,17 @@ export class FieldView {
   /** The square's place on the canvas in CSS px. */
   private box = { left: 0, top: 0, size: 1 };
   private drag: { k: number; dx: number; dy: number; pointer: number } | null = null;
+  /** The press's tool (Move: a drag of the target). */
+  private tool: FieldTool = 'move';
+  /** The brush's radius in cells. */
+  private brushCells = BRUSH_SIZES[1]!.cells;
+  /** The stroke being painted: its keyframe, the strokes before it, and its own points. */
+  private stroke: { k: number; pointer: number; before: TargetStroke[]; now: TargetStroke } | null = null;
+  /** The brush's place in the unit square (the pointer's, or the keys'), or null when not shown. */
+  private cursor: [number, number] | null = null;
+  private readonly toolButtons = new Map<FieldTool, HTMLButtonElement>();
+  private readonly clearButton: HTMLButtonElement;
+  private readonly brushNote: HTMLElement;
   /** Target images per keyframe, by their scenario's keyframe (recomputed when it changes). */
   private outlines = new Map<string, number[]>();
 
@@ -202,7 +252,66 @@ export class FieldView {
     this.info.className = 'field-info';
     this.info.dataset.testid = 'field-info';
     this.info.setAttribute('aria-live', 'off');
-    side.append(barBox, arrows, this.info);
+    // The tools: Move, Paint, Erase (one pressed), the brush's size, Clear painting, and a note.
+    const tools = document.createElement('div');
+    tools.className = 'field-tools';
+    tools.setAttribute('role', 'group');
+    tools.setAttribute('aria-label', 'What a press on the image does');
+    const toolInfo: [FieldTool, string, string][] = [
+      ['move', 'Move', 'Drag the target (arrow keys move it)'],
+      [
+        'paint',
+        'Paint',
+        'Paint the selected target with the brush (arrow keys move the brush, Space paints)',
+      ],
+      [
+        'erase',
+        'Erase',
+        'Erase from the selected target with the brush (arrow keys move the brush, Space erases)',
+      ],
+    ];
+    for (const [tool, label, title] of toolInfo) {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = label;
+      b.title = title;
+      b.dataset.testid = `field-tool-${tool}`;
+      b.setAttribute('aria-pressed', String(tool === this.tool));
+      b.addEventListener('click', () => this.chooseTool(tool));
+      this.toolButtons.set(tool, b);
+      tools.append(b);
+    }
+    const sizeLabel = document.createElement('label');
+    sizeLabel.className = 'field-brush-size';
+    sizeLabel.textContent = 'Brush ';
+    const size = document.createElement('select');
+    size.dataset.testid = 'field-brush-size';
+    for (const b of BRUSH_SIZES) {
+      const o = document.createElement('option');
+      o.value = String(b.cells);
+      o.textContent = b.label;
+      o.selected = b.cells === this.brushCells;
+      size.append(o);
+    }
+    size.addEventListener('change', () => {
+      this.brushCells = Number(size.value);
+      this.shown = '';
+      host.request();
+    });
+    sizeLabel.append(size);
+    const clear = document.createElement('button');
+    clear.type = 'button';
+    clear.dataset.testid = 'field-clear-paint';
+    clear.textContent = 'Clear painting';
+    clear.title = "Remove the brush strokes from the selected keyframe's target (Undo brings them back)";
+    clear.addEventListener('click', () => this.clearPainting());
+    this.brushNote = document.createElement('p');
+    this.brushNote.className = 'field-brush-note';
+    this.brushNote.dataset.testid = 'field-brush-note';
+    this.brushNote.setAttribute('role', 'status');
+    side.append(barBox, tools, sizeLabel, clear, this.brushNote, arrows, this.info);
+    this.clearButton = clear;
+    canvas.dataset.tool = this.tool;
     el.append(canvas, side);
     wrap.append(el);
     this.el = el;
@@ -242,11 +351,12 @@ export class FieldView {
     const sc = s.scenario;
     const step = shownTimestep(s.timeStep, sc.steps, sc.keyframes);
     this.sendRequest(now, step, field);
-    const key = `${frame.runId}:${frame.frameId}:${frame.iteration}:${step}:${this.arrowsOn}:${JSON.stringify(sc.keyframes)}:${this.canvas.clientWidth}x${this.canvas.clientHeight}:${s.recall?.iteration ?? ''}`;
+    const key = `${frame.runId}:${frame.frameId}:${frame.iteration}:${step}:${this.arrowsOn}:${JSON.stringify(sc.keyframes)}:${this.canvas.clientWidth}x${this.canvas.clientHeight}:${s.recall?.iteration ?? ''}:${this.tool}:${this.brushCells}:${this.cursor?.join(',') ?? ''}`;
     if (key === this.shown) return;
     this.shown = key;
     this.paint(field, step);
     this.drawInfo(field, step);
+    this.drawTools();
     if (!this.drawnOnce) {
       this.drawnOnce = true;
       this.host.firstDrawn();
@@ -330,6 +440,22 @@ export class FieldView {
     });
     ctx.setLineDash([]);
     ctx.globalAlpha = 1;
+    // The brush: a circle of its radius where it would paint (white ring on a dark one: any colour).
+    if (this.tool !== 'move' && this.cursor) {
+      const r = (this.brushCells / n) * size;
+      for (const [colour, width] of [
+        ['#000', 4],
+        [this.tool === 'paint' ? '#fff' : '#fca5a5', 2],
+      ] as const) {
+        ctx.strokeStyle = colour;
+        ctx.lineWidth = width;
+        ctx.setLineDash(this.tool === 'erase' ? [4, 3] : []);
+        ctx.beginPath();
+        ctx.arc(X(this.cursor[0]), Y(this.cursor[1]), r, 0, 2 * Math.PI);
+        ctx.stroke();
+      }
+      ctx.setLineDash([]);
+    }
     // The wind, thinned: arrows scaled so the longest is one lattice cell.
     if (this.arrowsOn && field.arrows.length > 0) {
       const m = field.arrowSide;
@@ -369,7 +495,11 @@ export class FieldView {
     this.barTop.textContent = formatNumber(field.max, 3);
     this.canvas.setAttribute(
       'aria-label',
-      `${systemById(this.store.scenario.system)?.title ?? 'The'} density at step ${step} of ${this.store.scenario.steps} on the ${n} × ${n} grid, the targets outlined; press and drag, or use the arrow keys, to move the selected target`,
+      `${systemById(this.store.scenario.system)?.title ?? 'The'} density at step ${step} of ${this.store.scenario.steps} on the ${n} × ${n} grid, the targets outlined; ${
+        this.tool === 'move'
+          ? 'press and drag, or use the arrow keys, to move the selected target'
+          : `press and drag to ${this.tool} the selected target, or move the brush with the arrow keys and press Space to ${this.tool}`
+      }`,
     );
   }
 
@@ -406,6 +536,122 @@ export class FieldView {
     void field;
   }
 
+  // ----- The brush --------------------------------------------------------------------------------
+
+  private chooseTool(tool: FieldTool): void {
+    this.tool = tool;
+    for (const [t, b] of this.toolButtons) b.setAttribute('aria-pressed', String(t === tool));
+    this.canvas.dataset.tool = tool;
+    this.note('');
+    // The keys' brush starts on the target it paints.
+    const key = this.store.scenario.keyframes[this.paintIndex()];
+    if (tool !== 'move' && !this.cursor && key) this.cursor = [key.position[0], key.position[1]];
+    this.shown = '';
+    this.host.request();
+  }
+
+  /** The keyframe the brush paints: the selected one. */
+  private paintIndex(): number {
+    return Math.min(this.store.selectedKeyframe, this.store.scenario.keyframes.length - 1);
+  }
+
+  private note(text: string): void {
+    if (this.brushNote.textContent !== text) this.brushNote.textContent = text;
+  }
+
+  /**
+   * A press of the brush at (x, y): a new stroke on the selected keyframe's target, one undo step
+   * until endStroke. False (with the note saying why) when the target holds all the strokes or
+   * points it may.
+   */
+  private beginStroke(x: number, y: number, pointer: number): boolean {
+    const k = this.paintIndex();
+    const key = this.store.scenario.keyframes[k];
+    if (!key) return false;
+    const before = key.strokes ?? [];
+    if (before.length >= LIMITS.maxStrokes || strokePoints(before) >= LIMITS.maxStrokePoints) {
+      this.note(
+        before.length >= LIMITS.maxStrokes
+          ? `This target holds ${LIMITS.maxStrokes} strokes, the most it may: undo some, or clear the painting.`
+          : `This target holds ${LIMITS.maxStrokePoints.toLocaleString('en-US')} brush points, the most it may: undo some strokes, or clear the painting.`,
+      );
+      return false;
+    }
+    const n = this.store.shownFrame?.field?.side ?? 64;
+    const now: TargetStroke = {
+      mode: this.tool === 'erase' ? 'erase' : 'paint',
+      radius: round4(this.brushCells / n),
+      points: [],
+    };
+    addStrokePoint(now.points, x - key.position[0], y - key.position[1], 0);
+    this.stroke = { k, pointer, before, now };
+    this.note('');
+    this.host.dragStart(k);
+    this.sendStroke();
+    return true;
+  }
+
+  /** The brush moved to (x, y) while pressed: the stroke goes on (a point per half radius). */
+  private extendStroke(x: number, y: number): void {
+    const st = this.stroke!;
+    const key = this.store.scenario.keyframes[st.k];
+    if (!key) return;
+    if (strokePoints(st.before) + st.now.points.length / 2 >= LIMITS.maxStrokePoints) {
+      this.note(
+        `A target may hold ${LIMITS.maxStrokePoints.toLocaleString('en-US')} brush points: the stroke ends here.`,
+      );
+      return;
+    }
+    const dx = x - key.position[0],
+      dy = y - key.position[1];
+    if (addStrokePoint(st.now.points, dx, dy, st.now.radius / 2)) this.sendStroke();
+  }
+
+  private sendStroke(): void {
+    const st = this.stroke!;
+    this.apply(st.k, [...st.before, { ...st.now, points: [...st.now.points] }]);
+  }
+
+  /**
+   * Runs the scenario whose keyframe k has `strokes` (none: the shape alone). The system's check
+   * comes first: strokes it refuses change nothing, and its message is the note.
+   */
+  private apply(k: number, strokes: TargetStroke[]): void {
+    const next = cloneScenario(this.store.scenario);
+    const key = next.keyframes[k];
+    if (!key) return;
+    if (strokes.length > 0) key.strokes = strokes;
+    else delete key.strokes;
+    const bad = strokes.length > 0 ? systemById(next.system)?.strokesProblem?.(strokes) : null;
+    if (bad) {
+      this.note(`The brush: strokes${bad.path} ${bad.message}.`);
+      return;
+    }
+    this.host.paint(next);
+  }
+
+  private endStroke(): void {
+    if (!this.stroke) return;
+    this.stroke = null;
+    this.host.dragEnd();
+  }
+
+  /** Clear painting: the selected target without strokes, one undo step. */
+  private clearPainting(): void {
+    const k = this.paintIndex();
+    if (!this.store.scenario.keyframes[k]?.strokes?.length) return;
+    this.host.dragStart(k);
+    this.apply(k, []);
+    this.host.dragEnd();
+    this.note('');
+  }
+
+  /** The tools' state: Clear painting only when the selected target has strokes. */
+  private drawTools(): void {
+    const strokes = this.store.scenario.keyframes[this.paintIndex()]?.strokes?.length ?? 0;
+    this.clearButton.disabled = strokes === 0;
+  }
+
   /** A point of the canvas (CSS px from its corner) in the unit square. */
   private toUnit(px: number, py: number): [number, number] {
     const b = this.box;
@@ -427,6 +673,36 @@ export class FieldView {
     return best;
   }
 
+  /**
+   * The brush's keys on the focused image: the arrows move it by a cell (Shift: five), Space or
+   * Enter paints (erases) one dab there as a stroke of its own. True when the key was the brush's.
+   */
+  private brushKey(e: KeyboardEvent): boolean {
+    const dir: Record<string, [number, number]> = {
+      ArrowLeft: [-1, 0],
+      ArrowRight: [1, 0],
+      ArrowUp: [0, 1],
+      ArrowDown: [0, -1],
+    };
+    const key = this.store.scenario.keyframes[this.paintIndex()];
+    const at = this.cursor ?? (key ? [key.position[0], key.position[1]] : [0.5, 0.5]);
+    const v = dir[e.key];
+    if (v) {
+      const n = this.store.shownFrame?.field?.side ?? 64;
+      const h = (NUDGE_CELLS * (e.shiftKey ? 5 : 1)) / n;
+      const clamp = (t: number): number => Math.min(1, Math.max(0, round4(t)));
+      this.cursor = [clamp(at[0] + v[0] * h), clamp(at[1] + v[1] * h)];
+      this.host.request();
+      return true;
+    }
+    if (e.key !== ' ' && e.key !== 'Enter') return false;
+    if (e.repeat) return true;
+    this.cursor = [at[0], at[1]];
+    if (this.beginStroke(at[0], at[1], -1)) this.endStroke();
+    this.host.request();
+    return true;
+  }
+
   private wireInput(): void {
     const c = this.canvas;
     const clamp = (v: number): number => Math.min(1, Math.max(0, v));
@@ -435,6 +711,14 @@ export class FieldView {
       const r = c.getBoundingClientRect();
       const [x, y] = this.toUnit(e.clientX - r.left, e.clientY - r.top);
       if (x < 0 || x > 1 || y < 0 || y > 1) return;
+      if (this.tool !== 'move') {
+        e.preventDefault();
+        c.focus();
+        this.cursor = [x, y];
+        if (this.beginStroke(x, y, e.pointerId)) c.setPointerCapture(e.pointerId);
+        this.host.request();
+        return;
+      }
       const k = this.nearest(x, y);
       if (k < 0) return;
       e.preventDefault();
@@ -445,6 +729,14 @@ export class FieldView {
       this.host.dragStart(k);
     });
     c.addEventListener('pointermove', (e) => {
+      if (this.tool !== 'move') {
+        const r = c.getBoundingClientRect();
+        const [x, y] = this.toUnit(e.clientX - r.left, e.clientY - r.top);
+        this.cursor = [clamp(x), clamp(y)];
+        if (this.stroke && e.pointerId === this.stroke.pointer) this.extendStroke(clamp(x), clamp(y));
+        this.host.request();
+        return;
+      }
       const d = this.drag;
       if (!d || e.pointerId !== d.pointer) return;
       const r = c.getBoundingClientRect();
@@ -452,6 +744,7 @@ export class FieldView {
       this.host.dragMove(d.k, clamp(x + d.dx), clamp(y + d.dy), e.timeStamp);
     });
     const end = (e: PointerEvent): void => {
+      if (this.stroke && e.pointerId === this.stroke.pointer) this.endStroke();
       const d = this.drag;
       if (!d || e.pointerId !== d.pointer) return;
       this.drag = null;
@@ -459,7 +752,16 @@ export class FieldView {
     };
     c.addEventListener('pointerup', end);
     c.addEventListener('pointercancel', end);
+    c.addEventListener('pointerleave', () => {
+      if (this.stroke || this.tool === 'move') return;
+      this.cursor = null;
+      this.host.request();
+    });
     c.addEventListener('keydown', (e) => {
+      if (this.tool !== 'move' && this.brushKey(e)) e.preventDefault();
+    });
+    c.addEventListener('keydown', (e) => {
+      if (e.defaultPrevented || this.tool !== 'move') return;
       const dir: Record<string, [number, number]> = {
         ArrowLeft: [-1, 0],
         ArrowRight: [1, 0],
