@@ -5,7 +5,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { stcState } from './helpers.ts';
+import { stcState, touchDriver } from './helpers.ts';
 
 /** Opens the app on a link and returns the console errors collected. */
 async function open(page: Page, path: string): Promise<string[]> {
@@ -96,13 +96,164 @@ test('a drag of the target re-optimises warm and the objective falls', async ({ 
   expect(errors).toEqual([]);
 });
 
-test('the smoke page has no accessibility violations (axe-core)', async ({ page }) => {
+test('the smoke page has no accessibility violations (axe-core), with the brush chosen too', async ({
+  page,
+}) => {
   await open(page, '/?preset=smoke-letter&play=0');
   await fieldDrawn(page);
-  const results = await new AxeBuilder({ page }).analyze();
-  expect(
-    results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`),
-  ).toEqual([]);
+  const violations = async (): Promise<string[]> =>
+    (await new AxeBuilder({ page }).analyze()).violations.map(
+      (v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`,
+    );
+  expect(await violations()).toEqual([]);
+  await page.getByTestId('field-tool-paint').click();
+  await page.getByTestId('field-canvas').focus();
+  await page.keyboard.press('Space');
+  await expect(page.getByTestId('field-clear-paint')).toBeEnabled();
+  expect(await violations()).toEqual([]);
+});
+
+/** The canvas's pixels of unit-square point (x, y), in page coordinates. */
+async function squarePoint(page: Page): Promise<(x: number, y: number) => [number, number]> {
+  const c = (await page.getByTestId('field-canvas').boundingBox())!;
+  const side = Math.min(c.width, c.height);
+  return (x, y) => [c.x + (c.width - side) / 2 + x * side, c.y + (c.height - side) / 2 + (1 - y) * side];
+}
+
+/** Whether the target's cyan outline crosses the vertical line x from y0 to y1 (unit square). */
+async function outlineCrosses(page: Page, x: number, y0: number, y1: number): Promise<boolean> {
+  const c = (await page.getByTestId('field-canvas').boundingBox())!;
+  const side = Math.min(c.width, c.height);
+  return page.evaluate(
+    ([fx0, fy0, fy1]) => {
+      const cv = document.querySelector<HTMLCanvasElement>('[data-testid="field-canvas"]')!;
+      const px = Math.round(fx0! * cv.width);
+      const top = Math.round(fy0! * cv.height),
+        bottom = Math.round(fy1! * cv.height);
+      const d = cv.getContext('2d')!.getImageData(px, top, 1, bottom - top).data;
+      for (let p = 0; p < d.length; p += 4)
+        if (d[p]! < 120 && d[p + 1]! > 170 && d[p + 2]! > 190) return true;
+      return false;
+    },
+    [
+      ((c.width - side) / 2 + x * side) / c.width,
+      ((c.height - side) / 2 + (1 - y1) * side) / c.height,
+      ((c.height - side) / 2 + (1 - y0) * side) / c.height,
+    ],
+  );
+}
+
+const strokesOf = (page: Page) =>
+  page.evaluate(() => window.__stc.app.store.scenario.keyframes[0]!.strokes ?? null);
+
+test('the brush paints and erases the target, each stroke one undo step, and the run re-optimises', async ({
+  page,
+}) => {
+  const errors = await open(page, '/?preset=smoke-move');
+  await fieldDrawn(page);
+  expect(await outlineCrosses(page, 0.275, 0.75, 0.95)).toBe(false);
+  await page.getByTestId('field-tool-paint').click();
+  await expect(page.getByTestId('field-tool-paint')).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.getByTestId('field-tool-move')).toHaveAttribute('aria-pressed', 'false');
+  const runId0 = (await stcState(page)).runId;
+  // A stroke across the empty top left, away from the puff and its target at (0.68, 0.62). (The
+  // canvas's place is read just before: the page's lazy parts may have moved it since it was drawn.)
+  let at = await squarePoint(page);
+  await page.mouse.move(...at(0.15, 0.85));
+  await page.mouse.down();
+  for (let t = 1; t <= 10; t++) await page.mouse.move(...at(0.15 + 0.025 * t, 0.85));
+  await page.mouse.up();
+  const painted = (await strokesOf(page))!;
+  expect(painted).toHaveLength(1);
+  expect(painted[0]!.mode).toBe('paint');
+  expect(painted[0]!.radius).toBeCloseTo(3 / 64, 4);
+  // Offsets from the target's position, a point per half radius at most: 0.25 m of stroke.
+  const pts = painted[0]!.points;
+  expect(pts.length / 2).toBeGreaterThanOrEqual(5);
+  expect(pts[0]!).toBeCloseTo(0.15 - 0.68, 2);
+  expect(pts[1]!).toBeCloseTo(0.85 - 0.62, 2);
+  expect(pts[pts.length - 2]!).toBeCloseTo(0.4 - 0.68, 2);
+  // The target drawn changed (its outline now crosses the stroke), and the run re-optimises for it.
+  await expect.poll(() => outlineCrosses(page, 0.275, 0.75, 0.95), { timeout: 20_000 }).toBe(true);
+  await expect.poll(async () => (await stcState(page)).runId, { timeout: 20_000 }).toBeGreaterThan(runId0);
+  await expect.poll(async () => (await stcState(page)).current, { timeout: 30_000 }).toBe(true);
+  const first = (await stcState(page)).objective!;
+  await expect
+    .poll(async () => (await stcState(page)).objective!, { timeout: 60_000 })
+    .toBeLessThan(0.8 * first);
+
+  // Undo takes the stroke away, Redo brings it back.
+  await page.getByTestId('undo').click();
+  expect(await strokesOf(page)).toBeNull();
+  await expect.poll(() => outlineCrosses(page, 0.275, 0.75, 0.95), { timeout: 20_000 }).toBe(false);
+  await page.keyboard.press('Control+Shift+Z');
+  expect(await strokesOf(page)).toEqual(painted);
+
+  // The keys: Erase (the pointer went to the buttons, so the keys' brush starts on the target), the
+  // brush three cells left, Space erases a dab there.
+  await page.getByTestId('field-tool-erase').click();
+  await page.getByTestId('field-canvas').focus();
+  for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('Space');
+  const erased = (await strokesOf(page))!;
+  expect(erased).toHaveLength(2);
+  expect(erased[1]!.mode).toBe('erase');
+  expect(erased[1]!.points).toHaveLength(2);
+  expect(erased[1]!.points[0]!).toBeCloseTo(-3 / 64, 3);
+  expect(erased[1]!.points[1]!).toBeCloseTo(0, 3);
+  // Space on the image erased, it did not toggle Play.
+  expect((await stcState(page)).playing).toBe(true);
+
+  // A bigger brush; Clear painting takes every stroke away in one undo step.
+  await page.getByTestId('field-brush-size').selectOption({ label: 'Large' });
+  await page.keyboard.press('Enter');
+  expect((await strokesOf(page))![2]!.radius).toBeCloseTo(6 / 64, 4);
+  await page.getByTestId('field-clear-paint').click();
+  expect(await strokesOf(page)).toBeNull();
+  await expect(page.getByTestId('field-clear-paint')).toBeDisabled();
+  await page.getByTestId('undo').click();
+  expect(await strokesOf(page)).toHaveLength(3);
+  // Move again: a press drags the target, and the painting goes with it (offsets unchanged).
+  await page.getByTestId('field-tool-move').click();
+  at = await squarePoint(page);
+  await page.mouse.move(...at(0.68, 0.62));
+  await page.mouse.down();
+  for (let t = 1; t <= 5; t++) await page.mouse.move(...at(0.68 - 0.02 * t, 0.62 - 0.02 * t));
+  await page.mouse.up();
+  const after = await page.evaluate(() => window.__stc.app.store.scenario.keyframes[0]!);
+  expect(after.position[0]).toBeCloseTo(0.58, 1);
+  expect(after.strokes).toHaveLength(3);
+  expect(after.strokes![0]!.points).toEqual(pts);
+  expect(errors).toEqual([]);
+});
+
+test.describe('the brush on a phone', () => {
+  test.use({ hasTouch: true, isMobile: true, viewport: { width: 390, height: 844 } });
+
+  test('a finger paints the target at 390×844, and the tools fit the width', async ({ page }) => {
+    const errors = await open(page, '/?preset=smoke-move&play=0');
+    await fieldDrawn(page);
+    const paint = page.getByTestId('field-tool-paint');
+    await paint.scrollIntoViewIfNeeded();
+    await paint.tap();
+    await expect(paint).toHaveAttribute('aria-pressed', 'true');
+    for (const id of ['field-tool-move', 'field-tool-erase', 'field-brush-size', 'field-clear-paint']) {
+      const b = (await page.getByTestId(id).boundingBox())!;
+      expect(b.x).toBeGreaterThanOrEqual(0);
+      expect(b.x + b.width).toBeLessThanOrEqual(390);
+    }
+    await page.getByTestId('field-canvas').scrollIntoViewIfNeeded();
+    const at = await squarePoint(page);
+    const touch = await touchDriver(page);
+    await touch('touchStart', ...at(0.2, 0.2));
+    for (let t = 1; t <= 8; t++) await touch('touchMove', ...at(0.2 + 0.03 * t, 0.2));
+    await touch('touchEnd', 0, 0);
+    const strokes = (await strokesOf(page))!;
+    expect(strokes).toHaveLength(1);
+    expect(strokes[0]!.points.length / 2).toBeGreaterThanOrEqual(4);
+    expect(await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth)).toBe(true);
+    expect(errors).toEqual([]);
+  });
 });
 
 for (const [width, height] of [
