@@ -127,6 +127,11 @@ for (const [width, height] of [
       expect(lesson).not.toBeNull();
       expect(lesson!.y + lesson!.height).toBeLessThanOrEqual(height);
       expect(lesson!.height).toBeGreaterThan(0);
+      // Shown only with room to read it: below 9rem the slot stays empty, never half a heading.
+      const remPx = await page.evaluate(() =>
+        parseFloat(getComputedStyle(document.documentElement).fontSize),
+      );
+      await expect(page.getByTestId('lesson-dummy')).toBeVisible({ visible: lesson!.height >= 9 * remPx });
 
       // Every preset (long arcs page the table; god forces show long vectors and a compromise notice).
       for (const preset of ['unstable', 'drag', 'god-forces', 'compromise']) {
