@@ -6,12 +6,15 @@
  * that, and run.ts names the flag that set the field it complains about.
  *
  * Systems: `--system ID` picks the system (its parameters start at their defaults when it changes),
- * `--param NAME=VALUE` sets one of its parameters (repeatable; a pair as X,Y), and the point mass's
- * older flags --gravity, --drag and --wind stay as aliases (the parameter table's cliAliases).
+ * `--param NAME=VALUE` sets one of its parameters (repeatable; a pair as X,Y), and a parameter whose
+ * table row lists flags in `cliAliases` is set by those too (`aliasFlags`: the point mass's version-1
+ * flags --gravity, --drag and --wind). No system's parameter is named here: the flags come from the
+ * registered systems' tables when the command line is read (the CLI registers them all first).
  */
-import type { Keyframe, Scenario } from '../core/index.ts';
+import type { Keyframe, ParamSpec, Scenario, System } from '../core/index.ts';
 import {
   DECIMAL_PATTERN,
+  SYSTEMS,
   defaultParams,
   parseDecimal,
   parseParamAssignment,
@@ -47,24 +50,10 @@ export const FLAGS = {
   param: {
     kind: 'param',
     arg: 'NAME=VALUE',
-    help: "set one of the system's parameters, e.g. gravity=1.62 or wind=-3,0 (repeatable)",
+    help: "set one of the system's parameters (see Systems below; a pair as X,Y; repeatable)",
   },
   steps: { kind: 'number', arg: 'N', help: 'number of timesteps N' },
   dt: { kind: 'number', arg: 'S', help: 'timestep in s' },
-  // The version-1 CLI's flags, kept as aliases of the point mass's `--param` (its table's
-  // cliAliases): deliberately the one place outside src/core/systems/ (with the scenario format's v1
-  // migration) that names a system's parameters, so that scripts written for version 1 still run.
-  gravity: {
-    kind: 'number',
-    arg: 'G',
-    help: 'the same as --param gravity=G (m/s^2, positive pulls towards -y)',
-  },
-  drag: {
-    kind: 'number',
-    arg: 'C',
-    help: 'the same as --param drag=C (quadratic drag coefficient c in 1/m)',
-  },
-  wind: { kind: 'pair', arg: 'WX,WY', help: 'the same as --param wind=WX,WY (constant wind in m/s)' },
   start: { kind: 'pair', arg: 'X,Y', help: 'start position in m' },
   initial: { kind: 'pair', arg: 'VX,VY', help: 'initial velocity in m/s (the initial guess)' },
   target: { kind: 'pair', arg: 'X,Y', help: "first keyframe's target position in m" },
@@ -95,6 +84,49 @@ export const FLAGS = {
 
 export type FlagName = keyof typeof FLAGS;
 
+/** A flag a parameter table declares (ParamSpec.cliAliases): `--NAME V` is `--param PARAM=V`. */
+export interface AliasFlag {
+  readonly name: string;
+  readonly kind: 'number' | 'pair';
+  /** Its value's placeholder for the usage text, from the parameter's symbol ('Gravity g': G). */
+  readonly arg: string;
+  readonly help: string;
+}
+
+/** The placeholder of a parameter's value: its label's one-letter symbol, upper-cased ('Wind w': WX,WY). */
+function aliasArg(q: ParamSpec): string {
+  const symbol = /\s(\p{L})$/u.exec(q.label)?.[1]?.toUpperCase() ?? (q.kind === 'pair' ? '' : 'V');
+  return q.kind === 'pair' ? `${symbol}X,${symbol}Y` : symbol;
+}
+
+/**
+ * The alias flags of every registered system's parameter table (a number or a pair parameter whose
+ * row lists them in cliAliases), each once, in the systems' menu order; a name the CLI's own flags
+ * take is not an alias.
+ */
+export function aliasFlags(): AliasFlag[] {
+  const out = new Map<string, { q: ParamSpec; systems: string[] }>();
+  for (const system of SYSTEMS)
+    for (const q of system.params)
+      for (const name of q.cliAliases ?? []) {
+        if (isFlagName(name) || (q.kind !== 'number' && q.kind !== 'pair')) continue;
+        const seen = out.get(name);
+        if (seen) seen.systems.push(system.id);
+        else out.set(name, { q, systems: [system.id] });
+      }
+  return [...out].map(([name, { q, systems }]) => {
+    const arg = aliasArg(q);
+    const kind = q.kind === 'pair' ? 'pair' : 'number';
+    const unit = q.unit === '' ? '' : ` in ${q.unit}`;
+    return {
+      name,
+      kind,
+      arg,
+      help: `the same as --param ${q.name}=${arg} (${q.label}${unit}; ${systems.join(', ')})`,
+    };
+  });
+}
+
 /** A parsed --keyframe value (velocity and weight optional). */
 export interface KeyframeFlag {
   step: number;
@@ -112,9 +144,11 @@ export interface ParsedArgs {
   keyframes: KeyframeFlag[];
   /** The --param assignments NAME=VALUE, in order (read against the system in applyFlags). */
   params: string[];
+  /** The alias flags given (aliasFlags), each with its last value (set on the system in applyFlags). */
+  aliases: Map<string, number | [number, number]>;
   help: boolean;
-  /** Flags given, in order (for naming the flag behind a field error). */
-  given: Set<FlagName>;
+  /** Flags given, in order (for naming the flag behind a field error): FLAGS' names and aliases. */
+  given: Set<string>;
 }
 
 /** Parses one number strictly (the core's parseDecimal: no hex, NaN, Infinity); `what` names it in the error. */
@@ -177,9 +211,11 @@ export function parseArgs(argv: readonly string[]): ParsedArgs {
     texts: {},
     keyframes: [],
     params: [],
+    aliases: new Map(),
     help: false,
     given: new Set(),
   };
+  const aliases = new Map(aliasFlags().map((f) => [f.name, f]));
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i]!;
     if (arg === '-h' || arg === '--help') {
@@ -196,6 +232,17 @@ export function parseArgs(argv: readonly string[]): ParsedArgs {
     }
     const eq = arg.indexOf('=');
     const name = eq >= 0 ? arg.slice(2, eq) : arg.slice(2);
+    const alias = aliases.get(name);
+    if (alias !== undefined) {
+      const value = eq >= 0 ? arg.slice(eq + 1) : argv[++i];
+      if (value === undefined) throw new UsageError(`--${name} needs a value (${alias.arg})`);
+      out.given.add(name);
+      out.aliases.set(
+        name,
+        alias.kind === 'pair' ? parsePair(value, `--${name}`, alias.arg) : parseNumber(value, `--${name}`),
+      );
+      continue;
+    }
     if (!isFlagName(name)) throw new UsageError(`unknown flag --${name} (see --help)`);
     const spec = FLAGS[name];
     if (spec.kind === 'switch') {
@@ -239,9 +286,6 @@ const FIELD_FLAGS: [string, FlagName][] = [
   ['system', 'system'],
   ['steps', 'steps'],
   ['dt', 'dt'],
-  ['params.gravity', 'gravity'],
-  ['params.drag', 'drag'],
-  ['params.wind', 'wind'],
   ['params', 'param'],
   ['params', 'system'],
   ['start.position', 'start'],
@@ -258,8 +302,21 @@ const FIELD_FLAGS: [string, FlagName][] = [
   ['keyframes', 'keyframe'],
 ];
 
-/** The flag given on this command line that set `field`, if any. */
-export function flagForField(field: string, given: ReadonlySet<FlagName>): FlagName | null {
+/** The parameter an alias flag sets on `system`: the row listing it in cliAliases, else one of that name. */
+function aliasTarget(system: System, flag: string): ParamSpec | undefined {
+  return (
+    system.params.find((q) => q.cliAliases?.includes(flag) === true) ??
+    system.params.find((q) => q.name === flag && q.kind !== 'choice')
+  );
+}
+
+/** The flag given on this command line that set `field`, if any (an alias flag before --param). */
+export function flagForField(field: string, given: ReadonlySet<string>): string | null {
+  const param = /^params\.([^.[]+)/.exec(field)?.[1];
+  if (param !== undefined)
+    for (const flag of given)
+      if (SYSTEMS.some((system) => aliasTarget(system, flag)?.name === param) && !isFlagName(flag))
+        return flag;
   for (const [prefix, flag] of FIELD_FLAGS) {
     const matches = field === prefix || field.startsWith(`${prefix}[`) || field.startsWith(`${prefix}.`);
     if (matches && given.has(flag)) return flag;
@@ -306,9 +363,9 @@ export function applyFlags(base: Scenario, a: ParsedArgs): Scenario {
 }
 
 /**
- * --system, then the alias flags (--gravity, --drag, --wind: a parameter whose table row lists the
- * flag in cliAliases, else one of that name), then each --param in order. A changed system starts from its own defaults.
- * An unknown system is left for validation to name (with the list of known ones).
+ * --system, then the alias flags (aliasFlags: a parameter whose table row lists the flag in
+ * cliAliases, else one of that name), then each --param in order. A changed system starts from its
+ * own defaults. An unknown system is left for validation to name (with the list of known ones).
  */
 function applySystemFlags(s: Scenario, a: ParsedArgs): void {
   const id = a.texts.system;
@@ -322,16 +379,8 @@ function applySystemFlags(s: Scenario, a: ParsedArgs): void {
   }
   const system = systemById(s.system);
   if (system === undefined) return;
-  const aliases: [FlagName, number | [number, number] | undefined][] = [
-    ['gravity', a.numbers.gravity],
-    ['drag', a.numbers.drag],
-    ['wind', a.pairs.wind],
-  ];
-  for (const [flag, value] of aliases) {
-    if (value === undefined) continue;
-    const spec =
-      system.params.find((q) => q.cliAliases?.includes(flag) === true) ??
-      system.params.find((q) => q.name === flag && q.kind !== 'choice');
+  for (const [flag, value] of a.aliases) {
+    const spec = aliasTarget(system, flag);
     if (spec === undefined)
       throw new UsageError(
         `--${flag}: the system ${system.id} has no such parameter (its parameters: ${system.params.map((q) => q.name).join(', ') || 'none'}; set them with --param NAME=VALUE)`,

@@ -44,7 +44,7 @@ import {
 } from '../core/index.ts';
 import { join } from 'node:path';
 import type { FlagName, ParsedArgs } from './args.ts';
-import { FLAGS, UsageError, applyFlags, flagForField, parseArgs } from './args.ts';
+import { FLAGS, UsageError, aliasFlags, applyFlags, flagForField, parseArgs } from './args.ts';
 import { densityImages, densityImagesProblem } from './densityImages.ts';
 
 export interface CliIo {
@@ -132,11 +132,13 @@ interface SolveSummary {
 }
 
 export function usage(): string {
-  const flagLines = (Object.keys(FLAGS) as FlagName[]).map((name) => {
-    const spec = FLAGS[name];
-    const left = `  --${name}${spec.arg === '' ? '' : ` ${spec.arg}`}`;
-    return `${left.padEnd(34)}${spec.help}`;
-  });
+  const line = (name: string, spec: { arg: string; help: string }): string =>
+    `${`  --${name}${spec.arg === '' ? '' : ` ${spec.arg}`}`.padEnd(34)}${spec.help}`;
+  // The systems' alias flags (their tables' cliAliases) right after --param, which they stand for.
+  const flagLines = (Object.keys(FLAGS) as FlagName[]).flatMap((name) => [
+    line(name, FLAGS[name]),
+    ...(name === 'param' ? aliasFlags().map((f) => line(f.name, f)) : []),
+  ]);
   return [
     'Spacetime control CLI: gradient-based control of a 2D point mass (the lecture example and beyond).',
     '',
@@ -175,7 +177,7 @@ export function usage(): string {
 /** Turns a field error of the core into the CLI's line, naming the flag that set the field. */
 function fieldError(
   errors: readonly ValidationError[],
-  given: ReadonlySet<FlagName>,
+  given: ReadonlySet<string>,
   source: string,
 ): UsageError {
   const e = errors[0]!;
@@ -191,7 +193,7 @@ function fieldError(
  * What to do when --steps left a keyframe of the preset or file beyond the new N (the lecture's
  * keyframe is at step 9, so `--steps 5` alone cannot work): move it or give new keyframes.
  */
-function keyframeHint(field: string, given: ReadonlySet<FlagName>): string {
+function keyframeHint(field: string, given: ReadonlySet<string>): string {
   if (!/^keyframes\[\d+\]\.step$/.test(field) || !given.has('steps')) return '';
   if (given.has('keyframe') || given.has('target-step')) return '';
   return '; --steps does not move keyframes: add --target-step K (K at most the new N) for the first one, or give them with --keyframe K:X,Y';
