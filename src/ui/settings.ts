@@ -89,7 +89,7 @@ export const VIEW_PADDING = 0.12;
  * Least time in ms between two growths of the view while a target is dragged against the chart's
  * edge. The frozen view grows to keep the target inside (view.ts), and a pointer held in the edge's
  * margin makes it grow again at once (the same pixel now maps further out): each growth is a Plotly
- * relayout (20-40 ms), so every display frame would be a long task. Five steps a second still keep
+ * relayout, longer than a display frame (docs/performance.md), so every frame would be a long task. Five steps a second still keep
  * the target on the chart (it may pass the edge by part of a step meanwhile).
  */
 export const VIEW_GROW_INTERVAL_MS = 200;
@@ -166,7 +166,8 @@ export const LANDSCAPE_PATH_MARKERS = 300;
 /**
  * Owed silence in ms after which the worker counts as stalled (dead, closed, or stuck in a loop): a
  * frame is due every display frame while a run goes on, and one iteration at N = 100,000 with the
- * adjoint takes ~10 ms, so 3 s is far beyond any healthy pause even on a loaded machine. A worker in
+ * adjoint takes a small part of a second (docs/performance.md), so 3 s is far beyond any healthy
+ * pause even on a loaded machine. A worker in
  * long work (the biggest problems LIMITS accepts take a good part of a second per evaluation) sends
  * `progress` every half second meanwhile, and that counts as an answer: only silence is a stall.
  */

@@ -74,7 +74,10 @@ import type {
 } from '../system.ts';
 import { FORCES_MODE, INITIAL_VELOCITY_MODE } from '../system.ts';
 
-/** Limits of the particle count: 2 makes one spring; 128 keeps N = 1,000 gradients near 10 ms. */
+/**
+ * Limits of the particle count: 2 makes one spring; 128 keeps a gradient at N = 1,000 short enough
+ * to iterate while a target is dragged (docs/performance.md has the figure).
+ */
 export const ROPE_MIN_PARTICLES = 2;
 export const ROPE_MAX_PARTICLES = 128;
 
@@ -425,7 +428,7 @@ function ropeScenario(
  *   lasso  the rope starts pre-swung, straight at -45° (down and to the right), and falls; the hand
  *          steers the swing so that the tip comes to rest, position and velocity, at (-2.5, -2.5) m
  *          at step 200 (2 s), on the far side near the top of its swing. Gauss-Newton meets it to
- *          phi < 1e-19 (miss and speed below 1e-9) in 28 iterations, about 0.3 s in Node.
+ *          phi < 1e-19 (miss and speed below 1e-9) in 28 iterations.
  *          (Hanging at rest with the target 2.9 m from the hand, as before, the optimum folds the
  *          rope: the hand jumps onto its neighbour, a spring of length ~0 has no direction, phi is
  *          not smooth there, and Gauss-Newton stalled at a 6.5 cm miss after 1000 iterations.)
