@@ -14,6 +14,7 @@ import { STANDARD_CONTROL_MODES, controlModeOf, systemShape } from './system.ts'
 import type { ControlMode, Scenario } from './scenarioTypes.ts';
 import { GRADIENT_METHODS, OPTIMIZER_METHODS } from './scenarioTypes.ts';
 import { DEFAULT_SYSTEM_ID, defaultScenario, systemById, systemIds } from './systems/index.ts';
+import { BRUSH_LIMITS } from './brushLimits.ts';
 import { checkNumber, checkPair, clipText, defaultParams, describeValue, validateParams } from './params.ts';
 
 export * from './scenarioTypes.ts';
@@ -70,6 +71,8 @@ export const LIMITS = {
    * answers for the current iterate only).
    */
   maxHistoryRingBytes: 32 * 1024 * 1024,
+  /** The target brush's (Keyframe.strokes), in a module of their own that the systems can import. */
+  ...BRUSH_LIMITS,
 } as const;
 
 /** Deep copy (scenarios are plain JSON data). */
@@ -390,11 +393,17 @@ export function validateScenario(s: unknown): ValidationError[] {
       if (!isRecord(k))
         return err(f, `must be an object {step, position, velocity, weight}, got ${describe(k)}`);
       for (const key of Object.keys(k)) {
-        if (!['step', 'position', 'velocity', 'weight', 'pinned', 'body', 'shape'].includes(key))
+        if (!['step', 'position', 'velocity', 'weight', 'pinned', 'body', 'shape', 'strokes'].includes(key))
           err(
             `${f}.${clipText(key)}`,
-            'is not a keyframe field (known: step, position, velocity, weight, pinned, body, shape)',
+            'is not a keyframe field (known: step, position, velocity, weight, pinned, body, shape, strokes)',
           );
+      }
+      if (k.strokes !== undefined && system !== undefined) {
+        const bad = system.strokesProblem
+          ? system.strokesProblem(k.strokes)
+          : { path: '', message: `is not used by ${system.id} (its keyframes address bodies, not images)` };
+        if (bad !== null) err(`${f}.strokes${bad.path}`, bad.message);
       }
       if (k.shape !== undefined && system !== undefined) {
         const shapes = system.targetShapes ?? [];

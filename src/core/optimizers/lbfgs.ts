@@ -33,7 +33,9 @@
  * the curvature condition and makes the cubic interpolation exact on quadratics. The accepted trial's
  * gradient is kept, so the update itself costs nothing more. When no step satisfying the conditions is
  * found within maxEvaluations, the search falls back to the best trial that lowered phi; with none, the
- * memory is dropped and steepest descent tried once; if that fails too the run stops as 'converged',
+ * memory is dropped and steepest descent tried once (where both directions' predicted gains are below
+ * phi's round-off the search is a short probe instead, see prepareStep); if that fails too the run
+ * stops as 'converged',
  * keeping the current iterate, and says why: a stationary point up to round-off when the gradient's
  * predicted decrease over the smallest trial is below phi's round-off, else that phi is not smooth
  * there (a kink or a well narrower than the smallest trial step, where a smooth model would go on).
@@ -57,6 +59,26 @@ export const LBFGS_ROUND_OFF = 1e-10;
  * lands where phi is not the parabola any more.
  */
 export const FIRST_TRIAL_RANGE = 1000;
+
+/**
+ * Trials a line search may make when both models predict a gain below phi's round-off (see
+ * Lbfgs.prepareStep): a prediction that small is not yet evidence, since a stiff problem's
+ * quasi-Newton steps can promise little and still gain it, but where phi is at round-off a full
+ * search would spend its 30 trials, and the steepest-descent retry's, comparing last digits.
+ */
+export const ROUND_OFF_PROBE = 2;
+
+/**
+ * A kink along the search direction: two trials where phi rose (beyond round-off), the smaller step
+ * at most 1/KINK_SHRINK of the larger, whose rise per unit step (f(t) - f(0)) / t is still at least
+ * half the larger's, and the slope at the smaller one within half of that rate (phi straight and
+ * rising on [0+, t]). For a smooth phi that rate tends to the slope f'(0) < 0 as t shrinks:
+ * (f(t) - f(0)) / t = f'(0) + (f''/2) t + ..., so a rise at t_a, f'(0) + (f''/2) t_a > 0, has shrunk
+ * to 0.99 f'(0) + 0.01 of itself at t_a / 100, below zero. Where the slope jumps at t = 0+ (a contact
+ * that appears, a bounce that moves to another step) the rate tends to the jumped slope, positive, and
+ * no smaller step will lower phi, so the search ends there instead of shrinking the step to round-off.
+ */
+export const KINK_SHRINK = 100;
 
 /** What the line search needs of an objective: phi(u), with dphi/du written into `gradient`. */
 export interface SmoothObjective {
@@ -104,6 +126,8 @@ export interface LineSearchRecord {
    * (LBFGS_ROUND_OFF |f(0)|), 0 when no trial was that large: below it a failed trial says nothing.
    */
   smallestResolvedStep: number;
+  /** The trial step where a kink at t = 0+ was recognised (see KINK_SHRINK), 0 when none was. */
+  kinkStep: number;
 }
 
 /**
@@ -123,6 +147,7 @@ export class StrongWolfeSearch {
     evaluations: 0,
     wolfe: false,
     smallestResolvedStep: 0,
+    kinkStep: 0,
   };
   /** Total evaluations made by every search. */
   evaluations = 0;
@@ -130,6 +155,12 @@ export class StrongWolfeSearch {
   readonly c1: number;
   private readonly c2: number;
   private readonly maxEvaluations: number;
+  /** This search's budget: maxEvaluations, or a probe's smaller one (see `search`). */
+  private budget = 0;
+  /** The trials of this search where phi rose beyond round-off: their steps and rises per unit step. */
+  private readonly roseSteps: Float64Array;
+  private readonly roseExcessRates: Float64Array;
+  private roseCount = 0;
   // The current search (fields rather than locals so `try_` can update them without allocating).
   private f!: SmoothObjective;
   private u!: Float64Array;
@@ -159,10 +190,13 @@ export class StrongWolfeSearch {
     this.c1 = c1;
     this.c2 = c2;
     this.maxEvaluations = Math.floor(maxEvaluations);
+    this.roseSteps = new Float64Array(this.maxEvaluations + 1);
+    this.roseExcessRates = new Float64Array(this.maxEvaluations + 1);
   }
 
   /**
-   * Searches along d from u (phi0 = phi(u), slope0 = g(u)^T d < 0) starting with the trial t1 > 0.
+   * Searches along d from u (phi0 = phi(u), slope0 = g(u)^T d < 0) starting with the trial t1 > 0,
+   * with at most `budget` evaluations (maxEvaluations unless smaller, at least 1).
    * Returns true when `point` holds an accepted point (strong Wolfe, or else the best trial below
    * phi0), false when no trial lowered phi.
    */
@@ -173,7 +207,9 @@ export class StrongWolfeSearch {
     phi0: number,
     slope0: number,
     t1: number,
+    budget: number = this.maxEvaluations,
   ): boolean {
+    this.budget = Math.max(1, Math.min(this.maxEvaluations, Math.floor(budget)));
     this.f = f;
     this.u = u;
     this.d = d;
@@ -187,6 +223,8 @@ export class StrongWolfeSearch {
     r.slope0 = slope0;
     r.wolfe = false;
     r.smallestResolvedStep = 0;
+    r.kinkStep = 0;
+    this.roseCount = 0;
     if (!(slope0 < 0) || !(t1 > 0)) return this.finish();
     // Alg. 3.5: widen [tPrev, t] until it brackets a Wolfe point or t is one.
     let tPrev = 0,
@@ -195,13 +233,14 @@ export class StrongWolfeSearch {
     let t = t1;
     for (;;) {
       this.try_(t);
+      if (r.kinkStep > 0) return this.finish();
       const phi = this.lastPhi,
         slope = this.lastSlope;
       if (!(phi <= phi0 + this.c1 * t * slope0) || (this.count > 1 && phi >= phiPrev))
         return this.zoom(tPrev, phiPrev, slopePrev, t, phi, slope);
       if (Math.abs(slope) <= -this.c2 * slope0) return this.accept();
       if (slope >= 0) return this.zoom(t, phi, slope, tPrev, phiPrev, slopePrev);
-      if (this.count >= this.maxEvaluations) return this.finish();
+      if (this.count >= this.budget) return this.finish();
       // Still going down steeply: extrapolate, by the cubic's minimizer when it lies beyond t
       // (clamped to [2t, 10t]), else 4t.
       const c = cubicMinimizer(tPrev, phiPrev, slopePrev, t, phi, slope);
@@ -225,7 +264,7 @@ export class StrongWolfeSearch {
     phiHi: number,
     slopeHi: number,
   ): boolean {
-    while (this.count < this.maxEvaluations) {
+    while (this.count < this.budget) {
       const a = Math.min(lo, hi),
         b = Math.max(lo, hi),
         width = b - a;
@@ -237,6 +276,7 @@ export class StrongWolfeSearch {
         t = Number.isFinite(t) ? Math.min(Math.max(t, a + 0.1 * width), b - 0.1 * width) : a + 0.5 * width;
       }
       this.try_(t);
+      if (this.record.kinkStep > 0) break;
       const phi = this.lastPhi,
         slope = this.lastSlope;
       if (!(phi <= this.phi0 + this.c1 * t * this.slope0) || phi >= phiLo) {
@@ -273,6 +313,22 @@ export class StrongWolfeSearch {
       (r.smallestResolvedStep === 0 || t < r.smallestResolvedStep)
     )
       r.smallestResolvedStep = t;
+    const roundOff = LBFGS_ROUND_OFF * Math.abs(this.phi0);
+    if (Number.isFinite(phi) && phi - this.phi0 > roundOff && r.kinkStep === 0) {
+      // phi rose: by as much per unit step as at a trial KINK_SHRINK times longer (KINK_SHRINK)?
+      const rate = (phi - this.phi0) / t;
+      // And phi is straight there, the slope at t its mean rise over [0, t]: a ramp from t = 0+, not
+      // a smooth phi that oscillates on a scale below t (a stiff rope's).
+      const straight = slope > 0 && Math.abs(slope - rate) <= 0.5 * rate;
+      for (let k = 0; k < this.roseCount; k++)
+        if (straight && this.roseSteps[k]! >= KINK_SHRINK * t && rate >= 0.5 * this.roseExcessRates[k]!)
+          r.kinkStep = t;
+      if (this.roseCount < this.roseSteps.length) {
+        this.roseSteps[this.roseCount] = t;
+        this.roseExcessRates[this.roseCount] = rate;
+        this.roseCount++;
+      }
+    }
     this.lastPhi = Number.isFinite(phi) && Number.isFinite(slope) ? phi : NaN;
     this.lastSlope = Number.isFinite(slope) ? slope : NaN;
     if (phi < this.bestPhi && phi < this.phi0 && Number.isFinite(slope)) {
@@ -757,6 +813,8 @@ export class Lbfgs extends Optimizer {
   }
   /** Times the memory was dropped because its direction failed (not counting restarts). */
   memoryResets = 0;
+  /** Round-off probes that found a step and let the run go on (see prepareStep). */
+  roundOffProbesPassed = 0;
   /** The search direction d of the last iteration. */
   private readonly direction: Float64Array;
   private readonly objectiveFunction: SmoothObjective;
@@ -791,11 +849,16 @@ export class Lbfgs extends Optimizer {
    *
    * Before searching along the quasi-Newton direction d = -H g, the decrease any step can bring is
    * estimated: the model phi(u + t d) ~ phi + t g^T d + (t^2 / 2) d^T B d with B = H^-1 has its
-   * minimum at t = 1, where it lies |g^T d| / 2 below phi, and no step of the smooth phi goes much
-   * further. When |g^T d| is at or below phi's round-off (LBFGS_ROUND_OFF |phi|), a search could only
-   * compare values that differ in round-off (it would spend its 30 trials and the steepest-descent
-   * retry's for nothing), so the run stops there: the gradient test is out of reach by round-off.
-   * That is the stop L-BFGS-B makes on a relative decrease below ftol.
+   * minimum at t = 1, where it lies |g^T d| / 2 below phi, and steepest descent's model gains at most
+   * gamma |g|^2. When both are at or below phi's round-off (LBFGS_ROUND_OFF |phi|), the search is a
+   * probe of ROUND_OFF_PROBE trials: a small prediction alone is no proof (a stiff problem's
+   * quasi-Newton step may promise 1e-11 of phi, gain it, and the next promise much more), so the run
+   * goes on when the probe finds a strong Wolfe point (the slope flattened, which round-off in phi
+   * does not fake, since the slope comes from the gradient) or lowers phi by more than the round-off.
+   * Otherwise it stops there: no step lowers phi beyond round-off, the gradient test is out of
+   * reach, and the full search's 30 trials and the steepest-descent retry's are never spent on
+   * comparing last digits. That is the stop L-BFGS-B makes on a relative decrease below ftol, with
+   * evidence from phi itself.
    */
   protected override prepareStep(): string | null {
     for (let attempt = 0; attempt < 2; attempt++) {
@@ -806,19 +869,13 @@ export class Lbfgs extends Optimizer {
         direction[j] = -direction[j]!;
         slope += direction[j]! * gradient[j]!;
       }
+      // Both models predict a gain below phi's round-off: search, but only ROUND_OFF_PROBE trials.
       const roundOff = LBFGS_ROUND_OFF * Math.abs(this.objective);
-      if (
+      const probe =
         this.memory.count > 0 &&
         slope < 0 &&
         -slope <= roundOff &&
-        this.memory.scale() * this.gradientNorm * this.gradientNorm <= roundOff
-      )
-        return (
-          `no step can lower the objective beyond round-off: the quasi-Newton step predicts a ` +
-          `decrease of at most ${(-slope).toPrecision(3)}, below the objective's round-off ` +
-          `${roundOff.toPrecision(3)} (${LBFGS_ROUND_OFF} of ${this.objective.toPrecision(6)}), ` +
-          `so the gradient test |g| = ${this.gradientNorm.toPrecision(3)} is out of reach`
-        );
+        this.memory.scale() * this.gradientNorm * this.gradientNorm <= roundOff;
       let t1 = 1;
       if (this.memory.count === 0) {
         // Steepest descent (d = -g), with no curvature known. The natural scale of a first step is
@@ -843,8 +900,33 @@ export class Lbfgs extends Optimizer {
         slope < 0 &&
         t1 > 0 &&
         Number.isFinite(t1) &&
-        this.lineSearch.search(this.objectiveFunction, this.u, direction, this.objective, slope, t1);
+        this.lineSearch.search(
+          this.objectiveFunction,
+          this.u,
+          direction,
+          this.objective,
+          slope,
+          t1,
+          probe ? ROUND_OFF_PROBE : undefined,
+        );
       this.evaluations += this.lineSearch.evaluations - evaluationsBefore;
+      if (probe) {
+        // A probe goes on when its step is a Wolfe point (the slope flattened as a smooth phi's
+        // does: the prediction was small, not the gain's resolution) or lowered phi beyond round-off.
+        const r = this.lineSearch.record;
+        if (found && (r.wolfe || this.objective - r.phi > roundOff)) {
+          this.roundOffProbesPassed++;
+          return null;
+        }
+        return (
+          `no step can lower the objective beyond round-off: the quasi-Newton step predicts a ` +
+          `decrease of at most ${(-slope).toPrecision(3)}, below the objective's round-off ` +
+          `${roundOff.toPrecision(3)} (${LBFGS_ROUND_OFF} of ${this.objective.toPrecision(6)}), and ` +
+          `${r.evaluations} evaluation${r.evaluations === 1 ? '' : 's'} along it found no step that ` +
+          `flattens the slope or lowers the objective by more, so the gradient test ` +
+          `|g| = ${this.gradientNorm.toPrecision(3)} is out of reach`
+        );
+      }
       if (found) return null;
       if (this.memory.count === 0) break; // steepest descent failed as well
       // The curvature pairs led nowhere (round-off near the minimum, or the objective changed):
@@ -859,12 +941,17 @@ export class Lbfgs extends Optimizer {
     // well narrower than t_res |g| in u), which is not the same as g vanishing. Only when no trial was
     // resolvable (|g| tiny) is this a stationary point up to round-off.
     const tRes = this.lineSearch.record.smallestResolvedStep;
+    const kink = this.lineSearch.record.kinkStep;
     const where =
-      tRes > 0
-        ? `the objective is not smooth here: |g| = ${this.gradientNorm.toPrecision(3)}, yet no step ` +
-          `down to ${tRes.toPrecision(3)} (predicted to lower it by ` +
-          `${(this.lineSearch.c1 * tRes * this.gradientNorm * this.gradientNorm).toPrecision(3)}) did`
-        : 'a stationary point up to round-off';
+      kink > 0
+        ? `the objective is not smooth here: |g| = ${this.gradientNorm.toPrecision(3)}, yet it rises ` +
+          `in proportion to the step down to ${kink.toPrecision(3)}, where a smooth objective ` +
+          `falls along a downhill slope (a kink at this point)`
+        : tRes > 0
+          ? `the objective is not smooth here: |g| = ${this.gradientNorm.toPrecision(3)}, yet no step ` +
+            `down to ${tRes.toPrecision(3)} (predicted to lower it by ` +
+            `${(this.lineSearch.c1 * tRes * this.gradientNorm * this.gradientNorm).toPrecision(3)}) did`
+          : 'a stationary point up to round-off';
     return (
       `the L-BFGS line search stalled (no step along the steepest-descent direction from ` +
       `${this.steepestTrial.toPrecision(3)} lowered the objective ${this.objective.toPrecision(6)}; ` +
