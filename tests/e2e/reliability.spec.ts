@@ -344,12 +344,13 @@ test.describe('content security policy', () => {
           return s.scenario.name === p.scenario().name && s.iteration !== null && s.runId > 0;
         })
         .toBe(true);
-      await page.getByTestId('main-chart').hover();
+      // Its corner: a target's handle may stand at its centre (the smoke's does).
+      await page.getByTestId('main-chart').hover({ position: { x: 12, y: 12 } });
     }
     await page.getByTestId('sensitivity-table').scrollIntoViewIfNeeded();
     await expect(page.getByTestId('table-objective')).not.toBeEmpty();
     const download = page.waitForEvent('download', { timeout: 20_000 });
-    await page.getByTestId('main-chart').hover();
+    await page.getByTestId('main-chart').hover({ position: { x: 12, y: 12 } });
     await page.locator('[data-testid="main-chart"] .modebar-btn[data-title^="Download plot"]').click();
     expect((await download).suggestedFilename()).toBe('spacetime-control-arc.png');
     expect(await page.evaluate(() => (window as unknown as { __csp: string[] }).__csp)).toEqual([]);

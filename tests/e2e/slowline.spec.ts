@@ -30,13 +30,45 @@ test('the largest rope: "slow, not stuck" while an iteration takes seconds, then
   const scenario = biggestWhip();
   await page.goto(`/#scenario=${encodeURIComponent(JSON.stringify(scenario))}`);
   const status = page.getByTestId('worker-status');
+  // The line lies over the page: it does not move the chart and the panels under the pointer. When it
+  // is first shown (it goes again with the next iterate), where the content starts is measured with
+  // it and, hidden for the measurement only, without it.
+  await page.evaluate(() => {
+    type Shown = { withLine: number; without: number; bottom: number; right: number };
+    const w = window as unknown as { __slowShown: Shown | null };
+    w.__slowShown = null;
+    const line = document.querySelector<HTMLElement>('[data-testid="worker-status"]')!;
+    const content = document.querySelector('main.layout')!;
+    new MutationObserver(() => {
+      if (line.hidden || w.__slowShown) return;
+      const r = line.getBoundingClientRect();
+      const withLine = content.getBoundingClientRect().top;
+      line.hidden = true;
+      const without = content.getBoundingClientRect().top;
+      line.hidden = false;
+      w.__slowShown = { withLine, without, bottom: r.bottom, right: r.right };
+    }).observe(line, { attributes: true, attributeFilter: ['hidden'] });
+  });
   // The line, with how long the worker has been at it and its measure of one evaluation.
   await expect(status).toContainText(
     /The solver is slow on this problem, not stuck: working for \d+(\.\d)? s without a new iterate \(one evaluation takes about \d+(\.\d)? s\)\. It keeps going; fewer steps or bodies run faster\./,
     { timeout: 120_000 },
   );
   const slow = await stcState(page);
-  expect(slow.workersStarted).toBe(1);
+  const shown = await page.evaluate(
+    () =>
+      (
+        window as unknown as {
+          __slowShown: { withLine: number; without: number; bottom: number; right: number } | null;
+        }
+      ).__slowShown,
+  );
+  expect(shown).not.toBeNull();
+  expect(shown!.withLine).toBe(shown!.without);
+  // On screen, whole.
+  const vp = page.viewportSize()!;
+  expect(shown!.bottom).toBeLessThanOrEqual(vp.height);
+  expect(shown!.right).toBeLessThanOrEqual(vp.width);
   // Slow, not stuck: a later iterate arrives from the same worker (never restarted meanwhile).
   await expect
     .poll(
