@@ -21,13 +21,7 @@ interface State {
   checkpoint: { runId: number; iteration: number; objective: number; count: number } | null;
 }
 
-interface Stc {
-  state(): State;
-  faults: { terminateWorker(): void; receiveRaw(message: unknown): void };
-}
-
-const state = (page: Page): Promise<State> =>
-  page.evaluate(() => (window as unknown as { __stc: Stc }).__stc.state());
+const state = (page: Page): Promise<State> => page.evaluate(() => window.__stc.state());
 
 const link = (s: unknown): string => `/#scenario=${encodeURIComponent(JSON.stringify(s))}`;
 
@@ -63,7 +57,7 @@ test('killed mid-run on the rope at M = 32, N = 1,000: the fresh worker resumes 
     .poll(async () => (await state(page)).checkpoint?.objective ?? Infinity, { timeout: 60_000 })
     .toBeLessThan(initialObjective);
   const killed = await page.evaluate(() => {
-    const stc = (window as unknown as { __stc: Stc }).__stc;
+    const stc = window.__stc;
     stc.faults.terminateWorker();
     return stc.state();
   });
@@ -96,7 +90,7 @@ test('a null message from the worker is a worker fault: the status says so, a fr
   await fullSpeed(page);
   const good = await state(page);
   // Each malformed kind is a unit test (workerCheckpoint.test.ts); here the page's reaction to one.
-  await page.evaluate(() => (window as unknown as { __stc: Stc }).__stc.faults.receiveRaw(null));
+  await page.evaluate(() => window.__stc.faults.receiveRaw(null));
   await expect(page.getByTestId('worker-status')).toContainText(
     'The solver sent a malformed message (the message is null); a fresh one was started',
   );

@@ -133,16 +133,8 @@ test('Share → Embed writes a snippet whose frame opens the same scenario as an
   await embedded.setViewportSize({ width: 800, height: 600 });
   await openApp(embedded, src);
   await expect(embedded.getByTestId('preset')).toBeHidden();
-  const gravity = await embedded.evaluate(
-    () =>
-      (window as unknown as { __stc: { app: { store: { scenario: { params: Record<string, unknown> } } } } })
-        .__stc.app.store.scenario.params,
-  );
-  const original = await page.evaluate(
-    () =>
-      (window as unknown as { __stc: { app: { store: { scenario: { params: Record<string, unknown> } } } } })
-        .__stc.app.store.scenario.params,
-  );
+  const gravity = await embedded.evaluate(() => window.__stc.app.store.scenario.params);
+  const original = await page.evaluate(() => window.__stc.app.store.scenario.params);
   expect(gravity).toEqual(original);
   await expect(embedded.getByTestId('readout-objective')).toBeVisible();
   expect(await scrolls(embedded)).toEqual({ x: false, y: false });

@@ -24,8 +24,7 @@ interface AppState {
   controls: number[];
   scenario: Scenario;
 }
-const state = (page: Page): Promise<AppState> =>
-  page.evaluate(() => (window as unknown as { __stc: { state(): AppState } }).__stc.state());
+const state = (page: Page): Promise<AppState> => page.evaluate(() => window.__stc.state());
 
 const linkOf = (s: Scenario, query = ''): string =>
   `/${query}#scenario=${encodeURIComponent(JSON.stringify({ version: 2, ...s }))}`;

@@ -40,8 +40,7 @@ interface Stc {
   stop: string | null;
   scenario: { system: string };
 }
-const stc = (page: Page): Promise<Stc> =>
-  page.evaluate(() => (window as unknown as { __stc: { state(): Stc } }).__stc.state());
+const stc = (page: Page): Promise<Stc> => page.evaluate(() => window.__stc.state());
 
 /**
  * What is wrong with the screen as shown: page scrolling, text under 18 px, text outside its
@@ -305,20 +304,10 @@ test.describe('the tour’s link and keys', () => {
     await expect(page.getByTestId('tour-bar')).toHaveCount(0);
     expect(new URL(page.url()).searchParams.get('tour')).toBeNull();
     // Without the tour, N walks the lesson's steps and → is one Step again.
-    const step = await page.evaluate(
-      () =>
-        (window as unknown as { __stc: { app: { store: { lessonStep: number } } } }).__stc.app.store
-          .lessonStep,
-    );
+    const step = await page.evaluate(() => window.__stc.app.store.lessonStep);
     await page.keyboard.press('n');
     await expect
-      .poll(() =>
-        page.evaluate(
-          () =>
-            (window as unknown as { __stc: { app: { store: { lessonStep: number } } } }).__stc.app.store
-              .lessonStep,
-        ),
-      )
+      .poll(() => page.evaluate(() => window.__stc.app.store.lessonStep))
       .toBe(Math.min(5, step + 1));
     await page.keyboard.press('ArrowRight');
     await expect.poll(async () => (await stc(page)).iteration, { timeout: 20_000 }).toBe(3);
