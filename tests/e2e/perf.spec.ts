@@ -72,7 +72,9 @@ test('the page works while the charts load, says so, and draws them when the chu
 
 test('a chart chunk that fails to load is said in the chart areas, and Retry loads it', async ({ page }) => {
   let fail = true;
-  await page.route(/plotly[^/]*\.js$/, (route) => (fail ? route.abort('failed') : route.continue()));
+  // The library's chunk only: /plotly.*\.js/ also failed plotlyAxes-*.js, a static import of the main
+  // chart's chunk, which the browser keeps failed in its module map, so no Retry could bring it.
+  await page.route(/\/plotly-basic[^/]*\.js$/, (route) => (fail ? route.abort('failed') : route.continue()));
   await page.goto('/');
   const status = page.getByTestId('chart-status').first();
   await expect(status).toContainText('The charts could not be loaded', { timeout: 30_000 });
