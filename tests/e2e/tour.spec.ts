@@ -5,6 +5,7 @@
 // Back keys and a link to a stop open the same place. TOUR_SCREENSHOTS=1 also writes docs/tour-*.png.
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
+import { screenProblems as screenCheck } from './screenCheck.ts';
 
 /** Opens the app (the tour's own waits are long: the first stop brings its preset and views). */
 async function open(page: Page, path: string): Promise<string[]> {
@@ -42,83 +43,41 @@ interface Stc {
 }
 const stc = (page: Page): Promise<Stc> => page.evaluate(() => window.__stc.state());
 
+/** The boxes that must show all they hold at a tour's stop (none scrolls there). */
+const TOUR_SCROLLERS = [
+  '.lesson-body',
+  '.table-scroll',
+  '.lab-summary',
+  '.tour-bar',
+  '.readout',
+  '.compromise',
+];
+
 /**
  * What is wrong with the screen as shown: page scrolling, text under 18 px, text outside its
- * clipping box or the screen, a scroller with hidden overflow, the stop's boxes overlapping.
+ * clipping box or the screen, a scroller with hidden overflow (screenCheck.ts), the stop's boxes
+ * overlapping.
  */
-function screenProblems(page: Page): Promise<string[]> {
+async function screenProblems(page: Page): Promise<string[]> {
+  return [...(await screenCheck(page, [], TOUR_SCROLLERS)), ...(await overlappingBoxes(page))];
+}
+
+/** The stop's boxes that lie on top of each other, each pair a line. */
+function overlappingBoxes(page: Page): Promise<string[]> {
   return page.evaluate(() => {
     const problems: string[] = [];
-    const W = window.innerWidth;
-    const H = window.innerHeight;
     const de = document.documentElement;
-    if (de.scrollHeight > H || de.scrollWidth > W)
-      problems.push(`page scrolls: ${de.scrollWidth}×${de.scrollHeight}`);
-    const shown = (el: Element): DOMRect | null => {
+    const shown = (el: Element): boolean => {
       const r = el.getBoundingClientRect();
-      if (r.width <= 1 || r.height <= 1) return null;
       const cs = getComputedStyle(el);
-      if (cs.visibility === 'hidden' || Number(cs.opacity) === 0) return null;
-      return r;
+      return r.width > 1 && r.height > 1 && cs.visibility !== 'hidden' && Number(cs.opacity) !== 0;
     };
-    const name = (el: Element): string =>
-      `${el.tagName.toLowerCase()}${el.id ? `#${el.id}` : ''}${el.getAttribute('class') ? `.${String(el.getAttribute('class')).split(' ')[0]}` : ''} “${(el.textContent ?? '').trim().slice(0, 30)}”`;
-    // Every element that holds text of its own (HTML, MathML and Plotly's SVG text).
-    const all = Array.from(document.body.querySelectorAll('*'));
-    for (const el of all) {
-      const own = Array.from(el.childNodes).some(
-        (n) => n.nodeType === 3 && (n.textContent ?? '').trim() !== '',
-      );
-      if (!own || el.closest('script, style, .modebar, .hoverlayer, [aria-hidden="true"]:not(svg *)'))
-        continue;
-      const r = shown(el);
-      if (!r) continue;
-      // Kept for screen readers only (a 1 px box that clips its content: presentation mode's headings).
-      let srOnly = false;
-      for (let a = el.parentElement; a && a !== document.body && !srOnly; a = a.parentElement) {
-        const b = a.getBoundingClientRect();
-        srOnly = b.width <= 1 || b.height <= 1;
-      }
-      if (srOnly) continue;
-      const px = parseFloat(getComputedStyle(el).fontSize);
-      if (px < 17.5) problems.push(`${px} px text: ${name(el)}`);
-      if (r.left < -1 || r.top < -1 || r.right > W + 1 || r.bottom > H + 1)
-        problems.push(`off screen: ${name(el)}`);
-      // Cut by a box that clips its overflow.
-      for (let a = el.parentElement; a && a !== document.body; a = a.parentElement) {
-        const cs = getComputedStyle(a);
-        if (cs.overflowX === 'visible' && cs.overflowY === 'visible') continue;
-        if (a.tagName.toLowerCase() === 'svg') continue; // Plotly's layers: checked by their div
-        const b = a.getBoundingClientRect();
-        if (r.left < b.left - 1 || r.top < b.top - 1 || r.right > b.right + 1 || r.bottom > b.bottom + 1) {
-          problems.push(`clipped by ${name(a).split(' ')[0]}: ${name(el)}`);
-          break;
-        }
-      }
-    }
-    // Scrollers with content out of sight.
-    for (const sel of [
-      '.lesson-body',
-      '.table-scroll',
-      '.lab-summary',
-      '.tour-bar',
-      '.readout',
-      '.compromise',
-    ]) {
-      for (const el of Array.from(document.querySelectorAll<HTMLElement>(sel))) {
-        if (!shown(el)) continue;
-        if (el.scrollHeight > el.clientHeight + 1 || el.scrollWidth > el.clientWidth + 1)
-          problems.push(
-            `${sel} hides ${el.scrollWidth - el.clientWidth}×${el.scrollHeight - el.clientHeight} px`,
-          );
-      }
-    }
     // The stop's boxes side by side, never on top of each other (the landscape and the lab take the stage's place).
     const view = de.dataset.presentView;
     const stage = view === 'landscape' ? '#landscape-slot' : view === 'lab' ? '#lab-slot' : '.stage';
     const boxes = ['.tour-bar', '.topbar', stage, 'section.readout', '#lesson-slot', '.table-card']
       .map((sel) => [sel, document.querySelector(sel)] as const)
-      .filter((p): p is readonly [string, Element] => p[1] !== null && shown(p[1]) !== null);
+      .filter((p): p is readonly [string, Element] => p[1] !== null && shown(p[1]));
     for (let i = 0; i < boxes.length; i++)
       for (let j = i + 1; j < boxes.length; j++) {
         const a = boxes[i]![1].getBoundingClientRect();
