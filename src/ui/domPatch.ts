@@ -15,9 +15,14 @@
  * the user, and its structure changes only when what it shows changes (another lesson step, another
  * number of keyframe terms).
  */
+import { tr, words } from './words.ts';
 
-/** el.textContent = text, when it differs. */
+/** Attributes people read, written in the page's language (words.ts). */
+const TRANSLATED = new Set(['title', 'aria-label', 'placeholder']);
+
+/** el.textContent = text (in the page's language), when it differs. */
 export function setText(el: Node, text: string): void {
+  text = tr(text);
   if (el.textContent !== text) el.textContent = text;
 }
 
@@ -30,7 +35,10 @@ export function setHidden(el: HTMLElement, hidden: boolean): void {
 export function setAttr(el: Element, name: string, value: string | null): void {
   if (value === null) {
     if (el.hasAttribute(name)) el.removeAttribute(name);
-  } else if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+  } else {
+    if (TRANSLATED.has(name)) value = tr(value);
+    if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+  }
 }
 
 /** Whether `a` can be morphed into `b` in place: both text, both comments, or elements of one name and namespace. */
@@ -83,5 +91,6 @@ let parser: HTMLTemplateElement | null = null;
 export function patchHtml(el: Element, html: string): void {
   parser ??= document.createElement('template');
   parser.innerHTML = html;
+  words.tree?.(parser.content);
   morphChildren(el, parser.content);
 }

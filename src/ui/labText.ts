@@ -5,6 +5,7 @@
  */
 import type { SliceFrame } from '../worker/protocol.ts';
 import { formatNumber } from './format.ts';
+import { formatCount } from './numberLocale.ts';
 
 /** "a bounce appears" / "disappears" / "two bounces appear" for a count change seen with s growing. */
 function bounceWords(from: number, to: number): string {
@@ -106,5 +107,5 @@ export function labCaption(f: SliceFrame, stepSize: number, fixedStep = true): s
       ? `along the gradient through iteration ${f.iteration} (s > 0 goes uphill${step})`
       : `along ${f.controlName} alone through iteration ${f.iteration}${f.directionUsed === 'axis' ? ' (the gradient is zero here)' : ''}`;
   const located = f.hasContacts ? `; contact changes located to ±${formatNumber(f.tolerance, 2)} in s` : '';
-  return `φ on the line ${along}, ${f.s.length} samples over s ∈ [${s3(-f.halfWidth)}, ${s3(f.halfWidth)}]${located}; ${f.modelSteps.toLocaleString('en')} model steps.`;
+  return `φ on the line ${along}, ${f.s.length} samples over s ∈ [${s3(-f.halfWidth)}, ${s3(f.halfWidth)}]${located}; ${formatCount(f.modelSteps)} model steps.`;
 }

@@ -32,10 +32,21 @@ function start(parts: PageParts | null): void {
   const browser = navigator.language.split('-')[0]!.toLowerCase();
   const lang = parts?.lang ?? (LANGS.includes(browser) ? browser : 'en');
   const catalogue = CATALOGUES[`./i18n/${lang}.ts`];
-  if (catalogue) {
-    numberLocale.comma = new Intl.NumberFormat(lang).format(1.5).includes(',');
-    void Promise.all([import('./translate.ts'), catalogue()]).then(([t, c]) => t.translatePage(c.default));
+  if (!catalogue) {
+    run(parts);
+    return;
   }
+  numberLocale.comma = new Intl.NumberFormat(lang).format(1.5).includes(',');
+  numberLocale.lang = lang;
+  // The catalogue is in place before the app writes a word or loads the chart library (translate.ts);
+  // a chunk that fails leaves the page in English.
+  void Promise.all([import('./translate.ts'), catalogue()])
+    .then(([t, c]) => t.translatePage(c.default, numberLocale.comma))
+    .catch((e: unknown) => console.error(e))
+    .finally(() => run(parts));
+}
+
+function run(parts: PageParts | null): void {
   const app = new App();
   void app.debugHook().then((hook) => (window.__stc = { ...hook, app }));
   const notice = document.getElementById('notice');

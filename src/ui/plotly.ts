@@ -17,6 +17,12 @@ export type PlotlyApi = typeof PlotlyModule;
 /** Every trace type the app's charts draw. */
 export const TRACE_TYPES_USED: readonly string[] = ['scatter'];
 
+/**
+ * Set before the first chart loads on a page in another language (translate.ts): the library as the
+ * charts get it, with each figure's words translated on the way in.
+ */
+export const plotlyHook: { wrap: ((api: PlotlyApi) => PlotlyApi) | null } = { wrap: null };
+
 let loading: Promise<PlotlyApi> | null = null;
 let loaded: PlotlyApi | null = null;
 
@@ -33,8 +39,8 @@ export function loadPlotly(): Promise<PlotlyApi> {
       const missing = missingTraceTypes(api, TRACE_TYPES_USED);
       if (missing.length > 0)
         throw new Error(`the chart library lacks the trace type(s) ${missing.join(', ')}`);
-      loaded = api;
-      return api;
+      loaded = plotlyHook.wrap?.(api) ?? api;
+      return loaded;
     })
     .catch((e: unknown) => {
       loading = null;

@@ -5,11 +5,20 @@
  * translation, exactly or as a pattern with placeholders ("Live · iteration {n}").
  *
  * The words are translated where they appear: every text node, title, aria-label and placeholder of
- * the page, now and whenever a view writes one (a MutationObserver), so a view keeps writing English
- * and no view needs to know the language. Charts (Plotly's SVG) and text areas are left as they are:
- * what a chart or a copied snippet says is the export's, in the CLI's words and formats.
- * Adding a language: copy i18n/de.ts to i18n/<lang>.ts and translate its values.
+ * the page, now and whenever a view writes one (a MutationObserver; domPatch.ts's writers translate
+ * at the write, through words.ts), so a view keeps writing English and no view needs to know the
+ * language. A chart's words (axis titles, legend entries, hover templates and labels, annotations,
+ * Plotly's own tool tips) are translated in the figure on its way to the library (plotlyHook), and
+ * its numbers take the language's separators. Text areas (copied snippets) are left as they are:
+ * what a copy or an export says is in the CLI's words and formats.
+ * A placeholder's text is translated too when the catalogue has it as a whole text ("Gradient by
+ * {how}" with how = "adjoint"). Adding a language: copy i18n/de.ts to i18n/<lang>.ts and translate
+ * its values.
  */
+import type { Config, Data, Layout } from 'plotly.js-dist-min';
+import { plotlyHook } from './plotly.ts';
+import type { PlotlyApi } from './plotly.ts';
+import { words } from './words.ts';
 
 /** A language's words: English text → translation. */
 export interface Catalogue {
@@ -50,7 +59,10 @@ export function translator(cat: Catalogue): (text: string) => string | null {
       for (const p of patterns) {
         const m = p.re.exec(key);
         if (!m) continue;
-        out = p.names.reduce((acc, name, i) => acc.replaceAll(`{${name}}`, m[i + 1]!), p.to);
+        out = p.names.reduce(
+          (acc, name, i) => acc.replaceAll(`{${name}}`, exact.get(m[i + 1]!) ?? m[i + 1]!),
+          p.to,
+        );
         break;
       }
     if (out === undefined) return null;
@@ -61,9 +73,95 @@ export function translator(cat: Catalogue): (text: string) => string | null {
   };
 }
 
-/** Translates the page now and whatever its views write from now on. */
-export function translatePage(cat: Catalogue, root: HTMLElement = document.body): void {
+/** Plotly's attributes of a trace that people read (and `name`, when the trace may be in a legend). */
+const TRACE_WORDS = ['hovertemplate', 'text', 'hovertext'] as const;
+
+/**
+ * The library with every figure's words translated on the way in (the views' own figures are not
+ * touched: they keep diffing in English) and its numbers in the language's separators.
+ */
+export function translatedPlotly(api: PlotlyApi, cat: Catalogue, comma: boolean): PlotlyApi {
   const word = translator(cat);
+  const one = (v: unknown): unknown => (typeof v === 'string' ? (word(v) ?? v) : v);
+  // A string or an array of them; the same array when nothing in it changes.
+  const some = (v: unknown): unknown => {
+    if (!Array.isArray(v)) return one(v);
+    let changed = false;
+    const out = v.map((x) => {
+      const t = one(x);
+      if (t !== x) changed = true;
+      return t;
+    });
+    return changed ? out : v;
+  };
+  const title = (t: unknown): unknown =>
+    typeof t === 'string'
+      ? one(t)
+      : t && typeof t === 'object'
+        ? { ...t, text: one((t as { text?: unknown }).text) }
+        : t;
+  const trace = (d: Data): Data => {
+    const r = d as Record<string, unknown>;
+    let out: Record<string, unknown> | null = null;
+    const keys: string[] = [...TRACE_WORDS];
+    // A trace left out of the legend keeps its name: the views find their traces by it.
+    if (r.showlegend !== false) keys.push('name');
+    for (const k of keys) {
+      if (r[k] === undefined) continue;
+      const t = some(r[k]);
+      if (t !== r[k]) (out ??= { ...r })[k] = t;
+    }
+    return out ?? d;
+  };
+  const layout = (l: Partial<Layout> | undefined): Partial<Layout> => {
+    const out: Record<string, unknown> = { ...l };
+    if (comma) out.separators = ',.';
+    for (const [k, v] of Object.entries(out)) {
+      if (k === 'title') out[k] = title(v);
+      else if (/^[xy]axis\d*$/.test(k) && v && typeof v === 'object') {
+        const axis = v as { title?: unknown };
+        if (axis.title !== undefined) out[k] = { ...axis, title: title(axis.title) };
+      }
+    }
+    if (Array.isArray(out.annotations))
+      out.annotations = (out.annotations as Record<string, unknown>[]).map((a) => ({
+        ...a,
+        text: one(a.text),
+      }));
+    return out as Partial<Layout>;
+  };
+  // Plotly's own words (the mode bar's tool tips) come from a locale's dictionary; a chart keeps its
+  // config object, so its translated copy is made once (Plotly.react redraws all when a config changes).
+  const configs = new WeakMap<object, Partial<Config>>();
+  const locale = { locale: cat.lang, locales: { [cat.lang]: { dictionary: cat.strings } } };
+  const config = (c: Partial<Config> = {}): Partial<Config> => {
+    let out = configs.get(c);
+    if (!out) configs.set(c, (out = { ...c, ...locale } as Partial<Config>));
+    return out;
+  };
+  const wrapped = Object.create(api) as PlotlyApi;
+  const react = (gd: HTMLElement, data: Data[], l?: Partial<Layout>, c?: Partial<Config>) =>
+    api.react(gd, data.map(trace), layout(l), config(c));
+  wrapped.react = react as PlotlyApi['react'];
+  wrapped.newPlot = react as PlotlyApi['newPlot'];
+  wrapped.restyle = ((gd: HTMLElement, update: Record<string, unknown>, indices?: number[]) => {
+    const out: Record<string, unknown> = { ...update };
+    for (const k of TRACE_WORDS)
+      if (Array.isArray(out[k])) out[k] = (out[k] as unknown[]).map(some);
+      else if (out[k] !== undefined) out[k] = some(out[k]);
+    return api.restyle(gd, out, indices);
+  }) as PlotlyApi['restyle'];
+  return wrapped;
+}
+
+/**
+ * Translates the page now and whatever its views write from now on, and the charts drawn from now on
+ * (call it before the first chart loads the library); `comma`: the language writes a decimal comma.
+ */
+export function translatePage(cat: Catalogue, comma = false, root: HTMLElement = document.body): void {
+  const word = translator(cat);
+  words.text = word;
+  plotlyHook.wrap = (api) => translatedPlotly(api, cat, comma);
   document.documentElement.lang = cat.lang;
   const title = word(document.title);
   if (title !== null) document.title = title;
@@ -81,6 +179,8 @@ export function translatePage(cat: Catalogue, root: HTMLElement = document.body)
       const v = n.nodeValue ?? '';
       const t = word(v);
       if (t !== null && t !== v) n.nodeValue = t;
+    } else if (n.nodeType === Node.DOCUMENT_FRAGMENT_NODE) {
+      for (const c of Array.from(n.childNodes)) visit(c);
     } else if (n.nodeType === Node.ELEMENT_NODE) {
       const el = n as Element;
       if (el.closest(SKIPPED)) return;
@@ -88,6 +188,7 @@ export function translatePage(cat: Catalogue, root: HTMLElement = document.body)
       for (const c of Array.from(el.childNodes)) visit(c);
     }
   };
+  words.tree = visit;
   visit(root);
   new MutationObserver((records) => {
     for (const r of records) {

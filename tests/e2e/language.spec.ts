@@ -56,3 +56,43 @@ test('an unknown lang= is named in the notice and the page stays English', async
   await expect(page.locator('#notice')).toContainText('allowed: en, de');
   await expect(page.getByTestId('step')).toContainText('Step');
 });
+
+test('lang=de: the charts speak German (axis titles, legend, hover) and write a decimal comma', async ({
+  page,
+}) => {
+  await openApp(page, '/?lang=de&play=0');
+  await page.getByTestId('step').click();
+  await expect(page.getByTestId('readout-iteration')).toHaveText('1');
+  // The convergence chart's legend and axis title as Plotly drew them (its SVG text).
+  const conv = page.getByTestId('convergence-chart');
+  await expect(conv.locator('.legendtext').first()).toHaveText('Zielfunktion φ');
+  await expect(conv.locator('.xtitle')).toHaveText('Iteration dieses Laufs');
+  // The main chart: its hover template and its number separators (a comma in the tick labels).
+  const main = await page.evaluate(() => {
+    const gd = document.querySelector('[data-testid="main-chart"]') as unknown as {
+      data: { name?: string; hovertemplate?: string }[];
+      layout: { separators?: string };
+    };
+    return {
+      hover: gd.data.find((d) => d.name === 'arc')?.hovertemplate,
+      separators: gd.layout.separators,
+      ticks: Array.from(document.querySelectorAll('[data-testid="main-chart"] .ytick text')).map(
+        (t) => t.textContent,
+      ),
+    };
+  });
+  expect(main.hover).toMatch(/^Schritt %\{customdata\}/);
+  expect(main.separators).toBe(',.');
+  expect(main.ticks.join(' ')).not.toMatch(/\d\.\d/);
+  // Hovering a dot of the arc shows German.
+  const dot = await page.evaluate(() => {
+    const pts = document.querySelectorAll('[data-testid="main-chart"] .scatterlayer .point');
+    const r = pts[3]?.getBoundingClientRect();
+    return r ? { x: r.x + r.width / 2, y: r.y + r.height / 2 } : null;
+  });
+  if (!dot) throw new Error('no dot on the arc');
+  await page.mouse.move(dot.x, dot.y);
+  await expect(page.locator('[data-testid="main-chart"] .hovertext').first()).toContainText('Schritt', {
+    timeout: 5000,
+  });
+});

@@ -223,6 +223,36 @@ const de: Catalogue = {
     'Copy LaTeX: the table as shown': 'LaTeX kopieren: die Tabelle wie gezeigt',
     "Export CSV: the current iterate's table": 'CSV exportieren: die Tabelle der aktuellen Iterierten',
 
+    // The charts (axis titles, legends, hover labels) and the chart library's tool tips
+    'x (m)': 'x (m)',
+    'objective φ': 'Zielfunktion φ',
+    'gradient norm |∇φ|': 'Gradientennorm |∇φ|',
+    'iteration of this run': 'Iteration dieses Laufs',
+    'iteration since the page was opened': 'Iteration seit dem Öffnen der Seite',
+    'log scale': 'log. Skala',
+    'iteration %{x}<br>φ = %{y:.6g}<extra></extra>': 'Iteration %{x}<br>φ = %{y:.6g}<extra></extra>',
+    'iteration %{x}<br>|∇φ| = %{y:.6g}<extra></extra>': 'Iteration %{x}<br>|∇φ| = %{y:.6g}<extra></extra>',
+    'step %{customdata}<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>':
+      'Schritt %{customdata}<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>',
+    'start (step 0)<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>':
+      'Start (Schritt 0)<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>',
+    'target at %{text}<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>':
+      'Ziel bei %{text}<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>',
+    'predicted step %{customdata}<br>x = %{x:.6g} m<br>y = %{y:.6g} m<extra></extra>':
+      'vorhergesagter Schritt %{customdata}<br>x = %{x:.6g} m<br>y = %{y:.6g} m<extra></extra>',
+    'Download plot as a png': 'Diagramm als PNG herunterladen',
+    'Download plot': 'Diagramm herunterladen',
+    Zoom: 'Zoom',
+    Pan: 'Verschieben',
+    'Zoom in': 'Hineinzoomen',
+    'Zoom out': 'Herauszoomen',
+    Autoscale: 'Automatische Skalierung',
+    'Reset axes': 'Achsen zurücksetzen',
+    'Toggle Spike Lines': 'Hilfslinien an/aus',
+    'Show closest data on hover': 'Nächste Daten beim Überfahren zeigen',
+    'Compare data on hover': 'Daten beim Überfahren vergleichen',
+    'Double-click to zoom back out': 'Doppelklick zum Herauszoomen',
+
     // Worksheet locks (locks.ts)
     'Locked by this worksheet’s link': 'Durch den Link dieses Arbeitsblatts gesperrt',
   },
@@ -234,6 +264,9 @@ const de: Catalogue = {
     'fixed-step GD · step {a} > stability limit {b}':
       'GD mit fester Schrittweite · Schrittweite {a} > Stabilitätsgrenze {b}',
     '{n} it/s': '{n} It./s',
+    'iteration {i}<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>':
+      'Iteration {i}<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>',
+    'initial velocity v₀ = ({v}) m/s<extra></extra>': 'Anfangsgeschwindigkeit v₀ = ({v}) m/s<extra></extra>',
     'Live · iteration {n}': 'Live · Iteration {n}',
     'Iterations {a}–{b} of this run can be shown':
       'Die Iterationen {a}–{b} dieses Laufs können gezeigt werden',

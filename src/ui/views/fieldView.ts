@@ -25,6 +25,7 @@ import type { FieldFrame, FieldRequest } from '../../worker/protocol.ts';
 import { shownTimestep } from '../bodyChain.ts';
 import { formatNumber } from '../format.ts';
 import type { AppStore } from '../store.ts';
+import { formatCount } from '../numberLocale.ts';
 
 export interface FieldViewHost {
   /** Sends the worker the steps drawn. */
@@ -529,7 +530,7 @@ export class FieldView {
         parts.push(`Keyframe ${i + 1} (step ${k.step}): RMS miss ${formatNumber(r.positionError, 3)}`);
     });
     const controls = f.thinnedControls?.count ?? f.controls.length;
-    parts.push(`${controls.toLocaleString('en-US')} controls`);
+    parts.push(`${formatCount(controls)} controls`);
     parts.push(`${formatNumber(f.evaluationMs, 3)} ms per value + gradient (adjoint)`);
     const text = parts.join('\n');
     if (this.info.textContent !== text) this.info.textContent = text;
@@ -573,7 +574,7 @@ export class FieldView {
       this.note(
         before.length >= LIMITS.maxStrokes
           ? `This target holds ${LIMITS.maxStrokes} strokes, the most it may: undo some, or clear the painting.`
-          : `This target holds ${LIMITS.maxStrokePoints.toLocaleString('en-US')} brush points, the most it may: undo some strokes, or clear the painting.`,
+          : `This target holds ${formatCount(LIMITS.maxStrokePoints)} brush points, the most it may: undo some strokes, or clear the painting.`,
       );
       return false;
     }
@@ -598,7 +599,7 @@ export class FieldView {
     if (!key) return;
     if (strokePoints(st.before) + st.now.points.length / 2 >= LIMITS.maxStrokePoints) {
       this.note(
-        `A target may hold ${LIMITS.maxStrokePoints.toLocaleString('en-US')} brush points: the stroke ends here.`,
+        `A target may hold ${formatCount(LIMITS.maxStrokePoints)} brush points: the stroke ends here.`,
       );
       return;
     }

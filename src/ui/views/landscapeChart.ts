@@ -16,6 +16,7 @@ import { OPTIMIZERS } from '../../core/index.ts';
 import { formatNumber } from '../format.ts';
 import { LANDSCAPE_PATH_MARKERS } from '../settings.ts';
 import { COLORS, FONT, LANDSCAPE_COLORS, chartStyle } from '../theme.ts';
+import { formatCount } from '../numberLocale.ts';
 
 /** The stability limit as the lecture writes it: "1/81" when 1/limit is a whole number, else 3 digits. */
 export function limitText(limit: number): string {
@@ -334,12 +335,10 @@ export class LandscapeChart {
     }
     const n = s.steps;
     const coarse =
-      l.side < 61
-        ? ` (coarser at N = ${n.toLocaleString('en')}: a grid may cost at most 2·10⁷ model steps)`
-        : '';
+      l.side < 61 ? ` (coarser at N = ${formatCount(n)}: a grid may cost at most 2·10⁷ model steps)` : '';
     parts.push({
       kind: 'grid',
-      text: `Grid ${l.side} × ${l.side}, ${l.gridSteps.toLocaleString('en')} model steps${coarse}.`,
+      text: `Grid ${l.side} × ${l.side}, ${formatCount(l.gridSteps)} model steps${coarse}.`,
     });
     return parts;
   }

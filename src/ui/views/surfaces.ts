@@ -8,6 +8,7 @@ import type { Contact, Scene } from '../../core/system.ts';
 import { systemById } from '../../core/systems/index.ts';
 import type { ContactTotals } from '../../worker/protocol.ts';
 import { contactCapNote } from '../../core/runNotes.ts';
+import { formatCount } from '../numberLocale.ts';
 
 const NO_SCENE: Scene = { solids: [], segments: [], keepInView: [] };
 const scenes = new WeakMap<object, { system: string; scene: Scene }>();
@@ -38,8 +39,8 @@ export function bounceSummary(
   if (contacts.length === 0) return 'none';
   const count = totals?.count ?? contacts.length;
   const parts = contacts.slice(0, listed).map((c) => `${c.surface} at step ${c.step}`);
-  const more = count > listed ? `, … ${(count - listed).toLocaleString('en-US')} more` : '';
+  const more = count > listed ? `, … ${formatCount(count - listed)} more` : '';
   const drawn = totals ? `; ${contacts.length} of them marked` : '';
   const cap = contactCapNote(contacts, 3, totals?.capped);
-  return `${count.toLocaleString('en-US')} (${parts.join(', ')}${more})${drawn}${cap === null ? '' : `; ${cap}`}`;
+  return `${formatCount(count)} (${parts.join(', ')}${more})${drawn}${cap === null ? '' : `; ${cap}`}`;
 }
