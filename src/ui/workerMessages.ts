@@ -226,7 +226,10 @@ function readLandscape(r: Reader, m: Rec): boolean {
     ['logPhi', 'levels', 'lineXY', 'path'].every((k) => r.float64(m, k, w)) &&
     ['lineStarts', 'lineLevel'].every((k) => r.int32(m, k, w)) &&
     (m.hessian === null || r.record(m, 'hessian', w)) &&
-    r.numberOrNull(m, 'stabilityLimit', w)
+    r.numberOrNull(m, 'stabilityLimit', w) &&
+    (m.plane === null ||
+      (r.record(m, 'plane', w) &&
+        ['origin', 'd1', 'd2'].every((k) => r.float64(m.plane as Rec, k, `${w}.plane`))))
   );
 }
 

@@ -33,7 +33,7 @@ import {
 import type { LandscapeGrid, LandscapePlane, Optimizer, Problem } from '../core/index.ts';
 import type { IterateRing } from './iterateRing.ts';
 import type { LandscapeFrame } from './protocol.ts';
-import { finite } from './protocol.ts';
+import { finite, LANDSCAPE_PLANE_MAX_CONTROLS } from './protocol.ts';
 
 export interface LandscapeSettings {
   /** Least time between two grids in ms (10 a second at most: live while dragging). */
@@ -464,6 +464,10 @@ export class LandscapeJob {
       stabilityLimit: limit !== null && Number.isFinite(limit) ? limit : null,
       gridSteps: r.gridSteps,
       computeMs: r.computeMs,
+      plane:
+        r.mode === 'slice' && r.plane.origin.length <= LANDSCAPE_PLANE_MAX_CONTROLS
+          ? { origin: r.plane.origin.slice(), d1: r.plane.d1.slice(), d2: r.plane.d2.slice() }
+          : null,
     };
   }
 
@@ -492,6 +496,7 @@ export class LandscapeJob {
       stabilityLimit: null,
       gridSteps: 0,
       computeMs: 0,
+      plane: null,
     };
   }
 }

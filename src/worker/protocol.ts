@@ -377,7 +377,16 @@ export interface LandscapeFrame {
   /** Model steps the grid cost (side² N, at most LANDSCAPE_MAX_STEPS) and its wall time in ms. */
   gridSteps: number;
   computeMs: number;
+  /**
+   * A slice's plane in the controls, u(a, b) = origin + a d1 + b d2 (d1, d2 orthonormal), so the page
+   * can give a point of the chart its u (the probe, a step-size path projected into the slice); null
+   * in 'plane' mode (a = u1, b = u2), when off, and above LANDSCAPE_PLANE_MAX_CONTROLS controls.
+   */
+  plane: { origin: Float64Array; d1: Float64Array; d2: Float64Array } | null;
 }
+
+/** The most controls a slice's plane is sent with (three vectors of them per landscape message). */
+export const LANDSCAPE_PLANE_MAX_CONTROLS = 20_000;
 
 /**
  * The discontinuity lab's slice (src/core/slice.ts): phi along u(s) = u0 + s d through iteration

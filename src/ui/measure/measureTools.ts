@@ -4,21 +4,25 @@
  *  - the miss ruler: from the arc's point at a keyframe's step to its target, drawn on the main chart
  *    with its length (the keyframe's miss |x_k − target|; with one keyframe of weight 1 and no effort,
  *    φ = miss², as the readout says);
- *  - the probe: a click on the loss landscape (the (u1, u2) plane) picks a u; its arc is drawn on the
- *    main chart (dashed) and its φ shown, computed by the core's Problem (the same φ the worker
- *    minimizes);
+ *  - the probe: a click on the loss landscape picks a u; its arc is drawn on the main chart (dashed)
+ *    and its φ shown, computed by the core's Problem (the same φ the worker minimizes). With two
+ *    controls the landscape is the (u1, u2) plane; with more it is a slice through the current
+ *    iterate, u = origin + a d1 + b d2 (the worker sends the plane), and the click's (a, b) is that u;
  *  - the step-size slider: for a step α, 1 − αλ for both of the Hessian's eigen-directions at the
  *    current iterate (fixed-step GD multiplies the error along eigenvector j by 1 − αλ_j per
  *    iteration: |1 − αλ| < 1 converges, negative flips sign), and the GD path with that α from the
- *    initial guess drawn on the landscape, live while the slider moves;
- *  - the gradient plot: each component of dφ/du over the iterations the page showed, with its sign,
- *    so "it flips sign every iteration" is seen.
+ *    initial guess drawn on the landscape, live while the slider moves. In a slice the two λ are the
+ *    slice's (the Hessian restricted to it, which lie between the full Hessian's extremes), and the
+ *    path is GD in all the controls, drawn as its projection onto the slice's plane;
+ *  - the gradient plot: the first two components of dφ/du over the iterations the page showed, with
+ *    their signs, so "it flips sign every iteration" is seen.
  * The tools read the store and draw on overlays (SVG over the charts, pointer-transparent), once per
  * animation frame while open and only when what they show changed; they never change the scenario.
  */
+import { planeCoordinates } from '../../core/landscape.ts';
 import { Problem } from '../../core/problem.ts';
 import type { Scenario } from '../../core/scenario.ts';
-import { formatNumber } from '../format.ts';
+import { formatNumber, formatVector } from '../format.ts';
 import { dataToPixel, pixelToData, plotGeometry } from '../plotlyAxes.ts';
 import type { PlotGeometry } from '../plotlyAxes.ts';
 import { bodyPosition, isWholeArc } from '../stateLayout.ts';
@@ -31,6 +35,8 @@ const PATH_ITERATIONS = 40;
 const GRADIENT_KEPT = 60;
 /** Problems larger than this many steps × controls are not simulated on the page (the probe, the path). */
 const MAX_PAGE_WORK = 2_000_000;
+/** Most model steps (iterations × steps) the slider's GD path may cost per new α or scenario. */
+const PATH_WORK = 200_000;
 
 /** One recorded gradient: iteration and its first two components. */
 interface GradientPoint {
@@ -112,7 +118,8 @@ export class MeasureTools {
   private readonly main: Overlay;
   /** The landscape's overlay, once its chart exists (its chunk comes when it is first on screen). */
   private land: Overlay | null = null;
-  private probeU: [number, number] | null = null;
+  /** The probed controls (all of them), or null. */
+  private probeU: Float64Array | null = null;
   private probeArc: [number, number][] = [];
   private gradients: GradientPoint[] = [];
   private seen: { frame: unknown; landscape: unknown; scenario: unknown; alpha: string; probe: unknown } = {
@@ -124,6 +131,9 @@ export class MeasureTools {
   };
   private raf = 0;
   private problem: { scenario: Scenario; problem: Problem } | null = null;
+  /** The slider's GD path in all the controls, for the scenario and α it was computed at. */
+  private path: { scenario: Scenario; alpha: number; us: Float64Array[] } | null = null;
+  private readonly ab = new Float64Array(2);
 
   constructor(
     private readonly store: AppStore,
@@ -155,7 +165,11 @@ export class MeasureTools {
     const probe = el('fieldset', 'measure-tool');
     probe.append(el('legend', '', 'Probe'));
     probe.append(
-      el('p', 'measure-help', 'Click a point u of the loss landscape: its arc is drawn on the chart.'),
+      el(
+        'p',
+        'measure-help',
+        'Click a point of the loss landscape: its arc is drawn on the chart. With more than two controls the landscape is a slice through the current iterate, and the point is that slice’s u.',
+      ),
     );
     this.probeOut = el('p', 'measure-out');
     this.probeOut.dataset.testid = 'probe-out';
@@ -323,38 +337,81 @@ export class MeasureTools {
     if (g && this.probeArc.length > 1) o.polyline(g, this.probeArc, 'measure-probe', 'probe-arc');
   }
 
-  /** A click on the landscape: the u under the pointer, its φ and arc. */
+  /** A click on the landscape: the u under the pointer (in the plane, or the slice's u), its φ and arc. */
   private probeAt(gd: HTMLElement, e: MouseEvent): void {
     const land = this.store.landscape;
     const g = plotGeometry(gd);
     if (!g || !land) return;
     const r = gd.getBoundingClientRect();
     const { x, y } = pixelToData(g, e.clientX - r.left, e.clientY - r.top);
-    if (land.mode !== 'plane') {
+    if (land.mode === 'plane') this.probe([x, y]);
+    else if (land.mode === 'slice' && land.plane) {
+      const { origin, d1, d2 } = land.plane;
+      const u = new Float64Array(origin.length);
+      for (let j = 0; j < u.length; j++) u[j] = origin[j]! + x * d1[j]! + y * d2[j]!;
+      this.probe(u);
+    } else
       this.probeOut.textContent =
-        'The probe needs the (u₁, u₂) plane: this problem has more than two controls.';
-      return;
-    }
-    this.probe([x, y]);
+        land.mode === 'off'
+          ? 'The probe needs the landscape, which is off for this problem.'
+          : 'The probe needs the slice’s plane, which is not sent for this many controls.';
   }
 
-  /** Probes u = (u1, u2): its φ (the core's) and its arc. Public for the keyboard-free test of a known u. */
-  probe(u: [number, number]): void {
+  /** Probes the controls u (all of them): its φ (the core's) and its arc. Public for the browser tests. */
+  probe(u: ArrayLike<number>): void {
     const p = this.problemNow();
-    if (!p || p.nu !== 2) {
-      this.probeOut.textContent = 'The probe works on problems with two controls.';
+    if (!p || p.nu !== u.length) {
+      this.probeOut.textContent = p
+        ? `The probe needs ${p.nu} controls; this point has ${u.length}.`
+        : 'This problem is too large to simulate on the page.';
       return;
     }
     const uu = Float64Array.from(u);
     const phi = p.value(uu);
     const arc: [number, number][] = [];
+    const f = this.store.frame;
+    const key = this.store.scenario.keyframes[0];
+    const layout = f?.layout;
+    const body = layout && layout.bodies.length > 1 ? (key?.body ?? 0) : 0;
     const nx = p.model.nx;
-    for (let i = 0; i <= p.steps; i++) arc.push([p.x[nx * i]!, p.x[nx * i + 1]!]);
-    this.probeU = u;
+    for (let i = 0; i <= p.steps; i++) {
+      const q: [number, number] | null =
+        layout && layout.nx === nx ? bodyPosition(p.x, layout, body, i) : [p.x[nx * i]!, p.x[nx * i + 1]!];
+      if (q) arc.push(q);
+    }
+    this.probeU = uu;
     this.probeArc = arc;
-    this.probeOut.textContent = `u = (${formatNumber(u[0], 5)}, ${formatNumber(u[1], 5)}) · φ = ${formatNumber(phi, 8)}`;
+    const land = this.store.landscape;
+    let where = `u = ${formatVector(uu, 5)}`;
+    if (p.nu > 2 && land?.plane) {
+      planeCoordinates(uu, 0, land.plane, this.ab, 0);
+      where = `(d1, d2) = (${formatNumber(this.ab[0]!, 5)}, ${formatNumber(this.ab[1]!, 5)}) in the slice: ${where}`;
+    }
+    this.probeOut.textContent = `${where} · φ = ${formatNumber(phi, 8)}`;
     this.probeOut.dataset.phi = String(phi);
-    this.probeOut.dataset.u = JSON.stringify(u);
+    this.probeOut.dataset.u = JSON.stringify(Array.from(uu));
+  }
+
+  /** The slider's GD path from the initial guess in all the controls (kept while α and the scenario stay). */
+  private gdPath(p: Problem, alpha: number): Float64Array[] {
+    const sc = this.store.scenario;
+    if (this.path?.scenario === sc && this.path.alpha === alpha) return this.path.us;
+    const u = p.initialControls();
+    const grad = new Float64Array(p.nu);
+    const us = [Float64Array.from(u)];
+    const iterations = Math.min(PATH_ITERATIONS, Math.floor(PATH_WORK / Math.max(1, p.steps)));
+    for (let i = 0; i < iterations; i++) {
+      p.valueAndGradient(u, grad);
+      let size = 0;
+      for (let j = 0; j < u.length; j++) {
+        u[j] = u[j]! - alpha * grad[j]!;
+        size += Math.abs(u[j]!);
+      }
+      if (!Number.isFinite(size) || size > 1e9) break;
+      us.push(Float64Array.from(u));
+    }
+    this.path = { scenario: sc, alpha, us };
+    return us;
   }
 
   /** The step-size slider's factors, and on the landscape its GD path and the probe's point. */
@@ -384,7 +441,8 @@ export class MeasureTools {
           : Math.abs(v) === 1
             ? 'neither grows nor shrinks'
             : 'diverges';
-      this.factorsOut.textContent = `1 − αλ₁ = ${formatNumber(f1, 6)} (λ₁ = ${formatNumber(h.lambda1, 6)}: ${word(f1)}) · 1 − αλ₂ = ${formatNumber(f2, 6)} (λ₂ = ${formatNumber(h.lambda2, 6)}: ${word(f2)})`;
+      const slice = land?.mode === 'slice' ? 'In the slice (d1, d2): ' : '';
+      this.factorsOut.textContent = `${slice}1 − αλ₁ = ${formatNumber(f1, 6)} (λ₁ = ${formatNumber(h.lambda1, 6)}: ${word(f1)}) · 1 − αλ₂ = ${formatNumber(f2, 6)} (λ₂ = ${formatNumber(h.lambda2, 6)}: ${word(f2)})`;
       this.factorsOut.dataset.factors = JSON.stringify([f1, f2]);
     } else this.factorsOut.textContent = 'The Hessian is known once the landscape is drawn (scroll to it).';
     const o = this.land;
@@ -393,23 +451,25 @@ export class MeasureTools {
     const g = o.fit();
     // The chart draws after its data arrives: until it has axes, try again next frame.
     if (!g && land) this.invalidate();
-    if (!g || !land || land.mode !== 'plane') return;
+    if (!g || !land || land.mode === 'off') return;
+    const plane = land.mode === 'slice' ? land.plane : null;
     const p = this.problemNow();
-    if (p && p.nu === 2) {
-      const u = p.initialControls();
-      const grad = new Float64Array(2);
-      const path: [number, number][] = [[u[0]!, u[1]!]];
-      for (let i = 0; i < PATH_ITERATIONS; i++) {
-        p.valueAndGradient(u, grad);
-        u[0] = u[0]! - alpha * grad[0]!;
-        u[1] = u[1]! - alpha * grad[1]!;
-        if (!Number.isFinite(u[0]) || !Number.isFinite(u[1]) || Math.abs(u[0]) + Math.abs(u[1]) > 1e9) break;
-        path.push([u[0], u[1]]);
-      }
+    // A point of the chart: (u1, u2) in the plane, the projection onto the slice's plane otherwise.
+    const onChart = (u: Float64Array): [number, number] | null => {
+      if (!plane) return u.length === 2 ? [u[0]!, u[1]!] : null;
+      if (plane.origin.length !== u.length) return null;
+      planeCoordinates(u, 0, plane, this.ab, 0);
+      return [this.ab[0]!, this.ab[1]!];
+    };
+    if (p && (p.nu === 2 || plane)) {
+      const path = this.gdPath(p, alpha)
+        .map(onChart)
+        .filter((q): q is [number, number] => q !== null);
       const line = o.polyline(g, path, 'measure-path', 'alpha-path');
       line.dataset.path = JSON.stringify(path.slice(0, 4));
     }
-    if (this.probeU) o.polyline(g, [this.probeU, this.probeU], 'measure-probe-point', 'probe-point');
+    const probe = this.probeU ? onChart(this.probeU) : null;
+    if (probe) o.polyline(g, [probe, probe], 'measure-probe-point', 'probe-point');
   }
 
   /** dφ/du₁ and dφ/du₂ per iteration: a line each, a dot coloured by sign, and the signs as text. */
@@ -453,7 +513,8 @@ export class MeasureTools {
     }
     const sign = (v: number): string => (Number.isNaN(v) ? '?' : v >= 0 ? '+' : '−');
     const last = pts.slice(-12);
-    this.signsOut.textContent = `iterations ${last[0]!.iteration}–${last.at(-1)!.iteration}: dφ/du₁ ${last.map((p) => sign(p.g[0])).join(' ')} · dφ/du₂ ${last.map((p) => sign(p.g[1])).join(' ')}`;
+    const firstTwo = (this.store.frame?.gradient.length ?? 0) > 2 ? ' (the first two components)' : '';
+    this.signsOut.textContent = `iterations ${last[0]!.iteration}–${last.at(-1)!.iteration}: dφ/du₁ ${last.map((p) => sign(p.g[0])).join(' ')} · dφ/du₂ ${last.map((p) => sign(p.g[1])).join(' ')}${firstTwo}`;
     this.signsOut.dataset.points = JSON.stringify(pts.map((p) => [p.iteration, ...p.g]));
   }
 }
