@@ -1,5 +1,5 @@
-// Presentation mode outside the tour for the bouncing ball and the rope (issue 21 §2), at 1280×720 and
-// 1024×768: before the run and after it, the page does not scroll, no text is under 18 px and nothing
+// Presentation mode outside the tour for the bouncing ball, the rope and the smoke (issue 21 §2), at
+// 1280×720 and 1024×768: before the run and after it, the page does not scroll, no text is under 18 px and nothing
 // is clipped. The rope's table block (64 state rows and 128 sensitivity rows) leaves the wall so its
 // chart gets the screen's height, and Play motion moves the drawn chain.
 import { expect, test } from '@playwright/test';
@@ -44,6 +44,25 @@ for (const [width, height] of [
         expect(errors).toEqual([]);
       });
     }
+
+    test('smoke: the field side fits its card and its numbers end above the Measure button', async ({
+      page,
+    }) => {
+      test.setTimeout(120_000);
+      const errors = await openApp(page, '/?present=1&play=0&preset=smoke-move');
+      // The side's last line (the evaluation time) comes with the first value and gradient.
+      await expect(page.locator('.field-info')).toContainText('ms per value', { timeout: 60_000 });
+      await expect
+        .poll(() => screenProblems(page, SCROLLS, ['.readout', '.field-side']), { timeout: 10_000 })
+        .toEqual([]);
+      const info = await page.locator('.field-info').boundingBox();
+      const measure = await page.getByTestId('measure-toggle').boundingBox();
+      const side = await page.locator('.field-side').boundingBox();
+      // The button sits in the card's lower right corner, under the side's column.
+      expect(measure!.x).toBeLessThan(side!.x + side!.width);
+      expect(info!.y + info!.height, 'the numbers end above the button').toBeLessThanOrEqual(measure!.y);
+      expect(errors).toEqual([]);
+    });
 
     for (const preset of ['rope-whip', 'rope-hang']) {
       test(`${preset}: the chart takes the screen's height beside the readout, no table block`, async ({
