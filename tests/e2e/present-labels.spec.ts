@@ -78,3 +78,33 @@ test('god forces on a projector: the view fits the converged arc, its numbers ap
     .toEqual({ shown: true, piled: [] });
   expect(errors).toEqual([]);
 });
+
+test.describe('the start on a short projector chart', () => {
+  test.use({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
+
+  test('the lecture at 1280×720: the "start" label under its marker is inside the plot, not cut', async ({
+    page,
+  }) => {
+    const errors = await openApp(page, '/?present=1&play=0');
+    await chartDrawn(page);
+    // The view holds the label: it ends above the plot area's bottom edge (the x axis at y = 0 sat on it).
+    await expect
+      .poll(
+        () =>
+          page.evaluate(() => {
+            const chart = document.querySelector('[data-testid="main-chart"]')!;
+            const label = Array.from(chart.querySelectorAll('.textpoint text')).find(
+              (t) => t.textContent === 'start',
+            );
+            const plot = chart.querySelector('.nsewdrag');
+            if (!label || !plot) return 'not drawn';
+            const l = label.getBoundingClientRect();
+            const p = plot.getBoundingClientRect();
+            return l.bottom <= p.bottom && l.top >= p.top ? 'inside' : `${l.bottom} under ${p.bottom}`;
+          }),
+        { timeout: 10_000 },
+      )
+      .toBe('inside');
+    expect(errors).toEqual([]);
+  });
+});

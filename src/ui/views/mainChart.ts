@@ -87,6 +87,8 @@ const TARGET_MARKER_PX = 20;
 const TARGET_RING_LINE_PX = 3;
 /** Side in px of the start's square (its label "start" sits under it). */
 const START_MARKER_PX = 12;
+/** The start label's height in lines of its font (a line and its descent, as Plotly sets text). */
+const START_LABEL_LINES = 1.3;
 
 /** Traces the ghost arcs share (each holds GHOST_COUNT / GHOST_TRACES arcs, oldest first). */
 const GHOST_TRACES = 3;
@@ -377,7 +379,7 @@ export class MainChart {
     const g = plotGeometry(this.el);
     const previous = this.view;
     const dragging = this.store.draggingKeyframe !== null;
-    const next = nextView(
+    let next = nextView(
       {
         previous: this.view,
         content: this.contentBox(),
@@ -393,6 +395,7 @@ export class MainChart {
         equal: this.store.trueProportions,
       },
     );
+    next = this.withStartLabel(next);
     // Growing under a dragged target: at most every VIEW_GROW_INTERVAL_MS (settings.ts says why).
     this.growthDeferred = false;
     if (dragging && previous && next !== previous) {
@@ -404,6 +407,25 @@ export class MainChart {
     }
     this.view = next;
     return next;
+  }
+
+  /**
+   * The view with room under the start for its label: the "start" label hangs under its marker, and a
+   * start at the bottom of the view (the lecture's throw from the ground on a short projector chart)
+   * had it cut by the plot's edge. The bottom is lowered until the start sits `labelPx` above it:
+   * (y_s − y0) / (y1 − y0) = f with f = labelPx / height gives y0 = (y_s − f y1) / (1 − f). Pixels,
+   * not the content box: a room in m taken from the scale drawn last would keep a large view large.
+   */
+  private withStartLabel(v: View): View {
+    const sy = this.store.scenario.start.position[1];
+    const st = chartStyle(this.store.presenting);
+    const labelPx = START_MARKER_PX / 2 + START_LABEL_LINES * st.font;
+    // The plot area's height as laid out (the element less the margins: the first draw has no plot yet).
+    const heightPx = this.el.clientHeight - st.margin.t - st.margin.b;
+    if (heightPx <= 0) return v;
+    const f = labelPx / heightPx;
+    if (f >= 0.5 || sy < v.y0 || sy > v.y1 || sy - v.y0 >= f * (v.y1 - v.y0) * (1 - 1e-9)) return v; // (the tolerance: a view lowered once is kept as it is, the same object)
+    return { ...v, y0: (sy - f * v.y1) / (1 - f) };
   }
 
   private figure(now: number, scene: SceneTraces | null): { data: Data[]; layout: Partial<Layout> } {
