@@ -207,8 +207,9 @@ export async function viewSettled(page: Page, timeout = 8_000): Promise<boolean>
     );
 }
 
-export async function targetCenter(page: Page): Promise<{ x: number; y: number }> {
-  const handle = page.getByTestId('target-handle');
+/** The centre of a keyframe's target (`target-handle`, `target-handle-1`, …) once the view holds still. */
+export async function targetCenter(page: Page, testId = 'target-handle'): Promise<{ x: number; y: number }> {
+  const handle = page.getByTestId(testId);
   await expect(handle).toBeVisible({ timeout: 30_000 });
   await viewSettled(page);
   // The view refits while the arc still moves (each axis fits the arc): wait until the handle stays

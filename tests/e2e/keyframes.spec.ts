@@ -7,7 +7,15 @@ import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { lectureScenario, presetById } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
-import { expectBadValueKept, fullSpeed, iteration, openApp, touchDriver, trace } from './helpers.ts';
+import {
+  expectBadValueKept,
+  fullSpeed,
+  iteration,
+  openApp,
+  targetCenter,
+  touchDriver,
+  trace,
+} from './helpers.ts';
 
 interface AppState {
   targets: { step: number; x: number; y: number; pinned: boolean }[];
@@ -136,10 +144,10 @@ test('a pinned keyframe holds while another is dragged, looks different, and can
   expect(symbols.symbols[1]).toBe('circle-x-open');
   expect(symbols.text[0]).toContain('pinned');
 
-  // Drag keyframe 1 (the pin button is below the chart: scroll the chart back into view first).
+  // Drag keyframe 1 (the pin button is below the chart: scroll the chart back into view first). The
+  // pin re-runs the optimizer and the view refits while it converges: press where the target stays.
   await page.evaluate(() => window.scrollTo(0, 0));
-  const h1 = (await page.getByTestId('target-handle-1').boundingBox())!;
-  const c = { x: h1.x + h1.width / 2, y: h1.y + h1.height / 2 };
+  const c = await targetCenter(page, 'target-handle-1');
   await page.mouse.move(c.x, c.y);
   await page.mouse.down();
   for (let i = 1; i <= 10; i++) await page.mouse.move(c.x + 4 * i, c.y - 3 * i);
@@ -149,8 +157,7 @@ test('a pinned keyframe holds while another is dragged, looks different, and can
   await page.mouse.up();
 
   // Dragging the pinned target itself does nothing.
-  const h0 = (await page.getByTestId('target-handle').boundingBox())!;
-  const c0 = { x: h0.x + h0.width / 2, y: h0.y + h0.height / 2 };
+  const c0 = await targetCenter(page);
   await page.mouse.move(c0.x, c0.y);
   await page.mouse.down();
   for (let i = 1; i <= 6; i++) await page.mouse.move(c0.x + 6 * i, c0.y + 6 * i);
