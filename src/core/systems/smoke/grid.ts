@@ -234,10 +234,18 @@ export class SmokeGrid {
   // 3 and 5. Semi-Lagrangian advection. Each of the three sampled grids (u faces, v faces, cells) is
   // advected by the same four loops over its samples: `trace` (the backtrace into a table), `gather`
   // (the bilinear value), `gatherTangent` and `scatter` (its adjoint). What differs between grids is
-  // only the velocity at a sample, made by the `velocityAt…` loops (and their transposes).
+  // only the velocity at a sample, made by the `velocityAt…` loops (and their transposes). With solid
+  // walls (the default) the value and the adjoint, which every gradient runs once per step, take
+  // fused loops of their own instead (`advect…Walls`, below): the same arithmetic without the table.
 
   /** out[oo .. oo + nvel) = A(w[wo ..]; w[wo ..]); the unused faces 0. out must not overlap w. */
   advectVelocity(out: Float64Array, oo: number, w: Float64Array, wo: number): void {
+    if (!this.periodic) {
+      this.advectUWalls(out, oo, w, wo);
+      this.advectVWalls(out, oo, w, wo);
+      this.zeroUnusedFaces(out, oo);
+      return;
+    }
     const su = this.uGrid,
       sv = this.vGrid;
     this.velocityAtUFaces(this.avg, w, wo);
@@ -286,6 +294,11 @@ export class SmokeGrid {
     l: Float64Array,
     lo: number,
   ): void {
+    if (!this.periodic) {
+      this.advectUWallsAdjoint(lw, lwo, w, wo, l, lo);
+      this.advectVWallsAdjoint(lw, lwo, w, wo, l, lo);
+      return;
+    }
     const su = this.uGrid,
       sv = this.vGrid,
       avg = this.avg;
@@ -311,6 +324,10 @@ export class SmokeGrid {
     vel: Float64Array,
     velo: number,
   ): void {
+    if (!this.periodic) {
+      this.advectCellsWalls(out, oo, rho, rho0, vel, velo);
+      return;
+    }
     const sc = this.cellGrid;
     this.velocityAtCells(this.avg, this.avg2, vel, velo);
     this.trace(sc, this.avg, 0, this.avg2, 0);
@@ -355,6 +372,10 @@ export class SmokeGrid {
     l: Float64Array,
     lo: number,
   ): void {
+    if (!this.periodic) {
+      this.advectCellsWallsAdjoint(lRho, lro, lVel, lvo, rho, r0, vel, velo, l, lo);
+      return;
+    }
     const sc = this.cellGrid;
     this.velocityAtCells(this.avg, this.avg2, vel, velo);
     this.trace(sc, this.avg, 0, this.avg2, 0);
@@ -366,6 +387,354 @@ export class SmokeGrid {
     this.avg2.fill(0);
     this.scatter(sc, lRho, lro, l, lo, rho, r0, this.avg, 0, this.avg2, 0);
     this.velocityAtCellsAdjoint(lVel, lvo, this.avg, this.avg2);
+  }
+
+  // The same advections with solid walls, each fused into one loop over its samples: the velocity at
+  // the sample, the backtrace, its clamp and the bilinear value (or, in the adjoints, its scatter and
+  // the moved sample point's path) without the backtrace table. The arithmetic is `trace`'s,
+  // `gather`'s and `scatter`'s term for term (the tangent, which runs on the table, checks them by the
+  // dot-product test); a table costs as much memory traffic again as the samples it describes.
+
+  /** The u faces of advectVelocity with walls: out[oo + U(i, j)] = w(g), g the face's backtrace. */
+  private advectUWalls(out: Float64Array, oo: number, w: Float64Array, wo: number): void {
+    const dtn = this.scalars[0]!;
+    const n = this.n,
+      W = n + 1,
+      xMax = n, // the u grid's extent: [0, n] × [0, n-1]
+      yMax = n - 1,
+      iMax = n - 1, // the last cell's start
+      jMax = n - 2;
+    const v = wo + this.vo;
+    for (let j = 0; j < n; j++) {
+      const r0 = v + j * n,
+        r1 = r0 + n,
+        row = j * W;
+      for (let i = 1; i < n; i++) {
+        const uy = 0.25 * (w[r0 + i - 1]! + w[r0 + i]! + w[r1 + i - 1]! + w[r1 + i]!);
+        let gx = i - dtn * w[wo + row + i]!,
+          gy = j - dtn * uy;
+        if (gx < 0) gx = 0;
+        else if (gx > xMax) gx = xMax;
+        if (gy < 0) gy = 0;
+        else if (gy > yMax) gy = yMax;
+        let i0 = gx | 0,
+          j0 = gy | 0;
+        if (i0 > iMax) i0 = iMax;
+        if (j0 > jMax) j0 = jMax;
+        const fx = gx - i0,
+          fy = gy - j0;
+        const a = wo + j0 * W + i0;
+        out[oo + row + i] =
+          (1 - fx) * ((1 - fy) * w[a]! + fy * w[a + W]!) + fx * ((1 - fy) * w[a + 1]! + fy * w[a + W + 1]!);
+      }
+    }
+  }
+
+  /** The v faces of advectVelocity with walls: out[oo + vo + V(i, j)] = w_v(g). */
+  private advectVWalls(out: Float64Array, oo: number, w: Float64Array, wo: number): void {
+    const dtn = this.scalars[0]!;
+    const n = this.n,
+      n1 = n + 1,
+      W = n,
+      xMax = n - 1, // the v grid's extent: [0, n-1] × [0, n]
+      yMax = n,
+      iMax = n - 2,
+      jMax = n - 1;
+    const v = wo + this.vo,
+      ov = oo + this.vo;
+    for (let j = 1; j < n; j++) {
+      const r0 = wo + (j - 1) * n1,
+        r1 = r0 + n1,
+        row = j * W;
+      for (let i = 0; i < n; i++) {
+        const ux = 0.25 * (w[r0 + i]! + w[r0 + i + 1]! + w[r1 + i]! + w[r1 + i + 1]!);
+        let gx = i - dtn * ux,
+          gy = j - dtn * w[v + row + i]!;
+        if (gx < 0) gx = 0;
+        else if (gx > xMax) gx = xMax;
+        if (gy < 0) gy = 0;
+        else if (gy > yMax) gy = yMax;
+        let i0 = gx | 0,
+          j0 = gy | 0;
+        if (i0 > iMax) i0 = iMax;
+        if (j0 > jMax) j0 = jMax;
+        const fx = gx - i0,
+          fy = gy - j0;
+        const a = v + j0 * W + i0;
+        out[ov + row + i] =
+          (1 - fx) * ((1 - fy) * w[a]! + fy * w[a + W]!) + fx * ((1 - fy) * w[a + 1]! + fy * w[a + W + 1]!);
+      }
+    }
+  }
+
+  /** advectDensity with walls: out[oo + c] = ρ(g), g the cell centre's backtrace by the cell's velocity. */
+  private advectCellsWalls(
+    out: Float64Array,
+    oo: number,
+    rho: Float64Array,
+    rho0: number,
+    vel: Float64Array,
+    velo: number,
+  ): void {
+    const dtn = this.scalars[0]!;
+    const n = this.n,
+      n1 = n + 1,
+      max = n - 1, // the cells' extent [0, n-1]², the last cell's start n - 2
+      cMax = n - 2;
+    const v = velo + this.vo;
+    for (let j = 0; j < n; j++) {
+      const ru = velo + j * n1,
+        rb = v + j * n,
+        rt = rb + n,
+        row = j * n;
+      for (let i = 0; i < n; i++) {
+        const ux = 0.5 * (vel[ru + i]! + vel[ru + i + 1]!),
+          uy = 0.5 * (vel[rb + i]! + vel[rt + i]!);
+        let gx = i - dtn * ux,
+          gy = j - dtn * uy;
+        if (gx < 0) gx = 0;
+        else if (gx > max) gx = max;
+        if (gy < 0) gy = 0;
+        else if (gy > max) gy = max;
+        let i0 = gx | 0,
+          j0 = gy | 0;
+        if (i0 > cMax) i0 = cMax;
+        if (j0 > cMax) j0 = cMax;
+        const fx = gx - i0,
+          fy = gy - j0;
+        const a = rho0 + j0 * n + i0;
+        out[oo + row + i] =
+          (1 - fx) * ((1 - fy) * rho[a]! + fy * rho[a + n]!) +
+          fx * ((1 - fy) * rho[a + 1]! + fy * rho[a + n + 1]!);
+      }
+    }
+  }
+
+  /**
+   * The adjoint of advectUWalls: for the adjoint g = l[lo + U(i, j)] of each u face, lw (u part) gets
+   * the bilinear weights times g at the four samples and g ∂q/∂gx (-dt n) at the face itself (its own
+   * x velocity moved the sample point), and each of the four v faces averaged into its y velocity a
+   * quarter of g ∂q/∂gy (-dt n). A clamped coordinate passes nothing.
+   */
+  private advectUWallsAdjoint(
+    lw: Float64Array,
+    lwo: number,
+    w: Float64Array,
+    wo: number,
+    l: Float64Array,
+    lo: number,
+  ): void {
+    const dtn = this.scalars[0]!;
+    const n = this.n,
+      W = n + 1,
+      xMax = n,
+      yMax = n - 1,
+      iMax = n - 1,
+      jMax = n - 2;
+    const v = wo + this.vo,
+      lv = lwo + this.vo;
+    for (let j = 0; j < n; j++) {
+      const r0 = j * n,
+        r1 = r0 + n,
+        row = j * W;
+      for (let i = 1; i < n; i++) {
+        const g = l[lo + row + i]!;
+        const uy = 0.25 * (w[v + r0 + i - 1]! + w[v + r0 + i]! + w[v + r1 + i - 1]! + w[v + r1 + i]!);
+        let gx = i - dtn * w[wo + row + i]!,
+          gy = j - dtn * uy;
+        let mx = 1,
+          my = 1;
+        if (gx < 0) {
+          gx = 0;
+          mx = 0;
+        } else if (gx > xMax) {
+          gx = xMax;
+          mx = 0;
+        }
+        if (gy < 0) {
+          gy = 0;
+          my = 0;
+        } else if (gy > yMax) {
+          gy = yMax;
+          my = 0;
+        }
+        let i0 = gx | 0,
+          j0 = gy | 0;
+        if (i0 > iMax) i0 = iMax;
+        if (j0 > jMax) j0 = jMax;
+        const fx = gx - i0,
+          fy = gy - j0;
+        const b = j0 * W + i0,
+          d = lwo + b,
+          a = wo + b;
+        lw[d]! += (1 - fx) * (1 - fy) * g;
+        lw[d + 1]! += fx * (1 - fy) * g;
+        lw[d + W]! += (1 - fx) * fy * g;
+        lw[d + W + 1]! += fx * fy * g;
+        const q00 = w[a]!,
+          q10 = w[a + 1]!,
+          q01 = w[a + W]!,
+          q11 = w[a + W + 1]!;
+        lw[lwo + row + i]! -= dtn * g * mx * ((1 - fy) * (q10 - q00) + fy * (q11 - q01));
+        const gv = -0.25 * (dtn * g * my * ((1 - fx) * (q01 - q00) + fx * (q11 - q10)));
+        lw[lv + r0 + i - 1]! += gv;
+        lw[lv + r0 + i]! += gv;
+        lw[lv + r1 + i - 1]! += gv;
+        lw[lv + r1 + i]! += gv;
+      }
+    }
+  }
+
+  /** The adjoint of advectVWalls (advectUWallsAdjoint with the components' roles swapped). */
+  private advectVWallsAdjoint(
+    lw: Float64Array,
+    lwo: number,
+    w: Float64Array,
+    wo: number,
+    l: Float64Array,
+    lo: number,
+  ): void {
+    const dtn = this.scalars[0]!;
+    const n = this.n,
+      n1 = n + 1,
+      W = n,
+      xMax = n - 1,
+      yMax = n,
+      iMax = n - 2,
+      jMax = n - 1;
+    const vo = this.vo,
+      v = wo + vo,
+      lv = lwo + vo;
+    for (let j = 1; j < n; j++) {
+      const r0 = (j - 1) * n1,
+        r1 = r0 + n1,
+        row = j * W;
+      for (let i = 0; i < n; i++) {
+        const g = l[lo + vo + row + i]!;
+        const ux = 0.25 * (w[wo + r0 + i]! + w[wo + r0 + i + 1]! + w[wo + r1 + i]! + w[wo + r1 + i + 1]!);
+        let gx = i - dtn * ux,
+          gy = j - dtn * w[v + row + i]!;
+        let mx = 1,
+          my = 1;
+        if (gx < 0) {
+          gx = 0;
+          mx = 0;
+        } else if (gx > xMax) {
+          gx = xMax;
+          mx = 0;
+        }
+        if (gy < 0) {
+          gy = 0;
+          my = 0;
+        } else if (gy > yMax) {
+          gy = yMax;
+          my = 0;
+        }
+        let i0 = gx | 0,
+          j0 = gy | 0;
+        if (i0 > iMax) i0 = iMax;
+        if (j0 > jMax) j0 = jMax;
+        const fx = gx - i0,
+          fy = gy - j0;
+        const b = j0 * W + i0,
+          d = lv + b,
+          a = v + b;
+        lw[d]! += (1 - fx) * (1 - fy) * g;
+        lw[d + 1]! += fx * (1 - fy) * g;
+        lw[d + W]! += (1 - fx) * fy * g;
+        lw[d + W + 1]! += fx * fy * g;
+        const q00 = w[a]!,
+          q10 = w[a + 1]!,
+          q01 = w[a + W]!,
+          q11 = w[a + W + 1]!;
+        const gu = -0.25 * (dtn * g * mx * ((1 - fy) * (q10 - q00) + fy * (q11 - q01)));
+        lw[lv + row + i]! -= dtn * g * my * ((1 - fx) * (q01 - q00) + fx * (q11 - q10));
+        lw[lwo + r0 + i]! += gu;
+        lw[lwo + r0 + i + 1]! += gu;
+        lw[lwo + r1 + i]! += gu;
+        lw[lwo + r1 + i + 1]! += gu;
+      }
+    }
+  }
+
+  /**
+   * The adjoint of advectCellsWalls: lRho gets each cell's adjoint g with the bilinear weights at its
+   * four samples; lVel (unless null) half of g ∂ρ/∂gx (-dt n) on each of the cell's two u faces, and
+   * likewise in y. A cell whose adjoint is 0 passes nothing and is skipped (the density's adjoint is 0
+   * wherever the smoke and the target both are, a large part of the square near a keyframe).
+   */
+  private advectCellsWallsAdjoint(
+    lRho: Float64Array,
+    lro: number,
+    lVel: Float64Array | null,
+    lvo: number,
+    rho: Float64Array,
+    r0: number,
+    vel: Float64Array,
+    velo: number,
+    l: Float64Array,
+    lo: number,
+  ): void {
+    const dtn = this.scalars[0]!;
+    const n = this.n,
+      n1 = n + 1,
+      max = n - 1,
+      cMax = n - 2;
+    const vo = this.vo,
+      v = velo + vo;
+    for (let j = 0; j < n; j++) {
+      const ru = j * n1,
+        rb = j * n,
+        rt = rb + n;
+      for (let i = 0; i < n; i++) {
+        const g = l[lo + rb + i]!;
+        if (g === 0) continue;
+        const ux = 0.5 * (vel[velo + ru + i]! + vel[velo + ru + i + 1]!),
+          uy = 0.5 * (vel[v + rb + i]! + vel[v + rt + i]!);
+        let gx = i - dtn * ux,
+          gy = j - dtn * uy;
+        let mx = 1,
+          my = 1;
+        if (gx < 0) {
+          gx = 0;
+          mx = 0;
+        } else if (gx > max) {
+          gx = max;
+          mx = 0;
+        }
+        if (gy < 0) {
+          gy = 0;
+          my = 0;
+        } else if (gy > max) {
+          gy = max;
+          my = 0;
+        }
+        let i0 = gx | 0,
+          j0 = gy | 0;
+        if (i0 > cMax) i0 = cMax;
+        if (j0 > cMax) j0 = cMax;
+        const fx = gx - i0,
+          fy = gy - j0;
+        const b = j0 * n + i0,
+          d = lro + b;
+        lRho[d]! += (1 - fx) * (1 - fy) * g;
+        lRho[d + 1]! += fx * (1 - fy) * g;
+        lRho[d + n]! += (1 - fx) * fy * g;
+        lRho[d + n + 1]! += fx * fy * g;
+        if (lVel === null) continue;
+        const a = r0 + b;
+        const q00 = rho[a]!,
+          q10 = rho[a + 1]!,
+          q01 = rho[a + n]!,
+          q11 = rho[a + n + 1]!;
+        const gu = -0.5 * (dtn * g * mx * ((1 - fy) * (q10 - q00) + fy * (q11 - q01)));
+        const gv = -0.5 * (dtn * g * my * ((1 - fx) * (q01 - q00) + fx * (q11 - q10)));
+        lVel[lvo + ru + i]! += gu;
+        lVel[lvo + ru + i + 1]! += gu;
+        lVel[lvo + vo + rb + i]! += gv;
+        lVel[lvo + vo + rt + i]! += gv;
+      }
+    }
   }
 
   /**
