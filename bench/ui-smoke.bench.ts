@@ -219,8 +219,10 @@ if (!parsed.ok) throw new Error(`the held scenario does not parse: ${JSON.string
 const s = parsed.scenario;
 const p = new Problem(s);
 const t0 = performance.now();
+const coldAt: number[] = [];
 const cold = runToStop(
   createOptimizer(p, p.initialControls(), { ...s.optimizer, maxIterations: COLD_ITERATIONS }),
+  (o) => coldAt.push(o.objective),
 );
 const coldS = (performance.now() - t0) / 1000;
 const goal = WITHIN * cold.objective;
@@ -232,4 +234,13 @@ console.log(
 );
 console.log(
   `  drawn objective within ${Math.round((WITHIN - 1) * 100)} %        ${reached ? `after ${fmt(reached[0] / 1000, 2)} s` : `not within ${HOLD_RECORD_MS / 1000} s (last ${held.length > 0 ? held[held.length - 1]![1].toExponential(3) : 'none'})`}   (goal: within 5 s)`,
+);
+const drawnAt = (sec: number): string => {
+  let f = NaN;
+  for (const [t, v] of held) if (t <= sec * 1000) f = v;
+  return Number.isFinite(f) ? f.toExponential(2) : '–';
+};
+console.log(`  drawn objective after 1, 2, 5, 10, 20 s   ${[1, 2, 5, 10, 20].map(drawnAt).join(', ')}`);
+console.log(
+  `  cold objective after 10, 25, 50, 100, 200 iterations   ${[10, 25, 50, 100, 200].map((i) => coldAt[Math.min(i, coldAt.length - 1)]!.toExponential(2)).join(', ')}`,
 );
