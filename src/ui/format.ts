@@ -6,6 +6,7 @@
  */
 import { formatShortest, formatSignificant } from '../core/numberFormat.ts';
 import { localDecimal, numberLocale } from './numberLocale.ts';
+import { tr } from './words.ts';
 
 /** v with up to `digits` significant digits, trailing zeros removed; non-finite values spelled out. */
 export function formatNumber(v: number, digits = 8): string {
@@ -44,7 +45,7 @@ export function formatVector(v: ArrayLike<number>, digits = 8, shown = 4, length
   const parts: string[] = [];
   const n = Math.min(v.length, shown, length);
   for (let i = 0; i < n; i++) parts.push(formatNumber(v[i]!, digits));
-  const rest = length > n ? `, … (${length} values)` : '';
+  const rest = length > n ? `, … (${tr(`${length} values`)})` : '';
   // A decimal comma would make "(1,5, 2)" ambiguous: a comma language separates with semicolons.
   const sep = numberLocale.comma ? '; ' : ', ';
   return `(${parts.join(sep)}${rest})`;

@@ -47,11 +47,24 @@ function compile(from: string, to: string): Pattern {
   return { re: new RegExp(`^${parts.join('(.+?)')}$`), names, to };
 }
 
-/** A function that gives a text's translation, or null when the catalogue has none. */
-export function translator(cat: Catalogue): (text: string) => string | null {
+/** A number as the CLI and the worker write it (a point, maybe an exponent). */
+const NUMBER = /^[−-]?\d+(\.\d+)?(e[+-]?\d+)?$/;
+
+/**
+ * A function that gives a text's translation, or null when the catalogue has none. A pattern's parts
+ * are translated in turn (exactly or by another pattern), and a number among them takes the decimal
+ * comma when `comma` (the worker's sentences write numbers with a point), except a part named
+ * `{count…}`, which the page wrote in its own digit groups already (formatCount: 33.489 in German).
+ */
+export function translator(cat: Catalogue, comma = false): (text: string) => string | null {
   const exact = new Map(Object.entries(cat.strings));
-  const patterns = Object.entries(cat.patterns ?? {}).map(([from, to]) => compile(from, to));
-  return (text) => {
+  // The most specific pattern first: the one with the most fixed text ("step {k} of {n}" before "step {k}").
+  const patterns = Object.entries(cat.patterns ?? {})
+    .map(([from, to]) => ({ ...compile(from, to), fixed: from.replace(/\{\w+\}/g, '').length }))
+    .sort((a, b) => b.fixed - a.fixed);
+  const part = (v: string, name: string): string =>
+    word(v)?.trim() ?? (comma && !name.startsWith('count') && NUMBER.test(v) ? v.replace('.', ',') : v);
+  const word = (text: string): string | null => {
     const key = text.trim().replace(/\s+/g, ' ');
     if (key === '' || !/[A-Za-z]/.test(key)) return null;
     let out = exact.get(key);
@@ -59,10 +72,7 @@ export function translator(cat: Catalogue): (text: string) => string | null {
       for (const p of patterns) {
         const m = p.re.exec(key);
         if (!m) continue;
-        out = p.names.reduce(
-          (acc, name, i) => acc.replaceAll(`{${name}}`, exact.get(m[i + 1]!) ?? m[i + 1]!),
-          p.to,
-        );
+        out = p.names.reduce((acc, name, i) => acc.replaceAll(`{${name}}`, part(m[i + 1]!, name)), p.to);
         break;
       }
     if (out === undefined) return null;
@@ -71,6 +81,7 @@ export function translator(cat: Catalogue): (text: string) => string | null {
     const trail = /\s*$/.exec(text)![0];
     return `${lead}${out}${trail}`;
   };
+  return word;
 }
 
 /** Plotly's attributes of a trace that people read (and `name`, when the trace may be in a legend). */
@@ -81,7 +92,7 @@ const TRACE_WORDS = ['hovertemplate', 'text', 'hovertext'] as const;
  * touched: they keep diffing in English) and its numbers in the language's separators.
  */
 export function translatedPlotly(api: PlotlyApi, cat: Catalogue, comma: boolean): PlotlyApi {
-  const word = translator(cat);
+  const word = translator(cat, comma);
   const one = (v: unknown): unknown => (typeof v === 'string' ? (word(v) ?? v) : v);
   // A string or an array of them; the same array when nothing in it changes.
   const some = (v: unknown): unknown => {
@@ -159,7 +170,7 @@ export function translatedPlotly(api: PlotlyApi, cat: Catalogue, comma: boolean)
  * (call it before the first chart loads the library); `comma`: the language writes a decimal comma.
  */
 export function translatePage(cat: Catalogue, comma = false, root: HTMLElement = document.body): void {
-  const word = translator(cat);
+  const word = translator(cat, comma);
   words.text = word;
   plotlyHook.wrap = (api) => translatedPlotly(api, cat, comma);
   document.documentElement.lang = cat.lang;

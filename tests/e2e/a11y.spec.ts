@@ -48,3 +48,19 @@ for (const colorScheme of ['light', 'dark'] as const) {
     });
   }
 }
+
+test('axe: no violations in German with the measuring tools open on a slice', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openApp(page, '/?lang=de&preset=god-forces&play=0');
+  await page.getByTestId('step').click();
+  await expect(page.getByTestId('readout-iteration')).toHaveText('1');
+  await page.getByTestId('measure-toggle').click();
+  await page.evaluate(() => document.getElementById('landscape-slot')?.scrollIntoView());
+  await expect(page.getByTestId('alpha-factors')).toHaveAttribute('data-factors', /.+/, { timeout: 30_000 });
+  const land = page.getByTestId('landscape');
+  const box = await land.boundingBox();
+  if (!box) throw new Error('no landscape');
+  await land.click({ position: { x: box.width / 2, y: box.height / 2 } });
+  await expect(page.getByTestId('probe-out')).toHaveAttribute('data-phi', /\d/);
+  expect(await violations(page)).toEqual([]);
+});

@@ -3,6 +3,7 @@
 // numbers on screen are written with one, while exports keep the CLI's formats; English pages keep
 // the point and refuse the comma; an unknown lang= is named in the notice.
 import { expect, test } from '@playwright/test';
+import type { Page } from '@playwright/test';
 import { openApp } from './helpers.ts';
 
 test('lang=de: German words, a decimal comma read and shown, exports in the CLI format', async ({ page }) => {
@@ -95,4 +96,60 @@ test('lang=de: the charts speak German (axis titles, legend, hover) and write a 
   await expect(page.locator('[data-testid="main-chart"] .hovertext').first()).toContainText('Schritt', {
     timeout: 5000,
   });
+});
+
+/**
+ * The English sentences left on the page: every visible text (the charts' SVG text too), with the
+ * words that only English has. The lesson panel's worked prose (MathML between the words) is left out:
+ * only its frame (title, step names, buttons) is in the catalogue.
+ */
+async function englishOnPage(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const english =
+      /\b(the|of|and|is|are|with|from|this|that|to|at|by|its|for|on|when|has|along|values|step|steps|iterations|target|targets|press|drag|click|run|controls|objective|miss|paused|running|stopped|converged|diverged|loading|waiting)\b/i;
+    const out = new Set<string>();
+    const walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+    for (let n = walk.nextNode(); n; n = walk.nextNode()) {
+      const el = n.parentElement;
+      if (!el || el.closest('script, style, textarea, #lesson-slot, [data-no-translate]')) continue;
+      const text = (n.nodeValue ?? '').trim().replace(/\s+/g, ' ');
+      if (!english.test(text)) continue;
+      if (el.getClientRects().length === 0 || getComputedStyle(el).visibility === 'hidden') continue;
+      out.add(text);
+    }
+    return [...out];
+  });
+}
+
+test('lang=de: no English sentence on the main views of the three systems', async ({ page }) => {
+  test.setTimeout(240_000);
+  for (const preset of ['lecture', 'unstable', 'god-forces', 'bank-shot', 'rope-whip']) {
+    await openApp(page, `/?lang=de&preset=${preset}&play=0`);
+    const found = new Set(await englishOnPage(page));
+    await page.getByTestId('step').click();
+    await expect(page.getByTestId('readout-iteration')).not.toHaveText('0', { timeout: 30_000 });
+    await page.getByTestId('measure-toggle').click();
+    await expect(page.getByTestId('measure')).toBeVisible();
+    await page.evaluate(() => document.getElementById('landscape-slot')?.scrollIntoView());
+    await expect(page.getByTestId('alpha-factors')).toHaveAttribute('data-factors', /.+/, {
+      timeout: 30_000,
+    });
+    // Playing to the end: the status and the stop line in their final words.
+    await page.getByTestId('play').click();
+    await expect(page.getByTestId('readout-stop')).not.toBeEmpty({ timeout: 60_000 });
+    for (const t of await englishOnPage(page)) found.add(t);
+    // A hover label on the arc.
+    const dot = await page.evaluate(() => {
+      const r = document
+        .querySelector('[data-testid="main-chart"] .scatterlayer .point')
+        ?.getBoundingClientRect();
+      return r ? { x: r.x + r.width / 2, y: r.y + r.height / 2 } : null;
+    });
+    if (dot) {
+      await page.getByTestId('main-chart').scrollIntoViewIfNeeded();
+      await page.mouse.move(dot.x, dot.y);
+      for (const t of await englishOnPage(page)) found.add(t);
+    }
+    expect([...found], preset).toEqual([]);
+  }
 });

@@ -31,7 +31,8 @@ const de: Catalogue = {
       'Optimierung abspielen; ein angehaltener Lauf geht dort weiter, wo er stand (Leertaste oder P)',
     'Step: exactly one iteration, then pause (S or →)':
       'Schritt: genau eine Iteration, dann Pause (S oder →)',
-    'Reset to the initial guess, iteration 0 (R)': 'Zurück zur Anfangsschätzung, Iteration 0 (R)',
+    // An accessible name holds the visible words (axe's label-content-name-mismatch).
+    'Reset to the initial guess, iteration 0 (R)': 'Zurücksetzen auf die Anfangsschätzung, Iteration 0 (R)',
     'Settings, keyframes and convergence (a drawer over the page)':
       'Einstellungen, Keyframes und Konvergenz (eine Schublade über der Seite)',
     "Landscape: show the loss landscape in the chart's place (press again for the arc)":
@@ -106,7 +107,8 @@ const de: Catalogue = {
     'Redo what was undone': 'Rückgängig Gemachtes wiederholen',
     'Return every setting, target and keyframe to the current preset (undoable)':
       'Jede Einstellung, jedes Ziel und jeden Keyframe auf die aktuelle Vorlage zurücksetzen (rückgängig machbar)',
-    'Reset all settings to the current preset': 'Alle Einstellungen auf die aktuelle Vorlage zurücksetzen',
+    'Reset all settings to the current preset':
+      'Alles zurücksetzen: alle Einstellungen auf die aktuelle Vorlage',
 
     // Settings
     System: 'System',
@@ -253,10 +255,264 @@ const de: Catalogue = {
     'Compare data on hover': 'Daten beim Überfahren vergleichen',
     'Double-click to zoom back out': 'Doppelklick zum Herauszoomen',
 
+    // Run-time words: status, readout, keyframes, notices, verdicts
+    Paused: 'Angehalten',
+    Running: 'Läuft',
+    off: 'aus',
+    'step k': 'Schritt k',
+    'miss –': 'Abweichung –',
+    'target velocity': 'Zielgeschwindigkeit',
+    '+ Add keyframe': '+ Keyframe hinzufügen',
+    Pin: 'Feststecken',
+    Pinned: 'Festgesteckt',
+    Remove: 'Entfernen',
+    'Controls u': 'Steuergrößen u',
+    'No effect: there are no force controls.': 'Ohne Wirkung: es gibt keine Kraft-Steuergrößen.',
+    'Press on any point of the arc and drag to add a keyframe at that timestep. On a focused target: arrows move it, P pins it, Delete removes it.':
+      'Auf einen Punkt der Bahn drücken und ziehen: ein Keyframe bei diesem Zeitschritt. Auf einem fokussierten Ziel: die Pfeile bewegen es, P steckt es fest, Entf entfernt es.',
+    'Press on any particle of the rope (or of a ghost rope) and drag to add a keyframe on that particle at that timestep; or add one here and type its particle and step. On a focused target: arrows move it, P pins it, Delete removes it.':
+      'Auf ein Teilchen des Seils (oder eines Geisterseils) drücken und ziehen: ein Keyframe auf diesem Teilchen bei diesem Zeitschritt; oder hier einen hinzufügen und Teilchen und Schritt eintippen. Auf einem fokussierten Ziel: die Pfeile bewegen es, P steckt es fest, Entf entfernt es.',
+    'Between limit/2 and the limit: the iterates overshoot and oscillate, but converge.':
+      'Zwischen Grenze/2 und der Grenze: die Iterierten schießen über und schwingen, konvergieren aber.',
+    'Above the limit 2/λmax: each step overshoots by more than it corrects, and the iterates diverge.':
+      'Über der Grenze 2/λmax: jeder Schritt schießt weiter über, als er korrigiert, und die Iterierten divergieren.',
+    'Below limit/2: the iterates approach without overshooting.':
+      'Unter Grenze/2: die Iterierten nähern sich, ohne überzuschießen.',
+    'The line search halves a step that would not lower φ, so it cannot diverge: no limit to respect.':
+      'Die Liniensuche halbiert einen Schritt, der φ nicht senken würde, und kann daher nicht divergieren: keine Grenze zu beachten.',
+    'Gauss–Newton solves for its step (damped when needed): no step size, no limit.':
+      'Gauß–Newton berechnet seinen Schritt selbst (gedämpft, wenn nötig): keine Schrittweite, keine Grenze.',
+    'The stability limit is for fixed-step GD only':
+      'Die Stabilitätsgrenze gilt nur für GD mit fester Schrittweite',
+    'Step size (unused)': 'Schrittweite (unbenutzt)',
+    'First trial step': 'Erste Probeschrittweite',
+    'The optimum is a compromise:': 'Das Optimum ist ein Kompromiss:',
+    'the effort weight λ costs more than the keyframe misses it would remove; lower it to hit the targets closer. Residual distances:':
+      'das Aufwandsgewicht λ kostet mehr als die Abweichungen an den Keyframes, die es beseitigen würde; senken Sie es, um die Ziele genauer zu treffen. Verbleibende Abstände:',
+    'pause or step to see it: at this problem size it is left out while the run plays':
+      'anhalten oder einen Schritt machen, um sie zu sehen: bei dieser Problemgröße fehlt sie, solange der Lauf spielt',
+    'Each column is a timestep. d': 'Jede Spalte ist ein Zeitschritt. d',
+    state: 'Zustand',
+    'move it (': 'bewegen es (',
+    ': further)': ': weiter)',
+    'presentation mode (': 'Präsentationsmodus (',
+    "changes (in the lecture's mode c1, c2 are the initial x and y velocity; with god forces the pager names each control, e.g. a12x = the x force at step 12). Point at a column to find it on the arc.":
+      'ändert (im Modus der Vorlesung sind c1, c2 die x- und y-Anfangsgeschwindigkeit; bei Gotteskräften nennt der Blätterer jede Steuergröße, z. B. a12x = die x-Kraft bei Schritt 12). Auf eine Spalte zeigen, um sie auf der Bahn zu finden.',
+    'says how that state moves when control':
+      'sagt, wie sich dieser Zustand bewegt, wenn sich die Steuergröße',
+    'closes its settings drawer)': 'schließt die Einstellungsschublade)',
+    'auto → adjoint': 'automatisch → adjungiert',
+    'auto → forward sensitivities': 'automatisch → Vorwärtssensitivitäten',
+
+    // The landscape and the measuring tools
+    'φ over the two controls, contours on a log scale':
+      'φ über den beiden Steuergrößen, Höhenlinien logarithmisch',
+    'a 2-D slice of φ through the current iterate, contours on a log scale':
+      'ein 2-D-Schnitt von φ durch die aktuelle Iterierte, Höhenlinien logarithmisch',
+    'Computing the landscape…': 'Die Landschaft wird berechnet…',
+    'Loss landscape': 'Verlustlandschaft',
+    'Measuring tools': 'Messwerkzeuge',
+    Measure: 'Messen',
+    'Miss ruler': 'Abweichungslineal',
+    'from the arc at step k to its target': 'von der Bahn bei Schritt k zu ihrem Ziel',
+    Probe: 'Sonde',
+    'Click a point of the loss landscape: its arc is drawn on the chart. With more than two controls the landscape is a slice through the current iterate, and the point is that slice’s u.':
+      'Einen Punkt der Verlustlandschaft anklicken: seine Bahn wird ins Diagramm gezeichnet. Bei mehr als zwei Steuergrößen ist die Landschaft ein Schnitt durch die aktuelle Iterierte, und der Punkt ist das u dieses Schnitts.',
+    'Step size on the landscape': 'Schrittweite auf der Landschaft',
+    'Gradient components over the iterations': 'Gradientenkomponenten über die Iterationen',
+    'The Hessian is known once the landscape is drawn (scroll to it).':
+      'Die Hesse-Matrix ist bekannt, sobald die Landschaft gezeichnet ist (dorthin scrollen).',
+    'Step or play: each iteration shown adds its gradient.':
+      'Schritt oder Abspielen: jede gezeigte Iteration fügt ihren Gradienten hinzu.',
+    'waiting for the arc…': 'warte auf die Bahn…',
+    converges: 'konvergiert',
+    'converges, flipping sign': 'konvergiert mit wechselndem Vorzeichen',
+    'neither grows nor shrinks': 'wächst nicht und schrumpft nicht',
+    diverges: 'divergiert',
+    'The probe needs the landscape, which is off for this problem.':
+      'Die Sonde braucht die Landschaft, die für dieses Problem aus ist.',
+    'This problem is too large to simulate on the page.':
+      'Dieses Problem ist zu groß, um es auf der Seite zu simulieren.',
+    'Keyframe the ruler measures': 'Keyframe, den das Lineal misst',
+    'dφ/du₁ and dφ/du₂ per iteration, with their signs':
+      'dφ/du₁ und dφ/du₂ je Iteration, mit ihren Vorzeichen',
+    "Measuring tools: the miss ruler, a probe on the landscape, a step-size slider, the gradient's signs":
+      'Messwerkzeuge: das Abweichungslineal, eine Sonde auf der Landschaft, ein Schrittweitenregler, die Vorzeichen des Gradienten',
+    "Measure: the miss ruler, a probe on the landscape, a step-size slider, the gradient's signs":
+      'Messen: das Abweichungslineal, eine Sonde auf der Landschaft, ein Schrittweitenregler, die Vorzeichen des Gradienten',
+
+    // The systems' settings seen on the main views
+    'Physics: smoke': 'Physik: Rauch',
+    'Floor height': 'Bodenhöhe',
+    'Ledge height': 'Simshöhe',
+    'Ledge width': 'Simsbreite',
+    'Contact handling': 'Kontaktbehandlung',
+    'Air drag b': 'Luftwiderstand b',
+    'Grid cells n': 'Gitterzellen n',
+    'Target blur σ': 'Zielunschärfe σ',
+    'Smoothness in time μ': 'Glattheit in der Zeit μ',
+    'density ρ': 'Dichte ρ',
+    'Loading the time slider…': 'Der Zeitregler wird geladen…',
+    'Timestep of the rope drawn': 'Gezeigter Zeitschritt des Seils',
+
+    // The transport's other tool tips
+    'Pause the optimization (Space or P)': 'Die Optimierung anhalten (Leertaste oder P)',
+    'Pause: the run has stopped (see Status); while playing, every change is solved at once (Space or P)':
+      'Pause: der Lauf hat angehalten (siehe Status); beim Abspielen wird jede Änderung sofort gelöst (Leertaste oder P)',
+    'Present (F): chart, numbers and table on one screen in large type, fullscreen where allowed':
+      'Präsentieren (F): Diagramm, Zahlen und Tabelle auf einem Bildschirm in großer Schrift, im Vollbild, wo erlaubt',
+    'Add keyframe: half-way along the arc, where the arc is now':
+      'Keyframe hinzufügen: auf halbem Weg entlang der Bahn, wo die Bahn jetzt ist',
+    'Remove: the last keyframe cannot be removed':
+      'Entfernen: der letzte Keyframe kann nicht entfernt werden',
+    'Distance from the arc’s point at step k to this target, at the current iterate':
+      'Abstand vom Punkt der Bahn bei Schritt k zu diesem Ziel, bei der aktuellen Iterierten',
+    'Drag the target (arrow keys move it)': 'Das Ziel ziehen (die Pfeiltasten bewegen es)',
+
+    // The lesson's frame (its worked prose is the lecture's, in English)
+    'The method, step by step': 'Die Methode, Schritt für Schritt',
+    'the lecture’s steps with this iterate’s numbers':
+      'die Schritte der Vorlesung mit den Zahlen dieser Iterierten',
+    'Lesson steps': 'Lektionsschritte',
+    'Previous lesson step (B or PageUp)': 'Voriger Lektionsschritt (B oder Bild auf)',
+    'Next lesson step (N or PageDown)': 'Nächster Lektionsschritt (N oder Bild ab)',
+    '◀ Previous': '◀ Voriger',
+    'Next ▶': 'Nächster ▶',
+    'predicted arc (dashed)': 'vorhergesagte Bahn (gestrichelt)',
+    start: 'Start',
+    'along d1 (orthonormal)': 'entlang d1 (orthonormal)',
+    'along d2 (orthonormal)': 'entlang d2 (orthonormal)',
+
     // Worksheet locks (locks.ts)
     'Locked by this worksheet’s link': 'Durch den Link dieses Arbeitsblatts gesperrt',
   },
   patterns: {
+    // Run-time sentences with numbers (the worker's and the views')
+    'miss {d} m': 'Abweichung {d} m',
+    'step {k}': 'Schritt {k}',
+    'step {a} · limit {b}': 'Schrittweite {a} · Grenze {b}',
+    'Limit {a}: for fixed-step GD only': 'Grenze {a}: nur für GD mit fester Schrittweite',
+    'step {k} of {n} · t = {t} s': 'Schritt {k} von {n} · t = {t} s',
+    '#{i} · particle {p} of {n} (tip)': '#{i} · Teilchen {p} von {n} (Spitze)',
+    '#{i} · particle {p} of {n}': '#{i} · Teilchen {p} von {n}',
+    '{n} (the best kept; diverged at {i})': '{n} (die beste behalten; divergiert bei {i})',
+    '{n} (floor at step {k}, floor at step {l})': '{n} (Boden bei Schritt {k}, Boden bei Schritt {l})',
+    '{n} (floor at step {k})': '{n} (Boden bei Schritt {k})',
+    '{n} (right wall at step {k})': '{n} (rechte Wand bei Schritt {k})',
+    '{n} (left wall at step {k})': '{n} (linke Wand bei Schritt {k})',
+    '{n} (ledge at step {k})': '{n} (Sims bei Schritt {k})',
+    'fixed-step GD · measured {n} it/s · step {a} ≤ stability limit {b}':
+      'GD mit fester Schrittweite · gemessen {n} It./s · Schrittweite {a} ≤ Stabilitätsgrenze {b}',
+    'fixed-step GD · measured {n} it/s · step {a} > stability limit {b}':
+      'GD mit fester Schrittweite · gemessen {n} It./s · Schrittweite {a} > Stabilitätsgrenze {b}',
+    '{how} · measured {n} it/s': '{how} · gemessen {n} It./s',
+    'Stopped: converged at iteration {i} to a compromise (the effort term {e} outweighs the keyframe misses {m}: lower the effort weight to hit them closer): {why}':
+      'Angehalten: bei Iteration {i} zu einem Kompromiss konvergiert (der Aufwandsterm {e} überwiegt die Abweichungen an den Keyframes {m}: das Aufwandsgewicht senken, um sie genauer zu treffen): {why}',
+    'Stopped: converged at iteration {i}: the goal is met (objective {v})':
+      'Angehalten: bei Iteration {i} konvergiert: das Ziel ist erreicht (Zielfunktion {v})',
+    'Stopped: converged at iteration {i}: the gradient vanished (objective {v})':
+      'Angehalten: bei Iteration {i} konvergiert: der Gradient verschwand (Zielfunktion {v})',
+    'Stopped: diverged at iteration {i}: the objective grew from {a} to {b}; kept the best iterate, iteration {j} (objective {v})':
+      'Angehalten: bei Iteration {i} divergiert: die Zielfunktion wuchs von {a} auf {b}; die beste Iterierte behalten, Iteration {j} (Zielfunktion {v})',
+    'Stopped: {why}': 'Angehalten: {why}',
+    'the gradient vanished with objective {v}': 'der Gradient verschwand bei Zielfunktion {v}',
+    'Gauss-Newton stalled ({n} damped steps, up to mu = {mu}, none lowered the objective {v})':
+      'Gauß-Newton kam nicht weiter ({n} gedämpfte Schritte, bis mu = {mu}, keiner senkte die Zielfunktion {v})',
+    'Stopped: reached the iteration limit {n}': 'Angehalten: die Iterationsgrenze {n} ist erreicht',
+    'The optimization diverged at iteration {i}: the objective grew from {a} to {b}; kept the best iterate, iteration {j} (objective {v}). The step size {s} is above this problem’s stability limit {l}: lower it, or press Reset.':
+      'Die Optimierung divergierte bei Iteration {i}: die Zielfunktion wuchs von {a} auf {b}; die beste Iterierte behalten, Iteration {j} (Zielfunktion {v}). Die Schrittweite {s} liegt über der Stabilitätsgrenze {l} dieses Problems: senken Sie sie oder drücken Sie Zurücksetzen.',
+    'Use step {s} (half the limit) and start again':
+      'Schrittweite {s} nehmen (die halbe Grenze) und neu beginnen',
+    'Use step {s} (half the limit) and start again. Proposed for fixed-step GD: half the stability limit 2/λmax = {l} (smooth convergence, no overshoot).':
+      'Schrittweite {s} nehmen (die halbe Grenze) und neu beginnen. Vorschlag für GD mit fester Schrittweite: die halbe Stabilitätsgrenze 2/λmax = {l} (glatte Konvergenz, kein Überschießen).',
+    'Proposed for fixed-step GD: half the stability limit 2/λmax = {l} (smooth convergence, no overshoot).':
+      'Vorschlag für GD mit fester Schrittweite: die halbe Stabilitätsgrenze 2/λmax = {l} (glatte Konvergenz, kein Überschießen).',
+    'The solver is slow on this problem, not stuck: working for {t} s without a new iterate (one evaluation takes about {e} s). It keeps going; fewer steps or bodies run faster.':
+      'Der Löser ist bei diesem Problem langsam, nicht festgefahren: seit {t} s ohne neue Iterierte am Rechnen (eine Auswertung dauert etwa {e} s). Er rechnet weiter; weniger Schritte oder Körper laufen schneller.',
+    'check: forward sensitivities {a}, finite differences {b}: {why}':
+      'Prüfung: Vorwärtssensitivitäten {a}, finite Differenzen {b}: {why}',
+    'check: adjoint {a}, finite differences {b}: {why}':
+      'Prüfung: adjungiert {a}, finite Differenzen {b}: {why}',
+    'check: forward sensitivities {a}, adjoint {b}': 'Prüfung: Vorwärtssensitivitäten {a}, adjungiert {b}',
+    'check: adjoint {a}, forward sensitivities {b}': 'Prüfung: adjungiert {a}, Vorwärtssensitivitäten {b}',
+    'iterations {a}–{b}: dφ/du₁ {s} · dφ/du₂ {t} (the first two components)':
+      'Iterationen {a}–{b}: dφ/du₁ {s} · dφ/du₂ {t} (die ersten beiden Komponenten)',
+    'iterations {a}–{b}: dφ/du₁ {s} · dφ/du₂ {t}': 'Iterationen {a}–{b}: dφ/du₁ {s} · dφ/du₂ {t}',
+    'step {k}: {d} m (Δx {x}, Δy {y})': 'Schritt {k}: {d} m (Δx {x}, Δy {y})',
+    'keyframe {i} (step {k})': 'Keyframe {i} (Schritt {k})',
+    'In the slice (d1, d2): 1 − αλ₁ = {f1} (λ₁ = {l1}: {w1}) · 1 − αλ₂ = {f2} (λ₂ = {l2}: {w2})':
+      'Im Schnitt (d1, d2): 1 − αλ₁ = {f1} (λ₁ = {l1}: {w1}) · 1 − αλ₂ = {f2} (λ₂ = {l2}: {w2})',
+    '1 − αλ₁ = {f1} (λ₁ = {l1}: {w1}) · 1 − αλ₂ = {f2} (λ₂ = {l2}: {w2})':
+      '1 − αλ₁ = {f1} (λ₁ = {l1}: {w1}) · 1 − αλ₂ = {f2} (λ₂ = {l2}: {w2})',
+    '(d1, d2) = ({a}, {b}) in the slice: u = {u} · φ = {phi}':
+      '(d1, d2) = ({a}, {b}) im Schnitt: u = {u} · φ = {phi}',
+    'The probe needs {n} controls; this point has {m}.':
+      'Die Sonde braucht {n} Steuergrößen; dieser Punkt hat {m}.',
+    'Contours of log₁₀ φ over ({a}, {b}), one every {d} decade; the path is iterations {i}–{j} of this run.':
+      'Höhenlinien von log₁₀ φ über ({a}, {b}), eine je {d} Dekade; der Pfad sind die Iterationen {i}–{j} dieses Laufs.',
+    'A slice, not the whole landscape: φ on the plane through iteration {i} spanned by d1, d2 (orthonormal, {from}); the path is the iterates {a}–{b} projected onto it.':
+      'Ein Schnitt, nicht die ganze Landschaft: φ auf der Ebene durch Iteration {i}, aufgespannt von d1, d2 (orthonormal, {from}); der Pfad sind die Iterierten {a}–{b}, auf sie projiziert.',
+    'from the last two steps': 'aus den letzten beiden Schritten',
+    'from the last step and gradient': 'aus dem letzten Schritt und dem Gradienten',
+    'from the gradient and a control axis': 'aus dem Gradienten und einer Steuergrößenachse',
+    'Hessian 2JᵀJ in the slice at iteration {i}: λ₁ = {a}, λ₂ = {b} (green: its eigen-directions).':
+      'Hesse-Matrix 2JᵀJ im Schnitt bei Iteration {i}: λ₁ = {a}, λ₂ = {b} (grün: ihre Eigenrichtungen).',
+    'Hessian 2JᵀJ at iteration {i}: λ₁ = {a}, λ₂ = {b} (green: its eigen-directions).':
+      'Hesse-Matrix 2JᵀJ bei Iteration {i}: λ₁ = {a}, λ₂ = {b} (grün: ihre Eigenrichtungen).',
+    'The stability limit 2/λmax = {l} for fixed-step GD; step α = {a}, {verdict} (this run uses another method; the limit is for fixed-step GD).':
+      'Die Stabilitätsgrenze 2/λmax = {l} für GD mit fester Schrittweite; Schrittweite α = {a}, {verdict} (dieser Lauf nimmt eine andere Methode; die Grenze gilt für GD mit fester Schrittweite).',
+    'The stability limit 2/λmax = {l} for fixed-step GD; step α = {a}, {verdict}.':
+      'Die Stabilitätsgrenze 2/λmax = {l} für GD mit fester Schrittweite; Schrittweite α = {a}, {verdict}.',
+    "between 1/λmax and the limit: 1 − αλmax = {f} < 0, so each step overshoots the valley's bottom and the path zigzags":
+      'zwischen 1/λmax und der Grenze: 1 − αλmax = {f} < 0, also schießt jeder Schritt über den Talboden hinaus, und der Pfad läuft im Zickzack',
+    'below 1/λmax: 1 − αλmax = {f} ≥ 0, no overshoot along the steepest direction':
+      'unter 1/λmax: 1 − αλmax = {f} ≥ 0, kein Überschießen in der steilsten Richtung',
+    'above the limit: 1 − αλmax = {f}, the iterates swing ever wider':
+      'über der Grenze: 1 − αλmax = {f}, die Iterierten schwingen immer weiter aus',
+    'Grid {a} × {b}, {count} model steps.': 'Gitter {a} × {b}, {count} Modellschritte.',
+    'Grid {a} × {b}, {count} model steps (coarser at N = {countN}: a grid may cost at most 2·10⁷ model steps).':
+      'Gitter {a} × {b}, {count} Modellschritte (gröber bei N = {countN}: ein Gitter darf höchstens 2·10⁷ Modellschritte kosten).',
+    'L-BFGS learns the curvature from its last {m} steps and line-searches each step (strong Wolfe), so it cannot diverge: no limit to respect.':
+      'L-BFGS lernt die Krümmung aus seinen letzten {m} Schritten und sucht jeden Schritt entlang einer Linie (starke Wolfe-Bedingungen), kann also nicht divergieren: keine Grenze zu beachten.',
+    'Target of step {k} at x {x} m, y {y} m. Drag it, or use the arrow keys (Shift moves further); P pins it, Delete removes it.':
+      'Ziel von Schritt {k} bei x {x} m, y {y} m. Ziehen oder die Pfeiltasten nehmen (mit Umschalt weiter); P steckt es fest, Entf entfernt es.',
+    'Pin keyframe #{i}: hold this target': 'Keyframe #{i} feststecken: dieses Ziel halten',
+    'Remove keyframe #{i}': 'Keyframe #{i} entfernen',
+    'Pinned: keyframe #{i} holds while others are dragged. Press to unpin.':
+      'Festgesteckt: Keyframe #{i} bleibt, während andere gezogen werden. Drücken zum Lösen.',
+
+    // The presets' one-line stories (the subtitle)
+    'Gradient descent chooses the throw so the ball gets as near as it can to the {n} targets at step {k}. Drag a target.':
+      'Der Gradientenabstieg wählt den Wurf so, dass der Ball den {n} Zielen bei Schritt {k} so nahe wie möglich kommt. Ziehen Sie ein Ziel.',
+    'Gauss–Newton chooses the throw and a push at every step so the ball passes through the {n} targets at steps {a}, {b} and {c}, keeping the pushes small. Drag a target.':
+      'Gauß–Newton wählt den Wurf und bei jedem Schritt einen Stoß so, dass der Ball durch die {n} Ziele bei den Schritten {a}, {b} und {c} geht und die Stöße klein bleiben. Ziehen Sie ein Ziel.',
+    'Gauss–Newton chooses the throw so the ball, with the floor to bounce off and the ledge in its way, is at the target at step {k}. Drag the target.':
+      'Gauß–Newton wählt den Wurf so, dass der Ball, mit dem Boden zum Abprallen und dem Sims im Weg, bei Schritt {k} am Ziel ist. Ziehen Sie das Ziel.',
+    'Gauss–Newton chooses the throw so the ball, with the floor to bounce off, is at the target at step {k}. Drag the target.':
+      'Gauß–Newton wählt den Wurf so, dass der Ball, mit dem Boden zum Abprallen, bei Schritt {k} am Ziel ist. Ziehen Sie das Ziel.',
+    'Gauss–Newton chooses the throw and a push at every step so the ball, with the floor and the right wall to bounce off, is at the target at step {k} with the velocity it asks for, keeping the pushes small. Drag the target.':
+      'Gauß–Newton wählt den Wurf und bei jedem Schritt einen Stoß so, dass der Ball, mit Boden und rechter Wand zum Abprallen, bei Schritt {k} mit der verlangten Geschwindigkeit am Ziel ist und die Stöße klein bleiben. Ziehen Sie das Ziel.',
+    'Gauss–Newton moves the held end of the rope so its tip comes to rest on the target at step {k}. Nothing limits the hand’s speed (effort weight {w}), so it may move faster than a real hand could. Drag the target.':
+      'Gauß–Newton bewegt das gehaltene Ende des Seils so, dass seine Spitze bei Schritt {k} auf dem Ziel zur Ruhe kommt. Nichts begrenzt das Tempo der Hand (Aufwandsgewicht {w}), sie kann sich also schneller bewegen als eine echte Hand. Ziehen Sie das Ziel.',
+    'L-BFGS moves the held end of the rope so its tip is at the target at step {k}. Nothing limits the hand’s speed (effort weight {w}), so it may move faster than a real hand could. Drag the target.':
+      'L-BFGS bewegt das gehaltene Ende des Seils so, dass seine Spitze bei Schritt {k} am Ziel ist. Nichts begrenzt das Tempo der Hand (Aufwandsgewicht {w}), sie kann sich also schneller bewegen als eine echte Hand. Ziehen Sie das Ziel.',
+    'L-BFGS pushes every particle of the rope at every step so particle {p} is at the target at steps {a}, {b}, {c} and {d}, keeping the pushes small. Drag a target.':
+      'L-BFGS stößt jedes Teilchen des Seils bei jedem Schritt so, dass Teilchen {p} bei den Schritten {a}, {b}, {c} und {d} am Ziel ist und die Stöße klein bleiben. Ziehen Sie ein Ziel.',
+    'L-BFGS chooses a push at every step so the smoke is at the target at step {k}, keeping the pushes small. Drag the target.':
+      'L-BFGS wählt bei jedem Schritt einen Stoß so, dass der Rauch bei Schritt {k} am Ziel ist und die Stöße klein bleiben. Ziehen Sie das Ziel.',
+
+    // The lesson's frame
+    '{n}. Discretize: the simulation is a function applied step by step':
+      '{n}. Diskretisieren: die Simulation ist eine Funktion, Schritt für Schritt angewandt',
+    '{n}. Controls (“god forces”)': '{n}. Steuergrößen („Gotteskräfte“)',
+    '{n}. Objective': '{n}. Zielfunktion',
+    '{n}. Sensitivities': '{n}. Sensitivitäten',
+    '{n}. Update': '{n}. Aktualisierung',
+    '{step}: show this step of the lesson': '{step}: diesen Schritt der Lektion zeigen',
+    'Step {n}: {name}': 'Schritt {n}: {name}',
+    Discretize: 'Diskretisieren',
+    'predicted step {k}': 'vorhergesagter Schritt {k}',
+    '{count} values': '{count} Werte',
     'Gradient descent chooses the throw so the ball is at the target at step {k}. Drag the target.':
       'Der Gradientenabstieg wählt den Wurf so, dass der Ball bei Schritt {k} am Ziel ist. Ziehen Sie das Ziel.',
     'fixed-step GD · step {a} ≤ stability limit {b}':

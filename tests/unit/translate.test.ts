@@ -1,0 +1,52 @@
+// The page's catalogue lookup (src/ui/translate.ts): exact texts, patterns whose parts are translated
+// in turn, the most specific pattern first, numbers in the worker's sentences given a decimal comma
+// (but not a count the page grouped itself), and the German catalogue's own patterns compiling.
+import { describe, expect, it } from 'vitest';
+import de from '../../src/ui/i18n/de.ts';
+import { translator } from '../../src/ui/translate.ts';
+import type { Catalogue } from '../../src/ui/translate.ts';
+
+const cat: Catalogue = {
+  lang: 'de',
+  strings: { Paused: 'Angehalten', adjoint: 'adjungiert' },
+  patterns: {
+    'step {k}': 'Schritt {k}',
+    'step {k} of {n}': 'Schritt {k} von {n}',
+    'Gradient by {how}': 'Gradient durch {how}',
+    'Stopped: {why}': 'Angehalten: {why}',
+    'grew to {v}': 'wuchs auf {v}',
+    'Grid {count} steps': 'Gitter {count} Schritte',
+  },
+};
+
+describe('translator', () => {
+  const word = translator(cat, true);
+  it('translates whole texts and keeps the white space around them', () => {
+    expect(word(' Paused\n')).toBe(' Angehalten\n');
+    expect(word('Unknown words')).toBeNull();
+    expect(word('1.5')).toBeNull();
+  });
+  it('takes the most specific pattern, whatever the catalogue order', () => {
+    expect(word('step 120 of 120')).toBe('Schritt 120 von 120');
+    expect(word('step 9')).toBe('Schritt 9');
+  });
+  it('translates a pattern’s parts, exactly or by another pattern', () => {
+    expect(word('Gradient by adjoint')).toBe('Gradient durch adjungiert');
+    expect(word('Stopped: grew to 2.5e+8')).toBe('Angehalten: wuchs auf 2,5e+8');
+  });
+  it('gives a number part the decimal comma, but not a count', () => {
+    expect(word('grew to 100.84')).toBe('wuchs auf 100,84');
+    expect(word('Grid 33.489 steps')).toBe('Gitter 33.489 Schritte');
+    expect(translator(cat, false)('grew to 100.84')).toBe('wuchs auf 100.84');
+  });
+  it('compiles the German catalogue, every pattern matching its own key', () => {
+    const deWord = translator(de, true);
+    for (const [from, to] of Object.entries(de.patterns ?? {})) {
+      const names = [...from.matchAll(/\{(\w+)\}/g)].map((m) => m[1]!);
+      // Each placeholder filled with a token no entry translates.
+      const filled = names.reduce((acc, n, i) => acc.replace(`{${n}}`, `Q${i}q`), from);
+      const expected = names.reduce((acc, n, i) => acc.replaceAll(`{${n}}`, `Q${i}q`), to);
+      expect(deWord(filled), from).toBe(expected);
+    }
+  });
+});
