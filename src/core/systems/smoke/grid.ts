@@ -1102,6 +1102,31 @@ export class SmokeGrid {
       n1 = n + 1,
       per = this.periodic;
     const vo = wo + this.vo;
+    if (!per) {
+      // Walls: the same sums with the wall faces left out of the loop's body (the first and last
+      // cell of a row, the first and last row), so the inner loop has no branch.
+      for (let j = 0; j < n; j++) {
+        const ru = wo + j * n1,
+          rb = vo + j * n,
+          rt = rb + n,
+          o = j * n;
+        const inner = j > 0 && j < n - 1;
+        if (inner) {
+          d[o] = w[ru + 1]! + w[rt]! - w[rb]!;
+          for (let i = 1; i < n - 1; i++) d[o + i] = w[ru + i + 1]! - w[ru + i]! + w[rt + i]! - w[rb + i]!;
+          d[o + n - 1] = 0 - w[ru + n - 1]! + w[rt + n - 1]! - w[rb + n - 1]!;
+          continue;
+        }
+        for (let i = 0; i < n; i++) {
+          const ul = i > 0 ? w[ru + i]! : 0;
+          const ur = i < n - 1 ? w[ru + i + 1]! : 0;
+          const vb = j > 0 ? w[rb + i]! : 0;
+          const vt = j < n - 1 ? w[rt + i]! : 0;
+          d[o + i] = ur - ul + vt - vb;
+        }
+      }
+      return d;
+    }
     for (let j = 0; j < n; j++) {
       const ru = wo + j * n1,
         rb = vo + j * n,
@@ -1129,6 +1154,23 @@ export class SmokeGrid {
   ): void {
     const n = this.n,
       n1 = n + 1;
+    if (!this.periodic) {
+      // Walls: the free faces have both neighbour cells, so no index wraps.
+      for (let j = 0; j < n; j++) {
+        const r = j * n1,
+          c = j * n;
+        for (let i = 1; i < n; i++) out[oo + r + i] = w[wo + r + i]! - (phi[c + i]! - phi[c + i - 1]!);
+      }
+      const ov = oo + this.vo,
+        wv = wo + this.vo;
+      for (let j = 1; j < n; j++) {
+        const c = j * n,
+          below = c - n;
+        for (let i = 0; i < n; i++) out[ov + c + i] = w[wv + c + i]! - (phi[c + i]! - phi[below + i]!);
+      }
+      this.zeroUnusedFaces(out, oo);
+      return;
+    }
     const su = this.uGrid,
       sv = this.vGrid;
     for (let j = 0; j < n; j++) {
@@ -1148,7 +1190,7 @@ export class SmokeGrid {
     this.zeroUnusedFaces(out, oo);
   }
 
-  /** φ = M d: the solve of L φ = -d (exact) or K Jacobi sweeps, by the grid's setting. */
+  /** φ = M d: the solve of L φ = -d (exact) or K Jacobi sweeps, by the grid's setting (φ must not be d). */
   solvePressure(phi: Float64Array, d: Float64Array): Float64Array {
     const sweeps = this.scalars[3]!;
     if (sweeps > 0) return this.jacobi(phi, d, sweeps);
@@ -1231,9 +1273,17 @@ export class SmokeGrid {
   /**
    * One sweep out = (N a - d) ⊙ inv (d null: N a ⊙ inv), N the neighbour sum: Σ over the neighbours c'
    * of c of a[c'] (walls: the cells that exist; periodic: wrapping). N is symmetric, so the sweep
-   * serves the iteration and its transpose alike. Rows with both neighbour rows run branch-free.
+   * serves the iteration and its transpose alike. Rows with both neighbour rows run branch-free, and
+   * their inner cells have four neighbours (inv = 1/4) with walls and periodic alike. When acc is
+   * given, acc -= out row by row (the transposed sweeps' running sum, while the row is in cache).
    */
-  private sweep(out: Float64Array, a: Float64Array, d: Float64Array | null, inv: Float64Array): void {
+  private sweep(
+    out: Float64Array,
+    a: Float64Array,
+    d: Float64Array | null,
+    inv: Float64Array,
+    acc: Float64Array | null,
+  ): void {
     const n = this.n,
       per = this.periodic;
     const rhs = d ?? this.zeros;
@@ -1244,9 +1294,10 @@ export class SmokeGrid {
       if (up >= 0 && dn >= 0) {
         out[r] = (a[r + 1]! + (per ? a[r + n - 1]! : 0) + a[up]! + a[dn]! - rhs[r]!) * inv[r]!;
         for (let i = 1; i < n - 1; i++)
-          out[r + i] = (a[r + i - 1]! + a[r + i + 1]! + a[up + i]! + a[dn + i]! - rhs[r + i]!) * inv[r + i]!;
+          out[r + i] = (a[r + i - 1]! + a[r + i + 1]! + a[up + i]! + a[dn + i]! - rhs[r + i]!) * 0.25;
         const e = r + n - 1;
         out[e] = (a[e - 1]! + (per ? a[r]! : 0) + a[up + n - 1]! + a[dn + n - 1]! - rhs[e]!) * inv[e]!;
+        if (acc !== null) for (let i = 0; i < n; i++) acc[r + i] = acc[r + i]! - out[r + i]!;
         continue;
       }
       for (let i = 0; i < n; i++) {
@@ -1260,6 +1311,7 @@ export class SmokeGrid {
         if (dn >= 0) s += a[dn + i]!;
         out[c] = s * inv[c]!;
       }
+      if (acc !== null) for (let i = 0; i < n; i++) acc[r + i] = acc[r + i]! - out[r + i]!;
     }
   }
 
@@ -1267,16 +1319,17 @@ export class SmokeGrid {
   private jacobi(phi: Float64Array, d: Float64Array, sweeps: number): Float64Array {
     const cells = this.cells;
     const inv = this.invDegree;
-    let a = this.phi2,
-      b = this.modes;
+    // Ping-pong between phi and a scratch array, started so that the last sweep writes phi (phi must
+    // not be d).
+    let a = (sweeps - 1) % 2 === 0 ? phi : this.phi2,
+      b = a === phi ? this.phi2 : phi;
     for (let c = 0; c < cells; c++) a[c] = -d[c]! * inv[c]!;
     for (let k = 1; k < sweeps; k++) {
-      this.sweep(b, a, d, inv);
+      this.sweep(b, a, d, inv, null);
       const t = a;
       a = b;
       b = t;
     }
-    for (let c = 0; c < cells; c++) phi[c] = a[c]!;
     return phi;
   }
 
@@ -1295,8 +1348,7 @@ export class SmokeGrid {
       out[c] = -tc;
     }
     for (let k = 1; k < sweeps; k++) {
-      this.sweep(next, t, null, inv);
-      for (let c = 0; c < cells; c++) out[c] = out[c]! - next[c]!;
+      this.sweep(next, t, null, inv, out);
       const tmp = t;
       t = next;
       next = tmp;
