@@ -31,7 +31,9 @@ export function backwardSweep(
 ): Float64Array {
   const { model, layout, objective, x, steps } = p;
   const l = p.adjointState;
-  for (let r = 0; r < l.length; r++) l[r] = 0;
+  // A native fill, not a loop: a long loop here was compiled on the fly (OSR) before the code after it
+  // had run, and that compiled code gave up at the loop's end on every call.
+  l.fill(0);
   seed(p, residualWeights, steps);
   const f0 = layout.forceOffset;
   const { inputs, inputOffset, inputStride } = p;

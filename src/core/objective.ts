@@ -262,17 +262,10 @@ export class Objective {
   ): number {
     let phi = 0;
     for (let k = 0; k < this.count; k++) phi += this.keyframeTerm(k, x);
-    if (this.effort > 0) {
-      const f0 = layout.forceOffset;
-      const twoLambda = 2 * this.effort;
-      let squares = 0;
-      for (let j = 0; j < layout.na * layout.steps; j++) {
-        const a = u[f0 + j]!;
-        grad[f0 + j]! += twoLambda * a;
-        squares += a * a;
-      }
-      phi += this.effort * squares;
-    }
+    if (this.effort > 0)
+      phi +=
+        this.effort *
+        addEffortGradient(grad, u, layout.forceOffset, layout.na * layout.steps, 2 * this.effort);
     if (this.smoothness > 0) phi += this.smoothnessTerm(u, layout, grad);
     return phi;
   }
@@ -409,4 +402,26 @@ export class Objective {
       out[f0 + j]! -= g;
     }
   }
+}
+
+/**
+ * grad[f0 + j] += twoLambda u[f0 + j] for j < count; returns Σ u[f0 + j]². A function of its own, with
+ * nothing after its loop: a loop this long (the smoke's 483,840 forces) is compiled on the fly (OSR)
+ * during its first calls, and code after it that had not run yet made the compiled code give up at the
+ * loop's end on every call, which ran the loop unoptimised (boxing its numbers) call after call.
+ */
+function addEffortGradient(
+  grad: Float64Array,
+  u: Float64Array,
+  f0: number,
+  count: number,
+  twoLambda: number,
+): number {
+  let squares = 0;
+  for (let j = 0; j < count; j++) {
+    const a = u[f0 + j]!;
+    grad[f0 + j]! += twoLambda * a;
+    squares += a * a;
+  }
+  return squares;
 }

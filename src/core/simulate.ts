@@ -35,7 +35,7 @@ export function simulate(p: Problem, u: Float64Array): Float64Array {
   if (p.trajectoryHeld && sameEntries(u, held)) return x;
   layout.initialState(x, p.startState, u);
   model.simulateSweep(x, 0, steps, p.inputs, p.inputOffset, p.inputStride);
-  for (let j = 0; j < u.length; j++) held[j] = u[j]!;
+  held.set(u);
   p.trajectoryHeld = true;
   p.onSweep?.();
   return x;

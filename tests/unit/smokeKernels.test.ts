@@ -39,70 +39,74 @@ const DT = 0.05; // dt n = 0.6: backtraces of about a cell, some clamped at the 
 
 for (const periodic of [false, true])
   describe(`smoke grid kernels, ${periodic ? 'periodic' : 'walls'}`, () => {
-    it('velocity advection: the adjoint is the tangent transposed (1e-12) and the tangent matches central differences', () => {
-      const g = new SmokeGrid(N, DT, 0, 0, periodic);
-      const r = rng(1);
-      const w = random(g.nvel, r, 1.5);
-      const v = random(g.nvel, r);
-      const l = random(g.nvel, r);
-      const jv = new Float64Array(g.nvel);
-      g.advectVelocityTangent(jv, 0, w, 0, v, 0);
-      const jtl = new Float64Array(g.nvel);
-      g.advectVelocityAdjoint(jtl, 0, w, 0, l, 0);
-      expect(relDiff(dot(jv, l), dot(v, jtl))).toBeLessThan(1e-12);
-      const eps = 1e-6;
-      const plus = new Float64Array(g.nvel),
-        minus = new Float64Array(g.nvel);
-      const wp = w.map((x, i) => x + eps * v[i]!),
-        wm = w.map((x, i) => x - eps * v[i]!);
-      g.advectVelocity(plus, 0, wp, 0);
-      g.advectVelocity(minus, 0, wm, 0);
-      const fd = dot(
-        plus.map((x, i) => (x - minus[i]!) / (2 * eps)),
-        l,
-      );
-      expect(relDiff(fd, dot(jv, l))).toBeLessThan(1e-6);
-    });
+    // Speed 1.5 moves a sample up to 0.9 cells; speed 4 up to 2.4, so that backtraces leave the square
+    // in every direction and every clamp of the walls is taken (and its zero derivative checked).
+    for (const speed of [1.5, 4])
+      it(`velocity advection at speeds up to ${speed}: the adjoint is the tangent transposed (1e-12) and the tangent matches central differences`, () => {
+        const g = new SmokeGrid(N, DT, 0, 0, periodic);
+        const r = rng(1);
+        const w = random(g.nvel, r, speed);
+        const v = random(g.nvel, r);
+        const l = random(g.nvel, r);
+        const jv = new Float64Array(g.nvel);
+        g.advectVelocityTangent(jv, 0, w, 0, v, 0);
+        const jtl = new Float64Array(g.nvel);
+        g.advectVelocityAdjoint(jtl, 0, w, 0, l, 0);
+        expect(relDiff(dot(jv, l), dot(v, jtl))).toBeLessThan(1e-12);
+        const eps = 1e-6;
+        const plus = new Float64Array(g.nvel),
+          minus = new Float64Array(g.nvel);
+        const wp = w.map((x, i) => x + eps * v[i]!),
+          wm = w.map((x, i) => x - eps * v[i]!);
+        g.advectVelocity(plus, 0, wp, 0);
+        g.advectVelocity(minus, 0, wm, 0);
+        const fd = dot(
+          plus.map((x, i) => (x - minus[i]!) / (2 * eps)),
+          l,
+        );
+        expect(relDiff(fd, dot(jv, l))).toBeLessThan(1e-6);
+      });
 
-    it('density advection: the adjoint is the tangent transposed in both ρ and u (1e-12), the tangent matches central differences', () => {
-      const g = new SmokeGrid(N, DT, 0, 0, periodic);
-      const r = rng(2);
-      const rho = random(g.cells, r);
-      const vel = random(g.nvel, r, 1.5);
-      const dRho = random(g.cells, r);
-      const dVel = random(g.nvel, r);
-      const l = random(g.cells, r);
-      const jv = new Float64Array(g.cells);
-      g.advectDensityTangent(jv, 0, rho, 0, vel, 0, dRho, 0, dVel, 0);
-      const lRho = new Float64Array(g.cells),
-        lVel = new Float64Array(g.nvel);
-      g.advectDensityAdjoint(lRho, 0, lVel, 0, rho, 0, vel, 0, l, 0);
-      expect(relDiff(dot(jv, l), dot(dRho, lRho) + dot(dVel, lVel))).toBeLessThan(1e-12);
-      const eps = 1e-6;
-      const plus = new Float64Array(g.cells),
-        minus = new Float64Array(g.cells);
-      g.advectDensity(
-        plus,
-        0,
-        rho.map((x, i) => x + eps * dRho[i]!),
-        0,
-        vel.map((x, i) => x + eps * dVel[i]!),
-        0,
-      );
-      g.advectDensity(
-        minus,
-        0,
-        rho.map((x, i) => x - eps * dRho[i]!),
-        0,
-        vel.map((x, i) => x - eps * dVel[i]!),
-        0,
-      );
-      const fd = dot(
-        plus.map((x, i) => (x - minus[i]!) / (2 * eps)),
-        l,
-      );
-      expect(relDiff(fd, dot(jv, l))).toBeLessThan(1e-6);
-    });
+    for (const speed of [1.5, 4])
+      it(`density advection at speeds up to ${speed}: the adjoint is the tangent transposed in both ρ and u (1e-12), the tangent matches central differences`, () => {
+        const g = new SmokeGrid(N, DT, 0, 0, periodic);
+        const r = rng(2);
+        const rho = random(g.cells, r);
+        const vel = random(g.nvel, r, speed);
+        const dRho = random(g.cells, r);
+        const dVel = random(g.nvel, r);
+        const l = random(g.cells, r);
+        const jv = new Float64Array(g.cells);
+        g.advectDensityTangent(jv, 0, rho, 0, vel, 0, dRho, 0, dVel, 0);
+        const lRho = new Float64Array(g.cells),
+          lVel = new Float64Array(g.nvel);
+        g.advectDensityAdjoint(lRho, 0, lVel, 0, rho, 0, vel, 0, l, 0);
+        expect(relDiff(dot(jv, l), dot(dRho, lRho) + dot(dVel, lVel))).toBeLessThan(1e-12);
+        const eps = 1e-6;
+        const plus = new Float64Array(g.cells),
+          minus = new Float64Array(g.cells);
+        g.advectDensity(
+          plus,
+          0,
+          rho.map((x, i) => x + eps * dRho[i]!),
+          0,
+          vel.map((x, i) => x + eps * dVel[i]!),
+          0,
+        );
+        g.advectDensity(
+          minus,
+          0,
+          rho.map((x, i) => x - eps * dRho[i]!),
+          0,
+          vel.map((x, i) => x - eps * dVel[i]!),
+          0,
+        );
+        const fd = dot(
+          plus.map((x, i) => (x - minus[i]!) / (2 * eps)),
+          l,
+        );
+        expect(relDiff(fd, dot(jv, l))).toBeLessThan(1e-6);
+      });
 
     it('buoyancy: <B v, w> = <v, Bᵀ w> to 1e-12', () => {
       const g = new SmokeGrid(N, DT, 3.5, 0, periodic);

@@ -393,7 +393,9 @@ export class SmokeGrid {
   // the sample, the backtrace, its clamp and the bilinear value (or, in the adjoints, its scatter and
   // the moved sample point's path) without the backtrace table. The arithmetic is `trace`'s,
   // `gather`'s and `scatter`'s term for term (the tangent, which runs on the table, checks them by the
-  // dot-product test); a table costs as much memory traffic again as the samples it describes.
+  // dot-product test); a table costs as much memory traffic again as the samples it describes. The
+  // clamps are Math.min/max of doubles, not a reassignment to an integer bound: a variable that held
+  // either was kept boxed by the compiler, a heap number allocated per sample.
 
   /** The u faces of advectVelocity with walls: out[oo + U(i, j)] = w(g), g the face's backtrace. */
   private advectUWalls(out: Float64Array, oo: number, w: Float64Array, wo: number): void {
@@ -411,12 +413,8 @@ export class SmokeGrid {
         row = j * W;
       for (let i = 1; i < n; i++) {
         const uy = 0.25 * (w[r0 + i - 1]! + w[r0 + i]! + w[r1 + i - 1]! + w[r1 + i]!);
-        let gx = i - dtn * w[wo + row + i]!,
-          gy = j - dtn * uy;
-        if (gx < 0) gx = 0;
-        else if (gx > xMax) gx = xMax;
-        if (gy < 0) gy = 0;
-        else if (gy > yMax) gy = yMax;
+        const gx = Math.min(Math.max(i - dtn * w[wo + row + i]!, 0), xMax),
+          gy = Math.min(Math.max(j - dtn * uy, 0), yMax);
         let i0 = gx | 0,
           j0 = gy | 0;
         if (i0 > iMax) i0 = iMax;
@@ -448,12 +446,8 @@ export class SmokeGrid {
         row = j * W;
       for (let i = 0; i < n; i++) {
         const ux = 0.25 * (w[r0 + i]! + w[r0 + i + 1]! + w[r1 + i]! + w[r1 + i + 1]!);
-        let gx = i - dtn * ux,
-          gy = j - dtn * w[v + row + i]!;
-        if (gx < 0) gx = 0;
-        else if (gx > xMax) gx = xMax;
-        if (gy < 0) gy = 0;
-        else if (gy > yMax) gy = yMax;
+        const gx = Math.min(Math.max(i - dtn * ux, 0), xMax),
+          gy = Math.min(Math.max(j - dtn * w[v + row + i]!, 0), yMax);
         let i0 = gx | 0,
           j0 = gy | 0;
         if (i0 > iMax) i0 = iMax;
@@ -490,12 +484,8 @@ export class SmokeGrid {
       for (let i = 0; i < n; i++) {
         const ux = 0.5 * (vel[ru + i]! + vel[ru + i + 1]!),
           uy = 0.5 * (vel[rb + i]! + vel[rt + i]!);
-        let gx = i - dtn * ux,
-          gy = j - dtn * uy;
-        if (gx < 0) gx = 0;
-        else if (gx > max) gx = max;
-        if (gy < 0) gy = 0;
-        else if (gy > max) gy = max;
+        const gx = Math.min(Math.max(i - dtn * ux, 0), max),
+          gy = Math.min(Math.max(j - dtn * uy, 0), max);
         let i0 = gx | 0,
           j0 = gy | 0;
         if (i0 > cMax) i0 = cMax;
@@ -540,24 +530,13 @@ export class SmokeGrid {
       for (let i = 1; i < n; i++) {
         const g = l[lo + row + i]!;
         const uy = 0.25 * (w[v + r0 + i - 1]! + w[v + r0 + i]! + w[v + r1 + i - 1]! + w[v + r1 + i]!);
-        let gx = i - dtn * w[wo + row + i]!,
-          gy = j - dtn * uy;
-        let mx = 1,
-          my = 1;
-        if (gx < 0) {
-          gx = 0;
-          mx = 0;
-        } else if (gx > xMax) {
-          gx = xMax;
-          mx = 0;
-        }
-        if (gy < 0) {
-          gy = 0;
-          my = 0;
-        } else if (gy > yMax) {
-          gy = yMax;
-          my = 0;
-        }
+        const bx = i - dtn * w[wo + row + i]!,
+          by = j - dtn * uy;
+        const gx = Math.min(Math.max(bx, 0), xMax),
+          gy = Math.min(Math.max(by, 0), yMax);
+        // 1 where the coordinate moves with the velocity, 0 where it was clamped.
+        const mx = gx === bx ? 1 : 0,
+          my = gy === by ? 1 : 0;
         let i0 = gx | 0,
           j0 = gy | 0;
         if (i0 > iMax) i0 = iMax;
@@ -612,24 +591,13 @@ export class SmokeGrid {
       for (let i = 0; i < n; i++) {
         const g = l[lo + vo + row + i]!;
         const ux = 0.25 * (w[wo + r0 + i]! + w[wo + r0 + i + 1]! + w[wo + r1 + i]! + w[wo + r1 + i + 1]!);
-        let gx = i - dtn * ux,
-          gy = j - dtn * w[v + row + i]!;
-        let mx = 1,
-          my = 1;
-        if (gx < 0) {
-          gx = 0;
-          mx = 0;
-        } else if (gx > xMax) {
-          gx = xMax;
-          mx = 0;
-        }
-        if (gy < 0) {
-          gy = 0;
-          my = 0;
-        } else if (gy > yMax) {
-          gy = yMax;
-          my = 0;
-        }
+        const bx = i - dtn * ux,
+          by = j - dtn * w[v + row + i]!;
+        const gx = Math.min(Math.max(bx, 0), xMax),
+          gy = Math.min(Math.max(by, 0), yMax);
+        // 1 where the coordinate moves with the velocity, 0 where it was clamped.
+        const mx = gx === bx ? 1 : 0,
+          my = gy === by ? 1 : 0;
         let i0 = gx | 0,
           j0 = gy | 0;
         if (i0 > iMax) i0 = iMax;
@@ -691,24 +659,13 @@ export class SmokeGrid {
         if (g === 0) continue;
         const ux = 0.5 * (vel[velo + ru + i]! + vel[velo + ru + i + 1]!),
           uy = 0.5 * (vel[v + rb + i]! + vel[v + rt + i]!);
-        let gx = i - dtn * ux,
-          gy = j - dtn * uy;
-        let mx = 1,
-          my = 1;
-        if (gx < 0) {
-          gx = 0;
-          mx = 0;
-        } else if (gx > max) {
-          gx = max;
-          mx = 0;
-        }
-        if (gy < 0) {
-          gy = 0;
-          my = 0;
-        } else if (gy > max) {
-          gy = max;
-          my = 0;
-        }
+        const bx = i - dtn * ux,
+          by = j - dtn * uy;
+        const gx = Math.min(Math.max(bx, 0), max),
+          gy = Math.min(Math.max(by, 0), max);
+        // 1 where the coordinate moves with the velocity, 0 where it was clamped.
+        const mx = gx === bx ? 1 : 0,
+          my = gy === by ? 1 : 0;
         let i0 = gx | 0,
           j0 = gy | 0;
         if (i0 > cMax) i0 = cMax;
