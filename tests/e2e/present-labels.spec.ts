@@ -108,3 +108,35 @@ test.describe('the start on a short projector chart', () => {
     expect(errors).toEqual([]);
   });
 });
+
+for (const [width, height] of [
+  [1280, 720],
+  [1024, 768],
+] as const) {
+  test.describe(`the compromise notice at ${width}×${height}`, () => {
+    test.use({ viewport: { width, height }, deviceScaleFactor: 1 });
+
+    test('god forces: the notice says the cause, the remedy and every miss in its box, unscrolled', async ({
+      page,
+    }) => {
+      test.setTimeout(90_000);
+      const errors = await openApp(page, '/?present=1&preset=god-forces');
+      const notice = page.getByTestId('compromise');
+      await expect(notice).toBeVisible({ timeout: 60_000 });
+      await expect(notice).toContainText('lower it');
+      await expect(notice).toContainText('k = 20, 40, 60');
+      for (let i = 0; i < 3; i++) await expect(page.getByTestId(`compromise-residual-${i}`)).toBeVisible();
+      // All of it in sight: the box does not scroll (it held 94 px in a 52 px box at 1280×720).
+      const box = await notice.evaluate((e) => ({
+        scroll: e.scrollHeight,
+        client: e.clientHeight,
+        px: parseFloat(getComputedStyle(e).fontSize),
+      }));
+      expect(box.scroll, `${box.scroll} px of text in a ${box.client} px box`).toBeLessThanOrEqual(
+        box.client + 1,
+      );
+      expect(box.px).toBeGreaterThanOrEqual(18);
+      expect(errors).toEqual([]);
+    });
+  });
+}

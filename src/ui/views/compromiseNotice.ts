@@ -22,6 +22,19 @@ const COMPROMISE_WHY: Record<Exclude<Compromise, null>, string> = {
     'the keyframe is out of reach from here: its body moves with the controls, but no small change brings it nearer.',
 };
 
+/**
+ * The same reasons in a projector's few words: on the wall the notice keeps to two lines of 18-px type
+ * (it must not scroll, and the chart keeps the height), with the cause and the remedy still said.
+ */
+const COMPROMISE_WHY_SHORT: Record<Exclude<Compromise, null>, string> = {
+  effort: 'effort λ outweighs the misses; lower it.',
+  keyframes: 'the keyframes cannot all be met at once.',
+  start: 'a keyframe at step 0 asks to move the start; no control does.',
+  unmoved: 'a keyframe is on a pinned particle; no control moves it.',
+  flat: 'the gradient is zero: no control moves the keyed body here.',
+  reach: 'the keyframe is out of reach: no small change brings it nearer.',
+};
+
 function el<K extends keyof HTMLElementTagNameMap>(
   tag: K,
   className: string,
@@ -51,28 +64,34 @@ export class CompromiseNotice {
       if (!this.compromise.hidden) this.compromise.hidden = true;
       return;
     }
-    const why = COMPROMISE_WHY[reason];
+    const wall = s.presenting;
+    const why = (wall ? COMPROMISE_WHY_SHORT : COMPROMISE_WHY)[reason];
     this.compromise.dataset.reason = reason;
-    const key = `${why}|${f.keyframes.map((r) => r.positionError).join(',')}|${s.scenario.keyframes.map((k) => k.step).join(',')}`;
+    const key = `${wall}|${why}|${f.keyframes.map((r) => r.positionError).join(',')}|${s.scenario.keyframes.map((k) => k.step).join(',')}`;
     if (this.compromise.dataset.key !== key) {
       this.compromise.dataset.key = key;
-      const parts: (Node | string)[] = [
-        el('strong', '', 'The optimum is a compromise:'),
-        ` ${why} Residual distances: `,
-      ];
+      const steps = s.scenario.keyframes.map((k) => k.step);
+      // On the wall the steps come first, then the numbers alone: "Misses (m) at k = 20, 40, 60: 0.0346
+      // · 0.0858 · 0.0476" (keyframes that share a step are told apart by their number).
+      const shared = new Set(steps).size < steps.length;
+      const at = shared
+        ? `${steps.map((_, i) => `#${i + 1}`).join(', ')} (k = ${steps.join(', ')})`
+        : `k = ${steps.join(', ')}`;
+      const parts: (Node | string)[] = wall
+        ? [el('strong', '', 'Compromise:'), ` ${why} Misses (m) at ${at}: `]
+        : [el('strong', '', 'The optimum is a compromise:'), ` ${why} Residual distances: `];
       f.keyframes.forEach((r, i) => {
         const k = s.scenario.keyframes[i]!;
-        const item = el(
-          'span',
-          'residual-item',
-          `#${i + 1} (k = ${k.step}) ${formatNumber(r.positionError, 4)} m`,
-        );
+        const text = wall
+          ? formatNumber(r.positionError, 3)
+          : `#${i + 1} (k = ${k.step}) ${formatNumber(r.positionError, 4)} m`;
+        const item = el('span', 'residual-item', text);
         item.dataset.testid = `compromise-residual-${i}`;
         item.dataset.value = String(r.positionError);
         if (i > 0) parts.push(' · ');
         parts.push(item);
       });
-      parts.push('.');
+      if (!wall) parts.push('.');
       this.compromise.replaceChildren(...parts);
     }
     this.compromise.hidden = false;
