@@ -35,6 +35,8 @@ export interface Run {
   holdFirstFrame: boolean;
   /** Made by a retarget (only targets moved since the run before: a drag move); slices are short then. */
   retargeted: boolean;
+  /** Whether the run has had its hold's race against a cold start (holdRace.ts): at most one per run. */
+  raced: boolean;
   /** When the run was configured (the solver's clock, ms). */
   startedAt: number;
   /** When the run sent its first frame past its start (iteration > 0 or stopped), -1 before. */
@@ -70,6 +72,7 @@ export function newRun(
     recordedIteration: 0,
     holdFirstFrame: false,
     retargeted: false,
+    raced: false,
     startedAt: 0,
     progressSentAt: -1,
     recordsArcs: hasLesson(problem),

@@ -25,6 +25,14 @@ export const SOLVER_SETTINGS = {
    * pointer rests, and the run goes on at full speed.
    */
   dragWaitMs: 25,
+  /**
+   * Iterations after which a drag's run that is still going races a cold start from the initial
+   * guess (holdRace.ts): a warm start that is any good meets the held target in a handful (the rope at
+   * M = 32, N = 1,000: 5 after a drag), a cold start in about a dozen.
+   */
+  raceAfterIterations: 20,
+  /** Most iterations the cold rival gets to do better than the run before it is dropped. */
+  raceIterations: 200,
   /** Least time between two frames of a run in ms: one 60 Hz display frame (16.7 ms), a little less
    * so a frame acknowledged in the next requestAnimationFrame is never held back a whole frame. */
   frameIntervalMs: 16,

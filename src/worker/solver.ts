@@ -38,10 +38,11 @@
  */
 import { Problem, createOptimizer, validateProblem } from '../core/index.ts';
 import { THIN_CONTROLS_ABOVE } from '../core/thin.ts';
-import type { Optimizer, ValidationError } from '../core/index.ts';
+import type { Optimizer, Scenario, ValidationError } from '../core/index.ts';
 import { CreditGate } from './creditGate.ts';
 import { FrameBuilder } from './frameBuilder.ts';
 import { History, RateMeter } from './history.ts';
+import { HoldRace } from './holdRace.ts';
 import { IterateRing } from './iterateRing.ts';
 import { LANDSCAPE_SETTINGS, LandscapeJob } from './landscapeJob.ts';
 import { LessonFrames } from './lessonFrame.ts';
@@ -113,6 +114,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
 
   // ---- State of the solver (one current run at most). ----
   let run: Run | null = null;
+  /** The current run's scenario (its targets as they are now), for the hold's race. */
+  let scenario: Scenario | null = null;
   /** runId of the latest configure (valid or not), for error messages. */
   let lastRunId = 0;
   let playing = false;
@@ -133,6 +136,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   const landscape = new LandscapeJob(ring, now, LANDSCAPE_SETTINGS);
   /** The discontinuity lab's slices (sliceJob.ts), only while the lab is on screen. */
   const slices = new SliceJob(now, SLICE_SETTINGS);
+  /** A drag's resting run against a cold start (holdRace.ts). */
+  const race = new HoldRace(settings);
 
   /** The iterate of the last checkpoint (run and iteration), and when it went (solver clock, ms). */
   let checkpointRunId = -1;
@@ -210,10 +215,27 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
   const dragWaitEnd = (r: Run): number =>
     r.retargeted && r.progressSentAt >= 0 ? r.progressSentAt + settings.dragWaitMs : -Infinity;
 
+  /**
+   * The rival's slice of the hold's race (holdRace.ts): when it does better than the run, it becomes
+   * the run, its iterate recorded as the run's next iteration.
+   */
+  const raceSlice = (r: Run, deadline: number): void => {
+    if (race.slice(r, now, deadline) !== 'won') return;
+    const c = race.promote(r);
+    const o = c.optimizer;
+    run = c;
+    history.push(o.iteration, o.objective, o.gradientNorm);
+    ring.push(o.iteration, o.u);
+    totalIterations++;
+  };
+
   /** One slice of work on the current run (when playing). */
   const work = (): void => {
     const r = run;
-    if (!r || !playing || r.optimizer.stopReason !== null) return;
+    if (!r || !playing || r.optimizer.stopReason !== null) {
+      if (r?.optimizer.stopReason != null) race.reset();
+      return;
+    }
     const o = r.optimizer;
     const t0 = now();
     if (t0 < dragWaitEnd(r)) return;
@@ -222,6 +244,11 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     let deadline = t0 + (r.retargeted ? settings.dragSliceMs : settings.sliceMs);
     if (credit.hasCredit && r.framesSent > 0)
       deadline = Math.min(deadline, Math.max(t0, credit.intervalEnd(iterating())));
+    if (scenario !== null) race.maybeStart(r, scenario, speed === 'max', progress);
+    if (speed === 'max' && race.takeTurn()) {
+      raceSlice(r, deadline);
+      return;
+    }
     const evals0 = o.evaluations;
     let steps = 0;
     if (speed === 'max') {
@@ -426,7 +453,10 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     r.progressSentAt = -1;
     cost.calibrate(r, t1 - t0, optimizer.evaluations);
     if (r.recordsArcs) r.arcs.record(optimizer.iteration, optimizer.u);
+    r.raced = false;
     run = r;
+    scenario = msg.scenario;
+    race.reset();
     credit.newRun(r.runId);
     playing = msg.playing;
     speed = msg.speed;
