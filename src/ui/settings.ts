@@ -27,6 +27,15 @@ export const GHOST_REDRAW_MS = 150;
 export const SYNC_INTERVAL_MS = 250;
 
 /**
+ * The main chart syncs every SYNC_INTERVAL_MS while the pointer is over it only when its last Plotly
+ * call took at most this long (ms, a long task's threshold): a costlier figure (the rope at M = 32,
+ * N = 1,000 redraws in hundreds of ms on a loaded machine) syncs once the iterates stand still, as it
+ * does when the pointer is elsewhere, so a hold over the chart is not a long task four times a second
+ * taking the core the solver needs.
+ */
+export const HOVER_SYNC_MAX_MS = 50;
+
+/**
  * At this speed (iterations per second) or slower, and while no target is dragged, every drawn iterate
  * has its timestep numbers spaced afresh (labelSpacing.ts) even when its arc is moved in place: each
  * iterate stays on screen a tenth of a second or more, and numbers moved with the arc onto a target's

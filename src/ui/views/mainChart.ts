@@ -34,6 +34,7 @@ import {
   GHOST_COUNT,
   GHOST_REDRAW_MS,
   GHOST_VIEW_GROWTH,
+  HOVER_SYNC_MAX_MS,
   MAX_ARC_MARKERS,
   MAX_ARC_POINTS,
   MAX_FORCE_ARROWS,
@@ -189,6 +190,8 @@ export class MainChart {
   /** The traces of the last real Plotly call (the structure of its SVG), and when it was made. */
   private plotlyData: Data[] | null = null;
   private lastPlotlyDraw = -Infinity;
+  /** How long the last Plotly call's synchronous part took (ms): a costly figure syncs less (HOVER_SYNC_MAX_MS). */
+  private lastPlotlyMs = 0;
   /** Traces were moved in place since the last Plotly call (plotlyInPlace.ts), and when last. */
   private movedInPlace = false;
   private lastInPlaceMove = -Infinity;
@@ -266,11 +269,13 @@ export class MainChart {
       !dragging && speed !== 'max' && speed <= RESPACE_LABELS_MAX_RATE && this.respaceTimesteps(data);
     let layoutJson = JSON.stringify(layout);
     let plan = planFigureUpdate(this.drawnData, data, layoutJson !== this.drawnLayout);
+    // Hover follows the streaming iterates only where a sync is no long task (HOVER_SYNC_MAX_MS).
+    const hoverSyncs = this.pointerOver && this.lastPlotlyMs <= HOVER_SYNC_MAX_MS;
     const syncDue =
       this.movedInPlace &&
       !dragging &&
       now - this.lastPlotlyDraw >= SYNC_INTERVAL_MS &&
-      (this.pointerOver || now - this.lastInPlaceMove >= SYNC_INTERVAL_MS);
+      (hoverSyncs || now - this.lastInPlaceMove >= SYNC_INTERVAL_MS);
     if (!syncDue) {
       if (plan.kind === 'none') return Promise.resolve();
       const g = plan.kind === 'restyle' ? plotGeometry(this.el) : null;
@@ -278,7 +283,7 @@ export class MainChart {
         plan.kind === 'restyle' &&
         g &&
         this.plotlyData &&
-        (dragging || !this.pointerOver || now - this.lastPlotlyDraw < SYNC_INTERVAL_MS) &&
+        (dragging || !hoverSyncs || now - this.lastPlotlyDraw < SYNC_INTERVAL_MS) &&
         moveTracesInPlace(this.el, plan.indices, Object.keys(plan.update), data, this.plotlyData, g)
       ) {
         this.drawnData = data;
@@ -301,10 +306,12 @@ export class MainChart {
       layout.datarevision = ++this.dataRevision;
       layoutJson = JSON.stringify(layout);
     }
+    const callStart = performance.now();
     const call =
       plan.kind === 'restyle'
         ? Plotly.restyle(this.el, plan.update, plan.indices)
         : Plotly.react(this.el, data, layout, this.config);
+    this.lastPlotlyMs = performance.now() - callStart;
     this.drawnData = data;
     this.plotlyData = data;
     this.drawnLayout = layoutJson;
