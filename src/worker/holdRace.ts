@@ -9,7 +9,7 @@
  * L-BFGS iterations, while the cold start reached 1 mm in 12.
  *
  * So a run retargeted from the one before (a drag move) that is still going after
- * `raceAfterIterations` races a rival: the same scenario started cold from the initial guess, in a
+ * `raceAfterIterations` and `raceAfterMs` (the pointer rests) races a rival: the same scenario started cold from the initial guess, in a
  * problem and optimizer of its own, iterating in every other slice of the worker's time. Nothing of
  * the rival is shown. When its objective drops below the run's, the rival becomes the run (same run
  * id, its iteration numbered on from the run's, so the page sees one run improve); when it stops
@@ -48,12 +48,14 @@ export class HoldRace {
 
   /**
    * Starts a race for r when it is due (see the file's header); `scenario` is r's (its targets as
-   * they are now), `onSweep` the progress hook every problem of the worker reports to.
+   * they are now), t the solver's clock (ms), `onSweep` the progress hook every problem of the worker
+   * reports to.
    */
-  maybeStart(r: Run, scenario: Scenario, fullSpeed: boolean, onSweep: () => void): void {
+  maybeStart(r: Run, scenario: Scenario, fullSpeed: boolean, t: number, onSweep: () => void): void {
     if (this.rival !== null || r.raced || !r.retargeted || !fullSpeed) return;
     const o = r.optimizer;
     if (o.stopReason !== null || o.iteration < this.settings.raceAfterIterations) return;
+    if (t - r.startedAt < this.settings.raceAfterMs) return;
     r.raced = true;
     if (!raceFits(scenario)) return;
     const problem = new Problem(scenario);

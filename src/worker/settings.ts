@@ -31,6 +31,12 @@ export const SOLVER_SETTINGS = {
    * M = 32, N = 1,000: 5 after a drag), a cold start in about a dozen.
    */
   raceAfterIterations: 20,
+  /**
+   * And after this many ms without a newer run: a drag replaces its run every display frame (or every
+   * pointer move, a few a second from a slow driver), so only a resting pointer's run races, and the
+   * drag itself runs as before.
+   */
+  raceAfterMs: 500,
   /** Most iterations the cold rival gets to do better than the run before it is dropped. */
   raceIterations: 200,
   /** Least time between two frames of a run in ms: one 60 Hz display frame (16.7 ms), a little less

@@ -244,7 +244,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     let deadline = t0 + (r.retargeted ? settings.dragSliceMs : settings.sliceMs);
     if (credit.hasCredit && r.framesSent > 0)
       deadline = Math.min(deadline, Math.max(t0, credit.intervalEnd(iterating())));
-    if (scenario !== null) race.maybeStart(r, scenario, speed === 'max', progress);
+    if (scenario !== null) race.maybeStart(r, scenario, speed === 'max', t0, progress);
     if (speed === 'max' && race.takeTurn()) {
       raceSlice(r, deadline);
       return;

@@ -4,7 +4,7 @@
  * Lissajous path, warm from the worker's iterate, curvature pairs kept, 10 L-BFGS iterations each),
  * is left where the warm-started run for the held target needs 2,878 iterations to bring the tip
  * within 1 mm, while a cold start meets it in 5. With the race the resting run takes the cold start's
- * iterate once it is better and reaches the held target within a hundred iterations, as one run
+ * iterate once it is better and reaches the held target within 200 iterations, as one run
  * whose iterations only go forward.
  */
 import { afterEach, beforeAll, expect, test } from 'vitest';
@@ -101,7 +101,8 @@ test('after a long drag the held target is reached: the resting run races a cold
   const hit = reached();
   expect(hit).toBeDefined();
   expect(hit!.iteration).toBeGreaterThan(SOLVER_SETTINGS.raceAfterIterations);
-  expect(hit!.iteration).toBeLessThan(100);
+  // The race starts after raceAfterMs of the fake clock (each read 1 ms: a few dozen iterations).
+  expect(hit!.iteration).toBeLessThan(200);
   // One run, improving: its iterations and its convergence history only go forward.
   const its = held().map((f) => f.iteration);
   for (let k = 1; k < its.length; k++) expect(its[k]!).toBeGreaterThanOrEqual(its[k - 1]!);
