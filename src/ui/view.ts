@@ -234,3 +234,39 @@ export function targetLabels(
   });
   return { text, position };
 }
+
+/** A label's width in px, estimated: Plotly's sans-serif averages about 0.6 em a character. */
+const LABEL_EM_PER_CHAR = 0.6;
+
+/**
+ * The labels' sides, turned inward where a label would leave the chart: a label to the right of a
+ * target near the plot's right edge reaches past the right margin and is cut by the chart's edge
+ * (cliponaxis: false lets it into the margin, not beyond), so it goes to the target's left, and the
+ * same at the left edge. `xPx` are the targets' x in px from the plot area's left edge, `widthPx` the
+ * plot area's width, `marginPx` the margins beside it, `markerPx` the target marker's size. Returns
+ * `position` itself when nothing turns (so a caller can tell nothing changed).
+ */
+export function labelsInside(
+  position: readonly LabelPosition[],
+  text: readonly string[],
+  xPx: readonly number[],
+  widthPx: number,
+  marginPx: { l: number; r: number },
+  fontPx: number,
+  markerPx: number,
+): readonly LabelPosition[] {
+  let out: LabelPosition[] | null = null;
+  position.forEach((p, i) => {
+    const x = xPx[i];
+    if (x === undefined || !Number.isFinite(x)) return;
+    const reach = markerPx / 2 + LABEL_EM_PER_CHAR * fontPx * (text[i]?.length ?? 0);
+    const right = p.endsWith('right');
+    const out_ = right ? x + reach > widthPx + marginPx.r : x - reach < -marginPx.l;
+    // Turn only when the other side has room (a label wider than the chart stays where it was).
+    const fits = right ? x - reach >= -marginPx.l : x + reach <= widthPx + marginPx.r;
+    if (!out_ || !fits) return;
+    out ??= position.slice();
+    out[i] = (right ? p.replace('right', 'left') : p.replace('left', 'right')) as LabelPosition;
+  });
+  return out ?? position;
+}

@@ -140,3 +140,29 @@ for (const [width, height] of [
     });
   });
 }
+
+test("the tour's first stop at 1024×768: the target's label turns inward at the chart's right edge, not cut", async ({
+  page,
+}) => {
+  // The lesson beside it leaves the chart ~340 px wide and the target at x = 16 on its right edge: a
+  // label to the target's right ran past the chart's edge ("k = 9" lost its 9).
+  const errors = await openApp(page, '/?present=1&tour=1&stop=1');
+  await chartDrawn(page);
+  await expect
+    .poll(
+      () =>
+        page.evaluate(() => {
+          const chart = document.querySelector('[data-testid="main-chart"]')!;
+          const label = Array.from(chart.querySelectorAll('.textpoint text')).find(
+            (t) => t.textContent === 'k = 9',
+          );
+          if (!label) return 'not drawn';
+          const l = label.getBoundingClientRect();
+          const c = chart.getBoundingClientRect();
+          return l.left >= c.left && l.right <= c.right ? 'inside' : `${l.right} past ${c.right}`;
+        }),
+      { timeout: 10_000 },
+    )
+    .toBe('inside');
+  expect(errors).toEqual([]);
+});

@@ -4,7 +4,7 @@
 // numbers never reach the bounds, and the hysteresis keeps a view the content still fills.
 import { describe, expect, it } from 'vitest';
 import { lectureScenario, Problem, simulate } from '../../src/core/index.ts';
-import type { Box, ViewOptions } from '../../src/ui/view.ts';
+import type { Box, LabelPosition, ViewOptions } from '../../src/ui/view.ts';
 import {
   addGhostBox,
   addPoint,
@@ -13,6 +13,7 @@ import {
   fitView,
   nextView,
   TARGET_MARGIN,
+  labelsInside,
   targetLabels,
   trajectoryBox,
 } from '../../src/ui/view.ts';
@@ -147,6 +148,43 @@ describe('nextView', () => {
 
   it('an empty box adds nothing', () => {
     expect(contains(box(0, 1, 0, 1), emptyBox())).toBe(true);
+  });
+});
+
+describe('labelsInside', () => {
+  const margin = { l: 68, r: 44 };
+  it('turns a label at the right edge to the left of its target (the tour at 1024: k = 9 was cut)', () => {
+    // "k = 9" at 18 px reaches 10 + 0.6 · 18 · 5 = 64 px right of its target: at x = 230 of a 236 px
+    // plot it would end 58 px past the plot, 14 px past the 44 px margin.
+    const p = labelsInside(
+      ['top right', 'bottom right'],
+      ['k = 9', 'k = 3'],
+      [230, 100],
+      236,
+      margin,
+      18,
+      20,
+    );
+    expect(p).toEqual(['top left', 'bottom right']);
+  });
+  it('turns a label at the left edge to the right, and keeps one that fits', () => {
+    // "k = 12" at 13 px reaches 10 + 0.6 · 13 · 6 = 56.8 px: from x = 4 past a 48 px left margin.
+    const p = labelsInside(
+      ['top left', 'top right'],
+      ['k = 12', 'k = 4'],
+      [4, 260],
+      400,
+      { l: 48, r: 40 },
+      13,
+      20,
+    );
+    expect(p).toEqual(['top right', 'top right']);
+  });
+  it('returns the same list when nothing turns, and leaves a label with no room on either side', () => {
+    const same: LabelPosition[] = ['top right'];
+    expect(labelsInside(same, ['k = 9'], [10], 400, margin, 18, 20)).toBe(same);
+    const wide = labelsInside(same, ['k = 9 · #1 · pinned and far too long'], [50], 100, margin, 18, 20);
+    expect(wide).toBe(same);
   });
 });
 

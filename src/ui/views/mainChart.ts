@@ -59,6 +59,7 @@ import {
   addPoint,
   drawable,
   emptyBox,
+  labelsInside,
   nextView,
   targetLabels,
   trajectoryBox,
@@ -517,7 +518,23 @@ export class MainChart {
     // would move the others' labels: a Plotly call instead of a move in place).
     if (store.draggingKeyframe !== null && this.targetSides?.length === labels.position.length)
       labels.position = this.targetSides;
-    else this.targetSides = labels.position;
+    else {
+      // A label that would leave the chart goes to its target's other side (view.ts labelsInside).
+      const widthPx = this.el.clientWidth - st.margin.l - st.margin.r;
+      const xPx = s.keyframes.map((k) => ((k.position[0] - v.x0) / (v.x1 - v.x0)) * widthPx);
+      labels.position = [
+        ...labelsInside(
+          labels.position,
+          labels.text,
+          xPx,
+          widthPx,
+          st.margin,
+          st.labelFont,
+          TARGET_MARKER_PX,
+        ),
+      ];
+      this.targetSides = labels.position;
+    }
     data.push({
       type: 'scatter',
       mode: 'text+markers',
