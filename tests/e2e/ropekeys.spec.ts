@@ -2,7 +2,8 @@
 // the middle particle of the drawn chain (the time slider's step) or of a ghost chain (its own step)
 // makes a keyframe on that particle at that step, drags it, and the run meets it while the pointer is
 // held; Undo takes it away; the keyframe panel adds one from the keyboard (particle and step fields,
-// with the core's range in the message); no axe violations; screenshots at three sizes. Every wait is
+// with the core's range in the message); no axe violations; screenshots at three sizes; a middle
+// particle keyed against the lasso's tip stops at the iteration limit and says why. Every wait is
 // a bounded condition.
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
@@ -270,4 +271,32 @@ test.describe('rope keyframes on a touch screen', () => {
     await touch('touchEnd', c.x + 20, c.y + 20);
     expect(errors).toEqual([]);
   });
+});
+
+test('the lasso with a middle particle keyed against the tip: the iteration limit says why on screen', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  // The lasso's tip at rest on (-2.5, -2.5) at step 200, and the middle particle (the 8th) at (-1, -3)
+  // at step 50: Gauss-Newton crawls (φ 1.92 → 1.83 from iteration 400 to 1,000 in Node). A limit of
+  // 60 iterations brings the same stop in a few seconds.
+  const s = presetById('rope-lasso')!.scenario();
+  s.keyframes.push({ step: 50, position: [-1, -3], velocity: null, weight: 1, body: 7 });
+  s.optimizer = { ...s.optimizer, maxIterations: 60 };
+  const errors = await openApp(page, `/?play=0${link({ version: 2, ...s }).slice(1)}`);
+  await fullSpeed(page);
+  await page.getByTestId('play').click();
+  await expect(page.getByTestId('readout-stop')).toHaveAttribute('data-stop', 'iteration-limit', {
+    timeout: 90_000,
+  });
+  // Said in plain words where the room looks, not only "Iteration limit": no convergence, the evidence
+  // of the last stretch, the bodies that pull against each other, and the remedy.
+  const banner = page.getByTestId('banner');
+  await expect(banner).toBeVisible();
+  await expect(banner).toContainText('Stopped at the limit of 60 iterations, not converged');
+  await expect(banner).toContainText(/over the last 6 iterations/);
+  await expect(banner).toContainText('2 different bodies (tip, particle 8)');
+  await expect(banner).toContainText('Raise the iteration limit');
+  await expect(page.getByTestId('readout-stop')).not.toHaveText(/Converged/);
+  expect(errors).toEqual([]);
 });

@@ -103,6 +103,53 @@ function formatRelative(v: number): string {
   return `${m.replace(/\.0$/, '')}e${e.replace('+', '')}`;
 }
 
+/**
+ * The banner of a run stopped by its iteration limit, which is neither a convergence nor a compromise:
+ * how much φ still fell over the last tenth of the run (from the convergence history), and why a run
+ * may crawl. Keyframes on different bodies of one chain (a lasso's tip and a middle particle) ask for
+ * positions the bodies can only reach together through the links between them: each step gains
+ * little where those asks pull against each other. `names`: the keyed bodies, in keyframe order.
+ */
+export function limitText(
+  history: { readonly iterations: readonly number[]; readonly objective: readonly number[] },
+  iteration: number,
+  objective: number,
+  names: readonly string[],
+  wall = false,
+): string {
+  const window = Math.max(1, Math.round(iteration / 10));
+  let then = -1;
+  for (let i = history.iterations.length - 1; i >= 0; i--)
+    if (history.iterations[i]! <= iteration - window) {
+      then = i;
+      break;
+    }
+  const before = then >= 0 ? history.objective[then]! : NaN;
+  const since = iteration - (then >= 0 ? history.iterations[then]! : iteration);
+  const last = since === 1 ? 'the last iteration' : `the last ${since} iterations`;
+  const bodies = [...new Set(names)];
+  const share = (100 * (before - objective)) / before;
+  const falling = Number.isFinite(before) && before > 0 && since > 0;
+  // On a projector: the same evidence and remedy in two or three lines, so the chart keeps its height.
+  if (wall)
+    return (
+      `Not converged: stopped at the limit of ${iteration} iterations${falling ? `, φ still falling (${formatNumber(share, 2)} % over ${last})` : ''}.` +
+      (bodies.length > 1 ? ` The keyframes on ${bodies.join(' and ')} pull against each other.` : '') +
+      ' Raise the limit in Settings.'
+    );
+  const fell = falling
+    ? ` It is still falling slowly: φ went from ${formatNumber(before, 4)} to ${formatNumber(objective, 4)} over ${last} (${formatNumber(share, 2)} %).`
+    : '';
+  const why =
+    bodies.length > 1
+      ? ` The keyframes are on ${bodies.length} different bodies (${bodies.join(', ')}), which reach their targets only together: where those targets pull against each other each step gains little, and the best may be a compromise the method approaches slowly.`
+      : ' Each step gains little here: the objective is long and flat along some direction of the controls.';
+  return (
+    `Stopped at the limit of ${iteration} iterations, not converged (φ = ${formatNumber(objective, 6)}).${fell}${why} ` +
+    'Raise the iteration limit in Settings to go on, or move a keyframe.'
+  );
+}
+
 const STOP_LABEL = {
   converged: 'Converged',
   stalled: 'Stalled',
@@ -246,9 +293,17 @@ export class Readout {
     // A stall is not a compromise (optimizer.ts): said in plain words, with its remedy beside it.
     const stalled = !banner && f.stop === 'stalled' && !store.frameSuperseded && !store.recall;
     if (stalled) banner = stallText(method.name, f.objective, f.linearizedObjective);
+    // The iteration limit says why the run did not get there, with the evidence of its last stretch.
+    const limited = !banner && f.stop === 'iteration-limit' && !store.frameSuperseded && !store.recall;
+    if (limited) {
+      const bodies = f.layout.bodies;
+      const fallback = f.layout.defaultBody ?? 0;
+      const names = store.scenario.keyframes.map((k) => bodies[k.body ?? fallback]?.name ?? '');
+      banner = limitText(store.history.run, f.iteration, f.objective, names, store.presenting);
+    }
     set(el.banner, banner);
     setHidden(el.banner, banner === '');
-    el.banner.classList.toggle('warning', stalled);
+    el.banner.classList.toggle('warning', stalled || limited);
     // A method's own proposal (half its stability limit; Adam: a length in the controls' units) as a
     // one-click restart, when the run diverged with a larger step.
     if (el.bannerFix) {
