@@ -10,34 +10,8 @@ import { describe, expect, test } from 'vitest';
 import { parseKeyframe } from '../../src/cli/args.ts';
 import type { SolveOutput } from '../../src/cli/run.ts';
 import { run } from '../../src/cli/run.ts';
-
-interface Result {
-  code: number;
-  stdout: string;
-  stderr: string;
-}
-
-/** Runs the CLI in-process with an in-memory file system. */
-function cli(args: string, files: Record<string, string> = {}): Result {
-  let stdout = '';
-  let stderr = '';
-  const code = run(
-    args.split(/\s+/).filter((a) => a !== ''),
-    {
-      stdout: (t) => void (stdout += t),
-      stderr: (t) => void (stderr += t),
-      readFile: (path) => {
-        const text = files[path];
-        if (text === undefined)
-          throw Object.assign(new Error(`ENOENT: no such file or directory, open '${path}'`), {
-            code: 'ENOENT',
-          });
-        return text;
-      },
-    },
-  );
-  return { code, stdout, stderr };
-}
+import { runCli as cli } from './cliHarness.ts';
+import type { CliResult } from './cliHarness.ts';
 
 function solveJson(args: string, files: Record<string, string> = {}): SolveOutput {
   const r = cli(`solve --format json ${args}`, files);
@@ -455,7 +429,7 @@ describe('bad input: exit 2, one line naming the problem', () => {
 
 describe('the real CLI process', () => {
   const exec = promisify(execFile);
-  const spawnCli = async (args: string[]): Promise<Result> => {
+  const spawnCli = async (args: string[]): Promise<Omit<CliResult, 'written'>> => {
     try {
       const { stdout, stderr } = await exec('npx', ['tsx', 'src/cli/main.ts', ...args], { encoding: 'utf8' });
       return { code: 0, stdout, stderr };

@@ -4,7 +4,7 @@
 // keep working, and a system whose table lacks the parameter names the flag on one line.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { aliasFlags, flagForField, parseArgs } from '../../src/cli/args.ts';
-import { run } from '../../src/cli/run.ts';
+import { runCli as cli } from './cliHarness.ts';
 import type { System } from '../../src/core/index.ts';
 import { registerSystem } from '../../src/core/index.ts';
 import { springBall3d } from './fixtures/springBall3d.ts';
@@ -16,19 +16,6 @@ const SPRING: System = {
   presets: [],
   params: springBall3d.params.map((q) => (q.name === 'stiffness' ? { ...q, cliAliases: ['spring'] } : q)),
 };
-
-function cli(args: string[]): { code: number; stdout: string; stderr: string } {
-  let stdout = '';
-  let stderr = '';
-  const code = run(args, {
-    stdout: (t) => void (stdout += t),
-    stderr: (t) => void (stderr += t),
-    readFile: () => {
-      throw Object.assign(new Error('ENOENT'), { code: 'ENOENT' });
-    },
-  });
-  return { code, stdout, stderr };
-}
 
 describe("the CLI's alias flags", () => {
   let unregister: () => void = () => {};

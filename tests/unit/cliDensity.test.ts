@@ -8,6 +8,7 @@ import { densityImages, pgm, pixelsPerCell } from '../../src/cli/densityImages.t
 import { run } from '../../src/cli/run.ts';
 import { Problem, presetById, simulate } from '../../src/core/index.ts';
 import { drawShape } from '../../src/core/systems/smoke/targets.ts';
+import { runCli as cli } from './cliHarness.ts';
 
 /** A decoded binary PGM: its size, maximum value and pixels (row 0 at the top). */
 function decodePgm(bytes: Uint8Array): { width: number; height: number; max: number; pixels: Uint8Array } {
@@ -19,26 +20,6 @@ function decodePgm(bytes: Uint8Array): { width: number; height: number; max: num
   const pixels = bytes.subarray(m[0].length);
   expect(pixels.length).toBe(width * height);
   return { width, height, max: Number(m[3]), pixels };
-}
-
-function cli(args: string, files: Record<string, string> = {}) {
-  let stdout = '';
-  let stderr = '';
-  const written = new Map<string, Uint8Array>();
-  const code = run(
-    args.split(/\s+/).filter((a) => a !== ''),
-    {
-      stdout: (t) => void (stdout += t),
-      stderr: (t) => void (stderr += t),
-      readFile: (path) => {
-        const text = files[path];
-        if (text === undefined) throw Object.assign(new Error('ENOENT'), { code: 'ENOENT' });
-        return text;
-      },
-      writeFile: (path, bytes) => void written.set(path, bytes),
-    },
-  );
-  return { code, stdout, stderr, written };
 }
 
 describe('density images (PGM)', () => {

@@ -18,21 +18,8 @@ import {
   tableBlock,
 } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
-import { run } from '../../src/cli/run.ts';
+import { runCli as cli } from './cliHarness.ts';
 import type { SolveOutput } from '../../src/cli/run.ts';
-
-function cli(args: string): { code: number; stdout: string; stderr: string } {
-  let stdout = '';
-  let stderr = '';
-  const code = run(args.split(/\s+/).filter(Boolean), {
-    stdout: (t) => void (stdout += t),
-    stderr: (t) => void (stderr += t),
-    readFile: () => {
-      throw Object.assign(new Error('ENOENT'), { code: 'ENOENT' });
-    },
-  });
-  return { code, stdout, stderr };
-}
 
 describe('formatSignificant', () => {
   test('8 significant digits, trailing zeros trimmed (the issue’s examples)', () => {

@@ -7,7 +7,7 @@
  */
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SolveOutput } from '../../src/cli/run.ts';
-import { run } from '../../src/cli/run.ts';
+import { runCli as cli } from './cliHarness.ts';
 import type { ConcreteGradientMethod, ControlMode, Scenario } from '../../src/core/index.ts';
 import {
   Problem,
@@ -201,21 +201,6 @@ describe('Problem and every gradient method on nx = 6, na = 3', () => {
 });
 
 describe("the CLI's run functions", () => {
-  function cli(args: string[], files: Record<string, string> = {}) {
-    let stdout = '';
-    let stderr = '';
-    const code = run(args, {
-      stdout: (t) => void (stdout += t),
-      stderr: (t) => void (stderr += t),
-      readFile: (path) => {
-        const text = files[path];
-        if (text === undefined) throw Object.assign(new Error('ENOENT'), { code: 'ENOENT' });
-        return text;
-      },
-    });
-    return { code, stdout, stderr };
-  }
-
   test('--system and --param pick the system and its parameters; solve --format json converges', () => {
     const r = cli([
       'solve',
