@@ -36,18 +36,34 @@ export interface Trace {
   y: (number | null)[];
 }
 
-/** Opens the app and returns the list that collects console errors and page errors. */
-export async function openApp(page: Page, path = '/'): Promise<string[]> {
+/** From now on, collects the page's console errors and uncaught errors in the list it returns. */
+export function trapErrors(page: Page): string[] {
   const errors: string[] = [];
   page.on('console', (m) => {
     if (m.type() === 'error') errors.push(m.text());
   });
   page.on('pageerror', (e) => errors.push(e.message));
+  return errors;
+}
+
+/**
+ * Opens the app and returns the list that collects console errors and page errors (trapErrors).
+ * `ready` is what the opening waits for: by default the first frame and the drawn main chart;
+ * 'page' only the navigation (a spec that waits for its own view), or a spec's own wait.
+ */
+export async function openApp(
+  page: Page,
+  path = '/',
+  ready: 'chart' | 'page' | ((page: Page) => Promise<void>) = 'chart',
+): Promise<string[]> {
+  const errors = trapErrors(page);
   await page.goto(path);
-  // The first frame: the worker's start and first iterate (slow on a loaded machine, hence the bound).
-  await expect(page.getByTestId('readout-iteration')).not.toHaveText('–', { timeout: 30_000 });
-  // The chart library comes in its own chunk after the page: a test reads the charts only once drawn.
-  await chartDrawn(page);
+  if (ready === 'chart') {
+    // The first frame: the worker's start and first iterate (slow on a loaded machine, hence the bound).
+    await expect(page.getByTestId('readout-iteration')).not.toHaveText('–', { timeout: 30_000 });
+    // The chart library comes in its own chunk after the page: a test reads the charts only once drawn.
+    await chartDrawn(page);
+  } else if (ready !== 'page') await ready(page);
   return errors;
 }
 

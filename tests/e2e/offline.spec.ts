@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { chartDrawn, openApp } from './helpers.ts';
+import { chartDrawn, openApp, trapErrors } from './helpers.ts';
 
 // The rest of the suite blocks service workers (playwright.config.ts); these tests are about one.
 test.use({ serviceWorkers: 'allow' });
@@ -80,11 +80,7 @@ test('the single-file build runs from disk: arc, iterations and the solver worke
   expect(html).not.toMatch(/<script[^>]+src=/);
   expect(html).not.toMatch(/<link[^>]+rel="stylesheet"/);
 
-  const errors: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(m.text());
-  });
-  page.on('pageerror', (e) => errors.push(e.message));
+  const errors = trapErrors(page);
   await page.goto(`file://${SINGLE}?play=1`);
   await chartDrawn(page);
   await iterationReaches(page, 3);

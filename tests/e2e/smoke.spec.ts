@@ -5,18 +5,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { stcState, touchDriver } from './helpers.ts';
-
-/** Opens the app on a link and returns the console errors collected. */
-async function open(page: Page, path: string): Promise<string[]> {
-  const errors: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(m.text());
-  });
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(path);
-  return errors;
-}
+import { openApp, stcState, touchDriver } from './helpers.ts';
 
 /** Waits until the field canvas shows an image of the current run (its info line names the controls). */
 async function fieldDrawn(page: Page): Promise<void> {
@@ -41,7 +30,7 @@ function pixel(page: Page, fx: number, fy: number): Promise<number[]> {
 test('smoke chosen from the system menu draws its density on a canvas, not a Plotly chart', async ({
   page,
 }) => {
-  const errors = await open(page, '/?play=0');
+  const errors = await openApp(page, '/?play=0', 'page');
   await expect(page.getByTestId('readout-iteration')).not.toHaveText('–', { timeout: 30_000 });
   await page.locator('#system-select').selectOption('smoke');
   await fieldDrawn(page);
@@ -66,7 +55,7 @@ test('smoke chosen from the system menu draws its density on a canvas, not a Plo
 });
 
 test('a drag of the target re-optimises warm and the objective falls', async ({ page }) => {
-  const errors = await open(page, '/?preset=smoke-move');
+  const errors = await openApp(page, '/?preset=smoke-move', 'page');
   await fieldDrawn(page);
   // Let the run go on a while, then drag the target to another place and hold it there.
   const state0 = await stcState(page);
@@ -99,7 +88,7 @@ test('a drag of the target re-optimises warm and the objective falls', async ({ 
 test('the smoke page has no accessibility violations (axe-core), with the brush chosen too', async ({
   page,
 }) => {
-  await open(page, '/?preset=smoke-letter&play=0');
+  await openApp(page, '/?preset=smoke-letter&play=0', 'page');
   await fieldDrawn(page);
   const violations = async (): Promise<string[]> =>
     (await new AxeBuilder({ page }).analyze()).violations.map(
@@ -149,7 +138,7 @@ const strokesOf = (page: Page) =>
 test('the brush paints and erases the target, each stroke one undo step, and the run re-optimises', async ({
   page,
 }) => {
-  const errors = await open(page, '/?preset=smoke-move');
+  const errors = await openApp(page, '/?preset=smoke-move', 'page');
   await fieldDrawn(page);
   expect(await outlineCrosses(page, 0.275, 0.75, 0.95)).toBe(false);
   await page.getByTestId('field-tool-paint').click();
@@ -231,7 +220,7 @@ test.describe('the brush on a phone', () => {
   test.use({ hasTouch: true, isMobile: true, viewport: { width: 390, height: 844 } });
 
   test('a finger paints the target at 390×844, and the tools fit the width', async ({ page }) => {
-    const errors = await open(page, '/?preset=smoke-move&play=0');
+    const errors = await openApp(page, '/?preset=smoke-move&play=0', 'page');
     await fieldDrawn(page);
     const paint = page.getByTestId('field-tool-paint');
     await paint.scrollIntoViewIfNeeded();
@@ -264,7 +253,7 @@ for (const [width, height] of [
     page,
   }) => {
     await page.setViewportSize({ width, height });
-    await open(page, '/?preset=smoke-letter&present=1&play=0');
+    await openApp(page, '/?preset=smoke-letter&present=1&play=0', 'page');
     await fieldDrawn(page);
     await expect(page.locator('html')).toHaveAttribute('data-present', '1');
     const fit = await page.evaluate(() => {
@@ -289,7 +278,7 @@ for (const [width, height] of [
 
 test('on a phone (390×844) the smoke is drawn and its target can be dragged', async ({ page }) => {
   await page.setViewportSize({ width: 390, height: 844 });
-  await open(page, '/?preset=smoke-move&play=0');
+  await openApp(page, '/?preset=smoke-move&play=0', 'page');
   await fieldDrawn(page);
   const c = (await page.getByTestId('field-canvas').boundingBox())!;
   expect(c.width).toBeGreaterThan(200);

@@ -4,20 +4,7 @@ import { expect, test } from '@playwright/test';
 import { presetById } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
 import type { Page } from '@playwright/test';
-import { chartDrawn, fullSpeed } from './helpers.ts';
-
-/** openApp with a patient first frame (a loaded machine takes more than 5 s to draw it). */
-async function open(page: Page, path: string): Promise<string[]> {
-  const errors: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(m.text());
-  });
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(path);
-  await expect(page.getByTestId('readout-iteration')).not.toHaveText('–', { timeout: 30_000 });
-  await chartDrawn(page);
-  return errors;
-}
+import { fullSpeed, openApp } from './helpers.ts';
 
 interface AppState {
   runId: number;
@@ -35,7 +22,7 @@ test('L-BFGS stalled at the two-bounces kink: "Stalled" on screen, one click to 
   test.setTimeout(90_000);
   const s = presetById('two-bounces')!.scenario();
   s.optimizer.method = 'lbfgs';
-  const errors = await open(page, linkOf(s));
+  const errors = await openApp(page, linkOf(s));
   await fullSpeed(page);
   const stop = page.getByTestId('readout-stop');
   await expect(stop).toHaveAttribute('data-stop', 'stalled', { timeout: 30_000 });
@@ -65,7 +52,7 @@ test('a stalled Gauss-Newton run offers a nudge, which starts a new run from mov
   // (the linear model reaches 2e-17 from phi = 0.058), so it says so and offers the nudge.
   const s = presetById('bank-shot')!.scenario();
   s.keyframes = [{ ...s.keyframes[0]!, position: [9, 1.5] }];
-  await open(page, linkOf(s));
+  await openApp(page, linkOf(s));
   await fullSpeed(page);
   const stop = page.getByTestId('readout-stop');
   await expect(stop).toHaveAttribute('data-stop', 'stalled', { timeout: 30_000 });
@@ -87,7 +74,7 @@ test('a diverged run names the iterate it shows: the best one kept, not the last
   page,
 }) => {
   test.setTimeout(60_000);
-  const errors = await open(page, linkOf(presetById('unstable')!.scenario()));
+  const errors = await openApp(page, linkOf(presetById('unstable')!.scenario()));
   await fullSpeed(page);
   await expect(page.getByTestId('readout-stop')).toHaveAttribute('data-stop', 'diverged', {
     timeout: 30_000,

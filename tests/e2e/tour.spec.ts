@@ -5,19 +5,12 @@
 // Back keys and a link to a stop open the same place. TOUR_SCREENSHOTS=1 also writes docs/tour-*.png.
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
+import { openApp } from './helpers.ts';
 import { screenProblems as screenCheck } from './screenCheck.ts';
 
-/** Opens the app (the tour's own waits are long: the first stop brings its preset and views). */
-async function open(page: Page, path: string): Promise<string[]> {
-  const errors: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(m.text());
-  });
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(path);
-  await expect(page.getByTestId('tour-bar')).toBeVisible({ timeout: 60_000 });
-  return errors;
-}
+/** What opening the tour waits for (its own waits are long: the first stop brings its preset and views). */
+const tourShown = (page: Page): Promise<void> =>
+  expect(page.getByTestId('tour-bar')).toBeVisible({ timeout: 60_000 });
 
 /** The slides' φ and gradient per iteration (tests/unit/lecture.test.ts has every cell). */
 const LECTURE: { objective: number; gradient: [number, number] }[] = [
@@ -198,7 +191,7 @@ for (const [width, height] of [
       page,
     }) => {
       test.setTimeout(900_000);
-      const errors = await open(page, '/?tour=1');
+      const errors = await openApp(page, '/?tour=1', tourShown);
       const { n } = await where(page);
       expect(n).toBeGreaterThanOrEqual(16);
       // A clicker sends PageDown mostly; some send → or N.
@@ -248,7 +241,7 @@ test.describe('the tour’s link and keys', () => {
   test('a link opens a table row; back steps to the row before; the tour ends and the keys walk the lesson again', async ({
     page,
   }) => {
-    const errors = await open(page, '/?tour=1&stop=11');
+    const errors = await openApp(page, '/?tour=1&stop=11', tourShown);
     await expect(page.getByTestId('tour-where')).toHaveText(
       /^11\/\d+ · The table, one iteration at a time · iteration 3/,
       {
