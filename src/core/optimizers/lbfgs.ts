@@ -452,9 +452,9 @@ function dots8(m: Float64Array, q: Float64Array, qo: number, n: number, out: Flo
 /**
  * dots8 of m with two vectors at once, in one pass over m: outA[k] = m_k . a[ao ..], outB[k] = m_k . b.
  * The product after a new pair needs both S^T y_new (R's new column, deferred from push) and S^T q:
- * one pass loads each of the 8 x n entries once for two multiply-adds, where two passes load it twice
- * (push's cost went from 1.0 to 0.3 ms at 64,000 controls, the product's up by 0.35 ms). Each sum runs
- * over j in order, as in dots8: the same numbers bit for bit.
+ * one pass loads each of the 8 x n entries once for two multiply-adds, where two passes load it twice,
+ * and the passes are bound by those loads, not by the arithmetic (docs/performance.md has the figures).
+ * Each sum runs over j in order, as in dots8: the same numbers bit for bit.
  */
 function dots8Twice(
   m: Float64Array,
