@@ -1,7 +1,8 @@
 /**
  * FROZEN COPY (for bench/core.bench.ts only): the point-mass kernels exactly as they were before the
  * System seam (commit 46698a4, src/core/pointMass.ts), so the bench can time the point mass through
- * the Model interface against today's kernels, interleaved. Do not edit or import from src.
+ * the Model interface against today's kernels, interleaved. Do not edit the kept code (its arithmetic
+ * is the reference) or import from src.
  *
  * The 2D point-mass model: a projectile under gravity, with optional quadratic air drag in a
  * constant wind and a per-step "god force" (an acceleration the controls may set).
@@ -16,18 +17,14 @@
  *   v'     = v + dt acc
  * With c = 0 and a = 0 this is the lecture's x_{i+1} = x_i + [xdot dt, ydot dt, 0, -9.8 dt].
  *
- * Every function stands beside its derivative: `step`, `stepJacobianX`, `stepJacobianU`, and the two
- * fused products, `stepTangent` (J_x dx + J_u da, forward mode) and `stepAdjoint` (J_x^T l and J_u^T l,
- * reverse mode). `simulateSweep`, `tangentSweep` and `adjointSweep` run `step`, `stepTangent` and
- * `stepAdjoint` over a stretch of steps with the state in locals, for the solvers' hot loops (tests
- * hold them equal to the per-step kernels). All are allocation-free and alias-safe: they read their
- * inputs into locals before writing, so an output may be the same array region as an input.
+ * Only the three sweeps the bench times are kept (the per-step kernels, `step`, `stepTangent`,
+ * `stepAdjoint` and the Jacobians, were never timed; src/core/systems/pointMassModel.ts has today's,
+ * each beside its derivative): `simulateSweep`, `tangentSweep` and `adjointSweep` run the step, its
+ * tangent and its adjoint over a stretch of steps with the state in locals. All are allocation-free.
  *
  * The drag Jacobian: d(-c|r|r)/dr = -c (|r| I + r r^T / |r|). Its limit at r = 0 is the zero matrix
  * (each entry is bounded by 2c|r|), so at zero relative velocity we use 0, which is exact.
  */
-
-import type { BodyLayout } from '../../src/core/system.ts';
 
 /** State size: x, y, xdot, ydot. */
 export const NX = 4;
@@ -53,8 +50,6 @@ export interface PointMassParams {
 export class PointMass2D {
   readonly nx = NX;
   readonly na = NA;
-  /** One body, the ball: position at 0-1, velocity at 2-3 (see system.ts BodyLayout). */
-  readonly bodies: readonly BodyLayout[] = [{ name: 'ball', x: 0, y: 1, vx: 2, vy: 3 }];
   readonly dt: number;
   readonly gravity: number;
   readonly drag: number;
@@ -69,152 +64,9 @@ export class PointMass2D {
     this.windY = params.wind[1];
   }
 
-  /** out[o..o+3] = S(x[xo..xo+3], a[ao..ao+1]). Alias-safe. Returns out. */
-  step(out: Float64Array, o: number, x: Float64Array, xo: number, a: Float64Array, ao: number): Float64Array {
-    const px = x[xo]!,
-      py = x[xo + 1]!,
-      vx = x[xo + 2]!,
-      vy = x[xo + 3]!;
-    const ax = a[ao]!,
-      ay = a[ao + 1]!;
-    const dt = this.dt;
-    let accX = ax;
-    let accY = ay - this.gravity;
-    const c = this.drag;
-    if (c !== 0) {
-      const rx = vx - this.windX,
-        ry = vy - this.windY;
-      const s = Math.sqrt(rx * rx + ry * ry);
-      accX -= c * s * rx;
-      accY -= c * s * ry;
-    }
-    out[o] = px + dt * vx;
-    out[o + 1] = py + dt * vy;
-    out[o + 2] = vx + dt * accX;
-    out[o + 3] = vy + dt * accY;
-    return out;
-  }
-
-  /**
-   * out (4x4, row-major, out[r*4 + c] = dS_r/dx_c) = dS/dx at state x. Returns out.
-   *   [[1, 0, dt, 0], [0, 1, 0, dt], [0, 0, 1 + dt Dxx, dt Dxy], [0, 0, dt Dyx, 1 + dt Dyy]]
-   * with D = -c (|r| I + r r^T / |r|) the drag Jacobian (0 when c = 0 or r = 0).
-   */
-  stepJacobianX(out: Float64Array, x: Float64Array, xo: number): Float64Array {
-    const dt = this.dt;
-    const d = this.dragJacobian(x[xo + 2]!, x[xo + 3]!);
-    out.fill(0, 0, 16);
-    out[0] = 1;
-    out[2] = dt;
-    out[5] = 1;
-    out[7] = dt;
-    out[10] = 1 + dt * d.xx;
-    out[11] = dt * d.xy;
-    out[14] = dt * d.xy;
-    out[15] = 1 + dt * d.yy;
-    return out;
-  }
-
-  /** out (4x2, row-major, out[r*2 + c] = dS_r/da_c) = dS/da: the force enters the velocity only. */
-  stepJacobianU(out: Float64Array): Float64Array {
-    out.fill(0, 0, 8);
-    out[4] = this.dt;
-    out[7] = this.dt;
-    return out;
-  }
-
-  /**
-   * Forward tangent: out = (dS/dx) dx + (dS/da) da at state x. `da` may be null (the input does not
-   * depend on this control). Alias-safe (out may be dx). Returns out.
-   */
-  stepTangent(
-    out: Float64Array,
-    o: number,
-    x: Float64Array,
-    xo: number,
-    dx: Float64Array,
-    dxo: number,
-    da: Float64Array | null,
-    dao: number,
-  ): Float64Array {
-    const dt = this.dt;
-    const dpx = dx[dxo]!,
-      dpy = dx[dxo + 1]!,
-      dvx = dx[dxo + 2]!,
-      dvy = dx[dxo + 3]!;
-    let dAccX = 0,
-      dAccY = 0;
-    if (da !== null) {
-      dAccX = da[dao]!;
-      dAccY = da[dao + 1]!;
-    }
-    const c = this.drag;
-    if (c !== 0) {
-      const rx = x[xo + 2]! - this.windX,
-        ry = x[xo + 3]! - this.windY;
-      const s = Math.sqrt(rx * rx + ry * ry);
-      if (s > 0) {
-        // D dv with D = -c (s I + r r^T / s)
-        const rDotDv = (rx * dvx + ry * dvy) / s;
-        dAccX -= c * (s * dvx + rx * rDotDv);
-        dAccY -= c * (s * dvy + ry * rDotDv);
-      }
-    }
-    out[o] = dpx + dt * dvx;
-    out[o + 1] = dpy + dt * dvy;
-    out[o + 2] = dvx + dt * dAccX;
-    out[o + 3] = dvy + dt * dAccY;
-    return out;
-  }
-
-  /**
-   * Reverse (adjoint) product at state x: outL = (dS/dx)^T l and outA = (dS/da)^T l, for the adjoint
-   * l of the next state. `outA` may be null when the inputs are not controls. Alias-safe (outL may be l).
-   */
-  stepAdjoint(
-    outL: Float64Array,
-    lo: number,
-    outA: Float64Array | null,
-    ao: number,
-    x: Float64Array,
-    xo: number,
-    l: Float64Array,
-    lio: number,
-  ): void {
-    const dt = this.dt;
-    const lpx = l[lio]!,
-      lpy = l[lio + 1]!,
-      lvx = l[lio + 2]!,
-      lvy = l[lio + 3]!;
-    let gvx = lvx + dt * lpx;
-    let gvy = lvy + dt * lpy;
-    const c = this.drag;
-    if (c !== 0) {
-      const rx = x[xo + 2]! - this.windX,
-        ry = x[xo + 3]! - this.windY;
-      const s = Math.sqrt(rx * rx + ry * ry);
-      if (s > 0) {
-        // D is symmetric, so D^T (dt lv) = D (dt lv).
-        const qx = dt * lvx,
-          qy = dt * lvy;
-        const rDotQ = (rx * qx + ry * qy) / s;
-        gvx -= c * (s * qx + rx * rDotQ);
-        gvy -= c * (s * qy + ry * rDotQ);
-      }
-    }
-    outL[lo] = lpx;
-    outL[lo + 1] = lpy;
-    outL[lo + 2] = gvx;
-    outL[lo + 3] = gvy;
-    if (outA !== null) {
-      outA[ao] = dt * lvx;
-      outA[ao + 1] = dt * lvy;
-    }
-  }
-
   /**
    * Simulates steps from..to-1 in place: x_{i+1} = S(x_i, a_i) with a_i = inputs[io + stride * i ..].
-   * The same arithmetic as `step`, in one loop with the state in locals (the per-step call is what a
+   * The old per-step arithmetic in one loop with the state in locals (the per-step call is what a
    * hand-written loop saves; this is that loop). stride 0 with a zero input means no god forces.
    */
   simulateSweep(
@@ -262,8 +114,7 @@ export class PointMass2D {
   /**
    * Backward sweep over steps to-1 down to from: l <- (dS/dx_i)^T l, and, when outA is given,
    * outA[ao + 2i ..] = (dS/da_i)^T l_{i+1}. On entry l[lo..] holds the adjoint of x_to, on exit that of
-   * x_from (before step `from`'s own objective terms are added). The same maths as `stepAdjoint`,
-   * with the adjoint in locals.
+   * x_from (before step `from`'s own objective terms are added), with the adjoint in locals.
    */
   adjointSweep(
     l: Float64Array,
@@ -315,7 +166,7 @@ export class PointMass2D {
   /**
    * Forward sweep of one tangent over steps from..to-1: dx <- (dS/dx_i) dx + (dS/da_i) da_i, in place
    * at dx[o..o+3], with da_i = da[dao + 2i ..] (per-step input directions, stride 2) or none when da
-   * is null. The same maths as `stepTangent`, with the tangent in locals. Sensitivity columns are
+   * is null, with the tangent in locals. Sensitivity columns are
    * independent, so the solvers sweep them one after another.
    */
   tangentSweep(
@@ -362,15 +213,5 @@ export class PointMass2D {
     dx[o + 1] = dpy;
     dx[o + 2] = dvx;
     dx[o + 3] = dvy;
-  }
-
-  /** Entries of the (symmetric) drag Jacobian D = -c (|r| I + r r^T/|r|) at velocity v. */
-  private dragJacobian(vx: number, vy: number): { xx: number; xy: number; yy: number } {
-    const c = this.drag;
-    const rx = vx - this.windX,
-      ry = vy - this.windY;
-    const s = Math.sqrt(rx * rx + ry * ry);
-    if (c === 0 || s === 0) return { xx: 0, xy: 0, yy: 0 };
-    return { xx: -c * (s + (rx * rx) / s), xy: -c * ((rx * ry) / s), yy: -c * (s + (ry * ry) / s) };
   }
 }
