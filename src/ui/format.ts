@@ -7,11 +7,25 @@
 import { formatShortest, formatSignificant } from '../core/numberFormat.ts';
 import { localDecimal, numberLocale } from './numberLocale.ts';
 
+/**
+ * Whether a number from the worker is a value to draw: not its overflow sentinel ±Number.MAX_VALUE
+ * (protocol.ts's `finite` writes it for ±Infinity and NaN), nor NaN or ±Infinity.
+ */
+export function drawable(v: number): boolean {
+  return Math.abs(v) < Number.MAX_VALUE;
+}
+
+/** Whether every entry is drawable (a trajectory from the worker that did not overflow). */
+export function allDrawable(v: ArrayLike<number>): boolean {
+  for (let i = 0; i < v.length; i++) if (!drawable(v[i]!)) return false;
+  return true;
+}
+
 /** v with up to `digits` significant digits, trailing zeros removed; non-finite values spelled out. */
 export function formatNumber(v: number, digits = 8): string {
   if (Number.isNaN(v)) return 'NaN';
   // ±Number.MAX_VALUE is the worker's overflow sentinel (protocol.ts), like ±Infinity.
-  if (!(Math.abs(v) < Number.MAX_VALUE)) return v > 0 ? 'overflow' : '−overflow';
+  if (!drawable(v)) return v > 0 ? 'overflow' : '−overflow';
   return localDecimal(formatSignificant(v, digits));
 }
 
@@ -25,7 +39,7 @@ const PRESENTED_EXPONENT_BELOW = 1e-3;
  * narrow as its neighbours, so the lecture's ten columns still fit a projector's width.
  */
 export function formatPresented(v: number, digits: number, exactDigits: number): string {
-  if (!Number.isFinite(v) || !(Math.abs(v) < Number.MAX_VALUE)) return formatNumber(v, digits);
+  if (!drawable(v)) return formatNumber(v, digits);
   const short = formatShortest(v, 1e-9);
   const significant = short.replace(/e.*$/, '').replace(/[-.]/g, '').replace(/^0+/, '').length;
   if (v !== 0 && Math.abs(v) < PRESENTED_EXPONENT_BELOW) {

@@ -33,6 +33,7 @@ import {
 } from './settings.ts';
 import { TopicVersions } from './topics.ts';
 import type { Topic } from './topics.ts';
+import { allDrawable } from './format.ts';
 
 /** The latest frame the UI accepted: a worker frame whose trajectory is finite. */
 export type IterateFrame = Frame;
@@ -219,7 +220,7 @@ export class AppStore {
       this.touch('status');
     }
     const previous = this.frame;
-    if (!allFinite(f.trajectory) && previous) {
+    if (!allDrawable(f.trajectory) && previous) {
       // The last finite arc, with its layout and contacts and the steps its states are at (a thinned
       // trajectory's).
       f = {
@@ -293,12 +294,12 @@ export class AppStore {
       controls: it.controls,
       thinnedControls: undefined,
       // The recalled arc with its own layout (the live one's when the recalled arc blew up).
-      trajectory: allFinite(it.trajectory) ? it.trajectory : live.trajectory,
-      layout: allFinite(it.trajectory) ? it.layout : live.layout,
-      contacts: allFinite(it.trajectory) ? it.contacts : live.contacts,
-      contactTotals: allFinite(it.trajectory) ? it.contactTotals : live.contactTotals,
+      trajectory: allDrawable(it.trajectory) ? it.trajectory : live.trajectory,
+      layout: allDrawable(it.trajectory) ? it.layout : live.layout,
+      contacts: allDrawable(it.trajectory) ? it.contacts : live.contacts,
+      contactTotals: allDrawable(it.trajectory) ? it.contactTotals : live.contactTotals,
       // The steps of whichever trajectory was taken (a thinned one's), none for a whole one.
-      trajectorySteps: allFinite(it.trajectory) ? it.trajectorySteps : live.trajectorySteps,
+      trajectorySteps: allDrawable(it.trajectory) ? it.trajectorySteps : live.trajectorySteps,
       objective: it.objective,
       gradient: it.gradient,
       gradientNorm: it.gradientNorm,
@@ -361,10 +362,4 @@ export class AppStore {
   sensitivityWindow(stepColumns: number, controlColumns: number, nu: number): SensitivityWindow | null {
     return this.tableVisible ? this.tableWindow(stepColumns, controlColumns, nu) : null;
   }
-}
-
-export function allFinite(v: ArrayLike<number>): boolean {
-  // |v| = Number.MAX_VALUE is the worker's overflow sentinel (protocol.ts): not a value to draw.
-  for (let i = 0; i < v.length; i++) if (!(Math.abs(v[i]!) < Number.MAX_VALUE)) return false;
-  return true;
 }

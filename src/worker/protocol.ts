@@ -490,12 +490,6 @@ export function finiteArray(a: Float64Array): Float64Array {
   return a;
 }
 
-/** Whether every entry is finite (a warm start or an iterate that may be resumed from). */
-export function allFinite(a: ArrayLike<number>): boolean {
-  for (let i = 0; i < a.length; i++) if (!Number.isFinite(a[i]!)) return false;
-  return true;
-}
-
 /** The part of a MessagePort / worker scope the handler needs, so it runs in Node over a MessageChannel. */
 export interface PortLike {
   postMessage(message: FromWorker, transfer?: Transferable[]): void;

@@ -36,7 +36,7 @@
  * nothing: the optimizer's step is allocation-free and the history goes into growable Float64Arrays
  * reused between frames. Copies are made only when a frame is sent.
  */
-import { Problem, createOptimizer, validateProblem } from '../core/index.ts';
+import { Problem, allFinite, createOptimizer, validateProblem } from '../core/index.ts';
 import { THIN_CONTROLS_ABOVE } from '../core/thin.ts';
 import type { Optimizer, ValidationError } from '../core/index.ts';
 import { CreditGate } from './creditGate.ts';
@@ -47,7 +47,6 @@ import { LANDSCAPE_SETTINGS, LandscapeJob } from './landscapeJob.ts';
 import { LessonFrames } from './lessonFrame.ts';
 import type { FromWorker, PortLike, Speed, ToWorker } from './protocol.ts';
 import {
-  allFinite,
   finite,
   frameTransferables,
   landscapeTransferables,

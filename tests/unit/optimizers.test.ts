@@ -7,6 +7,7 @@
  */
 import { describe, expect, test } from 'vitest';
 import {
+  allFinite,
   Adam,
   GaussNewton,
   GradientDescent,
@@ -50,8 +51,6 @@ function solve(
 function expectMonotone(objectives: number[]): void {
   for (let k = 1; k < objectives.length; k++) expect(objectives[k]!).toBeLessThanOrEqual(objectives[k - 1]!);
 }
-
-const allFinite = (v: Float64Array): boolean => v.every((x) => Number.isFinite(x));
 
 /**
  * The drag preset's physics (drag 0.02, wind (-5, 0), dt 0.25, 40 steps, start (10, 25)) with the target

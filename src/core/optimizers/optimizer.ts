@@ -63,7 +63,8 @@ export function norm2(v: Float64Array, n: number = v.length): number {
   return Math.sqrt(s);
 }
 
-function allFinite(v: Float64Array): boolean {
+/** Whether every entry is finite (no NaN, no ±Infinity). */
+export function allFinite(v: ArrayLike<number>): boolean {
   for (let i = 0; i < v.length; i++) if (!Number.isFinite(v[i]!)) return false;
   return true;
 }

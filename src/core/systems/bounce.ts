@@ -356,7 +356,7 @@ function surfaceWords(params: ParamValues): string {
   return params.ledge === 'on' ? `${list} to bounce off and the ledge in its way` : `${list} to bounce off`;
 }
 
-const finite = (v: ParamValue | undefined): number | null =>
+const numberOrNull = (v: ParamValue | undefined): number | null =>
   typeof v === 'number' && Number.isFinite(v) ? v : null;
 
 /**
@@ -371,13 +371,13 @@ export function bounceScene(params: ParamValues): Scene {
   const edge = (x0: number, y0: number, x1: number, y1: number): void => {
     segments.push({ x0, y0, x1, y1, style: 'edge' });
   };
-  const floor = finite(params.floor);
+  const floor = numberOrNull(params.floor);
   const walls = params.walls;
-  const left = walls === 'left' || walls === 'both' ? finite(params.leftWall) : null;
-  const right = walls === 'right' || walls === 'both' ? finite(params.rightWall) : null;
-  const h = finite(params.ledgeHeight),
-    x0 = finite(params.ledgeLeft),
-    w = finite(params.ledgeWidth);
+  const left = walls === 'left' || walls === 'both' ? numberOrNull(params.leftWall) : null;
+  const right = walls === 'right' || walls === 'both' ? numberOrNull(params.rightWall) : null;
+  const h = numberOrNull(params.ledgeHeight),
+    x0 = numberOrNull(params.ledgeLeft),
+    w = numberOrNull(params.ledgeWidth);
   const ledge =
     params.ledge === 'on' && h !== null && x0 !== null && w !== null ? { y: h, x0, x1: x0 + w } : null;
   if (floor !== null) {

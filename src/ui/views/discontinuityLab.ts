@@ -20,7 +20,7 @@ import { OPTIMIZERS, controlLayoutOf } from '../../core/index.ts';
 import type { SliceFrame, SliceRequest } from '../../worker/protocol.ts';
 import { plotlyNow } from '../plotly.ts';
 import type { AppStore } from '../store.ts';
-import { formatNumber } from '../format.ts';
+import { drawable, formatNumber } from '../format.ts';
 import { controlCountOf } from '../frameStates.ts';
 import { labAxisTitle, labCaption, labSentence } from '../labText.ts';
 import { LAB_MENU_CONTROLS, LAB_ZOOM_LIMIT } from '../settings.ts';
@@ -35,9 +35,6 @@ export interface LabEvents {
   /** The lab was opened or closed by its button (the app places it, e.g. in presentation mode). */
   opened(open: boolean): void;
 }
-
-/** The sentinel ±Number.MAX_VALUE (overflow) and NaN are not drawn. */
-const drawable = (v: number): boolean => Math.abs(v) < Number.MAX_VALUE;
 
 /** A change's mark: the counts on either side, or, with the count the same, that a bounce changed step. */
 const changeLabel = (ch: { countLeft: number; countRight: number }): string =>
