@@ -19,7 +19,10 @@
  */
 import type { Problem } from './problem.ts';
 
-/** Most model steps one landscape grid may cost (side² N): about 0.1 s of simulation here. */
+/**
+ * Most model steps one landscape grid may cost (side² N): a grid stays a fraction of a second of
+ * simulation (`npm run bench` prints its time and the longest chunk the worker computes at once).
+ */
 export const LANDSCAPE_MAX_STEPS = 2e7;
 /** Finest grid side: 61 x 61 points resolve the lecture's circles smoothly (33,489 steps at N = 9). */
 export const LANDSCAPE_MAX_SIDE = 61;

@@ -54,9 +54,9 @@ export const LIMITS = {
   /**
    * Most state updates of one evaluation, nx (N + 1) (the state's size times the trajectory's
    * length): a value and gradient costs a forward and a backward sweep over them, so this bounds the
-   * time of one evaluation, which the worker cannot interrupt (a rope at M = 128 and N = 10,000,
-   * 5.1 million, takes about 0.3 s a gradient on a loaded 2-core machine; the limit keeps one
-   * evaluation well inside the watchdog's patience even there).
+   * time of one evaluation, which the worker cannot interrupt: a rope at M = 128 and N = 10,000 (5.1
+   * million) passes, and the limit keeps one evaluation well inside the watchdog's patience
+   * (docs/performance.md has the time of that rope's gradient).
    */
   maxEvaluationStates: 6_500_000,
   /**

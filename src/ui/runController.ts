@@ -406,8 +406,8 @@ export class RunController {
       warmStart instanceof Float64Array ? [warmStart.buffer] : [],
     );
     this.workerHasRun = true;
-    // Its first answer takes a few evaluations: about 20 µs per state number and step is far beyond
-    // them (a smoke at n = 64, N = 60: 15 s, for seconds of work on a loaded machine).
+    // Its first answer takes a few evaluations: 20 µs per state number and step allows many times
+    // their cost (a smoke at n = 64, N = 60: 15 s).
     this.watchdog.timeoutMs = Math.max(
       this.watchdog.timeoutMs,
       shapeOf(s.scenario).nx * s.scenario.steps * 0.02,
