@@ -28,12 +28,7 @@ test('N = 100,000 bounces: at most 128 markers, about 2,000 states, every contac
   const bounces = await trace(page, 'bounces');
   expect(bounces.x.length).toBeLessThanOrEqual(128);
   expect(bounces.x.length).toBeGreaterThan(10);
-  const states = await page.evaluate(() => {
-    const w = window as unknown as {
-      __stc: { app: { store: { frame: { trajectorySteps?: Int32Array } | null } } };
-    };
-    return w.__stc.app.store.frame?.trajectorySteps?.length ?? -1;
-  });
+  const states = await page.evaluate(() => window.__stc.app.store.frame?.trajectorySteps?.length ?? -1);
   expect(states).toBeGreaterThan(500);
   expect(states).toBeLessThanOrEqual(2048 + 2 * 128 + 4);
   const arc = await trace(page, 'arc');

@@ -204,8 +204,8 @@ test('while a target is dragged the readout redraws at most every 100 ms and the
   });
   const drawn = (): Promise<{ frames: number[]; readout: number[] }> =>
     page.evaluate(() => {
-      const w = window as unknown as { __readoutAt: number[]; __stc: { metrics: { frameTimes: number[] } } };
-      return { frames: [...w.__stc.metrics.frameTimes], readout: [...w.__readoutAt] };
+      const w = window as unknown as { __readoutAt: number[] };
+      return { frames: [...window.__stc.metrics.frameTimes], readout: [...w.__readoutAt] };
     });
   const c = await targetCenter(page);
   await page.mouse.move(c.x, c.y);

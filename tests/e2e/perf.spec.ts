@@ -154,9 +154,8 @@ test('a storm of pointer moves in one task is handed on once, with the newest po
   await page.mouse.move(c.x, c.y);
   await page.mouse.down();
   const before = await page.evaluate(() => {
-    const w = window as unknown as { __stc: { metrics: { reset(): void; movesRecorded: number } } };
-    w.__stc.metrics.reset();
-    return w.__stc.metrics.movesRecorded;
+    window.__stc.metrics.reset();
+    return window.__stc.metrics.movesRecorded;
   });
   expect(before).toBe(0);
   // The chart's scale while the drag holds the view still (after the release it may refit to the arc).

@@ -35,14 +35,7 @@ interface Shown {
 async function shown(page: Page): Promise<Shown> {
   await chartDrawn(page);
   return page.evaluate((key) => {
-    const w = window as unknown as {
-      __stc: {
-        app: {
-          store: { frame: { trajectory: Float64Array; trajectorySteps?: Int32Array } | null };
-        };
-      };
-    };
-    const f = w.__stc.app.store.frame!;
+    const f = window.__stc.app.store.frame!;
     const steps = f.trajectorySteps ?? null;
     const j = steps ? steps.indexOf(key) : key;
     const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
@@ -92,10 +85,7 @@ test('at N = 100,000 the frame is thinned, and the arc, residual and table read 
     .poll(
       () =>
         page.evaluate(() => {
-          const w = window as unknown as {
-            __stc: { app: { store: { frame: { trajectory: Float64Array; trajectorySteps?: Int32Array } } } };
-          };
-          const f = w.__stc.app.store.frame;
+          const f = window.__stc.app.store.frame!;
           // The step columns (the gradient and objective columns carry no step).
           const cells = [
             ...document.querySelectorAll(

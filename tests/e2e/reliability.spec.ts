@@ -21,12 +21,6 @@ interface State {
   scenario: Scenario;
 }
 
-interface Stc {
-  state(): State;
-  faults: { terminateWorker(): void; sendRaw(message: unknown): void };
-  app: { csvOfCurrentIterate(): string | null };
-}
-
 const state = (page: Page): Promise<State> => page.evaluate(() => window.__stc.state());
 
 /** The policy index.html ships (issue 10 §4). */
@@ -87,8 +81,8 @@ test.describe('a dead or stalled worker', () => {
     // "the last drawn controls" are those of the last frame of the old run the page ever showed: watched
     // every animation frame until the new run is there.
     const killed = await page.evaluate(() => {
-      const w = window as unknown as { __stc: Stc; __lastOld: State | null };
-      const stc = w.__stc;
+      const w = window as unknown as { __lastOld: State | null };
+      const stc = window.__stc;
       const before = stc.state();
       w.__lastOld = before;
       const watch = (): void => {

@@ -75,20 +75,11 @@ async function recordFrameSizes(page: Page): Promise<void> {
   await page.evaluate(() => {
     const w = window as unknown as {
       __sizes: { frames: number; trajectory: number; controls: number; thinned: number };
-      __stc: { app: { store: { acceptFrame(f: unknown): void } } };
     };
-    const store = w.__stc.app.store;
+    const store = window.__stc.app.store;
     w.__sizes = { frames: 0, trajectory: 0, controls: 0, thinned: 0 };
     const accept = store.acceptFrame.bind(store);
-    store.acceptFrame = (f: unknown): void => {
-      const g = f as {
-        stop: string | null;
-        trajectory: Float64Array;
-        trajectorySteps?: Int32Array;
-        controls: Float64Array;
-        gradient: Float64Array;
-        thinnedControls?: { indices: Int32Array };
-      };
+    store.acceptFrame = (g): void => {
       if (g.stop === null) {
         const s = w.__sizes;
         s.frames++;
@@ -99,7 +90,7 @@ async function recordFrameSizes(page: Page): Promise<void> {
         );
         if (g.thinnedControls) s.thinned++;
       }
-      accept(f);
+      accept(g);
     };
   });
 }

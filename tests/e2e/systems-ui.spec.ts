@@ -9,12 +9,8 @@ import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { expectBadValueKept, iteration, openApp } from './helpers.ts';
 
-interface Stc {
-  __stc: { state(): { scenario: { system: string; params: Record<string, unknown>; name: string } } };
-}
-
 const scenarioOf = (page: Page): Promise<{ system: string; params: Record<string, unknown>; name: string }> =>
-  page.evaluate(() => (window as unknown as Stc).__stc.state().scenario);
+  page.evaluate(() => window.__stc.state().scenario);
 
 /** The ids of the number and select fields inside the physics fieldset, in order. */
 const physicsFieldIds = (page: Page): Promise<string[]> =>
