@@ -1,7 +1,7 @@
 /**
  * Benchmark of the bouncing ball (`npm run bench`, issue 11): nanoseconds per timestep of one value +
  * gradient (simulate, then one adjoint sweep for the gradient by the initial velocity and every
- * per-step god force) through the System's kernels (src/core/systems/bounce.ts), beside a plain
+ * per-step god force) through the System's kernels (src/core/systems/bounce/bounce.ts), beside a plain
  * hand-written loop doing the same arithmetic (time of impact on a floor: the step's straight stretch,
  * the impact time, the reflection, and the backward pass replaying each step). Goal: the kernels within
  * 1.5x of the plain loop. Also the naive mode and the full scene (walls, ledge, drag, friction) for
@@ -30,8 +30,8 @@
 import type { Model } from '../src/core/system.ts';
 import type { PairedRatio } from './pairedTiming.ts';
 import { pairedRatio as pairedRatioAt } from './pairedTiming.ts';
-import { BOUNCE, MAX_CONTACTS } from '../src/core/systems/bounce.ts';
-import { BOUNCE_PHYSICS } from '../src/core/systems/bounceModel.ts';
+import { BOUNCE, MAX_CONTACTS } from '../src/core/systems/bounce/bounce.ts';
+import { BOUNCE_PHYSICS } from '../src/core/systems/bounce/model.ts';
 import { Problem } from '../src/core/problem.ts';
 import type { Scenario } from '../src/core/scenario.ts';
 import { defaultParams } from '../src/core/params.ts';

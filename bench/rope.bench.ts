@@ -16,8 +16,8 @@
  * shared cores does not count. Ratios are measured in interleaved pairs (A B, B A, ...), each pair one ratio, the median printed
  * with its spread, so a load that comes and goes on the shared machine hits both sides alike.
  */
-import { ROPE_PHYSICS } from '../src/core/systems/ropeModel.ts';
-import type { RopeModel } from '../src/core/systems/ropeModel.ts';
+import { ROPE_PHYSICS } from '../src/core/systems/rope/model.ts';
+import type { RopeModel } from '../src/core/systems/rope/model.ts';
 import type { PairedRatio } from './pairedTiming.ts';
 import { calibrate, median, pairedRatio as pairedRatioAt, sample } from './pairedTiming.ts';
 

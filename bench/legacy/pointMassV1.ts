@@ -18,7 +18,7 @@
  * With c = 0 and a = 0 this is the lecture's x_{i+1} = x_i + [xdot dt, ydot dt, 0, -9.8 dt].
  *
  * Only the three sweeps the bench times are kept (the per-step kernels, `step`, `stepTangent`,
- * `stepAdjoint` and the Jacobians, were never timed; src/core/systems/pointMassModel.ts has today's,
+ * `stepAdjoint` and the Jacobians, were never timed; src/core/systems/pointMass/model.ts has today's,
  * each beside its derivative): `simulateSweep`, `tangentSweep` and `adjointSweep` run the step, its
  * tangent and its adjoint over a stretch of steps with the state in locals. All are allocation-free.
  *

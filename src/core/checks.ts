@@ -12,7 +12,7 @@
  *
  * Timestep stability of the simulation: the model's own stability number (Model.stabilityNumber), a
  * dimensionless number that exceeds 1 when the time discretization itself is unstable along the
- * trajectory (the point mass: the largest c |v_i - w| dt, src/core/systems/pointMass.ts).
+ * trajectory (the point mass: the largest c |v_i - w| dt, src/core/systems/pointMass/pointMass.ts).
  */
 import type { Problem } from './problem.ts';
 import { simulate } from './simulate.ts';

@@ -2,21 +2,21 @@
  * The public face of the numeric core: everything the worker, the CLI and the UI may use.
  * Pure TypeScript, no DOM, no worker API, no Node: it runs anywhere.
  */
-export * from './systems/pointMass.ts';
-export * from './systems/pointMassPresets.ts';
-export * from './systems/bounce.ts';
-export * from './systems/bouncePresets.ts';
+export * from './systems/pointMass/pointMass.ts';
+export * from './systems/pointMass/presets.ts';
+export * from './systems/bounce/bounce.ts';
+export * from './systems/bounce/presets.ts';
 export * from './systems/index.ts';
-export * from './systems/rope.ts';
+export * from './systems/rope/rope.ts';
 export * from './params.ts';
 export * from './scenario.ts';
 export * from './controls.ts';
 export * from './objective.ts';
 export * from './problemShape.ts';
 export { compileModel, compileSystem } from './systems/physics.ts';
-export * from './systems/pointMassModel.ts';
-export * from './systems/bounceModel.ts';
-export * from './systems/ropeModel.ts';
+export * from './systems/pointMass/model.ts';
+export * from './systems/bounce/model.ts';
+export * from './systems/rope/model.ts';
 export * from './problem.ts';
 export * from './simulate.ts';
 export * from './sensitivity.ts';

@@ -21,7 +21,7 @@ export * from './scenarioTypes.ts';
 // The presets live with their systems (System.presets) and the registry lists them; named here too,
 // so that `import { presetById, lectureScenario } from 'scenario.ts'` reads as it always has.
 export { PRESETS, defaultPreset, defaultScenario, presetById } from './systems/index.ts';
-export { lectureScenario } from './systems/pointMassPresets.ts';
+export { lectureScenario } from './systems/pointMass/presets.ts';
 
 /** Limits, each with its reason. */
 export const LIMITS = {

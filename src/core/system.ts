@@ -16,7 +16,7 @@
  *   System     the description: id, title, parameter table, control modes, presets, and `compile`.
  *   Model      one compiled parameter set: the sizes (nx, na), the body layout, and the kernels.
  *
- * Kernels (on Model) follow the point mass's conventions (src/core/systems/pointMass.ts):
+ * Kernels (on Model) follow the point mass's conventions (src/core/systems/pointMass/pointMass.ts):
  * - flat Float64Arrays with stride nx for states (x_i = x[nx i .. nx i + nx - 1]) and stride na for
  *   per-step inputs (a_i = a[ao + na i ..]);
  * - allocation-free and alias-safe (read inputs into locals or scratch owned by the model before

@@ -1,4 +1,4 @@
-// The bouncing ball's kernels (src/core/systems/bounce.ts) on the Model alone: per-step tangent and
+// The bouncing ball's kernels (src/core/systems/bounce/bounce.ts) on the Model alone: per-step tangent and
 // adjoint against central finite differences of `step` at random states with one or two contacts in
 // the step, the sweeps against the per-step kernels, forward = adjoint on whole trajectories, the
 // time-of-impact gradient against finite differences of φ, the naive mode's wrong gradient on a
@@ -6,8 +6,8 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import type { Model, ParamValues } from '../../src/core/system.ts';
-import { MAX_CONTACTS } from '../../src/core/systems/bounce.ts';
-import { BOUNCE_PHYSICS } from '../../src/core/systems/bounceModel.ts';
+import { MAX_CONTACTS } from '../../src/core/systems/bounce/bounce.ts';
+import { BOUNCE_PHYSICS } from '../../src/core/systems/bounce/model.ts';
 
 const compile = (dt: number, params: ParamValues): Model =>
   BOUNCE_PHYSICS.compile({ dt, params, controls: 'both' });

@@ -1,4 +1,4 @@
-// The bouncing ball's fast paths (src/core/systems/bounce.ts) against its general code, bit for bit
+// The bouncing ball's fast paths (src/core/systems/bounce/bounce.ts) against its general code, bit for bit
 // (Object.is on every number: signed zeros and NaN count): the floor-only, drag-free sweeps
 // (simulateFloorSweep, adjointFloorSweep) against the per-step kernels and against the general sweeps
 // of the same scene with walls too far away to be reached, at any floor height and gravity, and with
@@ -9,7 +9,7 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import type { Model } from '../../src/core/system.ts';
-import { BOUNCE_PHYSICS } from '../../src/core/systems/bounceModel.ts';
+import { BOUNCE_PHYSICS } from '../../src/core/systems/bounce/model.ts';
 
 /** Uniform numbers in [min, max] (fc.double leans towards tiny magnitudes, which hides bounces). */
 const finite = (min: number, max: number) =>

@@ -1,4 +1,4 @@
-// The bouncing ball's presets (src/core/systems/bouncePresets.ts): each is a valid scenario that
+// The bouncing ball's presets (src/core/systems/bounce/presets.ts): each is a valid scenario that
 // survives a JSON round trip, converges with the optimizer it names, and bounces as often (and off
 // what) its name says; the bank shot's and the two bounces' targets are met exactly, the egg reaches
 // the cup's mouth moving down.

@@ -3,7 +3,7 @@
 // past the view, one marker per bounce), and the readout's bounce summary.
 import { describe, expect, test } from 'vitest';
 import type { Contact, ParamValues } from '../../src/core/system.ts';
-import { BOUNCE } from '../../src/core/systems/bounce.ts';
+import { BOUNCE } from '../../src/core/systems/bounce/bounce.ts';
 import { bounceSummary, sceneOf, surfacePoints } from '../../src/ui/views/surfaces.ts';
 import { bounceTrace, surfaceTraces } from '../../src/ui/views/sceneTraces.ts';
 

@@ -74,7 +74,7 @@ describe('import cycles', () => {
 
   test('the scan sees the seam (a scan that finds no imports proves nothing)', () => {
     expect(graph.get('src/core/scenario.ts')).toContain('src/core/systems/index.ts');
-    expect(graph.get('src/core/systems/index.ts')).toContain('src/core/systems/pointMass.ts');
+    expect(graph.get('src/core/systems/index.ts')).toContain('src/core/systems/pointMass/pointMass.ts');
     expect(graph.get('src/core/system.ts')).toEqual(['src/core/scenarioTypes.ts']);
   });
 

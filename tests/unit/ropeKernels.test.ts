@@ -1,5 +1,5 @@
 /**
- * The rope's kernels (src/core/systems/rope.ts) against finite differences and each other, for both
+ * The rope's kernels (src/core/systems/rope/rope.ts) against finite differences and each other, for both
  * integrators and every control mode: tangent = central FD of `step`, adjoint = transpose of the
  * tangent (the dot-product test), sweeps = per-step kernels bit for bit, aliasing, forward gradient =
  * adjoint gradient to 1e-10, the stability number's limit, and the energy of the undamped symplectic
@@ -7,15 +7,15 @@
  */
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import type { RopeModel } from '../../src/core/systems/ropeModel.ts';
-import { ROPE_PHYSICS } from '../../src/core/systems/ropeModel.ts';
+import type { RopeModel } from '../../src/core/systems/rope/model.ts';
+import { ROPE_PHYSICS } from '../../src/core/systems/rope/model.ts';
 import {
   ROPE,
   ropeConstants,
   ropeExplicitStableDt,
   ropeStabilityNumber,
   ropeStabilityWarning,
-} from '../../src/core/systems/rope.ts';
+} from '../../src/core/systems/rope/rope.ts';
 import type { ControlMode } from '../../src/core/scenario.ts';
 import type { ParamValues } from '../../src/core/system.ts';
 

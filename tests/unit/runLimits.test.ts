@@ -18,7 +18,7 @@ import {
   validateProblem,
 } from '../../src/core/index.ts';
 import type { OptimizerMethod, Scenario } from '../../src/core/index.ts';
-import { ropeAtScaleScenario } from '../../src/core/systems/rope.ts';
+import { ropeAtScaleScenario } from '../../src/core/systems/rope/rope.ts';
 import { run } from '../../src/cli/run.ts';
 
 /** The scale rope with M particles, N steps, per-step forces and `method`. */

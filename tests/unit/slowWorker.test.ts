@@ -7,7 +7,7 @@
 import { describe, expect, test } from 'vitest';
 import { Problem, createOptimizer } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
-import { ropeAtScaleScenario } from '../../src/core/systems/rope.ts';
+import { ropeAtScaleScenario } from '../../src/core/systems/rope/rope.ts';
 import { readWorkerMessage } from '../../src/ui/workerMessages.ts';
 import { Watchdog } from '../../src/ui/watchdog.ts';
 import type { FromWorker, Progress } from '../../src/worker/protocol.ts';

@@ -1,5 +1,5 @@
 /**
- * A ball that starts inside a solid is refused, not simulated (src/core/systems/bounce.ts,
+ * A ball that starts inside a solid is refused, not simulated (src/core/systems/bounce/bounce.ts,
  * bounceStartProblems): below the floor it fell through ("the goal is met" at y = -1), inside the
  * ledge or beyond a wall it flew through. The message is at start.position and at the parameter that
  * placed the solid (the field where either was entered), in the app's fields, links and the CLI; the

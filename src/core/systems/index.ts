@@ -6,7 +6,7 @@
  */
 import type { Preset, Scenario } from '../scenarioTypes.ts';
 import type { System, SystemId } from '../system.ts';
-import { pointMass } from './pointMass.ts';
+import { pointMass } from './pointMass/pointMass.ts';
 
 /**
  * The systems in the page's own script, in the order of the system menu: the default alone (the
@@ -39,13 +39,13 @@ export const LAZY_SYSTEMS: readonly LazySystem[] = [
     id: 'bounce',
     title: 'Bouncing ball',
     presets: ['bank-shot', 'two-bounces', 'egg-cup'],
-    load: () => import('./bounce.ts').then((m) => m.BOUNCE),
+    load: () => import('./bounce/bounce.ts').then((m) => m.BOUNCE),
   },
   {
     id: 'rope',
     title: 'Rope',
     presets: ['rope-whip', 'rope-lasso', 'rope-hang'],
-    load: () => import('./rope.ts').then((m) => m.ROPE),
+    load: () => import('./rope/rope.ts').then((m) => m.ROPE),
   },
   {
     id: 'smoke',

@@ -7,9 +7,9 @@
 import type { Scenario } from '../scenario.ts';
 import { scenarioParams, scenarioSystem } from '../scenario.ts';
 import type { Model, ModelSetup, System, SystemPhysics } from '../system.ts';
-import { BOUNCE_PHYSICS } from './bounceModel.ts';
-import { POINT_MASS_PHYSICS } from './pointMassModel.ts';
-import { ROPE_PHYSICS } from './ropeModel.ts';
+import { BOUNCE_PHYSICS } from './bounce/model.ts';
+import { POINT_MASS_PHYSICS } from './pointMass/model.ts';
+import { ROPE_PHYSICS } from './rope/model.ts';
 
 const BUILT_IN_PHYSICS: readonly SystemPhysics[] = [POINT_MASS_PHYSICS, BOUNCE_PHYSICS, ROPE_PHYSICS];
 

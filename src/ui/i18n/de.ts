@@ -270,8 +270,8 @@ const de: Catalogue = {
     'No effect: there are no force controls.': 'Ohne Wirkung: es gibt keine Kraft-Steuergrößen.',
     'Press on any point of the arc and drag to add a keyframe at that timestep. On a focused target: arrows move it, P pins it, Delete removes it.':
       'Auf einen Punkt der Bahn drücken und ziehen: ein Keyframe bei diesem Zeitschritt. Auf einem fokussierten Ziel: die Pfeile bewegen es, P steckt es fest, Entf entfernt es.',
-    'Press on any particle of the rope (or of a ghost rope) and drag to add a keyframe on that particle at that timestep; or add one here and type its particle and step. On a focused target: arrows move it, P pins it, Delete removes it.':
-      'Auf ein Teilchen des Seils (oder eines Geisterseils) drücken und ziehen: ein Keyframe auf diesem Teilchen bei diesem Zeitschritt; oder hier einen hinzufügen und Teilchen und Schritt eintippen. Auf einem fokussierten Ziel: die Pfeile bewegen es, P steckt es fest, Entf entfernt es.',
+    'Press on any particle of the chain (or of a ghost chain) and drag to add a keyframe on that particle at that timestep; or add one here and type its particle and step. On a focused target: arrows move it, P pins it, Delete removes it.':
+      'Auf ein Teilchen der Kette (oder einer Geisterkette) drücken und ziehen: ein Keyframe auf diesem Teilchen bei diesem Zeitschritt; oder hier einen hinzufügen und Teilchen und Schritt eintippen. Auf einem fokussierten Ziel: die Pfeile bewegen es, P steckt es fest, Entf entfernt es.',
     'Between limit/2 and the limit: the iterates overshoot and oscillate, but converge.':
       'Zwischen Grenze/2 und der Grenze: die Iterierten schießen über und schwingen, konvergieren aber.',
     'Above the limit 2/λmax: each step overshoots by more than it corrects, and the iterates diverge.':
@@ -353,7 +353,7 @@ const de: Catalogue = {
     'Smoothness in time μ': 'Glattheit in der Zeit μ',
     'density ρ': 'Dichte ρ',
     'Loading the time slider…': 'Der Zeitregler wird geladen…',
-    'Timestep of the rope drawn': 'Gezeigter Zeitschritt des Seils',
+    'Timestep of the chain drawn': 'Gezeigter Zeitschritt der Kette',
 
     // The transport's other tool tips
     'Pause the optimization (Space or P)': 'Die Optimierung anhalten (Leertaste oder P)',

@@ -30,7 +30,7 @@ export interface KeyframePanelEvents {
 const HINT_ONE_BODY =
   'Press on any point of the arc and drag to add a keyframe at that timestep. On a focused target: arrows move it, P pins it, Delete removes it.';
 const HINT_CHAIN =
-  'Press on any particle of the rope (or of a ghost rope) and drag to add a keyframe on that particle at that timestep; or add one here and type its particle and step. On a focused target: arrows move it, P pins it, Delete removes it.';
+  'Press on any particle of the chain (or of a ghost chain) and drag to add a keyframe on that particle at that timestep; or add one here and type its particle and step. On a focused target: arrows move it, P pins it, Delete removes it.';
 
 interface Row {
   el: HTMLElement;

@@ -37,7 +37,7 @@ export class TimeSlider {
     range.step = '1';
     range.id = 'time-step';
     range.dataset.testid = 'time-step';
-    range.setAttribute('aria-label', 'Timestep of the rope drawn');
+    range.setAttribute('aria-label', 'Timestep of the chain drawn');
     const label = document.createElement('output');
     label.htmlFor.add('time-step');
     label.dataset.testid = 'time-label';

@@ -60,7 +60,7 @@
  *   adjoint, for the adjoint mu of F:  dbar = k [(n.mu) n + (1 - l/L) P mu] + (c / L) [(n.mu) P w + (n.w) P mu],
  *                                      wbar = c (n.mu) n
  */
-import type { ControlMode, Preset, Scenario } from '../scenarioTypes.ts';
+import type { ControlMode, Preset, Scenario } from '../../scenarioTypes.ts';
 import type {
   BodyLayout,
   ControlModeSpec,
@@ -71,8 +71,8 @@ import type {
   SentenceParts,
   StabilityWarning,
   System,
-} from '../system.ts';
-import { FORCES_MODE, INITIAL_VELOCITY_MODE } from '../system.ts';
+} from '../../system.ts';
+import { FORCES_MODE, INITIAL_VELOCITY_MODE } from '../../system.ts';
 
 /**
  * Limits of the particle count: 2 makes one spring; 128 keeps a gradient at N = 1,000 short enough

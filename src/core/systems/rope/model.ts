@@ -4,8 +4,8 @@
  * which src/core/systems/physics.ts lists. Apart from the description (rope.ts) so that the page's
  * own script, which never simulates, does not carry them.
  */
-import type { ControlMode } from '../scenarioTypes.ts';
-import type { BodyLayout, Model, ModelSetup, SystemPhysics } from '../system.ts';
+import type { ControlMode } from '../../scenarioTypes.ts';
+import type { BodyLayout, Model, ModelSetup, SystemPhysics } from '../../system.ts';
 import type { RopeConstants } from './rope.ts';
 import { ropeConstants, ropeShape, ropeStabilityNumber } from './rope.ts';
 

@@ -4,7 +4,7 @@
  * head), and `BOUNCE_PHYSICS`, which src/core/systems/physics.ts lists. Apart from the description
  * (bounce.ts) so that the page's own script, which never simulates, does not carry them.
  */
-import type { Contact, Model, ModelSetup, SystemPhysics } from '../system.ts';
+import type { Contact, Model, ModelSetup, SystemPhysics } from '../../system.ts';
 import type { BounceSettings } from './bounce.ts';
 import {
   FLOOR,

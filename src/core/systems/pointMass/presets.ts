@@ -3,7 +3,7 @@
  * preset of the default system), then its variations (a step above the stability limit, air drag and
  * wind, god forces through three keyframes, two keyframes that disagree).
  */
-import type { Preset, Scenario } from '../scenarioTypes.ts';
+import type { Preset, Scenario } from '../../scenarioTypes.ts';
 
 /** The lecture's worked example: dt = 1, g = 9.8, u = (1, 40), target (16, 0) at step 9, GD step 0.01. */
 export function lectureScenario(): Scenario {

@@ -10,7 +10,7 @@
  *   egg is thrown at a wall, bounces off it once and must arrive at the cup's mouth from above (the
  *   keyframe's velocity points straight down); small god forces and the initial velocity are free.
  */
-import type { Preset, Scenario } from '../scenarioTypes.ts';
+import type { Preset, Scenario } from '../../scenarioTypes.ts';
 
 /** The bouncing ball's parameter values with the defaults of the table (BOUNCE_PARAMS), for presets. */
 function bounceParams(over: Scenario['params']): Scenario['params'] {

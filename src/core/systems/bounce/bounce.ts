@@ -76,10 +76,10 @@ import type {
   SceneSegment,
   StartProblem,
   System,
-} from '../system.ts';
-import { STANDARD_CONTROL_MODES, throwSentence } from '../system.ts';
-import { BOUNCE_PRESETS } from './bouncePresets.ts';
-import { ballShape } from './pointMass.ts';
+} from '../../system.ts';
+import { STANDARD_CONTROL_MODES, throwSentence } from '../../system.ts';
+import { BOUNCE_PRESETS } from './presets.ts';
+import { ballShape } from '../pointMass/pointMass.ts';
 
 /** Most contacts found inside one step (a corner, repeated small bounces); then the ball rests. */
 export const MAX_CONTACTS = 8;

@@ -5,7 +5,7 @@
  * own script, which never simulates, does not carry them; this file imports the description, never
  * the other way round.
  */
-import type { BodyLayout, Model, ModelSetup, SystemPhysics } from '../system.ts';
+import type { BodyLayout, Model, ModelSetup, SystemPhysics } from '../../system.ts';
 import { BALL_BODIES, NA, NX } from './pointMass.ts';
 import type { PointMassParams } from './pointMass.ts';
 

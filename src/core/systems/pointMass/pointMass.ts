@@ -29,9 +29,9 @@
  * Jacobian depends on them.
  */
 
-import type { BodyLayout, Model, ModelSetup, ModelShape, ParamSpec, System } from '../system.ts';
-import { STANDARD_CONTROL_MODES, throwSentence } from '../system.ts';
-import { POINT_MASS_PRESETS } from './pointMassPresets.ts';
+import type { BodyLayout, Model, ModelSetup, ModelShape, ParamSpec, System } from '../../system.ts';
+import { STANDARD_CONTROL_MODES, throwSentence } from '../../system.ts';
+import { POINT_MASS_PRESETS } from './presets.ts';
 
 /** State size: x, y, xdot, ydot. */
 export const NX = 4;
@@ -103,7 +103,7 @@ export const POINT_MASS_PARAMS: readonly ParamSpec[] = [
 ];
 
 /**
- * What the lesson capability reads of a compiled point mass (PointMass2D, pointMassModel.ts, has it):
+ * What the lesson capability reads of a compiled point mass (PointMass2D, pointMass/model.ts, has it):
  * named here so that the description does not import the kernels' module.
  */
 interface LessonModel extends Model {
