@@ -4,6 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import de from '../../src/ui/i18n/de.ts';
 import { translator } from '../../src/ui/translate.ts';
+import { limitText } from '../../src/ui/views/readout.ts';
 import type { Catalogue } from '../../src/ui/translate.ts';
 
 const cat: Catalogue = {
@@ -48,5 +49,38 @@ describe('translator', () => {
       const expected = names.reduce((acc, n, i) => acc.replaceAll(`{${n}}`, `Q${i}q`), to);
       expect(deWord(filled), from).toBe(expected);
     }
+  });
+});
+
+describe('the iteration limit in German', () => {
+  const word = translator(de, true);
+  const history = { iterations: [0, 100, 200, 900, 1000], objective: [5.9, 2.1, 2.0, 1.843, 1.832] };
+  it('the desk banner: evidence, the keyed bodies and the remedy, every sentence translated', () => {
+    expect(word(limitText(history, 1000, 1.832413186479237, ['tip', 'particle 8']))).toBe(
+      'Am Limit von 1000 Iterationen angehalten, nicht konvergiert (φ = 1,83241). Es fällt noch langsam: ' +
+        'φ sank über die letzten 100 Iterationen von 1,843 auf 1,832 (0,57 %). Die Keyframes liegen auf 2 ' +
+        'verschiedenen Körpern (tip, particle 8), die ihre Ziele nur gemeinsam erreichen: wo diese Ziele ' +
+        'gegeneinander ziehen, gewinnt jeder Schritt wenig, und das Beste ist vielleicht ein Kompromiss, dem ' +
+        'sich das Verfahren langsam nähert. Das Iterationslimit in den Einstellungen erhöhen, um ' +
+        'weiterzumachen, oder einen Keyframe verschieben.',
+    );
+    const flat = word(limitText({ iterations: [], objective: [] }, 50, 0.5, ['tip']));
+    expect(flat).toMatch(
+      /^Am Limit von 50 Iterationen angehalten, nicht konvergiert \(φ = 0,5\)\. Jeder Schritt/,
+    );
+  });
+  it('the projector banner, with and without the bodies', () => {
+    expect(word(limitText(history, 1000, 1.832413186479237, ['tip', 'particle 8'], true))).toBe(
+      'Nicht konvergiert: am Limit von 1000 Iterationen angehalten, φ fällt noch (0,57 % über die letzten ' +
+        '100 Iterationen). Die Keyframes auf tip and particle 8 ziehen gegeneinander. Das Limit in den ' +
+        'Einstellungen erhöhen.',
+    );
+    expect(word(limitText({ iterations: [0, 1], objective: [2, 1] }, 2, 0.5, ['tip'], true))).toBe(
+      'Nicht konvergiert: am Limit von 2 Iterationen angehalten, φ fällt noch (50 % über die letzte Iteration). ' +
+        'Das Limit in den Einstellungen erhöhen.',
+    );
+    expect(word(limitText({ iterations: [], objective: [] }, 2, 0.5, ['tip'], true))).toBe(
+      'Nicht konvergiert: am Limit von 2 Iterationen angehalten. Das Limit in den Einstellungen erhöhen.',
+    );
   });
 });

@@ -385,8 +385,31 @@ const de: Catalogue = {
 
     // Worksheet locks (locks.ts)
     'Locked by this worksheet’s link': 'Durch den Link dieses Arbeitsblatts gesperrt',
+    // A run's stop, in presentation mode's status (readout.ts STOP_LABEL) and the iteration limit's banner
+    Converged: 'Konvergiert',
+    Stalled: 'Festgefahren',
+    'Iteration limit': 'Iterationslimit',
+    Diverged: 'Divergiert',
+    'the last iteration': 'die letzte Iteration',
+    'Each step gains little here: the objective is long and flat along some direction of the controls. Raise the iteration limit in Settings to go on, or move a keyframe.':
+      'Jeder Schritt gewinnt hier wenig: die Zielfunktion ist entlang einer Richtung der Steuergrößen lang und flach. Das Iterationslimit in den Einstellungen erhöhen, um weiterzumachen, oder einen Keyframe verschieben.',
+    'Raise the limit in Settings.': 'Das Limit in den Einstellungen erhöhen.',
   },
   patterns: {
+    // The iteration limit's banner (readout.ts limitText): its sentences are parts translated in turn.
+    'Stopped at the limit of {n} iterations, not converged (φ = {phi}). {rest}':
+      'Am Limit von {n} Iterationen angehalten, nicht konvergiert (φ = {phi}). {rest}',
+    'It is still falling slowly: φ went from {a} to {b} over {last} ({p} %). {rest}':
+      'Es fällt noch langsam: φ sank über {last} von {a} auf {b} ({p} %). {rest}',
+    'The keyframes are on {n} different bodies ({names}), which reach their targets only together: where those targets pull against each other each step gains little, and the best may be a compromise the method approaches slowly. Raise the iteration limit in Settings to go on, or move a keyframe.':
+      'Die Keyframes liegen auf {n} verschiedenen Körpern ({names}), die ihre Ziele nur gemeinsam erreichen: wo diese Ziele gegeneinander ziehen, gewinnt jeder Schritt wenig, und das Beste ist vielleicht ein Kompromiss, dem sich das Verfahren langsam nähert. Das Iterationslimit in den Einstellungen erhöhen, um weiterzumachen, oder einen Keyframe verschieben.',
+    'Not converged: stopped at the limit of {n} iterations, φ still falling ({p} % over {last}). {rest}':
+      'Nicht konvergiert: am Limit von {n} Iterationen angehalten, φ fällt noch ({p} % über {last}). {rest}',
+    'Not converged: stopped at the limit of {n} iterations. {rest}':
+      'Nicht konvergiert: am Limit von {n} Iterationen angehalten. {rest}',
+    'The keyframes on {names} pull against each other. Raise the limit in Settings.':
+      'Die Keyframes auf {names} ziehen gegeneinander. Das Limit in den Einstellungen erhöhen.',
+    'the last {n} iterations': 'die letzten {n} Iterationen',
     // Run-time sentences with numbers (the worker's and the views')
     'miss {d} m': 'Abweichung {d} m',
     'step {k}': 'Schritt {k}',
