@@ -261,10 +261,10 @@ export function labelsInside(
     if (x === undefined || !Number.isFinite(x)) return;
     const reach = markerPx / 2 + LABEL_EM_PER_CHAR * fontPx * (text[i]?.length ?? 0);
     const right = p.endsWith('right');
-    const out_ = right ? x + reach > widthPx + marginPx.r : x - reach < -marginPx.l;
+    const leaves = right ? x + reach > widthPx + marginPx.r : x - reach < -marginPx.l;
     // Turn only when the other side has room (a label wider than the chart stays where it was).
     const fits = right ? x - reach >= -marginPx.l : x + reach <= widthPx + marginPx.r;
-    if (!out_ || !fits) return;
+    if (!leaves || !fits) return;
     out ??= position.slice();
     out[i] = (right ? p.replace('right', 'left') : p.replace('left', 'right')) as LabelPosition;
   });

@@ -4,13 +4,12 @@
  * with no effort term leaves the controls wherever the moving targets pulled them, and on a chaotic
  * system (a rope swinging freely) that can be a place where the objective is so rough that the
  * optimizer needs thousands of iterations, or stalls, where a start from the initial guess meets the
- * same keyframe in a dozen: the rope at M = 32, N = 1,000 after a minute of dragging had a gradient
- * 10^5 times larger per metre of miss than at rest, and its held tip stayed 0.3 m off for 3,000
- * L-BFGS iterations, while the cold start reached 1 mm in 12.
+ * same keyframe in a dozen (docs/performance.md has the rope's figures).
  *
  * So a run retargeted from the one before (a drag move) that is still going after
- * `raceAfterIterations` and `raceAfterMs` (the pointer rests) races a rival: the same scenario started cold from the initial guess, in a
- * problem and optimizer of its own, iterating in every other slice of the worker's time. Nothing of
+ * `raceAfterIterations` and `raceAfterMs` (the pointer rests) races a rival: the same scenario
+ * started cold from the initial guess, in a problem and optimizer of its own, iterating in every
+ * other slice of the worker's time. Nothing of
  * the rival is shown. When its objective drops below the run's, the rival becomes the run (same run
  * id, its iteration numbered on from the run's, so the page sees one run improve); when it stops
  * first, or has spent `raceIterations` without doing better, it is dropped and the run goes on alone.
