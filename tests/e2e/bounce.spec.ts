@@ -4,7 +4,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { dragEnded, fullSpeed, openApp, targetCenter, trace, waitOnTarget } from './helpers.ts';
+import { dragEnded, fullSpeed, openApp, targetCenter, findTrace, trace, waitOnTarget } from './helpers.ts';
 
 /** Page pixels of the data point (x, y) m on the main chart (Plotly's axes, as drawn now). */
 async function dataToPage(page: Page, x: number, y: number): Promise<{ x: number; y: number }> {
@@ -34,7 +34,7 @@ test('bank shot: drag the target along the ledge, the arc converges with one bou
   await page.getByTestId('system-select').selectOption('bounce');
   await expect(page.getByTestId('preset')).toHaveValue('bank-shot');
   // The surfaces are drawn: the floor's edge at y = 0 and the ledge's top over x = 8..14 at 1.5 m.
-  await expect.poll(async () => (await trace(page, 'ledge')).x, { timeout: 15_000 }).toEqual([8, 14]);
+  await expect.poll(async () => (await findTrace(page, 'ledge'))?.x, { timeout: 15_000 }).toEqual([8, 14]);
   expect((await trace(page, 'ledge')).y).toEqual([1.5, 1.5]);
   await fullSpeed(page);
   await waitOnTarget(page, 1e-3, 30_000);
@@ -61,7 +61,7 @@ test('bank shot: drag the target along the ledge, the arc converges with one bou
     timeout: 15_000,
   });
   // One bounce marker, on the floor.
-  await expect.poll(async () => (await trace(page, 'bounces')).y, { timeout: 15_000 }).toEqual([0]);
+  await expect.poll(async () => (await findTrace(page, 'bounces'))?.y, { timeout: 15_000 }).toEqual([0]);
   expect(errors).toEqual([]);
 });
 

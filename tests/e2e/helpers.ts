@@ -105,8 +105,18 @@ export async function traces(page: Page, testId = 'main-chart'): Promise<Trace[]
   }, testId);
 }
 
+/**
+ * The trace named `name`, or undefined while the chart does not hold one: the form for an
+ * `expect.poll` callback, which fails at once on a throw (it retries only the matcher), so a poll that
+ * waits for a trace to appear (a system's surfaces after its menu choice) must not throw meanwhile.
+ */
+export async function findTrace(page: Page, name: string): Promise<Trace | undefined> {
+  return (await traces(page)).find((tr) => tr.name === name);
+}
+
+/** The trace named `name`; throws when the chart holds none (not for use inside `expect.poll`). */
 export async function trace(page: Page, name: string): Promise<Trace> {
-  const t = (await traces(page)).find((tr) => tr.name === name);
+  const t = await findTrace(page, name);
   if (!t) throw new Error(`no trace named ${name}`);
   return t;
 }

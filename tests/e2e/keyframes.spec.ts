@@ -14,6 +14,7 @@ import {
   openApp,
   targetCenter,
   touchDriver,
+  findTrace,
   trace,
 } from './helpers.ts';
 
@@ -151,7 +152,7 @@ test('a pinned keyframe holds while another is dragged, looks different, and can
   await page.mouse.move(c.x, c.y);
   await page.mouse.down();
   for (let i = 1; i <= 10; i++) await page.mouse.move(c.x + 4 * i, c.y - 3 * i);
-  await expect.poll(async () => (await trace(page, 'target')).x[1]).toBeGreaterThan(before.x[1]!);
+  await expect.poll(async () => (await findTrace(page, 'target'))?.x[1]).toBeGreaterThan(before.x[1]!);
   const during = await trace(page, 'target');
   expect([during.x[0], during.y[0]]).toEqual(pinnedAt);
   await page.mouse.up();
@@ -172,7 +173,7 @@ test('a pinned keyframe holds while another is dragged, looks different, and can
   // P did not pause (the button itself may read Play once the run has converged).
   expect(await page.evaluate(() => window.__stc.state().playing)).toBe(true);
   await page.keyboard.press('ArrowRight');
-  await expect.poll(async () => (await trace(page, 'target')).x[0]).toBeGreaterThan(pinnedAt[0]!);
+  await expect.poll(async () => (await findTrace(page, 'target'))?.x[0]).toBeGreaterThan(pinnedAt[0]!);
   expect(errors).toEqual([]);
 });
 
@@ -259,7 +260,7 @@ test('per-step forces are drawn as finite arrows along the arc, at most 40 howev
   await expect(page.getByTestId('field-effort')).toBeEnabled();
   await expect(page.getByTestId('effort-note')).toBeHidden();
   await expect.poll(async () => (await state(page)).scenario.controls).toBe('forces');
-  await expect.poll(async () => (await trace(page, 'forces')).x.length).toBeGreaterThan(0);
+  await expect.poll(async () => (await findTrace(page, 'forces'))?.x.length).toBeGreaterThan(0);
   const f = await trace(page, 'forces');
   const numbers = [...f.x, ...f.y].filter((v) => v !== null);
   expect(numbers.length).toBeGreaterThan(0);
@@ -284,7 +285,7 @@ test('per-step forces are drawn as finite arrows along the arc, at most 40 howev
       return st.controls.length;
     })
     .toBe(2002);
-  await expect.poll(async () => (await trace(page, 'forces')).x.length).toBeGreaterThan(0);
+  await expect.poll(async () => (await findTrace(page, 'forces'))?.x.length).toBeGreaterThan(0);
   const big = await trace(page, 'forces');
   expect(big.x.length / 7).toBeLessThanOrEqual(40);
   expect([...big.x, ...big.y].filter((v) => v !== null).every(Number.isFinite)).toBe(true);
@@ -393,7 +394,7 @@ test.describe('the settings and the keyframe panel check each other', () => {
     await expect(page.getByTestId('error-target-step')).toContainText('from 0 to N = 5, got 9');
     await page.getByTestId('kf-0-step').fill('3');
     // The typed 5 is applied now that it is valid: the arc has 6 states.
-    await expect.poll(async () => (await trace(page, 'arc')).x.length, { timeout: 15_000 }).toBe(6);
+    await expect.poll(async () => (await findTrace(page, 'arc'))?.x.length, { timeout: 15_000 }).toBe(6);
     await expect(page.getByTestId('error-target-step')).toBeHidden();
     await expect(page.getByTestId('field-steps')).toHaveValue('5');
     await expect(page.getByTestId('field-target-step')).toHaveValue('3');

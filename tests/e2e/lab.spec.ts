@@ -104,7 +104,13 @@ test('lecture: the lab shows phi along the gradient, a parabola, with the three 
     .poll(async () => (await labTraces(page))['phi']?.y[20] ?? NaN, { timeout: 20_000 })
     .toBeCloseTo(100.84, 8);
   await expect
-    .poll(async () => slopes((await labTraces(page))['adjoint slope']!)[20] ?? NaN, { timeout: 20_000 })
+    .poll(
+      async () => {
+        const t = (await labTraces(page))['adjoint slope'];
+        return t ? (slopes(t)[20] ?? NaN) : NaN;
+      },
+      { timeout: 20_000 },
+    )
     .toBeCloseTo(129.6, 6);
   await expect(page.getByTestId('lab-caption')).toContainText('along v0y alone');
 

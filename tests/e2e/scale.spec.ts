@@ -13,7 +13,7 @@ import { lectureScenario, ropeAtScaleScenario } from '../../src/core/index.ts';
 import { MAX_FORCE_ARROWS } from '../../src/ui/settings.ts';
 import { THIN_POINTS } from '../../src/worker/frameTrajectory.ts';
 import { THIN_CONTROLS_ABOVE } from '../../src/core/thin.ts';
-import { openApp, trace } from './helpers.ts';
+import { openApp, findTrace, trace } from './helpers.ts';
 
 const link = (s: Scenario): string =>
   `/#scenario=${encodeURIComponent(JSON.stringify({ version: 2, ...s }))}`;
@@ -205,7 +205,7 @@ test.describe('at scale', () => {
     const before = await shown(page);
     expect(before.controls).toBe(2 * 32 * 1000);
     // The drawn rope: all 32 particles at the slider's step.
-    await expect.poll(async () => (await trace(page, 'chain')).x.length, { timeout: 20_000 }).toBe(32);
+    await expect.poll(async () => (await findTrace(page, 'chain'))?.x.length, { timeout: 20_000 }).toBe(32);
 
     await dragAndHold(page, -50, -30);
     await expect
