@@ -169,12 +169,90 @@ export function markerLabelBoxes(
     const px = (x - m.x0) * sx;
     const py = (m.y1 - y) * sy;
     const w = texts[i]!.length * LABEL_CHAR_EM * fontPx;
-    const pos = positions[i]!;
-    const l = pos.includes('right') ? px + off : pos.includes('left') ? px - off - w : px - w / 2;
-    const t = pos.includes('top') ? py - off - h : pos.includes('bottom') ? py + off : py - h / 2;
-    boxes.push({ l, r: l + w, t, b: t + h });
+    boxes.push(besidePoint(px, py, w, h, positions[i]!, off));
   }
   return boxes;
+}
+
+/** Where a label's box sits beside its point at (px, py) in plot px (y down), as Plotly places it: `off` px off the point along each axis its textposition names. */
+function besidePoint(px: number, py: number, w: number, h: number, pos: string, off: number): PixelBox {
+  const l = pos.includes('right') ? px + off : pos.includes('left') ? px - off - w : px - w / 2;
+  const t = pos.includes('top') ? py - off - h : pos.includes('bottom') ? py + off : py - h / 2;
+  return { l, r: l + w, t, b: t + h };
+}
+
+const overlaps = (a: PixelBox, b: PixelBox): boolean =>
+  a.l < b.r + LABEL_GAP_PX &&
+  b.l < a.r + LABEL_GAP_PX &&
+  a.t < b.b + LABEL_GAP_PX &&
+  b.t < a.b + LABEL_GAP_PX;
+
+/** Plotly's offset in px of a text label from its point when the trace draws no marker of its own (the default marker size, 6 px: r / 0.8 + 1). */
+export const TEXT_ONLY_OFFSET_PX = 3 / 0.8 + 1;
+
+/**
+ * Direct labels at the ends of arcs (the ghost arcs' "it. 3", the Trajectories figure's iterations):
+ * for each arc in the given order (a label placed first keeps its place), the index of the point its
+ * label is written at, or -1 when it has no free place (left out rather than written over another).
+ * The label sits centred above its point ('top center', TEXT_ONLY_OFFSET_PX off); its place is the
+ * arc's last finite point when the label's box there overlaps no obstacle, no label placed before
+ * and stays inside the plot area, else the first such point walking back along the arc over at most
+ * `backFraction` of its points (where arcs converge their ends meet; a bit earlier they are apart).
+ * With an unusable mapping (a zero range or size, the chart not laid out yet) every label goes to its
+ * arc's end. Also returns the placed labels' boxes (obstacles for labels placed after these).
+ */
+export function arcEndLabels(
+  arcs: readonly { x: readonly (number | null)[]; y: readonly (number | null)[] }[],
+  texts: readonly string[],
+  m: AxisMap,
+  fontPx: number,
+  obstacles: readonly PixelBox[] = [],
+  backFraction = 0.3,
+): { index: number[]; boxes: PixelBox[] } {
+  const sx = m.width / (m.x1 - m.x0);
+  const sy = m.height / (m.y1 - m.y0);
+  const usable = m.width > 0 && m.height > 0 && Number.isFinite(sx) && Number.isFinite(sy);
+  const h = LABEL_HEIGHT_EM * fontPx;
+  const index: number[] = [];
+  const boxes: PixelBox[] = [];
+  const finiteAt = (a: (typeof arcs)[number], i: number): boolean =>
+    Number.isFinite(a.x[i] ?? NaN) && Number.isFinite(a.y[i] ?? NaN);
+  for (let k = 0; k < arcs.length; k++) {
+    const a = arcs[k]!;
+    const n = Math.min(a.x.length, a.y.length);
+    let last = n - 1;
+    while (last >= 0 && !finiteAt(a, last)) last--;
+    if (last < 0 || k >= texts.length) {
+      index.push(-1);
+      continue;
+    }
+    if (!usable) {
+      index.push(last);
+      continue;
+    }
+    const w = texts[k]!.length * LABEL_CHAR_EM * fontPx;
+    const first = Math.max(0, last - Math.floor(backFraction * n));
+    let chosen = -1;
+    let box: PixelBox | null = null;
+    for (let i = last; i >= first && chosen < 0; i--) {
+      if (!finiteAt(a, i)) continue;
+      const b = besidePoint(
+        (a.x[i]! - m.x0) * sx,
+        (m.y1 - a.y[i]!) * sy,
+        w,
+        h,
+        'top center',
+        TEXT_ONLY_OFFSET_PX,
+      );
+      if (b.l < 0 || b.r > m.width || b.t < 0 || b.b > m.height) continue;
+      if (obstacles.some((o) => overlaps(o, b)) || boxes.some((o) => overlaps(o, b))) continue;
+      chosen = i;
+      box = b;
+    }
+    index.push(chosen);
+    if (box) boxes.push(box);
+  }
+  return { index, boxes };
 }
 
 /** The boxes in plot px of round markers `sizePx` across at the points (the targets' rings), for `spacedLabels`'s obstacles. */

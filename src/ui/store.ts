@@ -103,6 +103,8 @@ export class AppStore {
   frame: IterateFrame | null = null;
   /** The trajectories of the last few drawn iterates, newest last (for the ghost arcs). */
   ghosts: Float64Array[] = [];
+  /** Each ghost's iteration and run, in the same order (the main chart numbers a ghost of the shown run). */
+  ghostIterations: { iteration: number; runId: number }[] = [];
   /** The convergence chart's data: the current run, and everything since the page was opened. */
   history = new ConvergenceHistory(MAX_HISTORY_POINTS, MAX_RUN_MARKS);
   /** What the convergence chart shows: the current run (default) or everything since the page opened. */
@@ -213,6 +215,7 @@ export class AppStore {
       this.coldRunId = -1;
       this.frame = null;
       this.ghosts = [];
+      this.ghostIterations = [];
     }
     this.history.append(f.runId, f.historyIterations, f.historyObjective, f.historyGradientNorm);
     if (this.workerProblem !== '' && f.runId > this.workerProblemRunId) {
@@ -240,7 +243,11 @@ export class AppStore {
     }
     if (previous && previous.trajectory !== f.trajectory && previous.iteration !== f.iteration) {
       this.ghosts.push(previous.trajectory);
-      if (this.ghosts.length > GHOST_COUNT) this.ghosts.shift();
+      this.ghostIterations.push({ iteration: previous.iteration, runId: previous.runId });
+      if (this.ghosts.length > GHOST_COUNT) {
+        this.ghosts.shift();
+        this.ghostIterations.shift();
+      }
     }
     this.frame = f;
     this.acceptLesson(f);

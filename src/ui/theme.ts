@@ -6,6 +6,8 @@
 export const COLORS = {
   arc: '#1c5bbf',
   ghost: '#1c5bbf',
+  /** The ghost arcs' numbers at their ends ("it. 3"): the ghosts' blue at full strength, 6.4:1 on white. */
+  ghostLabel: '#1c5bbf',
   start: '#343a40',
   /** Also the target labels' text: 5.2:1 on white (#d9480f was 4.3:1). */
   target: '#c2410c',
@@ -138,3 +140,37 @@ export const LAB_COLORS = {
   current: '#c2410c',
   stencil: '#7f3c8d',
 } as const;
+
+/** Relative luminance of an sRGB colour '#rrggbb' (WCAG 2.x: linearised channels, 0.2126 R + 0.7152 G + 0.0722 B). */
+export function luminance(hex: string): number {
+  const v = parseInt(hex.slice(1, 7), 16);
+  const lin = (c: number): number => {
+    const s = c / 255;
+    return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
+  };
+  return 0.2126 * lin((v >> 16) & 255) + 0.7152 * lin((v >> 8) & 255) + 0.0722 * lin(v & 255);
+}
+
+/** WCAG contrast ratio of two colours '#rrggbb': (L1 + 0.05) / (L2 + 0.05), the lighter over the darker. */
+export function contrastRatio(a: string, b: string): number {
+  const la = luminance(a);
+  const lb = luminance(b);
+  return (Math.max(la, lb) + 0.05) / (Math.min(la, lb) + 0.05);
+}
+
+/**
+ * `color` as text on `background`: itself when it holds `ratio` (WCAG AA's 4.5:1 for text), else
+ * mixed towards black in steps of 5 % until it does (the same hue, darker: Okabe-Ito's orange
+ * #e69f00 is 2.1:1 on white, a label in it unreadable on a projector).
+ */
+export function textColorOn(color: string, background: string, ratio = 4.5): string {
+  if (!/^#[0-9a-f]{6}$/i.test(color)) return color;
+  const v = parseInt(color.slice(1), 16);
+  for (let k = 0; k <= 20; k++) {
+    const f = 1 - k / 20;
+    const c = [(v >> 16) & 255, (v >> 8) & 255, v & 255].map((x) => Math.round(x * f));
+    const hex = `#${c.map((x) => x.toString(16).padStart(2, '0')).join('')}`;
+    if (contrastRatio(hex, background) >= ratio) return hex;
+  }
+  return '#000000';
+}

@@ -4,10 +4,19 @@
 // the chart's linear one; the targets' labels are obstacles placed beside their rings as Plotly
 // places them; equal scales widen a range as Plotly does; and on an arc that moves, then
 // stands still from step 10 to 30, the numbers 12 … 30 go while 0 … 10 stay (and between Plotly
-// calls the numbers Plotly drew stay, see lessonTraces.ts).
+// calls the numbers Plotly drew stay, see lessonTraces.ts). Direct labels at arcs' ends (arcEndLabels)
+// walk back from a taken end; a line colour becomes text colour at 4.5:1 (theme.ts textColorOn).
 import { describe, expect, it } from 'vitest';
 import type { Frame } from '../../src/worker/protocol.ts';
-import { LABEL_GAP_PX, labelAxisMap, markerLabelBoxes, spacedLabels } from '../../src/ui/labelSpacing.ts';
+import {
+  LABEL_GAP_PX,
+  TEXT_ONLY_OFFSET_PX,
+  arcEndLabels,
+  labelAxisMap,
+  markerLabelBoxes,
+  spacedLabels,
+} from '../../src/ui/labelSpacing.ts';
+import { COLORS, LESSON_COLORS, contrastRatio, textColorOn } from '../../src/ui/theme.ts';
 import { AppStore } from '../../src/ui/store.ts';
 import { POINT_MASS_LAYOUT } from '../../src/ui/stateLayout.ts';
 import { timestepTrace } from '../../src/ui/views/lessonTraces.ts';
@@ -136,5 +145,74 @@ describe('timestepTrace', () => {
     expect((timestepTrace(store, { plot, obstacles: [] }, ['0', '31']) as { text: string[] }).text).toEqual(
       spaced.text,
     );
+  });
+});
+
+describe('arcEndLabels: direct labels at the ends of arcs', () => {
+  // "it. 3" at 10 px: 5 characters × 6 px = 30 px wide, 12 px high, centred above its point 4.75 px off.
+  const TEXT = 'it. 3';
+  const line = (y: number): { x: number[]; y: number[] } => ({
+    x: [1, 2, 3, 4, 5, 6, 7, 8, 9, 9.5],
+    y: Array.from({ length: 10 }, () => y),
+  });
+
+  it('writes each label at its arc’s end when that is free, its box centred above the point', () => {
+    const r = arcEndLabels([line(2), line(5)], [TEXT, TEXT], MAP, FONT_PX);
+    expect(r.index).toEqual([9, 9]);
+    // (9.5, 2) m is px (950, 800): the box [935, 965] × [800 − 4.75 − 12, 800 − 4.75].
+    expect(r.boxes[0]!.l).toBeCloseTo(935, 12);
+    expect(r.boxes[0]!.r).toBeCloseTo(965, 12);
+    expect(r.boxes[0]!.b).toBeCloseTo(800 - TEXT_ONLY_OFFSET_PX, 12);
+    expect(r.boxes[0]!.t).toBeCloseTo(800 - TEXT_ONLY_OFFSET_PX - 12, 12);
+  });
+
+  it('walks back along an arc whose end is taken, first come first placed, and leaves out one with no free place', () => {
+    // Two arcs with the same end: the second label steps back to the first point whose box is 2 px
+    // clear of the first's (its box spans x 935…965: at 9 m the box is 885…915, clear by 20 px).
+    const a = line(2);
+    const b = { x: [...a.x], y: [...a.y] };
+    const r = arcEndLabels([a, b], [TEXT, TEXT], MAP, FONT_PX);
+    expect(r.index).toEqual([9, 8]);
+    // Only the end and the 30 % of the points before it are tried (indices 9, 8, 7, 6 of 10, boxes
+    // from 935, 885, 785 and 685 px to 30 px right of that): a wall from 600 or 700 px to the right
+    // edge leaves no free place, one from 720 px the place at index 6, one from 850 px index 7.
+    const wall = { l: 600, r: 1000, t: 0, b: 1000 };
+    expect(arcEndLabels([a], [TEXT], MAP, FONT_PX, [wall]).index).toEqual([-1]);
+    expect(arcEndLabels([a], [TEXT], MAP, FONT_PX, [{ ...wall, l: 700 }]).index).toEqual([-1]);
+    expect(arcEndLabels([a], [TEXT], MAP, FONT_PX, [{ ...wall, l: 720 }]).index).toEqual([6]);
+    expect(arcEndLabels([a], [TEXT], MAP, FONT_PX, [{ ...wall, l: 850 }]).index).toEqual([7]);
+  });
+
+  it('keeps a label inside the plot area, skips gaps and non-finite ends', () => {
+    // An arc ending at the right edge (10 m = 1000 px): the label's box would reach 1015 px.
+    const edge = { x: [7, 8, 9, 10], y: [5, 5, 5, 5] };
+    expect(arcEndLabels([edge], [TEXT], MAP, FONT_PX).index).toEqual([2]);
+    // Ends with a gap and a NaN: the last finite point is the end.
+    const gapped = { x: [1, 2, 3, null, Number.NaN], y: [5, 5, 5, null, 5] };
+    expect(arcEndLabels([gapped], [TEXT], MAP, FONT_PX).index).toEqual([2]);
+    expect(arcEndLabels([{ x: [null], y: [null] }], [TEXT], MAP, FONT_PX).index).toEqual([-1]);
+    // Before the chart is laid out (no size) every label goes to its end.
+    expect(arcEndLabels([edge, edge], [TEXT, TEXT], { ...MAP, width: 0 }, FONT_PX).index).toEqual([3, 3]);
+  });
+});
+
+describe('textColorOn: a line colour as readable text', () => {
+  it('keeps a colour that holds 4.5:1 and darkens one that does not, in its own hue', () => {
+    expect(contrastRatio('#000000', '#ffffff')).toBeCloseTo(21, 12);
+    expect(contrastRatio('#ffffff', '#ffffff')).toBeCloseTo(1, 12);
+    // The ghosts' blue is 6.4:1 on white: kept.
+    expect(contrastRatio(COLORS.ghostLabel, COLORS.paper)).toBeGreaterThan(6.3);
+    expect(textColorOn('#1c5bbf', '#ffffff')).toBe('#1c5bbf');
+    // Okabe-Ito's orange is 2.25:1 on white; 65 % of it, #966700 (4.96:1), is the first 5 % step at
+    // 4.5:1 or more.
+    expect(contrastRatio('#e69f00', '#ffffff')).toBeCloseTo(2.2523, 4);
+    const dark = textColorOn('#e69f00', '#ffffff');
+    expect(dark).toBe('#966700');
+    expect(contrastRatio(dark, '#ffffff')).toBeCloseTo(4.9564, 4);
+    const step = textColorOn('#e69f00', '#ffffff', contrastRatio(dark, '#ffffff') + 1e-9);
+    expect(contrastRatio(step, '#ffffff')).toBeGreaterThan(contrastRatio(dark, '#ffffff'));
+    // Every colour of the Trajectories figure becomes readable text.
+    for (const c of LESSON_COLORS.iterations)
+      expect(contrastRatio(textColorOn(c, '#ffffff'), '#ffffff')).toBeGreaterThanOrEqual(4.5);
   });
 });

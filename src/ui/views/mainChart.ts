@@ -17,7 +17,8 @@
  *
  * Trace registry. `figure()` returns the traces in a fixed order of names (ghosts 1-3, residual, arc,
  * forces, velocity, start, target, then optional ones such as highlight); a new trace is one more
- * named entry there, and the update path handles it like the others.
+ * named entry there, and the update path handles it like the others. The last, `arc labels`, writes the
+ * earlier iterations' numbers at their arcs' ends (direct labels, so a saved figure names them too).
  *
  * The view (axis ranges) comes from src/ui/view.ts: it fits the arc, the ghosts and every target (each
  * axis on its own scale unless "true proportions" asks for equal scales via `scaleanchor`), with
@@ -46,12 +47,14 @@ import {
   VIEW_PADDING,
   VIEW_SHRINK_BELOW,
 } from '../settings.ts';
-import { COLORS, FONT, chartStyle } from '../theme.ts';
+import { COLORS, FONT, chartStyle, textColorOn } from '../theme.ts';
 import type { ChartStyle } from '../theme.ts';
 import { formatNumber } from '../format.ts';
 import { plotGeometry } from '../plotlyAxes.ts';
-import { labelAxisMap, markerBoxes, markerLabelBoxes } from '../labelSpacing.ts';
-import type { LabelSpace } from '../labelSpacing.ts';
+import { arcEndLabels, labelAxisMap, markerBoxes, markerLabelBoxes } from '../labelSpacing.ts';
+import type { LabelSpace, PixelBox } from '../labelSpacing.ts';
+import type { AxisMap } from '../plotlyInPlace.ts';
+import { tr } from '../words.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View, LabelPosition } from '../view.ts';
 import {
@@ -179,6 +182,18 @@ function arrowHead(
   };
 }
 
+/** A ghost arc as drawn (its points, gaps as null) and the iteration it was. */
+interface GhostArc {
+  x: readonly (number | null)[];
+  y: readonly (number | null)[];
+  iteration: number;
+}
+
+/** A direct label's words for iteration k, at an arc's end ("it. 3"). */
+export function iterationLabel(k: number): string {
+  return `${tr('it.')} ${k}`;
+}
+
 /** Points per ghost arc: ghosts are faint context, and six of them at full detail would triple the cost. */
 const GHOST_POINTS = Math.ceil(MAX_ARC_POINTS / 4);
 
@@ -211,6 +226,10 @@ export class MainChart {
   inPlaceMoves = 0;
   /** The ghost traces last built, the ghost arc they end with, and when (performance.now ms). */
   private ghostTraces: Data[] = [];
+  /** The numbered ghost arcs in those traces (their points as drawn, oldest first). */
+  private ghostArcs: GhostArc[] = [];
+  /** The arc labels' trace last built, and what it was built from (rebuilt only when that changed). */
+  private arcLabels: { trace: Data; from: readonly unknown[]; map: string } | null = null;
   private ghostNewest: Float64Array | null | undefined = undefined;
   private ghostTime = -Infinity;
   /** A ghost update was put off: the next draw (GHOST_REDRAW_MS on) must make it. */
@@ -628,6 +647,7 @@ export class MainChart {
     ];
     this.labelSpace = { plot, obstacles };
     addLessonTraces(data, store, keepSteps, this.labelSpace, drawnTexts(this.plotlyData, 'timesteps'));
+    data.push(this.arcLabelTrace(data, plot, obstacles, st));
     return { data, layout: lessonLayout(this.layout(v, st), store, this.el.clientWidth) };
   }
 
@@ -659,14 +679,20 @@ export class MainChart {
     this.ghostNewest = newest;
     this.ghostTime = now;
     const traces: Data[] = [];
+    const arcs: GhostArc[] = [];
     const perTrace = Math.ceil(GHOST_COUNT / GHOST_TRACES);
+    const runId = this.store.shownFrame?.runId;
     for (let g = 0; g < GHOST_TRACES; g++) {
       const gx: (number | null)[] = [];
       const gy: (number | null)[] = [];
       for (let j = 0; j < perTrace; j++) {
-        const traj = ghosts[ghosts.length - GHOST_COUNT + g * perTrace + j];
+        const at = ghosts.length - GHOST_COUNT + g * perTrace + j;
+        const traj = ghosts[at];
         if (!traj || !layout) continue;
         const p = arcPoints(traj, layout, bodies, GHOST_POINTS);
+        // Numbered only when it is an earlier iterate of the run shown: a retargeted run counts afresh.
+        const it = this.store.ghostIterations[at];
+        if (it && it.runId === runId) arcs.push({ x: p.x, y: p.y, iteration: it.iteration });
         if (gx.length > 0) {
           gx.push(null);
           gy.push(null);
@@ -688,7 +714,89 @@ export class MainChart {
     }
 
     this.ghostTraces = traces;
+    this.ghostArcs = arcs;
     return traces;
+  }
+
+  /**
+   * Direct labels at the ends of earlier iterations' arcs (trace `arc labels`, drawn in Save PNG/SVG
+   * too): the Trajectories figure's arcs when it is on (each label in its arc's colour, darkened to
+   * text contrast), else the numbered ghost arcs. Oldest first, so the arcs still apart keep their
+   * ends; each label keeps clear of the targets, the start and the timestep numbers and of the labels
+   * before it (labelSpacing.ts arcEndLabels). The same object is handed back while its inputs are the
+   * same, so the update plan skips it.
+   */
+  private arcLabelTrace(
+    data: readonly Data[],
+    plot: AxisMap,
+    obstacles: readonly PixelBox[],
+    st: ChartStyle,
+  ): Data {
+    const figure = data.filter((d) => (d as { legendgroup?: string }).legendgroup === 'trajectories') as {
+      x: (number | null)[];
+      y: (number | null)[];
+      name: string;
+      line: { color: string };
+    }[];
+    const timesteps = data.find((d) => (d as { name?: string }).name === 'timesteps') as
+      { x: number[]; y: number[]; text: string[]; textfont: { size: number } } | undefined;
+    const from: unknown[] = figure.length > 0 ? figure.map((t) => t.x) : [this.ghostArcs];
+    from.push(timesteps?.text, st.font);
+    const map = JSON.stringify(plot);
+    const held = this.arcLabels;
+    if (
+      held &&
+      held.map === map &&
+      held.from.length === from.length &&
+      held.from.every((v, i) => v === from[i])
+    )
+      return held.trace;
+    const arcs =
+      figure.length > 0
+        ? figure.map((t, k) => ({
+            x: t.x,
+            y: t.y,
+            text: iterationLabel(this.store.iterationArcs[k]?.iteration ?? k),
+            color: textColorOn(t.line.color, COLORS.paper),
+          }))
+        : this.ghostArcs.map((a) => ({ ...a, text: iterationLabel(a.iteration), color: COLORS.ghostLabel }));
+    const numbers = timesteps
+      ? markerLabelBoxes(
+          timesteps.x,
+          timesteps.y,
+          timesteps.text,
+          timesteps.text.map(() => 'top left'),
+          plot,
+          timesteps.textfont.size,
+          0,
+        )
+      : [];
+    const placed = arcEndLabels(
+      arcs,
+      arcs.map((a) => a.text),
+      plot,
+      st.font,
+      [...obstacles, ...numbers],
+    );
+    const kept = arcs.flatMap((a, k) => {
+      const i = placed.index[k]!;
+      return i < 0 ? [] : [{ x: a.x[i]!, y: a.y[i]!, text: a.text, color: a.color }];
+    });
+    const trace: Data = {
+      type: 'scatter',
+      mode: 'text',
+      name: 'arc labels',
+      cliponaxis: false,
+      x: kept.map((l) => l.x),
+      y: kept.map((l) => l.y),
+      text: kept.map((l) => l.text),
+      textposition: 'top center',
+      textfont: { color: kept.map((l) => l.color), size: st.font },
+      hoverinfo: 'skip',
+      showlegend: false,
+    };
+    this.arcLabels = { trace, from, map };
+    return trace;
   }
 
   /**

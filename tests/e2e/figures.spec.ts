@@ -1,0 +1,148 @@
+// The main chart as a figure for the room and for slides: the earlier iterations' arcs are numbered at
+// their ends ("it. 0" on the ghost arcs, and on the "Trajectories" figure's arcs in their colours),
+// direct labels that neither pile up nor sit on a target, a timestep number or the start, at a desk
+// and on a projector (≥ 18 px) at 1280×720 and 1024×768.
+import { expect, test } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { openApp, trace } from './helpers.ts';
+
+/** Pauses, resets to the initial guess and makes `n` single steps: the lecture's iteration n, held. */
+async function lectureIteration(page: Page, n: number): Promise<void> {
+  const play = page.getByTestId('play');
+  if ((await play.getAttribute('aria-pressed')) === 'true') await play.click();
+  await expect(play).toHaveAttribute('aria-pressed', 'false');
+  await page.getByTestId('reset').click();
+  await expect(page.getByTestId('readout-iteration')).toHaveText('0');
+  for (let k = 1; k <= n; k++) {
+    await page.getByTestId('step').click();
+    await expect(page.getByTestId('readout-iteration')).toHaveText(String(k));
+  }
+}
+
+interface ArcLabels {
+  x: number[];
+  y: number[];
+  text: string[];
+  color: string[];
+}
+
+/** The `arc labels` trace as Plotly holds it ('' texts while the chart lacks one). */
+function arcLabels(page: Page): Promise<ArcLabels> {
+  return page.evaluate(() => {
+    const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
+      data?: { name?: string; x: number[]; y: number[]; text: string[]; textfont: { color: string[] } }[];
+    };
+    const t = gd.data?.find((d) => d.name === 'arc labels');
+    return t
+      ? { x: t.x, y: t.y, text: t.text, color: t.textfont.color }
+      : { x: [], y: [], text: [], color: [] };
+  });
+}
+
+interface Rect {
+  text: string;
+  size: number;
+  l: number;
+  r: number;
+  t: number;
+  b: number;
+}
+
+/** Every drawn text label of the main chart, in page px, with its font size. */
+function drawnTexts(page: Page): Promise<Rect[]> {
+  return page.evaluate(() =>
+    Array.from(document.querySelectorAll('[data-testid="main-chart"] .textpoint text'))
+      .filter((t) => t.getBoundingClientRect().width > 0)
+      .map((t) => {
+        const r = t.getBoundingClientRect();
+        const size = parseFloat(getComputedStyle(t).fontSize);
+        return { text: t.textContent ?? '', size, l: r.left, r: r.right, t: r.top, b: r.bottom };
+      }),
+  );
+}
+
+const overlap = (a: Rect, b: Rect): boolean =>
+  Math.min(a.r, b.r) - Math.max(a.l, b.l) > 1 && Math.min(a.b, b.b) - Math.max(a.t, b.t) > 1;
+
+/** Each drawn "it. n" label against every other drawn label: the pairs that overlap. */
+function piledUp(texts: Rect[]): string[] {
+  const labels = texts.filter((t) => /^it\. \d+$/.test(t.text));
+  return labels.flatMap((a) =>
+    texts.filter((b) => b !== a && overlap(a, b)).map((b) => `${a.text} on ${b.text}`),
+  );
+}
+
+/** Whether (x, y) is one of the points of the ghost traces (`ghosts 1` … `ghosts 3`). */
+async function onAGhost(page: Page, x: number, y: number): Promise<boolean> {
+  for (const name of ['ghosts 1', 'ghosts 2', 'ghosts 3']) {
+    const g = await trace(page, name);
+    if (g.x.some((gx, i) => gx === x && g.y[i] === y)) return true;
+  }
+  return false;
+}
+
+test('the ghost arcs are numbered at their ends: iteration 0 at its x_9 = (9, 7.2), none on another label', async ({
+  page,
+}) => {
+  await openApp(page, '/?play=0');
+  await lectureIteration(page, 3);
+  // The ghosts of iteration 3 are iterations 0, 1 and 2 (the current arc is the fourth).
+  await expect.poll(async () => (await arcLabels(page)).text).toEqual(['it. 0', 'it. 1', 'it. 2']);
+  const labels = await arcLabels(page);
+  // Iteration 0 (the initial guess) ends at x_9 = (9, 7.2) m, a free place: its label is there.
+  expect(labels.x[0]).toBeCloseTo(9, 9);
+  expect(labels.y[0]).toBeCloseTo(7.2, 9);
+  // Each label sits on a point of a ghost arc, in the ghosts' blue.
+  for (let i = 0; i < labels.text.length; i++)
+    expect(await onAGhost(page, labels.x[i]!, labels.y[i]!)).toBe(true);
+  expect(new Set(labels.color)).toEqual(new Set(['#1c5bbf']));
+  // Drawn: three labels, none on a timestep number, a target's "k = 9", the start or each other.
+  await expect
+    .poll(async () => (await drawnTexts(page)).filter((t) => t.text.startsWith('it. ')).length)
+    .toBe(3);
+  expect(piledUp(await drawnTexts(page))).toEqual([]);
+  // A new run (Reset) has no earlier iterations: no numbers.
+  await page.getByTestId('reset').click();
+  await expect(page.getByTestId('readout-iteration')).toHaveText('0');
+  await expect.poll(async () => (await arcLabels(page)).text).toEqual([]);
+});
+
+test('the “Trajectories” figure numbers its arcs at their ends in their colours, darkened to text contrast', async ({
+  page,
+}) => {
+  await openApp(page, '/?play=0');
+  await lectureIteration(page, 3);
+  await page.getByTestId('toggle-trajectories').check();
+  // Its arcs 0…2 are labelled (the ghosts' numbers give way to them); arc 3 is the current arc, whose
+  // end carries the timestep numbers 7, 8, 9 and the target: no free place, so no label written over them.
+  await expect.poll(async () => (await arcLabels(page)).text).toEqual(['it. 0', 'it. 1', 'it. 2']);
+  const labels = await arcLabels(page);
+  const it0 = await trace(page, 'iteration 0');
+  expect(labels.x[0]).toBe(it0.x[9]);
+  expect(labels.y[0]).toBe(it0.y[9]);
+  // Okabe-Ito's blue #0072b2 (5.1:1 on white) stays; its orange #e69f00 (2.25:1) is written #966700 (4.96:1).
+  expect(labels.color[0]).toBe('#0072b2');
+  expect(labels.color[1]).toBe('#966700');
+  expect(piledUp(await drawnTexts(page))).toEqual([]);
+  await page.getByTestId('main-chart').screenshot({ path: test.info().outputPath('trajectories.png') });
+});
+
+for (const size of [
+  { width: 1280, height: 720 },
+  { width: 1024, height: 768 },
+]) {
+  test(`on a projector at ${size.width}×${size.height} the ghosts’ numbers are ≥ 18 px and clear of every other label`, async ({
+    page,
+  }) => {
+    await page.setViewportSize(size);
+    await openApp(page, '/?present=1&play=0');
+    await lectureIteration(page, 3);
+    await expect.poll(async () => (await arcLabels(page)).text).toEqual(['it. 0', 'it. 1', 'it. 2']);
+    await expect
+      .poll(async () => (await drawnTexts(page)).filter((t) => t.text.startsWith('it. ')).length)
+      .toBe(3);
+    const texts = await drawnTexts(page);
+    for (const t of texts.filter((t) => t.text.startsWith('it. '))) expect(t.size).toBeGreaterThanOrEqual(18);
+    expect(piledUp(texts)).toEqual([]);
+  });
+}
