@@ -300,3 +300,37 @@ test('the lasso with a middle particle keyed against the tip: the iteration limi
   await expect(page.getByTestId('readout-stop')).not.toHaveText(/Converged/);
   expect(errors).toEqual([]);
 });
+
+test('on a projector at 1024×768 the iteration limit’s banner says why in at most two lines', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  // The same run as above in presentation mode: the banner over the chart is 540 px wide, and its
+  // earlier text (evidence, bodies and remedy) took 5 lines of it; the desk's text is its tooltip.
+  await page.setViewportSize({ width: 1024, height: 768 });
+  const s = presetById('rope-lasso')!.scenario();
+  s.keyframes.push({ step: 50, position: [-1, -3], velocity: null, weight: 1, body: 7 });
+  s.optimizer = { ...s.optimizer, maxIterations: 60 };
+  const errors = await openApp(page, `/?present=1&play=0${link({ version: 2, ...s }).slice(1)}`);
+  await fullSpeed(page);
+  await page.getByTestId('play').click();
+  await expect(page.getByTestId('readout-stop')).toHaveAttribute('data-stop', 'iteration-limit', {
+    timeout: 90_000,
+  });
+  const banner = page.getByTestId('banner');
+  await expect(banner).toHaveText(
+    'Not converged in 60 iterations: tip and particle 8 pull against each other.',
+  );
+  await expect(banner).toHaveAttribute('title', /^Stopped at the limit of 60 iterations, not converged/);
+  // Lines on screen: the distinct tops of the text's line boxes.
+  const lines = await banner.evaluate((el) => {
+    const range = document.createRange();
+    range.selectNodeContents(el);
+    return new Set([...range.getClientRects()].map((r) => Math.round(r.top))).size;
+  });
+  expect(lines).toBeGreaterThanOrEqual(1);
+  expect(lines).toBeLessThanOrEqual(2);
+  const px = await banner.evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
+  expect(px).toBeGreaterThanOrEqual(18);
+  expect(errors).toEqual([]);
+});

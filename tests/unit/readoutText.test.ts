@@ -57,14 +57,34 @@ describe('the iteration limit says why the run did not get there', () => {
 });
 
 describe('the iteration limit on a projector', () => {
-  test('the same evidence and remedy in few words', () => {
-    const history = { iterations: [0, 100, 200, 900, 1000], objective: [5.9, 2.1, 2.0, 1.843, 1.832] };
-    expect(limitText(history, 1000, 1.832413186479237, ['tip', 'particle 8'], true)).toBe(
-      'Not converged: stopped at the limit of 1000 iterations, φ still falling (0.57 % over the last 100 iterations). ' +
-        'The keyframes on tip and particle 8 pull against each other. Raise the limit in Settings.',
+  const history = { iterations: [0, 100, 200, 900, 1000], objective: [5.9, 2.1, 2.0, 1.843, 1.832] };
+  const wall = (iteration: number, names: string[], h = history): string =>
+    limitText(h, iteration, 1.832413186479237, names, true);
+
+  test('the reason in two lines: the bodies that pull against each other, else the evidence and the remedy', () => {
+    expect(wall(1000, ['tip', 'particle 8'])).toBe(
+      'Not converged in 1000 iterations: tip and particle 8 pull against each other.',
     );
-    expect(limitText({ iterations: [0, 1], objective: [2, 1] }, 2, 0.5, ['tip'], true)).toBe(
-      'Not converged: stopped at the limit of 2 iterations, φ still falling (50 % over the last iteration). Raise the limit in Settings.',
+    expect(wall(1000, ['tip', 'particle 8', 'particle 12'])).toBe(
+      'Not converged in 1000 iterations: keyframes on 3 bodies pull against each other.',
     );
+    // Names too long for two lines: counted instead.
+    expect(wall(10_000, ['particle 12', 'particle 15'])).toBe(
+      'Not converged in 10000 iterations: keyframes on 2 bodies pull against each other.',
+    );
+    expect(wall(2, ['tip'], { iterations: [0, 1], objective: [2, 1] })).toBe(
+      'Not converged in 2 iterations, φ still falling: raise the limit in Settings.',
+    );
+    expect(wall(50, ['tip', 'tip'], { iterations: [], objective: [] })).toBe(
+      'Not converged in 50 iterations: raise the limit in Settings, or move a keyframe.',
+    );
+  });
+
+  test('at most 85 characters, two lines of the 540 px banner at 1024×768 (5 lines before)', () => {
+    // Long cases: 10,000 iterations (ten times the presets' limit), two-digit particle names. The
+    // browser test (ropekeys.spec.ts) measures the lines on screen.
+    for (const names of [['particle 12', 'particle 15'], ['tip', 'particle 8', 'particle 12'], ['tip'], []])
+      for (const h of [history, { iterations: [], objective: [] }])
+        expect(wall(10_000, names, h).length).toBeLessThanOrEqual(85);
   });
 });

@@ -71,16 +71,16 @@ describe('the iteration limit in German', () => {
   });
   it('the projector banner, with and without the bodies', () => {
     expect(word(limitText(history, 1000, 1.832413186479237, ['tip', 'particle 8'], true))).toBe(
-      'Nicht konvergiert: am Limit von 1000 Iterationen angehalten, φ fällt noch (0,57 % über die letzten ' +
-        '100 Iterationen). Die Keyframes auf tip and particle 8 ziehen gegeneinander. Das Limit in den ' +
-        'Einstellungen erhöhen.',
+      'Nach 1000 Iterationen nicht konvergiert: tip und particle 8 ziehen gegeneinander.',
+    );
+    expect(word(limitText(history, 1000, 1.8, ['tip', 'particle 8', 'particle 9'], true))).toBe(
+      'Nach 1000 Iterationen nicht konvergiert: Keyframes auf 3 Körpern ziehen gegeneinander.',
     );
     expect(word(limitText({ iterations: [0, 1], objective: [2, 1] }, 2, 0.5, ['tip'], true))).toBe(
-      'Nicht konvergiert: am Limit von 2 Iterationen angehalten, φ fällt noch (50 % über die letzte Iteration). ' +
-        'Das Limit in den Einstellungen erhöhen.',
+      'Nach 2 Iterationen nicht konvergiert, φ fällt noch: das Limit in den Einstellungen erhöhen.',
     );
     expect(word(limitText({ iterations: [], objective: [] }, 2, 0.5, ['tip'], true))).toBe(
-      'Nicht konvergiert: am Limit von 2 Iterationen angehalten. Das Limit in den Einstellungen erhöhen.',
+      'Nach 2 Iterationen nicht konvergiert: das Limit in den Einstellungen erhöhen oder einen Keyframe verschieben.',
     );
   });
 });

@@ -393,7 +393,6 @@ const de: Catalogue = {
     'the last iteration': 'die letzte Iteration',
     'Each step gains little here: the objective is long and flat along some direction of the controls. Raise the iteration limit in Settings to go on, or move a keyframe.':
       'Jeder Schritt gewinnt hier wenig: die Zielfunktion ist entlang einer Richtung der Steuergrößen lang und flach. Das Iterationslimit in den Einstellungen erhöhen, um weiterzumachen, oder einen Keyframe verschieben.',
-    'Raise the limit in Settings.': 'Das Limit in den Einstellungen erhöhen.',
   },
   patterns: {
     // The iteration limit's banner (readout.ts limitText): its sentences are parts translated in turn.
@@ -403,12 +402,14 @@ const de: Catalogue = {
       'Es fällt noch langsam: φ sank über {last} von {a} auf {b} ({p} %). {rest}',
     'The keyframes are on {n} different bodies ({names}), which reach their targets only together: where those targets pull against each other each step gains little, and the best may be a compromise the method approaches slowly. Raise the iteration limit in Settings to go on, or move a keyframe.':
       'Die Keyframes liegen auf {n} verschiedenen Körpern ({names}), die ihre Ziele nur gemeinsam erreichen: wo diese Ziele gegeneinander ziehen, gewinnt jeder Schritt wenig, und das Beste ist vielleicht ein Kompromiss, dem sich das Verfahren langsam nähert. Das Iterationslimit in den Einstellungen erhöhen, um weiterzumachen, oder einen Keyframe verschieben.',
-    'Not converged: stopped at the limit of {n} iterations, φ still falling ({p} % over {last}). {rest}':
-      'Nicht konvergiert: am Limit von {n} Iterationen angehalten, φ fällt noch ({p} % über {last}). {rest}',
-    'Not converged: stopped at the limit of {n} iterations. {rest}':
-      'Nicht konvergiert: am Limit von {n} Iterationen angehalten. {rest}',
-    'The keyframes on {names} pull against each other. Raise the limit in Settings.':
-      'Die Keyframes auf {names} ziehen gegeneinander. Das Limit in den Einstellungen erhöhen.',
+    'Not converged in {n} iterations: {a} and {b} pull against each other.':
+      'Nach {n} Iterationen nicht konvergiert: {a} und {b} ziehen gegeneinander.',
+    'Not converged in {n} iterations: keyframes on {count} bodies pull against each other.':
+      'Nach {n} Iterationen nicht konvergiert: Keyframes auf {count} Körpern ziehen gegeneinander.',
+    'Not converged in {n} iterations, φ still falling: raise the limit in Settings.':
+      'Nach {n} Iterationen nicht konvergiert, φ fällt noch: das Limit in den Einstellungen erhöhen.',
+    'Not converged in {n} iterations: raise the limit in Settings, or move a keyframe.':
+      'Nach {n} Iterationen nicht konvergiert: das Limit in den Einstellungen erhöhen oder einen Keyframe verschieben.',
     'the last {n} iterations': 'die letzten {n} Iterationen',
     // Run-time sentences with numbers (the worker's and the views')
     'miss {d} m': 'Abweichung {d} m',

@@ -103,12 +103,16 @@ function formatRelative(v: number): string {
   return `${m.replace(/\.0$/, '')}e${e.replace('+', '')}`;
 }
 
+/** The characters of two lines of the banner at 1024×768 in presentation mode (540 px at 20 px bold). */
+const WALL_BANNER_CHARS = 85;
+
 /**
  * The banner of a run stopped by its iteration limit, which is neither a convergence nor a compromise:
  * how much φ still fell over the last tenth of the run (from the convergence history), and why a run
  * may crawl. Keyframes on different bodies of one chain (a lasso's tip and a middle particle) ask for
  * positions the bodies can only reach together through the links between them: each step gains
- * little where those asks pull against each other. `names`: the keyed bodies, in keyframe order.
+ * little where those asks pull against each other. `names`: the keyed bodies, in keyframe order;
+ * `wall`: the projector's form, the reason alone in at most WALL_BANNER_CHARS characters.
  */
 export function limitText(
   history: { readonly iterations: readonly number[]; readonly objective: readonly number[] },
@@ -130,13 +134,18 @@ export function limitText(
   const bodies = [...new Set(names)];
   const share = (100 * (before - objective)) / before;
   const falling = Number.isFinite(before) && before > 0 && since > 0;
-  // On a projector: the same evidence and remedy in two or three lines, so the chart keeps its height.
-  if (wall)
-    return (
-      `Not converged: stopped at the limit of ${iteration} iterations${falling ? `, φ still falling (${formatNumber(share, 2)} % over ${last})` : ''}.` +
-      (bodies.length > 1 ? ` The keyframes on ${bodies.join(' and ')} pull against each other.` : '') +
-      ' Raise the limit in Settings.'
-    );
+  // On a projector: two lines of the banner at 1024×768 (about 85 characters at its 20 px), so the
+  // chart keeps its height; the reason first (the bodies that pull against each other), else the
+  // evidence and the remedy. The desk's full text is the banner's tooltip there.
+  if (wall) {
+    const head = `Not converged in ${iteration} iterations`;
+    const named = `${head}: ${bodies[0]} and ${bodies[1]} pull against each other.`;
+    if (bodies.length === 2 && named.length <= WALL_BANNER_CHARS) return named;
+    if (bodies.length >= 2) return `${head}: keyframes on ${bodies.length} bodies pull against each other.`;
+    return falling
+      ? `${head}, φ still falling: raise the limit in Settings.`
+      : `${head}: raise the limit in Settings, or move a keyframe.`;
+  }
   const fell = falling
     ? ` It is still falling slowly: φ went from ${formatNumber(before, 4)} to ${formatNumber(objective, 4)} over ${last} (${formatNumber(share, 2)} %).`
     : '';
@@ -218,6 +227,7 @@ export class Readout {
       set(el.stop, store.workerProblem || 'starting…');
       setHidden(el.banner, store.workerProblem === '');
       set(el.banner, store.workerProblem);
+      setAttr(el.banner, 'title', null);
       return;
     }
     const controlsLabel = store.scenario.controls === 'initial-velocity' ? 'Controls u = v₀' : 'Controls u';
@@ -295,13 +305,17 @@ export class Readout {
     if (stalled) banner = stallText(method.name, f.objective, f.linearizedObjective);
     // The iteration limit says why the run did not get there, with the evidence of its last stretch.
     const limited = !banner && f.stop === 'iteration-limit' && !store.frameSuperseded && !store.recall;
+    // On a projector the banner is short; the desk's full text is its tooltip.
+    let bannerTitle: string | null = null;
     if (limited) {
       const bodies = f.layout.bodies;
       const fallback = f.layout.defaultBody ?? 0;
       const names = store.scenario.keyframes.map((k) => bodies[k.body ?? fallback]?.name ?? '');
       banner = limitText(store.history.run, f.iteration, f.objective, names, store.presenting);
+      if (store.presenting) bannerTitle = limitText(store.history.run, f.iteration, f.objective, names);
     }
     set(el.banner, banner);
+    setAttr(el.banner, 'title', bannerTitle);
     setHidden(el.banner, banner === '');
     el.banner.classList.toggle('warning', stalled || limited);
     // A method's own proposal (half its stability limit; Adam: a length in the controls' units) as a
