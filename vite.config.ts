@@ -1,5 +1,6 @@
 // Vite configuration: the app is a static page plus one module Web Worker (src/worker). The Plotly
-// bundle's text-measurement cache is capped at build time (scripts/plotlyTextCache.ts). The build
+// bundle's text-measurement cache is capped at build time (scripts/plotlyTextCache.ts), and the trace
+// types and layout components the app never draws are left out of it (scripts/plotlyTrim.ts). The build
 // also writes a web app manifest and a service worker that precaches every built asset, so after
 // one visit the app opens with the network off and can be installed (src/ui/offline.ts registers it).
 // `npm run build:single` builds one self-contained HTML file instead (vite.single.config.ts).
@@ -7,13 +8,14 @@ import { defineConfig } from 'vite';
 import type { UserConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { plotlyTextCachePlugin } from './scripts/plotlyTextCache.ts';
+import { plotlyTrimPlugin } from './scripts/plotlyTrim.ts';
 import { testSystemsPlugin } from './scripts/testSystems.ts';
 
 /** What both builds share: the worker's format, the target, the tree-shaking rule of the core. */
 export const baseConfig: UserConfig = {
   base: './',
   // testSystemsPlugin(null): the page's and the worker's `virtual:test-systems` import is empty here.
-  plugins: [plotlyTextCachePlugin(), testSystemsPlugin(null)],
+  plugins: [plotlyTextCachePlugin(), plotlyTrimPlugin(), testSystemsPlugin(null)],
   worker: { format: 'es', plugins: () => [testSystemsPlugin(null)] },
   build: {
     target: 'es2022',

@@ -1,0 +1,148 @@
+// A build step that leaves out of Plotly's bundle the trace types and layout components the app never
+// draws. `plotly.js-basic-dist-min` registers scatter, bar, pie and the world calendars, and its core
+// registers every layout component (range sliders, update menus, 3-D annotations, …); the app draws
+// only scatter traces with shapes, annotations, the legend, hover and the mode bar. A custom Plotly
+// bundle from its source needs the 162 MB `plotly.js` package (Node ≥ 22), so this plugin edits the
+// minified bundle instead: it removes the unused modules from the two `register([...])` lists and
+// marks esbuild's lazy module wrappers (`__commonJS` and `__esm`, one letter or two in the minified
+// file) as pure calls, so the bundler's tree-shaking drops every module nothing requires any more.
+// Plotly is written for partial bundles: every component is reached through
+// `Registry.getComponentMethod(name, method)`, which is a no-op for an unregistered one, and the
+// calendars through `componentsRegistry.calendars`. A module the app does use must never be listed
+// here: a trace type missing from a bundle is drawn silently as scatter.
+import type { Plugin } from 'vite';
+
+/** Trace types the bundle registers that the app never draws (every trace of ours is `scatter`). */
+export const UNUSED_TRACES: readonly string[] = ['bar', 'pie'];
+
+/**
+ * Layout components the app never sets: no non-Gregorian calendars, no 3-D scenes, no update menus,
+ * sliders, range sliders or selectors, no subplot grid, no error bars.
+ */
+export const UNUSED_COMPONENTS: readonly string[] = [
+  'calendars',
+  'annotations3d',
+  'updatemenus',
+  'sliders',
+  'rangeslider',
+  'rangeselector',
+  'grid',
+  'errorbars',
+];
+
+const ID = String.raw`[\w$]+`;
+
+function escape(s: string): string {
+  return s.replace(/[$]/g, '\\$');
+}
+
+/** Where `pattern` (global) matches in `code`, asserting it matches exactly once. */
+function once(code: string, pattern: RegExp, what: string): RegExpExecArray {
+  const all = [...code.matchAll(pattern)];
+  if (all.length !== 1)
+    throw new Error(
+      `Plotly bundle: ${what} was found ${all.length} times, expected once: update scripts/plotlyTrim.ts for this Plotly version`,
+    );
+  return all[0]!;
+}
+
+/** The variable of the esbuild module wrapper (`v=J((exports,module)=>{…})`) that `at` lies in. */
+function enclosingModule(code: string, wrapper: string, at: number): string {
+  const head = new RegExp(String.raw`(?:^|[^\w$])(${ID})=${escape(wrapper)}\(\(`, 'g');
+  let found: string | null = null;
+  for (const m of code.slice(0, at).matchAll(head)) found = m[1]!;
+  if (found === null) throw new Error(`Plotly bundle: no module wrapper before offset ${at}`);
+  return found;
+}
+
+/**
+ * Where the module of the trace or component `name` declares itself: `moduleType:"component",name:"grid"`,
+ * or, for a component whose name is a constant (`name:X.name` with `X=(init(),toCommonJS(obj))`),
+ * where the constant `"updatemenus"` is exported from `obj` under `name`.
+ */
+function declarationAt(code: string, kind: 'trace' | 'component', name: string): number {
+  const literal = [...code.matchAll(new RegExp(`moduleType:"${kind}",name:"${name}"`, 'g'))];
+  if (literal.length === 1) return literal[0]!.index;
+  if (literal.length > 1)
+    throw new Error(`Plotly bundle: ${kind} ${name} is declared ${literal.length} times`);
+  const value = once(code, new RegExp(`[,;{]\\s*(${ID})="${name}"`, 'g'), `the constant "${name}"`)[1]!;
+  const obj = once(
+    code,
+    new RegExp(String.raw`${ID}\((${ID}),\{[^}]*?[{,]name:\(\)=>${escape(value)}[,}]`, 'g'),
+    `the constants object exporting ${name}`,
+  )[1]!;
+  const local = once(
+    code,
+    new RegExp(String.raw`(${ID})=\(${ID}\(\),${ID}\(${escape(obj)}\)\);`, 'g'),
+    `the import of ${name}'s constants`,
+  )[1]!;
+  return once(
+    code,
+    new RegExp(`moduleType:"${kind}",name:${escape(local)}\\.name[,}]`, 'g'),
+    `the ${kind} module named by ${local}.name (${name})`,
+  ).index;
+}
+
+/**
+ * The bundle's code without the trace types and components listed: each is taken out of the
+ * `register([...])` list that names it (directly, or through a one-line module that re-exports it,
+ * as `lib/bar.js` does), and the module wrappers are marked pure. Throws when anything is not found
+ * exactly once (a Plotly upgrade changed the bundle's shape).
+ */
+export function trimPlotly(
+  code: string,
+  traces: readonly string[] = UNUSED_TRACES,
+  components: readonly string[] = UNUSED_COMPONENTS,
+): string {
+  // esbuild's helpers: __commonJS `(e,r)=>()=>{try{return r||e(...` and __esm `(e,r,t)=>()=>{if(t)throw`.
+  const cjs = once(
+    code,
+    new RegExp(String.raw`(?:^|[^\w$])(${ID})=\(e,r\)=>\(\)=>\{try\{return r\|\|e\(`, 'g'),
+    'the __commonJS helper',
+  )[1]!;
+  const esm = once(
+    code,
+    new RegExp(String.raw`(?:^|[^\w$])(${ID})=\(e,r,t\)=>\(\)=>\{if\(t\)throw`, 'g'),
+    'the __esm helper',
+  )[1]!;
+
+  let out = code;
+  const wanted: { kind: 'trace' | 'component'; name: string }[] = [
+    ...traces.map((name) => ({ kind: 'trace' as const, name })),
+    ...components.map((name) => ({ kind: 'component' as const, name })),
+  ];
+  for (const { kind, name } of wanted) {
+    const module = enclosingModule(out, cjs, declarationAt(out, kind, name));
+    // The names a register list may call it by: the module itself or a re-exporting one-liner.
+    const aliases = [module];
+    const reexport = new RegExp(
+      String.raw`(?:^|[^\w$])(${ID})=${escape(cjs)}\(\(${ID},(${ID})\)=>\{"use strict";\2\.exports=${escape(module)}\(\)\}\)`,
+      'g',
+    );
+    for (const m of out.matchAll(reexport)) aliases.push(m[1]!);
+    const entry = new RegExp(
+      String.raw`(\(\[(?:${ID}\(\),)*?)(?:(?:${aliases.map(escape).join('|')})\(\),?)((?:${ID}\(\),?)*\]\))`,
+      'g',
+    );
+    const site = once(out, entry, `the register list naming the ${kind} ${name}`);
+    const replaced = `${site[1]!}${site[2]!}`.replace(/,\]\)$/, '])');
+    out = out.slice(0, site.index) + replaced + out.slice(site.index + site[0].length);
+  }
+  // Every call of the two helpers only builds a closure: pure, so unreferenced modules can go.
+  for (const helper of [cjs, esm])
+    out = out.replace(new RegExp(String.raw`=${escape(helper)}\(`, 'g'), `=/*@__PURE__*/${helper}(`);
+  return out;
+}
+
+/** Vite plugin (builds only): applies trimPlotly to the Plotly bundle the app imports. */
+export function plotlyTrimPlugin(): Plugin {
+  return {
+    name: 'plotly-trim',
+    // The dev server keeps the whole bundle: the trim only saves bytes, and its pre-bundler reprints it.
+    apply: 'build',
+    transform(code, id) {
+      if (!/plotly\.js-basic-dist-min[\\/]plotly-basic\.min\.js$/.test(id.split('?')[0]!)) return null;
+      return { code: trimPlotly(code), map: null };
+    },
+  };
+}

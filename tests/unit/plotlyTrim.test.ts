@@ -1,0 +1,64 @@
+// The build step that leaves unused trace types and components out of Plotly (scripts/plotlyTrim.ts):
+// on the installed bundle it takes bar, pie and the calendars out of the basic bundle's register list
+// and the unused layout components out of the core's, keeps every other entry in its order, marks the
+// module wrappers pure, and refuses code where a module or list is not found exactly once. The
+// browser suite draws every chart of the app with the trimmed bundle; bundle.spec holds its size.
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { describe, expect, it } from 'vitest';
+import { UNUSED_COMPONENTS, UNUSED_TRACES, trimPlotly } from '../../scripts/plotlyTrim.ts';
+
+const bundlePath = createRequire(import.meta.url).resolve('plotly.js-basic-dist-min');
+const code = readFileSync(bundlePath, 'utf8');
+
+/** The bare calls of every `register([...])`-shaped list, as written in the bundle. */
+function registerLists(text: string): string[] {
+  return [...text.matchAll(/(?:\$c|\.register)\(\[((?:[\w$]+\(\),?)*)\]\)/g)].map((m) => m[1]!);
+}
+
+describe('trimPlotly on the installed Plotly 4.1.2 basic bundle', () => {
+  const out = trimPlotly(code);
+
+  it('takes bar, pie and the calendars out of the list the basic bundle registers', () => {
+    // lib/index-basic.js: register([bar, pie, calendars]) through one-line re-exporting modules.
+    expect(code).toContain('AO.register([rH(),XH(),TO()]);kO.exports=AO');
+    expect(out).toContain('AO.register([]);kO.exports=AO');
+    expect(UNUSED_TRACES).toEqual(['bar', 'pie']);
+  });
+
+  it("takes the unused layout components out of the core's list and keeps the rest in order", () => {
+    const before = '$c([Pz(),Wz(),nu(),vF(),AF(),XF(),cN(),DN(),XN(),jN(),mI(),Yg(),SI(),LI(),Si(),M5()])';
+    expect(code).toContain(before);
+    // annotations3d Wz, updatemenus XF, sliders cN, rangeslider DN, rangeselector XN, grid jN,
+    // errorbars mI go; annotations, selections, shapes, images, colorscale, colorbar, legend, fx
+    // and the mode bar stay.
+    expect(out).toContain('$c([Pz(),nu(),vF(),AF(),Yg(),SI(),LI(),Si(),M5()])');
+    expect(UNUSED_COMPONENTS).toHaveLength(8);
+    // scatter and the locales are registered as before.
+    expect(out).toContain('$c(sz());');
+    expect(out).toContain('$c([EI(),RI()])');
+    expect(registerLists(out)).toHaveLength(registerLists(code).length);
+  });
+
+  it('marks every module wrapper call pure and changes nothing else', () => {
+    const wrappers = (code.match(/=J\(/g) ?? []).length + (code.match(/=Pt\(/g) ?? []).length;
+    expect(wrappers).toBe(377 + 25);
+    expect((out.match(/=\/\*@__PURE__\*\/(?:J|Pt)\(/g) ?? []).length).toBe(wrappers);
+    const removed =
+      '$c([Pz(),Wz(),nu(),vF(),AF(),XF(),cN(),DN(),XN(),jN(),mI(),Yg(),SI(),LI(),Si(),M5()])'.length -
+      '$c([Pz(),nu(),vF(),AF(),Yg(),SI(),LI(),Si(),M5()])'.length +
+      'rH(),XH(),TO()'.length;
+    expect(out.length).toBe(code.length - removed + wrappers * '/*@__PURE__*/'.length);
+  });
+
+  it('refuses a bundle without the helpers, and a module it cannot find', () => {
+    expect(() => trimPlotly('var a = 1;')).toThrow(
+      /__commonJS helper was found 0 times.*scripts\/plotlyTrim\.ts/,
+    );
+    expect(() => trimPlotly(code, ['heatmap'], [])).toThrow(/"heatmap"/);
+    // A trace the bundle has but no register list names (scatter is registered on its own).
+    expect(() => trimPlotly(code, ['scatter'], [])).toThrow(
+      /register list naming the trace scatter was found 0 times/,
+    );
+  });
+});
