@@ -1280,7 +1280,7 @@ export class SmokeGrid {
     // not be d).
     let a = (sweeps - 1) % 2 === 0 ? phi : this.phi2,
       b = a === phi ? this.phi2 : phi;
-    for (let c = 0; c < cells; c++) a[c] = -d[c]! * inv[c]!;
+    firstSweep(a, null, d, inv, cells);
     for (let k = 1; k < sweeps; k++) {
       this.sweep(b, a, d, inv, null);
       const t = a;
@@ -1299,11 +1299,7 @@ export class SmokeGrid {
     const inv = this.invDegree;
     let t = this.modes,
       next = this.phi2;
-    for (let c = 0; c < cells; c++) {
-      const tc = seed[c]! * inv[c]!;
-      t[c] = tc;
-      out[c] = -tc;
-    }
+    firstSweep(out, t, seed, inv, cells);
     for (let k = 1; k < sweeps; k++) {
       this.sweep(next, t, null, inv, out);
       const tmp = t;
@@ -1312,6 +1308,29 @@ export class SmokeGrid {
     }
     return out;
   }
+}
+
+/**
+ * The first Jacobi sweep from φ = 0: out = -d ⊙ inv, and t = d ⊙ inv when given (the transposed
+ * sweeps' first term). A function of its own, not a loop inside `jacobi` and `jacobiAdjoint`: V8
+ * compiles a long first loop on the stack (on-stack replacement) before the code after it has run
+ * once, and that code then left the compiled function on every call (a deoptimization loop: 600 in
+ * one benchmark of DiffTaichi's task run after the exact projection, which made it 1.6 times slower).
+ */
+function firstSweep(
+  out: Float64Array,
+  t: Float64Array | null,
+  d: Float64Array,
+  inv: Float64Array,
+  cells: number,
+): void {
+  if (t === null) for (let c = 0; c < cells; c++) out[c] = -d[c]! * inv[c]!;
+  else
+    for (let c = 0; c < cells; c++) {
+      const tc = d[c]! * inv[c]!;
+      t[c] = tc;
+      out[c] = -tc;
+    }
 }
 
 /** out[i n + j] = a[j n + i] (n × n). */
