@@ -228,8 +228,8 @@ test('two keyframes that disagree: the app says the optimum is a compromise and 
   // (Polled: between the chart library's calls the arc is moved in place, so its data may lag a frame.)
   await expect
     .poll(async () => {
-      const arc9 = (await arcPointAt(page, 9))!;
-      return Math.hypot(arc9.x - 18, arc9.y - 5);
+      const arc9 = await arcPointAt(page, 9);
+      return arc9 ? Math.hypot(arc9.x - 18, arc9.y - 5) : NaN;
     })
     .toBeLessThan(1e-3);
   // It stopped: the status says so (the worker iterates no further); the transport stays playing.

@@ -5,7 +5,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { iteration, openApp, trace } from './helpers.ts';
+import { iteration, openApp, findTrace } from './helpers.ts';
 
 const U_STAR: [number, number] = [16 / 9, 39.2];
 const lectureIterate = (k: number): [number, number] => [
@@ -207,7 +207,8 @@ test('scrubbing to iteration 3 shows its objective 5.7277358, arc and table bloc
   await expect
     .poll(
       async () => {
-        const arc = await trace(page, 'arc');
+        const arc = await findTrace(page, 'arc');
+        if (!arc) return NaN;
         return Math.max(Math.abs(arc.x[9]! - 9 * u1), Math.abs(arc.y[9]! - (9 * u2 - 352.8)));
       },
       { timeout: 5_000 },

@@ -95,11 +95,13 @@ async function markerCenter(page: Page, traceName: string, j: number): Promise<{
       for (const g of gd.querySelectorAll('.scatterlayer > g.trace')) {
         const datum = (g as Element & { __data__?: { trace: { name: string } }[] }).__data__;
         if (datum?.[0]?.trace.name !== name) continue;
-        const p = g.querySelectorAll('g.points > path.point')[j]!;
+        const p = g.querySelectorAll('g.points > path.point')[j];
+        if (!p) break;
         const r = p.getBoundingClientRect();
         return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
       }
-      throw new Error(`no trace ${name}`);
+      // Not drawn (yet): NaN, not a throw, as this is read inside `expect.poll` (helpers.ts findTrace).
+      return { x: NaN, y: NaN };
     },
     { name: traceName, j },
   );

@@ -6,7 +6,16 @@
 // tooltip, and a phone gets 44 px tap targets and 16 px input text.
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { chartDrawn, fullSpeed, iteration, openApp, stcState, targetCenter, trace } from './helpers.ts';
+import {
+  chartDrawn,
+  fullSpeed,
+  iteration,
+  openApp,
+  stcState,
+  targetCenter,
+  findTrace,
+  trace,
+} from './helpers.ts';
 
 /** The plot area and axis ranges of the main chart (Plotly's full layout), in page pixels. */
 async function plotArea(page: Page): Promise<{
@@ -325,7 +334,8 @@ test.describe('the main chart’s view', () => {
     await expect
       .poll(async () => {
         const a = await plotArea(page);
-        const arc = await trace(page, 'arc');
+        const arc = await findTrace(page, 'arc');
+        if (!arc) return NaN;
         const xs = arc.x.filter((v): v is number => v !== null);
         const ys = arc.y.filter((v): v is number => v !== null);
         const fx = (Math.max(...xs) - Math.min(...xs)) / (a.x[1] - a.x[0]);

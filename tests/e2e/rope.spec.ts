@@ -6,7 +6,7 @@ import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { presetById } from '../../src/core/index.ts';
-import { fullSpeed, openApp, toPixels, trace, traces } from './helpers.ts';
+import { fullSpeed, openApp, toPixels, findTrace, trace, traces } from './helpers.ts';
 
 const whip = (): unknown => ({ version: 2, ...presetById('rope-whip')!.scenario() });
 /**
@@ -60,8 +60,12 @@ test.describe('the rope', () => {
     await expect(page.getByTestId('time-label')).toHaveText('step 120 of 120 · t = 1.2 s');
     await expect
       .poll(async () => {
-        const chain = await trace(page, 'chain');
-        return chain.x.length === 16 && Math.hypot(chain.x[15]! - 2.5, chain.y[15]! - 0.5) < 1e-3;
+        const chain = await findTrace(page, 'chain');
+        return (
+          chain !== undefined &&
+          chain.x.length === 16 &&
+          Math.hypot(chain.x[15]! - 2.5, chain.y[15]! - 0.5) < 1e-3
+        );
       })
       .toBe(true);
     const ghosts = await trace(page, 'chain-ghosts');
@@ -74,9 +78,11 @@ test.describe('the rope', () => {
     await expect(page.getByTestId('time-label')).toHaveText('step 0 of 120 · t = 0 s');
     await expect
       .poll(async () => {
-        const chain = await trace(page, 'chain');
+        const chain = await findTrace(page, 'chain');
         return (
-          chain.x.every((v) => v !== null && Math.abs(v) < 1e-9) && Math.abs(chain.y[15]! + 4.534) < 1e-9
+          chain !== undefined &&
+          chain.x.every((v) => v !== null && Math.abs(v) < 1e-9) &&
+          Math.abs(chain.y[15]! + 4.534) < 1e-9
         );
       })
       .toBe(true);
@@ -126,7 +132,8 @@ test.describe('the rope', () => {
     await expect
       .poll(
         async () => {
-          const chain = await trace(page, 'chain');
+          const chain = await findTrace(page, 'chain');
+          if (!chain) return NaN;
           const held = (await ropeState(page)).targets[0]!;
           return Math.hypot(chain.x[15]! - held.x, chain.y[15]! - held.y);
         },

@@ -9,7 +9,8 @@ import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { presetById } from '../../src/core/index.ts';
-import { fullSpeed, openApp, toPixels, touchDriver, trace } from './helpers.ts';
+import { fullSpeed, openApp, toPixels, touchDriver, findTrace, trace } from './helpers.ts';
+import type { Trace } from './helpers.ts';
 
 const whip = (): unknown => ({ version: 2, ...presetById('rope-whip')!.scenario() });
 const link = (s: unknown): string => `/#scenario=${encodeURIComponent(JSON.stringify(s))}`;
@@ -109,10 +110,10 @@ test.describe('rope keyframes on any particle', () => {
     // The slider to step 60, mid-swing: the drawn chain is the rope there.
     await page.getByTestId('time-step').fill('60');
     await expect(page.getByTestId('time-label')).toHaveText('step 60 of 120 · t = 0.6 s');
-    let chain = await trace(page, 'chain');
+    let chain: Trace = { name: 'chain', x: [], y: [] };
     await expect
       .poll(async () => {
-        chain = await trace(page, 'chain');
+        chain = (await findTrace(page, 'chain')) ?? chain;
         return chain.x.length === 16 && Math.abs(chain.x[15]! - 0.49653354991494664) < 1e-6;
       })
       .toBe(true);
@@ -147,7 +148,8 @@ test.describe('rope keyframes on any particle', () => {
       .poll(
         async () => {
           const k = (await keyState(page)).keyframes[1]!;
-          const c = await trace(page, 'chain');
+          const c = await findTrace(page, 'chain');
+          if (!c) return NaN;
           return Math.hypot(c.x[7]! - k.position[0], c.y[7]! - k.position[1]);
         },
         { timeout: 20_000 },

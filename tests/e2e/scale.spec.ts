@@ -224,7 +224,8 @@ test.describe('at scale', () => {
     await expect
       .poll(
         async () => {
-          const chain = await trace(page, 'chain');
+          const chain = await findTrace(page, 'chain');
+          if (!chain) return NaN;
           return Math.hypot(chain.x[31]! - target[0], chain.y[31]! - target[1]);
         },
         { timeout: 30_000 },
