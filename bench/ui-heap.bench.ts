@@ -11,9 +11,8 @@ import { chromium } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { findBrowser } from '../scripts/find-browser.ts';
 import { startPreview } from '../scripts/preview.ts';
-import { lectureScenario } from '../src/core/index.ts';
-import type { Scenario } from '../src/core/index.ts';
 import { PROBES, grabTarget, pointerStorm } from './benchUtil.ts';
+import { pointsAtScaleScenario } from './scaleScenarios.ts';
 import {
   diffSummaries,
   nodeIds,
@@ -29,24 +28,6 @@ const MOVES_PER_SECOND = Number(process.env.HEAP_RATE ?? 250);
 const STEPS = Number(process.env.HEAP_STEPS ?? 0);
 const WARMUP_MS = Number(process.env.HEAP_WARMUP_MS ?? 20_000);
 
-/** The scale benchmark's scenario at N steps (bench/ui-scale.bench.ts). */
-function scaleScenario(n: number): Scenario {
-  return {
-    ...lectureScenario(),
-    name: `Scale: ${n} steps of god forces`,
-    steps: n,
-    dt: 10 / n,
-    controls: 'both',
-    effort: 1e-4,
-    gradient: 'auto',
-    keyframes: [
-      { step: n / 2, position: [5, 5], velocity: null, weight: 1 },
-      { step: n, position: [10, 0], velocity: null, weight: 1 },
-    ],
-    optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
-  };
-}
-
 async function main(): Promise<void> {
   const server = await startPreview();
   const browser = await chromium.launch({
@@ -58,7 +39,7 @@ async function main(): Promise<void> {
     await page.addInitScript(PROBES);
     await page.goto(
       STEPS > 0
-        ? `${server.url}#scenario=${encodeURIComponent(JSON.stringify(scaleScenario(STEPS)))}`
+        ? `${server.url}#scenario=${encodeURIComponent(JSON.stringify(pointsAtScaleScenario(STEPS)))}`
         : server.url,
     );
     await page.waitForFunction(() => (window as unknown as { __stc?: unknown }).__stc !== undefined);

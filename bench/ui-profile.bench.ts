@@ -10,8 +10,7 @@ import { chromium } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { findBrowser } from '../scripts/find-browser.ts';
 import { startPreview } from '../scripts/preview.ts';
-import { lectureScenario } from '../src/core/index.ts';
-import type { Scenario } from '../src/core/index.ts';
+import { pointsAtScaleScenario } from './scaleScenarios.ts';
 import {
   PROBES,
   endWindow,
@@ -29,23 +28,6 @@ const MS = Number(process.env.PROFILE_MS ?? 4000);
 const STEPS = Number(process.env.PROFILE_STEPS ?? 0);
 /** PROFILE_DRAG=0: profile the app running at full speed with no drag (the scale bench's "running" window). */
 const DRAG = process.env.PROFILE_DRAG !== '0';
-
-function scaleScenario(n: number): Scenario {
-  return {
-    ...lectureScenario(),
-    name: `Scale: ${n} steps of god forces`,
-    steps: n,
-    dt: 10 / n,
-    controls: 'both',
-    effort: 1e-4,
-    gradient: 'auto',
-    keyframes: [
-      { step: n / 2, position: [5, 5], velocity: null, weight: 1 },
-      { step: n, position: [10, 0], velocity: null, weight: 1 },
-    ],
-    optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
-  };
-}
 
 interface ProfileNode {
   id: number;
@@ -93,7 +75,7 @@ async function main(): Promise<void> {
     await page.addInitScript({ content: PROBES });
     await page.goto(
       STEPS > 0
-        ? `${server.url}#scenario=${encodeURIComponent(JSON.stringify(scaleScenario(STEPS)))}`
+        ? `${server.url}#scenario=${encodeURIComponent(JSON.stringify(pointsAtScaleScenario(STEPS)))}`
         : server.url,
     );
     await page.waitForFunction(

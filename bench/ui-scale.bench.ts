@@ -17,8 +17,8 @@ import { chromium } from '@playwright/test';
 import type { Browser, Page } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { startPreview } from '../scripts/preview.ts';
-import { lectureScenario, ropeAtScaleScenario } from '../src/core/index.ts';
 import type { Scenario } from '../src/core/index.ts';
+import { pointsAtScaleScenario, ropeScenario } from './scaleScenarios.ts';
 import {
   PROBES,
   endWindow,
@@ -46,23 +46,7 @@ const ROPE_REACH_TIMEOUT_MS = 30_000;
 /** Reached: the tip within this distance of the held target (m), as issue 12 asks. */
 const ROPE_REACHED_M = 1e-3;
 
-const scenario: Scenario = {
-  ...lectureScenario(),
-  name: 'Scale: 100,000 steps of god forces',
-  steps: STEPS,
-  dt: 1e-4,
-  controls: 'both',
-  effort: 1e-4,
-  gradient: 'auto',
-  keyframes: [
-    { step: STEPS / 2, position: [5, 5], velocity: null, weight: 1 },
-    { step: STEPS, position: [10, 0], velocity: null, weight: 1 },
-  ],
-  optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
-};
-
-/** The rope of issue 12's browser goal (rope.ts ropeAtScaleScenario). */
-export const ropeScenario: Scenario = ropeAtScaleScenario();
+const scenario: Scenario = pointsAtScaleScenario(STEPS);
 
 const mb = (bytes: number): string => fmt(bytes / 1e6, 2);
 
