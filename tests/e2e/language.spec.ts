@@ -99,27 +99,79 @@ test('lang=de: the charts speak German (axis titles, legend, hover) and write a 
 });
 
 /**
- * The English sentences left on the page: every visible text (the charts' SVG text too), with the
- * words that only English has. The lesson panel's worked prose (MathML between the words) is left out:
- * only its frame (title, step names, buttons) is in the catalogue.
+ * The English sentences left under `root` (the whole page by default): every visible text (the
+ * charts' SVG text and the lesson's worked prose too, formulas left out: their letters are symbols),
+ * with the words that only English has; with `attributes`, every title, aria-label and placeholder
+ * under it too, shown or not (a tool tip and an accessible name are read when the element is).
  */
-async function englishOnPage(page: Page): Promise<string[]> {
-  return page.evaluate(() => {
-    const english =
-      /\b(the|of|and|is|are|with|from|this|that|to|at|by|its|for|on|when|has|along|values|step|steps|iterations|target|targets|press|drag|click|run|controls|objective|miss|paused|running|stopped|converged|diverged|loading|waiting)\b/i;
-    const out = new Set<string>();
-    const walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
-    for (let n = walk.nextNode(); n; n = walk.nextNode()) {
-      const el = n.parentElement;
-      if (!el || el.closest('script, style, textarea, #lesson-slot, [data-no-translate]')) continue;
-      const text = (n.nodeValue ?? '').trim().replace(/\s+/g, ' ');
-      if (!english.test(text)) continue;
-      if (el.getClientRects().length === 0 || getComputedStyle(el).visibility === 'hidden') continue;
-      out.add(text);
-    }
-    return [...out];
-  });
+async function englishOnPage(page: Page, root = 'body', attributes = false): Promise<string[]> {
+  return page.evaluate(
+    ({ root, attributes }) => {
+      const english =
+        /\b(the|of|and|is|are|with|from|this|that|to|at|by|its|for|on|when|has|along|values|step|steps|iterations|target|targets|press|drag|click|run|controls|objective|miss|paused|running|stopped|converged|diverged|loading|waiting)\b/i;
+      const out = new Set<string>();
+      const top = document.querySelector(root);
+      if (!top) return [`(nothing matches ${root})`];
+      const skipped = 'script, style, textarea, math, [data-no-translate]';
+      const walk = document.createTreeWalker(top, NodeFilter.SHOW_TEXT | NodeFilter.SHOW_ELEMENT);
+      for (let n = walk.nextNode(); n; n = walk.nextNode()) {
+        if (n.nodeType === Node.ELEMENT_NODE) {
+          if (!attributes || (n as Element).closest(skipped)) continue;
+          for (const a of ['title', 'aria-label', 'placeholder']) {
+            const v = (n as Element).getAttribute(a);
+            if (v && english.test(v)) out.add(`${a}="${v}"`);
+          }
+          continue;
+        }
+        const el = n.parentElement;
+        if (!el || el.closest(skipped)) continue;
+        const text = (n.nodeValue ?? '').trim().replace(/\s+/g, ' ');
+        if (!english.test(text)) continue;
+        if (el.getClientRects().length === 0 || getComputedStyle(el).visibility === 'hidden') continue;
+        out.add(text);
+      }
+      return [...out];
+    },
+    { root, attributes },
+  );
 }
+
+test('lang=de: the lesson’s five steps in German, worked prose and notes', async ({ page }) => {
+  test.setTimeout(180_000);
+  // The lecture (fixed-step GD, no drag), drag and wind (line search, the drag's terms), god forces
+  // (per-step controls, the effort term, two of many controls shown).
+  for (const preset of ['lecture', 'drag', 'god-forces']) {
+    await openApp(page, `/?lang=de&preset=${preset}&play=0`);
+    await page.getByTestId('step').click();
+    // One step: Gauss–Newton is done after it on the linear god-forces problem.
+    await expect(page.getByTestId('readout-iteration')).toHaveText('1', { timeout: 30_000 });
+    await page.evaluate(() => document.getElementById('lesson-slot')?.scrollIntoView());
+    const found = new Set<string>();
+    for (let k = 1; k <= 5; k++) {
+      await page.getByTestId(`lesson-tab-${k}`).click();
+      await expect(page.getByTestId(`lesson-step-${k}`)).toBeVisible();
+      await expect(page.getByTestId(`lesson-step-${k}`)).not.toBeEmpty();
+      for (const t of await englishOnPage(page, '#lesson-slot', true)) found.add(t);
+    }
+    expect([...found], preset).toEqual([]);
+  }
+  // The lecture's worked step in German, its numbers with the decimal comma.
+  await openApp(page, '/?lang=de&play=0');
+  await page.getByTestId('step').click();
+  await expect(page.getByTestId('readout-iteration')).toHaveText('1', { timeout: 30_000 });
+  await page.getByTestId('lesson-tab-1').click();
+  await expect(page.getByTestId('lesson-step-1')).toContainText(
+    'Die Zeit läuft in N = 9 Schritten zu Δt = 1 s, g = 9,8 m/s².',
+  );
+  await page.getByTestId('lesson-tab-5').click();
+  await expect(page.getByTestId('lesson-step-5')).toContainText(
+    'Gradientenabstieg mit fester Schrittweite α = 0,01:',
+  );
+  await expect(page.getByTestId('lesson-step-5')).toContainText('Warum α = 0,01 schwingt');
+  // A system without the lecture's numbers says so in German.
+  await openApp(page, '/?lang=de&preset=bank-shot&play=0');
+  await expect(page.getByTestId('lesson-where')).toContainText('Das Modell „springender Ball“ folgt');
+});
 
 test('lang=de: no English sentence on the main views of the three systems', async ({ page }) => {
   test.setTimeout(240_000);

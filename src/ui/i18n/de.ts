@@ -369,7 +369,7 @@ const de: Catalogue = {
       'Abstand vom Punkt der Bahn bei Schritt k zu diesem Ziel, bei der aktuellen Iterierten',
     'Drag the target (arrow keys move it)': 'Das Ziel ziehen (die Pfeiltasten bewegen es)',
 
-    // The lesson's frame (its worked prose is the lecture's, in English)
+    // The lesson's frame
     'The method, step by step': 'Die Methode, Schritt für Schritt',
     'the lecture’s steps with this iterate’s numbers':
       'die Schritte der Vorlesung mit den Zahlen dieser Iterierten',
@@ -382,6 +382,74 @@ const de: Catalogue = {
     start: 'Start',
     'along d1 (orthonormal)': 'entlang d1 (orthonormal)',
     'along d2 (orthonormal)': 'entlang d2 (orthonormal)',
+
+    // The lesson's worked prose (lessonPanel.ts: a sentence's markup is part of its key)
+    'Controls (“god forces”)': 'Steuergrößen („Gotteskräfte“)',
+    Objective: 'Zielfunktion',
+    Sensitivities: 'Sensitivitäten',
+    Update: 'Aktualisierung',
+    '2. Controls: what the optimizer may change': '2. Steuergrößen: was der Optimierer ändern darf',
+    '3. Objective: one number that says how far from the goal':
+      '3. Zielfunktion: eine Zahl, die sagt, wie weit es bis zum Ziel ist',
+    '4. Sensitivities: how each state moves when u moves':
+      '4. Sensitivitäten: wie sich jeder Zustand bewegt, wenn sich u bewegt',
+    '5. Update: move u against the gradient': '5. Aktualisierung: u gegen den Gradienten bewegen',
+    'The acceleration during that step (m/s²): gravity and the god force:':
+      'Die Beschleunigung während dieses Schritts (m/s²): Schwerkraft und die Gotteskraft:',
+    'In the lecture’s example u is the initial velocity. The <strong>green arrow</strong> on the chart is v₀ (highlighted now).':
+      'Im Beispiel der Vorlesung ist u die Anfangsgeschwindigkeit. Der <strong>grüne Pfeil</strong> im Diagramm ist v₀ (jetzt hervorgehoben).',
+    'In the lecture’s example u is the initial velocity, and here also a god force per step. The <strong>green arrow</strong> on the chart is v₀ (highlighted now).':
+      'Im Beispiel der Vorlesung ist u die Anfangsgeschwindigkeit, und hier auch eine Gotteskraft je Schritt. Der <strong>grüne Pfeil</strong> im Diagramm ist v₀ (jetzt hervorgehoben).',
+    'The states follow from u by simulation, x = x(u): the method stacks all of spacetime, x = [x₀, …, x<sub>N</sub>], and changes u so the whole arc meets the goal.':
+      'Die Zustände folgen durch Simulation aus u, x = x(u): das Verfahren stapelt die ganze Raumzeit, x = [x₀, …, x<sub>N</sub>], und ändert u so, dass die ganze Bahn das Ziel erfüllt.',
+    'Each keyframe k adds its weighted squared miss at its step s<sub>k</sub>:':
+      'Jeder Keyframe k trägt seine gewichtete quadrierte Abweichung bei seinem Schritt s<sub>k</sub> bei:',
+    'Each keyframe k adds its weighted squared miss at its step s<sub>k</sub>; the effort term keeps the god forces small:':
+      'Jeder Keyframe k trägt seine gewichtete quadrierte Abweichung bei seinem Schritt s<sub>k</sub> bei; der Aufwandsterm hält die Gotteskräfte klein:',
+    'The recursion runs alongside the simulation (forward sensitivities, one column per control):':
+      'Die Rekursion läuft neben der Simulation mit (Vorwärtssensitivitäten, eine Spalte je Steuergröße):',
+    'The chain rule, worked to numbers:': 'Die Kettenregel, bis zu den Zahlen ausgerechnet:',
+    '(no keyframe after this control’s step)': '(kein Keyframe nach dem Schritt dieser Steuergröße)',
+    'fixed-step gradient descent': 'Gradientenabstieg mit fester Schrittweite',
+    'gradient descent with a backtracking line search': 'Gradientenabstieg mit Backtracking-Liniensuche',
+    'Nesterov momentum': 'Nesterov-Momentum',
+    'Gauss–Newton / Levenberg–Marquardt': 'Gauß–Newton / Levenberg–Marquardt',
+    'L-BFGS (a quasi-Newton method with a Wolfe line search)':
+      'L-BFGS (ein Quasi-Newton-Verfahren mit Wolfe-Liniensuche)',
+    'That factor is below −1: every step overshoots further than the last, so fixed-step descent <strong>diverges</strong>; α must stay under 2/λ<sub>max</sub>.':
+      'Dieser Faktor liegt unter −1: jeder Schritt schießt weiter über als der vorige, also <strong>divergiert</strong> der Abstieg mit fester Schrittweite; α muss unter 2/λ<sub>max</sub> bleiben.',
+    '(This limit is about fixed-step GD; the method of this run adapts its step.)':
+      '(Diese Grenze gilt für GD mit fester Schrittweite; das Verfahren dieses Laufs passt seinen Schritt an.)',
+    'The stability limit 2/λ<sub>max</sub> is not estimated for a problem of this size.':
+      'Die Stabilitätsgrenze 2/λ<sub>max</sub> wird für ein Problem dieser Größe nicht geschätzt.',
+    'On the chart, the dashed arc is what the sensitivities predicted for the step just taken, x<sub>i</sub> + (dx<sub>i</sub>/du) Δu, beside the re-simulated arc (see the note below).':
+      'Im Diagramm ist die gestrichelte Bahn das, was die Sensitivitäten für den eben gemachten Schritt vorhergesagt haben, x<sub>i</sub> + (dx<sub>i</sub>/du) Δu, neben der neu simulierten Bahn (siehe den Hinweis unten).',
+    '“Trajectories” figure': 'Abbildung „Trajektorien“',
+    'shown again when the target is let go': 'wieder gezeigt, sobald das Ziel losgelassen ist',
+    'shown once the optimizer has taken a step (from iteration 1 on)':
+      'gezeigt, sobald der Optimierer einen Schritt gemacht hat (ab Iteration 1)',
+    'waiting for the run’s first iterate': 'warte auf die erste Iterierte des Laufs',
+    'Waiting for the solver…': 'Warte auf den Löser…',
+    // Why a model is nonlinear in u (each system's `nonlinearity`), in the predicted arc's note
+    'drag: its force c·|v − w|·(v − w) grows with the square of the speed':
+      'Luftwiderstand: seine Kraft c·|v − w|·(v − w) wächst mit dem Quadrat der Geschwindigkeit',
+    'the contacts: when and where the ball bounces moves with the controls':
+      'die Kontakte: wann und wo der Ball aufprallt, verschiebt sich mit den Steuergrößen',
+    'the springs: each pulls along the line between its two particles, by how far apart they are, and both move with the controls':
+      'die Federn: jede zieht entlang der Linie zwischen ihren beiden Teilchen, je nach deren Abstand, und beide bewegen sich mit den Steuergrößen',
+    'advection: the flow carries the smoke and itself, and where each cell’s smoke comes from moves with the controls':
+      'Advektion: die Strömung trägt den Rauch und sich selbst, und woher der Rauch einer Zelle kommt, verschiebt sich mit den Steuergrößen',
+    'its dynamics': 'seine Dynamik',
+    // The systems without the lecture's numbers, as the lesson names them
+    'bouncing ball': 'springender Ball',
+    rope: 'Seil',
+    // The smoke's own lesson (its system's lessonText)
+    'The controls. At every step the wind pushes on every face of the grid: one force per velocity sample and step, u = (f₀, …, f_N−1), 2 n (n − 1) N numbers: 483,840 at n = 64 and N = 60. The density ρ is only carried by the velocity, and the objective φ(u) = Σₖ wₖ ‖ρ(tₖ) − ρ*ₖ‖² / n² + effort · Σᵢ ‖fᵢ‖² asks it to match the target image at each keyframe.':
+      'Die Steuergrößen. Bei jedem Schritt drückt der Wind auf jede Fläche des Gitters: eine Kraft je Geschwindigkeitswert und Schritt, u = (f₀, …, f_N−1), 2 n (n − 1) N Zahlen: 483.840 bei n = 64 und N = 60. Die Dichte ρ wird nur von der Geschwindigkeit getragen, und die Zielfunktion φ(u) = Σₖ wₖ ‖ρ(tₖ) − ρ*ₖ‖² / n² + Aufwand · Σᵢ ‖fᵢ‖² verlangt, dass sie bei jedem Keyframe dem Zielbild gleicht.',
+    'Why only the adjoint can afford them. Forward sensitivities or finite differences cost one simulation per control: half a million simulations for one gradient. The adjoint runs backwards once, λᵢ = (∂S/∂xᵢ)ᵀ λᵢ₊₁ + ∂φ/∂xᵢ, and then every ∂φ/∂fᵢ = (∂S/∂fᵢ)ᵀ λᵢ₊₁ comes at once, for about the price of two simulations.':
+      'Warum nur die adjungierte Methode sie sich leisten kann. Vorwärtssensitivitäten oder finite Differenzen kosten eine Simulation je Steuergröße: eine halbe Million Simulationen für einen Gradienten. Die adjungierte Methode läuft einmal rückwärts, λᵢ = (∂S/∂xᵢ)ᵀ λᵢ₊₁ + ∂φ/∂xᵢ, und dann kommt jedes ∂φ/∂fᵢ = (∂S/∂fᵢ)ᵀ λᵢ₊₁ auf einmal, für etwa den Preis von zwei Simulationen.',
+    'What the projection does. Each step makes the wind incompressible: it solves the Poisson equation ∇²p = ∇·u* and subtracts the pressure gradient, u = u* − ∇p, so that ∇·u = 0: the smoke is pushed around, never squeezed or created. The exact projection P = I − G L⁻¹ D is a fixed linear map and symmetric, so the backward pass applies the same P.':
+      'Was die Projektion tut. Jeder Schritt macht den Wind inkompressibel: er löst die Poisson-Gleichung ∇²p = ∇·u* und zieht den Druckgradienten ab, u = u* − ∇p, sodass ∇·u = 0: der Rauch wird herumgeschoben, nie zusammengedrückt oder erzeugt. Die exakte Projektion P = I − G L⁻¹ D ist eine feste lineare Abbildung und symmetrisch, also wendet der Rückwärtsdurchlauf dasselbe P an.',
 
     // Worksheet locks (locks.ts)
     'Locked by this worksheet’s link': 'Durch den Link dieses Arbeitsblatts gesperrt',
@@ -396,6 +464,64 @@ const de: Catalogue = {
     'Raise the limit in Settings.': 'Das Limit in den Einstellungen erhöhen.',
   },
   patterns: {
+    // The lesson's worked prose with numbers (lessonPanel.ts)
+    'wind w = ({a}, {b}) m/s': 'Wind w = ({a}; {b}) m/s',
+    'Time runs in N = {n} steps of {params}. One step of the model (explicit Euler: the position moves with the <em>old</em> velocity):':
+      'Die Zeit läuft in N = {n} Schritten zu {params}. Ein Schritt des Modells (explizites Euler-Verfahren: der Ort bewegt sich mit der <em>alten</em> Geschwindigkeit):',
+    'Step i = {i} of this iterate, with its numbers:': 'Schritt i = {i} dieser Iterierten, mit ihren Zahlen:',
+    'The acceleration during that step (m/s²): gravity, drag at |v − w| = {v} m/s:':
+      'Die Beschleunigung während dieses Schritts (m/s²): Schwerkraft, Luftwiderstand bei |v − w| = {v} m/s:',
+    'The acceleration during that step (m/s²): gravity, drag at |v − w| = {v} m/s and the god force:':
+      'Die Beschleunigung während dieses Schritts (m/s²): Schwerkraft, Luftwiderstand bei |v − w| = {v} m/s und die Gotteskraft:',
+    'The dots of the arc are numbered i = 0 … {n}.': 'Die Punkte der Bahn sind nummeriert, i = 0 … {n}.',
+    'The dots of the arc are numbered i = 0 … {n} (every few steps when N is large).':
+      'Die Punkte der Bahn sind nummeriert, i = 0 … {n} (bei großem N nur alle paar Schritte).',
+    'Besides u holds a <strong>god force</strong> a<sub>i</sub> (an acceleration in m/s²) for every step i = 0 … {n}: it alters the simulation as it runs, x<sub>i+1</sub> = S<sub>i</sub>(x<sub>i</sub>, a<sub>i</sub>). The <strong>purple arrows</strong> are these forces (highlighted now). In all, u has {m} numbers.':
+      'Außerdem enthält u eine <strong>Gotteskraft</strong> a<sub>i</sub> (eine Beschleunigung in m/s²) für jeden Schritt i = 0 … {n}: sie verändert die Simulation, während sie läuft, x<sub>i+1</sub> = S<sub>i</sub>(x<sub>i</sub>, a<sub>i</sub>). Die <strong>violetten Pfeile</strong> sind diese Kräfte (jetzt hervorgehoben). Insgesamt hat u {m} Zahlen.',
+    'Here u holds a <strong>god force</strong> a<sub>i</sub> (an acceleration in m/s²) for every step i = 0 … {n}: it alters the simulation as it runs, x<sub>i+1</sub> = S<sub>i</sub>(x<sub>i</sub>, a<sub>i</sub>). The <strong>purple arrows</strong> are these forces (highlighted now). In all, u has {m} numbers.':
+      'Hier enthält u eine <strong>Gotteskraft</strong> a<sub>i</sub> (eine Beschleunigung in m/s²) für jeden Schritt i = 0 … {n}: sie verändert die Simulation, während sie läuft, x<sub>i+1</sub> = S<sub>i</sub>(x<sub>i</sub>, a<sub>i</sub>). Die <strong>violetten Pfeile</strong> sind diese Kräfte (jetzt hervorgehoben). Insgesamt hat u {m} Zahlen.',
+    'The goal: be at the target (x̂, ŷ) at step k = {k}. Lower is better; 0 means the ball is there.':
+      'Das Ziel: bei Schritt k = {k} am Ziel (x̂, ŷ) sein. Kleiner ist besser; 0 heißt, der Ball ist dort.',
+    '… and {n} more keyframes, adding {v}.': '… und {n} weitere Keyframes, die {v} beitragen.',
+    'Shown for u = {u} and timestep i = {i}. The start:':
+      'Gezeigt für u = {u} und den Zeitschritt i = {i}. Der Anfang:',
+    'Shown for u = {u} (2 of the {n} controls: {names}) and timestep i = {i}. The start:':
+      'Gezeigt für u = {u} (2 der {n} Steuergrößen: {names}) und den Zeitschritt i = {i}. Der Anfang:',
+    'One step’s Jacobian at x<sub>{i}</sub>:': 'Die Jacobi-Matrix eines Schritts bei x<sub>{i}</sub>:',
+    'One step’s Jacobian at x<sub>{i}</sub>, its velocity block I + Δt D holding the drag derivative D = −c(|r| I + r rᵀ/|r|):':
+      'Die Jacobi-Matrix eines Schritts bei x<sub>{i}</sub>; ihr Geschwindigkeitsblock I + Δt D enthält die Ableitung des Luftwiderstands D = −c(|r| I + r rᵀ/|r|):',
+    'with r = v<sub>{i}</sub> − w = ({a}, {b}) m/s, |r| = {r} m/s, c = {c} /m.':
+      'mit r = v<sub>{i}</sub> − w = ({a}; {b}) m/s, |r| = {r} m/s, c = {c} /m.',
+    '∂x<sub>{i}</sub>/∂u = 0 here: these controls act at other steps.':
+      '∂x<sub>{i}</sub>/∂u = 0 hier: diese Steuergrößen wirken bei anderen Schritten.',
+    '∂x<sub>{i}</sub>/∂u = 0 here: u acts only through x₀.':
+      '∂x<sub>{i}</sub>/∂u = 0 hier: u wirkt nur über x₀.',
+    'Fixed-step gradient descent with α = {a}:': 'Gradientenabstieg mit fester Schrittweite α = {a}:',
+    'Fixed-step gradient descent with α = {a} (shown for {names}, 2 of the {n} controls):':
+      'Gradientenabstieg mit fester Schrittweite α = {a} (gezeigt für {names}, 2 der {n} Steuergrößen):',
+    'That is u at iteration {n}.': 'Das ist u bei Iteration {n}.',
+    'The lecture moves u by u ← u − α∇φ. This run uses <strong>{name}</strong>, which chooses its own step from the same gradient.':
+      'Die Vorlesung bewegt u mit u ← u − α∇φ. Dieser Lauf nimmt das Verfahren <strong>{name}</strong>, das seinen Schritt selbst aus demselben Gradienten wählt.',
+    'The lecture moves u by u ← u − α∇φ. This run uses <strong>{name}</strong>, which chooses its own step from the same gradient (shown for {names}, 2 of the {n} controls).':
+      'Die Vorlesung bewegt u mit u ← u − α∇φ. Dieser Lauf nimmt das Verfahren <strong>{name}</strong>, das seinen Schritt selbst aus demselben Gradienten wählt (gezeigt für {names}, 2 der {n} Steuergrößen).',
+    'Its last step, iteration {a} → {b}:': 'Sein letzter Schritt, Iteration {a} → {b}:',
+    'Why α = {a} oscillates': 'Warum α = {a} schwingt',
+    'Why α = {a} diverges': 'Warum α = {a} divergiert',
+    'Why α = {a} converges smoothly': 'Warum α = {a} glatt konvergiert',
+    'Near the answer φ is a bowl with curvature (Hessian) 2JᵀJ, and one fixed step multiplies the error by 1 − α λ for each eigenvalue λ. Its largest here is λ<sub>max</sub> = {l}, so the step is stable only below':
+      'Nahe der Lösung ist φ eine Schüssel mit der Krümmung (Hesse-Matrix) 2JᵀJ, und ein fester Schritt multipliziert den Fehler für jeden Eigenwert λ mit 1 − α λ. Der größte ist hier λ<sub>max</sub> = {l}, also ist der Schritt nur stabil unterhalb von',
+    'That factor is negative, so every step <strong>overshoots</strong> the answer and the gradient changes sign each iteration: the iterates oscillate. Since |{f}| &lt; 1 they still converge, the error shrinking by that factor per step.':
+      'Dieser Faktor ist negativ, also <strong>schießt</strong> jeder Schritt über die Lösung <strong>hinaus</strong>, und der Gradient wechselt in jeder Iteration das Vorzeichen: die Iterierten schwingen. Da |{f}| &lt; 1, konvergieren sie trotzdem, und der Fehler schrumpft je Schritt um diesen Faktor.',
+    'That factor is between 0 and 1: each step lands short of the answer, without overshooting, and the error shrinks by {f} per step.':
+      'Dieser Faktor liegt zwischen 0 und 1: jeder Schritt landet vor der Lösung, ohne überzuschießen, und der Fehler schrumpft je Schritt um den Faktor {f}.',
+    'iteration {a} → {b}: it lies on the re-simulated arc (largest gap {g} m): the model is linear in u, so the first-order prediction is exact':
+      'Iteration {a} → {b}: sie liegt auf der neu simulierten Bahn (größter Abstand {g} m): das Modell ist linear in u, die Vorhersage erster Ordnung ist also exakt',
+    'iteration {a} → {b}: up to {g} m from the re-simulated arc: the model is nonlinear in u ({why}), and the sensitivities only linearize it':
+      'Iteration {a} → {b}: bis zu {g} m von der neu simulierten Bahn entfernt: das Modell ist nichtlinear in u ({why}), und die Sensitivitäten linearisieren es nur',
+    'iterations 0–{n} of this run, each in its colour (the first 12 are kept; Reset starts a new run)':
+      'Iterationen 0–{n} dieses Laufs, jede in ihrer Farbe (die ersten 12 bleiben; Zurücksetzen beginnt einen neuen Lauf)',
+    'The worked numbers are the lecture’s point mass. The {system} follows the same four steps — discretize into x_{i+1} = S(x_i, u_i), add god forces, write the objective, differentiate it — with its own S; docs/model.md describes it. Choose the point mass in the system menu to see every number.':
+      'Die ausgerechneten Zahlen gehören zum Massenpunkt der Vorlesung. Das Modell „{system}“ folgt denselben vier Schritten — zu x_{i+1} = S(x_i, u_i) diskretisieren, Gotteskräfte hinzufügen, die Zielfunktion aufschreiben, sie ableiten — mit seinem eigenen S; docs/model.md beschreibt es. Den Massenpunkt im Systemmenü wählen, um jede Zahl zu sehen.',
     // The iteration limit's banner (readout.ts limitText): its sentences are parts translated in turn.
     'Stopped at the limit of {n} iterations, not converged (φ = {phi}). {rest}':
       'Am Limit von {n} Iterationen angehalten, nicht konvergiert (φ = {phi}). {rest}',

@@ -15,6 +15,7 @@ import { optimizerById, systemById, systemHasLesson } from '../../core/index.ts'
 import type { LessonRequest } from '../../worker/protocol.ts';
 import type { AppStore } from '../store.ts';
 import { patchHtml, setAttr, setHidden, setText } from '../domPatch.ts';
+import { tr } from '../words.ts';
 import { LESSON_STEPS, lessonRequestOf, setLessonStep } from './lessonNav.ts';
 import {
   column,
@@ -212,7 +213,7 @@ export class LessonPanel {
     if (!systemHasLesson(system) && own) {
       // The system's own short lesson (its controls, its gradient, its maths) in the steps' place.
       this.steps.forEach((sec) => setHidden(sec, true));
-      setText(this.where, own.join('\n\n'));
+      setText(this.where, own.map((p) => tr(p)).join('\n\n'));
       return;
     }
     if (!systemHasLesson(system)) {
@@ -335,7 +336,7 @@ export class LessonPanel {
     const accel = math(mrow(mi('a'), mo('='), ...aParts));
     const params = [`Δt = ${num(l.dt)} s`, `g = ${num(l.gravity)} m/s²`];
     if (hasDrag)
-      params.push(`c = ${num(l.drag)} /m`, `wind w = (${num(l.wind[0]!)}, ${num(l.wind[1]!)}) m/s`);
+      params.push(`c = ${num(l.drag)} /m`, tr(`wind w = (${num(l.wind[0]!)}, ${num(l.wind[1]!)}) m/s`));
     // The worked step x_{i-1} -> x_i with this iterate's numbers.
     const a = l.previousState;
     const b = l.state;
@@ -388,11 +389,11 @@ export class LessonPanel {
           mrow(mo('('), mn(acc[0]!, 6), mo(','), mn(acc[1]!, 6), mo(')')),
         ),
       );
-      accText = `<p>The acceleration during that step (m/s²)${hasDrag ? `: gravity, drag at |v − w| = ${num(l.relativeSpeed, 5)} m/s` : ': gravity'}${hasForce ? ' and the god force' : ''}:</p>${accText}`;
+      accText = `<p>${tr(`The acceleration during that step (m/s²)${hasDrag ? `: gravity, drag at |v − w| = ${num(l.relativeSpeed, 5)} m/s` : ': gravity'}${hasForce ? ' and the god force' : ''}:`)}</p>${accText}`;
     }
     return `
       <h3>1. Discretize: the simulation is a function applied step by step</h3>
-      <p>Time runs in N = ${l.steps} steps of ${params.join(', ')}. One step of the model (explicit Euler: the position moves with the <em>old</em> velocity):</p>
+      <p>${tr(`Time runs in N = ${l.steps} steps of ${params.join(', ')}. One step of the model (explicit Euler: the position moves with the <em>old</em> velocity):`)}</p>
       ${rule}${accel}
       <p>Step i = ${i} of this iterate, with its numbers:</p>
       <div class="lesson-lines">${[0, 1, 2, 3].map(line).join('')}</div>
@@ -409,7 +410,7 @@ export class LessonPanel {
     const parts: string[] = ['<h3>2. Controls: what the optimizer may change</h3>'];
     if (velocity) {
       parts.push(
-        `<p>In the lecture’s example u is the initial velocity${forces ? ', and here also a god force per step' : ''}. The <strong>green arrow</strong> on the chart is v₀ (highlighted now).</p>`,
+        `<p>${tr(`In the lecture’s example u is the initial velocity${forces ? ', and here also a god force per step' : ''}. The <strong>green arrow</strong> on the chart is v₀ (highlighted now).`)}</p>`,
         math(
           mrow(
             mi('u'),
@@ -446,7 +447,7 @@ export class LessonPanel {
     if (forces) {
       const i = l.step;
       parts.push(
-        `<p>${velocity ? 'Besides' : 'Here'} u holds a <strong>god force</strong> a<sub>i</sub> (an acceleration in m/s²) for every step i = 0 … ${l.steps - 1}: it alters the simulation as it runs, x<sub>i+1</sub> = S<sub>i</sub>(x<sub>i</sub>, a<sub>i</sub>). The <strong>purple arrows</strong> are these forces (highlighted now). In all, u has ${l.controlCount} numbers.</p>`,
+        `<p>${tr(`${velocity ? 'Besides' : 'Here'} u holds a <strong>god force</strong> a<sub>i</sub> (an acceleration in m/s²) for every step i = 0 … ${l.steps - 1}: it alters the simulation as it runs, x<sub>i+1</sub> = S<sub>i</sub>(x<sub>i</sub>, a<sub>i</sub>). The <strong>purple arrows</strong> are these forces (highlighted now). In all, u has ${l.controlCount} numbers.`)}</p>`,
         math(
           mrow(
             sub('x', 'i+1'),
@@ -470,7 +471,7 @@ export class LessonPanel {
       );
     }
     parts.push(
-      `<p class="lesson-aside">The states follow from u by simulation, x = x(u): the method stacks all of spacetime, x = [x₀, …, x<sub>N</sub>], and changes u so the whole arc meets the goal.</p>`,
+      `<p class="lesson-aside">${tr('The states follow from u by simulation, x = x(u): the method stacks all of spacetime, x = [x₀, …, x<sub>N</sub>], and changes u so the whole arc meets the goal.')}</p>`,
     );
     return parts.join('');
   }
@@ -524,7 +525,7 @@ export class LessonPanel {
       );
     } else {
       parts.push(
-        `<p>Each keyframe k adds its weighted squared miss at its step s<sub>k</sub>${l.effortWeight > 0 ? '; the effort term keeps the god forces small' : ''}:</p>`,
+        `<p>${tr(`Each keyframe k adds its weighted squared miss at its step s<sub>k</sub>${l.effortWeight > 0 ? '; the effort term keeps the god forces small' : ''}:`)}</p>`,
         general,
         `<div class="lesson-lines">${lines.join('')}</div>`,
       );
@@ -575,16 +576,17 @@ export class LessonPanel {
     const dx = (s: number | string): string => deriv(sub('x', s), mi('u'));
     const parts = [
       '<h3>4. Sensitivities: how each state moves when u moves</h3>',
-      `<p>Shown for u = ${inline(uVec)}${l.controlCount > n ? ` (2 of the ${l.controlCount} controls: ${l.columnNames.join(', ')})` : ''} and timestep i = ${i}. The start:</p>`,
+      // The formula goes in after the translation: it is no part of the sentence's catalogue key.
+      `<p>${tr(`Shown for u = {u}${l.controlCount > n ? ` (2 of the ${l.controlCount} controls: ${l.columnNames.join(', ')})` : ''} and timestep i = ${i}. The start:`).replace('{u}', inline(uVec))}</p>`,
       math(mrow(dx(0), mo('='), matrix(l.initialSensitivity, 4, n, 'lesson-dx0du'))),
-      `<p>One step’s Jacobian at x<sub>${i - 1}</sub>${l.drag !== 0 ? ', its velocity block I + Δt D holding the drag derivative D = −c(|r| I + r rᵀ/|r|)' : ''}:</p>`,
+      `<p>${tr(`One step’s Jacobian at x<sub>${i - 1}</sub>${l.drag !== 0 ? ', its velocity block I + Δt D holding the drag derivative D = −c(|r| I + r rᵀ/|r|)' : ''}:`)}</p>`,
       math(
         mrow(deriv(sub('x', i), sub('x', i - 1)), mo('='), matrix(l.stateJacobian, 4, 4, 'lesson-jacobian')),
       ),
     ];
     if (l.drag !== 0)
       parts.push(
-        `<p class="lesson-aside">with r = v<sub>${i - 1}</sub> − w = (${num(l.relativeVelocity[0]!, 5)}, ${num(l.relativeVelocity[1]!, 5)}) m/s, |r| = ${num(l.relativeSpeed, 5)} m/s, c = ${num(l.drag)} /m.</p>`,
+        `<p class="lesson-aside">${tr(`with r = v<sub>${i - 1}</sub> − w = (${num(l.relativeVelocity[0]!, 5)}, ${num(l.relativeVelocity[1]!, 5)}) m/s, |r| = ${num(l.relativeSpeed, 5)} m/s, c = ${num(l.drag)} /m.`)}</p>`,
       );
     const hasExplicit = l.explicitSensitivity.some((v) => v !== 0);
     parts.push(
@@ -614,7 +616,7 @@ export class LessonPanel {
     );
     if (!hasExplicit)
       parts.push(
-        `<p class="lesson-aside">∂x<sub>${i}</sub>/∂u = 0 here: ${l.inputJacobian ? 'these controls act at other steps' : 'u acts only through x₀'}.</p>`,
+        `<p class="lesson-aside">${tr(`∂x<sub>${i}</sub>/∂u = 0 here: ${l.inputJacobian ? 'these controls act at other steps' : 'u acts only through x₀'}.`)}</p>`,
       );
     parts.push('<p>The chain rule, worked to numbers:</p>');
     for (let jj = 0; jj < n; jj++) parts.push(chainRule(l, jj, names[jj]!));
@@ -651,7 +653,7 @@ export class LessonPanel {
       );
     } else {
       parts.push(
-        `<p>The lecture moves u by u ← u − α∇φ. This run uses <strong>${method?.longName ?? l.method}</strong>, which chooses its own step from the same gradient${partial}.</p>`,
+        `<p>${tr(`The lecture moves u by u ← u − α∇φ. This run uses <strong>${method?.longName ?? l.method}</strong>, which chooses its own step from the same gradient${partial}.`)}</p>`,
         math(mrow(mo('∇'), mi('φ'), mo('='), vec(l.gradient))),
       );
       if (l.previousControls)
@@ -678,7 +680,7 @@ export class LessonPanel {
             : `between 0 and 1: each step lands short of the answer, without overshooting, and the error shrinks by ${num(f, 4)} per step.`;
       parts.push(
         `<h4 class="lesson-break">Why α = ${num(l.stepSize)} ${f < 0 && f > -1 ? 'oscillates' : f <= -1 ? 'diverges' : 'converges smoothly'}</h4>`,
-        `<p>Near the answer φ is a bowl with curvature (Hessian) 2JᵀJ, and one fixed step multiplies the error by 1 − α λ for each eigenvalue λ. Its largest here is λ<sub>max</sub> = ${num(l.lambdaMax, 6)}, so the step is stable only below</p>`,
+        `<p>${tr(`Near the answer φ is a bowl with curvature (Hessian) 2JᵀJ, and one fixed step multiplies the error by 1 − α λ for each eigenvalue λ. Its largest here is λ<sub>max</sub> = ${num(l.lambdaMax, 6)}, so the step is stable only below`)}</p>`,
         math(
           mrow(
             mi('α'),
@@ -705,14 +707,14 @@ export class LessonPanel {
             mn(f, 6),
           ),
         ),
-        `<p>That factor is ${verdict}${method?.fixedStep === true ? '' : ' (This limit is about fixed-step GD; the method of this run adapts its step.)'}</p>`,
+        `<p>${tr(`That factor is ${verdict}`)}${method?.fixedStep === true ? '' : ` ${tr('(This limit is about fixed-step GD; the method of this run adapts its step.)')}`}</p>`,
       );
     } else
       parts.push(
-        '<p class="lesson-aside">The stability limit 2/λ<sub>max</sub> is not estimated for a problem of this size.</p>',
+        `<p class="lesson-aside">${tr('The stability limit 2/λ<sub>max</sub> is not estimated for a problem of this size.')}</p>`,
       );
     parts.push(
-      '<p class="lesson-aside">On the chart, the dashed arc is what the sensitivities predicted for the step just taken, x<sub>i</sub> + (dx<sub>i</sub>/du) Δu, beside the re-simulated arc (see the note below).</p>',
+      `<p class="lesson-aside">${tr('On the chart, the dashed arc is what the sensitivities predicted for the step just taken, x<sub>i</sub> + (dx<sub>i</sub>/du) Δu, beside the re-simulated arc (see the note below).')}</p>`,
     );
     return parts.join('');
   }
