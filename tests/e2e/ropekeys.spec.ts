@@ -9,7 +9,8 @@ import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { presetById } from '../../src/core/index.ts';
-import { fullSpeed, openApp, toPixels, touchDriver, trace } from './helpers.ts';
+import { fullSpeed, openApp, toPixels, touchDriver, findTrace, trace } from './helpers.ts';
+import type { Trace } from './helpers.ts';
 
 const whip = (): unknown => ({ version: 2, ...presetById('rope-whip')!.scenario() });
 const link = (s: unknown): string => `/#scenario=${encodeURIComponent(JSON.stringify(s))}`;
@@ -109,10 +110,10 @@ test.describe('rope keyframes on any particle', () => {
     // The slider to step 60, mid-swing: the drawn chain is the rope there.
     await page.getByTestId('time-step').fill('60');
     await expect(page.getByTestId('time-label')).toHaveText('step 60 of 120 · t = 0.6 s');
-    let chain = await trace(page, 'chain');
+    let chain: Trace = { name: 'chain', x: [], y: [] };
     await expect
       .poll(async () => {
-        chain = await trace(page, 'chain');
+        chain = (await findTrace(page, 'chain')) ?? chain;
         return chain.x.length === 16 && Math.abs(chain.x[15]! - 0.49653354991494664) < 1e-6;
       })
       .toBe(true);
@@ -147,7 +148,8 @@ test.describe('rope keyframes on any particle', () => {
       .poll(
         async () => {
           const k = (await keyState(page)).keyframes[1]!;
-          const c = await trace(page, 'chain');
+          const c = await findTrace(page, 'chain');
+          if (!c) return NaN;
           return Math.hypot(c.x[7]! - k.position[0], c.y[7]! - k.position[1]);
         },
         { timeout: 20_000 },
@@ -298,5 +300,39 @@ test('the lasso with a middle particle keyed against the tip: the iteration limi
   await expect(banner).toContainText('2 different bodies (tip, particle 8)');
   await expect(banner).toContainText('Raise the iteration limit');
   await expect(page.getByTestId('readout-stop')).not.toHaveText(/Converged/);
+  expect(errors).toEqual([]);
+});
+
+test('on a projector at 1024×768 the iteration limit’s banner says why in at most two lines', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  // The same run as above in presentation mode: the banner over the chart is 540 px wide, and its
+  // earlier text (evidence, bodies and remedy) took 5 lines of it; the desk's text is its tooltip.
+  await page.setViewportSize({ width: 1024, height: 768 });
+  const s = presetById('rope-lasso')!.scenario();
+  s.keyframes.push({ step: 50, position: [-1, -3], velocity: null, weight: 1, body: 7 });
+  s.optimizer = { ...s.optimizer, maxIterations: 60 };
+  const errors = await openApp(page, `/?present=1&play=0${link({ version: 2, ...s }).slice(1)}`);
+  await fullSpeed(page);
+  await page.getByTestId('play').click();
+  await expect(page.getByTestId('readout-stop')).toHaveAttribute('data-stop', 'iteration-limit', {
+    timeout: 90_000,
+  });
+  const banner = page.getByTestId('banner');
+  await expect(banner).toHaveText(
+    'Not converged in 60 iterations: tip and particle 8 pull against each other.',
+  );
+  await expect(banner).toHaveAttribute('title', /^Stopped at the limit of 60 iterations, not converged/);
+  // Lines on screen: the distinct tops of the text's line boxes.
+  const lines = await banner.evaluate((el) => {
+    const range = document.createRange();
+    range.selectNodeContents(el);
+    return new Set([...range.getClientRects()].map((r) => Math.round(r.top))).size;
+  });
+  expect(lines).toBeGreaterThanOrEqual(1);
+  expect(lines).toBeLessThanOrEqual(2);
+  const px = await banner.evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
+  expect(px).toBeGreaterThanOrEqual(18);
   expect(errors).toEqual([]);
 });
