@@ -250,6 +250,8 @@ export class App {
       'the trajectory chart',
       () => figureName(store, 'trajectory'),
       report,
+      // With a legend for every trace it shows (MainChart.savedFigure).
+      () => this.views.mainChart.now?.savedFigure() ?? null,
     );
     addFigureButtons(
       byId('convergence-actions'),

@@ -2,6 +2,7 @@
 // their ends ("it. 0" on the ghost arcs, and on the "Trajectories" figure's arcs in their colours),
 // direct labels that neither pile up nor sit on a target, a timestep number or the start, at a desk
 // and on a projector (≥ 18 px) at 1280×720 and 1024×768.
+import { readFileSync, writeFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { openApp, trace } from './helpers.ts';
@@ -146,3 +147,49 @@ for (const size of [
     expect(piledUp(texts)).toEqual([]);
   });
 }
+
+/** Width and height of a PNG from its IHDR chunk. */
+function pngSize(png: Buffer): { width: number; height: number } {
+  return { width: png.readUInt32BE(16), height: png.readUInt32BE(20) };
+}
+
+test('Save SVG and Save PNG carry a legend for every trace they show, and the ghosts’ numbers', async ({
+  page,
+}) => {
+  await openApp(page, '/?play=0');
+  await lectureIteration(page, 3);
+  await expect.poll(async () => (await arcLabels(page)).text).toEqual(['it. 0', 'it. 1', 'it. 2']);
+  const [svgDownload] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByTestId('main-chart-save-svg').click(),
+  ]);
+  const svg = readFileSync(await svgDownload.path(), 'utf8');
+  // The legend's entries, in the page legend's words, one per trace drawn (the ghosts' three traces
+  // one entry; the predicted arc is on by default): the lecture's throw has no god forces and no
+  // highlighted step, so those have none, nor have the timestep numbers and the arcs' labels.
+  const entries = [...svg.matchAll(/class="legendtext"[^>]*>([^<]*)</g)].map((m) => m[1]);
+  expect(entries).toEqual([
+    'earlier iterations (it. n at their ends)',
+    'miss at step k',
+    'current arc, iteration 3',
+    'initial velocity v₀',
+    'start (step 0)',
+    'target at step k (square: pinned)',
+    'predicted arc (first order in Δu)',
+  ]);
+  for (const label of ['it. 0', 'it. 1', 'it. 2']) expect(svg).toContain(`>${label}<`);
+  // The chart on screen keeps its own look: no legend there (the page's legend is beside it).
+  expect(
+    await page.evaluate(() => document.querySelectorAll('[data-testid="main-chart"] .legend').length),
+  ).toBe(0);
+  const size = await page
+    .getByTestId('main-chart')
+    .evaluate((el) => ({ w: el.clientWidth, h: el.clientHeight }));
+  const [pngDownload] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByTestId('main-chart-save-png').click(),
+  ]);
+  const png = readFileSync(await pngDownload.path());
+  expect(pngSize(png)).toEqual({ width: 2 * size.w, height: 2 * size.h });
+  writeFileSync(test.info().outputPath('saved.png'), png);
+});

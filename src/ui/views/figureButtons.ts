@@ -5,6 +5,7 @@
  *
  *   addFigureButtons(actionsRow, chartDiv, 'landscape', () => figureName(store, 'landscape'));
  */
+import type { Data, Layout } from 'plotly.js-dist-min';
 import { plotlyNow } from '../plotly.ts';
 import { slug } from '../files.ts';
 import type { AppStore } from '../store.ts';
@@ -18,9 +19,17 @@ export function figureName(store: AppStore, chart: string): string {
   return `${slug(store.scenario.name)}-${chart}${it === undefined ? '' : `-iteration-${it}`}`;
 }
 
+/** A figure to save instead of the chart as drawn: its traces and layout (Plotly.toImage takes one). */
+export interface SavedFigure {
+  data: Data[];
+  layout: Partial<Layout>;
+}
+
 /**
  * Appends the two buttons to `container`. `what` names the chart in the buttons' titles ("the
- * trajectory chart"); `name` gives the file name without extension; `onError` reports a failure.
+ * trajectory chart"); `name` gives the file name without extension; `onError` reports a failure;
+ * `figure`, when given, makes the figure saved from the one drawn (the main chart adds a legend for
+ * every trace it shows: on a slide there is no page legend beside it), null to save it as drawn.
  */
 export function addFigureButtons(
   container: HTMLElement,
@@ -28,6 +37,7 @@ export function addFigureButtons(
   what: string,
   name: () => string,
   onError: (message: string) => void = (m) => console.error(m),
+  figure?: () => SavedFigure | null,
 ): HTMLButtonElement[] {
   const id = chart.dataset.testid ?? chart.id;
   return (['png', 'svg'] as const).map((format) => {
@@ -51,7 +61,10 @@ export function addFigureButtons(
         onError('The chart library is still loading: save the figure again in a moment.');
         return;
       }
-      Plotly.downloadImage(chart, { format, width, height, scale: FIGURE_SCALE, filename: name() }).catch(
+      const saved = figure?.() ?? null;
+      // Plotly.toImage draws a figure object in a detached div of the given size, as it does the chart's own.
+      const source = saved ?? chart;
+      Plotly.downloadImage(source, { format, width, height, scale: FIGURE_SCALE, filename: name() }).catch(
         (e: unknown) =>
           onError(`The figure could not be saved: ${e instanceof Error ? e.message : String(e)}`),
       );

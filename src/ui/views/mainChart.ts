@@ -51,10 +51,11 @@ import { COLORS, FONT, chartStyle, textColorOn } from '../theme.ts';
 import type { ChartStyle } from '../theme.ts';
 import { formatNumber } from '../format.ts';
 import { plotGeometry } from '../plotlyAxes.ts';
-import { arcEndLabels, labelAxisMap, markerBoxes, markerLabelBoxes } from '../labelSpacing.ts';
+import { LABEL_CHAR_EM, arcEndLabels, labelAxisMap, markerBoxes, markerLabelBoxes } from '../labelSpacing.ts';
 import type { LabelSpace, PixelBox } from '../labelSpacing.ts';
 import type { AxisMap } from '../plotlyInPlace.ts';
 import { tr } from '../words.ts';
+import type { SavedFigure } from './figureButtons.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View, LabelPosition } from '../view.ts';
 import {
@@ -192,6 +193,39 @@ interface GhostArc {
 /** A direct label's words for iteration k, at an arc's end ("it. 3"). */
 export function iterationLabel(k: number): string {
   return `${tr('it.')} ${k}`;
+}
+
+/**
+ * The saved figure's legend entry of a main chart trace (by its name), or null for none: labels,
+ * halos and the highlight say what they are on the figure itself. Names not listed here (a system's
+ * scene traces) are their own words; the Trajectories figure's arcs keep theirs ("iteration 3").
+ */
+function legendEntry(name: string, iteration: number | undefined): { words: string; group?: string } | null {
+  if (/^ghosts \d+$/.test(name))
+    return { words: 'earlier iterations (it. n at their ends)', group: 'ghosts' };
+  const words: Record<string, string | null> = {
+    arc: iteration === undefined ? 'current arc (a dot per timestep)' : `current arc, iteration ${iteration}`,
+    residual: 'miss at step k',
+    target: 'target at step k (square: pinned)',
+    start: 'start (step 0)',
+    velocity: 'initial velocity v₀',
+    forces: 'god forces aᵢ (per-step controls)',
+    predicted: 'predicted arc (first order in Δu)',
+    bounces: 'bounce',
+    surfaces: 'floor, walls and ledge',
+    'surface edges': null,
+    chain: 'chain at the slider’s timestep',
+    'chain-ghosts': 'chain at other timesteps',
+    timesteps: null,
+    'arc labels': null,
+    'controls-halo': null,
+    highlight: null,
+  };
+  if (name in words) {
+    const w = words[name];
+    return w === null || w === undefined ? null : { words: w };
+  }
+  return name === '' ? null : { words: name };
 }
 
 /** Points per ghost arc: ghosts are faint context, and six of them at full detail would triple the cost. */
@@ -366,6 +400,68 @@ export class MainChart {
     if (JSON.stringify(was) === JSON.stringify(now)) return false;
     data[i] = fresh;
     return true;
+  }
+
+  /**
+   * The figure Save PNG/SVG writes: the one drawn (the graph div's traces and layout, as Plotly holds
+   * them), with a legend for every trace it shows, in the page legend's words; a trace with no point
+   * (the forces of a throw, a highlight) has no entry, nor have labels and halos (their words are on
+   * the figure). Null before the first draw.
+   */
+  savedFigure(): SavedFigure | null {
+    const gd = this.el as HTMLElement & { data?: Data[]; layout?: Partial<Layout> };
+    if (!gd.data || !gd.layout) return null;
+    const it = this.store.shownFrame?.iteration;
+    const seen = new Set<string>();
+    const data = gd.data.map((d) => {
+      const t = d as { name?: string; x?: ArrayLike<unknown>; legendgroup?: string };
+      const entry = legendEntry(t.name ?? '', it);
+      const drawn = Array.from(t.x ?? []).some((v) => v !== null && v !== undefined);
+      // Traces of one entry (the ghosts' three) share it: the first drawn one shows it.
+      const group = entry?.group ?? t.legendgroup ?? t.name ?? '';
+      const show = entry !== null && drawn && !seen.has(group);
+      if (show) seen.add(group);
+      return {
+        ...d,
+        ...(entry ? { name: tr(entry.words), legendgroup: group } : {}),
+        showlegend: show,
+      } as Data;
+    });
+    const st = chartStyle(this.store.presenting);
+    // Room under the axis for the legend: its rows as Plotly packs them (each entry a 40 px symbol and
+    // gap, then its words at about LABEL_CHAR_EM per character), a line of 1.9 em each.
+    const widthPx = Math.max(100, this.el.clientWidth - 20);
+    let rows = seen.size > 0 ? 1 : 0;
+    let rowPx = 0;
+    for (const d of data) {
+      const t = d as { name?: string; showlegend?: boolean };
+      if (t.showlegend !== true) continue;
+      const w = 40 + (t.name ?? '').length * LABEL_CHAR_EM * st.font;
+      if (rowPx > 0 && rowPx + w > widthPx) {
+        rows++;
+        rowPx = 0;
+      }
+      rowPx += w;
+    }
+    const margin = { ...st.margin, b: st.margin.b + Math.ceil(rows * 1.9 * st.font) };
+    const layout: Partial<Layout> = {
+      ...gd.layout,
+      margin,
+      showlegend: seen.size > 0,
+      // At the figure's bottom (container coordinates: the plot makes room above it), across its width.
+      legend: {
+        orientation: 'h',
+        x: 0,
+        xanchor: 'left',
+        y: 0,
+        yanchor: 'bottom',
+        yref: 'container',
+        font: { size: st.font, color: COLORS.text },
+        bgcolor: COLORS.paper,
+        title: { text: '' },
+      },
+    };
+    return { data, layout };
   }
 
   /** Forget the view so the next draw fits the content afresh (a new scenario, a reset). */
