@@ -102,7 +102,8 @@ test('lang=de: the charts speak German (axis titles, legend, hover) and write a 
  * The English sentences left under `root` (the whole page by default): every visible text (the
  * charts' SVG text and the lesson's worked prose too, formulas left out: their letters are symbols),
  * with the words that only English has; with `attributes`, every title, aria-label and placeholder
- * under it too, shown or not (a tool tip and an accessible name are read when the element is).
+ * under it too, shown or not (a tool tip and an accessible name are read when the element is), and
+ * every menu's choices.
  */
 async function englishOnPage(page: Page, root = 'body', attributes = false): Promise<string[]> {
   return page.evaluate(
@@ -121,6 +122,10 @@ async function englishOnPage(page: Page, root = 'body', attributes = false): Pro
             const v = (n as Element).getAttribute(a);
             if (v && english.test(v)) out.add(`${a}="${v}"`);
           }
+          // A closed menu's choices are read when it opens.
+          const option = n.nodeName === 'OPTION' ? (n.textContent ?? '') : '';
+          if (english.test(option) || /^(None|Left|Right|Both|Off|On|Free|Walls)$/.test(option))
+            out.add(`option "${option}"`);
           continue;
         }
         const el = n.parentElement;
@@ -171,6 +176,27 @@ test('lang=de: the lesson’s five steps in German, worked prose and notes', asy
   // A system without the lecture's numbers says so in German.
   await openApp(page, '/?lang=de&preset=bank-shot&play=0');
   await expect(page.getByTestId('lesson-where')).toContainText('Das Modell „springender Ball“ folgt');
+});
+
+test('lang=de: the settings of the four systems in German, tool tips and choices too', async ({ page }) => {
+  test.setTimeout(180_000);
+  for (const preset of ['lecture', 'bank-shot', 'rope-whip', 'smoke-move']) {
+    await openApp(page, `/?lang=de&preset=${preset}&play=0`);
+    // The gradient's line and its check are written once the first frame has come.
+    await expect(page.getByTestId('gradient-check')).toContainText('Prüfung', { timeout: 30_000 });
+    const found = new Set<string>();
+    for (const root of ['section.card.params', 'section.card.keyframes'])
+      for (const t of await englishOnPage(page, root, true)) found.add(t);
+    expect([...found], preset).toEqual([]);
+  }
+  // A tool tip of a system's parameter and a pair's component, and a menu's choices.
+  await openApp(page, '/?lang=de&preset=bank-shot&play=0');
+  await expect(page.getByTestId('field-restitution')).toHaveAttribute(
+    'title',
+    /^Die Normalgeschwindigkeit nach einem Aufprall/,
+  );
+  await expect(page.locator('#field-wind-x')).toHaveAttribute('title', /\(x-Komponente\)$/);
+  await expect(page.locator('#field-walls option')).toHaveText(['Keine', 'Links', 'Rechts', 'Beide']);
 });
 
 test('lang=de: no English sentence on the main views of the three systems', async ({ page }) => {

@@ -5,6 +5,9 @@ import { describe, expect, it } from 'vitest';
 import de from '../../src/ui/i18n/de.ts';
 import { translator } from '../../src/ui/translate.ts';
 import { limitText } from '../../src/ui/views/readout.ts';
+import { CHOICE_FIELDS, FIELDS, systemFields } from '../../src/ui/fields.ts';
+import { OPTIMIZERS } from '../../src/core/optimizerMethods.ts';
+import { loadSystems, PRESETS, SYSTEMS } from '../../src/core/systems/index.ts';
 import type { Catalogue } from '../../src/ui/translate.ts';
 
 const cat: Catalogue = {
@@ -81,6 +84,40 @@ describe('the iteration limit in German', () => {
     );
     expect(word(limitText({ iterations: [], objective: [] }, 2, 0.5, ['tip'], true))).toBe(
       'Nach 2 Iterationen nicht konvergiert: das Limit in den Einstellungen erhöhen oder einen Keyframe verschieben.',
+    );
+  });
+});
+
+describe('the settings in German', () => {
+  const word = translator(de, true);
+  it('every field, tool tip and choice of every system, preset, control mode and optimizer', async () => {
+    await loadSystems();
+    const texts = new Set<string>();
+    const add = (...t: (string | undefined)[]): void => t.forEach((x) => x && texts.add(x));
+    for (const f of FIELDS) add(f.label, f.help);
+    for (const c of CHOICE_FIELDS) {
+      add(c.label, c.help);
+      c.options.forEach((o) => add(o.label));
+    }
+    for (const sys of SYSTEMS) {
+      add(sys.title, sys.describe, `Physics: ${sys.title.toLowerCase()}`);
+      const { numbers, choices } = systemFields(sys);
+      for (const f of numbers) add(f.label, f.help);
+      for (const c of choices) {
+        add(c.label, c.help);
+        c.options.forEach((o) => add(o.label));
+      }
+      sys.controlModes.forEach((m) => add(m.label));
+      sys.targetShapes?.forEach((s) => add(s.label));
+      sys.lessonText?.forEach((p) => add(p));
+    }
+    for (const p of PRESETS) add(p.label);
+    for (const o of Object.values(OPTIMIZERS)) add(o.label, o.longName, o.stepSize.label, o.stepSize.help);
+    const missing = [...texts].filter((t) => /[A-Za-z]{2}/.test(t) && word(t) === null);
+    expect(missing).toEqual([]);
+    // A pair's component keeps its translated sentence: "(x component)" around the German help.
+    expect(word('Constant wind [wx, wy] in m/s (felt only through drag) (x component)')).toBe(
+      'Konstanter Wind [wx, wy] in m/s (nur über den Widerstand spürbar) (x-Komponente)',
     );
   });
 });

@@ -451,6 +451,190 @@ const de: Catalogue = {
     'What the projection does. Each step makes the wind incompressible: it solves the Poisson equation ∇²p = ∇·u* and subtracts the pressure gradient, u = u* − ∇p, so that ∇·u = 0: the smoke is pushed around, never squeezed or created. The exact projection P = I − G L⁻¹ D is a fixed linear map and symmetric, so the backward pass applies the same P.':
       'Was die Projektion tut. Jeder Schritt macht den Wind inkompressibel: er löst die Poisson-Gleichung ∇²p = ∇·u* und zieht den Druckgradienten ab, u = u* − ∇p, sodass ∇·u = 0: der Rauch wird herumgeschoben, nie zusammengedrückt oder erzeugt. Die exakte Projektion P = I − G L⁻¹ D ist eine feste lineare Abbildung und symmetrisch, also wendet der Rückwärtsdurchlauf dasselbe P an.',
 
+    // The settings' tool tips and choices: the systems' parameter tables (label, describe, choices),
+    // the presets, the control modes and the optimizers' step-size fields
+    'A ball thrown under gravity, with optional air drag in a constant wind (the lecture).':
+      'Ein unter Schwerkraft geworfener Ball, wahlweise mit Luftwiderstand in konstantem Wind (die Vorlesung).',
+    'Gravitational acceleration in m/s² (positive pulls towards −y)':
+      'Schwerebeschleunigung in m/s² (positiv zieht nach −y)',
+    'Quadratic drag coefficient c in 1/m (acceleration −c|v−w|(v−w)); 0 turns drag off':
+      'Quadratischer Widerstandsbeiwert c in 1/m (Beschleunigung −c|v−w|(v−w)); 0 schaltet den Widerstand ab',
+    'Constant wind [wx, wy] in m/s (felt only through drag)':
+      'Konstanter Wind [wx, wy] in m/s (nur über den Widerstand spürbar)',
+    'Wind w': 'Wind w',
+    'Initial velocity v₀': 'Anfangsgeschwindigkeit v₀',
+    'Per-step forces aᵢ': 'Kräfte je Schritt aᵢ',
+    'Both v₀ and aᵢ': 'Beides, v₀ und aᵢ',
+    'Hand position per step': 'Handposition je Schritt',
+    'Smooth wind per step (k × k bumps)': 'Glatter Wind je Schritt (k × k Beulen)',
+    'Which controls the optimizer may change: the initial velocity (the lecture), an acceleration aᵢ at every step (god forces), or both':
+      'Welche Steuergrößen der Optimierer ändern darf: die Anfangsgeschwindigkeit (die Vorlesung), eine Beschleunigung aᵢ bei jedem Schritt (Gotteskräfte) oder beides',
+    'Effort weight λ': 'Aufwandsgewicht λ',
+    'Weight of the effort term λ · Σ|aᵢ|² (acts only on per-step forces)':
+      'Gewicht des Aufwandsterms λ · Σ|aᵢ|² (wirkt nur auf Kräfte je Schritt)',
+    'A ball over a floor, with optional walls and a ledge: restitution, impact friction, gravity and drag, and contacts by time of impact or naively.':
+      'Ein Ball über einem Boden, wahlweise mit Wänden und einem Sims: Stoßzahl, Reibung beim Aufprall, Schwerkraft und Widerstand, Kontakte nach Aufprallzeitpunkt oder naiv.',
+    'Gravitational acceleration, pulling towards −y when positive (Earth: 9.8).':
+      'Schwerebeschleunigung, zieht nach −y, wenn positiv (Erde: 9,8).',
+    'Quadratic air drag: the acceleration −c |v − w| (v − w). 0 turns drag off.':
+      'Quadratischer Luftwiderstand: die Beschleunigung −c |v − w| (v − w). 0 schaltet den Widerstand ab.',
+    'Constant wind velocity [wx, wy], felt only through the drag.':
+      'Konstante Windgeschwindigkeit [wx, wy], nur über den Widerstand spürbar.',
+    'Time of impact': 'Aufprallzeitpunkt',
+    'Naive (reflect at the end of the step)': 'Naiv (am Ende des Schritts spiegeln)',
+    'How a bounce inside a timestep is computed.':
+      'Wie ein Aufprall innerhalb eines Zeitschritts berechnet wird.',
+    'Restitution e': 'Stoßzahl e',
+    'The normal velocity after a bounce is −e times the one before: 1 is perfectly elastic, 0 does not bounce.':
+      'Die Normalgeschwindigkeit nach einem Aufprall ist das −e-Fache der vorigen: 1 ist vollkommen elastisch, bei 0 springt der Ball nicht.',
+    'Friction μ': 'Reibung μ',
+    'Coulomb friction at impact: the sideways velocity loses at most μ (1 + e) times the normal speed, and stops if that is more than it has. 0: no friction.':
+      'Coulomb-Reibung beim Aufprall: die seitliche Geschwindigkeit verliert höchstens das μ (1 + e)-Fache der Normalgeschwindigkeit und kommt zum Stillstand, wenn das mehr ist, als sie hat. 0: keine Reibung.',
+    'Height y of the floor. Start the ball above it.': 'Höhe y des Bodens. Den Ball darüber starten.',
+    Walls: 'Wände',
+    None: 'Keine',
+    Left: 'Links',
+    Right: 'Rechts',
+    Both: 'Beide',
+    'Which vertical walls there are (each as tall as the scene).':
+      'Welche senkrechten Wände es gibt (jede so hoch wie die Szene).',
+    'Left wall x': 'Linke Wand x',
+    'Position x of the left wall; the ball stays to its right. Keep it left of the start.':
+      'Lage x der linken Wand; der Ball bleibt rechts von ihr. Links vom Start lassen.',
+    'Right wall x': 'Rechte Wand x',
+    'Position x of the right wall; the ball stays to its left. Keep it right of the start.':
+      'Lage x der rechten Wand; der Ball bleibt links von ihr. Rechts vom Start lassen.',
+    Ledge: 'Sims',
+    Off: 'Aus',
+    'A raised ledge (a solid block on the floor) to land on, for bank shots.':
+      'Ein erhöhter Sims (ein fester Block auf dem Boden) zum Landen, für Bandenwürfe.',
+    'Height y of the ledge top, absolute like the floor (not measured from the floor): the block reaches from the floor up to it.':
+      'Höhe y der Oberkante des Simses, absolut wie der Boden (nicht vom Boden aus gemessen): der Block reicht vom Boden bis dorthin.',
+    'Ledge left end x': 'Linkes Ende des Simses x',
+    'Where the ledge begins (its left end), in x.': 'Wo der Sims beginnt (sein linkes Ende), in x.',
+    'How far the ledge reaches to the right of its left end.':
+      'Wie weit der Sims von seinem linken Ende nach rechts reicht.',
+    'Bouncing ball: bank shot onto the ledge': 'Springender Ball: Bandenwurf auf den Sims',
+    'Bouncing ball: two bounces': 'Springender Ball: zwei Aufpraller',
+    'Bouncing ball: egg into a cup (off the wall, from above)':
+      'Springender Ball: Ei in einen Becher (über die Wand, von oben)',
+    'A chain of particles joined by damped springs under gravity, held at one end: move the hand, or push every particle.':
+      'Eine Kette von Teilchen, durch gedämpfte Federn verbunden, unter Schwerkraft, an einem Ende gehalten: die Hand bewegen oder jedes Teilchen stoßen.',
+    'Particles M': 'Teilchen M',
+    'Number of particles in the chain (M − 1 springs join them).':
+      'Anzahl der Teilchen in der Kette (M − 1 Federn verbinden sie).',
+    'Particle mass m': 'Teilchenmasse m',
+    'Mass of each particle.': 'Masse jedes Teilchens.',
+    'Spring stiffness k': 'Federsteifigkeit k',
+    'Force per metre of stretch of each spring. Stiffer springs stretch less but vibrate faster: the step must stay below the stability limit.':
+      'Kraft je Meter Dehnung jeder Feder. Steifere Federn dehnen sich weniger, schwingen aber schneller: der Schritt muss unter der Stabilitätsgrenze bleiben.',
+    'Rest length l': 'Ruhelänge l',
+    'Length of each spring when it pulls and pushes with no force.':
+      'Länge jeder Feder, wenn sie weder zieht noch drückt.',
+    'Spring damping c': 'Federdämpfung c',
+    'Damping along each spring (against its rate of stretch); a swinging rope is not slowed by it.':
+      'Dämpfung entlang jeder Feder (gegen ihre Dehnungsrate); ein schwingendes Seil wird dadurch nicht gebremst.',
+    'Gravitational acceleration; positive pulls towards −y.': 'Schwerebeschleunigung; positiv zieht nach −y.',
+    'Linear air drag on each particle: acceleration −b v. 0 turns it off.':
+      'Linearer Luftwiderstand auf jedes Teilchen: Beschleunigung −b v. 0 schaltet ihn ab.',
+    'First particle': 'Erstes Teilchen',
+    "Whether the first particle is pinned at the start position or free. With the 'hand' controls it is held by the hand whatever this says.":
+      'Ob das erste Teilchen an der Startposition festgehalten wird oder frei ist. Mit der Steuerung „Hand“ hält es die Hand, was immer hier steht.',
+    Free: 'Frei',
+    Integrator: 'Integrator',
+    'How a step advances the springs: symplectic Euler keeps the energy bounded, explicit Euler is the lecture’s.':
+      'Wie ein Schritt die Federn fortschreibt: das symplektische Euler-Verfahren hält die Energie beschränkt, das explizite ist das der Vorlesung.',
+    'Symplectic Euler': 'Symplektisches Euler-Verfahren',
+    'Explicit Euler': 'Explizites Euler-Verfahren',
+    'Initial direction': 'Anfangsrichtung',
+    'Direction of the straight rope at step 0, from the first particle (−90 hangs straight down, 0 points to +x).':
+      'Richtung des geraden Seils bei Schritt 0, vom ersten Teilchen aus (−90 hängt gerade nach unten, 0 zeigt nach +x).',
+    'Rope: crack the whip': 'Seil: die Peitsche knallen lassen',
+    'Rope: lasso (the tip at rest on a target)': 'Seil: Lasso (die Spitze ruht auf einem Ziel)',
+    'Rope: hang (forces hold the middle)': 'Seil: hängen (Kräfte halten die Mitte)',
+    Smoke: 'Rauch',
+    'A puff of smoke in a 2-D fluid, steered by wind into target shapes (density keyframes).':
+      'Eine Rauchwolke in einer 2-D-Strömung, vom Wind in Zielformen gelenkt (Dichte-Keyframes).',
+    'Cells per side of the square grid (n × n cells of size 1/n).':
+      'Zellen je Seite des quadratischen Gitters (n × n Zellen der Größe 1/n).',
+    'Pressure projection': 'Druckprojektion',
+    'How the velocity is made divergence-free each step.':
+      'Wie die Geschwindigkeit bei jedem Schritt divergenzfrei gemacht wird.',
+    'Exact (fast Poisson solve)': 'Exakt (schnelle Poisson-Lösung)',
+    'Jacobi sweeps': 'Jacobi-Durchläufe',
+    Boundary: 'Rand',
+    'What the square’s edges are: solid walls, or periodic (what leaves one side enters the opposite one).':
+      'Was die Ränder des Quadrats sind: feste Wände oder periodisch (was eine Seite verlässt, tritt an der gegenüberliegenden ein).',
+    'Solid walls': 'Feste Wände',
+    Periodic: 'Periodisch',
+    'Jacobi sweeps K': 'Jacobi-Durchläufe K',
+    'Sweeps of the Jacobi projection (read only when the projection is Jacobi).':
+      'Durchläufe der Jacobi-Projektion (nur gelesen, wenn die Projektion Jacobi ist).',
+    'Buoyancy β': 'Auftrieb β',
+    'Upward acceleration per unit density (0: none; positive: the smoke rises).':
+      'Beschleunigung nach oben je Einheit Dichte (0: keine; positiv: der Rauch steigt).',
+    'Puff radius R': 'Wolkenradius R',
+    'Radius of the starting puff; the target shapes are sized from it (the square is 1 m).':
+      'Radius der Anfangswolke; nach ihm richtet sich die Größe der Zielformen (das Quadrat misst 1 m).',
+    'Width of the blur applied to both densities before they are compared (0: none); a wider blur lets a distant target pull.':
+      'Breite der Unschärfe, die beide Dichten vor dem Vergleich erhalten (0: keine); eine breitere Unschärfe lässt ein fernes Ziel ziehen.',
+    'Weight of μ Σ ‖f_{i+1} − f_i‖² in the objective: forces that change from one step to the next cost this much (0: none).':
+      'Gewicht von μ Σ ‖f_{i+1} − f_i‖² in der Zielfunktion: Kräfte, die sich von einem Schritt zum nächsten ändern, kosten so viel (0: nichts).',
+    'Source rate': 'Quellrate',
+    'Density added per second inside the source disk (0: no source).':
+      'Dichte, die je Sekunde in der Quellscheibe hinzukommt (0: keine Quelle).',
+    'Source x': 'Quelle x',
+    'Centre of the source disk, x (the square is 1 m).': 'Mitte der Quellscheibe, x (das Quadrat misst 1 m).',
+    'Source y': 'Quelle y',
+    'Centre of the source disk, y.': 'Mitte der Quellscheibe, y.',
+    'Source radius': 'Quellradius',
+    'Radius of the source disk.': 'Radius der Quellscheibe.',
+    'Wind lattice k': 'Windgitter k',
+    'Bumps per side of the coarse wind basis (the wind control mode: 2 k² controls per step).':
+      'Beulen je Seite der groben Windbasis (die Steuerung durch Wind: 2 k² Steuergrößen je Schritt).',
+    'Smoke: move the puff': 'Rauch: die Wolke verschieben',
+    'Smoke: puff to ring': 'Rauch: von der Wolke zum Ring',
+    'Smoke: split in two': 'Rauch: in zwei teilen',
+    'Smoke: form a letter': 'Rauch: einen Buchstaben formen',
+    "Smoke: DiffTaichi's task (initial velocity, 110 × 110, 6 Jacobi sweeps)":
+      'Rauch: die Aufgabe von DiffTaichi (Anfangsgeschwindigkeit, 110 × 110, 6 Jacobi-Durchläufe)',
+    'Learning rate': 'Lernrate',
+    'Line search: the first iteration tries this step, later ones grow the last accepted one; it is halved until φ falls enough (Armijo)':
+      'Liniensuche: die erste Iteration probiert diese Schrittweite, spätere vergrößern die zuletzt angenommene; sie wird halbiert, bis φ genug fällt (Armijo)',
+    'Nesterov momentum: v ← β v + dφ/du; u ← u − step · (dφ/du + β v)':
+      'Nesterov-Momentum: v ← β v + dφ/du; u ← u − Schrittweite · (dφ/du + β v)',
+    'Adam: each component moves by about this much per iteration, scaled by its gradient history':
+      'Adam: jede Komponente bewegt sich um etwa so viel je Iteration, skaliert mit ihrer Gradientengeschichte',
+    'Gauss–Newton solves for its own step (damped by Levenberg–Marquardt); this value is not used':
+      'Gauß–Newton berechnet seinen Schritt selbst (gedämpft nach Levenberg–Marquardt); dieser Wert wird nicht benutzt',
+    'L-BFGS: the first line search tries this step along −dφ/du (2φ/|dφ/du|² if 1000× off that); later ones try the quasi-Newton step 1 (strong Wolfe conditions)':
+      'L-BFGS: die erste Liniensuche probiert diese Schrittweite entlang −dφ/du (2φ/|dφ/du|², wenn sie 1000-fach daneben liegt); spätere probieren den Quasi-Newton-Schritt 1 (starke Wolfe-Bedingungen)',
+    'Largest relative difference max_j |g_j − g′_j| / max_j |g_j| between this gradient and the other methods’ at the same iterate; for a method too costly in full, |g·d − φ′(u)[d]| / (|g| |d|) along one fixed direction d':
+      'Größte relative Abweichung max_j |g_j − g′_j| / max_j |g_j| zwischen diesem Gradienten und dem der anderen Methoden an derselben Iterierten; für eine Methode, die vollständig zu teuer ist, |g·d − φ′(u)[d]| / (|g| |d|) entlang einer festen Richtung d',
+    'check: the other methods cost too much at this size':
+      'Prüfung: die anderen Methoden kosten bei dieser Größe zu viel',
+    and: 'und',
+    // The stability gauge's zones
+    smooth: 'glatt',
+    oscillates: 'schwingt',
+    'timing…': 'wird gemessen…',
+    On: 'An',
+    // The smoke's target shapes
+    'Puff (a disk)': 'Wolke (eine Scheibe)',
+    Ring: 'Ring',
+    'Two puffs': 'Zwei Wolken',
+    // Why the gradient check differs (core/checkVerdict.ts checkCaseText)
+    'the methods agree': 'die Methoden stimmen überein',
+    'round-off near a stationary point: the gradient is so small that the difference is finite differences’ own rounding, not an error':
+      'Rundung nahe einem stationären Punkt: der Gradient ist so klein, dass die Abweichung die eigene Rundung der finiten Differenzen ist, kein Fehler',
+    'a contact change inside the finite-difference stencil: a bounce appears or disappears between u − h and u + h, so finite differences measure a jump, not a slope':
+      'ein Kontaktwechsel innerhalb der Differenzenschablone: ein Aufprall entsteht oder verschwindet zwischen u − h und u + h, also messen die finiten Differenzen einen Sprung, keine Steigung',
+    'finite differences’ own truncation error (∝ h²): with steps h and 2h they differ by more than they differ from this gradient, so the gradient is as right as finite differences can tell':
+      'der eigene Abbruchfehler der finiten Differenzen (∝ h²): mit den Schritten h und 2h weichen sie stärker voneinander ab als von diesem Gradienten, also ist der Gradient so richtig, wie finite Differenzen es sagen können',
+    'the naive contact mode: its gradient is the derivative of a different simulation (one that reflects at the end of the step), not of the bouncing motion finite differences measure. With time of impact the three agree':
+      'die naive Kontaktbehandlung: ihr Gradient ist die Ableitung einer anderen Simulation (einer, die am Ende des Schritts spiegelt), nicht der springenden Bewegung, die die finiten Differenzen messen. Mit dem Aufprallzeitpunkt stimmen die drei überein',
+    'a real disagreement: these methods should agree here, so one of the derivatives is wrong':
+      'eine echte Abweichung: diese Methoden sollten hier übereinstimmen, also ist eine der Ableitungen falsch',
     // Worksheet locks (locks.ts)
     'Locked by this worksheet’s link': 'Durch den Link dieses Arbeitsblatts gesperrt',
     // A run's stop, in presentation mode's status (readout.ts STOP_LABEL) and the iteration limit's banner
@@ -463,6 +647,28 @@ const de: Catalogue = {
       'Jeder Schritt gewinnt hier wenig: die Zielfunktion ist entlang einer Richtung der Steuergrößen lang und flach. Das Iterationslimit in den Einstellungen erhöhen, um weiterzumachen, oder einen Keyframe verschieben.',
   },
   patterns: {
+    'Letter {c}': 'Buchstabe {c}',
+    // The settings' run-time words: a pair's component, the gradient check's parts (readout.ts)
+    '{help} (x component)': '{help} (x-Komponente)',
+    '{help} (y component)': '{help} (y-Komponente)',
+    '{how} · {t} per value + gradient': '{how} · {t} je Wert + Gradient',
+    'forward sensitivities {v}': 'Vorwärtssensitivitäten {v}',
+    'adjoint {v}': 'adjungiert {v}',
+    'finite differences {v}': 'finite Differenzen {v}',
+    'forward sensitivities {v} (along one direction)': 'Vorwärtssensitivitäten {v} (entlang einer Richtung)',
+    'adjoint {v} (along one direction)': 'adjungiert {v} (entlang einer Richtung)',
+    'finite differences {v} (along one direction)': 'finite Differenzen {v} (entlang einer Richtung)',
+    '{v} along one direction': '{v} entlang einer Richtung',
+    'check: {list}': 'Prüfung: {list}',
+    'check: {list}: {why}': 'Prüfung: {list}: {why}',
+    'check: {names} agrees (difference {values}). But {others} differs ({diffs}): {why}.':
+      'Prüfung: {names} stimmt überein (Abweichung {values}). Aber {others} weicht ab ({diffs}): {why}.',
+    'check: {names} agree (difference {values}). But {others} differs ({diffs}): {why}.':
+      'Prüfung: {names} stimmen überein (Abweichung {values}). Aber {others} weicht ab ({diffs}): {why}.',
+    'check: {names} agrees (difference {values}). But {others} differ ({diffs}): {why}.':
+      'Prüfung: {names} stimmt überein (Abweichung {values}). Aber {others} weichen ab ({diffs}): {why}.',
+    'check: {others} differs ({diffs}): {why}.': 'Prüfung: {others} weicht ab ({diffs}): {why}.',
+    'check: {others} differ ({diffs}): {why}.': 'Prüfung: {others} weichen ab ({diffs}): {why}.',
     // The lesson's worked prose with numbers (lessonPanel.ts)
     'wind w = ({a}, {b}) m/s': 'Wind w = ({a}; {b}) m/s',
     'Time runs in N = {n} steps of {params}. One step of the model (explicit Euler: the position moves with the <em>old</em> velocity):':
@@ -579,12 +785,6 @@ const de: Catalogue = {
       'Vorschlag für GD mit fester Schrittweite: die halbe Stabilitätsgrenze 2/λmax = {l} (glatte Konvergenz, kein Überschießen).',
     'The solver is slow on this problem, not stuck: working for {t} s without a new iterate (one evaluation takes about {e} s). It keeps going; fewer steps or bodies run faster.':
       'Der Löser ist bei diesem Problem langsam, nicht festgefahren: seit {t} s ohne neue Iterierte am Rechnen (eine Auswertung dauert etwa {e} s). Er rechnet weiter; weniger Schritte oder Körper laufen schneller.',
-    'check: forward sensitivities {a}, finite differences {b}: {why}':
-      'Prüfung: Vorwärtssensitivitäten {a}, finite Differenzen {b}: {why}',
-    'check: adjoint {a}, finite differences {b}: {why}':
-      'Prüfung: adjungiert {a}, finite Differenzen {b}: {why}',
-    'check: forward sensitivities {a}, adjoint {b}': 'Prüfung: Vorwärtssensitivitäten {a}, adjungiert {b}',
-    'check: adjoint {a}, forward sensitivities {b}': 'Prüfung: adjungiert {a}, Vorwärtssensitivitäten {b}',
     'iterations {a}–{b}: dφ/du₁ {s} · dφ/du₂ {t} (the first two components)':
       'Iterationen {a}–{b}: dφ/du₁ {s} · dφ/du₂ {t} (die ersten beiden Komponenten)',
     'iterations {a}–{b}: dφ/du₁ {s} · dφ/du₂ {t}': 'Iterationen {a}–{b}: dφ/du₁ {s} · dφ/du₂ {t}',

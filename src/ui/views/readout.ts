@@ -12,6 +12,8 @@ import { formatNumber, formatVector } from '../format.ts';
 import { controlCountOf, stepGradient } from '../frameStates.ts';
 import { bounceSummary, sceneOf } from './surfaces.ts';
 import { setAttr, setHidden, setText } from '../domPatch.ts';
+import { localDecimal } from '../numberLocale.ts';
+import { tr } from '../words.ts';
 
 export interface ReadoutElements {
   iteration: HTMLElement;
@@ -81,10 +83,14 @@ export function splitCheckText(
   }[],
   why: string,
 ): string {
-  const names = (cs: typeof checks): string => cs.map((c) => METHOD_NAMES[c.method]).join(' and ');
+  // The lists' items in the page's language (a catalogue pattern cannot take a list apart), the
+  // sentences around them translated whole when written.
+  const names = (cs: typeof checks): string => cs.map((c) => tr(METHOD_NAMES[c.method])).join(tr(' and '));
   const values = (cs: typeof checks): string =>
     cs
-      .map((c) => `${formatRelative(c.maxRelativeDifference)}${c.directional ? ' along one direction' : ''}`)
+      .map((c) =>
+        tr(`${formatRelative(c.maxRelativeDifference)}${c.directional ? ' along one direction' : ''}`),
+      )
       .join(', ');
   const agree = checks.filter((c) => c.maxRelativeDifference <= CHECK_TOLERANCE);
   const differ = checks.filter((c) => !(c.maxRelativeDifference <= CHECK_TOLERANCE));
@@ -96,11 +102,11 @@ export function splitCheckText(
   return `${first}${names(differ)} ${verb(differ, 'differs', 'differ')} (${values(differ)}): ${why}.`;
 }
 
-/** A relative difference in short exponent form ("3e-16", "2.1e-10"). */
+/** A relative difference in short exponent form ("3e-16", "2.1e-10"; "2,1e-10" in a comma language). */
 function formatRelative(v: number): string {
   if (v === 0) return '0';
   const [m = '', e = ''] = v.toExponential(1).split('e');
-  return `${m.replace(/\.0$/, '')}e${e.replace('+', '')}`;
+  return localDecimal(`${m.replace(/\.0$/, '')}e${e.replace('+', '')}`);
 }
 
 /** The characters of two lines of the banner at 1024×768 in presentation mode (540 px at 20 px bold). */
@@ -367,15 +373,14 @@ export class Readout {
     const used = METHOD_NAMES[f.gradientMethod];
     const method = chosen === 'auto' ? `auto → ${used}` : used;
     const cost = f.evaluationMs > 0 ? `${formatDuration(f.evaluationMs)} per value + gradient` : 'timing…';
-    const info = `Gradient by ${method} · ${cost}`;
-    if (el.gradientInfo.textContent !== info) el.gradientInfo.textContent = info;
+    setText(el.gradientInfo, `Gradient by ${method} · ${cost}`);
     setAttr(el.gradientInfo, 'data-method', f.gradientMethod);
     setAttr(el.gradientInfo, 'data-evaluation-ms', String(f.evaluationMs));
     const checks = f.gradientChecks;
     const text =
       checks.length === 0
         ? 'check: the other methods cost too much at this size'
-        : `check: ${checks.map((c) => `${METHOD_NAMES[c.method]} ${formatRelative(c.maxRelativeDifference)}${c.directional ? ' (along one direction)' : ''}`).join(', ')}`;
+        : `check: ${checks.map((c) => tr(`${METHOD_NAMES[c.method]} ${formatRelative(c.maxRelativeDifference)}${c.directional ? ' (along one direction)' : ''}`)).join(', ')}`;
     setAttr(
       el.gradientCheck,
       'title',
@@ -397,7 +402,7 @@ export class Readout {
         : verdict === 'naive-contacts' || verdict === 'disagreement'
           ? splitCheckText(checks, checkCaseText(verdict))
           : `${text}: ${checkCaseText(verdict)}`;
-    if (el.gradientCheck.textContent !== said) el.gradientCheck.textContent = said;
+    setText(el.gradientCheck, said);
     setAttr(el.gradientCheck, 'data-case', verdict);
     // Red for a gradient that is wrong (a real disagreement, or the naive contacts' instructive one).
     el.gradientCheck.classList.toggle('bad', verdict === 'disagreement' || verdict === 'naive-contacts');
