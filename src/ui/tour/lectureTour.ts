@@ -130,7 +130,7 @@ export const LECTURE_TOUR: unknown = {
       preset: 'bank-shot',
       views: 'chart',
       run: { play: true, speed: 10 },
-      say: 'A contact makes S piecewise: the ball bounces off the wall onto the target, and the gradient still finds the throw.',
+      say: 'A contact makes S piecewise: the ball bounces off the floor onto the ledge, and the gradient still finds the throw.',
     },
     {
       id: 'lab',
