@@ -22,6 +22,52 @@ const LECTURE: { objective: number; gradient: [number, number] }[] = [
   { objective: 0.8463494805, gradient: [11.543273683, -11.8730815] },
 ];
 
+/**
+ * The slides' table at iterations 0 and 1 as the presentation table must print it (x, y, ẋ, ẏ at
+ * steps 0–9, the gradient, φ): their exact decimals in full (38.704, −10.296), not 4 digits (38.70).
+ */
+const SLIDE_TABLE: Record<number, { rows: string[]; gradient: [string, string]; objective: string }> = {
+  0: {
+    rows: [
+      '0 1 2 3 4 5 6 7 8 9',
+      '0 40 70.2 90.6 101.2 102 93 74.2 45.6 7.2',
+      '1 1 1 1 1 1 1 1 1 1',
+      '40 30.2 20.4 10.6 0.8 -9 -18.8 -28.6 -38.4 -48.2',
+    ],
+    gradient: ['-126', '129.6'],
+    objective: '100.84',
+  },
+  1: {
+    rows: [
+      '0 2.26 4.52 6.78 9.04 11.3 13.56 15.82 18.08 20.34',
+      '0 38.704 67.608 86.712 96.016 95.52 85.224 65.128 35.232 -4.464',
+      '2.26 2.26 2.26 2.26 2.26 2.26 2.26 2.26 2.26 2.26',
+      '38.704 28.904 19.104 9.304 -0.496 -10.296 -20.096 -29.896 -39.696 -49.496',
+    ],
+    gradient: ['78.12', '-80.352'],
+    objective: '38.762896',
+  },
+};
+
+/** The presentation table as printed: its first `rows` rows' step cells, the gradient, φ (− as -). */
+function printedTable(
+  page: Page,
+  rows: number,
+): Promise<{ rows: string[]; gradient: string[]; objective: string }> {
+  return page.evaluate((n) => {
+    const text = (el: Element | null): string => (el?.textContent ?? '').trim().replace(/\u2212/g, '-');
+    const table = document.querySelector('[data-testid="sensitivity-table"]');
+    const trs = [...(table?.querySelectorAll('tbody tr') ?? [])].slice(0, n);
+    return {
+      rows: trs.map((tr) => [...tr.querySelectorAll('td[data-step]')].map(text).join(' ')),
+      gradient: ['gradient-c1', 'gradient-c2'].map((id) =>
+        text(document.querySelector(`[data-testid="${id}"]`)),
+      ),
+      objective: text(document.querySelector('[data-testid="table-objective"]')),
+    };
+  }, rows);
+}
+
 /** Stops whose screenshot goes into docs/ (at 1280×720). */
 const SHOTS = new Set(['discretize', 'recursion', 'table-1', 'trajectories', 'landscape', 'lab']);
 
@@ -124,6 +170,15 @@ async function settled(page: Page, title: string): Promise<void> {
       .toBeCloseTo(want.objective, 5);
     if (lessonStop)
       await expect(page.locator('.lesson-step:not([hidden]) h3')).toBeVisible({ timeout: 30_000 });
+    // The table's stops: the slides' digits in the table itself, every cell of iterations 0 and 1.
+    const slide = table ? SLIDE_TABLE[iteration] : undefined;
+    if (slide)
+      await expect
+        .poll(() => printedTable(page, slide.rows.length), {
+          timeout: 20_000,
+          message: `${message}: the slides' table`,
+        })
+        .toEqual({ rows: slide.rows, gradient: slide.gradient, objective: slide.objective });
     return;
   }
   if (/landscape/.test(title)) {
