@@ -380,6 +380,25 @@ export interface Scene {
   readonly segments: readonly SceneSegment[];
   /** Points the view keeps on screen; x null: at the start's x (a floor's height under the throw). */
   readonly keepInView: readonly (readonly [number | null, number])[];
+  /**
+   * Places the surfaces make that the app names on the chart (a cup: the gap between a ledge's side
+   * and a wall); absent: none.
+   */
+  readonly places?: readonly ScenePlace[];
+}
+
+/** A named place of a scene: its outline (drawn thicker), its name written at `at`, its hover text. */
+export interface ScenePlace {
+  /** The trace's name and the word written on the chart: 'cup'. */
+  readonly name: string;
+  /** Hover text: 'cup between the ledge and the right wall, 0.8 m wide and 1.2 m deep'. */
+  readonly label: string;
+  /** The outline, a polyline in m (a cup: down one side, across its floor, up the other). */
+  readonly x: readonly number[];
+  readonly y: readonly number[];
+  /** Where the name is written, in m, and which way from there (Plotly's textposition words). */
+  readonly at: readonly [number, number];
+  readonly textPosition: 'top left' | 'top right';
 }
 
 export interface SceneSegment {

@@ -83,3 +83,35 @@ test('the bouncing ball presets have no axe violations and name their bounces', 
     expect(r.violations.map((v) => `${v.id}: ${v.nodes[0]?.target.join(' ')}`)).toEqual([]);
   }
 });
+
+test('egg into a cup: the cup between the ledge and the wall is drawn and named, and the egg ends in it', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  const errors = await openApp(page, '/?preset=egg-cup');
+  await fullSpeed(page);
+  await expect(page.getByTestId('readout-stop')).toHaveAttribute('data-stop', 'converged', {
+    timeout: 60_000,
+  });
+  // The cup's inside outlined: down the ledge's right side (x = 4.2), across the floor, up the wall (x = 5).
+  await expect
+    .poll(async () => (await findTrace(page, 'cup')) ?? null, { timeout: 15_000 })
+    .toEqual({ name: 'cup', x: [4.2, 4.2, 5, 5], y: [1.2, 0, 0, 1.2] });
+  // Its name written beside the mouth, on the chart.
+  const label = await page.evaluate(() =>
+    Array.from(document.querySelectorAll('[data-testid="main-chart"] text')).some(
+      (t) => t.textContent === 'cup',
+    ),
+  );
+  expect(label).toBe(true);
+  // The header says it; the egg's arc ends in the cup, where the target is.
+  await expect(page.getByTestId('subtitle')).toContainText('a cup between the ledge and the right wall');
+  const arc = await trace(page, 'arc');
+  const x = arc.x[arc.x.length - 1]!,
+    y = arc.y[arc.y.length - 1]!;
+  expect(x).toBeGreaterThan(4.2);
+  expect(x).toBeLessThan(5);
+  expect(y).toBeGreaterThan(0);
+  expect(y).toBeLessThan(1.2);
+  expect(errors).toEqual([]);
+});

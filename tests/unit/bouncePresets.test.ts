@@ -1,7 +1,7 @@
 // The bouncing ball's presets (src/core/systems/bounce/presets.ts): each is a valid scenario that
 // survives a JSON round trip, converges with the optimizer it names, and bounces as often (and off
-// what) its name says; the bank shot's and the two bounces' targets are met exactly, the egg reaches
-// the cup's mouth moving down.
+// what) its name says; the bank shot's and the two bounces' targets are met exactly, the egg comes
+// down into the cup (the gap between the ledge and the wall) and ends in it.
 import { describe, expect, test } from 'vitest';
 import {
   BOUNCE_PRESETS,
@@ -13,6 +13,7 @@ import {
   validateScenario,
 } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
+import { BOUNCE, bounceCup } from '../../src/core/systems/bounce/bounce.ts';
 
 /** Runs a preset to its stop; its contacts along the final trajectory and the end state. */
 function solve(s: Scenario) {
@@ -77,6 +78,29 @@ describe('the bouncing ball presets', () => {
     // ... moving down into it, within 2 degrees of the vertical, at about the keyframe's 6 m/s.
     expect((Math.atan2(Math.abs(end[2]!), -end[3]!) * 180) / Math.PI).toBeLessThan(2);
     expect(Math.hypot(end[2]!, end[3]!)).toBeCloseTo(6, 0);
+  });
+
+  test('egg into a cup: the cup is the gap between the ledge and the right wall, the target and the egg in it', () => {
+    const s = presetScenario('egg-cup');
+    const cup = bounceCup(s.params)!;
+    // 0.8 m wide (the ledge's right side at x = 4.2, the wall at x = 5), 1.2 m deep (the ledge's top).
+    expect(cup).toEqual({ wall: 'right', x0: 4.2, x1: 5, floor: 0, rim: 1.2 });
+    expect(BOUNCE.scene!(s.params).places?.map((p) => p.name)).toEqual(['cup']);
+    const inCup = (x: number, y: number): boolean => x > cup.x0 && x < cup.x1 && y > cup.floor && y < cup.rim;
+    const [tx, ty] = s.keyframes[0]!.position;
+    expect(inCup(tx, ty)).toBe(true);
+    const { end } = solve(s);
+    expect(inCup(end[0]!, end[1]!)).toBe(true);
+    // It comes in through the mouth: over the ledge, off the wall above the rim, and down between the
+    // cup's sides (the optimum touches neither the ledge nor the cup's left side: one contact above).
+    const p = new Problem(s);
+    p.value(runToStop(createOptimizer(p, p.initialControls(), s.optimizer)).controls);
+    const contacts = p.model.contacts!(p.x, p.inputs, p.inputOffset, p.inputStride, p.steps);
+    expect(contacts[0]!.y).toBeGreaterThan(cup.rim);
+    const below = [];
+    for (let i = 0; i <= s.steps; i++) if (p.x[4 * i + 1]! < cup.rim) below.push(i);
+    expect(below.length).toBeGreaterThan(0);
+    for (const i of below) expect(inCup(p.x[4 * i]!, p.x[4 * i + 1]!), `step ${i}`).toBe(true);
   });
 });
 

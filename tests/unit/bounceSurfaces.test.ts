@@ -58,6 +58,47 @@ describe('surface geometry', () => {
     expect(both.segments.some((e) => e.style === 'top')).toBe(false);
   });
 
+  test('a gap between the ledge and a wall at most twice as wide as deep is a named cup', () => {
+    // The ledge spans x = 8..12 up to y = 2 over the floor at y = -1 (3 m deep): a wall at 14 makes a
+    // 2 m cup, one at 18 a 6 m cup (the widest), one at 18.5 none; a left wall at 5 a cup on that side.
+    const cupAt = (over: ParamValues) => scene({ ...bounceParams, ...over }).places ?? [];
+    expect(cupAt({ rightWall: 14 })).toEqual([
+      {
+        name: 'cup',
+        label: 'cup between the ledge and the right wall, 2 m wide and 3 m deep',
+        x: [12, 12, 14, 14],
+        y: [2, -1, -1, 2],
+        at: [12, 2],
+        textPosition: 'top left',
+      },
+    ]);
+    expect(cupAt({ rightWall: 18 }).length).toBe(1);
+    expect(cupAt({ rightWall: 18.5 })).toEqual([]);
+    expect(cupAt({ rightWall: 11 })).toEqual([]); // the wall cuts into the ledge: no gap
+    expect(cupAt({ walls: 'left', leftWall: 5 })).toEqual([
+      expect.objectContaining({ x: [5, 5, 8, 8], at: [8, 2], textPosition: 'top right' }),
+    ]);
+    expect(cupAt({ rightWall: 14, ledge: 'off' })).toEqual([]);
+    expect(cupAt({})).toEqual([]); // the bank shot's kind of scene: the wall far off
+    // Drawn: the outline (hover: its size) and its name, at the chart's font.
+    const traces = surfaceTraces(
+      scene({ ...bounceParams, rightWall: 14 }),
+      { x0: 0, x1: 20, y0: -2, y1: 8 },
+      2,
+    );
+    const outline = traces.find((t) => t.name === 'cup') as {
+      x: number[];
+      y: number[];
+      hovertemplate: string;
+    };
+    expect(outline.x).toEqual([12, 12, 14, 14]);
+    expect(outline.hovertemplate).toBe(
+      'cup between the ledge and the right wall, 2 m wide and 3 m deep<extra></extra>',
+    );
+    const label = traces.find((t) => t.name === 'cup label') as { text: string[]; x: number[]; y: number[] };
+    expect(label).toMatchObject({ text: ['cup'], x: [12], y: [2] });
+  });
+
   test('the point mass has no scene, and gets no surface traces', () => {
     const g = sceneOf({ system: 'point-mass', params: { gravity: 9.8, drag: 0, wind: [0, 0] } });
     expect(g).toEqual({ solids: [], segments: [], keepInView: [] });

@@ -26,7 +26,7 @@ describe('subtitleOf', () => {
       'two-bounces':
         'Gauss–Newton chooses the throw so the ball, with the floor to bounce off, is at the target at step 60. Drag the target.',
       'egg-cup':
-        'Gauss–Newton chooses the throw and a push at every step so the ball, with the floor and the right wall to bounce off, is at the target at step 22 with the velocity it asks for, keeping the pushes small. Drag the target.',
+        'Gauss–Newton chooses the throw and a push at every step so the ball, with the floor and the right wall to bounce off and a cup between the ledge and the right wall, is at the target at step 22 with the velocity it asks for, keeping the pushes small. Drag the target.',
       'rope-whip':
         'L-BFGS moves the held end of the rope so its tip is at the target at step 120. Nothing limits the hand’s speed (effort weight 0), so it may move faster than a real hand could. Drag the target.',
       'rope-lasso':

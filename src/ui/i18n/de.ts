@@ -254,6 +254,8 @@ const de: Catalogue = {
     'Show closest data on hover': 'Nächste Daten beim Überfahren zeigen',
     'Compare data on hover': 'Daten beim Überfahren vergleichen',
     'Double-click to zoom back out': 'Doppelklick zum Herauszoomen',
+    // A named place of the bouncing ball's scene (sceneTraces.ts): the gap between the ledge and a wall
+    cup: 'Becher',
 
     // Run-time words: status, readout, keyframes, notices, verdicts
     Paused: 'Angehalten',
@@ -413,6 +415,10 @@ const de: Catalogue = {
     'the last {n} iterations': 'die letzten {n} Iterationen',
     // Run-time sentences with numbers (the worker's and the views')
     'miss {d} m': 'Abweichung {d} m',
+    'cup between the ledge and the right wall, {w} m wide and {d} m deep<extra></extra>':
+      'Becher zwischen Sims und rechter Wand, {w} m breit und {d} m tief<extra></extra>',
+    'cup between the ledge and the left wall, {w} m wide and {d} m deep<extra></extra>':
+      'Becher zwischen Sims und linker Wand, {w} m breit und {d} m tief<extra></extra>',
     'step {k}': 'Schritt {k}',
     'step {a} · limit {b}': 'Schrittweite {a} · Grenze {b}',
     'Limit {a}: for fixed-step GD only': 'Grenze {a}: nur für GD mit fester Schrittweite',
@@ -514,8 +520,8 @@ const de: Catalogue = {
       'Gauß–Newton wählt den Wurf so, dass der Ball, mit dem Boden zum Abprallen und dem Sims im Weg, bei Schritt {k} am Ziel ist. Ziehen Sie das Ziel.',
     'Gauss–Newton chooses the throw so the ball, with the floor to bounce off, is at the target at step {k}. Drag the target.':
       'Gauß–Newton wählt den Wurf so, dass der Ball, mit dem Boden zum Abprallen, bei Schritt {k} am Ziel ist. Ziehen Sie das Ziel.',
-    'Gauss–Newton chooses the throw and a push at every step so the ball, with the floor and the right wall to bounce off, is at the target at step {k} with the velocity it asks for, keeping the pushes small. Drag the target.':
-      'Gauß–Newton wählt den Wurf und bei jedem Schritt einen Stoß so, dass der Ball, mit Boden und rechter Wand zum Abprallen, bei Schritt {k} mit der verlangten Geschwindigkeit am Ziel ist und die Stöße klein bleiben. Ziehen Sie das Ziel.',
+    'Gauss–Newton chooses the throw and a push at every step so the ball, with the floor and the right wall to bounce off and a cup between the ledge and the right wall, is at the target at step {k} with the velocity it asks for, keeping the pushes small. Drag the target.':
+      'Gauß–Newton wählt den Wurf und bei jedem Schritt einen Stoß so, dass der Ball, mit Boden und rechter Wand zum Abprallen und einem Becher zwischen Sims und rechter Wand, bei Schritt {k} mit der verlangten Geschwindigkeit am Ziel ist und die Stöße klein bleiben. Ziehen Sie das Ziel.',
     'Gauss–Newton moves the held end of the rope so its tip comes to rest on the target at step {k}. Nothing limits the hand’s speed (effort weight {w}), so it may move faster than a real hand could. Drag the target.':
       'Gauß–Newton bewegt das gehaltene Ende des Seils so, dass seine Spitze bei Schritt {k} auf dem Ziel zur Ruhe kommt. Nichts begrenzt das Tempo der Hand (Aufwandsgewicht {w}), sie kann sich also schneller bewegen als eine echte Hand. Ziehen Sie das Ziel.',
     'L-BFGS moves the held end of the rope so its tip is at the target at step {k}. Nothing limits the hand’s speed (effort weight {w}), so it may move faster than a real hand could. Drag the target.':

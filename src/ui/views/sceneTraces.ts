@@ -2,7 +2,7 @@
  * The main chart's traces for a system with surroundings or many bodies, in a chunk of its own (the
  * lecture's point mass never needs it; sceneLoader.ts brings it before such a figure is drawn): a
  * scene's solids (a floor, walls, a block) as filled regions with their edges, each surface to land
- * on thicker, each contact of the shown trajectory as a marker (trace `bounces`, hover: which
+ * on thicker, each named place (a cup) outlined with its name, each contact of the shown trajectory as a marker (trace `bounces`, hover: which
  * surface, at which step and fraction of it), and a rope's chains (chainTraces.ts). Pure: it reads the
  * system's scene and the frame's contacts (computed by the worker, protocol `Frame.contacts`) and
  * returns Plotly traces; it computes no physics and names no parameter.
@@ -20,7 +20,7 @@ export { addChainTraces } from './chainTraces.ts';
  * refitting never shows their ends. None when the parameters declare no surface.
  */
 export function surfaceTraces(scene: Scene, view: Box, edgeWidth: number): Data[] {
-  if (scene.solids.length === 0 && scene.segments.length === 0) return [];
+  if (scene.solids.length === 0 && scene.segments.length === 0 && !scene.places?.length) return [];
   const w = Math.max(view.x1 - view.x0, 1e-9),
     h = Math.max(view.y1 - view.y0, 1e-9);
   // ±Infinity (a surface through the whole scene) ends a view's size past each side.
@@ -82,6 +82,33 @@ export function surfaceTraces(scene: Scene, view: Box, edgeWidth: number): Data[
       y: [Y(t.y0), Y(t.y1)],
       line: { color: SURFACE_COLORS.edge, width: 2 * edgeWidth },
       hovertemplate: `${t.label ?? t.name ?? 'surface'}<extra></extra>`,
+      showlegend: false,
+    });
+  }
+  // A named place (a cup): its outline in the bounce points' teal, thicker than the edges, and its
+  // name beside it in the chart's type (the layout's font: 18 px on a projector).
+  for (const p of scene.places ?? []) {
+    traces.push({
+      type: 'scatter',
+      mode: 'lines',
+      name: p.name,
+      x: p.x.map(X),
+      y: p.y.map(Y),
+      line: { color: SURFACE_COLORS.bounce, width: 2 * edgeWidth },
+      hovertemplate: `${p.label}<extra></extra>`,
+      showlegend: false,
+    });
+    traces.push({
+      type: 'scatter',
+      mode: 'text',
+      name: `${p.name} label`,
+      x: [X(p.at[0])],
+      y: [Y(p.at[1])],
+      text: [p.name],
+      textposition: p.textPosition,
+      textfont: { color: SURFACE_COLORS.bounce },
+      hovertemplate: `${p.label}<extra></extra>`,
+      cliponaxis: false,
       showlegend: false,
     });
   }

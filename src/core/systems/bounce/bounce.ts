@@ -73,6 +73,7 @@ import type {
   ParamValue,
   ParamValues,
   Scene,
+  ScenePlace,
   SceneSegment,
   StartProblem,
   System,
@@ -339,6 +340,41 @@ export function settingsFrom(dt: number, values: ParamValues): BounceSettings {
 }
 
 /**
+ * A gap between the ledge's side and a wall at most CUP_WIDTH_PER_DEPTH times as wide as it is deep
+ * (ledge top above the floor) is a cup: the scene draws and names it, the header says it. Wider, it
+ * is floor between two obstacles.
+ */
+export const CUP_WIDTH_PER_DEPTH = 2;
+
+/** The cup a parameter set makes, or null: its side (of the ledge), its span in x, its floor and rim, m. */
+export interface BounceCup {
+  readonly wall: 'left' | 'right';
+  readonly x0: number;
+  readonly x1: number;
+  readonly floor: number;
+  readonly rim: number;
+}
+
+export function bounceCup(params: ParamValues): BounceCup | null {
+  const floor = numberOrNull(params.floor),
+    rim = numberOrNull(params.ledgeHeight),
+    left = numberOrNull(params.ledgeLeft),
+    width = numberOrNull(params.ledgeWidth);
+  if (params.ledge !== 'on' || floor === null || rim === null || left === null || width === null) return null;
+  const depth = rim - floor;
+  if (!(depth > 0) || !(width > 0)) return null;
+  const walls = params.walls;
+  const cup = (wall: 'left' | 'right', x0: number, x1: number): BounceCup | null =>
+    x1 > x0 && x1 - x0 <= CUP_WIDTH_PER_DEPTH * depth ? { wall, x0, x1, floor, rim } : null;
+  const right = walls === 'right' || walls === 'both' ? numberOrNull(params.rightWall) : null;
+  const leftWall = walls === 'left' || walls === 'both' ? numberOrNull(params.leftWall) : null;
+  return (
+    (right === null ? null : cup('right', left + width, right)) ??
+    (leftWall === null ? null : cup('left', leftWall, left))
+  );
+}
+
+/**
  * "the floor, the right wall and the ledge": the surfaces a parameter set declares, for the header
  * (the surfaces in the scene, not a claim that the arc touches each: the bank shot bounces off the
  * floor only, over the ledge).
@@ -352,7 +388,10 @@ function surfaceWords(params: ParamValues): string {
     surfaces.length === 1
       ? surfaces[0]!
       : `${surfaces.slice(0, -1).join(', ')} and ${surfaces[surfaces.length - 1]!}`;
-  // The ledge only as an obstacle, never as something it bounces off (the bank shot passes over it).
+  // The ledge only as an obstacle, never as something it bounces off (the bank shot passes over it);
+  // with a wall beside it, the cup they make.
+  const cup = bounceCup(params);
+  if (cup !== null) return `${list} to bounce off and a cup between the ledge and the ${cup.wall} wall`;
   return params.ledge === 'on' ? `${list} to bounce off and the ledge in its way` : `${list} to bounce off`;
 }
 
@@ -413,7 +452,24 @@ export function bounceScene(params: ParamValues): Scene {
     });
     keepInView.push([ledge.x0, ledge.y], [ledge.x1, ledge.y]);
   }
-  return { solids, segments, keepInView };
+  // The cup between the ledge and a wall: its inside outlined (down the side, across, up the other),
+  // its name on the ledge's top beside the mouth (the arc comes down through the mouth itself).
+  const cup = bounceCup(params);
+  const places: ScenePlace[] = [];
+  if (cup !== null) {
+    const w = cup.x1 - cup.x0,
+      d = cup.rim - cup.floor;
+    const m = (v: number): string => `${Number(v.toPrecision(6))} m`;
+    places.push({
+      name: 'cup',
+      label: `cup between the ledge and the ${cup.wall} wall, ${m(w)} wide and ${m(d)} deep`,
+      x: [cup.x0, cup.x0, cup.x1, cup.x1],
+      y: [cup.rim, cup.floor, cup.floor, cup.rim],
+      at: cup.wall === 'right' ? [cup.x0, cup.rim] : [cup.x1, cup.rim],
+      textPosition: cup.wall === 'right' ? 'top left' : 'top right',
+    });
+  }
+  return places.length > 0 ? { solids, segments, keepInView, places } : { solids, segments, keepInView };
 }
 
 /**

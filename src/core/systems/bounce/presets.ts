@@ -7,8 +7,11 @@
  *   above the top of the ledge (a block on the floor, 1.5 m high over x = 8..14) at t = 2 s.
  * - Two bounces: a target 1 m up at x = 12 at t = 3 s, reached after two floor bounces.
  * - Egg into a cup (Popović et al. 2000, "Interactive manipulation of rigid body simulations"): the
- *   egg is thrown at a wall, bounces off it once and must arrive at the cup's mouth from above (the
- *   keyframe's velocity points straight down); small god forces and the initial velocity are free.
+ *   cup is the 0.8 m gap between the ledge's right side (x = 4.2) and the right wall (x = 5), 1.2 m
+ *   deep (the ledge's top); the egg is thrown over the ledge at the wall, bounces off it once above
+ *   the rim and must arrive at the target inside the cup from above (the keyframe's velocity points
+ *   straight down); small god forces and the initial velocity are free. The cup is only surfaces the
+ *   ball already has (bounceCup names the gap), so no contact physics is new.
  */
 import type { Preset, Scenario } from '../../scenarioTypes.ts';
 
@@ -71,7 +74,15 @@ export function eggCupScenario(): Scenario {
     system: 'bounce',
     steps: 22,
     dt: 0.05,
-    params: bounceParams({ restitution: 0.2, walls: 'right', rightWall: 5 }),
+    params: bounceParams({
+      restitution: 0.2,
+      walls: 'right',
+      rightWall: 5,
+      ledge: 'on',
+      ledgeHeight: 1.2,
+      ledgeLeft: 3.2,
+      ledgeWidth: 1,
+    }),
     start: { position: [0, 2], velocity: [6, 4] },
     controls: 'both',
     effort: 0.0002,
