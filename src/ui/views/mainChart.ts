@@ -425,7 +425,7 @@ export class MainChart {
         ...d,
         ...(entry ? { name: tr(entry.words), legendgroup: group } : {}),
         showlegend: show,
-      } as Data;
+      };
     });
     const st = chartStyle(this.store.presenting);
     // Room under the axis for the legend: its rows as Plotly packs them (each entry a 40 px symbol and
@@ -837,7 +837,7 @@ export class MainChart {
     const timesteps = data.find((d) => (d as { name?: string }).name === 'timesteps') as
       { x: number[]; y: number[]; text: string[]; textfont: { size: number } } | undefined;
     const from: unknown[] = figure.length > 0 ? figure.map((t) => t.x) : [this.ghostArcs];
-    from.push(timesteps?.text, st.font);
+    from.push(timesteps?.text, st.font, COLORS.ghostLabel);
     const map = JSON.stringify(plot);
     const held = this.arcLabels;
     if (
