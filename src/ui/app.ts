@@ -34,6 +34,7 @@ import { AppStore } from './store.ts';
 import { launchOptions } from './urlState.ts';
 import { byId, Views } from './viewTable.ts';
 import { addFigureButtons, figureName } from './views/figureButtons.ts';
+import { applyPalette, otherPalette, paletteParam } from './palette.ts';
 import { setLessonStep, wireLessonKeys } from './views/lessonNav.ts';
 import { TourLoader, tourLaunch } from './tour/tourLoader.ts';
 import type { LazyMainChart } from './views/mainChartLoader.ts';
@@ -263,9 +264,20 @@ export class App {
     this.scopeButton = byId<HTMLButtonElement>('convergence-scope');
     this.scopeButton.addEventListener('click', () => this.toggleConvergenceScope());
     byId('reset-all').addEventListener('click', () => editor.resetAll());
+    // The palette: the link's, then the settings' checkbox and the key C (palette.ts).
+    const repaint = (): void => {
+      views.mainChart.refit();
+      store.touchAll();
+    };
+    const linked = paletteParam(location.search, location.hash);
+    if (linked.error) this.showNotice(linked.error);
+    if (linked.palette) applyPalette(linked.palette, document.documentElement, repaint, false);
+    const togglePalette = (): void => applyPalette(otherPalette(), document.documentElement, repaint);
+    byId<HTMLInputElement>('palette-toggle').addEventListener('change', togglePalette);
     wireKeyboard(document, byId('shortcut-list'), store, runs, editor, {
       reset: () => this.reset(),
       focusTarget: () => views.handles.focus(),
+      togglePalette,
     });
     // Watches the table's card, not the table: the table is empty (0 px high) until it is first on
     // screen, so at the page's end it could touch the viewport, fill, and push itself out of view.

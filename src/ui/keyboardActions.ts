@@ -15,6 +15,8 @@ export interface KeyTargets {
   reset(): void;
   /** Focus the target handle (T): then arrows move it. */
   focusTarget(): void;
+  /** Switch between the standard and the high-contrast palette (C). */
+  togglePalette(): void;
 }
 
 /** Binds the shortcuts on `doc` and writes the page's shortcut list into `list`. */
@@ -34,6 +36,7 @@ export function wireKeyboard(
     slower: () => runs.setSpeed(store.speedIndex - 1),
     faster: () => runs.setSpeed(store.speedIndex + 1),
     focusTarget: () => targets.focusTarget(),
+    togglePalette: () => targets.togglePalette(),
     undo: () => editor.edits.undo(),
     redo: () => editor.edits.redo(),
     leaveHistory: () => {

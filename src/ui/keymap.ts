@@ -40,6 +40,12 @@ export const KEYMAP = [
   { keys: ['[', '-'], action: 'slower', label: '[', help: 'slower' },
   { keys: [']', '+', '='], action: 'faster', label: ']', help: 'faster' },
   { keys: ['t', 'T'], action: 'focusTarget', label: 'T', help: 'focus the target (then arrows move it)' },
+  {
+    keys: ['c', 'C'],
+    action: 'togglePalette',
+    label: 'C',
+    help: 'high-contrast colours (projector, colour-blind safe) on / off',
+  },
   { keys: ['z', 'Z'], ctrl: true, shift: false, action: 'undo', label: 'Ctrl+Z', help: 'undo' },
   { keys: ['z', 'Z'], ctrl: true, shift: true, action: 'redo', label: 'Ctrl+Shift+Z', help: 'redo' },
   { keys: ['y', 'Y'], ctrl: true, action: 'redo', label: 'Ctrl+Y', help: 'redo' },

@@ -3,7 +3,7 @@
  * lines) and for colour-blind viewers (blue / orange / green / dark grey are distinguishable). Behaviour
  * constants are in settings.ts; physics constants are in the scenario.
  */
-export const COLORS = {
+const STANDARD_COLORS = {
   arc: '#1c5bbf',
   ghost: '#1c5bbf',
   /** The ghost arcs' numbers at their ends ("it. 3"): the ghosts' blue at full strength, 6.4:1 on white. */
@@ -30,7 +30,42 @@ export const COLORS = {
   /** A rope's chain at the slider's timestep (7.2:1 on white) and its faint ghosts at other timesteps. */
   chain: '#0b7285',
   chainGhost: '#868e96',
-} as const;
+};
+
+/** The colours' roles (one entry each), for the palettes below. */
+export type ColorRoles = Record<keyof typeof STANDARD_COLORS, string>;
+
+/**
+ * The high-contrast palette for projectors (a washed-out beamer, a sunlit room) and colour-blind
+ * viewers: Paul Tol's "high contrast" scheme (blue #004488, yellow #ddaa33, red #bb5566, told apart
+ * in every colour-vision deficiency and in grey by lightness) with his muted green and wine for the
+ * arrows, black text, axes and start, and darker grid lines. Every colour used as text holds at least
+ * 7:1 on white (WCAG AAA), every line colour at least 4.5:1.
+ */
+const CONTRAST_COLORS: ColorRoles = {
+  arc: '#004488',
+  ghost: '#004488',
+  ghostLabel: '#004488',
+  start: '#000000',
+  target: '#8f2f42',
+  velocity: '#117733',
+  highlight: '#ddaa33',
+  force: '#882255',
+  pinned: '#000000',
+  objective: '#004488',
+  gradientNorm: '#8f2f42',
+  grid: '#c8c8c8',
+  zeroline: '#6e6e6e',
+  highlightText: '#5c4300',
+  axis: '#000000',
+  text: '#000000',
+  paper: '#ffffff',
+  chain: '#004488',
+  chainGhost: '#6e6e6e',
+};
+
+/** The charts' colours by role, in the palette chosen (setPalette writes them in place). */
+export const COLORS: ColorRoles = { ...STANDARD_COLORS };
 
 export const FONT = {
   family: 'system-ui, -apple-system, "Segoe UI", Roboto, "Helvetica Neue", Arial, sans-serif',
@@ -41,14 +76,24 @@ export const FONT = {
 export const GHOST_OPACITY = 0.45;
 
 /** The loss landscape: contour lines from low phi (dark) to high (light), the path, the Hessian's axes. */
-export const LANDSCAPE_COLORS = {
-  contourLow: [8, 48, 107],
-  contourHigh: [140, 190, 225],
+const STANDARD_LANDSCAPE = {
+  contourLow: [8, 48, 107] as readonly number[],
+  contourHigh: [140, 190, 225] as readonly number[],
   path: '#d9480f',
   current: '#212529',
   hessian: '#2b8a3e',
   recalled: '#f59f00',
-} as const;
+};
+/** High contrast: contours from black to mid grey-blue, the path in Tol's red, the axes in his green. */
+const CONTRAST_LANDSCAPE: typeof STANDARD_LANDSCAPE = {
+  contourLow: [0, 0, 0],
+  contourHigh: [110, 140, 170],
+  path: '#bb5566',
+  current: '#000000',
+  hessian: '#117733',
+  recalled: '#ddaa33',
+};
+export const LANDSCAPE_COLORS: typeof STANDARD_LANDSCAPE = { ...STANDARD_LANDSCAPE };
 /** Sizes of the main chart's type, lines and markers, in px: at a desk, and on a projector. */
 export interface ChartStyle {
   /** Tick labels and axis titles. */
@@ -97,7 +142,7 @@ export function chartStyle(presenting: boolean): ChartStyle {
  * highlight behind the controls' arrows, and one colour per iteration of the "Trajectories" figure
  * (Okabe-Ito's colour-blind-safe set first, then darker extras, all readable on white).
  */
-export const LESSON_COLORS = {
+const STANDARD_LESSON = {
   predicted: '#e8590c',
   controlsHalo: '#ffd43b',
   timestep: '#495057',
@@ -114,24 +159,51 @@ export const LESSON_COLORS = {
     '#11a579',
     '#3969ac',
     '#b8860b',
+  ] as readonly string[],
+};
+/** High contrast: the prediction in Tol's yellow-brown, black numbers, Okabe-Ito's set led by black and blue. */
+const CONTRAST_LESSON: typeof STANDARD_LESSON = {
+  predicted: '#b35c00',
+  controlsHalo: '#ddaa33',
+  timestep: '#000000',
+  iterations: [
+    '#000000',
+    '#0072b2',
+    '#d55e00',
+    '#009e73',
+    '#cc79a7',
+    '#e69f00',
+    '#56b4e9',
+    '#004488',
+    '#bb5566',
+    '#117733',
+    '#882255',
+    '#ddaa33',
   ],
-} as const;
+};
+export const LESSON_COLORS: typeof STANDARD_LESSON = { ...STANDARD_LESSON };
 
 /** The bouncing ball's surfaces (views/surfaces.ts): solid ground and walls, the ledge, bounce points. */
-export const SURFACE_COLORS = {
+const STANDARD_SURFACE = {
   /** Edges of the floor, walls and ledge: 4.7:1 on white, as a graphic must be at least 3:1. */
   edge: '#5c636a',
   /** The solid region under the floor and beyond a wall. */
   fill: 'rgba(173, 181, 189, 0.35)',
   /** Each bounce point on the arc: teal, apart from the arc's blue and the target's orange. */
   bounce: '#0b7285',
-} as const;
+};
+const CONTRAST_SURFACE: typeof STANDARD_SURFACE = {
+  edge: '#000000',
+  fill: 'rgba(110, 110, 110, 0.35)',
+  bounce: '#ddaa33',
+};
+export const SURFACE_COLORS: typeof STANDARD_SURFACE = { ...STANDARD_SURFACE };
 
 /**
  * The discontinuity lab: phi, the three slopes (Okabe-Ito blue, vermillion, bluish green: told apart
  * by colour-blind viewers, and by line style too: solid, dashed, dotted), the contact-change marks.
  */
-export const LAB_COLORS = {
+const STANDARD_LAB = {
   phi: '#212529',
   adjoint: '#0072b2',
   forward: '#d55e00',
@@ -139,7 +211,96 @@ export const LAB_COLORS = {
   change: '#7f3c8d',
   current: '#c2410c',
   stencil: '#7f3c8d',
-} as const;
+};
+const CONTRAST_LAB: typeof STANDARD_LAB = {
+  phi: '#000000',
+  adjoint: '#004488',
+  forward: '#bb5566',
+  fd: '#117733',
+  change: '#882255',
+  current: '#8f2f42',
+  stencil: '#882255',
+};
+export const LAB_COLORS: typeof STANDARD_LAB = { ...STANDARD_LAB };
+
+/** The palettes: the standard one, and high contrast for projectors and colour-blind viewers. */
+export const PALETTES = ['standard', 'contrast'] as const;
+export type PaletteName = (typeof PALETTES)[number];
+
+/**
+ * The density map of a field (the smoke's canvas) as RGB stops at equal spacing: standard after
+ * matplotlib's "inferno" (black through purple, red and orange to pale yellow); high contrast
+ * "cividis" (dark blue to yellow, made for colour-vision deficiency: Nuñez et al. 2018), both
+ * perceptually ordered and readable in grey.
+ */
+const FIELD_STOPS: Record<PaletteName, readonly (readonly number[])[]> = {
+  standard: [
+    [0, 0, 4],
+    [40, 11, 84],
+    [101, 21, 110],
+    [159, 42, 99],
+    [212, 72, 66],
+    [245, 125, 21],
+    [250, 193, 39],
+    [252, 255, 164],
+  ],
+  contrast: [
+    [0, 32, 77],
+    [0, 52, 110],
+    [62, 77, 108],
+    [98, 97, 112],
+    [135, 126, 120],
+    [176, 157, 113],
+    [219, 191, 91],
+    [255, 233, 69],
+  ],
+};
+
+/** The outline of a field's targets over the density: cyan, or white in high contrast (on a black casing). */
+export const FIELD_OUTLINE: { color: string; casing: string | null } = { color: '#22d3ee', casing: null };
+
+let current: PaletteName = 'standard';
+const luts = new Map<PaletteName, Uint8ClampedArray>();
+
+/** The palette in use. */
+export function palette(): PaletteName {
+  return current;
+}
+
+/** 256 RGBA entries of the field's colour map in the palette in use (made once per palette). */
+export function fieldColourMap(): Uint8ClampedArray {
+  let lut = luts.get(current);
+  if (!lut) {
+    const stops = FIELD_STOPS[current];
+    lut = new Uint8ClampedArray(256 * 4);
+    for (let v = 0; v < 256; v++) {
+      const t = (v / 255) * (stops.length - 1);
+      const a = Math.min(stops.length - 2, Math.floor(t));
+      const f = t - a;
+      for (let c = 0; c < 3; c++) lut[4 * v + c] = stops[a]![c]! * (1 - f) + stops[a + 1]![c]! * f;
+      lut[4 * v + 3] = 255;
+    }
+    luts.set(current, lut);
+  }
+  return lut;
+}
+
+/**
+ * Switches every chart colour to `name`'s, in place (the views read these objects at each draw, so
+ * their next draw is in the new colours; the caller asks for it). The page's own colours follow the
+ * root element's `data-palette` (style.css).
+ */
+export function setPalette(name: PaletteName): void {
+  current = name;
+  const contrast = name === 'contrast';
+  Object.assign(COLORS, contrast ? CONTRAST_COLORS : STANDARD_COLORS);
+  Object.assign(LANDSCAPE_COLORS, contrast ? CONTRAST_LANDSCAPE : STANDARD_LANDSCAPE);
+  Object.assign(LESSON_COLORS, contrast ? CONTRAST_LESSON : STANDARD_LESSON);
+  Object.assign(SURFACE_COLORS, contrast ? CONTRAST_SURFACE : STANDARD_SURFACE);
+  Object.assign(LAB_COLORS, contrast ? CONTRAST_LAB : STANDARD_LAB);
+  FIELD_OUTLINE.color = contrast ? '#ffffff' : '#22d3ee';
+  FIELD_OUTLINE.casing = contrast ? '#000000' : null;
+}
 
 /** Relative luminance of an sRGB colour '#rrggbb' (WCAG 2.x: linearised channels, 0.2126 R + 0.7152 G + 0.0722 B). */
 export function luminance(hex: string): number {

@@ -12,7 +12,7 @@ import type { ConvergenceHistory, Series } from '../convergenceHistory.ts';
 import type { Drawable } from '../renderScheduler.ts';
 import type { AppStore } from '../store.ts';
 import { plotlyNow } from '../plotly.ts';
-import { COLORS, FONT } from '../theme.ts';
+import { COLORS, FONT, palette } from '../theme.ts';
 import { decimateSeries } from '../decimate.ts';
 
 /**
@@ -61,6 +61,8 @@ export class ConvergenceChart implements Drawable {
   private drawnScope: ConvergenceScope | null = null;
   /** Run starts drawn (scope 'all'), so a new run redraws its mark. */
   private drawnMarks = -1;
+  /** The palette of the last full redraw (a new palette redraws in its colours). */
+  private drawnPalette = palette();
   /** Whether the x axis shows one tick per iteration (short runs). */
   private unitTicks = true;
   private drawing: Promise<unknown> | null = null;
@@ -100,7 +102,8 @@ export class ConvergenceChart implements Drawable {
       h.generation === this.drawnGeneration &&
       n >= this.drawnCount &&
       !ticksChanged &&
-      marks === this.drawnMarks;
+      marks === this.drawnMarks &&
+      palette() === this.drawnPalette;
     if (same) {
       if (n === this.drawnCount) return true;
       const o = positive(h.iterations, h.objective, this.drawnCount);
@@ -115,6 +118,7 @@ export class ConvergenceChart implements Drawable {
     this.drawnGeneration = h.generation;
     this.drawnCount = n;
     this.drawnMarks = marks;
+    this.drawnPalette = palette();
     this.drawing = p.finally(() => (this.drawing = null));
     return true;
   }

@@ -26,6 +26,7 @@ import { shownTimestep } from '../bodyChain.ts';
 import { formatNumber } from '../format.ts';
 import type { AppStore } from '../store.ts';
 import { formatCount } from '../numberLocale.ts';
+import { FIELD_OUTLINE, fieldColourMap, palette } from '../theme.ts';
 
 export interface FieldViewHost {
   /** Sends the worker the steps drawn. */
@@ -42,36 +43,9 @@ export interface FieldViewHost {
   request(): void;
 }
 
-/**
- * The colour map: black through purple, red and orange to pale yellow (after matplotlib's
- * "inferno", perceptually ordered and readable in grey), as RGB stops at equal spacing.
- */
-const STOPS = [
-  [0, 0, 4],
-  [40, 11, 84],
-  [101, 21, 110],
-  [159, 42, 99],
-  [212, 72, 66],
-  [245, 125, 21],
-  [250, 193, 39],
-  [252, 255, 164],
-];
+// The colour map (theme.ts fieldColourMap: inferno, or cividis in high contrast) and the targets'
+// outline colour (theme.ts FIELD_OUTLINE: cyan, far from every colour of the map) follow the palette.
 
-/** 256 RGBA entries of the colour map. */
-export const COLOUR_MAP: Uint8ClampedArray = (() => {
-  const lut = new Uint8ClampedArray(256 * 4);
-  for (let v = 0; v < 256; v++) {
-    const t = (v / 255) * (STOPS.length - 1);
-    const a = Math.min(STOPS.length - 2, Math.floor(t));
-    const f = t - a;
-    for (let c = 0; c < 3; c++) lut[4 * v + c] = STOPS[a]![c]! * (1 - f) + STOPS[a + 1]![c]! * f;
-    lut[4 * v + 3] = 255;
-  }
-  return lut;
-})();
-
-/** The outlines' colour: cyan, far from every colour of the map. */
-const OUTLINE = '#22d3ee';
 /** Cells a key press moves a target (Shift: five times as far). */
 const NUDGE_CELLS = 1;
 
@@ -191,6 +165,8 @@ export class FieldView {
   private drawnOnce = false;
   /** What the canvas shows now (a redraw only when it changes). */
   private shown = '';
+  /** The colour map the colour bar was painted in (painted afresh when the palette changes). */
+  private barLut: Uint8ClampedArray | null = null;
   /** The square's place on the canvas in CSS px. */
   private box = { left: 0, top: 0, size: 1 };
   private drag: { k: number; dx: number; dy: number; pointer: number } | null = null;
@@ -320,11 +296,7 @@ export class FieldView {
     this.bar = bar;
     this.arrowsToggle = arrows;
     this.image = document.createElement('canvas');
-    const barCtx = bar.getContext('2d')!;
-    const barImg = barCtx.createImageData(1, 256);
-    for (let v = 0; v < 256; v++)
-      for (let c = 0; c < 4; c++) barImg.data[4 * (255 - v) + c] = COLOUR_MAP[4 * v + c]!;
-    barCtx.putImageData(barImg, 0, 0);
+    this.paintBar();
     new ResizeObserver(() => {
       this.shown = '';
       host.request();
@@ -352,7 +324,7 @@ export class FieldView {
     const sc = s.scenario;
     const step = shownTimestep(s.timeStep, sc.steps, sc.keyframes);
     this.sendRequest(now, step, field);
-    const key = `${frame.runId}:${frame.frameId}:${frame.iteration}:${step}:${this.arrowsOn}:${JSON.stringify(sc.keyframes)}:${this.canvas.clientWidth}x${this.canvas.clientHeight}:${s.recall?.iteration ?? ''}:${this.tool}:${this.brushCells}:${this.cursor?.join(',') ?? ''}`;
+    const key = `${frame.runId}:${frame.frameId}:${frame.iteration}:${step}:${this.arrowsOn}:${JSON.stringify(sc.keyframes)}:${this.canvas.clientWidth}x${this.canvas.clientHeight}:${s.recall?.iteration ?? ''}:${this.tool}:${this.brushCells}:${this.cursor?.join(',') ?? ''}:${palette()}`;
     if (key === this.shown) return;
     this.shown = key;
     this.paint(field, step);
@@ -380,7 +352,20 @@ export class FieldView {
     this.host.send(request);
   }
 
+  /** The colour bar: the colour map bottom (0) to top (255), in the palette it was painted in. */
+  private paintBar(): void {
+    const lut = fieldColourMap();
+    this.barLut = lut;
+    const barCtx = this.bar.getContext('2d')!;
+    const barImg = barCtx.createImageData(1, 256);
+    for (let v = 0; v < 256; v++)
+      for (let c = 0; c < 4; c++) barImg.data[4 * (255 - v) + c] = lut[4 * v + c]!;
+    barCtx.putImageData(barImg, 0, 0);
+  }
+
   private paint(field: FieldFrame, step: number): void {
+    const COLOUR_MAP = fieldColourMap();
+    if (this.barLut !== COLOUR_MAP) this.paintBar();
     const canvas = this.canvas;
     const dpr = window.devicePixelRatio || 1;
     const cw = canvas.clientWidth,
@@ -428,7 +413,6 @@ export class FieldView {
     ctx.lineJoin = 'round';
     keyframes.forEach((k, i) => {
       const segs = this.outline(i, n);
-      ctx.strokeStyle = OUTLINE;
       ctx.lineWidth = Math.max(2, size / 200);
       ctx.setLineDash(here && k.step !== step ? [6, 6] : here ? [] : [6, 6]);
       ctx.globalAlpha = !here || k.step === step ? 1 : 0.5;
@@ -437,6 +421,15 @@ export class FieldView {
         ctx.moveTo(X(segs[s]!), Y(segs[s + 1]!));
         ctx.lineTo(X(segs[s + 2]!), Y(segs[s + 3]!));
       }
+      // High contrast: a dark casing under the light outline, seen on every colour of the map.
+      if (FIELD_OUTLINE.casing) {
+        const width = ctx.lineWidth;
+        ctx.strokeStyle = FIELD_OUTLINE.casing;
+        ctx.lineWidth = width + 3;
+        ctx.stroke();
+        ctx.lineWidth = width;
+      }
+      ctx.strokeStyle = FIELD_OUTLINE.color;
       ctx.stroke();
     });
     ctx.setLineDash([]);
