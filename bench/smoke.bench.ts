@@ -9,7 +9,12 @@
  * 2. Linearity in n²·N: the same gradient at N = 60 and N = 600 (x10 work), and at n = 40 and n = 128
  *    (x10.2 work). Goal: x10 work costs at most x12.
  * 3. DiffTaichi's task (n = 110, N = 100, initial velocity, 6 Jacobi sweeps): one value + gradient.
- *    Goal: at most 300 ms.
+ *    Goal: at most 300 ms. Timed first, before any other smoke has run in this process (as a worker that
+ *    opens the preset from a link), and again at the end, after the exact-projection cases: V8 compiles
+ *    the kernels with the type feedback of the first scenario it runs, and code compiled on a 64 × 64
+ *    exact-projection run makes every kernel of this task 1.6-1.9 times slower (each alike; not GC and
+ *    not memory: allocating and dropping the same buffers first does not slow it, nor does keeping them).
+ *    Both figures are printed.
  * 4. The step's kernels one by one at n = 64, in µs per call: where a step's time goes.
  *
  * Times are this process's CPU time (process.cpuUsage, bench/pairedTiming.ts), so the load of other
@@ -349,8 +354,15 @@ function makePlainGradient(p: Problem): { run: () => void; grad: Float64Array; v
   return { run, grad, value: () => last };
 }
 
+/** ns per value + gradient of DiffTaichi's task (a fresh Problem each time). */
+function difftaichiTime(): number {
+  return timePerCall(problemGradient(new Problem(presetById('smoke-difftaichi')!.scenario())), SAMPLE_MS, 5);
+}
+
 async function main(): Promise<void> {
   await loadSystems();
+  // Before anything else runs a smoke kernel (see the file's comment, 3.).
+  const difftaichiFirst = difftaichiTime();
   const [l1, l5] = loadavg();
   console.log(
     `\nSmoke benchmark (issue 22). Load average ${l1!.toFixed(2)} (1 min), ${l5!.toFixed(2)} (5 min); CPU time.`,
@@ -399,9 +411,10 @@ async function main(): Promise<void> {
   );
 
   console.log("\n3. DiffTaichi's task: n = 110, N = 100, initial velocity, 6 Jacobi sweeps");
+  console.log(
+    `   value + gradient ${ms(difftaichiFirst)} ms, timed first in this process (goal <= 300); ${ms(difftaichiTime())} ms now, after the cases above`,
+  );
   const pt = new Problem(presetById('smoke-difftaichi')!.scenario());
-  const tt = timePerCall(problemGradient(pt), SAMPLE_MS, 5);
-  console.log(`   value + gradient ${ms(tt)} ms (goal <= 300)`);
   const pe = new Problem({
     ...presetById('smoke-difftaichi')!.scenario(),
     params: { ...pt.scenario.params, projection: 'exact' },
