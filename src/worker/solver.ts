@@ -81,11 +81,22 @@ export interface SolverOptions {
    * is not read after every sweep; a test of progress passes one.
    */
   progressNow?: (() => number) | null;
+  /**
+   * Called at the start of every slice, before any work on the current run: the worker's inbox
+   * (inbox.ts) hands over a pending configure there, so a run a newer configure replaces gets no more
+   * work.
+   */
+  beforeSlice?: () => void;
 }
 
 export interface Solver {
   /** Handles one message from the UI. Never throws: failures are posted as `error`. */
   handle(msg: ToWorker): void;
+  /**
+   * Whether a newer configure may replace the current run now: always, except while a run retargeted
+   * by a drag move iterates and has not finished its first iteration since (inbox.ts).
+   */
+  mayReplaceRun(): boolean;
   /** Stops all work and releases timers; later messages are ignored. */
   dispose(): void;
 }
@@ -358,6 +369,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     scheduledAt = Infinity;
     cancelScheduled = null;
     if (disposed) return;
+    options.beforeSlice?.();
     workStart = progressNow?.() ?? Infinity;
     try {
       answerRecall();
@@ -546,6 +558,8 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
 
   return {
     handle,
+    mayReplaceRun: (): boolean =>
+      run === null || !run.retargeted || !iterating() || run.optimizer.iteration > 0,
     dispose(): void {
       disposed = true;
       if (cancelScheduled) cancelScheduled();

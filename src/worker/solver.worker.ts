@@ -8,13 +8,27 @@
 /// <reference lib="webworker" />
 // Test-only systems, as in the page (src/ui/main.ts): empty in the app's builds.
 import 'virtual:test-systems';
+import { Inbox } from './inbox.ts';
 import type { ToWorker } from './protocol.ts';
+import { createDefaultScheduler } from './scheduler.ts';
 import { createSolver } from './solver.ts';
 import { loadSystems } from '../core/systems/index.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
 
-const solver = createSolver(self);
+// The page's messages go through the inbox, which drops a configure a newer one replaced before the
+// solver got to it (inbox.ts); the solver hands over the pending one before each slice.
+const wake = createDefaultScheduler();
+const solver = createSolver(self, {
+  beforeSlice: () => {
+    if (solver.mayReplaceRun()) inbox.takePending();
+  },
+});
+const inbox = new Inbox(
+  (msg) => solver.handle(msg),
+  (callback) => void wake.schedule(callback, 0),
+  () => solver.mayReplaceRun(),
+);
 // Systems whose kernels are a chunk of their own load first; messages wait for them in order.
 const ready = loadSystems();
-self.onmessage = (event: MessageEvent<ToWorker>): void => void ready.then(() => solver.handle(event.data));
+self.onmessage = (event: MessageEvent<ToWorker>): void => void ready.then(() => inbox.push(event.data));
