@@ -10,11 +10,15 @@ import { Inbox } from '../../src/worker/inbox.ts';
 import type { FromWorker, PortLike, ToWorker } from '../../src/worker/protocol.ts';
 import { createSolver } from '../../src/worker/solver.ts';
 
-const configure = (runId: number, scenario = {} as Scenario): ToWorker => ({
+const configure = (
+  runId: number,
+  scenario = {} as Scenario,
+  warmStart: 'previous' | null = 'previous',
+): ToWorker => ({
   type: 'configure',
   runId,
   scenario,
-  warmStart: 'previous',
+  warmStart,
   playing: true,
   speed: 'max',
   sensitivities: null,
@@ -132,7 +136,7 @@ describe('the solver behind the inbox', () => {
       frameAcks();
     };
 
-    inbox.push({ ...configure(1, small), warmStart: null });
+    inbox.push(configure(1, small, null));
     wakes.splice(0).forEach((f) => f());
     frameAcks();
     for (let k = 0; k < 4; k++) runSlice(); // the first run iterates
