@@ -194,3 +194,25 @@ export function moveTracesInPlace(
     }
   return true;
 }
+
+/**
+ * Rewrites the line of lines-only trace `index` through the points, given in axis units (the log10 of
+ * the values on a log axis), without a Plotly call; false, changing nothing, when Plotly drew no line
+ * for that trace (fewer than two points at its last draw) or the trace is not found. The caller keeps
+ * the graph div's `data` in step.
+ */
+export function redrawLineInPlace(
+  gd: HTMLElement,
+  index: number,
+  xs: Coords,
+  ys: Coords,
+  m: AxisMap,
+): boolean {
+  if (!(m.width > 0 && m.height > 0 && m.x1 !== m.x0 && m.y1 !== m.y0)) return false;
+  const g = traceGroups(gd).get(index);
+  const lines = g?.querySelectorAll(':scope > g.lines > path.js-line');
+  if (!lines || lines.length === 0) return false;
+  const d = polylinePath(xs, ys, m);
+  lines.forEach((l, n) => l.setAttribute('d', n === 0 ? d : 'M0,0'));
+  return true;
+}

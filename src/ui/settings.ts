@@ -21,8 +21,10 @@ export const GHOST_COUNT = 6;
 export const GHOST_REDRAW_MS = 150;
 
 /**
- * Longest time in ms the main chart's SVG is moved in place (src/ui/plotlyInPlace.ts) before a real
- * Plotly call brings its hover data up to date, when no target is dragged (during a drag: none).
+ * Time in ms the main chart's SVG is moved in place (src/ui/plotlyInPlace.ts) before a real Plotly
+ * call brings its hover data up to date: while the pointer is over the chart (HOVER_SYNC_MAX_MS), and
+ * once a stopped run's iterate has stood still this long. None during a drag or while the run streams
+ * with the pointer elsewhere (no one hovers then, and at N = 100,000 each sync is a long task).
  */
 export const SYNC_INTERVAL_MS = 250;
 

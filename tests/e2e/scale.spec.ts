@@ -36,6 +36,17 @@ const longScenario: Scenario = {
   optimizer: { method: 'lbfgs', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
 };
 
+/**
+ * N = 100,000 with per-step forces under line search (the UI benchmark's running phase): thousands of
+ * iterations before it stops, so the page streams for as long as a test looks.
+ */
+const runningScenario: Scenario = {
+  ...longScenario,
+  name: 'Scale test: 100,000 steps, running',
+  effort: 1e-4,
+  optimizer: { method: 'gd-line-search', stepSize: 0.01, momentum: 0.9, maxIterations: 1_000_000 },
+};
+
 /** The rope of issue 12's browser goal: 32 particles, 1,000 steps, 64,000 force controls, the tip keyed. */
 const ropeScenario: Scenario = ropeAtScaleScenario();
 
@@ -192,6 +203,121 @@ test.describe('at scale', () => {
         return f?.controls.length;
       }),
     ).toBe(2 * STEPS + 2);
+    expect(errors).toEqual([]);
+  });
+
+  test('N = 100,000 running: the charts follow the iterates without a Plotly call per draw', async ({
+    page,
+  }) => {
+    // Each Plotly call re-runs a whole figure (a long task beside this scenario's frames): while the
+    // run streams, the main chart moves its SVG in place with no sync, and the convergence chart
+    // rewrites its lines in place inside axes with headroom, calling Plotly only when a point falls
+    // outside them. Before, the convergence chart called extendTraces at every draw (five a second).
+    test.setTimeout(120_000);
+    const errors = await openApp(page, link(runningScenario));
+    await page.getByTestId('speed').fill((await page.getByTestId('speed').getAttribute('max')) ?? '10');
+    const points = (): Promise<{ drawn: number; history: number }> =>
+      page.evaluate(() => {
+        const gd = document.querySelector('[data-testid="convergence-chart"]') as HTMLElement & {
+          data?: { x: ArrayLike<number> }[];
+        };
+        return { drawn: gd.data?.[0]?.x.length ?? 0, history: window.__stc.app.store.history.run.length };
+      });
+    await expect.poll(async () => (await points()).drawn, { timeout: 60_000 }).toBeGreaterThanOrEqual(20);
+    const start = await page.evaluate(() => {
+      const w = window as unknown as {
+        __afterplots: { main: number; convergence: number };
+        __lineChanges: number;
+      };
+      w.__afterplots = { main: 0, convergence: 0 };
+      // How often the drawn convergence line took new points (its data's length, once per display frame).
+      w.__lineChanges = 0;
+      const conv = document.querySelector('[data-testid="convergence-chart"]') as unknown as {
+        data: { x: ArrayLike<number> }[];
+      };
+      let seen = conv.data[0]!.x.length;
+      const tick = (): void => {
+        const n = conv.data[0]!.x.length;
+        if (n !== seen) w.__lineChanges++;
+        seen = n;
+        requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+      for (const [key, id] of [
+        ['main', 'main-chart'],
+        ['convergence', 'convergence-chart'],
+      ] as const)
+        (
+          document.querySelector(`[data-testid="${id}"]`) as unknown as {
+            on(e: string, f: () => void): void;
+          }
+        ).on('plotly_afterplot', () => w.__afterplots[key]++);
+      return window.__stc.metrics.framesDrawn;
+    });
+    const from = (await points()).drawn;
+    await expect
+      .poll(async () => (await points()).drawn, { timeout: 60_000 })
+      .toBeGreaterThanOrEqual(Math.max(5 * from, from + 80));
+    const during = await page.evaluate(() => ({
+      afterplots: (window as unknown as { __afterplots: { main: number; convergence: number } }).__afterplots,
+      lineChanges: (window as unknown as { __lineChanges: number }).__lineChanges,
+      frames: window.__stc.metrics.framesDrawn,
+      playing: window.__stc.app.store.frame?.playing ?? false,
+    }));
+    expect(during.playing).toBe(true);
+    // Five times the points in many draws; the axes grow 1.5× at a time: log 5 / log 1.5 ≈ 4 calls.
+    expect(during.lineChanges).toBeGreaterThanOrEqual(3 * during.afterplots.convergence + 3);
+    expect(during.afterplots.convergence).toBeLessThanOrEqual(5);
+    expect(during.frames - start).toBeGreaterThan(10);
+    expect(during.afterplots.main).toBeLessThanOrEqual(3);
+    // The line drawn in place ends at the last point, on Plotly's own axis mapping (x linear, y log).
+    const end = await page.evaluate(() => {
+      const gd = document.querySelector('[data-testid="convergence-chart"]') as HTMLElement & {
+        data: { x: number[]; y: number[] }[];
+        _fullLayout: {
+          xaxis: { range: number[]; _length: number };
+          yaxis: { range: number[]; _length: number };
+        };
+      };
+      const d = gd.querySelector('.scatterlayer g.trace path.js-line')?.getAttribute('d') ?? '';
+      const last = d.split(/[ML]/).filter(Boolean).pop()!.split(',').map(Number);
+      const { xaxis: xa, yaxis: ya } = gd._fullLayout;
+      const x = gd.data[0]!.x[gd.data[0]!.x.length - 1]!;
+      const y = Math.log10(gd.data[0]!.y[gd.data[0]!.y.length - 1]!);
+      return {
+        px: last[0]!,
+        py: last[1]!,
+        wantPx: ((x - xa.range[0]!) / (xa.range[1]! - xa.range[0]!)) * xa._length,
+        wantPy: ((ya.range[1]! - y) / (ya.range[1]! - ya.range[0]!)) * ya._length,
+      };
+    });
+    expect(Math.abs(end.px - end.wantPx)).toBeLessThan(1);
+    expect(Math.abs(end.py - end.wantPy)).toBeLessThan(1);
+    // Paused: one Plotly call each fits the convergence axes to the curves and brings hover up to date.
+    const paused = await page.evaluate(() => ({
+      ...(window as unknown as { __afterplots: { main: number; convergence: number } }).__afterplots,
+    }));
+    await page.getByTestId('play').click();
+    await expect
+      .poll(
+        () =>
+          page.evaluate((before) => {
+            const gd = document.querySelector('[data-testid="convergence-chart"]') as unknown as {
+              layout: { xaxis: { autorange?: unknown } };
+              data: { x: ArrayLike<number> }[];
+            };
+            const a = (window as unknown as { __afterplots: { main: number; convergence: number } })
+              .__afterplots;
+            return {
+              fitted: gd.layout.xaxis.autorange !== false,
+              all:
+                gd.data[0]!.x.length > 0 && gd.data[0]!.x.length <= window.__stc.app.store.history.run.length,
+              synced: a.main > before.main && a.convergence > before.convergence,
+            };
+          }, paused),
+        { timeout: 20_000 },
+      )
+      .toEqual({ fitted: true, all: true, synced: true });
     expect(errors).toEqual([]);
   });
 

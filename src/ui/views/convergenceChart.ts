@@ -6,6 +6,14 @@
  * began (src/ui/convergenceHistory.ts). New iterations are appended with extendTraces; the chart is
  * redrawn only when the series restarts or thins (or a run starts, in that scope), and a redraw
  * decimates (src/ui/decimate.ts), so a long history never costs more than a few thousand points.
+ *
+ * While a run streams, Plotly is called only when the axes must change: any Plotly data call
+ * (extendTraces too) re-runs the whole figure, its axes, ticks and legend measured again, a long task
+ * at five draws a second beside a large scenario's frames. So while the run streams (and no one zooms
+ * or hovers the chart) the axes get headroom (x to HEADROOM_X times the last iteration, y a decade
+ * below the lowest value, both fixed), and appended points only rewrite the two lines' SVG paths in
+ * place (plotlyInPlace.ts) until a point falls outside; once the run stops, one Plotly call fits the
+ * axes to the curves again and brings Plotly's hover data up to date.
  */
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { ConvergenceHistory, Series } from '../convergenceHistory.ts';
@@ -14,6 +22,14 @@ import type { AppStore } from '../store.ts';
 import { plotlyNow } from '../plotly.ts';
 import { COLORS, FONT } from '../theme.ts';
 import { decimateSeries } from '../decimate.ts';
+import { redrawLineInPlace } from '../plotlyInPlace.ts';
+import { plotGeometry } from '../plotlyAxes.ts';
+
+/** While a run streams, the x axis reaches this many times the last iteration drawn by Plotly. */
+const HEADROOM_X = 1.5;
+/** While a run streams, the log y axis reaches this many decades below the lowest value (and a little above the highest). */
+const HEADROOM_DECADES_BELOW = 1;
+const HEADROOM_DECADES_ABOVE = 0.15;
 
 /**
  * Most points per series in a full redraw (Plotly.react of SVG lines costs in proportion to the points); points
@@ -64,6 +80,15 @@ export class ConvergenceChart implements Drawable {
   /** Whether the x axis shows one tick per iteration (short runs). */
   private unitTicks = true;
   private drawing: Promise<unknown> | null = null;
+  /** Lines rewritten in place since the last Plotly call (Plotly's own data is behind the SVG). */
+  private movedInPlace = false;
+  /** The last Plotly call drew fixed axes with headroom (a streaming run), not axes fitted to the curves. */
+  private headroom = false;
+  /** The user zoomed or panned (a Plotly relayout of a range): the axes are theirs, no headroom. */
+  private userZoomed = false;
+  private pointerOver = false;
+  private listening = false;
+  private calls = 0;
   private readonly config: Partial<Config> = {
     responsive: true,
     displaylogo: false,
@@ -74,10 +99,43 @@ export class ConvergenceChart implements Drawable {
   constructor(el: HTMLElement, store: AppStore) {
     this.el = el;
     this.store = store;
+    this.pointerOver = el.matches(':hover');
+    el.addEventListener('pointerenter', () => (this.pointerOver = true));
+    el.addEventListener('pointerleave', () => (this.pointerOver = false));
   }
 
   get busy(): boolean {
     return this.drawing !== null;
+  }
+
+  /** Plotly calls made so far (a draw that moved the lines in place made none: renderScheduler.ts). */
+  get plotlyCalls(): number {
+    return this.calls;
+  }
+
+  /** Owed once the run stops: the axes fitted to the curves again, Plotly's data up to date. */
+  get owesDraw(): boolean {
+    return (this.movedInPlace || (this.headroom && !this.userZoomed)) && !this.streaming();
+  }
+
+  /** Whether the shown run is iterating on its own (frames keep coming), not stopped or paused. */
+  private streaming(): boolean {
+    const f = this.store.shownFrame;
+    return f !== null && f.playing && f.stop === null;
+  }
+
+  /** Follows the user's zoom (a range set by hand) and its reset (autorange), once Plotly has drawn. */
+  private listen(): void {
+    const gd = this.el as HTMLElement & {
+      on?: (e: string, f: (ev: Record<string, unknown>) => void) => void;
+    };
+    if (this.listening || typeof gd.on !== 'function') return;
+    this.listening = true;
+    gd.on('plotly_relayout', (ev) => {
+      const keys = Object.keys(ev ?? {});
+      if (keys.some((k) => /^[xy]axis\.autorange$/.test(k))) this.userZoomed = false;
+      else if (keys.some((k) => /^[xy]axis\.range/.test(k))) this.userZoomed = true;
+    });
   }
 
   /** Draws the store's history in its scope; false when the chart library has not loaded yet (nothing drawn). */
@@ -101,21 +159,77 @@ export class ConvergenceChart implements Drawable {
       n >= this.drawnCount &&
       !ticksChanged &&
       marks === this.drawnMarks;
-    if (same) {
+    const streaming = this.streaming();
+    const headroom = streaming && !this.userZoomed && !this.pointerOver;
+    if (same && !(this.owesDraw && n === this.drawnCount)) {
       if (n === this.drawnCount) return true;
       const o = positive(h.iterations, h.objective, this.drawnCount);
       const g = positive(h.iterations, h.gradientNorm, this.drawnCount);
-      p = Plotly.extendTraces(this.el, { x: [o.x, g.x], y: [o.y, g.y] }, [0, 1]);
+      if (headroom && this.headroom && this.appendInPlace([o, g])) {
+        this.drawnCount = n;
+        return true;
+      }
+      // Plotly is behind the SVG, or axes with headroom are drawn or wanted (a point fell outside
+      // them, or they come or go; not while zoomed: the axes are the user's): a react; else Plotly
+      // appends to axes fitted to the curves (hover follows the new points).
+      const refit = this.movedInPlace || (!this.userZoomed && (this.headroom || headroom));
+      p = refit
+        ? Plotly.react(this.el, this.data(h), this.layout(scope, history, headroom ? h : null), this.config)
+        : Plotly.extendTraces(this.el, { x: [o.x, g.x], y: [o.y, g.y] }, [0, 1]);
+      if (refit) this.headroom = headroom;
     } else {
-      // A new series, scope or run mark, or the tick mode changes: the full redraw.
-      p = Plotly.react(this.el, this.data(h), this.layout(scope, history), this.config);
+      // A new series, scope or run mark, the tick mode changes, or the run stopped: the full redraw.
+      p = Plotly.react(this.el, this.data(h), this.layout(scope, history, headroom ? h : null), this.config);
+      this.headroom = headroom;
     }
+    this.calls++;
+    this.movedInPlace = false;
     this.el.dataset.scope = scope;
     this.drawnScope = scope;
     this.drawnGeneration = h.generation;
     this.drawnCount = n;
     this.drawnMarks = marks;
-    this.drawing = p.finally(() => (this.drawing = null));
+    this.drawing = p.finally(() => {
+      this.drawing = null;
+      this.listen();
+    });
+    return true;
+  }
+
+  /**
+   * Appends the points to the two drawn lines by rewriting their SVG paths, when every point falls
+   * inside the drawn axes; false, having changed nothing, otherwise (a Plotly call then).
+   */
+  private appendInPlace(added: { x: number[]; y: number[] }[]): boolean {
+    const geometry = plotGeometry(this.el);
+    const gd = this.el as HTMLElement & { data?: { x?: unknown; y?: unknown }[] };
+    if (!geometry || !gd.data) return false;
+    const m = { ...geometry };
+    const logY = (v: number): number => Math.log10(v);
+    const lines: { x: number[]; y: number[]; logs: number[] }[] = [];
+    for (let i = 0; i < added.length; i++) {
+      const a = added[i]!;
+      for (let j = 0; j < a.x.length; j++) {
+        const ly = logY(a.y[j]!);
+        if (a.x[j]! > m.x1 || a.x[j]! < m.x0 || !(ly >= m.y0 && ly <= m.y1)) return false;
+      }
+      const t = gd.data[i];
+      if (!t || !Array.isArray(t.x) || !Array.isArray(t.y)) return false;
+      const x = (t.x as number[]).concat(a.x);
+      const y = (t.y as number[]).concat(a.y);
+      lines.push({ x, y, logs: y.map(logY) });
+    }
+    for (let i = 0; i < lines.length; i++)
+      if (!redrawLineInPlace(this.el, i, lines[i]!.x, lines[i]!.logs, m)) {
+        // Trace 0 may already be rewritten: Plotly's next call redraws both from the data below.
+        if (i > 0) this.movedInPlace = true;
+        return false;
+      }
+    for (let i = 0; i < lines.length; i++) {
+      gd.data[i]!.x = lines[i]!.x;
+      gd.data[i]!.y = lines[i]!.y;
+    }
+    this.movedInPlace = true;
     return true;
   }
 
@@ -165,7 +279,16 @@ export class ConvergenceChart implements Drawable {
     }));
   }
 
-  private layout(scope: ConvergenceScope, history: ConvergenceHistory): Partial<Layout> {
+  /**
+   * The layout; with `headroom` (a streaming run's series) both axes fixed with room to grow (x to
+   * HEADROOM_X times the last iteration, y decades beyond the values), else fitted to the curves.
+   */
+  private layout(
+    scope: ConvergenceScope,
+    history: ConvergenceHistory,
+    headroom: Series | null = null,
+  ): Partial<Layout> {
+    const room = headroom ? this.headroomRanges(headroom) : null;
     return {
       // A new scope autoscales again; a zoom survives appends and new runs.
       uirevision: scope,
@@ -188,6 +311,7 @@ export class ConvergenceChart implements Drawable {
         ticklabeloverflow: 'allow',
         // Iterations are whole numbers: a short run gets one tick per iteration (no 0.2, 0.4 ticks).
         ...(this.unitTicks ? { dtick: 1, tick0: 0 } : {}),
+        ...(room ? { range: room.x, autorange: false } : {}),
       },
       yaxis: {
         type: 'log',
@@ -195,7 +319,28 @@ export class ConvergenceChart implements Drawable {
         gridcolor: COLORS.grid,
         exponentformat: 'power',
         ticklabeloverflow: 'allow',
+        ...(room ? { range: room.y, autorange: false } : {}),
       },
+    };
+  }
+
+  /** Axis ranges with room to grow for a streaming series (y in decades: the log axis's units); null when it has no point to draw. */
+  private headroomRanges(h: Series): { x: [number, number]; y: [number, number] } | null {
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (const values of [h.objective, h.gradientNorm])
+      for (const v of values)
+        if (v > 0 && v < Number.MAX_VALUE) {
+          lo = Math.min(lo, v);
+          hi = Math.max(hi, v);
+        }
+    const n = h.iterations.length;
+    if (n === 0 || !(lo <= hi)) return null;
+    const first = Math.min(0, h.iterations[0]!);
+    const last = h.iterations[n - 1]!;
+    return {
+      x: [first, first + HEADROOM_X * Math.max(last - first, 8)],
+      y: [Math.log10(lo) - HEADROOM_DECADES_BELOW, Math.log10(hi) + HEADROOM_DECADES_ABOVE],
     };
   }
 }

@@ -250,9 +250,10 @@ export class MainChart {
    * Brings the chart up to date with the store the cheapest way: nothing when nothing changed; moving
    * the changed traces' SVG in place (plotlyInPlace.ts) while the layout stands, with a real Plotly
    * call (the sync: Plotly's hover data up to date again) SYNC_INTERVAL_MS after the last one while the
-   * pointer is over the chart, else only once the iterates have stood still for SYNC_INTERVAL_MS (no
-   * one can hover meanwhile; at N = 100,000 a sync is a long task, four a second while running),
-   * and none during a drag (hover is off then); else `restyle` of the changed traces, or `react`.
+   * pointer is over the chart, else only once the run has stopped (paused, converged, refused) and
+   * its iterate stood still for SYNC_INTERVAL_MS: no one hovers meanwhile, and at N = 100,000 a sync
+   * is a long task (frames that come slowly, on a loaded machine, made one of every gap); none during
+   * a drag (hover is off then); else `restyle` of the changed traces, or `react`.
    * Null when the chart library has not loaded yet (nothing drawn: the view stays stale, renderScheduler.ts).
    */
   draw(now = performance.now()): Promise<unknown> | null {
@@ -274,11 +275,13 @@ export class MainChart {
     let plan = planFigureUpdate(this.drawnData, data, layoutJson !== this.drawnLayout);
     // Hover follows the streaming iterates only where a sync is no long task (HOVER_SYNC_MAX_MS).
     const hoverSyncs = this.pointerOver && this.lastPlotlyMs <= HOVER_SYNC_MAX_MS;
+    const f = s.shownFrame;
+    const streaming = f !== null && f.playing && f.stop === null;
     const syncDue =
       this.movedInPlace &&
       !dragging &&
       now - this.lastPlotlyDraw >= SYNC_INTERVAL_MS &&
-      (hoverSyncs || now - this.lastInPlaceMove >= SYNC_INTERVAL_MS);
+      (hoverSyncs || (!streaming && now - this.lastInPlaceMove >= SYNC_INTERVAL_MS));
     if (!syncDue) {
       if (plan.kind === 'none') return Promise.resolve();
       const g = plan.kind === 'restyle' ? plotGeometry(this.el) : null;
