@@ -1,7 +1,7 @@
 // A build step that leaves out of Plotly's bundle the trace types and layout components the app never
 // draws. `plotly.js-basic-dist-min` registers scatter, bar, pie and the world calendars, and its core
 // registers every layout component (range sliders, update menus, 3-D annotations, …); the app draws
-// only scatter traces with shapes, annotations, the legend, hover and the mode bar. A custom Plotly
+// only scatter traces with shapes, annotations, selections, the legend, hover and the mode bar. A custom Plotly
 // bundle from its source needs the 162 MB `plotly.js` package (Node ≥ 22), so this plugin edits the
 // minified bundle instead: it removes the unused modules from the two `register([...])` lists and
 // marks esbuild's lazy module wrappers (`__commonJS` and `__esm`, one letter or two in the minified
@@ -17,7 +17,8 @@ export const UNUSED_TRACES: readonly string[] = ['bar', 'pie'];
 
 /**
  * Layout components the app never sets: no non-Gregorian calendars, no 3-D scenes, no update menus,
- * sliders, range sliders or selectors, no subplot grid, no error bars.
+ * sliders, range sliders or selectors, no subplot grid, no error bars, no layout images, and no
+ * colour bars (no trace sets `showscale`; the smoke's colour bar is drawn on its own canvas).
  */
 export const UNUSED_COMPONENTS: readonly string[] = [
   'calendars',
@@ -28,6 +29,8 @@ export const UNUSED_COMPONENTS: readonly string[] = [
   'rangeselector',
   'grid',
   'errorbars',
+  'images',
+  'colorbar',
 ];
 
 const ID = String.raw`[\w$]+`;

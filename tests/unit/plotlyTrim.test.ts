@@ -29,11 +29,11 @@ describe('trimPlotly on the installed Plotly 4.1.2 basic bundle', () => {
   it("takes the unused layout components out of the core's list and keeps the rest in order", () => {
     const before = '$c([Pz(),Wz(),nu(),vF(),AF(),XF(),cN(),DN(),XN(),jN(),mI(),Yg(),SI(),LI(),Si(),M5()])';
     expect(code).toContain(before);
-    // annotations3d Wz, updatemenus XF, sliders cN, rangeslider DN, rangeselector XN, grid jN,
-    // errorbars mI go; annotations, selections, shapes, images, colorscale, colorbar, legend, fx
-    // and the mode bar stay.
-    expect(out).toContain('$c([Pz(),nu(),vF(),AF(),Yg(),SI(),LI(),Si(),M5()])');
-    expect(UNUSED_COMPONENTS).toHaveLength(8);
+    // annotations3d Wz, images AF, updatemenus XF, sliders cN, rangeslider DN, rangeselector XN,
+    // grid jN, errorbars mI and colorbar SI go; annotations, selections, shapes, colorscale, legend,
+    // fx and the mode bar stay.
+    expect(out).toContain('$c([Pz(),nu(),vF(),Yg(),LI(),Si(),M5()])');
+    expect(UNUSED_COMPONENTS).toHaveLength(10);
     // scatter and the locales are registered as before.
     expect(out).toContain('$c(sz());');
     expect(out).toContain('$c([EI(),RI()])');
@@ -46,7 +46,7 @@ describe('trimPlotly on the installed Plotly 4.1.2 basic bundle', () => {
     expect((out.match(/=\/\*@__PURE__\*\/(?:J|Pt)\(/g) ?? []).length).toBe(wrappers);
     const removed =
       '$c([Pz(),Wz(),nu(),vF(),AF(),XF(),cN(),DN(),XN(),jN(),mI(),Yg(),SI(),LI(),Si(),M5()])'.length -
-      '$c([Pz(),nu(),vF(),AF(),Yg(),SI(),LI(),Si(),M5()])'.length +
+      '$c([Pz(),nu(),vF(),Yg(),LI(),Si(),M5()])'.length +
       'rH(),XH(),TO()'.length;
     expect(out.length).toBe(code.length - removed + wrappers * '/*@__PURE__*/'.length);
   });
