@@ -6,6 +6,7 @@
 import type { SliceFrame } from '../worker/protocol.ts';
 import { formatNumber } from './format.ts';
 import { formatCount } from './numberLocale.ts';
+import { tr } from './words.ts';
 
 /** "a bounce appears" / "disappears" / "two bounces appear" for a count change seen with s growing. */
 function bounceWords(from: number, to: number): string {
@@ -88,7 +89,8 @@ export function labSentence(f: SliceFrame): string {
     );
   }
   if (!f.hasContacts) parts.push('This system has no contacts, so φ has no jumps or kinks to show.');
-  return parts.join(' ');
+  // Sentence by sentence in the page's language: a catalogue entry is one sentence, not the paragraph.
+  return parts.map((p) => tr(p)).join(' ');
 }
 
 /** What the slice is along, for the chart's axis and the caption. */

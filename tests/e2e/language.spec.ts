@@ -199,6 +199,19 @@ test('lang=de: the settings of the four systems in German, tool tips and choices
   await expect(page.locator('#field-walls option')).toHaveText(['Keine', 'Links', 'Rechts', 'Beide']);
 });
 
+test('lang=de: the discontinuity lab and the smoke’s view in German', async ({ page }) => {
+  test.setTimeout(180_000);
+  await openApp(page, '/?lang=de&preset=bank-shot&play=0');
+  await page.getByTestId('lab-toggle').click();
+  await expect(page.getByTestId('lab-caption')).toContainText('φ auf der Geraden', { timeout: 60_000 });
+  await expect(page.getByTestId('discontinuity-lab')).toContainText('Aufprall', { timeout: 60_000 });
+  expect(await englishOnPage(page, '#lab-slot', true)).toEqual([]);
+  await openApp(page, '/?lang=de&preset=smoke-move&play=0');
+  await expect(page.getByTestId('field-info')).toContainText('Steuergrößen', { timeout: 60_000 });
+  await expect(page.getByTestId('field-canvas')).toHaveAttribute('aria-label', /^Rauchdichte bei Schritt/);
+  expect(await englishOnPage(page, '[data-testid="field-view"]', true)).toEqual([]);
+});
+
 test('lang=de: no English sentence on the main views of the three systems', async ({ page }) => {
   test.setTimeout(240_000);
   for (const preset of ['lecture', 'unstable', 'god-forces', 'bank-shot', 'rope-whip']) {

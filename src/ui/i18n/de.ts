@@ -625,6 +625,74 @@ const de: Catalogue = {
     'Puff (a disk)': 'Wolke (eine Scheibe)',
     Ring: 'Ring',
     'Two puffs': 'Zwei Wolken',
+    // The discontinuity lab (views/discontinuityLab.ts, labText.ts)
+    'φ along a line through the current iterate, with three slopes':
+      'φ entlang einer Geraden durch die aktuelle Iterierte, mit drei Steigungen',
+    Along: 'Entlang',
+    'control number': 'Nummer der Steuergröße',
+    Narrower: 'Schmaler',
+    Wider: 'Breiter',
+    'Auto range': 'Bereich automatisch',
+    'Narrower: half the range of s': 'Schmaler: der halbe Bereich von s',
+    'Wider: twice the range of s': 'Breiter: der doppelte Bereich von s',
+    'Auto range: twice the way to the bottom of φ along the line':
+      'Bereich automatisch: der doppelte Weg bis zum Tiefpunkt von φ entlang der Geraden',
+    'Close the discontinuity lab': 'Das Unstetigkeitslabor schließen',
+    'Computing the slice…': 'Der Schnitt wird berechnet…',
+    'Discontinuity lab: close it': 'Unstetigkeitslabor: schließen',
+    "Discontinuity lab: φ along a line with three slopes, in the chart's place":
+      'Unstetigkeitslabor: φ entlang einer Geraden mit drei Steigungen, an der Stelle des Diagramms',
+    'the gradient ∇φ': 'der Gradient ∇φ',
+    'one control (by number)': 'eine Steuergröße (nach Nummer)',
+    'automatic range': 'automatischer Bereich',
+    's along ∇φ/|∇φ|': 's entlang ∇φ/|∇φ|',
+    'φ(s), naive contacts': 'φ(s), naive Kontakte',
+    'φ of the motion (time of impact)': 'φ der Bewegung (Aufprallzeitpunkt)',
+    'adjoint slope (solid)': 'adjungierte Steigung (durchgezogen)',
+    'forward slope (dashed)': 'Vorwärtssteigung (gestrichelt)',
+    'finite differences of the motion (dotted)': 'finite Differenzen der Bewegung (gepunktet)',
+    'finite differences (dotted)': 'finite Differenzen (gepunktet)',
+    'FD straddles a change (×)': 'FD überspannt einen Wechsel (×)',
+    'contacts change (count or step)': 'Kontakte wechseln (Anzahl oder Schritt)',
+    'current iterate (s = 0)': 'aktuelle Iterierte (s = 0)',
+    's = %{x:.6g}<br>φ = %{y:.8g}<br>contacts: %{customdata}<extra></extra>':
+      's = %{x:.6g}<br>φ = %{y:.8g}<br>Kontakte: %{customdata}<extra></extra>',
+    's = %{x:.6g}<br>φ of the motion (time of impact) = %{y:.8g}<extra></extra>':
+      's = %{x:.6g}<br>φ der Bewegung (Aufprallzeitpunkt) = %{y:.8g}<extra></extra>',
+    'finite differences straddle a contact change here<extra></extra>':
+      'finite Differenzen überspannen hier einen Kontaktwechsel<extra></extra>',
+    'contacts %{text} at s = %{x:.6g}<extra></extra>': 'Kontakte %{text} bei s = %{x:.6g}<extra></extra>',
+    'adjoint g·d': 'adjungiert g·d',
+    'forward 2r·(J d)': 'vorwärts 2r·(J d)',
+    'a bounce appears': 'ein Aufprall entsteht',
+    'a bounce disappears': 'ein Aufprall verschwindet',
+    'There are more changes than the lab locates (16); zoom in to see them.':
+      'Es gibt mehr Wechsel, als das Labor ortet (16); hineinzoomen, um sie zu sehen.',
+    'This system has no contacts, so φ has no jumps or kinks to show.':
+      'Dieses System hat keine Kontakte, also hat φ keine Sprünge oder Knicke zu zeigen.',
+    // The smoke's field view (views/fieldView.ts)
+    'Wind arrows': 'Windpfeile',
+    'Show the wind that steers the shown step (the controls), thinned to a 16 × 16 lattice':
+      'Den Wind zeigen, der den gezeigten Schritt lenkt (die Steuergrößen), ausgedünnt auf ein 16 × 16-Gitter',
+    'What a press on the image does': 'Was ein Druck auf das Bild tut',
+    Move: 'Verschieben',
+    Paint: 'Malen',
+    Erase: 'Radieren',
+    'Paint the selected target with the brush (arrow keys move the brush, Space paints)':
+      'Das gewählte Ziel mit dem Pinsel bemalen (die Pfeiltasten bewegen den Pinsel, die Leertaste malt)',
+    'Erase from the selected target with the brush (arrow keys move the brush, Space erases)':
+      'Mit dem Pinsel vom gewählten Ziel radieren (die Pfeiltasten bewegen den Pinsel, die Leertaste radiert)',
+    Brush: 'Pinsel',
+    Small: 'Klein',
+    Medium: 'Mittel',
+    Large: 'Groß',
+    'Clear painting': 'Bemalung löschen',
+    "Remove the brush strokes from the selected keyframe's target (Undo brings them back)":
+      'Die Pinselstriche vom Ziel des gewählten Keyframes entfernen (Rückgängig holt sie zurück)',
+    'Play the motion of the shown iterate from the slider’s timestep':
+      'Die Bewegung der gezeigten Iterierten ab dem Zeitschritt des Reglers abspielen',
+    'Play motion of the shown iterate from the slider’s timestep':
+      'Bewegung der gezeigten Iterierten ab dem Zeitschritt des Reglers abspielen',
     // Why the gradient check differs (core/checkVerdict.ts checkCaseText)
     'the methods agree': 'die Methoden stimmen überein',
     'round-off near a stationary point: the gradient is so small that the difference is finite differences’ own rounding, not an error':
@@ -649,6 +717,80 @@ const de: Catalogue = {
       'Jeder Schritt gewinnt hier wenig: die Zielfunktion ist entlang einer Richtung der Steuergrößen lang und flach. Das Iterationslimit in den Einstellungen erhöhen, um weiterzumachen, oder einen Keyframe verschieben.',
   },
   patterns: {
+    // The discontinuity lab's sentences (labText.ts): a sentence's parts are translated in turn
+    'φ jumps up by {v} {where}.': 'φ springt um {v} nach oben, {where}.',
+    'φ drops by {v} {where}.': 'φ fällt um {v}, {where}.',
+    'φ has a kink {where}: its slope changes from {a} to {b}.':
+      'φ hat einen Knick, {where}: seine Steigung ändert sich von {a} auf {b}.',
+    'The contacts change {where}, but φ does not notice.':
+      'Die Kontakte wechseln, {where}, aber φ merkt es nicht.',
+    'The contact count changes {where}, but φ does not notice (a grazing contact).':
+      'Die Zahl der Kontakte ändert sich, {where}, aber φ merkt es nicht (ein streifender Kontakt).',
+    'at s = {s} where a bounce moves from one step to the next ({n} contact on both sides)':
+      'bei s = {s}, wo ein Aufprall von einem Schritt in den nächsten wandert ({n} Kontakt auf beiden Seiten)',
+    'at s = {s} where a bounce moves from one step to the next ({n} contacts on both sides)':
+      'bei s = {s}, wo ein Aufprall von einem Schritt in den nächsten wandert ({n} Kontakte auf beiden Seiten)',
+    'at s = {s} where {what} ({a} → {b} contacts)': 'bei s = {s}, wo {what} ({a} → {b} Kontakte)',
+    '{n} bounces appear': '{n} Aufpraller entstehen',
+    '{n} bounces disappear': '{n} Aufpraller verschwinden',
+    'And {n} more contact change (marked on the chart).':
+      'Und {n} weiterer Kontaktwechsel (im Diagramm markiert).',
+    'And {n} more contact changes (marked on the chart).':
+      'Und {n} weitere Kontaktwechsel (im Diagramm markiert).',
+    'The adjoint and the forward slope disagree at {a} of {m} samples: two derivatives of the same simulation must agree, so one of them is wrong.':
+      'Die adjungierte und die Vorwärtssteigung weichen an {a} von {m} Stellen voneinander ab: zwei Ableitungen derselben Simulation müssen übereinstimmen, also ist eine von ihnen falsch.',
+    'The adjoint disagrees with finite differences away from jumps (at {a} of {m} samples, by up to {p} %): the naive contact gradient is the derivative of a different simulation. Here finite differences are of the bouncing motion itself (time of impact, the dash-dotted φ); switch the contact handling to time of impact and the three slopes agree.':
+      'Die adjungierte Steigung weicht abseits der Sprünge von den finiten Differenzen ab (an {a} von {m} Stellen, um bis zu {p} %): der naive Kontaktgradient ist die Ableitung einer anderen Simulation. Hier gelten die finiten Differenzen der springenden Bewegung selbst (Aufprallzeitpunkt, das strichpunktierte φ); die Kontaktbehandlung auf Aufprallzeitpunkt stellen, und die drei Steigungen stimmen überein.',
+    'Adjoint and forward agree with each other but not with finite differences at {a} of {m} samples (by up to {p} %), away from any contact change: a real disagreement.':
+      'Adjungierte und Vorwärtssteigung stimmen miteinander überein, aber an {a} von {m} Stellen nicht mit den finiten Differenzen (um bis zu {p} %), abseits jedes Kontaktwechsels: eine echte Abweichung.',
+    'At {n} sample (×) the finite-difference stencil straddles a contact change: there finite differences measure the jump, not a slope.':
+      'An {n} Stelle (×) überspannt die Differenzenschablone einen Kontaktwechsel: dort messen die finiten Differenzen den Sprung, keine Steigung.',
+    'At {n} samples (×) the finite-difference stencil straddles a contact change: there finite differences measure the jump, not a slope.':
+      'An {n} Stellen (×) überspannt die Differenzenschablone einen Kontaktwechsel: dort messen die finiten Differenzen den Sprung, keine Steigung.',
+    "At {n} sample finite differences differ from the adjoint by no more than their own truncation error (with steps h and 2h they differ from each other by as much): near a stationary point the slope is tiny and finite differences' h² error is not; the adjoint is right there.":
+      'An {n} Stelle weichen die finiten Differenzen von der adjungierten Steigung nicht mehr ab als um ihren eigenen Abbruchfehler (mit den Schritten h und 2h weichen sie ebenso stark voneinander ab): nahe einem stationären Punkt ist die Steigung winzig, der h²-Fehler der finiten Differenzen nicht; die adjungierte Steigung ist dort richtig.',
+    "At {n} samples finite differences differ from the adjoint by no more than their own truncation error (with steps h and 2h they differ from each other by as much): near a stationary point the slope is tiny and finite differences' h² error is not; the adjoint is right there.":
+      'An {n} Stellen weichen die finiten Differenzen von der adjungierten Steigung nicht mehr ab als um ihren eigenen Abbruchfehler (mit den Schritten h und 2h weichen sie ebenso stark voneinander ab): nahe einem stationären Punkt ist die Steigung winzig, der h²-Fehler der finiten Differenzen nicht; die adjungierte Steigung ist dort richtig.',
+    'Away from the marks, the three slopes agree on this stretch (largest relative difference {v}): the gradient is right here.':
+      'Abseits der Markierungen stimmen die drei Steigungen auf diesem Stück überein (größte relative Abweichung {v}): der Gradient ist hier richtig.',
+    'The three slopes agree on this stretch (largest relative difference {v}): the gradient is right here.':
+      'Die drei Steigungen stimmen auf diesem Stück überein (größte relative Abweichung {v}): der Gradient ist hier richtig.',
+    'φ on the line {along}, {n} samples over s ∈ [{a}, {b}]; contact changes located to ±{t} in s; {count} model steps.':
+      'φ auf der Geraden {along}, {n} Stellen über s ∈ [{a}; {b}]; Kontaktwechsel auf ±{t} in s geortet; {count} Modellschritte.',
+    'φ on the line {along}, {n} samples over s ∈ [{a}, {b}]; {count} model steps.':
+      'φ auf der Geraden {along}, {n} Stellen über s ∈ [{a}; {b}]; {count} Modellschritte.',
+    'along the gradient through iteration {i} (s > 0 goes uphill)':
+      'entlang des Gradienten durch Iteration {i} (s > 0 geht bergauf)',
+    'along the gradient through iteration {i} (s > 0 goes uphill; a gradient step of α = {a} lands at s = {s})':
+      'entlang des Gradienten durch Iteration {i} (s > 0 geht bergauf; ein Gradientenschritt mit α = {a} landet bei s = {s})',
+    'along {c} alone through iteration {i}': 'nur entlang {c} durch Iteration {i}',
+    'along {c} alone through iteration {i} (the gradient is zero here)':
+      'nur entlang {c} durch Iteration {i} (der Gradient ist hier null)',
+    's = change of {c}': 's = Änderung von {c}',
+    '{n}: next step': '{n}: nächster Schritt',
+    '{c} alone': 'nur {c}',
+    'control {j}': 'Steuergröße {j}',
+    'Enter a control number from 1 to {n}.': 'Eine Nummer der Steuergröße von 1 bis {n} eingeben.',
+    'range × {z}': 'Bereich × {z}',
+    '{label}: dφ/ds = %{customdata:.8g}<extra></extra>': '{label}: dφ/ds = %{customdata:.8g}<extra></extra>',
+    'the current iterate (iteration {i}): φ = %{y:.8g}<extra></extra>':
+      'die aktuelle Iterierte (Iteration {i}): φ = %{y:.8g}<extra></extra>',
+    // The smoke's field view and its subtitle
+    'Keyframe {i} (step {k}): RMS miss {v}': 'Keyframe {i} (Schritt {k}): RMS-Abweichung {v}',
+    '{count} controls': '{count} Steuergrößen',
+    '{v} ms per value + gradient (adjoint)': '{v} ms je Wert + Gradient (adjungiert)',
+    'Smoke density at step {k} of {n} on the {a} × {b} grid, the targets outlined; press and drag, or use the arrow keys, to move the selected target':
+      'Rauchdichte bei Schritt {k} von {n} auf dem {a} × {b}-Gitter, die Ziele umrandet; drücken und ziehen oder die Pfeiltasten nehmen, um das gewählte Ziel zu verschieben',
+    'Smoke density at step {k} of {n} on the {a} × {b} grid, the targets outlined; press and drag to paint the selected target, or move the brush with the arrow keys and press Space to paint':
+      'Rauchdichte bei Schritt {k} von {n} auf dem {a} × {b}-Gitter, die Ziele umrandet; drücken und ziehen, um das gewählte Ziel zu bemalen, oder den Pinsel mit den Pfeiltasten bewegen und zum Malen die Leertaste drücken',
+    'Smoke density at step {k} of {n} on the {a} × {b} grid, the targets outlined; press and drag to erase the selected target, or move the brush with the arrow keys and press Space to erase':
+      'Rauchdichte bei Schritt {k} von {n} auf dem {a} × {b}-Gitter, die Ziele umrandet; drücken und ziehen, um vom gewählten Ziel zu radieren, oder den Pinsel mit den Pfeiltasten bewegen und zum Radieren die Leertaste drücken',
+    'This target holds {n} strokes, the most it may: undo some, or clear the painting.':
+      'Dieses Ziel hat {n} Striche, so viele, wie es darf: einige rückgängig machen oder die Bemalung löschen.',
+    'This target holds {count} brush points, the most it may: undo some strokes, or clear the painting.':
+      'Dieses Ziel hat {count} Pinselpunkte, so viele, wie es darf: einige Striche rückgängig machen oder die Bemalung löschen.',
+    'L-BFGS chooses the throw so the smoke is at the target at step {k}. Drag the target.':
+      'L-BFGS wählt den Anfangsstoß so, dass der Rauch bei Schritt {k} am Ziel ist. Ziehen Sie das Ziel.',
     'Letter {c}': 'Buchstabe {c}',
     // The settings' run-time words: a pair's component, the gradient check's parts (readout.ts)
     '{help} (x component)': '{help} (x-Komponente)',

@@ -23,6 +23,7 @@ import type { AppStore } from '../store.ts';
 import { drawable, formatNumber } from '../format.ts';
 import { controlCountOf } from '../frameStates.ts';
 import { labAxisTitle, labCaption, labSentence } from '../labText.ts';
+import { setText } from '../domPatch.ts';
 import { LAB_MENU_CONTROLS, LAB_ZOOM_LIMIT } from '../settings.ts';
 import { COLORS, FONT, LAB_COLORS } from '../theme.ts';
 
@@ -324,13 +325,13 @@ export class DiscontinuityLab {
       if (!f) return null;
     }
     const sentence = labSentence(f);
-    if (this.summary.textContent !== sentence) this.summary.textContent = sentence;
+    setText(this.summary, sentence);
     const caption = labCaption(
       f,
       s.scenario.optimizer.stepSize,
       OPTIMIZERS[s.scenario.optimizer.method].fixedStep,
     );
-    if (this.caption.textContent !== caption) this.caption.textContent = caption;
+    setText(this.caption, caption);
     this.card.dataset.agree = String(f.summary.counts.agree);
     this.card.dataset.changes = String(f.changes.length);
     const Plotly = plotlyNow();

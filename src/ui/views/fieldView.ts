@@ -26,6 +26,7 @@ import { shownTimestep } from '../bodyChain.ts';
 import { formatNumber } from '../format.ts';
 import type { AppStore } from '../store.ts';
 import { formatCount } from '../numberLocale.ts';
+import { tr } from '../words.ts';
 
 export interface FieldViewHost {
   /** Sends the worker the steps drawn. */
@@ -532,7 +533,8 @@ export class FieldView {
     const controls = f.thinnedControls?.count ?? f.controls.length;
     parts.push(`${formatCount(controls)} controls`);
     parts.push(`${formatNumber(f.evaluationMs, 3)} ms per value + gradient (adjoint)`);
-    const text = parts.join('\n');
+    // Line by line in the page's language (the lines keep their breaks).
+    const text = parts.map((p) => tr(p)).join('\n');
     if (this.info.textContent !== text) this.info.textContent = text;
     void field;
   }
