@@ -20,6 +20,9 @@ const de: Catalogue = {
     'Lecture tour': 'Vorlesungstour',
     Present: 'Präsentieren',
     'True proportions': 'Echte Proportionen',
+    'High-contrast colours': 'Kontrastreiche Farben',
+    'High-contrast colours: for a projector and colour-blind viewers (key C; kept in the link)':
+      'Kontrastreiche Farben: für Beamer und farbenblinde Zuschauer (Taste C; im Link gespeichert)',
     'Discontinuity lab': 'Unstetigkeitslabor',
     'Save PNG': 'PNG speichern',
     'Save SVG': 'SVG speichern',
@@ -199,6 +202,8 @@ const de: Catalogue = {
     Space: 'Leertaste',
     or: 'oder',
     'play / pause': 'abspielen / anhalten',
+    'high-contrast colours (projector, colour-blind safe) on / off':
+      'kontrastreiche Farben (Beamer, für Farbenblinde) an / aus',
     'one step (exactly one iteration)': 'ein Schritt (genau eine Iteration)',
     'reset to the initial guess': 'zurück zur Anfangsschätzung',
     slower: 'langsamer',
