@@ -24,6 +24,14 @@ import type { ToWorker } from './protocol.ts';
 /** Messages handled at once even while a configure is pending (they do not depend on the run). */
 const PASSING: ReadonlySet<ToWorker['type']> = new Set(['ack', 'speed', 'field']);
 
+/**
+ * How soon a wake-up that found the solver not ready tries again, ms. The solver's next slice
+ * usually takes the configure first; the retry is for a run that stops before another slice comes
+ * (converged or stalled in its first iteration), which would otherwise leave the newest configure
+ * (the held target) waiting until the page sent something else.
+ */
+export const INBOX_RETRY_MS = 10;
+
 export class Inbox {
   /** The newest configure not yet handled, and the messages that came after it, in order. */
   private pending: ToWorker[] = [];
@@ -33,8 +41,11 @@ export class Inbox {
 
   constructor(
     private readonly deliver: (msg: ToWorker) => void,
-    /** Runs the callback as a fresh task once the messages queued now have arrived. */
-    private readonly schedule: (callback: () => void) => void,
+    /**
+     * Runs the callback as a fresh task after about `delayMs` ms (0: once the messages queued now
+     * have arrived).
+     */
+    private readonly schedule: (callback: () => void, delayMs: number) => void,
     /**
      * Whether the solver may replace its run now (Solver.mayReplaceRun); when not, the pending
      * configure waits for the solver's next slice.
@@ -74,12 +85,14 @@ export class Inbox {
     for (const m of batch) this.deliver(m);
   }
 
-  private wake(): void {
+  private wake(delayMs = 0): void {
     if (this.wakeScheduled) return;
     this.wakeScheduled = true;
     this.schedule(() => {
       this.wakeScheduled = false;
+      if (this.pending.length === 0) return;
       if (this.ready()) this.takePending();
-    });
+      else this.wake(INBOX_RETRY_MS);
+    }, delayMs);
   }
 }

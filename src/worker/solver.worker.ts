@@ -26,7 +26,7 @@ const solver = createSolver(self, {
 });
 const inbox = new Inbox(
   (msg) => solver.handle(msg),
-  (callback) => void wake.schedule(callback, 0),
+  (callback, delayMs) => void wake.schedule(callback, delayMs),
   () => solver.mayReplaceRun(),
 );
 // Systems whose kernels are a chunk of their own load first; messages wait for them in order.

@@ -6,7 +6,7 @@
 import { describe, expect, test } from 'vitest';
 import { loadSystems, presetById } from '../../src/core/index.ts';
 import type { Scenario } from '../../src/core/index.ts';
-import { Inbox } from '../../src/worker/inbox.ts';
+import { INBOX_RETRY_MS, Inbox } from '../../src/worker/inbox.ts';
 import type { FromWorker, PortLike, ToWorker } from '../../src/worker/protocol.ts';
 import { createSolver } from '../../src/worker/solver.ts';
 
@@ -89,6 +89,28 @@ describe('Inbox', () => {
     inbox.takePending(); // what the solver's beforeSlice does once its run has iterated
     expect(got).toEqual(['configure 2']);
     expect(inbox.dropped).toBe(1);
+  });
+
+  test('a wake-up that finds the solver not ready tries again, so a run that stops without another slice still gets the configure', () => {
+    let ready = false;
+    const got: string[] = [];
+    const wakes: { f: () => void; delayMs: number }[] = [];
+    const inbox = new Inbox(
+      (m) => got.push(m.type === 'configure' ? `configure ${m.runId}` : m.type),
+      (f, delayMs) => wakes.push({ f, delayMs }),
+      () => ready,
+    );
+    inbox.push(configure(1));
+    expect(wakes.map((w) => w.delayMs)).toEqual([0]);
+    wakes.shift()!.f();
+    // Not ready (the drag's run has not iterated): a retry is scheduled, nothing handled yet.
+    expect(got).toEqual([]);
+    expect(wakes.map((w) => w.delayMs)).toEqual([INBOX_RETRY_MS]);
+    // The run stops (no slice will come): the retry hands the configure over.
+    ready = true;
+    wakes.shift()!.f();
+    expect(got).toEqual(['configure 1']);
+    expect(wakes).toEqual([]);
   });
 });
 
