@@ -7,6 +7,7 @@
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { dragEnded, fullSpeed, openApp, targetCenter, traces } from './helpers.ts';
+import { PANEL_DRAG_INTERVAL_MS } from '../../src/ui/settings.ts';
 
 /** Presses the lecture's target and moves it by (dx, dy) px in `steps` moves, leaving the button down. */
 async function grabAndMove(page: Page, dx: number, dy: number, steps = 8): Promise<{ x: number; y: number }> {
@@ -192,11 +193,14 @@ test('while a target is dragged the readout redraws at most every 100 ms and the
 }) => {
   const errors = await openApp(page);
   await fullSpeed(page);
-  // Every change of the readout's numbers, by time (a MutationObserver sees each write).
+  // Every change of the readout's numbers, by the animation frame that wrote it: a MutationObserver
+  // sees each write, and `document.timeline.currentTime` there is that frame's timestamp (the one
+  // requestAnimationFrame gave the render scheduler), not the moment the observer runs, which under
+  // load lags the timestamp by however long the frame's other drawing took.
   await page.getByTestId('readout-objective').evaluate((el) => {
     const w = window as unknown as { __readoutAt: number[] };
     w.__readoutAt = [];
-    new MutationObserver(() => w.__readoutAt.push(performance.now())).observe(el, {
+    new MutationObserver(() => w.__readoutAt.push(Number(document.timeline.currentTime))).observe(el, {
       subtree: true,
       childList: true,
       characterData: true,
@@ -224,9 +228,10 @@ test('while a target is dragged the readout redraws at most every 100 ms and the
   expect(frames.length).toBeGreaterThanOrEqual(30);
   expect(readout.length).toBeGreaterThan(0);
   expect(readout.length).toBeLessThan(frames.length);
-  // Gaps between readout redraws: PANEL_DRAG_INTERVAL_MS, less at most one display frame's jitter
-  // (the interval is measured between animation-frame timestamps, the observer runs a little later).
-  for (let i = 1; i < readout.length; i++) expect(readout[i]! - readout[i - 1]!).toBeGreaterThan(80);
+  // Gaps between readout redraws, frame timestamp to frame timestamp: at least PANEL_DRAG_INTERVAL_MS
+  // (100 ms; the timestamps are coarsened to 0.1 ms).
+  for (let i = 1; i < readout.length; i++)
+    expect(readout[i]! - readout[i - 1]!).toBeGreaterThanOrEqual(PANEL_DRAG_INTERVAL_MS - 0.2);
   await dragEnded(page);
   // After the release the readout is the drawn frame's again, at once and for good.
   await expect
