@@ -5,20 +5,7 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { openApp, trace } from './helpers.ts';
-
-/** Pauses, resets to the initial guess and makes `n` single steps: the lecture's iteration n, held. */
-async function lectureIteration(page: Page, n: number): Promise<void> {
-  const play = page.getByTestId('play');
-  if ((await play.getAttribute('aria-pressed')) === 'true') await play.click();
-  await expect(play).toHaveAttribute('aria-pressed', 'false');
-  await page.getByTestId('reset').click();
-  await expect(page.getByTestId('readout-iteration')).toHaveText('0');
-  for (let k = 1; k <= n; k++) {
-    await page.getByTestId('step').click();
-    await expect(page.getByTestId('readout-iteration')).toHaveText(String(k));
-  }
-}
+import { lectureIteration, openApp, trace } from './helpers.ts';
 
 interface ArcLabels {
   x: number[];

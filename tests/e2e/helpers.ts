@@ -338,3 +338,16 @@ export async function toPixels(page: Page, x: number, y: number): Promise<{ x: n
     [x, y],
   );
 }
+
+/** Pauses, resets to the initial guess and makes `n` single steps: the lecture's iteration n, held. */
+export async function lectureIteration(page: Page, n: number): Promise<void> {
+  const play = page.getByTestId('play');
+  if ((await play.getAttribute('aria-pressed')) === 'true') await play.click();
+  await expect(play).toHaveAttribute('aria-pressed', 'false');
+  await page.getByTestId('reset').click();
+  await expect(page.getByTestId('readout-iteration')).toHaveText('0');
+  for (let k = 1; k <= n; k++) {
+    await page.getByTestId('step').click();
+    await expect(page.getByTestId('readout-iteration')).toHaveText(String(k));
+  }
+}

@@ -7,19 +7,11 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { openApp, targetCenter, trace, traces } from './helpers.ts';
+import { lectureIteration, openApp, targetCenter, trace, traces } from './helpers.ts';
 
-/** Pauses, resets to the initial guess and makes `n` single steps: the lecture's iteration n, held. */
-async function lectureIteration(page: Page, n: number): Promise<void> {
-  const play = page.getByTestId('play');
-  if ((await play.getAttribute('aria-pressed')) === 'true') await play.click();
-  await expect(play).toHaveAttribute('aria-pressed', 'false');
-  await page.getByTestId('reset').click();
-  await expect(page.getByTestId('readout-iteration')).toHaveText('0');
-  for (let k = 1; k <= n; k++) {
-    await page.getByTestId('step').click();
-    await expect(page.getByTestId('readout-iteration')).toHaveText(String(k));
-  }
+/** The lecture's iteration n, held (helpers.ts), with the lesson saying so. */
+async function lessonIteration(page: Page, n: number): Promise<void> {
+  await lectureIteration(page, n);
   await expect(page.getByTestId('lesson-where')).toContainText(`Iteration ${n} of this run`);
 }
 
@@ -48,7 +40,7 @@ async function showStep(page: Page, k: number): Promise<void> {
 
 test('at the lecture’s iteration 1 the lesson shows the slides’ numbers, worked out', async ({ page }) => {
   const errors = await openApp(page);
-  await lectureIteration(page, 1);
+  await lessonIteration(page, 1);
   const lesson = page.getByTestId('lesson');
   await expect(lesson).toBeVisible();
 
@@ -161,7 +153,7 @@ test('N / B and PageDown / PageUp move the lesson wherever the focus is, except 
 
 test('the objective’s numbers follow a drag of the target', async ({ page }) => {
   await openApp(page);
-  await lectureIteration(page, 1);
+  await lessonIteration(page, 1);
   await showStep(page, 3);
   await expect(page.getByTestId('lesson-objective')).toHaveText('38.762896');
   await page.evaluate(() => window.scrollTo(0, 0)); // the chart back in view (the tab click scrolled)
@@ -192,7 +184,7 @@ test('the predicted arc lies on the re-simulated arc on the lecture, is off with
   page,
 }) => {
   await openApp(page);
-  await lectureIteration(page, 1);
+  await lessonIteration(page, 1);
   // Same points, to 1e-9 m (the model is linear in u), and the note says so.
   await expect.poll(async () => (await traces(page)).some((t) => t.name === 'predicted')).toBe(true);
   const predicted = await trace(page, 'predicted');
@@ -233,7 +225,7 @@ test('the “Trajectories” figure draws iterations 0…n of the run in their c
   page,
 }) => {
   await openApp(page);
-  await lectureIteration(page, 3);
+  await lessonIteration(page, 3);
   await page.getByTestId('toggle-trajectories').check();
   const names = async (): Promise<string[]> =>
     (await traces(page)).map((t) => t.name).filter((n) => n.startsWith('iteration '));
@@ -284,7 +276,7 @@ test('the arc’s timesteps are numbered', async ({ page }) => {
 
 test('pointing at the arc or at a table column shows that timestep’s matrices', async ({ page }) => {
   await openApp(page);
-  await lectureIteration(page, 1);
+  await lessonIteration(page, 1);
   await showStep(page, 4);
   await expect(page.getByTestId('lesson-where')).toContainText('timestep i = 9');
   // The arc's point at step 4, in page pixels (from the drawn axes).
