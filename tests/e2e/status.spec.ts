@@ -63,11 +63,20 @@ test('a stalled Gauss-Newton run offers a nudge, which starts a new run from mov
   await expect(fix).toHaveText('Nudge the controls and go on');
   const before = await state(page);
   await fix.click();
-  await expect.poll(async () => (await state(page)).runId, { timeout: 15_000 }).toBeGreaterThan(before.runId);
+  // The new run's own iterate, not the old run's still on screen: its runId and moved controls (the
+  // run id changes on the page at once, the new run's first frame comes after; the stop attribute may
+  // still be the old run's "stalled" meanwhile).
+  await expect
+    .poll(
+      async () => {
+        const now = await state(page);
+        return now.runId > before.runId && JSON.stringify(now.controls) !== JSON.stringify(before.controls);
+      },
+      { timeout: 30_000 },
+    )
+    .toBe(true);
   await expect(stop).toHaveAttribute('data-stop', /stalled|converged/, { timeout: 30_000 });
-  const after = await state(page);
-  expect(after.controls).not.toEqual(before.controls);
-  expect(after.scenario.optimizer.method).toBe('gauss-newton');
+  expect((await state(page)).scenario.optimizer.method).toBe('gauss-newton');
 });
 
 test('a diverged run names the iterate it shows: the best one kept, not the last update', async ({
