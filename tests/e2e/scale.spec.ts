@@ -209,10 +209,12 @@ test.describe('at scale', () => {
   test('N = 100,000 running: the charts follow the iterates without a Plotly call per draw', async ({
     page,
   }) => {
-    // Each Plotly call re-runs a whole figure (a long task beside this scenario's frames): while the
-    // run streams, the main chart moves its SVG in place with no sync, and the convergence chart
-    // rewrites its lines in place inside axes with headroom, calling Plotly only when a point falls
-    // outside them. Before, the convergence chart called extendTraces at every draw (five a second).
+    // Each Plotly data call re-runs a whole figure (a long task beside this scenario's frames): while
+    // the run streams, the main chart moves its SVG in place with no sync, and the convergence chart
+    // rewrites its lines in place inside axes with headroom; when a point falls outside them only the
+    // axes' ranges move (a range-only relayout: no figure defaults, no calc). Before, the convergence
+    // chart called extendTraces at every draw (five a second), later a Plotly.react per growth of its
+    // axes (35-46 ms of CPU each, long tasks of 53-77 ms).
     test.setTimeout(120_000);
     const errors = await openApp(page, link(runningScenario));
     await page.getByTestId('speed').fill((await page.getByTestId('speed').getAttribute('max')) ?? '10');
@@ -233,13 +235,36 @@ test.describe('at scale', () => {
       // How often the drawn convergence line took new points (its data's length, once per display frame).
       w.__lineChanges = 0;
       const conv = document.querySelector('[data-testid="convergence-chart"]') as unknown as {
-        data: { x: ArrayLike<number> }[];
+        data: { x: ArrayLike<number>; y: ArrayLike<number> }[];
+        calcdata: unknown;
+        _fullLayout: { xaxis: { range: number[] }; yaxis: { range: number[] } };
       };
+      // Plotly's passes over the whole figure (a new _fullLayout: its defaults ran, as in every react,
+      // extendTraces, restyle; a new calcdata: its data were computed again), the growths of the x
+      // axis, and the drawn points outside the drawn axes (clipped), seen once per display frame.
+      const c = { figures: 0, calcs: 0, grown: 0, outside: 0 };
+      (window as unknown as { __conv: typeof c }).__conv = c;
+      let layout = conv._fullLayout;
+      let calcdata = conv.calcdata;
+      let x1 = layout.xaxis.range[1];
       let seen = conv.data[0]!.x.length;
       const tick = (): void => {
         const n = conv.data[0]!.x.length;
         if (n !== seen) w.__lineChanges++;
         seen = n;
+        if (conv._fullLayout !== layout) c.figures++;
+        if (conv.calcdata !== calcdata) c.calcs++;
+        layout = conv._fullLayout;
+        calcdata = conv.calcdata;
+        const [xa, xb] = layout.xaxis.range as [number, number];
+        const [ya, yb] = layout.yaxis.range as [number, number];
+        if (xb !== x1) c.grown++;
+        x1 = xb;
+        for (const t of conv.data)
+          for (let j = 0; j < t.x.length; j++) {
+            const ly = Math.log10(t.y[j]!);
+            if (t.x[j]! < xa || t.x[j]! > xb || ly < ya || ly > yb) c.outside++;
+          }
         requestAnimationFrame(tick);
       };
       requestAnimationFrame(tick);
@@ -261,11 +286,19 @@ test.describe('at scale', () => {
     const during = await page.evaluate(() => ({
       afterplots: (window as unknown as { __afterplots: { main: number; convergence: number } }).__afterplots,
       lineChanges: (window as unknown as { __lineChanges: number }).__lineChanges,
+      conv: {
+        ...(
+          window as unknown as { __conv: { figures: number; calcs: number; grown: number; outside: number } }
+        ).__conv,
+      },
       frames: window.__stc.metrics.framesDrawn,
       playing: window.__stc.app.store.frame?.playing ?? false,
     }));
     expect(during.playing).toBe(true);
-    // Five times the points in many draws; the axes grow 1.5× at a time: log 5 / log 1.5 ≈ 4 calls.
+    // Five times the points in many draws; the x axis grows 1.5× at a time: log 5 / log 1.5 ≈ 4
+    // range-only relayouts (each an afterplot), and not one pass over the whole figure.
+    expect(during.conv.grown).toBeGreaterThanOrEqual(1);
+    expect(during.conv).toMatchObject({ figures: 0, calcs: 0, outside: 0 });
     expect(during.lineChanges).toBeGreaterThanOrEqual(3 * during.afterplots.convergence + 3);
     expect(during.afterplots.convergence).toBeLessThanOrEqual(5);
     expect(during.frames - start).toBeGreaterThan(10);

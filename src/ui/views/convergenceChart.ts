@@ -7,13 +7,16 @@
  * redrawn only when the series restarts or thins (or a run starts, in that scope), and a redraw
  * decimates (src/ui/decimate.ts), so a long history never costs more than a few thousand points.
  *
- * While a run streams, Plotly is called only when the axes must change: any Plotly data call
- * (extendTraces too) re-runs the whole figure, its axes, ticks and legend measured again, a long task
- * at five draws a second beside a large scenario's frames. So while the run streams (and no one zooms
- * or hovers the chart) the axes get headroom (x to HEADROOM_X times the last iteration, y a decade
- * below the lowest value, both fixed), and appended points only rewrite the two lines' SVG paths in
- * place (plotlyInPlace.ts) until a point falls outside; once the run stops, one Plotly call fits the
- * axes to the curves again and brings Plotly's hover data up to date.
+ * While a run streams, no Plotly data call is made: any of them (extendTraces too) re-runs the whole
+ * figure, its defaults, axes, ticks and legend measured again, a long task beside a large scenario's
+ * frames (docs/performance.md). So while the run streams (and no one zooms or hovers the chart) the
+ * axes get headroom (x to HEADROOM_X times the last iteration, y down to a whole decade at least one
+ * below the lowest value), and appended points only rewrite the two lines' SVG paths in place
+ * (plotlyInPlace.ts). When a point falls outside, only the axes' ranges move: a range-only
+ * Plotly.relayout, which skips the figure's defaults, calc and legend and redraws just the two axes
+ * and the lines from Plotly's last data (about a sixth of a react's cost), after which the lines are
+ * rewritten in place again through every point. Once the run stops, one Plotly call fits the axes to
+ * the curves again and brings Plotly's hover data up to date.
  */
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { ConvergenceHistory, Series } from '../convergenceHistory.ts';
@@ -27,7 +30,10 @@ import { plotGeometry } from '../plotlyAxes.ts';
 
 /** While a run streams, the x axis reaches this many times the last iteration drawn by Plotly. */
 const HEADROOM_X = 1.5;
-/** While a run streams, the log y axis reaches this many decades below the lowest value (and a little above the highest). */
+/**
+ * While a run streams, the log y axis reaches down to a whole decade at least this many decades below
+ * the lowest value (and a little above the highest).
+ */
 const HEADROOM_DECADES_BELOW = 1;
 const HEADROOM_DECADES_ABOVE = 0.15;
 
@@ -90,7 +96,10 @@ export class ConvergenceChart implements Drawable {
   private userZoomed = false;
   private pointerOver = false;
   private listening = false;
+  /** Our own range relayouts under way: their plotly_relayout event is not the user's zoom. */
+  private ownRelayouts = 0;
   private calls = 0;
+  private rangeCalls = 0;
   private readonly config: Partial<Config> = {
     responsive: true,
     displaylogo: false,
@@ -115,6 +124,11 @@ export class ConvergenceChart implements Drawable {
     return this.calls;
   }
 
+  /** Of plotlyCalls, the range-only relayouts (a streaming run's axes growing; no figure redraw). */
+  get rangeRelayouts(): number {
+    return this.rangeCalls;
+  }
+
   /** Owed once the run stops: the axes fitted to the curves again, Plotly's data up to date. */
   get owesDraw(): boolean {
     return (this.movedInPlace || (this.headroom && !this.userZoomed)) && !this.streaming();
@@ -134,6 +148,7 @@ export class ConvergenceChart implements Drawable {
     if (this.listening || typeof gd.on !== 'function') return;
     this.listening = true;
     gd.on('plotly_relayout', (ev) => {
+      if (this.ownRelayouts > 0) return;
       const keys = Object.keys(ev ?? {});
       if (keys.some((k) => /^[xy]axis\.autorange$/.test(k))) this.userZoomed = false;
       else if (keys.some((k) => /^[xy]axis\.range/.test(k))) this.userZoomed = true;
@@ -168,9 +183,19 @@ export class ConvergenceChart implements Drawable {
       if (n === this.drawnCount) return true;
       const o = positive(h.iterations, h.objective, this.drawnCount);
       const g = positive(h.iterations, h.gradientNorm, this.drawnCount);
-      if (headroom && this.headroom && this.appendInPlace([o, g])) {
-        this.drawnCount = n;
-        return true;
+      if (headroom && this.headroom) {
+        if (this.appendInPlace([o, g])) {
+          this.drawnCount = n;
+          return true;
+        }
+        const grown = this.growAxesInPlace(Plotly, h, [o, g]);
+        if (grown) {
+          this.calls++;
+          this.rangeCalls++;
+          this.drawnCount = n;
+          this.drawing = grown.finally(() => (this.drawing = null));
+          return true;
+        }
       }
       // Plotly is behind the SVG, or axes with headroom are drawn or wanted (a point fell outside
       // them, or they come or go; not while zoomed: the axes are the user's): a react; else Plotly
@@ -235,6 +260,59 @@ export class ConvergenceChart implements Drawable {
     }
     this.movedInPlace = true;
     return true;
+  }
+
+  /**
+   * A point fell outside the drawn axes with headroom: moves only the axes' ranges to new headroom
+   * for the whole series (a range-only relayout), then rewrites the two lines in place through every
+   * point on them. Null, having changed nothing, when Plotly's drawn data is not there to extend.
+   */
+  private growAxesInPlace(
+    Plotly: NonNullable<ReturnType<typeof plotlyNow>>,
+    h: Series,
+    added: { x: number[]; y: number[] }[],
+  ): Promise<unknown> | null {
+    const gd = this.el as HTMLElement & { data?: { x?: unknown; y?: unknown }[] };
+    const room = this.headroomRanges(h);
+    if (!room || !gd.data) return null;
+    const lines: { x: number[]; y: number[] }[] = [];
+    for (let i = 0; i < added.length; i++) {
+      const t = gd.data[i];
+      if (!t || !Array.isArray(t.x) || !Array.isArray(t.y)) return null;
+      lines.push({ x: (t.x as number[]).concat(added[i]!.x), y: (t.y as number[]).concat(added[i]!.y) });
+    }
+    for (let i = 0; i < lines.length; i++) {
+      gd.data[i]!.x = lines[i]!.x;
+      gd.data[i]!.y = lines[i]!.y;
+    }
+    // From here the SVG is behind Plotly's data whatever happens: the next Plotly call redraws all.
+    this.movedInPlace = true;
+    this.ownRelayouts++;
+    // Range keys only: Plotly then skips its defaults and calc and redraws the axes and the lines
+    // (from the data of its last calc, so without the points since) in the same task.
+    // (Dotted keys: Plotly's relayout takes attribute paths; its types know only nested layouts.)
+    const ranges: Record<string, [number, number]> = { 'xaxis.range': room.x, 'yaxis.range': room.y };
+    // Without autosize for this call: with it, relayout first reads the container's computed size,
+    // a style and layout pass of the whole page in the middle of the frame, most of such a call's
+    // cost. The size is not what changes here; a resize of the window redraws the chart
+    // (`responsive`), and the run's end refits it with autosize.
+    const gdLayout = (this.el as HTMLElement & { layout?: { autosize?: unknown } }).layout;
+    const autosize = gdLayout?.autosize;
+    if (gdLayout) gdLayout.autosize = false;
+    let p: Promise<unknown>;
+    try {
+      p = Plotly.relayout(this.el, ranges as unknown as Partial<Layout>);
+    } finally {
+      if (gdLayout) gdLayout.autosize = autosize;
+    }
+    return p
+      .then(() => {
+        const geometry = plotGeometry(this.el);
+        if (geometry)
+          for (let i = 0; i < lines.length; i++)
+            redrawLineInPlace(this.el, i, lines[i]!.x, lines[i]!.y.map(Math.log10), geometry);
+      })
+      .finally(() => this.ownRelayouts--);
   }
 
   private data(h: Series): Data[] {
@@ -344,7 +422,7 @@ export class ConvergenceChart implements Drawable {
     const last = h.iterations[n - 1]!;
     return {
       x: [first, first + HEADROOM_X * Math.max(last - first, 8)],
-      y: [Math.log10(lo) - HEADROOM_DECADES_BELOW, Math.log10(hi) + HEADROOM_DECADES_ABOVE],
+      y: [Math.floor(Math.log10(lo)) - HEADROOM_DECADES_BELOW, Math.log10(hi) + HEADROOM_DECADES_ABOVE],
     };
   }
 }
