@@ -51,7 +51,8 @@ function run(parts: PageParts | null): void {
   void app.debugHook().then((hook) => (window.__stc = { ...hook, app }));
   const notice = document.getElementById('notice');
   if (parts && parts.ignored.length > 0 && notice) {
-    notice.textContent = parts.ignored.join(' ');
+    // One text node per line, so each is translated as the sentence it is.
+    notice.replaceChildren(...parts.ignored.flatMap((line, i) => (i === 0 ? [line] : [' ', line])));
     notice.hidden = false;
   }
   // Share → Embed: the dialog's code comes on first use.

@@ -28,6 +28,12 @@ export interface Catalogue {
   strings: Record<string, string>;
   /** Texts with parts that vary: `{name}` matches any text, which the translation repeats as `{name}`. */
   patterns?: Record<string, string>;
+  /**
+   * The chart library's own words that the charts show (the mode bar's tool tips, its notices), as
+   * Plotly's locale dictionary: registered through the charts' config, so none of Plotly's locale
+   * bundles is loaded.
+   */
+  plotly?: Record<string, string>;
 }
 
 const ATTRIBUTES = ['title', 'aria-label', 'placeholder'] as const;
@@ -55,6 +61,7 @@ const NUMBER = /^[−-]?\d+(\.\d+)?(e[+-]?\d+)?$/;
  * are translated in turn (exactly or by another pattern), and a number among them takes the decimal
  * comma when `comma` (the worker's sentences write numbers with a point), except a part named
  * `{count…}`, which the page wrote in its own digit groups already (formatCount: 33.489 in German).
+ * A part named `{list…}` is a comma-separated list whose items are translated one by one.
  */
 export function translator(cat: Catalogue, comma = false): (text: string) => string | null {
   const exact = new Map(Object.entries(cat.strings));
@@ -62,8 +69,16 @@ export function translator(cat: Catalogue, comma = false): (text: string) => str
   const patterns = Object.entries(cat.patterns ?? {})
     .map(([from, to]) => ({ ...compile(from, to), fixed: from.replace(/\{\w+\}/g, '').length }))
     .sort((a, b) => b.fixed - a.fixed);
+  const number = (v: string, name: string): string | null =>
+    NUMBER.test(v) ? (comma && !name.startsWith('count') ? v.replace('.', ',') : v) : null;
+  // A part named `{list…}` is a list "a, b, c" (bodies, contacts, steps): each item is translated in
+  // turn, and the list only when every item is (else it stays as it was written).
+  const list = (v: string): string | null => {
+    const items = v.split(', ').map((x) => word(x)?.trim() ?? number(x, 'list'));
+    return items.every((x) => x !== null) ? items.join(', ') : null;
+  };
   const part = (v: string, name: string): string =>
-    word(v)?.trim() ?? (comma && !name.startsWith('count') && NUMBER.test(v) ? v.replace('.', ',') : v);
+    (name.startsWith('list') ? list(v) : null) ?? word(v)?.trim() ?? number(v, name) ?? v;
   const word = (text: string): string | null => {
     const key = text.trim().replace(/\s+/g, ' ');
     if (key === '' || !/[A-Za-z]/.test(key)) return null;
@@ -144,7 +159,7 @@ export function translatedPlotly(api: PlotlyApi, cat: Catalogue, comma: boolean)
   // Plotly's own words (the mode bar's tool tips) come from a locale's dictionary; a chart keeps its
   // config object, so its translated copy is made once (Plotly.react redraws all when a config changes).
   const configs = new WeakMap<object, Partial<Config>>();
-  const locale = { locale: cat.lang, locales: { [cat.lang]: { dictionary: cat.strings } } };
+  const locale = { locale: cat.lang, locales: { [cat.lang]: { dictionary: cat.plotly ?? {} } } };
   const config = (c: Partial<Config> = {}): Partial<Config> => {
     let out = configs.get(c);
     if (!out) configs.set(c, (out = { ...c, ...locale } as Partial<Config>));

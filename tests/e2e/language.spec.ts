@@ -4,7 +4,10 @@
 // the point and refuse the comma; an unknown lang= is named in the notice.
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { openApp } from './helpers.ts';
+import { presetById } from '../../src/core/index.ts';
+import { fullSpeed, openApp } from './helpers.ts';
+
+const link = (s: unknown): string => `/#scenario=${encodeURIComponent(JSON.stringify(s))}`;
 
 test('lang=de: German words, a decimal comma read and shown, exports in the CLI format', async ({ page }) => {
   await openApp(page, '/?lang=de&play=0');
@@ -213,22 +216,37 @@ test('lang=de: the discontinuity lab and the smoke’s view in German', async ({
 });
 
 test('lang=de: no English sentence on the main views of the three systems', async ({ page }) => {
-  test.setTimeout(240_000);
-  for (const preset of ['lecture', 'unstable', 'god-forces', 'bank-shot', 'rope-whip']) {
+  test.setTimeout(300_000);
+  // Every title, aria-label and placeholder too (the table's tool tips and pager, the copy and export
+  // buttons, the targets' names, Plotly's mode bar); the last run in presentation mode.
+  for (const preset of [
+    'lecture',
+    'unstable',
+    'god-forces',
+    'bank-shot',
+    'rope-whip',
+    'bank-shot&present=1',
+  ]) {
     await openApp(page, `/?lang=de&preset=${preset}&play=0`);
-    const found = new Set(await englishOnPage(page));
+    const found = new Set(await englishOnPage(page, 'body', true));
     await page.getByTestId('step').click();
     await expect(page.getByTestId('readout-iteration')).not.toHaveText('0', { timeout: 30_000 });
-    await page.getByTestId('measure-toggle').click();
-    await expect(page.getByTestId('measure')).toBeVisible();
-    await page.evaluate(() => document.getElementById('landscape-slot')?.scrollIntoView());
-    await expect(page.getByTestId('alpha-factors')).toHaveAttribute('data-factors', /.+/, {
-      timeout: 30_000,
-    });
+    if (!preset.includes('present')) {
+      await page.getByTestId('measure-toggle').click();
+      await expect(page.getByTestId('measure')).toBeVisible();
+      await page.evaluate(() => document.getElementById('landscape-slot')?.scrollIntoView());
+      await expect(page.getByTestId('alpha-factors')).toHaveAttribute('data-factors', /.+/, {
+        timeout: 30_000,
+      });
+    }
+    // The table is drawn once it is on screen: its caption, headers, tool tips and pager.
+    await page.getByTestId('sensitivity-table').scrollIntoViewIfNeeded();
+    await expect(page.locator('#table-caption')).toContainText('Iteration', { timeout: 30_000 });
+    await expect(page.getByTestId('sensitivity-table').locator('th').first()).toBeAttached();
     // Playing to the end: the status and the stop line in their final words.
     await page.getByTestId('play').click();
     await expect(page.getByTestId('readout-stop')).not.toBeEmpty({ timeout: 60_000 });
-    for (const t of await englishOnPage(page)) found.add(t);
+    for (const t of await englishOnPage(page, 'body', true)) found.add(t);
     // A hover label on the arc.
     const dot = await page.evaluate(() => {
       const r = document
@@ -243,4 +261,113 @@ test('lang=de: no English sentence on the main views of the three systems', asyn
     }
     expect([...found], preset).toEqual([]);
   }
+  // Plotly's own tool tip, from the catalogue's small dictionary for the library.
+  await expect(
+    page.getByTestId('main-chart').locator('.modebar-btn[data-title="Diagramm als PNG herunterladen"]'),
+  ).toBeAttached();
+});
+
+test('lang=de: the bounces, three and more, and the rope’s targets by their particle', async ({ page }) => {
+  test.setTimeout(120_000);
+  // A ball dropped sideways from 4 m bounces on the floor again and again: the readout lists the
+  // first three contacts and counts the rest.
+  const drop = {
+    version: 2,
+    system: 'bounce',
+    steps: 400,
+    dt: 0.05,
+    params: { ledge: 'off' },
+    start: { position: [0, 4], velocity: [4, 0] },
+    keyframes: [{ step: 400, position: [11, 1.9], velocity: null, weight: 1 }],
+    optimizer: { method: 'gauss-newton', stepSize: 0.01, momentum: 0.9, maxIterations: 200 },
+    gradient: 'auto',
+  };
+  await openApp(page, `/?lang=de&play=0${link(drop).slice(1)}`);
+  await expect(page.getByTestId('readout-bounces')).toHaveText(
+    /^\d+ \(Boden bei Schritt \d+, Boden bei Schritt \d+, Boden bei Schritt \d+(, … \d+ weitere)?\)$/,
+    { timeout: 30_000 },
+  );
+  await openApp(page, '/?lang=de&preset=rope-whip&play=0');
+  await expect(page.getByTestId('target-handle')).toHaveAttribute(
+    'aria-label',
+    /^Ziel von Teilchen 16 von 16 \(Spitze\) bei Schritt 120 bei x 2,5 m, y 0,5 m\. Ziehen/,
+  );
+  await expect(page.getByTestId('target-handle')).toHaveAttribute(
+    'title',
+    'Ziel von Teilchen 16 von 16 (Spitze) bei Schritt 120: ziehen oder Pfeiltasten',
+  );
+});
+
+test('lang=de: the iteration limit says why in German, on the desk and on a projector', async ({ page }) => {
+  test.setTimeout(150_000);
+  // The run of ropekeys.spec.ts: the lasso's tip and its middle particle pull against each other and
+  // the run stops at a limit of 60 iterations.
+  const s = presetById('rope-lasso')!.scenario();
+  s.keyframes.push({ step: 50, position: [-1, -3], velocity: null, weight: 1, body: 7 });
+  s.optimizer = { ...s.optimizer, maxIterations: 60 };
+  await openApp(page, `/?lang=de&play=0${link({ version: 2, ...s }).slice(1)}`);
+  await fullSpeed(page);
+  await page.getByTestId('play').click();
+  await expect(page.getByTestId('readout-stop')).toHaveAttribute('data-stop', 'iteration-limit', {
+    timeout: 120_000,
+  });
+  const banner = page.getByTestId('banner');
+  await expect(banner).toContainText('Am Limit von 60 Iterationen angehalten, nicht konvergiert (φ = ');
+  await expect(banner).toContainText(/φ sank über die letzten 6 Iterationen von \d+,\d+ auf \d+,\d+/);
+  await expect(banner).toContainText('Die Keyframes liegen auf 2 verschiedenen Körpern (Spitze, Teilchen 8)');
+  await expect(banner).toContainText('Das Iterationslimit in den Einstellungen erhöhen');
+  await expect(page.getByTestId('readout-stop')).toHaveText(
+    'Angehalten: das Limit von 60 Iterationen erreicht',
+  );
+  expect(await englishOnPage(page, '[data-testid="banner"]', true)).toEqual([]);
+  // On a projector: the short form, the desk's text its tool tip.
+  await page.keyboard.press('f');
+  await expect(banner).toHaveText(
+    'Nach 60 Iterationen nicht konvergiert: Spitze und Teilchen 8 ziehen gegeneinander.',
+    { timeout: 15_000 },
+  );
+  await expect(banner).toHaveAttribute('title', /^Am Limit von 60 Iterationen angehalten/);
+});
+
+test('lang=de: the solver’s notices, the link’s bad values and the palette’s in German', async ({ page }) => {
+  test.setTimeout(120_000);
+  // The worker's script held back: the table waits for the first iterate, in German.
+  let release: () => void = () => {};
+  const held = new Promise<void>((r) => (release = r));
+  await page.route(/solver\.worker-[^/]*\.js$/, async (route) => {
+    await held;
+    await route.continue();
+  });
+  await openApp(page, '/?lang=de&play=0', 'page');
+  await page.getByTestId('sensitivity-table').scrollIntoViewIfNeeded();
+  await expect(page.locator('#table-caption')).toHaveText('Warte auf die erste Iterierte…', {
+    timeout: 30_000,
+  });
+  release();
+  await expect(page.getByTestId('readout-iteration')).not.toHaveText('–', { timeout: 30_000 });
+  // A worker that spins: the watchdog replaces it and says so.
+  await fullSpeed(page);
+  await expect.poll(() => page.workers().length, { timeout: 10_000 }).toBeGreaterThan(0);
+  await page.workers()[page.workers().length - 1]!.evaluate(() => {
+    setTimeout(() => {
+      for (;;) {
+        // spins until terminated
+      }
+    }, 0);
+  });
+  await page.getByTestId('reset').click();
+  await expect(page.getByTestId('worker-status')).toHaveText(
+    /^Der Löser antwortete 3 s lang nicht; ein neuer wurde gestartet und (macht bei|beginnt bei)/,
+    { timeout: 20_000 },
+  );
+  expect(await englishOnPage(page, '[data-testid="worker-status"]', true)).toEqual([]);
+  // A link's values the page does not have, each said in German.
+  await openApp(page, '/?lang=de&play=0&palette=neon');
+  await expect(page.locator('#notice')).toContainText(
+    'Der Link nennt palette=neon, keine Palette: die Standardfarben werden gezeigt (palette=standard oder palette=contrast).',
+  );
+  await openApp(page, '/?lang=de&play=0&hide=foo,bar');
+  await expect(page.locator('#notice')).toHaveText(
+    /^Der Link nennt bei hide= "foo", "bar", was die Seite nicht hat \(ignoriert; erlaubt: /,
+  );
 });

@@ -5,10 +5,13 @@ import { describe, expect, it } from 'vitest';
 import de from '../../src/ui/i18n/de.ts';
 import { translator } from '../../src/ui/translate.ts';
 import { limitText } from '../../src/ui/views/readout.ts';
+import { bounceSummary } from '../../src/ui/views/surfaces.ts';
+import { numberLocale } from '../../src/ui/numberLocale.ts';
 import { CHOICE_FIELDS, FIELDS, systemFields } from '../../src/ui/fields.ts';
 import { OPTIMIZERS } from '../../src/core/optimizerMethods.ts';
 import { loadSystems, PRESETS, SYSTEMS } from '../../src/core/systems/index.ts';
 import type { Catalogue } from '../../src/ui/translate.ts';
+import type { Contact } from '../../src/core/system.ts';
 
 const cat: Catalogue = {
   lang: 'de',
@@ -38,6 +41,18 @@ describe('translator', () => {
     expect(word('Gradient by adjoint')).toBe('Gradient durch adjungiert');
     expect(word('Stopped: grew to 2.5e+8')).toBe('Angehalten: wuchs auf 2,5e+8');
   });
+  it('translates a list part item by item, and only when every item translates', () => {
+    const lists = translator(
+      {
+        lang: 'de',
+        strings: { tip: 'Spitze' },
+        patterns: { 'on {list}': 'auf {list}', 'step {k}': 'Schritt {k}' },
+      },
+      true,
+    );
+    expect(lists('on tip, step 3, 2.5')).toBe('auf Spitze, Schritt 3, 2,5');
+    expect(lists('on tip, elbow')).toBe('auf tip, elbow');
+  });
   it('gives a number part the decimal comma, but not a count', () => {
     expect(word('grew to 100.84')).toBe('wuchs auf 100,84');
     expect(word('Grid 33.489 steps')).toBe('Gitter 33.489 Schritte');
@@ -62,7 +77,7 @@ describe('the iteration limit in German', () => {
     expect(word(limitText(history, 1000, 1.832413186479237, ['tip', 'particle 8']))).toBe(
       'Am Limit von 1000 Iterationen angehalten, nicht konvergiert (φ = 1,83241). Es fällt noch langsam: ' +
         'φ sank über die letzten 100 Iterationen von 1,843 auf 1,832 (0,57 %). Die Keyframes liegen auf 2 ' +
-        'verschiedenen Körpern (tip, particle 8), die ihre Ziele nur gemeinsam erreichen: wo diese Ziele ' +
+        'verschiedenen Körpern (Spitze, Teilchen 8), die ihre Ziele nur gemeinsam erreichen: wo diese Ziele ' +
         'gegeneinander ziehen, gewinnt jeder Schritt wenig, und das Beste ist vielleicht ein Kompromiss, dem ' +
         'sich das Verfahren langsam nähert. Das Iterationslimit in den Einstellungen erhöhen, um ' +
         'weiterzumachen, oder einen Keyframe verschieben.',
@@ -74,7 +89,7 @@ describe('the iteration limit in German', () => {
   });
   it('the projector banner, with and without the bodies', () => {
     expect(word(limitText(history, 1000, 1.832413186479237, ['tip', 'particle 8'], true))).toBe(
-      'Nach 1000 Iterationen nicht konvergiert: tip und particle 8 ziehen gegeneinander.',
+      'Nach 1000 Iterationen nicht konvergiert: Spitze und Teilchen 8 ziehen gegeneinander.',
     );
     expect(word(limitText(history, 1000, 1.8, ['tip', 'particle 8', 'particle 9'], true))).toBe(
       'Nach 1000 Iterationen nicht konvergiert: Keyframes auf 3 Körpern ziehen gegeneinander.',
@@ -85,6 +100,54 @@ describe('the iteration limit in German', () => {
     expect(word(limitText({ iterations: [], objective: [] }, 2, 0.5, ['tip'], true))).toBe(
       'Nach 2 Iterationen nicht konvergiert: das Limit in den Einstellungen erhöhen oder einen Keyframe verschieben.',
     );
+  });
+});
+
+describe('the bounces in German', () => {
+  const word = translator(de, true);
+  const at = (surface: string, step: number, capped = false): Contact => ({
+    surface,
+    step,
+    fraction: 0.5,
+    body: 0,
+    x: 0,
+    y: 0,
+    ...(capped ? { capped: true as const } : {}),
+  });
+  it('any number of contacts, with the count beyond the list and the marked ones', () => {
+    expect(word(bounceSummary([]))).toBe('keine');
+    expect(word(bounceSummary([at('floor', 14)]))).toBe('1 (Boden bei Schritt 14)');
+    const five = [
+      at('floor', 14),
+      at('ledge', 31),
+      at('right wall', 40),
+      at('left wall', 52),
+      at('floor', 60),
+    ];
+    expect(word(bounceSummary(five))).toBe(
+      '5 (Boden bei Schritt 14, Sims bei Schritt 31, rechte Wand bei Schritt 40, … 2 weitere)',
+    );
+    // The page groups a count's digits in its language (formatCount) before the catalogue sees it.
+    numberLocale.lang = 'de';
+    const many = bounceSummary(five.slice(0, 3), { count: 1234, capped: 0 });
+    numberLocale.lang = 'en';
+    expect(word(many)).toBe(
+      '1.234 (Boden bei Schritt 14, Sims bei Schritt 31, rechte Wand bei Schritt 40, … 1.231 weitere); 3 davon markiert',
+    );
+  });
+  it('the cap of contacts per step', () => {
+    const capped = [
+      at('floor', 3, true),
+      at('ledge side', 7, true),
+      at('floor', 9, true),
+      at('floor', 12, true),
+    ];
+    expect(word(bounceSummary(capped))).toBe(
+      '4 (Boden bei Schritt 3, Simsseite bei Schritt 7, Boden bei Schritt 9, … 1 weitere); die Grenze der ' +
+        'Kontakte je Schritt wurde in 4 Schritten (3, 7, 9, … 1 weiteren) erreicht: der Ball wurde bei seinem ' +
+        'letzten Kontakt (Boden bei Schritt 3) für den Rest des Schritts angehalten, statt durch eine Fläche zu gehen',
+    );
+    expect(word(bounceSummary(capped.slice(0, 1)))).toMatch(/wurde in Schritt 3 erreicht: der Ball/);
   });
 });
 

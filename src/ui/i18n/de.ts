@@ -247,18 +247,6 @@ const de: Catalogue = {
       'Ziel bei %{text}<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>',
     'predicted step %{customdata}<br>x = %{x:.6g} m<br>y = %{y:.6g} m<extra></extra>':
       'vorhergesagter Schritt %{customdata}<br>x = %{x:.6g} m<br>y = %{y:.6g} m<extra></extra>',
-    'Download plot as a png': 'Diagramm als PNG herunterladen',
-    'Download plot': 'Diagramm herunterladen',
-    Zoom: 'Zoom',
-    Pan: 'Verschieben',
-    'Zoom in': 'Hineinzoomen',
-    'Zoom out': 'Herauszoomen',
-    Autoscale: 'Automatische Skalierung',
-    'Reset axes': 'Achsen zurücksetzen',
-    'Toggle Spike Lines': 'Hilfslinien an/aus',
-    'Show closest data on hover': 'Nächste Daten beim Überfahren zeigen',
-    'Compare data on hover': 'Daten beim Überfahren vergleichen',
-    'Double-click to zoom back out': 'Doppelklick zum Herauszoomen',
     // A named place of the bouncing ball's scene (sceneTraces.ts): the gap between the ledge and a wall
     cup: 'Becher',
 
@@ -720,6 +708,55 @@ const de: Catalogue = {
     'the last iteration': 'die letzte Iteration',
     'Each step gains little here: the objective is long and flat along some direction of the controls. Raise the iteration limit in Settings to go on, or move a keyframe.':
       'Jeder Schritt gewinnt hier wenig: die Zielfunktion ist entlang einer Richtung der Steuergrößen lang und flach. Das Iterationslimit in den Einstellungen erhöhen, um weiterzumachen, oder einen Keyframe verschieben.',
+
+    // The sensitivity table's frame, pager and tool tips (sensitivityTable.ts, index.html)
+    'Waiting for the first iterate…': 'Warte auf die erste Iterierte…',
+    'step →': 'Schritt →',
+    gradient: 'Gradient',
+    objective: 'Zielfunktion',
+    'gradient dφ/dc_j': 'Gradient dφ/dc_j',
+    'gradient dφ/dc_j; objective φ on the first rows':
+      'Gradient dφ/dc_j; Zielfunktion φ in den ersten Zeilen',
+    '◀ steps': '◀ Schritte',
+    'steps ▶': 'Schritte ▶',
+    'Previous steps (the page before)': 'Vorige Schritte (die Seite davor)',
+    'Next steps (the page after)': 'Nächste Schritte (die Seite danach)',
+    'from step': 'ab Schritt',
+    '◀ controls': '◀ Steuergrößen',
+    'controls ▶': 'Steuergrößen ▶',
+    'Previous controls': 'Vorige Steuergrößen',
+    'Next controls': 'Nächste Steuergrößen',
+    'from c': 'ab c',
+    'Copy the block shown as a Markdown table (8 significant digits, as cli table --format md)':
+      'Den gezeigten Block als Markdown-Tabelle kopieren (8 signifikante Stellen, wie cli table --format md)',
+    'Copy the block shown as a LaTeX tabular (8 significant digits, as cli table --format latex)':
+      'Den gezeigten Block als LaTeX-tabular kopieren (8 signifikante Stellen, wie cli table --format latex)',
+    "Download the current iterate's table as CSV (as cli table --format csv: the shortest decimal within 1e-12)":
+      'Die Tabelle der aktuellen Iterierten als CSV herunterladen (wie cli table --format csv: die kürzeste Dezimalzahl auf 1e-12 genau)',
+    // Presentation mode's button (presentation.ts, presentationLoader.ts)
+    'Exit presentation': 'Präsentation beenden',
+    'Exit presentation (F): back to the full page with every panel':
+      'Präsentation beenden (F): zurück zur ganzen Seite mit allen Tafeln',
+    'Loading…': 'Wird geladen…',
+    'Presentation mode could not be loaded (check the connection); press Present to try again.':
+      'Der Präsentationsmodus konnte nicht geladen werden (die Verbindung prüfen); Präsentieren drücken, um es noch einmal zu versuchen.',
+    // The solver's health (runController.ts) and the status line while it is stopped or followed
+    'Solver stopped (see the message at the top)': 'Löser angehalten (siehe die Meldung oben)',
+    'Following the target (solving at full speed)': 'Folgt dem Ziel (löst mit voller Geschwindigkeit)',
+    'starts from the initial guess (no full copy of the controls was kept)':
+      'beginnt bei der Anfangsschätzung (keine vollständige Kopie der Steuergrößen war behalten)',
+    'resumes from the last drawn iterate': 'macht bei der zuletzt gezeigten Iterierten weiter',
+    'Try the lecture example again': 'Das Beispiel der Vorlesung noch einmal versuchen',
+    'Open the lecture example': 'Das Beispiel der Vorlesung öffnen',
+    'A message from the solver could not be read.': 'Eine Nachricht des Lösers konnte nicht gelesen werden.',
+    // The bodies a keyframe addresses (the systems' body names), in lists and the iteration limit's banner
+    tip: 'Spitze',
+    hand: 'Hand',
+    anchor: 'Anker',
+    ball: 'Ball',
+    smoke: 'Rauch',
+    // The readout's bounces when there are none (surfaces.ts bounceSummary)
+    none: 'keine',
   },
   patterns: {
     // The discontinuity lab's sentences (labText.ts): a sentence's parts are translated in turn
@@ -881,8 +918,8 @@ const de: Catalogue = {
       'Am Limit von {n} Iterationen angehalten, nicht konvergiert (φ = {phi}). {rest}',
     'It is still falling slowly: φ went from {a} to {b} over {last} ({p} %). {rest}':
       'Es fällt noch langsam: φ sank über {last} von {a} auf {b} ({p} %). {rest}',
-    'The keyframes are on {n} different bodies ({names}), which reach their targets only together: where those targets pull against each other each step gains little, and the best may be a compromise the method approaches slowly. Raise the iteration limit in Settings to go on, or move a keyframe.':
-      'Die Keyframes liegen auf {n} verschiedenen Körpern ({names}), die ihre Ziele nur gemeinsam erreichen: wo diese Ziele gegeneinander ziehen, gewinnt jeder Schritt wenig, und das Beste ist vielleicht ein Kompromiss, dem sich das Verfahren langsam nähert. Das Iterationslimit in den Einstellungen erhöhen, um weiterzumachen, oder einen Keyframe verschieben.',
+    'The keyframes are on {n} different bodies ({list}), which reach their targets only together: where those targets pull against each other each step gains little, and the best may be a compromise the method approaches slowly. Raise the iteration limit in Settings to go on, or move a keyframe.':
+      'Die Keyframes liegen auf {n} verschiedenen Körpern ({list}), die ihre Ziele nur gemeinsam erreichen: wo diese Ziele gegeneinander ziehen, gewinnt jeder Schritt wenig, und das Beste ist vielleicht ein Kompromiss, dem sich das Verfahren langsam nähert. Das Iterationslimit in den Einstellungen erhöhen, um weiterzumachen, oder einen Keyframe verschieben.',
     'Not converged in {n} iterations: {a} and {b} pull against each other.':
       'Nach {n} Iterationen nicht konvergiert: {a} und {b} ziehen gegeneinander.',
     'Not converged in {n} iterations: keyframes on {count} bodies pull against each other.':
@@ -905,11 +942,6 @@ const de: Catalogue = {
     '#{i} · particle {p} of {n} (tip)': '#{i} · Teilchen {p} von {n} (Spitze)',
     '#{i} · particle {p} of {n}': '#{i} · Teilchen {p} von {n}',
     '{n} (the best kept; diverged at {i})': '{n} (die beste behalten; divergiert bei {i})',
-    '{n} (floor at step {k}, floor at step {l})': '{n} (Boden bei Schritt {k}, Boden bei Schritt {l})',
-    '{n} (floor at step {k})': '{n} (Boden bei Schritt {k})',
-    '{n} (right wall at step {k})': '{n} (rechte Wand bei Schritt {k})',
-    '{n} (left wall at step {k})': '{n} (linke Wand bei Schritt {k})',
-    '{n} (ledge at step {k})': '{n} (Sims bei Schritt {k})',
     'fixed-step GD · measured {n} it/s · step {a} ≤ stability limit {b}':
       'GD mit fester Schrittweite · gemessen {n} It./s · Schrittweite {a} ≤ Stabilitätsgrenze {b}',
     'fixed-step GD · measured {n} it/s · step {a} > stability limit {b}':
@@ -927,7 +959,8 @@ const de: Catalogue = {
     'the gradient vanished with objective {v}': 'der Gradient verschwand bei Zielfunktion {v}',
     'Gauss-Newton stalled ({n} damped steps, up to mu = {mu}, none lowered the objective {v})':
       'Gauß-Newton kam nicht weiter ({n} gedämpfte Schritte, bis mu = {mu}, keiner senkte die Zielfunktion {v})',
-    'Stopped: reached the iteration limit {n}': 'Angehalten: die Iterationsgrenze {n} ist erreicht',
+    'reached the limit of {n} iterations': 'das Limit von {n} Iterationen erreicht',
+    'reached the limit of 1 iteration': 'das Limit von 1 Iteration erreicht',
     'The optimization diverged at iteration {i}: the objective grew from {a} to {b}; kept the best iterate, iteration {j} (objective {v}). The step size {s} is above this problem’s stability limit {l}: lower it, or press Reset.':
       'Die Optimierung divergierte bei Iteration {i}: die Zielfunktion wuchs von {a} auf {b}; die beste Iterierte behalten, Iteration {j} (Zielfunktion {v}). Die Schrittweite {s} liegt über der Stabilitätsgrenze {l} dieses Problems: senken Sie sie oder drücken Sie Zurücksetzen.',
     'Use step {s} (half the limit) and start again':
@@ -1034,6 +1067,91 @@ const de: Catalogue = {
     'Target (keyframe {i} of {n})': 'Ziel (Keyframe {i} von {n})',
     'Iteration {i} of this run · timestep i = {k} (point at the arc or a column of the sensitivity table to choose i)':
       'Iteration {i} dieses Laufs · Zeitschritt i = {k} (auf die Bahn oder eine Spalte der Sensitivitätstabelle zeigen, um i zu wählen)',
+
+    // The sensitivity table (sensitivityTable.ts)
+    'Iteration {i}: states and their sensitivities to the controls at each timestep':
+      'Iteration {i}: die Zustände und ihre Sensitivitäten zu den Steuergrößen bei jedem Zeitschritt',
+    'Timestep {i}: hover to highlight it on the arc':
+      'Zeitschritt {i}: darauf zeigen, um ihn auf der Bahn hervorzuheben',
+    '{x} at each timestep': '{x} bei jedem Zeitschritt',
+    'How {x} changes with control c{j} = {name}': 'Wie sich {x} mit der Steuergröße c{j} = {name} ändert',
+    'steps {a}–{b} of 0–{n}': 'Schritte {a}–{b} von 0–{n}',
+    'controls c{a}–c{b} ({names}) of {n}': 'Steuergrößen c{a}–c{b} ({names}) von {n}',
+    'force at step {k}': 'Kraft bei Schritt {k}',
+    'force at step {k}: show the sensitivities to the force acting from the first shown step':
+      'Kraft bei Schritt {k}: die Sensitivitäten zur Kraft zeigen, die ab dem ersten gezeigten Schritt wirkt',
+    // The solver's health (runController.ts): what it did, and what the page did then
+    'stopped answering for {t} s': 'antwortete {t} s lang nicht',
+    'crashed ({m})': 'stürzte ab ({m})',
+    'sent a malformed message ({m})': 'schickte eine fehlerhafte Nachricht ({m})',
+    'reported an error ({m})': 'meldete einen Fehler ({m})',
+    'sent an unknown message ({m})': 'schickte eine unbekannte Nachricht ({m})',
+    'resumes from its last checkpoint (iteration {i})':
+      'macht bei seinem letzten Sicherungspunkt weiter (Iteration {i})',
+    'The solver {what}; a fresh one was started and {from}.':
+      'Der Löser {what}; ein neuer wurde gestartet und {from}.',
+    'The solver {what} again within {t} s on this scenario, so it was not restarted. Change a setting or press Reset to try again.':
+      'Der Löser {what}, bei diesem Szenario erneut innerhalb von {t} s; daher wurde er nicht neu gestartet. Eine Einstellung ändern oder Zurücksetzen drücken, um es noch einmal zu versuchen.',
+    'Open the last good scenario ({name})': 'Das letzte gültige Szenario öffnen ({name})',
+    'The solver rejected these settings: {m}': 'Der Löser hat diese Einstellungen abgelehnt: {m}',
+    'Solver error: {m}': 'Fehler des Lösers: {m}',
+    // A link's values the page does not have (pageParts.ts, palette.ts)
+    "The link's {key}= names {values}, which the page does not have (ignored; allowed: {allowed}).":
+      'Der Link nennt bei {key}= {values}, was die Seite nicht hat (ignoriert; erlaubt: {allowed}).',
+    "The link's {key}= names {values} and {n} more, which the page does not have (ignored; allowed: {allowed}).":
+      'Der Link nennt bei {key}= {values} und {n} weitere, was die Seite nicht hat (ignoriert; erlaubt: {allowed}).',
+    "The link's palette={v} is not a palette: the standard colours are shown (palette={a} or palette={b}).":
+      'Der Link nennt palette={v}, keine Palette: die Standardfarben werden gezeigt (palette={a} oder palette={b}).',
+    // A keyframe's particle (keyframeBodies.ts particleLabel) and the targets' names (targetHandles.ts)
+    'particle {j}': 'Teilchen {j}',
+    'particle {p} of {n}': 'Teilchen {p} von {n}',
+    'particle {p} of {n} ({name})': 'Teilchen {p} von {n} ({name})',
+    'Target of {what} at step {k}: drag it, or arrow keys':
+      'Ziel von {what} bei Schritt {k}: ziehen oder Pfeiltasten',
+    'Pinned target of step {k}: P unpins it': 'Festgestecktes Ziel von Schritt {k}: P löst es',
+    'Pinned target of {what} at step {k}: P unpins it':
+      'Festgestecktes Ziel von {what} bei Schritt {k}: P löst es',
+    'Target of {what} at step {k} at x {x} m, y {y} m. Drag it, or use the arrow keys (Shift moves further); P pins it, Delete removes it.':
+      'Ziel von {what} bei Schritt {k} bei x {x} m, y {y} m. Ziehen oder die Pfeiltasten nehmen (mit Umschalt weiter); P steckt es fest, Entf entfernt es.',
+    'Pinned target of step {k} at x {x} m, y {y} m. It holds; P unpins it, Delete removes it.':
+      'Festgestecktes Ziel von Schritt {k} bei x {x} m, y {y} m. Es bleibt; P löst es, Entf entfernt es.',
+    'Pinned target of {what} at step {k} at x {x} m, y {y} m. It holds; P unpins it, Delete removes it.':
+      'Festgestecktes Ziel von {what} bei Schritt {k} bei x {x} m, y {y} m. Es bleibt; P löst es, Entf entfernt es.',
+    // The readout's bounces (surfaces.ts bounceSummary): a count, then the first contacts as a list
+    'floor at step {k}': 'Boden bei Schritt {k}',
+    'ledge at step {k}': 'Sims bei Schritt {k}',
+    'left wall at step {k}': 'linke Wand bei Schritt {k}',
+    'right wall at step {k}': 'rechte Wand bei Schritt {k}',
+    'ledge side at step {k}': 'Simsseite bei Schritt {k}',
+    '{count} ({list})': '{count} ({list})',
+    '{count} ({list}, … {countMore} more)': '{count} ({list}, … {countMore} weitere)',
+    '{count} ({list}); {m} of them marked': '{count} ({list}); {m} davon markiert',
+    '{count} ({list}, … {countMore} more); {m} of them marked':
+      '{count} ({list}, … {countMore} weitere); {m} davon markiert',
+    '{summary}; the cap of contacts per step was reached in {where}: the ball was stopped at its last contact ({contact}) for the rest of the step instead of passing through a surface':
+      '{summary}; die Grenze der Kontakte je Schritt wurde in {where} erreicht: der Ball wurde bei seinem letzten Kontakt ({contact}) für den Rest des Schritts angehalten, statt durch eine Fläche zu gehen',
+    '{n} steps ({list})': '{n} Schritten ({list})',
+    '{n} steps ({list}, … {more} more)': '{n} Schritten ({list}, … {more} weiteren)',
+  },
+  // Plotly's words on the mode bar and in its notices (the buttons the charts keep; see translate.ts)
+  plotly: {
+    'Download plot as a PNG': 'Diagramm als PNG herunterladen',
+    'Download plot': 'Diagramm herunterladen',
+    'Preparing image - this may take a few seconds':
+      'Das Bild wird vorbereitet – das kann einige Sekunden dauern',
+    'Image download succeeded': 'Bild heruntergeladen',
+    'Sorry, there was a problem downloading your image!':
+      'Das Bild konnte leider nicht heruntergeladen werden.',
+    Zoom: 'Zoom',
+    Pan: 'Verschieben',
+    'Zoom in': 'Hineinzoomen',
+    'Zoom out': 'Herauszoomen',
+    Autoscale: 'Automatische Skalierung',
+    'Reset axes': 'Achsen zurücksetzen',
+    'Toggle Spike Lines': 'Hilfslinien an/aus',
+    'Show closest data on hover': 'Nächste Daten beim Überfahren zeigen',
+    'Compare data on hover': 'Daten beim Überfahren vergleichen',
+    'Double-click to zoom back out': 'Doppelklick zum Herauszoomen',
   },
 };
 
