@@ -8,7 +8,8 @@
  *  - fileActions.ts: the URL, Copy link, scenario files, the table's exports;
  *  - keyboardActions.ts: the keyboard map's handlers;
  *  - viewTable.ts: every view and its row (what it reads, what it costs, how often it draws);
- *  - renderScheduler.ts: once per animation frame, draws the views whose topics changed.
+ *  - renderScheduler.ts: once per animation frame, draws the views whose topics changed;
+ *  - onScreen.ts: which views are on screen (the worker's landscape and table work), resized charts.
  * The main thread runs no optimization: the worker owns the loop.
  *
  * Timing, in one place:
@@ -25,6 +26,7 @@ import { FileActions } from './fileActions.ts';
 import { wireKeyboard } from './keyboardActions.ts';
 import { Metrics } from './metrics.ts';
 import { loadPlotly } from './plotly.ts';
+import { watchOnScreen } from './onScreen.ts';
 import { LazyPresentation } from './presentationLoader.ts';
 import { RenderScheduler } from './renderScheduler.ts';
 import { RunController } from './runController.ts';
@@ -164,17 +166,7 @@ export class App {
       else if (action === 'nudge') this.runs.nudge();
       else if (step !== undefined) edits.edit('', () => editor.fieldInput('step-size', step));
     });
-    // The landscape costs the worker grid simulations: ask for it only while it is on screen (its
-    // slot: the card, or the loading state before it; on screen, its chunk is wanted now).
     const landscapeSlot = byId('landscape-slot');
-    new IntersectionObserver((entries) => {
-      const visible = entries.some((e) => e.isIntersecting);
-      if (visible) void views.landscape.load();
-      if (visible === store.landscapeVisible) return;
-      store.landscapeVisible = visible;
-      runs.setLandscapeVisible(visible);
-      store.touch('landscape');
-    }).observe(landscapeSlot);
     const labToggle = byId<HTMLButtonElement>('lab-toggle');
     labToggle.addEventListener('click', () => this.toggleLab());
     const gd = byId('main-chart');
@@ -279,28 +271,7 @@ export class App {
       focusTarget: () => views.handles.focus(),
       togglePalette,
     });
-    // Watches the table's card, not the table: the table is empty (0 px high) until it is first on
-    // screen, so at the page's end it could touch the viewport, fill, and push itself out of view.
-    const tableEl = byId('sensitivity-table');
-    new IntersectionObserver((entries) => {
-      const visible = entries.some((e) => e.isIntersecting);
-      if (visible) void views.table.load();
-      if (visible === store.tableVisible) return;
-      store.tableVisible = visible;
-      store.touch('tableWindow');
-      runs.sendSensitivityWindow();
-    }).observe(tableEl.closest('.table-card') ?? tableEl);
-    // A chart that changed size (a notice, the pager, the lesson panel; Plotly follows by itself) has
-    // its labels spaced again for its new plot area.
-    new ResizeObserver(() => {
-      views.handles.position();
-      store.touch('chartView');
-    }).observe(gd);
-    // Presenting, the table's box can change width with no window resize (a lazy view arriving, fonts,
-    // the chart sizing itself): the next draw fits the table's page width again (tableFit.ts).
-    new ResizeObserver(() => {
-      if (store.presenting) store.touch('tableWindow');
-    }).observe(tableEl.parentElement ?? tableEl);
+    watchOnScreen(store, runs, views, { landscapeSlot, table: byId('sensitivity-table'), chart: gd });
 
     // The link's launch options: `play=0` opens paused at iteration 0, `present=1` in presentation mode.
     const launch = launchOptions(location.search, location.hash);
