@@ -385,6 +385,8 @@ export interface Scene {
    * and a wall); absent: none.
    */
   readonly places?: readonly ScenePlace[];
+  /** What the solids are, for a saved figure's legend ('floor and ledge'); absent: 'surfaces'. */
+  readonly legend?: string;
 }
 
 /** A named place of a scene: its outline (drawn thicker), its name written at `at`, its hover text. */

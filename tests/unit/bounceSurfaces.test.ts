@@ -99,6 +99,19 @@ describe('surface geometry', () => {
     expect(label).toMatchObject({ text: ['cup'], x: [12], y: [2] });
   });
 
+  test('the legend names the solids the scene has, and only those', () => {
+    expect(scene(bounceParams).legend).toBe('floor, right wall and ledge');
+    expect(scene({ ...bounceParams, walls: 'both' }).legend).toBe('floor, walls and ledge');
+    expect(scene({ ...bounceParams, walls: 'none', ledge: 'off' }).legend).toBe('floor');
+    expect(scene({ ...bounceParams, walls: 'left', ledge: 'off' }).legend).toBe('floor and left wall');
+    const surfaces = surfaceTraces(
+      scene({ ...bounceParams, walls: 'none' }),
+      { x0: 0, x1: 1, y0: 0, y1: 1 },
+      2,
+    ).find((t) => t.name === 'surfaces') as { meta?: unknown };
+    expect(surfaces.meta).toBe('floor and ledge');
+  });
+
   test('the point mass has no scene, and gets no surface traces', () => {
     const g = sceneOf({ system: 'point-mass', params: { gravity: 9.8, drag: 0, wind: [0, 0] } });
     expect(g).toEqual({ solids: [], segments: [], keepInView: [] });

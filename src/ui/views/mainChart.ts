@@ -212,7 +212,6 @@ function legendEntry(name: string, iteration: number | undefined): { words: stri
     forces: 'god forces aᵢ (per-step controls)',
     predicted: 'predicted arc (first order in Δu)',
     bounces: 'bounce',
-    surfaces: 'floor, walls and ledge',
     'surface edges': null,
     chain: 'chain at the slider’s timestep',
     'chain-ghosts': 'chain at other timesteps',
@@ -417,8 +416,12 @@ export class MainChart {
     const it = this.store.shownFrame?.iteration;
     const seen = new Set<string>();
     const data = gd.data.map((d) => {
-      const t = d as { name?: string; x?: ArrayLike<unknown>; legendgroup?: string };
-      const entry = legendEntry(t.name ?? '', it);
+      const t = d as { name?: string; x?: ArrayLike<unknown>; legendgroup?: string; meta?: unknown };
+      // A scene's solids carry their own words (Scene.legend): the app names no system's surfaces.
+      const entry =
+        t.name === 'surfaces' && typeof t.meta === 'string'
+          ? { words: t.meta }
+          : legendEntry(t.name ?? '', it);
       const drawn = Array.from(t.x ?? []).some((v) => v !== null && v !== undefined);
       // Traces of one entry (the ghosts' three) share it: the first drawn one shows it.
       const group = entry?.group ?? t.legendgroup ?? t.name ?? '';

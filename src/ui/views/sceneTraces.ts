@@ -52,6 +52,8 @@ export function surfaceTraces(scene: Scene, view: Box, edgeWidth: number): Data[
       type: 'scatter',
       mode: 'lines',
       name: 'surfaces',
+      // The saved figure's legend words for the solids (MainChart.savedFigure).
+      meta: scene.legend ?? 'surfaces',
       x: fx,
       y: fy,
       fill: 'toself',

@@ -469,7 +469,22 @@ export function bounceScene(params: ParamValues): Scene {
       textPosition: cup.wall === 'right' ? 'top left' : 'top right',
     });
   }
-  return places.length > 0 ? { solids, segments, keepInView, places } : { solids, segments, keepInView };
+  // The legend's words name what this scene has: 'floor and ledge', 'floor, walls and ledge'.
+  const named = [
+    floor !== null ? 'floor' : null,
+    left !== null && right !== null
+      ? 'walls'
+      : left !== null
+        ? 'left wall'
+        : right !== null
+          ? 'right wall'
+          : null,
+    ledge ? 'ledge' : null,
+  ].filter((n): n is string => n !== null);
+  const legend =
+    named.length > 1 ? `${named.slice(0, -1).join(', ')} and ${named[named.length - 1]}` : named[0];
+  const scene: Scene = { solids, segments, keepInView, ...(legend ? { legend } : {}) };
+  return places.length > 0 ? { ...scene, places } : scene;
 }
 
 /**
