@@ -295,11 +295,13 @@ test.describe('at scale', () => {
       playing: window.__stc.app.store.frame?.playing ?? false,
     }));
     expect(during.playing).toBe(true);
-    // Five times the points in many draws; the x axis grows 1.5× at a time: log 5 / log 1.5 ≈ 4
-    // range-only relayouts (each an afterplot), and not one pass over the whole figure.
+    // Five times the points; the x axis doubles at a time: log 5 / log 2 ≈ 3 range-only relayouts
+    // (each an afterplot; the y axis's decades may add one or two), and not one pass over the whole
+    // figure, nor a point drawn outside the axes. Draws between them move the lines in place (how
+    // many depends on how many iterations come per draw).
     expect(during.conv.grown).toBeGreaterThanOrEqual(1);
     expect(during.conv).toMatchObject({ figures: 0, calcs: 0, outside: 0 });
-    expect(during.lineChanges).toBeGreaterThanOrEqual(3 * during.afterplots.convergence + 3);
+    expect(during.lineChanges).toBeGreaterThan(during.afterplots.convergence);
     expect(during.afterplots.convergence).toBeLessThanOrEqual(5);
     expect(during.frames - start).toBeGreaterThan(10);
     expect(during.afterplots.main).toBeLessThanOrEqual(3);

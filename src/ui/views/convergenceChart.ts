@@ -29,7 +29,7 @@ import { redrawLineInPlace } from '../plotlyInPlace.ts';
 import { plotGeometry } from '../plotlyAxes.ts';
 
 /** While a run streams, the x axis reaches this many times the last iteration drawn by Plotly. */
-const HEADROOM_X = 1.5;
+const HEADROOM_X = 2;
 /**
  * While a run streams, the log y axis reaches down to a whole decade at least this many decades below
  * the lowest value (and a little above the highest).
