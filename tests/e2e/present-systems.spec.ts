@@ -45,24 +45,35 @@ for (const [width, height] of [
       });
     }
 
-    test('smoke: the field side fits its card and its numbers end above the Measure button', async ({
-      page,
-    }) => {
-      test.setTimeout(120_000);
-      const errors = await openApp(page, '/?present=1&play=0&preset=smoke-move');
-      // The side's last line (the evaluation time) comes with the first value and gradient.
-      await expect(page.locator('.field-info')).toContainText('ms per value', { timeout: 60_000 });
-      await expect
-        .poll(() => screenProblems(page, SCROLLS, ['.readout', '.field-side']), { timeout: 10_000 })
-        .toEqual([]);
-      const info = await page.locator('.field-info').boundingBox();
-      const measure = await page.getByTestId('measure-toggle').boundingBox();
-      const side = await page.locator('.field-side').boundingBox();
-      // The button sits in the card's lower right corner, under the side's column.
-      expect(measure!.x).toBeLessThan(side!.x + side!.width);
-      expect(info!.y + info!.height, 'the numbers end above the button').toBeLessThanOrEqual(measure!.y);
-      expect(errors).toEqual([]);
-    });
+    for (const lang of ['en', 'de']) {
+      test(`smoke (lang=${lang}): the field side's tools fit above the Measure button, its numbers are the readout's`, async ({
+        page,
+      }) => {
+        test.setTimeout(120_000);
+        const errors = await openApp(page, `/?present=1&play=0&preset=smoke-move&lang=${lang}`);
+        // The keyframes' misses and the evaluation time come with the first value and gradient, in
+        // the readout's card (German words are longer: the side once ran 57-91 px past its card).
+        await expect(page.getByTestId('field-info')).toContainText(
+          lang === 'de' ? 'ms je Wert' : 'ms per value',
+          {
+            timeout: 60_000,
+          },
+        );
+        await expect(page.locator('.readout').getByTestId('field-info')).toBeVisible();
+        await expect
+          .poll(() => screenProblems(page, SCROLLS, ['.readout', '.field-side']), { timeout: 10_000 })
+          .toEqual([]);
+        const lastTool = await page.locator('.field-side > button').last().boundingBox();
+        const measure = await page.getByTestId('measure-toggle').boundingBox();
+        const side = await page.locator('.field-side').boundingBox();
+        // The button sits in the card's lower right corner, under the side's column.
+        expect(measure!.x).toBeLessThan(side!.x + side!.width);
+        expect(lastTool!.y + lastTool!.height, 'the tools end above the button').toBeLessThanOrEqual(
+          measure!.y,
+        );
+        expect(errors).toEqual([]);
+      });
+    }
 
     for (const preset of ['rope-whip', 'rope-hang']) {
       test(`${preset}: the chart takes the screen's height beside the readout, no table block`, async ({

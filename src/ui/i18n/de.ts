@@ -781,6 +781,7 @@ const de: Catalogue = {
     'the current iterate (iteration {i}): φ = %{y:.8g}<extra></extra>':
       'die aktuelle Iterierte (Iteration {i}): φ = %{y:.8g}<extra></extra>',
     // The smoke's field view and its subtitle
+    'Keyframes and cost': 'Keyframes und Rechenzeit',
     'Keyframe {i} (step {k}): RMS miss {v}': 'Keyframe {i} (Schritt {k}): RMS-Abweichung {v}',
     '{count} controls': '{count} Steuergrößen',
     '{v} ms per value + gradient (adjoint)': '{v} ms je Wert + Gradient (adjungiert)',

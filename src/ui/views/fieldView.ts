@@ -226,10 +226,9 @@ export class FieldView {
       this.shown = '';
       host.request();
     });
-    this.info = document.createElement('p');
-    this.info.className = 'field-info';
-    this.info.dataset.testid = 'field-info';
-    this.info.setAttribute('aria-live', 'off');
+    // The keyframes' misses and the cost are the readout's lines (its card, beside the other numbers
+    // of the current iterate): the side keeps only the tools, so it fits its card in any language.
+    this.info = document.getElementById('readout-field') ?? document.createElement('p');
     // The tools: Move, Paint, Erase (one pressed), the brush's size, Clear painting, and a note.
     const tools = document.createElement('div');
     tools.className = 'field-tools';
@@ -287,7 +286,7 @@ export class FieldView {
     this.brushNote.className = 'field-brush-note';
     this.brushNote.dataset.testid = 'field-brush-note';
     this.brushNote.setAttribute('role', 'status');
-    side.append(barBox, tools, sizeLabel, clear, this.brushNote, arrows, this.info);
+    side.append(barBox, tools, sizeLabel, clear, this.brushNote, arrows);
     this.clearButton = clear;
     canvas.dataset.tool = this.tool;
     el.append(canvas, side);
