@@ -102,7 +102,7 @@ export class FrameBuilder {
     private readonly now: () => number,
     private readonly lesson: LessonFrames,
   ) {
-    this.checks = new GradientChecks(settings);
+    this.checks = new GradientChecks(settings, now);
     this.stability = new StabilityLimit(settings, now);
   }
 

@@ -49,6 +49,11 @@ export const SOLVER_SETTINGS = {
   frameCostFactor: 3,
   /** Least time between two gradient cross-checks in ms (they cost two extra gradients). */
   gradientCheckIntervalMs: 250,
+  /**
+   * The cross-checks wait at least this many times what they last cost (shapeCache.ts), so they take
+   * at most about 1/20 of the worker's time where one costs several evaluations (the smoke's).
+   */
+  gradientCheckCostFactor: 20,
   /** A cross-check by forward sensitivities or finite differences is skipped above this N * nu
    * (they cost one pass per control; 1e6 tangent steps take a few ms). */
   gradientCheckMaxCost: MAX_FORWARD_COST / 20,

@@ -74,24 +74,41 @@ export class EvaluationCost {
   }
 }
 
-/** The gradient cross-checks: the last results, kept across runs of one shape. */
+/**
+ * The gradient cross-checks: the last results, kept across runs of one shape, paced by their cost.
+ * A check costs a full pass per control (small problems: microseconds) or, along one direction, a
+ * tangent pass and a few simulations: at n = 64, N = 60 the smoke's checks cost about three of its
+ * evaluations, so at a fixed interval they would take twice the optimizer's time (one check per
+ * iteration). They wait at least gradientCheckCostFactor times their own last cost.
+ */
 export class GradientChecks {
   private shape = '';
   checks: GradientCheck[] = [];
   checkCase: CheckCase = 'agree';
   private lastTime = -Infinity;
+  /** What the last checks cost, ms (0 before any of this shape). */
+  private lastMs = 0;
 
-  constructor(private readonly settings: SolverSettings) {}
+  constructor(
+    private readonly settings: SolverSettings,
+    private readonly now: () => number,
+  ) {}
 
   /** Recomputes the checks when due: a run's first frame on a new shape, then every interval. */
   update(r: Run, t: number): void {
     const settings = this.settings;
     if (followingDrag(r, t, settings.gradientCheckIntervalMs)) return;
     const key = shapeKey(r.problem);
+    if (key !== this.shape) this.lastMs = 0;
     // A field's first frame goes without them: on its large problems they cost a few evaluations
     // (seconds on a loaded machine) before the page sees anything; they follow at the interval.
     const first = r.framesSent === 0 && key !== this.shape && r.problem.model.field === undefined;
-    if (!first && t - this.lastTime < settings.gradientCheckIntervalMs) return;
+    const interval = Math.max(
+      settings.gradientCheckIntervalMs,
+      settings.gradientCheckCostFactor * this.lastMs,
+    );
+    if (!first && t - this.lastTime < interval) return;
+    const t0 = this.now();
     this.checks = this.compute(r);
     const o = r.optimizer;
     this.checkCase = checkCaseOf(
@@ -104,6 +121,7 @@ export class GradientChecks {
       r.directional,
       r.scratchGradient,
     );
+    this.lastMs = this.now() - t0;
     this.shape = key;
     this.lastTime = t;
   }
