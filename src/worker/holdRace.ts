@@ -7,15 +7,20 @@
  * same keyframe in a dozen (docs/performance.md has the rope's figures).
  *
  * So a run retargeted from the one before (a drag move) that is still going after
- * `raceAfterIterations` and `raceAfterMs` (the pointer rests) races a rival: the same scenario
- * started cold from the initial guess, in a problem and optimizer of its own, iterating in every
- * other slice of the worker's time. Nothing of
+ * `raceAfterIterations` and `raceAfterMs` (the pointer rests), and whose objective fell by less than
+ * a factor `raceProgressFactor` over its last `raceProgressIterations` iterations (it is stuck, as the
+ * rope's is: 2 % in 10), races a rival: the same scenario started cold from the initial guess, in a
+ * problem and optimizer of its own, iterating in every other slice of the worker's time. Nothing of
  * the rival is shown. When its objective drops below the run's, the rival becomes the run (same run
  * id, its iteration numbered on from the run's, so the page sees one run improve); when it stops
  * first, or has spent `raceIterations` without doing better, it is dropped and the run goes on alone.
- * At most one race per run, only at full speed (at a teaching pace each shown iteration is the
- * point), and only when two runs of the scenario fit in LIMITS.maxRunBytes.
- */
+ * It is dropped too once it has had `raceBehindAfterIterations` iterations or more and is not below
+ * what the run had after as many of its own: at equal work the warm start has done at least as well,
+ * and every further slice of the rival's would halve the run's speed for nothing (the smoke at
+ * n = 64, N = 60, where an iteration takes a good part of a second and the warm start after a drag
+ * is no worse than a cold one). The run's objective at each of its iterations is kept here for that
+ * (`record`). At most one race per run, only at full speed (at a teaching pace each shown iteration
+ * is the point), and only when two runs of the scenario fit in LIMITS.maxRunBytes. */
 import { LIMITS, Problem, createOptimizer, runSize } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
 import type { Run } from './run.ts';
@@ -36,13 +41,34 @@ export class HoldRace {
   rival: Run | null = null;
   /** Whether the next slice is the rival's. */
   private rivalsTurn = false;
+  /** The current run's objective after k of its iterations, k = 0..raceIterations (NaN: not yet). */
+  private readonly runObjectives: Float64Array;
 
-  constructor(private readonly settings: SolverSettings) {}
+  constructor(private readonly settings: SolverSettings) {
+    this.runObjectives = new Float64Array(settings.raceIterations + 1).fill(NaN);
+  }
 
   /** A new run: any race of the one before is over. */
   reset(): void {
     this.rival = null;
     this.rivalsTurn = false;
+    this.runObjectives.fill(NaN);
+  }
+
+  /** The current run's objective after `iteration` of its iterations (the solver calls this for each). */
+  record(iteration: number, objective: number): void {
+    if (iteration >= 0 && iteration < this.runObjectives.length) this.runObjectives[iteration] = objective;
+  }
+
+  /**
+   * Whether the run's objective fell by at least raceProgressFactor over its last
+   * raceProgressIterations iterations: it is getting on, and a cold rival would only halve its speed.
+   */
+  private progressing(o: Run['optimizer']): boolean {
+    const back = o.iteration - this.settings.raceProgressIterations;
+    if (back < 0 || back >= this.runObjectives.length) return false;
+    const before = this.runObjectives[back]!;
+    return before >= this.settings.raceProgressFactor * o.objective;
   }
 
   /**
@@ -55,6 +81,8 @@ export class HoldRace {
     const o = r.optimizer;
     if (o.stopReason !== null || o.iteration < this.settings.raceAfterIterations) return;
     if (t - r.startedAt < this.settings.raceAfterMs) return;
+    // Not yet: the run is getting on by itself (the check is made again in later slices).
+    if (this.progressing(o)) return;
     r.raced = true;
     if (!raceFits(scenario)) return;
     const problem = new Problem(scenario);
@@ -80,7 +108,8 @@ export class HoldRace {
   /**
    * The rival iterates until `deadline` (the clock `now`, at least one iteration), then is judged
    * against r: 'won' when its objective is below r's (the caller makes it the run: promote), 'dropped'
-   * when it stopped or spent its iterations without that, else 'running'.
+   * when it stopped or spent its iterations without that, or when after raceBehindAfterIterations or
+   * more it is not below what r had after as many iterations, else 'running'.
    */
   slice(r: Run, now: () => number, deadline: number): RaceOutcome {
     const c = this.rival;
@@ -89,7 +118,10 @@ export class HoldRace {
     do o.step();
     while (o.stopReason === null && now() < deadline);
     if (Number.isFinite(o.objective) && o.objective < r.optimizer.objective) return 'won';
-    if (o.stopReason !== null || o.iteration >= this.settings.raceIterations) {
+    const k = Math.min(o.iteration, this.runObjectives.length - 1);
+    const behind =
+      o.iteration >= this.settings.raceBehindAfterIterations && !(o.objective < this.runObjectives[k]!);
+    if (o.stopReason !== null || o.iteration >= this.settings.raceIterations || behind) {
       this.rival = null;
       return 'dropped';
     }

@@ -39,6 +39,19 @@ export const SOLVER_SETTINGS = {
   raceAfterMs: 500,
   /** Most iterations the cold rival gets to do better than the run before it is dropped. */
   raceIterations: 200,
+  /**
+   * A race starts only when the run's objective fell by less than raceProgressFactor over its last
+   * raceProgressIterations iterations: the rope's stuck warm start after a long drag gains 2 % in 10,
+   * the smoke's after a drag (n = 64, N = 60) a factor 2.7 between its iterations 10 and 20.
+   */
+  raceProgressIterations: 10,
+  raceProgressFactor: 2,
+  /**
+   * The rival is dropped when, after this many iterations or more, its objective is not below the
+   * run's after as many: a cold start behind a warm one at equal work (the rope's rival is ahead
+   * after 5, by four orders of magnitude; the smoke's is behind at every count).
+   */
+  raceBehindAfterIterations: 5,
   /** Least time between two frames of a run in ms: one 60 Hz display frame (16.7 ms), a little less
    * so a frame acknowledged in the next requestAnimationFrame is never held back a whole frame. */
   frameIntervalMs: 16,

@@ -216,6 +216,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
       r.recordedIteration = o.iteration;
       history.push(o.iteration, o.objective, o.gradientNorm);
       ring.push(o.iteration, o.u);
+      race.record(o.iteration, o.objective);
       totalIterations++;
       if (r.recordsArcs && r.arcs.wants(o.iteration)) r.arcs.record(o.iteration, o.u);
     }
@@ -468,6 +469,7 @@ export function createSolver(port: PortLike, options: SolverOptions = {}): Solve
     run = r;
     scenario = msg.scenario;
     race.reset();
+    race.record(optimizer.iteration, optimizer.objective);
     credit.newRun(r.runId);
     playing = msg.playing;
     speed = msg.speed;
