@@ -112,7 +112,7 @@ async function englishOnPage(page: Page, root = 'body', attributes = false): Pro
   return page.evaluate(
     ({ root, attributes }) => {
       const english =
-        /\b(the|of|and|is|are|with|from|this|that|to|at|by|its|for|on|when|has|along|values|step|steps|iterations|target|targets|press|drag|click|run|controls|objective|miss|paused|running|stopped|converged|diverged|loading|waiting)\b/i;
+        /\b(the|of|and|is|are|with|from|this|that|to|at|by|its|for|on|when|has|along|values|step|steps|iterations|target|targets|press|drag|click|run|controls|objective|miss|paused|running|stopped|converged|diverged|loading|waiting|slide|snippet|show|shown|iterate|previous|next|exit|download|copy|hover|particle|timestep|solver|lecture|motion|stalled)\b/i;
       const out = new Set<string>();
       const top = document.querySelector(root);
       if (!top) return [`(nothing matches ${root})`];
@@ -370,4 +370,45 @@ test('lang=de: the solver’s notices, the link’s bad values and the palette�
   await expect(page.locator('#notice')).toHaveText(
     /^Der Link nennt bei hide= "foo", "bar", was die Seite nicht hat \(ignoriert; erlaubt: /,
   );
+});
+
+test('lang=de: the embed dialog, the lecture tour, the history and the time slider in German', async ({
+  page,
+}) => {
+  test.setTimeout(180_000);
+  await openApp(page, '/?lang=de&play=0');
+  // Share → Embed: the dialog's words and its menu of frame sizes (the snippet itself is code).
+  await page.getByTestId('embed-open').click();
+  await expect(page.getByTestId('embed-dialog')).toBeVisible({ timeout: 15_000 });
+  await expect(page.getByTestId('embed-dialog').locator('h2')).toHaveText('Dieses Szenario einbetten');
+  await expect(page.getByTestId('embed-size').locator('option').first()).toHaveText('960 × 540 (16:9-Folie)');
+  expect(await englishOnPage(page, '[data-testid="embed-dialog"]', true)).toEqual([]);
+  await page.getByTestId('embed-close').click();
+  // The history: an earlier iterate shown, said in German on the scrubber and the status line.
+  await page.getByTestId('play').click();
+  await expect
+    .poll(() => page.evaluate(() => window.__stc.state().iteration ?? 0), { timeout: 30_000 })
+    .toBeGreaterThanOrEqual(5);
+  await page.getByTestId('history').fill('3');
+  await expect(page.getByTestId('history-status')).toContainText(
+    'Gezeigt: Iteration 3, nicht der laufende Lauf',
+  );
+  await expect(page.getByTestId('readout-stop')).toHaveText(/^Verlauf: Iteration 3, nicht der laufende Lauf/);
+  expect(await englishOnPage(page, 'body', true)).toEqual([]);
+  // The lecture tour: its bar, the stop's words and the rope's facts.
+  await openApp(page, '/?lang=de&play=0');
+  await page.getByTestId('tour-toggle').click();
+  await expect(page.getByTestId('tour-bar')).toBeVisible({ timeout: 60_000 });
+  await expect(page.getByTestId('tour-where')).toHaveText(/^1\/\d+ · Diskretisieren:$/);
+  await expect(page.getByTestId('tour-say')).toHaveText(/^Die Simulation ist eine Funktion/);
+  for (let k = 0; k < 3; k++) {
+    for (const t of await englishOnPage(page, '[data-testid="tour-bar"]', true)) expect(t).toBe('');
+    await page.keyboard.press('PageDown');
+  }
+  await expect(page.getByTestId('tour-where')).toHaveText(/^4\/\d+ · Sensitivitäten: ein Schritt:$/);
+  await expect(page.getByTestId('tour-toggle')).toHaveText('Tour beenden');
+  // The rope's time slider.
+  await openApp(page, '/?lang=de&preset=rope-whip&play=0');
+  await expect(page.getByTestId('time-play')).toHaveText('Bewegung abspielen', { timeout: 30_000 });
+  expect(await englishOnPage(page, '[data-testid="time-slider"]', true)).toEqual([]);
 });

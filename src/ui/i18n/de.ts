@@ -757,6 +757,130 @@ const de: Catalogue = {
     smoke: 'Rauch',
     // The readout's bounces when there are none (surfaces.ts bounceSummary)
     none: 'keine',
+
+    // Share → Embed (embedDialog.ts)
+    'Embed this scenario': 'Dieses Szenario einbetten',
+    'Paste this into a slide or a web page: the chart and the play, step and reset buttons, sized to the frame, with this scenario. Tick what else it shows.':
+      'Dies in eine Folie oder eine Webseite einfügen: das Diagramm und die Knöpfe Abspielen, Schritt und Zurücksetzen, passend zum Rahmen, mit diesem Szenario. Ankreuzen, was es außerdem zeigt.',
+    'Also show': 'Außerdem zeigen',
+    'the current iterate (readout)': 'die aktuelle Iterierte (Anzeige)',
+    'the sensitivity table': 'die Sensitivitätstabelle',
+    'the lesson panel': 'die Lektion',
+    'the convergence chart': 'das Konvergenzdiagramm',
+    'Frame size': 'Rahmengröße',
+    '960 × 540 (16:9 slide)': '960 × 540 (16:9-Folie)',
+    '800 × 600 (4:3 slide)': '800 × 600 (4:3-Folie)',
+    '480 × 320 (the smallest)': '480 × 320 (die kleinste)',
+    'start paused at iteration 0 (Play or Step in the slide)':
+      'angehalten bei Iteration 0 beginnen (Abspielen oder Schritt in der Folie)',
+    'The snippet': 'Der Code',
+    'Copy snippet': 'Code kopieren',
+    'Snippet copied.': 'Code kopiert.',
+    'Copying is not allowed here: the snippet is selected, press Ctrl+C.':
+      'Kopieren ist hier nicht erlaubt: der Code ist markiert, Strg+C drücken.',
+    // The copy box when the clipboard is closed (copyDialog.ts)
+    'The clipboard is not available here: the text is selected, press Ctrl+C (⌘C) to copy it.':
+      'Die Zwischenablage ist hier nicht verfügbar: der Text ist markiert, zum Kopieren Strg+C (⌘C) drücken.',
+    'Text to copy': 'Zu kopierender Text',
+    'Close this box': 'Dieses Feld schließen',
+    // The time slider and the history (timeSlider.ts, historyScrubber.ts, store.ts)
+    'Play motion': 'Bewegung abspielen',
+    'Pause motion': 'Bewegung anhalten',
+    'Pause the motion': 'Die Bewegung anhalten',
+    // Saving a figure, the table's exports and copies (figureButtons.ts, tableExports.ts)
+    'The chart library is still loading: save the figure again in a moment.':
+      'Die Diagrammbibliothek lädt noch: die Abbildung gleich noch einmal speichern.',
+    'While the run streams only some of its controls reach the page: pause it (or let it converge), then export.':
+      'Solange der Lauf streamt, erreichen nur einige seiner Steuergrößen die Seite: ihn anhalten (oder konvergieren lassen), dann exportieren.',
+    'The table is being computed for the new settings: export again in a moment.':
+      'Die Tabelle wird für die neuen Einstellungen berechnet: gleich noch einmal exportieren.',
+    'The table is still filling in: copy it again in a moment.':
+      'Die Tabelle füllt sich noch: gleich noch einmal kopieren.',
+    // The charts' and the lazy views' loading lines (chartLoading.ts, lazyView.ts)
+    'Loading charts…': 'Die Diagramme werden geladen…',
+    'its file could not be fetched': 'seine Datei konnte nicht geholt werden',
+    // The stalled run's banner and its remedy (readout.ts)
+    'Nudge the controls and go on': 'Die Steuergrößen anstoßen und weitermachen',
+    'Moves every control by 1 % of their size in a fixed random direction and runs again from there':
+      'Verschiebt jede Steuergröße um 1 % ihrer Größe in eine feste zufällige Richtung und rechnet von dort weiter',
+    'Nudge the controls and go on. Moves every control by 1 % of their size in a fixed random direction and runs again from there':
+      'Die Steuergrößen anstoßen und weitermachen. Verschiebt jede Steuergröße um 1 % ihrer Größe in eine feste zufällige Richtung und rechnet von dort weiter',
+    'it solves the linearized problem': 'es löst das linearisierte Problem',
+    // Links and files (fileActions.ts) and the keyframes' limit (scenarioEditor.ts)
+    'Opened the link’s scenario (Undo returns to yours).':
+      'Das Szenario des Links wurde geöffnet (Rückgängig führt zu Ihrem zurück).',
+    'Link copied: it opens this scenario.': 'Link kopiert: er öffnet dieses Szenario.',
+    'The step size is kept: this problem’s stability limit is not known yet (it is not computed for very large problems).':
+      'Die Schrittweite bleibt: die Stabilitätsgrenze dieses Problems ist noch nicht bekannt (für sehr große Probleme wird sie nicht berechnet).',
+    // The lecture tour's bar (tour.ts, tourLoader.ts) and the default tour's stops (lectureTour.ts)
+    'End tour': 'Tour beenden',
+    'End the lecture tour (the app stays as it is)':
+      'Die Vorlesungstour beenden (die App bleibt, wie sie ist)',
+    'End the tour (the app stays as it is)': 'Die Tour beenden (die App bleibt, wie sie ist)',
+    'Previous stop (PageUp, ← or B)': 'Vorige Station (Bild auf, ← oder B)',
+    'Next stop (PageDown, → or N)': 'Nächste Station (Bild ab, → oder N)',
+    'The lecture tour could not be loaded (check the connection); press Lecture tour to try again.':
+      'Die Vorlesungstour konnte nicht geladen werden (die Verbindung prüfen); Vorlesungstour drücken, um es noch einmal zu versuchen.',
+    'Gradient-based control of a simulation: the lecture':
+      'Gradientenbasierte Steuerung einer Simulation: die Vorlesung',
+    Controls: 'Steuergrößen',
+    'Sensitivities: one step': 'Sensitivitäten: ein Schritt',
+    'Sensitivities: the recursion': 'Sensitivitäten: die Rekursion',
+    'Update: why it oscillates': 'Aktualisierung: warum sie schwingt',
+    'The table, one iteration at a time': 'Die Tabelle, eine Iteration nach der anderen',
+    Trajectories: 'Bahnen',
+    'The landscape and the zigzag': 'Die Landschaft und der Zickzack',
+    'Step 0.02 diverges': 'Schrittweite 0,02 divergiert',
+    'God forces': 'Gotteskräfte',
+    'The compromise': 'Der Kompromiss',
+    'The bouncing ball': 'Der springende Ball',
+    'The discontinuity lab': 'Das Unstetigkeitslabor',
+    'The rope': 'Das Seil',
+    'The simulation is a function, xᵢ₊₁ = S(xᵢ), applied nine times with Δt = 1 s. Each dot on the arc is one state xᵢ.':
+      'Die Simulation ist eine Funktion, xᵢ₊₁ = S(xᵢ), neunmal angewandt mit Δt = 1 s. Jeder Punkt der Bahn ist ein Zustand xᵢ.',
+    'What the optimizer may change: here the initial velocity u = v₀ (the green arrow). Every state follows from u by simulation.':
+      'Was der Optimierer ändern darf: hier die Anfangsgeschwindigkeit u = v₀ (der grüne Pfeil). Jeder Zustand folgt aus u durch Simulation.',
+    'One number says how far we are from the goal: the squared miss at step 9. At the first guess φ = 100.84.':
+      'Eine Zahl sagt, wie weit wir vom Ziel entfernt sind: die quadrierte Abweichung bei Schritt 9. Bei der ersten Schätzung ist φ = 100,84.',
+    'How each state moves when u moves: the start dx₀/du, and one step’s Jacobian dxᵢ/dxᵢ₋₁.':
+      'Wie sich jeder Zustand bewegt, wenn sich u bewegt: der Anfang dx₀/du und die Jacobi-Matrix eines Schritts dxᵢ/dxᵢ₋₁.',
+    'The recursion runs alongside the simulation, one column per control; the chain rule turns dx₉/du into the gradient.':
+      'Die Rekursion läuft neben der Simulation mit, eine Spalte je Steuergröße; die Kettenregel macht aus dx₉/du den Gradienten.',
+    'Move u against the gradient: u ← u − α∇φ with α = 0.01. That is the whole method.':
+      'u gegen den Gradienten bewegen: u ← u − α∇φ mit α = 0,01. Das ist das ganze Verfahren.',
+    'One fixed step multiplies the error by 1 − αλ. Above α = 2/λmax = 1/81 the iterates diverge.':
+      'Ein fester Schritt multipliziert den Fehler mit 1 − αλ. Oberhalb von α = 2/λmax = 1/81 divergieren die Iterierten.',
+    'Each press is one iteration: the states, the sensitivities, φ and the gradient, as on the slide.':
+      'Jeder Druck ist eine Iteration: die Zustände, die Sensitivitäten, φ und der Gradient, wie auf der Folie.',
+    'The table’s six iterations in one figure: each arc lands closer to the target.':
+      'Die sechs Iterationen der Tabelle in einer Abbildung: jede Bahn landet näher am Ziel.',
+    'φ over the two controls: a round bowl, both curvatures 162. With α = 0.01, just under the limit 2/162 = 1/81, each step overshoots the bottom: the path jumps from side to side and closes in.':
+      'φ über den beiden Steuergrößen: eine runde Schüssel, beide Krümmungen 162. Mit α = 0,01, knapp unter der Grenze 2/162 = 1/81, schießt jeder Schritt über den Boden hinaus: der Pfad springt von Seite zu Seite und kommt näher.',
+    'Twice the step, past the limit 1/81: each step overshoots further than the last, and the arc flies off.':
+      'Der doppelte Schritt, über der Grenze 1/81: jeder Schritt schießt weiter hinaus als der vorige, und die Bahn fliegt davon.',
+    'A force at every step (the purple arrows) is a control too: now the arc can pass through three keyframes.':
+      'Eine Kraft bei jedem Schritt (die violetten Pfeile) ist auch eine Steuergröße: jetzt kann die Bahn durch drei Keyframes gehen.',
+    'Two keyframes at the same step cannot both be met: the optimum is the point between them that the weights choose.':
+      'Zwei Keyframes beim selben Schritt können nicht beide erreicht werden: das Optimum ist der Punkt zwischen ihnen, den die Gewichte wählen.',
+    'A contact makes S piecewise: the ball bounces off the floor onto the ledge, and the gradient still finds the throw.':
+      'Ein Kontakt macht S stückweise: der Ball prallt vom Boden auf den Sims, und der Gradient findet den Wurf trotzdem.',
+    'φ along one line through u: where the contact changes, φ jumps, and the three slopes (adjoint, forward, finite differences) tell different stories.':
+      'φ entlang einer Geraden durch u: wo der Kontakt wechselt, springt φ, und die drei Steigungen (adjungiert, vorwärts, finite Differenzen) erzählen Verschiedenes.',
+    'Thousands of controls, one objective: the adjoint pays one backward sweep for the whole gradient.':
+      'Tausende Steuergrößen, eine Zielfunktion: die adjungierte Methode zahlt einen Rückwärtsdurchlauf für den ganzen Gradienten.',
+    // The page's parts by name, when one could not be loaded (viewTable.ts, lazyView.ts)
+    'The targets': 'Die Ziele',
+    'The compromise notice': 'Der Hinweis zum Kompromiss',
+    'The keyframe panel': 'Die Keyframe-Tafel',
+    'The convergence chart': 'Das Konvergenzdiagramm',
+    'The sensitivity table': 'Die Sensitivitätstabelle',
+    'The stability gauge': 'Die Stabilitätsanzeige',
+    'The loss landscape': 'Die Verlustlandschaft',
+    'The time slider': 'Der Zeitregler',
+    'The field view': 'Die Feldansicht',
+    'The lesson': 'Die Lektion',
+    'The chart': 'Das Diagramm',
+    'The landscape': 'Die Landschaft',
   },
   patterns: {
     // The discontinuity lab's sentences (labText.ts): a sentence's parts are translated in turn
@@ -1132,6 +1256,65 @@ const de: Catalogue = {
       '{summary}; die Grenze der Kontakte je Schritt wurde in {where} erreicht: der Ball wurde bei seinem letzten Kontakt ({contact}) für den Rest des Schritts angehalten, statt durch eine Fläche zu gehen',
     '{n} steps ({list})': '{n} Schritten ({list})',
     '{n} steps ({list}, … {more} more)': '{n} Schritten ({list}, … {more} weiteren)',
+
+    // The transport, the time slider and the history (transport.ts, timeSlider.ts, store.ts)
+    'Step: back to the live run (iteration {i}), then one iteration from there (S or →)':
+      'Schritt: zurück zum laufenden Lauf (Iteration {i}), dann eine Iteration von dort (S oder →)',
+    'Step: back to the live run, then one iteration from there (S or →)':
+      'Schritt: zurück zum laufenden Lauf, dann eine Iteration von dort (S oder →)',
+    'iteration {i}': 'Iteration {i}',
+    'iteration {i} (live)': 'Iteration {i} (live)',
+    'History: iteration {i}, not the live run': 'Verlauf: Iteration {i}, nicht der laufende Lauf',
+    'History: iteration {i}, not the live run (live: {j})':
+      'Verlauf: Iteration {i}, nicht der laufende Lauf (live: {j})',
+    'Showing iteration {i}, not the live run (live: iteration {j}; Step goes on from there)':
+      'Gezeigt: Iteration {i}, nicht der laufende Lauf (live: Iteration {j}; Schritt macht von dort weiter)',
+    'Iterations {a}–{b} of this run can be shown (older ones are not kept)':
+      'Die Iterationen {a}–{b} dieses Laufs können gezeigt werden (ältere werden nicht behalten)',
+    // Saving a figure, the table's exports, the charts' and views' loading (figureButtons.ts, …)
+    'The figure could not be saved: {m}': 'Die Abbildung konnte nicht gespeichert werden: {m}',
+    'Copied the table (iteration {i}) as {kind}.': 'Die Tabelle (Iteration {i}) wurde als {kind} kopiert.',
+    'the table (iteration {i}) as {kind}': 'die Tabelle (Iteration {i}) als {kind}',
+    'The charts could not be loaded ({m}). The solver, fields and table still work.':
+      'Die Diagramme konnten nicht geladen werden ({m}). Löser, Felder und Tabelle funktionieren weiter.',
+    '{what} could not be loaded ({m}). The rest of the page still works.':
+      '{what} konnte nicht geladen werden ({m}). Der Rest der Seite funktioniert weiter.',
+    '{what} could not be loaded ({m}).': '{what} konnte nicht geladen werden ({m}).',
+    // The stalled run (readout.ts stallText) and its remedy
+    'Stalled, not converged: {m} found no step that lowers φ = {v}. The objective has a kink here (a contact moving from one step to the next, say): this shows no compromise, and the keyframes may still be met from elsewhere.':
+      'Festgefahren, nicht konvergiert: {m} fand keinen Schritt, der φ = {v} senkt. Die Zielfunktion hat hier einen Knick (etwa ein Kontakt, der von einem Schritt in den nächsten wandert): das zeigt keinen Kompromiss, und die Keyframes sind von anderswo vielleicht noch erreichbar.',
+    'Stalled, not converged: {m} found no step that lowers φ = {v}, yet the linearized model reaches φ = {l} from here. The objective has a kink here (a contact moving from one step to the next, say): this shows no compromise, and the keyframes may still be met from elsewhere.':
+      'Festgefahren, nicht konvergiert: {m} fand keinen Schritt, der φ = {v} senkt, doch das linearisierte Modell erreicht von hier φ = {l}. Die Zielfunktion hat hier einen Knick (etwa ein Kontakt, der von einem Schritt in den nächsten wandert): das zeigt keinen Kompromiss, und die Keyframes sind von anderswo vielleicht noch erreichbar.',
+    'Switch to {m} and go on': 'Zu {m} wechseln und weitermachen',
+    'Runs {m} from this iterate': 'Rechnet mit {m} von dieser Iterierten weiter',
+    'Runs {m} from this iterate: {note}': 'Rechnet mit {m} von dieser Iterierten weiter: {note}',
+    'Switch to {m} and go on. Runs {n} from this iterate':
+      'Zu {m} wechseln und weitermachen. Rechnet mit {n} von dieser Iterierten weiter',
+    'Switch to {m} and go on. Runs {n} from this iterate: {note}':
+      'Zu {m} wechseln und weitermachen. Rechnet mit {n} von dieser Iterierten weiter: {note}',
+    // Links and files (fileActions.ts): the core's own message stays as the CLI writes it
+    'The link’s scenario could not be used: {m}. Showing the lecture example.':
+      'Das Szenario des Links war nicht verwendbar: {m}. Gezeigt wird das Beispiel der Vorlesung.',
+    'The link’s scenario could not be used: {m}. Showing the lecture example (Undo returns to your scenario).':
+      'Das Szenario des Links war nicht verwendbar: {m}. Gezeigt wird das Beispiel der Vorlesung (Rückgängig führt zu Ihrem Szenario zurück).',
+    'The link\'s preset= names "{id}", which is not a preset (showing the lecture example; presets: {list}).':
+      'Der Link nennt bei preset= „{id}“, das keine Voreinstellung ist (gezeigt wird das Beispiel der Vorlesung; Voreinstellungen: {list}).',
+    'Copy this link: {url}': 'Diesen Link kopieren: {url}',
+    '{file} could not be used: {m}': '{file} war nicht verwendbar: {m}',
+    'Loaded {file}.': '{file} geladen.',
+    'At most {n} keyframes: remove one to add another.':
+      'Höchstens {n} Keyframes: einen entfernen, um einen weiteren hinzuzufügen.',
+    // The lecture tour's bar and facts (tour.ts)
+    'Lecture tour: {title}': 'Vorlesungstour: {title}',
+    '{k}/{n} · {title}:': '{k}/{n} · {title}:',
+    '{k}/{n} · {title} · iteration {i}:': '{k}/{n} · {title} · Iteration {i}:',
+    'u has {n} numbers: waiting for the first iterate…': 'u hat {n} Zahlen: warte auf die erste Iterierte…',
+    'u has {n} numbers. φ and all of dφ/du by the adjoint: {t} per iterate, one sweep forward and one back. Forward sensitivities would carry {m} columns through every step, about {k} times the work.':
+      'u hat {n} Zahlen. φ und ganz dφ/du durch die adjungierte Methode: {t} je Iterierte, ein Durchlauf vorwärts und einer zurück. Vorwärtssensitivitäten trügen {m} Spalten durch jeden Schritt, etwa {k}-mal so viel Arbeit.',
+    'u has {n} numbers. φ and dφ/du by forward sensitivities, {m} columns through every step: {t} per iterate. The adjoint would take one sweep back.':
+      'u hat {n} Zahlen. φ und dφ/du durch Vorwärtssensitivitäten, {m} Spalten durch jeden Schritt: {t} je Iterierte. Die adjungierte Methode bräuchte einen Durchlauf zurück.',
+    'u has {n} numbers. dφ/du by finite differences: {t} per iterate.':
+      'u hat {n} Zahlen. dφ/du durch finite Differenzen: {t} je Iterierte.',
   },
   // Plotly's words on the mode bar and in its notices (the buttons the charts keep; see translate.ts)
   plotly: {
