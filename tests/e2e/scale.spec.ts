@@ -339,12 +339,17 @@ test.describe('at scale', () => {
           page.evaluate((before) => {
             const gd = document.querySelector('[data-testid="convergence-chart"]') as unknown as {
               layout: { xaxis: { autorange?: unknown } };
+              _fullLayout: { xaxis: { autorange?: unknown }; yaxis: { autorange?: unknown } };
               data: { x: ArrayLike<number> }[];
             };
             const a = (window as unknown as { __afterplots: { main: number; convergence: number } })
               .__afterplots;
             return {
-              fitted: gd.layout.xaxis.autorange !== false,
+              // Fitted as drawn, not only as asked: the range relayouts left no range behind.
+              fitted:
+                gd.layout.xaxis.autorange !== false &&
+                gd._fullLayout.xaxis.autorange === true &&
+                gd._fullLayout.yaxis.autorange === true,
               all:
                 gd.data[0]!.x.length > 0 && gd.data[0]!.x.length <= window.__stc.app.store.history.run.length,
               synced: a.main > before.main && a.convergence > before.convergence,
