@@ -412,3 +412,18 @@ test('lang=de: the embed dialog, the lecture tour, the history and the time slid
   await expect(page.getByTestId('time-play')).toHaveText('Bewegung abspielen', { timeout: 30_000 });
   expect(await englishOnPage(page, '[data-testid="time-slider"]', true)).toEqual([]);
 });
+
+test('lang=de: a field’s message for bad text and for a value out of range is German', async ({ page }) => {
+  await openApp(page, '/?lang=de&play=0');
+  const dt = page.getByTestId('field-dt');
+  const error = page.getByTestId('error-dt');
+  await dt.fill('abc');
+  await expect(error).toHaveText(/^„abc“ ist keine Zahl; eine Zahl (von|größer als) [\d,]+/);
+  await dt.fill('1e9');
+  await expect(error).toHaveText(/^Muss (mindestens|größer als) [\d,]+ und höchstens [\d,]+ sein, war /);
+  await dt.fill('');
+  await expect(error).toHaveText(/^Einen Wert eingeben: eine Zahl/);
+  // The app keeps the last good settings.
+  expect(await page.evaluate(() => window.__stc.app.store.scenario.dt)).toBe(1);
+  expect(await englishOnPage(page, 'section.card.params', true)).toEqual([]);
+});

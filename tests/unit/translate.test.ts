@@ -7,6 +7,10 @@ import { translator } from '../../src/ui/translate.ts';
 import { limitText } from '../../src/ui/views/readout.ts';
 import { bounceSummary } from '../../src/ui/views/surfaces.ts';
 import { numberLocale } from '../../src/ui/numberLocale.ts';
+import { notANumber } from '../../src/ui/form.ts';
+import { LOCK_REASON } from '../../src/ui/locks.ts';
+import { lockList } from '../../src/ui/lockRules.ts';
+import type { LockPart } from '../../src/ui/pageParts.ts';
 import { CHOICE_FIELDS, FIELDS, systemFields } from '../../src/ui/fields.ts';
 import { OPTIMIZERS } from '../../src/core/optimizerMethods.ts';
 import { loadSystems, PRESETS, SYSTEMS } from '../../src/core/systems/index.ts';
@@ -148,6 +152,31 @@ describe('the bounces in German', () => {
         'letzten Kontakt (Boden bei Schritt 3) für den Rest des Schritts angehalten, statt durch eine Fläche zu gehen',
     );
     expect(word(bounceSummary(capped.slice(0, 1)))).toMatch(/wurde in Schritt 3 erreicht: der Ball/);
+  });
+});
+
+describe('a field’s and a lock’s messages in German', () => {
+  const word = translator(de, true);
+  it('bad text, a value out of range and what the field allows', () => {
+    expect(word(notANumber('abc', 'a number from 0.001 to 10'))).toBe(
+      '„abc“ ist keine Zahl; eine Zahl von 0,001 bis 10 eingeben.',
+    );
+    expect(word(notANumber(' ', 'a whole number from 1 to 100000'))).toBe(
+      'Einen Wert eingeben: eine ganze Zahl von 1 bis 100000.',
+    );
+    expect(word('Must be at least 0.001 and at most 10, got 100.')).toBe(
+      'Muss mindestens 0,001 und höchstens 10 sein, war 100.',
+    );
+  });
+  it('what a worksheet’s lock kept, one part or a list', () => {
+    const sentence = (parts: LockPart[]) =>
+      `${LOCK_REASON}: ${lockList(parts)} kept the link’s value${parts.length > 1 ? 's' : ''}.`;
+    expect(word(sentence(['stepSize']))).toBe(
+      'Durch den Link dieses Arbeitsblatts gesperrt (die Schrittweite): der Wert des Links bleibt.',
+    );
+    expect(word(sentence(['optimizer', 'stepSize', 'steps']))).toBe(
+      'Durch den Link dieses Arbeitsblatts gesperrt (der Optimierer, die Schrittweite und N): die Werte des Links bleiben.',
+    );
   });
 });
 

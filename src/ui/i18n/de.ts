@@ -881,6 +881,25 @@ const de: Catalogue = {
     'The lesson': 'Die Lektion',
     'The chart': 'Das Diagramm',
     'The landscape': 'Die Landschaft',
+    // What a field allows, in its message (form.ts rangeWords, allowedText)
+    'a number': 'eine Zahl',
+    'a whole number': 'eine ganze Zahl',
+    // A worksheet's locks in a sentence (lockRules.ts LOCK_WORDS, locks.ts)
+    'Locked by this worksheet’s link: the targets and keyframes stay as they are.':
+      'Durch den Link dieses Arbeitsblatts gesperrt: die Ziele und Keyframes bleiben, wie sie sind.',
+    'the optimizer': 'der Optimierer',
+    'the step size': 'die Schrittweite',
+    'the momentum β': 'das Moment β',
+    'the iteration limit': 'das Iterationslimit',
+    'the gradient method': 'die Gradientenmethode',
+    N: 'N',
+    dt: 'dt',
+    'the initial guess': 'die Anfangsschätzung',
+    'the targets and keyframes': 'die Ziele und Keyframes',
+    'the physics': 'die Physik',
+    'the system and preset': 'das System und die Voreinstellung',
+    // A ghost arc's direct label (mainChart.ts iterationLabel)
+    'it.': 'It.',
   },
   patterns: {
     // The discontinuity lab's sentences (labText.ts): a sentence's parts are translated in turn
@@ -1316,6 +1335,42 @@ const de: Catalogue = {
       'u hat {n} Zahlen. φ und dφ/du durch Vorwärtssensitivitäten, {m} Spalten durch jeden Schritt: {t} je Iterierte. Die adjungierte Methode bräuchte einen Durchlauf zurück.',
     'u has {n} numbers. dφ/du by finite differences: {t} per iterate.':
       'u hat {n} Zahlen. dφ/du durch finite Differenzen: {t} je Iterierte.',
+
+    // A field's message for bad text (form.ts notANumber, rangeWords; the core's range sentences)
+    'Enter a value: {allowed}.': 'Einen Wert eingeben: {allowed}.',
+    '“{t}” is not a number; enter {allowed}.': '„{t}“ ist keine Zahl; {allowed} eingeben.',
+    'a number from {a} to {b}': 'eine Zahl von {a} bis {b}',
+    'a whole number from {a} to {b}': 'eine ganze Zahl von {a} bis {b}',
+    'a number greater than {a} and at most {b}': 'eine Zahl größer als {a} und höchstens {b}',
+    'a whole number greater than {a} and at most {b}': 'eine ganze Zahl größer als {a} und höchstens {b}',
+    'a number at least {a} and below {b}': 'eine Zahl von mindestens {a} und unter {b}',
+    'a whole timestep from 0 to N = {n}': 'ein ganzzahliger Zeitschritt von 0 bis N = {n}',
+    'one of {list}': 'eine von {list}',
+    'Choose one of {list}.': 'Eine von {list} wählen.',
+    'Must be at least {a} and at most {b}, got {v}.': 'Muss mindestens {a} und höchstens {b} sein, war {v}.',
+    'Must be greater than {a} and at most {b}, got {v}.':
+      'Muss größer als {a} und höchstens {b} sein, war {v}.',
+    'Must be at least {a} and below {b}, got {v}.': 'Muss mindestens {a} und unter {b} sein, war {v}.',
+    'Must be a whole number, got {v}.': 'Muss eine ganze Zahl sein, war {v}.',
+    'Must be a finite number, got {v}.': 'Muss eine endliche Zahl sein, war {v}.',
+    'Must be a whole timestep from 0 to N = {n}, got {v}.':
+      'Muss ein ganzzahliger Zeitschritt von 0 bis N = {n} sein, war {v}.',
+    'Must be one of {list}, got {v}.': 'Muss eine von {list} sein, war {v}.',
+    // A keyframe's particle field (keyframeBodies.ts parseParticle)
+    'a whole particle number from 1 to {n} (1 is the {a}, {m} the {b})':
+      'eine ganze Teilchennummer von 1 bis {n} (1: {a}, {m}: {b})',
+    'Enter {allowed}.': '{allowed} eingeben.',
+    'Must be {allowed}, got “{t}”.': 'Muss {allowed} sein, war „{t}“.',
+
+    // A worksheet's locks (locks.ts): what the lock kept, one part or a list of them
+    'Locked by this worksheet’s link: {list} cannot change, so that scenario was not opened (the last one keeps running).':
+      'Durch den Link dieses Arbeitsblatts gesperrt ({list}): dieses Szenario wurde nicht geöffnet (das letzte läuft weiter).',
+    'Locked by this worksheet’s link: {list} and {last} cannot change, so that scenario was not opened (the last one keeps running).':
+      'Durch den Link dieses Arbeitsblatts gesperrt ({list} und {last}): dieses Szenario wurde nicht geöffnet (das letzte läuft weiter).',
+    'Locked by this worksheet’s link: {list} kept the link’s value.':
+      'Durch den Link dieses Arbeitsblatts gesperrt ({list}): der Wert des Links bleibt.',
+    'Locked by this worksheet’s link: {list} and {last} kept the link’s values.':
+      'Durch den Link dieses Arbeitsblatts gesperrt ({list} und {last}): die Werte des Links bleiben.',
   },
   // Plotly's words on the mode bar and in its notices (the buttons the charts keep; see translate.ts)
   plotly: {
