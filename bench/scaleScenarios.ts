@@ -26,3 +26,19 @@ export function pointsAtScaleScenario(steps = 100_000): Scenario {
 
 /** The rope of issue 12's browser goal (rope.ts ropeAtScaleScenario): M = 32, N = 1,000, god forces. */
 export const ropeScenario: Scenario = ropeAtScaleScenario();
+
+/**
+ * The bouncing ball at N = 100,000 of issue 19's hostile user: it settles into about 11,500 contacts
+ * on the floor and the ledge (tests/e2e/bounce-scale.spec.ts draws at most 128 of them).
+ */
+export const bounceAtScaleScenario = {
+  version: 2,
+  system: 'bounce',
+  steps: 100_000,
+  dt: 0.05,
+  params: { ledge: 'on', ledgeHeight: 1.5, ledgeLeft: 8, ledgeWidth: 6 },
+  start: { position: [0, 4], velocity: [4, 0] },
+  keyframes: [{ step: 100_000, position: [11, 1.9], velocity: null, weight: 1 }],
+  optimizer: { method: 'gauss-newton', stepSize: 0.01, momentum: 0.9, maxIterations: 200 },
+  gradient: 'auto',
+} as const;

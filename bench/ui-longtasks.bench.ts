@@ -9,8 +9,9 @@
 // unminified into another folder (`npx vite build --minify false --outDir /tmp/dist-nomin`) and run
 // with `PW_DIST=/tmp/dist-nomin`.
 // What runs: TRACE_SCENARIO=points (default: the scale bench's N = 100,000 with per-step forces,
-// bench/ui-scale.bench.ts part 1, at full speed, no drag) or TRACE_SCENARIO=rope (the rope at M = 32,
-// N = 1,000); TRACE_MS (default 6,000) of tracing after TRACE_WARMUP_MS (default 3,000) of running;
+// bench/ui-scale.bench.ts part 1, at full speed, no drag), TRACE_SCENARIO=rope (the rope at M = 32,
+// N = 1,000) or TRACE_SCENARIO=bounce (the bouncing ball at N = 100,000 with its thousands of
+// contacts); TRACE_MS (default 6,000) of tracing after TRACE_WARMUP_MS (default 3,000) of running;
 // TRACE_DRAG=1 drags the first target at 100 moves/s meanwhile; LONGTASK_BY=cpu picks the tasks by
 // their CPU time (on a loaded machine every task is long by the wall clock); TRACE_FILE=path also
 // writes the raw trace (open it in Chromium's DevTools, Performance panel).
@@ -20,7 +21,7 @@ import { chromium } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { findBrowser } from '../scripts/find-browser.ts';
 import { startPreview } from '../scripts/preview.ts';
-import { pointsAtScaleScenario, ropeScenario } from './scaleScenarios.ts';
+import { bounceAtScaleScenario, pointsAtScaleScenario, ropeScenario } from './scaleScenarios.ts';
 import {
   PROBES,
   endWindow,
@@ -222,7 +223,12 @@ async function main(): Promise<void> {
   try {
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     await page.addInitScript({ content: PROBES });
-    const scenario = WHICH === 'rope' ? { version: 2, ...ropeScenario } : pointsAtScaleScenario();
+    const scenario =
+      WHICH === 'rope'
+        ? { version: 2, ...ropeScenario }
+        : WHICH === 'bounce'
+          ? bounceAtScaleScenario
+          : pointsAtScaleScenario();
     await page.goto(`${server.url}#scenario=${encodeURIComponent(JSON.stringify(scenario))}`);
     await page.getByTestId('target-handle').first().waitFor({ state: 'visible', timeout: 60_000 });
     const slider = page.getByTestId('speed');
