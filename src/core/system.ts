@@ -552,6 +552,15 @@ export interface System {
    */
   targetImage?(out: Float64Array, n: number, keyframe: Keyframe, params: ParamValues): Float64Array;
   /**
+   * Optional: the curvature constant c2 of L-BFGS's strong Wolfe line search on this system's
+   * problems, in (1e-4, 1) (absent: LBFGS_DEFAULTS.curvature, 0.9, the usual quasi-Newton value,
+   * which takes the step t = 1 whenever the slope has flattened by a tenth). A system whose
+   * quasi-Newton steps stay short for long stretches (the slope at t = 1 still half of the slope at
+   * 0, iteration after iteration) sets a smaller one, so the search goes on to a longer step: fewer
+   * iterations for a few more evaluations.
+   */
+  readonly lbfgsCurvature?: number;
+  /**
    * Optional: loads the system's kernels when they sit in a chunk of their own (the smoke's are too
    * big for the page's script, which never runs a kernel). Until it resolves, `compile` gives a
    * model with the sizes and layout only, whose kernels throw. The worker and the CLI await

@@ -11,6 +11,8 @@ import { parseScenario } from '../../src/core/scenario.ts';
 import { presetById } from '../../src/core/systems/index.ts';
 import type { Scenario } from '../../src/core/scenario.ts';
 import { createOptimizer, runToStop } from '../../src/core/optimizers/minimize.ts';
+import type { Lbfgs } from '../../src/core/optimizers/lbfgs.ts';
+import { lectureScenario } from '../../src/core/index.ts';
 import { SMOKE, SMOKE_MAX_BYTES } from '../../src/core/systems/smoke/smoke.ts';
 import type { SmokeModel } from '../../src/core/systems/smoke/model.ts';
 import { smokeScenario } from '../../src/core/systems/smoke/presets.ts';
@@ -330,8 +332,30 @@ describe('smoke system', () => {
     ]);
   });
 
+  it("the smoke's L-BFGS line search asks c₂ = 0.3 of the slope (the system's lbfgsCurvature), the others' 0.9", () => {
+    expect(SMOKE.lbfgsCurvature).toBe(0.3);
+    const s = small();
+    const p = new Problem(s);
+    const o = createOptimizer(p, p.initialControls(), { ...s.optimizer, maxIterations: 12 }) as Lbfgs;
+    const ratios: number[] = [];
+    while (o.step() === null) {
+      const r = o.lastSearch;
+      if (r.wolfe) ratios.push(Math.abs(r.slope) / Math.abs(r.slope0));
+    }
+    expect(ratios.length).toBeGreaterThan(5);
+    for (const q of ratios) expect(q).toBeLessThanOrEqual(0.3);
+    // The lecture keeps the default: its second step is the exact quasi-Newton one, accepted at t = 1.
+    const lecture = lectureScenario();
+    const lp = new Problem(lecture);
+    const lo = createOptimizer(lp, lp.initialControls(), { ...lecture.optimizer, method: 'lbfgs' }) as Lbfgs;
+    expect(lp.system.lbfgsCurvature).toBeUndefined();
+    lo.step();
+    lo.step();
+    expect(lo.lastSearch.step).toBe(1);
+  });
+
   it(
-    'golden: "Puff to ring" on a 24 × 24 grid over 24 steps falls from 0.0711 to below 0.0065 in 25 L-BFGS iterations',
+    'golden: "Puff to ring" on a 24 × 24 grid over 24 steps falls from 0.0711 to below 0.0054 in 25 L-BFGS iterations',
     { timeout: 60_000 },
     () => {
       const ring = presetById('smoke-ring')!.scenario();
@@ -347,17 +371,17 @@ describe('smoke system', () => {
       expect(p.value(u0)).toBeCloseTo(0.0711, 4);
       const result = runToStop(createOptimizer(p, u0, { ...s.optimizer, maxIterations: 25 }));
       expect(result.iterations).toBe(25);
-      expect(result.objective).toBeLessThan(0.0065);
-      expect(result.objective).toBeGreaterThan(0.006);
+      expect(result.objective).toBeLessThan(0.0054);
+      expect(result.objective).toBeGreaterThan(0.0053);
     },
   );
   // The other four presets at the golden size (24 × 24 cells, 24 steps, 25 L-BFGS iterations): each
   // falls by the stated factor (Node; the full-size figures are the bench's and docs/model.md's).
   for (const [id, start, below, above] of [
-    ['smoke-move', 0.032, 0.0026, 0.0025],
-    ['smoke-split', 0.07076, 0.0032, 0.0031],
+    ['smoke-move', 0.032, 0.002, 0.0019],
+    ['smoke-split', 0.07076, 0.0027, 0.0025],
     ['smoke-letter', 0.0445, 0.0075, 0.0073],
-    ['smoke-difftaichi', 0.05471, 0.0071, 0.0069],
+    ['smoke-difftaichi', 0.05471, 0.0073, 0.0072],
   ] as const) {
     it(
       `golden: ${id} on a 24 × 24 grid over 24 steps falls from ${start} to below ${below} in 25 L-BFGS iterations`,

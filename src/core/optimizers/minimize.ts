@@ -32,7 +32,8 @@ export interface OptimizeResult {
  *   adam            stepSize = learning rate (controls' units per iteration), beta1 0.9, beta2 0.999
  *   gauss-newton    neither: it solves for its step (Levenberg-Marquardt damping starts at 0)
  *   lbfgs           stepSize = first trial step of the first line search (later ones try the
- *                   quasi-Newton step 1 first); memory 8, strong Wolfe c1 = 1e-4, c2 = 0.9
+ *                   quasi-Newton step 1 first); memory 8, strong Wolfe c1 = 1e-4, c2 = 0.9 or the
+ *                   system's lbfgsCurvature
  * maxIterations is the iteration limit of every method (one iteration = one accepted update).
  */
 export function createOptimizer(
@@ -59,7 +60,17 @@ export function createOptimizer(
     case 'gauss-newton':
       return new GaussNewton(problem, u0, {}, stop);
     case 'lbfgs':
-      return new Lbfgs(problem, u0, { initialStep: settings.stepSize }, stop);
+      return new Lbfgs(
+        problem,
+        u0,
+        {
+          initialStep: settings.stepSize,
+          ...(problem.system.lbfgsCurvature !== undefined
+            ? { curvature: problem.system.lbfgsCurvature }
+            : {}),
+        },
+        stop,
+      );
   }
 }
 

@@ -200,6 +200,12 @@ export const SMOKE: System = {
   targetShapes: SMOKE_SHAPES,
   strokesProblem,
   presets: SMOKE_PRESETS,
+  // While the wind carries the puff towards a target it does not yet overlap, L-BFGS's step t = 1
+  // leaves the slope at a third to a half of its start, iteration after iteration: with c2 = 0.9 the
+  // search takes it as it is, and the run crawls. With c2 = 0.3 it goes on to the longer step the
+  // slope asks for, about two evaluations an iteration and far fewer iterations, after a drag above
+  // all (docs/performance.md, "Smoke in the browser").
+  lbfgsCurvature: 0.3,
   compile: (setup) => (createModel !== null ? createModel(setup) : new SmokeLayout(setup)),
   lessonText: [
     'The controls. At every step the wind pushes on every face of the grid: one force per velocity sample and step, u = (f₀, …, f_N−1), 2 n (n − 1) N numbers: 483,840 at n = 64 and N = 60. The density ρ is only carried by the velocity, and the objective φ(u) = Σₖ wₖ ‖ρ(tₖ) − ρ*ₖ‖² / n² + effort · Σᵢ ‖fᵢ‖² asks it to match the target image at each keyframe.',
