@@ -1,11 +1,11 @@
 // Browser tests of the smoke in the app: chosen from the system menu (its description and view come
 // in chunks of their own), its density drawn on a canvas with the target outlined, a drag of the
-// target re-optimising warm with the objective falling, the brush changing the target, and the
-// page's accessibility and presentation mode on it.
+// target re-optimising warm with the objective falling, the wind arrows, the history scrubber and
+// Play motion, the brush changing the target, and the page's accessibility and presentation mode on it.
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { openApp, stcState, touchDriver } from './helpers.ts';
+import { openApp, pauseAndSettle, stcState, touchDriver } from './helpers.ts';
 
 /** Waits until the field canvas shows an image of the current run (its info line names the controls). */
 async function fieldDrawn(page: Page): Promise<void> {
@@ -82,6 +82,66 @@ test('a drag of the target re-optimises warm and the objective falls', async ({ 
   await page.keyboard.press('ArrowRight');
   const moved = await page.evaluate(() => window.__stc.app.store.scenario.keyframes[0]!.position);
   expect(moved[0]).toBeCloseTo(target[0] + 1 / 64, 6);
+  expect(errors).toEqual([]);
+});
+
+/** How many of the canvas's pixels are the wind arrows' pale cyan (no colour map reaches it). */
+function arrowPixels(page: Page): Promise<number> {
+  return page.evaluate(() => {
+    const c = document.querySelector<HTMLCanvasElement>('[data-testid="field-canvas"]')!;
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i + 1]! > 235 && d[i + 2]! > 225 && d[i]! > 200) n++;
+    return n;
+  });
+}
+
+/** A checksum of the canvas's pixels: changes when the image drawn changes. */
+function canvasSum(page: Page): Promise<number> {
+  return page.evaluate(() => {
+    const c = document.querySelector<HTMLCanvasElement>('[data-testid="field-canvas"]')!;
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    let sum = 0;
+    for (let i = 0; i < d.length; i += 4) sum += d[i]! * 3 + d[i + 1]! * 5 + d[i + 2]! * 7;
+    return sum;
+  });
+}
+
+test('the wind arrows toggle, the history scrubber shows an earlier iterate, Play motion plays the smoke', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  const errors = await openApp(page, '/?preset=smoke-move', 'page');
+  await fieldDrawn(page);
+  // A few iterations, so the wind (the controls) is not zero, then paused at a middle step.
+  await expect
+    .poll(() => page.evaluate(() => window.__stc.app.store.frame?.iteration ?? 0), { timeout: 60_000 })
+    .toBeGreaterThanOrEqual(3);
+  await pauseAndSettle(page, 30_000);
+  await page.getByTestId('time-step').fill('20');
+  await expect(page.getByTestId('time-label')).toContainText('step 20 of 60');
+  await expect.poll(() => arrowPixels(page), { timeout: 10_000 }).toBe(0);
+  // The toggle draws the thinned wind of the shown step over the density, and takes it away.
+  const arrows = page.getByTestId('field-arrows');
+  await arrows.click();
+  await expect(arrows).toHaveAttribute('aria-pressed', 'true');
+  await expect.poll(() => arrowPixels(page), { timeout: 10_000 }).toBeGreaterThan(50);
+  await arrows.click();
+  await expect(arrows).toHaveAttribute('aria-pressed', 'false');
+  await expect.poll(() => arrowPixels(page), { timeout: 10_000 }).toBe(0);
+  // The history scrubber: iteration 0 (no wind yet) is drawn instead of the live iterate.
+  const live = await canvasSum(page);
+  await page.getByTestId('history').fill('0');
+  await expect(page.getByTestId('history-status')).toContainText('Showing iteration 0');
+  await expect(page.getByTestId('readout-iteration')).toHaveText('0');
+  await expect.poll(() => canvasSum(page), { timeout: 10_000 }).not.toBe(live);
+  await page.getByTestId('history-live').click();
+  await expect(page.getByTestId('history-status')).toContainText('Live');
+  // Play motion runs the controlled smoke from the slider's step at its own rate, to the last step.
+  await page.getByTestId('time-play').click();
+  await expect(page.getByTestId('time-play')).toHaveText('Pause motion');
+  await expect(page.getByTestId('time-label')).toContainText('step 60 of 60', { timeout: 20_000 });
+  await expect(page.getByTestId('time-play')).toHaveText('Play motion');
   expect(errors).toEqual([]);
 });
 
