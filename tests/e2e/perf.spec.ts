@@ -112,9 +112,18 @@ test('while a target is dragged the arc is moved in place: drawn on the target, 
 }) => {
   const errors = await openApp(page);
   await fullSpeed(page);
+  // Converged first: the view refits while the arc still moves, and under load a refit could come
+  // between reading the handle's place and the press, which then missed the handle (the target stayed,
+  // 88 px from where the pointer ended).
+  await expect(page.getByTestId('readout-stop')).toContainText(/onverged/, { timeout: 20_000 });
   const c = await targetCenter(page);
   await page.mouse.move(c.x, c.y);
   await page.mouse.down();
+  await expect
+    .poll(() => page.evaluate(() => window.__stc.app.store.draggingKeyframe), {
+      message: 'the press took the target',
+    })
+    .not.toBeNull();
   for (let i = 1; i <= 10; i++) await page.mouse.move(c.x + 8 * i, c.y - 5 * i);
   await waitOnTarget(page);
   // The arc's marker at step 9 (drawn in place, no Plotly call) sits on the target's marker and
