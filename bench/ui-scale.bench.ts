@@ -1,6 +1,6 @@
 // UI benchmark at scale (issue 9 §4): the built app in Chromium on a 100,000-step scenario with per-step
 // forces ('both' controls, 200,002 controls, auto -> adjoint, line search) at full speed. Prints
-//   1. 6 s of running: worker iterations per second, frames drawn per second, main-thread work per drawn
+//   1. 3 s of start-up (its long tasks), then 6 s of running: worker iterations per second, frames drawn per second, main-thread work per drawn
 //      frame and long tasks, and the size of a frame's trajectory (thinned by the worker) and controls;
 //   2. after a 2 s warm-up drag, a 10 s drag of the step-50,000 target at 100 pointer moves/s (1,000
 //      moves): frames drawn per second, long tasks, the largest frame a streaming run sent, and the JS
@@ -35,6 +35,8 @@ import {
 
 const STEPS = 100_000;
 const RUN_MS = 6000;
+/** The window before the running phase's (ms): the lazy views' chunks arrive and draw the first time. */
+const STARTUP_MS = 3000;
 const DRAG_MS = 10_000;
 const DRAG_RATE = 100;
 /** The drag before the measured one (ms): compiles the drag's code paths before the heap is read. */
@@ -80,6 +82,14 @@ async function pointsAtScale(browser: Browser, url: string): Promise<void> {
     `UI benchmark at scale: N = ${STEPS}, controls both (${2 * STEPS + 2} controls), line search, full speed; load average ${loadavg()[0]!.toFixed(1)}`,
   );
 
+  // The page's first seconds load and first draw its lazy views (the table, the lesson, the landscape,
+  // the convergence chart): start-up, printed on its own line, not the running phase.
+  const s0 = await startWindow(page);
+  await page.waitForTimeout(STARTUP_MS); // a measuring window, not a wait for a condition
+  const startup = await endWindow(page, s0);
+  console.log(
+    `Start-up ${fmt(startup.elapsedMs / 1000, 1)} s (the lazy views load and first draw): main-thread tasks ${longTaskText(startup.longTasks)}`,
+  );
   const it0 = Number(await page.getByTestId('readout-iteration').textContent());
   const r0 = await startWindow(page);
   await page.waitForTimeout(RUN_MS); // a measuring window, not a wait for a condition

@@ -102,8 +102,10 @@ test('the “Trajectories” figure numbers its arcs at their ends in their colo
   await lectureIteration(page, 3);
   await page.getByTestId('toggle-trajectories').check();
   // Its arcs 0…2 are labelled (the ghosts' numbers give way to them); arc 3 is the current arc, whose
-  // end carries the timestep numbers 7, 8, 9 and the target: no free place, so no label written over them.
-  await expect.poll(async () => (await arcLabels(page)).text).toEqual(['it. 0', 'it. 1', 'it. 2']);
+  // end carries the timestep numbers 7, 8, 9 and the target: no free place, so no label written over
+  // them, only a blank entry (one entry per arc, so a label finding room or losing it while a run
+  // streams is moved in place, not a Plotly call of the whole chart).
+  await expect.poll(async () => (await arcLabels(page)).text).toEqual(['it. 0', 'it. 1', 'it. 2', ' ']);
   const labels = await arcLabels(page);
   const it0 = await trace(page, 'iteration 0');
   expect(labels.x[0]).toBe(it0.x[9]);

@@ -880,9 +880,15 @@ export class MainChart {
       st.font,
       [...obstacles, ...numbers],
     );
+    // An arc whose label finds no room keeps its entry as a blank at its last point (' ': Plotly
+    // draws no element for ''), so the trace's point count stays while a run streams and the labels
+    // move in place (plotlyInPlace.ts); a label finding room or losing it made a Plotly.react.
     const kept = arcs.flatMap((a, k) => {
       const i = placed.index[k]!;
-      return i < 0 ? [] : [{ x: a.x[i]!, y: a.y[i]!, text: a.text, color: a.color }];
+      if (i >= 0) return [{ x: a.x[i]!, y: a.y[i]!, text: a.text, color: a.color }];
+      let last = Math.min(a.x.length, a.y.length) - 1;
+      while (last >= 0 && !(Number.isFinite(a.x[last] ?? NaN) && Number.isFinite(a.y[last] ?? NaN))) last--;
+      return last < 0 ? [] : [{ x: a.x[last]!, y: a.y[last]!, text: ' ', color: a.color }];
     });
     const trace: Data = {
       type: 'scatter',
