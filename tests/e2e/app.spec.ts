@@ -295,6 +295,33 @@ test.describe('on a touch screen', () => {
     expect((await targetAndArc(page)).target).toEqual(during.target);
     expect(errors).toEqual([]);
   });
+
+  test('the convergence chart: its x title under the tick labels, its mode bar above the plot', async ({
+    page,
+  }) => {
+    const errors = await openApp(page);
+    const chart = page.getByTestId('convergence-chart');
+    await chart.scrollIntoViewIfNeeded();
+    // Plotly keeps the axis title in the bottom margin; on a phone the legend takes two rows there,
+    // and the title once sat on the tick labels (14 px over them), the mode bar on the top tick.
+    const boxes = (): Promise<{ ticks: number; title: number; modebar: number; plotTop: number } | null> =>
+      page.evaluate(() => {
+        const gd = document.querySelector('[data-testid="convergence-chart"]')!;
+        const ticks = Array.from(gd.querySelectorAll('.xtick text')).map(
+          (t) => t.getBoundingClientRect().bottom,
+        );
+        const title = gd.querySelector('.xtitle')?.getBoundingClientRect();
+        const modebar = gd.querySelector('.modebar')?.getBoundingClientRect();
+        const plot = gd.querySelector('.nsewdrag')?.getBoundingClientRect();
+        if (ticks.length === 0 || !title || !modebar || !plot) return null;
+        return { ticks: Math.max(...ticks), title: title.top, modebar: modebar.bottom, plotTop: plot.top };
+      });
+    await expect.poll(boxes, { timeout: 20_000 }).not.toBeNull();
+    const b = (await boxes())!;
+    expect(b.title, 'the x title starts under the tick labels').toBeGreaterThanOrEqual(b.ticks);
+    expect(b.modebar, 'the mode bar ends above the plot').toBeLessThanOrEqual(b.plotTop + 1);
+    expect(errors).toEqual([]);
+  });
 });
 
 test('after a divergence the banner offers half the stability limit, and one click converges from the initial guess', async ({

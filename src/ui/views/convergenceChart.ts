@@ -48,6 +48,9 @@ const MAX_MARKS_DRAWN = 120;
 
 export type ConvergenceScope = 'run' | 'all';
 
+/** Below this width (px) the chart's legend wraps to two rows (the phone's 340 px). */
+const NARROW_PX = 480;
+
 /** The card's subtitle for each scope. */
 export const CONVERGENCE_SUBTITLE: Record<ConvergenceScope, string> = {
   run: 'objective and gradient norm per iteration of this run (since the last drag or edit)',
@@ -371,13 +374,17 @@ export class ConvergenceChart implements Drawable {
     headroom: Series | null = null,
   ): Partial<Layout> {
     const room = headroom ? this.headroomRanges(headroom) : null;
+    const narrow = this.el.clientWidth < NARROW_PX;
     return {
       // A new scope autoscales again; a zoom survives appends and new runs.
       uirevision: scope,
       dragmode: 'zoom',
       autosize: true,
       // The legend sits under the plot (container coordinates), away from the mode bar in the top right.
-      margin: { l: 64, r: 16, t: 8, b: 72 },
+      // Plotly keeps the axis title inside the bottom margin: on a narrow chart (a phone) the legend
+      // takes two rows, and the margin holds both under the tick labels and the title; the top margin
+      // there holds the mode bar (always shown on a touch screen) above the plot, not over its top tick.
+      margin: narrow ? { l: 64, r: 16, t: 48, b: 100 } : { l: 64, r: 16, t: 8, b: 72 },
       paper_bgcolor: COLORS.paper,
       plot_bgcolor: COLORS.paper,
       font: { family: FONT.family, size: FONT.size - 1, color: COLORS.text },
