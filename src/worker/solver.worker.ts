@@ -8,27 +8,10 @@
 /// <reference lib="webworker" />
 // Test-only systems, as in the page (src/ui/main.ts): empty in the app's builds.
 import 'virtual:test-systems';
-import { Inbox } from './inbox.ts';
 import type { ToWorker } from './protocol.ts';
-import { createDefaultScheduler } from './scheduler.ts';
-import { createSolver } from './solver.ts';
-import { loadSystems } from '../core/systems/index.ts';
+import { solverBehindInbox } from './solverBehindInbox.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
 
-// The page's messages go through the inbox, which drops a configure a newer one replaced before the
-// solver got to it (inbox.ts); the solver hands over the pending one before each slice.
-const wake = createDefaultScheduler();
-const solver = createSolver(self, {
-  beforeSlice: () => {
-    if (solver.mayReplaceRun()) inbox.takePending();
-  },
-});
-const inbox = new Inbox(
-  (msg) => solver.handle(msg),
-  (callback, delayMs) => void wake.schedule(callback, delayMs),
-  () => solver.mayReplaceRun(),
-);
-// Systems whose kernels are a chunk of their own load first; messages wait for them in order.
-const ready = loadSystems();
-self.onmessage = (event: MessageEvent<ToWorker>): void => void ready.then(() => inbox.push(event.data));
+const take = solverBehindInbox(self);
+self.onmessage = (event: MessageEvent<ToWorker>): void => take(event.data);
