@@ -41,6 +41,12 @@ export interface PresentationEvents {
   changed(presenting: boolean): void;
 }
 
+/**
+ * How many of the transport's buttons can give up their words for their icons to keep its one row
+ * (style.css, `.transport[data-compact]`: 1 the settings, 2 also reset, 3 also step).
+ */
+const COMPACT_LEVELS = 3;
+
 /** Where a card sat before it moved into the drawer, to put it back exactly there. */
 interface Home {
   card: HTMLElement;
@@ -59,6 +65,8 @@ export class Presentation {
   /** Whether the mode wants fullscreen now (the last press's state), and whether a request or exit is under way. */
   private fullscreenWanted = false;
   private fullscreenBusy = false;
+  /** The row of transport buttons (the toggle's toolbar), fitted to one row while presenting. */
+  private readonly transport: HTMLElement | null;
 
   constructor(el: PresentationElements, store: AppStore, events: PresentationEvents) {
     this.el = el;
@@ -87,7 +95,32 @@ export class Presentation {
         window.dispatchEvent(new Event('resize'));
       });
     }).observe(el.chart);
+    // The transport's row: fitted again whenever its box changes (the window, a label's words, fonts).
+    this.transport = el.toggle.closest<HTMLElement>('.transport');
+    if (this.transport) new ResizeObserver(() => this.fitTransport()).observe(this.transport);
     this.drawToggle();
+  }
+
+  /**
+   * The transport in one row while presenting: a projector's 1024 px take the English words with a
+   * few pixels to spare, and a longer language's not (German's need about 200 px more). Until the row
+   * fits, buttons give up their words for their icons, the least needed first (COMPACT_LEVELS: the
+   * settings' cog, then reset, then step); each keeps its words as its tool tip and accessible name,
+   * and Play keeps its words at every level. The row is measured in its full form first, so a wider
+   * window gives the words back. Synchronous (one layout per level tried), so no frame shows a try.
+   */
+  private fitTransport(): void {
+    const bar = this.transport;
+    if (!bar) return;
+    const wraps = (): boolean => {
+      let tallest = 0;
+      for (const c of Array.from(bar.children) as HTMLElement[]) tallest = Math.max(tallest, c.offsetHeight);
+      return bar.clientHeight > tallest * 1.5;
+    };
+    let level = 0;
+    delete bar.dataset.compact;
+    if (this.store.presenting)
+      while (level < COMPACT_LEVELS && wraps()) bar.dataset.compact = String(++level);
   }
 
   get drawerOpen(): boolean {
@@ -109,6 +142,7 @@ export class Presentation {
       this.moveCardsHome();
     }
     this.drawToggle();
+    this.fitTransport();
     history.replaceState(history.state, '', withLaunchParam(location.href, 'present', on ? '1' : null));
     if (fromUser) this.fullscreen(on);
     this.events.changed(on);

@@ -153,6 +153,46 @@ for (const [width, height] of [
       }
       expect(errors).toEqual([]);
     });
+
+    test('the transport is one row in English and in German; words give way to icons only there', async ({
+      page,
+    }) => {
+      for (const lang of ['en', 'de']) {
+        await openApp(page, `/?present=1&play=0&lang=${lang}`);
+        // Every button the mode shows (the landscape's tab comes with its view), in the page's words.
+        await expect(page.getByTestId('landscape-toggle')).toBeVisible({ timeout: 30_000 });
+        await expect(page.getByTestId('present-toggle')).toHaveText(
+          lang === 'de' ? 'Präsentation beenden' : 'Exit presentation',
+        );
+        const row = () =>
+          page.evaluate(() => {
+            const bar = document.querySelector<HTMLElement>('.transport')!;
+            const shown = (Array.from(bar.children) as HTMLElement[]).filter((c) => c.offsetParent !== null);
+            const tops = shown.map((c) => Math.round(c.getBoundingClientRect().top + c.offsetHeight / 2));
+            const tallest = Math.max(...shown.map((c) => c.offsetHeight));
+            const right = Math.max(...shown.map((c) => c.getBoundingClientRect().right));
+            return {
+              rows: new Set(tops).size,
+              oneRow: bar.clientHeight <= tallest * 1.5,
+              inside: right <= document.documentElement.clientWidth,
+              compact: bar.dataset.compact ?? '',
+            };
+          });
+        await expect.poll(async () => (await row()).oneRow, `${lang} at ${width}`).toBe(true);
+        const r = await row();
+        expect(r, `${lang} at ${width}`).toMatchObject({ rows: 1, oneRow: true, inside: true });
+        // English keeps every word at both sizes, and German at 1280 px; German at 1024 px shows icons.
+        expect(r.compact !== '', `${lang} at ${width}`).toBe(lang === 'de' && width === 1024);
+        // An icon's button keeps its words as its accessible name and tool tip, and works.
+        const settings = page.getByTestId('settings-open');
+        await expect(settings).toHaveAttribute('aria-label', lang === 'de' ? /^Einstellungen/ : /^Settings/);
+        await settings.focus();
+        await page.keyboard.press('Enter');
+        await expect(page.getByTestId('settings-drawer')).toBeVisible();
+        await page.keyboard.press('Escape');
+        await expect(page.getByTestId('settings-drawer')).toBeHidden();
+      }
+    });
   });
 }
 
