@@ -4,8 +4,9 @@
 // the point and refuse the comma; an unknown lang= is named in the notice.
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 import { presetById } from '../../src/core/index.ts';
-import { fullSpeed, openApp } from './helpers.ts';
+import { fullSpeed, lectureIteration, openApp } from './helpers.ts';
 
 const link = (s: unknown): string => `/#scenario=${encodeURIComponent(JSON.stringify(s))}`;
 
@@ -426,4 +427,42 @@ test('lang=de: a field’s message for bad text and for a value out of range is 
   // The app keeps the last good settings.
   expect(await page.evaluate(() => window.__stc.app.store.scenario.dt)).toBe(1);
   expect(await englishOnPage(page, 'section.card.params', true)).toEqual([]);
+});
+
+/** The legend entries of the main chart's saved SVG (Save SVG), as the file has them. */
+async function savedLegend(page: Page): Promise<string[]> {
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByTestId('main-chart-save-svg').click(),
+  ]);
+  const svg = readFileSync(await download.path(), 'utf8');
+  return [...svg.matchAll(/class="legendtext"[^>]*>([^<]*)</g)].map((m) => m[1]!);
+}
+
+test('lang=de: the saved figure’s legend in German, the scene’s solids too', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openApp(page, '/?lang=de&play=0');
+  await lectureIteration(page, 3);
+  // The entries of figures.spec.ts's English figure, in German.
+  await expect
+    .poll(() => savedLegend(page), { timeout: 15_000 })
+    .toEqual([
+      'frühere Iterationen (It. n an ihren Enden)',
+      'Abweichung bei Schritt k',
+      'aktuelle Bahn, Iteration 3',
+      'Anfangsgeschwindigkeit v₀',
+      'Start (Schritt 0)',
+      'Ziel bei Schritt k (Quadrat: festgesteckt)',
+      'vorhergesagte Bahn (erste Ordnung in Δu)',
+    ]);
+  // The bouncing ball's bank shot: its floor and ledge (Scene.legend) and its bounces.
+  await openApp(page, '/?lang=de&preset=bank-shot&play=0');
+  await page.getByTestId('step').click();
+  await expect(page.getByTestId('readout-iteration')).toHaveText('1', { timeout: 30_000 });
+  const entries = await savedLegend(page);
+  expect(entries).toContain('Boden und Sims');
+  expect(entries).toContain('Aufprall');
+  const english =
+    /\b(the|of|and|at|step|iteration|arc|target|floor|ledge|walls?|bounce|start|miss|earlier|initial|predicted|current)\b/;
+  expect(entries.filter((e) => english.test(e))).toEqual([]);
 });

@@ -73,6 +73,20 @@ const de: Catalogue = {
     'initial velocity v₀': 'Anfangsgeschwindigkeit v₀',
     'god forces aᵢ (per-step controls)': 'Gotteskräfte aᵢ (Steuerung je Schritt)',
     'pinned target (holds)': 'festgestecktes Ziel (bleibt)',
+    // The saved figure's legend (mainChart.ts legendEntry; a scene's solids by Scene.legend)
+    'earlier iterations (it. n at their ends)': 'frühere Iterationen (It. n an ihren Enden)',
+    'target at step k (square: pinned)': 'Ziel bei Schritt k (Quadrat: festgesteckt)',
+    'predicted arc (first order in Δu)': 'vorhergesagte Bahn (erste Ordnung in Δu)',
+    'start (step 0)': 'Start (Schritt 0)',
+    bounce: 'Aufprall',
+    'chain at the slider’s timestep': 'Kette beim Zeitschritt des Schiebereglers',
+    'chain at other timesteps': 'Kette bei anderen Zeitschritten',
+    surfaces: 'Flächen',
+    floor: 'Boden',
+    walls: 'Wände',
+    'left wall': 'linke Wand',
+    'right wall': 'rechte Wand',
+    ledge: 'Sims',
     'Loading the lesson…': 'Die Lektion wird geladen…',
     'Loading the loss landscape…': 'Die Verlustlandschaft wird geladen…',
     'Loading the keyframe panel…': 'Die Keyframe-Tafel wird geladen…',
@@ -902,6 +916,12 @@ const de: Catalogue = {
     'it.': 'It.',
   },
   patterns: {
+    // The saved figure's legend: the current arc, and a scene's solids ('floor, walls and ledge')
+    'current arc, iteration {i}': 'aktuelle Bahn, Iteration {i}',
+    '{list} and ledge': '{list} und Sims',
+    '{list} and walls': '{list} und Wände',
+    '{list} and left wall': '{list} und linke Wand',
+    '{list} and right wall': '{list} und rechte Wand',
     // The discontinuity lab's sentences (labText.ts): a sentence's parts are translated in turn
     'φ jumps up by {v} {where}.': 'φ springt um {v} nach oben, {where}.',
     'φ drops by {v} {where}.': 'φ fällt um {v}, {where}.',
