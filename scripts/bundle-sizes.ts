@@ -81,6 +81,24 @@ export function firstPaintChunks(dist: string): string[] {
   return [...found];
 }
 
+/**
+ * Issue 22's budget of all the app's JS: every chunk the build writes to `assets/` (the page's, the
+ * lazy views', Plotly's and the worker's), gzip, summed. The service worker and its Workbox runtime at
+ * the top of the build are not the app's code and are not counted.
+ */
+export const ALL_JS_GZIP_BUDGET_BYTES = 560_000;
+
+/** Gzip bytes (zlib's default level) of every `.js` chunk in `<dist>/assets`, by file name. */
+export function jsChunkGzipBytes(dist: string): Map<string, number> {
+  const dir = join(dist, 'assets');
+  const sizes = new Map<string, number>();
+  for (const chunk of readdirSync(dir)
+    .filter((f) => f.endsWith('.js'))
+    .sort())
+    sizes.set(chunk, gzipSync(readFileSync(join(dir, chunk))).length);
+  return sizes;
+}
+
 function kb(n: number): string {
   return (n / 1000).toFixed(1).padStart(7);
 }
@@ -89,12 +107,11 @@ function main(): void {
   const dist = process.argv[2] ?? process.env.PW_DIST ?? 'dist';
   const dir = join(dist, 'assets');
   const first = new Set(firstPaintChunks(dist));
-  const chunks = readdirSync(dir).filter((f) => f.endsWith('.js'));
+  const sizes = jsChunkGzipBytes(dist);
   let firstGzip = 0;
   let allGzip = 0;
-  for (const chunk of chunks.sort()) {
+  for (const [chunk, gzip] of sizes) {
     const code = readFileSync(join(dir, chunk), 'utf8');
-    const gzip = gzipSync(code).length;
     allGzip += gzip;
     if (first.has(chunk)) firstGzip += gzip;
     const tag = first.has(chunk) ? 'first paint' : 'lazy / worker';
@@ -116,7 +133,8 @@ function main(): void {
     }
   }
   console.log(
-    `\nfirst paint (${[...first].join(', ')}): gzip ${kb(firstGzip)} kB;  all JS gzip ${kb(allGzip)} kB`,
+    `\nfirst paint (${[...first].join(', ')}): gzip ${kb(firstGzip)} kB;  all JS gzip ${kb(allGzip)} kB` +
+      ` (budget ${kb(ALL_JS_GZIP_BUDGET_BYTES)} kB)`,
   );
 }
 

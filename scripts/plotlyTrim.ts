@@ -131,10 +131,37 @@ export function trimPlotly(
     const replaced = `${site[1]!}${site[2]!}`.replace(/,\]\)$/, '])');
     out = out.slice(0, site.index) + replaced + out.slice(site.index + site[0].length);
   }
+  out = dropMapStyles(out);
   // Every call of the two helpers only builds a closure: pure, so unreferenced modules can go.
   for (const helper of [cjs, esm])
     out = out.replace(new RegExp(String.raw`=${escape(helper)}\(`, 'g'), `=/*@__PURE__*/${helper}(`);
   return out;
+}
+
+/**
+ * The bundle's code without the call that injects MapLibre's style sheet (about 84 kB of CSS text):
+ * Plotly's registry calls it when a trace type drawn on a `map` subplot is registered, and the basic
+ * bundle registers none (nor does the app draw a map), so the call never runs; without it nothing
+ * requires the style sheet's module and tree-shaking drops it. Throws when the call, or a module
+ * wrapper holding MapLibre's styles behind it, is not found exactly once.
+ */
+export function dropMapStyles(code: string): string {
+  const site = once(
+    code,
+    new RegExp(String.raw`(?:${ID})==="map"&&(${ID})\(\)`, 'g'),
+    'the map style sheet call',
+  );
+  const styles = once(
+    code,
+    new RegExp(
+      String.raw`(?:^|[^\w$])${escape(site[1]!)}=${ID}\(\(\)=>\{\(function\(\)\{if\(!document\.getElementById\(`,
+      'g',
+    ),
+    `the module ${site[1]!} that the map style sheet call runs`,
+  );
+  if (!code.slice(styles.index, styles.index + 400).includes('.maplibregl-'))
+    throw new Error(`Plotly bundle: the module ${site[1]!} is not MapLibre's style sheet`);
+  return code.slice(0, site.index) + `void 0` + code.slice(site.index + site[0].length);
 }
 
 /** Vite plugin (builds only): applies trimPlotly to the Plotly bundle the app imports. */

@@ -1,4 +1,5 @@
-// Browser tests of the split bundle (issue 9 §2): the page's own script stays at most 60 kB gzip; the
+// Browser tests of the split bundle (issue 9 §2): the page's own script stays at most 60 kB gzip and all
+// the app's JS at most 560 kB gzip (issue 22; a check of the built files, no browser); the
 // views the first paint does not need come in chunks of their own after the first chart (or at once
 // when asked for), each saying "Loading …" where it goes while its chunk is on its way and one line
 // with Retry when it cannot be fetched; a key pressed while a view loads is what it shows; and every
@@ -8,7 +9,7 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { firstPaintChunks } from '../../scripts/bundle-sizes.ts';
+import { ALL_JS_GZIP_BUDGET_BYTES, firstPaintChunks, jsChunkGzipBytes } from '../../scripts/bundle-sizes.ts';
 import { chartDrawn, openApp } from './helpers.ts';
 
 const DIST = process.env.PW_DIST ?? 'dist';
@@ -52,6 +53,23 @@ test('the page loads at most 60 kB gzip of its own script, and no lazy view befo
   await expect.poll(() => names().some((n) => n.startsWith('lessonPanel-')), { timeout: 20_000 }).toBe(true);
   await expect(page.getByTestId('lesson')).toBeVisible({ timeout: 20_000 });
   await expect(page.locator('#lesson-slot').getByTestId('view-status')).toHaveCount(0);
+});
+
+test('all the app’s JS together, every chunk gzip, is at most 560 kB', () => {
+  const sizes = jsChunkGzipBytes(DIST);
+  const names = [...sizes.keys()];
+  // The build really is whole: the chart library, the solver's worker and the page's script are in it.
+  for (const part of ['plotly-basic', 'solver.worker', 'index'])
+    expect(names.some((n) => n.startsWith(`${part}`))).toBe(true);
+  const total = [...sizes.values()].reduce((a, b) => a + b, 0);
+  const biggest = [...sizes]
+    .sort((a, b) => b[1] - a[1])
+    .slice(0, 6)
+    .map(([n, b]) => `${n} ${(b / 1000).toFixed(1)} kB`)
+    .join(', ');
+  expect(total, `all JS gzip ${(total / 1000).toFixed(1)} kB; biggest: ${biggest}`).toBeLessThanOrEqual(
+    ALL_JS_GZIP_BUDGET_BYTES,
+  );
 });
 
 test('the lesson says it is loading while its chunk is held, and a key pressed meanwhile is what it shows', async ({

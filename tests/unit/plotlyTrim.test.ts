@@ -1,12 +1,12 @@
 // The build step that leaves unused trace types and components out of Plotly (scripts/plotlyTrim.ts):
 // on the installed bundle it takes bar, pie and the calendars out of the basic bundle's register list
-// and the unused layout components out of the core's, keeps every other entry in its order, marks the
-// module wrappers pure, and refuses code where a module or list is not found exactly once. The
+// and the unused layout components out of the core's, keeps every other entry in its order, takes out
+// the call that would inject MapLibre's style sheet, marks the module wrappers pure, and refuses code where a module or list is not found exactly once. The
 // browser suite draws every chart of the app with the trimmed bundle; bundle.spec holds its size.
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
-import { UNUSED_COMPONENTS, UNUSED_TRACES, trimPlotly } from '../../scripts/plotlyTrim.ts';
+import { UNUSED_COMPONENTS, UNUSED_TRACES, dropMapStyles, trimPlotly } from '../../scripts/plotlyTrim.ts';
 
 const bundlePath = createRequire(import.meta.url).resolve('plotly.js-basic-dist-min');
 const code = readFileSync(bundlePath, 'utf8');
@@ -47,8 +47,23 @@ describe('trimPlotly on the installed Plotly 4.1.2 basic bundle', () => {
     const removed =
       '$c([Pz(),Wz(),nu(),vF(),AF(),XF(),cN(),DN(),XN(),jN(),mI(),Yg(),SI(),LI(),Si(),M5()])'.length -
       '$c([Pz(),nu(),vF(),Yg(),LI(),Si(),M5()])'.length +
-      'rH(),XH(),TO()'.length;
+      'rH(),XH(),TO()'.length +
+      's==="map"&&Aw()'.length -
+      'void 0'.length;
     expect(out.length).toBe(code.length - removed + wrappers * '/*@__PURE__*/'.length);
+  });
+
+  it("takes out the call that injects MapLibre's style sheet, so its module can go", () => {
+    // The registry injects the style sheet when a trace on a `map` subplot registers (none does).
+    const call = 'var o=e.basePlotModule,s=o.name;s==="map"&&Aw(),(s==="geo"||s==="map")';
+    expect(code).toContain(call);
+    expect(code).toMatch(
+      /var Aw=J\(\(\)=>\{\(function\(\)\{if\(!document\.getElementById\("[0-9a-f]+"\)\)\{var e=document\.createElement\("style"\);e\.id="[0-9a-f]+",e\.textContent='\.maplibregl-map\{/,
+    );
+    expect(out).toContain('var o=e.basePlotModule,s=o.name;void 0,(s==="geo"||s==="map")');
+    // Nothing else calls the style sheet's module: with the call gone, tree-shaking drops it.
+    expect(out).not.toMatch(/[^\w$]Aw\(\)/);
+    expect(out).toContain('var Aw=/*@__PURE__*/J(');
   });
 
   it('refuses a bundle without the helpers, and a module it cannot find', () => {
@@ -60,5 +75,10 @@ describe('trimPlotly on the installed Plotly 4.1.2 basic bundle', () => {
     expect(() => trimPlotly(code, ['scatter'], [])).toThrow(
       /register list naming the trace scatter was found 0 times/,
     );
+    // A bundle whose map call runs something that is not MapLibre's style sheet is refused.
+    expect(() =>
+      dropMapStyles('var a=J(()=>{(function(){if(!document.getElementById("x")){}})()});s==="map"&&a()'),
+    ).toThrow(/the module a is not MapLibre's style sheet/);
+    expect(() => dropMapStyles('s==="geo"&&a()')).toThrow(/map style sheet call was found 0 times/);
   });
 });
