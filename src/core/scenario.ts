@@ -150,14 +150,22 @@ export function formatBytesOver(bytes: number, limit: number): string {
 
 /**
  * A list of problems as one line for a notice: the first `max` (each message clipped to about 300
- * characters) and how many more, e.g. "steps must be … ; dt must be … (and 999,998 more)".
+ * characters) and how many more, e.g. "steps must be … ; dt must be … (and 999,998 more)". `words`
+ * gives a message's and the count's words in the reader's language (the page's catalogue; the
+ * fields keep their names, which are the file's): the messages themselves stay as written here.
  */
-export function formatErrors(errors: readonly ValidationError[], max = 3): string {
+export function formatErrors(
+  errors: readonly ValidationError[],
+  max = 3,
+  words: (text: string) => string = (text) => text,
+): string {
   const listed = errors.filter((e) => e.omitted === undefined);
   const omitted = errors.reduce((n, e) => n + (e.omitted ?? 0), 0);
-  const shown = listed.slice(0, max).map((e) => clipText(`${e.field} ${e.message}`, 300));
+  const shown = listed.slice(0, max).map((e) => clipText(`${e.field} ${words(e.message)}`, 300));
   const more = listed.length - shown.length + omitted;
-  return more > 0 ? `${shown.join('; ')} (and ${more.toLocaleString('en-US')} more)` : shown.join('; ');
+  return more > 0
+    ? `${shown.join('; ')} ${words(`(and ${more.toLocaleString('en-US')} more)`)}`
+    : shown.join('; ');
 }
 
 /**

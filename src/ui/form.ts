@@ -16,6 +16,7 @@
 import { cloneScenario, errorsFor, validateProblem, validateScenario } from '../core/index.ts';
 import type { ParamSpec, Scenario, ValidationError } from '../core/index.ts';
 import { numberLocale } from './numberLocale.ts';
+import { tr } from './words.ts';
 
 // ---- Paths -------------------------------------------------------------------------------------
 
@@ -208,14 +209,14 @@ export function checkForm(
     const mine = errorsFor(problems, e.path);
     mine.forEach((p) => claimed.add(p));
     if (mine.length > 0 && errors[e.id] === undefined)
-      errors[e.id] = mine.map((p) => sentence(p.message)).join(' ');
+      errors[e.id] = mine.map((p) => sentence(tr(p.message))).join(' ');
   }
   const unclaimed = problems.filter((p) => !claimed.has(p));
   let rest: string[] = [];
   if (options.restTo !== undefined) {
     if (unclaimed.length > 0 && errors[options.restTo] === undefined)
-      errors[options.restTo] = unclaimed.map((p) => `${p.field}: ${p.message}.`).join(' ');
-  } else rest = unclaimed.map((p) => `${p.field}: ${p.message}`);
+      errors[options.restTo] = unclaimed.map((p) => `${p.field}: ${tr(p.message)}.`).join(' ');
+  } else rest = unclaimed.map((p) => `${p.field}: ${tr(p.message)}`);
 
   if (Object.keys(errors).length === 0 && rest.length === 0) return { errors, rest, scenario: candidate };
   // Keep the last good value of every field with a problem.

@@ -43,6 +43,7 @@ import {
   WORKER_STALL_MS,
 } from './settings.ts';
 import { controlCountOf, holdsAllControls, stepGradient } from './frameStates.ts';
+import { tr } from './words.ts';
 import { SolverClient } from './solverClient.ts';
 import type { AppStore } from './store.ts';
 import { RestartGuard, Watchdog } from './watchdog.ts';
@@ -667,7 +668,7 @@ export class RunController {
       case 'invalid':
         this.watchdog.message(performance.now());
         if (m.runId !== s.runId) return;
-        s.workerProblem = `The solver rejected these settings: ${formatErrors(m.errors)}`;
+        s.workerProblem = `The solver rejected these settings: ${formatErrors(m.errors, 3, tr)}`;
         s.workerProblemRunId = m.runId;
         s.touch('status');
         this.host.request();

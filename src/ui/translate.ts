@@ -53,15 +53,20 @@ function compile(from: string, to: string): Pattern {
   return { re: new RegExp(`^${parts.join('(.+?)')}$`), names, to };
 }
 
-/** A number as the CLI and the worker write it (a point, maybe an exponent). */
-const NUMBER = /^[−-]?\d+(\.\d+)?(e[+-]?\d+)?$/;
+/** A number as the CLI and the worker write it (a point, maybe an exponent), maybe with its unit ("7.87 MB", "1.5×"). */
+const NUMBER = /^[−-]?\d+(\.\d+)?(e[+-]?\d+)?(×| [A-Za-zµ]{1,3})?$/;
+/** A whole number in the core's digit groups ("483,840": toLocaleString('en-US')). */
+const GROUPED = /^\d{1,3}(,\d{3})+$/;
 
 /**
  * A function that gives a text's translation, or null when the catalogue has none. A pattern's parts
  * are translated in turn (exactly or by another pattern), and a number among them takes the decimal
  * comma when `comma` (the worker's sentences write numbers with a point), except a part named
  * `{count…}`, which the page wrote in its own digit groups already (formatCount: 33.489 in German).
- * A part named `{list…}` is a comma-separated list whose items are translated one by one.
+ * A part named `{list…}` is a comma-separated list whose items are translated one by one, and one
+ * named `{code…}` is the scenario format's own words (field names, a system's id, a list of known
+ * values), left as written. A whole number in the core's digit groups ("483,840") takes the
+ * language's groups with `comma` ("483.840").
  */
 export function translator(cat: Catalogue, comma = false): (text: string) => string | null {
   const exact = new Map(Object.entries(cat.strings));
@@ -70,7 +75,15 @@ export function translator(cat: Catalogue, comma = false): (text: string) => str
     .map(([from, to]) => ({ ...compile(from, to), fixed: from.replace(/\{\w+\}/g, '').length }))
     .sort((a, b) => b.fixed - a.fixed);
   const number = (v: string, name: string): string | null =>
-    NUMBER.test(v) ? (comma && !name.startsWith('count') ? v.replace('.', ',') : v) : null;
+    NUMBER.test(v)
+      ? comma && !name.startsWith('count')
+        ? v.replace('.', ',')
+        : v
+      : GROUPED.test(v)
+        ? comma
+          ? v.replaceAll(',', '.')
+          : v
+        : null;
   // A part named `{list…}` is a list "a, b, c" (bodies, contacts, steps): each item is translated in
   // turn, and the list only when every item is (else it stays as it was written).
   const list = (v: string): string | null => {
@@ -78,7 +91,9 @@ export function translator(cat: Catalogue, comma = false): (text: string) => str
     return items.every((x) => x !== null) ? items.join(', ') : null;
   };
   const part = (v: string, name: string): string =>
-    (name.startsWith('list') ? list(v) : null) ?? word(v)?.trim() ?? number(v, name) ?? v;
+    name.startsWith('code')
+      ? v
+      : ((name.startsWith('list') ? list(v) : null) ?? word(v)?.trim() ?? number(v, name) ?? v);
   const word = (text: string): string | null => {
     const key = text.trim().replace(/\s+/g, ' ');
     if (key === '' || !/[A-Za-z]/.test(key)) return null;

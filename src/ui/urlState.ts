@@ -15,6 +15,7 @@ import {
   validateProblem,
 } from '../core/index.ts';
 import type { Scenario } from '../core/index.ts';
+import { tr } from './words.ts';
 
 const KEY = 'scenario=';
 
@@ -72,9 +73,9 @@ export function scenarioFromJson(text: string): LoadResult {
   }
   // At most three problems, each clipped, and how many more (a hostile file may hold 10^6).
   const parsed = parseScenario(data);
-  if (!parsed.ok) return { ok: false, message: formatErrors(parsed.errors) };
+  if (!parsed.ok) return { ok: false, message: formatErrors(parsed.errors, 3, tr) };
   const errors = validateProblem(parsed.scenario);
-  if (errors.length > 0) return { ok: false, message: formatErrors(errors) };
+  if (errors.length > 0) return { ok: false, message: formatErrors(errors, 3, tr) };
   return { ok: true, scenario: parsed.scenario };
 }
 

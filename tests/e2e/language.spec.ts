@@ -466,3 +466,36 @@ test('lang=de: the saved figure’s legend in German, the scene’s solids too',
     /\b(the|of|and|at|step|iteration|arc|target|floor|ledge|walls?|bounce|start|miss|earlier|initial|predicted|current)\b/;
   expect(entries.filter((e) => english.test(e))).toEqual([]);
 });
+
+test('lang=de: the core’s messages in German: a link’s problems, a field’s, a keyframe’s, the rope’s', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  // A link whose scenario the core refuses: each problem in German after its field's name.
+  await openApp(page, `/?lang=de&play=0${link({ version: 2, dt: -1, effort: 'x' }).slice(1)}`);
+  await expect(page.locator('#notice')).toContainText(
+    'Das Szenario des Links war nicht verwendbar: dt muss größer als 0 und höchstens 1000 sein, war -1; effort muss eine endliche Zahl sein, war "x".',
+  );
+  expect(await englishOnPage(page, '#notice', true)).toEqual([]);
+  // A floor put above the ball's start: the core's start check, at the floor's field.
+  await openApp(page, '/?lang=de&preset=bank-shot&play=0');
+  await page.getByTestId('field-floor').fill('50');
+  await expect(page.getByTestId('error-floor')).toHaveText(
+    /^Liegt bei y = 50 m, über dem Start \(y = [\d,]+ m\): der Ball startete im Boden/,
+  );
+  expect(await englishOnPage(page, 'section.card.params', true)).toEqual([]);
+  // The rope by explicit Euler: the stability warning and its remedies; a keyframe on the held end.
+  const rope = presetById('rope-whip')!.scenario();
+  rope.params = { ...rope.params, integrator: 'explicit' };
+  rope.keyframes.push({ step: 10, position: [0, 0], velocity: null, weight: 1, body: 0 });
+  await openApp(page, `/?lang=de&play=0${link({ version: 2, ...rope }).slice(1)}`);
+  await expect(page.getByTestId('stability-warning')).toContainText(
+    'Der explizite Euler ist auf diesem Seil instabil',
+    { timeout: 30_000 },
+  );
+  await expect(page.locator('.kf-warning').filter({ hasText: /\S/ }).first()).toHaveText(
+    /^Warnung: Keyframe \d+ liegt auf Teilchen 1, das die Hand hält/,
+  );
+  for (const root of ['section.card.params', 'section.card.keyframes'])
+    expect(await englishOnPage(page, root, true), root).toEqual([]);
+});

@@ -164,8 +164,9 @@ describe('a field’s and a lock’s messages in German', () => {
     expect(word(notANumber(' ', 'a whole number from 1 to 100000'))).toBe(
       'Einen Wert eingeben: eine ganze Zahl von 1 bis 100000.',
     );
-    expect(word('Must be at least 0.001 and at most 10, got 100.')).toBe(
-      'Muss mindestens 0,001 und höchstens 10 sein, war 100.',
+    // The core's message (form.ts makes it the field's sentence after translating it).
+    expect(word('must be at least 0.001 and at most 10, got 100')).toBe(
+      'muss mindestens 0,001 und höchstens 10 sein, war 100',
     );
   });
   it('what a worksheet’s lock kept, one part or a list', () => {

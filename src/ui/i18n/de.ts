@@ -914,8 +914,136 @@ const de: Catalogue = {
     'the system and preset': 'das System und die Voreinstellung',
     // A ghost arc's direct label (mainChart.ts iterationLabel)
     'it.': 'It.',
+    // The core's validation messages (scenario.ts, params.ts, problemShape.ts, the systems' checks):
+    // the page puts them after the field's name (which stays the file's) and into its sentences.
+    'must be a JSON object': 'muss ein JSON-Objekt sein',
+    'must be an object': 'muss ein Objekt sein',
+    'is not a scenario field': 'ist kein Feld eines Szenarios',
+    'needs "version": 2 (version 1 has no systems)': 'braucht "version": 2 (Version 1 hat keine Systeme)',
+    'is not a brush stroke field (known: mode, radius, points)':
+      'ist kein Feld eines Pinselstrichs (bekannt: mode, radius, points)',
+    missing: 'fehlend',
+    'a list': 'eine Liste',
+    object: 'ein Objekt',
+    boolean: 'ein Wahrheitswert',
+    'without bound': 'ohne Grenze',
+    'Use symplectic Euler': 'Symplektischen Euler nehmen',
+    'No dt makes it stable without air drag (a sideways vibration of the rope is undamped, and explicit Euler lets it grow at every dt): switch to symplectic Euler, or add air drag.':
+      'Ohne Luftwiderstand macht kein dt es stabil (eine seitliche Schwingung des Seils ist ungedämpft, und der explizite Euler lässt sie bei jedem dt wachsen): zum symplektischen Euler wechseln oder Luftwiderstand hinzufügen.',
+    'the link’s scenario is not valid URL text': 'das Szenario des Links ist kein gültiger URL-Text',
   },
   patterns: {
+    // The core's validation messages (see above): {code…} parts are the file's words, kept
+    'must be a finite number, got {v}': 'muss eine endliche Zahl sein, war {v}',
+    'must be a whole number, got {v}': 'muss eine ganze Zahl sein, war {v}',
+    'must be at least {a} and at most {b}, got {v}': 'muss mindestens {a} und höchstens {b} sein, war {v}',
+    'must be greater than {a} and at most {b}, got {v}':
+      'muss größer als {a} und höchstens {b} sein, war {v}',
+    'must be at least {a} and below {b}, got {v}': 'muss mindestens {a} und unter {b} sein, war {v}',
+    'must be a pair [x, y] of numbers, got {v}': 'muss ein Zahlenpaar [x, y] sein, war {v}',
+    'must be one of {code}, got {v}': 'muss eines von {code} sein, war {v}',
+    'must be one of the known systems {code}, got {v}':
+      'muss eines der bekannten Systeme {code} sein, war {v}',
+    'must be paint or erase, got {v}': 'muss paint oder erase sein, war {v}',
+    'must be true or false, got {v}': 'muss true oder false sein, war {v}',
+    'must be text, got {v}': 'muss Text sein, war {v}',
+    'must be at most {a} characters, got {v}': 'darf höchstens {a} Zeichen lang sein, war {v}',
+    'must be 1 or 2 (the scenario format), got {v}': 'muss 1 oder 2 sein (das Szenarioformat), war {v}',
+    'must be a list of keyframes, got {v}': 'muss eine Liste von Keyframes sein, war {v}',
+    'must hold {a} to {b} keyframes, got {v}': 'muss {a} bis {b} Keyframes enthalten, war {v}',
+    'must be an object {code}, got {v}': 'muss ein Objekt {code} sein, war {v}',
+    "must be an object of {code}'s parameters, got {v}":
+      'muss ein Objekt der Parameter von {code} sein, war {v}',
+    'must be a whole timestep from 0 to N = {n}, got {v}':
+      'muss ein ganzzahliger Zeitschritt von 0 bis N = {n} sein, war {v}',
+    'must be a whole timestep from 0 to the number of steps, got {v}':
+      'muss ein ganzzahliger Zeitschritt von 0 bis zur Zahl der Schritte sein, war {v}',
+    'must be a whole body index from 0 to {a} ({code} has {n} bodies), got {v}':
+      'muss ein ganzzahliger Körperindex von 0 bis {a} sein ({code} hat {n} Körper), war {v}',
+    'must be a whole body index from 0 to {a} ({code} has {n} body), got {v}':
+      'muss ein ganzzahliger Körperindex von 0 bis {a} sein ({code} hat {n} Körper), war {v}',
+    'must be a whole body index from 0, got {v}': 'muss ein ganzzahliger Körperindex ab 0 sein, war {v}',
+    'is not a scenario field (known: {code})': 'ist kein Feld eines Szenarios (bekannt: {code})',
+    'is not a field of {code} (known: {code2})': 'ist kein Feld von {code} (bekannt: {code2})',
+    'is not a keyframe field (known: {code})': 'ist kein Feld eines Keyframes (bekannt: {code})',
+    'is not a parameter of the system {code} (known: {code2})':
+      'ist kein Parameter des Systems {code} (bekannt: {code2})',
+    'is a parameter in version 2: write it as params.{code}':
+      'ist in Version 2 ein Parameter: als params.{code} schreiben',
+    'could not be compiled for {code}: {e}': 'ließ sich für {code} nicht aufbauen: {e}',
+    'has {n} more problems (not listed)': 'hat {n} weitere Probleme (nicht aufgeführt)',
+    '(and {n} more)': '(und {n} weitere)',
+    '{t}… ({n} characters)': '{t}… ({n} Zeichen)',
+    'is not used by {code} (its keyframes address bodies, not images)':
+      'wird von {code} nicht verwendet (seine Keyframes meinen Körper, keine Bilder)',
+    'is not used by {code} (its keyframes address bodies, not shapes)':
+      'wird von {code} nicht verwendet (seine Keyframes meinen Körper, keine Formen)',
+    'must be a list of brush strokes, got {v}': 'muss eine Liste von Pinselstrichen sein, war {v}',
+    'may hold at most {a} brush strokes, got {v}': 'darf höchstens {a} Pinselstriche enthalten, war {v}',
+    'must be a brush radius from {a} to {b} m, got {v}':
+      'muss ein Pinselradius von {a} bis {b} m sein, war {v}',
+    'must be a list of offsets [dx, dy, …] (at least one pair), got {v}':
+      'muss eine Liste von Versätzen [dx, dy, …] sein (mindestens ein Paar), war {v}',
+    'make more than {n} brush points on one target; fewer or shorter strokes':
+      'ergeben mehr als {n} Pinselpunkte auf einem Ziel; weniger oder kürzere Striche',
+    "must be an offset from the target's position of at most {a} m, got {v}":
+      'muss ein Versatz von höchstens {a} m von der Position des Ziels sein, war {v}',
+    // A bouncing ball that would start inside a solid (bounce.ts bounceStartProblems)
+    'is inside the floor (y = {y}, below the floor at y = {f}): the ball would fall through it; start it at or above the floor':
+      'liegt im Boden (y = {y}, unter dem Boden bei y = {f}): der Ball fiele hindurch; ihn auf oder über dem Boden starten',
+    'is at y = {f}, above the start (y = {y}): the ball would start inside the floor and fall through it; keep the floor at or below the start':
+      'liegt bei y = {f}, über dem Start (y = {y}): der Ball startete im Boden und fiele hindurch; den Boden auf oder unter dem Start lassen',
+    'is inside the ledge (x = {x}, y = {y}; the block spans x = {a} to {b} up to y = {h}): the ball would fly through it; start it outside, e.g. on top at y = {t}':
+      'liegt im Sims (x = {x}, y = {y}; der Block reicht von x = {a} bis {b} und bis y = {h}): der Ball flöge hindurch; ihn außerhalb starten, etwa oben bei y = {t}',
+    "puts the ledge's block (x = {a} to {b}, up to y = {h}) around the start ({x}, {y}): the ball would fly through it; keep the start outside the block":
+      'legt den Block des Simses (x = {a} bis {b}, bis y = {h}) um den Start ({x}, {y}): der Ball flöge hindurch; den Start außerhalb des Blocks lassen',
+    "is beyond the left wall (x = {x}, the wall at x = {w}): the ball would fly through it; start it to the wall's right":
+      'liegt jenseits der linken Wand (x = {x}, die Wand bei x = {w}): der Ball flöge hindurch; ihn rechts der Wand starten',
+    'is at x = {w}, right of the start (x = {x}): the ball would start beyond the wall; keep the left wall left of the start':
+      'liegt bei x = {w}, rechts vom Start (x = {x}): der Ball startete jenseits der Wand; die linke Wand links vom Start lassen',
+    "is beyond the right wall (x = {x}, the wall at x = {w}): the ball would fly through it; start it to the wall's left":
+      'liegt jenseits der rechten Wand (x = {x}, die Wand bei x = {w}): der Ball flöge hindurch; ihn links der Wand starten',
+    'is at x = {w}, left of the start (x = {x}): the ball would start beyond the wall; keep the right wall right of the start':
+      'liegt bei x = {w}, links vom Start (x = {x}): der Ball startete jenseits der Wand; die rechte Wand rechts vom Start lassen',
+    // A keyframe on a particle no control moves (problemShape.ts keyframeWarnings; keyframePanel.ts)
+    'Warning: {m}.': 'Warnung: {m}.',
+    'keyframe {k} is on particle {b}, which is pinned at the start position: no control moves it, so its target is met only where the particle already is; key another particle':
+      'Keyframe {k} liegt auf Teilchen {b}, das an der Startposition festgehalten ist: keine Steuerung bewegt es, sein Ziel wird also nur dort erreicht, wo das Teilchen schon ist; ein anderes Teilchen wählen',
+    "keyframe {k} is on particle {b}, which the hand holds: it goes where the hand's control puts it, so this keyframe asks the hand itself to be there":
+      'Keyframe {k} liegt auf Teilchen {b}, das die Hand hält: es geht dorthin, wohin die Steuerung der Hand es bringt; dieser Keyframe verlangt also, dass die Hand selbst dort ist',
+    // A run too large for the page (problemShape.ts runSizeProblem, a system's sizeProblem, the gradient's cost)
+    'makes one evaluation update {n} state values ({m} per step × {s} states), above the limit of {l} that keeps one evaluation short enough for the solver to answer: fewer steps or fewer bodies':
+      'lässt eine Auswertung {n} Zustandswerte aktualisieren ({m} je Schritt × {s} Zustände), über dem Limit von {l}, das eine Auswertung kurz genug hält, damit der Löser antwortet: weniger Schritte oder weniger Körper',
+    'makes a run of {t} (the trajectory {a}, {n} vectors of {m} controls for {code} and the run {b}), above the limit of {l} a run may take: fewer steps, fewer controls{more}':
+      'ergibt einen Lauf von {t} (die Trajektorie {a}, {n} Vektoren von {m} Steuergrößen für {code} und den Lauf {b}), über dem Limit von {l} für einen Lauf: weniger Schritte, weniger Steuergrößen{more}',
+    'makes a run of {t} (the trajectory {a}, {n} vectors of {m} controls for {code} and the run {b}), above the limit of {l} a run may take: fewer steps, fewer controls':
+      'ergibt einen Lauf von {t} (die Trajektorie {a}, {n} Vektoren von {m} Steuergrößen für {code} und den Lauf {b}), über dem Limit von {l} für einen Lauf: weniger Schritte, weniger Steuergrößen',
+    ', or an optimizer with fewer vectors (gd keeps {n})':
+      ', oder ein Optimierer mit weniger Vektoren (gd hält {n})',
+    "needs about {a} (the trajectory of {s} steps on the {n} × {m} grid and the optimizer's vectors of {c} controls), above the {l} a smoke run may take: fewer steps, fewer cells or a coarser control mode":
+      'braucht etwa {a} (die Trajektorie von {s} Schritten auf dem {n} × {m}-Gitter und die Vektoren des Optimierers mit {c} Steuergrößen), über den {l}, die ein Rauchlauf belegen darf: weniger Schritte, weniger Zellen oder eine gröbere Steuerungsart',
+    "is '{code}' ({how}), which costs one pass per control: N × controls = {c} exceeds {l}; choose adjoint or auto":
+      "ist '{code}' ({how}), was einen Durchlauf je Steuergröße kostet: N × Steuergrößen = {c} übersteigt {l}; adjoint oder auto wählen",
+    // The rope's explicit Euler (rope.ts ropeStabilityWarning) and its remedies
+    'Explicit Euler is unstable on this rope: a small disturbance can grow {g} a step (a bound over every motion of the chain). {how} (Symplectic Euler is stable at this dt: its dt·ω_max/2 is {s}.)':
+      'Der explizite Euler ist auf diesem Seil instabil: eine kleine Störung kann je Schritt {g} wachsen (eine Schranke über jede Bewegung der Kette). {how} (Der symplektische Euler ist bei diesem dt stabil: sein dt·ω_max/2 ist {s}.)',
+    'Explicit Euler is unstable on this rope: a small disturbance can grow {g} a step (a bound over every motion of the chain). {how} (Symplectic Euler too needs a smaller dt here: its dt·ω_max/2 is {s}.)':
+      'Der explizite Euler ist auf diesem Seil instabil: eine kleine Störung kann je Schritt {g} wachsen (eine Schranke über jede Bewegung der Kette). {how} (Auch der symplektische Euler braucht hier ein kleineres dt: sein dt·ω_max/2 ist {s}.)',
+    'Switch to symplectic Euler, or lower dt to at most {v} s.':
+      'Zum symplektischen Euler wechseln oder dt auf höchstens {v} s senken.',
+    'Use dt = {v} s': 'dt = {v} s nehmen',
+    // The link's and a file's own refusals (urlState.ts)
+    'not JSON ({e})': 'kein JSON ({e})',
+    'it nests lists or objects deeper than {n} levels; a scenario needs 3':
+      'es schachtelt Listen oder Objekte tiefer als {n} Ebenen; ein Szenario braucht 3',
+    'the link is {a} long; a link may be at most {b} (a scenario of at most {c}, as a file, percent-encoded)':
+      'der Link ist {a} lang; ein Link darf höchstens {b} lang sein (ein Szenario von höchstens {c} als Datei, prozentkodiert)',
+    'the link’s scenario is {a} (decoded); a scenario may be at most {b}, as a file':
+      'das Szenario des Links hat {a} (dekodiert); ein Szenario darf als Datei höchstens {b} haben',
+    '{file} is empty: a scenario file holds one JSON object.':
+      '{file} ist leer: eine Szenariodatei enthält ein JSON-Objekt.',
+    '{file} is {a}: a scenario file may be at most {b} (a real one is a few kB).':
+      '{file} hat {a}: eine Szenariodatei darf höchstens {b} haben (eine echte hat wenige kB).',
     // The saved figure's legend: the current arc, and a scene's solids ('floor, walls and ledge')
     'current arc, iteration {i}': 'aktuelle Bahn, Iteration {i}',
     '{list} and ledge': '{list} und Sims',
@@ -1367,15 +1495,6 @@ const de: Catalogue = {
     'a whole timestep from 0 to N = {n}': 'ein ganzzahliger Zeitschritt von 0 bis N = {n}',
     'one of {list}': 'eine von {list}',
     'Choose one of {list}.': 'Eine von {list} wählen.',
-    'Must be at least {a} and at most {b}, got {v}.': 'Muss mindestens {a} und höchstens {b} sein, war {v}.',
-    'Must be greater than {a} and at most {b}, got {v}.':
-      'Muss größer als {a} und höchstens {b} sein, war {v}.',
-    'Must be at least {a} and below {b}, got {v}.': 'Muss mindestens {a} und unter {b} sein, war {v}.',
-    'Must be a whole number, got {v}.': 'Muss eine ganze Zahl sein, war {v}.',
-    'Must be a finite number, got {v}.': 'Muss eine endliche Zahl sein, war {v}.',
-    'Must be a whole timestep from 0 to N = {n}, got {v}.':
-      'Muss ein ganzzahliger Zeitschritt von 0 bis N = {n} sein, war {v}.',
-    'Must be one of {list}, got {v}.': 'Muss eine von {list} sein, war {v}.',
     // A keyframe's particle field (keyframeBodies.ts parseParticle)
     'a whole particle number from 1 to {n} (1 is the {a}, {m} the {b})':
       'eine ganze Teilchennummer von 1 bis {n} (1: {a}, {m}: {b})',
