@@ -55,7 +55,7 @@ function compile(from: string, to: string): Pattern {
 
 /** A number as the CLI and the worker write it (a point, maybe an exponent), maybe with its unit ("7.87 MB", "1.5×"). */
 const NUMBER = /^[−-]?\d+(\.\d+)?(e[+-]?\d+)?(×| [A-Za-zµ]{1,3})?$/;
-/** A whole number in the core's digit groups ("483,840": toLocaleString('en-US')). */
+/** A whole number in the core's digit groups ("483,840": toLocaleString('en-US')), in a `{group…}` part. */
 const GROUPED = /^\d{1,3}(,\d{3})+$/;
 
 /**
@@ -65,8 +65,8 @@ const GROUPED = /^\d{1,3}(,\d{3})+$/;
  * `{count…}`, which the page wrote in its own digit groups already (formatCount: 33.489 in German).
  * A part named `{list…}` is a comma-separated list whose items are translated one by one, and one
  * named `{code…}` is the scenario format's own words (field names, a system's id, a list of known
- * values), left as written. A whole number in the core's digit groups ("483,840") takes the
- * language's groups with `comma` ("483.840").
+ * values), left as written; one named `{group…}` is a whole number in the core's digit groups
+ * ("483,840"), which takes the language's groups with `comma` ("483.840").
  */
 export function translator(cat: Catalogue, comma = false): (text: string) => string | null {
   const exact = new Map(Object.entries(cat.strings));
@@ -79,7 +79,7 @@ export function translator(cat: Catalogue, comma = false): (text: string) => str
       ? comma && !name.startsWith('count')
         ? v.replace('.', ',')
         : v
-      : GROUPED.test(v)
+      : name.startsWith('group') && GROUPED.test(v)
         ? comma
           ? v.replaceAll(',', '.')
           : v

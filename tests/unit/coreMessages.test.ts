@@ -154,7 +154,7 @@ function walk(): Set<string> {
 
 /** Words that only English has (the messages' fixed words, in lower case as the core writes them). */
 const ENGLISH =
-  /\b(must|got|the|is|not|and|or|of|from|to|at|most|least|than|below|above|which|per|fewer|known|field|has|needs|whole|number|list|would|keep|inside|beyond|wall|floor|ledge|ball|makes|limit|vectors|trajectory|particle|keyframe|hand|target|pair|numbers|characters|hold|brush|points|problems|listed|used|its|images|shapes|bodies|timestep|systems|parameter|parameters|compiled|write|it|with|be|are|can|may|more|missing|object|boolean|text|grow|step|steps|Explicit|Symplectic|Switch|Use|No|Warning|bound|rope|chain|grid|cells|smoke|choose|costs|pass|exceeds|levels|decoded|link|empty|file|long)\b/;
+  /\b(must|got|the|is|not|and|or|of|from|to|at|most|least|than|below|above|which|per|fewer|known|field|has|needs|whole|number|list|would|keep|inside|beyond|wall|floor|ledge|ball|makes|limit|vectors|trajectory|particle|keyframe|hand|target|pair|numbers|characters|hold|brush|points|problems|listed|used|its|images|shapes|bodies|timestep|systems|parameter|parameters|compiled|write|it|with|be|are|can|may|more|missing|object|boolean|text|grow|step|steps|Explicit|Symplectic|Switch|Use|No|Warning|bound|rope|chain|grid|cells|smoke|choose|costs|pass|exceeds|levels|decoded|link|empty|file|long|million)\b/;
 
 /**
  * The German of a message with the file's own words taken out (what it quotes, the lists of known
@@ -253,9 +253,12 @@ describe('the core’s validation messages in German', () => {
     expect(word(`The link’s scenario could not be used: ${line}. Showing the lecture example.`)).toBe(
       `Das Szenario des Links war nicht verwendbar: ${line}. Gezeigt wird das Beispiel der Vorlesung.`,
     );
-    // A count in the core's digit groups takes German's; a quoted text cut short says its length.
-    expect(word('must hold 1 to 64 keyframes, got 1,000')).toBe(
-      'muss 1 bis 64 Keyframes enthalten, war 1.000',
+    // A count in the core's digit groups (a {group} part) takes German's.
+    expect(word('has 1,000 more problems (not listed)')).toBe(
+      'hat 1.000 weitere Probleme (nicht aufgeführt)',
+    );
+    expect(word('must be at most 200 characters, got 1,234,567')).toBe(
+      'darf höchstens 200 Zeichen lang sein, war 1.234.567',
     );
   });
 });

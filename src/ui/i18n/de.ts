@@ -947,7 +947,7 @@ const de: Catalogue = {
     'must be paint or erase, got {v}': 'muss paint oder erase sein, war {v}',
     'must be true or false, got {v}': 'muss true oder false sein, war {v}',
     'must be text, got {v}': 'muss Text sein, war {v}',
-    'must be at most {a} characters, got {v}': 'darf höchstens {a} Zeichen lang sein, war {v}',
+    'must be at most {a} characters, got {group}': 'darf höchstens {a} Zeichen lang sein, war {group}',
     'must be 1 or 2 (the scenario format), got {v}': 'muss 1 oder 2 sein (das Szenarioformat), war {v}',
     'must be a list of keyframes, got {v}': 'muss eine Liste von Keyframes sein, war {v}',
     'must hold {a} to {b} keyframes, got {v}': 'muss {a} bis {b} Keyframes enthalten, war {v}',
@@ -971,21 +971,23 @@ const de: Catalogue = {
     'is a parameter in version 2: write it as params.{code}':
       'ist in Version 2 ein Parameter: als params.{code} schreiben',
     'could not be compiled for {code}: {e}': 'ließ sich für {code} nicht aufbauen: {e}',
-    'has {n} more problems (not listed)': 'hat {n} weitere Probleme (nicht aufgeführt)',
-    '(and {n} more)': '(und {n} weitere)',
-    '{t}… ({n} characters)': '{t}… ({n} Zeichen)',
+    'has {group} more problems (not listed)': 'hat {group} weitere Probleme (nicht aufgeführt)',
+    '(and {group} more)': '(und {group} weitere)',
+    '{v} million': '{v} Millionen',
+    '{t}… ({group} characters)': '{t}… ({group} Zeichen)',
     'is not used by {code} (its keyframes address bodies, not images)':
       'wird von {code} nicht verwendet (seine Keyframes meinen Körper, keine Bilder)',
     'is not used by {code} (its keyframes address bodies, not shapes)':
       'wird von {code} nicht verwendet (seine Keyframes meinen Körper, keine Formen)',
     'must be a list of brush strokes, got {v}': 'muss eine Liste von Pinselstrichen sein, war {v}',
-    'may hold at most {a} brush strokes, got {v}': 'darf höchstens {a} Pinselstriche enthalten, war {v}',
+    'may hold at most {a} brush strokes, got {group}':
+      'darf höchstens {a} Pinselstriche enthalten, war {group}',
     'must be a brush radius from {a} to {b} m, got {v}':
       'muss ein Pinselradius von {a} bis {b} m sein, war {v}',
     'must be a list of offsets [dx, dy, …] (at least one pair), got {v}':
       'muss eine Liste von Versätzen [dx, dy, …] sein (mindestens ein Paar), war {v}',
-    'make more than {n} brush points on one target; fewer or shorter strokes':
-      'ergeben mehr als {n} Pinselpunkte auf einem Ziel; weniger oder kürzere Striche',
+    'make more than {group} brush points on one target; fewer or shorter strokes':
+      'ergeben mehr als {group} Pinselpunkte auf einem Ziel; weniger oder kürzere Striche',
     "must be an offset from the target's position of at most {a} m, got {v}":
       'muss ein Versatz von höchstens {a} m von der Position des Ziels sein, war {v}',
     // A bouncing ball that would start inside a solid (bounce.ts bounceStartProblems)
@@ -1012,16 +1014,16 @@ const de: Catalogue = {
     "keyframe {k} is on particle {b}, which the hand holds: it goes where the hand's control puts it, so this keyframe asks the hand itself to be there":
       'Keyframe {k} liegt auf Teilchen {b}, das die Hand hält: es geht dorthin, wohin die Steuerung der Hand es bringt; dieser Keyframe verlangt also, dass die Hand selbst dort ist',
     // A run too large for the page (problemShape.ts runSizeProblem, a system's sizeProblem, the gradient's cost)
-    'makes one evaluation update {n} state values ({m} per step × {s} states), above the limit of {l} that keeps one evaluation short enough for the solver to answer: fewer steps or fewer bodies':
-      'lässt eine Auswertung {n} Zustandswerte aktualisieren ({m} je Schritt × {s} Zustände), über dem Limit von {l}, das eine Auswertung kurz genug hält, damit der Löser antwortet: weniger Schritte oder weniger Körper',
-    'makes a run of {t} (the trajectory {a}, {n} vectors of {m} controls for {code} and the run {b}), above the limit of {l} a run may take: fewer steps, fewer controls{more}':
-      'ergibt einen Lauf von {t} (die Trajektorie {a}, {n} Vektoren von {m} Steuergrößen für {code} und den Lauf {b}), über dem Limit von {l} für einen Lauf: weniger Schritte, weniger Steuergrößen{more}',
-    'makes a run of {t} (the trajectory {a}, {n} vectors of {m} controls for {code} and the run {b}), above the limit of {l} a run may take: fewer steps, fewer controls':
-      'ergibt einen Lauf von {t} (die Trajektorie {a}, {n} Vektoren von {m} Steuergrößen für {code} und den Lauf {b}), über dem Limit von {l} für einen Lauf: weniger Schritte, weniger Steuergrößen',
+    'makes one evaluation update {group} state values ({groupM} per step × {groupS} states), above the limit of {groupL} that keeps one evaluation short enough for the solver to answer: fewer steps or fewer bodies':
+      'lässt eine Auswertung {group} Zustandswerte aktualisieren ({groupM} je Schritt × {groupS} Zustände), über dem Limit von {groupL}, das eine Auswertung kurz genug hält, damit der Löser antwortet: weniger Schritte oder weniger Körper',
+    'makes a run of {t} (the trajectory {a}, {n} vectors of {groupM} controls for {code} and the run {b}), above the limit of {l} a run may take: fewer steps, fewer controls{more}':
+      'ergibt einen Lauf von {t} (die Trajektorie {a}, {n} Vektoren von {groupM} Steuergrößen für {code} und den Lauf {b}), über dem Limit von {l} für einen Lauf: weniger Schritte, weniger Steuergrößen{more}',
+    'makes a run of {t} (the trajectory {a}, {n} vectors of {groupM} controls for {code} and the run {b}), above the limit of {l} a run may take: fewer steps, fewer controls':
+      'ergibt einen Lauf von {t} (die Trajektorie {a}, {n} Vektoren von {groupM} Steuergrößen für {code} und den Lauf {b}), über dem Limit von {l} für einen Lauf: weniger Schritte, weniger Steuergrößen',
     ', or an optimizer with fewer vectors (gd keeps {n})':
       ', oder ein Optimierer mit weniger Vektoren (gd hält {n})',
-    "needs about {a} (the trajectory of {s} steps on the {n} × {m} grid and the optimizer's vectors of {c} controls), above the {l} a smoke run may take: fewer steps, fewer cells or a coarser control mode":
-      'braucht etwa {a} (die Trajektorie von {s} Schritten auf dem {n} × {m}-Gitter und die Vektoren des Optimierers mit {c} Steuergrößen), über den {l}, die ein Rauchlauf belegen darf: weniger Schritte, weniger Zellen oder eine gröbere Steuerungsart',
+    "needs about {a} (the trajectory of {s} steps on the {n} × {m} grid and the optimizer's vectors of {groupC} controls), above the {l} a smoke run may take: fewer steps, fewer cells or a coarser control mode":
+      'braucht etwa {a} (die Trajektorie von {s} Schritten auf dem {n} × {m}-Gitter und die Vektoren des Optimierers mit {groupC} Steuergrößen), über den {l}, die ein Rauchlauf belegen darf: weniger Schritte, weniger Zellen oder eine gröbere Steuerungsart',
     "is '{code}' ({how}), which costs one pass per control: N × controls = {c} exceeds {l}; choose adjoint or auto":
       "ist '{code}' ({how}), was einen Durchlauf je Steuergröße kostet: N × Steuergrößen = {c} übersteigt {l}; adjoint oder auto wählen",
     // The rope's explicit Euler (rope.ts ropeStabilityWarning) and its remedies
