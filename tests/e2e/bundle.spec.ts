@@ -10,6 +10,7 @@ import { gzipSync } from 'node:zlib';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { ALL_JS_GZIP_BUDGET_BYTES, firstPaintChunks, jsChunkGzipBytes } from '../../scripts/bundle-sizes.ts';
+import type { PlotlyApi } from '../../src/ui/plotly.ts';
 import { chartDrawn, openApp } from './helpers.ts';
 
 const DIST = process.env.PW_DIST ?? 'dist';
@@ -70,6 +71,77 @@ test('all the app’s JS together, every chunk gzip, is at most 560 kB', () => {
   expect(total, `all JS gzip ${(total / 1000).toFixed(1)} kB; biggest: ${biggest}`).toBeLessThanOrEqual(
     ALL_JS_GZIP_BUDGET_BYTES,
   );
+});
+
+test('the trimmed chart library draws every colour form it meets, and picks label colours by contrast', async ({
+  page,
+}) => {
+  // The build cuts Plotly's colour library to its rgb, hsl and linear-rgb spaces (scripts/plotlyTrim.ts):
+  // hex, rgb()/rgba(), CSS names, transparent and hsl() must still parse, and the WCAG contrast that
+  // picks a hover label's text colour (computed in linear RGB) must still work.
+  const messages: string[] = [];
+  page.on('console', (m) => messages.push(m.text()));
+  await openApp(page, '/?play=0');
+  const colours = [
+    '#1f77b4',
+    '#abc',
+    'rgba(110, 110, 110, 0.35)',
+    'rgb(10,20,30)',
+    'white',
+    'transparent',
+    'hsl(120, 100%, 25%)',
+    '#000080',
+    '#ffff00',
+  ];
+  const drawn = await page.evaluate(async (list) => {
+    // The UMD bundle also sets window.Plotly when it loads (the charts have loaded it by now).
+    const Plotly = (window as unknown as { Plotly: PlotlyApi }).Plotly;
+    const div = document.createElement('div');
+    div.style.cssText = 'position:fixed;left:0;top:0;width:480px;height:320px';
+    document.body.append(div);
+    await Plotly.newPlot(
+      div,
+      list.map((c, i) => ({ type: 'scatter', mode: 'lines', x: [0, 1], y: [i, i], line: { color: c } })),
+      { showlegend: false, hovermode: 'closest', margin: { l: 0, r: 0, t: 0, b: 0 } },
+    );
+    const lines = [...div.querySelectorAll<SVGPathElement>('.scatterlayer .trace path.js-line')].map(
+      (p) => `${p.style.stroke} ${p.style.strokeOpacity}`,
+    );
+    Plotly.purge(div);
+    // A hover label on a trace of each colour: its text colour is the one of more contrast.
+    const label = async (colour: string): Promise<string> => {
+      await Plotly.newPlot(
+        div,
+        [{ type: 'scatter', mode: 'lines', x: [0, 1], y: [0, 1], line: { color: colour } }],
+        {
+          hovermode: 'closest',
+        },
+      );
+      const fx = (Plotly as unknown as { Fx: { hover(gd: HTMLElement, points: object[]): void } }).Fx;
+      fx.hover(div, [{ curveNumber: 0, pointNumber: 0 }]);
+      const fill =
+        div.querySelector<SVGTextElement>('.hoverlayer .hovertext text.nums')?.style.fill ?? 'none';
+      Plotly.purge(div);
+      return fill;
+    };
+    const labels = [await label('#000080'), await label('#ffff00')];
+    div.remove();
+    return { lines, labels };
+  }, colours);
+  expect(drawn.lines).toEqual([
+    'rgb(31, 119, 180) 1',
+    'rgb(170, 187, 204) 1',
+    'rgb(110, 110, 110) 0.35',
+    'rgb(10, 20, 30) 1',
+    'rgb(255, 255, 255) 1',
+    'rgb(0, 0, 0) 0',
+    'rgb(0, 128, 0) 1',
+    'rgb(0, 0, 128) 1',
+    'rgb(255, 255, 0) 1',
+  ]);
+  // Light text on the dark label, Plotly's dark grey on the light one.
+  expect(drawn.labels).toEqual(['rgb(255, 255, 255)', 'rgb(68, 68, 68)']);
+  expect(messages.filter((m) => /Invalid color/i.test(m))).toEqual([]);
 });
 
 test('the lesson says it is loading while its chunk is held, and a key pressed meanwhile is what it shows', async ({

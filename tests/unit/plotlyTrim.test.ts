@@ -1,12 +1,20 @@
 // The build step that leaves unused trace types and components out of Plotly (scripts/plotlyTrim.ts):
 // on the installed bundle it takes bar, pie and the calendars out of the basic bundle's register list
 // and the unused layout components out of the core's, keeps every other entry in its order, takes out
-// the call that would inject MapLibre's style sheet, marks the module wrappers pure, and refuses code where a module or list is not found exactly once. The
+// the call that would inject MapLibre's style sheet, cuts the colour library to what Plotly's colour
+// module reads and the rgb, hsl and lrgb spaces, marks the module wrappers pure, and refuses code where a module or list is not found exactly once. The
 // browser suite draws every chart of the app with the trimmed bundle; bundle.spec holds its size.
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
-import { UNUSED_COMPONENTS, UNUSED_TRACES, dropMapStyles, trimPlotly } from '../../scripts/plotlyTrim.ts';
+import {
+  COLOR_MODES_KEPT,
+  UNUSED_COMPONENTS,
+  UNUSED_TRACES,
+  dropMapStyles,
+  trimColorModes,
+  trimPlotly,
+} from '../../scripts/plotlyTrim.ts';
 
 const bundlePath = createRequire(import.meta.url).resolve('plotly.js-basic-dist-min');
 const code = readFileSync(bundlePath, 'utf8');
@@ -44,13 +52,53 @@ describe('trimPlotly on the installed Plotly 4.1.2 basic bundle', () => {
     const wrappers = (code.match(/=J\(/g) ?? []).length + (code.match(/=Pt\(/g) ?? []).length;
     expect(wrappers).toBe(377 + 25);
     expect((out.match(/=\/\*@__PURE__\*\/(?:J|Pt)\(/g) ?? []).length).toBe(wrappers);
-    const removed =
-      '$c([Pz(),Wz(),nu(),vF(),AF(),XF(),cN(),DN(),XN(),jN(),mI(),Yg(),SI(),LI(),Si(),M5()])'.length -
-      '$c([Pz(),nu(),vF(),Yg(),LI(),Si(),M5()])'.length +
-      'rH(),XH(),TO()'.length +
-      's==="map"&&Aw()'.length -
-      'void 0'.length;
-    expect(out.length).toBe(code.length - removed + wrappers * '/*@__PURE__*/'.length);
+    // Without the pure marks, the output is the bundle with exactly the edits the other tests name.
+    const exportList = /LG\(I_,\{a98:\(\)=>MZ,[^}]*\}\)/.exec(code)![0];
+    const edited = code
+      .replace('AO.register([rH(),XH(),TO()])', 'AO.register([])')
+      .replace(
+        '$c([Pz(),Wz(),nu(),vF(),AF(),XF(),cN(),DN(),XN(),jN(),mI(),Yg(),SI(),LI(),Si(),M5()])',
+        '$c([Pz(),nu(),vF(),Yg(),LI(),Si(),M5()])',
+      )
+      .replace('s==="map"&&Aw()', 'void 0')
+      .replace(
+        exportList,
+        'LG(I_,{converter:()=>xt,formatHex:()=>_W,formatRgb:()=>MW,wcagContrast:()=>wZ,wcagLuminance:()=>Om})',
+      );
+    expect(out.replaceAll('/*@__PURE__*/', '')).toBe(edited);
+  });
+
+  it('cuts the colour library to the five functions Plotly reads and the rgb, hsl and lrgb spaces', () => {
+    // Plotly's colour module is the library's only user, and reads five names from it.
+    expect(code).toContain(
+      'var{converter:S8,formatHex:oJ,formatRgb:sJ,wcagContrast:uJ,wcagLuminance:fJ}=x8()',
+    );
+    expect(code.match(/[^\w$.]x8\(\)/g)).toHaveLength(1);
+    // The library's ~200 exports become those five.
+    expect(code).toMatch(/LG\(I_,\{a98:\(\)=>MZ,average:/);
+    expect(out).toContain(
+      'LG(I_,{converter:()=>xt,formatHex:()=>_W,formatRgb:()=>MW,wcagContrast:()=>wZ,wcagLuminance:()=>Om})',
+    );
+    // Of its 30 spaces, rgb (Uo), hsl (Wm) and lrgb (E7) are still registered on load; the other 27
+    // registrations, and the 11 spaces declared as copies of another, are pure and go unused.
+    expect(COLOR_MODES_KEPT).toEqual(['rgb', 'hsl', 'lrgb']);
+    expect(code).toContain('var MZ=ft(K_),TZ=ft(t7),');
+    for (const keptSpace of ['SZ=ft(Wm)', 'BZ=ft(E7)', 'ZZ=ft(Uo)']) expect(out).toContain(`,${keptSpace},`);
+    expect(out).toContain('var MZ=/*@__PURE__*/ft(K_),TZ=/*@__PURE__*/ft(t7),');
+    expect(out.match(/=\/\*@__PURE__\*\/ft\(/g)).toHaveLength(27);
+    expect(out).toContain('vV=/*@__PURE__*/Ct(/*@__PURE__*/ot({},Uo),{mode:"a98"');
+    expect(out.match(/=\/\*@__PURE__\*\/Ct\(\/\*@__PURE__\*\/ot\(\{\},/g)).toHaveLength(11);
+    // Only inside the library: Plotly's colour module copies colours with the same helpers, unmarked.
+    expect(out).toContain('Ct(ot({},e),{r:Ay(e.r)');
+  });
+
+  it('refuses a colour space the library lacks, and a library with another user', () => {
+    expect(() => trimColorModes(code, 'J', ['rgb', 'cmyk'])).toThrow(
+      /the colour library has no modeCmyk/,
+    );
+    expect(() => trimColorModes(code.replace('Ka=e=>e>0', 'Ka=(x8(),e=>e>0)'), 'J')).toThrow(
+      /the colour library x8 is called 2 times/,
+    );
   });
 
   it("takes out the call that injects MapLibre's style sheet, so its module can go", () => {
