@@ -93,9 +93,7 @@ describe('trimPlotly on the installed Plotly 4.1.2 basic bundle', () => {
   });
 
   it('refuses a colour space the library lacks, and a library with another user', () => {
-    expect(() => trimColorModes(code, 'J', ['rgb', 'cmyk'])).toThrow(
-      /the colour library has no modeCmyk/,
-    );
+    expect(() => trimColorModes(code, 'J', ['rgb', 'cmyk'])).toThrow(/the colour library has no modeCmyk/);
     expect(() => trimColorModes(code.replace('Ka=e=>e>0', 'Ka=(x8(),e=>e>0)'), 'J')).toThrow(
       /the colour library x8 is called 2 times/,
     );
