@@ -147,7 +147,7 @@ export class Views {
       });
 
     const gd = byId('main-chart');
-    const mainChart = (this.mainChart = new LazyMainChart(gd, store));
+    const mainChart = (this.mainChart = new LazyMainChart(gd, store, byId('chart-legend')));
     // The targets come in a chunk of their own: nothing can be dragged before the first chart is
     // drawn, so their code need not be in the page's first script. They are asked for after it
     // (App.prefetchViews) and placed over the chart when they arrive.

@@ -182,3 +182,43 @@ test('Save SVG and Save PNG carry a legend for every trace they show, and the gh
   expect(pngSize(png)).toEqual({ width: 2 * size.w, height: 2 * size.h });
   writeFileSync(test.info().outputPath('saved.png'), png);
 });
+
+/** The page legend's entries on screen (their `data-legend` keys, in order). */
+function legendShown(page: Page): Promise<string> {
+  return page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('#chart-legend li')]
+      .filter((li) => !li.hidden && li.offsetParent !== null)
+      .map((li) => li.dataset.legend)
+      .join(','),
+  );
+}
+
+test('the page legend names what the figure draws and nothing else', async ({ page }) => {
+  // The lecture's throw at iteration 0: no earlier iterations yet, no god forces, nothing pinned,
+  // no chain and no bounce.
+  const errors = await openApp(page, '/?play=0');
+  await expect.poll(() => legendShown(page)).toBe('arc,target,residual,velocity');
+  // Two steps later the earlier iterations are drawn, and named.
+  await page.getByTestId('step').click();
+  await page.getByTestId('step').click();
+  await expect.poll(() => legendShown(page)).toBe('arc,ghost,target,residual,velocity');
+  // A pinned target is a square of its own.
+  await page.getByTestId('target-handle').focus();
+  await page.keyboard.press('p');
+  await expect.poll(() => legendShown(page)).toBe('arc,ghost,target,residual,velocity,pinned');
+  // One step into each preset: god forces (zero at the initial guess, so no arrows there) draw arrows
+  // along the arc; the rope draws its chain and has no start velocity to show; the bouncing ball marks
+  // its bounces.
+  for (const [preset, first, shown] of [
+    ['god-forces', 'arc,target,residual,velocity', 'arc,ghost,target,residual,velocity,forces'],
+    ['rope-hang', 'arc,chain,target,residual', 'arc,ghost,chain,target,residual'],
+    ['bank-shot', 'arc,target,residual,velocity,bounce', 'arc,ghost,target,residual,velocity,bounce'],
+  ] as const) {
+    errors.push(...(await openApp(page, `/?preset=${preset}&play=0`)));
+    await expect.poll(() => legendShown(page), { timeout: 20_000 }).toBe(first);
+    await expect(page.getByTestId('readout-iteration')).toHaveText('0');
+    await page.getByTestId('step').click();
+    await expect.poll(() => legendShown(page), { timeout: 20_000 }).toBe(shown);
+  }
+  expect(errors).toEqual([]);
+});

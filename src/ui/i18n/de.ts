@@ -73,6 +73,8 @@ const de: Catalogue = {
     'initial velocity v₀': 'Anfangsgeschwindigkeit v₀',
     'god forces aᵢ (per-step controls)': 'Gotteskräfte aᵢ (Steuerung je Schritt)',
     'pinned target (holds)': 'festgestecktes Ziel (bleibt)',
+    'chain at the slider’s timestep': 'Kette beim Zeitschritt des Schiebers',
+    bounce: 'Aufprall',
     'Loading the lesson…': 'Die Lektion wird geladen…',
     'Loading the loss landscape…': 'Die Verlustlandschaft wird geladen…',
     'Loading the keyframe panel…': 'Die Keyframe-Tafel wird geladen…',

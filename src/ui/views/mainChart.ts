@@ -56,6 +56,8 @@ import type { LabelSpace, PixelBox } from '../labelSpacing.ts';
 import type { AxisMap } from '../plotlyInPlace.ts';
 import { tr } from '../words.ts';
 import type { SavedFigure } from './figureButtons.ts';
+import { legendKeys } from './chartLegend.ts';
+import type { LegendKey } from './chartLegend.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View, LabelPosition } from '../view.ts';
 import {
@@ -254,6 +256,9 @@ export class MainChart {
   private targetSides: LabelPosition[] | null = null;
   /** Where the last figure's timestep numbers were spaced (labelSpacing.ts). */
   private labelSpace: LabelSpace | null = null;
+  /** The page legend's entries for the traces drawn, and the traces they were read from. */
+  private legendFrom: Data[] | null = null;
+  private legend: ReadonlySet<LegendKey> | null = null;
   /** Counts of the two ways of drawing, for the benchmark (window.__stc.app). */
   plotlyCalls = 0;
   inPlaceMoves = 0;
@@ -387,6 +392,16 @@ export class MainChart {
       });
     this.drawing = p;
     return p;
+  }
+
+  /** The page legend's entries for the figure on screen (chartLegend.ts), or null before the first draw. */
+  drawnLegendKeys(): ReadonlySet<LegendKey> | null {
+    if (this.drawnData !== this.legendFrom) {
+      this.legendFrom = this.drawnData;
+      const pinned = this.store.scenario.keyframes.some((k) => k.pinned === true);
+      this.legend = this.drawnData ? legendKeys(this.drawnData, pinned) : null;
+    }
+    return this.legend;
   }
 
   /**

@@ -7,16 +7,22 @@
  * chunk that cannot be fetched fails the charts' load, which the chart areas say with a Retry button.
  */
 import type { AppStore } from '../store.ts';
+import { ChartLegend } from './chartLegend.ts';
 import type { MainChart } from './mainChart.ts';
 
 export class LazyMainChart {
   private chart: MainChart | null = null;
   private loading: Promise<MainChart> | null = null;
+  private readonly legend: ChartLegend | null;
 
+  /** `legend`: the page's legend list under the chart, kept to what the figure draws (chartLegend.ts). */
   constructor(
     readonly el: HTMLElement,
     private readonly store: AppStore,
-  ) {}
+    legend: HTMLElement | null = null,
+  ) {
+    this.legend = legend ? new ChartLegend(legend) : null;
+  }
 
   /** The chart's code, fetched once (a failed fetch is forgotten, so calling again retries). */
   load(): Promise<MainChart> {
@@ -40,7 +46,12 @@ export class LazyMainChart {
 
   /** MainChart.draw, or null (nothing drawn) while its code is on its way. */
   draw(now?: number): Promise<unknown> | null {
-    return this.chart?.draw(now) ?? null;
+    const chart = this.chart;
+    if (!chart) return null;
+    const drawn = chart.draw(now);
+    const keys = chart.drawnLegendKeys();
+    if (keys && this.legend) this.legend.show(keys);
+    return drawn;
   }
 
   /** Forget the view so the next draw fits afresh (nothing to forget before the first draw). */
