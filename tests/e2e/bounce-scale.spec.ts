@@ -1,8 +1,11 @@
 // The bouncing ball at N = 100,000 in the browser (issue 19, the hostile user's repro): the ball settles
 // into thousands of contacts on the floor and the ledge, and the page marks at most 128 of them (each an
-// SVG marker) on a thinned arc of about 2,000 states, while the readout counts them all.
+// SVG marker) on a thinned arc of about 2,000 states, while the readout counts them all; and while the
+// run's first iterates come in, the main chart fills its ghost arcs and their numbers in place, without
+// a full Plotly pass over the whole figure (each a long task at this size).
 import { expect, test } from '@playwright/test';
-import { openApp, trace } from './helpers.ts';
+import { GHOST_COUNT } from '../../src/ui/settings.ts';
+import { fullSpeed, openApp, trace } from './helpers.ts';
 
 const REPRO = {
   version: 2,
@@ -33,5 +36,82 @@ test('N = 100,000 bounces: at most 128 markers, about 2,000 states, every contac
   expect(states).toBeLessThanOrEqual(2048 + 2 * 128 + 4);
   const arc = await trace(page, 'arc');
   expect(arc.x.length).toBeLessThanOrEqual(2100);
+  expect(errors).toEqual([]);
+});
+
+test('N = 100,000 bounces: the ghost arcs and their numbers fill in place, with no full Plotly pass', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  // From the page's start, once per display frame: each new `_fullLayout` of the main chart is one
+  // full Plotly pass over its figure (Plotly.newPlot, react, restyle: their defaults ran again; a move
+  // in place makes none), recorded with the iteration on screen.
+  await page.addInitScript(() => {
+    const w = window as unknown as { __passes: { iteration: number; at: number }[] };
+    w.__passes = [];
+    let seen: unknown = undefined;
+    const tick = (): void => {
+      const gd = document.querySelector('[data-testid="main-chart"]') as { _fullLayout?: unknown } | null;
+      const layout = gd?._fullLayout;
+      if (layout !== undefined && layout !== seen) {
+        const text = document.querySelector('[data-testid="readout-iteration"]')?.textContent ?? '';
+        w.__passes.push({ iteration: /^\d+$/.test(text) ? Number(text) : -1, at: performance.now() });
+      }
+      seen = layout;
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  const errors = await openApp(page, `/#scenario=${encodeURIComponent(JSON.stringify(REPRO))}`);
+  await fullSpeed(page);
+  const shown = (): Promise<{
+    iteration: number;
+    stop: string | null;
+    ghostPoints: number[];
+    labels: string[];
+  }> =>
+    page.evaluate(() => {
+      const gd = document.querySelector('[data-testid="main-chart"]')!;
+      const f = window.__stc.app.store.shownFrame;
+      // The ghost traces' drawn lines (points in their SVG paths) and the arc numbers written in the SVG.
+      const groups = Array.from(gd.querySelectorAll('.scatterlayer > g.trace'));
+      const named = (name: string): Element | undefined => {
+        const data = (gd as unknown as { data: { name?: string }[] }).data;
+        const i = data.findIndex((d) => d.name === name);
+        return groups.find(
+          (g) =>
+            (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__?.[0]?.trace?.index ===
+            i,
+        );
+      };
+      const ghostPoints = [1, 2, 3].map(
+        (k) =>
+          (named(`ghosts ${k}`)?.querySelector('path.js-line')?.getAttribute('d') ?? '').split(/[ML]/)
+            .length - 1,
+      );
+      const labels = Array.from(named('arc labels')?.querySelectorAll('g.textpoint text') ?? [])
+        .map((t) => t.textContent ?? '')
+        .filter((t) => t.trim() !== '');
+      return { iteration: f?.iteration ?? -1, stop: f?.stop ?? null, ghostPoints, labels };
+    });
+  // Until the six ghost arcs are all drawn (iteration 7 on) and a few iterates more.
+  await expect.poll(async () => (await shown()).iteration, { timeout: 90_000 }).toBeGreaterThanOrEqual(12);
+  const end = await shown();
+  const passes = await page.evaluate(
+    () => (window as unknown as { __passes: { iteration: number; at: number }[] }).__passes,
+  );
+  // Still running: a stopped run's one sync (Plotly's hover data brought up to date) is not in question.
+  expect(end.stop).toBeNull();
+  // The ghosts hold their arcs (hundreds of points each, drawn in place) and their numbers are written.
+  for (const n of end.ghostPoints) expect(n).toBeGreaterThan(100);
+  expect(end.labels.length).toBeGreaterThan(0);
+  expect(end.labels.length).toBeLessThanOrEqual(GHOST_COUNT);
+  for (const l of end.labels) expect(l).toMatch(/^it\. \d+$/);
+  // The chart's first draws and the first iterates' (the initial guess flies some 20 km, its view is
+  // that wide; the next is back at the ledge): then nothing but moves in place. Before, each ghost
+  // trace's first arc, each new arc number and each new count of timestep numbers made a Plotly.react
+  // of the whole figure (5 to 7 of them from iteration 2 on, 70-120 ms each on a quiet machine).
+  const later = passes.filter((p) => p.iteration >= 2);
+  expect(later, JSON.stringify(passes)).toEqual([]);
   expect(errors).toEqual([]);
 });

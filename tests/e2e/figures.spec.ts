@@ -5,25 +5,35 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
+import { GHOST_COUNT } from '../../src/ui/settings.ts';
 import { lectureIteration, openApp, trace } from './helpers.ts';
 
 interface ArcLabels {
+  /** The labels written (the trace's blank entries left out), with their points and colours. */
   x: number[];
   y: number[];
   text: string[];
   color: string[];
+  /** The trace's entries, blanks included: one per ghost arc slot (GHOST_COUNT) or per figure arc. */
+  entries: number;
 }
 
-/** The `arc labels` trace as Plotly holds it ('' texts while the chart lacks one). */
+/** The `arc labels` trace as Plotly holds it (no labels while the chart lacks the trace). */
 function arcLabels(page: Page): Promise<ArcLabels> {
   return page.evaluate(() => {
     const gd = document.querySelector('[data-testid="main-chart"]') as HTMLElement & {
       data?: { name?: string; x: number[]; y: number[]; text: string[]; textfont: { color: string[] } }[];
     };
     const t = gd.data?.find((d) => d.name === 'arc labels');
-    return t
-      ? { x: t.x, y: t.y, text: t.text, color: t.textfont.color }
-      : { x: [], y: [], text: [], color: [] };
+    if (!t) return { x: [], y: [], text: [], color: [], entries: 0 };
+    const k = t.text.flatMap((s, i) => (s.trim() === '' ? [] : [i]));
+    return {
+      x: k.map((i) => t.x[i]!),
+      y: k.map((i) => t.y[i]!),
+      text: k.map((i) => t.text[i]!),
+      color: k.map((i) => t.textfont.color[i]!),
+      entries: t.text.length,
+    };
   });
 }
 
@@ -77,6 +87,9 @@ test('the ghost arcs are numbered at their ends: iteration 0 at its x_9 = (9, 7.
   // The ghosts of iteration 3 are iterations 0, 1 and 2 (the current arc is the fourth).
   await expect.poll(async () => (await arcLabels(page)).text).toEqual(['it. 0', 'it. 1', 'it. 2']);
   const labels = await arcLabels(page);
+  // One entry per ghost arc the chart can show, blanks for the three not there yet: the count stays
+  // while a run's first iterates come in, so each new number is written in place.
+  expect(labels.entries).toBe(GHOST_COUNT);
   // Iteration 0 (the initial guess) ends at x_9 = (9, 7.2) m, a free place: its label is there.
   expect(labels.x[0]).toBeCloseTo(9, 9);
   expect(labels.y[0]).toBeCloseTo(7.2, 9);
@@ -93,6 +106,7 @@ test('the ghost arcs are numbered at their ends: iteration 0 at its x_9 = (9, 7.
   await page.getByTestId('reset').click();
   await expect(page.getByTestId('readout-iteration')).toHaveText('0');
   await expect.poll(async () => (await arcLabels(page)).text).toEqual([]);
+  expect((await arcLabels(page)).entries).toBe(GHOST_COUNT);
 });
 
 test('the “Trajectories” figure numbers its arcs at their ends in their colours, darkened to text contrast', async ({
@@ -105,7 +119,12 @@ test('the “Trajectories” figure numbers its arcs at their ends in their colo
   // end carries the timestep numbers 7, 8, 9 and the target: no free place, so no label written over
   // them, only a blank entry (one entry per arc, so a label finding room or losing it while a run
   // streams is moved in place, not a Plotly call of the whole chart).
-  await expect.poll(async () => (await arcLabels(page)).text).toEqual(['it. 0', 'it. 1', 'it. 2', ' ']);
+  await expect
+    .poll(async () => {
+      const l = await arcLabels(page);
+      return { text: l.text, entries: l.entries };
+    })
+    .toEqual({ text: ['it. 0', 'it. 1', 'it. 2'], entries: 4 });
   const labels = await arcLabels(page);
   const it0 = await trace(page, 'iteration 0');
   expect(labels.x[0]).toBe(it0.x[9]);

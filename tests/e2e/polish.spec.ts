@@ -105,6 +105,7 @@ async function labelBoxes(page: Page): Promise<{ inData: number; numbers: Box[];
         const datum = (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__;
         if (datum?.[0]?.trace?.index !== i) continue;
         for (const t of g.querySelectorAll('g.textpoint > text')) {
+          if ((t.textContent ?? '').trim() === '') continue; // a blank entry: no number written
           const r = t.getBoundingClientRect();
           out.push({ l: r.left, r: r.right, t: r.top, b: r.bottom, text: t.textContent ?? '' });
         }
@@ -113,7 +114,8 @@ async function labelBoxes(page: Page): Promise<{ inData: number; numbers: Box[];
     };
     const numbers = index('timesteps');
     return {
-      inData: numbers >= 0 ? (data[numbers]!.text ?? []).length : -1,
+      // The numbers written (the trace's blank entries stand for numbers left out).
+      inData: numbers >= 0 ? (data[numbers]!.text ?? []).filter((t) => t.trim() !== '').length : -1,
       numbers: boxesOf(numbers),
       others: [...boxesOf(index('target')), ...boxesOf(index('start'))],
     };

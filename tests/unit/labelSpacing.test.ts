@@ -19,7 +19,7 @@ import {
 import { COLORS, LESSON_COLORS, contrastRatio, textColorOn } from '../../src/ui/theme.ts';
 import { AppStore } from '../../src/ui/store.ts';
 import { POINT_MASS_LAYOUT } from '../../src/ui/stateLayout.ts';
-import { timestepTrace } from '../../src/ui/views/lessonTraces.ts';
+import { BLANK_LABEL, timestepTrace } from '../../src/ui/views/lessonTraces.ts';
 
 /** 100 px per metre on both axes, y up: data (x, y) sits at px (100 x, 100 (10 - y)). */
 const MAP = { x0: 0, x1: 10, y0: 0, y1: 10, width: 1000, height: 1000 };
@@ -133,18 +133,52 @@ describe('timestepTrace', () => {
     const plot = { x0: 0, x1: 12, y0: -1, y1: 1, width: 600, height: 300 };
     const all = timestepTrace(store) as { text: string[]; x: number[] };
     expect(all.text).toEqual(Array.from({ length: 16 }, (_, k) => String(2 * k)));
+    // The numbers written (the trace's other entries are blanks, one entry per labelled step).
+    const written = (t: { text: string[]; x: number[] }): { text: string[]; x: number[] } => ({
+      text: t.text.filter((s) => s !== BLANK_LABEL),
+      x: t.x.filter((_, k) => t.text[k] !== BLANK_LABEL),
+    });
     const spaced = timestepTrace(store, { plot, obstacles: [] }) as { text: string[]; x: number[] };
-    expect(spaced.text).toEqual(['0', '2', '4', '6', '8', '10']);
-    expect(spaced.x).toEqual([0, 2, 4, 6, 8, 10]);
+    expect(written(spaced)).toEqual({ text: ['0', '2', '4', '6', '8', '10'], x: [0, 2, 4, 6, 8, 10] });
+    // Every labelled step keeps its entry at its point, written or not: the count of text elements
+    // stays whatever is written (moves in place rewrite them; a new count needs a whole Plotly call).
+    expect(spaced.text).toHaveLength(16);
+    expect(spaced.x).toEqual(all.x);
     // Between Plotly calls the numbers Plotly drew stay (the SVG moves in place), even on one spot ...
     const drawn = ['0', '2', '12', '14'];
     const kept = timestepTrace(store, { plot, obstacles: [] }, drawn) as { text: string[]; x: number[] };
-    expect(kept.text).toEqual(drawn);
-    expect(kept.x).toEqual([0, 2, 10, 10]);
+    expect(written(kept)).toEqual({ text: drawn, x: [0, 2, 10, 10] });
+    expect(kept.text).toHaveLength(16);
     // ... unless one of them is no longer on the arc: then they are spaced afresh.
-    expect((timestepTrace(store, { plot, obstacles: [] }, ['0', '31']) as { text: string[] }).text).toEqual(
-      spaced.text,
-    );
+    const again = timestepTrace(store, { plot, obstacles: [] }, ['0', '31']) as {
+      text: string[];
+      x: number[];
+    };
+    expect(again.text).toEqual(spaced.text);
+  });
+
+  it('keeps one entry per labelled step on a thinned arc, a blank where two steps share a held state', () => {
+    // A thinned trajectory at N = 100 holding steps 0, 3, 50, 97 and 100 only: the labelled steps
+    // 0, 5, 10, ..., 100 go to their nearest held steps, several to the same one.
+    const N = 100;
+    const held = [0, 3, 50, 97, 100];
+    const trajectory = new Float64Array(4 * held.length);
+    held.forEach((step, k) => (trajectory[4 * k] = step / 10));
+    const store = new AppStore();
+    store.frame = {
+      trajectory,
+      layout: POINT_MASS_LAYOUT,
+      trajectorySteps: Int32Array.from(held),
+    } as unknown as Frame;
+    store.scenario = { ...store.scenario, steps: N };
+    const t = timestepTrace(store) as { text: string[]; x: number[] };
+    // 21 labelled steps, 21 entries; each held step is numbered once, at its first entry.
+    expect(t.text).toHaveLength(21);
+    expect(t.text.filter((s) => s !== BLANK_LABEL)).toEqual(['0', '3', '50', '97', '100']);
+    expect(t.text[0]).toBe('0');
+    expect(t.text[1]).toBe('3'); // step 5's nearest held step
+    expect(t.text[2]).toBe(BLANK_LABEL); // step 10's nearest is 3 too (or 0): taken
+    expect(t.x[2]).toBeCloseTo(t.x[1]!, 12);
   });
 });
 

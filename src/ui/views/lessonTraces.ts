@@ -45,6 +45,9 @@ export function labelledSteps(n: number, max = MAX_TIMESTEP_LABELS): number[] {
   return steps;
 }
 
+/** The text of a timestep number's entry that is not written (a blank: Plotly draws no element for ''). */
+export const BLANK_LABEL = ' ';
+
 /**
  * The arc's dots numbered i = 0..N (thinned when N is large). Emphasised on lesson step 1. With the
  * chart's axis mapping and the boxes other labels take (`space`), a number whose box would overlap one
@@ -54,6 +57,11 @@ export function labelledSteps(n: number, max = MAX_TIMESTEP_LABELS): number[] {
  * is still one of the arc's: the main chart moves its SVG in place between Plotly calls
  * (plotlyInPlace.ts), which a changed set of labels would turn into a whole Plotly call, so it
  * spaces them afresh only when it makes a Plotly call anyway.
+ * The trace has one entry per labelled step (labelledSteps) whatever is written: a number left out,
+ * or a step whose nearest held state another labelled step already took (a thinned trajectory at
+ * large N), is a blank entry (BLANK_LABEL) at its point. So the count of text elements stays while
+ * the arc changes from iterate to iterate, and moves in place can rewrite them; a count that changed
+ * (6 and 7 numbers in turn on the bouncing ball at N = 100,000) made a full Plotly call each time.
  */
 export function timestepTrace(
   store: AppStore,
@@ -63,7 +71,8 @@ export function timestepTrace(
   const frame = store.shownFrame;
   const x: number[] = [];
   const y: number[] = [];
-  const text: string[] = [];
+  /** Each entry's number, or null for a step whose state an earlier entry already numbers. */
+  const label: (string | null)[] = [];
   if (frame) {
     const { trajectory: traj, layout } = frame;
     const held = stateCount(traj, layout);
@@ -77,36 +86,46 @@ export function timestepTrace(
     const body = selected ? keyframeBody(layout, selected) : (arcBodies(layout, keyframes)[0] ?? 0);
     for (const every of labelledSteps(n)) {
       const j = nearestStateIndex(frame, every);
+      if (j < 0) continue;
       const i = stepOfState(frame, j);
-      if (j < 0 || i === previous) continue;
-      previous = i;
       const px = bodyX(traj, layout, body, j);
       const py = bodyY(traj, layout, body, j);
       if (!drawable(px) || !drawable(py)) continue;
       x.push(px);
       y.push(py);
-      text.push(String(i));
+      label.push(i === previous ? null : String(i));
+      previous = i;
     }
   }
   const emphasis = store.lessonStep === 1;
   // On a projector the numbers keep the room's 18 px at every lesson step.
   const fontPx = emphasis || store.presenting ? FONT.size + 4 : FONT.size - 1;
-  // The drawn numbers while each is still on the arc, else spaced afresh (null: all of them).
-  const stay = drawn?.map((label) => text.indexOf(label)) ?? null;
+  // The entries that can be written (one per step), as spacedLabels sees them.
+  const numbered = label.flatMap((t, k) => (t === null ? [] : [k]));
+  const texts = numbered.map((k) => label[k]!);
+  // The drawn numbers while each is still on the arc, else spaced afresh (all of them without `space`).
+  const stay = drawn?.filter((t) => t !== BLANK_LABEL).map((t) => texts.indexOf(t)) ?? null;
   const kept =
     stay && stay.every((i) => i >= 0)
       ? stay
       : space
-        ? spacedLabels(x, y, text, space.plot, fontPx, space.obstacles)
-        : null;
-  const apart = kept !== null && kept.length < text.length;
+        ? spacedLabels(
+            numbered.map((k) => x[k]!),
+            numbered.map((k) => y[k]!),
+            texts,
+            space.plot,
+            fontPx,
+            space.obstacles,
+          )
+        : numbered.map((_, i) => i);
+  const written = new Set(kept.map((i) => numbered[i]!));
   return {
     type: 'scatter',
     mode: 'text',
     name: 'timesteps',
-    x: apart ? kept.map((i) => x[i]!) : x,
-    y: apart ? kept.map((i) => y[i]!) : y,
-    text: apart ? kept.map((i) => text[i]!) : text,
+    x,
+    y,
+    text: label.map((t, k) => (t !== null && written.has(k) ? t : BLANK_LABEL)),
     textposition: 'top left',
     textfont: { color: LESSON_COLORS.timestep, size: fontPx },
     hoverinfo: 'skip',

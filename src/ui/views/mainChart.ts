@@ -71,7 +71,7 @@ import {
 } from '../view.ts';
 import { controlAt, controlCountOf, heldStates, stateIndexOf, stepOfState } from '../frameStates.ts';
 import { forceArrowSteps } from '../../core/thin.ts';
-import { addLessonTraces, lessonLayout, timestepTrace } from './lessonTraces.ts';
+import { BLANK_LABEL, addLessonTraces, lessonLayout, timestepTrace } from './lessonTraces.ts';
 import { sceneOf, surfacePoints } from './surfaces.ts';
 import { sceneTraces } from './sceneLoader.ts';
 import type { SceneTraces } from './sceneLoader.ts';
@@ -261,6 +261,8 @@ export class MainChart {
   private ghostTraces: Data[] = [];
   /** The numbered ghost arcs in those traces (their points as drawn, oldest first). */
   private ghostArcs: GhostArc[] = [];
+  /** The names of those traces that hold no arc, only their zero-length placeholder (ghostData). */
+  private ghostPlaceholders = new Set<string>();
   /** The arc labels' trace last built, and what it was built from (rebuilt only when that changed). */
   private arcLabels: { trace: Data; from: readonly unknown[]; map: string } | null = null;
   private ghostNewest: Float64Array | null | undefined = undefined;
@@ -422,7 +424,10 @@ export class MainChart {
         t.name === 'surfaces' && typeof t.meta === 'string'
           ? { words: t.meta }
           : legendEntry(t.name ?? '', it);
-      const drawn = Array.from(t.x ?? []).some((v) => v !== null && v !== undefined);
+      // (A ghost trace's zero-length placeholder draws nothing: no entry for it.)
+      const drawn =
+        !this.ghostPlaceholders.has(t.name ?? '') &&
+        Array.from(t.x ?? []).some((v) => v !== null && v !== undefined);
       // Traces of one entry (the ghosts' three) share it: the first drawn one shows it.
       const group = entry?.group ?? t.legendgroup ?? t.name ?? '';
       const show = entry !== null && drawn && !seen.has(group);
@@ -761,9 +766,8 @@ export class MainChart {
   private ghostData(now: number): Data[] {
     const st = chartStyle(this.store.presenting);
     // None while a target is dragged: each drag move's run lasts about one display frame, so its
-    // earlier iterates are the arc of a frame ago, and ghosts that were empty when Plotly last drew
-    // cannot be filled in place (plotlyInPlace.ts): each would cost a full Plotly call (a long task at
-    // N = 100,000). They come back with the run after the release.
+    // earlier iterates are the arc of a frame ago, a blur behind the arc rather than context. They
+    // come back with the run after the release.
     const ghosts = this.store.draggingKeyframe !== null ? [] : this.store.shownGhosts;
     // Ghosts are earlier iterates of the shown run: read with its layout, for the bodies the arc shows.
     const layout = this.store.shownFrame?.layout ?? null;
@@ -782,6 +786,7 @@ export class MainChart {
     this.ghostTime = now;
     const traces: Data[] = [];
     const arcs: GhostArc[] = [];
+    const placeholders = new Set<string>();
     const perTrace = Math.ceil(GHOST_COUNT / GHOST_TRACES);
     const runId = this.store.shownFrame?.runId;
     for (let g = 0; g < GHOST_TRACES; g++) {
@@ -802,13 +807,27 @@ export class MainChart {
         gx.push(...p.x);
         gy.push(...p.y);
       }
+      const name = `ghosts ${g + 1}`;
+      // A trace with no point is not drawn at all (no SVG group, no path), so filling it later would
+      // need a full Plotly call (a long task at N = 100,000, three of them while a run's first
+      // iterates come in). A trace with no arc yet holds a line of zero length at the start instead:
+      // a path from the first draw, which later arcs rewrite in place (plotlyInPlace.ts); with butt
+      // line caps (Plotly's) a zero-length line paints nothing, and Plotly keeps both of its points
+      // because the ghosts' lines are not simplified (simplifying would merge them into one point,
+      // which draws no path).
+      if (gx.length === 0) {
+        const [sx, sy] = this.store.scenario.start.position;
+        gx.push(sx, sx);
+        gy.push(sy, sy);
+        placeholders.add(name);
+      }
       traces.push({
         type: 'scatter',
         mode: 'lines',
-        name: `ghosts ${g + 1}`,
+        name,
         x: gx,
         y: gy,
-        line: { color: COLORS.ghost, width: st.ghostWidth },
+        line: { color: COLORS.ghost, width: st.ghostWidth, simplify: false },
         opacity: st.ghostOpacity[0] + ((st.ghostOpacity[1] - st.ghostOpacity[0]) * g) / (GHOST_TRACES - 1),
         hoverinfo: 'skip',
         showlegend: false,
@@ -817,6 +836,7 @@ export class MainChart {
 
     this.ghostTraces = traces;
     this.ghostArcs = arcs;
+    this.ghostPlaceholders = placeholders;
     return traces;
   }
 
@@ -862,12 +882,14 @@ export class MainChart {
             color: textColorOn(t.line.color, COLORS.paper),
           }))
         : this.ghostArcs.map((a) => ({ ...a, text: iterationLabel(a.iteration), color: COLORS.ghostLabel }));
+    // The numbers written (not the blank entries, which take no room).
+    const written = timesteps ? timesteps.text.flatMap((t, k) => (t === BLANK_LABEL ? [] : [k])) : [];
     const numbers = timesteps
       ? markerLabelBoxes(
-          timesteps.x,
-          timesteps.y,
-          timesteps.text,
-          timesteps.text.map(() => 'top left'),
+          written.map((k) => timesteps.x[k]!),
+          written.map((k) => timesteps.y[k]!),
+          written.map((k) => timesteps.text[k]!),
+          written.map(() => 'top left'),
           plot,
           timesteps.textfont.size,
           0,
@@ -888,8 +910,16 @@ export class MainChart {
       if (i >= 0) return [{ x: a.x[i]!, y: a.y[i]!, text: a.text, color: a.color }];
       let last = Math.min(a.x.length, a.y.length) - 1;
       while (last >= 0 && !(Number.isFinite(a.x[last] ?? NaN) && Number.isFinite(a.y[last] ?? NaN))) last--;
-      return last < 0 ? [] : [{ x: a.x[last]!, y: a.y[last]!, text: ' ', color: a.color }];
+      return last < 0 ? [] : [{ x: a.x[last]!, y: a.y[last]!, text: BLANK_LABEL, color: a.color }];
     });
+    // The ghosts' numbers fill up to GHOST_COUNT as a run's first iterates come in: the missing ones
+    // are blanks at the start (where every ghost arc begins), so the count stays GHOST_COUNT from the
+    // first draw and each new number is written in place, not by a Plotly call of the whole chart.
+    if (figure.length === 0) {
+      const [sx, sy] = this.store.scenario.start.position;
+      while (kept.length < GHOST_COUNT)
+        kept.push({ x: sx, y: sy, text: BLANK_LABEL, color: COLORS.ghostLabel });
+    }
     const trace: Data = {
       type: 'scatter',
       mode: 'text',
