@@ -50,7 +50,8 @@ interface Rect {
 function drawnTexts(page: Page): Promise<Rect[]> {
   return page.evaluate(() =>
     Array.from(document.querySelectorAll('[data-testid="main-chart"] .textpoint text'))
-      .filter((t) => t.getBoundingClientRect().width > 0)
+      // Blank entries (' ': a label left out) write nothing.
+      .filter((t) => t.getBoundingClientRect().width > 0 && (t.textContent ?? '').trim() !== '')
       .map((t) => {
         const r = t.getBoundingClientRect();
         const size = parseFloat(getComputedStyle(t).fontSize);

@@ -204,6 +204,7 @@ test("the rope hang at the teaching pace (2 it/s): no drawn iterate's numbers ov
         const datum = (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__;
         if (i < 0 || datum?.[0]?.trace?.index !== i) continue;
         for (const t of g.querySelectorAll('g.textpoint > text')) {
+          if ((t.textContent ?? '').trim() === '') continue; // a blank entry: no number written
           const r = t.getBoundingClientRect();
           if (r.width > 0)
             out.push({ l: r.left, r: r.right, t: r.top, b: r.bottom, text: t.textContent ?? '' });

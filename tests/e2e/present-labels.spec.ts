@@ -23,8 +23,9 @@ function drawnLabels(page: Page): Promise<{ texts: Rect[]; rings: Rect[] }> {
       const r = e.getBoundingClientRect();
       return { text, l: r.left, r: r.right, t: r.top, b: r.bottom };
     };
+    // Blank entries (a number or an arc label left out: ' ') write nothing.
     const texts = Array.from(chart.querySelectorAll('.textpoint text'))
-      .filter((t) => t.getBoundingClientRect().width > 0)
+      .filter((t) => t.getBoundingClientRect().width > 0 && (t.textContent ?? '').trim() !== '')
       .map((t) => rect(t, t.textContent ?? ''));
     // The target trace's markers (the rings under the "k = …" labels).
     const rings = Array.from(chart.querySelectorAll('.scatterlayer .trace')).flatMap((g) =>
