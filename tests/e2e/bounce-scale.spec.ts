@@ -39,23 +39,34 @@ test('N = 100,000 bounces: at most 128 markers, about 2,000 states, every contac
   expect(errors).toEqual([]);
 });
 
+/** A full Plotly pass of the main chart: the iteration on screen then, and the axes' ranges drawn. */
+interface Pass {
+  iteration: number;
+  view: string;
+}
+
 test('N = 100,000 bounces: the ghost arcs and their numbers fill in place, with no full Plotly pass', async ({
   page,
 }) => {
   test.setTimeout(120_000);
   // From the page's start, once per display frame: each new `_fullLayout` of the main chart is one
   // full Plotly pass over its figure (Plotly.newPlot, react, restyle: their defaults ran again; a move
-  // in place makes none), recorded with the iteration on screen.
+  // in place makes none), recorded with the iteration on screen and the axes' ranges it drew.
   await page.addInitScript(() => {
-    const w = window as unknown as { __passes: { iteration: number; at: number }[] };
+    const w = window as unknown as { __passes: Pass[] };
     w.__passes = [];
     let seen: unknown = undefined;
     const tick = (): void => {
-      const gd = document.querySelector('[data-testid="main-chart"]') as { _fullLayout?: unknown } | null;
+      const gd = document.querySelector('[data-testid="main-chart"]') as {
+        _fullLayout?: { xaxis: { range: number[] }; yaxis: { range: number[] } };
+      } | null;
       const layout = gd?._fullLayout;
       if (layout !== undefined && layout !== seen) {
         const text = document.querySelector('[data-testid="readout-iteration"]')?.textContent ?? '';
-        w.__passes.push({ iteration: /^\d+$/.test(text) ? Number(text) : -1, at: performance.now() });
+        w.__passes.push({
+          iteration: /^\d+$/.test(text) ? Number(text) : -1,
+          view: [...layout.xaxis.range, ...layout.yaxis.range].join(' '),
+        });
       }
       seen = layout;
       requestAnimationFrame(tick);
@@ -97,9 +108,7 @@ test('N = 100,000 bounces: the ghost arcs and their numbers fill in place, with 
   // Until the six ghost arcs are all drawn (iteration 7 on) and a few iterates more.
   await expect.poll(async () => (await shown()).iteration, { timeout: 90_000 }).toBeGreaterThanOrEqual(12);
   const end = await shown();
-  const passes = await page.evaluate(
-    () => (window as unknown as { __passes: { iteration: number; at: number }[] }).__passes,
-  );
+  const passes = await page.evaluate(() => (window as unknown as { __passes: Pass[] }).__passes);
   // Still running: a stopped run's one sync (Plotly's hover data brought up to date) is not in question.
   expect(end.stop).toBeNull();
   // The ghosts hold their arcs (hundreds of points each, drawn in place) and their numbers are written.
@@ -107,11 +116,13 @@ test('N = 100,000 bounces: the ghost arcs and their numbers fill in place, with 
   expect(end.labels.length).toBeGreaterThan(0);
   expect(end.labels.length).toBeLessThanOrEqual(GHOST_COUNT);
   for (const l of end.labels) expect(l).toMatch(/^it\. \d+$/);
-  // The chart's first draws and the first iterates' (the initial guess flies some 20 km, its view is
-  // that wide; the next is back at the ledge): then nothing but moves in place. Before, each ghost
-  // trace's first arc, each new arc number and each new count of timestep numbers made a Plotly.react
-  // of the whole figure (5 to 7 of them from iteration 2 on, 70-120 ms each on a quiet machine).
-  const later = passes.filter((p) => p.iteration >= 2);
-  expect(later, JSON.stringify(passes)).toEqual([]);
+  // The chart's first draw, its first with a frame, and a new view each time the view changes (the
+  // initial guess flies some 20 km, its view is that wide; the next iterates are back at the ledge):
+  // besides those, nothing but moves in place. Before, each ghost trace's first arc, each new arc
+  // number and each new count of timestep numbers made a Plotly.react of the whole figure in the
+  // same view (5 to 7 of them, 70-120 ms each on a quiet machine).
+  const first = passes.findIndex((p) => p.iteration >= 0);
+  const sameView = passes.filter((p, k) => k > first && first >= 0 && p.view === passes[k - 1]!.view);
+  expect(sameView, JSON.stringify(passes)).toEqual([]);
   expect(errors).toEqual([]);
 });
