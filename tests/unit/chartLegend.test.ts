@@ -32,6 +32,12 @@ describe('legendKeys', () => {
     expect([...keys].sort()).toEqual(['arc', 'residual', 'target', 'velocity']);
   });
 
+  it('skips the placeholders: traces whose points paint nothing', () => {
+    const ghost = t('ghosts 1', [0, 0]);
+    expect(legendKeys([ghost], false).has('ghost')).toBe(true);
+    expect(legendKeys([ghost], false, new Set(['ghosts 1'])).has('ghost')).toBe(false);
+  });
+
   it('adds the pinned entry only beside a drawn target', () => {
     expect(legendKeys([t('target', [1])], true).has('pinned')).toBe(true);
     expect(legendKeys([t('target', [])], true).has('pinned')).toBe(false);

@@ -36,8 +36,14 @@ function hasPoint(xs: ArrayLike<unknown> | undefined): boolean {
 /**
  * The entries a figure's traces call for: each named trace with a point to see. `pinned`: some
  * keyframe is pinned (its target is drawn as a square on the target trace, so its name cannot tell).
+ * `placeholders`: names of traces whose points paint nothing (mainChart.ts's empty ghost traces hold a
+ * zero-length line so that later arcs can be moved in place).
  */
-export function legendKeys(data: readonly Data[], pinned: boolean): Set<LegendKey> {
+export function legendKeys(
+  data: readonly Data[],
+  pinned: boolean,
+  placeholders: ReadonlySet<string> = new Set(),
+): Set<LegendKey> {
   const keys = new Set<LegendKey>();
   let iterations = false;
   for (const d of data) {
@@ -48,6 +54,7 @@ export function legendKeys(data: readonly Data[], pinned: boolean): Set<LegendKe
       continue;
     }
     const name = t.name ?? '';
+    if (placeholders.has(name)) continue;
     const key = name.startsWith('ghosts ') ? 'ghost' : TRACE_KEYS[name];
     if (key !== undefined && !keys.has(key) && hasPoint(t.x)) keys.add(key);
   }

@@ -401,7 +401,7 @@ export class MainChart {
     if (this.drawnData !== this.legendFrom) {
       this.legendFrom = this.drawnData;
       const pinned = this.store.scenario.keyframes.some((k) => k.pinned === true);
-      this.legend = this.drawnData ? legendKeys(this.drawnData, pinned) : null;
+      this.legend = this.drawnData ? legendKeys(this.drawnData, pinned, this.ghostPlaceholders) : null;
     }
     return this.legend;
   }
