@@ -53,10 +53,20 @@ test('N = 100,000 bounces: the ghost arcs and their numbers fill in place, with 
   // full Plotly pass over its figure (Plotly.newPlot, react, restyle: their defaults ran again; a move
   // in place makes none), recorded with the iteration on screen and the axes' ranges it drew.
   await page.addInitScript(() => {
-    const w = window as unknown as { __passes: Pass[] };
+    const w = window as unknown as { __passes: Pass[]; __convergence: number[] };
     w.__passes = [];
+    // The convergence chart's full passes likewise, each with the points its first line then held.
+    w.__convergence = [];
     let seen: unknown = undefined;
+    let seenConvergence: unknown = undefined;
     const tick = (): void => {
+      const conv = document.querySelector('[data-testid="convergence-chart"]') as {
+        _fullLayout?: unknown;
+        data?: { x: ArrayLike<number> }[];
+      } | null;
+      if (conv?._fullLayout !== undefined && conv._fullLayout !== seenConvergence)
+        w.__convergence.push(conv.data?.[0]?.x.length ?? 0);
+      seenConvergence = conv?._fullLayout;
       const gd = document.querySelector('[data-testid="main-chart"]') as {
         _fullLayout?: { xaxis: { range: number[] }; yaxis: { range: number[] } };
       } | null;
@@ -108,7 +118,10 @@ test('N = 100,000 bounces: the ghost arcs and their numbers fill in place, with 
   // Until the six ghost arcs are all drawn (iteration 7 on) and a few iterates more.
   await expect.poll(async () => (await shown()).iteration, { timeout: 90_000 }).toBeGreaterThanOrEqual(12);
   const end = await shown();
-  const passes = await page.evaluate(() => (window as unknown as { __passes: Pass[] }).__passes);
+  const { passes, convergence } = await page.evaluate(() => {
+    const w = window as unknown as { __passes: Pass[]; __convergence: number[] };
+    return { passes: w.__passes, convergence: w.__convergence };
+  });
   // Still running: a stopped run's one sync (Plotly's hover data brought up to date) is not in question.
   expect(end.stop).toBeNull();
   // The ghosts hold their arcs (hundreds of points each, drawn in place) and their numbers are written.
@@ -124,5 +137,11 @@ test('N = 100,000 bounces: the ghost arcs and their numbers fill in place, with 
   const first = passes.findIndex((p) => p.iteration >= 0);
   const sameView = passes.filter((p, k) => k > first && first >= 0 && p.view === passes[k - 1]!.view);
   expect(sameView, JSON.stringify(passes)).toEqual([]);
+  // The convergence chart: its first draw (no point) and the run's first points (a new series), then
+  // its lines are rewritten in place and its axes grow by range-only relayouts. Before, passing the
+  // 8th iteration changed its ticks from one per iteration to Plotly's own: a Plotly.react of it.
+  expect(convergence.filter((points) => points > 0).length, JSON.stringify(convergence)).toBeLessThanOrEqual(
+    1,
+  );
   expect(errors).toEqual([]);
 });

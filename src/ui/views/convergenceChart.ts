@@ -168,8 +168,15 @@ export class ConvergenceChart implements Drawable {
     const h = scope === 'run' ? history.run : history.all;
     const n = h.length;
     let p: Promise<unknown>;
-    // Unit ticks while the run is short; Plotly's automatic ticks would be fractional there.
-    const unitTicks = n === 0 || h.iterations[n - 1]! - h.iterations[0]! < 8;
+    const streaming = this.streaming();
+    const headroom = streaming && !this.userZoomed && !this.pointerOver;
+    // Unit ticks while the run is short on axes fitted to it; Plotly's automatic ticks would be
+    // fractional there. Axes with headroom span at least 2 × 8 iterations, where automatic ticks are
+    // whole numbers: a streaming run keeps automatic ticks from its first point, so passing its 8th
+    // iteration changes nothing (a change of tick mode is a Plotly.react of the whole chart, a long
+    // task beside a large scenario's frames).
+    const short = n === 0 || h.iterations[n - 1]! - h.iterations[0]! < 8;
+    const unitTicks = short && !(headroom && this.headroomRanges(h) !== null);
     const ticksChanged = unitTicks !== this.unitTicks;
     this.unitTicks = unitTicks;
     const marks = scope === 'all' ? history.runStarts.length + history.marksGeneration * 1e9 : 0;
@@ -180,8 +187,6 @@ export class ConvergenceChart implements Drawable {
       !ticksChanged &&
       marks === this.drawnMarks &&
       palette() === this.drawnPalette;
-    const streaming = this.streaming();
-    const headroom = streaming && !this.userZoomed && !this.pointerOver;
     if (same && !(this.owesDraw && n === this.drawnCount)) {
       if (n === this.drawnCount) return true;
       const o = positive(h.iterations, h.objective, this.drawnCount);
