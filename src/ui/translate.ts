@@ -55,8 +55,8 @@ function compile(from: string, to: string): Pattern {
 
 /** A number as the CLI and the worker write it (a point, maybe an exponent), maybe with its unit ("7.87 MB", "1.5×"). */
 const NUMBER = /^[−-]?\d+(\.\d+)?(e[+-]?\d+)?(×| [A-Za-zµ]{1,3})?$/;
-/** A whole number in the core's digit groups ("483,840": toLocaleString('en-US')), in a `{group…}` part. */
-const GROUPED = /^\d{1,3}(,\d{3})+$/;
+/** A whole number in the core's digit groups ("483,840", "48,200 MB": toLocaleString('en-US')), in a `{group…}` part. */
+const GROUPED = /^\d{1,3}(,\d{3})+( [A-Za-z]{1,3})?$/;
 
 /**
  * A function that gives a text's translation, or null when the catalogue has none. A pattern's parts

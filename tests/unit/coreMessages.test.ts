@@ -257,6 +257,11 @@ describe('the core’s validation messages in German', () => {
     expect(word('has 1,000 more problems (not listed)')).toBe(
       'hat 1.000 weitere Probleme (nicht aufgeführt)',
     );
+    expect(
+      word(
+        "needs about 48,200 MB (the trajectory of 60 steps on the 64 × 64 grid and the optimizer's vectors of 483,840 controls), above the 1,024 MB a smoke run may take: fewer steps, fewer cells or a coarser control mode",
+      ),
+    ).toMatch(/^braucht etwa 48\.200 MB .* mit 483\.840 Steuergrößen\), über den 1\.024 MB,/);
     expect(word('must be at most 200 characters, got 1,234,567')).toBe(
       'darf höchstens 200 Zeichen lang sein, war 1.234.567',
     );

@@ -1022,8 +1022,8 @@ const de: Catalogue = {
       'ergibt einen Lauf von {t} (die Trajektorie {a}, {n} Vektoren von {groupM} Steuergrößen für {code} und den Lauf {b}), über dem Limit von {l} für einen Lauf: weniger Schritte, weniger Steuergrößen',
     ', or an optimizer with fewer vectors (gd keeps {n})':
       ', oder ein Optimierer mit weniger Vektoren (gd hält {n})',
-    "needs about {a} (the trajectory of {s} steps on the {n} × {m} grid and the optimizer's vectors of {groupC} controls), above the {l} a smoke run may take: fewer steps, fewer cells or a coarser control mode":
-      'braucht etwa {a} (die Trajektorie von {s} Schritten auf dem {n} × {m}-Gitter und die Vektoren des Optimierers mit {groupC} Steuergrößen), über den {l}, die ein Rauchlauf belegen darf: weniger Schritte, weniger Zellen oder eine gröbere Steuerungsart',
+    "needs about {groupA} (the trajectory of {s} steps on the {n} × {m} grid and the optimizer's vectors of {groupC} controls), above the {groupL} a smoke run may take: fewer steps, fewer cells or a coarser control mode":
+      'braucht etwa {groupA} (die Trajektorie von {s} Schritten auf dem {n} × {m}-Gitter und die Vektoren des Optimierers mit {groupC} Steuergrößen), über den {groupL}, die ein Rauchlauf belegen darf: weniger Schritte, weniger Zellen oder eine gröbere Steuerungsart',
     "is '{code}' ({how}), which costs one pass per control: N × controls = {c} exceeds {l}; choose adjoint or auto":
       "ist '{code}' ({how}), was einen Durchlauf je Steuergröße kostet: N × Steuergrößen = {c} übersteigt {l}; adjoint oder auto wählen",
     // The rope's explicit Euler (rope.ts ropeStabilityWarning) and its remedies
