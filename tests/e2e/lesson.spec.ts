@@ -260,7 +260,10 @@ test('the “Trajectories” figure draws iterations 0…n of the run in their c
 });
 
 test('the arc’s timesteps are numbered', async ({ page }) => {
-  await openApp(page);
+  // Paused at the initial guess, where every number has room: as the run converges, the arc's step 9
+  // comes onto the target's ring and its number is left out (labelSpacing.ts), so a playing run made
+  // the list depend on how far it had got when the chart library came.
+  await openApp(page, '/?play=0');
   await expect
     .poll(async () =>
       page.evaluate(() => {
