@@ -3,6 +3,7 @@
 // not yet sized) must not ratchet it down for good: once the scroller's box is wide again, the table
 // comes back to the lecture's 10 timestep columns, and it does not swing back and forth.
 import { expect, test } from '@playwright/test';
+import type { Page } from '@playwright/test';
 import { openApp } from './helpers.ts';
 
 test.use({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
@@ -87,7 +88,13 @@ test('at 1024×768 the table shows the slides’ digits, keeps the target step�
     expect(fits, `iteration ${i}: the block fits, the page does not scroll`).toBe(true);
   }
   // The x axis's title is on screen and under none of the chart's buttons.
-  const overlaps = await page.evaluate(() => {
+  expect(await xTitleCoveredBy(page)).toEqual([]);
+  expect(errors).toEqual([]);
+});
+
+/** The chart's buttons that cover the x axis's title (its words, "x (m)"), or ['no x title']. */
+function xTitleCoveredBy(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
     const title = Array.from(document.querySelectorAll('[data-testid="main-chart"] text')).find(
       (t) => t.textContent === 'x (m)',
     );
@@ -101,6 +108,23 @@ test('at 1024×768 the table shows the slides’ digits, keeps the target step�
       )
       .map(([name]) => name);
   });
-  expect(overlaps).toEqual([]);
-  expect(errors).toEqual([]);
+}
+
+test('in German the chart’s buttons keep clear of the x title at 1024×768 and 1280×720', async ({ page }) => {
+  // German words are longer: the row of the chart's buttons (true proportions, the lab, measure)
+  // reached under the x title in its corner at 1024 px.
+  for (const size of [
+    { width: 1024, height: 768 },
+    { width: 1280, height: 720 },
+  ]) {
+    await page.setViewportSize(size);
+    for (const preset of ['lecture', 'rope-hang']) {
+      await openApp(page, `/?present=1&play=0&lang=de&preset=${preset}`);
+      // The buttons in their German words first (the page translates after its first paint).
+      await expect(page.getByTestId('measure-toggle')).toHaveText('Messen');
+      await expect
+        .poll(() => xTitleCoveredBy(page), { message: `${preset} at ${size.width}×${size.height}` })
+        .toEqual([]);
+    }
+  }
 });

@@ -19,7 +19,8 @@ const de: Catalogue = {
     Lesson: 'Lektion',
     'Lecture tour': 'Vorlesungstour',
     Present: 'Präsentieren',
-    'True proportions': 'Echte Proportionen',
+    // Short on purpose: on a projector at 1024 px the chart's three buttons share the x title's row.
+    'True proportions': 'Maßstabstreu',
     'High-contrast colours': 'Kontrastreiche Farben',
     'High-contrast colours: for a projector and colour-blind viewers (key C; kept in the link)':
       'Kontrastreiche Farben: für Beamer und farbenblinde Zuschauer (Taste C; im Link gespeichert)',
@@ -50,7 +51,7 @@ const de: Catalogue = {
       'Das letzte gültige Szenario laden und den Löser neu starten',
     'Use the suggested step size and start again': 'Die vorgeschlagene Schrittweite nehmen und neu beginnen',
     'True proportions: the same scale on both axes (off: each axis fits the arc)':
-      'Echte Proportionen: derselbe Maßstab auf beiden Achsen (aus: jede Achse passt sich der Bahn an)',
+      'Maßstabstreu: derselbe Maßstab auf beiden Achsen (aus: jede Achse passt sich der Bahn an)',
     'Discontinuity lab: φ along a line through the current iterate with three slopes and the contact changes':
       'Unstetigkeitslabor: φ entlang einer Geraden durch die aktuelle Iterierte, mit drei Steigungen und den Kontaktwechseln',
     'Save PNG: the trajectory chart as an image at 2× its size on screen (for slides)':
