@@ -34,10 +34,21 @@ function hasPoint(xs: ArrayLike<unknown> | undefined): boolean {
 }
 
 /**
+ * Whether a trace paints something: a point to see, and not one of the `placeholders` (names of
+ * traces whose points paint nothing: mainChart.ts's empty ghost traces hold a zero-length line so
+ * that later arcs can be moved in place). The page legend and the saved figure's legend both ask this.
+ */
+export function tracePaints(
+  trace: { name?: string; x?: ArrayLike<unknown> },
+  placeholders: ReadonlySet<string>,
+): boolean {
+  return !placeholders.has(trace.name ?? '') && hasPoint(trace.x);
+}
+
+/**
  * The entries a figure's traces call for: each named trace with a point to see. `pinned`: some
  * keyframe is pinned (its target is drawn as a square on the target trace, so its name cannot tell).
- * `placeholders`: names of traces whose points paint nothing (mainChart.ts's empty ghost traces hold a
- * zero-length line so that later arcs can be moved in place).
+ * `placeholders`: as for tracePaints.
  */
 export function legendKeys(
   data: readonly Data[],
@@ -54,9 +65,8 @@ export function legendKeys(
       continue;
     }
     const name = t.name ?? '';
-    if (placeholders.has(name)) continue;
     const key = name.startsWith('ghosts ') ? 'ghost' : TRACE_KEYS[name];
-    if (key !== undefined && !keys.has(key) && hasPoint(t.x)) keys.add(key);
+    if (key !== undefined && !keys.has(key) && tracePaints(t, placeholders)) keys.add(key);
   }
   if (pinned && keys.has('target')) keys.add('pinned');
   // The Trajectories figure draws the earlier iterations in colours and names each in its own legend:

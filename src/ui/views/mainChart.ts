@@ -56,7 +56,7 @@ import type { LabelSpace, PixelBox } from '../labelSpacing.ts';
 import type { AxisMap } from '../plotlyInPlace.ts';
 import { tr } from '../words.ts';
 import type { SavedFigure } from './figureButtons.ts';
-import { legendKeys } from './chartLegend.ts';
+import { legendKeys, tracePaints } from './chartLegend.ts';
 import type { LegendKey } from './chartLegend.ts';
 import { decimateTrajectoryCached } from '../decimate.ts';
 import type { Box as View, LabelPosition } from '../view.ts';
@@ -439,10 +439,7 @@ export class MainChart {
         t.name === 'surfaces' && typeof t.meta === 'string'
           ? { words: t.meta }
           : legendEntry(t.name ?? '', it);
-      // (A ghost trace's zero-length placeholder draws nothing: no entry for it.)
-      const drawn =
-        !this.ghostPlaceholders.has(t.name ?? '') &&
-        Array.from(t.x ?? []).some((v) => v !== null && v !== undefined);
+      const drawn = tracePaints(t, this.ghostPlaceholders);
       // Traces of one entry (the ghosts' three) share it: the first drawn one shows it.
       const group = entry?.group ?? t.legendgroup ?? t.name ?? '';
       const show = entry !== null && drawn && !seen.has(group);
