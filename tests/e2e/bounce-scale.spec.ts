@@ -145,3 +145,80 @@ test('N = 100,000 bounces: the ghost arcs and their numbers fill in place, with 
   );
   expect(errors).toEqual([]);
 });
+
+test('N = 100,000 bounces: the run stops with no full Plotly pass; the pointer brings Plotly up to date', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  // From the page's start, once per display frame: each new `_fullLayout` of the main chart is one
+  // full Plotly pass over its figure (as in the test above), recorded with whether the run had stopped.
+  await page.addInitScript(() => {
+    const w = window as unknown as { __passesStopped: number };
+    w.__passesStopped = 0;
+    let seen: unknown = undefined;
+    const tick = (): void => {
+      const gd = document.querySelector('[data-testid="main-chart"]') as { _fullLayout?: unknown } | null;
+      const stopped = (window as unknown as { __stc?: typeof window.__stc }).__stc?.app.store.shownFrame
+        ?.stop;
+      if (gd?._fullLayout !== undefined && gd._fullLayout !== seen && stopped) w.__passesStopped++;
+      seen = gd?._fullLayout;
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  const errors = await openApp(page, `/#scenario=${encodeURIComponent(JSON.stringify(REPRO))}`);
+  await fullSpeed(page);
+  await expect
+    .poll(() => page.evaluate(() => window.__stc.app.store.shownFrame?.stop ?? null), { timeout: 90_000 })
+    .not.toBeNull();
+  // Sixty display frames on (a second at 60 Hz, well past the sync's SYNC_INTERVAL_MS of standing still).
+  await page.waitForFunction(
+    () =>
+      new Promise<boolean>((resolve) => {
+        let n = 0;
+        const tick = (): void => (++n >= 60 ? resolve(true) : void requestAnimationFrame(tick));
+        requestAnimationFrame(tick);
+      }),
+    null,
+    { timeout: 30_000 },
+  );
+  const passesStopped = (): Promise<number> =>
+    page.evaluate(() => (window as unknown as { __passesStopped: number }).__passesStopped);
+  // The stopped run's last iterate and its predicted arc (its trace held in place by a zero-length line
+  // from the first frame) were drawn in place. Before, the predicted arc's coming was a Plotly.react of
+  // the whole figure (60-140 ms on a quiet machine), and else the sync 250 ms later was one.
+  expect(await passesStopped()).toBe(0);
+  const predictedPoints = (): Promise<{ svg: number; plotly: number }> =>
+    page.evaluate(() => {
+      const gd = document.querySelector('[data-testid="main-chart"]') as unknown as HTMLElement & {
+        data: { name?: string }[];
+        _fullData: { name?: string; x?: ArrayLike<unknown> }[];
+      };
+      const i = gd.data.findIndex((d) => d.name === 'predicted');
+      const group = Array.from(gd.querySelectorAll('.scatterlayer > g.trace')).find(
+        (g) =>
+          (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__?.[0]?.trace?.index === i,
+      );
+      const d = group?.querySelector('path.js-line')?.getAttribute('d') ?? '';
+      return { svg: d.split(/[ML]/).length - 1, plotly: gd._fullData[i]?.x?.length ?? -1 };
+    });
+  const before = await predictedPoints();
+  expect(before.svg).toBeGreaterThan(100);
+  expect(before.plotly).toBe(2); // Plotly's own copy: still the placeholder
+  // The pointer over the chart (a point of the chart itself, not a target's handle over it).
+  const over = await page.evaluate(() => {
+    const el = document.querySelector('[data-testid="main-chart"]')!;
+    const r = el.getBoundingClientRect();
+    for (let fy = 0.3; fy < 0.9; fy += 0.1)
+      for (let fx = 0.2; fx < 0.9; fx += 0.1) {
+        const [x, y] = [r.left + fx * r.width, r.top + fy * r.height];
+        if (el.contains(document.elementFromPoint(x, y))) return { x, y };
+      }
+    return null;
+  });
+  expect(over).not.toBeNull();
+  await page.mouse.move(over!.x, over!.y);
+  await expect.poll(passesStopped, { timeout: 20_000 }).toBe(1);
+  await expect.poll(async () => (await predictedPoints()).plotly, { timeout: 20_000 }).toBeGreaterThan(100);
+  expect(errors).toEqual([]);
+});

@@ -328,7 +328,8 @@ test.describe('at scale', () => {
     });
     expect(Math.abs(end.px - end.wantPx)).toBeLessThan(1);
     expect(Math.abs(end.py - end.wantPy)).toBeLessThan(1);
-    // Paused: one Plotly call each fits the convergence axes to the curves and brings hover up to date.
+    // Paused: one Plotly call fits the convergence axes to the curves and brings its hover up to date;
+    // the main chart's (its hover's copy of the figure, a long task at this size) waits for the pointer.
     const paused = await page.evaluate(() => ({
       ...(window as unknown as { __afterplots: { main: number; convergence: number } }).__afterplots,
     }));
@@ -352,12 +353,43 @@ test.describe('at scale', () => {
                 gd._fullLayout.yaxis.autorange === true,
               all:
                 gd.data[0]!.x.length > 0 && gd.data[0]!.x.length <= window.__stc.app.store.history.run.length,
-              synced: a.main > before.main && a.convergence > before.convergence,
+              synced: a.convergence > before.convergence,
             };
           }, paused),
         { timeout: 20_000 },
       )
       .toEqual({ fitted: true, all: true, synced: true });
+    const afterplots = (): Promise<number> =>
+      page.evaluate(() => (window as unknown as { __afterplots: { main: number } }).__afterplots.main);
+    const mainBefore = await afterplots();
+    // The paused iterate's Plotly call (a new figure the main chart could not move in place) is made
+    // by now; then no call while the pointer is elsewhere, through many display frames.
+    await page.waitForFunction(
+      () =>
+        new Promise<boolean>((resolve) => {
+          let n = 0;
+          const tick = (): void => (++n >= 30 ? resolve(true) : void requestAnimationFrame(tick));
+          requestAnimationFrame(tick);
+        }),
+      null,
+      { timeout: 20_000 },
+    );
+    expect(await afterplots()).toBe(mainBefore);
+    // The pointer over the chart: Plotly's copy of the figure is brought up to date.
+    // (A point of the chart itself: a target's handle over it is not the chart.)
+    const over = await page.evaluate(() => {
+      const el = document.querySelector('[data-testid="main-chart"]')!;
+      const r = el.getBoundingClientRect();
+      for (let fy = 0.3; fy < 0.9; fy += 0.1)
+        for (let fx = 0.2; fx < 0.9; fx += 0.1) {
+          const [x, y] = [r.left + fx * r.width, r.top + fy * r.height];
+          if (el.contains(document.elementFromPoint(x, y))) return { x, y };
+        }
+      return null;
+    });
+    expect(over).not.toBeNull();
+    await page.mouse.move(over!.x, over!.y);
+    await expect.poll(afterplots, { timeout: 20_000 }).toBeGreaterThan(mainBefore);
     expect(errors).toEqual([]);
   });
 

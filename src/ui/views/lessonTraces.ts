@@ -159,19 +159,53 @@ export function controlHaloTraces(data: readonly Data[], store: AppStore): Data[
   return out;
 }
 
+/** The start's hover words (the start trace's own): what a predicted-arc placeholder shows, as it sits there. */
+export const START_HOVERTEMPLATE = 'start (step 0)<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>';
+
+/** The predicted-arc traces handed out as placeholders (see predictedTrace): they paint nothing. */
+const placeholders = new WeakSet<object>();
+
+/** Whether a trace is predictedTrace's placeholder (a zero-length line holding the trace's place). */
+export const isPredictedPlaceholder = (trace: object): boolean => placeholders.has(trace);
+
 /**
  * The first-order prediction of the current arc from the previous iterate, dashed, with open markers
- * so it shows even where it lies exactly on the arc (the lecture: the model is linear in u). Null when
- * off, at a run's start, when the prediction is of an older iterate than the one drawn, and while a
- * target is dragged (each move starts a run whose first frame has a prediction and whose next ones
- * may not: the dashed arc would blink, and the chart's traces change every frame).
+ * so it shows even where it lies exactly on the arc (the lecture: the model is linear in u). None when
+ * off, and while a target is dragged (each move starts a run whose first frame has a prediction and
+ * whose next ones may not: the dashed arc would blink, and the chart's traces change every frame).
+ * At a run's start, or when the prediction is of an older iterate than the one drawn, there is no
+ * prediction to draw: on a long arc (drawn as a line only, no markers) the trace then holds its place
+ * with a zero-length line at the start, as the ghosts do (mainChart.ts ghostData). A stream of
+ * iterates brings no prediction until it stops, and a trace first coming then would need a full
+ * Plotly pass (a long task at N = 100,000); moving the prediction into the placeholder's path needs
+ * none (plotlyInPlace.ts). The placeholder's hover words are the start's, where it sits.
  */
 export function predictedTrace(store: AppStore, keepSteps: readonly number[]): Data | null {
   const f = store.shownFrame;
   const p = store.predicted;
-  if (!store.showPredicted || store.draggingKeyframe !== null) return null;
-  if (!f || !p || p.fromIteration !== f.iteration - 1) return null;
-  if (p.trajectory.length !== f.trajectory.length) return null;
+  if (!store.showPredicted || store.draggingKeyframe !== null || !f) return null;
+  const style = {
+    type: 'scatter',
+    name: 'predicted',
+    // Not simplified: Plotly would merge the placeholder's two equal points into one and draw no path.
+    line: { color: LESSON_COLORS.predicted, width: 3, dash: 'dash', simplify: false },
+    marker: { symbol: 'circle-open', size: 13, color: LESSON_COLORS.predicted, line: { width: 2 } },
+    showlegend: false,
+  } as const;
+  if (!p || p.fromIteration !== f.iteration - 1 || p.trajectory.length !== f.trajectory.length) {
+    if (stateCount(f.trajectory, f.layout) <= PREDICTED_MARKERS) return null;
+    const [sx, sy] = store.scenario.start.position;
+    const placeholder: Data = {
+      ...style,
+      mode: 'lines',
+      x: [sx, sx],
+      y: [sy, sy],
+      customdata: [0, 0],
+      hovertemplate: START_HOVERTEMPLATE,
+    };
+    placeholders.add(placeholder);
+    return placeholder;
+  }
   // The prediction has the shown frame's layout (the same run's states, x_i + (dx_i/du) Δu), and is
   // thinned at the frame's steps when the frame is (the worker does both alike).
   const pts = decimateTrajectoryCached(
@@ -184,16 +218,12 @@ export function predictedTrace(store: AppStore, keepSteps: readonly number[]): D
   );
   const few = pts.x.length <= PREDICTED_MARKERS;
   return {
-    type: 'scatter',
+    ...style,
     mode: few ? 'lines+markers' : 'lines',
-    name: 'predicted',
     x: pts.x.map((v) => (drawable(v) ? v : null)),
     y: pts.y.map((v) => (drawable(v) ? v : null)),
     customdata: pts.step,
-    line: { color: LESSON_COLORS.predicted, width: 3, dash: 'dash' },
-    marker: { symbol: 'circle-open', size: 13, color: LESSON_COLORS.predicted, line: { width: 2 } },
     hovertemplate: 'predicted step %{customdata}<br>x = %{x:.6g} m<br>y = %{y:.6g} m<extra></extra>',
-    showlegend: false,
   };
 }
 

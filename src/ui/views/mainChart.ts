@@ -73,7 +73,14 @@ import {
 } from '../view.ts';
 import { controlAt, controlCountOf, heldStates, stateIndexOf, stepOfState } from '../frameStates.ts';
 import { forceArrowSteps } from '../../core/thin.ts';
-import { BLANK_LABEL, addLessonTraces, lessonLayout, timestepTrace } from './lessonTraces.ts';
+import {
+  BLANK_LABEL,
+  START_HOVERTEMPLATE,
+  addLessonTraces,
+  isPredictedPlaceholder,
+  lessonLayout,
+  timestepTrace,
+} from './lessonTraces.ts';
 import { sceneOf, surfacePoints } from './surfaces.ts';
 import { sceneTraces } from './sceneLoader.ts';
 import type { SceneTraces } from './sceneLoader.ts';
@@ -248,6 +255,8 @@ export class MainChart {
   /** Traces were moved in place since the last Plotly call (plotlyInPlace.ts), and when last. */
   private movedInPlace = false;
   private lastInPlaceMove = -Infinity;
+  /** The chart changed size since the last Plotly call (Plotly then redraws from its own data). */
+  private resizedSincePlotly = false;
   /** The pointer is over the chart: only then can Plotly's hover (its own copy of the data) be seen. */
   private pointerOver = false;
   /** Plotly's `datarevision`, bumped when the arrays changed behind its back. */
@@ -268,6 +277,8 @@ export class MainChart {
   private ghostArcs: GhostArc[] = [];
   /** The names of those traces that hold no arc, only their zero-length placeholder (ghostData). */
   private ghostPlaceholders = new Set<string>();
+  /** The names of the figure's traces that paint nothing: those ghosts, and a predicted arc's placeholder. */
+  private placeholders: ReadonlySet<string> = new Set<string>();
   /** The arc labels' trace last built, and what it was built from (rebuilt only when that changed). */
   private arcLabels: { trace: Data; from: readonly unknown[]; map: string } | null = null;
   private ghostNewest: Float64Array | null | undefined = undefined;
@@ -291,8 +302,14 @@ export class MainChart {
     this.store = store;
     // Made when its chunk arrives (mainChartLoader.ts): the pointer may be over the chart already.
     this.pointerOver = el.matches(':hover');
-    el.addEventListener('pointerenter', () => (this.pointerOver = true));
+    el.addEventListener('pointerenter', () => {
+      this.pointerOver = true;
+      // Plotly's copy of the figure, left behind its SVG, waits for the pointer (syncWanted): now.
+      if (this.movedInPlace) store.touch('chartView');
+    });
     el.addEventListener('pointerleave', () => (this.pointerOver = false));
+    // The draw that follows a resize (onScreen.ts) then syncs.
+    new ResizeObserver(() => (this.resizedSincePlotly = true)).observe(el);
   }
 
   /** Whether a draw is still in progress (the render loop then keeps its frames for the next one). */
@@ -300,9 +317,19 @@ export class MainChart {
     return this.drawing !== null;
   }
 
-  /** Whether a later draw is owed (ghosts put off, or Plotly behind the SVG moved in place). */
+  /** Whether a later draw is owed (ghosts put off, or Plotly behind the SVG moved in place and wanted). */
   get owesDraw(): boolean {
-    return this.ghostsDeferred || this.movedInPlace || this.growthDeferred;
+    return this.ghostsDeferred || this.growthDeferred || (this.movedInPlace && this.syncWanted());
+  }
+
+  /**
+   * Whether Plotly, behind the SVG moved in place, should catch up once the iterate stands still. Its
+   * own copy of the data serves only its hover, its zoom and pan, and its redraw at a resize, so the
+   * sync (a long task at N = 100,000) waits until one of them can need it: the pointer over the chart
+   * (the sync follows its arrival, and Plotly's hover label is redone then), or a new size of the chart.
+   */
+  private syncWanted(): boolean {
+    return this.pointerOver || this.resizedSincePlotly;
   }
 
   /**
@@ -311,8 +338,9 @@ export class MainChart {
    * call (the sync: Plotly's hover data up to date again) SYNC_INTERVAL_MS after the last one while the
    * pointer is over the chart, else only once the run has stopped (paused, converged, refused) and
    * its iterate stood still for SYNC_INTERVAL_MS: no one hovers meanwhile, and at N = 100,000 a sync
-   * is a long task (frames that come slowly, on a loaded machine, made one of every gap); none during
-   * a drag (hover is off then); else `restyle` of the changed traces, or `react`.
+   * is a long task (frames that come slowly, on a loaded machine, made one of every gap), and even
+   * then only once the pointer comes or the chart is resized (syncWanted); none during a drag (hover
+   * is off then); else `restyle` of the changed traces, or `react`.
    * Null when the chart library has not loaded yet (nothing drawn: the view stays stale, renderScheduler.ts).
    */
   draw(now = performance.now()): Promise<unknown> | null {
@@ -326,21 +354,24 @@ export class MainChart {
     if (scene === 'wait') return null;
     const { data, layout } = this.figure(now, scene);
     const dragging = this.store.draggingKeyframe !== null;
-    // At a teaching pace each iterate's numbers are spaced for it (settings.ts RESPACE_LABELS_MAX_RATE).
+    const f = s.shownFrame;
+    const streaming = f !== null && f.playing && f.stop === null;
+    // At a teaching pace each iterate's numbers are spaced for it (settings.ts RESPACE_LABELS_MAX_RATE),
+    // and so is a stopped run's: the sync, which spaced them, waits for the pointer (syncWanted).
     const speed = this.store.speed;
     const respaced =
-      !dragging && speed !== 'max' && speed <= RESPACE_LABELS_MAX_RATE && this.respaceTimesteps(data);
+      !dragging &&
+      (!streaming || (speed !== 'max' && speed <= RESPACE_LABELS_MAX_RATE)) &&
+      this.respaceTimesteps(data);
     let layoutJson = JSON.stringify(layout);
     let plan = planFigureUpdate(this.drawnData, data, layoutJson !== this.drawnLayout);
     // Hover follows the streaming iterates only where a sync is no long task (HOVER_SYNC_MAX_MS).
     const hoverSyncs = this.pointerOver && this.lastPlotlyMs <= HOVER_SYNC_MAX_MS;
-    const f = s.shownFrame;
-    const streaming = f !== null && f.playing && f.stop === null;
     const syncDue =
       this.movedInPlace &&
       !dragging &&
       now - this.lastPlotlyDraw >= SYNC_INTERVAL_MS &&
-      (hoverSyncs || (!streaming && now - this.lastInPlaceMove >= SYNC_INTERVAL_MS));
+      (hoverSyncs || (!streaming && now - this.lastInPlaceMove >= SYNC_INTERVAL_MS && this.syncWanted()));
     if (!syncDue) {
       if (plan.kind === 'none') return Promise.resolve();
       const g = plan.kind === 'restyle' ? plotGeometry(this.el) : null;
@@ -377,6 +408,7 @@ export class MainChart {
         ? Plotly.restyle(this.el, plan.update, plan.indices)
         : Plotly.react(this.el, data, layout, this.config);
     this.lastPlotlyMs = performance.now() - callStart;
+    this.resizedSincePlotly = false;
     this.drawnData = data;
     this.plotlyData = data;
     this.drawnLayout = layoutJson;
@@ -401,7 +433,7 @@ export class MainChart {
     if (this.drawnData !== this.legendFrom) {
       this.legendFrom = this.drawnData;
       const pinned = this.store.scenario.keyframes.some((k) => k.pinned === true);
-      this.legend = this.drawnData ? legendKeys(this.drawnData, pinned, this.ghostPlaceholders) : null;
+      this.legend = this.drawnData ? legendKeys(this.drawnData, pinned, this.placeholders) : null;
     }
     return this.legend;
   }
@@ -439,7 +471,7 @@ export class MainChart {
         t.name === 'surfaces' && typeof t.meta === 'string'
           ? { words: t.meta }
           : legendEntry(t.name ?? '', it);
-      const drawn = tracePaints(t, this.ghostPlaceholders);
+      const drawn = tracePaints(t, this.placeholders);
       // Traces of one entry (the ghosts' three) share it: the first drawn one shows it.
       const group = entry?.group ?? t.legendgroup ?? t.name ?? '';
       const show = entry !== null && drawn && !seen.has(group);
@@ -654,7 +686,7 @@ export class MainChart {
       textposition: 'bottom center',
       textfont: { color: COLORS.start, size: st.font },
       marker: { symbol: 'square', size: START_MARKER_PX, color: COLORS.start },
-      hovertemplate: 'start (step 0)<br>x = %{x:.4g} m<br>y = %{y:.4g} m<extra></extra>',
+      hovertemplate: START_HOVERTEMPLATE,
       showlegend: false,
     });
 
@@ -766,6 +798,11 @@ export class MainChart {
     ];
     this.labelSpace = { plot, obstacles };
     addLessonTraces(data, store, keepSteps, this.labelSpace, drawnTexts(this.plotlyData, 'timesteps'));
+    const predicted = data.find((d) => (d as { name?: string }).name === 'predicted');
+    this.placeholders =
+      predicted && isPredictedPlaceholder(predicted)
+        ? new Set([...this.ghostPlaceholders, 'predicted'])
+        : this.ghostPlaceholders;
     data.push(this.arcLabelTrace(data, plot, obstacles, st));
     return { data, layout: lessonLayout(this.layout(v, st), store, this.el.clientWidth) };
   }
