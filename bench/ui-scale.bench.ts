@@ -9,16 +9,20 @@
 //   3. the rope at M = 32, N = 1,000 with god forces (64,000 controls, L-BFGS, issue 12): a 3 s drag of
 //      the tip's keyframe, then held still: frames drawn per second, long tasks, work per drawn frame,
 //      the frame's size, and the time from holding still until the drawn iterate of the held target
-//      has the tip within 1e-3 m of it (goals: >= 50 frames/s, no task over 50 ms, within 2 s).
+//      has the tip within 1e-3 m of it (goals: >= 50 frames/s, no task over 50 ms, within 2 s);
+//   4. the bouncing ball at N = 100,000 (bench/scaleScenarios.ts, the hostile user's repro of issue
+//      19: thousands of contacts), Gauss-Newton at full speed: the start-up (the page's first draws and
+//      the run's first two views) and then the run through its stop and a second after it: long tasks
+//      (goal: none over 50 ms), the main chart's Plotly calls and moves in place, the contacts marked.
 // Figures only: nothing is asserted. Run with `npm run bench:ui` (after the lecture benchmark);
-// SCALE_PART=points or SCALE_PART=rope runs one of the two scenarios.
+// SCALE_PART=points, SCALE_PART=rope or SCALE_PART=bounce runs one of the scenarios.
 import { loadavg } from 'node:os';
 import { chromium } from '@playwright/test';
 import type { Browser, Page } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../playwright.config.ts';
 import { startPreview } from '../scripts/preview.ts';
 import type { Scenario } from '../src/core/index.ts';
-import { pointsAtScaleScenario, ropeScenario } from './scaleScenarios.ts';
+import { bounceAtScaleScenario, pointsAtScaleScenario, ropeScenario } from './scaleScenarios.ts';
 import {
   PROBES,
   endWindow,
@@ -215,11 +219,89 @@ async function ropeAtScale(browser: Browser, url: string): Promise<void> {
   await page.close();
 }
 
+/** How long the bench waits, at most, for the bouncing ball's run to stop (ms), and how long it then watches. */
+const BOUNCE_STOP_TIMEOUT_MS = 120_000;
+const BOUNCE_AFTER_STOP_MS = 1000;
+
+/**
+ * Resolves, polled once per animation frame, when `condition` (page-side JS, an expression) holds:
+ * the ms it took, or NaN after `timeoutMs`; then `afterMs` more of display frames.
+ */
+async function msUntil(page: Page, condition: string, timeoutMs: number, afterMs = 0): Promise<number> {
+  return page.evaluate<number>(`new Promise((resolve) => {
+    const t0 = performance.now();
+    const tick = () => {
+      const now = performance.now();
+      if (${condition}) {
+        const took = now - t0;
+        const after = () => (performance.now() - now >= ${afterMs} ? resolve(took) : requestAnimationFrame(after));
+        after();
+      } else if (now - t0 > ${timeoutMs}) resolve(NaN);
+      else requestAnimationFrame(tick);
+    };
+    tick();
+  })`);
+}
+
+/** Part 4: the bouncing ball at N = 100,000 with its thousands of contacts: start-up, the run, its stop. */
+async function bounceAtScale(browser: Browser, url: string): Promise<void> {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  await page.addInitScript({ content: PROBES });
+  await page.goto(`${url}#scenario=${encodeURIComponent(JSON.stringify(bounceAtScaleScenario))}`);
+  await page.getByTestId('target-handle').first().waitFor({ state: 'visible', timeout: 60_000 });
+  const slider = page.getByTestId('speed');
+  await slider.fill((await slider.getAttribute('max')) ?? '10');
+  console.log(
+    `Bouncing ball: N = ${bounceAtScaleScenario.steps}, ledge, Gauss-Newton, full speed; load average ${loadavg()[0]!.toFixed(1)}`,
+  );
+  const shown = 'window.__stc.app.store.shownFrame';
+  // Start-up: the page's first draws and the run's first two views (the initial guess flies some
+  // 20 km, the next iterates are back at the ledge), each a Plotly pass of the whole figure.
+  // From the page's start (the long-task probe is installed before the app's script).
+  await msUntil(page, `(${shown}?.iteration ?? -1) >= 2`, 60_000);
+  const startup = await endWindow(page, 0);
+  console.log(
+    `  start-up to iteration 2 drawn     ${fmt(startup.elapsedMs / 1000, 2)} s from the page's start, main-thread tasks ${longTaskText(startup.longTasks)}`,
+  );
+  const chart = 'window.__stc.app.mainChart.now';
+  const calls = (): Promise<{ plotly: number; moves: number }> =>
+    page.evaluate<{ plotly: number; moves: number }>(
+      `({ plotly: ${chart}.plotlyCalls, moves: ${chart}.inPlaceMoves })`,
+    );
+  const c0 = await calls();
+  const it0 = Number(await page.getByTestId('readout-iteration').textContent());
+  const r0 = await startWindow(page);
+  const stopped = await msUntil(page, `${shown}?.stop != null`, BOUNCE_STOP_TIMEOUT_MS, BOUNCE_AFTER_STOP_MS);
+  const run = await endWindow(page, r0);
+  const c1 = await calls();
+  const it1 = Number(await page.getByTestId('readout-iteration').textContent());
+  const stop = await page.evaluate<string>(`String(${shown}?.stop ?? 'none')`);
+  console.log(
+    `  run to its stop (${stop})        ${Number.isFinite(stopped) ? `${fmt(stopped / 1000, 2)} s more` : `not within ${BOUNCE_STOP_TIMEOUT_MS / 1000} s`}, iterations ${it0} to ${it1}, watched ${fmt(BOUNCE_AFTER_STOP_MS / 1000, 1)} s after it`,
+  );
+  console.log(`  frames drawn per second           ${fmt(run.drawnFps)}   (display ${fmt(run.displayFps)})`);
+  console.log(`  main-thread tasks                 ${longTaskText(run.longTasks)}   (goal: none over 50 ms)`);
+  console.log(
+    `  main chart                        ${c1.plotly - c0.plotly} Plotly calls, ${c1.moves - c0.moves} moves in place`,
+  );
+  const marked = await page.evaluate<{ marked: number; states: number }>(`(() => {
+    const gd = document.querySelector('[data-testid="main-chart"]');
+    const b = gd.data.find((d) => d.name === 'bounces');
+    return { marked: b ? b.x.length : 0, states: ${shown}?.trajectorySteps?.length ?? -1 };
+  })()`);
+  const counted = (await page.getByTestId('readout-bounces').textContent())?.split(' ')[0] ?? '?';
+  console.log(
+    `  contacts                          ${counted} counted, ${marked.marked} marked; ${marked.states} states drawn of ${bounceAtScaleScenario.steps + 1}`,
+  );
+  await page.close();
+}
+
 const server = await startPreview();
 try {
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
   if (PART === 'all' || PART === 'points') await pointsAtScale(browser, server.url);
   if (PART === 'all' || PART === 'rope') await ropeAtScale(browser, server.url);
+  if (PART === 'all' || PART === 'bounce') await bounceAtScale(browser, server.url);
   await browser.close();
 } finally {
   server.stop();

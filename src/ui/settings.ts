@@ -23,7 +23,7 @@ export const GHOST_REDRAW_MS = 150;
 /**
  * Time in ms the main chart's SVG is moved in place (src/ui/plotlyInPlace.ts) before a real Plotly
  * call brings its hover data up to date: while the pointer is over the chart (HOVER_SYNC_MAX_MS), and
- * once a stopped run's iterate has stood still this long with the pointer over the chart or the chart
+ * once a stopped run's iterate has stood still this long with the pointer over the chart or the window
  * resized. None during a drag or with the pointer elsewhere (no one hovers then, and at N = 100,000
  * each sync is a long task); the pointer's arrival brings the sync.
  */

@@ -13,7 +13,7 @@ import { lectureScenario, ropeAtScaleScenario } from '../../src/core/index.ts';
 import { MAX_FORCE_ARROWS } from '../../src/ui/settings.ts';
 import { THIN_POINTS } from '../../src/worker/frameTrajectory.ts';
 import { THIN_CONTROLS_ABOVE } from '../../src/core/thin.ts';
-import { openApp, findTrace, trace } from './helpers.ts';
+import { openApp, findTrace, pauseAndSettle, trace } from './helpers.ts';
 
 const link = (s: Scenario): string =>
   `/#scenario=${encodeURIComponent(JSON.stringify({ version: 2, ...s }))}`;
@@ -328,42 +328,87 @@ test.describe('at scale', () => {
     });
     expect(Math.abs(end.px - end.wantPx)).toBeLessThan(1);
     expect(Math.abs(end.py - end.wantPy)).toBeLessThan(1);
-    // Paused: one Plotly call fits the convergence axes to the curves and brings its hover up to date;
-    // the main chart's (its hover's copy of the figure, a long task at this size) waits for the pointer.
+    // Paused: a range-only relayout fits the convergence axes to the curves as Plotly's autorange would
+    // (x from 0 to the last iteration, y padded by 5 % of the axis at each end); Plotly's copy of either
+    // chart's data (its hover's; a Plotly call of the main chart is a long task at this size) waits for
+    // the pointer.
     const paused = await page.evaluate(() => ({
       ...(window as unknown as { __afterplots: { main: number; convergence: number } }).__afterplots,
     }));
-    await page.getByTestId('play').click();
+    /** The convergence chart's full Plotly passes so far (a range-only relayout makes none). */
+    const convergencePasses = (): Promise<number> =>
+      page.evaluate(() => (window as unknown as { __conv: { figures: number } }).__conv.figures);
+    const passesAtPause = await convergencePasses();
+    // (No iterate comes after this: the worker said it stopped.)
+    await pauseAndSettle(page);
+    /** The convergence chart's drawn ranges, and the data's extents (y in decades). */
+    const convergenceAxes = (): Promise<{
+      x: number[];
+      y: number[];
+      data: { x: number[]; y: number[] };
+      autorange: boolean;
+      plotlyPoints: number;
+      points: number;
+      history: number;
+    }> =>
+      page.evaluate(() => {
+        const gd = document.querySelector('[data-testid="convergence-chart"]') as unknown as {
+          _fullLayout: {
+            xaxis: { range: number[]; autorange?: unknown };
+            yaxis: { range: number[]; autorange?: unknown };
+          };
+          _fullData: { x: ArrayLike<number> }[];
+          data: { x: ArrayLike<number>; y: ArrayLike<number> }[];
+        };
+        const xs = gd.data.flatMap((t) => Array.from(t.x));
+        const ys = gd.data
+          .flatMap((t) => Array.from(t.y))
+          .filter((v) => v > 0)
+          .map(Math.log10);
+        const l = gd._fullLayout;
+        return {
+          x: l.xaxis.range,
+          y: l.yaxis.range,
+          data: { x: [Math.min(...xs), Math.max(...xs)], y: [Math.min(...ys), Math.max(...ys)] },
+          autorange: l.xaxis.autorange === true && l.yaxis.autorange === true,
+          plotlyPoints: gd._fullData[0]!.x.length,
+          points: gd.data[0]!.x.length,
+          history: window.__stc.app.store.history.run.length,
+        };
+      });
+    const fits = (a: Awaited<ReturnType<typeof convergenceAxes>>): boolean => {
+      const pad = (a.data.y[1]! - a.data.y[0]!) / 18;
+      return (
+        Math.abs(a.x[0]! - Math.min(0, a.data.x[0]!)) < 1e-9 &&
+        Math.abs(a.x[1]! - a.data.x[1]!) < 1e-9 &&
+        Math.abs(a.y[0]! - (a.data.y[0]! - pad)) < 1e-6 &&
+        Math.abs(a.y[1]! - (a.data.y[1]! + pad)) < 1e-6
+      );
+    };
+    const afterplots = (): Promise<{ main: number; convergence: number }> =>
+      page.evaluate(() => ({
+        ...(window as unknown as { __afterplots: { main: number; convergence: number } }).__afterplots,
+      }));
     await expect
       .poll(
-        () =>
-          page.evaluate((before) => {
-            const gd = document.querySelector('[data-testid="convergence-chart"]') as unknown as {
-              layout: { xaxis: { autorange?: unknown } };
-              _fullLayout: { xaxis: { autorange?: unknown }; yaxis: { autorange?: unknown } };
-              data: { x: ArrayLike<number> }[];
-            };
-            const a = (window as unknown as { __afterplots: { main: number; convergence: number } })
-              .__afterplots;
-            return {
-              // Fitted as drawn, not only as asked: the range relayouts left no range behind.
-              fitted:
-                gd.layout.xaxis.autorange !== false &&
-                gd._fullLayout.xaxis.autorange === true &&
-                gd._fullLayout.yaxis.autorange === true,
-              all:
-                gd.data[0]!.x.length > 0 && gd.data[0]!.x.length <= window.__stc.app.store.history.run.length,
-              synced: a.convergence > before.convergence,
-            };
-          }, paused),
+        async () => {
+          const a = await convergenceAxes();
+          const n = await afterplots();
+          return {
+            fitted: fits(a),
+            all: a.points > 0 && a.points <= a.history,
+            drawn: n.convergence > paused.convergence,
+          };
+        },
         { timeout: 20_000 },
       )
-      .toEqual({ fitted: true, all: true, synced: true });
-    const afterplots = (): Promise<number> =>
-      page.evaluate(() => (window as unknown as { __afterplots: { main: number } }).__afterplots.main);
-    const mainBefore = await afterplots();
-    // The paused iterate's Plotly call (a new figure the main chart could not move in place) is made
-    // by now; then no call while the pointer is elsewhere, through many display frames.
+      .toEqual({ fitted: true, all: true, drawn: true });
+    const before = await afterplots();
+    const fitted = await convergenceAxes();
+    // Fitted by a range-only relayout: no full pass over the figure (before, a Plotly.react of it,
+    // 20-80 ms on a quiet machine, in the frame the run stopped).
+    expect(await convergencePasses()).toBe(passesAtPause);
+    // No Plotly call of either chart while the pointer is elsewhere, through many display frames.
     await page.waitForFunction(
       () =>
         new Promise<boolean>((resolve) => {
@@ -374,22 +419,39 @@ test.describe('at scale', () => {
       null,
       { timeout: 20_000 },
     );
-    expect(await afterplots()).toBe(mainBefore);
-    // The pointer over the chart: Plotly's copy of the figure is brought up to date.
-    // (A point of the chart itself: a target's handle over it is not the chart.)
-    const over = await page.evaluate(() => {
-      const el = document.querySelector('[data-testid="main-chart"]')!;
-      const r = el.getBoundingClientRect();
-      for (let fy = 0.3; fy < 0.9; fy += 0.1)
-        for (let fx = 0.2; fx < 0.9; fx += 0.1) {
-          const [x, y] = [r.left + fx * r.width, r.top + fy * r.height];
-          if (el.contains(document.elementFromPoint(x, y))) return { x, y };
-        }
-      return null;
-    });
-    expect(over).not.toBeNull();
-    await page.mouse.move(over!.x, over!.y);
-    await expect.poll(afterplots, { timeout: 20_000 }).toBeGreaterThan(mainBefore);
+    expect(await afterplots()).toEqual(before);
+    // The pointer over a chart brings Plotly's copy of it up to date. (A point of the chart itself: a
+    // target's handle over the main chart is not the chart.)
+    const pointAt = (testId: string): Promise<{ x: number; y: number } | null> =>
+      page.evaluate((id) => {
+        const el = document.querySelector(`[data-testid="${id}"]`)!;
+        const r = el.getBoundingClientRect();
+        for (let fy = 0.3; fy < 0.9; fy += 0.1)
+          for (let fx = 0.2; fx < 0.9; fx += 0.1) {
+            const [x, y] = [r.left + fx * r.width, r.top + fy * r.height];
+            if (el.contains(document.elementFromPoint(x, y))) return { x, y };
+          }
+        return null;
+      }, testId);
+    const overMain = await pointAt('main-chart');
+    expect(overMain).not.toBeNull();
+    await page.mouse.move(overMain!.x, overMain!.y);
+    await expect
+      .poll(async () => (await afterplots()).main, { timeout: 20_000 })
+      .toBeGreaterThan(before.main);
+    await page.getByTestId('convergence-chart').scrollIntoViewIfNeeded();
+    const overConvergence = await pointAt('convergence-chart');
+    expect(overConvergence).not.toBeNull();
+    await page.mouse.move(overConvergence!.x, overConvergence!.y);
+    await expect.poll(async () => (await convergenceAxes()).autorange, { timeout: 20_000 }).toBe(true);
+    // Plotly's own fit: every point, and the ranges the relayout drew (the curves did not move).
+    const synced = await convergenceAxes();
+    expect(await convergencePasses()).toBeGreaterThan(passesAtPause);
+    expect(synced.plotlyPoints).toBe(synced.points);
+    for (let i = 0; i < 2; i++) {
+      expect(synced.x[i]).toBeCloseTo(fitted.x[i]!, 9);
+      expect(synced.y[i]).toBeCloseTo(fitted.y[i]!, 6);
+    }
     expect(errors).toEqual([]);
   });
 

@@ -15,8 +15,9 @@
  * (plotlyInPlace.ts). When a point falls outside, only the axes' ranges move: a range-only
  * Plotly.relayout, which skips the figure's defaults, calc and legend and redraws just the two axes
  * and the lines from Plotly's last data (about a sixth of a react's cost), after which the lines are
- * rewritten in place again through every point. Once the run stops, one Plotly call fits the axes to
- * the curves again and brings Plotly's hover data up to date.
+ * rewritten in place again through every point. Once the run stops, a range-only relayout fits the
+ * axes to the curves as Plotly's autorange would, and a Plotly call brings its hover data up to date
+ * when the pointer comes over the chart (or the window is resized).
  */
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { ConvergenceHistory, Series } from '../convergenceHistory.ts';
@@ -98,6 +99,8 @@ export class ConvergenceChart implements Drawable {
   /** The user zoomed or panned (a Plotly relayout of a range): the axes are theirs, no headroom. */
   private userZoomed = false;
   private pointerOver = false;
+  /** The window was resized since the last Plotly call that drew the data (Plotly redraws then). */
+  private resizedSincePlotly = false;
   private listening = false;
   /** Our own range relayouts under way: their plotly_relayout event is not the user's zoom. */
   private ownRelayouts = 0;
@@ -114,8 +117,18 @@ export class ConvergenceChart implements Drawable {
     this.el = el;
     this.store = store;
     this.pointerOver = el.matches(':hover');
-    el.addEventListener('pointerenter', () => (this.pointerOver = true));
+    el.addEventListener('pointerenter', () => {
+      this.pointerOver = true;
+      // Plotly's copy of the curves, left behind the SVG at a run's stop, waits for the pointer: now.
+      if (this.movedInPlace) store.touch('charts');
+    });
     el.addEventListener('pointerleave', () => (this.pointerOver = false));
+    // A window resize (the browser's, or the page's own after a layout change) makes Plotly redraw
+    // the lines from its own copy (`responsive`), so the next draw brings that copy up to date.
+    window.addEventListener('resize', () => {
+      this.resizedSincePlotly = true;
+      if (this.movedInPlace) store.touch('charts');
+    });
   }
 
   get busy(): boolean {
@@ -132,9 +145,14 @@ export class ConvergenceChart implements Drawable {
     return this.rangeCalls;
   }
 
-  /** Owed once the run stops: the axes fitted to the curves again, Plotly's data up to date. */
+  /**
+   * Owed once the run stops: the axes fitted to the curves again; and Plotly's data brought up to date
+   * once it can be seen (its hover, zoom and pan, its redraw at a resize): with the pointer over the
+   * chart, or after a resize.
+   */
   get owesDraw(): boolean {
-    return (this.movedInPlace || (this.headroom && !this.userZoomed)) && !this.streaming();
+    const syncWanted = this.pointerOver || this.resizedSincePlotly;
+    return ((this.movedInPlace && syncWanted) || (this.headroom && !this.userZoomed)) && !this.streaming();
   }
 
   /** Whether the shown run is iterating on its own (frames keep coming), not stopped or paused. */
@@ -187,6 +205,26 @@ export class ConvergenceChart implements Drawable {
       !ticksChanged &&
       marks === this.drawnMarks &&
       palette() === this.drawnPalette;
+    // The run stopped with axes with headroom (or, so fitted, it has points still to come): they are
+    // fitted to the curves as Plotly's autorange would (fittedRanges) by a range-only relayout, the
+    // lines drawn in place through every point, and Plotly's copy of the data waits for the pointer
+    // (owesDraw). A full Plotly call here would be a long task in the frame the run stops (its
+    // defaults, both axes' ticks and the legend measured).
+    const stopFit = this.headroom || (this.movedInPlace && n > this.drawnCount);
+    if (same && stopFit && !streaming && !this.userZoomed && !this.pointerOver) {
+      const fitted = this.fittedRanges(h);
+      const o = positive(h.iterations, h.objective, this.drawnCount);
+      const g = positive(h.iterations, h.gradientNorm, this.drawnCount);
+      const fit = fitted ? this.growAxesInPlace(Plotly, h, [o, g], fitted) : null;
+      if (fit) {
+        this.calls++;
+        this.rangeCalls++;
+        this.headroom = false;
+        this.drawnCount = n;
+        this.drawing = fit.finally(() => (this.drawing = null));
+        return true;
+      }
+    }
     if (same && !(this.owesDraw && n === this.drawnCount)) {
       if (n === this.drawnCount) return true;
       const o = positive(h.iterations, h.objective, this.drawnCount);
@@ -196,7 +234,8 @@ export class ConvergenceChart implements Drawable {
           this.drawnCount = n;
           return true;
         }
-        const grown = this.growAxesInPlace(Plotly, h, [o, g]);
+        const room = this.headroomRanges(h);
+        const grown = room ? this.growAxesInPlace(Plotly, h, [o, g], room) : null;
         if (grown) {
           this.calls++;
           this.rangeCalls++;
@@ -220,6 +259,7 @@ export class ConvergenceChart implements Drawable {
     }
     this.calls++;
     this.movedInPlace = false;
+    this.resizedSincePlotly = false;
     this.el.dataset.scope = scope;
     this.drawnScope = scope;
     this.drawnGeneration = h.generation;
@@ -271,18 +311,19 @@ export class ConvergenceChart implements Drawable {
   }
 
   /**
-   * A point fell outside the drawn axes with headroom: moves only the axes' ranges to new headroom
-   * for the whole series (a range-only relayout), then rewrites the two lines in place through every
-   * point on them. Null, having changed nothing, when Plotly's drawn data is not there to extend.
+   * A point fell outside the drawn axes with headroom, or the run stopped: moves only the axes' ranges
+   * to `room` (new headroom for the whole series, or the fitted ranges; y in decades) by a range-only
+   * relayout, then rewrites the two lines in place through every point on them. Null, having changed
+   * nothing, when Plotly's drawn data is not there to extend.
    */
   private growAxesInPlace(
     Plotly: NonNullable<ReturnType<typeof plotlyNow>>,
     h: Series,
     added: { x: number[]; y: number[] }[],
+    room: { x: [number, number]; y: [number, number] },
   ): Promise<unknown> | null {
     const gd = this.el as HTMLElement & { data?: { x?: unknown; y?: unknown }[] };
-    const room = this.headroomRanges(h);
-    if (!room || !gd.data) return null;
+    if (!gd.data) return null;
     const lines: { x: number[]; y: number[] }[] = [];
     for (let i = 0; i < added.length; i++) {
       const t = gd.data[i];
@@ -416,6 +457,33 @@ export class ConvergenceChart implements Drawable {
         ...(room ? { range: room.y, autorange: false } : {}),
       },
     };
+  }
+
+  /**
+   * The ranges Plotly's autorange gives the curves (y in decades), so the sync that follows once the
+   * pointer comes moves nothing: x from 0 (`rangemode: 'tozero'`) to the last iteration with a point,
+   * unpadded as Plotly leaves a lines-only trace's x; y padded at each end by 5 % of the axis, the
+   * curves filling its middle 90 % (span / 18 each side). Null when the curves have no span in x or y
+   * (Plotly's own fit of a lone point is left to a Plotly call).
+   */
+  private fittedRanges(h: Series): { x: [number, number]; y: [number, number] } | null {
+    let lo = Infinity;
+    let hi = -Infinity;
+    let first = Infinity;
+    let last = -Infinity;
+    for (const values of [h.objective, h.gradientNorm])
+      for (let i = 0; i < values.length; i++) {
+        const v = values[i]!;
+        if (!(v > 0 && v < Number.MAX_VALUE)) continue;
+        lo = Math.min(lo, v);
+        hi = Math.max(hi, v);
+        first = Math.min(first, h.iterations[i]!);
+        last = Math.max(last, h.iterations[i]!);
+      }
+    const x0 = Math.min(0, first);
+    if (!(hi > lo) || !(last > x0)) return null;
+    const pad = (Math.log10(hi) - Math.log10(lo)) / 18;
+    return { x: [x0, last], y: [Math.log10(lo) - pad, Math.log10(hi) + pad] };
   }
 
   /** Axis ranges with room to grow for a streaming series (y in decades: the log axis's units); null when it has no point to draw. */

@@ -255,7 +255,7 @@ export class MainChart {
   /** Traces were moved in place since the last Plotly call (plotlyInPlace.ts), and when last. */
   private movedInPlace = false;
   private lastInPlaceMove = -Infinity;
-  /** The chart changed size since the last Plotly call (Plotly then redraws from its own data). */
+  /** The window was resized since the last Plotly call (Plotly then redraws from its own data). */
   private resizedSincePlotly = false;
   /** The pointer is over the chart: only then can Plotly's hover (its own copy of the data) be seen. */
   private pointerOver = false;
@@ -308,8 +308,12 @@ export class MainChart {
       if (this.movedInPlace) store.touch('chartView');
     });
     el.addEventListener('pointerleave', () => (this.pointerOver = false));
-    // The draw that follows a resize (onScreen.ts) then syncs.
-    new ResizeObserver(() => (this.resizedSincePlotly = true)).observe(el);
+    // A window resize (the browser's, or the page's own after a layout change) makes Plotly redraw
+    // from its own copy of the figure (`responsive`), so the next draw brings that copy up to date.
+    window.addEventListener('resize', () => {
+      this.resizedSincePlotly = true;
+      if (this.movedInPlace) store.touch('chartView');
+    });
   }
 
   /** Whether a draw is still in progress (the render loop then keeps its frames for the next one). */
@@ -326,7 +330,7 @@ export class MainChart {
    * Whether Plotly, behind the SVG moved in place, should catch up once the iterate stands still. Its
    * own copy of the data serves only its hover, its zoom and pan, and its redraw at a resize, so the
    * sync (a long task at N = 100,000) waits until one of them can need it: the pointer over the chart
-   * (the sync follows its arrival, and Plotly's hover label is redone then), or a new size of the chart.
+   * (the sync follows its arrival, and Plotly's hover label is redone then), or a window resize.
    */
   private syncWanted(): boolean {
     return this.pointerOver || this.resizedSincePlotly;
@@ -339,7 +343,7 @@ export class MainChart {
    * pointer is over the chart, else only once the run has stopped (paused, converged, refused) and
    * its iterate stood still for SYNC_INTERVAL_MS: no one hovers meanwhile, and at N = 100,000 a sync
    * is a long task (frames that come slowly, on a loaded machine, made one of every gap), and even
-   * then only once the pointer comes or the chart is resized (syncWanted); none during a drag (hover
+   * then only once the pointer comes or the window is resized (syncWanted); none during a drag (hover
    * is off then); else `restyle` of the changed traces, or `react`.
    * Null when the chart library has not loaded yet (nothing drawn: the view stays stale, renderScheduler.ts).
    */
