@@ -5,7 +5,7 @@
 // a full Plotly pass over the whole figure (each a long task at this size).
 import { expect, test } from '@playwright/test';
 import { GHOST_COUNT } from '../../src/ui/settings.ts';
-import { fullSpeed, openApp, trace } from './helpers.ts';
+import { displayFrames, fullSpeed, openApp, pointerOverChart, trace } from './helpers.ts';
 
 const REPRO = {
   version: 2,
@@ -172,16 +172,7 @@ test('N = 100,000 bounces: the run stops with no full Plotly pass; the pointer b
     .poll(() => page.evaluate(() => window.__stc.app.store.shownFrame?.stop ?? null), { timeout: 90_000 })
     .not.toBeNull();
   // Sixty display frames on (a second at 60 Hz, well past the sync's SYNC_INTERVAL_MS of standing still).
-  await page.waitForFunction(
-    () =>
-      new Promise<boolean>((resolve) => {
-        let n = 0;
-        const tick = (): void => (++n >= 60 ? resolve(true) : void requestAnimationFrame(tick));
-        requestAnimationFrame(tick);
-      }),
-    null,
-    { timeout: 30_000 },
-  );
+  await displayFrames(page, 60);
   const passesStopped = (): Promise<number> =>
     page.evaluate(() => (window as unknown as { __passesStopped: number }).__passesStopped);
   // The stopped run's last iterate and its predicted arc (its trace held in place by a zero-length line
@@ -205,19 +196,7 @@ test('N = 100,000 bounces: the run stops with no full Plotly pass; the pointer b
   const before = await predictedPoints();
   expect(before.svg).toBeGreaterThan(100);
   expect(before.plotly).toBe(2); // Plotly's own copy: still the placeholder
-  // The pointer over the chart (a point of the chart itself, not a target's handle over it).
-  const over = await page.evaluate(() => {
-    const el = document.querySelector('[data-testid="main-chart"]')!;
-    const r = el.getBoundingClientRect();
-    for (let fy = 0.3; fy < 0.9; fy += 0.1)
-      for (let fx = 0.2; fx < 0.9; fx += 0.1) {
-        const [x, y] = [r.left + fx * r.width, r.top + fy * r.height];
-        if (el.contains(document.elementFromPoint(x, y))) return { x, y };
-      }
-    return null;
-  });
-  expect(over).not.toBeNull();
-  await page.mouse.move(over!.x, over!.y);
+  await pointerOverChart(page, 'main-chart');
   await expect.poll(passesStopped, { timeout: 20_000 }).toBe(1);
   await expect.poll(async () => (await predictedPoints()).plotly, { timeout: 20_000 }).toBeGreaterThan(100);
   expect(errors).toEqual([]);

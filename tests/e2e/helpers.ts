@@ -351,3 +351,37 @@ export async function lectureIteration(page: Page, n: number): Promise<void> {
     await expect(page.getByTestId('readout-iteration')).toHaveText(String(k));
   }
 }
+
+/** Waits until `count` more display frames have been drawn (an animation-frame count, not a sleep). */
+export async function displayFrames(page: Page, count: number, timeout = 30_000): Promise<void> {
+  await page.waitForFunction(
+    (n) =>
+      new Promise<boolean>((resolve) => {
+        let seen = 0;
+        const tick = (): void => (++seen >= n ? resolve(true) : void requestAnimationFrame(tick));
+        requestAnimationFrame(tick);
+      }),
+    count,
+    { timeout },
+  );
+}
+
+/**
+ * Moves the mouse onto a point of the chart itself (a target's handle laid over the main chart is not
+ * the chart: the pointer there does not enter it).
+ */
+export async function pointerOverChart(page: Page, testId: string): Promise<void> {
+  await page.getByTestId(testId).scrollIntoViewIfNeeded();
+  const at = await page.evaluate((id) => {
+    const el = document.querySelector(`[data-testid="${id}"]`)!;
+    const r = el.getBoundingClientRect();
+    for (let fy = 0.3; fy < 0.9; fy += 0.1)
+      for (let fx = 0.2; fx < 0.9; fx += 0.1) {
+        const [x, y] = [r.left + fx * r.width, r.top + fy * r.height];
+        if (el.contains(document.elementFromPoint(x, y))) return { x, y };
+      }
+    return null;
+  }, testId);
+  if (!at) throw new Error(`no point of ${testId} free of what lies over it`);
+  await page.mouse.move(at.x, at.y);
+}

@@ -13,7 +13,7 @@ import { lectureScenario, ropeAtScaleScenario } from '../../src/core/index.ts';
 import { MAX_FORCE_ARROWS } from '../../src/ui/settings.ts';
 import { THIN_POINTS } from '../../src/worker/frameTrajectory.ts';
 import { THIN_CONTROLS_ABOVE } from '../../src/core/thin.ts';
-import { openApp, findTrace, pauseAndSettle, trace } from './helpers.ts';
+import { displayFrames, openApp, findTrace, pauseAndSettle, pointerOverChart, trace } from './helpers.ts';
 
 const link = (s: Scenario): string =>
   `/#scenario=${encodeURIComponent(JSON.stringify({ version: 2, ...s }))}`;
@@ -409,40 +409,14 @@ test.describe('at scale', () => {
     // 20-80 ms on a quiet machine, in the frame the run stopped).
     expect(await convergencePasses()).toBe(passesAtPause);
     // No Plotly call of either chart while the pointer is elsewhere, through many display frames.
-    await page.waitForFunction(
-      () =>
-        new Promise<boolean>((resolve) => {
-          let n = 0;
-          const tick = (): void => (++n >= 30 ? resolve(true) : void requestAnimationFrame(tick));
-          requestAnimationFrame(tick);
-        }),
-      null,
-      { timeout: 20_000 },
-    );
+    await displayFrames(page, 30);
     expect(await afterplots()).toEqual(before);
-    // The pointer over a chart brings Plotly's copy of it up to date. (A point of the chart itself: a
-    // target's handle over the main chart is not the chart.)
-    const pointAt = (testId: string): Promise<{ x: number; y: number } | null> =>
-      page.evaluate((id) => {
-        const el = document.querySelector(`[data-testid="${id}"]`)!;
-        const r = el.getBoundingClientRect();
-        for (let fy = 0.3; fy < 0.9; fy += 0.1)
-          for (let fx = 0.2; fx < 0.9; fx += 0.1) {
-            const [x, y] = [r.left + fx * r.width, r.top + fy * r.height];
-            if (el.contains(document.elementFromPoint(x, y))) return { x, y };
-          }
-        return null;
-      }, testId);
-    const overMain = await pointAt('main-chart');
-    expect(overMain).not.toBeNull();
-    await page.mouse.move(overMain!.x, overMain!.y);
+    // The pointer over a chart brings Plotly's copy of it up to date.
+    await pointerOverChart(page, 'main-chart');
     await expect
       .poll(async () => (await afterplots()).main, { timeout: 20_000 })
       .toBeGreaterThan(before.main);
-    await page.getByTestId('convergence-chart').scrollIntoViewIfNeeded();
-    const overConvergence = await pointAt('convergence-chart');
-    expect(overConvergence).not.toBeNull();
-    await page.mouse.move(overConvergence!.x, overConvergence!.y);
+    await pointerOverChart(page, 'convergence-chart');
     await expect.poll(async () => (await convergenceAxes()).autorange, { timeout: 20_000 }).toBe(true);
     // Plotly's own fit: every point, and the ranges the relayout drew (the curves did not move).
     const synced = await convergenceAxes();
