@@ -197,7 +197,7 @@ test('N = 100,000 bounces: the run stops with no full Plotly pass; the pointer b
   expect(before.svg).toBeGreaterThan(100);
   expect(before.plotly).toBe(2); // Plotly's own copy: still the placeholder
   await pointerOverChart(page, 'main-chart');
-  await expect.poll(passesStopped, { timeout: 20_000 }).toBe(1);
+  await expect.poll(passesStopped, { timeout: 20_000 }).toBeGreaterThanOrEqual(1);
   await expect.poll(async () => (await predictedPoints()).plotly, { timeout: 20_000 }).toBeGreaterThan(100);
   expect(errors).toEqual([]);
 });

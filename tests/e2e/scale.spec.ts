@@ -405,12 +405,12 @@ test.describe('at scale', () => {
       .toEqual({ fitted: true, all: true, drawn: true });
     const before = await afterplots();
     const fitted = await convergenceAxes();
-    // Fitted by a range-only relayout: no full pass over the figure (before, a Plotly.react of it,
-    // 20-80 ms on a quiet machine, in the frame the run stopped).
-    expect(await convergencePasses()).toBe(passesAtPause);
-    // No Plotly call of either chart while the pointer is elsewhere, through many display frames.
+    // No Plotly call of either chart while the pointer is elsewhere, through many display frames;
+    // and the fit was a range-only relayout: no full pass over the figure (before, a Plotly.react of
+    // it, 20-80 ms on a quiet machine, in the frame the run stopped).
     await displayFrames(page, 30);
     expect(await afterplots()).toEqual(before);
+    expect(await convergencePasses()).toBe(passesAtPause);
     // The pointer over a chart brings Plotly's copy of it up to date.
     await pointerOverChart(page, 'main-chart');
     await expect
@@ -420,7 +420,8 @@ test.describe('at scale', () => {
     await expect.poll(async () => (await convergenceAxes()).autorange, { timeout: 20_000 }).toBe(true);
     // Plotly's own fit: every point, and the ranges the relayout drew (the curves did not move).
     const synced = await convergenceAxes();
-    expect(await convergencePasses()).toBeGreaterThan(passesAtPause);
+    // (Seen once per display frame: the frame after the pass.)
+    await expect.poll(convergencePasses, { timeout: 20_000 }).toBeGreaterThan(passesAtPause);
     expect(synced.plotlyPoints).toBe(synced.points);
     for (let i = 0; i < 2; i++) {
       expect(synced.x[i]).toBeCloseTo(fitted.x[i]!, 9);
