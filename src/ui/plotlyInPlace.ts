@@ -9,9 +9,9 @@
  *   px = (x - x0) / (x1 - x0) · width,   py = (y1 - y) / (y1 - y0) · height   (plot-area pixels),
  *
  * the same linear map Plotly's own `c2p` applies for linear axes. It writes the new values into the
- * graph div's `data` too (what tests and hover read), and the caller does a real Plotly call soon
- * after (its hover data and line simplification are then up to date again, with `datarevision`
- * bumped so Plotly.react sees the arrays changed).
+ * graph div's `data` too (what tests and the saved figure read), and the caller makes a real Plotly
+ * call when Plotly's own copy is needed again (plotlySync.ts: its hover, zoom and pan, its redraw at
+ * a resize), with `datarevision` bumped so Plotly.react sees the arrays changed.
  *
  * It refuses (returns false, having changed nothing) whenever the drawn structure does not match:
  * a trace with markers or labels whose point count or gap pattern changed since Plotly drew it, a

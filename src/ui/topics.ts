@@ -44,6 +44,8 @@ export const TOPICS = [
   'chartView',
   /** The convergence chart's scope (this run or all runs). */
   'convergenceScope',
+  /** The pointer came over a chart, or it was resized, with Plotly behind its SVG (plotlySync.ts). */
+  'plotlySync',
   /** The chart library arrived. */
   'charts',
 ] as const;

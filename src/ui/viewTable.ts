@@ -67,6 +67,7 @@ const CHART: Topic[] = [
   'lesson',
   'charts',
   'chartView',
+  'plotlySync',
 ];
 const READOUT: Topic[] = [...SHOWN, 'status', 'transport', 'drag', 'edit'];
 const FIELDS: Topic[] = ['scenario', 'selection', 'edit', 'fieldTexts'];
@@ -501,7 +502,7 @@ export class Views {
         // Never during a drag: every move starts a new series, each a full Plotly call.
         name: 'convergence',
         view: () => this.convergence.now,
-        reads: ['scenario', 'frame', 'charts', 'convergenceScope'],
+        reads: ['scenario', 'frame', 'charts', 'convergenceScope', 'plotlySync'],
         cost: 'plotly',
         every: { idleMs: CONVERGENCE_INTERVAL_MS, draggingMs: CONVERGENCE_DRAG_INTERVAL_MS },
       },

@@ -4,7 +4,8 @@
 // run's first iterates come in, the main chart fills its ghost arcs and their numbers in place, without
 // a full Plotly pass over the whole figure (each a long task at this size).
 import { expect, test } from '@playwright/test';
-import { GHOST_COUNT } from '../../src/ui/settings.ts';
+import type { Page } from '@playwright/test';
+import { GHOST_COUNT, SYNC_INTERVAL_MS } from '../../src/ui/settings.ts';
 import { displayFrames, fullSpeed, openApp, pointerOverChart, trace } from './helpers.ts';
 
 const REPRO = {
@@ -146,58 +147,131 @@ test('N = 100,000 bounces: the ghost arcs and their numbers fill in place, with 
   expect(errors).toEqual([]);
 });
 
+/**
+ * Opens the repro at full speed and waits for its run to stop and sixty display frames more (well
+ * past the sync's SYNC_INTERVAL_MS of standing still). From the page's start, each main-chart Plotly
+ * pass made while the shown run had stopped is counted (`plotly_afterplot`, emitted at the end of a
+ * Plotly call's own task, with the run's state as drawn).
+ */
+async function stoppedRun(page: Page): Promise<{
+  errors: string[];
+  passesStopped: () => Promise<number>;
+  predicted: () => Promise<{ svg: number; plotly: number }>;
+}> {
+  await page.addInitScript(() => {
+    const w = window as unknown as { __passesStopped: number; __stc?: typeof window.__stc };
+    w.__passesStopped = 0;
+    const attach = (): void => {
+      const gd = document.querySelector('[data-testid="main-chart"]') as {
+        on?: (event: string, f: () => void) => void;
+      } | null;
+      if (typeof gd?.on !== 'function') return void requestAnimationFrame(attach);
+      gd.on('plotly_afterplot', () => {
+        if (w.__stc?.app.store.shownFrame?.stop) w.__passesStopped++;
+      });
+    };
+    requestAnimationFrame(attach);
+  });
+  const errors = await openApp(page, `/#scenario=${encodeURIComponent(JSON.stringify(REPRO))}`);
+  await fullSpeed(page);
+  // While it streams, the predicted arc's trace holds a placeholder, which the saved figure's legend
+  // leaves out.
+  await expect
+    .poll(
+      () =>
+        page.evaluate(() => {
+          const f = window.__stc.app.store.shownFrame;
+          return f !== null && f.iteration >= 3 && f.stop === null;
+        }),
+      { timeout: 60_000 },
+    )
+    .toBe(true);
+  expect(await savedLegend(page)).not.toContain('predicted arc (first order in Δu)');
+  await expect
+    .poll(() => page.evaluate(() => window.__stc.app.store.shownFrame?.stop ?? null), { timeout: 90_000 })
+    .not.toBeNull();
+  await displayFrames(page, 60, 2 * SYNC_INTERVAL_MS);
+  return {
+    errors,
+    passesStopped: () =>
+      page.evaluate(() => (window as unknown as { __passesStopped: number }).__passesStopped),
+    // The predicted trace's points: in its SVG path, and in Plotly's own copy of the figure.
+    predicted: () =>
+      page.evaluate(() => {
+        const gd = document.querySelector('[data-testid="main-chart"]') as unknown as HTMLElement & {
+          data: { name?: string }[];
+          _fullData: { name?: string; x?: ArrayLike<unknown> }[];
+        };
+        const i = gd.data.findIndex((d) => d.name === 'predicted');
+        const group = Array.from(gd.querySelectorAll('.scatterlayer > g.trace')).find(
+          (g) =>
+            (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__?.[0]?.trace?.index ===
+            i,
+        );
+        const d = group?.querySelector('path.js-line')?.getAttribute('d') ?? '';
+        return { svg: d.split(/[ML]/).length - 1, plotly: gd._fullData[i]?.x?.length ?? -1 };
+      }),
+  };
+}
+
+/** The names the saved figure's legend shows (Save PNG/SVG). */
+function savedLegend(page: Page): Promise<string[]> {
+  return page.evaluate(() =>
+    (window.__stc.app.mainChart.now?.savedFigure()?.data ?? [])
+      .filter((d) => (d as { showlegend?: boolean }).showlegend === true)
+      .map((d) => String((d as { name?: string }).name)),
+  );
+}
+
+/** The timestep numbers written on the chart (its SVG), in order. */
+function timestepLabels(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const gd = document.querySelector('[data-testid="main-chart"]') as unknown as HTMLElement & {
+      data: { name?: string }[];
+    };
+    const i = gd.data.findIndex((d) => d.name === 'timesteps');
+    const group = Array.from(gd.querySelectorAll('.scatterlayer > g.trace')).find(
+      (g) =>
+        (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__?.[0]?.trace?.index === i,
+    );
+    return Array.from(group?.querySelectorAll('g.textpoint text') ?? [], (t) => t.textContent ?? '');
+  });
+}
+
 test('N = 100,000 bounces: the run stops with no full Plotly pass; the pointer brings Plotly up to date', async ({
   page,
 }) => {
   test.setTimeout(120_000);
-  // From the page's start, once per display frame: each new `_fullLayout` of the main chart is one
-  // full Plotly pass over its figure (as in the test above), recorded with whether the run had stopped.
-  await page.addInitScript(() => {
-    const w = window as unknown as { __passesStopped: number };
-    w.__passesStopped = 0;
-    let seen: unknown = undefined;
-    const tick = (): void => {
-      const gd = document.querySelector('[data-testid="main-chart"]') as { _fullLayout?: unknown } | null;
-      const stopped = (window as unknown as { __stc?: typeof window.__stc }).__stc?.app.store.shownFrame
-        ?.stop;
-      if (gd?._fullLayout !== undefined && gd._fullLayout !== seen && stopped) w.__passesStopped++;
-      seen = gd?._fullLayout;
-      requestAnimationFrame(tick);
-    };
-    requestAnimationFrame(tick);
-  });
-  const errors = await openApp(page, `/#scenario=${encodeURIComponent(JSON.stringify(REPRO))}`);
-  await fullSpeed(page);
-  await expect
-    .poll(() => page.evaluate(() => window.__stc.app.store.shownFrame?.stop ?? null), { timeout: 90_000 })
-    .not.toBeNull();
-  // Sixty display frames on (a second at 60 Hz, well past the sync's SYNC_INTERVAL_MS of standing still).
-  await displayFrames(page, 60);
-  const passesStopped = (): Promise<number> =>
-    page.evaluate(() => (window as unknown as { __passesStopped: number }).__passesStopped);
+  const run = await stoppedRun(page);
   // The stopped run's last iterate and its predicted arc (its trace held in place by a zero-length line
   // from the first frame) were drawn in place. Before, the predicted arc's coming was a Plotly.react of
   // the whole figure (60-140 ms on a quiet machine), and else the sync 250 ms later was one.
-  expect(await passesStopped()).toBe(0);
-  const predictedPoints = (): Promise<{ svg: number; plotly: number }> =>
-    page.evaluate(() => {
-      const gd = document.querySelector('[data-testid="main-chart"]') as unknown as HTMLElement & {
-        data: { name?: string }[];
-        _fullData: { name?: string; x?: ArrayLike<unknown> }[];
-      };
-      const i = gd.data.findIndex((d) => d.name === 'predicted');
-      const group = Array.from(gd.querySelectorAll('.scatterlayer > g.trace')).find(
-        (g) =>
-          (g as Element & { __data__?: { trace?: { index?: number } }[] }).__data__?.[0]?.trace?.index === i,
-      );
-      const d = group?.querySelector('path.js-line')?.getAttribute('d') ?? '';
-      return { svg: d.split(/[ML]/).length - 1, plotly: gd._fullData[i]?.x?.length ?? -1 };
-    });
-  const before = await predictedPoints();
+  expect(await run.passesStopped()).toBe(0);
+  const before = await run.predicted();
   expect(before.svg).toBeGreaterThan(100);
   expect(before.plotly).toBe(2); // Plotly's own copy: still the placeholder
+  expect(await savedLegend(page)).toContain('predicted arc (first order in Δu)');
+  // The stopped run's numbers were spaced for its arc in place, as the sync spaces them.
+  const labels = await timestepLabels(page);
   await pointerOverChart(page, 'main-chart');
-  await expect.poll(passesStopped, { timeout: 20_000 }).toBeGreaterThanOrEqual(1);
-  await expect.poll(async () => (await predictedPoints()).plotly, { timeout: 20_000 }).toBeGreaterThan(100);
-  expect(errors).toEqual([]);
+  await expect.poll(run.passesStopped, { timeout: 20_000 }).toBeGreaterThanOrEqual(1);
+  await expect.poll(async () => (await run.predicted()).plotly, { timeout: 20_000 }).toBeGreaterThan(100);
+  expect(await timestepLabels(page)).toEqual(labels);
+  expect(run.errors).toEqual([]);
+});
+
+test('N = 100,000 bounces: the chart of a stopped run, resized, brings Plotly up to date at once', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  const run = await stoppedRun(page);
+  expect(await run.passesStopped()).toBe(0);
+  expect((await run.predicted()).plotly).toBe(2);
+  // Plotly redraws a resized chart from its own copy of the figure: that copy is brought up to date
+  // first, with the pointer nowhere near the chart.
+  const size = page.viewportSize()!;
+  await page.setViewportSize({ width: size.width - 120, height: size.height });
+  await expect.poll(run.passesStopped, { timeout: 20_000 }).toBeGreaterThanOrEqual(1);
+  await expect.poll(async () => (await run.predicted()).plotly, { timeout: 20_000 }).toBeGreaterThan(100);
+  expect(run.errors).toEqual([]);
 });

@@ -352,17 +352,21 @@ export async function lectureIteration(page: Page, n: number): Promise<void> {
   }
 }
 
-/** Waits until `count` more display frames have been drawn (an animation-frame count, not a sleep). */
-export async function displayFrames(page: Page, count: number, timeout = 30_000): Promise<void> {
-  await page.waitForFunction(
-    (n) =>
-      new Promise<boolean>((resolve) => {
+/**
+ * Waits until `count` more display frames have been drawn and at least `minMs` have passed on the
+ * page's clock (a count of animation frames, not a sleep: a loaded machine draws them later).
+ */
+export async function displayFrames(page: Page, count: number, minMs = 0): Promise<void> {
+  await page.evaluate(
+    ([n, ms]) =>
+      new Promise<void>((resolve) => {
+        const t0 = performance.now();
         let seen = 0;
-        const tick = (): void => (++seen >= n ? resolve(true) : void requestAnimationFrame(tick));
+        const tick = (now: number): void =>
+          ++seen >= n && now - t0 >= ms ? resolve() : void requestAnimationFrame(tick);
         requestAnimationFrame(tick);
       }),
-    count,
-    { timeout },
+    [count, minMs] as const,
   );
 }
 

@@ -10,7 +10,7 @@ import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import type { Scenario } from '../../src/core/index.ts';
 import { lectureScenario, ropeAtScaleScenario } from '../../src/core/index.ts';
-import { MAX_FORCE_ARROWS } from '../../src/ui/settings.ts';
+import { MAX_FORCE_ARROWS, SYNC_INTERVAL_MS } from '../../src/ui/settings.ts';
 import { THIN_POINTS } from '../../src/worker/frameTrajectory.ts';
 import { THIN_CONTROLS_ABOVE } from '../../src/core/thin.ts';
 import { displayFrames, openApp, findTrace, pauseAndSettle, pointerOverChart, trace } from './helpers.ts';
@@ -405,24 +405,26 @@ test.describe('at scale', () => {
       .toEqual({ fitted: true, all: true, drawn: true });
     const before = await afterplots();
     const fitted = await convergenceAxes();
-    // No Plotly call of either chart while the pointer is elsewhere, through many display frames;
-    // and the fit was a range-only relayout: no full pass over the figure (before, a Plotly.react of
-    // it, 20-80 ms on a quiet machine, in the frame the run stopped).
-    await displayFrames(page, 30);
+    // Plotly's copy of the curves is behind the lines drawn in place (points appended while streaming).
+    expect(fitted.plotlyPoints).toBeLessThan(fitted.points);
+    // No Plotly call of either chart while the pointer is elsewhere, through many display frames and
+    // twice the sync's SYNC_INTERVAL_MS; and the fit was a range-only relayout: no full pass over the
+    // figure (before, a Plotly.react of it, 20-80 ms on a quiet machine, in the frame the run stopped).
+    await displayFrames(page, 30, 2 * SYNC_INTERVAL_MS);
     expect(await afterplots()).toEqual(before);
     expect(await convergencePasses()).toBe(passesAtPause);
-    // The pointer over a chart brings Plotly's copy of it up to date.
+    // The pointer resting over a chart brings Plotly's copy of it up to date.
     await pointerOverChart(page, 'main-chart');
     await expect
       .poll(async () => (await afterplots()).main, { timeout: 20_000 })
       .toBeGreaterThan(before.main);
     await pointerOverChart(page, 'convergence-chart');
-    await expect.poll(async () => (await convergenceAxes()).autorange, { timeout: 20_000 }).toBe(true);
+    // (A full pass, seen once per display frame: in the frame after it.)
+    await expect.poll(convergencePasses, { timeout: 20_000 }).toBeGreaterThan(passesAtPause);
     // Plotly's own fit: every point, and the ranges the relayout drew (the curves did not move).
     const synced = await convergenceAxes();
-    // (Seen once per display frame: the frame after the pass.)
-    await expect.poll(convergencePasses, { timeout: 20_000 }).toBeGreaterThan(passesAtPause);
-    expect(synced.plotlyPoints).toBe(synced.points);
+    expect(synced.autorange).toBe(true);
+    expect(synced.plotlyPoints).toBe(fitted.points);
     for (let i = 0; i < 2; i++) {
       expect(synced.x[i]).toBeCloseTo(fitted.x[i]!, 9);
       expect(synced.y[i]).toBeCloseTo(fitted.y[i]!, 6);

@@ -17,7 +17,7 @@
  * and the lines from Plotly's last data (about a sixth of a react's cost), after which the lines are
  * rewritten in place again through every point. Once the run stops, a range-only relayout fits the
  * axes to the curves as Plotly's autorange would, and a Plotly call brings its hover data up to date
- * when the pointer comes over the chart (or the window is resized).
+ * when the pointer rests over the chart, or at once when the chart is resized (plotlySync.ts).
  */
 import type { Config, Data, Layout } from 'plotly.js-dist-min';
 import type { ConvergenceHistory, Series } from '../convergenceHistory.ts';
@@ -28,6 +28,7 @@ import { COLORS, FONT, palette } from '../theme.ts';
 import { decimateSeries } from '../decimate.ts';
 import { redrawLineInPlace } from '../plotlyInPlace.ts';
 import { plotGeometry } from '../plotlyAxes.ts';
+import { PlotlySyncGate } from '../plotlySync.ts';
 
 /** While a run streams, the x axis reaches this many times the last iteration drawn by Plotly. */
 const HEADROOM_X = 2;
@@ -98,9 +99,8 @@ export class ConvergenceChart implements Drawable {
   private headroom = false;
   /** The user zoomed or panned (a Plotly relayout of a range): the axes are theirs, no headroom. */
   private userZoomed = false;
-  private pointerOver = false;
-  /** The window was resized since the last Plotly call that drew the data (Plotly redraws then). */
-  private resizedSincePlotly = false;
+  /** When Plotly, behind the lines rewritten in place, catches up: the pointer over the chart, or a resize. */
+  private readonly sync: PlotlySyncGate;
   private listening = false;
   /** Our own range relayouts under way: their plotly_relayout event is not the user's zoom. */
   private ownRelayouts = 0;
@@ -116,19 +116,11 @@ export class ConvergenceChart implements Drawable {
   constructor(el: HTMLElement, store: AppStore) {
     this.el = el;
     this.store = store;
-    this.pointerOver = el.matches(':hover');
-    el.addEventListener('pointerenter', () => {
-      this.pointerOver = true;
-      // Plotly's copy of the curves, left behind the SVG at a run's stop, waits for the pointer: now.
-      if (this.movedInPlace) store.touch('charts');
-    });
-    el.addEventListener('pointerleave', () => (this.pointerOver = false));
-    // A window resize (the browser's, or the page's own after a layout change) makes Plotly redraw
-    // the lines from its own copy (`responsive`), so the next draw brings that copy up to date.
-    window.addEventListener('resize', () => {
-      this.resizedSincePlotly = true;
-      if (this.movedInPlace) store.touch('charts');
-    });
+    this.sync = new PlotlySyncGate(
+      el,
+      () => this.movedInPlace,
+      () => store.touch('plotlySync'),
+    );
   }
 
   get busy(): boolean {
@@ -147,12 +139,18 @@ export class ConvergenceChart implements Drawable {
 
   /**
    * Owed once the run stops: the axes fitted to the curves again; and Plotly's data brought up to date
-   * once it can be seen (its hover, zoom and pan, its redraw at a resize): with the pointer over the
-   * chart, or after a resize.
+   * once it can be used (its hover, zoom and pan, its redraw at a resize: plotlySync.ts).
    */
   get owesDraw(): boolean {
-    const syncWanted = this.pointerOver || this.resizedSincePlotly;
-    return ((this.movedInPlace && syncWanted) || (this.headroom && !this.userZoomed)) && !this.streaming();
+    return (
+      ((this.movedInPlace && this.sync.pending) || (this.headroom && !this.userZoomed)) && !this.streaming()
+    );
+  }
+
+  /** Whether a full redraw is owed now: axes to fit, or Plotly to bring up to date (plotlySync.ts). */
+  private redrawOwed(): boolean {
+    const syncDue = this.movedInPlace && this.sync.due(performance.now());
+    return (syncDue || (this.headroom && !this.userZoomed)) && !this.streaming();
   }
 
   /** Whether the shown run is iterating on its own (frames keep coming), not stopped or paused. */
@@ -187,7 +185,7 @@ export class ConvergenceChart implements Drawable {
     const n = h.length;
     let p: Promise<unknown>;
     const streaming = this.streaming();
-    const headroom = streaming && !this.userZoomed && !this.pointerOver;
+    const headroom = streaming && !this.userZoomed && !this.sync.pointerOver;
     // Unit ticks while the run is short on axes fitted to it; Plotly's automatic ticks would be
     // fractional there. Axes with headroom span at least 2 × 8 iterations, where automatic ticks are
     // whole numbers: a streaming run keeps automatic ticks from its first point, so passing its 8th
@@ -211,7 +209,8 @@ export class ConvergenceChart implements Drawable {
     // (owesDraw). A full Plotly call here would be a long task in the frame the run stops (its
     // defaults, both axes' ticks and the legend measured).
     const stopFit = this.headroom || (this.movedInPlace && n > this.drawnCount);
-    if (same && stopFit && !streaming && !this.userZoomed && !this.pointerOver) {
+    const plain = !this.userZoomed && !this.sync.pointerOver && !this.sync.resized;
+    if (same && stopFit && !streaming && plain) {
       const fitted = this.fittedRanges(h);
       const o = positive(h.iterations, h.objective, this.drawnCount);
       const g = positive(h.iterations, h.gradientNorm, this.drawnCount);
@@ -225,7 +224,7 @@ export class ConvergenceChart implements Drawable {
         return true;
       }
     }
-    if (same && !(this.owesDraw && n === this.drawnCount)) {
+    if (same && !(this.redrawOwed() && n === this.drawnCount)) {
       if (n === this.drawnCount) return true;
       const o = positive(h.iterations, h.objective, this.drawnCount);
       const g = positive(h.iterations, h.gradientNorm, this.drawnCount);
@@ -253,13 +252,14 @@ export class ConvergenceChart implements Drawable {
         : Plotly.extendTraces(this.el, { x: [o.x, g.x], y: [o.y, g.y] }, [0, 1]);
       if (refit) this.headroom = headroom;
     } else {
-      // A new series, scope or run mark, the tick mode changes, or the run stopped: the full redraw.
+      // A new series, scope or run mark, the tick mode changes, axes to fit with the pointer over the
+      // chart, or Plotly to bring up to date (the sync, plotlySync.ts): the full redraw.
       p = Plotly.react(this.el, this.data(h), this.layout(scope, history, headroom ? h : null), this.config);
       this.headroom = headroom;
     }
     this.calls++;
     this.movedInPlace = false;
-    this.resizedSincePlotly = false;
+    this.sync.synced();
     this.el.dataset.scope = scope;
     this.drawnScope = scope;
     this.drawnGeneration = h.generation;
@@ -312,7 +312,7 @@ export class ConvergenceChart implements Drawable {
 
   /**
    * A point fell outside the drawn axes with headroom, or the run stopped: moves only the axes' ranges
-   * to `room` (new headroom for the whole series, or the fitted ranges; y in decades) by a range-only
+   * to `ranges` (new headroom for the whole series, or the fitted ranges; y in decades) by a range-only
    * relayout, then rewrites the two lines in place through every point on them. Null, having changed
    * nothing, when Plotly's drawn data is not there to extend.
    */
@@ -320,7 +320,7 @@ export class ConvergenceChart implements Drawable {
     Plotly: NonNullable<ReturnType<typeof plotlyNow>>,
     h: Series,
     added: { x: number[]; y: number[] }[],
-    room: { x: [number, number]; y: [number, number] },
+    ranges: { x: [number, number]; y: [number, number] },
   ): Promise<unknown> | null {
     const gd = this.el as HTMLElement & { data?: { x?: unknown; y?: unknown }[] };
     if (!gd.data) return null;
@@ -340,17 +340,17 @@ export class ConvergenceChart implements Drawable {
     // Range keys only: Plotly then skips its defaults and calc and redraws the axes and the lines
     // (from the data of its last calc, so without the points since) in the same task.
     // (Dotted keys: Plotly's relayout takes attribute paths; its types know only nested layouts.)
-    const ranges: Record<string, [number, number]> = { 'xaxis.range': room.x, 'yaxis.range': room.y };
+    const keys: Record<string, [number, number]> = { 'xaxis.range': ranges.x, 'yaxis.range': ranges.y };
     // Without autosize for this call: with it, relayout first reads the container's computed size,
     // a style and layout pass of the whole page in the middle of the frame, most of such a call's
-    // cost. The size is not what changes here; a resize of the window redraws the chart
-    // (`responsive`), and the run's end refits it with autosize.
+    // cost. The size is not what changes here; a resize of the chart redraws it (`responsive`, and
+    // the sync it brings: plotlySync.ts), and that sync draws with autosize.
     const gdLayout = (this.el as HTMLElement & { layout?: { autosize?: unknown } }).layout;
     const autosize = gdLayout?.autosize;
     if (gdLayout) gdLayout.autosize = false;
     let p: Promise<unknown>;
     try {
-      p = Plotly.relayout(this.el, ranges as unknown as Partial<Layout>);
+      p = Plotly.relayout(this.el, keys as unknown as Partial<Layout>);
     } finally {
       if (gdLayout) gdLayout.autosize = autosize;
     }
@@ -461,7 +461,7 @@ export class ConvergenceChart implements Drawable {
 
   /**
    * The ranges Plotly's autorange gives the curves (y in decades), so the sync that follows once the
-   * pointer comes moves nothing: x from 0 (`rangemode: 'tozero'`) to the last iteration with a point,
+   * pointer comes moves nothing: x over the iterations with a point and 0 (`rangemode: 'tozero'`),
    * unpadded as Plotly leaves a lines-only trace's x; y padded at each end by 5 % of the axis, the
    * curves filling its middle 90 % (span / 18 each side). Null when the curves have no span in x or y
    * (Plotly's own fit of a lone point is left to a Plotly call).
@@ -481,9 +481,10 @@ export class ConvergenceChart implements Drawable {
         last = Math.max(last, h.iterations[i]!);
       }
     const x0 = Math.min(0, first);
-    if (!(hi > lo) || !(last > x0)) return null;
+    const x1 = Math.max(0, last);
+    if (!(hi > lo) || !(x1 > x0)) return null;
     const pad = (Math.log10(hi) - Math.log10(lo)) / 18;
-    return { x: [x0, last], y: [Math.log10(lo) - pad, Math.log10(hi) + pad] };
+    return { x: [x0, x1], y: [Math.log10(lo) - pad, Math.log10(hi) + pad] };
   }
 
   /** Axis ranges with room to grow for a streaming series (y in decades: the log axis's units); null when it has no point to draw. */

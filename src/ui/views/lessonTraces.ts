@@ -165,7 +165,11 @@ export const START_HOVERTEMPLATE = 'start (step 0)<br>x = %{x:.4g} m<br>y = %{y:
 /** The predicted-arc traces handed out as placeholders (see predictedTrace): they paint nothing. */
 const placeholders = new WeakSet<object>();
 
-/** Whether a trace is predictedTrace's placeholder (a zero-length line holding the trace's place). */
+/**
+ * Whether a trace just built by predictedTrace is its placeholder (a zero-length line holding the
+ * trace's place). Ask it of fresh traces only: a move in place (plotlyInPlace.ts) later writes the
+ * prediction into the object Plotly was given, which stays in the set.
+ */
 export const isPredictedPlaceholder = (trace: object): boolean => placeholders.has(trace);
 
 /**

@@ -30,6 +30,7 @@ import type { AppStore } from '../store.ts';
 import { plotlyNow } from '../plotly.ts';
 import { planFigureUpdate } from '../figureDiff.ts';
 import { moveTracesInPlace } from '../plotlyInPlace.ts';
+import { PlotlySyncGate } from '../plotlySync.ts';
 import {
   FORCE_ARROW_FRACTION,
   GHOST_COUNT,
@@ -255,10 +256,8 @@ export class MainChart {
   /** Traces were moved in place since the last Plotly call (plotlyInPlace.ts), and when last. */
   private movedInPlace = false;
   private lastInPlaceMove = -Infinity;
-  /** The window was resized since the last Plotly call (Plotly then redraws from its own data). */
-  private resizedSincePlotly = false;
-  /** The pointer is over the chart: only then can Plotly's hover (its own copy of the data) be seen. */
-  private pointerOver = false;
+  /** When Plotly, behind the SVG moved in place, catches up: the pointer over the chart, or a resize. */
+  private readonly sync: PlotlySyncGate;
   /** Plotly's `datarevision`, bumped when the arrays changed behind its back. */
   private dataRevision = 0;
   /** The target labels' sides (view.ts targetLabels), held while a target is dragged. */
@@ -300,20 +299,11 @@ export class MainChart {
   constructor(el: HTMLElement, store: AppStore) {
     this.el = el;
     this.store = store;
-    // Made when its chunk arrives (mainChartLoader.ts): the pointer may be over the chart already.
-    this.pointerOver = el.matches(':hover');
-    el.addEventListener('pointerenter', () => {
-      this.pointerOver = true;
-      // Plotly's copy of the figure, left behind its SVG, waits for the pointer (syncWanted): now.
-      if (this.movedInPlace) store.touch('chartView');
-    });
-    el.addEventListener('pointerleave', () => (this.pointerOver = false));
-    // A window resize (the browser's, or the page's own after a layout change) makes Plotly redraw
-    // from its own copy of the figure (`responsive`), so the next draw brings that copy up to date.
-    window.addEventListener('resize', () => {
-      this.resizedSincePlotly = true;
-      if (this.movedInPlace) store.touch('chartView');
-    });
+    this.sync = new PlotlySyncGate(
+      el,
+      () => this.movedInPlace,
+      () => store.touch('plotlySync'),
+    );
   }
 
   /** Whether a draw is still in progress (the render loop then keeps its frames for the next one). */
@@ -321,19 +311,9 @@ export class MainChart {
     return this.drawing !== null;
   }
 
-  /** Whether a later draw is owed (ghosts put off, or Plotly behind the SVG moved in place and wanted). */
+  /** Whether a later draw is owed (ghosts put off, or Plotly behind the SVG and a sync on its way). */
   get owesDraw(): boolean {
-    return this.ghostsDeferred || this.growthDeferred || (this.movedInPlace && this.syncWanted());
-  }
-
-  /**
-   * Whether Plotly, behind the SVG moved in place, should catch up once the iterate stands still. Its
-   * own copy of the data serves only its hover, its zoom and pan, and its redraw at a resize, so the
-   * sync (a long task at N = 100,000) waits until one of them can need it: the pointer over the chart
-   * (the sync follows its arrival, and Plotly's hover label is redone then), or a window resize.
-   */
-  private syncWanted(): boolean {
-    return this.pointerOver || this.resizedSincePlotly;
+    return this.ghostsDeferred || this.growthDeferred || (this.movedInPlace && this.sync.pending);
   }
 
   /**
@@ -343,8 +323,9 @@ export class MainChart {
    * pointer is over the chart, else only once the run has stopped (paused, converged, refused) and
    * its iterate stood still for SYNC_INTERVAL_MS: no one hovers meanwhile, and at N = 100,000 a sync
    * is a long task (frames that come slowly, on a loaded machine, made one of every gap), and even
-   * then only once the pointer comes or the window is resized (syncWanted); none during a drag (hover
-   * is off then); else `restyle` of the changed traces, or `react`.
+   * then only once the pointer rests over the chart (plotlySync.ts); at once when the chart is
+   * resized (Plotly would redraw from its copy); none during a drag (hover is off then); else
+   * `restyle` of the changed traces, or `react`.
    * Null when the chart library has not loaded yet (nothing drawn: the view stays stale, renderScheduler.ts).
    */
   draw(now = performance.now()): Promise<unknown> | null {
@@ -361,7 +342,7 @@ export class MainChart {
     const f = s.shownFrame;
     const streaming = f !== null && f.playing && f.stop === null;
     // At a teaching pace each iterate's numbers are spaced for it (settings.ts RESPACE_LABELS_MAX_RATE),
-    // and so is a stopped run's: the sync, which spaced them, waits for the pointer (syncWanted).
+    // and so is a stopped run's: the sync, which spaced them, waits for the pointer (plotlySync.ts).
     const speed = this.store.speed;
     const respaced =
       !dragging &&
@@ -370,12 +351,14 @@ export class MainChart {
     let layoutJson = JSON.stringify(layout);
     let plan = planFigureUpdate(this.drawnData, data, layoutJson !== this.drawnLayout);
     // Hover follows the streaming iterates only where a sync is no long task (HOVER_SYNC_MAX_MS).
-    const hoverSyncs = this.pointerOver && this.lastPlotlyMs <= HOVER_SYNC_MAX_MS;
+    const hoverSyncs = this.sync.pointerOver && this.lastPlotlyMs <= HOVER_SYNC_MAX_MS;
     const syncDue =
       this.movedInPlace &&
       !dragging &&
-      now - this.lastPlotlyDraw >= SYNC_INTERVAL_MS &&
-      (hoverSyncs || (!streaming && now - this.lastInPlaceMove >= SYNC_INTERVAL_MS && this.syncWanted()));
+      (this.sync.resized ||
+        (now - this.lastPlotlyDraw >= SYNC_INTERVAL_MS &&
+          (hoverSyncs ||
+            (!streaming && now - this.lastInPlaceMove >= SYNC_INTERVAL_MS && this.sync.due(now)))));
     if (!syncDue) {
       if (plan.kind === 'none') return Promise.resolve();
       const g = plan.kind === 'restyle' ? plotGeometry(this.el) : null;
@@ -412,7 +395,7 @@ export class MainChart {
         ? Plotly.restyle(this.el, plan.update, plan.indices)
         : Plotly.react(this.el, data, layout, this.config);
     this.lastPlotlyMs = performance.now() - callStart;
-    this.resizedSincePlotly = false;
+    this.sync.synced();
     this.drawnData = data;
     this.plotlyData = data;
     this.drawnLayout = layoutJson;
