@@ -80,6 +80,27 @@ function positive(its: number[], values: number[], from: number): { x: number[];
   return { x, y };
 }
 
+/**
+ * The extent of what a log axis can show of both series: the least and greatest value (positive and
+ * below the overflow sentinel, as `positive` keeps) and the first and last iteration with such a value.
+ */
+function drawnExtent(h: Series): { lo: number; hi: number; first: number; last: number } {
+  let lo = Infinity;
+  let hi = -Infinity;
+  let first = Infinity;
+  let last = -Infinity;
+  for (const values of [h.objective, h.gradientNorm])
+    for (let i = 0; i < values.length; i++) {
+      const v = values[i]!;
+      if (!(v > 0 && v < Number.MAX_VALUE)) continue;
+      lo = Math.min(lo, v);
+      hi = Math.max(hi, v);
+      first = Math.min(first, h.iterations[i]!);
+      last = Math.max(last, h.iterations[i]!);
+    }
+  return { lo, hi, first, last };
+}
+
 export class ConvergenceChart implements Drawable {
   readonly el: HTMLElement;
   private readonly store: AppStore;
@@ -214,7 +235,7 @@ export class ConvergenceChart implements Drawable {
       const fitted = this.fittedRanges(h);
       const o = positive(h.iterations, h.objective, this.drawnCount);
       const g = positive(h.iterations, h.gradientNorm, this.drawnCount);
-      const fit = fitted ? this.growAxesInPlace(Plotly, h, [o, g], fitted) : null;
+      const fit = fitted ? this.growAxesInPlace(Plotly, [o, g], fitted) : null;
       if (fit) {
         this.calls++;
         this.rangeCalls++;
@@ -234,7 +255,7 @@ export class ConvergenceChart implements Drawable {
           return true;
         }
         const room = this.headroomRanges(h);
-        const grown = room ? this.growAxesInPlace(Plotly, h, [o, g], room) : null;
+        const grown = room ? this.growAxesInPlace(Plotly, [o, g], room) : null;
         if (grown) {
           this.calls++;
           this.rangeCalls++;
@@ -318,7 +339,6 @@ export class ConvergenceChart implements Drawable {
    */
   private growAxesInPlace(
     Plotly: NonNullable<ReturnType<typeof plotlyNow>>,
-    h: Series,
     added: { x: number[]; y: number[] }[],
     ranges: { x: [number, number]; y: [number, number] },
   ): Promise<unknown> | null {
@@ -467,19 +487,7 @@ export class ConvergenceChart implements Drawable {
    * (Plotly's own fit of a lone point is left to a Plotly call).
    */
   private fittedRanges(h: Series): { x: [number, number]; y: [number, number] } | null {
-    let lo = Infinity;
-    let hi = -Infinity;
-    let first = Infinity;
-    let last = -Infinity;
-    for (const values of [h.objective, h.gradientNorm])
-      for (let i = 0; i < values.length; i++) {
-        const v = values[i]!;
-        if (!(v > 0 && v < Number.MAX_VALUE)) continue;
-        lo = Math.min(lo, v);
-        hi = Math.max(hi, v);
-        first = Math.min(first, h.iterations[i]!);
-        last = Math.max(last, h.iterations[i]!);
-      }
+    const { lo, hi, first, last } = drawnExtent(h);
     const x0 = Math.min(0, first);
     const x1 = Math.max(0, last);
     if (!(hi > lo) || !(x1 > x0)) return null;
@@ -489,14 +497,7 @@ export class ConvergenceChart implements Drawable {
 
   /** Axis ranges with room to grow for a streaming series (y in decades: the log axis's units); null when it has no point to draw. */
   private headroomRanges(h: Series): { x: [number, number]; y: [number, number] } | null {
-    let lo = Infinity;
-    let hi = -Infinity;
-    for (const values of [h.objective, h.gradientNorm])
-      for (const v of values)
-        if (v > 0 && v < Number.MAX_VALUE) {
-          lo = Math.min(lo, v);
-          hi = Math.max(hi, v);
-        }
+    const { lo, hi } = drawnExtent(h);
     const n = h.iterations.length;
     if (n === 0 || !(lo <= hi)) return null;
     const first = Math.min(0, h.iterations[0]!);
